@@ -1,0 +1,63 @@
+//! `capsize`: the command-line tool. A thin layer over `capsize-hydro` and
+//! `capsize-roll`: it parses arguments, calls the libraries, and writes JSON,
+//! CSV and plots. No computation lives here.
+
+mod basin_cmds;
+mod hull_cmds;
+mod loci_cmds;
+mod output;
+mod plot;
+mod roll_cmds;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Hydrostatics of freely floating hulls and nonlinear capsize in beam seas.
+///
+/// Units are SI (m, m³, t, s); angles are in degrees. Ship axes: x forward,
+/// y to port, z up; heel to port is positive.
+#[derive(Parser)]
+#[command(name = "capsize", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    #[command(flatten)]
+    Hull(hull_cmds::HullCommand),
+    /// Nonlinear roll dynamics: simulate, Poincaré maps, bifurcation sweeps.
+    #[command(subcommand)]
+    Roll(roll_cmds::RollCommand),
+    #[command(flatten)]
+    Basin(basin_cmds::BasinCommand),
+    #[command(flatten)]
+    Loci(loci_cmds::LociCommand),
+}
+
+/// The error type every command returns: printed as one line with its chain.
+pub type CliResult = Result<(), Box<dyn std::error::Error + Send + Sync>>;
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Hull(c) => c.run(),
+        Command::Roll(c) => c.run(),
+        Command::Basin(c) => c.run(),
+        Command::Loci(c) => c.run(),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let mut msg = format!("capsize: error: {e}");
+            let mut src = e.source();
+            while let Some(s) = src {
+                msg.push_str(&format!(": {s}"));
+                src = s.source();
+            }
+            eprintln!("{msg}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,3 @@
+from . import roll as roll
+
+__version__: str

@@ -1,0 +1,24 @@
+//! The Python module `capsize`: a thin binding over `capsize-hydro` and
+//! `capsize-roll`. One file per core area; errors are mapped once, in
+//! [`errors`]; heavy work runs with the GIL released.
+
+mod basin;
+mod errors;
+mod hydro;
+mod loci;
+mod roll;
+
+use pyo3::prelude::*;
+
+/// The native module, imported by the `capsize` Python package.
+#[pymodule]
+fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    hydro::register(m)?;
+    let roll_mod = PyModule::new(m.py(), "roll")?;
+    roll::register(&roll_mod)?;
+    basin::register(&roll_mod)?;
+    loci::register(&roll_mod)?;
+    m.add_submodule(&roll_mod)?;
+    Ok(())
+}

@@ -1,0 +1,549 @@
+//! The scaled roll equation ẍ + D(ẋ) + R(x) = B + F cos(Ωτ + ψ0).
+//!
+//! - x = φ/φ_v: roll angle over the angle of vanishing stability φ_v.
+//! - τ = ω0·t: time scaled by the natural roll frequency ω0.
+//! - D(ẋ) = 2ζ·ẋ + d2·|ẋ|ẋ + d3·ẋ³: damping ([`Damping`]).
+//! - R(x): restoring, R(0) = 0 and R'(0) = 1 ([`Restoring`]).
+//! - B: constant bias, e.g. a steady wind heeling moment.
+//! - F cos(Ωτ + ψ0): the wave forcing, Ω = ω/ω0 ([`Forcing`]).
+
+use crate::error::{RollError, Result, finite, non_negative};
+use serde::{Deserialize, Serialize};
+
+/// A polynomial restoring term R(x) = Σ c_k x^k.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Polynomial {
+    /// Coefficients c_0, c_1, ... in increasing powers of x.
+    pub coeffs: Vec<f64>,
+}
+
+impl Polynomial {
+    /// A polynomial from its coefficients in increasing powers; trailing
+    /// zeros are dropped. Errors on a non-finite coefficient.
+    pub fn new(mut coeffs: Vec<f64>) -> Result<Self> {
+        for &c in &coeffs {
+            finite("polynomial coefficient", c)?;
+        }
+        while coeffs.len() > 1 && coeffs.last() == Some(&0.0) {
+            coeffs.pop();
+        }
+        if coeffs.is_empty() {
+            coeffs.push(0.0);
+        }
+        Ok(Self { coeffs })
+    }
+
+    /// The escape equation's restoring x − x² (saddle at x = 1).
+    pub fn escape() -> Self {
+        Self {
+            coeffs: vec![0.0, 1.0, -1.0],
+        }
+    }
+
+    /// The symmetric (softening) cubic x − x³ (saddles at ±1).
+    pub fn symmetric_cubic() -> Self {
+        Self {
+            coeffs: vec![0.0, 1.0, 0.0, -1.0],
+        }
+    }
+
+    /// The seed's seventh-order family x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷.
+    ///
+    /// The last coefficient makes R(±1) = 0, so the saddles sit at ±1 (the
+    /// angle of vanishing stability). At a1 = −1, a2 = 0 it is the cubic.
+    pub fn seventh_order(a1: f64, a2: f64) -> Self {
+        Self {
+            coeffs: vec![0.0, 1.0, 0.0, a1, 0.0, -a2, 0.0, -1.0 - a1 + a2],
+        }
+    }
+
+    /// R(x) by Horner's rule.
+    #[inline]
+    pub fn eval(&self, x: f64) -> f64 {
+        self.coeffs.iter().rev().fold(0.0, |acc, &c| acc * x + c)
+    }
+
+    /// R'(x).
+    #[inline]
+    pub fn derivative(&self, x: f64) -> f64 {
+        let mut acc = 0.0;
+        for (k, &c) in self.coeffs.iter().enumerate().skip(1).rev() {
+            acc = acc * x + k as f64 * c;
+        }
+        acc
+    }
+
+    /// The potential V(x) = ∫0^x R(s) ds.
+    pub fn potential(&self, x: f64) -> f64 {
+        let mut acc = 0.0;
+        for (k, &c) in self.coeffs.iter().enumerate().rev() {
+            acc = acc * x + c / (k + 1) as f64;
+        }
+        acc * x
+    }
+
+    /// The degree (0 for a constant).
+    pub fn degree(&self) -> usize {
+        self.coeffs.len() - 1
+    }
+
+    /// Whether R(−x) = −R(x) (only odd powers).
+    pub fn is_odd(&self) -> bool {
+        self.coeffs
+            .iter()
+            .enumerate()
+            .all(|(k, &c)| k % 2 == 1 || c == 0.0)
+    }
+}
+
+/// A restoring curve tabulated from a GZ curve, interpolated by a monotone
+/// (shape-preserving, Fritsch–Carlson) piecewise cubic and scaled as
+/// R(x) = GZ(x·φ_v) / (GM·φ_v), so that R'(0) = 1 when GM = GZ'(0).
+///
+/// The table covers heel to both sides: a curve given for φ ≥ 0 only is
+/// extended as an odd function.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TabulatedGz {
+    /// Scaled abscissae x_i = φ_i/φ_v, strictly increasing.
+    x: Vec<f64>,
+    /// Scaled ordinates R_i.
+    r: Vec<f64>,
+    /// Hermite slopes dR/dx at the nodes.
+    m: Vec<f64>,
+    /// Angle of vanishing stability φ_v (rad).
+    pub phi_v: f64,
+    /// Metacentric height GM (m).
+    pub gm: f64,
+}
+
+impl TabulatedGz {
+    /// Builds the curve from heel angles in degrees and GZ in metres.
+    ///
+    /// `gm` is the metacentric height in metres. φ_v is found as the first
+    /// sign change of GZ from positive to negative for φ > 0; a curve with
+    /// none is an error.
+    pub fn from_gz(heel_deg: &[f64], gz_m: &[f64], gm: f64) -> Result<Self> {
+        if heel_deg.len() != gz_m.len() {
+            return Err(RollError::InvalidCurve(format!(
+                "{} angles but {} GZ values",
+                heel_deg.len(),
+                gz_m.len()
+            )));
+        }
+        if heel_deg.len() < 3 {
+            return Err(RollError::InvalidCurve(format!(
+                "need at least 3 points, got {}",
+                heel_deg.len()
+            )));
+        }
+        crate::error::positive("GM", gm)?;
+        for (&p, &g) in heel_deg.iter().zip(gz_m) {
+            finite("heel angle", p)?;
+            finite("GZ", g)?;
+        }
+        if heel_deg.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(RollError::InvalidCurve(
+                "heel angles must be strictly increasing".into(),
+            ));
+        }
+        let mut phi: Vec<f64> = heel_deg.iter().map(|d| d.to_radians()).collect();
+        let mut gz = gz_m.to_vec();
+        if phi[0] >= 0.0 {
+            // Extend as an odd function to negative heel.
+            let start = usize::from(phi[0] == 0.0);
+            let mut nphi: Vec<f64> = phi[start..].iter().rev().map(|p| -p).collect();
+            let mut ngz: Vec<f64> = gz[start..].iter().rev().map(|g| -g).collect();
+            if phi[0] == 0.0 {
+                nphi.push(0.0);
+                ngz.push(gz[0]);
+            }
+            nphi.extend_from_slice(&phi[start..]);
+            ngz.extend_from_slice(&gz[start..]);
+            phi = nphi;
+            gz = ngz;
+        }
+        // Values within round-off of zero count as zero (sin 180° is 1e-16).
+        let tol = 1e-9 * gz.iter().fold(0.0f64, |a, g| a.max(g.abs()));
+        let phi_v = phi
+            .windows(2)
+            .zip(gz.windows(2))
+            .find(|(p, g)| p[1] > 0.0 && g[0] > tol && g[1] <= tol)
+            .map(|(p, g)| {
+                let g1 = if g[1].abs() <= tol { 0.0 } else { g[1] };
+                p[0] + (p[1] - p[0]) * g[0] / (g[0] - g1)
+            })
+            .ok_or_else(|| {
+                RollError::InvalidCurve("GZ never falls to zero: no angle of vanishing stability".into())
+            })?;
+        let x: Vec<f64> = phi.iter().map(|p| p / phi_v).collect();
+        let r: Vec<f64> = gz.iter().map(|g| g / (gm * phi_v)).collect();
+        let m = fritsch_carlson_slopes(&x, &r);
+        Ok(Self { x, r, m, phi_v, gm })
+    }
+
+    /// Index of the interval holding `x` (clamped to the table).
+    #[inline]
+    fn interval(&self, x: f64) -> usize {
+        let n = self.x.len();
+        match self.x.partition_point(|&xi| xi <= x) {
+            0 => 0,
+            i if i >= n => n - 2,
+            i => i - 1,
+        }
+    }
+
+    /// R(x); beyond the table the end cubic is extrapolated linearly.
+    #[inline]
+    pub fn eval(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        if x <= self.x[0] {
+            return self.r[0] + self.m[0] * (x - self.x[0]);
+        }
+        if x >= self.x[n - 1] {
+            return self.r[n - 1] + self.m[n - 1] * (x - self.x[n - 1]);
+        }
+        let i = self.interval(x);
+        let h = self.x[i + 1] - self.x[i];
+        let t = (x - self.x[i]) / h;
+        let (t2, t3) = (t * t, t * t * t);
+        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+        let h10 = t3 - 2.0 * t2 + t;
+        let h01 = -2.0 * t3 + 3.0 * t2;
+        let h11 = t3 - t2;
+        h00 * self.r[i] + h10 * h * self.m[i] + h01 * self.r[i + 1] + h11 * h * self.m[i + 1]
+    }
+
+    /// R'(x).
+    #[inline]
+    pub fn derivative(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        if x <= self.x[0] {
+            return self.m[0];
+        }
+        if x >= self.x[n - 1] {
+            return self.m[n - 1];
+        }
+        let i = self.interval(x);
+        let h = self.x[i + 1] - self.x[i];
+        let t = (x - self.x[i]) / h;
+        let t2 = t * t;
+        let d00 = (6.0 * t2 - 6.0 * t) / h;
+        let d10 = 3.0 * t2 - 4.0 * t + 1.0;
+        let d01 = (-6.0 * t2 + 6.0 * t) / h;
+        let d11 = 3.0 * t2 - 2.0 * t;
+        d00 * self.r[i] + d10 * self.m[i] + d01 * self.r[i + 1] + d11 * self.m[i + 1]
+    }
+
+    /// The potential V(x) = ∫0^x R(s) ds, exact for the cubic pieces.
+    pub fn potential(&self, x: f64) -> f64 {
+        self.integral_from_start(x) - self.integral_from_start(0.0)
+    }
+
+    /// ∫ from the first node to x, piece by piece (Hermite cubics integrate
+    /// exactly: ∫0^1 h00 = ∫0^1 h01 = 1/2, ∫0^1 h10 = 1/12, ∫0^1 h11 = −1/12).
+    fn integral_from_start(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        let piece = |i: usize, t: f64| {
+            let h = self.x[i + 1] - self.x[i];
+            let (t2, t3, t4) = (t * t, t * t * t, t * t * t * t);
+            let i00 = t4 / 2.0 - t3 + t;
+            let i10 = t4 / 4.0 - 2.0 * t3 / 3.0 + t2 / 2.0;
+            let i01 = -t4 / 2.0 + t3;
+            let i11 = t4 / 4.0 - t3 / 3.0;
+            h * (i00 * self.r[i] + i10 * h * self.m[i] + i01 * self.r[i + 1] + i11 * h * self.m[i + 1])
+        };
+        if x <= self.x[0] {
+            let d = x - self.x[0];
+            return self.r[0] * d + 0.5 * self.m[0] * d * d;
+        }
+        let mut acc = 0.0;
+        for i in 0..n - 1 {
+            if x >= self.x[i + 1] {
+                acc += piece(i, 1.0);
+            } else {
+                let t = (x - self.x[i]) / (self.x[i + 1] - self.x[i]);
+                return acc + piece(i, t);
+            }
+        }
+        let d = x - self.x[n - 1];
+        acc + self.r[n - 1] * d + 0.5 * self.m[n - 1] * d * d
+    }
+}
+
+/// Fritsch–Carlson slopes: harmonic-mean interior slopes, zero at extrema,
+/// so the interpolant is monotone wherever the data are.
+fn fritsch_carlson_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let delta: Vec<f64> = (0..n - 1)
+        .map(|i| (y[i + 1] - y[i]) / (x[i + 1] - x[i]))
+        .collect();
+    let mut m = vec![0.0; n];
+    m[0] = delta[0];
+    m[n - 1] = delta[n - 2];
+    for i in 1..n - 1 {
+        let (d0, d1) = (delta[i - 1], delta[i]);
+        if d0 * d1 > 0.0 {
+            let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
+            let w1 = 2.0 * h1 + h0;
+            let w2 = h1 + 2.0 * h0;
+            m[i] = (w1 + w2) / (w1 / d0 + w2 / d1);
+        }
+    }
+    m
+}
+
+/// The restoring term R(x).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub enum Restoring {
+    /// A polynomial in x.
+    Polynomial(Polynomial),
+    /// A tabulated GZ curve.
+    Tabulated(TabulatedGz),
+}
+
+impl Restoring {
+    /// R(x).
+    #[inline]
+    pub fn eval(&self, x: f64) -> f64 {
+        match self {
+            Self::Polynomial(p) => p.eval(x),
+            Self::Tabulated(t) => t.eval(x),
+        }
+    }
+
+    /// R'(x), the linearised stiffness.
+    #[inline]
+    pub fn derivative(&self, x: f64) -> f64 {
+        match self {
+            Self::Polynomial(p) => p.derivative(x),
+            Self::Tabulated(t) => t.derivative(x),
+        }
+    }
+
+    /// The potential V(x) = ∫0^x R.
+    pub fn potential(&self, x: f64) -> f64 {
+        match self {
+            Self::Polynomial(p) => p.potential(x),
+            Self::Tabulated(t) => t.potential(x),
+        }
+    }
+}
+
+/// The damping D(ẋ) = 2ζ·ẋ + d2·|ẋ|ẋ + d3·ẋ³ in scaled form.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Damping {
+    /// The linear coefficient 2ζ (ζ is the damping ratio).
+    pub linear: f64,
+    /// The quadratic coefficient d2 of |ẋ|ẋ.
+    pub quadratic: f64,
+    /// The cubic coefficient d3 of ẋ³.
+    pub cubic: f64,
+}
+
+impl Damping {
+    /// Linear damping with ratio ζ, i.e. D = 2ζ·ẋ.
+    pub fn linear_ratio(zeta: f64) -> Self {
+        Self {
+            linear: 2.0 * zeta,
+            quadratic: 0.0,
+            cubic: 0.0,
+        }
+    }
+
+    /// D(ẋ).
+    #[inline]
+    pub fn eval(&self, v: f64) -> f64 {
+        v * (self.linear + self.quadratic * v.abs() + self.cubic * v * v)
+    }
+
+    /// dD/dẋ.
+    #[inline]
+    pub fn derivative(&self, v: f64) -> f64 {
+        self.linear + 2.0 * self.quadratic * v.abs() + 3.0 * self.cubic * v * v
+    }
+}
+
+/// The wave forcing F cos(Ωτ + ψ0).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Forcing {
+    /// The scaled amplitude F = Ak·Ω²/φ_v.
+    pub f: f64,
+    /// The frequency ratio Ω = ω/ω0.
+    pub omega: f64,
+    /// The phase ψ0 (rad).
+    pub psi0: f64,
+}
+
+impl Forcing {
+    /// The forcing period T = 2π/Ω.
+    pub fn period(&self) -> f64 {
+        std::f64::consts::TAU / self.omega
+    }
+
+    /// F cos(Ωτ + ψ0).
+    #[inline]
+    pub fn eval(&self, tau: f64) -> f64 {
+        self.f * (self.omega * tau + self.psi0).cos()
+    }
+}
+
+/// The whole roll equation ẍ + D(ẋ) + R(x) = B + F cos(Ωτ + ψ0).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Model {
+    /// R(x).
+    pub restoring: Restoring,
+    /// D(ẋ).
+    pub damping: Damping,
+    /// The constant bias B.
+    pub bias: f64,
+    /// The forcing.
+    pub forcing: Forcing,
+}
+
+impl Model {
+    /// A checked model: every coefficient finite, damping ≥ 0, Ω > 0.
+    pub fn new(restoring: Restoring, damping: Damping, bias: f64, forcing: Forcing) -> Result<Self> {
+        non_negative("2zeta (linear damping)", damping.linear)?;
+        non_negative("quadratic damping", damping.quadratic)?;
+        non_negative("cubic damping", damping.cubic)?;
+        finite("bias B", bias)?;
+        finite("forcing F", forcing.f)?;
+        finite("phase psi0", forcing.psi0)?;
+        crate::error::positive("frequency Omega", forcing.omega)?;
+        Ok(Self {
+            restoring,
+            damping,
+            bias,
+            forcing,
+        })
+    }
+
+    /// The escape equation ẍ + 2ζẋ + x − x² = F cos Ωτ.
+    pub fn escape(zeta: f64, f: f64, omega: f64) -> Result<Self> {
+        Self::new(
+            Restoring::Polynomial(Polynomial::escape()),
+            Damping::linear_ratio(zeta),
+            0.0,
+            Forcing { f, omega, psi0: 0.0 },
+        )
+    }
+
+    /// The symmetric cubic ẍ + 2ζẋ + x − x³ = F cos Ωτ.
+    pub fn symmetric_cubic(zeta: f64, f: f64, omega: f64) -> Result<Self> {
+        Self::new(
+            Restoring::Polynomial(Polynomial::symmetric_cubic()),
+            Damping::linear_ratio(zeta),
+            0.0,
+            Forcing { f, omega, psi0: 0.0 },
+        )
+    }
+
+    /// The seed's seventh-order family with linear damping ratio ζ.
+    pub fn seventh_order(a1: f64, a2: f64, zeta: f64, f: f64, omega: f64) -> Result<Self> {
+        finite("a1", a1)?;
+        finite("a2", a2)?;
+        Self::new(
+            Restoring::Polynomial(Polynomial::seventh_order(a1, a2)),
+            Damping::linear_ratio(zeta),
+            0.0,
+            Forcing { f, omega, psi0: 0.0 },
+        )
+    }
+
+    /// The right-hand side of the first-order system y = (x, ẋ).
+    #[inline]
+    pub fn rhs(&self, tau: f64, y: [f64; 2]) -> [f64; 2] {
+        let [x, v] = y;
+        [
+            v,
+            self.bias + self.forcing.eval(tau) - self.damping.eval(v) - self.restoring.eval(x),
+        ]
+    }
+
+    /// The Jacobian ∂f/∂y of [`Model::rhs`] at (τ, y), row-major.
+    #[inline]
+    pub fn jacobian(&self, y: [f64; 2]) -> [[f64; 2]; 2] {
+        [
+            [0.0, 1.0],
+            [-self.restoring.derivative(y[0]), -self.damping.derivative(y[1])],
+        ]
+    }
+
+    /// The unforced energy E = ẋ²/2 + V(x).
+    pub fn energy(&self, y: [f64; 2]) -> f64 {
+        0.5 * y[1] * y[1] + self.restoring.potential(y[0])
+    }
+
+    /// The same model with another forcing amplitude F.
+    pub fn with_forcing_amplitude(&self, f: f64) -> Self {
+        let mut m = self.clone();
+        m.forcing.f = f;
+        m
+    }
+
+    /// The same model with another frequency ratio Ω.
+    pub fn with_omega(&self, omega: f64) -> Self {
+        let mut m = self.clone();
+        m.forcing.omega = omega;
+        m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seventh_order_has_saddles_at_unity_and_reduces_to_cubic() {
+        let p = Polynomial::seventh_order(1.5, 1.0);
+        assert!(p.eval(1.0).abs() < 1e-15 && p.eval(-1.0).abs() < 1e-15);
+        assert!((p.derivative(0.0) - 1.0).abs() < 1e-15);
+        let c = Polynomial::seventh_order(-1.0, 0.0);
+        let cubic = Polynomial::symmetric_cubic();
+        for i in 0..20 {
+            let x = -1.2 + 0.13 * i as f64;
+            assert!((c.eval(x) - cubic.eval(x)).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn polynomial_derivative_and_potential_match_finite_differences() {
+        let p = Polynomial::seventh_order(1.5, 1.0);
+        let h = 1e-5;
+        for i in 0..10 {
+            let x = -0.9 + 0.2 * i as f64;
+            let fd = (p.eval(x + h) - p.eval(x - h)) / (2.0 * h);
+            assert!((fd - p.derivative(x)).abs() < 1e-8);
+            let fdv = (p.potential(x + h) - p.potential(x - h)) / (2.0 * h);
+            assert!((fdv - p.eval(x)).abs() < 1e-8);
+        }
+    }
+
+    #[test]
+    fn tabulated_gz_of_a_sine_is_scaled_and_odd() {
+        // GZ = GM sin φ: φ_v = 180°, R(x) = sin(πx)/π.
+        let deg: Vec<f64> = (0..=36).map(|i| 5.0 * i as f64).collect();
+        let gz: Vec<f64> = deg.iter().map(|d| 0.8 * f64::sin(d.to_radians())).collect();
+        let t = TabulatedGz::from_gz(&deg, &gz, 0.8).unwrap();
+        assert!((t.phi_v - std::f64::consts::PI).abs() < 1e-12);
+        for i in 0..40 {
+            let x = -0.95 + 0.05 * i as f64;
+            let exact = (std::f64::consts::PI * x).sin() / std::f64::consts::PI;
+            assert!((t.eval(x) - exact).abs() < 2e-3, "x={x}");
+            assert!((t.eval(-x) + t.eval(x)).abs() < 1e-14);
+            let h = 1e-6;
+            let fdv = (t.potential(x + h) - t.potential(x - h)) / (2.0 * h);
+            assert!((fdv - t.eval(x)).abs() < 1e-7);
+        }
+    }
+
+    #[test]
+    fn bad_inputs_are_typed_errors() {
+        assert!(Model::escape(-0.1, 0.0, 1.0).is_err());
+        assert!(Model::escape(0.05, f64::NAN, 1.0).is_err());
+        assert!(Model::escape(0.05, 0.1, 0.0).is_err());
+        assert!(TabulatedGz::from_gz(&[0.0, 10.0], &[0.0, 0.1], 1.0).is_err());
+        assert!(TabulatedGz::from_gz(&[0.0, 10.0, 20.0], &[0.0, 0.1, 0.2], 1.0).is_err());
+        assert!(TabulatedGz::from_gz(&[0.0, 20.0, 10.0], &[0.0, 0.1, -0.2], 1.0).is_err());
+    }
+}
