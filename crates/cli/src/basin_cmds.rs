@@ -1,15 +1,444 @@
-//! `capsize basin`, `capsize integrity`, `capsize integrity-map`.
+//! `capsize basin`, `capsize integrity`, `capsize integrity-map`: safe basins
+//! and their integrity sweeps. Progress bars on stderr, Ctrl-C stops cleanly;
+//! sweeps stream their results into a resumable JSON-lines file.
 
 use crate::CliResult;
-use clap::Subcommand;
+use crate::output::{csv, print_json, write_atomic};
+use crate::plot::{LineChart, PALETTE, Raster, Series};
+use crate::roll_cmds::ModelArgs;
+use capsize_roll::Model;
+use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
+use capsize_roll::integrity::{IntegrityPoint, measure, parse_range, pending_basins, unforced_reference};
+use capsize_roll::sweep_store::SweepStore;
+use clap::{Args, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use plotters::style::RGBColor;
+use serde::Serialize;
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Safe-basin and integrity commands.
 #[derive(Subcommand)]
-pub enum BasinCommand {}
+pub enum BasinCommand {
+    /// The safe basin on a grid of initial conditions (x0, ẋ0) at phase ψ0:
+    /// PNG (safe / capsized to either side, attractor marked) and JSON with
+    /// safe_fraction, gim and lim.
+    Basin(BasinArgs),
+    /// The integrity curve GIM, LIM against F at fixed Ω (the Dover cliff):
+    /// CSV, JSON and PNG; streamed to PREFIX.jsonl and resumable.
+    #[command(mut_arg("forcing", |a| a.long("model-forcing").hide(true)))]
+    Integrity(IntegrityArgs),
+    /// The integrity map GIM over (Ω, F): CSV, JSON and PNG; streamed to
+    /// PREFIX.jsonl and resumable.
+    #[command(mut_arg("forcing", |a| a.long("model-forcing").hide(true)))]
+    #[command(mut_arg("omega", |a| a.long("model-omega").hide(true)))]
+    IntegrityMap(IntegrityMapArgs),
+}
+
+/// Grid and integrator settings shared by the basin commands.
+#[derive(Args, Clone, Debug)]
+pub struct GridArgs {
+    /// The x window `min,max` (x = φ/φ_v).
+    #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [-1.0, 1.2], allow_hyphen_values = true)]
+    pub x_range: Vec<f64>,
+    /// The ẋ window `min,max`.
+    #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [-1.0, 1.0], allow_hyphen_values = true)]
+    pub v_range: Vec<f64>,
+    /// Cells along x.
+    #[arg(long, default_value_t = 501)]
+    pub nx: usize,
+    /// Cells along ẋ.
+    #[arg(long, default_value_t = 501)]
+    pub nv: usize,
+    /// Forcing cycles N integrated per point.
+    #[arg(long, default_value_t = 16)]
+    pub cycles: u32,
+    /// Fixed RK4 steps per forcing cycle (h = T/n).
+    #[arg(long, default_value_t = 64)]
+    pub steps: usize,
+    /// Use the adaptive Dormand–Prince integrator with this relative
+    /// tolerance instead of the fixed step (much slower).
+    #[arg(long)]
+    pub rtol: Option<f64>,
+    /// Absolute tolerance of the adaptive integrator (with --rtol).
+    #[arg(long, default_value_t = 1e-10)]
+    pub atol: f64,
+    /// Capsize bounds `x_cap-,x_cap+` (default: 1.5× the saddles' distance
+    /// from the equilibrium).
+    #[arg(long, value_delimiter = ',', num_args = 2, allow_hyphen_values = true)]
+    pub x_cap: Option<Vec<f64>>,
+    /// Transient cycles before the main attractor's Poincaré point is taken.
+    #[arg(long, default_value_t = 200)]
+    pub attractor_cycles: u32,
+}
+
+impl GridArgs {
+    fn options(&self) -> Result<BasinOptions, Box<dyn std::error::Error + Send + Sync>> {
+        let window = Window::new(
+            (self.x_range[0], self.x_range[1]),
+            (self.v_range[0], self.v_range[1]),
+            self.nx,
+            self.nv,
+        )?;
+        let mut o = BasinOptions::new(window);
+        o.cycles = self.cycles;
+        o.steps_per_cycle = self.steps;
+        o.attractor_cycles = self.attractor_cycles;
+        o.bounds = self.x_cap.as_ref().map(|b| (b[0], b[1]));
+        o.tolerance = self.rtol.map(|r| (r, self.atol));
+        Ok(o)
+    }
+}
+
+/// Arguments of `capsize basin`.
+#[derive(Args, Clone, Debug)]
+pub struct BasinArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    grid: GridArgs,
+    /// Write the basin plot here (.png or .svg).
+    #[arg(long)]
+    png: Option<PathBuf>,
+    /// Write the JSON summary here (it is always printed to stdout).
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// Write the grid as CSV rows `x,xdot,class,capsize_cycle` (class 0 safe,
+    /// 1 capsized to x > 0, 2 capsized to x < 0).
+    #[arg(long)]
+    grid_csv: Option<PathBuf>,
+}
+
+/// Arguments of `capsize integrity`.
+#[derive(Args, Clone, Debug)]
+pub struct IntegrityArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    grid: GridArgs,
+    /// Forcing amplitudes F as `start:stop:step` or `a,b,c`.
+    #[arg(long = "forcing", id = "forcing_range", default_value = "0:0.1:0.0025")]
+    forcings: String,
+    /// Output prefix: PREFIX.jsonl (streamed, resumable), PREFIX.csv,
+    /// PREFIX.json and PREFIX.png.
+    #[arg(long, default_value = "integrity")]
+    out: PathBuf,
+}
+
+/// Arguments of `capsize integrity-map`.
+#[derive(Args, Clone, Debug)]
+pub struct IntegrityMapArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    grid: GridArgs,
+    /// Frequency ratios Ω as `start:stop:step` or `a,b,c`.
+    #[arg(long = "omega", id = "omega_range", default_value = "0.6:1.2:0.05")]
+    omegas: String,
+    /// Forcing amplitudes F as `start:stop:step` or `a,b,c`.
+    #[arg(long = "forcing", id = "forcing_range", default_value = "0:0.12:0.01")]
+    forcings: String,
+    /// Output prefix: PREFIX.jsonl (streamed, resumable), PREFIX.csv,
+    /// PREFIX.json and PREFIX.png.
+    #[arg(long, default_value = "integrity_map")]
+    out: PathBuf,
+}
 
 impl BasinCommand {
     /// Runs the command.
     pub fn run(self) -> CliResult {
-        match self {}
+        match self {
+            Self::Basin(a) => run_basin(a),
+            Self::Integrity(a) => {
+                let model = a.model.build()?;
+                let omegas = [model.forcing.omega];
+                let forcings = parse_range(&a.forcings)?;
+                run_sweep(&model, &a.grid, &omegas, &forcings, &a.out, false)
+            }
+            Self::IntegrityMap(a) => {
+                let model = a.model.build()?;
+                let omegas = parse_range(&a.omegas)?;
+                let forcings = parse_range(&a.forcings)?;
+                run_sweep(&model, &a.grid, &omegas, &forcings, &a.out, true)
+            }
+        }
+    }
+}
+
+/// The process-wide Ctrl-C flag, armed once.
+fn cancel_flag() -> &'static AtomicBool {
+    static CANCEL: AtomicBool = AtomicBool::new(false);
+    static ARMED: std::sync::Once = std::sync::Once::new();
+    ARMED.call_once(|| {
+        // Without a handler Ctrl-C still kills the process; results already
+        // streamed are safe either way.
+        let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed));
+    });
+    &CANCEL
+}
+
+fn progress_bar(total: u64, what: &str) -> ProgressBar {
+    let pb = ProgressBar::new(total);
+    let style = ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}")
+        .unwrap_or_else(|_| ProgressStyle::default_bar())
+        .progress_chars("=> ");
+    pb.set_style(style);
+    pb.set_message(what.to_string());
+    pb
+}
+
+#[derive(Serialize)]
+struct BasinSummary<'a> {
+    model: &'a Model,
+    window: Window,
+    cycles: u32,
+    steps_per_cycle: usize,
+    integrator: &'static str,
+    psi0_deg: f64,
+    capsize_bounds: (f64, f64),
+    safe_fraction: f64,
+    gim: f64,
+    lim: f64,
+    lim_normalized: f64,
+    attractor: Option<[f64; 2]>,
+    cells_safe: usize,
+    cells_capsized_positive: usize,
+    cells_capsized_negative: usize,
+    unforced_safe_fraction: f64,
+    unforced_lim: f64,
+}
+
+fn run_basin(a: BasinArgs) -> CliResult {
+    let model = a.model.build()?;
+    let opts = a.grid.options()?;
+    let cancel = cancel_flag();
+    let cells = opts.window.len() as u64;
+    let pb = progress_bar(2 * cells, "basin");
+    let inc = |n: u64| pb.inc(n);
+    let mon = Monitor { cancel, progress: &inc };
+    let basin = compute_basin(&model, &opts, mon)?;
+    pb.set_message("unforced reference");
+    let (reference, _) = unforced_reference(&model, &opts, mon)?;
+    pb.finish_and_clear();
+    let p = measure(&basin, &reference, model.forcing.omega, model.forcing.f);
+    let summary = BasinSummary {
+        model: &model,
+        window: opts.window,
+        cycles: opts.cycles,
+        steps_per_cycle: opts.steps_per_cycle,
+        integrator: if opts.tolerance.is_some() { "dopri5" } else { "rk4-fixed" },
+        psi0_deg: model.forcing.psi0.to_degrees(),
+        capsize_bounds: basin.bounds,
+        safe_fraction: p.safe_fraction,
+        gim: p.gim,
+        lim: p.lim,
+        lim_normalized: p.lim_normalized,
+        attractor: p.attractor,
+        cells_safe: p.counts[0],
+        cells_capsized_positive: p.counts[1],
+        cells_capsized_negative: p.counts[2],
+        unforced_safe_fraction: reference.safe_fraction,
+        unforced_lim: reference.lim,
+    };
+    if let Some(path) = &a.json {
+        write_atomic(path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
+    }
+    if let Some(path) = &a.grid_csv {
+        let w = basin.window;
+        let rows = (0..w.len()).map(|k| {
+            let c = w.centre_of(k);
+            vec![c[0], c[1], f64::from(basin.classes[k]), f64::from(basin.capsize_cycle[k])]
+        });
+        write_atomic(path, csv(&["x", "xdot", "class", "capsize_cycle"], rows).as_bytes())?;
+    }
+    if let Some(path) = &a.png {
+        basin_raster(&basin, &model, p.gim).save(path)?;
+    }
+    print_json(&summary)
+}
+
+fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
+    let w = basin.window;
+    Raster {
+        title: format!(
+            "Safe basin: F = {}, Ω = {}, ψ0 = {}°, {} cycles (GIM {:.3}, safe {:.1}%)",
+            model.forcing.f,
+            model.forcing.omega,
+            model.forcing.psi0.to_degrees(),
+            basin.cycles,
+            gim,
+            100.0 * basin.safe_fraction()
+        ),
+        x_label: "x0 = φ/φv".into(),
+        y_label: "ẋ0".into(),
+        nx: w.nx,
+        ny: w.nv,
+        x_range: w.x,
+        y_range: w.v,
+        cells: basin.classes.clone(),
+        colors: vec![RGBColor(250, 236, 170), RGBColor(30, 60, 150), RGBColor(190, 40, 30)],
+        labels: vec!["safe".into(), "capsized to x > 0".into(), "capsized to x < 0".into()],
+        markers: basin
+            .attractor
+            .map(|p| vec![(p[0], p[1], "attractor".to_string())])
+            .unwrap_or_default(),
+    }
+}
+
+#[derive(Serialize)]
+struct SweepConfig<'a> {
+    kind: &'static str,
+    model: &'a Model,
+    options: &'a BasinOptions,
+    omegas: &'a [f64],
+    forcings: &'a [f64],
+}
+
+fn with_ext(prefix: &Path, ext: &str) -> PathBuf {
+    let mut s = prefix.as_os_str().to_owned();
+    s.push(".");
+    s.push(ext);
+    PathBuf::from(s)
+}
+
+fn run_sweep(model: &Model, grid: &GridArgs, omegas: &[f64], forcings: &[f64], out: &Path, map: bool) -> CliResult {
+    let opts = grid.options()?;
+    let config = SweepConfig {
+        kind: if map { "integrity-map" } else { "integrity" },
+        model,
+        options: &opts,
+        omegas,
+        forcings,
+    };
+    let store_path = with_ext(out, "jsonl");
+    let (mut store, mut points) = SweepStore::<IntegrityPoint>::open(&store_path, &config)?;
+    let done: HashSet<(usize, usize)> = points.iter().map(|p| (p.i_omega, p.i_f)).collect();
+    let is_done = |io: usize, i: usize| done.contains(&(io, i));
+    let total_points = omegas.len() * forcings.len();
+    if !done.is_empty() {
+        eprintln!("capsize: resuming {}: {} of {total_points} points done", store_path.display(), done.len());
+    }
+    let cells = opts.window.len() as u64;
+    let pb = progress_bar(pending_basins(omegas, forcings, &is_done) as u64 * cells, config.kind);
+    let inc = |n: u64| pb.inc(n);
+    let mon = Monitor { cancel: cancel_flag(), progress: &inc };
+    let result = capsize_roll::integrity::integrity_sweep(model, omegas, forcings, &opts, mon, &is_done, &mut |p| {
+        store.append(&p)?;
+        pb.set_message(format!("{} Ω={:.4} F={:.4} GIM={:.3}", config.kind, p.omega, p.f, p.gim));
+        points.push(p);
+        Ok(())
+    });
+    pb.finish_and_clear();
+    if let Err(e) = result {
+        if e == capsize_roll::RollError::Interrupted {
+            return Err(format!(
+                "interrupted: {} of {total_points} points saved in {}; run the same command again to resume",
+                points.len(),
+                store_path.display()
+            )
+            .into());
+        }
+        return Err(e.into());
+    }
+    points.sort_by_key(|p| (p.i_omega, p.i_f));
+    let rows = points.iter().map(|p| {
+        let (ax, av) = p.attractor.map_or((f64::NAN, f64::NAN), |a| (a[0], a[1]));
+        vec![p.omega, p.f, p.safe_fraction, p.gim, p.lim, p.lim_normalized, ax, av]
+    });
+    let header = ["omega", "F", "safe_fraction", "gim", "lim", "lim_normalized", "attractor_x", "attractor_xdot"];
+    write_atomic(&with_ext(out, "csv"), csv(&header, rows).as_bytes())?;
+    #[derive(Serialize)]
+    struct Sweep<'a> {
+        kind: &'static str,
+        model: &'a Model,
+        window: Window,
+        cycles: u32,
+        steps_per_cycle: usize,
+        reference: &'static str,
+        points: &'a [IntegrityPoint],
+    }
+    let sweep = Sweep {
+        kind: config.kind,
+        model,
+        window: opts.window,
+        cycles: opts.cycles,
+        steps_per_cycle: opts.steps_per_cycle,
+        reference: "GIM = safe area / safe area of the same model with F = 0 on the same grid, cycles and \
+                    integrator (per Omega); LIM = radius of the largest capsize-free disk about the main \
+                    attractor's Poincare point, lim_normalized = LIM / (the same about the equilibrium at F = 0)",
+        points: &points,
+    };
+    write_atomic(&with_ext(out, "json"), serde_json::to_string_pretty(&sweep)?.as_bytes())?;
+    if map {
+        map_raster(&points, omegas, forcings, model).save(&with_ext(out, "png"))?;
+    } else {
+        curve_chart(&points, model, &opts).save(&with_ext(out, "png"))?;
+    }
+    eprintln!(
+        "capsize: wrote {}.{{jsonl,csv,json,png}} ({} points)",
+        out.display(),
+        points.len()
+    );
+    Ok(())
+}
+
+fn curve_chart(points: &[IntegrityPoint], model: &Model, opts: &BasinOptions) -> LineChart {
+    LineChart {
+        title: format!(
+            "Integrity curves: Ω = {}, 2ζ = {}, ψ0 = {}°, {} cycles, {}×{} grid",
+            model.forcing.omega,
+            model.damping.linear,
+            model.forcing.psi0.to_degrees(),
+            opts.cycles,
+            opts.window.nx,
+            opts.window.nv
+        ),
+        x_label: "forcing amplitude F".into(),
+        y_label: "integrity (normalised to F = 0)".into(),
+        series: vec![
+            Series::line("GIM (safe area / unforced)", points.iter().map(|p| (p.f, p.gim)).collect(), 0),
+            Series::dashed("LIM / LIM(F=0)", points.iter().map(|p| (p.f, p.lim_normalized)).collect(), 1),
+        ],
+        y_range: Some((0.0, 1.1)),
+        ..LineChart::default()
+    }
+}
+
+/// GIM in ten bands, from dark (0) to pale (1).
+fn map_raster(points: &[IntegrityPoint], omegas: &[f64], forcings: &[f64], model: &Model) -> Raster {
+    let (nx, ny) = (omegas.len(), forcings.len());
+    let bands = 10usize;
+    let mut cells = vec![bands as u8; nx * ny];
+    for p in points {
+        let band = ((p.gim * bands as f64).floor() as usize).min(bands - 1);
+        cells[p.i_f * nx + p.i_omega] = band as u8;
+    }
+    let mut colors: Vec<RGBColor> = (0..bands)
+        .map(|b| {
+            let t = (b as f64 + 0.5) / bands as f64;
+            let c0 = PALETTE[0];
+            let lerp = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * t).round() as u8;
+            RGBColor(lerp(10, 255), lerp(20, 240), lerp(c0.2.min(90), 180))
+        })
+        .collect();
+    colors.push(RGBColor(200, 200, 200));
+    let mut labels: Vec<String> = (0..bands)
+        .map(|b| format!("GIM {:.1}–{:.1}", b as f64 / bands as f64, (b + 1) as f64 / bands as f64))
+        .collect();
+    labels.push("not computed".into());
+    let half = |v: &[f64]| if v.len() > 1 { 0.5 * (v[1] - v[0]) } else { 0.005 };
+    Raster {
+        title: format!("Integrity map: GIM over (Ω, F), 2ζ = {}", model.damping.linear),
+        x_label: "frequency ratio Ω".into(),
+        y_label: "forcing amplitude F".into(),
+        nx,
+        ny,
+        x_range: (omegas[0] - half(omegas), omegas[nx - 1] + half(omegas)),
+        y_range: (forcings[0] - half(forcings), forcings[ny - 1] + half(forcings)),
+        cells,
+        colors,
+        labels,
+        markers: vec![],
     }
 }

@@ -1,1 +1,37 @@
-//! Hydrostatics.
+//! Exact hydrostatics of freely floating hulls given as closed triangle meshes.
+//!
+//! The submerged volume, its centroid and the wetted surface come from the
+//! triangles clipped by the waterplane (divergence theorem, with the
+//! waterplane cap closed analytically); the waterplane's area, centre of
+//! floatation and second moments come from the cut segments by Green's
+//! theorem. Both are exact for polyhedra, including planes through vertices,
+//! along edges and containing faces.
+//!
+//! Conventions (see the README): SI units; ship axes x forward, y to port,
+//! z up; heel to port and trim by the bow are positive; angles are degrees at
+//! the interface, radians inside.
+#![warn(missing_docs)]
+
+pub mod builtin;
+pub mod clip;
+pub mod displacement;
+pub mod equilibrium;
+pub mod error;
+pub mod gz;
+pub mod hull;
+pub mod hydrostatics;
+pub mod io;
+pub mod math;
+pub mod mesh;
+pub mod spec;
+pub mod waterplane;
+
+pub use equilibrium::{Equilibrium, Loading};
+pub use error::{HydroError, Result};
+pub use gz::{GzCurve, GzPoint, GzSummary};
+pub use hull::Hull;
+pub use hydrostatics::Hydrostatics;
+pub use waterplane::Waterplane;
+
+/// The default density of sea water, t/m³.
+pub const RHO_SEA: f64 = 1.025;

@@ -55,6 +55,15 @@ pub enum RollError {
     /// The computation was interrupted by the caller (Ctrl-C).
     #[error("interrupted")]
     Interrupted,
+    /// Reading or writing a results file failed (missing directory, no
+    /// permission, a file of another sweep configuration, a corrupt line).
+    #[error("results file {path}: {reason}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What went wrong.
+        reason: String,
+    },
 }
 
 /// The result type of the `roll` crate.

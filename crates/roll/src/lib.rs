@@ -11,8 +11,27 @@
 //! frequency ratio. See [`model`] for the terms.
 #![warn(missing_docs)]
 
+pub mod basin;
+pub mod continuation;
+pub mod batch;
 pub mod error;
+pub mod harmonic_balance;
+pub mod events;
+pub mod floquet;
+pub mod integrity;
+pub mod integrate;
+pub mod melnikov;
 pub mod model;
+pub mod poincare;
+pub mod solve;
+pub mod sweep;
+pub mod sweep_store;
+pub mod quadrature;
+pub mod separatrix;
+pub mod shooting;
+pub mod ship;
+pub mod variational;
+pub mod wedge;
 
 pub use error::{Result, RollError};
 pub use model::{Damping, Forcing, Model, Polynomial, Restoring, TabulatedGz};

@@ -1,0 +1,89 @@
+//! The error type of the `hydro` crate.
+
+use thiserror::Error;
+
+/// Everything that can go wrong in hydrostatics.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum HydroError {
+    /// A file could not be read. Check the path and permissions.
+    #[error("cannot read {path}: {reason}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The operating system's or the parser's message.
+        reason: String,
+    },
+    /// A mesh file is not valid STL or OBJ, or has an unknown extension.
+    #[error("cannot parse {path}: {reason}")]
+    Parse {
+        /// The file.
+        path: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The mesh is not a closed, 2-manifold, consistently oriented surface
+    /// of positive volume. The message names the first offending place;
+    /// repair the mesh in the CAD tool (close holes, remove duplicates).
+    #[error("{0}")]
+    InvalidMesh(String),
+    /// A built-in hull spec such as `box:L=10,B=10,D=10` is malformed.
+    #[error("invalid hull spec {spec:?}: {reason}")]
+    InvalidSpec {
+        /// The spec as given.
+        spec: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A parameter is out of its domain (NaN, non-positive length, ...).
+    #[error("invalid parameter {name}: {reason}")]
+    InvalidParameter {
+        /// The parameter's name.
+        name: &'static str,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// The hull is entirely above the waterplane: nothing is submerged.
+    #[error("hull is entirely out of the water at this waterplane")]
+    OutOfWater,
+    /// The hull is entirely below the waterplane: there is no waterplane.
+    #[error("hull is entirely submerged at this waterplane")]
+    FullySubmerged,
+    /// The requested displacement is not between zero and the hull's total
+    /// volume.
+    #[error("displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume")]
+    DisplacementOutOfRange {
+        /// The volume asked for.
+        requested_m3: f64,
+        /// The hull's total volume.
+        capacity_m3: f64,
+    },
+    /// An iterative solver did not converge.
+    #[error("{method} did not converge: {reason}")]
+    NoConvergence {
+        /// Which solver.
+        method: &'static str,
+        /// Why it stopped.
+        reason: String,
+    },
+}
+
+/// The result type of the `hydro` crate.
+pub type Result<T> = std::result::Result<T, HydroError>;
+
+/// Checks that `value` is finite.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(HydroError::InvalidParameter { name, reason: format!("must be finite, got {value}") })
+    }
+}
+
+/// Checks that `value` is finite and > 0.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64> {
+    finite(name, value)?;
+    if value <= 0.0 {
+        return Err(HydroError::InvalidParameter { name, reason: format!("must be > 0, got {value}") });
+    }
+    Ok(value)
+}

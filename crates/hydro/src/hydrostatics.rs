@@ -1,0 +1,222 @@
+//! Hydrostatic properties at one waterplane: the submerged volume and its
+//! centre, the wetted surface, and the waterplane's area, centre of
+//! floatation and second moments, with the derived metacentric quantities.
+
+use crate::clip::{Cutter, Sums};
+use crate::error::{HydroError, Result};
+use crate::hull::Hull;
+use crate::math::{Mat3, Vec3};
+use crate::waterplane::Waterplane;
+use serde::Serialize;
+
+/// The exact state of the submerged body at one plane, in ship axes.
+#[derive(Debug, Clone, Copy)]
+pub struct Submerged {
+    /// The plane.
+    pub plane: Waterplane,
+    /// Submerged volume V (m³).
+    pub volume: f64,
+    /// Centre of buoyancy B (m).
+    pub cob: Vec3,
+    /// Wetted surface (m²).
+    pub wetted: f64,
+    /// Waterplane area A_WL (m²).
+    pub area: f64,
+    /// Centre of floatation F (m); the plane's foot point when A_WL = 0.
+    pub cof: Vec3,
+    /// In-plane axis ξ (ship x projected on the plane).
+    pub xi: Vec3,
+    /// In-plane axis η = n × ξ.
+    pub eta: Vec3,
+    /// ∫ξ² dA about F (m⁴): the moment about the η axis, J_η.
+    pub j_eta: f64,
+    /// ∫η² dA about F (m⁴): the moment about the ξ axis, J_ξ.
+    pub j_xi: f64,
+    /// The product of inertia D = ∫ξη dA about F (m⁴).
+    pub d: f64,
+    /// Length of the waterline along ξ (m).
+    pub length_wl: f64,
+    /// Breadth of the waterline along η (m).
+    pub breadth_wl: f64,
+}
+
+impl Submerged {
+    /// Finalises kernel sums (hull-local) into ship-axis quantities.
+    pub fn from_sums(s: &Sums, cut: &Cutter, origin: &Vec3, plane: &Waterplane) -> Self {
+        let area = s.a2 / 2.0;
+        let (iu, iv) = (s.su6 / 6.0, s.sv6 / 6.0);
+        let (iuu, iuv, ivv) = (s.suu12 / 12.0, s.suv24 / 24.0, s.svv12 / 12.0);
+        let o0 = cut.n * cut.c; // foot of the local origin on the plane
+        let volume = s.vol6 / 6.0 + cut.c * area / 3.0;
+        let mom = Vec3::from(s.mom24) / 24.0 + (o0 * area + cut.eu * iu + cut.ev * iv) * (cut.c / 4.0);
+        let cob = if volume > 0.0 { mom / volume + origin } else { *origin + o0 };
+        let (ub, vb) = if area > 0.0 { (iu / area, iv / area) } else { (0.0, 0.0) };
+        let cof = o0 + cut.eu * ub + cut.ev * vb + origin;
+        let span = |r: [f64; 2]| if r[1] >= r[0] { r[1] - r[0] } else { 0.0 };
+        Self {
+            plane: *plane,
+            volume,
+            cob,
+            wetted: s.wet2 / 2.0,
+            area,
+            cof,
+            xi: cut.eu,
+            eta: cut.ev,
+            j_eta: iuu - area * ub * ub,
+            j_xi: ivv - area * vb * vb,
+            d: iuv - area * ub * vb,
+            length_wl: span(s.u_range),
+            breadth_wl: span(s.v_range),
+        }
+    }
+
+    /// The waterplane's second-moment tensor about F in ship axes,
+    /// I_F = ∫(p − F)(p − F)ᵀ dA. A rotation dn of the plane about F moves
+    /// the buoyancy moment by dM = −I_F·dn (at constant volume).
+    pub fn inertia_tensor(&self) -> Mat3 {
+        let (u, v) = (self.xi, self.eta);
+        u * u.transpose() * self.j_eta + (u * v.transpose() + v * u.transpose()) * self.d + v * v.transpose() * self.j_xi
+    }
+
+    /// The principal moments (J_1 ≥ J_2, m⁴) of the waterplane about axes
+    /// through F, and the angle (rad) from ξ to the axis of J_1.
+    pub fn principal(&self) -> (f64, f64, f64) {
+        // Moment about the in-plane axis at angle γ from ξ:
+        // J(γ) = J_ξ cos²γ + J_η sin²γ − D sin 2γ.
+        let mean = 0.5 * (self.j_xi + self.j_eta);
+        let half = 0.5 * (self.j_xi - self.j_eta);
+        let r = half.hypot(self.d);
+        let gamma = 0.5 * (-self.d).atan2(half);
+        (mean + r, mean - r, gamma)
+    }
+}
+
+impl Hull {
+    /// The submerged state at `plane` (ship axes). Zero volume or zero
+    /// waterplane are returned as they are; see [`Hull::hydrostatics`] for
+    /// the checked version.
+    pub fn submerged(&self, plane: &Waterplane) -> Submerged {
+        let cut = self.cutter(plane);
+        let s = crate::hull::sum_triangles(&cut, self.triangles());
+        Submerged::from_sums(&s, &cut, &self.origin(), plane)
+    }
+
+    /// Hydrostatics at `plane` for water of density `rho` (t/m³), with the
+    /// centre of gravity `g` if known (for GM, GM_L and MCT).
+    ///
+    /// Errors with [`HydroError::OutOfWater`] or
+    /// [`HydroError::FullySubmerged`] when there is no waterplane.
+    pub fn hydrostatics(&self, plane: &Waterplane, rho: f64, g: Option<Vec3>) -> Result<Hydrostatics> {
+        crate::error::positive("density", rho)?;
+        if let Some(g) = g {
+            for k in 0..3 {
+                crate::error::finite("centre of gravity", g[k])?;
+            }
+        }
+        let s = self.submerged(plane);
+        Hydrostatics::from_submerged(&s, rho, g, self.volume())
+    }
+}
+
+/// Hydrostatic particulars at one waterplane (SI units, ship axes).
+#[derive(Debug, Clone, Serialize)]
+pub struct Hydrostatics {
+    /// Draught at the origin T0 (m), while |heel| < 90°.
+    pub draft_m: Option<f64>,
+    /// Heel φ (deg), the analytical angle.
+    pub heel_deg: f64,
+    /// Trim θ (deg), the analytical angle (positive by the bow).
+    pub trim_deg: f64,
+    /// Unit normal of the waterplane.
+    pub normal: [f64; 3],
+    /// Submerged volume V (m³).
+    pub volume_m3: f64,
+    /// Displacement Δ = ρV (t).
+    pub displacement_t: f64,
+    /// Centre of buoyancy B (m).
+    pub cob_m: [f64; 3],
+    /// Wetted surface (m²).
+    pub wetted_surface_m2: f64,
+    /// Waterplane area A_WL (m²).
+    pub waterplane_area_m2: f64,
+    /// Centre of floatation F (m).
+    pub cof_m: [f64; 3],
+    /// Waterline length along ξ (m).
+    pub length_wl_m: f64,
+    /// Waterline breadth along η (m).
+    pub breadth_wl_m: f64,
+    /// J_ξ = ∫η² dA about F (m⁴): transverse second moment.
+    pub j_xi_m4: f64,
+    /// J_η = ∫ξ² dA about F (m⁴): longitudinal second moment.
+    pub j_eta_m4: f64,
+    /// Product of inertia D = ∫ξη dA about F (m⁴).
+    pub d_m4: f64,
+    /// Principal second moments J_1 ≥ J_2 about F (m⁴).
+    pub j_principal_m4: [f64; 2],
+    /// Angle from ξ to the principal axis of J_1 (deg).
+    pub principal_angle_deg: f64,
+    /// Transverse metacentric radius BM_T = J_ξ/V (m).
+    pub bmt_m: f64,
+    /// Longitudinal metacentric radius BM_L = J_η/V (m).
+    pub bml_m: f64,
+    /// Height of the transverse metacentre above the keel plane z = 0,
+    /// KM = z of (B + BM_T·n) (m).
+    pub km_m: f64,
+    /// Height of the longitudinal metacentre above z = 0 (m).
+    pub kml_m: f64,
+    /// GM_T = BM_T − (G − B)·n (m), when G is given.
+    pub gmt_m: Option<f64>,
+    /// GM_L = BM_L − (G − B)·n (m), when G is given.
+    pub gml_m: Option<f64>,
+    /// Tonnes per centimetre immersion ρ·A_WL/100 (t/cm).
+    pub tpc_t_per_cm: f64,
+    /// Moment to change trim 1 cm, Δ·GM_L/(100·L_WL) (t·m/cm), when G is given.
+    pub mct1cm_tm_per_cm: Option<f64>,
+}
+
+impl Hydrostatics {
+    /// Derives the particulars from a submerged state.
+    pub fn from_submerged(s: &Submerged, rho: f64, g: Option<Vec3>, hull_volume: f64) -> Result<Self> {
+        if s.volume <= 0.0 {
+            return Err(HydroError::OutOfWater);
+        }
+        if s.area <= 0.0 || s.volume >= hull_volume * (1.0 - 1e-14) {
+            return Err(HydroError::FullySubmerged);
+        }
+        let n = s.plane.n;
+        let (phi, theta) = Waterplane::angles_of(&n);
+        let bmt = s.j_xi / s.volume;
+        let bml = s.j_eta / s.volume;
+        let bg_n = g.map(|g| (g - s.cob).dot(&n));
+        let gml = bg_n.map(|bg| bml - bg);
+        let (j1, j2, gamma) = s.principal();
+        let displacement = rho * s.volume;
+        Ok(Self {
+            draft_m: s.plane.draft_at_origin(),
+            heel_deg: phi.to_degrees(),
+            trim_deg: theta.to_degrees(),
+            normal: n.into(),
+            volume_m3: s.volume,
+            displacement_t: displacement,
+            cob_m: s.cob.into(),
+            wetted_surface_m2: s.wetted,
+            waterplane_area_m2: s.area,
+            cof_m: s.cof.into(),
+            length_wl_m: s.length_wl,
+            breadth_wl_m: s.breadth_wl,
+            j_xi_m4: s.j_xi,
+            j_eta_m4: s.j_eta,
+            d_m4: s.d,
+            j_principal_m4: [j1, j2],
+            principal_angle_deg: gamma.to_degrees(),
+            bmt_m: bmt,
+            bml_m: bml,
+            km_m: (s.cob + n * bmt).z,
+            kml_m: (s.cob + n * bml).z,
+            gmt_m: bg_n.map(|bg| bmt - bg),
+            gml_m: gml,
+            tpc_t_per_cm: rho * s.area / 100.0,
+            mct1cm_tm_per_cm: gml.map(|gml| displacement * gml / (100.0 * s.length_wl)),
+        })
+    }
+}

@@ -1,0 +1,105 @@
+//! Built-in hull specs: `kind:key=value,...`, e.g. `box:L=10,B=10,D=10` or
+//! `wigley:L=100,B=10,T=6.25,D=10,nx=80`.
+//!
+//! | kind | required | optional (resolution) |
+//! |---|---|---|
+//! | `box` | L, B, D | nx, ny, nz (default: 1 m panels, at most 64) |
+//! | `pontoon` | L, B_aft, B_fwd, H | nx, ny, nz |
+//! | `wigley` | L, B, T, D | nx (80), nz_below (16), nz_above (4) |
+//! | `hcyl` | R, L | n (64 around), nx (1) |
+//! | `vcyl` | R, H | n (64 around), nz (1) |
+
+use crate::builtin;
+use crate::error::{HydroError, Result};
+use crate::mesh::RawMesh;
+use std::collections::BTreeMap;
+
+const KINDS: [&str; 5] = ["box", "pontoon", "wigley", "hcyl", "vcyl"];
+
+/// Whether `s` names a built-in hull rather than a file.
+pub fn looks_like_spec(s: &str) -> bool {
+    let kind = s.split(':').next().unwrap_or("");
+    KINDS.contains(&kind) && s.contains(':') || KINDS.contains(&s)
+}
+
+struct Params {
+    spec: String,
+    map: BTreeMap<String, f64>,
+}
+
+impl Params {
+    fn err(&self, reason: impl Into<String>) -> HydroError {
+        HydroError::InvalidSpec { spec: self.spec.clone(), reason: reason.into() }
+    }
+    fn req(&mut self, key: &str) -> Result<f64> {
+        self.map.remove(key).ok_or_else(|| self.err(format!("missing {key}")))
+    }
+    fn count(&mut self, key: &str, default: usize) -> Result<usize> {
+        match self.map.remove(key) {
+            None => Ok(default),
+            Some(v) if v >= 1.0 && v.fract() == 0.0 && v <= 100_000.0 => Ok(v as usize),
+            Some(v) => Err(self.err(format!("{key} must be a whole number of panels in 1..=100000, got {v}"))),
+        }
+    }
+    fn done(self) -> Result<()> {
+        match self.map.keys().next() {
+            Some(k) => Err(self.err(format!("unknown parameter {k}"))),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Panels along a length: about 1 m each, between 1 and 64.
+fn default_panels(len: f64) -> usize {
+    len.round().clamp(1.0, 64.0) as usize
+}
+
+/// Parses a spec and builds its mesh.
+pub fn parse(spec: &str) -> Result<RawMesh> {
+    let (kind, rest) = spec.split_once(':').unwrap_or((spec, ""));
+    let mut p = Params { spec: spec.to_string(), map: BTreeMap::new() };
+    for item in rest.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let (k, v) = item.split_once('=').ok_or_else(|| p.err(format!("expected key=value, got {item:?}")))?;
+        let v: f64 = v.trim().parse().map_err(|_| p.err(format!("{k}: not a number: {v:?}")))?;
+        if !v.is_finite() {
+            return Err(p.err(format!("{k} must be finite")));
+        }
+        if p.map.insert(k.trim().to_string(), v).is_some() {
+            return Err(p.err(format!("{k} given twice")));
+        }
+    }
+    let mesh = match kind {
+        "box" => {
+            let (l, b, d) = (p.req("L")?, p.req("B")?, p.req("D")?);
+            let n = [p.count("nx", default_panels(l))?, p.count("ny", default_panels(b))?, p.count("nz", default_panels(d))?];
+            p.done()?;
+            builtin::box_hull(l, b, d, n)?
+        }
+        "pontoon" => {
+            let (l, ba, bf, h) = (p.req("L")?, p.req("B_aft")?, p.req("B_fwd")?, p.req("H")?);
+            let n = [p.count("nx", default_panels(l))?, p.count("ny", default_panels(ba.max(bf)))?, p.count("nz", default_panels(h))?];
+            p.done()?;
+            builtin::pontoon(l, ba, bf, h, n)?
+        }
+        "wigley" => {
+            let (l, b, t, d) = (p.req("L")?, p.req("B")?, p.req("T")?, p.req("D")?);
+            let (nx, nb, na) = (p.count("nx", 80)?, p.count("nz_below", 16)?, p.count("nz_above", 4)?);
+            p.done()?;
+            builtin::wigley(l, b, t, d, nx, nb, na)?
+        }
+        "hcyl" => {
+            let (r, l) = (p.req("R")?, p.req("L")?);
+            let (n, nx) = (p.count("n", 64)?, p.count("nx", 1)?);
+            p.done()?;
+            builtin::horizontal_cylinder(r, l, n, nx)?
+        }
+        "vcyl" => {
+            let (r, h) = (p.req("R")?, p.req("H")?);
+            let (n, nz) = (p.count("n", 64)?, p.count("nz", 1)?);
+            p.done()?;
+            builtin::vertical_cylinder(r, h, n, nz)?
+        }
+        other => return Err(p.err(format!("unknown hull kind {other:?}; expected one of {}", KINDS.join(", ")))),
+    };
+    Ok(mesh)
+}

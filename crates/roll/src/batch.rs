@@ -1,0 +1,517 @@
+//! The batched lock-step integrator: many trajectories of one [`Model`]
+//! advanced together in structure-of-arrays lanes by a fixed-step classical
+//! Runge–Kutta 4 scheme.
+//!
+//! - The step is h = T/n with T = 2π/Ω the forcing period and n the steps per
+//!   cycle, so the RK4 stage times τ_k, τ_k + h/2 and τ_k + h fall on the 2n
+//!   half-step phases ψ0 + jπ/n, j = 0..2n, of every cycle. The forcing
+//!   B + F cos(ψ0 + jπ/n) is tabulated once per run ([`StageForcing`]); the hot
+//!   loop calls no cos/sin.
+//! - The state lives in `[f64; L]` arrays (x and ẋ per lane); every operation
+//!   is a plain loop over the lanes that LLVM turns into SIMD. On x86-64 the
+//!   kernel is compiled a second time with AVX-512 (or AVX2) and picked at run
+//!   time. Rust never fuses a·b + c into an FMA on its own, so both builds
+//!   give bitwise identical results.
+//! - After every step each lane is tested against the capsize bounds
+//!   x_cap− < x < x_cap+. A lane that leaves them (or becomes non-finite) is
+//!   retired at once and, at the next cycle boundary, refilled with the next
+//!   pending trajectory, so the lanes stay busy until the work runs out.
+//! - A trajectory's arithmetic does not depend on its lane, on its
+//!   neighbours or on the thread, so results are reproducible bit for bit.
+
+use crate::error::{Result, RollError};
+use crate::model::{Damping, Model, Restoring, TabulatedGz};
+use std::f64::consts::PI;
+
+/// The default lane count of the basin kernels: several SIMD registers in
+/// flight per operation hide the latency of the dependent RK4 chain.
+pub const LANES: usize = 16;
+
+/// How a trajectory ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[repr(u8)]
+pub enum Class {
+    /// Still within the capsize bounds after all the cycles.
+    Safe = 0,
+    /// Crossed x_cap+ (capsized to the positive side, x > 0).
+    CapsizedPositive = 1,
+    /// Crossed x_cap− (capsized to the negative side, x < 0).
+    CapsizedNegative = 2,
+}
+
+impl Class {
+    /// The class from its `u8` code (0 safe, 1 positive, 2 negative).
+    pub fn from_code(code: u8) -> Option<Self> {
+        match code {
+            0 => Some(Self::Safe),
+            1 => Some(Self::CapsizedPositive),
+            2 => Some(Self::CapsizedNegative),
+            _ => None,
+        }
+    }
+
+    /// Whether the trajectory capsized (to either side).
+    pub fn is_capsized(self) -> bool {
+        self != Self::Safe
+    }
+}
+
+/// The end of one trajectory of a batch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Outcome {
+    /// Safe or capsized to which side.
+    pub class: Class,
+    /// The forcing cycle (1-based) during which it capsized; 0 when safe.
+    pub cycle: u32,
+    /// The state (x, ẋ) at the end: after the last cycle when safe, just past
+    /// the bound when capsized.
+    pub end: [f64; 2],
+}
+
+/// The forcing plus bias, B + F cos(ψ0 + jπ/n) for j = 0..=2n: the values at
+/// every RK4 stage of a cycle of n fixed steps.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StageForcing {
+    values: Vec<f64>,
+    n: usize,
+    h: f64,
+}
+
+impl StageForcing {
+    /// The table for `model` with `n` steps per forcing cycle.
+    pub fn new(model: &Model, n: usize) -> Result<Self> {
+        if n < 4 {
+            return Err(RollError::InvalidParameter {
+                name: "steps per cycle",
+                reason: format!("must be >= 4, got {n}"),
+            });
+        }
+        let fo = model.forcing;
+        let values = (0..=2 * n)
+            .map(|j| model.bias + fo.f * (fo.psi0 + j as f64 * PI / n as f64).cos())
+            .collect();
+        Ok(Self {
+            values,
+            n,
+            h: fo.period() / n as f64,
+        })
+    }
+
+    /// The fixed step h = T/n.
+    pub fn step(&self) -> f64 {
+        self.h
+    }
+
+    /// The steps per cycle n.
+    pub fn steps_per_cycle(&self) -> usize {
+        self.n
+    }
+
+    /// The tabulated values (length 2n + 1).
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+}
+
+/// R(x) evaluated lane by lane.
+trait LaneRestoring: Sync {
+    fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L];
+}
+
+/// A polynomial by Horner's rule, the same fold as [`crate::Polynomial::eval`].
+struct PolyLanes<'a>(&'a [f64]);
+
+impl LaneRestoring for PolyLanes<'_> {
+    #[inline(always)]
+    fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
+        let mut acc = [0.0; L];
+        for &c in self.0.iter().rev() {
+            for l in 0..L {
+                acc[l] = acc[l] * x[l] + c;
+            }
+        }
+        acc
+    }
+}
+
+/// A tabulated GZ curve, one lane at a time (the interval search branches).
+struct TableLanes<'a>(&'a TabulatedGz);
+
+impl LaneRestoring for TableLanes<'_> {
+    #[inline(always)]
+    fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
+        std::array::from_fn(|l| self.0.eval(x[l]))
+    }
+}
+
+/// The acceleration ẍ = (B + F cos) − D(ẋ) − R(x), in the order of
+/// [`Model::rhs`].
+#[inline(always)]
+fn accel<R: LaneRestoring, const L: usize>(r: &R, d: &Damping, fb: f64, x: &[f64; L], v: &[f64; L]) -> [f64; L] {
+    let rx = r.eval(x);
+    let mut a = [0.0; L];
+    for l in 0..L {
+        let vl = v[l];
+        let dv = vl * (d.linear + d.quadratic * vl.abs() + d.cubic * vl * vl);
+        a[l] = fb - dv - rx[l];
+    }
+    a
+}
+
+/// One classical RK4 step of the lanes, with the stage forcings f0, f½, f1.
+#[inline(always)]
+fn rk4_step<R: LaneRestoring, const L: usize>(
+    r: &R,
+    d: &Damping,
+    h: f64,
+    f: [f64; 3],
+    x: &mut [f64; L],
+    v: &mut [f64; L],
+) {
+    let hh = 0.5 * h;
+    let h6 = h / 6.0;
+    let a1 = accel(r, d, f[0], x, v);
+    let mut xs = [0.0; L];
+    let mut vs = [0.0; L];
+    for l in 0..L {
+        xs[l] = x[l] + hh * v[l];
+        vs[l] = v[l] + hh * a1[l];
+    }
+    let v2 = vs;
+    let a2 = accel(r, d, f[1], &xs, &vs);
+    for l in 0..L {
+        xs[l] = x[l] + hh * v2[l];
+        vs[l] = v[l] + hh * a2[l];
+    }
+    let v3 = vs;
+    let a3 = accel(r, d, f[1], &xs, &vs);
+    for l in 0..L {
+        xs[l] = x[l] + h * v3[l];
+        vs[l] = v[l] + h * a3[l];
+    }
+    let v4 = vs;
+    let a4 = accel(r, d, f[2], &xs, &vs);
+    for l in 0..L {
+        x[l] += h6 * (v[l] + 2.0 * v2[l] + 2.0 * v3[l] + v4[l]);
+        v[l] += h6 * (a1[l] + 2.0 * a2[l] + 2.0 * a3[l] + a4[l]);
+    }
+}
+
+/// Fixed-step batched integration of one model, with capsize bounds.
+#[derive(Debug, Clone)]
+pub struct BatchIntegrator<'m> {
+    model: &'m Model,
+    table: StageForcing,
+    bounds: (f64, f64),
+    rest: [f64; 2],
+}
+
+impl<'m> BatchIntegrator<'m> {
+    /// An integrator of `model` with `steps_per_cycle` RK4 steps per forcing
+    /// cycle, capsize declared when x leaves (x_cap−, x_cap+) = `bounds`.
+    /// Retired lanes idle at `rest` (an equilibrium).
+    pub fn new(model: &'m Model, steps_per_cycle: usize, bounds: (f64, f64), rest: [f64; 2]) -> Result<Self> {
+        if bounds.0.is_nan() || bounds.1.is_nan() || bounds.0 >= bounds.1 {
+            return Err(RollError::InvalidParameter {
+                name: "capsize bounds",
+                reason: format!("need x_cap- < x_cap+, got ({}, {})", bounds.0, bounds.1),
+            });
+        }
+        Ok(Self {
+            model,
+            table: StageForcing::new(model, steps_per_cycle)?,
+            bounds,
+            rest,
+        })
+    }
+
+    /// The forcing table (and thereby the step).
+    pub fn stage_forcing(&self) -> &StageForcing {
+        &self.table
+    }
+
+    /// The capsize bounds (x_cap−, x_cap+).
+    pub fn bounds(&self) -> (f64, f64) {
+        self.bounds
+    }
+
+    /// Integrates `count` trajectories, the k-th starting at `initial(k)` at
+    /// the forcing phase ψ0, for `cycles` forcing cycles in lanes of width
+    /// `L`, and hands each result to `sink(k, outcome)` (in completion order).
+    pub fn run<const L: usize>(
+        &self,
+        count: usize,
+        cycles: u32,
+        initial: impl Fn(usize) -> [f64; 2],
+        sink: impl FnMut(usize, Outcome),
+    ) {
+        match &self.model.restoring {
+            Restoring::Polynomial(p) => self.dispatch::<_, L>(&PolyLanes(&p.coeffs), count, cycles, &initial, sink),
+            Restoring::Tabulated(t) => self.dispatch::<_, L>(&TableLanes(t), count, cycles, &initial, sink),
+        }
+    }
+
+    fn dispatch<R: LaneRestoring, const L: usize>(
+        &self,
+        r: &R,
+        count: usize,
+        cycles: u32,
+        initial: &dyn Fn(usize) -> [f64; 2],
+        mut sink: impl FnMut(usize, Outcome),
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the CPU supports AVX-512F (checked just above).
+                unsafe { self.run_avx512::<R, L>(r, count, cycles, initial, &mut sink) };
+                return;
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2 (checked just above).
+                unsafe { self.run_avx2::<R, L>(r, count, cycles, initial, &mut sink) };
+                return;
+            }
+        }
+        self.run_lanes::<R, L>(r, count, cycles, initial, &mut sink);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    fn run_avx512<R: LaneRestoring, const L: usize>(
+        &self,
+        r: &R,
+        count: usize,
+        cycles: u32,
+        initial: &dyn Fn(usize) -> [f64; 2],
+        sink: &mut dyn FnMut(usize, Outcome),
+    ) {
+        self.run_lanes::<R, L>(r, count, cycles, initial, sink);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn run_avx2<R: LaneRestoring, const L: usize>(
+        &self,
+        r: &R,
+        count: usize,
+        cycles: u32,
+        initial: &dyn Fn(usize) -> [f64; 2],
+        sink: &mut dyn FnMut(usize, Outcome),
+    ) {
+        self.run_lanes::<R, L>(r, count, cycles, initial, sink);
+    }
+
+    /// The lane loop: refill at cycle boundaries, retire on capsize.
+    #[inline(always)]
+    fn run_lanes<R: LaneRestoring, const L: usize>(
+        &self,
+        r: &R,
+        count: usize,
+        cycles: u32,
+        initial: &dyn Fn(usize) -> [f64; 2],
+        sink: &mut dyn FnMut(usize, Outcome),
+    ) {
+        const IDLE: usize = usize::MAX;
+        let d = self.model.damping;
+        let h = self.table.h;
+        let n = self.table.n;
+        let tab = &self.table.values[..];
+        let (lo, hi) = self.bounds;
+        let mut x = [self.rest[0]; L];
+        let mut v = [self.rest[1]; L];
+        let mut slot = [IDLE; L];
+        let mut cyc = [0u32; L];
+        let mut next = 0usize;
+        if cycles == 0 {
+            for k in 0..count {
+                let y = initial(k);
+                let class = if y[0] >= hi {
+                    Class::CapsizedPositive
+                } else if y[0] <= lo {
+                    Class::CapsizedNegative
+                } else {
+                    Class::Safe
+                };
+                sink(k, Outcome { class, cycle: 0, end: y });
+            }
+            return;
+        }
+        loop {
+            // Refill idle lanes at the cycle boundary.
+            let mut active = 0;
+            for l in 0..L {
+                if slot[l] == IDLE && next < count {
+                    let y = initial(next);
+                    x[l] = y[0];
+                    v[l] = y[1];
+                    slot[l] = next;
+                    cyc[l] = 0;
+                    next += 1;
+                }
+                active += usize::from(slot[l] != IDLE);
+            }
+            if active == 0 {
+                return;
+            }
+            // Lanes that start outside the bounds capsize at once.
+            self.retire_escaped(&mut x, &mut v, &mut slot, &cyc, sink);
+            for k in 0..n {
+                let f = [tab[2 * k], tab[2 * k + 1], tab[2 * k + 2]];
+                rk4_step(r, &d, h, f, &mut x, &mut v);
+                let mut out = false;
+                for l in 0..L {
+                    out |= !(x[l] < hi && x[l] > lo);
+                }
+                if out {
+                    self.retire_escaped(&mut x, &mut v, &mut slot, &cyc, sink);
+                }
+            }
+            for l in 0..L {
+                if slot[l] != IDLE {
+                    cyc[l] += 1;
+                    if cyc[l] == cycles {
+                        let end = [x[l], v[l]];
+                        sink(slot[l], Outcome { class: Class::Safe, cycle: 0, end });
+                        slot[l] = IDLE;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Records and idles every lane outside the bounds (or non-finite).
+    #[inline(never)]
+    fn retire_escaped<const L: usize>(
+        &self,
+        x: &mut [f64; L],
+        v: &mut [f64; L],
+        slot: &mut [usize; L],
+        cyc: &[u32; L],
+        sink: &mut dyn FnMut(usize, Outcome),
+    ) {
+        let (lo, hi) = self.bounds;
+        for l in 0..L {
+            if !(x[l] < hi && x[l] > lo) {
+                if slot[l] != usize::MAX {
+                    // A NaN state counts as capsized to the positive side.
+                    let class = if x[l] <= lo { Class::CapsizedNegative } else { Class::CapsizedPositive };
+                    sink(slot[l], Outcome { class, cycle: cyc[l] + 1, end: [x[l], v[l]] });
+                    slot[l] = usize::MAX;
+                }
+                x[l] = self.rest[0];
+                v[l] = self.rest[1];
+            }
+        }
+    }
+}
+
+/// The same fixed-step RK4 for one trajectory through [`Model::rhs`]
+/// (forcing evaluated by `cos` at each stage, no table, no lanes): the
+/// scalar reference of the batched kernel. Returns the state after `cycles`
+/// cycles, or the class and cycle of capsize.
+pub fn scalar_fixed_step(model: &Model, y0: [f64; 2], cycles: u32, steps_per_cycle: usize, bounds: (f64, f64)) -> Outcome {
+    let h = model.forcing.period() / steps_per_cycle as f64;
+    let mut y = y0;
+    let add = |y: [f64; 2], k: [f64; 2], s: f64| [y[0] + s * k[0], y[1] + s * k[1]];
+    for c in 0..cycles {
+        for k in 0..steps_per_cycle {
+            let t = (c as usize * steps_per_cycle + k) as f64 * h;
+            let k1 = model.rhs(t, y);
+            let k2 = model.rhs(t + 0.5 * h, add(y, k1, 0.5 * h));
+            let k3 = model.rhs(t + 0.5 * h, add(y, k2, 0.5 * h));
+            let k4 = model.rhs(t + h, add(y, k3, h));
+            for i in 0..2 {
+                y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+            if !(y[0] < bounds.1 && y[0] > bounds.0) {
+                let class = if y[0] <= bounds.0 { Class::CapsizedNegative } else { Class::CapsizedPositive };
+                return Outcome { class, cycle: c + 1, end: y };
+            }
+        }
+    }
+    Outcome { class: Class::Safe, cycle: 0, end: y }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run_all<const L: usize>(b: &BatchIntegrator, ys: &[[f64; 2]], cycles: u32) -> Vec<Outcome> {
+        let mut out = vec![None; ys.len()];
+        b.run::<L>(ys.len(), cycles, |k| ys[k], |k, o| out[k] = Some(o));
+        out.into_iter().map(|o| o.expect("every trajectory reported")).collect()
+    }
+
+    fn sample_points() -> Vec<[f64; 2]> {
+        (0..77)
+            .map(|k| {
+                let s = k as f64 / 76.0;
+                [-0.9 + 2.0 * s, 0.8 * (7.0 * s).sin()]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn lane_width_does_not_change_a_bit() {
+        let m = Model::escape(0.05, 0.07, 0.85).unwrap();
+        let b = BatchIntegrator::new(&m, 40, (-10.0, 1.5), [0.0, 0.0]).unwrap();
+        let ys = sample_points();
+        let a = run_all::<1>(&b, &ys, 12);
+        let c = run_all::<16>(&b, &ys, 12);
+        let e = run_all::<5>(&b, &ys, 12);
+        assert_eq!(a.len(), c.len());
+        for ((p, q), r) in a.iter().zip(&c).zip(&e) {
+            assert_eq!(p.class, q.class);
+            assert_eq!(p.cycle, q.cycle);
+            assert_eq!(p.end[0].to_bits(), q.end[0].to_bits());
+            assert_eq!(p.end[1].to_bits(), q.end[1].to_bits());
+            assert_eq!(p.end[0].to_bits(), r.end[0].to_bits());
+        }
+        assert!(a.iter().any(|o| o.class == Class::Safe));
+        assert!(a.iter().any(|o| o.class == Class::CapsizedPositive));
+    }
+
+    #[test]
+    fn batched_agrees_with_the_scalar_fixed_step_rk4() {
+        // Same scheme, forcing tabulated vs cos at each stage: the states
+        // differ only by rounding of the phase.
+        let m = Model::symmetric_cubic(0.05, 0.08, 0.9).unwrap();
+        let b = BatchIntegrator::new(&m, 48, (-1.5, 1.5), [0.0, 0.0]).unwrap();
+        let ys = sample_points();
+        let out = run_all::<16>(&b, &ys, 6);
+        let mut compared = 0;
+        for (y0, o) in ys.iter().zip(&out) {
+            let s = scalar_fixed_step(&m, *y0, 6, 48, (-1.5, 1.5));
+            if o.class == Class::Safe && s.class == Class::Safe {
+                assert!((o.end[0] - s.end[0]).abs() < 1e-9 && (o.end[1] - s.end[1]).abs() < 1e-9, "{y0:?}");
+                compared += 1;
+            } else {
+                assert_eq!(o.class, s.class, "{y0:?}");
+                assert_eq!(o.cycle, s.cycle, "{y0:?}");
+            }
+        }
+        assert!(compared > 10);
+    }
+
+    #[test]
+    fn rk4_converges_at_fourth_order() {
+        // Halving h divides the error (against a fine run) by about 16.
+        let m = Model::escape(0.05, 0.05, 0.85).unwrap();
+        let y0 = [0.3, 0.1];
+        let fine = scalar_fixed_step(&m, y0, 3, 1600, (-10.0, 10.0)).end;
+        let e = |n| {
+            let y = scalar_fixed_step(&m, y0, 3, n, (-10.0, 10.0)).end;
+            ((y[0] - fine[0]).powi(2) + (y[1] - fine[1]).powi(2)).sqrt()
+        };
+        let ratio = e(25) / e(50);
+        assert!(ratio > 12.0 && ratio < 20.0, "ratio {ratio}");
+    }
+
+    #[test]
+    fn bad_settings_are_errors() {
+        let m = Model::escape(0.05, 0.05, 0.85).unwrap();
+        assert!(BatchIntegrator::new(&m, 2, (-1.0, 1.0), [0.0, 0.0]).is_err());
+        assert!(BatchIntegrator::new(&m, 32, (1.0, -1.0), [0.0, 0.0]).is_err());
+        assert!(BatchIntegrator::new(&m, 32, (f64::NAN, 1.0), [0.0, 0.0]).is_err());
+    }
+}

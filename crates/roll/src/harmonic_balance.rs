@@ -1,0 +1,369 @@
+//! Multi-harmonic balance of the roll equation and Hill's method for the
+//! stability of the balanced solution.
+//!
+//! With ψ = Ωτ the periodic response is sought as
+//! x(ψ) = c0 + Σ_{h∈H} (a_h cos hψ + b_h sin hψ), H = {1, 3, 5, …} for a
+//! symmetric system (R odd, B = 0) or {0, 1, 2, …, N} (with the bias term c0)
+//! otherwise. The residual
+//! E(ψ) = Ω²x'' + D(Ωx') + R(x) − B − F cos ψ is projected on every basis
+//! function by the trapezoidal rule on Q points, which is exact (no
+//! aliasing) for polynomial R when Q > (deg R + 1)·N. The Jacobian is the
+//! projection of the variational operator Ω²φ'' + Ω·D'(Ωx')·φ' + R'(x)·φ,
+//! assembled densely and factorised with faer.
+//!
+//! Stability (Hill's method): the variational equation
+//! Ω²ξ'' + Ω·D'(Ωx')ξ' + R'(x)ξ = 0 is balanced on a perturbation set G: the
+//! constant and even harmonics {0, 2, 4, …} for the symmetry-breaking
+//! pitchfork of a symmetric orbit, or the subharmonics {1/2, 3/2, …} for the
+//! flip. A zero of the Hill determinant det H(Ω, x) marks the instability.
+
+use crate::error::{Result, RollError, finite, non_negative};
+use crate::model::{Model, Restoring};
+use faer::prelude::*;
+use faer::Mat;
+use std::f64::consts::TAU;
+
+/// The kind of loss of stability a Hill determinant detects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Instability {
+    /// Symmetry-breaking pitchfork of a symmetric orbit (perturbation with
+    /// the constant and even harmonics; Floquet multiplier +1).
+    Pitchfork,
+    /// Period doubling (subharmonic perturbation; multiplier −1).
+    Flip,
+}
+
+/// A harmonic-balance discretisation of one model.
+#[derive(Debug, Clone)]
+pub struct HarmonicBalance {
+    /// The model (its forcing amplitude and frequency are overridden by the
+    /// arguments of each call).
+    pub model: Model,
+    /// The harmonics h of the solution (0 = the bias term c0).
+    pub harmonics: Vec<usize>,
+    /// Quadrature points per period 2π.
+    pub q: usize,
+    /// Whether the solution is sought in the symmetric (odd-harmonic) space.
+    pub symmetric: bool,
+    /// The perturbation set of the stability test (in units of Ω).
+    pub perturbation: Vec<f64>,
+}
+
+/// Whether the model is symmetric: R odd and B = 0.
+pub fn is_symmetric(model: &Model) -> bool {
+    model.bias == 0.0
+        && match &model.restoring {
+            Restoring::Polynomial(p) => p.is_odd(),
+            Restoring::Tabulated(t) => {
+                (0..50).all(|i| {
+                    let x = 0.03 * i as f64;
+                    (t.eval(x) + t.eval(-x)).abs() <= 1e-12 * (1.0 + t.eval(x).abs())
+                })
+            }
+        }
+}
+
+impl HarmonicBalance {
+    /// An N-harmonic balance (N ≥ 1): odd harmonics ≤ N for a symmetric model,
+    /// the bias and harmonics 1..N otherwise.
+    pub fn new(model: &Model, n: usize) -> Result<Self> {
+        if n == 0 || n > 40 {
+            return Err(RollError::InvalidParameter {
+                name: "harmonics N",
+                reason: format!("must be 1..=40, got {n}"),
+            });
+        }
+        let symmetric = is_symmetric(model);
+        let harmonics: Vec<usize> = if symmetric { (1..=n).step_by(2).collect() } else { (0..=n).collect() };
+        let degree = match &model.restoring {
+            Restoring::Polynomial(p) => p.degree().max(1),
+            Restoring::Tabulated(_) => 15,
+        };
+        let q = (2 * (degree + 2) * (n + 2)).max(64).next_multiple_of(2);
+        let perturbation: Vec<f64> = if symmetric {
+            (0..=n + 1).step_by(2).map(|g| g as f64).collect()
+        } else {
+            (0..=n).map(|g| g as f64 + 0.5).collect()
+        };
+        Ok(Self { model: model.clone(), harmonics, q, symmetric, perturbation })
+    }
+
+    /// The instability the Hill test detects.
+    pub fn instability(&self) -> Instability {
+        if self.symmetric { Instability::Pitchfork } else { Instability::Flip }
+    }
+
+    /// The number of unknowns.
+    pub fn dim(&self) -> usize {
+        self.harmonics.iter().map(|&h| if h == 0 { 1 } else { 2 }).sum()
+    }
+
+    /// The slot of a1 (the cosine of the fundamental).
+    fn a1_slot(&self) -> usize {
+        usize::from(self.harmonics[0] == 0)
+    }
+
+    /// x, x', x'' (derivatives in ψ) at ψ.
+    pub fn eval_x(&self, z: &[f64], psi: f64) -> (f64, f64, f64) {
+        let (mut x, mut dx, mut ddx) = (0.0, 0.0, 0.0);
+        let mut k = 0;
+        for &h in &self.harmonics {
+            if h == 0 {
+                x += z[k];
+                k += 1;
+            } else {
+                let hf = h as f64;
+                let (s, c) = (hf * psi).sin_cos();
+                let (a, b) = (z[k], z[k + 1]);
+                x += a * c + b * s;
+                dx += hf * (b * c - a * s);
+                ddx -= hf * hf * (a * c + b * s);
+                k += 2;
+            }
+        }
+        (x, dx, ddx)
+    }
+
+    /// max |x(ψ)| over a period.
+    pub fn amplitude(&self, z: &[f64]) -> f64 {
+        (0..self.q)
+            .map(|i| self.eval_x(z, TAU * i as f64 / self.q as f64).0.abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// The peak-to-peak half amplitude (max x − min x)/2 over a period.
+    pub fn half_range(&self, z: &[f64]) -> f64 {
+        let (lo, hi) = (0..self.q)
+            .map(|i| self.eval_x(z, TAU * i as f64 / self.q as f64).0)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+        0.5 * (hi - lo)
+    }
+
+    /// The residual r(z; Ω, F) and, if asked, the Jacobian [∂r/∂z | ∂r/∂F | ∂r/∂Ω]
+    /// (n × (n + 2)).
+    pub fn residual(&self, z: &[f64], omega: f64, f: f64, r: &mut [f64], jac: Option<&mut Mat<f64>>) {
+        let n = self.dim();
+        let q = self.q;
+        let m = &self.model;
+        r.iter_mut().for_each(|v| *v = 0.0);
+        let mut jac = jac;
+        if let Some(j) = jac.as_deref_mut() {
+            j.fill(0.0);
+        }
+        // Per-point values of the basis functions and their ψ-derivatives.
+        let mut phi = vec![0.0; n];
+        let mut dphi = vec![0.0; n];
+        for i in 0..q {
+            let psi = TAU * i as f64 / q as f64;
+            let mut k = 0;
+            for &h in &self.harmonics {
+                if h == 0 {
+                    phi[k] = 1.0;
+                    dphi[k] = 0.0;
+                    k += 1;
+                } else {
+                    let hf = h as f64;
+                    let (s, c) = (hf * psi).sin_cos();
+                    phi[k] = c;
+                    phi[k + 1] = s;
+                    dphi[k] = -hf * s;
+                    dphi[k + 1] = hf * c;
+                    k += 2;
+                }
+            }
+            let (x, dx, ddx) = self.eval_x(z, psi);
+            let v = omega * dx;
+            let e = omega * omega * ddx + m.damping.eval(v) + m.restoring.eval(x) - m.bias - f * psi.cos();
+            let alpha = m.restoring.derivative(x);
+            let beta = m.damping.derivative(v) * omega;
+            let d_omega = 2.0 * omega * ddx + m.damping.derivative(v) * dx;
+            let mut k = 0;
+            for &h in &self.harmonics {
+                let slots = if h == 0 { 1 } else { 2 };
+                let w = if h == 0 { 1.0 / q as f64 } else { 2.0 / q as f64 };
+                for s in 0..slots {
+                    let pi = w * phi[k + s];
+                    r[k + s] += pi * e;
+                    if let Some(j) = jac.as_deref_mut() {
+                        for c in 0..n {
+                            j[(k + s, c)] += pi * (alpha * phi[c] + beta * dphi[c]);
+                        }
+                        j[(k + s, n + 1)] += pi * d_omega;
+                    }
+                }
+                k += slots;
+            }
+        }
+        if let Some(j) = jac {
+            let mut k = 0;
+            for &h in &self.harmonics {
+                if h == 0 {
+                    k += 1;
+                } else {
+                    let d = -(omega * h as f64).powi(2);
+                    j[(k, k)] += d;
+                    j[(k + 1, k + 1)] += d;
+                    k += 2;
+                }
+            }
+            j[(self.a1_slot(), n)] = -1.0;
+        }
+    }
+
+    /// The Hill determinant of the perturbation set at the solution z.
+    pub fn hill_determinant(&self, z: &[f64], omega: f64) -> f64 {
+        let g = &self.perturbation;
+        let m: usize = g.iter().map(|&h| if h == 0.0 { 1 } else { 2 }).sum();
+        let q2 = 2 * self.q; // points over 4π
+        let mut hm = Mat::<f64>::zeros(m, m);
+        let mut phi = vec![0.0; m];
+        let mut dphi = vec![0.0; m];
+        let mut ddphi = vec![0.0; m];
+        for i in 0..q2 {
+            let psi = 2.0 * TAU * i as f64 / q2 as f64;
+            let mut k = 0;
+            for &h in g {
+                if h == 0.0 {
+                    phi[k] = 1.0;
+                    dphi[k] = 0.0;
+                    ddphi[k] = 0.0;
+                    k += 1;
+                } else {
+                    let (s, c) = (h * psi).sin_cos();
+                    phi[k] = c;
+                    phi[k + 1] = s;
+                    dphi[k] = -h * s;
+                    dphi[k + 1] = h * c;
+                    ddphi[k] = -h * h * c;
+                    ddphi[k + 1] = -h * h * s;
+                    k += 2;
+                }
+            }
+            let (x, dx, _) = self.eval_x(z, psi);
+            let alpha = self.model.restoring.derivative(x);
+            let beta = self.model.damping.derivative(omega * dx) * omega;
+            let mut k = 0;
+            for &h in g {
+                let slots = if h == 0.0 { 1 } else { 2 };
+                let w = if h == 0.0 { 1.0 / q2 as f64 } else { 2.0 / q2 as f64 };
+                for s in 0..slots {
+                    let pi = w * phi[k + s];
+                    for c in 0..m {
+                        hm[(k + s, c)] += pi * (omega * omega * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
+                    }
+                }
+                k += slots;
+            }
+        }
+        hm.determinant()
+    }
+
+    /// The rest solution at F = 0: x ≡ x_e with R(x_e) = B (Newton from 0).
+    pub fn rest(&self) -> Result<Vec<f64>> {
+        let mut z = vec![0.0; self.dim()];
+        if self.harmonics[0] == 0 {
+            let mut x = 0.0;
+            for _ in 0..100 {
+                let dx = (self.model.restoring.eval(x) - self.model.bias) / self.model.restoring.derivative(x);
+                x -= dx;
+                if !x.is_finite() {
+                    break;
+                }
+                if dx.abs() < 1e-15 {
+                    break;
+                }
+            }
+            if !x.is_finite() || (self.model.restoring.eval(x) - self.model.bias).abs() > 1e-10 {
+                return Err(RollError::NoConvergence {
+                    method: "harmonic balance",
+                    reason: "no upright equilibrium R(x) = B near x = 0".into(),
+                });
+            }
+            z[0] = x;
+        }
+        Ok(z)
+    }
+
+    /// Newton's method at fixed (Ω, F) from the guess `z`.
+    pub fn solve(&self, z: &mut [f64], omega: f64, f: f64) -> Result<()> {
+        finite("forcing F", f)?;
+        non_negative("frequency Omega", omega)?;
+        let n = self.dim();
+        let mut r = vec![0.0; n];
+        let mut j = Mat::<f64>::zeros(n, n + 2);
+        for _ in 0..50 {
+            self.residual(z, omega, f, &mut r, Some(&mut j));
+            let jz = j.subcols(0, n).to_owned();
+            let rhs = Mat::<f64>::from_fn(n, 1, |i, _| -r[i]);
+            let dz = jz.partial_piv_lu().solve(&rhs);
+            let mut step = 0.0f64;
+            for i in 0..n {
+                z[i] += dz[(i, 0)];
+                step = step.max(dz[(i, 0)].abs());
+            }
+            if !step.is_finite() {
+                break;
+            }
+            if step < 1e-12 {
+                return Ok(());
+            }
+        }
+        Err(RollError::NoConvergence {
+            method: "harmonic balance Newton",
+            reason: format!("no solution found at Omega = {omega}, F = {f}"),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let m = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let hb = HarmonicBalance::new(&m, 3).unwrap();
+        let n = hb.dim();
+        let z: Vec<f64> = (0..n).map(|i| 0.1 / (1.0 + i as f64)).collect();
+        let (w, f) = (0.8, 0.05);
+        let mut r = vec![0.0; n];
+        let mut j = Mat::<f64>::zeros(n, n + 2);
+        hb.residual(&z, w, f, &mut r, Some(&mut j));
+        let h = 1e-6;
+        for c in 0..n + 2 {
+            let (mut zp, mut zm) = (z.clone(), z.clone());
+            let (mut wp, mut wm, mut fp, mut fm) = (w, w, f, f);
+            if c < n {
+                zp[c] += h;
+                zm[c] -= h;
+            } else if c == n {
+                fp += h;
+                fm -= h;
+            } else {
+                wp += h;
+                wm -= h;
+            }
+            let (mut rp, mut rm) = (vec![0.0; n], vec![0.0; n]);
+            hb.residual(&zp, wp, fp, &mut rp, None);
+            hb.residual(&zm, wm, fm, &mut rm, None);
+            for i in 0..n {
+                let fd = (rp[i] - rm[i]) / (2.0 * h);
+                assert!((fd - j[(i, c)]).abs() < 1e-8, "({i},{c}) fd={fd} j={}", j[(i, c)]);
+            }
+        }
+    }
+
+    #[test]
+    fn small_forcing_gives_the_linear_response() {
+        let m = Model::symmetric_cubic(0.1, 0.0, 1.0).unwrap();
+        let hb = HarmonicBalance::new(&m, 5).unwrap();
+        let mut z = hb.rest().unwrap();
+        let (w, f) = (0.6, 1e-6);
+        hb.solve(&mut z, w, f).unwrap();
+        // x = Re(F e^{iψ}/(1 − Ω² + 2iζΩ)).
+        let den = (1.0 - w * w).powi(2) + (0.2 * w).powi(2);
+        let a = f * (1.0 - w * w) / den;
+        let b = f * 0.2 * w / den;
+        assert!((z[0] - a).abs() < 1e-14 && (z[1] - b).abs() < 1e-14);
+    }
+}

@@ -1,0 +1,779 @@
+//! Explicit Runge–Kutta integration of y' = f(t, y) with a fixed-size state.
+//!
+//! The workhorse is the Dormand–Prince 5(4) pair (Hairer, Nørsett & Wanner,
+//! *Solving ODEs I*, §II.4–5) with
+//!
+//! - FSAL: the last stage of a step is the first stage of the next, so an
+//!   accepted step costs six evaluations of f;
+//! - PI step-size control (Gustafsson; Hairer's `dopri5` with β = 0.04);
+//! - the continuous extension of order 4 (dense output) on the last step;
+//! - steps that land *exactly* on a requested time (the last step before a
+//!   target is shortened; the time is then set to the target itself, so no
+//!   round-off drift accumulates over many stroboscopic samples).
+//!
+//! Fixed-step classical RK4 (with cubic Hermite dense output) is available
+//! through [`Method::Rk4`]. Stepping allocates nothing: the state and the
+//! stages are `[f64; N]` arrays on the stack.
+//!
+//! Integration may go forward or backward in time; the direction is taken
+//! from the target of each call.
+
+use crate::error::{RollError, Result, finite, positive};
+use crate::model::Model;
+
+/// A first-order system y' = f(t, y) with a fixed-size state.
+pub trait System<const N: usize> {
+    /// The right-hand side f(t, y).
+    fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N];
+}
+
+impl System<2> for Model {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; 2]) -> [f64; 2] {
+        Model::rhs(self, t, *y)
+    }
+}
+
+impl<const N: usize, S: System<N> + ?Sized> System<N> for &S {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N] {
+        (**self).rhs(t, y)
+    }
+}
+
+/// Error tolerances of the adaptive integrator.
+///
+/// A step is accepted when the weighted RMS norm of the local error
+/// estimate, with weights `atol + rtol·max(|y_old|, |y_new|)` per component,
+/// is at most 1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance (> 0).
+    pub rtol: f64,
+    /// Absolute tolerance (> 0).
+    pub atol: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-8,
+            atol: 1e-10,
+        }
+    }
+}
+
+impl Tolerances {
+    /// Tolerances with the given relative and absolute parts.
+    pub fn new(rtol: f64, atol: f64) -> Result<Self> {
+        let t = Self { rtol, atol };
+        t.validate()?;
+        Ok(t)
+    }
+
+    /// Checks that both tolerances are finite and positive, and not so small
+    /// that no step could ever meet them.
+    pub fn validate(&self) -> Result<()> {
+        positive("rtol", self.rtol)?;
+        positive("atol", self.atol)?;
+        if self.rtol < 1e-15 {
+            return Err(RollError::InvalidParameter {
+                name: "rtol",
+                reason: format!("must be >= 1e-15 (below round-off), got {:e}", self.rtol),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Method {
+    /// Adaptive Dormand–Prince 5(4) with PI control (the default).
+    Dopri5,
+    /// Classical fourth-order Runge–Kutta with a fixed step `h` (> 0); the
+    /// step before a target time is shortened to land on it.
+    Rk4 {
+        /// The step size (in units of the independent variable).
+        h: f64,
+    },
+}
+
+/// Options of a [`Stepper`] beyond the tolerances.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepperOptions {
+    /// The method.
+    pub method: Method,
+    /// Initial step size; `None` picks one automatically (Hairer's `hinit`).
+    pub h0: Option<f64>,
+    /// The largest step size allowed (> 0; infinite by default).
+    pub h_max: f64,
+    /// The most step attempts (accepted or rejected) one call of
+    /// [`Stepper::advance_to`] may take.
+    pub max_steps: usize,
+}
+
+impl Default for StepperOptions {
+    fn default() -> Self {
+        Self {
+            method: Method::Dopri5,
+            h0: None,
+            h_max: f64::INFINITY,
+            max_steps: 10_000_000,
+        }
+    }
+}
+
+impl StepperOptions {
+    /// Checks the options.
+    pub fn validate(&self) -> Result<()> {
+        if let Method::Rk4 { h } = self.method {
+            positive("RK4 step h", h)?;
+        }
+        if let Some(h0) = self.h0 {
+            positive("initial step h0", h0)?;
+        }
+        if self.h_max.is_nan() || self.h_max <= 0.0 {
+            return Err(RollError::InvalidParameter {
+                name: "h_max",
+                reason: format!("must be > 0, got {}", self.h_max),
+            });
+        }
+        if self.max_steps == 0 {
+            return Err(RollError::InvalidParameter {
+                name: "max_steps",
+                reason: "must be >= 1".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+// Dormand–Prince 5(4) coefficients (Hairer's dopri5).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+// PI controller constants (Hairer's dopri5 defaults).
+const SAFE: f64 = 0.9;
+const BETA: f64 = 0.04;
+const EXPO1: f64 = 0.2 - BETA * 0.75;
+const FAC_MIN: f64 = 0.2; // smallest step ratio h_new/h
+const FAC_MAX: f64 = 10.0; // largest step ratio h_new/h
+
+#[inline]
+fn lin<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
+    let mut out = *y;
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut s = 0.0;
+        for (a, k) in terms {
+            s += a * k[i];
+        }
+        *o += h * s;
+    }
+    out
+}
+
+#[inline]
+fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
+    y.iter().all(|v| v.is_finite())
+}
+
+/// The result of one Dormand–Prince step attempt.
+struct DopriTrial<const N: usize> {
+    y_new: [f64; N],
+    k: [[f64; N]; 7],
+    err: f64,
+}
+
+/// One Dormand–Prince 5(4) step from (t, y) with first stage `k1 = f(t, y)`.
+#[inline]
+fn dopri_trial<const N: usize, S: System<N> + ?Sized>(
+    sys: &S,
+    t: f64,
+    y: &[f64; N],
+    k1: &[f64; N],
+    h: f64,
+    tol: &Tolerances,
+) -> DopriTrial<N> {
+    let k2 = sys.rhs(t + C2 * h, &lin(y, h, &[(A21, k1)]));
+    let k3 = sys.rhs(t + C3 * h, &lin(y, h, &[(A31, k1), (A32, &k2)]));
+    let k4 = sys.rhs(t + C4 * h, &lin(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]));
+    let k5 = sys.rhs(
+        t + C5 * h,
+        &lin(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+    );
+    let k6 = sys.rhs(
+        t + h,
+        &lin(y, h, &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]),
+    );
+    let y_new = lin(y, h, &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+    let k7 = sys.rhs(t + h, &y_new);
+    let mut acc = 0.0;
+    for i in 0..N {
+        let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        let sk = tol.atol + tol.rtol * y[i].abs().max(y_new[i].abs());
+        acc += (e / sk) * (e / sk);
+    }
+    let err = if N == 0 { 0.0 } else { (acc / N as f64).sqrt() };
+    DopriTrial {
+        y_new,
+        k: [*k1, k2, k3, k4, k5, k6, k7],
+        err,
+    }
+}
+
+/// The dense output of the last accepted step.
+#[derive(Clone, Copy, Debug)]
+struct Dense<const N: usize> {
+    t_old: f64,
+    h: f64,
+    /// DOPRI5: rcont1..rcont5 of Hairer's `contd5`. RK4: y_old, y_new − y_old,
+    /// h·f_old, h·f_new (cubic Hermite) and unused.
+    c: [[f64; N]; 5],
+    hermite: bool,
+}
+
+impl<const N: usize> Dense<N> {
+    #[inline]
+    fn eval(&self, t: f64) -> [f64; N] {
+        let th = if self.h == 0.0 {
+            0.0
+        } else {
+            (t - self.t_old) / self.h
+        };
+        let th1 = 1.0 - th;
+        let mut out = [0.0; N];
+        if self.hermite {
+            // y(θ) = y0 + θ·Δ + θ(1−θ)[(1−2θ)... ] written in Hermite basis.
+            let h00 = 2.0 * th * th * th - 3.0 * th * th + 1.0;
+            let h10 = th * th * th - 2.0 * th * th + th;
+            let h01 = -2.0 * th * th * th + 3.0 * th * th;
+            let h11 = th * th * th - th * th;
+            for (i, o) in out.iter_mut().enumerate() {
+                let y0 = self.c[0][i];
+                let y1 = y0 + self.c[1][i];
+                *o = h00 * y0 + h10 * self.c[2][i] + h01 * y1 + h11 * self.c[3][i];
+            }
+        } else {
+            for (i, o) in out.iter_mut().enumerate() {
+                *o = self.c[0][i]
+                    + th * (self.c[1][i]
+                        + th1 * (self.c[2][i] + th * (self.c[3][i] + th1 * self.c[4][i])));
+            }
+        }
+        out
+    }
+}
+
+/// Counters of a [`Stepper`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct StepStats {
+    /// Accepted steps.
+    pub accepted: usize,
+    /// Rejected step attempts.
+    pub rejected: usize,
+    /// Evaluations of the right-hand side.
+    pub evaluations: usize,
+}
+
+/// An explicit Runge–Kutta integrator holding the current state.
+///
+/// Call [`Stepper::step_toward`] to take one accepted step (never passing the
+/// given limit, landing on it exactly when reached), [`Stepper::dense`] to
+/// interpolate within the last step, or [`Stepper::advance_to`] to reach a
+/// time.
+#[derive(Clone, Debug)]
+pub struct Stepper<'a, const N: usize, S: System<N> + ?Sized> {
+    sys: &'a S,
+    tol: Tolerances,
+    opts: StepperOptions,
+    t: f64,
+    y: [f64; N],
+    /// f(t, y) (FSAL).
+    f: [f64; N],
+    /// Signed proposed next step (0 = choose one).
+    h: f64,
+    facold: f64,
+    dense: Dense<N>,
+    stats: StepStats,
+}
+
+impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
+    /// A stepper at (t0, y0). Errors on invalid tolerances/options or a
+    /// non-finite initial state or derivative.
+    pub fn new(sys: &'a S, t0: f64, y0: [f64; N], tol: Tolerances, opts: StepperOptions) -> Result<Self> {
+        tol.validate()?;
+        opts.validate()?;
+        finite("initial time", t0)?;
+        if !all_finite(&y0) {
+            return Err(RollError::InvalidParameter {
+                name: "initial state",
+                reason: format!("must be finite, got {y0:?}"),
+            });
+        }
+        let f = sys.rhs(t0, &y0);
+        if !all_finite(&f) {
+            return Err(RollError::NonFinite { tau: t0 });
+        }
+        let mut c = [[0.0; N]; 5];
+        c[0] = y0;
+        Ok(Self {
+            sys,
+            tol,
+            opts,
+            t: t0,
+            y: y0,
+            f,
+            h: 0.0,
+            facold: 1e-4,
+            dense: Dense {
+                t_old: t0,
+                h: 0.0,
+                c,
+                hermite: false,
+            },
+            stats: StepStats {
+                evaluations: 1,
+                ..StepStats::default()
+            },
+        })
+    }
+
+    /// The current time.
+    #[inline]
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// The current state.
+    #[inline]
+    pub fn y(&self) -> [f64; N] {
+        self.y
+    }
+
+    /// f(t, y) at the current point.
+    #[inline]
+    pub fn f(&self) -> [f64; N] {
+        self.f
+    }
+
+    /// The start time of the last accepted step (equal to [`Stepper::t`]
+    /// before the first step).
+    #[inline]
+    pub fn t_prev(&self) -> f64 {
+        self.dense.t_old
+    }
+
+    /// The state at the start of the last accepted step.
+    #[inline]
+    pub fn y_prev(&self) -> [f64; N] {
+        self.dense.c[0]
+    }
+
+    /// The counters.
+    pub fn stats(&self) -> StepStats {
+        self.stats
+    }
+
+    /// The tolerances.
+    pub fn tolerances(&self) -> Tolerances {
+        self.tol
+    }
+
+    /// The proposed size of the next step (signed; 0 before the first step).
+    pub fn proposed_step(&self) -> f64 {
+        self.h
+    }
+
+    /// The continuous extension on the last accepted step, valid for t in
+    /// [t_prev, t] (order 4 for DOPRI5, cubic Hermite for RK4).
+    #[inline]
+    pub fn dense(&self, t: f64) -> [f64; N] {
+        self.dense.eval(t)
+    }
+
+    /// Restarts from a new state at the current integrator settings (the
+    /// step size is kept as a hint). Errors on a non-finite state.
+    pub fn reset(&mut self, t: f64, y: [f64; N]) -> Result<()> {
+        finite("time", t)?;
+        if !all_finite(&y) {
+            return Err(RollError::NonFinite { tau: t });
+        }
+        self.t = t;
+        self.y = y;
+        self.f = self.sys.rhs(t, &y);
+        self.stats.evaluations += 1;
+        if !all_finite(&self.f) {
+            return Err(RollError::NonFinite { tau: t });
+        }
+        self.dense = Dense {
+            t_old: t,
+            h: 0.0,
+            c: [y; 5],
+            hermite: false,
+        };
+        self.dense.c[1..].iter_mut().for_each(|c| *c = [0.0; N]);
+        Ok(())
+    }
+
+    /// Hairer's initial step guess for direction `dir` (±1).
+    fn initial_step(&mut self, dir: f64) -> f64 {
+        let tol = &self.tol;
+        let (mut dnf, mut dny) = (0.0, 0.0);
+        for i in 0..N {
+            let sk = tol.atol + tol.rtol * self.y[i].abs();
+            dnf += (self.f[i] / sk).powi(2);
+            dny += (self.y[i] / sk).powi(2);
+        }
+        let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+            1e-6
+        } else {
+            (dny / dnf).sqrt() * 0.01
+        };
+        h = h.min(self.opts.h_max);
+        let y1 = lin(&self.y, dir * h, &[(1.0, &self.f)]);
+        let f1 = self.sys.rhs(self.t + dir * h, &y1);
+        self.stats.evaluations += 1;
+        let mut der2 = 0.0;
+        for i in 0..N {
+            let sk = tol.atol + tol.rtol * self.y[i].abs();
+            der2 += ((f1[i] - self.f[i]) / sk).powi(2);
+        }
+        let der2 = der2.sqrt() / h;
+        let der12 = der2.max(dnf.sqrt());
+        let h1 = if der12 <= 1e-15 {
+            (1e-6f64).max(h * 1e-3)
+        } else {
+            (0.01 / der12).powf(0.2)
+        };
+        let h = (100.0 * h).min(h1).min(self.opts.h_max);
+        if h.is_finite() && h > 0.0 { h } else { 1e-6 }
+    }
+
+    /// Takes one accepted step toward `t_limit` without passing it. When the
+    /// step reaches the limit the time is set to `t_limit` exactly. Returns
+    /// `true` when the limit has been reached. A limit equal to the current
+    /// time is a no-op returning `true`.
+    pub fn step_toward(&mut self, t_limit: f64) -> Result<bool> {
+        finite("target time", t_limit)?;
+        let span = t_limit - self.t;
+        if span == 0.0 {
+            return Ok(true);
+        }
+        let dir = span.signum();
+        match self.opts.method {
+            Method::Rk4 { h } => self.rk4_step(t_limit, dir, h),
+            Method::Dopri5 => self.dopri_step(t_limit, dir),
+        }
+    }
+
+    fn rk4_step(&mut self, t_limit: f64, dir: f64, h_fixed: f64) -> Result<bool> {
+        let span = (t_limit - self.t).abs();
+        // Land on the limit when within a hair of it (avoids a sliver step).
+        let (h, last) = if span <= h_fixed * (1.0 + 1e-9) {
+            (dir * span, true)
+        } else {
+            (dir * h_fixed, false)
+        };
+        let (t, y, k1) = (self.t, self.y, self.f);
+        let k2 = self.sys.rhs(t + 0.5 * h, &lin(&y, 0.5 * h, &[(1.0, &k1)]));
+        let k3 = self.sys.rhs(t + 0.5 * h, &lin(&y, 0.5 * h, &[(1.0, &k2)]));
+        let k4 = self.sys.rhs(t + h, &lin(&y, h, &[(1.0, &k3)]));
+        let y_new = lin(
+            &y,
+            h,
+            &[(1.0 / 6.0, &k1), (1.0 / 3.0, &k2), (1.0 / 3.0, &k3), (1.0 / 6.0, &k4)],
+        );
+        let t_new = if last { t_limit } else { t + h };
+        let f_new = self.sys.rhs(t_new, &y_new);
+        self.stats.evaluations += 4;
+        if !all_finite(&y_new) || !all_finite(&f_new) {
+            return Err(RollError::NonFinite { tau: t_new });
+        }
+        let mut c = [[0.0; N]; 5];
+        c[0] = y;
+        for i in 0..N {
+            c[1][i] = y_new[i] - y[i];
+            c[2][i] = h * k1[i];
+            c[3][i] = h * f_new[i];
+        }
+        self.dense = Dense {
+            t_old: t,
+            h: t_new - t,
+            c,
+            hermite: true,
+        };
+        self.t = t_new;
+        self.y = y_new;
+        self.f = f_new;
+        self.stats.accepted += 1;
+        Ok(last)
+    }
+
+    fn dopri_step(&mut self, t_limit: f64, dir: f64) -> Result<bool> {
+        if self.h == 0.0 || self.h.signum() != dir {
+            self.h = dir * self.opts.h0.unwrap_or_else(|| self.initial_step(dir));
+        }
+        let mut last_rejected = false;
+        let mut attempts = 0usize;
+        loop {
+            attempts += 1;
+            if attempts > self.opts.max_steps {
+                return Err(RollError::TooManySteps {
+                    steps: attempts - 1,
+                    tau: self.t,
+                });
+            }
+            let mut h = dir * self.h.abs().min(self.opts.h_max);
+            let span = t_limit - self.t;
+            // Shorten onto the limit (stretch up to 1% to avoid a sliver).
+            let last = (h * 1.01).abs() >= span.abs();
+            if last {
+                h = span;
+            }
+            let min_h = 1e-14 * self.t.abs().max(1.0);
+            if h.abs() < min_h {
+                return Err(RollError::StepSizeUnderflow { tau: self.t, h: h.abs() });
+            }
+            let trial = dopri_trial(self.sys, self.t, &self.y, &self.f, h, &self.tol);
+            self.stats.evaluations += 6;
+            let err = trial.err;
+            if !err.is_finite() {
+                // A blown-up stage: shrink hard and retry.
+                self.stats.rejected += 1;
+                self.h = h * 0.1;
+                last_rejected = true;
+                continue;
+            }
+            let fac11 = err.powf(EXPO1);
+            if err <= 1.0 {
+                // PI control: h_new = h · err^(−α) · err_old^β, safety-limited.
+                let fac = (fac11 / self.facold.powf(BETA) / SAFE).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                let mut h_new = h / fac;
+                self.facold = err.max(1e-4);
+                if last_rejected {
+                    h_new = dir * h_new.abs().min(h.abs());
+                }
+                let k = &trial.k;
+                let y = self.y;
+                let yn = trial.y_new;
+                let mut c = [[0.0; N]; 5];
+                for i in 0..N {
+                    let ydiff = yn[i] - y[i];
+                    let bspl = h * k[0][i] - ydiff;
+                    c[0][i] = y[i];
+                    c[1][i] = ydiff;
+                    c[2][i] = bspl;
+                    c[3][i] = ydiff - h * k[6][i] - bspl;
+                    c[4][i] = h
+                        * (D1 * k[0][i] + D3 * k[2][i] + D4 * k[3][i] + D5 * k[4][i] + D6 * k[5][i] + D7 * k[6][i]);
+                }
+                let t_new = if last { t_limit } else { self.t + h };
+                self.dense = Dense {
+                    t_old: self.t,
+                    h: t_new - self.t,
+                    c,
+                    hermite: false,
+                };
+                self.t = t_new;
+                self.y = yn;
+                self.f = k[6];
+                if !all_finite(&self.f) {
+                    return Err(RollError::NonFinite { tau: t_new });
+                }
+                // A step shortened onto the limit says little about the
+                // natural step size: do not let it shrink the next one.
+                self.h = if last {
+                    dir * h_new.abs().max(self.h.abs().min(self.opts.h_max))
+                } else {
+                    h_new
+                };
+                self.stats.accepted += 1;
+                return Ok(last);
+            }
+            self.stats.rejected += 1;
+            self.h = h / (fac11 / SAFE).min(1.0 / FAC_MIN);
+            last_rejected = true;
+        }
+    }
+
+    /// Integrates to `t_target`, landing on it exactly.
+    pub fn advance_to(&mut self, t_target: f64) -> Result<()> {
+        finite("target time", t_target)?;
+        let start = self.stats.accepted + self.stats.rejected;
+        while !self.step_toward(t_target)? {
+            if self.stats.accepted + self.stats.rejected - start > self.opts.max_steps {
+                return Err(RollError::TooManySteps {
+                    steps: self.opts.max_steps,
+                    tau: self.t,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// One DOPRI5 step of exactly `h` from the start of the last accepted
+    /// step (no error control), used to polish event locations: for
+    /// |h| ≤ the last step it is as accurate as that step.
+    pub fn restep_from_prev(&self, h: f64) -> [f64; N] {
+        let t0 = self.dense.t_old;
+        let y0 = self.dense.c[0];
+        if h == 0.0 {
+            return y0;
+        }
+        let k1 = self.sys.rhs(t0, &y0);
+        match self.opts.method {
+            Method::Dopri5 => dopri_trial(self.sys, t0, &y0, &k1, h, &self.tol).y_new,
+            Method::Rk4 { .. } => {
+                let k2 = self.sys.rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k1)]));
+                let k3 = self.sys.rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k2)]));
+                let k4 = self.sys.rhs(t0 + h, &lin(&y0, h, &[(1.0, &k3)]));
+                lin(
+                    &y0,
+                    h,
+                    &[(1.0 / 6.0, &k1), (1.0 / 3.0, &k2), (1.0 / 3.0, &k3), (1.0 / 6.0, &k4)],
+                )
+            }
+        }
+    }
+
+    /// The system.
+    pub fn system(&self) -> &'a S {
+        self.sys
+    }
+}
+
+/// Integrates from (t0, y0) to t1 with adaptive Dormand–Prince 5(4) and
+/// returns y(t1) exactly at t1 (t1 < t0 integrates backward).
+pub fn advance<const N: usize, S: System<N>>(
+    sys: &S,
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    tol: &Tolerances,
+) -> Result<[f64; N]> {
+    let mut st = Stepper::new(sys, t0, y0, *tol, StepperOptions::default())?;
+    st.advance_to(t1)?;
+    Ok(st.y())
+}
+
+/// As [`advance`] with explicit [`StepperOptions`] (method, h0, h_max,
+/// max_steps).
+pub fn advance_with<const N: usize, S: System<N>>(
+    sys: &S,
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    tol: &Tolerances,
+    opts: &StepperOptions,
+) -> Result<[f64; N]> {
+    let mut st = Stepper::new(sys, t0, y0, *tol, *opts)?;
+    st.advance_to(t1)?;
+    Ok(st.y())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y'' = −y as a first-order system.
+    struct Harmonic;
+    impl System<2> for Harmonic {
+        fn rhs(&self, _t: f64, y: &[f64; 2]) -> [f64; 2] {
+            [y[1], -y[0]]
+        }
+    }
+
+    #[test]
+    fn harmonic_oscillator_matches_closed_form_forward_and_backward() {
+        let tol = Tolerances::new(1e-11, 1e-13).unwrap();
+        let y = advance(&Harmonic, 0.0, [1.0, 0.0], 10.0, &tol).unwrap();
+        assert!((y[0] - 10f64.cos()).abs() < 1e-9, "{y:?}");
+        assert!((y[1] + 10f64.sin()).abs() < 1e-9);
+        let back = advance(&Harmonic, 10.0, y, 0.0, &tol).unwrap();
+        assert!((back[0] - 1.0).abs() < 2e-9 && back[1].abs() < 2e-9);
+    }
+
+    #[test]
+    fn dense_output_is_accurate_inside_a_step() {
+        let tol = Tolerances::new(1e-10, 1e-12).unwrap();
+        let mut st = Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        for _ in 0..20 {
+            st.step_toward(100.0).unwrap();
+            let (a, b) = (st.t_prev(), st.t());
+            for j in 0..=10 {
+                let t = a + (b - a) * j as f64 / 10.0;
+                let y = st.dense(t);
+                assert!((y[0] - t.cos()).abs() < 1e-8, "t={t}");
+            }
+        }
+    }
+
+    #[test]
+    fn lands_exactly_on_targets() {
+        let tol = Tolerances::default();
+        let mut st = Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        let period = std::f64::consts::TAU / 0.85;
+        for k in 1..=100 {
+            let t = k as f64 * period;
+            st.advance_to(t).unwrap();
+            assert_eq!(st.t(), t);
+        }
+    }
+
+    #[test]
+    fn rk4_is_fourth_order() {
+        let err = |h: f64| {
+            let opts = StepperOptions {
+                method: Method::Rk4 { h },
+                ..StepperOptions::default()
+            };
+            let y = advance_with(&Harmonic, 0.0, [1.0, 0.0], 5.0, &Tolerances::default(), &opts).unwrap();
+            (y[0] - 5f64.cos()).abs()
+        };
+        let ratio = err(0.05) / err(0.025);
+        assert!((ratio.log2() - 4.0).abs() < 0.2, "ratio {ratio}");
+    }
+
+    #[test]
+    fn bad_inputs_are_errors() {
+        assert!(Tolerances::new(0.0, 1e-10).is_err());
+        assert!(Tolerances::new(1e-8, f64::NAN).is_err());
+        assert!(advance(&Harmonic, 0.0, [f64::NAN, 0.0], 1.0, &Tolerances::default()).is_err());
+        assert!(advance(&Harmonic, 0.0, [1.0, 0.0], f64::INFINITY, &Tolerances::default()).is_err());
+    }
+}

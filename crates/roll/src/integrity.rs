@@ -1,0 +1,220 @@
+//! Integrity measures of the safe basin and their sweeps: integrity curves
+//! against F at fixed Ω (Thompson's "Dover cliff") and integrity maps over
+//! (Ω, F).
+//!
+//! Definitions (all on the same grid, cycles, steps and capsize bounds):
+//! - The reference ("unforced safe area") A0(Ω) is the safe area of the same
+//!   model with F = 0 (same damping, restoring and bias), computed by the same
+//!   integrator over the same N cycles of period T = 2π/Ω. Because the horizon
+//!   N·T and the step T/n depend on Ω, A0 is computed per Ω. Then GIM(F = 0)
+//!   is exactly 1. Undamped, A0 is the energy region of the well (tested);
+//!   damped it is larger, since trajectories above the saddle energy heading
+//!   inward are captured.
+//! - GIM = A(F)/A0: the safe area over the unforced safe area.
+//! - LIM = the radius of the largest disk centred on the main attractor's
+//!   Poincaré point that holds no capsized cell ([`Basin::lim`]), in the
+//!   units of the (x, ẋ) plane; `lim_normalized` = LIM/LIM0 with LIM0 the
+//!   radius about the equilibrium (x_e, 0) in the unforced basin.
+//!
+//! Sweeps stream: each result is handed to a callback as soon as it is
+//! finished and no basin is kept, so memory stays that of one grid.
+
+use crate::basin::{Basin, BasinOptions, Monitor, compute_basin};
+use crate::error::{Result, RollError};
+use crate::model::Model;
+use serde::{Deserialize, Serialize};
+
+/// The unforced reference of one Ω.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Reference {
+    /// The frequency ratio Ω.
+    pub omega: f64,
+    /// The unforced safe area A0.
+    pub safe_area: f64,
+    /// The unforced safe fraction of the window.
+    pub safe_fraction: f64,
+    /// LIM0: the safe radius about the equilibrium in the unforced basin.
+    pub lim: f64,
+}
+
+/// The integrity of one basin.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IntegrityPoint {
+    /// Index of Ω in the sweep's list.
+    pub i_omega: usize,
+    /// Index of F in the sweep's list.
+    pub i_f: usize,
+    /// The frequency ratio Ω.
+    pub omega: f64,
+    /// The forcing amplitude F.
+    pub f: f64,
+    /// The safe fraction of the window.
+    pub safe_fraction: f64,
+    /// GIM = A/A0.
+    pub gim: f64,
+    /// LIM (radius in the (x, ẋ) plane; 0 without an attractor).
+    pub lim: f64,
+    /// LIM/LIM0.
+    pub lim_normalized: f64,
+    /// The main attractor's Poincaré point (x, ẋ), if it does not capsize.
+    pub attractor: Option<[f64; 2]>,
+    /// Cells (safe, capsized to x > 0, capsized to x < 0).
+    pub counts: [usize; 3],
+}
+
+/// The unforced reference of `model` at its Ω.
+pub fn unforced_reference(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -> Result<(Reference, Basin)> {
+    let m0 = model.with_forcing_amplitude(0.0);
+    let b = compute_basin(&m0, opts, monitor)?;
+    let well = crate::basin::Well::of(&m0)?;
+    let lim = b.safe_radius_around([well.x_e, 0.0]);
+    let r = Reference {
+        omega: model.forcing.omega,
+        safe_area: b.safe_area(),
+        safe_fraction: b.safe_fraction(),
+        lim,
+    };
+    if r.safe_area == 0.0 || r.lim == 0.0 {
+        return Err(RollError::InvalidParameter {
+            name: "window",
+            reason: "the unforced safe basin is empty around the equilibrium in this window; \
+                     widen or move the window"
+                .into(),
+        });
+    }
+    Ok((r, b))
+}
+
+/// GIM, LIM and the rest for `basin` against `reference`.
+pub fn measure(basin: &Basin, reference: &Reference, omega: f64, f: f64) -> IntegrityPoint {
+    let lim = basin.lim();
+    IntegrityPoint {
+        i_omega: 0,
+        i_f: 0,
+        omega,
+        f,
+        safe_fraction: basin.safe_fraction(),
+        gim: basin.safe_area() / reference.safe_area,
+        lim,
+        lim_normalized: lim / reference.lim,
+        attractor: basin.attractor,
+        counts: basin.counts(),
+    }
+}
+
+/// Values start, start + step, ..., up to stop (inclusive within 1e-9 of a
+/// step) from "start:stop:step", or a comma-separated list "a,b,c".
+pub fn parse_range(spec: &str) -> Result<Vec<f64>> {
+    let bad = |reason: String| RollError::InvalidParameter { name: "range", reason };
+    let num = |s: &str| -> Result<f64> {
+        let v: f64 = s
+            .trim()
+            .parse()
+            .map_err(|_| bad(format!("not a number: {s:?} in {spec:?}")))?;
+        if v.is_finite() { Ok(v) } else { Err(bad(format!("not finite: {s:?}"))) }
+    };
+    let parts: Vec<&str> = spec.split(':').collect();
+    let values = match parts.len() {
+        1 => spec.split(',').map(num).collect::<Result<Vec<f64>>>()?,
+        3 => {
+            let (a, b, s) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
+            if s <= 0.0 || b < a {
+                return Err(bad(format!("need start <= stop and step > 0, got {spec:?}")));
+            }
+            let n = ((b - a) / s + 1e-9).floor() as usize + 1;
+            if n > 100_000 {
+                return Err(bad(format!("{n} values, at most 100000")));
+            }
+            (0..n).map(|k| a + k as f64 * s).collect()
+        }
+        _ => return Err(bad(format!("expected start:stop:step or a,b,c, got {spec:?}"))),
+    };
+    if values.is_empty() {
+        return Err(bad("empty".into()));
+    }
+    Ok(values)
+}
+
+/// The number of basins a sweep still has to compute (references included),
+/// given which (i_omega, i_f) are `done`: for a progress total.
+pub fn pending_basins(omegas: &[f64], forcings: &[f64], done: &dyn Fn(usize, usize) -> bool) -> usize {
+    omegas
+        .iter()
+        .enumerate()
+        .map(|(io, _)| {
+            let pending = (0..forcings.len()).filter(|&i| !done(io, i)).count();
+            let nonzero = (0..forcings.len())
+                .filter(|&i| !done(io, i) && forcings[i] != 0.0)
+                .count();
+            if pending == 0 { 0 } else { 1 + nonzero }
+        })
+        .sum()
+}
+
+/// Sweeps the integrity over `omegas` × `forcings` (F varies fastest),
+/// skipping the pairs for which `done(i_omega, i_f)`, and hands every new
+/// result to `on_point` as soon as it is computed. An F of exactly 0 reuses
+/// the reference basin. A curve is a sweep with one Ω.
+pub fn integrity_sweep(
+    model: &Model,
+    omegas: &[f64],
+    forcings: &[f64],
+    opts: &BasinOptions,
+    monitor: Monitor<'_>,
+    done: &dyn Fn(usize, usize) -> bool,
+    on_point: &mut dyn FnMut(IntegrityPoint) -> Result<()>,
+) -> Result<()> {
+    for &f in forcings {
+        crate::error::finite("forcing F", f)?;
+    }
+    for &w in omegas {
+        crate::error::positive("frequency Omega", w)?;
+    }
+    for (io, &omega) in omegas.iter().enumerate() {
+        if (0..forcings.len()).all(|i| done(io, i)) {
+            continue;
+        }
+        let mw = model.with_omega(omega);
+        let (reference, ref_basin) = unforced_reference(&mw, opts, monitor)?;
+        for (i_f, &f) in forcings.iter().enumerate() {
+            if done(io, i_f) {
+                continue;
+            }
+            monitor.check()?;
+            let mut p = if f == 0.0 {
+                measure(&ref_basin, &reference, omega, f)
+            } else {
+                let b = compute_basin(&mw.with_forcing_amplitude(f), opts, monitor)?;
+                measure(&b, &reference, omega, f)
+            };
+            p.i_omega = io;
+            p.i_f = i_f;
+            on_point(p)?;
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_parse_and_reject_nonsense() {
+        let v = parse_range("0:0.1:0.0025").unwrap();
+        assert_eq!(v.len(), 41);
+        assert!((v[40] - 0.1).abs() < 1e-12);
+        assert_eq!(parse_range("0.1, 0.2").unwrap(), vec![0.1, 0.2]);
+        for bad in ["", "a", "0:1", "1:0:0.1", "0:1:0", "0:1:-1", "0:nan:0.1", "0:1e9:1e-9"] {
+            assert!(parse_range(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn pending_counts_references() {
+        let f = [0.0, 0.05, 0.1];
+        assert_eq!(pending_basins(&[0.8, 0.9], &f, &|_, _| false), 2 * 3);
+        assert_eq!(pending_basins(&[0.8, 0.9], &f, &|io, _| io == 0), 3);
+        assert_eq!(pending_basins(&[0.8], &f, &|_, i| i == 1), 2);
+    }
+}

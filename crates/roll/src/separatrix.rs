@@ -1,0 +1,361 @@
+//! The unperturbed separatrix of ẍ + R(x) = 0: the homoclinic loop of the
+//! lower saddle (asymmetric R) or the heteroclinic connection ±x_s (equal
+//! saddle energies), computed numerically as quadrature nodes along the orbit.
+//!
+//! On the orbit ẋ = h2 with h2² = 2(E_s − V(x)). Instead of integrating in τ
+//! (which the saddle makes slow and unstable) every integral is mapped to a
+//! variable in which the integrand is smooth:
+//!
+//! - between x = 0 and a saddle x_s, put x = x_s + δ, δ = −sgn(x_s)·U·e^{−σ}
+//!   (U = |x_s|). With E_s − V = δ²·Q(δ), Q(δ) = −∫0^1 (1−t) R'(x_s + tδ) dt > 0,
+//!   we get |h2| = |δ|√(2Q) and dτ = dσ/√(2Q): regular, and σ → ∞ is the
+//!   saddle (τ → ∞). Q is evaluated without cancellation, so the slow
+//!   approach to the saddle costs no accuracy;
+//! - between the turning point x_t (V(x_t) = E_s) and 0, put x = x_t + Δq²,
+//!   Δ = −x_t, E_s − V = Δq²·K(x), K = −⟨R⟩ over [x_t, x]: then
+//!   |h2| = q√(2ΔK) and dτ = 2|Δ|/√(2ΔK) dq, regular at the turning point.
+//!
+//! Gauss–Legendre panels in σ and q then give the Melnikov integrals
+//! ∫|h2|^k dτ and ∫h2·e^{iΩτ} dτ = ∫e^{iΩτ(x)} dx to round-off.
+
+use crate::error::{Result, RollError};
+use crate::model::Restoring;
+use crate::quadrature::gauss_legendre_unit;
+use serde::{Deserialize, Serialize};
+
+/// Which kind of separatrix the restoring curve has.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum SeparatrixKind {
+    /// A loop from the saddle x_s back to itself, turning at x_t.
+    Homoclinic {
+        /// The saddle x_s.
+        saddle: f64,
+        /// The turning point x_t on the other side of x = 0.
+        turning: f64,
+    },
+    /// The connection between two saddles of equal energy, x− < 0 < x+.
+    Heteroclinic {
+        /// The saddle at negative x.
+        lower: f64,
+        /// The saddle at positive x.
+        upper: f64,
+    },
+}
+
+/// One quadrature node along the separatrix.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeparatrixNode {
+    /// The time τ on the orbit (τ = 0 at x = 0 for a heteroclinic orbit,
+    /// at the turning point for a homoclinic one).
+    pub tau: f64,
+    /// The position x = h1(τ).
+    pub x: f64,
+    /// The velocity h2(τ) = ẋ.
+    pub h2: f64,
+    /// The weight of dτ at this node.
+    pub dtau: f64,
+}
+
+/// The separatrix of the unperturbed (ζ = F = B = 0) roll equation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Separatrix {
+    /// Homoclinic or heteroclinic, with its saddles.
+    pub kind: SeparatrixKind,
+    /// The saddle energy E_s = V(x_s).
+    pub energy: f64,
+    /// Nodes of the half orbit τ ≥ 0 (homoclinic) or the whole orbit
+    /// (heteroclinic, h2 > 0).
+    pub nodes: Vec<SeparatrixNode>,
+    /// Whether the orbit is `nodes` plus their mirror image τ → −τ,
+    /// h2 → −h2 (homoclinic: h1 even, h2 odd in τ).
+    pub mirrored: bool,
+}
+
+/// Panels of Gauss–Legendre points per unit σ and points per panel.
+const SIGMA_PANEL: f64 = 0.5;
+const PANEL_POINTS: usize = 10;
+/// σ_max: the node amplitude e^{−σ} is below round-off beyond it.
+const SIGMA_MAX: f64 = 38.0;
+/// Points of the inner rules (exact for polynomial R up to degree 31).
+const INNER_POINTS: usize = 16;
+
+/// The first root of R on the ray from 0 in direction `dir` (±1) where R
+/// changes sign, searched up to |x| = 20, polished by bisection.
+fn first_root(r: &Restoring, dir: f64) -> Option<f64> {
+    let step = 1e-3;
+    let mut a = 0.0;
+    let s0 = r.eval(dir * step).signum();
+    let mut k = 1;
+    while (k as f64) * step <= 20.0 {
+        let b = dir * (k as f64 + 1.0) * step;
+        if r.eval(b) == 0.0 {
+            return Some(b);
+        }
+        if r.eval(b).signum() != s0 {
+            let (mut lo, mut hi) = (a, b);
+            for _ in 0..200 {
+                let m = 0.5 * (lo + hi);
+                if m == lo || m == hi {
+                    break;
+                }
+                if r.eval(m).signum() == s0 {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            return Some(0.5 * (lo + hi));
+        }
+        a = b;
+        k += 1;
+    }
+    None
+}
+
+impl Separatrix {
+    /// Finds the saddles nearest to x = 0 and the separatrix through them.
+    ///
+    /// Requires R'(0) > 0 (a stable upright position) and at least one saddle
+    /// within |x| ≤ 20. Two saddles of equal energy (relative 1e-9) give the
+    /// heteroclinic orbit; otherwise the lower saddle's homoclinic loop.
+    pub fn new(r: &Restoring) -> Result<Self> {
+        if !(r.derivative(0.0) > 0.0) || r.eval(0.0).abs() > 1e-12 {
+            return Err(RollError::InvalidParameter {
+                name: "restoring",
+                reason: "need R(0) = 0 and R'(0) > 0 (stable upright equilibrium)".into(),
+            });
+        }
+        let up = first_root(r, 1.0);
+        let down = first_root(r, -1.0);
+        let e = |x: f64| r.potential(x);
+        let kind = match (down, up) {
+            (None, None) => {
+                return Err(RollError::InvalidParameter {
+                    name: "restoring",
+                    reason: "R has no saddle within |x| <= 20: no separatrix, no Melnikov threshold".into(),
+                });
+            }
+            (Some(lo), Some(hi)) if (e(lo) - e(hi)).abs() <= 1e-9 * e(lo).abs().max(e(hi).abs()) => {
+                SeparatrixKind::Heteroclinic { lower: lo, upper: hi }
+            }
+            (lo, hi) => {
+                let (saddle, other) = match (lo, hi) {
+                    (Some(l), Some(h)) if e(l) < e(h) => (l, Some(h)),
+                    (Some(l), Some(h)) => (h, Some(l)),
+                    (Some(l), None) => (l, None),
+                    (None, Some(h)) => (h, None),
+                    (None, None) => unreachable!(),
+                };
+                let es = e(saddle);
+                let dir = -saddle.signum();
+                let limit = other.map_or(1e3, f64::abs);
+                // Walk outward on the other side until V exceeds E_s.
+                let mut a = 0.0;
+                let mut b = dir * 1e-2;
+                while e(b) < es {
+                    a = b;
+                    b *= 1.5;
+                    if b.abs() > limit {
+                        return Err(RollError::InvalidParameter {
+                            name: "restoring",
+                            reason: format!("the potential never reaches the saddle energy {es} on the far side"),
+                        });
+                    }
+                }
+                for _ in 0..200 {
+                    let m = 0.5 * (a + b);
+                    if m == a || m == b {
+                        break;
+                    }
+                    if e(m) < es {
+                        a = m;
+                    } else {
+                        b = m;
+                    }
+                }
+                SeparatrixKind::Homoclinic { saddle, turning: 0.5 * (a + b) }
+            }
+        };
+        let (gx, gw) = gauss_legendre_unit(INNER_POINTS);
+        let (px, pw) = gauss_legendre_unit(PANEL_POINTS);
+        let mut nodes = Vec::new();
+        match kind {
+            SeparatrixKind::Homoclinic { saddle, turning } => {
+                let energy = e(saddle);
+                let t0 = turning_segment(r, turning, &gx, &gw, &px, &pw, &mut nodes);
+                saddle_segment(r, saddle, t0, 1.0, &gx, &gw, &px, &pw, &mut nodes);
+                Ok(Self { kind, energy, nodes, mirrored: true })
+            }
+            SeparatrixKind::Heteroclinic { lower, upper } => {
+                let energy = 0.5 * (e(lower) + e(upper));
+                saddle_segment(r, upper, 0.0, 1.0, &gx, &gw, &px, &pw, &mut nodes);
+                saddle_segment(r, lower, 0.0, -1.0, &gx, &gw, &px, &pw, &mut nodes);
+                Ok(Self { kind, energy, nodes, mirrored: false })
+            }
+        }
+    }
+
+    /// The orbit's integral ∫|h2|^k dτ over −∞ < τ < ∞.
+    pub fn moment(&self, k: i32) -> f64 {
+        let s: f64 = self.nodes.iter().map(|n| n.h2.abs().powi(k) * n.dtau).sum();
+        if self.mirrored { 2.0 * s } else { s }
+    }
+
+    /// |∫h2(τ)·e^{iΩτ} dτ|, the forcing's amplitude in the Melnikov function
+    /// (its phase is absorbed by the free phase τ0).
+    pub fn forcing_amplitude(&self, omega: f64) -> f64 {
+        if self.mirrored {
+            // h2 odd: ∫h2 e^{iΩτ} = 2i ∫0^∞ h2 sin Ωτ dτ.
+            let s: f64 = self.nodes.iter().map(|n| (omega * n.tau).sin() * n.h2 * n.dtau).sum();
+            2.0 * s.abs()
+        } else {
+            let (mut c, mut s) = (0.0, 0.0);
+            for n in &self.nodes {
+                let (sn, cs) = (omega * n.tau).sin_cos();
+                c += cs * n.h2 * n.dtau;
+                s += sn * n.h2 * n.dtau;
+            }
+            c.hypot(s)
+        }
+    }
+
+    /// The net change of x along the orbit, ∫h2 dτ (0 for a homoclinic loop,
+    /// x+ − x− for the heteroclinic orbit).
+    pub fn displacement(&self) -> f64 {
+        match self.kind {
+            SeparatrixKind::Homoclinic { .. } => 0.0,
+            SeparatrixKind::Heteroclinic { lower, upper } => upper - lower,
+        }
+    }
+}
+
+/// Q(δ) = −∫0^1 (1−t)·R'(x_s + tδ) dt, so that E_s − V(x_s + δ) = δ²·Q(δ).
+fn q_of(r: &Restoring, xs: f64, delta: f64, gx: &[f64], gw: &[f64]) -> f64 {
+    -gx.iter().zip(gw).map(|(&t, &w)| w * (1.0 - t) * r.derivative(xs + t * delta)).sum::<f64>()
+}
+
+/// K(x) = −⟨R⟩ over [x_t, x], so that E_s − V(x) = (x − x_t)·K·sgn... (see module doc).
+fn k_of(r: &Restoring, xt: f64, x: f64, gx: &[f64], gw: &[f64]) -> f64 {
+    -gx.iter().zip(gw).map(|(&t, &w)| w * r.eval(xt + t * (x - xt))).sum::<f64>()
+}
+
+/// Nodes from the turning point x_t (τ = 0) to x = 0; returns the time at 0.
+fn turning_segment(
+    r: &Restoring,
+    xt: f64,
+    gx: &[f64],
+    gw: &[f64],
+    px: &[f64],
+    pw: &[f64],
+    out: &mut Vec<SeparatrixNode>,
+) -> f64 {
+    let delta = -xt; // x = x_t + Δq², q ∈ [0, 1]
+    let panels = 8;
+    let h = 1.0 / panels as f64;
+    // dτ/dq = 2|Δ| / √(2ΔK) with ΔK > 0.
+    let dtau_dq = |q: f64| {
+        let x = xt + delta * q * q;
+        let kappa = (delta * k_of(r, xt, x, gx, gw)).max(1e-300);
+        2.0 * delta.abs() / (2.0 * kappa).sqrt()
+    };
+    let mut tau0 = 0.0;
+    for p in 0..panels {
+        let a = p as f64 * h;
+        for (&s, &w) in px.iter().zip(pw) {
+            let q = a + s * h;
+            // τ(q) = τ(a) + ∫_a^q dτ/dq.
+            let tau = tau0 + (q - a) * px.iter().zip(pw).map(|(&t, &v)| v * dtau_dq(a + t * (q - a))).sum::<f64>();
+            let x = xt + delta * q * q;
+            let kappa = (delta * k_of(r, xt, x, gx, gw)).max(0.0);
+            let h2 = delta.signum() * q * (2.0 * kappa).sqrt();
+            out.push(SeparatrixNode { tau, x, h2, dtau: w * h * dtau_dq(q) });
+        }
+        tau0 += h * px.iter().zip(pw).map(|(&t, &v)| v * dtau_dq(a + t * h)).sum::<f64>();
+    }
+    tau0
+}
+
+/// Nodes from x = 0 (time τ0) to the saddle x_s; `time_dir` = +1 if the orbit
+/// runs from 0 to x_s as τ increases, −1 if it comes from x_s.
+#[allow(clippy::too_many_arguments)]
+fn saddle_segment(
+    r: &Restoring,
+    xs: f64,
+    tau0: f64,
+    time_dir: f64,
+    gx: &[f64],
+    gw: &[f64],
+    px: &[f64],
+    pw: &[f64],
+    out: &mut Vec<SeparatrixNode>,
+) {
+    let u0 = xs.abs();
+    let sgn = xs.signum();
+    let delta_of = |sigma: f64| -sgn * u0 * (-sigma).exp();
+    let dtau_dsigma = |sigma: f64| 1.0 / (2.0 * q_of(r, xs, delta_of(sigma), gx, gw).max(1e-300)).sqrt();
+    let panels = (SIGMA_MAX / SIGMA_PANEL).ceil() as usize;
+    let mut t = 0.0;
+    for p in 0..panels {
+        let a = p as f64 * SIGMA_PANEL;
+        for (&s, &w) in px.iter().zip(pw) {
+            let sigma = a + s * SIGMA_PANEL;
+            let ti = t + (sigma - a) * px.iter().zip(pw).map(|(&z, &v)| v * dtau_dsigma(a + z * (sigma - a))).sum::<f64>();
+            let delta = delta_of(sigma);
+            let q = q_of(r, xs, delta, gx, gw).max(0.0);
+            // Moving towards x_s (forward time) means ẋ has the sign of x_s.
+            let h2 = time_dir * sgn * delta.abs() * (2.0 * q).sqrt();
+            out.push(SeparatrixNode {
+                tau: tau0 + time_dir * ti,
+                x: xs + delta,
+                h2,
+                dtau: w * SIGMA_PANEL * dtau_dsigma(sigma),
+            });
+        }
+        t += SIGMA_PANEL * px.iter().zip(pw).map(|(&z, &v)| v * dtau_dsigma(a + z * SIGMA_PANEL)).sum::<f64>();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Polynomial;
+
+    #[test]
+    fn escape_separatrix_matches_the_sech_squared_orbit() {
+        // x = 1 − (3/2) sech²(τ/2): derived by hand from ẍ = x² − x, E_s = 1/6.
+        let s = Separatrix::new(&Restoring::Polynomial(Polynomial::escape())).unwrap();
+        match s.kind {
+            SeparatrixKind::Homoclinic { saddle, turning } => {
+                assert!((saddle - 1.0).abs() < 1e-14);
+                assert!((turning + 0.5).abs() < 1e-14);
+            }
+            _ => panic!("expected homoclinic"),
+        }
+        for n in &s.nodes {
+            let c = 1.0 / (0.5 * n.tau).cosh();
+            let x = 1.0 - 1.5 * c * c;
+            let h2 = 1.5 * c * c * (0.5 * n.tau).tanh();
+            assert!((n.x - x).abs() < 1e-12, "tau={} x={} exact={}", n.tau, n.x, x);
+            assert!((n.h2 - h2).abs() < 1e-12);
+        }
+        // ∫h2² dτ = 6/5 (by hand: (9/2)∫(w² − w⁴) dw over [−1, 1]).
+        assert!((s.moment(2) - 1.2).abs() < 1e-13);
+    }
+
+    #[test]
+    fn cubic_separatrix_is_tanh() {
+        let s = Separatrix::new(&Restoring::Polynomial(Polynomial::symmetric_cubic())).unwrap();
+        assert!(matches!(s.kind, SeparatrixKind::Heteroclinic { .. }));
+        for n in &s.nodes {
+            let x = (n.tau / 2f64.sqrt()).tanh();
+            assert!((n.x - x).abs() < 1e-12);
+        }
+        assert!((s.moment(2) - 2.0 * 2f64.sqrt() / 3.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn no_saddle_is_an_error() {
+        let hard = Restoring::Polynomial(Polynomial::new(vec![0.0, 1.0, 0.0, 1.0]).unwrap());
+        assert!(Separatrix::new(&hard).is_err());
+    }
+}

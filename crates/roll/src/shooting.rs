@@ -1,0 +1,134 @@
+//! Periodic orbits by shooting: Newton's method on the Poincaré (stroboscopic)
+//! map P: y(0) ↦ y(T), T = 2π/Ω, with its derivative — the monodromy matrix Φ
+//! from the variational equation — and Floquet multipliers (eigenvalues of Φ).
+//!
+//! As a continuation [`Problem`] in F at fixed Ω the residual is P(y) − y,
+//! r_y = Φ − I, and r_F = ∂P/∂F by a one-sided difference. The stability test
+//! is det(Φ + I) (a multiplier through −1: flip) for an asymmetric system, or
+//! det(Φ − I) (a multiplier through +1 with F still increasing:
+//! symmetry-breaking pitchfork) for a symmetric one.
+
+use crate::continuation::Problem;
+use crate::error::{Result, RollError};
+use crate::integrate::{Tolerances, advance};
+use crate::model::Model;
+use crate::variational::monodromy;
+use faer::Mat;
+
+/// The two Floquet multipliers of a 2×2 monodromy matrix, as complex numbers
+/// (re, im), the larger modulus first.
+pub fn floquet_multipliers(phi: &[[f64; 2]; 2]) -> [(f64, f64); 2] {
+    let tr = phi[0][0] + phi[1][1];
+    let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+    let disc = 0.25 * tr * tr - det;
+    if disc >= 0.0 {
+        let s = disc.sqrt();
+        let (a, b) = (0.5 * tr + s, 0.5 * tr - s);
+        if a.abs() >= b.abs() { [(a, 0.0), (b, 0.0)] } else { [(b, 0.0), (a, 0.0)] }
+    } else {
+        let s = (-disc).sqrt();
+        [(0.5 * tr, s), (0.5 * tr, -s)]
+    }
+}
+
+/// Shooting for T-periodic orbits of a model, continued in F at fixed Ω.
+#[derive(Debug, Clone)]
+pub struct Shooting {
+    /// The model; its forcing amplitude is the continuation parameter and its
+    /// phase is set to 0 (the section is τ = 0 mod T).
+    pub model: Model,
+    /// Integration tolerances.
+    pub tol: Tolerances,
+    /// Whether the model is symmetric (pitchfork test) or not (flip test).
+    pub symmetric: bool,
+}
+
+impl Shooting {
+    /// Shooting for `model` at its Ω.
+    pub fn new(model: &Model, tol: Tolerances) -> Result<Self> {
+        tol.validate()?;
+        let mut model = model.clone();
+        model.forcing.psi0 = 0.0;
+        Ok(Self { symmetric: crate::harmonic_balance::is_symmetric(&model), model, tol })
+    }
+
+    fn at(&self, f: f64) -> Model {
+        self.model.with_forcing_amplitude(f)
+    }
+
+    /// P(y) and Φ at amplitude F.
+    pub fn map(&self, y: [f64; 2], f: f64) -> Result<([f64; 2], [[f64; 2]; 2])> {
+        let m = self.at(f);
+        monodromy(&m, 0.0, y, m.forcing.period(), &self.tol)
+    }
+
+    /// Newton on P(y) = y from the guess y at amplitude F.
+    pub fn solve(&self, mut y: [f64; 2], f: f64) -> Result<([f64; 2], [[f64; 2]; 2])> {
+        for _ in 0..30 {
+            let (p, phi) = self.map(y, f)?;
+            let r = [p[0] - y[0], p[1] - y[1]];
+            let a = [[phi[0][0] - 1.0, phi[0][1]], [phi[1][0], phi[1][1] - 1.0]];
+            let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+            if det == 0.0 || !det.is_finite() {
+                break;
+            }
+            let d = [(-r[0] * a[1][1] + r[1] * a[0][1]) / det, (-a[0][0] * r[1] + a[1][0] * r[0]) / det];
+            y = [y[0] + d[0], y[1] + d[1]];
+            if d[0].abs().max(d[1].abs()) < 1e-11 {
+                let (_, phi) = self.map(y, f)?;
+                return Ok((y, phi));
+            }
+        }
+        Err(RollError::NoConvergence { method: "shooting Newton", reason: format!("no periodic orbit found at F = {f}") })
+    }
+}
+
+impl Problem for Shooting {
+    fn dim(&self) -> usize {
+        2
+    }
+
+    fn eval(&self, z: &[f64], p: f64, r: &mut [f64], jac: Option<&mut Mat<f64>>) -> Result<()> {
+        let y = [z[0], z[1]];
+        let (py, phi) = self.map(y, p)?;
+        r[0] = py[0] - y[0];
+        r[1] = py[1] - y[1];
+        if let Some(j) = jac {
+            let h = 1e-7 * (1.0 + p.abs());
+            let m = self.at(p + h);
+            let ph = advance(&m, 0.0, y, m.forcing.period(), &self.tol)?;
+            for i in 0..2 {
+                for k in 0..2 {
+                    j[(i, k)] = phi[i][k] - if i == k { 1.0 } else { 0.0 };
+                }
+                j[(i, 2)] = (ph[i] - py[i]) / h;
+            }
+        }
+        Ok(())
+    }
+
+    fn test(&self, z: &[f64], p: f64) -> Result<f64> {
+        let (_, phi) = self.map([z[0], z[1]], p)?;
+        let tr = phi[0][0] + phi[1][1];
+        let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+        Ok(if self.symmetric { 1.0 - tr + det } else { 1.0 + tr + det })
+    }
+
+    fn amplitude(&self, z: &[f64], p: f64) -> f64 {
+        // max |x| over 16 samples of the orbit.
+        let m = self.at(p);
+        let t = m.forcing.period();
+        let mut y = [z[0], z[1]];
+        let mut amp = y[0].abs();
+        for k in 0..16 {
+            match advance(&m, t * k as f64 / 16.0, y, t * (k + 1) as f64 / 16.0, &self.tol) {
+                Ok(v) => {
+                    y = v;
+                    amp = amp.max(y[0].abs());
+                }
+                Err(_) => return f64::INFINITY,
+            }
+        }
+        amp
+    }
+}

@@ -1,0 +1,383 @@
+//! The steady-state capsize wedge on the (Ω, F) plane: for each Ω the
+//! periodic response is continued in F from rest (F = 0) until it first loses
+//! stability — at the fold of the non-resonant branch (the left side of the
+//! wedge, where the response jumps) or at the flip / symmetry-breaking
+//! pitchfork (the right side). The lowest point (Ω0, F0) is where the two
+//! meet; the same boundary in wave slope is Ak = F·φ_v/Ω².
+//!
+//! Three methods share this driver: one-harmonic balance (N = 1), N-harmonic
+//! balance, and shooting with the variational equation.
+
+use crate::continuation::{ContinuationOptions, EventKind, Problem, continue_branch};
+use crate::error::{Result, RollError, positive};
+use crate::harmonic_balance::{HarmonicBalance, Instability};
+use crate::integrate::Tolerances;
+use crate::melnikov::check_range;
+use crate::model::Model;
+use crate::shooting::Shooting;
+use faer::Mat;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// How the periodic response is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Method {
+    /// Harmonic balance with N harmonics (N = 1: the one-harmonic balance,
+    /// with a bias term for an asymmetric system).
+    HarmonicBalance(usize),
+    /// Shooting (exact up to the integration tolerance).
+    Shooting,
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::HarmonicBalance(1) => write!(f, "hb"),
+            Self::HarmonicBalance(n) => write!(f, "hb-{n}"),
+            Self::Shooting => write!(f, "shooting"),
+        }
+    }
+}
+
+impl std::str::FromStr for Method {
+    type Err = RollError;
+    fn from_str(s: &str) -> Result<Self> {
+        let bad = || RollError::InvalidParameter { name: "method", reason: format!("expected hb, hb-N or shooting, got {s:?}") };
+        match s {
+            "hb" => Ok(Self::HarmonicBalance(1)),
+            "shooting" => Ok(Self::Shooting),
+            _ => {
+                let n: usize = s.strip_prefix("hb-").ok_or_else(bad)?.parse().map_err(|_| bad())?;
+                if n == 0 || n > 40 {
+                    return Err(bad());
+                }
+                Ok(Self::HarmonicBalance(n))
+            }
+        }
+    }
+}
+
+/// Harmonic balance as a continuation problem in F (fixed Ω) or Ω (fixed F).
+pub struct HbProblem<'a> {
+    /// The discretisation.
+    pub hb: &'a HarmonicBalance,
+    /// The fixed parameter's value.
+    pub fixed: f64,
+    /// Whether the continuation parameter is Ω (else F).
+    pub in_omega: bool,
+}
+
+impl Problem for HbProblem<'_> {
+    fn dim(&self) -> usize {
+        self.hb.dim()
+    }
+    fn eval(&self, z: &[f64], p: f64, r: &mut [f64], jac: Option<&mut Mat<f64>>) -> Result<()> {
+        let (omega, f) = if self.in_omega { (p, self.fixed) } else { (self.fixed, p) };
+        if !(omega > 0.0) {
+            return Err(RollError::InvalidParameter { name: "frequency Omega", reason: format!("must be > 0, got {omega}") });
+        }
+        let n = self.hb.dim();
+        match jac {
+            None => self.hb.residual(z, omega, f, r, None),
+            Some(j) => {
+                let mut full = Mat::<f64>::zeros(n, n + 2);
+                self.hb.residual(z, omega, f, r, Some(&mut full));
+                let col = if self.in_omega { n + 1 } else { n };
+                for i in 0..n {
+                    for k in 0..n {
+                        j[(i, k)] = full[(i, k)];
+                    }
+                    j[(i, n)] = full[(i, col)];
+                }
+            }
+        }
+        Ok(())
+    }
+    fn test(&self, z: &[f64], p: f64) -> Result<f64> {
+        let omega = if self.in_omega { p } else { self.fixed };
+        Ok(self.hb.hill_determinant(z, omega))
+    }
+    fn amplitude(&self, z: &[f64], _p: f64) -> f64 {
+        self.hb.amplitude(z)
+    }
+}
+
+/// Options of a loci computation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LociOptions {
+    /// The largest F followed.
+    pub f_max: f64,
+    /// The response counts as escaped beyond this max |x|.
+    pub max_amplitude: f64,
+    /// The largest continuation step.
+    pub h_max: f64,
+    /// Shooting tolerances (relative, absolute).
+    pub rtol: f64,
+    /// See `rtol`.
+    pub atol: f64,
+}
+
+impl Default for LociOptions {
+    fn default() -> Self {
+        Self { f_max: 1.0, max_amplitude: 1.2, h_max: 0.01, rtol: 1e-10, atol: 1e-12 }
+    }
+}
+
+/// The first loss of stability at one Ω.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct WedgePoint {
+    /// Ω.
+    pub omega: f64,
+    /// F_A, the first fold (the non-resonant branch's jump), if any.
+    pub f_fold: Option<f64>,
+    /// F_I, the first flip/pitchfork on the non-resonant branch (before the
+    /// fold) or on the resonant branch (after the second fold), if any.
+    pub f_instability: Option<f64>,
+    /// The boundary F_w(Ω): F_I if it precedes the fold, else max(F_A, F_I).
+    pub f: Option<f64>,
+    /// The response amplitude max |x| there.
+    pub amplitude: Option<f64>,
+}
+
+/// The wedge of one method.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Wedge {
+    /// The method.
+    pub method: Method,
+    /// The right side's kind.
+    pub instability: Instability,
+    /// The boundary along the Ω grid.
+    pub points: Vec<WedgePoint>,
+}
+
+/// The lowest point of a wedge.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LowestPoint {
+    /// Ω0 (lowest in F).
+    pub omega_f: f64,
+    /// F0.
+    pub f0: f64,
+    /// Ω at the lowest point in Ak.
+    pub omega_ak: f64,
+    /// Ak0 = min Ak_w(Ω).
+    pub ak0: f64,
+}
+
+fn problem_at(model: &Model, method: Method, omega: f64, opts: &LociOptions) -> Result<Box<dyn ProblemStart>> {
+    let m = model.with_omega(omega);
+    Ok(match method {
+        Method::HarmonicBalance(n) => Box::new(HbStart { hb: HarmonicBalance::new(&m, n)?, omega }),
+        Method::Shooting => Box::new(Shooting::new(&m, Tolerances { rtol: opts.rtol, atol: opts.atol })?),
+    })
+}
+
+/// A problem with its rest state at F = 0.
+trait ProblemStart: Sync + Send {
+    fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch>;
+}
+
+struct HbStart {
+    hb: HarmonicBalance,
+    omega: f64,
+}
+
+impl ProblemStart for HbStart {
+    fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch> {
+        let pb = HbProblem { hb: &self.hb, fixed: self.omega, in_omega: false };
+        let z0 = self.hb.rest()?;
+        continue_branch(&pb, &z0, 0.0, 1.0, copts, &stop_rule)
+    }
+}
+
+impl ProblemStart for Shooting {
+    fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch> {
+        let hb = HarmonicBalance::new(&self.model, 1)?;
+        let z0 = hb.rest()?;
+        let (y, _) = self.solve([z0[0], 0.0], 0.0)?;
+        continue_branch(self, &y, 0.0, 1.0, copts, &stop_rule)
+    }
+}
+
+/// Ends the branch at the first instability on a stable-candidate segment
+/// (an even number of folds passed: the non-resonant or the resonant
+/// branch), or at the third fold.
+fn stop_rule(events: &[crate::continuation::Event]) -> bool {
+    let mut folds = 0;
+    for e in events {
+        match e.kind {
+            EventKind::Fold => folds += 1,
+            EventKind::Instability if folds % 2 == 0 => return true,
+            EventKind::Instability => {}
+        }
+    }
+    folds >= 3
+}
+
+/// The wedge's boundary at one Ω, continuing the response from rest in F:
+/// the first fold F_A (the jump from the non-resonant branch), and the first
+/// flip/pitchfork F_I on the non-resonant branch before the fold or on the
+/// resonant branch after the second fold. Capsize (loss of every nearby
+/// stable periodic response) happens at F_I if it precedes F_A on the
+/// non-resonant branch, else at max(F_A, F_I): the jump at F_A lands on the
+/// resonant branch, which is safe only until its own instability.
+pub fn wedge_point(model: &Model, method: Method, omega: f64, opts: &LociOptions) -> Result<WedgePoint> {
+    positive("frequency Omega", omega)?;
+    positive("f_max", opts.f_max)?;
+    positive("max_amplitude", opts.max_amplitude)?;
+    positive("h_max", opts.h_max)?;
+    let pb = problem_at(model, method, omega, opts)?;
+    let copts = ContinuationOptions {
+        h0: 1e-3,
+        h_max: opts.h_max,
+        p_max: opts.f_max,
+        max_amplitude: opts.max_amplitude,
+        ..ContinuationOptions::default()
+    };
+    let branch = pb.run(&copts)?;
+    let mut wp = WedgePoint { omega, f_fold: None, f_instability: None, f: None, amplitude: None };
+    let mut folds = 0;
+    let mut fold_event = None;
+    let mut inst_event = None;
+    for e in &branch.events {
+        match e.kind {
+            EventKind::Fold => {
+                folds += 1;
+                if fold_event.is_none() {
+                    fold_event = Some(e);
+                }
+            }
+            EventKind::Instability if folds % 2 == 0 => {
+                inst_event = Some((e, folds));
+                break;
+            }
+            EventKind::Instability => {}
+        }
+    }
+    wp.f_fold = fold_event.map(|e| e.p);
+    wp.f_instability = inst_event.map(|(e, _)| e.p);
+    let boundary = match (fold_event, inst_event) {
+        (_, Some((i, 0))) => Some(i),
+        (Some(a), Some((i, _))) => Some(if i.p > a.p { i } else { a }),
+        (Some(a), None) => Some(a),
+        (None, Some((i, _))) => Some(i),
+        (None, None) => None,
+    };
+    if let Some(e) = boundary.filter(|e| e.p <= opts.f_max) {
+        wp.f = Some(e.p);
+        wp.amplitude = Some(e.amplitude);
+    }
+    Ok(wp)
+}
+
+/// The wedge along `omegas` (in parallel; order kept). A failed continuation
+/// at one Ω leaves that point empty rather than failing the whole locus.
+pub fn wedge(model: &Model, method: Method, omegas: &[f64], opts: &LociOptions) -> Result<Wedge> {
+    for &w in omegas {
+        positive("frequency Omega", w)?;
+    }
+    // Validate the options and method once, up front.
+    let hb = HarmonicBalance::new(model, match method { Method::HarmonicBalance(n) => n, Method::Shooting => 1 })?;
+    let points = omegas
+        .par_iter()
+        .map(|&w| match wedge_point(model, method, w, opts) {
+            Ok(p) => Ok(p),
+            Err(RollError::InvalidParameter { name, reason }) => Err(RollError::InvalidParameter { name, reason }),
+            Err(_) => Ok(WedgePoint { omega: w, f_fold: None, f_instability: None, f: None, amplitude: None }),
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Wedge { method, instability: hb.instability(), points })
+}
+
+impl Wedge {
+    /// The lowest point in F and in Ak = F·φ_v/Ω² (φ_v in radians) over the
+    /// grid, refined by golden-section search on the bracket around the
+    /// grid minimum with `model` and `opts`.
+    pub fn lowest_point(&self, model: &Model, phi_v: f64, opts: &LociOptions) -> Result<Option<LowestPoint>> {
+        positive("phi_v", phi_v)?;
+        let pts: Vec<(f64, f64)> = self.points.iter().filter_map(|p| p.f.map(|f| (p.omega, f))).collect();
+        if pts.len() < 3 {
+            return Ok(None);
+        }
+        let refine = |ak: bool| -> Result<(f64, f64)> {
+            let key = |(w, f): (f64, f64)| if ak { f * phi_v / (w * w) } else { f };
+            let i = (0..pts.len()).min_by(|&a, &b| key(pts[a]).total_cmp(&key(pts[b]))).unwrap_or(0);
+            if i == 0 || i + 1 == pts.len() {
+                return Ok((pts[i].0, key(pts[i])));
+            }
+            let eval = |w: f64| -> Result<f64> {
+                let p = wedge_point(model, self.method, w, opts)?;
+                Ok(p.f.map_or(f64::INFINITY, |f| key((w, f))))
+            };
+            golden(eval, pts[i - 1].0, pts[i + 1].0, (pts[i].0, key(pts[i])))
+        };
+        let (omega_f, f0) = refine(false)?;
+        let (omega_ak, ak0) = refine(true)?;
+        Ok(Some(LowestPoint { omega_f, f0, omega_ak, ak0 }))
+    }
+
+    /// The area criterion ∫_{Ω1}^{Ω2} Ak_w(Ω) dΩ by the trapezoidal rule over
+    /// the grid points inside [Ω1, Ω2] (gaps are skipped).
+    pub fn area(&self, omega1: f64, omega2: f64, phi_v: f64) -> Result<f64> {
+        check_range(omega1, omega2)?;
+        positive("phi_v", phi_v)?;
+        let pts: Vec<(f64, f64)> = self
+            .points
+            .iter()
+            .filter(|p| p.omega >= omega1 && p.omega <= omega2)
+            .filter_map(|p| p.f.map(|f| (p.omega, f * phi_v / (p.omega * p.omega))))
+            .collect();
+        Ok(pts.windows(2).map(|w| 0.5 * (w[1].0 - w[0].0) * (w[0].1 + w[1].1)).sum())
+    }
+}
+
+/// Golden-section minimum on [a, b] keeping the best value seen (the wedge's
+/// corner is not smooth, but F_w is unimodal around it).
+fn golden(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64, best: (f64, f64)) -> Result<(f64, f64)> {
+    let r = minimise_golden(&f, a, b, 40)?;
+    Ok(if r.1 < best.1 { r } else { best })
+}
+
+fn minimise_golden(f: &impl Fn(f64) -> Result<f64>, mut lo: f64, mut hi: f64, iters: usize) -> Result<(f64, f64)> {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut c, mut d) = (hi - g * (hi - lo), lo + g * (hi - lo));
+    let (mut fc, mut fd) = (f(c)?, f(d)?);
+    for _ in 0..iters {
+        if fc < fd {
+            hi = d;
+            d = c;
+            fd = fc;
+            c = hi - g * (hi - lo);
+            fc = f(c)?;
+        } else {
+            lo = c;
+            c = d;
+            fc = fd;
+            d = lo + g * (hi - lo);
+            fd = f(d)?;
+        }
+        if hi - lo < 1e-7 {
+            break;
+        }
+    }
+    Ok(if fc < fd { (c, fc) } else { (d, fd) })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scratch_print() {
+        let m = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let opts = LociOptions::default();
+        for method in [Method::HarmonicBalance(1), Method::HarmonicBalance(5), Method::Shooting] {
+            let t = std::time::Instant::now();
+            for i in 0..9 {
+                let w = 0.6 + 0.05 * i as f64;
+                let p = wedge_point(&m, method, w, &opts).unwrap();
+                println!("{method} {w:.2} fold {:?} inst {:?} amp {:?}", p.f_fold, p.f_instability, p.amplitude);
+            }
+            println!("{:?}", t.elapsed());
+        }
+    }
+}
