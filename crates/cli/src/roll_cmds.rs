@@ -1,7 +1,15 @@
 //! `capsize roll …`: simulate, poincare, sweep.
 
 use crate::CliResult;
+use crate::output::{csv, print_json, write_atomic};
+use crate::plot::{LineChart, Series};
+use capsize_roll::events::{Direction, Event};
+use capsize_roll::integrate::{Method, StepperOptions, Tolerances};
+use capsize_roll::poincare::{self, Outcome, PoincareOptions};
+use capsize_roll::solve::{self, Capsize, Sampling, SimulateOptions, StopReason};
+use capsize_roll::sweep::{self, SweepDirection, SweepOptions, SweepParameter};
 use capsize_roll::{Damping, Forcing, Model, Polynomial, Restoring, TabulatedGz};
+use serde_json::json;
 use clap::{Args, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
@@ -137,13 +145,519 @@ fn read_gz_csv(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), BuildErro
     Ok((heel, gz))
 }
 
+/// Integration settings shared by the roll commands.
+#[derive(Args, Clone, Debug)]
+pub struct IntegratorArgs {
+    /// Relative tolerance of the adaptive Dormand–Prince 5(4) integrator.
+    #[arg(long, default_value_t = 1e-8)]
+    pub rtol: f64,
+    /// Absolute tolerance.
+    #[arg(long, default_value_t = 1e-10)]
+    pub atol: f64,
+    /// Use fixed-step RK4 with this many steps per forcing period instead.
+    #[arg(long)]
+    pub rk4_steps: Option<usize>,
+    /// Capsize bound |x| ≥ x_cap (default: the hilltops of the potential,
+    /// |x| = 1 for cubic/seventh, x = 1 for the escape equation).
+    #[arg(long, conflicts_with = "no_capsize")]
+    pub x_cap: Option<f64>,
+    /// Do not stop at capsize.
+    #[arg(long)]
+    pub no_capsize: bool,
+}
+
+impl IntegratorArgs {
+    fn tolerances(&self) -> Result<Tolerances, BuildError> {
+        Ok(Tolerances::new(self.rtol, self.atol)?)
+    }
+
+    fn stepper(&self, model: &Model) -> Result<StepperOptions, BuildError> {
+        let method = match self.rk4_steps {
+            None => Method::Dopri5,
+            Some(0) => return Err("--rk4-steps must be >= 1".into()),
+            Some(n) => Method::Rk4 {
+                h: model.forcing.period() / n as f64,
+            },
+        };
+        Ok(StepperOptions {
+            method,
+            ..StepperOptions::default()
+        })
+    }
+
+    fn capsize(&self) -> Capsize {
+        match (self.no_capsize, self.x_cap) {
+            (true, _) => Capsize::Off,
+            (false, Some(x)) => Capsize::Symmetric(x),
+            (false, None) => Capsize::Default,
+        }
+    }
+}
+
+/// Initial state and section phase.
+#[derive(Args, Clone, Debug)]
+pub struct StartArgs {
+    /// Initial scaled roll x0 = φ0/φ_v.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub x0: f64,
+    /// Initial scaled roll velocity ẋ0.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub v0: f64,
+    /// Start time τ0 (scaled).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub tau0: f64,
+}
+
 /// Roll-dynamics commands.
 #[derive(Subcommand)]
-pub enum RollCommand {}
+pub enum RollCommand {
+    /// Integrate the scaled roll equation: time series (CSV/JSON) and plots
+    /// of x(τ) and the phase portrait; a JSON summary goes to stdout.
+    Simulate {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        integ: IntegratorArgs,
+        #[command(flatten)]
+        start: StartArgs,
+        /// Duration in forcing periods T = 2π/Ω.
+        #[arg(long, default_value_t = 50.0)]
+        periods: f64,
+        /// Output samples per forcing period (interpolated); 0 = every step.
+        #[arg(long, default_value_t = 64)]
+        samples_per_period: usize,
+        /// Record the zero crossings of x.
+        #[arg(long)]
+        zero_crossings: bool,
+        /// Record crossings of x through these values (repeatable).
+        #[arg(long, allow_hyphen_values = true)]
+        threshold: Vec<f64>,
+        /// Write the time series as CSV (tau,x,xdot).
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Write the time series as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Plot x(τ) to this PNG/SVG.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+        /// Plot the phase portrait (x, ẋ) to this PNG/SVG.
+        #[arg(long)]
+        phase_plot: Option<PathBuf>,
+    },
+    /// Iterate the stroboscopic (Poincaré) map: period-n detection (n ≤ 16),
+    /// escape, transient length, Floquet multipliers; JSON to stdout.
+    Poincare {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        integ: IntegratorArgs,
+        #[command(flatten)]
+        start: StartArgs,
+        /// The most map iterations (forcing periods).
+        #[arg(long, default_value_t = 2000)]
+        iterations: usize,
+        /// The largest period looked for.
+        #[arg(long, default_value_t = 16)]
+        max_period: usize,
+        /// Distance (max-norm) under which section points coincide.
+        #[arg(long, default_value_t = 1e-6)]
+        convergence: f64,
+        /// Keep iterating to `--iterations` (e.g. to draw a chaotic section).
+        #[arg(long)]
+        no_stop: bool,
+        /// Write the section points as CSV (k,x,xdot).
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Plot the section to this PNG/SVG.
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// Sweep Ω or F up and/or down reusing the last state: steady-state
+    /// amplitude, periods and Poincaré points (a bifurcation diagram).
+    Sweep {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        integ: IntegratorArgs,
+        #[command(flatten)]
+        start: StartArgs,
+        /// The swept parameter.
+        #[arg(long, value_enum, default_value = "forcing")]
+        param: ParamArg,
+        /// First value.
+        #[arg(long)]
+        from: f64,
+        /// Last value.
+        #[arg(long)]
+        to: f64,
+        /// Number of values.
+        #[arg(long, default_value_t = 200)]
+        steps: usize,
+        /// Sweep direction.
+        #[arg(long, value_enum, default_value = "both")]
+        direction: DirectionArg,
+        /// The most transient periods per value.
+        #[arg(long, default_value_t = 300)]
+        transient: usize,
+        /// Periods recorded per value when no period ≤ 16 is found.
+        #[arg(long, default_value_t = 48)]
+        record: usize,
+        /// Write one row per Poincaré point as CSV.
+        #[arg(long)]
+        csv: Option<PathBuf>,
+        /// Write the full result as JSON.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Plot the bifurcation diagram (Poincaré x vs parameter).
+        #[arg(long)]
+        plot: Option<PathBuf>,
+        /// Plot the amplitude (x_max − x_min)/2 vs parameter.
+        #[arg(long)]
+        amplitude_plot: Option<PathBuf>,
+    },
+}
+
+/// The swept parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ParamArg {
+    /// The frequency ratio Ω.
+    Omega,
+    /// The forcing amplitude F.
+    Forcing,
+}
+
+/// Sweep direction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum DirectionArg {
+    /// Increasing.
+    Up,
+    /// Decreasing.
+    Down,
+    /// Both, independently.
+    Both,
+}
+
+fn stop_json(stop: StopReason) -> serde_json::Value {
+    match stop {
+        StopReason::EndTime => json!("end_time"),
+        StopReason::Event { index } => json!({ "event": index }),
+    }
+}
+
+fn model_label(m: &ModelArgs) -> String {
+    let fam = match m.model {
+        ModelKind::Escape => "escape".to_string(),
+        ModelKind::Cubic => "cubic".to_string(),
+        ModelKind::Seventh => format!("seventh a1={} a2={}", m.a1, m.a2),
+        ModelKind::Poly => "polynomial".to_string(),
+        ModelKind::Gz => "GZ curve".to_string(),
+    };
+    format!("{fam}, ζ={}, F={}, Ω={}", m.zeta, m.forcing, m.omega)
+}
 
 impl RollCommand {
     /// Runs the command.
     pub fn run(self) -> CliResult {
-        match self {}
+        match self {
+            Self::Simulate {
+                model,
+                integ,
+                start,
+                periods,
+                samples_per_period,
+                zero_crossings,
+                threshold,
+                csv: csv_path,
+                json: json_path,
+                plot,
+                phase_plot,
+            } => {
+                let m = model.build()?;
+                let t = m.forcing.period();
+                if !(periods.is_finite() && periods > 0.0) {
+                    return Err(format!("--periods must be > 0, got {periods}").into());
+                }
+                let sampling = if samples_per_period == 0 {
+                    Sampling::Steps
+                } else {
+                    Sampling::Interpolated {
+                        dt: t / samples_per_period as f64,
+                    }
+                };
+                let thresholds = threshold
+                    .iter()
+                    .map(|&v| Event::crossing(0, v, Direction::Either))
+                    .collect::<Result<Vec<_>, _>>()?;
+                let opts = SimulateOptions {
+                    tol: integ.tolerances()?,
+                    stepper: integ.stepper(&m)?,
+                    sampling,
+                    capsize: integ.capsize(),
+                    zero_crossings,
+                    thresholds,
+                };
+                let events = opts.events(&m)?;
+                let sol = solve::simulate(&m, start.tau0, [start.x0, start.v0], start.tau0 + periods * t, &opts)?;
+                let names: Vec<String> = events
+                    .iter()
+                    .map(|e| match e.kind {
+                        capsize_roll::events::EventKind::Capsize { .. } => "capsize".to_string(),
+                        capsize_roll::events::EventKind::Crossing { value, .. } => format!("x = {value}"),
+                    })
+                    .collect();
+                if let Some(p) = &csv_path {
+                    let rows = sol.t.iter().zip(&sol.y).map(|(t, y)| vec![*t, y[0], y[1]]);
+                    write_atomic(p, csv(&["tau", "x", "xdot"], rows).as_bytes())?;
+                }
+                if let Some(p) = &json_path {
+                    let v = json!({
+                        "tau": sol.t,
+                        "x": sol.y.iter().map(|y| y[0]).collect::<Vec<_>>(),
+                        "xdot": sol.y.iter().map(|y| y[1]).collect::<Vec<_>>(),
+                    });
+                    write_atomic(p, serde_json::to_string(&v)?.as_bytes())?;
+                }
+                let title = model_label(&model);
+                if let Some(p) = &plot {
+                    let pts: Vec<(f64, f64)> = sol.t.iter().zip(&sol.y).map(|(t, y)| (*t, y[0])).collect();
+                    LineChart {
+                        title: format!("Roll x(τ): {title}"),
+                        x_label: "τ = ω0·t".into(),
+                        y_label: "x = φ/φ_v".into(),
+                        series: vec![Series::line("x(τ)", pts, 0)],
+                        ..LineChart::default()
+                    }
+                    .save(p)?;
+                }
+                if let Some(p) = &phase_plot {
+                    let pts: Vec<(f64, f64)> = sol.y.iter().map(|y| (y[0], y[1])).collect();
+                    LineChart {
+                        title: format!("Phase portrait: {title}"),
+                        x_label: "x = φ/φ_v".into(),
+                        y_label: "dx/dτ".into(),
+                        series: vec![Series::line("trajectory", pts, 0)],
+                        ..LineChart::default()
+                    }
+                    .save(p)?;
+                }
+                print_json(&json!({
+                    "stop": stop_json(sol.stop),
+                    "capsized": matches!(sol.stop, StopReason::Event { .. }),
+                    "tau_final": sol.t_final,
+                    "x_final": sol.y_final[0],
+                    "xdot_final": sol.y_final[1],
+                    "samples": sol.t.len(),
+                    "events": sol.events.iter().map(|e| json!({
+                        "event": names[e.index], "tau": e.t, "x": e.y[0], "xdot": e.y[1]
+                    })).collect::<Vec<_>>(),
+                    "steps_accepted": sol.stats.accepted,
+                    "steps_rejected": sol.stats.rejected,
+                    "rhs_evaluations": sol.stats.evaluations,
+                }))
+            }
+            Self::Poincare {
+                model,
+                integ,
+                start,
+                iterations,
+                max_period,
+                convergence,
+                no_stop,
+                csv: csv_path,
+                plot,
+            } => {
+                let m = model.build()?;
+                let opts = PoincareOptions {
+                    tol: integ.tolerances()?,
+                    stepper: integ.stepper(&m)?,
+                    capsize: integ.capsize(),
+                    max_iterations: iterations,
+                    // Period 0 is not allowed; "no stop" looks for none.
+                    max_period: if no_stop { 1 } else { max_period },
+                    convergence: if no_stop { f64::MIN_POSITIVE } else { convergence },
+                    refine: true,
+                };
+                let r = poincare::iterate(&m, start.tau0, [start.x0, start.v0], &opts)?;
+                if let Some(p) = &csv_path {
+                    let rows = r.points.iter().enumerate().map(|(k, y)| vec![k as f64, y[0], y[1]]);
+                    write_atomic(p, csv(&["k", "x", "xdot"], rows).as_bytes())?;
+                }
+                let (outcome, keep) = match &r.outcome {
+                    Outcome::Periodic {
+                        period,
+                        transient,
+                        orbit,
+                    } => (
+                        json!({
+                            "kind": "periodic",
+                            "period": period,
+                            "transient": transient,
+                            "orbit": orbit,
+                            "stable": orbit.as_ref().map(|o| o.is_stable()),
+                        }),
+                        r.points.len() - transient,
+                    ),
+                    Outcome::Escaped { iteration, tau } => (
+                        json!({ "kind": "escaped", "iteration": iteration, "tau": tau }),
+                        0,
+                    ),
+                    Outcome::NotConverged => (json!({ "kind": "not_converged" }), r.points.len() / 2),
+                };
+                if let Some(p) = &plot {
+                    let split = r.points.len() - keep;
+                    let tr: Vec<(f64, f64)> = r.points[..split].iter().map(|y| (y[0], y[1])).collect();
+                    let at: Vec<(f64, f64)> = r.points[split..].iter().map(|y| (y[0], y[1])).collect();
+                    let mut series = vec![Series::points("transient", tr, 6)];
+                    if !at.is_empty() {
+                        series.push(Series::points("steady state", at, 1));
+                    }
+                    LineChart {
+                        title: format!("Poincaré section at τ0 = {}: {}", start.tau0, model_label(&model)),
+                        x_label: "x = φ/φ_v".into(),
+                        y_label: "dx/dτ".into(),
+                        series,
+                        ..LineChart::default()
+                    }
+                    .save(p)?;
+                }
+                print_json(&json!({
+                    "tau0": r.tau0,
+                    "forcing_period": r.period_t,
+                    "iterations": r.points.len() - 1,
+                    "outcome": outcome,
+                    "last_point": r.points.last(),
+                }))
+            }
+            Self::Sweep {
+                model,
+                integ,
+                start,
+                param,
+                from,
+                to,
+                steps,
+                direction,
+                transient,
+                record,
+                csv: csv_path,
+                json: json_path,
+                plot,
+                amplitude_plot,
+            } => {
+                let m = model.build()?;
+                if steps == 0 || steps > 1_000_000 {
+                    return Err(format!("--steps must be in 1..=1e6, got {steps}").into());
+                }
+                let parameter = match param {
+                    ParamArg::Omega => SweepParameter::Omega,
+                    ParamArg::Forcing => SweepParameter::Forcing,
+                };
+                let dir = match direction {
+                    DirectionArg::Up => SweepDirection::Up,
+                    DirectionArg::Down => SweepDirection::Down,
+                    DirectionArg::Both => SweepDirection::Both,
+                };
+                let opts = SweepOptions {
+                    tol: integ.tolerances()?,
+                    stepper: integ.stepper(&m)?,
+                    capsize: integ.capsize(),
+                    transient,
+                    record,
+                    ..SweepOptions::default()
+                };
+                let values = sweep::linspace(from, to, steps);
+                let r = sweep::sweep(&m, parameter, &values, dir, [start.x0, start.v0], &opts)?;
+                if let Some(p) = &csv_path {
+                    let mut rows = Vec::new();
+                    for sp in &r.points {
+                        let base = [sp.value, f64::from(u8::from(sp.up)), f64::from(u8::from(sp.escaped))];
+                        let per = sp.period.map_or(f64::NAN, |n| n as f64);
+                        if sp.points.is_empty() {
+                            rows.push(vec![base[0], base[1], base[2], per, sp.amplitude, f64::NAN, f64::NAN]);
+                        }
+                        for y in &sp.points {
+                            rows.push(vec![base[0], base[1], base[2], per, sp.amplitude, y[0], y[1]]);
+                        }
+                    }
+                    let name = match param {
+                        ParamArg::Omega => "omega",
+                        ParamArg::Forcing => "forcing",
+                    };
+                    let header = [name, "up", "escaped", "period", "amplitude", "x", "xdot"];
+                    write_atomic(p, csv(&header, rows).as_bytes())?;
+                }
+                if let Some(p) = &json_path {
+                    write_atomic(p, serde_json::to_string(&r)?.as_bytes())?;
+                }
+                let pname = match param {
+                    ParamArg::Omega => "Ω = ω/ω0",
+                    ParamArg::Forcing => "F",
+                };
+                let by_dir = |up: bool, f: &dyn Fn(&sweep::SweepPoint) -> Vec<(f64, f64)>| -> Vec<(f64, f64)> {
+                    r.points.iter().filter(|p| p.up == up).flat_map(f).collect()
+                };
+                let mut escaped_at: Vec<(f64, f64)> = Vec::new();
+                for sp in r.points.iter().filter(|p| p.escaped) {
+                    escaped_at.push((sp.value, 0.0));
+                }
+                if let Some(p) = &plot {
+                    let pts = |sp: &sweep::SweepPoint| sp.points.iter().map(|y| (sp.value, y[0])).collect();
+                    let mut series = Vec::new();
+                    for (up, name, c) in [(true, "sweep up", 0), (false, "sweep down", 1)] {
+                        let s = by_dir(up, &pts);
+                        if !s.is_empty() {
+                            series.push(Series::points(name, s, c));
+                        }
+                    }
+                    LineChart {
+                        title: format!("Bifurcation diagram: {}", model_label(&model)),
+                        x_label: pname.into(),
+                        y_label: "x on the Poincaré section".into(),
+                        series,
+                        ..LineChart::default()
+                    }
+                    .save(p)?;
+                }
+                if let Some(p) = &amplitude_plot {
+                    let amp = |sp: &sweep::SweepPoint| vec![(sp.value, sp.amplitude)];
+                    let mut series = Vec::new();
+                    for (up, name, c) in [(true, "sweep up", 0), (false, "sweep down", 1)] {
+                        let s = by_dir(up, &amp);
+                        if !s.is_empty() {
+                            series.push(Series::points(name, s, c));
+                        }
+                    }
+                    LineChart {
+                        title: format!("Steady amplitude: {}", model_label(&model)),
+                        x_label: pname.into(),
+                        y_label: "(x_max − x_min)/2".into(),
+                        series,
+                        ..LineChart::default()
+                    }
+                    .save(p)?;
+                }
+                let escaped_first = |up: bool| {
+                    r.points
+                        .iter()
+                        .filter(|p| p.up == up && p.escaped)
+                        .map(|p| p.value)
+                        .next()
+                };
+                print_json(&json!({
+                    "parameter": pname,
+                    "values": values.len(),
+                    "first_escape_up": escaped_first(true),
+                    "first_escape_down": escaped_first(false),
+                    "periods_seen": {
+                        let mut v: Vec<usize> = r.points.iter().filter_map(|p| p.period).collect();
+                        v.sort_unstable();
+                        v.dedup();
+                        v
+                    },
+                    "escaped_values": escaped_at.len(),
+                }))
+            }
+        }
     }
 }

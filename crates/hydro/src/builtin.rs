@@ -101,13 +101,25 @@ pub fn wigley(l: f64, b: f64, t: f64, d: f64, nx: usize, nz_below: usize, nz_abo
     for i in 0..nx {
         for j in 0..nz {
             // Port side (y > 0): outward normal +y.
+            // A triangle lying wholly on the centreplane (at the keel-stem
+            // corners, where the half-breadth vanishes) would be matched by
+            // its mirror image: a fin of no thickness. It is left out.
+            let on_centre = |t: &[[f64; 3]; 3]| t.iter().all(|q| q[1] == 0.0);
             let (a, bq, c, dq) = (p(i, j, 1.0), p(i + 1, j, 1.0), p(i + 1, j + 1, 1.0), p(i, j + 1, 1.0));
-            soup.push([a, c, bq]);
-            soup.push([a, dq, c]);
+            let (a2, b2, c2, d2) = (p(i, j, -1.0), p(i + 1, j, -1.0), p(i + 1, j + 1, -1.0), p(i, j + 1, -1.0));
             // Starboard side: mirrored, reversed.
-            let (a, bq, c, dq) = (p(i, j, -1.0), p(i + 1, j, -1.0), p(i + 1, j + 1, -1.0), p(i, j + 1, -1.0));
-            soup.push([a, bq, c]);
-            soup.push([a, c, dq]);
+            // The diagonals mirror about midships, so the mesh is symmetric
+            // fore and aft as well as port and starboard.
+            let tris = if 2 * i < nx {
+                [[a, c, bq], [a, dq, c], [a2, b2, c2], [a2, c2, d2]]
+            } else {
+                [[a, dq, bq], [bq, dq, c], [a2, b2, d2], [b2, c2, d2]]
+            };
+            for t in tris {
+                if !on_centre(&t) {
+                    soup.push(t);
+                }
+            }
         }
         // Deck at z = D: outward normal +z.
         let (sp, sp1, ss, ss1) = (p(i, nz, 1.0), p(i + 1, nz, 1.0), p(i, nz, -1.0), p(i + 1, nz, -1.0));

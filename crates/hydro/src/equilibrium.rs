@@ -195,7 +195,7 @@ impl Hull {
         positive("density", rho)?;
         self.check_volume(load.volume)?;
         let (lo, hi) = self.bounds();
-        let tol = 1e-10 * (hi - lo).norm();
+        let tol = 1e-12 * (hi - lo).norm();
         let starts = [0.0f64, 20.0, -20.0, 50.0, -50.0, 90.0, -90.0, 135.0, -135.0, 180.0];
         let mut unstable: Option<(Trial, usize)> = None;
         for s in starts {

@@ -1,0 +1,127 @@
+//! Free-floating equilibrium against the wall-sided closed forms, and the
+//! invariance of hydrostatics under rigid motions of the mesh.
+
+use capsize::hydro::builtin;
+use capsize::hydro::math::Vec3;
+use capsize::hydro::mesh::RawMesh;
+use capsize::hydro::{Hull, Loading, Waterplane};
+use proptest::prelude::*;
+
+/// Solves tan φ·(GM + ½BM·tan²φ) = y by bisection on t = tan φ.
+fn wall_sided_root(gm: f64, bm: f64, y: f64) -> f64 {
+    let f = |t: f64| t * (gm + 0.5 * bm * t * t) - y;
+    let (mut a, mut b) = (0.0, 10.0);
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if f(m) < 0.0 { a = m } else { b = m }
+    }
+    (0.5 * (a + b)).atan()
+}
+
+#[test]
+fn box_with_off_centre_g_heels_and_trims_as_the_wall_sided_formulas_say() {
+    let (l, b, d, t, kg) = (40.0, 10.0, 10.0, 4.0, 4.0);
+    let hull = Hull::from_mesh(builtin::box_hull(l, b, d, [4, 2, 2]).unwrap()).unwrap();
+    let bm = b * b / (12.0 * t);
+    let gm = t / 2.0 + bm - kg;
+    let yg = 0.3;
+    let e = hull.equilibrium(&Loading::from_volume(l * b * t, Vec3::new(0.0, yg, kg)).unwrap(), 1.025).unwrap();
+    let phi = wall_sided_root(gm, bm, yg).to_degrees();
+    assert!((e.heel_deg - phi).abs() < 1e-8, "{} vs {}", e.heel_deg, phi);
+    assert!(e.trim_deg.abs() < 1e-8 && e.stable);
+    assert!((e.draft_m.unwrap() - t).abs() < 1e-9);
+    // Trim: G forward by x_G.
+    let bml = l * l / (12.0 * t);
+    let gml = t / 2.0 + bml - kg;
+    let xg = 1.5;
+    let e = hull.equilibrium(&Loading::from_volume(l * b * t, Vec3::new(xg, 0.0, kg)).unwrap(), 1.025).unwrap();
+    let theta = wall_sided_root(gml, bml, xg).to_degrees();
+    assert!((e.trim_deg - theta).abs() < 1e-8, "{} vs {}", e.trim_deg, theta);
+    assert!(e.heel_deg.abs() < 1e-8);
+    assert!(e.residual_arm_m < 1e-8);
+}
+
+#[test]
+fn an_unstable_upright_box_finds_its_angle_of_loll() {
+    // GM < 0 upright: the stable state is at the angle of loll,
+    // tan²φ = −2GM/BM (wall-sided).
+    let (l, b, d, t) = (40.0, 10.0, 10.0, 4.0);
+    let bm = b * b / (12.0 * t);
+    let kg = t / 2.0 + bm + 0.2;
+    let hull = Hull::from_mesh(builtin::box_hull(l, b, d, [4, 2, 2]).unwrap()).unwrap();
+    let e = hull.equilibrium(&Loading::from_volume(l * b * t, Vec3::new(0.0, 0.0, kg)).unwrap(), 1.025).unwrap();
+    let loll = (2.0 * 0.2 / bm).sqrt().atan().to_degrees();
+    assert!(e.stable);
+    assert!((e.heel_deg.abs() - loll).abs() < 1e-7, "{} vs {}", e.heel_deg, loll);
+}
+
+#[test]
+fn equilibrium_of_a_mass_uses_the_density() {
+    let hull = Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=40,nz_below=8").unwrap();
+    let mass = 1.025 * 0.5 * hull.volume();
+    let e = hull.equilibrium(&Loading::from_mass(mass, 1.025, Vec3::new(0.0, 0.0, 3.0)).unwrap(), 1.025).unwrap();
+    assert!((e.hydrostatics.displacement_t - mass).abs() < 1e-9 * mass);
+    assert!(e.heel_deg.abs() < 1e-9 && e.trim_deg.abs() < 1e-9);
+}
+
+fn rotate(v: [f64; 3], r: &nalgebra::Rotation3<f64>, t: &Vec3) -> [f64; 3] {
+    (r * Vec3::from(v) + t).into()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
+    #[test]
+    fn rigid_motions_change_nothing(
+        ax in -1.0f64..1.0, ay in -1.0f64..1.0, az in -1.0f64..1.0,
+        tx in -500.0f64..500.0, ty in -500.0f64..500.0, tz in -500.0f64..500.0,
+        heel in -60.0f64..60.0, trim in -5.0f64..5.0, draft in 2.0f64..5.0,
+    ) {
+        let raw = builtin::pontoon(20.0, 12.0, 6.0, 7.0, [4, 3, 3]).unwrap();
+        let hull = Hull::from_mesh(raw.clone()).unwrap();
+        let r = nalgebra::Rotation3::new(Vec3::new(ax, ay, az));
+        let t = Vec3::new(tx, ty, tz);
+        let moved = RawMesh { vertices: raw.vertices.iter().map(|v| rotate(*v, &r, &t)).collect(), triangles: raw.triangles.clone() };
+        let hull2 = Hull::from_mesh(moved).unwrap();
+        let p = Waterplane::from_draft_heel_trim(draft, heel, trim).unwrap();
+        let n2 = r * p.n;
+        let p2 = Waterplane { n: n2, c: p.c + n2.dot(&t) };
+        let (s1, s2) = (hull.submerged(&p), hull2.submerged(&p2));
+        let tol = 1e-9;
+        prop_assert!((s1.volume - s2.volume).abs() < tol * s1.volume);
+        prop_assert!((s1.area - s2.area).abs() < tol * s1.area);
+        prop_assert!((s1.wetted - s2.wetted).abs() < tol * s1.wetted);
+        prop_assert!((r * s1.cob + t - s2.cob).norm() < tol * 100.0);
+        prop_assert!((r * s1.cof + t - s2.cof).norm() < tol * 100.0);
+        // In-plane invariants of the second moments: trace and determinant.
+        let (tr1, tr2) = (s1.j_xi + s1.j_eta, s2.j_xi + s2.j_eta);
+        prop_assert!((tr1 - tr2).abs() < tol * tr1);
+        let (d1, d2) = (s1.j_xi * s1.j_eta - s1.d * s1.d, s2.j_xi * s2.j_eta - s2.d * s2.d);
+        prop_assert!((d1 - d2).abs() < 1e-8 * d1.abs());
+    }
+}
+
+#[test]
+fn results_are_bitwise_identical_with_one_and_two_threads_and_slab_matches_full_pass() {
+    let hull = Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=400,nz_below=60,nz_above=10").unwrap();
+    assert!(hull.triangle_count() > 50_000);
+    let p = Waterplane::from_draft_heel_trim(5.0, 12.0, 0.5).unwrap();
+    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| hull.sums(&p));
+    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| hull.sums(&p));
+    assert_eq!(format!("{one:?}"), format!("{two:?}"));
+    let load = Loading::from_volume(0.4 * hull.volume(), Vec3::new(0.0, 0.0, 4.0)).unwrap();
+    let heels: Vec<f64> = (0..=30).map(|i| 3.0 * i as f64).collect();
+    let g1 = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| hull.gz_fixed_trim(&load, &heels, 0.0).unwrap());
+    let g2 = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| hull.gz_fixed_trim(&load, &heels, 0.0).unwrap());
+    for (a, b) in g1.points.iter().zip(&g2.points) {
+        assert_eq!(a.gz_m.to_bits(), b.gz_m.to_bits());
+    }
+    let slab = capsize::hydro::displacement::Slab::new(&hull, p.n, p.c, 0.3);
+    assert!(slab.band_len() < hull.triangle_count() / 3);
+    for dc in [-0.25, 0.0, 0.1, 0.29] {
+        let q = Waterplane { n: p.n, c: p.c + dc };
+        let (a, b) = (slab.eval(q.c), hull.submerged_full(&q));
+        assert!((a.volume - b.volume).abs() < 1e-11 * b.volume);
+        assert!((a.area - b.area).abs() < 1e-11 * b.area);
+        assert!((a.cob - b.cob).norm() < 1e-11 * 100.0);
+    }
+}
