@@ -195,31 +195,50 @@ fn results_are_identical_with_one_and_two_threads() {
 
 #[test]
 fn gim_decreases_monotonically_at_small_forcing() {
-    let m = Model::escape(0.05, 0.0, 0.85).unwrap();
+    // At one phase ψ0 the safe area changes linearly in F with a sign set by
+    // ψ0 (F → −F is ψ0 → ψ0 + π), so a single-phase GIM may first rise. The
+    // linear terms cancel in the mean over phases ψ0, ψ0 + π/2, ψ0 + π,
+    // ψ0 + 3π/2, whose trend is the erosion: strictly decreasing.
     let w = Window::new((-1.0, 1.2), (-1.0, 1.0), 121, 111).unwrap();
     let o = BasinOptions::new(w);
-    let forcings = [0.0, 0.01, 0.02, 0.03, 0.04, 0.05];
-    let mut pts: Vec<IntegrityPoint> = vec![];
-    integrity_sweep(&m, &[0.85], &forcings, &o, Monitor::none(), &|_, _| false, &mut |p| {
-        pts.push(p);
-        Ok(())
-    })
-    .unwrap();
-    assert_eq!(pts.len(), forcings.len());
-    assert_eq!(pts[0].gim, 1.0);
-    assert_eq!(pts[0].lim_normalized, 1.0);
-    for p in pts.windows(2) {
-        assert!(p[1].gim < p[0].gim, "GIM {} at F={} then {} at F={}", p[0].gim, p[0].f, p[1].gim, p[1].f);
-        assert!(p[1].lim_normalized <= p[0].lim_normalized + 1e-12);
+    let forcings = [0.0, 0.02, 0.04, 0.06];
+    let mut mean = [0.0; 4];
+    let mut lim_at_pi = vec![];
+    for q in 0..4 {
+        let mut m = Model::escape(0.05, 0.0, 0.85).unwrap();
+        m.forcing.psi0 = q as f64 * std::f64::consts::FRAC_PI_2;
+        let mut pts: Vec<IntegrityPoint> = vec![];
+        integrity_sweep(&m, &[0.85], &forcings, &o, Monitor::none(), &|_, _| false, &mut |p| {
+            pts.push(p);
+            Ok(())
+        })
+        .unwrap();
+        assert_eq!(pts.len(), forcings.len());
+        assert_eq!(pts[0].gim, 1.0);
+        assert_eq!(pts[0].lim_normalized, 1.0);
+        for (k, p) in pts.iter().enumerate() {
+            mean[k] += 0.25 * p.gim;
+        }
+        if q == 2 {
+            lim_at_pi = pts.iter().map(|p| p.lim_normalized).collect();
+        }
+        if q == 1 {
+            // Resuming (the first points done) reproduces the rest bit for bit.
+            let mut rest: Vec<IntegrityPoint> = vec![];
+            integrity_sweep(&m, &[0.85], &forcings, &o, Monitor::none(), &|_, i| i < 2, &mut |p| {
+                rest.push(p);
+                Ok(())
+            })
+            .unwrap();
+            assert_eq!(&rest[..], &pts[2..]);
+        }
     }
-    // Resuming (the first points done) reproduces the rest bit for bit.
-    let mut rest: Vec<IntegrityPoint> = vec![];
-    integrity_sweep(&m, &[0.85], &forcings, &o, Monitor::none(), &|_, i| i < 3, &mut |p| {
-        rest.push(p);
-        Ok(())
-    })
-    .unwrap();
-    assert_eq!(&rest[..], &pts[3..]);
+    for k in 1..4 {
+        assert!(mean[k] < mean[k - 1], "phase-mean GIM {mean:?}");
+    }
+    for k in 1..4 {
+        assert!(lim_at_pi[k] < lim_at_pi[k - 1], "LIM at psi0 = pi: {lim_at_pi:?}");
+    }
 }
 
 #[test]
@@ -233,3 +252,4 @@ fn a_raised_cancel_flag_interrupts() {
         capsize::roll::RollError::Interrupted
     );
 }
+

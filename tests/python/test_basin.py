@@ -17,7 +17,7 @@ def test_basin_arrays_and_metadata():
     assert b.capsize_cycle.max() <= 16
     assert b.x.shape == (61,) and b.xdot.shape == (51,)
     assert np.isclose(b.x[0], -1.0 + 2.2 / 61 / 2) and np.isclose(b.xdot[-1], 1.0 - 2.0 / 51 / 2)
-    assert 0.0 < b.safe_fraction < 1.0 and 0.0 < b.gim < 1.0 and b.lim > 0.0
+    assert 0.0 < b.safe_fraction < 1.0 and b.gim > 0.0 and b.lim > 0.0
     assert b.attractor is not None
     assert b.bounds[1] == pytest.approx(1.5)
 
@@ -71,7 +71,9 @@ def test_unforced_undamped_basin_is_the_energy_well():
 
 
 def test_gim_falls_with_forcing_and_map_shape():
-    m = roll.Model.escape(zeta=0.05, forcing=0.0, omega=0.85)
+    # At psi0 = 180 deg the linear-in-F change of the safe area is a loss
+    # (at psi0 = 0 it is a gain: see tests/basin_classification.rs).
+    m = roll.Model.escape(zeta=0.05, forcing=0.0, omega=0.85, psi0_deg=180.0)
     r = roll.integrity_curve(m, [0.0, 0.02, 0.04, 0.06, 0.08], nx=81, nv=75)
     assert r["gim"][0] == 1.0
     assert np.all(np.diff(r["gim"]) < 0)

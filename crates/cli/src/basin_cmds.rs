@@ -4,7 +4,7 @@
 
 use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
-use crate::plot::{LineChart, PALETTE, Raster, Series};
+use crate::plot::{LineChart, Raster, Series};
 use crate::roll_cmds::ModelArgs;
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
@@ -400,7 +400,7 @@ fn curve_chart(points: &[IntegrityPoint], model: &Model, opts: &BasinOptions) ->
             Series::line("GIM (safe area / unforced)", points.iter().map(|p| (p.f, p.gim)).collect(), 0),
             Series::dashed("LIM / LIM(F=0)", points.iter().map(|p| (p.f, p.lim_normalized)).collect(), 1),
         ],
-        y_range: Some((0.0, 1.1)),
+        y_range: Some((0.0, points.iter().map(|p| p.gim.max(p.lim_normalized)).fold(1.0, f64::max) + 0.1)),
         ..LineChart::default()
     }
 }
@@ -416,10 +416,10 @@ fn map_raster(points: &[IntegrityPoint], omegas: &[f64], forcings: &[f64], model
     }
     let mut colors: Vec<RGBColor> = (0..bands)
         .map(|b| {
+            // Dark blue (GIM near 0) to pale yellow (GIM near 1).
             let t = (b as f64 + 0.5) / bands as f64;
-            let c0 = PALETTE[0];
-            let lerp = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * t).round() as u8;
-            RGBColor(lerp(10, 255), lerp(20, 240), lerp(c0.2.min(90), 180))
+            let lerp = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
+            RGBColor(lerp(20.0, 250.0), lerp(30.0, 236.0), lerp(110.0, 170.0))
         })
         .collect();
     colors.push(RGBColor(200, 200, 200));

@@ -1,15 +1,485 @@
-//! `capsize hydrostatics`, `equilibrium`, `gz`, `kn`, `demo`.
+//! `capsize hydrostatics`, `equilibrium`, `gz`, `kn` and `demo`.
 
 use crate::CliResult;
-use clap::Subcommand;
+use crate::output::{csv, parse_range, print_json, write_atomic};
+use crate::plot::{Legend, LineChart, Series};
+use capsize_hydro::math::Vec3;
+use capsize_hydro::{GzCurve, Hull, Loading, RHO_SEA, Waterplane};
+use clap::{Args, Subcommand};
+use std::path::{Path, PathBuf};
 
 /// Hull commands.
 #[derive(Subcommand)]
-pub enum HullCommand {}
+pub enum HullCommand {
+    /// Hydrostatics at one waterplane, or a table over drafts.
+    Hydrostatics(HydrostaticsArgs),
+    /// The free-floating equilibrium: draft, heel and trim.
+    Equilibrium(EquilibriumArgs),
+    /// The righting-arm (GZ) curve.
+    Gz(GzArgs),
+    /// KN cross curves for a list of displacements.
+    Kn(KnArgs),
+    /// Run the built-in demo and write a small report with plots.
+    Demo(DemoArgs),
+}
 
 impl HullCommand {
     /// Runs the command.
     pub fn run(self) -> CliResult {
-        match self {}
+        match self {
+            Self::Hydrostatics(a) => a.run(),
+            Self::Equilibrium(a) => a.run(),
+            Self::Gz(a) => a.run(),
+            Self::Kn(a) => a.run(),
+            Self::Demo(a) => a.run(),
+        }
     }
+}
+
+/// The hull and the water.
+#[derive(Args, Clone)]
+pub struct HullArgs {
+    /// A mesh file (.stl, .obj) or a built-in spec such as
+    /// `box:L=10,B=10,D=10` or `wigley:L=100,B=10,T=6.25,D=10`.
+    pub hull: String,
+    /// Water density (t/m³).
+    #[arg(long, default_value_t = RHO_SEA)]
+    pub rho: f64,
+}
+
+impl HullArgs {
+    /// Loads the hull, printing mesh warnings to stderr.
+    pub fn load(&self) -> Result<Hull, capsize_hydro::HydroError> {
+        let hull = Hull::from_spec_or_path(&self.hull)?;
+        for w in hull.warnings() {
+            eprintln!("capsize: warning: {w}");
+        }
+        Ok(hull)
+    }
+}
+
+/// The loading condition: displacement and centre of gravity.
+#[derive(Args, Clone)]
+pub struct LoadArgs {
+    /// Displacement volume (m³).
+    #[arg(long, conflicts_with = "mass")]
+    pub volume: Option<f64>,
+    /// Displacement mass (t); the volume is mass/rho.
+    #[arg(long)]
+    pub mass: Option<f64>,
+    /// Vertical centre of gravity KG above z = 0 (m).
+    #[arg(long)]
+    pub kg: f64,
+    /// Longitudinal centre of gravity (m, forward of x = 0).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub lcg: f64,
+    /// Transverse centre of gravity (m, to port).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub tcg: f64,
+}
+
+impl LoadArgs {
+    /// The checked loading.
+    pub fn loading(&self, rho: f64) -> Result<Loading, capsize_hydro::HydroError> {
+        let g = Vec3::new(self.lcg, self.tcg, self.kg);
+        match (self.volume, self.mass) {
+            (Some(v), _) => Loading::from_volume(v, g),
+            (None, Some(m)) => Loading::from_mass(m, rho, g),
+            (None, None) => Err(capsize_hydro::HydroError::InvalidParameter {
+                name: "displacement",
+                reason: "give --volume (m³) or --mass (t)".into(),
+            }),
+        }
+    }
+}
+
+/// Output format.
+#[derive(Args, Clone)]
+pub struct FormatArgs {
+    /// Print one JSON document.
+    #[arg(long, conflicts_with = "csv")]
+    pub json: bool,
+    /// Print a CSV table.
+    #[arg(long)]
+    pub csv: bool,
+    /// Draw a plot to FILE.png or FILE.svg.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}
+
+/// `capsize hydrostatics`.
+#[derive(Args)]
+pub struct HydrostaticsArgs {
+    #[command(flatten)]
+    hull: HullArgs,
+    /// Draught at the origin T0 (m).
+    #[arg(long, required_unless_present = "drafts")]
+    draft: Option<f64>,
+    /// A table over drafts: `start:stop:step` or `t1,t2,...` (m).
+    #[arg(long)]
+    drafts: Option<String>,
+    /// Heel φ (deg, positive to port).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    heel: f64,
+    /// Trim θ (deg, positive by the bow).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    trim: f64,
+    /// KG (m), for GM_T, GM_L and MCT 1 cm.
+    #[arg(long)]
+    kg: Option<f64>,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+const HYDRO_COLUMNS: [&str; 14] = [
+    "draft_m",
+    "volume_m3",
+    "displacement_t",
+    "lcb_m",
+    "kb_m",
+    "waterplane_area_m2",
+    "lcf_m",
+    "bmt_m",
+    "bml_m",
+    "km_m",
+    "tpc_t_per_cm",
+    "wetted_surface_m2",
+    "gmt_m",
+    "mct1cm_tm_per_cm",
+];
+
+fn hydro_row(h: &capsize_hydro::Hydrostatics) -> Vec<f64> {
+    vec![
+        h.draft_m.unwrap_or(f64::NAN),
+        h.volume_m3,
+        h.displacement_t,
+        h.cob_m[0],
+        h.cob_m[2],
+        h.waterplane_area_m2,
+        h.cof_m[0],
+        h.bmt_m,
+        h.bml_m,
+        h.km_m,
+        h.tpc_t_per_cm,
+        h.wetted_surface_m2,
+        h.gmt_m.unwrap_or(f64::NAN),
+        h.mct1cm_tm_per_cm.unwrap_or(f64::NAN),
+    ]
+}
+
+impl HydrostaticsArgs {
+    fn run(self) -> CliResult {
+        let hull = self.hull.load()?;
+        let g = self.kg.map(|kg| Vec3::new(0.0, 0.0, kg));
+        let drafts = match (&self.drafts, self.draft) {
+            (Some(s), _) => parse_range(s)?,
+            (None, Some(t)) => vec![t],
+            (None, None) => unreachable!("clap requires one of --draft, --drafts"),
+        };
+        let table: Vec<_> = drafts
+            .iter()
+            .map(|&t| {
+                Waterplane::from_draft_heel_trim(t, self.heel, self.trim)
+                    .and_then(|plane| hull.hydrostatics(&plane, self.hull.rho, g))
+                    .map_err(|e| format!("at draft {t} m: {e}"))
+            })
+            .collect::<Result<_, String>>()?;
+        if let Some(path) = &self.format.plot {
+            hydrostatic_curves(&table, &self.hull.hull).save(path)?;
+        }
+        if self.format.json {
+            if self.drafts.is_some() { print_json(&table) } else { print_json(&table[0]) }
+        } else if self.format.csv {
+            print!("{}", csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)));
+            Ok(())
+        } else {
+            for h in &table {
+                print_hydrostatics(h);
+            }
+            Ok(())
+        }
+    }
+}
+
+fn print_hydrostatics(h: &capsize_hydro::Hydrostatics) {
+    let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
+    println!("draft T0            {} m   heel {:.3} deg   trim {:.3} deg", opt(h.draft_m), h.heel_deg, h.trim_deg);
+    println!("volume V            {:.4} m3   displacement {:.4} t", h.volume_m3, h.displacement_t);
+    println!("centre of buoyancy  ({:.4}, {:.4}, {:.4}) m", h.cob_m[0], h.cob_m[1], h.cob_m[2]);
+    println!("wetted surface      {:.4} m2", h.wetted_surface_m2);
+    println!("waterplane area     {:.4} m2   L_WL {:.4} m   B_WL {:.4} m", h.waterplane_area_m2, h.length_wl_m, h.breadth_wl_m);
+    println!("centre of flotation ({:.4}, {:.4}, {:.4}) m", h.cof_m[0], h.cof_m[1], h.cof_m[2]);
+    println!("J_xi, J_eta, D      {:.4}, {:.4}, {:.4} m4", h.j_xi_m4, h.j_eta_m4, h.d_m4);
+    println!("principal J1, J2    {:.4}, {:.4} m4 at {:.3} deg", h.j_principal_m4[0], h.j_principal_m4[1], h.principal_angle_deg);
+    println!("BM_T, BM_L          {:.4}, {:.4} m", h.bmt_m, h.bml_m);
+    println!("KM_T, KM_L          {:.4}, {:.4} m", h.km_m, h.kml_m);
+    println!("GM_T, GM_L          {}, {} m", opt(h.gmt_m), opt(h.gml_m));
+    println!("TPC                 {:.4} t/cm   MCT 1 cm {} t.m/cm", h.tpc_t_per_cm, opt(h.mct1cm_tm_per_cm));
+    println!();
+}
+
+fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> LineChart {
+    let col = |f: &dyn Fn(&capsize_hydro::Hydrostatics) -> f64| -> Vec<(f64, f64)> {
+        table.iter().map(|h| (f(h), h.draft_m.unwrap_or(f64::NAN))).collect()
+    };
+    LineChart {
+        title: format!("Hydrostatic curves: {name}"),
+        x_label: "length (m)".into(),
+        y_label: "draught T (m)".into(),
+        series: vec![
+            Series::line("KB", col(&|h| h.cob_m[2]), 0),
+            Series::line("BM_T", col(&|h| h.bmt_m), 1),
+            Series::line("KM_T", col(&|h| h.km_m), 2),
+            Series::line("LCB", col(&|h| h.cob_m[0]), 3),
+            Series::line("LCF", col(&|h| h.cof_m[0]), 4),
+            Series::dashed("TPC (t/cm)", col(&|h| h.tpc_t_per_cm), 5),
+        ],
+        legend: Legend::LowerRight,
+        ..Default::default()
+    }
+}
+
+/// `capsize equilibrium`.
+#[derive(Args)]
+pub struct EquilibriumArgs {
+    #[command(flatten)]
+    hull: HullArgs,
+    #[command(flatten)]
+    load: LoadArgs,
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+}
+
+impl EquilibriumArgs {
+    fn run(self) -> CliResult {
+        let hull = self.hull.load()?;
+        let load = self.load.loading(self.hull.rho)?;
+        let e = hull.equilibrium(&load, self.hull.rho)?;
+        if self.json {
+            return print_json(&e);
+        }
+        let draft = e.draft_m.map_or("-".into(), |d| format!("{d:.5}"));
+        println!("draft T0 {draft} m   heel {:.5} deg   trim {:.5} deg   ({} iterations, residual arm {:.2e} m, {})",
+            e.heel_deg, e.trim_deg, e.iterations, e.residual_arm_m, if e.stable { "stable" } else { "UNSTABLE" });
+        print_hydrostatics(&e.hydrostatics);
+        Ok(())
+    }
+}
+
+/// `capsize gz`.
+#[derive(Args)]
+pub struct GzArgs {
+    #[command(flatten)]
+    hull: HullArgs,
+    #[command(flatten)]
+    load: LoadArgs,
+    /// Heel angles (deg): `start:stop:step` or a list.
+    #[arg(long, default_value = "0:90:1", allow_hyphen_values = true)]
+    heels: String,
+    /// Fixed trim θ (deg); 0 is level keel.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    trim: f64,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+impl GzArgs {
+    fn run(self) -> CliResult {
+        let hull = self.hull.load()?;
+        let load = self.load.loading(self.hull.rho)?;
+        let heels = parse_range(&self.heels)?;
+        let curve = hull.gz_fixed_trim(&load, &heels, self.trim)?;
+        if let Some(path) = &self.format.plot {
+            gz_chart(&curve, &format!("GZ curve, fixed trim {} deg: {}", self.trim, self.hull.hull)).save(path)?;
+        }
+        print_curve(&curve, &self.format)
+    }
+}
+
+fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
+    if format.json {
+        return print_json(curve);
+    }
+    let rows = curve.points.iter().map(|p| vec![p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m, p.bz_m]);
+    let table = csv(&["heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m"], rows);
+    if format.csv {
+        print!("{table}");
+    } else {
+        println!("{:>9} {:>10} {:>9} {:>10} {:>10}", "heel deg", "GZ m", "trim deg", "l_d m.rad", "l_e m");
+        for p in &curve.points {
+            println!("{:>9.2} {:>10.5} {:>9.4} {:>10.5} {:>10.2e}", p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m);
+        }
+        let s = &curve.summary;
+        let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
+        println!(
+            "GZ_max {:.4} m at {:.2} deg; vanishing angle {} deg; areas 0-30 {} , 0-40 {} , 30-40 {} m.rad; GM0 {} m",
+            s.gz_max_m,
+            s.angle_gz_max_deg,
+            opt(s.angle_vanishing_deg),
+            opt(s.area_0_30_mrad),
+            opt(s.area_0_40_mrad),
+            opt(s.area_30_40_mrad),
+            opt(s.gm0_m)
+        );
+    }
+    Ok(())
+}
+
+/// The GZ chart: the curve, its areas to 30° and 30–40° shaded, GZ_max marked.
+pub fn gz_chart(curve: &GzCurve, title: &str) -> LineChart {
+    let pts: Vec<(f64, f64)> = curve.points.iter().map(|p| (p.heel_deg, p.gz_m)).collect();
+    let within = |a: f64, b: f64| pts.iter().copied().filter(|p| p.0 >= a && p.0 <= b).collect::<Vec<_>>();
+    let s = &curve.summary;
+    let mut markers = vec![(s.angle_gz_max_deg, s.gz_max_m, format!("GZ_max {:.3} m at {:.1}°", s.gz_max_m, s.angle_gz_max_deg))];
+    if let Some(v) = s.angle_vanishing_deg {
+        markers.push((v, 0.0, format!("vanishing {v:.1}°")));
+    }
+    let area_label = |a: Option<f64>, name: &str| a.map_or(name.to_string(), |a| format!("{name}: {a:.4} m·rad"));
+    LineChart {
+        title: title.into(),
+        x_label: "heel φ (deg)".into(),
+        y_label: "GZ (m)".into(),
+        series: vec![Series::line("GZ", pts.clone(), 0)],
+        areas: vec![
+            (within(0.0, 30.0), 2, area_label(s.area_0_30_mrad, "area 0-30°")),
+            (within(30.0, 40.0), 3, area_label(s.area_30_40_mrad, "area 30-40°")),
+        ],
+        markers,
+        ..Default::default()
+    }
+}
+
+/// `capsize kn`.
+#[derive(Args)]
+pub struct KnArgs {
+    #[command(flatten)]
+    hull: HullArgs,
+    /// Displacement volumes (m³): `start:stop:step` or a list.
+    #[arg(long, conflicts_with = "masses")]
+    volumes: Option<String>,
+    /// Displacement masses (t): `start:stop:step` or a list.
+    #[arg(long)]
+    masses: Option<String>,
+    /// Heel angles (deg).
+    #[arg(long, default_value = "0:90:10")]
+    heels: String,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+impl KnArgs {
+    fn run(self) -> CliResult {
+        let hull = self.hull.load()?;
+        let volumes: Vec<f64> = match (&self.volumes, &self.masses) {
+            (Some(v), _) => parse_range(v)?,
+            (None, Some(m)) => parse_range(m)?.into_iter().map(|m| m / self.hull.rho).collect(),
+            (None, None) => return Err("give --volumes (m³) or --masses (t)".into()),
+        };
+        let heels = parse_range(&self.heels)?;
+        let kn = hull.kn_curves(&volumes, &heels)?;
+        if let Some(path) = &self.format.plot {
+            let series = heels
+                .iter()
+                .enumerate()
+                .map(|(j, h)| Series::line(format!("{h}°"), volumes.iter().zip(&kn).map(|(v, row)| (v * self.hull.rho, row[j])).collect(), j))
+                .collect();
+            LineChart { title: format!("KN cross curves: {}", self.hull.hull), x_label: "displacement (t)".into(), y_label: "KN (m)".into(), series, ..Default::default() }
+                .save(path)?;
+        }
+        if self.format.json {
+            let rows: Vec<_> = volumes
+                .iter()
+                .zip(&kn)
+                .map(|(v, row)| serde_json::json!({"volume_m3": v, "displacement_t": v * self.hull.rho, "kn_m": row}))
+                .collect();
+            return print_json(&serde_json::json!({"heels_deg": heels, "curves": rows}));
+        }
+        let mut header = vec!["volume_m3".to_string()];
+        header.extend(heels.iter().map(|h| format!("kn_{h}_deg_m")));
+        let header: Vec<&str> = header.iter().map(String::as_str).collect();
+        let rows = volumes.iter().zip(&kn).map(|(v, row)| std::iter::once(*v).chain(row.iter().copied()).collect());
+        print!("{}", csv(&header, rows));
+        Ok(())
+    }
+}
+
+/// `capsize demo`.
+#[derive(Args)]
+pub struct DemoArgs {
+    /// The folder to write the report into.
+    #[arg(long, default_value = "report")]
+    out: PathBuf,
+}
+
+impl DemoArgs {
+    fn run(self) -> CliResult {
+        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
+        let spec = "wigley:L=100,B=10,T=6.25,D=10,nx=120,nz_below=24,nz_above=8";
+        let hull = Hull::from_spec_or_path(spec)?;
+        let rho = RHO_SEA;
+        let kg = 4.5;
+        let g = Vec3::new(0.0, 0.0, kg);
+        let drafts: Vec<f64> = (1..=16).map(|i| 0.5 * i as f64).collect();
+        let table = drafts
+            .iter()
+            .map(|&t| hull.hydrostatics(&Waterplane::from_draft_heel_trim(t, 0.0, 0.0)?, rho, Some(g)))
+            .collect::<Result<Vec<_>, _>>()?;
+        write_atomic(&self.out.join("hydrostatics.csv"), csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)).as_bytes())?;
+        hydrostatic_curves(&table, "Wigley hull").save(&self.out.join("hydrostatic_curves.png"))?;
+        let design = hull.hydrostatics(&Waterplane::from_draft_heel_trim(6.25, 0.0, 0.0)?, rho, Some(g))?;
+        let load = Loading::from_volume(design.volume_m3, g)?;
+        let eq = hull.equilibrium(&load, rho)?;
+        let heels: Vec<f64> = (0..=180).map(|i| i as f64).collect();
+        let curve = hull.gz_fixed_trim(&load, &heels, 0.0)?;
+        write_atomic(&self.out.join("gz.json"), serde_json::to_string_pretty(&curve)?.as_bytes())?;
+        gz_chart(&curve, "GZ curve of the Wigley hull, level keel, KG = 4.5 m").save(&self.out.join("gz.png"))?;
+        let report = demo_report(spec, &design, &eq, &curve, kg);
+        write_atomic(&self.out.join("report.md"), report.as_bytes())?;
+        println!("{report}");
+        println!("wrote {}", display_files(&self.out, &["report.md", "hydrostatics.csv", "hydrostatic_curves.png", "gz.json", "gz.png"]));
+        Ok(())
+    }
+}
+
+fn display_files(dir: &Path, names: &[&str]) -> String {
+    names.iter().map(|n| dir.join(n).display().to_string()).collect::<Vec<_>>().join(", ")
+}
+
+fn demo_report(spec: &str, h: &capsize_hydro::Hydrostatics, e: &capsize_hydro::Equilibrium, c: &GzCurve, kg: f64) -> String {
+    let s = &c.summary;
+    let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
+    format!(
+        "# capsize demo report\n\nHull: `{spec}` (keel at z = 0, midships at x = 0), sea water ρ = {RHO_SEA} t/m³, KG = {kg} m.\n\n\
+## Hydrostatics at the design draught T = 6.25 m\n\n\
+| quantity | value |\n|---|---|\n| volume V | {:.3} m³ |\n| displacement Δ | {:.3} t |\n| KB | {:.4} m |\n| waterplane area | {:.3} m² |\n| BM_T | {:.4} m |\n| BM_L | {:.3} m |\n| KM_T | {:.4} m |\n| GM_T | {} m |\n| GM_L | {} m |\n| TPC | {:.4} t/cm |\n| MCT 1 cm | {} t·m/cm |\n| wetted surface | {:.3} m² |\n\n\
+## Equilibrium\n\ndraught {} m, heel {:.6}°, trim {:.6}° ({}).\n\n\
+## GZ curve (level keel)\n\n\
+| GZ_max | angle of GZ_max | vanishing angle | area 0–30° | area 0–40° | area 30–40° | GM0 |\n|---|---|---|---|---|---|---|\n\
+| {:.4} m | {:.2}° | {}° | {} m·rad | {} m·rad | {} m·rad | {} m |\n\n\
+![GZ](gz.png)\n\n![hydrostatic curves](hydrostatic_curves.png)\n",
+        h.volume_m3,
+        h.displacement_t,
+        h.cob_m[2],
+        h.waterplane_area_m2,
+        h.bmt_m,
+        h.bml_m,
+        h.km_m,
+        opt(h.gmt_m),
+        opt(h.gml_m),
+        h.tpc_t_per_cm,
+        opt(h.mct1cm_tm_per_cm),
+        h.wetted_surface_m2,
+        opt(e.draft_m),
+        e.heel_deg,
+        e.trim_deg,
+        if e.stable { "stable" } else { "unstable" },
+        s.gz_max_m,
+        s.angle_gz_max_deg,
+        opt(s.angle_vanishing_deg),
+        opt(s.area_0_30_mrad),
+        opt(s.area_0_40_mrad),
+        opt(s.area_30_40_mrad),
+        opt(s.gm0_m),
+    )
 }

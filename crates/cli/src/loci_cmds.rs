@@ -283,15 +283,20 @@ fn run_loci(a: LociArgs) -> CliResult {
             wg.points.iter().map(|p| (p.omega, p.f_instability.map_or(f64::NAN, |f| to_y(p.omega, f)))).collect();
         let bound: Vec<(f64, f64)> = wg.points.iter().map(|p| (p.omega, p.f.map_or(f64::NAN, |f| to_y(p.omega, f)))).collect();
         y_max = bound.iter().map(|p| p.1).filter(|v| v.is_finite()).fold(y_max, f64::max);
-        series.push(Series::line(format!("{method}: wedge"), bound, color));
-        series.push(Series::points(format!("{method}: fold"), fold, color));
-        series.push(Series::points(format!("{method}: {:?}", wg.instability).to_lowercase(), inst, color));
+        let low_txt = match (&low, a.axis) {
+            (Some(l), Axis::F) => format!(", lowest ({:.3}, {:.4})", l.omega_f, l.f0),
+            (Some(l), Axis::Ak) => format!(", lowest ({:.3}, {:.4})", l.omega_ak, l.ak0),
+            (None, _) => String::new(),
+        };
+        series.push(Series::line(format!("{method}: fold"), fold, color));
+        series.push(Series::dashed(format!("{method}: {:?}", wg.instability).to_lowercase(), inst, color));
+        series.push(Series::points(format!("{method}: wedge{low_txt}"), bound, color));
         if let Some(l) = low {
             let (x, y) = match a.axis {
                 Axis::F => (l.omega_f, l.f0),
                 Axis::Ak => (l.omega_ak, l.ak0),
             };
-            markers.push((x, y, format!("{method}: ({x:.3}, {y:.4})")));
+            markers.push((x, y, String::new()));
         }
         let m_id = (k + 1) as f64;
         for p in &wg.points {

@@ -51,3 +51,40 @@ pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String 
 pub fn format_number(v: f64) -> String {
     if v.is_nan() { String::new() } else { format!("{v}") }
 }
+
+/// Parses a list of numbers: `a:b:step` (inclusive of b within round-off)
+/// or `v1,v2,...`.
+pub fn parse_range(s: &str) -> Result<Vec<f64>, String> {
+    let num = |t: &str| t.trim().parse::<f64>().map_err(|_| format!("not a number: {t:?} in {s:?}")).and_then(|v| {
+        if v.is_finite() { Ok(v) } else { Err(format!("not finite: {t:?} in {s:?}")) }
+    });
+    if s.contains(':') {
+        let parts: Vec<&str> = s.split(':').collect();
+        if parts.len() != 3 {
+            return Err(format!("expected start:stop:step, got {s:?}"));
+        }
+        let (a, b, h) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
+        if h <= 0.0 || (b - a) / h > 1e6 || b < a {
+            return Err(format!("range {s:?} needs start <= stop and a positive step (at most 1e6 points)"));
+        }
+        let n = ((b - a) / h + 1e-9).floor() as usize;
+        Ok((0..=n).map(|i| a + h * i as f64).collect())
+    } else {
+        s.split(',').filter(|t| !t.trim().is_empty()).map(num).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_parse_inclusively_and_reject_nonsense() {
+        assert_eq!(parse_range("0:10:5").unwrap(), vec![0.0, 5.0, 10.0]);
+        assert_eq!(parse_range("0:0.1:0.0025").unwrap().len(), 41);
+        assert_eq!(parse_range("1,2.5").unwrap(), vec![1.0, 2.5]);
+        for bad in ["0:10", "0:10:0", "10:0:1", "a,b", "0:1:-1", "nan"] {
+            assert!(parse_range(bad).is_err(), "{bad}");
+        }
+    }
+}

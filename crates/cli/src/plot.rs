@@ -90,6 +90,8 @@ pub struct LineChart {
     pub y_range: Option<(f64, f64)>,
     /// A fixed x range; by default it fits the data.
     pub x_range: Option<(f64, f64)>,
+    /// Where the legend goes.
+    pub legend: Legend,
 }
 
 fn finite_extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
@@ -143,6 +145,7 @@ impl LineChart {
         let mut chart = ChartBuilder::on(&root)
             .caption(&self.title, ("sans-serif", 30))
             .margin(20)
+            .margin_right(40)
             .x_label_area_size(60)
             .y_label_area_size(90)
             .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
@@ -151,6 +154,8 @@ impl LineChart {
             .configure_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
+            .x_label_formatter(&|v| tick(*v))
+            .y_label_formatter(&|v| tick(*v))
             .label_style(("sans-serif", 20))
             .axis_desc_style(("sans-serif", 22))
             .light_line_style(RGBColor(235, 235, 235))
@@ -220,7 +225,7 @@ impl LineChart {
             chart
                 .draw_series(std::iter::once(EmptyElement::at((*x, *y))
                     + Circle::new((0, 0), 6, BLACK.filled())
-                    + Text::new(text.clone(), (10, -25), ("sans-serif", 20))))
+                    + Text::new(text.clone(), (-60, 12), ("sans-serif", 20))))
                 .map_err(|e| e.to_string())?;
         }
         chart
@@ -228,12 +233,45 @@ impl LineChart {
             .label_font(("sans-serif", 20))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
+            .position(self.legend.position())
             .draw()
             .map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())?;
         Ok(())
     }
+}
+
+/// The corner of the plot that holds the legend.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(dead_code)]
+pub enum Legend {
+    /// Upper left (the default).
+    #[default]
+    UpperLeft,
+    /// Upper right.
+    UpperRight,
+    /// Lower left.
+    LowerLeft,
+    /// Lower right.
+    LowerRight,
+}
+
+impl Legend {
+    fn position(self) -> SeriesLabelPosition {
+        match self {
+            Self::UpperLeft => SeriesLabelPosition::UpperLeft,
+            Self::UpperRight => SeriesLabelPosition::UpperRight,
+            Self::LowerLeft => SeriesLabelPosition::LowerLeft,
+            Self::LowerRight => SeriesLabelPosition::LowerRight,
+        }
+    }
+}
+
+/// A tick label: up to 4 significant decimals, trailing zeros trimmed.
+fn tick(v: f64) -> String {
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
 }
 
 /// Splits a polyline at NaN or infinite points.

@@ -356,6 +356,16 @@ fn model_label(m: &ModelArgs) -> String {
     format!("{fam}, ζ={}, F={}, Ω={}", m.zeta, m.forcing, m.omega)
 }
 
+/// The model label without the swept parameter.
+fn sweep_label(m: &ModelArgs, param: ParamArg) -> String {
+    let full = model_label(m);
+    let drop = match param {
+        ParamArg::Omega => format!(", Ω={}", m.omega),
+        ParamArg::Forcing => format!(", F={}", m.forcing),
+    };
+    full.replace(&drop, "")
+}
+
 impl RollCommand {
     /// Runs the command.
     pub fn run(self) -> CliResult {
@@ -611,7 +621,7 @@ impl RollCommand {
                         }
                     }
                     LineChart {
-                        title: format!("Bifurcation diagram: {}", model_label(&model)),
+                        title: format!("Bifurcation diagram: {}", sweep_label(&model, param)),
                         x_label: pname.into(),
                         y_label: "x on the Poincaré section".into(),
                         series,
@@ -629,7 +639,7 @@ impl RollCommand {
                         }
                     }
                     LineChart {
-                        title: format!("Steady amplitude: {}", model_label(&model)),
+                        title: format!("Steady amplitude: {}", sweep_label(&model, param)),
                         x_label: pname.into(),
                         y_label: "(x_max − x_min)/2".into(),
                         series,
@@ -644,17 +654,15 @@ impl RollCommand {
                         .map(|p| p.value)
                         .next()
                 };
+                let mut periods_seen: Vec<usize> = r.points.iter().filter_map(|p| p.period).collect();
+                periods_seen.sort_unstable();
+                periods_seen.dedup();
                 print_json(&json!({
                     "parameter": pname,
                     "values": values.len(),
                     "first_escape_up": escaped_first(true),
                     "first_escape_down": escaped_first(false),
-                    "periods_seen": {
-                        let mut v: Vec<usize> = r.points.iter().filter_map(|p| p.period).collect();
-                        v.sort_unstable();
-                        v.dedup();
-                        v
-                    },
+                    "periods_seen": periods_seen,
                     "escaped_values": escaped_at.len(),
                 }))
             }

@@ -252,7 +252,13 @@ pub fn summarise(heels: &[f64], gz: &[f64]) -> GzSummary {
         s.gz_max_m = best_y;
         s.angle_gz_max_deg = best_x.to_degrees();
         // Vanishing: the first fall through zero after the maximum.
-        s.angle_vanishing_deg = (imax..heels.len() - 1).find(|&i| gz[i] > 0.0 && gz[i + 1] <= 0.0).map(|i| {
+        // Values within round-off of zero count as zero (GZ(180°) of an
+        // upright-symmetric hull is 1e-16, not exactly 0).
+        let zero = 1e-9 * gz.iter().fold(0.0f64, |a, g| a.max(g.abs()));
+        s.angle_vanishing_deg = (imax..heels.len() - 1).find(|&i| gz[i] > zero && gz[i + 1] <= zero).map(|i| {
+            if gz[i + 1].abs() <= zero {
+                return heels[i + 1].to_degrees();
+            }
             let (mut a, mut b) = (heels[i], heels[i + 1]);
             for _ in 0..60 {
                 let mid = 0.5 * (a + b);

@@ -4,9 +4,10 @@
 //! same message as in Rust; numerical failures raise `RuntimeError`;
 //! an interruption raises `KeyboardInterrupt`.
 
+use capsize_hydro::HydroError;
 use capsize_roll::RollError;
 use pyo3::PyErr;
-use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyRuntimeError, PyValueError};
 
 /// Converts a roll error to a Python exception.
 pub fn roll_err(e: RollError) -> PyErr {
@@ -14,5 +15,16 @@ pub fn roll_err(e: RollError) -> PyErr {
         RollError::InvalidParameter { .. } | RollError::InvalidCurve(_) => PyValueError::new_err(e.to_string()),
         RollError::Interrupted => PyKeyboardInterrupt::new_err(e.to_string()),
         _ => PyRuntimeError::new_err(e.to_string()),
+    }
+}
+
+/// Converts a hydrostatics error to a Python exception: `OSError` for files
+/// that cannot be read, `RuntimeError` when a solver does not converge,
+/// `ValueError` for everything else (bad meshes, specs, parameters, loads).
+pub fn hydro_err(e: HydroError) -> PyErr {
+    match e {
+        HydroError::Io { .. } => PyOSError::new_err(e.to_string()),
+        HydroError::NoConvergence { .. } => PyRuntimeError::new_err(e.to_string()),
+        _ => PyValueError::new_err(e.to_string()),
     }
 }

@@ -1,8 +1,252 @@
-//! Python bindings: hydro.
+//! Python bindings: hulls, hydrostatics, equilibrium, GZ and KN curves.
 
+use crate::convert::to_py;
+use crate::errors::hydro_err;
+use capsize_hydro::math::Vec3;
+use capsize_hydro::mesh::RawMesh;
+use capsize_hydro::{GzCurve, Hull, Loading, RHO_SEA, Waterplane, builtin};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
+/// A hull: a closed, consistently oriented triangle mesh in ship axes (m):
+/// x forward, y to port, z up. Build it from a file, a spec, arrays or a
+/// built-in shape.
+#[pyclass(name = "Hull", module = "capsize", frozen)]
+pub struct PyHull {
+    inner: Hull,
+}
+
+impl PyHull {
+    /// The wrapped hull.
+    pub fn hull(&self) -> &Hull {
+        &self.inner
+    }
+}
+
+fn wrap(raw: capsize_hydro::Result<RawMesh>) -> PyResult<PyHull> {
+    let hull = raw.and_then(Hull::from_mesh).map_err(hydro_err)?;
+    Ok(PyHull { inner: hull })
+}
+
+fn loading(volume: Option<f64>, displacement: Option<f64>, rho: f64, kg: f64, lcg: f64, tcg: f64) -> PyResult<Loading> {
+    let g = Vec3::new(lcg, tcg, kg);
+    match (volume, displacement) {
+        (Some(v), None) => Loading::from_volume(v, g).map_err(hydro_err),
+        (None, Some(m)) => Loading::from_mass(m, rho, g).map_err(hydro_err),
+        _ => Err(PyValueError::new_err("give exactly one of volume (m³) or displacement (t)")),
+    }
+}
+
+#[pymethods]
+impl PyHull {
+    /// Reads a hull from an STL (binary or ASCII) or OBJ file.
+    #[staticmethod]
+    fn from_file(path: std::path::PathBuf) -> PyResult<Self> {
+        Ok(Self { inner: Hull::from_file(&path).map_err(hydro_err)? })
+    }
+
+    /// A built-in hull from a spec such as "box:L=10,B=10,D=10", or a file path.
+    #[staticmethod]
+    fn from_spec(spec: &str) -> PyResult<Self> {
+        Ok(Self { inner: Hull::from_spec_or_path(spec).map_err(hydro_err)? })
+    }
+
+    /// A hull from vertices (N×3, m) and triangles (M×3 indices, counter-clockwise from outside).
+    #[staticmethod]
+    fn from_arrays(vertices: PyReadonlyArray2<'_, f64>, triangles: PyReadonlyArray2<'_, i64>) -> PyResult<Self> {
+        let v = vertices.as_array();
+        let t = triangles.as_array();
+        if v.ncols() != 3 || t.ncols() != 3 {
+            return Err(PyValueError::new_err(format!("vertices and triangles must have 3 columns, got {} and {}", v.ncols(), t.ncols())));
+        }
+        let vertices = v.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+        let mut triangles = Vec::with_capacity(t.nrows());
+        for r in t.rows() {
+            let mut tri = [0u32; 3];
+            for k in 0..3 {
+                tri[k] = u32::try_from(r[k]).map_err(|_| PyValueError::new_err(format!("triangle index {} is out of range", r[k])))?;
+            }
+            triangles.push(tri);
+        }
+        wrap(Ok(RawMesh { vertices, triangles }))
+    }
+
+    /// A box L × B × D (m) with (nx, ny, nz) panels; keel at z = 0, midships at x = 0.
+    #[staticmethod]
+    #[pyo3(name = "box", signature = (L, B, D, nx=4, ny=4, nz=4))]
+    #[allow(non_snake_case)]
+    fn box_(L: f64, B: f64, D: f64, nx: usize, ny: usize, nz: usize) -> PyResult<Self> {
+        wrap(builtin::box_hull(L, B, D, [nx, ny, nz]))
+    }
+
+    /// A pontoon with a trapezoidal plan: length L, breadths B_aft and B_fwd, depth H (m).
+    #[staticmethod]
+    #[pyo3(signature = (L, B_aft, B_fwd, H, nx=8, ny=8, nz=4))]
+    #[allow(non_snake_case)]
+    fn pontoon(L: f64, B_aft: f64, B_fwd: f64, H: f64, nx: usize, ny: usize, nz: usize) -> PyResult<Self> {
+        wrap(builtin::pontoon(L, B_aft, B_fwd, H, [nx, ny, nz]))
+    }
+
+    /// The Wigley hull (L, B, T, D in m), wall-sided above the waterline T up to the deck D.
+    #[staticmethod]
+    #[pyo3(signature = (L, B, T, D, nx=80, nz_below=16, nz_above=4))]
+    #[allow(non_snake_case)]
+    fn wigley(L: f64, B: f64, T: f64, D: f64, nx: usize, nz_below: usize, nz_above: usize) -> PyResult<Self> {
+        wrap(builtin::wigley(L, B, T, D, nx, nz_below, nz_above))
+    }
+
+    /// A horizontal circular cylinder, radius R and length L (m), axis along x at z = R.
+    #[staticmethod]
+    #[pyo3(signature = (R, L, n=64, nx=1))]
+    #[allow(non_snake_case)]
+    fn horizontal_cylinder(R: f64, L: f64, n: usize, nx: usize) -> PyResult<Self> {
+        wrap(builtin::horizontal_cylinder(R, L, n, nx))
+    }
+
+    /// A vertical circular cylinder, radius R and height H (m).
+    #[staticmethod]
+    #[pyo3(signature = (R, H, n=64, nz=1))]
+    #[allow(non_snake_case)]
+    fn vertical_cylinder(R: f64, H: f64, n: usize, nz: usize) -> PyResult<Self> {
+        wrap(builtin::vertical_cylinder(R, H, n, nz))
+    }
+
+    /// Total enclosed volume (m³).
+    #[getter]
+    fn volume(&self) -> f64 {
+        self.inner.volume()
+    }
+
+    /// Centroid of the enclosed volume (m), as a numpy array.
+    #[getter]
+    fn centroid<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.inner.centroid().as_slice())
+    }
+
+    /// Number of triangles.
+    #[getter]
+    fn triangle_count(&self) -> usize {
+        self.inner.triangle_count()
+    }
+
+    /// Warnings raised while checking the mesh.
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings().to_vec()
+    }
+
+    /// Bounding box as a 2×3 array [[xmin, ymin, zmin], [xmax, ymax, zmax]] (m).
+    #[getter]
+    fn bounds<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let (lo, hi) = self.inner.bounds();
+        PyArray2::from_vec2(py, &[lo.as_slice().to_vec(), hi.as_slice().to_vec()]).expect("2×3")
+    }
+
+    /// Hydrostatics at the plane z = draft + x·tan(trim) + y·tan(heel) (m, degrees), as a dict.
+    #[pyo3(signature = (draft, heel=0.0, trim=0.0, kg=None, rho=RHO_SEA))]
+    fn hydrostatics<'py>(&self, py: Python<'py>, draft: f64, heel: f64, trim: f64, kg: Option<f64>, rho: f64) -> PyResult<Bound<'py, PyAny>> {
+        let plane = Waterplane::from_draft_heel_trim(draft, heel, trim).map_err(hydro_err)?;
+        let g = kg.map(|kg| Vec3::new(0.0, 0.0, kg));
+        let h = py.detach(|| self.inner.hydrostatics(&plane, rho, g)).map_err(hydro_err)?;
+        to_py(py, &h)
+    }
+
+    /// The free-floating equilibrium for a volume (m³) or displacement (t) and G, as a dict.
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=RHO_SEA))]
+    fn equilibrium<'py>(&self, py: Python<'py>, kg: f64, volume: Option<f64>, displacement: Option<f64>, lcg: f64, tcg: f64, rho: f64) -> PyResult<Bound<'py, PyAny>> {
+        let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
+        let e = py.detach(|| self.inner.equilibrium(&load, rho)).map_err(hydro_err)?;
+        to_py(py, &e)
+    }
+
+    /// The fixed-trim GZ curve over `heels` (deg, increasing) for a volume (m³) or
+    /// displacement (t) and G; `trim` (deg) is held fixed (0 = level keel).
+    #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, trim=0.0, rho=RHO_SEA))]
+    #[allow(clippy::too_many_arguments)]
+    fn gz_curve(&self, py: Python<'_>, heels: Vec<f64>, kg: f64, volume: Option<f64>, displacement: Option<f64>, lcg: f64, tcg: f64, trim: f64, rho: f64) -> PyResult<PyGzCurve> {
+        let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
+        let curve = py.detach(|| self.inner.gz_fixed_trim(&load, &heels, trim)).map_err(hydro_err)?;
+        Ok(PyGzCurve { inner: curve })
+    }
+
+    /// KN cross curves: a (len(volumes) × len(heels)) array of KN (m) at level keel.
+    fn kn<'py>(&self, py: Python<'py>, volumes: Vec<f64>, heels: Vec<f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let kn = py.detach(|| self.inner.kn_curves(&volumes, &heels)).map_err(hydro_err)?;
+        PyArray2::from_vec2(py, &kn).map_err(|e| PyValueError::new_err(e.to_string()))
+    }
+
+    fn __repr__(&self) -> String {
+        format!("Hull(triangles={}, volume={:.6} m³)", self.inner.triangle_count(), self.inner.volume())
+    }
+}
+
+/// A GZ curve: numpy arrays of its points and a summary dict.
+#[pyclass(name = "GzCurve", module = "capsize", frozen)]
+pub struct PyGzCurve {
+    inner: GzCurve,
+}
+
+impl PyGzCurve {
+    fn column<'py>(&self, py: Python<'py>, f: impl Fn(&capsize_hydro::GzPoint) -> f64) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.inner.points.iter().map(f).collect())
+    }
+}
+
+#[pymethods]
+impl PyGzCurve {
+    /// Heel φ (deg).
+    #[getter]
+    fn heel_deg<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.heel_deg)
+    }
+    /// Righting arm GZ (m).
+    #[getter]
+    fn gz_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.gz_m)
+    }
+    /// Trim (deg).
+    #[getter]
+    fn trim_deg<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.trim_deg)
+    }
+    /// Dynamic arm l_d (m·rad).
+    #[getter]
+    fn ld_mrad<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.ld_mrad)
+    }
+    /// l_e, the distance of B from the plane of rotation (m).
+    #[getter]
+    fn le_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.le_m)
+    }
+    /// BZ = −(B − G)·n (m).
+    #[getter]
+    fn bz_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.bz_m)
+    }
+    /// Whether each point is longitudinally balanced.
+    #[getter]
+    fn balanced<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_vec(py, self.inner.points.iter().map(|p| p.balanced).collect())
+    }
+    /// The summary: GZ_max, its angle, the vanishing angle, areas, GM0.
+    #[getter]
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.inner.summary)
+    }
+    fn __len__(&self) -> usize {
+        self.inner.points.len()
+    }
+    fn __repr__(&self) -> String {
+        format!("GzCurve(points={}, gz_max_m={:.4})", self.inner.points.len(), self.inner.summary.gz_max_m)
+    }
+}
+
 /// Adds this area's classes and functions to the module.
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyHull>()?;
+    m.add_class::<PyGzCurve>()?;
+    m.add("RHO_SEA", RHO_SEA)?;
     Ok(())
 }

@@ -3,6 +3,7 @@
 //! [`errors`]; heavy work runs with the GIL released.
 
 mod basin;
+mod convert;
 mod errors;
 mod hydro;
 mod loci;

@@ -1,8 +1,187 @@
-//! Python bindings: loci.
+//! Python bindings: capsize thresholds — Melnikov, harmonic balance, the
+//! steady-state wedge (fold and flip/symmetry-breaking loci).
 
+use crate::errors::roll_err;
+use crate::roll::PyModel;
+use capsize_roll::melnikov::Melnikov;
+use capsize_roll::one_harmonic::OneHarmonic;
+use capsize_roll::response::response_curve;
+use capsize_roll::wedge::{LociOptions, Method, wedge};
+use numpy::PyArray1;
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+fn arr<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_vec(py, v)
+}
+
+fn phi_v(deg: f64) -> PyResult<f64> {
+    if deg > 0.0 && deg <= 180.0 {
+        Ok(deg.to_radians())
+    } else {
+        Err(PyValueError::new_err(format!("phi_v_deg must be in (0, 180], got {deg}")))
+    }
+}
+
+/// The Melnikov curve F_M(Ω), Ak_min(Ω) = F_M·φ_v/Ω² at the given Ω.
+#[pyfunction]
+#[pyo3(signature = (model, omegas, phi_v_deg=50.0))]
+fn melnikov<'py>(py: Python<'py>, model: &PyModel, omegas: Vec<f64>, phi_v_deg: f64) -> PyResult<Bound<'py, PyDict>> {
+    let pv = phi_v(phi_v_deg)?;
+    let m = model.model().clone();
+    let (mel, curve) = py
+        .detach(|| {
+            let mel = Melnikov::new(&m)?;
+            let c = mel.curve(&omegas, pv)?;
+            Ok((mel, c))
+        })
+        .map_err(roll_err)?;
+    let d = PyDict::new(py);
+    d.set_item("omega", arr(py, curve.iter().map(|p| p.omega).collect()))?;
+    d.set_item("F", arr(py, curve.iter().map(|p| p.f).collect()))?;
+    d.set_item("Ak", arr(py, curve.iter().map(|p| p.ak).collect()))?;
+    d.set_item("separatrix", format!("{:?}", mel.separatrix.kind))?;
+    d.set_item("integral_h2_sq", mel.i2)?;
+    d.set_item("integral_abs_h2_cubed", mel.i3)?;
+    d.set_item("integral_h2_fourth", mel.i4)?;
+    Ok(d)
+}
+
+/// Melnikov criteria on [Ω1, Ω2]: the minima of F_M and Ak_min (criterion
+/// 1) and the area S = ∫Ak_min dΩ (criterion 2).
+#[pyfunction]
+#[pyo3(signature = (model, omega1, omega2, phi_v_deg=50.0))]
+fn melnikov_criteria<'py>(py: Python<'py>, model: &PyModel, omega1: f64, omega2: f64, phi_v_deg: f64) -> PyResult<Bound<'py, PyDict>> {
+    let pv = phi_v(phi_v_deg)?;
+    let m = model.model().clone();
+    let (c1, s) = py
+        .detach(|| {
+            let mel = Melnikov::new(&m)?;
+            Ok((mel.criterion1(omega1, omega2, pv)?, mel.criterion2(omega1, omega2, pv)?))
+        })
+        .map_err(roll_err)?;
+    let d = PyDict::new(py);
+    d.set_item("omega_f", c1.omega_f)?;
+    d.set_item("f_min", c1.f_min)?;
+    d.set_item("omega_ak", c1.omega_ak)?;
+    d.set_item("ak_min", c1.ak_min)?;
+    d.set_item("area_S", s)?;
+    Ok(d)
+}
+
+/// The N-harmonic response curve at the model's F, continued in Ω.
+#[pyfunction]
+#[pyo3(signature = (model, harmonics=1, omega_min=0.4, omega_max=1.5, max_amplitude=1.2))]
+fn hb_response<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    harmonics: usize,
+    omega_min: f64,
+    omega_max: f64,
+    max_amplitude: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let m = model.model().clone();
+    let rc = py.detach(|| response_curve(&m, harmonics, omega_min, omega_max, max_amplitude)).map_err(roll_err)?;
+    let d = PyDict::new(py);
+    d.set_item("omega", arr(py, rc.points.iter().map(|p| p.omega).collect()))?;
+    d.set_item("amplitude", arr(py, rc.points.iter().map(|p| p.amplitude).collect()))?;
+    d.set_item("half_range", arr(py, rc.points.iter().map(|p| p.half_range).collect()))?;
+    d.set_item("mean", arr(py, rc.points.iter().map(|p| p.mean).collect()))?;
+    d.set_item("stable", rc.points.iter().map(|p| p.stable).collect::<Vec<bool>>())?;
+    let events: Vec<(String, f64, f64)> = rc.events.iter().map(|e| (format!("{:?}", e.kind).to_lowercase(), e.omega, e.amplitude)).collect();
+    d.set_item("events", events)?;
+    Ok(d)
+}
+
+/// The steady-state wedge by `method` ("hb", "hb-N" or "shooting") along Ω.
+#[pyfunction]
+#[pyo3(signature = (model, omegas, method="hb", f_max=0.6, max_amplitude=1.2, phi_v_deg=50.0))]
+fn loci<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    omegas: Vec<f64>,
+    method: &str,
+    f_max: f64,
+    max_amplitude: f64,
+    phi_v_deg: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let pv = phi_v(phi_v_deg)?;
+    let method: Method = method.parse().map_err(roll_err)?;
+    let m = model.model().clone();
+    let opts = LociOptions { f_max, max_amplitude, ..LociOptions::default() };
+    let (wg, low) = py
+        .detach(|| {
+            let wg = wedge(&m, method, &omegas, &opts)?;
+            let low = wg.lowest_point(&m, pv, &opts)?;
+            Ok((wg, low))
+        })
+        .map_err(roll_err)?;
+    let nan = f64::NAN;
+    let d = PyDict::new(py);
+    d.set_item("omega", arr(py, wg.points.iter().map(|p| p.omega).collect()))?;
+    d.set_item("F_fold", arr(py, wg.points.iter().map(|p| p.f_fold.unwrap_or(nan)).collect()))?;
+    d.set_item("F_instability", arr(py, wg.points.iter().map(|p| p.f_instability.unwrap_or(nan)).collect()))?;
+    d.set_item("F", arr(py, wg.points.iter().map(|p| p.f.unwrap_or(nan)).collect()))?;
+    d.set_item("Ak", arr(py, wg.points.iter().map(|p| p.f.map_or(nan, |f| f * pv / (p.omega * p.omega))).collect()))?;
+    d.set_item("instability", format!("{:?}", wg.instability).to_lowercase())?;
+    match low {
+        Some(l) => {
+            let ld = PyDict::new(py);
+            ld.set_item("omega_f", l.omega_f)?;
+            ld.set_item("f0", l.f0)?;
+            ld.set_item("omega_ak", l.omega_ak)?;
+            ld.set_item("ak0", l.ak0)?;
+            d.set_item("lowest", ld)?;
+        }
+        None => d.set_item("lowest", py.None())?,
+    }
+    Ok(d)
+}
+
+/// The paper's one-harmonic loci x = x0 cos(Ωτ − θ) for a symmetric
+/// polynomial model, parametrised by x0 ∈ (0, x0_max]: the two fold branches
+/// and the symmetry-breaking locus, each as (x0, Omega, F) arrays.
+#[pyfunction]
+#[pyo3(signature = (model, x0_max=0.99, n=200, omega_lo=0.2, omega_hi=2.0))]
+fn one_harmonic_loci<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    x0_max: f64,
+    n: usize,
+    omega_lo: f64,
+    omega_hi: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let m = model.model().clone();
+    let (folds, sb, mcoef) = py
+        .detach(|| {
+            let oh = OneHarmonic::new(&m)?;
+            let folds = oh.fold_locus(x0_max, n)?;
+            let sb = oh.symmetry_breaking_locus(x0_max, n, omega_lo, omega_hi)?;
+            Ok((folds, sb, oh.m.clone()))
+        })
+        .map_err(roll_err)?;
+    let d = PyDict::new(py);
+    let put = |name: &str, pts: &[capsize_roll::one_harmonic::LocusPoint]| -> PyResult<()> {
+        let t = PyDict::new(py);
+        t.set_item("x0", arr(py, pts.iter().map(|p| p.x0).collect()))?;
+        t.set_item("omega", arr(py, pts.iter().map(|p| p.omega).collect()))?;
+        t.set_item("F", arr(py, pts.iter().map(|p| p.f).collect()))?;
+        d.set_item(name, t)
+    };
+    put("fold_low", &folds[0])?;
+    put("fold_high", &folds[1])?;
+    put("symmetry_breaking", &sb)?;
+    d.set_item("M_coefficients", arr(py, mcoef))?;
+    Ok(d)
+}
 
 /// Adds this area's classes and functions to the module.
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(melnikov, m)?)?;
+    m.add_function(wrap_pyfunction!(melnikov_criteria, m)?)?;
+    m.add_function(wrap_pyfunction!(hb_response, m)?)?;
+    m.add_function(wrap_pyfunction!(loci, m)?)?;
+    m.add_function(wrap_pyfunction!(one_harmonic_loci, m)?)?;
     Ok(())
 }

@@ -1,8 +1,19 @@
 //! Python bindings: roll (the model, simulation, Poincaré maps, sweeps).
 
 use crate::errors::roll_err;
+use capsize_roll::events::{Direction, Event};
+use capsize_roll::floquet::floquet_multipliers;
+use capsize_roll::integrate::{Method, StepperOptions, Tolerances};
+use capsize_roll::poincare::{Outcome, PoincareOptions, iterate};
+use capsize_roll::ship::ShipParticulars;
+use capsize_roll::solve::{Capsize, Sampling, SimulateOptions, StopReason, simulate};
+use capsize_roll::sweep::{SweepDirection, SweepOptions, SweepParameter, sweep};
 use capsize_roll::{Damping, Forcing, Model, Polynomial, Restoring, TabulatedGz};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 /// The scaled roll model ẍ + 2ζẋ + d2|ẋ|ẋ + d3ẋ³ + R(x) = B + F cos(Ωτ + ψ0).
 ///
@@ -51,6 +62,70 @@ fn build(
     Model::new(restoring, damping, bias, f)
         .map(PyModel::from_model)
         .map_err(roll_err)
+}
+
+
+fn tolerances(rtol: f64, atol: f64) -> PyResult<Tolerances> {
+    Tolerances::new(rtol, atol).map_err(roll_err)
+}
+
+fn stepper(model: &Model, rk4_steps: Option<usize>) -> PyResult<StepperOptions> {
+    let method = match rk4_steps {
+        None => Method::Dopri5,
+        Some(0) => return Err(PyValueError::new_err("invalid parameter rk4_steps: must be >= 1")),
+        Some(n) => Method::Rk4 {
+            h: model.forcing.period() / n as f64,
+        },
+    };
+    Ok(StepperOptions {
+        method,
+        ..StepperOptions::default()
+    })
+}
+
+fn capsize_mode(capsize: bool, x_cap: Option<f64>) -> Capsize {
+    match (capsize, x_cap) {
+        (false, _) => Capsize::Off,
+        (true, Some(x)) => Capsize::Symmetric(x),
+        (true, None) => Capsize::Default,
+    }
+}
+
+fn finite_state(y0: (f64, f64)) -> PyResult<[f64; 2]> {
+    if y0.0.is_finite() && y0.1.is_finite() {
+        Ok([y0.0, y0.1])
+    } else {
+        Err(PyValueError::new_err(format!("invalid parameter y0: must be finite, got {y0:?}")))
+    }
+}
+
+fn points_array<'py>(py: Python<'py>, pts: &[[f64; 2]]) -> PyResult<Bound<'py, PyAny>> {
+    let flat: Vec<f64> = pts.iter().flat_map(|p| [p[0], p[1]]).collect();
+    let a = Array2::from_shape_vec((pts.len(), 2), flat).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    Ok(a.into_pyarray(py).into_any())
+}
+
+fn complex_list(m: &[capsize_roll::floquet::Complex; 2]) -> Vec<num_complex_py::C> {
+    m.iter().map(|c| num_complex_py::C { re: c.re, im: c.im }).collect()
+}
+
+/// Complex numbers for Python (as builtin `complex`).
+mod num_complex_py {
+    use pyo3::prelude::*;
+    use pyo3::types::PyComplex;
+    /// A complex value converted to a Python `complex`.
+    pub struct C {
+        pub re: f64,
+        pub im: f64,
+    }
+    impl<'py> IntoPyObject<'py> for C {
+        type Target = PyComplex;
+        type Output = Bound<'py, PyComplex>;
+        type Error = std::convert::Infallible;
+        fn into_pyobject(self, py: Python<'py>) -> Result<Self::Output, Self::Error> {
+            Ok(PyComplex::from_doubles(py, self.re, self.im))
+        }
+    }
 }
 
 #[pymethods]
@@ -242,6 +317,270 @@ impl PyModel {
         self.inner.energy([x, v])
     }
 
+
+    /// Integrates from y0 = (x0, ẋ0) at τ0 for `periods` forcing periods
+    /// (or to `tau_end`). Returns a dict: `tau`, `x`, `xdot` (numpy), `events`
+    /// (list of dicts: `kind`, `tau`, `x`, `xdot`), `stop` ("end_time" or
+    /// "capsize"/"threshold"), `tau_final`, `y_final`, `steps`, `rejected`,
+    /// `evaluations`. Sampling: `samples_per_period` interpolated samples per
+    /// period (0: every step), or `stroboscopic=True` for the exact times
+    /// τ0 + kT. Capsize (terminal) at the hilltops or |x| ≥ `x_cap`.
+    #[pyo3(signature = (y0=(0.0, 0.0), tau0=0.0, periods=50.0, tau_end=None, samples_per_period=64,
+        stroboscopic=false, rtol=1e-8, atol=1e-10, rk4_steps=None, capsize=true, x_cap=None,
+        zero_crossings=false, thresholds=Vec::new()))]
+    #[allow(clippy::too_many_arguments)]
+    fn simulate<'py>(
+        &self,
+        py: Python<'py>,
+        y0: (f64, f64),
+        tau0: f64,
+        periods: f64,
+        tau_end: Option<f64>,
+        samples_per_period: usize,
+        stroboscopic: bool,
+        rtol: f64,
+        atol: f64,
+        rk4_steps: Option<usize>,
+        capsize: bool,
+        x_cap: Option<f64>,
+        zero_crossings: bool,
+        thresholds: Vec<f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let m = &self.inner;
+        let y0 = finite_state(y0)?;
+        let t = m.forcing.period();
+        if !(periods.is_finite() && periods > 0.0) && tau_end.is_none() {
+            return Err(PyValueError::new_err(format!("invalid parameter periods: must be > 0, got {periods}")));
+        }
+        let end = tau_end.unwrap_or(tau0 + periods * t);
+        let sampling = if stroboscopic {
+            Sampling::Exact { dt: t }
+        } else if samples_per_period == 0 {
+            Sampling::Steps
+        } else {
+            Sampling::Interpolated {
+                dt: t / samples_per_period as f64,
+            }
+        };
+        let thresholds = thresholds
+            .iter()
+            .map(|&v| Event::crossing(0, v, Direction::Either))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(roll_err)?;
+        let opts = SimulateOptions {
+            tol: tolerances(rtol, atol)?,
+            stepper: stepper(m, rk4_steps)?,
+            sampling,
+            capsize: capsize_mode(capsize, x_cap),
+            zero_crossings,
+            thresholds,
+        };
+        let events = opts.events(m).map_err(roll_err)?;
+        let sol = py.detach(|| simulate(m, tau0, y0, end, &opts)).map_err(roll_err)?;
+        let kind = |i: usize| match events[i].kind {
+            capsize_roll::events::EventKind::Capsize { .. } => "capsize",
+            capsize_roll::events::EventKind::Crossing { value, .. } if value == 0.0 && zero_crossings => "zero",
+            capsize_roll::events::EventKind::Crossing { .. } => "threshold",
+        };
+        let d = PyDict::new(py);
+        d.set_item("tau", PyArray1::from_vec(py, sol.t.clone()))?;
+        d.set_item("x", PyArray1::from_vec(py, sol.y.iter().map(|y| y[0]).collect()))?;
+        d.set_item("xdot", PyArray1::from_vec(py, sol.y.iter().map(|y| y[1]).collect()))?;
+        let ev = pyo3::types::PyList::empty(py);
+        for e in &sol.events {
+            let ed = PyDict::new(py);
+            ed.set_item("kind", kind(e.index))?;
+            ed.set_item("tau", e.t)?;
+            ed.set_item("x", e.y[0])?;
+            ed.set_item("xdot", e.y[1])?;
+            ev.append(ed)?;
+        }
+        d.set_item("events", ev)?;
+        d.set_item(
+            "stop",
+            match sol.stop {
+                StopReason::EndTime => "end_time",
+                StopReason::Event { index } => kind(index),
+            },
+        )?;
+        d.set_item("tau_final", sol.t_final)?;
+        d.set_item("y_final", (sol.y_final[0], sol.y_final[1]))?;
+        d.set_item("steps", sol.stats.accepted)?;
+        d.set_item("rejected", sol.stats.rejected)?;
+        d.set_item("evaluations", sol.stats.evaluations)?;
+        Ok(d)
+    }
+
+    /// Iterates the stroboscopic map from y0 at phase τ0. Returns a dict:
+    /// `points` (n×2 numpy, p_0 = y0 first), `outcome` ("periodic",
+    /// "escaped", "not_converged"), `period`, `transient`, and for a refined
+    /// periodic orbit `orbit_points` (period×2), `multipliers` (complex),
+    /// `monodromy` (2×2), `stable`; for escape `escape_iteration`, `escape_tau`.
+    #[pyo3(signature = (y0=(0.0, 0.0), tau0=0.0, iterations=2000, max_period=16, convergence=1e-6,
+        refine=true, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn poincare<'py>(
+        &self,
+        py: Python<'py>,
+        y0: (f64, f64),
+        tau0: f64,
+        iterations: usize,
+        max_period: usize,
+        convergence: f64,
+        refine: bool,
+        rtol: f64,
+        atol: f64,
+        capsize: bool,
+        x_cap: Option<f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let m = &self.inner;
+        let y0 = finite_state(y0)?;
+        let opts = PoincareOptions {
+            tol: tolerances(rtol, atol)?,
+            stepper: StepperOptions::default(),
+            capsize: capsize_mode(capsize, x_cap),
+            max_iterations: iterations,
+            max_period,
+            convergence,
+            refine,
+        };
+        let r = py.detach(|| iterate(m, tau0, y0, &opts)).map_err(roll_err)?;
+        let d = PyDict::new(py);
+        d.set_item("points", points_array(py, &r.points)?)?;
+        d.set_item("forcing_period", r.period_t)?;
+        match &r.outcome {
+            Outcome::Periodic { period, transient, orbit } => {
+                d.set_item("outcome", "periodic")?;
+                d.set_item("period", *period)?;
+                d.set_item("transient", *transient)?;
+                if let Some(o) = orbit {
+                    d.set_item("orbit_points", points_array(py, &o.points)?)?;
+                    d.set_item("multipliers", complex_list(&o.multipliers))?;
+                    d.set_item("monodromy", points_array(py, &o.monodromy)?)?;
+                    d.set_item("stable", o.is_stable())?;
+                }
+            }
+            Outcome::Escaped { iteration, tau } => {
+                d.set_item("outcome", "escaped")?;
+                d.set_item("escape_iteration", *iteration)?;
+                d.set_item("escape_tau", *tau)?;
+            }
+            Outcome::NotConverged => d.set_item("outcome", "not_converged")?,
+        }
+        Ok(d)
+    }
+
+    /// The Floquet multipliers (complex) and monodromy matrix of the orbit
+    /// through y0 at phase τ0 over n forcing periods (y0 not refined).
+    #[pyo3(signature = (y0, tau0=0.0, n=1, rtol=1e-10, atol=1e-12))]
+    fn floquet<'py>(
+        &self,
+        py: Python<'py>,
+        y0: (f64, f64),
+        tau0: f64,
+        n: usize,
+        rtol: f64,
+        atol: f64,
+    ) -> PyResult<(Vec<num_complex_py::C>, Bound<'py, PyAny>)> {
+        let y0 = finite_state(y0)?;
+        let tol = tolerances(rtol, atol)?;
+        let (mu, mono) = py
+            .detach(|| floquet_multipliers(&self.inner, tau0, y0, n, &tol))
+            .map_err(roll_err)?;
+        Ok((complex_list(&mu), points_array(py, &mono)?))
+    }
+
+    /// Sweeps `parameter` ("forcing" or "omega") over `values`, up, down or
+    /// "both" (independently, in parallel), reusing the last state. Returns a
+    /// dict of per-value numpy arrays `value`, `up`, `escaped`, `period`
+    /// (0 = none found), `amplitude`, `x_max`, `x_min`, a list `points` of
+    /// (k×2) section points, and the flattened `section_value`, `section_x`,
+    /// `section_xdot` for drawing the bifurcation diagram.
+    #[pyo3(signature = (values, parameter="forcing", direction="both", y0=(0.0, 0.0), transient=300,
+        record=48, max_period=16, convergence=1e-6, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn sweep<'py>(
+        &self,
+        py: Python<'py>,
+        values: Vec<f64>,
+        parameter: &str,
+        direction: &str,
+        y0: (f64, f64),
+        transient: usize,
+        record: usize,
+        max_period: usize,
+        convergence: f64,
+        rtol: f64,
+        atol: f64,
+        capsize: bool,
+        x_cap: Option<f64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let param = match parameter {
+            "forcing" | "F" | "f" => SweepParameter::Forcing,
+            "omega" | "Omega" => SweepParameter::Omega,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "invalid parameter parameter: expected 'forcing' or 'omega', got {other:?}"
+                )));
+            }
+        };
+        let dir = match direction {
+            "up" => SweepDirection::Up,
+            "down" => SweepDirection::Down,
+            "both" => SweepDirection::Both,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "invalid parameter direction: expected 'up', 'down' or 'both', got {other:?}"
+                )));
+            }
+        };
+        let y0 = finite_state(y0)?;
+        let opts = SweepOptions {
+            tol: tolerances(rtol, atol)?,
+            stepper: StepperOptions::default(),
+            capsize: capsize_mode(capsize, x_cap),
+            transient,
+            record,
+            max_period,
+            convergence,
+        };
+        if max_period == 0 {
+            return Err(PyValueError::new_err("invalid parameter max_period: must be >= 1"));
+        }
+        let m = &self.inner;
+        let r = py.detach(|| sweep(m, param, &values, dir, y0, &opts)).map_err(roll_err)?;
+        let d = PyDict::new(py);
+        let col = |f: &dyn Fn(&capsize_roll::sweep::SweepPoint) -> f64| r.points.iter().map(f).collect::<Vec<f64>>();
+        d.set_item("value", PyArray1::from_vec(py, col(&|p| p.value)))?;
+        d.set_item("up", PyArray1::from_vec(py, r.points.iter().map(|p| p.up).collect::<Vec<bool>>()))?;
+        d.set_item(
+            "escaped",
+            PyArray1::from_vec(py, r.points.iter().map(|p| p.escaped).collect::<Vec<bool>>()),
+        )?;
+        d.set_item(
+            "period",
+            PyArray1::from_vec(py, r.points.iter().map(|p| p.period.unwrap_or(0) as i64).collect::<Vec<i64>>()),
+        )?;
+        d.set_item("amplitude", PyArray1::from_vec(py, col(&|p| p.amplitude)))?;
+        d.set_item("x_max", PyArray1::from_vec(py, col(&|p| p.x_max)))?;
+        d.set_item("x_min", PyArray1::from_vec(py, col(&|p| p.x_min)))?;
+        let pts = pyo3::types::PyList::empty(py);
+        let (mut sv, mut sx, mut sxd) = (Vec::new(), Vec::new(), Vec::new());
+        for p in &r.points {
+            pts.append(points_array(py, &p.points)?)?;
+            for y in &p.points {
+                sv.push(p.value);
+                sx.push(y[0]);
+                sxd.push(y[1]);
+            }
+        }
+        d.set_item("points", pts)?;
+        d.set_item("section_value", PyArray1::from_vec(py, sv))?;
+        d.set_item("section_x", PyArray1::from_vec(py, sx))?;
+        d.set_item("section_xdot", PyArray1::from_vec(py, sxd))?;
+        Ok(d)
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Model(zeta={}, forcing={}, omega={}, bias={})",
@@ -253,8 +592,43 @@ impl PyModel {
     }
 }
 
+/// Scales ship particulars to the roll model (SI units; φ_v in degrees).
+///
+/// Returns a dict with `omega0` (rad/s, √(W·GM/I)), `natural_period` (s),
+/// `two_zeta` (b/√(W·GM·I)), `zeta`, and, when `wave_slope` (A·k, rad) and
+/// `omega_wave` (rad/s) are given, `omega` (Ω = ω/ω0) and `forcing`
+/// (F = A·k·Ω²/φ_v).
+#[pyfunction]
+#[pyo3(signature = (weight, gm, inertia, damping, phi_v_deg, wave_slope=None, omega_wave=None))]
+fn ship_scaling<'py>(
+    py: Python<'py>,
+    weight: f64,
+    gm: f64,
+    inertia: f64,
+    damping: f64,
+    phi_v_deg: f64,
+    wave_slope: Option<f64>,
+    omega_wave: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = ShipParticulars::new(weight, gm, inertia, damping, phi_v_deg.to_radians()).map_err(roll_err)?;
+    let d = PyDict::new(py);
+    d.set_item("omega0", s.omega0())?;
+    d.set_item("natural_period", s.natural_period())?;
+    d.set_item("two_zeta", s.two_zeta())?;
+    d.set_item("zeta", 0.5 * s.two_zeta())?;
+    if let (Some(a), Some(w)) = (wave_slope, omega_wave) {
+        if !(a.is_finite() && w.is_finite() && w > 0.0) {
+            return Err(PyValueError::new_err("invalid parameter wave_slope/omega_wave: must be finite, omega_wave > 0"));
+        }
+        d.set_item("omega", s.omega_ratio(w))?;
+        d.set_item("forcing", s.forcing(a, w))?;
+    }
+    Ok(d)
+}
+
 /// Adds this area's classes and functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyModel>()?;
+    m.add_function(wrap_pyfunction!(ship_scaling, m)?)?;
     Ok(())
 }

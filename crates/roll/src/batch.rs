@@ -359,8 +359,8 @@ impl<'m> BatchIntegrator<'m> {
                 let f = [tab[2 * k], tab[2 * k + 1], tab[2 * k + 2]];
                 rk4_step(r, &d, h, f, &mut x, &mut v);
                 let mut out = false;
-                for l in 0..L {
-                    out |= !(x[l] < hi && x[l] > lo);
+                for &xl in x.iter() {
+                    out |= !(xl < hi && xl > lo);
                 }
                 if out {
                     self.retire_escaped(&mut x, &mut v, &mut slot, &cyc, sink);

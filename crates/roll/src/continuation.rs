@@ -123,7 +123,12 @@ fn step<P: Problem + ?Sized>(pb: &P, u0: &[f64], t: &[f64], h: f64, tol: f64) ->
     let mut r = vec![0.0; n];
     let mut jac = Mat::<f64>::zeros(n, n + 1);
     for _ in 0..12 {
-        pb.eval(&u[..n], u[n], &mut r, Some(&mut jac))?;
+        // An integration failure (the orbit escaped) is a failed step.
+        match pb.eval(&u[..n], u[n], &mut r, Some(&mut jac)) {
+            Err(RollError::InvalidParameter { name, reason }) => return Err(RollError::InvalidParameter { name, reason }),
+            Err(_) => return Ok(None),
+            Ok(()) => {}
+        }
         let arc: f64 = u.iter().zip(u0).zip(t).map(|((a, b), c)| (a - b) * c).sum::<f64>() - h;
         let mut rhs: Vec<f64> = r.iter().map(|v| -v).collect();
         rhs.push(-arc);
@@ -131,7 +136,9 @@ fn step<P: Problem + ?Sized>(pb: &P, u0: &[f64], t: &[f64], h: f64, tol: f64) ->
         let norm = d.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         u.iter_mut().zip(&d).for_each(|(a, b)| *a += b);
         if norm < tol {
-            pb.eval(&u[..n], u[n], &mut r, Some(&mut jac))?;
+            if pb.eval(&u[..n], u[n], &mut r, Some(&mut jac)).is_err() {
+                return Ok(None);
+            }
             let mut rhs = vec![0.0; n];
             rhs.push(1.0);
             let Some(tn) = bordered_solve(&jac, t, &rhs) else { return Ok(None) };
@@ -191,7 +198,13 @@ pub fn continue_branch<P: Problem + ?Sized>(
             }
             continue;
         };
-        let test_n = pb.test(&un[..n], un[n])?;
+        let Ok(test_n) = pb.test(&un[..n], un[n]) else {
+            h *= 0.5;
+            if h < opts.h_min {
+                break;
+            }
+            continue;
+        };
         let fold = (tn[n] > 0.0) != (t[n] > 0.0);
         let crossed = test.signum() != test_n.signum() && test != 0.0;
         if fold || crossed {
@@ -203,7 +216,8 @@ pub fn continue_branch<P: Problem + ?Sized>(
                 let mid = 0.5 * (lo + hi);
                 let Some((um, tm)) = step(pb, &u, &t, mid, opts.tol)? else { break };
                 let f_mid = (tm[n] > 0.0) != (t[n] > 0.0);
-                let c_mid = test.signum() != pb.test(&um[..n], um[n])?.signum();
+                let Ok(t_mid) = pb.test(&um[..n], um[n]) else { break };
+                let c_mid = test.signum() != t_mid.signum();
                 if f_mid || c_mid {
                     hi = mid;
                     kind = if f_mid && !c_mid {

@@ -133,7 +133,12 @@ pub struct WedgePoint {
     /// F_I, the first flip/pitchfork on the non-resonant branch (before the
     /// fold) or on the resonant branch (after the second fold), if any.
     pub f_instability: Option<f64>,
-    /// The boundary F_w(Ω): F_I if it precedes the fold, else max(F_A, F_I).
+    /// The fold ending the resonant branch (the third fold from rest), if any
+    /// before its instability.
+    pub f_upper_fold: Option<f64>,
+    /// The boundary F_w(Ω): F_I if it precedes the fold; else the end of the
+    /// resonant branch reached by the jump at F_A (its flip/pitchfork, its
+    /// own fold, or its escape), if above F_A, else F_A.
     pub f: Option<f64>,
     /// The response amplitude max |x| there.
     pub amplitude: Option<f64>,
@@ -174,6 +179,7 @@ fn problem_at(model: &Model, method: Method, omega: f64, opts: &LociOptions) -> 
 /// A problem with its rest state at F = 0.
 trait ProblemStart: Sync + Send {
     fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch>;
+    fn amplitude_of(&self, z: &[f64], p: f64) -> f64;
 }
 
 struct HbStart {
@@ -187,6 +193,9 @@ impl ProblemStart for HbStart {
         let z0 = self.hb.rest()?;
         continue_branch(&pb, &z0, 0.0, 1.0, copts, &stop_rule)
     }
+    fn amplitude_of(&self, z: &[f64], _p: f64) -> f64 {
+        self.hb.amplitude(z)
+    }
 }
 
 impl ProblemStart for Shooting {
@@ -195,6 +204,9 @@ impl ProblemStart for Shooting {
         let z0 = hb.rest()?;
         let (y, _) = self.solve([z0[0], 0.0], 0.0)?;
         continue_branch(self, &y, 0.0, 1.0, copts, &stop_rule)
+    }
+    fn amplitude_of(&self, z: &[f64], p: f64) -> f64 {
+        self.amplitude(z, p)
     }
 }
 
@@ -234,37 +246,54 @@ pub fn wedge_point(model: &Model, method: Method, omega: f64, opts: &LociOptions
         ..ContinuationOptions::default()
     };
     let branch = pb.run(&copts)?;
-    let mut wp = WedgePoint { omega, f_fold: None, f_instability: None, f: None, amplitude: None };
+    let mut wp = WedgePoint { omega, f_fold: None, f_instability: None, f_upper_fold: None, f: None, amplitude: None };
     let mut folds = 0;
-    let mut fold_event = None;
-    let mut inst_event = None;
+    let mut fold_a = None;
+    let mut inst = None;
+    let mut upper_end = None;
     for e in &branch.events {
         match e.kind {
             EventKind::Fold => {
                 folds += 1;
-                if fold_event.is_none() {
-                    fold_event = Some(e);
+                if folds == 1 {
+                    fold_a = Some(e);
+                }
+                if folds == 3 {
+                    wp.f_upper_fold = Some(e.p);
+                    upper_end = upper_end.or(Some(e));
+                    break;
                 }
             }
             EventKind::Instability if folds % 2 == 0 => {
-                inst_event = Some((e, folds));
+                inst = Some((e, folds));
+                upper_end = upper_end.or(Some(e));
                 break;
             }
             EventKind::Instability => {}
         }
     }
-    wp.f_fold = fold_event.map(|e| e.p);
-    wp.f_instability = inst_event.map(|(e, _)| e.p);
-    let boundary = match (fold_event, inst_event) {
-        (_, Some((i, 0))) => Some(i),
-        (Some(a), Some((i, _))) => Some(if i.p > a.p { i } else { a }),
-        (Some(a), None) => Some(a),
-        (None, Some((i, _))) => Some(i),
-        (None, None) => None,
+    wp.f_fold = fold_a.map(|e| e.p);
+    wp.f_instability = inst.map(|(e, _)| e.p);
+    let last = branch.points.last();
+    let escaped = last.is_some_and(|p| pb.amplitude_of(&p.z, p.p) > opts.max_amplitude);
+    // (F, amplitude) of the boundary.
+    let boundary: Option<(f64, f64)> = match (fold_a, inst) {
+        (_, Some((i, 0))) => Some((i.p, i.amplitude)),
+        (Some(a), _) => match upper_end {
+            // The jump at A lands on the resonant branch, safe until its end.
+            Some(u) if u.p > a.p => Some((u.p, u.amplitude)),
+            Some(_) => Some((a.p, a.amplitude)),
+            // No resonant branch reached: the jump at A escapes.
+            None if folds < 2 => Some((a.p, a.amplitude)),
+            None if escaped => last.map(|p| (p.p.max(a.p), opts.max_amplitude)),
+            None => None,
+        },
+        (None, None) if escaped => last.map(|p| (p.p, opts.max_amplitude)),
+        (None, _) => None,
     };
-    if let Some(e) = boundary.filter(|e| e.p <= opts.f_max) {
-        wp.f = Some(e.p);
-        wp.amplitude = Some(e.amplitude);
+    if let Some((f, amp)) = boundary.filter(|b| b.0 <= opts.f_max) {
+        wp.f = Some(f);
+        wp.amplitude = Some(amp);
     }
     Ok(wp)
 }
@@ -282,7 +311,7 @@ pub fn wedge(model: &Model, method: Method, omegas: &[f64], opts: &LociOptions) 
         .map(|&w| match wedge_point(model, method, w, opts) {
             Ok(p) => Ok(p),
             Err(RollError::InvalidParameter { name, reason }) => Err(RollError::InvalidParameter { name, reason }),
-            Err(_) => Ok(WedgePoint { omega: w, f_fold: None, f_instability: None, f: None, amplitude: None }),
+            Err(_) => Ok(WedgePoint { omega: w, f_fold: None, f_instability: None, f_upper_fold: None, f: None, amplitude: None }),
         })
         .collect::<Result<Vec<_>>>()?;
     Ok(Wedge { method, instability: hb.instability(), points })
@@ -305,8 +334,11 @@ impl Wedge {
                 return Ok((pts[i].0, key(pts[i])));
             }
             let eval = |w: f64| -> Result<f64> {
-                let p = wedge_point(model, self.method, w, opts)?;
-                Ok(p.f.map_or(f64::INFINITY, |f| key((w, f))))
+                match wedge_point(model, self.method, w, opts) {
+                    Ok(p) => Ok(p.f.map_or(f64::INFINITY, |f| key((w, f)))),
+                    Err(RollError::InvalidParameter { name, reason }) => Err(RollError::InvalidParameter { name, reason }),
+                    Err(_) => Ok(f64::INFINITY),
+                }
             };
             golden(eval, pts[i - 1].0, pts[i + 1].0, (pts[i].0, key(pts[i])))
         };
@@ -355,7 +387,7 @@ fn minimise_golden(f: &impl Fn(f64) -> Result<f64>, mut lo: f64, mut hi: f64, it
             d = lo + g * (hi - lo);
             fd = f(d)?;
         }
-        if hi - lo < 1e-7 {
+        if hi - lo < 1e-6 {
             break;
         }
     }

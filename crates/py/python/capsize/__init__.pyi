@@ -1,3 +1,85 @@
+"""capsize: hydrostatics of freely floating hulls and nonlinear capsize in beam seas.
+
+Units are SI (m, m^3, t, s); angles are in degrees. Ship axes: x forward,
+y to port, z up; heel to port and trim by the bow are positive.
+"""
+
+from typing import Any, Optional, Sequence
+
+import numpy as np
+import numpy.typing as npt
+
 from . import roll as roll
 
 __version__: str
+RHO_SEA: float
+
+class Hull:
+    """A closed, consistently oriented triangle-mesh hull in ship axes (m)."""
+
+    @staticmethod
+    def from_file(path: str) -> "Hull":
+        """Read an STL (binary or ASCII) or OBJ file; raises OSError or ValueError."""
+    @staticmethod
+    def from_spec(spec: str) -> "Hull":
+        """A built-in hull such as "box:L=10,B=10,D=10", or a file path."""
+    @staticmethod
+    def from_arrays(vertices: npt.NDArray[np.float64], triangles: npt.NDArray[np.int64]) -> "Hull":
+        """A hull from vertices (N×3, m) and triangles (M×3, counter-clockwise from outside)."""
+    @staticmethod
+    def box(L: float, B: float, D: float, nx: int = 4, ny: int = 4, nz: int = 4) -> "Hull":
+        """A box L × B × D (m); keel at z = 0, midships at x = 0."""
+    @staticmethod
+    def pontoon(L: float, B_aft: float, B_fwd: float, H: float, nx: int = 8, ny: int = 8, nz: int = 4) -> "Hull":
+        """A pontoon with a trapezoidal plan (m)."""
+    @staticmethod
+    def wigley(L: float, B: float, T: float, D: float, nx: int = 80, nz_below: int = 16, nz_above: int = 4) -> "Hull":
+        """The Wigley hull, wall-sided above the waterline T up to the deck D (m)."""
+    @staticmethod
+    def horizontal_cylinder(R: float, L: float, n: int = 64, nx: int = 1) -> "Hull":
+        """A horizontal circular cylinder, axis along x at z = R (m)."""
+    @staticmethod
+    def vertical_cylinder(R: float, H: float, n: int = 64, nz: int = 1) -> "Hull":
+        """A vertical circular cylinder (m)."""
+    @property
+    def volume(self) -> float:
+        """Total enclosed volume (m³)."""
+    @property
+    def centroid(self) -> npt.NDArray[np.float64]:
+        """Centroid of the enclosed volume (m)."""
+    @property
+    def triangle_count(self) -> int: ...
+    @property
+    def warnings(self) -> list[str]: ...
+    @property
+    def bounds(self) -> npt.NDArray[np.float64]:
+        """[[xmin, ymin, zmin], [xmax, ymax, zmax]] (m)."""
+    def hydrostatics(self, draft: float, heel: float = 0.0, trim: float = 0.0, kg: Optional[float] = None, rho: float = 1.025) -> dict[str, Any]:
+        """Hydrostatics at z = draft + x·tan(trim) + y·tan(heel); keys as in the CLI's JSON."""
+    def equilibrium(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, rho: float = 1.025) -> dict[str, Any]:
+        """Free-floating equilibrium: draft_m, heel_deg, trim_deg, stable, hydrostatics."""
+    def gz_curve(self, heels: Sequence[float], *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, trim: float = 0.0, rho: float = 1.025) -> "GzCurve":
+        """The fixed-trim GZ curve over increasing heels (deg)."""
+    def kn(self, volumes: Sequence[float], heels: Sequence[float]) -> npt.NDArray[np.float64]:
+        """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
+
+class GzCurve:
+    """A GZ curve: numpy arrays of its points and a summary dict."""
+
+    @property
+    def heel_deg(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def gz_m(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def trim_deg(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def ld_mrad(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def le_m(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def bz_m(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def balanced(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def summary(self) -> dict[str, Optional[float]]: ...
+    def __len__(self) -> int: ...

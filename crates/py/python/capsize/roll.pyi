@@ -84,3 +84,77 @@ def integrity_map(
 ) -> _Dict[str, _NDArray[_np.float64]]:
     """Keys omega, f and gim, lim, lim_normalized, safe_fraction of shape (len(f), len(omega))."""
 # ---- end of safe basins and integrity ----
+
+# ---- roll model, simulation, Poincare maps, sweeps (helper A) ----
+import numpy as _np
+from numpy.typing import NDArray as _NDArray
+from typing import Any as _Any, Dict as _Dict, List as _List, Optional as _Optional, Sequence as _Sequence, Tuple as _Tuple
+
+class Model:
+    """The scaled roll model x'' + 2 zeta x' + d2|x'|x' + d3 x'^3 + R(x) = B + F cos(Omega tau + psi0).
+
+    ``Model(coeffs, ...)`` builds a polynomial R(x) = sum coeffs[k] x^k. psi0 is in degrees.
+    """
+    def __init__(self, coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
+                 psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> None: ...
+    @staticmethod
+    def escape(zeta: float = 0.05, forcing: float = 0.06, omega: float = 0.85, psi0_deg: float = 0.0,
+               bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
+        """The escape equation R(x) = x - x^2 (hilltop at x = 1)."""
+    @staticmethod
+    def cubic(zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0, psi0_deg: float = 0.0,
+              bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
+        """The symmetric cubic R(x) = x - x^3 (saddles at +-1)."""
+    @staticmethod
+    def seventh_order(a1: float = 1.5, a2: float = 1.0, zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
+                      psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
+        """R(x) = x + a1 x^3 - a2 x^5 + (-1 - a1 + a2) x^7 (saddles at +-1)."""
+    @staticmethod
+    def polynomial(coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
+                   psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model: ...
+    @staticmethod
+    def from_gz(heel_deg: _Sequence[float], gz_m: _Sequence[float], gm: float, zeta: float = 0.05,
+                forcing: float = 0.0, omega: float = 1.0, psi0_deg: float = 0.0, bias: float = 0.0,
+                d2: float = 0.0, d3: float = 0.0) -> Model:
+        """A tabulated GZ curve scaled as R(x) = GZ(x phi_v)/(GM phi_v)."""
+    @property
+    def zeta(self) -> float: ...
+    @property
+    def forcing(self) -> float: ...
+    @property
+    def omega(self) -> float: ...
+    @property
+    def psi0_deg(self) -> float: ...
+    @property
+    def bias(self) -> float: ...
+    @property
+    def period(self) -> float:
+        """The forcing period T = 2 pi / Omega."""
+    def with_forcing(self, forcing: float) -> Model: ...
+    def with_omega(self, omega: float) -> Model: ...
+    def restoring(self, x: float) -> float: ...
+    def rhs(self, tau: float, x: float, v: float) -> _Tuple[float, float]: ...
+    def energy(self, x: float, v: float) -> float: ...
+    def simulate(self, y0: _Tuple[float, float] = (0.0, 0.0), tau0: float = 0.0, periods: float = 50.0,
+                 tau_end: _Optional[float] = None, samples_per_period: int = 64, stroboscopic: bool = False,
+                 rtol: float = 1e-8, atol: float = 1e-10, rk4_steps: _Optional[int] = None, capsize: bool = True,
+                 x_cap: _Optional[float] = None, zero_crossings: bool = False,
+                 thresholds: _Sequence[float] = ()) -> _Dict[str, _Any]:
+        """Time series: keys tau, x, xdot (arrays), events, stop, tau_final, y_final, steps, rejected, evaluations."""
+    def poincare(self, y0: _Tuple[float, float] = (0.0, 0.0), tau0: float = 0.0, iterations: int = 2000,
+                 max_period: int = 16, convergence: float = 1e-6, refine: bool = True, rtol: float = 1e-8,
+                 atol: float = 1e-10, capsize: bool = True, x_cap: _Optional[float] = None) -> _Dict[str, _Any]:
+        """Stroboscopic map: keys points (n x 2), outcome, period, transient, orbit_points, multipliers, monodromy, stable."""
+    def floquet(self, y0: _Tuple[float, float], tau0: float = 0.0, n: int = 1, rtol: float = 1e-10,
+                atol: float = 1e-12) -> _Tuple[_List[complex], _NDArray[_np.float64]]:
+        """Floquet multipliers and the 2x2 monodromy matrix over n forcing periods."""
+    def sweep(self, values: _Sequence[float], parameter: str = "forcing", direction: str = "both",
+              y0: _Tuple[float, float] = (0.0, 0.0), transient: int = 300, record: int = 48, max_period: int = 16,
+              convergence: float = 1e-6, rtol: float = 1e-8, atol: float = 1e-10, capsize: bool = True,
+              x_cap: _Optional[float] = None) -> _Dict[str, _Any]:
+        """Steady-state sweep: keys value, up, escaped, period, amplitude, x_max, x_min, points, section_*."""
+
+def ship_scaling(weight: float, gm: float, inertia: float, damping: float, phi_v_deg: float,
+                 wave_slope: _Optional[float] = None, omega_wave: _Optional[float] = None) -> _Dict[str, float]:
+    """omega0 = sqrt(W GM / I), 2 zeta = b / sqrt(W GM I), Omega = omega/omega0, F = Ak Omega^2 / phi_v."""
+# ---- end of roll model section ----

@@ -1,0 +1,88 @@
+"""Hull hydrostatics from Python: closed forms, numpy arrays, errors, and
+agreement with the CLI."""
+
+import json
+import math
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import capsize
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def test_box_hydrostatics_match_closed_forms():
+    h = capsize.Hull.box(20.0, 8.0, 6.0)
+    d = h.hydrostatics(draft=3.0, kg=4.0)
+    assert d["volume_m3"] == pytest.approx(480.0, rel=1e-12)
+    assert d["cob_m"][2] == pytest.approx(1.5, rel=1e-12)
+    assert d["waterplane_area_m2"] == pytest.approx(160.0, rel=1e-12)
+    assert d["bmt_m"] == pytest.approx(64.0 / 36.0, rel=1e-12)
+    assert d["gmt_m"] == pytest.approx(1.5 + 64.0 / 36.0 - 4.0, rel=1e-12)
+    assert isinstance(h.centroid, np.ndarray) and h.centroid.shape == (3,)
+
+
+def test_gz_curve_returns_numpy_arrays_and_obeys_the_wall_sided_formula():
+    h = capsize.Hull.box(40.0, 10.0, 8.0)
+    heels = np.arange(0.0, 36.0, 5.0)
+    c = h.gz_curve(heels, kg=3.5, volume=40 * 10 * 4.0)
+    assert isinstance(c.gz_m, np.ndarray) and c.gz_m.shape == heels.shape
+    bm, gm = 100 / 48, 2.0 + 100 / 48 - 3.5
+    phi = np.radians(heels)
+    exact = np.sin(phi) * (gm + 0.5 * bm * np.tan(phi) ** 2)
+    np.testing.assert_allclose(c.gz_m, exact, atol=1e-10)
+    assert c.balanced.dtype == np.bool_
+    assert set(c.summary) >= {"gz_max_m", "angle_vanishing_deg", "area_0_30_mrad"}
+
+
+def test_equilibrium_and_kn():
+    h = capsize.Hull.box(40.0, 10.0, 10.0)
+    e = h.equilibrium(volume=1600.0, kg=4.0, tcg=0.3)
+    assert e["stable"] and e["heel_deg"] > 0
+    kn = h.kn([1600.0, 2000.0], [0.0, 30.0, 60.0])
+    assert kn.shape == (2, 3) and kn[0, 0] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_bad_input_raises_value_error_with_the_rust_message():
+    with pytest.raises(ValueError, match="invalid parameter B"):
+        capsize.Hull.box(1.0, -1.0, 1.0)
+    with pytest.raises(ValueError, match="open mesh: 3 boundary edges"):
+        capsize.Hull.from_arrays(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]]), np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2]]))
+    with pytest.raises(OSError):
+        capsize.Hull.from_file("/nonexistent.stl")
+    h = capsize.Hull.box(10.0, 4.0, 3.0)
+    with pytest.raises(ValueError, match="entirely out of the water"):
+        h.hydrostatics(draft=-1.0)
+    with pytest.raises(ValueError, match="outside"):
+        h.gz_curve([0.0, 10.0], kg=1.0, volume=1e6)
+    with pytest.raises(ValueError):
+        h.gz_curve([0.0, 10.0], kg=1.0)
+
+
+def capsize_cli():
+    exe = os.path.join(ROOT, "target", "release", "capsize")
+    if not os.path.exists(exe):
+        pytest.skip("the release CLI is not built")
+    return exe
+
+
+def test_cli_and_python_give_identical_numbers():
+    exe = capsize_cli()
+    spec = "wigley:L=100,B=10,T=6.25,D=10,nx=40,nz_below=8"
+    out = subprocess.run([exe, "gz", spec, "--volume", "3000", "--kg", "4", "--heels", "0:60:10", "--json"], check=True, capture_output=True, text=True)
+    cli = json.loads(out.stdout)
+    c = capsize.Hull.from_spec(spec).gz_curve(np.arange(0.0, 61.0, 10.0), kg=4.0, volume=3000.0)
+    assert [p["gz_m"] for p in cli["points"]] == list(c.gz_m)
+    out = subprocess.run([exe, "hydrostatics", spec, "--draft", "5", "--json"], check=True, capture_output=True, text=True)
+    assert json.loads(out.stdout)["volume_m3"] == capsize.Hull.from_spec(spec).hydrostatics(draft=5.0)["volume_m3"]
+
+
+def test_cli_bad_input_prints_one_line_and_exits_non_zero():
+    exe = capsize_cli()
+    r = subprocess.run([exe, "hydrostatics", "box:L=1,B=1", "--draft", "1"], capture_output=True, text=True)
+    assert r.returncode != 0
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("capsize: error:") and "missing D" in lines[0]
