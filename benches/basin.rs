@@ -13,15 +13,60 @@ fn basin_escape(c: &mut Criterion) {
     let window = Window::new((-1.0, 1.2), (-1.0, 1.0), 501, 501).expect("valid window");
     let opts = BasinOptions::new(window);
     let mut group = c.benchmark_group("basin_escape_501x501x16");
-    group.sample_size(10).measurement_time(Duration::from_secs(8)).warm_up_time(Duration::from_secs(1));
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(8))
+        .warm_up_time(Duration::from_secs(1));
     group.throughput(Throughput::Elements(501 * 501 * 16));
     for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("thread pool");
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("thread pool");
         group.bench_function(format!("threads_{threads}"), |b| {
-            b.iter(|| pool.install(|| compute_basin(&model, &opts, Monitor::none()).expect("basin")))
+            b.iter(|| {
+                pool.install(|| compute_basin(&model, &opts, Monitor::none()).expect("basin"))
+            })
         });
     }
     group.finish();
+    cpu_time_rates(&model, &opts);
+}
+
+/// Process CPU time (user + system) in seconds from /proc/self/stat, if any.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
+}
+
+/// Rates per CPU-second beside the wall-clock ones: on a shared machine the
+/// wall clock of 2 threads measures the other jobs too, while the CPU time
+/// shows whether parallel work costs extra per trajectory.
+fn cpu_time_rates(model: &Model, opts: &BasinOptions) {
+    let work = 501.0 * 501.0 * 16.0;
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("thread pool");
+        let (Some(c0), t0) = (cpu_seconds(), std::time::Instant::now()) else {
+            return;
+        };
+        let reps = 3;
+        for _ in 0..reps {
+            pool.install(|| compute_basin(model, opts, Monitor::none()).expect("basin"));
+        }
+        let wall = t0.elapsed().as_secs_f64() / reps as f64;
+        let cpu = (cpu_seconds().unwrap_or(c0) - c0) / reps as f64;
+        println!(
+            "threads {threads}: wall {wall:.3} s/grid ({:.3e} cycles/s), cpu {cpu:.3} s/grid ({:.3e} cycles per cpu-second)",
+            work / wall,
+            work / cpu
+        );
+    }
 }
 
 criterion_group!(benches, basin_escape);

@@ -58,7 +58,10 @@ fn unforced_undamped_basin_is_the_energy_region_of_the_well() {
             mismatched += 1;
             // Within a cell of the separatrix: |E − E_s| <= |∇E|·d + d².
             let grad = ((x - x * x).powi(2) + v * v).sqrt();
-            assert!((e - 1.0 / 6.0).abs() <= grad * d + d * d, "cell ({x}, {v}) safe={safe} E={e}");
+            assert!(
+                (e - 1.0 / 6.0).abs() <= grad * d + d * d,
+                "cell ({x}, {v}) safe={safe} E={e}"
+            );
         }
     }
     assert!(inside > 1000);
@@ -75,7 +78,11 @@ fn unforced_undamped_basin_is_the_energy_region_of_the_well() {
         let (mut lo, mut hi) = (0.0, 1.0);
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
-            if energy(mid * c, mid * s) < 1.0 / 6.0 && mid * c < 1.0 { lo = mid } else { hi = mid }
+            if energy(mid * c, mid * s) < 1.0 / 6.0 && mid * c < 1.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
         }
         r_min = r_min.min(lo);
     }
@@ -99,7 +106,10 @@ fn damping_keeps_the_whole_energy_region_safe() {
             extra += 1;
         }
     }
-    assert!(extra > 0, "damping captures some trajectories above the saddle energy");
+    assert!(
+        extra > 0,
+        "damping captures some trajectories above the saddle energy"
+    );
 }
 
 fn mirror(b: &Basin, k: usize) -> usize {
@@ -160,14 +170,20 @@ fn fixed_step_basin_agrees_with_the_adaptive_reference_except_at_boundary_cells(
     for k in 0..w.len() {
         if bf.classes[k] != ba.classes[k] {
             diff += 1;
-            assert!(on_boundary(&ba, k), "interior cell {:?} differs", w.centre_of(k));
+            assert!(
+                on_boundary(&ba, k),
+                "interior cell {:?} differs",
+                w.centre_of(k)
+            );
         }
     }
     assert!(diff * 100 < w.len(), "{diff} cells differ");
     let (s, c) = (ba.counts()[0], ba.counts()[1]);
     assert!(s > 500 && c > 500);
     // The cycle of capsize agrees too, except at a boundary cell.
-    let same_cycle = (0..w.len()).filter(|&k| bf.capsize_cycle[k] == ba.capsize_cycle[k]).count();
+    let same_cycle = (0..w.len())
+        .filter(|&k| bf.capsize_cycle[k] == ba.capsize_cycle[k])
+        .count();
     assert!(same_cycle * 100 > 97 * w.len());
 }
 
@@ -208,10 +224,18 @@ fn gim_decreases_monotonically_at_small_forcing() {
         let mut m = Model::escape(0.05, 0.0, 0.85).unwrap();
         m.forcing.psi0 = q as f64 * std::f64::consts::FRAC_PI_2;
         let mut pts: Vec<IntegrityPoint> = vec![];
-        integrity_sweep(&m, &[0.85], &forcings, &o, Monitor::none(), &|_, _| false, &mut |p| {
-            pts.push(p);
-            Ok(())
-        })
+        integrity_sweep(
+            &m,
+            &[0.85],
+            &forcings,
+            &o,
+            Monitor::none(),
+            &|_, _| false,
+            &mut |p| {
+                pts.push(p);
+                Ok(())
+            },
+        )
         .unwrap();
         assert_eq!(pts.len(), forcings.len());
         assert_eq!(pts[0].gim, 1.0);
@@ -225,10 +249,18 @@ fn gim_decreases_monotonically_at_small_forcing() {
         if q == 1 {
             // Resuming (the first points done) reproduces the rest bit for bit.
             let mut rest: Vec<IntegrityPoint> = vec![];
-            integrity_sweep(&m, &[0.85], &forcings, &o, Monitor::none(), &|_, i| i < 2, &mut |p| {
-                rest.push(p);
-                Ok(())
-            })
+            integrity_sweep(
+                &m,
+                &[0.85],
+                &forcings,
+                &o,
+                Monitor::none(),
+                &|_, i| i < 2,
+                &mut |p| {
+                    rest.push(p);
+                    Ok(())
+                },
+            )
             .unwrap();
             assert_eq!(&rest[..], &pts[2..]);
         }
@@ -237,7 +269,10 @@ fn gim_decreases_monotonically_at_small_forcing() {
         assert!(mean[k] < mean[k - 1], "phase-mean GIM {mean:?}");
     }
     for k in 1..4 {
-        assert!(lim_at_pi[k] < lim_at_pi[k - 1], "LIM at psi0 = pi: {lim_at_pi:?}");
+        assert!(
+            lim_at_pi[k] < lim_at_pi[k - 1],
+            "LIM at psi0 = pi: {lim_at_pi:?}"
+        );
     }
 }
 
@@ -246,10 +281,12 @@ fn a_raised_cancel_flag_interrupts() {
     let m = Model::escape(0.05, 0.07, 0.85).unwrap();
     let w = Window::new((-1.0, 1.2), (-1.0, 1.0), 50, 50).unwrap();
     let cancel = AtomicBool::new(true);
-    let mon = Monitor { cancel: &cancel, progress: &|_| {} };
+    let mon = Monitor {
+        cancel: &cancel,
+        progress: &|_| {},
+    };
     assert_eq!(
         compute_basin(&m, &BasinOptions::new(w), mon).unwrap_err(),
         capsize::roll::RollError::Interrupted
     );
 }
-

@@ -101,7 +101,7 @@ proptest! {
 }
 
 #[test]
-fn results_are_bitwise_identical_with_one_and_two_threads_and_slab_matches_full_pass() {
+fn results_are_bitwise_identical_with_one_and_two_threads_and_blocks_match_brute_force() {
     let hull = Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=400,nz_below=60,nz_above=10").unwrap();
     assert!(hull.triangle_count() > 50_000);
     let p = Waterplane::from_draft_heel_trim(5.0, 12.0, 0.5).unwrap();
@@ -115,13 +115,16 @@ fn results_are_bitwise_identical_with_one_and_two_threads_and_slab_matches_full_
     for (a, b) in g1.points.iter().zip(&g2.points) {
         assert_eq!(a.gz_m.to_bits(), b.gz_m.to_bits());
     }
-    let slab = capsize::hydro::displacement::Slab::new(&hull, p.n, p.c, 0.3);
-    assert!(slab.band_len() < hull.triangle_count() / 3);
-    for dc in [-0.25, 0.0, 0.1, 0.29] {
-        let q = Waterplane { n: p.n, c: p.c + dc };
-        let (a, b) = (slab.eval(q.c), hull.submerged_full(&q));
-        assert!((a.volume - b.volume).abs() < 1e-11 * b.volume);
-        assert!((a.area - b.area).abs() < 1e-11 * b.area);
-        assert!((a.cob - b.cob).norm() < 1e-11 * 100.0);
+    // The block test against brute-force clipping of every triangle, at
+    // generic and degenerate planes (through the vertex row at z = T).
+    for q in [p, Waterplane { n: Vec3::z(), c: 6.25 }, Waterplane::from_draft_heel_trim(9.0, -30.0, 2.0).unwrap()] {
+        let (a, b) = (hull.sums(&q), hull.sums_brute_force(&q));
+        assert!((a.vol6 - b.vol6).abs() < 1e-12 * b.vol6.abs().max(1.0));
+        assert!((a.a2 - b.a2).abs() < 1e-12 * b.a2.abs());
+        assert!((a.wet2 - b.wet2).abs() < 1e-12 * b.wet2);
+        for k in 0..3 {
+            assert!((a.mom24[k] - b.mom24[k]).abs() < 1e-11 * b.vol6.abs() * 100.0);
+        }
+        assert_eq!(a.wet_triangles + a.dry_triangles, b.wet_triangles + b.dry_triangles);
     }
 }

@@ -8,7 +8,9 @@ use crate::plot::{LineChart, Raster, Series};
 use crate::roll_cmds::ModelArgs;
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
-use capsize_roll::integrity::{IntegrityPoint, measure, parse_range, pending_basins, unforced_reference};
+use capsize_roll::integrity::{
+    IntegrityPoint, measure, parse_range, pending_basins, unforced_reference,
+};
 use capsize_roll::sweep_store::SweepStore;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -40,10 +42,10 @@ pub enum BasinCommand {
 #[derive(Args, Clone, Debug)]
 pub struct GridArgs {
     /// The x window `min,max` (x = φ/φ_v).
-    #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [-1.0, 1.2], allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', default_values_t = [-1.0, 1.2], allow_hyphen_values = true)]
     pub x_range: Vec<f64>,
     /// The ẋ window `min,max`.
-    #[arg(long, value_delimiter = ',', num_args = 2, default_values_t = [-1.0, 1.0], allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', default_values_t = [-1.0, 1.0], allow_hyphen_values = true)]
     pub v_range: Vec<f64>,
     /// Cells along x.
     #[arg(long, default_value_t = 501)]
@@ -66,7 +68,7 @@ pub struct GridArgs {
     pub atol: f64,
     /// Capsize bounds `x_cap-,x_cap+` (default: 1.5× the saddles' distance
     /// from the equilibrium).
-    #[arg(long, value_delimiter = ',', num_args = 2, allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub x_cap: Option<Vec<f64>>,
     /// Transient cycles before the main attractor's Poincaré point is taken.
     #[arg(long, default_value_t = 200)]
@@ -75,6 +77,16 @@ pub struct GridArgs {
 
 impl GridArgs {
     fn options(&self) -> Result<BasinOptions, Box<dyn std::error::Error + Send + Sync>> {
+        for (name, v) in [("--x-range", &self.x_range), ("--v-range", &self.v_range)] {
+            if v.len() != 2 {
+                return Err(format!("{name} takes two values min,max, got {}", v.len()).into());
+            }
+        }
+        if let Some(b) = &self.x_cap
+            && b.len() != 2
+        {
+            return Err(format!("--x-cap takes two values x_cap-,x_cap+, got {}", b.len()).into());
+        }
         let window = Window::new(
             (self.x_range[0], self.x_range[1]),
             (self.v_range[0], self.v_range[1]),
@@ -180,9 +192,10 @@ fn cancel_flag() -> &'static AtomicBool {
 
 fn progress_bar(total: u64, what: &str) -> ProgressBar {
     let pb = ProgressBar::new(total);
-    let style = ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}")
-        .unwrap_or_else(|_| ProgressStyle::default_bar())
-        .progress_chars("=> ");
+    let style =
+        ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> ");
     pb.set_style(style);
     pb.set_message(what.to_string());
     pb
@@ -216,7 +229,10 @@ fn run_basin(a: BasinArgs) -> CliResult {
     let cells = opts.window.len() as u64;
     let pb = progress_bar(2 * cells, "basin");
     let inc = |n: u64| pb.inc(n);
-    let mon = Monitor { cancel, progress: &inc };
+    let mon = Monitor {
+        cancel,
+        progress: &inc,
+    };
     let basin = compute_basin(&model, &opts, mon)?;
     pb.set_message("unforced reference");
     let (reference, _) = unforced_reference(&model, &opts, mon)?;
@@ -227,7 +243,11 @@ fn run_basin(a: BasinArgs) -> CliResult {
         window: opts.window,
         cycles: opts.cycles,
         steps_per_cycle: opts.steps_per_cycle,
-        integrator: if opts.tolerance.is_some() { "dopri5" } else { "rk4-fixed" },
+        integrator: if opts.tolerance.is_some() {
+            "dopri5"
+        } else {
+            "rk4-fixed"
+        },
         psi0_deg: model.forcing.psi0.to_degrees(),
         capsize_bounds: basin.bounds,
         safe_fraction: p.safe_fraction,
@@ -248,9 +268,17 @@ fn run_basin(a: BasinArgs) -> CliResult {
         let w = basin.window;
         let rows = (0..w.len()).map(|k| {
             let c = w.centre_of(k);
-            vec![c[0], c[1], f64::from(basin.classes[k]), f64::from(basin.capsize_cycle[k])]
+            vec![
+                c[0],
+                c[1],
+                f64::from(basin.classes[k]),
+                f64::from(basin.capsize_cycle[k]),
+            ]
         });
-        write_atomic(path, csv(&["x", "xdot", "class", "capsize_cycle"], rows).as_bytes())?;
+        write_atomic(
+            path,
+            csv(&["x", "xdot", "class", "capsize_cycle"], rows).as_bytes(),
+        )?;
     }
     if let Some(path) = &a.png {
         basin_raster(&basin, &model, p.gim).save(path)?;
@@ -277,8 +305,16 @@ fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
         x_range: w.x,
         y_range: w.v,
         cells: basin.classes.clone(),
-        colors: vec![RGBColor(250, 236, 170), RGBColor(30, 60, 150), RGBColor(190, 40, 30)],
-        labels: vec!["safe".into(), "capsized to x > 0".into(), "capsized to x < 0".into()],
+        colors: vec![
+            RGBColor(250, 236, 170),
+            RGBColor(30, 60, 150),
+            RGBColor(190, 40, 30),
+        ],
+        labels: vec![
+            "safe".into(),
+            "capsized to x > 0".into(),
+            "capsized to x < 0".into(),
+        ],
         markers: basin
             .attractor
             .map(|p| vec![(p[0], p[1], "attractor".to_string())])
@@ -302,7 +338,14 @@ fn with_ext(prefix: &Path, ext: &str) -> PathBuf {
     PathBuf::from(s)
 }
 
-fn run_sweep(model: &Model, grid: &GridArgs, omegas: &[f64], forcings: &[f64], out: &Path, map: bool) -> CliResult {
+fn run_sweep(
+    model: &Model,
+    grid: &GridArgs,
+    omegas: &[f64],
+    forcings: &[f64],
+    out: &Path,
+    map: bool,
+) -> CliResult {
     let opts = grid.options()?;
     let config = SweepConfig {
         kind: if map { "integrity-map" } else { "integrity" },
@@ -317,18 +360,39 @@ fn run_sweep(model: &Model, grid: &GridArgs, omegas: &[f64], forcings: &[f64], o
     let is_done = |io: usize, i: usize| done.contains(&(io, i));
     let total_points = omegas.len() * forcings.len();
     if !done.is_empty() {
-        eprintln!("capsize: resuming {}: {} of {total_points} points done", store_path.display(), done.len());
+        eprintln!(
+            "capsize: resuming {}: {} of {total_points} points done",
+            store_path.display(),
+            done.len()
+        );
     }
     let cells = opts.window.len() as u64;
-    let pb = progress_bar(pending_basins(omegas, forcings, &is_done) as u64 * cells, config.kind);
+    let pb = progress_bar(
+        pending_basins(omegas, forcings, &is_done) as u64 * cells,
+        config.kind,
+    );
     let inc = |n: u64| pb.inc(n);
-    let mon = Monitor { cancel: cancel_flag(), progress: &inc };
-    let result = capsize_roll::integrity::integrity_sweep(model, omegas, forcings, &opts, mon, &is_done, &mut |p| {
-        store.append(&p)?;
-        pb.set_message(format!("{} Ω={:.4} F={:.4} GIM={:.3}", config.kind, p.omega, p.f, p.gim));
-        points.push(p);
-        Ok(())
-    });
+    let mon = Monitor {
+        cancel: cancel_flag(),
+        progress: &inc,
+    };
+    let result = capsize_roll::integrity::integrity_sweep(
+        model,
+        omegas,
+        forcings,
+        &opts,
+        mon,
+        &is_done,
+        &mut |p| {
+            store.append(&p)?;
+            pb.set_message(format!(
+                "{} Ω={:.4} F={:.4} GIM={:.3}",
+                config.kind, p.omega, p.f, p.gim
+            ));
+            points.push(p);
+            Ok(())
+        },
+    );
     pb.finish_and_clear();
     if let Err(e) = result {
         if e == capsize_roll::RollError::Interrupted {
@@ -344,9 +408,27 @@ fn run_sweep(model: &Model, grid: &GridArgs, omegas: &[f64], forcings: &[f64], o
     points.sort_by_key(|p| (p.i_omega, p.i_f));
     let rows = points.iter().map(|p| {
         let (ax, av) = p.attractor.map_or((f64::NAN, f64::NAN), |a| (a[0], a[1]));
-        vec![p.omega, p.f, p.safe_fraction, p.gim, p.lim, p.lim_normalized, ax, av]
+        vec![
+            p.omega,
+            p.f,
+            p.safe_fraction,
+            p.gim,
+            p.lim,
+            p.lim_normalized,
+            ax,
+            av,
+        ]
     });
-    let header = ["omega", "F", "safe_fraction", "gim", "lim", "lim_normalized", "attractor_x", "attractor_xdot"];
+    let header = [
+        "omega",
+        "F",
+        "safe_fraction",
+        "gim",
+        "lim",
+        "lim_normalized",
+        "attractor_x",
+        "attractor_xdot",
+    ];
     write_atomic(&with_ext(out, "csv"), csv(&header, rows).as_bytes())?;
     #[derive(Serialize)]
     struct Sweep<'a> {
@@ -369,7 +451,10 @@ fn run_sweep(model: &Model, grid: &GridArgs, omegas: &[f64], forcings: &[f64], o
                     attractor's Poincare point, lim_normalized = LIM / (the same about the equilibrium at F = 0)",
         points: &points,
     };
-    write_atomic(&with_ext(out, "json"), serde_json::to_string_pretty(&sweep)?.as_bytes())?;
+    write_atomic(
+        &with_ext(out, "json"),
+        serde_json::to_string_pretty(&sweep)?.as_bytes(),
+    )?;
     if map {
         map_raster(&points, omegas, forcings, model).save(&with_ext(out, "png"))?;
     } else {
@@ -397,16 +482,36 @@ fn curve_chart(points: &[IntegrityPoint], model: &Model, opts: &BasinOptions) ->
         x_label: "forcing amplitude F".into(),
         y_label: "integrity (normalised to F = 0)".into(),
         series: vec![
-            Series::line("GIM (safe area / unforced)", points.iter().map(|p| (p.f, p.gim)).collect(), 0),
-            Series::dashed("LIM / LIM(F=0)", points.iter().map(|p| (p.f, p.lim_normalized)).collect(), 1),
+            Series::line(
+                "GIM (safe area / unforced)",
+                points.iter().map(|p| (p.f, p.gim)).collect(),
+                0,
+            ),
+            Series::dashed(
+                "LIM / LIM(F=0)",
+                points.iter().map(|p| (p.f, p.lim_normalized)).collect(),
+                1,
+            ),
         ],
-        y_range: Some((0.0, points.iter().map(|p| p.gim.max(p.lim_normalized)).fold(1.0, f64::max) + 0.1)),
+        y_range: Some((
+            0.0,
+            points
+                .iter()
+                .map(|p| p.gim.max(p.lim_normalized))
+                .fold(1.0, f64::max)
+                + 0.1,
+        )),
         ..LineChart::default()
     }
 }
 
 /// GIM in ten bands, from dark (0) to pale (1).
-fn map_raster(points: &[IntegrityPoint], omegas: &[f64], forcings: &[f64], model: &Model) -> Raster {
+fn map_raster(
+    points: &[IntegrityPoint],
+    omegas: &[f64],
+    forcings: &[f64],
+    model: &Model,
+) -> Raster {
     let (nx, ny) = (omegas.len(), forcings.len());
     let bands = 10usize;
     let mut cells = vec![bands as u8; nx * ny];
@@ -424,18 +529,36 @@ fn map_raster(points: &[IntegrityPoint], omegas: &[f64], forcings: &[f64], model
         .collect();
     colors.push(RGBColor(200, 200, 200));
     let mut labels: Vec<String> = (0..bands)
-        .map(|b| format!("GIM {:.1}–{:.1}", b as f64 / bands as f64, (b + 1) as f64 / bands as f64))
+        .map(|b| {
+            format!(
+                "GIM {:.1}–{:.1}",
+                b as f64 / bands as f64,
+                (b + 1) as f64 / bands as f64
+            )
+        })
         .collect();
     labels.push("not computed".into());
-    let half = |v: &[f64]| if v.len() > 1 { 0.5 * (v[1] - v[0]) } else { 0.005 };
+    let half = |v: &[f64]| {
+        if v.len() > 1 {
+            0.5 * (v[1] - v[0])
+        } else {
+            0.005
+        }
+    };
     Raster {
-        title: format!("Integrity map: GIM over (Ω, F), 2ζ = {}", model.damping.linear),
+        title: format!(
+            "Integrity map: GIM over (Ω, F), 2ζ = {}",
+            model.damping.linear
+        ),
         x_label: "frequency ratio Ω".into(),
         y_label: "forcing amplitude F".into(),
         nx,
         ny,
         x_range: (omegas[0] - half(omegas), omegas[nx - 1] + half(omegas)),
-        y_range: (forcings[0] - half(forcings), forcings[ny - 1] + half(forcings)),
+        y_range: (
+            forcings[0] - half(forcings),
+            forcings[ny - 1] + half(forcings),
+        ),
         cells,
         colors,
         labels,

@@ -282,14 +282,18 @@ mod tests {
 
     #[test]
     fn dynamic_arm_of_a_sine_converges_to_one_minus_cosine() {
-        for (n, tol) in [(19usize, 2e-5), (37, 2e-6)] {
-            let x: Vec<f64> = (0..n).map(|i| std::f64::consts::PI * i as f64 / (n - 1) as f64).collect();
-            let y: Vec<f64> = x.iter().map(|v| v.sin()).collect();
-            let ld = dynamic_arm(&x, &y, 0.0);
-            for (xi, l) in x.iter().zip(&ld) {
-                assert!((l - (1.0 - xi.cos())).abs() < tol, "n={n} x={xi} {l}");
-            }
-        }
+        let errors: Vec<f64> = [19usize, 37, 73]
+            .iter()
+            .map(|&n| {
+                let x: Vec<f64> = (0..n).map(|i| std::f64::consts::PI * i as f64 / (n - 1) as f64).collect();
+                let y: Vec<f64> = x.iter().map(|v| v.sin()).collect();
+                let ld = dynamic_arm(&x, &y, 0.0);
+                x.iter().zip(&ld).map(|(xi, l)| (l - (1.0 - xi.cos())).abs()).fold(0.0, f64::max)
+            })
+            .collect();
+        // Third order at least: halving the step divides the error by > 6.
+        assert!(errors[0] / errors[1] > 6.0 && errors[1] / errors[2] > 6.0, "{errors:?}");
+        assert!(errors[2] < 2e-6, "{errors:?}");
     }
 
     #[test]

@@ -11,9 +11,37 @@ use parry3d_f64::shape::{TriMesh, TriMeshFlags};
 use rayon::prelude::*;
 use std::path::Path;
 
-/// Triangles per parallel work item: fixed, so that sums are reduced in the
+/// Triangles per block: the unit of the coarse test against the plane.
+pub const BLOCK: usize = 128;
+
+/// Blocks per parallel work item: fixed, so that sums are reduced in the
 /// same order whatever the number of threads (bitwise-identical results).
-const CHUNK: usize = 16 * 1024;
+const BLOCKS_PER_TASK: usize = 64;
+
+/// A run of consecutive triangles: its bounding box (centre and half
+/// extents, padded so that the coarse test never decides a triangle with a
+/// corner within round-off of the plane) and its sums when wholly wet.
+#[derive(Debug, Clone, Copy)]
+struct Block {
+    start: u32,
+    end: u32,
+    centre: Vec3,
+    half: Vec3,
+    wet: Sums,
+}
+
+/// The Morton (Z-order) key of a point quantised to 21 bits per axis.
+fn morton(q: [u64; 3]) -> u64 {
+    let spread = |mut v: u64| {
+        v &= 0x1f_ffff;
+        v = (v | v << 32) & 0x1f00000000ffff;
+        v = (v | v << 16) & 0x1f0000ff0000ff;
+        v = (v | v << 8) & 0x100f00f00f00f00f;
+        v = (v | v << 4) & 0x10c30c30c30c30c3;
+        (v | v << 2) & 0x1249249249249249
+    };
+    spread(q[0]) | spread(q[1]) << 1 | spread(q[2]) << 2
+}
 
 /// A hull: a closed triangle mesh bounding a solid, in ship axes (m).
 #[derive(Clone)]
@@ -23,8 +51,13 @@ pub struct Hull {
     /// The local origin (bounding-box centre): the kernel works relative to
     /// it, so that rigid moves of the mesh cost no accuracy.
     origin: Vec3,
-    /// Corners of each triangle relative to `origin`, flat and contiguous.
+    /// Corners of each triangle relative to `origin`, flat and contiguous,
+    /// sorted along a Morton curve so that neighbours in memory are
+    /// neighbours in space.
     tris: Vec<[f64; 9]>,
+    /// Runs of [`BLOCK`] consecutive triangles with their bounding boxes and
+    /// the sums they contribute when wholly submerged.
+    blocks: Vec<Block>,
     lo: Vec3,
     hi: Vec3,
     volume: f64,
@@ -60,7 +93,7 @@ impl Hull {
             hi = hi.sup(&p);
         }
         let origin = (lo + hi) / 2.0;
-        let tris: Vec<[f64; 9]> = raw
+        let mut tris: Vec<[f64; 9]> = raw
             .triangles
             .iter()
             .map(|t| {
@@ -74,7 +107,36 @@ impl Hull {
                 out
             })
             .collect();
-        let mut hull = Self { raw, trimesh, origin, tris, lo, hi, volume: 0.0, centroid: Vec3::zeros(), warnings };
+        let span = (hi - lo).map(|v| v.max(f64::MIN_POSITIVE));
+        let key = |t: &[f64; 9]| {
+            let q = |k: usize| {
+                let c = (t[k] + t[k + 3] + t[k + 6]) / 3.0 + origin[k] - lo[k];
+                ((c / span[k]).clamp(0.0, 1.0) * 2_097_151.0) as u64
+            };
+            morton([q(0), q(1), q(2)])
+        };
+        tris.sort_by_cached_key(key);
+        let pad = 1e-9 * (hi - lo).norm();
+        let blocks = tris
+            .chunks(BLOCK)
+            .enumerate()
+            .map(|(k, ch)| {
+                let (mut blo, mut bhi) = (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
+                let mut wet = Sums::zero();
+                let all_wet = Cutter { n: Vec3::z(), c: f64::INFINITY, eu: Vec3::x(), ev: Vec3::y() };
+                for t in ch {
+                    for j in 0..3 {
+                        let p = Vec3::new(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
+                        blo = blo.inf(&p);
+                        bhi = bhi.sup(&p);
+                    }
+                    all_wet.triangle(t, &mut wet);
+                }
+                let start = (k * BLOCK) as u32;
+                Block { start, end: start + ch.len() as u32, centre: (blo + bhi) / 2.0, half: (bhi - blo) / 2.0 + Vec3::repeat(pad), wet }
+            })
+            .collect();
+        let mut hull = Self { raw, trimesh, origin, tris, blocks, lo, hi, volume: 0.0, centroid: Vec3::zeros(), warnings };
         // Everything is under a plane above the top.
         let top = Waterplane { n: Vec3::z(), c: hi.z + 1.0 + (hi - lo).norm() };
         let s = hull.sums(&top);
@@ -134,11 +196,6 @@ impl Hull {
         self.origin
     }
 
-    /// The flat triangles, relative to the local origin.
-    pub(crate) fn triangles(&self) -> &[[f64; 9]] {
-        &self.tris
-    }
-
     /// The kernel's view of a plane given in ship coordinates.
     pub fn cutter(&self, plane: &Waterplane) -> Cutter {
         let (eu, ev) = plane.frame();
@@ -158,50 +215,54 @@ impl Hull {
     }
 
     /// Sums over all triangles for a plane in ship coordinates.
+    ///
+    /// Blocks wholly under the plane add their precomputed sums, blocks
+    /// wholly above it are skipped, and only the triangles of the blocks
+    /// that straddle it are clipped.
     pub fn sums(&self, plane: &Waterplane) -> Sums {
         let cut = self.cutter(plane);
-        sum_triangles(&cut, &self.tris)
+        self.sum_blocks(&cut)
     }
-}
 
-/// Sums the kernel over `tris` in fixed-size chunks, reduced in order.
-pub(crate) fn sum_triangles(cut: &Cutter, tris: &[[f64; 9]]) -> Sums {
-    let chunk = |ch: &[[f64; 9]]| {
+    /// Sums for a plane already prepared for the kernel (hull-local).
+    pub(crate) fn sum_blocks(&self, cut: &Cutter) -> Sums {
+        let an = cut.n.abs();
+        let task = |blocks: &[Block]| {
+            let mut s = Sums::zero();
+            for b in blocks {
+                let mid = cut.n.dot(&b.centre) - cut.c;
+                let reach = an.dot(&b.half);
+                if mid + reach < 0.0 {
+                    s.add(&b.wet);
+                } else if mid - reach >= 0.0 {
+                    s.dry_triangles += b.end - b.start;
+                } else {
+                    for t in &self.tris[b.start as usize..b.end as usize] {
+                        cut.triangle(t, &mut s);
+                    }
+                }
+            }
+            s
+        };
+        if self.blocks.len() <= BLOCKS_PER_TASK {
+            return task(&self.blocks);
+        }
+        let parts: Vec<Sums> = self.blocks.par_chunks(BLOCKS_PER_TASK).map(task).collect();
+        let mut total = Sums::zero();
+        for p in &parts {
+            total.add(p);
+        }
+        total
+    }
+
+    /// Sums by clipping every triangle (no block test): the reference the
+    /// blocked sum is checked against.
+    pub fn sums_brute_force(&self, plane: &Waterplane) -> Sums {
+        let cut = self.cutter(plane);
         let mut s = Sums::zero();
-        for t in ch {
+        for t in &self.tris {
             cut.triangle(t, &mut s);
         }
         s
-    };
-    if tris.len() <= CHUNK {
-        return chunk(tris);
     }
-    let parts: Vec<Sums> = tris.par_chunks(CHUNK).map(chunk).collect();
-    let mut total = Sums::zero();
-    for p in &parts {
-        total.add(p);
-    }
-    total
-}
-
-/// Sums the kernel over the triangles `band` (indices into `tris`), in
-/// fixed-size chunks reduced in order, starting from `base`.
-pub(crate) fn sum_band(cut: &Cutter, tris: &[[f64; 9]], band: &[u32], base: &Sums) -> Sums {
-    let chunk = |ch: &[u32]| {
-        let mut s = Sums::zero();
-        for &i in ch {
-            cut.triangle(&tris[i as usize], &mut s);
-        }
-        s
-    };
-    let mut total = *base;
-    if band.len() <= CHUNK {
-        total.add(&chunk(band));
-        return total;
-    }
-    let parts: Vec<Sums> = band.par_chunks(CHUNK).map(chunk).collect();
-    for p in &parts {
-        total.add(p);
-    }
-    total
 }

@@ -97,8 +97,7 @@ impl Hull {
     /// the checked version.
     pub fn submerged(&self, plane: &Waterplane) -> Submerged {
         let cut = self.cutter(plane);
-        let s = crate::hull::sum_triangles(&cut, self.triangles());
-        Submerged::from_sums(&s, &cut, &self.origin(), plane)
+        Submerged::from_sums(&self.sum_blocks(&cut), &cut, &self.origin(), plane)
     }
 
     /// Hydrostatics at `plane` for water of density `rho` (t/m³), with the

@@ -6,7 +6,9 @@ use crate::errors::roll_err;
 use crate::roll::PyModel;
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
-use capsize_roll::integrity::{IntegrityPoint, Reference, integrity_sweep, measure, unforced_reference};
+use capsize_roll::integrity::{
+    IntegrityPoint, Reference, integrity_sweep, measure, unforced_reference,
+};
 use numpy::prelude::*;
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::PyValueError;
@@ -137,7 +139,9 @@ fn with_phase(model: &Model, psi0_deg: Option<f64>) -> PyResult<Model> {
     let mut m = model.clone();
     if let Some(p) = psi0_deg {
         if !p.is_finite() {
-            return Err(PyValueError::new_err(format!("invalid parameter psi0_deg: must be finite, got {p}")));
+            return Err(PyValueError::new_err(format!(
+                "invalid parameter psi0_deg: must be finite, got {p}"
+            )));
         }
         m.forcing.psi0 = p.to_radians();
     }
@@ -170,13 +174,42 @@ fn basin(
     reference: bool,
 ) -> PyResult<PyBasin> {
     let m = with_phase(model.model(), psi0_deg)?;
-    let o = options(x_range, v_range, nx, nv, cycles, steps_per_cycle, rtol, atol, x_cap, attractor_cycles)?;
+    let o = options(
+        x_range,
+        v_range,
+        nx,
+        nv,
+        cycles,
+        steps_per_cycle,
+        rtol,
+        atol,
+        x_cap,
+        attractor_cycles,
+    )?;
     py.detach(|| {
         let b = compute_basin(&m, &o, Monitor::none())?;
-        let r = if reference { Some(unforced_reference(&m, &o, Monitor::none())?.0) } else { None };
-        let dummy = Reference { omega: m.forcing.omega, safe_area: f64::NAN, safe_fraction: f64::NAN, lim: f64::NAN };
-        let point = measure(&b, r.as_ref().unwrap_or(&dummy), m.forcing.omega, m.forcing.f);
-        Ok(PyBasin { basin: b, point, reference: r })
+        let r = if reference {
+            Some(unforced_reference(&m, &o, Monitor::none())?.0)
+        } else {
+            None
+        };
+        let dummy = Reference {
+            omega: m.forcing.omega,
+            safe_area: f64::NAN,
+            safe_fraction: f64::NAN,
+            lim: f64::NAN,
+        };
+        let point = measure(
+            &b,
+            r.as_ref().unwrap_or(&dummy),
+            m.forcing.omega,
+            m.forcing.f,
+        );
+        Ok(PyBasin {
+            basin: b,
+            point,
+            reference: r,
+        })
     })
     .map_err(roll_err)
 }
@@ -191,15 +224,25 @@ fn sweep_dict<'py>(
     map: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     if omegas.is_empty() || forcings.is_empty() {
-        return Err(PyValueError::new_err("invalid parameter: empty list of Omega or F values"));
+        return Err(PyValueError::new_err(
+            "invalid parameter: empty list of Omega or F values",
+        ));
     }
     let pts = py
         .detach(|| {
             let mut pts: Vec<IntegrityPoint> = Vec::with_capacity(omegas.len() * forcings.len());
-            integrity_sweep(model, omegas, forcings, o, Monitor::none(), &|_, _| false, &mut |p| {
-                pts.push(p);
-                Ok(())
-            })?;
+            integrity_sweep(
+                model,
+                omegas,
+                forcings,
+                o,
+                Monitor::none(),
+                &|_, _| false,
+                &mut |p| {
+                    pts.push(p);
+                    Ok(())
+                },
+            )?;
             Ok(pts)
         })
         .map_err(roll_err)?;
@@ -207,7 +250,13 @@ fn sweep_dict<'py>(
     let col = |f: fn(&IntegrityPoint) -> f64| pts.iter().map(f).collect::<Vec<f64>>();
     let shaped = |v: Vec<f64>| -> PyResult<Bound<'py, PyAny>> {
         let a = PyArray1::from_vec(py, v);
-        if map { Ok(a.reshape([omegas.len(), forcings.len()])?.transpose()?.into_any()) } else { Ok(a.into_any()) }
+        if map {
+            Ok(a.reshape([omegas.len(), forcings.len()])?
+                .transpose()?
+                .into_any())
+        } else {
+            Ok(a.into_any())
+        }
     };
     d.set_item("omega", PyArray1::from_vec(py, omegas.to_vec()))?;
     d.set_item("f", PyArray1::from_vec(py, forcings.to_vec()))?;
@@ -241,7 +290,18 @@ fn integrity_curve<'py>(
     attractor_cycles: u32,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = with_phase(model.model(), psi0_deg)?;
-    let o = options(x_range, v_range, nx, nv, cycles, steps_per_cycle, rtol, atol, x_cap, attractor_cycles)?;
+    let o = options(
+        x_range,
+        v_range,
+        nx,
+        nv,
+        cycles,
+        steps_per_cycle,
+        rtol,
+        atol,
+        x_cap,
+        attractor_cycles,
+    )?;
     sweep_dict(py, &m, &[m.forcing.omega], &forcings, &o, false)
 }
 
@@ -269,7 +329,18 @@ fn integrity_map<'py>(
     attractor_cycles: u32,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = with_phase(model.model(), psi0_deg)?;
-    let o = options(x_range, v_range, nx, nv, cycles, steps_per_cycle, rtol, atol, x_cap, attractor_cycles)?;
+    let o = options(
+        x_range,
+        v_range,
+        nx,
+        nv,
+        cycles,
+        steps_per_cycle,
+        rtol,
+        atol,
+        x_cap,
+        attractor_cycles,
+    )?;
     sweep_dict(py, &m, &omegas, &forcings, &o, true)
 }
 

@@ -69,7 +69,10 @@ impl Window {
 
     /// The cell widths (Δx, Δẋ).
     pub fn cell_size(&self) -> (f64, f64) {
-        ((self.x.1 - self.x.0) / self.nx as f64, (self.v.1 - self.v.0) / self.nv as f64)
+        (
+            (self.x.1 - self.x.0) / self.nx as f64,
+            (self.v.1 - self.v.0) / self.nv as f64,
+        )
     }
 
     /// The area Δx·Δẋ of one cell.
@@ -154,8 +157,12 @@ impl Well {
     /// The default capsize bounds x_cap± = x_s± + ½(x_s± − x_e), or ±1e6 on
     /// a side without a saddle.
     pub fn capsize_bounds(&self) -> (f64, f64) {
-        let lo = self.x_s_neg.map_or(-NO_SADDLE_BOUND, |s| s + 0.5 * (s - self.x_e));
-        let hi = self.x_s_pos.map_or(NO_SADDLE_BOUND, |s| s + 0.5 * (s - self.x_e));
+        let lo = self
+            .x_s_neg
+            .map_or(-NO_SADDLE_BOUND, |s| s + 0.5 * (s - self.x_e));
+        let hi = self
+            .x_s_pos
+            .map_or(NO_SADDLE_BOUND, |s| s + 0.5 * (s - self.x_e));
         (lo, hi)
     }
 
@@ -179,7 +186,9 @@ impl Well {
     pub fn in_energy_region(&self, model: &Model, y: [f64; 2]) -> bool {
         let lo = self.x_s_neg.unwrap_or(f64::NEG_INFINITY);
         let hi = self.x_s_pos.unwrap_or(f64::INFINITY);
-        y[0] > lo && y[0] < hi && 0.5 * y[1] * y[1] + Self::potential(model, y[0]) < self.escape_energy(model)
+        y[0] > lo
+            && y[0] < hi
+            && 0.5 * y[1] * y[1] + Self::potential(model, y[0]) < self.escape_energy(model)
     }
 }
 
@@ -282,13 +291,32 @@ impl BasinOptions {
 /// One trajectory by the adaptive integrator, tested against the bounds after
 /// every accepted step. A step failure (the solution blowing up past the
 /// bound within a step) counts as capsize.
-pub fn adaptive_outcome(model: &Model, y0: [f64; 2], cycles: u32, bounds: (f64, f64), tol: &Tolerances) -> Result<Outcome> {
+pub fn adaptive_outcome(
+    model: &Model,
+    y0: [f64; 2],
+    cycles: u32,
+    bounds: (f64, f64),
+    tol: &Tolerances,
+) -> Result<Outcome> {
     let out = |y: [f64; 2]| !(y[0] < bounds.1 && y[0] > bounds.0);
-    let side = |x: f64| if x <= bounds.0 { Class::CapsizedNegative } else { Class::CapsizedPositive };
+    let side = |x: f64| {
+        if x <= bounds.0 {
+            Class::CapsizedNegative
+        } else {
+            Class::CapsizedPositive
+        }
+    };
     if out(y0) {
-        return Ok(Outcome { class: side(y0[0]), cycle: 1, end: y0 });
+        return Ok(Outcome {
+            class: side(y0[0]),
+            cycle: 1,
+            end: y0,
+        });
     }
-    let opts = StepperOptions { max_steps: 1_000_000, ..StepperOptions::default() };
+    let opts = StepperOptions {
+        max_steps: 1_000_000,
+        ..StepperOptions::default()
+    };
     let mut st = Stepper::new(model, 0.0, y0, *tol, opts)?;
     let period = model.forcing.period();
     for c in 0..cycles {
@@ -299,20 +327,32 @@ pub fn adaptive_outcome(model: &Model, y0: [f64; 2], cycles: u32, bounds: (f64, 
                 Ok(reached) => {
                     let y = st.y();
                     if out(y) {
-                        return Ok(Outcome { class: side(y[0]), cycle: c + 1, end: y });
+                        return Ok(Outcome {
+                            class: side(y[0]),
+                            cycle: c + 1,
+                            end: y,
+                        });
                     }
                     if reached {
                         break;
                     }
                 }
                 Err(RollError::StepSizeUnderflow { .. } | RollError::NonFinite { .. }) => {
-                    return Ok(Outcome { class: side(last[0]), cycle: c + 1, end: last });
+                    return Ok(Outcome {
+                        class: side(last[0]),
+                        cycle: c + 1,
+                        end: last,
+                    });
                 }
                 Err(e) => return Err(e),
             }
         }
     }
-    Ok(Outcome { class: Class::Safe, cycle: 0, end: st.y() })
+    Ok(Outcome {
+        class: Class::Safe,
+        cycle: 0,
+        end: st.y(),
+    })
 }
 
 /// Cancellation and progress hooks of a long computation.
@@ -347,7 +387,11 @@ impl Monitor<'_> {
 
     /// Errors with [`RollError::Interrupted`] when cancelled.
     pub fn check(&self) -> Result<()> {
-        if self.cancelled() { Err(RollError::Interrupted) } else { Ok(()) }
+        if self.cancelled() {
+            Err(RollError::Interrupted)
+        } else {
+            Ok(())
+        }
     }
 }
 
@@ -375,7 +419,10 @@ pub struct Basin {
 impl Basin {
     /// The number of safe cells.
     pub fn safe_cells(&self) -> usize {
-        self.classes.iter().filter(|&&c| c == Class::Safe as u8).count()
+        self.classes
+            .iter()
+            .filter(|&&c| c == Class::Safe as u8)
+            .count()
     }
 
     /// The fraction of the window's cells that are safe.
@@ -395,7 +442,10 @@ impl Basin {
         if !(p[0] > w.x.0 && p[0] < w.x.1 && p[1] > w.v.0 && p[1] < w.v.1) {
             return 0.0;
         }
-        let edge = (p[0] - w.x.0).min(w.x.1 - p[0]).min(p[1] - w.v.0).min(w.v.1 - p[1]);
+        let edge = (p[0] - w.x.0)
+            .min(w.x.1 - p[0])
+            .min(p[1] - w.v.0)
+            .min(w.v.1 - p[1]);
         let mut r2 = edge * edge;
         for (k, &c) in self.classes.iter().enumerate() {
             if c != Class::Safe as u8 {
@@ -462,7 +512,8 @@ pub fn compute_basin(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -
             if let Some((rtol, atol)) = opts.tolerance {
                 let tol = Tolerances::new(rtol, atol)?;
                 for k in 0..cls.len() {
-                    let o = adaptive_outcome(model, w.centre_of(base + k), opts.cycles, bounds, &tol)?;
+                    let o =
+                        adaptive_outcome(model, w.centre_of(base + k), opts.cycles, bounds, &tol)?;
                     cls[k] = o.class as u8;
                     cyc[k] = o.cycle;
                 }
@@ -506,7 +557,9 @@ mod tests {
         assert_eq!(w.capsize_bounds().0, -NO_SADDLE_BOUND);
         assert!((w.capsize_bounds().1 - 1.5).abs() < 1e-12);
         let c = Well::of(&Model::symmetric_cubic(0.05, 0.0, 1.0).unwrap()).unwrap();
-        assert!((c.x_s_neg.unwrap() + 1.0).abs() < 1e-12 && (c.x_s_pos.unwrap() - 1.0).abs() < 1e-12);
+        assert!(
+            (c.x_s_neg.unwrap() + 1.0).abs() < 1e-12 && (c.x_s_pos.unwrap() - 1.0).abs() < 1e-12
+        );
         // Escape energy of x − x²: V(1) = 1/2 − 1/3 = 1/6.
         let m = Model::escape(0.0, 0.0, 1.0).unwrap();
         assert!((w.escape_energy(&m) - 1.0 / 6.0).abs() < 1e-12);
@@ -534,6 +587,8 @@ mod tests {
         assert!(Window::new((0.0, 1.0), (-1.0, 1.0), 0, 10).is_err());
         let mut o = BasinOptions::new(w);
         o.cycles = 0;
-        assert!(compute_basin(&Model::escape(0.05, 0.0, 1.0).unwrap(), &o, Monitor::none()).is_err());
+        assert!(
+            compute_basin(&Model::escape(0.05, 0.0, 1.0).unwrap(), &o, Monitor::none()).is_err()
+        );
     }
 }

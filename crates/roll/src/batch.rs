@@ -147,7 +147,13 @@ impl LaneRestoring for TableLanes<'_> {
 /// The acceleration ẍ = (B + F cos) − D(ẋ) − R(x), in the order of
 /// [`Model::rhs`].
 #[inline(always)]
-fn accel<R: LaneRestoring, const L: usize>(r: &R, d: &Damping, fb: f64, x: &[f64; L], v: &[f64; L]) -> [f64; L] {
+fn accel<R: LaneRestoring, const L: usize>(
+    r: &R,
+    d: &Damping,
+    fb: f64,
+    x: &[f64; L],
+    v: &[f64; L],
+) -> [f64; L] {
     let rx = r.eval(x);
     let mut a = [0.0; L];
     for l in 0..L {
@@ -210,7 +216,12 @@ impl<'m> BatchIntegrator<'m> {
     /// An integrator of `model` with `steps_per_cycle` RK4 steps per forcing
     /// cycle, capsize declared when x leaves (x_cap−, x_cap+) = `bounds`.
     /// Retired lanes idle at `rest` (an equilibrium).
-    pub fn new(model: &'m Model, steps_per_cycle: usize, bounds: (f64, f64), rest: [f64; 2]) -> Result<Self> {
+    pub fn new(
+        model: &'m Model,
+        steps_per_cycle: usize,
+        bounds: (f64, f64),
+        rest: [f64; 2],
+    ) -> Result<Self> {
         if bounds.0.is_nan() || bounds.1.is_nan() || bounds.0 >= bounds.1 {
             return Err(RollError::InvalidParameter {
                 name: "capsize bounds",
@@ -246,8 +257,12 @@ impl<'m> BatchIntegrator<'m> {
         sink: impl FnMut(usize, Outcome),
     ) {
         match &self.model.restoring {
-            Restoring::Polynomial(p) => self.dispatch::<_, L>(&PolyLanes(&p.coeffs), count, cycles, &initial, sink),
-            Restoring::Tabulated(t) => self.dispatch::<_, L>(&TableLanes(t), count, cycles, &initial, sink),
+            Restoring::Polynomial(p) => {
+                self.dispatch::<_, L>(&PolyLanes(&p.coeffs), count, cycles, &initial, sink)
+            }
+            Restoring::Tabulated(t) => {
+                self.dispatch::<_, L>(&TableLanes(t), count, cycles, &initial, sink)
+            }
         }
     }
 
@@ -332,7 +347,14 @@ impl<'m> BatchIntegrator<'m> {
                 } else {
                     Class::Safe
                 };
-                sink(k, Outcome { class, cycle: 0, end: y });
+                sink(
+                    k,
+                    Outcome {
+                        class,
+                        cycle: 0,
+                        end: y,
+                    },
+                );
             }
             return;
         }
@@ -371,7 +393,14 @@ impl<'m> BatchIntegrator<'m> {
                     cyc[l] += 1;
                     if cyc[l] == cycles {
                         let end = [x[l], v[l]];
-                        sink(slot[l], Outcome { class: Class::Safe, cycle: 0, end });
+                        sink(
+                            slot[l],
+                            Outcome {
+                                class: Class::Safe,
+                                cycle: 0,
+                                end,
+                            },
+                        );
                         slot[l] = IDLE;
                     }
                 }
@@ -394,8 +423,19 @@ impl<'m> BatchIntegrator<'m> {
             if !(x[l] < hi && x[l] > lo) {
                 if slot[l] != usize::MAX {
                     // A NaN state counts as capsized to the positive side.
-                    let class = if x[l] <= lo { Class::CapsizedNegative } else { Class::CapsizedPositive };
-                    sink(slot[l], Outcome { class, cycle: cyc[l] + 1, end: [x[l], v[l]] });
+                    let class = if x[l] <= lo {
+                        Class::CapsizedNegative
+                    } else {
+                        Class::CapsizedPositive
+                    };
+                    sink(
+                        slot[l],
+                        Outcome {
+                            class,
+                            cycle: cyc[l] + 1,
+                            end: [x[l], v[l]],
+                        },
+                    );
                     slot[l] = usize::MAX;
                 }
                 x[l] = self.rest[0];
@@ -409,7 +449,13 @@ impl<'m> BatchIntegrator<'m> {
 /// (forcing evaluated by `cos` at each stage, no table, no lanes): the
 /// scalar reference of the batched kernel. Returns the state after `cycles`
 /// cycles, or the class and cycle of capsize.
-pub fn scalar_fixed_step(model: &Model, y0: [f64; 2], cycles: u32, steps_per_cycle: usize, bounds: (f64, f64)) -> Outcome {
+pub fn scalar_fixed_step(
+    model: &Model,
+    y0: [f64; 2],
+    cycles: u32,
+    steps_per_cycle: usize,
+    bounds: (f64, f64),
+) -> Outcome {
     let h = model.forcing.period() / steps_per_cycle as f64;
     let mut y = y0;
     let add = |y: [f64; 2], k: [f64; 2], s: f64| [y[0] + s * k[0], y[1] + s * k[1]];
@@ -424,12 +470,24 @@ pub fn scalar_fixed_step(model: &Model, y0: [f64; 2], cycles: u32, steps_per_cyc
                 y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
             }
             if !(y[0] < bounds.1 && y[0] > bounds.0) {
-                let class = if y[0] <= bounds.0 { Class::CapsizedNegative } else { Class::CapsizedPositive };
-                return Outcome { class, cycle: c + 1, end: y };
+                let class = if y[0] <= bounds.0 {
+                    Class::CapsizedNegative
+                } else {
+                    Class::CapsizedPositive
+                };
+                return Outcome {
+                    class,
+                    cycle: c + 1,
+                    end: y,
+                };
             }
         }
     }
-    Outcome { class: Class::Safe, cycle: 0, end: y }
+    Outcome {
+        class: Class::Safe,
+        cycle: 0,
+        end: y,
+    }
 }
 
 #[cfg(test)]
@@ -439,7 +497,9 @@ mod tests {
     fn run_all<const L: usize>(b: &BatchIntegrator, ys: &[[f64; 2]], cycles: u32) -> Vec<Outcome> {
         let mut out = vec![None; ys.len()];
         b.run::<L>(ys.len(), cycles, |k| ys[k], |k, o| out[k] = Some(o));
-        out.into_iter().map(|o| o.expect("every trajectory reported")).collect()
+        out.into_iter()
+            .map(|o| o.expect("every trajectory reported"))
+            .collect()
     }
 
     fn sample_points() -> Vec<[f64; 2]> {
@@ -483,7 +543,10 @@ mod tests {
         for (y0, o) in ys.iter().zip(&out) {
             let s = scalar_fixed_step(&m, *y0, 6, 48, (-1.5, 1.5));
             if o.class == Class::Safe && s.class == Class::Safe {
-                assert!((o.end[0] - s.end[0]).abs() < 1e-9 && (o.end[1] - s.end[1]).abs() < 1e-9, "{y0:?}");
+                assert!(
+                    (o.end[0] - s.end[0]).abs() < 1e-9 && (o.end[1] - s.end[1]).abs() < 1e-9,
+                    "{y0:?}"
+                );
                 compared += 1;
             } else {
                 assert_eq!(o.class, s.class, "{y0:?}");
@@ -491,6 +554,43 @@ mod tests {
             }
         }
         assert!(compared > 10);
+    }
+
+    #[test]
+    fn tabulated_restoring_lanes_match_the_scalar_path() {
+        // GZ = GM sin φ tabulated every 5°, two-sided capsize.
+        let deg: Vec<f64> = (0..=36).map(|i| 5.0 * i as f64).collect();
+        let gz: Vec<f64> = deg.iter().map(|d| 0.8 * d.to_radians().sin()).collect();
+        let t = crate::model::TabulatedGz::from_gz(&deg, &gz, 0.8).unwrap();
+        let m = Model::new(
+            Restoring::Tabulated(t),
+            Damping::linear_ratio(0.05),
+            0.0,
+            crate::model::Forcing {
+                f: 0.05,
+                omega: 0.9,
+                psi0: 0.3,
+            },
+        )
+        .unwrap();
+        let b = BatchIntegrator::new(&m, 48, (-1.5, 1.5), [0.0, 0.0]).unwrap();
+        let ys: Vec<[f64; 2]> = sample_points()
+            .iter()
+            .map(|y| [1.2 * y[0], 0.4 * y[1]])
+            .collect();
+        let out = run_all::<16>(&b, &ys, 6);
+        let one = run_all::<1>(&b, &ys, 6);
+        let mut sides = [0; 3];
+        for ((y0, o), p) in ys.iter().zip(&out).zip(&one) {
+            assert_eq!(o.end[0].to_bits(), p.end[0].to_bits());
+            let s = scalar_fixed_step(&m, *y0, 6, 48, (-1.5, 1.5));
+            assert_eq!(o.class, s.class, "{y0:?}");
+            if o.class == Class::Safe {
+                assert!((o.end[0] - s.end[0]).abs() < 1e-9 && (o.end[1] - s.end[1]).abs() < 1e-9);
+            }
+            sides[o.class as usize] += 1;
+        }
+        assert!(sides.iter().all(|&n| n > 0), "{sides:?}");
     }
 
     #[test]

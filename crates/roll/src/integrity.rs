@@ -63,7 +63,11 @@ pub struct IntegrityPoint {
 }
 
 /// The unforced reference of `model` at its Ω.
-pub fn unforced_reference(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -> Result<(Reference, Basin)> {
+pub fn unforced_reference(
+    model: &Model,
+    opts: &BasinOptions,
+    monitor: Monitor<'_>,
+) -> Result<(Reference, Basin)> {
     let m0 = model.with_forcing_amplitude(0.0);
     let b = compute_basin(&m0, opts, monitor)?;
     let well = crate::basin::Well::of(&m0)?;
@@ -105,13 +109,20 @@ pub fn measure(basin: &Basin, reference: &Reference, omega: f64, f: f64) -> Inte
 /// Values start, start + step, ..., up to stop (inclusive within 1e-9 of a
 /// step) from "start:stop:step", or a comma-separated list "a,b,c".
 pub fn parse_range(spec: &str) -> Result<Vec<f64>> {
-    let bad = |reason: String| RollError::InvalidParameter { name: "range", reason };
+    let bad = |reason: String| RollError::InvalidParameter {
+        name: "range",
+        reason,
+    };
     let num = |s: &str| -> Result<f64> {
         let v: f64 = s
             .trim()
             .parse()
             .map_err(|_| bad(format!("not a number: {s:?} in {spec:?}")))?;
-        if v.is_finite() { Ok(v) } else { Err(bad(format!("not finite: {s:?}"))) }
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(bad(format!("not finite: {s:?}")))
+        }
     };
     let parts: Vec<&str> = spec.split(':').collect();
     let values = match parts.len() {
@@ -119,7 +130,9 @@ pub fn parse_range(spec: &str) -> Result<Vec<f64>> {
         3 => {
             let (a, b, s) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
             if s <= 0.0 || b < a {
-                return Err(bad(format!("need start <= stop and step > 0, got {spec:?}")));
+                return Err(bad(format!(
+                    "need start <= stop and step > 0, got {spec:?}"
+                )));
             }
             let n = ((b - a) / s + 1e-9).floor() as usize + 1;
             if n > 100_000 {
@@ -127,7 +140,11 @@ pub fn parse_range(spec: &str) -> Result<Vec<f64>> {
             }
             (0..n).map(|k| a + k as f64 * s).collect()
         }
-        _ => return Err(bad(format!("expected start:stop:step or a,b,c, got {spec:?}"))),
+        _ => {
+            return Err(bad(format!(
+                "expected start:stop:step or a,b,c, got {spec:?}"
+            )));
+        }
     };
     if values.is_empty() {
         return Err(bad("empty".into()));
@@ -137,7 +154,11 @@ pub fn parse_range(spec: &str) -> Result<Vec<f64>> {
 
 /// The number of basins a sweep still has to compute (references included),
 /// given which (i_omega, i_f) are `done`: for a progress total.
-pub fn pending_basins(omegas: &[f64], forcings: &[f64], done: &dyn Fn(usize, usize) -> bool) -> usize {
+pub fn pending_basins(
+    omegas: &[f64],
+    forcings: &[f64],
+    done: &dyn Fn(usize, usize) -> bool,
+) -> usize {
     omegas
         .iter()
         .enumerate()
@@ -205,7 +226,16 @@ mod tests {
         assert_eq!(v.len(), 41);
         assert!((v[40] - 0.1).abs() < 1e-12);
         assert_eq!(parse_range("0.1, 0.2").unwrap(), vec![0.1, 0.2]);
-        for bad in ["", "a", "0:1", "1:0:0.1", "0:1:0", "0:1:-1", "0:nan:0.1", "0:1e9:1e-9"] {
+        for bad in [
+            "",
+            "a",
+            "0:1",
+            "1:0:0.1",
+            "0:1:0",
+            "0:1:-1",
+            "0:nan:0.1",
+            "0:1e9:1e-9",
+        ] {
             assert!(parse_range(bad).is_err(), "{bad}");
         }
     }

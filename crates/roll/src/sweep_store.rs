@@ -63,7 +63,10 @@ impl<T: Serialize + DeserializeOwned> SweepStore<T> {
                     Err(e) => return Err(io_err(path, format!("line {}: {e}", k + 1))),
                 }
             }
-            let file = OpenOptions::new().write(true).open(path).map_err(|e| io_err(path, e))?;
+            let file = OpenOptions::new()
+                .write(true)
+                .open(path)
+                .map_err(|e| io_err(path, e))?;
             file.set_len(good_len as u64).map_err(|e| io_err(path, e))?;
             let mut store = Self {
                 path: path.to_path_buf(),
@@ -113,7 +116,8 @@ mod tests {
     use super::*;
 
     fn tmp(name: &str) -> PathBuf {
-        let p = std::env::temp_dir().join(format!("capsize_store_{}_{name}.jsonl", std::process::id()));
+        let p =
+            std::env::temp_dir().join(format!("capsize_store_{}_{name}.jsonl", std::process::id()));
         let _ = std::fs::remove_file(&p);
         p
     }
@@ -145,6 +149,8 @@ mod tests {
             Err(RollError::Io { .. })
         ));
         let _ = std::fs::remove_file(&p);
-        assert!(SweepStore::<(usize, f64)>::open(Path::new("/nonexistent/dir/x.jsonl"), &cfg).is_err());
+        assert!(
+            SweepStore::<(usize, f64)>::open(Path::new("/nonexistent/dir/x.jsonl"), &cfg).is_err()
+        );
     }
 }

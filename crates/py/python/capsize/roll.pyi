@@ -158,3 +158,37 @@ def ship_scaling(weight: float, gm: float, inertia: float, damping: float, phi_v
                  wave_slope: _Optional[float] = None, omega_wave: _Optional[float] = None) -> _Dict[str, float]:
     """omega0 = sqrt(W GM / I), 2 zeta = b / sqrt(W GM I), Omega = omega/omega0, F = Ak Omega^2 / phi_v."""
 # ---- end of roll model section ----
+
+# ---- capsize thresholds: Melnikov, harmonic balance, wedge (helper B) ----
+from typing import Any as _Any, List as _List
+
+def melnikov(model: Model, omegas: _Sequence[float], phi_v_deg: float = 50.0) -> _Dict[str, _Any]:
+    """Melnikov threshold along Omega: keys omega, F (F_M), Ak (= F_M*phi_v/Omega^2), separatrix,
+    integral_h2_sq, integral_abs_h2_cubed, integral_h2_fourth."""
+
+def melnikov_criteria(model: Model, omega1: float, omega2: float, phi_v_deg: float = 50.0) -> _Dict[str, float]:
+    """Criterion 1 (omega_f, f_min, omega_ak, ak_min) and criterion 2 (area_S = int Ak_min dOmega)."""
+
+def hb_response(
+    model: Model, harmonics: int = 1, omega_min: float = 0.4, omega_max: float = 1.5, max_amplitude: float = 1.2
+) -> _Dict[str, _Any]:
+    """Harmonic-balance response curve at the model's F: omega, amplitude (max |x|), half_range, mean,
+    stable (list of bool), events (list of (kind, omega, amplitude))."""
+
+def loci(
+    model: Model,
+    omegas: _Sequence[float],
+    method: str = "hb",
+    f_max: float = 0.6,
+    max_amplitude: float = 1.2,
+    phi_v_deg: float = 50.0,
+) -> _Dict[str, _Any]:
+    """Steady-state wedge by method 'hb', 'hb-N' or 'shooting': omega, F_fold, F_instability, F (boundary),
+    Ak, instability ('flip' or 'pitchfork'), lowest (dict omega_f, f0, omega_ak, ak0, or None). NaN = none."""
+
+def one_harmonic_loci(
+    model: Model, x0_max: float = 0.99, n: int = 200, omega_lo: float = 0.2, omega_hi: float = 2.0
+) -> _Dict[str, _Any]:
+    """Paper's one-harmonic loci for a symmetric polynomial model: fold_low, fold_high, symmetry_breaking
+    (each a dict of x0, omega, F arrays) and M_coefficients (M(x0) = sum m_j x0^j)."""
+# ---- end of capsize thresholds ----

@@ -1,0 +1,41 @@
+//! Hydrostatics throughput: one waterplane on 250k- and 1M-triangle Wigley
+//! hulls (triangles per second), and a 91-point fixed-trim GZ curve.
+
+use capsize::hydro::math::Vec3;
+use capsize::hydro::{Hull, Loading, Waterplane, builtin};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn wigley(nx: usize, nz_below: usize, nz_above: usize) -> Hull {
+    Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, nx, nz_below, nz_above).unwrap()).unwrap()
+}
+
+fn waterplane(c: &mut Criterion) {
+    let mut g = c.benchmark_group("hydrostatics_one_waterplane");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    for (name, hull) in [("250k", wigley(500, 100, 25)), ("1M", wigley(1000, 200, 50))] {
+        let plane = Waterplane::from_draft_heel_trim(5.3, 12.0, 0.4).unwrap();
+        g.throughput(Throughput::Elements(hull.triangle_count() as u64));
+        g.bench_function(format!("wigley_{name}_tris_{}", hull.triangle_count()), |b| {
+            b.iter(|| black_box(hull.submerged(black_box(&plane))))
+        });
+    }
+    g.finish();
+}
+
+fn gz_curve(c: &mut Criterion) {
+    let mut g = c.benchmark_group("gz_fixed_trim_91_points");
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    let hull = wigley(500, 100, 25);
+    let load = Loading::from_volume(0.45 * hull.volume(), Vec3::new(0.0, 0.0, 4.5)).unwrap();
+    let heels: Vec<f64> = (0..=90).map(|i| i as f64).collect();
+    g.throughput(Throughput::Elements(heels.len() as u64));
+    g.bench_function(format!("wigley_250k_tris_{}", hull.triangle_count()), |b| {
+        b.iter(|| black_box(hull.gz_fixed_trim(&load, &heels, 0.0).unwrap()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, waterplane, gz_curve);
+criterion_main!(benches);

@@ -1,0 +1,71 @@
+"""Capsize thresholds from Python, checked against independent references."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import quad, solve_ivp
+
+from capsize import roll
+
+
+def test_melnikov_escape_matches_closed_form():
+    m = roll.Model.escape(zeta=0.05)
+    w = np.linspace(0.2, 2.5, 40)
+    r = roll.melnikov(m, w)
+    exact = 0.1 * np.sinh(np.pi * w) / (5 * np.pi * w**2)
+    np.testing.assert_allclose(r["F"], exact, rtol=1e-10)
+    np.testing.assert_allclose(r["Ak"], r["F"] * math.radians(50) / w**2, rtol=1e-14)
+
+
+def test_melnikov_integrals_match_scipy_on_the_cubic_orbit():
+    # Heteroclinic orbit of x'' + x - x^3 = 0: x = tanh(t/sqrt2), by hand.
+    m = roll.Model([0.0, 1.0, 0.0, -1.0], zeta=0.05)
+    r = roll.melnikov(m, [1.0])
+    h2 = lambda t: (1 / np.cosh(t / np.sqrt(2))) ** 2 / np.sqrt(2)
+    i2 = quad(lambda t: h2(t) ** 2, -60, 60, epsabs=1e-14, limit=400)[0]
+    c = quad(lambda t: h2(t) * np.cos(t), -60, 60, epsabs=1e-14, limit=400)[0]
+    assert r["integral_h2_sq"] == pytest.approx(i2, rel=1e-10)
+    assert r["F"][0] == pytest.approx(0.1 * i2 / c, rel=1e-9)
+
+
+def test_criteria_and_bad_input():
+    m = roll.Model.escape(zeta=0.05)
+    c = roll.melnikov_criteria(m, 0.3, 1.5)
+    w = np.linspace(0.3, 1.5, 4001)
+    ak = roll.melnikov(m, w)["Ak"]
+    assert c["ak_min"] == pytest.approx(ak.min(), rel=1e-6)
+    assert c["area_S"] == pytest.approx(np.trapezoid(ak, w), rel=1e-6)
+    with pytest.raises(ValueError):
+        roll.melnikov(m, [0.0])
+    with pytest.raises(ValueError):
+        roll.melnikov_criteria(m, 1.0, 0.5)
+    with pytest.raises(ValueError):
+        roll.loci(m, [0.8], method="hb-x")
+
+
+def test_loci_shooting_fold_agrees_with_scipy_periodic_orbit():
+    m = roll.Model.escape(zeta=0.05)
+    r = roll.loci(m, [0.85], method="shooting", f_max=0.4)
+    fa = r["F_fold"][0]
+    hb = roll.loci(m, [0.85], method="hb-7", f_max=0.4)
+    assert hb["F_fold"][0] == pytest.approx(fa, rel=1e-6)
+    # Just below F_A a slowly ramped response (scipy) stays on the small branch.
+    f = 0.97 * fa
+    T = 2 * np.pi / 0.85
+    ramp = lambda t: f * min(1.0, t / (150 * T))
+    rhs = lambda t, y: [y[1], ramp(t) * np.cos(0.85 * t) - 0.1 * y[1] - y[0] + y[0] ** 2]
+    sol = solve_ivp(rhs, (0, 250 * T), [0.0, 0.0], rtol=1e-9, atol=1e-11, dense_output=True)
+    tail = sol.sol(np.linspace(240 * T, 250 * T, 400))[0]
+    assert np.abs(tail).max() < 0.5
+
+
+def test_hb_response_and_one_harmonic():
+    m = roll.Model([0.0, 1.0, 0.0, -1.0], zeta=0.05, forcing=0.05)
+    r = roll.hb_response(m, harmonics=3, omega_min=0.5, omega_max=1.3)
+    assert len(r["omega"]) == len(r["amplitude"]) > 10
+    assert any(k == "fold" for k, _, _ in r["events"])
+    oh = roll.one_harmonic_loci(m, x0_max=0.9, n=50)
+    # M(x0) = 1 - 3/4 x0^2 for x - x^3.
+    np.testing.assert_allclose(oh["M_coefficients"][:3], [1.0, 0.0, -0.75], atol=1e-15)
+    assert len(oh["fold_low"]["F"]) > 0
