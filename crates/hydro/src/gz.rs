@@ -122,14 +122,17 @@ impl Hull {
             });
             Ok(s.plane.c)
         };
+        // The guess for the next heel extrapolates the last two offsets.
         let c0 = solve(start, None)?;
-        let mut guess = Some(c0);
+        let mut last = (c0, None::<f64>);
         for i in start + 1..heels_deg.len() {
-            guess = Some(solve(i, guess)?);
+            let guess = last.1.map_or(last.0, |prev| 2.0 * last.0 - prev);
+            last = (solve(i, Some(guess))?, Some(last.0));
         }
-        let mut guess = Some(c0);
+        let mut last = (c0, None::<f64>);
         for i in (0..start).rev() {
-            guess = Some(solve(i, guess)?);
+            let guess = last.1.map_or(last.0, |prev| 2.0 * last.0 - prev);
+            last = (solve(i, Some(guess))?, Some(last.0));
         }
         let mut points: Vec<GzPoint> = points.into_iter().map(|p| p.expect("every heel solved")).collect();
         let heels: Vec<f64> = points.iter().map(|p| p.heel_deg.to_radians()).collect();

@@ -202,16 +202,20 @@ impl Hull {
         Cutter { n: plane.n, c: plane.c - plane.n.dot(&self.origin), eu, ev }
     }
 
-    /// The range of n·p over the vertices, in ship coordinates: the plane
-    /// offsets at which the hull just touches and just leaves the water.
+    /// An enclosing range of n·p over the hull, in ship coordinates: below
+    /// its lower end the hull is dry, above its upper end wholly submerged.
+    /// Taken from the blocks' boxes, so it may be a little wider than the
+    /// vertices' own range.
     pub fn offset_range(&self, n: &Vec3) -> (f64, f64) {
+        let an = n.abs();
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for p in &self.raw.vertices {
-            let h = n.x * p[0] + n.y * p[1] + n.z * p[2];
-            lo = lo.min(h);
-            hi = hi.max(h);
+        for b in &self.blocks {
+            let (mid, reach) = (n.dot(&b.centre), an.dot(&b.half));
+            lo = lo.min(mid - reach);
+            hi = hi.max(mid + reach);
         }
-        (lo, hi)
+        let o = n.dot(&self.origin);
+        (lo + o, hi + o)
     }
 
     /// Sums over all triangles for a plane in ship coordinates.

@@ -24,6 +24,14 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
 
+/// The distance in the (x, ẋ) plane within which a cell's end state counts
+/// as on the main attractor.
+pub const ATTRACTOR_TOL: f64 = 0.02;
+
+/// The Poincaré points of the main attractor's orbit a cell may match (so
+/// that a period-k orbit, k <= 8, is recognised at any of its points).
+pub const ORBIT_POINTS: usize = 8;
+
 /// Cells per parallel work item.
 pub const TILE: usize = 1024;
 
@@ -44,7 +52,8 @@ pub struct Window {
 }
 
 impl Window {
-    /// A checked window: finite increasing ranges, 1..=20000 cells per side.
+    /// A checked window: finite increasing ranges, 1..=20000 cells per side,
+    /// at most 25e6 cells in all.
     pub fn new(x: (f64, f64), v: (f64, f64), nx: usize, nv: usize) -> Result<Self> {
         for (name, r) in [("x range", x), ("xdot range", v)] {
             finite(name, r.0)?;
@@ -63,6 +72,12 @@ impl Window {
                     reason: format!("must be in 1..=20000, got {n}"),
                 });
             }
+        }
+        if nx * nv > 25_000_000 {
+            return Err(RollError::InvalidParameter {
+                name: "nx*nv",
+                reason: format!("at most 25e6 cells (5000 x 5000), got {nx} x {nv}"),
+            });
         }
         Ok(Self { x, v, nx, nv })
     }
@@ -414,6 +429,11 @@ pub struct Basin {
     /// The Poincaré point of the main attractor at phase ψ0, or `None` when
     /// the trajectory from the equilibrium capsizes.
     pub attractor: Option<[f64; 2]>,
+    /// Per cell: 1 when the cell is safe and its state after the N cycles
+    /// lies within [`ATTRACTOR_TOL`] of one of the main attractor's next
+    /// [`ORBIT_POINTS`] Poincaré points (it settles to the main attractor),
+    /// 0 otherwise (capsized, another attractor, or not settled yet).
+    pub on_main_attractor: Vec<u8>,
 }
 
 impl Basin {
@@ -463,6 +483,15 @@ impl Basin {
         self.attractor.map_or(0.0, |p| self.safe_radius_around(p))
     }
 
+    /// The fraction of the window's cells that settle to the main attractor.
+    pub fn main_attractor_fraction(&self) -> f64 {
+        self.on_main_attractor
+            .iter()
+            .map(|&b| usize::from(b))
+            .sum::<usize>() as f64
+            / self.classes.len() as f64
+    }
+
     /// The cell counts (safe, capsized to x > 0, capsized to x < 0).
     pub fn counts(&self) -> [usize; 3] {
         let mut n = [0; 3];
@@ -491,6 +520,29 @@ pub fn main_attractor(model: &Model, opts: &BasinOptions) -> Result<Option<[f64;
     Ok(out.filter(|o| o.class == Class::Safe).map(|o| o.end))
 }
 
+/// The main attractor's first [`ORBIT_POINTS`] Poincaré points after
+/// `opts.attractor_cycles` cycles of transient (empty if it capsizes).
+pub fn main_attractor_orbit(model: &Model, opts: &BasinOptions) -> Result<Vec<[f64; 2]>> {
+    let Some(mut y) = main_attractor(model, opts)? else {
+        return Ok(vec![]);
+    };
+    let (bounds, well) = resolve_bounds(model, opts)?;
+    let b = BatchIntegrator::new(model, opts.steps_per_cycle, bounds, [well.x_e, 0.0])?;
+    let mut orbit = vec![y];
+    while orbit.len() < ORBIT_POINTS {
+        let mut next = None;
+        b.run::<1>(1, 1, |_| y, |_, o| next = Some(o));
+        match next {
+            Some(o) if o.class == Class::Safe => {
+                y = o.end;
+                orbit.push(y);
+            }
+            _ => break,
+        }
+    }
+    Ok(orbit)
+}
+
 /// Computes the safe basin of `model` (its forcing phase ψ0 is the start
 /// phase) on `opts.window`, in parallel over tiles.
 pub fn compute_basin(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -> Result<Basin> {
@@ -502,11 +554,13 @@ pub fn compute_basin(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -
     let n = w.len();
     let mut classes = vec![0u8; n];
     let mut capsize_cycle = vec![0u32; n];
+    let mut ends = vec![[0.0f64; 2]; n];
     classes
         .par_chunks_mut(TILE)
         .zip(capsize_cycle.par_chunks_mut(TILE))
+        .zip(ends.par_chunks_mut(TILE))
         .enumerate()
-        .try_for_each(|(t, (cls, cyc))| {
+        .try_for_each(|(t, ((cls, cyc), end))| {
             monitor.check()?;
             let base = t * TILE;
             if let Some((rtol, atol)) = opts.tolerance {
@@ -516,6 +570,7 @@ pub fn compute_basin(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -
                         adaptive_outcome(model, w.centre_of(base + k), opts.cycles, bounds, &tol)?;
                     cls[k] = o.class as u8;
                     cyc[k] = o.cycle;
+                    end[k] = o.end;
                 }
                 (monitor.progress)(cls.len() as u64);
                 return Ok(());
@@ -527,12 +582,24 @@ pub fn compute_basin(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -
                 |k, o| {
                     cls[k] = o.class as u8;
                     cyc[k] = o.cycle;
+                    end[k] = o.end;
                 },
             );
             (monitor.progress)(cls.len() as u64);
             Ok::<(), RollError>(())
         })?;
-    let attractor = main_attractor(model, opts)?;
+    let orbit = main_attractor_orbit(model, opts)?;
+    let on_main_attractor = classes
+        .iter()
+        .zip(&ends)
+        .map(|(&c, e)| {
+            let near = orbit.iter().any(|p| {
+                (e[0] - p[0]).powi(2) + (e[1] - p[1]).powi(2) < ATTRACTOR_TOL * ATTRACTOR_TOL
+            });
+            u8::from(c == Class::Safe as u8 && near)
+        })
+        .collect();
+    let attractor = orbit.first().copied();
     Ok(Basin {
         window: w,
         cycles: opts.cycles,
@@ -541,6 +608,7 @@ pub fn compute_basin(model: &Model, opts: &BasinOptions, monitor: Monitor<'_>) -
         classes,
         capsize_cycle,
         attractor,
+        on_main_attractor,
     })
 }
 

@@ -124,18 +124,53 @@ impl HarmonicBalance {
         (x, dx, ddx)
     }
 
-    /// max |x(ψ)| over a period.
-    pub fn amplitude(&self, z: &[f64]) -> f64 {
-        (0..self.q)
-            .map(|i| self.eval_x(z, TAU * i as f64 / self.q as f64).0.abs())
-            .fold(0.0, f64::max)
+    /// The extreme values (min x, max x) over a period: a scan of 4Q points
+    /// polished by Newton's method on x'(ψ) = 0.
+    pub fn extremes(&self, z: &[f64]) -> (f64, f64) {
+        let n = 4 * self.q;
+        let (mut imin, mut imax) = (0, 0);
+        let (mut vmin, mut vmax) = (f64::INFINITY, f64::NEG_INFINITY);
+        for i in 0..n {
+            let x = self.eval_x(z, TAU * i as f64 / n as f64).0;
+            if x < vmin {
+                (vmin, imin) = (x, i);
+            }
+            if x > vmax {
+                (vmax, imax) = (x, i);
+            }
+        }
+        let polish = |i: usize, v: f64, better: &dyn Fn(f64, f64) -> bool| {
+            let mut psi = TAU * i as f64 / n as f64;
+            let mut best = v;
+            for _ in 0..8 {
+                let (_, d1, d2) = self.eval_x(z, psi);
+                if d2 == 0.0 {
+                    break;
+                }
+                let next = psi - d1 / d2;
+                if (next - psi).abs() > TAU / n as f64 {
+                    break;
+                }
+                psi = next;
+                let x = self.eval_x(z, psi).0;
+                if better(x, best) {
+                    best = x;
+                }
+            }
+            best
+        };
+        (polish(imin, vmin, &|a, b| a < b), polish(imax, vmax, &|a, b| a > b))
     }
 
-    /// The peak-to-peak half amplitude (max x − min x)/2 over a period.
+    /// max |x(ψ)| over a period.
+    pub fn amplitude(&self, z: &[f64]) -> f64 {
+        let (lo, hi) = self.extremes(z);
+        lo.abs().max(hi.abs())
+    }
+
+    /// The half range (max x − min x)/2 over a period.
     pub fn half_range(&self, z: &[f64]) -> f64 {
-        let (lo, hi) = (0..self.q)
-            .map(|i| self.eval_x(z, TAU * i as f64 / self.q as f64).0)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+        let (lo, hi) = self.extremes(z);
         0.5 * (hi - lo)
     }
 

@@ -397,19 +397,45 @@ fn minimise_golden(f: &impl Fn(f64) -> Result<f64>, mut lo: f64, mut hi: f64, it
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::one_harmonic::OneHarmonic;
 
     #[test]
-    fn scratch_print() {
-        let m = Model::escape(0.05, 0.0, 1.0).unwrap();
-        let opts = LociOptions::default();
-        for method in [Method::HarmonicBalance(1), Method::HarmonicBalance(5), Method::Shooting] {
-            let t = std::time::Instant::now();
-            for i in 0..9 {
-                let w = 0.6 + 0.05 * i as f64;
-                let p = wedge_point(&m, method, w, &opts).unwrap();
-                println!("{method} {w:.2} fold {:?} inst {:?} amp {:?}", p.f_fold, p.f_instability, p.amplitude);
-            }
-            println!("{:?}", t.elapsed());
+    fn methods_parse_and_print() {
+        for (s, m) in [("hb", Method::HarmonicBalance(1)), ("hb-7", Method::HarmonicBalance(7)), ("shooting", Method::Shooting)] {
+            let parsed: Method = s.parse().unwrap();
+            assert_eq!(parsed, m);
+            assert_eq!(parsed.to_string(), s);
         }
+        for bad in ["hb-0", "hb-x", "foo", "hb-41"] {
+            assert!(bad.parse::<Method>().is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn continuation_pitchfork_lies_on_the_one_harmonic_locus() {
+        // Seventh order, Ω = 1.04: the one-harmonic response continued from
+        // rest meets the symmetry-breaking pitchfork; its amplitude x0 and Ω
+        // must satisfy the amplitude equation F = x0·√((M − Ω²)² + 4ζ²Ω²).
+        let m = Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap();
+        let omega = 1.04;
+        let p = wedge_point(&m, Method::HarmonicBalance(1), omega, &LociOptions::default()).unwrap();
+        let fi = p.f_instability.expect("pitchfork found");
+        let oh = OneHarmonic::new(&m).unwrap();
+        let x0 = p.amplitude.unwrap();
+        assert!((oh.forcing(x0, omega) - fi).abs() < 1e-8, "{} vs {fi}", oh.forcing(x0, omega));
+        // And the x0-parametrised locus has a point at this (x0, Ω).
+        let locus = oh.symmetry_breaking_locus(0.99, 400, 0.5, 1.5).unwrap();
+        let near = locus.iter().filter(|q| (q.x0 - x0).abs() < 0.003).any(|q| (q.omega - omega).abs() < 0.01);
+        assert!(near, "x0 = {x0}");
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let m = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let o = LociOptions::default();
+        assert!(wedge_point(&m, Method::HarmonicBalance(1), 0.0, &o).is_err());
+        assert!(wedge_point(&m, Method::HarmonicBalance(1), 0.8, &LociOptions { f_max: -1.0, ..o }).is_err());
+        assert!(wedge(&m, Method::HarmonicBalance(0), &[0.8], &o).is_err());
+        assert!(wedge(&m, Method::Shooting, &[f64::NAN], &o).is_err());
     }
 }
