@@ -12,7 +12,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 fn grid(a: f64, b: f64, n: usize) -> Vec<f64> {
-    (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect()
+    (0..n)
+        .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+        .collect()
 }
 
 fn loci(c: &mut Criterion) {
@@ -20,7 +22,9 @@ fn loci(c: &mut Criterion) {
     let escape = Model::escape(0.05, 0.0, 1.0).expect("model");
     let omegas = grid(0.3, 2.0, 200);
     let mut g = c.benchmark_group("loci");
-    g.sample_size(10).measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
+    g.sample_size(10)
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_secs(1));
     g.throughput(Throughput::Elements(200));
     g.bench_function("melnikov_curve_200", |b| {
         b.iter(|| {
@@ -36,14 +40,21 @@ fn loci(c: &mut Criterion) {
             black_box((f, s))
         })
     });
-    let opts = LociOptions { f_max: 0.4, ..LociOptions::default() };
+    let opts = LociOptions {
+        f_max: 0.4,
+        ..LociOptions::default()
+    };
     let w200 = grid(0.5, 1.2, 200);
     g.bench_function("hb1_wedge_continuation_200", |b| {
-        b.iter(|| black_box(wedge(&escape, Method::HarmonicBalance(1), &w200, &opts).expect("wedge")))
+        b.iter(|| {
+            black_box(wedge(&escape, Method::HarmonicBalance(1), &w200, &opts).expect("wedge"))
+        })
     });
     g.finish();
     let mut g = c.benchmark_group("loci_shooting");
-    g.sample_size(10).measurement_time(Duration::from_secs(10)).warm_up_time(Duration::from_secs(1));
+    g.sample_size(10)
+        .measurement_time(Duration::from_secs(10))
+        .warm_up_time(Duration::from_secs(1));
     g.throughput(Throughput::Elements(21));
     let w21 = grid(0.5, 1.2, 21);
     g.bench_function("shooting_wedge_21", |b| {

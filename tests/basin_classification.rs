@@ -110,6 +110,16 @@ fn damping_keeps_the_whole_energy_region_safe() {
         extra > 0,
         "damping captures some trajectories above the saddle energy"
     );
+    // Unforced and damped, the only attractor is the equilibrium: after
+    // N = 16 cycles (τ ≈ 112, decay e^{−ζτ} ≈ 0.004) nearly every safe cell
+    // has settled onto it.
+    assert_eq!(b.attractor, Some([0.0, 0.0]));
+    let safe = b.counts()[0];
+    let settled: usize = b.on_main_attractor.iter().map(|&u| usize::from(u)).sum();
+    assert!(settled * 100 > 95 * safe, "{settled} of {safe}");
+    for k in 0..w.len() {
+        assert!(b.on_main_attractor[k] == 0 || b.classes[k] == Class::Safe as u8);
+    }
 }
 
 fn mirror(b: &Basin, k: usize) -> usize {

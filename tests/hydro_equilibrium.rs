@@ -42,6 +42,16 @@ fn box_with_off_centre_g_heels_and_trims_as_the_wall_sided_formulas_say() {
 }
 
 #[test]
+fn the_bracketed_fallback_agrees_with_newton() {
+    let hull = Hull::from_mesh(builtin::pontoon(30.0, 12.0, 8.0, 8.0, [3, 2, 2]).unwrap()).unwrap();
+    let load = Loading::from_volume(0.4 * hull.volume(), Vec3::new(0.5, 0.2, 3.0)).unwrap();
+    let a = hull.equilibrium(&load, 1.025).unwrap();
+    let b = hull.equilibrium_bracketed(&load, 1.025).unwrap();
+    assert!((a.heel_deg - b.heel_deg).abs() < 1e-6 && (a.trim_deg - b.trim_deg).abs() < 1e-6, "{a:?} {b:?}");
+    assert!(a.heel_deg.abs() > 0.1 && a.trim_deg.abs() > 0.1);
+}
+
+#[test]
 fn an_unstable_upright_box_finds_its_angle_of_loll() {
     // GM < 0 upright: the stable state is at the angle of loll,
     // tan²φ = −2GM/BM (wall-sided).

@@ -8,7 +8,10 @@ use capsize::roll::wedge::{LociOptions, Method, wedge_point};
 
 #[test]
 fn harmonic_balance_converges_to_shooting() {
-    let opts = LociOptions { f_max: 0.4, ..LociOptions::default() };
+    let opts = LociOptions {
+        f_max: 0.4,
+        ..LociOptions::default()
+    };
     // Ω where a fold occurs (escape: 0.8, where the resonant branch also
     // flips; seventh order: 1.1, the hardening fold).
     for (model, omega) in [
@@ -21,7 +24,10 @@ fn harmonic_balance_converges_to_shooting() {
         for n in [1, 3, 7] {
             let p = wedge_point(&model, Method::HarmonicBalance(n), omega, &opts).unwrap();
             let err = (p.f_fold.unwrap() - fold_exact).abs();
-            assert!(err <= last_err * 1.0001 + 1e-9, "N={n}: {err} after {last_err}");
+            assert!(
+                err <= last_err * 1.0001 + 1e-9,
+                "N={n}: {err} after {last_err}"
+            );
             last_err = err;
         }
         assert!(last_err < 1e-6 * fold_exact, "N=7 fold {last_err} off");
@@ -39,7 +45,10 @@ fn shooting_fold_is_where_a_slow_sweep_jumps() {
     // resonant branch or to capsize) once F passes it.
     let omega = 0.85;
     let base = Model::escape(0.05, 0.0, omega).unwrap();
-    let fa = wedge_point(&base, Method::Shooting, omega, &LociOptions::default()).unwrap().f_fold.unwrap();
+    let fa = wedge_point(&base, Method::Shooting, omega, &LociOptions::default())
+        .unwrap()
+        .f_fold
+        .unwrap();
     let tol = Tolerances::new(1e-9, 1e-11).unwrap();
     let t = base.forcing.period();
     let settle = |f: f64| -> f64 {
@@ -59,7 +68,14 @@ fn shooting_fold_is_where_a_slow_sweep_jumps() {
         }
         let mut amp: f64 = 0.0;
         for k in 0..40 {
-            y = advance(&m, 300.0 * t + k as f64 * t / 8.0, y, 300.0 * t + (k + 1) as f64 * t / 8.0, &tol).unwrap_or([f64::INFINITY; 2]);
+            y = advance(
+                &m,
+                300.0 * t + k as f64 * t / 8.0,
+                y,
+                300.0 * t + (k + 1) as f64 * t / 8.0,
+                &tol,
+            )
+            .unwrap_or([f64::INFINITY; 2]);
             amp = amp.max(y[0].abs());
         }
         amp
@@ -67,5 +83,8 @@ fn shooting_fold_is_where_a_slow_sweep_jumps() {
     let below = settle(0.97 * fa);
     let above = settle(1.03 * fa);
     assert!(below < 0.5, "below F_A the response stays small: {below}");
-    assert!(above > below + 0.2, "above F_A it jumps: {below} -> {above}");
+    assert!(
+        above > below + 0.2,
+        "above F_A it jumps: {below} -> {above}"
+    );
 }

@@ -20,6 +20,8 @@ def test_basin_arrays_and_metadata():
     assert 0.0 < b.safe_fraction < 1.0 and b.gim > 0.0 and b.lim > 0.0
     assert b.attractor is not None
     assert b.bounds[1] == pytest.approx(1.5)
+    on = b.on_main_attractor
+    assert on.shape == (51, 61) and np.all(on[b.classes != 0] == 0) and on.sum() > 0
 
 
 def _escape_class(x0, v0, zeta, f, omega, cycles, x_cap=1.5):

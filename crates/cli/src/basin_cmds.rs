@@ -215,6 +215,7 @@ struct BasinSummary<'a> {
     lim: f64,
     lim_normalized: f64,
     attractor: Option<[f64; 2]>,
+    main_attractor_fraction: f64,
     cells_safe: usize,
     cells_capsized_positive: usize,
     cells_capsized_negative: usize,
@@ -255,6 +256,7 @@ fn run_basin(a: BasinArgs) -> CliResult {
         lim: p.lim,
         lim_normalized: p.lim_normalized,
         attractor: p.attractor,
+        main_attractor_fraction: basin.main_attractor_fraction(),
         cells_safe: p.counts[0],
         cells_capsized_positive: p.counts[1],
         cells_capsized_negative: p.counts[2],
@@ -304,16 +306,30 @@ fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
         ny: w.nv,
         x_range: w.x,
         y_range: w.v,
-        cells: basin.classes.clone(),
+        // Safe cells not (yet) on the main attractor get a category of their own.
+        cells: basin
+            .classes
+            .iter()
+            .zip(&basin.on_main_attractor)
+            .map(|(&c, &m)| {
+                if c == 0 && m == 0 && basin.attractor.is_some() {
+                    3
+                } else {
+                    c
+                }
+            })
+            .collect(),
         colors: vec![
             RGBColor(250, 236, 170),
             RGBColor(30, 60, 150),
             RGBColor(190, 40, 30),
+            RGBColor(150, 210, 150),
         ],
         labels: vec![
-            "safe".into(),
+            "safe (settles to the main attractor)".into(),
             "capsized to x > 0".into(),
             "capsized to x < 0".into(),
+            "safe (other attractor or transient)".into(),
         ],
         markers: basin
             .attractor

@@ -45,14 +45,23 @@ pub struct RangeArgs {
 
 impl RangeArgs {
     fn omegas(&self) -> Result<Vec<f64>, String> {
-        if !(self.omega_min > 0.0) || !(self.omega_max > self.omega_min) || !self.omega_max.is_finite() {
-            return Err(format!("need 0 < --omega-min < --omega-max, got {} and {}", self.omega_min, self.omega_max));
+        if !(self.omega_min > 0.0)
+            || !(self.omega_max > self.omega_min)
+            || !self.omega_max.is_finite()
+        {
+            return Err(format!(
+                "need 0 < --omega-min < --omega-max, got {} and {}",
+                self.omega_min, self.omega_max
+            ));
         }
         if self.points < 2 || self.points > 100_000 {
             return Err(format!("--points must be 2..=100000, got {}", self.points));
         }
         Ok((0..self.points)
-            .map(|i| self.omega_min + (self.omega_max - self.omega_min) * i as f64 / (self.points - 1) as f64)
+            .map(|i| {
+                self.omega_min
+                    + (self.omega_max - self.omega_min) * i as f64 / (self.points - 1) as f64
+            })
             .collect())
     }
 
@@ -187,16 +196,30 @@ fn run_melnikov(a: MelnikovArgs) -> CliResult {
     });
     if let Some(prefix) = &a.out {
         let rows = curve.iter().map(|p| vec![p.omega, p.f, p.ak]);
-        write_atomic(&with_ext(prefix, "csv"), csv(&["omega", "F_M", "Ak_min"], rows).as_bytes())?;
+        write_atomic(
+            &with_ext(prefix, "csv"),
+            csv(&["omega", "F_M", "Ak_min"], rows).as_bytes(),
+        )?;
         let mut full = summary.clone();
         full["curve"] = serde_json::to_value(&curve)?;
-        write_atomic(&with_ext(prefix, "json"), serde_json::to_string_pretty(&full)?.as_bytes())?;
+        write_atomic(
+            &with_ext(prefix, "json"),
+            serde_json::to_string_pretty(&full)?.as_bytes(),
+        )?;
         let chart = LineChart {
             title: "Melnikov threshold of transient capsize".into(),
             x_label: "Ω = ω/ω0".into(),
             y_label: "F_M (scaled forcing)".into(),
-            series: vec![Series::line("F_M(Ω)", curve.iter().map(|p| (p.omega, p.f)).collect(), 0)],
-            markers: vec![(c1.omega_f, c1.f_min, format!("min F_M = {:.4} at Ω = {:.3}", c1.f_min, c1.omega_f))],
+            series: vec![Series::line(
+                "F_M(Ω)",
+                curve.iter().map(|p| (p.omega, p.f)).collect(),
+                0,
+            )],
+            markers: vec![(
+                c1.omega_f,
+                c1.f_min,
+                format!("min F_M = {:.4} at Ω = {:.3}", c1.f_min, c1.omega_f),
+            )],
             ..Default::default()
         };
         chart.save(&with_ext(prefix, "png"))?;
@@ -206,26 +229,72 @@ fn run_melnikov(a: MelnikovArgs) -> CliResult {
 
 fn run_hb(a: HbArgs) -> CliResult {
     let model = a.model.build()?;
-    let rc = response_curve(&model, a.harmonics, a.omega_min, a.omega_max, a.max_amplitude)?;
+    let rc = response_curve(
+        &model,
+        a.harmonics,
+        a.omega_min,
+        a.omega_max,
+        a.max_amplitude,
+    )?;
     let summary = json!({
         "F": rc.f, "harmonics": rc.harmonics, "instability": rc.instability,
         "points": rc.points.len(), "events": rc.events,
     });
     if let Some(prefix) = &a.out {
-        let rows = rc.points.iter().map(|p| vec![p.omega, p.amplitude, p.half_range, p.mean, f64::from(u8::from(p.stable))]);
-        write_atomic(&with_ext(prefix, "csv"), csv(&["omega", "max_abs_x", "half_range", "mean", "stable"], rows).as_bytes())?;
+        let rows = rc.points.iter().map(|p| {
+            vec![
+                p.omega,
+                p.amplitude,
+                p.half_range,
+                p.mean,
+                f64::from(u8::from(p.stable)),
+            ]
+        });
+        write_atomic(
+            &with_ext(prefix, "csv"),
+            csv(
+                &["omega", "max_abs_x", "half_range", "mean", "stable"],
+                rows,
+            )
+            .as_bytes(),
+        )?;
         let mut full = summary.clone();
         full["curve"] = serde_json::to_value(&rc.points)?;
-        write_atomic(&with_ext(prefix, "json"), serde_json::to_string_pretty(&full)?.as_bytes())?;
+        write_atomic(
+            &with_ext(prefix, "json"),
+            serde_json::to_string_pretty(&full)?.as_bytes(),
+        )?;
         let gap = |keep: bool| -> Vec<(f64, f64)> {
-            rc.points.iter().map(|p| (p.omega, if p.stable == keep { p.amplitude } else { f64::NAN })).collect()
+            rc.points
+                .iter()
+                .map(|p| {
+                    (
+                        p.omega,
+                        if p.stable == keep {
+                            p.amplitude
+                        } else {
+                            f64::NAN
+                        },
+                    )
+                })
+                .collect()
         };
         let chart = LineChart {
-            title: format!("Response curve, {}-harmonic balance, F = {}", rc.harmonics, rc.f),
+            title: format!(
+                "Response curve, {}-harmonic balance, F = {}",
+                rc.harmonics, rc.f
+            ),
             x_label: "Ω = ω/ω0".into(),
             y_label: "max |x| (x = φ/φ_v)".into(),
-            series: vec![Series::line("stable", gap(true), 0), Series::dashed("unstable", gap(false), 1)],
-            markers: rc.events.iter().map(|e| (e.omega, e.amplitude, format!("{:?}", e.kind))).collect(),
+            series: vec![
+                Series::line("stable", gap(true), 0),
+                Series::dashed("unstable", gap(false), 1),
+            ],
+            markers: rc
+                .events
+                .iter()
+                .map(|e| (e.omega, e.amplitude, format!("{:?}", e.kind)))
+                .collect(),
             ..Default::default()
         };
         chart.save(&with_ext(prefix, "png"))?;
@@ -244,7 +313,13 @@ fn read_overlay(path: &Path) -> Result<Vec<(f64, f64)>, String> {
         match (cells[0].parse::<f64>(), cells[1].parse::<f64>()) {
             (Ok(w), Ok(v)) => out.push((w, v)),
             _ if i == 0 => {}
-            _ => return Err(format!("{}: line {}: expected omega,value", path.display(), i + 1)),
+            _ => {
+                return Err(format!(
+                    "{}: line {}: expected omega,value",
+                    path.display(),
+                    i + 1
+                ));
+            }
         }
     }
     Ok(out)
@@ -254,8 +329,16 @@ fn run_loci(a: LociArgs) -> CliResult {
     let model = a.model.build()?;
     let omegas = a.range.omegas()?;
     let phi_v = a.range.phi_v(&model)?;
-    let methods: Vec<Method> = a.method.iter().map(|s| s.parse()).collect::<Result<_, _>>()?;
-    let opts = LociOptions { f_max: a.f_max, max_amplitude: a.max_amplitude, ..LociOptions::default() };
+    let methods: Vec<Method> = a
+        .method
+        .iter()
+        .map(|s| s.parse())
+        .collect::<Result<_, _>>()?;
+    let opts = LociOptions {
+        f_max: a.f_max,
+        max_amplitude: a.max_amplitude,
+        ..LociOptions::default()
+    };
     let to_y = |w: f64, f: f64| match a.axis {
         Axis::F => f,
         Axis::Ak => f * phi_v / (w * w),
@@ -269,7 +352,14 @@ fn run_loci(a: LociArgs) -> CliResult {
     let melnikov = Melnikov::new(&model).ok();
     if let Some(mel) = &melnikov {
         let curve = mel.curve(&omegas, phi_v)?;
-        series.push(Series::dashed("Melnikov", curve.iter().map(|p| (p.omega, to_y(p.omega, p.f))).collect(), 6));
+        series.push(Series::dashed(
+            "Melnikov",
+            curve
+                .iter()
+                .map(|p| (p.omega, to_y(p.omega, p.f)))
+                .collect(),
+            6,
+        ));
         for p in &curve {
             rows.push(vec![0.0, p.omega, f64::NAN, f64::NAN, p.f, p.ak]);
         }
@@ -278,19 +368,47 @@ fn run_loci(a: LociArgs) -> CliResult {
         let wg = wedge(&model, method, &omegas, &opts)?;
         let low = wg.lowest_point(&model, phi_v, &opts)?;
         let color = [0usize, 1, 2, 3, 4, 5, 7][k % 7];
-        let fold: Vec<(f64, f64)> = wg.points.iter().map(|p| (p.omega, p.f_fold.map_or(f64::NAN, |f| to_y(p.omega, f)))).collect();
-        let inst: Vec<(f64, f64)> =
-            wg.points.iter().map(|p| (p.omega, p.f_instability.map_or(f64::NAN, |f| to_y(p.omega, f)))).collect();
-        let bound: Vec<(f64, f64)> = wg.points.iter().map(|p| (p.omega, p.f.map_or(f64::NAN, |f| to_y(p.omega, f)))).collect();
-        y_max = bound.iter().map(|p| p.1).filter(|v| v.is_finite()).fold(y_max, f64::max);
+        let fold: Vec<(f64, f64)> = wg
+            .points
+            .iter()
+            .map(|p| (p.omega, p.f_fold.map_or(f64::NAN, |f| to_y(p.omega, f))))
+            .collect();
+        let inst: Vec<(f64, f64)> = wg
+            .points
+            .iter()
+            .map(|p| {
+                (
+                    p.omega,
+                    p.f_instability.map_or(f64::NAN, |f| to_y(p.omega, f)),
+                )
+            })
+            .collect();
+        let bound: Vec<(f64, f64)> = wg
+            .points
+            .iter()
+            .map(|p| (p.omega, p.f.map_or(f64::NAN, |f| to_y(p.omega, f))))
+            .collect();
+        y_max = bound
+            .iter()
+            .map(|p| p.1)
+            .filter(|v| v.is_finite())
+            .fold(y_max, f64::max);
         let low_txt = match (&low, a.axis) {
             (Some(l), Axis::F) => format!(", lowest ({:.3}, {:.4})", l.omega_f, l.f0),
             (Some(l), Axis::Ak) => format!(", lowest ({:.3}, {:.4})", l.omega_ak, l.ak0),
             (None, _) => String::new(),
         };
         series.push(Series::line(format!("{method}: fold"), fold, color));
-        series.push(Series::dashed(format!("{method}: {:?}", wg.instability).to_lowercase(), inst, color));
-        series.push(Series::points(format!("{method}: wedge{low_txt}"), bound, color));
+        series.push(Series::dashed(
+            format!("{method}: {:?}", wg.instability).to_lowercase(),
+            inst,
+            color,
+        ));
+        series.push(Series::points(
+            format!("{method}: wedge{low_txt}"),
+            bound,
+            color,
+        ));
         if let Some(l) = low {
             let (x, y) = match a.axis {
                 Axis::F => (l.omega_f, l.f0),
@@ -301,7 +419,14 @@ fn run_loci(a: LociArgs) -> CliResult {
         let m_id = (k + 1) as f64;
         for p in &wg.points {
             let f = p.f.unwrap_or(f64::NAN);
-            rows.push(vec![m_id, p.omega, p.f_fold.unwrap_or(f64::NAN), p.f_instability.unwrap_or(f64::NAN), f, f * phi_v / (p.omega * p.omega)]);
+            rows.push(vec![
+                m_id,
+                p.omega,
+                p.f_fold.unwrap_or(f64::NAN),
+                p.f_instability.unwrap_or(f64::NAN),
+                f,
+                f * phi_v / (p.omega * p.omega),
+            ]);
         }
         let area = wg.area(a.range.omega_min, a.range.omega_max, phi_v)?;
         per_method.push(json!({
@@ -326,10 +451,20 @@ fn run_loci(a: LociArgs) -> CliResult {
         "methods": per_method.iter().map(|m| json!({"method": m["method"], "lowest_point": m["lowest_point"], "area_Ak": m["area_Ak"]})).collect::<Vec<_>>(),
     });
     if let Some(prefix) = &a.out {
-        let header = ["method_id", "omega", "F_fold", "F_instability", "F_boundary", "Ak_boundary"];
+        let header = [
+            "method_id",
+            "omega",
+            "F_fold",
+            "F_instability",
+            "F_boundary",
+            "Ak_boundary",
+        ];
         write_atomic(&with_ext(prefix, "csv"), csv(&header, rows).as_bytes())?;
         let full = json!({"summary": summary, "method_ids": "0 = Melnikov (F_boundary = F_M), then the methods in order", "methods": per_method});
-        write_atomic(&with_ext(prefix, "json"), serde_json::to_string_pretty(&full)?.as_bytes())?;
+        write_atomic(
+            &with_ext(prefix, "json"),
+            serde_json::to_string_pretty(&full)?.as_bytes(),
+        )?;
         let y_label = match a.axis {
             Axis::F => "F (scaled forcing)".to_string(),
             Axis::Ak => format!("Ak (wave slope, φ_v = {:.1}°)", phi_v.to_degrees()),

@@ -189,6 +189,22 @@ impl Hull {
         Ok(None)
     }
 
+    /// The equilibrium by the bracketed fallback alone (no Newton): slower,
+    /// but needs no derivatives; it finds a balance near upright.
+    pub fn equilibrium_bracketed(&self, load: &Loading, rho: f64) -> Result<Equilibrium> {
+        positive("density", rho)?;
+        self.check_volume(load.volume)?;
+        let (lo, hi) = self.bounds();
+        let tol = 1e-9 * (hi - lo).norm();
+        let (t, it) = self.bracketed_equilibrium(load, tol)?.ok_or(HydroError::NoConvergence {
+            method: "equilibrium (bracketed)",
+            reason: "no balance after 100 sweeps".into(),
+        })?;
+        let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g), self.volume())?;
+        let stable = h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0;
+        Ok(self.finish(t, it, stable, h))
+    }
+
     /// The stable free-floating equilibrium for `load` in water of density
     /// `rho` (t/m³).
     pub fn equilibrium(&self, load: &Loading, rho: f64) -> Result<Equilibrium> {

@@ -41,6 +41,14 @@ impl PyBasin {
         PyArray1::from_vec(py, self.basin.capsize_cycle.clone()).reshape([w.nv, w.nx])
     }
 
+    /// Per cell, uint8 (nv, nx): 1 if safe and settled within 0.02 of the
+    /// main attractor's Poincaré orbit after the N cycles, else 0.
+    #[getter]
+    fn on_main_attractor<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<u8>>> {
+        let w = self.basin.window;
+        PyArray1::from_vec(py, self.basin.on_main_attractor.clone()).reshape([w.nv, w.nx])
+    }
+
     /// The cell centres along x (length nx).
     #[getter]
     fn x<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {

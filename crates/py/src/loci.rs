@@ -20,14 +20,21 @@ fn phi_v(deg: f64) -> PyResult<f64> {
     if deg > 0.0 && deg <= 180.0 {
         Ok(deg.to_radians())
     } else {
-        Err(PyValueError::new_err(format!("phi_v_deg must be in (0, 180], got {deg}")))
+        Err(PyValueError::new_err(format!(
+            "phi_v_deg must be in (0, 180], got {deg}"
+        )))
     }
 }
 
 /// The Melnikov curve F_M(Ω), Ak_min(Ω) = F_M·φ_v/Ω² at the given Ω.
 #[pyfunction]
 #[pyo3(signature = (model, omegas, phi_v_deg=50.0))]
-fn melnikov<'py>(py: Python<'py>, model: &PyModel, omegas: Vec<f64>, phi_v_deg: f64) -> PyResult<Bound<'py, PyDict>> {
+fn melnikov<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    omegas: Vec<f64>,
+    phi_v_deg: f64,
+) -> PyResult<Bound<'py, PyDict>> {
     let pv = phi_v(phi_v_deg)?;
     let m = model.model().clone();
     let (mel, curve) = py
@@ -52,13 +59,22 @@ fn melnikov<'py>(py: Python<'py>, model: &PyModel, omegas: Vec<f64>, phi_v_deg: 
 /// 1) and the area S = ∫Ak_min dΩ (criterion 2).
 #[pyfunction]
 #[pyo3(signature = (model, omega1, omega2, phi_v_deg=50.0))]
-fn melnikov_criteria<'py>(py: Python<'py>, model: &PyModel, omega1: f64, omega2: f64, phi_v_deg: f64) -> PyResult<Bound<'py, PyDict>> {
+fn melnikov_criteria<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    omega1: f64,
+    omega2: f64,
+    phi_v_deg: f64,
+) -> PyResult<Bound<'py, PyDict>> {
     let pv = phi_v(phi_v_deg)?;
     let m = model.model().clone();
     let (c1, s) = py
         .detach(|| {
             let mel = Melnikov::new(&m)?;
-            Ok((mel.criterion1(omega1, omega2, pv)?, mel.criterion2(omega1, omega2, pv)?))
+            Ok((
+                mel.criterion1(omega1, omega2, pv)?,
+                mel.criterion2(omega1, omega2, pv)?,
+            ))
         })
         .map_err(roll_err)?;
     let d = PyDict::new(py);
@@ -82,14 +98,32 @@ fn hb_response<'py>(
     max_amplitude: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let m = model.model().clone();
-    let rc = py.detach(|| response_curve(&m, harmonics, omega_min, omega_max, max_amplitude)).map_err(roll_err)?;
+    let rc = py
+        .detach(|| response_curve(&m, harmonics, omega_min, omega_max, max_amplitude))
+        .map_err(roll_err)?;
     let d = PyDict::new(py);
-    d.set_item("omega", arr(py, rc.points.iter().map(|p| p.omega).collect()))?;
-    d.set_item("amplitude", arr(py, rc.points.iter().map(|p| p.amplitude).collect()))?;
-    d.set_item("half_range", arr(py, rc.points.iter().map(|p| p.half_range).collect()))?;
+    d.set_item(
+        "omega",
+        arr(py, rc.points.iter().map(|p| p.omega).collect()),
+    )?;
+    d.set_item(
+        "amplitude",
+        arr(py, rc.points.iter().map(|p| p.amplitude).collect()),
+    )?;
+    d.set_item(
+        "half_range",
+        arr(py, rc.points.iter().map(|p| p.half_range).collect()),
+    )?;
     d.set_item("mean", arr(py, rc.points.iter().map(|p| p.mean).collect()))?;
-    d.set_item("stable", rc.points.iter().map(|p| p.stable).collect::<Vec<bool>>())?;
-    let events: Vec<(String, f64, f64)> = rc.events.iter().map(|e| (format!("{:?}", e.kind).to_lowercase(), e.omega, e.amplitude)).collect();
+    d.set_item(
+        "stable",
+        rc.points.iter().map(|p| p.stable).collect::<Vec<bool>>(),
+    )?;
+    let events: Vec<(String, f64, f64)> = rc
+        .events
+        .iter()
+        .map(|e| (format!("{:?}", e.kind).to_lowercase(), e.omega, e.amplitude))
+        .collect();
     d.set_item("events", events)?;
     Ok(d)
 }
@@ -109,7 +143,11 @@ fn loci<'py>(
     let pv = phi_v(phi_v_deg)?;
     let method: Method = method.parse().map_err(roll_err)?;
     let m = model.model().clone();
-    let opts = LociOptions { f_max, max_amplitude, ..LociOptions::default() };
+    let opts = LociOptions {
+        f_max,
+        max_amplitude,
+        ..LociOptions::default()
+    };
     let (wg, low) = py
         .detach(|| {
             let wg = wedge(&m, method, &omegas, &opts)?;
@@ -119,12 +157,45 @@ fn loci<'py>(
         .map_err(roll_err)?;
     let nan = f64::NAN;
     let d = PyDict::new(py);
-    d.set_item("omega", arr(py, wg.points.iter().map(|p| p.omega).collect()))?;
-    d.set_item("F_fold", arr(py, wg.points.iter().map(|p| p.f_fold.unwrap_or(nan)).collect()))?;
-    d.set_item("F_instability", arr(py, wg.points.iter().map(|p| p.f_instability.unwrap_or(nan)).collect()))?;
-    d.set_item("F", arr(py, wg.points.iter().map(|p| p.f.unwrap_or(nan)).collect()))?;
-    d.set_item("Ak", arr(py, wg.points.iter().map(|p| p.f.map_or(nan, |f| f * pv / (p.omega * p.omega))).collect()))?;
-    d.set_item("instability", format!("{:?}", wg.instability).to_lowercase())?;
+    d.set_item(
+        "omega",
+        arr(py, wg.points.iter().map(|p| p.omega).collect()),
+    )?;
+    d.set_item(
+        "F_fold",
+        arr(
+            py,
+            wg.points.iter().map(|p| p.f_fold.unwrap_or(nan)).collect(),
+        ),
+    )?;
+    d.set_item(
+        "F_instability",
+        arr(
+            py,
+            wg.points
+                .iter()
+                .map(|p| p.f_instability.unwrap_or(nan))
+                .collect(),
+        ),
+    )?;
+    d.set_item(
+        "F",
+        arr(py, wg.points.iter().map(|p| p.f.unwrap_or(nan)).collect()),
+    )?;
+    d.set_item(
+        "Ak",
+        arr(
+            py,
+            wg.points
+                .iter()
+                .map(|p| p.f.map_or(nan, |f| f * pv / (p.omega * p.omega)))
+                .collect(),
+        ),
+    )?;
+    d.set_item(
+        "instability",
+        format!("{:?}", wg.instability).to_lowercase(),
+    )?;
     match low {
         Some(l) => {
             let ld = PyDict::new(py);

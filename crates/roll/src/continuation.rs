@@ -7,8 +7,8 @@
 //! with faer's LU; the new tangent solves [r_z r_p; tᵀ]·t' = [0; 1].
 
 use crate::error::{Result, RollError};
-use faer::prelude::*;
 use faer::Mat;
+use faer::prelude::*;
 
 /// A family r(z, p) = 0 of dimension n with a stability test function.
 pub trait Problem: Sync {
@@ -117,7 +117,13 @@ fn bordered_solve(jac: &Mat<f64>, t: &[f64], rhs: &[f64]) -> Option<Vec<f64>> {
 
 /// One corrected step of length h from u0 along t; returns the new point and
 /// its unit tangent (oriented like t).
-fn step<P: Problem + ?Sized>(pb: &P, u0: &[f64], t: &[f64], h: f64, tol: f64) -> Result<Option<(Vec<f64>, Vec<f64>)>> {
+fn step<P: Problem + ?Sized>(
+    pb: &P,
+    u0: &[f64],
+    t: &[f64],
+    h: f64,
+    tol: f64,
+) -> Result<Option<(Vec<f64>, Vec<f64>)>> {
     let n = pb.dim();
     let mut u: Vec<f64> = u0.iter().zip(t).map(|(a, b)| a + h * b).collect();
     let mut r = vec![0.0; n];
@@ -125,14 +131,24 @@ fn step<P: Problem + ?Sized>(pb: &P, u0: &[f64], t: &[f64], h: f64, tol: f64) ->
     for _ in 0..12 {
         // An integration failure (the orbit escaped) is a failed step.
         match pb.eval(&u[..n], u[n], &mut r, Some(&mut jac)) {
-            Err(RollError::InvalidParameter { name, reason }) => return Err(RollError::InvalidParameter { name, reason }),
+            Err(RollError::InvalidParameter { name, reason }) => {
+                return Err(RollError::InvalidParameter { name, reason });
+            }
             Err(_) => return Ok(None),
             Ok(()) => {}
         }
-        let arc: f64 = u.iter().zip(u0).zip(t).map(|((a, b), c)| (a - b) * c).sum::<f64>() - h;
+        let arc: f64 = u
+            .iter()
+            .zip(u0)
+            .zip(t)
+            .map(|((a, b), c)| (a - b) * c)
+            .sum::<f64>()
+            - h;
         let mut rhs: Vec<f64> = r.iter().map(|v| -v).collect();
         rhs.push(-arc);
-        let Some(d) = bordered_solve(&jac, t, &rhs) else { return Ok(None) };
+        let Some(d) = bordered_solve(&jac, t, &rhs) else {
+            return Ok(None);
+        };
         let norm = d.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         u.iter_mut().zip(&d).for_each(|(a, b)| *a += b);
         if norm < tol {
@@ -141,7 +157,9 @@ fn step<P: Problem + ?Sized>(pb: &P, u0: &[f64], t: &[f64], h: f64, tol: f64) ->
             }
             let mut rhs = vec![0.0; n];
             rhs.push(1.0);
-            let Some(tn) = bordered_solve(&jac, t, &rhs) else { return Ok(None) };
+            let Some(tn) = bordered_solve(&jac, t, &rhs) else {
+                return Ok(None);
+            };
             let s = tn.iter().map(|v| v * v).sum::<f64>().sqrt();
             return Ok(Some((u, tn.iter().map(|v| v / s).collect())));
         }
@@ -154,7 +172,12 @@ fn step<P: Problem + ?Sized>(pb: &P, u0: &[f64], t: &[f64], h: f64, tol: f64) ->
 
 /// The initial tangent at a regular point, oriented so that p increases
 /// (`direction` > 0) or decreases.
-pub fn initial_tangent<P: Problem + ?Sized>(pb: &P, z: &[f64], p: f64, direction: f64) -> Result<Vec<f64>> {
+pub fn initial_tangent<P: Problem + ?Sized>(
+    pb: &P,
+    z: &[f64],
+    p: f64,
+    direction: f64,
+) -> Result<Vec<f64>> {
     let n = pb.dim();
     let mut r = vec![0.0; n];
     let mut jac = Mat::<f64>::zeros(n, n + 1);
@@ -188,7 +211,12 @@ pub fn continue_branch<P: Problem + ?Sized>(
     let mut t = initial_tangent(pb, z0, p0, direction)?;
     let mut test = pb.test(z0, p0)?;
     let mut branch = Branch::default();
-    branch.points.push(BranchPoint { z: z0.to_vec(), p: p0, test, p_increasing: t[n] > 0.0 });
+    branch.points.push(BranchPoint {
+        z: z0.to_vec(),
+        p: p0,
+        test,
+        p_increasing: t[n] > 0.0,
+    });
     let mut h = opts.h0;
     for _ in 0..opts.max_steps {
         let Some((un, tn)) = step(pb, &u, &t, h, opts.tol)? else {
@@ -210,13 +238,21 @@ pub fn continue_branch<P: Problem + ?Sized>(
         if fold || crossed {
             // Bisect the step length for the first of the two events.
             let (mut lo, mut hi) = (0.0, h);
-            let mut kind = if fold { EventKind::Fold } else { EventKind::Instability };
+            let mut kind = if fold {
+                EventKind::Fold
+            } else {
+                EventKind::Instability
+            };
             let mut found = (un.clone(), tn.clone());
             for _ in 0..50 {
                 let mid = 0.5 * (lo + hi);
-                let Some((um, tm)) = step(pb, &u, &t, mid, opts.tol)? else { break };
+                let Some((um, tm)) = step(pb, &u, &t, mid, opts.tol)? else {
+                    break;
+                };
                 let f_mid = (tm[n] > 0.0) != (t[n] > 0.0);
-                let Ok(t_mid) = pb.test(&um[..n], um[n]) else { break };
+                let Ok(t_mid) = pb.test(&um[..n], um[n]) else {
+                    break;
+                };
                 let c_mid = test.signum() != t_mid.signum();
                 if f_mid || c_mid {
                     hi = mid;
@@ -238,7 +274,12 @@ pub fn continue_branch<P: Problem + ?Sized>(
                 }
             }
             let zf = found.0[..n].to_vec();
-            branch.events.push(Event { kind, p: found.0[n], amplitude: pb.amplitude(&zf, found.0[n]), z: zf });
+            branch.events.push(Event {
+                kind,
+                p: found.0[n],
+                amplitude: pb.amplitude(&zf, found.0[n]),
+                z: zf,
+            });
             if stop(&branch.events) {
                 return Ok(branch);
             }
@@ -247,7 +288,12 @@ pub fn continue_branch<P: Problem + ?Sized>(
         t = tn;
         test = test_n;
         let amp = pb.amplitude(&u[..n], u[n]);
-        branch.points.push(BranchPoint { z: u[..n].to_vec(), p: u[n], test, p_increasing: t[n] > 0.0 });
+        branch.points.push(BranchPoint {
+            z: u[..n].to_vec(),
+            p: u[n],
+            test,
+            p_increasing: t[n] > 0.0,
+        });
         if u[n] < opts.p_min || u[n] > opts.p_max || amp > opts.max_amplitude {
             break;
         }

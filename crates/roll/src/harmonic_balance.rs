@@ -19,8 +19,8 @@
 
 use crate::error::{Result, RollError, finite, non_negative};
 use crate::model::{Model, Restoring};
-use faer::prelude::*;
 use faer::Mat;
+use faer::prelude::*;
 use std::f64::consts::TAU;
 
 /// The kind of loss of stability a Hill determinant detects.
@@ -54,12 +54,10 @@ pub fn is_symmetric(model: &Model) -> bool {
     model.bias == 0.0
         && match &model.restoring {
             Restoring::Polynomial(p) => p.is_odd(),
-            Restoring::Tabulated(t) => {
-                (0..50).all(|i| {
-                    let x = 0.03 * i as f64;
-                    (t.eval(x) + t.eval(-x)).abs() <= 1e-12 * (1.0 + t.eval(x).abs())
-                })
-            }
+            Restoring::Tabulated(t) => (0..50).all(|i| {
+                let x = 0.03 * i as f64;
+                (t.eval(x) + t.eval(-x)).abs() <= 1e-12 * (1.0 + t.eval(x).abs())
+            }),
         }
 }
 
@@ -74,7 +72,11 @@ impl HarmonicBalance {
             });
         }
         let symmetric = is_symmetric(model);
-        let harmonics: Vec<usize> = if symmetric { (1..=n).step_by(2).collect() } else { (0..=n).collect() };
+        let harmonics: Vec<usize> = if symmetric {
+            (1..=n).step_by(2).collect()
+        } else {
+            (0..=n).collect()
+        };
         let degree = match &model.restoring {
             Restoring::Polynomial(p) => p.degree().max(1),
             Restoring::Tabulated(_) => 15,
@@ -85,17 +87,30 @@ impl HarmonicBalance {
         } else {
             (0..=n).map(|g| g as f64 + 0.5).collect()
         };
-        Ok(Self { model: model.clone(), harmonics, q, symmetric, perturbation })
+        Ok(Self {
+            model: model.clone(),
+            harmonics,
+            q,
+            symmetric,
+            perturbation,
+        })
     }
 
     /// The instability the Hill test detects.
     pub fn instability(&self) -> Instability {
-        if self.symmetric { Instability::Pitchfork } else { Instability::Flip }
+        if self.symmetric {
+            Instability::Pitchfork
+        } else {
+            Instability::Flip
+        }
     }
 
     /// The number of unknowns.
     pub fn dim(&self) -> usize {
-        self.harmonics.iter().map(|&h| if h == 0 { 1 } else { 2 }).sum()
+        self.harmonics
+            .iter()
+            .map(|&h| if h == 0 { 1 } else { 2 })
+            .sum()
     }
 
     /// The slot of a1 (the cosine of the fundamental).
@@ -159,7 +174,10 @@ impl HarmonicBalance {
             }
             best
         };
-        (polish(imin, vmin, &|a, b| a < b), polish(imax, vmax, &|a, b| a > b))
+        (
+            polish(imin, vmin, &|a, b| a < b),
+            polish(imax, vmax, &|a, b| a > b),
+        )
     }
 
     /// max |x(ψ)| over a period.
@@ -176,7 +194,14 @@ impl HarmonicBalance {
 
     /// The residual r(z; Ω, F) and, if asked, the Jacobian [∂r/∂z | ∂r/∂F | ∂r/∂Ω]
     /// (n × (n + 2)).
-    pub fn residual(&self, z: &[f64], omega: f64, f: f64, r: &mut [f64], jac: Option<&mut Mat<f64>>) {
+    pub fn residual(
+        &self,
+        z: &[f64],
+        omega: f64,
+        f: f64,
+        r: &mut [f64],
+        jac: Option<&mut Mat<f64>>,
+    ) {
         let n = self.dim();
         let q = self.q;
         let m = &self.model;
@@ -208,14 +233,20 @@ impl HarmonicBalance {
             }
             let (x, dx, ddx) = self.eval_x(z, psi);
             let v = omega * dx;
-            let e = omega * omega * ddx + m.damping.eval(v) + m.restoring.eval(x) - m.bias - f * psi.cos();
+            let e = omega * omega * ddx + m.damping.eval(v) + m.restoring.eval(x)
+                - m.bias
+                - f * psi.cos();
             let alpha = m.restoring.derivative(x);
             let beta = m.damping.derivative(v) * omega;
             let d_omega = 2.0 * omega * ddx + m.damping.derivative(v) * dx;
             let mut k = 0;
             for &h in &self.harmonics {
                 let slots = if h == 0 { 1 } else { 2 };
-                let w = if h == 0 { 1.0 / q as f64 } else { 2.0 / q as f64 };
+                let w = if h == 0 {
+                    1.0 / q as f64
+                } else {
+                    2.0 / q as f64
+                };
                 for s in 0..slots {
                     let pi = w * phi[k + s];
                     r[k + s] += pi * e;
@@ -280,11 +311,16 @@ impl HarmonicBalance {
             let mut k = 0;
             for &h in g {
                 let slots = if h == 0.0 { 1 } else { 2 };
-                let w = if h == 0.0 { 1.0 / q2 as f64 } else { 2.0 / q2 as f64 };
+                let w = if h == 0.0 {
+                    1.0 / q2 as f64
+                } else {
+                    2.0 / q2 as f64
+                };
                 for s in 0..slots {
                     let pi = w * phi[k + s];
                     for c in 0..m {
-                        hm[(k + s, c)] += pi * (omega * omega * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
+                        hm[(k + s, c)] +=
+                            pi * (omega * omega * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
                     }
                 }
                 k += slots;
@@ -299,7 +335,8 @@ impl HarmonicBalance {
         if self.harmonics[0] == 0 {
             let mut x = 0.0;
             for _ in 0..100 {
-                let dx = (self.model.restoring.eval(x) - self.model.bias) / self.model.restoring.derivative(x);
+                let dx = (self.model.restoring.eval(x) - self.model.bias)
+                    / self.model.restoring.derivative(x);
                 x -= dx;
                 if !x.is_finite() {
                     break;
@@ -383,7 +420,11 @@ mod tests {
             hb.residual(&zm, wm, fm, &mut rm, None);
             for i in 0..n {
                 let fd = (rp[i] - rm[i]) / (2.0 * h);
-                assert!((fd - j[(i, c)]).abs() < 1e-8, "({i},{c}) fd={fd} j={}", j[(i, c)]);
+                assert!(
+                    (fd - j[(i, c)]).abs() < 1e-8,
+                    "({i},{c}) fd={fd} j={}",
+                    j[(i, c)]
+                );
             }
         }
     }

@@ -82,7 +82,9 @@ impl Melnikov {
     /// The energy dissipated along the orbit, ∫h2·D(h2) dτ, less the bias's
     /// work |B·Δx| (never negative).
     pub fn dissipation(&self) -> f64 {
-        let d = self.damping.linear * self.i2 + self.damping.quadratic * self.i3 + self.damping.cubic * self.i4;
+        let d = self.damping.linear * self.i2
+            + self.damping.quadratic * self.i3
+            + self.damping.cubic * self.i4;
         (d - (self.bias * self.separatrix.displacement()).abs()).max(0.0)
     }
 
@@ -95,7 +97,7 @@ impl Melnikov {
     /// The threshold F_M(Ω).
     pub fn threshold(&self, omega: f64) -> Result<f64> {
         let c = self.forcing_integral(omega)?;
-        if !(c > 0.0) || !c.is_finite() {
+        if c.is_nan() || c <= 0.0 || c.is_infinite() {
             return Err(RollError::NoConvergence {
                 method: "Melnikov",
                 reason: format!("the forcing integral vanishes at Omega = {omega} (no threshold)"),
@@ -117,7 +119,11 @@ impl Melnikov {
             .par_iter()
             .map(|&omega| {
                 let f = self.threshold(omega)?;
-                Ok(MelnikovPoint { omega, f, ak: f * phi_v / (omega * omega) })
+                Ok(MelnikovPoint {
+                    omega,
+                    f,
+                    ak: f * phi_v / (omega * omega),
+                })
             })
             .collect()
     }
@@ -129,7 +135,12 @@ impl Melnikov {
         positive("phi_v", phi_v)?;
         let (omega_f, f_min) = minimise(|w| self.threshold(w), omega1, omega2)?;
         let (omega_ak, ak_min) = minimise(|w| self.ak_min(w, phi_v), omega1, omega2)?;
-        Ok(MelnikovMinimum { omega_f, f_min, omega_ak, ak_min })
+        Ok(MelnikovMinimum {
+            omega_f,
+            f_min,
+            omega_ak,
+            ak_min,
+        })
     }
 
     /// Criterion 2: S = ∫_{Ω1}^{Ω2} Ak_min(Ω) dΩ (composite Gauss–Legendre).
@@ -198,7 +209,11 @@ pub(crate) fn minimise(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64) -> Result
     }
     let x = 0.5 * (lo + hi);
     let v = f(x)?;
-    if v <= best.1 { Ok((x, v)) } else { Ok((xs[best.0], best.1)) }
+    if v <= best.1 {
+        Ok((x, v))
+    } else {
+        Ok((xs[best.0], best.1))
+    }
 }
 
 #[cfg(test)]
@@ -230,12 +245,16 @@ mod tests {
     fn cubic_and_seventh_order_reduction_match_closed_form() {
         let zeta = 0.1;
         let cubic = Melnikov::new(&Model::symmetric_cubic(zeta, 0.0, 1.0).unwrap()).unwrap();
-        let seventh = Melnikov::new(&Model::seventh_order(-1.0, 0.0, zeta, 0.0, 1.0).unwrap()).unwrap();
+        let seventh =
+            Melnikov::new(&Model::seventh_order(-1.0, 0.0, zeta, 0.0, 1.0).unwrap()).unwrap();
         for i in 1..=60 {
             let w = 0.05 * i as f64;
             let exact = 2.0 * zeta * 2.0 * (PI * w / 2f64.sqrt()).sinh() / (3.0 * PI * w);
             assert!(rel(cubic.threshold(w).unwrap(), exact) < 1e-10, "Omega={w}");
-            assert!(rel(seventh.threshold(w).unwrap(), exact) < 1e-10, "Omega={w}");
+            assert!(
+                rel(seventh.threshold(w).unwrap(), exact) < 1e-10,
+                "Omega={w}"
+            );
         }
     }
 

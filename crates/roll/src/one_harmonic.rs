@@ -52,7 +52,10 @@ impl OneHarmonic {
     /// Requires an odd polynomial R, B = 0 and linear damping only.
     pub fn new(model: &Model) -> Result<Self> {
         let Restoring::Polynomial(p) = &model.restoring else {
-            return Err(RollError::InvalidParameter { name: "restoring", reason: "the one-harmonic closed forms need a polynomial R".into() });
+            return Err(RollError::InvalidParameter {
+                name: "restoring",
+                reason: "the one-harmonic closed forms need a polynomial R".into(),
+            });
         };
         if !p.is_odd() || model.bias != 0.0 {
             return Err(RollError::InvalidParameter {
@@ -61,7 +64,10 @@ impl OneHarmonic {
             });
         }
         if model.damping.quadratic != 0.0 || model.damping.cubic != 0.0 {
-            return Err(RollError::InvalidParameter { name: "damping", reason: "the one-harmonic closed forms take linear damping only".into() });
+            return Err(RollError::InvalidParameter {
+                name: "damping",
+                reason: "the one-harmonic closed forms take linear damping only".into(),
+            });
         }
         let mut m = vec![0.0; p.coeffs.len().max(1)];
         for (k, &c) in p.coeffs.iter().enumerate() {
@@ -69,7 +75,11 @@ impl OneHarmonic {
                 m[k - 1] += c * binomial(k + 1, k.div_ceil(2)) / f64::powi(2.0, k as i32);
             }
         }
-        Ok(Self { m, zeta: 0.5 * model.damping.linear, hb: HarmonicBalance::new(model, 1)? })
+        Ok(Self {
+            m,
+            zeta: 0.5 * model.damping.linear,
+            hb: HarmonicBalance::new(model, 1)?,
+        })
     }
 
     /// M(x0).
@@ -79,7 +89,12 @@ impl OneHarmonic {
 
     /// M'(x0).
     pub fn dm_of(&self, x0: f64) -> f64 {
-        self.m.iter().enumerate().skip(1).rev().fold(0.0, |a, (j, &c)| a * x0 + j as f64 * c)
+        self.m
+            .iter()
+            .enumerate()
+            .skip(1)
+            .rev()
+            .fold(0.0, |a, (j, &c)| a * x0 + j as f64 * c)
     }
 
     /// F(x0, Ω) from the amplitude equation.
@@ -105,7 +120,11 @@ impl OneHarmonic {
             for s in [-1.0, 1.0] {
                 let w = m - 2.0 * z2 + s * disc.sqrt();
                 if w > 0.0 {
-                    out.push(LocusPoint { x0, omega: w.sqrt(), f });
+                    out.push(LocusPoint {
+                        x0,
+                        omega: w.sqrt(),
+                        f,
+                    });
                 }
             }
         }
@@ -130,7 +149,11 @@ impl OneHarmonic {
             for (k, s) in [-1.0, 1.0].into_iter().enumerate() {
                 let w = 0.5 * (b + s * disc.sqrt());
                 if w > 0.0 {
-                    out[k].push(LocusPoint { x0, omega: w.sqrt(), f: self.forcing(x0, w.sqrt()) });
+                    out[k].push(LocusPoint {
+                        x0,
+                        omega: w.sqrt(),
+                        f: self.forcing(x0, w.sqrt()),
+                    });
                 }
             }
         }
@@ -140,7 +163,13 @@ impl OneHarmonic {
     /// The symmetry-breaking locus: for each x0 in (0, x0_max] the Ω in
     /// [Ω_lo, Ω_hi] where the Hill determinant vanishes (scan of 400 points,
     /// then bisection), with F from the amplitude equation.
-    pub fn symmetry_breaking_locus(&self, x0_max: f64, n: usize, omega_lo: f64, omega_hi: f64) -> Result<Vec<LocusPoint>> {
+    pub fn symmetry_breaking_locus(
+        &self,
+        x0_max: f64,
+        n: usize,
+        omega_lo: f64,
+        omega_hi: f64,
+    ) -> Result<Vec<LocusPoint>> {
         positive("x0_max", x0_max)?;
         crate::melnikov::check_range(omega_lo, omega_hi)?;
         let mut out = Vec::new();
@@ -167,7 +196,11 @@ impl OneHarmonic {
                         }
                     }
                     let w = 0.5 * (a + b);
-                    out.push(LocusPoint { x0, omega: w, f: self.forcing(x0, w) });
+                    out.push(LocusPoint {
+                        x0,
+                        omega: w,
+                        f: self.forcing(x0, w),
+                    });
                 }
                 w0 = w1;
                 d0 = d1;
@@ -220,7 +253,13 @@ mod tests {
         // And the continuation of the same balance (N = 1) from rest folds
         // at the lower fold's F.
         let p = folds[0][10];
-        let wp = crate::wedge::wedge_point(&model, crate::wedge::Method::HarmonicBalance(1), p.omega, &Default::default()).unwrap();
+        let wp = crate::wedge::wedge_point(
+            &model,
+            crate::wedge::Method::HarmonicBalance(1),
+            p.omega,
+            &Default::default(),
+        )
+        .unwrap();
         assert!((wp.f_fold.unwrap() - p.f).abs() < 1e-7, "{wp:?} vs {p:?}");
     }
 

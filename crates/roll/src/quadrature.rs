@@ -46,7 +46,10 @@ mod tests {
             let (x, w) = gauss_legendre_unit(n);
             for deg in 0..2 * n {
                 let s: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(deg as i32)).sum();
-                assert!((s - 1.0 / (deg as f64 + 1.0)).abs() < 1e-14, "n={n} deg={deg} s={s}");
+                assert!(
+                    (s - 1.0 / (deg as f64 + 1.0)).abs() < 1e-14,
+                    "n={n} deg={deg} s={s}"
+                );
             }
         }
     }

@@ -54,7 +54,13 @@ pub struct ResponseCurve {
 
 /// Continues the N-harmonic response at the model's F from Ω_min to Ω_max.
 /// The start at Ω_min is reached from rest by 40 Newton steps in F.
-pub fn response_curve(model: &Model, n: usize, omega_min: f64, omega_max: f64, max_amplitude: f64) -> Result<ResponseCurve> {
+pub fn response_curve(
+    model: &Model,
+    n: usize,
+    omega_min: f64,
+    omega_max: f64,
+    max_amplitude: f64,
+) -> Result<ResponseCurve> {
     check_range(omega_min, omega_max)?;
     positive("max_amplitude", max_amplitude)?;
     let f = finite("forcing F", model.forcing.f)?;
@@ -66,7 +72,11 @@ pub fn response_curve(model: &Model, n: usize, omega_min: f64, omega_max: f64, m
             reason: format!("cannot reach F = {f} at Omega_min = {omega_min} from rest; lower Omega_min or F"),
         })?;
     }
-    let pb = HbProblem { hb: &hb, fixed: f, in_omega: true };
+    let pb = HbProblem {
+        hb: &hb,
+        fixed: f,
+        in_omega: true,
+    };
     let opts = ContinuationOptions {
         h0: 1e-3,
         h_max: 0.01,
@@ -91,6 +101,20 @@ pub fn response_curve(model: &Model, n: usize, omega_min: f64, omega_max: f64, m
             stable: p.p_increasing == inc0 && p.test.signum() == sign0,
         })
         .collect();
-    let events = branch.events.iter().map(|e| ResponseEvent { kind: e.kind, omega: e.p, amplitude: e.amplitude }).collect();
-    Ok(ResponseCurve { f, harmonics: n, instability: hb.instability(), points, events })
+    let events = branch
+        .events
+        .iter()
+        .map(|e| ResponseEvent {
+            kind: e.kind,
+            omega: e.p,
+            amplitude: e.amplitude,
+        })
+        .collect();
+    Ok(ResponseCurve {
+        f,
+        harmonics: n,
+        instability: hb.instability(),
+        points,
+        events,
+    })
 }

@@ -119,7 +119,8 @@ impl Separatrix {
     /// within |x| ≤ 20. Two saddles of equal energy (relative 1e-9) give the
     /// heteroclinic orbit; otherwise the lower saddle's homoclinic loop.
     pub fn new(r: &Restoring) -> Result<Self> {
-        if !(r.derivative(0.0) > 0.0) || r.eval(0.0).abs() > 1e-12 {
+        let d0 = r.derivative(0.0);
+        if d0.is_nan() || d0 <= 0.0 || r.eval(0.0).abs() > 1e-12 {
             return Err(RollError::InvalidParameter {
                 name: "restoring",
                 reason: "need R(0) = 0 and R'(0) > 0 (stable upright equilibrium)".into(),
@@ -132,11 +133,18 @@ impl Separatrix {
             (None, None) => {
                 return Err(RollError::InvalidParameter {
                     name: "restoring",
-                    reason: "R has no saddle within |x| <= 20: no separatrix, no Melnikov threshold".into(),
+                    reason:
+                        "R has no saddle within |x| <= 20: no separatrix, no Melnikov threshold"
+                            .into(),
                 });
             }
-            (Some(lo), Some(hi)) if (e(lo) - e(hi)).abs() <= 1e-9 * e(lo).abs().max(e(hi).abs()) => {
-                SeparatrixKind::Heteroclinic { lower: lo, upper: hi }
+            (Some(lo), Some(hi))
+                if (e(lo) - e(hi)).abs() <= 1e-9 * e(lo).abs().max(e(hi).abs()) =>
+            {
+                SeparatrixKind::Heteroclinic {
+                    lower: lo,
+                    upper: hi,
+                }
             }
             (lo, hi) => {
                 let (saddle, other) = match (lo, hi) {
@@ -158,7 +166,9 @@ impl Separatrix {
                     if b.abs() > limit {
                         return Err(RollError::InvalidParameter {
                             name: "restoring",
-                            reason: format!("the potential never reaches the saddle energy {es} on the far side"),
+                            reason: format!(
+                                "the potential never reaches the saddle energy {es} on the far side"
+                            ),
                         });
                     }
                 }
@@ -173,7 +183,10 @@ impl Separatrix {
                         b = m;
                     }
                 }
-                SeparatrixKind::Homoclinic { saddle, turning: 0.5 * (a + b) }
+                SeparatrixKind::Homoclinic {
+                    saddle,
+                    turning: 0.5 * (a + b),
+                }
             }
         };
         let (gx, gw) = gauss_legendre_unit(INNER_POINTS);
@@ -184,13 +197,23 @@ impl Separatrix {
                 let energy = e(saddle);
                 let t0 = turning_segment(r, turning, &gx, &gw, &px, &pw, &mut nodes);
                 saddle_segment(r, saddle, t0, 1.0, &gx, &gw, &px, &pw, &mut nodes);
-                Ok(Self { kind, energy, nodes, mirrored: true })
+                Ok(Self {
+                    kind,
+                    energy,
+                    nodes,
+                    mirrored: true,
+                })
             }
             SeparatrixKind::Heteroclinic { lower, upper } => {
                 let energy = 0.5 * (e(lower) + e(upper));
                 saddle_segment(r, upper, 0.0, 1.0, &gx, &gw, &px, &pw, &mut nodes);
                 saddle_segment(r, lower, 0.0, -1.0, &gx, &gw, &px, &pw, &mut nodes);
-                Ok(Self { kind, energy, nodes, mirrored: false })
+                Ok(Self {
+                    kind,
+                    energy,
+                    nodes,
+                    mirrored: false,
+                })
             }
         }
     }
@@ -206,7 +229,11 @@ impl Separatrix {
     pub fn forcing_amplitude(&self, omega: f64) -> f64 {
         if self.mirrored {
             // h2 odd: ∫h2 e^{iΩτ} = 2i ∫0^∞ h2 sin Ωτ dτ.
-            let s: f64 = self.nodes.iter().map(|n| (omega * n.tau).sin() * n.h2 * n.dtau).sum();
+            let s: f64 = self
+                .nodes
+                .iter()
+                .map(|n| (omega * n.tau).sin() * n.h2 * n.dtau)
+                .sum();
             2.0 * s.abs()
         } else {
             let (mut c, mut s) = (0.0, 0.0);
@@ -231,12 +258,18 @@ impl Separatrix {
 
 /// Q(δ) = −∫0^1 (1−t)·R'(x_s + tδ) dt, so that E_s − V(x_s + δ) = δ²·Q(δ).
 fn q_of(r: &Restoring, xs: f64, delta: f64, gx: &[f64], gw: &[f64]) -> f64 {
-    -gx.iter().zip(gw).map(|(&t, &w)| w * (1.0 - t) * r.derivative(xs + t * delta)).sum::<f64>()
+    -gx.iter()
+        .zip(gw)
+        .map(|(&t, &w)| w * (1.0 - t) * r.derivative(xs + t * delta))
+        .sum::<f64>()
 }
 
 /// K(x) = −⟨R⟩ over [x_t, x], so that E_s − V(x) = (x − x_t)·K·sgn... (see module doc).
 fn k_of(r: &Restoring, xt: f64, x: f64, gx: &[f64], gw: &[f64]) -> f64 {
-    -gx.iter().zip(gw).map(|(&t, &w)| w * r.eval(xt + t * (x - xt))).sum::<f64>()
+    -gx.iter()
+        .zip(gw)
+        .map(|(&t, &w)| w * r.eval(xt + t * (x - xt)))
+        .sum::<f64>()
 }
 
 /// Nodes from the turning point x_t (τ = 0) to x = 0; returns the time at 0.
@@ -264,13 +297,27 @@ fn turning_segment(
         for (&s, &w) in px.iter().zip(pw) {
             let q = a + s * h;
             // τ(q) = τ(a) + ∫_a^q dτ/dq.
-            let tau = tau0 + (q - a) * px.iter().zip(pw).map(|(&t, &v)| v * dtau_dq(a + t * (q - a))).sum::<f64>();
+            let tau = tau0
+                + (q - a)
+                    * px.iter()
+                        .zip(pw)
+                        .map(|(&t, &v)| v * dtau_dq(a + t * (q - a)))
+                        .sum::<f64>();
             let x = xt + delta * q * q;
             let kappa = (delta * k_of(r, xt, x, gx, gw)).max(0.0);
             let h2 = delta.signum() * q * (2.0 * kappa).sqrt();
-            out.push(SeparatrixNode { tau, x, h2, dtau: w * h * dtau_dq(q) });
+            out.push(SeparatrixNode {
+                tau,
+                x,
+                h2,
+                dtau: w * h * dtau_dq(q),
+            });
         }
-        tau0 += h * px.iter().zip(pw).map(|(&t, &v)| v * dtau_dq(a + t * h)).sum::<f64>();
+        tau0 += h * px
+            .iter()
+            .zip(pw)
+            .map(|(&t, &v)| v * dtau_dq(a + t * h))
+            .sum::<f64>();
     }
     tau0
 }
@@ -292,14 +339,20 @@ fn saddle_segment(
     let u0 = xs.abs();
     let sgn = xs.signum();
     let delta_of = |sigma: f64| -sgn * u0 * (-sigma).exp();
-    let dtau_dsigma = |sigma: f64| 1.0 / (2.0 * q_of(r, xs, delta_of(sigma), gx, gw).max(1e-300)).sqrt();
+    let dtau_dsigma =
+        |sigma: f64| 1.0 / (2.0 * q_of(r, xs, delta_of(sigma), gx, gw).max(1e-300)).sqrt();
     let panels = (SIGMA_MAX / SIGMA_PANEL).ceil() as usize;
     let mut t = 0.0;
     for p in 0..panels {
         let a = p as f64 * SIGMA_PANEL;
         for (&s, &w) in px.iter().zip(pw) {
             let sigma = a + s * SIGMA_PANEL;
-            let ti = t + (sigma - a) * px.iter().zip(pw).map(|(&z, &v)| v * dtau_dsigma(a + z * (sigma - a))).sum::<f64>();
+            let ti = t
+                + (sigma - a)
+                    * px.iter()
+                        .zip(pw)
+                        .map(|(&z, &v)| v * dtau_dsigma(a + z * (sigma - a)))
+                        .sum::<f64>();
             let delta = delta_of(sigma);
             let q = q_of(r, xs, delta, gx, gw).max(0.0);
             // Moving towards x_s (forward time) means ẋ has the sign of x_s.
@@ -311,7 +364,11 @@ fn saddle_segment(
                 dtau: w * SIGMA_PANEL * dtau_dsigma(sigma),
             });
         }
-        t += SIGMA_PANEL * px.iter().zip(pw).map(|(&z, &v)| v * dtau_dsigma(a + z * SIGMA_PANEL)).sum::<f64>();
+        t += SIGMA_PANEL
+            * px.iter()
+                .zip(pw)
+                .map(|(&z, &v)| v * dtau_dsigma(a + z * SIGMA_PANEL))
+                .sum::<f64>();
     }
 }
 
@@ -335,7 +392,13 @@ mod tests {
             let c = 1.0 / (0.5 * n.tau).cosh();
             let x = 1.0 - 1.5 * c * c;
             let h2 = 1.5 * c * c * (0.5 * n.tau).tanh();
-            assert!((n.x - x).abs() < 1e-12, "tau={} x={} exact={}", n.tau, n.x, x);
+            assert!(
+                (n.x - x).abs() < 1e-12,
+                "tau={} x={} exact={}",
+                n.tau,
+                n.x,
+                x
+            );
             assert!((n.h2 - h2).abs() < 1e-12);
         }
         // ∫h2² dτ = 6/5 (by hand: (9/2)∫(w² − w⁴) dw over [−1, 1]).

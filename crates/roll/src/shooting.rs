@@ -10,7 +10,7 @@
 
 use crate::continuation::Problem;
 use crate::error::{Result, RollError};
-use crate::integrate::{Tolerances, advance};
+use crate::integrate::{Stepper, StepperOptions, Tolerances, advance};
 use crate::model::Model;
 use crate::variational::monodromy;
 use faer::Mat;
@@ -24,7 +24,11 @@ pub fn floquet_multipliers(phi: &[[f64; 2]; 2]) -> [(f64, f64); 2] {
     if disc >= 0.0 {
         let s = disc.sqrt();
         let (a, b) = (0.5 * tr + s, 0.5 * tr - s);
-        if a.abs() >= b.abs() { [(a, 0.0), (b, 0.0)] } else { [(b, 0.0), (a, 0.0)] }
+        if a.abs() >= b.abs() {
+            [(a, 0.0), (b, 0.0)]
+        } else {
+            [(b, 0.0), (a, 0.0)]
+        }
     } else {
         let s = (-disc).sqrt();
         [(0.5 * tr, s), (0.5 * tr, -s)]
@@ -49,7 +53,11 @@ impl Shooting {
         tol.validate()?;
         let mut model = model.clone();
         model.forcing.psi0 = 0.0;
-        Ok(Self { symmetric: crate::harmonic_balance::is_symmetric(&model), model, tol })
+        Ok(Self {
+            symmetric: crate::harmonic_balance::is_symmetric(&model),
+            model,
+            tol,
+        })
     }
 
     fn at(&self, f: f64) -> Model {
@@ -72,14 +80,20 @@ impl Shooting {
             if det == 0.0 || !det.is_finite() {
                 break;
             }
-            let d = [(-r[0] * a[1][1] + r[1] * a[0][1]) / det, (-a[0][0] * r[1] + a[1][0] * r[0]) / det];
+            let d = [
+                (-r[0] * a[1][1] + r[1] * a[0][1]) / det,
+                (-a[0][0] * r[1] + a[1][0] * r[0]) / det,
+            ];
             y = [y[0] + d[0], y[1] + d[1]];
             if d[0].abs().max(d[1].abs()) < 1e-11 {
                 let (_, phi) = self.map(y, f)?;
                 return Ok((y, phi));
             }
         }
-        Err(RollError::NoConvergence { method: "shooting Newton", reason: format!("no periodic orbit found at F = {f}") })
+        Err(RollError::NoConvergence {
+            method: "shooting Newton",
+            reason: format!("no periodic orbit found at F = {f}"),
+        })
     }
 }
 
@@ -111,23 +125,27 @@ impl Problem for Shooting {
         let (_, phi) = self.map([z[0], z[1]], p)?;
         let tr = phi[0][0] + phi[1][1];
         let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
-        Ok(if self.symmetric { 1.0 - tr + det } else { 1.0 + tr + det })
+        Ok(if self.symmetric {
+            1.0 - tr + det
+        } else {
+            1.0 + tr + det
+        })
     }
 
     fn amplitude(&self, z: &[f64], p: f64) -> f64 {
-        // max |x| over 16 samples of the orbit.
+        // max |x| over 16 samples of the orbit, in one integration.
         let m = self.at(p);
         let t = m.forcing.period();
-        let mut y = [z[0], z[1]];
-        let mut amp = y[0].abs();
-        for k in 0..16 {
-            match advance(&m, t * k as f64 / 16.0, y, t * (k + 1) as f64 / 16.0, &self.tol) {
-                Ok(v) => {
-                    y = v;
-                    amp = amp.max(y[0].abs());
-                }
-                Err(_) => return f64::INFINITY,
+        let Ok(mut st) = Stepper::new(&m, 0.0, [z[0], z[1]], self.tol, StepperOptions::default())
+        else {
+            return f64::INFINITY;
+        };
+        let mut amp = z[0].abs();
+        for k in 1..=16 {
+            if st.advance_to(t * k as f64 / 16.0).is_err() {
+                return f64::INFINITY;
             }
+            amp = amp.max(st.y()[0].abs());
         }
         amp
     }

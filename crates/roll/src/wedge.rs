@@ -42,12 +42,19 @@ impl std::fmt::Display for Method {
 impl std::str::FromStr for Method {
     type Err = RollError;
     fn from_str(s: &str) -> Result<Self> {
-        let bad = || RollError::InvalidParameter { name: "method", reason: format!("expected hb, hb-N or shooting, got {s:?}") };
+        let bad = || RollError::InvalidParameter {
+            name: "method",
+            reason: format!("expected hb, hb-N or shooting, got {s:?}"),
+        };
         match s {
             "hb" => Ok(Self::HarmonicBalance(1)),
             "shooting" => Ok(Self::Shooting),
             _ => {
-                let n: usize = s.strip_prefix("hb-").ok_or_else(bad)?.parse().map_err(|_| bad())?;
+                let n: usize = s
+                    .strip_prefix("hb-")
+                    .ok_or_else(bad)?
+                    .parse()
+                    .map_err(|_| bad())?;
                 if n == 0 || n > 40 {
                     return Err(bad());
                 }
@@ -72,9 +79,16 @@ impl Problem for HbProblem<'_> {
         self.hb.dim()
     }
     fn eval(&self, z: &[f64], p: f64, r: &mut [f64], jac: Option<&mut Mat<f64>>) -> Result<()> {
-        let (omega, f) = if self.in_omega { (p, self.fixed) } else { (self.fixed, p) };
-        if !(omega > 0.0) {
-            return Err(RollError::InvalidParameter { name: "frequency Omega", reason: format!("must be > 0, got {omega}") });
+        let (omega, f) = if self.in_omega {
+            (p, self.fixed)
+        } else {
+            (self.fixed, p)
+        };
+        if omega.is_nan() || omega <= 0.0 {
+            return Err(RollError::InvalidParameter {
+                name: "frequency Omega",
+                reason: format!("must be > 0, got {omega}"),
+            });
         }
         let n = self.hb.dim();
         match jac {
@@ -119,7 +133,13 @@ pub struct LociOptions {
 
 impl Default for LociOptions {
     fn default() -> Self {
-        Self { f_max: 1.0, max_amplitude: 1.2, h_max: 0.01, rtol: 1e-10, atol: 1e-12 }
+        Self {
+            f_max: 1.0,
+            max_amplitude: 1.2,
+            h_max: 0.01,
+            rtol: 1e-10,
+            atol: 1e-12,
+        }
     }
 }
 
@@ -168,11 +188,25 @@ pub struct LowestPoint {
     pub ak0: f64,
 }
 
-fn problem_at(model: &Model, method: Method, omega: f64, opts: &LociOptions) -> Result<Box<dyn ProblemStart>> {
+fn problem_at(
+    model: &Model,
+    method: Method,
+    omega: f64,
+    opts: &LociOptions,
+) -> Result<Box<dyn ProblemStart>> {
     let m = model.with_omega(omega);
     Ok(match method {
-        Method::HarmonicBalance(n) => Box::new(HbStart { hb: HarmonicBalance::new(&m, n)?, omega }),
-        Method::Shooting => Box::new(Shooting::new(&m, Tolerances { rtol: opts.rtol, atol: opts.atol })?),
+        Method::HarmonicBalance(n) => Box::new(HbStart {
+            hb: HarmonicBalance::new(&m, n)?,
+            omega,
+        }),
+        Method::Shooting => Box::new(Shooting::new(
+            &m,
+            Tolerances {
+                rtol: opts.rtol,
+                atol: opts.atol,
+            },
+        )?),
     })
 }
 
@@ -189,7 +223,11 @@ struct HbStart {
 
 impl ProblemStart for HbStart {
     fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch> {
-        let pb = HbProblem { hb: &self.hb, fixed: self.omega, in_omega: false };
+        let pb = HbProblem {
+            hb: &self.hb,
+            fixed: self.omega,
+            in_omega: false,
+        };
         let z0 = self.hb.rest()?;
         continue_branch(&pb, &z0, 0.0, 1.0, copts, &stop_rule)
     }
@@ -232,7 +270,12 @@ fn stop_rule(events: &[crate::continuation::Event]) -> bool {
 /// stable periodic response) happens at F_I if it precedes F_A on the
 /// non-resonant branch, else at max(F_A, F_I): the jump at F_A lands on the
 /// resonant branch, which is safe only until its own instability.
-pub fn wedge_point(model: &Model, method: Method, omega: f64, opts: &LociOptions) -> Result<WedgePoint> {
+pub fn wedge_point(
+    model: &Model,
+    method: Method,
+    omega: f64,
+    opts: &LociOptions,
+) -> Result<WedgePoint> {
     positive("frequency Omega", omega)?;
     positive("f_max", opts.f_max)?;
     positive("max_amplitude", opts.max_amplitude)?;
@@ -246,7 +289,14 @@ pub fn wedge_point(model: &Model, method: Method, omega: f64, opts: &LociOptions
         ..ContinuationOptions::default()
     };
     let branch = pb.run(&copts)?;
-    let mut wp = WedgePoint { omega, f_fold: None, f_instability: None, f_upper_fold: None, f: None, amplitude: None };
+    let mut wp = WedgePoint {
+        omega,
+        f_fold: None,
+        f_instability: None,
+        f_upper_fold: None,
+        f: None,
+        amplitude: None,
+    };
     let mut folds = 0;
     let mut fold_a = None;
     let mut inst = None;
@@ -305,38 +355,70 @@ pub fn wedge(model: &Model, method: Method, omegas: &[f64], opts: &LociOptions) 
         positive("frequency Omega", w)?;
     }
     // Validate the options and method once, up front.
-    let hb = HarmonicBalance::new(model, match method { Method::HarmonicBalance(n) => n, Method::Shooting => 1 })?;
+    let hb = HarmonicBalance::new(
+        model,
+        match method {
+            Method::HarmonicBalance(n) => n,
+            Method::Shooting => 1,
+        },
+    )?;
     let points = omegas
         .par_iter()
         .map(|&w| match wedge_point(model, method, w, opts) {
             Ok(p) => Ok(p),
-            Err(RollError::InvalidParameter { name, reason }) => Err(RollError::InvalidParameter { name, reason }),
-            Err(_) => Ok(WedgePoint { omega: w, f_fold: None, f_instability: None, f_upper_fold: None, f: None, amplitude: None }),
+            Err(RollError::InvalidParameter { name, reason }) => {
+                Err(RollError::InvalidParameter { name, reason })
+            }
+            Err(_) => Ok(WedgePoint {
+                omega: w,
+                f_fold: None,
+                f_instability: None,
+                f_upper_fold: None,
+                f: None,
+                amplitude: None,
+            }),
         })
         .collect::<Result<Vec<_>>>()?;
-    Ok(Wedge { method, instability: hb.instability(), points })
+    Ok(Wedge {
+        method,
+        instability: hb.instability(),
+        points,
+    })
 }
 
 impl Wedge {
     /// The lowest point in F and in Ak = F·φ_v/Ω² (φ_v in radians) over the
     /// grid, refined by golden-section search on the bracket around the
     /// grid minimum with `model` and `opts`.
-    pub fn lowest_point(&self, model: &Model, phi_v: f64, opts: &LociOptions) -> Result<Option<LowestPoint>> {
+    pub fn lowest_point(
+        &self,
+        model: &Model,
+        phi_v: f64,
+        opts: &LociOptions,
+    ) -> Result<Option<LowestPoint>> {
         positive("phi_v", phi_v)?;
-        let pts: Vec<(f64, f64)> = self.points.iter().filter_map(|p| p.f.map(|f| (p.omega, f))).collect();
+        let pts: Vec<(f64, f64)> = self
+            .points
+            .iter()
+            .filter_map(|p| p.f.map(|f| (p.omega, f)))
+            .collect();
         if pts.len() < 3 {
             return Ok(None);
         }
         let refine = |ak: bool| -> Result<(f64, f64)> {
             let key = |(w, f): (f64, f64)| if ak { f * phi_v / (w * w) } else { f };
-            let i = (0..pts.len()).min_by(|&a, &b| key(pts[a]).total_cmp(&key(pts[b]))).unwrap_or(0);
+            let i = (0..pts.len())
+                .min_by(|&a, &b| key(pts[a]).total_cmp(&key(pts[b])))
+                .unwrap_or(0);
             if i == 0 || i + 1 == pts.len() {
                 return Ok((pts[i].0, key(pts[i])));
             }
             let eval = |w: f64| -> Result<f64> {
                 match wedge_point(model, self.method, w, opts) {
                     Ok(p) => Ok(p.f.map_or(f64::INFINITY, |f| key((w, f)))),
-                    Err(RollError::InvalidParameter { name, reason }) => Err(RollError::InvalidParameter { name, reason }),
+                    Err(RollError::InvalidParameter { name, reason }) => {
+                        Err(RollError::InvalidParameter { name, reason })
+                    }
                     Err(_) => Ok(f64::INFINITY),
                 }
             };
@@ -344,7 +426,12 @@ impl Wedge {
         };
         let (omega_f, f0) = refine(false)?;
         let (omega_ak, ak0) = refine(true)?;
-        Ok(Some(LowestPoint { omega_f, f0, omega_ak, ak0 }))
+        Ok(Some(LowestPoint {
+            omega_f,
+            f0,
+            omega_ak,
+            ak0,
+        }))
     }
 
     /// The area criterion ∫_{Ω1}^{Ω2} Ak_w(Ω) dΩ by the trapezoidal rule over
@@ -358,7 +445,10 @@ impl Wedge {
             .filter(|p| p.omega >= omega1 && p.omega <= omega2)
             .filter_map(|p| p.f.map(|f| (p.omega, f * phi_v / (p.omega * p.omega))))
             .collect();
-        Ok(pts.windows(2).map(|w| 0.5 * (w[1].0 - w[0].0) * (w[0].1 + w[1].1)).sum())
+        Ok(pts
+            .windows(2)
+            .map(|w| 0.5 * (w[1].0 - w[0].0) * (w[0].1 + w[1].1))
+            .sum())
     }
 }
 
@@ -369,7 +459,12 @@ fn golden(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64, best: (f64, f64)) -> R
     Ok(if r.1 < best.1 { r } else { best })
 }
 
-fn minimise_golden(f: &impl Fn(f64) -> Result<f64>, mut lo: f64, mut hi: f64, iters: usize) -> Result<(f64, f64)> {
+fn minimise_golden(
+    f: &impl Fn(f64) -> Result<f64>,
+    mut lo: f64,
+    mut hi: f64,
+    iters: usize,
+) -> Result<(f64, f64)> {
     let g = 0.5 * (5f64.sqrt() - 1.0);
     let (mut c, mut d) = (hi - g * (hi - lo), lo + g * (hi - lo));
     let (mut fc, mut fd) = (f(c)?, f(d)?);
@@ -401,7 +496,11 @@ mod tests {
 
     #[test]
     fn methods_parse_and_print() {
-        for (s, m) in [("hb", Method::HarmonicBalance(1)), ("hb-7", Method::HarmonicBalance(7)), ("shooting", Method::Shooting)] {
+        for (s, m) in [
+            ("hb", Method::HarmonicBalance(1)),
+            ("hb-7", Method::HarmonicBalance(7)),
+            ("shooting", Method::Shooting),
+        ] {
             let parsed: Method = s.parse().unwrap();
             assert_eq!(parsed, m);
             assert_eq!(parsed.to_string(), s);
@@ -418,14 +517,27 @@ mod tests {
         // must satisfy the amplitude equation F = x0·√((M − Ω²)² + 4ζ²Ω²).
         let m = Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap();
         let omega = 1.04;
-        let p = wedge_point(&m, Method::HarmonicBalance(1), omega, &LociOptions::default()).unwrap();
+        let p = wedge_point(
+            &m,
+            Method::HarmonicBalance(1),
+            omega,
+            &LociOptions::default(),
+        )
+        .unwrap();
         let fi = p.f_instability.expect("pitchfork found");
         let oh = OneHarmonic::new(&m).unwrap();
         let x0 = p.amplitude.unwrap();
-        assert!((oh.forcing(x0, omega) - fi).abs() < 1e-8, "{} vs {fi}", oh.forcing(x0, omega));
+        assert!(
+            (oh.forcing(x0, omega) - fi).abs() < 1e-8,
+            "{} vs {fi}",
+            oh.forcing(x0, omega)
+        );
         // And the x0-parametrised locus has a point at this (x0, Ω).
         let locus = oh.symmetry_breaking_locus(0.99, 400, 0.5, 1.5).unwrap();
-        let near = locus.iter().filter(|q| (q.x0 - x0).abs() < 0.003).any(|q| (q.omega - omega).abs() < 0.01);
+        let near = locus
+            .iter()
+            .filter(|q| (q.x0 - x0).abs() < 0.003)
+            .any(|q| (q.omega - omega).abs() < 0.01);
         assert!(near, "x0 = {x0}");
     }
 
@@ -434,7 +546,15 @@ mod tests {
         let m = Model::escape(0.05, 0.0, 1.0).unwrap();
         let o = LociOptions::default();
         assert!(wedge_point(&m, Method::HarmonicBalance(1), 0.0, &o).is_err());
-        assert!(wedge_point(&m, Method::HarmonicBalance(1), 0.8, &LociOptions { f_max: -1.0, ..o }).is_err());
+        assert!(
+            wedge_point(
+                &m,
+                Method::HarmonicBalance(1),
+                0.8,
+                &LociOptions { f_max: -1.0, ..o }
+            )
+            .is_err()
+        );
         assert!(wedge(&m, Method::HarmonicBalance(0), &[0.8], &o).is_err());
         assert!(wedge(&m, Method::Shooting, &[f64::NAN], &o).is_err());
     }

@@ -13,6 +13,9 @@ class Basin:
     def capsize_cycle(self) -> _NDArray[_np.uint32]:
         """(nv, nx): forcing cycle (1-based) of capsize, 0 when safe."""
     @property
+    def on_main_attractor(self) -> _NDArray[_np.uint8]:
+        """(nv, nx): 1 if safe and settled onto the main attractor's Poincare orbit, else 0."""
+    @property
     def x(self) -> _NDArray[_np.float64]: ...
     @property
     def xdot(self) -> _NDArray[_np.float64]: ...
