@@ -16,6 +16,7 @@ pub mod builtin;
 pub mod clip;
 pub mod displacement;
 pub mod equilibrium;
+pub mod free_trim;
 pub mod error;
 pub mod gz;
 pub mod hull;
@@ -27,6 +28,7 @@ pub mod spec;
 pub mod waterplane;
 
 pub use equilibrium::{Equilibrium, Loading};
+pub use free_trim::{Axis, FreeTrimCurve, FreeTrimPoint, Orientation};
 pub use error::{HydroError, Result};
 pub use gz::{GzCurve, GzPoint, GzSummary};
 pub use hull::Hull;

@@ -1,0 +1,450 @@
+//! GZ curves of a freely floating hull, balanced longitudinally at every
+//! heel about a chosen reference axis (Pawłowski, §4).
+//!
+//! The ship frame of the initial waterplane has i' = (cos θ0, 0, sin θ0),
+//! j' = (0, 1, 0), k' = (−sin θ0, 0, cos θ0) for an initial trim θ0, and the
+//! wind screen turns it by the azimuth ψ about k': i'' = i' cos ψ + j' sin ψ,
+//! j'' = −i' sin ψ + j' cos ψ. Each reference axis gives the waterplane
+//! normal n and the rotation axis e from the heel η (the angle of rotation)
+//! and a trim angle τ found by balancing:
+//!
+//! | axis | heel η, trim τ | n | e |
+//! |---|---|---|---|
+//! | x' | φ', Θ' | k₁ cos Θ' − i'' sin Θ', k₁ = k' cos φ' − j'' sin φ' | e₂ × n, e₂ = j'' cos φ' + k' sin φ' |
+//! | y | ϕ', θ' | k₂ cos ϕ' − j'' sin ϕ', k₂ = k' cos θ' − i'' sin θ' | e₁ = i'' cos θ' + k' sin θ' |
+//! | z' | α', ϑ' (Ψ = ψ + ϑ') | i' sin α' sin Ψ − j' sin α' cos Ψ + k' cos α' | w = i' cos Ψ + j' sin Ψ |
+//!
+//! With r = B − G, the balance is l_e = e·r = 0 at V = V0; then
+//! GZ = e·(r × n) and BZ = −r·n. At constant volume dB = −I_F·dn/V, so
+//! dl_e/dτ = (de/dτ)·r − e·I_F·(dn/dτ)/V: Newton's derivative, analytic.
+//! Since dBZ/dτ = −r·dn/dτ and dn/dτ ∥ e, the balance is a minimum of the
+//! potential energy (stable) when H_L = −(e·dn/dτ)·(dl_e/dτ)/|dn/dτ|² > 0;
+//! H_L is the longitudinal metacentric height for the reference axis. A heel
+//! with no stable root of l_e is reported as unbalanced (fading stability).
+
+use crate::equilibrium::Loading;
+use crate::error::{HydroError, Result, finite};
+use crate::gz::{GzSummary, check_heels, dynamic_arm, summarise};
+use crate::hull::Hull;
+use crate::hydrostatics::Submerged;
+use crate::math::Vec3;
+use crate::waterplane::Waterplane;
+use serde::{Deserialize, Serialize};
+
+/// The reference axis about which the hull is balanced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Axis {
+    /// Fixed trim θ0 (level keel when θ0 = 0): no balancing.
+    Fixed,
+    /// x': the vertical frame station ("engineering" vertical trimming).
+    X,
+    /// y: the trace of water in the plane of symmetry (or wind screen).
+    Y,
+    /// z': the trace of water in the initial waterplane; its curve is the
+    /// GZ curve of minimum stability.
+    Z,
+}
+
+impl std::str::FromStr for Axis {
+    type Err = HydroError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "fixed" => Ok(Self::Fixed),
+            "x" | "x'" => Ok(Self::X),
+            "y" => Ok(Self::Y),
+            "z" | "z'" => Ok(Self::Z),
+            _ => Err(HydroError::InvalidParameter { name: "axis", reason: format!("expected fixed, x, y or z, got {s:?}") }),
+        }
+    }
+}
+
+/// The orientation algebra of one reference axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Orientation {
+    /// The reference axis.
+    pub axis: Axis,
+    /// Initial trim θ0 (rad, positive by the bow).
+    pub theta0: f64,
+    /// Azimuth ψ of the wind screen (rad, anticlockwise).
+    pub psi: f64,
+}
+
+/// n, e and their derivatives with respect to the trim angle τ.
+#[derive(Debug, Clone, Copy)]
+pub struct AxisFrame {
+    /// Waterplane normal (unit, out of the water).
+    pub n: Vec3,
+    /// Rotation axis (unit).
+    pub e: Vec3,
+    /// ∂n/∂τ.
+    pub dn: Vec3,
+    /// ∂e/∂τ.
+    pub de: Vec3,
+}
+
+impl Orientation {
+    /// The initial frame (i'', j'', k').
+    fn base(&self) -> (Vec3, Vec3, Vec3) {
+        let (s0, c0) = self.theta0.sin_cos();
+        let i1 = Vec3::new(c0, 0.0, s0);
+        let j1 = Vec3::y();
+        let k1 = Vec3::new(-s0, 0.0, c0);
+        let (sp, cp) = self.psi.sin_cos();
+        (i1 * cp + j1 * sp, -i1 * sp + j1 * cp, k1)
+    }
+
+    /// n and e at heel η and trim τ (rad), with their τ-derivatives.
+    pub fn frame(&self, eta: f64, tau: f64) -> AxisFrame {
+        let (i2, j2, k1) = self.base();
+        let (se, ce) = eta.sin_cos();
+        let (st, ct) = tau.sin_cos();
+        match self.axis {
+            Axis::X => {
+                let e2 = j2 * ce + k1 * se;
+                let kk = k1 * ce - j2 * se;
+                let n = kk * ct - i2 * st;
+                let dn = -kk * st - i2 * ct;
+                AxisFrame { n, e: e2.cross(&n), dn, de: e2.cross(&dn) }
+            }
+            Axis::Y => {
+                let e1 = i2 * ct + k1 * st;
+                let kk = k1 * ct - i2 * st;
+                let dkk = -k1 * st - i2 * ct;
+                AxisFrame { n: kk * ce - j2 * se, e: e1, dn: dkk * ce, de: -i2 * st + k1 * ct }
+            }
+            Axis::Z => {
+                // Ψ = ψ + τ measured from i' (not i''): rebuild from i', j'.
+                let (s0, c0) = self.theta0.sin_cos();
+                let i1 = Vec3::new(c0, 0.0, s0);
+                let j1 = Vec3::y();
+                let (sp, cp) = (self.psi + tau).sin_cos();
+                let w = i1 * cp + j1 * sp;
+                let dw = -i1 * sp + j1 * cp;
+                let n = i1 * (se * sp) - j1 * (se * cp) + k1 * ce;
+                let dn = i1 * (se * cp) + j1 * (se * sp);
+                AxisFrame { n, e: w, dn, de: dw }
+            }
+            Axis::Fixed => {
+                // Heel about the trace of water in the plane of symmetry at
+                // the fixed trim θ0; τ plays no part.
+                let n = Waterplane::normal_at(eta, self.theta0);
+                let plane = Waterplane { n, c: 0.0 };
+                let (xi, _) = plane.frame();
+                AxisFrame { n, e: xi, dn: Vec3::zeros(), de: Vec3::zeros() }
+            }
+        }
+    }
+}
+
+/// One point of a free-trim GZ curve. Quantities that exist only where the
+/// hull balances are `None` at unbalanced points.
+#[derive(Debug, Clone, Serialize)]
+pub struct FreeTrimPoint {
+    /// Heel η (deg): the angle of rotation about the reference axis.
+    pub heel_deg: f64,
+    /// Whether the hull balances longitudinally here (|l_e| ≤ 1e-10 m with H_L > 0).
+    pub balanced: bool,
+    /// Righting arm GZ = e·(r × n) (m).
+    pub gz_m: Option<f64>,
+    /// l_e = e·r at the reported trim (m); at an unbalanced point, the
+    /// smallest |l_e| found.
+    pub le_m: f64,
+    /// The trim (or twist) angle τ of the reference axis (deg).
+    pub trim_deg: Option<f64>,
+    /// Dynamic arm l_d (m·rad), integrated over the balanced run from 0.
+    pub ld_mrad: Option<f64>,
+    /// BZ = −r·n (m).
+    pub bz_m: Option<f64>,
+    /// The analytical heel φ (deg) of the waterplane.
+    pub analytic_heel_deg: Option<f64>,
+    /// The analytical trim θ (deg).
+    pub analytic_trim_deg: Option<f64>,
+    /// The angle χ between the axis of floatation f and e (deg):
+    /// tan χ = D''/J_η'' in the frame (e, n × e).
+    pub chi_deg: Option<f64>,
+    /// The transverse metacentric radius J_T/V, J_T = J_ξ'' − D''²/J_η'' (m).
+    pub bmt_m: Option<f64>,
+    /// The longitudinal metacentric height H_L for the reference axis (m).
+    pub hl_m: Option<f64>,
+    /// Draught at the origin (m), while |φ| < 90°.
+    pub draft_m: Option<f64>,
+}
+
+/// A free-trim GZ curve.
+#[derive(Debug, Clone, Serialize)]
+pub struct FreeTrimCurve {
+    /// The reference axis.
+    pub axis: Axis,
+    /// Initial trim θ0 (deg).
+    pub initial_trim_deg: f64,
+    /// Azimuth ψ (deg).
+    pub azimuth_deg: f64,
+    /// The points in the order of the heels asked for.
+    pub points: Vec<FreeTrimPoint>,
+    /// Summary over the balanced run through zero heel.
+    pub summary: GzSummary,
+    /// The heel intervals (deg) where no balance exists.
+    pub unbalanced_intervals_deg: Vec<[f64; 2]>,
+}
+
+/// |l_e| accepted as balanced (m).
+pub const BALANCE_TOL: f64 = 1e-10;
+
+struct Balanced {
+    tau: f64,
+    sub: Submerged,
+    frame: AxisFrame,
+    le: f64,
+    dle: f64,
+}
+
+impl Hull {
+    fn state(&self, load: &Loading, o: &Orientation, eta: f64, tau: f64, guess: Option<f64>) -> Result<Balanced> {
+        let frame = o.frame(eta, tau);
+        let sub = self.float_at(&frame.n, load.volume, guess)?;
+        let r = sub.cob - load.g;
+        let le = frame.e.dot(&r);
+        let dle = frame.de.dot(&r) - frame.e.dot(&(sub.inertia_tensor() * frame.dn)) / sub.volume;
+        Ok(Balanced { tau, sub, frame, le, dle })
+    }
+
+    /// Newton on l_e(τ) from τ0; the converged state, or `None`.
+    fn newton_balance(&self, load: &Loading, o: &Orientation, eta: f64, tau0: f64, guess: Option<f64>) -> Result<Option<Balanced>> {
+        let mut s = self.state(load, o, eta, tau0, guess)?;
+        for _ in 0..40 {
+            if s.le.abs() <= BALANCE_TOL {
+                return Ok(Some(s));
+            }
+            if s.dle == 0.0 || !s.dle.is_finite() {
+                return Ok(None);
+            }
+            let step = (-s.le / s.dle).clamp(-0.2, 0.2);
+            let mut lambda = 1.0;
+            let mut next = None;
+            for _ in 0..10 {
+                if let Ok(t) = self.state(load, o, eta, s.tau + lambda * step, Some(s.sub.plane.c)) {
+                    if t.le.abs() < s.le.abs() {
+                        next = Some(t);
+                        break;
+                    }
+                }
+                lambda *= 0.5;
+            }
+            match next {
+                Some(t) => s = t,
+                None => return Ok(None),
+            }
+        }
+        Ok(None)
+    }
+
+    /// H_L for a balanced state (None when n does not depend on τ).
+    fn longitudinal_metacentric_height(s: &Balanced) -> Option<f64> {
+        let d2 = s.frame.dn.norm_squared();
+        (d2 > 1e-20).then(|| -(s.frame.e.dot(&s.frame.dn)) * s.dle / d2)
+    }
+
+    /// Every root of l_e(τ) by bracketing over `range` (rad) in `steps`,
+    /// each refined by Newton; returns (τ, H_L) of each root found.
+    pub(crate) fn balance_roots(&self, load: &Loading, o: &Orientation, eta: f64, range: (f64, f64), steps: usize) -> Result<Vec<(f64, Option<f64>, f64)>> {
+        let taus: Vec<f64> = (0..=steps).map(|k| range.0 + (range.1 - range.0) * k as f64 / steps as f64).collect();
+        let mut les = Vec::with_capacity(taus.len());
+        let mut guess = None;
+        for &t in &taus {
+            let s = self.state(load, o, eta, t, guess)?;
+            guess = Some(s.sub.plane.c);
+            les.push(s.le);
+        }
+        let mut roots = vec![];
+        for k in 0..steps {
+            if les[k] == 0.0 || les[k].signum() != les[k + 1].signum() {
+                // Bisect to a tight bracket, then polish with Newton.
+                let (mut a, mut b, mut fa) = (taus[k], taus[k + 1], les[k]);
+                for _ in 0..40 {
+                    let m = 0.5 * (a + b);
+                    let fm = self.state(load, o, eta, m, None)?.le;
+                    if fm.signum() == fa.signum() {
+                        a = m;
+                        fa = fm;
+                    } else {
+                        b = m;
+                    }
+                }
+                if let Some(s) = self.newton_balance(load, o, eta, 0.5 * (a + b), None)? {
+                    roots.push((s.tau, Self::longitudinal_metacentric_height(&s), s.le));
+                }
+            }
+        }
+        Ok(roots)
+    }
+
+    /// The balanced (free-trim) GZ curve about the reference axis of `o`.
+    ///
+    /// Heels are in degrees, strictly increasing. Each heel is balanced by
+    /// Newton warm-started from its neighbour (marching out from zero heel);
+    /// where Newton fails or lands on an unstable balance, the trim range is
+    /// bracketed for a stable root; a heel with none is unbalanced.
+    pub fn gz_free_trim(&self, load: &Loading, heels_deg: &[f64], o: &Orientation) -> Result<FreeTrimCurve> {
+        check_heels(heels_deg)?;
+        finite("initial trim", o.theta0)?;
+        finite("azimuth", o.psi)?;
+        if o.theta0.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(HydroError::InvalidParameter { name: "initial trim", reason: "must be within ±90 deg".into() });
+        }
+        self.check_volume(load.volume)?;
+        let start = heels_deg
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .map(|(i, _)| i)
+            .unwrap_or(0);
+        let mut points: Vec<Option<FreeTrimPoint>> = vec![None; heels_deg.len()];
+        let tau_start = 0.0;
+        let order: Vec<Vec<usize>> = vec![(start..heels_deg.len()).collect(), (0..start).rev().collect()];
+        for run in order {
+            let mut tau = tau_start;
+            let mut c_guess = None;
+            for i in run {
+                let eta = heels_deg[i].to_radians();
+                let (p, next) = self.balance_point(load, o, eta, tau, c_guess)?;
+                if let Some((t, c)) = next {
+                    tau = t;
+                    c_guess = Some(c);
+                }
+                points[i] = Some(p);
+            }
+        }
+        let mut points: Vec<FreeTrimPoint> = points.into_iter().map(|p| p.expect("every heel visited")).collect();
+        // l_d and the summary over the balanced run containing the start.
+        let (mut a, mut b) = (start, start);
+        while a > 0 && points[a - 1].balanced {
+            a -= 1;
+        }
+        while b + 1 < points.len() && points[b + 1].balanced {
+            b += 1;
+        }
+        let mut summary = GzSummary::default();
+        if points[start].balanced {
+            let heels: Vec<f64> = points[a..=b].iter().map(|p| p.heel_deg.to_radians()).collect();
+            let gz: Vec<f64> = points[a..=b].iter().map(|p| p.gz_m.unwrap_or(0.0)).collect();
+            let ld = dynamic_arm(&heels, &gz, 0.0);
+            for (p, l) in points[a..=b].iter_mut().zip(ld) {
+                p.ld_mrad = Some(l);
+            }
+            summary = summarise(&heels, &gz);
+        }
+        let mut gaps = vec![];
+        let mut k = 0;
+        while k < points.len() {
+            if !points[k].balanced {
+                let s = k;
+                while k + 1 < points.len() && !points[k + 1].balanced {
+                    k += 1;
+                }
+                gaps.push([points[s].heel_deg, points[k].heel_deg]);
+            }
+            k += 1;
+        }
+        Ok(FreeTrimCurve {
+            axis: o.axis,
+            initial_trim_deg: o.theta0.to_degrees(),
+            azimuth_deg: o.psi.to_degrees(),
+            points,
+            summary,
+            unbalanced_intervals_deg: gaps,
+        })
+    }
+
+    /// One heel: the point, and the (τ, c) to warm-start the next heel.
+    #[allow(clippy::type_complexity)]
+    fn balance_point(&self, load: &Loading, o: &Orientation, eta: f64, tau0: f64, c_guess: Option<f64>) -> Result<(FreeTrimPoint, Option<(f64, f64)>)> {
+        let heel_deg = eta.to_degrees();
+        if o.axis == Axis::Fixed {
+            let s = self.state(load, o, eta, 0.0, c_guess)?;
+            let p = self.point(load, heel_deg, &s, s.le.abs() <= 1e-9, None);
+            let c = s.sub.plane.c;
+            return Ok((p, Some((0.0, c))));
+        }
+        let stable = |s: &Balanced| Self::longitudinal_metacentric_height(s).is_none_or(|h| h > 0.0);
+        if let Some(s) = self.newton_balance(load, o, eta, tau0, c_guess)? {
+            if stable(&s) {
+                let hl = Self::longitudinal_metacentric_height(&s);
+                let c = s.sub.plane.c;
+                return Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))));
+            }
+        }
+        // Bracket: the twist over the full circle for z', ±80° otherwise.
+        let range = match o.axis {
+            Axis::Z => (tau0 - std::f64::consts::PI, tau0 + std::f64::consts::PI),
+            _ => (-80f64.to_radians(), 80f64.to_radians()),
+        };
+        let roots = self.balance_roots(load, o, eta, range, 72)?;
+        let best = roots
+            .iter()
+            .filter(|r| r.1.is_none_or(|h| h > 0.0))
+            .min_by(|a, b| (a.0 - tau0).abs().total_cmp(&(b.0 - tau0).abs()));
+        match best {
+            Some(&(tau, _, _)) => {
+                let s = self.newton_balance(load, o, eta, tau, None)?.ok_or(HydroError::NoConvergence {
+                    method: "free-trim balance",
+                    reason: format!("root at heel {heel_deg} deg lost on refinement"),
+                })?;
+                let hl = Self::longitudinal_metacentric_height(&s);
+                let c = s.sub.plane.c;
+                Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))))
+            }
+            None => {
+                // Unbalanced: report the smallest |l_e| seen at tau0.
+                let s = self.state(load, o, eta, tau0, c_guess)?;
+                let le = roots.iter().map(|r| r.2).fold(s.le, |a, b| if b.abs() < a.abs() { b } else { a });
+                Ok((
+                    FreeTrimPoint {
+                        heel_deg,
+                        balanced: false,
+                        gz_m: None,
+                        le_m: le,
+                        trim_deg: None,
+                        ld_mrad: None,
+                        bz_m: None,
+                        analytic_heel_deg: None,
+                        analytic_trim_deg: None,
+                        chi_deg: None,
+                        bmt_m: None,
+                        hl_m: None,
+                        draft_m: None,
+                    },
+                    None,
+                ))
+            }
+        }
+    }
+
+    fn point(&self, load: &Loading, heel_deg: f64, s: &Balanced, balanced: bool, hl: Option<f64>) -> FreeTrimPoint {
+        let n = s.frame.n;
+        let e = s.frame.e;
+        let r = s.sub.cob - load.g;
+        let (phi, theta) = Waterplane::angles_of(&n);
+        let eta2 = n.cross(&e);
+        let inertia = s.sub.inertia_tensor();
+        let j_eta = e.dot(&(inertia * e));
+        let j_xi = eta2.dot(&(inertia * eta2));
+        let d = e.dot(&(inertia * eta2));
+        let (chi, jt) = if j_eta > 0.0 { ((d / j_eta).atan(), j_xi - d * d / j_eta) } else { (0.0, j_xi) };
+        FreeTrimPoint {
+            heel_deg,
+            balanced,
+            gz_m: Some(e.dot(&r.cross(&n))),
+            le_m: s.le,
+            trim_deg: Some(s.tau.to_degrees()),
+            ld_mrad: None,
+            bz_m: Some(-r.dot(&n)),
+            analytic_heel_deg: Some(phi.to_degrees()),
+            analytic_trim_deg: Some(theta.to_degrees()),
+            chi_deg: Some(chi.to_degrees()),
+            bmt_m: Some(jt / s.sub.volume),
+            hl_m: hl,
+            draft_m: s.sub.plane.draft_at_origin(),
+        }
+    }
+}

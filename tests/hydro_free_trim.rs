@@ -1,0 +1,115 @@
+//! Free-trim GZ curves: symmetric hulls give the fixed-trim curve for every
+//! axis; an asymmetric pontoon balances to |l_e| < 1e-9 m, agrees with a
+//! brute-force trim scan, and obeys the theory's identities.
+
+use capsize::hydro::math::Vec3;
+use capsize::hydro::{Axis, Hull, Loading, Orientation, builtin};
+
+fn orientation(axis: Axis, theta0_deg: f64) -> Orientation {
+    Orientation { axis, theta0: theta0_deg.to_radians(), psi: 0.0 }
+}
+
+#[test]
+fn a_symmetric_hull_gives_the_fixed_trim_curve_for_every_axis() {
+    let hull = Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, 40, 8, 4).unwrap()).unwrap();
+    let load = Loading::from_volume(0.5 * hull.volume(), Vec3::new(0.0, 0.0, 4.0)).unwrap();
+    let heels: Vec<f64> = (0..=18).map(|i| 10.0 * i as f64 - 90.0).collect();
+    let fixed = hull.gz_fixed_trim(&load, &heels, 0.0).unwrap();
+    for axis in [Axis::X, Axis::Y, Axis::Z] {
+        let c = hull.gz_free_trim(&load, &heels, &orientation(axis, 0.0)).unwrap();
+        for (p, q) in c.points.iter().zip(&fixed.points) {
+            assert!(p.balanced, "{axis:?} {}", p.heel_deg);
+            assert!((p.gz_m.unwrap() - q.gz_m).abs() < 1e-9, "{axis:?} {}: {} vs {}", p.heel_deg, p.gz_m.unwrap(), q.gz_m);
+            assert!(p.trim_deg.unwrap().abs() < 1e-7);
+        }
+    }
+}
+
+struct Case {
+    hull: Hull,
+    load: Loading,
+    theta0: f64,
+}
+
+/// The trapezoidal pontoon floating at its own equilibrium trim.
+fn pontoon() -> Case {
+    let hull = Hull::from_mesh(builtin::pontoon(20.0, 14.0, 6.0, 6.0, [6, 4, 4]).unwrap()).unwrap();
+    let g = Vec3::new(0.0, 0.0, 3.5);
+    let v = 0.45 * hull.volume();
+    // G is put over the upright centre of buoyancy at level keel, so the
+    // initial trim is zero, then moved aft to give a real initial trim.
+    let s = hull.float_at(&Vec3::z(), v, None).unwrap();
+    let load = Loading::from_volume(v, Vec3::new(s.cob.x - 0.4, 0.0, g.z)).unwrap();
+    let e = hull.equilibrium(&load, 1.025).unwrap();
+    Case { hull, load, theta0: e.trim_deg }
+}
+
+#[test]
+fn pontoon_balances_exactly_and_matches_a_brute_force_trim_scan() {
+    let Case { hull, load, theta0 } = pontoon();
+    assert!(theta0.abs() > 0.1, "the case needs an initial trim, got {theta0}");
+    let heels: Vec<f64> = (0..=12).map(|i| 5.0 * i as f64).collect();
+    for axis in [Axis::X, Axis::Y, Axis::Z] {
+        let o = orientation(axis, theta0);
+        let c = hull.gz_free_trim(&load, &heels, &o).unwrap();
+        for p in &c.points {
+            assert!(p.balanced, "{axis:?} at {}", p.heel_deg);
+            assert!(p.le_m.abs() < 1e-9, "{axis:?} l_e = {}", p.le_m);
+            if axis == Axis::Z && p.heel_deg == 0.0 {
+                // Upright, the twist does not move the waterplane and
+                // every twist balances: there is no root to scan for.
+                continue;
+            }
+            // Brute force: scan τ in 0.05° steps, find the sign change of
+            // l_e nearest the reported trim, interpolate GZ linearly.
+            let eta = p.heel_deg.to_radians();
+            let tau_ref = p.trim_deg.unwrap().to_radians();
+            let eval = |tau: f64| {
+                let f = o.frame(eta, tau);
+                let s = hull.float_at(&f.n, load.volume, None).unwrap();
+                let r = s.cob - load.g;
+                (f.e.dot(&r), f.e.dot(&r.cross(&f.n)))
+            };
+            let h = 0.05f64.to_radians();
+            let mut found = None;
+            for k in -40..40 {
+                let (a, b) = (tau_ref + k as f64 * h, tau_ref + (k + 1) as f64 * h);
+                let ((la, ga), (lb, gb)) = (eval(a), eval(b));
+                if la.signum() != lb.signum() {
+                    let t = la / (la - lb);
+                    found = Some((a + t * (b - a), ga + t * (gb - ga)));
+                    break;
+                }
+            }
+            let (tau_bf, gz_bf) = found.unwrap_or_else(|| panic!("{axis:?} {}: brute force finds no root", p.heel_deg));
+            assert!((tau_bf - tau_ref).abs() < 1e-4, "{axis:?} {}: trim {} vs {}", p.heel_deg, tau_bf, tau_ref);
+            assert!((gz_bf - p.gz_m.unwrap()).abs() < 1e-4, "{axis:?} {}: GZ {} vs {}", p.heel_deg, gz_bf, p.gz_m.unwrap());
+        }
+    }
+}
+
+#[test]
+fn dynamic_arm_equals_bz_minus_a_and_balancing_minimises_the_potential_energy() {
+    let Case { hull, load, theta0 } = pontoon();
+    let heels: Vec<f64> = (0..=60).map(|i| i as f64).collect();
+    let mut final_ld = vec![];
+    for axis in [Axis::X, Axis::Y, Axis::Z] {
+        let o = orientation(axis, theta0);
+        let c = hull.gz_free_trim(&load, &heels, &o).unwrap();
+        let a = c.points[0].bz_m.unwrap();
+        for p in &c.points {
+            let ld = p.ld_mrad.unwrap();
+            let bz = p.bz_m.unwrap();
+            // l_d by integrating GZ against the classic BZ − a.
+            assert!((ld - (bz - a)).abs() < 2e-5 * (1.0 + ld.abs()), "{axis:?} {}: {} vs {}", p.heel_deg, ld, bz - a);
+            // Balancing minimises the potential energy Δ·BZ at a given
+            // heel: BZ with free trim never exceeds BZ at the initial trim.
+            let f = o.frame(p.heel_deg.to_radians(), 0.0);
+            let s = hull.float_at(&f.n, load.volume, None).unwrap();
+            let bz_fixed = -(s.cob - load.g).dot(&f.n);
+            assert!(bz <= bz_fixed + 1e-12, "{axis:?} {}: {} > {}", p.heel_deg, bz, bz_fixed);
+        }
+        final_ld.push(c.points.last().unwrap().ld_mrad.unwrap());
+    }
+    eprintln!("l_d(60°) by axis x', y, z': {final_ld:?}");
+}
