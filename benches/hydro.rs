@@ -8,18 +8,23 @@ use std::hint::black_box;
 use std::time::Duration;
 
 fn wigley(nx: usize, nz_below: usize, nz_above: usize) -> Hull {
-    Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, nx, nz_below, nz_above).unwrap()).unwrap()
+    Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, nx, nz_below, nz_above).unwrap())
+        .unwrap()
 }
 
 fn waterplane(c: &mut Criterion) {
     let mut g = c.benchmark_group("hydrostatics_one_waterplane");
     g.sample_size(10).measurement_time(Duration::from_secs(3));
-    for (name, hull) in [("250k", wigley(500, 100, 25)), ("1M", wigley(1000, 200, 50))] {
+    for (name, hull) in [
+        ("250k", wigley(500, 100, 25)),
+        ("1M", wigley(1000, 200, 50)),
+    ] {
         let plane = Waterplane::from_draft_heel_trim(5.3, 12.0, 0.4).unwrap();
         g.throughput(Throughput::Elements(hull.triangle_count() as u64));
-        g.bench_function(format!("wigley_{name}_tris_{}", hull.triangle_count()), |b| {
-            b.iter(|| black_box(hull.submerged(black_box(&plane))))
-        });
+        g.bench_function(
+            format!("wigley_{name}_tris_{}", hull.triangle_count()),
+            |b| b.iter(|| black_box(hull.submerged(black_box(&plane)))),
+        );
     }
     g.finish();
 }

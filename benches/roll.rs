@@ -18,11 +18,15 @@ fn roll_escape(c: &mut Criterion) {
     let tol = Tolerances::new(1e-8, 1e-10).expect("valid tolerances");
     let t = model.forcing.period();
     let mut group = c.benchmark_group("roll_escape_dopri5_rtol1e-8");
-    group.sample_size(10).measurement_time(Duration::from_secs(4)).warm_up_time(Duration::from_secs(1));
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(4))
+        .warm_up_time(Duration::from_secs(1));
     group.throughput(Throughput::Elements(CYCLES));
     group.bench_function("advance_cycles", |b| {
         b.iter(|| {
-            let mut st = Stepper::new(&model, 0.0, [0.0, 0.0], tol, StepperOptions::default()).expect("stepper");
+            let mut st = Stepper::new(&model, 0.0, [0.0, 0.0], tol, StepperOptions::default())
+                .expect("stepper");
             st.advance_to(CYCLES as f64 * t).expect("integrates");
             black_box(st.y())
         })
@@ -34,7 +38,8 @@ fn roll_escape(c: &mut Criterion) {
     };
     group.bench_function("stroboscopic_with_capsize_event", |b| {
         b.iter(|| {
-            let sol = simulate(&model, 0.0, [0.0, 0.0], CYCLES as f64 * t, &opts).expect("integrates");
+            let sol =
+                simulate(&model, 0.0, [0.0, 0.0], CYCLES as f64 * t, &opts).expect("integrates");
             assert_eq!(sol.t.len() as u64, CYCLES + 1);
             black_box(sol.y_final)
         })

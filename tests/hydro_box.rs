@@ -21,9 +21,15 @@ fn upright_box_matches_closed_forms_on_and_off_vertex_rows() {
     // Draft 3.0 is a row of vertices; 2.7 is between rows.
     for t in [3.0, 2.7] {
         let p = Waterplane::from_draft_heel_trim(t, 0.0, 0.0).unwrap();
-        let h = hull.hydrostatics(&p, 1.025, Some(Vec3::new(0.0, 0.0, 4.0))).unwrap();
+        let h = hull
+            .hydrostatics(&p, 1.025, Some(Vec3::new(0.0, 0.0, 4.0)))
+            .unwrap();
         assert!(rel(h.volume_m3, l * b * t) < 1e-12, "{}", h.volume_m3);
-        assert!((h.cob_m[2] - t / 2.0).abs() < 1e-12 && h.cob_m[0].abs() < 1e-12 && h.cob_m[1].abs() < 1e-12);
+        assert!(
+            (h.cob_m[2] - t / 2.0).abs() < 1e-12
+                && h.cob_m[0].abs() < 1e-12
+                && h.cob_m[1].abs() < 1e-12
+        );
         assert!(rel(h.waterplane_area_m2, l * b) < 1e-12);
         assert!(rel(h.wetted_surface_m2, l * b + 2.0 * (l + b) * t) < 1e-12);
         assert!(rel(h.bmt_m, b * b / (12.0 * t)) < 1e-12);
@@ -66,7 +72,10 @@ fn box_gz_matches_the_wall_sided_formula_before_deck_immersion() {
     let (l, b, d, t, kg) = (40.0, 10.0, 8.0, 4.0, 3.5);
     let hull = box_hull(l, b, d, [4, 4, 4]);
     let load = Loading::from_volume(l * b * t, Vec3::new(0.0, 0.0, kg)).unwrap();
-    let limit = (2.0 * (d - t) / b).atan().to_degrees().min((2.0 * t / b).atan().to_degrees());
+    let limit = (2.0 * (d - t) / b)
+        .atan()
+        .to_degrees()
+        .min((2.0 * t / b).atan().to_degrees());
     let heels: Vec<f64> = (0..=38).map(|i| i as f64).filter(|h| *h < limit).collect();
     let curve = hull.gz_fixed_trim(&load, &heels, 0.0).unwrap();
     let bm = b * b / (12.0 * t);
@@ -74,7 +83,13 @@ fn box_gz_matches_the_wall_sided_formula_before_deck_immersion() {
     for p in &curve.points {
         let phi = p.heel_deg.to_radians();
         let exact = phi.sin() * (gm + 0.5 * bm * phi.tan().powi(2));
-        assert!((p.gz_m - exact).abs() < 1e-10, "φ={} {} vs {}", p.heel_deg, p.gz_m, exact);
+        assert!(
+            (p.gz_m - exact).abs() < 1e-10,
+            "φ={} {} vs {}",
+            p.heel_deg,
+            p.gz_m,
+            exact
+        );
         assert!(p.le_m.abs() < 1e-9);
     }
     assert!((curve.summary.gm0_m.unwrap() - gm).abs() < 1e-3);
@@ -114,10 +129,17 @@ fn gz_2d(b: f64, d: f64, area: f64, kg: f64, phi: f64) -> f64 {
         (a, cx / a, cy / a)
     };
     let corners: Vec<f64> = rect.iter().map(|p| n.0 * p.0 + n.1 * p.1).collect();
-    let (mut lo, mut hi) = (corners.iter().cloned().fold(f64::INFINITY, f64::min), corners.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
+    let (mut lo, mut hi) = (
+        corners.iter().cloned().fold(f64::INFINITY, f64::min),
+        corners.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+    );
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
-        if props(&clip(mid)).0 < area { lo = mid } else { hi = mid }
+        if props(&clip(mid)).0 < area {
+            lo = mid
+        } else {
+            hi = mid
+        }
     }
     let (_, yb, zb) = props(&clip(0.5 * (lo + hi)));
     // GZ = (B − G)·η with η = n × ξ = (cos φ, sin φ) in (y, z).
@@ -133,7 +155,13 @@ fn box_gz_to_180_degrees_matches_an_exact_2d_polygon_computation() {
     let curve = hull.gz_fixed_trim(&load, &heels, 0.0).unwrap();
     for p in &curve.points {
         let reference = gz_2d(b, d, b * t, kg, p.heel_deg.to_radians());
-        assert!((p.gz_m - reference).abs() < 1e-9, "φ={} 3-D {} vs 2-D {}", p.heel_deg, p.gz_m, reference);
+        assert!(
+            (p.gz_m - reference).abs() < 1e-9,
+            "φ={} 3-D {} vs 2-D {}",
+            p.heel_deg,
+            p.gz_m,
+            reference
+        );
     }
     // Also to starboard: GZ is odd in φ for a symmetric hull.
     let neg: Vec<f64> = (0..=18).map(|i| -180.0 + 10.0 * i as f64).collect();

@@ -38,7 +38,10 @@ fn assert_close(hull: &Hull, n: Vec3, c: f64, both_sides: bool) {
     for side in &sides {
         for ((name, a), (_, b)) in values(&at).into_iter().zip(values(side)) {
             let tol = 1e-7 * (a.abs().max(b.abs()) + scale(name, &at));
-            assert!((a - b).abs() <= tol, "{name}: at plane {a}, 1e-9 m away {b}");
+            assert!(
+                (a - b).abs() <= tol,
+                "{name}: at plane {a}, 1e-9 m away {b}"
+            );
         }
     }
 }
@@ -46,7 +49,8 @@ fn assert_close(hull: &Hull, n: Vec3, c: f64, both_sides: bool) {
 #[test]
 fn plane_through_a_row_of_vertices_is_continuous() {
     // Wigley has a row of vertices exactly on the waterline z = T.
-    let hull = Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, 40, 8, 4).unwrap()).unwrap();
+    let hull =
+        Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, 40, 8, 4).unwrap()).unwrap();
     assert_close(&hull, Vec3::z(), 6.25, true);
     // And a box at a panel row.
     let bx = Hull::from_mesh(builtin::box_hull(10.0, 4.0, 4.0, [5, 4, 4]).unwrap()).unwrap();
@@ -78,9 +82,15 @@ fn plane_containing_faces_gives_the_limit_from_below() {
     // the plane approaching from below.
     let bx = Hull::from_mesh(builtin::box_hull(10.0, 4.0, 3.0, [5, 2, 3]).unwrap()).unwrap();
     assert_close(&bx, Vec3::z(), 3.0, false);
-    let s = bx.submerged(&Waterplane { n: Vec3::z(), c: 3.0 });
+    let s = bx.submerged(&Waterplane {
+        n: Vec3::z(),
+        c: 3.0,
+    });
     assert!((s.volume - 120.0).abs() < 1e-10 && (s.area - 40.0).abs() < 1e-10);
-    let s0 = bx.submerged(&Waterplane { n: Vec3::z(), c: 0.0 });
+    let s0 = bx.submerged(&Waterplane {
+        n: Vec3::z(),
+        c: 0.0,
+    });
     assert!(s0.volume == 0.0 && s0.area == 0.0);
     // A side face contained in a vertical plane (heel 90°).
     let n = Waterplane::normal_at(90f64.to_radians(), 0.0);
@@ -95,8 +105,14 @@ fn a_stepped_hull_with_a_face_in_the_waterplane_is_continuous_through_it() {
     // plane z = 2; across it the area jumps, the volume is continuous.
     let lower = builtin::box_hull(10.0, 6.0, 2.0, [2, 2, 1]).unwrap();
     let hull = Hull::from_mesh(lower).unwrap();
-    let s = hull.submerged(&Waterplane { n: Vec3::z(), c: 2.0 });
-    let below = hull.submerged(&Waterplane { n: Vec3::z(), c: 2.0 - 1e-9 });
+    let s = hull.submerged(&Waterplane {
+        n: Vec3::z(),
+        c: 2.0,
+    });
+    let below = hull.submerged(&Waterplane {
+        n: Vec3::z(),
+        c: 2.0 - 1e-9,
+    });
     assert!((s.volume - below.volume).abs() < 1e-7 * below.volume);
     assert!((s.area - below.area).abs() < 1e-7 * below.area);
 }

@@ -25,7 +25,12 @@ fn box_with_off_centre_g_heels_and_trims_as_the_wall_sided_formulas_say() {
     let bm = b * b / (12.0 * t);
     let gm = t / 2.0 + bm - kg;
     let yg = 0.3;
-    let e = hull.equilibrium(&Loading::from_volume(l * b * t, Vec3::new(0.0, yg, kg)).unwrap(), 1.025).unwrap();
+    let e = hull
+        .equilibrium(
+            &Loading::from_volume(l * b * t, Vec3::new(0.0, yg, kg)).unwrap(),
+            1.025,
+        )
+        .unwrap();
     let phi = wall_sided_root(gm, bm, yg).to_degrees();
     assert!((e.heel_deg - phi).abs() < 1e-8, "{} vs {}", e.heel_deg, phi);
     assert!(e.trim_deg.abs() < 1e-8 && e.stable);
@@ -34,9 +39,19 @@ fn box_with_off_centre_g_heels_and_trims_as_the_wall_sided_formulas_say() {
     let bml = l * l / (12.0 * t);
     let gml = t / 2.0 + bml - kg;
     let xg = 1.5;
-    let e = hull.equilibrium(&Loading::from_volume(l * b * t, Vec3::new(xg, 0.0, kg)).unwrap(), 1.025).unwrap();
+    let e = hull
+        .equilibrium(
+            &Loading::from_volume(l * b * t, Vec3::new(xg, 0.0, kg)).unwrap(),
+            1.025,
+        )
+        .unwrap();
     let theta = wall_sided_root(gml, bml, xg).to_degrees();
-    assert!((e.trim_deg - theta).abs() < 1e-8, "{} vs {}", e.trim_deg, theta);
+    assert!(
+        (e.trim_deg - theta).abs() < 1e-8,
+        "{} vs {}",
+        e.trim_deg,
+        theta
+    );
     assert!(e.heel_deg.abs() < 1e-8);
     assert!(e.residual_arm_m < 1e-8);
 }
@@ -47,7 +62,10 @@ fn the_bracketed_fallback_agrees_with_newton() {
     let load = Loading::from_volume(0.4 * hull.volume(), Vec3::new(0.5, 0.2, 3.0)).unwrap();
     let a = hull.equilibrium(&load, 1.025).unwrap();
     let b = hull.equilibrium_bracketed(&load, 1.025).unwrap();
-    assert!((a.heel_deg - b.heel_deg).abs() < 1e-6 && (a.trim_deg - b.trim_deg).abs() < 1e-6, "{a:?} {b:?}");
+    assert!(
+        (a.heel_deg - b.heel_deg).abs() < 1e-6 && (a.trim_deg - b.trim_deg).abs() < 1e-6,
+        "{a:?} {b:?}"
+    );
     assert!(a.heel_deg.abs() > 0.1 && a.trim_deg.abs() > 0.1);
 }
 
@@ -59,17 +77,32 @@ fn an_unstable_upright_box_finds_its_angle_of_loll() {
     let bm = b * b / (12.0 * t);
     let kg = t / 2.0 + bm + 0.2;
     let hull = Hull::from_mesh(builtin::box_hull(l, b, d, [4, 2, 2]).unwrap()).unwrap();
-    let e = hull.equilibrium(&Loading::from_volume(l * b * t, Vec3::new(0.0, 0.0, kg)).unwrap(), 1.025).unwrap();
+    let e = hull
+        .equilibrium(
+            &Loading::from_volume(l * b * t, Vec3::new(0.0, 0.0, kg)).unwrap(),
+            1.025,
+        )
+        .unwrap();
     let loll = (2.0 * 0.2 / bm).sqrt().atan().to_degrees();
     assert!(e.stable);
-    assert!((e.heel_deg.abs() - loll).abs() < 1e-7, "{} vs {}", e.heel_deg, loll);
+    assert!(
+        (e.heel_deg.abs() - loll).abs() < 1e-7,
+        "{} vs {}",
+        e.heel_deg,
+        loll
+    );
 }
 
 #[test]
 fn equilibrium_of_a_mass_uses_the_density() {
     let hull = Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=40,nz_below=8").unwrap();
     let mass = 1.025 * 0.5 * hull.volume();
-    let e = hull.equilibrium(&Loading::from_mass(mass, 1.025, Vec3::new(0.0, 0.0, 3.0)).unwrap(), 1.025).unwrap();
+    let e = hull
+        .equilibrium(
+            &Loading::from_mass(mass, 1.025, Vec3::new(0.0, 0.0, 3.0)).unwrap(),
+            1.025,
+        )
+        .unwrap();
     assert!((e.hydrostatics.displacement_t - mass).abs() < 1e-9 * mass);
     assert!(e.heel_deg.abs() < 1e-9 && e.trim_deg.abs() < 1e-9);
 }
@@ -112,22 +145,47 @@ proptest! {
 
 #[test]
 fn results_are_bitwise_identical_with_one_and_two_threads_and_blocks_match_brute_force() {
-    let hull = Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=400,nz_below=60,nz_above=10").unwrap();
+    let hull =
+        Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=400,nz_below=60,nz_above=10")
+            .unwrap();
     assert!(hull.triangle_count() > 50_000);
     let p = Waterplane::from_draft_heel_trim(5.0, 12.0, 0.5).unwrap();
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| hull.sums(&p));
-    let two = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| hull.sums(&p));
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| hull.sums(&p));
+    let two = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap()
+        .install(|| hull.sums(&p));
     assert_eq!(format!("{one:?}"), format!("{two:?}"));
     let load = Loading::from_volume(0.4 * hull.volume(), Vec3::new(0.0, 0.0, 4.0)).unwrap();
     let heels: Vec<f64> = (0..=30).map(|i| 3.0 * i as f64).collect();
-    let g1 = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| hull.gz_fixed_trim(&load, &heels, 0.0).unwrap());
-    let g2 = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap().install(|| hull.gz_fixed_trim(&load, &heels, 0.0).unwrap());
+    let g1 = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| hull.gz_fixed_trim(&load, &heels, 0.0).unwrap());
+    let g2 = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap()
+        .install(|| hull.gz_fixed_trim(&load, &heels, 0.0).unwrap());
     for (a, b) in g1.points.iter().zip(&g2.points) {
         assert_eq!(a.gz_m.to_bits(), b.gz_m.to_bits());
     }
     // The block test against brute-force clipping of every triangle, at
     // generic and degenerate planes (through the vertex row at z = T).
-    for q in [p, Waterplane { n: Vec3::z(), c: 6.25 }, Waterplane::from_draft_heel_trim(9.0, -30.0, 2.0).unwrap()] {
+    for q in [
+        p,
+        Waterplane {
+            n: Vec3::z(),
+            c: 6.25,
+        },
+        Waterplane::from_draft_heel_trim(9.0, -30.0, 2.0).unwrap(),
+    ] {
         let (a, b) = (hull.sums(&q), hull.sums_brute_force(&q));
         assert!((a.vol6 - b.vol6).abs() < 1e-12 * b.vol6.abs().max(1.0));
         assert!((a.a2 - b.a2).abs() < 1e-12 * b.a2.abs());
@@ -135,6 +193,9 @@ fn results_are_bitwise_identical_with_one_and_two_threads_and_blocks_match_brute
         for k in 0..3 {
             assert!((a.mom24[k] - b.mom24[k]).abs() < 1e-11 * b.vol6.abs() * 100.0);
         }
-        assert_eq!(a.wet_triangles + a.dry_triangles, b.wet_triangles + b.dry_triangles);
+        assert_eq!(
+            a.wet_triangles + a.dry_triangles,
+            b.wet_triangles + b.dry_triangles
+        );
     }
 }

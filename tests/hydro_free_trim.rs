@@ -6,20 +6,33 @@ use capsize::hydro::math::Vec3;
 use capsize::hydro::{Axis, Hull, Loading, Orientation, builtin};
 
 fn orientation(axis: Axis, theta0_deg: f64) -> Orientation {
-    Orientation { axis, theta0: theta0_deg.to_radians(), psi: 0.0 }
+    Orientation {
+        axis,
+        theta0: theta0_deg.to_radians(),
+        psi: 0.0,
+    }
 }
 
 #[test]
 fn a_symmetric_hull_gives_the_fixed_trim_curve_for_every_axis() {
-    let hull = Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, 40, 8, 4).unwrap()).unwrap();
+    let hull =
+        Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, 40, 8, 4).unwrap()).unwrap();
     let load = Loading::from_volume(0.5 * hull.volume(), Vec3::new(0.0, 0.0, 4.0)).unwrap();
     let heels: Vec<f64> = (0..=18).map(|i| 10.0 * i as f64 - 90.0).collect();
     let fixed = hull.gz_fixed_trim(&load, &heels, 0.0).unwrap();
     for axis in [Axis::X, Axis::Y, Axis::Z] {
-        let c = hull.gz_free_trim(&load, &heels, &orientation(axis, 0.0)).unwrap();
+        let c = hull
+            .gz_free_trim(&load, &heels, &orientation(axis, 0.0))
+            .unwrap();
         for (p, q) in c.points.iter().zip(&fixed.points) {
             assert!(p.balanced, "{axis:?} {}", p.heel_deg);
-            assert!((p.gz_m.unwrap() - q.gz_m).abs() < 1e-9, "{axis:?} {}: {} vs {}", p.heel_deg, p.gz_m.unwrap(), q.gz_m);
+            assert!(
+                (p.gz_m.unwrap() - q.gz_m).abs() < 1e-9,
+                "{axis:?} {}: {} vs {}",
+                p.heel_deg,
+                p.gz_m.unwrap(),
+                q.gz_m
+            );
             assert!(p.trim_deg.unwrap().abs() < 1e-7);
         }
     }
@@ -41,13 +54,20 @@ fn pontoon() -> Case {
     let s = hull.float_at(&Vec3::z(), v, None).unwrap();
     let load = Loading::from_volume(v, Vec3::new(s.cob.x - 0.4, 0.0, g.z)).unwrap();
     let e = hull.equilibrium(&load, 1.025).unwrap();
-    Case { hull, load, theta0: e.trim_deg }
+    Case {
+        hull,
+        load,
+        theta0: e.trim_deg,
+    }
 }
 
 #[test]
 fn pontoon_balances_exactly_and_matches_a_brute_force_trim_scan() {
     let Case { hull, load, theta0 } = pontoon();
-    assert!(theta0.abs() > 0.1, "the case needs an initial trim, got {theta0}");
+    assert!(
+        theta0.abs() > 0.1,
+        "the case needs an initial trim, got {theta0}"
+    );
     let heels: Vec<f64> = (0..=12).map(|i| 5.0 * i as f64).collect();
     for axis in [Axis::X, Axis::Y, Axis::Z] {
         let o = orientation(axis, theta0);
@@ -81,9 +101,22 @@ fn pontoon_balances_exactly_and_matches_a_brute_force_trim_scan() {
                     break;
                 }
             }
-            let (tau_bf, gz_bf) = found.unwrap_or_else(|| panic!("{axis:?} {}: brute force finds no root", p.heel_deg));
-            assert!((tau_bf - tau_ref).abs() < 1e-4, "{axis:?} {}: trim {} vs {}", p.heel_deg, tau_bf, tau_ref);
-            assert!((gz_bf - p.gz_m.unwrap()).abs() < 1e-4, "{axis:?} {}: GZ {} vs {}", p.heel_deg, gz_bf, p.gz_m.unwrap());
+            let (tau_bf, gz_bf) = found
+                .unwrap_or_else(|| panic!("{axis:?} {}: brute force finds no root", p.heel_deg));
+            assert!(
+                (tau_bf - tau_ref).abs() < 1e-4,
+                "{axis:?} {}: trim {} vs {}",
+                p.heel_deg,
+                tau_bf,
+                tau_ref
+            );
+            assert!(
+                (gz_bf - p.gz_m.unwrap()).abs() < 1e-4,
+                "{axis:?} {}: GZ {} vs {}",
+                p.heel_deg,
+                gz_bf,
+                p.gz_m.unwrap()
+            );
         }
     }
 }
@@ -101,13 +134,25 @@ fn dynamic_arm_equals_bz_minus_a_and_balancing_minimises_the_potential_energy() 
             let ld = p.ld_mrad.unwrap();
             let bz = p.bz_m.unwrap();
             // l_d by integrating GZ against the classic BZ − a.
-            assert!((ld - (bz - a)).abs() < 2e-5 * (1.0 + ld.abs()), "{axis:?} {}: {} vs {}", p.heel_deg, ld, bz - a);
+            assert!(
+                (ld - (bz - a)).abs() < 2e-5 * (1.0 + ld.abs()),
+                "{axis:?} {}: {} vs {}",
+                p.heel_deg,
+                ld,
+                bz - a
+            );
             // Balancing minimises the potential energy Δ·BZ at a given
             // heel: BZ with free trim never exceeds BZ at the initial trim.
             let f = o.frame(p.heel_deg.to_radians(), 0.0);
             let s = hull.float_at(&f.n, load.volume, None).unwrap();
             let bz_fixed = -(s.cob - load.g).dot(&f.n);
-            assert!(bz <= bz_fixed + 1e-12, "{axis:?} {}: {} > {}", p.heel_deg, bz, bz_fixed);
+            assert!(
+                bz <= bz_fixed + 1e-12,
+                "{axis:?} {}: {} > {}",
+                p.heel_deg,
+                bz,
+                bz_fixed
+            );
         }
         final_ld.push(c.points.last().unwrap().ld_mrad.unwrap());
     }

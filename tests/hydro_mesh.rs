@@ -1,9 +1,9 @@
 //! Reading and checking meshes: STL (binary, ASCII) and OBJ, welding, and
 //! every bad-input path with the error it gives.
 
-use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{builtin, io, Hull, HydroError, Loading, Waterplane};
 use capsize::hydro::math::Vec3;
+use capsize::hydro::mesh::RawMesh;
+use capsize::hydro::{Hull, HydroError, Loading, Waterplane, builtin, io};
 use std::path::PathBuf;
 
 fn tmp(name: &str) -> PathBuf {
@@ -14,7 +14,12 @@ fn tmp(name: &str) -> PathBuf {
 
 fn tetra() -> RawMesh {
     RawMesh {
-        vertices: vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        vertices: vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ],
         triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
     }
 }
@@ -84,7 +89,10 @@ fn bad_meshes_are_rejected_with_the_reason_and_the_place() {
     let mut open = tetra();
     open.triangles.pop();
     let m = mesh_error(open);
-    assert!(m.starts_with("open mesh: 3 boundary edges, first near ("), "{m}");
+    assert!(
+        m.starts_with("open mesh: 3 boundary edges, first near ("),
+        "{m}"
+    );
 
     let mut flipped_one = tetra();
     flipped_one.triangles[0].swap(1, 2);
@@ -96,7 +104,9 @@ fn bad_meshes_are_rejected_with_the_reason_and_the_place() {
     // A second tetrahedron sharing the edge (0, 1) only by its index pair.
     nonmanifold.vertices.push([0.5, -1.0, 0.0]);
     nonmanifold.vertices.push([0.5, -0.5, -1.0]);
-    nonmanifold.triangles.extend([[0, 4, 1], [0, 1, 5], [0, 5, 4], [1, 4, 5]]);
+    nonmanifold
+        .triangles
+        .extend([[0, 4, 1], [0, 1, 5], [0, 5, 4], [1, 4, 5]]);
     let _ = extra;
     let m = mesh_error(nonmanifold);
     assert!(m.starts_with("non-manifold mesh"), "{m}");
@@ -113,13 +123,19 @@ fn bad_meshes_are_rejected_with_the_reason_and_the_place() {
     assert!(mesh_error(bad_index).contains("refers to vertex 99"));
 
     // Two coincident triangles back to back enclose no volume.
-    let flat = RawMesh { vertices: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], triangles: vec![[0, 1, 2], [0, 2, 1]] };
+    let flat = RawMesh {
+        vertices: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+        triangles: vec![[0, 1, 2], [0, 2, 1]],
+    };
     assert!(mesh_error(flat).contains("no volume"));
 }
 
 #[test]
 fn bad_files_and_specs_are_typed_errors() {
-    assert!(matches!(Hull::from_file("/nonexistent/hull.stl"), Err(HydroError::Io { .. })));
+    assert!(matches!(
+        Hull::from_file("/nonexistent/hull.stl"),
+        Err(HydroError::Io { .. })
+    ));
     let p = tmp("hull.ply");
     std::fs::write(&p, "ply").unwrap();
     assert!(matches!(Hull::from_file(&p), Err(HydroError::Parse { .. })));
@@ -129,19 +145,47 @@ fn bad_files_and_specs_are_typed_errors() {
     let p = tmp("empty.stl");
     std::fs::write(&p, []).unwrap();
     assert!(matches!(Hull::from_file(&p), Err(HydroError::Parse { .. })));
-    for bad in ["box:L=10,B=10", "box:L=10,B=10,D=-1", "box:L=10,B=x,D=1", "box:L=10,B=10,D=10,Q=1", "box:L=1,B=1,D=1,nx=0.5", "box:L=nan,B=1,D=1"] {
+    for bad in [
+        "box:L=10,B=10",
+        "box:L=10,B=10,D=-1",
+        "box:L=10,B=x,D=1",
+        "box:L=10,B=10,D=10,Q=1",
+        "box:L=1,B=1,D=1,nx=0.5",
+        "box:L=nan,B=1,D=1",
+    ] {
         let e = Hull::from_spec_or_path(bad).unwrap_err();
-        assert!(matches!(e, HydroError::InvalidSpec { .. } | HydroError::InvalidParameter { .. }), "{bad}: {e:?}");
+        assert!(
+            matches!(
+                e,
+                HydroError::InvalidSpec { .. } | HydroError::InvalidParameter { .. }
+            ),
+            "{bad}: {e:?}"
+        );
     }
-    assert!(matches!(builtin::wigley(100.0, 10.0, 6.0, 5.0, 10, 4, 2), Err(HydroError::InvalidParameter { .. })));
+    assert!(matches!(
+        builtin::wigley(100.0, 10.0, 6.0, 5.0, 10, 4, 2),
+        Err(HydroError::InvalidParameter { .. })
+    ));
 }
 
 #[test]
 fn out_of_water_fully_submerged_and_impossible_loads_are_reported() {
     let h = Hull::from_spec_or_path("box:L=10,B=4,D=3").unwrap();
-    let e = h.hydrostatics(&Waterplane::from_draft_heel_trim(-1.0, 0.0, 0.0).unwrap(), 1.025, None).unwrap_err();
+    let e = h
+        .hydrostatics(
+            &Waterplane::from_draft_heel_trim(-1.0, 0.0, 0.0).unwrap(),
+            1.025,
+            None,
+        )
+        .unwrap_err();
     assert_eq!(e, HydroError::OutOfWater);
-    let e = h.hydrostatics(&Waterplane::from_draft_heel_trim(5.0, 0.0, 0.0).unwrap(), 1.025, None).unwrap_err();
+    let e = h
+        .hydrostatics(
+            &Waterplane::from_draft_heel_trim(5.0, 0.0, 0.0).unwrap(),
+            1.025,
+            None,
+        )
+        .unwrap_err();
     assert_eq!(e, HydroError::FullySubmerged);
     let g = Vec3::new(0.0, 0.0, 1.0);
     for v in [0.0, -1.0, 121.0, f64::NAN] {
@@ -157,5 +201,12 @@ fn out_of_water_fully_submerged_and_impossible_loads_are_reported() {
     assert!(Loading::from_mass(10.0, 0.0, g).is_err());
     assert!(Waterplane::from_draft_heel_trim(1.0, 95.0, 0.0).is_err());
     assert!(Waterplane::new(Vec3::zeros(), 1.0).is_err());
-    assert!(h.hydrostatics(&Waterplane::from_draft_heel_trim(1.0, 0.0, 0.0).unwrap(), -1.0, None).is_err());
+    assert!(
+        h.hydrostatics(
+            &Waterplane::from_draft_heel_trim(1.0, 0.0, 0.0).unwrap(),
+            -1.0,
+            None
+        )
+        .is_err()
+    );
 }

@@ -28,14 +28,22 @@ fn wigley_volume_centroid_and_waterplane_converge_to_the_analytic_values() {
         let (r0, r1, r2) = (w[0].0 / w[1].0, w[0].1 / w[1].1, w[0].2 / w[1].2);
         assert!(r0 > 3.5 && r1 > 3.0 && r2 > 3.5, "ratios {r0} {r1} {r2}");
     }
-    assert!(errors[2].0 < 2e-3 && errors[2].1 < 2e-3 && errors[2].2 < 2e-3, "{errors:?}");
+    assert!(
+        errors[2].0 < 2e-3 && errors[2].1 < 2e-3 && errors[2].2 < 2e-3,
+        "{errors:?}"
+    );
 }
 
 #[test]
 fn wigley_total_volume_agrees_with_parry_mass_properties() {
-    let hull = Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, 40, 8, 4).unwrap()).unwrap();
+    let hull =
+        Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.25, 10.0, 40, 8, 4).unwrap()).unwrap();
     let tm = hull.trimesh();
-    let mp = parry3d_f64::mass_properties::MassProperties::from_trimesh(1.0, tm.vertices(), tm.indices());
+    let mp = parry3d_f64::mass_properties::MassProperties::from_trimesh(
+        1.0,
+        tm.vertices(),
+        tm.indices(),
+    );
     assert!(((mp.mass() - hull.volume()) / hull.volume()).abs() < 1e-9);
     let c: Vec3 = Vec3::new(mp.local_com.x, mp.local_com.y, mp.local_com.z);
     assert!((c - hull.centroid()).norm() < 1e-9);

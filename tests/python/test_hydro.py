@@ -86,3 +86,25 @@ def test_cli_bad_input_prints_one_line_and_exits_non_zero():
     assert r.returncode != 0
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("capsize: error:") and "missing D" in lines[0]
+
+
+def test_free_trim_curves_balance_and_mark_gaps():
+    h = capsize.Hull.pontoon(20.0, 14.0, 6.0, 6.0, nx=6, ny=4, nz=4)
+    heels = np.arange(0.0, 31.0, 5.0)
+    c = h.gz_free_trim(heels, kg=3.5, volume=0.45 * h.volume, lcg=-0.9, axis="z")
+    assert c.balanced.all() and np.all(np.abs(c.le_m) < 1e-9)
+    fixed = h.gz_free_trim(heels, kg=3.5, volume=0.45 * h.volume, lcg=-0.9, axis="fixed")
+    # Balancing lowers the potential energy: BZ never exceeds the fixed-trim one.
+    assert np.all(c.bz_m <= fixed.bz_m + 1e-12)
+    with pytest.raises(ValueError, match="axis"):
+        h.gz_free_trim(heels, kg=3.5, volume=100.0, axis="w")
+
+
+def test_imo_criteria_on_a_closed_form_curve():
+    heels = np.arange(0.0, 91.0)
+    gz = 0.5 * np.sin(2 * np.radians(heels))
+    c = capsize.imo_criteria(heels, gz, 1.0)
+    assert len(c) == 6 and all(k["pass"] for k in c)
+    assert c[0]["actual"] == pytest.approx(0.25 * (1 - np.cos(np.radians(60))), rel=1e-5)
+    with pytest.raises(ValueError):
+        capsize.imo_criteria(heels, gz[:5], 1.0)

@@ -4,7 +4,7 @@ use crate::CliResult;
 use crate::output::{csv, parse_range, print_json, write_atomic};
 use crate::plot::{Legend, LineChart, Series};
 use capsize_hydro::math::Vec3;
-use capsize_hydro::{GzCurve, Hull, Loading, RHO_SEA, Waterplane};
+use capsize_hydro::{Axis, GzCurve, Hull, Loading, Orientation, RHO_SEA, Waterplane};
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
 
@@ -19,6 +19,8 @@ pub enum HullCommand {
     Gz(GzArgs),
     /// KN cross curves for a list of displacements.
     Kn(KnArgs),
+    /// The IMO 2008 IS Code general stability criteria.
+    Criteria(CriteriaArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(DemoArgs),
 }
@@ -31,6 +33,7 @@ impl HullCommand {
             Self::Equilibrium(a) => a.run(),
             Self::Gz(a) => a.run(),
             Self::Kn(a) => a.run(),
+            Self::Criteria(a) => a.run(),
             Self::Demo(a) => a.run(),
         }
     }
@@ -188,7 +191,11 @@ impl HydrostaticsArgs {
             hydrostatic_curves(&table, &self.hull.hull).save(path)?;
         }
         if self.format.json {
-            if self.drafts.is_some() { print_json(&table) } else { print_json(&table[0]) }
+            if self.drafts.is_some() {
+                print_json(&table)
+            } else {
+                print_json(&table[0])
+            }
         } else if self.format.csv {
             print!("{}", csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)));
             Ok(())
@@ -203,24 +210,54 @@ impl HydrostaticsArgs {
 
 fn print_hydrostatics(h: &capsize_hydro::Hydrostatics) {
     let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
-    println!("draft T0            {} m   heel {:.3} deg   trim {:.3} deg", opt(h.draft_m), h.heel_deg, h.trim_deg);
-    println!("volume V            {:.4} m3   displacement {:.4} t", h.volume_m3, h.displacement_t);
-    println!("centre of buoyancy  ({:.4}, {:.4}, {:.4}) m", h.cob_m[0], h.cob_m[1], h.cob_m[2]);
+    println!(
+        "draft T0            {} m   heel {:.3} deg   trim {:.3} deg",
+        opt(h.draft_m),
+        h.heel_deg,
+        h.trim_deg
+    );
+    println!(
+        "volume V            {:.4} m3   displacement {:.4} t",
+        h.volume_m3, h.displacement_t
+    );
+    println!(
+        "centre of buoyancy  ({:.4}, {:.4}, {:.4}) m",
+        h.cob_m[0], h.cob_m[1], h.cob_m[2]
+    );
     println!("wetted surface      {:.4} m2", h.wetted_surface_m2);
-    println!("waterplane area     {:.4} m2   L_WL {:.4} m   B_WL {:.4} m", h.waterplane_area_m2, h.length_wl_m, h.breadth_wl_m);
-    println!("centre of flotation ({:.4}, {:.4}, {:.4}) m", h.cof_m[0], h.cof_m[1], h.cof_m[2]);
-    println!("J_xi, J_eta, D      {:.4}, {:.4}, {:.4} m4", h.j_xi_m4, h.j_eta_m4, h.d_m4);
-    println!("principal J1, J2    {:.4}, {:.4} m4 at {:.3} deg", h.j_principal_m4[0], h.j_principal_m4[1], h.principal_angle_deg);
+    println!(
+        "waterplane area     {:.4} m2   L_WL {:.4} m   B_WL {:.4} m",
+        h.waterplane_area_m2, h.length_wl_m, h.breadth_wl_m
+    );
+    println!(
+        "centre of flotation ({:.4}, {:.4}, {:.4}) m",
+        h.cof_m[0], h.cof_m[1], h.cof_m[2]
+    );
+    println!(
+        "J_xi, J_eta, D      {:.4}, {:.4}, {:.4} m4",
+        h.j_xi_m4, h.j_eta_m4, h.d_m4
+    );
+    println!(
+        "principal J1, J2    {:.4}, {:.4} m4 at {:.3} deg",
+        h.j_principal_m4[0], h.j_principal_m4[1], h.principal_angle_deg
+    );
     println!("BM_T, BM_L          {:.4}, {:.4} m", h.bmt_m, h.bml_m);
     println!("KM_T, KM_L          {:.4}, {:.4} m", h.km_m, h.kml_m);
     println!("GM_T, GM_L          {}, {} m", opt(h.gmt_m), opt(h.gml_m));
-    println!("TPC                 {:.4} t/cm   MCT 1 cm {} t.m/cm", h.tpc_t_per_cm, opt(h.mct1cm_tm_per_cm));
+    println!(
+        "TPC                 {:.4} t/cm   MCT 1 cm {} t.m/cm",
+        h.tpc_t_per_cm,
+        opt(h.mct1cm_tm_per_cm)
+    );
     println!();
 }
 
 fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> LineChart {
     let col = |f: &dyn Fn(&capsize_hydro::Hydrostatics) -> f64| -> Vec<(f64, f64)> {
-        table.iter().map(|h| (f(h), h.draft_m.unwrap_or(f64::NAN))).collect()
+        table
+            .iter()
+            .map(|h| (f(h), h.draft_m.unwrap_or(f64::NAN)))
+            .collect()
     };
     LineChart {
         title: format!("Hydrostatic curves: {name}"),
@@ -260,8 +297,14 @@ impl EquilibriumArgs {
             return print_json(&e);
         }
         let draft = e.draft_m.map_or("-".into(), |d| format!("{d:.5}"));
-        println!("draft T0 {draft} m   heel {:.5} deg   trim {:.5} deg   ({} iterations, residual arm {:.2e} m, {})",
-            e.heel_deg, e.trim_deg, e.iterations, e.residual_arm_m, if e.stable { "stable" } else { "UNSTABLE" });
+        println!(
+            "draft T0 {draft} m   heel {:.5} deg   trim {:.5} deg   ({} iterations, residual arm {:.2e} m, {})",
+            e.heel_deg,
+            e.trim_deg,
+            e.iterations,
+            e.residual_arm_m,
+            if e.stable { "stable" } else { "UNSTABLE" }
+        );
         print_hydrostatics(&e.hydrostatics);
         Ok(())
     }
@@ -277,11 +320,41 @@ pub struct GzArgs {
     /// Heel angles (deg): `start:stop:step` or a list.
     #[arg(long, default_value = "0:90:1", allow_hyphen_values = true)]
     heels: String,
-    /// Fixed trim θ (deg); 0 is level keel.
+    /// Reference axis: `fixed` (fixed trim), `x` (x', vertical frame
+    /// station), `y` (plane of symmetry), `z` (z', initial waterplane: the
+    /// curve of minimum stability), or `all`.
+    #[arg(long, default_value = "fixed")]
+    axis: String,
+    /// Initial trim θ0 (deg); by default the equilibrium trim of the loading.
+    /// With `--axis fixed` this is the trim held.
+    #[arg(long, alias = "trim", allow_hyphen_values = true)]
+    initial_trim: Option<f64>,
+    /// Azimuth ψ of the wind screen (deg).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    trim: f64,
+    azimuth: f64,
+    /// Also plot the trim angle against heel to FILE.png|svg.
+    #[arg(long, value_name = "FILE")]
+    plot_trim: Option<PathBuf>,
     #[command(flatten)]
     format: FormatArgs,
+}
+
+/// The axes asked for.
+fn axes(s: &str) -> Result<Vec<Axis>, capsize_hydro::HydroError> {
+    if s == "all" {
+        Ok(vec![Axis::Fixed, Axis::X, Axis::Y, Axis::Z])
+    } else {
+        Ok(vec![s.parse()?])
+    }
+}
+
+fn axis_name(a: Axis) -> &'static str {
+    match a {
+        Axis::Fixed => "fixed trim",
+        Axis::X => "x' axis",
+        Axis::Y => "y axis",
+        Axis::Z => "z' axis (minimum stability)",
+    }
 }
 
 impl GzArgs {
@@ -289,11 +362,209 @@ impl GzArgs {
         let hull = self.hull.load()?;
         let load = self.load.loading(self.hull.rho)?;
         let heels = parse_range(&self.heels)?;
-        let curve = hull.gz_fixed_trim(&load, &heels, self.trim)?;
-        if let Some(path) = &self.format.plot {
-            gz_chart(&curve, &format!("GZ curve, fixed trim {} deg: {}", self.trim, self.hull.hull)).save(path)?;
+        let axes = axes(&self.axis)?;
+        let theta0 = match self.initial_trim {
+            Some(t) => t,
+            None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,
+        };
+        if axes == [Axis::Fixed] && self.plot_trim.is_none() {
+            let curve = hull.gz_fixed_trim(&load, &heels, theta0)?;
+            if let Some(path) = &self.format.plot {
+                gz_chart(
+                    &curve,
+                    &format!("GZ curve, fixed trim {theta0:.3} deg: {}", self.hull.hull),
+                )
+                .save(path)?;
+            }
+            return print_curve(&curve, &self.format);
         }
-        print_curve(&curve, &self.format)
+        let curves = axes
+            .iter()
+            .map(|&axis| {
+                hull.gz_free_trim(
+                    &load,
+                    &heels,
+                    &Orientation {
+                        axis,
+                        theta0: theta0.to_radians(),
+                        psi: self.azimuth.to_radians(),
+                    },
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let series = |f: &dyn Fn(&capsize_hydro::FreeTrimPoint) -> Option<f64>| -> Vec<Series> {
+            curves
+                .iter()
+                .enumerate()
+                .map(|(k, c)| {
+                    Series::line(
+                        axis_name(c.axis),
+                        c.points
+                            .iter()
+                            .map(|p| (p.heel_deg, f(p).unwrap_or(f64::NAN)))
+                            .collect(),
+                        k,
+                    )
+                })
+                .collect()
+        };
+        let bands: Vec<(f64, f64, String)> = curves
+            .iter()
+            .filter(|c| c.axis != Axis::Fixed)
+            .flat_map(|c| {
+                c.unbalanced_intervals_deg
+                    .iter()
+                    .map(move |g| (g[0], g[1], format!("unbalanced ({})", axis_name(c.axis))))
+            })
+            .collect();
+        let title = |what: &str| {
+            format!(
+                "{what}: {} (θ0 = {theta0:.3}°, ψ = {}°)",
+                self.hull.hull, self.azimuth
+            )
+        };
+        if let Some(path) = &self.format.plot {
+            LineChart {
+                title: title("Free-trim GZ"),
+                x_label: "heel η (deg)".into(),
+                y_label: "GZ (m)".into(),
+                series: series(&|p| p.gz_m),
+                bands: bands.clone(),
+                ..Default::default()
+            }
+            .save(path)?;
+        }
+        if let Some(path) = &self.plot_trim {
+            LineChart {
+                title: title("Trim against heel"),
+                x_label: "heel η (deg)".into(),
+                y_label: "trim or twist τ (deg)".into(),
+                series: series(&|p| p.trim_deg),
+                bands,
+                ..Default::default()
+            }
+            .save(path)?;
+        }
+        if self.format.json {
+            return if curves.len() == 1 {
+                print_json(&curves[0])
+            } else {
+                print_json(&curves)
+            };
+        }
+        for c in &curves {
+            let rows = c.points.iter().map(|p| {
+                let o = |v: Option<f64>| v.unwrap_or(f64::NAN);
+                vec![
+                    p.heel_deg,
+                    o(p.gz_m),
+                    o(p.trim_deg),
+                    o(p.ld_mrad),
+                    p.le_m,
+                    o(p.bz_m),
+                    o(p.hl_m),
+                    o(p.chi_deg),
+                    f64::from(u8::from(p.balanced)),
+                ]
+            });
+            let table = csv(
+                &[
+                    "heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m", "hl_m", "chi_deg",
+                    "balanced",
+                ],
+                rows,
+            );
+            if !self.format.csv {
+                println!(
+                    "# {} (θ0 = {theta0:.4}°, ψ = {}°); unbalanced: {:?}",
+                    axis_name(c.axis),
+                    self.azimuth,
+                    c.unbalanced_intervals_deg
+                );
+            }
+            print!("{table}");
+        }
+        Ok(())
+    }
+}
+
+/// `capsize criteria`.
+#[derive(Args)]
+pub struct CriteriaArgs {
+    #[command(flatten)]
+    hull: HullArgs,
+    #[command(flatten)]
+    load: LoadArgs,
+    /// Reference axis of the GZ curve: fixed, x, y or z.
+    #[arg(long, default_value = "fixed")]
+    axis: String,
+    /// Downflooding angle θf (deg).
+    #[arg(long)]
+    flooding_angle: Option<f64>,
+    /// Print one JSON document.
+    #[arg(long)]
+    json: bool,
+}
+
+impl CriteriaArgs {
+    fn run(self) -> CliResult {
+        let hull = self.hull.load()?;
+        let load = self.load.loading(self.hull.rho)?;
+        let eq = hull.equilibrium(&load, self.hull.rho)?;
+        let gm0 = eq.hydrostatics.gmt_m.unwrap_or(f64::NAN);
+        let heels: Vec<f64> = (0..=90).map(f64::from).collect();
+        let axis: Axis = self.axis.parse()?;
+        let gz: Vec<f64> = if axis == Axis::Fixed {
+            hull.gz_fixed_trim(&load, &heels, eq.trim_deg)?
+                .points
+                .iter()
+                .map(|p| p.gz_m)
+                .collect()
+        } else {
+            let c = hull.gz_free_trim(
+                &load,
+                &heels,
+                &Orientation {
+                    axis,
+                    theta0: eq.trim_deg.to_radians(),
+                    psi: 0.0,
+                },
+            )?;
+            if let Some(g) = c.unbalanced_intervals_deg.first() {
+                return Err(format!("the free-trim curve is unbalanced between {} and {} deg: criteria need a whole curve", g[0], g[1]).into());
+            }
+            c.points
+                .iter()
+                .map(|p| p.gz_m.unwrap_or(f64::NAN))
+                .collect()
+        };
+        let result = capsize_hydro::criteria::imo_general(&heels, &gz, gm0, self.flooding_angle)?;
+        if self.json {
+            return print_json(
+                &serde_json::json!({"axis": axis, "criteria": result, "pass": result.iter().all(|c| c.pass)}),
+            );
+        }
+        println!("IMO 2008 IS Code, Part A 2.2 ({}):", axis_name(axis));
+        for c in &result {
+            let actual = c.actual.map_or("-".to_string(), |a| format!("{a:.4}"));
+            println!(
+                "  {:<32} required >= {:<6} {:<6} found {:>9}  {}",
+                c.name,
+                c.required,
+                c.unit,
+                actual,
+                if c.pass { "PASS" } else { "FAIL" }
+            );
+        }
+        println!(
+            "overall: {}",
+            if result.iter().all(|c| c.pass) {
+                "PASS"
+            } else {
+                "FAIL"
+            }
+        );
+        Ok(())
     }
 }
 
@@ -301,14 +572,26 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
     if format.json {
         return print_json(curve);
     }
-    let rows = curve.points.iter().map(|p| vec![p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m, p.bz_m]);
-    let table = csv(&["heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m"], rows);
+    let rows = curve
+        .points
+        .iter()
+        .map(|p| vec![p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m, p.bz_m]);
+    let table = csv(
+        &["heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m"],
+        rows,
+    );
     if format.csv {
         print!("{table}");
     } else {
-        println!("{:>9} {:>10} {:>9} {:>10} {:>10}", "heel deg", "GZ m", "trim deg", "l_d m.rad", "l_e m");
+        println!(
+            "{:>9} {:>10} {:>9} {:>10} {:>10}",
+            "heel deg", "GZ m", "trim deg", "l_d m.rad", "l_e m"
+        );
         for p in &curve.points {
-            println!("{:>9.2} {:>10.5} {:>9.4} {:>10.5} {:>10.2e}", p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m);
+            println!(
+                "{:>9.2} {:>10.5} {:>9.4} {:>10.5} {:>10.2e}",
+                p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m
+            );
         }
         let s = &curve.summary;
         let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
@@ -329,21 +612,40 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
 /// The GZ chart: the curve, its areas to 30° and 30–40° shaded, GZ_max marked.
 pub fn gz_chart(curve: &GzCurve, title: &str) -> LineChart {
     let pts: Vec<(f64, f64)> = curve.points.iter().map(|p| (p.heel_deg, p.gz_m)).collect();
-    let within = |a: f64, b: f64| pts.iter().copied().filter(|p| p.0 >= a && p.0 <= b).collect::<Vec<_>>();
+    let within = |a: f64, b: f64| {
+        pts.iter()
+            .copied()
+            .filter(|p| p.0 >= a && p.0 <= b)
+            .collect::<Vec<_>>()
+    };
     let s = &curve.summary;
-    let mut markers = vec![(s.angle_gz_max_deg, s.gz_max_m, format!("GZ_max {:.3} m at {:.1}°", s.gz_max_m, s.angle_gz_max_deg))];
+    let mut markers = vec![(
+        s.angle_gz_max_deg,
+        s.gz_max_m,
+        format!("GZ_max {:.3} m at {:.1}°", s.gz_max_m, s.angle_gz_max_deg),
+    )];
     if let Some(v) = s.angle_vanishing_deg {
         markers.push((v, 0.0, format!("vanishing {v:.1}°")));
     }
-    let area_label = |a: Option<f64>, name: &str| a.map_or(name.to_string(), |a| format!("{name}: {a:.4} m·rad"));
+    let area_label = |a: Option<f64>, name: &str| {
+        a.map_or(name.to_string(), |a| format!("{name}: {a:.4} m·rad"))
+    };
     LineChart {
         title: title.into(),
         x_label: "heel φ (deg)".into(),
         y_label: "GZ (m)".into(),
         series: vec![Series::line("GZ", pts.clone(), 0)],
         areas: vec![
-            (within(0.0, 30.0), 2, area_label(s.area_0_30_mrad, "area 0-30°")),
-            (within(30.0, 40.0), 3, area_label(s.area_30_40_mrad, "area 30-40°")),
+            (
+                within(0.0, 30.0),
+                2,
+                area_label(s.area_0_30_mrad, "area 0-30°"),
+            ),
+            (
+                within(30.0, 40.0),
+                3,
+                area_label(s.area_30_40_mrad, "area 30-40°"),
+            ),
         ],
         markers,
         ..Default::default()
@@ -373,7 +675,10 @@ impl KnArgs {
         let hull = self.hull.load()?;
         let volumes: Vec<f64> = match (&self.volumes, &self.masses) {
             (Some(v), _) => parse_range(v)?,
-            (None, Some(m)) => parse_range(m)?.into_iter().map(|m| m / self.hull.rho).collect(),
+            (None, Some(m)) => parse_range(m)?
+                .into_iter()
+                .map(|m| m / self.hull.rho)
+                .collect(),
             (None, None) => return Err("give --volumes (m³) or --masses (t)".into()),
         };
         let heels = parse_range(&self.heels)?;
@@ -382,10 +687,26 @@ impl KnArgs {
             let series = heels
                 .iter()
                 .enumerate()
-                .map(|(j, h)| Series::line(format!("{h}°"), volumes.iter().zip(&kn).map(|(v, row)| (v * self.hull.rho, row[j])).collect(), j))
+                .map(|(j, h)| {
+                    Series::line(
+                        format!("{h}°"),
+                        volumes
+                            .iter()
+                            .zip(&kn)
+                            .map(|(v, row)| (v * self.hull.rho, row[j]))
+                            .collect(),
+                        j,
+                    )
+                })
                 .collect();
-            LineChart { title: format!("KN cross curves: {}", self.hull.hull), x_label: "displacement (t)".into(), y_label: "KN (m)".into(), series, ..Default::default() }
-                .save(path)?;
+            LineChart {
+                title: format!("KN cross curves: {}", self.hull.hull),
+                x_label: "displacement (t)".into(),
+                y_label: "KN (m)".into(),
+                series,
+                ..Default::default()
+            }
+            .save(path)?;
         }
         if self.format.json {
             let rows: Vec<_> = volumes
@@ -398,7 +719,10 @@ impl KnArgs {
         let mut header = vec!["volume_m3".to_string()];
         header.extend(heels.iter().map(|h| format!("kn_{h}_deg_m")));
         let header: Vec<&str> = header.iter().map(String::as_str).collect();
-        let rows = volumes.iter().zip(&kn).map(|(v, row)| std::iter::once(*v).chain(row.iter().copied()).collect());
+        let rows = volumes
+            .iter()
+            .zip(&kn)
+            .map(|(v, row)| std::iter::once(*v).chain(row.iter().copied()).collect());
         print!("{}", csv(&header, rows));
         Ok(())
     }
@@ -423,30 +747,72 @@ impl DemoArgs {
         let drafts: Vec<f64> = (1..=16).map(|i| 0.5 * i as f64).collect();
         let table = drafts
             .iter()
-            .map(|&t| hull.hydrostatics(&Waterplane::from_draft_heel_trim(t, 0.0, 0.0)?, rho, Some(g)))
+            .map(|&t| {
+                hull.hydrostatics(
+                    &Waterplane::from_draft_heel_trim(t, 0.0, 0.0)?,
+                    rho,
+                    Some(g),
+                )
+            })
             .collect::<Result<Vec<_>, _>>()?;
-        write_atomic(&self.out.join("hydrostatics.csv"), csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)).as_bytes())?;
+        write_atomic(
+            &self.out.join("hydrostatics.csv"),
+            csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)).as_bytes(),
+        )?;
         hydrostatic_curves(&table, "Wigley hull").save(&self.out.join("hydrostatic_curves.png"))?;
-        let design = hull.hydrostatics(&Waterplane::from_draft_heel_trim(6.25, 0.0, 0.0)?, rho, Some(g))?;
+        let design = hull.hydrostatics(
+            &Waterplane::from_draft_heel_trim(6.25, 0.0, 0.0)?,
+            rho,
+            Some(g),
+        )?;
         let load = Loading::from_volume(design.volume_m3, g)?;
         let eq = hull.equilibrium(&load, rho)?;
         let heels: Vec<f64> = (0..=180).map(|i| i as f64).collect();
         let curve = hull.gz_fixed_trim(&load, &heels, 0.0)?;
-        write_atomic(&self.out.join("gz.json"), serde_json::to_string_pretty(&curve)?.as_bytes())?;
-        gz_chart(&curve, "GZ curve of the Wigley hull, level keel, KG = 4.5 m").save(&self.out.join("gz.png"))?;
+        write_atomic(
+            &self.out.join("gz.json"),
+            serde_json::to_string_pretty(&curve)?.as_bytes(),
+        )?;
+        gz_chart(
+            &curve,
+            "GZ curve of the Wigley hull, level keel, KG = 4.5 m",
+        )
+        .save(&self.out.join("gz.png"))?;
         let report = demo_report(spec, &design, &eq, &curve, kg);
         write_atomic(&self.out.join("report.md"), report.as_bytes())?;
         println!("{report}");
-        println!("wrote {}", display_files(&self.out, &["report.md", "hydrostatics.csv", "hydrostatic_curves.png", "gz.json", "gz.png"]));
+        println!(
+            "wrote {}",
+            display_files(
+                &self.out,
+                &[
+                    "report.md",
+                    "hydrostatics.csv",
+                    "hydrostatic_curves.png",
+                    "gz.json",
+                    "gz.png"
+                ]
+            )
+        );
         Ok(())
     }
 }
 
 fn display_files(dir: &Path, names: &[&str]) -> String {
-    names.iter().map(|n| dir.join(n).display().to_string()).collect::<Vec<_>>().join(", ")
+    names
+        .iter()
+        .map(|n| dir.join(n).display().to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
-fn demo_report(spec: &str, h: &capsize_hydro::Hydrostatics, e: &capsize_hydro::Equilibrium, c: &GzCurve, kg: f64) -> String {
+fn demo_report(
+    spec: &str,
+    h: &capsize_hydro::Hydrostatics,
+    e: &capsize_hydro::Equilibrium,
+    c: &GzCurve,
+    kg: f64,
+) -> String {
     let s = &c.summary;
     let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
     format!(

@@ -15,7 +15,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let name = path
         .file_name()
         .ok_or_else(|| std::io::Error::other(format!("not a file path: {}", path.display())))?;
-    let tmp = dir.join(format!(".{}.tmp{}", name.to_string_lossy(), std::process::id()));
+    let tmp = dir.join(format!(
+        ".{}.tmp{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(bytes)?;
@@ -49,15 +53,28 @@ pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String 
 
 /// A number for CSV: full precision, empty for NaN (a missing value).
 pub fn format_number(v: f64) -> String {
-    if v.is_nan() { String::new() } else { format!("{v}") }
+    if v.is_nan() {
+        String::new()
+    } else {
+        format!("{v}")
+    }
 }
 
 /// Parses a list of numbers: `a:b:step` (inclusive of b within round-off)
 /// or `v1,v2,...`.
 pub fn parse_range(s: &str) -> Result<Vec<f64>, String> {
-    let num = |t: &str| t.trim().parse::<f64>().map_err(|_| format!("not a number: {t:?} in {s:?}")).and_then(|v| {
-        if v.is_finite() { Ok(v) } else { Err(format!("not finite: {t:?} in {s:?}")) }
-    });
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("not a number: {t:?} in {s:?}"))
+            .and_then(|v| {
+                if v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(format!("not finite: {t:?} in {s:?}"))
+                }
+            })
+    };
     if s.contains(':') {
         let parts: Vec<&str> = s.split(':').collect();
         if parts.len() != 3 {
@@ -65,12 +82,17 @@ pub fn parse_range(s: &str) -> Result<Vec<f64>, String> {
         }
         let (a, b, h) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
         if h <= 0.0 || (b - a) / h > 1e6 || b < a {
-            return Err(format!("range {s:?} needs start <= stop and a positive step (at most 1e6 points)"));
+            return Err(format!(
+                "range {s:?} needs start <= stop and a positive step (at most 1e6 points)"
+            ));
         }
         let n = ((b - a) / h + 1e-9).floor() as usize;
         Ok((0..=n).map(|i| a + h * i as f64).collect())
     } else {
-        s.split(',').filter(|t| !t.trim().is_empty()).map(num).collect()
+        s.split(',')
+            .filter(|t| !t.trim().is_empty())
+            .map(num)
+            .collect()
     }
 }
 

@@ -56,15 +56,30 @@ pub struct Series {
 impl Series {
     /// A solid line.
     pub fn line(name: impl Into<String>, points: Vec<(f64, f64)>, color: usize) -> Self {
-        Self { name: name.into(), points, style: Style::Line, color }
+        Self {
+            name: name.into(),
+            points,
+            style: Style::Line,
+            color,
+        }
     }
     /// A dashed line.
     pub fn dashed(name: impl Into<String>, points: Vec<(f64, f64)>, color: usize) -> Self {
-        Self { name: name.into(), points, style: Style::Dashed, color }
+        Self {
+            name: name.into(),
+            points,
+            style: Style::Dashed,
+            color,
+        }
     }
     /// Points.
     pub fn points(name: impl Into<String>, points: Vec<(f64, f64)>, color: usize) -> Self {
-        Self { name: name.into(), points, style: Style::Points, color }
+        Self {
+            name: name.into(),
+            points,
+            style: Style::Points,
+            color,
+        }
     }
 }
 
@@ -97,7 +112,9 @@ pub struct LineChart {
 fn finite_extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(v), b.max(v)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
     (lo <= hi).then_some((lo, hi))
 }
 
@@ -108,9 +125,18 @@ fn padded((lo, hi): (f64, f64), frac: f64) -> (f64, f64) {
 
 type DrawResult = Result<(), Box<dyn std::error::Error + Send + Sync>>;
 
-fn on_backend(path: &Path, size: (u32, u32), draw: impl Fn(DrawingArea<BitMapBackend, Shift>) -> DrawResult, draw_svg: impl Fn(DrawingArea<SVGBackend, Shift>) -> DrawResult) -> DrawResult {
+fn on_backend(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl Fn(DrawingArea<BitMapBackend, Shift>) -> DrawResult,
+    draw_svg: impl Fn(DrawingArea<SVGBackend, Shift>) -> DrawResult,
+) -> DrawResult {
     register_font();
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
     let tmp = path.with_extension(format!("tmp.{ext}"));
     let result = match ext.as_str() {
         "png" => draw(BitMapBackend::new(&tmp, size).into_drawing_area()),
@@ -118,7 +144,9 @@ fn on_backend(path: &Path, size: (u32, u32), draw: impl Fn(DrawingArea<BitMapBac
         _ => Err(format!("plot file must end in .png or .svg, got {}", path.display()).into()),
     };
     match result {
-        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()).into()),
+        Ok(()) => {
+            std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()).into())
+        }
         Err(e) => {
             let _ = std::fs::remove_file(&tmp);
             Err(e)
@@ -137,11 +165,25 @@ impl LineChart {
         DB::ErrorType: 'static,
     {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let xs = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
-        let ys = self.series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
-        let x_range = self.x_range.unwrap_or_else(|| finite_extent(xs).unwrap_or((0.0, 1.0)));
-        let y_range = self.y_range.unwrap_or_else(|| padded(finite_extent(ys).unwrap_or((0.0, 1.0)), 0.06));
-        let x_range = if x_range.1 > x_range.0 { x_range } else { padded(x_range, 0.5) };
+        let xs = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.0));
+        let ys = self
+            .series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.1));
+        let x_range = self
+            .x_range
+            .unwrap_or_else(|| finite_extent(xs).unwrap_or((0.0, 1.0)));
+        let y_range = self
+            .y_range
+            .unwrap_or_else(|| padded(finite_extent(ys).unwrap_or((0.0, 1.0)), 0.06));
+        let x_range = if x_range.1 > x_range.0 {
+            x_range
+        } else {
+            padded(x_range, 0.5)
+        };
         let mut chart = ChartBuilder::on(&root)
             .caption(&self.title, ("sans-serif", 30))
             .margin(20)
@@ -161,13 +203,24 @@ impl LineChart {
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(|e| e.to_string())?;
+        let mut labelled: Vec<&str> = vec![];
         for (x0, x1, label) in &self.bands {
-            let band = Rectangle::new([(*x0, y_range.0), (*x1, y_range.1)], RGBColor(255, 200, 200).mix(0.5).filled());
-            chart
+            let band = Rectangle::new(
+                [(*x0, y_range.0), (*x1, y_range.1)],
+                RGBColor(255, 200, 200).mix(0.5).filled(),
+            );
+            let anno = chart
                 .draw_series(std::iter::once(band))
-                .map_err(|e| e.to_string())?
-                .label(label.clone())
-                .legend(|(x, y)| Rectangle::new([(x, y - 8), (x + 20, y + 8)], RGBColor(255, 200, 200).filled()));
+                .map_err(|e| e.to_string())?;
+            if !labelled.contains(&label.as_str()) {
+                labelled.push(label);
+                anno.label(label.clone()).legend(|(x, y)| {
+                    Rectangle::new(
+                        [(x, y - 8), (x + 20, y + 8)],
+                        RGBColor(255, 200, 200).filled(),
+                    )
+                });
+            }
         }
         for (pts, color, label) in &self.areas {
             let c = PALETTE[color % PALETTE.len()];
@@ -175,12 +228,17 @@ impl LineChart {
                 .draw_series(AreaSeries::new(pts.iter().copied(), 0.0, c.mix(0.18)))
                 .map_err(|e| e.to_string())?
                 .label(label.clone())
-                .legend(move |(x, y)| Rectangle::new([(x, y - 8), (x + 20, y + 8)], c.mix(0.18).filled()));
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 8), (x + 20, y + 8)], c.mix(0.18).filled())
+                });
         }
         // A horizontal zero line when zero is in range.
         if y_range.0 < 0.0 && y_range.1 > 0.0 {
             chart
-                .draw_series(LineSeries::new([(x_range.0, 0.0), (x_range.1, 0.0)], BLACK.stroke_width(1)))
+                .draw_series(LineSeries::new(
+                    [(x_range.0, 0.0), (x_range.1, 0.0)],
+                    BLACK.stroke_width(1),
+                ))
                 .map_err(|e| e.to_string())?;
         }
         for s in &self.series {
@@ -205,7 +263,9 @@ impl LineChart {
                     for piece in pieces {
                         let stroke = c.stroke_width(3);
                         let anno = if s.style == Style::Line {
-                            chart.draw_series(LineSeries::new(piece, stroke)).map_err(|e| e.to_string())?
+                            chart
+                                .draw_series(LineSeries::new(piece, stroke))
+                                .map_err(|e| e.to_string())?
                         } else {
                             chart
                                 .draw_series(DashedLineSeries::new(piece, 12, 8, stroke))
@@ -223,9 +283,11 @@ impl LineChart {
         }
         for (x, y, text) in &self.markers {
             chart
-                .draw_series(std::iter::once(EmptyElement::at((*x, *y))
-                    + Circle::new((0, 0), 6, BLACK.filled())
-                    + Text::new(text.clone(), (-60, 12), ("sans-serif", 20))))
+                .draw_series(std::iter::once(
+                    EmptyElement::at((*x, *y))
+                        + Circle::new((0, 0), 6, BLACK.filled())
+                        + Text::new(text.clone(), (-60, 12), ("sans-serif", 20)),
+                ))
                 .map_err(|e| e.to_string())?;
         }
         chart
@@ -331,7 +393,13 @@ impl Raster {
         DB::ErrorType: 'static,
     {
         if self.cells.len() != self.nx * self.ny {
-            return Err(format!("raster has {} cells, expected {}×{}", self.cells.len(), self.nx, self.ny).into());
+            return Err(format!(
+                "raster has {} cells, expected {}×{}",
+                self.cells.len(),
+                self.nx,
+                self.ny
+            )
+            .into());
         }
         root.fill(&WHITE).map_err(|e| e.to_string())?;
         let (x0, x1) = self.x_range;
@@ -375,9 +443,11 @@ impl Raster {
         }
         for (x, y, text) in &self.markers {
             chart
-                .draw_series(std::iter::once(EmptyElement::at((*x, *y))
-                    + Cross::new((0, 0), 9, BLACK.stroke_width(3))
-                    + Text::new(text.clone(), (10, -25), ("sans-serif", 20))))
+                .draw_series(std::iter::once(
+                    EmptyElement::at((*x, *y))
+                        + Cross::new((0, 0), 9, BLACK.stroke_width(3))
+                        + Text::new(text.clone(), (10, -25), ("sans-serif", 20)),
+                ))
                 .map_err(|e| e.to_string())?;
         }
         chart

@@ -9,8 +9,8 @@ use capsize_roll::poincare::{self, Outcome, PoincareOptions};
 use capsize_roll::solve::{self, Capsize, Sampling, SimulateOptions, StopReason};
 use capsize_roll::sweep::{self, SweepDirection, SweepOptions, SweepParameter};
 use capsize_roll::{Damping, Forcing, Model, Polynomial, Restoring, TabulatedGz};
-use serde_json::json;
 use clap::{Args, Subcommand, ValueEnum};
+use serde_json::json;
 use std::path::PathBuf;
 
 /// The restoring family of the scaled roll model.
@@ -128,7 +128,10 @@ fn read_gz_csv(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), BuildErro
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
-        let cells: Vec<&str> = line.split([',', ';', '\t', ' ']).filter(|c| !c.is_empty()).collect();
+        let cells: Vec<&str> = line
+            .split([',', ';', '\t', ' '])
+            .filter(|c| !c.is_empty())
+            .collect();
         let parsed: Option<(f64, f64)> = match cells.as_slice() {
             [a, b, ..] => a.parse().ok().zip(b.parse().ok()),
             _ => None,
@@ -139,7 +142,11 @@ fn read_gz_csv(path: &std::path::Path) -> Result<(Vec<f64>, Vec<f64>), BuildErro
                 gz.push(b);
             }
             None if heel.is_empty() => continue,
-            None => return Err(format!("{}:{}: expected `heel_deg,gz_m`", path.display(), i + 1).into()),
+            None => {
+                return Err(
+                    format!("{}:{}: expected `heel_deg,gz_m`", path.display(), i + 1).into(),
+                );
+            }
         }
     }
     Ok((heel, gz))
@@ -408,12 +415,20 @@ impl RollCommand {
                     thresholds,
                 };
                 let events = opts.events(&m)?;
-                let sol = solve::simulate(&m, start.tau0, [start.x0, start.v0], start.tau0 + periods * t, &opts)?;
+                let sol = solve::simulate(
+                    &m,
+                    start.tau0,
+                    [start.x0, start.v0],
+                    start.tau0 + periods * t,
+                    &opts,
+                )?;
                 let names: Vec<String> = events
                     .iter()
                     .map(|e| match e.kind {
                         capsize_roll::events::EventKind::Capsize { .. } => "capsize".to_string(),
-                        capsize_roll::events::EventKind::Crossing { value, .. } => format!("x = {value}"),
+                        capsize_roll::events::EventKind::Crossing { value, .. } => {
+                            format!("x = {value}")
+                        }
                     })
                     .collect();
                 if let Some(p) = &csv_path {
@@ -430,7 +445,8 @@ impl RollCommand {
                 }
                 let title = model_label(&model);
                 if let Some(p) = &plot {
-                    let pts: Vec<(f64, f64)> = sol.t.iter().zip(&sol.y).map(|(t, y)| (*t, y[0])).collect();
+                    let pts: Vec<(f64, f64)> =
+                        sol.t.iter().zip(&sol.y).map(|(t, y)| (*t, y[0])).collect();
                     LineChart {
                         title: format!("Roll x(τ): {title}"),
                         x_label: "τ = ω0·t".into(),
@@ -485,12 +501,20 @@ impl RollCommand {
                     max_iterations: iterations,
                     // Period 0 is not allowed; "no stop" looks for none.
                     max_period: if no_stop { 1 } else { max_period },
-                    convergence: if no_stop { f64::MIN_POSITIVE } else { convergence },
+                    convergence: if no_stop {
+                        f64::MIN_POSITIVE
+                    } else {
+                        convergence
+                    },
                     refine: true,
                 };
                 let r = poincare::iterate(&m, start.tau0, [start.x0, start.v0], &opts)?;
                 if let Some(p) = &csv_path {
-                    let rows = r.points.iter().enumerate().map(|(k, y)| vec![k as f64, y[0], y[1]]);
+                    let rows = r
+                        .points
+                        .iter()
+                        .enumerate()
+                        .map(|(k, y)| vec![k as f64, y[0], y[1]]);
                     write_atomic(p, csv(&["k", "x", "xdot"], rows).as_bytes())?;
                 }
                 let (outcome, keep) = match &r.outcome {
@@ -512,18 +536,26 @@ impl RollCommand {
                         json!({ "kind": "escaped", "iteration": iteration, "tau": tau }),
                         0,
                     ),
-                    Outcome::NotConverged => (json!({ "kind": "not_converged" }), r.points.len() / 2),
+                    Outcome::NotConverged => {
+                        (json!({ "kind": "not_converged" }), r.points.len() / 2)
+                    }
                 };
                 if let Some(p) = &plot {
                     let split = r.points.len() - keep;
-                    let tr: Vec<(f64, f64)> = r.points[..split].iter().map(|y| (y[0], y[1])).collect();
-                    let at: Vec<(f64, f64)> = r.points[split..].iter().map(|y| (y[0], y[1])).collect();
+                    let tr: Vec<(f64, f64)> =
+                        r.points[..split].iter().map(|y| (y[0], y[1])).collect();
+                    let at: Vec<(f64, f64)> =
+                        r.points[split..].iter().map(|y| (y[0], y[1])).collect();
                     let mut series = vec![Series::points("transient", tr, 6)];
                     if !at.is_empty() {
                         series.push(Series::points("steady state", at, 1));
                     }
                     LineChart {
-                        title: format!("Poincaré section at τ0 = {}: {}", start.tau0, model_label(&model)),
+                        title: format!(
+                            "Poincaré section at τ0 = {}: {}",
+                            start.tau0,
+                            model_label(&model)
+                        ),
                         x_label: "x = φ/φ_v".into(),
                         y_label: "dx/dτ".into(),
                         series,
@@ -581,13 +613,33 @@ impl RollCommand {
                 if let Some(p) = &csv_path {
                     let mut rows = Vec::new();
                     for sp in &r.points {
-                        let base = [sp.value, f64::from(u8::from(sp.up)), f64::from(u8::from(sp.escaped))];
+                        let base = [
+                            sp.value,
+                            f64::from(u8::from(sp.up)),
+                            f64::from(u8::from(sp.escaped)),
+                        ];
                         let per = sp.period.map_or(f64::NAN, |n| n as f64);
                         if sp.points.is_empty() {
-                            rows.push(vec![base[0], base[1], base[2], per, sp.amplitude, f64::NAN, f64::NAN]);
+                            rows.push(vec![
+                                base[0],
+                                base[1],
+                                base[2],
+                                per,
+                                sp.amplitude,
+                                f64::NAN,
+                                f64::NAN,
+                            ]);
                         }
                         for y in &sp.points {
-                            rows.push(vec![base[0], base[1], base[2], per, sp.amplitude, y[0], y[1]]);
+                            rows.push(vec![
+                                base[0],
+                                base[1],
+                                base[2],
+                                per,
+                                sp.amplitude,
+                                y[0],
+                                y[1],
+                            ]);
                         }
                     }
                     let name = match param {
@@ -604,7 +656,9 @@ impl RollCommand {
                     ParamArg::Omega => "Ω = ω/ω0",
                     ParamArg::Forcing => "F",
                 };
-                let by_dir = |up: bool, f: &dyn Fn(&sweep::SweepPoint) -> Vec<(f64, f64)>| -> Vec<(f64, f64)> {
+                let by_dir = |up: bool,
+                              f: &dyn Fn(&sweep::SweepPoint) -> Vec<(f64, f64)>|
+                 -> Vec<(f64, f64)> {
                     r.points.iter().filter(|p| p.up == up).flat_map(f).collect()
                 };
                 let mut escaped_at: Vec<(f64, f64)> = Vec::new();
@@ -612,7 +666,9 @@ impl RollCommand {
                     escaped_at.push((sp.value, 0.0));
                 }
                 if let Some(p) = &plot {
-                    let pts = |sp: &sweep::SweepPoint| sp.points.iter().map(|y| (sp.value, y[0])).collect();
+                    let pts = |sp: &sweep::SweepPoint| {
+                        sp.points.iter().map(|y| (sp.value, y[0])).collect()
+                    };
                     let mut series = Vec::new();
                     for (up, name, c) in [(true, "sweep up", 0), (false, "sweep down", 1)] {
                         let s = by_dir(up, &pts);
@@ -654,7 +710,8 @@ impl RollCommand {
                         .map(|p| p.value)
                         .next()
                 };
-                let mut periods_seen: Vec<usize> = r.points.iter().filter_map(|p| p.period).collect();
+                let mut periods_seen: Vec<usize> =
+                    r.points.iter().filter_map(|p| p.period).collect();
                 periods_seen.sort_unstable();
                 periods_seen.dedup();
                 print_json(&json!({

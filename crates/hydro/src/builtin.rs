@@ -23,7 +23,8 @@ fn mapped_cube(n: [usize; 3], map: impl Fn([f64; 3]) -> [f64; 3]) -> RawMesh {
                         u[b] = (j + dj) as f64 / n[b] as f64;
                         map(u)
                     };
-                    let (p00, p10, p11, p01) = (corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1));
+                    let (p00, p10, p11, p01) =
+                        (corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1));
                     if side == 1 {
                         soup.push([p00, p10, p11]);
                         soup.push([p00, p11, p01]);
@@ -42,7 +43,10 @@ fn mapped_cube(n: [usize; 3], map: impl Fn([f64; 3]) -> [f64; 3]) -> RawMesh {
 
 fn divisions(name: &'static str, n: usize) -> Result<usize> {
     if n == 0 || n > 100_000 {
-        return Err(crate::HydroError::InvalidParameter { name, reason: format!("must be in 1..=100000, got {n}") });
+        return Err(crate::HydroError::InvalidParameter {
+            name,
+            reason: format!("must be in 1..=100000, got {n}"),
+        });
     }
     Ok(n)
 }
@@ -72,20 +76,35 @@ pub fn pontoon(l: f64, b_aft: f64, b_fwd: f64, h: f64, n: [usize; 3]) -> Result<
 /// the waterline z = T, wall-sided y = ±(B/2)(1 − ξ²) from T up to the deck
 /// at z = D. `nx` panels along the length, `nz_below` and `nz_above` rows
 /// below and above the waterline (so a row of vertices lies exactly on it).
-pub fn wigley(l: f64, b: f64, t: f64, d: f64, nx: usize, nz_below: usize, nz_above: usize) -> Result<RawMesh> {
+pub fn wigley(
+    l: f64,
+    b: f64,
+    t: f64,
+    d: f64,
+    nx: usize,
+    nz_below: usize,
+    nz_above: usize,
+) -> Result<RawMesh> {
     positive("L", l)?;
     positive("B", b)?;
     positive("T", t)?;
     positive("D", d)?;
     if d <= t {
-        return Err(crate::HydroError::InvalidParameter { name: "D", reason: format!("depth {d} must exceed draught T = {t}") });
+        return Err(crate::HydroError::InvalidParameter {
+            name: "D",
+            reason: format!("depth {d} must exceed draught T = {t}"),
+        });
     }
     divisions("nx", nx)?;
     divisions("nz_below", nz_below)?;
     divisions("nz_above", nz_above)?;
     let nz = nz_below + nz_above;
     let z_of = |j: usize| {
-        if j <= nz_below { t * j as f64 / nz_below as f64 } else { t + (d - t) * (j - nz_below) as f64 / nz_above as f64 }
+        if j <= nz_below {
+            t * j as f64 / nz_below as f64
+        } else {
+            t + (d - t) * (j - nz_below) as f64 / nz_above as f64
+        }
     };
     let half = |i: usize, z: f64| {
         let xi = 2.0 * i as f64 / nx as f64 - 1.0;
@@ -105,8 +124,18 @@ pub fn wigley(l: f64, b: f64, t: f64, d: f64, nx: usize, nz_below: usize, nz_abo
             // corners, where the half-breadth vanishes) would be matched by
             // its mirror image: a fin of no thickness. It is left out.
             let on_centre = |t: &[[f64; 3]; 3]| t.iter().all(|q| q[1] == 0.0);
-            let (a, bq, c, dq) = (p(i, j, 1.0), p(i + 1, j, 1.0), p(i + 1, j + 1, 1.0), p(i, j + 1, 1.0));
-            let (a2, b2, c2, d2) = (p(i, j, -1.0), p(i + 1, j, -1.0), p(i + 1, j + 1, -1.0), p(i, j + 1, -1.0));
+            let (a, bq, c, dq) = (
+                p(i, j, 1.0),
+                p(i + 1, j, 1.0),
+                p(i + 1, j + 1, 1.0),
+                p(i, j + 1, 1.0),
+            );
+            let (a2, b2, c2, d2) = (
+                p(i, j, -1.0),
+                p(i + 1, j, -1.0),
+                p(i + 1, j + 1, -1.0),
+                p(i, j + 1, -1.0),
+            );
             // Starboard side: mirrored, reversed.
             // The diagonals mirror about midships, so the mesh is symmetric
             // fore and aft as well as port and starboard.
@@ -122,7 +151,12 @@ pub fn wigley(l: f64, b: f64, t: f64, d: f64, nx: usize, nz_below: usize, nz_abo
             }
         }
         // Deck at z = D: outward normal +z.
-        let (sp, sp1, ss, ss1) = (p(i, nz, 1.0), p(i + 1, nz, 1.0), p(i, nz, -1.0), p(i + 1, nz, -1.0));
+        let (sp, sp1, ss, ss1) = (
+            p(i, nz, 1.0),
+            p(i + 1, nz, 1.0),
+            p(i, nz, -1.0),
+            p(i + 1, nz, -1.0),
+        );
         soup.push([ss, ss1, sp1]);
         soup.push([ss, sp1, sp]);
     }
@@ -137,13 +171,19 @@ pub fn horizontal_cylinder(r: f64, l: f64, n: usize, nx: usize) -> Result<RawMes
     positive("R", r)?;
     positive("L", l)?;
     if n < 3 {
-        return Err(crate::HydroError::InvalidParameter { name: "n", reason: format!("need at least 3 facets, got {n}") });
+        return Err(crate::HydroError::InvalidParameter {
+            name: "n",
+            reason: format!("need at least 3 facets, got {n}"),
+        });
     }
     divisions("n", n)?;
     divisions("nx", nx)?;
-    Ok(mapped_cylinder(n, nx, |ang, s| {
-        [(-0.5 + s) * l, r * ang.sin(), r - r * ang.cos()]
-    }, |s| [(-0.5 + s) * l, 0.0, r]))
+    Ok(mapped_cylinder(
+        n,
+        nx,
+        |ang, s| [(-0.5 + s) * l, r * ang.sin(), r - r * ang.cos()],
+        |s| [(-0.5 + s) * l, 0.0, r],
+    ))
 }
 
 /// A vertical circular cylinder of radius R and height H, axis along z,
@@ -152,11 +192,19 @@ pub fn vertical_cylinder(r: f64, h: f64, n: usize, nz: usize) -> Result<RawMesh>
     positive("R", r)?;
     positive("H", h)?;
     if n < 3 {
-        return Err(crate::HydroError::InvalidParameter { name: "n", reason: format!("need at least 3 facets, got {n}") });
+        return Err(crate::HydroError::InvalidParameter {
+            name: "n",
+            reason: format!("need at least 3 facets, got {n}"),
+        });
     }
     divisions("n", n)?;
     divisions("nz", nz)?;
-    Ok(mapped_cylinder(n, nz, |ang, s| [r * ang.cos(), r * ang.sin(), s * h], |s| [0.0, 0.0, s * h]))
+    Ok(mapped_cylinder(
+        n,
+        nz,
+        |ang, s| [r * ang.cos(), r * ang.sin(), s * h],
+        |s| [0.0, 0.0, s * h],
+    ))
 }
 
 /// A closed cylinder from `surface(angle, s)` (s ∈ [0, 1] along the axis)
@@ -172,7 +220,12 @@ fn mapped_cylinder(
     for k in 0..n {
         for j in 0..m {
             let (s0, s1) = (j as f64 / m as f64, (j + 1) as f64 / m as f64);
-            let (a, b, c, d) = (surface(ang(k), s0), surface(ang(k + 1), s0), surface(ang(k + 1), s1), surface(ang(k), s1));
+            let (a, b, c, d) = (
+                surface(ang(k), s0),
+                surface(ang(k + 1), s0),
+                surface(ang(k + 1), s1),
+                surface(ang(k), s1),
+            );
             soup.push([a, c, b]);
             soup.push([a, d, c]);
         }

@@ -51,7 +51,11 @@ pub struct Sums {
 impl Sums {
     /// The neutral element.
     pub fn zero() -> Self {
-        Self { u_range: [f64::INFINITY, f64::NEG_INFINITY], v_range: [f64::INFINITY, f64::NEG_INFINITY], ..Default::default() }
+        Self {
+            u_range: [f64::INFINITY, f64::NEG_INFINITY],
+            v_range: [f64::INFINITY, f64::NEG_INFINITY],
+            ..Default::default()
+        }
     }
 
     /// Adds `o` to `self` (in a fixed order, for determinism).
@@ -70,8 +74,14 @@ impl Sums {
         self.svv12 += o.svv12;
         self.wet_triangles += o.wet_triangles;
         self.dry_triangles += o.dry_triangles;
-        self.u_range = [self.u_range[0].min(o.u_range[0]), self.u_range[1].max(o.u_range[1])];
-        self.v_range = [self.v_range[0].min(o.v_range[0]), self.v_range[1].max(o.v_range[1])];
+        self.u_range = [
+            self.u_range[0].min(o.u_range[0]),
+            self.u_range[1].max(o.u_range[1]),
+        ];
+        self.v_range = [
+            self.v_range[0].min(o.v_range[0]),
+            self.v_range[1].max(o.v_range[1]),
+        ];
     }
 
     #[inline]
@@ -96,8 +106,14 @@ impl Sums {
         self.suu12 += (pu * pu + pu * qu + qu * qu) * cross;
         self.svv12 += (pv * pv + pv * qv + qv * qv) * cross;
         self.suv24 += (pu * qv + 2.0 * pu * pv + 2.0 * qu * qv + qu * pv) * cross;
-        self.u_range = [self.u_range[0].min(pu.min(qu)), self.u_range[1].max(pu.max(qu))];
-        self.v_range = [self.v_range[0].min(pv.min(qv)), self.v_range[1].max(pv.max(qv))];
+        self.u_range = [
+            self.u_range[0].min(pu.min(qu)),
+            self.u_range[1].max(pu.max(qu)),
+        ];
+        self.v_range = [
+            self.v_range[0].min(pv.min(qv)),
+            self.v_range[1].max(pv.max(qv)),
+        ];
     }
 }
 
@@ -129,7 +145,11 @@ impl Cutter {
         let a = Vec3::new(tri[0], tri[1], tri[2]);
         let b = Vec3::new(tri[3], tri[4], tri[5]);
         let c = Vec3::new(tri[6], tri[7], tri[8]);
-        let (ha, hb, hc) = (self.n.dot(&a) - self.c, self.n.dot(&b) - self.c, self.n.dot(&c) - self.c);
+        let (ha, hb, hc) = (
+            self.n.dot(&a) - self.c,
+            self.n.dot(&b) - self.c,
+            self.n.dot(&c) - self.c,
+        );
         let mask = (ha < 0.0) as u8 | ((hb < 0.0) as u8) << 1 | ((hc < 0.0) as u8) << 2;
         match mask {
             0 => s.dry_triangles += 1,
@@ -161,7 +181,10 @@ impl Cutter {
                     (x, y)
                 };
                 // Cap boundary runs Y → X.
-                s.add_cap_segment((self.eu.dot(&y), self.ev.dot(&y)), (self.eu.dot(&x), self.ev.dot(&x)));
+                s.add_cap_segment(
+                    (self.eu.dot(&y), self.ev.dot(&y)),
+                    (self.eu.dot(&x), self.ev.dot(&x)),
+                );
             }
         }
     }
@@ -169,7 +192,8 @@ impl Cutter {
     /// The heights of a triangle's lowest and highest corners above the plane.
     #[inline]
     pub fn height_range(&self, tri: &[f64; 9]) -> (f64, f64) {
-        let h = |k: usize| self.n.x * tri[k] + self.n.y * tri[k + 1] + self.n.z * tri[k + 2] - self.c;
+        let h =
+            |k: usize| self.n.x * tri[k] + self.n.y * tri[k + 1] + self.n.z * tri[k + 2] - self.c;
         let (h0, h1, h2) = (h(0), h(3), h(6));
         (h0.min(h1).min(h2), h0.max(h1).max(h2))
     }

@@ -15,7 +15,10 @@ impl Hull {
     /// Checks that a displacement volume V0 (m³) can float this hull.
     pub fn check_volume(&self, v0: f64) -> Result<()> {
         if !(v0.is_finite() && v0 > 0.0 && v0 < self.volume()) {
-            return Err(HydroError::DisplacementOutOfRange { requested_m3: v0, capacity_m3: self.volume() });
+            return Err(HydroError::DisplacementOutOfRange {
+                requested_m3: v0,
+                capacity_m3: self.volume(),
+            });
         }
         Ok(())
     }
@@ -45,13 +48,24 @@ impl Hull {
             } else {
                 hi = hi.min(c);
             }
-            let newton = if s.area > 0.0 { c - f / s.area } else { f64::NAN };
-            let next = if newton.is_finite() && newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+            let newton = if s.area > 0.0 {
+                c - f / s.area
+            } else {
+                f64::NAN
+            };
+            let next = if newton.is_finite() && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
             if (next - c).abs() <= 1e-15 * depth.max(1.0) || hi - lo <= 1e-15 * depth.max(1.0) {
                 return Ok(s);
             }
             c = next;
         }
-        Err(HydroError::NoConvergence { method: "draught iteration", reason: format!("V = {v0} m³ not reached in 200 steps") })
+        Err(HydroError::NoConvergence {
+            method: "draught iteration",
+            reason: format!("V = {v0} m³ not reached in 200 steps"),
+        })
     }
 }

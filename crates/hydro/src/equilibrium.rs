@@ -80,11 +80,22 @@ impl Hull {
         let n = Waterplane::normal_at(phi, theta);
         let sub = self.float_at(&n, load.volume, guess)?;
         let rho = (sub.cob - load.g).cross(&n);
-        Ok(Trial { phi, theta, sub, rho })
+        Ok(Trial {
+            phi,
+            theta,
+            sub,
+            rho,
+        })
     }
 
     /// Newton from (φ0, θ0); `Ok(None)` when it fails to converge.
-    fn newton_equilibrium(&self, load: &Loading, phi0: f64, theta0: f64, tol: f64) -> Result<Option<(Trial, usize)>> {
+    fn newton_equilibrium(
+        &self,
+        load: &Loading,
+        phi0: f64,
+        theta0: f64,
+        tol: f64,
+    ) -> Result<Option<(Trial, usize)>> {
         let mut t = self.trial(load, phi0, theta0, None)?;
         for it in 0..60 {
             let r = t.rho.norm();
@@ -99,14 +110,18 @@ impl Hull {
             let (j0, j1) = (col(dn_phi), col(dn_theta));
             let jtj = Matrix2::new(j0.dot(&j0), j0.dot(&j1), j1.dot(&j0), j1.dot(&j1));
             let jtr = Vector2::new(j0.dot(&t.rho), j1.dot(&t.rho));
-            let Some(step) = jtj.lu().solve(&-jtr) else { return Ok(None) };
+            let Some(step) = jtj.lu().solve(&-jtr) else {
+                return Ok(None);
+            };
             // Limit the step to 15° and backtrack on the residual.
             let scale = (15f64.to_radians() / step.amax()).min(1.0);
             let mut lambda = scale;
             let mut accepted = None;
             for _ in 0..12 {
                 let theta = (t.theta + lambda * step[1]).clamp(-1.4, 1.4);
-                if let Ok(next) = self.trial(load, t.phi + lambda * step[0], theta, Some(t.sub.plane.c)) {
+                if let Ok(next) =
+                    self.trial(load, t.phi + lambda * step[0], theta, Some(t.sub.plane.c))
+                {
                     if next.rho.norm() < r {
                         accepted = Some(next);
                         break;
@@ -123,7 +138,11 @@ impl Hull {
     }
 
     /// Bisection on f over [a, b] where f changes sign; `None` otherwise.
-    fn bisect(mut a: f64, mut b: f64, f: &mut impl FnMut(f64) -> Result<f64>) -> Result<Option<f64>> {
+    fn bisect(
+        mut a: f64,
+        mut b: f64,
+        f: &mut impl FnMut(f64) -> Result<f64>,
+    ) -> Result<Option<f64>> {
         let (mut fa, fb) = (f(a)?, f(b)?);
         if fa == 0.0 {
             return Ok(Some(a));
@@ -174,17 +193,26 @@ impl Hull {
                     break;
                 }
             }
-            phi = found.ok_or(HydroError::NoConvergence { method: "equilibrium (bracketed)", reason: "no heel balances the heeling arm".into() })?;
+            phi = found.ok_or(HydroError::NoConvergence {
+                method: "equilibrium (bracketed)",
+                reason: "no heel balances the heeling arm".into(),
+            })?;
             let tspan = 5f64.to_radians();
             let mut found = None;
             for k in 0..16 {
-                let (a, b) = ((theta - tspan * (k + 1) as f64).max(-1.4), (theta + tspan * (k + 1) as f64).min(1.4));
+                let (a, b) = (
+                    (theta - tspan * (k + 1) as f64).max(-1.4),
+                    (theta + tspan * (k + 1) as f64).min(1.4),
+                );
                 if let Some(x) = Self::bisect(a, b, &mut |th| trim_arm(phi, th))? {
                     found = Some(x);
                     break;
                 }
             }
-            theta = found.ok_or(HydroError::NoConvergence { method: "equilibrium (bracketed)", reason: "no trim balances the trimming arm".into() })?;
+            theta = found.ok_or(HydroError::NoConvergence {
+                method: "equilibrium (bracketed)",
+                reason: "no trim balances the trimming arm".into(),
+            })?;
         }
         Ok(None)
     }
@@ -196,10 +224,12 @@ impl Hull {
         self.check_volume(load.volume)?;
         let (lo, hi) = self.bounds();
         let tol = 1e-9 * (hi - lo).norm();
-        let (t, it) = self.bracketed_equilibrium(load, tol)?.ok_or(HydroError::NoConvergence {
-            method: "equilibrium (bracketed)",
-            reason: "no balance after 100 sweeps".into(),
-        })?;
+        let (t, it) = self
+            .bracketed_equilibrium(load, tol)?
+            .ok_or(HydroError::NoConvergence {
+                method: "equilibrium (bracketed)",
+                reason: "no balance after 100 sweeps".into(),
+            })?;
         let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g), self.volume())?;
         let stable = h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0;
         Ok(self.finish(t, it, stable, h))
@@ -212,7 +242,9 @@ impl Hull {
         self.check_volume(load.volume)?;
         let (lo, hi) = self.bounds();
         let tol = 1e-12 * (hi - lo).norm();
-        let starts = [0.0f64, 20.0, -20.0, 50.0, -50.0, 90.0, -90.0, 135.0, -135.0, 180.0];
+        let starts = [
+            0.0f64, 20.0, -20.0, 50.0, -50.0, 90.0, -90.0, 135.0, -135.0, 180.0,
+        ];
         let mut unstable: Option<(Trial, usize)> = None;
         for s in starts {
             if let Some((t, it)) = self.newton_equilibrium(load, s.to_radians(), 0.0, tol)? {
@@ -229,14 +261,21 @@ impl Hull {
         };
         let (t, it) = found.ok_or(HydroError::NoConvergence {
             method: "equilibrium",
-            reason: "Newton failed from every start and the bracketed search found no balance".into(),
+            reason: "Newton failed from every start and the bracketed search found no balance"
+                .into(),
         })?;
         let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g), self.volume())?;
         let stable = h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0;
         Ok(self.finish(t, it, stable, h))
     }
 
-    fn finish(&self, t: Trial, iterations: usize, stable: bool, hydrostatics: Hydrostatics) -> Equilibrium {
+    fn finish(
+        &self,
+        t: Trial,
+        iterations: usize,
+        stable: bool,
+        hydrostatics: Hydrostatics,
+    ) -> Equilibrium {
         Equilibrium {
             draft_m: t.sub.plane.draft_at_origin(),
             heel_deg: normalise_deg(t.phi.to_degrees()),

@@ -50,7 +50,9 @@ pub enum HydroError {
     FullySubmerged,
     /// The requested displacement is not between zero and the hull's total
     /// volume.
-    #[error("displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume")]
+    #[error(
+        "displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume"
+    )]
     DisplacementOutOfRange {
         /// The volume asked for.
         requested_m3: f64,
@@ -75,7 +77,10 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(HydroError::InvalidParameter { name, reason: format!("must be finite, got {value}") })
+        Err(HydroError::InvalidParameter {
+            name,
+            reason: format!("must be finite, got {value}"),
+        })
     }
 }
 
@@ -83,7 +88,10 @@ pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64> {
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64> {
     finite(name, value)?;
     if value <= 0.0 {
-        return Err(HydroError::InvalidParameter { name, reason: format!("must be > 0, got {value}") });
+        return Err(HydroError::InvalidParameter {
+            name,
+            reason: format!("must be > 0, got {value}"),
+        });
     }
     Ok(value)
 }

@@ -54,7 +54,10 @@ impl std::str::FromStr for Axis {
             "x" | "x'" => Ok(Self::X),
             "y" => Ok(Self::Y),
             "z" | "z'" => Ok(Self::Z),
-            _ => Err(HydroError::InvalidParameter { name: "axis", reason: format!("expected fixed, x, y or z, got {s:?}") }),
+            _ => Err(HydroError::InvalidParameter {
+                name: "axis",
+                reason: format!("expected fixed, x, y or z, got {s:?}"),
+            }),
         }
     }
 }
@@ -105,13 +108,23 @@ impl Orientation {
                 let kk = k1 * ce - j2 * se;
                 let n = kk * ct - i2 * st;
                 let dn = -kk * st - i2 * ct;
-                AxisFrame { n, e: e2.cross(&n), dn, de: e2.cross(&dn) }
+                AxisFrame {
+                    n,
+                    e: e2.cross(&n),
+                    dn,
+                    de: e2.cross(&dn),
+                }
             }
             Axis::Y => {
                 let e1 = i2 * ct + k1 * st;
                 let kk = k1 * ct - i2 * st;
                 let dkk = -k1 * st - i2 * ct;
-                AxisFrame { n: kk * ce - j2 * se, e: e1, dn: dkk * ce, de: -i2 * st + k1 * ct }
+                AxisFrame {
+                    n: kk * ce - j2 * se,
+                    e: e1,
+                    dn: dkk * ce,
+                    de: -i2 * st + k1 * ct,
+                }
             }
             Axis::Z => {
                 // Ψ = ψ + τ measured from i' (not i''): rebuild from i', j'.
@@ -123,7 +136,12 @@ impl Orientation {
                 let dw = -i1 * sp + j1 * cp;
                 let n = i1 * (se * sp) - j1 * (se * cp) + k1 * ce;
                 let dn = i1 * (se * cp) + j1 * (se * sp);
-                AxisFrame { n, e: w, dn, de: dw }
+                AxisFrame {
+                    n,
+                    e: w,
+                    dn,
+                    de: dw,
+                }
             }
             Axis::Fixed => {
                 // Heel about the trace of water in the plane of symmetry at
@@ -131,7 +149,12 @@ impl Orientation {
                 let n = Waterplane::normal_at(eta, self.theta0);
                 let plane = Waterplane { n, c: 0.0 };
                 let (xi, _) = plane.frame();
-                AxisFrame { n, e: xi, dn: Vec3::zeros(), de: Vec3::zeros() }
+                AxisFrame {
+                    n,
+                    e: xi,
+                    dn: Vec3::zeros(),
+                    de: Vec3::zeros(),
+                }
             }
         }
     }
@@ -200,17 +223,37 @@ struct Balanced {
 }
 
 impl Hull {
-    fn state(&self, load: &Loading, o: &Orientation, eta: f64, tau: f64, guess: Option<f64>) -> Result<Balanced> {
+    fn state(
+        &self,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        tau: f64,
+        guess: Option<f64>,
+    ) -> Result<Balanced> {
         let frame = o.frame(eta, tau);
         let sub = self.float_at(&frame.n, load.volume, guess)?;
         let r = sub.cob - load.g;
         let le = frame.e.dot(&r);
         let dle = frame.de.dot(&r) - frame.e.dot(&(sub.inertia_tensor() * frame.dn)) / sub.volume;
-        Ok(Balanced { tau, sub, frame, le, dle })
+        Ok(Balanced {
+            tau,
+            sub,
+            frame,
+            le,
+            dle,
+        })
     }
 
     /// Newton on l_e(τ) from τ0; the converged state, or `None`.
-    fn newton_balance(&self, load: &Loading, o: &Orientation, eta: f64, tau0: f64, guess: Option<f64>) -> Result<Option<Balanced>> {
+    fn newton_balance(
+        &self,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        tau0: f64,
+        guess: Option<f64>,
+    ) -> Result<Option<Balanced>> {
         let mut s = self.state(load, o, eta, tau0, guess)?;
         for _ in 0..40 {
             if s.le.abs() <= BALANCE_TOL {
@@ -223,7 +266,8 @@ impl Hull {
             let mut lambda = 1.0;
             let mut next = None;
             for _ in 0..10 {
-                if let Ok(t) = self.state(load, o, eta, s.tau + lambda * step, Some(s.sub.plane.c)) {
+                if let Ok(t) = self.state(load, o, eta, s.tau + lambda * step, Some(s.sub.plane.c))
+                {
                     if t.le.abs() < s.le.abs() {
                         next = Some(t);
                         break;
@@ -247,8 +291,17 @@ impl Hull {
 
     /// Every root of l_e(τ) by bracketing over `range` (rad) in `steps`,
     /// each refined by Newton; returns (τ, H_L) of each root found.
-    pub(crate) fn balance_roots(&self, load: &Loading, o: &Orientation, eta: f64, range: (f64, f64), steps: usize) -> Result<Vec<(f64, Option<f64>, f64)>> {
-        let taus: Vec<f64> = (0..=steps).map(|k| range.0 + (range.1 - range.0) * k as f64 / steps as f64).collect();
+    pub(crate) fn balance_roots(
+        &self,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        range: (f64, f64),
+        steps: usize,
+    ) -> Result<Vec<(f64, Option<f64>, f64)>> {
+        let taus: Vec<f64> = (0..=steps)
+            .map(|k| range.0 + (range.1 - range.0) * k as f64 / steps as f64)
+            .collect();
         let mut les = Vec::with_capacity(taus.len());
         let mut guess = None;
         for &t in &taus {
@@ -261,7 +314,7 @@ impl Hull {
             if les[k] == 0.0 || les[k].signum() != les[k + 1].signum() {
                 // Bisect to a tight bracket, then polish with Newton.
                 let (mut a, mut b, mut fa) = (taus[k], taus[k + 1], les[k]);
-                for _ in 0..40 {
+                for _ in 0..30 {
                     let m = 0.5 * (a + b);
                     let fm = self.state(load, o, eta, m, None)?.le;
                     if fm.signum() == fa.signum() {
@@ -285,12 +338,20 @@ impl Hull {
     /// Newton warm-started from its neighbour (marching out from zero heel);
     /// where Newton fails or lands on an unstable balance, the trim range is
     /// bracketed for a stable root; a heel with none is unbalanced.
-    pub fn gz_free_trim(&self, load: &Loading, heels_deg: &[f64], o: &Orientation) -> Result<FreeTrimCurve> {
+    pub fn gz_free_trim(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+    ) -> Result<FreeTrimCurve> {
         check_heels(heels_deg)?;
         finite("initial trim", o.theta0)?;
         finite("azimuth", o.psi)?;
         if o.theta0.abs() >= std::f64::consts::FRAC_PI_2 {
-            return Err(HydroError::InvalidParameter { name: "initial trim", reason: "must be within ±90 deg".into() });
+            return Err(HydroError::InvalidParameter {
+                name: "initial trim",
+                reason: "must be within ±90 deg".into(),
+            });
         }
         self.check_volume(load.volume)?;
         let start = heels_deg
@@ -301,7 +362,10 @@ impl Hull {
             .unwrap_or(0);
         let mut points: Vec<Option<FreeTrimPoint>> = vec![None; heels_deg.len()];
         let tau_start = 0.0;
-        let order: Vec<Vec<usize>> = vec![(start..heels_deg.len()).collect(), (0..start).rev().collect()];
+        let order: Vec<Vec<usize>> = vec![
+            (start..heels_deg.len()).collect(),
+            (0..start).rev().collect(),
+        ];
         for run in order {
             let mut tau = tau_start;
             let mut c_guess = None;
@@ -315,19 +379,30 @@ impl Hull {
                 points[i] = Some(p);
             }
         }
-        let mut points: Vec<FreeTrimPoint> = points.into_iter().map(|p| p.expect("every heel visited")).collect();
+        let mut points: Vec<FreeTrimPoint> = points
+            .into_iter()
+            .map(|p| p.expect("every heel visited"))
+            .collect();
         // l_d and the summary over the balanced run containing the start.
+        // A fixed-trim curve is defined everywhere, balanced or not.
+        let defined = |p: &FreeTrimPoint| p.balanced || o.axis == Axis::Fixed;
         let (mut a, mut b) = (start, start);
-        while a > 0 && points[a - 1].balanced {
+        while a > 0 && defined(&points[a - 1]) {
             a -= 1;
         }
-        while b + 1 < points.len() && points[b + 1].balanced {
+        while b + 1 < points.len() && defined(&points[b + 1]) {
             b += 1;
         }
         let mut summary = GzSummary::default();
-        if points[start].balanced {
-            let heels: Vec<f64> = points[a..=b].iter().map(|p| p.heel_deg.to_radians()).collect();
-            let gz: Vec<f64> = points[a..=b].iter().map(|p| p.gz_m.unwrap_or(0.0)).collect();
+        if defined(&points[start]) {
+            let heels: Vec<f64> = points[a..=b]
+                .iter()
+                .map(|p| p.heel_deg.to_radians())
+                .collect();
+            let gz: Vec<f64> = points[a..=b]
+                .iter()
+                .map(|p| p.gz_m.unwrap_or(0.0))
+                .collect();
             let ld = dynamic_arm(&heels, &gz, 0.0);
             for (p, l) in points[a..=b].iter_mut().zip(ld) {
                 p.ld_mrad = Some(l);
@@ -358,7 +433,14 @@ impl Hull {
 
     /// One heel: the point, and the (τ, c) to warm-start the next heel.
     #[allow(clippy::type_complexity)]
-    fn balance_point(&self, load: &Loading, o: &Orientation, eta: f64, tau0: f64, c_guess: Option<f64>) -> Result<(FreeTrimPoint, Option<(f64, f64)>)> {
+    fn balance_point(
+        &self,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        tau0: f64,
+        c_guess: Option<f64>,
+    ) -> Result<(FreeTrimPoint, Option<(f64, f64)>)> {
         let heel_deg = eta.to_degrees();
         if o.axis == Axis::Fixed {
             let s = self.state(load, o, eta, 0.0, c_guess)?;
@@ -366,7 +448,8 @@ impl Hull {
             let c = s.sub.plane.c;
             return Ok((p, Some((0.0, c))));
         }
-        let stable = |s: &Balanced| Self::longitudinal_metacentric_height(s).is_none_or(|h| h > 0.0);
+        let stable =
+            |s: &Balanced| Self::longitudinal_metacentric_height(s).is_none_or(|h| h > 0.0);
         if let Some(s) = self.newton_balance(load, o, eta, tau0, c_guess)? {
             if stable(&s) {
                 let hl = Self::longitudinal_metacentric_height(&s);
@@ -379,17 +462,19 @@ impl Hull {
             Axis::Z => (tau0 - std::f64::consts::PI, tau0 + std::f64::consts::PI),
             _ => (-80f64.to_radians(), 80f64.to_radians()),
         };
-        let roots = self.balance_roots(load, o, eta, range, 72)?;
+        let roots = self.balance_roots(load, o, eta, range, 48)?;
         let best = roots
             .iter()
             .filter(|r| r.1.is_none_or(|h| h > 0.0))
             .min_by(|a, b| (a.0 - tau0).abs().total_cmp(&(b.0 - tau0).abs()));
         match best {
             Some(&(tau, _, _)) => {
-                let s = self.newton_balance(load, o, eta, tau, None)?.ok_or(HydroError::NoConvergence {
-                    method: "free-trim balance",
-                    reason: format!("root at heel {heel_deg} deg lost on refinement"),
-                })?;
+                let s = self.newton_balance(load, o, eta, tau, None)?.ok_or(
+                    HydroError::NoConvergence {
+                        method: "free-trim balance",
+                        reason: format!("root at heel {heel_deg} deg lost on refinement"),
+                    },
+                )?;
                 let hl = Self::longitudinal_metacentric_height(&s);
                 let c = s.sub.plane.c;
                 Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))))
@@ -397,7 +482,10 @@ impl Hull {
             None => {
                 // Unbalanced: report the smallest |l_e| seen at tau0.
                 let s = self.state(load, o, eta, tau0, c_guess)?;
-                let le = roots.iter().map(|r| r.2).fold(s.le, |a, b| if b.abs() < a.abs() { b } else { a });
+                let le = roots
+                    .iter()
+                    .map(|r| r.2)
+                    .fold(s.le, |a, b| if b.abs() < a.abs() { b } else { a });
                 Ok((
                     FreeTrimPoint {
                         heel_deg,
@@ -420,7 +508,14 @@ impl Hull {
         }
     }
 
-    fn point(&self, load: &Loading, heel_deg: f64, s: &Balanced, balanced: bool, hl: Option<f64>) -> FreeTrimPoint {
+    fn point(
+        &self,
+        load: &Loading,
+        heel_deg: f64,
+        s: &Balanced,
+        balanced: bool,
+        hl: Option<f64>,
+    ) -> FreeTrimPoint {
         let n = s.frame.n;
         let e = s.frame.e;
         let r = s.sub.cob - load.g;
@@ -430,7 +525,11 @@ impl Hull {
         let j_eta = e.dot(&(inertia * e));
         let j_xi = eta2.dot(&(inertia * eta2));
         let d = e.dot(&(inertia * eta2));
-        let (chi, jt) = if j_eta > 0.0 { ((d / j_eta).atan(), j_xi - d * d / j_eta) } else { (0.0, j_xi) };
+        let (chi, jt) = if j_eta > 0.0 {
+            ((d / j_eta).atan(), j_xi - d * d / j_eta)
+        } else {
+            (0.0, j_xi)
+        };
         FreeTrimPoint {
             heel_deg,
             balanced,

@@ -70,27 +70,44 @@ pub struct GzCurve {
 /// Checks a list of heel angles: finite, strictly increasing, within ±180°.
 pub fn check_heels(heels_deg: &[f64]) -> Result<()> {
     if heels_deg.is_empty() {
-        return Err(HydroError::InvalidParameter { name: "heels", reason: "no heel angles given".into() });
+        return Err(HydroError::InvalidParameter {
+            name: "heels",
+            reason: "no heel angles given".into(),
+        });
     }
     for &h in heels_deg {
         finite("heel", h)?;
         if h.abs() > 180.0 {
-            return Err(HydroError::InvalidParameter { name: "heels", reason: format!("heel {h} deg is outside ±180") });
+            return Err(HydroError::InvalidParameter {
+                name: "heels",
+                reason: format!("heel {h} deg is outside ±180"),
+            });
         }
     }
     if heels_deg.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(HydroError::InvalidParameter { name: "heels", reason: "heel angles must be strictly increasing".into() });
+        return Err(HydroError::InvalidParameter {
+            name: "heels",
+            reason: "heel angles must be strictly increasing".into(),
+        });
     }
     Ok(())
 }
 
 impl Hull {
     /// The GZ curve at fixed trim `trim_deg` (0 = level keel) over `heels_deg`.
-    pub fn gz_fixed_trim(&self, load: &Loading, heels_deg: &[f64], trim_deg: f64) -> Result<GzCurve> {
+    pub fn gz_fixed_trim(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        trim_deg: f64,
+    ) -> Result<GzCurve> {
         check_heels(heels_deg)?;
         finite("trim", trim_deg)?;
         if trim_deg.abs() >= 90.0 {
-            return Err(HydroError::InvalidParameter { name: "trim", reason: format!("must be within ±90 deg, got {trim_deg}") });
+            return Err(HydroError::InvalidParameter {
+                name: "trim",
+                reason: format!("must be within ±90 deg, got {trim_deg}"),
+            });
         }
         self.check_volume(load.volume)?;
         let theta = trim_deg.to_radians();
@@ -134,7 +151,10 @@ impl Hull {
             let guess = last.1.map_or(last.0, |prev| 2.0 * last.0 - prev);
             last = (solve(i, Some(guess))?, Some(last.0));
         }
-        let mut points: Vec<GzPoint> = points.into_iter().map(|p| p.expect("every heel solved")).collect();
+        let mut points: Vec<GzPoint> = points
+            .into_iter()
+            .map(|p| p.expect("every heel solved"))
+            .collect();
         let heels: Vec<f64> = points.iter().map(|p| p.heel_deg.to_radians()).collect();
         let gz: Vec<f64> = points.iter().map(|p| p.gz_m).collect();
         let ld = dynamic_arm(&heels, &gz, 0.0);
@@ -153,7 +173,12 @@ impl Hull {
             .iter()
             .map(|&v| {
                 let load = Loading::from_volume(v, Vec3::zeros())?;
-                Ok(self.gz_fixed_trim(&load, heels_deg, 0.0)?.points.iter().map(|p| p.gz_m).collect())
+                Ok(self
+                    .gz_fixed_trim(&load, heels_deg, 0.0)?
+                    .points
+                    .iter()
+                    .map(|p| p.gz_m)
+                    .collect())
             })
             .collect()
     }
@@ -194,7 +219,10 @@ fn hermite_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
 /// ∫ over [x_i, x_i + t·h] of the Hermite cubic on interval i.
 fn hermite_integral(y0: f64, y1: f64, m0: f64, m1: f64, h: f64, t: f64) -> f64 {
     let (t2, t3, t4) = (t * t, t * t * t, t * t * t * t);
-    h * (y0 * (t4 / 2.0 - t3 + t) + h * m0 * (t4 / 4.0 - 2.0 * t3 / 3.0 + t2 / 2.0) + y1 * (-t4 / 2.0 + t3) + h * m1 * (t4 / 4.0 - t3 / 3.0))
+    h * (y0 * (t4 / 2.0 - t3 + t)
+        + h * m0 * (t4 / 4.0 - 2.0 * t3 / 3.0 + t2 / 2.0)
+        + y1 * (-t4 / 2.0 + t3)
+        + h * m1 * (t4 / 4.0 - t3 / 3.0))
 }
 
 /// The cumulative integral ∫_{x0}^{x_i} y dx of the Hermite interpolant,
@@ -204,6 +232,12 @@ pub fn dynamic_arm(x: &[f64], y: &[f64], x0: f64) -> Vec<f64> {
     let at = |v: f64| integral_to(x, y, &m, v);
     let base = at(x0);
     x.iter().map(|&v| at(v) - base).collect()
+}
+
+/// ∫ from 0 to v of the Hermite interpolant through (x, y).
+pub fn integral_at(x: &[f64], y: &[f64], v: f64) -> f64 {
+    let m = hermite_slopes(x, y);
+    integral_to(x, y, &m, v) - integral_to(x, y, &m, 0.0)
 }
 
 /// ∫ from x[0] to v of the Hermite interpolant (linear beyond the ends).
@@ -232,7 +266,10 @@ fn hermite_at(x: &[f64], y: &[f64], m: &[f64], v: f64) -> f64 {
     let h = x[i + 1] - x[i];
     let t = (v - x[i]) / h;
     let (t2, t3) = (t * t, t * t * t);
-    (2.0 * t3 - 3.0 * t2 + 1.0) * y[i] + (t3 - 2.0 * t2 + t) * h * m[i] + (-2.0 * t3 + 3.0 * t2) * y[i + 1] + (t3 - t2) * h * m[i + 1]
+    (2.0 * t3 - 3.0 * t2 + 1.0) * y[i]
+        + (t3 - 2.0 * t2 + t) * h * m[i]
+        + (-2.0 * t3 + 3.0 * t2) * y[i + 1]
+        + (t3 - t2) * h * m[i + 1]
 }
 
 /// The summary over the positive-heel part of a curve (heels in radians).
@@ -242,7 +279,10 @@ pub fn summarise(heels: &[f64], gz: &[f64]) -> GzSummary {
     let pos: Vec<usize> = (0..heels.len()).filter(|&i| heels[i] >= 0.0).collect();
     if let Some(&imax) = pos.iter().max_by(|&&a, &&b| gz[a].total_cmp(&gz[b])) {
         // Refine the maximum on the interpolant around the best sample.
-        let (a, b) = (heels[imax.saturating_sub(1)], heels[(imax + 1).min(heels.len() - 1)]);
+        let (a, b) = (
+            heels[imax.saturating_sub(1)],
+            heels[(imax + 1).min(heels.len() - 1)],
+        );
         let (mut best_x, mut best_y) = (heels[imax], gz[imax]);
         for k in 0..=400 {
             let v = a + (b - a) * k as f64 / 400.0;
@@ -258,20 +298,29 @@ pub fn summarise(heels: &[f64], gz: &[f64]) -> GzSummary {
         // Values within round-off of zero count as zero (GZ(180°) of an
         // upright-symmetric hull is 1e-16, not exactly 0).
         let zero = 1e-9 * gz.iter().fold(0.0f64, |a, g| a.max(g.abs()));
-        s.angle_vanishing_deg = (imax..heels.len() - 1).find(|&i| gz[i] > zero && gz[i + 1] <= zero).map(|i| {
-            if gz[i + 1].abs() <= zero {
-                return heels[i + 1].to_degrees();
-            }
-            let (mut a, mut b) = (heels[i], heels[i + 1]);
-            for _ in 0..60 {
-                let mid = 0.5 * (a + b);
-                if hermite_at(heels, gz, &m, mid) > 0.0 { a = mid } else { b = mid }
-            }
-            (0.5 * (a + b)).to_degrees()
-        });
+        s.angle_vanishing_deg = (imax..heels.len() - 1)
+            .find(|&i| gz[i] > zero && gz[i + 1] <= zero)
+            .map(|i| {
+                if gz[i + 1].abs() <= zero {
+                    return heels[i + 1].to_degrees();
+                }
+                let (mut a, mut b) = (heels[i], heels[i + 1]);
+                for _ in 0..60 {
+                    let mid = 0.5 * (a + b);
+                    if hermite_at(heels, gz, &m, mid) > 0.0 {
+                        a = mid
+                    } else {
+                        b = mid
+                    }
+                }
+                (0.5 * (a + b)).to_degrees()
+            });
     }
     let last = heels.last().copied().unwrap_or(0.0);
-    let area = |deg: f64| (heels[0] <= 0.0 && last >= deg.to_radians()).then(|| integral_to(heels, gz, &m, deg.to_radians()) - integral_to(heels, gz, &m, 0.0));
+    let area = |deg: f64| {
+        (heels[0] <= 0.0 && last >= deg.to_radians())
+            .then(|| integral_to(heels, gz, &m, deg.to_radians()) - integral_to(heels, gz, &m, 0.0))
+    };
     s.area_0_30_mrad = area(30.0);
     s.area_0_40_mrad = area(40.0);
     s.area_30_40_mrad = s.area_0_40_mrad.zip(s.area_0_30_mrad).map(|(a, b)| a - b);
@@ -288,14 +337,22 @@ mod tests {
         let errors: Vec<f64> = [19usize, 37, 73]
             .iter()
             .map(|&n| {
-                let x: Vec<f64> = (0..n).map(|i| std::f64::consts::PI * i as f64 / (n - 1) as f64).collect();
+                let x: Vec<f64> = (0..n)
+                    .map(|i| std::f64::consts::PI * i as f64 / (n - 1) as f64)
+                    .collect();
                 let y: Vec<f64> = x.iter().map(|v| v.sin()).collect();
                 let ld = dynamic_arm(&x, &y, 0.0);
-                x.iter().zip(&ld).map(|(xi, l)| (l - (1.0 - xi.cos())).abs()).fold(0.0, f64::max)
+                x.iter()
+                    .zip(&ld)
+                    .map(|(xi, l)| (l - (1.0 - xi.cos())).abs())
+                    .fold(0.0, f64::max)
             })
             .collect();
         // Third order at least: halving the step divides the error by > 6.
-        assert!(errors[0] / errors[1] > 6.0 && errors[1] / errors[2] > 6.0, "{errors:?}");
+        assert!(
+            errors[0] / errors[1] > 6.0 && errors[1] / errors[2] > 6.0,
+            "{errors:?}"
+        );
         assert!(errors[2] < 2e-6, "{errors:?}");
     }
 

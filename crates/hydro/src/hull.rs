@@ -81,8 +81,11 @@ impl Hull {
     /// with all faces inverted is flipped with a warning) and builds the hull.
     pub fn from_mesh(raw: RawMesh) -> Result<Self> {
         let (raw, warnings) = raw.validated()?;
-        let vertices: Vec<parry3d_f64::math::Vector> =
-            raw.vertices.iter().map(|p| parry3d_f64::math::Vector::new(p[0], p[1], p[2])).collect();
+        let vertices: Vec<parry3d_f64::math::Vector> = raw
+            .vertices
+            .iter()
+            .map(|p| parry3d_f64::math::Vector::new(p[0], p[1], p[2]))
+            .collect();
         let trimesh = TriMesh::with_flags(vertices, raw.triangles.clone(), TriMeshFlags::ORIENTED)
             .map_err(|e| HydroError::InvalidMesh(format!("parry rejected the mesh: {e:?}")))?;
         let mut lo = Vec3::repeat(f64::INFINITY);
@@ -121,9 +124,15 @@ impl Hull {
             .chunks(BLOCK)
             .enumerate()
             .map(|(k, ch)| {
-                let (mut blo, mut bhi) = (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
+                let (mut blo, mut bhi) =
+                    (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
                 let mut wet = Sums::zero();
-                let all_wet = Cutter { n: Vec3::z(), c: f64::INFINITY, eu: Vec3::x(), ev: Vec3::y() };
+                let all_wet = Cutter {
+                    n: Vec3::z(),
+                    c: f64::INFINITY,
+                    eu: Vec3::x(),
+                    ev: Vec3::y(),
+                };
                 for t in ch {
                     for j in 0..3 {
                         let p = Vec3::new(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
@@ -133,12 +142,32 @@ impl Hull {
                     all_wet.triangle(t, &mut wet);
                 }
                 let start = (k * BLOCK) as u32;
-                Block { start, end: start + ch.len() as u32, centre: (blo + bhi) / 2.0, half: (bhi - blo) / 2.0 + Vec3::repeat(pad), wet }
+                Block {
+                    start,
+                    end: start + ch.len() as u32,
+                    centre: (blo + bhi) / 2.0,
+                    half: (bhi - blo) / 2.0 + Vec3::repeat(pad),
+                    wet,
+                }
             })
             .collect();
-        let mut hull = Self { raw, trimesh, origin, tris, blocks, lo, hi, volume: 0.0, centroid: Vec3::zeros(), warnings };
+        let mut hull = Self {
+            raw,
+            trimesh,
+            origin,
+            tris,
+            blocks,
+            lo,
+            hi,
+            volume: 0.0,
+            centroid: Vec3::zeros(),
+            warnings,
+        };
         // Everything is under a plane above the top.
-        let top = Waterplane { n: Vec3::z(), c: hi.z + 1.0 + (hi - lo).norm() };
+        let top = Waterplane {
+            n: Vec3::z(),
+            c: hi.z + 1.0 + (hi - lo).norm(),
+        };
         let s = hull.sums(&top);
         hull.volume = s.vol6 / 6.0;
         hull.centroid = Vec3::from(s.mom24) / s.vol6 * (6.0 / 24.0) + origin;
@@ -153,7 +182,11 @@ impl Hull {
     /// A hull from a file path or a built-in spec such as
     /// `box:L=10,B=10,D=10` (see [`crate::spec`]).
     pub fn from_spec_or_path(s: &str) -> Result<Self> {
-        if crate::spec::looks_like_spec(s) { Self::from_mesh(crate::spec::parse(s)?) } else { Self::from_file(s) }
+        if crate::spec::looks_like_spec(s) {
+            Self::from_mesh(crate::spec::parse(s)?)
+        } else {
+            Self::from_file(s)
+        }
     }
 
     /// The checked mesh as parry's `TriMesh`.
@@ -199,7 +232,12 @@ impl Hull {
     /// The kernel's view of a plane given in ship coordinates.
     pub fn cutter(&self, plane: &Waterplane) -> Cutter {
         let (eu, ev) = plane.frame();
-        Cutter { n: plane.n, c: plane.c - plane.n.dot(&self.origin), eu, ev }
+        Cutter {
+            n: plane.n,
+            c: plane.c - plane.n.dot(&self.origin),
+            eu,
+            ev,
+        }
     }
 
     /// An enclosing range of n·p over the hull, in ship coordinates: below

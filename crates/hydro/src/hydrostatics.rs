@@ -48,9 +48,18 @@ impl Submerged {
         let (iuu, iuv, ivv) = (s.suu12 / 12.0, s.suv24 / 24.0, s.svv12 / 12.0);
         let o0 = cut.n * cut.c; // foot of the local origin on the plane
         let volume = s.vol6 / 6.0 + cut.c * area / 3.0;
-        let mom = Vec3::from(s.mom24) / 24.0 + (o0 * area + cut.eu * iu + cut.ev * iv) * (cut.c / 4.0);
-        let cob = if volume > 0.0 { mom / volume + origin } else { *origin + o0 };
-        let (ub, vb) = if area > 0.0 { (iu / area, iv / area) } else { (0.0, 0.0) };
+        let mom =
+            Vec3::from(s.mom24) / 24.0 + (o0 * area + cut.eu * iu + cut.ev * iv) * (cut.c / 4.0);
+        let cob = if volume > 0.0 {
+            mom / volume + origin
+        } else {
+            *origin + o0
+        };
+        let (ub, vb) = if area > 0.0 {
+            (iu / area, iv / area)
+        } else {
+            (0.0, 0.0)
+        };
         let cof = o0 + cut.eu * ub + cut.ev * vb + origin;
         let span = |r: [f64; 2]| if r[1] >= r[0] { r[1] - r[0] } else { 0.0 };
         Self {
@@ -75,7 +84,9 @@ impl Submerged {
     /// the buoyancy moment by dM = −I_F·dn (at constant volume).
     pub fn inertia_tensor(&self) -> Mat3 {
         let (u, v) = (self.xi, self.eta);
-        u * u.transpose() * self.j_eta + (u * v.transpose() + v * u.transpose()) * self.d + v * v.transpose() * self.j_xi
+        u * u.transpose() * self.j_eta
+            + (u * v.transpose() + v * u.transpose()) * self.d
+            + v * v.transpose() * self.j_xi
     }
 
     /// The principal moments (J_1 ≥ J_2, m⁴) of the waterplane about axes
@@ -105,7 +116,12 @@ impl Hull {
     ///
     /// Errors with [`HydroError::OutOfWater`] or
     /// [`HydroError::FullySubmerged`] when there is no waterplane.
-    pub fn hydrostatics(&self, plane: &Waterplane, rho: f64, g: Option<Vec3>) -> Result<Hydrostatics> {
+    pub fn hydrostatics(
+        &self,
+        plane: &Waterplane,
+        rho: f64,
+        g: Option<Vec3>,
+    ) -> Result<Hydrostatics> {
         crate::error::positive("density", rho)?;
         if let Some(g) = g {
             for k in 0..3 {
@@ -175,7 +191,12 @@ pub struct Hydrostatics {
 
 impl Hydrostatics {
     /// Derives the particulars from a submerged state.
-    pub fn from_submerged(s: &Submerged, rho: f64, g: Option<Vec3>, hull_volume: f64) -> Result<Self> {
+    pub fn from_submerged(
+        s: &Submerged,
+        rho: f64,
+        g: Option<Vec3>,
+        hull_volume: f64,
+    ) -> Result<Self> {
         if s.volume <= 0.0 {
             return Err(HydroError::OutOfWater);
         }

@@ -12,7 +12,11 @@ pub const WELD_RELATIVE_TOL: f64 = 1e-9;
 
 /// Reads a mesh file by its extension (`.stl` or `.obj`, any case), welded.
 pub fn read_mesh(path: &Path) -> Result<RawMesh> {
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .unwrap_or("")
+        .to_ascii_lowercase();
     let raw = match ext.as_str() {
         "stl" => read_stl(path)?,
         "obj" => read_obj(path)?,
@@ -28,11 +32,17 @@ pub fn read_mesh(path: &Path) -> Result<RawMesh> {
 }
 
 fn io_err(path: &Path, e: impl std::fmt::Display) -> HydroError {
-    HydroError::Io { path: path.display().to_string(), reason: e.to_string() }
+    HydroError::Io {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    }
 }
 
 fn parse_err(path: &Path, e: impl std::fmt::Display) -> HydroError {
-    HydroError::Parse { path: path.display().to_string(), reason: e.to_string() }
+    HydroError::Parse {
+        path: path.display().to_string(),
+        reason: e.to_string(),
+    }
 }
 
 /// Reads binary or ASCII STL as a triangle soup (not yet welded).
@@ -64,13 +74,18 @@ pub fn read_obj(path: &Path) -> Result<RawMesh> {
     if !path.exists() {
         return Err(io_err(path, "no such file"));
     }
-    let opts = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
+    let opts = tobj::LoadOptions {
+        triangulate: true,
+        single_index: true,
+        ..Default::default()
+    };
     let (models, _) = tobj::load_obj(path, &opts).map_err(|e| parse_err(path, e))?;
     let mut raw = RawMesh::default();
     for m in models {
         let base = raw.vertices.len() as u32;
         let pos = &m.mesh.positions;
-        raw.vertices.extend(pos.chunks_exact(3).map(|c| [c[0], c[1], c[2]]));
+        raw.vertices
+            .extend(pos.chunks_exact(3).map(|c| [c[0], c[1], c[2]]));
         for t in m.mesh.indices.chunks_exact(3) {
             raw.triangles.push([base + t[0], base + t[1], base + t[2]]);
         }
@@ -91,13 +106,27 @@ pub fn write_stl(path: &Path, mesh: &RawMesh) -> Result<()> {
                 let v = mesh.vertices[i as usize];
                 stl_io::Vector::new([v[0] as f32, v[1] as f32, v[2] as f32])
             };
-            let (a, b, c) = (mesh.vertices[t[0] as usize], mesh.vertices[t[1] as usize], mesh.vertices[t[2] as usize]);
+            let (a, b, c) = (
+                mesh.vertices[t[0] as usize],
+                mesh.vertices[t[1] as usize],
+                mesh.vertices[t[2] as usize],
+            );
             let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
             let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-            let n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
-            let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt().max(f64::MIN_POSITIVE);
+            let n = [
+                u[1] * w[2] - u[2] * w[1],
+                u[2] * w[0] - u[0] * w[2],
+                u[0] * w[1] - u[1] * w[0],
+            ];
+            let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2])
+                .sqrt()
+                .max(f64::MIN_POSITIVE);
             stl_io::Triangle {
-                normal: stl_io::Vector::new([(n[0] / l) as f32, (n[1] / l) as f32, (n[2] / l) as f32]),
+                normal: stl_io::Vector::new([
+                    (n[0] / l) as f32,
+                    (n[1] / l) as f32,
+                    (n[2] / l) as f32,
+                ]),
                 vertices: [p(t[0]), p(t[1]), p(t[2])],
             }
         })

@@ -14,10 +14,11 @@
 
 pub mod builtin;
 pub mod clip;
+pub mod criteria;
 pub mod displacement;
 pub mod equilibrium;
-pub mod free_trim;
 pub mod error;
+pub mod free_trim;
 pub mod gz;
 pub mod hull;
 pub mod hydrostatics;
@@ -28,8 +29,8 @@ pub mod spec;
 pub mod waterplane;
 
 pub use equilibrium::{Equilibrium, Loading};
-pub use free_trim::{Axis, FreeTrimCurve, FreeTrimPoint, Orientation};
 pub use error::{HydroError, Result};
+pub use free_trim::{Axis, FreeTrimCurve, FreeTrimPoint, Orientation};
 pub use gz::{GzCurve, GzPoint, GzSummary};
 pub use hull::Hull;
 pub use hydrostatics::Hydrostatics;

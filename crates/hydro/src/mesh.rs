@@ -24,7 +24,10 @@ impl RawMesh {
             vertices.extend_from_slice(t);
             triangles.push([i, i + 1, i + 2]);
         }
-        Self { vertices, triangles }
+        Self {
+            vertices,
+            triangles,
+        }
     }
 
     /// Merges vertices closer than `tol` (m) and drops triangles that become
@@ -51,7 +54,9 @@ impl RawMesh {
                         if let Some(list) = grid.get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
                             for &j in list {
                                 let q = vertices[j as usize];
-                                let d2 = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2);
+                                let d2 = (p[0] - q[0]).powi(2)
+                                    + (p[1] - q[1]).powi(2)
+                                    + (p[2] - q[2]).powi(2);
                                 if d2 <= tol * tol {
                                     found = Some(j);
                                     break 'search;
@@ -72,10 +77,19 @@ impl RawMesh {
         let triangles = self
             .triangles
             .iter()
-            .map(|t| [remap[t[0] as usize], remap[t[1] as usize], remap[t[2] as usize]])
+            .map(|t| {
+                [
+                    remap[t[0] as usize],
+                    remap[t[1] as usize],
+                    remap[t[2] as usize],
+                ]
+            })
             .filter(|t| t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
             .collect();
-        Self { vertices, triangles }
+        Self {
+            vertices,
+            triangles,
+        }
     }
 
     /// The signed volume enclosed (positive for outward normals), by signed
@@ -115,14 +129,19 @@ impl RawMesh {
                 )));
             }
         }
-        if let Some(p) = self.vertices.iter().find(|p| p.iter().any(|c| !c.is_finite())) {
+        if let Some(p) = self
+            .vertices
+            .iter()
+            .find(|p| p.iter().any(|c| !c.is_finite()))
+        {
             return Err(HydroError::InvalidMesh(format!(
                 "non-finite vertex coordinate ({}, {}, {})",
                 p[0], p[1], p[2]
             )));
         }
         // Directed edge counts.
-        let mut directed: HashMap<(u32, u32), u32> = HashMap::with_capacity(self.triangles.len() * 3);
+        let mut directed: HashMap<(u32, u32), u32> =
+            HashMap::with_capacity(self.triangles.len() * 3);
         for t in &self.triangles {
             for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
                 *directed.entry((a, b)).or_insert(0) += 1;
@@ -136,7 +155,11 @@ impl RawMesh {
                 let back = directed.get(&(b, a)).copied().unwrap_or(0);
                 let mid = {
                     let (p, q) = (self.vertices[a as usize], self.vertices[b as usize]);
-                    [(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, (p[2] + q[2]) / 2.0]
+                    [
+                        (p[0] + q[0]) / 2.0,
+                        (p[1] + q[1]) / 2.0,
+                        (p[2] + q[2]) / 2.0,
+                    ]
                 };
                 if fwd + back == 1 {
                     boundary += 1;
@@ -174,7 +197,9 @@ impl RawMesh {
         let v = self.signed_volume();
         let scale = self.extent().max(f64::MIN_POSITIVE);
         if !(v.abs() > 1e-12 * scale.powi(3)) {
-            return Err(HydroError::InvalidMesh(format!("mesh encloses no volume (signed volume {v:e} m³)")));
+            return Err(HydroError::InvalidMesh(format!(
+                "mesh encloses no volume (signed volume {v:e} m³)"
+            )));
         }
         if v < 0.0 {
             for t in &mut self.triangles {

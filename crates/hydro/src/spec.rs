@@ -29,16 +29,23 @@ struct Params {
 
 impl Params {
     fn err(&self, reason: impl Into<String>) -> HydroError {
-        HydroError::InvalidSpec { spec: self.spec.clone(), reason: reason.into() }
+        HydroError::InvalidSpec {
+            spec: self.spec.clone(),
+            reason: reason.into(),
+        }
     }
     fn req(&mut self, key: &str) -> Result<f64> {
-        self.map.remove(key).ok_or_else(|| self.err(format!("missing {key}")))
+        self.map
+            .remove(key)
+            .ok_or_else(|| self.err(format!("missing {key}")))
     }
     fn count(&mut self, key: &str, default: usize) -> Result<usize> {
         match self.map.remove(key) {
             None => Ok(default),
             Some(v) if v >= 1.0 && v.fract() == 0.0 && v <= 100_000.0 => Ok(v as usize),
-            Some(v) => Err(self.err(format!("{key} must be a whole number of panels in 1..=100000, got {v}"))),
+            Some(v) => Err(self.err(format!(
+                "{key} must be a whole number of panels in 1..=100000, got {v}"
+            ))),
         }
     }
     fn done(self) -> Result<()> {
@@ -57,10 +64,18 @@ fn default_panels(len: f64) -> usize {
 /// Parses a spec and builds its mesh.
 pub fn parse(spec: &str) -> Result<RawMesh> {
     let (kind, rest) = spec.split_once(':').unwrap_or((spec, ""));
-    let mut p = Params { spec: spec.to_string(), map: BTreeMap::new() };
+    let mut p = Params {
+        spec: spec.to_string(),
+        map: BTreeMap::new(),
+    };
     for item in rest.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-        let (k, v) = item.split_once('=').ok_or_else(|| p.err(format!("expected key=value, got {item:?}")))?;
-        let v: f64 = v.trim().parse().map_err(|_| p.err(format!("{k}: not a number: {v:?}")))?;
+        let (k, v) = item
+            .split_once('=')
+            .ok_or_else(|| p.err(format!("expected key=value, got {item:?}")))?;
+        let v: f64 = v
+            .trim()
+            .parse()
+            .map_err(|_| p.err(format!("{k}: not a number: {v:?}")))?;
         if !v.is_finite() {
             return Err(p.err(format!("{k} must be finite")));
         }
@@ -71,19 +86,31 @@ pub fn parse(spec: &str) -> Result<RawMesh> {
     let mesh = match kind {
         "box" => {
             let (l, b, d) = (p.req("L")?, p.req("B")?, p.req("D")?);
-            let n = [p.count("nx", default_panels(l))?, p.count("ny", default_panels(b))?, p.count("nz", default_panels(d))?];
+            let n = [
+                p.count("nx", default_panels(l))?,
+                p.count("ny", default_panels(b))?,
+                p.count("nz", default_panels(d))?,
+            ];
             p.done()?;
             builtin::box_hull(l, b, d, n)?
         }
         "pontoon" => {
             let (l, ba, bf, h) = (p.req("L")?, p.req("B_aft")?, p.req("B_fwd")?, p.req("H")?);
-            let n = [p.count("nx", default_panels(l))?, p.count("ny", default_panels(ba.max(bf)))?, p.count("nz", default_panels(h))?];
+            let n = [
+                p.count("nx", default_panels(l))?,
+                p.count("ny", default_panels(ba.max(bf)))?,
+                p.count("nz", default_panels(h))?,
+            ];
             p.done()?;
             builtin::pontoon(l, ba, bf, h, n)?
         }
         "wigley" => {
             let (l, b, t, d) = (p.req("L")?, p.req("B")?, p.req("T")?, p.req("D")?);
-            let (nx, nb, na) = (p.count("nx", 80)?, p.count("nz_below", 16)?, p.count("nz_above", 4)?);
+            let (nx, nb, na) = (
+                p.count("nx", 80)?,
+                p.count("nz_below", 16)?,
+                p.count("nz_above", 4)?,
+            );
             p.done()?;
             builtin::wigley(l, b, t, d, nx, nb, na)?
         }
@@ -99,7 +126,12 @@ pub fn parse(spec: &str) -> Result<RawMesh> {
             p.done()?;
             builtin::vertical_cylinder(r, h, n, nz)?
         }
-        other => return Err(p.err(format!("unknown hull kind {other:?}; expected one of {}", KINDS.join(", ")))),
+        other => {
+            return Err(p.err(format!(
+                "unknown hull kind {other:?}; expected one of {}",
+                KINDS.join(", ")
+            )));
+        }
     };
     Ok(mesh)
 }

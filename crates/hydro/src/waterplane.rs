@@ -29,7 +29,10 @@ impl Waterplane {
     /// A plane from a unit normal (normalised here) and an offset.
     pub fn new(n: Vec3, c: f64) -> Result<Self> {
         finite("plane offset", c)?;
-        let n = unit(n).ok_or(HydroError::InvalidParameter { name: "plane normal", reason: format!("must be a finite non-zero vector, got {n:?}") })?;
+        let n = unit(n).ok_or(HydroError::InvalidParameter {
+            name: "plane normal",
+            reason: format!("must be a finite non-zero vector, got {n:?}"),
+        })?;
         Ok(Self { n, c })
     }
 
@@ -39,9 +42,16 @@ impl Waterplane {
         finite("draft", draft)?;
         check_angle("heel", heel_deg, 90.0)?;
         check_angle("trim", trim_deg, 90.0)?;
-        let m = Vec3::new(-trim_deg.to_radians().tan(), -heel_deg.to_radians().tan(), 1.0);
+        let m = Vec3::new(
+            -trim_deg.to_radians().tan(),
+            -heel_deg.to_radians().tan(),
+            1.0,
+        );
         let len = m.norm();
-        Ok(Self { n: m / len, c: draft / len })
+        Ok(Self {
+            n: m / len,
+            c: draft / len,
+        })
     }
 
     /// The unit normal for heel φ (any angle) at fixed trim θ in the plane of
@@ -73,7 +83,11 @@ impl Waterplane {
         let theta = if k > 0.0 {
             let cphi = phi.cos();
             // n_x = −tanθ cosφ · k  ⇒ tanθ = −n_x / (k cosφ) when cosφ ≠ 0.
-            if cphi.abs() > 1e-12 { (-n.x / (k * cphi)).atan() } else { 0.0 }
+            if cphi.abs() > 1e-12 {
+                (-n.x / (k * cphi)).atan()
+            } else {
+                0.0
+            }
         } else {
             (-n.x).signum() * std::f64::consts::FRAC_PI_2
         };
@@ -95,20 +109,28 @@ impl Waterplane {
     /// (forward), η = n × ξ (to port when upright); (ξ, η, n) is
     /// right-handed.
     pub fn frame(&self) -> (Vec3, Vec3) {
-        let xi = unit(Vec3::x() - self.n * self.n.x).or_else(|| unit(Vec3::y() - self.n * self.n.y)).unwrap_or(Vec3::y());
+        let xi = unit(Vec3::x() - self.n * self.n.x)
+            .or_else(|| unit(Vec3::y() - self.n * self.n.y))
+            .unwrap_or(Vec3::y());
         (xi, self.n.cross(&xi))
     }
 
     /// The same plane with the origin moved to `o`: n·(p − o) = c − n·o.
     pub fn relative_to(&self, o: &Vec3) -> Self {
-        Self { n: self.n, c: self.c - self.n.dot(o) }
+        Self {
+            n: self.n,
+            c: self.c - self.n.dot(o),
+        }
     }
 }
 
 fn check_angle(name: &'static str, deg: f64, limit: f64) -> Result<()> {
     finite(name, deg)?;
     if deg.abs() >= limit {
-        return Err(HydroError::InvalidParameter { name, reason: format!("must be within ±{limit} deg for this form, got {deg}") });
+        return Err(HydroError::InvalidParameter {
+            name,
+            reason: format!("must be within ±{limit} deg for this form, got {deg}"),
+        });
     }
     Ok(())
 }
@@ -128,7 +150,10 @@ mod tests {
         assert!(p.height(&Vec3::new(x, y, z)).abs() < 1e-14);
         for &(phi, th) in &[(0.3, 0.1), (2.5, -0.2), (-1.7, 0.05), (-3.0, 0.3)] {
             let (a, b) = Waterplane::angles_of(&Waterplane::normal_at(phi, th));
-            assert!((a - phi).abs() < 1e-12 && (b - th).abs() < 1e-12, "{phi} {th} -> {a} {b}");
+            assert!(
+                (a - phi).abs() < 1e-12 && (b - th).abs() < 1e-12,
+                "{phi} {th} -> {a} {b}"
+            );
         }
     }
 
@@ -137,8 +162,10 @@ mod tests {
         let (phi, th) = (0.7, 0.15);
         let (dp, dt) = Waterplane::normal_derivatives(phi, th);
         let h = 1e-6;
-        let fp = (Waterplane::normal_at(phi + h, th) - Waterplane::normal_at(phi - h, th)) / (2.0 * h);
-        let ft = (Waterplane::normal_at(phi, th + h) - Waterplane::normal_at(phi, th - h)) / (2.0 * h);
+        let fp =
+            (Waterplane::normal_at(phi + h, th) - Waterplane::normal_at(phi - h, th)) / (2.0 * h);
+        let ft =
+            (Waterplane::normal_at(phi, th + h) - Waterplane::normal_at(phi, th - h)) / (2.0 * h);
         assert!((dp - fp).norm() < 1e-9 && (dt - ft).norm() < 1e-9);
     }
 
@@ -149,6 +176,9 @@ mod tests {
         // The plane rises to port: z = y tanφ, so (0, 1, 0) is under water.
         assert!(p.height(&Vec3::new(0.0, 1.0, 0.0)) < 0.0);
         let q = Waterplane::from_draft_heel_trim(0.0, 0.0, 5.0).unwrap();
-        assert!(q.height(&Vec3::new(1.0, 0.0, 0.0)) < 0.0, "bow trim immerses the bow");
+        assert!(
+            q.height(&Vec3::new(1.0, 0.0, 0.0)) < 0.0,
+            "bow trim immerses the bow"
+        );
     }
 }

@@ -12,7 +12,9 @@ use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyRuntimeError, PyValueEr
 /// Converts a roll error to a Python exception.
 pub fn roll_err(e: RollError) -> PyErr {
     match e {
-        RollError::InvalidParameter { .. } | RollError::InvalidCurve(_) => PyValueError::new_err(e.to_string()),
+        RollError::InvalidParameter { .. } | RollError::InvalidCurve(_) => {
+            PyValueError::new_err(e.to_string())
+        }
         RollError::Interrupted => PyKeyboardInterrupt::new_err(e.to_string()),
         _ => PyRuntimeError::new_err(e.to_string()),
     }

@@ -4,7 +4,9 @@ use crate::convert::to_py;
 use crate::errors::hydro_err;
 use capsize_hydro::math::Vec3;
 use capsize_hydro::mesh::RawMesh;
-use capsize_hydro::{GzCurve, Hull, Loading, RHO_SEA, Waterplane, builtin};
+use capsize_hydro::{
+    Axis, FreeTrimCurve, GzCurve, Hull, Loading, Orientation, RHO_SEA, Waterplane, builtin,
+};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -29,12 +31,21 @@ fn wrap(raw: capsize_hydro::Result<RawMesh>) -> PyResult<PyHull> {
     Ok(PyHull { inner: hull })
 }
 
-fn loading(volume: Option<f64>, displacement: Option<f64>, rho: f64, kg: f64, lcg: f64, tcg: f64) -> PyResult<Loading> {
+fn loading(
+    volume: Option<f64>,
+    displacement: Option<f64>,
+    rho: f64,
+    kg: f64,
+    lcg: f64,
+    tcg: f64,
+) -> PyResult<Loading> {
     let g = Vec3::new(lcg, tcg, kg);
     match (volume, displacement) {
         (Some(v), None) => Loading::from_volume(v, g).map_err(hydro_err),
         (None, Some(m)) => Loading::from_mass(m, rho, g).map_err(hydro_err),
-        _ => Err(PyValueError::new_err("give exactly one of volume (m³) or displacement (t)")),
+        _ => Err(PyValueError::new_err(
+            "give exactly one of volume (m³) or displacement (t)",
+        )),
     }
 }
 
@@ -43,33 +54,49 @@ impl PyHull {
     /// Reads a hull from an STL (binary or ASCII) or OBJ file.
     #[staticmethod]
     fn from_file(path: std::path::PathBuf) -> PyResult<Self> {
-        Ok(Self { inner: Hull::from_file(&path).map_err(hydro_err)? })
+        Ok(Self {
+            inner: Hull::from_file(&path).map_err(hydro_err)?,
+        })
     }
 
     /// A built-in hull from a spec such as "box:L=10,B=10,D=10", or a file path.
     #[staticmethod]
     fn from_spec(spec: &str) -> PyResult<Self> {
-        Ok(Self { inner: Hull::from_spec_or_path(spec).map_err(hydro_err)? })
+        Ok(Self {
+            inner: Hull::from_spec_or_path(spec).map_err(hydro_err)?,
+        })
     }
 
     /// A hull from vertices (N×3, m) and triangles (M×3 indices, counter-clockwise from outside).
     #[staticmethod]
-    fn from_arrays(vertices: PyReadonlyArray2<'_, f64>, triangles: PyReadonlyArray2<'_, i64>) -> PyResult<Self> {
+    fn from_arrays(
+        vertices: PyReadonlyArray2<'_, f64>,
+        triangles: PyReadonlyArray2<'_, i64>,
+    ) -> PyResult<Self> {
         let v = vertices.as_array();
         let t = triangles.as_array();
         if v.ncols() != 3 || t.ncols() != 3 {
-            return Err(PyValueError::new_err(format!("vertices and triangles must have 3 columns, got {} and {}", v.ncols(), t.ncols())));
+            return Err(PyValueError::new_err(format!(
+                "vertices and triangles must have 3 columns, got {} and {}",
+                v.ncols(),
+                t.ncols()
+            )));
         }
         let vertices = v.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
         let mut triangles = Vec::with_capacity(t.nrows());
         for r in t.rows() {
             let mut tri = [0u32; 3];
             for k in 0..3 {
-                tri[k] = u32::try_from(r[k]).map_err(|_| PyValueError::new_err(format!("triangle index {} is out of range", r[k])))?;
+                tri[k] = u32::try_from(r[k]).map_err(|_| {
+                    PyValueError::new_err(format!("triangle index {} is out of range", r[k]))
+                })?;
             }
             triangles.push(tri);
         }
-        wrap(Ok(RawMesh { vertices, triangles }))
+        wrap(Ok(RawMesh {
+            vertices,
+            triangles,
+        }))
     }
 
     /// A box L × B × D (m) with (nx, ny, nz) panels; keel at z = 0, midships at x = 0.
@@ -84,7 +111,15 @@ impl PyHull {
     #[staticmethod]
     #[pyo3(signature = (L, B_aft, B_fwd, H, nx=8, ny=8, nz=4))]
     #[allow(non_snake_case)]
-    fn pontoon(L: f64, B_aft: f64, B_fwd: f64, H: f64, nx: usize, ny: usize, nz: usize) -> PyResult<Self> {
+    fn pontoon(
+        L: f64,
+        B_aft: f64,
+        B_fwd: f64,
+        H: f64,
+        nx: usize,
+        ny: usize,
+        nz: usize,
+    ) -> PyResult<Self> {
         wrap(builtin::pontoon(L, B_aft, B_fwd, H, [nx, ny, nz]))
     }
 
@@ -92,7 +127,15 @@ impl PyHull {
     #[staticmethod]
     #[pyo3(signature = (L, B, T, D, nx=80, nz_below=16, nz_above=4))]
     #[allow(non_snake_case)]
-    fn wigley(L: f64, B: f64, T: f64, D: f64, nx: usize, nz_below: usize, nz_above: usize) -> PyResult<Self> {
+    fn wigley(
+        L: f64,
+        B: f64,
+        T: f64,
+        D: f64,
+        nx: usize,
+        nz_below: usize,
+        nz_above: usize,
+    ) -> PyResult<Self> {
         wrap(builtin::wigley(L, B, T, D, nx, nz_below, nz_above))
     }
 
@@ -145,18 +188,39 @@ impl PyHull {
 
     /// Hydrostatics at the plane z = draft + x·tan(trim) + y·tan(heel) (m, degrees), as a dict.
     #[pyo3(signature = (draft, heel=0.0, trim=0.0, kg=None, rho=RHO_SEA))]
-    fn hydrostatics<'py>(&self, py: Python<'py>, draft: f64, heel: f64, trim: f64, kg: Option<f64>, rho: f64) -> PyResult<Bound<'py, PyAny>> {
+    fn hydrostatics<'py>(
+        &self,
+        py: Python<'py>,
+        draft: f64,
+        heel: f64,
+        trim: f64,
+        kg: Option<f64>,
+        rho: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let plane = Waterplane::from_draft_heel_trim(draft, heel, trim).map_err(hydro_err)?;
         let g = kg.map(|kg| Vec3::new(0.0, 0.0, kg));
-        let h = py.detach(|| self.inner.hydrostatics(&plane, rho, g)).map_err(hydro_err)?;
+        let h = py
+            .detach(|| self.inner.hydrostatics(&plane, rho, g))
+            .map_err(hydro_err)?;
         to_py(py, &h)
     }
 
     /// The free-floating equilibrium for a volume (m³) or displacement (t) and G, as a dict.
     #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=RHO_SEA))]
-    fn equilibrium<'py>(&self, py: Python<'py>, kg: f64, volume: Option<f64>, displacement: Option<f64>, lcg: f64, tcg: f64, rho: f64) -> PyResult<Bound<'py, PyAny>> {
+    fn equilibrium<'py>(
+        &self,
+        py: Python<'py>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        tcg: f64,
+        rho: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
-        let e = py.detach(|| self.inner.equilibrium(&load, rho)).map_err(hydro_err)?;
+        let e = py
+            .detach(|| self.inner.equilibrium(&load, rho))
+            .map_err(hydro_err)?;
         to_py(py, &e)
     }
 
@@ -164,20 +228,76 @@ impl PyHull {
     /// displacement (t) and G; `trim` (deg) is held fixed (0 = level keel).
     #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, trim=0.0, rho=RHO_SEA))]
     #[allow(clippy::too_many_arguments)]
-    fn gz_curve(&self, py: Python<'_>, heels: Vec<f64>, kg: f64, volume: Option<f64>, displacement: Option<f64>, lcg: f64, tcg: f64, trim: f64, rho: f64) -> PyResult<PyGzCurve> {
+    fn gz_curve(
+        &self,
+        py: Python<'_>,
+        heels: Vec<f64>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        tcg: f64,
+        trim: f64,
+        rho: f64,
+    ) -> PyResult<PyGzCurve> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
-        let curve = py.detach(|| self.inner.gz_fixed_trim(&load, &heels, trim)).map_err(hydro_err)?;
+        let curve = py
+            .detach(|| self.inner.gz_fixed_trim(&load, &heels, trim))
+            .map_err(hydro_err)?;
         Ok(PyGzCurve { inner: curve })
     }
 
+    /// The free-trim GZ curve balanced about `axis` ("fixed", "x", "y" or "z")
+    /// over `heels` (deg); `initial_trim` θ0 and `azimuth` ψ in degrees.
+    /// Unbalanced points have NaN in the arrays and False in `balanced`.
+    #[pyo3(signature = (heels, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, rho=RHO_SEA))]
+    #[allow(clippy::too_many_arguments)]
+    fn gz_free_trim(
+        &self,
+        py: Python<'_>,
+        heels: Vec<f64>,
+        kg: f64,
+        axis: &str,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        tcg: f64,
+        initial_trim: f64,
+        azimuth: f64,
+        rho: f64,
+    ) -> PyResult<PyFreeTrimCurve> {
+        let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
+        let axis: Axis = axis.parse().map_err(hydro_err)?;
+        let o = Orientation {
+            axis,
+            theta0: initial_trim.to_radians(),
+            psi: azimuth.to_radians(),
+        };
+        let curve = py
+            .detach(|| self.inner.gz_free_trim(&load, &heels, &o))
+            .map_err(hydro_err)?;
+        Ok(PyFreeTrimCurve { inner: curve })
+    }
+
     /// KN cross curves: a (len(volumes) × len(heels)) array of KN (m) at level keel.
-    fn kn<'py>(&self, py: Python<'py>, volumes: Vec<f64>, heels: Vec<f64>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let kn = py.detach(|| self.inner.kn_curves(&volumes, &heels)).map_err(hydro_err)?;
+    fn kn<'py>(
+        &self,
+        py: Python<'py>,
+        volumes: Vec<f64>,
+        heels: Vec<f64>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let kn = py
+            .detach(|| self.inner.kn_curves(&volumes, &heels))
+            .map_err(hydro_err)?;
         PyArray2::from_vec2(py, &kn).map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
     fn __repr__(&self) -> String {
-        format!("Hull(triangles={}, volume={:.6} m³)", self.inner.triangle_count(), self.inner.volume())
+        format!(
+            "Hull(triangles={}, volume={:.6} m³)",
+            self.inner.triangle_count(),
+            self.inner.volume()
+        )
     }
 }
 
@@ -188,7 +308,11 @@ pub struct PyGzCurve {
 }
 
 impl PyGzCurve {
-    fn column<'py>(&self, py: Python<'py>, f: impl Fn(&capsize_hydro::GzPoint) -> f64) -> Bound<'py, PyArray1<f64>> {
+    fn column<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&capsize_hydro::GzPoint) -> f64,
+    ) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_vec(py, self.inner.points.iter().map(f).collect())
     }
 }
@@ -239,13 +363,120 @@ impl PyGzCurve {
         self.inner.points.len()
     }
     fn __repr__(&self) -> String {
-        format!("GzCurve(points={}, gz_max_m={:.4})", self.inner.points.len(), self.inner.summary.gz_max_m)
+        format!(
+            "GzCurve(points={}, gz_max_m={:.4})",
+            self.inner.points.len(),
+            self.inner.summary.gz_max_m
+        )
     }
+}
+
+/// A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary.
+#[pyclass(name = "FreeTrimCurve", module = "capsize", frozen)]
+pub struct PyFreeTrimCurve {
+    inner: FreeTrimCurve,
+}
+
+impl PyFreeTrimCurve {
+    fn column<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&capsize_hydro::FreeTrimPoint) -> Option<f64>,
+    ) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(
+            py,
+            self.inner
+                .points
+                .iter()
+                .map(|p| f(p).unwrap_or(f64::NAN))
+                .collect(),
+        )
+    }
+}
+
+#[pymethods]
+impl PyFreeTrimCurve {
+    /// Heel η (deg), the angle of rotation about the reference axis.
+    #[getter]
+    fn heel_deg<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| Some(p.heel_deg))
+    }
+    /// GZ (m); NaN where unbalanced.
+    #[getter]
+    fn gz_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.gz_m)
+    }
+    /// Trim or twist τ of the reference axis (deg).
+    #[getter]
+    fn trim_deg<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.trim_deg)
+    }
+    /// l_e = e·(B − G) (m).
+    #[getter]
+    fn le_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| Some(p.le_m))
+    }
+    /// Dynamic arm l_d (m·rad).
+    #[getter]
+    fn ld_mrad<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.ld_mrad)
+    }
+    /// BZ (m).
+    #[getter]
+    fn bz_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.bz_m)
+    }
+    /// H_L, the longitudinal metacentric height for the axis (m).
+    #[getter]
+    fn hl_m<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.hl_m)
+    }
+    /// χ, the angle of the axis of floatation to e (deg).
+    #[getter]
+    fn chi_deg<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |p| p.chi_deg)
+    }
+    /// Whether each point balances.
+    #[getter]
+    fn balanced<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_vec(py, self.inner.points.iter().map(|p| p.balanced).collect())
+    }
+    /// The heel intervals (deg) with no balance.
+    #[getter]
+    fn unbalanced_intervals_deg(&self) -> Vec<[f64; 2]> {
+        self.inner.unbalanced_intervals_deg.clone()
+    }
+    /// The summary over the balanced run through zero heel.
+    #[getter]
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.inner.summary)
+    }
+    fn __len__(&self) -> usize {
+        self.inner.points.len()
+    }
+}
+
+/// The IMO 2008 IS Code general criteria on a GZ curve (heels in deg from 0,
+/// GZ in m, GM0 in m, downflooding angle in deg): a list of dicts.
+#[pyfunction]
+#[pyo3(signature = (heels, gz, gm0, flooding_angle=None))]
+fn imo_criteria<'py>(
+    py: Python<'py>,
+    heels: Vec<f64>,
+    gz: Vec<f64>,
+    gm0: f64,
+    flooding_angle: Option<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let c = capsize_hydro::criteria::imo_general(&heels, &gz, gm0, flooding_angle)
+        .map_err(hydro_err)?;
+    to_py(py, &c)
 }
 
 /// Adds this area's classes and functions to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyHull>()?;
+    m.add_class::<PyFreeTrimCurve>()?;
+    m.add_function(wrap_pyfunction!(imo_criteria, m)?)?;
     m.add_class::<PyGzCurve>()?;
     m.add("RHO_SEA", RHO_SEA)?;
     Ok(())

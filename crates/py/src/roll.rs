@@ -64,7 +64,6 @@ fn build(
         .map_err(roll_err)
 }
 
-
 fn tolerances(rtol: f64, atol: f64) -> PyResult<Tolerances> {
     Tolerances::new(rtol, atol).map_err(roll_err)
 }
@@ -72,7 +71,11 @@ fn tolerances(rtol: f64, atol: f64) -> PyResult<Tolerances> {
 fn stepper(model: &Model, rk4_steps: Option<usize>) -> PyResult<StepperOptions> {
     let method = match rk4_steps {
         None => Method::Dopri5,
-        Some(0) => return Err(PyValueError::new_err("invalid parameter rk4_steps: must be >= 1")),
+        Some(0) => {
+            return Err(PyValueError::new_err(
+                "invalid parameter rk4_steps: must be >= 1",
+            ));
+        }
         Some(n) => Method::Rk4 {
             h: model.forcing.period() / n as f64,
         },
@@ -95,18 +98,23 @@ fn finite_state(y0: (f64, f64)) -> PyResult<[f64; 2]> {
     if y0.0.is_finite() && y0.1.is_finite() {
         Ok([y0.0, y0.1])
     } else {
-        Err(PyValueError::new_err(format!("invalid parameter y0: must be finite, got {y0:?}")))
+        Err(PyValueError::new_err(format!(
+            "invalid parameter y0: must be finite, got {y0:?}"
+        )))
     }
 }
 
 fn points_array<'py>(py: Python<'py>, pts: &[[f64; 2]]) -> PyResult<Bound<'py, PyAny>> {
     let flat: Vec<f64> = pts.iter().flat_map(|p| [p[0], p[1]]).collect();
-    let a = Array2::from_shape_vec((pts.len(), 2), flat).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let a = Array2::from_shape_vec((pts.len(), 2), flat)
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
     Ok(a.into_pyarray(py).into_any())
 }
 
 fn complex_list(m: &[capsize_roll::floquet::Complex; 2]) -> Vec<num_complex_py::C> {
-    m.iter().map(|c| num_complex_py::C { re: c.re, im: c.im }).collect()
+    m.iter()
+        .map(|c| num_complex_py::C { re: c.re, im: c.im })
+        .collect()
 }
 
 /// Complex numbers for Python (as builtin `complex`).
@@ -144,14 +152,31 @@ impl PyModel {
         d3: f64,
     ) -> PyResult<Self> {
         let p = Polynomial::new(coeffs).map_err(roll_err)?;
-        build(Restoring::Polynomial(p), zeta, forcing, omega, psi0_deg, bias, d2, d3)
+        build(
+            Restoring::Polynomial(p),
+            zeta,
+            forcing,
+            omega,
+            psi0_deg,
+            bias,
+            d2,
+            d3,
+        )
     }
 
     /// The escape equation R(x) = x − x².
     #[staticmethod]
     #[pyo3(signature = (zeta=0.05, forcing=0.06, omega=0.85, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
-    fn escape(zeta: f64, forcing: f64, omega: f64, psi0_deg: f64, bias: f64, d2: f64, d3: f64) -> PyResult<Self> {
+    fn escape(
+        zeta: f64,
+        forcing: f64,
+        omega: f64,
+        psi0_deg: f64,
+        bias: f64,
+        d2: f64,
+        d3: f64,
+    ) -> PyResult<Self> {
         build(
             Restoring::Polynomial(Polynomial::escape()),
             zeta,
@@ -168,7 +193,15 @@ impl PyModel {
     #[staticmethod]
     #[pyo3(signature = (zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
-    fn cubic(zeta: f64, forcing: f64, omega: f64, psi0_deg: f64, bias: f64, d2: f64, d3: f64) -> PyResult<Self> {
+    fn cubic(
+        zeta: f64,
+        forcing: f64,
+        omega: f64,
+        psi0_deg: f64,
+        bias: f64,
+        d2: f64,
+        d3: f64,
+    ) -> PyResult<Self> {
         build(
             Restoring::Polynomial(Polynomial::symmetric_cubic()),
             zeta,
@@ -197,7 +230,9 @@ impl PyModel {
         d3: f64,
     ) -> PyResult<Self> {
         if !a1.is_finite() || !a2.is_finite() {
-            return Err(pyo3::exceptions::PyValueError::new_err("a1 and a2 must be finite"));
+            return Err(pyo3::exceptions::PyValueError::new_err(
+                "a1 and a2 must be finite",
+            ));
         }
         build(
             Restoring::Polynomial(Polynomial::seventh_order(a1, a2)),
@@ -246,7 +281,16 @@ impl PyModel {
         d3: f64,
     ) -> PyResult<Self> {
         let t = TabulatedGz::from_gz(&heel_deg, &gz_m, gm).map_err(roll_err)?;
-        build(Restoring::Tabulated(t), zeta, forcing, omega, psi0_deg, bias, d2, d3)
+        build(
+            Restoring::Tabulated(t),
+            zeta,
+            forcing,
+            omega,
+            psi0_deg,
+            bias,
+            d2,
+            d3,
+        )
     }
 
     /// Linear damping ratio ζ.
@@ -317,7 +361,6 @@ impl PyModel {
         self.inner.energy([x, v])
     }
 
-
     /// Integrates from y0 = (x0, ẋ0) at τ0 for `periods` forcing periods
     /// (or to `tau_end`). Returns a dict: `tau`, `x`, `xdot` (numpy), `events`
     /// (list of dicts: `kind`, `tau`, `x`, `xdot`), `stop` ("end_time" or
@@ -350,7 +393,9 @@ impl PyModel {
         let y0 = finite_state(y0)?;
         let t = m.forcing.period();
         if !(periods.is_finite() && periods > 0.0) && tau_end.is_none() {
-            return Err(PyValueError::new_err(format!("invalid parameter periods: must be > 0, got {periods}")));
+            return Err(PyValueError::new_err(format!(
+                "invalid parameter periods: must be > 0, got {periods}"
+            )));
         }
         let end = tau_end.unwrap_or(tau0 + periods * t);
         let sampling = if stroboscopic {
@@ -376,16 +421,28 @@ impl PyModel {
             thresholds,
         };
         let events = opts.events(m).map_err(roll_err)?;
-        let sol = py.detach(|| simulate(m, tau0, y0, end, &opts)).map_err(roll_err)?;
+        let sol = py
+            .detach(|| simulate(m, tau0, y0, end, &opts))
+            .map_err(roll_err)?;
         let kind = |i: usize| match events[i].kind {
             capsize_roll::events::EventKind::Capsize { .. } => "capsize",
-            capsize_roll::events::EventKind::Crossing { value, .. } if value == 0.0 && zero_crossings => "zero",
+            capsize_roll::events::EventKind::Crossing { value, .. }
+                if value == 0.0 && zero_crossings =>
+            {
+                "zero"
+            }
             capsize_roll::events::EventKind::Crossing { .. } => "threshold",
         };
         let d = PyDict::new(py);
         d.set_item("tau", PyArray1::from_vec(py, sol.t.clone()))?;
-        d.set_item("x", PyArray1::from_vec(py, sol.y.iter().map(|y| y[0]).collect()))?;
-        d.set_item("xdot", PyArray1::from_vec(py, sol.y.iter().map(|y| y[1]).collect()))?;
+        d.set_item(
+            "x",
+            PyArray1::from_vec(py, sol.y.iter().map(|y| y[0]).collect()),
+        )?;
+        d.set_item(
+            "xdot",
+            PyArray1::from_vec(py, sol.y.iter().map(|y| y[1]).collect()),
+        )?;
         let ev = pyo3::types::PyList::empty(py);
         for e in &sol.events {
             let ed = PyDict::new(py);
@@ -444,12 +501,18 @@ impl PyModel {
             convergence,
             refine,
         };
-        let r = py.detach(|| iterate(m, tau0, y0, &opts)).map_err(roll_err)?;
+        let r = py
+            .detach(|| iterate(m, tau0, y0, &opts))
+            .map_err(roll_err)?;
         let d = PyDict::new(py);
         d.set_item("points", points_array(py, &r.points)?)?;
         d.set_item("forcing_period", r.period_t)?;
         match &r.outcome {
-            Outcome::Periodic { period, transient, orbit } => {
+            Outcome::Periodic {
+                period,
+                transient,
+                orbit,
+            } => {
                 d.set_item("outcome", "periodic")?;
                 d.set_item("period", *period)?;
                 d.set_item("transient", *transient)?;
@@ -545,21 +608,39 @@ impl PyModel {
             convergence,
         };
         if max_period == 0 {
-            return Err(PyValueError::new_err("invalid parameter max_period: must be >= 1"));
+            return Err(PyValueError::new_err(
+                "invalid parameter max_period: must be >= 1",
+            ));
         }
         let m = &self.inner;
-        let r = py.detach(|| sweep(m, param, &values, dir, y0, &opts)).map_err(roll_err)?;
+        let r = py
+            .detach(|| sweep(m, param, &values, dir, y0, &opts))
+            .map_err(roll_err)?;
         let d = PyDict::new(py);
-        let col = |f: &dyn Fn(&capsize_roll::sweep::SweepPoint) -> f64| r.points.iter().map(f).collect::<Vec<f64>>();
+        let col = |f: &dyn Fn(&capsize_roll::sweep::SweepPoint) -> f64| {
+            r.points.iter().map(f).collect::<Vec<f64>>()
+        };
         d.set_item("value", PyArray1::from_vec(py, col(&|p| p.value)))?;
-        d.set_item("up", PyArray1::from_vec(py, r.points.iter().map(|p| p.up).collect::<Vec<bool>>()))?;
+        d.set_item(
+            "up",
+            PyArray1::from_vec(py, r.points.iter().map(|p| p.up).collect::<Vec<bool>>()),
+        )?;
         d.set_item(
             "escaped",
-            PyArray1::from_vec(py, r.points.iter().map(|p| p.escaped).collect::<Vec<bool>>()),
+            PyArray1::from_vec(
+                py,
+                r.points.iter().map(|p| p.escaped).collect::<Vec<bool>>(),
+            ),
         )?;
         d.set_item(
             "period",
-            PyArray1::from_vec(py, r.points.iter().map(|p| p.period.unwrap_or(0) as i64).collect::<Vec<i64>>()),
+            PyArray1::from_vec(
+                py,
+                r.points
+                    .iter()
+                    .map(|p| p.period.unwrap_or(0) as i64)
+                    .collect::<Vec<i64>>(),
+            ),
         )?;
         d.set_item("amplitude", PyArray1::from_vec(py, col(&|p| p.amplitude)))?;
         d.set_item("x_max", PyArray1::from_vec(py, col(&|p| p.x_max)))?;
@@ -600,6 +681,7 @@ impl PyModel {
 /// (F = A·k·Ω²/φ_v).
 #[pyfunction]
 #[pyo3(signature = (weight, gm, inertia, damping, phi_v_deg, wave_slope=None, omega_wave=None))]
+#[allow(clippy::too_many_arguments)]
 fn ship_scaling<'py>(
     py: Python<'py>,
     weight: f64,
@@ -610,7 +692,8 @@ fn ship_scaling<'py>(
     wave_slope: Option<f64>,
     omega_wave: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let s = ShipParticulars::new(weight, gm, inertia, damping, phi_v_deg.to_radians()).map_err(roll_err)?;
+    let s = ShipParticulars::new(weight, gm, inertia, damping, phi_v_deg.to_radians())
+        .map_err(roll_err)?;
     let d = PyDict::new(py);
     d.set_item("omega0", s.omega0())?;
     d.set_item("natural_period", s.natural_period())?;
@@ -618,7 +701,9 @@ fn ship_scaling<'py>(
     d.set_item("zeta", 0.5 * s.two_zeta())?;
     if let (Some(a), Some(w)) = (wave_slope, omega_wave) {
         if !(a.is_finite() && w.is_finite() && w > 0.0) {
-            return Err(PyValueError::new_err("invalid parameter wave_slope/omega_wave: must be finite, omega_wave > 0"));
+            return Err(PyValueError::new_err(
+                "invalid parameter wave_slope/omega_wave: must be finite, omega_wave > 0",
+            ));
         }
         d.set_item("omega", s.omega_ratio(w))?;
         d.set_item("forcing", s.forcing(a, w))?;

@@ -23,7 +23,9 @@ pub enum RollError {
     InvalidCurve(String),
     /// The integrator could not keep the error within tolerance with a step
     /// larger than its minimum; usually the solution blew up.
-    #[error("step size underflow at tau = {tau}: h = {h:e} (tolerance too tight or the solution diverged)")]
+    #[error(
+        "step size underflow at tau = {tau}: h = {h:e} (tolerance too tight or the solution diverged)"
+    )]
     StepSizeUnderflow {
         /// The time reached.
         tau: f64,

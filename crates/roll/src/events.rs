@@ -14,7 +14,7 @@
 //! (the angle of vanishing stability), x = 1 for the escape equation (escape
 //! over the hilltop; no bound for x < 0, where the potential rises forever).
 
-use crate::error::{RollError, Result, finite};
+use crate::error::{Result, RollError, finite};
 use crate::model::Model;
 
 /// The direction of a crossing that counts.
@@ -112,7 +112,9 @@ impl Event {
                     });
                 }
             }
-            EventKind::Crossing { component, value, .. } => {
+            EventKind::Crossing {
+                component, value, ..
+            } => {
                 finite("event threshold", value)?;
                 if component >= n {
                     return Err(RollError::InvalidParameter {
@@ -131,7 +133,9 @@ impl Event {
     pub fn g<const N: usize>(&self, y: &[f64; N]) -> f64 {
         match self.kind {
             EventKind::Capsize { x_min, x_max } => (x_max - y[0]).min(y[0] - x_min),
-            EventKind::Crossing { component, value, .. } => y[component] - value,
+            EventKind::Crossing {
+                component, value, ..
+            } => y[component] - value,
         }
     }
 
@@ -342,6 +346,11 @@ mod tests {
     fn bad_events_are_errors() {
         assert!(Event::capsize(1.0, -1.0).is_err());
         assert!(Event::crossing(0, f64::NAN, Direction::Either).is_err());
-        assert!(Event::crossing(5, 0.0, Direction::Either).unwrap().validate(2).is_err());
+        assert!(
+            Event::crossing(5, 0.0, Direction::Either)
+                .unwrap()
+                .validate(2)
+                .is_err()
+        );
     }
 }

@@ -12,7 +12,7 @@
 //! [`periodic_orbit`] refines a guess by Newton's method on Pⁿ(y) − y = 0
 //! with the Jacobian M − I.
 
-use crate::error::{RollError, Result};
+use crate::error::{Result, RollError};
 use crate::integrate::Tolerances;
 use crate::model::Model;
 use crate::variational::monodromy;
@@ -106,7 +106,13 @@ fn check_period(n: usize) -> Result<()> {
 /// (to max-norm `1e3·atol` or 1e-11, whichever is larger) and returns the
 /// orbit with its multipliers. Fails when M − I is singular (a multiplier
 /// at +1) or Newton does not converge in 30 iterations.
-pub fn periodic_orbit(model: &Model, tau0: f64, guess: [f64; 2], n: usize, tol: &Tolerances) -> Result<PeriodicOrbit> {
+pub fn periodic_orbit(
+    model: &Model,
+    tau0: f64,
+    guess: [f64; 2],
+    n: usize,
+    tol: &Tolerances,
+) -> Result<PeriodicOrbit> {
     check_period(n)?;
     crate::error::finite("tau0", tau0)?;
     let span = n as f64 * model.forcing.period();
@@ -126,7 +132,13 @@ pub fn periodic_orbit(model: &Model, tau0: f64, guess: [f64; 2], n: usize, tol: 
             for k in 0..n {
                 points.push(p);
                 if k + 1 < n {
-                    p = crate::integrate::advance(model, tau0 + k as f64 * t, p, tau0 + (k + 1) as f64 * t, tol)?;
+                    p = crate::integrate::advance(
+                        model,
+                        tau0 + k as f64 * t,
+                        p,
+                        tau0 + (k + 1) as f64 * t,
+                        tol,
+                    )?;
                 }
             }
             return Ok(PeriodicOrbit {
@@ -179,7 +191,11 @@ mod tests {
             crate::Restoring::Polynomial(crate::Polynomial::new(vec![0.0, 1.0]).unwrap()),
             crate::Damping::linear_ratio(zeta),
             0.0,
-            crate::Forcing { f, omega: om, psi0: 0.0 },
+            crate::Forcing {
+                f,
+                omega: om,
+                psi0: 0.0,
+            },
         )
         .unwrap();
         let tol = Tolerances::new(1e-11, 1e-13).unwrap();
@@ -197,7 +213,11 @@ mod tests {
         }
         let arg = orbit.multipliers[0].im.atan2(orbit.multipliers[0].re).abs();
         let expect = (wd * t).rem_euclid(std::f64::consts::TAU);
-        let expect = if expect > std::f64::consts::PI { std::f64::consts::TAU - expect } else { expect };
+        let expect = if expect > std::f64::consts::PI {
+            std::f64::consts::TAU - expect
+        } else {
+            expect
+        };
         assert!((arg - expect).abs() < 1e-8);
         assert!(orbit.is_stable());
     }

@@ -18,7 +18,7 @@
 //! Integration may go forward or backward in time; the direction is taken
 //! from the target of each call.
 
-use crate::error::{RollError, Result, finite, positive};
+use crate::error::{Result, RollError, finite, positive};
 use crate::model::Model;
 
 /// A first-order system y' = f(t, y) with a fixed-size state.
@@ -194,6 +194,40 @@ const EXPO1: f64 = 0.2 - BETA * 0.75;
 const FAC_MIN: f64 = 0.2; // smallest step ratio h_new/h
 const FAC_MAX: f64 = 10.0; // largest step ratio h_new/h
 
+/// x^a for x > 0 to about 1e-6 relative: enough for a step-size factor and
+/// far cheaper than `powf` (log2 from the exponent bits and an atanh series
+/// of the mantissa, exp2 by a Taylor polynomial). Deterministic.
+#[inline]
+fn step_pow(x: f64, a: f64) -> f64 {
+    if x.is_nan() || !x.is_finite() || x < 1e-300 {
+        return x.powf(a);
+    }
+    let bits = x.to_bits();
+    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    // log2(m) = 2/ln2 · atanh((m − 1)/(m + 1)), |t| ≤ 1/3.
+    let t = (m - 1.0) / (m + 1.0);
+    let t2 = t * t;
+    let l = t
+        * (2.0
+            + t2 * (2.0 / 3.0
+                + t2 * (0.4 + t2 * (2.0 / 7.0 + t2 * (2.0 / 9.0 + t2 * (2.0 / 11.0))))));
+    let y = a * (e as f64 + l * std::f64::consts::LOG2_E);
+    let n = y.floor();
+    let f = (y - n) * std::f64::consts::LN_2;
+    // e^f, 0 ≤ f < ln 2.
+    let p = 1.0
+        + f * (1.0
+            + f * (0.5
+                + f * (1.0 / 6.0
+                    + f * (1.0 / 24.0 + f * (1.0 / 120.0 + f * (1.0 / 720.0 + f / 5040.0))))));
+    let n = n as i64;
+    if !(-1000..=1000).contains(&n) {
+        return x.powf(a);
+    }
+    p * f64::from_bits(((n + 1023) as u64) << 52)
+}
+
 #[inline]
 fn lin<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
     let mut out = *y;
@@ -238,9 +272,17 @@ fn dopri_trial<const N: usize, S: System<N> + ?Sized>(
     );
     let k6 = sys.rhs(
         t + h,
-        &lin(y, h, &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]),
+        &lin(
+            y,
+            h,
+            &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        ),
     );
-    let y_new = lin(y, h, &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+    let y_new = lin(
+        y,
+        h,
+        &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+    );
     let k7 = sys.rhs(t + h, &y_new);
     let mut acc = 0.0;
     for i in 0..N {
@@ -335,7 +377,13 @@ pub struct Stepper<'a, const N: usize, S: System<N> + ?Sized> {
 impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
     /// A stepper at (t0, y0). Errors on invalid tolerances/options or a
     /// non-finite initial state or derivative.
-    pub fn new(sys: &'a S, t0: f64, y0: [f64; N], tol: Tolerances, opts: StepperOptions) -> Result<Self> {
+    pub fn new(
+        sys: &'a S,
+        t0: f64,
+        y0: [f64; N],
+        tol: Tolerances,
+        opts: StepperOptions,
+    ) -> Result<Self> {
         tol.validate()?;
         opts.validate()?;
         finite("initial time", t0)?;
@@ -469,9 +517,9 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
         let f1 = self.sys.rhs(self.t + dir * h, &y1);
         self.stats.evaluations += 1;
         let mut der2 = 0.0;
-        for i in 0..N {
-            let sk = tol.atol + tol.rtol * self.y[i].abs();
-            der2 += ((f1[i] - self.f[i]) / sk).powi(2);
+        for ((f1i, fi), yi) in f1.iter().zip(&self.f).zip(&self.y) {
+            let sk = tol.atol + tol.rtol * yi.abs();
+            der2 += ((f1i - fi) / sk).powi(2);
         }
         let der2 = der2.sqrt() / h;
         let der12 = der2.max(dnf.sqrt());
@@ -516,7 +564,12 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
         let y_new = lin(
             &y,
             h,
-            &[(1.0 / 6.0, &k1), (1.0 / 3.0, &k2), (1.0 / 3.0, &k3), (1.0 / 6.0, &k4)],
+            &[
+                (1.0 / 6.0, &k1),
+                (1.0 / 3.0, &k2),
+                (1.0 / 3.0, &k3),
+                (1.0 / 6.0, &k4),
+            ],
         );
         let t_new = if last { t_limit } else { t + h };
         let f_new = self.sys.rhs(t_new, &y_new);
@@ -567,7 +620,10 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
             }
             let min_h = 1e-14 * self.t.abs().max(1.0);
             if h.abs() < min_h {
-                return Err(RollError::StepSizeUnderflow { tau: self.t, h: h.abs() });
+                return Err(RollError::StepSizeUnderflow {
+                    tau: self.t,
+                    h: h.abs(),
+                });
             }
             let trial = dopri_trial(self.sys, self.t, &self.y, &self.f, h, &self.tol);
             self.stats.evaluations += 6;
@@ -579,10 +635,11 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
                 last_rejected = true;
                 continue;
             }
-            let fac11 = err.powf(EXPO1);
+            let fac11 = step_pow(err, EXPO1);
             if err <= 1.0 {
                 // PI control: h_new = h · err^(−α) · err_old^β, safety-limited.
-                let fac = (fac11 / self.facold.powf(BETA) / SAFE).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                let fac = (fac11 / step_pow(self.facold, BETA) / SAFE)
+                    .clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
                 let mut h_new = h / fac;
                 self.facold = err.max(1e-4);
                 if last_rejected {
@@ -600,7 +657,12 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
                     c[2][i] = bspl;
                     c[3][i] = ydiff - h * k[6][i] - bspl;
                     c[4][i] = h
-                        * (D1 * k[0][i] + D3 * k[2][i] + D4 * k[3][i] + D5 * k[4][i] + D6 * k[5][i] + D7 * k[6][i]);
+                        * (D1 * k[0][i]
+                            + D3 * k[2][i]
+                            + D4 * k[3][i]
+                            + D5 * k[4][i]
+                            + D6 * k[5][i]
+                            + D7 * k[6][i]);
                 }
                 let t_new = if last { t_limit } else { self.t + h };
                 self.dense = Dense {
@@ -659,13 +721,22 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
         match self.opts.method {
             Method::Dopri5 => dopri_trial(self.sys, t0, &y0, &k1, h, &self.tol).y_new,
             Method::Rk4 { .. } => {
-                let k2 = self.sys.rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k1)]));
-                let k3 = self.sys.rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k2)]));
+                let k2 = self
+                    .sys
+                    .rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k1)]));
+                let k3 = self
+                    .sys
+                    .rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k2)]));
                 let k4 = self.sys.rhs(t0 + h, &lin(&y0, h, &[(1.0, &k3)]));
                 lin(
                     &y0,
                     h,
-                    &[(1.0 / 6.0, &k1), (1.0 / 3.0, &k2), (1.0 / 3.0, &k3), (1.0 / 6.0, &k4)],
+                    &[
+                        (1.0 / 6.0, &k1),
+                        (1.0 / 3.0, &k2),
+                        (1.0 / 3.0, &k3),
+                        (1.0 / 6.0, &k4),
+                    ],
                 )
             }
         }
@@ -731,7 +802,8 @@ mod tests {
     #[test]
     fn dense_output_is_accurate_inside_a_step() {
         let tol = Tolerances::new(1e-10, 1e-12).unwrap();
-        let mut st = Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        let mut st =
+            Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
         for _ in 0..20 {
             st.step_toward(100.0).unwrap();
             let (a, b) = (st.t_prev(), st.t());
@@ -746,7 +818,8 @@ mod tests {
     #[test]
     fn lands_exactly_on_targets() {
         let tol = Tolerances::default();
-        let mut st = Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        let mut st =
+            Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
         let period = std::f64::consts::TAU / 0.85;
         for k in 1..=100 {
             let t = k as f64 * period;
@@ -762,7 +835,15 @@ mod tests {
                 method: Method::Rk4 { h },
                 ..StepperOptions::default()
             };
-            let y = advance_with(&Harmonic, 0.0, [1.0, 0.0], 5.0, &Tolerances::default(), &opts).unwrap();
+            let y = advance_with(
+                &Harmonic,
+                0.0,
+                [1.0, 0.0],
+                5.0,
+                &Tolerances::default(),
+                &opts,
+            )
+            .unwrap();
             (y[0] - 5f64.cos()).abs()
         };
         let ratio = err(0.05) / err(0.025);
@@ -770,10 +851,29 @@ mod tests {
     }
 
     #[test]
+    fn step_pow_is_accurate_enough() {
+        for &x in &[1e-12, 3e-5, 0.01, 0.37, 0.999, 1.0, 2.5, 1e4] {
+            for &a in &[EXPO1, BETA, 0.2] {
+                let (p, q) = (step_pow(x, a), x.powf(a));
+                assert!((p - q).abs() <= 1e-6 * q, "{x}^{a}: {p} vs {q}");
+            }
+        }
+    }
+
+    #[test]
     fn bad_inputs_are_errors() {
         assert!(Tolerances::new(0.0, 1e-10).is_err());
         assert!(Tolerances::new(1e-8, f64::NAN).is_err());
         assert!(advance(&Harmonic, 0.0, [f64::NAN, 0.0], 1.0, &Tolerances::default()).is_err());
-        assert!(advance(&Harmonic, 0.0, [1.0, 0.0], f64::INFINITY, &Tolerances::default()).is_err());
+        assert!(
+            advance(
+                &Harmonic,
+                0.0,
+                [1.0, 0.0],
+                f64::INFINITY,
+                &Tolerances::default()
+            )
+            .is_err()
+        );
     }
 }

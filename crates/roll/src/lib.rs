@@ -12,26 +12,26 @@
 #![warn(missing_docs)]
 
 pub mod basin;
-pub mod continuation;
 pub mod batch;
+pub mod continuation;
 pub mod error;
-pub mod harmonic_balance;
 pub mod events;
 pub mod floquet;
-pub mod integrity;
+pub mod harmonic_balance;
 pub mod integrate;
+pub mod integrity;
 pub mod melnikov;
-pub mod one_harmonic;
 pub mod model;
+pub mod one_harmonic;
 pub mod poincare;
-pub mod solve;
-pub mod sweep;
-pub mod sweep_store;
 pub mod quadrature;
 pub mod response;
 pub mod separatrix;
-pub mod shooting;
 pub mod ship;
+pub mod shooting;
+pub mod solve;
+pub mod sweep;
+pub mod sweep_store;
 pub mod variational;
 pub mod wedge;
 

@@ -7,7 +7,7 @@
 //! - B: constant bias, e.g. a steady wind heeling moment.
 //! - F cos(Ωτ + ψ0): the wave forcing, Ω = ω/ω0 ([`Forcing`]).
 
-use crate::error::{RollError, Result, finite, non_negative};
+use crate::error::{Result, RollError, finite, non_negative};
 use serde::{Deserialize, Serialize};
 
 /// A polynomial restoring term R(x) = Σ c_k x^k.
@@ -173,7 +173,9 @@ impl TabulatedGz {
                 p[0] + (p[1] - p[0]) * g[0] / (g[0] - g1)
             })
             .ok_or_else(|| {
-                RollError::InvalidCurve("GZ never falls to zero: no angle of vanishing stability".into())
+                RollError::InvalidCurve(
+                    "GZ never falls to zero: no angle of vanishing stability".into(),
+                )
             })?;
         let x: Vec<f64> = phi.iter().map(|p| p / phi_v).collect();
         let r: Vec<f64> = gz.iter().map(|g| g / (gm * phi_v)).collect();
@@ -250,7 +252,10 @@ impl TabulatedGz {
             let i10 = t4 / 4.0 - 2.0 * t3 / 3.0 + t2 / 2.0;
             let i01 = -t4 / 2.0 + t3;
             let i11 = t4 / 4.0 - t3 / 3.0;
-            h * (i00 * self.r[i] + i10 * h * self.m[i] + i01 * self.r[i + 1] + i11 * h * self.m[i + 1])
+            h * (i00 * self.r[i]
+                + i10 * h * self.m[i]
+                + i01 * self.r[i + 1]
+                + i11 * h * self.m[i + 1])
         };
         if x <= self.x[0] {
             let d = x - self.x[0];
@@ -402,7 +407,12 @@ pub struct Model {
 
 impl Model {
     /// A checked model: every coefficient finite, damping ≥ 0, Ω > 0.
-    pub fn new(restoring: Restoring, damping: Damping, bias: f64, forcing: Forcing) -> Result<Self> {
+    pub fn new(
+        restoring: Restoring,
+        damping: Damping,
+        bias: f64,
+        forcing: Forcing,
+    ) -> Result<Self> {
         non_negative("2zeta (linear damping)", damping.linear)?;
         non_negative("quadratic damping", damping.quadratic)?;
         non_negative("cubic damping", damping.cubic)?;
@@ -424,7 +434,11 @@ impl Model {
             Restoring::Polynomial(Polynomial::escape()),
             Damping::linear_ratio(zeta),
             0.0,
-            Forcing { f, omega, psi0: 0.0 },
+            Forcing {
+                f,
+                omega,
+                psi0: 0.0,
+            },
         )
     }
 
@@ -434,7 +448,11 @@ impl Model {
             Restoring::Polynomial(Polynomial::symmetric_cubic()),
             Damping::linear_ratio(zeta),
             0.0,
-            Forcing { f, omega, psi0: 0.0 },
+            Forcing {
+                f,
+                omega,
+                psi0: 0.0,
+            },
         )
     }
 
@@ -446,7 +464,11 @@ impl Model {
             Restoring::Polynomial(Polynomial::seventh_order(a1, a2)),
             Damping::linear_ratio(zeta),
             0.0,
-            Forcing { f, omega, psi0: 0.0 },
+            Forcing {
+                f,
+                omega,
+                psi0: 0.0,
+            },
         )
     }
 
@@ -465,7 +487,10 @@ impl Model {
     pub fn jacobian(&self, y: [f64; 2]) -> [[f64; 2]; 2] {
         [
             [0.0, 1.0],
-            [-self.restoring.derivative(y[0]), -self.damping.derivative(y[1])],
+            [
+                -self.restoring.derivative(y[0]),
+                -self.damping.derivative(y[1]),
+            ],
         ]
     }
 

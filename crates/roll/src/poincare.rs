@@ -9,7 +9,7 @@
 //! with that period within the tolerance. Escape is the terminal capsize
 //! event (see [`crate::events`]) during any period.
 
-use crate::error::{RollError, Result};
+use crate::error::{Result, RollError};
 use crate::floquet::{PeriodicOrbit, periodic_orbit};
 use crate::integrate::{StepperOptions, Tolerances};
 use crate::model::Model;
@@ -139,7 +139,12 @@ pub fn detect_period(p: &[[f64; 2]], max_period: usize, tol: f64) -> Option<(usi
 }
 
 /// Iterates the stroboscopic map from y0 at phase τ0.
-pub fn iterate(model: &Model, tau0: f64, y0: [f64; 2], opts: &PoincareOptions) -> Result<PoincareResult> {
+pub fn iterate(
+    model: &Model,
+    tau0: f64,
+    y0: [f64; 2],
+    opts: &PoincareOptions,
+) -> Result<PoincareResult> {
     opts.validate()?;
     let t = model.forcing.period();
     let sim = SimulateOptions {
@@ -166,7 +171,10 @@ pub fn iterate(model: &Model, tau0: f64, y0: [f64; 2], opts: &PoincareOptions) -
             tau0,
             period_t: t,
             points,
-            outcome: Outcome::Escaped { iteration: 0, tau: r.t },
+            outcome: Outcome::Escaped {
+                iteration: 0,
+                tau: r.t,
+            },
         });
     }
     loop {
@@ -187,7 +195,9 @@ pub fn iterate(model: &Model, tau0: f64, y0: [f64; 2], opts: &PoincareOptions) -
             points.push(y);
             new_point = true;
         }
-        if new_point && let Some((n, transient)) = detect_period(&points, opts.max_period, opts.convergence) {
+        if new_point
+            && let Some((n, transient)) = detect_period(&points, opts.max_period, opts.convergence)
+        {
             let orbit = if opts.refine {
                 let guess = points[points.len() - n];
                 let phase = tau0 + (points.len() - n) as f64 * t;
@@ -241,13 +251,18 @@ mod tests {
                 let o = orbit.as_ref().unwrap();
                 assert!(o.is_stable());
                 // Liouville: μ1 μ2 = exp(−2ζ T).
-                let prod = o.multipliers[0].re * o.multipliers[1].re - o.multipliers[0].im * o.multipliers[1].im;
+                let prod = o.multipliers[0].re * o.multipliers[1].re
+                    - o.multipliers[0].im * o.multipliers[1].im;
                 assert!((prod - (-0.1 * r.period_t).exp()).abs() < 1e-8);
             }
             other => panic!("{other:?}"),
         }
         let hard = Model::escape(0.05, 0.3, 0.85).unwrap();
         let r = iterate(&hard, 0.0, [0.0, 0.0], &PoincareOptions::default()).unwrap();
-        assert!(matches!(r.outcome, Outcome::Escaped { .. }), "{:?}", r.outcome);
+        assert!(
+            matches!(r.outcome, Outcome::Escaped { .. }),
+            "{:?}",
+            r.outcome
+        );
     }
 }

@@ -146,7 +146,11 @@ mod tests {
         let m0 = i * om * om * slope;
         let phi_amp = m0 / ((w * 1.2 - i * om * om).powi(2) + (ship.damping * om).powi(2)).sqrt();
         // Scaled: x = F / √((1 − Ω²)² + (2ζΩ)²).
-        let (f, o, tz) = (ship.forcing(slope, om), ship.omega_ratio(om), ship.two_zeta());
+        let (f, o, tz) = (
+            ship.forcing(slope, om),
+            ship.omega_ratio(om),
+            ship.two_zeta(),
+        );
         let x_amp = f / ((1.0 - o * o).powi(2) + (tz * o).powi(2)).sqrt();
         assert!((ship.phi(x_amp) - phi_amp).abs() < 1e-12 * phi_amp.max(1.0));
         assert!((ship.damping_for(tz) - ship.damping).abs() < 1e-6);

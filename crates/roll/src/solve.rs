@@ -14,7 +14,7 @@
 //! - `Interpolated { dt }`: the times t0 + k·dt from the dense output
 //!   (cheaper for plotting; accurate to the interpolant's order).
 
-use crate::error::{RollError, Result, finite};
+use crate::error::{Result, RollError, finite};
 use crate::events::{Event, EventRecord, locate};
 use crate::integrate::{StepStats, Stepper, StepperOptions, System, Tolerances};
 use crate::model::Model;
@@ -156,8 +156,15 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Solver<'a, N, S> {
         s.samples.push((t0, y0));
         // A start already outside the capsize bounds stops at once.
         for (i, e) in s.events.iter().enumerate() {
-            if e.terminal && matches!(e.kind, crate::events::EventKind::Capsize { .. }) && e.g(&y0) <= 0.0 {
-                s.found.push(EventRecord { index: i, t: t0, y: y0 });
+            if e.terminal
+                && matches!(e.kind, crate::events::EventKind::Capsize { .. })
+                && e.g(&y0) <= 0.0
+            {
+                s.found.push(EventRecord {
+                    index: i,
+                    t: t0,
+                    y: y0,
+                });
                 s.stopped = Some(StopReason::Event { index: i });
                 break;
             }
@@ -224,7 +231,11 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Solver<'a, N, S> {
         let limit = match self.sampling {
             Sampling::Exact { .. } => {
                 let g = self.grid(self.next_k);
-                if past(g, self.t_end, self.dir) { self.t_end } else { g }
+                if past(g, self.t_end, self.dir) {
+                    self.t_end
+                } else {
+                    g
+                }
             }
             _ => self.t_end,
         };
@@ -253,7 +264,8 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Solver<'a, N, S> {
                 }
             }
         }
-        self.found.sort_by(|a, b| (self.dir * a.t).total_cmp(&(self.dir * b.t)));
+        self.found
+            .sort_by(|a, b| (self.dir * a.t).total_cmp(&(self.dir * b.t)));
         let t_stop = terminal.map_or(tb, |(_, t, _)| t);
         if terminal.is_some() {
             // Drop non-terminal events after the terminal one.
@@ -415,7 +427,13 @@ impl SimulateOptions {
 }
 
 /// Simulates the roll model from (τ0, y0) to τ_end.
-pub fn simulate(model: &Model, tau0: f64, y0: [f64; 2], tau_end: f64, opts: &SimulateOptions) -> Result<Solution<2>> {
+pub fn simulate(
+    model: &Model,
+    tau0: f64,
+    y0: [f64; 2],
+    tau_end: f64,
+    opts: &SimulateOptions,
+) -> Result<Solution<2>> {
     let so = SolveOptions {
         tol: opts.tol,
         stepper: opts.stepper,
@@ -434,7 +452,9 @@ mod tests {
     fn zero_crossings_of_cos_are_located_to_1e_10() {
         // Undamped linear oscillator: x = cos τ, zeros at π/2 + kπ.
         let m = Model::new(
-            crate::model::Restoring::Polynomial(crate::model::Polynomial::new(vec![0.0, 1.0]).unwrap()),
+            crate::model::Restoring::Polynomial(
+                crate::model::Polynomial::new(vec![0.0, 1.0]).unwrap(),
+            ),
             crate::model::Damping::linear_ratio(0.0),
             0.0,
             crate::model::Forcing {

@@ -15,7 +15,7 @@
 //! parallel with rayon; each sweep is sequential, so the results do not
 //! depend on the number of threads.
 
-use crate::error::{RollError, Result};
+use crate::error::{Result, RollError};
 use crate::events::{Direction, Event};
 use crate::integrate::{StepperOptions, Tolerances};
 use crate::model::Model;
@@ -111,7 +111,9 @@ pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     match n {
         0 => Vec::new(),
         1 => vec![a],
-        _ => (0..n).map(|i| a + (b - a) * i as f64 / (n - 1) as f64).collect(),
+        _ => (0..n)
+            .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+            .collect(),
     }
 }
 
@@ -125,7 +127,13 @@ fn with_value(model: &Model, p: SweepParameter, v: f64) -> Result<Model> {
 
 /// Steady state at one model from `y0`; returns the point and the state to
 /// continue from.
-fn steady(model: &Model, value: f64, up: bool, y0: [f64; 2], opts: &SweepOptions) -> Result<(SweepPoint, [f64; 2])> {
+fn steady(
+    model: &Model,
+    value: f64,
+    up: bool,
+    y0: [f64; 2],
+    opts: &SweepOptions,
+) -> Result<(SweepPoint, [f64; 2])> {
     let escaped = |points: Vec<[f64; 2]>| SweepPoint {
         value,
         up,
@@ -321,15 +329,47 @@ mod tests {
             capsize: Capsize::Off,
             ..SweepOptions::default()
         };
-        let r = sweep(&m, SweepParameter::Omega, &values, SweepDirection::Both, [0.0, 0.0], &opts).unwrap();
+        let r = sweep(
+            &m,
+            SweepParameter::Omega,
+            &values,
+            SweepDirection::Both,
+            [0.0, 0.0],
+            &opts,
+        )
+        .unwrap();
         assert_eq!(r.points.len(), 10);
         for p in &r.points {
             let o = p.value;
             let amp = 0.1 / ((1.0 - o * o).powi(2) + (0.2 * o).powi(2)).sqrt();
             assert_eq!(p.period, Some(1));
-            assert!((p.amplitude - amp).abs() < 1e-5, "Ω={o}: {} vs {amp}", p.amplitude);
+            assert!(
+                (p.amplitude - amp).abs() < 1e-5,
+                "Ω={o}: {} vs {amp}",
+                p.amplitude
+            );
         }
-        assert!(sweep(&m, SweepParameter::Omega, &[-1.0], SweepDirection::Up, [0.0, 0.0], &opts).is_err());
-        assert!(sweep(&m, SweepParameter::Omega, &[], SweepDirection::Up, [0.0, 0.0], &opts).is_err());
+        assert!(
+            sweep(
+                &m,
+                SweepParameter::Omega,
+                &[-1.0],
+                SweepDirection::Up,
+                [0.0, 0.0],
+                &opts
+            )
+            .is_err()
+        );
+        assert!(
+            sweep(
+                &m,
+                SweepParameter::Omega,
+                &[],
+                SweepDirection::Up,
+                [0.0, 0.0],
+                &opts
+            )
+            .is_err()
+        );
     }
 }

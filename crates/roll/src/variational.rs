@@ -97,7 +97,11 @@ mod tests {
             let fm = crate::integrate::advance(&m, 0.0, ym, t, &tol).unwrap();
             for i in 0..2 {
                 let fd = (fp[i] - fm[i]) / (2.0 * h);
-                assert!((fd - phi[i][k]).abs() < 1e-6, "Φ[{i}][{k}] {} vs {fd}", phi[i][k]);
+                assert!(
+                    (fd - phi[i][k]).abs() < 1e-6,
+                    "Φ[{i}][{k}] {} vs {fd}",
+                    phi[i][k]
+                );
             }
         }
     }

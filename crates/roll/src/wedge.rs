@@ -136,9 +136,9 @@ impl Default for LociOptions {
         Self {
             f_max: 1.0,
             max_amplitude: 1.2,
-            h_max: 0.01,
-            rtol: 1e-10,
-            atol: 1e-12,
+            h_max: 0.02,
+            rtol: 1e-9,
+            atol: 1e-11,
         }
     }
 }
@@ -455,7 +455,7 @@ impl Wedge {
 /// Golden-section minimum on [a, b] keeping the best value seen (the wedge's
 /// corner is not smooth, but F_w is unimodal around it).
 fn golden(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64, best: (f64, f64)) -> Result<(f64, f64)> {
-    let r = minimise_golden(&f, a, b, 40)?;
+    let r = minimise_golden(&f, a, b, 16)?;
     Ok(if r.1 < best.1 { r } else { best })
 }
 
