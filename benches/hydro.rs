@@ -2,7 +2,7 @@
 //! hulls (triangles per second), and a 91-point fixed-trim GZ curve.
 
 use capsize::hydro::math::Vec3;
-use capsize::hydro::{Hull, Loading, Waterplane, builtin};
+use capsize::hydro::{Axis, Hull, Loading, Orientation, Waterplane, builtin};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
@@ -42,5 +42,21 @@ fn gz_curve(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, waterplane, gz_curve);
+fn free_trim(c: &mut Criterion) {
+    let mut g = c.benchmark_group("gz_free_trim_91_points");
+    g.sample_size(10).measurement_time(Duration::from_secs(10));
+    let hull = wigley(500, 100, 25);
+    // Forward G: the Wigley hull trims by the bow and re-balances at every heel.
+    let load = Loading::from_volume(0.45 * hull.volume(), Vec3::new(1.0, 0.0, 4.5)).unwrap();
+    let theta0 = hull.equilibrium(&load, 1.025).unwrap().trim_deg.to_radians();
+    let heels: Vec<f64> = (0..=90).map(|i| i as f64).collect();
+    g.throughput(Throughput::Elements(heels.len() as u64));
+    for axis in [Axis::Z] {
+        let o = Orientation { axis, theta0, psi: 0.0 };
+        g.bench_function(format!("{axis:?}_wigley_250k_newton"), |b| b.iter(|| black_box(hull.gz_free_trim(&load, &heels, &o).unwrap())));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, waterplane, gz_curve, free_trim);
 criterion_main!(benches);

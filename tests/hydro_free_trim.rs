@@ -3,6 +3,7 @@
 //! brute-force trim scan, and obeys the theory's identities.
 
 use capsize::hydro::math::Vec3;
+use capsize::hydro::free_trim::RootKind;
 use capsize::hydro::{Axis, Hull, Loading, Orientation, builtin};
 
 fn orientation(axis: Axis, theta0_deg: f64) -> Orientation {
@@ -157,4 +158,33 @@ fn dynamic_arm_equals_bz_minus_a_and_balancing_minimises_the_potential_energy() 
         final_ld.push(c.points.last().unwrap().ld_mrad.unwrap());
     }
     eprintln!("l_d(60°) by axis x', y, z': {final_ld:?}");
+}
+
+#[test]
+fn azimuth_scan_roots_are_the_extremes_of_the_dynamic_arm() {
+    let Case { hull, load, theta0 } = pontoon();
+    let o = orientation(Axis::Z, theta0);
+    let scan = hull.azimuth_scan(&load, 15.0, &o, 144).unwrap();
+    assert!(scan.roots.len() >= 2, "{:?}", scan.roots);
+    for r in &scan.roots {
+        // The scanned l_d around the root: a minimum at a stable root, a
+        // maximum at an unstable one (Pawłowski: the zeros of l_e coincide
+        // with the extremes of l_d).
+        let k = scan.trim_deg.iter().position(|t| *t > r.trim_deg).unwrap();
+        let (a, b) = (k.saturating_sub(3), (k + 2).min(scan.trim_deg.len() - 1));
+        let window = &scan.ld_mrad[a..=b];
+        let inner = window.iter().cloned().fold(f64::INFINITY, f64::min);
+        let outer = window.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        match r.kind {
+            RootKind::Minimum => assert!(r.ld_mrad <= inner + 1e-9, "{r:?}"),
+            RootKind::Maximum => assert!(r.ld_mrad >= outer - 1e-9, "{r:?}"),
+            RootKind::Degenerate => {}
+        }
+    }
+    // The minimum-stability root is the balanced free-trim curve's point.
+    let best = scan.roots.iter().find(|r| r.minimum_stability).unwrap();
+    assert_eq!(best.kind, RootKind::Minimum);
+    let c = hull.gz_free_trim(&load, &[0.0, 5.0, 10.0, 15.0], &o).unwrap();
+    let p = c.points.last().unwrap();
+    assert!((p.gz_m.unwrap() - best.gz_m).abs() < 1e-8, "{} vs {}", p.gz_m.unwrap(), best.gz_m);
 }

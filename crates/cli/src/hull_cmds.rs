@@ -21,6 +21,8 @@ pub enum HullCommand {
     Kn(KnArgs),
     /// The IMO 2008 IS Code general stability criteria.
     Criteria(CriteriaArgs),
+    /// Azimuth scan: l_e, GZ and l_d against the trim (twist) at one heel.
+    Scan(ScanArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(DemoArgs),
 }
@@ -34,6 +36,7 @@ impl HullCommand {
             Self::Gz(a) => a.run(),
             Self::Kn(a) => a.run(),
             Self::Criteria(a) => a.run(),
+            Self::Scan(a) => a.run(),
             Self::Demo(a) => a.run(),
         }
     }
@@ -483,6 +486,75 @@ impl GzArgs {
                 );
             }
             print!("{table}");
+        }
+        Ok(())
+    }
+}
+
+/// `capsize scan`.
+#[derive(Args)]
+pub struct ScanArgs {
+    #[command(flatten)]
+    hull: HullArgs,
+    #[command(flatten)]
+    load: LoadArgs,
+    /// The heel η (deg).
+    #[arg(long, allow_hyphen_values = true)]
+    heel: f64,
+    /// Reference axis: x, y or z (z' scans the twist Ψ over the full circle).
+    #[arg(long, default_value = "z")]
+    axis: String,
+    /// Initial trim θ0 (deg); by default the equilibrium trim.
+    #[arg(long, allow_hyphen_values = true)]
+    initial_trim: Option<f64>,
+    /// Azimuth ψ (deg).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    azimuth: f64,
+    /// Scan steps over the range.
+    #[arg(long, default_value_t = 360)]
+    steps: usize,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+impl ScanArgs {
+    fn run(self) -> CliResult {
+        let hull = self.hull.load()?;
+        let load = self.load.loading(self.hull.rho)?;
+        let theta0 = match self.initial_trim {
+            Some(t) => t,
+            None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,
+        };
+        let o = Orientation { axis: self.axis.parse()?, theta0: theta0.to_radians(), psi: self.azimuth.to_radians() };
+        let scan = hull.azimuth_scan(&load, self.heel, &o, self.steps)?;
+        if let Some(path) = &self.format.plot {
+            let pts = |v: &[f64]| scan.trim_deg.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
+            LineChart {
+                title: format!("Scan at heel {}° ({}): {}", self.heel, axis_name(o.axis), self.hull.hull),
+                x_label: "trim or twist τ (deg)".into(),
+                y_label: "m, m·rad".into(),
+                series: vec![
+                    Series::line("l_e (m)", pts(&scan.le_m), 0),
+                    Series::line("GZ (m)", pts(&scan.gz_m), 1),
+                    Series::line("l_d (m·rad)", pts(&scan.ld_mrad), 2),
+                ],
+                markers: scan.roots.iter().map(|r| (r.trim_deg, 0.0, format!("{:?}{}", r.kind, if r.minimum_stability { " (min. stability)" } else { "" }))).collect(),
+                ..Default::default()
+            }
+            .save(path)?;
+        }
+        if self.format.json {
+            return print_json(&scan);
+        }
+        if self.format.csv {
+            let rows = (0..scan.trim_deg.len()).map(|k| vec![scan.trim_deg[k], scan.le_m[k], scan.gz_m[k], scan.ld_mrad[k]]);
+            print!("{}", csv(&["trim_deg", "le_m", "gz_m", "ld_mrad"], rows));
+            return Ok(());
+        }
+        println!("balance roots at heel {}° ({}):", self.heel, axis_name(o.axis));
+        for r in &scan.roots {
+            let hl = r.hl_m.map_or("-".into(), |h| format!("{h:.4}"));
+            println!("  trim {:>9.4}°  GZ {:>9.5} m  l_d {:>9.5} m.rad  H_L {hl} m  {:?}{}", r.trim_deg, r.gz_m, r.ld_mrad, r.kind, if r.minimum_stability { "  <- minimum stability" } else { "" });
         }
         Ok(())
     }

@@ -45,10 +45,9 @@ pub struct RangeArgs {
 
 impl RangeArgs {
     fn omegas(&self) -> Result<Vec<f64>, String> {
-        if !(self.omega_min > 0.0)
-            || !(self.omega_max > self.omega_min)
-            || !self.omega_max.is_finite()
-        {
+        let ok =
+            self.omega_min > 0.0 && self.omega_max > self.omega_min && self.omega_max.is_finite();
+        if !ok {
             return Err(format!(
                 "need 0 < --omega-min < --omega-max, got {} and {}",
                 self.omega_min, self.omega_max

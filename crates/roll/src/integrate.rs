@@ -25,12 +25,40 @@ use crate::model::Model;
 pub trait System<const N: usize> {
     /// The right-hand side f(t, y).
     fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N];
+
+    /// When f depends on t only through c = cos(Ωt + ψ) (and s = sin), the
+    /// pair (Ω, ψ). The DOPRI5 stepper then evaluates the harmonic once per
+    /// step and rotates it to the stage times by angle addition (no libm
+    /// call per stage), calling [`System::rhs_harmonic`]. Default: `None`.
+    fn harmonic(&self) -> Option<(f64, f64)> {
+        None
+    }
+
+    /// f(t, y) given c = cos(Ωt + ψ) and s = sin(Ωt + ψ) at t (see
+    /// [`System::harmonic`]). Default: `rhs(t, y)`.
+    fn rhs_harmonic(&self, t: f64, _c: f64, _s: f64, y: &[f64; N]) -> [f64; N] {
+        self.rhs(t, y)
+    }
 }
 
 impl System<2> for Model {
     #[inline]
     fn rhs(&self, t: f64, y: &[f64; 2]) -> [f64; 2] {
         Model::rhs(self, t, *y)
+    }
+
+    #[inline]
+    fn harmonic(&self) -> Option<(f64, f64)> {
+        Some((self.forcing.omega, self.forcing.psi0))
+    }
+
+    #[inline]
+    fn rhs_harmonic(&self, _t: f64, c: f64, _s: f64, y: &[f64; 2]) -> [f64; 2] {
+        let [x, v] = *y;
+        [
+            v,
+            self.bias + self.forcing.f * c - self.damping.eval(v) - self.restoring.eval(x),
+        ]
     }
 }
 
@@ -39,6 +67,48 @@ impl<const N: usize, S: System<N> + ?Sized> System<N> for &S {
     fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N] {
         (**self).rhs(t, y)
     }
+
+    #[inline]
+    fn harmonic(&self) -> Option<(f64, f64)> {
+        (**self).harmonic()
+    }
+
+    #[inline]
+    fn rhs_harmonic(&self, t: f64, c: f64, s: f64, y: &[f64; N]) -> [f64; N] {
+        (**self).rhs_harmonic(t, c, s, y)
+    }
+}
+
+/// (sin d, cos d): Taylor series for |d| < 0.5 (error < 1e-16), libm beyond.
+#[inline]
+fn small_sin_cos(d: f64) -> (f64, f64) {
+    if d.abs() >= 0.5 {
+        return d.sin_cos();
+    }
+    const S: [f64; 7] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+        -1.0 / 1307674368000.0,
+    ];
+    const C: [f64; 7] = [
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+    ];
+    let d2 = d * d;
+    let ps = S[0] + d2 * (S[1] + d2 * (S[2] + d2 * (S[3] + d2 * (S[4] + d2 * (S[5] + d2 * S[6])))));
+    let pc = C[0] + d2 * (C[1] + d2 * (C[2] + d2 * (C[3] + d2 * (C[4] + d2 * (C[5] + d2 * C[6])))));
+    let s = d + d * d2 * ps;
+    let c = 1.0 + d2 * pc;
+    (s, c)
 }
 
 /// Error tolerances of the adaptive integrator.
@@ -263,15 +333,43 @@ fn dopri_trial<const N: usize, S: System<N> + ?Sized>(
     h: f64,
     tol: &Tolerances,
 ) -> DopriTrial<N> {
-    let k2 = sys.rhs(t + C2 * h, &lin(y, h, &[(A21, k1)]));
-    let k3 = sys.rhs(t + C3 * h, &lin(y, h, &[(A31, k1), (A32, &k2)]));
-    let k4 = sys.rhs(t + C4 * h, &lin(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]));
-    let k5 = sys.rhs(
+    // The stage derivatives; a harmonic time dependence is rotated from t.
+    let harm = sys.harmonic().map(|(om, psi)| {
+        let (s0, c0) = (om * t + psi).sin_cos();
+        (om, s0, c0)
+    });
+    let rot = |c: f64| -> (f64, f64) {
+        match harm {
+            None => (0.0, 0.0),
+            Some((om, s0, c0)) => {
+                let (sd, cd) = small_sin_cos(om * c * h);
+                (c0 * cd - s0 * sd, s0 * cd + c0 * sd)
+            }
+        }
+    };
+    let eval = |tc: f64, cs: (f64, f64), y: &[f64; N]| -> [f64; N] {
+        if harm.is_some() {
+            sys.rhs_harmonic(tc, cs.0, cs.1, y)
+        } else {
+            sys.rhs(tc, y)
+        }
+    };
+    let k2 = eval(t + C2 * h, rot(C2), &lin(y, h, &[(A21, k1)]));
+    let k3 = eval(t + C3 * h, rot(C3), &lin(y, h, &[(A31, k1), (A32, &k2)]));
+    let k4 = eval(
+        t + C4 * h,
+        rot(C4),
+        &lin(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]),
+    );
+    let k5 = eval(
         t + C5 * h,
+        rot(C5),
         &lin(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
     );
-    let k6 = sys.rhs(
+    let end = rot(1.0);
+    let k6 = eval(
         t + h,
+        end,
         &lin(
             y,
             h,
@@ -283,7 +381,7 @@ fn dopri_trial<const N: usize, S: System<N> + ?Sized>(
         h,
         &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
     );
-    let k7 = sys.rhs(t + h, &y_new);
+    let k7 = eval(t + h, end, &y_new);
     let mut acc = 0.0;
     for i in 0..N {
         let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
@@ -848,6 +946,38 @@ mod tests {
         };
         let ratio = err(0.05) / err(0.025);
         assert!((ratio.log2() - 4.0).abs() < 0.2, "ratio {ratio}");
+    }
+
+    #[test]
+    fn small_sin_cos_matches_libm() {
+        for i in -100..=100 {
+            let d = i as f64 * 0.0073;
+            let (s, c) = small_sin_cos(d);
+            assert!(
+                (s - d.sin()).abs() < 2e-16 && (c - d.cos()).abs() < 2e-16,
+                "d={d}"
+            );
+        }
+    }
+
+    #[test]
+    fn harmonic_rotation_agrees_with_plain_evaluation() {
+        // The same model seen through a wrapper without the harmonic hook.
+        struct Plain<'a>(&'a Model);
+        impl System<2> for Plain<'_> {
+            fn rhs(&self, t: f64, y: &[f64; 2]) -> [f64; 2] {
+                self.0.rhs(t, *y)
+            }
+        }
+        let mut m = Model::seventh_order(1.5, 1.0, 0.05, 0.08, 1.1).unwrap();
+        m.forcing.psi0 = 0.7;
+        let tol = Tolerances::new(1e-10, 1e-12).unwrap();
+        let a = advance(&m, 0.3, [0.1, 0.0], 200.0, &tol).unwrap();
+        let b = advance(&Plain(&m), 0.3, [0.1, 0.0], 200.0, &tol).unwrap();
+        assert!(
+            (a[0] - b[0]).abs() < 1e-8 && (a[1] - b[1]).abs() < 1e-8,
+            "{a:?} vs {b:?}"
+        );
     }
 
     #[test]

@@ -118,3 +118,36 @@ pub fn response_curve(
         events,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weak_forcing_gives_the_linear_resonance_curve() {
+        let m = Model::symmetric_cubic(0.1, 1e-5, 1.0).unwrap();
+        let rc = response_curve(&m, 3, 0.5, 1.5, 1.0).unwrap();
+        assert!(rc.points.len() > 20 && rc.events.is_empty());
+        for p in &rc.points {
+            let w = p.omega;
+            let lin = 1e-5 / ((1.0 - w * w).powi(2) + (0.2 * w).powi(2)).sqrt();
+            assert!(
+                (p.amplitude - lin).abs() < 1e-8 * lin.max(1e-5),
+                "Omega={w}"
+            );
+        }
+    }
+
+    #[test]
+    fn softening_response_folds_twice() {
+        let m = Model::symmetric_cubic(0.05, 0.05, 1.0).unwrap();
+        let rc = response_curve(&m, 3, 0.5, 1.3, 1.0).unwrap();
+        let folds = rc
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::Fold)
+            .count();
+        assert!(folds >= 2, "{:?}", rc.events);
+        assert!(response_curve(&m, 3, 1.3, 0.5, 1.0).is_err());
+    }
+}

@@ -26,12 +26,10 @@ pub struct Variational<'a> {
     pub model: &'a Model,
 }
 
-impl System<6> for Variational<'_> {
+impl Variational<'_> {
     #[inline]
-    fn rhs(&self, t: f64, y: &[f64; 6]) -> [f64; 6] {
-        let s = [y[0], y[1]];
-        let f = self.model.rhs(t, s);
-        let j = self.model.jacobian(s);
+    fn augment(&self, f: [f64; 2], y: &[f64; 6]) -> [f64; 6] {
+        let j = self.model.jacobian([y[0], y[1]]);
         // (JΦ)_{ik} = Σ_m J_im Φ_mk, Φ_mk = y[2 + 2m + k].
         let p = [[y[2], y[3]], [y[4], y[5]]];
         [
@@ -42,6 +40,26 @@ impl System<6> for Variational<'_> {
             j[1][0] * p[0][0] + j[1][1] * p[1][0],
             j[1][0] * p[0][1] + j[1][1] * p[1][1],
         ]
+    }
+}
+
+impl System<6> for Variational<'_> {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; 6]) -> [f64; 6] {
+        self.augment(self.model.rhs(t, [y[0], y[1]]), y)
+    }
+
+    #[inline]
+    fn harmonic(&self) -> Option<(f64, f64)> {
+        System::<2>::harmonic(self.model)
+    }
+
+    #[inline]
+    fn rhs_harmonic(&self, t: f64, c: f64, s: f64, y: &[f64; 6]) -> [f64; 6] {
+        self.augment(
+            System::<2>::rhs_harmonic(self.model, t, c, s, &[y[0], y[1]]),
+            y,
+        )
     }
 }
 
