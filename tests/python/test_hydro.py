@@ -108,3 +108,15 @@ def test_imo_criteria_on_a_closed_form_curve():
     assert c[0]["actual"] == pytest.approx(0.25 * (1 - np.cos(np.radians(60))), rel=1e-5)
     with pytest.raises(ValueError):
         capsize.imo_criteria(heels, gz[:5], 1.0)
+
+
+def test_lost_buoyancy_from_python():
+    hull = capsize.Hull.box(40.0, 10.0, 10.0)
+    comp = capsize.Hull.from_spec("box:L=10,B=10,D=10")
+    # The compartment sits at midships: losing it all leaves 3000 m³.
+    damaged = hull.with_lost_buoyancy([(comp, 1.0)])
+    assert damaged.volume == pytest.approx(3000.0, rel=1e-12)
+    d = damaged.hydrostatics(draft=4.0)
+    assert d["waterplane_area_m2"] == pytest.approx(300.0, rel=1e-12)
+    with pytest.raises(ValueError, match="permeability"):
+        hull.with_lost_buoyancy([(comp, 2.0)])

@@ -150,3 +150,11 @@ def test_bad_inputs_raise_value_error():
         roll.ship_scaling(-1.0, 1.0, 1.0, 0.0, 60.0)
     with pytest.raises(ValueError):
         roll.Model.from_gz([0.0, 10.0], [0.0, 0.1], 1.0)
+
+
+def test_seventh_order_sweep_breaks_symmetry_and_doubles():
+    m = roll.Model.seventh_order(1.5, 1.0, zeta=0.05, forcing=0.1, omega=1.1)
+    s = m.sweep(list(np.linspace(0.02, 0.329, 120)), direction="up")
+    assert {1, 2} <= set(int(p) for p in s["period"])
+    # Symmetric restoring: the escape bounds are the saddles at +-1.
+    assert np.all(np.abs(s["section_x"]) < 1.0)

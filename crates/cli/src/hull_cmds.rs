@@ -51,6 +51,11 @@ pub struct HullArgs {
     /// Water density (t/m³).
     #[arg(long, default_value_t = RHO_SEA)]
     pub rho: f64,
+    /// A damaged compartment whose buoyancy is lost:
+    /// `SPEC_OR_FILE[@mu=PERMEABILITY][@at=X,Y,Z]`, e.g.
+    /// `box:L=10,B=6,D=10@mu=0.95@at=15,3,0`. May be repeated.
+    #[arg(long = "lost", value_name = "COMPARTMENT")]
+    pub lost: Vec<String>,
 }
 
 impl HullArgs {
@@ -60,7 +65,11 @@ impl HullArgs {
         for w in hull.warnings() {
             eprintln!("capsize: warning: {w}");
         }
-        Ok(hull)
+        if self.lost.is_empty() {
+            return Ok(hull);
+        }
+        let compartments = self.lost.iter().map(|c| capsize_hydro::spec::parse_compartment(c)).collect::<Result<Vec<_>, _>>()?;
+        hull.with_lost_buoyancy(compartments)
     }
 }
 

@@ -54,13 +54,13 @@ pub struct ModelArgs {
     #[arg(long)]
     pub gm: Option<f64>,
     /// Linear damping ratio ζ (D = 2ζẋ + …).
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
     pub zeta: f64,
     /// Quadratic damping coefficient d2 of |ẋ|ẋ.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub d2: f64,
     /// Cubic damping coefficient d3 of ẋ³.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub d3: f64,
     /// Constant bias B (e.g. steady wind heel moment, scaled).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -69,7 +69,7 @@ pub struct ModelArgs {
     #[arg(long, default_value_t = 0.06, allow_hyphen_values = true)]
     pub forcing: f64,
     /// Frequency ratio Ω = ω/ω0.
-    #[arg(long, default_value_t = 0.85)]
+    #[arg(long, default_value_t = 0.85, allow_hyphen_values = true)]
     pub omega: f64,
     /// Forcing phase ψ0 in degrees.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -293,10 +293,10 @@ pub enum RollCommand {
         #[arg(long, value_enum, default_value = "forcing")]
         param: ParamArg,
         /// First value.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         from: f64,
         /// Last value.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         to: f64,
         /// Number of values.
         #[arg(long, default_value_t = 200)]

@@ -63,6 +63,8 @@ pub struct Hull {
     volume: f64,
     centroid: Vec3,
     warnings: Vec<String>,
+    /// Compartments whose buoyancy is lost (damage), with permeability μ.
+    lost: Vec<(Hull, f64)>,
 }
 
 impl std::fmt::Debug for Hull {
@@ -162,6 +164,7 @@ impl Hull {
             volume: 0.0,
             centroid: Vec3::zeros(),
             warnings,
+            lost: vec![],
         };
         // Everything is under a plane above the top.
         let top = Waterplane {
@@ -187,6 +190,48 @@ impl Hull {
         } else {
             Self::from_file(s)
         }
+    }
+
+    /// The hull damaged by lost buoyancy: each compartment (a closed mesh
+    /// inside the hull) loses the fraction μ (its permeability, 0..=1) of the
+    /// water it would displace, at every waterplane. Volume, centre of
+    /// buoyancy and the waterplane's area and moments are all reduced; the
+    /// wetted surface stays the intact hull's.
+    pub fn with_lost_buoyancy(mut self, compartments: Vec<(Hull, f64)>) -> Result<Self> {
+        let pad = 1e-6 * (self.hi - self.lo).norm();
+        for (k, (c, mu)) in compartments.iter().enumerate() {
+            if !(mu.is_finite() && (0.0..=1.0).contains(mu)) {
+                return Err(HydroError::InvalidParameter { name: "permeability", reason: format!("compartment {k}: μ must be in [0, 1], got {mu}") });
+            }
+            let (lo, hi) = c.bounds();
+            if (0..3).any(|i| lo[i] < self.lo[i] - pad || hi[i] > self.hi[i] + pad) {
+                return Err(HydroError::InvalidMesh(format!(
+                    "compartment {k} reaches outside the hull: its box ({:.3}, {:.3}, {:.3})–({:.3}, {:.3}, {:.3}) is not inside the hull's",
+                    lo.x, lo.y, lo.z, hi.x, hi.y, hi.z
+                )));
+            }
+            if !c.lost.is_empty() {
+                return Err(HydroError::InvalidMesh(format!("compartment {k} is itself damaged")));
+            }
+        }
+        let mut volume = self.volume;
+        let mut moment = self.centroid * self.volume;
+        for (c, mu) in &compartments {
+            volume -= mu * c.volume();
+            moment -= c.centroid() * (mu * c.volume());
+        }
+        if volume <= 1e-9 * self.volume {
+            return Err(HydroError::InvalidMesh(format!("the compartments leave no buoyant volume ({volume:e} m³)")));
+        }
+        self.lost.extend(compartments);
+        self.volume = volume;
+        self.centroid = moment / volume;
+        Ok(self)
+    }
+
+    /// The lost-buoyancy compartments and their permeabilities.
+    pub fn lost_compartments(&self) -> &[(Hull, f64)] {
+        &self.lost
     }
 
     /// The checked mesh as parry's `TriMesh`.

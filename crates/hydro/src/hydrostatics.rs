@@ -79,6 +79,25 @@ impl Submerged {
         }
     }
 
+    /// The state with a fraction μ of `other` (at the same plane) taken away:
+    /// lost buoyancy. Volumes, first and second moments subtract, the
+    /// latter moved to the new centre of floatation by the parallel-axis
+    /// theorem; the wetted surface and waterline extents stay `self`'s.
+    pub fn minus(&self, other: &Submerged, mu: f64) -> Submerged {
+        let volume = self.volume - mu * other.volume;
+        let cob = if volume > 0.0 { (self.cob * self.volume - other.cob * (mu * other.volume)) / volume } else { self.cob };
+        let area = self.area - mu * other.area;
+        let cof = if area > 1e-12 * self.area.max(f64::MIN_POSITIVE) { (self.cof * self.area - other.cof * (mu * other.area)) / area } else { self.cof };
+        let (u, v) = (self.xi.dot(&cof), self.eta.dot(&cof));
+        let shifted = |s: &Submerged| {
+            let (du, dv) = (self.xi.dot(&s.cof) - u, self.eta.dot(&s.cof) - v);
+            (s.j_eta + s.area * du * du, s.j_xi + s.area * dv * dv, s.d + s.area * du * dv)
+        };
+        let (a1, b1, c1) = shifted(self);
+        let (a2, b2, c2) = shifted(other);
+        Submerged { volume, cob, area, cof, j_eta: a1 - mu * a2, j_xi: b1 - mu * b2, d: c1 - mu * c2, ..*self }
+    }
+
     /// The waterplane's second-moment tensor about F in ship axes,
     /// I_F = ∫(p − F)(p − F)ᵀ dA. A rotation dn of the plane about F moves
     /// the buoyancy moment by dM = −I_F·dn (at constant volume).
@@ -108,7 +127,8 @@ impl Hull {
     /// the checked version.
     pub fn submerged(&self, plane: &Waterplane) -> Submerged {
         let cut = self.cutter(plane);
-        Submerged::from_sums(&self.sum_blocks(&cut), &cut, &self.origin(), plane)
+        let intact = Submerged::from_sums(&self.sum_blocks(&cut), &cut, &self.origin(), plane);
+        self.lost_compartments().iter().fold(intact, |s, (c, mu)| s.minus(&c.submerged(plane), *mu))
     }
 
     /// Hydrostatics at `plane` for water of density `rho` (t/m³), with the

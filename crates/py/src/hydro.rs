@@ -155,6 +155,13 @@ impl PyHull {
         wrap(builtin::vertical_cylinder(R, H, n, nz))
     }
 
+    /// This hull damaged by lost buoyancy: `compartments` is a list of
+    /// (Hull, permeability μ) pairs, each compartment inside the hull.
+    fn with_lost_buoyancy(&self, compartments: Vec<(PyRef<'_, PyHull>, f64)>) -> PyResult<Self> {
+        let comps = compartments.iter().map(|(h, mu)| (h.inner.clone(), *mu)).collect();
+        Ok(Self { inner: self.inner.clone().with_lost_buoyancy(comps).map_err(hydro_err)? })
+    }
+
     /// Total enclosed volume (m³).
     #[getter]
     fn volume(&self) -> f64 {

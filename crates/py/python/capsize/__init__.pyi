@@ -41,9 +41,11 @@ class Hull:
     @staticmethod
     def vertical_cylinder(R: float, H: float, n: int = 64, nz: int = 1) -> "Hull":
         """A vertical circular cylinder (m)."""
+    def with_lost_buoyancy(self, compartments: Sequence[tuple["Hull", float]]) -> "Hull":
+        """This hull damaged: each (compartment, permeability μ) loses μ of its buoyancy."""
     @property
     def volume(self) -> float:
-        """Total enclosed volume (m³)."""
+        """Total (buoyant) volume (m³)."""
     @property
     def centroid(self) -> npt.NDArray[np.float64]:
         """Centroid of the enclosed volume (m)."""
