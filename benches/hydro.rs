@@ -2,6 +2,7 @@
 //! hulls (triangles per second), and a 91-point fixed-trim GZ curve.
 
 use capsize::hydro::math::Vec3;
+use capsize::hydro::free_trim::Solver;
 use capsize::hydro::{Axis, Hull, Loading, Orientation, Waterplane, builtin};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -53,7 +54,11 @@ fn free_trim(c: &mut Criterion) {
     g.throughput(Throughput::Elements(heels.len() as u64));
     for axis in [Axis::Z] {
         let o = Orientation { axis, theta0, psi: 0.0 };
-        g.bench_function(format!("{axis:?}_wigley_250k_newton"), |b| b.iter(|| black_box(hull.gz_free_trim(&load, &heels, &o).unwrap())));
+        for solver in [Solver::Newton, Solver::Krylov] {
+            g.bench_function(format!("{axis:?}_wigley_250k_{solver:?}"), |b| {
+                b.iter(|| black_box(hull.gz_free_trim_with(&load, &heels, &o, solver).unwrap()))
+            });
+        }
     }
     g.finish();
 }

@@ -3,7 +3,7 @@
 //! brute-force trim scan, and obeys the theory's identities.
 
 use capsize::hydro::math::Vec3;
-use capsize::hydro::free_trim::RootKind;
+use capsize::hydro::free_trim::{RootKind, Solver};
 use capsize::hydro::{Axis, Hull, Loading, Orientation, builtin};
 
 fn orientation(axis: Axis, theta0_deg: f64) -> Orientation {
@@ -187,4 +187,22 @@ fn azimuth_scan_roots_are_the_extremes_of_the_dynamic_arm() {
     let c = hull.gz_free_trim(&load, &[0.0, 5.0, 10.0, 15.0], &o).unwrap();
     let p = c.points.last().unwrap();
     assert!((p.gz_m.unwrap() - best.gz_m).abs() < 1e-8, "{} vs {}", p.gz_m.unwrap(), best.gz_m);
+}
+
+#[test]
+fn krylov_dargnies_stepping_agrees_with_newton() {
+    let Case { hull, load, theta0 } = pontoon();
+    let heels: Vec<f64> = (0..=40).map(|i| i as f64).collect();
+    for axis in [Axis::X, Axis::Y, Axis::Z] {
+        let o = orientation(axis, theta0);
+        let a = hull.gz_free_trim_with(&load, &heels, &o, Solver::Newton).unwrap();
+        let b = hull.gz_free_trim_with(&load, &heels, &o, Solver::Krylov).unwrap();
+        for (p, q) in a.points.iter().zip(&b.points) {
+            assert_eq!(p.balanced, q.balanced, "{axis:?} {}", p.heel_deg);
+            if p.balanced {
+                assert!((p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-9, "{axis:?} {}", p.heel_deg);
+                assert!(q.le_m.abs() < 1e-9);
+            }
+        }
+    }
 }

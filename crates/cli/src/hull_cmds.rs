@@ -344,6 +344,10 @@ pub struct GzArgs {
     /// Azimuth ψ of the wind screen (deg).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     azimuth: f64,
+    /// Free-trim solver: `newton` (iterative) or `krylov` (Krylov–Dargnies
+    /// stepping about the axis of floatation).
+    #[arg(long, default_value = "newton")]
+    solver: String,
     /// Also plot the trim angle against heel to FILE.png|svg.
     #[arg(long, value_name = "FILE")]
     plot_trim: Option<PathBuf>,
@@ -375,6 +379,7 @@ impl GzArgs {
         let load = self.load.loading(self.hull.rho)?;
         let heels = parse_range(&self.heels)?;
         let axes = axes(&self.axis)?;
+        let solver: capsize_hydro::free_trim::Solver = self.solver.parse()?;
         let theta0 = match self.initial_trim {
             Some(t) => t,
             None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,

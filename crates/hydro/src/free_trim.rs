@@ -211,6 +211,31 @@ pub struct FreeTrimCurve {
     pub unbalanced_intervals_deg: Vec<[f64; 2]>,
 }
 
+/// How each heel is balanced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Solver {
+    /// Newton on l_e(τ), with the draught solved for V0 at every trim.
+    #[default]
+    Newton,
+    /// Krylov–Dargnies stepping: predict the next waterplane by an
+    /// equivolume inclination about the axis of floatation (through F, with
+    /// the trim rate that keeps l_e = 0 to first order), then correct the
+    /// residuals (V − V0, l_e) jointly in (c, τ) with the analytic Jacobian.
+    Krylov,
+}
+
+impl std::str::FromStr for Solver {
+    type Err = HydroError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "newton" => Ok(Self::Newton),
+            "krylov" => Ok(Self::Krylov),
+            _ => Err(HydroError::InvalidParameter { name: "solver", reason: format!("expected newton or krylov, got {s:?}") }),
+        }
+    }
+}
+
 /// |l_e| accepted as balanced (m).
 pub const BALANCE_TOL: f64 = 1e-10;
 
@@ -283,6 +308,54 @@ impl Hull {
         Ok(None)
     }
 
+    /// One Krylov–Dargnies step from the balanced state `b` at heel η0 to η1:
+    /// `None` when the corrector does not converge (the caller falls back).
+    fn krylov_step(&self, load: &Loading, o: &Orientation, eta0: f64, b: &Balanced, eta1: f64) -> Result<Option<Balanced>> {
+        // ∂n/∂η and ∂e/∂η of the closed-form frame, by central differences.
+        let h = 1e-6;
+        let (fp, fm) = (o.frame(eta0 + h, b.tau), o.frame(eta0 - h, b.tau));
+        let dn_eta = (fp.n - fm.n) / (2.0 * h);
+        let de_eta = (fp.e - fm.e) / (2.0 * h);
+        let r = b.sub.cob - load.g;
+        let dle_eta = de_eta.dot(&r) - b.frame.e.dot(&(b.sub.inertia_tensor() * dn_eta)) / b.sub.volume;
+        if b.dle == 0.0 {
+            return Ok(None);
+        }
+        // Predictor: the trim rate keeping l_e = 0, and the plane through F.
+        let mut tau = b.tau - dle_eta / b.dle * (eta1 - eta0);
+        let mut c = b.sub.cof.dot(&o.frame(eta1, tau).n);
+        let vtol = crate::displacement::VOLUME_RTOL * self.volume();
+        for _ in 0..8 {
+            let f = o.frame(eta1, tau);
+            let sub = self.submerged(&Waterplane { n: f.n, c });
+            if sub.volume <= 0.0 || sub.area <= 0.0 {
+                return Ok(None);
+            }
+            let r = sub.cob - load.g;
+            let le = f.e.dot(&r);
+            let dv = sub.volume - load.volume;
+            let inertia = sub.inertia_tensor();
+            let dle_tau_v = f.de.dot(&r) - f.e.dot(&(inertia * f.dn)) / sub.volume;
+            if dv.abs() <= vtol && le.abs() <= BALANCE_TOL {
+                return Ok(Some(Balanced { tau, sub, frame: f, le, dle: dle_tau_v }));
+            }
+            // Jacobian of (V, l_e) in (c, τ) at this plane.
+            let a = sub.area;
+            let fdn = sub.cof.dot(&f.dn);
+            let (v_c, v_t) = (a, -a * fdn);
+            let le_c = f.e.dot(&((sub.cof - sub.cob) * (a / sub.volume)));
+            let db_t = (-(inertia * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume;
+            let le_t = f.de.dot(&r) + f.e.dot(&db_t);
+            let det = v_c * le_t - v_t * le_c;
+            if det == 0.0 || !det.is_finite() {
+                return Ok(None);
+            }
+            c -= (dv * le_t - v_t * le) / det;
+            tau -= (v_c * le - le_c * dv) / det;
+        }
+        Ok(None)
+    }
+
     /// H_L for a balanced state (None when n does not depend on τ).
     fn longitudinal_metacentric_height(s: &Balanced) -> Option<f64> {
         let d2 = s.frame.dn.norm_squared();
@@ -338,12 +411,12 @@ impl Hull {
     /// Newton warm-started from its neighbour (marching out from zero heel);
     /// where Newton fails or lands on an unstable balance, the trim range is
     /// bracketed for a stable root; a heel with none is unbalanced.
-    pub fn gz_free_trim(
-        &self,
-        load: &Loading,
-        heels_deg: &[f64],
-        o: &Orientation,
-    ) -> Result<FreeTrimCurve> {
+    pub fn gz_free_trim(&self, load: &Loading, heels_deg: &[f64], o: &Orientation) -> Result<FreeTrimCurve> {
+        self.gz_free_trim_with(load, heels_deg, o, Solver::Newton)
+    }
+
+    /// [`Hull::gz_free_trim`] with a chosen [`Solver`].
+    pub fn gz_free_trim_with(&self, load: &Loading, heels_deg: &[f64], o: &Orientation, solver: Solver) -> Result<FreeTrimCurve> {
         check_heels(heels_deg)?;
         finite("initial trim", o.theta0)?;
         finite("azimuth", o.psi)?;
@@ -369,9 +442,28 @@ impl Hull {
         for run in order {
             let mut tau = tau_start;
             let mut c_guess = None;
+            let mut prev: Option<(f64, Balanced)> = None;
             for i in run {
                 let eta = heels_deg[i].to_radians();
+                if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref()) {
+                    if let Some(s) = self.krylov_step(load, o, *eta0, b, eta)? {
+                        let hl = Self::longitudinal_metacentric_height(&s);
+                        if hl.is_none_or(|h| h > 0.0) {
+                            points[i] = Some(self.point(load, heels_deg[i], &s, true, hl));
+                            tau = s.tau;
+                            c_guess = Some(s.sub.plane.c);
+                            prev = Some((eta, s));
+                            continue;
+                        }
+                    }
+                }
                 let (p, next) = self.balance_point(load, o, eta, tau, c_guess)?;
+                prev = None;
+                if solver == Solver::Krylov && p.balanced && o.axis != Axis::Fixed {
+                    if let Some((t, _)) = next {
+                        prev = Some((eta, self.state(load, o, eta, t, next.map(|n| n.1))?));
+                    }
+                }
                 if let Some((t, c)) = next {
                     tau = t;
                     c_guess = Some(c);

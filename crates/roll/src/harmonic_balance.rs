@@ -326,7 +326,11 @@ impl HarmonicBalance {
                 k += slots;
             }
         }
-        hm.determinant()
+        if m <= 12 {
+            small_determinant(&hm)
+        } else {
+            hm.determinant()
+        }
     }
 
     /// The rest solution at F = 0: x ≡ x_e with R(x_e) = B (Newton from 0).
@@ -387,9 +391,54 @@ impl HarmonicBalance {
     }
 }
 
+/// The determinant of a small dense matrix by Gaussian elimination with
+/// partial pivoting on a stack copy (faer's general LU has a large fixed
+/// overhead at these sizes).
+fn small_determinant(a: &Mat<f64>) -> f64 {
+    let n = a.nrows();
+    let mut m = [[0.0f64; 12]; 12];
+    for (i, row) in m.iter_mut().enumerate().take(n) {
+        for (j, v) in row.iter_mut().enumerate().take(n) {
+            *v = a[(i, j)];
+        }
+    }
+    let mut det = 1.0;
+    for k in 0..n {
+        let p = (k..n)
+            .max_by(|&i, &j| m[i][k].abs().total_cmp(&m[j][k].abs()))
+            .unwrap_or(k);
+        if m[p][k] == 0.0 {
+            return 0.0;
+        }
+        if p != k {
+            m.swap(p, k);
+            det = -det;
+        }
+        det *= m[k][k];
+        for i in k + 1..n {
+            let f = m[i][k] / m[k][k];
+            for j in k..n {
+                m[i][j] -= f * m[k][j];
+            }
+        }
+    }
+    det
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn small_determinant_matches_faer() {
+        let a = Mat::<f64>::from_fn(5, 5, |i, j| {
+            ((i * 7 + j * 3) % 5) as f64 - 1.5 + if i == j { 2.0 } else { 0.0 }
+        });
+        assert!(
+            (small_determinant(&a) - a.determinant()).abs()
+                < 1e-12 * a.determinant().abs().max(1.0)
+        );
+    }
 
     #[test]
     fn jacobian_matches_finite_differences() {

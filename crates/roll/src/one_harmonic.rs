@@ -161,7 +161,7 @@ impl OneHarmonic {
     }
 
     /// The symmetry-breaking locus: for each x0 in (0, x0_max] the Ω in
-    /// [Ω_lo, Ω_hi] where the Hill determinant vanishes (scan of 400 points,
+    /// [Ω_lo, Ω_hi] where the Hill determinant vanishes (scan of 120 points,
     /// then bisection), with F from the amplitude equation.
     pub fn symmetry_breaking_locus(
         &self,
@@ -173,7 +173,7 @@ impl OneHarmonic {
         positive("x0_max", x0_max)?;
         crate::melnikov::check_range(omega_lo, omega_hi)?;
         let mut out = Vec::new();
-        let scan = 400;
+        let scan = 120;
         for i in 1..=n.max(2) {
             let x0 = x0_max * i as f64 / n.max(2) as f64;
             let z = [x0, 0.0];
@@ -185,7 +185,7 @@ impl OneHarmonic {
                 let d1 = det(w1);
                 if d0.signum() != d1.signum() {
                     let (mut a, mut b, mut da) = (w0, w1, d0);
-                    for _ in 0..60 {
+                    for _ in 0..48 {
                         let c = 0.5 * (a + b);
                         let dc = det(c);
                         if dc.signum() == da.signum() {

@@ -62,7 +62,7 @@ class Hull:
         """Free-floating equilibrium: draft_m, heel_deg, trim_deg, stable, hydrostatics."""
     def gz_curve(self, heels: Sequence[float], *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, trim: float = 0.0, rho: float = 1.025) -> "GzCurve":
         """The fixed-trim GZ curve over increasing heels (deg)."""
-    def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: float = 0.0, azimuth: float = 0.0, rho: float = 1.025) -> "FreeTrimCurve":
+    def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: float = 0.0, azimuth: float = 0.0, solver: str = "newton", rho: float = 1.025) -> "FreeTrimCurve":
         """The GZ curve balanced about axis "fixed", "x", "y" or "z"; NaN where unbalanced."""
     def kn(self, volumes: Sequence[float], heels: Sequence[float]) -> npt.NDArray[np.float64]:
         """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
