@@ -1,8 +1,8 @@
 //! Hydrostatics throughput: one waterplane on 250k- and 1M-triangle Wigley
 //! hulls (triangles per second), and a 91-point fixed-trim GZ curve.
 
-use capsize::hydro::math::Vec3;
 use capsize::hydro::free_trim::Solver;
+use capsize::hydro::math::Vec3;
 use capsize::hydro::{Axis, Hull, Loading, Orientation, Waterplane, builtin};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -49,11 +49,19 @@ fn free_trim(c: &mut Criterion) {
     let hull = wigley(500, 100, 25);
     // Forward G: the Wigley hull trims by the bow and re-balances at every heel.
     let load = Loading::from_volume(0.45 * hull.volume(), Vec3::new(1.0, 0.0, 4.5)).unwrap();
-    let theta0 = hull.equilibrium(&load, 1.025).unwrap().trim_deg.to_radians();
+    let theta0 = hull
+        .equilibrium(&load, 1.025)
+        .unwrap()
+        .trim_deg
+        .to_radians();
     let heels: Vec<f64> = (0..=90).map(|i| i as f64).collect();
     g.throughput(Throughput::Elements(heels.len() as u64));
     for axis in [Axis::Z] {
-        let o = Orientation { axis, theta0, psi: 0.0 };
+        let o = Orientation {
+            axis,
+            theta0,
+            psi: 0.0,
+        };
         for solver in [Solver::Newton, Solver::Krylov] {
             g.bench_function(format!("{axis:?}_wigley_250k_{solver:?}"), |b| {
                 b.iter(|| black_box(hull.gz_free_trim_with(&load, &heels, &o, solver).unwrap()))

@@ -2,8 +2,8 @@
 //! axis; an asymmetric pontoon balances to |l_e| < 1e-9 m, agrees with a
 //! brute-force trim scan, and obeys the theory's identities.
 
-use capsize::hydro::math::Vec3;
 use capsize::hydro::free_trim::{RootKind, Solver};
+use capsize::hydro::math::Vec3;
 use capsize::hydro::{Axis, Hull, Loading, Orientation, builtin};
 
 fn orientation(axis: Axis, theta0_deg: f64) -> Orientation {
@@ -184,9 +184,16 @@ fn azimuth_scan_roots_are_the_extremes_of_the_dynamic_arm() {
     // The minimum-stability root is the balanced free-trim curve's point.
     let best = scan.roots.iter().find(|r| r.minimum_stability).unwrap();
     assert_eq!(best.kind, RootKind::Minimum);
-    let c = hull.gz_free_trim(&load, &[0.0, 5.0, 10.0, 15.0], &o).unwrap();
+    let c = hull
+        .gz_free_trim(&load, &[0.0, 5.0, 10.0, 15.0], &o)
+        .unwrap();
     let p = c.points.last().unwrap();
-    assert!((p.gz_m.unwrap() - best.gz_m).abs() < 1e-8, "{} vs {}", p.gz_m.unwrap(), best.gz_m);
+    assert!(
+        (p.gz_m.unwrap() - best.gz_m).abs() < 1e-8,
+        "{} vs {}",
+        p.gz_m.unwrap(),
+        best.gz_m
+    );
 }
 
 #[test]
@@ -195,12 +202,20 @@ fn krylov_dargnies_stepping_agrees_with_newton() {
     let heels: Vec<f64> = (0..=40).map(|i| i as f64).collect();
     for axis in [Axis::X, Axis::Y, Axis::Z] {
         let o = orientation(axis, theta0);
-        let a = hull.gz_free_trim_with(&load, &heels, &o, Solver::Newton).unwrap();
-        let b = hull.gz_free_trim_with(&load, &heels, &o, Solver::Krylov).unwrap();
+        let a = hull
+            .gz_free_trim_with(&load, &heels, &o, Solver::Newton)
+            .unwrap();
+        let b = hull
+            .gz_free_trim_with(&load, &heels, &o, Solver::Krylov)
+            .unwrap();
         for (p, q) in a.points.iter().zip(&b.points) {
             assert_eq!(p.balanced, q.balanced, "{axis:?} {}", p.heel_deg);
             if p.balanced {
-                assert!((p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-9, "{axis:?} {}", p.heel_deg);
+                assert!(
+                    (p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-9,
+                    "{axis:?} {}",
+                    p.heel_deg
+                );
                 assert!(q.le_m.abs() < 1e-9);
             }
         }

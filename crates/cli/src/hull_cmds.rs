@@ -1,7 +1,7 @@
 //! `capsize hydrostatics`, `equilibrium`, `gz`, `kn` and `demo`.
 
 use crate::CliResult;
-use crate::output::{csv, parse_range, print_json, write_atomic};
+use crate::output::{csv, parse_range, print_json, print_text, write_atomic};
 use crate::plot::{Legend, LineChart, Series};
 use capsize_hydro::math::Vec3;
 use capsize_hydro::{Axis, GzCurve, Hull, Loading, Orientation, RHO_SEA, Waterplane};
@@ -68,7 +68,11 @@ impl HullArgs {
         if self.lost.is_empty() {
             return Ok(hull);
         }
-        let compartments = self.lost.iter().map(|c| capsize_hydro::spec::parse_compartment(c)).collect::<Result<Vec<_>, _>>()?;
+        let compartments = self
+            .lost
+            .iter()
+            .map(|c| capsize_hydro::spec::parse_compartment(c))
+            .collect::<Result<Vec<_>, _>>()?;
         hull.with_lost_buoyancy(compartments)
     }
 }
@@ -209,7 +213,7 @@ impl HydrostaticsArgs {
                 print_json(&table[0])
             }
         } else if self.format.csv {
-            print!("{}", csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)));
+            print_text(&csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)))?;
             Ok(())
         } else {
             for h in &table {
@@ -398,7 +402,7 @@ impl GzArgs {
         let curves = axes
             .iter()
             .map(|&axis| {
-                hull.gz_free_trim(
+                hull.gz_free_trim_with(
                     &load,
                     &heels,
                     &Orientation {
@@ -406,6 +410,7 @@ impl GzArgs {
                         theta0: theta0.to_radians(),
                         psi: self.azimuth.to_radians(),
                     },
+                    solver,
                 )
             })
             .collect::<Result<Vec<_>, _>>()?;
@@ -499,7 +504,7 @@ impl GzArgs {
                     c.unbalanced_intervals_deg
                 );
             }
-            print!("{table}");
+            print_text(&table)?;
         }
         Ok(())
     }
@@ -539,12 +544,27 @@ impl ScanArgs {
             Some(t) => t,
             None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,
         };
-        let o = Orientation { axis: self.axis.parse()?, theta0: theta0.to_radians(), psi: self.azimuth.to_radians() };
+        let o = Orientation {
+            axis: self.axis.parse()?,
+            theta0: theta0.to_radians(),
+            psi: self.azimuth.to_radians(),
+        };
         let scan = hull.azimuth_scan(&load, self.heel, &o, self.steps)?;
         if let Some(path) = &self.format.plot {
-            let pts = |v: &[f64]| scan.trim_deg.iter().copied().zip(v.iter().copied()).collect::<Vec<_>>();
+            let pts = |v: &[f64]| {
+                scan.trim_deg
+                    .iter()
+                    .copied()
+                    .zip(v.iter().copied())
+                    .collect::<Vec<_>>()
+            };
             LineChart {
-                title: format!("Scan at heel {}° ({}): {}", self.heel, axis_name(o.axis), self.hull.hull),
+                title: format!(
+                    "Scan at heel {}° ({}): {}",
+                    self.heel,
+                    axis_name(o.axis),
+                    self.hull.hull
+                ),
                 x_label: "trim or twist τ (deg)".into(),
                 y_label: "m, m·rad".into(),
                 series: vec![
@@ -552,7 +572,25 @@ impl ScanArgs {
                     Series::line("GZ (m)", pts(&scan.gz_m), 1),
                     Series::line("l_d (m·rad)", pts(&scan.ld_mrad), 2),
                 ],
-                markers: scan.roots.iter().map(|r| (r.trim_deg, 0.0, format!("{:?}{}", r.kind, if r.minimum_stability { " (min. stability)" } else { "" }))).collect(),
+                markers: scan
+                    .roots
+                    .iter()
+                    .map(|r| {
+                        (
+                            r.trim_deg,
+                            0.0,
+                            format!(
+                                "{:?}{}",
+                                r.kind,
+                                if r.minimum_stability {
+                                    " (min. stability)"
+                                } else {
+                                    ""
+                                }
+                            ),
+                        )
+                    })
+                    .collect(),
                 ..Default::default()
             }
             .save(path)?;
@@ -561,14 +599,36 @@ impl ScanArgs {
             return print_json(&scan);
         }
         if self.format.csv {
-            let rows = (0..scan.trim_deg.len()).map(|k| vec![scan.trim_deg[k], scan.le_m[k], scan.gz_m[k], scan.ld_mrad[k]]);
-            print!("{}", csv(&["trim_deg", "le_m", "gz_m", "ld_mrad"], rows));
+            let rows = (0..scan.trim_deg.len()).map(|k| {
+                vec![
+                    scan.trim_deg[k],
+                    scan.le_m[k],
+                    scan.gz_m[k],
+                    scan.ld_mrad[k],
+                ]
+            });
+            print_text(&csv(&["trim_deg", "le_m", "gz_m", "ld_mrad"], rows))?;
             return Ok(());
         }
-        println!("balance roots at heel {}° ({}):", self.heel, axis_name(o.axis));
+        println!(
+            "balance roots at heel {}° ({}):",
+            self.heel,
+            axis_name(o.axis)
+        );
         for r in &scan.roots {
             let hl = r.hl_m.map_or("-".into(), |h| format!("{h:.4}"));
-            println!("  trim {:>9.4}°  GZ {:>9.5} m  l_d {:>9.5} m.rad  H_L {hl} m  {:?}{}", r.trim_deg, r.gz_m, r.ld_mrad, r.kind, if r.minimum_stability { "  <- minimum stability" } else { "" });
+            println!(
+                "  trim {:>9.4}°  GZ {:>9.5} m  l_d {:>9.5} m.rad  H_L {hl} m  {:?}{}",
+                r.trim_deg,
+                r.gz_m,
+                r.ld_mrad,
+                r.kind,
+                if r.minimum_stability {
+                    "  <- minimum stability"
+                } else {
+                    ""
+                }
+            );
         }
         Ok(())
     }
@@ -667,7 +727,7 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
         rows,
     );
     if format.csv {
-        print!("{table}");
+        print_text(&table)?;
     } else {
         println!(
             "{:>9} {:>10} {:>9} {:>10} {:>10}",
@@ -809,7 +869,7 @@ impl KnArgs {
             .iter()
             .zip(&kn)
             .map(|(v, row)| std::iter::once(*v).chain(row.iter().copied()).collect());
-        print!("{}", csv(&header, rows));
+        print_text(&csv(&header, rows))?;
         Ok(())
     }
 }

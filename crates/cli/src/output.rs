@@ -32,11 +32,20 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     result.map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
 }
 
-/// Serialises `value` as pretty JSON to stdout.
+/// Serialises `value` as pretty JSON to stdout. A closed pipe (as with
+/// `| head`) ends the output quietly instead of panicking.
 pub fn print_json<T: serde::Serialize>(value: &T) -> crate::CliResult {
     let s = serde_json::to_string_pretty(value)?;
-    println!("{s}");
-    Ok(())
+    print_text(&format!("{s}\n"))
+}
+
+/// Writes text to stdout; a closed pipe ends the output quietly.
+pub fn print_text(s: &str) -> crate::CliResult {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(s.as_bytes()).and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => Ok(r?),
+    }
 }
 
 /// Formats rows as CSV with a header line.

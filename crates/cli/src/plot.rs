@@ -83,6 +83,9 @@ impl Series {
     }
 }
 
+/// A shaded area under a curve: (points, colour index, label).
+pub type ShadedArea = (Vec<(f64, f64)>, usize, String);
+
 /// A line chart: title, axis labels, series, optional shaded x-intervals and
 /// annotated markers.
 #[derive(Clone, Debug, Default)]
@@ -96,7 +99,7 @@ pub struct LineChart {
     /// The data.
     pub series: Vec<Series>,
     /// Shaded areas under a curve: (points, colour index, label).
-    pub areas: Vec<(Vec<(f64, f64)>, usize, String)>,
+    pub areas: Vec<ShadedArea>,
     /// Annotated points: (x, y, text).
     pub markers: Vec<(f64, f64, String)>,
     /// Shaded vertical bands (x0, x1, label), e.g. unbalanced gaps.

@@ -121,11 +121,10 @@ impl Hull {
                 let theta = (t.theta + lambda * step[1]).clamp(-1.4, 1.4);
                 if let Ok(next) =
                     self.trial(load, t.phi + lambda * step[0], theta, Some(t.sub.plane.c))
+                    && next.rho.norm() < r
                 {
-                    if next.rho.norm() < r {
-                        accepted = Some(next);
-                        break;
-                    }
+                    accepted = Some(next);
+                    break;
                 }
                 lambda *= 0.5;
             }

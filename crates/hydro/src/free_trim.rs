@@ -231,7 +231,10 @@ impl std::str::FromStr for Solver {
         match s {
             "newton" => Ok(Self::Newton),
             "krylov" => Ok(Self::Krylov),
-            _ => Err(HydroError::InvalidParameter { name: "solver", reason: format!("expected newton or krylov, got {s:?}") }),
+            _ => Err(HydroError::InvalidParameter {
+                name: "solver",
+                reason: format!("expected newton or krylov, got {s:?}"),
+            }),
         }
     }
 }
@@ -292,11 +295,10 @@ impl Hull {
             let mut next = None;
             for _ in 0..10 {
                 if let Ok(t) = self.state(load, o, eta, s.tau + lambda * step, Some(s.sub.plane.c))
+                    && t.le.abs() < s.le.abs()
                 {
-                    if t.le.abs() < s.le.abs() {
-                        next = Some(t);
-                        break;
-                    }
+                    next = Some(t);
+                    break;
                 }
                 lambda *= 0.5;
             }
@@ -310,14 +312,22 @@ impl Hull {
 
     /// One Krylov–Dargnies step from the balanced state `b` at heel η0 to η1:
     /// `None` when the corrector does not converge (the caller falls back).
-    fn krylov_step(&self, load: &Loading, o: &Orientation, eta0: f64, b: &Balanced, eta1: f64) -> Result<Option<Balanced>> {
+    fn krylov_step(
+        &self,
+        load: &Loading,
+        o: &Orientation,
+        eta0: f64,
+        b: &Balanced,
+        eta1: f64,
+    ) -> Result<Option<Balanced>> {
         // ∂n/∂η and ∂e/∂η of the closed-form frame, by central differences.
         let h = 1e-6;
         let (fp, fm) = (o.frame(eta0 + h, b.tau), o.frame(eta0 - h, b.tau));
         let dn_eta = (fp.n - fm.n) / (2.0 * h);
         let de_eta = (fp.e - fm.e) / (2.0 * h);
         let r = b.sub.cob - load.g;
-        let dle_eta = de_eta.dot(&r) - b.frame.e.dot(&(b.sub.inertia_tensor() * dn_eta)) / b.sub.volume;
+        let dle_eta =
+            de_eta.dot(&r) - b.frame.e.dot(&(b.sub.inertia_tensor() * dn_eta)) / b.sub.volume;
         if b.dle == 0.0 {
             return Ok(None);
         }
@@ -337,7 +347,13 @@ impl Hull {
             let inertia = sub.inertia_tensor();
             let dle_tau_v = f.de.dot(&r) - f.e.dot(&(inertia * f.dn)) / sub.volume;
             if dv.abs() <= vtol && le.abs() <= BALANCE_TOL {
-                return Ok(Some(Balanced { tau, sub, frame: f, le, dle: dle_tau_v }));
+                return Ok(Some(Balanced {
+                    tau,
+                    sub,
+                    frame: f,
+                    le,
+                    dle: dle_tau_v,
+                }));
             }
             // Jacobian of (V, l_e) in (c, τ) at this plane.
             let a = sub.area;
@@ -411,12 +427,23 @@ impl Hull {
     /// Newton warm-started from its neighbour (marching out from zero heel);
     /// where Newton fails or lands on an unstable balance, the trim range is
     /// bracketed for a stable root; a heel with none is unbalanced.
-    pub fn gz_free_trim(&self, load: &Loading, heels_deg: &[f64], o: &Orientation) -> Result<FreeTrimCurve> {
+    pub fn gz_free_trim(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+    ) -> Result<FreeTrimCurve> {
         self.gz_free_trim_with(load, heels_deg, o, Solver::Newton)
     }
 
     /// [`Hull::gz_free_trim`] with a chosen [`Solver`].
-    pub fn gz_free_trim_with(&self, load: &Loading, heels_deg: &[f64], o: &Orientation, solver: Solver) -> Result<FreeTrimCurve> {
+    pub fn gz_free_trim_with(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        solver: Solver,
+    ) -> Result<FreeTrimCurve> {
         check_heels(heels_deg)?;
         finite("initial trim", o.theta0)?;
         finite("azimuth", o.psi)?;
@@ -445,24 +472,26 @@ impl Hull {
             let mut prev: Option<(f64, Balanced)> = None;
             for i in run {
                 let eta = heels_deg[i].to_radians();
-                if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref()) {
-                    if let Some(s) = self.krylov_step(load, o, *eta0, b, eta)? {
-                        let hl = Self::longitudinal_metacentric_height(&s);
-                        if hl.is_none_or(|h| h > 0.0) {
-                            points[i] = Some(self.point(load, heels_deg[i], &s, true, hl));
-                            tau = s.tau;
-                            c_guess = Some(s.sub.plane.c);
-                            prev = Some((eta, s));
-                            continue;
-                        }
+                if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
+                    && let Some(s) = self.krylov_step(load, o, *eta0, b, eta)?
+                {
+                    let hl = Self::longitudinal_metacentric_height(&s);
+                    if hl.is_none_or(|h| h > 0.0) {
+                        points[i] = Some(self.point(load, heels_deg[i], &s, true, hl));
+                        tau = s.tau;
+                        c_guess = Some(s.sub.plane.c);
+                        prev = Some((eta, s));
+                        continue;
                     }
                 }
                 let (p, next) = self.balance_point(load, o, eta, tau, c_guess)?;
                 prev = None;
-                if solver == Solver::Krylov && p.balanced && o.axis != Axis::Fixed {
-                    if let Some((t, _)) = next {
-                        prev = Some((eta, self.state(load, o, eta, t, next.map(|n| n.1))?));
-                    }
+                if solver == Solver::Krylov
+                    && p.balanced
+                    && o.axis != Axis::Fixed
+                    && let Some((t, c)) = next
+                {
+                    prev = Some((eta, self.state(load, o, eta, t, Some(c))?));
                 }
                 if let Some((t, c)) = next {
                     tau = t;
@@ -542,12 +571,12 @@ impl Hull {
         }
         let stable =
             |s: &Balanced| Self::longitudinal_metacentric_height(s).is_none_or(|h| h > 0.0);
-        if let Some(s) = self.newton_balance(load, o, eta, tau0, c_guess)? {
-            if stable(&s) {
-                let hl = Self::longitudinal_metacentric_height(&s);
-                let c = s.sub.plane.c;
-                return Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))));
-            }
+        if let Some(s) = self.newton_balance(load, o, eta, tau0, c_guess)?
+            && stable(&s)
+        {
+            let hl = Self::longitudinal_metacentric_height(&s);
+            let c = s.sub.plane.c;
+            return Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))));
         }
         // Bracket: the twist over the full circle for z', ±80° otherwise.
         let range = match o.axis {
@@ -691,13 +720,25 @@ impl Hull {
     /// Scans the trim (the twist Ψ − ψ for the z' axis) over the full
     /// circle at heel `heel_deg` in `steps` steps, and finds and classifies
     /// every balance root. l_d is taken as BZ − a (the classic identity).
-    pub fn azimuth_scan(&self, load: &Loading, heel_deg: f64, o: &Orientation, steps: usize) -> Result<AzimuthScan> {
+    pub fn azimuth_scan(
+        &self,
+        load: &Loading,
+        heel_deg: f64,
+        o: &Orientation,
+        steps: usize,
+    ) -> Result<AzimuthScan> {
         finite("heel", heel_deg)?;
         if !(8..=100_000).contains(&steps) {
-            return Err(HydroError::InvalidParameter { name: "steps", reason: format!("must be in 8..=100000, got {steps}") });
+            return Err(HydroError::InvalidParameter {
+                name: "steps",
+                reason: format!("must be in 8..=100000, got {steps}"),
+            });
         }
         if o.axis == Axis::Fixed {
-            return Err(HydroError::InvalidParameter { name: "axis", reason: "a scan needs a reference axis x, y or z".into() });
+            return Err(HydroError::InvalidParameter {
+                name: "axis",
+                reason: "a scan needs a reference axis x, y or z".into(),
+            });
         }
         self.check_volume(load.volume)?;
         let eta = heel_deg.to_radians();
@@ -708,7 +749,14 @@ impl Hull {
             Axis::Z => (-pi, pi),
             _ => (-85f64.to_radians(), 85f64.to_radians()),
         };
-        let mut scan = AzimuthScan { heel_deg, trim_deg: vec![], le_m: vec![], gz_m: vec![], ld_mrad: vec![], roots: vec![] };
+        let mut scan = AzimuthScan {
+            heel_deg,
+            trim_deg: vec![],
+            le_m: vec![],
+            gz_m: vec![],
+            ld_mrad: vec![],
+            roots: vec![],
+        };
         let mut guess = None;
         for k in 0..=steps {
             let tau = lo + (hi - lo) * k as f64 / steps as f64;
@@ -737,7 +785,9 @@ impl Hull {
                 minimum_stability: false,
             });
         }
-        if let Some(i) = (0..scan.roots.len()).min_by(|&i, &j| scan.roots[i].ld_mrad.total_cmp(&scan.roots[j].ld_mrad)) {
+        if let Some(i) = (0..scan.roots.len())
+            .min_by(|&i, &j| scan.roots[i].ld_mrad.total_cmp(&scan.roots[j].ld_mrad))
+        {
             scan.roots[i].minimum_stability = true;
         }
         Ok(scan)

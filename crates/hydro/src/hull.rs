@@ -201,7 +201,10 @@ impl Hull {
         let pad = 1e-6 * (self.hi - self.lo).norm();
         for (k, (c, mu)) in compartments.iter().enumerate() {
             if !(mu.is_finite() && (0.0..=1.0).contains(mu)) {
-                return Err(HydroError::InvalidParameter { name: "permeability", reason: format!("compartment {k}: μ must be in [0, 1], got {mu}") });
+                return Err(HydroError::InvalidParameter {
+                    name: "permeability",
+                    reason: format!("compartment {k}: μ must be in [0, 1], got {mu}"),
+                });
             }
             let (lo, hi) = c.bounds();
             if (0..3).any(|i| lo[i] < self.lo[i] - pad || hi[i] > self.hi[i] + pad) {
@@ -211,7 +214,9 @@ impl Hull {
                 )));
             }
             if !c.lost.is_empty() {
-                return Err(HydroError::InvalidMesh(format!("compartment {k} is itself damaged")));
+                return Err(HydroError::InvalidMesh(format!(
+                    "compartment {k} is itself damaged"
+                )));
             }
         }
         let mut volume = self.volume;
@@ -221,7 +226,9 @@ impl Hull {
             moment -= c.centroid() * (mu * c.volume());
         }
         if volume <= 1e-9 * self.volume {
-            return Err(HydroError::InvalidMesh(format!("the compartments leave no buoyant volume ({volume:e} m³)")));
+            return Err(HydroError::InvalidMesh(format!(
+                "the compartments leave no buoyant volume ({volume:e} m³)"
+            )));
         }
         self.lost.extend(compartments);
         self.volume = volume;

@@ -85,17 +85,38 @@ impl Submerged {
     /// theorem; the wetted surface and waterline extents stay `self`'s.
     pub fn minus(&self, other: &Submerged, mu: f64) -> Submerged {
         let volume = self.volume - mu * other.volume;
-        let cob = if volume > 0.0 { (self.cob * self.volume - other.cob * (mu * other.volume)) / volume } else { self.cob };
+        let cob = if volume > 0.0 {
+            (self.cob * self.volume - other.cob * (mu * other.volume)) / volume
+        } else {
+            self.cob
+        };
         let area = self.area - mu * other.area;
-        let cof = if area > 1e-12 * self.area.max(f64::MIN_POSITIVE) { (self.cof * self.area - other.cof * (mu * other.area)) / area } else { self.cof };
+        let cof = if area > 1e-12 * self.area.max(f64::MIN_POSITIVE) {
+            (self.cof * self.area - other.cof * (mu * other.area)) / area
+        } else {
+            self.cof
+        };
         let (u, v) = (self.xi.dot(&cof), self.eta.dot(&cof));
         let shifted = |s: &Submerged| {
             let (du, dv) = (self.xi.dot(&s.cof) - u, self.eta.dot(&s.cof) - v);
-            (s.j_eta + s.area * du * du, s.j_xi + s.area * dv * dv, s.d + s.area * du * dv)
+            (
+                s.j_eta + s.area * du * du,
+                s.j_xi + s.area * dv * dv,
+                s.d + s.area * du * dv,
+            )
         };
         let (a1, b1, c1) = shifted(self);
         let (a2, b2, c2) = shifted(other);
-        Submerged { volume, cob, area, cof, j_eta: a1 - mu * a2, j_xi: b1 - mu * b2, d: c1 - mu * c2, ..*self }
+        Submerged {
+            volume,
+            cob,
+            area,
+            cof,
+            j_eta: a1 - mu * a2,
+            j_xi: b1 - mu * b2,
+            d: c1 - mu * c2,
+            ..*self
+        }
     }
 
     /// The waterplane's second-moment tensor about F in ship axes,
@@ -128,7 +149,9 @@ impl Hull {
     pub fn submerged(&self, plane: &Waterplane) -> Submerged {
         let cut = self.cutter(plane);
         let intact = Submerged::from_sums(&self.sum_blocks(&cut), &cut, &self.origin(), plane);
-        self.lost_compartments().iter().fold(intact, |s, (c, mu)| s.minus(&c.submerged(plane), *mu))
+        self.lost_compartments()
+            .iter()
+            .fold(intact, |s, (c, mu)| s.minus(&c.submerged(plane), *mu))
     }
 
     /// Hydrostatics at `plane` for water of density `rho` (t/m³), with the

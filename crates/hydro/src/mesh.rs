@@ -196,7 +196,7 @@ impl RawMesh {
         let mut warnings = vec![];
         let v = self.signed_volume();
         let scale = self.extent().max(f64::MIN_POSITIVE);
-        if !(v.abs() > 1e-12 * scale.powi(3)) {
+        if v.is_nan() || v.abs() <= 1e-12 * scale.powi(3) {
             return Err(HydroError::InvalidMesh(format!(
                 "mesh encloses no volume (signed volume {v:e} m³)"
             )));

@@ -142,23 +142,40 @@ pub fn parse(spec: &str) -> Result<RawMesh> {
 pub fn parse_compartment(s: &str) -> Result<(crate::Hull, f64)> {
     let mut parts = s.split('@');
     let base = parts.next().unwrap_or("");
-    let err = |reason: String| HydroError::InvalidSpec { spec: s.to_string(), reason };
+    let err = |reason: String| HydroError::InvalidSpec {
+        spec: s.to_string(),
+        reason,
+    };
     let mut mu = 1.0;
     let mut at = [0.0; 3];
     for p in parts {
         if let Some(v) = p.strip_prefix("mu=") {
-            mu = v.parse().map_err(|_| err(format!("permeability not a number: {v:?}")))?;
+            mu = v
+                .parse()
+                .map_err(|_| err(format!("permeability not a number: {v:?}")))?;
         } else if let Some(v) = p.strip_prefix("at=") {
-            let xs: Vec<f64> = v.split(',').map(|t| t.trim().parse::<f64>()).collect::<std::result::Result<_, _>>().map_err(|_| err(format!("offset not numbers: {v:?}")))?;
+            let xs: Vec<f64> = v
+                .split(',')
+                .map(|t| t.trim().parse::<f64>())
+                .collect::<std::result::Result<_, _>>()
+                .map_err(|_| err(format!("offset not numbers: {v:?}")))?;
             if xs.len() != 3 || xs.iter().any(|x| !x.is_finite()) {
-                return Err(err(format!("offset needs three finite numbers x,y,z, got {v:?}")));
+                return Err(err(format!(
+                    "offset needs three finite numbers x,y,z, got {v:?}"
+                )));
             }
             at = [xs[0], xs[1], xs[2]];
         } else {
-            return Err(err(format!("unknown compartment option {p:?}; expected mu=… or at=x,y,z")));
+            return Err(err(format!(
+                "unknown compartment option {p:?}; expected mu=… or at=x,y,z"
+            )));
         }
     }
-    let mut raw = if looks_like_spec(base) { parse(base)? } else { crate::io::read_mesh(std::path::Path::new(base))? };
+    let mut raw = if looks_like_spec(base) {
+        parse(base)?
+    } else {
+        crate::io::read_mesh(std::path::Path::new(base))?
+    };
     for v in &mut raw.vertices {
         for k in 0..3 {
             v[k] += at[k];

@@ -158,8 +158,17 @@ impl PyHull {
     /// This hull damaged by lost buoyancy: `compartments` is a list of
     /// (Hull, permeability μ) pairs, each compartment inside the hull.
     fn with_lost_buoyancy(&self, compartments: Vec<(PyRef<'_, PyHull>, f64)>) -> PyResult<Self> {
-        let comps = compartments.iter().map(|(h, mu)| (h.inner.clone(), *mu)).collect();
-        Ok(Self { inner: self.inner.clone().with_lost_buoyancy(comps).map_err(hydro_err)? })
+        let comps = compartments
+            .iter()
+            .map(|(h, mu)| (h.inner.clone(), *mu))
+            .collect();
+        Ok(Self {
+            inner: self
+                .inner
+                .clone()
+                .with_lost_buoyancy(comps)
+                .map_err(hydro_err)?,
+        })
     }
 
     /// Total enclosed volume (m³).
@@ -214,6 +223,7 @@ impl PyHull {
 
     /// The free-floating equilibrium for a volume (m³) or displacement (t) and G, as a dict.
     #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=RHO_SEA))]
+    #[allow(clippy::too_many_arguments)]
     fn equilibrium<'py>(
         &self,
         py: Python<'py>,

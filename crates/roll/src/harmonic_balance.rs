@@ -415,10 +415,11 @@ fn small_determinant(a: &Mat<f64>) -> f64 {
             det = -det;
         }
         det *= m[k][k];
-        for i in k + 1..n {
-            let f = m[i][k] / m[k][k];
-            for j in k..n {
-                m[i][j] -= f * m[k][j];
+        let pivot = m[k];
+        for row in m.iter_mut().take(n).skip(k + 1) {
+            let f = row[k] / pivot[k];
+            for (v, p) in row[k..n].iter_mut().zip(&pivot[k..n]) {
+                *v -= f * p;
             }
         }
     }

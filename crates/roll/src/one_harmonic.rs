@@ -160,6 +160,38 @@ impl OneHarmonic {
         Ok(out)
     }
 
+    /// The cosine coefficients (p0, p2, p4) of the stiffness
+    /// R'(x0 cos ψ) = p0 + p2 cos 2ψ + p4 cos 4ψ + … (trapezoidal rule on
+    /// the discretisation's points, exact for the polynomial).
+    pub fn stiffness_harmonics(&self, x0: f64) -> [f64; 3] {
+        let q = 2 * self.hb.q;
+        let mut p = [0.0; 3];
+        for i in 0..q {
+            let psi = std::f64::consts::TAU * i as f64 / q as f64;
+            let a = self.hb.model.restoring.derivative(x0 * psi.cos());
+            p[0] += a / q as f64;
+            p[1] += 2.0 * a * (2.0 * psi).cos() / q as f64;
+            p[2] += 2.0 * a * (4.0 * psi).cos() / q as f64;
+        }
+        p
+    }
+
+    /// The determinant of the variational equation balanced on
+    /// ξ = b0 + b2c cos 2ψ + b2s sin 2ψ (derived here; cf. the seed's 27–29):
+    ///
+    /// ```text
+    /// | p0    p2/2               0                 |
+    /// | p2    p0 + p4/2 − 4Ω²    4ζΩ               |
+    /// | 0     −4ζΩ               p0 − p4/2 − 4Ω²   |
+    /// ```
+    pub fn symmetry_breaking_determinant(&self, p: [f64; 3], omega: f64) -> f64 {
+        let [p0, p2, p4] = p;
+        let w2 = 4.0 * omega * omega;
+        let d = 4.0 * self.zeta * omega;
+        let (a22, a33) = (p0 + 0.5 * p4 - w2, p0 - 0.5 * p4 - w2);
+        p0 * (a22 * a33 + d * d) - 0.5 * p2 * (p2 * a33)
+    }
+
     /// The symmetry-breaking locus: for each x0 in (0, x0_max] the Ω in
     /// [Ω_lo, Ω_hi] where the Hill determinant vanishes (scan of 120 points,
     /// then bisection), with F from the amplitude equation.
@@ -176,8 +208,8 @@ impl OneHarmonic {
         let scan = 120;
         for i in 1..=n.max(2) {
             let x0 = x0_max * i as f64 / n.max(2) as f64;
-            let z = [x0, 0.0];
-            let det = |w: f64| self.hb.hill_determinant(&z, w);
+            let p = self.stiffness_harmonics(x0);
+            let det = |w: f64| self.symmetry_breaking_determinant(p, w);
             let mut w0 = omega_lo;
             let mut d0 = det(w0);
             for k in 1..=scan {
@@ -185,7 +217,7 @@ impl OneHarmonic {
                 let d1 = det(w1);
                 if d0.signum() != d1.signum() {
                     let (mut a, mut b, mut da) = (w0, w1, d0);
-                    for _ in 0..48 {
+                    for _ in 0..52 {
                         let c = 0.5 * (a + b);
                         let dc = det(c);
                         if dc.signum() == da.signum() {
@@ -261,6 +293,24 @@ mod tests {
         )
         .unwrap();
         assert!((wp.f_fold.unwrap() - p.f).abs() < 1e-7, "{wp:?} vs {p:?}");
+    }
+
+    #[test]
+    fn closed_form_hill_determinant_matches_the_numerical_one() {
+        let model = Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap();
+        let oh = OneHarmonic::new(&model).unwrap();
+        for i in 1..10 {
+            let x0 = 0.1 * i as f64;
+            let p = oh.stiffness_harmonics(x0);
+            for w in [0.5, 0.9, 1.3] {
+                let a = oh.symmetry_breaking_determinant(p, w);
+                let b = oh.hb.hill_determinant(&[x0, 0.0], w);
+                assert!(
+                    (a - b).abs() < 1e-10 * b.abs().max(1e-3),
+                    "x0={x0} Omega={w}: {a} vs {b}"
+                );
+            }
+        }
     }
 
     #[test]
