@@ -221,3 +221,114 @@ fn krylov_dargnies_stepping_agrees_with_newton() {
         }
     }
 }
+
+/// The jack-up-like pontoon of the Pawłowski example (coarse mesh), with
+/// G over the upright centre of buoyancy shifted by `tcg`.
+fn jackup(tcg: f64) -> (Hull, Loading) {
+    let hull =
+        Hull::from_spec_or_path("pontoon:L=58.1,B_aft=72.2,B_fwd=14,H=7,nx=8,ny=8,nz=2").unwrap();
+    let s = hull
+        .float_at(&Vec3::z(), hull.volume() * 4.65 / 7.0, None)
+        .unwrap();
+    let load = Loading::from_volume(s.volume, Vec3::new(s.cob.x, tcg, 24.37)).unwrap();
+    (hull, load)
+}
+
+#[test]
+fn an_initial_heel_fades_stability_on_the_other_side_of_zero() {
+    let (hull, load) = jackup(-0.5);
+    let e = hull.equilibrium(&load, 1.025).unwrap();
+    assert!(
+        e.heel_deg < -0.5,
+        "G to starboard heels to starboard: {}",
+        e.heel_deg
+    );
+    let o = orientation(Axis::Z, e.trim_deg);
+    let heels: Vec<f64> = (0..=34).map(|i| -5.0 + 0.5 * i as f64).collect();
+    let c = hull.gz_free_trim(&load, &heels, &o).unwrap();
+    // One gap, on the port side, from just after zero to a finite heel.
+    assert_eq!(
+        c.unbalanced_intervals_deg.len(),
+        1,
+        "{:?}",
+        c.unbalanced_intervals_deg
+    );
+    let [a, b] = c.unbalanced_intervals_deg[0];
+    assert!(a > 0.0 && a <= 0.5 + 1e-9 && b < 12.0, "gap {a}..{b}");
+    assert!(
+        c.points
+            .iter()
+            .filter(|p| p.heel_deg <= 0.0)
+            .all(|p| p.balanced)
+    );
+    // The independent full-circle scan agrees: inside the gap no stable
+    // root keeps the heel on the port side (|Ψ| < 90°); just past it one does.
+    let port_minimum = |heel: f64| {
+        let s = hull.azimuth_scan(&load, heel, &o, 720).unwrap();
+        s.roots
+            .iter()
+            .any(|r| r.kind == RootKind::Minimum && r.trim_deg.abs() < 90.0)
+    };
+    assert!(
+        !port_minimum(0.5 * (a + b)),
+        "a stable port balance inside the gap"
+    );
+    assert!(
+        port_minimum(b + 0.5),
+        "no stable port balance after the gap"
+    );
+}
+
+#[test]
+fn free_trim_curves_converge_under_mesh_refinement() {
+    let g = Vec3::new(-0.9, 0.0, 3.5);
+    let heels: Vec<f64> = (0..=8).map(|i| 5.0 * i as f64).collect();
+    let curve = |n: usize| {
+        let hull = Hull::from_spec_or_path(&format!(
+            "wigley:L=60,B=10,T=4,D=7,nx={},nz_below={},nz_above={}",
+            10 * n,
+            2 * n,
+            n
+        ))
+        .unwrap();
+        let load = Loading::from_volume(2.0 * 60.0 * 10.0 * 4.0 / 9.0 * 0.9, g).unwrap();
+        let e = hull.equilibrium(&load, 1.025).unwrap();
+        hull.gz_free_trim(&load, &heels, &orientation(Axis::Z, e.trim_deg))
+            .unwrap()
+    };
+    let (c1, c2, c4) = (curve(2), curve(4), curve(8));
+    let diff = |a: &capsize::hydro::FreeTrimCurve, b: &capsize::hydro::FreeTrimCurve| {
+        a.points
+            .iter()
+            .zip(&b.points)
+            .map(|(p, q)| (p.gz_m.unwrap() - q.gz_m.unwrap()).abs())
+            .fold(0.0, f64::max)
+    };
+    let (d1, d2) = (diff(&c1, &c2), diff(&c2, &c4));
+    assert!(d2 < d1 / 2.5, "differences {d1} then {d2}");
+    assert!(c4.points.iter().all(|p| p.balanced));
+}
+
+#[test]
+fn areas_for_the_three_axes_agree_up_to_the_common_vanishing_angle() {
+    // A hull with trim change but balanced to vanishing on every axis:
+    // l_d at the vanishing angle is the same (the maximum potential energy).
+    let Case { hull, load, theta0 } = pontoon();
+    let heels: Vec<f64> = (0..=180).map(|i| 0.5 * i as f64).collect();
+    let mut tops = vec![];
+    for axis in [Axis::X, Axis::Y, Axis::Z] {
+        let c = hull
+            .gz_free_trim(&load, &heels, &orientation(axis, theta0))
+            .unwrap();
+        let top = c
+            .points
+            .iter()
+            .filter_map(|p| p.ld_mrad)
+            .fold(f64::NEG_INFINITY, f64::max);
+        tops.push((top, c.summary.angle_vanishing_deg));
+    }
+    eprintln!("max l_d and vanishing angle by axis: {tops:?}");
+    for t in &tops[1..] {
+        assert!((t.0 - tops[0].0).abs() < 2e-3 * tops[0].0, "{tops:?}");
+    }
+}

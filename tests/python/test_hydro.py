@@ -120,3 +120,13 @@ def test_lost_buoyancy_from_python():
     assert d["waterplane_area_m2"] == pytest.approx(300.0, rel=1e-12)
     with pytest.raises(ValueError, match="permeability"):
         hull.with_lost_buoyancy([(comp, 2.0)])
+
+
+def test_azimuth_scan_finds_the_minimum_stability_root():
+    h = capsize.Hull.pontoon(20.0, 14.0, 6.0, 6.0, nx=6, ny=4, nz=4)
+    s = h.azimuth_scan(15.0, kg=3.5, volume=0.45 * h.volume, lcg=-0.9, steps=144)
+    assert isinstance(s["le_m"], np.ndarray) and s["le_m"].shape == s["trim_deg"].shape
+    best = [r for r in s["roots"] if r["minimum_stability"]]
+    assert len(best) == 1 and best[0]["kind"] == "minimum"
+    # It is the smallest dynamic arm among the roots.
+    assert best[0]["ld_mrad"] == min(r["ld_mrad"] for r in s["roots"])

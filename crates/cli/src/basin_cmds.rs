@@ -3,14 +3,13 @@
 //! sweeps stream their results into a resumable JSON-lines file.
 
 use crate::CliResult;
+use crate::output::parse_range;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use crate::roll_cmds::ModelArgs;
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
-use capsize_roll::integrity::{
-    IntegrityPoint, measure, parse_range, pending_basins, unforced_reference,
-};
+use capsize_roll::integrity::{IntegrityPoint, measure, pending_basins, unforced_reference};
 use capsize_roll::sweep_store::SweepStore;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -288,11 +287,11 @@ fn run_basin(a: BasinArgs) -> CliResult {
     print_json(&summary)
 }
 
-fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
+pub(crate) fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
     let w = basin.window;
     Raster {
         title: format!(
-            "Safe basin: F = {}, Ω = {}, ψ0 = {}°, {} cycles (GIM {:.3}, safe {:.1}%)",
+            "Safe basin: F = {:.5}, Ω = {}, ψ0 = {}°, {} cycles (GIM {:.3}, safe {:.1}%)",
             model.forcing.f,
             model.forcing.omega,
             model.forcing.psi0.to_degrees(),

@@ -924,24 +924,95 @@ impl DemoArgs {
             "GZ curve of the Wigley hull, level keel, KG = 4.5 m",
         )
         .save(&self.out.join("gz.png"))?;
-        let report = demo_report(spec, &design, &eq, &curve, kg);
+        let mut report = demo_report(spec, &design, &eq, &curve, kg);
+        report.push_str(&demo_roll(
+            &self.out,
+            &curve,
+            design.gmt_m.unwrap_or(f64::NAN),
+        )?);
         write_atomic(&self.out.join("report.md"), report.as_bytes())?;
         println!("{report}");
-        println!(
-            "wrote {}",
-            display_files(
-                &self.out,
-                &[
-                    "report.md",
-                    "hydrostatics.csv",
-                    "hydrostatic_curves.png",
-                    "gz.json",
-                    "gz.png"
-                ]
-            )
-        );
+        let files = [
+            "report.md",
+            "hydrostatics.csv",
+            "hydrostatic_curves.png",
+            "gz.json",
+            "gz.png",
+            "melnikov.png",
+            "basin.png",
+        ];
+        println!("wrote {}", display_files(&self.out, &files));
         Ok(())
     }
+}
+
+/// From the hull to capsize: the GZ curve becomes the restoring term of the
+/// roll equation, R(x) = GZ(φ_v x)/(GM·φ_v); then the Melnikov threshold of
+/// transient capsize and the safe basin just above it.
+fn demo_roll(
+    out: &Path,
+    curve: &GzCurve,
+    gm: f64,
+) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
+    use capsize_roll::basin::{BasinOptions, Monitor, Window, compute_basin};
+    use capsize_roll::melnikov::Melnikov;
+    use capsize_roll::{Damping, Forcing, Model, Restoring, TabulatedGz};
+    let heels: Vec<f64> = curve.points.iter().map(|p| p.heel_deg).collect();
+    let gz: Vec<f64> = curve.points.iter().map(|p| p.gz_m).collect();
+    let table = TabulatedGz::from_gz(&heels, &gz, gm)?;
+    let phi_v = table.phi_v;
+    let zeta = 0.05;
+    let omega = 0.9;
+    let model = Model::new(
+        Restoring::Tabulated(table),
+        Damping::linear_ratio(zeta),
+        0.0,
+        Forcing {
+            f: 0.0,
+            omega,
+            psi0: 0.0,
+        },
+    )?;
+    let mel = Melnikov::new(&model)?;
+    let omegas: Vec<f64> = (0..=100).map(|i| 0.4 + 0.012 * i as f64).collect();
+    let points = mel.curve(&omegas, phi_v)?;
+    LineChart {
+        title: format!("Melnikov threshold of transient capsize, Wigley hull, ζ = {zeta}"),
+        x_label: "frequency ratio Ω = ω/ω0".into(),
+        y_label: "wave slope Ak".into(),
+        series: vec![Series::line(
+            "Ak_min(Ω) = F_M·φ_v/Ω²",
+            points.iter().map(|p| (p.omega, p.ak)).collect(),
+            1,
+        )],
+        ..Default::default()
+    }
+    .save(&out.join("melnikov.png"))?;
+    let best = mel.criterion1(0.4, 1.6, phi_v)?;
+    let f_m = mel.threshold(omega)?;
+    let forced = model.with_forcing_amplitude(1.25 * f_m);
+    let mut opts = BasinOptions::new(Window::new((-1.2, 1.2), (-1.0, 1.0), 201, 201)?);
+    opts.cycles = 16;
+    let basin = compute_basin(&forced, &opts, Monitor::none())?;
+    let unforced = compute_basin(&model, &opts, Monitor::none())?;
+    let gim = basin.safe_area() / unforced.safe_area();
+    crate::basin_cmds::basin_raster(&basin, &forced, gim).save(&out.join("basin.png"))?;
+    Ok(format!(
+        "\n## From the hull to capsize\n\n\
+The GZ curve above becomes the restoring term of the scaled roll equation \
+ẍ + 2ζẋ + R(x) = F cos Ωτ with R(x) = GZ(φ_v x)/(GM·φ_v), φ_v = {:.1}°, GM = {gm:.4} m, ζ = {zeta}.\n\n\
+- Melnikov criterion 1 over Ω ∈ [0.4, 1.6]: min F_M = {:.5} at Ω = {:.3}; min Ak = {:.5} at Ω = {:.3}.\n\
+- At Ω = {omega}: F_M = {f_m:.5}. With F = 1.25·F_M = {:.5} the safe basin after 16 cycles keeps \
+{:.1}% of the window (GIM = {gim:.3} against the unforced basin).\n\n\
+![Melnikov](melnikov.png)\n\n![basin](basin.png)\n",
+        phi_v.to_degrees(),
+        best.f_min,
+        best.omega_f,
+        best.ak_min,
+        best.omega_ak,
+        1.25 * f_m,
+        100.0 * basin.safe_fraction(),
+    ))
 }
 
 fn display_files(dir: &Path, names: &[&str]) -> String {

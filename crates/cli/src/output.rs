@@ -114,7 +114,19 @@ mod tests {
         assert_eq!(parse_range("0:10:5").unwrap(), vec![0.0, 5.0, 10.0]);
         assert_eq!(parse_range("0:0.1:0.0025").unwrap().len(), 41);
         assert_eq!(parse_range("1,2.5").unwrap(), vec![1.0, 2.5]);
-        for bad in ["0:10", "0:10:0", "10:0:1", "a,b", "0:1:-1", "nan"] {
+        let v = parse_range("0:0.1:0.0025").unwrap();
+        assert!((v[40] - 0.1).abs() < 1e-12);
+        for bad in [
+            "",
+            "0:10",
+            "0:10:0",
+            "10:0:1",
+            "a,b",
+            "0:1:-1",
+            "nan",
+            "0:nan:0.1",
+            "0:1e9:1e-9",
+        ] {
             assert!(parse_range(bad).is_err(), "{bad}");
         }
     }

@@ -569,8 +569,15 @@ impl Hull {
             let c = s.sub.plane.c;
             return Ok((p, Some((0.0, c))));
         }
-        let stable =
-            |s: &Balanced| Self::longitudinal_metacentric_height(s).is_none_or(|h| h > 0.0);
+        // For z' a twist beyond ±90° turns the heel to the other side: such
+        // a root is not a balance of this heel (Pawłowski: the rig "turns by
+        // 180° around Oz'"), so the twist stays within (−90°, 90°).
+        use std::f64::consts::{FRAC_PI_2, PI, TAU};
+        let same_side =
+            |tau: f64| o.axis != Axis::Z || ((tau + PI).rem_euclid(TAU) - PI).abs() < FRAC_PI_2;
+        let stable = |s: &Balanced| {
+            same_side(s.tau) && Self::longitudinal_metacentric_height(s).is_none_or(|h| h > 0.0)
+        };
         if let Some(s) = self.newton_balance(load, o, eta, tau0, c_guess)?
             && stable(&s)
         {
@@ -578,9 +585,9 @@ impl Hull {
             let c = s.sub.plane.c;
             return Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))));
         }
-        // Bracket: the twist over the full circle for z', ±80° otherwise.
+        // Bracket: the twist within ±90° for z', the trim within ±80° otherwise.
         let range = match o.axis {
-            Axis::Z => (tau0 - std::f64::consts::PI, tau0 + std::f64::consts::PI),
+            Axis::Z => (-89.5f64.to_radians(), 89.5f64.to_radians()),
             _ => (-80f64.to_radians(), 80f64.to_radians()),
         };
         let roots = self.balance_roots(load, o, eta, range, 48)?;

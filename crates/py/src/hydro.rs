@@ -296,6 +296,46 @@ impl PyHull {
         Ok(PyFreeTrimCurve { inner: curve })
     }
 
+    /// Azimuth scan at one heel (deg): l_e, GZ and l_d against the trim or
+    /// twist (deg) over its range, and every balance root classified. A dict
+    /// of numpy arrays plus `roots` (a list of dicts).
+    #[pyo3(signature = (heel, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, steps=360, rho=RHO_SEA))]
+    #[allow(clippy::too_many_arguments)]
+    fn azimuth_scan<'py>(
+        &self,
+        py: Python<'py>,
+        heel: f64,
+        kg: f64,
+        axis: &str,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        tcg: f64,
+        initial_trim: f64,
+        azimuth: f64,
+        steps: usize,
+        rho: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
+        let axis: Axis = axis.parse().map_err(hydro_err)?;
+        let o = Orientation {
+            axis,
+            theta0: initial_trim.to_radians(),
+            psi: azimuth.to_radians(),
+        };
+        let scan = py
+            .detach(|| self.inner.azimuth_scan(&load, heel, &o, steps))
+            .map_err(hydro_err)?;
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("heel_deg", scan.heel_deg)?;
+        d.set_item("trim_deg", PyArray1::from_slice(py, &scan.trim_deg))?;
+        d.set_item("le_m", PyArray1::from_slice(py, &scan.le_m))?;
+        d.set_item("gz_m", PyArray1::from_slice(py, &scan.gz_m))?;
+        d.set_item("ld_mrad", PyArray1::from_slice(py, &scan.ld_mrad))?;
+        d.set_item("roots", to_py(py, &scan.roots)?)?;
+        Ok(d.into_any())
+    }
+
     /// KN cross curves: a (len(volumes) × len(heels)) array of KN (m) at level keel.
     fn kn<'py>(
         &self,

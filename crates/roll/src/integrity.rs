@@ -106,52 +106,6 @@ pub fn measure(basin: &Basin, reference: &Reference, omega: f64, f: f64) -> Inte
     }
 }
 
-/// Values start, start + step, ..., up to stop (inclusive within 1e-9 of a
-/// step) from "start:stop:step", or a comma-separated list "a,b,c".
-pub fn parse_range(spec: &str) -> Result<Vec<f64>> {
-    let bad = |reason: String| RollError::InvalidParameter {
-        name: "range",
-        reason,
-    };
-    let num = |s: &str| -> Result<f64> {
-        let v: f64 = s
-            .trim()
-            .parse()
-            .map_err(|_| bad(format!("not a number: {s:?} in {spec:?}")))?;
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(bad(format!("not finite: {s:?}")))
-        }
-    };
-    let parts: Vec<&str> = spec.split(':').collect();
-    let values = match parts.len() {
-        1 => spec.split(',').map(num).collect::<Result<Vec<f64>>>()?,
-        3 => {
-            let (a, b, s) = (num(parts[0])?, num(parts[1])?, num(parts[2])?);
-            if s <= 0.0 || b < a {
-                return Err(bad(format!(
-                    "need start <= stop and step > 0, got {spec:?}"
-                )));
-            }
-            let n = ((b - a) / s + 1e-9).floor() as usize + 1;
-            if n > 100_000 {
-                return Err(bad(format!("{n} values, at most 100000")));
-            }
-            (0..n).map(|k| a + k as f64 * s).collect()
-        }
-        _ => {
-            return Err(bad(format!(
-                "expected start:stop:step or a,b,c, got {spec:?}"
-            )));
-        }
-    };
-    if values.is_empty() {
-        return Err(bad("empty".into()));
-    }
-    Ok(values)
-}
-
 /// The number of basins a sweep still has to compute (references included),
 /// given which (i_omega, i_f) are `done`: for a progress total.
 pub fn pending_basins(
@@ -219,26 +173,6 @@ pub fn integrity_sweep(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn ranges_parse_and_reject_nonsense() {
-        let v = parse_range("0:0.1:0.0025").unwrap();
-        assert_eq!(v.len(), 41);
-        assert!((v[40] - 0.1).abs() < 1e-12);
-        assert_eq!(parse_range("0.1, 0.2").unwrap(), vec![0.1, 0.2]);
-        for bad in [
-            "",
-            "a",
-            "0:1",
-            "1:0:0.1",
-            "0:1:0",
-            "0:1:-1",
-            "0:nan:0.1",
-            "0:1e9:1e-9",
-        ] {
-            assert!(parse_range(bad).is_err(), "{bad}");
-        }
-    }
 
     #[test]
     fn pending_counts_references() {

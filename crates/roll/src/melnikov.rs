@@ -185,30 +185,8 @@ pub(crate) fn minimise(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64) -> Result
             best = (i, v);
         }
     }
-    let (mut lo, mut hi) = (xs[best.0.saturating_sub(1)], xs[(best.0 + 1).min(n)]);
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut c, mut d) = (hi - g * (hi - lo), lo + g * (hi - lo));
-    let (mut fc, mut fd) = (f(c)?, f(d)?);
-    for _ in 0..80 {
-        if (hi - lo) < 1e-12 * (1.0 + lo.abs()) {
-            break;
-        }
-        if fc < fd {
-            hi = d;
-            d = c;
-            fd = fc;
-            c = hi - g * (hi - lo);
-            fc = f(c)?;
-        } else {
-            lo = c;
-            c = d;
-            fc = fd;
-            d = lo + g * (hi - lo);
-            fd = f(d)?;
-        }
-    }
-    let x = 0.5 * (lo + hi);
-    let v = f(x)?;
+    let (lo, hi) = (xs[best.0.saturating_sub(1)], xs[(best.0 + 1).min(n)]);
+    let (x, v) = crate::quadrature::golden_section(&f, lo, hi, 80, 1e-12 * (1.0 + lo.abs()))?;
     if v <= best.1 {
         Ok((x, v))
     } else {

@@ -455,38 +455,8 @@ impl Wedge {
 /// Golden-section minimum on [a, b] keeping the best value seen (the wedge's
 /// corner is not smooth, but F_w is unimodal around it).
 fn golden(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64, best: (f64, f64)) -> Result<(f64, f64)> {
-    let r = minimise_golden(&f, a, b, 16)?;
+    let r = crate::quadrature::golden_section(&f, a, b, 16, 1e-6)?;
     Ok(if r.1 < best.1 { r } else { best })
-}
-
-fn minimise_golden(
-    f: &impl Fn(f64) -> Result<f64>,
-    mut lo: f64,
-    mut hi: f64,
-    iters: usize,
-) -> Result<(f64, f64)> {
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut c, mut d) = (hi - g * (hi - lo), lo + g * (hi - lo));
-    let (mut fc, mut fd) = (f(c)?, f(d)?);
-    for _ in 0..iters {
-        if fc < fd {
-            hi = d;
-            d = c;
-            fd = fc;
-            c = hi - g * (hi - lo);
-            fc = f(c)?;
-        } else {
-            lo = c;
-            c = d;
-            fc = fd;
-            d = lo + g * (hi - lo);
-            fd = f(d)?;
-        }
-        if hi - lo < 1e-6 {
-            break;
-        }
-    }
-    Ok(if fc < fd { (c, fc) } else { (d, fd) })
 }
 
 #[cfg(test)]
