@@ -98,10 +98,15 @@ pub fn parse_range(s: &str) -> Result<Vec<f64>, String> {
         let n = ((b - a) / h + 1e-9).floor() as usize;
         Ok((0..=n).map(|i| a + h * i as f64).collect())
     } else {
-        s.split(',')
+        let v: Vec<f64> = s
+            .split(',')
             .filter(|t| !t.trim().is_empty())
             .map(num)
-            .collect()
+            .collect::<Result<_, _>>()?;
+        if v.is_empty() {
+            return Err(format!("empty list of numbers: {s:?}"));
+        }
+        Ok(v)
     }
 }
 
