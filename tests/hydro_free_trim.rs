@@ -332,3 +332,46 @@ fn areas_for_the_three_axes_agree_up_to_the_common_vanishing_angle() {
         assert!((t.0 - tops[0].0).abs() < 2e-3 * tops[0].0, "{tops:?}");
     }
 }
+
+#[test]
+fn an_axisymmetric_hull_is_indifferent_to_the_azimuth() {
+    // A vertical cylinder looks the same from every azimuth: the balanced
+    // curves about y and z' must not depend on ψ.
+    let hull = Hull::from_spec_or_path("vcyl:R=5,H=8,n=96").unwrap();
+    let load = Loading::from_volume(0.5 * hull.volume(), Vec3::new(0.0, 0.0, 3.0)).unwrap();
+    let heels: Vec<f64> = (0..=10).map(|i| 4.0 * i as f64).collect();
+    for axis in [Axis::Y, Axis::Z] {
+        let base = hull
+            .gz_free_trim(
+                &load,
+                &heels,
+                &Orientation {
+                    axis,
+                    theta0: 0.0,
+                    psi: 0.0,
+                },
+            )
+            .unwrap();
+        let turned = hull
+            .gz_free_trim(
+                &load,
+                &heels,
+                &Orientation {
+                    axis,
+                    theta0: 0.0,
+                    psi: 360.0f64.to_radians() / 96.0 * 13.0,
+                },
+            )
+            .unwrap();
+        for (p, q) in base.points.iter().zip(&turned.points) {
+            assert!(p.balanced && q.balanced);
+            assert!(
+                (p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-9,
+                "{axis:?} {}: {} vs {}",
+                p.heel_deg,
+                p.gz_m.unwrap(),
+                q.gz_m.unwrap()
+            );
+        }
+    }
+}

@@ -239,6 +239,10 @@ impl std::str::FromStr for Solver {
     }
 }
 
+/// |H_L| (m) below which a balance is neutral (an axisymmetric hull twists
+/// freely) and accepted as balanced.
+pub const NEUTRAL_HL: f64 = 1e-9;
+
 /// |l_e| accepted as balanced (m).
 pub const BALANCE_TOL: f64 = 1e-10;
 
@@ -476,7 +480,7 @@ impl Hull {
                     && let Some(s) = self.krylov_step(load, o, *eta0, b, eta)?
                 {
                     let hl = Self::longitudinal_metacentric_height(&s);
-                    if hl.is_none_or(|h| h > 0.0) {
+                    if hl.is_none_or(|h| h > -NEUTRAL_HL) {
                         points[i] = Some(self.point(load, heels_deg[i], &s, true, hl));
                         tau = s.tau;
                         c_guess = Some(s.sub.plane.c);
@@ -576,7 +580,8 @@ impl Hull {
         let same_side =
             |tau: f64| o.axis != Axis::Z || ((tau + PI).rem_euclid(TAU) - PI).abs() < FRAC_PI_2;
         let stable = |s: &Balanced| {
-            same_side(s.tau) && Self::longitudinal_metacentric_height(s).is_none_or(|h| h > 0.0)
+            same_side(s.tau)
+                && Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
         };
         if let Some(s) = self.newton_balance(load, o, eta, tau0, c_guess)?
             && stable(&s)
@@ -593,7 +598,7 @@ impl Hull {
         let roots = self.balance_roots(load, o, eta, range, 48)?;
         let best = roots
             .iter()
-            .filter(|r| r.1.is_none_or(|h| h > 0.0))
+            .filter(|r| r.1.is_none_or(|h| h > -NEUTRAL_HL))
             .min_by(|a, b| (a.0 - tau0).abs().total_cmp(&(b.0 - tau0).abs()));
         match best {
             Some(&(tau, _, _)) => {
