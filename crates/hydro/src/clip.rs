@@ -10,7 +10,7 @@
 //!   plane from its exit point X to its entry point Y; the cap, whose outward
 //!   normal is n, is bounded by the reversed segments Y → X.
 //! - A vertex exactly on the plane counts as dry. The result is then the
-//!   limit of the plane approaching from above (c → c⁻): well defined when
+//!   limit of the plane rising to it from below (c → c⁻): well defined when
 //!   the plane runs through vertices, along edges or contains faces, and
 //!   continuous wherever the hydrostatics are.
 
