@@ -665,43 +665,40 @@ impl RollCommand {
                 for sp in r.points.iter().filter(|p| p.escaped) {
                     escaped_at.push((sp.value, 0.0));
                 }
-                if let Some(p) = &plot {
-                    let pts = |sp: &sweep::SweepPoint| {
-                        sp.points.iter().map(|y| (sp.value, y[0])).collect()
-                    };
+                // One chart per requested plot: up and down sweeps as points.
+                let chart = |path: &std::path::Path,
+                             title: &str,
+                             y_label: &str,
+                             pick: &dyn Fn(&sweep::SweepPoint) -> Vec<(f64, f64)>|
+                 -> CliResult {
                     let mut series = Vec::new();
                     for (up, name, c) in [(true, "sweep up", 0), (false, "sweep down", 1)] {
-                        let s = by_dir(up, &pts);
+                        let s = by_dir(up, pick);
                         if !s.is_empty() {
                             series.push(Series::points(name, s, c));
                         }
                     }
                     LineChart {
-                        title: format!("Bifurcation diagram: {}", sweep_label(&model, param)),
+                        title: format!("{title}: {}", sweep_label(&model, param)),
                         x_label: pname.into(),
-                        y_label: "x on the Poincaré section".into(),
+                        y_label: y_label.into(),
                         series,
                         ..LineChart::default()
                     }
-                    .save(p)?;
+                    .save(path)
+                };
+                if let Some(p) = &plot {
+                    chart(
+                        p,
+                        "Bifurcation diagram",
+                        "x on the Poincaré section",
+                        &|sp| sp.points.iter().map(|y| (sp.value, y[0])).collect(),
+                    )?;
                 }
                 if let Some(p) = &amplitude_plot {
-                    let amp = |sp: &sweep::SweepPoint| vec![(sp.value, sp.amplitude)];
-                    let mut series = Vec::new();
-                    for (up, name, c) in [(true, "sweep up", 0), (false, "sweep down", 1)] {
-                        let s = by_dir(up, &amp);
-                        if !s.is_empty() {
-                            series.push(Series::points(name, s, c));
-                        }
-                    }
-                    LineChart {
-                        title: format!("Steady amplitude: {}", sweep_label(&model, param)),
-                        x_label: pname.into(),
-                        y_label: "(x_max − x_min)/2".into(),
-                        series,
-                        ..LineChart::default()
-                    }
-                    .save(p)?;
+                    chart(p, "Steady amplitude", "(x_max − x_min)/2", &|sp| {
+                        vec![(sp.value, sp.amplitude)]
+                    })?;
                 }
                 let escaped_first = |up: bool| {
                     r.points
