@@ -303,6 +303,8 @@ pub struct SweepJob {
 /// Runs independent sweeps in parallel (results in job order).
 pub fn sweep_many(jobs: &[SweepJob]) -> Vec<Result<SweepResult>> {
     jobs.par_iter()
+        // One sweep per task: sweeps differ widely in cost.
+        .with_max_len(1)
         .map(|j| sweep(&j.model, j.parameter, &j.values, j.direction, j.y0, &j.opts))
         .collect()
 }
