@@ -1,8 +1,11 @@
 //! Throughput of the scalar DOPRI5 integrator: forcing cycles per second on
 //! one core for the escape equation (Ω = 0.85, 2ζ = 0.1, F = 0.06) at
-//! rtol = 1e-8, atol = 1e-10, from rest over 1000 cycles (no events), and
-//! with exact stroboscopic sampling plus the capsize event (the Poincaré
-//! map's cost).
+//! rtol = 1e-8, from rest over 1000 cycles (no events), and with exact
+//! stroboscopic sampling plus the capsize event (the Poincaré map's cost).
+//!
+//! Two absolute tolerances: atol = rtol = 1e-8 (x is O(1) in the scaled
+//! equation, so this is the natural pairing; scipy's default atol is 1e-6),
+//! and the library's stricter default atol = 1e-10.
 
 use capsize::roll::Model;
 use capsize::roll::integrate::{Stepper, StepperOptions, Tolerances};
@@ -14,10 +17,19 @@ use std::time::Duration;
 const CYCLES: u64 = 1000;
 
 fn roll_escape(c: &mut Criterion) {
+    for (name, atol) in [("atol1e-8", 1e-8), ("atol1e-10", 1e-10)] {
+        roll_escape_at(
+            c,
+            name,
+            Tolerances::new(1e-8, atol).expect("valid tolerances"),
+        );
+    }
+}
+
+fn roll_escape_at(c: &mut Criterion, name: &str, tol: Tolerances) {
     let model = Model::escape(0.05, 0.06, 0.85).expect("valid model");
-    let tol = Tolerances::new(1e-8, 1e-10).expect("valid tolerances");
     let t = model.forcing.period();
-    let mut group = c.benchmark_group("roll_escape_dopri5_rtol1e-8");
+    let mut group = c.benchmark_group(format!("roll_escape_dopri5_rtol1e-8_{name}"));
     group
         .sample_size(10)
         .measurement_time(Duration::from_secs(4))

@@ -72,14 +72,21 @@ pub enum RollError {
 pub type Result<T> = std::result::Result<T, RollError>;
 
 /// Checks that `value` is finite, returning a typed error naming it otherwise.
+#[inline]
 pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(RollError::InvalidParameter {
-            name,
-            reason: format!("must be finite, got {value}"),
-        })
+        Err(not_finite(name, value))
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn not_finite(name: &'static str, value: f64) -> RollError {
+    RollError::InvalidParameter {
+        name,
+        reason: format!("must be finite, got {value}"),
     }
 }
 

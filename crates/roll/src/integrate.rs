@@ -80,10 +80,20 @@ impl<const N: usize, S: System<N> + ?Sized> System<N> for &S {
 }
 
 /// (sin d, cos d): Taylor series for |d| < 0.5 (error < 1e-16), libm beyond.
+///
+/// The series in d² are summed by Estrin's scheme, which halves the chain of
+/// dependent operations against Horner's rule: the rotation of the forcing
+/// to the second stage lies on the step's critical path.
 #[inline]
 fn small_sin_cos(d: f64) -> (f64, f64) {
     if d.abs() >= 0.5 {
         return d.sin_cos();
+    }
+    #[inline(always)]
+    fn estrin(p: &[f64; 7], d2: f64, d4: f64, d8: f64) -> f64 {
+        let q0 = (p[0] + d2 * p[1]) + d4 * (p[2] + d2 * p[3]);
+        let q1 = (p[4] + d2 * p[5]) + d4 * p[6];
+        q0 + d8 * q1
     }
     const S: [f64; 7] = [
         -1.0 / 6.0,
@@ -104,10 +114,10 @@ fn small_sin_cos(d: f64) -> (f64, f64) {
         -1.0 / 87178291200.0,
     ];
     let d2 = d * d;
-    let ps = S[0] + d2 * (S[1] + d2 * (S[2] + d2 * (S[3] + d2 * (S[4] + d2 * (S[5] + d2 * S[6])))));
-    let pc = C[0] + d2 * (C[1] + d2 * (C[2] + d2 * (C[3] + d2 * (C[4] + d2 * (C[5] + d2 * C[6])))));
-    let s = d + d * d2 * ps;
-    let c = 1.0 + d2 * pc;
+    let d4 = d2 * d2;
+    let d8 = d4 * d4;
+    let s = d + (d * d2) * estrin(&S, d2, d4, d8);
+    let c = 1.0 + d2 * estrin(&C, d2, d4, d8);
     (s, c)
 }
 
@@ -264,49 +274,50 @@ const EXPO1: f64 = 0.2 - BETA * 0.75;
 const FAC_MIN: f64 = 0.2; // smallest step ratio h_new/h
 const FAC_MAX: f64 = 10.0; // largest step ratio h_new/h
 
-/// x^a for x > 0 to about 1e-6 relative: enough for a step-size factor and
-/// far cheaper than `powf` (log2 from the exponent bits and an atanh series
-/// of the mantissa, exp2 by a Taylor polynomial). Deterministic.
+/// log2(x) for x > 0 to about 1e-4 absolute: enough for a step-size
+/// factor (it enters as err^0.17) and far shorter a chain of operations than
+/// `log2`. The exponent comes from the bits, log2 of the mantissa in [1, 2)
+/// from a least-squares quartic. Deterministic; x ≤ 1e-300 (an exact step)
+/// gives −1000.
 #[inline]
-fn step_pow(x: f64, a: f64) -> f64 {
-    if x.is_nan() || !x.is_finite() || x < 1e-300 {
-        return x.powf(a);
+fn log2_coarse(x: f64) -> f64 {
+    if !(x > 1e-300) || !x.is_finite() {
+        return if x > 1.0 { 1000.0 } else { -1000.0 };
     }
     let bits = x.to_bits();
     let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
-    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
-    // log2(m) = 2/ln2 · atanh((m − 1)/(m + 1)), |t| ≤ 1/3.
-    let t = (m - 1.0) / (m + 1.0);
-    let t2 = t * t;
-    let l = t
-        * (2.0
-            + t2 * (2.0 / 3.0
-                + t2 * (0.4 + t2 * (2.0 / 7.0 + t2 * (2.0 / 9.0 + t2 * (2.0 / 11.0))))));
-    let y = a * (e as f64 + l * std::f64::consts::LOG2_E);
-    let n = y.floor();
-    let f = (y - n) * std::f64::consts::LN_2;
-    // e^f, 0 ≤ f < ln 2.
-    let p = 1.0
-        + f * (1.0
-            + f * (0.5
-                + f * (1.0 / 6.0
-                    + f * (1.0 / 24.0 + f * (1.0 / 120.0 + f * (1.0 / 720.0 + f / 5040.0))))));
-    let n = n as i64;
-    if !(-1000..=1000).contains(&n) {
-        return x.powf(a);
-    }
-    p * f64::from_bits(((n + 1023) as u64) << 52)
+    let u = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000) - 1.0;
+    let u2 = u * u;
+    let p = (9.998_270_605e-5 + u * 1.437_304_42)
+        + u2 * ((-6.729_404_97e-1 + u * 3.154_736_14e-1) + u2 * -8.001_247_94e-2);
+    e as f64 + p
 }
 
+/// 2^y for |y| ≤ 1000 to about 4e-6 relative (the inverse of
+/// [`log2_coarse`] for step-size factors). The integer part is split off by
+/// rounding with the 1.5·2⁵² trick (no `floor` call), 2^f for |f| ≤ ½ by a
+/// least-squares quartic.
 #[inline]
-fn lin<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
+fn exp2_coarse(y: f64) -> f64 {
+    const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5·2^52
+    let y = y.clamp(-1000.0, 1000.0);
+    let n = (y + ROUND) - ROUND;
+    let f = y - n;
+    let f2 = f * f;
+    let p = (1.000_000_08 + f * 6.931_210_2e-1)
+        + f2 * ((2.402_210_7e-1 + f * 5.592_212e-2) + f2 * 9.676_05e-3);
+    p * f64::from_bits(((n as i64 + 1023) as u64) << 52)
+}
+
+/// y + Σ a_j·k_j, summed oldest first so that the newest stage (the one on
+/// the critical path) costs one multiply-add. The weights a_j carry the step.
+#[inline(always)]
+fn lin<const N: usize>(y: &[f64; N], terms: &[(f64, &[f64; N])]) -> [f64; N] {
     let mut out = *y;
     for (i, o) in out.iter_mut().enumerate() {
-        let mut s = 0.0;
         for (a, k) in terms {
-            s += a * k[i];
+            *o += a * k[i];
         }
-        *o += h * s;
     }
     out
 }
@@ -320,11 +331,16 @@ fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
 struct DopriTrial<const N: usize> {
     y_new: [f64; N],
     k: [[f64; N]; 7],
-    err: f64,
+    /// The squared weighted RMS norm of the local error estimate.
+    err2: f64,
+    /// (cos, sin) of the forcing phase at t + h, for a harmonic system.
+    end_phase: (f64, f64),
 }
 
 /// One Dormand–Prince 5(4) step from (t, y) with first stage `k1 = f(t, y)`.
-#[inline]
+/// For a harmonic system `phase` = (Ω, cos θ(t), sin θ(t)) with θ = Ωt + ψ:
+/// the stage phases are rotated from it by angle addition.
+#[inline(always)]
 fn dopri_trial<const N: usize, S: System<N> + ?Sized>(
     sys: &S,
     t: f64,
@@ -332,67 +348,91 @@ fn dopri_trial<const N: usize, S: System<N> + ?Sized>(
     k1: &[f64; N],
     h: f64,
     tol: &Tolerances,
+    phase: Option<(f64, f64, f64)>,
 ) -> DopriTrial<N> {
-    // The stage derivatives; a harmonic time dependence is rotated from t.
-    let harm = sys.harmonic().map(|(om, psi)| {
-        let (s0, c0) = (om * t + psi).sin_cos();
-        (om, s0, c0)
-    });
     let rot = |c: f64| -> (f64, f64) {
-        match harm {
+        match phase {
             None => (0.0, 0.0),
-            Some((om, s0, c0)) => {
+            Some((om, c0, s0)) => {
                 let (sd, cd) = small_sin_cos(om * c * h);
                 (c0 * cd - s0 * sd, s0 * cd + c0 * sd)
             }
         }
     };
     let eval = |tc: f64, cs: (f64, f64), y: &[f64; N]| -> [f64; N] {
-        if harm.is_some() {
+        if phase.is_some() {
             sys.rhs_harmonic(tc, cs.0, cs.1, y)
         } else {
             sys.rhs(tc, y)
         }
     };
-    let k2 = eval(t + C2 * h, rot(C2), &lin(y, h, &[(A21, k1)]));
-    let k3 = eval(t + C3 * h, rot(C3), &lin(y, h, &[(A31, k1), (A32, &k2)]));
+    let k2 = eval(t + C2 * h, rot(C2), &lin(y, &[(h * A21, k1)]));
+    let k3 = eval(
+        t + C3 * h,
+        rot(C3),
+        &lin(y, &[(h * A31, k1), (h * A32, &k2)]),
+    );
     let k4 = eval(
         t + C4 * h,
         rot(C4),
-        &lin(y, h, &[(A41, k1), (A42, &k2), (A43, &k3)]),
+        &lin(y, &[(h * A41, k1), (h * A42, &k2), (h * A43, &k3)]),
     );
     let k5 = eval(
         t + C5 * h,
         rot(C5),
-        &lin(y, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
-    );
-    let end = rot(1.0);
-    let k6 = eval(
-        t + h,
-        end,
         &lin(
             y,
-            h,
-            &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+            &[
+                (h * A51, k1),
+                (h * A52, &k2),
+                (h * A53, &k3),
+                (h * A54, &k4),
+            ],
+        ),
+    );
+    let end_phase = rot(1.0);
+    let k6 = eval(
+        t + h,
+        end_phase,
+        &lin(
+            y,
+            &[
+                (h * A61, k1),
+                (h * A62, &k2),
+                (h * A63, &k3),
+                (h * A64, &k4),
+                (h * A65, &k5),
+            ],
         ),
     );
     let y_new = lin(
         y,
-        h,
-        &[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        &[
+            (h * A71, k1),
+            (h * A73, &k3),
+            (h * A74, &k4),
+            (h * A75, &k5),
+            (h * A76, &k6),
+        ],
     );
-    let k7 = eval(t + h, end, &y_new);
+    let k7 = eval(t + h, end_phase, &y_new);
     let mut acc = 0.0;
     for i in 0..N {
-        let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        let e = (h * E1) * k1[i]
+            + (h * E3) * k3[i]
+            + (h * E4) * k4[i]
+            + (h * E5) * k5[i]
+            + (h * E6) * k6[i]
+            + (h * E7) * k7[i];
         let sk = tol.atol + tol.rtol * y[i].abs().max(y_new[i].abs());
-        acc += (e / sk) * (e / sk);
+        acc += (e * e) / (sk * sk);
     }
-    let err = if N == 0 { 0.0 } else { (acc / N as f64).sqrt() };
+    let err2 = if N == 0 { 0.0 } else { acc / N as f64 };
     DopriTrial {
         y_new,
         k: [*k1, k2, k3, k4, k5, k6, k7],
-        err,
+        err2,
+        end_phase,
     }
 }
 
@@ -467,10 +507,26 @@ pub struct Stepper<'a, const N: usize, S: System<N> + ?Sized> {
     f: [f64; N],
     /// Signed proposed next step (0 = choose one).
     h: f64,
-    facold: f64,
+    /// log2 of the last accepted error norm (at least 1e-4): the I part of
+    /// the PI controller.
+    log_facold: f64,
+    /// (cos θ, sin θ) of the forcing phase θ = Ωt + ψ at the current time,
+    /// carried from step to step by the rotations of the stages, for a
+    /// harmonic system.
+    phase: (f64, f64),
+    /// Accepted steps since `phase` was computed afresh by libm;
+    /// [`PHASE_STALE`] forces a fresh evaluation.
+    phase_age: u32,
     dense: Dense<N>,
     stats: StepStats,
 }
+
+/// Steps after which the carried forcing phase is evaluated afresh (bounds
+/// the round-off random walk of the rotations to ~1e-15).
+const PHASE_REFRESH: u32 = 32;
+const PHASE_STALE: u32 = u32::MAX;
+/// log2(1e-4), the floor of `log_facold`.
+const LOG_FACOLD_MIN: f64 = -13.287_712_379_549_449;
 
 impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
     /// A stepper at (t0, y0). Errors on invalid tolerances/options or a
@@ -505,7 +561,9 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
             y: y0,
             f,
             h: 0.0,
-            facold: 1e-4,
+            log_facold: LOG_FACOLD_MIN,
+            phase: (1.0, 0.0),
+            phase_age: PHASE_STALE,
             dense: Dense {
                 t_old: t0,
                 h: 0.0,
@@ -580,6 +638,7 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
             return Err(RollError::NonFinite { tau: t });
         }
         self.t = t;
+        self.phase_age = PHASE_STALE;
         self.y = y;
         self.f = self.sys.rhs(t, &y);
         self.stats.evaluations += 1;
@@ -611,7 +670,7 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
             (dny / dnf).sqrt() * 0.01
         };
         h = h.min(self.opts.h_max);
-        let y1 = lin(&self.y, dir * h, &[(1.0, &self.f)]);
+        let y1 = lin(&self.y, &[(dir * h, &self.f)]);
         let f1 = self.sys.rhs(self.t + dir * h, &y1);
         self.stats.evaluations += 1;
         let mut der2 = 0.0;
@@ -656,17 +715,16 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
             (dir * h_fixed, false)
         };
         let (t, y, k1) = (self.t, self.y, self.f);
-        let k2 = self.sys.rhs(t + 0.5 * h, &lin(&y, 0.5 * h, &[(1.0, &k1)]));
-        let k3 = self.sys.rhs(t + 0.5 * h, &lin(&y, 0.5 * h, &[(1.0, &k2)]));
-        let k4 = self.sys.rhs(t + h, &lin(&y, h, &[(1.0, &k3)]));
+        let k2 = self.sys.rhs(t + 0.5 * h, &lin(&y, &[(0.5 * h, &k1)]));
+        let k3 = self.sys.rhs(t + 0.5 * h, &lin(&y, &[(0.5 * h, &k2)]));
+        let k4 = self.sys.rhs(t + h, &lin(&y, &[(h, &k3)]));
         let y_new = lin(
             &y,
-            h,
             &[
-                (1.0 / 6.0, &k1),
-                (1.0 / 3.0, &k2),
-                (1.0 / 3.0, &k3),
-                (1.0 / 6.0, &k4),
+                (h / 6.0, &k1),
+                (h / 3.0, &k2),
+                (h / 3.0, &k3),
+                (h / 6.0, &k4),
             ],
         );
         let t_new = if last { t_limit } else { t + h };
@@ -723,26 +781,45 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
                     h: h.abs(),
                 });
             }
-            let trial = dopri_trial(self.sys, self.t, &self.y, &self.f, h, &self.tol);
+            let phase = self.sys.harmonic().map(|(om, psi)| {
+                if self.phase_age >= PHASE_REFRESH {
+                    let (sn, cs) = (om * self.t + psi).sin_cos();
+                    self.phase = (cs, sn);
+                    self.phase_age = 0;
+                }
+                (om, self.phase.0, self.phase.1)
+            });
+            let trial = dopri_trial(self.sys, self.t, &self.y, &self.f, h, &self.tol, phase);
             self.stats.evaluations += 6;
-            let err = trial.err;
-            if !err.is_finite() {
+            let err2 = trial.err2;
+            if !err2.is_finite() {
                 // A blown-up stage: shrink hard and retry.
                 self.stats.rejected += 1;
                 self.h = h * 0.1;
                 last_rejected = true;
                 continue;
             }
-            let fac11 = step_pow(err, EXPO1);
-            if err <= 1.0 {
-                // PI control: h_new = h · err^(−α) · err_old^β, safety-limited.
-                let fac = (fac11 / step_pow(self.facold, BETA) / SAFE)
-                    .clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-                let mut h_new = h / fac;
-                self.facold = err.max(1e-4);
+            // log2 of the error norm ‖e‖ = √err2.
+            let log_err = 0.5 * log2_coarse(err2);
+            if err2 <= 1.0 {
+                // PI control: h_new = h · SAFE · err^(−α) · err_old^β,
+                // the ratio limited to [FAC_MIN, FAC_MAX].
+                let ratio = (SAFE * exp2_coarse(BETA * self.log_facold - EXPO1 * log_err))
+                    .clamp(FAC_MIN, FAC_MAX);
+                let mut h_new = h * ratio;
+                self.log_facold = log_err.max(LOG_FACOLD_MIN);
                 if last_rejected {
                     h_new = dir * h_new.abs().min(h.abs());
                 }
+                // The end phase is exact at t + h; a step landed on the
+                // limit is re-anchored (t_limit may differ from t + h by
+                // round-off).
+                self.phase = trial.end_phase;
+                self.phase_age = if last {
+                    PHASE_STALE
+                } else {
+                    self.phase_age.saturating_add(1)
+                };
                 let k = &trial.k;
                 let y = self.y;
                 let yn = trial.y_new;
@@ -786,7 +863,7 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
                 return Ok(last);
             }
             self.stats.rejected += 1;
-            self.h = h / (fac11 / SAFE).min(1.0 / FAC_MIN);
+            self.h = h * (SAFE * exp2_coarse(-EXPO1 * log_err)).max(FAC_MIN);
             last_rejected = true;
         }
     }
@@ -817,23 +894,24 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
         }
         let k1 = self.sys.rhs(t0, &y0);
         match self.opts.method {
-            Method::Dopri5 => dopri_trial(self.sys, t0, &y0, &k1, h, &self.tol).y_new,
+            Method::Dopri5 => {
+                let phase = self.sys.harmonic().map(|(om, psi)| {
+                    let (sn, cs) = (om * t0 + psi).sin_cos();
+                    (om, cs, sn)
+                });
+                dopri_trial(self.sys, t0, &y0, &k1, h, &self.tol, phase).y_new
+            }
             Method::Rk4 { .. } => {
-                let k2 = self
-                    .sys
-                    .rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k1)]));
-                let k3 = self
-                    .sys
-                    .rhs(t0 + 0.5 * h, &lin(&y0, 0.5 * h, &[(1.0, &k2)]));
-                let k4 = self.sys.rhs(t0 + h, &lin(&y0, h, &[(1.0, &k3)]));
+                let k2 = self.sys.rhs(t0 + 0.5 * h, &lin(&y0, &[(0.5 * h, &k1)]));
+                let k3 = self.sys.rhs(t0 + 0.5 * h, &lin(&y0, &[(0.5 * h, &k2)]));
+                let k4 = self.sys.rhs(t0 + h, &lin(&y0, &[(h, &k3)]));
                 lin(
                     &y0,
-                    h,
                     &[
-                        (1.0 / 6.0, &k1),
-                        (1.0 / 3.0, &k2),
-                        (1.0 / 3.0, &k3),
-                        (1.0 / 6.0, &k4),
+                        (h / 6.0, &k1),
+                        (h / 3.0, &k2),
+                        (h / 3.0, &k3),
+                        (h / 6.0, &k4),
                     ],
                 )
             }
@@ -981,13 +1059,28 @@ mod tests {
     }
 
     #[test]
-    fn step_pow_is_accurate_enough() {
-        for &x in &[1e-12, 3e-5, 0.01, 0.37, 0.999, 1.0, 2.5, 1e4] {
-            for &a in &[EXPO1, BETA, 0.2] {
-                let (p, q) = (step_pow(x, a), x.powf(a));
-                assert!((p - q).abs() <= 1e-6 * q, "{x}^{a}: {p} vs {q}");
-            }
+    fn coarse_log2_and_exp2_are_accurate_enough() {
+        // Dense sweep over many binades, against libm.
+        let mut x = 1e-30f64;
+        while x < 1e30 {
+            let l = log2_coarse(x);
+            assert!((l - x.log2()).abs() < 1.1e-4, "log2({x}) = {l}");
+            x *= 1.013;
         }
+        let mut y = -60.0f64;
+        while y < 60.0 {
+            let p = exp2_coarse(y);
+            assert!((p / y.exp2() - 1.0).abs() < 4e-6, "2^{y} = {p}");
+            y += 0.0137;
+        }
+        // The step-ratio formula as used: within 1e-4 of powf.
+        for &e in &[1e-12, 3e-5, 0.01, 0.37, 0.999, 1.0, 2.5, 1e4] {
+            let r = exp2_coarse(-EXPO1 * log2_coarse(e));
+            assert!((r / e.powf(-EXPO1) - 1.0).abs() < 1e-4, "{e}: {r}");
+        }
+        // An exact step (zero error) and non-finite inputs stay finite.
+        assert!(exp2_coarse(-EXPO1 * log2_coarse(0.0)).is_finite());
+        assert!(log2_coarse(f64::INFINITY).is_finite());
     }
 
     #[test]

@@ -57,10 +57,13 @@ impl Polynomial {
         }
     }
 
-    /// R(x) by Horner's rule.
-    #[inline]
+    /// R(x) by Horner's rule (inlined: it is the integrators' inner loop).
+    #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
-        self.coeffs.iter().rev().fold(0.0, |acc, &c| acc * x + c)
+        match self.coeffs.split_last() {
+            Some((&top, rest)) => rest.iter().rev().fold(top, |acc, &c| acc * x + c),
+            None => 0.0,
+        }
     }
 
     /// R'(x).
@@ -195,7 +198,7 @@ impl TabulatedGz {
     }
 
     /// R(x); beyond the table the end cubic is extrapolated linearly.
-    #[inline]
+    #[inline(never)]
     pub fn eval(&self, x: f64) -> f64 {
         let n = self.x.len();
         if x <= self.x[0] {
@@ -308,7 +311,7 @@ pub enum Restoring {
 
 impl Restoring {
     /// R(x).
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
         match self {
             Self::Polynomial(p) => p.eval(x),
