@@ -1059,6 +1059,31 @@ mod tests {
     }
 
     #[test]
+    fn carried_forcing_phase_stays_on_libm() {
+        // Step by step far from any landing, the carried (cos θ, sin θ)
+        // must match libm at the current time: the refresh bounds the drift.
+        let mut m = Model::escape(0.05, 0.06, 0.85).unwrap();
+        m.forcing.psi0 = 0.4;
+        let tol = Tolerances::new(1e-8, 1e-8).unwrap();
+        let mut st = Stepper::new(&m, 0.0, [0.1, 0.0], tol, StepperOptions::default()).unwrap();
+        let mut worst = 0.0f64;
+        for _ in 0..200_000 {
+            st.step_toward(1e7).unwrap();
+            if st.phase_age != PHASE_STALE {
+                let (sn, cs) = (0.85 * st.t() + 0.4).sin_cos();
+                worst = worst
+                    .max((st.phase.0 - cs).abs())
+                    .max((st.phase.1 - sn).abs());
+            }
+        }
+        // The reference Ωt + ψ itself carries ~ulp(Ωt) ≈ 4e-12 at t ≈ 3e4,
+        // and t accumulates a rounding per step that the exact rotations do
+        // not: without the refresh the mismatch random-walks past 1e-10.
+        assert!(worst < 2e-11, "phase drift {worst:e}");
+        assert!(st.t() > 2e4, "{}", st.t());
+    }
+
+    #[test]
     fn coarse_log2_and_exp2_are_accurate_enough() {
         // Dense sweep over many binades, against libm.
         let mut x = 1e-30f64;
