@@ -105,20 +105,101 @@ pub struct Branch {
     pub events: Vec<Event>,
 }
 
-/// The bordered matrix [[r_z r_p]; tᵀ] and a solve with it.
-fn bordered_solve(jac: &Mat<f64>, t: &[f64], rhs: &[f64]) -> Option<Vec<f64>> {
-    let n = jac.nrows();
-    let a = Mat::<f64>::from_fn(n + 1, n + 1, |i, j| if i < n { jac[(i, j)] } else { t[j] });
-    let b = Mat::<f64>::from_fn(n + 1, 1, |i, _| rhs[i]);
-    let x = a.partial_piv_lu().solve(&b);
-    let v: Vec<f64> = (0..=n).map(|i| x[(i, 0)]).collect();
-    v.iter().all(|x| x.is_finite()).then_some(v)
+/// Systems up to this size are solved by Gaussian elimination on a flat
+/// buffer; larger ones by faer's LU.
+const SMALL: usize = 24;
+
+/// Solves the dense n × n system a·x = b in place (x overwrites b) by
+/// Gaussian elimination with partial pivoting; `a` is row-major and is
+/// destroyed. Returns false if singular or not finite.
+pub(crate) fn solve_dense_small(a: &mut [f64], b: &mut [f64]) -> bool {
+    let n = b.len();
+    for k in 0..n {
+        let mut p = k;
+        for i in k + 1..n {
+            if a[i * n + k].abs() > a[p * n + k].abs() {
+                p = i;
+            }
+        }
+        let piv = a[p * n + k];
+        if piv == 0.0 || !piv.is_finite() {
+            return false;
+        }
+        if p != k {
+            for j in 0..n {
+                a.swap(p * n + j, k * n + j);
+            }
+            b.swap(p, k);
+        }
+        for i in k + 1..n {
+            let f = a[i * n + k] / piv;
+            if f != 0.0 {
+                for j in k..n {
+                    a[i * n + j] -= f * a[k * n + j];
+                }
+                b[i] -= f * b[k];
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let mut v = b[k];
+        for j in k + 1..n {
+            v -= a[k * n + j] * b[j];
+        }
+        b[k] = v / a[k * n + k];
+    }
+    b.iter().all(|v| v.is_finite())
+}
+
+/// Scratch space of a continuation: the residual, the Jacobian and the
+/// bordered system, allocated once per branch.
+struct Work {
+    r: Vec<f64>,
+    jac: Mat<f64>,
+    a: Vec<f64>,
+    x: Vec<f64>,
+}
+
+impl Work {
+    fn new(n: usize) -> Self {
+        Self {
+            r: vec![0.0; n],
+            jac: Mat::zeros(n, n + 1),
+            a: vec![0.0; (n + 1) * (n + 1)],
+            x: vec![0.0; n + 1],
+        }
+    }
+
+    /// Solves [[r_z r_p]; tᵀ]·x = rhs with the Jacobian in `self.jac`; the
+    /// solution is left in `self.x`.
+    fn bordered_solve(&mut self, t: &[f64], rhs: &[f64]) -> bool {
+        let n = self.jac.nrows();
+        let m = n + 1;
+        if m <= SMALL {
+            for i in 0..m {
+                for j in 0..m {
+                    self.a[i * m + j] = if i < n { self.jac[(i, j)] } else { t[j] };
+                }
+            }
+            self.x.copy_from_slice(rhs);
+            solve_dense_small(&mut self.a, &mut self.x)
+        } else {
+            let a = Mat::<f64>::from_fn(m, m, |i, j| if i < n { self.jac[(i, j)] } else { t[j] });
+            let b = Mat::<f64>::from_fn(m, 1, |i, _| rhs[i]);
+            let x = a.partial_piv_lu().solve(&b);
+            for i in 0..m {
+                self.x[i] = x[(i, 0)];
+            }
+            self.x.iter().all(|v| v.is_finite())
+        }
+    }
 }
 
 /// One corrected step of length h from u0 along t; returns the new point and
 /// its unit tangent (oriented like t).
 fn step<P: Problem + ?Sized>(
     pb: &P,
+    w: &mut Work,
     u0: &[f64],
     t: &[f64],
     h: f64,
@@ -126,11 +207,10 @@ fn step<P: Problem + ?Sized>(
 ) -> Result<Option<(Vec<f64>, Vec<f64>)>> {
     let n = pb.dim();
     let mut u: Vec<f64> = u0.iter().zip(t).map(|(a, b)| a + h * b).collect();
-    let mut r = vec![0.0; n];
-    let mut jac = Mat::<f64>::zeros(n, n + 1);
+    let mut rhs = vec![0.0; n + 1];
     for _ in 0..12 {
         // An integration failure (the orbit escaped) is a failed step.
-        match pb.eval(&u[..n], u[n], &mut r, Some(&mut jac)) {
+        match pb.eval(&u[..n], u[n], &mut w.r, Some(&mut w.jac)) {
             Err(RollError::InvalidParameter { name, reason }) => {
                 return Err(RollError::InvalidParameter { name, reason });
             }
@@ -144,30 +224,78 @@ fn step<P: Problem + ?Sized>(
             .map(|((a, b), c)| (a - b) * c)
             .sum::<f64>()
             - h;
-        let mut rhs: Vec<f64> = r.iter().map(|v| -v).collect();
-        rhs.push(-arc);
-        let Some(d) = bordered_solve(&jac, t, &rhs) else {
+        for (d, v) in rhs.iter_mut().zip(&w.r) {
+            *d = -v;
+        }
+        rhs[n] = -arc;
+        if !w.bordered_solve(t, &rhs) {
             return Ok(None);
-        };
-        let norm = d.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        u.iter_mut().zip(&d).for_each(|(a, b)| *a += b);
+        }
+        let norm = w.x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        u.iter_mut().zip(&w.x).for_each(|(a, b)| *a += b);
         if norm < tol {
-            if pb.eval(&u[..n], u[n], &mut r, Some(&mut jac)).is_err() {
+            if pb.eval(&u[..n], u[n], &mut w.r, Some(&mut w.jac)).is_err() {
                 return Ok(None);
             }
-            let mut rhs = vec![0.0; n];
-            rhs.push(1.0);
-            let Some(tn) = bordered_solve(&jac, t, &rhs) else {
+            rhs.iter_mut().for_each(|v| *v = 0.0);
+            rhs[n] = 1.0;
+            if !w.bordered_solve(t, &rhs) {
                 return Ok(None);
-            };
-            let s = tn.iter().map(|v| v * v).sum::<f64>().sqrt();
-            return Ok(Some((u, tn.iter().map(|v| v / s).collect())));
+            }
+            let s = w.x.iter().map(|v| v * v).sum::<f64>().sqrt();
+            return Ok(Some((u, w.x.iter().map(|v| v / s).collect())));
         }
         if !norm.is_finite() || norm > 1.0 {
             return Ok(None);
         }
     }
     Ok(None)
+}
+
+/// The root of a scalar function g on [a, b] with g(a), g(b) of opposite
+/// signs, by the Illinois variant of regula falsi; `g` returns the value and
+/// a payload (None: evaluation failed, the search stops). Returns the
+/// payload of the last point evaluated on the far (b) side of the root,
+/// or `at_b` if none was evaluated.
+fn illinois<T>(
+    mut g: impl FnMut(f64) -> Result<Option<(f64, T)>>,
+    (mut a, mut ga): (f64, f64),
+    (mut b, mut gb): (f64, f64),
+    at_b: T,
+    tol: f64,
+) -> Result<(f64, T)> {
+    let mut best = (b, at_b);
+    let mut side = 0i8;
+    for _ in 0..60 {
+        if (b - a).abs() <= tol {
+            break;
+        }
+        let mut s = b - gb * (b - a) / (gb - ga);
+        if !s.is_finite() || s <= a.min(b) || s >= a.max(b) {
+            s = 0.5 * (a + b);
+        }
+        let Some((gs, payload)) = g(s)? else {
+            break;
+        };
+        if gs == 0.0 {
+            return Ok((s, payload));
+        }
+        if gs.signum() == gb.signum() {
+            (b, gb) = (s, gs);
+            best = (s, payload);
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+        } else {
+            (a, ga) = (s, gs);
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    Ok(best)
 }
 
 /// The initial tangent at a regular point, oriented so that p increases
@@ -179,19 +307,18 @@ pub fn initial_tangent<P: Problem + ?Sized>(
     direction: f64,
 ) -> Result<Vec<f64>> {
     let n = pb.dim();
-    let mut r = vec![0.0; n];
-    let mut jac = Mat::<f64>::zeros(n, n + 1);
-    pb.eval(z, p, &mut r, Some(&mut jac))?;
+    let mut w = Work::new(n);
+    pb.eval(z, p, &mut w.r, Some(&mut w.jac))?;
     let mut e = vec![0.0; n + 1];
     e[n] = 1.0;
-    let mut rhs = vec![0.0; n];
-    rhs.push(1.0);
-    let t = bordered_solve(&jac, &e, &rhs).ok_or_else(|| RollError::NoConvergence {
-        method: "continuation",
-        reason: "singular Jacobian at the starting point".into(),
-    })?;
-    let s = t.iter().map(|v| v * v).sum::<f64>().sqrt() * direction.signum();
-    Ok(t.iter().map(|v| v / s).collect())
+    if !w.bordered_solve(&e, &e.clone()) {
+        return Err(RollError::NoConvergence {
+            method: "continuation",
+            reason: "singular Jacobian at the starting point".into(),
+        });
+    }
+    let s = w.x.iter().map(|v| v * v).sum::<f64>().sqrt() * direction.signum();
+    Ok(w.x.iter().map(|v| v / s).collect())
 }
 
 /// Continues the branch from the solution (z0, p0) in the direction of
@@ -218,8 +345,9 @@ pub fn continue_branch<P: Problem + ?Sized>(
         p_increasing: t[n] > 0.0,
     });
     let mut h = opts.h0;
+    let mut w = Work::new(n);
     for _ in 0..opts.max_steps {
-        let Some((un, tn)) = step(pb, &u, &t, h, opts.tol)? else {
+        let Some((un, tn)) = step(pb, &mut w, &u, &t, h, opts.tol)? else {
             h *= 0.5;
             if h < opts.h_min {
                 break;
@@ -236,52 +364,52 @@ pub fn continue_branch<P: Problem + ?Sized>(
         let fold = (tn[n] > 0.0) != (t[n] > 0.0);
         let crossed = test.signum() != test_n.signum() && test != 0.0;
         if fold || crossed {
-            // Bisect the step length for the first of the two events.
-            let (mut lo, mut hi) = (0.0, h);
-            let mut kind = if fold {
-                EventKind::Fold
-            } else {
-                EventKind::Instability
-            };
-            let mut found = (un.clone(), tn.clone());
-            for _ in 0..50 {
-                let mid = 0.5 * (lo + hi);
-                let Some((um, tm)) = step(pb, &u, &t, mid, opts.tol)? else {
-                    break;
-                };
-                let f_mid = (tm[n] > 0.0) != (t[n] > 0.0);
-                let Ok(t_mid) = pb.test(&um[..n], um[n]) else {
-                    break;
-                };
-                let c_mid = test.signum() != t_mid.signum();
-                if f_mid || c_mid {
-                    hi = mid;
-                    kind = if f_mid && !c_mid {
-                        EventKind::Fold
-                    } else if c_mid && !f_mid {
-                        EventKind::Instability
-                    } else {
-                        kind
-                    };
-                    found = (um, tm);
-                } else {
-                    lo = mid;
-                }
-                // p is quadratic in s at a fold, linear at a crossing.
-                let tol_s = if kind == EventKind::Fold { 1e-8 } else { 1e-12 };
-                if hi - lo < tol_s * (1.0 + h) {
-                    break;
+            // Locate each event in the step by regula falsi on the arclength
+            // (on dp/ds for a fold, on the test function for a crossing), and
+            // keep the first.
+            let tol_s = 1e-12 * (1.0 + h);
+            let mut first: Option<(f64, EventKind, Vec<f64>)> = None;
+            if fold {
+                let (s, uf) = illinois(
+                    |s| {
+                        Ok(step(pb, &mut w, &u, &t, s, opts.tol)?.map(|(um, tm)| (tm[n], um)))
+                    },
+                    (0.0, t[n]),
+                    (h, tn[n]),
+                    un.clone(),
+                    tol_s,
+                )?;
+                first = Some((s, EventKind::Fold, uf));
+            }
+            if crossed {
+                let (s, uc) = illinois(
+                    |s| {
+                        Ok(step(pb, &mut w, &u, &t, s, opts.tol)?.and_then(|(um, _)| {
+                            pb.test(&um[..n], um[n]).ok().map(|g| (g, um))
+                        }))
+                    },
+                    (0.0, test),
+                    (h, test_n),
+                    un.clone(),
+                    tol_s,
+                )?;
+                // A crossing at the fold itself (to the location's accuracy)
+                // counts as the fold.
+                if first.as_ref().is_none_or(|f| s < f.0 - 1e-9 * h) {
+                    first = Some((s, EventKind::Instability, uc));
                 }
             }
-            let zf = found.0[..n].to_vec();
-            branch.events.push(Event {
-                kind,
-                p: found.0[n],
-                amplitude: pb.amplitude(&zf, found.0[n]),
-                z: zf,
-            });
-            if stop(&branch.events) {
-                return Ok(branch);
+            if let Some((_, kind, found)) = first {
+                let zf = found[..n].to_vec();
+                branch.events.push(Event {
+                    kind,
+                    p: found[n],
+                    amplitude: pb.amplitude(&zf, found[n]),
+                    z: zf,
+                });
+                if stop(&branch.events) {
+                    return Ok(branch);
+                }
             }
         }
         u = un;

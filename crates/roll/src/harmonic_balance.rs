@@ -47,6 +47,91 @@ pub struct HarmonicBalance {
     pub symmetric: bool,
     /// The perturbation set of the stability test (in units of Ω).
     pub perturbation: Vec<f64>,
+    /// The basis tables on the quadrature grid (computed once).
+    tables: Tables,
+}
+
+/// The basis functions tabulated once, so that the residual and the Hill
+/// matrix need no trigonometric evaluations: on the Q points ψ_i = 2πi/Q
+/// the solution basis and its ψ-derivative (Q × n, row-major), its
+/// −h² factors, cos ψ_i; on the 2Q points over 4π the perturbation basis
+/// and its first two derivatives (2Q × m).
+#[derive(Debug, Clone, Default)]
+struct Tables {
+    phi: Vec<f64>,
+    dphi: Vec<f64>,
+    minus_h2: Vec<f64>,
+    cos_psi: Vec<f64>,
+    m: usize,
+    pphi: Vec<f64>,
+    pdphi: Vec<f64>,
+    pddphi: Vec<f64>,
+}
+
+impl Tables {
+    fn new(harmonics: &[usize], perturbation: &[f64], q: usize) -> Self {
+        let n: usize = harmonics.iter().map(|&h| if h == 0 { 1 } else { 2 }).sum();
+        let m: usize = perturbation
+            .iter()
+            .map(|&h| if h == 0.0 { 1 } else { 2 })
+            .sum();
+        let mut t = Self {
+            m,
+            ..Self::default()
+        };
+        for &h in harmonics {
+            let h2 = (h * h) as f64;
+            t.minus_h2.extend(if h == 0 { vec![0.0] } else { vec![-h2; 2] });
+        }
+        for i in 0..q {
+            let psi = TAU * i as f64 / q as f64;
+            t.cos_psi.push(psi.cos());
+            for &h in harmonics {
+                if h == 0 {
+                    t.phi.push(1.0);
+                    t.dphi.push(0.0);
+                } else {
+                    let hf = h as f64;
+                    let (s, c) = (hf * psi).sin_cos();
+                    t.phi.extend([c, s]);
+                    t.dphi.extend([-hf * s, hf * c]);
+                }
+            }
+        }
+        debug_assert_eq!(t.phi.len(), q * n);
+        for i in 0..2 * q {
+            let psi = 2.0 * TAU * i as f64 / (2 * q) as f64;
+            for &h in perturbation {
+                if h == 0.0 {
+                    t.pphi.push(1.0);
+                    t.pdphi.push(0.0);
+                    t.pddphi.push(0.0);
+                } else {
+                    let (s, c) = (h * psi).sin_cos();
+                    t.pphi.extend([c, s]);
+                    t.pdphi.extend([-h * s, h * c]);
+                    t.pddphi.extend([-h * h * c, -h * h * s]);
+                }
+            }
+        }
+        t
+    }
+
+    /// x, x', x'' at the grid point i (ψ_i = 2πi/Q, i taken mod Q).
+    #[inline]
+    fn x_at(&self, z: &[f64], i: usize) -> (f64, f64, f64) {
+        let n = z.len();
+        let q = self.cos_psi.len();
+        let row = (i % q) * n;
+        let (phi, dphi) = (&self.phi[row..row + n], &self.dphi[row..row + n]);
+        let (mut x, mut dx, mut ddx) = (0.0, 0.0, 0.0);
+        for k in 0..n {
+            x += z[k] * phi[k];
+            dx += z[k] * dphi[k];
+            ddx += self.minus_h2[k] * z[k] * phi[k];
+        }
+        (x, dx, ddx)
+    }
 }
 
 /// Whether the model is symmetric: R odd and B = 0.
@@ -81,7 +166,13 @@ impl HarmonicBalance {
             Restoring::Polynomial(p) => p.degree().max(1),
             Restoring::Tabulated(_) => 15,
         };
-        let q = (2 * (degree + 2) * (n + 2)).max(64).next_multiple_of(2);
+        // Aliasing-free for polynomial R and linear damping (Q > (deg R + 1)·N
+        // + 2 for the Hill matrix); a floor of 64 for non-polynomial terms.
+        let smooth = matches!(model.restoring, Restoring::Polynomial(_))
+            && model.damping.quadratic == 0.0
+            && model.damping.cubic == 0.0;
+        let floor = if smooth { 8 } else { 64 };
+        let q = (2 * (degree + 2) * (n + 2)).max(floor).next_multiple_of(2);
         let perturbation: Vec<f64> = if symmetric {
             (0..=n + 1).step_by(2).map(|g| g as f64).collect()
         } else {
@@ -89,6 +180,7 @@ impl HarmonicBalance {
         };
         Ok(Self {
             model: model.clone(),
+            tables: Tables::new(&harmonics, &perturbation, q),
             harmonics,
             q,
             symmetric,
@@ -139,14 +231,14 @@ impl HarmonicBalance {
         (x, dx, ddx)
     }
 
-    /// The extreme values (min x, max x) over a period: a scan of 4Q points
-    /// polished by Newton's method on x'(ψ) = 0.
+    /// The extreme values (min x, max x) over a period: a scan of the Q grid
+    /// points polished by Newton's method on x'(ψ) = 0.
     pub fn extremes(&self, z: &[f64]) -> (f64, f64) {
-        let n = 4 * self.q;
+        let n = self.q;
         let (mut imin, mut imax) = (0, 0);
         let (mut vmin, mut vmax) = (f64::INFINITY, f64::NEG_INFINITY);
         for i in 0..n {
-            let x = self.eval_x(z, TAU * i as f64 / n as f64).0;
+            let x = self.tables.x_at(z, i).0;
             if x < vmin {
                 (vmin, imin) = (x, i);
             }
@@ -203,6 +295,24 @@ impl HarmonicBalance {
         jac: Option<&mut Mat<f64>>,
     ) {
         let n = self.dim();
+        self.residual_cols(z, omega, f, r, jac, Some(n), Some(n + 1));
+    }
+
+    /// The residual and, if asked, ∂r/∂z in the first n columns of `jac`,
+    /// ∂r/∂F in column `f_col` and ∂r/∂Ω in column `omega_col` (each if
+    /// given). No allocation.
+    #[allow(clippy::too_many_arguments)]
+    pub fn residual_cols(
+        &self,
+        z: &[f64],
+        omega: f64,
+        f: f64,
+        r: &mut [f64],
+        jac: Option<&mut Mat<f64>>,
+        f_col: Option<usize>,
+        omega_col: Option<usize>,
+    ) {
+        let n = self.dim();
         let q = self.q;
         let m = &self.model;
         r.iter_mut().for_each(|v| *v = 0.0);
@@ -210,32 +320,15 @@ impl HarmonicBalance {
         if let Some(j) = jac.as_deref_mut() {
             j.fill(0.0);
         }
-        // Per-point values of the basis functions and their ψ-derivatives.
-        let mut phi = vec![0.0; n];
-        let mut dphi = vec![0.0; n];
+        let t = &self.tables;
         for i in 0..q {
-            let psi = TAU * i as f64 / q as f64;
-            let mut k = 0;
-            for &h in &self.harmonics {
-                if h == 0 {
-                    phi[k] = 1.0;
-                    dphi[k] = 0.0;
-                    k += 1;
-                } else {
-                    let hf = h as f64;
-                    let (s, c) = (hf * psi).sin_cos();
-                    phi[k] = c;
-                    phi[k + 1] = s;
-                    dphi[k] = -hf * s;
-                    dphi[k + 1] = hf * c;
-                    k += 2;
-                }
-            }
-            let (x, dx, ddx) = self.eval_x(z, psi);
+            let phi = &t.phi[i * n..(i + 1) * n];
+            let dphi = &t.dphi[i * n..(i + 1) * n];
+            let (x, dx, ddx) = t.x_at(z, i);
             let v = omega * dx;
             let e = omega * omega * ddx + m.damping.eval(v) + m.restoring.eval(x)
                 - m.bias
-                - f * psi.cos();
+                - f * t.cos_psi[i];
             let alpha = m.restoring.derivative(x);
             let beta = m.damping.derivative(v) * omega;
             let d_omega = 2.0 * omega * ddx + m.damping.derivative(v) * dx;
@@ -254,7 +347,9 @@ impl HarmonicBalance {
                         for c in 0..n {
                             j[(k + s, c)] += pi * (alpha * phi[c] + beta * dphi[c]);
                         }
-                        j[(k + s, n + 1)] += pi * d_omega;
+                        if let Some(col) = omega_col {
+                            j[(k + s, col)] += pi * d_omega;
+                        }
                     }
                 }
                 k += slots;
@@ -272,64 +367,57 @@ impl HarmonicBalance {
                     k += 2;
                 }
             }
-            j[(self.a1_slot(), n)] = -1.0;
+            if let Some(col) = f_col {
+                j[(self.a1_slot(), col)] = -1.0;
+            }
         }
     }
 
     /// The Hill determinant of the perturbation set at the solution z.
     pub fn hill_determinant(&self, z: &[f64], omega: f64) -> f64 {
-        let g = &self.perturbation;
-        let m: usize = g.iter().map(|&h| if h == 0.0 { 1 } else { 2 }).sum();
+        let t = &self.tables;
+        let m = t.m;
         let q2 = 2 * self.q; // points over 4π
-        let mut hm = Mat::<f64>::zeros(m, m);
-        let mut phi = vec![0.0; m];
-        let mut dphi = vec![0.0; m];
-        let mut ddphi = vec![0.0; m];
+        let mut small = [[0.0f64; SMALL]; SMALL];
+        let mut big = if m > SMALL {
+            Mat::<f64>::zeros(m, m)
+        } else {
+            Mat::<f64>::zeros(0, 0)
+        };
+        // Row weights: 1/q2 for the constant, 2/q2 for the others.
+        let w0 = 1.0 / q2 as f64;
         for i in 0..q2 {
-            let psi = 2.0 * TAU * i as f64 / q2 as f64;
-            let mut k = 0;
-            for &h in g {
-                if h == 0.0 {
-                    phi[k] = 1.0;
-                    dphi[k] = 0.0;
-                    ddphi[k] = 0.0;
-                    k += 1;
-                } else {
-                    let (s, c) = (h * psi).sin_cos();
-                    phi[k] = c;
-                    phi[k + 1] = s;
-                    dphi[k] = -h * s;
-                    dphi[k + 1] = h * c;
-                    ddphi[k] = -h * h * c;
-                    ddphi[k + 1] = -h * h * s;
-                    k += 2;
-                }
-            }
-            let (x, dx, _) = self.eval_x(z, psi);
+            let phi = &t.pphi[i * m..(i + 1) * m];
+            let dphi = &t.pdphi[i * m..(i + 1) * m];
+            let ddphi = &t.pddphi[i * m..(i + 1) * m];
+            // x is 2π-periodic: the 4π grid point i is the 2π grid point i mod Q.
+            let (x, dx, _) = t.x_at(z, i);
             let alpha = self.model.restoring.derivative(x);
             let beta = self.model.damping.derivative(omega * dx) * omega;
-            let mut k = 0;
-            for &h in g {
-                let slots = if h == 0.0 { 1 } else { 2 };
-                let w = if h == 0.0 {
-                    1.0 / q2 as f64
+            let w2 = omega * omega;
+            for r in 0..m {
+                let w = if self.perturbation[0] == 0.0 && r == 0 {
+                    w0
                 } else {
-                    2.0 / q2 as f64
+                    2.0 * w0
                 };
-                for s in 0..slots {
-                    let pi = w * phi[k + s];
+                let pi = w * phi[r];
+                if m <= SMALL {
+                    let row = &mut small[r];
                     for c in 0..m {
-                        hm[(k + s, c)] +=
-                            pi * (omega * omega * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
+                        row[c] += pi * (w2 * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
+                    }
+                } else {
+                    for c in 0..m {
+                        big[(r, c)] += pi * (w2 * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
                     }
                 }
-                k += slots;
             }
         }
-        if m <= 12 {
-            small_determinant(&hm)
+        if m <= SMALL {
+            small_determinant(&mut small, m)
         } else {
-            hm.determinant()
+            big.determinant()
         }
     }
 
@@ -391,17 +479,13 @@ impl HarmonicBalance {
     }
 }
 
-/// The determinant of a small dense matrix by Gaussian elimination with
-/// partial pivoting on a stack copy (faer's general LU has a large fixed
-/// overhead at these sizes).
-fn small_determinant(a: &Mat<f64>) -> f64 {
-    let n = a.nrows();
-    let mut m = [[0.0f64; 12]; 12];
-    for (i, row) in m.iter_mut().enumerate().take(n) {
-        for (j, v) in row.iter_mut().enumerate().take(n) {
-            *v = a[(i, j)];
-        }
-    }
+/// The largest Hill matrix kept on the stack.
+const SMALL: usize = 12;
+
+/// The determinant of the leading n × n block of a small dense matrix by
+/// Gaussian elimination with partial pivoting, in place (faer's general LU
+/// has a large fixed overhead at these sizes).
+fn small_determinant(m: &mut [[f64; SMALL]; SMALL], n: usize) -> f64 {
     let mut det = 1.0;
     for k in 0..n {
         let p = (k..n)
@@ -435,8 +519,14 @@ mod tests {
         let a = Mat::<f64>::from_fn(5, 5, |i, j| {
             ((i * 7 + j * 3) % 5) as f64 - 1.5 + if i == j { 2.0 } else { 0.0 }
         });
+        let mut s = [[0.0; SMALL]; SMALL];
+        for (i, row) in s.iter_mut().enumerate().take(5) {
+            for (j, v) in row.iter_mut().enumerate().take(5) {
+                *v = a[(i, j)];
+            }
+        }
         assert!(
-            (small_determinant(&a) - a.determinant()).abs()
+            (small_determinant(&mut s, 5) - a.determinant()).abs()
                 < 1e-12 * a.determinant().abs().max(1.0)
         );
     }

@@ -20,6 +20,7 @@ pub mod floquet;
 pub mod harmonic_balance;
 pub mod integrate;
 pub mod integrity;
+pub mod locus;
 pub mod melnikov;
 pub mod model;
 pub mod one_harmonic;

@@ -69,6 +69,42 @@ pub struct Separatrix {
     /// Whether the orbit is `nodes` plus their mirror image τ → −τ,
     /// h2 → −h2 (homoclinic: h1 even, h2 odd in τ).
     pub mirrored: bool,
+    /// The nodes with σ < [`SIGMA_TAIL`] as (τ, h2·dτ), for the forcing
+    /// integral, which takes the rest from [`SaddleTail`]s.
+    forcing_nodes: Vec<(f64, f64)>,
+    /// The linearised approaches to the saddles beyond σ = [`SIGMA_TAIL`].
+    pub tails: Vec<SaddleTail>,
+}
+
+/// The orbit's approach to a saddle x_s beyond a point (τ_a, δ_a = x − x_s):
+/// there x − x_s = δ_a·e^{∓λ(τ − τ_a)}, λ = √(−R'(x_s)), with a relative
+/// error O(δ_a) (|δ_a| ≈ |x_s|·e^{−18}, so below round-off).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SaddleTail {
+    /// τ_a.
+    pub tau: f64,
+    /// δ_a.
+    pub delta: f64,
+    /// λ, the saddle's unstable eigenvalue.
+    pub lambda: f64,
+    /// +1 if the orbit reaches the saddle as τ → +∞, −1 if it leaves it at
+    /// τ → −∞.
+    pub time_dir: f64,
+}
+
+impl SaddleTail {
+    /// ∫h2·e^{iΩτ} dτ over the tail, as (re, im): with h2 = ∓λ·δ,
+    /// −λδ_a·e^{iΩτ_a}/(λ − iΩ) for τ ≥ τ_a, λδ_a·e^{iΩτ_a}/(λ + iΩ) for
+    /// τ ≤ τ_a.
+    pub fn forcing_integral(&self, omega: f64) -> (f64, f64) {
+        let (s, c) = (omega * self.tau).sin_cos();
+        // 1/(λ − i·d·Ω) = (λ + i·d·Ω)/(λ² + Ω²), d = time_dir.
+        let d = self.time_dir;
+        let den = self.lambda * self.lambda + omega * omega;
+        let (gr, gi) = (self.lambda / den, d * omega / den);
+        let k = -d * self.lambda * self.delta;
+        (k * (c * gr - s * gi), k * (c * gi + s * gr))
+    }
 }
 
 /// Panels of Gauss–Legendre points per unit σ and points per panel.
@@ -76,6 +112,10 @@ const SIGMA_PANEL: f64 = 0.5;
 const PANEL_POINTS: usize = 10;
 /// σ_max: the node amplitude e^{−σ} is below round-off beyond it.
 const SIGMA_MAX: f64 = 38.0;
+/// Beyond σ_tail the approach to the saddle is linear to round-off
+/// (|δ| ≈ U·1.5e-8, the neglected terms O(δ²)), and the forcing integral
+/// takes it in closed form ([`SaddleTail`]).
+pub const SIGMA_TAIL: f64 = 18.0;
 /// Points of the inner rules (exact for polynomial R up to degree 31).
 const INNER_POINTS: usize = 16;
 
@@ -192,30 +232,37 @@ impl Separatrix {
         let (gx, gw) = gauss_legendre_unit(INNER_POINTS);
         let (px, pw) = gauss_legendre_unit(PANEL_POINTS);
         let mut nodes = Vec::new();
-        match kind {
+        let mut forcing_nodes = Vec::new();
+        let mut tails = Vec::new();
+        let (energy, mirrored) = match kind {
             SeparatrixKind::Homoclinic { saddle, turning } => {
-                let energy = e(saddle);
                 let t0 = turning_segment(r, turning, &gx, &gw, &px, &pw, &mut nodes);
-                saddle_segment(r, saddle, t0, 1.0, &gx, &gw, &px, &pw, &mut nodes);
-                Ok(Self {
-                    kind,
-                    energy,
-                    nodes,
-                    mirrored: true,
-                })
+                forcing_nodes.extend(nodes.iter().map(|n| (n.tau, n.h2 * n.dtau)));
+                let seg = Segment { gx: &gx, gw: &gw, px: &px, pw: &pw };
+                tails.push(seg.saddle(r, saddle, t0, 1.0, &mut nodes, &mut forcing_nodes));
+                (e(saddle), true)
             }
             SeparatrixKind::Heteroclinic { lower, upper } => {
-                let energy = 0.5 * (e(lower) + e(upper));
-                saddle_segment(r, upper, 0.0, 1.0, &gx, &gw, &px, &pw, &mut nodes);
-                saddle_segment(r, lower, 0.0, -1.0, &gx, &gw, &px, &pw, &mut nodes);
-                Ok(Self {
-                    kind,
-                    energy,
-                    nodes,
-                    mirrored: false,
-                })
+                let seg = Segment { gx: &gx, gw: &gw, px: &px, pw: &pw };
+                tails.push(seg.saddle(r, upper, 0.0, 1.0, &mut nodes, &mut forcing_nodes));
+                tails.push(seg.saddle(r, lower, 0.0, -1.0, &mut nodes, &mut forcing_nodes));
+                (0.5 * (e(lower) + e(upper)), false)
             }
+        };
+        if tails.iter().any(|t| !(t.lambda > 0.0)) {
+            return Err(RollError::InvalidParameter {
+                name: "restoring",
+                reason: "a degenerate saddle (R'(x_s) = 0): no exponential approach".into(),
+            });
         }
+        Ok(Self {
+            kind,
+            energy,
+            nodes,
+            mirrored,
+            forcing_nodes,
+            tails,
+        })
     }
 
     /// The orbit's integral ∫|h2|^k dτ over −∞ < τ < ∞.
@@ -227,20 +274,23 @@ impl Separatrix {
     /// |∫h2(τ)·e^{iΩτ} dτ|, the forcing's amplitude in the Melnikov function
     /// (its phase is absorbed by the free phase τ0).
     pub fn forcing_amplitude(&self, omega: f64) -> f64 {
+        let (mut c, mut s) = (0.0, 0.0);
+        for t in &self.tails {
+            let (tc, ts) = t.forcing_integral(omega);
+            c += tc;
+            s += ts;
+        }
         if self.mirrored {
             // h2 odd: ∫h2 e^{iΩτ} = 2i ∫0^∞ h2 sin Ωτ dτ.
-            let s: f64 = self
-                .nodes
-                .iter()
-                .map(|n| (omega * n.tau).sin() * n.h2 * n.dtau)
-                .sum();
+            for &(tau, w) in &self.forcing_nodes {
+                s += (omega * tau).sin() * w;
+            }
             2.0 * s.abs()
         } else {
-            let (mut c, mut s) = (0.0, 0.0);
-            for n in &self.nodes {
-                let (sn, cs) = (omega * n.tau).sin_cos();
-                c += cs * n.h2 * n.dtau;
-                s += sn * n.h2 * n.dtau;
+            for &(tau, w) in &self.forcing_nodes {
+                let (sn, cs) = (omega * tau).sin_cos();
+                c += cs * w;
+                s += sn * w;
             }
             c.hypot(s)
         }
@@ -343,49 +393,75 @@ fn turning_segment(
     tau0
 }
 
-/// Nodes from x = 0 (time τ0) to the saddle x_s; `time_dir` = +1 if the orbit
-/// runs from 0 to x_s as τ increases, −1 if it comes from x_s.
-#[allow(clippy::too_many_arguments)]
-fn saddle_segment(
-    r: &Restoring,
-    xs: f64,
-    tau0: f64,
-    time_dir: f64,
-    gx: &[f64],
-    gw: &[f64],
-    px: &[f64],
-    pw: &[f64],
-    out: &mut Vec<SeparatrixNode>,
-) {
-    let u0 = xs.abs();
-    let sgn = xs.signum();
-    let delta_of = |sigma: f64| -sgn * u0 * (-sigma).exp();
-    let dtau_dsigma =
-        |sigma: f64| 1.0 / (2.0 * q_of(r, xs, delta_of(sigma), gx, gw).max(1e-300)).sqrt();
-    let panels = (SIGMA_MAX / SIGMA_PANEL).ceil() as usize;
-    let sm = integration_matrix(px);
-    let mut t = 0.0;
-    let mut g = vec![0.0; px.len()];
-    for p in 0..panels {
-        let a = p as f64 * SIGMA_PANEL;
-        for (gj, &sj) in g.iter_mut().zip(px) {
-            *gj = dtau_dsigma(a + sj * SIGMA_PANEL);
+/// The quadrature rules of the segments: the inner rule (gx, gw) and the
+/// panel rule (px, pw), on [0, 1].
+struct Segment<'a> {
+    gx: &'a [f64],
+    gw: &'a [f64],
+    px: &'a [f64],
+    pw: &'a [f64],
+}
+
+impl Segment<'_> {
+    /// Nodes from x = 0 (time τ0) to the saddle x_s; `time_dir` = +1 if the
+    /// orbit runs from 0 to x_s as τ increases, −1 if it comes from x_s.
+    /// Nodes with σ < [`SIGMA_TAIL`] also go to `near` as (τ, h2·dτ); the
+    /// linearised tail from there on is returned.
+    fn saddle(
+        &self,
+        r: &Restoring,
+        xs: f64,
+        tau0: f64,
+        time_dir: f64,
+        out: &mut Vec<SeparatrixNode>,
+        near: &mut Vec<(f64, f64)>,
+    ) -> SaddleTail {
+        let (gx, gw, px, pw) = (self.gx, self.gw, self.px, self.pw);
+        let u0 = xs.abs();
+        let sgn = xs.signum();
+        let delta_of = |sigma: f64| -sgn * u0 * (-sigma).exp();
+        let panels = (SIGMA_MAX / SIGMA_PANEL).ceil() as usize;
+        let tail_panel = (SIGMA_TAIL / SIGMA_PANEL).round() as usize;
+        let sm = integration_matrix(px);
+        let mut t = 0.0;
+        let mut g = vec![0.0; px.len()];
+        let mut qv = vec![0.0; px.len()];
+        let mut tail = SaddleTail {
+            tau: tau0,
+            delta: 0.0,
+            lambda: (-r.derivative(xs)).max(0.0).sqrt(),
+            time_dir,
+        };
+        for p in 0..panels {
+            let a = p as f64 * SIGMA_PANEL;
+            if p == tail_panel {
+                tail.tau = tau0 + time_dir * t;
+                tail.delta = delta_of(a);
+            }
+            for ((gj, qj), &sj) in g.iter_mut().zip(qv.iter_mut()).zip(px) {
+                *qj = q_of(r, xs, delta_of(a + sj * SIGMA_PANEL), gx, gw);
+                *gj = 1.0 / (2.0 * qj.max(1e-300)).sqrt();
+            }
+            for (i, (&s, &w)) in px.iter().zip(pw).enumerate() {
+                let sigma = a + s * SIGMA_PANEL;
+                let ti = t + SIGMA_PANEL * sm[i].iter().zip(&g).map(|(a, b)| a * b).sum::<f64>();
+                let delta = delta_of(sigma);
+                // Moving towards x_s (forward time) means ẋ has the sign of x_s.
+                let h2 = time_dir * sgn * delta.abs() * (2.0 * qv[i].max(0.0)).sqrt();
+                let node = SeparatrixNode {
+                    tau: tau0 + time_dir * ti,
+                    x: xs + delta,
+                    h2,
+                    dtau: w * SIGMA_PANEL * g[i],
+                };
+                if p < tail_panel {
+                    near.push((node.tau, node.h2 * node.dtau));
+                }
+                out.push(node);
+            }
+            t += SIGMA_PANEL * pw.iter().zip(&g).map(|(a, b)| a * b).sum::<f64>();
         }
-        for (i, (&s, &w)) in px.iter().zip(pw).enumerate() {
-            let sigma = a + s * SIGMA_PANEL;
-            let ti = t + SIGMA_PANEL * sm[i].iter().zip(&g).map(|(a, b)| a * b).sum::<f64>();
-            let delta = delta_of(sigma);
-            let q = q_of(r, xs, delta, gx, gw).max(0.0);
-            // Moving towards x_s (forward time) means ẋ has the sign of x_s.
-            let h2 = time_dir * sgn * delta.abs() * (2.0 * q).sqrt();
-            out.push(SeparatrixNode {
-                tau: tau0 + time_dir * ti,
-                x: xs + delta,
-                h2,
-                dtau: w * SIGMA_PANEL * g[i],
-            });
-        }
-        t += SIGMA_PANEL * pw.iter().zip(&g).map(|(a, b)| a * b).sum::<f64>();
+        tail
     }
 }
 
@@ -433,6 +509,33 @@ mod tests {
             assert!((n.x - x).abs() < 1e-9);
         }
         assert!((s.moment(2) - 2.0 * 2f64.sqrt() / 3.0).abs() < 1e-13);
+    }
+
+    #[test]
+    fn closed_form_tails_match_the_full_quadrature() {
+        // The forcing integral with the linearised tails beyond σ = 18 must
+        // equal the plain sum over every node out to σ = 38.
+        for r in [
+            Restoring::Polynomial(Polynomial::escape()),
+            Restoring::Polynomial(Polynomial::symmetric_cubic()),
+            Restoring::Polynomial(Polynomial::seventh_order(1.5, 1.0)),
+        ] {
+            let s = Separatrix::new(&r).unwrap();
+            for k in 1..=30 {
+                let w = 0.1 * k as f64;
+                let (mut c, mut si) = (0.0, 0.0);
+                for n in &s.nodes {
+                    c += (w * n.tau).cos() * n.h2 * n.dtau;
+                    si += (w * n.tau).sin() * n.h2 * n.dtau;
+                }
+                let full = if s.mirrored { 2.0 * si.abs() } else { c.hypot(si) };
+                let fast = s.forcing_amplitude(w);
+                assert!(
+                    (fast - full).abs() <= 1e-13 * full,
+                    "Omega={w}: {fast} vs {full}"
+                );
+            }
+        }
     }
 
     #[test]

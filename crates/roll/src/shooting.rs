@@ -5,8 +5,10 @@
 //! As a continuation [`Problem`] in F at fixed Ω the residual is P(y) − y,
 //! r_y = Φ − I, and r_F = ∂P/∂F by a one-sided difference. The stability test
 //! is det(Φ + I) (a multiplier through −1: flip) for an asymmetric system, or
-//! det(Φ − I) (a multiplier through +1 with F still increasing:
-//! symmetry-breaking pitchfork) for a symmetric one.
+//! det(Φ(T/2) − I) for a symmetric one: the symmetry-breaking pitchfork, a
+//! multiplier −1 of the symmetry-reduced half-period map y ↦ −P_{T/2}(y)
+//! (det(Φ − I) would vanish at every fold as well, and the pitchfork hidden
+//! next to a fold would be missed).
 
 use crate::continuation::Problem;
 use crate::error::{Result, RollError};
@@ -122,14 +124,25 @@ impl Problem for Shooting {
     }
 
     fn test(&self, z: &[f64], p: f64) -> Result<f64> {
-        let (_, phi) = self.map([z[0], z[1]], p)?;
-        let tr = phi[0][0] + phi[1][1];
-        let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
-        Ok(if self.symmetric {
-            1.0 - tr + det
+        let y = [z[0], z[1]];
+        if self.symmetric {
+            // Symmetric orbits x(τ + T/2) = −x(τ) are the fixed points of the
+            // half-period map G(y) = −P_{T/2}(y), with DG = −Φ(T/2) and the
+            // monodromy M = DG². M's multiplier +1 is either DG's +1 (a fold
+            // of the symmetric branch) or DG's −1 (symmetry breaking). The
+            // latter alone is det(Φ(T/2) − I) = 0, which does not vanish at
+            // folds as det(M − I) does.
+            let m = self.at(p);
+            let (_, ph) = monodromy(&m, 0.0, y, 0.5 * m.forcing.period(), &self.tol)?;
+            let tr = ph[0][0] + ph[1][1];
+            let det = ph[0][0] * ph[1][1] - ph[0][1] * ph[1][0];
+            Ok(1.0 - tr + det)
         } else {
-            1.0 + tr + det
-        })
+            let (_, phi) = self.map(y, p)?;
+            let tr = phi[0][0] + phi[1][1];
+            let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
+            Ok(1.0 + tr + det)
+        }
     }
 
     fn amplitude(&self, z: &[f64], p: f64) -> f64 {

@@ -8,7 +8,7 @@
 //! Three methods share this driver: one-harmonic balance (N = 1), N-harmonic
 //! balance, and shooting with the variational equation.
 
-use crate::continuation::{ContinuationOptions, EventKind, Problem, continue_branch};
+use crate::continuation::{Branch, ContinuationOptions, EventKind, Problem, continue_branch};
 use crate::error::{Result, RollError, positive};
 use crate::harmonic_balance::{HarmonicBalance, Instability};
 use crate::integrate::Tolerances;
@@ -91,20 +91,12 @@ impl Problem for HbProblem<'_> {
             });
         }
         let n = self.hb.dim();
-        match jac {
-            None => self.hb.residual(z, omega, f, r, None),
-            Some(j) => {
-                let mut full = Mat::<f64>::zeros(n, n + 2);
-                self.hb.residual(z, omega, f, r, Some(&mut full));
-                let col = if self.in_omega { n + 1 } else { n };
-                for i in 0..n {
-                    for k in 0..n {
-                        j[(i, k)] = full[(i, k)];
-                    }
-                    j[(i, n)] = full[(i, col)];
-                }
-            }
-        }
+        let (f_col, omega_col) = if self.in_omega {
+            (None, Some(n))
+        } else {
+            (Some(n), None)
+        };
+        self.hb.residual_cols(z, omega, f, r, jac, f_col, omega_col);
         Ok(())
     }
     fn test(&self, z: &[f64], p: f64) -> Result<f64> {
@@ -212,7 +204,7 @@ fn problem_at(
 
 /// A problem with its rest state at F = 0.
 trait ProblemStart: Sync + Send {
-    fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch>;
+    fn run(&self, copts: &ContinuationOptions) -> Result<Branch>;
     fn amplitude_of(&self, z: &[f64], p: f64) -> f64;
 }
 
@@ -222,7 +214,7 @@ struct HbStart {
 }
 
 impl ProblemStart for HbStart {
-    fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch> {
+    fn run(&self, copts: &ContinuationOptions) -> Result<Branch> {
         let pb = HbProblem {
             hb: &self.hb,
             fixed: self.omega,
@@ -237,7 +229,7 @@ impl ProblemStart for HbStart {
 }
 
 impl ProblemStart for Shooting {
-    fn run(&self, copts: &ContinuationOptions) -> Result<crate::continuation::Branch> {
+    fn run(&self, copts: &ContinuationOptions) -> Result<Branch> {
         let hb = HarmonicBalance::new(&self.model, 1)?;
         let z0 = hb.rest()?;
         let (y, _) = self.solve([z0[0], 0.0], 0.0)?;
@@ -263,19 +255,12 @@ fn stop_rule(events: &[crate::continuation::Event]) -> bool {
     folds >= 3
 }
 
-/// The wedge's boundary at one Ω, continuing the response from rest in F:
-/// the first fold F_A (the jump from the non-resonant branch), and the first
-/// flip/pitchfork F_I on the non-resonant branch before the fold or on the
-/// resonant branch after the second fold. Capsize (loss of every nearby
-/// stable periodic response) happens at F_I if it precedes F_A on the
-/// non-resonant branch, else at max(F_A, F_I): the jump at F_A lands on the
-/// resonant branch, which is safe only until its own instability.
-pub fn wedge_point(
+fn branch_from_rest(
     model: &Model,
     method: Method,
     omega: f64,
     opts: &LociOptions,
-) -> Result<WedgePoint> {
+) -> Result<(Box<dyn ProblemStart>, Branch)> {
     positive("frequency Omega", omega)?;
     positive("f_max", opts.f_max)?;
     positive("max_amplitude", opts.max_amplitude)?;
@@ -289,6 +274,35 @@ pub fn wedge_point(
         ..ContinuationOptions::default()
     };
     let branch = pb.run(&copts)?;
+    Ok((pb, branch))
+}
+
+/// The response at Ω continued from rest in F, up to the wedge's boundary
+/// (its first instability on a stable-candidate segment, or its third
+/// fold): the branch whose events [`wedge_point`] classifies.
+pub fn response_branch(
+    model: &Model,
+    method: Method,
+    omega: f64,
+    opts: &LociOptions,
+) -> Result<Branch> {
+    Ok(branch_from_rest(model, method, omega, opts)?.1)
+}
+
+/// The wedge's boundary at one Ω, continuing the response from rest in F:
+/// the first fold F_A (the jump from the non-resonant branch), and the first
+/// flip/pitchfork F_I on the non-resonant branch before the fold or on the
+/// resonant branch after the second fold. Capsize (loss of every nearby
+/// stable periodic response) happens at F_I if it precedes F_A on the
+/// non-resonant branch, else at max(F_A, F_I): the jump at F_A lands on the
+/// resonant branch, which is safe only until its own instability.
+pub fn wedge_point(
+    model: &Model,
+    method: Method,
+    omega: f64,
+    opts: &LociOptions,
+) -> Result<WedgePoint> {
+    let (pb, branch) = branch_from_rest(model, method, omega, opts)?;
     let mut wp = WedgePoint {
         omega,
         f_fold: None,
