@@ -257,7 +257,7 @@ fn step<P: Problem + ?Sized>(
 /// a payload (None: evaluation failed, the search stops). Returns the
 /// payload of the last point evaluated on the far (b) side of the root,
 /// or `at_b` if none was evaluated.
-fn illinois<T>(
+pub(crate) fn illinois<T>(
     mut g: impl FnMut(f64) -> Result<Option<(f64, T)>>,
     (mut a, mut ga): (f64, f64),
     (mut b, mut gb): (f64, f64),
@@ -371,9 +371,7 @@ pub fn continue_branch<P: Problem + ?Sized>(
             let mut first: Option<(f64, EventKind, Vec<f64>)> = None;
             if fold {
                 let (s, uf) = illinois(
-                    |s| {
-                        Ok(step(pb, &mut w, &u, &t, s, opts.tol)?.map(|(um, tm)| (tm[n], um)))
-                    },
+                    |s| Ok(step(pb, &mut w, &u, &t, s, opts.tol)?.map(|(um, tm)| (tm[n], um))),
                     (0.0, t[n]),
                     (h, tn[n]),
                     un.clone(),
@@ -384,9 +382,8 @@ pub fn continue_branch<P: Problem + ?Sized>(
             if crossed {
                 let (s, uc) = illinois(
                     |s| {
-                        Ok(step(pb, &mut w, &u, &t, s, opts.tol)?.and_then(|(um, _)| {
-                            pb.test(&um[..n], um[n]).ok().map(|g| (g, um))
-                        }))
+                        Ok(step(pb, &mut w, &u, &t, s, opts.tol)?
+                            .and_then(|(um, _)| pb.test(&um[..n], um[n]).ok().map(|g| (g, um))))
                     },
                     (0.0, test),
                     (h, test_n),

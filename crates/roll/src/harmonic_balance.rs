@@ -81,7 +81,8 @@ impl Tables {
         };
         for &h in harmonics {
             let h2 = (h * h) as f64;
-            t.minus_h2.extend(if h == 0 { vec![0.0] } else { vec![-h2; 2] });
+            t.minus_h2
+                .extend(if h == 0 { vec![0.0] } else { vec![-h2; 2] });
         }
         for i in 0..q {
             let psi = TAU * i as f64 / q as f64;

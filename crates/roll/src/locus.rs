@@ -32,7 +32,6 @@ use crate::harmonic_balance::{HarmonicBalance, Instability};
 use crate::integrate::Tolerances;
 use crate::model::Model;
 use crate::shooting::Shooting;
-use crate::variational::monodromy;
 use crate::wedge::{LociOptions, Method, response_branch};
 use faer::Mat;
 use serde::{Deserialize, Serialize};
@@ -163,28 +162,22 @@ impl Family for HarmonicBalance {
     }
 }
 
-/// Shooting with both Ω and F free.
+/// Shooting with both Ω and F free (on the half-period map for a
+/// symmetric model, see [`crate::shooting`]).
 pub struct ShootingFamily {
-    /// The model (its Ω and F are overridden).
-    pub model: Model,
-    /// Integration tolerances.
-    pub tol: Tolerances,
-    symmetric: bool,
+    shooting: Shooting,
 }
 
 impl ShootingFamily {
     /// Shooting on `model` with tolerances `tol`.
     pub fn new(model: &Model, tol: Tolerances) -> Result<Self> {
-        let s = Shooting::new(model, tol)?;
         Ok(Self {
-            symmetric: s.symmetric,
-            model: s.model,
-            tol,
+            shooting: Shooting::new(model, tol)?,
         })
     }
 
     fn at(&self, omega: f64, f: f64) -> Model {
-        let mut m = self.model.with_omega(omega);
+        let mut m = self.shooting.model.with_omega(omega);
         m.forcing.f = f;
         m
     }
@@ -204,23 +197,26 @@ impl Family for ShootingFamily {
     ) -> Result<()> {
         positive("frequency Omega", omega)?;
         let y = [z[0], z[1]];
-        let m = self.at(omega, f);
-        let (py, phi) = monodromy(&m, 0.0, y, m.forcing.period(), &self.tol)?;
+        let s = &self.shooting;
+        let (py, d) = s.residual_map(&self.at(omega, f), y)?;
         r[0] = py[0] - y[0];
         r[1] = py[1] - y[1];
         if let Some(j) = jac {
             for i in 0..2 {
                 for k in 0..2 {
-                    j[(i, k)] = phi[i][k] - if i == k { 1.0 } else { 0.0 };
+                    j[(i, k)] = d[i][k] - if i == k { 1.0 } else { 0.0 };
                 }
             }
-            // ∂P/∂F and ∂P/∂Ω by central differences.
-            for (col, (df, dw)) in [(2, (1.0, 0.0)), (3, (0.0, 1.0))] {
-                let h = 1e-6 * (1.0 + if df > 0.0 { f.abs() } else { omega });
-                let mp = self.at(omega + h * dw, f + h * df);
-                let mm = self.at(omega - h * dw, f - h * df);
-                let pp = crate::integrate::advance(&mp, 0.0, y, mp.forcing.period(), &self.tol)?;
-                let pm = crate::integrate::advance(&mm, 0.0, y, mm.forcing.period(), &self.tol)?;
+            // ∂/∂F and ∂/∂Ω by central differences.
+            for (col, df) in [(2, true), (3, false)] {
+                let h = 1e-6 * (1.0 + if df { f.abs() } else { omega });
+                let (mp, mm) = if df {
+                    (self.at(omega, f + h), self.at(omega, f - h))
+                } else {
+                    (self.at(omega + h, f), self.at(omega - h, f))
+                };
+                let pp = s.residual_map_only(&mp, y)?;
+                let pm = s.residual_map_only(&mm, y)?;
                 for i in 0..2 {
                     j[(i, col)] = (pp[i] - pm[i]) / (2.0 * h);
                 }
@@ -229,35 +225,31 @@ impl Family for ShootingFamily {
         Ok(())
     }
     fn singularity(&self, kind: LocusKind, z: &[f64], omega: f64, f: f64) -> Result<f64> {
-        let m = self.at(omega, f);
-        let y = [z[0], z[1]];
-        let half = self.symmetric && kind != LocusKind::Flip;
-        let span = if half { 0.5 } else { 1.0 } * m.forcing.period();
-        let (_, ph) = monodromy(&m, 0.0, y, span, &self.tol)?;
-        let tr = ph[0][0] + ph[1][1];
-        let det = ph[0][0] * ph[1][1] - ph[0][1] * ph[1][0];
-        // det(Φ − σI) = σ² − σ·tr + det.
-        let sigma = match (kind, self.symmetric) {
-            // Symmetric: the half-period map −Φ(T/2) has +1 at a fold, −1 at
-            // the pitchfork.
-            (LocusKind::Fold, true) => -1.0,
-            (LocusKind::Pitchfork, true) => 1.0,
-            (LocusKind::Fold, false) => 1.0,
-            (LocusKind::Flip, false) => -1.0,
-            (k, _) => {
-                return Err(RollError::InvalidParameter {
-                    name: "locus kind",
-                    reason: format!("{k} does not apply to this model's symmetry"),
-                });
-            }
+        let s = &self.shooting;
+        let inst = if s.symmetric {
+            LocusKind::Pitchfork
+        } else {
+            LocusKind::Flip
         };
+        if kind != LocusKind::Fold && kind != inst {
+            return Err(RollError::InvalidParameter {
+                name: "locus kind",
+                reason: format!("{kind} does not apply to this model's symmetry"),
+            });
+        }
+        // D = DG (symmetric) or M: a fold is D's multiplier +1, a flip of P
+        // or the pitchfork (G's flip) its −1; det(D − σI) = σ² − σ·tr + det.
+        let (_, d) = s.residual_map(&self.at(omega, f), [z[0], z[1]])?;
+        let tr = d[0][0] + d[1][1];
+        let det = d[0][0] * d[1][1] - d[0][1] * d[1][0];
+        let sigma = if kind == LocusKind::Fold { 1.0 } else { -1.0 };
         Ok(sigma * sigma - sigma * tr + det)
     }
     fn amplitude(&self, z: &[f64], omega: f64, f: f64) -> f64 {
         let s = Shooting {
             model: self.at(omega, f),
-            tol: self.tol,
-            symmetric: self.symmetric,
+            tol: self.shooting.tol,
+            symmetric: self.shooting.symmetric,
         };
         Problem::amplitude(&s, z, f)
     }
@@ -271,6 +263,14 @@ struct Extended<'a> {
     fam: &'a dyn Family,
     kinds: &'a [LocusKind],
     f_max: f64,
+    /// A test function watched along the locus (its zeros: codimension-two
+    /// points).
+    watch: Option<LocusKind>,
+    /// The start (z, F, Ω) and a closing distance: a locus that has left
+    /// the start by more than 4× and comes back within 1× is closed and
+    /// ends there.
+    start: Option<(Vec<f64>, f64)>,
+    left: std::sync::atomic::AtomicBool,
 }
 
 impl Extended<'_> {
@@ -319,14 +319,33 @@ impl Problem for Extended<'_> {
         v.push(p);
         self.full(&v, r, jac)
     }
-    fn test(&self, _u: &[f64], _p: f64) -> Result<f64> {
-        Ok(1.0)
+    fn test(&self, u: &[f64], p: f64) -> Result<f64> {
+        let n = self.fam.dim();
+        match self.watch {
+            Some(k) => self.fam.singularity(k, &u[..n], p, u[n]),
+            None => Ok(1.0),
+        }
     }
     fn amplitude(&self, u: &[f64], p: f64) -> f64 {
+        use std::sync::atomic::Ordering::Relaxed;
         let n = self.fam.dim();
         let f = u[n];
         if !(0.0..=self.f_max).contains(&f) {
             return f64::INFINITY;
+        }
+        if let Some((s, h)) = &self.start {
+            let d = u
+                .iter()
+                .chain(std::iter::once(&p))
+                .zip(s)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt();
+            if d > 4.0 * h {
+                self.left.store(true, Relaxed);
+            } else if d < *h && self.left.load(Relaxed) {
+                return f64::INFINITY;
+            }
         }
         self.fam.amplitude(&u[..n], p, f)
     }
@@ -386,12 +405,23 @@ pub struct Locus {
     /// The solutions z along the curve (Fourier coefficients or y(0)).
     #[serde(skip)]
     pub z: Vec<Vec<f64>>,
+    /// The codimension-two points found along it (on a fold locus: where the
+    /// same orbit also flips or breaks symmetry).
+    pub codim2: Vec<Corner>,
+    /// The points where the locus turns back in Ω (e.g. where a fold pair
+    /// is born at a cusp).
+    pub turns: Vec<Corner>,
 }
 
 impl Locus {
     /// The distance on the (Ω, F) plane from a point to the polyline.
     pub fn distance(&self, omega: f64, f: f64) -> f64 {
-        let pts: Vec<(f64, f64)> = self.omega.iter().copied().zip(self.f.iter().copied()).collect();
+        let pts: Vec<(f64, f64)> = self
+            .omega
+            .iter()
+            .copied()
+            .zip(self.f.iter().copied())
+            .collect();
         if pts.len() == 1 {
             return (pts[0].0 - omega).hypot(pts[0].1 - f);
         }
@@ -426,11 +456,13 @@ pub struct LocusOptions {
 
 /// Continues the locus of `kind` through the point (z, F) at Ω (corrected
 /// first at fixed Ω) in both directions of Ω, within [Ω_min, Ω_max],
-/// 0 ≤ F ≤ `f_max` and max |x| ≤ `max_amplitude`.
+/// 0 ≤ F ≤ `f_max` and max |x| ≤ `max_amplitude`, recording the zeros of
+/// the `watch` test function along it.
 #[allow(clippy::too_many_arguments)]
 pub fn continue_locus(
     fam: &dyn Family,
     kind: LocusKind,
+    watch: Option<LocusKind>,
     z: &[f64],
     omega: f64,
     f: f64,
@@ -446,11 +478,18 @@ pub fn continue_locus(
         fam,
         kinds: &[kind],
         f_max,
+        watch,
+        start: None,
+        left: false.into(),
     };
     let mut v: Vec<f64> = z.to_vec();
     v.extend([f, omega]);
     let free: Vec<usize> = (0..=n).collect();
     newton(&ext, &mut v, &free)?;
+    let ext = Extended {
+        start: Some((v.clone(), opts.h_max)),
+        ..ext
+    };
     let copts = ContinuationOptions {
         h0: 0.25 * opts.h_max,
         h_max: opts.h_max,
@@ -470,11 +509,28 @@ pub fn continue_locus(
             Ok(b) => Ok(b),
         }
     };
-    let back = run(-1.0)?;
     let fwd = run(1.0)?;
+    // A closed locus came back: no need to go the other way.
+    let closed = ext.left.load(std::sync::atomic::Ordering::Relaxed)
+        && fwd.points.last().is_some_and(|p| {
+            p.z.iter()
+                .chain(std::iter::once(&p.p))
+                .zip(&v)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt()
+                < 2.0 * opts.h_max
+        });
+    ext.left.store(false, std::sync::atomic::Ordering::Relaxed);
+    let back = if closed {
+        Branch::default()
+    } else {
+        run(-1.0)?
+    };
     let inside = |u: &[f64], p: f64| {
         (opts.omega_min..=opts.omega_max).contains(&p)
-            && ext.amplitude(u, p) <= max_amplitude
+            && (0.0..=f_max).contains(&u[n])
+            && fam.amplitude(&u[..n], p, u[n]) <= max_amplitude
     };
     let mut locus = Locus {
         kind,
@@ -482,7 +538,23 @@ pub fn continue_locus(
         f: Vec::new(),
         amplitude: Vec::new(),
         z: Vec::new(),
+        codim2: Vec::new(),
+        turns: Vec::new(),
     };
+    for e in back.events.iter().chain(&fwd.events) {
+        if !inside(&e.z, e.p) {
+            continue;
+        }
+        let c = Corner {
+            omega: e.p,
+            f: e.z[n],
+            amplitude: fam.amplitude(&e.z[..n], e.p, e.z[n]),
+        };
+        match e.kind {
+            EventKind::Instability => locus.codim2.push(c),
+            EventKind::Fold => locus.turns.push(c),
+        }
+    }
     let pts = back
         .points
         .iter()
@@ -525,7 +597,7 @@ pub struct Loci {
     pub method: Method,
     /// The loci found from the seeds (fold first).
     pub loci: Vec<Locus>,
-    /// The lowest crossing of a fold and an instability locus, refined.
+    /// The wedge's lowest point on the loci (see [`two_parameter_loci`]).
     pub corner: Option<Corner>,
 }
 
@@ -541,7 +613,10 @@ fn family(model: &Model, method: Method, opts: &LociOptions) -> Result<Box<dyn F
 
 /// The two-parameter fold and flip/pitchfork loci of `method` on
 /// [Ω_min, Ω_max], seeded by the events of the one-parameter continuations
-/// in F at `seeds` (each locus once), and their lowest crossing.
+/// in F at `seeds` (each locus once), and the wedge's lowest point on them:
+/// a codimension-two point of a fold locus (where the same orbit folds and
+/// loses stability), a minimum of F along a locus, or a crossing of two
+/// loci, whichever is lowest on the wedge's boundary.
 pub fn two_parameter_loci(
     model: &Model,
     method: Method,
@@ -565,9 +640,11 @@ pub fn two_parameter_loci(
             if known || e.amplitude > opts.max_amplitude {
                 continue;
             }
+            let watch = (kind == LocusKind::Fold).then_some(inst);
             match continue_locus(
                 fam.as_ref(),
                 kind,
+                watch,
                 &e.z,
                 w,
                 e.p,
@@ -584,7 +661,7 @@ pub fn two_parameter_loci(
         }
     }
     loci.sort_by_key(|l| l.kind != LocusKind::Fold);
-    let corner = lowest_crossing(fam.as_ref(), &loci, inst, opts.f_max)?;
+    let corner = lowest_point(model, method, &loci, opts)?;
     Ok(Loci {
         method,
         loci,
@@ -592,26 +669,64 @@ pub fn two_parameter_loci(
     })
 }
 
-/// The lowest crossing of a fold locus with an instability locus: the
-/// polylines' segment intersections, each refined by Newton on
-/// [r; g_fold; g_inst] = 0 in (z, F, Ω).
-fn lowest_crossing(
-    fam: &dyn Family,
+/// The wedge's lowest point on the loci: among the codimension-two points of
+/// the fold loci, the minima of F along the loci (refined by golden-section
+/// search in Ω, each F solved at fixed Ω) and the crossings of the loci on
+/// the (Ω, F) plane, the lowest that is
+/// on the wedge's boundary — the first loss of stability from rest there,
+/// as [`crate::wedge::wedge_point`] classifies it (relative 1e-4).
+fn lowest_point(
+    model: &Model,
+    method: Method,
     loci: &[Locus],
-    inst: LocusKind,
-    f_max: f64,
+    opts: &LociOptions,
 ) -> Result<Option<Corner>> {
-    let n = fam.dim();
-    let ext = Extended {
-        fam,
-        kinds: &[LocusKind::Fold, inst],
-        f_max,
+    let mut cands: Vec<Corner> = loci
+        .iter()
+        .flat_map(|l| l.codim2.iter().chain(&l.turns).copied())
+        .collect();
+    let f_on = |l: &Locus, w: f64, guess: f64| -> f64 {
+        locus_at(model, method, l, w, guess, opts)
+            .ok()
+            .flatten()
+            .unwrap_or(f64::NAN)
     };
-    let mut best: Option<Corner> = None;
-    for a in loci.iter().filter(|l| l.kind == LocusKind::Fold) {
-        for b in loci.iter().filter(|l| l.kind == inst) {
+    // Minima of F along every locus.
+    for l in loci {
+        for i in 1..l.f.len().saturating_sub(1) {
+            if !(l.f[i] <= l.f[i - 1] && l.f[i] < l.f[i + 1]) {
+                continue;
+            }
+            let (a, b) = (
+                l.omega[i - 1].min(l.omega[i + 1]),
+                l.omega[i - 1].max(l.omega[i + 1]),
+            );
+            if a >= b {
+                continue;
+            }
+            let f_of = |w: f64| -> Result<f64> {
+                let f = f_on(l, w, l.f[i]);
+                Ok(if f.is_nan() { f64::INFINITY } else { f })
+            };
+            let (w, f) = crate::quadrature::golden_section(&f_of, a, b, 60, 1e-9)?;
+            if f.is_finite() {
+                cands.push(Corner {
+                    omega: w,
+                    f,
+                    amplitude: l.amplitude[i],
+                });
+            }
+        }
+    }
+    // Crossings of two loci (or of one with itself) on the (Ω, F) plane
+    // (different orbits: a boundary such as max(F_A, F_I) has a corner),
+    // refined by regula falsi in Ω on F_fold(Ω) − F_inst(Ω), each F solved
+    // at fixed Ω.
+    for (ia, a) in loci.iter().enumerate() {
+        for b in &loci[ia..] {
+            let same = std::ptr::eq(a, b);
             for i in 1..a.omega.len() {
-                for k in 1..b.omega.len() {
+                for k in (if same { i + 2 } else { 1 })..b.omega.len() {
                     let p = (a.omega[i - 1], a.f[i - 1]);
                     let d1 = (a.omega[i] - p.0, a.f[i] - p.1);
                     let q = (b.omega[k - 1], b.f[k - 1]);
@@ -625,29 +740,45 @@ fn lowest_crossing(
                     if !(0.0..=1.0).contains(&s) || !(0.0..=1.0).contains(&t) {
                         continue;
                     }
-                    let mut v: Vec<f64> = a.z[i - 1]
-                        .iter()
-                        .zip(&a.z[i])
-                        .map(|(x, y)| x + s * (y - x))
-                        .collect();
-                    v.extend([p.1 + s * d1.1, p.0 + s * d1.0]);
-                    let free: Vec<usize> = (0..n + 2).collect();
-                    if newton(&ext, &mut v, &free).is_err() {
+                    let f_guess = p.1 + s * d1.1;
+                    let gap = |w: f64| f_on(a, w, f_guess) - f_on(b, w, f_guess);
+                    let (w0, w1) = (p.0.min(p.0 + d1.0), p.0.max(p.0 + d1.0));
+                    let (w0, w1) = (w0.max(q.0.min(q.0 + d2.0)), w1.min(q.0.max(q.0 + d2.0)));
+                    let (g0, g1) = (gap(w0), gap(w1));
+                    if !(g0.is_finite() && g1.is_finite()) || g0.signum() == g1.signum() {
                         continue;
                     }
-                    let c = Corner {
-                        omega: v[n + 1],
-                        f: v[n],
-                        amplitude: fam.amplitude(&v[..n], v[n + 1], v[n]),
-                    };
-                    if best.is_none_or(|b| c.f < b.f) {
-                        best = Some(c);
+                    let (w, _) = crate::continuation::illinois(
+                        |w| Ok(Some((gap(w), ()))).map(|o| o.filter(|v| v.0.is_finite())),
+                        (w0, g0),
+                        (w1, g1),
+                        (),
+                        1e-11,
+                    )?;
+                    let f = f_on(a, w, f_guess);
+                    if f.is_finite() {
+                        cands.push(Corner {
+                            omega: w,
+                            f,
+                            amplitude: f64::NAN,
+                        });
                     }
                 }
             }
         }
     }
-    Ok(best)
+    cands.sort_by(|a, b| a.f.total_cmp(&b.f));
+    for c in cands {
+        // At a corner or a turn the boundary jumps: look on both sides.
+        let on = [c.omega - 1e-6, c.omega, c.omega + 1e-6].iter().any(|&w| {
+            crate::wedge::wedge_point(model, method, w, opts)
+                .is_ok_and(|p| p.f.is_some_and(|f| (f - c.f).abs() <= 1e-4 * c.f))
+        });
+        if on {
+            return Ok(Some(c));
+        }
+    }
+    Ok(None)
 }
 
 /// The point of `locus` at Ω = `omega` nearest (in F) to `f_guess`, solved
@@ -667,6 +798,9 @@ pub fn locus_at(
         fam: fam.as_ref(),
         kinds: &[locus.kind],
         f_max: opts.f_max,
+        watch: None,
+        start: None,
+        left: false.into(),
     };
     let mut best: Option<Vec<f64>> = None;
     for i in 1..locus.omega.len() {
@@ -676,7 +810,10 @@ pub fn locus_at(
         }
         let s = (omega - a) / (b - a);
         let f = locus.f[i - 1] + s * (locus.f[i] - locus.f[i - 1]);
-        if best.as_ref().is_some_and(|v| (v[n] - f_guess).abs() < (f - f_guess).abs()) {
+        if best
+            .as_ref()
+            .is_some_and(|v| (v[n] - f_guess).abs() < (f - f_guess).abs())
+        {
             continue;
         }
         let mut v: Vec<f64> = locus.z[i - 1]
@@ -698,51 +835,115 @@ pub fn locus_at(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::wedge::wedge_point;
 
-    #[test]
-    #[ignore]
-    fn print_corners() {
-        let opts = LociOptions {
+    fn opts() -> LociOptions {
+        LociOptions {
             f_max: 0.4,
             ..LociOptions::default()
-        };
-        for (name, model, lo, hi) in [
-            ("escape", Model::escape(0.05, 0.0, 1.0).unwrap(), 0.5, 1.2),
+        }
+    }
+
+    fn lopts(lo: f64, hi: f64) -> LocusOptions {
+        LocusOptions {
+            omega_min: lo,
+            omega_max: hi,
+            h_max: 0.02,
+            max_steps: 400,
+        }
+    }
+
+    #[test]
+    fn loci_pass_through_the_one_parameter_events() {
+        // The two-parameter loci, continued in Ω from one seed, must hit the
+        // folds and flips that the one-parameter continuations in F find
+        // (by the tangent's and the test function's sign changes) elsewhere.
+        let m = Model::escape(0.05, 0.0, 1.0).unwrap();
+        for (method, tol) in [(Method::HarmonicBalance(3), 1e-8), (Method::Shooting, 1e-6)] {
+            let l = two_parameter_loci(&m, method, &[0.8], &opts(), &lopts(0.5, 1.2)).unwrap();
+            let mut checked = 0;
+            for w in [0.7, 0.75, 0.85, 0.95] {
+                let p = wedge_point(&m, method, w, &opts()).unwrap();
+                for (kind, f) in [
+                    (LocusKind::Fold, p.f_fold),
+                    (LocusKind::Flip, p.f_instability),
+                ] {
+                    let Some(f) = f else { continue };
+                    let on = l
+                        .loci
+                        .iter()
+                        .filter(|c| c.kind == kind)
+                        .filter_map(|c| locus_at(&m, method, c, w, f, &opts()).ok().flatten())
+                        .any(|g| (g - f).abs() <= tol * f);
+                    assert!(on, "{method} {kind} at Omega={w}, F={f}");
+                    checked += 1;
+                }
+            }
+            assert!(checked >= 5, "{method}: {checked} events checked");
+        }
+    }
+
+    #[test]
+    fn lowest_points_converge_to_shooting_as_harmonics_are_added() {
+        // Escape (flip) and seventh order (symmetric: pitchfork), each
+        // against shooting, with the one-parameter grid's lowest point as
+        // an independent check of the shooting value.
+        for (model, lo, hi, seeds) in [
+            (Model::escape(0.05, 0.0, 1.0).unwrap(), 0.7, 0.95, vec![0.8]),
             (
-                "seventh",
                 Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap(),
-                0.6,
-                1.5,
+                1.0,
+                1.25,
+                vec![1.1, 1.12],
             ),
         ] {
-            let lopts = LocusOptions {
-                omega_min: lo,
-                omega_max: hi,
-                h_max: 0.02,
-                max_steps: 2000,
+            let corner = |method| {
+                two_parameter_loci(&model, method, &seeds, &opts(), &lopts(lo, hi))
+                    .unwrap()
+                    .corner
+                    .expect("lowest point")
             };
-            for method in [
-                Method::HarmonicBalance(1),
-                Method::HarmonicBalance(7),
-                Method::Shooting,
-            ] {
-                let t = std::time::Instant::now();
-                let l = two_parameter_loci(&model, method, &[0.8, 1.0, 1.1], &opts, &lopts).unwrap();
-                println!("{name} {method}: corner {:?} ({:?})", l.corner, t.elapsed());
-                for c in &l.loci {
-                    println!(
-                        "  {} {} pts, Omega {:.3}..{:.3}, F {:.4}..{:.4}",
-                        c.kind,
-                        c.omega.len(),
-                        c.omega.iter().cloned().fold(f64::INFINITY, f64::min),
-                        c.omega.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-                        c.f.iter().cloned().fold(f64::INFINITY, f64::min),
-                        c.f.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
-                    );
-                }
-                let w = crate::wedge::wedge(&model, method, &(0..41).map(|i| lo + (hi - lo) * i as f64 / 40.0).collect::<Vec<_>>(), &opts).unwrap();
-                println!("  grid lowest {:?}", w.lowest_point(&model, 0.8, &opts).unwrap());
+            let exact = corner(Method::Shooting);
+            let grid: Vec<f64> = (0..26).map(|i| lo + (hi - lo) * i as f64 / 25.0).collect();
+            let w = crate::wedge::wedge(&model, Method::Shooting, &grid, &opts()).unwrap();
+            let g = w.lowest_point(&model, 1.0, &opts()).unwrap().unwrap();
+            // Shooting's ∂g are central differences of integrations at
+            // rtol 1e-9: the turning points it locates are good to ~1e-4.
+            assert!(
+                (g.f0 - exact.f).abs() < 3e-4 * exact.f && (g.omega_f - exact.omega).abs() < 1e-3,
+                "grid {g:?} vs two-parameter {exact:?}"
+            );
+            let mut last = f64::INFINITY;
+            for n in [1, 3, 7] {
+                let c = corner(Method::HarmonicBalance(n));
+                let err = (c.f - exact.f).abs();
+                assert!(err <= last * 1.0001 + 1e-9, "N={n}: {err} after {last}");
+                last = err;
             }
+            assert!(last < 3e-4 * exact.f, "N=7 off by {last}");
         }
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let m = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let o = opts();
+        assert!(
+            two_parameter_loci(&m, Method::HarmonicBalance(1), &[0.8], &o, &lopts(1.0, 0.5))
+                .is_err()
+        );
+        assert!(
+            two_parameter_loci(
+                &m,
+                Method::HarmonicBalance(1),
+                &[-0.8],
+                &o,
+                &lopts(0.5, 1.0)
+            )
+            .is_err()
+        );
+        let hb = HarmonicBalance::new(&m, 1).unwrap();
+        let z = hb.rest().unwrap();
+        assert!(hb.singularity(LocusKind::Pitchfork, &z, 0.8, 0.0).is_err());
     }
 }

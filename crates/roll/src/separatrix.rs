@@ -238,12 +238,22 @@ impl Separatrix {
             SeparatrixKind::Homoclinic { saddle, turning } => {
                 let t0 = turning_segment(r, turning, &gx, &gw, &px, &pw, &mut nodes);
                 forcing_nodes.extend(nodes.iter().map(|n| (n.tau, n.h2 * n.dtau)));
-                let seg = Segment { gx: &gx, gw: &gw, px: &px, pw: &pw };
+                let seg = Segment {
+                    gx: &gx,
+                    gw: &gw,
+                    px: &px,
+                    pw: &pw,
+                };
                 tails.push(seg.saddle(r, saddle, t0, 1.0, &mut nodes, &mut forcing_nodes));
                 (e(saddle), true)
             }
             SeparatrixKind::Heteroclinic { lower, upper } => {
-                let seg = Segment { gx: &gx, gw: &gw, px: &px, pw: &pw };
+                let seg = Segment {
+                    gx: &gx,
+                    gw: &gw,
+                    px: &px,
+                    pw: &pw,
+                };
                 tails.push(seg.saddle(r, upper, 0.0, 1.0, &mut nodes, &mut forcing_nodes));
                 tails.push(seg.saddle(r, lower, 0.0, -1.0, &mut nodes, &mut forcing_nodes));
                 (0.5 * (e(lower) + e(upper)), false)
@@ -528,7 +538,11 @@ mod tests {
                     c += (w * n.tau).cos() * n.h2 * n.dtau;
                     si += (w * n.tau).sin() * n.h2 * n.dtau;
                 }
-                let full = if s.mirrored { 2.0 * si.abs() } else { c.hypot(si) };
+                let full = if s.mirrored {
+                    2.0 * si.abs()
+                } else {
+                    c.hypot(si)
+                };
                 let fast = s.forcing_amplitude(w);
                 assert!(
                     (fast - full).abs() <= 1e-13 * full,

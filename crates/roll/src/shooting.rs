@@ -3,12 +3,18 @@
 //! from the variational equation — and Floquet multipliers (eigenvalues of Φ).
 //!
 //! As a continuation [`Problem`] in F at fixed Ω the residual is P(y) − y,
-//! r_y = Φ − I, and r_F = ∂P/∂F by a one-sided difference. The stability test
-//! is det(Φ + I) (a multiplier through −1: flip) for an asymmetric system, or
-//! det(Φ(T/2) − I) for a symmetric one: the symmetry-breaking pitchfork, a
-//! multiplier −1 of the symmetry-reduced half-period map y ↦ −P_{T/2}(y)
-//! (det(Φ − I) would vanish at every fold as well, and the pitchfork hidden
-//! next to a fold would be missed).
+//! r_y = Φ − I, and r_F = ∂P/∂F by a one-sided difference, with the
+//! stability test det(Φ + I) (a multiplier through −1: flip).
+//!
+//! A symmetric system (R and D odd, B = 0) is invariant under
+//! (x, τ) ↦ (−x, τ + T/2), and its response from rest is a symmetric orbit
+//! x(τ + T/2) = −x(τ): a fixed point of the half-period map
+//! G(y) = −P_{T/2}(y), with M = DG², DG = −Φ(T/2). There the residual is
+//! G(y) − y: it stays regular at the symmetry-breaking pitchfork (where
+//! P(y) − y is singular, so that a continuation on it may switch to the
+//! asymmetric branch or stall), and the test is det(DG + I), DG's multiplier
+//! −1 — the pitchfork alone, whereas det(M − I) vanishes at every fold too
+//! and hides a pitchfork next to a fold.
 
 use crate::continuation::Problem;
 use crate::error::{Result, RollError};
@@ -99,6 +105,34 @@ impl Shooting {
     }
 }
 
+impl Shooting {
+    /// The map whose fixed points are sought, and its derivative: the
+    /// half-period map G(y) = −P_{T/2}(y) (DG = −Φ(T/2)) for a symmetric
+    /// model, whose fixed points are the symmetric orbits x(τ + T/2) =
+    /// −x(τ), else the period map P (DP = M).
+    pub fn residual_map(&self, m: &Model, y: [f64; 2]) -> Result<([f64; 2], [[f64; 2]; 2])> {
+        if self.symmetric {
+            let (p, ph) = monodromy(m, 0.0, y, 0.5 * m.forcing.period(), &self.tol)?;
+            Ok((
+                [-p[0], -p[1]],
+                [[-ph[0][0], -ph[0][1]], [-ph[1][0], -ph[1][1]]],
+            ))
+        } else {
+            monodromy(m, 0.0, y, m.forcing.period(), &self.tol)
+        }
+    }
+
+    /// [`Self::residual_map`] without the derivative.
+    pub fn residual_map_only(&self, m: &Model, y: [f64; 2]) -> Result<[f64; 2]> {
+        if self.symmetric {
+            let p = advance(m, 0.0, y, 0.5 * m.forcing.period(), &self.tol)?;
+            Ok([-p[0], -p[1]])
+        } else {
+            advance(m, 0.0, y, m.forcing.period(), &self.tol)
+        }
+    }
+}
+
 impl Problem for Shooting {
     fn dim(&self) -> usize {
         2
@@ -106,13 +140,14 @@ impl Problem for Shooting {
 
     fn eval(&self, z: &[f64], p: f64, r: &mut [f64], jac: Option<&mut Mat<f64>>) -> Result<()> {
         let y = [z[0], z[1]];
-        let (py, phi) = self.map(y, p)?;
+        let m = self.at(p);
+        let (py, phi) = self.residual_map(&m, y)?;
         r[0] = py[0] - y[0];
         r[1] = py[1] - y[1];
         if let Some(j) = jac {
             let h = 1e-7 * (1.0 + p.abs());
-            let m = self.at(p + h);
-            let ph = advance(&m, 0.0, y, m.forcing.period(), &self.tol)?;
+            let mh = self.at(p + h);
+            let ph = self.residual_map_only(&mh, y)?;
             for i in 0..2 {
                 for k in 0..2 {
                     j[(i, k)] = phi[i][k] - if i == k { 1.0 } else { 0.0 };
@@ -124,25 +159,13 @@ impl Problem for Shooting {
     }
 
     fn test(&self, z: &[f64], p: f64) -> Result<f64> {
-        let y = [z[0], z[1]];
-        if self.symmetric {
-            // Symmetric orbits x(τ + T/2) = −x(τ) are the fixed points of the
-            // half-period map G(y) = −P_{T/2}(y), with DG = −Φ(T/2) and the
-            // monodromy M = DG². M's multiplier +1 is either DG's +1 (a fold
-            // of the symmetric branch) or DG's −1 (symmetry breaking). The
-            // latter alone is det(Φ(T/2) − I) = 0, which does not vanish at
-            // folds as det(M − I) does.
-            let m = self.at(p);
-            let (_, ph) = monodromy(&m, 0.0, y, 0.5 * m.forcing.period(), &self.tol)?;
-            let tr = ph[0][0] + ph[1][1];
-            let det = ph[0][0] * ph[1][1] - ph[0][1] * ph[1][0];
-            Ok(1.0 - tr + det)
-        } else {
-            let (_, phi) = self.map(y, p)?;
-            let tr = phi[0][0] + phi[1][1];
-            let det = phi[0][0] * phi[1][1] - phi[0][1] * phi[1][0];
-            Ok(1.0 + tr + det)
-        }
+        let m = self.at(p);
+        let (_, g) = self.residual_map(&m, [z[0], z[1]])?;
+        let tr = g[0][0] + g[1][1];
+        let det = g[0][0] * g[1][1] - g[0][1] * g[1][0];
+        // Symmetric: DG = −Φ(T/2), the pitchfork is DG's multiplier −1,
+        // det(DG + I) = 1 + tr DG + det DG. Asymmetric: det(M + I), the flip.
+        Ok(1.0 + tr + det)
     }
 
     fn amplitude(&self, z: &[f64], p: f64) -> f64 {

@@ -526,6 +526,31 @@ mod tests {
     }
 
     #[test]
+    fn shooting_finds_the_pitchforks_of_hb7_below_omega_093() {
+        // Seventh order: symmetric orbits lose symmetry by pitchfork, here on
+        // the resonant branch. On the half-period map the shooting
+        // continuation stays regular there and its test sees the pitchfork
+        // hb-7 sees (on P(y) − y it was missed below Ω ≈ 0.93).
+        let m = Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap();
+        let o = LociOptions {
+            f_max: 0.4,
+            ..LociOptions::default()
+        };
+        for omega in [0.88, 0.9, 0.92] {
+            let s = wedge_point(&m, Method::Shooting, omega, &o).unwrap();
+            let h = wedge_point(&m, Method::HarmonicBalance(7), omega, &o).unwrap();
+            let (fs, fh) = (s.f_instability, h.f_instability);
+            assert!(
+                fh.is_some() && fs.is_some(),
+                "Omega={omega}: {fs:?} vs {fh:?}"
+            );
+            let (fs, fh) = (fs.unwrap(), fh.unwrap());
+            assert!((fs - fh).abs() < 1e-4 * fh, "Omega={omega}: {fs} vs {fh}");
+            assert_eq!(s.f.is_some(), h.f.is_some());
+        }
+    }
+
+    #[test]
     fn bad_input_is_an_error() {
         let m = Model::escape(0.05, 0.0, 1.0).unwrap();
         let o = LociOptions::default();
