@@ -4,6 +4,7 @@ use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
 use crate::roll_cmds::ModelArgs;
+use capsize_roll::locus::{LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::Melnikov;
 use capsize_roll::response::response_curve;
 use capsize_roll::wedge::{LociOptions, Method, wedge};
@@ -147,6 +148,14 @@ pub struct LociArgs {
     /// header line is skipped.
     #[arg(long)]
     overlay: Option<PathBuf>,
+    /// Also continue the fold and flip/pitchfork loci in two parameters
+    /// (Ω, F) by the extended system, seeded at the grid's lowest point and
+    /// at SEEDS evenly spaced Ω, and report the wedge's lowest point on them.
+    #[arg(long)]
+    two_parameter: bool,
+    /// The number of evenly spaced seeds of `--two-parameter`.
+    #[arg(long, default_value_t = 4)]
+    seeds: usize,
     /// Output prefix: writes PREFIX.csv, PREFIX.json and PREFIX.png.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -428,9 +437,52 @@ fn run_loci(a: LociArgs) -> CliResult {
             ]);
         }
         let area = wg.area(a.range.omega_min, a.range.omega_max, phi_v)?;
+        let two = if a.two_parameter {
+            if a.seeds > 100 {
+                return Err(format!("--seeds must be 0..=100, got {}", a.seeds).into());
+            }
+            let mut seeds: Vec<f64> = low.iter().map(|l| l.omega_f).collect();
+            let (lo, hi) = (a.range.omega_min, a.range.omega_max);
+            seeds.extend((1..=a.seeds).map(|i| lo + (hi - lo) * i as f64 / (a.seeds + 1) as f64));
+            let lopts = LocusOptions {
+                omega_min: lo,
+                omega_max: hi,
+                h_max: 0.02,
+                max_steps: 400,
+            };
+            let l2 = two_parameter_loci(&model, method, &seeds, &opts, &lopts)?;
+            for l in &l2.loci {
+                series.push(Series::line(
+                    format!("{method}: two-parameter {}", l.kind),
+                    l.omega
+                        .iter()
+                        .zip(&l.f)
+                        .map(|(&w, &f)| (w, to_y(w, f)))
+                        .collect(),
+                    color,
+                ));
+            }
+            if let Some(c) = l2.corner {
+                markers.push((
+                    c.omega,
+                    to_y(c.omega, c.f),
+                    format!(
+                        "{method}: two-parameter lowest F = {:.5} at Ω = {:.4}",
+                        c.f, c.omega
+                    ),
+                ));
+            }
+            let corner = l2.corner.map(|c| {
+                json!({"omega": c.omega, "F": c.f, "Ak": c.f * phi_v / (c.omega * c.omega), "amplitude": c.amplitude})
+            });
+            json!({"lowest_point": corner, "loci": l2.loci})
+        } else {
+            serde_json::Value::Null
+        };
         per_method.push(json!({
             "method": method.to_string(), "method_id": m_id, "instability": wg.instability,
             "lowest_point": low, "area_Ak": area, "points": wg.points,
+            "two_parameter": two,
         }));
     }
     if let Some(path) = &a.overlay {
@@ -447,7 +499,13 @@ fn run_loci(a: LociArgs) -> CliResult {
     let summary = json!({
         "phi_v_deg": phi_v.to_degrees(),
         "melnikov": mel_json,
-        "methods": per_method.iter().map(|m| json!({"method": m["method"], "lowest_point": m["lowest_point"], "area_Ak": m["area_Ak"]})).collect::<Vec<_>>(),
+        "methods": per_method.iter().map(|m| {
+            let mut j = json!({"method": m["method"], "lowest_point": m["lowest_point"], "area_Ak": m["area_Ak"]});
+            if !m["two_parameter"].is_null() {
+                j["two_parameter_lowest_point"] = m["two_parameter"]["lowest_point"].clone();
+            }
+            j
+        }).collect::<Vec<_>>(),
     });
     if let Some(prefix) = &a.out {
         let header = [

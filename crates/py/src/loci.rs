@@ -3,6 +3,7 @@
 
 use crate::errors::roll_err;
 use crate::roll::PyModel;
+use capsize_roll::locus::{LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::Melnikov;
 use capsize_roll::one_harmonic::OneHarmonic;
 use capsize_roll::response::response_curve;
@@ -210,6 +211,66 @@ fn loci<'py>(
     Ok(d)
 }
 
+/// The fold and flip/pitchfork loci continued in two parameters (Ω, F) by
+/// the extended system, seeded by the one-parameter events at `seeds`, and
+/// the wedge's lowest point on them.
+#[pyfunction]
+#[pyo3(signature = (model, seeds, method="hb", omega_min=0.5, omega_max=1.3, f_max=0.6, max_amplitude=1.2, h_max=0.02, phi_v_deg=50.0))]
+#[allow(clippy::too_many_arguments)]
+fn loci_two_parameter<'py>(
+    py: Python<'py>,
+    model: &PyModel,
+    seeds: Vec<f64>,
+    method: &str,
+    omega_min: f64,
+    omega_max: f64,
+    f_max: f64,
+    max_amplitude: f64,
+    h_max: f64,
+    phi_v_deg: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let pv = phi_v(phi_v_deg)?;
+    let method: Method = method.parse().map_err(roll_err)?;
+    let m = model.model().clone();
+    let opts = LociOptions {
+        f_max,
+        max_amplitude,
+        ..LociOptions::default()
+    };
+    let lopts = LocusOptions {
+        omega_min,
+        omega_max,
+        h_max,
+        max_steps: 400,
+    };
+    let l2 = py
+        .detach(|| two_parameter_loci(&m, method, &seeds, &opts, &lopts))
+        .map_err(roll_err)?;
+    let d = PyDict::new(py);
+    let mut curves = Vec::new();
+    for l in &l2.loci {
+        let c = PyDict::new(py);
+        c.set_item("kind", l.kind.to_string())?;
+        c.set_item("omega", arr(py, l.omega.clone()))?;
+        c.set_item("F", arr(py, l.f.clone()))?;
+        c.set_item("amplitude", arr(py, l.amplitude.clone()))?;
+        curves.push(c);
+    }
+    d.set_item("loci", curves)?;
+    match l2.corner {
+        Some(c) => {
+            let cd = PyDict::new(py);
+            cd.set_item("omega", c.omega)?;
+            cd.set_item("F", c.f)?;
+            cd.set_item("Ak", c.f * pv / (c.omega * c.omega))?;
+            cd.set_item("amplitude", c.amplitude)?;
+            d.set_item("lowest", cd)?;
+        }
+        None => d.set_item("lowest", py.None())?,
+    }
+    Ok(d)
+}
+
 /// The paper's one-harmonic loci x = x0 cos(Ωτ − θ) for a symmetric
 /// polynomial model, parametrised by x0 ∈ (0, x0_max]: the two fold branches
 /// and the symmetry-breaking locus, each as (x0, Omega, F) arrays.
@@ -253,6 +314,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(melnikov_criteria, m)?)?;
     m.add_function(wrap_pyfunction!(hb_response, m)?)?;
     m.add_function(wrap_pyfunction!(loci, m)?)?;
+    m.add_function(wrap_pyfunction!(loci_two_parameter, m)?)?;
     m.add_function(wrap_pyfunction!(one_harmonic_loci, m)?)?;
     Ok(())
 }

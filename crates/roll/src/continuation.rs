@@ -23,6 +23,11 @@ pub trait Problem: Sync {
     /// A size of the solution (e.g. max |x|); continuation stops beyond
     /// [`ContinuationOptions::max_amplitude`].
     fn amplitude(&self, z: &[f64], p: f64) -> f64;
+    /// A cheap upper bound of [`Problem::amplitude`]; the exact amplitude is
+    /// computed only when the bound exceeds the limit.
+    fn amplitude_bound(&self, z: &[f64], p: f64) -> f64 {
+        self.amplitude(z, p)
+    }
 }
 
 /// Step control of the continuation.
@@ -204,10 +209,12 @@ fn step<P: Problem + ?Sized>(
     t: &[f64],
     h: f64,
     tol: f64,
+    strict: bool,
 ) -> Result<Option<(Vec<f64>, Vec<f64>)>> {
     let n = pb.dim();
     let mut u: Vec<f64> = u0.iter().zip(t).map(|(a, b)| a + h * b).collect();
     let mut rhs = vec![0.0; n + 1];
+    let mut prev = f64::INFINITY;
     for _ in 0..12 {
         // An integration failure (the orbit escaped) is a failed step.
         match pb.eval(&u[..n], u[n], &mut w.r, Some(&mut w.jac)) {
@@ -233,10 +240,13 @@ fn step<P: Problem + ?Sized>(
         }
         let norm = w.x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
         u.iter_mut().zip(&w.x).for_each(|(a, b)| *a += b);
-        if norm < tol {
-            if pb.eval(&u[..n], u[n], &mut w.r, Some(&mut w.jac)).is_err() {
-                return Ok(None);
-            }
+        // Converged when the correction is below tol, or (unless `strict`,
+        // as for locating events) when the contraction θ = |δ_k|/|δ_{k−1}|
+        // bounds the remaining error θ|δ_k|/(1 − θ) below tol.
+        let theta = norm / prev;
+        prev = norm;
+        if norm < tol || (!strict && theta < 0.5 && theta * norm / (1.0 - theta) < tol) {
+            // The tangent from the last Jacobian (at a point within tol).
             rhs.iter_mut().for_each(|v| *v = 0.0);
             rhs[n] = 1.0;
             if !w.bordered_solve(t, &rhs) {
@@ -347,7 +357,7 @@ pub fn continue_branch<P: Problem + ?Sized>(
     let mut h = opts.h0;
     let mut w = Work::new(n);
     for _ in 0..opts.max_steps {
-        let Some((un, tn)) = step(pb, &mut w, &u, &t, h, opts.tol)? else {
+        let Some((un, tn)) = step(pb, &mut w, &u, &t, h, opts.tol, false)? else {
             h *= 0.5;
             if h < opts.h_min {
                 break;
@@ -371,7 +381,7 @@ pub fn continue_branch<P: Problem + ?Sized>(
             let mut first: Option<(f64, EventKind, Vec<f64>)> = None;
             if fold {
                 let (s, uf) = illinois(
-                    |s| Ok(step(pb, &mut w, &u, &t, s, opts.tol)?.map(|(um, tm)| (tm[n], um))),
+                    |s| Ok(step(pb, &mut w, &u, &t, s, opts.tol, true)?.map(|(um, tm)| (tm[n], um))),
                     (0.0, t[n]),
                     (h, tn[n]),
                     un.clone(),
@@ -382,7 +392,7 @@ pub fn continue_branch<P: Problem + ?Sized>(
             if crossed {
                 let (s, uc) = illinois(
                     |s| {
-                        Ok(step(pb, &mut w, &u, &t, s, opts.tol)?
+                        Ok(step(pb, &mut w, &u, &t, s, opts.tol, true)?
                             .and_then(|(um, _)| pb.test(&um[..n], um[n]).ok().map(|g| (g, um))))
                     },
                     (0.0, test),
@@ -412,14 +422,15 @@ pub fn continue_branch<P: Problem + ?Sized>(
         u = un;
         t = tn;
         test = test_n;
-        let amp = pb.amplitude(&u[..n], u[n]);
+        let escaped = pb.amplitude_bound(&u[..n], u[n]) > opts.max_amplitude
+            && pb.amplitude(&u[..n], u[n]) > opts.max_amplitude;
         branch.points.push(BranchPoint {
             z: u[..n].to_vec(),
             p: u[n],
             test,
             p_increasing: t[n] > 0.0,
         });
-        if u[n] < opts.p_min || u[n] > opts.p_max || amp > opts.max_amplitude {
+        if u[n] < opts.p_min || u[n] > opts.p_max || escaped {
             break;
         }
         h = (h * 1.3).min(opts.h_max);

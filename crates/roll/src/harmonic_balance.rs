@@ -60,6 +60,8 @@ pub struct HarmonicBalance {
 struct Tables {
     phi: Vec<f64>,
     dphi: Vec<f64>,
+    /// w_k·φ_k(ψ_i), w = 1/Q for the constant, 2/Q for the others.
+    wphi: Vec<f64>,
     minus_h2: Vec<f64>,
     cos_psi: Vec<f64>,
     m: usize,
@@ -100,6 +102,22 @@ impl Tables {
             }
         }
         debug_assert_eq!(t.phi.len(), q * n);
+        let w: Vec<f64> = harmonics
+            .iter()
+            .flat_map(|&h| {
+                if h == 0 {
+                    vec![1.0 / q as f64]
+                } else {
+                    vec![2.0 / q as f64; 2]
+                }
+            })
+            .collect();
+        t.wphi = t
+            .phi
+            .iter()
+            .enumerate()
+            .map(|(k, p)| w[k % n] * p)
+            .collect();
         for i in 0..2 * q {
             let psi = 2.0 * TAU * i as f64 / (2 * q) as f64;
             for &h in perturbation {
@@ -167,13 +185,18 @@ impl HarmonicBalance {
             Restoring::Polynomial(p) => p.degree().max(1),
             Restoring::Tabulated(_) => 15,
         };
-        // Aliasing-free for polynomial R and linear damping (Q > (deg R + 1)·N
-        // + 2 for the Hill matrix); a floor of 64 for non-polynomial terms.
+        // For polynomial R and linear damping the projections are exact when
+        // Q > (deg R + 1)·N + 2 (the Hill products of perturbations up to
+        // N + 1 with R'(x) on the 2Q points over 4π); Q ≥ 8N keeps the
+        // extremes' scan fine. Non-polynomial terms get a generous rule.
         let smooth = matches!(model.restoring, Restoring::Polynomial(_))
             && model.damping.quadratic == 0.0
             && model.damping.cubic == 0.0;
-        let floor = if smooth { 8 } else { 64 };
-        let q = (2 * (degree + 2) * (n + 2)).max(floor).next_multiple_of(2);
+        let q = if smooth {
+            ((degree + 1) * n + 3).max(8 * n).next_multiple_of(2)
+        } else {
+            (2 * (degree + 2) * (n + 2)).max(64).next_multiple_of(2)
+        };
         let perturbation: Vec<f64> = if symmetric {
             (0..=n + 1).step_by(2).map(|g| g as f64).collect()
         } else {
@@ -259,10 +282,14 @@ impl HarmonicBalance {
                 if (next - psi).abs() > TAU / n as f64 {
                     break;
                 }
+                let done = (next - psi).abs() <= 1e-15 * (1.0 + psi.abs());
                 psi = next;
                 let x = self.eval_x(z, psi).0;
                 if better(x, best) {
                     best = x;
+                }
+                if done {
+                    break;
                 }
             }
             best
@@ -277,6 +304,22 @@ impl HarmonicBalance {
     pub fn amplitude(&self, z: &[f64]) -> f64 {
         let (lo, hi) = self.extremes(z);
         lo.abs().max(hi.abs())
+    }
+
+    /// An upper bound of max |x|: |c0| + Σ_h √(a_h² + b_h²).
+    pub fn amplitude_bound(&self, z: &[f64]) -> f64 {
+        let mut k = 0;
+        let mut s = 0.0;
+        for &h in &self.harmonics {
+            if h == 0 {
+                s += z[k].abs();
+                k += 1;
+            } else {
+                s += z[k].hypot(z[k + 1]);
+                k += 2;
+            }
+        }
+        s
     }
 
     /// The half range (max x − min x)/2 over a period.
@@ -317,46 +360,61 @@ impl HarmonicBalance {
         let q = self.q;
         let m = &self.model;
         r.iter_mut().for_each(|v| *v = 0.0);
-        let mut jac = jac;
-        if let Some(j) = jac.as_deref_mut() {
-            j.fill(0.0);
-        }
         let t = &self.tables;
+        // Pass 1: the residual E, R'(x), Ω·D'(Ωx') and ∂E/∂Ω at each point
+        // (on the stack up to MAX_STACK_Q points).
+        let mut stack = [[0.0f64; MAX_STACK_Q]; 4];
+        let mut heap = Vec::new();
+        let [e, alpha, beta, d_omega]: [&mut [f64]; 4] = if q <= MAX_STACK_Q {
+            let [a, b, c, d] = &mut stack;
+            [&mut a[..q], &mut b[..q], &mut c[..q], &mut d[..q]]
+        } else {
+            heap.resize(4 * q, 0.0);
+            let (a, rest) = heap.split_at_mut(q);
+            let (b, rest) = rest.split_at_mut(q);
+            let (c, d) = rest.split_at_mut(q);
+            [a, b, c, d]
+        };
         for i in 0..q {
-            let phi = &t.phi[i * n..(i + 1) * n];
-            let dphi = &t.dphi[i * n..(i + 1) * n];
             let (x, dx, ddx) = t.x_at(z, i);
             let v = omega * dx;
-            let e = omega * omega * ddx + m.damping.eval(v) + m.restoring.eval(x)
+            e[i] = omega * omega * ddx + m.damping.eval(v) + m.restoring.eval(x)
                 - m.bias
                 - f * t.cos_psi[i];
-            let alpha = m.restoring.derivative(x);
-            let beta = m.damping.derivative(v) * omega;
-            let d_omega = 2.0 * omega * ddx + m.damping.derivative(v) * dx;
-            let mut k = 0;
-            for &h in &self.harmonics {
-                let slots = if h == 0 { 1 } else { 2 };
-                let w = if h == 0 {
-                    1.0 / q as f64
-                } else {
-                    2.0 / q as f64
-                };
-                for s in 0..slots {
-                    let pi = w * phi[k + s];
-                    r[k + s] += pi * e;
-                    if let Some(j) = jac.as_deref_mut() {
-                        for c in 0..n {
-                            j[(k + s, c)] += pi * (alpha * phi[c] + beta * dphi[c]);
-                        }
-                        if let Some(col) = omega_col {
-                            j[(k + s, col)] += pi * d_omega;
-                        }
-                    }
-                }
-                k += slots;
+            alpha[i] = m.restoring.derivative(x);
+            beta[i] = m.damping.derivative(v) * omega;
+            d_omega[i] = 2.0 * omega * ddx + m.damping.derivative(v) * dx;
+        }
+        // Pass 2: the projections, with the weighted basis w_k·φ_k(ψ_i).
+        for i in 0..q {
+            let wphi = &t.wphi[i * n..(i + 1) * n];
+            for (rk, &w) in r.iter_mut().zip(wphi) {
+                *rk += w * e[i];
             }
         }
         if let Some(j) = jac {
+            for c in 0..j.ncols() {
+                j.col_as_slice_mut(c).fill(0.0);
+            }
+            for c in 0..n {
+                let col = j.col_as_slice_mut(c);
+                for i in 0..q {
+                    let a = alpha[i] * t.phi[i * n + c] + beta[i] * t.dphi[i * n + c];
+                    let wphi = &t.wphi[i * n..(i + 1) * n];
+                    for (jk, &w) in col.iter_mut().zip(wphi) {
+                        *jk += w * a;
+                    }
+                }
+            }
+            if let Some(oc) = omega_col {
+                let col = j.col_as_slice_mut(oc);
+                for i in 0..q {
+                    let wphi = &t.wphi[i * n..(i + 1) * n];
+                    for (jk, &w) in col.iter_mut().zip(wphi) {
+                        *jk += w * d_omega[i];
+                    }
+                }
+            }
             let mut k = 0;
             for &h in &self.harmonics {
                 if h == 0 {
@@ -479,6 +537,10 @@ impl HarmonicBalance {
         })
     }
 }
+
+/// The most quadrature points whose per-point values the residual keeps on
+/// the stack.
+const MAX_STACK_Q: usize = 512;
 
 /// The largest Hill matrix kept on the stack.
 const SMALL: usize = 12;

@@ -914,13 +914,24 @@ mod tests {
                 "grid {g:?} vs two-parameter {exact:?}"
             );
             let mut last = f64::INFINITY;
+            let mut first = 0.0;
             for n in [1, 3, 7] {
                 let c = corner(Method::HarmonicBalance(n));
                 let err = (c.f - exact.f).abs();
-                assert!(err <= last * 1.0001 + 1e-9, "N={n}: {err} after {last}");
+                // Down to the shooting reference's own accuracy (~5e-4).
+                assert!(
+                    err <= last * 1.0001 + 5e-4 * exact.f,
+                    "N={n}: {err} after {last}"
+                );
+                if n == 1 {
+                    first = err;
+                }
                 last = err;
             }
-            assert!(last < 3e-4 * exact.f, "N=7 off by {last}");
+            // Shooting's turning points (the seventh-order corner) come from
+            // tangents of central-difference Jacobians: ~5e-4.
+            assert!(last < 1e-3 * exact.f, "N=7 off by {last}");
+            assert!(last < first, "no convergence: N=1 {first}, N=7 {last}");
         }
     }
 

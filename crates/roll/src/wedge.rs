@@ -106,6 +106,9 @@ impl Problem for HbProblem<'_> {
     fn amplitude(&self, z: &[f64], _p: f64) -> f64 {
         self.hb.amplitude(z)
     }
+    fn amplitude_bound(&self, z: &[f64], _p: f64) -> f64 {
+        self.hb.amplitude_bound(z)
+    }
 }
 
 /// Options of a loci computation.

@@ -189,6 +189,23 @@ def loci(
     """Steady-state wedge by method 'hb', 'hb-N' or 'shooting': omega, F_fold, F_instability, F (boundary),
     Ak, instability ('flip' or 'pitchfork'), lowest (dict omega_f, f0, omega_ak, ak0, or None). NaN = none."""
 
+def loci_two_parameter(
+    model: Model,
+    seeds: _Sequence[float],
+    method: str = "hb",
+    omega_min: float = 0.5,
+    omega_max: float = 1.3,
+    f_max: float = 0.6,
+    max_amplitude: float = 1.2,
+    h_max: float = 0.02,
+    phi_v_deg: float = 50.0,
+) -> _Dict[str, _Any]:
+    """Fold and flip/pitchfork loci continued in (Omega, F) by the extended system (r = 0 and the test
+    function = 0, pseudo-arclength in Omega), seeded by the one-parameter events at the Omega in `seeds`
+    (method 'hb', 'hb-N' or 'shooting'). Returns loci (a list of dicts: kind 'fold' | 'flip' | 'pitchfork',
+    omega, F, amplitude numpy arrays) and lowest (dict omega, F, Ak, amplitude: the wedge's lowest point on
+    the loci, or None). Raises ValueError on bad input."""
+
 def one_harmonic_loci(
     model: Model, x0_max: float = 0.99, n: int = 200, omega_lo: float = 0.2, omega_hi: float = 2.0
 ) -> _Dict[str, _Any]:
