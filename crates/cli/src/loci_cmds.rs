@@ -149,8 +149,9 @@ pub struct LociArgs {
     #[arg(long)]
     overlay: Option<PathBuf>,
     /// Also continue the fold and flip/pitchfork loci in two parameters
-    /// (Ω, F) by the extended system, seeded at the grid's lowest point and
-    /// at SEEDS evenly spaced Ω, and report the wedge's lowest point on them.
+    /// (Ω, F) by the extended system, seeded at SEEDS evenly spaced Ω and
+    /// at and beside the grid's lowest point, and report the wedge's lowest point
+    /// on them.
     #[arg(long)]
     two_parameter: bool,
     /// The number of evenly spaced seeds of `--two-parameter`.
@@ -441,9 +442,16 @@ fn run_loci(a: LociArgs) -> CliResult {
             if a.seeds > 100 {
                 return Err(format!("--seeds must be 0..=100, got {}", a.seeds).into());
             }
-            let mut seeds: Vec<f64> = low.iter().map(|l| l.omega_f).collect();
             let (lo, hi) = (a.range.omega_min, a.range.omega_max);
-            seeds.extend((1..=a.seeds).map(|i| lo + (hi - lo) * i as f64 / (a.seeds + 1) as f64));
+            let mut seeds: Vec<f64> = (1..=a.seeds)
+                .map(|i| lo + (hi - lo) * i as f64 / (a.seeds + 1) as f64)
+                .collect();
+            // At and beside the grid's lowest point: the boundary jumps there,
+            // and its events may sit at a turn of a locus.
+            seeds.extend(low.iter().flat_map(|l| {
+                let d = 0.005 * (hi - lo);
+                [l.omega_f - d, l.omega_f, l.omega_f + d]
+            }));
             let lopts = LocusOptions {
                 omega_min: lo,
                 omega_max: hi,
@@ -451,9 +459,21 @@ fn run_loci(a: LociArgs) -> CliResult {
                 max_steps: 400,
             };
             let l2 = two_parameter_loci(&model, method, &seeds, &opts, &lopts)?;
-            for l in &l2.loci {
-                series.push(Series::line(
-                    format!("{method}: two-parameter {}", l.kind),
+            let corner_txt = match (l2.corner, a.axis) {
+                (Some(c), Axis::F) => format!(", lowest ({:.4}, {:.5})", c.omega, c.f),
+                (Some(c), Axis::Ak) => {
+                    format!(", lowest ({:.4}, {:.5})", c.omega, to_y(c.omega, c.f))
+                }
+                (None, _) => String::new(),
+            };
+            for (i, l) in l2.loci.iter().enumerate() {
+                let label = if i == 0 {
+                    format!("{method}: two-parameter loci{corner_txt}")
+                } else {
+                    String::new()
+                };
+                series.push(Series::dashed(
+                    label,
                     l.omega
                         .iter()
                         .zip(&l.f)
@@ -463,14 +483,7 @@ fn run_loci(a: LociArgs) -> CliResult {
                 ));
             }
             if let Some(c) = l2.corner {
-                markers.push((
-                    c.omega,
-                    to_y(c.omega, c.f),
-                    format!(
-                        "{method}: two-parameter lowest F = {:.5} at Ω = {:.4}",
-                        c.f, c.omega
-                    ),
-                ));
+                markers.push((c.omega, to_y(c.omega, c.f), String::new()));
             }
             let corner = l2.corner.map(|c| {
                 json!({"omega": c.omega, "F": c.f, "Ak": c.f * phi_v / (c.omega * c.omega), "amplitude": c.amplitude})

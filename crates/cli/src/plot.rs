@@ -274,7 +274,8 @@ impl LineChart {
                                 .draw_series(DashedLineSeries::new(piece, 12, 8, stroke))
                                 .map_err(|e| e.to_string())?
                         };
-                        if first {
+                        // An empty name draws without a legend entry.
+                        if first && !name.is_empty() {
                             anno.label(name.clone()).legend(move |(x, y)| {
                                 PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3))
                             });

@@ -308,6 +308,29 @@ pub(crate) fn illinois<T>(
     Ok(best)
 }
 
+/// The unit tangent at a regular point of the curve r(u) = 0 (u = (z, p)),
+/// from [r_u; bᵀ]·t = [0; 1] with the border b, oriented so that t·b > 0.
+pub fn tangent_with_border<P: Problem + ?Sized>(
+    pb: &P,
+    z: &[f64],
+    p: f64,
+    b: &[f64],
+) -> Result<Vec<f64>> {
+    let n = pb.dim();
+    let mut w = Work::new(n);
+    pb.eval(z, p, &mut w.r, Some(&mut w.jac))?;
+    let mut e = vec![0.0; n + 1];
+    e[n] = 1.0;
+    if !w.bordered_solve(b, &e) {
+        return Err(RollError::NoConvergence {
+            method: "continuation",
+            reason: "singular bordered Jacobian at the starting point".into(),
+        });
+    }
+    let s = w.x.iter().map(|v| v * v).sum::<f64>().sqrt();
+    Ok(w.x.iter().map(|v| v / s).collect())
+}
+
 /// The initial tangent at a regular point, oriented so that p increases
 /// (`direction` > 0) or decreases.
 pub fn initial_tangent<P: Problem + ?Sized>(
@@ -342,10 +365,24 @@ pub fn continue_branch<P: Problem + ?Sized>(
     opts: &ContinuationOptions,
     stop: &dyn Fn(&[Event]) -> bool,
 ) -> Result<Branch> {
+    let t = initial_tangent(pb, z0, p0, direction)?;
+    continue_branch_along(pb, z0, p0, t, opts, stop)
+}
+
+/// [`continue_branch`] from (z0, p0) along the given unit tangent t0
+/// (length n + 1), e.g. at a point where the parameter turns.
+pub fn continue_branch_along<P: Problem + ?Sized>(
+    pb: &P,
+    z0: &[f64],
+    p0: f64,
+    t0: Vec<f64>,
+    opts: &ContinuationOptions,
+    stop: &dyn Fn(&[Event]) -> bool,
+) -> Result<Branch> {
     let n = pb.dim();
     let mut u: Vec<f64> = z0.to_vec();
     u.push(p0);
-    let mut t = initial_tangent(pb, z0, p0, direction)?;
+    let mut t = t0;
     let mut test = pb.test(z0, p0)?;
     let mut branch = Branch::default();
     branch.points.push(BranchPoint {

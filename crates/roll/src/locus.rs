@@ -25,7 +25,8 @@
 //! equations in (z, F, Ω).
 
 use crate::continuation::{
-    Branch, ContinuationOptions, EventKind, Problem, continue_branch, solve_dense_small,
+    Branch, ContinuationOptions, EventKind, Problem, continue_branch_along, solve_dense_small,
+    tangent_with_border,
 };
 use crate::error::{Result, RollError, positive};
 use crate::harmonic_balance::{HarmonicBalance, Instability};
@@ -315,6 +316,13 @@ impl Problem for Extended<'_> {
         self.fam.dim() + 1
     }
     fn eval(&self, u: &[f64], p: f64, r: &mut [f64], jac: Option<&mut Mat<f64>>) -> Result<()> {
+        // A corrector wandering to Ω ≤ 0 is a failed step, not bad input.
+        if !(p > 0.0 && p.is_finite()) {
+            return Err(RollError::NoConvergence {
+                method: "locus continuation",
+                reason: format!("left Omega > 0 (Omega = {p})"),
+            });
+        }
         let mut v = u.to_vec();
         v.push(p);
         self.full(&v, r, jac)
@@ -500,8 +508,22 @@ pub fn continue_locus(
         ..ContinuationOptions::default()
     };
     let never = |_: &[crate::continuation::Event]| false;
+    // The tangent bordered by the F and Ω directions together (not by Ω
+    // alone, singular where the locus turns in Ω): a start at a turn is
+    // regular too. Each run goes one way along it.
+    let mut b = vec![0.0; n + 2];
+    b[n] = std::f64::consts::FRAC_1_SQRT_2;
+    b[n + 1] = std::f64::consts::FRAC_1_SQRT_2;
+    let t0 = match tangent_with_border(&ext, &v[..=n], v[n + 1], &b) {
+        Ok(t) => t,
+        Err(_) => {
+            b[n] = -b[n];
+            tangent_with_border(&ext, &v[..=n], v[n + 1], &b)?
+        }
+    };
     let run = |dir: f64| -> Result<Branch> {
-        match continue_branch(&ext, &v[..=n], v[n + 1], dir, &copts, &never) {
+        let t: Vec<f64> = t0.iter().map(|x| x * dir).collect();
+        match continue_branch_along(&ext, &v[..=n], v[n + 1], t, &copts, &never) {
             Err(RollError::InvalidParameter { name, reason }) => {
                 Err(RollError::InvalidParameter { name, reason })
             }
@@ -636,7 +658,7 @@ pub fn two_parameter_loci(
             };
             let known = loci
                 .iter()
-                .any(|l| l.kind == kind && l.distance(w, e.p) < 2e-3);
+                .any(|l| l.kind == kind && l.distance(w, e.p) < 2e-4);
             if known || e.amplitude > opts.max_amplitude {
                 continue;
             }
@@ -674,7 +696,8 @@ pub fn two_parameter_loci(
 /// search in Ω, each F solved at fixed Ω) and the crossings of the loci on
 /// the (Ω, F) plane, the lowest that is
 /// on the wedge's boundary — the first loss of stability from rest there,
-/// as [`crate::wedge::wedge_point`] classifies it (relative 1e-4).
+/// as [`crate::wedge::wedge_point`] classifies it within ΔΩ = 1e-3 and
+/// relative 2e-3 in F (the boundary jumps at corners and turns).
 fn lowest_point(
     model: &Model,
     method: Method,
@@ -757,10 +780,12 @@ fn lowest_point(
                     )?;
                     let f = f_on(a, w, f_guess);
                     if f.is_finite() {
+                        // The fold's amplitude, interpolated along its chord.
+                        let amp = a.amplitude[i - 1] + s * (a.amplitude[i] - a.amplitude[i - 1]);
                         cands.push(Corner {
                             omega: w,
                             f,
-                            amplitude: f64::NAN,
+                            amplitude: amp,
                         });
                     }
                 }
@@ -769,11 +794,15 @@ fn lowest_point(
     }
     cands.sort_by(|a, b| a.f.total_cmp(&b.f));
     for c in cands {
-        // At a corner or a turn the boundary jumps: look on both sides.
-        let on = [c.omega - 1e-6, c.omega, c.omega + 1e-6].iter().any(|&w| {
-            crate::wedge::wedge_point(model, method, w, opts)
-                .is_ok_and(|p| p.f.is_some_and(|f| (f - c.f).abs() <= 1e-4 * c.f))
-        });
+        // At a corner or a turn the boundary jumps, and next to a turn (a
+        // cusp of two folds) the one-parameter continuation may step over
+        // the fold pair: look on both sides, a little away.
+        let on = [0.0, -1e-6, 1e-6, -1e-4, 1e-4, -1e-3, 1e-3]
+            .iter()
+            .any(|&d| {
+                crate::wedge::wedge_point(model, method, c.omega + d, opts)
+                    .is_ok_and(|p| p.f.is_some_and(|f| (f - c.f).abs() <= 2e-3 * c.f))
+            });
         if on {
             return Ok(Some(c));
         }
