@@ -69,3 +69,59 @@ def test_hb_response_and_one_harmonic():
     # M(x0) = 1 - 3/4 x0^2 for x - x^3.
     np.testing.assert_allclose(oh["M_coefficients"][:3], [1.0, 0.0, -0.75], atol=1e-15)
     assert len(oh["fold_low"]["F"]) > 0
+
+
+def test_two_parameter_loci_pass_through_one_parameter_folds_and_flips():
+    # The (Omega, F) loci continued from one seed must contain the folds and
+    # flips the one-parameter continuations in F find at other Omega.
+    m = roll.Model.escape(zeta=0.05)
+    r = roll.loci_two_parameter(m, [0.8], method="hb-3", omega_min=0.5, omega_max=1.2, f_max=0.4)
+    kinds = {c["kind"] for c in r["loci"]}
+    assert kinds == {"fold", "flip"}
+    for c in r["loci"]:
+        assert isinstance(c["omega"], np.ndarray) and c["omega"].shape == c["F"].shape
+    w = np.array([0.7, 0.85])
+    one = roll.loci(m, w, method="hb-3", f_max=0.4)
+    for kind, key in [("fold", "F_fold"), ("flip", "F_instability")]:
+        for wi, fi in zip(w, one[key]):
+            if np.isnan(fi):
+                continue
+            # Linear interpolation along the polyline (steps <= 0.02): 1e-3.
+            near = min(
+                np.min(np.hypot(c["omega"] - wi, c["F"] - fi))
+                for c in r["loci"]
+                if c["kind"] == kind
+            )
+            assert near < 2e-2, (kind, wi, fi, near)
+    low = r["lowest"]
+    grid = roll.loci(m, np.linspace(0.7, 0.95, 26), method="hb-3", f_max=0.4)["lowest"]
+    assert low["F"] == pytest.approx(grid["f0"], rel=1e-4)
+    assert low["omega"] == pytest.approx(grid["omega_f"], abs=1e-3)
+    with pytest.raises(ValueError):
+        roll.loci_two_parameter(m, [0.8], omega_min=1.0, omega_max=0.5)
+    with pytest.raises(ValueError):
+        roll.loci_two_parameter(m, [0.8], method="nope")
+
+
+def test_cli_two_parameter_matches_python(tmp_path):
+    import json
+    import shutil
+    import subprocess
+    from pathlib import Path
+
+    exe = shutil.which("capsize") or str(Path(__file__).resolve().parents[2] / "target/release/capsize")
+    if not Path(exe).exists():
+        pytest.skip("capsize CLI not built")
+    out = subprocess.run(
+        [exe, "loci", "--model", "escape", "--method", "hb", "--f-max", "0.4", "--two-parameter",
+         "--out", str(tmp_path / "w")],
+        check=True, capture_output=True, text=True,
+    )
+    summary = json.loads(out.stdout)
+    cli = summary["methods"][0]["two_parameter_lowest_point"]
+    m = roll.Model.escape(zeta=0.05)
+    py = roll.loci_two_parameter(m, [0.6, 0.8, 1.0], method="hb", f_max=0.4)["lowest"]
+    assert cli["F"] == pytest.approx(py["F"], rel=1e-6)
+    assert (tmp_path / "w.png").exists()
+    bad = subprocess.run([exe, "loci", "--two-parameter", "--seeds", "1000"], capture_output=True, text=True)
+    assert bad.returncode != 0 and len(bad.stderr.strip().splitlines()) == 1

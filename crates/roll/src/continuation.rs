@@ -181,11 +181,12 @@ impl Work {
         let n = self.jac.nrows();
         let m = n + 1;
         if m <= SMALL {
-            for i in 0..m {
+            for i in 0..n {
                 for j in 0..m {
-                    self.a[i * m + j] = if i < n { self.jac[(i, j)] } else { t[j] };
+                    self.a[i * m + j] = self.jac[(i, j)];
                 }
             }
+            self.a[n * m..(n + 1) * m].copy_from_slice(&t[..m]);
             self.x.copy_from_slice(rhs);
             solve_dense_small(&mut self.a, &mut self.x)
         } else {

@@ -386,10 +386,9 @@ impl HarmonicBalance {
             d_omega[i] = 2.0 * omega * ddx + m.damping.derivative(v) * dx;
         }
         // Pass 2: the projections, with the weighted basis w_k·φ_k(ψ_i).
-        for i in 0..q {
-            let wphi = &t.wphi[i * n..(i + 1) * n];
+        for (wphi, &ei) in t.wphi.chunks_exact(n).zip(e.iter()) {
             for (rk, &w) in r.iter_mut().zip(wphi) {
-                *rk += w * e[i];
+                *rk += w * ei;
             }
         }
         if let Some(j) = jac {
@@ -408,10 +407,9 @@ impl HarmonicBalance {
             }
             if let Some(oc) = omega_col {
                 let col = j.col_as_slice_mut(oc);
-                for i in 0..q {
-                    let wphi = &t.wphi[i * n..(i + 1) * n];
+                for (wphi, &di) in t.wphi.chunks_exact(n).zip(d_omega.iter()) {
                     for (jk, &w) in col.iter_mut().zip(wphi) {
-                        *jk += w * d_omega[i];
+                        *jk += w * di;
                     }
                 }
             }

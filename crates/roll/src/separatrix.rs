@@ -259,7 +259,7 @@ impl Separatrix {
                 (0.5 * (e(lower) + e(upper)), false)
             }
         };
-        if tails.iter().any(|t| !(t.lambda > 0.0)) {
+        if tails.iter().any(|t| t.lambda.is_nan() || t.lambda <= 0.0) {
             return Err(RollError::InvalidParameter {
                 name: "restoring",
                 reason: "a degenerate saddle (R'(x_s) = 0): no exponential approach".into(),
