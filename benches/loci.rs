@@ -2,6 +2,7 @@
 //! the seventh-order model, 200-point one-harmonic loci (the paper's
 //! x0-parametrised fold and symmetry-breaking loci, and the continuation
 //! wedge with N = 1), and a 21-point shooting wedge of the escape equation.
+//! Targets: Melnikov < 10 ms, hb1 wedge < 50 ms, shooting < 10 s.
 
 use capsize::roll::Model;
 use capsize::roll::melnikov::Melnikov;
