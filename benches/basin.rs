@@ -2,6 +2,11 @@
 //! the 501² grid × 16 cycles of the escape equation
 //! (2ζ = 0.1, Ω = 0.85, F = 0.07, x ∈ [−1, 1.2], ẋ ∈ [−1, 1]), on 1 and 2
 //! threads. Parallel efficiency = (rate on 2) / (2 × rate on 1).
+//!
+//! On a shared VM the hypervisor may take time from the vCPUs (the "steal"
+//! of /proc/stat), which slows the 2-thread wall clock without any cost in
+//! the code: the CPU-time rates printed after criterion's, with the steal
+//! share, tell the two apart.
 
 use capsize::roll::Model;
 use capsize::roll::basin::{BasinOptions, Monitor, Window, compute_basin};
@@ -42,6 +47,19 @@ fn cpu_seconds() -> Option<f64> {
     Some(ticks / 100.0)
 }
 
+/// (steal, total) jiffies of all CPUs from /proc/stat, if any: the time the
+/// hypervisor gave this VM's vCPUs to someone else.
+fn steal_jiffies() -> Option<(f64, f64)> {
+    let stat = std::fs::read_to_string("/proc/stat").ok()?;
+    let line = stat.lines().find(|l| l.starts_with("cpu "))?;
+    let v: Vec<f64> = line
+        .split_whitespace()
+        .skip(1)
+        .filter_map(|f| f.parse().ok())
+        .collect();
+    Some((*v.get(7)?, v.iter().take(8).sum()))
+}
+
 /// Rates per CPU-second beside the wall-clock ones: on a shared machine the
 /// wall clock of 2 threads measures the other jobs too, while the CPU time
 /// shows whether parallel work costs extra per trajectory.
@@ -52,6 +70,7 @@ fn cpu_time_rates(model: &Model, opts: &BasinOptions) {
             .num_threads(threads)
             .build()
             .expect("thread pool");
+        let s0 = steal_jiffies();
         let (Some(c0), t0) = (cpu_seconds(), std::time::Instant::now()) else {
             return;
         };
@@ -61,8 +80,12 @@ fn cpu_time_rates(model: &Model, opts: &BasinOptions) {
         }
         let wall = t0.elapsed().as_secs_f64() / reps as f64;
         let cpu = (cpu_seconds().unwrap_or(c0) - c0) / reps as f64;
+        let stolen = match (s0, steal_jiffies()) {
+            (Some((a, ta)), Some((b, tb))) if tb > ta => 100.0 * (b - a) / (tb - ta),
+            _ => f64::NAN,
+        };
         println!(
-            "threads {threads}: wall {wall:.3} s/grid ({:.3e} cycles/s), cpu {cpu:.3} s/grid ({:.3e} cycles per cpu-second)",
+            "threads {threads}: wall {wall:.3} s/grid ({:.3e} cycles/s), cpu {cpu:.3} s/grid ({:.3e} cycles per cpu-second), hypervisor steal {stolen:.0}%",
             work / wall,
             work / cpu
         );
