@@ -281,7 +281,7 @@ const FAC_MAX: f64 = 10.0; // largest step ratio h_new/h
 /// gives −1000.
 #[inline]
 fn log2_coarse(x: f64) -> f64 {
-    if !(x > 1e-300) || !x.is_finite() {
+    if x.is_nan() || x <= 1e-300 || !x.is_finite() {
         return if x > 1.0 { 1000.0 } else { -1000.0 };
     }
     let bits = x.to_bits();
