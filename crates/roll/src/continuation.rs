@@ -340,19 +340,15 @@ pub fn initial_tangent<P: Problem + ?Sized>(
     p: f64,
     direction: f64,
 ) -> Result<Vec<f64>> {
-    let n = pb.dim();
-    let mut w = Work::new(n);
-    pb.eval(z, p, &mut w.r, Some(&mut w.jac))?;
-    let mut e = vec![0.0; n + 1];
-    e[n] = 1.0;
-    if !w.bordered_solve(&e, &e.clone()) {
-        return Err(RollError::NoConvergence {
-            method: "continuation",
-            reason: "singular Jacobian at the starting point".into(),
-        });
-    }
-    let s = w.x.iter().map(|v| v * v).sum::<f64>().sqrt() * direction.signum();
-    Ok(w.x.iter().map(|v| v / s).collect())
+    // Bordered by e_p: the tangent whose p-component is positive.
+    let mut e = vec![0.0; pb.dim() + 1];
+    e[pb.dim()] = 1.0;
+    let t = tangent_with_border(pb, z, p, &e)?;
+    Ok(if direction.is_sign_negative() {
+        t.iter().map(|v| -v).collect()
+    } else {
+        t
+    })
 }
 
 /// Continues the branch from the solution (z0, p0) in the direction of
