@@ -441,6 +441,10 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
                 }
             }
             if let Some((_, kind, found)) = first {
+                if found[n] < opts.p_min || found[n] > opts.p_max {
+                    // The event lies beyond the range: so does the branch.
+                    break;
+                }
                 let zf = found[..n].to_vec();
                 branch.events.push(Event {
                     kind,

@@ -272,6 +272,9 @@ fn branch_from_rest(
     let copts = ContinuationOptions {
         h0: 1e-3,
         h_max: opts.h_max,
+        // A branch that folds back through F = 0 has left the response
+        // from rest: F < 0 is the same forcing half a period later.
+        p_min: 0.0,
         p_max: opts.f_max,
         max_amplitude: opts.max_amplitude,
         ..ContinuationOptions::default()
@@ -480,6 +483,39 @@ fn golden(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64, best: (f64, f64)) -> R
 mod tests {
     use super::*;
     use crate::one_harmonic::OneHarmonic;
+
+    #[test]
+    fn events_beyond_the_forcing_range_are_not_reported() {
+        // With long steps allowed, the step that leaves [0, f_max] may hold
+        // the branch's next event: it lies outside the range and must not be
+        // reported as a boundary (nor may F < 0 after a branch folds back).
+        let m = Model::escape(0.05, 0.0, 1.0).unwrap();
+        for (method, omega) in [
+            (Method::HarmonicBalance(1), 0.776),
+            (Method::HarmonicBalance(3), 0.82),
+            (Method::Shooting, 0.82),
+        ] {
+            for f_max in [0.05, 0.08, 0.12, 0.15] {
+                let opts = LociOptions {
+                    f_max,
+                    h_max: 1.0,
+                    ..LociOptions::default()
+                };
+                let b = response_branch(&m, method, omega, &opts).unwrap();
+                for e in &b.events {
+                    assert!(
+                        (0.0..=f_max).contains(&e.p),
+                        "{method} Ω={omega} f_max={f_max}: event at F={}",
+                        e.p
+                    );
+                }
+                let wp = wedge_point(&m, method, omega, &opts).unwrap();
+                for f in [wp.f, wp.f_fold, wp.f_instability].into_iter().flatten() {
+                    assert!((0.0..=f_max).contains(&f), "{method}: {f}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn methods_parse_and_print() {
