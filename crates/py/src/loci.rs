@@ -3,6 +3,7 @@
 
 use crate::errors::roll_err;
 use crate::roll::PyModel;
+use capsize_roll::Model;
 use capsize_roll::locus::{LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::Melnikov;
 use capsize_roll::one_harmonic::OneHarmonic;
@@ -15,6 +16,25 @@ use pyo3::types::PyDict;
 
 fn arr<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_vec(py, v)
+}
+
+/// The checked inputs shared by the loci functions: φ_v (rad), the method,
+/// the model and the continuation options.
+fn loci_setup(
+    model: &PyModel,
+    method: &str,
+    f_max: f64,
+    max_amplitude: f64,
+    phi_v_deg: f64,
+) -> PyResult<(f64, Method, Model, LociOptions)> {
+    let pv = phi_v(phi_v_deg)?;
+    let method: Method = method.parse().map_err(roll_err)?;
+    let opts = LociOptions {
+        f_max,
+        max_amplitude,
+        ..LociOptions::default()
+    };
+    Ok((pv, method, model.model().clone(), opts))
 }
 
 fn phi_v(deg: f64) -> PyResult<f64> {
@@ -141,14 +161,7 @@ fn loci<'py>(
     max_amplitude: f64,
     phi_v_deg: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let pv = phi_v(phi_v_deg)?;
-    let method: Method = method.parse().map_err(roll_err)?;
-    let m = model.model().clone();
-    let opts = LociOptions {
-        f_max,
-        max_amplitude,
-        ..LociOptions::default()
-    };
+    let (pv, method, m, opts) = loci_setup(model, method, f_max, max_amplitude, phi_v_deg)?;
     let (wg, low) = py
         .detach(|| {
             let wg = wedge(&m, method, &omegas, &opts)?;
@@ -229,14 +242,7 @@ fn loci_two_parameter<'py>(
     h_max: f64,
     phi_v_deg: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let pv = phi_v(phi_v_deg)?;
-    let method: Method = method.parse().map_err(roll_err)?;
-    let m = model.model().clone();
-    let opts = LociOptions {
-        f_max,
-        max_amplitude,
-        ..LociOptions::default()
-    };
+    let (pv, method, m, opts) = loci_setup(model, method, f_max, max_amplitude, phi_v_deg)?;
     let lopts = LocusOptions {
         omega_min,
         omega_max,
