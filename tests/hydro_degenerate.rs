@@ -99,6 +99,28 @@ fn plane_containing_faces_gives_the_limit_from_below() {
 }
 
 #[test]
+fn hydrostatics_on_the_deck_are_the_limit_from_below() {
+    // At a draught equal to the depth the deck is the waterplane: the
+    // particulars are those of a plane 1e-9 m below, not an error. Above the
+    // deck there is no waterplane.
+    let bx = Hull::from_mesh(builtin::box_hull(10.0, 4.0, 3.0, [5, 2, 3]).unwrap()).unwrap();
+    let at = |t: f64| {
+        bx.hydrostatics(
+            &Waterplane::from_draft_heel_trim(t, 0.0, 0.0).unwrap(),
+            1.025,
+            None,
+        )
+    };
+    let (deck, below) = (at(3.0).unwrap(), at(3.0 - 1e-9).unwrap());
+    assert!((deck.volume_m3 - 120.0).abs() < 1e-10);
+    assert!((deck.waterplane_area_m2 - 40.0).abs() < 1e-10);
+    // BM_T = B²/(12 T) for a box: 16/36.
+    assert!((deck.bmt_m - 16.0 / 36.0).abs() < 1e-10);
+    assert!((deck.km_m - below.km_m).abs() < 1e-8);
+    assert!(at(3.0 + 1e-9).is_err());
+}
+
+#[test]
 fn a_stepped_hull_with_a_face_in_the_waterplane_is_continuous_through_it() {
     // Two boxes glued: a wide lower box and a narrow upper one. The shoulder
     // (the wide box's top minus the narrow footprint) is a face lying in the

@@ -520,7 +520,7 @@ fn curve_chart(points: &[IntegrityPoint], model: &Model, opts: &BasinOptions) ->
     }
 }
 
-/// GIM in ten bands, from dark (0) to pale (1).
+/// GIM in ten bands, from dark (0) to pale (≥ 0.9).
 fn map_raster(
     points: &[IntegrityPoint],
     omegas: &[f64],
@@ -545,11 +545,14 @@ fn map_raster(
     colors.push(RGBColor(200, 200, 200));
     let mut labels: Vec<String> = (0..bands)
         .map(|b| {
-            format!(
-                "GIM {:.1}–{:.1}",
-                b as f64 / bands as f64,
-                (b + 1) as f64 / bands as f64
-            )
+            let lo = b as f64 / bands as f64;
+            // The top band holds GIM ≥ 0.9: a forced basin may exceed the
+            // unforced one inside a clipped window.
+            if b + 1 == bands {
+                format!("GIM ≥ {lo:.1}")
+            } else {
+                format!("GIM {lo:.1}–{:.1}", (b + 1) as f64 / bands as f64)
+            }
         })
         .collect();
     labels.push("not computed".into());

@@ -794,6 +794,11 @@ pub fn gz_chart(curve: &GzCurve, title: &str) -> LineChart {
             ),
         ],
         markers,
+        // The legend on the side away from GZ_max, clear of its label.
+        legend: match pts.first().zip(pts.last()) {
+            Some((a, b)) if s.angle_gz_max_deg < 0.5 * (a.0 + b.0) => Legend::UpperRight,
+            _ => Legend::UpperLeft,
+        },
         ..Default::default()
     }
 }
@@ -885,10 +890,12 @@ pub struct DemoArgs {
 impl DemoArgs {
     fn run(self) -> CliResult {
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
-        let spec = "wigley:L=100,B=10,T=6.25,D=10,nx=120,nz_below=24,nz_above=8";
+        // Freeboard 1.75 m and KG 4.9 m: GM ≈ 0.38 m, GZ_max ≈ 0.18 m near
+        // 30° and vanishing near 62°, the shape of a real ship's curve.
+        let spec = "wigley:L=100,B=10,T=6.25,D=8,nx=120,nz_below=24,nz_above=8";
         let hull = Hull::from_spec_or_path(spec)?;
         let rho = RHO_SEA;
-        let kg = 4.5;
+        let kg = 4.9;
         let g = Vec3::new(0.0, 0.0, kg);
         let drafts: Vec<f64> = (1..=16).map(|i| 0.5 * i as f64).collect();
         let table = drafts
@@ -921,7 +928,7 @@ impl DemoArgs {
         )?;
         gz_chart(
             &curve,
-            "GZ curve of the Wigley hull, level keel, KG = 4.5 m",
+            &format!("GZ curve of the Wigley hull, level keel, KG = {kg} m"),
         )
         .save(&self.out.join("gz.png"))?;
         let mut report = demo_report(spec, &design, &eq, &curve, kg);
@@ -938,7 +945,11 @@ impl DemoArgs {
             "hydrostatic_curves.png",
             "gz.json",
             "gz.png",
+            "gz.csv",
             "melnikov.png",
+            "capsize_diagram.png",
+            "capsize_diagram.csv",
+            "capsize_diagram.json",
             "basin.png",
         ];
         println!("wrote {}", display_files(&self.out, &files));
@@ -989,6 +1000,61 @@ fn demo_roll(
     }
     .save(&out.join("melnikov.png"))?;
     let best = mel.criterion1(0.4, 1.6, phi_v)?;
+    // The capsize diagram, by the same code as `capsize loci` on the table.
+    let gz_csv = out.join("gz.csv");
+    write_atomic(
+        &gz_csv,
+        csv(
+            &["heel_deg", "gz_m"],
+            heels.iter().zip(&gz).map(|(&h, &g)| vec![h, g]),
+        )
+        .as_bytes(),
+    )?;
+    let diagram_args: Vec<std::ffi::OsString> = ["--model", "gz", "--gz-file"]
+        .iter()
+        .map(|s| s.into())
+        .chain([gz_csv.clone().into_os_string()])
+        .chain(
+            [
+                "--gm".to_string(),
+                format!("{gm}"),
+                "--zeta".into(),
+                format!("{zeta}"),
+                "--method".into(),
+                "hb,hb-7,shooting".into(),
+                "--f-max".into(),
+                "0.4".into(),
+                "--points".into(),
+                "41".into(),
+                "--out".into(),
+            ]
+            .into_iter()
+            .map(Into::into),
+        )
+        .chain([out.join("capsize_diagram").into_os_string()])
+        .collect();
+    let diagram =
+        crate::loci_cmds::capsize_diagram(crate::loci_cmds::loci_args(diagram_args.clone())?)?;
+    let mut wedge_rows = String::new();
+    for m in diagram["methods"].as_array().into_iter().flatten() {
+        let low = &m["lowest_point"];
+        let num = |v: &serde_json::Value| v.as_f64().map_or("-".into(), |v| format!("{v:.4}"));
+        wedge_rows.push_str(&format!(
+            "| {} | {} | {} | {} |\n",
+            m["method"].as_str().unwrap_or("?"),
+            num(&low["f0"]),
+            num(&low["omega_f"]),
+            num(&low["ak0"]),
+        ));
+    }
+    let command = std::iter::once("capsize loci".to_string())
+        .chain(
+            diagram_args
+                .iter()
+                .map(|a| a.to_string_lossy().into_owned()),
+        )
+        .collect::<Vec<_>>()
+        .join(" ");
     let f_m = mel.threshold(omega)?;
     let forced = model.with_forcing_amplitude(1.25 * f_m);
     let mut opts = BasinOptions::new(Window::new((-1.2, 1.2), (-1.0, 1.0), 201, 201)?);
@@ -1004,7 +1070,14 @@ The GZ curve above becomes the restoring term of the scaled roll equation \
 - Melnikov criterion 1 over Ω ∈ [0.4, 1.6]: min F_M = {:.5} at Ω = {:.3}; min Ak = {:.5} at Ω = {:.3}.\n\
 - At Ω = {omega}: F_M = {f_m:.5}. With F = 1.25·F_M = {:.5} the safe basin after 16 cycles keeps \
 {:.1}% of the window (GIM = {gim:.3} against the unforced basin).\n\n\
-![Melnikov](melnikov.png)\n\n![basin](basin.png)\n",
+![Melnikov](melnikov.png)\n\n\
+### Capsize diagram\n\n\
+The steady-state wedge: the fold of the non-resonant response and the symmetry-breaking \
+(pitchfork) instability of the resonant one, by one-harmonic and seven-harmonic balance and by \
+shooting, under the Melnikov curve of transient capsize. Its lowest point (F0 at Ω0, and Ak0 = min F·φ_v/Ω²):\n\n\
+| method | F0 | Ω0 | Ak0 |\n|---|---|---|---|\n{wedge_rows}\n\
+Reproduce with `{command}`.\n\n\
+![capsize diagram](capsize_diagram.png)\n\n![basin](basin.png)\n",
         phi_v.to_degrees(),
         best.f_min,
         best.omega_f,

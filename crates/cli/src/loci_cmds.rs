@@ -168,7 +168,7 @@ impl LociCommand {
         match self {
             Self::Melnikov(a) => run_melnikov(a),
             Self::Hb(a) => run_hb(a),
-            Self::Loci(a) => run_loci(a),
+            Self::Loci(a) => print_json(&capsize_diagram(a)?),
         }
     }
 }
@@ -334,7 +334,29 @@ fn read_overlay(path: &Path) -> Result<Vec<(f64, f64)>, String> {
     Ok(out)
 }
 
-fn run_loci(a: LociArgs) -> CliResult {
+/// Parses the arguments of `capsize loci` (without the command name), for
+/// callers that run the same diagram, such as the demo.
+pub(crate) fn loci_args<I, T>(args: I) -> Result<LociArgs, clap::Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    #[derive(clap::Parser)]
+    struct Loci {
+        #[command(flatten)]
+        a: LociArgs,
+    }
+    let argv = std::iter::once(std::ffi::OsString::from("capsize loci"))
+        .chain(args.into_iter().map(Into::into));
+    Ok(<Loci as clap::Parser>::try_parse_from(argv)?.a)
+}
+
+/// `capsize loci`: computes the capsize diagram, writes PREFIX.{csv,json,png}
+/// if `--out` is given, and returns the summary (Melnikov criteria, each
+/// method's lowest point and area).
+pub(crate) fn capsize_diagram(
+    a: LociArgs,
+) -> Result<serde_json::Value, Box<dyn std::error::Error + Send + Sync>> {
     let model = a.model.build()?;
     let omegas = a.range.omegas()?;
     let phi_v = a.range.phi_v(&model)?;
@@ -539,17 +561,19 @@ fn run_loci(a: LociArgs) -> CliResult {
             Axis::F => "F (scaled forcing)".to_string(),
             Axis::Ak => format!("Ak (wave slope, φ_v = {:.1}°)", phi_v.to_degrees()),
         };
+        let n_labels = series.iter().filter(|s| !s.name.is_empty()).count() as f64;
         let chart = LineChart {
             title: "Capsize diagram: Melnikov curve and steady-state wedge".into(),
             x_label: "Ω = ω/ω0".into(),
             y_label,
             series,
             markers,
-            y_range: (y_max > 0.0).then_some((0.0, 1.25 * y_max)),
+            // Head room above the curves for the legend, a line per series.
+            y_range: (y_max > 0.0).then_some((0.0, (1.25 + 0.05 * n_labels) * y_max)),
             x_range: Some((a.range.omega_min, a.range.omega_max)),
             ..Default::default()
         };
         chart.save(&with_ext(prefix, "png"))?;
     }
-    print_json(&summary)
+    Ok(summary)
 }

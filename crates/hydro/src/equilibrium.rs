@@ -229,7 +229,7 @@ impl Hull {
                 method: "equilibrium (bracketed)",
                 reason: "no balance after 100 sweeps".into(),
             })?;
-        let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g), self.volume())?;
+        let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
         let stable = h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0;
         Ok(self.finish(t, it, stable, h))
     }
@@ -247,7 +247,7 @@ impl Hull {
         let mut unstable: Option<(Trial, usize)> = None;
         for s in starts {
             if let Some((t, it)) = self.newton_equilibrium(load, s.to_radians(), 0.0, tol)? {
-                let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g), self.volume())?;
+                let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
                 if h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0 {
                     return Ok(self.finish(t, it, true, h));
                 }
@@ -263,7 +263,7 @@ impl Hull {
             reason: "Newton failed from every start and the bracketed search found no balance"
                 .into(),
         })?;
-        let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g), self.volume())?;
+        let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
         let stable = h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0;
         Ok(self.finish(t, it, stable, h))
     }

@@ -172,7 +172,7 @@ impl Hull {
             }
         }
         let s = self.submerged(plane);
-        Hydrostatics::from_submerged(&s, rho, g, self.volume())
+        Hydrostatics::from_submerged(&s, rho, g)
     }
 }
 
@@ -234,16 +234,14 @@ pub struct Hydrostatics {
 
 impl Hydrostatics {
     /// Derives the particulars from a submerged state.
-    pub fn from_submerged(
-        s: &Submerged,
-        rho: f64,
-        g: Option<Vec3>,
-        hull_volume: f64,
-    ) -> Result<Self> {
+    pub fn from_submerged(s: &Submerged, rho: f64, g: Option<Vec3>) -> Result<Self> {
         if s.volume <= 0.0 {
             return Err(HydroError::OutOfWater);
         }
-        if s.area <= 0.0 || s.volume >= hull_volume * (1.0 - 1e-14) {
+        // A plane on the deck is the limit from below (its faces count as
+        // dry), with the deck as waterplane; only a plane clear above the
+        // hull leaves none.
+        if s.area <= 0.0 {
             return Err(HydroError::FullySubmerged);
         }
         let n = s.plane.n;

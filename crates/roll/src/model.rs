@@ -99,9 +99,15 @@ impl Polynomial {
     }
 }
 
-/// A restoring curve tabulated from a GZ curve, interpolated by a monotone
-/// (shape-preserving, Fritsch–Carlson) piecewise cubic and scaled as
-/// R(x) = GZ(x·φ_v) / (GM·φ_v), so that R'(0) = 1 when GM = GZ'(0).
+/// A restoring curve tabulated from a GZ curve, interpolated by the C2 cubic
+/// spline (not-a-knot ends) and scaled as R(x) = GZ(x·φ_v) / (GM·φ_v), so
+/// that R'(0) = 1 when GM = GZ'(0).
+///
+/// The spline, not a shape-preserving C1 cubic, because the integrators are
+/// of order 5: every node where R'' jumps costs a cluster of rejected steps
+/// and leaves an error the step control does not see. With a C1 cubic the
+/// shooting wedge of a 1° table of sin(πx)/π was off by up to 1.3e-2 in F;
+/// with the spline by 4e-8 (`tests/tabulated_gz.rs`).
 ///
 /// The table covers heel to both sides: a curve given for φ ≥ 0 only is
 /// extended as an odd function.
@@ -165,6 +171,12 @@ impl TabulatedGz {
             phi = nphi;
             gz = ngz;
         }
+        if phi.len() < 4 {
+            return Err(RollError::InvalidCurve(format!(
+                "need at least 4 points across both sides of zero heel, got {}",
+                phi.len()
+            )));
+        }
         // Values within round-off of zero count as zero (sin 180° is 1e-16).
         let tol = 1e-9 * gz.iter().fold(0.0f64, |a, g| a.max(g.abs()));
         let phi_v = phi
@@ -182,7 +194,7 @@ impl TabulatedGz {
             })?;
         let x: Vec<f64> = phi.iter().map(|p| p / phi_v).collect();
         let r: Vec<f64> = gz.iter().map(|g| g / (gm * phi_v)).collect();
-        let m = fritsch_carlson_slopes(&x, &r);
+        let m = spline_slopes(&x, &r);
         Ok(Self { x, r, m, phi_v, gm })
     }
 
@@ -278,24 +290,45 @@ impl TabulatedGz {
     }
 }
 
-/// Fritsch–Carlson slopes: harmonic-mean interior slopes, zero at extrema,
-/// so the interpolant is monotone wherever the data are.
-fn fritsch_carlson_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
+/// The node slopes of the C2 cubic spline through (x_i, y_i) with
+/// not-a-knot ends (the third derivative continuous at x_1 and x_(n−2)),
+/// which reproduces any cubic exactly. Needs n ≥ 4.
+///
+/// Interior rows are the C2 conditions in Hermite form,
+/// h_i·m_(i−1) + 2(h_(i−1) + h_i)·m_i + h_(i−1)·m_(i+1) = 3(h_i·δ_(i−1) + h_(i−1)·δ_i),
+/// with h_i = x_(i+1) − x_i and δ_i the slope of interval i; the tridiagonal
+/// system is solved by elimination without pivoting (every pivot is a
+/// positive sum of interval lengths).
+fn spline_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
     let n = x.len();
-    let delta: Vec<f64> = (0..n - 1)
-        .map(|i| (y[i + 1] - y[i]) / (x[i + 1] - x[i]))
-        .collect();
-    let mut m = vec![0.0; n];
-    m[0] = delta[0];
-    m[n - 1] = delta[n - 2];
+    debug_assert!(n >= 4);
+    let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let d: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
+    // Rows a_i·m_(i−1) + b_i·m_i + c_i·m_(i+1) = r_i.
+    let (mut a, mut b, mut c, mut r) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (h0, h1) = (h[0], h[1]);
+    b[0] = h1;
+    c[0] = h0 + h1;
+    r[0] = ((h0 + 2.0 * (h0 + h1)) * h1 * d[0] + h0 * h0 * d[1]) / (h0 + h1);
     for i in 1..n - 1 {
-        let (d0, d1) = (delta[i - 1], delta[i]);
-        if d0 * d1 > 0.0 {
-            let (h0, h1) = (x[i] - x[i - 1], x[i + 1] - x[i]);
-            let w1 = 2.0 * h1 + h0;
-            let w2 = h1 + 2.0 * h0;
-            m[i] = (w1 + w2) / (w1 / d0 + w2 / d1);
-        }
+        a[i] = h[i];
+        b[i] = 2.0 * (h[i - 1] + h[i]);
+        c[i] = h[i - 1];
+        r[i] = 3.0 * (h[i] * d[i - 1] + h[i - 1] * d[i]);
+    }
+    let (ha, hb) = (h[n - 2], h[n - 3]);
+    a[n - 1] = ha + hb;
+    b[n - 1] = hb;
+    r[n - 1] = ((ha + 2.0 * (ha + hb)) * hb * d[n - 2] + ha * ha * d[n - 3]) / (ha + hb);
+    for i in 1..n {
+        let w = a[i] / b[i - 1];
+        b[i] -= w * c[i - 1];
+        r[i] -= w * r[i - 1];
+    }
+    let mut m = vec![0.0; n];
+    m[n - 1] = r[n - 1] / b[n - 1];
+    for i in (0..n - 1).rev() {
+        m[i] = (r[i] - c[i] * m[i + 1]) / b[i];
     }
     m
 }
@@ -557,11 +590,80 @@ mod tests {
         for i in 0..40 {
             let x = -0.95 + 0.05 * i as f64;
             let exact = (std::f64::consts::PI * x).sin() / std::f64::consts::PI;
-            assert!((t.eval(x) - exact).abs() < 2e-3, "x={x}");
+            // The spline's error is (5/384)·h⁴·max|R⁗| ≈ 2.4e-7 at h = 5°.
+            assert!((t.eval(x) - exact).abs() < 5e-7, "x={x}");
             assert!((t.eval(-x) + t.eval(x)).abs() < 1e-14);
             let h = 1e-6;
             let fdv = (t.potential(x + h) - t.potential(x - h)) / (2.0 * h);
             assert!((fdv - t.eval(x)).abs() < 1e-7);
+        }
+    }
+
+    /// GZ = sin φ sampled every `step` degrees on [0°, 180°].
+    fn sine_table(step: f64) -> TabulatedGz {
+        let n = (180.0 / step).round() as usize;
+        let deg: Vec<f64> = (0..=n).map(|i| step * i as f64).collect();
+        let gz: Vec<f64> = deg.iter().map(|d| d.to_radians().sin()).collect();
+        TabulatedGz::from_gz(&deg, &gz, 1.0).unwrap()
+    }
+
+    #[test]
+    fn tabulated_gz_converges_at_fourth_order() {
+        let err = |t: &TabulatedGz| {
+            (0..400)
+                .map(|i| {
+                    let x = -0.99 + 0.00495 * i as f64;
+                    let exact = (std::f64::consts::PI * x).sin() / std::f64::consts::PI;
+                    (t.eval(x) - exact).abs()
+                })
+                .fold(0.0f64, f64::max)
+        };
+        // Coarser tables converge faster (≈ 2⁵) before the not-a-knot ends'
+        // O(h⁴) term takes over; by 2.5° halving the step divides the error
+        // by 2⁴ = 16.
+        let (e1, e2) = (err(&sine_table(2.5)), err(&sine_table(1.25)));
+        let order = (e1 / e2).log2();
+        assert!(
+            (3.7..4.3).contains(&order),
+            "order {order} ({e1:e} / {e2:e})"
+        );
+    }
+
+    #[test]
+    fn tabulated_gz_reproduces_a_cubic_on_uneven_nodes() {
+        // Not-a-knot ends make the spline exact for any cubic, so the table
+        // of GZ = φ − φ³/φ_v² (φ_v = 1 rad) on uneven nodes returns
+        // R(x) = x − x³ and R'(x) = 1 − 3x² to round-off.
+        let deg = [0.0, 7.0, 12.5, 30.0, 41.0, 57.2958, 70.0, 95.0];
+        let gz: Vec<f64> = deg
+            .iter()
+            .map(|d: &f64| {
+                let p = d.to_radians();
+                p - p * p * p
+            })
+            .collect();
+        let t = TabulatedGz::from_gz(&deg, &gz, 1.0).unwrap();
+        assert!((t.phi_v - 1.0).abs() < 1e-5);
+        for i in 0..60 {
+            let x = -1.6 + 0.054 * i as f64;
+            let (xr, pv) = (x * t.phi_v, t.phi_v);
+            let exact = (xr - xr * xr * xr) / pv;
+            let dexact = 1.0 - 3.0 * xr * xr;
+            assert!((t.eval(x) - exact).abs() < 1e-12, "x={x}");
+            assert!((t.derivative(x) - dexact).abs() < 1e-11, "x={x}");
+        }
+    }
+
+    #[test]
+    fn tabulated_gz_is_twice_continuously_differentiable() {
+        // One-sided differences of R' at each node agree to O(δ·R‴): a C1
+        // cubic's jumps in R'' would be of order h·R‴ ≈ 0.1 here.
+        let t = sine_table(5.0);
+        let d = 1e-6;
+        for &x in t.x.iter().filter(|x| x.abs() < 0.98) {
+            let left = (t.derivative(x) - t.derivative(x - d)) / d;
+            let right = (t.derivative(x + d) - t.derivative(x)) / d;
+            assert!((left - right).abs() < 1e-4, "x={x}: {left} vs {right}");
         }
     }
 
@@ -571,6 +673,8 @@ mod tests {
         assert!(Model::escape(0.05, f64::NAN, 1.0).is_err());
         assert!(Model::escape(0.05, 0.1, 0.0).is_err());
         assert!(TabulatedGz::from_gz(&[0.0, 10.0], &[0.0, 0.1], 1.0).is_err());
+        // Three nodes given on both sides are too few for the spline.
+        assert!(TabulatedGz::from_gz(&[-10.0, 0.0, 10.0], &[-0.1, 0.0, 0.1], 1.0).is_err());
         assert!(TabulatedGz::from_gz(&[0.0, 10.0, 20.0], &[0.0, 0.1, 0.2], 1.0).is_err());
         assert!(TabulatedGz::from_gz(&[0.0, 20.0, 10.0], &[0.0, 0.1, -0.2], 1.0).is_err());
     }
