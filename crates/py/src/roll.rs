@@ -264,7 +264,8 @@ impl PyModel {
     }
 
     /// A tabulated GZ curve (heel in degrees, GZ in metres, GM in metres),
-    /// scaled as R(x) = GZ(x·φ_v)/(GM·φ_v).
+    /// interpolated by the C2 cubic spline and scaled as
+    /// R(x) = GZ(x·φ_v)/(GM·φ_v).
     #[staticmethod]
     #[pyo3(signature = (heel_deg, gz_m, gm, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]

@@ -119,7 +119,9 @@ class Model:
     def from_gz(heel_deg: _Sequence[float], gz_m: _Sequence[float], gm: float, zeta: float = 0.05,
                 forcing: float = 0.0, omega: float = 1.0, psi0_deg: float = 0.0, bias: float = 0.0,
                 d2: float = 0.0, d3: float = 0.0) -> Model:
-        """A tabulated GZ curve scaled as R(x) = GZ(x phi_v)/(GM phi_v)."""
+        """A tabulated GZ curve (heel in degrees, GZ in m, given for heel >= 0 and
+        extended as an odd function), interpolated by the C2 cubic spline and
+        scaled as R(x) = GZ(x phi_v)/(GM phi_v)."""
     @property
     def zeta(self) -> float: ...
     @property
