@@ -8,8 +8,8 @@
 //! the code: the CPU-time rates printed after criterion's, with the steal
 //! share, tell the two apart.
 
-use capsize::roll::Model;
 use capsize::roll::basin::{BasinOptions, Monitor, Window, compute_basin};
+use capsize::roll::{Model, Restoring, TabulatedGz};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::time::Duration;
 
@@ -92,5 +92,32 @@ fn cpu_time_rates(model: &Model, opts: &BasinOptions) {
     }
 }
 
-criterion_group!(benches, basin_escape);
+/// The same grid and forcing on a tabulated restoring curve: GZ = GM·sin φ
+/// every degree over 0–180° (φ_v = 180°, R(x) = sin(πx)/π), the form every
+/// hull's GZ curve takes; one thread, so the figure is per core.
+fn basin_tabulated(c: &mut Criterion) {
+    let deg: Vec<f64> = (0..=180).map(f64::from).collect();
+    let gz: Vec<f64> = deg.iter().map(|d| d.to_radians().sin()).collect();
+    let table = TabulatedGz::from_gz(&deg, &gz, 1.0).expect("valid table");
+    let mut model = Model::symmetric_cubic(0.05, 0.07, 0.85).expect("valid model");
+    model.restoring = Restoring::Tabulated(table);
+    let window = Window::new((-1.0, 1.2), (-1.0, 1.0), 501, 501).expect("valid window");
+    let opts = BasinOptions::new(window);
+    let mut group = c.benchmark_group("basin_tabulated_gz_501x501x16");
+    group
+        .sample_size(10)
+        .measurement_time(Duration::from_secs(10))
+        .warm_up_time(Duration::from_secs(1));
+    group.throughput(Throughput::Elements(501 * 501 * 16));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("thread pool");
+    group.bench_function("threads_1", |b| {
+        b.iter(|| pool.install(|| compute_basin(&model, &opts, Monitor::none()).expect("basin")))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, basin_escape, basin_tabulated);
 criterion_main!(benches);

@@ -634,6 +634,66 @@ impl ScanArgs {
     }
 }
 
+/// GZ at `heels` from the equilibrium trim of `load`: held (`Axis::Fixed`)
+/// or balanced about a free-trim axis; an unbalanced stretch is an error.
+fn whole_gz_curve(
+    hull: &Hull,
+    load: &Loading,
+    eq: &capsize_hydro::Equilibrium,
+    heels: &[f64],
+    axis: Axis,
+) -> Result<Vec<f64>, Box<dyn std::error::Error + Send + Sync>> {
+    if axis == Axis::Fixed {
+        return Ok(hull
+            .gz_fixed_trim(load, heels, eq.trim_deg)?
+            .points
+            .iter()
+            .map(|p| p.gz_m)
+            .collect());
+    }
+    let c = hull.gz_free_trim(
+        load,
+        heels,
+        &Orientation {
+            axis,
+            theta0: eq.trim_deg.to_radians(),
+            psi: 0.0,
+        },
+    )?;
+    if let Some(g) = c.unbalanced_intervals_deg.first() {
+        return Err(format!(
+            "the free-trim curve is unbalanced between {} and {} deg",
+            g[0], g[1]
+        )
+        .into());
+    }
+    Ok(c.points
+        .iter()
+        .map(|p| p.gz_m.unwrap_or(f64::NAN))
+        .collect())
+}
+
+/// The roll model's restoring term from a hull: its GZ curve over 0–180°
+/// (1° steps) from the equilibrium trim of `load`, about `axis`, scaled by
+/// GM_T at that equilibrium and extended to negative heel as an odd function
+/// (a hull symmetric about its centreplane, TCG = 0).
+pub fn hull_restoring(
+    hull: &Hull,
+    load: &Loading,
+    rho: f64,
+    axis: Axis,
+) -> Result<capsize_roll::TabulatedGz, Box<dyn std::error::Error + Send + Sync>> {
+    let eq = hull.equilibrium(load, rho)?;
+    if !eq.stable {
+        return Err("the loading is unstable upright (GM_T ≤ 0): no roll model".into());
+    }
+    let gm = eq.hydrostatics.gmt_m.ok_or("no GM_T at the equilibrium")?;
+    let heels: Vec<f64> = (0..=180).map(f64::from).collect();
+    let gz = whole_gz_curve(hull, load, &eq, &heels, axis)
+        .map_err(|e| format!("{e}: the roll model needs a whole curve"))?;
+    Ok(capsize_roll::TabulatedGz::from_gz(&heels, &gz, gm)?)
+}
+
 /// `capsize criteria`.
 #[derive(Args)]
 pub struct CriteriaArgs {
@@ -660,30 +720,8 @@ impl CriteriaArgs {
         let gm0 = eq.hydrostatics.gmt_m.unwrap_or(f64::NAN);
         let heels: Vec<f64> = (0..=90).map(f64::from).collect();
         let axis: Axis = self.axis.parse()?;
-        let gz: Vec<f64> = if axis == Axis::Fixed {
-            hull.gz_fixed_trim(&load, &heels, eq.trim_deg)?
-                .points
-                .iter()
-                .map(|p| p.gz_m)
-                .collect()
-        } else {
-            let c = hull.gz_free_trim(
-                &load,
-                &heels,
-                &Orientation {
-                    axis,
-                    theta0: eq.trim_deg.to_radians(),
-                    psi: 0.0,
-                },
-            )?;
-            if let Some(g) = c.unbalanced_intervals_deg.first() {
-                return Err(format!("the free-trim curve is unbalanced between {} and {} deg: criteria need a whole curve", g[0], g[1]).into());
-            }
-            c.points
-                .iter()
-                .map(|p| p.gz_m.unwrap_or(f64::NAN))
-                .collect()
-        };
+        let gz = whole_gz_curve(&hull, &load, &eq, &heels, axis)
+            .map_err(|e| format!("{e}: criteria need a whole curve"))?;
         let result = capsize_hydro::criteria::imo_general(&heels, &gz, gm0, self.flooding_angle)?;
         if self.json {
             return print_json(

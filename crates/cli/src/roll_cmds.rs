@@ -26,6 +26,9 @@ pub enum ModelKind {
     Poly,
     /// A tabulated GZ curve read from `--gz-file` (with `--gm`).
     Gz,
+    /// The GZ curve of a hull (`--hull`, with `--kg` and `--volume` or
+    /// `--mass`), computed over 0–180° with GM_T at its equilibrium.
+    Hull,
 }
 
 /// Model selection shared by every roll command (reusable by other areas:
@@ -53,6 +56,26 @@ pub struct ModelArgs {
     /// Metacentric height GM in metres (for `--model gz`).
     #[arg(long)]
     pub gm: Option<f64>,
+    /// For `--model hull`: a mesh file (.stl, .obj) or a built-in spec such
+    /// as `wigley:L=100,B=10,T=6.25,D=8`, symmetric about its centreplane.
+    #[arg(long)]
+    pub hull: Option<String>,
+    /// For `--model hull`: KG, the centre of gravity above z = 0 (m).
+    #[arg(long)]
+    pub kg: Option<f64>,
+    /// For `--model hull`: the displacement volume (m³).
+    #[arg(long, conflicts_with = "mass")]
+    pub volume: Option<f64>,
+    /// For `--model hull`: the displacement mass (t) in sea water.
+    #[arg(long)]
+    pub mass: Option<f64>,
+    /// For `--model hull`: LCG, forward of x = 0 (m).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub lcg: f64,
+    /// For `--model hull`: the GZ curve's reference axis, `fixed` (the
+    /// equilibrium trim held) or the free-trim axes `x`, `y`, `z`.
+    #[arg(long, default_value = "fixed")]
+    pub trim_axis: String,
     /// Linear damping ratio ζ (D = 2ζẋ + …).
     #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
     pub zeta: f64,
@@ -102,6 +125,25 @@ impl ModelArgs {
                 let gm = self.gm.ok_or("--model gz needs --gm (metres)")?;
                 let (heel, gz) = read_gz_csv(path)?;
                 Restoring::Tabulated(TabulatedGz::from_gz(&heel, &gz, gm)?)
+            }
+            ModelKind::Hull => {
+                let spec = self.hull.as_deref().ok_or("--model hull needs --hull")?;
+                let kg = self.kg.ok_or("--model hull needs --kg (metres)")?;
+                let load = crate::hull_cmds::LoadArgs {
+                    volume: self.volume,
+                    mass: self.mass,
+                    kg,
+                    lcg: self.lcg,
+                    tcg: 0.0,
+                };
+                let hull = capsize_hydro::Hull::from_spec_or_path(spec)?;
+                let load = load.loading(capsize_hydro::RHO_SEA)?;
+                Restoring::Tabulated(crate::hull_cmds::hull_restoring(
+                    &hull,
+                    &load,
+                    capsize_hydro::RHO_SEA,
+                    self.trim_axis.parse()?,
+                )?)
             }
         };
         let damping = Damping {
@@ -359,6 +401,7 @@ fn model_label(m: &ModelArgs) -> String {
         ModelKind::Seventh => format!("seventh a1={} a2={}", m.a1, m.a2),
         ModelKind::Poly => "polynomial".to_string(),
         ModelKind::Gz => "GZ curve".to_string(),
+        ModelKind::Hull => format!("hull {}", m.hull.as_deref().unwrap_or("?")),
     };
     format!("{fam}, ζ={}, F={}, Ω={}", m.zeta, m.forcing, m.omega)
 }

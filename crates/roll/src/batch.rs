@@ -134,7 +134,8 @@ impl LaneRestoring for PolyLanes<'_> {
     }
 }
 
-/// A tabulated GZ curve, one lane at a time (the interval search branches).
+/// A tabulated GZ curve, one lane at a time (a lookup per lane; branch-free
+/// and select forms of it measured slower).
 struct TableLanes<'a>(&'a TabulatedGz);
 
 impl LaneRestoring for TableLanes<'_> {

@@ -111,7 +111,12 @@ impl Polynomial {
 ///
 /// The table covers heel to both sides: a curve given for φ ≥ 0 only is
 /// extended as an odd function.
+///
+/// Each interval holds its cubic in power form, so R costs one lookup and
+/// three multiply-adds; on evenly spaced nodes (every table from a hull) the
+/// lookup is one multiply and a correction, not a binary search.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(from = "GzTable")]
 pub struct TabulatedGz {
     /// Scaled abscissae x_i = φ_i/φ_v, strictly increasing.
     x: Vec<f64>,
@@ -123,6 +128,32 @@ pub struct TabulatedGz {
     pub phi_v: f64,
     /// Metacentric height GM (m).
     pub gm: f64,
+    /// Per interval i, R = c0 + t·(c1 + t·(c2 + t·c3)) with t = x − x_i.
+    #[serde(skip_serializing)]
+    pieces: Vec<[f64; 4]>,
+    /// ∫ from x_0 to x_i of R, per node.
+    #[serde(skip_serializing)]
+    prefix: Vec<f64>,
+    /// 1/h when the nodes are evenly spaced (to 1e-9·h), else 0.
+    #[serde(skip_serializing)]
+    inv_h: f64,
+}
+
+/// The stored form of a [`TabulatedGz`]: the nodes, values and slopes, from
+/// which the pieces are rebuilt.
+#[derive(Deserialize)]
+struct GzTable {
+    x: Vec<f64>,
+    r: Vec<f64>,
+    m: Vec<f64>,
+    phi_v: f64,
+    gm: f64,
+}
+
+impl From<GzTable> for TabulatedGz {
+    fn from(t: GzTable) -> Self {
+        Self::with_slopes(t.x, t.r, t.m, t.phi_v, t.gm)
+    }
 }
 
 impl TabulatedGz {
@@ -195,13 +226,62 @@ impl TabulatedGz {
         let x: Vec<f64> = phi.iter().map(|p| p / phi_v).collect();
         let r: Vec<f64> = gz.iter().map(|g| g / (gm * phi_v)).collect();
         let m = spline_slopes(&x, &r);
-        Ok(Self { x, r, m, phi_v, gm })
+        Ok(Self::with_slopes(x, r, m, phi_v, gm))
     }
 
-    /// Index of the interval holding `x` (clamped to the table).
+    /// The Hermite cubics through (x_i, r_i) with slopes m_i, in power form,
+    /// with the running integral at the nodes.
+    fn with_slopes(x: Vec<f64>, r: Vec<f64>, m: Vec<f64>, phi_v: f64, gm: f64) -> Self {
+        let n = x.len();
+        let pieces: Vec<[f64; 4]> = (0..n - 1)
+            .map(|i| {
+                let h = x[i + 1] - x[i];
+                let d = (r[i + 1] - r[i]) / h;
+                [
+                    r[i],
+                    m[i],
+                    (3.0 * d - 2.0 * m[i] - m[i + 1]) / h,
+                    (m[i] + m[i + 1] - 2.0 * d) / (h * h),
+                ]
+            })
+            .collect();
+        let mut prefix = vec![0.0; n];
+        for i in 0..n - 1 {
+            prefix[i + 1] = prefix[i] + piece_integral(&pieces[i], x[i + 1] - x[i]);
+        }
+        let h = (x[n - 1] - x[0]) / (n - 1) as f64;
+        let even = x
+            .iter()
+            .enumerate()
+            .all(|(i, &xi)| (xi - (x[0] + h * i as f64)).abs() <= 1e-9 * h);
+        Self {
+            x,
+            r,
+            m,
+            phi_v,
+            gm,
+            pieces,
+            prefix,
+            inv_h: if even { 1.0 / h } else { 0.0 },
+        }
+    }
+
+    /// Index i of the interval with x_i ≤ x < x_(i+1), for x_0 < x < x_(n−1)
+    /// (clamped to the table otherwise; a NaN gives 0).
     #[inline]
     fn interval(&self, x: f64) -> usize {
         let n = self.x.len();
+        if self.inv_h > 0.0 {
+            // The even guess is off by at most one node after rounding.
+            let mut i = (((x - self.x[0]) * self.inv_h) as usize).min(n - 2);
+            while i > 0 && x < self.x[i] {
+                i -= 1;
+            }
+            while i + 2 < n && x >= self.x[i + 1] {
+                i += 1;
+            }
+            return i;
+        }
         match self.x.partition_point(|&xi| xi <= x) {
             0 => 0,
             i if i >= n => n - 2,
@@ -210,7 +290,7 @@ impl TabulatedGz {
     }
 
     /// R(x); beyond the table the end cubic is extrapolated linearly.
-    #[inline(never)]
+    #[inline]
     pub fn eval(&self, x: f64) -> f64 {
         let n = self.x.len();
         if x <= self.x[0] {
@@ -220,14 +300,9 @@ impl TabulatedGz {
             return self.r[n - 1] + self.m[n - 1] * (x - self.x[n - 1]);
         }
         let i = self.interval(x);
-        let h = self.x[i + 1] - self.x[i];
-        let t = (x - self.x[i]) / h;
-        let (t2, t3) = (t * t, t * t * t);
-        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-        let h10 = t3 - 2.0 * t2 + t;
-        let h01 = -2.0 * t3 + 3.0 * t2;
-        let h11 = t3 - t2;
-        h00 * self.r[i] + h10 * h * self.m[i] + h01 * self.r[i + 1] + h11 * h * self.m[i + 1]
+        let t = x - self.x[i];
+        let c = &self.pieces[i];
+        c[0] + t * (c[1] + t * (c[2] + t * c[3]))
     }
 
     /// R'(x).
@@ -241,14 +316,9 @@ impl TabulatedGz {
             return self.m[n - 1];
         }
         let i = self.interval(x);
-        let h = self.x[i + 1] - self.x[i];
-        let t = (x - self.x[i]) / h;
-        let t2 = t * t;
-        let d00 = (6.0 * t2 - 6.0 * t) / h;
-        let d10 = 3.0 * t2 - 4.0 * t + 1.0;
-        let d01 = (-6.0 * t2 + 6.0 * t) / h;
-        let d11 = 3.0 * t2 - 2.0 * t;
-        d00 * self.r[i] + d10 * self.m[i] + d01 * self.r[i + 1] + d11 * self.m[i + 1]
+        let t = x - self.x[i];
+        let c = &self.pieces[i];
+        c[1] + t * (2.0 * c[2] + t * 3.0 * c[3])
     }
 
     /// The potential V(x) = ∫0^x R(s) ds, exact for the cubic pieces.
@@ -256,38 +326,28 @@ impl TabulatedGz {
         self.integral_from_start(x) - self.integral_from_start(0.0)
     }
 
-    /// ∫ from the first node to x, piece by piece (Hermite cubics integrate
-    /// exactly: ∫0^1 h00 = ∫0^1 h01 = 1/2, ∫0^1 h10 = 1/12, ∫0^1 h11 = −1/12).
+    /// ∫ from the first node to x: the running sum at the nodes plus the
+    /// part of x's piece (the linear extensions beyond the ends integrate
+    /// exactly too).
     fn integral_from_start(&self, x: f64) -> f64 {
         let n = self.x.len();
-        let piece = |i: usize, t: f64| {
-            let h = self.x[i + 1] - self.x[i];
-            let (t2, t3, t4) = (t * t, t * t * t, t * t * t * t);
-            let i00 = t4 / 2.0 - t3 + t;
-            let i10 = t4 / 4.0 - 2.0 * t3 / 3.0 + t2 / 2.0;
-            let i01 = -t4 / 2.0 + t3;
-            let i11 = t4 / 4.0 - t3 / 3.0;
-            h * (i00 * self.r[i]
-                + i10 * h * self.m[i]
-                + i01 * self.r[i + 1]
-                + i11 * h * self.m[i + 1])
-        };
         if x <= self.x[0] {
             let d = x - self.x[0];
             return self.r[0] * d + 0.5 * self.m[0] * d * d;
         }
-        let mut acc = 0.0;
-        for i in 0..n - 1 {
-            if x >= self.x[i + 1] {
-                acc += piece(i, 1.0);
-            } else {
-                let t = (x - self.x[i]) / (self.x[i + 1] - self.x[i]);
-                return acc + piece(i, t);
-            }
+        if x >= self.x[n - 1] {
+            let d = x - self.x[n - 1];
+            return self.prefix[n - 1] + self.r[n - 1] * d + 0.5 * self.m[n - 1] * d * d;
         }
-        let d = x - self.x[n - 1];
-        acc + self.r[n - 1] * d + 0.5 * self.m[n - 1] * d * d
+        let i = self.interval(x);
+        self.prefix[i] + piece_integral(&self.pieces[i], x - self.x[i])
     }
+}
+
+/// ∫0^t of c0 + c1·s + c2·s² + c3·s³ ds.
+#[inline]
+fn piece_integral(c: &[f64; 4], t: f64) -> f64 {
+    t * (c[0] + t * (c[1] / 2.0 + t * (c[2] / 3.0 + t * c[3] / 4.0)))
 }
 
 /// The node slopes of the C2 cubic spline through (x_i, y_i) with
@@ -597,6 +657,12 @@ mod tests {
             let fdv = (t.potential(x + h) - t.potential(x - h)) / (2.0 * h);
             assert!((fdv - t.eval(x)).abs() < 1e-7);
         }
+        // V' = R beyond the table's ends too, where R is extended linearly.
+        for x in [-1.7, -1.2, 1.2, 1.7] {
+            let h = 1e-6;
+            let fdv = (t.potential(x + h) - t.potential(x - h)) / (2.0 * h);
+            assert!((fdv - t.eval(x)).abs() < 1e-7, "x={x}");
+        }
     }
 
     /// GZ = sin φ sampled every `step` degrees on [0°, 180°].
@@ -627,6 +693,37 @@ mod tests {
             (3.7..4.3).contains(&order),
             "order {order} ({e1:e} / {e2:e})"
         );
+    }
+
+    #[test]
+    fn even_lookup_finds_the_interval_of_the_binary_search() {
+        let t = sine_table(1.0);
+        assert!(t.inv_h > 0.0, "1° steps count as evenly spaced");
+        let mut b = t.clone();
+        b.inv_h = 0.0;
+        // At, just beside and between the nodes, and beyond both ends.
+        let mut xs: Vec<f64> =
+            t.x.iter()
+                .flat_map(|&x| [x, x.next_down(), x.next_up(), x + 1e-3])
+                .collect();
+        xs.extend([-3.0, 3.0, f64::INFINITY, f64::NEG_INFINITY]);
+        for x in xs {
+            assert_eq!(t.eval(x).to_bits(), b.eval(x).to_bits(), "x={x}");
+            assert_eq!(
+                t.derivative(x).to_bits(),
+                b.derivative(x).to_bits(),
+                "x={x}"
+            );
+            assert_eq!(t.potential(x).to_bits(), b.potential(x).to_bits(), "x={x}");
+        }
+        assert!(t.eval(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn tabulated_gz_survives_a_json_round_trip() {
+        let t = sine_table(5.0);
+        let back: TabulatedGz = serde_json::from_str(&serde_json::to_string(&t).unwrap()).unwrap();
+        assert_eq!(back, t);
     }
 
     #[test]
