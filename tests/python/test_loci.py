@@ -125,3 +125,38 @@ def test_cli_two_parameter_matches_python(tmp_path):
     assert (tmp_path / "w.png").exists()
     bad = subprocess.run([exe, "loci", "--two-parameter", "--seeds", "1000"], capture_output=True, text=True)
     assert bad.returncode != 0 and len(bad.stderr.strip().splitlines()) == 1
+
+
+def test_cli_hull_model_is_the_python_chain():
+    """`--model hull` equals the chain hull → GZ curve → Model.from_gz by hand."""
+    import json
+    import shutil
+    import subprocess
+    from pathlib import Path
+
+    import capsize
+
+    exe = shutil.which("capsize") or str(Path(__file__).resolve().parents[2] / "target/release/capsize")
+    if not Path(exe).exists():
+        pytest.skip("capsize CLI not built")
+    spec = "wigley:L=100,B=10,T=6.25,D=8,nx=60,nz_below=12,nz_above=6"
+    hull = capsize.Hull.from_spec(spec)
+    eq = hull.equilibrium(volume=2776.7, kg=4.9)
+    gz = hull.gz_curve(np.arange(0.0, 181.0), volume=2776.7, kg=4.9, trim=eq["trim_deg"])
+    m = roll.Model.from_gz(gz.heel_deg, gz.gz_m, eq["hydrostatics"]["gmt_m"], zeta=0.05)
+    py = roll.melnikov(m, [0.8], phi_v_deg=62.0)
+    hull_args = ["--model", "hull", "--hull", spec, "--kg", "4.9", "--volume", "2776.7"]
+    out = subprocess.run(
+        [exe, "melnikov", *hull_args, "--omega-min", "0.8", "--omega-max", "1.0", "--points", "2"],
+        check=True, capture_output=True, text=True,
+    )
+    cli = json.loads(out.stdout)
+    assert cli["criterion1"]["omega_f"] == pytest.approx(0.8)
+    assert cli["criterion1"]["f_min"] == pytest.approx(py["F"][0], rel=1e-12)
+    assert cli["phi_v_deg"] == pytest.approx(gz.summary["angle_vanishing_deg"], abs=0.05)
+    # A loading unstable upright has no roll model: one line, non-zero exit.
+    bad = subprocess.run(
+        [exe, "melnikov", "--model", "hull", "--hull", spec, "--kg", "7", "--volume", "2776.7"],
+        capture_output=True, text=True,
+    )
+    assert bad.returncode != 0 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr

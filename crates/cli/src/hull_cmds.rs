@@ -684,10 +684,14 @@ pub fn hull_restoring(
     axis: Axis,
 ) -> Result<capsize_roll::TabulatedGz, Box<dyn std::error::Error + Send + Sync>> {
     let eq = hull.equilibrium(load, rho)?;
-    if !eq.stable {
-        return Err("the loading is unstable upright (GM_T ≤ 0): no roll model".into());
+    let gm = eq.hydrostatics.gmt_m.unwrap_or(f64::NAN);
+    if !eq.stable || eq.heel_deg.abs() > 1e-6 || !(gm > 0.0) {
+        return Err(format!(
+            "the roll model needs a stable upright equilibrium, but this loading floats at heel {:.3}° with GM_T = {gm:.4} m",
+            eq.heel_deg
+        )
+        .into());
     }
-    let gm = eq.hydrostatics.gmt_m.ok_or("no GM_T at the equilibrium")?;
     let heels: Vec<f64> = (0..=180).map(f64::from).collect();
     let gz = whole_gz_curve(hull, load, &eq, &heels, axis)
         .map_err(|e| format!("{e}: the roll model needs a whole curve"))?;
