@@ -685,7 +685,7 @@ pub fn hull_restoring(
 ) -> Result<capsize_roll::TabulatedGz, Box<dyn std::error::Error + Send + Sync>> {
     let eq = hull.equilibrium(load, rho)?;
     let gm = eq.hydrostatics.gmt_m.unwrap_or(f64::NAN);
-    if !eq.stable || eq.heel_deg.abs() > 1e-6 || !(gm > 0.0) {
+    if !eq.stable || eq.heel_deg.abs() > 1e-6 || gm.is_nan() || gm <= 0.0 {
         return Err(format!(
             "the roll model needs a stable upright equilibrium, but this loading floats at heel {:.3}° with GM_T = {gm:.4} m",
             eq.heel_deg
