@@ -20,6 +20,8 @@
 //!   neighbours or on the thread, so results are reproducible bit for bit.
 
 use crate::error::{Result, RollError};
+#[cfg(target_arch = "x86_64")]
+use crate::model::EvenTable;
 use crate::model::{Damping, Model, Restoring, TabulatedGz};
 use std::f64::consts::PI;
 
@@ -134,14 +136,92 @@ impl LaneRestoring for PolyLanes<'_> {
     }
 }
 
-/// A tabulated GZ curve, one lane at a time (a lookup per lane; branch-free
-/// and select forms of it measured slower).
-struct TableLanes<'a>(&'a TabulatedGz);
+/// A tabulated GZ curve. An evenly spaced table (every table from a hull)
+/// runs eight lanes at a time with AVX-512 gathers where the CPU has them,
+/// bit for bit as [`TabulatedGz::eval`]; otherwise one lane at a time.
+struct TableLanes<'a> {
+    table: &'a TabulatedGz,
+    /// The evenly spaced form, when the CPU has AVX-512F.
+    #[cfg(target_arch = "x86_64")]
+    simd: Option<EvenTable<'a>>,
+}
+
+impl<'a> TableLanes<'a> {
+    fn new(table: &'a TabulatedGz) -> Self {
+        Self {
+            table,
+            #[cfg(target_arch = "x86_64")]
+            simd: table
+                .even()
+                .filter(|_| std::arch::is_x86_feature_detected!("avx512f")),
+        }
+    }
+}
 
 impl LaneRestoring for TableLanes<'_> {
     #[inline(always)]
     fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
-        std::array::from_fn(|l| self.0.eval(x[l]))
+        #[cfg(target_arch = "x86_64")]
+        if let Some(e) = self.simd.as_ref().filter(|_| L.is_multiple_of(8)) {
+            let mut out = [0.0; L];
+            for (xs, os) in x.chunks_exact(8).zip(out.chunks_exact_mut(8)) {
+                // SAFETY: AVX-512F was detected in `new`; both chunks hold
+                // 8 values.
+                unsafe { even_lanes8(e, xs, os) };
+            }
+            return out;
+        }
+        std::array::from_fn(|l| self.table.eval(x[l]))
+    }
+}
+
+/// R at 8 lanes of an evenly spaced table, the operations of
+/// [`TabulatedGz::eval`] in its order (no fused multiply-adds).
+///
+/// # Safety
+/// The CPU must have AVX-512F; `x` and `out` must hold 8 values.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+unsafe fn even_lanes8(e: &EvenTable<'_>, x: &[f64], out: &mut [f64]) {
+    use std::arch::x86_64::*;
+    debug_assert!(x.len() == 8 && out.len() == 8);
+    // SAFETY (whole body): 8 values are read from x and written to out; the
+    // gathered offsets 4i + k, k < 4, with i clamped to [0, n − 2], stay
+    // inside the 4(n − 1) coefficients.
+    unsafe {
+        let xv = _mm512_loadu_pd(x.as_ptr());
+        let x0 = _mm512_set1_pd(e.x0);
+        let xn = _mm512_set1_pd(e.xn);
+        let d = _mm512_sub_pd(xv, x0);
+        let u = _mm512_mul_pd(d, _mm512_set1_pd(e.inv_h));
+        // Truncation, as `as i32` inside the table; lanes outside it (NaN
+        // and overflow give i32::MIN) are clamped, then replaced below.
+        let i = _mm512_cvttpd_epi32(u);
+        let i = _mm256_min_epi32(
+            _mm256_max_epi32(i, _mm256_setzero_si256()),
+            _mm256_set1_epi32(e.last),
+        );
+        let t = _mm512_sub_pd(d, _mm512_mul_pd(_mm512_cvtepi32_pd(i), _mm512_set1_pd(e.h)));
+        let base = e.coeffs.as_ptr();
+        let i4 = _mm256_slli_epi32::<2>(i);
+        let c0 = _mm512_i32gather_pd::<8>(i4, base);
+        let c1 = _mm512_i32gather_pd::<8>(i4, base.add(1));
+        let c2 = _mm512_i32gather_pd::<8>(i4, base.add(2));
+        let c3 = _mm512_i32gather_pd::<8>(i4, base.add(3));
+        let inner = _mm512_add_pd(c2, _mm512_mul_pd(t, c3));
+        let mid = _mm512_add_pd(c1, _mm512_mul_pd(t, inner));
+        let inside = _mm512_add_pd(c0, _mm512_mul_pd(t, mid));
+        let left = _mm512_add_pd(_mm512_set1_pd(e.r0), _mm512_mul_pd(_mm512_set1_pd(e.m0), d));
+        let right = _mm512_add_pd(
+            _mm512_set1_pd(e.rn),
+            _mm512_mul_pd(_mm512_set1_pd(e.mn), _mm512_sub_pd(xv, xn)),
+        );
+        let below = _mm512_cmp_pd_mask::<_CMP_LE_OQ>(xv, x0);
+        let above = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(xv, xn);
+        let r = _mm512_mask_blend_pd(above, inside, right);
+        let r = _mm512_mask_blend_pd(below, r, left);
+        _mm512_storeu_pd(out.as_mut_ptr(), r);
     }
 }
 
@@ -262,7 +342,7 @@ impl<'m> BatchIntegrator<'m> {
                 self.dispatch::<_, L>(&PolyLanes(&p.coeffs), count, cycles, &initial, sink)
             }
             Restoring::Tabulated(t) => {
-                self.dispatch::<_, L>(&TableLanes(t), count, cycles, &initial, sink)
+                self.dispatch::<_, L>(&TableLanes::new(t), count, cycles, &initial, sink)
             }
         }
     }
@@ -592,6 +672,39 @@ mod tests {
             sides[o.class as usize] += 1;
         }
         assert!(sides.iter().all(|&n| n > 0), "{sides:?}");
+    }
+
+    #[test]
+    fn table_lanes_equal_the_scalar_curve_bit_for_bit() {
+        // Inside, on and beside the nodes, beyond both ends, ±∞ and NaN: the
+        // 8-lane gathers (where the CPU has AVX-512) give eval's bits.
+        let deg: Vec<f64> = (0..=120).map(f64::from).collect();
+        let gz: Vec<f64> = deg
+            .iter()
+            .map(|d| d.to_radians().sin() * (1.0 - d / 90.0))
+            .collect();
+        let t = crate::model::TabulatedGz::from_gz(&deg, &gz, 1.0).unwrap();
+        let lanes = TableLanes::new(&t);
+        let mut xs: Vec<f64> = (0..4000).map(|i| -2.5 + 5.0 * i as f64 / 3999.0).collect();
+        for k in -120..=120 {
+            let node = f64::from(k).to_radians() / t.phi_v;
+            xs.extend([node, node.next_down(), node.next_up()]);
+        }
+        xs.extend([f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 1e300, -1e300]);
+        while !xs.len().is_multiple_of(16) {
+            xs.push(0.5);
+        }
+        for chunk in xs.chunks_exact(16) {
+            let x: [f64; 16] = chunk.try_into().unwrap();
+            let got = lanes.eval(&x);
+            for (g, &xi) in got.iter().zip(&x) {
+                let want = t.eval(xi);
+                assert!(
+                    g.to_bits() == want.to_bits() || (g.is_nan() && want.is_nan()),
+                    "x={xi}: {g} vs {want}"
+                );
+            }
+        }
     }
 
     #[test]

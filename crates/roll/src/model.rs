@@ -137,6 +137,34 @@ pub struct TabulatedGz {
     /// 1/h when the nodes are evenly spaced (to 1e-9·h), else 0.
     #[serde(skip_serializing)]
     inv_h: f64,
+    /// The mean spacing h = (x_(n−1) − x_0)/(n − 1).
+    #[serde(skip_serializing)]
+    h: f64,
+}
+
+/// An evenly spaced table as the batched integrator's SIMD lanes read it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct EvenTable<'a> {
+    /// x_0.
+    pub x0: f64,
+    /// x_(n−1).
+    pub xn: f64,
+    /// 1/h.
+    pub inv_h: f64,
+    /// h.
+    pub h: f64,
+    /// The last interval, n − 2.
+    pub last: i32,
+    /// The pieces, four coefficients each, interval after interval.
+    pub coeffs: &'a [f64],
+    /// r_0 and m_0 of the extension r_0 + m_0·(x − x_0) below the table.
+    pub r0: f64,
+    /// See `r0`.
+    pub m0: f64,
+    /// r_(n−1) and m_(n−1) of the extension above the table.
+    pub rn: f64,
+    /// See `rn`.
+    pub mn: f64,
 }
 
 /// The stored form of a [`TabulatedGz`]: the nodes, values and slopes, from
@@ -262,26 +290,55 @@ impl TabulatedGz {
             gm,
             pieces,
             prefix,
-            inv_h: if even { 1.0 / h } else { 0.0 },
+            // Evenly spaced tables are read by index (below 2³¹ nodes).
+            inv_h: if even && n < i32::MAX as usize {
+                1.0 / h
+            } else {
+                0.0
+            },
+            h,
         }
     }
 
-    /// Index i of the interval with x_i ≤ x < x_(i+1), for x_0 < x < x_(n−1)
-    /// (clamped to the table otherwise; a NaN gives 0).
+    /// The table for the SIMD lanes, if its nodes are evenly spaced.
+    pub(crate) fn even(&self) -> Option<EvenTable<'_>> {
+        let n = self.x.len();
+        (self.inv_h > 0.0).then(|| EvenTable {
+            x0: self.x[0],
+            xn: self.x[n - 1],
+            inv_h: self.inv_h,
+            h: self.h,
+            last: (n - 2) as i32,
+            coeffs: self.pieces.as_flattened(),
+            r0: self.r[0],
+            m0: self.m[0],
+            rn: self.r[n - 1],
+            mn: self.m[n - 1],
+        })
+    }
+
+    /// The interval i and the local t = x − x_i, for x_0 < x < x_(n−1).
+    ///
+    /// Evenly spaced nodes: i = ⌊(x − x_0)/h⌋ and t = (x − x_0) − i·h, with
+    /// no look at the nodes (within 1e-9·h of x_0 + i·h; beside a node the
+    /// neighbouring cubic is used, equal there to C2). The SIMD lanes of
+    /// [`EvenTable`] repeat these operations in this order, bit for bit.
+    #[inline(always)]
+    fn locate(&self, x: f64) -> (usize, f64) {
+        if self.inv_h > 0.0 {
+            let d = x - self.x[0];
+            let i = ((d * self.inv_h) as i32).clamp(0, (self.x.len() - 2) as i32);
+            return (i as usize, d - f64::from(i) * self.h);
+        }
+        let i = self.interval(x);
+        (i, x - self.x[i])
+    }
+
+    /// Index i of the interval with x_i ≤ x < x_(i+1), for x_0 < x < x_(n−1),
+    /// by binary search (clamped to the table otherwise; a NaN gives 0).
     #[inline]
     fn interval(&self, x: f64) -> usize {
         let n = self.x.len();
-        if self.inv_h > 0.0 {
-            // The even guess is off by at most one node after rounding.
-            let mut i = (((x - self.x[0]) * self.inv_h) as usize).min(n - 2);
-            while i > 0 && x < self.x[i] {
-                i -= 1;
-            }
-            while i + 2 < n && x >= self.x[i + 1] {
-                i += 1;
-            }
-            return i;
-        }
         match self.x.partition_point(|&xi| xi <= x) {
             0 => 0,
             i if i >= n => n - 2,
@@ -299,8 +356,7 @@ impl TabulatedGz {
         if x >= self.x[n - 1] {
             return self.r[n - 1] + self.m[n - 1] * (x - self.x[n - 1]);
         }
-        let i = self.interval(x);
-        let t = x - self.x[i];
+        let (i, t) = self.locate(x);
         let c = &self.pieces[i];
         c[0] + t * (c[1] + t * (c[2] + t * c[3]))
     }
@@ -315,8 +371,7 @@ impl TabulatedGz {
         if x >= self.x[n - 1] {
             return self.m[n - 1];
         }
-        let i = self.interval(x);
-        let t = x - self.x[i];
+        let (i, t) = self.locate(x);
         let c = &self.pieces[i];
         c[1] + t * (2.0 * c[2] + t * 3.0 * c[3])
     }
@@ -339,8 +394,8 @@ impl TabulatedGz {
             let d = x - self.x[n - 1];
             return self.prefix[n - 1] + self.r[n - 1] * d + 0.5 * self.m[n - 1] * d * d;
         }
-        let i = self.interval(x);
-        self.prefix[i] + piece_integral(&self.pieces[i], x - self.x[i])
+        let (i, t) = self.locate(x);
+        self.prefix[i] + piece_integral(&self.pieces[i], t)
     }
 }
 
@@ -696,7 +751,7 @@ mod tests {
     }
 
     #[test]
-    fn even_lookup_finds_the_interval_of_the_binary_search() {
+    fn even_lookup_agrees_with_the_binary_search() {
         let t = sine_table(1.0);
         assert!(t.inv_h > 0.0, "1° steps count as evenly spaced");
         let mut b = t.clone();
@@ -707,14 +762,12 @@ mod tests {
                 .flat_map(|&x| [x, x.next_down(), x.next_up(), x + 1e-3])
                 .collect();
         xs.extend([-3.0, 3.0, f64::INFINITY, f64::NEG_INFINITY]);
+        let near =
+            |a: f64, b: f64, tol: f64| a == b || (a.is_nan() && b.is_nan()) || (a - b).abs() <= tol;
         for x in xs {
-            assert_eq!(t.eval(x).to_bits(), b.eval(x).to_bits(), "x={x}");
-            assert_eq!(
-                t.derivative(x).to_bits(),
-                b.derivative(x).to_bits(),
-                "x={x}"
-            );
-            assert_eq!(t.potential(x).to_bits(), b.potential(x).to_bits(), "x={x}");
+            assert!(near(t.eval(x), b.eval(x), 1e-15), "x={x}");
+            assert!(near(t.derivative(x), b.derivative(x), 1e-14), "x={x}");
+            assert!(near(t.potential(x), b.potential(x), 1e-15), "x={x}");
         }
         assert!(t.eval(f64::NAN).is_nan());
     }
