@@ -3,7 +3,7 @@
 
 use capsize::hydro::builtin;
 use capsize::hydro::math::Vec3;
-use capsize::hydro::{Hull, Loading, Waterplane};
+use capsize::hydro::{Axis, Hull, HydroError, Loading, Waterplane};
 
 fn box_hull(l: f64, b: f64, d: f64, n: [usize; 3]) -> Hull {
     Hull::from_mesh(builtin::box_hull(l, b, d, n).unwrap()).unwrap()
@@ -185,4 +185,41 @@ fn kn_is_gz_plus_kg_sin_phi() {
     for (k, p) in kn[0].iter().zip(&gz.points) {
         assert!((k - (p.gz_m + 2.2 * p.heel_deg.to_radians().sin())).abs() < 1e-10);
     }
+}
+
+#[test]
+fn roll_table_of_a_box_is_its_gz_from_upright_with_gm() {
+    // The table a roll model is built on: 0–180° every degree, GM_T at the
+    // upright equilibrium, and GZ equal to the wall-sided formula before the
+    // deck edge immerses; the free-trim axes of a symmetric box give the same.
+    let (l, b, d, t, kg) = (40.0, 10.0, 8.0, 4.0, 3.5);
+    let hull = box_hull(l, b, d, [4, 4, 4]);
+    let load = Loading::from_volume(l * b * t, Vec3::new(0.0, 0.0, kg)).unwrap();
+    let bm = b * b / (12.0 * t);
+    let gm = t / 2.0 + bm - kg;
+    let fixed = hull.roll_table(&load, 1.025, Axis::Fixed).unwrap();
+    assert_eq!(fixed.heel_deg.len(), 181);
+    assert!((fixed.gm_m().unwrap() - gm).abs() < 1e-10);
+    for (h, g) in fixed.heel_deg.iter().zip(&fixed.gz_m).take(38) {
+        let phi = h.to_radians();
+        let exact = phi.sin() * (gm + 0.5 * bm * phi.tan().powi(2));
+        assert!((g - exact).abs() < 1e-10, "φ={h}: {g} vs {exact}");
+    }
+    let free = hull.roll_table(&load, 1.025, Axis::Z).unwrap();
+    for (a, c) in fixed.gz_m.iter().zip(&free.gz_m) {
+        assert!((a - c).abs() < 1e-8, "{a} vs {c}");
+    }
+    // KG above the metacentre: no upright stable equilibrium, a typed error.
+    let top = Loading::from_volume(l * b * t, Vec3::new(0.0, 0.0, 7.5)).unwrap();
+    let e = hull.roll_table(&top, 1.025, Axis::Fixed).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            HydroError::InvalidParameter {
+                name: "loading",
+                ..
+            }
+        ),
+        "{e}"
+    );
 }

@@ -145,6 +145,17 @@ def test_cli_hull_model_is_the_python_chain():
     gz = hull.gz_curve(np.arange(0.0, 181.0), volume=2776.7, kg=4.9, trim=eq["trim_deg"])
     m = roll.Model.from_gz(gz.heel_deg, gz.gz_m, eq["hydrostatics"]["gmt_m"], zeta=0.05)
     py = roll.melnikov(m, [0.8], phi_v_deg=62.0)
+    # Model.from_hull is the same chain in one call.
+    mh = roll.Model.from_hull(hull, kg=4.9, volume=2776.7)
+    for x in np.linspace(-1.4, 1.4, 29):
+        assert mh.restoring(x) == m.restoring(x)
+    # R'(0) = 1: GZ'(0) = GM_T, from the hull's own hydrostatics.
+    h = 1e-4
+    assert (mh.restoring(h) - mh.restoring(-h)) / (2 * h) == pytest.approx(1.0, abs=2e-3)
+    with pytest.raises(ValueError, match="upright"):
+        roll.Model.from_hull(hull, kg=7.0, volume=2776.7)
+    with pytest.raises(ValueError):
+        roll.Model.from_hull(hull, kg=4.9, volume=2776.7, axis="q")
     hull_args = ["--model", "hull", "--hull", spec, "--kg", "4.9", "--volume", "2776.7"]
     out = subprocess.run(
         [exe, "melnikov", *hull_args, "--omega-min", "0.8", "--omega-max", "1.0", "--points", "2"],
@@ -160,3 +171,8 @@ def test_cli_hull_model_is_the_python_chain():
         capture_output=True, text=True,
     )
     assert bad.returncode != 0 and len(bad.stderr.strip().splitlines()) == 1, bad.stderr
+    # Ak = F·φ_v/Ω² takes the table's own φ_v unless told otherwise.
+    own = roll.melnikov(mh, [0.8])
+    assert own["Ak"][0] == pytest.approx(own["F"][0] * math.radians(cli["phi_v_deg"]) / 0.64, rel=1e-12)
+    with pytest.raises(ValueError, match="phi_v"):
+        roll.melnikov(mh, [0.8], phi_v_deg=200.0)

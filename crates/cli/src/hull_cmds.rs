@@ -634,68 +634,21 @@ impl ScanArgs {
     }
 }
 
-/// GZ at `heels` from the equilibrium trim of `load`: held (`Axis::Fixed`)
-/// or balanced about a free-trim axis; an unbalanced stretch is an error.
-fn whole_gz_curve(
-    hull: &Hull,
-    load: &Loading,
-    eq: &capsize_hydro::Equilibrium,
-    heels: &[f64],
-    axis: Axis,
-) -> Result<Vec<f64>, Box<dyn std::error::Error + Send + Sync>> {
-    if axis == Axis::Fixed {
-        return Ok(hull
-            .gz_fixed_trim(load, heels, eq.trim_deg)?
-            .points
-            .iter()
-            .map(|p| p.gz_m)
-            .collect());
-    }
-    let c = hull.gz_free_trim(
-        load,
-        heels,
-        &Orientation {
-            axis,
-            theta0: eq.trim_deg.to_radians(),
-            psi: 0.0,
-        },
-    )?;
-    if let Some(g) = c.unbalanced_intervals_deg.first() {
-        return Err(format!(
-            "the free-trim curve is unbalanced between {} and {} deg",
-            g[0], g[1]
-        )
-        .into());
-    }
-    Ok(c.points
-        .iter()
-        .map(|p| p.gz_m.unwrap_or(f64::NAN))
-        .collect())
-}
-
-/// The roll model's restoring term from a hull: its GZ curve over 0–180°
-/// (1° steps) from the equilibrium trim of `load`, about `axis`, scaled by
-/// GM_T at that equilibrium and extended to negative heel as an odd function
-/// (a hull symmetric about its centreplane, TCG = 0).
+/// The roll model's restoring term from a hull: [`Hull::roll_table`] (GZ
+/// over 0–180° from a stable upright equilibrium) scaled by its GM_T.
 pub fn hull_restoring(
     hull: &Hull,
     load: &Loading,
     rho: f64,
     axis: Axis,
 ) -> Result<capsize_roll::TabulatedGz, Box<dyn std::error::Error + Send + Sync>> {
-    let eq = hull.equilibrium(load, rho)?;
-    let gm = eq.hydrostatics.gmt_m.unwrap_or(f64::NAN);
-    if !eq.stable || eq.heel_deg.abs() > 1e-6 || gm.is_nan() || gm <= 0.0 {
-        return Err(format!(
-            "the roll model needs a stable upright equilibrium, but this loading floats at heel {:.3}° with GM_T = {gm:.4} m",
-            eq.heel_deg
-        )
-        .into());
-    }
-    let heels: Vec<f64> = (0..=180).map(f64::from).collect();
-    let gz = whole_gz_curve(hull, load, &eq, &heels, axis)
-        .map_err(|e| format!("{e}: the roll model needs a whole curve"))?;
-    Ok(capsize_roll::TabulatedGz::from_gz(&heels, &gz, gm)?)
+    let t = hull.roll_table(load, rho, axis)?;
+    let gm = t.gm_m().unwrap_or(f64::NAN);
+    Ok(capsize_roll::TabulatedGz::from_gz(
+        &t.heel_deg,
+        &t.gz_m,
+        gm,
+    )?)
 }
 
 /// `capsize criteria`.
@@ -720,12 +673,12 @@ impl CriteriaArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
         let load = self.load.loading(self.hull.rho)?;
-        let eq = hull.equilibrium(&load, self.hull.rho)?;
-        let gm0 = eq.hydrostatics.gmt_m.unwrap_or(f64::NAN);
         let heels: Vec<f64> = (0..=90).map(f64::from).collect();
         let axis: Axis = self.axis.parse()?;
-        let gz = whole_gz_curve(&hull, &load, &eq, &heels, axis)
+        let table = hull
+            .gz_from_equilibrium(&load, self.hull.rho, &heels, axis)
             .map_err(|e| format!("{e}: criteria need a whole curve"))?;
+        let (gm0, gz) = (table.gm_m().unwrap_or(f64::NAN), table.gz_m);
         let result = capsize_hydro::criteria::imo_general(&heels, &gz, gm0, self.flooding_angle)?;
         if self.json {
             return print_json(

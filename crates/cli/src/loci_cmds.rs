@@ -4,11 +4,11 @@ use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
 use crate::roll_cmds::ModelArgs;
+use capsize_roll::Model;
 use capsize_roll::locus::{LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::Melnikov;
 use capsize_roll::response::response_curve;
 use capsize_roll::wedge::{LociOptions, Method, wedge};
-use capsize_roll::{Model, Restoring};
 use clap::{Args, Subcommand, ValueEnum};
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -65,17 +65,9 @@ impl RangeArgs {
             .collect())
     }
 
-    /// φ_v in radians.
-    fn phi_v(&self, model: &Model) -> Result<f64, String> {
-        let deg = match (self.phi_v, &model.restoring) {
-            (Some(d), _) => d,
-            (None, Restoring::Tabulated(t)) => t.phi_v.to_degrees(),
-            (None, _) => 50.0,
-        };
-        if !(deg > 0.0 && deg <= 180.0) {
-            return Err(format!("--phi-v must be in (0, 180] degrees, got {deg}"));
-        }
-        Ok(deg.to_radians())
+    /// φ_v in radians ([`Model::phi_v_for_ak`] of `--phi-v`).
+    fn phi_v(&self, model: &Model) -> Result<f64, capsize_roll::RollError> {
+        model.phi_v_for_ak(self.phi_v)
     }
 }
 

@@ -59,6 +59,14 @@ pub enum HydroError {
         /// The hull's total volume.
         capacity_m3: f64,
     },
+    /// A free-trim curve does not balance over a stretch of heel.
+    #[error("the hull does not balance between {from_deg}° and {to_deg}° of heel about this axis")]
+    Unbalanced {
+        /// Where the stretch begins (deg).
+        from_deg: f64,
+        /// Where it ends (deg).
+        to_deg: f64,
+    },
     /// An iterative solver did not converge.
     #[error("{method} did not converge: {reason}")]
     NoConvergence {

@@ -25,6 +25,7 @@ pub mod hydrostatics;
 pub mod io;
 pub mod math;
 pub mod mesh;
+pub mod restoring;
 pub mod spec;
 pub mod waterplane;
 
@@ -34,6 +35,7 @@ pub use free_trim::{Axis, FreeTrimCurve, FreeTrimPoint, Orientation};
 pub use gz::{GzCurve, GzPoint, GzSummary};
 pub use hull::Hull;
 pub use hydrostatics::Hydrostatics;
+pub use restoring::RightingTable;
 pub use waterplane::Waterplane;
 
 /// The default density of sea water, t/m³.

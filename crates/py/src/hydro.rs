@@ -31,7 +31,7 @@ fn wrap(raw: capsize_hydro::Result<RawMesh>) -> PyResult<PyHull> {
     Ok(PyHull { inner: hull })
 }
 
-fn loading(
+pub(crate) fn loading(
     volume: Option<f64>,
     displacement: Option<f64>,
     rho: f64,

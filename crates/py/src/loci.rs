@@ -25,9 +25,9 @@ fn loci_setup(
     method: &str,
     f_max: f64,
     max_amplitude: f64,
-    phi_v_deg: f64,
+    phi_v_deg: Option<f64>,
 ) -> PyResult<(f64, Method, Model, LociOptions)> {
-    let pv = phi_v(phi_v_deg)?;
+    let pv = model.model().phi_v_for_ak(phi_v_deg).map_err(roll_err)?;
     let method: Method = method.parse().map_err(roll_err)?;
     let opts = LociOptions {
         f_max,
@@ -37,26 +37,16 @@ fn loci_setup(
     Ok((pv, method, model.model().clone(), opts))
 }
 
-fn phi_v(deg: f64) -> PyResult<f64> {
-    if deg > 0.0 && deg <= 180.0 {
-        Ok(deg.to_radians())
-    } else {
-        Err(PyValueError::new_err(format!(
-            "phi_v_deg must be in (0, 180], got {deg}"
-        )))
-    }
-}
-
 /// The Melnikov curve F_M(Ω), Ak_min(Ω) = F_M·φ_v/Ω² at the given Ω.
 #[pyfunction]
-#[pyo3(signature = (model, omegas, phi_v_deg=50.0))]
+#[pyo3(signature = (model, omegas, phi_v_deg=None))]
 fn melnikov<'py>(
     py: Python<'py>,
     model: &PyModel,
     omegas: Vec<f64>,
-    phi_v_deg: f64,
+    phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let pv = phi_v(phi_v_deg)?;
+    let pv = model.model().phi_v_for_ak(phi_v_deg).map_err(roll_err)?;
     let m = model.model().clone();
     let (mel, curve) = py
         .detach(|| {
@@ -79,15 +69,15 @@ fn melnikov<'py>(
 /// Melnikov criteria on [Ω1, Ω2]: the minima of F_M and Ak_min (criterion
 /// 1) and the area S = ∫Ak_min dΩ (criterion 2).
 #[pyfunction]
-#[pyo3(signature = (model, omega1, omega2, phi_v_deg=50.0))]
+#[pyo3(signature = (model, omega1, omega2, phi_v_deg=None))]
 fn melnikov_criteria<'py>(
     py: Python<'py>,
     model: &PyModel,
     omega1: f64,
     omega2: f64,
-    phi_v_deg: f64,
+    phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let pv = phi_v(phi_v_deg)?;
+    let pv = model.model().phi_v_for_ak(phi_v_deg).map_err(roll_err)?;
     let m = model.model().clone();
     let (c1, s) = py
         .detach(|| {
@@ -151,7 +141,7 @@ fn hb_response<'py>(
 
 /// The steady-state wedge by `method` ("hb", "hb-N" or "shooting") along Ω.
 #[pyfunction]
-#[pyo3(signature = (model, omegas, method="hb", f_max=0.6, max_amplitude=1.2, phi_v_deg=50.0))]
+#[pyo3(signature = (model, omegas, method="hb", f_max=0.6, max_amplitude=1.2, phi_v_deg=None))]
 fn loci<'py>(
     py: Python<'py>,
     model: &PyModel,
@@ -159,7 +149,7 @@ fn loci<'py>(
     method: &str,
     f_max: f64,
     max_amplitude: f64,
-    phi_v_deg: f64,
+    phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (pv, method, m, opts) = loci_setup(model, method, f_max, max_amplitude, phi_v_deg)?;
     let (wg, low) = py
@@ -228,7 +218,7 @@ fn loci<'py>(
 /// the extended system, seeded by the one-parameter events at `seeds`, and
 /// the wedge's lowest point on them.
 #[pyfunction]
-#[pyo3(signature = (model, seeds, method="hb", omega_min=0.5, omega_max=1.3, f_max=0.6, max_amplitude=1.2, h_max=0.02, phi_v_deg=50.0))]
+#[pyo3(signature = (model, seeds, method="hb", omega_min=0.5, omega_max=1.3, f_max=0.6, max_amplitude=1.2, h_max=0.02, phi_v_deg=None))]
 #[allow(clippy::too_many_arguments)]
 fn loci_two_parameter<'py>(
     py: Python<'py>,
@@ -240,7 +230,7 @@ fn loci_two_parameter<'py>(
     f_max: f64,
     max_amplitude: f64,
     h_max: f64,
-    phi_v_deg: f64,
+    phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (pv, method, m, opts) = loci_setup(model, method, f_max, max_amplitude, phi_v_deg)?;
     let lopts = LocusOptions {

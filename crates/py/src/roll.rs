@@ -294,6 +294,49 @@ impl PyModel {
         )
     }
 
+    /// The roll model of a hull at a loading: its GZ curve every degree over
+    /// 0–180° from the equilibrium trim, held (`axis="fixed"`) or free about
+    /// `"x"`, `"y"` or `"z"`, scaled by GM_T there. The loading must float
+    /// upright and stable, and the hull be symmetric about its centreplane.
+    #[staticmethod]
+    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=capsize_hydro::RHO_SEA, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_hull(
+        hull: PyRef<'_, crate::hydro::PyHull>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        axis: &str,
+        rho: f64,
+        zeta: f64,
+        forcing: f64,
+        omega: f64,
+        psi0_deg: f64,
+        bias: f64,
+        d2: f64,
+        d3: f64,
+    ) -> PyResult<Self> {
+        let load = crate::hydro::loading(volume, displacement, rho, kg, lcg, 0.0)?;
+        let axis: capsize_hydro::Axis = axis.parse().map_err(crate::errors::hydro_err)?;
+        let table = hull
+            .hull()
+            .roll_table(&load, rho, axis)
+            .map_err(crate::errors::hydro_err)?;
+        let gm = table.gm_m().unwrap_or(f64::NAN);
+        let t = TabulatedGz::from_gz(&table.heel_deg, &table.gz_m, gm).map_err(roll_err)?;
+        build(
+            Restoring::Tabulated(t),
+            zeta,
+            forcing,
+            omega,
+            psi0_deg,
+            bias,
+            d2,
+            d3,
+        )
+    }
+
     /// Linear damping ratio ζ.
     #[getter]
     fn zeta(&self) -> f64 {

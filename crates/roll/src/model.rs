@@ -657,6 +657,26 @@ impl Model {
         m
     }
 
+    /// The angle of vanishing stability φ_v (rad) that turns F into the wave
+    /// slope Ak = F·φ_v/Ω², checked to lie in (0°, 180°]: `deg` if given,
+    /// else a GZ table's own, else 50° (the scaled polynomial models carry
+    /// none).
+    pub fn phi_v_for_ak(&self, deg: Option<f64>) -> Result<f64> {
+        let deg = match (deg, &self.restoring) {
+            (Some(d), _) => d,
+            (None, Restoring::Tabulated(t)) => t.phi_v.to_degrees(),
+            (None, Restoring::Polynomial(_)) => 50.0,
+        };
+        if deg > 0.0 && deg <= 180.0 {
+            Ok(deg.to_radians())
+        } else {
+            Err(RollError::InvalidParameter {
+                name: "phi_v",
+                reason: format!("must be in (0, 180] degrees, got {deg}"),
+            })
+        }
+    }
+
     /// The same model with another frequency ratio Ω.
     pub fn with_omega(&self, omega: f64) -> Self {
         let mut m = self.clone();

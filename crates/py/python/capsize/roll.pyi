@@ -3,6 +3,7 @@
 import numpy as _np
 from numpy.typing import NDArray as _NDArray
 from typing import Optional as _Optional, Tuple as _Tuple, Dict as _Dict, Sequence as _Sequence
+from . import Hull as _Hull
 
 class Basin:
     """A safe basin on an nx x nv grid of initial conditions (cell centres)."""
@@ -122,6 +123,16 @@ class Model:
         """A tabulated GZ curve (heel in degrees, GZ in m, given for heel >= 0 and
         extended as an odd function), interpolated by the C2 cubic spline and
         scaled as R(x) = GZ(x phi_v)/(GM phi_v)."""
+    @staticmethod
+    def from_hull(hull: "_Hull", *, kg: float, volume: _Optional[float] = None,
+                  displacement: _Optional[float] = None, lcg: float = 0.0, axis: str = "fixed",
+                  rho: float = 1.025, zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
+                  psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
+        """The roll model of a hull at a loading (kg in m, volume in m³ or
+        displacement in t): its GZ curve every degree over 0-180 deg from the
+        equilibrium trim, held (axis="fixed") or free about "x", "y" or "z",
+        scaled by GM_T there. Raises ValueError unless the loading floats
+        upright and stable."""
     @property
     def zeta(self) -> float: ...
     @property
@@ -167,11 +178,12 @@ def ship_scaling(weight: float, gm: float, inertia: float, damping: float, phi_v
 # ---- capsize thresholds: Melnikov, harmonic balance, wedge (helper B) ----
 from typing import Any as _Any, List as _List
 
-def melnikov(model: Model, omegas: _Sequence[float], phi_v_deg: float = 50.0) -> _Dict[str, _Any]:
+def melnikov(model: Model, omegas: _Sequence[float], phi_v_deg: _Optional[float] = None) -> _Dict[str, _Any]:
     """Melnikov threshold along Omega: keys omega, F (F_M), Ak (= F_M*phi_v/Omega^2), separatrix,
-    integral_h2_sq, integral_abs_h2_cubed, integral_h2_fourth."""
+    integral_h2_sq, integral_abs_h2_cubed, integral_h2_fourth. phi_v_deg (for Ak) defaults to the
+    GZ table's angle of vanishing stability, else 50 deg; the same holds for every phi_v_deg below."""
 
-def melnikov_criteria(model: Model, omega1: float, omega2: float, phi_v_deg: float = 50.0) -> _Dict[str, float]:
+def melnikov_criteria(model: Model, omega1: float, omega2: float, phi_v_deg: _Optional[float] = None) -> _Dict[str, float]:
     """Criterion 1 (omega_f, f_min, omega_ak, ak_min) and criterion 2 (area_S = int Ak_min dOmega)."""
 
 def hb_response(
@@ -186,7 +198,7 @@ def loci(
     method: str = "hb",
     f_max: float = 0.6,
     max_amplitude: float = 1.2,
-    phi_v_deg: float = 50.0,
+    phi_v_deg: _Optional[float] = None,
 ) -> _Dict[str, _Any]:
     """Steady-state wedge by method 'hb', 'hb-N' or 'shooting': omega, F_fold, F_instability, F (boundary),
     Ak, instability ('flip' or 'pitchfork'), lowest (dict omega_f, f0, omega_ak, ak0, or None). NaN = none."""
@@ -200,7 +212,7 @@ def loci_two_parameter(
     f_max: float = 0.6,
     max_amplitude: float = 1.2,
     h_max: float = 0.02,
-    phi_v_deg: float = 50.0,
+    phi_v_deg: _Optional[float] = None,
 ) -> _Dict[str, _Any]:
     """Fold and flip/pitchfork loci continued in (Omega, F) by the extended system (r = 0 and the test
     function = 0, pseudo-arclength in Omega), seeded by the one-parameter events at the Omega in `seeds`
