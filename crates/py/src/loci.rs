@@ -10,7 +10,6 @@ use capsize_roll::one_harmonic::OneHarmonic;
 use capsize_roll::response::response_curve;
 use capsize_roll::wedge::{LociOptions, Method, wedge};
 use numpy::PyArray1;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
