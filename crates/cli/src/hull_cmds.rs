@@ -927,10 +927,11 @@ impl DemoArgs {
         )
         .save(&self.out.join("gz.png"))?;
         let mut report = demo_report(spec, &design, &eq, &curve, kg);
+        let hull_args = format!("--model hull --hull {spec} --kg {kg} --volume {}", load.volume);
         report.push_str(&demo_roll(
             &self.out,
-            &curve,
-            design.gmt_m.unwrap_or(f64::NAN),
+            &hull.roll_table(&load, rho, Axis::Fixed)?,
+            &hull_args,
         )?);
         write_atomic(&self.out.join("report.md"), report.as_bytes())?;
         println!("{report}");
@@ -957,15 +958,15 @@ impl DemoArgs {
 /// transient capsize and the safe basin just above it.
 fn demo_roll(
     out: &Path,
-    curve: &GzCurve,
-    gm: f64,
+    righting: &capsize_hydro::RightingTable,
+    hull_args: &str,
 ) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
     use capsize_roll::basin::{BasinOptions, Monitor, Window, compute_basin};
     use capsize_roll::melnikov::Melnikov;
     use capsize_roll::{Damping, Forcing, Model, Restoring, TabulatedGz};
-    let heels: Vec<f64> = curve.points.iter().map(|p| p.heel_deg).collect();
-    let gz: Vec<f64> = curve.points.iter().map(|p| p.gz_m).collect();
-    let table = TabulatedGz::from_gz(&heels, &gz, gm)?;
+    let (heels, gz) = (&righting.heel_deg, &righting.gz_m);
+    let gm = righting.gm_m().unwrap_or(f64::NAN);
+    let table = TabulatedGz::from_gz(heels, gz, gm)?;
     let phi_v = table.phi_v;
     let zeta = 0.05;
     let omega = 0.9;
@@ -1001,7 +1002,7 @@ fn demo_roll(
         &gz_csv,
         csv(
             &["heel_deg", "gz_m"],
-            heels.iter().zip(&gz).map(|(&h, &g)| vec![h, g]),
+            heels.iter().zip(gz).map(|(&h, &g)| vec![h, g]),
         )
         .as_bytes(),
     )?;
@@ -1071,7 +1072,8 @@ The steady-state wedge: the fold of the non-resonant response and the symmetry-b
 (pitchfork) instability of the resonant one, by one-harmonic and seven-harmonic balance and by \
 shooting, under the Melnikov curve of transient capsize. Its lowest point (F0 at Ω0, and Ak0 = min F·φ_v/Ω²):\n\n\
 | method | F0 | Ω0 | Ak0 |\n|---|---|---|---|\n{wedge_rows}\n\
-Reproduce with `{command}`.\n\n\
+Reproduce with `{command}`, or straight from the hull with \
+`capsize loci {hull_args} --method hb,hb-7,shooting --f-max 0.4`.\n\n\
 ![capsize diagram](capsize_diagram.png)\n\n![basin](basin.png)\n",
         phi_v.to_degrees(),
         best.f_min,
