@@ -927,7 +927,10 @@ impl DemoArgs {
         )
         .save(&self.out.join("gz.png"))?;
         let mut report = demo_report(spec, &design, &eq, &curve, kg);
-        let hull_args = format!("--model hull --hull {spec} --kg {kg} --volume {}", load.volume);
+        let hull_args = format!(
+            "--model hull --hull {spec} --kg {kg} --volume {}",
+            load.volume
+        );
         report.push_str(&demo_roll(
             &self.out,
             &hull.roll_table(&load, rho, Axis::Fixed)?,

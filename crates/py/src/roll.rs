@@ -324,9 +324,10 @@ impl PyModel {
             .roll_table(&load, rho, axis)
             .map_err(crate::errors::hydro_err)?;
         let gm = table.gm_m().unwrap_or(f64::NAN);
-        let t = TabulatedGz::from_gz(&table.heel_deg, &table.gz_m, gm).map_err(roll_err)?;
-        build(
-            Restoring::Tabulated(t),
+        Self::from_gz(
+            table.heel_deg,
+            table.gz_m,
+            gm,
             zeta,
             forcing,
             omega,
