@@ -112,6 +112,20 @@ pub struct LineChart {
     pub legend: Legend,
 }
 
+/// The largest font size up to `base` at which `title` fits across the
+/// drawing area (long mesh specs in a title would be cut off).
+fn caption_size<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, title: &str, base: u32) -> u32 {
+    let room = root.dim_in_pixel().0.saturating_sub(40);
+    let mut size = base;
+    while size > 12 {
+        match root.estimate_text_size(title, &("sans-serif", size).into_text_style(root)) {
+            Ok((w, _)) if w > room => size -= 2,
+            _ => break,
+        }
+    }
+    size
+}
+
 fn finite_extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
@@ -188,7 +202,10 @@ impl LineChart {
             padded(x_range, 0.5)
         };
         let mut chart = ChartBuilder::on(&root)
-            .caption(&self.title, ("sans-serif", 30))
+            .caption(
+                &self.title,
+                ("sans-serif", caption_size(&root, &self.title, 30)),
+            )
             .margin(20)
             .margin_right(40)
             .x_label_area_size(60)
@@ -409,7 +426,10 @@ impl Raster {
         let (x0, x1) = self.x_range;
         let (y0, y1) = self.y_range;
         let mut chart = ChartBuilder::on(&root)
-            .caption(&self.title, ("sans-serif", 28))
+            .caption(
+                &self.title,
+                ("sans-serif", caption_size(&root, &self.title, 28)),
+            )
             .margin(20)
             .x_label_area_size(60)
             .y_label_area_size(80)

@@ -241,6 +241,37 @@ impl PyHull {
         to_py(py, &e)
     }
 
+    /// The table a roll model is built on: GZ every degree over 0–180° from
+    /// the upright equilibrium, trim held (`axis="fixed"`) or free about
+    /// `"x"`, `"y"`, `"z"`, as a dict: heel_deg and gz_m (numpy arrays),
+    /// gm_m (GM_T there), axis and equilibrium. ValueError unless the loading
+    /// floats upright and stable.
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=RHO_SEA))]
+    #[allow(clippy::too_many_arguments)]
+    fn roll_table<'py>(
+        &self,
+        py: Python<'py>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        axis: &str,
+        rho: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let load = loading(volume, displacement, rho, kg, lcg, 0.0)?;
+        let axis: Axis = axis.parse().map_err(hydro_err)?;
+        let t = py
+            .detach(|| self.inner.roll_table(&load, rho, axis))
+            .map_err(hydro_err)?;
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item("heel_deg", PyArray1::from_slice(py, &t.heel_deg))?;
+        d.set_item("gz_m", PyArray1::from_slice(py, &t.gz_m))?;
+        d.set_item("gm_m", t.gm_m())?;
+        d.set_item("axis", to_py(py, &t.axis)?)?;
+        d.set_item("equilibrium", to_py(py, &t.equilibrium)?)?;
+        Ok(d.into_any())
+    }
+
     /// The fixed-trim GZ curve over `heels` (deg, increasing) for a volume (m³) or
     /// displacement (t) and G; `trim` (deg) is held fixed (0 = level keel).
     #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, trim=0.0, rho=RHO_SEA))]

@@ -60,6 +60,9 @@ class Hull:
         """Hydrostatics at z = draft + x·tan(trim) + y·tan(heel); keys as in the CLI's JSON."""
     def equilibrium(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, rho: float = 1.025) -> dict[str, Any]:
         """Free-floating equilibrium: draft_m, heel_deg, trim_deg, stable, hydrostatics."""
+    def roll_table(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, axis: str = "fixed", rho: float = 1.025) -> dict[str, Any]:
+        """GZ every degree over 0-180 deg from the upright equilibrium (trim held, or free about "x", "y", "z"):
+        heel_deg, gz_m (numpy arrays), gm_m, axis, equilibrium. ValueError unless the loading floats upright and stable."""
     def gz_curve(self, heels: Sequence[float], *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, trim: float = 0.0, rho: float = 1.025) -> "GzCurve":
         """The fixed-trim GZ curve over increasing heels (deg)."""
     def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: float = 0.0, azimuth: float = 0.0, solver: str = "newton", rho: float = 1.025) -> "FreeTrimCurve":
