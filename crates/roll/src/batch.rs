@@ -141,19 +141,35 @@ impl LaneRestoring for PolyLanes<'_> {
 /// bit for bit as [`TabulatedGz::eval`]; otherwise one lane at a time.
 struct TableLanes<'a> {
     table: &'a TabulatedGz,
-    /// The evenly spaced form, when the CPU has AVX-512F.
+    /// The evenly spaced form and the gather width the CPU offers.
     #[cfg(target_arch = "x86_64")]
-    simd: Option<EvenTable<'a>>,
+    simd: Option<(EvenTable<'a>, Gather)>,
+}
+
+/// The SIMD gathers available for an evenly spaced table.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Gather {
+    /// 8 lanes (AVX-512F).
+    Avx512,
+    /// 4 lanes (AVX2).
+    Avx2,
 }
 
 impl<'a> TableLanes<'a> {
     fn new(table: &'a TabulatedGz) -> Self {
+        #[cfg(target_arch = "x86_64")]
+        let gather = if std::arch::is_x86_feature_detected!("avx512f") {
+            Some(Gather::Avx512)
+        } else if std::arch::is_x86_feature_detected!("avx2") {
+            Some(Gather::Avx2)
+        } else {
+            None
+        };
         Self {
             table,
             #[cfg(target_arch = "x86_64")]
-            simd: table
-                .even()
-                .filter(|_| std::arch::is_x86_feature_detected!("avx512f")),
+            simd: table.even().zip(gather),
         }
     }
 }
@@ -162,16 +178,73 @@ impl LaneRestoring for TableLanes<'_> {
     #[inline(always)]
     fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
         #[cfg(target_arch = "x86_64")]
-        if let Some(e) = self.simd.as_ref().filter(|_| L.is_multiple_of(8)) {
-            let mut out = [0.0; L];
-            for (xs, os) in x.chunks_exact(8).zip(out.chunks_exact_mut(8)) {
-                // SAFETY: AVX-512F was detected in `new`; both chunks hold
-                // 8 values.
-                unsafe { even_lanes8(e, xs, os) };
+        match self.simd {
+            Some((e, Gather::Avx512)) if L.is_multiple_of(8) => {
+                let mut out = [0.0; L];
+                for (xs, os) in x.chunks_exact(8).zip(out.chunks_exact_mut(8)) {
+                    // SAFETY: AVX-512F was detected in `new`; both chunks
+                    // hold 8 values.
+                    unsafe { even_lanes8(&e, xs, os) };
+                }
+                return out;
             }
-            return out;
+            Some((e, Gather::Avx2)) if L.is_multiple_of(4) => {
+                let mut out = [0.0; L];
+                for (xs, os) in x.chunks_exact(4).zip(out.chunks_exact_mut(4)) {
+                    // SAFETY: AVX2 was detected in `new`; both chunks hold 4
+                    // values.
+                    unsafe { even_lanes4(&e, xs, os) };
+                }
+                return out;
+            }
+            _ => {}
         }
         std::array::from_fn(|l| self.table.eval(x[l]))
+    }
+}
+
+/// [`even_lanes8`] on 4 lanes with AVX2 gathers.
+///
+/// # Safety
+/// The CPU must have AVX2; `x` and `out` must hold 4 values.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn even_lanes4(e: &EvenTable<'_>, x: &[f64], out: &mut [f64]) {
+    use std::arch::x86_64::*;
+    debug_assert!(x.len() == 4 && out.len() == 4);
+    // SAFETY (whole body): as in `even_lanes8`, with 4 values.
+    unsafe {
+        let xv = _mm256_loadu_pd(x.as_ptr());
+        let x0 = _mm256_set1_pd(e.x0);
+        let xn = _mm256_set1_pd(e.xn);
+        let d = _mm256_sub_pd(xv, x0);
+        let u = _mm256_mul_pd(d, _mm256_set1_pd(e.inv_h));
+        let i = _mm256_cvttpd_epi32(u);
+        let i = _mm_min_epi32(
+            _mm_max_epi32(i, _mm_setzero_si128()),
+            _mm_set1_epi32(e.last),
+        );
+        let t = _mm256_sub_pd(d, _mm256_mul_pd(_mm256_cvtepi32_pd(i), _mm256_set1_pd(e.h)));
+        let base = e.coeffs.as_ptr();
+        let i4 = _mm_slli_epi32::<2>(i);
+        let c0 = _mm256_i32gather_pd::<8>(base, i4);
+        let c1 = _mm256_i32gather_pd::<8>(base.add(1), i4);
+        let c2 = _mm256_i32gather_pd::<8>(base.add(2), i4);
+        let c3 = _mm256_i32gather_pd::<8>(base.add(3), i4);
+        let inner = _mm256_add_pd(c2, _mm256_mul_pd(t, c3));
+        let mid = _mm256_add_pd(c1, _mm256_mul_pd(t, inner));
+        let inside = _mm256_add_pd(c0, _mm256_mul_pd(t, mid));
+        let left = _mm256_add_pd(_mm256_set1_pd(e.r0), _mm256_mul_pd(_mm256_set1_pd(e.m0), d));
+        let right = _mm256_add_pd(
+            _mm256_set1_pd(e.rn),
+            _mm256_mul_pd(_mm256_set1_pd(e.mn), _mm256_sub_pd(xv, xn)),
+        );
+        let below = _mm256_cmp_pd::<_CMP_LE_OQ>(xv, x0);
+        let above = _mm256_cmp_pd::<_CMP_GE_OQ>(xv, xn);
+        let r = _mm256_blendv_pd(inside, right, above);
+        let r = _mm256_blendv_pd(r, left, below);
+        _mm256_storeu_pd(out.as_mut_ptr(), r);
     }
 }
 
@@ -684,7 +757,30 @@ mod tests {
             .map(|d| d.to_radians().sin() * (1.0 - d / 90.0))
             .collect();
         let t = crate::model::TabulatedGz::from_gz(&deg, &gz, 1.0).unwrap();
-        let lanes = TableLanes::new(&t);
+        // Both gather widths the CPU has, and the scalar fallback.
+        #[cfg(target_arch = "x86_64")]
+        let mut forms = vec![TableLanes {
+            table: &t,
+            simd: None,
+        }];
+        #[cfg(not(target_arch = "x86_64"))]
+        let forms = vec![TableLanes { table: &t }];
+        #[cfg(target_arch = "x86_64")]
+        {
+            let e = t.even().unwrap();
+            if std::arch::is_x86_feature_detected!("avx2") {
+                forms.push(TableLanes {
+                    table: &t,
+                    simd: Some((e, Gather::Avx2)),
+                });
+            }
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                forms.push(TableLanes {
+                    table: &t,
+                    simd: Some((e, Gather::Avx512)),
+                });
+            }
+        }
         let mut xs: Vec<f64> = (0..4000).map(|i| -2.5 + 5.0 * i as f64 / 3999.0).collect();
         for k in -120..=120 {
             let node = f64::from(k).to_radians() / t.phi_v;
@@ -694,15 +790,17 @@ mod tests {
         while !xs.len().is_multiple_of(16) {
             xs.push(0.5);
         }
-        for chunk in xs.chunks_exact(16) {
-            let x: [f64; 16] = chunk.try_into().unwrap();
-            let got = lanes.eval(&x);
-            for (g, &xi) in got.iter().zip(&x) {
-                let want = t.eval(xi);
-                assert!(
-                    g.to_bits() == want.to_bits() || (g.is_nan() && want.is_nan()),
-                    "x={xi}: {g} vs {want}"
-                );
+        for form in &forms {
+            for chunk in xs.chunks_exact(16) {
+                let x: [f64; 16] = chunk.try_into().unwrap();
+                let got = form.eval(&x);
+                for (g, &xi) in got.iter().zip(&x) {
+                    let want = t.eval(xi);
+                    assert!(
+                        g.to_bits() == want.to_bits() || (g.is_nan() && want.is_nan()),
+                        "x={xi}: {g} vs {want}"
+                    );
+                }
             }
         }
     }
