@@ -6,6 +6,7 @@ use crate::plot::{Legend, LineChart, Series};
 use capsize_hydro::math::Vec3;
 use capsize_hydro::{Axis, GzCurve, Hull, Loading, Orientation, RHO_SEA, Waterplane};
 use clap::{Args, Subcommand};
+use std::ffi::OsString;
 use std::path::{Path, PathBuf};
 
 /// Hull commands.
@@ -634,21 +635,13 @@ impl ScanArgs {
     }
 }
 
-/// The roll model's restoring term from a hull: [`Hull::roll_table`] (GZ
-/// over 0–180° from a stable upright equilibrium) scaled by its GM_T.
-pub fn hull_restoring(
-    hull: &Hull,
-    load: &Loading,
-    rho: f64,
-    axis: Axis,
-) -> Result<capsize_roll::TabulatedGz, Box<dyn std::error::Error + Send + Sync>> {
-    let t = hull.roll_table(load, rho, axis)?;
-    let gm = t.gm_m().unwrap_or(f64::NAN);
-    Ok(capsize_roll::TabulatedGz::from_gz(
-        &t.heel_deg,
-        &t.gz_m,
-        gm,
-    )?)
+/// The roll model's restoring term from a [`Hull::roll_table`] (GZ over
+/// 0–180° from a stable upright equilibrium), scaled by its GM_T.
+pub fn restoring_of(
+    table: &capsize_hydro::RightingTable,
+) -> Result<capsize_roll::TabulatedGz, capsize_roll::RollError> {
+    let gm = table.gm_m().unwrap_or(f64::NAN);
+    capsize_roll::TabulatedGz::from_gz(&table.heel_deg, &table.gz_m, gm)
 }
 
 /// `capsize criteria`.
@@ -956,6 +949,16 @@ impl DemoArgs {
     }
 }
 
+/// The demo's capsize diagram: its methods, forcing range and Ω points.
+const DIAGRAM_OPTIONS: [&str; 6] = [
+    "--method",
+    "hb,hb-7,shooting",
+    "--f-max",
+    "0.4",
+    "--points",
+    "41",
+];
+
 /// From the hull to capsize: the GZ curve becomes the restoring term of the
 /// roll equation, R(x) = GZ(φ_v x)/(GM·φ_v); then the Melnikov threshold of
 /// transient capsize and the safe basin just above it.
@@ -966,10 +969,10 @@ fn demo_roll(
 ) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
     use capsize_roll::basin::{BasinOptions, Monitor, Window, compute_basin};
     use capsize_roll::melnikov::Melnikov;
-    use capsize_roll::{Damping, Forcing, Model, Restoring, TabulatedGz};
+    use capsize_roll::{Damping, Forcing, Model, Restoring};
     let (heels, gz) = (&righting.heel_deg, &righting.gz_m);
     let gm = righting.gm_m().unwrap_or(f64::NAN);
-    let table = TabulatedGz::from_gz(heels, gz, gm)?;
+    let table = restoring_of(righting)?;
     let phi_v = table.phi_v;
     let zeta = 0.05;
     let omega = 0.9;
@@ -1009,29 +1012,13 @@ fn demo_roll(
         )
         .as_bytes(),
     )?;
-    let diagram_args: Vec<std::ffi::OsString> = ["--model", "gz", "--gz-file"]
-        .iter()
-        .map(|s| s.into())
-        .chain([gz_csv.clone().into_os_string()])
-        .chain(
-            [
-                "--gm".to_string(),
-                format!("{gm}"),
-                "--zeta".into(),
-                format!("{zeta}"),
-                "--method".into(),
-                "hb,hb-7,shooting".into(),
-                "--f-max".into(),
-                "0.4".into(),
-                "--points".into(),
-                "41".into(),
-                "--out".into(),
-            ]
-            .into_iter()
-            .map(Into::into),
-        )
-        .chain([out.join("capsize_diagram").into_os_string()])
-        .collect();
+    let (gm_arg, zeta_arg) = (format!("{gm}"), format!("{zeta}"));
+    let mut diagram_args: Vec<OsString> = ["--model", "gz", "--gz-file"].map(OsString::from).into();
+    diagram_args.push(gz_csv.clone().into());
+    diagram_args.extend(["--gm", &gm_arg, "--zeta", &zeta_arg].map(OsString::from));
+    diagram_args.extend(DIAGRAM_OPTIONS.map(OsString::from));
+    diagram_args.push("--out".into());
+    diagram_args.push(out.join("capsize_diagram").into());
     let diagram =
         crate::loci_cmds::capsize_diagram(crate::loci_cmds::loci_args(diagram_args.clone())?)?;
     let mut wedge_rows = String::new();
@@ -1054,6 +1041,7 @@ fn demo_roll(
         )
         .collect::<Vec<_>>()
         .join(" ");
+    let diagram_opts = DIAGRAM_OPTIONS.join(" ");
     let f_m = mel.threshold(omega)?;
     let forced = model.with_forcing_amplitude(1.25 * f_m);
     let mut opts = BasinOptions::new(Window::new((-1.2, 1.2), (-1.0, 1.0), 201, 201)?);
@@ -1076,7 +1064,7 @@ The steady-state wedge: the fold of the non-resonant response and the symmetry-b
 shooting, under the Melnikov curve of transient capsize. Its lowest point (F0 at Ω0, and Ak0 = min F·φ_v/Ω²):\n\n\
 | method | F0 | Ω0 | Ak0 |\n|---|---|---|---|\n{wedge_rows}\n\
 Reproduce with `{command}`, or straight from the hull with \
-`capsize loci {hull_args} --method hb,hb-7,shooting --f-max 0.4`.\n\n\
+`capsize loci {hull_args} {diagram_opts}`.\n\n\
 ![capsize diagram](capsize_diagram.png)\n\n![basin](basin.png)\n",
         phi_v.to_degrees(),
         best.f_min,

@@ -137,13 +137,9 @@ impl ModelArgs {
                     tcg: 0.0,
                 };
                 let hull = capsize_hydro::Hull::from_spec_or_path(spec)?;
-                let load = load.loading(capsize_hydro::RHO_SEA)?;
-                Restoring::Tabulated(crate::hull_cmds::hull_restoring(
-                    &hull,
-                    &load,
-                    capsize_hydro::RHO_SEA,
-                    self.trim_axis.parse()?,
-                )?)
+                let rho = capsize_hydro::RHO_SEA;
+                let table = hull.roll_table(&load.loading(rho)?, rho, self.trim_axis.parse()?)?;
+                Restoring::Tabulated(crate::hull_cmds::restoring_of(&table)?)
             }
         };
         let damping = Damping {

@@ -24,6 +24,24 @@ impl PyHull {
     pub fn hull(&self) -> &Hull {
         &self.inner
     }
+
+    /// [`Hull::roll_table`] from Python's loading arguments, without the GIL.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn righting_table(
+        &self,
+        py: Python<'_>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        axis: &str,
+        rho: f64,
+    ) -> PyResult<capsize_hydro::RightingTable> {
+        let load = loading(volume, displacement, rho, kg, lcg, 0.0)?;
+        let axis: Axis = axis.parse().map_err(hydro_err)?;
+        py.detach(|| self.inner.roll_table(&load, rho, axis))
+            .map_err(hydro_err)
+    }
 }
 
 fn wrap(raw: capsize_hydro::Result<RawMesh>) -> PyResult<PyHull> {
@@ -31,7 +49,7 @@ fn wrap(raw: capsize_hydro::Result<RawMesh>) -> PyResult<PyHull> {
     Ok(PyHull { inner: hull })
 }
 
-pub(crate) fn loading(
+fn loading(
     volume: Option<f64>,
     displacement: Option<f64>,
     rho: f64,
@@ -258,11 +276,7 @@ impl PyHull {
         axis: &str,
         rho: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let load = loading(volume, displacement, rho, kg, lcg, 0.0)?;
-        let axis: Axis = axis.parse().map_err(hydro_err)?;
-        let t = py
-            .detach(|| self.inner.roll_table(&load, rho, axis))
-            .map_err(hydro_err)?;
+        let t = self.righting_table(py, kg, volume, displacement, lcg, axis, rho)?;
         let d = pyo3::types::PyDict::new(py);
         d.set_item("heel_deg", PyArray1::from_slice(py, &t.heel_deg))?;
         d.set_item("gz_m", PyArray1::from_slice(py, &t.gz_m))?;

@@ -302,6 +302,7 @@ impl PyModel {
     #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=capsize_hydro::RHO_SEA, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn from_hull(
+        py: Python<'_>,
         hull: PyRef<'_, crate::hydro::PyHull>,
         kg: f64,
         volume: Option<f64>,
@@ -317,12 +318,7 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        let load = crate::hydro::loading(volume, displacement, rho, kg, lcg, 0.0)?;
-        let axis: capsize_hydro::Axis = axis.parse().map_err(crate::errors::hydro_err)?;
-        let table = hull
-            .hull()
-            .roll_table(&load, rho, axis)
-            .map_err(crate::errors::hydro_err)?;
+        let table = hull.righting_table(py, kg, volume, displacement, lcg, axis, rho)?;
         let gm = table.gm_m().unwrap_or(f64::NAN);
         Self::from_gz(
             table.heel_deg,

@@ -137,8 +137,9 @@ impl LaneRestoring for PolyLanes<'_> {
 }
 
 /// A tabulated GZ curve. An evenly spaced table (every table from a hull)
-/// runs eight lanes at a time with AVX-512 gathers where the CPU has them,
-/// bit for bit as [`TabulatedGz::eval`]; otherwise one lane at a time.
+/// runs eight lanes at a time with AVX-512 gathers, or four with AVX2, where
+/// the CPU has them, bit for bit as [`TabulatedGz::eval`]; otherwise one
+/// lane at a time.
 struct TableLanes<'a> {
     table: &'a TabulatedGz,
     /// The evenly spaced form and the gather width the CPU offers.
@@ -750,7 +751,8 @@ mod tests {
     #[test]
     fn table_lanes_equal_the_scalar_curve_bit_for_bit() {
         // Inside, on and beside the nodes, beyond both ends, ±∞ and NaN: the
-        // 8-lane gathers (where the CPU has AVX-512) give eval's bits.
+        // AVX-512 and AVX2 gathers (those the CPU has) and the scalar
+        // fallback all give eval's bits.
         let deg: Vec<f64> = (0..=120).map(f64::from).collect();
         let gz: Vec<f64> = deg
             .iter()

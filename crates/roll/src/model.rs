@@ -114,7 +114,7 @@ impl Polynomial {
 ///
 /// Each interval holds its cubic in power form, so R costs one lookup and
 /// three multiply-adds; on evenly spaced nodes (every table from a hull) the
-/// lookup is one multiply and a correction, not a binary search.
+/// lookup is one multiply, not a binary search ([`Self::locate`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(from = "GzTable")]
 pub struct TabulatedGz {
