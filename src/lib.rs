@@ -1,8 +1,32 @@
-//! capsize: the facade over [`hydro`] (hydrostatics of a freely floating hull)
-//! and [`roll`] (nonlinear rolling and capsize in beam seas).
+//! capsize: a ship from its hull and loading to answers in metres and
+//! seconds. The application layer over [`hydro`] (hydrostatics of a freely
+//! floating hull) and [`roll`] (nonlinear rolling and capsize in beam seas):
+//! it is the only crate that sees both.
 //!
-//! The root package holds the integration tests (`tests/`) and the criterion
-//! benches (`benches/`); all logic lives in the two library crates.
+//! - [`ship`]: a [`Ship`] (hull, loading, roll inertia and damping);
+//! - [`restoring`]: the one bridge from hull to the roll equation's R(x);
+//! - [`diagram`]: the [`CapsizeDiagram`] of a roll model;
+//! - [`waves`]: from (Ω, F) to wave period and height;
+//! - [`ship_file`]: the TOML ship description.
+//!
+//! The command-line tool and the Python module call these operations and
+//! only parse and format.
+#![warn(missing_docs)]
 
 pub use capsize_hydro as hydro;
 pub use capsize_roll as roll;
+
+mod damping_shim;
+pub mod diagram;
+pub mod error;
+pub mod restoring;
+pub mod ship;
+pub mod ship_file;
+pub mod waves;
+
+pub use diagram::{CapsizeDiagram, DiagramOptions, capsize_diagram};
+pub use error::{CapsizeError, Result};
+pub use restoring::ShipRestoring;
+pub use ship::{RollDamping, RollInertia, Ship, ShipLoading};
+pub use ship_file::ShipFile;
+pub use waves::WaveScale;

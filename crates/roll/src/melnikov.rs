@@ -21,6 +21,7 @@ use crate::error::{Result, RollError, finite, positive};
 use crate::model::{Damping, Model};
 use crate::quadrature::gauss_legendre_unit;
 use crate::separatrix::Separatrix;
+use crate::ship::wave_slope;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -109,7 +110,7 @@ impl Melnikov {
     /// Ak_min(Ω) = F_M(Ω)·φ_v/Ω² (φ_v in radians).
     pub fn ak_min(&self, omega: f64, phi_v: f64) -> Result<f64> {
         positive("phi_v", phi_v)?;
-        Ok(self.threshold(omega)? * phi_v / (omega * omega))
+        Ok(wave_slope(self.threshold(omega)?, omega, phi_v))
     }
 
     /// The curve at the given Ω (in parallel; the order is kept).
@@ -122,7 +123,7 @@ impl Melnikov {
                 Ok(MelnikovPoint {
                     omega,
                     f,
-                    ak: f * phi_v / (omega * omega),
+                    ak: wave_slope(f, omega, phi_v),
                 })
             })
             .collect()

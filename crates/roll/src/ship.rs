@@ -91,7 +91,7 @@ impl ShipParticulars {
 
     /// The wave slope A·k (rad) that gives scaled forcing F at ratio Ω.
     pub fn wave_slope_for(&self, f: f64, omega_ratio: f64) -> f64 {
-        f * self.phi_v / (omega_ratio * omega_ratio)
+        wave_slope(f, omega_ratio, self.phi_v)
     }
 
     /// Scaled time τ = ω0·t for t in seconds.
@@ -128,6 +128,14 @@ pub fn two_zeta(damping: f64, weight: f64, gm: f64, inertia: f64) -> f64 {
 /// F = A·k·Ω²/φ_v from the wave slope A·k (rad), Ω and φ_v (rad).
 pub fn forcing(wave_slope: f64, omega_ratio: f64, phi_v: f64) -> f64 {
     wave_slope * omega_ratio * omega_ratio / phi_v
+}
+
+/// The wave slope Ak = F·φ_v/Ω² (rad) of a scaled forcing F at Ω, φ_v in
+/// radians: the inverse of [`forcing`], and the ordinate of the capsize
+/// diagram in wave slope.
+#[inline]
+pub fn wave_slope(f: f64, omega_ratio: f64, phi_v: f64) -> f64 {
+    f * phi_v / (omega_ratio * omega_ratio)
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@ use crate::integrate::Tolerances;
 use crate::melnikov::check_range;
 use crate::model::Model;
 use crate::shooting::Shooting;
+use crate::ship::wave_slope;
 use faer::Mat;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -426,7 +427,7 @@ impl Wedge {
             return Ok(None);
         }
         let refine = |ak: bool| -> Result<(f64, f64)> {
-            let key = |(w, f): (f64, f64)| if ak { f * phi_v / (w * w) } else { f };
+            let key = |(w, f): (f64, f64)| if ak { wave_slope(f, w, phi_v) } else { f };
             let i = (0..pts.len())
                 .min_by(|&a, &b| key(pts[a]).total_cmp(&key(pts[b])))
                 .unwrap_or(0);
@@ -463,7 +464,7 @@ impl Wedge {
             .points
             .iter()
             .filter(|p| p.omega >= omega1 && p.omega <= omega2)
-            .filter_map(|p| p.f.map(|f| (p.omega, f * phi_v / (p.omega * p.omega))))
+            .filter_map(|p| p.f.map(|f| (p.omega, wave_slope(f, p.omega, phi_v))))
             .collect();
         Ok(pts
             .windows(2)

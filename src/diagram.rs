@@ -1,0 +1,337 @@
+//! The capsize diagram of a roll model: the Melnikov curve of transient
+//! capsize, the steady-state wedge by each method asked for (fold and
+//! flip/pitchfork loci along Ω), optionally the two-parameter loci, and the
+//! seed's criteria: 1, the lowest point (transient: min Ak_M; steady:
+//! (Ak0, Ω0)); 2, the area under the curve between Ω1 and Ω2.
+
+use crate::error::{CapsizeError, Result};
+use crate::waves::{Wave, WaveScale};
+use capsize_roll::Model;
+use capsize_roll::harmonic_balance::Instability;
+use capsize_roll::locus::{Corner, Locus, LocusOptions, two_parameter_loci};
+use capsize_roll::melnikov::{Melnikov, MelnikovMinimum, MelnikovPoint};
+use capsize_roll::ship::wave_slope;
+use capsize_roll::wedge::{LociOptions, LowestPoint, Method, WedgePoint, wedge};
+use serde::{Deserialize, Serialize};
+
+/// What to compute for a capsize diagram.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DiagramOptions {
+    /// Lowest Ω.
+    pub omega_min: f64,
+    /// Highest Ω.
+    pub omega_max: f64,
+    /// Points along Ω (≥ 2).
+    pub points: usize,
+    /// Methods: `hb`, `hb-N`, `shooting`.
+    pub methods: Vec<String>,
+    /// The largest F followed along each response.
+    pub f_max: f64,
+    /// A response beyond this max |x| counts as escaped.
+    pub max_amplitude: f64,
+    /// Also continue the fold and flip/pitchfork loci in (Ω, F).
+    pub two_parameter: bool,
+    /// Evenly spaced seeds of the two-parameter loci (0..=100), besides the
+    /// ones at and beside the grid's lowest point.
+    pub seeds: usize,
+    /// φ_v (deg) for Ak; by default the curve's own (50° for polynomials).
+    pub phi_v_deg: Option<f64>,
+}
+
+impl Default for DiagramOptions {
+    fn default() -> Self {
+        Self {
+            omega_min: 0.5,
+            omega_max: 1.3,
+            points: 81,
+            methods: vec!["hb".into(), "hb-7".into(), "shooting".into()],
+            f_max: 0.6,
+            max_amplitude: 1.2,
+            two_parameter: false,
+            seeds: 4,
+            phi_v_deg: None,
+        }
+    }
+}
+
+impl DiagramOptions {
+    /// The Ω grid: `points` evenly spaced over [Ω_min, Ω_max].
+    pub fn omegas(&self) -> Result<Vec<f64>> {
+        let (lo, hi, n) = (self.omega_min, self.omega_max, self.points);
+        if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+            return Err(CapsizeError::InvalidParameter {
+                name: "Omega range",
+                reason: format!("need 0 < omega_min < omega_max, got [{lo}, {hi}]"),
+            });
+        }
+        if !(2..=100_000).contains(&n) {
+            return Err(CapsizeError::InvalidParameter {
+                name: "points",
+                reason: format!("must be 2..=100000, got {n}"),
+            });
+        }
+        Ok((0..n)
+            .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+            .collect())
+    }
+
+    fn methods(&self) -> Result<Vec<Method>> {
+        self.methods
+            .iter()
+            .map(|s| s.parse().map_err(CapsizeError::from))
+            .collect()
+    }
+
+    fn loci_options(&self) -> LociOptions {
+        LociOptions {
+            f_max: self.f_max,
+            max_amplitude: self.max_amplitude,
+            ..LociOptions::default()
+        }
+    }
+
+    /// The two-parameter seeds: `seeds` evenly inside (Ω_min, Ω_max), and at
+    /// and beside the grid's lowest point (the boundary jumps there, and its
+    /// events may sit at a turn of a locus).
+    pub fn seeds_around(&self, low: Option<&LowestPoint>) -> Result<Vec<f64>> {
+        if self.seeds > 100 {
+            return Err(CapsizeError::InvalidParameter {
+                name: "seeds",
+                reason: format!("must be 0..=100, got {}", self.seeds),
+            });
+        }
+        let (lo, hi) = (self.omega_min, self.omega_max);
+        let mut seeds: Vec<f64> = (1..=self.seeds)
+            .map(|i| lo + (hi - lo) * i as f64 / (self.seeds + 1) as f64)
+            .collect();
+        seeds.extend(low.iter().flat_map(|l| {
+            let d = 0.005 * (hi - lo);
+            [l.omega_f - d, l.omega_f, l.omega_f + d]
+        }));
+        Ok(seeds)
+    }
+}
+
+/// The Melnikov part of the diagram.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MelnikovDiagram {
+    /// The separatrix's saddles, e.g. `heteroclinic [-1, 1]`.
+    pub separatrix: String,
+    /// The saddle energy E_s.
+    pub saddle_energy: f64,
+    /// F_M(Ω) and Ak_M(Ω) along the grid.
+    pub curve: Vec<MelnikovPoint>,
+    /// Criterion 1 (transient): the lowest points in F and in Ak.
+    pub criterion1: MelnikovMinimum,
+    /// Criterion 2 (transient): ∫ Ak_M dΩ over [Ω_min, Ω_max].
+    pub criterion2_area_ak: f64,
+}
+
+/// The wedge's lowest point on the two-parameter loci.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LociCorner {
+    /// Ω there.
+    pub omega: f64,
+    /// F there.
+    pub f: f64,
+    /// Ak there.
+    pub ak: f64,
+    /// max |x| of the response there.
+    pub amplitude: f64,
+}
+
+/// The two-parameter loci of a method.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TwoParameterLoci {
+    /// The seeds used (Ω).
+    pub seeds: Vec<f64>,
+    /// The loci (fold first).
+    pub loci: Vec<Locus>,
+    /// The wedge's lowest point on them.
+    pub lowest_point: Option<LociCorner>,
+}
+
+/// The steady-state wedge of one method.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WedgeDiagram {
+    /// `hb`, `hb-N` or `shooting`.
+    pub method: String,
+    /// The kind of the right side: flip or pitchfork.
+    pub instability: Instability,
+    /// The boundary along the Ω grid (F_fold, F_instability, F_w).
+    pub points: Vec<WedgePoint>,
+    /// Ak_w = F_w·φ_v/Ω² along the grid (None in a gap).
+    pub ak: Vec<Option<f64>>,
+    /// Criterion 1 (steady): the lowest points (F0, Ω0) and (Ak0, Ω).
+    pub lowest_point: Option<LowestPoint>,
+    /// Criterion 2 (steady): ∫ Ak_w dΩ over [Ω_min, Ω_max] (gaps skipped).
+    pub area_ak: f64,
+    /// The two-parameter loci, if asked for.
+    pub two_parameter: Option<TwoParameterLoci>,
+}
+
+/// A capsize diagram.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CapsizeDiagram {
+    /// φ_v used for Ak (deg).
+    pub phi_v_deg: f64,
+    /// The options it was computed with.
+    pub options: DiagramOptions,
+    /// The Ω grid.
+    pub omegas: Vec<f64>,
+    /// The Melnikov curve (None for a restoring curve without saddles).
+    pub melnikov: Option<MelnikovDiagram>,
+    /// The wedge by each method, in the order asked.
+    pub wedges: Vec<WedgeDiagram>,
+}
+
+/// Computes the capsize diagram of `model` (its own F and Ω are ignored).
+pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDiagram> {
+    let omegas = opts.omegas()?;
+    let methods = opts.methods()?;
+    let phi_v = model.phi_v_for_ak(opts.phi_v_deg)?;
+    let (lo, hi) = (opts.omega_min, opts.omega_max);
+    let lopts = opts.loci_options();
+    let melnikov = match Melnikov::new(model) {
+        Ok(mel) => Some(MelnikovDiagram {
+            separatrix: separatrix_label(&mel),
+            saddle_energy: mel.separatrix.energy,
+            curve: mel.curve(&omegas, phi_v)?,
+            criterion1: mel.criterion1(lo, hi, phi_v)?,
+            criterion2_area_ak: mel.criterion2(lo, hi, phi_v)?,
+        }),
+        Err(_) => None,
+    };
+    let mut wedges = Vec::with_capacity(methods.len());
+    for method in methods {
+        let wg = wedge(model, method, &omegas, &lopts)?;
+        let lowest_point = wg.lowest_point(model, phi_v, &lopts)?;
+        let two_parameter = if opts.two_parameter {
+            let seeds = opts.seeds_around(lowest_point.as_ref())?;
+            let locus_opts = LocusOptions {
+                omega_min: lo,
+                omega_max: hi,
+                h_max: 0.02,
+                max_steps: 400,
+            };
+            let l2 = two_parameter_loci(model, method, &seeds, &lopts, &locus_opts)?;
+            Some(TwoParameterLoci {
+                seeds,
+                loci: l2.loci,
+                lowest_point: l2.corner.map(|c: Corner| LociCorner {
+                    omega: c.omega,
+                    f: c.f,
+                    ak: wave_slope(c.f, c.omega, phi_v),
+                    amplitude: c.amplitude,
+                }),
+            })
+        } else {
+            None
+        };
+        wedges.push(WedgeDiagram {
+            method: method.to_string(),
+            instability: wg.instability,
+            ak: wg
+                .points
+                .iter()
+                .map(|p| p.f.map(|f| wave_slope(f, p.omega, phi_v)))
+                .collect(),
+            area_ak: wg.area(lo, hi, phi_v)?,
+            points: wg.points,
+            lowest_point,
+            two_parameter,
+        });
+    }
+    Ok(CapsizeDiagram {
+        phi_v_deg: phi_v.to_degrees(),
+        options: opts.clone(),
+        omegas,
+        melnikov,
+        wedges,
+    })
+}
+
+fn separatrix_label(mel: &Melnikov) -> String {
+    use capsize_roll::separatrix::SeparatrixKind;
+    match mel.separatrix.kind {
+        SeparatrixKind::Homoclinic { saddle, turning } => {
+            format!("homoclinic: saddle {saddle}, turning point {turning}")
+        }
+        SeparatrixKind::Heteroclinic { lower, upper } => {
+            format!("heteroclinic: saddles {lower} and {upper}")
+        }
+    }
+}
+
+/// A curve of the diagram in waves: (T_w, H) along Ω.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WaveCurve {
+    /// What it is: `melnikov`, or `METHOD: wedge`.
+    pub name: String,
+    /// The waves along it (gaps left out).
+    pub waves: Vec<Wave>,
+}
+
+/// The capsize diagram in metres and seconds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DimensionalDiagram {
+    /// The scales used.
+    pub scale: WaveScale,
+    /// The natural roll period T_φ (s).
+    pub natural_period_s: f64,
+    /// The Melnikov curve and each wedge as waves.
+    pub curves: Vec<WaveCurve>,
+    /// The breaking limit H/λ = 1/7 along the grid.
+    pub breaking: Vec<Wave>,
+    /// Where each curve meets the breaking limit: (name, Ω) pairs, from
+    /// which Ω1 and Ω2 of the area criteria may be taken.
+    pub breaking_crossings: Vec<(String, f64)>,
+}
+
+impl CapsizeDiagram {
+    /// The diagram as waves: (Ω, F) → (T_w, H) by `scale`.
+    pub fn dimensional(&self, scale: &WaveScale) -> DimensionalDiagram {
+        let mut curves = Vec::new();
+        if let Some(m) = &self.melnikov {
+            curves.push(WaveCurve {
+                name: "melnikov".into(),
+                waves: m.curve.iter().map(|p| scale.wave(p.omega, p.f)).collect(),
+            });
+        }
+        for w in &self.wedges {
+            curves.push(WaveCurve {
+                name: format!("{}: wedge", w.method),
+                waves: w
+                    .points
+                    .iter()
+                    .filter_map(|p| p.f.map(|f| scale.wave(p.omega, f)))
+                    .collect(),
+            });
+        }
+        let breaking = self
+            .omegas
+            .iter()
+            .map(|&o| scale.wave(o, scale.breaking_f(o)))
+            .collect();
+        let mut breaking_crossings = Vec::new();
+        for c in &curves {
+            for pair in c.waves.windows(2) {
+                let g = |w: &Wave| w.f - scale.breaking_f(w.omega);
+                let (g0, g1) = (g(&pair[0]), g(&pair[1]));
+                if g0 == 0.0 || g0 * g1 < 0.0 {
+                    let t = g0 / (g0 - g1);
+                    let om = pair[0].omega + t * (pair[1].omega - pair[0].omega);
+                    breaking_crossings.push((c.name.clone(), om));
+                }
+            }
+        }
+        DimensionalDiagram {
+            scale: *scale,
+            natural_period_s: scale.natural_period_s(),
+            curves,
+            breaking,
+            breaking_crossings,
+        }
+    }
+}

@@ -1,0 +1,295 @@
+//! A ship: its hull, its loading, and its roll particulars (inertia and
+//! damping), from which the scaled roll equation follows.
+//!
+//! The dimensional roll equation (see [`capsize_roll::ship`]) is
+//!
+//! ```text
+//! I·φ̈ + D(φ̇) + W·GZ(φ) = I·ω²·r·Ak·cos ωt,   W = Δ·g,  ω0 = √(W·GM/I)
+//! ```
+//!
+//! with I the roll inertia including the added inertia. It is given by one
+//! of [`RollInertia`]:
+//! - a radius of gyration k_xx of the dry ship with an added fraction a:
+//!   I = Δ·k_xx²·(1 + a);
+//! - k_xx with an absolute added inertia δI (t·m²): I = Δ·k_xx² + δI;
+//! - the natural roll period T_φ: ω0 = 2π/T_φ, so I = W·GM·T_φ²/(4π²).
+//!
+//! GM has one definition throughout: GM_T at the upright equilibrium, from
+//! the waterplane (`Hydrostatics::gmt_m`), with KG as given.
+
+use crate::error::{CapsizeError, Result, non_negative, positive};
+use crate::restoring::ShipRestoring;
+use crate::waves::G;
+use capsize_hydro::{Axis, Equilibrium, Hull, Loading};
+use capsize_roll::ship::ShipParticulars;
+use capsize_roll::{Forcing, Model, Restoring};
+use serde::{Deserialize, Serialize};
+
+pub use crate::damping_shim::RollDamping;
+
+/// The loading condition: displacement (mass or volume) and the centre of
+/// gravity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShipLoading {
+    /// Displacement mass Δ (t); give this or `volume_m3`.
+    #[serde(default)]
+    pub mass_t: Option<f64>,
+    /// Displacement volume ∇ (m³); give this or `mass_t`.
+    #[serde(default)]
+    pub volume_m3: Option<f64>,
+    /// KG: the centre of gravity above z = 0 (m).
+    pub kg_m: f64,
+    /// LCG: forward of x = 0 (m).
+    #[serde(default)]
+    pub lcg_m: f64,
+    /// TCG: to port of the centreplane (m). The roll model assumes 0.
+    #[serde(default)]
+    pub tcg_m: f64,
+}
+
+impl ShipLoading {
+    /// The hydrostatic loading in water of density `rho` (t/m³).
+    pub fn loading(&self, rho: f64) -> Result<Loading> {
+        let g = capsize_hydro::math::Vec3::new(self.lcg_m, self.tcg_m, self.kg_m);
+        match (self.mass_t, self.volume_m3) {
+            (Some(m), None) => Ok(Loading::from_mass(m, rho, g)?),
+            (None, Some(v)) => Ok(Loading::from_volume(v, g)?),
+            (Some(_), Some(_)) => Err(CapsizeError::InvalidParameter {
+                name: "loading",
+                reason: "give the mass or the volume, not both".into(),
+            }),
+            (None, None) => Err(CapsizeError::InvalidParameter {
+                name: "loading",
+                reason: "give the displacement mass (t) or volume (m³)".into(),
+            }),
+        }
+    }
+}
+
+/// How the roll moment of inertia (with added inertia) is given.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RollInertia {
+    /// Radius of gyration k_xx (m) of the ship, with the added inertia as a
+    /// fraction a of the dry inertia: I = Δ·k_xx²·(1 + a).
+    Gyradius {
+        /// k_xx (m).
+        kxx_m: f64,
+        /// a (typically 0.1–0.3).
+        #[serde(default)]
+        added_fraction: f64,
+    },
+    /// Radius of gyration k_xx (m) with an absolute added inertia δI
+    /// (t·m²): I = Δ·k_xx² + δI.
+    GyradiusAdded {
+        /// k_xx (m).
+        kxx_m: f64,
+        /// δI (t·m²).
+        added_t_m2: f64,
+    },
+    /// The natural roll period T_φ (s): I = W·GM·T_φ²/(4π²).
+    Period {
+        /// T_φ (s).
+        t_phi_s: f64,
+    },
+}
+
+impl RollInertia {
+    /// Checks the values (every length, period and fraction as it must be).
+    pub fn check(&self) -> Result<()> {
+        match *self {
+            Self::Gyradius {
+                kxx_m,
+                added_fraction,
+            } => {
+                positive("radius of gyration k_xx (m)", kxx_m)?;
+                non_negative("added inertia fraction", added_fraction)?;
+            }
+            Self::GyradiusAdded { kxx_m, added_t_m2 } => {
+                positive("radius of gyration k_xx (m)", kxx_m)?;
+                non_negative("added inertia (t m^2)", added_t_m2)?;
+            }
+            Self::Period { t_phi_s } => {
+                positive("natural roll period T_phi (s)", t_phi_s)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The roll inertia I (kg·m²) for a displacement Δ (t) and GM (m).
+    pub fn inertia_kg_m2(&self, mass_t: f64, gm_m: f64) -> Result<f64> {
+        self.check()?;
+        let i_t_m2 = match *self {
+            Self::Gyradius {
+                kxx_m,
+                added_fraction,
+            } => mass_t * kxx_m * kxx_m * (1.0 + added_fraction),
+            Self::GyradiusAdded { kxx_m, added_t_m2 } => mass_t * kxx_m * kxx_m + added_t_m2,
+            Self::Period { t_phi_s } => {
+                let w = t_phi_s / std::f64::consts::TAU;
+                mass_t * G * gm_m * w * w
+            }
+        };
+        Ok(positive("roll inertia I (t m^2)", i_t_m2)? * 1e3)
+    }
+}
+
+/// The roll particulars: inertia and damping.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RollParticulars {
+    /// The roll inertia.
+    pub inertia: RollInertia,
+    /// The roll damping.
+    pub damping: RollDamping,
+}
+
+/// A ship: hull, water, loading and (for dimensional answers) its roll
+/// particulars.
+#[derive(Debug, Clone)]
+pub struct Ship {
+    hull: Hull,
+    /// What the hull was made from (a spec or a file), for reports.
+    pub hull_source: String,
+    /// Water density ρ (t/m³).
+    pub rho: f64,
+    /// The loading condition.
+    pub loading: ShipLoading,
+    /// The roll inertia and damping, if given.
+    pub roll: Option<RollParticulars>,
+}
+
+/// The upright state of a loading: its equilibrium and GM_T there.
+#[derive(Debug, Clone, Serialize)]
+pub struct Upright {
+    /// The equilibrium (upright, stable).
+    pub equilibrium: Equilibrium,
+    /// Displacement Δ (t).
+    pub displacement_t: f64,
+    /// GM_T (m) at the upright equilibrium, from the waterplane.
+    pub gm_m: f64,
+}
+
+impl Ship {
+    /// A checked ship without roll particulars. The hull carries its lost
+    /// compartments, if any.
+    pub fn new(
+        hull: Hull,
+        hull_source: impl Into<String>,
+        rho: f64,
+        loading: ShipLoading,
+    ) -> Result<Self> {
+        positive("water density rho (t/m^3)", rho)?;
+        loading.loading(rho)?;
+        Ok(Self {
+            hull,
+            hull_source: hull_source.into(),
+            rho,
+            loading,
+            roll: None,
+        })
+    }
+
+    /// The same ship with its roll inertia and damping.
+    pub fn with_roll(mut self, inertia: RollInertia, damping: RollDamping) -> Result<Self> {
+        inertia.check()?;
+        self.roll = Some(RollParticulars { inertia, damping });
+        Ok(self)
+    }
+
+    fn roll_particulars(&self) -> Result<&RollParticulars> {
+        self.roll.as_ref().ok_or(CapsizeError::InvalidParameter {
+            name: "ship",
+            reason: "dimensional answers need the roll inertia and damping".into(),
+        })
+    }
+
+    /// The hull.
+    pub fn hull(&self) -> &Hull {
+        &self.hull
+    }
+
+    /// The hydrostatic loading.
+    pub fn hydro_loading(&self) -> Result<Loading> {
+        self.loading.loading(self.rho)
+    }
+
+    /// Displacement Δ = ρ·∇ (t).
+    pub fn displacement_t(&self) -> Result<f64> {
+        Ok(self.hydro_loading()?.volume * self.rho)
+    }
+
+    /// The restoring curve about `axis`: GZ every degree over 0–180° from
+    /// the upright equilibrium, and R(x) = GZ(φ_v·x)/(GM·φ_v). A loading
+    /// that does not float upright and stable is an error.
+    pub fn restoring(&self, axis: Axis) -> Result<ShipRestoring> {
+        let load = self.hydro_loading()?;
+        let table = self.hull.roll_table(&load, self.rho, axis)?;
+        ShipRestoring::from_table(table)
+    }
+
+    /// The dimensional particulars of the roll equation for a restoring
+    /// curve of this ship: W = Δ·g, GM, I and φ_v.
+    pub fn particulars(&self, restoring: &ShipRestoring) -> Result<ShipParticulars> {
+        let mass = self.displacement_t()?;
+        let gm = restoring.gm_m;
+        let inertia = self.roll_particulars()?.inertia.inertia_kg_m2(mass, gm)?;
+        Ok(ShipParticulars::new(
+            mass * 1e3 * G,
+            gm,
+            inertia,
+            0.0,
+            restoring.curve.phi_v,
+        )?)
+    }
+
+    /// The scaled roll model of this ship on a restoring curve, with the
+    /// forcing F at Ω (ψ0 = 0, no bias).
+    pub fn model(&self, restoring: &ShipRestoring, f: f64, omega: f64) -> Result<Model> {
+        let p = self.particulars(restoring)?;
+        let damping = crate::damping_shim::damping_model(&p, &self.roll_particulars()?.damping)?;
+        Ok(Model::new(
+            Restoring::Tabulated(restoring.curve.clone()),
+            damping,
+            0.0,
+            Forcing {
+                f,
+                omega,
+                psi0: 0.0,
+            },
+        )?)
+    }
+
+    /// Warnings on particulars that are implausible together (they do not
+    /// stop a computation): the implied radius of gyration against the
+    /// waterline breadth, and a hull whose extents are not a ship's.
+    pub fn warnings(&self, restoring: &ShipRestoring) -> Result<Vec<String>> {
+        let mut w = Vec::new();
+        let mass = self.displacement_t()?;
+        let b = restoring.table.equilibrium.hydrostatics.breadth_wl_m;
+        if let (Some(roll), true) = (&self.roll, b > 0.0) {
+            let k = (roll.inertia.inertia_kg_m2(mass, restoring.gm_m)? / 1e3 / mass).sqrt();
+            let ratio = k / b;
+            if !(0.2..=0.8).contains(&ratio) {
+                w.push(format!(
+                    "the roll inertia implies a radius of gyration of {k:.2} m, {ratio:.2} of the waterline breadth {b:.2} m (0.3–0.5 is usual): check the roll period, k_xx and GM together"
+                ));
+            }
+        }
+        if let Some(m) = &restoring.gm_mismatch {
+            w.push(m.clone());
+        }
+        Ok(w)
+    }
+}
+
+impl ShipRestoring {
+    /// The natural roll period T_φ = 2π/ω0 (s) of `ship` on this curve.
+    pub fn natural_period_s(&self, ship: &Ship) -> Result<f64> {
+        Ok(ship.particulars(self)?.natural_period())
+    }
+}
+
+/// The default axis of a ship's restoring curve: the equilibrium trim held.
+pub const DEFAULT_AXIS: Axis = Axis::Fixed;
