@@ -14,6 +14,26 @@ use capsize_roll::ship::wave_slope;
 use capsize_roll::wedge::{LociOptions, LowestPoint, Method, WedgePoint, wedge};
 use serde::{Deserialize, Serialize};
 
+/// `n` values of Ω evenly spaced over [lo, hi], both ends included
+/// (0 < lo < hi, 2 ≤ n ≤ 100000).
+pub fn omega_grid(lo: f64, hi: f64, n: usize) -> Result<Vec<f64>> {
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
+        return Err(CapsizeError::InvalidParameter {
+            name: "Omega range",
+            reason: format!("need 0 < omega_min < omega_max, got [{lo}, {hi}]"),
+        });
+    }
+    if !(2..=100_000).contains(&n) {
+        return Err(CapsizeError::InvalidParameter {
+            name: "points",
+            reason: format!("must be 2..=100000, got {n}"),
+        });
+    }
+    Ok((0..n)
+        .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+        .collect())
+}
+
 /// What to compute for a capsize diagram.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -58,22 +78,7 @@ impl Default for DiagramOptions {
 impl DiagramOptions {
     /// The Ω grid: `points` evenly spaced over [Ω_min, Ω_max].
     pub fn omegas(&self) -> Result<Vec<f64>> {
-        let (lo, hi, n) = (self.omega_min, self.omega_max, self.points);
-        if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
-            return Err(CapsizeError::InvalidParameter {
-                name: "Omega range",
-                reason: format!("need 0 < omega_min < omega_max, got [{lo}, {hi}]"),
-            });
-        }
-        if !(2..=100_000).contains(&n) {
-            return Err(CapsizeError::InvalidParameter {
-                name: "points",
-                reason: format!("must be 2..=100000, got {n}"),
-            });
-        }
-        Ok((0..n)
-            .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
-            .collect())
+        omega_grid(self.omega_min, self.omega_max, self.points)
     }
 
     fn methods(&self) -> Result<Vec<Method>> {

@@ -17,8 +17,10 @@ pub use capsize_hydro as hydro;
 pub use capsize_roll as roll;
 
 mod damping_shim;
+pub mod demo;
 pub mod diagram;
 pub mod error;
+pub mod report;
 pub mod restoring;
 pub mod ship;
 pub mod ship_file;

@@ -3,10 +3,11 @@
 //! sweeps stream their results into a resumable JSON-lines file.
 
 use crate::CliResult;
+use crate::args::ModelArgs;
 use crate::output::parse_range;
+use crate::output::with_ext;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
-use crate::roll_cmds::ModelArgs;
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
 use capsize_roll::integrity::{IntegrityPoint, measure, pending_basins, unforced_reference};
@@ -344,13 +345,6 @@ struct SweepConfig<'a> {
     options: &'a BasinOptions,
     omegas: &'a [f64],
     forcings: &'a [f64],
-}
-
-fn with_ext(prefix: &Path, ext: &str) -> PathBuf {
-    let mut s = prefix.as_os_str().to_owned();
-    s.push(".");
-    s.push(ext);
-    PathBuf::from(s)
 }
 
 fn run_sweep(

@@ -1,13 +1,13 @@
-//! `capsize hydrostatics`, `equilibrium`, `gz`, `kn` and `demo`.
+//! `capsize hydrostatics`, `equilibrium`, `gz`, `kn`, `criteria` and `scan`.
 
 use crate::CliResult;
-use crate::output::{csv, parse_range, print_json, print_text, write_atomic};
+use crate::args::{FormatArgs, HullArgs, LoadArgs};
+use crate::output::{csv, parse_range, print_json, print_text};
 use crate::plot::{Legend, LineChart, Series};
 use capsize_hydro::math::Vec3;
-use capsize_hydro::{Axis, GzCurve, Hull, Loading, Orientation, RHO_SEA, Waterplane};
+use capsize_hydro::{Axis, GzCurve, Orientation, Waterplane};
 use clap::{Args, Subcommand};
-use std::ffi::OsString;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Hull commands.
 #[derive(Subcommand)]
@@ -24,8 +24,6 @@ pub enum HullCommand {
     Criteria(CriteriaArgs),
     /// Azimuth scan: l_e, GZ and l_d against the trim (twist) at one heel.
     Scan(ScanArgs),
-    /// Run the built-in demo and write a small report with plots.
-    Demo(DemoArgs),
 }
 
 impl HullCommand {
@@ -38,93 +36,8 @@ impl HullCommand {
             Self::Kn(a) => a.run(),
             Self::Criteria(a) => a.run(),
             Self::Scan(a) => a.run(),
-            Self::Demo(a) => a.run(),
         }
     }
-}
-
-/// The hull and the water.
-#[derive(Args, Clone)]
-pub struct HullArgs {
-    /// A mesh file (.stl, .obj) or a built-in spec such as
-    /// `box:L=10,B=10,D=10` or `wigley:L=100,B=10,T=6.25,D=10`.
-    pub hull: String,
-    /// Water density (t/m³).
-    #[arg(long, default_value_t = RHO_SEA)]
-    pub rho: f64,
-    /// A damaged compartment whose buoyancy is lost:
-    /// `SPEC_OR_FILE[@mu=PERMEABILITY][@at=X,Y,Z]`, e.g.
-    /// `box:L=10,B=6,D=10@mu=0.95@at=15,3,0`. May be repeated.
-    #[arg(long = "lost", value_name = "COMPARTMENT")]
-    pub lost: Vec<String>,
-}
-
-impl HullArgs {
-    /// Loads the hull, printing mesh warnings to stderr.
-    pub fn load(&self) -> Result<Hull, capsize_hydro::HydroError> {
-        let hull = Hull::from_spec_or_path(&self.hull)?;
-        for w in hull.warnings() {
-            eprintln!("capsize: warning: {w}");
-        }
-        if self.lost.is_empty() {
-            return Ok(hull);
-        }
-        let compartments = self
-            .lost
-            .iter()
-            .map(|c| capsize_hydro::spec::parse_compartment(c))
-            .collect::<Result<Vec<_>, _>>()?;
-        hull.with_lost_buoyancy(compartments)
-    }
-}
-
-/// The loading condition: displacement and centre of gravity.
-#[derive(Args, Clone)]
-pub struct LoadArgs {
-    /// Displacement volume (m³).
-    #[arg(long, conflicts_with = "mass")]
-    pub volume: Option<f64>,
-    /// Displacement mass (t); the volume is mass/rho.
-    #[arg(long)]
-    pub mass: Option<f64>,
-    /// Vertical centre of gravity KG above z = 0 (m).
-    #[arg(long)]
-    pub kg: f64,
-    /// Longitudinal centre of gravity (m, forward of x = 0).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub lcg: f64,
-    /// Transverse centre of gravity (m, to port).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub tcg: f64,
-}
-
-impl LoadArgs {
-    /// The checked loading.
-    pub fn loading(&self, rho: f64) -> Result<Loading, capsize_hydro::HydroError> {
-        let g = Vec3::new(self.lcg, self.tcg, self.kg);
-        match (self.volume, self.mass) {
-            (Some(v), _) => Loading::from_volume(v, g),
-            (None, Some(m)) => Loading::from_mass(m, rho, g),
-            (None, None) => Err(capsize_hydro::HydroError::InvalidParameter {
-                name: "displacement",
-                reason: "give --volume (m³) or --mass (t)".into(),
-            }),
-        }
-    }
-}
-
-/// Output format.
-#[derive(Args, Clone)]
-pub struct FormatArgs {
-    /// Print one JSON document.
-    #[arg(long, conflicts_with = "csv")]
-    pub json: bool,
-    /// Print a CSV table.
-    #[arg(long)]
-    pub csv: bool,
-    /// Draw a plot to FILE.png or FILE.svg.
-    #[arg(long, value_name = "FILE")]
-    pub plot: Option<PathBuf>,
 }
 
 /// `capsize hydrostatics`.
@@ -151,7 +64,7 @@ pub struct HydrostaticsArgs {
     format: FormatArgs,
 }
 
-const HYDRO_COLUMNS: [&str; 14] = [
+pub const HYDRO_COLUMNS: [&str; 14] = [
     "draft_m",
     "volume_m3",
     "displacement_t",
@@ -168,7 +81,7 @@ const HYDRO_COLUMNS: [&str; 14] = [
     "mct1cm_tm_per_cm",
 ];
 
-fn hydro_row(h: &capsize_hydro::Hydrostatics) -> Vec<f64> {
+pub fn hydro_row(h: &capsize_hydro::Hydrostatics) -> Vec<f64> {
     vec![
         h.draft_m.unwrap_or(f64::NAN),
         h.volume_m3,
@@ -269,7 +182,7 @@ fn print_hydrostatics(h: &capsize_hydro::Hydrostatics) {
     println!();
 }
 
-fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> LineChart {
+pub fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> LineChart {
     let col = |f: &dyn Fn(&capsize_hydro::Hydrostatics) -> f64| -> Vec<(f64, f64)> {
         table
             .iter()
@@ -635,15 +548,6 @@ impl ScanArgs {
     }
 }
 
-/// The roll model's restoring term from a [`Hull::roll_table`] (GZ over
-/// 0–180° from a stable upright equilibrium), scaled by its GM_T.
-pub fn restoring_of(
-    table: &capsize_hydro::RightingTable,
-) -> Result<capsize_roll::TabulatedGz, capsize_roll::RollError> {
-    let gm = table.gm_m().unwrap_or(f64::NAN);
-    capsize_roll::TabulatedGz::from_gz(&table.heel_deg, &table.gz_m, gm)
-}
-
 /// `capsize criteria`.
 #[derive(Args)]
 pub struct CriteriaArgs {
@@ -867,263 +771,34 @@ impl KnArgs {
     }
 }
 
-/// `capsize demo`.
-#[derive(Args)]
-pub struct DemoArgs {
-    /// The folder to write the report into.
-    #[arg(long, default_value = "report")]
-    out: PathBuf,
-}
-
-impl DemoArgs {
-    fn run(self) -> CliResult {
-        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
-        // Freeboard 1.75 m and KG 4.9 m: GM ≈ 0.38 m, GZ_max ≈ 0.18 m near
-        // 30° and vanishing near 62°, the shape of a real ship's curve.
-        let spec = "wigley:L=100,B=10,T=6.25,D=8,nx=120,nz_below=24,nz_above=8";
-        let hull = Hull::from_spec_or_path(spec)?;
-        let rho = RHO_SEA;
-        let kg = 4.9;
-        let g = Vec3::new(0.0, 0.0, kg);
-        let drafts: Vec<f64> = (1..=16).map(|i| 0.5 * i as f64).collect();
-        let table = drafts
-            .iter()
-            .map(|&t| {
-                hull.hydrostatics(
-                    &Waterplane::from_draft_heel_trim(t, 0.0, 0.0)?,
-                    rho,
-                    Some(g),
-                )
-            })
-            .collect::<Result<Vec<_>, _>>()?;
-        write_atomic(
-            &self.out.join("hydrostatics.csv"),
-            csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)).as_bytes(),
-        )?;
-        hydrostatic_curves(&table, "Wigley hull").save(&self.out.join("hydrostatic_curves.png"))?;
-        let design = hull.hydrostatics(
-            &Waterplane::from_draft_heel_trim(6.25, 0.0, 0.0)?,
-            rho,
-            Some(g),
-        )?;
-        let load = Loading::from_volume(design.volume_m3, g)?;
-        let eq = hull.equilibrium(&load, rho)?;
-        let heels: Vec<f64> = (0..=180).map(|i| i as f64).collect();
-        let curve = hull.gz_fixed_trim(&load, &heels, 0.0)?;
-        write_atomic(
-            &self.out.join("gz.json"),
-            serde_json::to_string_pretty(&curve)?.as_bytes(),
-        )?;
-        gz_chart(
-            &curve,
-            &format!("GZ curve of the Wigley hull, level keel, KG = {kg} m"),
-        )
-        .save(&self.out.join("gz.png"))?;
-        let mut report = demo_report(spec, &design, &eq, &curve, kg);
-        let hull_args = format!(
-            "--model hull --hull {spec} --kg {kg} --volume {}",
-            load.volume
-        );
-        report.push_str(&demo_roll(
-            &self.out,
-            &hull.roll_table(&load, rho, Axis::Fixed)?,
-            &hull_args,
-        )?);
-        write_atomic(&self.out.join("report.md"), report.as_bytes())?;
-        println!("{report}");
-        let files = [
-            "report.md",
-            "hydrostatics.csv",
-            "hydrostatic_curves.png",
-            "gz.json",
-            "gz.png",
-            "gz.csv",
-            "melnikov.png",
-            "capsize_diagram.png",
-            "capsize_diagram.csv",
-            "capsize_diagram.json",
-            "basin.png",
-        ];
-        println!("wrote {}", display_files(&self.out, &files));
-        Ok(())
-    }
-}
-
-/// The demo's capsize diagram: its methods, forcing range and Ω points.
-const DIAGRAM_OPTIONS: [&str; 6] = [
-    "--method",
-    "hb,hb-7,shooting",
-    "--f-max",
-    "0.4",
-    "--points",
-    "41",
-];
-
-/// From the hull to capsize: the GZ curve becomes the restoring term of the
-/// roll equation, R(x) = GZ(φ_v x)/(GM·φ_v); then the Melnikov threshold of
-/// transient capsize and the safe basin just above it.
-fn demo_roll(
-    out: &Path,
-    righting: &capsize_hydro::RightingTable,
-    hull_args: &str,
-) -> Result<String, Box<dyn std::error::Error + Send + Sync>> {
-    use capsize_roll::basin::{BasinOptions, Monitor, Window, compute_basin};
-    use capsize_roll::melnikov::Melnikov;
-    use capsize_roll::{Damping, Forcing, Model, Restoring};
-    let (heels, gz) = (&righting.heel_deg, &righting.gz_m);
-    let gm = righting.gm_m().unwrap_or(f64::NAN);
-    let table = restoring_of(righting)?;
-    let phi_v = table.phi_v;
-    let zeta = 0.05;
-    let omega = 0.9;
-    let model = Model::new(
-        Restoring::Tabulated(table),
-        Damping::linear_ratio(zeta),
-        0.0,
-        Forcing {
-            f: 0.0,
-            omega,
-            psi0: 0.0,
-        },
-    )?;
-    let mel = Melnikov::new(&model)?;
-    let omegas: Vec<f64> = (0..=100).map(|i| 0.4 + 0.012 * i as f64).collect();
-    let points = mel.curve(&omegas, phi_v)?;
+/// A ship's restoring curve: GZ from the upright equilibrium, the GM_T
+/// tangent GZ = GM·φ, and φ_v.
+pub fn gz_table_chart(r: &capsize::ShipRestoring, name: &str) -> LineChart {
+    let t = &r.table;
+    let pts: Vec<(f64, f64)> = t
+        .heel_deg
+        .iter()
+        .copied()
+        .zip(t.gz_m.iter().copied())
+        .collect();
+    let gz_max = t.gz_m.iter().copied().fold(0.0, f64::max);
+    let tangent_end = (gz_max / r.gm_m).to_degrees().min(90.0);
+    let phi_v = r.phi_v_deg();
     LineChart {
-        title: format!("Melnikov threshold of transient capsize, Wigley hull, ζ = {zeta}"),
-        x_label: "frequency ratio Ω = ω/ω0".into(),
-        y_label: "wave slope Ak".into(),
-        series: vec![Series::line(
-            "Ak_min(Ω) = F_M·φ_v/Ω²",
-            points.iter().map(|p| (p.omega, p.ak)).collect(),
-            1,
-        )],
+        title: format!("GZ of {name} ({:?} trim axis)", t.axis)
+            .replace("Fixed trim axis", "trim held"),
+        x_label: "heel φ (deg)".into(),
+        y_label: "GZ (m)".into(),
+        series: vec![
+            Series::line("GZ", pts, 0),
+            Series::dashed(
+                format!("GM_T = {:.3} m (tangent)", r.gm_m),
+                vec![(0.0, 0.0), (tangent_end, r.gm_m * tangent_end.to_radians())],
+                6,
+            ),
+        ],
+        markers: vec![(phi_v, 0.0, format!("φ_v {phi_v:.1}°"))],
+        legend: Legend::UpperRight,
         ..Default::default()
     }
-    .save(&out.join("melnikov.png"))?;
-    let best = mel.criterion1(0.4, 1.6, phi_v)?;
-    // The capsize diagram, by the same code as `capsize loci` on the table.
-    let gz_csv = out.join("gz.csv");
-    write_atomic(
-        &gz_csv,
-        csv(
-            &["heel_deg", "gz_m"],
-            heels.iter().zip(gz).map(|(&h, &g)| vec![h, g]),
-        )
-        .as_bytes(),
-    )?;
-    let (gm_arg, zeta_arg) = (format!("{gm}"), format!("{zeta}"));
-    let mut diagram_args: Vec<OsString> = ["--model", "gz", "--gz-file"].map(OsString::from).into();
-    diagram_args.push(gz_csv.clone().into());
-    diagram_args.extend(["--gm", &gm_arg, "--zeta", &zeta_arg].map(OsString::from));
-    diagram_args.extend(DIAGRAM_OPTIONS.map(OsString::from));
-    diagram_args.push("--out".into());
-    diagram_args.push(out.join("capsize_diagram").into());
-    let diagram =
-        crate::loci_cmds::capsize_diagram(crate::loci_cmds::loci_args(diagram_args.clone())?)?;
-    let mut wedge_rows = String::new();
-    for m in diagram["methods"].as_array().into_iter().flatten() {
-        let low = &m["lowest_point"];
-        let num = |v: &serde_json::Value| v.as_f64().map_or("-".into(), |v| format!("{v:.4}"));
-        wedge_rows.push_str(&format!(
-            "| {} | {} | {} | {} |\n",
-            m["method"].as_str().unwrap_or("?"),
-            num(&low["f0"]),
-            num(&low["omega_f"]),
-            num(&low["ak0"]),
-        ));
-    }
-    let command = std::iter::once("capsize loci".to_string())
-        .chain(
-            diagram_args
-                .iter()
-                .map(|a| a.to_string_lossy().into_owned()),
-        )
-        .collect::<Vec<_>>()
-        .join(" ");
-    let diagram_opts = DIAGRAM_OPTIONS.join(" ");
-    let f_m = mel.threshold(omega)?;
-    let forced = model.with_forcing_amplitude(1.25 * f_m);
-    let mut opts = BasinOptions::new(Window::new((-1.2, 1.2), (-1.0, 1.0), 201, 201)?);
-    opts.cycles = 16;
-    let basin = compute_basin(&forced, &opts, Monitor::none())?;
-    let unforced = compute_basin(&model, &opts, Monitor::none())?;
-    let gim = basin.safe_area() / unforced.safe_area();
-    crate::basin_cmds::basin_raster(&basin, &forced, gim).save(&out.join("basin.png"))?;
-    Ok(format!(
-        "\n## From the hull to capsize\n\n\
-The GZ curve above becomes the restoring term of the scaled roll equation \
-ẍ + 2ζẋ + R(x) = F cos Ωτ with R(x) = GZ(φ_v x)/(GM·φ_v), φ_v = {:.1}°, GM = {gm:.4} m, ζ = {zeta}.\n\n\
-- Melnikov criterion 1 over Ω ∈ [0.4, 1.6]: min F_M = {:.5} at Ω = {:.3}; min Ak = {:.5} at Ω = {:.3}.\n\
-- At Ω = {omega}: F_M = {f_m:.5}. With F = 1.25·F_M = {:.5} the safe basin after 16 cycles keeps \
-{:.1}% of the window (GIM = {gim:.3} against the unforced basin).\n\n\
-![Melnikov](melnikov.png)\n\n\
-### Capsize diagram\n\n\
-The steady-state wedge: the fold of the non-resonant response and the symmetry-breaking \
-(pitchfork) instability of the resonant one, by one-harmonic and seven-harmonic balance and by \
-shooting, under the Melnikov curve of transient capsize. Its lowest point (F0 at Ω0, and Ak0 = min F·φ_v/Ω²):\n\n\
-| method | F0 | Ω0 | Ak0 |\n|---|---|---|---|\n{wedge_rows}\n\
-Reproduce with `{command}`, or straight from the hull with \
-`capsize loci {hull_args} {diagram_opts}`.\n\n\
-![capsize diagram](capsize_diagram.png)\n\n![basin](basin.png)\n",
-        phi_v.to_degrees(),
-        best.f_min,
-        best.omega_f,
-        best.ak_min,
-        best.omega_ak,
-        1.25 * f_m,
-        100.0 * basin.safe_fraction(),
-    ))
-}
-
-fn display_files(dir: &Path, names: &[&str]) -> String {
-    names
-        .iter()
-        .map(|n| dir.join(n).display().to_string())
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-fn demo_report(
-    spec: &str,
-    h: &capsize_hydro::Hydrostatics,
-    e: &capsize_hydro::Equilibrium,
-    c: &GzCurve,
-    kg: f64,
-) -> String {
-    let s = &c.summary;
-    let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
-    format!(
-        "# capsize demo report\n\nHull: `{spec}` (keel at z = 0, midships at x = 0), sea water ρ = {RHO_SEA} t/m³, KG = {kg} m.\n\n\
-## Hydrostatics at the design draught T = 6.25 m\n\n\
-| quantity | value |\n|---|---|\n| volume V | {:.3} m³ |\n| displacement Δ | {:.3} t |\n| KB | {:.4} m |\n| waterplane area | {:.3} m² |\n| BM_T | {:.4} m |\n| BM_L | {:.3} m |\n| KM_T | {:.4} m |\n| GM_T | {} m |\n| GM_L | {} m |\n| TPC | {:.4} t/cm |\n| MCT 1 cm | {} t·m/cm |\n| wetted surface | {:.3} m² |\n\n\
-## Equilibrium\n\ndraught {} m, heel {:.6}°, trim {:.6}° ({}).\n\n\
-## GZ curve (level keel)\n\n\
-| GZ_max | angle of GZ_max | vanishing angle | area 0–30° | area 0–40° | area 30–40° | GM0 |\n|---|---|---|---|---|---|---|\n\
-| {:.4} m | {:.2}° | {}° | {} m·rad | {} m·rad | {} m·rad | {} m |\n\n\
-![GZ](gz.png)\n\n![hydrostatic curves](hydrostatic_curves.png)\n",
-        h.volume_m3,
-        h.displacement_t,
-        h.cob_m[2],
-        h.waterplane_area_m2,
-        h.bmt_m,
-        h.bml_m,
-        h.km_m,
-        opt(h.gmt_m),
-        opt(h.gml_m),
-        h.tpc_t_per_cm,
-        opt(h.mct1cm_tm_per_cm),
-        h.wetted_surface_m2,
-        opt(e.draft_m),
-        e.heel_deg,
-        e.trim_deg,
-        if e.stable { "stable" } else { "unstable" },
-        s.gz_max_m,
-        s.angle_gz_max_deg,
-        opt(s.angle_vanishing_deg),
-        opt(s.area_0_30_mrad),
-        opt(s.area_0_40_mrad),
-        opt(s.area_30_40_mrad),
-        opt(s.gm0_m),
-    )
 }

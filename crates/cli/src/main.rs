@@ -2,7 +2,10 @@
 //! `capsize-roll`: it parses arguments, calls the libraries, and writes JSON,
 //! CSV and plots. No computation lives here.
 
+mod args;
 mod basin_cmds;
+mod demo_cmds;
+mod diagram_cmds;
 mod hull_cmds;
 mod loci_cmds;
 mod output;
@@ -34,6 +37,11 @@ enum Command {
     Basin(basin_cmds::BasinCommand),
     #[command(flatten)]
     Loci(loci_cmds::LociCommand),
+    /// A ship's capsize diagram from its description file (TOML), in
+    /// scaled units and in waves (period in s, height in m), with a report.
+    Diagram(diagram_cmds::DiagramArgs),
+    /// Run the built-in demo and write a small report with plots.
+    Demo(demo_cmds::DemoArgs),
 }
 
 /// The error type every command returns: printed as one line with its chain.
@@ -46,6 +54,8 @@ fn main() -> ExitCode {
         Command::Roll(c) => c.run(),
         Command::Basin(c) => c.run(),
         Command::Loci(c) => c.run(),
+        Command::Diagram(c) => c.run(),
+        Command::Demo(c) => c.run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,368 @@
+//! `capsize diagram SHIP.toml`: a ship's capsize diagram in scaled units and
+//! in waves (period in s, height in m); and the formatting of a
+//! [`CapsizeDiagram`] (chart, CSV, JSON) shared with `capsize loci` and the
+//! demo.
+
+use crate::CliResult;
+use crate::output::{csv, print_text, with_ext, write_atomic};
+use crate::plot::{Legend, LineChart, Series};
+use capsize::diagram::DimensionalDiagram;
+use capsize::roll::ship::{forcing, wave_slope};
+use capsize::{CapsizeDiagram, ShipFile};
+use clap::{Args, ValueEnum};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+
+/// Which quantity the capsize diagram plots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum DiagramAxis {
+    /// The scaled forcing F.
+    F,
+    /// The wave slope Ak = F·φ_v/Ω².
+    Ak,
+}
+
+/// The colours of the methods, in order (6 is the Melnikov curve's).
+const METHOD_COLORS: [usize; 7] = [0, 1, 2, 3, 4, 5, 7];
+
+/// The chart of a capsize diagram, with an optional overlay curve.
+pub fn diagram_chart(
+    d: &CapsizeDiagram,
+    axis: DiagramAxis,
+    overlay: Option<Vec<(f64, f64)>>,
+) -> LineChart {
+    let phi_v = d.phi_v_deg.to_radians();
+    let to_y = |w: f64, f: f64| match axis {
+        DiagramAxis::F => f,
+        DiagramAxis::Ak => wave_slope(f, w, phi_v),
+    };
+    let opt_y = |w: f64, f: Option<f64>| f.map_or(f64::NAN, |f| to_y(w, f));
+    let mut series = Vec::new();
+    let mut markers = Vec::new();
+    let mut y_max: f64 = 0.0;
+    if let Some(m) = &d.melnikov {
+        series.push(Series::dashed(
+            "Melnikov",
+            m.curve
+                .iter()
+                .map(|p| (p.omega, to_y(p.omega, p.f)))
+                .collect(),
+            6,
+        ));
+    }
+    for (k, w) in d.wedges.iter().enumerate() {
+        let color = METHOD_COLORS[k % METHOD_COLORS.len()];
+        let fold = w.points.iter().map(|p| (p.omega, opt_y(p.omega, p.f_fold)));
+        let inst = w
+            .points
+            .iter()
+            .map(|p| (p.omega, opt_y(p.omega, p.f_instability)));
+        let bound: Vec<(f64, f64)> = w
+            .points
+            .iter()
+            .map(|p| (p.omega, opt_y(p.omega, p.f)))
+            .collect();
+        y_max = bound
+            .iter()
+            .map(|p| p.1)
+            .filter(|v| v.is_finite())
+            .fold(y_max, f64::max);
+        let low = w.lowest_point.map(|l| match axis {
+            DiagramAxis::F => (l.omega_f, l.f0),
+            DiagramAxis::Ak => (l.omega_ak, l.ak0),
+        });
+        let low_txt = low.map_or(String::new(), |(x, y)| format!(", lowest ({x:.3}, {y:.4})"));
+        series.push(Series::line(
+            format!("{}: fold", w.method),
+            fold.collect(),
+            color,
+        ));
+        series.push(Series::dashed(
+            format!("{}: {:?}", w.method, w.instability).to_lowercase(),
+            inst.collect(),
+            color,
+        ));
+        series.push(Series::points(
+            format!("{}: wedge{low_txt}", w.method),
+            bound,
+            color,
+        ));
+        if let Some((x, y)) = low {
+            markers.push((x, y, String::new()));
+        }
+        if let Some(two) = &w.two_parameter {
+            let corner_txt = two.lowest_point.map_or(String::new(), |c| {
+                format!(", lowest ({:.4}, {:.5})", c.omega, to_y(c.omega, c.f))
+            });
+            for (i, l) in two.loci.iter().enumerate() {
+                let label = if i == 0 {
+                    format!("{}: two-parameter loci{corner_txt}", w.method)
+                } else {
+                    String::new()
+                };
+                let pts = l.omega.iter().zip(&l.f).map(|(&o, &f)| (o, to_y(o, f)));
+                series.push(Series::dashed(label, pts.collect(), color));
+            }
+            if let Some(c) = two.lowest_point {
+                markers.push((c.omega, to_y(c.omega, c.f), String::new()));
+            }
+        }
+    }
+    if let Some(points) = overlay {
+        series.push(Series::line("overlay", points, 4));
+    }
+    let y_label = match axis {
+        DiagramAxis::F => "F (scaled forcing)".to_string(),
+        DiagramAxis::Ak => format!("Ak (wave slope, φ_v = {:.1}°)", d.phi_v_deg),
+    };
+    let n_labels = series.iter().filter(|s| !s.name.is_empty()).count() as f64;
+    LineChart {
+        title: "Capsize diagram: Melnikov curve and steady-state wedge".into(),
+        x_label: "Ω = ω/ω0".into(),
+        y_label,
+        series,
+        markers,
+        // Head room above the curves for the legend, a line per series.
+        y_range: (y_max > 0.0).then_some((0.0, (1.25 + 0.05 * n_labels) * y_max)),
+        x_range: Some((d.options.omega_min, d.options.omega_max)),
+        ..Default::default()
+    }
+}
+
+/// The diagram as CSV rows: `method_id` 0 is the Melnikov curve (its F in
+/// `F_boundary`), then the methods in order.
+pub fn diagram_csv(d: &CapsizeDiagram) -> String {
+    let phi_v = d.phi_v_deg.to_radians();
+    let nan = f64::NAN;
+    let mut rows = Vec::new();
+    if let Some(m) = &d.melnikov {
+        for p in &m.curve {
+            rows.push(vec![0.0, p.omega, nan, nan, p.f, p.ak]);
+        }
+    }
+    for (k, w) in d.wedges.iter().enumerate() {
+        for p in &w.points {
+            let f = p.f.unwrap_or(nan);
+            rows.push(vec![
+                (k + 1) as f64,
+                p.omega,
+                p.f_fold.unwrap_or(nan),
+                p.f_instability.unwrap_or(nan),
+                f,
+                wave_slope(f, p.omega, phi_v),
+            ]);
+        }
+    }
+    let header = [
+        "method_id",
+        "omega",
+        "F_fold",
+        "F_instability",
+        "F_boundary",
+        "Ak_boundary",
+    ];
+    csv(&header, rows)
+}
+
+/// The diagram's criteria in one small document (printed by `capsize loci`).
+pub fn diagram_summary(d: &CapsizeDiagram) -> serde_json::Value {
+    let melnikov = d.melnikov.as_ref().map(|m| {
+        json!({
+            "separatrix": m.separatrix,
+            "criterion1": m.criterion1,
+            "criterion2_area_S": m.criterion2_area_ak,
+        })
+    });
+    let methods: Vec<_> = d
+        .wedges
+        .iter()
+        .map(|w| {
+            let mut j =
+                json!({"method": w.method, "lowest_point": w.lowest_point, "area_Ak": w.area_ak});
+            if let Some(two) = &w.two_parameter {
+                j["two_parameter_lowest_point"] = json!(two.lowest_point.map(|c| json!({
+                    "omega": c.omega, "F": c.f, "Ak": c.ak, "amplitude": c.amplitude
+                })));
+            }
+            j
+        })
+        .collect();
+    json!({"phi_v_deg": d.phi_v_deg, "melnikov": melnikov, "methods": methods})
+}
+
+/// Writes PREFIX.csv, PREFIX.json (the whole diagram) and PREFIX.png.
+pub fn write_diagram(
+    prefix: &Path,
+    d: &CapsizeDiagram,
+    axis: DiagramAxis,
+    overlay: Option<Vec<(f64, f64)>>,
+) -> CliResult {
+    write_atomic(&with_ext(prefix, "csv"), diagram_csv(d).as_bytes())?;
+    write_atomic(
+        &with_ext(prefix, "json"),
+        serde_json::to_string_pretty(d)?.as_bytes(),
+    )?;
+    diagram_chart(d, axis, overlay).save(&with_ext(prefix, "png"))?;
+    Ok(())
+}
+
+/// The diagram in waves: wave height H (m) against wave period T_w (s),
+/// with the breaking limit and the natural roll period.
+pub fn waves_chart(w: &DimensionalDiagram, title: &str) -> LineChart {
+    let mut series = Vec::new();
+    for (k, c) in w.curves.iter().enumerate() {
+        let pts = c.waves.iter().map(|v| (v.t_w_s, v.h_m)).collect();
+        if c.name == "melnikov" {
+            series.push(Series::dashed("Melnikov (transient)", pts, 6));
+        } else {
+            let color = METHOD_COLORS[(k.saturating_sub(1)) % METHOD_COLORS.len()];
+            series.push(Series::line(c.name.clone(), pts, color));
+        }
+    }
+    series.push(Series::dashed(
+        "breaking H/λ = 1/7",
+        w.breaking.iter().map(|v| (v.t_w_s, v.h_m)).collect(),
+        3,
+    ));
+    let h_max = w
+        .curves
+        .iter()
+        .flat_map(|c| c.waves.iter().map(|v| v.h_m))
+        .filter(|h| h.is_finite())
+        .fold(0.0, f64::max);
+    let t = w.natural_period_s;
+    LineChart {
+        title: title.into(),
+        x_label: "wave period T_w (s)".into(),
+        y_label: "wave height H (m)".into(),
+        series,
+        bands: vec![(t * 0.995, t * 1.005, format!("T_φ = {t:.2} s"))],
+        y_range: (h_max > 0.0).then_some((0.0, 1.5 * h_max)),
+        legend: Legend::UpperRight,
+        ..Default::default()
+    }
+}
+
+/// `capsize diagram`: the capsize diagram of a ship described in a TOML
+/// file, scaled and in waves.
+#[derive(Args)]
+pub struct DiagramArgs {
+    /// The ship description (TOML): hull, loading, roll particulars.
+    ship: PathBuf,
+    /// The folder to write into: diagram.{json,csv}, capsize_diagram.png,
+    /// waves.png, gz.png and report.md.
+    #[arg(long, default_value = "diagram")]
+    out: PathBuf,
+}
+
+impl DiagramArgs {
+    /// Runs the command.
+    pub fn run(self) -> CliResult {
+        let file = ShipFile::read(&self.ship)?;
+        let base = self.ship.parent().unwrap_or(Path::new("."));
+        let report = capsize::report::ship_diagram(&file, base)?;
+        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
+        let out = &self.out;
+        let d = &report.diagram;
+        write_atomic(&out.join("diagram.csv"), diagram_csv(d).as_bytes())?;
+        write_atomic(
+            &out.join("diagram.json"),
+            serde_json::to_string_pretty(&report)?.as_bytes(),
+        )?;
+        diagram_chart(d, DiagramAxis::Ak, None).save(&out.join("capsize_diagram.png"))?;
+        let name = if file.name.is_empty() {
+            &file.hull.source
+        } else {
+            &file.name
+        };
+        waves_chart(&report.waves, &format!("Capsize diagram in waves: {name}"))
+            .save(&out.join("waves.png"))?;
+        crate::hull_cmds::gz_table_chart(&report.restoring, name).save(&out.join("gz.png"))?;
+        let md = report_markdown(&report, name, &self.ship);
+        write_atomic(&out.join("report.md"), md.as_bytes())?;
+        for w in &report.warnings {
+            eprintln!("capsize: warning: {w}");
+        }
+        print_text(&md)?;
+        Ok(())
+    }
+}
+
+fn report_markdown(r: &capsize::report::ShipDiagram, name: &str, ship: &Path) -> String {
+    let w = &r.waves;
+    let mut s = format!(
+        "# Capsize diagram: {name}\n\n\
+Ship file `{}`. GM_T = {:.4} m upright (the GZ curve's slope at 0: {:.4} m), φ_v = {:.2}°, \
+Δ = {:.2} t, natural roll period T_φ = {:.3} s (ω0 = {:.5} rad/s), effective wave slope coefficient r = {}.\n\n\
+Scaled roll equation ẍ + D(ẋ) + R(x) = F cos Ωτ with R(x) = GZ(φ_v x)/(GM·φ_v), \
+D(ẋ) = {:.5}ẋ + {:.5}|ẋ|ẋ + {:.5}ẋ³.\n\n",
+        ship.display(),
+        r.restoring.gm_m,
+        r.restoring.slope_gm_m,
+        r.restoring.phi_v_deg(),
+        r.displacement_t,
+        w.natural_period_s,
+        w.scale.omega0,
+        w.scale.r,
+        r.model.damping.linear,
+        r.model.damping.quadratic,
+        r.model.damping.cubic,
+    );
+    s.push_str(
+        "| criterion | Ω | F | Ak | T_w (s) | H (m) | H/λ |\n|---|---|---|---|---|---|---|\n",
+    );
+    let mut row = |label: String, om: f64, f: f64| {
+        let v = w.scale.wave(om, f);
+        s.push_str(&format!(
+            "| {label} | {om:.4} | {f:.5} | {:.5} | {:.3} | {:.3} | {:.5} |\n",
+            v.ak, v.t_w_s, v.h_m, v.steepness
+        ));
+    };
+    if let Some(m) = &r.diagram.melnikov {
+        let c = &m.criterion1;
+        row("Melnikov, lowest F".into(), c.omega_f, c.f_min);
+        row(
+            "Melnikov, lowest Ak".into(),
+            c.omega_ak,
+            forcing(c.ak_min, c.omega_ak, w.scale.phi_v),
+        );
+    }
+    for wg in &r.diagram.wedges {
+        if let Some(l) = wg.lowest_point {
+            row(format!("{} wedge, lowest F", wg.method), l.omega_f, l.f0);
+            row(
+                format!("{} wedge, lowest Ak", wg.method),
+                l.omega_ak,
+                forcing(l.ak0, l.omega_ak, w.scale.phi_v),
+            );
+        }
+    }
+    s.push_str("\nAreas under the curves in Ak over Ω (criterion 2):\n\n");
+    if let Some(m) = &r.diagram.melnikov {
+        s.push_str(&format!("- Melnikov: {:.5}\n", m.criterion2_area_ak));
+    }
+    for wg in &r.diagram.wedges {
+        s.push_str(&format!("- {} wedge: {:.5}\n", wg.method, wg.area_ak));
+    }
+    if !w.breaking_crossings.is_empty() {
+        s.push_str(
+            "\nWhere the curves meet the breaking limit H/λ = 1/7 (candidates for Ω1, Ω2):\n\n",
+        );
+        for (n, om) in &w.breaking_crossings {
+            s.push_str(&format!(
+                "- {n}: Ω = {om:.4}, T_w = {:.3} s\n",
+                w.scale.wave(*om, 0.0).t_w_s
+            ));
+        }
+    }
+    for f in &r.findings {
+        s.push_str(&format!("\n**Note.** {f}\n"));
+    }
+    for warn in &r.warnings {
+        s.push_str(&format!("\n**Warning.** {warn}\n"));
+    }
+    s.push_str(
+        "\n![capsize diagram](capsize_diagram.png)\n\n![in waves](waves.png)\n\n![GZ](gz.png)\n",
+    );
+    s
+}
