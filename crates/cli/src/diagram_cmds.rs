@@ -224,10 +224,11 @@ pub fn waves_chart(w: &DimensionalDiagram, title: &str) -> LineChart {
         w.breaking.iter().map(|v| (v.t_w_s, v.h_m)).collect(),
         3,
     ));
+    // Up to a little above the breaking limit: higher waves do not exist.
     let h_max = w
-        .curves
+        .breaking
         .iter()
-        .flat_map(|c| c.waves.iter().map(|v| v.h_m))
+        .map(|v| v.h_m)
         .filter(|h| h.is_finite())
         .fold(0.0, f64::max);
     let t = w.natural_period_s;
@@ -237,7 +238,7 @@ pub fn waves_chart(w: &DimensionalDiagram, title: &str) -> LineChart {
         y_label: "wave height H (m)".into(),
         series,
         bands: vec![(t * 0.995, t * 1.005, format!("T_φ = {t:.2} s"))],
-        y_range: (h_max > 0.0).then_some((0.0, 1.5 * h_max)),
+        y_range: (h_max > 0.0).then_some((0.0, 1.3 * h_max)),
         legend: Legend::UpperRight,
         ..Default::default()
     }
