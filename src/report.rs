@@ -1,10 +1,12 @@
 //! Operations that take a ship description to its answers.
 
-use crate::diagram::{CapsizeDiagram, DimensionalDiagram, capsize_diagram};
+use crate::diagram::{CapsizeDiagram, DiagramOptions, DimensionalDiagram, capsize_diagram};
 use crate::error::Result;
 use crate::restoring::ShipRestoring;
+use crate::ship::Ship;
 use crate::ship_file::ShipFile;
 use crate::waves::WaveScale;
+use capsize_hydro::Axis;
 use capsize_roll::Model;
 use serde::Serialize;
 use std::path::Path;
@@ -34,19 +36,33 @@ pub struct ShipDiagram {
 /// `base`).
 pub fn ship_diagram(file: &ShipFile, base: &Path) -> Result<ShipDiagram> {
     let ship = file.ship(base)?;
-    let restoring = ship.restoring(file.roll.axis)?;
+    diagram_of(
+        &ship,
+        &file.name,
+        file.roll.axis,
+        &file.diagram,
+        file.roll.wave_slope_coefficient,
+    )
+}
+
+/// The capsize diagram of `ship` (which needs its roll particulars) about
+/// the reference `axis`, with the effective wave-slope coefficient `r`.
+pub fn diagram_of(
+    ship: &Ship,
+    name: &str,
+    axis: Axis,
+    opts: &DiagramOptions,
+    r: f64,
+) -> Result<ShipDiagram> {
+    let restoring = ship.restoring(axis)?;
     let model = ship.model(&restoring, 0.0, 1.0)?;
     let particulars = ship.particulars(&restoring)?;
-    let diagram = capsize_diagram(&model, &file.diagram)?;
-    let scale = WaveScale::new(
-        particulars.omega0(),
-        diagram.phi_v_deg.to_radians(),
-        file.roll.wave_slope_coefficient,
-    )?;
+    let diagram = capsize_diagram(&model, opts)?;
+    let scale = WaveScale::new(particulars.omega0(), diagram.phi_v_deg.to_radians(), r)?;
     let waves = diagram.dimensional(&scale);
     let warnings = ship.warnings(&restoring)?;
     Ok(ShipDiagram {
-        name: file.name.clone(),
+        name: name.to_string(),
         displacement_t: ship.displacement_t()?,
         restoring,
         model,

@@ -4,8 +4,8 @@
 use capsize::hydro::{Axis, Hull};
 use capsize::waves::G;
 use capsize::{
-    CapsizeError, DiagramOptions, RollDamping, RollInertia, Ship, ShipFile, ShipLoading,
-    WaveScale, capsize_diagram,
+    CapsizeError, DiagramOptions, RollDamping, RollInertia, Ship, ShipFile, ShipLoading, WaveScale,
+    capsize_diagram,
 };
 use std::f64::consts::TAU;
 use std::path::Path;
@@ -191,7 +191,11 @@ fn the_dimensional_diagram_is_the_scaled_one_converted_by_hand() {
     }
     assert!(checked >= 7);
     let wedge_waves = &dim.curves[1].waves;
-    let wedge_pts: Vec<_> = d.wedges[0].points.iter().filter(|p| p.f.is_some()).collect();
+    let wedge_pts: Vec<_> = d.wedges[0]
+        .points
+        .iter()
+        .filter(|p| p.f.is_some())
+        .collect();
     assert_eq!(wedge_waves.len(), wedge_pts.len());
     for (p, w) in wedge_pts.iter().zip(wedge_waves) {
         let om = p.omega * omega0;
@@ -235,11 +239,15 @@ fn ship_files_parse_and_name_bad_keys_with_their_line() {
     assert!(msg.contains("kgg") && msg.contains("line 10"), "{msg}");
 
     let missing = SHIP.replace("kg_m = 4.0", "");
-    let msg = ShipFile::parse(&missing, Path::new("b.toml")).unwrap_err().to_string();
+    let msg = ShipFile::parse(&missing, Path::new("b.toml"))
+        .unwrap_err()
+        .to_string();
     assert!(msg.contains("kg_m"), "{msg}");
 
     let bad_kind = SHIP.replace("\"period\"", "\"perod\"");
-    let msg = ShipFile::parse(&bad_kind, Path::new("b.toml")).unwrap_err().to_string();
+    let msg = ShipFile::parse(&bad_kind, Path::new("b.toml"))
+        .unwrap_err()
+        .to_string();
     assert!(msg.contains("perod") && msg.contains("line"), "{msg}");
 
     let negative = SHIP.replace("t_phi_s = 9.0", "t_phi_s = -9.0");

@@ -30,3 +30,15 @@ pub fn hydro_err(e: HydroError) -> PyErr {
         _ => PyValueError::new_err(e.to_string()),
     }
 }
+
+/// Converts an application-layer error: its hydro and roll parts as above,
+/// unreadable files as `OSError`, everything else as `ValueError`.
+pub fn capsize_err(e: capsize::CapsizeError) -> PyErr {
+    use capsize::CapsizeError as E;
+    match e {
+        E::Hydro(h) => hydro_err(h),
+        E::Roll(r) => roll_err(r),
+        E::Io { .. } => PyOSError::new_err(e.to_string()),
+        _ => PyValueError::new_err(e.to_string()),
+    }
+}

@@ -1,7 +1,7 @@
 //! Python bindings: hulls, hydrostatics, equilibrium, GZ and KN curves.
 
 use crate::convert::to_py;
-use crate::errors::hydro_err;
+use crate::errors::{capsize_err, hydro_err};
 use capsize_hydro::math::Vec3;
 use capsize_hydro::mesh::RawMesh;
 use capsize_hydro::{
@@ -25,9 +25,10 @@ impl PyHull {
         &self.inner
     }
 
-    /// [`Hull::roll_table`] from Python's loading arguments, without the GIL.
+    /// [`capsize::Ship::restoring`] from Python's loading arguments, without
+    /// the GIL: the one bridge from a hull to the roll equation's R(x).
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn righting_table(
+    pub(crate) fn ship_restoring(
         &self,
         py: Python<'_>,
         kg: f64,
@@ -36,11 +37,29 @@ impl PyHull {
         lcg: f64,
         axis: &str,
         rho: f64,
-    ) -> PyResult<capsize_hydro::RightingTable> {
-        let load = loading(volume, displacement, rho, kg, lcg, 0.0)?;
+    ) -> PyResult<capsize::ShipRestoring> {
+        let ship = self.ship(kg, volume, displacement, lcg, rho)?;
         let axis: Axis = axis.parse().map_err(hydro_err)?;
-        py.detach(|| self.inner.roll_table(&load, rho, axis))
-            .map_err(hydro_err)
+        py.detach(|| ship.restoring(axis)).map_err(capsize_err)
+    }
+
+    /// The ship of this hull at a loading (no roll particulars).
+    pub(crate) fn ship(
+        &self,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        rho: f64,
+    ) -> PyResult<capsize::Ship> {
+        let loading = capsize::ShipLoading {
+            mass_t: displacement,
+            volume_m3: volume,
+            kg_m: kg,
+            lcg_m: lcg,
+            tcg_m: 0.0,
+        };
+        capsize::Ship::new(self.inner.clone(), "python", rho, loading).map_err(capsize_err)
     }
 }
 
@@ -276,11 +295,15 @@ impl PyHull {
         axis: &str,
         rho: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let t = self.righting_table(py, kg, volume, displacement, lcg, axis, rho)?;
+        let r = self.ship_restoring(py, kg, volume, displacement, lcg, axis, rho)?;
+        let t = &r.table;
         let d = pyo3::types::PyDict::new(py);
         d.set_item("heel_deg", PyArray1::from_slice(py, &t.heel_deg))?;
         d.set_item("gz_m", PyArray1::from_slice(py, &t.gz_m))?;
-        d.set_item("gm_m", t.gm_m())?;
+        d.set_item("gm_m", r.gm_m)?;
+        d.set_item("slope_gm_m", r.slope_gm_m)?;
+        d.set_item("phi_v_deg", r.phi_v_deg())?;
+        d.set_item("gm_mismatch", &r.gm_mismatch)?;
         d.set_item("axis", to_py(py, &t.axis)?)?;
         d.set_item("equilibrium", to_py(py, &t.equilibrium)?)?;
         Ok(d.into_any())

@@ -1,5 +1,5 @@
-//! The Python module `capsize`: a thin binding over `capsize-hydro` and
-//! `capsize-roll`. One file per core area; errors are mapped once, in
+//! The Python module `capsize`: a thin binding over the `capsize`
+//! application layer and its `capsize-hydro` and `capsize-roll`. One file per core area; errors are mapped once, in
 //! [`errors`]; heavy work runs with the GIL released.
 
 mod basin;
@@ -8,6 +8,7 @@ mod errors;
 mod hydro;
 mod loci;
 mod roll;
+mod ship;
 
 use pyo3::prelude::*;
 
@@ -16,6 +17,7 @@ use pyo3::prelude::*;
 fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     hydro::register(m)?;
+    ship::register(m)?;
     let roll_mod = PyModule::new(m.py(), "roll")?;
     roll::register(&roll_mod)?;
     basin::register(&roll_mod)?;

@@ -318,12 +318,9 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        let table = hull.righting_table(py, kg, volume, displacement, lcg, axis, rho)?;
-        let gm = table.gm_m().unwrap_or(f64::NAN);
-        Self::from_gz(
-            table.heel_deg,
-            table.gz_m,
-            gm,
+        let r = hull.ship_restoring(py, kg, volume, displacement, lcg, axis, rho)?;
+        build(
+            Restoring::Tabulated(r.curve),
             zeta,
             forcing,
             omega,

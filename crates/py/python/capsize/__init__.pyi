@@ -62,7 +62,9 @@ class Hull:
         """Free-floating equilibrium: draft_m, heel_deg, trim_deg, stable, hydrostatics."""
     def roll_table(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, axis: str = "fixed", rho: float = 1.025) -> dict[str, Any]:
         """GZ every degree over 0-180 deg from the upright equilibrium (trim held, or free about "x", "y", "z"):
-        heel_deg, gz_m (numpy arrays), gm_m, axis, equilibrium. ValueError unless the loading floats upright and stable."""
+        heel_deg, gz_m (numpy arrays), gm_m (GM_T upright), slope_gm_m (the curve's own slope at 0), phi_v_deg,
+        gm_mismatch (a sentence when the two differ by over 1%, else None), axis, equilibrium.
+        ValueError unless the loading floats upright and stable."""
     def gz_curve(self, heels: Sequence[float], *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, trim: float = 0.0, rho: float = 1.025) -> "GzCurve":
         """The fixed-trim GZ curve over increasing heels (deg)."""
     def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: float = 0.0, azimuth: float = 0.0, solver: str = "newton", rho: float = 1.025) -> "FreeTrimCurve":
@@ -71,6 +73,31 @@ class Hull:
         """l_e, GZ and l_d (numpy arrays) against the trim or twist at one heel, with the classified roots."""
     def kn(self, volumes: Sequence[float], heels: Sequence[float]) -> npt.NDArray[np.float64]:
         """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
+
+class Ship:
+    """A ship: a hull at a loading, with its roll inertia and damping (dicts in the ship file's tagged forms).
+
+    inertia: {"kind": "gyradius", "kxx_m": k, "added_fraction": a} (I = Δ k² (1 + a)),
+    {"kind": "gyradius_added", "kxx_m": k, "added_t_m2": dI} or {"kind": "period", "t_phi_s": T}.
+    damping: {"kind": "zeta", "zeta": z, "d2": 0.0, "d3": 0.0}.
+    """
+    def __init__(self, hull: Hull, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, rho: float = 1.025, inertia: Optional[dict[str, Any]] = None, damping: Optional[dict[str, Any]] = None) -> None: ...
+    @staticmethod
+    def from_file(path: str) -> "Ship":
+        """A ship from its TOML description file (as for `capsize diagram`)."""
+    @property
+    def displacement(self) -> float:
+        """Displacement Δ (t)."""
+    def restoring(self, axis: str = "fixed") -> dict[str, Any]:
+        """GZ over 0-180 deg from the upright equilibrium (numpy arrays), gm_m, slope_gm_m, phi_v_deg, gm_mismatch, equilibrium."""
+    def model(self, axis: str = "fixed", forcing: float = 0.0, omega: float = 1.0) -> roll.Model:
+        """The scaled roll model R(x) = GZ(φ_v x)/(GM φ_v) with the ship's damping."""
+    def natural_period(self, axis: str = "fixed") -> float:
+        """The natural roll period T_φ (s)."""
+    def diagram(self, axis: str = "fixed", options: Optional[dict[str, Any]] = None, r: float = 1.0) -> dict[str, Any]:
+        """The capsize diagram, scaled and in waves (T_w in s, H in m), as `capsize diagram` writes it."""
+    def warnings(self, axis: str = "fixed") -> list[str]:
+        """Particulars that are implausible together."""
 
 class GzCurve:
     """A GZ curve: numpy arrays of its points and a summary dict."""

@@ -1,0 +1,182 @@
+//! Python bindings of [`capsize::Ship`]: a hull with its loading and roll
+//! particulars, its restoring curve, roll model and capsize diagram.
+
+use crate::convert::to_py;
+use crate::errors::capsize_err;
+use crate::hydro::PyHull;
+use crate::roll::PyModel;
+use capsize::hydro::Axis;
+use capsize::{DiagramOptions, RollDamping, RollInertia, Ship, ShipFile};
+use numpy::PyArray1;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// A Python dict (or None) through serde: the same tagged forms as the ship
+/// file, e.g. `{"kind": "gyradius", "kxx_m": 4.0, "added_fraction": 0.15}`.
+fn from_dict<T: serde::de::DeserializeOwned>(
+    py: Python<'_>,
+    what: &str,
+    d: &Bound<'_, PyAny>,
+) -> PyResult<T> {
+    let json = py.import("json")?.call_method1("dumps", (d,))?;
+    let s: String = json.extract()?;
+    serde_json::from_str(&s).map_err(|e| PyValueError::new_err(format!("{what}: {e}")))
+}
+
+fn parse_axis(axis: &str) -> PyResult<Axis> {
+    axis.parse()
+        .map_err(|e: capsize::hydro::HydroError| PyValueError::new_err(e.to_string()))
+}
+
+/// A ship: a hull at a loading, with its roll inertia and damping.
+///
+/// `inertia` is one of `{"kind": "gyradius", "kxx_m": k, "added_fraction": a}`,
+/// `{"kind": "gyradius_added", "kxx_m": k, "added_t_m2": dI}` or
+/// `{"kind": "period", "t_phi_s": T}`; `damping` is
+/// `{"kind": "zeta", "zeta": z}` (with optional `d2`, `d3`).
+#[pyclass(name = "Ship", module = "capsize", frozen)]
+pub struct PyShip {
+    inner: Ship,
+}
+
+#[pymethods]
+impl PyShip {
+    #[new]
+    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, rho=capsize::hydro::RHO_SEA, inertia=None, damping=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn py_new(
+        py: Python<'_>,
+        hull: PyRef<'_, PyHull>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        rho: f64,
+        inertia: Option<Bound<'_, PyAny>>,
+        damping: Option<Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let ship = hull.ship(kg, volume, displacement, lcg, rho)?;
+        let inner = match (inertia, damping) {
+            (Some(i), Some(d)) => {
+                let i: RollInertia = from_dict(py, "inertia", &i)?;
+                let d: RollDamping = from_dict(py, "damping", &d)?;
+                ship.with_roll(i, d).map_err(capsize_err)?
+            }
+            (None, None) => ship,
+            _ => {
+                return Err(PyValueError::new_err(
+                    "give both inertia and damping, or neither",
+                ));
+            }
+        };
+        Ok(Self { inner })
+    }
+
+    /// A ship from its description file (TOML), as for `capsize diagram`.
+    #[staticmethod]
+    fn from_file(path: std::path::PathBuf) -> PyResult<Self> {
+        let file = ShipFile::read(&path).map_err(capsize_err)?;
+        let base = path.parent().unwrap_or(std::path::Path::new("."));
+        Ok(Self {
+            inner: file.ship(base).map_err(capsize_err)?,
+        })
+    }
+
+    /// Displacement Δ (t).
+    #[getter]
+    fn displacement(&self) -> PyResult<f64> {
+        self.inner.displacement_t().map_err(capsize_err)
+    }
+
+    /// The restoring curve about `axis` ("fixed", "x", "y", "z"): GZ every
+    /// degree over 0–180° from the upright equilibrium (numpy arrays), GM_T
+    /// there, the curve's own slope at 0 and φ_v.
+    #[pyo3(signature = (axis="fixed"))]
+    fn restoring<'py>(&self, py: Python<'py>, axis: &str) -> PyResult<Bound<'py, PyDict>> {
+        let axis = parse_axis(axis)?;
+        let r = py
+            .detach(|| self.inner.restoring(axis))
+            .map_err(capsize_err)?;
+        let d = PyDict::new(py);
+        d.set_item("heel_deg", PyArray1::from_slice(py, &r.table.heel_deg))?;
+        d.set_item("gz_m", PyArray1::from_slice(py, &r.table.gz_m))?;
+        d.set_item("gm_m", r.gm_m)?;
+        d.set_item("slope_gm_m", r.slope_gm_m)?;
+        d.set_item("phi_v_deg", r.phi_v_deg())?;
+        d.set_item("gm_mismatch", &r.gm_mismatch)?;
+        d.set_item("equilibrium", to_py(py, &r.table.equilibrium)?)?;
+        Ok(d)
+    }
+
+    /// The scaled roll model of the ship (its damping from the ship's), with
+    /// forcing F at Ω.
+    #[pyo3(signature = (axis="fixed", forcing=0.0, omega=1.0))]
+    fn model(&self, py: Python<'_>, axis: &str, forcing: f64, omega: f64) -> PyResult<PyModel> {
+        let axis = parse_axis(axis)?;
+        py.detach(|| {
+            let r = self.inner.restoring(axis)?;
+            self.inner.model(&r, forcing, omega)
+        })
+        .map(PyModel::from_model)
+        .map_err(capsize_err)
+    }
+
+    /// The natural roll period T_φ (s) on the curve about `axis`.
+    #[pyo3(signature = (axis="fixed"))]
+    fn natural_period(&self, py: Python<'_>, axis: &str) -> PyResult<f64> {
+        let axis = parse_axis(axis)?;
+        py.detach(|| {
+            let r = self.inner.restoring(axis)?;
+            r.natural_period_s(&self.inner)
+        })
+        .map_err(capsize_err)
+    }
+
+    /// The capsize diagram, scaled and in waves (a dict, the JSON of
+    /// `capsize diagram`): `options` as in the ship file's `[diagram]`
+    /// table (e.g. `{"methods": ["hb-7"], "points": 21}`), `r` the
+    /// effective wave-slope coefficient.
+    #[pyo3(signature = (axis="fixed", options=None, r=1.0))]
+    fn diagram<'py>(
+        &self,
+        py: Python<'py>,
+        axis: &str,
+        options: Option<Bound<'_, PyAny>>,
+        r: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let axis = parse_axis(axis)?;
+        let opts: DiagramOptions = match options {
+            Some(o) => from_dict(py, "options", &o)?,
+            None => DiagramOptions::default(),
+        };
+        let d = py
+            .detach(|| capsize::report::diagram_of(&self.inner, "", axis, &opts, r))
+            .map_err(capsize_err)?;
+        to_py(py, &d)
+    }
+
+    /// Warnings on particulars that are implausible together.
+    #[pyo3(signature = (axis="fixed"))]
+    fn warnings(&self, py: Python<'_>, axis: &str) -> PyResult<Vec<String>> {
+        let axis = parse_axis(axis)?;
+        py.detach(|| {
+            let r = self.inner.restoring(axis)?;
+            self.inner.warnings(&r)
+        })
+        .map_err(capsize_err)
+    }
+
+    fn __repr__(&self) -> String {
+        let l = &self.inner.loading;
+        format!(
+            "Ship(hull={:?}, mass_t={:?}, volume_m3={:?}, kg_m={}, lcg_m={})",
+            self.inner.hull_source, l.mass_t, l.volume_m3, l.kg_m, l.lcg_m
+        )
+    }
+}
+
+/// Registers the class.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyShip>()
+}
