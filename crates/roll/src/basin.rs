@@ -20,6 +20,7 @@ use crate::batch::{BatchIntegrator, Class, LANES, Outcome};
 use crate::error::{Result, RollError, finite};
 use crate::integrate::{Stepper, StepperOptions, Tolerances};
 use crate::model::Model;
+use crate::numerics::bisect_root;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -155,7 +156,7 @@ impl Well {
                 // Going outward, R − B changes from restoring (sign −dir·...)
                 // to overturning: dir·g goes from > 0 to <= 0.
                 if dir * ga > 0.0 && dir * gb <= 0.0 {
-                    return Some(bisect(&g, a, b));
+                    return Some(bisect_root(&g, a, b));
                 }
                 a = b;
                 ga = gb;
@@ -207,22 +208,6 @@ impl Well {
     }
 }
 
-fn bisect(g: &dyn Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let ga = g(a);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m == a || m == b {
-            break;
-        }
-        if (g(m) > 0.0) == (ga > 0.0) {
-            a = m;
-        } else {
-            b = m;
-        }
-    }
-    0.5 * (a + b)
-}
-
 /// x_e: a root of g = R − B with g' > 0, searched outward from 0.
 fn find_equilibrium(g: &dyn Fn(f64) -> f64) -> Result<f64> {
     if g(0.0) == 0.0 {
@@ -235,7 +220,7 @@ fn find_equilibrium(g: &dyn Fn(f64) -> f64) -> Result<f64> {
             let b = dir * (k + 1) as f64 * step;
             let (lo, hi) = if a < b { (a, b) } else { (b, a) };
             if g(lo) < 0.0 && g(hi) >= 0.0 {
-                return Ok(bisect(g, lo, hi));
+                return Ok(bisect_root(g, lo, hi));
             }
         }
     }

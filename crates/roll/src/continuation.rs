@@ -7,6 +7,7 @@
 //! with faer's LU; the new tangent solves [r_z r_p; tᵀ]·t' = [0; 1].
 
 use crate::error::{Result, RollError};
+use crate::numerics::illinois;
 use faer::Mat;
 use faer::prelude::*;
 
@@ -66,13 +67,24 @@ impl Default for ContinuationOptions {
     }
 }
 
-/// What was found along a branch.
+/// What was found along a branch; serialised, and displayed, as `"fold"`
+/// or `"instability"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum EventKind {
     /// A fold (saddle-node): the parameter reaches an extremum.
     Fold,
     /// The test function changed sign (flip or pitchfork).
     Instability,
+}
+
+impl std::fmt::Display for EventKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Fold => "fold",
+            Self::Instability => "instability",
+        })
+    }
 }
 
 /// A located event.
@@ -263,52 +275,6 @@ fn step<P: Problem + ?Sized>(
     Ok(None)
 }
 
-/// The root of a scalar function g on [a, b] with g(a), g(b) of opposite
-/// signs, by the Illinois variant of regula falsi; `g` returns the value and
-/// a payload (None: evaluation failed, the search stops). Returns the
-/// payload of the last point evaluated on the far (b) side of the root,
-/// or `at_b` if none was evaluated.
-pub(crate) fn illinois<T>(
-    mut g: impl FnMut(f64) -> Result<Option<(f64, T)>>,
-    (mut a, mut ga): (f64, f64),
-    (mut b, mut gb): (f64, f64),
-    at_b: T,
-    tol: f64,
-) -> Result<(f64, T)> {
-    let mut best = (b, at_b);
-    let mut side = 0i8;
-    for _ in 0..60 {
-        if (b - a).abs() <= tol {
-            break;
-        }
-        let mut s = b - gb * (b - a) / (gb - ga);
-        if !s.is_finite() || s <= a.min(b) || s >= a.max(b) {
-            s = 0.5 * (a + b);
-        }
-        let Some((gs, payload)) = g(s)? else {
-            break;
-        };
-        if gs == 0.0 {
-            return Ok((s, payload));
-        }
-        if gs.signum() == gb.signum() {
-            (b, gb) = (s, gs);
-            best = (s, payload);
-            if side == 1 {
-                ga *= 0.5;
-            }
-            side = 1;
-        } else {
-            (a, ga) = (s, gs);
-            if side == -1 {
-                gb *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    Ok(best)
-}
-
 /// The unit tangent at a regular point of the curve r(u) = 0 (u = (z, p)),
 /// from [r_u; bᵀ]·t = [0; 1] with the border b, oriented so that t·b > 0.
 pub fn tangent_with_border<P: Problem + ?Sized>(
@@ -414,13 +380,19 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
             let tol_s = 1e-12 * (1.0 + h);
             let mut first: Option<(f64, EventKind, Vec<f64>)> = None;
             if fold {
-                let (s, uf) = illinois(
-                    |s| Ok(step(pb, &mut w, &u, &t, s, opts.tol, true)?.map(|(um, tm)| (tm[n], um))),
-                    (0.0, t[n]),
-                    (h, tn[n]),
-                    un.clone(),
-                    tol_s,
-                )?;
+                let (s, uf) =
+                    illinois(
+                        |s| {
+                            Ok(step(pb, &mut w, &u, &t, s, opts.tol, true)?
+                                .map(|(um, tm)| (tm[n], um)))
+                        },
+                        (0.0, t[n]),
+                        (h, tn[n]),
+                        un.clone(),
+                        tol_s,
+                        60,
+                    )?
+                    .into_root();
                 first = Some((s, EventKind::Fold, uf));
             }
             if crossed {
@@ -433,7 +405,9 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
                     (h, test_n),
                     un.clone(),
                     tol_s,
-                )?;
+                    60,
+                )?
+                .into_root();
                 // A crossing at the fold itself (to the location's accuracy)
                 // counts as the fold.
                 if first.as_ref().is_none_or(|f| s < f.0 - 1e-9 * h) {

@@ -206,18 +206,7 @@ pub fn hilltops(model: &Model) -> (Option<f64>, Option<f64>) {
             let x = xe + dir * dx * k as f64;
             if !inside(x) {
                 // Bisect between prev (inside) and x (outside).
-                let (mut a, mut c) = (prev, x);
-                for _ in 0..200 {
-                    let m = 0.5 * (a + c);
-                    if m == a || m == c {
-                        break;
-                    }
-                    if inside(m) {
-                        a = m;
-                    } else {
-                        c = m;
-                    }
-                }
+                let (a, c) = crate::numerics::bisect(inside, prev, x, 200);
                 return Some(if r(c) == 0.0 { c } else { 0.5 * (a + c) });
             }
             prev = x;
@@ -257,42 +246,23 @@ mod serde_arrays {
 pub(crate) fn locate<const N: usize, S: crate::integrate::System<N> + ?Sized>(
     st: &crate::integrate::Stepper<'_, N, S>,
     ev: &Event,
-    (mut ta, mut ga): (f64, f64),
-    (mut tb, mut gb): (f64, f64),
+    (ta, ga): (f64, f64),
+    (tb, gb): (f64, f64),
 ) -> (f64, [f64; N]) {
-    // Illinois on the dense output.
-    let mut side = 0i8;
-    for _ in 0..100 {
-        if (tb - ta).abs() <= 4.0 * f64::EPSILON * ta.abs().max(tb.abs()).max(1.0) {
-            break;
-        }
-        let mut tm = (ta * gb - tb * ga) / (gb - ga);
-        if !tm.is_finite() || (tm - ta) * (tm - tb) > 0.0 {
-            tm = 0.5 * (ta + tb);
-        }
-        let gm = ev.g(&st.dense(tm));
-        if gm == 0.0 {
-            ta = tm;
-            tb = tm;
-            break;
-        }
-        if (gm > 0.0) == (gb > 0.0) {
-            tb = tm;
-            gb = gm;
-            if side == -1 {
-                ga *= 0.5;
-            }
-            side = -1;
-        } else {
-            ta = tm;
-            ga = gm;
-            if side == 1 {
-                gb *= 0.5;
-            }
-            side = 1;
-        }
-    }
-    let mut t = if ga.abs() < gb.abs() { ta } else { tb };
+    // Illinois on the dense output, to a few ulps of τ; the end with the
+    // smaller |g|.
+    let tol = 4.0 * f64::EPSILON * ta.abs().max(tb.abs()).max(1.0);
+    let mut t = match crate::numerics::illinois(
+        |tm| Ok(Some((ev.g(&st.dense(tm)), ()))),
+        (ta, ga),
+        (tb, gb),
+        (),
+        tol,
+        100,
+    ) {
+        Ok(r) => r.best_end(),
+        Err(_) => tb,
+    };
     // Newton polish on genuine sub-steps from the step's start.
     let (t0, t1) = (st.t_prev(), st.t());
     let (lo, hi) = (t0.min(t1), t0.max(t1));

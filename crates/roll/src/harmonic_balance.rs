@@ -24,13 +24,25 @@ use faer::prelude::*;
 use std::f64::consts::TAU;
 
 /// The kind of loss of stability a Hill determinant detects.
+///
+/// Serialised, and displayed, as `"pitchfork"` or `"flip"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Instability {
     /// Symmetry-breaking pitchfork of a symmetric orbit (perturbation with
     /// the constant and even harmonics; Floquet multiplier +1).
     Pitchfork,
     /// Period doubling (subharmonic perturbation; multiplier −1).
     Flip,
+}
+
+impl std::fmt::Display for Instability {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Pitchfork => "pitchfork",
+            Self::Flip => "flip",
+        })
+    }
 }
 
 /// A harmonic-balance discretisation of one model.

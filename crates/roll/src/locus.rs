@@ -37,8 +37,10 @@ use crate::wedge::{LociOptions, Method, response_branch};
 use faer::Mat;
 use serde::{Deserialize, Serialize};
 
-/// Which bifurcation a locus follows.
+/// Which bifurcation a locus follows; serialised, and displayed, as
+/// `"fold"`, `"flip"` or `"pitchfork"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum LocusKind {
     /// Saddle-node (the response jumps).
     Fold,
@@ -480,7 +482,7 @@ pub fn continue_locus(
 ) -> Result<Locus> {
     positive("frequency Omega", omega)?;
     positive("h_max", opts.h_max)?;
-    crate::melnikov::check_range(opts.omega_min, opts.omega_max)?;
+    crate::numerics::check_range(opts.omega_min, opts.omega_max)?;
     let n = fam.dim();
     let ext = Extended {
         fam,
@@ -731,7 +733,7 @@ fn lowest_point(
                 let f = f_on(l, w, l.f[i]);
                 Ok(if f.is_nan() { f64::INFINITY } else { f })
             };
-            let (w, f) = crate::quadrature::golden_section(&f_of, a, b, 60, 1e-9)?;
+            let (w, f) = crate::numerics::golden_section(&f_of, a, b, 60, 1e-9)?;
             if f.is_finite() {
                 cands.push(Corner {
                     omega: w,
@@ -771,13 +773,15 @@ fn lowest_point(
                     if !(g0.is_finite() && g1.is_finite()) || g0.signum() == g1.signum() {
                         continue;
                     }
-                    let (w, _) = crate::continuation::illinois(
+                    let w = crate::numerics::illinois(
                         |w| Ok(Some((gap(w), ()))).map(|o| o.filter(|v| v.0.is_finite())),
                         (w0, g0),
                         (w1, g1),
                         (),
                         1e-11,
-                    )?;
+                        60,
+                    )?
+                    .root;
                     let f = f_on(a, w, f_guess);
                     if f.is_finite() {
                         // The fold's amplitude, interpolated along its chord.

@@ -17,8 +17,9 @@
 //! Ak_min(Ω) = F_M(Ω)·φ_v/Ω². Criterion 1 is min_Ω Ak_min; criterion 2 the
 //! area S = ∫_{Ω1}^{Ω2} Ak_min dΩ.
 
-use crate::error::{Result, RollError, finite, positive};
+use crate::error::{Result, RollError, positive};
 use crate::model::{Damping, Model};
+use crate::numerics::{check_range, minimise_scanned};
 use crate::quadrature::gauss_legendre_unit;
 use crate::separatrix::Separatrix;
 use rayon::prelude::*;
@@ -133,8 +134,8 @@ impl Melnikov {
     pub fn criterion1(&self, omega1: f64, omega2: f64, phi_v: f64) -> Result<MelnikovMinimum> {
         check_range(omega1, omega2)?;
         positive("phi_v", phi_v)?;
-        let (omega_f, f_min) = minimise(|w| self.threshold(w), omega1, omega2)?;
-        let (omega_ak, ak_min) = minimise(|w| self.ak_min(w, phi_v), omega1, omega2)?;
+        let (omega_f, f_min) = minimise_scanned(|w| self.threshold(w), omega1, omega2, 200)?;
+        let (omega_ak, ak_min) = minimise_scanned(|w| self.ak_min(w, phi_v), omega1, omega2, 200)?;
         Ok(MelnikovMinimum {
             omega_f,
             f_min,
@@ -157,40 +158,6 @@ impl Melnikov {
             }
         }
         Ok(s)
-    }
-}
-
-/// Checks 0 < Ω1 < Ω2, both finite.
-pub(crate) fn check_range(omega1: f64, omega2: f64) -> Result<()> {
-    positive("Omega1", omega1)?;
-    finite("Omega2", omega2)?;
-    if omega2 <= omega1 {
-        return Err(RollError::InvalidParameter {
-            name: "Omega2",
-            reason: format!("must exceed Omega1 = {omega1}, got {omega2}"),
-        });
-    }
-    Ok(())
-}
-
-/// Minimum of `f` on [a, b]: a scan of 200 points, then golden section in
-/// the bracket around the best one.
-pub(crate) fn minimise(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64) -> Result<(f64, f64)> {
-    let n = 200;
-    let xs: Vec<f64> = (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).collect();
-    let mut best = (0, f64::INFINITY);
-    for (i, &x) in xs.iter().enumerate() {
-        let v = f(x)?;
-        if v < best.1 {
-            best = (i, v);
-        }
-    }
-    let (lo, hi) = (xs[best.0.saturating_sub(1)], xs[(best.0 + 1).min(n)]);
-    let (x, v) = crate::quadrature::golden_section(&f, lo, hi, 80, 1e-12 * (1.0 + lo.abs()))?;
-    if v <= best.1 {
-        Ok((x, v))
-    } else {
-        Ok((xs[best.0], best.1))
     }
 }
 

@@ -300,6 +300,11 @@ impl TabulatedGz {
         }
     }
 
+    /// The nodes x_i (both sides of zero heel) and the values R_i there.
+    pub fn nodes(&self) -> (&[f64], &[f64]) {
+        (&self.x, &self.r)
+    }
+
     /// The table for the SIMD lanes, if its nodes are evenly spaced.
     pub(crate) fn even(&self) -> Option<EvenTable<'_>> {
         let n = self.x.len();

@@ -203,7 +203,7 @@ impl OneHarmonic {
         omega_hi: f64,
     ) -> Result<Vec<LocusPoint>> {
         positive("x0_max", x0_max)?;
-        crate::melnikov::check_range(omega_lo, omega_hi)?;
+        crate::numerics::check_range(omega_lo, omega_hi)?;
         let mut out = Vec::new();
         let scan = 120;
         for i in 1..=n.max(2) {
@@ -216,17 +216,8 @@ impl OneHarmonic {
                 let w1 = omega_lo + (omega_hi - omega_lo) * k as f64 / scan as f64;
                 let d1 = det(w1);
                 if d0.signum() != d1.signum() {
-                    let (mut a, mut b, mut da) = (w0, w1, d0);
-                    for _ in 0..52 {
-                        let c = 0.5 * (a + b);
-                        let dc = det(c);
-                        if dc.signum() == da.signum() {
-                            a = c;
-                            da = dc;
-                        } else {
-                            b = c;
-                        }
-                    }
+                    let (a, b) =
+                        crate::numerics::bisect(|c| det(c).signum() == d0.signum(), w0, w1, 52);
                     let w = 0.5 * (a + b);
                     out.push(LocusPoint {
                         x0,

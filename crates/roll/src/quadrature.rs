@@ -1,5 +1,5 @@
 //! Gauss–Legendre quadrature rules, computed by Newton's method on the
-//! Legendre polynomials (nodes and weights to round-off), and a golden-section search.
+//! Legendre polynomials (nodes and weights to round-off).
 
 /// An n-point Gauss–Legendre rule on [0, 1]: (nodes, weights).
 ///
@@ -34,40 +34,6 @@ pub fn gauss_legendre_unit(n: usize) -> (Vec<f64>, Vec<f64>) {
         weights[n - 1 - i] = 1.0 / ((1.0 - z * z) * dp * dp);
     }
     (nodes, weights)
-}
-
-/// Golden-section search for a minimum of f on [lo, hi]: at most `iters`
-/// reductions, stopping once the bracket is narrower than `tol`. Returns the
-/// better of the two interior points and its value.
-pub(crate) fn golden_section(
-    f: &impl Fn(f64) -> crate::Result<f64>,
-    mut lo: f64,
-    mut hi: f64,
-    iters: usize,
-    tol: f64,
-) -> crate::Result<(f64, f64)> {
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut c, mut d) = (hi - g * (hi - lo), lo + g * (hi - lo));
-    let (mut fc, mut fd) = (f(c)?, f(d)?);
-    for _ in 0..iters {
-        if hi - lo < tol {
-            break;
-        }
-        if fc < fd {
-            hi = d;
-            d = c;
-            fd = fc;
-            c = hi - g * (hi - lo);
-            fc = f(c)?;
-        } else {
-            lo = c;
-            c = d;
-            fc = fd;
-            d = lo + g * (hi - lo);
-            fd = f(d)?;
-        }
-    }
-    Ok(if fc < fd { (c, fc) } else { (d, fd) })
 }
 
 #[cfg(test)]

@@ -5,8 +5,8 @@
 use crate::continuation::{ContinuationOptions, EventKind, continue_branch};
 use crate::error::{Result, RollError, finite, positive};
 use crate::harmonic_balance::{HarmonicBalance, Instability};
-use crate::melnikov::check_range;
 use crate::model::Model;
+use crate::numerics::check_range;
 use crate::wedge::HbProblem;
 use serde::{Deserialize, Serialize};
 

@@ -20,11 +20,17 @@
 
 use crate::error::{Result, RollError};
 use crate::model::Restoring;
+use crate::numerics::bisect;
 use crate::quadrature::gauss_legendre_unit;
 use serde::{Deserialize, Serialize};
 
 /// Which kind of separatrix the restoring curve has.
+///
+/// Serialised with the kind as a tag:
+/// `{"kind":"heteroclinic","lower":-1.0,"upper":1.0}`,
+/// `{"kind":"homoclinic","saddle":1.0,"turning":-0.5}`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
 pub enum SeparatrixKind {
     /// A loop from the saddle x_s back to itself, turning at x_t.
     Homoclinic {
@@ -132,18 +138,7 @@ fn first_root(r: &Restoring, dir: f64) -> Option<f64> {
             return Some(b);
         }
         if r.eval(b).signum() != s0 {
-            let (mut lo, mut hi) = (a, b);
-            for _ in 0..200 {
-                let m = 0.5 * (lo + hi);
-                if m == lo || m == hi {
-                    break;
-                }
-                if r.eval(m).signum() == s0 {
-                    lo = m;
-                } else {
-                    hi = m;
-                }
-            }
+            let (lo, hi) = bisect(|m| r.eval(m).signum() == s0, a, b, 200);
             return Some(0.5 * (lo + hi));
         }
         a = b;
@@ -212,17 +207,7 @@ impl Separatrix {
                         });
                     }
                 }
-                for _ in 0..200 {
-                    let m = 0.5 * (a + b);
-                    if m == a || m == b {
-                        break;
-                    }
-                    if e(m) < es {
-                        a = m;
-                    } else {
-                        b = m;
-                    }
-                }
+                let (a, b) = bisect(|m| e(m) < es, a, b, 200);
                 SeparatrixKind::Homoclinic {
                     saddle,
                     turning: 0.5 * (a + b),
@@ -550,6 +535,49 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn kinds_serialise_as_tagged_json() {
+        let c = Separatrix::new(&Restoring::Polynomial(Polynomial::symmetric_cubic())).unwrap();
+        let v = serde_json::to_value(c.kind).unwrap();
+        assert_eq!(v["kind"], "heteroclinic");
+        assert!((v["lower"].as_f64().unwrap() + 1.0).abs() < 1e-12);
+        assert!((v["upper"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+        let e = Separatrix::new(&Restoring::Polynomial(Polynomial::escape())).unwrap();
+        let json = serde_json::to_string(&e.kind).unwrap();
+        assert!(
+            json.starts_with(r#"{"kind":"homoclinic","saddle":"#),
+            "{json}"
+        );
+        assert_eq!(
+            serde_json::from_str::<SeparatrixKind>(&json).unwrap(),
+            e.kind
+        );
+        // The other kinds a report carries are plain names.
+        use crate::wedge::Method;
+        for (m, name) in [
+            (Method::HarmonicBalance(1), "\"hb\""),
+            (Method::HarmonicBalance(7), "\"hb-7\""),
+            (Method::Shooting, "\"shooting\""),
+        ] {
+            assert_eq!(serde_json::to_string(&m).unwrap(), name);
+            assert_eq!(serde_json::from_str::<Method>(name).unwrap(), m);
+        }
+        assert!(serde_json::from_str::<Method>("\"hb-0\"").is_err());
+        let kinds = serde_json::to_string(&[
+            crate::locus::LocusKind::Fold,
+            crate::locus::LocusKind::Flip,
+            crate::locus::LocusKind::Pitchfork,
+        ])
+        .unwrap();
+        assert_eq!(kinds, r#"["fold","flip","pitchfork"]"#);
+        let inst = crate::harmonic_balance::Instability::Flip;
+        assert_eq!(serde_json::to_string(&inst).unwrap(), "\"flip\"");
+        assert_eq!(inst.to_string(), "flip");
+        let ev = crate::continuation::EventKind::Instability;
+        assert_eq!(serde_json::to_string(&ev).unwrap(), "\"instability\"");
+        assert_eq!(ev.to_string(), "instability");
     }
 
     #[test]

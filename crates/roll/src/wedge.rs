@@ -12,15 +12,19 @@ use crate::continuation::{Branch, ContinuationOptions, EventKind, Problem, conti
 use crate::error::{Result, RollError, positive};
 use crate::harmonic_balance::{HarmonicBalance, Instability};
 use crate::integrate::Tolerances;
-use crate::melnikov::check_range;
 use crate::model::Model;
+use crate::numerics::check_range;
 use crate::shooting::Shooting;
 use faer::Mat;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// How the periodic response is computed.
+///
+/// Serialised as its name, as displayed and parsed: `"hb"`, `"hb-7"`,
+/// `"shooting"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(into = "String", try_from = "String")]
 pub enum Method {
     /// Harmonic balance with N harmonics (N = 1: the one-harmonic balance,
     /// with a bias term for an asymmetric system).
@@ -61,6 +65,19 @@ impl std::str::FromStr for Method {
                 Ok(Self::HarmonicBalance(n))
             }
         }
+    }
+}
+
+impl From<Method> for String {
+    fn from(m: Method) -> Self {
+        m.to_string()
+    }
+}
+
+impl TryFrom<String> for Method {
+    type Error = RollError;
+    fn try_from(s: String) -> Result<Self> {
+        s.parse()
     }
 }
 
@@ -475,7 +492,7 @@ impl Wedge {
 /// Golden-section minimum on [a, b] keeping the best value seen (the wedge's
 /// corner is not smooth, but F_w is unimodal around it).
 fn golden(f: impl Fn(f64) -> Result<f64>, a: f64, b: f64, best: (f64, f64)) -> Result<(f64, f64)> {
-    let r = crate::quadrature::golden_section(&f, a, b, 16, 1e-6)?;
+    let r = crate::numerics::golden_section(&f, a, b, 16, 1e-6)?;
     Ok(if r.1 < best.1 { r } else { best })
 }
 
