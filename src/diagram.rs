@@ -7,6 +7,7 @@
 use crate::error::{CapsizeError, Result};
 use crate::waves::{Wave, WaveScale};
 use capsize_roll::Model;
+use capsize_roll::escape::{EscapeOptions, JumpKind, SimulatedEscape, simulated_escape};
 use capsize_roll::harmonic_balance::Instability;
 use capsize_roll::locus::{Corner, Locus, LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::{Melnikov, MelnikovMinimum, MelnikovPoint};
@@ -44,7 +45,8 @@ pub struct DiagramOptions {
     pub omega_max: f64,
     /// Points along Ω (≥ 2).
     pub points: usize,
-    /// Methods: `hb`, `hb-N`, `shooting`.
+    /// Methods: `hb`, `hb-N`, `shooting`, and `simulation` (the escape
+    /// boundary by simulation, [`capsize_roll::escape`]).
     pub methods: Vec<String>,
     /// The largest F followed along each response.
     pub f_max: f64,
@@ -57,6 +59,11 @@ pub struct DiagramOptions {
     pub seeds: usize,
     /// φ_v (deg) for Ak; by default the curve's own (50° for polynomials).
     pub phi_v_deg: Option<f64>,
+    /// The simulation's options (its `f_max` is the diagram's).
+    pub simulation: EscapeOptions,
+    /// The relative difference between a wedge and the simulated escape
+    /// beyond which the report says that they disagree.
+    pub disagreement_tolerance: f64,
 }
 
 impl Default for DiagramOptions {
@@ -71,6 +78,8 @@ impl Default for DiagramOptions {
             two_parameter: false,
             seeds: 4,
             phi_v_deg: None,
+            simulation: EscapeOptions::default(),
+            disagreement_tolerance: 0.05,
         }
     }
 }
@@ -81,11 +90,23 @@ impl DiagramOptions {
         omega_grid(self.omega_min, self.omega_max, self.points)
     }
 
-    fn methods(&self) -> Result<Vec<Method>> {
-        self.methods
-            .iter()
-            .map(|s| s.parse().map_err(CapsizeError::from))
-            .collect()
+    /// The steady-state methods, and whether the simulation is asked for.
+    fn methods(&self) -> Result<(Vec<Method>, bool)> {
+        let mut simulation = false;
+        let mut methods = Vec::new();
+        for s in &self.methods {
+            if s == "simulation" {
+                simulation = true;
+            } else {
+                methods.push(s.parse().map_err(|e: capsize_roll::RollError| {
+                    CapsizeError::InvalidParameter {
+                        name: "method",
+                        reason: format!("{e}, or simulation"),
+                    }
+                })?);
+            }
+        }
+        Ok((methods, simulation))
     }
 
     fn loci_options(&self) -> LociOptions {
@@ -157,6 +178,41 @@ pub struct TwoParameterLoci {
     pub lowest_point: Option<LociCorner>,
 }
 
+/// The kind of a branch of the diagram, named as the report names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Branch {
+    /// A fold (saddle-node) of the periodic response.
+    Fold,
+    /// A flip (period doubling).
+    Flip,
+    /// A symmetry-breaking pitchfork.
+    Pitchfork,
+    /// The resonant response grows past the amplitude bound.
+    AmplitudeBound,
+    /// The escape found by simulation.
+    SimulatedEscape,
+    /// A jump of the simulated motion to another bounded attractor.
+    Jump,
+}
+
+impl Branch {
+    /// What sets the boundary F_w of a wedge point.
+    fn of(p: &WedgePoint, instability: Instability) -> Option<Self> {
+        let f = p.f?;
+        Some(if p.f_instability == Some(f) {
+            match instability {
+                Instability::Flip => Self::Flip,
+                Instability::Pitchfork => Self::Pitchfork,
+            }
+        } else if p.f_fold == Some(f) || p.f_upper_fold == Some(f) {
+            Self::Fold
+        } else {
+            Self::AmplitudeBound
+        })
+    }
+}
+
 /// The steady-state wedge of one method.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct WedgeDiagram {
@@ -168,6 +224,8 @@ pub struct WedgeDiagram {
     pub points: Vec<WedgePoint>,
     /// Ak_w = F_w·φ_v/Ω² along the grid (None in a gap).
     pub ak: Vec<Option<f64>>,
+    /// What sets F_w at each Ω (None in a gap).
+    pub boundary: Vec<Option<Branch>>,
     /// Criterion 1 (steady): the lowest points (F0, Ω0) and (Ak0, Ω).
     pub lowest_point: Option<LowestPoint>,
     /// Criterion 2 (steady): ∫ Ak_w dΩ over [Ω_min, Ω_max] (gaps skipped).
@@ -189,12 +247,23 @@ pub struct CapsizeDiagram {
     pub melnikov: Option<MelnikovDiagram>,
     /// The wedge by each method, in the order asked.
     pub wedges: Vec<WedgeDiagram>,
+    /// The escape boundary by simulation, if asked for.
+    pub simulated: Option<SimulatedEscape>,
+    /// What the diagram means, in words: where a wedge and the simulated
+    /// escape disagree.
+    pub findings: Vec<String>,
 }
 
 /// Computes the capsize diagram of `model` (its own F and Ω are ignored).
 pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDiagram> {
     let omegas = opts.omegas()?;
-    let methods = opts.methods()?;
+    let (methods, simulation) = opts.methods()?;
+    if !(opts.disagreement_tolerance > 0.0 && opts.disagreement_tolerance.is_finite()) {
+        return Err(CapsizeError::InvalidParameter {
+            name: "disagreement_tolerance",
+            reason: format!("must be > 0, got {}", opts.disagreement_tolerance),
+        });
+    }
     let phi_v = model.phi_v_for_ak(opts.phi_v_deg)?;
     let (lo, hi) = (opts.omega_min, opts.omega_max);
     let lopts = opts.loci_options();
@@ -237,6 +306,11 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
         wedges.push(WedgeDiagram {
             method: method.to_string(),
             instability: wg.instability,
+            boundary: wg
+                .points
+                .iter()
+                .map(|p| Branch::of(p, wg.instability))
+                .collect(),
             ak: wg
                 .points
                 .iter()
@@ -248,13 +322,147 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
             two_parameter,
         });
     }
+    let simulated = if simulation {
+        let sopts = EscapeOptions {
+            f_max: opts.f_max,
+            ..opts.simulation
+        };
+        Some(simulated_escape(model, &omegas, &sopts)?)
+    } else {
+        None
+    };
+    let findings = simulated
+        .as_ref()
+        .map(|sim| compare(&wedges, sim, opts.disagreement_tolerance))
+        .unwrap_or_default();
     Ok(CapsizeDiagram {
         phi_v_deg: phi_v.to_degrees(),
         options: opts.clone(),
         omegas,
         melnikov,
         wedges,
+        simulated,
+        findings,
     })
+}
+
+/// A run of Ω grid points where a wedge and the simulation disagree the
+/// same way.
+struct Stretch {
+    from: f64,
+    to: f64,
+    worst: f64,
+}
+
+fn stretches(points: impl Iterator<Item = (f64, Option<f64>)>) -> Vec<Stretch> {
+    let mut out: Vec<Stretch> = Vec::new();
+    let mut open = false;
+    for (w, d) in points {
+        match (d, open) {
+            (Some(d), true) => {
+                let s = out.last_mut().expect("an open stretch");
+                s.to = w;
+                s.worst = s.worst.max(d);
+            }
+            (Some(d), false) => {
+                out.push(Stretch {
+                    from: w,
+                    to: w,
+                    worst: d,
+                });
+                open = true;
+            }
+            (None, _) => open = false,
+        }
+    }
+    out
+}
+
+/// Where each wedge and the simulated escape disagree beyond `tol`
+/// (relative), in words.
+fn compare(wedges: &[WedgeDiagram], sim: &SimulatedEscape, tol: f64) -> Vec<String> {
+    let mut out = Vec::new();
+    let f_max = sim.options.f_max;
+    for w in wedges {
+        let pairs: Vec<(f64, Option<f64>, Option<f64>)> = w
+            .points
+            .iter()
+            .zip(&sim.points)
+            .map(|(p, s)| (p.omega, p.f, s.f_escape))
+            .collect();
+        // The wedge below the simulated escape: its instability is not capsize.
+        let above = stretches(pairs.iter().map(|&(om, fw, fs)| {
+            let fs = fs.unwrap_or(f64::INFINITY);
+            (
+                om,
+                fw.filter(|&fw| fs > fw * (1.0 + tol))
+                    .map(|fw| fs / fw - 1.0),
+            )
+        }));
+        for s in &above {
+            let jumps: Vec<String> = w
+                .points
+                .iter()
+                .zip(&sim.points)
+                .filter(|(p, _)| p.omega >= s.from && p.omega <= s.to)
+                .flat_map(|(p, sp)| {
+                    let fw = p.f.unwrap_or(0.0);
+                    sp.jumps
+                        .iter()
+                        .filter(move |j| j.f_after >= fw * (1.0 - tol))
+                        .map(move |j| (sp.omega, j))
+                })
+                .take(4)
+                .map(|(om, j)| match j.kind {
+                    JumpKind::Attractor => format!(
+                        "Ω = {om:.3}, F = {:.4}: amplitude {:.3} → {:.3}",
+                        j.f_after, j.amplitude_before, j.amplitude_after
+                    ),
+                    JumpKind::Period => format!(
+                        "Ω = {om:.3}, F = {:.4}: section period {} → {}",
+                        j.f_after,
+                        j.period_before.map_or("none".into(), |p| p.to_string()),
+                        j.period_after
+                            .map_or("none (chaos or long transient)".into(), |p| p.to_string())
+                    ),
+                })
+                .collect();
+            let worst = if s.worst.is_finite() {
+                format!("up to {:.0}% higher", 100.0 * s.worst)
+            } else {
+                format!("or not at all up to F = {f_max}")
+            };
+            out.push(format!(
+                "For Ω in [{:.3}, {:.3}] the {} wedge is not the capsize boundary: the motion followed from rest escapes only at a larger F ({worst}). There the wedge's instability leads to another bounded attractor{}.",
+                s.from,
+                s.to,
+                w.method,
+                if jumps.is_empty() {
+                    String::new()
+                } else {
+                    format!(" ({})", jumps.join("; "))
+                }
+            ));
+        }
+        let below = stretches(pairs.iter().map(|&(om, fw, fs)| {
+            let fw = fw.unwrap_or(f64::INFINITY);
+            (
+                om,
+                fs.filter(|&fs| fs < fw * (1.0 - tol))
+                    .map(|fs| 1.0 - fs / fw),
+            )
+        }));
+        for s in &below {
+            out.push(format!(
+                "For Ω in [{:.3}, {:.3}] the motion followed from rest escapes below the {} wedge (by up to {:.0}%): the wedge misses a loss of stability there, or the attractor from rest is not the branch the wedge follows.",
+                s.from,
+                s.to,
+                w.method,
+                (100.0 * s.worst).min(100.0)
+            ));
+        }
+    }
+    out
 }
 
 fn separatrix_label(mel: &Melnikov) -> String {
@@ -311,6 +519,16 @@ impl CapsizeDiagram {
                     .points
                     .iter()
                     .filter_map(|p| p.f.map(|f| scale.wave(p.omega, f)))
+                    .collect(),
+            });
+        }
+        if let Some(sim) = &self.simulated {
+            curves.push(WaveCurve {
+                name: "simulated escape".into(),
+                waves: sim
+                    .points
+                    .iter()
+                    .filter_map(|p| p.f_escape.map(|f| scale.wave(p.omega, f)))
                     .collect(),
             });
         }

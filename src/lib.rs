@@ -16,7 +16,6 @@
 pub use capsize_hydro as hydro;
 pub use capsize_roll as roll;
 
-mod damping_shim;
 pub mod demo;
 pub mod diagram;
 pub mod error;

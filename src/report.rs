@@ -26,8 +26,6 @@ pub struct ShipDiagram {
     pub diagram: CapsizeDiagram,
     /// The diagram in wave period and height.
     pub waves: DimensionalDiagram,
-    /// What the diagram means for this ship, in words.
-    pub findings: Vec<String>,
     /// Particulars that are implausible together.
     pub warnings: Vec<String>,
 }
@@ -68,7 +66,6 @@ pub fn diagram_of(
         model,
         diagram,
         waves,
-        findings: Vec::new(),
         warnings,
     })
 }

@@ -25,7 +25,7 @@ use capsize_roll::ship::ShipParticulars;
 use capsize_roll::{Forcing, Model, Restoring};
 use serde::{Deserialize, Serialize};
 
-pub use crate::damping_shim::RollDamping;
+pub use capsize_roll::ship::RollDamping;
 
 /// The loading condition: displacement (mass or volume) and the centre of
 /// gravity.
@@ -248,7 +248,7 @@ impl Ship {
     /// forcing F at Ω (ψ0 = 0, no bias).
     pub fn model(&self, restoring: &ShipRestoring, f: f64, omega: f64) -> Result<Model> {
         let p = self.particulars(restoring)?;
-        let damping = crate::damping_shim::damping_model(&p, &self.roll_particulars()?.damping)?;
+        let damping = p.damping_model(&self.roll_particulars()?.damping)?;
         Ok(Model::new(
             Restoring::Tabulated(restoring.curve.clone()),
             damping,

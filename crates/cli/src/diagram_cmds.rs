@@ -108,6 +108,13 @@ pub fn diagram_chart(
             }
         }
     }
+    if let Some(sim) = &d.simulated {
+        let pts = sim
+            .points
+            .iter()
+            .map(|p| (p.omega, opt_y(p.omega, p.f_escape)));
+        series.push(Series::line("simulated escape", pts.collect(), 4));
+    }
     if let Some(points) = overlay {
         series.push(Series::line("overlay", points, 4));
     }
@@ -130,7 +137,7 @@ pub fn diagram_chart(
 }
 
 /// The diagram as CSV rows: `method_id` 0 is the Melnikov curve (its F in
-/// `F_boundary`), then the methods in order.
+/// `F_boundary`), then the methods in order, then the simulated escape.
 pub fn diagram_csv(d: &CapsizeDiagram) -> String {
     let phi_v = d.phi_v_deg.to_radians();
     let nan = f64::NAN;
@@ -148,6 +155,20 @@ pub fn diagram_csv(d: &CapsizeDiagram) -> String {
                 p.omega,
                 p.f_fold.unwrap_or(nan),
                 p.f_instability.unwrap_or(nan),
+                f,
+                wave_slope(f, p.omega, phi_v),
+            ]);
+        }
+    }
+    if let Some(sim) = &d.simulated {
+        let id = (d.wedges.len() + 1) as f64;
+        for p in &sim.points {
+            let f = p.f_escape.unwrap_or(nan);
+            rows.push(vec![
+                id,
+                p.omega,
+                nan,
+                nan,
                 f,
                 wave_slope(f, p.omega, phi_v),
             ]);
@@ -187,7 +208,14 @@ pub fn diagram_summary(d: &CapsizeDiagram) -> serde_json::Value {
             j
         })
         .collect();
-    json!({"phi_v_deg": d.phi_v_deg, "melnikov": melnikov, "methods": methods})
+    let simulated = d.simulated.as_ref().map(|s| {
+        s.points
+            .iter()
+            .map(|p| json!({"omega": p.omega, "F_escape": p.f_escape}))
+            .collect::<Vec<_>>()
+    });
+    json!({"phi_v_deg": d.phi_v_deg, "melnikov": melnikov, "methods": methods,
+           "simulated_escape": simulated, "findings": d.findings})
 }
 
 /// Writes PREFIX.csv, PREFIX.json (the whole diagram) and PREFIX.png.
@@ -214,6 +242,8 @@ pub fn waves_chart(w: &DimensionalDiagram, title: &str) -> LineChart {
         let pts = c.waves.iter().map(|v| (v.t_w_s, v.h_m)).collect();
         if c.name == "melnikov" {
             series.push(Series::dashed("Melnikov (transient)", pts, 6));
+        } else if c.name == "simulated escape" {
+            series.push(Series::line(c.name.clone(), pts, 4));
         } else {
             let color = METHOD_COLORS[(k.saturating_sub(1)) % METHOD_COLORS.len()];
             series.push(Series::line(c.name.clone(), pts, color));
@@ -356,7 +386,7 @@ D(ẋ) = {:.5}ẋ + {:.5}|ẋ|ẋ + {:.5}ẋ³.\n\n",
             ));
         }
     }
-    for f in &r.findings {
+    for f in &r.diagram.findings {
         s.push_str(&format!("\n**Note.** {f}\n"));
     }
     for warn in &r.warnings {

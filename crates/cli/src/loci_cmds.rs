@@ -102,7 +102,9 @@ pub struct LociArgs {
     model: ModelArgs,
     #[command(flatten)]
     range: RangeArgs,
-    /// Methods, comma-separated: hb, hb-N (e.g. hb-7), shooting.
+    /// Methods, comma-separated: hb, hb-N (e.g. hb-7), shooting, and
+    /// simulation (the escape boundary of the motion followed from rest as
+    /// F is raised, drawn beside the loci and compared with them).
     #[arg(long, value_delimiter = ',', default_value = "hb,hb-7,shooting")]
     method: Vec<String>,
     /// The largest F followed along each response.
@@ -286,6 +288,7 @@ fn run_loci(a: LociArgs) -> CliResult {
         two_parameter: a.two_parameter,
         seeds: a.seeds,
         phi_v_deg: a.range.phi_v,
+        ..DiagramOptions::default()
     };
     let overlay = match &a.overlay {
         Some(path) => {
