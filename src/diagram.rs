@@ -11,6 +11,7 @@ use capsize_roll::escape::{EscapeOptions, JumpKind, SimulatedEscape, simulated_e
 use capsize_roll::harmonic_balance::Instability;
 use capsize_roll::locus::{Corner, Locus, LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::{Melnikov, MelnikovMinimum, MelnikovPoint};
+use capsize_roll::separatrix::SeparatrixKind;
 use capsize_roll::ship::wave_slope;
 use capsize_roll::wedge::{LociOptions, LowestPoint, Method, WedgePoint, wedge};
 use serde::{Deserialize, Serialize};
@@ -142,8 +143,8 @@ impl DiagramOptions {
 /// The Melnikov part of the diagram.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MelnikovDiagram {
-    /// The separatrix's saddles, e.g. `heteroclinic [-1, 1]`.
-    pub separatrix: String,
+    /// The separatrix: homoclinic or heteroclinic, with its saddles.
+    pub separatrix: SeparatrixKind,
     /// The saddle energy E_s.
     pub saddle_energy: f64,
     /// F_M(Ω) and Ak_M(Ω) along the grid.
@@ -269,7 +270,7 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
     let lopts = opts.loci_options();
     let melnikov = match Melnikov::new(model) {
         Ok(mel) => Some(MelnikovDiagram {
-            separatrix: separatrix_label(&mel),
+            separatrix: mel.separatrix.kind,
             saddle_energy: mel.separatrix.energy,
             curve: mel.curve(&omegas, phi_v)?,
             criterion1: mel.criterion1(lo, hi, phi_v)?,
@@ -463,18 +464,6 @@ fn compare(wedges: &[WedgeDiagram], sim: &SimulatedEscape, tol: f64) -> Vec<Stri
         }
     }
     out
-}
-
-fn separatrix_label(mel: &Melnikov) -> String {
-    use capsize_roll::separatrix::SeparatrixKind;
-    match mel.separatrix.kind {
-        SeparatrixKind::Homoclinic { saddle, turning } => {
-            format!("homoclinic: saddle {saddle}, turning point {turning}")
-        }
-        SeparatrixKind::Heteroclinic { lower, upper } => {
-            format!("heteroclinic: saddles {lower} and {upper}")
-        }
-    }
 }
 
 /// A curve of the diagram in waves: (T_w, H) along Ω.

@@ -19,6 +19,7 @@ pub use capsize_roll as roll;
 pub mod demo;
 pub mod diagram;
 pub mod error;
+pub mod fit;
 pub mod report;
 pub mod restoring;
 pub mod ship;

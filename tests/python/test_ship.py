@@ -100,3 +100,28 @@ def test_cli_diagram_names_a_bad_key(tmp_path):
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and "colour" in lines[0] and "line 3" in lines[0]
     assert not (tmp_path / "o").exists()
+
+
+def test_cli_fit_places_the_seed_polynomial_back_on_its_a1_a2(tmp_path):
+    exe = shutil.which("capsize") or str(ROOT / "target/release/capsize")
+    if not Path(exe).exists():
+        pytest.skip("capsize CLI not built")
+    # The seed's R(x) = x + 1.5x³ − x⁵ − 1.5x⁷ as a GZ table: GZ = GM·φ_v·R(φ/φ_v).
+    gm, pv = 1.3, math.radians(50.0)
+    heel = np.arange(0.0, 71.0)
+    x = np.radians(heel) / pv
+    r = x + 1.5 * x**3 - 1.0 * x**5 + (-1 - 1.5 + 1.0) * x**7
+    table = tmp_path / "seed.csv"
+    table.write_text("heel_deg,gz_m\n" + "".join(f"{float(h)!r},{float(gm * pv * v)!r}\n" for h, v in zip(heel, r)))
+    args = ["--model", "gz", "--gz-file", str(table), "--gm", str(gm)]
+    out = subprocess.run([exe, "fit", *args, "--degree", "7"], check=True, capture_output=True, text=True)
+    fit = json.loads(out.stdout)
+    assert fit["seventh"]["a1"] == pytest.approx(1.5, abs=1e-9)
+    assert fit["seventh"]["a2"] == pytest.approx(1.0, abs=1e-9)
+    np.testing.assert_allclose(fit["odd"]["coefficients"], [1.5, -1.0, -1.5], atol=1e-9)
+    # The fitted model works in the roll commands, with Ak on the table's φ_v.
+    mel = lambda extra: json.loads(subprocess.run([exe, "melnikov", *extra, "--points", "5"], check=True, capture_output=True, text=True).stdout)
+    fitted = mel([*args, "--fit", "seventh"])
+    direct = mel(["--model", "seventh", "--a1", "1.5", "--a2", "1.0", "--phi-v", "50"])
+    assert fitted["phi_v_deg"] == pytest.approx(50.0, abs=1e-9)
+    assert fitted["criterion1"]["ak_min"] == pytest.approx(direct["criterion1"]["ak_min"], rel=1e-8)

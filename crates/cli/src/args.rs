@@ -176,6 +176,14 @@ pub struct ModelArgs {
     /// Forcing phase ψ0 in degrees.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub psi0: f64,
+    /// For `--model gz` or `hull`: replace the tabulated curve by its least
+    /// squares fit on 0 ≤ φ ≤ φ_v, `seventh` (the seed's family: a1, a2) or
+    /// `odd-N` (an odd polynomial of degree N); Ak keeps the table's φ_v.
+    #[arg(long)]
+    pub fit: Option<String>,
+    /// φ_v (deg) of the table a fitted model came from, once built.
+    #[arg(skip)]
+    fitted_phi_v_deg: std::sync::OnceLock<f64>,
 }
 
 /// The error type of [`ModelArgs::build`].
@@ -199,8 +207,31 @@ impl ModelArgs {
         Ok(ship.restoring(self.trim_axis.parse()?)?)
     }
 
+    /// The default φ_v (deg) for Ak of a built model: a fitted model's
+    /// table's, else none (the model's own, see `Model::phi_v_for_ak`).
+    pub fn phi_v_hint_deg(&self) -> Option<f64> {
+        self.fitted_phi_v_deg.get().copied()
+    }
+
+    /// The tabulated curve of `--model gz` or `--model hull`.
+    pub fn table(&self) -> Result<TabulatedGz, BuildError> {
+        match self.model {
+            ModelKind::Gz => {
+                let path = self.gz_file.as_ref().ok_or("--model gz needs --gz-file")?;
+                let gm = self.gm.ok_or("--model gz needs --gm (metres)")?;
+                let (heel, gz) = read_pairs(path, "heel_deg,gz_m")?;
+                Ok(TabulatedGz::from_gz(&heel, &gz, gm)?)
+            }
+            ModelKind::Hull => Ok(self.hull_restoring()?.curve),
+            _ => Err("a tabulated curve needs --model gz or --model hull".into()),
+        }
+    }
+
     /// Builds and checks the model (typed errors for bad values).
     pub fn build(&self) -> Result<Model, BuildError> {
+        if self.fit.is_some() && !matches!(self.model, ModelKind::Gz | ModelKind::Hull) {
+            return Err("--fit needs --model gz or --model hull".into());
+        }
         let restoring = match self.model {
             ModelKind::Escape => Restoring::Polynomial(Polynomial::escape()),
             ModelKind::Cubic => Restoring::Polynomial(Polynomial::symmetric_cubic()),
@@ -216,13 +247,17 @@ impl ModelArgs {
                 }
                 Restoring::Polynomial(Polynomial::new(self.coeffs.clone())?)
             }
-            ModelKind::Gz => {
-                let path = self.gz_file.as_ref().ok_or("--model gz needs --gz-file")?;
-                let gm = self.gm.ok_or("--model gz needs --gm (metres)")?;
-                let (heel, gz) = read_pairs(path, "heel_deg,gz_m")?;
-                Restoring::Tabulated(TabulatedGz::from_gz(&heel, &gz, gm)?)
+            ModelKind::Gz | ModelKind::Hull => {
+                let t = self.table()?;
+                match &self.fit {
+                    Some(kind) => {
+                        let kind: capsize::fit::FitKind = kind.parse()?;
+                        let _ = self.fitted_phi_v_deg.set(t.phi_v.to_degrees());
+                        Restoring::Polynomial(kind.polynomial(&t)?)
+                    }
+                    None => Restoring::Tabulated(t),
+                }
             }
-            ModelKind::Hull => Restoring::Tabulated(self.hull_restoring()?.curve),
         };
         let damping = Damping {
             linear: 2.0 * self.zeta,

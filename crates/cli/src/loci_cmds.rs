@@ -9,7 +9,6 @@ use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
 use capsize::diagram::omega_grid;
 use capsize::{DiagramOptions, capsize_diagram};
-use capsize_roll::Model;
 use capsize_roll::melnikov::Melnikov;
 use capsize_roll::response::response_curve;
 use clap::{Args, Subcommand};
@@ -52,9 +51,9 @@ impl RangeArgs {
         omega_grid(self.omega_min, self.omega_max, self.points)
     }
 
-    /// φ_v in radians ([`Model::phi_v_for_ak`] of `--phi-v`).
-    fn phi_v(&self, model: &Model) -> Result<f64, capsize_roll::RollError> {
-        model.phi_v_for_ak(self.phi_v)
+    /// φ_v in degrees: `--phi-v`, or a fitted model's table's.
+    fn phi_v_deg(&self, model: &ModelArgs) -> Option<f64> {
+        self.phi_v.or(model.phi_v_hint_deg())
     }
 }
 
@@ -148,7 +147,7 @@ impl LociCommand {
 fn run_melnikov(a: MelnikovArgs) -> CliResult {
     let model = a.model.build()?;
     let omegas = a.range.omegas()?;
-    let phi_v = a.range.phi_v(&model)?;
+    let phi_v = model.phi_v_for_ak(a.range.phi_v_deg(&a.model))?;
     let mel = Melnikov::new(&model)?;
     let curve = mel.curve(&omegas, phi_v)?;
     let (w1, w2) = match &a.area {
@@ -158,7 +157,7 @@ fn run_melnikov(a: MelnikovArgs) -> CliResult {
     let c1 = mel.criterion1(a.range.omega_min, a.range.omega_max, phi_v)?;
     let s = mel.criterion2(w1, w2, phi_v)?;
     let summary = json!({
-        "separatrix": format!("{:?}", mel.separatrix.kind),
+        "separatrix": mel.separatrix.kind,
         "saddle_energy": mel.separatrix.energy,
         "integral_h2_sq": mel.i2,
         "integral_abs_h2_cubed": mel.i3,
@@ -287,7 +286,7 @@ fn run_loci(a: LociArgs) -> CliResult {
         max_amplitude: a.max_amplitude,
         two_parameter: a.two_parameter,
         seeds: a.seeds,
-        phi_v_deg: a.range.phi_v,
+        phi_v_deg: a.range.phi_v_deg(&a.model),
         ..DiagramOptions::default()
     };
     let overlay = match &a.overlay {

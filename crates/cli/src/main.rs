@@ -6,6 +6,7 @@ mod args;
 mod basin_cmds;
 mod demo_cmds;
 mod diagram_cmds;
+mod fit_cmds;
 mod hull_cmds;
 mod loci_cmds;
 mod output;
@@ -40,6 +41,9 @@ enum Command {
     /// A ship's capsize diagram from its description file (TOML), in
     /// scaled units and in waves (period in s, height in m), with a report.
     Diagram(diagram_cmds::DiagramArgs),
+    /// Fit a hull's (or a GZ table's) restoring curve to the seed's
+    /// seventh-order family (a1, a2) and to an odd polynomial.
+    Fit(fit_cmds::FitArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(demo_cmds::DemoArgs),
 }
@@ -56,6 +60,7 @@ fn main() -> ExitCode {
         Command::Loci(c) => c.run(),
         Command::Diagram(c) => c.run(),
         Command::Demo(c) => c.run(),
+        Command::Fit(c) => c.run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,6 +1,7 @@
 //! Python bindings: capsize thresholds — Melnikov, harmonic balance, the
 //! steady-state wedge (fold and flip/symmetry-breaking loci).
 
+use crate::convert::to_py;
 use crate::errors::roll_err;
 use crate::roll::PyModel;
 use capsize_roll::Model;
@@ -8,6 +9,7 @@ use capsize_roll::locus::{LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::Melnikov;
 use capsize_roll::one_harmonic::OneHarmonic;
 use capsize_roll::response::response_curve;
+use capsize_roll::ship::wave_slope;
 use capsize_roll::wedge::{LociOptions, Method, wedge};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -58,7 +60,7 @@ fn melnikov<'py>(
     d.set_item("omega", arr(py, curve.iter().map(|p| p.omega).collect()))?;
     d.set_item("F", arr(py, curve.iter().map(|p| p.f).collect()))?;
     d.set_item("Ak", arr(py, curve.iter().map(|p| p.ak).collect()))?;
-    d.set_item("separatrix", format!("{:?}", mel.separatrix.kind))?;
+    d.set_item("separatrix", to_py(py, &mel.separatrix.kind)?)?;
     d.set_item("integral_h2_sq", mel.i2)?;
     d.set_item("integral_abs_h2_cubed", mel.i3)?;
     d.set_item("integral_h2_fourth", mel.i4)?;
@@ -191,7 +193,7 @@ fn loci<'py>(
             py,
             wg.points
                 .iter()
-                .map(|p| p.f.map_or(nan, |f| f * pv / (p.omega * p.omega)))
+                .map(|p| p.f.map_or(nan, |f| wave_slope(f, p.omega, pv)))
                 .collect(),
         ),
     )?;
@@ -257,7 +259,7 @@ fn loci_two_parameter<'py>(
             let cd = PyDict::new(py);
             cd.set_item("omega", c.omega)?;
             cd.set_item("F", c.f)?;
-            cd.set_item("Ak", c.f * pv / (c.omega * c.omega))?;
+            cd.set_item("Ak", wave_slope(c.f, c.omega, pv))?;
             cd.set_item("amplitude", c.amplitude)?;
             d.set_item("lowest", cd)?;
         }

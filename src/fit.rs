@@ -1,0 +1,94 @@
+//! A ship's restoring curve as the seed's polynomials: R(x) fitted by least
+//! squares on 0 ≤ x ≤ 1 (upright to φ_v) to the seventh-order family
+//! x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷, which places the ship on the
+//! seed's (a1, a2) plane, or to an odd polynomial of a chosen degree.
+//! Back in metres, GZ(φ) = GM·φ_v·R(φ/φ_v).
+
+use crate::error::{CapsizeError, Result};
+use capsize_roll::fit::{OddPolynomialFit, SeventhOrderFit};
+use capsize_roll::{Polynomial, TabulatedGz};
+use serde::{Deserialize, Serialize};
+
+/// Which polynomial to fit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FitKind {
+    /// The seventh-order family (a1, a2).
+    Seventh,
+    /// An odd polynomial x + c3·x³ + … + c_N·x^N of degree N.
+    Odd(usize),
+}
+
+impl std::str::FromStr for FitKind {
+    type Err = CapsizeError;
+    fn from_str(s: &str) -> Result<Self> {
+        let bad = || CapsizeError::InvalidParameter {
+            name: "fit",
+            reason: format!("expected seventh or odd-N (N odd, 3..=21), got {s:?}"),
+        };
+        match s {
+            "seventh" => Ok(Self::Seventh),
+            _ => {
+                let n: usize = s
+                    .strip_prefix("odd-")
+                    .ok_or_else(bad)?
+                    .parse()
+                    .map_err(|_| bad())?;
+                if n < 3 || n > 21 || n % 2 == 0 {
+                    return Err(bad());
+                }
+                Ok(Self::Odd(n))
+            }
+        }
+    }
+}
+
+impl FitKind {
+    /// The fitted R(x) of `curve`.
+    pub fn polynomial(&self, curve: &TabulatedGz) -> Result<Polynomial> {
+        Ok(match *self {
+            Self::Seventh => curve.fit_seventh_order()?.polynomial,
+            Self::Odd(n) => curve.fit_odd_polynomial(n)?.polynomial,
+        })
+    }
+}
+
+/// The fits of a restoring curve, with the GZ they give back.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RestoringFit {
+    /// φ_v (deg) of the curve.
+    pub phi_v_deg: f64,
+    /// GM (m) of the scaling.
+    pub gm_m: f64,
+    /// The seventh-order fit: the ship's (a1, a2).
+    pub seventh: SeventhOrderFit,
+    /// The odd-polynomial fit, if a degree was asked for.
+    pub odd: Option<OddPolynomialFit>,
+    /// The heels fitted (deg), 0 to φ_v.
+    pub heel_deg: Vec<f64>,
+    /// GZ there (m).
+    pub gz_m: Vec<f64>,
+    /// GZ of the seventh-order fit (m).
+    pub gz_seventh_m: Vec<f64>,
+    /// GZ of the odd fit (m), if any.
+    pub gz_odd_m: Option<Vec<f64>>,
+}
+
+/// Fits `curve` on 0 ≤ x ≤ 1 to the seventh-order family and, if given, to
+/// an odd polynomial of `degree`.
+pub fn fit_restoring(curve: &TabulatedGz, degree: Option<usize>) -> Result<RestoringFit> {
+    let seventh = curve.fit_seventh_order()?;
+    let odd = degree.map(|n| curve.fit_odd_polynomial(n)).transpose()?;
+    let (x, r) = curve.unit_nodes();
+    let scale = curve.gm * curve.phi_v;
+    let gz = |p: &Polynomial| x.iter().map(|&x| scale * p.eval(x)).collect::<Vec<_>>();
+    Ok(RestoringFit {
+        phi_v_deg: curve.phi_v.to_degrees(),
+        gm_m: curve.gm,
+        heel_deg: x.iter().map(|&x| (x * curve.phi_v).to_degrees()).collect(),
+        gz_m: r.iter().map(|&r| scale * r).collect(),
+        gz_seventh_m: gz(&seventh.polynomial),
+        gz_odd_m: odd.as_ref().map(|o| gz(&o.polynomial)),
+        seventh,
+        odd,
+    })
+}
