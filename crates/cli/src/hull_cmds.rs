@@ -57,12 +57,39 @@ pub struct HullArgs {
     /// `box:L=10,B=6,D=10@mu=0.95@at=15,3,0`. May be repeated.
     #[arg(long = "lost", value_name = "COMPARTMENT")]
     pub lost: Vec<String>,
+    /// Multiply the mesh's coordinates by this factor (after --units).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub scale: f64,
+    /// The unit of the mesh's coordinates: mm, cm, m, in or ft.
+    #[arg(long, default_value = "m")]
+    pub units: String,
+    /// Cap planar open boundary loops (an open deck or transom).
+    #[arg(long)]
+    pub close_deck: bool,
+    /// Complete a half hull, open on y = 0, by its mirror image.
+    #[arg(long)]
+    pub mirror: bool,
+    /// Weld vertices closer than this (m, after scaling); by default 1e-9
+    /// of the mesh's extent.
+    #[arg(long, value_name = "METRES", allow_hyphen_values = true)]
+    pub weld_tol: Option<f64>,
 }
 
 impl HullArgs {
-    /// Loads the hull, printing mesh warnings to stderr.
+    /// Loads the hull, printing what the mesh options did and mesh warnings
+    /// to stderr.
     pub fn load(&self) -> Result<Hull, capsize_hydro::HydroError> {
-        let hull = Hull::from_spec_or_path(&self.hull)?;
+        let opts = capsize_hydro::MeshOptions {
+            units: self.units.parse()?,
+            scale: self.scale,
+            weld_tol: self.weld_tol,
+            mirror: self.mirror,
+            close_deck: self.close_deck,
+        };
+        let hull = Hull::from_spec_or_path_with(&self.hull, &opts)?;
+        for n in hull.notes() {
+            eprintln!("capsize: note: {n}");
+        }
         for w in hull.warnings() {
             eprintln!("capsize: warning: {w}");
         }
@@ -666,20 +693,22 @@ impl CriteriaArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
         let load = self.load.loading(self.hull.rho)?;
-        let heels: Vec<f64> = (0..=90).map(f64::from).collect();
         let axis: Axis = self.axis.parse()?;
-        let table = hull
-            .gz_from_equilibrium(&load, self.hull.rho, &heels, axis)
+        let report = hull
+            .imo_criteria(&load, self.hull.rho, axis, self.flooding_angle)
             .map_err(|e| format!("{e}: criteria need a whole curve"))?;
-        let (gm0, gz) = (table.gm_m().unwrap_or(f64::NAN), table.gz_m);
-        let result = capsize_hydro::criteria::imo_general(&heels, &gz, gm0, self.flooding_angle)?;
+        let result = &report.criteria;
         if self.json {
-            return print_json(
-                &serde_json::json!({"axis": axis, "criteria": result, "pass": result.iter().all(|c| c.pass)}),
-            );
+            return print_json(&report);
         }
         println!("IMO 2008 IS Code, Part A 2.2 ({}):", axis_name(axis));
-        for c in &result {
+        if let Some(loll) = report.angle_of_loll_deg {
+            println!(
+                "  angle of loll {loll:.3} deg: the upright is unstable (GM0 = {:.4} m)",
+                report.gm0_m
+            );
+        }
+        for c in result {
             let actual = c.actual.map_or("-".to_string(), |a| format!("{a:.4}"));
             println!(
                 "  {:<32} required >= {:<6} {:<6} found {:>9}  {}",

@@ -98,15 +98,13 @@ pub fn parse_range(s: &str) -> Result<Vec<f64>, String> {
         let n = ((b - a) / h + 1e-9).floor() as usize;
         Ok((0..=n).map(|i| a + h * i as f64).collect())
     } else {
-        let v: Vec<f64> = s
-            .split(',')
-            .filter(|t| !t.trim().is_empty())
-            .map(num)
-            .collect::<Result<_, _>>()?;
-        if v.is_empty() {
+        if s.trim().is_empty() {
             return Err(format!("empty list of numbers: {s:?}"));
         }
-        Ok(v)
+        if s.split(',').any(|t| t.trim().is_empty()) {
+            return Err(format!("empty item in the list of numbers {s:?}"));
+        }
+        s.split(',').map(num).collect()
     }
 }
 
@@ -131,8 +129,61 @@ mod tests {
             "nan",
             "0:nan:0.1",
             "0:1e9:1e-9",
+            "0,,10",
+            "0,10,",
+            ",",
         ] {
             assert!(parse_range(bad).is_err(), "{bad}");
+        }
+        assert_eq!(parse_range("10:10:1").unwrap(), vec![10.0]);
+    }
+
+    mod prop {
+        use super::super::parse_range;
+        use proptest::prelude::*;
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(1000))]
+
+            /// Any text: a list of finite numbers or an error, never a panic.
+            #[test]
+            fn any_text_parses_or_errs(s in "\\PC{0,40}") {
+                if let Ok(v) = parse_range(&s) {
+                    prop_assert!(!v.is_empty() && v.iter().all(|x| x.is_finite()));
+                }
+            }
+
+            /// Text made of the range alphabet hits the parser's branches.
+            #[test]
+            fn range_like_text_parses_or_errs(s in "[-+0-9.e:, naif]{0,24}") {
+                if let Ok(v) = parse_range(&s) {
+                    prop_assert!(!v.is_empty() && v.iter().all(|x| x.is_finite()));
+                    prop_assert!(v.len() <= 1_000_001);
+                }
+            }
+
+            /// A range start:stop:step holds start, steps evenly and ends
+            /// within one step of stop.
+            #[test]
+            fn ranges_are_inclusive_and_even(
+                a in -1e3f64..1e3,
+                n in 0usize..500,
+                h in 1e-3f64..10.0,
+            ) {
+                let b = a + h * n as f64;
+                let v = parse_range(&format!("{a}:{b}:{h}")).unwrap();
+                prop_assert_eq!(v[0], a);
+                prop_assert!(v.len() == n + 1 || v.len() == n, "{} points for n = {}", v.len(), n);
+                let last = *v.last().unwrap();
+                prop_assert!(last <= b + 1e-9 * (1.0 + b.abs()) && b - last < h * (1.0 + 1e-9));
+            }
+
+            /// A list of numbers comes back as written.
+            #[test]
+            fn lists_round_trip(xs in prop::collection::vec(-1e6f64..1e6, 1..20)) {
+                let s: Vec<String> = xs.iter().map(|x| x.to_string()).collect();
+                prop_assert_eq!(parse_range(&s.join(",")).unwrap(), xs);
+            }
         }
     }
 }

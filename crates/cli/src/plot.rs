@@ -155,6 +155,20 @@ fn on_backend(
         .unwrap_or("")
         .to_ascii_lowercase();
     let tmp = path.with_extension(format!("tmp.{ext}"));
+    let cannot = |reason: &dyn std::fmt::Display| -> Box<dyn std::error::Error + Send + Sync> {
+        format!("cannot write plot {}: {reason}", path.display()).into()
+    };
+    // Check the place before drawing, so that a bad path gets a plain reason.
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    if !dir.is_dir() {
+        return Err(cannot(&format!("no directory {}", dir.display())));
+    }
+    if matches!(ext.as_str(), "png" | "svg") {
+        std::fs::File::create(&tmp).map_err(|e| cannot(&e))?;
+    }
     let result = match ext.as_str() {
         "png" => draw(BitMapBackend::new(&tmp, size).into_drawing_area()),
         "svg" => draw_svg(SVGBackend::new(&tmp, size).into_drawing_area()),
@@ -162,7 +176,10 @@ fn on_backend(
     };
     match result {
         Ok(()) => {
-            std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()).into())
+            std::fs::rename(&tmp, path).map_err(|e| {
+                let _ = std::fs::remove_file(&tmp);
+                cannot(&e)
+            })
         }
         Err(e) => {
             let _ = std::fs::remove_file(&tmp);

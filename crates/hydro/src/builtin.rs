@@ -3,8 +3,12 @@
 //!
 //! Every hull has its keel on z = 0, its centreline on y = 0 and midships on
 //! x = 0, so x runs from −L/2 (aft) to +L/2 (forward).
+//!
+//! Each generator counts its triangles before building them and refuses a
+//! mesh over the triangle budget ([`crate::limits`]).
 
 use crate::error::{Result, positive};
+use crate::limits::{check_triangles, max_triangles};
 use crate::mesh::RawMesh;
 
 /// Maps the unit cube through `map` (which must preserve orientation) and
@@ -59,6 +63,18 @@ pub fn box_hull(l: f64, b: f64, d: f64, n: [usize; 3]) -> Result<RawMesh> {
 /// A pontoon with a trapezoidal plan: length L, breadth B_aft at x = −L/2
 /// and B_fwd at x = +L/2, vertical sides, depth H.
 pub fn pontoon(l: f64, b_aft: f64, b_fwd: f64, h: f64, n: [usize; 3]) -> Result<RawMesh> {
+    pontoon_within(l, b_aft, b_fwd, h, n, max_triangles())
+}
+
+/// [`pontoon`] refused above `budget` triangles.
+pub(crate) fn pontoon_within(
+    l: f64,
+    b_aft: f64,
+    b_fwd: f64,
+    h: f64,
+    n: [usize; 3],
+    budget: u64,
+) -> Result<RawMesh> {
     positive("L", l)?;
     positive("B_aft", b_aft)?;
     positive("B_fwd", b_fwd)?;
@@ -66,6 +82,12 @@ pub fn pontoon(l: f64, b_aft: f64, b_fwd: f64, h: f64, n: [usize; 3]) -> Result<
     for (k, name) in ["nx", "ny", "nz"].into_iter().enumerate() {
         divisions(name, n[k])?;
     }
+    let [nx, ny, nz] = n.map(|k| k as f64);
+    check_triangles(
+        format!("a box of {}×{}×{} panels", n[0], n[1], n[2]),
+        4.0 * (nx * ny + ny * nz + nz * nx),
+        budget,
+    )?;
     Ok(mapped_cube(n, |u| {
         let breadth = b_aft + (b_fwd - b_aft) * u[0];
         [-0.5 * l + l * u[0], (u[1] - 0.5) * breadth, h * u[2]]
@@ -85,6 +107,19 @@ pub fn wigley(
     nz_below: usize,
     nz_above: usize,
 ) -> Result<RawMesh> {
+    wigley_within(l, b, t, d, [nx, nz_below, nz_above], max_triangles())
+}
+
+/// [`wigley`] refused above `budget` triangles; `n` = [nx, nz_below, nz_above].
+pub(crate) fn wigley_within(
+    l: f64,
+    b: f64,
+    t: f64,
+    d: f64,
+    n: [usize; 3],
+    budget: u64,
+) -> Result<RawMesh> {
+    let [nx, nz_below, nz_above] = n;
     positive("L", l)?;
     positive("B", b)?;
     positive("T", t)?;
@@ -98,6 +133,11 @@ pub fn wigley(
     divisions("nx", nx)?;
     divisions("nz_below", nz_below)?;
     divisions("nz_above", nz_above)?;
+    check_triangles(
+        format!("a Wigley hull of {nx}×({nz_below}+{nz_above}) panels"),
+        nx as f64 * (4.0 * (nz_below + nz_above) as f64 + 2.0),
+        budget,
+    )?;
     let nz = nz_below + nz_above;
     let z_of = |j: usize| {
         if j <= nz_below {
@@ -168,6 +208,17 @@ pub fn wigley(
 /// A horizontal circular cylinder of radius R and length L, axis along x at
 /// z = R, with `n` facets around and `nx` panels along, flat ends.
 pub fn horizontal_cylinder(r: f64, l: f64, n: usize, nx: usize) -> Result<RawMesh> {
+    horizontal_cylinder_within(r, l, n, nx, max_triangles())
+}
+
+/// [`horizontal_cylinder`] refused above `budget` triangles.
+pub(crate) fn horizontal_cylinder_within(
+    r: f64,
+    l: f64,
+    n: usize,
+    nx: usize,
+    budget: u64,
+) -> Result<RawMesh> {
     positive("R", r)?;
     positive("L", l)?;
     if n < 3 {
@@ -178,6 +229,7 @@ pub fn horizontal_cylinder(r: f64, l: f64, n: usize, nx: usize) -> Result<RawMes
     }
     divisions("n", n)?;
     divisions("nx", nx)?;
+    check_cylinder(n, nx, budget)?;
     Ok(mapped_cylinder(
         n,
         nx,
@@ -189,6 +241,17 @@ pub fn horizontal_cylinder(r: f64, l: f64, n: usize, nx: usize) -> Result<RawMes
 /// A vertical circular cylinder of radius R and height H, axis along z,
 /// with `n` facets around and `nz` panels up.
 pub fn vertical_cylinder(r: f64, h: f64, n: usize, nz: usize) -> Result<RawMesh> {
+    vertical_cylinder_within(r, h, n, nz, max_triangles())
+}
+
+/// [`vertical_cylinder`] refused above `budget` triangles.
+pub(crate) fn vertical_cylinder_within(
+    r: f64,
+    h: f64,
+    n: usize,
+    nz: usize,
+    budget: u64,
+) -> Result<RawMesh> {
     positive("R", r)?;
     positive("H", h)?;
     if n < 3 {
@@ -199,12 +262,21 @@ pub fn vertical_cylinder(r: f64, h: f64, n: usize, nz: usize) -> Result<RawMesh>
     }
     divisions("n", n)?;
     divisions("nz", nz)?;
+    check_cylinder(n, nz, budget)?;
     Ok(mapped_cylinder(
         n,
         nz,
         |ang, s| [r * ang.cos(), r * ang.sin(), s * h],
         |s| [0.0, 0.0, s * h],
     ))
+}
+
+fn check_cylinder(n: usize, m: usize, budget: u64) -> Result<()> {
+    check_triangles(
+        format!("a cylinder of {n}×{m} panels"),
+        2.0 * n as f64 * (m as f64 + 1.0),
+        budget,
+    )
 }
 
 /// A closed cylinder from `surface(angle, s)` (s ∈ [0, 1] along the axis)

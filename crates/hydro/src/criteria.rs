@@ -2,6 +2,7 @@
 //! evaluated on any GZ curve.
 
 use crate::error::{HydroError, Result};
+use crate::{Axis, Hull, Loading, Orientation};
 use serde::Serialize;
 
 /// One criterion's verdict.
@@ -33,10 +34,15 @@ fn verdict(name: String, required: f64, actual: Option<f64>, unit: &'static str)
 }
 
 /// Evaluates the criteria on a curve given at heels (deg, increasing, from
-/// 0) with GZ (m), the initial metacentric height GM0 (m), and the
-/// downflooding angle θf (deg) if it is below 40°.
+/// 0 or below) with GZ (m), the initial metacentric height GM0 (m, upright),
+/// and the downflooding angle θf (deg, in (0, 180]) if any.
 ///
-/// Areas use the same piecewise-cubic integral as the dynamic arm.
+/// With e30 = min(θf, 30°) and e40 = min(θf, 40°): the areas run from 0 to
+/// e30, from 0 to e40 and from 30° to e40 (zero when θf ≤ 30°); "GZ at an
+/// angle ≥ 30°" is the largest GZ over [30°, min(θf, end)] (none when
+/// θf < 30°), and GZ_max is sought over [0, min(θf, end)]. A value the curve
+/// does not reach is `None` and fails. Areas and maxima use the same
+/// piecewise-cubic interpolant as the dynamic arm.
 pub fn imo_general(
     heels_deg: &[f64],
     gz_m: &[f64],
@@ -48,6 +54,12 @@ pub fn imo_general(
         return Err(HydroError::InvalidParameter {
             name: "gz",
             reason: format!("{} heels but {} GZ values", heels_deg.len(), gz_m.len()),
+        });
+    }
+    if heels_deg.len() < 2 {
+        return Err(HydroError::InvalidParameter {
+            name: "heels",
+            reason: "the criteria need a curve of at least two points".into(),
         });
     }
     if gz_m.iter().any(|g| !g.is_finite()) || !gm0_m.is_finite() {
@@ -62,48 +74,169 @@ pub fn imo_general(
             reason: "the curve must start at 0 deg or below".into(),
         });
     }
-    if let Some(f) = flooding_deg {
-        crate::error::positive("flooding angle", f)?;
+    if let Some(f) = flooding_deg
+        && !(f.is_finite() && f > 0.0 && f <= 180.0)
+    {
+        return Err(HydroError::InvalidParameter {
+            name: "flooding angle",
+            reason: format!("θf must be in (0, 180] deg, got {f}"),
+        });
     }
     let x: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
     let last = heels_deg[heels_deg.len() - 1];
+    let reached = |deg: f64| deg <= last + 1e-12;
     let area_to = |deg: f64| {
-        (deg <= last + 1e-12).then(|| crate::gz::integral_at(&x, gz_m, deg.to_radians()))
+        reached(deg).then(|| crate::gz::integral_at(&x, gz_m, deg.to_radians()))
     };
-    let end = flooding_deg.map_or(40.0, |f| f.min(40.0));
-    let a30 = area_to(30.0);
-    let a40 = area_to(end);
-    let a3040 = a40.zip(a30).map(|(a, b)| a - b);
-    let gz30 = heels_deg
-        .iter()
-        .zip(gz_m)
-        .filter(|(h, _)| **h >= 30.0)
-        .map(|(_, g)| *g)
-        .fold(None, |m: Option<f64>, g| Some(m.map_or(g, |m| m.max(g))));
-    let s = crate::gz::summarise(&x, gz_m);
-    let end_label = if end < 40.0 {
-        format!("{end}° (θf)")
+    let theta_f = flooding_deg.unwrap_or(f64::INFINITY);
+    let (e30, e40) = (theta_f.min(30.0), theta_f.min(40.0));
+    let a30 = area_to(e30);
+    let a40 = area_to(e40);
+    let a3040 = if e40 <= 30.0 {
+        Some(0.0)
     } else {
-        "40°".into()
+        area_to(e40).zip(area_to(30.0)).map(|(a, b)| a - b)
+    };
+    // The range over which GZ may be read: up to θf and the curve's end.
+    let top = theta_f.min(last);
+    let gz30 = (reached(30.0) && top >= 30.0)
+        .then(|| crate::gz::max_within(&x, gz_m, 30f64.to_radians(), top.to_radians()))
+        .flatten()
+        .map(|(_, g)| g);
+    let gz_max_angle = crate::gz::max_within(&x, gz_m, 0f64.max(x[0]), top.to_radians())
+        .map(|(v, _)| v.to_degrees());
+    let label = |deg: f64, limit: f64| {
+        if deg < limit {
+            format!("{deg}° (θf)")
+        } else {
+            format!("{limit}°")
+        }
+    };
+    let gz_range = if theta_f < last {
+        format!("GZ at an angle ≥ 30° (to θf = {theta_f}°)")
+    } else {
+        "GZ at an angle ≥ 30°".into()
     };
     Ok(vec![
-        verdict("area under GZ 0-30°".into(), 0.055, a30, "m·rad"),
-        verdict(format!("area under GZ 0-{end_label}"), 0.090, a40, "m·rad"),
         verdict(
-            format!("area under GZ 30-{end_label}"),
+            format!("area under GZ 0-{}", label(e30, 30.0)),
+            0.055,
+            a30,
+            "m·rad",
+        ),
+        verdict(
+            format!("area under GZ 0-{}", label(e40, 40.0)),
+            0.090,
+            a40,
+            "m·rad",
+        ),
+        verdict(
+            format!("area under GZ 30-{}", label(e40.max(30.0), 40.0)),
             0.030,
             a3040,
             "m·rad",
         ),
-        verdict("GZ at an angle ≥ 30°".into(), 0.20, gz30, "m"),
-        verdict(
-            "angle of GZ_max".into(),
-            25.0,
-            Some(s.angle_gz_max_deg),
-            "deg",
-        ),
+        verdict(gz_range, 0.20, gz30, "m"),
+        verdict("angle of GZ_max".into(), 25.0, gz_max_angle, "deg"),
         verdict("GM0".into(), 0.15, Some(gm0_m), "m"),
     ])
+}
+
+/// The criteria of a loading, with what they were judged on.
+#[derive(Debug, Clone, Serialize)]
+pub struct CriteriaReport {
+    /// The reference axis of the GZ curve.
+    pub axis: Axis,
+    /// GM0 (m): GM_T upright, from the upright waterplane (heel 0, trim
+    /// balanced) and the loading's G, i.e. KM − KG there.
+    pub gm0_m: f64,
+    /// The trim of the upright waterplane (deg), the curve's initial trim.
+    pub upright_trim_deg: f64,
+    /// The downflooding angle θf (deg), if given.
+    pub flooding_angle_deg: Option<f64>,
+    /// The equilibrium the loading floats at.
+    pub equilibrium_heel_deg: f64,
+    /// The angle of loll (deg) when the upright is unstable (GM0 ≤ 0) and
+    /// the hull lolls to a stable heel below 90°.
+    pub angle_of_loll_deg: Option<f64>,
+    /// The heels (deg) and GZ (m) judged.
+    pub heel_deg: Vec<f64>,
+    /// GZ (m) at each heel.
+    pub gz_m: Vec<f64>,
+    /// The verdicts.
+    pub criteria: Vec<Criterion>,
+    /// Whether every criterion passes.
+    pub pass: bool,
+}
+
+impl Hull {
+    /// The IMO 2008 IS Code general criteria for a loading: the GZ curve
+    /// every degree from 0 to 90° (or to θf when beyond) from the upright
+    /// waterplane, trim held ([`Axis::Fixed`]) or balanced about `axis`,
+    /// judged with GM0 taken upright ([`Hull::upright`]).
+    pub fn imo_criteria(
+        &self,
+        load: &Loading,
+        rho: f64,
+        axis: Axis,
+        flooding_deg: Option<f64>,
+    ) -> Result<CriteriaReport> {
+        if let Some(f) = flooding_deg
+            && !(f.is_finite() && f > 0.0 && f <= 180.0)
+        {
+            return Err(HydroError::InvalidParameter {
+                name: "flooding angle",
+                reason: format!("θf must be in (0, 180] deg, got {f}"),
+            });
+        }
+        let upright = self.upright(load, rho)?;
+        let gm0 = upright.gmt_m.ok_or(HydroError::InvalidParameter {
+            name: "loading",
+            reason: "no centre of gravity".into(),
+        })?;
+        let end = flooding_deg.map_or(90.0, |f| f.max(90.0)).ceil() as i32;
+        let heels: Vec<f64> = (0..=end).map(f64::from).collect();
+        let gz_m: Vec<f64> = if axis == Axis::Fixed {
+            self.gz_fixed_trim(load, &heels, upright.trim_deg)?
+                .points
+                .iter()
+                .map(|p| p.gz_m)
+                .collect()
+        } else {
+            let c = self.gz_free_trim(
+                load,
+                &heels,
+                &Orientation {
+                    axis,
+                    theta0: upright.trim_deg.to_radians(),
+                    psi: 0.0,
+                },
+            )?;
+            if let Some(g) = c.unbalanced_intervals_deg.first() {
+                return Err(HydroError::Unbalanced {
+                    from_deg: g[0],
+                    to_deg: g[1],
+                });
+            }
+            c.points.iter().map(|p| p.gz_m.unwrap_or(0.0)).collect()
+        };
+        let criteria = imo_general(&heels, &gz_m, gm0, flooding_deg)?;
+        let eq = self.equilibrium(load, rho)?;
+        let loll = (gm0 <= 0.0 && eq.stable && eq.heel_deg.abs() < 90.0 && eq.heel_deg != 0.0)
+            .then_some(eq.heel_deg);
+        Ok(CriteriaReport {
+            axis,
+            gm0_m: gm0,
+            upright_trim_deg: upright.trim_deg,
+            flooding_angle_deg: flooding_deg,
+            equilibrium_heel_deg: eq.heel_deg,
+            angle_of_loll_deg: loll,
+            pass: criteria.iter().all(|c| c.pass),
+            heel_deg: heels,
+            gz_m,
+            criteria,
+        })
+    }
 }
 
 #[cfg(test)]

@@ -48,10 +48,46 @@ impl Loading {
     }
 }
 
+/// The kind of a floating position.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Condition {
+    /// Upright (heel below 1e-6°) and stable.
+    Upright,
+    /// Stable at a heel below 90° caused by an off-centre G or an
+    /// asymmetric hull, the upright being stable (GM_T > 0 there).
+    Heeled,
+    /// Stable at an angle of loll: the upright is unstable (GM_T ≤ 0
+    /// there) and the hull lolls to a heel below 90°.
+    Loll,
+    /// Stable at a heel of 90° or more: floating inverted.
+    Inverted,
+    /// No stable equilibrium was found; the balance reported is unstable.
+    Unstable,
+}
+
+/// Another stable equilibrium of the same loading.
+#[derive(Debug, Clone, Serialize)]
+pub struct Alternative {
+    /// Heel (deg).
+    pub heel_deg: f64,
+    /// Trim (deg).
+    pub trim_deg: f64,
+    /// The waterplane's height on the z axis (m), see [`Equilibrium::draft_m`].
+    pub draft_m: Option<f64>,
+    /// GM_T there (m).
+    pub gmt_m: Option<f64>,
+    /// Its kind.
+    pub condition: Condition,
+}
+
 /// A converged equilibrium.
 #[derive(Debug, Clone, Serialize)]
 pub struct Equilibrium {
-    /// Draught at the origin T0 (m), while |heel| < 90°.
+    /// The height T0 (m) of the waterplane on the ship's z axis: the
+    /// draught at the origin while |heel| < 90°; when inverted, the water
+    /// stands at z = T0 in ship axes, so a deck at z = D is immersed by
+    /// D − T0. `None` only when the waterplane is parallel to the z axis.
     pub draft_m: Option<f64>,
     /// Heel φ (deg, positive to port).
     pub heel_deg: f64,
@@ -65,6 +101,13 @@ pub struct Equilibrium {
     pub stable: bool,
     /// The hydrostatics at the equilibrium waterplane.
     pub hydrostatics: Hydrostatics,
+    /// What kind of position this is.
+    pub condition: Condition,
+    /// The other stable equilibria found (searched for when the upright is
+    /// not a stable equilibrium; empty otherwise).
+    pub alternatives: Vec<Alternative>,
+    /// Which equilibrium this is and why it was chosen, in words.
+    pub note: String,
 }
 
 /// The state at one orientation, floated to the volume.
@@ -230,31 +273,201 @@ impl Hull {
                 reason: "no balance after 100 sweeps".into(),
             })?;
         let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
-        let stable = h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0;
-        Ok(self.finish(t, it, stable, h))
+        let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
+        let (condition, note) = if is_stable(&h) {
+            (
+                classify(snap_deg(normalise_deg(t.phi.to_degrees())), gm0),
+                "found by the bracketed search from upright".to_string(),
+            )
+        } else {
+            (
+                Condition::Unstable,
+                "the balance found by the bracketed search is unstable".to_string(),
+            )
+        };
+        Ok(self.finish(t, it, condition, h, vec![], note))
     }
 
     /// The stable free-floating equilibrium for `load` in water of density
     /// `rho` (t/m³).
+    ///
+    /// Newton from upright first. When that is not a stable equilibrium
+    /// (G above the upright metacentre, or a loll to one side), every stable
+    /// equilibrium is searched for ([`Hull::stable_equilibria`]) and the one
+    /// nearest upright in heel is returned (to port on a tie), the others
+    /// being listed in [`Equilibrium::alternatives`]: a hull let go upright
+    /// lolls to the nearest one, and floats inverted only when there is no
+    /// stable heel below 90°. The choice is explained in
+    /// [`Equilibrium::note`]. Only when no stable equilibrium exists is an
+    /// unstable balance returned, marked [`Condition::Unstable`].
     pub fn equilibrium(&self, load: &Loading, rho: f64) -> Result<Equilibrium> {
         positive("density", rho)?;
         self.check_volume(load.volume)?;
+        let tol = self.balance_tol();
+        if let Some((t, it)) = self.newton_equilibrium(load, 0.0, 0.0, tol)? {
+            let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
+            if is_stable(&h) {
+                let heel = normalise_deg(t.phi.to_degrees());
+                if heel.abs() < 1e-6 {
+                    let note = "floats upright and stable".to_string();
+                    return Ok(self.finish(t, it, Condition::Upright, h, vec![], note));
+                }
+                let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
+                if gm0.is_some_and(|g| g > 0.0) && heel.abs() < 90.0 {
+                    let note = format!(
+                        "heeled {} by the off-centre centre of gravity or the hull's asymmetry; upright GM_T = {:.4} m",
+                        side(heel),
+                        gm0.unwrap_or(f64::NAN)
+                    );
+                    return Ok(self.finish(t, it, Condition::Heeled, h, vec![], note));
+                }
+            }
+        }
+        let mut all = self.stable_equilibria_raw(load, rho, tol)?;
+        if all.is_empty() {
+            return self.unstable_equilibrium(load, rho, tol);
+        }
+        let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
+        let (t, it, h) = all.remove(0);
+        let heel = normalise_deg(t.phi.to_degrees());
+        let condition = classify(heel, gm0);
+        let alternatives: Vec<Alternative> = all
+            .iter()
+            .map(|(a, _, ha)| {
+                let hd = snap_deg(normalise_deg(a.phi.to_degrees()));
+                Alternative {
+                    heel_deg: hd,
+                    trim_deg: a.theta.to_degrees(),
+                    draft_m: height_on_z(&a.sub.plane),
+                    gmt_m: ha.gmt_m,
+                    condition: classify(hd, gm0),
+                }
+            })
+            .collect();
+        let upright = gm0.map_or(String::new(), |g| format!(" (upright GM_T = {g:.4} m)"));
+        let why = match condition {
+            Condition::Upright => format!("floats upright and stable{upright}"),
+            Condition::Heeled => format!("heeled {}, the stable equilibrium nearest upright{upright}", side(heel)),
+            Condition::Loll => format!(
+                "the upright is unstable{upright}: the hull lolls to {}, the stable equilibrium nearest upright",
+                side(heel)
+            ),
+            _ => format!(
+                "no stable equilibrium below 90° of heel{upright}: the hull floats inverted at {}",
+                side(heel)
+            ),
+        };
+        let also = if alternatives.is_empty() {
+            String::new()
+        } else {
+            let list: Vec<String> = alternatives.iter().map(|a| side(a.heel_deg)).collect();
+            format!("; also stable: {}", list.join(", "))
+        };
+        Ok(self.finish(t, it, condition, h, alternatives, format!("{why}{also}")))
+    }
+
+    /// Every stable equilibrium of `load` found, nearest upright first (port
+    /// before starboard on a tie): the heels where the free-trim righting
+    /// arm (trim balanced about the y axis) falls through zero are scanned
+    /// every 5° around the full circle, and each is refined by Newton in
+    /// heel and trim together.
+    pub fn stable_equilibria(&self, load: &Loading, rho: f64) -> Result<Vec<Equilibrium>> {
+        positive("density", rho)?;
+        self.check_volume(load.volume)?;
+        let tol = self.balance_tol();
+        let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
+        Ok(self
+            .stable_equilibria_raw(load, rho, tol)?
+            .into_iter()
+            .map(|(t, it, h)| {
+                let c = classify(snap_deg(normalise_deg(t.phi.to_degrees())), gm0);
+                self.finish(t, it, c, h, vec![], String::new())
+            })
+            .collect())
+    }
+
+    fn balance_tol(&self) -> f64 {
         let (lo, hi) = self.bounds();
-        let tol = 1e-12 * (hi - lo).norm();
+        1e-12 * (hi - lo).norm()
+    }
+
+    fn stable_equilibria_raw(
+        &self,
+        load: &Loading,
+        rho: f64,
+        tol: f64,
+    ) -> Result<Vec<(Trial, usize, Hydrostatics)>> {
+        // Starting points: where the balanced righting arm rises through
+        // zero with heel (a stable root), and a fixed set of heels.
+        let heels: Vec<f64> = (-36..36).map(|k| f64::from(k) * 5.0).collect();
+        let o = crate::Orientation {
+            axis: crate::Axis::Y,
+            theta0: 0.0,
+            psi: 0.0,
+        };
+        let mut starts: Vec<(f64, f64)> = vec![];
+        if let Ok(curve) = self.gz_free_trim(load, &heels, &o) {
+            let p = &curve.points;
+            let n = p.len();
+            for k in 0..n {
+                let (a, b) = (&p[k], &p[(k + 1) % n]);
+                if let (Some(ga), Some(gb)) = (a.gz_m, b.gz_m)
+                    && ga < 0.0
+                    && gb >= 0.0
+                {
+                    let hb = if k + 1 == n { 180.0 } else { b.heel_deg };
+                    let x = a.heel_deg + (hb - a.heel_deg) * ga / (ga - gb);
+                    let th = a.analytic_trim_deg.unwrap_or(0.0);
+                    starts.push((x, if th.abs() < 80.0 { th } else { 0.0 }));
+                }
+            }
+        }
+        for s in [20.0, -20.0, 50.0, -50.0, 90.0, -90.0, 135.0, -135.0, 180.0] {
+            starts.push((s, 0.0));
+        }
+        let mut found: Vec<(Trial, usize, Hydrostatics)> = vec![];
+        for (phi, theta) in starts {
+            let Some((t, it)) =
+                self.newton_equilibrium(load, phi.to_radians(), theta.to_radians(), tol)?
+            else {
+                continue;
+            };
+            let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
+            if !is_stable(&h) {
+                continue;
+            }
+            let heel = snap_deg(normalise_deg(t.phi.to_degrees()));
+            let same = |u: &(Trial, usize, Hydrostatics)| {
+                let d = normalise_deg(snap_deg(normalise_deg(u.0.phi.to_degrees())) - heel);
+                d.abs() < 1e-4 && (u.0.theta - t.theta).abs() < 1e-6
+            };
+            if !found.iter().any(same) {
+                found.push((t, it, h));
+            }
+        }
+        let key = |u: &(Trial, usize, Hydrostatics)| snap_deg(normalise_deg(u.0.phi.to_degrees()));
+        found.sort_by(|a, b| {
+            let (ha, hb) = (key(a), key(b));
+            ha.abs()
+                .total_cmp(&hb.abs())
+                .then(hb.total_cmp(&ha))
+        });
+        Ok(found)
+    }
+
+    /// No stable equilibrium: the first balance found, unstable.
+    fn unstable_equilibrium(&self, load: &Loading, rho: f64, tol: f64) -> Result<Equilibrium> {
         let starts = [
             0.0f64, 20.0, -20.0, 50.0, -50.0, 90.0, -90.0, 135.0, -135.0, 180.0,
         ];
-        let mut unstable: Option<(Trial, usize)> = None;
+        let mut found = None;
         for s in starts {
-            if let Some((t, it)) = self.newton_equilibrium(load, s.to_radians(), 0.0, tol)? {
-                let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
-                if h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0 {
-                    return Ok(self.finish(t, it, true, h));
-                }
-                unstable.get_or_insert((t, it));
+            if let Some(t) = self.newton_equilibrium(load, s.to_radians(), 0.0, tol)? {
+                found = Some(t);
+                break;
             }
         }
-        let found = match unstable {
+        let found = match found {
             Some(u) => Some(u),
             None => self.bracketed_equilibrium(load, tol)?,
         };
@@ -264,27 +477,83 @@ impl Hull {
                 .into(),
         })?;
         let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
-        let stable = h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0;
-        Ok(self.finish(t, it, stable, h))
+        let stable = is_stable(&h);
+        let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
+        let condition = if stable {
+            classify(snap_deg(normalise_deg(t.phi.to_degrees())), gm0)
+        } else {
+            Condition::Unstable
+        };
+        let note = if stable {
+            "found by the bracketed search".to_string()
+        } else {
+            "no stable equilibrium was found: this balance is unstable".to_string()
+        };
+        Ok(self.finish(t, it, condition, h, vec![], note))
     }
 
     fn finish(
         &self,
         t: Trial,
         iterations: usize,
-        stable: bool,
+        condition: Condition,
         hydrostatics: Hydrostatics,
+        alternatives: Vec<Alternative>,
+        note: String,
     ) -> Equilibrium {
         Equilibrium {
-            draft_m: t.sub.plane.draft_at_origin(),
-            heel_deg: normalise_deg(t.phi.to_degrees()),
+            draft_m: height_on_z(&t.sub.plane),
+            heel_deg: snap_deg(normalise_deg(t.phi.to_degrees())),
             trim_deg: t.theta.to_degrees(),
             residual_arm_m: t.rho.norm(),
             iterations,
-            stable,
+            stable: condition != Condition::Unstable,
             hydrostatics,
+            condition,
+            alternatives,
+            note,
         }
     }
+}
+
+fn is_stable(h: &Hydrostatics) -> bool {
+    h.gmt_m.unwrap_or(0.0) > 0.0 && h.gml_m.unwrap_or(0.0) > 0.0
+}
+
+/// The kind of a stable position at `heel` (deg), given the upright GM_T.
+fn classify(heel: f64, gm0: Option<f64>) -> Condition {
+    if heel.abs() >= 90.0 {
+        Condition::Inverted
+    } else if heel.abs() < 1e-6 {
+        Condition::Upright
+    } else if gm0.is_some_and(|g| g > 0.0) {
+        Condition::Heeled
+    } else {
+        Condition::Loll
+    }
+}
+
+/// A heel in words: "23.4000° to port".
+fn side(heel: f64) -> String {
+    if heel.abs() >= 180.0 - 1e-9 {
+        "180°".into()
+    } else if heel > 0.0 {
+        format!("{heel:.4}° to port")
+    } else if heel < 0.0 {
+        format!("{:.4}° to starboard", -heel)
+    } else {
+        "0°".into()
+    }
+}
+
+/// −180° and 180° within round-off are the same inverted position: 180°.
+fn snap_deg(a: f64) -> f64 {
+    if a.abs() > 180.0 - 1e-7 { 180.0 } else { a }
+}
+
+/// The waterplane's height on the z axis, unless the plane is parallel to it.
+fn height_on_z(p: &Waterplane) -> Option<f64> {
+    (p.n.z.abs() > 1e-12).then(|| p.c / p.n.z)
 }
 
 /// An angle in degrees brought into (−180, 180].

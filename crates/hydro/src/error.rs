@@ -67,6 +67,21 @@ pub enum HydroError {
         /// Where it ends (deg).
         to_deg: f64,
     },
+    /// A mesh would exceed the triangle budget (see [`crate::limits`]).
+    #[error(
+        "{what} would have {triangles} triangles (about {} MB), over the budget of {budget} triangles (about {} MB); use a coarser mesh, or raise the budget with the environment variable {}",
+        crate::limits::megabytes_of(.triangles),
+        crate::limits::megabytes_of(.budget),
+        crate::limits::ENV_MAX_TRIANGLES
+    )]
+    TooLarge {
+        /// What was asked for (a spec, a file).
+        what: String,
+        /// The estimated number of triangles.
+        triangles: u64,
+        /// The budget in force.
+        budget: u64,
+    },
     /// An iterative solver did not converge.
     #[error("{method} did not converge: {reason}")]
     NoConvergence {

@@ -425,6 +425,44 @@ impl Hull {
         Ok(roots)
     }
 
+    /// The upright waterplane of a loading: heel 0, the trim balanced (B on
+    /// the vertical through G in the plane of symmetry), and its
+    /// hydrostatics with G, so that GM_T = KM − KG there. This is the
+    /// reference for GM0 whether or not the upright is stable in heel.
+    pub fn upright(&self, load: &Loading, rho: f64) -> Result<crate::Hydrostatics> {
+        crate::error::positive("density", rho)?;
+        self.check_volume(load.volume)?;
+        let o = Orientation {
+            axis: Axis::Y,
+            theta0: 0.0,
+            psi: 0.0,
+        };
+        let stable = |s: &Balanced| {
+            Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
+        };
+        let s = match self.newton_balance(load, &o, 0.0, 0.0, None)? {
+            Some(s) if stable(&s) => s,
+            _ => {
+                let range = (-80f64.to_radians(), 80f64.to_radians());
+                let roots = self.balance_roots(load, &o, 0.0, range, 48)?;
+                let best = roots
+                    .iter()
+                    .filter(|r| r.1.is_none_or(|h| h > -NEUTRAL_HL))
+                    .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+                    .ok_or(HydroError::Unbalanced {
+                        from_deg: 0.0,
+                        to_deg: 0.0,
+                    })?;
+                self.newton_balance(load, &o, 0.0, best.0, None)?
+                    .ok_or(HydroError::Unbalanced {
+                        from_deg: 0.0,
+                        to_deg: 0.0,
+                    })?
+            }
+        };
+        crate::Hydrostatics::from_submerged(&s.sub, rho, Some(load.g))
+    }
+
     /// The balanced (free-trim) GZ curve about the reference axis of `o`.
     ///
     /// Heels are in degrees, strictly increasing. Each heel is balanced by

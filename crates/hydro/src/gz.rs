@@ -169,6 +169,13 @@ impl Hull {
     /// keel, i.e. the righting arm with G at the keel point (0, 0, 0).
     /// Returns one row of KN (m) per volume.
     pub fn kn_curves(&self, volumes_m3: &[f64], heels_deg: &[f64]) -> Result<Vec<Vec<f64>>> {
+        if volumes_m3.is_empty() {
+            return Err(HydroError::InvalidParameter {
+                name: "volumes",
+                reason: "no displacement volumes given".into(),
+            });
+        }
+        check_heels(heels_deg)?;
         volumes_m3
             .iter()
             .map(|&v| {
@@ -262,6 +269,9 @@ fn integral_to(x: &[f64], y: &[f64], m: &[f64], v: f64) -> f64 {
 
 /// Evaluates the Hermite interpolant at v (inside the range).
 fn hermite_at(x: &[f64], y: &[f64], m: &[f64], v: f64) -> f64 {
+    if x.len() < 2 {
+        return y.first().copied().unwrap_or(0.0);
+    }
     let i = x.partition_point(|&xi| xi <= v).clamp(1, x.len() - 1) - 1;
     let h = x[i + 1] - x[i];
     let t = (v - x[i]) / h;
@@ -324,8 +334,47 @@ pub fn summarise(heels: &[f64], gz: &[f64]) -> GzSummary {
     s.area_0_30_mrad = area(30.0);
     s.area_0_40_mrad = area(40.0);
     s.area_30_40_mrad = s.area_0_40_mrad.zip(s.area_0_30_mrad).map(|(a, b)| a - b);
-    s.gm0_m = heels.iter().position(|&h| h == 0.0).map(|i| m[i]);
+    // A single point has no slope.
+    s.gm0_m = heels
+        .iter()
+        .position(|&h| h == 0.0)
+        .filter(|_| heels.len() > 1)
+        .map(|i| m[i]);
     s
+}
+
+/// The largest value of the Hermite interpolant through (x, y) over
+/// [a, b] (inside the range of x): (where, value). The samples inside and
+/// the ends are compared, then the best is refined on a fine grid between
+/// its neighbours.
+pub(crate) fn max_within(x: &[f64], y: &[f64], a: f64, b: f64) -> Option<(f64, f64)> {
+    if x.is_empty() || !(a <= b) {
+        return None;
+    }
+    let m = hermite_slopes(x, y);
+    let at = |v: f64| hermite_at(x, y, &m, v);
+    let mut cands: Vec<f64> = vec![a, b];
+    cands.extend(x.iter().copied().filter(|&v| v > a && v < b));
+    let (mut bx, mut by) = (a, at(a));
+    for &v in &cands {
+        let g = at(v);
+        if g > by {
+            bx = v;
+            by = g;
+        }
+    }
+    // Refine between the neighbouring candidates.
+    let lo = cands.iter().copied().filter(|&v| v < bx).fold(a, f64::max);
+    let hi = cands.iter().copied().filter(|&v| v > bx).fold(b, f64::min);
+    for k in 0..=400 {
+        let v = lo + (hi - lo) * k as f64 / 400.0;
+        let g = at(v);
+        if g > by {
+            bx = v;
+            by = g;
+        }
+    }
+    Some((bx, by))
 }
 
 #[cfg(test)]

@@ -5,6 +5,7 @@
 use crate::clip::{Cutter, Sums};
 use crate::error::{HydroError, Result};
 use crate::math::Vec3;
+use crate::io::{MeshOptions, Prepared};
 use crate::mesh::RawMesh;
 use crate::waterplane::Waterplane;
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
@@ -63,6 +64,8 @@ pub struct Hull {
     volume: f64,
     centroid: Vec3,
     warnings: Vec<String>,
+    /// What the loading options did to the mesh (scaling, caps, mirroring).
+    notes: Vec<String>,
     /// Compartments whose buoyancy is lost (damage), with permeability μ.
     lost: Vec<(Hull, f64)>,
 }
@@ -164,6 +167,7 @@ impl Hull {
             volume: 0.0,
             centroid: Vec3::zeros(),
             warnings,
+            notes: vec![],
             lost: vec![],
         };
         // Everything is under a plane above the top.
@@ -179,17 +183,43 @@ impl Hull {
 
     /// Reads a hull from an STL (binary or ASCII) or OBJ file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Self> {
-        Self::from_mesh(crate::io::read_mesh(path.as_ref())?)
+        Self::from_file_with(path, &MeshOptions::default())
+    }
+
+    /// Reads a hull from a file, scaled, mirrored, closed and welded as
+    /// `opts` say; what was done is in [`Hull::notes`].
+    pub fn from_file_with(path: impl AsRef<Path>, opts: &MeshOptions) -> Result<Self> {
+        Self::from_prepared(crate::io::read_mesh_with(path.as_ref(), opts)?)
     }
 
     /// A hull from a file path or a built-in spec such as
     /// `box:L=10,B=10,D=10` (see [`crate::spec`]).
     pub fn from_spec_or_path(s: &str) -> Result<Self> {
-        if crate::spec::looks_like_spec(s) {
-            Self::from_mesh(crate::spec::parse(s)?)
+        Self::from_spec_or_path_with(s, &MeshOptions::default())
+    }
+
+    /// [`Hull::from_spec_or_path`] with mesh options (a spec is scaled too).
+    /// A string of the form `name:key=value` that is not an existing file
+    /// is read as a spec, so that an unknown name is reported as such.
+    pub fn from_spec_or_path_with(s: &str, opts: &MeshOptions) -> Result<Self> {
+        let is_file = Path::new(s).exists();
+        if crate::spec::looks_like_spec(s) || (!is_file && crate::spec::has_spec_form(s)) {
+            Self::from_prepared(opts.prepare(crate::spec::parse(s)?, false)?)
         } else {
-            Self::from_file(s)
+            Self::from_file_with(s, opts)
         }
+    }
+
+    fn from_prepared(p: Prepared) -> Result<Self> {
+        let mut hull = Self::from_mesh(p.mesh)?;
+        hull.warnings.splice(0..0, p.warnings);
+        hull.notes = p.notes;
+        Ok(hull)
+    }
+
+    /// What the mesh options did (scaling, welding, mirroring, caps added).
+    pub fn notes(&self) -> &[String] {
+        &self.notes
     }
 
     /// The hull damaged by lost buoyancy: each compartment (a closed mesh

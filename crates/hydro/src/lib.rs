@@ -23,18 +23,22 @@ pub mod gz;
 pub mod hull;
 pub mod hydrostatics;
 pub mod io;
+pub mod limits;
 pub mod math;
 pub mod mesh;
+pub mod repair;
 pub mod restoring;
 pub mod spec;
 pub mod waterplane;
 
-pub use equilibrium::{Equilibrium, Loading};
+pub use equilibrium::{Alternative, Condition, Equilibrium, Loading};
 pub use error::{HydroError, Result};
 pub use free_trim::{Axis, FreeTrimCurve, FreeTrimPoint, Orientation};
 pub use gz::{GzCurve, GzPoint, GzSummary};
 pub use hull::Hull;
 pub use hydrostatics::Hydrostatics;
+pub use io::MeshOptions;
+pub use repair::Units;
 pub use restoring::RightingTable;
 pub use waterplane::Waterplane;
 

@@ -34,7 +34,15 @@ impl RawMesh {
     /// degenerate (two equal corners). Deterministic: the first vertex of a
     /// cluster is kept.
     pub fn weld(&self, tol: f64) -> Self {
-        let cell = if tol > 0.0 { tol } else { f64::MIN_POSITIVE };
+        let tol = if tol.is_finite() { tol.max(0.0) } else { 0.0 };
+        // Cells no smaller than the coordinates' round-off, so that the keys
+        // stay well inside i64 (with tol = 0 only equal points merge).
+        let big = self
+            .vertices
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, c| if c.is_finite() { m.max(c.abs()) } else { m });
+        let cell = tol.max(big * 1e-12).max(f64::MIN_POSITIVE);
         let key = |p: &[f64; 3]| {
             [
                 (p[0] / cell).floor() as i64,
@@ -147,9 +155,38 @@ impl RawMesh {
                 *directed.entry((a, b)).or_insert(0) += 1;
             }
         }
+        let mut warnings = vec![];
+        // A triangle with collinear corners (no area) has no orientation of
+        // its own: CAD tools write such T-junction fillers either way round.
+        // One whose every edge runs the same way as its neighbour's is
+        // turned round; this changes no integral.
+        let scale = self.extent().max(f64::MIN_POSITIVE);
+        let flat = |m: &Self, k: usize| m.triangle_area2(k) <= 1e-12 * scale * scale;
+        let mut turned = 0usize;
+        for k in 0..self.triangles.len() {
+            let t = self.triangles[k];
+            let edges = [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])];
+            let count = |e: (u32, u32)| directed.get(&e).copied().unwrap_or(0);
+            if flat(&self, k) && edges.iter().all(|&(a, b)| count((a, b)) == 2 && count((b, a)) == 0) {
+                for (a, b) in edges {
+                    *directed.entry((a, b)).or_insert(0) -= 1;
+                    *directed.entry((b, a)).or_insert(0) += 1;
+                }
+                self.triangles[k].swap(1, 2);
+                turned += 1;
+            }
+        }
+        directed.retain(|_, c| *c > 0);
+        if turned > 0 {
+            warnings.push(format!(
+                "{turned} triangles with collinear corners (no area) were turned round to match their neighbours"
+            ));
+        }
         let (mut boundary, mut nonmanifold, mut misoriented) = (0usize, 0usize, 0usize);
         let (mut first_b, mut first_n, mut first_m) = (None, None, None);
-        for t in &self.triangles {
+        let mut bad_flat: Vec<usize> = vec![];
+        for (k, t) in self.triangles.iter().enumerate() {
+            let mut bad = false;
             for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
                 let fwd = directed[&(a, b)];
                 let back = directed.get(&(b, a)).copied().unwrap_or(0);
@@ -167,16 +204,40 @@ impl RawMesh {
                 } else if fwd + back > 2 {
                     nonmanifold += 1;
                     first_n.get_or_insert(mid);
+                    bad = true;
                 } else if fwd == 2 {
                     misoriented += 1;
                     first_m.get_or_insert(mid);
+                    bad = true;
                 }
+            }
+            if bad && flat(&self, k) {
+                bad_flat.push(k);
             }
         }
         let near = |p: [f64; 3]| format!("({:.4}, {:.4}, {:.4})", p[0], p[1], p[2]);
-        if let Some(p) = first_b {
+        // Triangles with collinear corners that upset the edge pairing are
+        // named rather than what they cause.
+        if let Some(&k) = bad_flat.first() {
+            let t = self.triangles[k];
+            let c = |i: u32| self.vertices[i as usize];
             return Err(HydroError::InvalidMesh(format!(
-                "open mesh: {boundary} boundary edges, first near {}",
+                "degenerate mesh: {} triangles with collinear corners (no area) break the surface, first triangle {k} with corners {}, {}, {}; remove them in the CAD tool, or weld with a larger tolerance",
+                bad_flat.len(),
+                near(c(t[0])),
+                near(c(t[1])),
+                near(c(t[2]))
+            )));
+        }
+        if let Some(p) = first_b {
+            let on_centreplane = first_b_all_on_y0(&self, &directed);
+            let hint = if on_centreplane {
+                "it is open along the centreplane y = 0: if it is a half hull, mirror it (--mirror, Python mirror=True)"
+            } else {
+                "if the deck or a transom is left open, cap it (--close-deck, Python close_deck=True); a half hull open on y = 0 can be mirrored (--mirror)"
+            };
+            return Err(HydroError::InvalidMesh(format!(
+                "open mesh: {boundary} boundary edges, first near {}; {hint}",
                 near(p)
             )));
         }
@@ -193,9 +254,7 @@ impl RawMesh {
                 near(p)
             )));
         }
-        let mut warnings = vec![];
         let v = self.signed_volume();
-        let scale = self.extent().max(f64::MIN_POSITIVE);
         if v.is_nan() || v.abs() <= 1e-12 * scale.powi(3) {
             return Err(HydroError::InvalidMesh(format!(
                 "mesh encloses no volume (signed volume {v:e} m³)"
@@ -212,6 +271,21 @@ impl RawMesh {
         Ok((self, warnings))
     }
 
+    /// Twice the area of triangle `k` squared-free: |(b − a) × (c − a)|.
+    fn triangle_area2(&self, k: usize) -> f64 {
+        let t = self.triangles[k];
+        let p = |i: u32| self.vertices[i as usize];
+        let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+        let n = [
+            u[1] * w[2] - u[2] * w[1],
+            u[2] * w[0] - u[0] * w[2],
+            u[0] * w[1] - u[1] * w[0],
+        ];
+        (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt()
+    }
+
     /// The largest extent of the bounding box (m).
     pub fn extent(&self) -> f64 {
         let mut lo = [f64::INFINITY; 3];
@@ -224,4 +298,14 @@ impl RawMesh {
         }
         (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max)
     }
+}
+
+/// Whether every boundary edge of `mesh` lies on the centreplane y = 0.
+fn first_b_all_on_y0(mesh: &RawMesh, directed: &HashMap<(u32, u32), u32>) -> bool {
+    let tol = 1e-9 * mesh.extent();
+    let on = |i: u32| mesh.vertices[i as usize][1].abs() <= tol;
+    directed
+        .keys()
+        .filter(|(a, b)| directed[&(*a, *b)] + directed.get(&(*b, *a)).copied().unwrap_or(0) == 1)
+        .all(|&(a, b)| on(a) && on(b))
 }

@@ -16,10 +16,28 @@ use std::collections::BTreeMap;
 
 const KINDS: [&str; 5] = ["box", "pontoon", "wigley", "hcyl", "vcyl"];
 
+/// The built-in specs and their parameters, for messages.
+pub const SPEC_SUMMARY: &str = "box:L=,B=,D=[,nx=,ny=,nz=], pontoon:L=,B_aft=,B_fwd=,H=[,nx=,ny=,nz=], wigley:L=,B=,T=,D=[,nx=,nz_below=,nz_above=], hcyl:R=,L=[,n=,nx=], vcyl:R=,H=[,n=,nz=]";
+
 /// Whether `s` names a built-in hull rather than a file.
 pub fn looks_like_spec(s: &str) -> bool {
     let kind = s.split(':').next().unwrap_or("");
     KINDS.contains(&kind) && s.contains(':') || KINDS.contains(&s)
+}
+
+/// Whether `s` has the form of a spec, `name:key=value...`, whatever the
+/// name (so that an unknown kind is reported as such, not as a file).
+pub fn has_spec_form(s: &str) -> bool {
+    match s.split_once(':') {
+        Some((kind, rest)) => {
+            !kind.is_empty()
+                && kind.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+                && kind.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+                && (rest.is_empty() || rest.contains('='))
+                && !rest.starts_with(['/', '\\'])
+        }
+        None => false,
+    }
 }
 
 struct Params {
@@ -61,8 +79,15 @@ fn default_panels(len: f64) -> usize {
     len.round().clamp(1.0, 64.0) as usize
 }
 
-/// Parses a spec and builds its mesh.
+/// Parses a spec and builds its mesh, within the triangle budget
+/// ([`crate::limits::max_triangles`]).
 pub fn parse(spec: &str) -> Result<RawMesh> {
+    parse_within(spec, crate::limits::max_triangles())
+}
+
+/// Parses a spec and builds its mesh, refusing more than `budget`
+/// triangles before building any.
+pub fn parse_within(spec: &str, budget: u64) -> Result<RawMesh> {
     let (kind, rest) = spec.split_once(':').unwrap_or((spec, ""));
     let mut p = Params {
         spec: spec.to_string(),
@@ -92,7 +117,7 @@ pub fn parse(spec: &str) -> Result<RawMesh> {
                 p.count("nz", default_panels(d))?,
             ];
             p.done()?;
-            builtin::box_hull(l, b, d, n)?
+            builtin::pontoon_within(l, b, b, d, n, budget)?
         }
         "pontoon" => {
             let (l, ba, bf, h) = (p.req("L")?, p.req("B_aft")?, p.req("B_fwd")?, p.req("H")?);
@@ -102,7 +127,7 @@ pub fn parse(spec: &str) -> Result<RawMesh> {
                 p.count("nz", default_panels(h))?,
             ];
             p.done()?;
-            builtin::pontoon(l, ba, bf, h, n)?
+            builtin::pontoon_within(l, ba, bf, h, n, budget)?
         }
         "wigley" => {
             let (l, b, t, d) = (p.req("L")?, p.req("B")?, p.req("T")?, p.req("D")?);
@@ -112,24 +137,23 @@ pub fn parse(spec: &str) -> Result<RawMesh> {
                 p.count("nz_above", 4)?,
             );
             p.done()?;
-            builtin::wigley(l, b, t, d, nx, nb, na)?
+            builtin::wigley_within(l, b, t, d, [nx, nb, na], budget)?
         }
         "hcyl" => {
             let (r, l) = (p.req("R")?, p.req("L")?);
             let (n, nx) = (p.count("n", 64)?, p.count("nx", 1)?);
             p.done()?;
-            builtin::horizontal_cylinder(r, l, n, nx)?
+            builtin::horizontal_cylinder_within(r, l, n, nx, budget)?
         }
         "vcyl" => {
             let (r, h) = (p.req("R")?, p.req("H")?);
             let (n, nz) = (p.count("n", 64)?, p.count("nz", 1)?);
             p.done()?;
-            builtin::vertical_cylinder(r, h, n, nz)?
+            builtin::vertical_cylinder_within(r, h, n, nz, budget)?
         }
         other => {
             return Err(p.err(format!(
-                "unknown hull kind {other:?}; expected one of {}",
-                KINDS.join(", ")
+                "unknown hull kind {other:?}; the built-in specs are {SPEC_SUMMARY}"
             )));
         }
     };

@@ -5,7 +5,8 @@ use crate::errors::hydro_err;
 use capsize_hydro::math::Vec3;
 use capsize_hydro::mesh::RawMesh;
 use capsize_hydro::{
-    Axis, FreeTrimCurve, GzCurve, Hull, Loading, Orientation, RHO_SEA, Waterplane, builtin,
+    Axis, FreeTrimCurve, GzCurve, Hull, Loading, MeshOptions, Orientation, RHO_SEA, Waterplane,
+    builtin,
 };
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
@@ -44,6 +45,49 @@ impl PyHull {
     }
 }
 
+fn mesh_options(
+    scale: f64,
+    units: &str,
+    close_deck: bool,
+    mirror: bool,
+    weld_tol: Option<f64>,
+) -> PyResult<MeshOptions> {
+    Ok(MeshOptions {
+        units: units.parse().map_err(hydro_err)?,
+        scale,
+        weld_tol,
+        mirror,
+        close_deck,
+    })
+}
+
+/// An N×3 array of numbers from any numpy array of integer or floating
+/// dtype, or a nested sequence, as rows of f64.
+fn n_by_3(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[f64; 3]>> {
+    let np = py.import("numpy")?;
+    let arr = np.call_method1("asarray", (obj,))?;
+    let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
+    let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
+    if !matches!(kind.as_str(), "i" | "u" | "f") {
+        return Err(PyValueError::new_err(format!(
+            "{name} must be numbers (an integer or floating array), got dtype {}",
+            arr.getattr("dtype")?.str()?
+        )));
+    }
+    if shape.len() != 2 || shape[1] != 3 {
+        return Err(PyValueError::new_err(format!(
+            "{name} must be an N×3 array, got shape {shape:?}"
+        )));
+    }
+    let f = arr.call_method1("astype", ("float64",))?;
+    let a: PyReadonlyArray2<'_, f64> = f.extract()?;
+    Ok(a.as_array()
+        .rows()
+        .into_iter()
+        .map(|r| [r[0], r[1], r[2]])
+        .collect())
+}
+
 fn wrap(raw: capsize_hydro::Result<RawMesh>) -> PyResult<PyHull> {
     let hull = raw.and_then(Hull::from_mesh).map_err(hydro_err)?;
     Ok(PyHull { inner: hull })
@@ -69,51 +113,75 @@ fn loading(
 
 #[pymethods]
 impl PyHull {
-    /// Reads a hull from an STL (binary or ASCII) or OBJ file.
+    /// Reads a hull from an STL (binary or ASCII) or OBJ file: coordinates
+    /// in `units` ("mm", "cm", "m", "in", "ft") times `scale`; a half hull
+    /// open on y = 0 completed by its mirror image (`mirror`); planar open
+    /// loops such as a deck or transom capped (`close_deck`); vertices
+    /// closer than `weld_tol` (m) welded (default 1e-9 of the extent).
+    /// What was done is in `notes`.
     #[staticmethod]
-    fn from_file(path: std::path::PathBuf) -> PyResult<Self> {
+    #[pyo3(signature = (path, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
+    fn from_file(
+        path: std::path::PathBuf,
+        scale: f64,
+        units: &str,
+        close_deck: bool,
+        mirror: bool,
+        weld_tol: Option<f64>,
+    ) -> PyResult<Self> {
+        let opts = mesh_options(scale, units, close_deck, mirror, weld_tol)?;
         Ok(Self {
-            inner: Hull::from_file(&path).map_err(hydro_err)?,
+            inner: Hull::from_file_with(&path, &opts).map_err(hydro_err)?,
         })
     }
 
-    /// A built-in hull from a spec such as "box:L=10,B=10,D=10", or a file path.
+    /// A built-in hull from a spec such as "box:L=10,B=10,D=10", or a file
+    /// path, with the options of `from_file`.
     #[staticmethod]
-    fn from_spec(spec: &str) -> PyResult<Self> {
+    #[pyo3(signature = (spec, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
+    fn from_spec(
+        spec: &str,
+        scale: f64,
+        units: &str,
+        close_deck: bool,
+        mirror: bool,
+        weld_tol: Option<f64>,
+    ) -> PyResult<Self> {
+        let opts = mesh_options(scale, units, close_deck, mirror, weld_tol)?;
         Ok(Self {
-            inner: Hull::from_spec_or_path(spec).map_err(hydro_err)?,
+            inner: Hull::from_spec_or_path_with(spec, &opts).map_err(hydro_err)?,
         })
     }
 
-    /// A hull from vertices (N×3, m) and triangles (M×3 indices, counter-clockwise from outside).
+    /// A hull from vertices (N×3, m) and triangles (M×3 indices,
+    /// counter-clockwise from outside): numpy arrays of any integer or
+    /// floating dtype, or nested sequences.
     #[staticmethod]
     fn from_arrays(
-        vertices: PyReadonlyArray2<'_, f64>,
-        triangles: PyReadonlyArray2<'_, i64>,
+        py: Python<'_>,
+        vertices: &Bound<'_, PyAny>,
+        triangles: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
-        let v = vertices.as_array();
-        let t = triangles.as_array();
-        if v.ncols() != 3 || t.ncols() != 3 {
-            return Err(PyValueError::new_err(format!(
-                "vertices and triangles must have 3 columns, got {} and {}",
-                v.ncols(),
-                t.ncols()
-            )));
-        }
-        let vertices = v.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
-        let mut triangles = Vec::with_capacity(t.nrows());
-        for r in t.rows() {
+        let v = n_by_3(py, vertices, "vertices")?;
+        let t = n_by_3(py, triangles, "triangles")?;
+        let vertices = v.iter().map(|r| [r[0], r[1], r[2]]).collect();
+        let mut tris = Vec::with_capacity(t.len());
+        for r in &t {
             let mut tri = [0u32; 3];
             for k in 0..3 {
-                tri[k] = u32::try_from(r[k]).map_err(|_| {
-                    PyValueError::new_err(format!("triangle index {} is out of range", r[k]))
-                })?;
+                let x = r[k];
+                if !(x.fract() == 0.0 && (0.0..4_294_967_296.0).contains(&x)) {
+                    return Err(PyValueError::new_err(format!(
+                        "triangle index {x} is not a vertex index (a whole number in 0..2^32)"
+                    )));
+                }
+                tri[k] = x as u32;
             }
-            triangles.push(tri);
+            tris.push(tri);
         }
         wrap(Ok(RawMesh {
             vertices,
-            triangles,
+            triangles: tris,
         }))
     }
 
@@ -213,6 +281,12 @@ impl PyHull {
         self.inner.warnings().to_vec()
     }
 
+    /// What the loading options did (scaling, welding, mirroring, caps).
+    #[getter]
+    fn notes(&self) -> Vec<String> {
+        self.inner.notes().to_vec()
+    }
+
     /// Bounding box as a 2×3 array [[xmin, ymin, zmin], [xmax, ymax, zmax]] (m).
     #[getter]
     fn bounds<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
@@ -221,7 +295,7 @@ impl PyHull {
     }
 
     /// Hydrostatics at the plane z = draft + x·tan(trim) + y·tan(heel) (m, degrees), as a dict.
-    #[pyo3(signature = (draft, heel=0.0, trim=0.0, kg=None, rho=RHO_SEA))]
+    #[pyo3(signature = (draft, heel=0.0, trim=0.0, kg=None, rho=1.025))]
     fn hydrostatics<'py>(
         &self,
         py: Python<'py>,
@@ -240,7 +314,7 @@ impl PyHull {
     }
 
     /// The free-floating equilibrium for a volume (m³) or displacement (t) and G, as a dict.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=RHO_SEA))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=1.025))]
     #[allow(clippy::too_many_arguments)]
     fn equilibrium<'py>(
         &self,
@@ -264,7 +338,7 @@ impl PyHull {
     /// `"x"`, `"y"`, `"z"`, as a dict: heel_deg and gz_m (numpy arrays),
     /// gm_m (GM_T there), axis and equilibrium. ValueError unless the loading
     /// floats upright and stable.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=RHO_SEA))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=1.025))]
     #[allow(clippy::too_many_arguments)]
     fn roll_table<'py>(
         &self,
@@ -288,7 +362,7 @@ impl PyHull {
 
     /// The fixed-trim GZ curve over `heels` (deg, increasing) for a volume (m³) or
     /// displacement (t) and G; `trim` (deg) is held fixed (0 = level keel).
-    #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, trim=0.0, rho=RHO_SEA))]
+    #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, trim=0.0, rho=1.025))]
     #[allow(clippy::too_many_arguments)]
     fn gz_curve(
         &self,
@@ -312,7 +386,7 @@ impl PyHull {
     /// The free-trim GZ curve balanced about `axis` ("fixed", "x", "y" or "z")
     /// over `heels` (deg); `initial_trim` θ0 and `azimuth` ψ in degrees.
     /// Unbalanced points have NaN in the arrays and False in `balanced`.
-    #[pyo3(signature = (heels, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, rho=RHO_SEA))]
+    #[pyo3(signature = (heels, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, solver="newton", rho=1.025))]
     #[allow(clippy::too_many_arguments)]
     fn gz_free_trim(
         &self,
@@ -326,17 +400,19 @@ impl PyHull {
         tcg: f64,
         initial_trim: f64,
         azimuth: f64,
+        solver: &str,
         rho: f64,
     ) -> PyResult<PyFreeTrimCurve> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
         let axis: Axis = axis.parse().map_err(hydro_err)?;
+        let solver: capsize_hydro::free_trim::Solver = solver.parse().map_err(hydro_err)?;
         let o = Orientation {
             axis,
             theta0: initial_trim.to_radians(),
             psi: azimuth.to_radians(),
         };
         let curve = py
-            .detach(|| self.inner.gz_free_trim(&load, &heels, &o))
+            .detach(|| self.inner.gz_free_trim_with(&load, &heels, &o, solver))
             .map_err(hydro_err)?;
         Ok(PyFreeTrimCurve { inner: curve })
     }
@@ -344,7 +420,7 @@ impl PyHull {
     /// Azimuth scan at one heel (deg): l_e, GZ and l_d against the trim or
     /// twist (deg) over its range, and every balance root classified. A dict
     /// of numpy arrays plus `roots` (a list of dicts).
-    #[pyo3(signature = (heel, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, steps=360, rho=RHO_SEA))]
+    #[pyo3(signature = (heel, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, steps=360, rho=1.025))]
     #[allow(clippy::too_many_arguments)]
     fn azimuth_scan<'py>(
         &self,
@@ -379,6 +455,51 @@ impl PyHull {
         d.set_item("ld_mrad", PyArray1::from_slice(py, &scan.ld_mrad))?;
         d.set_item("roots", to_py(py, &scan.roots)?)?;
         Ok(d.into_any())
+    }
+
+    /// GM0 and the rest of the hydrostatics at the upright waterplane of a
+    /// loading (heel 0, trim balanced), as a dict: GM_T there is KM − KG.
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=1.025))]
+    #[allow(clippy::too_many_arguments)]
+    fn upright<'py>(
+        &self,
+        py: Python<'py>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        tcg: f64,
+        rho: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
+        let h = py
+            .detach(|| self.inner.upright(&load, rho))
+            .map_err(hydro_err)?;
+        to_py(py, &h)
+    }
+
+    /// The IMO 2008 IS Code general criteria for a loading, judged on the
+    /// GZ curve from the upright waterplane with GM0 taken upright; a dict
+    /// with `criteria`, `pass`, `gm0_m`, `angle_of_loll_deg`, the curve.
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", flooding_angle=None, rho=1.025))]
+    #[allow(clippy::too_many_arguments)]
+    fn criteria<'py>(
+        &self,
+        py: Python<'py>,
+        kg: f64,
+        volume: Option<f64>,
+        displacement: Option<f64>,
+        lcg: f64,
+        axis: &str,
+        flooding_angle: Option<f64>,
+        rho: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let load = loading(volume, displacement, rho, kg, lcg, 0.0)?;
+        let axis: Axis = axis.parse().map_err(hydro_err)?;
+        let r = py
+            .detach(|| self.inner.imo_criteria(&load, rho, axis, flooding_angle))
+            .map_err(hydro_err)?;
+        to_py(py, &r)
     }
 
     /// KN cross curves: a (len(volumes) × len(heels)) array of KN (m) at level keel.

@@ -1,0 +1,57 @@
+//! Resource limits: meshes are refused before they are built when their
+//! triangle count is over a budget, so that a spec such as
+//! `box:L=10,B=10,D=10,nx=100000,ny=100000,nz=100000` fails at once with a
+//! clear message instead of exhausting the memory.
+//!
+//! A checked hull costs about [`BYTES_PER_TRIANGLE`] bytes per triangle at
+//! its peak (the triangle soup, the welded mesh, its edge map, parry's
+//! `TriMesh` and the kernel's flat copy). The default budget,
+//! [`DEFAULT_MAX_TRIANGLES`], is about 2.4 GB; the environment variable
+//! `CAPSIZE_MAX_TRIANGLES` raises or lowers it.
+
+use crate::error::{HydroError, Result};
+
+/// The default triangle budget.
+pub const DEFAULT_MAX_TRIANGLES: u64 = 4_000_000;
+
+/// The environment variable that sets the triangle budget.
+pub const ENV_MAX_TRIANGLES: &str = "CAPSIZE_MAX_TRIANGLES";
+
+/// The peak memory of a checked hull per triangle (bytes), measured.
+pub const BYTES_PER_TRIANGLE: u64 = 600;
+
+/// The triangle budget in force: `CAPSIZE_MAX_TRIANGLES` if set to a
+/// positive whole number, else [`DEFAULT_MAX_TRIANGLES`].
+pub fn max_triangles() -> u64 {
+    std::env::var(ENV_MAX_TRIANGLES)
+        .ok()
+        .and_then(|v| v.trim().replace('_', "").parse::<u64>().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or(DEFAULT_MAX_TRIANGLES)
+}
+
+/// The estimated peak memory of `triangles` triangles (MB, rounded up).
+pub fn megabytes(triangles: u64) -> u64 {
+    triangles.saturating_mul(BYTES_PER_TRIANGLE).div_ceil(1_000_000)
+}
+
+pub(crate) fn megabytes_of(triangles: &u64) -> u64 {
+    megabytes(*triangles)
+}
+
+/// Checks an estimated triangle count (computed in f64 so that it cannot
+/// overflow) against `budget`.
+pub fn check_triangles(what: impl Into<String>, triangles: f64, budget: u64) -> Result<()> {
+    if triangles.is_finite() && triangles <= budget as f64 {
+        return Ok(());
+    }
+    Err(HydroError::TooLarge {
+        what: what.into(),
+        triangles: if triangles.is_finite() && triangles < u64::MAX as f64 {
+            triangles as u64
+        } else {
+            u64::MAX
+        },
+        budget,
+    })
+}

@@ -1,0 +1,363 @@
+//! Making meshes as CAD tools export them into closed hulls: scaling to
+//! metres, mirroring a half hull about the centreplane y = 0, and capping
+//! planar open boundary loops (an open deck, a transom).
+//!
+//! Each operation returns a sentence saying what it did, for the user.
+
+use crate::error::{HydroError, Result};
+use crate::mesh::RawMesh;
+use std::collections::HashMap;
+
+/// The length unit of a mesh file's coordinates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Units {
+    /// Millimetres.
+    Millimetre,
+    /// Centimetres.
+    Centimetre,
+    /// Metres (the default).
+    #[default]
+    Metre,
+    /// Inches (25.4 mm).
+    Inch,
+    /// Feet (0.3048 m).
+    Foot,
+}
+
+impl Units {
+    /// One unit in metres.
+    pub fn metres(self) -> f64 {
+        match self {
+            Self::Millimetre => 1e-3,
+            Self::Centimetre => 1e-2,
+            Self::Metre => 1.0,
+            Self::Inch => 0.0254,
+            Self::Foot => 0.3048,
+        }
+    }
+
+    /// The unit's symbol.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Self::Millimetre => "mm",
+            Self::Centimetre => "cm",
+            Self::Metre => "m",
+            Self::Inch => "in",
+            Self::Foot => "ft",
+        }
+    }
+}
+
+impl std::str::FromStr for Units {
+    type Err = HydroError;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "mm" => Ok(Self::Millimetre),
+            "cm" => Ok(Self::Centimetre),
+            "m" => Ok(Self::Metre),
+            "in" => Ok(Self::Inch),
+            "ft" => Ok(Self::Foot),
+            _ => Err(HydroError::InvalidParameter {
+                name: "units",
+                reason: format!("expected mm, cm, m, in or ft, got {s:?}"),
+            }),
+        }
+    }
+}
+
+impl RawMesh {
+    /// Every vertex multiplied by `factor`.
+    pub fn scaled(mut self, factor: f64) -> Self {
+        for v in &mut self.vertices {
+            for c in v.iter_mut() {
+                *c *= factor;
+            }
+        }
+        self
+    }
+
+    /// The directed boundary edges (a → b used once, b → a never), in the
+    /// order of the triangles.
+    fn boundary_edges(&self) -> Vec<(u32, u32)> {
+        let mut count: HashMap<(u32, u32), u32> = HashMap::with_capacity(self.triangles.len() * 3);
+        for t in &self.triangles {
+            for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                *count.entry((a, b)).or_insert(0) += 1;
+            }
+        }
+        let mut out = vec![];
+        for t in &self.triangles {
+            for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                if count[&(a, b)] == 1 && !count.contains_key(&(b, a)) {
+                    out.push((a, b));
+                }
+            }
+        }
+        out
+    }
+
+    /// The half hull on one side of y = 0, open there, completed by its
+    /// mirror image. Vertices within `tol` (m) of the centreplane are put on
+    /// it and shared by both halves; faces lying in the centreplane (a
+    /// closed half hull's flat side) are dropped first.
+    pub fn mirrored(&self, tol: f64) -> Result<(Self, String)> {
+        let (mut ylo, mut yhi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for v in &self.vertices {
+            ylo = ylo.min(v[1]);
+            yhi = yhi.max(v[1]);
+        }
+        if self.vertices.is_empty() || (ylo < -tol && yhi > tol) {
+            return Err(HydroError::InvalidMesh(format!(
+                "mirror: a half hull must lie on one side of the centreplane y = 0, but this mesh spans y from {ylo:.6} to {yhi:.6} m"
+            )));
+        }
+        if yhi - ylo <= tol {
+            return Err(HydroError::InvalidMesh(
+                "mirror: the mesh is flat in y (it lies in the centreplane)".into(),
+            ));
+        }
+        let mut half = self.clone();
+        let on: Vec<bool> = half.vertices.iter().map(|v| v[1].abs() <= tol).collect();
+        for (v, &o) in half.vertices.iter_mut().zip(&on) {
+            if o {
+                v[1] = 0.0;
+            }
+        }
+        let before = half.triangles.len();
+        half.triangles
+            .retain(|t| !t.iter().all(|&i| on[i as usize]));
+        let dropped = before - half.triangles.len();
+        let open_on_plane = half
+            .boundary_edges()
+            .iter()
+            .filter(|(a, b)| on[*a as usize] && on[*b as usize])
+            .count();
+        if open_on_plane == 0 {
+            return Err(HydroError::InvalidMesh(
+                "mirror: the mesh has no open edges on the centreplane y = 0, so it is not a half hull".into(),
+            ));
+        }
+        let n = half.vertices.len();
+        let mut map = Vec::with_capacity(n);
+        for i in 0..n {
+            if on[i] {
+                map.push(i as u32);
+            } else {
+                let v = half.vertices[i];
+                map.push(half.vertices.len() as u32);
+                half.vertices.push([v[0], -v[1], v[2]]);
+            }
+        }
+        let added = half.triangles.len();
+        for k in 0..added {
+            let t = half.triangles[k];
+            half.triangles
+                .push([map[t[0] as usize], map[t[2] as usize], map[t[1] as usize]]);
+        }
+        let mut note = format!(
+            "mirrored the half hull about y = 0: {added} triangles added, joined along {open_on_plane} open edges on the centreplane"
+        );
+        if dropped > 0 {
+            note.push_str(&format!(
+                " ({dropped} faces lying in the centreplane were removed)"
+            ));
+        }
+        Ok((half, note))
+    }
+
+    /// Caps every open boundary loop with triangles in its plane (an open
+    /// deck or transom). Each loop must be planar to within 1e-3 of its
+    /// diameter; the cap uses the loop's own vertices only, so the mesh
+    /// stays watertight. Returns the mesh and one sentence per loop (none
+    /// when the mesh has no open boundary).
+    pub fn closed_planar_loops(&self) -> Result<(Self, Vec<String>)> {
+        let edges = self.boundary_edges();
+        let mut out = self.clone();
+        if edges.is_empty() {
+            return Ok((out, vec!["close deck: the mesh has no open boundary".into()]));
+        }
+        let near = |i: u32| {
+            let p = self.vertices[i as usize];
+            format!("({:.4}, {:.4}, {:.4})", p[0], p[1], p[2])
+        };
+        let mut next: HashMap<u32, u32> = HashMap::with_capacity(edges.len());
+        for &(a, b) in &edges {
+            if next.insert(a, b).is_some() {
+                return Err(HydroError::InvalidMesh(format!(
+                    "close deck: open boundary loops touch at the vertex near {}; separate them in the CAD tool",
+                    near(a)
+                )));
+            }
+        }
+        let mut notes = vec![];
+        let mut seen: HashMap<u32, ()> = HashMap::with_capacity(edges.len());
+        for &(start, _) in &edges {
+            if seen.contains_key(&start) {
+                continue;
+            }
+            let mut lp = vec![start];
+            seen.insert(start, ());
+            let mut v = next[&start];
+            while v != start {
+                if seen.insert(v, ()).is_some() {
+                    return Err(HydroError::InvalidMesh(format!(
+                        "close deck: the open boundary near {} does not form a simple loop",
+                        near(v)
+                    )));
+                }
+                lp.push(v);
+                v = *next.get(&v).ok_or_else(|| {
+                    HydroError::InvalidMesh(format!(
+                        "close deck: the open boundary near {} does not form a closed loop",
+                        near(v)
+                    ))
+                })?;
+            }
+            // The cap runs the other way round, so that its edges pair with
+            // the boundary's.
+            lp.reverse();
+            let (tris, plane) = cap_loop(&self.vertices, &lp).map_err(|reason| {
+                HydroError::InvalidMesh(format!(
+                    "close deck: the open boundary loop of {} edges near {} {reason}",
+                    lp.len(),
+                    near(lp[0])
+                ))
+            })?;
+            notes.push(format!(
+                "closed an open boundary loop of {} edges {plane} with {} triangles",
+                lp.len(),
+                tris.len()
+            ));
+            out.triangles.extend(tris);
+        }
+        Ok((out, notes))
+    }
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Triangulates the loop `lp` (vertex indices, in the cap's orientation) in
+/// its mean plane by ear clipping. Returns the triangles and a description
+/// of the plane, or why it cannot.
+fn cap_loop(vertices: &[[f64; 3]], lp: &[u32]) -> std::result::Result<(Vec<[u32; 3]>, String), String> {
+    let pts: Vec<[f64; 3]> = lp.iter().map(|&i| vertices[i as usize]).collect();
+    let n = pts.len();
+    let mut centre = [0.0; 3];
+    for p in &pts {
+        for k in 0..3 {
+            centre[k] += p[k] / n as f64;
+        }
+    }
+    // Newell's normal: twice the vector area, along which the loop turns
+    // anticlockwise.
+    let mut area = [0.0; 3];
+    for i in 0..n {
+        let c = cross(sub(pts[i], centre), sub(pts[(i + 1) % n], centre));
+        for k in 0..3 {
+            area[k] += c[k];
+        }
+    }
+    let norm = dot(area, area).sqrt();
+    let diameter = pts
+        .iter()
+        .map(|p| dot(sub(*p, centre), sub(*p, centre)).sqrt())
+        .fold(0.0, f64::max)
+        * 2.0;
+    if n < 3 || !(norm > 1e-12 * diameter * diameter) {
+        return Err("encloses no area".into());
+    }
+    let nrm = area.map(|a| a / norm);
+    let offset = dot(nrm, centre);
+    let off = pts
+        .iter()
+        .map(|p| (dot(nrm, *p) - offset).abs())
+        .fold(0.0, f64::max);
+    if off > 1e-3 * diameter {
+        return Err(format!(
+            "is not planar: its points are up to {off:.4} m off their mean plane; only planar openings such as a flat deck or a transom can be closed (a half hull needs mirroring first)"
+        ));
+    }
+    // An in-plane frame (u, v, n), right-handed.
+    let helper = if nrm[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
+    let u = {
+        let c = cross(helper, nrm);
+        let l = dot(c, c).sqrt();
+        c.map(|x| x / l)
+    };
+    let v = cross(nrm, u);
+    let q: Vec<[f64; 2]> = pts
+        .iter()
+        .map(|p| {
+            let d = sub(*p, centre);
+            [dot(d, u), dot(d, v)]
+        })
+        .collect();
+    let eps = 1e-12 * diameter * diameter;
+    let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    };
+    let mut ring: Vec<usize> = (0..n).collect();
+    let mut tris = Vec::with_capacity(n - 2);
+    let mut i = 0;
+    let mut misses = 0;
+    while ring.len() > 3 {
+        let m = ring.len();
+        let (ia, ib, ic) = (ring[(i + m - 1) % m], ring[i % m], ring[(i + 1) % m]);
+        let (a, b, c) = (q[ia], q[ib], q[ic]);
+        let convex = orient(a, b, c) > eps;
+        let empty = convex
+            && ring.iter().all(|&j| {
+                j == ia
+                    || j == ib
+                    || j == ic
+                    || orient(a, b, q[j]) < -eps
+                    || orient(b, c, q[j]) < -eps
+                    || orient(c, a, q[j]) < -eps
+            });
+        if empty {
+            tris.push([lp[ia], lp[ib], lp[ic]]);
+            ring.remove(i % m);
+            misses = 0;
+            if i >= ring.len() {
+                i = 0;
+            }
+        } else {
+            misses += 1;
+            if misses > m {
+                return Err("cannot be triangulated: it crosses itself in its plane".into());
+            }
+            i = (i + 1) % m;
+        }
+    }
+    if orient(q[ring[0]], q[ring[1]], q[ring[2]]) <= eps {
+        return Err("cannot be triangulated: its last corner is degenerate".into());
+    }
+    tris.push([lp[ring[0]], lp[ring[1]], lp[ring[2]]]);
+    let axis = ["x", "y", "z"];
+    let plane = match (0..3).find(|&k| nrm[k].abs() > 1.0 - 1e-9) {
+        Some(k) => format!("in the plane {} = {:.4}", axis[k], centre[k]),
+        None => format!(
+            "in the plane through ({:.4}, {:.4}, {:.4}) with normal ({:.4}, {:.4}, {:.4})",
+            centre[0], centre[1], centre[2], nrm[0], nrm[1], nrm[2]
+        ),
+    };
+    Ok((tris, format!("{plane} (area {:.4} m²)", norm / 2.0)))
+}
