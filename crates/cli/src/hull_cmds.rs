@@ -349,6 +349,7 @@ impl EquilibriumArgs {
             e.residual_arm_m,
             if e.stable { "stable" } else { "UNSTABLE" }
         );
+        println!("{}", e.note);
         print_hydrostatics(&e.hydrostatics);
         Ok(())
     }
@@ -369,7 +370,7 @@ pub struct GzArgs {
     /// curve of minimum stability), or `all`.
     #[arg(long, default_value = "fixed")]
     axis: String,
-    /// Initial trim θ0 (deg); by default the equilibrium trim of the loading.
+    /// Initial trim θ0 (deg); by default the trim of the upright waterplane (heel 0, trim balanced).
     /// With `--axis fixed` this is the trim held.
     #[arg(long, alias = "trim", allow_hyphen_values = true)]
     initial_trim: Option<f64>,
@@ -414,7 +415,7 @@ impl GzArgs {
         let solver: capsize_hydro::free_trim::Solver = self.solver.parse()?;
         let theta0 = match self.initial_trim {
             Some(t) => t,
-            None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,
+            None => hull.upright(&load, self.hull.rho)?.trim_deg,
         };
         if axes == [Axis::Fixed] && self.plot_trim.is_none() {
             let curve = hull.gz_fixed_trim(&load, &heels, theta0)?;
@@ -551,7 +552,7 @@ pub struct ScanArgs {
     /// Reference axis: x, y or z (z' scans the twist Ψ over the full circle).
     #[arg(long, default_value = "z")]
     axis: String,
-    /// Initial trim θ0 (deg); by default the equilibrium trim.
+    /// Initial trim θ0 (deg); by default the upright trim (heel 0, trim balanced).
     #[arg(long, allow_hyphen_values = true)]
     initial_trim: Option<f64>,
     /// Azimuth ψ (deg).
@@ -570,7 +571,7 @@ impl ScanArgs {
         let load = self.load.loading(self.hull.rho)?;
         let theta0 = match self.initial_trim {
             Some(t) => t,
-            None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,
+            None => hull.upright(&load, self.hull.rho)?.trim_deg,
         };
         let o = Orientation {
             axis: self.axis.parse()?,

@@ -611,12 +611,27 @@ impl Hull {
             let c = s.sub.plane.c;
             return Ok((p, Some((0.0, c))));
         }
+        // For z' at zero heel (or 180°) the waterplane is the initial one
+        // whatever the twist: this is the reference position, at twist 0,
+        // balanced only if the initial waterplane is. Its GZ is then zero
+        // for G in the plane of symmetry, by construction.
+        if o.axis == Axis::Z && eta.sin().abs() < 1e-12 {
+            let s = self.state(load, o, eta, 0.0, c_guess)?;
+            let c = s.sub.plane.c;
+            if s.le.abs() <= BALANCE_TOL {
+                return Ok((self.point(load, heel_deg, &s, true, None), Some((0.0, c))));
+            }
+            return Ok((unbalanced(heel_deg, s.le), Some((0.0, c))));
+        }
         // For z' a twist beyond ±90° turns the heel to the other side: such
         // a root is not a balance of this heel (Pawłowski: the rig "turns by
-        // 180° around Oz'"), so the twist stays within (−90°, 90°).
-        use std::f64::consts::{FRAC_PI_2, PI, TAU};
+        // 180° around Oz'"), so the twist stays within (−90°, 90°), with the
+        // margin of the bracket below: at ±90° the inclination is a pure
+        // trim, balanced trivially, not a heel.
+        use std::f64::consts::{PI, TAU};
+        let limit = 89.5f64.to_radians();
         let same_side =
-            |tau: f64| o.axis != Axis::Z || ((tau + PI).rem_euclid(TAU) - PI).abs() < FRAC_PI_2;
+            |tau: f64| o.axis != Axis::Z || ((tau + PI).rem_euclid(TAU) - PI).abs() <= limit;
         let stable = |s: &Balanced| {
             same_side(s.tau)
                 && Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
@@ -636,7 +651,7 @@ impl Hull {
         let roots = self.balance_roots(load, o, eta, range, 48)?;
         let best = roots
             .iter()
-            .filter(|r| r.1.is_none_or(|h| h > -NEUTRAL_HL))
+            .filter(|r| same_side(r.0) && r.1.is_none_or(|h| h > -NEUTRAL_HL))
             .min_by(|a, b| (a.0 - tau0).abs().total_cmp(&(b.0 - tau0).abs()));
         match best {
             Some(&(tau, _, _)) => {
@@ -657,24 +672,7 @@ impl Hull {
                     .iter()
                     .map(|r| r.2)
                     .fold(s.le, |a, b| if b.abs() < a.abs() { b } else { a });
-                Ok((
-                    FreeTrimPoint {
-                        heel_deg,
-                        balanced: false,
-                        gz_m: None,
-                        le_m: le,
-                        trim_deg: None,
-                        ld_mrad: None,
-                        bz_m: None,
-                        analytic_heel_deg: None,
-                        analytic_trim_deg: None,
-                        chi_deg: None,
-                        bmt_m: None,
-                        hl_m: None,
-                        draft_m: None,
-                    },
-                    None,
-                ))
+                Ok((unbalanced(heel_deg, le), None))
             }
         }
     }
@@ -716,6 +714,25 @@ impl Hull {
             hl_m: hl,
             draft_m: s.sub.plane.draft_at_origin(),
         }
+    }
+}
+
+/// A point where the hull does not balance, with the smallest |l_e| seen.
+fn unbalanced(heel_deg: f64, le: f64) -> FreeTrimPoint {
+    FreeTrimPoint {
+        heel_deg,
+        balanced: false,
+        gz_m: None,
+        le_m: le,
+        trim_deg: None,
+        ld_mrad: None,
+        bz_m: None,
+        analytic_heel_deg: None,
+        analytic_trim_deg: None,
+        chi_deg: None,
+        bmt_m: None,
+        hl_m: None,
+        draft_m: None,
     }
 }
 

@@ -246,6 +246,12 @@ impl Hydrostatics {
         }
         let n = s.plane.n;
         let (phi, theta) = Waterplane::angles_of(&n);
+        // Inverted is 180°, not −180°.
+        let phi = if phi <= -std::f64::consts::PI + 1e-12 {
+            std::f64::consts::PI
+        } else {
+            phi
+        };
         let bmt = s.j_xi / s.volume;
         let bml = s.j_eta / s.volume;
         let bg_n = g.map(|g| (g - s.cob).dot(&n));
