@@ -4,7 +4,7 @@
 use capsize::hydro::builtin;
 use capsize::hydro::math::Vec3;
 use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{Hull, Loading, Waterplane};
+use capsize::hydro::{Condition, Hull, Loading, Waterplane};
 use proptest::prelude::*;
 
 /// Solves tan φ·(GM + ½BM·tan²φ) = y by bisection on t = tan φ.
@@ -197,5 +197,108 @@ fn results_are_bitwise_identical_with_one_and_two_threads_and_blocks_match_brute
             a.wet_triangles + a.dry_triangles,
             b.wet_triangles + b.dry_triangles
         );
+    }
+}
+
+/// G above M on a box 40 × 10 × 10 at draught 4 with KG 9: GZ is negative
+/// at every heel in (0°, 180°) (the balanced curve is odd about 0 and 180),
+/// so the only stable position is inverted, where the box floats with its
+/// deck 4 m under water: G is 1 m above the deck, B 2 m above it, and
+/// GM_T = 2 + 100/48 − 1.
+#[test]
+fn g_above_m_with_no_angle_of_loll_floats_inverted_and_says_so() {
+    let hull = Hull::from_mesh(builtin::box_hull(40.0, 10.0, 10.0, [4, 2, 2]).unwrap()).unwrap();
+    let load = Loading::from_volume(1600.0, Vec3::new(0.0, 0.0, 9.0)).unwrap();
+    let e = hull.equilibrium(&load, 1.025).unwrap();
+    assert_eq!(e.condition, Condition::Inverted);
+    assert!(e.stable);
+    assert_eq!(e.heel_deg, 180.0, "never −180°");
+    assert!(e.trim_deg.abs() < 1e-9);
+    // The water stands at z = 6 in ship axes: the deck (z = 10) is 4 m under.
+    assert!((e.draft_m.expect("a draught when inverted") - 6.0).abs() < 1e-9);
+    assert!((e.hydrostatics.gmt_m.unwrap() - (2.0 + 100.0 / 48.0 - 1.0)).abs() < 1e-9);
+    assert_eq!(e.hydrostatics.heel_deg, 180.0);
+    assert!(e.note.contains("inverted") && e.note.contains("upright GM_T = -4.9167"), "{}", e.note);
+    assert!(e.alternatives.is_empty());
+    let all = hull.stable_equilibria(&load, 1.025).unwrap();
+    assert_eq!(all.len(), 1);
+}
+
+/// G above M with a loll: box B = 20, T = 10, D = 20, KG 8.6, wall-sided to
+/// 45°, so the loll is at tan φ = √(−2 GM/BM) = 0.4 to either side. With
+/// no upright moment the port one is returned and the starboard one listed;
+/// G off to starboard drives the hull to the starboard loll, although the
+/// port one is then nearer upright.
+#[test]
+fn g_above_m_lolls_to_the_nearest_side_and_lists_the_other() {
+    let hull = Hull::from_mesh(builtin::box_hull(40.0, 20.0, 20.0, [2, 2, 2]).unwrap()).unwrap();
+    let load = Loading::from_volume(8000.0, Vec3::new(0.0, 0.0, 8.6)).unwrap();
+    let loll = 0.4f64.atan().to_degrees();
+    let e = hull.equilibrium(&load, 1.025).unwrap();
+    assert_eq!(e.condition, Condition::Loll);
+    assert!((e.heel_deg - loll).abs() < 1e-6, "{}", e.heel_deg);
+    assert_eq!(e.alternatives.len(), 1, "{:?}", e.alternatives);
+    assert!((e.alternatives[0].heel_deg + loll).abs() < 1e-6);
+    assert_eq!(e.alternatives[0].condition, Condition::Loll);
+    assert!(e.note.contains("lolls to 21.8014° to port"), "{}", e.note);
+    assert!(e.note.contains("also stable: 21.8014° to starboard"), "{}", e.note);
+    // An off-centre G to starboard picks the starboard loll.
+    let load = Loading::from_volume(8000.0, Vec3::new(0.0, -0.01, 8.6)).unwrap();
+    let e = hull.equilibrium(&load, 1.025).unwrap();
+    assert!(e.heel_deg < -loll && e.condition == Condition::Loll, "{e:?}");
+    assert!(e.alternatives[0].heel_deg.abs() < loll, "{:?}", e.alternatives);
+    // The upright GM is negative although the equilibrium's is positive.
+    let up = hull.upright(&load, 1.025).unwrap();
+    assert!((up.gmt_m.unwrap() - (5.0 + 400.0 / 120.0 - 8.6)).abs() < 1e-9);
+    assert!(e.hydrostatics.gmt_m.unwrap() > 0.0);
+}
+
+#[test]
+fn stable_upright_and_heeled_loadings_are_named() {
+    let hull = Hull::from_mesh(builtin::box_hull(40.0, 10.0, 10.0, [4, 2, 2]).unwrap()).unwrap();
+    let e = hull
+        .equilibrium(&Loading::from_volume(1600.0, Vec3::new(0.0, 0.0, 4.0)).unwrap(), 1.025)
+        .unwrap();
+    assert_eq!(e.condition, Condition::Upright);
+    let e = hull
+        .equilibrium(&Loading::from_volume(1600.0, Vec3::new(0.0, 0.3, 4.0)).unwrap(), 1.025)
+        .unwrap();
+    assert_eq!(e.condition, Condition::Heeled);
+    assert!(e.heel_deg > 0.0 && e.note.contains("to port"), "{}", e.note);
+}
+
+/// About z' the heel-0 waterplane is the initial one whatever the twist: its
+/// GZ is zero by construction when the initial waterplane is the balanced
+/// upright one, and the point is unbalanced (not a spurious ±90° twist)
+/// when it is not.
+#[test]
+fn z_axis_reference_heel_has_zero_gz_and_no_spurious_twist() {
+    use capsize::hydro::{Axis, Orientation};
+    let hull = Hull::from_mesh(builtin::box_hull(40.0, 10.0, 10.0, [4, 2, 2]).unwrap()).unwrap();
+    for lcg in [0.0, 2.0] {
+        let load = Loading::from_volume(1600.0, Vec3::new(lcg, 0.0, 9.0)).unwrap();
+        let up = hull.upright(&load, 1.025).unwrap();
+        let o = Orientation {
+            axis: Axis::Z,
+            theta0: up.trim_deg.to_radians(),
+            psi: 0.0,
+        };
+        let c = hull.gz_free_trim(&load, &[0.0, 5.0, 10.0], &o).unwrap();
+        let p0 = &c.points[0];
+        assert!(p0.balanced && p0.gz_m.unwrap().abs() < 1e-12, "{p0:?}");
+        assert_eq!(p0.trim_deg, Some(0.0));
+        for p in &c.points {
+            assert!(p.trim_deg.unwrap().abs() < 89.5, "{p:?}");
+        }
+        // G above M: the arm capsizes.
+        assert!(c.points[1].gz_m.unwrap() < 0.0);
+        // An initial trim that does not balance leaves heel 0 unbalanced.
+        let off = Orientation {
+            theta0: (up.trim_deg - 0.5).to_radians(),
+            ..o
+        };
+        let c = hull.gz_free_trim(&load, &[0.0, 5.0], &off).unwrap();
+        assert!(!c.points[0].balanced && c.points[0].gz_m.is_none());
+        assert!(c.points.iter().all(|p| p.trim_deg.is_none_or(|t| t.abs() < 89.5)));
     }
 }

@@ -294,10 +294,12 @@ impl Hull {
     /// Newton from upright first. When that is not a stable equilibrium
     /// (G above the upright metacentre, or a loll to one side), every stable
     /// equilibrium is searched for ([`Hull::stable_equilibria`]) and the one
-    /// nearest upright in heel is returned (to port on a tie), the others
-    /// being listed in [`Equilibrium::alternatives`]: a hull let go upright
-    /// lolls to the nearest one, and floats inverted only when there is no
-    /// stable heel below 90°. The choice is explained in
+    /// the hull comes to when let go upright is returned: the first stable
+    /// heel in the direction the upright moment drives it (to port when
+    /// there is no moment, as for a symmetric loll), the others being listed
+    /// in [`Equilibrium::alternatives`]. So a hull lolls when it can, and
+    /// floats inverted only when there is no stable heel on its way to 180°.
+    /// The choice is explained in
     /// [`Equilibrium::note`]. Only when no stable equilibrium exists is an
     /// unstable balance returned, marked [`Condition::Unstable`].
     pub fn equilibrium(&self, load: &Loading, rho: f64) -> Result<Equilibrium> {
@@ -347,9 +349,9 @@ impl Hull {
         let upright = gm0.map_or(String::new(), |g| format!(" (upright GM_T = {g:.4} m)"));
         let why = match condition {
             Condition::Upright => format!("floats upright and stable{upright}"),
-            Condition::Heeled => format!("heeled {}, the stable equilibrium nearest upright{upright}", side(heel)),
+            Condition::Heeled => format!("heeled {}, the stable equilibrium reached from upright{upright}", side(heel)),
             Condition::Loll => format!(
-                "the upright is unstable{upright}: the hull lolls to {}, the stable equilibrium nearest upright",
+                "the upright is unstable{upright}: the hull lolls to {}, the first stable equilibrium it reaches from upright",
                 side(heel)
             ),
             _ => format!(
@@ -366,8 +368,8 @@ impl Hull {
         Ok(self.finish(t, it, condition, h, alternatives, format!("{why}{also}")))
     }
 
-    /// Every stable equilibrium of `load` found, nearest upright first (port
-    /// before starboard on a tie): the heels where the free-trim righting
+    /// Every stable equilibrium of `load` found, the one the hull comes to
+    /// from upright first (see [`Hull::equilibrium`]): the heels where the free-trim righting
     /// arm (trim balanced about the y axis) falls through zero are scanned
     /// every 5° around the full circle, and each is refined by Newton in
     /// heel and trim together.
@@ -406,8 +408,10 @@ impl Hull {
             psi: 0.0,
         };
         let mut starts: Vec<(f64, f64)> = vec![];
+        let mut gz0 = None;
         if let Ok(curve) = self.gz_free_trim(load, &heels, &o) {
             let p = &curve.points;
+            gz0 = p.iter().find(|q| q.heel_deg == 0.0).and_then(|q| q.gz_m);
             let n = p.len();
             for k in 0..n {
                 let (a, b) = (&p[k], &p[(k + 1) % n]);
@@ -446,12 +450,20 @@ impl Hull {
             }
         }
         let key = |u: &(Trial, usize, Hydrostatics)| snap_deg(normalise_deg(u.0.phi.to_degrees()));
-        found.sort_by(|a, b| {
-            let (ha, hb) = (key(a), key(b));
-            ha.abs()
-                .total_cmp(&hb.abs())
-                .then(hb.total_cmp(&ha))
-        });
+        // The hull let go upright turns the way the upright moment drives
+        // it (GZ > 0 at heel 0 rights a port heel, so it drives to
+        // starboard), to port when there is none; the equilibria are ranked
+        // by the heel travelled that way, the first being where it stops.
+        let dir = match gz0 {
+            Some(g) if g > 1e-10 => -1.0,
+            _ => 1.0,
+        };
+        let travel = |u: &(Trial, usize, Hydrostatics)| {
+            let d = (dir * key(u)).rem_euclid(360.0);
+            // Within 1e-6° of upright counts as no travel.
+            if d > 360.0 - 1e-6 { 0.0 } else { d }
+        };
+        found.sort_by(|a, b| travel(a).total_cmp(&travel(b)));
         Ok(found)
     }
 
