@@ -76,6 +76,31 @@ impl RawMesh {
         self
     }
 
+    /// The mesh without the vertices no triangle uses (indices renumbered
+    /// in order; out-of-range indices are left for validation to report).
+    pub fn compacted(&self) -> Self {
+        let mut used = vec![u32::MAX; self.vertices.len()];
+        let mut vertices = vec![];
+        let mut triangles = Vec::with_capacity(self.triangles.len());
+        for t in &self.triangles {
+            if t.iter().any(|&i| i as usize >= self.vertices.len()) {
+                return self.clone();
+            }
+            triangles.push(t.map(|i| {
+                let u = &mut used[i as usize];
+                if *u == u32::MAX {
+                    *u = vertices.len() as u32;
+                    vertices.push(self.vertices[i as usize]);
+                }
+                *u
+            }));
+        }
+        Self {
+            vertices,
+            triangles,
+        }
+    }
+
     /// The directed boundary edges (a → b used once, b → a never), in the
     /// order of the triangles.
     fn boundary_edges(&self) -> Vec<(u32, u32)> {
@@ -101,12 +126,13 @@ impl RawMesh {
     /// it and shared by both halves; faces lying in the centreplane (a
     /// closed half hull's flat side) are dropped first.
     pub fn mirrored(&self, tol: f64) -> Result<(Self, String)> {
+        let this = self.compacted();
         let (mut ylo, mut yhi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for v in &self.vertices {
+        for v in &this.vertices {
             ylo = ylo.min(v[1]);
             yhi = yhi.max(v[1]);
         }
-        if self.vertices.is_empty() || (ylo < -tol && yhi > tol) {
+        if this.vertices.is_empty() || (ylo < -tol && yhi > tol) {
             return Err(HydroError::InvalidMesh(format!(
                 "mirror: a half hull must lie on one side of the centreplane y = 0, but this mesh spans y from {ylo:.6} to {yhi:.6} m"
             )));
@@ -116,7 +142,7 @@ impl RawMesh {
                 "mirror: the mesh is flat in y (it lies in the centreplane)".into(),
             ));
         }
-        let mut half = self.clone();
+        let mut half = this;
         let on: Vec<bool> = half.vertices.iter().map(|v| v[1].abs() <= tol).collect();
         for (v, &o) in half.vertices.iter_mut().zip(&on) {
             if o {
