@@ -697,7 +697,12 @@ impl CriteriaArgs {
         let axis: Axis = self.axis.parse()?;
         let report = hull
             .imo_criteria(&load, self.hull.rho, axis, self.flooding_angle)
-            .map_err(|e| format!("{e}: criteria need a whole curve"))?;
+            .map_err(|e| match e {
+                capsize_hydro::HydroError::Unbalanced { .. } => {
+                    format!("{e}: criteria need a whole curve")
+                }
+                e => e.to_string(),
+            })?;
         let result = &report.criteria;
         if self.json {
             return print_json(&report);

@@ -131,7 +131,11 @@ pub fn imo_general(
             "m·rad",
         ),
         verdict(
-            format!("area under GZ 30-{}", label(e40.max(30.0), 40.0)),
+            if e40 <= 30.0 {
+                format!("area under GZ 30-θf (θf = {theta_f}°: none)")
+            } else {
+                format!("area under GZ 30-{}", label(e40, 40.0))
+            },
             0.030,
             a3040,
             "m·rad",
