@@ -130,3 +130,126 @@ def test_azimuth_scan_finds_the_minimum_stability_root():
     assert len(best) == 1 and best[0]["kind"] == "minimum"
     # It is the smallest dynamic arm among the roots.
     assert best[0]["ld_mrad"] == min(r["ld_mrad"] for r in s["roots"])
+
+
+def test_from_arrays_takes_any_numeric_dtype_and_plain_lists():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]])
+    t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    want = 1.0 / 6.0
+    for vv, tt in [
+        (v, t),
+        (v.astype(np.float32), t.astype(np.int32)),
+        (v.astype(np.int64), t.astype(np.uint16)),
+        (v.tolist(), t.tolist()),
+        (v, t.astype(np.float64)),
+        (np.asfortranarray(v), t[:, :]),
+    ]:
+        assert capsize.Hull.from_arrays(vv, tt).volume == pytest.approx(want, rel=1e-12)
+    with pytest.raises(ValueError, match="N×3"):
+        capsize.Hull.from_arrays(v[:, :2], t)
+    with pytest.raises(ValueError, match="N×3"):
+        capsize.Hull.from_arrays([], t)
+    with pytest.raises(ValueError, match="numbers"):
+        capsize.Hull.from_arrays(np.array([["a", "b", "c"]]), t)
+    with pytest.raises(ValueError, match="not a vertex index"):
+        capsize.Hull.from_arrays(v, t + 0.5)
+    with pytest.raises(ValueError, match="not a vertex index"):
+        capsize.Hull.from_arrays(v, -t)
+
+
+def test_signatures_show_the_real_defaults():
+    for f in [capsize.Hull.hydrostatics, capsize.Hull.equilibrium, capsize.Hull.gz_curve, capsize.Hull.gz_free_trim, capsize.Hull.azimuth_scan, capsize.Hull.roll_table, capsize.Hull.criteria]:
+        sig = f.__text_signature__
+        assert "rho=1.025" in sig and "Ellipsis" not in sig and "..." not in sig, sig
+    assert 'units="m"' in capsize.Hull.from_file.__text_signature__ or "units='m'" in capsize.Hull.from_file.__text_signature__
+
+
+def test_single_heels_and_one_point_criteria_never_raise_panic_exception():
+    h = capsize.Hull.box(10.0, 4.0, 3.0)
+    for heels in ([5.0], [10.0], np.array([0.0])):
+        assert len(h.gz_curve(heels, kg=1.0, volume=60.0)) == 1
+        assert len(h.gz_free_trim(heels, kg=1.0, volume=60.0)) == 1
+        assert len(h.gz_free_trim(heels, kg=1.0, volume=60.0, solver="krylov")) == 1
+        assert h.kn([60.0], heels).shape == (1, 1)
+    with pytest.raises(ValueError, match="at least two points"):
+        capsize.imo_criteria([0.0], [0.0], 1.0)
+    with pytest.raises(ValueError):
+        capsize.imo_criteria([], [], 1.0)
+    with pytest.raises(ValueError, match="flooding"):
+        capsize.imo_criteria([0.0, 10.0, 20.0], [0.0, 0.1, 0.2], 1.0, 200.0)
+    for bad in ([], [float("nan")], [0.0, float("inf")]):
+        with pytest.raises(ValueError):
+            h.gz_curve(bad, kg=1.0, volume=60.0)
+    with pytest.raises(ValueError):
+        h.kn([], [0.0, 10.0])
+
+
+def test_the_triangle_budget_refuses_huge_specs_at_once():
+    with pytest.raises(ValueError, match="CAPSIZE_MAX_TRIANGLES"):
+        capsize.Hull.from_spec("box:L=10,B=10,D=10,nx=100000,ny=100000,nz=100000")
+    with pytest.raises(ValueError, match="triangles"):
+        capsize.Hull.box(10.0, 10.0, 10.0, nx=100000, ny=100000, nz=100000)
+
+
+def write_binary_stl(path, triangles):
+    import struct
+    with open(path, "wb") as f:
+        f.write(b"\0" * 80 + struct.pack("<I", len(triangles)))
+        for tri in triangles:
+            f.write(struct.pack("<3f", 0, 0, 0))
+            for p in tri:
+                f.write(struct.pack("<3f", *p))
+            f.write(b"\0\0")
+
+
+def test_from_file_scales_mirrors_and_closes_a_cad_half_hull(tmp_path):
+    # The port half of a 120 x 20 x 12 m box in millimetres, open on the
+    # centreplane and at the deck.
+    x0, x1, y1, z1 = -60000.0, 60000.0, 10000.0, 12000.0
+    quads = [
+        ((x0, 0, 0), (x0, y1, 0), (x1, y1, 0), (x1, 0, 0)),
+        ((x0, y1, 0), (x0, y1, z1), (x1, y1, z1), (x1, y1, 0)),
+        ((x0, 0, 0), (x0, 0, z1), (x0, y1, z1), (x0, y1, 0)),
+        ((x1, 0, 0), (x1, y1, 0), (x1, y1, z1), (x1, 0, z1)),
+    ]
+    tris = [t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))]
+    p = tmp_path / "half.stl"
+    write_binary_stl(p, tris)
+    with pytest.raises(ValueError, match="--mirror"):
+        capsize.Hull.from_file(p)
+    h = capsize.Hull.from_file(p, units="mm", mirror=True, close_deck=True)
+    assert h.volume == pytest.approx(120 * 20 * 12, rel=1e-12)
+    assert len(h.notes) == 3 and "mirrored" in h.notes[1] and "z = 12.0000" in h.notes[2]
+    assert h.warnings == []
+    big = capsize.Hull.from_file(p, mirror=True, close_deck=True)
+    assert any("implausible" in w for w in big.warnings)
+    assert capsize.Hull.from_file(p, scale=0.002, mirror=True, close_deck=True).volume == pytest.approx(8 * 120 * 20 * 12, rel=1e-12)
+    with pytest.raises(ValueError, match="units"):
+        capsize.Hull.from_file(p, units="yd")
+    with pytest.raises(ValueError, match="weld tolerance"):
+        capsize.Hull.from_file(p, weld_tol=-1.0)
+
+
+def test_garbage_files_and_unknown_specs_have_clear_messages(tmp_path):
+    p = tmp_path / "noise.stl"
+    p.write_bytes(bytes((i * 37 + 11) % 256 for i in range(1000)))
+    with pytest.raises(ValueError, match="not an STL file"):
+        capsize.Hull.from_file(p)
+    with pytest.raises(ValueError, match="built-in specs are box:L="):
+        capsize.Hull.from_spec("sphere:R=3")
+    with pytest.raises(OSError, match="directory"):
+        capsize.Hull.from_file(tmp_path)
+
+
+def test_criteria_take_gm0_upright_and_report_the_loll():
+    # Box B = 20, T = 10, KG 8.6: GM0 = 5 + 10/3 - 8.6 < 0, loll at tan φ = 0.4.
+    h = capsize.Hull.box(40.0, 20.0, 20.0, nx=2, ny=2, nz=2)
+    r = h.criteria(kg=8.6, volume=8000.0)
+    assert r["gm0_m"] == pytest.approx(5 + 10 / 3 - 8.6, abs=1e-9)
+    assert r["angle_of_loll_deg"] == pytest.approx(math.degrees(math.atan(0.4)), abs=1e-6)
+    assert not r["pass"]
+    assert h.upright(kg=8.6, volume=8000.0)["gmt_m"] == pytest.approx(r["gm0_m"], abs=1e-12)
+    e = h.equilibrium(kg=8.6, volume=8000.0)
+    assert e["condition"] == "loll" and len(e["alternatives"]) == 1 and "lolls" in e["note"]
+    inv = capsize.Hull.box(40.0, 10.0, 10.0).equilibrium(kg=9.0, volume=1600.0)
+    assert inv["condition"] == "inverted" and inv["heel_deg"] == 180.0 and inv["draft_m"] == pytest.approx(6.0)

@@ -4,6 +4,7 @@ Units are SI (m, m^3, t, s); angles are in degrees. Ship axes: x forward,
 y to port, z up; heel to port and trim by the bow are positive.
 """
 
+import os
 from typing import Any, Optional, Sequence
 
 import numpy as np
@@ -18,14 +19,20 @@ class Hull:
     """A closed, consistently oriented triangle-mesh hull in ship axes (m)."""
 
     @staticmethod
-    def from_file(path: str) -> "Hull":
-        """Read an STL (binary or ASCII) or OBJ file; raises OSError or ValueError."""
+    def from_file(path: str | os.PathLike[str], *, scale: float = 1.0, units: str = "m", close_deck: bool = False, mirror: bool = False, weld_tol: Optional[float] = None) -> "Hull":
+        """Read an STL (binary or ASCII) or OBJ file; raises OSError or ValueError.
+
+        Coordinates in `units` ("mm", "cm", "m", "in", "ft") times `scale`; `mirror`
+        completes a half hull open on y = 0; `close_deck` caps planar open loops (a deck,
+        a transom); `weld_tol` (m) welds closer vertices (default 1e-9 of the extent).
+        What was done is in `notes`."""
     @staticmethod
-    def from_spec(spec: str) -> "Hull":
-        """A built-in hull such as "box:L=10,B=10,D=10", or a file path."""
+    def from_spec(spec: str, *, scale: float = 1.0, units: str = "m", close_deck: bool = False, mirror: bool = False, weld_tol: Optional[float] = None) -> "Hull":
+        """A built-in hull such as "box:L=10,B=10,D=10", or a file path, with the options of from_file."""
     @staticmethod
-    def from_arrays(vertices: npt.NDArray[np.float64], triangles: npt.NDArray[np.int64]) -> "Hull":
-        """A hull from vertices (N×3, m) and triangles (M×3, counter-clockwise from outside)."""
+    def from_arrays(vertices: npt.ArrayLike, triangles: npt.ArrayLike) -> "Hull":
+        """A hull from vertices (N×3, m) and triangles (M×3, counter-clockwise from outside):
+        numpy arrays of any integer or floating dtype, or nested sequences."""
     @staticmethod
     def box(L: float, B: float, D: float, nx: int = 4, ny: int = 4, nz: int = 4) -> "Hull":
         """A box L × B × D (m); keel at z = 0, midships at x = 0."""
@@ -54,12 +61,22 @@ class Hull:
     @property
     def warnings(self) -> list[str]: ...
     @property
+    def notes(self) -> list[str]:
+        """What the loading options did (scaling, welding, mirroring, caps added)."""
+    @property
     def bounds(self) -> npt.NDArray[np.float64]:
         """[[xmin, ymin, zmin], [xmax, ymax, zmax]] (m)."""
     def hydrostatics(self, draft: float, heel: float = 0.0, trim: float = 0.0, kg: Optional[float] = None, rho: float = 1.025) -> dict[str, Any]:
         """Hydrostatics at z = draft + x·tan(trim) + y·tan(heel); keys as in the CLI's JSON."""
     def equilibrium(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, rho: float = 1.025) -> dict[str, Any]:
-        """Free-floating equilibrium: draft_m, heel_deg, trim_deg, stable, hydrostatics."""
+        """Free-floating equilibrium: draft_m, heel_deg, trim_deg, stable, hydrostatics, condition
+        ("upright", "heeled", "loll", "inverted" or "unstable"), alternatives (the other stable
+        equilibria found) and note (which one is returned and why)."""
+    def upright(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, rho: float = 1.025) -> dict[str, Any]:
+        """Hydrostatics at the upright waterplane (heel 0, trim balanced); gmt_m is GM0 = KM - KG."""
+    def criteria(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, axis: str = "fixed", flooding_angle: Optional[float] = None, rho: float = 1.025) -> dict[str, Any]:
+        """The IMO 2008 IS Code general criteria on the GZ curve from upright, GM0 taken upright:
+        criteria, pass, gm0_m, angle_of_loll_deg, heel_deg, gz_m."""
     def roll_table(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, axis: str = "fixed", rho: float = 1.025) -> dict[str, Any]:
         """GZ every degree over 0-180 deg from the upright equilibrium (trim held, or free about "x", "y", "z"):
         heel_deg, gz_m (numpy arrays), gm_m, axis, equilibrium. ValueError unless the loading floats upright and stable."""
@@ -121,4 +138,5 @@ class FreeTrimCurve:
     def __len__(self) -> int: ...
 
 def imo_criteria(heels: Sequence[float], gz: Sequence[float], gm0: float, flooding_angle: Optional[float] = None) -> list[dict[str, Any]]:
-    """The IMO 2008 IS Code general criteria (Part A 2.2) on a GZ curve."""
+    """The IMO 2008 IS Code general criteria (Part A 2.2) on a GZ curve of at least two points;
+    areas and maxima are taken within the downflooding angle θf (0 < θf <= 180)."""
