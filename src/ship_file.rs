@@ -8,6 +8,8 @@
 //! source = "wigley:L=100,B=10,T=6.25,D=8"   # a spec, or a mesh file relative to this file
 //! rho = 1.025                                # t/m³ (default sea water)
 //! lost = []                                  # compartments, as for `--lost`
+//! units = "m"                                # mm, cm, m, in, ft; also scale,
+//!                                            # close_deck, mirror, weld_tol
 //!
 //! [loading]
 //! volume_m3 = 2776.7                         # or mass_t
@@ -45,6 +47,25 @@ pub struct HullSection {
     /// Lost compartments, `SPEC_OR_FILE[@mu=..][@at=x,y,z]`.
     #[serde(default)]
     pub lost: Vec<String>,
+    /// The unit of the mesh's coordinates: `mm`, `cm`, `m`, `in` or `ft`.
+    #[serde(default = "metre")]
+    pub units: String,
+    /// A further factor on the coordinates.
+    #[serde(default = "one")]
+    pub scale: f64,
+    /// Cap planar open boundary loops (an open deck or transom).
+    #[serde(default)]
+    pub close_deck: bool,
+    /// Complete a half hull, open on y = 0, by its mirror image.
+    #[serde(default)]
+    pub mirror: bool,
+    /// The weld tolerance (m); by default 1e-9 of the mesh's extent.
+    #[serde(default)]
+    pub weld_tol: Option<f64>,
+}
+
+fn metre() -> String {
+    "m".into()
 }
 
 fn sea() -> f64 {
@@ -115,7 +136,14 @@ impl ShipFile {
     /// the ship file) unless it is a spec or an absolute path.
     pub fn ship(&self, base: &Path) -> Result<Ship> {
         let source = resolve(&self.hull.source, base);
-        let mut hull = Hull::from_spec_or_path(&source)?;
+        let opts = capsize_hydro::MeshOptions {
+            units: self.hull.units.parse()?,
+            scale: self.hull.scale,
+            weld_tol: self.hull.weld_tol,
+            mirror: self.hull.mirror,
+            close_deck: self.hull.close_deck,
+        };
+        let mut hull = Hull::from_spec_or_path_with(&source, &opts)?;
         if !self.hull.lost.is_empty() {
             let compartments = self
                 .hull

@@ -22,12 +22,39 @@ pub struct HullArgs {
     /// `box:L=10,B=6,D=10@mu=0.95@at=15,3,0`. May be repeated.
     #[arg(long = "lost", value_name = "COMPARTMENT")]
     pub lost: Vec<String>,
+    /// Multiply the mesh's coordinates by this factor (after --units).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    pub scale: f64,
+    /// The unit of the mesh's coordinates: mm, cm, m, in or ft.
+    #[arg(long, default_value = "m")]
+    pub units: String,
+    /// Cap planar open boundary loops (an open deck or transom).
+    #[arg(long)]
+    pub close_deck: bool,
+    /// Complete a half hull, open on y = 0, by its mirror image.
+    #[arg(long)]
+    pub mirror: bool,
+    /// Weld vertices closer than this (m, after scaling); by default 1e-9
+    /// of the mesh's extent.
+    #[arg(long, value_name = "METRES", allow_hyphen_values = true)]
+    pub weld_tol: Option<f64>,
 }
 
 impl HullArgs {
-    /// Loads the hull, printing mesh warnings to stderr.
+    /// Loads the hull, printing what the mesh options did and mesh warnings
+    /// to stderr.
     pub fn load(&self) -> Result<Hull, capsize_hydro::HydroError> {
-        let hull = Hull::from_spec_or_path(&self.hull)?;
+        let opts = capsize_hydro::MeshOptions {
+            units: self.units.parse()?,
+            scale: self.scale,
+            weld_tol: self.weld_tol,
+            mirror: self.mirror,
+            close_deck: self.close_deck,
+        };
+        let hull = Hull::from_spec_or_path_with(&self.hull, &opts)?;
+        for n in hull.notes() {
+            eprintln!("capsize: note: {n}");
+        }
         for w in hull.warnings() {
             eprintln!("capsize: warning: {w}");
         }

@@ -235,6 +235,7 @@ impl EquilibriumArgs {
             e.residual_arm_m,
             if e.stable { "stable" } else { "UNSTABLE" }
         );
+        println!("{}", e.note);
         print_hydrostatics(&e.hydrostatics);
         Ok(())
     }
@@ -255,7 +256,7 @@ pub struct GzArgs {
     /// curve of minimum stability), or `all`.
     #[arg(long, default_value = "fixed")]
     axis: String,
-    /// Initial trim θ0 (deg); by default the equilibrium trim of the loading.
+    /// Initial trim θ0 (deg); by default the trim of the upright waterplane (heel 0, trim balanced).
     /// With `--axis fixed` this is the trim held.
     #[arg(long, alias = "trim", allow_hyphen_values = true)]
     initial_trim: Option<f64>,
@@ -300,7 +301,7 @@ impl GzArgs {
         let solver: capsize_hydro::free_trim::Solver = self.solver.parse()?;
         let theta0 = match self.initial_trim {
             Some(t) => t,
-            None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,
+            None => hull.upright(&load, self.hull.rho)?.trim_deg,
         };
         if axes == [Axis::Fixed] && self.plot_trim.is_none() {
             let curve = hull.gz_fixed_trim(&load, &heels, theta0)?;
@@ -437,7 +438,7 @@ pub struct ScanArgs {
     /// Reference axis: x, y or z (z' scans the twist Ψ over the full circle).
     #[arg(long, default_value = "z")]
     axis: String,
-    /// Initial trim θ0 (deg); by default the equilibrium trim.
+    /// Initial trim θ0 (deg); by default the upright trim (heel 0, trim balanced).
     #[arg(long, allow_hyphen_values = true)]
     initial_trim: Option<f64>,
     /// Azimuth ψ (deg).
@@ -456,7 +457,7 @@ impl ScanArgs {
         let load = self.load.loading(self.hull.rho)?;
         let theta0 = match self.initial_trim {
             Some(t) => t,
-            None => hull.equilibrium(&load, self.hull.rho)?.trim_deg,
+            None => hull.upright(&load, self.hull.rho)?.trim_deg,
         };
         let o = Orientation {
             axis: self.axis.parse()?,
@@ -570,20 +571,27 @@ impl CriteriaArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
         let load = self.load.loading(self.hull.rho)?;
-        let heels: Vec<f64> = (0..=90).map(f64::from).collect();
         let axis: Axis = self.axis.parse()?;
-        let table = hull
-            .gz_from_equilibrium(&load, self.hull.rho, &heels, axis)
-            .map_err(|e| format!("{e}: criteria need a whole curve"))?;
-        let (gm0, gz) = (table.gm_m().unwrap_or(f64::NAN), table.gz_m);
-        let result = capsize_hydro::criteria::imo_general(&heels, &gz, gm0, self.flooding_angle)?;
+        let report = hull
+            .imo_criteria(&load, self.hull.rho, axis, self.flooding_angle)
+            .map_err(|e| match e {
+                capsize_hydro::HydroError::Unbalanced { .. } => {
+                    format!("{e}: criteria need a whole curve")
+                }
+                e => e.to_string(),
+            })?;
+        let result = &report.criteria;
         if self.json {
-            return print_json(
-                &serde_json::json!({"axis": axis, "criteria": result, "pass": result.iter().all(|c| c.pass)}),
-            );
+            return print_json(&report);
         }
         println!("IMO 2008 IS Code, Part A 2.2 ({}):", axis_name(axis));
-        for c in &result {
+        if let Some(loll) = report.angle_of_loll_deg {
+            println!(
+                "  angle of loll {loll:.3} deg: the upright is unstable (GM0 = {:.4} m)",
+                report.gm0_m
+            );
+        }
+        for c in result {
             let actual = c.actual.map_or("-".to_string(), |a| format!("{a:.4}"));
             println!(
                 "  {:<32} required >= {:<6} {:<6} found {:>9}  {}",
