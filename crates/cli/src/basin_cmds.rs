@@ -9,7 +9,9 @@ use crate::plot::{LineChart, Raster, Series};
 use crate::roll_cmds::ModelArgs;
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
-use capsize_roll::integrity::{IntegrityPoint, measure, pending_basins, unforced_reference};
+use capsize_roll::integrity::{
+    IntegrityPoint, SweepConfig, measure, pending_basins, unforced_reference,
+};
 use capsize_roll::sweep_store::SweepStore;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -337,15 +339,6 @@ pub(crate) fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
     }
 }
 
-#[derive(Serialize)]
-struct SweepConfig<'a> {
-    kind: &'static str,
-    model: &'a Model,
-    options: &'a BasinOptions,
-    omegas: &'a [f64],
-    forcings: &'a [f64],
-}
-
 fn with_ext(prefix: &Path, ext: &str) -> PathBuf {
     let mut s = prefix.as_os_str().to_owned();
     s.push(".");
@@ -363,7 +356,7 @@ fn run_sweep(
 ) -> CliResult {
     let opts = grid.options()?;
     let config = SweepConfig {
-        kind: if map { "integrity-map" } else { "integrity" },
+        kind: SweepConfig::kind_of(map),
         model,
         options: &opts,
         omegas,

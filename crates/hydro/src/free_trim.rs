@@ -162,7 +162,7 @@ impl Orientation {
 
 /// One point of a free-trim GZ curve. Quantities that exist only where the
 /// hull balances are `None` at unbalanced points.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct FreeTrimPoint {
     /// Heel η (deg): the angle of rotation about the reference axis.
     pub heel_deg: f64,
@@ -195,7 +195,7 @@ pub struct FreeTrimPoint {
 }
 
 /// A free-trim GZ curve.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct FreeTrimCurve {
     /// The reference axis.
     pub axis: Axis,

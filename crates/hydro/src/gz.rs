@@ -15,10 +15,10 @@ use crate::error::{HydroError, Result, finite};
 use crate::hull::Hull;
 use crate::math::Vec3;
 use crate::waterplane::Waterplane;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// One point of a GZ curve.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct GzPoint {
     /// Heel φ (deg).
     pub heel_deg: f64,
@@ -40,7 +40,7 @@ pub struct GzPoint {
 }
 
 /// The summary of a curve over positive heel.
-#[derive(Debug, Clone, Serialize, Default)]
+#[derive(Debug, Clone, Serialize, Deserialize, Default)]
 pub struct GzSummary {
     /// The largest GZ (m).
     pub gz_max_m: f64,
@@ -59,7 +59,7 @@ pub struct GzSummary {
 }
 
 /// A GZ curve with its summary.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct GzCurve {
     /// The points, in the order of the heels asked for.
     pub points: Vec<GzPoint>,

@@ -13,7 +13,7 @@ use numpy::prelude::*;
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple, PyType};
 
 /// A computed safe basin with its integrity measures.
 #[pyclass(name = "Basin", module = "capsize.roll", frozen)]
@@ -21,6 +21,33 @@ pub struct PyBasin {
     basin: Basin,
     point: IntegrityPoint,
     reference: Option<Reference>,
+}
+
+/// The pickled state of a [`PyBasin`]: the measures are recomputed from it.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct BasinState {
+    basin: Basin,
+    reference: Option<Reference>,
+    omega: f64,
+    f: f64,
+}
+
+impl PyBasin {
+    /// `basin` of the model at (Ω, F), measured against `reference` if any.
+    fn measured(basin: Basin, reference: Option<Reference>, omega: f64, f: f64) -> Self {
+        let none = Reference {
+            omega,
+            safe_area: f64::NAN,
+            safe_fraction: f64::NAN,
+            lim: f64::NAN,
+        };
+        let point = measure(&basin, reference.as_ref().unwrap_or(&none), omega, f);
+        Self {
+            basin,
+            point,
+            reference,
+        }
+    }
 }
 
 #[pymethods]
@@ -106,6 +133,38 @@ impl PyBasin {
         self.basin.cycles
     }
 
+    /// Rebuilds a pickled basin (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        let st: BasinState = crate::convert::from_state(state)?;
+        let n = st.basin.window.len();
+        if [
+            st.basin.classes.len(),
+            st.basin.capsize_cycle.len(),
+            st.basin.on_main_attractor.len(),
+        ]
+        .iter()
+        .any(|&k| k != n)
+        {
+            return Err(PyValueError::new_err(
+                "cannot unpickle: the basin's arrays do not match its grid",
+            ));
+        }
+        Ok(Self::measured(st.basin, st.reference, st.omega, st.f))
+    }
+
+    /// Pickles the basin (grid, classes, attractor, reference) bit for bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let b = slf.get();
+        let st = BasinState {
+            basin: b.basin.clone(),
+            reference: b.reference,
+            omega: b.point.omega,
+            f: b.point.f,
+        };
+        crate::convert::reduce(slf.as_any(), &st)
+    }
+
     fn __repr__(&self) -> String {
         let w = self.basin.window;
         format!(
@@ -121,7 +180,7 @@ impl PyBasin {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn options(
+pub(crate) fn options(
     x_range: (f64, f64),
     v_range: (f64, f64),
     nx: usize,
@@ -143,7 +202,7 @@ fn options(
     Ok(o)
 }
 
-fn with_phase(model: &Model, psi0_deg: Option<f64>) -> PyResult<Model> {
+pub(crate) fn with_phase(model: &Model, psi0_deg: Option<f64>) -> PyResult<Model> {
     let mut m = model.clone();
     if let Some(p) = psi0_deg {
         if !p.is_finite() {
@@ -201,28 +260,11 @@ fn basin(
         } else {
             None
         };
-        let dummy = Reference {
-            omega: m.forcing.omega,
-            safe_area: f64::NAN,
-            safe_fraction: f64::NAN,
-            lim: f64::NAN,
-        };
-        let point = measure(
-            &b,
-            r.as_ref().unwrap_or(&dummy),
-            m.forcing.omega,
-            m.forcing.f,
-        );
-        Ok(PyBasin {
-            basin: b,
-            point,
-            reference: r,
-        })
+        Ok(PyBasin::measured(b, r, m.forcing.omega, m.forcing.f))
     })
     .map_err(roll_err)
 }
 
-#[allow(clippy::too_many_arguments)]
 fn sweep_dict<'py>(
     py: Python<'py>,
     model: &Model,
@@ -254,6 +296,19 @@ fn sweep_dict<'py>(
             Ok(pts)
         })
         .map_err(roll_err)?;
+    points_dict(py, &pts, omegas, forcings, map)
+}
+
+/// The dict of numpy arrays of a finished sweep, `pts` in (i_omega, i_f)
+/// order: `omega`, `f` and `gim`, `lim`, `lim_normalized`, `safe_fraction`
+/// of shape (len(f), len(omega)) for a map, (len(f),) for a curve.
+pub(crate) fn points_dict<'py>(
+    py: Python<'py>,
+    pts: &[IntegrityPoint],
+    omegas: &[f64],
+    forcings: &[f64],
+    map: bool,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let col = |f: fn(&IntegrityPoint) -> f64| pts.iter().map(f).collect::<Vec<f64>>();
     let shaped = |v: Vec<f64>| -> PyResult<Bound<'py, PyAny>> {

@@ -2,16 +2,19 @@
 //!
 //! Bad input (invalid parameters, meshes, curves) raises `ValueError` with the
 //! same message as in Rust; numerical failures raise `RuntimeError`;
-//! an interruption raises `KeyboardInterrupt`.
+//! an interruption raises `KeyboardInterrupt`; files that cannot be read or
+//! written raise `OSError`.
 
 use capsize_hydro::HydroError;
 use capsize_roll::RollError;
 use pyo3::PyErr;
 use pyo3::exceptions::{PyKeyboardInterrupt, PyOSError, PyRuntimeError, PyValueError};
 
-/// Converts a roll error to a Python exception.
+/// Converts a roll error to a Python exception (`OSError` for files, such
+/// as a results store that cannot be opened or holds another sweep).
 pub fn roll_err(e: RollError) -> PyErr {
     match e {
+        RollError::Io { .. } => PyOSError::new_err(e.to_string()),
         RollError::InvalidParameter { .. } | RollError::InvalidCurve(_) => {
             PyValueError::new_err(e.to_string())
         }

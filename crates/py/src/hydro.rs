@@ -10,6 +10,7 @@ use capsize_hydro::{
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::{PyTuple, PyType};
 
 /// A hull: a closed, consistently oriented triangle mesh in ship axes (m):
 /// x forward, y to port, z up. Build it from a file, a spec, arrays or a
@@ -41,6 +42,45 @@ impl PyHull {
         let axis: Axis = axis.parse().map_err(hydro_err)?;
         py.detach(|| self.inner.roll_table(&load, rho, axis))
             .map_err(hydro_err)
+    }
+}
+
+/// The pickled state of a hull: its checked mesh and the lost-buoyancy
+/// compartments with their permeabilities; the hull is rebuilt from them.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct HullState {
+    vertices: Vec<[f64; 3]>,
+    triangles: Vec<[u32; 3]>,
+    lost: Vec<(HullState, f64)>,
+}
+
+impl HullState {
+    fn of(h: &Hull) -> Self {
+        Self {
+            vertices: h.mesh().vertices.clone(),
+            triangles: h.mesh().triangles.clone(),
+            lost: h
+                .lost_compartments()
+                .iter()
+                .map(|(c, mu)| (Self::of(c), *mu))
+                .collect(),
+        }
+    }
+
+    fn build(self) -> capsize_hydro::Result<Hull> {
+        let hull = Hull::from_mesh(RawMesh {
+            vertices: self.vertices,
+            triangles: self.triangles,
+        })?;
+        if self.lost.is_empty() {
+            return Ok(hull);
+        }
+        let lost = self
+            .lost
+            .into_iter()
+            .map(|(c, mu)| Ok((c.build()?, mu)))
+            .collect::<capsize_hydro::Result<Vec<_>>>()?;
+        hull.with_lost_buoyancy(lost)
     }
 }
 
@@ -394,6 +434,20 @@ impl PyHull {
         PyArray2::from_vec2(py, &kn).map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
+    /// Rebuilds a pickled hull (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        let st: HullState = crate::convert::from_state(state)?;
+        Ok(Self {
+            inner: st.build().map_err(hydro_err)?,
+        })
+    }
+
+    /// Pickles the hull as its mesh and compartments (rebuilt bit for bit).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        crate::convert::reduce(slf.as_any(), &HullState::of(&slf.get().inner))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Hull(triangles={}, volume={:.6} m³)",
@@ -463,6 +517,17 @@ impl PyGzCurve {
     }
     fn __len__(&self) -> usize {
         self.inner.points.len()
+    }
+    /// Rebuilds a pickled curve (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        Ok(Self {
+            inner: crate::convert::from_state(state)?,
+        })
+    }
+    /// Pickles the curve through its serde state, bit for bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        crate::convert::reduce(slf.as_any(), &slf.get().inner)
     }
     fn __repr__(&self) -> String {
         format!(
@@ -555,6 +620,17 @@ impl PyFreeTrimCurve {
     }
     fn __len__(&self) -> usize {
         self.inner.points.len()
+    }
+    /// Rebuilds a pickled curve (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        Ok(Self {
+            inner: crate::convert::from_state(state)?,
+        })
+    }
+    /// Pickles the curve through its serde state, bit for bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        crate::convert::reduce(slf.as_any(), &slf.get().inner)
     }
 }
 

@@ -8,6 +8,7 @@ mod errors;
 mod hydro;
 mod loci;
 mod roll;
+mod sweep_units;
 
 use pyo3::prelude::*;
 
@@ -20,6 +21,7 @@ fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     roll::register(&roll_mod)?;
     basin::register(&roll_mod)?;
     loci::register(&roll_mod)?;
+    sweep_units::register(&roll_mod)?;
     m.add_submodule(&roll_mod)?;
     Ok(())
 }

@@ -13,7 +13,7 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple, PyType};
 
 /// The scaled roll model ẍ + 2ζẋ + d2|ẋ|ẋ + d3ẋ³ + R(x) = B + F cos(Ωτ + ψ0).
 ///
@@ -701,6 +701,20 @@ impl PyModel {
         d.set_item("section_x", PyArray1::from_vec(py, sx))?;
         d.set_item("section_xdot", PyArray1::from_vec(py, sxd))?;
         Ok(d)
+    }
+
+    /// Rebuilds a pickled model (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        let m: Model = crate::convert::from_state(state)?;
+        Model::new(m.restoring, m.damping, m.bias, m.forcing)
+            .map(Self::from_model)
+            .map_err(roll_err)
+    }
+
+    /// Pickles the model through its serde state, bit for bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        crate::convert::reduce(slf.as_any(), &slf.get().inner)
     }
 
     fn __repr__(&self) -> String {

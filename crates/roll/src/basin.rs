@@ -282,7 +282,8 @@ impl BasinOptions {
         }
     }
 
-    fn validate(&self) -> Result<()> {
+    /// Checks the grid, cycles, steps and tolerances.
+    pub fn validate(&self) -> Result<()> {
         Window::new(self.window.x, self.window.v, self.window.nx, self.window.nv)?;
         if self.cycles == 0 || self.cycles > 100_000 {
             return Err(RollError::InvalidParameter {

@@ -126,10 +126,126 @@ pub fn pending_basins(
         .sum()
 }
 
+/// The configuration a sweep's results file is keyed by (its header line,
+/// see [`crate::sweep_store`]): the CLI and the Python bindings write the
+/// same header, so a sweep started by one is resumed by the other.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct SweepConfig<'a> {
+    /// `"integrity"` (a curve: one Ω) or `"integrity-map"`.
+    pub kind: &'static str,
+    /// The model (its own F and Ω are replaced per point).
+    pub model: &'a Model,
+    /// Grid, cycles, integrator and bounds.
+    pub options: &'a BasinOptions,
+    /// The Ω values of the sweep.
+    pub omegas: &'a [f64],
+    /// The F values of the sweep.
+    pub forcings: &'a [f64],
+}
+
+impl SweepConfig<'_> {
+    /// The store kind of a curve (`map = false`) or a map.
+    pub fn kind_of(map: bool) -> &'static str {
+        if map { "integrity-map" } else { "integrity" }
+    }
+
+    /// Checks the options and the lists: F finite, Ω positive, neither empty.
+    pub fn validate(&self) -> Result<()> {
+        self.options.validate()?;
+        if self.omegas.is_empty() || self.forcings.is_empty() {
+            return Err(RollError::InvalidParameter {
+                name: "omegas/forcings",
+                reason: "empty list of Omega or F values".into(),
+            });
+        }
+        for &f in self.forcings {
+            crate::error::finite("forcing F", f)?;
+        }
+        for &w in self.omegas {
+            crate::error::positive("frequency Omega", w)?;
+        }
+        Ok(())
+    }
+}
+
+/// The unforced reference of Ω = `omegas[i_omega]` and the points of the
+/// forcings `i_fs` that are exactly 0 (which reuse the reference basin).
+/// One unit of a sweep; its results are those of [`integrity_sweep`].
+pub fn reference_task(
+    config: &SweepConfig<'_>,
+    i_omega: usize,
+    i_fs: &[usize],
+    monitor: Monitor<'_>,
+) -> Result<(Reference, Vec<IntegrityPoint>)> {
+    let omega = sweep_value(config.omegas, i_omega, "i_omega")?;
+    let mw = config.model.with_omega(omega);
+    let (reference, ref_basin) = unforced_reference(&mw, config.options, monitor)?;
+    let mut points = Vec::new();
+    for &i_f in i_fs {
+        let f = sweep_value(config.forcings, i_f, "i_f")?;
+        if f == 0.0 {
+            let mut p = measure(&ref_basin, &reference, omega, f);
+            p.i_omega = i_omega;
+            p.i_f = i_f;
+            points.push(p);
+        }
+    }
+    Ok((reference, points))
+}
+
+/// The points (i_omega, i_f) of the forcings `i_fs` that are not 0, against
+/// the `reference` of their Ω (from [`reference_task`]), each handed to
+/// `on_point` as soon as it is computed. One unit of a sweep.
+pub fn points_task(
+    config: &SweepConfig<'_>,
+    i_omega: usize,
+    i_fs: &[usize],
+    reference: &Reference,
+    monitor: Monitor<'_>,
+    on_point: &mut dyn FnMut(IntegrityPoint) -> Result<()>,
+) -> Result<()> {
+    let omega = sweep_value(config.omegas, i_omega, "i_omega")?;
+    if reference.omega.to_bits() != omega.to_bits() {
+        return Err(RollError::InvalidParameter {
+            name: "reference",
+            reason: format!(
+                "it is the reference of Omega = {}, not of {omega}",
+                reference.omega
+            ),
+        });
+    }
+    let mw = config.model.with_omega(omega);
+    for &i_f in i_fs {
+        let f = sweep_value(config.forcings, i_f, "i_f")?;
+        if f == 0.0 {
+            continue;
+        }
+        monitor.check()?;
+        let b = compute_basin(&mw.with_forcing_amplitude(f), config.options, monitor)?;
+        let mut p = measure(&b, reference, omega, f);
+        p.i_omega = i_omega;
+        p.i_f = i_f;
+        on_point(p)?;
+    }
+    Ok(())
+}
+
+fn sweep_value(values: &[f64], i: usize, name: &'static str) -> Result<f64> {
+    values
+        .get(i)
+        .copied()
+        .ok_or_else(|| RollError::InvalidParameter {
+            name,
+            reason: format!("index {i} is out of range (0..{})", values.len()),
+        })
+}
+
 /// Sweeps the integrity over `omegas` × `forcings` (F varies fastest),
 /// skipping the pairs for which `done(i_omega, i_f)`, and hands every new
 /// result to `on_point` as soon as it is computed. An F of exactly 0 reuses
-/// the reference basin. A curve is a sweep with one Ω.
+/// the reference basin. A curve is a sweep with one Ω. Built of
+/// [`reference_task`] and [`points_task`], the units a distributed run
+/// computes apart.
 pub fn integrity_sweep(
     model: &Model,
     omegas: &[f64],
@@ -139,32 +255,36 @@ pub fn integrity_sweep(
     done: &dyn Fn(usize, usize) -> bool,
     on_point: &mut dyn FnMut(IntegrityPoint) -> Result<()>,
 ) -> Result<()> {
+    let config = SweepConfig {
+        // The kind names a store only; the units do not read it.
+        kind: SweepConfig::kind_of(true),
+        model,
+        options: opts,
+        omegas,
+        forcings,
+    };
     for &f in forcings {
         crate::error::finite("forcing F", f)?;
     }
     for &w in omegas {
         crate::error::positive("frequency Omega", w)?;
     }
-    for (io, &omega) in omegas.iter().enumerate() {
-        if (0..forcings.len()).all(|i| done(io, i)) {
+    for io in 0..omegas.len() {
+        let pending: Vec<usize> = (0..forcings.len()).filter(|&i| !done(io, i)).collect();
+        if pending.is_empty() {
             continue;
         }
-        let mw = model.with_omega(omega);
-        let (reference, ref_basin) = unforced_reference(&mw, opts, monitor)?;
-        for (i_f, &f) in forcings.iter().enumerate() {
-            if done(io, i_f) {
+        let (reference, zeros) = reference_task(&config, io, &pending, monitor)?;
+        let mut zeros = zeros.into_iter().peekable();
+        // In F order: the F = 0 points slot in where they fall.
+        for &i_f in &pending {
+            if forcings[i_f] == 0.0 {
+                if let Some(p) = zeros.next() {
+                    on_point(p)?;
+                }
                 continue;
             }
-            monitor.check()?;
-            let mut p = if f == 0.0 {
-                measure(&ref_basin, &reference, omega, f)
-            } else {
-                let b = compute_basin(&mw.with_forcing_amplitude(f), opts, monitor)?;
-                measure(&b, &reference, omega, f)
-            };
-            p.i_omega = io;
-            p.i_f = i_f;
-            on_point(p)?;
+            points_task(&config, io, &[i_f], &reference, monitor, on_point)?;
         }
     }
     Ok(())

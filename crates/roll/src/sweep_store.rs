@@ -95,9 +95,17 @@ impl<T: Serialize + DeserializeOwned> SweepStore<T> {
         ))
     }
 
+    /// The line `record` is stored as (without its newline).
+    pub fn line(record: &T) -> Result<String> {
+        serde_json::to_string(record).map_err(|e| RollError::InvalidParameter {
+            name: "record",
+            reason: e.to_string(),
+        })
+    }
+
     /// Appends one record and flushes it to disk.
     pub fn append(&mut self, record: &T) -> Result<()> {
-        let mut line = serde_json::to_string(record).map_err(|e| io_err(&self.path, e))?;
+        let mut line = Self::line(record)?;
         line.push('\n');
         self.file
             .write_all(line.as_bytes())

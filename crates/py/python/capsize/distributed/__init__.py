@@ -1,0 +1,467 @@
+"""Integrity maps and curves, GZ sweeps and roll sweeps on a Dask cluster.
+
+``pip install capsize[distributed]`` adds Dask. Every function takes a
+``client``: a ``dask.distributed.Client`` (of a ``LocalCluster`` or of a
+scheduler address, see :func:`connect`), or ``None`` to run in this process
+on all cores. The results are bitwise identical either way, whatever the
+number of workers and tasks.
+
+Integrity sweeps are cut into units: per Omega, the unforced reference
+(which also gives the points at F = 0), then runs of ``points_per_task``
+points against it. Results are gathered in order and streamed into the
+resumable JSON-lines store of ``capsize integrity-map --out PREFIX``
+(``PREFIX.jsonl``): a run started on a cluster is resumed locally, by the
+CLI or by these functions, and the other way round. A worker that dies loses
+nothing (Dask computes its units again); an interrupted client resumes from
+the store.
+
+Extension point: a new workload (the design maps of the design issue) is a
+pair of unit functions in ``crates/py/src/sweep_units.rs`` plus a store
+kind, planned as a list of :class:`Unit` and run by :func:`run_units`.
+
+The command line mirrors ``capsize integrity-map`` / ``capsize integrity``:
+``python -m capsize.distributed integrity-map ... --scheduler tcp://HOST:8786``
+or ``--workers N``.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from .. import _capsize
+from .. import roll as _roll
+
+__all__ = [
+    "VersionMismatchError",
+    "Unit",
+    "connect",
+    "check_versions",
+    "default_points_per_task",
+    "integrity_map",
+    "integrity_curve",
+    "gz_sweep",
+    "roll_sweeps",
+    "run_units",
+]
+
+#: Basin cell-steps (cells x cycles x RK4 steps) one single-threaded task
+#: should hold: about three seconds of work on this project's machine
+#: (a 201 x 201 basin of 16 cycles x 64 steps takes 0.25 s of one core).
+TARGET_CELL_STEPS = 5.0e8
+
+
+class VersionMismatchError(RuntimeError):
+    """A worker runs another capsize version than this client."""
+
+
+def _version() -> str:
+    return _capsize.__version__
+
+
+def _require_version(expected: str) -> None:
+    got = _version()
+    if got != expected:
+        raise VersionMismatchError(
+            f"this worker runs capsize {got}, the client {expected}: "
+            "install the same capsize on every worker"
+        )
+
+
+def check_versions(client: Any) -> Dict[str, str]:
+    """The capsize version of every worker of ``client`` ({address: version});
+    raises VersionMismatchError naming the workers that differ from this
+    process's version."""
+    versions = client.run(_version)
+    mine = _version()
+    bad = {w: v for w, v in versions.items() if v != mine}
+    if bad:
+        listed = ", ".join(f"{w} runs {v}" for w, v in sorted(bad.items()))
+        raise VersionMismatchError(
+            f"capsize {mine} here, but {listed}: install the same capsize on every worker"
+        )
+    return versions
+
+
+def connect(
+    scheduler: Optional[str] = None,
+    *,
+    workers: Optional[int] = None,
+    threads_per_worker: int = 1,
+    timeout: float = 10.0,
+) -> Any:
+    """A Dask client: of the scheduler at ``scheduler`` (e.g.
+    ``"tcp://HOST:8786"``), or of a new LocalCluster of ``workers``
+    processes with ``threads_per_worker`` threads each. Raises
+    ConnectionError if the scheduler cannot be reached within ``timeout``
+    seconds, VersionMismatchError if a worker runs another capsize."""
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError as e:  # pragma: no cover - depends on the install
+        raise ImportError(
+            "capsize.distributed needs Dask: pip install 'capsize[distributed]'"
+        ) from e
+    if (scheduler is None) == (workers is None):
+        raise ValueError("give exactly one of scheduler (an address) or workers (a count)")
+    if workers is not None:
+        if workers < 1 or threads_per_worker < 1:
+            raise ValueError("workers and threads_per_worker must be >= 1")
+        cluster = LocalCluster(
+            n_workers=workers,
+            threads_per_worker=threads_per_worker,
+            processes=True,
+            dashboard_address=None,
+        )
+        client = Client(cluster)
+    else:
+        if not (timeout > 0):
+            raise ValueError(f"timeout must be > 0, got {timeout}")
+        try:
+            client = Client(scheduler, timeout=timeout)
+        except (OSError, TimeoutError) as e:
+            raise ConnectionError(
+                f"cannot reach the Dask scheduler at {scheduler} within {timeout:g} s ({e})"
+            ) from None
+    try:
+        check_versions(client)
+    except BaseException:
+        client.close()
+        raise
+    return client
+
+
+def default_points_per_task(nx: int, nv: int, cycles: int, steps_per_cycle: int) -> int:
+    """Points per task for a few seconds of single-threaded work each
+    (:data:`TARGET_CELL_STEPS`), at least 1."""
+    work = max(1, nx * nv * cycles * steps_per_cycle)
+    return max(1, int(TARGET_CELL_STEPS // work))
+
+
+# ---- units and their scheduling -------------------------------------------
+
+
+@dataclass
+class Unit:
+    """One task: ``func(*args, *[results of deps])`` returns (payload, seconds).
+
+    ``keys`` are the store keys (or result slots) the unit fills; ``deps``
+    index earlier units of the same plan whose results are appended to the
+    arguments."""
+
+    func: Callable[..., Tuple[Any, float]]
+    args: Tuple[Any, ...]
+    deps: Tuple[int, ...] = ()
+    keys: List[Any] = field(default_factory=list)
+
+
+def _timed(f: Callable[[], Any]) -> Tuple[Any, float]:
+    t = time.perf_counter()
+    out = f()
+    return out, time.perf_counter() - t
+
+
+def _reference_task(version, spec, i_omega, i_fs, threads):
+    _require_version(version)
+    return _timed(lambda: _roll._reference_unit(spec, i_omega, i_fs, threads))
+
+
+def _points_task(version, spec, i_omega, i_fs, threads, reference):
+    _require_version(version)
+    ref_json = reference[0][0]
+    return _timed(lambda: _roll._points_unit(spec, i_omega, i_fs, ref_json, threads))
+
+
+def run_units(
+    client: Any,
+    units: Sequence[Unit],
+    on_result: Callable[[int, Any], None],
+) -> List[float]:
+    """Runs ``units`` on ``client`` (None: here, in order) and calls
+    ``on_result(index, payload)`` as each finishes; returns the seconds of
+    work of each unit. On any error (or an exception from ``on_result``) the
+    units not yet finished are cancelled and the error raised."""
+    seconds = [0.0] * len(units)
+    if client is None:
+        results: List[Any] = []
+        for k, u in enumerate(units):
+            out = u.func(*u.args, *[results[d] for d in u.deps])
+            results.append(out)
+            seconds[k] = out[1]
+            on_result(k, out[0])
+        return seconds
+    from dask.distributed import as_completed
+
+    futures: List[Any] = []
+    index: Dict[str, int] = {}
+    for k, u in enumerate(units):
+        f = client.submit(u.func, *u.args, *[futures[d] for d in u.deps], pure=False)
+        futures.append(f)
+        index[f.key] = k
+    try:
+        for f in as_completed(futures):
+            payload, secs = f.result()
+            k = index[f.key]
+            seconds[k] = secs
+            on_result(k, payload)
+    finally:
+        client.cancel([f for f in futures if not f.done()])
+    return seconds
+
+
+def _plan_integrity(store: Any, omegas, forcings, points_per_task: int, threads) -> List[Unit]:
+    done = {(int(a), int(b)) for a, b in store.done}
+    spec, version = store.spec, _version()
+    units: List[Unit] = []
+    for io in range(len(omegas)):
+        pending = [i for i in range(len(forcings)) if (io, i) not in done]
+        if not pending:
+            continue
+        zeros = [i for i in pending if forcings[i] == 0.0]
+        ref = len(units)
+        units.append(
+            Unit(_reference_task, (version, spec, io, pending, threads),
+                 keys=[(io, i) for i in zeros])
+        )
+        nonzero = [i for i in pending if forcings[i] != 0.0]
+        # Runs of at most points_per_task points, as even as can be.
+        n_runs = -(-len(nonzero) // points_per_task)
+        for r in range(n_runs):
+            run = nonzero[r * len(nonzero) // n_runs:(r + 1) * len(nonzero) // n_runs]
+            units.append(
+                Unit(_points_task, (version, spec, io, run, threads), deps=(ref,),
+                     keys=[(io, i) for i in run])
+            )
+    return units
+
+
+def _run_integrity(store, client, points_per_task, threads, progress, stats):
+    omegas = [float(w) for w in store.omegas]
+    forcings = [float(f) for f in store.forcings]
+    units = _plan_integrity(store, omegas, forcings, points_per_task, threads)
+    # The store receives points in (i_omega, i_f) order, as the CLI writes
+    # them; points finished out of order wait here.
+    order = sorted(k for u in units for k in u.keys)
+    ready: Dict[Tuple[int, int], str] = {}
+    nxt = 0
+    total, base = store.total, len(store)
+
+    def on_result(k: int, payload: Any) -> None:
+        nonlocal nxt
+        lines = payload[1] if units[k].func is _reference_task else payload
+        for key, line in zip(units[k].keys, lines):
+            ready[key] = line
+        batch = []
+        while nxt < len(order) and order[nxt] in ready:
+            batch.append(ready.pop(order[nxt]))
+            nxt += 1
+        if batch:
+            store.append(batch)
+            if progress is not None:
+                progress(base + nxt, total)
+
+    seconds = run_units(client, units, on_result)
+    if stats is not None:
+        stats["task_seconds"] = seconds
+        stats["tasks"] = len(units)
+
+
+def _integrity(model, omegas, forcings, map_, client, store, points_per_task,
+               threads_per_task, progress, stats, grid) -> Dict[str, np.ndarray]:
+    if points_per_task is None:
+        points_per_task = default_points_per_task(
+            grid["nx"], grid["nv"], grid["cycles"], grid["steps_per_cycle"])
+    if int(points_per_task) < 1:
+        raise ValueError(f"points_per_task must be >= 1, got {points_per_task}")
+    threads = None if client is None else threads_per_task
+    tmp = None
+    path = store
+    if path is None:
+        tmp = tempfile.mkdtemp(prefix="capsize_sweep_")
+        path = os.path.join(tmp, "sweep.jsonl")
+    try:
+        s = _roll.IntegrityStore(os.fspath(path), model, list(omegas), list(forcings), map=map_, **grid)
+        if client is not None:
+            check_versions(client)
+        _run_integrity(s, client, int(points_per_task), threads, progress, stats)
+        return s.result()
+    finally:
+        if tmp is not None:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _grid(x_range, v_range, nx, nv, cycles, steps_per_cycle, psi0_deg, rtol, atol, x_cap,
+          attractor_cycles) -> Dict[str, Any]:
+    return dict(x_range=tuple(x_range), v_range=tuple(v_range), nx=nx, nv=nv, cycles=cycles,
+                steps_per_cycle=steps_per_cycle, psi0_deg=psi0_deg, rtol=rtol, atol=atol,
+                x_cap=None if x_cap is None else tuple(x_cap), attractor_cycles=attractor_cycles)
+
+
+def integrity_map(
+    model: Any,
+    omegas: Sequence[float],
+    forcings: Sequence[float],
+    *,
+    client: Any = None,
+    store: Optional[str] = None,
+    points_per_task: Optional[int] = None,
+    threads_per_task: int = 1,
+    progress: Optional[Callable[[int, int], None]] = None,
+    stats: Optional[Dict[str, Any]] = None,
+    x_range: Tuple[float, float] = (-1.0, 1.2),
+    v_range: Tuple[float, float] = (-1.0, 1.0),
+    nx: int = 101,
+    nv: int = 101,
+    cycles: int = 16,
+    steps_per_cycle: int = 64,
+    psi0_deg: Optional[float] = None,
+    rtol: Optional[float] = None,
+    atol: float = 1e-10,
+    x_cap: Optional[Tuple[float, float]] = None,
+    attractor_cycles: int = 200,
+) -> Dict[str, np.ndarray]:
+    """``capsize.roll.integrity_map`` on ``client``, streamed into ``store``.
+
+    Returns the same dict of numpy arrays (``omega``, ``f``; ``gim``,
+    ``lim``, ``lim_normalized``, ``safe_fraction`` of shape (len(f),
+    len(omega))), bit for bit. ``store`` is a JSON-lines path (the CLI's
+    PREFIX.jsonl): points already in it are skipped, each new one is flushed
+    as it arrives; a store of another configuration is refused (OSError).
+    Without ``store`` a temporary file is used. ``points_per_task`` defaults
+    to :func:`default_points_per_task`; each task runs on
+    ``threads_per_task`` threads (``client=None``: all cores).
+    ``progress(done, total)`` is called after every flush; ``stats``, if a
+    dict, receives ``task_seconds`` (work per task) and ``tasks``."""
+    grid = _grid(x_range, v_range, nx, nv, cycles, steps_per_cycle, psi0_deg, rtol, atol, x_cap,
+                 attractor_cycles)
+    return _integrity(model, omegas, forcings, True, client, store, points_per_task,
+                      threads_per_task, progress, stats, grid)
+
+
+def integrity_curve(
+    model: Any,
+    forcings: Sequence[float],
+    *,
+    client: Any = None,
+    store: Optional[str] = None,
+    points_per_task: Optional[int] = None,
+    threads_per_task: int = 1,
+    progress: Optional[Callable[[int, int], None]] = None,
+    stats: Optional[Dict[str, Any]] = None,
+    x_range: Tuple[float, float] = (-1.0, 1.2),
+    v_range: Tuple[float, float] = (-1.0, 1.0),
+    nx: int = 201,
+    nv: int = 201,
+    cycles: int = 16,
+    steps_per_cycle: int = 64,
+    psi0_deg: Optional[float] = None,
+    rtol: Optional[float] = None,
+    atol: float = 1e-10,
+    x_cap: Optional[Tuple[float, float]] = None,
+    attractor_cycles: int = 200,
+) -> Dict[str, np.ndarray]:
+    """``capsize.roll.integrity_curve`` (GIM, LIM against F at the model's
+    Omega) on ``client``, streamed into ``store`` (the CLI's
+    ``capsize integrity --out PREFIX`` file); arguments as
+    :func:`integrity_map`. Returns arrays of one value per F, bit for bit."""
+    grid = _grid(x_range, v_range, nx, nv, cycles, steps_per_cycle, psi0_deg, rtol, atol, x_cap,
+                 attractor_cycles)
+    return _integrity(model, [model.omega], forcings, False, client, store, points_per_task,
+                      threads_per_task, progress, stats, grid)
+
+
+# ---- sweeps over hulls and loadings, and roll sweeps ----------------------
+
+
+def _gz_task(version, hull, loadings, heels, axis):
+    _require_version(version)
+
+    def work():
+        out = []
+        for load in loadings:
+            if axis == "fixed":
+                curve = hull.gz_curve(heels, **load)
+            else:
+                curve = hull.gz_free_trim(heels, axis=axis, **load)
+            gm0 = curve.summary.get("gm0_m")
+            crit = None
+            if gm0 is not None and heels[0] == 0.0 and axis == "fixed":
+                crit = _capsize.imo_criteria(list(curve.heel_deg), list(curve.gz_m), gm0)
+            out.append({"curve": curve, "criteria": crit})
+        return out
+
+    return _timed(work)
+
+
+def gz_sweep(
+    hulls: Sequence[Any],
+    loadings: Sequence[Dict[str, float]],
+    heels: Sequence[float],
+    *,
+    axis: str = "fixed",
+    client: Any = None,
+    loadings_per_task: int = 8,
+) -> List[List[Dict[str, Any]]]:
+    """GZ curves (and, for a fixed-trim curve from 0 deg, the IMO 2008
+    general criteria) of every hull at every loading.
+
+    ``loadings`` are keyword dicts of ``Hull.gz_curve`` (``kg`` and
+    ``volume`` or ``displacement``, optional ``lcg``, ``tcg``, ``rho``).
+    ``axis="fixed"`` holds the trim; ``"x"``, ``"y"``, ``"z"`` balance it
+    (``Hull.gz_free_trim``). Returns ``result[i_hull][i_loading]`` =
+    ``{"curve": GzCurve | FreeTrimCurve, "criteria": list | None}``, the
+    same objects as in-process."""
+    if loadings_per_task < 1:
+        raise ValueError(f"loadings_per_task must be >= 1, got {loadings_per_task}")
+    heels = [float(h) for h in heels]
+    version = _version()
+    units, slots = [], []
+    for ih, hull in enumerate(hulls):
+        for k in range(0, len(loadings), loadings_per_task):
+            units.append(Unit(_gz_task, (version, hull, [dict(l) for l in loadings[k:k + loadings_per_task]],
+                                         heels, axis)))
+            slots.append((ih, k))
+    out: List[List[Any]] = [[None] * len(loadings) for _ in hulls]
+
+    def on_result(k: int, payload: Any) -> None:
+        ih, start = slots[k]
+        out[ih][start:start + len(payload)] = payload
+
+    if client is not None:
+        check_versions(client)
+    run_units(client, units, on_result)
+    return out
+
+
+def _roll_task(version, model, values, kwargs):
+    _require_version(version)
+    return _timed(lambda: model.sweep(values, **kwargs))
+
+
+def roll_sweeps(
+    models: Sequence[Any],
+    values: Sequence[float],
+    *,
+    client: Any = None,
+    **sweep_kwargs: Any,
+) -> List[Dict[str, Any]]:
+    """``model.sweep(values, **sweep_kwargs)`` for every model (one task
+    each: a sweep continues from one value to the next), in order: a list of
+    the dicts ``capsize.roll.Model.sweep`` returns, bit for bit."""
+    version = _version()
+    values = [float(v) for v in values]
+    units = [Unit(_roll_task, (version, m, values, dict(sweep_kwargs))) for m in models]
+    out: List[Any] = [None] * len(units)
+
+    def on_result(k: int, payload: Any) -> None:
+        out[k] = payload
+
+    if client is not None:
+        check_versions(client)
+    run_units(client, units, on_result)
+    return out
