@@ -294,6 +294,68 @@ pub fn integrity_sweep(
 mod tests {
     use super::*;
 
+    /// The units, in any grouping and order, give the sweep's points bit for
+    /// bit; a reference of another Ω and indices out of range are refused.
+    #[test]
+    fn units_in_any_grouping_give_the_sweep() {
+        let model = Model::escape(0.05, 0.06, 0.85).unwrap();
+        let mut opts =
+            BasinOptions::new(crate::basin::Window::new((-1.0, 1.2), (-1.0, 1.0), 17, 15).unwrap());
+        opts.cycles = 6;
+        opts.attractor_cycles = 40;
+        let (omegas, forcings) = ([0.8, 0.95], [0.0, 0.03, 0.06, 0.09]);
+        let mut whole = Vec::new();
+        integrity_sweep(
+            &model,
+            &omegas,
+            &forcings,
+            &opts,
+            Monitor::none(),
+            &|_, _| false,
+            &mut |p| {
+                whole.push(p);
+                Ok(())
+            },
+        )
+        .unwrap();
+        assert_eq!(whole.len(), 8);
+        let config = SweepConfig {
+            kind: SweepConfig::kind_of(true),
+            model: &model,
+            options: &opts,
+            omegas: &omegas,
+            forcings: &forcings,
+        };
+        config.validate().unwrap();
+        let mut parts = Vec::new();
+        // Ω backwards, the points one by one, F backwards.
+        for io in [1, 0] {
+            let (r, zeros) = reference_task(&config, io, &[3, 2, 1, 0], Monitor::none()).unwrap();
+            assert_eq!(zeros.len(), 1);
+            parts.extend(zeros);
+            for i in [3, 1, 2] {
+                points_task(&config, io, &[i], &r, Monitor::none(), &mut |p| {
+                    parts.push(p);
+                    Ok(())
+                })
+                .unwrap();
+            }
+        }
+        parts.sort_by_key(|p| (p.i_omega, p.i_f));
+        let bits = |v: &[IntegrityPoint]| serde_json::to_string(v).unwrap();
+        assert_eq!(bits(&parts), bits(&whole));
+        let (r0, _) = reference_task(&config, 0, &[], Monitor::none()).unwrap();
+        let mut sink = |_| Ok(());
+        assert!(points_task(&config, 1, &[1], &r0, Monitor::none(), &mut sink).is_err());
+        assert!(reference_task(&config, 2, &[0], Monitor::none()).is_err());
+        assert!(points_task(&config, 0, &[4], &r0, Monitor::none(), &mut sink).is_err());
+        let empty = SweepConfig {
+            omegas: &[],
+            ..config
+        };
+        assert!(empty.validate().is_err());
+    }
+
     #[test]
     fn pending_counts_references() {
         let f = [0.0, 0.05, 0.1];

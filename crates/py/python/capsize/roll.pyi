@@ -2,7 +2,7 @@
 # ---- safe basins and integrity (helper C) ----
 import numpy as _np
 from numpy.typing import NDArray as _NDArray
-from typing import Optional as _Optional, Tuple as _Tuple, Dict as _Dict, Sequence as _Sequence
+from typing import Optional as _Optional, Tuple as _Tuple, Dict as _Dict, Sequence as _Sequence, List as _List
 from . import Hull as _Hull
 
 class Basin:
@@ -87,6 +87,58 @@ def integrity_map(
     attractor_cycles: int = 200,
 ) -> _Dict[str, _NDArray[_np.float64]]:
     """Keys omega, f and gim, lim, lim_normalized, safe_fraction of shape (len(f), len(omega))."""
+
+class IntegrityStore:
+    """The resumable JSON-lines store of an integrity map or curve: the file
+    `capsize integrity-map --out PREFIX` writes as PREFIX.jsonl. Opening a
+    store of another configuration raises OSError (as the CLI refuses it)."""
+    def __init__(
+        self,
+        path: str,
+        model: Model,
+        omegas: _Sequence[float],
+        forcings: _Sequence[float],
+        map: bool = True,
+        x_range: _Tuple[float, float] = (-1.0, 1.2),
+        v_range: _Tuple[float, float] = (-1.0, 1.0),
+        nx: int = 101,
+        nv: int = 101,
+        cycles: int = 16,
+        steps_per_cycle: int = 64,
+        psi0_deg: _Optional[float] = None,
+        rtol: _Optional[float] = None,
+        atol: float = 1e-10,
+        x_cap: _Optional[_Tuple[float, float]] = None,
+        attractor_cycles: int = 200,
+    ) -> None: ...
+    @property
+    def spec(self) -> str:
+        """The JSON configuration of the store's header line (what the units read)."""
+    @property
+    def path(self) -> str: ...
+    @property
+    def omegas(self) -> _NDArray[_np.float64]: ...
+    @property
+    def forcings(self) -> _NDArray[_np.float64]: ...
+    @property
+    def map(self) -> bool: ...
+    @property
+    def total(self) -> int:
+        """len(omegas) * len(forcings)."""
+    @property
+    def done(self) -> _NDArray[_np.int64]:
+        """(k, 2): (i_omega, i_f) of the stored points, in stored order."""
+    def append(self, lines: _Sequence[str]) -> None:
+        """Appends unit lines (checked against the sweep, not yet stored), flushed to disk."""
+    def result(self) -> _Dict[str, _NDArray[_np.float64]]:
+        """The finished sweep as integrity_map / integrity_curve return it; ValueError while incomplete."""
+    def __len__(self) -> int: ...
+
+def _reference_unit(spec: str, i_omega: int, i_fs: _Sequence[int], threads: _Optional[int] = None) -> _Tuple[str, _List[str]]:
+    """The unforced reference of omegas[i_omega] (JSON) and the store lines of its F = 0 points among i_fs."""
+
+def _points_unit(spec: str, i_omega: int, i_fs: _Sequence[int], reference: str, threads: _Optional[int] = None) -> _List[str]:
+    """The store lines of the points with F != 0 among i_fs, against `reference`."""
 # ---- end of safe basins and integrity ----
 
 # ---- roll model, simulation, Poincare maps, sweeps (helper A) ----

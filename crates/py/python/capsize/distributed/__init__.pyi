@@ -1,0 +1,101 @@
+"""Integrity maps and curves, GZ sweeps and roll sweeps on a Dask cluster."""
+
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+from .. import Hull
+from ..roll import Model
+
+TARGET_CELL_STEPS: float
+
+class VersionMismatchError(RuntimeError):
+    """A worker runs another capsize version than this client."""
+
+class Unit:
+    """One task: func(*args, *results of deps) -> (payload, seconds); keys it fills."""
+    func: Callable[..., Tuple[Any, float]]
+    args: Tuple[Any, ...]
+    deps: Tuple[int, ...]
+    keys: List[Any]
+    def __init__(self, func: Callable[..., Tuple[Any, float]], args: Tuple[Any, ...],
+                 deps: Tuple[int, ...] = ..., keys: List[Any] = ...) -> None: ...
+
+def connect(scheduler: Optional[str] = None, *, workers: Optional[int] = None,
+            threads_per_worker: int = 1, timeout: float = 10.0) -> Any:
+    """A dask Client of a scheduler address or of a new LocalCluster of `workers` processes.
+    ConnectionError if unreachable within `timeout` s; VersionMismatchError if a worker differs."""
+
+def check_versions(client: Any) -> Dict[str, str]:
+    """{worker address: capsize version}; VersionMismatchError if any differs from this process."""
+
+def default_points_per_task(nx: int, nv: int, cycles: int, steps_per_cycle: int) -> int:
+    """Points per task for about three seconds of single-threaded work."""
+
+def run_units(client: Any, units: Sequence[Unit], on_result: Callable[[int, Any], None]) -> List[float]:
+    """Runs the units (client None: here, in order), on_result(index, payload) as each ends; seconds per unit."""
+
+def integrity_map(
+    model: Model,
+    omegas: Sequence[float],
+    forcings: Sequence[float],
+    *,
+    client: Any = None,
+    store: Optional[str] = None,
+    points_per_task: Optional[int] = None,
+    threads_per_task: int = 1,
+    progress: Optional[Callable[[int, int], None]] = None,
+    stats: Optional[Dict[str, Any]] = None,
+    x_range: Tuple[float, float] = (-1.0, 1.2),
+    v_range: Tuple[float, float] = (-1.0, 1.0),
+    nx: int = 101,
+    nv: int = 101,
+    cycles: int = 16,
+    steps_per_cycle: int = 64,
+    psi0_deg: Optional[float] = None,
+    rtol: Optional[float] = None,
+    atol: float = 1e-10,
+    x_cap: Optional[Tuple[float, float]] = None,
+    attractor_cycles: int = 200,
+) -> Dict[str, npt.NDArray[np.float64]]:
+    """capsize.roll.integrity_map on `client`, streamed into the CLI's resumable JSONL `store`; bit for bit."""
+
+def integrity_curve(
+    model: Model,
+    forcings: Sequence[float],
+    *,
+    client: Any = None,
+    store: Optional[str] = None,
+    points_per_task: Optional[int] = None,
+    threads_per_task: int = 1,
+    progress: Optional[Callable[[int, int], None]] = None,
+    stats: Optional[Dict[str, Any]] = None,
+    x_range: Tuple[float, float] = (-1.0, 1.2),
+    v_range: Tuple[float, float] = (-1.0, 1.0),
+    nx: int = 201,
+    nv: int = 201,
+    cycles: int = 16,
+    steps_per_cycle: int = 64,
+    psi0_deg: Optional[float] = None,
+    rtol: Optional[float] = None,
+    atol: float = 1e-10,
+    x_cap: Optional[Tuple[float, float]] = None,
+    attractor_cycles: int = 200,
+) -> Dict[str, npt.NDArray[np.float64]]:
+    """capsize.roll.integrity_curve on `client`, streamed into `store` (capsize integrity's file)."""
+
+def gz_sweep(
+    hulls: Sequence[Hull],
+    loadings: Sequence[Dict[str, float]],
+    heels: Sequence[float],
+    *,
+    axis: str = "fixed",
+    client: Any = None,
+    loadings_per_task: int = 8,
+) -> List[List[Dict[str, Any]]]:
+    """result[i_hull][i_loading] = {"curve": GzCurve | FreeTrimCurve, "criteria": list | None}."""
+
+def roll_sweeps(models: Sequence[Model], values: Sequence[float], *, client: Any = None,
+                **sweep_kwargs: Any) -> List[Dict[str, Any]]:
+    """model.sweep(values, **sweep_kwargs) for each model, in order."""
