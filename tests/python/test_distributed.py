@@ -79,8 +79,10 @@ def test_bitwise_identical_whatever_the_workers_and_tasks(client, reference, tmp
         r = cd.integrity_map(m, OMEGAS, FORCINGS, client=client, points_per_task=ppt, stats=st,
                              store=str(tmp_path / f"m{ppt}.jsonl"), **GRID)
         _same(reference, r)
-        # One reference unit per Omega, then runs of at most ppt points.
-        assert st["tasks"] == len(OMEGAS) * (1 + -(-4 // ppt))
+        # Per Omega, runs of at most ppt of its 4 points with F != 0.
+        assert st["tasks"] == len(OMEGAS) * -(-4 // ppt)
+        assert len(st["task_spans"]) == st["tasks"]
+        assert all(s <= e for _, s, e in st["task_spans"])
     # Tasks on two threads each, and in this process (no client).
     _same(reference, cd.integrity_map(m, OMEGAS, FORCINGS, client=client, threads_per_task=2, **GRID))
     _same(reference, cd.integrity_map(m, OMEGAS, FORCINGS, client=None, points_per_task=2, **GRID))
@@ -295,6 +297,17 @@ def test_command_line_mirrors_the_cli(client, tmp_path):
     bad = subprocess.run([*args, "--nx", "0", "--out", str(tmp_path / "y")], capture_output=True, text=True,
                          timeout=120)
     assert bad.returncode == 1 and "capsize: error:" in bad.stderr
+    # A model from a hull: the same store (header and point) as the CLI's.
+    hull = ["--model", "hull", "--hull", "box:L=10,B=10,D=10", "--kg", "3", "--volume", "500",
+            "--zeta", "0.04", "--omega", "0.9", "--forcing", "0,0.05", "--nx", "21", "--nv", "17",
+            "--cycles", "4", "--attractor-cycles", "20"]
+    cli = subprocess.run([_cli(), "integrity-map", *hull, "--out", str(tmp_path / "hc")],
+                         capture_output=True, text=True, timeout=300)
+    assert cli.returncode == 0, cli.stderr
+    py = subprocess.run([sys.executable, "-m", "capsize.distributed", "integrity-map", *hull,
+                         "--out", str(tmp_path / "hp")], capture_output=True, text=True, timeout=300)
+    assert py.returncode == 0, py.stderr
+    assert (tmp_path / "hp.jsonl").read_bytes() == (tmp_path / "hc.jsonl").read_bytes()
 
 
 def test_readme_cluster_example_runs_as_written(tmp_path):

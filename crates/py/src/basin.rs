@@ -15,7 +15,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
 
-/// A computed safe basin with its integrity measures.
+/// A computed safe basin with its integrity measures. Picklable.
 #[pyclass(name = "Basin", module = "capsize.roll", frozen)]
 pub struct PyBasin {
     basin: Basin,

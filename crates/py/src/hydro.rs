@@ -14,7 +14,7 @@ use pyo3::types::{PyTuple, PyType};
 
 /// A hull: a closed, consistently oriented triangle mesh in ship axes (m):
 /// x forward, y to port, z up. Build it from a file, a spec, arrays or a
-/// built-in shape.
+/// built-in shape. Picklable (as its mesh and compartments).
 #[pyclass(name = "Hull", module = "capsize", frozen)]
 pub struct PyHull {
     inner: Hull,
@@ -457,7 +457,7 @@ impl PyHull {
     }
 }
 
-/// A GZ curve: numpy arrays of its points and a summary dict.
+/// A GZ curve: numpy arrays of its points and a summary dict. Picklable.
 #[pyclass(name = "GzCurve", module = "capsize", frozen)]
 pub struct PyGzCurve {
     inner: GzCurve,
@@ -539,6 +539,7 @@ impl PyGzCurve {
 }
 
 /// A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary.
+/// Picklable.
 #[pyclass(name = "FreeTrimCurve", module = "capsize", frozen)]
 pub struct PyFreeTrimCurve {
     inner: FreeTrimCurve,

@@ -19,7 +19,8 @@ use pyo3::types::{PyDict, PyTuple, PyType};
 ///
 /// `Model(coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0,
 /// d2=0.0, d3=0.0)` builds a polynomial restoring R(x) = Σ c_k x^k; the static
-/// constructors build the named families. ψ0 is in degrees.
+/// constructors build the named families. ψ0 is in degrees. Picklable
+/// (bit for bit).
 #[pyclass(name = "Model", module = "capsize.roll", frozen)]
 #[derive(Clone)]
 pub struct PyModel {

@@ -4,8 +4,10 @@
 //! A sweep is described by its *spec*: the JSON of the configuration its
 //! store is keyed by ([`SweepConfig`], the header the CLI writes too). A
 //! unit reads the spec and computes either the unforced reference of one Ω
-//! (with the points at F = 0) or a run of points of one Ω against that
+//! (with the points at F = 0 and a first run) or a run of points of one Ω against that
 //! reference, returning each point as the exact line the store holds. The
+//! first run of an Ω is computed with its reference, so a sweep of one run
+//! per Ω costs what it costs in one process. The
 //! store ([`PyIntegrityStore`]) is `capsize_roll`'s [`SweepStore`], so a
 //! sweep started on a cluster resumes in the CLI and the other way round.
 //! Units run without the GIL, on a rayon pool of the size asked for.
@@ -105,7 +107,8 @@ fn json_err(e: serde_json::Error) -> PyErr {
 }
 
 /// The unforced reference of Ω = omegas[i_omega] of the sweep `spec`, and
-/// the store lines of its points among `i_fs` whose F is exactly 0.
+/// the store lines of its points `i_fs` (in that order): those at F = 0
+/// from the reference basin, the others computed against the reference.
 /// Returns (reference as JSON, lines). Runs on `threads` rayon threads
 /// (default: all cores).
 #[pyfunction]
@@ -118,13 +121,21 @@ fn _reference_unit(
     threads: Option<usize>,
 ) -> PyResult<(String, Vec<String>)> {
     let s = SweepSpec::parse(spec)?;
-    let (r, pts) = py
+    let (r, mut pts) = py
         .detach(|| {
             on_pool(threads, || {
-                reference_task(&s.config(), i_omega, &i_fs, Monitor::none())
+                let c = s.config();
+                let (r, mut pts) = reference_task(&c, i_omega, &i_fs, Monitor::none())?;
+                points_task(&c, i_omega, &i_fs, &r, Monitor::none(), &mut |p| {
+                    pts.push(p);
+                    Ok(())
+                })?;
+                Ok::<_, capsize_roll::RollError>((r, pts))
             })
         })?
         .map_err(roll_err)?;
+    let rank = |p: &IntegrityPoint| i_fs.iter().position(|&i| i == p.i_f);
+    pts.sort_by_key(rank);
     Ok((serde_json::to_string(&r).map_err(json_err)?, lines(&pts)?))
 }
 

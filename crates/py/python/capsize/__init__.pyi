@@ -15,7 +15,7 @@ __version__: str
 RHO_SEA: float
 
 class Hull:
-    """A closed, consistently oriented triangle-mesh hull in ship axes (m)."""
+    """A closed, consistently oriented triangle-mesh hull in ship axes (m). Picklable."""
 
     @staticmethod
     def from_file(path: str) -> "Hull":
@@ -73,7 +73,7 @@ class Hull:
         """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
 
 class GzCurve:
-    """A GZ curve: numpy arrays of its points and a summary dict."""
+    """A GZ curve: numpy arrays of its points and a summary dict. Picklable."""
 
     @property
     def heel_deg(self) -> npt.NDArray[np.float64]: ...
@@ -94,7 +94,7 @@ class GzCurve:
     def __len__(self) -> int: ...
 
 class FreeTrimCurve:
-    """A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary."""
+    """A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary. Picklable."""
 
     @property
     def heel_deg(self) -> npt.NDArray[np.float64]: ...

@@ -6,7 +6,7 @@ from typing import Optional as _Optional, Tuple as _Tuple, Dict as _Dict, Sequen
 from . import Hull as _Hull
 
 class Basin:
-    """A safe basin on an nx x nv grid of initial conditions (cell centres)."""
+    """A safe basin on an nx x nv grid of initial conditions (cell centres). Picklable."""
     @property
     def classes(self) -> _NDArray[_np.uint8]:
         """(nv, nx): 0 safe, 1 capsized to x > 0, 2 capsized to x < 0; row 0 at the lowest xdot."""
@@ -88,13 +88,15 @@ def integrity_map(
 ) -> _Dict[str, _NDArray[_np.float64]]:
     """Keys omega, f and gim, lim, lim_normalized, safe_fraction of shape (len(f), len(omega))."""
 
+import pathlib as _pathlib
+
 class IntegrityStore:
     """The resumable JSON-lines store of an integrity map or curve: the file
     `capsize integrity-map --out PREFIX` writes as PREFIX.jsonl. Opening a
     store of another configuration raises OSError (as the CLI refuses it)."""
     def __init__(
         self,
-        path: str,
+        path: "str | _pathlib.Path",
         model: Model,
         omegas: _Sequence[float],
         forcings: _Sequence[float],
@@ -115,7 +117,7 @@ class IntegrityStore:
     def spec(self) -> str:
         """The JSON configuration of the store's header line (what the units read)."""
     @property
-    def path(self) -> str: ...
+    def path(self) -> "_pathlib.Path": ...
     @property
     def omegas(self) -> _NDArray[_np.float64]: ...
     @property
@@ -149,7 +151,7 @@ from typing import Any as _Any, Dict as _Dict, List as _List, Optional as _Optio
 class Model:
     """The scaled roll model x'' + 2 zeta x' + d2|x'|x' + d3 x'^3 + R(x) = B + F cos(Omega tau + psi0).
 
-    ``Model(coeffs, ...)`` builds a polynomial R(x) = sum coeffs[k] x^k. psi0 is in degrees.
+    ``Model(coeffs, ...)`` builds a polynomial R(x) = sum coeffs[k] x^k. psi0 is in degrees. Picklable (bit for bit).
     """
     def __init__(self, coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
                  psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> None: ...

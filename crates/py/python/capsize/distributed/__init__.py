@@ -6,9 +6,9 @@ scheduler address, see :func:`connect`), or ``None`` to run in this process
 on all cores. The results are bitwise identical either way, whatever the
 number of workers and tasks.
 
-Integrity sweeps are cut into units: per Omega, the unforced reference
-(which also gives the points at F = 0), then runs of ``points_per_task``
-points against it. Results are gathered in order and streamed into the
+Integrity sweeps are cut into units: per Omega, runs of at most
+``points_per_task`` points; the first run also computes the unforced
+reference (and the points at F = 0), the others use it. Results are gathered in order and streamed into the
 resumable JSON-lines store of ``capsize integrity-map --out PREFIX``
 (``PREFIX.jsonl``): a run started on a cluster is resumed locally, by the
 CLI or by these functions, and the other way round. A worker that dies loses
@@ -52,9 +52,11 @@ __all__ = [
 ]
 
 #: Basin cell-steps (cells x cycles x RK4 steps) one single-threaded task
-#: should hold: about three seconds of work on this project's machine
-#: (a 201 x 201 basin of 16 cycles x 64 steps takes 0.25 s of one core).
-TARGET_CELL_STEPS = 5.0e8
+#: should hold: about 1.5 s of work on this project's machine (a 201 x 201
+#: basin of 16 cycles x 64 steps takes 0.06 s of one core), short enough
+#: that the last tasks leave little idle time, long enough that Dask's
+#: per-task cost (milliseconds) is under 1%.
+TARGET_CELL_STEPS = 1.0e9
 
 
 class VersionMismatchError(RuntimeError):
@@ -137,8 +139,8 @@ def connect(
 
 
 def default_points_per_task(nx: int, nv: int, cycles: int, steps_per_cycle: int) -> int:
-    """Points per task for a few seconds of single-threaded work each
-    (:data:`TARGET_CELL_STEPS`), at least 1."""
+    """Points per task for about 1.5 s of single-threaded work each
+    (:data:`TARGET_CELL_STEPS` cell-steps), at least 1."""
     work = max(1, nx * nv * cycles * steps_per_cycle)
     return max(1, int(TARGET_CELL_STEPS // work))
 
@@ -148,22 +150,27 @@ def default_points_per_task(nx: int, nv: int, cycles: int, steps_per_cycle: int)
 
 @dataclass
 class Unit:
-    """One task: ``func(*args, *[results of deps])`` returns (payload, seconds).
+    """One task: ``func(*args, *[results of deps])`` returns (payload, span),
+    span = (process id, start, end) in wall-clock seconds (see :func:`_timed`).
 
     ``keys`` are the store keys (or result slots) the unit fills; ``deps``
     index earlier units of the same plan whose results are appended to the
     arguments."""
 
-    func: Callable[..., Tuple[Any, float]]
+    func: Callable[..., Tuple[Any, Tuple[int, float, float]]]
     args: Tuple[Any, ...]
     deps: Tuple[int, ...] = ()
     keys: List[Any] = field(default_factory=list)
 
 
-def _timed(f: Callable[[], Any]) -> Tuple[Any, float]:
-    t = time.perf_counter()
+Span = Tuple[int, float, float]
+
+
+def _timed(f: Callable[[], Any]) -> Tuple[Any, Span]:
+    """f() and its span (process id, start, end): the work of a unit."""
+    t = time.time()
     out = f()
-    return out, time.perf_counter() - t
+    return out, (os.getpid(), t, time.time())
 
 
 def _reference_task(version, spec, i_omega, i_fs, threads):
@@ -181,20 +188,20 @@ def run_units(
     client: Any,
     units: Sequence[Unit],
     on_result: Callable[[int, Any], None],
-) -> List[float]:
+) -> List[Span]:
     """Runs ``units`` on ``client`` (None: here, in order) and calls
-    ``on_result(index, payload)`` as each finishes; returns the seconds of
-    work of each unit. On any error (or an exception from ``on_result``) the
-    units not yet finished are cancelled and the error raised."""
-    seconds = [0.0] * len(units)
+    ``on_result(index, payload)`` as each finishes; returns the span of each
+    unit's work. On any error (or an exception from ``on_result``) the units
+    not yet finished are cancelled and the error raised."""
+    spans: List[Span] = [(0, 0.0, 0.0)] * len(units)
     if client is None:
         results: List[Any] = []
         for k, u in enumerate(units):
             out = u.func(*u.args, *[results[d] for d in u.deps])
             results.append(out)
-            seconds[k] = out[1]
+            spans[k] = out[1]
             on_result(k, out[0])
-        return seconds
+        return spans
     from dask.distributed import as_completed
 
     futures: List[Any] = []
@@ -205,13 +212,13 @@ def run_units(
         index[f.key] = k
     try:
         for f in as_completed(futures):
-            payload, secs = f.result()
+            payload, span = f.result()
             k = index[f.key]
-            seconds[k] = secs
+            spans[k] = span
             on_result(k, payload)
     finally:
         client.cancel([f for f in futures if not f.done()])
-    return seconds
+    return spans
 
 
 def _plan_integrity(store: Any, omegas, forcings, points_per_task: int, threads) -> List[Unit]:
@@ -223,16 +230,17 @@ def _plan_integrity(store: Any, omegas, forcings, points_per_task: int, threads)
         if not pending:
             continue
         zeros = [i for i in pending if forcings[i] == 0.0]
+        nonzero = [i for i in pending if forcings[i] != 0.0]
+        # Runs of at most points_per_task points, as even as can be; the
+        # first is computed with the reference (and the F = 0 points).
+        n_runs = max(1, -(-len(nonzero) // points_per_task))
+        runs = [nonzero[r * len(nonzero) // n_runs:(r + 1) * len(nonzero) // n_runs] for r in range(n_runs)]
+        first = sorted(zeros + runs[0])
         ref = len(units)
         units.append(
-            Unit(_reference_task, (version, spec, io, pending, threads),
-                 keys=[(io, i) for i in zeros])
+            Unit(_reference_task, (version, spec, io, first, threads), keys=[(io, i) for i in first])
         )
-        nonzero = [i for i in pending if forcings[i] != 0.0]
-        # Runs of at most points_per_task points, as even as can be.
-        n_runs = -(-len(nonzero) // points_per_task)
-        for r in range(n_runs):
-            run = nonzero[r * len(nonzero) // n_runs:(r + 1) * len(nonzero) // n_runs]
+        for run in runs[1:]:
             units.append(
                 Unit(_points_task, (version, spec, io, run, threads), deps=(ref,),
                      keys=[(io, i) for i in run])
@@ -265,9 +273,10 @@ def _run_integrity(store, client, points_per_task, threads, progress, stats):
             if progress is not None:
                 progress(base + nxt, total)
 
-    seconds = run_units(client, units, on_result)
+    spans = run_units(client, units, on_result)
     if stats is not None:
-        stats["task_seconds"] = seconds
+        stats["task_seconds"] = [e - s for _, s, e in spans]
+        stats["task_spans"] = spans
         stats["tasks"] = len(units)
 
 
@@ -336,7 +345,8 @@ def integrity_map(
     to :func:`default_points_per_task`; each task runs on
     ``threads_per_task`` threads (``client=None``: all cores).
     ``progress(done, total)`` is called after every flush; ``stats``, if a
-    dict, receives ``task_seconds`` (work per task) and ``tasks``."""
+    dict, receives ``tasks``, ``task_seconds`` (the work of each) and
+    ``task_spans`` ((process id, start, end) of each, wall clock)."""
     grid = _grid(x_range, v_range, nx, nv, cycles, steps_per_cycle, psi0_deg, rtol, atol, x_cap,
                  attractor_cycles)
     return _integrity(model, omegas, forcings, True, client, store, points_per_task,

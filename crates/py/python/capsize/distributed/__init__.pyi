@@ -14,12 +14,12 @@ class VersionMismatchError(RuntimeError):
     """A worker runs another capsize version than this client."""
 
 class Unit:
-    """One task: func(*args, *results of deps) -> (payload, seconds); keys it fills."""
-    func: Callable[..., Tuple[Any, float]]
+    """One task: func(*args, *results of deps) -> (payload, (pid, start, end)); keys it fills."""
+    func: Callable[..., Tuple[Any, Tuple[int, float, float]]]
     args: Tuple[Any, ...]
     deps: Tuple[int, ...]
     keys: List[Any]
-    def __init__(self, func: Callable[..., Tuple[Any, float]], args: Tuple[Any, ...],
+    def __init__(self, func: Callable[..., Tuple[Any, Tuple[int, float, float]]], args: Tuple[Any, ...],
                  deps: Tuple[int, ...] = ..., keys: List[Any] = ...) -> None: ...
 
 def connect(scheduler: Optional[str] = None, *, workers: Optional[int] = None,
@@ -31,10 +31,12 @@ def check_versions(client: Any) -> Dict[str, str]:
     """{worker address: capsize version}; VersionMismatchError if any differs from this process."""
 
 def default_points_per_task(nx: int, nv: int, cycles: int, steps_per_cycle: int) -> int:
-    """Points per task for about three seconds of single-threaded work."""
+    """Points per task for about 1.5 s of single-threaded work (TARGET_CELL_STEPS cell-steps)."""
 
-def run_units(client: Any, units: Sequence[Unit], on_result: Callable[[int, Any], None]) -> List[float]:
-    """Runs the units (client None: here, in order), on_result(index, payload) as each ends; seconds per unit."""
+def run_units(client: Any, units: Sequence[Unit],
+              on_result: Callable[[int, Any], None]) -> List[Tuple[int, float, float]]:
+    """Runs the units (client None: here, in order), on_result(index, payload) as each ends;
+    the (pid, start, end) of each unit's work."""
 
 def integrity_map(
     model: Model,
