@@ -10,7 +10,9 @@ use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
-use capsize_roll::integrity::{IntegrityPoint, measure, pending_basins, unforced_reference};
+use capsize_roll::integrity::{
+    IntegrityPoint, SweepConfig, measure, pending_basins, unforced_reference,
+};
 use capsize_roll::sweep_store::SweepStore;
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -338,15 +340,6 @@ pub(crate) fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
     }
 }
 
-#[derive(Serialize)]
-struct SweepConfig<'a> {
-    kind: &'static str,
-    model: &'a Model,
-    options: &'a BasinOptions,
-    omegas: &'a [f64],
-    forcings: &'a [f64],
-}
-
 fn run_sweep(
     model: &Model,
     grid: &GridArgs,
@@ -357,7 +350,7 @@ fn run_sweep(
 ) -> CliResult {
     let opts = grid.options()?;
     let config = SweepConfig {
-        kind: if map { "integrity-map" } else { "integrity" },
+        kind: SweepConfig::kind_of(map),
         model,
         options: &opts,
         omegas,

@@ -11,10 +11,11 @@ use capsize_hydro::{
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::{PyTuple, PyType};
 
 /// A hull: a closed, consistently oriented triangle mesh in ship axes (m):
 /// x forward, y to port, z up. Build it from a file, a spec, arrays or a
-/// built-in shape.
+/// built-in shape. Picklable (as its mesh and compartments).
 #[pyclass(name = "Hull", module = "capsize", frozen)]
 pub struct PyHull {
     inner: Hull,
@@ -105,6 +106,45 @@ fn n_by_3(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[f
         .into_iter()
         .map(|r| [r[0], r[1], r[2]])
         .collect())
+}
+
+/// The pickled state of a hull: its checked mesh and the lost-buoyancy
+/// compartments with their permeabilities; the hull is rebuilt from them.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct HullState {
+    vertices: Vec<[f64; 3]>,
+    triangles: Vec<[u32; 3]>,
+    lost: Vec<(HullState, f64)>,
+}
+
+impl HullState {
+    fn of(h: &Hull) -> Self {
+        Self {
+            vertices: h.mesh().vertices.clone(),
+            triangles: h.mesh().triangles.clone(),
+            lost: h
+                .lost_compartments()
+                .iter()
+                .map(|(c, mu)| (Self::of(c), *mu))
+                .collect(),
+        }
+    }
+
+    fn build(self) -> capsize_hydro::Result<Hull> {
+        let hull = Hull::from_mesh(RawMesh {
+            vertices: self.vertices,
+            triangles: self.triangles,
+        })?;
+        if self.lost.is_empty() {
+            return Ok(hull);
+        }
+        let lost = self
+            .lost
+            .into_iter()
+            .map(|(c, mu)| Ok((c.build()?, mu)))
+            .collect::<capsize_hydro::Result<Vec<_>>>()?;
+        hull.with_lost_buoyancy(lost)
+    }
 }
 
 fn wrap(raw: capsize_hydro::Result<RawMesh>) -> PyResult<PyHull> {
@@ -538,6 +578,20 @@ impl PyHull {
         PyArray2::from_vec2(py, &kn).map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
+    /// Rebuilds a pickled hull (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        let st: HullState = crate::convert::from_state(state)?;
+        Ok(Self {
+            inner: st.build().map_err(hydro_err)?,
+        })
+    }
+
+    /// Pickles the hull as its mesh and compartments (rebuilt bit for bit).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        crate::convert::reduce(slf.as_any(), &HullState::of(&slf.get().inner))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Hull(triangles={}, volume={:.6} m³)",
@@ -547,7 +601,7 @@ impl PyHull {
     }
 }
 
-/// A GZ curve: numpy arrays of its points and a summary dict.
+/// A GZ curve: numpy arrays of its points and a summary dict. Picklable.
 #[pyclass(name = "GzCurve", module = "capsize", frozen)]
 pub struct PyGzCurve {
     inner: GzCurve,
@@ -608,6 +662,17 @@ impl PyGzCurve {
     fn __len__(&self) -> usize {
         self.inner.points.len()
     }
+    /// Rebuilds a pickled curve (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        Ok(Self {
+            inner: crate::convert::from_state(state)?,
+        })
+    }
+    /// Pickles the curve through its serde state, bit for bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        crate::convert::reduce(slf.as_any(), &slf.get().inner)
+    }
     fn __repr__(&self) -> String {
         format!(
             "GzCurve(points={}, gz_max_m={:.4})",
@@ -618,6 +683,7 @@ impl PyGzCurve {
 }
 
 /// A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary.
+/// Picklable.
 #[pyclass(name = "FreeTrimCurve", module = "capsize", frozen)]
 pub struct PyFreeTrimCurve {
     inner: FreeTrimCurve,
@@ -699,6 +765,17 @@ impl PyFreeTrimCurve {
     }
     fn __len__(&self) -> usize {
         self.inner.points.len()
+    }
+    /// Rebuilds a pickled curve (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        Ok(Self {
+            inner: crate::convert::from_state(state)?,
+        })
+    }
+    /// Pickles the curve through its serde state, bit for bit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        crate::convert::reduce(slf.as_any(), &slf.get().inner)
     }
 }
 

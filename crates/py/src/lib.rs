@@ -9,6 +9,7 @@ mod hydro;
 mod loci;
 mod roll;
 mod ship;
+mod sweep_units;
 
 use pyo3::prelude::*;
 
@@ -22,6 +23,7 @@ fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     roll::register(&roll_mod)?;
     basin::register(&roll_mod)?;
     loci::register(&roll_mod)?;
+    sweep_units::register(&roll_mod)?;
     m.add_submodule(&roll_mod)?;
     Ok(())
 }

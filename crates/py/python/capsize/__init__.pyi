@@ -16,7 +16,7 @@ __version__: str
 RHO_SEA: float
 
 class Hull:
-    """A closed, consistently oriented triangle-mesh hull in ship axes (m)."""
+    """A closed, consistently oriented triangle-mesh hull in ship axes (m). Picklable."""
 
     @staticmethod
     def from_file(path: str | os.PathLike[str], *, scale: float = 1.0, units: str = "m", close_deck: bool = False, mirror: bool = False, weld_tol: Optional[float] = None) -> "Hull":
@@ -117,7 +117,7 @@ class Ship:
         """Particulars that are implausible together."""
 
 class GzCurve:
-    """A GZ curve: numpy arrays of its points and a summary dict."""
+    """A GZ curve: numpy arrays of its points and a summary dict. Picklable."""
 
     @property
     def heel_deg(self) -> npt.NDArray[np.float64]: ...
@@ -138,7 +138,7 @@ class GzCurve:
     def __len__(self) -> int: ...
 
 class FreeTrimCurve:
-    """A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary."""
+    """A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary. Picklable."""
 
     @property
     def heel_deg(self) -> npt.NDArray[np.float64]: ...
