@@ -125,3 +125,14 @@ def test_cli_fit_places_the_seed_polynomial_back_on_its_a1_a2(tmp_path):
     direct = mel(["--model", "seventh", "--a1", "1.5", "--a2", "1.0", "--phi-v", "50"])
     assert fitted["phi_v_deg"] == pytest.approx(50.0, abs=1e-9)
     assert fitted["criterion1"]["ak_min"] == pytest.approx(direct["criterion1"]["ak_min"], rel=1e-8)
+
+
+def test_ship_pickles_bit_for_bit():
+    import pickle
+
+    s = barge(inertia={"kind": "gyradius", "kxx_m": 4.0, "added_fraction": 0.2}, damping={"kind": "extinction", "a": 0.1, "b_per_deg": 0.002})
+    t = pickle.loads(pickle.dumps(s))
+    a, b = s.restoring(), t.restoring()
+    assert np.array_equal(a["gz_m"], b["gz_m"]) and a["gm_m"] == b["gm_m"]
+    assert s.natural_period() == t.natural_period()
+    assert s.model().zeta == t.model().zeta == pytest.approx(0.1 / math.pi, rel=1e-12)

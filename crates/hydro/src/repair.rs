@@ -200,7 +200,10 @@ impl RawMesh {
         let edges = self.boundary_edges();
         let mut out = self.clone();
         if edges.is_empty() {
-            return Ok((out, vec!["close deck: the mesh has no open boundary".into()]));
+            return Ok((
+                out,
+                vec!["close deck: the mesh has no open boundary".into()],
+            ));
         }
         let near = |i: u32| {
             let p = self.vertices[i as usize];
@@ -279,7 +282,10 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// Triangulates the loop `lp` (vertex indices, in the cap's orientation) in
 /// its mean plane by ear clipping. Returns the triangles and a description
 /// of the plane, or why it cannot.
-fn cap_loop(vertices: &[[f64; 3]], lp: &[u32]) -> std::result::Result<(Vec<[u32; 3]>, String), String> {
+fn cap_loop(
+    vertices: &[[f64; 3]],
+    lp: &[u32],
+) -> std::result::Result<(Vec<[u32; 3]>, String), String> {
     let pts: Vec<[f64; 3]> = lp.iter().map(|&i| vertices[i as usize]).collect();
     let n = pts.len();
     let mut centre = [0.0; 3];

@@ -111,14 +111,14 @@ fn n_by_3(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[f
 /// The pickled state of a hull: its checked mesh and the lost-buoyancy
 /// compartments with their permeabilities; the hull is rebuilt from them.
 #[derive(serde::Serialize, serde::Deserialize)]
-struct HullState {
+pub(crate) struct HullState {
     vertices: Vec<[f64; 3]>,
     triangles: Vec<[u32; 3]>,
     lost: Vec<(HullState, f64)>,
 }
 
 impl HullState {
-    fn of(h: &Hull) -> Self {
+    pub(crate) fn of(h: &Hull) -> Self {
         Self {
             vertices: h.mesh().vertices.clone(),
             triangles: h.mesh().triangles.clone(),
@@ -130,7 +130,7 @@ impl HullState {
         }
     }
 
-    fn build(self) -> capsize_hydro::Result<Hull> {
+    pub(crate) fn build(self) -> capsize_hydro::Result<Hull> {
         let hull = Hull::from_mesh(RawMesh {
             vertices: self.vertices,
             triangles: self.triangles,

@@ -3,14 +3,24 @@
 
 use crate::convert::to_py;
 use crate::errors::capsize_err;
-use crate::hydro::PyHull;
+use crate::hydro::{HullState, PyHull};
 use crate::roll::PyModel;
 use capsize::hydro::Axis;
 use capsize::{DiagramOptions, RollDamping, RollInertia, Ship, ShipFile};
 use numpy::PyArray1;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyTuple, PyType};
+
+/// The pickled state of a ship: its hull's state and its description.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct ShipState {
+    hull: HullState,
+    hull_source: String,
+    rho: f64,
+    loading: capsize::ShipLoading,
+    roll: Option<capsize::ship::RollParticulars>,
+}
 
 /// A Python dict (or None) through serde: the same tagged forms as the ship
 /// file, e.g. `{"kind": "gyradius", "kxx_m": 4.0, "added_fraction": 0.15}`.
@@ -165,6 +175,32 @@ impl PyShip {
             self.inner.warnings(&r)
         })
         .map_err(capsize_err)
+    }
+
+    /// Rebuilds a pickled ship (the state of `__reduce__`).
+    #[classmethod]
+    fn _from_state(_cls: &Bound<'_, PyType>, state: &[u8]) -> PyResult<Self> {
+        let st: ShipState = crate::convert::from_state(state)?;
+        let hull = st.hull.build().map_err(crate::errors::hydro_err)?;
+        let ship = Ship::new(hull, st.hull_source, st.rho, st.loading).map_err(capsize_err)?;
+        let inner = match st.roll {
+            Some(r) => ship.with_roll(r.inertia, r.damping).map_err(capsize_err)?,
+            None => ship,
+        };
+        Ok(Self { inner })
+    }
+
+    /// Pickles the ship as its hull's mesh and its description.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
+        let s = &slf.get().inner;
+        let state = ShipState {
+            hull: HullState::of(s.hull()),
+            hull_source: s.hull_source.clone(),
+            rho: s.rho,
+            loading: s.loading,
+            roll: s.roll,
+        };
+        crate::convert::reduce(slf.as_any(), &state)
     }
 
     fn __repr__(&self) -> String {
