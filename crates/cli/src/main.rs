@@ -14,6 +14,7 @@ mod plot;
 mod roll_cmds;
 
 use clap::{Parser, Subcommand};
+
 use std::process::ExitCode;
 
 /// Hydrostatics of freely floating hulls and nonlinear capsize in beam seas.
@@ -51,8 +52,30 @@ enum Command {
 /// The error type every command returns: printed as one line with its chain.
 pub type CliResult = Result<(), Box<dyn std::error::Error + Send + Sync>>;
 
+/// Every option takes values that start with a hyphen (`--kg -1`,
+/// `--drafts -1:1:0.5`): the checks refuse what is out of range, not the
+/// parser.
+fn command() -> clap::Command {
+    fn negative(c: clap::Command) -> clap::Command {
+        c.allow_negative_numbers(true)
+            .mut_args(|a| {
+                if !a.is_positional() && a.get_action().takes_values() {
+                    a.allow_hyphen_values(true)
+                } else {
+                    a
+                }
+            })
+            .mut_subcommands(negative)
+    }
+    negative(<Cli as clap::CommandFactory>::command())
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let matches = command().get_matches();
+    let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
+        Ok(c) => c,
+        Err(e) => e.exit(),
+    };
     let result = match cli.command {
         Command::Hull(c) => c.run(),
         Command::Roll(c) => c.run(),

@@ -104,7 +104,26 @@ pub fn parse_range(s: &str) -> Result<Vec<f64>, String> {
             ));
         }
         let n = ((b - a) / h + 1e-9).floor() as usize;
-        Ok((0..=n).map(|i| a + h * i as f64).collect())
+        // Values as written: a + i·h rounded to the inputs' decimals, so
+        // 0:1:0.1 gives 0.3, not 0.30000000000000004.
+        let decimals = |t: &str| {
+            let t = t.trim();
+            if t.contains(['e', 'E']) {
+                None
+            } else {
+                Some(t.split_once('.').map_or(0, |(_, f)| f.len()))
+            }
+        };
+        let d = decimals(parts[0])
+            .zip(decimals(parts[2]))
+            .map(|(x, y)| x.max(y))
+            .filter(|&d| d <= 15);
+        Ok((0..=n)
+            .map(|i| {
+                let v = a + h * i as f64;
+                d.and_then(|d| format!("{v:.d$}").parse().ok()).unwrap_or(v)
+            })
+            .collect())
     } else {
         if s.trim().is_empty() {
             return Err(format!("empty list of numbers: {s:?}"));
