@@ -32,7 +32,7 @@ use crate::error::{Result, RollError, non_negative, positive};
 use crate::events::{Direction, Event};
 use crate::integrate::{StepperOptions, Tolerances};
 use crate::model::Model;
-use crate::solve::{Sampling, SolveOptions, StopReason, solve};
+use crate::solve::{Progress, Sampling, SolveOptions, Solver, StopReason, solve};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -241,9 +241,11 @@ fn trial(
     let tol = Tolerances::new(opts.rtol, opts.atol)?;
     let capsize = Event::capsize(bounds.0, bounds.1)?;
     let stepper = StepperOptions::default();
+    // The transient, ended early once the section repeats (within a tenth
+    // of `period_tol`, with a period ≤ 8): the attractor is reached.
     let mut y = y;
     if opts.transient_periods > 0 {
-        let sol = solve(
+        let mut solver = Solver::new(
             &m,
             0.0,
             y,
@@ -251,16 +253,30 @@ fn trial(
             &SolveOptions {
                 tol,
                 stepper,
-                sampling: Sampling::Exact {
-                    dt: opts.transient_periods as f64 * t,
-                },
+                sampling: Sampling::Exact { dt: t },
                 events: vec![capsize],
             },
         )?;
-        if matches!(sol.stop, StopReason::Event { .. }) {
-            return Ok(Trial::Escaped);
+        let mut section = vec![y];
+        loop {
+            let progress = solver.step()?;
+            if !solver.found().is_empty() {
+                return Ok(Trial::Escaped);
+            }
+            let before = section.len();
+            section.extend(solver.samples().iter().map(|s| s.1));
+            if section.len() > before {
+                y = section[section.len() - 1];
+                if crate::poincare::detect_period(&section, MAX_PERIOD, 0.1 * opts.period_tol)
+                    .is_some()
+                {
+                    break;
+                }
+            }
+            if let Progress::Stopped(_) = progress {
+                break;
+            }
         }
-        y = sol.y_final;
     }
     let sol = solve(
         &m,
@@ -316,7 +332,12 @@ fn escape_at(
         let f = opts.f_start + k as f64 * opts.f_step;
         match trial(model, f, y, bounds, opts)? {
             Trial::Bounded(p, y_end) => {
-                if let Some(jump) = jump_between(&path, &p, opts.jump_tol) {
+                // The amplitude is extrapolated only along a smooth stretch
+                // (no jump at the last step).
+                let smooth = jumps
+                    .last()
+                    .is_none_or(|j: &AttractorJump| Some(j.f_after) != path.last().map(|q| q.f));
+                if let Some(jump) = jump_between(&path, &p, smooth, opts.jump_tol) {
                     jumps.push(jump);
                 }
                 path.push(p);
@@ -339,14 +360,22 @@ fn escape_at(
     })
 }
 
-/// A jump from the end of the path to the new point, if any.
-fn jump_between(path: &[EscapePoint], p: &EscapePoint, jump_tol: f64) -> Option<AttractorJump> {
+/// A jump from the end of the path to the new point, if any: a change of
+/// the section's period, or (along a smooth stretch of the path) an
+/// amplitude departing from its extrapolation by more than `jump_tol`.
+fn jump_between(
+    path: &[EscapePoint],
+    p: &EscapePoint,
+    smooth: bool,
+    jump_tol: f64,
+) -> Option<AttractorJump> {
     let last = path.last()?;
     let kind = if last.period != p.period {
         JumpKind::Period
     } else {
         // The amplitude expected from the two steps before (or the last).
         let expect = match path.len() {
+            _ if !smooth => return None,
             1 => last.amplitude,
             n => {
                 let prev = &path[n - 2];
@@ -453,5 +482,8 @@ mod tests {
         let lin = 0.002 / ((1.0f64 - 0.36).powi(2) + (0.1f64 * 0.6).powi(2)).sqrt();
         let half = 0.5 * (p.path[0].x_max - p.path[0].x_min);
         assert!((half - lin).abs() < 0.02 * lin, "{half} vs {lin}");
+        let back: SimulatedEscape =
+            serde_json::from_str(&serde_json::to_string(&r).unwrap()).unwrap();
+        assert_eq!(back, r);
     }
 }
