@@ -156,7 +156,7 @@ impl Well {
                 // Going outward, R − B changes from restoring (sign −dir·...)
                 // to overturning: dir·g goes from > 0 to <= 0.
                 if dir * ga > 0.0 && dir * gb <= 0.0 {
-                    return Some(bisect_root(&g, a, b));
+                    return Some(bisect_root(g, a, b));
                 }
                 a = b;
                 ga = gb;

@@ -97,7 +97,7 @@ fn least_squares(a: Mat<f64>, y: &[f64]) -> Result<Vec<f64>> {
     let rr = qr.R();
     let diag: Vec<f64> = (0..n).map(|k| rr[(k, k)].abs()).collect();
     let top = diag.iter().fold(0.0f64, |a, &b| a.max(b));
-    if diag.iter().any(|&d| !(d > 1e-12 * top)) {
+    if diag.iter().any(|&d| d.is_nan() || d <= 1e-12 * top) {
         return Err(RollError::InvalidCurve(format!(
             "the fit is ill-conditioned (R diagonal {:.1e} of {:.1e}): too few distinct samples or too high a degree",
             diag.iter().fold(f64::INFINITY, |a, &b| a.min(b)),
@@ -164,7 +164,7 @@ pub fn fit_seventh_order(x: &[f64], r: &[f64]) -> Result<SeventhOrderFit> {
 /// non-finite sample, too few samples with x ≠ 0 (one more than the
 /// (degree − 1)/2 coefficients), or an ill-conditioned design.
 pub fn fit_odd_polynomial(x: &[f64], r: &[f64], degree: usize) -> Result<OddPolynomialFit> {
-    if degree < 3 || degree % 2 == 0 || degree > 61 {
+    if degree < 3 || degree.is_multiple_of(2) || degree > 61 {
         return Err(RollError::InvalidParameter {
             name: "degree",
             reason: format!("must be odd and in 3..=61, got {degree}"),

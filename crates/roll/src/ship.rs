@@ -192,8 +192,9 @@ impl ShipParticulars {
     /// ```
     ///
     /// **Extinction** Δφ = a·φ_m + b·φ_m² (per half swing, degrees): by
-    /// equal energy per swing. Over a half swing of I·φ̈ + b1·φ̇ + b2·|φ̇|φ̇
-    /// + W·GM·φ = 0 from φ_n to −φ_(n+1) the restoring energy falls by
+    /// equal energy per swing. Over a half swing of
+    /// I·φ̈ + b1·φ̇ + b2·|φ̇|φ̇ + W·GM·φ = 0 from φ_n to −φ_(n+1) the restoring
+    /// energy falls by
     /// ½·W·GM·(φ_n² − φ_(n+1)²) = W·GM·φ_m·Δφ (exact). With small damping the
     /// swing is φ ≈ φ_m·cos ω0·t, 0 ≤ ω0·t ≤ π, and the damping dissipates
     /// ∫ b1·φ̇² dt = (π/2)·b1·ω0·φ_m² and ∫ b2·|φ̇|³ dt = (4/3)·b2·ω0²·φ_m³.
