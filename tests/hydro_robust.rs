@@ -283,3 +283,29 @@ proptest! {
         let _ = Hull::from_spec_or_path(&format!("{s}#"));
     }
 }
+
+#[test]
+fn loadings_and_planes_built_field_by_field_are_checked_too() {
+    use capsize::hydro::Waterplane;
+    let h = small_box();
+    let o = Orientation {
+        axis: Axis::Y,
+        theta0: 0.0,
+        psi: 0.0,
+    };
+    for g in [Vec3::new(f64::NAN, 0.0, 1.0), Vec3::new(0.0, f64::INFINITY, 1.0)] {
+        let bad = Loading { volume: 60.0, g };
+        assert!(h.equilibrium(&bad, 1.025).is_err());
+        assert!(h.gz_fixed_trim(&bad, &[0.0, 10.0], 0.0).is_err());
+        assert!(h.gz_free_trim(&bad, &[0.0, 10.0], &o).is_err());
+        assert!(h.azimuth_scan(&bad, 10.0, &o, 36).is_err());
+        assert!(h.upright(&bad, 1.025).is_err());
+    }
+    for plane in [
+        Waterplane { n: Vec3::z(), c: f64::NAN },
+        Waterplane { n: Vec3::new(0.0, 0.0, 2.0), c: 1.0 },
+        Waterplane { n: Vec3::new(f64::NAN, 0.0, 1.0), c: 1.0 },
+    ] {
+        assert!(h.hydrostatics(&plane, 1.025, None).is_err(), "{plane:?}");
+    }
+}

@@ -23,6 +23,16 @@ impl Hull {
         Ok(())
     }
 
+    /// Checks a loading built field by field: a volume this hull can float
+    /// and a finite centre of gravity.
+    pub fn check_load(&self, load: &crate::Loading) -> Result<()> {
+        self.check_volume(load.volume)?;
+        for k in 0..3 {
+            crate::error::finite("centre of gravity", load.g[k])?;
+        }
+        Ok(())
+    }
+
     /// The plane with unit normal `n` that displaces V0 (m³), starting from
     /// the offset `guess` if given. Returns the submerged state there.
     ///

@@ -263,7 +263,7 @@ impl Hull {
     /// but needs no derivatives; it finds a balance near upright.
     pub fn equilibrium_bracketed(&self, load: &Loading, rho: f64) -> Result<Equilibrium> {
         positive("density", rho)?;
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let (lo, hi) = self.bounds();
         let tol = 1e-9 * (hi - lo).norm();
         let (t, it) = self
@@ -304,7 +304,7 @@ impl Hull {
     /// unstable balance returned, marked [`Condition::Unstable`].
     pub fn equilibrium(&self, load: &Loading, rho: f64) -> Result<Equilibrium> {
         positive("density", rho)?;
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let tol = self.balance_tol();
         if let Some((t, it)) = self.newton_equilibrium(load, 0.0, 0.0, tol)? {
             let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
@@ -375,7 +375,7 @@ impl Hull {
     /// heel and trim together.
     pub fn stable_equilibria(&self, load: &Loading, rho: f64) -> Result<Vec<Equilibrium>> {
         positive("density", rho)?;
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let tol = self.balance_tol();
         let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
         Ok(self

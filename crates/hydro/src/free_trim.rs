@@ -431,7 +431,7 @@ impl Hull {
     /// reference for GM0 whether or not the upright is stable in heel.
     pub fn upright(&self, load: &Loading, rho: f64) -> Result<crate::Hydrostatics> {
         crate::error::positive("density", rho)?;
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let o = Orientation {
             axis: Axis::Y,
             theta0: 0.0,
@@ -495,7 +495,7 @@ impl Hull {
                 reason: "must be within ±90 deg".into(),
             });
         }
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let start = heels_deg
             .iter()
             .enumerate()
@@ -807,7 +807,7 @@ impl Hull {
                 reason: "a scan needs a reference axis x, y or z".into(),
             });
         }
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let eta = heel_deg.to_radians();
         let upright = self.state(load, o, 0.0, 0.0, None)?;
         let a = -(upright.sub.cob - load.g).dot(&upright.frame.n);

@@ -109,7 +109,7 @@ impl Hull {
                 reason: format!("must be within ±90 deg, got {trim_deg}"),
             });
         }
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let theta = trim_deg.to_radians();
         // March outward from the heel nearest zero, warm-starting the offset.
         let mut points: Vec<Option<GzPoint>> = vec![None; heels_deg.len()];

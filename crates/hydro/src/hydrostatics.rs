@@ -166,6 +166,13 @@ impl Hull {
         g: Option<Vec3>,
     ) -> Result<Hydrostatics> {
         crate::error::positive("density", rho)?;
+        crate::error::finite("plane offset", plane.c)?;
+        if !(plane.n.iter().all(|c| c.is_finite()) && (plane.n.norm() - 1.0).abs() < 1e-9) {
+            return Err(HydroError::InvalidParameter {
+                name: "plane normal",
+                reason: format!("must be a finite unit vector, got {:?}", plane.n),
+            });
+        }
         if let Some(g) = g {
             for k in 0..3 {
                 crate::error::finite("centre of gravity", g[k])?;

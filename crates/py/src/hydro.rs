@@ -384,9 +384,10 @@ impl PyHull {
     }
 
     /// The free-trim GZ curve balanced about `axis` ("fixed", "x", "y" or "z")
-    /// over `heels` (deg); `initial_trim` θ0 and `azimuth` ψ in degrees.
+    /// over `heels` (deg); `initial_trim` θ0 (by default the trim of the
+    /// upright waterplane, heel 0 and trim balanced) and `azimuth` ψ in degrees.
     /// Unbalanced points have NaN in the arrays and False in `balanced`.
-    #[pyo3(signature = (heels, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, solver="newton", rho=1.025))]
+    #[pyo3(signature = (heels, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=None, azimuth=0.0, solver="newton", rho=1.025))]
     #[allow(clippy::too_many_arguments)]
     fn gz_free_trim(
         &self,
@@ -398,7 +399,7 @@ impl PyHull {
         displacement: Option<f64>,
         lcg: f64,
         tcg: f64,
-        initial_trim: f64,
+        initial_trim: Option<f64>,
         azimuth: f64,
         solver: &str,
         rho: f64,
@@ -406,9 +407,16 @@ impl PyHull {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
         let axis: Axis = axis.parse().map_err(hydro_err)?;
         let solver: capsize_hydro::free_trim::Solver = solver.parse().map_err(hydro_err)?;
+        let theta0 = match initial_trim {
+            Some(t) => t,
+            None => py
+                .detach(|| self.inner.upright(&load, rho))
+                .map_err(hydro_err)?
+                .trim_deg,
+        };
         let o = Orientation {
             axis,
-            theta0: initial_trim.to_radians(),
+            theta0: theta0.to_radians(),
             psi: azimuth.to_radians(),
         };
         let curve = py
@@ -420,7 +428,7 @@ impl PyHull {
     /// Azimuth scan at one heel (deg): l_e, GZ and l_d against the trim or
     /// twist (deg) over its range, and every balance root classified. A dict
     /// of numpy arrays plus `roots` (a list of dicts).
-    #[pyo3(signature = (heel, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=0.0, azimuth=0.0, steps=360, rho=1.025))]
+    #[pyo3(signature = (heel, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=None, azimuth=0.0, steps=360, rho=1.025))]
     #[allow(clippy::too_many_arguments)]
     fn azimuth_scan<'py>(
         &self,
@@ -432,16 +440,23 @@ impl PyHull {
         displacement: Option<f64>,
         lcg: f64,
         tcg: f64,
-        initial_trim: f64,
+        initial_trim: Option<f64>,
         azimuth: f64,
         steps: usize,
         rho: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
         let axis: Axis = axis.parse().map_err(hydro_err)?;
+        let theta0 = match initial_trim {
+            Some(t) => t,
+            None => py
+                .detach(|| self.inner.upright(&load, rho))
+                .map_err(hydro_err)?
+                .trim_deg,
+        };
         let o = Orientation {
             axis,
-            theta0: initial_trim.to_radians(),
+            theta0: theta0.to_radians(),
             psi: azimuth.to_radians(),
         };
         let scan = py

@@ -82,9 +82,10 @@ class Hull:
         heel_deg, gz_m (numpy arrays), gm_m, axis, equilibrium. ValueError unless the loading floats upright and stable."""
     def gz_curve(self, heels: Sequence[float], *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, trim: float = 0.0, rho: float = 1.025) -> "GzCurve":
         """The fixed-trim GZ curve over increasing heels (deg)."""
-    def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: float = 0.0, azimuth: float = 0.0, solver: str = "newton", rho: float = 1.025) -> "FreeTrimCurve":
-        """The GZ curve balanced about axis "fixed", "x", "y" or "z"; NaN where unbalanced."""
-    def azimuth_scan(self, heel: float, *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: float = 0.0, azimuth: float = 0.0, steps: int = 360, rho: float = 1.025) -> dict[str, Any]:
+    def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: Optional[float] = None, azimuth: float = 0.0, solver: str = "newton", rho: float = 1.025) -> "FreeTrimCurve":
+        """The GZ curve balanced about axis "fixed", "x", "y" or "z"; NaN where unbalanced.
+        initial_trim defaults to the trim of the upright waterplane (heel 0, trim balanced)."""
+    def azimuth_scan(self, heel: float, *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: Optional[float] = None, azimuth: float = 0.0, steps: int = 360, rho: float = 1.025) -> dict[str, Any]:
         """l_e, GZ and l_d (numpy arrays) against the trim or twist at one heel, with the classified roots."""
     def kn(self, volumes: Sequence[float], heels: Sequence[float]) -> npt.NDArray[np.float64]:
         """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
