@@ -93,9 +93,15 @@ def test_free_trim_curves_balance_and_mark_gaps():
     heels = np.arange(0.0, 31.0, 5.0)
     c = h.gz_free_trim(heels, kg=3.5, volume=0.45 * h.volume, lcg=-0.9, axis="z")
     assert c.balanced.all() and np.all(np.abs(c.le_m) < 1e-9)
-    fixed = h.gz_free_trim(heels, kg=3.5, volume=0.45 * h.volume, lcg=-0.9, axis="fixed")
-    # Balancing lowers the potential energy: BZ never exceeds the fixed-trim one.
-    assert np.all(c.bz_m <= fixed.bz_m + 1e-12)
+    # By default both start from the upright (balanced) trim; compared at a
+    # common initial trim of 0, balancing lowers the potential energy: BZ
+    # never exceeds the fixed-trim one. That trim is not a balance, so heel 0
+    # does not balance about z' (no spurious 90° twist).
+    z0 = h.gz_free_trim(heels, kg=3.5, volume=0.45 * h.volume, lcg=-0.9, axis="z", initial_trim=0.0)
+    fixed = h.gz_free_trim(heels, kg=3.5, volume=0.45 * h.volume, lcg=-0.9, axis="fixed", initial_trim=0.0)
+    assert not z0.balanced[0] and z0.balanced[1:].all()
+    assert np.all(z0.bz_m[1:] <= fixed.bz_m[1:] + 1e-12)
+    assert abs(c.gz_m[0]) < 1e-12
     with pytest.raises(ValueError, match="axis"):
         h.gz_free_trim(heels, kg=3.5, volume=100.0, axis="w")
 
