@@ -86,7 +86,10 @@ fn a_flooding_angle_of_25_degrees_cuts_every_area_and_maximum_there() {
     assert!((actual(&c[1]) - area(kg, 25.0)).abs() < 1e-6);
     assert_eq!(c[2].actual, Some(0.0));
     assert!(!c[2].pass);
-    assert!(c[0].name.contains("25° (θf)") && c[2].name.contains("30-θf (θf = 25°: none)"), "{c:?}");
+    assert!(
+        c[0].name.contains("25° (θf)") && c[2].name.contains("30-θf (θf = 25°: none)"),
+        "{c:?}"
+    );
     // No GZ at 30° or more can be read below θf.
     assert_eq!(c[3].actual, None);
     assert!(!c[3].pass);

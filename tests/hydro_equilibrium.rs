@@ -218,7 +218,11 @@ fn g_above_m_with_no_angle_of_loll_floats_inverted_and_says_so() {
     assert!((e.draft_m.expect("a draught when inverted") - 6.0).abs() < 1e-9);
     assert!((e.hydrostatics.gmt_m.unwrap() - (2.0 + 100.0 / 48.0 - 1.0)).abs() < 1e-9);
     assert_eq!(e.hydrostatics.heel_deg, 180.0);
-    assert!(e.note.contains("inverted") && e.note.contains("upright GM_T = -4.9167"), "{}", e.note);
+    assert!(
+        e.note.contains("inverted") && e.note.contains("upright GM_T = -4.9167"),
+        "{}",
+        e.note
+    );
     assert!(e.alternatives.is_empty());
     let all = hull.stable_equilibria(&load, 1.025).unwrap();
     assert_eq!(all.len(), 1);
@@ -241,12 +245,23 @@ fn g_above_m_lolls_to_the_nearest_side_and_lists_the_other() {
     assert!((e.alternatives[0].heel_deg + loll).abs() < 1e-6);
     assert_eq!(e.alternatives[0].condition, Condition::Loll);
     assert!(e.note.contains("lolls to 21.8014° to port"), "{}", e.note);
-    assert!(e.note.contains("also stable: 21.8014° to starboard"), "{}", e.note);
+    assert!(
+        e.note.contains("also stable: 21.8014° to starboard"),
+        "{}",
+        e.note
+    );
     // An off-centre G to starboard picks the starboard loll.
     let load = Loading::from_volume(8000.0, Vec3::new(0.0, -0.01, 8.6)).unwrap();
     let e = hull.equilibrium(&load, 1.025).unwrap();
-    assert!(e.heel_deg < -loll && e.condition == Condition::Loll, "{e:?}");
-    assert!(e.alternatives[0].heel_deg.abs() < loll, "{:?}", e.alternatives);
+    assert!(
+        e.heel_deg < -loll && e.condition == Condition::Loll,
+        "{e:?}"
+    );
+    assert!(
+        e.alternatives[0].heel_deg.abs() < loll,
+        "{:?}",
+        e.alternatives
+    );
     // The upright GM is negative although the equilibrium's is positive.
     let up = hull.upright(&load, 1.025).unwrap();
     assert!((up.gmt_m.unwrap() - (5.0 + 400.0 / 120.0 - 8.6)).abs() < 1e-9);
@@ -257,11 +272,17 @@ fn g_above_m_lolls_to_the_nearest_side_and_lists_the_other() {
 fn stable_upright_and_heeled_loadings_are_named() {
     let hull = Hull::from_mesh(builtin::box_hull(40.0, 10.0, 10.0, [4, 2, 2]).unwrap()).unwrap();
     let e = hull
-        .equilibrium(&Loading::from_volume(1600.0, Vec3::new(0.0, 0.0, 4.0)).unwrap(), 1.025)
+        .equilibrium(
+            &Loading::from_volume(1600.0, Vec3::new(0.0, 0.0, 4.0)).unwrap(),
+            1.025,
+        )
         .unwrap();
     assert_eq!(e.condition, Condition::Upright);
     let e = hull
-        .equilibrium(&Loading::from_volume(1600.0, Vec3::new(0.0, 0.3, 4.0)).unwrap(), 1.025)
+        .equilibrium(
+            &Loading::from_volume(1600.0, Vec3::new(0.0, 0.3, 4.0)).unwrap(),
+            1.025,
+        )
         .unwrap();
     assert_eq!(e.condition, Condition::Heeled);
     assert!(e.heel_deg > 0.0 && e.note.contains("to port"), "{}", e.note);
@@ -299,6 +320,10 @@ fn z_axis_reference_heel_has_zero_gz_and_no_spurious_twist() {
         };
         let c = hull.gz_free_trim(&load, &[0.0, 5.0], &off).unwrap();
         assert!(!c.points[0].balanced && c.points[0].gz_m.is_none());
-        assert!(c.points.iter().all(|p| p.trim_deg.is_none_or(|t| t.abs() < 89.5)));
+        assert!(
+            c.points
+                .iter()
+                .all(|p| p.trim_deg.is_none_or(|t| t.abs() < 89.5))
+        );
     }
 }

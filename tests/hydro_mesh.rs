@@ -235,13 +235,19 @@ fn prepared(m: RawMesh, opts: MeshOptions) -> Hull {
 fn an_open_deck_or_transom_is_capped_exactly() {
     let exact = 10.0 * 6.0 * 4.0;
     for (what, cut) in [
-        ("deck", Box::new(|p: [f64; 3]| p[2] == 4.0) as Box<dyn Fn([f64; 3]) -> bool>),
+        (
+            "deck",
+            Box::new(|p: [f64; 3]| p[2] == 4.0) as Box<dyn Fn([f64; 3]) -> bool>,
+        ),
         ("transom", Box::new(|p: [f64; 3]| p[0] == -5.0)),
         ("keel", Box::new(|p: [f64; 3]| p[2] == 0.0)),
     ] {
         let open = without(panel_box(), cut);
         let m = mesh_error(open.clone());
-        assert!(m.starts_with("open mesh") && m.contains("--close-deck"), "{what}: {m}");
+        assert!(
+            m.starts_with("open mesh") && m.contains("--close-deck"),
+            "{what}: {m}"
+        );
         let p = MeshOptions {
             close_deck: true,
             ..Default::default()
@@ -250,10 +256,20 @@ fn an_open_deck_or_transom_is_capped_exactly() {
         .unwrap();
         assert_eq!(p.notes.len(), 1, "{:?}", p.notes);
         let h = Hull::from_mesh(p.mesh).unwrap();
-        assert!(((h.volume() - exact) / exact).abs() < 1e-12, "{what}: {}", h.volume());
+        assert!(
+            ((h.volume() - exact) / exact).abs() < 1e-12,
+            "{what}: {}",
+            h.volume()
+        );
         assert!(h.warnings().is_empty(), "{:?}", h.warnings());
         // Its hydrostatics are the box's too.
-        let s = h.hydrostatics(&Waterplane::from_draft_heel_trim(2.0, 0.0, 0.0).unwrap(), 1.0, None).unwrap();
+        let s = h
+            .hydrostatics(
+                &Waterplane::from_draft_heel_trim(2.0, 0.0, 0.0).unwrap(),
+                1.0,
+                None,
+            )
+            .unwrap();
         assert!((s.volume_m3 - 120.0).abs() < 1e-10 && (s.waterplane_area_m2 - 60.0).abs() < 1e-10);
     }
     // The deck loop: 2 (3 + 2) edges in the plane z = 4.
@@ -263,7 +279,11 @@ fn an_open_deck_or_transom_is_capped_exactly() {
     }
     .prepare(without(panel_box(), |p| p[2] == 4.0), false)
     .unwrap();
-    assert!(p.notes[0].contains("loop of 10 edges in the plane z = 4.0000"), "{:?}", p.notes);
+    assert!(
+        p.notes[0].contains("loop of 10 edges in the plane z = 4.0000"),
+        "{:?}",
+        p.notes
+    );
     assert!(p.notes[0].contains("area 60.0000 m²"), "{:?}", p.notes);
     // A closed mesh is left as it is.
     let p = MeshOptions {
@@ -321,9 +341,17 @@ fn a_half_hull_is_mirrored_into_the_whole() {
     }
     .prepare(shifted, false)
     .unwrap();
-    assert!(p.notes[0].contains("faces lying in the centreplane were removed"), "{:?}", p.notes);
+    assert!(
+        p.notes[0].contains("faces lying in the centreplane were removed"),
+        "{:?}",
+        p.notes
+    );
     let h = Hull::from_mesh(p.mesh).unwrap();
-    assert!(((h.volume() - 240.0) / 240.0).abs() < 1e-12, "{}", h.volume());
+    assert!(
+        ((h.volume() - 240.0) / 240.0).abs() < 1e-12,
+        "{}",
+        h.volume()
+    );
     // A whole hull cannot be mirrored.
     let e = MeshOptions {
         mirror: true,
@@ -350,14 +378,24 @@ fn units_and_scale_bring_a_file_into_metres_and_odd_sizes_are_warned_about() {
     let p = tmp("box_mm.stl");
     io::write_stl(&p, &mm).unwrap();
     let h = Hull::from_file(&p).unwrap();
-    assert!(h.warnings().iter().any(|w| w.contains("implausible") && w.contains("--units")), "{:?}", h.warnings());
+    assert!(
+        h.warnings()
+            .iter()
+            .any(|w| w.contains("implausible") && w.contains("--units")),
+        "{:?}",
+        h.warnings()
+    );
     let opts = MeshOptions {
         units: "mm".parse().unwrap(),
         ..Default::default()
     };
     let h = Hull::from_file_with(&p, &opts).unwrap();
     assert!(h.warnings().is_empty(), "{:?}", h.warnings());
-    assert!(((h.volume() - 240.0) / 240.0).abs() < 1e-12, "{}", h.volume());
+    assert!(
+        ((h.volume() - 240.0) / 240.0).abs() < 1e-12,
+        "{}",
+        h.volume()
+    );
     assert!(h.notes()[0].contains("scaled by 0.001"), "{:?}", h.notes());
     let opts = MeshOptions {
         scale: 2.0,
@@ -374,7 +412,10 @@ fn units_and_scale_bring_a_file_into_metres_and_odd_sizes_are_warned_about() {
             scale: bad,
             ..Default::default()
         };
-        assert!(Hull::from_spec_or_path_with("box:L=1,B=1,D=1", &o).is_err(), "{bad}");
+        assert!(
+            Hull::from_spec_or_path_with("box:L=1,B=1,D=1", &o).is_err(),
+            "{bad}"
+        );
     }
     let o = MeshOptions {
         scale: 1e300,
@@ -405,15 +446,26 @@ fn the_weld_tolerance_closes_a_mesh_whose_corners_do_not_quite_meet() {
         ..Default::default()
     };
     let p = opts.prepare(raw.clone(), true).unwrap();
-    assert!(p.notes[0].contains("welded with tolerance 0.0001 m"), "{:?}", p.notes);
+    assert!(
+        p.notes[0].contains("welded with tolerance 0.0001 m"),
+        "{:?}",
+        p.notes
+    );
     let h = Hull::from_mesh(p.mesh).unwrap();
-    assert!(((h.volume() - 240.0) / 240.0).abs() < 1e-5, "{}", h.volume());
+    assert!(
+        ((h.volume() - 240.0) / 240.0).abs() < 1e-5,
+        "{}",
+        h.volume()
+    );
     // Zero welds only equal points; a negative tolerance is refused.
     let exact = MeshOptions {
         weld_tol: Some(0.0),
         ..Default::default()
     }
-    .prepare(RawMesh::from_soup(&[[[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]; 2]), true)
+    .prepare(
+        RawMesh::from_soup(&[[[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]; 2]),
+        true,
+    )
     .unwrap();
     assert_eq!(exact.mesh.vertices.len(), 3);
     let neg = MeshOptions {
@@ -453,11 +505,18 @@ fn collinear_triangles_are_turned_round_or_named() {
     wrong.triangles.push([a, b, mid]);
     let h = Hull::from_mesh(wrong.clone()).unwrap();
     assert!((h.volume() - 1.0).abs() < 1e-12);
-    assert!(h.warnings()[0].contains("collinear corners"), "{:?}", h.warnings());
+    assert!(
+        h.warnings()[0].contains("collinear corners"),
+        "{:?}",
+        h.warnings()
+    );
     // Twice over it cannot be repaired, and is named for what it is.
     wrong.triangles.push([a, b, mid]);
     let e = mesh_error(wrong);
-    assert!(e.starts_with("degenerate mesh: 2 triangles with collinear corners"), "{e}");
+    assert!(
+        e.starts_with("degenerate mesh: 2 triangles with collinear corners"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -471,7 +530,9 @@ fn bad_files_have_clear_messages() {
         }
     };
     // Random bytes.
-    let noise: Vec<u8> = (0..1000u32).map(|i| (i.wrapping_mul(2654435761) >> 13) as u8).collect();
+    let noise: Vec<u8> = (0..1000u32)
+        .map(|i| (i.wrapping_mul(2654435761) >> 13) as u8)
+        .collect();
     let m = parse(&noise, "noise.stl");
     assert!(m.starts_with("not an STL file"), "{m}");
     assert!(parse(b"abc", "short.stl").contains("shorter than the 84-byte header"));
@@ -481,7 +542,10 @@ fn bad_files_have_clear_messages() {
     let whole = std::fs::read(&p).unwrap();
     let n = panel_box().triangles.len();
     let m = parse(&whole[..whole.len() - 30], "cut.stl");
-    assert!(m.contains("truncated") && m.contains(&format!("announces {n} triangles")), "{m}");
+    assert!(
+        m.contains("truncated") && m.contains(&format!("announces {n} triangles")),
+        "{m}"
+    );
     // A triangle count past the end of the file.
     let mut big = whole.clone();
     big[80..84].copy_from_slice(&1_000_000u32.to_le_bytes());
@@ -502,7 +566,10 @@ fn bad_files_have_clear_messages() {
     let dir = tmp("a_dir.stl");
     std::fs::create_dir_all(&dir).unwrap();
     let e = Hull::from_file(&dir).unwrap_err();
-    assert!(matches!(e, HydroError::Io { .. }) && e.to_string().contains("is a directory"), "{e}");
+    assert!(
+        matches!(e, HydroError::Io { .. }) && e.to_string().contains("is a directory"),
+        "{e}"
+    );
     let e = Hull::from_spec_or_path("sphere:R=3").unwrap_err();
     assert!(
         matches!(e, HydroError::InvalidSpec { .. })
@@ -515,5 +582,8 @@ fn bad_files_have_clear_messages() {
     let noext = tmp("hull_without_extension");
     std::fs::write(&noext, &whole).unwrap();
     let e = Hull::from_file(&noext).unwrap_err().to_string();
-    assert!(e.contains("no file extension") && e.contains("built-in spec"), "{e}");
+    assert!(
+        e.contains("no file extension") && e.contains("built-in spec"),
+        "{e}"
+    );
 }

@@ -53,7 +53,13 @@ fn empty_and_non_finite_inputs_are_typed_errors() {
         theta0: 0.0,
         psi: 0.0,
     };
-    let bad_heels: [&[f64]; 5] = [&[], &[f64::NAN], &[0.0, f64::INFINITY], &[0.0, 0.0], &[200.0]];
+    let bad_heels: [&[f64]; 5] = [
+        &[],
+        &[f64::NAN],
+        &[0.0, f64::INFINITY],
+        &[0.0, 0.0],
+        &[200.0],
+    ];
     for heels in bad_heels {
         assert!(matches!(
             h.gz_fixed_trim(&load(), heels, 0.0),
@@ -82,8 +88,8 @@ fn empty_and_non_finite_inputs_are_typed_errors() {
 #[test]
 fn meshes_over_the_triangle_budget_are_refused_before_they_are_built() {
     // 13.7 GB were allocated for this before.
-    let e = Hull::from_spec_or_path("box:L=10,B=10,D=10,nx=100000,ny=100000,nz=100000")
-        .unwrap_err();
+    let e =
+        Hull::from_spec_or_path("box:L=10,B=10,D=10,nx=100000,ny=100000,nz=100000").unwrap_err();
     let m = e.to_string();
     assert!(matches!(e, HydroError::TooLarge { .. }), "{e:?}");
     assert!(
@@ -96,7 +102,10 @@ fn meshes_over_the_triangle_budget_are_refused_before_they_are_built() {
     // The estimate is the count: refused one below it, built at it.
     for (s, budget) in [
         ("box:L=10,B=6,D=4,nx=5,ny=3,nz=2", 4 * (15 + 6 + 10)),
-        ("pontoon:L=10,B_aft=6,B_fwd=2,H=4,nx=5,ny=3,nz=2", 4 * (15 + 6 + 10)),
+        (
+            "pontoon:L=10,B_aft=6,B_fwd=2,H=4,nx=5,ny=3,nz=2",
+            4 * (15 + 6 + 10),
+        ),
         ("hcyl:R=1,L=4,n=12,nx=3", 2 * 12 * 4),
         ("vcyl:R=1,H=4,n=12,nz=3", 2 * 12 * 4),
     ] {
@@ -180,7 +189,9 @@ fn check_all_the_way(raw: RawMesh) {
 fn the_valid_files_used_by_the_properties_are_read() {
     let (m, w) = io::parse_stl(&box_stl_bytes(), "b", 1000).unwrap();
     assert!(w.is_empty());
-    let a = io::parse_stl(box_ascii_stl().as_bytes(), "a", 1000).unwrap().0;
+    let a = io::parse_stl(box_ascii_stl().as_bytes(), "a", 1000)
+        .unwrap()
+        .0;
     let o = io::parse_obj(&box_obj(), "o", 1000).unwrap();
     for raw in [m.weld(1e-9), a.weld(1e-9), o] {
         let h = Hull::from_mesh(raw).unwrap();
@@ -293,7 +304,10 @@ fn loadings_and_planes_built_field_by_field_are_checked_too() {
         theta0: 0.0,
         psi: 0.0,
     };
-    for g in [Vec3::new(f64::NAN, 0.0, 1.0), Vec3::new(0.0, f64::INFINITY, 1.0)] {
+    for g in [
+        Vec3::new(f64::NAN, 0.0, 1.0),
+        Vec3::new(0.0, f64::INFINITY, 1.0),
+    ] {
         let bad = Loading { volume: 60.0, g };
         assert!(h.equilibrium(&bad, 1.025).is_err());
         assert!(h.gz_fixed_trim(&bad, &[0.0, 10.0], 0.0).is_err());
@@ -302,9 +316,18 @@ fn loadings_and_planes_built_field_by_field_are_checked_too() {
         assert!(h.upright(&bad, 1.025).is_err());
     }
     for plane in [
-        Waterplane { n: Vec3::z(), c: f64::NAN },
-        Waterplane { n: Vec3::new(0.0, 0.0, 2.0), c: 1.0 },
-        Waterplane { n: Vec3::new(f64::NAN, 0.0, 1.0), c: 1.0 },
+        Waterplane {
+            n: Vec3::z(),
+            c: f64::NAN,
+        },
+        Waterplane {
+            n: Vec3::new(0.0, 0.0, 2.0),
+            c: 1.0,
+        },
+        Waterplane {
+            n: Vec3::new(f64::NAN, 0.0, 1.0),
+            c: 1.0,
+        },
     ] {
         assert!(h.hydrostatics(&plane, 1.025, None).is_err(), "{plane:?}");
     }

@@ -175,12 +175,10 @@ fn on_backend(
         _ => Err(format!("plot file must end in .png or .svg, got {}", path.display()).into()),
     };
     match result {
-        Ok(()) => {
-            std::fs::rename(&tmp, path).map_err(|e| {
-                let _ = std::fs::remove_file(&tmp);
-                cannot(&e)
-            })
-        }
+        Ok(()) => std::fs::rename(&tmp, path).map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            cannot(&e)
+        }),
         Err(e) => {
             let _ = std::fs::remove_file(&tmp);
             Err(e)

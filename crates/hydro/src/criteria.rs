@@ -85,9 +85,8 @@ pub fn imo_general(
     let x: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
     let last = heels_deg[heels_deg.len() - 1];
     let reached = |deg: f64| deg <= last + 1e-12;
-    let area_to = |deg: f64| {
-        reached(deg).then(|| crate::gz::integral_at(&x, gz_m, deg.to_radians()))
-    };
+    let area_to =
+        |deg: f64| reached(deg).then(|| crate::gz::integral_at(&x, gz_m, deg.to_radians()));
     let theta_f = flooding_deg.unwrap_or(f64::INFINITY);
     let (e30, e40) = (theta_f.min(30.0), theta_f.min(40.0));
     let a30 = area_to(e30);

@@ -349,7 +349,10 @@ impl Hull {
         let upright = gm0.map_or(String::new(), |g| format!(" (upright GM_T = {g:.4} m)"));
         let why = match condition {
             Condition::Upright => format!("floats upright and stable{upright}"),
-            Condition::Heeled => format!("heeled {}, the stable equilibrium reached from upright{upright}", side(heel)),
+            Condition::Heeled => format!(
+                "heeled {}, the stable equilibrium reached from upright{upright}",
+                side(heel)
+            ),
             Condition::Loll => format!(
                 "the upright is unstable{upright}: the hull lolls to {}, the first stable equilibrium it reaches from upright",
                 side(heel)

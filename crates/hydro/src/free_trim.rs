@@ -437,9 +437,8 @@ impl Hull {
             theta0: 0.0,
             psi: 0.0,
         };
-        let stable = |s: &Balanced| {
-            Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
-        };
+        let stable =
+            |s: &Balanced| Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL);
         let s = match self.newton_balance(load, &o, 0.0, 0.0, None)? {
             Some(s) if stable(&s) => s,
             _ => {

@@ -348,7 +348,7 @@ pub fn summarise(heels: &[f64], gz: &[f64]) -> GzSummary {
 /// the ends are compared, then the best is refined on a fine grid between
 /// its neighbours.
 pub(crate) fn max_within(x: &[f64], y: &[f64], a: f64, b: f64) -> Option<(f64, f64)> {
-    if x.is_empty() || !(a <= b) {
+    if x.is_empty() || a.is_nan() || b.is_nan() || a > b {
         return None;
     }
     let m = hermite_slopes(x, y);

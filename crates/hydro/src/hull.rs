@@ -4,8 +4,8 @@
 
 use crate::clip::{Cutter, Sums};
 use crate::error::{HydroError, Result};
-use crate::math::Vec3;
 use crate::io::{MeshOptions, Prepared};
+use crate::math::Vec3;
 use crate::mesh::RawMesh;
 use crate::waterplane::Waterplane;
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};

@@ -106,9 +106,7 @@ impl MeshOptions {
                 reason: format!("scaling by {factor} overflows the coordinates"),
             });
         }
-        let tol = self
-            .weld_tol
-            .unwrap_or(WELD_RELATIVE_TOL * mesh.extent());
+        let tol = self.weld_tol.unwrap_or(WELD_RELATIVE_TOL * mesh.extent());
         if weld || self.weld_tol.is_some() {
             let before = mesh.vertices.len();
             mesh = mesh.weld(tol);
@@ -224,7 +222,9 @@ pub fn parse_stl(
         return Err("empty file".into());
     }
     let count = (len >= STL_HEADER).then(|| {
-        u64::from(u32::from_le_bytes([bytes[80], bytes[81], bytes[82], bytes[83]]))
+        u64::from(u32::from_le_bytes([
+            bytes[80], bytes[81], bytes[82], bytes[83],
+        ]))
     });
     let exact_binary = count.is_some_and(|n| STL_HEADER + STL_RECORD * n == len);
     let trimmed = bytes
@@ -369,9 +369,9 @@ pub fn parse_obj(text: &str, what: &str, budget: u64) -> std::result::Result<Raw
                 let idx: Vec<u32> = it
                     .map(|tok| {
                         let first = tok.split('/').next().unwrap_or("");
-                        let i: i64 = first.parse().map_err(|_| {
-                            format!("line {}: bad face index {tok:?}", ln + 1)
-                        })?;
+                        let i: i64 = first
+                            .parse()
+                            .map_err(|_| format!("line {}: bad face index {tok:?}", ln + 1))?;
                         let j = if i > 0 { i - 1 } else { nv + i };
                         if i == 0 || j < 0 || j >= nv {
                             return Err(format!(

@@ -32,7 +32,9 @@ pub fn max_triangles() -> u64 {
 
 /// The estimated peak memory of `triangles` triangles (MB, rounded up).
 pub fn megabytes(triangles: u64) -> u64 {
-    triangles.saturating_mul(BYTES_PER_TRIANGLE).div_ceil(1_000_000)
+    triangles
+        .saturating_mul(BYTES_PER_TRIANGLE)
+        .div_ceil(1_000_000)
 }
 
 pub(crate) fn megabytes_of(triangles: &u64) -> u64 {

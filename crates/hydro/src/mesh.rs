@@ -37,11 +37,9 @@ impl RawMesh {
         let tol = if tol.is_finite() { tol.max(0.0) } else { 0.0 };
         // Cells no smaller than the coordinates' round-off, so that the keys
         // stay well inside i64 (with tol = 0 only equal points merge).
-        let big = self
-            .vertices
-            .iter()
-            .flatten()
-            .fold(0.0f64, |m, c| if c.is_finite() { m.max(c.abs()) } else { m });
+        let big = self.vertices.iter().flatten().fold(0.0f64, |m, c| {
+            if c.is_finite() { m.max(c.abs()) } else { m }
+        });
         let cell = tol.max(big * 1e-12).max(f64::MIN_POSITIVE);
         let key = |p: &[f64; 3]| {
             [
@@ -167,7 +165,11 @@ impl RawMesh {
             let t = self.triangles[k];
             let edges = [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])];
             let count = |e: (u32, u32)| directed.get(&e).copied().unwrap_or(0);
-            if flat(&self, k) && edges.iter().all(|&(a, b)| count((a, b)) == 2 && count((b, a)) == 0) {
+            if flat(&self, k)
+                && edges
+                    .iter()
+                    .all(|&(a, b)| count((a, b)) == 2 && count((b, a)) == 0)
+            {
                 for (a, b) in edges {
                     *directed.entry((a, b)).or_insert(0) -= 1;
                     *directed.entry((b, a)).or_insert(0) += 1;

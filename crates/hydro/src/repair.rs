@@ -165,8 +165,8 @@ impl RawMesh {
         }
         let n = half.vertices.len();
         let mut map = Vec::with_capacity(n);
-        for i in 0..n {
-            if on[i] {
+        for (i, &o) in on.iter().enumerate() {
+            if o {
                 map.push(i as u32);
             } else {
                 let v = half.vertices[i];
@@ -200,7 +200,10 @@ impl RawMesh {
         let edges = self.boundary_edges();
         let mut out = self.clone();
         if edges.is_empty() {
-            return Ok((out, vec!["close deck: the mesh has no open boundary".into()]));
+            return Ok((
+                out,
+                vec!["close deck: the mesh has no open boundary".into()],
+            ));
         }
         let near = |i: u32| {
             let p = self.vertices[i as usize];
@@ -279,7 +282,10 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 /// Triangulates the loop `lp` (vertex indices, in the cap's orientation) in
 /// its mean plane by ear clipping. Returns the triangles and a description
 /// of the plane, or why it cannot.
-fn cap_loop(vertices: &[[f64; 3]], lp: &[u32]) -> std::result::Result<(Vec<[u32; 3]>, String), String> {
+fn cap_loop(
+    vertices: &[[f64; 3]],
+    lp: &[u32],
+) -> std::result::Result<(Vec<[u32; 3]>, String), String> {
     let pts: Vec<[f64; 3]> = lp.iter().map(|&i| vertices[i as usize]).collect();
     let n = pts.len();
     let mut centre = [0.0; 3];
@@ -303,7 +309,7 @@ fn cap_loop(vertices: &[[f64; 3]], lp: &[u32]) -> std::result::Result<(Vec<[u32;
         .map(|p| dot(sub(*p, centre), sub(*p, centre)).sqrt())
         .fold(0.0, f64::max)
         * 2.0;
-    if n < 3 || !(norm > 1e-12 * diameter * diameter) {
+    if n < 3 || norm.is_nan() || norm <= 1e-12 * diameter * diameter {
         return Err("encloses no area".into());
     }
     let nrm = area.map(|a| a / norm);

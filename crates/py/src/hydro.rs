@@ -409,10 +409,11 @@ impl PyHull {
         let solver: capsize_hydro::free_trim::Solver = solver.parse().map_err(hydro_err)?;
         let theta0 = match initial_trim {
             Some(t) => t,
-            None => py
-                .detach(|| self.inner.upright(&load, rho))
-                .map_err(hydro_err)?
-                .trim_deg,
+            None => {
+                py.detach(|| self.inner.upright(&load, rho))
+                    .map_err(hydro_err)?
+                    .trim_deg
+            }
         };
         let o = Orientation {
             axis,
@@ -449,10 +450,11 @@ impl PyHull {
         let axis: Axis = axis.parse().map_err(hydro_err)?;
         let theta0 = match initial_trim {
             Some(t) => t,
-            None => py
-                .detach(|| self.inner.upright(&load, rho))
-                .map_err(hydro_err)?
-                .trim_deg,
+            None => {
+                py.detach(|| self.inner.upright(&load, rho))
+                    .map_err(hydro_err)?
+                    .trim_deg
+            }
         };
         let o = Orientation {
             axis,
