@@ -84,7 +84,7 @@ pub(crate) fn pontoon_within(
     }
     let [nx, ny, nz] = n.map(|k| k as f64);
     check_triangles(
-        format!("a box of {}×{}×{} panels", n[0], n[1], n[2]),
+        format!("a box or pontoon of {}×{}×{} panels", n[0], n[1], n[2]),
         4.0 * (nx * ny + ny * nz + nz * nx),
         budget,
     )?;

@@ -5,9 +5,11 @@
 //!
 //! A checked hull costs about [`BYTES_PER_TRIANGLE`] bytes per triangle at
 //! its peak (the triangle soup, the welded mesh, its edge map, parry's
-//! `TriMesh` and the kernel's flat copy). The default budget,
-//! [`DEFAULT_MAX_TRIANGLES`], is about 2.4 GB; the environment variable
-//! `CAPSIZE_MAX_TRIANGLES` raises or lowers it.
+//! `TriMesh` and the kernel's flat copy): a 1.0-million-triangle box spec
+//! peaks at 490 MB, and an STL file adds its 50 bytes a triangle, so 600
+//! leaves a margin. The default budget, [`DEFAULT_MAX_TRIANGLES`], is about
+//! 2.4 GB; the environment variable `CAPSIZE_MAX_TRIANGLES` raises or
+//! lowers it.
 
 use crate::error::{HydroError, Result};
 
@@ -17,7 +19,7 @@ pub const DEFAULT_MAX_TRIANGLES: u64 = 4_000_000;
 /// The environment variable that sets the triangle budget.
 pub const ENV_MAX_TRIANGLES: &str = "CAPSIZE_MAX_TRIANGLES";
 
-/// The peak memory of a checked hull per triangle (bytes), measured.
+/// The peak memory of a checked hull per triangle (bytes), with a margin.
 pub const BYTES_PER_TRIANGLE: u64 = 600;
 
 /// The triangle budget in force: `CAPSIZE_MAX_TRIANGLES` if set to a
