@@ -109,7 +109,7 @@ impl Hull {
                 reason: format!("must be within ±90 deg, got {trim_deg}"),
             });
         }
-        self.check_volume(load.volume)?;
+        self.check_load(load)?;
         let theta = trim_deg.to_radians();
         // March outward from the heel nearest zero, warm-starting the offset.
         let mut points: Vec<Option<GzPoint>> = vec![None; heels_deg.len()];
@@ -348,7 +348,7 @@ pub fn summarise(heels: &[f64], gz: &[f64]) -> GzSummary {
 /// the ends are compared, then the best is refined on a fine grid between
 /// its neighbours.
 pub(crate) fn max_within(x: &[f64], y: &[f64], a: f64, b: f64) -> Option<(f64, f64)> {
-    if x.is_empty() || !(a <= b) {
+    if x.is_empty() || a.is_nan() || b.is_nan() || a > b {
         return None;
     }
     let m = hermite_slopes(x, y);

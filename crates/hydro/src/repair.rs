@@ -165,8 +165,8 @@ impl RawMesh {
         }
         let n = half.vertices.len();
         let mut map = Vec::with_capacity(n);
-        for i in 0..n {
-            if on[i] {
+        for (i, &o) in on.iter().enumerate() {
+            if o {
                 map.push(i as u32);
             } else {
                 let v = half.vertices[i];
@@ -309,7 +309,7 @@ fn cap_loop(
         .map(|p| dot(sub(*p, centre), sub(*p, centre)).sqrt())
         .fold(0.0, f64::max)
         * 2.0;
-    if n < 3 || !(norm > 1e-12 * diameter * diameter) {
+    if n < 3 || norm.is_nan() || norm <= 1e-12 * diameter * diameter {
         return Err("encloses no area".into());
     }
     let nrm = area.map(|a| a / norm);
