@@ -332,10 +332,10 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
     } else {
         None
     };
-    let findings = simulated
-        .as_ref()
-        .map(|sim| compare(&wedges, sim, opts.disagreement_tolerance))
-        .unwrap_or_default();
+    let mut findings = gaps(&wedges, opts.f_max);
+    if let Some(sim) = &simulated {
+        findings.extend(compare(&wedges, sim, opts.disagreement_tolerance));
+    }
     Ok(CapsizeDiagram {
         phi_v_deg: phi_v.to_degrees(),
         options: opts.clone(),
@@ -374,6 +374,26 @@ fn stretches(points: impl Iterator<Item = (f64, Option<f64>)>) -> Vec<Stretch> {
                 open = true;
             }
             (None, _) => open = false,
+        }
+    }
+    out
+}
+
+/// Where a wedge has no boundary, in words: the loss of stability lies
+/// above the largest F followed (or the response could not be followed).
+fn gaps(wedges: &[WedgeDiagram], f_max: f64) -> Vec<String> {
+    let mut out = Vec::new();
+    for w in wedges {
+        let none = stretches(
+            w.points
+                .iter()
+                .map(|p| (p.omega, p.f.is_none().then_some(0.0))),
+        );
+        for s in &none {
+            out.push(format!(
+                "For Ω in [{:.3}, {:.3}] the {} wedge has no boundary up to F = {f_max}: no loss of stability was found along the response followed from rest below that forcing (raise f_max to look higher).",
+                s.from, s.to, w.method
+            ));
         }
     }
     out

@@ -286,11 +286,7 @@ impl ModelArgs {
                 }
             }
         };
-        let damping = Damping {
-            linear: 2.0 * self.zeta,
-            quadratic: self.d2,
-            cubic: self.d3,
-        };
+        let damping = Damping::from_ratio(self.zeta, self.d2, self.d3);
         let forcing = Forcing {
             f: self.forcing,
             omega: self.omega,

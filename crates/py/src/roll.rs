@@ -50,11 +50,7 @@ fn build(
     d2: f64,
     d3: f64,
 ) -> PyResult<PyModel> {
-    let damping = Damping {
-        linear: 2.0 * zeta,
-        quadratic: d2,
-        cubic: d3,
-    };
+    let damping = Damping::from_ratio(zeta, d2, d3);
     let f = Forcing {
         f: forcing,
         omega,

@@ -504,10 +504,16 @@ pub struct Damping {
 impl Damping {
     /// Linear damping with ratio ζ, i.e. D = 2ζ·ẋ.
     pub fn linear_ratio(zeta: f64) -> Self {
+        Self::from_ratio(zeta, 0.0, 0.0)
+    }
+
+    /// D(ẋ) = 2ζ·ẋ + d2·|ẋ|ẋ + d3·ẋ³ from the damping ratio ζ and the
+    /// scaled quadratic and cubic coefficients.
+    pub fn from_ratio(zeta: f64, d2: f64, d3: f64) -> Self {
         Self {
             linear: 2.0 * zeta,
-            quadratic: 0.0,
-            cubic: 0.0,
+            quadratic: d2,
+            cubic: d3,
         }
     }
 

@@ -223,11 +223,7 @@ impl ShipParticulars {
         match *d {
             RollDamping::Zeta { zeta, d2, d3 } => {
                 check_damping(&[("zeta", zeta), ("d2", d2), ("d3", d3)])?;
-                Ok(Damping {
-                    linear: 2.0 * zeta,
-                    quadratic: d2,
-                    cubic: d3,
-                })
+                Ok(Damping::from_ratio(zeta, d2, d3))
             }
             RollDamping::Extinction { a, b_per_deg } => {
                 check_damping(&[("extinction a", a), ("extinction b (1/deg)", b_per_deg)])?;
