@@ -2,7 +2,7 @@
 //! evaluated on any GZ curve.
 
 use crate::error::{HydroError, Result};
-use crate::{Axis, Hull, Loading, Orientation};
+use crate::{Axis, Hull, Loading};
 use serde::Serialize;
 
 /// One criterion's verdict.
@@ -199,30 +199,7 @@ impl Hull {
         })?;
         let end = flooding_deg.map_or(90.0, |f| f.max(90.0)).ceil() as i32;
         let heels: Vec<f64> = (0..=end).map(f64::from).collect();
-        let gz_m: Vec<f64> = if axis == Axis::Fixed {
-            self.gz_fixed_trim(load, &heels, upright.trim_deg)?
-                .points
-                .iter()
-                .map(|p| p.gz_m)
-                .collect()
-        } else {
-            let c = self.gz_free_trim(
-                load,
-                &heels,
-                &Orientation {
-                    axis,
-                    theta0: upright.trim_deg.to_radians(),
-                    psi: 0.0,
-                },
-            )?;
-            if let Some(g) = c.unbalanced_intervals_deg.first() {
-                return Err(HydroError::Unbalanced {
-                    from_deg: g[0],
-                    to_deg: g[1],
-                });
-            }
-            c.points.iter().map(|p| p.gz_m.unwrap_or(0.0)).collect()
-        };
+        let gz_m = self.gz_at_trim(load, &heels, axis, upright.trim_deg)?;
         let criteria = imo_general(&heels, &gz_m, gm0, flooding_deg)?;
         let eq = self.equilibrium(load, rho)?;
         let loll = (gm0 <= 0.0 && eq.stable && eq.heel_deg.abs() < 90.0 && eq.heel_deg != 0.0)

@@ -49,39 +49,52 @@ impl Hull {
         heels: &[f64],
         axis: Axis,
     ) -> Result<RightingTable> {
-        let gz_m: Vec<f64> = if axis == Axis::Fixed {
-            self.gz_fixed_trim(load, heels, equilibrium.trim_deg)?
-                .points
-                .iter()
-                .map(|p| p.gz_m)
-                .collect()
-        } else {
-            let c = self.gz_free_trim(
-                load,
-                heels,
-                &Orientation {
-                    axis,
-                    theta0: equilibrium.trim_deg.to_radians(),
-                    psi: 0.0,
-                },
-            )?;
-            if let Some(g) = c.unbalanced_intervals_deg.first() {
-                return Err(HydroError::Unbalanced {
-                    from_deg: g[0],
-                    to_deg: g[1],
-                });
-            }
-            c.points
-                .iter()
-                .map(|p| p.gz_m.unwrap_or(f64::NAN))
-                .collect()
-        };
+        let gz_m = self.gz_at_trim(load, heels, axis, equilibrium.trim_deg)?;
         Ok(RightingTable {
             axis,
             heel_deg: heels.to_vec(),
             gz_m,
             equilibrium,
         })
+    }
+
+    /// GZ at `heels` from the trim `trim_deg`: held ([`Axis::Fixed`]) or
+    /// balanced about a free-trim axis; a stretch of heel where the hull
+    /// does not balance is [`HydroError::Unbalanced`].
+    pub(crate) fn gz_at_trim(
+        &self,
+        load: &Loading,
+        heels: &[f64],
+        axis: Axis,
+        trim_deg: f64,
+    ) -> Result<Vec<f64>> {
+        if axis == Axis::Fixed {
+            return Ok(self
+                .gz_fixed_trim(load, heels, trim_deg)?
+                .points
+                .iter()
+                .map(|p| p.gz_m)
+                .collect());
+        }
+        let c = self.gz_free_trim(
+            load,
+            heels,
+            &Orientation {
+                axis,
+                theta0: trim_deg.to_radians(),
+                psi: 0.0,
+            },
+        )?;
+        if let Some(g) = c.unbalanced_intervals_deg.first() {
+            return Err(HydroError::Unbalanced {
+                from_deg: g[0],
+                to_deg: g[1],
+            });
+        }
+        Ok(c.points
+            .iter()
+            .map(|p| p.gz_m.unwrap_or(f64::NAN))
+            .collect())
     }
 
     /// The table a roll model is built on: GZ every degree over 0–180° from
