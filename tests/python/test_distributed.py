@@ -130,8 +130,10 @@ def test_store_is_the_clis_and_resumes_either_way(client, tmp_path):
     assert (tmp_path / "half.jsonl").read_bytes() == cli_bytes
 
 
-def test_a_killed_worker_loses_nothing(client, reference, tmp_path):
+def test_a_killed_worker_loses_nothing(client, tmp_path):
     m = roll.Model.escape()
+    grid = dict(GRID, nx=121, nv=121, cycles=16, steps_per_cycle=64)
+    reference = roll.integrity_map(m, OMEGAS, FORCINGS, **grid)
     pids = client.run(os.getpid)
     killed = []
 
@@ -139,13 +141,17 @@ def test_a_killed_worker_loses_nothing(client, reference, tmp_path):
         if not killed:
             addr, pid = sorted(pids.items())[0]
             os.kill(pid, signal.SIGKILL)
-            killed.append(done)
+            killed.append((addr, done))
 
     store = tmp_path / "killed.jsonl"
     r = cd.integrity_map(m, OMEGAS, FORCINGS, client=client, points_per_task=1, store=str(store),
-                         progress=kill_one, **GRID)
-    # Killed with most of the map still to compute.
-    assert killed and killed[0] <= 5
+                         progress=kill_one, **grid)
+    # Killed with most of the map still to compute ...
+    assert killed and killed[0][1] <= 5
+    # ... while it held work, which Dask computed again elsewhere.
+    removed = [msg for _, msg in client.get_events(killed[0][0])
+               if isinstance(msg, dict) and msg.get("action") == "remove-worker"]
+    assert removed and (removed[-1]["processing-tasks"] or removed[-1]["lost-computed-tasks"])
     _same(reference, r)
     # Every point once, in order.
     pts = [json.loads(line) for line in store.read_text().splitlines()[1:]]

@@ -206,18 +206,36 @@ def run_units(
 
     futures: List[Any] = []
     index: Dict[str, int] = {}
+    # A result is let go once taken and no unit left needs it, so that a
+    # worker dying later does not make Dask compute it again.
+    waiting = [0] * len(units)
     for k, u in enumerate(units):
         f = client.submit(u.func, *u.args, *[futures[d] for d in u.deps], pure=False)
         futures.append(f)
         index[f.key] = k
+        for d in u.deps:
+            waiting[d] += 1
+    taken = [False] * len(units)
+
+    def let_go(k: int) -> None:
+        if taken[k] and waiting[k] == 0 and futures[k] is not None:
+            futures[k].release()
+            futures[k] = None
+
     try:
-        for f in as_completed(futures):
+        for f in as_completed(list(futures)):
             payload, span = f.result()
             k = index[f.key]
+            del f
             spans[k] = span
             on_result(k, payload)
+            taken[k] = True
+            for d in units[k].deps:
+                waiting[d] -= 1
+                let_go(d)
+            let_go(k)
     finally:
-        client.cancel([f for f in futures if not f.done()])
+        client.cancel([f for f in futures if f is not None and not f.done()])
     return spans
 
 
