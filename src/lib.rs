@@ -20,6 +20,7 @@ pub mod demo;
 pub mod diagram;
 pub mod error;
 pub mod fit;
+pub mod ranges;
 pub mod report;
 pub mod restoring;
 pub mod ship;

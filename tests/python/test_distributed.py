@@ -290,10 +290,10 @@ def test_command_line_mirrors_the_cli(client, tmp_path):
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["points"] == 15
     assert (tmp_path / "py.jsonl").read_bytes() == (tmp_path / "cli.jsonl").read_bytes()
-    # Ranges are read as the CLI reads them (0:0.08:0.02 holds 0.06000000000000001).
-    assert parse_range("0:0.08:0.02") == [0.0, 0.02, 0.04, 0.02 * 3, 0.08]
-    assert parse_range("0.3, 0.5,") == [0.3, 0.5]
-    for bad in ["1:0:0.1", "0:1", "a,b", "0:1:0", ""]:
+    # Ranges are read by the CLI's own parser, values as written.
+    assert parse_range("0:0.08:0.02") == [0.0, 0.02, 0.04, 0.06, 0.08]
+    assert parse_range("0.3, 0.5") == [0.3, 0.5]
+    for bad in ["1:0:0.1", "0:1", "a,b", "0:1:0", "", "0.3, 0.5,"]:
         with pytest.raises(ValueError):
             parse_range(bad)
     bad = subprocess.run([*args, "--scheduler", "tcp://127.0.0.1:9", "--timeout", "1",

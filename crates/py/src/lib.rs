@@ -13,10 +13,18 @@ mod sweep_units;
 
 use pyo3::prelude::*;
 
+/// A list of numbers as the CLI reads it: `start:stop:step` (inclusive,
+/// values rounded to the decimals written) or `a,b,c`.
+#[pyfunction]
+fn parse_range(s: &str) -> PyResult<Vec<f64>> {
+    capsize::ranges::parse_range(s).map_err(errors::capsize_err)
+}
+
 /// The native module, imported by the `capsize` Python package.
 #[pymodule]
 fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(parse_range, m)?)?;
     hydro::register(m)?;
     ship::register(m)?;
     let roll_mod = PyModule::new(m.py(), "roll")?;

@@ -165,6 +165,9 @@ class FreeTrimCurve:
     def summary(self) -> dict[str, Optional[float]]: ...
     def __len__(self) -> int: ...
 
+def parse_range(s: str) -> list[float]:
+    """A list of numbers as the CLI reads it: start:stop:step (inclusive, values as written) or a,b,c. ValueError if malformed."""
+
 def imo_criteria(heels: Sequence[float], gz: Sequence[float], gm0: float, flooding_angle: Optional[float] = None) -> list[dict[str, Any]]:
     """The IMO 2008 IS Code general criteria (Part A 2.2) on a GZ curve of at least two points;
     areas and maxima are taken within the downflooding angle θf (0 < θf <= 180)."""

@@ -15,44 +15,18 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from typing import List, Optional, Sequence
 
 from . import connect, integrity_curve, integrity_map
-from .. import Hull, RHO_SEA
+from .. import Hull, RHO_SEA, _capsize
 from .. import roll
 
 
 def parse_range(s: str) -> List[float]:
-    """``start:stop:step`` (inclusive) or ``a,b,c``, as the CLI reads them
-    (the same values bit for bit: they key the store)."""
-
-    def num(t: str) -> float:
-        try:
-            if "_" in t:
-                raise ValueError
-            v = float(t.strip())
-        except ValueError:
-            raise ValueError(f"not a number: {t!r} in {s!r}") from None
-        if not math.isfinite(v):
-            raise ValueError(f"not finite: {t!r} in {s!r}")
-        return v
-
-    if ":" in s:
-        parts = s.split(":")
-        if len(parts) != 3:
-            raise ValueError(f"expected start:stop:step, got {s!r}")
-        a, b, h = (num(p) for p in parts)
-        if h <= 0.0 or (b - a) / h > 1e6 or b < a:
-            raise ValueError(
-                f"range {s!r} needs start <= stop and a positive step (at most 1e6 points)")
-        n = math.floor((b - a) / h + 1e-9)
-        return [a + h * float(i) for i in range(n + 1)]
-    v = [num(t) for t in s.split(",") if t.strip()]
-    if not v:
-        raise ValueError(f"empty list of numbers: {s!r}")
-    return v
+    """``start:stop:step`` (inclusive) or ``a,b,c``, read by the CLI's own
+    parser (the same values bit for bit: they key the store)."""
+    return _capsize.parse_range(s)
 
 
 def _pair(name: str):
