@@ -4,6 +4,49 @@
 
 use crate::error::{HydroError, Result};
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// A fast, fixed hash of small integer keys (cells, vertex indices): a
+/// multiply–rotate mix in place of the default SipHash, which dominated the
+/// welding of large meshes. Fixed, so iteration orders are reproducible.
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl KeyHasher {
+    #[inline]
+    fn add(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+}
+
+impl Hasher for KeyHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut b = [0u8; 8];
+            b[..chunk.len()].copy_from_slice(chunk);
+            self.add(u64::from_le_bytes(b));
+        }
+    }
+    fn write_u32(&mut self, v: u32) {
+        self.add(u64::from(v));
+    }
+    fn write_i64(&mut self, v: i64) {
+        self.add(v as u64);
+    }
+    fn write_usize(&mut self, v: usize) {
+        self.add(v as u64);
+    }
+    fn finish(&self) -> u64 {
+        // A final avalanche, so that the low bits the table uses mix all.
+        let mut h = self.0;
+        h ^= h >> 33;
+        h = h.wrapping_mul(0xff51_afd7_ed55_8ccd);
+        h ^ (h >> 33)
+    }
+}
+
+/// A hash map of small integer keys with [`KeyHasher`].
+type KeyMap<K, V> = HashMap<K, V, BuildHasherDefault<KeyHasher>>;
 
 /// A raw indexed mesh as read from a file or built by a generator.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -48,7 +91,7 @@ impl RawMesh {
                 (p[2] / cell).floor() as i64,
             ]
         };
-        let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
+        let mut grid: KeyMap<[i64; 3], Vec<u32>> = KeyMap::default();
         let mut vertices: Vec<[f64; 3]> = Vec::new();
         let mut remap = Vec::with_capacity(self.vertices.len());
         for p in &self.vertices {
@@ -146,8 +189,8 @@ impl RawMesh {
             )));
         }
         // Directed edge counts.
-        let mut directed: HashMap<(u32, u32), u32> =
-            HashMap::with_capacity(self.triangles.len() * 3);
+        let mut directed: KeyMap<(u32, u32), u32> =
+            KeyMap::with_capacity_and_hasher(self.triangles.len() * 3, Default::default());
         for t in &self.triangles {
             for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
                 *directed.entry((a, b)).or_insert(0) += 1;
@@ -303,7 +346,7 @@ impl RawMesh {
 }
 
 /// Whether every boundary edge of `mesh` lies on the centreplane y = 0.
-fn first_b_all_on_y0(mesh: &RawMesh, directed: &HashMap<(u32, u32), u32>) -> bool {
+fn first_b_all_on_y0(mesh: &RawMesh, directed: &KeyMap<(u32, u32), u32>) -> bool {
     let tol = 1e-9 * mesh.extent();
     let on = |i: u32| mesh.vertices[i as usize][1].abs() <= tol;
     directed
