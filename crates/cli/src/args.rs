@@ -247,6 +247,7 @@ impl ModelArgs {
                 let path = self.gz_file.as_ref().ok_or("--model gz needs --gz-file")?;
                 let gm = self.gm.ok_or("--model gz needs --gm (metres)")?;
                 let (heel, gz) = read_pairs(path, "heel_deg,gz_m")?;
+                check_gm_against_table(gm, &heel, &gz, path)?;
                 Ok(TabulatedGz::from_gz(&heel, &gz, gm)?)
             }
             ModelKind::Hull => Ok(self.hull_restoring()?.curve),
@@ -272,7 +273,7 @@ impl ModelArgs {
                 if self.coeffs.is_empty() {
                     return Err("--model poly needs --coeffs c0,c1,...".into());
                 }
-                Restoring::Polynomial(Polynomial::new(self.coeffs.clone())?)
+                Restoring::Polynomial(Polynomial::scaled(self.coeffs.clone())?)
             }
             ModelKind::Gz | ModelKind::Hull => {
                 let t = self.table()?;
@@ -298,6 +299,22 @@ impl ModelArgs {
         };
         Ok(Model::new(restoring, damping, self.bias, forcing)?)
     }
+}
+
+/// Refuses a `--gm` that differs from the table's own slope at 0 by more
+/// than 25%, when the table starts at 0 with even steps (else no check).
+fn check_gm_against_table(gm: f64, heel: &[f64], gz: &[f64], path: &Path) -> Result<(), BuildError> {
+    if let Some(slope) = capsize::restoring::slope_at_zero(heel, gz)
+        && slope.is_finite()
+        && (gm - slope).abs() > 0.25 * slope.abs()
+    {
+        return Err(format!(
+            "--gm {gm} m disagrees with the slope of {} at 0, {slope:.4} m/rad (more than 25%): give the GM of this curve",
+            path.display()
+        )
+        .into());
+    }
+    Ok(())
 }
 
 /// Reads a table of two numbers a row (`heel_deg,gz_m`, `omega,value`):

@@ -53,7 +53,6 @@ impl DemoArgs {
         );
         report.push_str(&demo_roll(out, &d)?);
         write_atomic(&out.join("report.md"), report.as_bytes())?;
-        println!("{report}");
         let files = [
             "report.md",
             "hydrostatics.csv",
@@ -71,8 +70,7 @@ impl DemoArgs {
             .iter()
             .map(|n| out.join(n).display().to_string())
             .collect();
-        println!("wrote {}", listed.join(", "));
-        Ok(())
+        crate::output::print_text(&format!("{report}\nwrote {}\n", listed.join(", ")))
     }
 }
 

@@ -2,7 +2,8 @@
 
 use crate::CliResult;
 use crate::args::{FormatArgs, HullArgs, LoadArgs};
-use crate::output::{csv, parse_range, print_json, print_text};
+use crate::output::{aligned_table, csv, csv_row, fixed, opt, parse_range, print_json, print_text};
+use crate::outln;
 use crate::plot::{Legend, LineChart, Series};
 use capsize_hydro::math::Vec3;
 use capsize_hydro::{Axis, GzCurve, Orientation, Waterplane};
@@ -46,7 +47,7 @@ pub struct HydrostaticsArgs {
     #[command(flatten)]
     hull: HullArgs,
     /// Draught at the origin T0 (m).
-    #[arg(long, required_unless_present = "drafts")]
+    #[arg(long, required_unless_present = "drafts", conflicts_with = "drafts")]
     draft: Option<f64>,
     /// A table over drafts: `start:stop:step` or `t1,t2,...` (m).
     #[arg(long)]
@@ -129,57 +130,111 @@ impl HydrostaticsArgs {
         } else if self.format.csv {
             print_text(&csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)))?;
             Ok(())
+        } else if self.drafts.is_some() {
+            print_text(&hydrostatics_table(&table))
         } else {
-            for h in &table {
-                print_hydrostatics(h);
-            }
-            Ok(())
+            print_text(&hydrostatics_block(&table[0]))
         }
     }
 }
 
-fn print_hydrostatics(h: &capsize_hydro::Hydrostatics) {
-    let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
-    println!(
+/// The readable table over drafts: one row per draft.
+fn hydrostatics_table(table: &[capsize_hydro::Hydrostatics]) -> String {
+    let mut out = String::new();
+    if let Some(h) = table.first() {
+        outln!(out, "heel {} deg, trim {} deg", h.heel_deg, h.trim_deg);
+    }
+    // GM_T and MCT need KG: their columns only with --kg.
+    let with_g = table.iter().any(|h| h.gmt_m.is_some());
+    let rows: Vec<Vec<String>> = table
+        .iter()
+        .map(|h| {
+            let mut r = vec![
+                opt(h.draft_m, 3),
+                fixed(h.volume_m3, 2),
+                fixed(h.displacement_t, 2),
+                fixed(h.cob_m[0], 3),
+                fixed(h.cob_m[2], 3),
+                fixed(h.waterplane_area_m2, 2),
+                fixed(h.cof_m[0], 3),
+                fixed(h.bmt_m, 3),
+                fixed(h.km_m, 3),
+                fixed(h.kml_m, 2),
+                fixed(h.tpc_t_per_cm, 3),
+                fixed(h.wetted_surface_m2, 2),
+            ];
+            if with_g {
+                r.extend([opt(h.gmt_m, 3), opt(h.mct1cm_tm_per_cm, 3)]);
+            }
+            r
+        })
+        .collect();
+    let mut names = vec![
+        "T", "V", "Δ", "LCB", "KB", "A_WP", "LCF", "BM_T", "KM_T", "KM_L", "TPC", "S",
+    ];
+    let mut units = vec![
+        "m", "m3", "t", "m", "m", "m2", "m", "m", "m", "m", "t/cm", "m2",
+    ];
+    if with_g {
+        names.extend(["GM_T", "MCT 1cm"]);
+        units.extend(["m", "t.m/cm"]);
+    }
+    out.push_str(&aligned_table(&names, &units, &rows));
+    out
+}
+
+/// The readable block of one waterplane's hydrostatics.
+fn hydrostatics_block(h: &capsize_hydro::Hydrostatics) -> String {
+    let opt = |v: Option<f64>| opt(v, 4);
+    let mut out = String::new();
+    outln!(
+        out,
         "draft T0            {} m   heel {:.3} deg   trim {:.3} deg",
         opt(h.draft_m),
         h.heel_deg,
         h.trim_deg
     );
-    println!(
+    outln!(
+        out,
         "volume V            {:.4} m3   displacement {:.4} t",
         h.volume_m3, h.displacement_t
     );
-    println!(
+    outln!(
+        out,
         "centre of buoyancy  ({:.4}, {:.4}, {:.4}) m",
         h.cob_m[0], h.cob_m[1], h.cob_m[2]
     );
-    println!("wetted surface      {:.4} m2", h.wetted_surface_m2);
-    println!(
+    outln!(out, "wetted surface      {:.4} m2", h.wetted_surface_m2);
+    outln!(
+        out,
         "waterplane area     {:.4} m2   L_WL {:.4} m   B_WL {:.4} m",
         h.waterplane_area_m2, h.length_wl_m, h.breadth_wl_m
     );
-    println!(
+    outln!(
+        out,
         "centre of flotation ({:.4}, {:.4}, {:.4}) m",
         h.cof_m[0], h.cof_m[1], h.cof_m[2]
     );
-    println!(
+    outln!(
+        out,
         "J_xi, J_eta, D      {:.4}, {:.4}, {:.4} m4",
         h.j_xi_m4, h.j_eta_m4, h.d_m4
     );
-    println!(
+    outln!(
+        out,
         "principal J1, J2    {:.4}, {:.4} m4 at {:.3} deg",
         h.j_principal_m4[0], h.j_principal_m4[1], h.principal_angle_deg
     );
-    println!("BM_T, BM_L          {:.4}, {:.4} m", h.bmt_m, h.bml_m);
-    println!("KM_T, KM_L          {:.4}, {:.4} m", h.km_m, h.kml_m);
-    println!("GM_T, GM_L          {}, {} m", opt(h.gmt_m), opt(h.gml_m));
-    println!(
+    outln!(out, "BM_T, BM_L          {:.4}, {:.4} m", h.bmt_m, h.bml_m);
+    outln!(out, "KM_T, KM_L          {:.4}, {:.4} m", h.km_m, h.kml_m);
+    outln!(out, "GM_T, GM_L          {}, {} m", opt(h.gmt_m), opt(h.gml_m));
+    outln!(
+        out,
         "TPC                 {:.4} t/cm   MCT 1 cm {} t.m/cm",
         h.tpc_t_per_cm,
         opt(h.mct1cm_tm_per_cm)
     );
-    println!();
+    out
 }
 
 pub fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> LineChart {
@@ -226,8 +281,10 @@ impl EquilibriumArgs {
         if self.json {
             return print_json(&e);
         }
-        let draft = e.draft_m.map_or("-".into(), |d| format!("{d:.5}"));
-        println!(
+        let draft = opt(e.draft_m, 5);
+        let mut out = String::new();
+        outln!(
+            out,
             "draft T0 {draft} m   heel {:.5} deg   trim {:.5} deg   ({} iterations, residual arm {:.2e} m, {})",
             e.heel_deg,
             e.trim_deg,
@@ -235,9 +292,9 @@ impl EquilibriumArgs {
             e.residual_arm_m,
             if e.stable { "stable" } else { "UNSTABLE" }
         );
-        println!("{}", e.note);
-        print_hydrostatics(&e.hydrostatics);
-        Ok(())
+        outln!(out, "{}", e.note);
+        out.push_str(&hydrostatics_block(&e.hydrostatics));
+        print_text(&out)
     }
 }
 
@@ -274,6 +331,27 @@ pub struct GzArgs {
     format: FormatArgs,
 }
 
+/// The most initial trim θ0 accepted (deg): beyond it the hull stands on
+/// its end, and no ship's stability is asked there.
+const MAX_INITIAL_TRIM_DEG: f64 = 45.0;
+
+/// The initial trim θ0 (deg): as given (checked), else the upright trim.
+fn initial_trim(
+    given: Option<f64>,
+    hull: &capsize_hydro::Hull,
+    load: &capsize_hydro::Loading,
+    rho: f64,
+) -> Result<f64, Box<dyn std::error::Error + Send + Sync>> {
+    match given {
+        Some(t) if t.is_finite() && t.abs() <= MAX_INITIAL_TRIM_DEG => Ok(t),
+        Some(t) => Err(format!(
+            "--initial-trim must be within ±{MAX_INITIAL_TRIM_DEG} deg, got {t}: a hull trimmed so far stands on its end"
+        )
+        .into()),
+        None => Ok(hull.upright(load, rho)?.trim_deg),
+    }
+}
+
 /// The axes asked for.
 fn axes(s: &str) -> Result<Vec<Axis>, capsize_hydro::HydroError> {
     if s == "all" {
@@ -299,10 +377,7 @@ impl GzArgs {
         let heels = parse_range(&self.heels)?;
         let axes = axes(&self.axis)?;
         let solver: capsize_hydro::free_trim::Solver = self.solver.parse()?;
-        let theta0 = match self.initial_trim {
-            Some(t) => t,
-            None => hull.upright(&load, self.hull.rho)?.trim_deg,
-        };
+        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho)?;
         if axes == [Axis::Fixed] && self.plot_trim.is_none() {
             let curve = hull.gz_fixed_trim(&load, &heels, theta0)?;
             if let Some(path) = &self.format.plot {
@@ -389,39 +464,98 @@ impl GzArgs {
                 print_json(&curves)
             };
         }
-        for c in &curves {
-            let rows = c.points.iter().map(|p| {
-                let o = |v: Option<f64>| v.unwrap_or(f64::NAN);
-                vec![
-                    p.heel_deg,
-                    o(p.gz_m),
-                    o(p.trim_deg),
-                    o(p.ld_mrad),
-                    p.le_m,
-                    o(p.bz_m),
-                    o(p.hl_m),
-                    o(p.chi_deg),
-                    f64::from(u8::from(p.balanced)),
-                ]
-            });
-            let table = csv(
-                &[
-                    "heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m", "hl_m", "chi_deg",
-                    "balanced",
-                ],
-                rows,
-            );
-            if !self.format.csv {
-                println!(
-                    "# {} (θ0 = {theta0:.4}°, ψ = {}°); unbalanced: {:?}",
-                    axis_name(c.axis),
-                    self.azimuth,
-                    c.unbalanced_intervals_deg
-                );
+        let header = [
+            "heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m", "hl_m", "chi_deg",
+            "balanced",
+        ];
+        let values = |p: &capsize_hydro::FreeTrimPoint| {
+            let o = |v: Option<f64>| v.unwrap_or(f64::NAN);
+            vec![
+                p.heel_deg,
+                o(p.gz_m),
+                o(p.trim_deg),
+                o(p.ld_mrad),
+                p.le_m,
+                o(p.bz_m),
+                o(p.hl_m),
+                o(p.chi_deg),
+                f64::from(u8::from(p.balanced)),
+            ]
+        };
+        let mut out = String::new();
+        if self.format.csv {
+            // One table; with several axes the first column names the axis.
+            let several = curves.len() > 1;
+            if several {
+                out.push_str("axis,");
             }
-            print_text(&table)?;
+            out.push_str(&header.join(","));
+            out.push('\n');
+            for c in &curves {
+                for p in &c.points {
+                    if several {
+                        out.push_str(axis_key(c.axis));
+                        out.push(',');
+                    }
+                    out.push_str(&csv_row(&values(p)));
+                    out.push('\n');
+                }
+            }
+            return print_text(&out);
         }
-        Ok(())
+        for (k, c) in curves.iter().enumerate() {
+            if k > 0 {
+                out.push('\n');
+            }
+            let gaps: Vec<String> = c
+                .unbalanced_intervals_deg
+                .iter()
+                .map(|g| format!("{}–{}°", g[0], g[1]))
+                .collect();
+            outln!(
+                out,
+                "{} (θ0 = {theta0:.4}°, ψ = {}°){}",
+                axis_name(c.axis),
+                self.azimuth,
+                if gaps.is_empty() {
+                    String::new()
+                } else {
+                    format!("; unbalanced: {}", gaps.join(", "))
+                }
+            );
+            let rows: Vec<Vec<String>> = c
+                .points
+                .iter()
+                .map(|p| {
+                    vec![
+                        format!("{}", p.heel_deg),
+                        opt(p.gz_m, 5),
+                        opt(p.trim_deg, 4),
+                        opt(p.ld_mrad, 5),
+                        format!("{:.2e}", p.le_m),
+                        opt(p.hl_m, 4),
+                        opt(p.chi_deg, 3),
+                        if p.balanced { "yes" } else { "no" }.to_string(),
+                    ]
+                })
+                .collect();
+            out.push_str(&aligned_table(
+                &["heel", "GZ", "trim", "l_d", "l_e", "H_L", "χ", "balanced"],
+                &["deg", "m", "deg", "m.rad", "m", "m", "deg", ""],
+                &rows,
+            ));
+        }
+        print_text(&out)
+    }
+}
+
+/// The axis as a CSV key: fixed, x, y or z.
+fn axis_key(a: Axis) -> &'static str {
+    match a {
+        Axis::Fixed => "fixed",
+        Axis::X => "x",
+        Axis::Y => "y",
+        Axis::Z => "z",
     }
 }
 
@@ -455,10 +589,7 @@ impl ScanArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
         let load = self.load.loading(self.hull.rho)?;
-        let theta0 = match self.initial_trim {
-            Some(t) => t,
-            None => hull.upright(&load, self.hull.rho)?.trim_deg,
-        };
+        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho)?;
         let o = Orientation {
             axis: self.axis.parse()?,
             theta0: theta0.to_radians(),
@@ -525,27 +656,40 @@ impl ScanArgs {
             print_text(&csv(&["trim_deg", "le_m", "gz_m", "ld_mrad"], rows))?;
             return Ok(());
         }
-        println!(
+        let mut out = String::new();
+        outln!(
+            out,
             "balance roots at heel {}° ({}):",
             self.heel,
             axis_name(o.axis)
         );
-        for r in &scan.roots {
-            let hl = r.hl_m.map_or("-".into(), |h| format!("{h:.4}"));
-            println!(
-                "  trim {:>9.4}°  GZ {:>9.5} m  l_d {:>9.5} m.rad  H_L {hl} m  {:?}{}",
-                r.trim_deg,
-                r.gz_m,
-                r.ld_mrad,
-                r.kind,
-                if r.minimum_stability {
-                    "  <- minimum stability"
-                } else {
-                    ""
-                }
-            );
-        }
-        Ok(())
+        let rows: Vec<Vec<String>> = scan
+            .roots
+            .iter()
+            .map(|r| {
+                vec![
+                    fixed(r.trim_deg, 4),
+                    fixed(r.gz_m, 5),
+                    fixed(r.ld_mrad, 5),
+                    opt(r.hl_m, 4),
+                    format!(
+                        "{:?}{}",
+                        r.kind,
+                        if r.minimum_stability {
+                            " (minimum stability)"
+                        } else {
+                            ""
+                        }
+                    ),
+                ]
+            })
+            .collect();
+        out.push_str(&aligned_table(
+            &["trim", "GZ", "l_d", "H_L", "kind"],
+            &["deg", "m", "m.rad", "m", ""],
+            &rows,
+        ));
+        print_text(&out)
     }
 }
 
@@ -584,16 +728,19 @@ impl CriteriaArgs {
         if self.json {
             return print_json(&report);
         }
-        println!("IMO 2008 IS Code, Part A 2.2 ({}):", axis_name(axis));
+        let mut out = String::new();
+        outln!(out, "IMO 2008 IS Code, Part A 2.2 ({}):", axis_name(axis));
         if let Some(loll) = report.angle_of_loll_deg {
-            println!(
+            outln!(
+                out,
                 "  angle of loll {loll:.3} deg: the upright is unstable (GM0 = {:.4} m)",
                 report.gm0_m
             );
         }
         for c in result {
-            let actual = c.actual.map_or("-".to_string(), |a| format!("{a:.4}"));
-            println!(
+            let actual = opt(c.actual, 4);
+            outln!(
+                out,
                 "  {:<32} required >= {:<6} {:<6} found {:>9}  {}",
                 c.name,
                 c.required,
@@ -602,7 +749,8 @@ impl CriteriaArgs {
                 if c.pass { "PASS" } else { "FAIL" }
             );
         }
-        println!(
+        outln!(
+            out,
             "overall: {}",
             if result.iter().all(|c| c.pass) {
                 "PASS"
@@ -610,7 +758,7 @@ impl CriteriaArgs {
                 "FAIL"
             }
         );
-        Ok(())
+        print_text(&out)
     }
 }
 
@@ -629,19 +777,28 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
     if format.csv {
         print_text(&table)?;
     } else {
-        println!(
-            "{:>9} {:>10} {:>9} {:>10} {:>10}",
-            "heel deg", "GZ m", "trim deg", "l_d m.rad", "l_e m"
+        let rows: Vec<Vec<String>> = curve
+            .points
+            .iter()
+            .map(|p| {
+                vec![
+                    format!("{}", p.heel_deg),
+                    fixed(p.gz_m, 5),
+                    fixed(p.trim_deg, 4),
+                    fixed(p.ld_mrad, 5),
+                    format!("{:.2e}", p.le_m),
+                ]
+            })
+            .collect();
+        let mut out = aligned_table(
+            &["heel", "GZ", "trim", "l_d", "l_e"],
+            &["deg", "m", "deg", "m.rad", "m"],
+            &rows,
         );
-        for p in &curve.points {
-            println!(
-                "{:>9.2} {:>10.5} {:>9.4} {:>10.5} {:>10.2e}",
-                p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m
-            );
-        }
         let s = &curve.summary;
-        let opt = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.4}"));
-        println!(
+        let opt = |v: Option<f64>| opt(v, 4);
+        outln!(
+            out,
             "GZ_max {:.4} m at {:.2} deg; vanishing angle {} deg; areas 0-30 {} , 0-40 {} , 30-40 {} m.rad; GM0 {} m",
             s.gz_max_m,
             s.angle_gz_max_deg,
@@ -651,6 +808,7 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
             opt(s.area_30_40_mrad),
             opt(s.gm0_m)
         );
+        print_text(&out)?;
     }
     Ok(())
 }
@@ -767,15 +925,33 @@ impl KnArgs {
                 .collect();
             return print_json(&serde_json::json!({"heels_deg": heels, "curves": rows}));
         }
-        let mut header = vec!["volume_m3".to_string()];
-        header.extend(heels.iter().map(|h| format!("kn_{h}_deg_m")));
-        let header: Vec<&str> = header.iter().map(String::as_str).collect();
-        let rows = volumes
+        if self.format.csv {
+            let mut header = vec!["volume_m3".to_string()];
+            header.extend(heels.iter().map(|h| format!("kn_{h}_deg_m")));
+            let header: Vec<&str> = header.iter().map(String::as_str).collect();
+            let rows = volumes
+                .iter()
+                .zip(&kn)
+                .map(|(v, row)| std::iter::once(*v).chain(row.iter().copied()).collect());
+            return print_text(&csv(&header, rows));
+        }
+        // Readable: one row per displacement, KN (m) at each heel.
+        let mut names = vec!["Δ".to_string(), "V".to_string()];
+        names.extend(heels.iter().map(|h| format!("KN {h}°")));
+        let mut units = vec!["t", "m3"];
+        units.extend(heels.iter().map(|_| "m"));
+        let rows: Vec<Vec<String>> = volumes
             .iter()
             .zip(&kn)
-            .map(|(v, row)| std::iter::once(*v).chain(row.iter().copied()).collect());
-        print_text(&csv(&header, rows))?;
-        Ok(())
+            .map(|(v, row)| {
+                [fixed(v * self.hull.rho, 2), fixed(*v, 2)]
+                    .into_iter()
+                    .chain(row.iter().map(|k| fixed(*k, 4)))
+                    .collect()
+            })
+            .collect();
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        print_text(&aligned_table(&names, &units, &rows))
     }
 }
 

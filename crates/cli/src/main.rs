@@ -70,11 +70,30 @@ fn command() -> clap::Command {
     negative(<Cli as clap::CommandFactory>::command())
 }
 
+/// Help and version print as clap writes them; a usage error is one line
+/// `capsize: error: ...` and exit code 1, like every other error.
+fn usage_error(e: clap::Error) -> ! {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        e.exit()
+    }
+    let text = e.render().to_string();
+    let first = text.lines().next().unwrap_or("invalid arguments");
+    let first = first.strip_prefix("error: ").unwrap_or(first);
+    eprintln!("capsize: error: {first} (see --help)");
+    std::process::exit(1)
+}
+
 fn main() -> ExitCode {
-    let matches = command().get_matches();
+    let matches = command().try_get_matches().unwrap_or_else(|e| usage_error(e));
     let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
         Ok(c) => c,
-        Err(e) => e.exit(),
+        Err(e) => usage_error(e),
     };
     let result = match cli.command {
         Command::Hull(c) => c.run(),

@@ -48,6 +48,68 @@ pub fn print_text(s: &str) -> crate::CliResult {
     }
 }
 
+/// Appends a formatted line to a `String` (the readable output is built in
+/// memory and written once with [`print_text`], so no write can panic).
+#[macro_export]
+macro_rules! outln {
+    ($buf:expr) => { $buf.push('\n') };
+    ($buf:expr, $($arg:tt)*) => {{
+        use std::fmt::Write as _;
+        let _ = writeln!($buf, $($arg)*);
+    }};
+}
+
+/// A readable table: a header of names, a line of units, and right-aligned
+/// columns as wide as their widest cell.
+pub fn aligned_table(names: &[&str], units: &[&str], rows: &[Vec<String>]) -> String {
+    let n = names.len();
+    let mut width: Vec<usize> = (0..n)
+        .map(|j| {
+            let u = units.get(j).map_or(0, |u| u.chars().count());
+            names[j].chars().count().max(u)
+        })
+        .collect();
+    for r in rows {
+        for (j, c) in r.iter().enumerate().take(n) {
+            width[j] = width[j].max(c.chars().count());
+        }
+    }
+    let fmt_line = |cells: &mut dyn Iterator<Item = &str>| -> String {
+        let parts: Vec<String> = cells
+            .zip(&width)
+            .map(|(c, &w)| format!("{c:>w$}"))
+            .collect();
+        parts.join("  ").trim_end().to_string() + "\n"
+    };
+    let mut out = fmt_line(&mut names.iter().copied());
+    if !units.is_empty() {
+        out.push_str(&fmt_line(&mut units.iter().copied()));
+    }
+    for r in rows {
+        out.push_str(&fmt_line(&mut r.iter().map(String::as_str)));
+    }
+    out
+}
+
+/// A number for a readable table: `d` decimals, `-` when missing (NaN).
+pub fn fixed(v: f64, d: usize) -> String {
+    if v.is_finite() {
+        let s = format!("{v:.d$}");
+        // No "-0.000": a value that rounds to zero prints unsigned.
+        match s.strip_prefix('-') {
+            Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
+            _ => s,
+        }
+    } else {
+        "-".to_string()
+    }
+}
+
+/// An optional number for readable output: `d` decimals, `-` when absent.
+pub fn opt(v: Option<f64>, d: usize) -> String {
+    v.map_or("-".to_string(), |v| fixed(v, d))
+}
+
 /// `PREFIX.ext`: the prefix with an extension added (not replaced).
 pub fn with_ext(prefix: &Path, ext: &str) -> PathBuf {
     let mut s = prefix.as_os_str().to_owned();
@@ -61,11 +123,15 @@ pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String 
     let mut out = header.join(",");
     out.push('\n');
     for row in rows {
-        let cells: Vec<String> = row.iter().map(|v| format_number(*v)).collect();
-        out.push_str(&cells.join(","));
+        out.push_str(&csv_row(&row));
         out.push('\n');
     }
     out
+}
+
+/// One CSV row of numbers (full precision, empty for NaN).
+pub fn csv_row(row: &[f64]) -> String {
+    row.iter().map(|v| format_number(*v)).collect::<Vec<_>>().join(",")
 }
 
 /// A number for CSV: full precision, empty for NaN (a missing value).

@@ -545,6 +545,10 @@ impl Hull {
             .into_iter()
             .map(|p| p.expect("every heel visited"))
             .collect();
+        // Heels as given (30, not 29.999999999999996 from the radians).
+        for (p, &h) in points.iter_mut().zip(heels_deg) {
+            p.heel_deg = h;
+        }
         // l_d and the summary over the balanced run containing the start.
         // A fixed-trim curve is defined everywhere, balanced or not.
         let defined = |p: &FreeTrimPoint| p.balanced || o.axis == Axis::Fixed;
@@ -794,6 +798,12 @@ impl Hull {
         steps: usize,
     ) -> Result<AzimuthScan> {
         finite("heel", heel_deg)?;
+        if !(heel_deg > -180.0 && heel_deg <= 180.0) {
+            return Err(HydroError::InvalidParameter {
+                name: "heel",
+                reason: format!("must be within (-180, 180] deg, got {heel_deg}"),
+            });
+        }
         if !(8..=100_000).contains(&steps) {
             return Err(HydroError::InvalidParameter {
                 name: "steps",

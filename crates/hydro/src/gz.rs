@@ -54,7 +54,8 @@ pub struct GzSummary {
     pub area_0_40_mrad: Option<f64>,
     /// Area from 30 to 40° (m·rad).
     pub area_30_40_mrad: Option<f64>,
-    /// Initial slope dGZ/dφ at 0 (m/rad), i.e. GM0, when the curve starts at 0.
+    /// GM0 (m), when the curve holds φ = 0: from the upright waterplane
+    /// (KM_T − KG) for a hull's curve, else the interpolant's slope at 0.
     pub gm0_m: Option<f64>,
 }
 
@@ -121,10 +122,14 @@ impl Hull {
             .unwrap_or(0);
         let (lo, hi) = self.bounds();
         let tol_le = 1e-9 * (hi - lo).norm();
+        let mut upright_plane = None;
         let mut solve = |i: usize, guess: Option<f64>| -> Result<f64> {
             let phi = heels_deg[i].to_radians();
             let n = Waterplane::normal_at(phi, theta);
             let s = self.float_at(&n, load.volume, guess)?;
+            if heels_deg[i] == 0.0 {
+                upright_plane = Some(s.plane);
+            }
             let r = s.cob - load.g;
             let le = s.xi.dot(&r);
             points[i] = Some(GzPoint {
@@ -161,7 +166,11 @@ impl Hull {
         for (p, l) in points.iter_mut().zip(ld) {
             p.ld_mrad = l;
         }
-        let summary = summarise(&heels, &gz);
+        let mut summary = summarise(&heels, &gz);
+        // GM0 from the upright waterplane (KM_T − KG), not the sampled slope.
+        if let Some(plane) = upright_plane {
+            summary.gm0_m = self.hydrostatics(&plane, 1.0, Some(load.g))?.gmt_m;
+        }
         Ok(GzCurve { points, summary })
     }
 
@@ -416,5 +425,24 @@ mod tests {
         let exact30 = 0.25 * (1.0 - (60f64).to_radians().cos());
         assert!((s.area_0_30_mrad.unwrap() - exact30).abs() < 1e-5);
         assert!((s.gm0_m.unwrap() - 1.0).abs() < 2e-2);
+    }
+
+    /// GM0 of a box sampled every 10° is the exact KB + B²/(12T) − KG, not
+    /// the sampled slope (which is 9% low at this step).
+    #[test]
+    fn gm0_is_the_upright_metacentric_height() {
+        let hull = Hull::from_spec_or_path("box:L=40,B=10,D=10").unwrap();
+        // Draft 5 m: KB 2.5, BM 100/60, KG 4.
+        let load = Loading::from_volume(2000.0, Vec3::new(0.0, 0.0, 4.0)).unwrap();
+        let heels: Vec<f64> = (0..=9).map(|k| 10.0 * f64::from(k)).collect();
+        let curve = hull.gz_fixed_trim(&load, &heels, 0.0).unwrap();
+        let exact = 2.5 + 100.0 / 60.0 - 4.0;
+        let gm0 = curve.summary.gm0_m.unwrap();
+        assert!((gm0 - exact).abs() < 1e-9 * exact, "{gm0} vs {exact}");
+        // The sampled slope differs: the summary does not use it.
+        let x: Vec<f64> = heels.iter().map(|h| h.to_radians()).collect();
+        let y: Vec<f64> = curve.points.iter().map(|p| p.gz_m).collect();
+        let sampled = summarise(&x, &y).gm0_m.unwrap();
+        assert!((sampled - exact).abs() > 1e-3, "{sampled}");
     }
 }

@@ -33,6 +33,33 @@ impl Polynomial {
         Ok(Self { coeffs })
     }
 
+    /// A restoring term of the scaled equation: R(0) = 0 and R'(0) = 1
+    /// (the scaling x = φ/φ_v, τ = ω0·t makes the linear stiffness 1), so
+    /// `coeffs` must start 0, 1. A constant is a bias B, not restoring.
+    pub fn scaled(coeffs: Vec<f64>) -> Result<Self> {
+        let p = Self::new(coeffs)?;
+        let c = |k: usize| p.coeffs.get(k).copied().unwrap_or(0.0);
+        if c(0) != 0.0 {
+            return Err(RollError::InvalidParameter {
+                name: "polynomial coefficients",
+                reason: format!(
+                    "R(0) must be 0 in the scaled equation, got c0 = {} (a constant moment is the bias B)",
+                    c(0)
+                ),
+            });
+        }
+        if (c(1) - 1.0).abs() > 1e-12 {
+            return Err(RollError::InvalidParameter {
+                name: "polynomial coefficients",
+                reason: format!(
+                    "R'(0) = c1 must be 1 in the scaled equation (x = φ/φ_v, τ = ω0·t), got c1 = {}",
+                    c(1)
+                ),
+            });
+        }
+        Ok(p)
+    }
+
     /// The escape equation's restoring x − x² (saddle at x = 1).
     pub fn escape() -> Self {
         Self {
@@ -561,8 +588,14 @@ pub struct Model {
     pub forcing: Forcing,
 }
 
+/// The frequency ratios Ω = ω/ω0 a model accepts: beyond them one forcing
+/// period spans more than ~6000 natural periods, or less than 1/1000 of one,
+/// and every integration over a period is hopeless or meaningless.
+pub const OMEGA_RANGE: (f64, f64) = (1e-3, 1e3);
+
 impl Model {
-    /// A checked model: every coefficient finite, damping ≥ 0, Ω > 0.
+    /// A checked model: every coefficient finite, damping ≥ 0, Ω within
+    /// [`OMEGA_RANGE`].
     pub fn new(
         restoring: Restoring,
         damping: Damping,
@@ -576,6 +609,15 @@ impl Model {
         finite("forcing F", forcing.f)?;
         finite("phase psi0", forcing.psi0)?;
         crate::error::positive("frequency Omega", forcing.omega)?;
+        if !(OMEGA_RANGE.0..=OMEGA_RANGE.1).contains(&forcing.omega) {
+            return Err(RollError::InvalidParameter {
+                name: "frequency Omega",
+                reason: format!(
+                    "Omega = omega/omega0 must be within [{}, {}], got {:?}",
+                    OMEGA_RANGE.0, OMEGA_RANGE.1, forcing.omega
+                ),
+            });
+        }
         Ok(Self {
             restoring,
             damping,
