@@ -6,7 +6,8 @@ use crate::CliResult;
 use crate::args::ModelArgs;
 use crate::output::parse_range;
 use crate::output::with_ext;
-use crate::output::{csv, print_json, write_atomic};
+use crate::outln;
+use crate::output::{csv, fixed, print_text, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize_roll::Model;
 use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
@@ -115,7 +116,8 @@ pub struct BasinArgs {
     /// Write the basin plot here (.png or .svg).
     #[arg(long)]
     png: Option<PathBuf>,
-    /// Write the JSON summary here (it is always printed to stdout).
+    /// Write the full JSON summary (with the model) here; stdout gets a
+    /// short readable summary.
     #[arg(long)]
     json: Option<PathBuf>,
     /// Write the grid as CSV rows `x,xdot,class,capsize_cycle` (class 0 safe,
@@ -287,7 +289,66 @@ fn run_basin(a: BasinArgs) -> CliResult {
     if let Some(path) = &a.png {
         basin_raster(&basin, &model, p.gim).save(path)?;
     }
-    print_json(&summary)
+    print_text(&basin_report(&summary))
+}
+
+/// The short readable summary of a basin printed to stdout (the full
+/// summary, with the model, goes to `--json FILE`).
+fn basin_report(s: &BasinSummary) -> String {
+    let w = &s.window;
+    let f = &s.model.forcing;
+    let mut out = String::new();
+    outln!(
+        out,
+        "safe basin: F = {}, Ω = {}, ψ0 = {}°; grid {}×{} over x {}…{}, ẋ {}…{}",
+        f.f,
+        f.omega,
+        s.psi0_deg,
+        w.nx,
+        w.nv,
+        w.x.0,
+        w.x.1,
+        w.v.0,
+        w.v.1
+    );
+    outln!(
+        out,
+        "  {} cycles, {} ({} steps a cycle); capsize bounds x = {:.4}, {:.4}",
+        s.cycles,
+        s.integrator,
+        s.steps_per_cycle,
+        s.capsize_bounds.0,
+        s.capsize_bounds.1
+    );
+    outln!(
+        out,
+        "  safe fraction {:.4} (unforced {:.4})",
+        s.safe_fraction,
+        s.unforced_safe_fraction
+    );
+    outln!(
+        out,
+        "  GIM {}   LIM {} (normalised {})",
+        fixed(s.gim, 4),
+        fixed(s.lim, 4),
+        fixed(s.lim_normalized, 4)
+    );
+    match s.attractor {
+        Some([x, v]) => outln!(
+            out,
+            "  attractor (x, ẋ) = ({x:.4}, {v:.4}), its basin {:.4} of the cells",
+            s.main_attractor_fraction
+        ),
+        None => outln!(out, "  no bounded attractor found"),
+    }
+    outln!(
+        out,
+        "  cells: {} safe, {} capsized to x > 0, {} to x < 0",
+        s.cells_safe,
+        s.cells_capsized_positive,
+        s.cells_capsized_negative
+    );
+    out
 }
 
 pub(crate) fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {

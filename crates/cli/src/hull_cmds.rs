@@ -4,7 +4,7 @@ use crate::CliResult;
 use crate::args::{FormatArgs, HullArgs, LoadArgs};
 use crate::output::{aligned_table, csv, csv_row, fixed, opt, parse_range, print_json, print_text};
 use crate::outln;
-use crate::plot::{Legend, LineChart, Series};
+use crate::plot::{Legend, LineChart, Panels, Series};
 use capsize_hydro::math::Vec3;
 use capsize_hydro::{Axis, GzCurve, Orientation, Waterplane};
 use clap::{Args, Subcommand};
@@ -237,27 +237,84 @@ fn hydrostatics_block(h: &capsize_hydro::Hydrostatics) -> String {
     out
 }
 
-pub fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> LineChart {
-    let col = |f: &dyn Fn(&capsize_hydro::Hydrostatics) -> f64| -> Vec<(f64, f64)> {
+/// The hydrostatic curves as naval architects draw them: the draught T
+/// up the side, each quantity in its own panel with its unit. MCT 1 cm
+/// needs KG; without it the panel shows KM_L.
+pub fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> Panels {
+    let col = |f: &dyn Fn(&capsize_hydro::Hydrostatics) -> Option<f64>| -> Vec<(f64, f64)> {
         table
             .iter()
-            .map(|h| (f(h), h.draft_m.unwrap_or(f64::NAN)))
+            .map(|h| (f(h).unwrap_or(f64::NAN), h.draft_m.unwrap_or(f64::NAN)))
             .collect()
     };
-    LineChart {
-        title: format!("Hydrostatic curves: {name}"),
-        x_label: "length (m)".into(),
+    let drafts = table.iter().filter_map(|h| h.draft_m);
+    let (lo, hi) = drafts.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| {
+        (a.min(t), b.max(t))
+    });
+    let y_range = (lo < hi).then(|| {
+        let pad = 0.04 * (hi - lo);
+        (lo - pad, hi + pad)
+    });
+    let panel = |title: &str, unit: &str, series: Vec<Series>| LineChart {
+        title: title.into(),
+        x_label: unit.into(),
         y_label: "draught T (m)".into(),
-        series: vec![
-            Series::line("KB", col(&|h| h.cob_m[2]), 0),
-            Series::line("BM_T", col(&|h| h.bmt_m), 1),
-            Series::line("KM_T", col(&|h| h.km_m), 2),
-            Series::line("LCB", col(&|h| h.cob_m[0]), 3),
-            Series::line("LCF", col(&|h| h.cof_m[0]), 4),
-            Series::dashed("TPC (t/cm)", col(&|h| h.tpc_t_per_cm), 5),
-        ],
+        series,
+        y_range,
         legend: Legend::LowerRight,
         ..Default::default()
+    };
+    let with_mct = table.iter().any(|h| h.mct1cm_tm_per_cm.is_some());
+    let last = if with_mct {
+        panel(
+            "MCT 1 cm",
+            "MCT 1 cm (t·m/cm)",
+            vec![Series::line("", col(&|h| h.mct1cm_tm_per_cm), 7)],
+        )
+    } else {
+        panel(
+            "KM_L (MCT needs --kg)",
+            "KM_L (m)",
+            vec![Series::line("", col(&|h| Some(h.kml_m)), 7)],
+        )
+    };
+    Panels {
+        title: format!("Hydrostatic curves: {name}"),
+        cols: 3,
+        charts: vec![
+            panel(
+                "Displacement Δ",
+                "Δ (t)",
+                vec![Series::line("", col(&|h| Some(h.displacement_t)), 0)],
+            ),
+            panel(
+                "Vertical centres",
+                "height above base (m)",
+                vec![
+                    Series::line("KB", col(&|h| Some(h.cob_m[2])), 1),
+                    Series::dashed("KM_T", col(&|h| Some(h.km_m)), 2),
+                ],
+            ),
+            panel(
+                "Longitudinal centres",
+                "forward of x = 0 (m)",
+                vec![
+                    Series::line("LCB", col(&|h| Some(h.cob_m[0])), 3),
+                    Series::dashed("LCF", col(&|h| Some(h.cof_m[0])), 4),
+                ],
+            ),
+            panel(
+                "Waterplane area",
+                "A_WP (m²)",
+                vec![Series::line("", col(&|h| Some(h.waterplane_area_m2)), 5)],
+            ),
+            panel(
+                "Tonnes per cm immersion",
+                "TPC (t/cm)",
+                vec![Series::line("", col(&|h| Some(h.tpc_t_per_cm)), 6)],
+            ),
+            last,
+        ],
     }
 }
 
@@ -799,10 +856,15 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
         let opt = |v: Option<f64>| opt(v, 4);
         outln!(
             out,
-            "GZ_max {:.4} m at {:.2} deg; vanishing angle {} deg; areas 0-30 {} , 0-40 {} , 30-40 {} m.rad; GM0 {} m",
+            "GZ_max {:.4} m at {:.2}°; vanishing angle {}",
             s.gz_max_m,
             s.angle_gz_max_deg,
-            opt(s.angle_vanishing_deg),
+            s.angle_vanishing_deg
+                .map_or("beyond the curve".to_string(), |v| format!("{v:.2}°"))
+        );
+        outln!(
+            out,
+            "areas 0–30° {}, 0–40° {}, 30–40° {} m.rad; GM0 {} m (upright)",
             opt(s.area_0_30_mrad),
             opt(s.area_0_40_mrad),
             opt(s.area_30_40_mrad),
@@ -897,7 +959,7 @@ impl KnArgs {
                 .iter()
                 .enumerate()
                 .map(|(j, h)| {
-                    Series::line(
+                    Series::nth(
                         format!("{h}°"),
                         volumes
                             .iter()
@@ -908,11 +970,18 @@ impl KnArgs {
                     )
                 })
                 .collect();
+            // Room on the right for the legend, clear of the curves.
+            let (d0, d1) = volumes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                (a.min(v * self.hull.rho), b.max(v * self.hull.rho))
+            });
+            let span = if d1 > d0 { d1 - d0 } else { d0.abs().max(1.0) };
             LineChart {
                 title: format!("KN cross curves: {}", self.hull.hull),
                 x_label: "displacement (t)".into(),
                 y_label: "KN (m)".into(),
                 series,
+                x_range: Some((d0 - 0.02 * span, d1 + 0.3 * span)),
+                legend: Legend::UpperRight,
                 ..Default::default()
             }
             .save(path)?;

@@ -3,6 +3,7 @@
 //! no system fonts are needed.
 
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
@@ -36,6 +37,8 @@ pub enum Style {
     Line,
     /// A dashed line.
     Dashed,
+    /// A dotted line.
+    Dotted,
     /// Points only.
     Points,
 }
@@ -70,6 +73,17 @@ impl Series {
             points,
             style: Style::Dashed,
             color,
+        }
+    }
+    /// The k-th of many curves: a colour of the palette each, and once the
+    /// colours run out the next line style (solid, dashed, dotted).
+    pub fn nth(name: impl Into<String>, points: Vec<(f64, f64)>, k: usize) -> Self {
+        let styles = [Style::Line, Style::Dashed, Style::Dotted];
+        Self {
+            name: name.into(),
+            points,
+            style: styles[(k / PALETTE.len()) % styles.len()],
+            color: k % PALETTE.len(),
         }
     }
     /// Points.
@@ -110,6 +124,52 @@ pub struct LineChart {
     pub x_range: Option<(f64, f64)>,
     /// Where the legend goes.
     pub legend: Legend,
+    /// Smaller fonts and margins, for a panel of [`Panels`].
+    pub compact: bool,
+}
+
+/// Small line charts side by side under one title, e.g. hydrostatic curves
+/// sharing the draught axis: each quantity on its own axis and unit.
+#[derive(Clone, Debug, Default)]
+pub struct Panels {
+    /// The title over all panels.
+    pub title: String,
+    /// The panels, row by row.
+    pub charts: Vec<LineChart>,
+    /// Panels per row.
+    pub cols: usize,
+}
+
+impl Panels {
+    /// Draws the panels to `path` (.png or .svg), 500×480 px a panel.
+    pub fn save(&self, path: &Path) -> DrawResult {
+        let cols = self.cols.max(1);
+        let rows = self.charts.len().div_ceil(cols).max(1);
+        let size = (500 * cols as u32, 480 * rows as u32 + 60);
+        on_backend(path, size, |a| self.draw(a), |a| self.draw(a))
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let cols = self.cols.max(1);
+        let rows = self.charts.len().div_ceil(cols).max(1);
+        let inner = root
+            .titled(
+                &self.title,
+                ("sans-serif", caption_size(&root, &self.title, 30)),
+            )
+            .map_err(|e| e.to_string())?;
+        for (area, chart) in inner.split_evenly((rows, cols)).into_iter().zip(&self.charts) {
+            let mut c = chart.clone();
+            c.compact = true;
+            c.draw(area)?;
+        }
+        root.present().map_err(|e| e.to_string())?;
+        Ok(())
+    }
 }
 
 /// The largest font size up to `base` at which `title` fits across the
@@ -133,6 +193,20 @@ fn finite_extent(values: impl Iterator<Item = f64>) -> Option<(f64, f64)> {
             (a.min(v), b.max(v))
         });
     (lo <= hi).then_some((lo, hi))
+}
+
+/// A range at least 1e-6 of its magnitude wide (or ±0.5 about 0): values
+/// equal up to round-off (the LCB of a symmetric hull) draw as a straight
+/// line, not as magnified noise.
+fn widen_tiny((lo, hi): (f64, f64)) -> (f64, f64) {
+    let scale = lo.abs().max(hi.abs()).max(1.0);
+    if hi - lo > 1e-6 * scale {
+        (lo, hi)
+    } else {
+        let c = 0.5 * (lo + hi);
+        let half = 0.5 * scale.min(c.abs().max(1.0));
+        (c - half, c + half)
+    }
 }
 
 fn padded((lo, hi): (f64, f64), frac: f64) -> (f64, f64) {
@@ -197,6 +271,12 @@ impl LineChart {
         DB::ErrorType: 'static,
     {
         root.fill(&WHITE).map_err(|e| e.to_string())?;
+        // Font sizes: caption, tick labels, axis descriptions, legend.
+        let (f_cap, f_tick, f_desc, f_leg) = if self.compact {
+            (22, 15, 17, 15)
+        } else {
+            (30, 20, 22, 20)
+        };
         let xs = self
             .series
             .iter()
@@ -211,20 +291,16 @@ impl LineChart {
         let y_range = self
             .y_range
             .unwrap_or_else(|| padded(finite_extent(ys).unwrap_or((0.0, 1.0)), 0.06));
-        let x_range = if x_range.1 > x_range.0 {
-            x_range
-        } else {
-            padded(x_range, 0.5)
-        };
+        let (x_range, y_range) = (widen_tiny(x_range), widen_tiny(y_range));
         let mut chart = ChartBuilder::on(&root)
             .caption(
                 &self.title,
-                ("sans-serif", caption_size(&root, &self.title, 30)),
+                ("sans-serif", caption_size(&root, &self.title, f_cap)),
             )
-            .margin(20)
-            .margin_right(40)
-            .x_label_area_size(60)
-            .y_label_area_size(90)
+            .margin(if self.compact { 10 } else { 20 })
+            .margin_right(if self.compact { 24 } else { 40 })
+            .x_label_area_size(if self.compact { 48 } else { 60 })
+            .y_label_area_size(if self.compact { 64 } else { 90 })
             .build_cartesian_2d(x_range.0..x_range.1, y_range.0..y_range.1)
             .map_err(|e| e.to_string())?;
         chart
@@ -233,8 +309,8 @@ impl LineChart {
             .y_desc(&self.y_label)
             .x_label_formatter(&|v| tick(*v))
             .y_label_formatter(&|v| tick(*v))
-            .label_style(("sans-serif", 20))
-            .axis_desc_style(("sans-serif", 22))
+            .label_style(("sans-serif", f_tick))
+            .axis_desc_style(("sans-serif", f_desc))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(|e| e.to_string())?;
@@ -292,24 +368,35 @@ impl LineChart {
                         .label(name)
                         .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
                 }
-                Style::Line | Style::Dashed => {
+                Style::Line | Style::Dashed | Style::Dotted => {
                     let pieces = split_at_gaps(&s.points);
                     let mut first = true;
                     for piece in pieces {
                         let stroke = c.stroke_width(3);
-                        let anno = if s.style == Style::Line {
-                            chart
-                                .draw_series(LineSeries::new(piece, stroke))
-                                .map_err(|e| e.to_string())?
-                        } else {
-                            chart
-                                .draw_series(DashedLineSeries::new(piece, 12, 8, stroke))
-                                .map_err(|e| e.to_string())?
+                        let dashes = match s.style {
+                            Style::Dashed => Some((12, 8)),
+                            Style::Dotted => Some((3, 6)),
+                            _ => None,
                         };
-                        // An empty name draws without a legend entry.
+                        let anno = match dashes {
+                            None => chart
+                                .draw_series(LineSeries::new(piece, stroke))
+                                .map_err(|e| e.to_string())?,
+                            Some((on, off)) => chart
+                                .draw_series(DashedLineSeries::new(piece, on, off, stroke))
+                                .map_err(|e| e.to_string())?,
+                        };
+                        // An empty name draws without a legend entry; the
+                        // legend sample shows the line style.
                         if first && !name.is_empty() {
+                            let (on, off) = dashes.unwrap_or((40, 1));
                             anno.label(name.clone()).legend(move |(x, y)| {
-                                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3))
+                                DashedPathElement::new(
+                                    vec![(x, y), (x + 28, y)],
+                                    on,
+                                    off,
+                                    c.stroke_width(3),
+                                )
                             });
                             first = false;
                         }
@@ -322,13 +409,20 @@ impl LineChart {
                 .draw_series(std::iter::once(
                     EmptyElement::at((*x, *y))
                         + Circle::new((0, 0), 6, BLACK.filled())
-                        + Text::new(text.clone(), (-60, 12), ("sans-serif", 20)),
+                        + Text::new(text.clone(), (-60, 12), ("sans-serif", f_leg)),
                 ))
                 .map_err(|e| e.to_string())?;
         }
+        let labelled = self.series.iter().any(|s| !s.name.is_empty())
+            || !self.areas.is_empty()
+            || !self.bands.is_empty();
+        if !labelled {
+            root.present().map_err(|e| e.to_string())?;
+            return Ok(());
+        }
         chart
             .configure_series_labels()
-            .label_font(("sans-serif", 20))
+            .label_font(("sans-serif", f_leg))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .position(self.legend.position())
