@@ -28,7 +28,11 @@ f_max = 0.4
 
 fn ship(c: &mut Criterion) {
     let file = ShipFile::parse(SHIP, Path::new("bench.toml")).expect("ship file");
-    let tris = file.ship(Path::new(".")).expect("ship").hull().triangle_count();
+    let tris = file
+        .ship(Path::new("."))
+        .expect("ship")
+        .hull()
+        .triangle_count();
     eprintln!("hull: {tris} triangles");
     let mut g = c.benchmark_group("ship");
     g.sample_size(10)

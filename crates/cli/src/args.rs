@@ -303,7 +303,12 @@ impl ModelArgs {
 
 /// Refuses a `--gm` that differs from the table's own slope at 0 by more
 /// than 25%, when the table starts at 0 with even steps (else no check).
-fn check_gm_against_table(gm: f64, heel: &[f64], gz: &[f64], path: &Path) -> Result<(), BuildError> {
+fn check_gm_against_table(
+    gm: f64,
+    heel: &[f64],
+    gz: &[f64],
+    path: &Path,
+) -> Result<(), BuildError> {
     if let Some(slope) = capsize::restoring::slope_at_zero(heel, gz)
         && slope.is_finite()
         && (gm - slope).abs() > 0.25 * slope.abs()

@@ -4,9 +4,9 @@
 
 use crate::CliResult;
 use crate::args::ModelArgs;
+use crate::outln;
 use crate::output::parse_range;
 use crate::output::with_ext;
-use crate::outln;
 use crate::output::{csv, fixed, print_text, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize_roll::Model;

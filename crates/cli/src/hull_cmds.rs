@@ -2,8 +2,8 @@
 
 use crate::CliResult;
 use crate::args::{FormatArgs, HullArgs, LoadArgs};
-use crate::output::{aligned_table, csv, csv_row, fixed, opt, parse_range, print_json, print_text};
 use crate::outln;
+use crate::output::{aligned_table, csv, csv_row, fixed, opt, parse_range, print_json, print_text};
 use crate::plot::{Legend, LineChart, Panels, Series};
 use capsize_hydro::math::Vec3;
 use capsize_hydro::{Axis, GzCurve, Orientation, Waterplane};
@@ -197,37 +197,53 @@ fn hydrostatics_block(h: &capsize_hydro::Hydrostatics) -> String {
     outln!(
         out,
         "volume V            {:.4} m3   displacement {:.4} t",
-        h.volume_m3, h.displacement_t
+        h.volume_m3,
+        h.displacement_t
     );
     outln!(
         out,
         "centre of buoyancy  ({:.4}, {:.4}, {:.4}) m",
-        h.cob_m[0], h.cob_m[1], h.cob_m[2]
+        h.cob_m[0],
+        h.cob_m[1],
+        h.cob_m[2]
     );
     outln!(out, "wetted surface      {:.4} m2", h.wetted_surface_m2);
     outln!(
         out,
         "waterplane area     {:.4} m2   L_WL {:.4} m   B_WL {:.4} m",
-        h.waterplane_area_m2, h.length_wl_m, h.breadth_wl_m
+        h.waterplane_area_m2,
+        h.length_wl_m,
+        h.breadth_wl_m
     );
     outln!(
         out,
         "centre of flotation ({:.4}, {:.4}, {:.4}) m",
-        h.cof_m[0], h.cof_m[1], h.cof_m[2]
+        h.cof_m[0],
+        h.cof_m[1],
+        h.cof_m[2]
     );
     outln!(
         out,
         "J_xi, J_eta, D      {:.4}, {:.4}, {:.4} m4",
-        h.j_xi_m4, h.j_eta_m4, h.d_m4
+        h.j_xi_m4,
+        h.j_eta_m4,
+        h.d_m4
     );
     outln!(
         out,
         "principal J1, J2    {:.4}, {:.4} m4 at {:.3} deg",
-        h.j_principal_m4[0], h.j_principal_m4[1], h.principal_angle_deg
+        h.j_principal_m4[0],
+        h.j_principal_m4[1],
+        h.principal_angle_deg
     );
     outln!(out, "BM_T, BM_L          {:.4}, {:.4} m", h.bmt_m, h.bml_m);
     outln!(out, "KM_T, KM_L          {:.4}, {:.4} m", h.km_m, h.kml_m);
-    outln!(out, "GM_T, GM_L          {}, {} m", opt(h.gmt_m), opt(h.gml_m));
+    outln!(
+        out,
+        "GM_T, GM_L          {}, {} m",
+        opt(h.gmt_m),
+        opt(h.gml_m)
+    );
     outln!(
         out,
         "TPC                 {:.4} t/cm   MCT 1 cm {} t.m/cm",
@@ -971,9 +987,11 @@ impl KnArgs {
                 })
                 .collect();
             // Room on the right for the legend, clear of the curves.
-            let (d0, d1) = volumes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(v * self.hull.rho), b.max(v * self.hull.rho))
-            });
+            let (d0, d1) = volumes
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                    (a.min(v * self.hull.rho), b.max(v * self.hull.rho))
+                });
             let span = if d1 > d0 { d1 - d0 } else { d0.abs().max(1.0) };
             LineChart {
                 title: format!("KN cross curves: {}", self.hull.hull),

@@ -82,15 +82,24 @@ fn usage_error(e: clap::Error) -> ! {
     ) {
         e.exit()
     }
+    // The message up to clap's first blank line (the usage and tips
+    // follow it), joined into one line.
     let text = e.render().to_string();
-    let first = text.lines().next().unwrap_or("invalid arguments");
-    let first = first.strip_prefix("error: ").unwrap_or(first);
-    eprintln!("capsize: error: {first} (see --help)");
+    let msg: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    let msg = msg.join(" ");
+    let msg = msg.strip_prefix("error: ").unwrap_or(&msg);
+    eprintln!("capsize: error: {msg} (see --help)");
     std::process::exit(1)
 }
 
 fn main() -> ExitCode {
-    let matches = command().try_get_matches().unwrap_or_else(|e| usage_error(e));
+    let matches = command()
+        .try_get_matches()
+        .unwrap_or_else(|e| usage_error(e));
     let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
         Ok(c) => c,
         Err(e) => usage_error(e),

@@ -131,7 +131,10 @@ pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String 
 
 /// One CSV row of numbers (full precision, empty for NaN).
 pub fn csv_row(row: &[f64]) -> String {
-    row.iter().map(|v| format_number(*v)).collect::<Vec<_>>().join(",")
+    row.iter()
+        .map(|v| format_number(*v))
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 /// A number for CSV: full precision, empty for NaN (a missing value).

@@ -162,7 +162,11 @@ impl Panels {
                 ("sans-serif", caption_size(&root, &self.title, 30)),
             )
             .map_err(|e| e.to_string())?;
-        for (area, chart) in inner.split_evenly((rows, cols)).into_iter().zip(&self.charts) {
+        for (area, chart) in inner
+            .split_evenly((rows, cols))
+            .into_iter()
+            .zip(&self.charts)
+        {
             let mut c = chart.clone();
             c.compact = true;
             c.draw(area)?;

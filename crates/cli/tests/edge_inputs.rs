@@ -126,11 +126,22 @@ fn case(base: &[&str], extra: &[&str]) -> Vec<String> {
 }
 
 /// Numbers that a numeric option must survive.
-const NUMBERS: [&str; 9] = ["nan", "inf", "-inf", "-1", "0", "1e300", "-1e300", "1e-300", "NaN"];
+const NUMBERS: [&str; 9] = [
+    "nan", "inf", "-inf", "-1", "0", "1e300", "-1e300", "1e-300", "NaN",
+];
 
 /// Lists and ranges that a list option must survive.
 const RANGES: [&str; 10] = [
-    "5", "10:10:1", "", "10:0:1", "0:10:0", "0:10:-1", "nan", "0,,10", "0:1e12:1", "-30:30:15",
+    "5",
+    "10:10:1",
+    "",
+    "10:0:1",
+    "0:10:0",
+    "0:10:-1",
+    "nan",
+    "0,,10",
+    "0:1e12:1",
+    "-30:30:15",
 ];
 
 #[test]
@@ -138,11 +149,17 @@ fn hydrostatics_matrix() {
     let mut cases = vec![
         case(&["hydrostatics", H, "--draft", "1.5"], &[]),
         case(&["hydrostatics", H, "--draft", "1.5", "--json"], &[]),
-        case(&["hydrostatics", H, "--drafts", "0.5:2.5:0.5", "--csv"], &[]),
+        case(
+            &["hydrostatics", H, "--drafts", "0.5:2.5:0.5", "--csv"],
+            &[],
+        ),
         case(&["hydrostatics", H, "--draft", "2", "--drafts", "2,3"], &[]),
         case(&["hydrostatics", H], &[]),
         case(
-            &["hydrostatics", "box:L=10,B=4,D=3,nx=1000000,ny=1000000,nz=1000000"],
+            &[
+                "hydrostatics",
+                "box:L=10,B=4,D=3,nx=1000000,ny=1000000,nz=1000000",
+            ],
             &["--draft", "1"],
         ),
         case(&["hydrostatics", "sphere:R=3", "--draft", "1"], &[]),
@@ -169,13 +186,33 @@ fn equilibrium_gz_kn_matrix() {
     let mut cases = vec![
         case(&["equilibrium", H], &load),
         case(&["equilibrium", H, "--kg", "1"], &[]),
-        case(&["equilibrium", H, "--volume", "60", "--mass", "61", "--kg", "1"], &[]),
+        case(
+            &[
+                "equilibrium",
+                H,
+                "--volume",
+                "60",
+                "--mass",
+                "61",
+                "--kg",
+                "1",
+            ],
+            &[],
+        ),
         case(&["equilibrium", H, "--volume", "60", "--kg", "9"], &[]),
         case(&["equilibrium", H, "--volume", "1e12", "--kg", "1"], &[]),
-        case(&["gz", H, "--axis", "all", "--csv", "--heels", "0:30:10"], &load),
+        case(
+            &["gz", H, "--axis", "all", "--csv", "--heels", "0:30:10"],
+            &load,
+        ),
         case(&["gz", H, "--axis", "bogus"], &load),
         case(&["gz", H, "--initial-trim", "89"], &load),
-        case(&["gz", H, "--axis", "z", "--kg", "9", "--volume", "60", "--heels", "0:60:30"], &[]),
+        case(
+            &[
+                "gz", H, "--axis", "z", "--kg", "9", "--volume", "60", "--heels", "0:60:30",
+            ],
+            &[],
+        ),
         case(&["kn", H, "--heels", "5"], &[]),
         case(&["kn", H, "--volumes", "60", "--masses", "61"], &[]),
     ];
@@ -189,8 +226,14 @@ fn equilibrium_gz_kn_matrix() {
             }
             cases.push(case(&["equilibrium", H], &l));
         }
-        cases.push(case(&["gz", H, "--heels", "0:30:15", "--initial-trim", v], &load));
-        cases.push(case(&["gz", H, "--heels", "0:30:15", "--azimuth", v, "--axis", "x"], &load));
+        cases.push(case(
+            &["gz", H, "--heels", "0:30:15", "--initial-trim", v],
+            &load,
+        ));
+        cases.push(case(
+            &["gz", H, "--heels", "0:30:15", "--azimuth", v, "--axis", "x"],
+            &load,
+        ));
     }
     for r in RANGES {
         cases.push(case(&["gz", H, "--heels", r], &load));
@@ -212,8 +255,23 @@ fn criteria_and_scan_matrix() {
         case(&["scan", H, "--heel", "30", "--steps", "36"], &load),
         case(&["scan", H, "--heel", "30", "--steps", "0"], &load),
         case(&["scan", H, "--heel", "30", "--steps", "1"], &load),
-        case(&["scan", H, "--heel", "30", "--steps", "1000000000000"], &load),
-        case(&["scan", H, "--heel", "30", "--initial-trim", "89", "--steps", "36"], &load),
+        case(
+            &["scan", H, "--heel", "30", "--steps", "1000000000000"],
+            &load,
+        ),
+        case(
+            &[
+                "scan",
+                H,
+                "--heel",
+                "30",
+                "--initial-trim",
+                "89",
+                "--steps",
+                "36",
+            ],
+            &load,
+        ),
         case(&["scan", H, "--heel", "200", "--steps", "36"], &load),
         case(&["scan", H, "--heel", "-180", "--steps", "36"], &load),
     ];
@@ -232,7 +290,11 @@ fn gz_table() -> PathBuf {
     let mut s = String::from("heel_deg,gz_m\n");
     for k in 0..=7 {
         let p = (5.0 * k as f64).to_radians();
-        s.push_str(&format!("{},{}\n", 5 * k, p.sin() * (gm + 0.5 * bm * p.tan().powi(2))));
+        s.push_str(&format!(
+            "{},{}\n",
+            5 * k,
+            p.sin() * (gm + 0.5 * bm * p.tan().powi(2))
+        ));
     }
     std::fs::write(&path, s).unwrap();
     path
@@ -250,21 +312,66 @@ fn roll_matrix() {
         case(&sim, &["--model", "poly", "--coeffs", "0,1,-1"]),
         case(&sim, &["--model", "poly"]),
         case(&sim, &["--model", "gz"]),
-        case(&sim, &["--model", "gz", "--gz-file", table, "--gm", "0.6389"]),
+        case(
+            &sim,
+            &["--model", "gz", "--gz-file", table, "--gm", "0.6389"],
+        ),
         case(&sim, &["--model", "gz", "--gz-file", table, "--gm", "10"]),
-        case(&sim, &["--model", "hull", "--hull", H, "--kg", "1", "--volume", "60"]),
+        case(
+            &sim,
+            &[
+                "--model", "hull", "--hull", H, "--kg", "1", "--volume", "60",
+            ],
+        ),
         case(&sim, &["--periods", "0"]),
         case(&sim, &["--samples-per-period", "0"]),
         case(&sim, &["--rk4-steps", "0"]),
         case(&["roll", "poincare", "--iterations", "5"], &[]),
         case(&["roll", "poincare", "--iterations", "0"], &[]),
-        case(&["roll", "sweep", "--from", "0.8", "--to", "0.9", "--steps", "3"], &["--transient", "5", "--record", "2"]),
-        case(&["roll", "sweep", "--from", "0.9", "--to", "0.8", "--steps", "3"], &["--transient", "5", "--record", "2"]),
-        case(&["roll", "sweep", "--from", "0.8", "--to", "0.9", "--steps", "0"], &[]),
-        case(&["roll", "sweep", "--from", "0.8", "--to", "0.9", "--steps", "1000000000000"], &[]),
+        case(
+            &[
+                "roll", "sweep", "--from", "0.8", "--to", "0.9", "--steps", "3",
+            ],
+            &["--transient", "5", "--record", "2"],
+        ),
+        case(
+            &[
+                "roll", "sweep", "--from", "0.9", "--to", "0.8", "--steps", "3",
+            ],
+            &["--transient", "5", "--record", "2"],
+        ),
+        case(
+            &[
+                "roll", "sweep", "--from", "0.8", "--to", "0.9", "--steps", "0",
+            ],
+            &[],
+        ),
+        case(
+            &[
+                "roll",
+                "sweep",
+                "--from",
+                "0.8",
+                "--to",
+                "0.9",
+                "--steps",
+                "1000000000000",
+            ],
+            &[],
+        ),
     ];
     for v in NUMBERS {
-        for opt in ["--x0", "--v0", "--omega", "--zeta", "--forcing", "--bias", "--d2", "--psi0", "--a1"] {
+        for opt in [
+            "--x0",
+            "--v0",
+            "--omega",
+            "--zeta",
+            "--forcing",
+            "--bias",
+            "--d2",
+            "--psi0",
+            "--a1",
+        ] {
             let mut c = case(&sim, &[opt, v]);
             if opt == "--a1" {
                 c.extend(["--model".to_string(), "seventh".to_string()]);
@@ -273,8 +380,14 @@ fn roll_matrix() {
         }
         cases.push(case(&sim, &["--rtol", v]));
         cases.push(case(&sim, &["--tau0", v]));
-        cases.push(case(&["roll", "poincare", "--iterations", "5", "--omega", v], &[]));
-        cases.push(case(&["roll", "sweep", "--from", v, "--to", "0.9", "--steps", "3"], &["--transient", "5", "--record", "2"]));
+        cases.push(case(
+            &["roll", "poincare", "--iterations", "5", "--omega", v],
+            &[],
+        ));
+        cases.push(case(
+            &["roll", "sweep", "--from", v, "--to", "0.9", "--steps", "3"],
+            &["--transient", "5", "--record", "2"],
+        ));
     }
     matrix(&cases);
 }
@@ -283,7 +396,18 @@ fn roll_matrix() {
 fn basin_and_curves_matrix() {
     let dir = scratch();
     let out = |n: &str| dir.join(n).to_str().unwrap().to_string();
-    let grid = ["--nx", "4", "--nv", "4", "--cycles", "2", "--steps", "16", "--attractor-cycles", "4"];
+    let grid = [
+        "--nx",
+        "4",
+        "--nv",
+        "4",
+        "--cycles",
+        "2",
+        "--steps",
+        "16",
+        "--attractor-cycles",
+        "4",
+    ];
     let (o_int, o_mel, o_hb, o_loci) = (out("int"), out("mel"), out("hb"), out("loci"));
     let mut cases = vec![
         case(&["basin"], &grid),
@@ -293,31 +417,109 @@ fn basin_and_curves_matrix() {
         case(&["basin", "--x-range", "1"], &grid),
         case(&["basin", "--x-range", "nan,1"], &grid),
         case(&["basin", "--x-cap", "inf,1"], &grid),
-        case(&["integrity", "--forcing", "0:0.02:0.01", "--out", &o_int], &grid),
+        case(
+            &["integrity", "--forcing", "0:0.02:0.01", "--out", &o_int],
+            &grid,
+        ),
         case(&["integrity", "--forcing", "1:0:1", "--out", &o_int], &grid),
-        case(&["integrity-map", "--omega", "0.8,0.9", "--forcing", "0.01", "--out", &o_int], &grid),
+        case(
+            &[
+                "integrity-map",
+                "--omega",
+                "0.8,0.9",
+                "--forcing",
+                "0.01",
+                "--out",
+                &o_int,
+            ],
+            &grid,
+        ),
         case(&["melnikov", "--points", "5", "--out", &o_mel], &[]),
         case(&["melnikov", "--points", "0", "--out", &o_mel], &[]),
         case(&["melnikov", "--points", "1", "--out", &o_mel], &[]),
         case(&["melnikov", "--points", "1e9", "--out", &o_mel], &[]),
-        case(&["melnikov", "--points", "1000000000", "--out", &o_mel], &[]),
-        case(&["melnikov", "--omega-min", "2", "--omega-max", "1", "--out", &o_mel], &[]),
-        case(&["hb", "--omega-min", "0.8", "--omega-max", "0.9", "--out", &o_hb], &[]),
+        case(
+            &["melnikov", "--points", "1000000000", "--out", &o_mel],
+            &[],
+        ),
+        case(
+            &[
+                "melnikov",
+                "--omega-min",
+                "2",
+                "--omega-max",
+                "1",
+                "--out",
+                &o_mel,
+            ],
+            &[],
+        ),
+        case(
+            &[
+                "hb",
+                "--omega-min",
+                "0.8",
+                "--omega-max",
+                "0.9",
+                "--out",
+                &o_hb,
+            ],
+            &[],
+        ),
         case(&["hb", "--harmonics", "0", "--out", &o_hb], &[]),
         case(&["hb", "--harmonics", "100000", "--out", &o_hb], &[]),
-        case(&["hb", "--omega-min", "0.9", "--omega-max", "0.8", "--out", &o_hb], &[]),
+        case(
+            &[
+                "hb",
+                "--omega-min",
+                "0.9",
+                "--omega-max",
+                "0.8",
+                "--out",
+                &o_hb,
+            ],
+            &[],
+        ),
         case(&["loci", "--points", "3", "--out", &o_loci], &[]),
         case(&["loci", "--points", "0", "--out", &o_loci], &[]),
         case(&["loci", "--points", "1000000000", "--out", &o_loci], &[]),
-        case(&["loci", "--omega-min", "2", "--omega-max", "1", "--out", &o_loci], &[]),
+        case(
+            &[
+                "loci",
+                "--omega-min",
+                "2",
+                "--omega-max",
+                "1",
+                "--out",
+                &o_loci,
+            ],
+            &[],
+        ),
     ];
     for v in NUMBERS {
         cases.push(case(&["basin", "--forcing", v], &grid));
-        cases.push(case(&["melnikov", "--points", "5", "--phi-v", v, "--out", &o_mel], &[]));
-        cases.push(case(&["melnikov", "--points", "5", "--omega-min", v, "--out", &o_mel], &[]));
+        cases.push(case(
+            &["melnikov", "--points", "5", "--phi-v", v, "--out", &o_mel],
+            &[],
+        ));
+        cases.push(case(
+            &[
+                "melnikov",
+                "--points",
+                "5",
+                "--omega-min",
+                v,
+                "--out",
+                &o_mel,
+            ],
+            &[],
+        ));
         cases.push(case(&["hb", "--max-amplitude", v, "--out", &o_hb], &[]));
         cases.push(case(&["hb", "--omega-max", v, "--out", &o_hb], &[]));
-        cases.push(case(&["loci", "--points", "3", "--f-max", v, "--out", &o_loci], &[]));
+        cases.push(case(
+            &["loci", "--points", "3", "--f-max", v, "--out", &o_loci],
+            &[],
+        ));
     }
     matrix(&cases);
 }
@@ -335,19 +537,67 @@ fn fit_and_diagram_matrix() {
     std::fs::write(&empty, "").unwrap();
     let out = dir.join("diag").to_str().unwrap().to_string();
     let mut cases = vec![
-        case(&["fit", "--model", "gz", "--gz-file", table, "--gm", "0.6389"], &[]),
-        case(&["fit", "--model", "gz", "--gz-file", table, "--gm", "0.6389", "--degree", "0"], &[]),
-        case(&["fit", "--model", "gz", "--gz-file", table, "--gm", "0.6389", "--degree", "1000000"], &[]),
+        case(
+            &["fit", "--model", "gz", "--gz-file", table, "--gm", "0.6389"],
+            &[],
+        ),
+        case(
+            &[
+                "fit",
+                "--model",
+                "gz",
+                "--gz-file",
+                table,
+                "--gm",
+                "0.6389",
+                "--degree",
+                "0",
+            ],
+            &[],
+        ),
+        case(
+            &[
+                "fit",
+                "--model",
+                "gz",
+                "--gz-file",
+                table,
+                "--gm",
+                "0.6389",
+                "--degree",
+                "1000000",
+            ],
+            &[],
+        ),
         case(&["fit", "--model", "escape"], &[]),
-        case(&["fit", "--model", "gz", "--gz-file", "/nonexistent.csv", "--gm", "1"], &[]),
-        case(&["fit", "--model", "hull", "--hull", H, "--kg", "1", "--volume", "60"], &[]),
+        case(
+            &[
+                "fit",
+                "--model",
+                "gz",
+                "--gz-file",
+                "/nonexistent.csv",
+                "--gm",
+                "1",
+            ],
+            &[],
+        ),
+        case(
+            &[
+                "fit", "--model", "hull", "--hull", H, "--kg", "1", "--volume", "60",
+            ],
+            &[],
+        ),
         case(&["diagram", "/nonexistent.toml", "--out", &out], &[]),
     ];
     for f in [&bad, &wrong, &empty, &dir] {
         cases.push(case(&["diagram", f.to_str().unwrap(), "--out", &out], &[]));
     }
     for v in NUMBERS {
-        cases.push(case(&["fit", "--model", "gz", "--gz-file", table, "--gm", v], &[]));
+        cases.push(case(
+            &["fit", "--model", "gz", "--gz-file", table, "--gm", v],
+            &[],
+        ));
     }
     matrix(&cases);
 }

@@ -1,0 +1,380 @@
+//! The CLI's output and argument checks: a closed pipe is a normal exit,
+//! conflicting and malformed arguments are refused with one line, and the
+//! readable output is tables people can read (JSON and CSV keep full
+//! precision).
+
+use std::io::{BufRead, BufReader};
+use std::process::{Command, Output, Stdio};
+
+const BIN: &str = env!("CARGO_BIN_EXE_capsize");
+/// A 40 × 10 × 10 m box; volume 2000 m³ floats it at 5 m (KB 2.5, BM 5/3).
+const BOX: &str = "box:L=40,B=10,D=10";
+
+fn run(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(std::env::temp_dir())
+        .output()
+        .expect("run capsize")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Asserts a refusal: exit 1 and one line `capsize: error: ...` holding `what`.
+fn refused(args: &[&str], what: &str) {
+    let o = run(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{args:?}: {err}");
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), 1, "{args:?}: {err}");
+    assert!(lines[0].starts_with("capsize: error: "), "{err}");
+    assert!(lines[0].contains(what), "{args:?}: {err} lacks {what:?}");
+}
+
+/// Runs with stdout read for `lines` lines, then closed (as `| head`).
+fn closed_pipe(args: &[&str], lines: usize) -> Output {
+    let mut child = Command::new(BIN)
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let out = child.stdout.take().unwrap();
+    let mut reader = BufReader::new(out);
+    for _ in 0..lines {
+        let mut s = String::new();
+        reader.read_line(&mut s).unwrap();
+    }
+    drop(reader);
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn a_closed_pipe_is_a_normal_exit() {
+    // ~9800 rows: far more than a pipe's buffer, so the write meets EPIPE.
+    for (args, n) in [
+        (
+            vec!["hydrostatics", BOX, "--drafts", "0.1:9.9:0.001"],
+            1usize,
+        ),
+        (
+            vec!["hydrostatics", BOX, "--drafts", "0.1:9.9:0.001", "--csv"],
+            1,
+        ),
+        (vec!["equilibrium", BOX, "--volume", "2000", "--kg", "3"], 2),
+        (vec!["equilibrium", BOX, "--volume", "2000", "--kg", "3"], 0),
+        (
+            vec![
+                "gz",
+                BOX,
+                "--volume",
+                "2000",
+                "--kg",
+                "3",
+                "--heels",
+                "0:90:0.01",
+            ],
+            1,
+        ),
+    ] {
+        let o = closed_pipe(&args, n);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{}", stderr(&o));
+    }
+}
+
+#[test]
+fn conflicting_and_malformed_arguments_are_refused() {
+    refused(
+        &["hydrostatics", BOX, "--draft", "2", "--drafts", "2,3"],
+        "cannot be used with",
+    );
+    refused(&["hydrostatics", BOX, "--drafts", "0,,10"], "empty item");
+    refused(
+        &["roll", "simulate", "--model", "poly", "--coeffs", "0"],
+        "R'(0)",
+    );
+    refused(
+        &["roll", "simulate", "--model", "poly", "--coeffs", "0,2,-1"],
+        "R'(0)",
+    );
+    refused(
+        &[
+            "roll", "simulate", "--model", "poly", "--coeffs", "0.1,1,-1",
+        ],
+        "bias",
+    );
+    refused(
+        &[
+            "scan", BOX, "--volume", "2000", "--kg", "3", "--heel", "200",
+        ],
+        "(-180, 180]",
+    );
+    refused(
+        &[
+            "scan", BOX, "--volume", "2000", "--kg", "3", "--heel", "-180",
+        ],
+        "(-180, 180]",
+    );
+    refused(
+        &[
+            "gz",
+            BOX,
+            "--volume",
+            "2000",
+            "--kg",
+            "3",
+            "--initial-trim",
+            "89",
+        ],
+        "--initial-trim",
+    );
+    refused(&["roll", "poincare", "--omega", "1e-300"], "Omega");
+    // Usage errors are one line too (clap's own would be several, exit 2).
+    refused(&["melnikov", "--points", "1e9"], "--points");
+    refused(&["hydrostatics", BOX], "--draft");
+    // A valid polynomial still runs.
+    let o = run(&[
+        "roll",
+        "simulate",
+        "--model",
+        "poly",
+        "--coeffs",
+        "0,1,-1",
+        "--periods",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// GZ of the wall-sided 10 m wide box at draft 5 m, KG 4 m (GM 1/6 m):
+/// GZ = sin φ (GM + BM/2 tan² φ), every 5° to 30°.
+fn box_gz_table(name: &str) -> std::path::PathBuf {
+    let (gm, bm) = (2.5 + 5.0 / 3.0 - 4.0, 5.0 / 3.0);
+    let mut s = String::from("heel_deg,gz_m\n");
+    for k in 0..=6 {
+        let p = (5.0 * k as f64).to_radians();
+        s.push_str(&format!(
+            "{},{}\n",
+            5 * k,
+            p.sin() * (gm + 0.5 * bm * p.tan().powi(2))
+        ));
+    }
+    let path = std::env::temp_dir().join(format!("{name}_{}.csv", std::process::id()));
+    std::fs::write(&path, s).unwrap();
+    path
+}
+
+#[test]
+fn gm_is_checked_against_the_tables_slope() {
+    let t = box_gz_table("cli_output_gm");
+    let t = t.to_str().unwrap();
+    let sim = [
+        "roll",
+        "simulate",
+        "--model",
+        "gz",
+        "--gz-file",
+        t,
+        "--periods",
+        "1",
+    ];
+    // GM 10 against a slope of 1/6: refused, naming the slope.
+    let mut a = sim.to_vec();
+    a.extend(["--gm", "10"]);
+    refused(&a, "0.166");
+    // 20% off is within the 25% allowed; the exact GM runs.
+    for gm in ["0.166667", "0.2"] {
+        let mut a = sim.to_vec();
+        a.extend(["--gm", gm]);
+        let o = run(&a);
+        assert!(o.status.success(), "--gm {gm}: {}", stderr(&o));
+    }
+    // 30% off is refused.
+    let mut a = sim.to_vec();
+    a.extend(["--gm", "0.2167"]);
+    refused(&a, "25%");
+}
+
+#[test]
+fn hydrostatics_over_drafts_is_one_row_per_draft() {
+    let o = run(&["hydrostatics", BOX, "--drafts", "2:9:0.5", "--kg", "3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    // A heading, names, units, then 15 rows.
+    assert_eq!(lines.len(), 3 + 15, "{out}");
+    assert!(lines[1].contains("KM_T") && lines[1].contains("TPC") && lines[1].contains("MCT"));
+    assert!(lines[2].contains("t/cm") && lines[2].contains("m3"));
+    // Aligned: every row as wide as the header.
+    let w = lines[1].chars().count();
+    assert!(lines[3..].iter().all(|l| l.chars().count() == w), "{out}");
+    // Row T = 5: KM_T = 2.5 + 100/60, GM_T = KM_T − 3, as the block shows.
+    let row: Vec<&str> = lines[3 + 6].split_whitespace().collect();
+    assert_eq!(row[0], "5.000");
+    assert_eq!(row[8], format!("{:.3}", 2.5 + 100.0 / 60.0));
+    // One --draft keeps the block.
+    let o = run(&["hydrostatics", BOX, "--draft", "5"]);
+    assert!(stdout(&o).contains("centre of buoyancy"), "{}", stdout(&o));
+    // CSV keeps full precision.
+    let o = run(&["hydrostatics", BOX, "--drafts", "5", "--csv"]);
+    assert!(stdout(&o).contains("4.166666666666"), "{}", stdout(&o));
+}
+
+#[test]
+fn kn_readable_output_is_an_aligned_table() {
+    let o = run(&["kn", BOX, "--volumes", "1000,2000", "--heels", "0:60:15"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 4, "{out}");
+    assert!(lines[0].contains("KN 30°"), "{out}");
+    let w = lines[0].chars().count();
+    assert!(lines.iter().all(|l| l.chars().count() == w), "{out}");
+    // No 17-digit numbers: at most 4 decimals.
+    for tok in lines[2..].iter().flat_map(|l| l.split_whitespace()) {
+        let decimals = tok.split_once('.').map_or(0, |(_, f)| f.len());
+        assert!(decimals <= 4, "{tok} in {out}");
+    }
+    // The table shows the CSV's full value rounded.
+    let csv = stdout(&run(&[
+        "kn",
+        BOX,
+        "--volumes",
+        "1000,2000",
+        "--heels",
+        "0:60:15",
+        "--csv",
+    ]));
+    let full: f64 = csv
+        .lines()
+        .nth(2)
+        .unwrap()
+        .split(',')
+        .nth(4)
+        .unwrap()
+        .parse()
+        .unwrap();
+    let shown: f64 = lines[3].split_whitespace().nth(5).unwrap().parse().unwrap();
+    assert!((full - shown).abs() <= 5e-5, "{full} vs {shown}");
+}
+
+#[test]
+fn gz_all_axes_csv_is_one_table_with_an_axis_column() {
+    let o = run(&[
+        "gz", BOX, "--volume", "2000", "--kg", "3", "--heels", "0:30:10", "--axis", "all", "--csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let lines: Vec<&str> = out.lines().collect();
+    assert!(lines[0].starts_with("axis,heel_deg,gz_m"), "{out}");
+    assert_eq!(lines.len(), 1 + 4 * 4, "{out}");
+    assert_eq!(lines.iter().filter(|l| l.contains("heel_deg")).count(), 1);
+    let axes: Vec<&str> = lines[1..]
+        .iter()
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    for a in ["fixed", "x", "y", "z"] {
+        assert_eq!(axes.iter().filter(|&&x| x == a).count(), 4, "{out}");
+    }
+    // Heels as given, not 29.999999999999996.
+    assert!(lines.iter().any(|l| l.starts_with("z,30,")), "{out}");
+}
+
+#[test]
+fn gz_summary_gm0_is_the_upright_gm_not_the_sampled_slope() {
+    // 10° steps: the sampled slope is far off; GM0 is KB + BM − KG = 1/6.
+    let o = run(&[
+        "gz", BOX, "--volume", "2000", "--kg", "4", "--heels", "0:90:10",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let gm0 = out
+        .split("GM0 ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .unwrap();
+    assert_eq!(gm0, format!("{:.4}", 2.5 + 5.0 / 3.0 - 4.0), "{out}");
+    // JSON keeps full precision.
+    let j = stdout(&run(&[
+        "gz", BOX, "--volume", "2000", "--kg", "4", "--heels", "0:90:10", "--json",
+    ]));
+    let v: serde_json::Value = serde_json::from_str(&j).unwrap();
+    let g = v["summary"]["gm0_m"].as_f64().unwrap();
+    assert!((g - (2.5 + 5.0 / 3.0 - 4.0)).abs() < 1e-9, "{g}");
+}
+
+#[test]
+fn basin_prints_a_short_summary() {
+    let dir = std::env::temp_dir().join(format!("cli_output_basin_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("b.json");
+    let o = run(&[
+        "basin",
+        "--nx",
+        "6",
+        "--nv",
+        "6",
+        "--cycles",
+        "2",
+        "--steps",
+        "16",
+        "--attractor-cycles",
+        "4",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(out.lines().count() <= 8, "{out}");
+    for what in ["GIM", "safe fraction", "attractor", "6×6"] {
+        assert!(out.contains(what), "{what} in {out}");
+    }
+    assert!(!out.contains("restoring") && !out.contains('{'), "{out}");
+    // The full summary, with the model, goes to the file.
+    let full: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(full["model"]["restoring"].is_object());
+    let sf = full["safe_fraction"].as_f64().unwrap();
+    assert!(out.contains(&format!("safe fraction {sf:.4}")), "{out}");
+}
+
+#[test]
+fn plots_are_written() {
+    let dir = std::env::temp_dir().join(format!("cli_output_plots_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let hc = dir.join("hc.png");
+    let kn = dir.join("kn.svg");
+    let o = run(&[
+        "hydrostatics",
+        BOX,
+        "--drafts",
+        "1:9:1",
+        "--kg",
+        "3",
+        "--plot",
+        hc.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::metadata(&hc).unwrap().len() > 10_000);
+    let o = run(&[
+        "kn",
+        BOX,
+        "--volumes",
+        "1000:3000:1000",
+        "--heels",
+        "0:90:5",
+        "--plot",
+        kn.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // 19 heels: the ninth and later reuse colours, so dashes and dots appear.
+    let svg = std::fs::read_to_string(&kn).unwrap();
+    assert!(svg.contains("90°") && svg.contains("5°"));
+}
