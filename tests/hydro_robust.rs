@@ -22,7 +22,14 @@ fn a_single_heel_gives_a_single_point() {
     for heels in [[5.0], [10.0], [0.0], [-180.0], [180.0]] {
         let c = h.gz_fixed_trim(&load(), &heels, 0.0).unwrap();
         assert_eq!(c.points.len(), 1);
-        assert_eq!(c.summary.gm0_m, None, "one point has no slope");
+        // GM0 comes from the upright waterplane, so the heel 0 alone has it:
+        // KB + BM − KG = 0.75 + 16/18 − 1; any other single heel has none.
+        if heels[0] == 0.0 {
+            let gm0 = c.summary.gm0_m.unwrap();
+            assert!((gm0 - (0.75 + 16.0 / 18.0 - 1.0)).abs() < 1e-12, "{gm0}");
+        } else {
+            assert_eq!(c.summary.gm0_m, None, "no upright point, no GM0");
+        }
         assert!(c.summary.gz_max_m.is_finite());
         for axis in [Axis::Fixed, Axis::X, Axis::Y, Axis::Z] {
             let o = Orientation {

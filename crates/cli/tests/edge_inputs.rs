@@ -283,7 +283,7 @@ fn criteria_and_scan_matrix() {
 }
 
 /// A GZ table of the wall-sided box at draft 1.5 m and KG 1 m (GM 0.6389 m),
-/// GZ = sin φ (GM + BM/2 tan² φ), to 35°.
+/// GZ = sin φ (GM + BM/2 tan² φ), to 35°, then a tail to φ_v.
 fn gz_table() -> PathBuf {
     let path = scratch().join("box_gz.csv");
     let (gm, bm) = (0.75 + 16.0 / 18.0 - 1.0, 16.0 / 18.0);
@@ -296,6 +296,8 @@ fn gz_table() -> PathBuf {
             p.sin() * (gm + 0.5 * bm * p.tan().powi(2))
         ));
     }
+    // A made-up tail past the deck edge, so that GZ vanishes (φ_v = 45°).
+    s.push_str("40,0.1\n45,0\n50,-0.1\n");
     std::fs::write(&path, s).unwrap();
     path
 }
