@@ -131,19 +131,18 @@ impl HydrostaticsArgs {
             print_text(&csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)))?;
             Ok(())
         } else if self.drafts.is_some() {
-            print_text(&hydrostatics_table(&table))
+            print_text(&hydrostatics_table(&table, self.heel, self.trim))
         } else {
             print_text(&hydrostatics_block(&table[0]))
         }
     }
 }
 
-/// The readable table over drafts: one row per draft.
-fn hydrostatics_table(table: &[capsize_hydro::Hydrostatics]) -> String {
+/// The readable table over drafts at one heel and trim (deg, as given):
+/// one row per draft.
+fn hydrostatics_table(table: &[capsize_hydro::Hydrostatics], heel: f64, trim: f64) -> String {
     let mut out = String::new();
-    if let Some(h) = table.first() {
-        outln!(out, "heel {} deg, trim {} deg", h.heel_deg, h.trim_deg);
-    }
+    outln!(out, "heel {heel} deg, trim {trim} deg");
     // GM_T and MCT need KG: their columns only with --kg.
     let with_g = table.iter().any(|h| h.gmt_m.is_some());
     let rows: Vec<Vec<String>> = table

@@ -221,6 +221,9 @@ fn hydrostatics_over_drafts_is_one_row_per_draft() {
     let row: Vec<&str> = lines[3 + 6].split_whitespace().collect();
     assert_eq!(row[0], "5.000");
     assert_eq!(row[8], format!("{:.3}", 2.5 + 100.0 / 60.0));
+    // The heading gives heel and trim as written.
+    let o = run(&["hydrostatics", BOX, "--drafts", "2,3", "--heel", "5"]);
+    assert_eq!(stdout(&o).lines().next(), Some("heel 5 deg, trim 0 deg"));
     // One --draft keeps the block.
     let o = run(&["hydrostatics", BOX, "--draft", "5"]);
     assert!(stdout(&o).contains("centre of buoyancy"), "{}", stdout(&o));
