@@ -70,11 +70,39 @@ fn command() -> clap::Command {
     negative(<Cli as clap::CommandFactory>::command())
 }
 
+/// Help and version print as clap writes them; a usage error is one line
+/// `capsize: error: ...` and exit code 1, like every other error.
+fn usage_error(e: clap::Error) -> ! {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        e.exit()
+    }
+    // The message up to clap's first blank line (the usage and tips
+    // follow it), joined into one line.
+    let text = e.render().to_string();
+    let msg: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    let msg = msg.join(" ");
+    let msg = msg.strip_prefix("error: ").unwrap_or(&msg);
+    eprintln!("capsize: error: {msg} (see --help)");
+    std::process::exit(1)
+}
+
 fn main() -> ExitCode {
-    let matches = command().get_matches();
+    let matches = command()
+        .try_get_matches()
+        .unwrap_or_else(|e| usage_error(e));
     let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&matches) {
         Ok(c) => c,
-        Err(e) => e.exit(),
+        Err(e) => usage_error(e),
     };
     let result = match cli.command {
         Command::Hull(c) => c.run(),
