@@ -6,6 +6,7 @@
 //! - [`ship`]: a [`Ship`] (hull, loading, roll inertia and damping);
 //! - [`restoring`]: the one bridge from hull to the roll equation's R(x);
 //! - [`diagram`]: the [`CapsizeDiagram`] of a roll model;
+//! - [`design`]: the seed's criteria over restoring-curve designs, and their optima;
 //! - [`waves`]: from (Ω, F) to wave period and height;
 //! - [`ship_file`]: the TOML ship description.
 //!
@@ -17,6 +18,7 @@ pub use capsize_hydro as hydro;
 pub use capsize_roll as roll;
 
 pub mod demo;
+pub mod design;
 pub mod diagram;
 pub mod error;
 pub mod fit;

@@ -1,0 +1,346 @@
+//! Designing against capsize: the admissible region against dense sampling
+//! of R, the criteria against the single-point route, the maps and optima.
+
+use capsize::CapsizeError;
+use capsize::design::{
+    Constraint, Criterion, DesignOptions, a2_max, admissible, design, design_map, design_scores,
+    energy_to_vanishing,
+};
+use capsize::roll::Model;
+use capsize::roll::melnikov::Melnikov;
+use capsize::roll::model::Polynomial;
+use capsize::roll::wedge::{LociOptions, Method, wedge};
+
+/// R > 0 at every sample of (0, 1): the independent route.
+fn sampled_positive(a1: f64, a2: f64) -> bool {
+    let p = Polynomial::seventh_order(a1, a2);
+    let n = 20_000;
+    (1..n).all(|i| p.eval(i as f64 / n as f64) > 0.0)
+}
+
+/// The largest a2 for which sampling finds R > 0, at fixed a1 (sampled
+/// positivity is monotone in a2: R decreases with a2 on (0, 1)).
+fn sampled_edge(a1: f64) -> f64 {
+    let (mut lo, mut hi) = (-100.0, 100.0);
+    assert!(sampled_positive(a1, lo) && !sampled_positive(a1, hi));
+    for _ in 0..50 {
+        let mid = 0.5 * (lo + hi);
+        if sampled_positive(a1, mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+#[test]
+fn admissible_region_matches_dense_sampling_at_boundary_points() {
+    for a1 in [-7.0, -5.0, -4.0, -3.5, -3.0, -2.5, -1.0, 0.0, 1.5, 3.0] {
+        let edge = sampled_edge(a1);
+        assert!(
+            (edge - a2_max(a1)).abs() < 1e-3,
+            "a1 = {a1}: sampled {edge}, a2_max {}",
+            a2_max(a1)
+        );
+        for d in [1e-3, 1e-2] {
+            assert!(admissible(a1, edge - d).is_ok(), "a1 = {a1}, inside by {d}");
+            assert!(
+                admissible(a1, edge + d).is_err(),
+                "a1 = {a1}, outside by {d}"
+            );
+        }
+    }
+}
+
+#[test]
+fn admissible_agrees_with_sampling_away_from_the_edge() {
+    // A fixed pseudo-random cloud (LCG), skipping a thin band at the edge.
+    let mut s: u64 = 12345;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut checked = 0;
+    for _ in 0..3000 {
+        let a1 = -9.0 + 13.0 * next();
+        let a2 = -12.0 + 22.0 * next();
+        if (a2 - a2_max(a1)).abs() < 1e-2 {
+            continue;
+        }
+        assert_eq!(
+            admissible(a1, a2).is_ok(),
+            sampled_positive(a1, a2),
+            "({a1}, {a2})"
+        );
+        checked += 1;
+    }
+    assert!(checked > 2500);
+}
+
+#[test]
+fn inadmissible_says_why() {
+    // x = 1 not a saddle: R'(1) = −2(3 + 2a1 − a2) ≥ 0.
+    let e = admissible(0.0, 3.5).unwrap_err();
+    assert!(e.reason.contains("not a saddle"), "{}", e.reason);
+    // A zero inside (0, 1): the reported x is a zero of R.
+    let (a1, a2) = (-5.0, -7.5);
+    let e = admissible(a1, a2).unwrap_err();
+    assert!(e.reason.contains("zero at x ="), "{}", e.reason);
+    let x: f64 = e.reason.split("x = ").nth(1).unwrap()[..8].parse().unwrap();
+    assert!(x > 0.0 && x < 1.0);
+    assert!(
+        Polynomial::seventh_order(a1, a2).eval(x).abs() < 1e-5,
+        "x = {x}"
+    );
+    assert!(admissible(f64::NAN, 0.0).is_err());
+    // The criteria refuse it as an InvalidParameter naming the curve.
+    let err = design_scores(0.0, 3.5, &DesignOptions::default()).unwrap_err();
+    assert!(
+        matches!(err, CapsizeError::InvalidParameter { .. }),
+        "{err}"
+    );
+    assert!(err.to_string().contains("not admissible"), "{err}");
+}
+
+#[test]
+fn energy_to_vanishing_is_the_potential_at_one() {
+    // V(1) = ∫₀¹ R dx from the polynomial's own antiderivative.
+    for (a1, a2) in [(1.5, 1.0), (-1.0, 0.0), (-4.0, -6.0), (2.0, 3.0)] {
+        let v = Polynomial::seventh_order(a1, a2).potential(1.0);
+        assert!((v - energy_to_vanishing(a1, a2)).abs() < 1e-14, "{v}");
+    }
+}
+
+fn small() -> DesignOptions {
+    DesignOptions {
+        omega_points: 11,
+        grid: 5,
+        max_iters: 15,
+        ..DesignOptions::default()
+    }
+}
+
+#[test]
+fn each_criterion_agrees_bit_for_bit_with_the_single_point_route() {
+    let opts = DesignOptions::default();
+    let (a1, a2) = (1.5, 1.0);
+    let s = design_scores(a1, a2, &opts).unwrap();
+    // The route of `capsize melnikov` and of the roll crate's wedge.
+    let model = Model::seventh_order(a1, a2, opts.zeta, 0.3, 0.9).unwrap();
+    let phi_v = opts.phi_v_deg.to_radians();
+    let (w1, w2) = (opts.omega_min, opts.omega_max);
+    let mel = Melnikov::new(&model).unwrap();
+    let c1 = mel.criterion1(w1, w2, phi_v).unwrap();
+    assert_eq!(s.melnikov_ak_min.to_bits(), c1.ak_min.to_bits());
+    assert_eq!(s.melnikov_omega.to_bits(), c1.omega_ak.to_bits());
+    let c2 = mel.criterion2(w1, w2, phi_v).unwrap();
+    assert_eq!(s.melnikov_area.to_bits(), c2.to_bits());
+    let omegas: Vec<f64> = (0..opts.omega_points)
+        .map(|i| w1 + (w2 - w1) * i as f64 / (opts.omega_points - 1) as f64)
+        .collect();
+    let lopts = LociOptions {
+        f_max: opts.f_max,
+        max_amplitude: 1.2,
+        ..LociOptions::default()
+    };
+    for (method, ak0, area) in [
+        (Method::HarmonicBalance(7), s.wedge_ak0, Some(s.wedge_area)),
+        (
+            Method::HarmonicBalance(1),
+            s.one_harmonic_ak0,
+            s.one_harmonic_area,
+        ),
+    ] {
+        let wg = wedge(&model, method, &omegas, &lopts).unwrap();
+        let low = wg.lowest_point(&model, phi_v, &lopts).unwrap();
+        assert_eq!(
+            ak0.map(f64::to_bits),
+            low.map(|l| l.ak0.to_bits()),
+            "{method}"
+        );
+        assert!(ak0.is_some(), "{method}: a lowest point");
+        let a = wg.area(w1, w2, phi_v).unwrap();
+        assert_eq!(area.map(f64::to_bits), Some(a.to_bits()), "{method}");
+    }
+}
+
+#[test]
+fn the_free_map_marks_inadmissible_points_and_is_thread_count_independent() {
+    let opts = DesignOptions {
+        a1_range: (-2.0, 0.0),
+        a2_range: (-1.0, 3.0),
+        ..small()
+    };
+    let run = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| design_map(&opts).unwrap())
+    };
+    let m1 = run(1);
+    let m2 = run(2);
+    assert_eq!(m1.points.len(), 25);
+    let bits = |m: &capsize::design::DesignMap| -> Vec<Option<u64>> {
+        m.scores
+            .iter()
+            .map(|s| s.map(|s| s.melnikov_ak_min.to_bits() ^ s.wedge_area.to_bits()))
+            .collect()
+    };
+    assert_eq!(bits(&m1), bits(&m2));
+    let mut none = 0;
+    for (&(a1, a2), s) in m1.points.iter().zip(&m1.scores) {
+        if admissible(a1, a2).is_err() {
+            assert!(s.is_none(), "({a1}, {a2}) inadmissible but scored");
+            none += 1;
+        } else {
+            let s = s.expect("an admissible point is scored");
+            assert_eq!((s.a1, s.a2), (a1, a2));
+        }
+    }
+    assert!(none > 0 && none < 25, "{none}");
+    assert!(m1.constraint.contains("no constraint"));
+}
+
+#[test]
+fn fixed_energy_optima_lie_on_the_constraint_and_beat_map_and_local_grid() {
+    let energy = energy_to_vanishing(1.5, 1.0);
+    let opts = DesignOptions {
+        a1_range: (-1.0, 2.5),
+        a2_range: (-2.0, 5.0),
+        grid: 7,
+        constraint: Constraint::FixedEnergy { energy },
+        ..small()
+    };
+    let d = design(&opts).unwrap();
+    assert!(d.map.constraint.contains("fixed energy"));
+    for s in d.map.scores.iter().flatten() {
+        assert!((s.energy - energy).abs() < 1e-12);
+    }
+    for (c, o) in Criterion::ALL.iter().zip(&d.optima) {
+        let o = o.as_ref().expect("an optimum");
+        assert_eq!(o.criterion, *c);
+        assert!((energy_to_vanishing(o.point.0, o.point.1) - energy).abs() < 1e-12);
+        assert!(admissible(o.point.0, o.point.1).is_ok());
+        // Every map point scores no better.
+        for s in d.map.scores.iter().flatten() {
+            if let Some(v) = c.value(s) {
+                assert!(o.value >= v, "{c:?}: map point beats the optimum");
+            }
+        }
+        assert_eq!(c.value(&o.scores), Some(o.value));
+        if matches!(c, Criterion::MelnikovMin | Criterion::MelnikovArea) {
+            // Smooth criteria: the refined optimum is not beaten by the finer
+            // local grid by more than a small fraction.
+            assert!(
+                o.local_grid_value <= o.value * (1.0 + 1e-3),
+                "{c:?}: local grid {} > optimum {}",
+                o.local_grid_value,
+                o.value
+            );
+        }
+    }
+}
+
+#[test]
+fn free_optimum_of_the_melnikov_criteria_is_refined_and_checked() {
+    let opts = DesignOptions {
+        a1_range: (-1.5, 1.5),
+        a2_range: (-1.0, 3.0),
+        one_harmonic: false,
+        ..small()
+    };
+    let map = design_map(&opts).unwrap();
+    for c in [Criterion::MelnikovMin, Criterion::MelnikovArea] {
+        let o = capsize::design::optimise(&map, c).unwrap().unwrap();
+        assert!(o.value >= o.map_value);
+        assert!(o.local_grid_value <= o.value * (1.0 + 1e-3), "{c:?}: {o:?}");
+        assert!(admissible(o.point.0, o.point.1).is_ok());
+        let (l1, h1) = opts.a1_range;
+        let (l2, h2) = opts.a2_range;
+        assert!(o.point.0 >= l1 && o.point.0 <= h1 && o.point.1 >= l2 && o.point.1 <= h2);
+    }
+}
+
+#[test]
+fn bad_bounds_constraints_and_options_are_clear_errors() {
+    let check = |o: DesignOptions, needle: &str| {
+        let e = design_map(&o).unwrap_err();
+        assert!(
+            matches!(e, CapsizeError::InvalidParameter { .. }) && e.to_string().contains(needle),
+            "{e}"
+        );
+    };
+    // a2_max(−1) = 1 < 2: the box lies outside the region.
+    check(
+        DesignOptions {
+            a1_range: (-2.0, -1.0),
+            a2_range: (2.0, 3.0),
+            ..small()
+        },
+        "exclude the whole admissible region",
+    );
+    // Just inside: a2_max(-1) = 1 > 0.99.
+    assert!(
+        DesignOptions {
+            a1_range: (-2.0, -1.0),
+            a2_range: (0.99, 3.0),
+            ..small()
+        }
+        .check()
+        .is_ok()
+    );
+    check(
+        DesignOptions {
+            constraint: Constraint::FixedEnergy { energy: 0.05 },
+            ..small()
+        },
+        "no admissible curve",
+    );
+    check(
+        DesignOptions {
+            a1_range: (1.0, 1.0),
+            ..small()
+        },
+        "a1 bounds",
+    );
+    check(DesignOptions { grid: 1, ..small() }, "grid");
+    check(
+        DesignOptions {
+            zeta: -0.1,
+            ..small()
+        },
+        "zeta",
+    );
+    check(
+        DesignOptions {
+            constraint: Constraint::FixedEnergy { energy: f64::NAN },
+            ..small()
+        },
+        "energy",
+    );
+}
+
+#[test]
+fn the_constraint_check_is_exact_against_a_scan_of_the_line() {
+    // Feasible iff some a1 on the line inside the box is admissible: scan.
+    let base = small();
+    for energy in [0.05, 0.08, 0.1, 0.2, 0.3, 0.375, 0.45, 0.6, 0.7, 1.0] {
+        let opts = DesignOptions {
+            constraint: Constraint::FixedEnergy { energy },
+            ..base.clone()
+        };
+        let (l1, h1) = opts.a1_range;
+        let (l2, h2) = opts.a2_range;
+        let n = 200_000;
+        let scan = (0..=n).any(|i| {
+            let a1 = l1 + (h1 - l1) * i as f64 / n as f64;
+            let a2 = 9.0 + 3.0 * a1 - 24.0 * energy;
+            a2 >= l2 && a2 <= h2 && admissible(a1, a2).is_ok()
+        });
+        assert_eq!(opts.check().is_ok(), scan, "energy {energy}");
+    }
+}
