@@ -262,7 +262,7 @@ impl Default for DesignOptions {
             a2_range: (-2.0, 4.0),
             grid: 21,
             constraint: Constraint::Free,
-            max_iters: 40,
+            max_iters: 25,
         }
     }
 }
@@ -484,13 +484,35 @@ impl Objective<'_> {
         let s = design_scores(a1, a2, self.opts).ok()?;
         self.criterion.value(&s).map(|v| (v, s))
     }
+
+    /// The criterion alone (the same numbers as [`design_scores`]'s, by
+    /// the same route with only the diagram parts it needs).
+    fn criterion(&self, p: &[f64]) -> Option<f64> {
+        let (a1, a2) = self.opts.point(p);
+        if !self.opts.in_bounds(a1, a2) {
+            return None;
+        }
+        let model = design_model(a1, a2, self.opts.zeta).ok()?;
+        let mut dopts = self.opts.diagram_options();
+        dopts.methods.truncate(match self.criterion {
+            Criterion::MelnikovMin | Criterion::MelnikovArea => 0,
+            Criterion::WedgeMin | Criterion::WedgeArea => 1,
+        });
+        let d = capsize_diagram(&model, &dopts).ok()?;
+        match self.criterion {
+            Criterion::MelnikovMin => d.melnikov.map(|m| m.criterion1.ak_min),
+            Criterion::MelnikovArea => d.melnikov.map(|m| m.criterion2_area_ak),
+            Criterion::WedgeMin => d.wedges[0].lowest_point.map(|l| l.ak0),
+            Criterion::WedgeArea => Some(d.wedges[0].area_ak),
+        }
+    }
 }
 
 impl CostFunction for Objective<'_> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, p: &Self::Param) -> std::result::Result<f64, argmin::core::Error> {
-        Ok(self.value(p).map_or(PENALTY, |(v, _)| -v))
+        Ok(self.criterion(p).map_or(PENALTY, |v| -v))
     }
 }
 
@@ -509,8 +531,9 @@ pub struct Optimum {
     pub value: f64,
     /// All criteria there.
     pub scores: DesignScores,
-    /// The best of a finer 5 × 5 (free) or 9-point (fixed energy) grid
-    /// spanning one map cell each side of the refined optimum.
+    /// The best of a finer 3 × 3 (free, half a map cell apart) or 5-point
+    /// (fixed energy, a quarter cell apart) grid centred on the refined
+    /// optimum.
     pub local_grid_point: (f64, f64),
     /// Its value.
     pub local_grid_value: f64,
@@ -568,22 +591,22 @@ pub fn optimise(map: &DesignMap, c: Criterion) -> Result<Option<Optimum>> {
             (v, s, map_point)
         }
     };
-    // The finer local grid around the optimum (half a map cell apart).
+    // The finer local grid around the optimum.
     let local: Vec<Vec<f64>> = match opts.constraint {
-        Constraint::Free => (-2..=2)
+        Constraint::Free => (-1..=1)
             .flat_map(|j| {
-                (-2..=2).map(move |i| {
+                (-1..=1).map(move |i| {
                     vec![point.0 + 0.5 * h1 * i as f64, point.1 + 0.5 * h2 * j as f64]
                 })
             })
             .collect(),
-        Constraint::FixedEnergy { .. } => (-4..=4)
+        Constraint::FixedEnergy { .. } => (-2..=2)
             .map(|i| vec![point.0 + 0.25 * h1 * i as f64])
             .collect(),
     };
     let (local_grid_point, local_grid_value) = local
         .par_iter()
-        .map(|p| (opts.point(p), obj.value(p).map(|(v, _)| v)))
+        .map(|p| (opts.point(p), obj.criterion(p)))
         .collect::<Vec<_>>()
         .into_iter()
         .filter_map(|(pt, v)| v.map(|v| (pt, v)))
@@ -626,6 +649,121 @@ pub fn design(opts: &DesignOptions) -> Result<Design> {
         .map(|&c| optimise(&map, c))
         .collect::<Result<Vec<_>>>()?;
     Ok(Design { map, optima })
+}
+
+impl Design {
+    /// The distance in (a1, a2) between the optima of criteria `i` and `j`
+    /// (indices into [`Criterion::ALL`]).
+    pub fn distance(&self, i: usize, j: usize) -> Option<f64> {
+        let (a, b) = (self.optima[i].as_ref()?, self.optima[j].as_ref()?);
+        Some((a.point.0 - b.point.0).hypot(a.point.1 - b.point.1))
+    }
+
+    /// The map's cell diagonal: optima closer than this coincide at the
+    /// map's resolution.
+    pub fn cell(&self) -> f64 {
+        let o = &self.map.options;
+        let h1 = (o.a1_range.1 - o.a1_range.0) / (o.grid - 1) as f64;
+        match o.constraint {
+            Constraint::Free => h1.hypot((o.a2_range.1 - o.a2_range.0) / (o.grid - 1) as f64),
+            // Along the line a2 = 9 + 3a1 − 24E a step h1 in a1 moves 3h1 in a2.
+            Constraint::FixedEnergy { .. } => h1 * 10f64.sqrt(),
+        }
+    }
+
+    /// The report in markdown: the optima, how each scores on the others,
+    /// how far apart they are, and the answer to the seed's section 5.
+    pub fn report(&self, command: &str) -> String {
+        let o = &self.map.options;
+        let fmt = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.5}"));
+        let mut s = String::new();
+        s.push_str("# Designing against capsize: the seed's four criteria over (a1, a2)\n\n");
+        s.push_str(&format!("Command: `{command}`\n\n"));
+        s.push_str(&format!("Constraint: {}.\n\n", self.map.constraint));
+        s.push_str(&format!(
+            "R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷ with a1 in [{}, {}], a2 in [{}, {}]; ζ = {}, φ_v = {}°, Ω in [{}, {}] ({} points), wedge by {} (f_max = {}); map {} points per axis, {} admissible designs scored of {}. Every criterion is a wave slope Ak (larger is safer), maximised.\n\n",
+            o.a1_range.0, o.a1_range.1, o.a2_range.0, o.a2_range.1, o.zeta, o.phi_v_deg,
+            o.omega_min, o.omega_max, o.omega_points, o.method, o.f_max, o.grid,
+            self.map.scores.iter().flatten().count(), self.map.points.len()
+        ));
+        s.push_str("## Optima\n\n| criterion | map best (a1, a2) | value | refined (a1, a2) | value | finer local grid best | Nelder–Mead iterations |\n|---|---|---|---|---|---|---|\n");
+        for (c, opt) in Criterion::ALL.iter().zip(&self.optima) {
+            match opt {
+                Some(p) => s.push_str(&format!(
+                    "| {} | ({:.4}, {:.4}) | {:.5} | ({:.4}, {:.4}) | {:.5} | {:.5} at ({:.4}, {:.4}) | {} |\n",
+                    c.name(), p.map_point.0, p.map_point.1, p.map_value, p.point.0, p.point.1,
+                    p.value, p.local_grid_value, p.local_grid_point.0, p.local_grid_point.1, p.iterations
+                )),
+                None => s.push_str(&format!("| {} | – | – | – | – | – | – |\n", c.name())),
+            }
+        }
+        s.push_str("\n## How each optimum scores on the other criteria\n\nRows: the curve optimal for a criterion; columns: its score on each criterion (in brackets, the fraction of that column's optimum).\n\n| optimal for | energy ∫R | melnikov_min | melnikov_area | wedge_min (Ak0) | wedge_area | one-harmonic Ak0 |\n|---|---|---|---|---|---|---|\n");
+        for (c, opt) in Criterion::ALL.iter().zip(&self.optima) {
+            let Some(p) = opt else { continue };
+            let mut row = format!("| {} | {:.4} |", c.name(), p.scores.energy);
+            for (k, d) in Criterion::ALL.iter().enumerate() {
+                let v = d.value(&p.scores);
+                let best = self.optima[k].as_ref().map(|b| b.value);
+                match (v, best) {
+                    (Some(v), Some(b)) => {
+                        row.push_str(&format!(" {v:.5} ({:.0}%) |", 100.0 * v / b))
+                    }
+                    _ => row.push_str(&format!(" {} |", fmt(v))),
+                }
+            }
+            row.push_str(&format!(" {} |\n", fmt(p.scores.one_harmonic_ak0)));
+            s.push_str(&row);
+        }
+        s.push_str("\n## Distances between the optima in (a1, a2)\n\n| | ");
+        s.push_str(&Criterion::ALL.map(|c| c.name()).join(" | "));
+        s.push_str(" |\n|---|---|---|---|---|\n");
+        for (i, c) in Criterion::ALL.iter().enumerate() {
+            s.push_str(&format!("| {} |", c.name()));
+            for j in 0..4 {
+                s.push_str(&format!(
+                    " {} |",
+                    self.distance(i, j)
+                        .map_or("–".into(), |d| format!("{d:.4}"))
+                ));
+            }
+            s.push('\n');
+        }
+        s.push_str("\n## The answer to section 5\n\n");
+        let cell = self.cell();
+        let pairs: Vec<(usize, usize, f64)> = (0..4)
+            .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+            .filter_map(|(i, j)| self.distance(i, j).map(|d| (i, j, d)))
+            .collect();
+        let far = pairs
+            .iter()
+            .copied()
+            .fold(None, |m: Option<(usize, usize, f64)>, p| match m {
+                Some(m) if m.2 >= p.2 => Some(m),
+                _ => Some(p),
+            });
+        if let Some((i, j, d)) = far {
+            let all_close = pairs.iter().all(|p| p.2 <= cell);
+            s.push_str(&format!(
+                "- Do the optima coincide? {}. The farthest apart are {} and {}: {:.4} apart in (a1, a2), against a map cell of {:.4}.\n",
+                if all_close { "Yes, within one map cell" } else { "No" },
+                Criterion::ALL[i].name(), Criterion::ALL[j].name(), d, cell
+            ));
+        }
+        for (tr, st) in [(0usize, 2usize), (1, 3)] {
+            if let (Some(t), Some(w)) = (&self.optima[tr], &self.optima[st]) {
+                let (ct, cs) = (Criterion::ALL[tr], Criterion::ALL[st]);
+                s.push_str(&format!(
+                    "- Transient {} vs steady {}: the {}-optimal curve ({:.4}, {:.4}) scores {} on {}, against {:.5} for the {}-optimal curve ({:.4}, {:.4}); and {} on {} against {:.5}. The two optima are {:.4} apart.\n",
+                    ct.name(), cs.name(), ct.name(), t.point.0, t.point.1,
+                    fmt(cs.value(&t.scores)), cs.name(), w.value, cs.name(), w.point.0, w.point.1,
+                    fmt(ct.value(&w.scores)), ct.name(), t.value,
+                    self.distance(tr, st).unwrap_or(f64::NAN)
+                ));
+            }
+        }
+        s.push_str("\nAn optimum on the edge of the bounds or of the admissible region (a2 < a2_max(a1)) means the criterion keeps improving beyond: its value depends on the bounds chosen.\n");
+        s
+    }
 }
 
 #[cfg(test)]

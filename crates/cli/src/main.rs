@@ -5,6 +5,7 @@
 mod args;
 mod basin_cmds;
 mod demo_cmds;
+mod design_cmds;
 mod diagram_cmds;
 mod fit_cmds;
 mod hull_cmds;
@@ -45,6 +46,9 @@ enum Command {
     /// Fit a hull's (or a GZ table's) restoring curve to the seed's
     /// seventh-order family (a1, a2) and to an odd polynomial.
     Fit(fit_cmds::FitArgs),
+    /// The seed's four capsize criteria over the seventh-order restoring
+    /// curves (a1, a2): maps, optima and a report on whether they coincide.
+    Design(design_cmds::DesignArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(demo_cmds::DemoArgs),
 }
@@ -84,6 +88,7 @@ fn main() -> ExitCode {
         Command::Diagram(c) => c.run(),
         Command::Demo(c) => c.run(),
         Command::Fit(c) => c.run(),
+        Command::Design(c) => c.run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

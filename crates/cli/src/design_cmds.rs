@@ -1,0 +1,263 @@
+//! `capsize design`: the seed's four criteria over the seventh-order
+//! restoring curves (a1, a2), their optima, and the report answering the
+//! seed's section 5 (computed by `capsize::design`).
+
+use crate::CliResult;
+use crate::output::{csv, print_json, write_atomic};
+use crate::plot::{LineChart, Raster, Series};
+use capsize::design::{Constraint, Criterion, Design, DesignOptions, design};
+use clap::Args;
+use plotters::style::RGBColor;
+use serde_json::json;
+use std::path::PathBuf;
+
+/// Arguments of `capsize design`.
+#[derive(Args, Clone, Debug)]
+pub struct DesignArgs {
+    /// The folder to write into: design.json, design_map.csv, design.md and
+    /// one PNG per criterion.
+    #[arg(long)]
+    out: PathBuf,
+    /// Map points per axis (41 for the full map).
+    #[arg(long, default_value_t = 21)]
+    grid: usize,
+    /// Linear damping ratio ζ.
+    #[arg(long, default_value_t = 0.1)]
+    zeta: f64,
+    /// Angle of vanishing stability φ_v (deg) for Ak.
+    #[arg(long, default_value_t = 50.0)]
+    phi_v: f64,
+    /// Bounds of a1.
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [-2.0, 2.0])]
+    a1: Vec<f64>,
+    /// Bounds of a2.
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [-2.0, 4.0])]
+    a2: Vec<f64>,
+    /// Constraint (a): hold the energy to the vanishing angle
+    /// (9 + 3·a1 − a2)/24 at this value. Without it: (c), no constraint.
+    #[arg(long)]
+    energy: Option<f64>,
+    /// Ω1, the lowest Ω (and the area criteria's lower limit).
+    #[arg(long, default_value_t = 0.5)]
+    omega_min: f64,
+    /// Ω2.
+    #[arg(long, default_value_t = 1.3)]
+    omega_max: f64,
+    /// Points along Ω per design.
+    #[arg(long, default_value_t = 21)]
+    omega_points: usize,
+    /// The wedge's method: hb-N or shooting.
+    #[arg(long, default_value = "hb-7")]
+    method: String,
+    /// The largest F followed along each response.
+    #[arg(long, default_value_t = 1.0)]
+    f_max: f64,
+    /// Nelder–Mead iterations per optimum.
+    #[arg(long, default_value_t = 25)]
+    max_iters: u64,
+}
+
+impl DesignArgs {
+    /// Runs the command.
+    pub fn run(self) -> CliResult {
+        let opts = DesignOptions {
+            zeta: self.zeta,
+            phi_v_deg: self.phi_v,
+            omega_min: self.omega_min,
+            omega_max: self.omega_max,
+            omega_points: self.omega_points,
+            method: self.method.clone(),
+            f_max: self.f_max,
+            a1_range: (self.a1[0], self.a1[1]),
+            a2_range: (self.a2[0], self.a2[1]),
+            grid: self.grid,
+            constraint: match self.energy {
+                Some(energy) => Constraint::FixedEnergy { energy },
+                None => Constraint::Free,
+            },
+            max_iters: self.max_iters,
+            ..DesignOptions::default()
+        };
+        opts.check()?;
+        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
+        let start = std::time::Instant::now();
+        let d = design(&opts)?;
+        let seconds = start.elapsed().as_secs_f64();
+        let out = &self.out;
+        write_atomic(
+            &out.join("design.json"),
+            serde_json::to_string_pretty(&d)?.as_bytes(),
+        )?;
+        write_atomic(&out.join("design_map.csv"), map_csv(&d).as_bytes())?;
+        for (k, c) in Criterion::ALL.iter().enumerate() {
+            let path = out.join(format!("{}.png", c.name()));
+            match opts.constraint {
+                Constraint::Free => heat_map(&d, k).save(&path)?,
+                Constraint::FixedEnergy { .. } => line_chart(&d, k).save(&path)?,
+            }
+        }
+        let mut report = d.report(&command_line());
+        report.push_str(&format!(
+            "\nComputed in {seconds:.1} s.\n\n## Maps\n\n{}",
+            Criterion::ALL
+                .iter()
+                .map(|c| format!("![{0}]({0}.png)\n", c.name()))
+                .collect::<String>()
+        ));
+        write_atomic(&out.join("design.md"), report.as_bytes())?;
+        print_json(&json!({
+            "constraint": d.map.constraint,
+            "seconds": seconds,
+            "optima": d.optima,
+            "out": out,
+        }))
+    }
+}
+
+/// The command as typed, for the report.
+fn command_line() -> String {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    format!("capsize {}", args.join(" "))
+}
+
+/// One row per design: a1, a2, admissible (0/1) and the scores (empty when
+/// not computed).
+fn map_csv(d: &Design) -> String {
+    let rows = d
+        .map
+        .points
+        .iter()
+        .zip(&d.map.scores)
+        .map(|(&(a1, a2), s)| {
+            let v = |f: fn(&capsize::design::DesignScores) -> Option<f64>| {
+                s.as_ref().and_then(f).unwrap_or(f64::NAN)
+            };
+            vec![
+                a1,
+                a2,
+                f64::from(u8::from(capsize::design::admissible(a1, a2).is_ok())),
+                v(|s| Some(s.energy)),
+                v(|s| Some(s.melnikov_ak_min)),
+                v(|s| Some(s.melnikov_area)),
+                v(|s| s.wedge_ak0),
+                v(|s| Some(s.wedge_area)),
+                v(|s| s.one_harmonic_ak0),
+                v(|s| s.one_harmonic_area),
+            ]
+        });
+    csv(
+        &[
+            "a1",
+            "a2",
+            "admissible",
+            "energy",
+            "melnikov_ak_min",
+            "melnikov_area",
+            "wedge_ak0",
+            "wedge_area",
+            "one_harmonic_ak0",
+            "one_harmonic_area",
+        ],
+        rows,
+    )
+}
+
+/// Every optimum as a marker, on whichever map.
+fn markers(d: &Design) -> Vec<(f64, f64, String)> {
+    d.optima
+        .iter()
+        .flatten()
+        .map(|o| (o.point.0, o.point.1, format!("max {}", o.criterion.name())))
+        .collect()
+}
+
+/// The heat map of criterion `k` over (a1, a2): ten bands from the map's
+/// lowest to its highest value, inadmissible designs grey.
+fn heat_map(d: &Design, k: usize) -> Raster {
+    let c = Criterion::ALL[k];
+    let m = &d.map;
+    let (nx, ny) = (m.a1s.len(), m.a2s.len());
+    let values: Vec<Option<f64>> = m
+        .scores
+        .iter()
+        .map(|s| s.as_ref().and_then(|s| c.value(s)))
+        .collect();
+    let (lo, hi) = values
+        .iter()
+        .flatten()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let bands = 10usize;
+    let span = if hi > lo { hi - lo } else { 1.0 };
+    let cells = m
+        .points
+        .iter()
+        .zip(&values)
+        .map(|(&(a1, a2), v)| match v {
+            Some(v) => (((v - lo) / span * bands as f64).floor() as usize).min(bands - 1) as u8,
+            None if capsize::design::admissible(a1, a2).is_err() => bands as u8,
+            None => bands as u8 + 1,
+        })
+        .collect();
+    let mut colors: Vec<RGBColor> = (0..bands)
+        .map(|b| {
+            // Dark red (least safe) to pale green (safest).
+            let t = (b as f64 + 0.5) / bands as f64;
+            let lerp = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
+            RGBColor(lerp(140.0, 200.0), lerp(20.0, 240.0), lerp(30.0, 170.0))
+        })
+        .collect();
+    colors.push(RGBColor(170, 170, 170));
+    colors.push(RGBColor(255, 255, 255));
+    let mut labels: Vec<String> = (0..bands)
+        .map(|b| {
+            let a = lo + span * b as f64 / bands as f64;
+            format!("{a:.4}–{:.4}", a + span / bands as f64)
+        })
+        .collect();
+    labels.push("inadmissible".into());
+    labels.push("no value".into());
+    let half = |v: &[f64]| 0.5 * (v[1] - v[0]);
+    Raster {
+        title: format!("{} over (a1, a2): {}", c.name(), m.constraint),
+        x_label: "a1".into(),
+        y_label: "a2".into(),
+        nx,
+        ny,
+        x_range: (m.a1s[0] - half(&m.a1s), m.a1s[nx - 1] + half(&m.a1s)),
+        y_range: (m.a2s[0] - half(&m.a2s), m.a2s[ny - 1] + half(&m.a2s)),
+        cells,
+        colors,
+        labels,
+        markers: markers(d),
+    }
+}
+
+/// Criterion `k` along a1 on the fixed-energy line, every optimum marked.
+fn line_chart(d: &Design, k: usize) -> LineChart {
+    let c = Criterion::ALL[k];
+    let m = &d.map;
+    let pts: Vec<(f64, f64)> = m
+        .points
+        .iter()
+        .zip(&m.scores)
+        .map(|(&(a1, _), s)| (a1, s.as_ref().and_then(|s| c.value(s)).unwrap_or(f64::NAN)))
+        .collect();
+    LineChart {
+        title: format!("{} along {}", c.name(), m.constraint),
+        x_label: "a1 (a2 on the constraint)".into(),
+        y_label: format!("{} (Ak)", c.name()),
+        series: vec![Series::line(c.name(), pts, 0)],
+        markers: d
+            .optima
+            .iter()
+            .flatten()
+            .filter_map(|o| {
+                c.value(&o.scores)
+                    .map(|v| (o.point.0, v, format!("max {}", o.criterion.name())))
+            })
+            .collect(),
+        ..Default::default()
+    }
+}
