@@ -348,6 +348,14 @@ impl DesignOptions {
             }
         }
         self.diagram_options().omegas()?;
+        self.method
+            .parse::<capsize_roll::wedge::Method>()
+            .map_err(|e| CapsizeError::InvalidParameter {
+                name: "method",
+                reason: e.to_string(),
+            })?;
+        positive("f_max", self.f_max)?;
+        positive("phi_v", self.phi_v_deg)?;
         Ok(())
     }
 
@@ -373,7 +381,10 @@ pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignSco
     let d = capsize_diagram(&model, &opts.diagram_options())?;
     let m = d.melnikov.ok_or_else(|| CapsizeError::InvalidParameter {
         name: "restoring curve (a1, a2)",
-        reason: format!("({a1}, {a2}) has no separatrix"),
+        reason: format!(
+            "no separatrix found for ({a1}, {a2}): too close to the admissible edge (a2_max = {})",
+            a2_max(a1)
+        ),
     })?;
     let w = &d.wedges[0];
     let oh = d.wedges.get(1);
@@ -437,15 +448,14 @@ pub fn design_map(opts: &DesignOptions) -> Result<DesignMap> {
         .par_iter()
         .map(|&(a1, a2)| {
             if !opts.in_bounds(a1, a2) || admissible(a1, a2).is_err() {
-                return Ok(None);
+                return None;
             }
-            match design_scores(a1, a2, opts) {
-                Ok(s) => Ok(Some(s)),
-                Err(CapsizeError::Roll(capsize_roll::RollError::NoConvergence { .. })) => Ok(None),
-                Err(e) => Err(e),
-            }
+            // The options were checked: a failure here is this design's
+            // (no separatrix found next to the edge, a response not
+            // followed), and the design gets no value.
+            design_scores(a1, a2, opts).ok()
         })
-        .collect::<Result<Vec<_>>>()?;
+        .collect::<Vec<_>>();
     Ok(DesignMap {
         options: opts.clone(),
         constraint: opts.constraint.describe(),
@@ -539,6 +549,32 @@ pub struct Optimum {
     pub local_grid_value: f64,
     /// Nelder–Mead iterations used.
     pub iterations: u64,
+    /// Which edge the optimum lies on, if any (within half a map cell of
+    /// the admissible region's edge, or within 1e-6 of a cell of a bound):
+    /// there the criterion keeps improving beyond the designs allowed.
+    pub edge: Option<String>,
+}
+
+/// The edges of the bounds and of the admissible region near `(a1, a2)`.
+fn edges(opts: &DesignOptions, (a1, a2): (f64, f64)) -> Option<String> {
+    let h1 = (opts.a1_range.1 - opts.a1_range.0) / (opts.grid - 1) as f64;
+    let h2 = (opts.a2_range.1 - opts.a2_range.0) / (opts.grid - 1) as f64;
+    let mut out = Vec::new();
+    for (name, v, (lo, hi), h) in [("a1", a1, opts.a1_range, h1), ("a2", a2, opts.a2_range, h2)] {
+        if (v - lo).abs() <= 1e-6 * h {
+            out.push(format!("{name} = {lo} (lower bound)"));
+        }
+        if (hi - v).abs() <= 1e-6 * h {
+            out.push(format!("{name} = {hi} (upper bound)"));
+        }
+    }
+    if a2_max(a1) - a2 < 0.5 * h2 {
+        out.push(format!(
+            "the admissible edge a2 < a2_max(a1) = {:.4}",
+            a2_max(a1)
+        ));
+    }
+    (!out.is_empty()).then(|| out.join(", "))
 }
 
 /// The optimum of `c`: the best map point refined by bounded Nelder–Mead,
@@ -621,6 +657,7 @@ pub fn optimise(map: &DesignMap, c: Criterion) -> Result<Option<Optimum>> {
         local_grid_point,
         local_grid_value,
         iterations,
+        edge: edges(opts, point),
     }))
 }
 
@@ -761,7 +798,14 @@ impl Design {
                 ));
             }
         }
-        s.push_str("\nAn optimum on the edge of the bounds or of the admissible region (a2 < a2_max(a1)) means the criterion keeps improving beyond: its value depends on the bounds chosen.\n");
+        for p in self.optima.iter().flatten() {
+            if let Some(e) = &p.edge {
+                s.push_str(&format!(
+                    "- The {} optimum lies on {e}: the criterion keeps improving beyond the designs allowed, so this optimum is set by the bounds, not by the criterion.\n",
+                    p.criterion.name()
+                ));
+            }
+        }
         s
     }
 }

@@ -217,6 +217,12 @@ fn fixed_energy_optima_lie_on_the_constraint_and_beat_map_and_local_grid() {
     };
     let d = design(&opts).unwrap();
     assert!(d.map.constraint.contains("fixed energy"));
+    let report = d.report("capsize design --energy X");
+    assert!(report.contains("Constraint: (a) fixed energy"), "{report}");
+    assert!(report.contains("Do the optima coincide?"), "{report}");
+    for c in Criterion::ALL {
+        assert!(report.contains(&format!("| {} | (", c.name())), "{report}");
+    }
     for s in d.map.scores.iter().flatten() {
         assert!((s.energy - energy).abs() < 1e-12);
     }
@@ -262,6 +268,17 @@ fn free_optimum_of_the_melnikov_criteria_is_refined_and_checked() {
         let (l1, h1) = opts.a1_range;
         let (l2, h2) = opts.a2_range;
         assert!(o.point.0 >= l1 && o.point.0 <= h1 && o.point.1 >= l2 && o.point.1 <= h2);
+        // An optimum on a bound says so.
+        for (v, b, text) in [
+            (o.point.0, l1, "a1 = -1.5 (lower bound)"),
+            (o.point.0, h1, "a1 = 1.5 (upper bound)"),
+            (o.point.1, l2, "a2 = -1 (lower bound)"),
+            (o.point.1, h2, "a2 = 3 (upper bound)"),
+        ] {
+            let named = o.edge.as_deref().is_some_and(|e| e.contains(text));
+            assert!(v != b || named, "{c:?}: {:?} at {:?}", o.edge, o.point);
+            assert!(!named || (v - b).abs() < 1e-3, "{c:?}: {:?}", o.point);
+        }
     }
 }
 
@@ -308,6 +325,13 @@ fn bad_bounds_constraints_and_options_are_clear_errors() {
         "a1 bounds",
     );
     check(DesignOptions { grid: 1, ..small() }, "grid");
+    check(
+        DesignOptions {
+            method: "hb-0".into(),
+            ..small()
+        },
+        "method",
+    );
     check(
         DesignOptions {
             zeta: -0.1,

@@ -5,7 +5,7 @@
 use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
-use capsize::design::{Constraint, Criterion, Design, DesignOptions, design};
+use capsize::design::{Constraint, Criterion, Design, DesignOptions, design_map, optimise};
 use clap::Args;
 use plotters::style::RGBColor;
 use serde_json::json;
@@ -81,7 +81,13 @@ impl DesignArgs {
         opts.check()?;
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         let start = std::time::Instant::now();
-        let d = design(&opts)?;
+        let map = design_map(&opts)?;
+        let map_seconds = start.elapsed().as_secs_f64();
+        let optima = Criterion::ALL
+            .iter()
+            .map(|&c| optimise(&map, c))
+            .collect::<Result<Vec<_>, _>>()?;
+        let d = Design { map, optima };
         let seconds = start.elapsed().as_secs_f64();
         let out = &self.out;
         write_atomic(
@@ -98,7 +104,7 @@ impl DesignArgs {
         }
         let mut report = d.report(&command_line());
         report.push_str(&format!(
-            "\nComputed in {seconds:.1} s.\n\n## Maps\n\n{}",
+            "\nComputed in {seconds:.1} s (the map {map_seconds:.1} s).\n\n## Maps\n\n{}",
             Criterion::ALL
                 .iter()
                 .map(|c| format!("![{0}]({0}.png)\n", c.name()))
@@ -108,6 +114,7 @@ impl DesignArgs {
         print_json(&json!({
             "constraint": d.map.constraint,
             "seconds": seconds,
+            "map_seconds": map_seconds,
             "optima": d.optima,
             "out": out,
         }))
