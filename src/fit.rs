@@ -33,7 +33,7 @@ impl std::str::FromStr for FitKind {
                     .ok_or_else(bad)?
                     .parse()
                     .map_err(|_| bad())?;
-                if n < 3 || n > 21 || n % 2 == 0 {
+                if !(3..=21).contains(&n) || n.is_multiple_of(2) {
                     return Err(bad());
                 }
                 Ok(Self::Odd(n))

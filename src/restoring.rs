@@ -64,7 +64,7 @@ impl ShipRestoring {
             }
         })?;
         let rel = (slope - gm).abs() / gm;
-        let gm_mismatch = (!(rel <= GM_SLOPE_TOLERANCE)).then(|| {
+        let gm_mismatch = (rel > GM_SLOPE_TOLERANCE || rel.is_nan()).then(|| {
             format!(
                 "the GZ curve's slope at 0 is {slope:.4} m/rad, {:.1}% off GM_T = {gm:.4} m (coarse mesh or a free-trim axis that changes the trim at small heel)",
                 100.0 * rel
