@@ -43,7 +43,9 @@ fn parsers(c: &mut Criterion) {
     let valid_stl = {
         let mut v = vec![0u8; 80];
         v.extend_from_slice(&1u32.to_le_bytes());
-        for f in [0.0f32, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0] {
+        for f in [
+            0.0f32, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0,
+        ] {
             v.extend_from_slice(&f.to_le_bytes());
         }
         v.extend_from_slice(&[0, 0]);
