@@ -3,6 +3,8 @@
 //! readable output is tables people can read (JSON and CSV keep full
 //! precision).
 
+mod common;
+
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Output, Stdio};
 
@@ -153,23 +155,11 @@ fn conflicting_and_malformed_arguments_are_refused() {
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
-/// GZ of the wall-sided 10 m wide box at draft 5 m, KG 4 m (GM 1/6 m):
-/// GZ = sin φ (GM + BM/2 tan² φ), every 5° to 30°, then a tail to φ_v.
+/// GZ of the wall-sided 10 m wide box at draft 5 m, KG 4 m (GM 1/6 m),
+/// every 5° to 30°, then a tail to φ_v.
 fn box_gz_table(name: &str) -> std::path::PathBuf {
-    let (gm, bm) = (2.5 + 5.0 / 3.0 - 4.0, 5.0 / 3.0);
-    let mut s = String::from("heel_deg,gz_m\n");
-    for k in 0..=6 {
-        let p = (5.0 * k as f64).to_radians();
-        s.push_str(&format!(
-            "{},{}\n",
-            5 * k,
-            p.sin() * (gm + 0.5 * bm * p.tan().powi(2))
-        ));
-    }
-    // A made-up tail past the deck edge, so that GZ vanishes (φ_v = 45°).
-    s.push_str("40,0.1\n45,0\n50,-0.1\n");
     let path = std::env::temp_dir().join(format!("{name}_{}.csv", std::process::id()));
-    std::fs::write(&path, s).unwrap();
+    common::wall_sided_gz_table(&path, 2.5 + 5.0 / 3.0 - 4.0, 5.0 / 3.0, 30);
     path
 }
 

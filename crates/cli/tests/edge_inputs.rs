@@ -4,6 +4,8 @@
 //! panic's 101 or a signal), a failure must print exactly one stderr line
 //! `capsize: error: ...`, and stdout must hold no NaN or infinity.
 
+mod common;
+
 use std::io::Read;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -283,22 +285,10 @@ fn criteria_and_scan_matrix() {
 }
 
 /// A GZ table of the wall-sided box at draft 1.5 m and KG 1 m (GM 0.6389 m),
-/// GZ = sin φ (GM + BM/2 tan² φ), to 35°, then a tail to φ_v.
+/// to 35°, then a tail to φ_v.
 fn gz_table() -> PathBuf {
     let path = scratch().join("box_gz.csv");
-    let (gm, bm) = (0.75 + 16.0 / 18.0 - 1.0, 16.0 / 18.0);
-    let mut s = String::from("heel_deg,gz_m\n");
-    for k in 0..=7 {
-        let p = (5.0 * k as f64).to_radians();
-        s.push_str(&format!(
-            "{},{}\n",
-            5 * k,
-            p.sin() * (gm + 0.5 * bm * p.tan().powi(2))
-        ));
-    }
-    // A made-up tail past the deck edge, so that GZ vanishes (φ_v = 45°).
-    s.push_str("40,0.1\n45,0\n50,-0.1\n");
-    std::fs::write(&path, s).unwrap();
+    common::wall_sided_gz_table(&path, 0.75 + 16.0 / 18.0 - 1.0, 16.0 / 18.0, 35);
     path
 }
 

@@ -1,0 +1,20 @@
+//! Fixtures shared by the CLI's integration tests.
+
+use std::path::Path;
+
+/// Writes a `heel_deg,gz_m` table of a wall-sided box to `path`:
+/// GZ = sin φ (GM + BM/2·tan² φ), every 5° from 0° to `last_deg`, then a
+/// made-up tail past the deck edge (0.1 m at 40°, 0 at 45°, −0.1 m at 50°)
+/// so that GZ vanishes at φ_v = 45°.
+pub fn wall_sided_gz_table(path: &Path, gm: f64, bm: f64, last_deg: u32) {
+    let mut s = String::from("heel_deg,gz_m\n");
+    for deg in (0..=last_deg).step_by(5) {
+        let p = f64::from(deg).to_radians();
+        s.push_str(&format!(
+            "{deg},{}\n",
+            p.sin() * (gm + 0.5 * bm * p.tan().powi(2))
+        ));
+    }
+    s.push_str("40,0.1\n45,0\n50,-0.1\n");
+    std::fs::write(path, s).unwrap();
+}
