@@ -90,6 +90,11 @@ impl WaveScale {
         }
     }
 
+    /// The wave of effective slope Ak (rad) at Ω: F = Ak·Ω²/φ_v.
+    pub fn wave_of_slope(&self, omega: f64, ak: f64) -> Wave {
+        self.wave(omega, capsize_roll::ship::forcing(ak, omega, self.phi_v))
+    }
+
     /// The frequency ratio Ω of a wave period T_w (s).
     pub fn omega_of_period(&self, t_w_s: f64) -> f64 {
         TAU / (t_w_s * self.omega0)
@@ -117,6 +122,8 @@ mod tests {
         let b = s.wave(0.8, s.breaking_f(0.8));
         assert!((b.steepness - 1.0 / 7.0).abs() < 1e-15);
         assert!((s.omega_of_period(w.t_w_s) - 1.0).abs() < 1e-15);
+        let v = s.wave_of_slope(0.8, 0.05);
+        assert!((v.ak - 0.05).abs() < 1e-15 && (v.steepness - 0.05 / PI).abs() < 1e-15);
         assert!(WaveScale::new(0.6, 1.0, 0.0).is_err());
     }
 }

@@ -2,7 +2,6 @@
 //! the output format, and the roll model. Each turns raw parsed values into
 //! the libraries' checked types; the commands then call the operations.
 
-use capsize::hydro::math::Vec3;
 use capsize::hydro::{Hull, Loading, RHO_SEA};
 use capsize::roll::{Damping, Forcing, Model, Polynomial, Restoring, TabulatedGz};
 use clap::{Args, ValueEnum};
@@ -92,16 +91,15 @@ pub struct LoadArgs {
 
 impl LoadArgs {
     /// The checked loading.
-    pub fn loading(&self, rho: f64) -> Result<Loading, capsize_hydro::HydroError> {
-        let g = Vec3::new(self.lcg, self.tcg, self.kg);
-        match (self.volume, self.mass) {
-            (Some(v), _) => Loading::from_volume(v, g),
-            (None, Some(m)) => Loading::from_mass(m, rho, g),
-            (None, None) => Err(capsize_hydro::HydroError::InvalidParameter {
-                name: "displacement",
-                reason: "give --volume (m³) or --mass (t)".into(),
-            }),
+    pub fn loading(&self, rho: f64) -> Result<Loading, capsize::CapsizeError> {
+        capsize::ShipLoading {
+            mass_t: self.mass,
+            volume_m3: self.volume,
+            kg_m: self.kg,
+            lcg_m: self.lcg,
+            tcg_m: self.tcg,
         }
+        .loading(rho)
     }
 }
 

@@ -7,7 +7,7 @@ use crate::CliResult;
 use crate::output::{csv, print_text, with_ext, write_atomic};
 use crate::plot::{Legend, LineChart, Series};
 use capsize::diagram::DimensionalDiagram;
-use capsize::roll::ship::{forcing, wave_slope};
+use capsize::roll::ship::wave_slope;
 use capsize::{CapsizeDiagram, ShipFile};
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -342,29 +342,33 @@ D(ẋ) = {:.5}ẋ + {:.5}|ẋ|ẋ + {:.5}ẋ³.\n\n",
     s.push_str(
         "| criterion | Ω | F | Ak | T_w (s) | H (m) | H/λ |\n|---|---|---|---|---|---|---|\n",
     );
-    let mut row = |label: String, om: f64, f: f64| {
-        let v = w.scale.wave(om, f);
+    let mut row = |label: String, v: capsize::waves::Wave| {
         s.push_str(&format!(
-            "| {label} | {om:.4} | {f:.5} | {:.5} | {:.3} | {:.3} | {:.5} |\n",
-            v.ak, v.t_w_s, v.h_m, v.steepness
+            "| {label} | {:.4} | {:.5} | {:.5} | {:.3} | {:.3} | {:.5} |\n",
+            v.omega, v.f, v.ak, v.t_w_s, v.h_m, v.steepness
         ));
     };
     if let Some(m) = &r.diagram.melnikov {
         let c = &m.criterion1;
-        row("Melnikov, lowest F".into(), c.omega_f, c.f_min);
+        row(
+            "Melnikov, lowest F".into(),
+            w.scale.wave(c.omega_f, c.f_min),
+        );
         row(
             "Melnikov, lowest Ak".into(),
-            c.omega_ak,
-            forcing(c.ak_min, c.omega_ak, w.scale.phi_v),
+            w.scale.wave_of_slope(c.omega_ak, c.ak_min),
         );
     }
     for wg in &r.diagram.wedges {
         if let Some(l) = wg.lowest_point {
-            row(format!("{} wedge, lowest F", wg.method), l.omega_f, l.f0);
+            let name = &wg.method;
             row(
-                format!("{} wedge, lowest Ak", wg.method),
-                l.omega_ak,
-                forcing(l.ak0, l.omega_ak, w.scale.phi_v),
+                format!("{name} wedge, lowest F"),
+                w.scale.wave(l.omega_f, l.f0),
+            );
+            row(
+                format!("{name} wedge, lowest Ak"),
+                w.scale.wave_of_slope(l.omega_ak, l.ak0),
             );
         }
     }

@@ -54,13 +54,7 @@ impl PyHull {
         lcg: f64,
         rho: f64,
     ) -> PyResult<capsize::Ship> {
-        let loading = capsize::ShipLoading {
-            mass_t: displacement,
-            volume_m3: volume,
-            kg_m: kg,
-            lcg_m: lcg,
-            tcg_m: 0.0,
-        };
+        let loading = ship_loading(volume, displacement, kg, lcg, 0.0);
         capsize::Ship::new(self.inner.clone(), "python", rho, loading).map_err(capsize_err)
     }
 }
@@ -160,13 +154,25 @@ fn loading(
     lcg: f64,
     tcg: f64,
 ) -> PyResult<Loading> {
-    let g = Vec3::new(lcg, tcg, kg);
-    match (volume, displacement) {
-        (Some(v), None) => Loading::from_volume(v, g).map_err(hydro_err),
-        (None, Some(m)) => Loading::from_mass(m, rho, g).map_err(hydro_err),
-        _ => Err(PyValueError::new_err(
-            "give exactly one of volume (m³) or displacement (t)",
-        )),
+    ship_loading(volume, displacement, kg, lcg, tcg)
+        .loading(rho)
+        .map_err(capsize_err)
+}
+
+/// The loading condition of Python's keyword arguments.
+fn ship_loading(
+    volume: Option<f64>,
+    displacement: Option<f64>,
+    kg: f64,
+    lcg: f64,
+    tcg: f64,
+) -> capsize::ShipLoading {
+    capsize::ShipLoading {
+        mass_t: displacement,
+        volume_m3: volume,
+        kg_m: kg,
+        lcg_m: lcg,
+        tcg_m: tcg,
     }
 }
 
