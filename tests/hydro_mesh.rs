@@ -189,7 +189,11 @@ fn out_of_water_fully_submerged_and_impossible_loads_are_reported() {
     assert_eq!(e, HydroError::FullySubmerged);
     let g = Vec3::new(0.0, 0.0, 1.0);
     for v in [0.0, -1.0, 121.0, f64::NAN] {
-        let load = Loading { volume: v, g };
+        let load = Loading {
+            volume: v,
+            g,
+            liquids: Default::default(),
+        };
         assert!(h.equilibrium(&load, 1.025).is_err());
         assert!(h.gz_fixed_trim(&load, &[0.0, 10.0], 0.0).is_err());
     }

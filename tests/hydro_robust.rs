@@ -315,7 +315,11 @@ fn loadings_and_planes_built_field_by_field_are_checked_too() {
         Vec3::new(f64::NAN, 0.0, 1.0),
         Vec3::new(0.0, f64::INFINITY, 1.0),
     ] {
-        let bad = Loading { volume: 60.0, g };
+        let bad = Loading {
+            volume: 60.0,
+            g,
+            liquids: Default::default(),
+        };
         assert!(h.equilibrium(&bad, 1.025).is_err());
         assert!(h.gz_fixed_trim(&bad, &[0.0, 10.0], 0.0).is_err());
         assert!(h.gz_free_trim(&bad, &[0.0, 10.0], &o).is_err());

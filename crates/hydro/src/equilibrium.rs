@@ -16,18 +16,23 @@
 use crate::error::{HydroError, Result, finite, positive};
 use crate::hull::Hull;
 use crate::hydrostatics::{Hydrostatics, Submerged};
-use crate::math::Vec3;
+use crate::math::{Mat3, Vec3};
+use crate::tank::Liquids;
 use crate::waterplane::Waterplane;
 use nalgebra::{Matrix2, Vector2};
 use serde::Serialize;
 
-/// The loading condition: displaced volume and centre of gravity.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// The loading condition: displaced volume and centre of gravity, and the
+/// liquids whose free surfaces move G as the ship heels and trims.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Loading {
     /// Displacement volume V0 (m³).
     pub volume: f64,
-    /// Centre of gravity G in ship axes (m).
+    /// Centre of gravity G in ship axes (m), every liquid at level trim.
     pub g: Vec3,
+    /// Liquids with free surfaces (none by default).
+    #[serde(skip)]
+    pub liquids: Liquids,
 }
 
 impl Loading {
@@ -37,7 +42,35 @@ impl Loading {
         for k in 0..3 {
             finite("centre of gravity", g[k])?;
         }
-        Ok(Self { volume, g })
+        Ok(Self {
+            volume,
+            g,
+            liquids: Liquids::default(),
+        })
+    }
+
+    /// The same loading carrying `liquids`, G unchanged (it already counts
+    /// them at level trim).
+    pub fn with_liquids(mut self, liquids: Liquids) -> Self {
+        self.liquids = liquids;
+        self
+    }
+
+    /// G with every free surface normal to `n`, and the tensor T with
+    /// dG = −T·dn (zero without liquids); see [`crate::tank`].
+    pub fn gravity(&self, n: &Vec3) -> Result<(Vec3, Mat3)> {
+        if self.liquids.is_empty() {
+            return Ok((self.g, Mat3::zeros()));
+        }
+        let (dg, t) = self.liquids.shift(n)?;
+        Ok((self.g + dg, t))
+    }
+
+    /// The hydrostatics of the submerged state `s` with this loading's G at
+    /// the plane's orientation and GM_T, GM_L corrected for free surfaces.
+    pub fn hydrostatics(&self, s: &Submerged, rho: f64) -> Result<Hydrostatics> {
+        let (g, t) = self.gravity(&s.plane.n)?;
+        Hydrostatics::from_submerged_with(s, rho, Some(g), &t)
     }
 
     /// From a mass (t) in water of density `rho` (t/m³) and G.
@@ -115,6 +148,10 @@ struct Trial {
     phi: f64,
     theta: f64,
     sub: Submerged,
+    /// G at this orientation (the liquids moved).
+    g: Vec3,
+    /// The liquids' T: dG = −T·dn.
+    t: Mat3,
     rho: Vec3,
 }
 
@@ -122,11 +159,14 @@ impl Hull {
     fn trial(&self, load: &Loading, phi: f64, theta: f64, guess: Option<f64>) -> Result<Trial> {
         let n = Waterplane::normal_at(phi, theta);
         let sub = self.float_at(&n, load.volume, guess)?;
-        let rho = (sub.cob - load.g).cross(&n);
+        let (g, t) = load.gravity(&n)?;
+        let rho = (sub.cob - g).cross(&n);
         Ok(Trial {
             phi,
             theta,
             sub,
+            g,
+            t,
             rho,
         })
     }
@@ -147,9 +187,10 @@ impl Hull {
             }
             let (dn_phi, dn_theta) = Waterplane::normal_derivatives(t.phi, t.theta);
             let n = t.sub.plane.n;
-            let inertia = t.sub.inertia_tensor();
-            let arm = t.sub.cob - load.g;
-            let col = |dn: Vec3| (-(inertia * dn) / t.sub.volume).cross(&n) + arm.cross(&dn);
+            // dB − dG = −(I_F/V − T)·dn.
+            let eff = t.sub.inertia_tensor() / t.sub.volume - t.t;
+            let arm = t.sub.cob - t.g;
+            let col = |dn: Vec3| (-(eff * dn)).cross(&n) + arm.cross(&dn);
             let (j0, j1) = (col(dn_phi), col(dn_theta));
             let jtj = Matrix2::new(j0.dot(&j0), j0.dot(&j1), j1.dot(&j0), j1.dot(&j1));
             let jtr = Vector2::new(j0.dot(&t.rho), j1.dot(&t.rho));
@@ -219,11 +260,11 @@ impl Hull {
             }
             let heel_arm = |p: f64, th: f64| -> Result<f64> {
                 let s = self.trial(load, p, th, None)?;
-                Ok((s.sub.cob - load.g).dot(&s.sub.eta))
+                Ok((s.sub.cob - s.g).dot(&s.sub.eta))
             };
             let trim_arm = |p: f64, th: f64| -> Result<f64> {
                 let s = self.trial(load, p, th, None)?;
-                Ok((s.sub.cob - load.g).dot(&s.sub.xi))
+                Ok((s.sub.cob - s.g).dot(&s.sub.xi))
             };
             // Heel: the stable root has the arm falling through zero.
             let span = 10f64.to_radians();
@@ -272,7 +313,7 @@ impl Hull {
                 method: "equilibrium (bracketed)",
                 reason: "no balance after 100 sweeps".into(),
             })?;
-        let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
+        let h = load.hydrostatics(&t.sub, rho)?;
         let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
         let (condition, note) = if is_stable(&h) {
             (
@@ -307,7 +348,7 @@ impl Hull {
         self.check_load(load)?;
         let tol = self.balance_tol();
         if let Some((t, it)) = self.newton_equilibrium(load, 0.0, 0.0, tol)? {
-            let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
+            let h = load.hydrostatics(&t.sub, rho)?;
             if is_stable(&h) {
                 let heel = normalise_deg(t.phi.to_degrees());
                 if heel.abs() < 1e-6 {
@@ -439,7 +480,7 @@ impl Hull {
             else {
                 continue;
             };
-            let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
+            let h = load.hydrostatics(&t.sub, rho)?;
             if !is_stable(&h) {
                 continue;
             }
@@ -491,7 +532,7 @@ impl Hull {
             reason: "Newton failed from every start and the bracketed search found no balance"
                 .into(),
         })?;
-        let h = Hydrostatics::from_submerged(&t.sub, rho, Some(load.g))?;
+        let h = load.hydrostatics(&t.sub, rho)?;
         let stable = is_stable(&h);
         let gm0 = self.upright(load, rho).ok().and_then(|u| u.gmt_m);
         let condition = if stable {

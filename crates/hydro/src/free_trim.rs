@@ -249,6 +249,8 @@ pub const BALANCE_TOL: f64 = 1e-10;
 struct Balanced {
     tau: f64,
     sub: Submerged,
+    /// G at this orientation (the liquids moved).
+    g: Vec3,
     frame: AxisFrame,
     le: f64,
     dle: f64,
@@ -265,12 +267,16 @@ impl Hull {
     ) -> Result<Balanced> {
         let frame = o.frame(eta, tau);
         let sub = self.float_at(&frame.n, load.volume, guess)?;
-        let r = sub.cob - load.g;
+        let (g, t) = load.gravity(&frame.n)?;
+        let r = sub.cob - g;
         let le = frame.e.dot(&r);
-        let dle = frame.de.dot(&r) - frame.e.dot(&(sub.inertia_tensor() * frame.dn)) / sub.volume;
+        // d(B − G)/dτ = −(I_F/V − T)·dn/dτ at constant volume.
+        let eff = sub.inertia_tensor() / sub.volume - t;
+        let dle = frame.de.dot(&r) - frame.e.dot(&(eff * frame.dn));
         Ok(Balanced {
             tau,
             sub,
+            g,
             frame,
             le,
             dle,
@@ -329,9 +335,10 @@ impl Hull {
         let (fp, fm) = (o.frame(eta0 + h, b.tau), o.frame(eta0 - h, b.tau));
         let dn_eta = (fp.n - fm.n) / (2.0 * h);
         let de_eta = (fp.e - fm.e) / (2.0 * h);
-        let r = b.sub.cob - load.g;
-        let dle_eta =
-            de_eta.dot(&r) - b.frame.e.dot(&(b.sub.inertia_tensor() * dn_eta)) / b.sub.volume;
+        let r = b.sub.cob - b.g;
+        let (_, t0) = load.gravity(&b.frame.n)?;
+        let eff = b.sub.inertia_tensor() / b.sub.volume - t0;
+        let dle_eta = de_eta.dot(&r) - b.frame.e.dot(&(eff * dn_eta));
         if b.dle == 0.0 {
             return Ok(None);
         }
@@ -345,15 +352,17 @@ impl Hull {
             if sub.volume <= 0.0 || sub.area <= 0.0 {
                 return Ok(None);
             }
-            let r = sub.cob - load.g;
+            let (g, t) = load.gravity(&f.n)?;
+            let r = sub.cob - g;
             let le = f.e.dot(&r);
             let dv = sub.volume - load.volume;
             let inertia = sub.inertia_tensor();
-            let dle_tau_v = f.de.dot(&r) - f.e.dot(&(inertia * f.dn)) / sub.volume;
+            let dle_tau_v = f.de.dot(&r) - f.e.dot(&((inertia / sub.volume - t) * f.dn));
             if dv.abs() <= vtol && le.abs() <= BALANCE_TOL {
                 return Ok(Some(Balanced {
                     tau,
                     sub,
+                    g,
                     frame: f,
                     le,
                     dle: dle_tau_v,
@@ -364,7 +373,8 @@ impl Hull {
             let fdn = sub.cof.dot(&f.dn);
             let (v_c, v_t) = (a, -a * fdn);
             let le_c = f.e.dot(&((sub.cof - sub.cob) * (a / sub.volume)));
-            let db_t = (-(inertia * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume;
+            let db_t =
+                (-(inertia * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume + t * f.dn;
             let le_t = f.de.dot(&r) + f.e.dot(&db_t);
             let det = v_c * le_t - v_t * le_c;
             if det == 0.0 || !det.is_finite() {
@@ -459,7 +469,7 @@ impl Hull {
                     })?
             }
         };
-        crate::Hydrostatics::from_submerged(&s.sub, rho, Some(load.g))
+        load.hydrostatics(&s.sub, rho)
     }
 
     /// The balanced (free-trim) GZ curve about the reference axis of `o`.
@@ -518,7 +528,7 @@ impl Hull {
                 {
                     let hl = Self::longitudinal_metacentric_height(&s);
                     if hl.is_none_or(|h| h > -NEUTRAL_HL) {
-                        points[i] = Some(self.point(load, heels_deg[i], &s, true, hl));
+                        points[i] = Some(self.point(heels_deg[i], &s, true, hl));
                         tau = s.tau;
                         c_guess = Some(s.sub.plane.c);
                         prev = Some((eta, s));
@@ -610,7 +620,7 @@ impl Hull {
         let heel_deg = eta.to_degrees();
         if o.axis == Axis::Fixed {
             let s = self.state(load, o, eta, 0.0, c_guess)?;
-            let p = self.point(load, heel_deg, &s, s.le.abs() <= 1e-9, None);
+            let p = self.point(heel_deg, &s, s.le.abs() <= 1e-9, None);
             let c = s.sub.plane.c;
             return Ok((p, Some((0.0, c))));
         }
@@ -622,7 +632,7 @@ impl Hull {
             let s = self.state(load, o, eta, 0.0, c_guess)?;
             let c = s.sub.plane.c;
             if s.le.abs() <= BALANCE_TOL {
-                return Ok((self.point(load, heel_deg, &s, true, None), Some((0.0, c))));
+                return Ok((self.point(heel_deg, &s, true, None), Some((0.0, c))));
             }
             return Ok((unbalanced(heel_deg, s.le), Some((0.0, c))));
         }
@@ -644,7 +654,7 @@ impl Hull {
         {
             let hl = Self::longitudinal_metacentric_height(&s);
             let c = s.sub.plane.c;
-            return Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))));
+            return Ok((self.point(heel_deg, &s, true, hl), Some((s.tau, c))));
         }
         // Bracket: the twist within ±90° for z', the trim within ±80° otherwise.
         let range = match o.axis {
@@ -666,7 +676,7 @@ impl Hull {
                 )?;
                 let hl = Self::longitudinal_metacentric_height(&s);
                 let c = s.sub.plane.c;
-                Ok((self.point(load, heel_deg, &s, true, hl), Some((s.tau, c))))
+                Ok((self.point(heel_deg, &s, true, hl), Some((s.tau, c))))
             }
             None => {
                 // Unbalanced: report the smallest |l_e| seen at tau0.
@@ -680,17 +690,10 @@ impl Hull {
         }
     }
 
-    fn point(
-        &self,
-        load: &Loading,
-        heel_deg: f64,
-        s: &Balanced,
-        balanced: bool,
-        hl: Option<f64>,
-    ) -> FreeTrimPoint {
+    fn point(&self, heel_deg: f64, s: &Balanced, balanced: bool, hl: Option<f64>) -> FreeTrimPoint {
         let n = s.frame.n;
         let e = s.frame.e;
-        let r = s.sub.cob - load.g;
+        let r = s.sub.cob - s.g;
         let (phi, theta) = Waterplane::angles_of(&n);
         let eta2 = n.cross(&e);
         let inertia = s.sub.inertia_tensor();
@@ -819,7 +822,7 @@ impl Hull {
         self.check_load(load)?;
         let eta = heel_deg.to_radians();
         let upright = self.state(load, o, 0.0, 0.0, None)?;
-        let a = -(upright.sub.cob - load.g).dot(&upright.frame.n);
+        let a = -(upright.sub.cob - upright.g).dot(&upright.frame.n);
         let pi = std::f64::consts::PI;
         let (lo, hi) = match o.axis {
             Axis::Z => (-pi, pi),
@@ -838,7 +841,7 @@ impl Hull {
             let tau = lo + (hi - lo) * k as f64 / steps as f64;
             let s = self.state(load, o, eta, tau, guess)?;
             guess = Some(s.sub.plane.c);
-            let r = s.sub.cob - load.g;
+            let r = s.sub.cob - s.g;
             scan.trim_deg.push(tau.to_degrees());
             scan.le_m.push(s.le);
             scan.gz_m.push(s.frame.e.dot(&r.cross(&s.frame.n)));
@@ -846,7 +849,7 @@ impl Hull {
         }
         for (tau, hl, _) in self.balance_roots(load, o, eta, (lo, hi), steps)? {
             let s = self.state(load, o, eta, tau, None)?;
-            let r = s.sub.cob - load.g;
+            let r = s.sub.cob - s.g;
             let kind = match hl {
                 Some(h) if h > 0.0 => RootKind::Minimum,
                 Some(_) => RootKind::Maximum,

@@ -130,7 +130,7 @@ impl Hull {
             if heels_deg[i] == 0.0 {
                 upright_plane = Some(s.plane);
             }
-            let r = s.cob - load.g;
+            let r = s.cob - load.gravity(&n)?.0;
             let le = s.xi.dot(&r);
             points[i] = Some(GzPoint {
                 heel_deg: heels_deg[i],
@@ -169,7 +169,7 @@ impl Hull {
         let mut summary = summarise(&heels, &gz);
         // GM0 from the upright waterplane (KM_T − KG), not the sampled slope.
         if let Some(plane) = upright_plane {
-            summary.gm0_m = self.hydrostatics(&plane, 1.0, Some(load.g))?.gmt_m;
+            summary.gm0_m = load.hydrostatics(&self.submerged(&plane), 1.0)?.gmt_m;
         }
         Ok(GzCurve { points, summary })
     }

@@ -233,6 +233,11 @@ pub struct Hydrostatics {
     pub gmt_m: Option<f64>,
     /// GM_L = BM_L − (G − B)·n (m), when G is given.
     pub gml_m: Option<f64>,
+    /// The free-surface reduction of GM_T, η·T·η = ΣFSM/Δ at small heel
+    /// (m; zero without liquids), already taken off `gmt_m`.
+    pub free_surface_t_m: f64,
+    /// The free-surface reduction of GM_L, ξ·T·ξ (m), taken off `gml_m`.
+    pub free_surface_l_m: f64,
     /// Tonnes per centimetre immersion ρ·A_WL/100 (t/cm).
     pub tpc_t_per_cm: f64,
     /// Moment to change trim 1 cm, Δ·GM_L/(100·L_WL) (t·m/cm), when G is given.
@@ -242,6 +247,13 @@ pub struct Hydrostatics {
 impl Hydrostatics {
     /// Derives the particulars from a submerged state.
     pub fn from_submerged(s: &Submerged, rho: f64, g: Option<Vec3>) -> Result<Self> {
+        Self::from_submerged_with(s, rho, g, &Mat3::zeros())
+    }
+
+    /// As [`Hydrostatics::from_submerged`], with liquids whose free surfaces
+    /// move G by dG = −T·dn (see [`crate::tank`]): GM_T and GM_L lose
+    /// η·T·η and ξ·T·ξ.
+    pub fn from_submerged_with(s: &Submerged, rho: f64, g: Option<Vec3>, t: &Mat3) -> Result<Self> {
         if s.volume <= 0.0 {
             return Err(HydroError::OutOfWater);
         }
@@ -262,7 +274,8 @@ impl Hydrostatics {
         let bmt = s.j_xi / s.volume;
         let bml = s.j_eta / s.volume;
         let bg_n = g.map(|g| (g - s.cob).dot(&n));
-        let gml = bg_n.map(|bg| bml - bg);
+        let (fs_t, fs_l) = (s.eta.dot(&(t * s.eta)), s.xi.dot(&(t * s.xi)));
+        let gml = bg_n.map(|bg| bml - bg - fs_l);
         let (j1, j2, gamma) = s.principal();
         let displacement = rho * s.volume;
         Ok(Self {
@@ -287,8 +300,10 @@ impl Hydrostatics {
             bml_m: bml,
             km_m: (s.cob + n * bmt).z,
             kml_m: (s.cob + n * bml).z,
-            gmt_m: bg_n.map(|bg| bmt - bg),
+            gmt_m: bg_n.map(|bg| bmt - bg - fs_t),
             gml_m: gml,
+            free_surface_t_m: fs_t,
+            free_surface_l_m: fs_l,
             tpc_t_per_cm: rho * s.area / 100.0,
             mct1cm_tm_per_cm: gml.map(|gml| displacement * gml / (100.0 * s.length_wl)),
         })

@@ -29,6 +29,7 @@ pub mod mesh;
 pub mod repair;
 pub mod restoring;
 pub mod spec;
+pub mod tank;
 pub mod waterplane;
 
 pub use equilibrium::{Alternative, Condition, Equilibrium, Loading};
@@ -40,6 +41,7 @@ pub use hydrostatics::Hydrostatics;
 pub use io::MeshOptions;
 pub use repair::Units;
 pub use restoring::RightingTable;
+pub use tank::{Fill, FilledTank, Liquids, Tank};
 pub use waterplane::Waterplane;
 
 /// The default density of sea water, t/m³.
