@@ -17,11 +17,13 @@
 pub use capsize_hydro as hydro;
 pub use capsize_roll as roll;
 
+pub mod booklet;
 pub mod demo;
 pub mod design;
 pub mod diagram;
 pub mod error;
 pub mod fit;
+pub mod loading;
 pub mod ranges;
 pub mod report;
 pub mod restoring;

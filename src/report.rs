@@ -34,12 +34,13 @@ pub struct ShipDiagram {
 /// `base`).
 pub fn ship_diagram(file: &ShipFile, base: &Path) -> Result<ShipDiagram> {
     let ship = file.ship(base)?;
+    let roll = file.roll()?;
     diagram_of(
         &ship,
         &file.name,
-        file.roll.axis,
+        roll.axis,
         &file.diagram,
-        file.roll.wave_slope_coefficient,
+        roll.wave_slope_coefficient,
     )
 }
 

@@ -20,7 +20,8 @@
 use crate::error::{CapsizeError, Result, non_negative, positive};
 use crate::restoring::ShipRestoring;
 use crate::waves::G;
-use capsize_hydro::{Axis, Equilibrium, Hull, Loading};
+use crate::loading::LoadingCondition;
+use capsize_hydro::{Axis, Equilibrium, Hull, Liquids, Loading};
 use capsize_roll::ship::ShipParticulars;
 use capsize_roll::{Forcing, Model, Restoring};
 use serde::{Deserialize, Serialize};
@@ -158,6 +159,8 @@ pub struct Ship {
     pub loading: ShipLoading,
     /// The roll inertia and damping, if given.
     pub roll: Option<RollParticulars>,
+    /// Liquids in tanks, which move G as the ship heels (none by default).
+    liquids: Liquids,
 }
 
 /// The upright state of a loading: its equilibrium and GM_T there.
@@ -188,7 +191,30 @@ impl Ship {
             rho,
             loading,
             roll: None,
+            liquids: Liquids::default(),
         })
+    }
+
+    /// A ship in a loading condition: its Δ and G, and its liquids moving
+    /// with the waterplane.
+    pub fn in_condition(
+        hull: Hull,
+        hull_source: impl Into<String>,
+        rho: f64,
+        condition: &LoadingCondition,
+    ) -> Result<Self> {
+        let liquids = condition.loading(&hull, rho)?.liquids;
+        let [lcg_m, tcg_m, kg_m] = condition.g_m;
+        let loading = ShipLoading {
+            mass_t: Some(condition.displacement_t),
+            volume_m3: None,
+            kg_m,
+            lcg_m,
+            tcg_m,
+        };
+        let mut ship = Self::new(hull, hull_source, rho, loading)?;
+        ship.liquids = liquids;
+        Ok(ship)
     }
 
     /// The same ship with its roll inertia and damping.
@@ -212,7 +238,10 @@ impl Ship {
 
     /// The hydrostatic loading.
     pub fn hydro_loading(&self) -> Result<Loading> {
-        self.loading.loading(self.rho)
+        Ok(self
+            .loading
+            .loading(self.rho)?
+            .with_liquids(self.liquids.clone()))
     }
 
     /// Displacement Δ = ρ·∇ (t).

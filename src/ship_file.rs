@@ -28,10 +28,14 @@
 //!
 //! Unknown keys and missing fields are errors that name the key and line.
 
+use crate::booklet::{BookletOptions, WeatherSection};
 use crate::diagram::DiagramOptions;
+use capsize_hydro::openings::Opening;
+use capsize_hydro::wind::Wind;
 use crate::error::{CapsizeError, Result};
+use crate::loading::{ConditionSpec, Lightship, LoadingCondition, ShipTank};
 use crate::ship::{RollDamping, RollInertia, Ship, ShipLoading};
-use capsize_hydro::{Axis, Hull, RHO_SEA};
+use capsize_hydro::{Axis, Hull, RHO_SEA, Tank};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -96,6 +100,41 @@ fn fixed() -> Axis {
     Axis::Fixed
 }
 
+/// A `[[tanks]]` entry: a tank's shape, permeability and liquid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TankSection {
+    /// The tank's name, unique in the ship.
+    pub name: String,
+    /// A built-in spec or mesh file, optionally moved: `SPEC_OR_FILE[@at=x,y,z]`.
+    #[serde(default)]
+    pub shape: Option<String>,
+    /// Or the part of the hull within these bounds (m): `x`, `y`, `z`, each
+    /// `[low, high]`, an axis left out being unbounded.
+    #[serde(default)]
+    pub cut: Option<CutSection>,
+    /// Permeability μ in (0, 1].
+    #[serde(default = "one")]
+    pub permeability: f64,
+    /// The density of its liquid ρ_f (t/m³).
+    pub density_t_m3: f64,
+}
+
+/// The bounds of a tank cut from the hull.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CutSection {
+    /// [aft, forward] bulkheads (m).
+    #[serde(default)]
+    pub x: Option<[f64; 2]>,
+    /// [starboard, port] limits (m).
+    #[serde(default)]
+    pub y: Option<[f64; 2]>,
+    /// [tank top below, top] (m).
+    #[serde(default)]
+    pub z: Option<[f64; 2]>,
+}
+
 /// A whole ship description file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -105,10 +144,34 @@ pub struct ShipFile {
     pub name: String,
     /// The hull.
     pub hull: HullSection,
-    /// The loading condition.
-    pub loading: ShipLoading,
-    /// The roll particulars.
-    pub roll: RollSection,
+    /// One loading condition given by Δ and G (or use `lightship` and
+    /// `conditions`).
+    #[serde(default)]
+    pub loading: Option<ShipLoading>,
+    /// The lightship of the loading conditions.
+    #[serde(default)]
+    pub lightship: Option<Lightship>,
+    /// The ship's tanks.
+    #[serde(default)]
+    pub tanks: Vec<TankSection>,
+    /// Loading conditions: items and tank fillings over the lightship.
+    #[serde(default)]
+    pub conditions: Vec<ConditionSpec>,
+    /// The roll particulars (needed for dimensional answers).
+    #[serde(default)]
+    pub roll: Option<RollSection>,
+    /// Downflooding openings, which set θf.
+    #[serde(default)]
+    pub openings: Vec<Opening>,
+    /// The windage and wind pressure of the weather criterion.
+    #[serde(default)]
+    pub wind: Option<Wind>,
+    /// The weather criterion's particulars (the bilge).
+    #[serde(default)]
+    pub weather: Option<WeatherSection>,
+    /// What the stability booklet computes.
+    #[serde(default)]
+    pub booklet: Option<BookletOptions>,
     /// What the capsize diagram computes.
     #[serde(default)]
     pub diagram: DiagramOptions,
@@ -132,9 +195,10 @@ impl ShipFile {
         Self::parse(&text, path)
     }
 
-    /// Builds the ship, reading the hull relative to `base` (the folder of
-    /// the ship file) unless it is a spec or an absolute path.
-    pub fn ship(&self, base: &Path) -> Result<Ship> {
+    /// The hull with its lost compartments, reading files relative to
+    /// `base` (the folder of the ship file) unless they are specs or
+    /// absolute paths.
+    pub fn hull(&self, base: &Path) -> Result<Hull> {
         let source = resolve(&self.hull.source, base);
         let opts = capsize_hydro::MeshOptions {
             units: self.hull.units.parse()?,
@@ -153,9 +217,135 @@ impl ShipFile {
                 .collect::<std::result::Result<Vec<_>, _>>()?;
             hull = hull.with_lost_buoyancy(compartments)?;
         }
-        Ship::new(hull, self.hull.source.clone(), self.hull.rho, self.loading)?
-            .with_roll(self.roll.inertia, self.roll.damping)
+        Ok(hull)
     }
+
+    /// The ship's tanks, with unique names, each inside `hull`.
+    pub fn tanks(&self, hull: &Hull, base: &Path) -> Result<Vec<ShipTank>> {
+        let mut out: Vec<ShipTank> = Vec::with_capacity(self.tanks.len());
+        for t in &self.tanks {
+            if out.iter().any(|o| o.tank.name == t.name) {
+                return Err(CapsizeError::InvalidParameter {
+                    name: "tanks",
+                    reason: format!("two tanks are named {:?}", t.name),
+                });
+            }
+            out.push(ShipTank::from_section(t, hull, base)?);
+        }
+        Ok(out)
+    }
+
+    /// The loading conditions, summed over the lightship and the tanks.
+    pub fn conditions(&self, hull: &Hull, base: &Path) -> Result<Vec<LoadingCondition>> {
+        if self.conditions.is_empty() {
+            return Ok(vec![]);
+        }
+        let lightship = self.lightship.ok_or(CapsizeError::InvalidParameter {
+            name: "conditions",
+            reason: "loading conditions need a [lightship] table".into(),
+        })?;
+        let tanks = self.tanks(hull, base)?;
+        let mut seen = std::collections::HashSet::new();
+        self.conditions
+            .iter()
+            .map(|c| {
+                if !seen.insert(c.name.as_str()) {
+                    return Err(CapsizeError::InvalidParameter {
+                        name: "conditions",
+                        reason: format!("two conditions are named {:?}", c.name),
+                    });
+                }
+                LoadingCondition::new(c, &lightship, &tanks)
+            })
+            .collect()
+    }
+
+    /// Builds the ship: in its `[loading]`, or else in its first loading
+    /// condition; with its roll particulars if the file has them.
+    pub fn ship(&self, base: &Path) -> Result<Ship> {
+        let hull = self.hull(base)?;
+        let ship = match &self.loading {
+            Some(l) => Ship::new(hull, self.hull.source.clone(), self.hull.rho, *l)?,
+            None => {
+                let first = self.conditions(&hull, base)?.into_iter().next().ok_or(
+                    CapsizeError::InvalidParameter {
+                        name: "ship file",
+                        reason: "give a [loading] table or [[conditions]] with a [lightship]"
+                            .into(),
+                    },
+                )?;
+                Ship::in_condition(hull, self.hull.source.clone(), self.hull.rho, &first)?
+            }
+        };
+        match &self.roll {
+            Some(r) => ship.with_roll(r.inertia, r.damping),
+            None => Ok(ship),
+        }
+    }
+
+    /// The `[roll]` table, which dimensional answers need.
+    pub fn roll(&self) -> Result<&RollSection> {
+        self.roll.as_ref().ok_or(CapsizeError::InvalidParameter {
+            name: "ship file",
+            reason: "the capsize diagram needs a [roll] table (inertia and damping)".into(),
+        })
+    }
+}
+
+impl ShipTank {
+    /// Builds a tank from its `[[tanks]]` entry: exactly one of `shape` and
+    /// `cut`.
+    pub fn from_section(t: &TankSection, hull: &Hull, base: &Path) -> Result<Self> {
+        let bad = |reason: String| CapsizeError::InvalidParameter {
+            name: "tanks",
+            reason: format!("tank {:?}: {reason}", t.name),
+        };
+        let shape = match (&t.shape, &t.cut) {
+            (Some(spec), None) => {
+                let (shape, mu) = capsize_hydro::spec::parse_compartment(&resolve(spec, base))?;
+                if mu != 1.0 {
+                    return Err(bad("give the permeability as `permeability`, not @mu".into()));
+                }
+                shape
+            }
+            (None, Some(cut)) => {
+                let span = |r: Option<[f64; 2]>| r.unwrap_or([f64::NEG_INFINITY, f64::INFINITY]);
+                let (x, y, z) = (span(cut.x), span(cut.y), span(cut.z));
+                hull.cut_box(
+                    capsize_hydro::math::Vec3::new(x[0], y[0], z[0]),
+                    capsize_hydro::math::Vec3::new(x[1], y[1], z[1]),
+                )?
+            }
+            _ => return Err(bad("give exactly one of `shape` and `cut`".into())),
+        };
+        crate::error::positive("tank liquid density (t/m^3)", t.density_t_m3)
+            .map_err(|e| bad(e.to_string()))?;
+        check_inside(&t.name, &shape, hull)?;
+        Ok(ShipTank {
+            tank: Tank::new(t.name.clone(), shape, t.permeability)?,
+            density_t_m3: t.density_t_m3,
+        })
+    }
+}
+
+/// Refuses a tank that is not inside the hull: every vertex of the tank,
+/// drawn a millionth of the way towards the tank's centroid, must lie inside.
+fn check_inside(name: &str, shape: &Hull, hull: &Hull) -> Result<()> {
+    let c = shape.centroid();
+    for v in &shape.mesh().vertices {
+        let p = capsize_hydro::math::Vec3::from(*v);
+        let q = p + (c - p) * 1e-6;
+        if !hull.contains_point(&q) {
+            return Err(CapsizeError::InvalidParameter {
+                name: "tanks",
+                reason: format!(
+                    "tank {name:?} reaches outside the hull, at ({:.3}, {:.3}, {:.3}) m",
+                    p.x, p.y, p.z
+                ),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// A relative mesh path is taken from the ship file's folder; specs

@@ -4,6 +4,7 @@
 
 mod args;
 mod basin_cmds;
+mod booklet_cmds;
 mod demo_cmds;
 mod design_cmds;
 mod diagram_cmds;
@@ -49,6 +50,10 @@ enum Command {
     /// The seed's four capsize criteria over the seventh-order restoring
     /// curves (a1, a2): maps, optima and a report on whether they coincide.
     Design(design_cmds::DesignArgs),
+    /// A ship's stability booklet from its description file (TOML): for
+    /// each loading condition, the equilibrium, GZ with free trim and moving
+    /// liquids, θf, the IS Code 2.2 and 2.3 criteria and KN cross curves.
+    Booklet(booklet_cmds::BookletArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(demo_cmds::DemoArgs),
 }
@@ -114,6 +119,7 @@ fn main() -> ExitCode {
         Command::Basin(c) => c.run(),
         Command::Loci(c) => c.run(),
         Command::Diagram(c) => c.run(),
+        Command::Booklet(c) => c.run(),
         Command::Demo(c) => c.run(),
         Command::Fit(c) => c.run(),
         Command::Design(c) => c.run(),

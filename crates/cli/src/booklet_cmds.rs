@@ -1,0 +1,420 @@
+//! `capsize booklet`: a ship's stability booklet, one page per loading
+//! condition, as markdown with PNG plots and the whole as JSON.
+
+use crate::CliResult;
+use crate::output::{print_text, write_atomic};
+use crate::plot::{Legend, LineChart, Series};
+use capsize::ShipFile;
+use capsize::booklet::{Booklet, ConditionPage};
+use capsize::hydro::criteria::Criterion;
+use clap::Args;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The arguments of `capsize booklet`.
+#[derive(Args, Debug)]
+pub struct BookletArgs {
+    /// The ship description (TOML): hull, lightship, tanks, loading
+    /// conditions, openings, wind.
+    ship: PathBuf,
+    /// The folder to write into: booklet.md, booklet.json and the plots.
+    #[arg(long, default_value = "booklet")]
+    out: PathBuf,
+}
+
+impl BookletArgs {
+    /// Runs the command.
+    pub fn run(self) -> CliResult {
+        let file = ShipFile::read(&self.ship)?;
+        let base = self.ship.parent().unwrap_or(Path::new("."));
+        let b = capsize::booklet::booklet(&file, base)?;
+        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
+        for (k, p) in b.pages.iter().enumerate() {
+            gz_chart(p).save(&self.out.join(format!("gz_{}.png", k + 1)))?;
+            kn_chart(p).save(&self.out.join(format!("kn_{}.png", k + 1)))?;
+        }
+        write_atomic(
+            &self.out.join("booklet.json"),
+            serde_json::to_string_pretty(&b)?.as_bytes(),
+        )?;
+        let md = markdown(&b, &self.ship);
+        write_atomic(&self.out.join("booklet.md"), md.as_bytes())?;
+        print_text(&summary(&b, &self.out))?;
+        Ok(())
+    }
+}
+
+fn pass(p: bool) -> &'static str {
+    if p { "PASS" } else { "FAIL" }
+}
+
+fn opt(v: Option<f64>, digits: usize) -> String {
+    v.map_or("–".into(), |x| format!("{x:.digits$}"))
+}
+
+fn summary(b: &Booklet, out: &Path) -> String {
+    let mut s = format!("Stability booklet of {} in {}\n", title(b), out.display());
+    for p in &b.pages {
+        let c = &p.condition;
+        let _ = writeln!(
+            s,
+            "  {:<28} Δ {:>10.2} t  KG {:>7.3} m  GM {:>7.3} m  θf {:>6} °  {}",
+            c.name,
+            c.displacement_t,
+            c.g_m[2],
+            p.gm_m,
+            opt(p.flooding.as_ref().map(|f| f.angle_deg), 1),
+            pass(p.pass)
+        );
+    }
+    s
+}
+
+fn title(b: &Booklet) -> &str {
+    if b.name.is_empty() {
+        &b.hull_source
+    } else {
+        &b.name
+    }
+}
+
+fn criteria_table(s: &mut String, exact: &[Criterion], conventional: &[Criterion]) {
+    s.push_str("| criterion | required | actual | margin | conventional FSM | verdict |\n|---|---|---|---|---|---|\n");
+    for (k, c) in exact.iter().enumerate() {
+        let conv = conventional.get(k).and_then(|c| c.actual);
+        let _ = writeln!(
+            s,
+            "| {} | {} {} | {} | {} | {} | {} |",
+            c.name,
+            c.required,
+            c.unit,
+            opt(c.actual, 4),
+            opt(c.margin, 4),
+            opt(conv, 4),
+            pass(c.pass)
+        );
+    }
+}
+
+fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
+    let c = &p.condition;
+    let eq = &p.equilibrium;
+    let h = &eq.hydrostatics;
+    let _ = writeln!(s, "\n## {}. {}: {}\n", k + 1, c.name, pass(p.pass));
+    s.push_str("### Loading\n\n| item | mass (t) | x (m) | y (m) | z (m) | FSM (t·m) |\n|---|---|---|---|---|---|\n");
+    for it in &c.items {
+        let _ = writeln!(
+            s,
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} | |",
+            it.name, it.mass_t, it.x_m, it.y_m, it.z_m
+        );
+    }
+    for t in &c.tanks {
+        let _ = writeln!(
+            s,
+            "| tank {} ({:.1}%, ρ_f {} t/m³) | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |",
+            t.name,
+            t.percent,
+            t.density_t_m3,
+            t.mass_t,
+            t.centre_m[0],
+            t.centre_m[1],
+            t.centre_m[2],
+            t.fsm_t_m
+        );
+    }
+    let _ = writeln!(
+        s,
+        "| **total Δ** | **{:.3}** | **{:.4}** | **{:.4}** | **{:.4}** | **{:.3}** |\n",
+        c.displacement_t, c.g_m[0], c.g_m[1], c.g_m[2], c.fsm_t_m
+    );
+    let _ = writeln!(
+        s,
+        "Deadweight {:.3} t. KG_fluid = KG + ΣFSM/Δ = {:.4} m.\n",
+        c.deadweight_t, c.kg_fluid_m
+    );
+    s.push_str("### Equilibrium and hydrostatics\n\n");
+    let _ = writeln!(
+        s,
+        "{}. Heel {:.4}°, trim {:.4}°, draught at the origin {} m, freeboard to the deck edge {} m.\n",
+        eq.note,
+        eq.heel_deg,
+        eq.trim_deg,
+        opt(eq.draft_m, 4),
+        opt(p.freeboard_m, 4)
+    );
+    s.push_str("| quantity | value |\n|---|---|\n");
+    let rows: [(&str, String); 12] = [
+        ("volume ∇ (m³)", format!("{:.3}", h.volume_m3)),
+        ("LCB, TCB, VCB (m)", format!("{:.4}, {:.4}, {:.4}", h.cob_m[0], h.cob_m[1], h.cob_m[2])),
+        ("waterplane area (m²)", format!("{:.3}", h.waterplane_area_m2)),
+        ("LCF (m)", format!("{:.4}", h.cof_m[0])),
+        ("L_wl × B_wl (m)", format!("{:.3} × {:.3}", h.length_wl_m, h.breadth_wl_m)),
+        ("KM_T (m)", format!("{:.4}", h.km_m)),
+        ("BM_T, BM_L (m)", format!("{:.4}, {:.3}", h.bmt_m, h.bml_m)),
+        ("GM_T, liquids moving (m)", format!("{:.4}", p.gm_m)),
+        ("GM_T, conventional KM − KG_fluid (m)", format!("{:.4}", p.gm_conventional_m)),
+        ("free-surface reduction of GM_T (m)", format!("{:.4}", h.free_surface_t_m)),
+        ("GM_L (m)", opt(h.gml_m, 3)),
+        ("TPC (t/cm), MCT 1 cm (t·m/cm)", format!("{:.3}, {}", h.tpc_t_per_cm, opt(h.mct1cm_tm_per_cm, 3))),
+    ];
+    for (q, v) in rows {
+        let _ = writeln!(s, "| {q} | {v} |");
+    }
+    s.push_str("\n### GZ curve\n\n");
+    let _ = writeln!(
+        s,
+        "Free trim about the {:?} axis from the upright trim {:.4}°; the liquids move with the waterplane. \
+θf = {}°{}, deck-edge immersion {}°.\n",
+        p.gz.curve.axis,
+        p.upright_trim_deg,
+        opt(p.flooding.as_ref().map(|f| f.angle_deg), 2),
+        p.flooding
+            .as_ref()
+            .map_or(String::new(), |f| format!(" ({})", f.opening)),
+        opt(p.deck_immersion_deg, 2)
+    );
+    let _ = writeln!(s, "![GZ](gz_{}.png)\n", k + 1);
+    s.push_str("### IS Code 2008, Part A 2.2\n\n");
+    criteria_table(s, &p.criteria, &p.criteria_conventional);
+    s.push_str("\n### IS Code 2008, Part A 2.3 (weather criterion)\n\n");
+    match &p.weather {
+        None => s.push_str("Not judged (no `[wind]` and `[weather]` tables).\n"),
+        Some(w) => {
+            let r = &w.code;
+            let l = &w.wind;
+            let _ = writeln!(
+                s,
+                "Wind P = {} Pa on A = {:.3} m² at z = {:.3} m; Z = {:.3} m to {:?} (z = {:.3} m); \
+lw1 = {:.5} m, lw2 = {:.5} m.\n",
+                l.pressure_pa,
+                l.area_m2,
+                l.centroid_z_m,
+                l.lever_z_m,
+                l.lever,
+                l.reference_z_m,
+                l.lw1_m,
+                l.lw2_m
+            );
+            s.push_str("| quantity | Code's θ1 | simulated θ1 |\n|---|---|---|\n");
+            let sim = w.simulated.as_ref();
+            let mut row = |q: &str, a: String, b: Option<String>| {
+                let _ = writeln!(s, "| {q} | {a} | {} |", b.unwrap_or("–".into()));
+            };
+            row("B/d, C_B", format!("{:.3}, {:.4}", r.b_over_d, w.inputs.block_coefficient), None);
+            row("OG (m), r", format!("{:.3}, {:.4}", r.og_m, r.r), None);
+            row("C, T (s), s", format!("{:.4}, {:.3}, {:.4}", r.c, r.roll_period_s, r.s), None);
+            row("X1, X2, k", format!("{:.3}, {:.3}, {:.3}", r.x1, r.x2, r.k), None);
+            row(
+                "θ0 (deg)",
+                opt(r.theta0_deg, 3),
+                sim.map(|x| opt(x.theta0_deg, 3)),
+            );
+            row(
+                "θ1 (deg)",
+                format!("{:.3}", r.theta1_deg),
+                sim.map(|x| format!("{:.3}", x.theta1_deg)),
+            );
+            row(
+                "θ2 (deg)",
+                format!("{} ({:?})", opt(r.theta2_deg, 3), r.theta2_governed_by),
+                sim.map(|x| opt(x.theta2_deg, 3)),
+            );
+            row(
+                "area a (m·rad)",
+                opt(r.area_a_mrad, 5),
+                sim.map(|x| opt(x.area_a_mrad, 5)),
+            );
+            row(
+                "area b (m·rad)",
+                opt(r.area_b_mrad, 5),
+                sim.map(|x| opt(x.area_b_mrad, 5)),
+            );
+            row(
+                "b ≥ a",
+                pass(r.areas_pass).into(),
+                sim.map(|x| pass(x.areas_pass).into()),
+            );
+            row(
+                "θ0 ≤ min(16°, 0.8·deck immersion)",
+                format!("{} (limit {:.2}°)", pass(r.theta0_pass), r.theta0_limit_deg),
+                sim.map(|x| pass(x.theta0_pass).into()),
+            );
+            if let Some(roll) = &w.simulated_roll {
+                let _ = writeln!(
+                    s,
+                    "\nSimulated roll in the Code's wave (T_w = T_φ = {:.3} s, s = {:.4}, H = {:.3} m, effective slope r·π·s = {:.5} rad): {}.",
+                    roll.natural_period_s,
+                    roll.s,
+                    roll.wave_height_m,
+                    roll.slope_rad,
+                    match (roll.capsized, roll.amplitude_deg) {
+                        (true, _) => "the ship capsizes".to_string(),
+                        (false, Some(a)) => format!(
+                            "steady amplitude θ1r = {a:.3}°, θ1 = 0.7·θ1r = {}°",
+                            opt(roll.theta1_deg, 3)
+                        ),
+                        _ => "no steady state".to_string(),
+                    }
+                );
+            }
+            for why in &r.reasons {
+                let _ = writeln!(s, "\n**Why.** {why}");
+            }
+            for o in &r.outside_tables {
+                let _ = writeln!(s, "\n**Outside the tables.** {o}");
+            }
+        }
+    }
+    s.push_str("\n### KN cross curves\n\n");
+    let _ = writeln!(
+        s,
+        "Free trim about the {:?} axis with G at (LCG, 0, 0), LCG = {:.4} m.\n",
+        p.gz.curve.axis, c.g_m[0]
+    );
+    s.push_str("| Δ (t) |");
+    for hd in &p.kn.heels_deg {
+        let _ = write!(s, " {hd}° |");
+    }
+    s.push_str("\n|---|");
+    s.push_str(&"---|".repeat(p.kn.heels_deg.len()));
+    s.push('\n');
+    for (m, row) in p.kn.displacements_t.iter().zip(&p.kn.kn_m) {
+        let _ = write!(s, "| {m:.1} |");
+        for v in row {
+            let _ = write!(s, " {} |", opt(*v, 3));
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(s, "\n![KN](kn_{}.png)", k + 1);
+    for n in &p.notes {
+        let _ = writeln!(s, "\n**Note.** {n}");
+    }
+}
+
+fn markdown(b: &Booklet, ship: &Path) -> String {
+    let mut s = format!(
+        "# Stability booklet: {}\n\nShip file `{}`; hull `{}` ({} triangles), water ρ = {} t/m³. \
+Every GZ curve has free trim; the liquids in the tanks move with the waterplane at every heel \
+(the conventional ΣFSM/Δ correction is shown beside). Verdicts judge the moving liquids.\n\n",
+        title(b),
+        ship.display(),
+        b.hull_source,
+        b.triangles,
+        b.rho
+    );
+    s.push_str("| condition | Δ (t) | KG (m) | KG_fluid (m) | GM (m) | θf (°) | verdict |\n|---|---|---|---|---|---|---|\n");
+    for p in &b.pages {
+        let c = &p.condition;
+        let _ = writeln!(
+            s,
+            "| {} | {:.2} | {:.4} | {:.4} | {:.4} | {} | {} |",
+            c.name,
+            c.displacement_t,
+            c.g_m[2],
+            c.kg_fluid_m,
+            p.gm_m,
+            opt(p.flooding.as_ref().map(|f| f.angle_deg), 2),
+            pass(p.pass)
+        );
+    }
+    for (k, p) in b.pages.iter().enumerate() {
+        page_markdown(&mut s, k, p);
+    }
+    s
+}
+
+fn gz_chart(p: &ConditionPage) -> LineChart {
+    let line = |h: &[f64], g: &[Option<f64>]| -> Vec<(f64, f64)> {
+        h.iter()
+            .zip(g)
+            .map(|(h, g)| (*h, g.unwrap_or(f64::NAN)))
+            .collect()
+    };
+    let exact = line(&p.gz.heels_deg, &p.gz.gz_m);
+    let conv = line(&p.gz_conventional.heels_deg, &p.gz_conventional.gz_m);
+    let gz_max = exact
+        .iter()
+        .map(|q| q.1)
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let end = p.gz.heels_deg.last().copied().unwrap_or(90.0);
+    let tangent_end = if p.gm_m > 0.0 {
+        (gz_max.max(0.05) / p.gm_m).to_degrees().min(end)
+    } else {
+        0.0
+    };
+    let mut series = vec![
+        Series::line("GZ, liquids moving", exact, 0),
+        Series::dashed("GZ, KG + ΣFSM/Δ", conv, 1),
+        Series::dashed(
+            format!("GM_T = {:.3} m (tangent)", p.gm_m),
+            vec![(0.0, 0.0), (tangent_end, p.gm_m * tangent_end.to_radians())],
+            6,
+        ),
+    ];
+    let mut markers = vec![];
+    let vertical = |name: String, x: f64, color: usize| {
+        Series::dashed(name, vec![(x, 0.0), (x, gz_max.max(0.05))], color)
+    };
+    if let Some(f) = &p.flooding {
+        series.push(vertical(
+            format!("θf {:.1}° ({})", f.angle_deg, f.opening),
+            f.angle_deg,
+            3,
+        ));
+    }
+    if let Some(d) = p.deck_immersion_deg {
+        series.push(vertical(format!("deck edge {d:.1}°"), d, 4));
+    }
+    if let Some(w) = &p.weather {
+        for (name, v, color) in [("lw1", w.wind.lw1_m, 2), ("lw2", w.wind.lw2_m, 5)] {
+            series.push(Series::line(
+                format!("{name} = {v:.4} m"),
+                vec![(0.0, v), (end, v)],
+                color,
+            ));
+        }
+        if let Some(t0) = w.code.theta0_deg {
+            markers.push((t0, w.wind.lw1_m, format!("θ0 {t0:.1}°")));
+        }
+    }
+    LineChart {
+        title: format!("GZ: {}", p.condition.name),
+        x_label: "heel φ (deg)".into(),
+        y_label: "GZ (m)".into(),
+        series,
+        markers,
+        legend: Legend::UpperRight,
+        ..Default::default()
+    }
+}
+
+fn kn_chart(p: &ConditionPage) -> LineChart {
+    let kn = &p.kn;
+    let series = kn
+        .heels_deg
+        .iter()
+        .enumerate()
+        .map(|(j, h)| {
+            let pts = kn
+                .displacements_t
+                .iter()
+                .zip(&kn.kn_m)
+                .map(|(m, row)| (*m, row[j].unwrap_or(f64::NAN)))
+                .collect();
+            Series::nth(format!("{h}°"), pts, j)
+        })
+        .collect();
+    LineChart {
+        title: format!(
+            "KN cross curves, free trim at LCG {:.3} m: {}",
+            p.condition.g_m[0], p.condition.name
+        ),
+        x_label: "displacement Δ (t)".into(),
+        y_label: "KN (m)".into(),
+        series,
+        legend: Legend::UpperLeft,
+        ..Default::default()
+    }
+}
