@@ -82,6 +82,9 @@ pub enum HydroError {
         /// The budget in force.
         budget: u64,
     },
+    /// A downflooding opening is invalid (see [`crate::openings`]).
+    #[error(transparent)]
+    Opening(#[from] crate::openings::OpeningError),
     /// An iterative solver did not converge.
     #[error("{method} did not converge: {reason}")]
     NoConvergence {
