@@ -332,6 +332,13 @@ fn flooding_and_deck_immersion_of_a_wall_sided_box() {
             s.angle_deg
         );
         let d = hull.deck_immersion_angle(&load, &o, 60.0).unwrap().unwrap();
+        eprintln!(
+            "{axis:?}: θf {} (error {:.1e}), starboard error {:.1e}, deck {d} (error {:.1e})",
+            f.angle_deg,
+            f.angle_deg - to_port,
+            s.angle_deg - to_starboard,
+            d - deck
+        );
         assert!((d - deck).abs() < 1e-9, "{axis:?}: {d} vs {deck}");
         let d = hull
             .deck_immersion_angle(&load, &o, -60.0)
@@ -424,8 +431,13 @@ fn flooding_with_free_trim_on_a_trimmed_box() {
         .unwrap();
     let want = box_immersion(bow.point(), g);
     assert_eq!(f.opening, "bow vent");
+    eprintln!(
+        "trimmed box: θf {} (error {:.1e})",
+        f.angle_deg,
+        f.angle_deg - want
+    );
     assert!(
-        (f.angle_deg - want).abs() < 1e-8,
+        (f.angle_deg - want).abs() < 1e-9,
         "{} vs {want}",
         f.angle_deg
     );
@@ -439,20 +451,48 @@ fn flooding_with_free_trim_on_a_trimmed_box() {
     // Without the trim the bow vent would flood at atan(2/5) = 21.8°; the
     // midship door, which trim hardly moves, floods at about atan(1.9/5).
     assert!(f.angle_deg < 15.0);
+    // At the upright trim held fixed (plane z = T + a0·x + y·tan φ), the bow
+    // vent floods at atan((z0 − T − a0·x0)/y0): sooner, since in free trim
+    // the trim eases as the heel lifts B (the b² term of z_B).
+    let a0 = box_trim(0.0, g);
+    let fixed = Orientation {
+        axis: Axis::Fixed,
+        theta0: a0.atan(),
+        psi: 0.0,
+    };
+    let ff = hull
+        .flooding_angle(&load, std::slice::from_ref(&bow), &fixed, 60.0)
+        .unwrap()
+        .unwrap();
+    let want_fixed = ((bow.z - T - a0 * bow.x) / bow.y).atan().to_degrees();
+    eprintln!(
+        "trimmed box, trim fixed at {:.6}°: θf {} (error {:.1e})",
+        a0.atan().to_degrees(),
+        ff.angle_deg,
+        ff.angle_deg - want_fixed
+    );
+    assert!((ff.angle_deg - want_fixed).abs() < 1e-9);
+    assert!(
+        f.angle_deg - ff.angle_deg > 1e-4,
+        "{} vs {}",
+        ff.angle_deg,
+        f.angle_deg
+    );
     let f = hull
-        .flooding_angle(&load, &[amid.clone()], &o, 60.0)
+        .flooding_angle(&load, std::slice::from_ref(&amid), &o, 60.0)
         .unwrap()
         .unwrap();
     let want = box_immersion(amid.point(), g);
     assert!(
-        (f.angle_deg - want).abs() < 1e-8,
+        (f.angle_deg - want).abs() < 1e-9,
         "{} vs {want}",
         f.angle_deg
     );
     // The deck edge first dips at the forward port corner.
     let d = hull.deck_immersion_angle(&load, &o, 60.0).unwrap().unwrap();
     let want = box_immersion(Vec3::new(0.5 * L, 0.5 * B, D), g);
-    assert!((d - want).abs() < 1e-8, "{d} vs {want}");
+    eprintln!("trimmed box: deck immersion {d} (error {:.1e})", d - want);
+    assert!((d - want).abs() < 1e-9, "{d} vs {want}");
 }
 
 fn opening_error(e: HydroError) -> OpeningError {
@@ -563,6 +603,13 @@ fn bad_search_parameters_and_loadings_are_refused() {
             "{bad}"
         );
     }
+    // About z' from a level initial waterplane that the trimmed box does
+    // not balance in: unbalanced at zero heel.
+    let trimmed = Loading::from_volume(L * B * T, Vec3::new(3.0, 0.0, 4.0)).unwrap();
+    assert!(matches!(
+        hull.flooding_angle(&trimmed, &ok, &orientation(Axis::Z), 60.0),
+        Err(HydroError::Unbalanced { .. })
+    ));
     // A loading that does not float: more than the hull's volume.
     let sunk = Loading::from_volume(1.01 * hull.volume(), Vec3::new(0.0, 0.0, 4.0)).unwrap();
     assert!(matches!(
@@ -583,4 +630,39 @@ fn openings_read_from_toml_refuse_unknown_fields() {
         toml::from_str::<Opening>("name = \"vent\"\nx = 1.0\ny = 2.0\nz = 3.0\nw = 1.0\n").is_err()
     );
     assert!(toml::from_str::<Opening>("name = \"vent\"\nx = 1.0\ny = 2.0\n").is_err());
+}
+
+/// A free-trim point's plane two ways: from the axis frame at (η, τ) floated
+/// to V0, and from its analytic heel, trim and draught (Pawłowski eq. 1).
+#[test]
+fn the_balanced_plane_round_trips_through_the_analytic_angles() {
+    let hull = box_barge();
+    let g = Vec3::new(3.0, 0.0, 4.0);
+    let load = Loading::from_volume(L * B * T, g).unwrap();
+    // From the equilibrium trim, where z' balances at zero heel.
+    let theta0 = box_trim(0.0, g).atan();
+    for axis in [Axis::X, Axis::Y, Axis::Z] {
+        let o = Orientation {
+            axis,
+            theta0,
+            psi: 0.0,
+        };
+        let curve = hull.gz_free_trim(&load, &[0.0, 7.0, 15.0], &o).unwrap();
+        for p in &curve.points {
+            let a = hull
+                .balanced_plane(&load, &o, p.heel_deg, p.trim_deg.unwrap())
+                .unwrap();
+            let b = Waterplane::from_draft_heel_trim(
+                p.draft_m.unwrap(),
+                p.analytic_heel_deg.unwrap(),
+                p.analytic_trim_deg.unwrap(),
+            )
+            .unwrap();
+            assert!(
+                (a.n - b.n).norm() < 1e-12 && (a.c - b.c).abs() < 1e-11,
+                "{axis:?} {}: {a:?} vs {b:?}",
+                p.heel_deg
+            );
+        }
+    }
 }

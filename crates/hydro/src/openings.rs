@@ -282,7 +282,9 @@ impl Hull {
     /// Errors: the openings' faults ([`check_openings`]), a `max_heel_deg`
     /// that is not finite and non-zero within ±180, a loading that does not
     /// float, and [`HydroError::Unbalanced`] when the hull stops balancing
-    /// (fading stability) before any opening is reached.
+    /// (fading stability) before any opening is reached. About z' the
+    /// initial trim θ0 of `o` must be the loading's equilibrium trim, or the
+    /// hull does not balance at zero heel.
     pub fn flooding_angle(
         &self,
         load: &Loading,
