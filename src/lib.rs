@@ -8,7 +8,8 @@
 //! - [`diagram`]: the [`CapsizeDiagram`] of a roll model;
 //! - [`design`]: the seed's criteria over restoring-curve designs, and their optima;
 //! - [`waves`]: from (Ω, F) to wave period and height;
-//! - [`ship_file`]: the TOML ship description.
+//! - [`ship_file`]: the TOML ship description;
+//! - [`weather`]: θ1 of the weather criterion from the simulated roll.
 //!
 //! The command-line tool and the Python module call these operations and
 //! only parse and format.
@@ -28,6 +29,7 @@ pub mod restoring;
 pub mod ship;
 pub mod ship_file;
 pub mod waves;
+pub mod weather;
 
 pub use diagram::{CapsizeDiagram, DiagramOptions, capsize_diagram};
 pub use error::{CapsizeError, Result};
@@ -35,3 +37,4 @@ pub use restoring::ShipRestoring;
 pub use ship::{RollDamping, RollInertia, Ship, ShipLoading};
 pub use ship_file::ShipFile;
 pub use waves::WaveScale;
+pub use weather::{SimulatedRoll, theta1_simulated};

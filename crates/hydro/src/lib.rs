@@ -30,6 +30,8 @@ pub mod repair;
 pub mod restoring;
 pub mod spec;
 pub mod waterplane;
+pub mod weather;
+pub mod wind;
 
 pub use equilibrium::{Alternative, Condition, Equilibrium, Loading};
 pub use error::{HydroError, Result};
@@ -41,6 +43,8 @@ pub use io::MeshOptions;
 pub use repair::Units;
 pub use restoring::RightingTable;
 pub use waterplane::Waterplane;
+pub use weather::{Bilge, WeatherInputs, WeatherReport, weather_criterion};
+pub use wind::{Wind, WindLever, WindLevers, WindProfile};
 
 /// The default density of sea water, t/m³.
 pub const RHO_SEA: f64 = 1.025;
