@@ -162,7 +162,9 @@ pub fn steady_roll(model: &Model, opts: &RollSimulationOptions) -> Result<RollOu
     let sim = SimulateOptions {
         tol: opts.tol,
         stepper: StepperOptions::default(),
-        sampling: Sampling::Interpolated { dt: t / opts.samples_per_period as f64 },
+        sampling: Sampling::Interpolated {
+            dt: t / opts.samples_per_period as f64,
+        },
         capsize: Capsize::Off,
         zero_crossings: false,
         thresholds: Vec::new(),
@@ -199,9 +201,15 @@ pub fn steady_roll(model: &Model, opts: &RollSimulationOptions) -> Result<RollOu
     })
 }
 
+/// The frequency ratios ω/ω0 of the regular-wave roll tests of
+/// MSC.1/Circ.1200 4.5.2.1 (the recommended minimum set around resonance).
+pub const CIRC1200_OMEGAS: [f64; 7] = [0.8, 0.9, 0.95, 0.975, 1.0, 1.05, 1.2];
+
 /// θ1 of a ship from its simulated roll in the Code's wave.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SimulatedRoll {
+    /// The frequency ratio Ω = ω/ω0 of the wave (1 for the Code's wave).
+    pub omega: f64,
     /// The wave steepness s = H/λ.
     pub s: f64,
     /// The effective-slope coefficient r.
@@ -209,15 +217,17 @@ pub struct SimulatedRoll {
     /// The effective wave slope r·π·s (rad).
     pub slope_rad: f64,
     /// The ship's natural roll period T_φ = 2π/ω0 (s), from its roll
-    /// inertia: the wave period.
+    /// inertia: the wave period at Ω = 1.
     pub natural_period_s: f64,
-    /// The wave length λ = g·T_φ²/(2π) (m).
+    /// The wave period T_w = T_φ/Ω (s).
+    pub wave_period_s: f64,
+    /// The wave length λ = g·T_w²/(2π) (m).
     pub wave_length_m: f64,
     /// The wave height H = s·λ (m).
     pub wave_height_m: f64,
     /// φ_v (deg), the scale of x.
     pub phi_v_deg: f64,
-    /// The scaled forcing F = r·π·s/φ_v (Ω = 1).
+    /// The scaled forcing F = r·π·s·Ω²/φ_v.
     pub forcing_f: f64,
     /// How the run ended.
     pub outcome: RollOutcome,
@@ -230,8 +240,9 @@ pub struct SimulatedRoll {
     /// θ1 = 0.7·θ1r (deg) (MSC.1/Circ.1200 4.1.1), to set beside the
     /// Code's formula.
     pub theta1_deg: Option<f64>,
-    /// The linear resonance amplitude r·π·s/(2ζ) (deg) with the damping's
-    /// linear part, for reference (none without linear damping).
+    /// The linear response amplitude r·π·s·Ω²/√((1 − Ω²)² + (2ζΩ)²) (deg)
+    /// with the damping's linear part, r·π·s/(2ζ) at Ω = 1, for reference
+    /// (none without linear damping).
     pub linear_amplitude_deg: Option<f64>,
 }
 
@@ -268,6 +279,73 @@ pub fn theta1_simulated_with(
     r: f64,
     opts: &RollSimulationOptions,
 ) -> Result<SimulatedRoll> {
+    simulated_roll_at(ship, restoring, s, r, 1.0, opts)
+}
+
+/// The roll-back scan of MSC.1/Circ.1200 4.5.2: the steady roll in regular
+/// beam waves of the same steepness s (effective slope r·π·s) at each
+/// frequency ratio Ω of `omegas` (e.g. [`CIRC1200_OMEGAS`]). θ1r is the
+/// peak of the response; for a nonlinear restoring curve it lies off
+/// Ω = 1 (after a stiffening curve, above). Returns the runs in order.
+pub fn roll_back_scan(
+    ship: &Ship,
+    restoring: &ShipRestoring,
+    s: f64,
+    r: f64,
+    omegas: &[f64],
+    opts: &RollSimulationOptions,
+) -> Result<RollBackScan> {
+    if omegas.is_empty() {
+        return Err(CapsizeError::InvalidParameter {
+            name: "omegas",
+            reason: "no frequency ratios given".into(),
+        });
+    }
+    let runs = omegas
+        .iter()
+        .map(|&w| simulated_roll_at(ship, restoring, s, r, w, opts))
+        .collect::<Result<Vec<_>>>()?;
+    let capsized = runs.iter().any(|x| x.capsized);
+    let all_steady = runs.iter().all(|x| x.amplitude_deg.is_some());
+    let peak = runs
+        .iter()
+        .filter_map(|x| x.amplitude_deg.map(|a| (x.omega, a)))
+        .max_by(|a, b| a.1.total_cmp(&b.1));
+    Ok(RollBackScan {
+        capsized,
+        peak_omega: peak.filter(|_| all_steady).map(|p| p.0),
+        peak_amplitude_deg: peak.filter(|_| all_steady).map(|p| p.1),
+        theta1_deg: peak
+            .filter(|_| all_steady)
+            .map(|p| IRREGULAR_SEA_FACTOR * p.1),
+        runs,
+    })
+}
+
+/// The result of [`roll_back_scan`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RollBackScan {
+    /// Each run, in the order of the frequency ratios.
+    pub runs: Vec<SimulatedRoll>,
+    /// Whether any run capsized.
+    pub capsized: bool,
+    /// Ω of the largest steady amplitude (none unless every run is steady).
+    pub peak_omega: Option<f64>,
+    /// θ1r, the largest steady amplitude (deg).
+    pub peak_amplitude_deg: Option<f64>,
+    /// θ1 = 0.7·θ1r (deg).
+    pub theta1_deg: Option<f64>,
+}
+
+fn simulated_roll_at(
+    ship: &Ship,
+    restoring: &ShipRestoring,
+    s: f64,
+    r: f64,
+    omega: f64,
+    opts: &RollSimulationOptions,
+) -> Result<SimulatedRoll> {
+    crate::error::positive("frequency ratio Omega", omega)?;
     if !(s.is_finite() && s > 0.0 && s <= crate::waves::BREAKING_STEEPNESS) {
         return Err(CapsizeError::InvalidParameter {
             name: "wave steepness s",
@@ -279,8 +357,8 @@ pub fn theta1_simulated_with(
     let phi_v = p.phi_v;
     let slope = r * std::f64::consts::PI * s;
     let scale = WaveScale::new(p.omega0(), phi_v, r)?;
-    let wave = scale.wave_of_slope(1.0, slope);
-    let model = ship.model(restoring, wave.f, 1.0)?;
+    let wave = scale.wave_of_slope(omega, slope);
+    let model = ship.model(restoring, wave.f, omega)?;
     let outcome = steady_roll(&model, opts)?;
     let two_zeta = model.damping.linear;
     let (amplitude, half) = match outcome {
@@ -294,11 +372,14 @@ pub fn theta1_simulated_with(
         ),
         _ => (None, None),
     };
+    let lin = (omega * omega) / ((1.0 - omega * omega).powi(2) + (two_zeta * omega).powi(2)).sqrt();
     Ok(SimulatedRoll {
+        omega,
         s,
         r,
         slope_rad: slope,
         natural_period_s: p.natural_period(),
+        wave_period_s: wave.t_w_s,
         wave_length_m: wave.lambda_m,
         wave_height_m: wave.h_m,
         phi_v_deg: phi_v.to_degrees(),
@@ -308,6 +389,6 @@ pub fn theta1_simulated_with(
         amplitude_deg: amplitude,
         half_range_deg: half,
         theta1_deg: amplitude.map(|a| IRREGULAR_SEA_FACTOR * a),
-        linear_amplitude_deg: (two_zeta > 0.0).then(|| (slope / two_zeta).to_degrees()),
+        linear_amplitude_deg: (two_zeta > 0.0 || omega != 1.0).then(|| (slope * lin).to_degrees()),
     })
 }

@@ -107,7 +107,12 @@ fn box_barge_weather_criterion_by_hand() {
     let curve = hull.gz_fixed_trim(&load, &heels, 0.0).unwrap();
     for p in &curve.points {
         let w = wall_sided(p.heel_deg.to_radians());
-        assert!((p.gz_m - w).abs() < 1e-9, "{}: {} vs {w}", p.heel_deg, p.gz_m);
+        assert!(
+            (p.gz_m - w).abs() < 1e-9,
+            "{}: {} vs {w}",
+            p.heel_deg,
+            p.gz_m
+        );
     }
     let gz: Vec<f64> = curve.points.iter().map(|p| p.gz_m).collect();
     let mut inp = inputs(heels, gz, lev.lw1_m);
@@ -182,8 +187,16 @@ fn a_sine_curve_sets_the_second_intercept_in_closed_form() {
     assert!((rep.theta_lw2_deg.unwrap() - px.to_degrees()).abs() < 2e-3);
     assert!((rep.theta_c_deg.unwrap() - pc.to_degrees()).abs() < 2e-3);
     assert_eq!(rep.theta2_governed_by, Some(Theta2Limit::SecondIntercept));
-    assert!((rep.area_a_mrad.unwrap() - a).abs() < 2e-5, "{:?} {a}", rep.area_a_mrad);
-    assert!((rep.area_b_mrad.unwrap() - b).abs() < 2e-5, "{:?} {b}", rep.area_b_mrad);
+    assert!(
+        (rep.area_a_mrad.unwrap() - a).abs() < 2e-5,
+        "{:?} {a}",
+        rep.area_a_mrad
+    );
+    assert!(
+        (rep.area_b_mrad.unwrap() - b).abs() < 2e-5,
+        "{:?} {b}",
+        rep.area_b_mrad
+    );
     // The same curve given over negative heels too is not mirrored and
     // gives the same answer.
     let heels2: Vec<f64> = (-60..=60).map(f64::from).collect();
@@ -211,7 +224,11 @@ fn missing_intercepts_fail_with_a_reason() {
     // lw1 below GZ_max, lw2 = 1.5 lw1 above it.
     let r = weather_criterion(&inputs(heels, gz, 0.25)).unwrap();
     assert!(!r.pass && r.theta0_deg.is_some() && r.theta_lw2_deg.is_none());
-    assert!(r.reasons.iter().any(|s| s.contains("gust")), "{:?}", r.reasons);
+    assert!(
+        r.reasons.iter().any(|s| s.contains("gust")),
+        "{:?}",
+        r.reasons
+    );
     assert!(r.area_a_mrad.unwrap_or(f64::NAN).is_nan() && !r.areas_pass);
 }
 
@@ -256,7 +273,10 @@ fn every_table_interpolates_at_nodes_between_and_beyond() {
 #[test]
 fn bilge_keels_take_k_from_the_table() {
     let heels: Vec<f64> = (0..=60).map(f64::from).collect();
-    let gz: Vec<f64> = heels.iter().map(|h| 0.3 * (3.0 * h.to_radians()).sin()).collect();
+    let gz: Vec<f64> = heels
+        .iter()
+        .map(|h| 0.3 * (3.0 * h.to_radians()).sin())
+        .collect();
     let mut inp = inputs(heels, gz, 0.05);
     // A_k·100/(L·B) = 10·100/400 = 2.5 → k = 0.79.
     inp.bilge = Bilge::Keels { area_m2: 10.0 };
@@ -269,7 +289,10 @@ fn bilge_keels_take_k_from_the_table() {
 #[test]
 fn a_ship_outside_the_ranges_of_the_tables_is_reported() {
     let heels: Vec<f64> = (0..=60).map(f64::from).collect();
-    let gz: Vec<f64> = heels.iter().map(|h| 0.3 * (3.0 * h.to_radians()).sin()).collect();
+    let gz: Vec<f64> = heels
+        .iter()
+        .map(|h| 0.3 * (3.0 * h.to_radians()).sin())
+        .collect();
     let mut inp = inputs(heels, gz, 0.05);
     // B/d = 4, KG/d − 1 = 0.6, GM = 0.05 m → T ≈ 33 s.
     inp.breadth_m = 20.0;
@@ -287,7 +310,10 @@ fn a_ship_outside_the_ranges_of_the_tables_is_reported() {
 #[test]
 fn bad_inputs_are_errors() {
     let heels: Vec<f64> = (0..=60).map(f64::from).collect();
-    let gz: Vec<f64> = heels.iter().map(|h| 0.3 * (3.0 * h.to_radians()).sin()).collect();
+    let gz: Vec<f64> = heels
+        .iter()
+        .map(|h| 0.3 * (3.0 * h.to_radians()).sin())
+        .collect();
     let ok = inputs(heels.clone(), gz.clone(), 0.05);
     weather_criterion(&ok).unwrap();
     let mut bad = ok.clone();
@@ -339,7 +365,10 @@ fn box_lateral_area_upright_through_vertices_and_heeled() {
     let hull = Hull::from_spec_or_path("box:L=40,B=10,D=12,nx=8,ny=4,nz=12").unwrap();
     let up = Waterplane::from_draft_heel_trim(5.0, 0.0, 0.0).unwrap();
     let (a, z) = hull.lateral_centre(&up).unwrap();
-    assert!((a - 200.0).abs() < 1e-9 && (z - 2.5).abs() < 1e-12, "{a} {z}");
+    assert!(
+        (a - 200.0).abs() < 1e-9 && (z - 2.5).abs() < 1e-12,
+        "{a} {z}"
+    );
     // Heeled 10° to port: the profile runs up to the port waterline
     // 5 + 5·tan 10° all along.
     let heeled = Waterplane::from_draft_heel_trim(5.0, 10.0, 0.0).unwrap();
@@ -392,10 +421,14 @@ fn wigley_lateral_area_matches_quadrature_of_the_analytic_hull() {
     assert!(errors[1].0 < 2e-4 && errors[1].1 < 2e-4, "{errors:?}");
     assert!(errors[1].0 < errors[0].0, "{errors:?}");
     // Upright, the Wigley's profile is the rectangle L × T0.
-    let hull = Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=40,nz_below=12,nz_above=4")
-        .unwrap();
+    let hull =
+        Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=40,nz_below=12,nz_above=4")
+            .unwrap();
     let (a, zl) = hull
         .lateral_centre(&Waterplane::from_draft_heel_trim(6.25, 0.0, 0.0).unwrap())
         .unwrap();
-    assert!((a - 625.0).abs() < 1e-9 && (zl - 3.125).abs() < 1e-12, "{a} {zl}");
+    assert!(
+        (a - 625.0).abs() < 1e-9 && (zl - 3.125).abs() < 1e-12,
+        "{a} {zl}"
+    );
 }

@@ -545,9 +545,7 @@ fn evaluate(inputs: &WeatherInputs, theta1_given: Option<f64>) -> Result<Weather
         outside.push(format!("B/d = {b_over_d:.3} is not below 3.5"));
     }
     if !(-0.3..=0.5).contains(&kg_rel) {
-        outside.push(format!(
-            "KG/d − 1 = {kg_rel:.3} is outside [−0.3, 0.5]"
-        ));
+        outside.push(format!("KG/d − 1 = {kg_rel:.3} is outside [−0.3, 0.5]"));
     }
     if period >= 20.0 {
         outside.push(format!("T = {period:.2} s is not below 20 s"));

@@ -70,7 +70,12 @@ fn on_segment(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> bool {
 
 /// Whether the closed segments ab and cd meet (touching counts).
 fn segments_meet(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
-    let (o1, o2, o3, o4) = (orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b));
+    let (o1, o2, o3, o4) = (
+        orient(a, b, c),
+        orient(a, b, d),
+        orient(c, d, a),
+        orient(c, d, b),
+    );
     if o1 * o2 < 0.0 && o3 * o4 < 0.0 {
         return true;
     }
@@ -140,10 +145,7 @@ impl WindProfile {
                     .iter()
                     .position(|p| !(p[0].is_finite() && p[1].is_finite()))
                 {
-                    return Err(invalid(format!(
-                        "point {i} is not finite: {:?}",
-                        points[i]
-                    )));
+                    return Err(invalid(format!("point {i} is not finite: {:?}", points[i])));
                 }
                 for i in 0..n {
                     if points[i] == points[(i + 1) % n] {
@@ -395,7 +397,12 @@ impl Wind {
     /// the mean draught d is the waterline's height above it at the middle
     /// of the hull's length, the windage polygon is clipped by the plane's
     /// trace in the centreplane.
-    pub fn levers(&self, hull: &Hull, plane: &Waterplane, displacement_t: f64) -> Result<WindLevers> {
+    pub fn levers(
+        &self,
+        hull: &Hull,
+        plane: &Waterplane,
+        displacement_t: f64,
+    ) -> Result<WindLevers> {
         positive("displacement (t)", displacement_t)?;
         let (area, z_a) = self.profile.above_plane(plane)?;
         let (lo, hi) = hull.bounds();
@@ -440,7 +447,10 @@ mod tests {
         // 40 m × 10 m from z = 2 to 12, waterline z = 4: 40 × 8 above, centre 8.
         let p = poly(&[[-20.0, 2.0], [20.0, 2.0], [20.0, 12.0], [-20.0, 12.0]]);
         let (a, z) = p.above_waterline(4.0).unwrap();
-        assert!((a - 320.0).abs() < 1e-12 && (z - 8.0).abs() < 1e-12, "{a} {z}");
+        assert!(
+            (a - 320.0).abs() < 1e-12 && (z - 8.0).abs() < 1e-12,
+            "{a} {z}"
+        );
         // Clockwise gives the same.
         let q = poly(&[[-20.0, 2.0], [-20.0, 12.0], [20.0, 12.0], [20.0, 2.0]]);
         assert_eq!(q.above_waterline(4.0).unwrap(), (a, z));
@@ -465,13 +475,28 @@ mod tests {
         let e = bowtie.validate().unwrap_err();
         assert!(e.to_string().contains("crosses itself"), "{e}");
         assert!(poly(&[[0.0, 0.0], [1.0, 0.0]]).validate().is_err());
-        assert!(poly(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]).validate().is_err());
-        assert!(poly(&[[0.0, 0.0], [f64::NAN, 0.0], [0.0, 1.0]]).validate().is_err());
+        assert!(
+            poly(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]])
+                .validate()
+                .is_err()
+        );
+        assert!(
+            poly(&[[0.0, 0.0], [f64::NAN, 0.0], [0.0, 1.0]])
+                .validate()
+                .is_err()
+        );
         // A spike folding back along itself.
         let spike = poly(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [2.0, 1.0], [0.0, 1.0]]);
         assert!(spike.validate().is_err());
         // A concave L-shape is fine.
-        let l = poly(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]]);
+        let l = poly(&[
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ]);
         l.validate().unwrap();
         let (a, _) = l.above_waterline(-1.0).unwrap();
         assert!((a - 3.0).abs() < 1e-12);
