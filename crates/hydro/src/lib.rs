@@ -32,6 +32,8 @@ pub mod restoring;
 pub mod spec;
 pub mod tank;
 pub mod waterplane;
+pub mod weather;
+pub mod wind;
 
 pub use equilibrium::{Alternative, Condition, Equilibrium, Loading};
 pub use error::{HydroError, Result};
@@ -45,6 +47,8 @@ pub use repair::Units;
 pub use restoring::RightingTable;
 pub use tank::{Fill, FilledTank, Liquids, Tank};
 pub use waterplane::Waterplane;
+pub use weather::{Bilge, WeatherInputs, WeatherReport, weather_criterion};
+pub use wind::{Wind, WindLever, WindLevers, WindProfile};
 
 /// The default density of sea water, t/m³.
 pub const RHO_SEA: f64 = 1.025;
