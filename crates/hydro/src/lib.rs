@@ -15,6 +15,7 @@
 pub mod builtin;
 pub mod clip;
 pub mod criteria;
+pub mod cut;
 pub mod displacement;
 pub mod equilibrium;
 pub mod error;

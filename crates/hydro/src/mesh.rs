@@ -10,7 +10,7 @@ use std::hash::{BuildHasherDefault, Hasher};
 /// multiply–rotate mix in place of the default SipHash, which dominated the
 /// welding of large meshes. Fixed, so iteration orders are reproducible.
 #[derive(Default)]
-struct KeyHasher(u64);
+pub(crate) struct KeyHasher(u64);
 
 impl KeyHasher {
     #[inline]
@@ -46,7 +46,7 @@ impl Hasher for KeyHasher {
 }
 
 /// A hash map of small integer keys with [`KeyHasher`].
-type KeyMap<K, V> = HashMap<K, V, BuildHasherDefault<KeyHasher>>;
+pub(crate) type KeyMap<K, V> = HashMap<K, V, BuildHasherDefault<KeyHasher>>;
 
 /// A raw indexed mesh as read from a file or built by a generator.
 #[derive(Debug, Clone, Default, PartialEq)]

@@ -103,7 +103,7 @@ impl RawMesh {
 
     /// The directed boundary edges (a → b used once, b → a never), in the
     /// order of the triangles.
-    fn boundary_edges(&self) -> Vec<(u32, u32)> {
+    pub(crate) fn boundary_edges(&self) -> Vec<(u32, u32)> {
         let mut count: HashMap<(u32, u32), u32> = HashMap::with_capacity(self.triangles.len() * 3);
         for t in &self.triangles {
             for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
@@ -209,39 +209,24 @@ impl RawMesh {
             let p = self.vertices[i as usize];
             format!("({:.4}, {:.4}, {:.4})", p[0], p[1], p[2])
         };
-        let mut next: HashMap<u32, u32> = HashMap::with_capacity(edges.len());
-        for &(a, b) in &edges {
-            if next.insert(a, b).is_some() {
-                return Err(HydroError::InvalidMesh(format!(
+        let loops = boundary_loops(&edges, Touching::Refuse).map_err(|e| {
+            HydroError::InvalidMesh(match e {
+                LoopError::Touch(v) => format!(
                     "close deck: open boundary loops touch at the vertex near {}; separate them in the CAD tool",
-                    near(a)
-                )));
-            }
-        }
+                    near(v)
+                ),
+                LoopError::NotSimple(v) => format!(
+                    "close deck: the open boundary near {} does not form a simple loop",
+                    near(v)
+                ),
+                LoopError::NotClosed(v) => format!(
+                    "close deck: the open boundary near {} does not form a closed loop",
+                    near(v)
+                ),
+            })
+        })?;
         let mut notes = vec![];
-        let mut seen: HashMap<u32, ()> = HashMap::with_capacity(edges.len());
-        for &(start, _) in &edges {
-            if seen.contains_key(&start) {
-                continue;
-            }
-            let mut lp = vec![start];
-            seen.insert(start, ());
-            let mut v = next[&start];
-            while v != start {
-                if seen.insert(v, ()).is_some() {
-                    return Err(HydroError::InvalidMesh(format!(
-                        "close deck: the open boundary near {} does not form a simple loop",
-                        near(v)
-                    )));
-                }
-                lp.push(v);
-                v = *next.get(&v).ok_or_else(|| {
-                    HydroError::InvalidMesh(format!(
-                        "close deck: the open boundary near {} does not form a closed loop",
-                        near(v)
-                    ))
-                })?;
-            }
+        for mut lp in loops {
             // The cap runs the other way round, so that its edges pair with
             // the boundary's.
             lp.reverse();
@@ -279,10 +264,93 @@ fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
+/// What [`boundary_loops`] does where several boundary loops pass through
+/// one vertex.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Touching {
+    /// Report it ([`LoopError::Touch`]).
+    Refuse,
+    /// Split the closed walk there into simple loops.
+    Split,
+}
+
+/// Why directed boundary edges do not chain into simple closed loops, with
+/// the vertex where it shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum LoopError {
+    /// Two loops pass through this vertex (with [`Touching::Refuse`]).
+    Touch(u32),
+    /// A loop comes back to this vertex before closing.
+    NotSimple(u32),
+    /// No edge leaves this vertex: the boundary is not closed.
+    NotClosed(u32),
+}
+
+/// Chains directed edges a → b into closed loops, each the list of its
+/// vertices in the edges' direction (the edge back to the first vertex is
+/// implied). Every edge is used once. With [`Touching::Split`], loops that
+/// meet at a vertex are walked as one closed walk and split there into
+/// simple loops (any split pairs every edge, which is all the caps need).
+pub(crate) fn boundary_loops(
+    edges: &[(u32, u32)],
+    touching: Touching,
+) -> std::result::Result<Vec<Vec<u32>>, LoopError> {
+    let mut next: HashMap<u32, Vec<u32>> = HashMap::with_capacity(edges.len());
+    for &(a, b) in edges {
+        let out = next.entry(a).or_default();
+        out.push(b);
+        if touching == Touching::Refuse && out.len() > 1 {
+            return Err(LoopError::Touch(a));
+        }
+    }
+    // The next unused edge out of each vertex.
+    let mut cursor: HashMap<u32, usize> = HashMap::with_capacity(next.len());
+    let mut take = |v: u32| -> Option<u32> {
+        let out = next.get(&v)?;
+        let k = cursor.entry(v).or_insert(0);
+        let w = out.get(*k).copied()?;
+        *k += 1;
+        Some(w)
+    };
+    let mut loops = vec![];
+    let mut on_walk: HashMap<u32, usize> = HashMap::new();
+    for &(start, _) in edges {
+        let Some(mut v) = take(start) else {
+            continue;
+        };
+        // The closed walk start → … → start, split into simple loops at
+        // repeated vertices: `stack` holds the walk since the last split,
+        // `on_walk` the position of each of its vertices.
+        let mut stack = vec![start];
+        on_walk.clear();
+        on_walk.insert(start, 0);
+        loop {
+            if let Some(&i) = on_walk.get(&v) {
+                if v != start && touching == Touching::Refuse {
+                    return Err(LoopError::NotSimple(v));
+                }
+                for u in &stack[i + 1..] {
+                    on_walk.remove(u);
+                }
+                loops.push(stack.split_off(i));
+                stack.push(v);
+                if v == start {
+                    break;
+                }
+            } else {
+                on_walk.insert(v, stack.len());
+                stack.push(v);
+            }
+            v = take(v).ok_or(LoopError::NotClosed(v))?;
+        }
+    }
+    Ok(loops)
+}
+
 /// Triangulates the loop `lp` (vertex indices, in the cap's orientation) in
 /// its mean plane by ear clipping. Returns the triangles and a description
 /// of the plane, or why it cannot.
-fn cap_loop(
+pub(crate) fn cap_loop(
     vertices: &[[f64; 3]],
     lp: &[u32],
 ) -> std::result::Result<(Vec<[u32; 3]>, String), String> {
