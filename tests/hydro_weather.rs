@@ -151,6 +151,12 @@ fn box_barge_weather_criterion_by_hand() {
     assert_eq!(rep.theta2_governed_by, Some(Theta2Limit::Flooding));
     assert_eq!(rep.theta2_deg, Some(40.0));
     let (ra, rb) = (rep.area_a_mrad.unwrap(), rep.area_b_mrad.unwrap());
+    eprintln!(
+        "box barge: {rep:#?}\nhand: θ0 {} θx {} start {} a {a} b {b}",
+        deg(theta0),
+        deg(theta_x),
+        deg(start)
+    );
     assert!((ra - a).abs() < 2e-6, "a = {ra} vs {a}");
     assert!((rb - b).abs() < 2e-6, "b = {rb} vs {b}");
     assert!((rep.area_margin_mrad.unwrap() - (b - a)).abs() < 4e-6);
@@ -417,9 +423,14 @@ fn wigley_lateral_area_matches_quadrature_of_the_analytic_hull() {
         let (a, zl) = hull.lateral_centre(&plane).unwrap();
         errors.push(((a - area).abs() / area, (zl - z).abs()));
     }
-    // The mesh converges to the analytic hull.
-    assert!(errors[1].0 < 2e-4 && errors[1].1 < 2e-4, "{errors:?}");
-    assert!(errors[1].0 < errors[0].0, "{errors:?}");
+    eprintln!(
+        "wigley lateral: quadrature A = {area} z = {z}; (rel. area error, z error) {errors:?}"
+    );
+    // The mesh converges to the analytic hull, at second order (×16 for
+    // 4× the panels; measured 2.3e-4 → 1.3e-5 in area).
+    assert!(errors[1].0 < 3e-5 && errors[1].1 < 1e-4, "{errors:?}");
+    assert!(errors[0].0 > 10.0 * errors[1].0, "{errors:?}");
+    assert!(errors[0].1 > 10.0 * errors[1].1, "{errors:?}");
     // Upright, the Wigley's profile is the rectangle L × T0.
     let hull =
         Hull::from_spec_or_path("wigley:L=100,B=10,T=6.25,D=10,nx=40,nz_below=12,nz_above=4")
@@ -431,4 +442,29 @@ fn wigley_lateral_area_matches_quadrature_of_the_analytic_hull() {
         (a - 625.0).abs() < 1e-9 && (zl - 3.125).abs() < 1e-12,
         "{a} {zl}"
     );
+}
+
+#[test]
+fn the_wind_reads_from_json_with_its_defaults() {
+    let w: Wind = serde_json::from_str(
+        r#"{"profile": {"kind": "polygon", "points": [[0, 0], [10, 0], [10, 5]]}}"#,
+    )
+    .unwrap();
+    assert_eq!(w.pressure_pa, 504.0);
+    assert_eq!(w.lever, WindLever::HalfDraught);
+    let w: Wind = serde_json::from_str(
+        r#"{"pressure_pa": 350, "lever": "lateral_centre",
+            "profile": {"kind": "area", "area_m2": 120, "centroid_z_m": 7.5}}"#,
+    )
+    .unwrap();
+    assert_eq!(w.lever, WindLever::LateralCentre);
+    assert_eq!(w.profile.above_waterline(3.0).unwrap(), (120.0, 7.5));
+    assert!(
+        serde_json::from_str::<WindProfile>(
+            r#"{"kind": "area", "area_m2": 1, "centroid_z_m": 1, "x": 2}"#
+        )
+        .is_err()
+    );
+    let bilge: Bilge = serde_json::from_str(r#"{"kind": "keels", "area_m2": 12.5}"#).unwrap();
+    assert_eq!(bilge, Bilge::Keels { area_m2: 12.5 });
 }
