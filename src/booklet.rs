@@ -31,8 +31,10 @@ use std::path::Path;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BookletOptions {
-    /// The reference axis of the free-trim GZ curves (`y` by default).
-    #[serde(default = "axis_y")]
+    /// The reference axis of the free-trim GZ curves: x' by default, the
+    /// vertical frame station ("engineering" trimming), which stays regular
+    /// to 90° where the y axis' trim grows without bound.
+    #[serde(default = "axis_x")]
     pub axis: Axis,
     /// The last heel of the GZ curves (deg).
     #[serde(default = "ninety")]
@@ -49,8 +51,8 @@ pub struct BookletOptions {
     pub kn_displacements_t: Option<Vec<f64>>,
 }
 
-fn axis_y() -> Axis {
-    Axis::Y
+fn axis_x() -> Axis {
+    Axis::X
 }
 fn ninety() -> f64 {
     90.0
@@ -65,7 +67,7 @@ fn kn_heels() -> Vec<f64> {
 impl Default for BookletOptions {
     fn default() -> Self {
         Self {
-            axis: axis_y(),
+            axis: axis_x(),
             max_heel_deg: ninety(),
             heel_step_deg: one(),
             kn_heels_deg: kn_heels(),
@@ -355,7 +357,7 @@ fn page(
             gm,
             theta_f,
             deck_immersion_deg,
-            opts,
+            &mut notes,
         )?),
         _ => {
             notes.push(
@@ -406,7 +408,7 @@ fn weather_page(
     gm: f64,
     theta_f: Option<f64>,
     deck_immersion_deg: Option<f64>,
-    opts: &BookletOptions,
+    notes: &mut Vec<String>,
 ) -> Result<WeatherPage> {
     let n = Vec3::from(upright.normal);
     let plane = capsize_hydro::Waterplane::new(n, Vec3::from(upright.cof_m).dot(&n))?;
@@ -430,27 +432,13 @@ fn weather_page(
     };
     let code = weather_criterion(&inputs)?;
     let (simulated_roll, simulated) = match &file.roll {
-        Some(roll) => {
-            let ship = Ship::in_condition(
-                hull.clone(),
-                file.hull.source.clone(),
-                file.hull.rho,
-                condition,
-            )?
-            .with_roll(roll.inertia, roll.damping)?;
-            let axis = if opts.axis == Axis::Fixed {
-                Axis::Fixed
-            } else {
-                roll.axis
-            };
-            let restoring = ship.restoring(axis)?;
-            let sim = theta1_simulated_code_wave(&ship, &restoring, code.r)?;
-            let with = match sim.theta1_deg {
-                Some(t1) => Some(weather_criterion_with_theta1(&inputs, t1)?),
-                None => None,
-            };
-            (Some(sim), with)
-        }
+        Some(roll) => match simulated_theta1(file, hull, condition, roll, &inputs, code.r) {
+            Ok(x) => x,
+            Err(e) => {
+                notes.push(format!("θ1 by simulation not computed: {e}"));
+                (None, None)
+            }
+        },
         None => (None, None),
     };
     Ok(WeatherPage {
@@ -460,6 +448,33 @@ fn weather_page(
         simulated_roll,
         simulated,
     })
+}
+
+/// The roll of the ship in the Code's wave (the ship in `condition` with
+/// the file's roll particulars, its restoring curve about the `[roll]`
+/// axis), and the criterion with that θ1.
+fn simulated_theta1(
+    file: &ShipFile,
+    hull: &Hull,
+    condition: &LoadingCondition,
+    roll: &crate::ship_file::RollSection,
+    inputs: &WeatherInputs,
+    r: f64,
+) -> Result<(Option<SimulatedRoll>, Option<WeatherReport>)> {
+    let ship = Ship::in_condition(
+        hull.clone(),
+        file.hull.source.clone(),
+        file.hull.rho,
+        condition,
+    )?
+    .with_roll(roll.inertia, roll.damping)?;
+    let restoring = ship.restoring(roll.axis)?;
+    let sim = theta1_simulated_code_wave(&ship, &restoring, r)?;
+    let with = match sim.theta1_deg {
+        Some(t1) => Some(weather_criterion_with_theta1(inputs, t1)?),
+        None => None,
+    };
+    Ok((Some(sim), with))
 }
 
 /// KN with free trim about `opts.axis`, G at (LCG, 0, 0): the righting arm

@@ -191,14 +191,17 @@ impl LoadingCondition {
             if !seen.insert(f.tank.as_str()) {
                 return Err(bad(format!("tank {:?} is filled twice", f.tank)));
             }
-            let tank = tanks.iter().find(|t| t.tank.name == f.tank).ok_or_else(|| {
-                let names: Vec<&str> = tanks.iter().map(|t| t.tank.name.as_str()).collect();
-                bad(format!(
-                    "no tank named {:?} (tanks: {})",
-                    f.tank,
-                    names.join(", ")
-                ))
-            })?;
+            let tank = tanks
+                .iter()
+                .find(|t| t.tank.name == f.tank)
+                .ok_or_else(|| {
+                    let names: Vec<&str> = tanks.iter().map(|t| t.tank.name.as_str()).collect();
+                    bad(format!(
+                        "no tank named {:?} (tanks: {})",
+                        f.tank,
+                        names.join(", ")
+                    ))
+                })?;
             let density = f.density_t_m3.unwrap_or(tank.density_t_m3);
             filled.push(tank.tank.fill(f.fill()?, density)?);
         }
@@ -265,4 +268,3 @@ impl LoadingCondition {
         &self.filled
     }
 }
-

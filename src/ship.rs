@@ -18,9 +18,9 @@
 //! the waterplane (`Hydrostatics::gmt_m`), with KG as given.
 
 use crate::error::{CapsizeError, Result, non_negative, positive};
+use crate::loading::LoadingCondition;
 use crate::restoring::ShipRestoring;
 use crate::waves::G;
-use crate::loading::LoadingCondition;
 use capsize_hydro::{Axis, Equilibrium, Hull, Liquids, Loading};
 use capsize_roll::ship::ShipParticulars;
 use capsize_roll::{Forcing, Model, Restoring};

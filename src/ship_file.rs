@@ -30,11 +30,11 @@
 
 use crate::booklet::{BookletOptions, WeatherSection};
 use crate::diagram::DiagramOptions;
-use capsize_hydro::openings::Opening;
-use capsize_hydro::wind::Wind;
 use crate::error::{CapsizeError, Result};
 use crate::loading::{ConditionSpec, Lightship, LoadingCondition, ShipTank};
 use crate::ship::{RollDamping, RollInertia, Ship, ShipLoading};
+use capsize_hydro::openings::Opening;
+use capsize_hydro::wind::Wind;
 use capsize_hydro::{Axis, Hull, RHO_SEA, Tank};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -304,7 +304,9 @@ impl ShipTank {
             (Some(spec), None) => {
                 let (shape, mu) = capsize_hydro::spec::parse_compartment(&resolve(spec, base))?;
                 if mu != 1.0 {
-                    return Err(bad("give the permeability as `permeability`, not @mu".into()));
+                    return Err(bad(
+                        "give the permeability as `permeability`, not @mu".into()
+                    ));
                 }
                 shape
             }

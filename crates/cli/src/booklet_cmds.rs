@@ -44,6 +44,21 @@ impl BookletArgs {
     }
 }
 
+fn governs(g: capsize::hydro::weather::Theta2Limit) -> &'static str {
+    use capsize::hydro::weather::Theta2Limit::*;
+    match g {
+        Flooding => "θf",
+        Fifty => "50°",
+        SecondIntercept => "θc",
+    }
+}
+
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
+}
+
 fn pass(p: bool) -> &'static str {
     if p { "PASS" } else { "FAIL" }
 }
@@ -136,8 +151,9 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
     s.push_str("### Equilibrium and hydrostatics\n\n");
     let _ = writeln!(
         s,
-        "{}. Heel {:.4}°, trim {:.4}°, draught at the origin {} m, freeboard to the deck edge {} m.\n",
-        eq.note,
+        "{}{}. Heel {:.4}°, trim {:.4}°, draught at the origin {} m, freeboard to the deck edge {} m.\n",
+        capitalised(&eq.note),
+        "",
         eq.heel_deg,
         eq.trim_deg,
         opt(eq.draft_m, 4),
@@ -146,17 +162,35 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
     s.push_str("| quantity | value |\n|---|---|\n");
     let rows: [(&str, String); 12] = [
         ("volume ∇ (m³)", format!("{:.3}", h.volume_m3)),
-        ("LCB, TCB, VCB (m)", format!("{:.4}, {:.4}, {:.4}", h.cob_m[0], h.cob_m[1], h.cob_m[2])),
-        ("waterplane area (m²)", format!("{:.3}", h.waterplane_area_m2)),
+        (
+            "LCB, TCB, VCB (m)",
+            format!("{:.4}, {:.4}, {:.4}", h.cob_m[0], h.cob_m[1], h.cob_m[2]),
+        ),
+        (
+            "waterplane area (m²)",
+            format!("{:.3}", h.waterplane_area_m2),
+        ),
         ("LCF (m)", format!("{:.4}", h.cof_m[0])),
-        ("L_wl × B_wl (m)", format!("{:.3} × {:.3}", h.length_wl_m, h.breadth_wl_m)),
+        (
+            "L_wl × B_wl (m)",
+            format!("{:.3} × {:.3}", h.length_wl_m, h.breadth_wl_m),
+        ),
         ("KM_T (m)", format!("{:.4}", h.km_m)),
         ("BM_T, BM_L (m)", format!("{:.4}, {:.3}", h.bmt_m, h.bml_m)),
         ("GM_T, liquids moving (m)", format!("{:.4}", p.gm_m)),
-        ("GM_T, conventional KM − KG_fluid (m)", format!("{:.4}", p.gm_conventional_m)),
-        ("free-surface reduction of GM_T (m)", format!("{:.4}", h.free_surface_t_m)),
+        (
+            "GM_T, conventional KM − KG_fluid (m)",
+            format!("{:.4}", p.gm_conventional_m),
+        ),
+        (
+            "free-surface reduction of GM_T (m)",
+            format!("{:.4}", h.free_surface_t_m),
+        ),
         ("GM_L (m)", opt(h.gml_m, 3)),
-        ("TPC (t/cm), MCT 1 cm (t·m/cm)", format!("{:.3}, {}", h.tpc_t_per_cm, opt(h.mct1cm_tm_per_cm, 3))),
+        (
+            "TPC (t/cm), MCT 1 cm (t·m/cm)",
+            format!("{:.3}, {}", h.tpc_t_per_cm, opt(h.mct1cm_tm_per_cm, 3)),
+        ),
     ];
     for (q, v) in rows {
         let _ = writeln!(s, "| {q} | {v} |");
@@ -185,13 +219,17 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
             let l = &w.wind;
             let _ = writeln!(
                 s,
-                "Wind P = {} Pa on A = {:.3} m² at z = {:.3} m; Z = {:.3} m to {:?} (z = {:.3} m); \
+                "Wind P = {} Pa on A = {:.3} m² at z = {:.3} m; Z = {:.3} m down to {} (z = {:.3} m); \
 lw1 = {:.5} m, lw2 = {:.5} m.\n",
                 l.pressure_pa,
                 l.area_m2,
                 l.centroid_z_m,
                 l.lever_z_m,
-                l.lever,
+                match l.lever {
+                    capsize::hydro::wind::WindLever::HalfDraught => "half the mean draught",
+                    capsize::hydro::wind::WindLever::LateralCentre =>
+                        "the centre of the underwater lateral area",
+                },
                 l.reference_z_m,
                 l.lw1_m,
                 l.lw2_m
@@ -201,10 +239,22 @@ lw1 = {:.5} m, lw2 = {:.5} m.\n",
             let mut row = |q: &str, a: String, b: Option<String>| {
                 let _ = writeln!(s, "| {q} | {a} | {} |", b.unwrap_or("–".into()));
             };
-            row("B/d, C_B", format!("{:.3}, {:.4}", r.b_over_d, w.inputs.block_coefficient), None);
+            row(
+                "B/d, C_B",
+                format!("{:.3}, {:.4}", r.b_over_d, w.inputs.block_coefficient),
+                None,
+            );
             row("OG (m), r", format!("{:.3}, {:.4}", r.og_m, r.r), None);
-            row("C, T (s), s", format!("{:.4}, {:.3}, {:.4}", r.c, r.roll_period_s, r.s), None);
-            row("X1, X2, k", format!("{:.3}, {:.3}, {:.3}", r.x1, r.x2, r.k), None);
+            row(
+                "C, T (s), s",
+                format!("{:.4}, {:.3}, {:.4}", r.c, r.roll_period_s, r.s),
+                None,
+            );
+            row(
+                "X1, X2, k",
+                format!("{:.3}, {:.3}, {:.3}", r.x1, r.x2, r.k),
+                None,
+            );
             row(
                 "θ0 (deg)",
                 opt(r.theta0_deg, 3),
@@ -217,7 +267,12 @@ lw1 = {:.5} m, lw2 = {:.5} m.\n",
             );
             row(
                 "θ2 (deg)",
-                format!("{} ({:?})", opt(r.theta2_deg, 3), r.theta2_governed_by),
+                format!(
+                    "{}{}",
+                    opt(r.theta2_deg, 3),
+                    r.theta2_governed_by
+                        .map_or(String::new(), |g| format!(" ({})", governs(g)))
+                ),
                 sim.map(|x| opt(x.theta2_deg, 3)),
             );
             row(

@@ -112,7 +112,7 @@ pub fn imo_general(
         }
     };
     let gz_range = if theta_f < last {
-        format!("GZ at an angle ≥ 30° (to θf = {theta_f}°)")
+        format!("GZ at an angle ≥ 30° (to θf = {theta_f:.2}°)")
     } else {
         "GZ at an angle ≥ 30°".into()
     };
@@ -131,7 +131,7 @@ pub fn imo_general(
         ),
         verdict(
             if e40 <= 30.0 {
-                format!("area under GZ 30-θf (θf = {theta_f}°: none)")
+                format!("area under GZ 30-θf (θf = {theta_f:.2}°: none)")
             } else {
                 format!("area under GZ 30-{}", label(e40, 40.0))
             },

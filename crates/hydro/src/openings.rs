@@ -281,8 +281,10 @@ impl Hull {
     ///
     /// Errors: the openings' faults ([`check_openings`]), a `max_heel_deg`
     /// that is not finite and non-zero within ±180, a loading that does not
-    /// float, and [`HydroError::Unbalanced`] when the hull stops balancing
-    /// (fading stability) before any opening is reached. About z' the
+    /// float, and [`HydroError::Unbalanced`] when the hull does not balance
+    /// at zero heel. Where the hull stops balancing further out (fading
+    /// stability), the search ends there: `None` if no opening is wet by
+    /// then. About z' the
     /// initial trim θ0 of `o` must be the loading's equilibrium trim, or the
     /// hull does not balance at zero heel.
     pub fn flooding_angle(
@@ -333,8 +335,9 @@ impl Hull {
     }
 
     /// The balanced waterplane at each heel (deg), given in the order of
-    /// the search (away from zero, either way); an error where the hull
-    /// does not balance about a free axis.
+    /// the search (away from zero, either way), up to the first heel where
+    /// the hull does not balance about a free axis; an error if that is the
+    /// first heel.
     fn planes_at(&self, load: &Loading, o: &Orientation, heels: &[f64]) -> Result<Vec<Waterplane>> {
         // gz_free_trim wants increasing heels, and marches out from the
         // heel nearest zero either way.
@@ -351,9 +354,10 @@ impl Hull {
         for (k, p) in points.iter().enumerate() {
             let trim = match p.trim_deg {
                 Some(t) if p.balanced || o.axis == Axis::Fixed => t,
+                _ if k > 0 => break,
                 _ => {
                     return Err(HydroError::Unbalanced {
-                        from_deg: if k > 0 { heels[k - 1] } else { 0.0 },
+                        from_deg: p.heel_deg,
                         to_deg: p.heel_deg,
                     });
                 }
@@ -407,7 +411,13 @@ impl Hull {
         let (mut pa, mut pb) = (planes[i - 1], planes[i]);
         while (b - a).abs() > HEEL_TOL_DEG {
             let m = 0.5 * (a + b);
-            let pm = self.planes_at(load, o, &[a, m])?[1];
+            let pm = *self
+                .planes_at(load, o, &[a, m])?
+                .get(1)
+                .ok_or(HydroError::Unbalanced {
+                    from_deg: a,
+                    to_deg: m,
+                })?;
             if lowest(&pm).1 <= 0.0 {
                 (b, pb) = (m, pm);
             } else {
