@@ -228,10 +228,10 @@ damping = { kind = "zeta", zeta = 0.05 }
 fn ship_files_parse_and_name_bad_keys_with_their_line() {
     let f = ShipFile::parse(SHIP, Path::new("barge.toml")).unwrap();
     let ship = f.ship(Path::new(".")).unwrap();
-    let r = ship.restoring(f.roll.axis).unwrap();
+    let r = ship.restoring(f.roll().unwrap().axis).unwrap();
     let t = ship.particulars(&r).unwrap().natural_period();
     assert!((t - 9.0).abs() < 1e-12);
-    assert_eq!(f.roll.wave_slope_coefficient, 1.0);
+    assert_eq!(f.roll().unwrap().wave_slope_coefficient, 1.0);
 
     let typo = SHIP.replace("kg_m = 4.0", "kg_m = 4.0\nkgg = 3");
     let e = ShipFile::parse(&typo, Path::new("barge.toml")).unwrap_err();
