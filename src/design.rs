@@ -426,47 +426,80 @@ fn axis((lo, hi): (f64, f64), n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The criteria over the grid of `opts` (in parallel, in a fixed order).
+/// The criteria over the grid of `opts` (in parallel, in a fixed order):
+/// [`DesignMap::unscored`] with every design scored by
+/// [`DesignMap::score`], so a map computed in pieces holds the same bits.
 pub fn design_map(opts: &DesignOptions) -> Result<DesignMap> {
-    opts.check()?;
-    let a1s = axis(opts.a1_range, opts.grid);
-    let (a2s, points): (Vec<f64>, Vec<(f64, f64)>) = match opts.constraint {
-        Constraint::Free => {
-            let a2s = axis(opts.a2_range, opts.grid);
-            let pts = a2s
-                .iter()
-                .flat_map(|&a2| a1s.iter().map(move |&a1| (a1, a2)))
-                .collect();
-            (a2s, pts)
-        }
-        Constraint::FixedEnergy { .. } => {
-            let pts: Vec<(f64, f64)> = a1s.iter().map(|&a1| opts.point(&[a1])).collect();
-            (pts.iter().map(|p| p.1).collect(), pts)
-        }
-    };
-    let scores = points
-        .par_iter()
-        .map(|&(a1, a2)| {
-            if !opts.in_bounds(a1, a2) || admissible(a1, a2).is_err() {
-                return None;
-            }
-            // The options were checked: a failure here is this design's
-            // (no separatrix found next to the edge, a response not
-            // followed), and the design gets no value.
-            design_scores(a1, a2, opts).ok()
-        })
-        .collect::<Vec<_>>();
-    Ok(DesignMap {
-        options: opts.clone(),
-        constraint: opts.constraint.describe(),
-        a1s,
-        a2s,
-        points,
-        scores,
-    })
+    let mut map = DesignMap::unscored(opts)?;
+    let all: Vec<usize> = (0..map.points.len()).collect();
+    map.scores = map.score(&all)?;
+    Ok(map)
 }
 
 impl DesignMap {
+    /// The map of `opts` (checked) with its designs laid out and none
+    /// scored yet: a1s along the columns; under (c) the a2s of the rows and
+    /// the points row-major from the lowest a2, under (a) one point per a1
+    /// on the line a2 = 9 + 3a1 − 24E.
+    pub fn unscored(opts: &DesignOptions) -> Result<Self> {
+        opts.check()?;
+        let a1s = axis(opts.a1_range, opts.grid);
+        let (a2s, points): (Vec<f64>, Vec<(f64, f64)>) = match opts.constraint {
+            Constraint::Free => {
+                let a2s = axis(opts.a2_range, opts.grid);
+                let pts = a2s
+                    .iter()
+                    .flat_map(|&a2| a1s.iter().map(move |&a1| (a1, a2)))
+                    .collect();
+                (a2s, pts)
+            }
+            Constraint::FixedEnergy { .. } => {
+                let pts: Vec<(f64, f64)> = a1s.iter().map(|&a1| opts.point(&[a1])).collect();
+                (pts.iter().map(|p| p.1).collect(), pts)
+            }
+        };
+        let scores = vec![None; points.len()];
+        Ok(Self {
+            options: opts.clone(),
+            constraint: opts.constraint.describe(),
+            a1s,
+            a2s,
+            points,
+            scores,
+        })
+    }
+
+    /// The scores of the designs `points[k]` for `indices` (in parallel,
+    /// in that order): None where inadmissible, out of the bounds, or
+    /// where the design's diagram fails. The one route of every map score.
+    pub fn score(&self, indices: &[usize]) -> Result<Vec<Option<DesignScores>>> {
+        let opts = &self.options;
+        let points = indices
+            .iter()
+            .map(|&k| {
+                self.points
+                    .get(k)
+                    .copied()
+                    .ok_or_else(|| CapsizeError::InvalidParameter {
+                        name: "design index",
+                        reason: format!("{k} is not below the map's {} designs", self.points.len()),
+                    })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(points
+            .par_iter()
+            .map(|&(a1, a2)| {
+                if !opts.in_bounds(a1, a2) || admissible(a1, a2).is_err() {
+                    return None;
+                }
+                // The options were checked: a failure here is this design's
+                // (no separatrix found next to the edge, a response not
+                // followed), and the design gets no value.
+                design_scores(a1, a2, opts).ok()
+            })
+            .collect())
+    }
+
     /// The best map point of `c`: (index, value).
     pub fn best(&self, c: Criterion) -> Option<(usize, f64)> {
         self.scores

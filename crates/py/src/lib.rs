@@ -4,6 +4,7 @@
 
 mod basin;
 mod convert;
+mod design;
 mod errors;
 mod hydro;
 mod loci;
@@ -27,6 +28,7 @@ fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(parse_range, m)?)?;
     hydro::register(m)?;
     ship::register(m)?;
+    design::register(m)?;
     let roll_mod = PyModule::new(m.py(), "roll")?;
     roll::register(&roll_mod)?;
     basin::register(&roll_mod)?;

@@ -63,7 +63,10 @@ impl SweepSpec {
 /// Runs `f` on a rayon pool of `threads` threads (one pool per size and
 /// process, kept), or on the global pool for `None`. Results do not depend
 /// on the number of threads.
-fn on_pool<R: Send>(threads: Option<usize>, f: impl FnOnce() -> R + Send) -> PyResult<R> {
+pub(crate) fn on_pool<R: Send>(
+    threads: Option<usize>,
+    f: impl FnOnce() -> R + Send,
+) -> PyResult<R> {
     let Some(n) = threads else {
         return Ok(f());
     };

@@ -5,6 +5,7 @@ y to port, z up; heel to port and trim by the bow are positive.
 """
 
 import os
+import pathlib
 from typing import Any, Optional, Sequence
 
 import numpy as np
@@ -171,3 +172,128 @@ def parse_range(s: str) -> list[float]:
 def imo_criteria(heels: Sequence[float], gz: Sequence[float], gm0: float, flooding_angle: Optional[float] = None) -> list[dict[str, Any]]:
     """The IMO 2008 IS Code general criteria (Part A 2.2) on a GZ curve of at least two points;
     areas and maxima are taken within the downflooding angle θf (0 < θf <= 180)."""
+
+# ---- designing against capsize (the seed's sections 3-5) -------------------
+#
+# The seventh-order restoring curve R(x) = x + a1*x^3 - a2*x^5 + (-1 - a1 + a2)*x^7
+# (x = phi/phi_v, so R(+-1) = 0). The design options, shared by design_scores,
+# design_map, DesignStore and capsize.distributed.design_map (the defaults are
+# capsize::design::DesignOptions's, as `capsize design`):
+#   zeta=0.1            linear damping ratio
+#   phi_v_deg=50.0      angle of vanishing stability (deg), for Ak
+#   omega_min=0.5, omega_max=1.3, omega_points=21
+#                       Omega1, Omega2 (the area criteria's limits) and the points between
+#   method="hb-7"       the wedge's method: "hb-N" or "shooting"
+#   one_harmonic=True   also the one-harmonic balance, for comparison
+#   f_max=1.0           the largest F followed along each response
+#   a1_range=(-2.0, 2.0), a2_range=(-2.0, 4.0)
+#                       the bounds of the map (finite, lo < hi)
+#   grid=21             map points per axis (2..=401)
+#   energy=None         None: constraint (c), every admissible design in the bounds;
+#                       a value E: constraint (a), the energy to the vanishing angle
+#                       (9 + 3*a1 - a2)/24 = E, the designs on a2 = 9 + 3*a1 - 24*E
+# Bad options (a bound that is empty, bounds excluding the whole admissible region,
+# an energy no admissible curve in the bounds has, zeta or f_max or phi_v <= 0, an
+# unknown method) raise ValueError.
+
+def admissible(a1: float, a2: float) -> None:
+    """None if R is a capsize model: R > 0 on (0, 1) with the saddles exactly at +-1
+    (a2 < a2_max(a1) = 3 + 2*a1 for a1 >= -3); else ValueError saying why
+    (R'(1) >= 0, or the zero of R inside (0, 1))."""
+
+def design_scores(
+    a1: float,
+    a2: float,
+    *,
+    zeta: float = 0.1,
+    phi_v_deg: float = 50.0,
+    omega_min: float = 0.5,
+    omega_max: float = 1.3,
+    omega_points: int = 21,
+    method: str = "hb-7",
+    one_harmonic: bool = True,
+    f_max: float = 1.0,
+    a1_range: tuple[float, float] = (-2.0, 2.0),
+    a2_range: tuple[float, float] = (-2.0, 4.0),
+    grid: int = 21,
+    energy: Optional[float] = None,
+) -> dict[str, Optional[float]]:
+    """The seed's criteria of the design (a1, a2), each a wave slope Ak (larger is safer):
+    a1, a2; energy (the integral of R over (0, 1)); melnikov_ak_min and melnikov_omega
+    (criterion 1 and its Omega), melnikov_area (criterion 2, over [omega_min, omega_max]);
+    wedge_ak0 and wedge_omega (the wedge's lowest point, None if it has none on the grid),
+    wedge_area; one_harmonic_ak0, one_harmonic_area (None unless one_harmonic). The same
+    bits as the map's entry at (a1, a2). ValueError if (a1, a2) is inadmissible, if its
+    diagram has no separatrix (too close to the admissible edge), or for bad options
+    (the bounds, grid and energy are checked but not used here)."""
+
+def design_map(
+    *,
+    zeta: float = 0.1,
+    phi_v_deg: float = 50.0,
+    omega_min: float = 0.5,
+    omega_max: float = 1.3,
+    omega_points: int = 21,
+    method: str = "hb-7",
+    one_harmonic: bool = True,
+    f_max: float = 1.0,
+    a1_range: tuple[float, float] = (-2.0, 2.0),
+    a2_range: tuple[float, float] = (-2.0, 4.0),
+    grid: int = 21,
+    energy: Optional[float] = None,
+) -> dict[str, Any]:
+    """The seed's criteria over a grid of designs, in parallel (as `capsize design`'s map).
+
+    Keys: ``a1`` (grid,) the columns' a1; ``a2``: free, (grid,) the rows' a2; fixed
+    energy, (grid,) the line's a2 at each a1; ``constraint`` (the constraint in words);
+    ``options`` (the options used, a dict); and arrays of shape (len(a2), len(a1)) (free,
+    row 0 at the lowest a2) or (grid,) (fixed energy): ``admissible`` and ``scored``
+    (bool), and float64 ``energy``, ``melnikov_ak_min``, ``melnikov_omega``,
+    ``melnikov_area``, ``wedge_ak0``, ``wedge_omega``, ``wedge_area``,
+    ``one_harmonic_ak0``, ``one_harmonic_area`` (the keys of design_scores). A value is
+    NaN only where the design is not scored (inadmissible, outside the a2 bounds on the
+    energy line, or its diagram failed next to the admissible edge) or where it does not
+    exist (no wedge lowest point; the one-harmonic values without one_harmonic)."""
+
+class DesignStore:
+    """The resumable JSON-lines file of a design map (capsize.distributed.design_map's
+    store): a header of the map's configuration (its options without max_iters) and one
+    line per finished row (free: one a2 with all its a1; fixed energy: one design).
+    Opening a file of another configuration raises OSError."""
+
+    def __init__(
+        self,
+        path: str | os.PathLike[str],
+        *,
+        zeta: float = 0.1,
+        phi_v_deg: float = 50.0,
+        omega_min: float = 0.5,
+        omega_max: float = 1.3,
+        omega_points: int = 21,
+        method: str = "hb-7",
+        one_harmonic: bool = True,
+        f_max: float = 1.0,
+        a1_range: tuple[float, float] = (-2.0, 2.0),
+        a2_range: tuple[float, float] = (-2.0, 4.0),
+        grid: int = 21,
+        energy: Optional[float] = None,
+    ) -> None: ...
+    @property
+    def spec(self) -> str:
+        """The map's configuration, the JSON of the header line (what the units read)."""
+    @property
+    def path(self) -> pathlib.Path: ...
+    @property
+    def rows(self) -> int:
+        """Rows of the map: len(a2) (free) or grid (fixed energy)."""
+    @property
+    def row_len(self) -> int:
+        """Designs per row: len(a1) (free) or 1 (fixed energy)."""
+    @property
+    def done(self) -> list[int]:
+        """The rows stored, in increasing order."""
+    def append(self, lines: Sequence[str]) -> None:
+        """Appends rows (store lines from the units), checked against the map, flushed to disk."""
+    def result(self) -> dict[str, Any]:
+        """The finished map as design_map returns it, bit for bit; ValueError while rows are missing."""
+    def __len__(self) -> int: ...

@@ -1,4 +1,4 @@
-"""Integrity maps and curves, GZ sweeps and roll sweeps on a Dask cluster.
+"""Integrity maps and curves, design maps, GZ sweeps and roll sweeps on a Dask cluster.
 
 ``pip install capsize[distributed]`` adds Dask. Every function takes a
 ``client``: a ``dask.distributed.Client`` (of a ``LocalCluster`` or of a
@@ -15,9 +15,13 @@ CLI or by these functions, and the other way round. A worker that dies loses
 nothing (Dask computes its units again); an interrupted client resumes from
 the store.
 
-Extension point: a new workload (the design maps of the design issue) is a
-pair of unit functions in ``crates/py/src/sweep_units.rs`` plus a store
-kind, planned as a list of :class:`Unit` and run by :func:`run_units`.
+Design maps (:func:`design_map`) are cut into runs of rows of the (a1, a2)
+map, scored by the route of the in-process ``capsize.design_map`` and
+streamed, in row order, into a resumable ``capsize.DesignStore``.
+
+Extension point: a new workload is a unit function in
+``crates/py/src/sweep_units.rs`` (or its area's file) plus a store kind,
+planned as a list of :class:`Unit` and run by :func:`run_units`.
 
 The command line mirrors ``capsize integrity-map`` / ``capsize integrity``:
 ``python -m capsize.distributed integrity-map ... --scheduler tcp://HOST:8786``
@@ -26,6 +30,7 @@ or ``--workers N``.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import tempfile
@@ -46,6 +51,8 @@ __all__ = [
     "default_points_per_task",
     "integrity_map",
     "integrity_curve",
+    "design_map",
+    "default_rows_per_task",
     "gz_sweep",
     "roll_sweeps",
     "run_units",
@@ -401,6 +408,114 @@ def integrity_curve(
                  attractor_cycles)
     return _integrity(model, [model.omega], forcings, False, client, store, points_per_task,
                       threads_per_task, progress, stats, grid)
+
+
+# ---- design maps -----------------------------------------------------------
+
+#: Single-threaded CPU seconds one admissible design costs per Omega point
+#: and per wedge method (HB-7, and the one-harmonic balance if asked): 3.1 ms
+#: measured on this project's machine (rows of the 21 x 21 map of the
+#: defaults); inadmissible designs cost nothing, so a row's estimate is an
+#: upper bound.
+DESIGN_SECONDS_PER_OMEGA = 3.0e-3
+
+#: Seconds of single-threaded work one design task should hold.
+TARGET_DESIGN_TASK_SECONDS = 2.0
+
+
+def default_rows_per_task(row_len: int, omega_points: int = 21, one_harmonic: bool = True) -> int:
+    """Rows per design task for about :data:`TARGET_DESIGN_TASK_SECONDS` of
+    single-threaded work each (rows of ``row_len`` designs, each of
+    ``omega_points`` Omega points), at least 1."""
+    per_row = max(1, row_len) * max(1, omega_points) * (2 if one_harmonic else 1) * DESIGN_SECONDS_PER_OMEGA
+    return max(1, int(round(TARGET_DESIGN_TASK_SECONDS / per_row)))
+
+
+def _design_task(version, spec, rows, threads):
+    _require_version(version)
+    return _timed(lambda: _capsize._design_unit(spec, rows, threads))
+
+
+def design_map(
+    client: Any = None,
+    *,
+    rows_per_task: Optional[int] = None,
+    store: Optional[str] = None,
+    threads_per_task: int = 1,
+    progress: Optional[Callable[[int, int], None]] = None,
+    stats: Optional[Dict[str, Any]] = None,
+    **options: Any,
+) -> Dict[str, Any]:
+    """``capsize.design_map(**options)`` on ``client``, streamed into ``store``.
+
+    Returns the same dict (``a1``, ``a2``, ``constraint``, ``options``,
+    ``admissible``, ``scored`` and one array per criterion), bit for bit,
+    whatever the number of workers and ``rows_per_task``. The map is cut
+    into rows (under the free constraint one a2 with all its a1; under a
+    fixed ``energy`` one design each), ``rows_per_task`` rows per task
+    (default :func:`default_rows_per_task`), each task on
+    ``threads_per_task`` threads (``client=None``: in this process on all
+    cores). ``store`` is a JSON-lines path (``capsize.DesignStore``): rows
+    already in it are skipped, each new one is flushed in row order; a store
+    of another configuration is refused (OSError). Without ``store`` a
+    temporary file is used. ``progress(rows done, rows)`` is called after
+    every flush; ``stats``, if a dict, receives ``tasks``, ``rows_per_task``,
+    ``task_seconds`` and ``task_spans`` as for :func:`integrity_map`. Bad
+    options raise ValueError, before any task is sent."""
+    if threads_per_task < 1:
+        raise ValueError(f"threads_per_task must be >= 1, got {threads_per_task}")
+    tmp = None
+    path = store
+    if path is None:
+        tmp = tempfile.mkdtemp(prefix="capsize_design_")
+        path = os.path.join(tmp, "design.jsonl")
+    try:
+        s = _capsize.DesignStore(os.fspath(path), **options)
+        if rows_per_task is None:
+            o = json.loads(s.spec)["options"]
+            rows_per_task = default_rows_per_task(s.row_len, o["omega_points"], o["one_harmonic"])
+        if int(rows_per_task) < 1:
+            raise ValueError(f"rows_per_task must be >= 1, got {rows_per_task}")
+        rows_per_task = int(rows_per_task)
+        if client is not None:
+            check_versions(client)
+        threads = None if client is None else threads_per_task
+        done = set(s.done)
+        pending = [r for r in range(s.rows) if r not in done]
+        version, spec = _version(), s.spec
+        units = [
+            Unit(_design_task, (version, spec, pending[k:k + rows_per_task], threads),
+                 keys=pending[k:k + rows_per_task])
+            for k in range(0, len(pending), rows_per_task)
+        ]
+        # Rows reach the store in order, so its bytes do not depend on the
+        # split; rows finished early wait here.
+        ready: Dict[int, str] = {}
+        nxt = 0
+
+        def on_result(k: int, lines: Any) -> None:
+            nonlocal nxt
+            for row, line in zip(units[k].keys, lines):
+                ready[row] = line
+            batch = []
+            while nxt < len(pending) and pending[nxt] in ready:
+                batch.append(ready.pop(pending[nxt]))
+                nxt += 1
+            if batch:
+                s.append(batch)
+                if progress is not None:
+                    progress(len(s), s.rows)
+
+        spans = run_units(client, units, on_result)
+        if stats is not None:
+            stats["tasks"] = len(units)
+            stats["rows_per_task"] = rows_per_task
+            stats["task_seconds"] = [e - b for _, b, e in spans]
+            stats["task_spans"] = spans
+        return s.result()
+    finally:
+        if tmp is not None:
+            shutil.rmtree(tmp, ignore_errors=True)
 
 
 # ---- sweeps over hulls and loadings, and roll sweeps ----------------------

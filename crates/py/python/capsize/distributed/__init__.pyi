@@ -1,4 +1,4 @@
-"""Integrity maps and curves, GZ sweeps and roll sweeps on a Dask cluster."""
+"""Integrity maps and curves, design maps, GZ sweeps and roll sweeps on a Dask cluster."""
 
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
@@ -86,6 +86,38 @@ def integrity_curve(
     attractor_cycles: int = 200,
 ) -> Dict[str, npt.NDArray[np.float64]]:
     """capsize.roll.integrity_curve on `client`, streamed into `store` (capsize integrity's file)."""
+
+DESIGN_SECONDS_PER_OMEGA: float
+TARGET_DESIGN_TASK_SECONDS: float
+
+def default_rows_per_task(row_len: int, omega_points: int = 21, one_harmonic: bool = True) -> int:
+    """Rows per design task for about TARGET_DESIGN_TASK_SECONDS of single-threaded work, at least 1."""
+
+def design_map(
+    client: Any = None,
+    *,
+    rows_per_task: Optional[int] = None,
+    store: Optional[str] = None,
+    threads_per_task: int = 1,
+    progress: Optional[Callable[[int, int], None]] = None,
+    stats: Optional[Dict[str, Any]] = None,
+    zeta: float = 0.1,
+    phi_v_deg: float = 50.0,
+    omega_min: float = 0.5,
+    omega_max: float = 1.3,
+    omega_points: int = 21,
+    method: str = "hb-7",
+    one_harmonic: bool = True,
+    f_max: float = 1.0,
+    a1_range: Tuple[float, float] = (-2.0, 2.0),
+    a2_range: Tuple[float, float] = (-2.0, 4.0),
+    grid: int = 21,
+    energy: Optional[float] = None,
+) -> Dict[str, Any]:
+    """capsize.design_map(**options) on `client` (None: here, on all cores), in tasks of
+    `rows_per_task` rows of the map, streamed in row order into the resumable JSONL `store`
+    (capsize.DesignStore; another configuration's is refused, OSError); bit for bit whatever
+    the split. progress(rows done, rows); stats as integrity_map's (plus rows_per_task)."""
 
 def gz_sweep(
     hulls: Sequence[Hull],

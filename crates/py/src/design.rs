@@ -1,0 +1,494 @@
+//! Python bindings: designing against capsize (`capsize::design`): the
+//! admissible seventh-order curves R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷,
+//! the seed's four criteria at one design and over a map of (a1, a2), and
+//! the units and resumable store of a distributed map
+//! (`capsize.distributed.design_map`).
+//!
+//! A distributed map is cut into *rows*: under constraint (c) (free) a row
+//! is one a2 of the map with all its a1; under (a) (fixed energy) the map is
+//! one point per a1 and each point is a row. A unit scores a list of rows by
+//! [`DesignMap::score`], the route of the in-process [`design_map`], so the
+//! numbers are the same bits whatever the split. The store is a JSON-lines
+//! file ([`SweepStore`]): a header of the map's configuration (the options
+//! without `max_iters`, which only the optimiser reads) and one line per
+//! finished row.
+
+use crate::convert::to_py;
+use crate::errors::capsize_err;
+use crate::sweep_units::on_pool;
+use capsize::design::{Constraint, DesignMap, DesignOptions, DesignScores, admissible as adm};
+use capsize_roll::sweep_store::SweepStore;
+use numpy::PyArray1;
+use numpy::prelude::*;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::collections::{BTreeSet, HashSet};
+use std::path::PathBuf;
+
+/// The options of a design map from the Python keywords (None: the
+/// default of [`DesignOptions`]; `energy` None is constraint (c), a value
+/// constraint (a)).
+#[allow(clippy::too_many_arguments)]
+fn design_options(
+    zeta: Option<f64>,
+    phi_v_deg: Option<f64>,
+    omega_min: Option<f64>,
+    omega_max: Option<f64>,
+    omega_points: Option<usize>,
+    method: Option<String>,
+    one_harmonic: Option<bool>,
+    f_max: Option<f64>,
+    a1_range: Option<(f64, f64)>,
+    a2_range: Option<(f64, f64)>,
+    grid: Option<usize>,
+    energy: Option<f64>,
+) -> PyResult<DesignOptions> {
+    let d = DesignOptions::default();
+    let o = DesignOptions {
+        zeta: zeta.unwrap_or(d.zeta),
+        phi_v_deg: phi_v_deg.unwrap_or(d.phi_v_deg),
+        omega_min: omega_min.unwrap_or(d.omega_min),
+        omega_max: omega_max.unwrap_or(d.omega_max),
+        omega_points: omega_points.unwrap_or(d.omega_points),
+        method: method.unwrap_or(d.method),
+        one_harmonic: one_harmonic.unwrap_or(d.one_harmonic),
+        f_max: f_max.unwrap_or(d.f_max),
+        a1_range: a1_range.unwrap_or(d.a1_range),
+        a2_range: a2_range.unwrap_or(d.a2_range),
+        grid: grid.unwrap_or(d.grid),
+        constraint: match energy {
+            Some(energy) => Constraint::FixedEnergy { energy },
+            None => Constraint::Free,
+        },
+        max_iters: d.max_iters,
+    };
+    o.check().map_err(capsize_err)?;
+    Ok(o)
+}
+
+/// The configuration a map's store is keyed by: its kind and its options
+/// without `max_iters` (the optimiser's, not the map's).
+fn map_config(o: &DesignOptions) -> PyResult<Value> {
+    let mut v = serde_json::to_value(o).map_err(json_err)?;
+    if let Value::Object(m) = &mut v {
+        m.remove("max_iters");
+    }
+    Ok(serde_json::json!({ "kind": "design_map", "options": v }))
+}
+
+/// The options of a map's spec ([`map_config`]'s JSON), checked.
+fn parse_spec(spec: &str) -> PyResult<DesignOptions> {
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Spec {
+        kind: String,
+        options: DesignOptions,
+    }
+    let s: Spec = serde_json::from_str(spec)
+        .map_err(|e| PyValueError::new_err(format!("invalid design map spec: {e}")))?;
+    if s.kind != "design_map" {
+        return Err(PyValueError::new_err(format!(
+            "invalid design map spec: kind {:?}, expected \"design_map\"",
+            s.kind
+        )));
+    }
+    s.options.check().map_err(capsize_err)?;
+    Ok(s.options)
+}
+
+fn json_err(e: serde_json::Error) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// The map's rows: (number of rows, designs per row).
+fn rows(map: &DesignMap) -> (usize, usize) {
+    match map.options.constraint {
+        Constraint::Free => (map.a2s.len(), map.a1s.len()),
+        Constraint::FixedEnergy { .. } => (map.points.len(), 1),
+    }
+}
+
+/// One finished row of a map: a store line.
+#[derive(Serialize, Deserialize)]
+struct DesignRow {
+    row: usize,
+    scores: Vec<Option<DesignScores>>,
+}
+
+/// The map as Python sees it: a dict of numpy arrays (see the stubs).
+fn map_dict<'py>(py: Python<'py>, map: &DesignMap) -> PyResult<Bound<'py, PyDict>> {
+    let shape: Vec<usize> = match map.options.constraint {
+        Constraint::Free => vec![map.a2s.len(), map.a1s.len()],
+        Constraint::FixedEnergy { .. } => vec![map.points.len()],
+    };
+    let d = PyDict::new(py);
+    d.set_item("a1", PyArray1::from_slice(py, &map.a1s))?;
+    d.set_item("a2", PyArray1::from_slice(py, &map.a2s))?;
+    d.set_item("constraint", &map.constraint)?;
+    d.set_item("options", to_py(py, &map_config(&map.options)?["options"])?)?;
+    let adm: Vec<bool> = map
+        .points
+        .iter()
+        .map(|&(a1, a2)| adm(a1, a2).is_ok())
+        .collect();
+    d.set_item(
+        "admissible",
+        PyArray1::from_vec(py, adm).reshape(shape.clone())?,
+    )?;
+    let scored: Vec<bool> = map.scores.iter().map(Option::is_some).collect();
+    d.set_item(
+        "scored",
+        PyArray1::from_vec(py, scored).reshape(shape.clone())?,
+    )?;
+    type Field = fn(&DesignScores) -> Option<f64>;
+    let fields: [(&str, Field); 9] = [
+        ("energy", |s| Some(s.energy)),
+        ("melnikov_ak_min", |s| Some(s.melnikov_ak_min)),
+        ("melnikov_omega", |s| Some(s.melnikov_omega)),
+        ("melnikov_area", |s| Some(s.melnikov_area)),
+        ("wedge_ak0", |s| s.wedge_ak0),
+        ("wedge_omega", |s| s.wedge_omega),
+        ("wedge_area", |s| Some(s.wedge_area)),
+        ("one_harmonic_ak0", |s| s.one_harmonic_ak0),
+        ("one_harmonic_area", |s| s.one_harmonic_area),
+    ];
+    for (name, f) in fields {
+        let v: Vec<f64> = map
+            .scores
+            .iter()
+            .map(|s| s.as_ref().and_then(f).unwrap_or(f64::NAN))
+            .collect();
+        d.set_item(name, PyArray1::from_vec(py, v).reshape(shape.clone())?)?;
+    }
+    Ok(d)
+}
+
+/// None if R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷ is a capsize model
+/// (R > 0 on (0, 1), saddles exactly at ±1); else ValueError saying why.
+#[pyfunction]
+fn admissible(a1: f64, a2: f64) -> PyResult<()> {
+    adm(a1, a2).map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// The seed's criteria of the design (a1, a2): a dict of floats (None
+/// where a value does not exist: no wedge lowest point, or the one-harmonic
+/// balance not asked for).
+#[pyfunction]
+#[pyo3(signature = (a1, a2, *, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
+    omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
+    grid=None, energy=None))]
+#[allow(clippy::too_many_arguments)]
+fn design_scores<'py>(
+    py: Python<'py>,
+    a1: f64,
+    a2: f64,
+    zeta: Option<f64>,
+    phi_v_deg: Option<f64>,
+    omega_min: Option<f64>,
+    omega_max: Option<f64>,
+    omega_points: Option<usize>,
+    method: Option<String>,
+    one_harmonic: Option<bool>,
+    f_max: Option<f64>,
+    a1_range: Option<(f64, f64)>,
+    a2_range: Option<(f64, f64)>,
+    grid: Option<usize>,
+    energy: Option<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = design_options(
+        zeta,
+        phi_v_deg,
+        omega_min,
+        omega_max,
+        omega_points,
+        method,
+        one_harmonic,
+        f_max,
+        a1_range,
+        a2_range,
+        grid,
+        energy,
+    )?;
+    let s = py
+        .detach(|| capsize::design::design_scores(a1, a2, &o))
+        .map_err(capsize_err)?;
+    to_py(py, &s)
+}
+
+/// The seed's criteria over the map of designs (in parallel): a dict of
+/// numpy arrays (see the stubs).
+#[pyfunction]
+#[pyo3(signature = (*, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
+    omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
+    grid=None, energy=None))]
+#[allow(clippy::too_many_arguments)]
+fn design_map<'py>(
+    py: Python<'py>,
+    zeta: Option<f64>,
+    phi_v_deg: Option<f64>,
+    omega_min: Option<f64>,
+    omega_max: Option<f64>,
+    omega_points: Option<usize>,
+    method: Option<String>,
+    one_harmonic: Option<bool>,
+    f_max: Option<f64>,
+    a1_range: Option<(f64, f64)>,
+    a2_range: Option<(f64, f64)>,
+    grid: Option<usize>,
+    energy: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let o = design_options(
+        zeta,
+        phi_v_deg,
+        omega_min,
+        omega_max,
+        omega_points,
+        method,
+        one_harmonic,
+        f_max,
+        a1_range,
+        a2_range,
+        grid,
+        energy,
+    )?;
+    let map = py
+        .detach(|| capsize::design::design_map(&o))
+        .map_err(capsize_err)?;
+    map_dict(py, &map)
+}
+
+/// The store lines of the rows `rows` of the design map `spec` (a
+/// `DesignStore.spec`), in that order, on `threads` rayon threads (default:
+/// all cores).
+#[pyfunction]
+#[pyo3(signature = (spec, rows, threads=None))]
+fn _design_unit(
+    py: Python<'_>,
+    spec: &str,
+    rows: Vec<usize>,
+    threads: Option<usize>,
+) -> PyResult<Vec<String>> {
+    let o = parse_spec(spec)?;
+    let map = DesignMap::unscored(&o).map_err(capsize_err)?;
+    let (n, w) = self::rows(&map);
+    if let Some(r) = rows.iter().find(|&&r| r >= n) {
+        return Err(PyValueError::new_err(format!(
+            "row {r} is not below the map's {n} rows"
+        )));
+    }
+    let indices: Vec<usize> = rows.iter().flat_map(|&r| r * w..(r + 1) * w).collect();
+    let scores = py
+        .detach(|| on_pool(threads, || map.score(&indices)))?
+        .map_err(capsize_err)?;
+    rows.iter()
+        .zip(scores.chunks(w))
+        .map(|(&row, s)| {
+            SweepStore::<DesignRow>::line(&DesignRow {
+                row,
+                scores: s.to_vec(),
+            })
+            .map_err(crate::errors::roll_err)
+        })
+        .collect()
+}
+
+/// The resumable results file of a design map: a JSON-lines file whose
+/// header is the map's configuration (its options, without `max_iters`) and
+/// each further line one finished row. Opening an existing file of the same
+/// map returns its rows; one of another configuration is refused (OSError).
+///
+/// `DesignStore(path, **options)` takes the options of `design_map`.
+#[pyclass(name = "DesignStore", module = "capsize")]
+pub struct PyDesignStore {
+    store: SweepStore<DesignRow>,
+    spec: String,
+    map: DesignMap,
+    done: BTreeSet<usize>,
+}
+
+#[pymethods]
+impl PyDesignStore {
+    #[new]
+    #[pyo3(signature = (path, *, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
+        omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None,
+        a2_range=None, grid=None, energy=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn py_new(
+        py: Python<'_>,
+        path: PathBuf,
+        zeta: Option<f64>,
+        phi_v_deg: Option<f64>,
+        omega_min: Option<f64>,
+        omega_max: Option<f64>,
+        omega_points: Option<usize>,
+        method: Option<String>,
+        one_harmonic: Option<bool>,
+        f_max: Option<f64>,
+        a1_range: Option<(f64, f64)>,
+        a2_range: Option<(f64, f64)>,
+        grid: Option<usize>,
+        energy: Option<f64>,
+    ) -> PyResult<Self> {
+        let o = design_options(
+            zeta,
+            phi_v_deg,
+            omega_min,
+            omega_max,
+            omega_points,
+            method,
+            one_harmonic,
+            f_max,
+            a1_range,
+            a2_range,
+            grid,
+            energy,
+        )?;
+        let config = map_config(&o)?;
+        let spec = serde_json::to_string(&config).map_err(json_err)?;
+        let map = DesignMap::unscored(&o).map_err(capsize_err)?;
+        let (store, stored) = py
+            .detach(|| SweepStore::<DesignRow>::open(&path, &config))
+            .map_err(crate::errors::roll_err)?;
+        let mut s = Self {
+            store,
+            spec,
+            map,
+            done: BTreeSet::new(),
+        };
+        for r in stored {
+            s.check(&r)?;
+            s.fill(r);
+        }
+        Ok(s)
+    }
+
+    /// The map's spec: the JSON configuration of the store's header line
+    /// (what the units read).
+    #[getter]
+    fn spec(&self) -> &str {
+        &self.spec
+    }
+
+    /// The file's path.
+    #[getter]
+    fn path(&self) -> PathBuf {
+        self.store.path().to_path_buf()
+    }
+
+    /// The number of rows of the map: under (c) one per a2, under (a) one
+    /// per design.
+    #[getter]
+    fn rows(&self) -> usize {
+        rows(&self.map).0
+    }
+
+    /// Designs per row: len(a1) under (c), 1 under (a).
+    #[getter]
+    fn row_len(&self) -> usize {
+        rows(&self.map).1
+    }
+
+    /// The rows already stored, in increasing order.
+    #[getter]
+    fn done(&self) -> Vec<usize> {
+        self.done.iter().copied().collect()
+    }
+
+    /// Appends store lines (from the units), each checked against the map
+    /// (a row in range, not yet stored, its designs' a1 and a2 the map's)
+    /// and flushed to disk.
+    fn append(&mut self, py: Python<'_>, lines: Vec<String>) -> PyResult<()> {
+        let mut new: Vec<DesignRow> = Vec::with_capacity(lines.len());
+        let mut seen = HashSet::new();
+        for line in &lines {
+            let r: DesignRow = serde_json::from_str(line)
+                .map_err(|e| PyValueError::new_err(format!("not a store line ({e}): {line}")))?;
+            self.check(&r)?;
+            if self.done.contains(&r.row) || !seen.insert(r.row) {
+                return Err(PyValueError::new_err(format!(
+                    "the row {} is already stored",
+                    r.row
+                )));
+            }
+            new.push(r);
+        }
+        let store = &mut self.store;
+        py.detach(|| new.iter().try_for_each(|r| store.append(r)))
+            .map_err(crate::errors::roll_err)?;
+        for r in new {
+            self.fill(r);
+        }
+        Ok(())
+    }
+
+    /// The finished map as `capsize.design_map` returns it, bit for bit.
+    /// ValueError while rows are missing.
+    fn result<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        if self.done.len() != self.rows() {
+            return Err(PyValueError::new_err(format!(
+                "the map is not finished: {} of {} rows stored",
+                self.done.len(),
+                self.rows()
+            )));
+        }
+        map_dict(py, &self.map)
+    }
+
+    fn __len__(&self) -> usize {
+        self.done.len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "DesignStore({:?}, {} of {} rows)",
+            self.store.path().display(),
+            self.done.len(),
+            self.rows()
+        )
+    }
+}
+
+impl PyDesignStore {
+    /// Puts the checked row `r` into the map.
+    fn fill(&mut self, r: DesignRow) {
+        let w = rows(&self.map).1;
+        self.map.scores[r.row * w..(r.row + 1) * w].clone_from_slice(&r.scores);
+        self.done.insert(r.row);
+    }
+
+    /// Whether `r` is one of this map's rows: in range, of the row's length,
+    /// each score (if any) at its design's a1 and a2, bit for bit.
+    fn check(&self, r: &DesignRow) -> PyResult<()> {
+        let (n, w) = rows(&self.map);
+        let ok = r.row < n
+            && r.scores.len() == w
+            && r.scores.iter().enumerate().all(|(k, s)| {
+                let (a1, a2) = self.map.points[r.row * w + k];
+                s.as_ref().is_none_or(|s| {
+                    s.a1.to_bits() == a1.to_bits() && s.a2.to_bits() == a2.to_bits()
+                })
+            });
+        if ok {
+            Ok(())
+        } else {
+            Err(PyValueError::new_err(format!(
+                "the row {} ({} designs) is not one of this map's {n} rows of {w}",
+                r.row,
+                r.scores.len()
+            )))
+        }
+    }
+}
+
+/// Adds this area's classes and functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyDesignStore>()?;
+    m.add_function(wrap_pyfunction!(admissible, m)?)?;
+    m.add_function(wrap_pyfunction!(design_scores, m)?)?;
+    m.add_function(wrap_pyfunction!(design_map, m)?)?;
+    m.add_function(wrap_pyfunction!(_design_unit, m)?)?;
+    Ok(())
+}
