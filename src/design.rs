@@ -67,7 +67,7 @@ pub fn admissible(a1: f64, a2: f64) -> std::result::Result<(), Inadmissible> {
     if q_at_1 <= 0.0 {
         return bad(format!(
             "R'(1) = {} ≥ 0, so x = 1 is not a saddle (need a2 < 3 + 2·a1)",
-            -2.0 * q_at_1
+            0.0 - 2.0 * q_at_1 // +0, not −0, on the edge
         ));
     }
     // An interior minimum of Q on (0, 1) only when Q is convex with its
