@@ -211,9 +211,13 @@ def test_bitwise_identical_whatever_the_split(client, reference, tmp_path):
         _same(e, cd.design_map(client, rows_per_task=rpt, **ENERGY))
     # A store started in-process is finished on the cluster.
     p = tmp_path / "mixed.jsonl"
+
+    def stop(done, total):
+        raise Stop
+
     with pytest.raises(Stop):
-        cd.design_map(None, rows_per_task=1, store=str(p), progress=lambda d, t: (_ for _ in ()).throw(Stop()),
-                      **OPTS)
+        cd.design_map(None, rows_per_task=1, store=str(p), progress=stop, **OPTS)
+    assert len(capsize.DesignStore(str(p), **OPTS)) == 1
     _same(m, cd.design_map(client, rows_per_task=2, store=str(p), **OPTS))
     assert p.read_bytes() == (tmp_path / "d1.jsonl").read_bytes()
     with pytest.raises(ValueError):
