@@ -45,7 +45,7 @@ bilge = {{ kind = "round" }}
 
 [booklet]
 axis = "x"
-max_heel_deg = 36.0
+max_heel_deg = 60.0
 heel_step_deg = 0.25
 kn_heels_deg = [10.0, 20.0]
 kn_displacements_t = [2000.0, 2400.0]
@@ -117,7 +117,11 @@ fn a_box_barge_booklet_matches_hand_calculation() {
     let f = p.flooding.as_ref().unwrap();
     assert!((f.angle_deg - theta_f).abs() < 1e-8, "{} {theta_f}", f.angle_deg);
     assert_eq!(f.opening, "side vent");
-    let deck = ((D - t) / (B / 2.0)).atan().to_degrees();
+    // The bilge emerges (tan φ = T/(B/2)) before the deck edge immerses:
+    // the section is then a right triangle on the port side, with legs D up
+    // the side and b = 2·B·T/D along the bottom, so tan φ_deck = D/b.
+    assert!((t / (B / 2.0)).atan() < (D * D / (2.0 * B * t)).atan());
+    let deck = (D * D / (2.0 * B * t)).atan().to_degrees();
     assert!((p.deck_immersion_deg.unwrap() - deck).abs() < 1e-8);
     // GZ with the moving liquid, wall-sided: the hull's sin φ (GM + ½ BM
     // tan²φ) less (FSM/Δ) sin φ (1 + ½ tan²φ), while the tank's surface
