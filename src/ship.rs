@@ -231,6 +231,11 @@ impl Ship {
         })
     }
 
+    /// Whether the ship carries liquids with free surfaces.
+    pub fn has_liquids(&self) -> bool {
+        !self.liquids.is_empty()
+    }
+
     /// The hull.
     pub fn hull(&self) -> &Hull {
         &self.hull

@@ -263,18 +263,34 @@ impl ShipFile {
     /// Builds the ship: in its `[loading]`, or else in its first loading
     /// condition; with its roll particulars if the file has them.
     pub fn ship(&self, base: &Path) -> Result<Ship> {
+        self.ship_in(base, None)
+    }
+
+    /// Builds the ship in the loading condition named `condition`, or as
+    /// [`ShipFile::ship`] when `None`.
+    pub fn ship_in(&self, base: &Path, condition: Option<&str>) -> Result<Ship> {
         let hull = self.hull(base)?;
-        let ship = match &self.loading {
-            Some(l) => Ship::new(hull, self.hull.source.clone(), self.hull.rho, *l)?,
-            None => {
-                let first = self.conditions(&hull, base)?.into_iter().next().ok_or(
-                    CapsizeError::InvalidParameter {
-                        name: "ship file",
-                        reason: "give a [loading] table or [[conditions]] with a [lightship]"
+        let ship = match (&self.loading, condition) {
+            (Some(l), None) => Ship::new(hull, self.hull.source.clone(), self.hull.rho, *l)?,
+            _ => {
+                let all = self.conditions(&hull, base)?;
+                let names: Vec<&str> = all.iter().map(|c| c.name.as_str()).collect();
+                let chosen = match condition {
+                    None => all.first(),
+                    Some(n) => all.iter().find(|c| c.name == n),
+                }
+                .ok_or_else(|| CapsizeError::InvalidParameter {
+                    name: "ship file",
+                    reason: match condition {
+                        None => "give a [loading] table or [[conditions]] with a [lightship]"
                             .into(),
+                        Some(n) => format!(
+                            "no loading condition named {n:?} (conditions: {})",
+                            names.join(", ")
+                        ),
                     },
-                )?;
-                Ship::in_condition(hull, self.hull.source.clone(), self.hull.rho, &first)?
+                })?;
+                Ship::in_condition(hull, self.hull.source.clone(), self.hull.rho, chosen)?
             }
         };
         match &self.roll {

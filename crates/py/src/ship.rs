@@ -83,13 +83,16 @@ impl PyShip {
         Ok(Self { inner })
     }
 
-    /// A ship from its description file (TOML), as for `capsize diagram`.
+    /// A ship from its description file (TOML), as for `capsize diagram`:
+    /// in its `[loading]`, or in the loading condition named `condition`
+    /// (by default the first), the liquids in its tanks moving as it heels.
     #[staticmethod]
-    fn from_file(path: std::path::PathBuf) -> PyResult<Self> {
+    #[pyo3(signature = (path, condition=None))]
+    fn from_file(path: std::path::PathBuf, condition: Option<&str>) -> PyResult<Self> {
         let file = ShipFile::read(&path).map_err(capsize_err)?;
         let base = path.parent().unwrap_or(std::path::Path::new("."));
         Ok(Self {
-            inner: file.ship(base).map_err(capsize_err)?,
+            inner: file.ship_in(base, condition).map_err(capsize_err)?,
         })
     }
 
@@ -193,6 +196,11 @@ impl PyShip {
     /// Pickles the ship as its hull's mesh and its description.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyTuple>> {
         let s = &slf.get().inner;
+        if s.has_liquids() {
+            return Err(pyo3::exceptions::PyTypeError::new_err(
+                "a ship with liquids in its tanks cannot be pickled: send the ship file's path and the condition's name, and call Ship.from_file there",
+            ));
+        }
         let state = ShipState {
             hull: HullState::of(s.hull()),
             hull_source: s.hull_source.clone(),
@@ -212,7 +220,23 @@ impl PyShip {
     }
 }
 
-/// Registers the class.
+/// The stability booklet of the ship file at `path` (as `capsize
+/// booklet`), as nested dicts and lists; `capsize.booklet` turns its curves
+/// into numpy arrays.
+#[pyfunction]
+fn _booklet<'py>(py: Python<'py>, path: std::path::PathBuf) -> PyResult<Bound<'py, PyAny>> {
+    let b = py
+        .detach(|| {
+            let file = ShipFile::read(&path)?;
+            let base = path.parent().unwrap_or(std::path::Path::new("."));
+            capsize::booklet::booklet(&file, base)
+        })
+        .map_err(capsize_err)?;
+    to_py(py, &b)
+}
+
+/// Registers the class and the booklet.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<PyShip>()
+    m.add_class::<PyShip>()?;
+    m.add_function(wrap_pyfunction!(_booklet, m)?)
 }

@@ -9,3 +9,32 @@ from ._capsize import *  # noqa: F401,F403
 from . import roll
 
 __version__ = _capsize.__version__
+
+
+def booklet(path):
+    """The stability booklet of a ship description file (TOML), as
+    ``capsize booklet`` computes it: a dict with one page per loading
+    condition (``pages``), each with its loading, equilibrium, GZ curves,
+    θf, deck immersion, IS Code 2.2 and 2.3 criteria and KN cross curves.
+
+    The curves are numpy arrays: ``page["gz"]["heels_deg"]`` and
+    ``page["gz"]["gz_m"]`` (NaN where the hull does not balance), the same
+    for ``page["gz_conventional"]``, and ``page["kn"]["kn_m"]`` (one row per
+    displacement). Raises ValueError on a bad file or loading.
+    """
+    import numpy as np
+
+    b = _capsize._booklet(str(path))
+
+    def arr(v):
+        return np.array([np.nan if x is None else x for x in v], dtype=float)
+
+    for p in b["pages"]:
+        for key in ("gz", "gz_conventional"):
+            p[key]["heels_deg"] = arr(p[key]["heels_deg"])
+            p[key]["gz_m"] = arr(p[key]["gz_m"])
+        kn = p["kn"]
+        kn["heels_deg"] = arr(kn["heels_deg"])
+        kn["displacements_t"] = arr(kn["displacements_t"])
+        kn["kn_m"] = np.array([arr(row) for row in kn["kn_m"]], dtype=float)
+    return b

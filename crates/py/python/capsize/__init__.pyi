@@ -102,8 +102,11 @@ class Ship:
     """
     def __init__(self, hull: Hull, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, rho: float = 1.025, inertia: Optional[dict[str, Any]] = None, damping: Optional[dict[str, Any]] = None) -> None: ...
     @staticmethod
-    def from_file(path: str) -> "Ship":
-        """A ship from its TOML description file (as for `capsize diagram`)."""
+    def from_file(path: str, condition: str | None = None) -> "Ship":
+        """A ship from its TOML description file (as for `capsize diagram`): in its
+        [loading], or in the loading condition named `condition` (default: the
+        first), its tanks' liquids moving as it heels. Such a ship cannot be
+        pickled (TypeError): send the path and the condition's name instead."""
     @property
     def displacement(self) -> float:
         """Displacement Δ (t)."""
@@ -297,3 +300,12 @@ class DesignStore:
     def result(self) -> dict[str, Any]:
         """The finished map as design_map returns it, bit for bit; ValueError while rows are missing."""
     def __len__(self) -> int: ...
+
+
+def booklet(path: str) -> dict[str, Any]:
+    """The stability booklet of a ship description file (as `capsize booklet`):
+    one page per loading condition in `pages`, with the loading (Δ, G, FSM,
+    KG_fluid), equilibrium, free-trim GZ curves with the liquids moving and by
+    the conventional correction (numpy arrays `gz.heels_deg`, `gz.gz_m`, NaN
+    where unbalanced), θf, deck immersion, IS Code 2.2 and 2.3 criteria, and KN
+    cross curves (`kn.kn_m`, one row per displacement). Raises ValueError."""
