@@ -317,6 +317,17 @@ fn non_convex_and_holed_sections_are_capped_exactly() {
     let holed = ring.cut(&[plane([1.0, 0.0, 0.0], 0.5)]).unwrap();
     assert!(rel(holed.volume(), 12.0 * 1.5) < 1e-14);
     assert_close(holed.centroid(), Vec3::new(-0.25, 0.0, 0.0), 4.0, "ring");
+    // The hole is bridged into the outer loop, so the cap does not cover
+    // it: the surface is 2 × 12 + (16 + 8) × 1.5.
+    let all = holed.submerged(&plane([0.0, 0.0, 1.0], 10.0));
+    assert!(rel(all.wetted, 60.0) < 1e-14, "{}", all.wetted);
+    // Cut again by a slanted plane through the hole, and by one that
+    // misses it: the kernel agrees.
+    for (n, c) in [([1.0, 0.3, -0.2], 0.1), ([-0.2, 1.0, 0.1], 1.5)] {
+        let p = plane(n, c);
+        let v = holed.cut(&[p]).unwrap().volume();
+        assert!(rel(v, holed.submerged(&p).volume) < 1e-13, "{n:?}");
+    }
     let u = ring.cut(&[plane([0.0, 0.0, 1.0], 0.0)]).unwrap();
     assert!(rel(u.volume(), 6.0 * 3.0) < 1e-14);
     // z̄ of the U: the bottom bar (4 × 1 at z̄ = −1.5) and two legs
@@ -330,6 +341,8 @@ fn non_convex_and_holed_sections_are_capped_exactly() {
     // The U's waterplane at z = −0.2 is the two strips: area 2 × 3.
     let hs = u.submerged(&plane([0.0, 0.0, 1.0], -0.2));
     assert!(rel(hs.area, 6.0) < 1e-14);
+    let all = u.submerged(&plane([0.0, 0.0, 1.0], 10.0));
+    assert!(rel(all.wetted, 54.0) < 1e-14, "{}", all.wetted);
 }
 
 #[test]
@@ -400,4 +413,3 @@ fn every_bad_cut_is_a_typed_error() {
     // No planes: a copy.
     assert!(rel(hull.cut(&[]).unwrap().volume(), 120.0) < 1e-14);
 }
-

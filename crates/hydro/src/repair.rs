@@ -348,7 +348,8 @@ pub(crate) fn boundary_loops(
 }
 
 /// Triangulates the loop `lp` (vertex indices, in the cap's orientation) in
-/// its mean plane by ear clipping. Returns the triangles and a description
+/// its mean plane by ear clipping. A vertex may appear twice, where the loop
+/// runs along a bridge to a hole and back. Returns the triangles and a description
 /// of the plane, or why it cannot.
 pub(crate) fn cap_loop(
     vertices: &[[f64; 3]],
@@ -425,9 +426,11 @@ pub(crate) fn cap_loop(
         let convex = orient(a, b, c) > eps;
         let empty = convex
             && ring.iter().all(|&j| {
-                j == ia
-                    || j == ib
-                    || j == ic
+                // The corners themselves, also where a loop bridged to its
+                // holes passes them twice.
+                lp[j] == lp[ia]
+                    || lp[j] == lp[ib]
+                    || lp[j] == lp[ic]
                     || orient(a, b, q[j]) < -eps
                     || orient(b, c, q[j]) < -eps
                     || orient(c, a, q[j]) < -eps
