@@ -265,6 +265,9 @@ fn clip_and_cap(
     Ok(out)
 }
 
+/// A loop of vertices with its signed area about n (m²).
+type Ring = (Vec<u32>, f64);
+
 /// Joins each hole of a section (a cap loop turning clockwise about n) to
 /// the smallest outer loop around it, by a bridge from the hole's vertex of
 /// greatest ξ to the nearest outer vertex it sees (crossing no loop), so that
@@ -287,7 +290,7 @@ fn bridge_holes(vertices: &[[f64; 3]], loops: Vec<Vec<u32>>, plane: &Waterplane)
             .sum::<f64>()
             / 2.0
     };
-    let (mut outers, mut holes): (Vec<(Vec<u32>, f64)>, Vec<(Vec<u32>, f64)>) = loops
+    let (mut outers, mut holes): (Vec<Ring>, Vec<Ring>) = loops
         .into_iter()
         .map(|lp| {
             let a = area(&lp);
