@@ -195,6 +195,34 @@ fn a_cut_along_a_face_keeps_the_face_once() {
     assert_close(tank.centroid(), Vec3::new(-7.0, -2.0, 1.25), l, "tank");
 }
 
+/// The Wigley piece a ≤ x ≤ b, z ≤ h against the kernel: `hull` clipped
+/// by the waterplane z = h (analytic cap) against the cut (built cap), and
+/// the piece as the difference of the kernel's volumes of the part below
+/// z = h aft of x = b and aft of x = a.
+fn check_against_kernel(hull: &Hull, a: f64, bb: f64, h: f64) -> Hull {
+    let l = 100.0;
+    let below = hull.cut(&[plane([0.0, 0.0, 1.0], h)]).unwrap();
+    let s = hull.submerged(&plane([0.0, 0.0, 1.0], h));
+    assert!(rel(below.volume(), s.volume) < 1e-12);
+    assert_close(below.centroid(), s.cob, l, "below z = h");
+    let piece = hull
+        .cut(&[
+            plane([0.0, 0.0, 1.0], h),
+            plane([1.0, 0.0, 0.0], bb),
+            plane([-1.0, 0.0, 0.0], -a),
+        ])
+        .unwrap();
+    let (sb, sa) = (
+        below.submerged(&plane([1.0, 0.0, 0.0], bb)),
+        below.submerged(&plane([1.0, 0.0, 0.0], a)),
+    );
+    let v = sb.volume - sa.volume;
+    let m = sb.cob * sb.volume - sa.cob * sa.volume;
+    assert!(rel(piece.volume(), v) < 1e-12, "{} vs {v}", piece.volume());
+    assert_close(piece.centroid() * piece.volume(), m, l * v, "moment");
+    piece
+}
+
 #[test]
 fn a_wigley_piece_matches_the_kernel_and_the_analytic_offsets() {
     let (l, b, t) = (100.0, 10.0, 6.0);
@@ -202,29 +230,10 @@ fn a_wigley_piece_matches_the_kernel_and_the_analytic_offsets() {
     let mut errors = vec![];
     for n in [[16, 8, 4], [32, 16, 8], [64, 32, 16]] {
         let hull = wigley(n);
-        // Route 1, exact for the mesh: the kernel clips the hull by the
-        // waterplane z = h with an analytic cap; the cut builds its cap.
-        let below = hull.cut(&[plane([0.0, 0.0, 1.0], h)]).unwrap();
-        let s = hull.submerged(&plane([0.0, 0.0, 1.0], h));
-        assert!(rel(below.volume(), s.volume) < 1e-12);
-        assert_close(below.centroid(), s.cob, l, "below z = h");
-        // And the piece between the stations is the difference of the
-        // kernel's volumes of `below` aft of x = b and aft of x = a.
-        let piece = hull
-            .cut(&[
-                plane([0.0, 0.0, 1.0], h),
-                plane([1.0, 0.0, 0.0], bb),
-                plane([-1.0, 0.0, 0.0], -a),
-            ])
-            .unwrap();
-        let (sb, sa) = (
-            below.submerged(&plane([1.0, 0.0, 0.0], bb)),
-            below.submerged(&plane([1.0, 0.0, 0.0], a)),
-        );
-        let v = sb.volume - sa.volume;
-        let m = sb.cob * sb.volume - sa.cob * sa.volume;
-        assert!(rel(piece.volume(), v) < 1e-12, "{} vs {v}", piece.volume());
-        assert_close(piece.centroid() * piece.volume(), m, l * v, "moment");
+        // Route 1, exact for the mesh: the kernel. Also on stations and a
+        // vertex row (x = −25, 12.5 and z = 3 are on every mesh here).
+        check_against_kernel(&hull, -25.0, 12.5, 3.0);
+        let piece = check_against_kernel(&hull, a, bb, h);
         // Route 2: the analytic offsets y = ±(B/2)(1 − ξ²)(1 − ζ²).
         let x0 = (bb - a) - 4.0 / (3.0 * l * l) * (bb.powi(3) - a.powi(3));
         let x1 = (bb * bb - a * a) / 2.0 - (bb.powi(4) - a.powi(4)) / (l * l);
@@ -269,6 +278,11 @@ fn complementary_pieces_add_up_to_the_hull() {
         let sum = a.volume() + b.volume();
         assert!(rel(sum, v) < 1e-12, "{n:?} {c}: {sum} vs {v}");
         let ms = a.centroid() * a.volume() + b.centroid() * b.volume();
+        println!(
+            "{n:?}·p = {c}: volume rel error {:.1e}, moment error / (V L) {:.1e}",
+            rel(sum, v),
+            (ms - m).norm() / (v * 100.0)
+        );
         assert!(
             (ms - m).norm() <= 1e-12 * v * 100.0,
             "{n:?} {c}: {ms:?} vs {m:?}"
