@@ -6,7 +6,7 @@
 use capsize::hydro::builtin;
 use capsize::hydro::math::Vec3;
 use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{Hull, HydroError, Waterplane};
+use capsize::hydro::{Hull, HydroError, Tank, Waterplane};
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(1e-300)
@@ -426,4 +426,32 @@ fn every_bad_cut_is_a_typed_error() {
     );
     // No planes: a copy.
     assert!(rel(hull.cut(&[]).unwrap().volume(), 120.0) < 1e-14);
+}
+
+#[test]
+fn wing_tanks_cut_from_a_wigley_hull_are_mirror_images_and_fill_by_level() {
+    let hull = wigley([40, 12, 6]);
+    let inf = f64::INFINITY;
+    // Between stations at x = −10 and 15, above a tank top at z = 0.5,
+    // below z = 4, on each side of the centreline bulkhead y = 0.
+    let stbd = hull
+        .cut_box(Vec3::new(-10.0, -inf, 0.5), Vec3::new(15.0, 0.0, 4.0))
+        .unwrap();
+    let port = hull
+        .cut_box(Vec3::new(-10.0, 0.0, 0.5), Vec3::new(15.0, inf, 4.0))
+        .unwrap();
+    assert!(rel(stbd.volume(), port.volume()) < 1e-12);
+    let (cs, cp) = (stbd.centroid(), port.centroid());
+    assert!(cs.y < 0.0 && (cs.y + cp.y).abs() < 1e-12 * 100.0);
+    assert!((cs.x - cp.x).abs() < 1e-12 * 100.0 && (cs.z - cp.z).abs() < 1e-12 * 100.0);
+    // Both together are the piece without the centreline bulkhead.
+    let both = hull
+        .cut_box(Vec3::new(-10.0, -inf, 0.5), Vec3::new(15.0, inf, 4.0))
+        .unwrap();
+    assert!(rel(stbd.volume() + port.volume(), both.volume()) < 1e-12);
+    // As a tank, its liquid at level z = 2 is the piece cut at z = 2.
+    let tank = Tank::new("2S", stbd.clone(), 0.98).unwrap();
+    assert!(rel(tank.capacity_m3(), 0.98 * stbd.volume()) < 1e-15);
+    let lower = stbd.cut(&[plane([0.0, 0.0, 1.0], 2.0)]).unwrap();
+    assert!(rel(tank.volume_at_level(2.0).unwrap(), 0.98 * lower.volume()) < 1e-12);
 }
