@@ -424,6 +424,14 @@ fn every_bad_cut_is_a_typed_error() {
         hull.cut_box(Vec3::new(0.0, 0.0, 2.0), Vec3::new(1.0, 1.0, 1.0)),
         "exceeds",
     );
+    // A normal that is not unit: the half-space 2x ≤ 2 is x ≤ 1.
+    let half = hull
+        .cut(&[Waterplane {
+            n: Vec3::new(2.0, 0.0, 0.0),
+            c: 2.0,
+        }])
+        .unwrap();
+    assert!(rel(half.volume(), 6.0 * 4.0 * 3.0) < 1e-14);
     // No planes: a copy.
     assert!(rel(hull.cut(&[]).unwrap().volume(), 120.0) < 1e-14);
 }

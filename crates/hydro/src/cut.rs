@@ -43,8 +43,9 @@ enum Side {
 
 impl Hull {
     /// The part of the hull on the side n_k·p ≤ c_k of every plane k, as a
-    /// new closed hull (m, ship axes). The planes' normals need not be unit
-    /// (they are normalised with their offsets); no planes return a copy.
+    /// new closed hull (m, ship axes). The planes' normals need not be unit:
+    /// n and c are divided by |n|, which leaves the half-space as it is. No
+    /// planes return a copy.
     ///
     /// The piece is cut from the intact mesh: lost-buoyancy compartments of
     /// a damaged hull are not carried over. Errors:
@@ -57,7 +58,15 @@ impl Hull {
             .iter()
             .enumerate()
             .map(|(k, p)| {
-                Waterplane::new(p.n, p.c).map_err(|e| match e {
+                // {n·p ≤ c} = {n̂·p ≤ c/|n|}; a zero or non-finite |n| is
+                // refused by Waterplane::new.
+                let len = p.n.norm();
+                let c = if len > 0.0 && len.is_finite() {
+                    p.c / len
+                } else {
+                    p.c
+                };
+                Waterplane::new(p.n, c).map_err(|e| match e {
                     HydroError::InvalidParameter { name, reason } => HydroError::InvalidParameter {
                         name,
                         reason: format!("cutting plane {k}: {reason}"),
