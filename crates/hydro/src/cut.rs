@@ -453,7 +453,8 @@ mod tests {
             }])
             .unwrap();
         assert!(piece.warnings().is_empty(), "{:?}", piece.warnings());
-        let s = hull.submerged(&Waterplane::new(Vec3::new(1.0, 0.3, 0.2), 0.4).unwrap());
+        let s = hull
+            .submerged(&Waterplane::new(Vec3::new(1.0, 0.3, 0.2), 0.4 / 1.13f64.sqrt()).unwrap());
         assert!((piece.volume() - s.volume).abs() < 1e-12 * s.volume);
     }
 }
