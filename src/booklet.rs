@@ -17,7 +17,7 @@ use crate::ship_file::ShipFile;
 use crate::weather::{SimulatedRoll, theta1_simulated_code_wave};
 use capsize_hydro::criteria::{Criterion, imo_general};
 use capsize_hydro::math::Vec3;
-use capsize_hydro::openings::{Flooding, Opening};
+use capsize_hydro::openings::{Flooding, Opening, least_height};
 use capsize_hydro::weather::{
     Bilge, WeatherInputs, WeatherReport, weather_criterion, weather_criterion_with_theta1,
 };
@@ -260,9 +260,13 @@ pub fn booklet(file: &ShipFile, base: &Path) -> Result<Booklet> {
         Some(d) => d.clone(),
         None => default_kn_masses(&conditions, &hull, file.hull.rho),
     };
+    let geometry = Geometry {
+        deck_edge: hull.deck_edge(),
+        openings: file.openings.iter().map(Opening::point).collect(),
+    };
     let pages = conditions
         .into_par_iter()
-        .map(|c| page(file, &hull, c, &opts, &kn_masses))
+        .map(|c| page(file, &hull, &geometry, c, &opts, &kn_masses))
         .collect::<Result<Vec<_>>>()?;
     Ok(Booklet {
         name: file.name.clone(),
@@ -291,9 +295,16 @@ fn default_kn_masses(conditions: &[LoadingCondition], hull: &Hull, rho: f64) -> 
     (0..7).map(|k| a + (b - a) * f64::from(k) / 6.0).collect()
 }
 
+/// What the pages share: the deck edge and the openings' points.
+struct Geometry {
+    deck_edge: Vec<Vec3>,
+    openings: Vec<Vec3>,
+}
+
 fn page(
     file: &ShipFile,
     hull: &Hull,
+    geometry: &Geometry,
     condition: LoadingCondition,
     opts: &BookletOptions,
     kn_masses: &[f64],
@@ -319,13 +330,17 @@ fn page(
         Vec3::new(g.x, g.y, condition.kg_fluid_m),
     )?;
     let gz_conventional = GzLine::of(hull.gz_free_trim(&frozen, &heels, &o)?);
-    let flooding = if file.openings.is_empty() {
-        None
-    } else {
-        hull.flooding_angle(&load, &file.openings, &o, opts.max_heel_deg)?
-    };
-    let deck_immersion_deg = hull.deck_immersion_angle(&load, &o, opts.max_heel_deg)?;
-    let freeboard_m = hull.freeboard(&equilibrium_plane(&equilibrium)?);
+    // θf and the deck immersion on the exact curve's own waterplanes.
+    let flooding = hull
+        .immersion_on_curve(&load, &o, &gz.curve, &geometry.openings)?
+        .map(|(angle_deg, k)| Flooding {
+            angle_deg,
+            opening: file.openings[k].name.clone(),
+        });
+    let deck_immersion_deg = hull
+        .immersion_on_curve(&load, &o, &gz.curve, &geometry.deck_edge)?
+        .map(|(a, _)| a);
+    let freeboard_m = least_height(&geometry.deck_edge, &equilibrium_plane(&equilibrium)?);
     let theta_f = flooding.as_ref().map(|f| f.angle_deg);
     let judge = |line: &GzLine, gm0: f64| -> Result<Vec<Criterion>> {
         let (h, z) = line.balanced_run();

@@ -282,8 +282,9 @@ impl ShipFile {
                 .ok_or_else(|| CapsizeError::InvalidParameter {
                     name: "ship file",
                     reason: match condition {
-                        None => "give a [loading] table or [[conditions]] with a [lightship]"
-                            .into(),
+                        None => {
+                            "give a [loading] table or [[conditions]] with a [lightship]".into()
+                        }
                         Some(n) => format!(
                             "no loading condition named {n:?} (conditions: {})",
                             names.join(", ")
@@ -324,6 +325,7 @@ impl ShipTank {
                         "give the permeability as `permeability`, not @mu".into()
                     ));
                 }
+                check_inside(&t.name, &shape, hull)?;
                 shape
             }
             (None, Some(cut)) => {
@@ -338,7 +340,6 @@ impl ShipTank {
         };
         crate::error::positive("tank liquid density (t/m^3)", t.density_t_m3)
             .map_err(|e| bad(e.to_string()))?;
-        check_inside(&t.name, &shape, hull)?;
         Ok(ShipTank {
             tank: Tank::new(t.name.clone(), shape, t.permeability)?,
             density_t_m3: t.density_t_m3,
@@ -346,11 +347,18 @@ impl ShipTank {
     }
 }
 
-/// Refuses a tank that is not inside the hull: every vertex of the tank,
-/// drawn a millionth of the way towards the tank's centroid, must lie inside.
+/// The most vertices of a tank's shape tested against the hull.
+const INSIDE_SAMPLES: usize = 4096;
+
+/// Refuses a tank shape that is not inside the hull: every vertex of the
+/// tank (at most [`INSIDE_SAMPLES`] of them, evenly spread, for a finer
+/// mesh), drawn a millionth of the way towards the tank's centroid, must lie
+/// inside. A tank cut from the hull is inside by construction.
 fn check_inside(name: &str, shape: &Hull, hull: &Hull) -> Result<()> {
     let c = shape.centroid();
-    for v in &shape.mesh().vertices {
+    let vertices = &shape.mesh().vertices;
+    let stride = vertices.len().div_ceil(INSIDE_SAMPLES).max(1);
+    for v in vertices.iter().step_by(stride) {
         let p = capsize_hydro::math::Vec3::from(*v);
         let q = p + (c - p) * 1e-6;
         if !hull.contains_point(&q) {

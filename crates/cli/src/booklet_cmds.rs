@@ -151,9 +151,8 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
     s.push_str("### Equilibrium and hydrostatics\n\n");
     let _ = writeln!(
         s,
-        "{}{}. Heel {:.4}°, trim {:.4}°, draught at the origin {} m, freeboard to the deck edge {} m.\n",
+        "{}. Heel {:.4}°, trim {:.4}°, draught at the origin {} m, freeboard to the deck edge {} m.\n",
         capitalised(&eq.note),
-        "",
         eq.heel_deg,
         eq.trim_deg,
         opt(eq.draft_m, 4),

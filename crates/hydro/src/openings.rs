@@ -7,9 +7,10 @@
 //! h = n·p − c, is ≤ 0 ([`Waterplane::height`]). The heel is searched on a
 //! coarse grid of [`COARSE_STEP_DEG`] along the free-trim curve
 //! ([`Hull::gz_free_trim`]); the first step at which some point is wet is
-//! refined by bisection on the heel, re-balancing the hull at every bisected
-//! heel, to [`HEEL_TOL_DEG`]; the root is then read off the final bracket by
-//! the secant of h (an error of O(Δ²), far below the bracket's width).
+//! refined by the Illinois iteration (regula falsi, bracketing) on the least
+//! height, re-balancing the hull at every trial heel, until the height is
+//! within 1e-12 m of zero or the bracket narrower than [`HEEL_TOL_DEG`]; the
+//! root is then read off the final bracket by the secant of h.
 //!
 //! Inside or outside the hull is decided by the generalised winding number
 //! w(p) = Σ Ω_t / 4π over the triangles, each solid angle Ω_t by Van
@@ -34,8 +35,8 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 /// A point that dips under and comes back out within one step is missed.
 pub const COARSE_STEP_DEG: f64 = 1.0;
 
-/// The width of the heel bracket (deg) at which the bisection stops.
-pub const HEEL_TOL_DEG: f64 = 1e-6;
+/// The width of the heel bracket (deg) at which the refinement stops.
+pub const HEEL_TOL_DEG: f64 = 1e-10;
 
 /// |a·(b × c)| ≤ `COPLANAR_RTOL`·|a||b||c|: the point is taken to lie in the
 /// triangle's plane, and the triangle contributes no solid angle.
@@ -134,6 +135,15 @@ pub struct Flooding {
     pub angle_deg: f64,
     /// The name of the first opening to reach the waterplane.
     pub opening: String,
+}
+
+/// The least height n·p − c of `points` above `plane` (m); `None` when
+/// there are none.
+pub fn least_height(points: &[Vec3], plane: &Waterplane) -> Option<f64> {
+    points
+        .iter()
+        .map(|p| plane.height(p))
+        .min_by(f64::total_cmp)
 }
 
 /// Checks a set of openings against a hull: every name non-blank and
@@ -266,10 +276,7 @@ impl Hull {
     /// ([`Hull::deck_edge`]) above it (m), negative when the deck edge is
     /// immersed; `None` when the hull has no deck edge.
     pub fn freeboard(&self, plane: &Waterplane) -> Option<f64> {
-        self.deck_edge()
-            .iter()
-            .map(|p| plane.height(p))
-            .min_by(f64::total_cmp)
+        least_height(&self.deck_edge(), plane)
     }
 
     /// θf: the first heel η (deg) from 0 towards `max_heel_deg` at which one
@@ -386,31 +393,96 @@ impl Hull {
         if points.is_empty() {
             return Ok(None);
         }
-        // The lowest point and its height.
+        let steps = (max_heel_deg.abs() / COARSE_STEP_DEG).ceil() as usize;
+        let heels: Vec<f64> = (0..=steps)
+            .map(|k| (k as f64 * COARSE_STEP_DEG).min(max_heel_deg.abs()) * max_heel_deg.signum())
+            .collect();
+        let planes = self.planes_at(load, o, &heels)?;
+        self.refine_immersion(load, o, &heels, &planes, points)
+    }
+
+    /// As [`Hull::flooding_angle`] and [`Hull::deck_immersion_angle`] for
+    /// any `points` (e.g. openings' points, or the deck edge computed once),
+    /// on a free-trim curve of `load` about `o` already computed from heel 0
+    /// upwards (its balanced run from 0 is the coarse grid, its waterplanes
+    /// rebuilt from the draught at the origin): the first heel at which one
+    /// of them reaches the waterplane, and which.
+    pub fn immersion_on_curve(
+        &self,
+        load: &Loading,
+        o: &Orientation,
+        curve: &crate::FreeTrimCurve,
+        points: &[Vec3],
+    ) -> Result<Option<(f64, usize)>> {
+        self.check_load(load)?;
+        if points.is_empty() || curve.points.first().is_none_or(|p| p.heel_deg != 0.0) {
+            return Ok(None);
+        }
+        let mut heels = vec![];
+        let mut planes = vec![];
+        for p in &curve.points {
+            let (Some(trim), true) = (p.trim_deg, p.balanced || o.axis == Axis::Fixed) else {
+                break;
+            };
+            let n = o.frame(p.heel_deg.to_radians(), trim.to_radians()).n;
+            let plane = match p.draft_m {
+                Some(d) if n.z.abs() > 1e-6 => Waterplane { n, c: d * n.z },
+                _ => self.float_at(&n, load.volume, None)?.plane,
+            };
+            heels.push(p.heel_deg);
+            planes.push(plane);
+        }
+        if heels.is_empty() {
+            return Ok(None);
+        }
+        self.refine_immersion(load, o, &heels, &planes, points)
+    }
+
+    /// The first grid interval where the lowest of `points` reaches the
+    /// waterplane, refined by the Illinois (regula falsi) iteration on the
+    /// lowest height g(η) = min_k h_k(η), re-balancing the hull at every
+    /// trial heel, to 1e-9° or |g| ≤ 1e-12 m.
+    fn refine_immersion(
+        &self,
+        load: &Loading,
+        o: &Orientation,
+        heels: &[f64],
+        planes: &[Waterplane],
+        points: &[Vec3],
+    ) -> Result<Option<(f64, usize)>> {
+        // The lowest point and its height (points is not empty here).
         let lowest = |plane: &Waterplane| {
             points
                 .iter()
                 .enumerate()
                 .map(|(k, p)| (k, plane.height(p)))
                 .min_by(|a, b| a.1.total_cmp(&b.1))
-                .expect("points is not empty")
+                .unwrap_or((0, f64::INFINITY))
         };
-        let steps = (max_heel_deg.abs() / COARSE_STEP_DEG).ceil() as usize;
-        let heels: Vec<f64> = (0..=steps)
-            .map(|k| (k as f64 * COARSE_STEP_DEG).min(max_heel_deg.abs()) * max_heel_deg.signum())
-            .collect();
-        let planes = self.planes_at(load, o, &heels)?;
         let Some(i) = planes.iter().position(|pl| lowest(pl).1 <= 0.0) else {
             return Ok(None);
         };
         if i == 0 {
             return Ok(Some((0.0, lowest(&planes[0]).0)));
         }
-        // h(a) > 0 ≥ h(b): bisect, re-balancing from a at every heel.
+        // g(a) > 0 ≥ g(b): Illinois, re-balancing from a at every trial.
         let (mut a, mut b) = (heels[i - 1], heels[i]);
-        let (mut pa, mut pb) = (planes[i - 1], planes[i]);
-        while (b - a).abs() > HEEL_TOL_DEG {
-            let m = 0.5 * (a + b);
+        let (mut ga, mut gb) = (lowest(&planes[i - 1]).1, lowest(&planes[i]).1);
+        // The Illinois weights on the ends' values, for the next trial only.
+        let (mut wa, mut wb) = (ga, gb);
+        let mut kb = lowest(&planes[i]).0;
+        let mut pa = planes[i - 1];
+        let mut side = 0i8;
+        for _ in 0..100 {
+            if (b - a).abs() <= HEEL_TOL_DEG || gb.abs() <= 1e-12 {
+                break;
+            }
+            let m = b - wb * (b - a) / (wb - wa);
+            let m = if (m - a) * (m - b) < 0.0 {
+                m
+            } else {
+                0.5 * (a + b)
+            };
             let pm = *self
                 .planes_at(load, o, &[a, m])?
                 .get(1)
@@ -418,20 +490,24 @@ impl Hull {
                     from_deg: a,
                     to_deg: m,
                 })?;
-            if lowest(&pm).1 <= 0.0 {
-                (b, pb) = (m, pm);
+            let (km, gm) = lowest(&pm);
+            if gm <= 0.0 {
+                (b, gb, kb, wb) = (m, gm, km, gm);
+                wa = if side == -1 { 0.5 * wa } else { ga };
+                side = -1;
             } else {
-                (a, pa) = (m, pm);
+                (a, ga, pa, wa) = (m, gm, pm, gm);
+                wb = if side == 1 { 0.5 * wb } else { gb };
+                side = 1;
             }
         }
-        let (k, hb) = lowest(&pb);
-        let ha = pa.height(&points[k]);
-        // The secant root of this point's height in [a, b].
-        let root = if ha > hb {
-            a + (b - a) * ha / (ha - hb)
+        // The secant root of the wet point's height in the final bracket.
+        let ha = pa.height(&points[kb]);
+        let root = if ha > gb && gb < 0.0 {
+            a + (b - a) * ha / (ha - gb)
         } else {
             b
         };
-        Ok(Some((root, k)))
+        Ok(Some((root, kb)))
     }
 }
