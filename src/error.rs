@@ -12,13 +12,14 @@ pub enum CapsizeError {
     /// From the roll dynamics (model, integration, loci).
     #[error(transparent)]
     Roll(#[from] capsize_roll::RollError),
-    /// A file could not be read or written.
-    #[error("{}: {source}", path.display())]
+    /// A file could not be read. (The reason is in the message, not in
+    /// the error chain, so that it is printed once.)
+    #[error("cannot read {}: {reason}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// Why.
-        source: std::io::Error,
+        reason: std::io::Error,
     },
     /// A ship description file that does not parse: unknown keys, missing
     /// fields or bad values, with the line where it was found.

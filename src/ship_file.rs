@@ -188,9 +188,9 @@ impl ShipFile {
 
     /// Reads and parses a description file.
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|source| CapsizeError::Io {
+        let text = std::fs::read_to_string(path).map_err(|reason| CapsizeError::Io {
             path: path.to_path_buf(),
-            source,
+            reason,
         })?;
         Self::parse(&text, path)
     }
