@@ -377,19 +377,44 @@ fn plots_are_written() {
 #[test]
 fn the_example_booklet_is_written_and_bad_ship_files_are_refused() {
     let dir = std::env::temp_dir().join(format!("cli_output_booklet_{}", std::process::id()));
-    let example = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/wigley_booklet.toml");
+    let example = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/wigley_booklet.toml"
+    );
     let o = run(&["booklet", example, "--out", dir.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     // One line per condition in the summary, with its verdict.
     let out = stdout(&o);
-    assert_eq!(out.lines().filter(|l| l.contains("PASS") || l.contains("FAIL")).count(), 4, "{out}");
+    assert_eq!(
+        out.lines()
+            .filter(|l| l.contains("PASS") || l.contains("FAIL"))
+            .count(),
+        4,
+        "{out}"
+    );
     let md = std::fs::read_to_string(dir.join("booklet.md")).unwrap();
-    for want in ["Part A 2.2", "Part A 2.3", "KN cross curves", "θf", "gz_4.png"] {
+    for want in [
+        "Part A 2.2",
+        "Part A 2.3",
+        "KN cross curves",
+        "θf",
+        "gz_4.png",
+    ] {
         assert!(md.contains(want), "{want}");
     }
     for k in 1..=4 {
-        assert!(std::fs::metadata(dir.join(format!("gz_{k}.png"))).unwrap().len() > 10_000);
-        assert!(std::fs::metadata(dir.join(format!("kn_{k}.png"))).unwrap().len() > 10_000);
+        assert!(
+            std::fs::metadata(dir.join(format!("gz_{k}.png")))
+                .unwrap()
+                .len()
+                > 10_000
+        );
+        assert!(
+            std::fs::metadata(dir.join(format!("kn_{k}.png")))
+                .unwrap()
+                .len()
+                > 10_000
+        );
     }
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("booklet.json")).unwrap()).unwrap();
@@ -399,7 +424,15 @@ fn the_example_booklet_is_written_and_bad_ship_files_are_refused() {
     let bad = dir.join("bad.toml");
     std::fs::write(&bad, text.replace("percent = 98.0", "percent = 120.0")).unwrap();
     let out2 = dir.join("bad_out");
-    refused(&["booklet", bad.to_str().unwrap(), "--out", out2.to_str().unwrap()], "120");
+    refused(
+        &[
+            "booklet",
+            bad.to_str().unwrap(),
+            "--out",
+            out2.to_str().unwrap(),
+        ],
+        "120",
+    );
     assert!(!out2.exists());
     refused(&["booklet", "/nonexistent/ship.toml"], "cannot read");
 }

@@ -104,15 +104,17 @@ pub fn imo_general(
         .map(|(_, g)| g);
     let gz_max_angle = crate::gz::max_within(&x, gz_m, 0f64.max(x[0]), top.to_radians())
         .map(|(v, _)| v.to_degrees());
+    // θf in labels to 0.01° (25 stays "25", 63.2636… reads "63.26").
+    let short = |deg: f64| (deg * 100.0).round() / 100.0;
     let label = |deg: f64, limit: f64| {
         if deg < limit {
-            format!("{deg}° (θf)")
+            format!("{}° (θf)", short(deg))
         } else {
             format!("{limit}°")
         }
     };
     let gz_range = if theta_f < last {
-        format!("GZ at an angle ≥ 30° (to θf = {theta_f:.2}°)")
+        format!("GZ at an angle ≥ 30° (to θf = {}°)", short(theta_f))
     } else {
         "GZ at an angle ≥ 30°".into()
     };
@@ -131,7 +133,7 @@ pub fn imo_general(
         ),
         verdict(
             if e40 <= 30.0 {
-                format!("area under GZ 30-θf (θf = {theta_f:.2}°: none)")
+                format!("area under GZ 30-θf (θf = {}°: none)", short(theta_f))
             } else {
                 format!("area under GZ 30-{}", label(e40, 40.0))
             },
