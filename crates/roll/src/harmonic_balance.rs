@@ -76,10 +76,33 @@ struct Tables {
     wphi: Vec<f64>,
     minus_h2: Vec<f64>,
     cos_psi: Vec<f64>,
+    /// The projection weights w_k.
+    w: Vec<f64>,
+    /// φ_k·φ_c (k ≤ c, packed by `sidx`) of the solution basis at each of
+    /// the Q points (row-major).
+    spair: Vec<f64>,
+    /// The packed index of (k, c) (symmetric, n × n).
+    sidx: Vec<usize>,
+    /// Σ_i w_k·φ_k·φ_c' (n × n, row-major): the Jacobian's damping term
+    /// for a constant D'.
+    sdgram: Vec<f64>,
     m: usize,
-    pphi: Vec<f64>,
-    pdphi: Vec<f64>,
-    pddphi: Vec<f64>,
+    /// The Hill sums' points: Q when every perturbation harmonic is an
+    /// integer (the products are then 2π-periodic and the 4π grid repeats
+    /// itself), else the 2Q points over 4π.
+    hill_points: usize,
+    /// φ_r·φ_c (r ≤ c, packed by `pidx`) of the perturbation basis at each
+    /// of the `hill_points` points (row-major).
+    pair: Vec<f64>,
+    /// The packed index of (r, c) (symmetric, m × m).
+    pidx: Vec<usize>,
+    /// Σ_i φ_r φ_c over the points (packed): the ψ'' term's Gram matrix.
+    gram: Vec<f64>,
+    /// Per perturbation column c: φ_c' = d_c·φ_{partner(c)} (d_c = −h for
+    /// cos hψ, +h for sin hψ, 0 for the constant), and φ_c'' = −h²φ_c.
+    partner: Vec<usize>,
+    dcoef: Vec<f64>,
+    minus_hh: Vec<f64>,
 }
 
 impl Tables {
@@ -130,18 +153,73 @@ impl Tables {
             .enumerate()
             .map(|(k, p)| w[k % n] * p)
             .collect();
-        for i in 0..2 * q {
+        t.sidx = vec![0; n * n];
+        let mut k = 0;
+        for r in 0..n {
+            for c in r..n {
+                t.sidx[r * n + c] = k;
+                t.sidx[c * n + r] = k;
+                k += 1;
+            }
+        }
+        t.sdgram = vec![0.0; n * n];
+        for i in 0..q {
+            let (phi, dphi) = (&t.phi[i * n..(i + 1) * n], &t.dphi[i * n..(i + 1) * n]);
+            for r in 0..n {
+                for c in r..n {
+                    t.spair.push(phi[r] * phi[c]);
+                }
+                for c in 0..n {
+                    t.sdgram[r * n + c] += w[r] * phi[r] * dphi[c];
+                }
+            }
+        }
+        t.w = w;
+        for &h in perturbation {
+            let c = t.partner.len();
+            if h == 0.0 {
+                t.partner.push(c);
+                t.dcoef.push(0.0);
+                t.minus_hh.push(0.0);
+            } else {
+                t.partner.extend([c + 1, c]);
+                t.dcoef.extend([-h, h]);
+                t.minus_hh.extend([-h * h; 2]);
+            }
+        }
+        let integer = perturbation.iter().all(|h| h.fract() == 0.0);
+        t.hill_points = if integer { q } else { 2 * q };
+        t.pidx = vec![0; m * m];
+        let mut k = 0;
+        for r in 0..m {
+            for c in r..m {
+                t.pidx[r * m + c] = k;
+                t.pidx[c * m + r] = k;
+                k += 1;
+            }
+        }
+        let np = k;
+        let mut pphi = vec![0.0; m];
+        t.gram = vec![0.0; np];
+        for i in 0..t.hill_points {
             let psi = 2.0 * TAU * i as f64 / (2 * q) as f64;
+            let mut j = 0;
             for &h in perturbation {
                 if h == 0.0 {
-                    t.pphi.push(1.0);
-                    t.pdphi.push(0.0);
-                    t.pddphi.push(0.0);
+                    pphi[j] = 1.0;
+                    j += 1;
                 } else {
                     let (s, c) = (h * psi).sin_cos();
-                    t.pphi.extend([c, s]);
-                    t.pdphi.extend([-h * s, h * c]);
-                    t.pddphi.extend([-h * h * c, -h * h * s]);
+                    pphi[j] = c;
+                    pphi[j + 1] = s;
+                    j += 2;
+                }
+            }
+            for r in 0..m {
+                for c in r..m {
+                    let v = pphi[r] * pphi[c];
+                    t.pair.push(v);
+                    t.gram[t.pidx[r * m + c]] += v;
                 }
             }
         }
@@ -407,13 +485,39 @@ impl HarmonicBalance {
             for c in 0..j.ncols() {
                 j.col_as_slice_mut(c).fill(0.0);
             }
-            for c in 0..n {
-                let col = j.col_as_slice_mut(c);
-                for i in 0..q {
-                    let a = alpha[i] * t.phi[i * n + c] + beta[i] * t.dphi[i * n + c];
-                    let wphi = &t.wphi[i * n..(i + 1) * n];
-                    for (jk, &w) in col.iter_mut().zip(wphi) {
-                        *jk += w * a;
+            if m.damping.is_linear() {
+                // D' constant: ∂r_k/∂z_c = w_k·Σ_i α_i·φ_k·φ_c + β·Σ_i w_k·φ_k·φ_c',
+                // the first a symmetric Gram sum (packed), the second fixed.
+                let np = n * (n + 1) / 2;
+                let mut stack = [0.0f64; MAX_STACK_PAIRS];
+                let mut heap = Vec::new();
+                let ga: &mut [f64] = if np <= MAX_STACK_PAIRS {
+                    &mut stack[..np]
+                } else {
+                    heap.resize(np, 0.0);
+                    &mut heap
+                };
+                for (pr, &a) in t.spair.chunks_exact(np).zip(alpha.iter()) {
+                    for (g, p) in ga.iter_mut().zip(pr) {
+                        *g += a * p;
+                    }
+                }
+                let b = beta.first().copied().unwrap_or(0.0);
+                for c in 0..n {
+                    let col = j.col_as_slice_mut(c);
+                    for (k, jk) in col.iter_mut().enumerate() {
+                        *jk = t.w[k] * ga[t.sidx[k * n + c]] + b * t.sdgram[k * n + c];
+                    }
+                }
+            } else {
+                for c in 0..n {
+                    let col = j.col_as_slice_mut(c);
+                    for i in 0..q {
+                        let a = alpha[i] * t.phi[i * n + c] + beta[i] * t.dphi[i * n + c];
+                        let wphi = &t.wphi[i * n..(i + 1) * n];
+                        for (jk, &w) in col.iter_mut().zip(wphi) {
+                            *jk += w * a;
+                        }
                     }
                 }
             }
@@ -444,49 +548,72 @@ impl HarmonicBalance {
 
     /// The Hill determinant of the perturbation set at the solution z.
     pub fn hill_determinant(&self, z: &[f64], omega: f64) -> f64 {
+        // H[r][c] = w_r·Σ_i φ_r(ψ_i)·(Ω²φ_c'' + β_i·φ_c' + α_i·φ_c), with
+        // α = R'(x), β = Ω·D'(Ωx'). As φ_c' = d_c·φ_{c*} and φ_c'' = −h_c²φ_c,
+        // every sum is one of the symmetric Gram sums Σ_i g_i·φ_r·φ_c
+        // (g = 1, α, β): accumulated once over the packed upper triangle.
         let t = &self.tables;
         let m = t.m;
-        let q2 = 2 * self.q; // points over 4π
-        let mut small = [[0.0f64; SMALL]; SMALL];
-        let mut big = if m > SMALL {
-            Mat::<f64>::zeros(m, m)
+        let np = m * (m + 1) / 2;
+        let mut stack = [0.0f64; 2 * SMALL * (SMALL + 1) / 2];
+        let mut heap = Vec::new();
+        let g: &mut [f64] = if 2 * np <= stack.len() {
+            &mut stack[..2 * np]
         } else {
-            Mat::<f64>::zeros(0, 0)
+            heap.resize(2 * np, 0.0);
+            &mut heap
         };
-        // Row weights: 1/q2 for the constant, 2/q2 for the others.
-        let w0 = 1.0 / q2 as f64;
-        for i in 0..q2 {
-            let phi = &t.pphi[i * m..(i + 1) * m];
-            let dphi = &t.pdphi[i * m..(i + 1) * m];
-            let ddphi = &t.pddphi[i * m..(i + 1) * m];
-            // x is 2π-periodic: the 4π grid point i is the 2π grid point i mod Q.
-            let (x, dx, _) = t.x_at(z, i);
-            let alpha = self.model.restoring.derivative(x);
-            let beta = self.model.damping.derivative(omega * dx) * omega;
-            let w2 = omega * omega;
-            for r in 0..m {
-                let w = if self.perturbation[0] == 0.0 && r == 0 {
-                    w0
-                } else {
-                    2.0 * w0
-                };
-                let pi = w * phi[r];
-                if m <= SMALL {
-                    let row = &mut small[r];
-                    for c in 0..m {
-                        row[c] += pi * (w2 * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
-                    }
-                } else {
-                    for c in 0..m {
-                        big[(r, c)] += pi * (w2 * ddphi[c] + beta * dphi[c] + alpha * phi[c]);
-                    }
+        let (ga, gb) = g.split_at_mut(np);
+        if self.model.damping.is_linear() {
+            // β constant: its Gram sums are β times the fixed ones.
+            let beta = self.model.damping.derivative(0.0) * omega;
+            for i in 0..t.hill_points {
+                let (x, _, _) = t.x_at(z, i);
+                let alpha = self.model.restoring.derivative(x);
+                let pr = &t.pair[i * np..(i + 1) * np];
+                for (a, p) in ga.iter_mut().zip(pr) {
+                    *a += alpha * p;
+                }
+            }
+            for (b, g) in gb.iter_mut().zip(&t.gram) {
+                *b = beta * g;
+            }
+        } else {
+            for i in 0..t.hill_points {
+                // x is 2π-periodic: the 4π grid point i is the 2π grid point i mod Q.
+                let (x, dx, _) = t.x_at(z, i);
+                let alpha = self.model.restoring.derivative(x);
+                let beta = self.model.damping.derivative(omega * dx) * omega;
+                let pr = &t.pair[i * np..(i + 1) * np];
+                for ((a, b), p) in ga.iter_mut().zip(gb.iter_mut()).zip(pr) {
+                    *a += alpha * p;
+                    *b += beta * p;
                 }
             }
         }
+        // Row weights: 1/P for the constant, 2/P for the others (P points).
+        let w0 = 1.0 / t.hill_points as f64;
+        let w2 = omega * omega;
+        let entry = |r: usize, c: usize| {
+            let w = if self.perturbation[0] == 0.0 && r == 0 {
+                w0
+            } else {
+                2.0 * w0
+            };
+            let k = t.pidx[r * m + c];
+            let kb = t.pidx[r * m + t.partner[c]];
+            w * (w2 * t.minus_hh[c] * t.gram[k] + t.dcoef[c] * gb[kb] + ga[k])
+        };
         if m <= SMALL {
+            let mut small = [[0.0f64; SMALL]; SMALL];
+            for (r, row) in small.iter_mut().enumerate().take(m) {
+                for (c, v) in row.iter_mut().enumerate().take(m) {
+                    *v = entry(r, c);
+                }
+            }
             small_determinant(&mut small, m)
         } else {
-            big.determinant()
+            Mat::<f64>::from_fn(m, m, entry).determinant()
         }
     }
 
@@ -552,6 +679,9 @@ impl HarmonicBalance {
 /// the stack.
 const MAX_STACK_Q: usize = 512;
 
+/// The most packed Gram sums of the Jacobian kept on the stack (n ≤ 40).
+const MAX_STACK_PAIRS: usize = 40 * 41 / 2;
+
 /// The largest Hill matrix kept on the stack.
 const SMALL: usize = 12;
 
@@ -602,6 +732,81 @@ mod tests {
             (small_determinant(&mut s, 5) - a.determinant()).abs()
                 < 1e-12 * a.determinant().abs().max(1.0)
         );
+    }
+
+    /// The Hill matrix by the direct quadrature over the 2Q points of 4π
+    /// (its definition), for comparison with the Gram-sum assembly.
+    fn hill_direct(hb: &HarmonicBalance, z: &[f64], omega: f64) -> f64 {
+        let basis = |psi: f64| -> Vec<(f64, f64, f64)> {
+            hb.perturbation
+                .iter()
+                .flat_map(|&h| {
+                    if h == 0.0 {
+                        vec![(1.0, 0.0, 0.0)]
+                    } else {
+                        let (s, c) = (h * psi).sin_cos();
+                        vec![(c, -h * s, -h * h * c), (s, h * c, -h * h * s)]
+                    }
+                })
+                .collect()
+        };
+        let q2 = 2 * hb.q;
+        let m = basis(0.0).len();
+        let mut a = Mat::<f64>::zeros(m, m);
+        for i in 0..q2 {
+            let psi = 2.0 * TAU * i as f64 / q2 as f64;
+            let (x, dx, _) = hb.eval_x(z, psi);
+            let alpha = hb.model.restoring.derivative(x);
+            let beta = hb.model.damping.derivative(omega * dx) * omega;
+            let b = basis(psi);
+            for r in 0..m {
+                let w = if hb.perturbation[0] == 0.0 && r == 0 {
+                    1.0
+                } else {
+                    2.0
+                } / q2 as f64;
+                for c in 0..m {
+                    a[(r, c)] +=
+                        w * b[r].0 * (omega * omega * b[c].2 + beta * b[c].1 + alpha * b[c].0);
+                }
+            }
+        }
+        a.determinant()
+    }
+
+    #[test]
+    fn hill_determinant_matches_the_direct_quadrature() {
+        use crate::model::{Damping, Forcing, Polynomial};
+        let models = [
+            Model::seventh_order(1.5, 1.0, 0.1, 0.0, 1.0).unwrap(),
+            Model::escape(0.05, 0.0, 1.0).unwrap(),
+            Model::new(
+                Restoring::Polynomial(Polynomial::seventh_order(-0.5, 0.3)),
+                Damping::from_ratio(0.05, 0.2, 0.1),
+                0.0,
+                Forcing {
+                    f: 0.0,
+                    omega: 1.0,
+                    psi0: 0.0,
+                },
+            )
+            .unwrap(),
+        ];
+        for model in &models {
+            for n in [1, 3, 7] {
+                let hb = HarmonicBalance::new(model, n).unwrap();
+                let z: Vec<f64> = (0..hb.dim())
+                    .map(|i| 0.3 / (1.0 + i as f64).powi(2))
+                    .collect();
+                for omega in [0.6, 0.95, 1.2] {
+                    let (a, b) = (hb.hill_determinant(&z, omega), hill_direct(&hb, &z, omega));
+                    assert!(
+                        (a - b).abs() <= 1e-11 * b.abs().max(1e-300),
+                        "N={n} Ω={omega}: {a} vs {b}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

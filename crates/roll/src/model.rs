@@ -529,6 +529,12 @@ pub struct Damping {
 }
 
 impl Damping {
+    /// Whether D is linear (d2 = d3 = 0), so D' is the constant 2ζ.
+    #[inline]
+    pub fn is_linear(&self) -> bool {
+        self.quadratic == 0.0 && self.cubic == 0.0
+    }
+
     /// Linear damping with ratio ζ, i.e. D = 2ζ·ẋ.
     pub fn linear_ratio(zeta: f64) -> Self {
         Self::from_ratio(zeta, 0.0, 0.0)
