@@ -25,7 +25,8 @@
 //! point Ak0 and its area, by HB-7 (and by the one-harmonic balance `hb` for
 //! comparison). All come from [`capsize_diagram`], the single-point route.
 
-use crate::diagram::{DiagramOptions, capsize_diagram};
+use crate::design_band::{Band, OmegaBand, melnikov_band, wedge_band};
+use crate::diagram::{CapsizeDiagram, DiagramOptions, capsize_diagram};
 use crate::error::{CapsizeError, Result, positive};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
@@ -88,6 +89,15 @@ pub fn admissible(a1: f64, a2: f64) -> std::result::Result<(), Inadmissible> {
     Ok(())
 }
 
+/// The seventh-order curve R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷,
+/// refused by [`admissible`] if it is not a capsize model: the one check of
+/// every (a1, a2) a user gives (the CLI's `--model seventh`, Python's
+/// `Model.seventh_order`, the design commands).
+pub fn seventh_order(a1: f64, a2: f64) -> std::result::Result<Polynomial, Inadmissible> {
+    admissible(a1, a2)?;
+    Ok(Polynomial::seventh_order(a1, a2))
+}
+
 /// The admissible region's edge: a2 < a2_max(a1) (increasing in a1).
 pub fn a2_max(a1: f64) -> f64 {
     if a1 >= -3.0 {
@@ -105,9 +115,8 @@ pub fn energy_to_vanishing(a1: f64, a2: f64) -> f64 {
 /// The seventh-order roll model with linear damping ratio ζ (F = 0, Ω = 1:
 /// the criteria ignore the forcing), refused if inadmissible.
 pub fn design_model(a1: f64, a2: f64, zeta: f64) -> Result<Model> {
-    admissible(a1, a2)?;
     Ok(Model::new(
-        Restoring::Polynomial(Polynomial::seventh_order(a1, a2)),
+        Restoring::Polynomial(seventh_order(a1, a2)?),
         Damping::from_ratio(zeta, 0.0, 0.0),
         0.0,
         Forcing {
@@ -213,6 +222,16 @@ pub struct DesignScores {
     pub one_harmonic_ak0: Option<f64>,
     /// The one-harmonic balance's wedge area, if asked.
     pub one_harmonic_area: Option<f64>,
+    /// Under [`OmegaBand::Breaking`], the Melnikov area's [Ω1, Ω2] and
+    /// which ends are breaking-line crossings (None: the given band).
+    #[serde(default)]
+    pub melnikov_band: Option<Band>,
+    /// The same for the wedge's area.
+    #[serde(default)]
+    pub wedge_band: Option<Band>,
+    /// The same for the one-harmonic wedge's area.
+    #[serde(default)]
+    pub one_harmonic_band: Option<Band>,
 }
 
 /// What to map and optimise.
@@ -245,6 +264,10 @@ pub struct DesignOptions {
     pub constraint: Constraint,
     /// Nelder–Mead iterations per optimum.
     pub max_iters: u64,
+    /// Criterion 2's [Ω1, Ω2]: the given [Ω_min, Ω_max], or per design
+    /// where each curve crosses the breaking-wave line
+    /// ([`crate::design_band`]).
+    pub omega_band: OmegaBand,
 }
 
 impl Default for DesignOptions {
@@ -263,6 +286,7 @@ impl Default for DesignOptions {
             grid: 21,
             constraint: Constraint::Free,
             max_iters: 25,
+            omega_band: OmegaBand::Given,
         }
     }
 }
@@ -379,7 +403,7 @@ impl DesignOptions {
 pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignScores> {
     let model = design_model(a1, a2, opts.zeta)?;
     let d = capsize_diagram(&model, &opts.diagram_options())?;
-    let m = d.melnikov.ok_or_else(|| CapsizeError::InvalidParameter {
+    let m = d.melnikov.as_ref().ok_or_else(|| CapsizeError::InvalidParameter {
         name: "restoring curve (a1, a2)",
         reason: format!(
             "no separatrix found for ({a1}, {a2}): too close to the admissible edge (a2_max = {})",
@@ -388,7 +412,7 @@ pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignSco
     })?;
     let w = &d.wedges[0];
     let oh = d.wedges.get(1);
-    Ok(DesignScores {
+    let mut s = DesignScores {
         a1,
         a2,
         energy: energy_to_vanishing(a1, a2),
@@ -400,7 +424,51 @@ pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignSco
         wedge_area: w.area_ak,
         one_harmonic_ak0: oh.and_then(|o| o.lowest_point.map(|l| l.ak0)),
         one_harmonic_area: oh.map(|o| o.area_ak),
-    })
+        melnikov_band: None,
+        wedge_band: None,
+        one_harmonic_band: None,
+    };
+    if opts.omega_band == OmegaBand::Breaking {
+        let (mb, ma) = breaking_melnikov(&model, &d)?;
+        (s.melnikov_band, s.melnikov_area) = (Some(mb), ma);
+        let (wb, wa) = breaking_wedge(&d, 0);
+        (s.wedge_band, s.wedge_area) = (Some(wb), wa);
+        if oh.is_some() {
+            let (ob, oa) = breaking_wedge(&d, 1);
+            (s.one_harmonic_band, s.one_harmonic_area) = (Some(ob), Some(oa));
+        }
+    }
+    Ok(s)
+}
+
+/// The Melnikov area over its breaking band ([`melnikov_band`]).
+fn breaking_melnikov(model: &Model, d: &CapsizeDiagram) -> Result<(Band, f64)> {
+    let mel = capsize_roll::melnikov::Melnikov::new(model)?;
+    melnikov_band(&mel, &d.omegas, d.phi_v_deg.to_radians())
+}
+
+/// Wedge `k`'s area over its breaking band ([`wedge_band`]); the given
+/// band and area without two boundary points.
+fn breaking_wedge(d: &CapsizeDiagram, k: usize) -> (Band, f64) {
+    let w = &d.wedges[k];
+    let (lo, hi) = (d.options.omega_min, d.options.omega_max);
+    let pts: Vec<(f64, f64)> = w
+        .points
+        .iter()
+        .filter_map(|p| p.f.map(|f| (p.omega, f)))
+        .collect();
+    wedge_band(&pts, lo, hi, d.phi_v_deg.to_radians())
+        .ok()
+        .flatten()
+        .unwrap_or((
+            Band {
+                omega1: lo,
+                omega2: hi,
+                omega1_breaking: false,
+                omega2_breaking: false,
+            },
+            w.area_ak,
+        ))
 }
 
 /// The criteria over the map's designs.
@@ -542,10 +610,16 @@ impl Objective<'_> {
             Criterion::WedgeMin | Criterion::WedgeArea => 1,
         });
         let d = capsize_diagram(&model, &dopts).ok()?;
+        let breaking = self.opts.omega_band == OmegaBand::Breaking;
         match self.criterion {
             Criterion::MelnikovMin => d.melnikov.map(|m| m.criterion1.ak_min),
+            Criterion::MelnikovArea if breaking => d
+                .melnikov
+                .as_ref()
+                .and_then(|_| breaking_melnikov(&model, &d).ok().map(|b| b.1)),
             Criterion::MelnikovArea => d.melnikov.map(|m| m.criterion2_area_ak),
             Criterion::WedgeMin => d.wedges[0].lowest_point.map(|l| l.ak0),
+            Criterion::WedgeArea if breaking => Some(breaking_wedge(&d, 0).1),
             Criterion::WedgeArea => Some(d.wedges[0].area_ak),
         }
     }
@@ -756,6 +830,9 @@ impl Design {
             o.omega_min, o.omega_max, o.omega_points, o.method, o.f_max, o.grid,
             self.map.scores.iter().flatten().count(), self.map.points.len()
         ));
+        if o.omega_band == OmegaBand::Breaking {
+            s.push_str("The area criteria integrate, per design and per curve, over [Ω1, Ω2] where the curve crosses the breaking-wave line Ak = π/7 (H/λ = 1/7, r = 1) nearest its lowest point; a side with no crossing in the given range keeps the given limit (the scores' bands say which).\n\n");
+        }
         s.push_str("## Optima\n\n| criterion | map best (a1, a2) | value | refined (a1, a2) | value | finer local grid best | Nelder–Mead iterations |\n|---|---|---|---|---|---|---|\n");
         for (c, opt) in Criterion::ALL.iter().zip(&self.optima) {
             match opt {

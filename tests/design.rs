@@ -368,3 +368,137 @@ fn the_constraint_check_is_exact_against_a_scan_of_the_line() {
         assert_eq!(opts.check().is_ok(), scan, "energy {energy}");
     }
 }
+
+/// The symmetric cubic R = x − x³ is the design (a1, a2) = (−1, 0); its
+/// Melnikov threshold in closed form: F_M(Ω) = 4ζ·sinh(πΩ/√2)/(3πΩ)
+/// (heteroclinic orbit x = tanh(τ/√2)).
+fn cubic_ak(zeta: f64, phi_v: f64, w: f64) -> f64 {
+    use std::f64::consts::PI;
+    4.0 * zeta * (PI * w / 2f64.sqrt()).sinh() / (3.0 * PI * w) * phi_v / (w * w)
+}
+
+#[test]
+fn breaking_band_of_the_melnikov_area_matches_the_closed_form() {
+    use std::f64::consts::PI;
+    let opts = DesignOptions {
+        omega_min: 0.3,
+        omega_max: 3.2,
+        omega_points: 30,
+        one_harmonic: false,
+        omega_band: capsize::design_band::OmegaBand::Breaking,
+        ..DesignOptions::default()
+    };
+    let (zeta, phi_v) = (opts.zeta, opts.phi_v_deg.to_radians());
+    // Ak_b = π/7 (H/λ = 1/7): solve Ak_M(Ω) = π/7 by bisection on the
+    // closed form, below and above its minimum (near Ω = 1.34).
+    let g = |w: f64| cubic_ak(zeta, phi_v, w) - PI / 7.0;
+    let root = |mut a: f64, mut b: f64| {
+        for _ in 0..200 {
+            let m = 0.5 * (a + b);
+            if (g(m) > 0.0) == (g(a) > 0.0) {
+                a = m
+            } else {
+                b = m
+            }
+        }
+        0.5 * (a + b)
+    };
+    let (w1, w2) = (root(0.3, 1.3), root(1.4, 3.2));
+    let s = design_scores(-1.0, 0.0, &opts).unwrap();
+    let b = s.melnikov_band.expect("a band");
+    assert!(b.omega1_breaking && b.omega2_breaking, "{b:?}");
+    assert!((b.omega1 - w1).abs() < 1e-7, "{} vs {w1}", b.omega1);
+    assert!((b.omega2 - w2).abs() < 1e-7, "{} vs {w2}", b.omega2);
+    // The area by composite Simpson on the closed form.
+    let n = 20_000;
+    let h = (w2 - w1) / n as f64;
+    let simpson: f64 = (0..=n)
+        .map(|i| {
+            let c = if i == 0 || i == n {
+                1.0
+            } else if i % 2 == 1 {
+                4.0
+            } else {
+                2.0
+            };
+            c * cubic_ak(zeta, phi_v, w1 + h * i as f64)
+        })
+        .sum::<f64>()
+        * h
+        / 3.0;
+    assert!(
+        (s.melnikov_area - simpson).abs() < 1e-6 * simpson,
+        "{} vs {simpson}",
+        s.melnikov_area
+    );
+    // The wedge's band lies below the line between its ends.
+    let wb = s.wedge_band.expect("a wedge band");
+    assert!(wb.omega1 < wb.omega2);
+    // The given band is the default, and carries no band.
+    let given = design_scores(
+        -1.0,
+        0.0,
+        &DesignOptions {
+            omega_band: capsize::design_band::OmegaBand::Given,
+            ..opts.clone()
+        },
+    )
+    .unwrap();
+    assert!(given.melnikov_band.is_none() && given.wedge_band.is_none());
+    assert_eq!(given.melnikov_ak_min.to_bits(), s.melnikov_ak_min.to_bits());
+}
+
+#[test]
+fn breaking_band_falls_back_to_the_given_ends_without_a_crossing() {
+    // Ω in [0.9, 1.6]: the cubic's Ak_M stays below π/7 (its values at the
+    // ends are 0.19 and 0.15), so both ends are the given ones, and the
+    // area is the given route's.
+    let opts = DesignOptions {
+        omega_min: 0.9,
+        omega_max: 1.6,
+        omega_points: 8,
+        one_harmonic: false,
+        omega_band: capsize::design_band::OmegaBand::Breaking,
+        ..DesignOptions::default()
+    };
+    let phi_v = opts.phi_v_deg.to_radians();
+    assert!(cubic_ak(opts.zeta, phi_v, 0.9) < std::f64::consts::PI / 7.0);
+    let s = design_scores(-1.0, 0.0, &opts).unwrap();
+    let b = s.melnikov_band.unwrap();
+    assert!(!b.omega1_breaking && !b.omega2_breaking, "{b:?}");
+    assert_eq!((b.omega1, b.omega2), (0.9, 1.6));
+    let given = design_scores(
+        -1.0,
+        0.0,
+        &DesignOptions {
+            omega_band: capsize::design_band::OmegaBand::Given,
+            ..opts
+        },
+    )
+    .unwrap();
+    assert_eq!(s.melnikov_area.to_bits(), given.melnikov_area.to_bits());
+    assert!(b.describe().contains("given, no crossing"));
+}
+
+#[test]
+fn breaking_wedge_band_is_where_its_grid_crosses_the_line() {
+    use capsize::design_band::wedge_band;
+    // A V-shaped Ak_w (F = Ak·Ω²/φ_v) crossing π/7 at Ω = 0.75 and 1.25.
+    let phi_v = 1.0;
+    let akb = std::f64::consts::PI / 7.0;
+    let pts: Vec<(f64, f64)> = (0..=10)
+        .map(|i| {
+            let w = 0.5 + 0.1 * i as f64;
+            let ak = akb * (0.5 + 2.0 * (w - 1.0).abs());
+            (w, ak * w * w / phi_v)
+        })
+        .collect();
+    let (b, area) = wedge_band(&pts, 0.5, 1.5, phi_v).unwrap().unwrap();
+    assert!(b.omega1_breaking && b.omega2_breaking);
+    assert!(
+        (b.omega1 - 0.75).abs() < 1e-12 && (b.omega2 - 1.25).abs() < 1e-12,
+        "{b:?}"
+    );
+    // ∫ over [0.75, 1.25] of akb·(0.5 + 2|w − 1|) = akb·(0.25 + 0.125).
+    assert!((area - akb * 0.375).abs() < 1e-12, "{area}");
+}

@@ -135,6 +135,13 @@ def test_bad_inputs_raise_value_error():
         roll.Model.escape(omega=0.0)
     with pytest.raises(ValueError):
         roll.Model.seventh_order(a1=float("nan"))
+    # An inadmissible seventh-order curve is refused saying why (the
+    # admissible region of capsize.design): x = 1 no saddle, a zero inside.
+    with pytest.raises(ValueError, match="not admissible.*not a saddle"):
+        roll.Model.seventh_order(a1=0.0, a2=3.5)
+    with pytest.raises(ValueError, match="not admissible.*zero at x ="):
+        roll.Model.seventh_order(a1=-5.0, a2=-7.5)
+    roll.Model.seventh_order(a1=0.0, a2=2.9)
     m = roll.Model.escape()
     with pytest.raises(ValueError):
         m.simulate(rtol=0.0)

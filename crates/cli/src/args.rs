@@ -262,10 +262,7 @@ impl ModelArgs {
             ModelKind::Escape => Restoring::Polynomial(Polynomial::escape()),
             ModelKind::Cubic => Restoring::Polynomial(Polynomial::symmetric_cubic()),
             ModelKind::Seventh => {
-                if !self.a1.is_finite() || !self.a2.is_finite() {
-                    return Err("--a1 and --a2 must be finite".into());
-                }
-                Restoring::Polynomial(Polynomial::seventh_order(self.a1, self.a2))
+                Restoring::Polynomial(capsize::design::seventh_order(self.a1, self.a2)?)
             }
             ModelKind::Poly => {
                 if self.coeffs.is_empty() {

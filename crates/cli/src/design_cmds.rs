@@ -55,6 +55,10 @@ pub struct DesignArgs {
     /// Nelder–Mead iterations per optimum.
     #[arg(long, default_value_t = 25)]
     max_iters: u64,
+    /// The area criteria's [Ω1, Ω2]: `given` (Ω_min..Ω_max) or `breaking`
+    /// (per design, where each curve crosses the breaking-wave line).
+    #[arg(long, default_value = "given")]
+    omega_band: String,
 }
 
 impl DesignArgs {
@@ -76,6 +80,7 @@ impl DesignArgs {
                 None => Constraint::Free,
             },
             max_iters: self.max_iters,
+            omega_band: self.omega_band.parse()?,
             ..DesignOptions::default()
         };
         opts.check()?;

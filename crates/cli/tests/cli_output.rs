@@ -373,3 +373,74 @@ fn plots_are_written() {
     let svg = std::fs::read_to_string(&kn).unwrap();
     assert!(svg.contains("90°") && svg.contains("5°"));
 }
+
+#[test]
+fn design_writes_its_report_and_maps_and_refuses_bad_input() {
+    let dir = std::env::temp_dir().join(format!("capsize_design_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = dir.to_str().unwrap();
+    // A tiny map: 3 × 3 designs, 5 Ω points, the one-harmonic comparison on.
+    let small = [
+        "--grid",
+        "3",
+        "--omega-points",
+        "5",
+        "--max-iters",
+        "2",
+        "--a1",
+        "0",
+        "1.5",
+        "--a2",
+        "-1",
+        "2",
+    ];
+    let mut args = vec!["design", "--out", out];
+    args.extend(small);
+    let o = run(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON summary");
+    assert!(
+        summary["constraint"]
+            .as_str()
+            .unwrap()
+            .contains("no constraint")
+    );
+    assert_eq!(summary["optima"].as_array().unwrap().len(), 4);
+    let report = std::fs::read_to_string(dir.join("design.md")).unwrap();
+    assert!(
+        report.contains("Command: `capsize design --out"),
+        "{report}"
+    );
+    assert!(report.contains("Do the optima coincide?"), "{report}");
+    for c in ["melnikov_min", "melnikov_area", "wedge_min", "wedge_area"] {
+        let png = std::fs::read(dir.join(format!("{c}.png"))).unwrap();
+        assert!(png.starts_with(b"\x89PNG"), "{c}.png");
+        assert!(report.contains(&format!("![{c}]({c}.png)")), "{report}");
+    }
+    let csv = std::fs::read_to_string(dir.join("design_map.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 9, "{csv}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("design.json")).unwrap()).unwrap();
+    assert_eq!(json["map"]["points"].as_array().unwrap().len(), 9);
+
+    // Bad input: one line naming why, exit 1, before any work.
+    let bad: [(&[&str], &str); 7] = [
+        // a2_max(−1) = 1 < 2: the box holds no admissible curve.
+        (
+            &["--a1", "-2", "-1", "--a2", "2", "3"],
+            "exclude the whole admissible region",
+        ),
+        (&["--energy", "0.05"], "no admissible curve"),
+        (&["--a1", "1", "1"], "a1 bounds"),
+        (&["--grid", "1"], "grid"),
+        (&["--zeta", "-0.1"], "zeta"),
+        (&["--method", "hb-0"], "method"),
+        (&["--omega-min", "1.5"], "Omega range"),
+    ];
+    for (extra, what) in bad {
+        let mut args = vec!["design", "--out", out];
+        args.extend(extra);
+        refused(&args, what);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -593,3 +593,37 @@ fn fit_and_diagram_matrix() {
     }
     matrix(&cases);
 }
+
+#[test]
+fn an_inadmissible_seventh_order_curve_is_refused_saying_why() {
+    // a2 ≥ 3 + 2·a1: x = 1 is no saddle; (−5, −7.5): R has a zero inside
+    // (0, 1) (the admissible region of capsize::design, tested there).
+    for (a1, a2, why) in [
+        ("0", "3.5", "not a saddle"),
+        ("-5", "-7.5", "zero at x ="),
+        ("nan", "1", "must be finite"),
+    ] {
+        for cmd in [
+            &["loci", "--points", "3"][..],
+            &["melnikov"][..],
+            &["roll", "simulate", "--periods", "1"][..],
+        ] {
+            let mut args = cmd.to_vec();
+            args.extend(["--model", "seventh", "--a1", a1, "--a2", a2]);
+            let r = run(&args);
+            assert_eq!(r.code, Some(1), "{args:?}: {}", r.stderr);
+            let lines: Vec<&str> = r.stderr.lines().filter(|l| !l.is_empty()).collect();
+            assert_eq!(lines.len(), 1, "{args:?}: {}", r.stderr);
+            assert!(
+                lines[0].starts_with("capsize: error: ")
+                    && lines[0].contains("not admissible")
+                    && lines[0].contains(why),
+                "{args:?}: {}",
+                lines[0]
+            );
+        }
+    }
+    // Just inside the edge a2 < 3 + 2·a1 it runs.
+    let r = run(&["melnikov", "--model", "seventh", "--a1", "0", "--a2", "2.9"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+}

@@ -226,13 +226,10 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        if !a1.is_finite() || !a2.is_finite() {
-            return Err(pyo3::exceptions::PyValueError::new_err(
-                "a1 and a2 must be finite",
-            ));
-        }
+        let p = capsize::design::seventh_order(a1, a2)
+            .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
         build(
-            Restoring::Polynomial(Polynomial::seventh_order(a1, a2)),
+            Restoring::Polynomial(p),
             zeta,
             forcing,
             omega,
