@@ -424,7 +424,8 @@ fn design_writes_its_report_and_maps_and_refuses_bad_input() {
     assert_eq!(json["map"]["points"].as_array().unwrap().len(), 9);
 
     // Bad input: one line naming why, exit 1, before any work.
-    let bad: [(&[&str], &str); 7] = [
+    let bad: [(&[&str], &str); 8] = [
+        (&["--omega-band", "steep"], "omega_band"),
         // a2_max(−1) = 1 < 2: the box holds no admissible curve.
         (
             &["--a1", "-2", "-1", "--a2", "2", "3"],

@@ -64,6 +64,7 @@ fn design_options(
             None => Constraint::Free,
         },
         max_iters: d.max_iters,
+        omega_band: d.omega_band,
     };
     o.check().map_err(capsize_err)?;
     Ok(o)
@@ -75,6 +76,10 @@ fn map_config(o: &DesignOptions) -> PyResult<Value> {
     let mut v = serde_json::to_value(o).map_err(json_err)?;
     if let Value::Object(m) = &mut v {
         m.remove("max_iters");
+        // The default band leaves the keys of stores made before it unchanged.
+        if o.omega_band == capsize::design_band::OmegaBand::Given {
+            m.remove("omega_band");
+        }
     }
     Ok(serde_json::json!({ "kind": "design_map", "options": v }))
 }

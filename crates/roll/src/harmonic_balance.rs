@@ -169,8 +169,8 @@ impl Tables {
                 for c in r..n {
                     t.spair.push(phi[r] * phi[c]);
                 }
-                for c in 0..n {
-                    t.sdgram[r * n + c] += w[r] * phi[r] * dphi[c];
+                for (g, d) in t.sdgram[r * n..(r + 1) * n].iter_mut().zip(dphi) {
+                    *g += w[r] * phi[r] * d;
                 }
             }
         }
