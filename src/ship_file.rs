@@ -282,9 +282,8 @@ impl ShipFile {
                 .ok_or_else(|| CapsizeError::InvalidParameter {
                     name: "ship file",
                     reason: match condition {
-                        None => {
-                            "give a [loading] table or [[conditions]] with a [lightship]".into()
-                        }
+                        None => "give a [loading] table or [[conditions]] with a [lightship]"
+                            .into(),
                         Some(n) => format!(
                             "no loading condition named {n:?} (conditions: {})",
                             names.join(", ")

@@ -115,11 +115,7 @@ fn a_box_barge_booklet_matches_hand_calculation() {
     let z0 = 6.886751345948129;
     let theta_f = ((z0 - t) / (B / 2.0)).atan().to_degrees();
     let f = p.flooding.as_ref().unwrap();
-    assert!(
-        (f.angle_deg - theta_f).abs() < 1e-8,
-        "{} {theta_f}",
-        f.angle_deg
-    );
+    assert!((f.angle_deg - theta_f).abs() < 1e-8, "{} {theta_f}", f.angle_deg);
     assert_eq!(f.opening, "side vent");
     // The bilge emerges (tan φ = T/(B/2)) before the deck edge immerses:
     // the section is then a right triangle on the port side, with legs D up
@@ -153,11 +149,7 @@ fn a_box_barge_booklet_matches_hand_calculation() {
     assert_eq!(r.theta2_deg.unwrap(), f.angle_deg);
     let a = simpson(|x| lw2 - gz(x), start, cross);
     let b_area = simpson(|x| gz(x) - lw2, cross, theta2);
-    assert!(
-        (r.area_a_mrad.unwrap() - a).abs() < 1e-5 * a,
-        "{:?} {a}",
-        r.area_a_mrad
-    );
+    assert!((r.area_a_mrad.unwrap() - a).abs() < 1e-5 * a, "{:?} {a}", r.area_a_mrad);
     assert!((r.area_b_mrad.unwrap() - b_area).abs() < 1e-5 * b_area);
     assert_eq!(r.areas_pass, b_area >= a);
     // KN at the given displacements: the level box, G on the keel.
@@ -203,9 +195,7 @@ fn every_bad_loading_input_is_a_clear_error() {
             "negative mass",
         ),
         (
-            err("", &|s| {
-                s.replace("density_t_m3 = 1.0", "density_t_m3 = -1.0")
-            }),
+            err("", &|s| s.replace("density_t_m3 = 1.0", "density_t_m3 = -1.0")),
             "density",
         ),
         (
@@ -223,12 +213,15 @@ fn every_bad_loading_input_is_a_clear_error() {
         ),
         // A windage polygon that crosses itself.
         (
-            err("", &|s| {
-                s.replace(
+            err(
+                "",
+                &|s| {
+                    s.replace(
                         r#"{ kind = "area", area_m2 = 600.0, centroid_z_m = 9.0 }"#,
                         r#"{ kind = "polygon", points = [[0.0, 0.0], [10.0, 10.0], [10.0, 0.0], [0.0, 10.0]] }"#,
                     )
-            }),
+                },
+            ),
             "cross",
         ),
         // A loading that does not float.
@@ -237,21 +230,14 @@ fn every_bad_loading_input_is_a_clear_error() {
             "does not float",
         ),
         // A tank that does not exist, or a filling given twice over.
+        (err("", &|s| s.replace("tank = \"WB\"", "tank = \"XX\"")), "no tank named"),
         (
-            err("", &|s| s.replace("tank = \"WB\"", "tank = \"XX\"")),
-            "no tank named",
-        ),
-        (
-            err("", &|s| {
-                s.replace("level_m = 3.0", "level_m = 3.0, percent = 50.0")
-            }),
+            err("", &|s| s.replace("level_m = 3.0", "level_m = 3.0, percent = 50.0")),
             "exactly one",
         ),
         // Conditions without a lightship.
         (
-            err("", &|s| {
-                s.replace("[lightship]\nmass_t = 2000.0\nkg_m = 4.0", "")
-            }),
+            err("", &|s| s.replace("[lightship]\nmass_t = 2000.0\nkg_m = 4.0", "")),
             "lightship",
         ),
         // A misspelt key names itself and its line.
