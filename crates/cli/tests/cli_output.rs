@@ -423,6 +423,27 @@ fn design_writes_its_report_and_maps_and_refuses_bad_input() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("design.json")).unwrap()).unwrap();
     assert_eq!(json["map"]["points"].as_array().unwrap().len(), 9);
 
+    // The breaking band: the report says where the areas' [Ω1, Ω2] come from.
+    let mut args = vec!["design", "--out", out, "--omega-band", "breaking"];
+    args.extend(small);
+    let o = run(&args);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let report = std::fs::read_to_string(dir.join("design.md")).unwrap();
+    assert!(report.contains("breaking-wave line"), "{report}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("design.json")).unwrap()).unwrap();
+    let scored: Vec<&serde_json::Value> = json["map"]["scores"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|s| !s.is_null())
+        .collect();
+    assert!(!scored.is_empty());
+    for s in scored {
+        assert!(s["melnikov_band"]["omega1"].is_number(), "{s}");
+        assert!(s["wedge_band"]["omega2_breaking"].is_boolean(), "{s}");
+    }
+
     // Bad input: one line naming why, exit 1, before any work.
     let bad: [(&[&str], &str); 8] = [
         (&["--omega-band", "steep"], "omega_band"),
