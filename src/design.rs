@@ -130,6 +130,15 @@ pub enum Constraint {
         /// ∫₀¹ R dx.
         energy: f64,
     },
+    /// (b) Fixed GM and φ_v with the IS Code 2.2 criteria met on
+    /// GZ(φ) = GM·φ_v·R(φ/φ_v) ([`crate::design_ship`]); ζ as given. The
+    /// designs are those of (c) that meet them.
+    ImoAreas {
+        /// GM (m): the ship's scale.
+        gm_m: f64,
+        /// φ_v (deg): must equal [`DesignOptions::phi_v_deg`].
+        phi_v_deg: f64,
+    },
 }
 
 impl Constraint {
@@ -140,6 +149,9 @@ impl Constraint {
             Self::FixedEnergy { energy } => format!(
                 "(a) fixed energy to the vanishing angle: (9 + 3·a1 − a2)/24 = {energy} (a2 = 9 + 3·a1 − 24·{energy})"
             ),
+            Self::ImoAreas { gm_m, phi_v_deg } => {
+                crate::design_ship::describe_imo(*gm_m, *phi_v_deg)
+            }
         }
     }
 }
@@ -356,13 +368,13 @@ impl DesignOptions {
             })?;
         positive("f_max", self.f_max)?;
         positive("phi_v", self.phi_v_deg)?;
-        Ok(())
+        crate::design_ship::check_imo(self)
     }
 
     /// The design's point from the optimiser's parameters.
     fn point(&self, p: &[f64]) -> (f64, f64) {
         match self.constraint {
-            Constraint::Free => (p[0], p[1]),
+            Constraint::Free | Constraint::ImoAreas { .. } => (p[0], p[1]),
             Constraint::FixedEnergy { energy } => (p[0], 9.0 + 3.0 * p[0] - 24.0 * energy),
         }
     }
@@ -370,7 +382,16 @@ impl DesignOptions {
     fn in_bounds(&self, a1: f64, a2: f64) -> bool {
         let (l1, h1) = self.a1_range;
         let (l2, h2) = self.a2_range;
-        a1 >= l1 && a1 <= h1 && a2 >= l2 && a2 <= h2
+        a1 >= l1
+            && a1 <= h1
+            && a2 >= l2
+            && a2 <= h2
+            && match self.constraint {
+                Constraint::ImoAreas { gm_m, phi_v_deg } => {
+                    crate::design_ship::meets_imo(a1, a2, gm_m, phi_v_deg)
+                }
+                _ => true,
+            }
     }
 }
 
@@ -445,7 +466,7 @@ impl DesignMap {
         opts.check()?;
         let a1s = axis(opts.a1_range, opts.grid);
         let (a2s, points): (Vec<f64>, Vec<(f64, f64)>) = match opts.constraint {
-            Constraint::Free => {
+            Constraint::Free | Constraint::ImoAreas { .. } => {
                 let a2s = axis(opts.a2_range, opts.grid);
                 let pts = a2s
                     .iter()
@@ -607,6 +628,7 @@ fn edges(opts: &DesignOptions, (a1, a2): (f64, f64)) -> Option<String> {
             a2_max(a1)
         ));
     }
+    out.extend(crate::design_ship::imo_edge(opts, (a1, a2)));
     (!out.is_empty()).then(|| out.join(", "))
 }
 
@@ -622,7 +644,7 @@ pub fn optimise(map: &DesignMap, c: Criterion) -> Result<Option<Optimum>> {
     let h1 = (opts.a1_range.1 - opts.a1_range.0) / (opts.grid - 1) as f64;
     let h2 = (opts.a2_range.1 - opts.a2_range.0) / (opts.grid - 1) as f64;
     let start: Vec<f64> = match opts.constraint {
-        Constraint::Free => vec![map_point.0, map_point.1],
+        Constraint::Free | Constraint::ImoAreas { .. } => vec![map_point.0, map_point.1],
         Constraint::FixedEnergy { .. } => vec![map_point.0],
     };
     // The simplex: the start and a half cell along each axis, inward.
@@ -662,7 +684,7 @@ pub fn optimise(map: &DesignMap, c: Criterion) -> Result<Option<Optimum>> {
     };
     // The finer local grid around the optimum.
     let local: Vec<Vec<f64>> = match opts.constraint {
-        Constraint::Free => (-1..=1)
+        Constraint::Free | Constraint::ImoAreas { .. } => (-1..=1)
             .flat_map(|j| {
                 (-1..=1).map(move |i| {
                     vec![point.0 + 0.5 * h1 * i as f64, point.1 + 0.5 * h2 * j as f64]
@@ -735,7 +757,9 @@ impl Design {
         let o = &self.map.options;
         let h1 = (o.a1_range.1 - o.a1_range.0) / (o.grid - 1) as f64;
         match o.constraint {
-            Constraint::Free => h1.hypot((o.a2_range.1 - o.a2_range.0) / (o.grid - 1) as f64),
+            Constraint::Free | Constraint::ImoAreas { .. } => {
+                h1.hypot((o.a2_range.1 - o.a2_range.0) / (o.grid - 1) as f64)
+            }
             // Along the line a2 = 9 + 3a1 − 24E a step h1 in a1 moves 3h1 in a2.
             Constraint::FixedEnergy { .. } => h1 * 10f64.sqrt(),
         }

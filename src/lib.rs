@@ -7,6 +7,7 @@
 //! - [`restoring`]: the one bridge from hull to the roll equation's R(x);
 //! - [`diagram`]: the [`CapsizeDiagram`] of a roll model;
 //! - [`design`]: the seed's criteria over restoring-curve designs, and their optima;
+//! - [`design_ship`]: constraint (b) (IS Code 2.2 at a ship scale), slices in ζ and φ_v, and a hull family on the design maps;
 //! - [`waves`]: from (Ω, F) to wave period and height;
 //! - [`ship_file`]: the TOML ship description;
 //! - [`weather`]: θ1 of the weather criterion from the simulated roll.
@@ -21,6 +22,7 @@ pub use capsize_roll as roll;
 pub mod booklet;
 pub mod demo;
 pub mod design;
+pub mod design_ship;
 pub mod diagram;
 pub mod error;
 pub mod fit;

@@ -6,6 +6,7 @@ use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize::design::{Constraint, Criterion, Design, DesignOptions, design_map, optimise};
+use capsize::design_ship::{HullFamily, HullFamilyOptions, design_slices, feasible, hull_family};
 use clap::Args;
 use plotters::style::RGBColor;
 use serde_json::json;
@@ -55,6 +56,30 @@ pub struct DesignArgs {
     /// Nelder–Mead iterations per optimum.
     #[arg(long, default_value_t = 25)]
     max_iters: u64,
+    /// Constraint (b): fix GM (m) and φ_v (`--phi-v`) and keep the designs
+    /// that meet the IS Code 2.2 criteria on GZ = GM·φ_v·R(φ/φ_v).
+    #[arg(long, value_name = "GM", conflicts_with = "energy")]
+    imo_gm: Option<f64>,
+    /// Slices: the optima at each of these ζ (φ_v the base's; the base ζ
+    /// added), on a `--slice-grid` map.
+    #[arg(long, value_delimiter = ',', value_name = "ZETA,..")]
+    slice_zetas: Vec<f64>,
+    /// Slices: the optima at each of these φ_v (deg; ζ the base's).
+    #[arg(long, value_delimiter = ',', value_name = "DEG,..")]
+    slice_phi_v: Vec<f64>,
+    /// Map points per axis of each slice (coarser than the main map).
+    #[arg(long, default_value_t = 9)]
+    slice_grid: usize,
+    /// Place a family of Wigley hulls (L = 100, B = 10, T = 6.25 m) on the
+    /// maps through their GZ fit: these KGs (m; e.g. 4.8,4.9,5.0) ...
+    #[arg(long, value_delimiter = ',', value_name = "KG,..")]
+    family_kg: Vec<f64>,
+    /// ... at these depths D (m) (default 7.5,8 when KGs are given).
+    #[arg(long, value_delimiter = ',', value_name = "D,..")]
+    family_depth: Vec<f64>,
+    /// Skip the criteria on each hull's own tabulated curve.
+    #[arg(long)]
+    family_fit_only: bool,
 }
 
 impl DesignArgs {
@@ -71,9 +96,13 @@ impl DesignArgs {
             a1_range: (self.a1[0], self.a1[1]),
             a2_range: (self.a2[0], self.a2[1]),
             grid: self.grid,
-            constraint: match self.energy {
-                Some(energy) => Constraint::FixedEnergy { energy },
-                None => Constraint::Free,
+            constraint: match (self.energy, self.imo_gm) {
+                (Some(energy), _) => Constraint::FixedEnergy { energy },
+                (None, Some(gm_m)) => Constraint::ImoAreas {
+                    gm_m,
+                    phi_v_deg: self.phi_v,
+                },
+                (None, None) => Constraint::Free,
             },
             max_iters: self.max_iters,
             ..DesignOptions::default()
@@ -89,6 +118,31 @@ impl DesignArgs {
             .collect::<Result<Vec<_>, _>>()?;
         let d = Design { map, optima };
         let seconds = start.elapsed().as_secs_f64();
+        let t = std::time::Instant::now();
+        let slices = (!self.slice_zetas.is_empty() || !self.slice_phi_v.is_empty())
+            .then(|| design_slices(&opts, &self.slice_zetas, &self.slice_phi_v, self.slice_grid))
+            .transpose()?;
+        let slice_seconds = t.elapsed().as_secs_f64();
+        let t = std::time::Instant::now();
+        let family = (!self.family_kg.is_empty())
+            .then(|| {
+                let dflt = HullFamilyOptions::default();
+                hull_family(
+                    &opts,
+                    &HullFamilyOptions {
+                        kgs_m: self.family_kg.clone(),
+                        depths_m: if self.family_depth.is_empty() {
+                            dflt.depths_m.clone()
+                        } else {
+                            self.family_depth.clone()
+                        },
+                        tabulated: !self.family_fit_only,
+                        ..dflt
+                    },
+                )
+            })
+            .transpose()?;
+        let family_seconds = t.elapsed().as_secs_f64();
         let out = &self.out;
         write_atomic(
             &out.join("design.json"),
@@ -98,11 +152,33 @@ impl DesignArgs {
         for (k, c) in Criterion::ALL.iter().enumerate() {
             let path = out.join(format!("{}.png", c.name()));
             match opts.constraint {
-                Constraint::Free => heat_map(&d, k).save(&path)?,
+                Constraint::Free | Constraint::ImoAreas { .. } => {
+                    heat_map(&d, k, family.as_ref()).save(&path)?
+                }
                 Constraint::FixedEnergy { .. } => line_chart(&d, k).save(&path)?,
             }
         }
         let mut report = d.report(&command_line());
+        if let Some(sl) = &slices {
+            write_atomic(
+                &out.join("design_slices.json"),
+                serde_json::to_string_pretty(sl)?.as_bytes(),
+            )?;
+            report.push('\n');
+            report.push_str(&sl.report());
+            report.push_str(&format!("Slices computed in {slice_seconds:.1} s.\n"));
+        }
+        if let Some(f) = &family {
+            write_atomic(
+                &out.join("design_family.json"),
+                serde_json::to_string_pretty(f)?.as_bytes(),
+            )?;
+            report.push('\n');
+            report.push_str(&f.report(&d));
+            report.push_str(&format!(
+                "The family computed in {family_seconds:.1} s; its hulls are marked on the maps (`D/KG`).\n"
+            ));
+        }
         report.push_str(&format!(
             "\nComputed in {seconds:.1} s (the map {map_seconds:.1} s).\n\n## Maps\n\n{}",
             Criterion::ALL
@@ -116,6 +192,8 @@ impl DesignArgs {
             "seconds": seconds,
             "map_seconds": map_seconds,
             "optima": d.optima,
+            "slices": slices,
+            "family": family,
             "out": out,
         }))
     }
@@ -180,7 +258,7 @@ fn markers(d: &Design) -> Vec<(f64, f64, String)> {
 
 /// The heat map of criterion `k` over (a1, a2): ten bands from the map's
 /// lowest to its highest value, inadmissible designs grey.
-fn heat_map(d: &Design, k: usize) -> Raster {
+fn heat_map(d: &Design, k: usize, family: Option<&HullFamily>) -> Raster {
     let c = Criterion::ALL[k];
     let m = &d.map;
     let (nx, ny) = (m.a1s.len(), m.a2s.len());
@@ -197,13 +275,16 @@ fn heat_map(d: &Design, k: usize) -> Raster {
         });
     let bands = 10usize;
     let span = if hi > lo { hi - lo } else { 1.0 };
+    let meets = feasible(&m.options, &m.points);
     let cells = m
         .points
         .iter()
         .zip(&values)
-        .map(|(&(a1, a2), v)| match v {
+        .zip(&meets)
+        .map(|((&(a1, a2), v), &ok)| match v {
             Some(v) => (((v - lo) / span * bands as f64).floor() as usize).min(bands - 1) as u8,
             None if capsize::design::admissible(a1, a2).is_err() => bands as u8,
+            None if !ok => bands as u8 + 2,
             None => bands as u8 + 1,
         })
         .collect();
@@ -217,6 +298,7 @@ fn heat_map(d: &Design, k: usize) -> Raster {
         .collect();
     colors.push(RGBColor(170, 170, 170));
     colors.push(RGBColor(255, 255, 255));
+    colors.push(RGBColor(120, 150, 210));
     let mut labels: Vec<String> = (0..bands)
         .map(|b| {
             let a = lo + span * b as f64 / bands as f64;
@@ -225,6 +307,15 @@ fn heat_map(d: &Design, k: usize) -> Raster {
         .collect();
     labels.push("inadmissible".into());
     labels.push("no value".into());
+    labels.push("fails IS Code 2.2".into());
+    let mut marks = markers(d);
+    if let Some(f) = family {
+        marks.extend(
+            f.members
+                .iter()
+                .map(|h| (h.a1, h.a2, format!("{}/{}", h.depth_m, h.kg_m))),
+        );
+    }
     let half = |v: &[f64]| 0.5 * (v[1] - v[0]);
     Raster {
         title: format!("{} over (a1, a2): {}", c.name(), m.constraint),
@@ -237,7 +328,7 @@ fn heat_map(d: &Design, k: usize) -> Raster {
         cells,
         colors,
         labels,
-        markers: markers(d),
+        markers: marks,
     }
 }
 

@@ -106,7 +106,7 @@ fn json_err(e: serde_json::Error) -> PyErr {
 /// The map's rows: (number of rows, designs per row).
 fn rows(map: &DesignMap) -> (usize, usize) {
     match map.options.constraint {
-        Constraint::Free => (map.a2s.len(), map.a1s.len()),
+        Constraint::Free | Constraint::ImoAreas { .. } => (map.a2s.len(), map.a1s.len()),
         Constraint::FixedEnergy { .. } => (map.points.len(), 1),
     }
 }
@@ -121,7 +121,7 @@ struct DesignRow {
 /// The map as Python sees it: a dict of numpy arrays (see the stubs).
 fn map_dict<'py>(py: Python<'py>, map: &DesignMap) -> PyResult<Bound<'py, PyDict>> {
     let shape: Vec<usize> = match map.options.constraint {
-        Constraint::Free => vec![map.a2s.len(), map.a1s.len()],
+        Constraint::Free | Constraint::ImoAreas { .. } => vec![map.a2s.len(), map.a1s.len()],
         Constraint::FixedEnergy { .. } => vec![map.points.len()],
     };
     let d = PyDict::new(py);
@@ -490,5 +490,132 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(design_scores, m)?)?;
     m.add_function(wrap_pyfunction!(design_map, m)?)?;
     m.add_function(wrap_pyfunction!(_design_unit, m)?)?;
+    m.add_function(wrap_pyfunction!(design_imo_criteria, m)?)?;
+    m.add_function(wrap_pyfunction!(design_slices, m)?)?;
+    m.add_function(wrap_pyfunction!(hull_family, m)?)?;
     Ok(())
+}
+
+/// The IS Code 2.2 criteria of the design (a1, a2) at GM (m) and φ_v (deg),
+/// on GZ(φ) = GM·φ_v·R(φ/φ_v) from 0 to φ_v: a list of dicts (name,
+/// required, actual, unit, pass, margin).
+#[pyfunction]
+fn design_imo_criteria<'py>(
+    py: Python<'py>,
+    a1: f64,
+    a2: f64,
+    gm_m: f64,
+    phi_v_deg: f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let c = capsize::design_ship::imo_criteria(a1, a2, gm_m, phi_v_deg).map_err(capsize_err)?;
+    to_py(py, &c)
+}
+
+/// Options with constraint (b) if `imo_gm_m` is given (φ_v the options').
+fn with_imo(mut o: DesignOptions, imo_gm_m: Option<f64>) -> PyResult<DesignOptions> {
+    if let Some(gm_m) = imo_gm_m {
+        if !matches!(o.constraint, Constraint::Free) {
+            return Err(PyValueError::new_err(
+                "give energy (constraint (a)) or imo_gm_m (constraint (b)), not both",
+            ));
+        }
+        o.constraint = Constraint::ImoAreas {
+            gm_m,
+            phi_v_deg: o.phi_v_deg,
+        };
+        o.check().map_err(capsize_err)?;
+    }
+    Ok(o)
+}
+
+/// The optima of each criterion at each ζ in `zetas` and each φ_v (deg) in
+/// `phi_vs_deg` (the base values added), each on a `grid`² map: a dict
+/// (`grid`, `slices`: a list of dicts with `parameter`, `value`, `options`,
+/// `scored`, `optima`) and `report`, the markdown section.
+#[pyfunction]
+#[pyo3(signature = (zetas, phi_vs_deg, *, grid=9, zeta=None, phi_v_deg=None, omega_points=None,
+    a1_range=None, a2_range=None, energy=None, imo_gm_m=None, max_iters=None))]
+#[allow(clippy::too_many_arguments)]
+fn design_slices<'py>(
+    py: Python<'py>,
+    zetas: Vec<f64>,
+    phi_vs_deg: Vec<f64>,
+    grid: usize,
+    zeta: Option<f64>,
+    phi_v_deg: Option<f64>,
+    omega_points: Option<usize>,
+    a1_range: Option<(f64, f64)>,
+    a2_range: Option<(f64, f64)>,
+    energy: Option<f64>,
+    imo_gm_m: Option<f64>,
+    max_iters: Option<u64>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let mut o = design_options(
+        zeta,
+        phi_v_deg,
+        None,
+        None,
+        omega_points,
+        None,
+        None,
+        None,
+        a1_range,
+        a2_range,
+        Some(grid),
+        energy,
+    )?;
+    if let Some(n) = max_iters {
+        o.max_iters = n;
+    }
+    let o = with_imo(o, imo_gm_m)?;
+    let s = py
+        .detach(|| capsize::design_ship::design_slices(&o, &zetas, &phi_vs_deg, grid))
+        .map_err(capsize_err)?;
+    let d = to_py(py, &s)?;
+    d.set_item("report", s.report())?;
+    Ok(d)
+}
+
+/// The Wigley family (L = 100, B = 10, T = 6.25 m) at each KG (m) and depth
+/// D (m; default 7.5 and 8), each hull's GM, φ_v, seventh-order fit (a1, a2),
+/// IS Code 2.2 verdicts and the four criteria on the fit (`fitted`, at its
+/// φ_v; `on_map`, at `phi_v_deg`) and, if `tabulated`, on its own curve: a
+/// dict (`options`, `members`).
+#[pyfunction]
+#[pyo3(signature = (kgs_m, depths_m=None, *, tabulated=true, zeta=None, phi_v_deg=None,
+    omega_points=None))]
+fn hull_family<'py>(
+    py: Python<'py>,
+    kgs_m: Vec<f64>,
+    depths_m: Option<Vec<f64>>,
+    tabulated: bool,
+    zeta: Option<f64>,
+    phi_v_deg: Option<f64>,
+    omega_points: Option<usize>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let o = design_options(
+        zeta,
+        phi_v_deg,
+        None,
+        None,
+        omega_points,
+        None,
+        None,
+        None,
+        None,
+        None,
+        None,
+        None,
+    )?;
+    let d = capsize::design_ship::HullFamilyOptions::default();
+    let fam = capsize::design_ship::HullFamilyOptions {
+        kgs_m,
+        depths_m: depths_m.unwrap_or(d.depths_m.clone()),
+        tabulated,
+        ..d
+    };
+    let f = py
+        .detach(|| capsize::design_ship::hull_family(&o, &fam))
+        .map_err(capsize_err)?;
+    to_py(py, &f)
 }

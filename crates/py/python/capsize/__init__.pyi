@@ -301,6 +301,52 @@ class DesignStore:
         """The finished map as design_map returns it, bit for bit; ValueError while rows are missing."""
     def __len__(self) -> int: ...
 
+def design_imo_criteria(a1: float, a2: float, gm_m: float, phi_v_deg: float) -> list[dict[str, Any]]:
+    """Constraint (b)'s test: the IS Code 2.2 criteria (as imo_criteria) of the design (a1, a2)
+    on GZ(phi) = gm_m*phi_v*R(phi/phi_v) sampled every <= 0.25 deg from 0 to phi_v (the
+    model's curve ends there, so phi_v < 40 deg leaves the 0-40 deg areas unreached and
+    failing). ValueError for gm_m <= 0, phi_v outside (0, 180] or a non-finite a1, a2."""
+
+def design_slices(
+    zetas: Sequence[float],
+    phi_vs_deg: Sequence[float],
+    *,
+    grid: int = 9,
+    zeta: float = 0.1,
+    phi_v_deg: float = 50.0,
+    omega_points: int = 21,
+    a1_range: tuple[float, float] = (-2.0, 2.0),
+    a2_range: tuple[float, float] = (-2.0, 4.0),
+    energy: Optional[float] = None,
+    imo_gm_m: Optional[float] = None,
+    max_iters: int = 25,
+) -> dict[str, Any]:
+    """How the optima move with zeta and phi_v (as `capsize design --slice-zetas/--slice-phi-v`):
+    the full design (map and Nelder-Mead optima) at each zeta in `zetas` (phi_v the base's)
+    and each phi_v in `phi_vs_deg` (zeta the base's), the base values added, each on a
+    grid x grid map. imo_gm_m: constraint (b) at that GM (m), phi_v moving with the slice.
+    Keys: ``grid``; ``slices``, a list of dicts (``parameter`` "zeta" or "phi_v", ``value``,
+    ``options``, ``scored``, ``optima``: four dicts or None in the order melnikov_min,
+    melnikov_area, wedge_min, wedge_area); ``report`` (markdown). ValueError for bad options
+    or a slice value <= 0."""
+
+def hull_family(
+    kgs_m: Sequence[float],
+    depths_m: Optional[Sequence[float]] = None,
+    *,
+    tabulated: bool = True,
+    zeta: float = 0.1,
+    phi_v_deg: float = 50.0,
+    omega_points: int = 21,
+) -> dict[str, Any]:
+    """The Wigley family (L = 100, B = 10, T = 6.25 m; mesh nx = 40, nz = 8 + 4) at each KG and
+    depth D (default 7.5 and 8 m), placed on the (a1, a2) plane through the seventh-order GZ fit.
+    Keys: ``options``; ``members``, dicts with hull, depth_m, kg_m, volume_m3, gm_m, phi_v_deg,
+    a1, a2, fit_rms, inadmissible (None or why), imo_pass_hull, imo_pass_fit, fitted (the
+    design_scores of the fit at the hull's phi_v), on_map (at phi_v_deg), tabulated (the four
+    criteria on the hull's own curve, or None), note. zeta is the same for every hull.
+    ValueError naming the hull if one cannot float upright and stable or its GZ never vanishes."""
+
 
 def booklet(path: str) -> dict[str, Any]:
     """The stability booklet of a ship description file (as `capsize booklet`):
