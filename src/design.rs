@@ -25,6 +25,7 @@
 //! point Ak0 and its area, by HB-7 (and by the one-harmonic balance `hb` for
 //! comparison). All come from [`capsize_diagram`], the single-point route.
 
+use crate::design_integrity::{IntegrityOptions, criterion_omegas, integrity_criterion};
 use crate::diagram::{DiagramOptions, capsize_diagram};
 use crate::error::{CapsizeError, Result, positive};
 use argmin::core::{CostFunction, Executor, State};
@@ -156,6 +157,10 @@ pub enum Criterion {
     WedgeMin,
     /// 2, steady: the area ∫ Ak_w dΩ under the wedge (HB-7).
     WedgeArea,
+    /// Transient, from the basins: min over Ω of Ak_I, where the GIM falls
+    /// through its threshold ([`crate::design_integrity`]; only when
+    /// [`DesignOptions::integrity`] is set).
+    IntegrityMin,
 }
 
 impl Criterion {
@@ -167,6 +172,16 @@ impl Criterion {
         Self::WedgeArea,
     ];
 
+    /// The criteria `opts` computes: [`Criterion::ALL`], then
+    /// [`Criterion::IntegrityMin`] when [`DesignOptions::integrity`] is set.
+    pub fn enabled(opts: &DesignOptions) -> Vec<Criterion> {
+        let mut v = Self::ALL.to_vec();
+        if opts.integrity.is_some() {
+            v.push(Self::IntegrityMin);
+        }
+        v
+    }
+
     /// A short name (file names, tables).
     pub fn name(&self) -> &'static str {
         match self {
@@ -174,6 +189,7 @@ impl Criterion {
             Self::MelnikovArea => "melnikov_area",
             Self::WedgeMin => "wedge_min",
             Self::WedgeArea => "wedge_area",
+            Self::IntegrityMin => "integrity_min",
         }
     }
 
@@ -184,6 +200,7 @@ impl Criterion {
             Self::MelnikovArea => Some(s.melnikov_area),
             Self::WedgeMin => s.wedge_ak0,
             Self::WedgeArea => Some(s.wedge_area),
+            Self::IntegrityMin => s.integrity_ak_min,
         }
     }
 }
@@ -213,6 +230,13 @@ pub struct DesignScores {
     pub one_harmonic_ak0: Option<f64>,
     /// The one-harmonic balance's wedge area, if asked.
     pub one_harmonic_area: Option<f64>,
+    /// The integrity criterion min Ak_I, if asked (None: not asked, or no
+    /// cliff below its f_max).
+    #[serde(default)]
+    pub integrity_ak_min: Option<f64>,
+    /// Ω there.
+    #[serde(default)]
+    pub integrity_omega: Option<f64>,
 }
 
 /// What to map and optimise.
@@ -245,6 +269,8 @@ pub struct DesignOptions {
     pub constraint: Constraint,
     /// Nelder–Mead iterations per optimum.
     pub max_iters: u64,
+    /// The integrity criterion's settings (None, the default: not computed).
+    pub integrity: Option<IntegrityOptions>,
 }
 
 impl Default for DesignOptions {
@@ -263,6 +289,7 @@ impl Default for DesignOptions {
             grid: 21,
             constraint: Constraint::Free,
             max_iters: 25,
+            integrity: None,
         }
     }
 }
@@ -356,6 +383,9 @@ impl DesignOptions {
             })?;
         positive("f_max", self.f_max)?;
         positive("phi_v", self.phi_v_deg)?;
+        if let Some(i) = &self.integrity {
+            i.check()?;
+        }
         Ok(())
     }
 
@@ -388,6 +418,10 @@ pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignSco
     })?;
     let w = &d.wedges[0];
     let oh = d.wedges.get(1);
+    let integrity = match &opts.integrity {
+        Some(io) => Some(integrity_of(&model, m.criterion1.omega_ak, opts, io)?),
+        None => None,
+    };
     Ok(DesignScores {
         a1,
         a2,
@@ -400,7 +434,23 @@ pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignSco
         wedge_area: w.area_ak,
         one_harmonic_ak0: oh.and_then(|o| o.lowest_point.map(|l| l.ak0)),
         one_harmonic_area: oh.map(|o| o.area_ak),
+        integrity_ak_min: integrity.and_then(|i| i.0),
+        integrity_omega: integrity.and_then(|i| i.1),
     })
+}
+
+/// The integrity criterion (min Ak_I, Ω there) of the design `model` whose
+/// Melnikov minimum lies at `melnikov_omega`.
+fn integrity_of(
+    model: &Model,
+    melnikov_omega: f64,
+    opts: &DesignOptions,
+    io: &IntegrityOptions,
+) -> Result<(Option<f64>, Option<f64>)> {
+    let grid = opts.diagram_options().omegas()?;
+    let omegas = criterion_omegas(io, melnikov_omega, &grid);
+    let c = integrity_criterion(model, &omegas, opts.phi_v_deg.to_radians(), io)?;
+    Ok((c.ak_min, c.omega))
 }
 
 /// The criteria over the map's designs.
@@ -538,7 +588,7 @@ impl Objective<'_> {
         let model = design_model(a1, a2, self.opts.zeta).ok()?;
         let mut dopts = self.opts.diagram_options();
         dopts.methods.truncate(match self.criterion {
-            Criterion::MelnikovMin | Criterion::MelnikovArea => 0,
+            Criterion::MelnikovMin | Criterion::MelnikovArea | Criterion::IntegrityMin => 0,
             Criterion::WedgeMin | Criterion::WedgeArea => 1,
         });
         let d = capsize_diagram(&model, &dopts).ok()?;
@@ -547,6 +597,17 @@ impl Objective<'_> {
             Criterion::MelnikovArea => d.melnikov.map(|m| m.criterion2_area_ak),
             Criterion::WedgeMin => d.wedges[0].lowest_point.map(|l| l.ak0),
             Criterion::WedgeArea => Some(d.wedges[0].area_ak),
+            Criterion::IntegrityMin => {
+                let m = d.melnikov?;
+                integrity_of(
+                    &model,
+                    m.criterion1.omega_ak,
+                    self.opts,
+                    self.opts.integrity.as_ref()?,
+                )
+                .ok()?
+                .0
+            }
         }
     }
 }
@@ -706,7 +767,7 @@ fn nm_error(e: &dyn std::fmt::Display) -> CapsizeError {
 pub struct Design {
     /// The map.
     pub map: DesignMap,
-    /// The optimum of each criterion (in [`Criterion::ALL`] order; None
+    /// The optimum of each criterion (in [`Criterion::enabled`] order; None
     /// where no design has a value).
     pub optima: Vec<Option<Optimum>>,
 }
@@ -714,16 +775,16 @@ pub struct Design {
 /// Maps the criteria over the designs of `opts` and finds each optimum.
 pub fn design(opts: &DesignOptions) -> Result<Design> {
     let map = design_map(opts)?;
-    let optima = Criterion::ALL
-        .iter()
-        .map(|&c| optimise(&map, c))
+    let optima = Criterion::enabled(opts)
+        .into_iter()
+        .map(|c| optimise(&map, c))
         .collect::<Result<Vec<_>>>()?;
     Ok(Design { map, optima })
 }
 
 impl Design {
     /// The distance in (a1, a2) between the optima of criteria `i` and `j`
-    /// (indices into [`Criterion::ALL`]).
+    /// (indices into [`Criterion::enabled`]).
     pub fn distance(&self, i: usize, j: usize) -> Option<f64> {
         let (a, b) = (self.optima[i].as_ref()?, self.optima[j].as_ref()?);
         Some((a.point.0 - b.point.0).hypot(a.point.1 - b.point.1))
@@ -745,6 +806,8 @@ impl Design {
     /// how far apart they are, and the answer to the seed's section 5.
     pub fn report(&self, command: &str) -> String {
         let o = &self.map.options;
+        let all = Criterion::enabled(o);
+        let nc = all.len();
         let fmt = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.5}"));
         let mut s = String::new();
         s.push_str("# Designing against capsize: the seed's four criteria over (a1, a2)\n\n");
@@ -756,8 +819,20 @@ impl Design {
             o.omega_min, o.omega_max, o.omega_points, o.method, o.f_max, o.grid,
             self.map.scores.iter().flatten().count(), self.map.points.len()
         ));
+        if let Some(io) = &o.integrity {
+            s.push_str(&format!(
+                "integrity_min: min over Ω ({}) of Ak_I = F_I·φ_v/Ω², F_I where the GIM of a {}² basin (x in [{}, {}], ẋ in [{}, {}], {} cycles, {} steps a cycle) falls through {}: bracketed from the Melnikov threshold by factors {}, bisected {} times, interpolated.\n\n",
+                match &io.omegas {
+                    crate::design_integrity::IntegrityOmegas::MelnikovMin => "at the design's Melnikov-minimum Ω only".to_string(),
+                    crate::design_integrity::IntegrityOmegas::Grid => "every Ω of the grid".to_string(),
+                    crate::design_integrity::IntegrityOmegas::List(w) => format!("Ω = {w:?}"),
+                },
+                io.grid, io.x_range.0, io.x_range.1, io.v_range.0, io.v_range.1,
+                io.cycles, io.steps_per_cycle, io.threshold, io.growth, io.bisections
+            ));
+        }
         s.push_str("## Optima\n\n| criterion | map best (a1, a2) | value | refined (a1, a2) | value | finer local grid best | Nelder–Mead iterations |\n|---|---|---|---|---|---|---|\n");
-        for (c, opt) in Criterion::ALL.iter().zip(&self.optima) {
+        for (c, opt) in all.iter().zip(&self.optima) {
             match opt {
                 Some(p) => s.push_str(&format!(
                     "| {} | ({:.4}, {:.4}) | {:.5} | ({:.4}, {:.4}) | {:.5} | {:.5} at ({:.4}, {:.4}) | {} |\n",
@@ -767,11 +842,17 @@ impl Design {
                 None => s.push_str(&format!("| {} | – | – | – | – | – | – |\n", c.name())),
             }
         }
-        s.push_str("\n## How each optimum scores on the other criteria\n\nRows: the curve optimal for a criterion; columns: its score on each criterion (in brackets, the fraction of that column's optimum).\n\n| optimal for | energy ∫R | melnikov_min | melnikov_area | wedge_min (Ak0) | wedge_area | one-harmonic Ak0 |\n|---|---|---|---|---|---|---|\n");
-        for (c, opt) in Criterion::ALL.iter().zip(&self.optima) {
+        s.push_str("\n## How each optimum scores on the other criteria\n\nRows: the curve optimal for a criterion; columns: its score on each criterion (in brackets, the fraction of that column's optimum).\n\n| optimal for | energy ∫R | melnikov_min | melnikov_area | wedge_min (Ak0) | wedge_area |");
+        if nc > 4 {
+            s.push_str(" integrity_min (Ak_I) |");
+        }
+        s.push_str(" one-harmonic Ak0 |\n|---|---|");
+        s.push_str(&"---|".repeat(nc + 1));
+        s.push('\n');
+        for (c, opt) in all.iter().zip(&self.optima) {
             let Some(p) = opt else { continue };
             let mut row = format!("| {} | {:.4} |", c.name(), p.scores.energy);
-            for (k, d) in Criterion::ALL.iter().enumerate() {
+            for (k, d) in all.iter().enumerate() {
                 let v = d.value(&p.scores);
                 let best = self.optima[k].as_ref().map(|b| b.value);
                 match (v, best) {
@@ -785,11 +866,13 @@ impl Design {
             s.push_str(&row);
         }
         s.push_str("\n## Distances between the optima in (a1, a2)\n\n| | ");
-        s.push_str(&Criterion::ALL.map(|c| c.name()).join(" | "));
-        s.push_str(" |\n|---|---|---|---|---|\n");
-        for (i, c) in Criterion::ALL.iter().enumerate() {
+        s.push_str(&all.iter().map(|c| c.name()).collect::<Vec<_>>().join(" | "));
+        s.push_str(" |\n|---|");
+        s.push_str(&"---|".repeat(nc));
+        s.push('\n');
+        for (i, c) in all.iter().enumerate() {
             s.push_str(&format!("| {} |", c.name()));
-            for j in 0..4 {
+            for j in 0..nc {
                 s.push_str(&format!(
                     " {} |",
                     self.distance(i, j)
@@ -800,8 +883,8 @@ impl Design {
         }
         s.push_str("\n## The answer to section 5\n\n");
         let cell = self.cell();
-        let pairs: Vec<(usize, usize, f64)> = (0..4)
-            .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+        let pairs: Vec<(usize, usize, f64)> = (0..nc)
+            .flat_map(|i| (i + 1..nc).map(move |j| (i, j)))
             .filter_map(|(i, j)| self.distance(i, j).map(|d| (i, j, d)))
             .collect();
         let far = pairs
@@ -816,12 +899,16 @@ impl Design {
             s.push_str(&format!(
                 "- Do the optima coincide? {}. The farthest apart are {} and {}: {:.4} apart in (a1, a2), against a map cell of {:.4}.\n",
                 if all_close { "Yes, within one map cell" } else { "No" },
-                Criterion::ALL[i].name(), Criterion::ALL[j].name(), d, cell
+                all[i].name(), all[j].name(), d, cell
             ));
         }
-        for (tr, st) in [(0usize, 2usize), (1, 3)] {
+        let mut pairs = vec![(0usize, 2usize), (1, 3)];
+        if nc > 4 {
+            pairs.push((4, 2));
+        }
+        for (tr, st) in pairs {
             if let (Some(t), Some(w)) = (&self.optima[tr], &self.optima[st]) {
-                let (ct, cs) = (Criterion::ALL[tr], Criterion::ALL[st]);
+                let (ct, cs) = (all[tr], all[st]);
                 s.push_str(&format!(
                     "- Transient {} vs steady {}: the {}-optimal curve ({:.4}, {:.4}) scores {} on {}, against {:.5} for the {}-optimal curve ({:.4}, {:.4}); and {} on {} against {:.5}. The two optima are {:.4} apart.\n",
                     ct.name(), cs.name(), ct.name(), t.point.0, t.point.1,

@@ -21,6 +21,7 @@ pub use capsize_roll as roll;
 pub mod booklet;
 pub mod demo;
 pub mod design;
+pub mod design_integrity;
 pub mod diagram;
 pub mod error;
 pub mod fit;

@@ -6,6 +6,7 @@ use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize::design::{Constraint, Criterion, Design, DesignOptions, design_map, optimise};
+use capsize::design_integrity::{IntegrityOmegas, IntegrityOptions};
 use clap::Args;
 use plotters::style::RGBColor;
 use serde_json::json;
@@ -55,6 +56,17 @@ pub struct DesignArgs {
     /// Nelder–Mead iterations per optimum.
     #[arg(long, default_value_t = 25)]
     max_iters: u64,
+    /// Also the integrity criterion: the forcing where the GIM falls
+    /// through this threshold in (0, 1] (0.9 when given without a value).
+    #[arg(long, num_args = 0..=1, default_missing_value = "0.9", value_name = "THRESHOLD")]
+    integrity: Option<f64>,
+    /// Cells per side of the integrity criterion's basins.
+    #[arg(long, default_value_t = 101)]
+    integrity_grid: usize,
+    /// Where along Ω the integrity criterion is taken: `melnikov` (the Ω of
+    /// each design's Melnikov minimum) or `grid` (every Ω of the grid).
+    #[arg(long, default_value = "melnikov")]
+    integrity_omegas: String,
 }
 
 impl DesignArgs {
@@ -76,6 +88,24 @@ impl DesignArgs {
                 None => Constraint::Free,
             },
             max_iters: self.max_iters,
+            integrity: match self.integrity {
+                Some(threshold) => Some(IntegrityOptions {
+                    threshold,
+                    grid: self.integrity_grid,
+                    omegas: match self.integrity_omegas.as_str() {
+                        "melnikov" => IntegrityOmegas::MelnikovMin,
+                        "grid" => IntegrityOmegas::Grid,
+                        o => {
+                            return Err(format!(
+                                "--integrity-omegas takes melnikov or grid, got {o}"
+                            )
+                            .into());
+                        }
+                    },
+                    ..IntegrityOptions::default()
+                }),
+                None => None,
+            },
             ..DesignOptions::default()
         };
         opts.check()?;
@@ -83,7 +113,8 @@ impl DesignArgs {
         let start = std::time::Instant::now();
         let map = design_map(&opts)?;
         let map_seconds = start.elapsed().as_secs_f64();
-        let optima = Criterion::ALL
+        let criteria = Criterion::enabled(&opts);
+        let optima = criteria
             .iter()
             .map(|&c| optimise(&map, c))
             .collect::<Result<Vec<_>, _>>()?;
@@ -95,7 +126,7 @@ impl DesignArgs {
             serde_json::to_string_pretty(&d)?.as_bytes(),
         )?;
         write_atomic(&out.join("design_map.csv"), map_csv(&d).as_bytes())?;
-        for (k, c) in Criterion::ALL.iter().enumerate() {
+        for (k, c) in criteria.iter().enumerate() {
             let path = out.join(format!("{}.png", c.name()));
             match opts.constraint {
                 Constraint::Free => heat_map(&d, k).save(&path)?,
@@ -105,7 +136,7 @@ impl DesignArgs {
         let mut report = d.report(&command_line());
         report.push_str(&format!(
             "\nComputed in {seconds:.1} s (the map {map_seconds:.1} s).\n\n## Maps\n\n{}",
-            Criterion::ALL
+            criteria
                 .iter()
                 .map(|c| format!("![{0}]({0}.png)\n", c.name()))
                 .collect::<String>()
@@ -150,6 +181,8 @@ fn map_csv(d: &Design) -> String {
                 v(|s| Some(s.wedge_area)),
                 v(|s| s.one_harmonic_ak0),
                 v(|s| s.one_harmonic_area),
+                v(|s| s.integrity_ak_min),
+                v(|s| s.integrity_omega),
             ]
         });
     csv(
@@ -164,6 +197,8 @@ fn map_csv(d: &Design) -> String {
             "wedge_area",
             "one_harmonic_ak0",
             "one_harmonic_area",
+            "integrity_ak_min",
+            "integrity_omega",
         ],
         rows,
     )
@@ -181,7 +216,7 @@ fn markers(d: &Design) -> Vec<(f64, f64, String)> {
 /// The heat map of criterion `k` over (a1, a2): ten bands from the map's
 /// lowest to its highest value, inadmissible designs grey.
 fn heat_map(d: &Design, k: usize) -> Raster {
-    let c = Criterion::ALL[k];
+    let c = Criterion::enabled(&d.map.options)[k];
     let m = &d.map;
     let (nx, ny) = (m.a1s.len(), m.a2s.len());
     let values: Vec<Option<f64>> = m
@@ -243,7 +278,7 @@ fn heat_map(d: &Design, k: usize) -> Raster {
 
 /// Criterion `k` along a1 on the fixed-energy line, every optimum marked.
 fn line_chart(d: &Design, k: usize) -> LineChart {
-    let c = Criterion::ALL[k];
+    let c = Criterion::enabled(&d.map.options)[k];
     let m = &d.map;
     let pts: Vec<(f64, f64)> = m
         .points

@@ -64,6 +64,7 @@ fn design_options(
             None => Constraint::Free,
         },
         max_iters: d.max_iters,
+        integrity: d.integrity,
     };
     o.check().map_err(capsize_err)?;
     Ok(o)
