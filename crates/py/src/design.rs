@@ -45,6 +45,7 @@ fn design_options(
     a2_range: Option<(f64, f64)>,
     grid: Option<usize>,
     energy: Option<f64>,
+    integrity: Option<f64>,
 ) -> PyResult<DesignOptions> {
     let d = DesignOptions::default();
     let o = DesignOptions {
@@ -64,7 +65,12 @@ fn design_options(
             None => Constraint::Free,
         },
         max_iters: d.max_iters,
-        integrity: d.integrity,
+        // The integrity criterion at this GIM threshold, its other
+        // settings the defaults.
+        integrity: integrity.map(|threshold| capsize::design_integrity::IntegrityOptions {
+            threshold,
+            ..Default::default()
+        }),
     };
     o.check().map_err(capsize_err)?;
     Ok(o)
@@ -145,7 +151,7 @@ fn map_dict<'py>(py: Python<'py>, map: &DesignMap) -> PyResult<Bound<'py, PyDict
         PyArray1::from_vec(py, scored).reshape(shape.clone())?,
     )?;
     type Field = fn(&DesignScores) -> Option<f64>;
-    let fields: [(&str, Field); 9] = [
+    let fields: [(&str, Field); 11] = [
         ("energy", |s| Some(s.energy)),
         ("melnikov_ak_min", |s| Some(s.melnikov_ak_min)),
         ("melnikov_omega", |s| Some(s.melnikov_omega)),
@@ -155,6 +161,8 @@ fn map_dict<'py>(py: Python<'py>, map: &DesignMap) -> PyResult<Bound<'py, PyDict
         ("wedge_area", |s| Some(s.wedge_area)),
         ("one_harmonic_ak0", |s| s.one_harmonic_ak0),
         ("one_harmonic_area", |s| s.one_harmonic_area),
+        ("integrity_ak_min", |s| s.integrity_ak_min),
+        ("integrity_omega", |s| s.integrity_omega),
     ];
     for (name, f) in fields {
         let v: Vec<f64> = map
@@ -180,7 +188,7 @@ fn admissible(a1: f64, a2: f64) -> PyResult<()> {
 #[pyfunction]
 #[pyo3(signature = (a1, a2, *, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
     omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
-    grid=None, energy=None))]
+    grid=None, energy=None, integrity=None))]
 #[allow(clippy::too_many_arguments)]
 fn design_scores<'py>(
     py: Python<'py>,
@@ -198,6 +206,7 @@ fn design_scores<'py>(
     a2_range: Option<(f64, f64)>,
     grid: Option<usize>,
     energy: Option<f64>,
+    integrity: Option<f64>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let o = design_options(
         zeta,
@@ -212,6 +221,7 @@ fn design_scores<'py>(
         a2_range,
         grid,
         energy,
+        integrity,
     )?;
     let s = py
         .detach(|| capsize::design::design_scores(a1, a2, &o))
@@ -224,7 +234,7 @@ fn design_scores<'py>(
 #[pyfunction]
 #[pyo3(signature = (*, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
     omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
-    grid=None, energy=None))]
+    grid=None, energy=None, integrity=None))]
 #[allow(clippy::too_many_arguments)]
 fn design_map<'py>(
     py: Python<'py>,
@@ -240,6 +250,7 @@ fn design_map<'py>(
     a2_range: Option<(f64, f64)>,
     grid: Option<usize>,
     energy: Option<f64>,
+    integrity: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let o = design_options(
         zeta,
@@ -254,6 +265,7 @@ fn design_map<'py>(
         a2_range,
         grid,
         energy,
+        integrity,
     )?;
     let map = py
         .detach(|| capsize::design::design_map(&o))
@@ -315,7 +327,7 @@ impl PyDesignStore {
     #[new]
     #[pyo3(signature = (path, *, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
         omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None,
-        a2_range=None, grid=None, energy=None))]
+        a2_range=None, grid=None, energy=None, integrity=None))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         py: Python<'_>,
@@ -332,6 +344,7 @@ impl PyDesignStore {
         a2_range: Option<(f64, f64)>,
         grid: Option<usize>,
         energy: Option<f64>,
+        integrity: Option<f64>,
     ) -> PyResult<Self> {
         let o = design_options(
             zeta,
@@ -346,6 +359,7 @@ impl PyDesignStore {
             a2_range,
             grid,
             energy,
+            integrity,
         )?;
         let config = map_config(&o)?;
         let spec = serde_json::to_string(&config).map_err(json_err)?;

@@ -195,6 +195,11 @@ def imo_criteria(heels: Sequence[float], gz: Sequence[float], gm0: float, floodi
 #   energy=None         None: constraint (c), every admissible design in the bounds;
 #                       a value E: constraint (a), the energy to the vanishing angle
 #                       (9 + 3*a1 - a2)/24 = E, the designs on a2 = 9 + 3*a1 - 24*E
+#   integrity=None      a GIM threshold g in (0, 1] (0.9: the Dover cliff): also the
+#                       integrity criterion integrity_ak_min, min over Omega of
+#                       Ak_I = F_I*phi_v/Omega^2 with F_I where the GIM of a 101^2 basin
+#                       falls through g, at each design's Melnikov-minimum Omega
+#                       (integrity_omega); ValueError outside (0, 1]
 # Bad options (a bound that is empty, bounds excluding the whole admissible region,
 # an energy no admissible curve in the bounds has, zeta or f_max or phi_v <= 0, an
 # unknown method) raise ValueError.
@@ -220,12 +225,14 @@ def design_scores(
     a2_range: tuple[float, float] = (-2.0, 4.0),
     grid: int = 21,
     energy: Optional[float] = None,
+    integrity: Optional[float] = None,
 ) -> dict[str, Optional[float]]:
     """The seed's criteria of the design (a1, a2), each a wave slope Ak (larger is safer):
     a1, a2; energy (the integral of R over (0, 1)); melnikov_ak_min and melnikov_omega
     (criterion 1 and its Omega), melnikov_area (criterion 2, over [omega_min, omega_max]);
     wedge_ak0 and wedge_omega (the wedge's lowest point, None if it has none on the grid),
-    wedge_area; one_harmonic_ak0, one_harmonic_area (None unless one_harmonic). The same
+    wedge_area; one_harmonic_ak0, one_harmonic_area (None unless one_harmonic);
+    integrity_ak_min, integrity_omega (None unless integrity). The same
     bits as the map's entry at (a1, a2). ValueError if (a1, a2) is inadmissible, if its
     diagram has no separatrix (too close to the admissible edge), or for bad options
     (the bounds, grid and energy are checked but not used here)."""
@@ -244,6 +251,7 @@ def design_map(
     a2_range: tuple[float, float] = (-2.0, 4.0),
     grid: int = 21,
     energy: Optional[float] = None,
+    integrity: Optional[float] = None,
 ) -> dict[str, Any]:
     """The seed's criteria over a grid of designs, in parallel (as `capsize design`'s map).
 
@@ -253,7 +261,8 @@ def design_map(
     row 0 at the lowest a2) or (grid,) (fixed energy): ``admissible`` and ``scored``
     (bool), and float64 ``energy``, ``melnikov_ak_min``, ``melnikov_omega``,
     ``melnikov_area``, ``wedge_ak0``, ``wedge_omega``, ``wedge_area``,
-    ``one_harmonic_ak0``, ``one_harmonic_area`` (the keys of design_scores). A value is
+    ``one_harmonic_ak0``, ``one_harmonic_area``, ``integrity_ak_min``,
+    ``integrity_omega`` (the keys of design_scores). A value is
     NaN only where the design is not scored (inadmissible, outside the a2 bounds on the
     energy line, or its diagram failed next to the admissible edge) or where it does not
     exist (no wedge lowest point; the one-harmonic values without one_harmonic)."""
@@ -280,6 +289,7 @@ class DesignStore:
         a2_range: tuple[float, float] = (-2.0, 4.0),
         grid: int = 21,
         energy: Optional[float] = None,
+        integrity: Optional[float] = None,
     ) -> None: ...
     @property
     def spec(self) -> str:
