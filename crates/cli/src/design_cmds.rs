@@ -57,8 +57,8 @@ pub struct DesignArgs {
     #[arg(long, default_value_t = 25)]
     max_iters: u64,
     /// Also the integrity criterion: the forcing where the GIM falls
-    /// through this threshold in (0, 1] (0.9 when given without a value).
-    #[arg(long, num_args = 0..=1, default_missing_value = "0.9", value_name = "THRESHOLD")]
+    /// through this threshold in (0, 1] (0.9 is the Dover cliff).
+    #[arg(long, value_name = "THRESHOLD")]
     integrity: Option<f64>,
     /// Cells per side of the integrity criterion's basins.
     #[arg(long, default_value_t = 101)]
