@@ -472,6 +472,8 @@ impl TabulatedScores {
             Criterion::MelnikovArea => Some(self.melnikov_area),
             Criterion::WedgeMin => self.wedge_ak0,
             Criterion::WedgeArea => Some(self.wedge_area),
+            // Not computed on the hull's own curve.
+            Criterion::IntegrityMin => None,
         }
     }
 }

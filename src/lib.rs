@@ -23,6 +23,7 @@ pub mod booklet;
 pub mod demo;
 pub mod design;
 pub mod design_band;
+pub mod design_integrity;
 pub mod design_ship;
 pub mod diagram;
 pub mod error;

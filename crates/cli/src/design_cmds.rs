@@ -6,6 +6,7 @@ use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize::design::{Constraint, Criterion, Design, DesignOptions, design_map, optimise};
+use capsize::design_integrity::{IntegrityOmegas, IntegrityOptions};
 use capsize::design_ship::{HullFamily, HullFamilyOptions, design_slices, feasible, hull_family};
 use clap::Args;
 use plotters::style::RGBColor;
@@ -84,6 +85,17 @@ pub struct DesignArgs {
     /// Skip the criteria on each hull's own tabulated curve.
     #[arg(long)]
     family_fit_only: bool,
+    /// Also the integrity criterion: the forcing where the GIM falls
+    /// through this threshold in (0, 1] (0.9 is the Dover cliff).
+    #[arg(long, value_name = "THRESHOLD")]
+    integrity: Option<f64>,
+    /// Cells per side of the integrity criterion's basins.
+    #[arg(long, default_value_t = 101)]
+    integrity_grid: usize,
+    /// Where along Ω the integrity criterion is taken: `melnikov` (the Ω of
+    /// each design's Melnikov minimum) or `grid` (every Ω of the grid).
+    #[arg(long, default_value = "melnikov")]
+    integrity_omegas: String,
 }
 
 impl DesignArgs {
@@ -110,6 +122,24 @@ impl DesignArgs {
             },
             max_iters: self.max_iters,
             omega_band: self.omega_band.parse()?,
+            integrity: match self.integrity {
+                Some(threshold) => Some(IntegrityOptions {
+                    threshold,
+                    grid: self.integrity_grid,
+                    omegas: match self.integrity_omegas.as_str() {
+                        "melnikov" => IntegrityOmegas::MelnikovMin,
+                        "grid" => IntegrityOmegas::Grid,
+                        o => {
+                            return Err(format!(
+                                "--integrity-omegas takes melnikov or grid, got {o}"
+                            )
+                            .into());
+                        }
+                    },
+                    ..IntegrityOptions::default()
+                }),
+                None => None,
+            },
             ..DesignOptions::default()
         };
         opts.check()?;
@@ -117,7 +147,8 @@ impl DesignArgs {
         let start = std::time::Instant::now();
         let map = design_map(&opts)?;
         let map_seconds = start.elapsed().as_secs_f64();
-        let optima = Criterion::ALL
+        let criteria = Criterion::enabled(&opts);
+        let optima = criteria
             .iter()
             .map(|&c| optimise(&map, c))
             .collect::<Result<Vec<_>, _>>()?;
@@ -154,7 +185,7 @@ impl DesignArgs {
             serde_json::to_string_pretty(&d)?.as_bytes(),
         )?;
         write_atomic(&out.join("design_map.csv"), map_csv(&d).as_bytes())?;
-        for (k, c) in Criterion::ALL.iter().enumerate() {
+        for (k, c) in criteria.iter().enumerate() {
             let path = out.join(format!("{}.png", c.name()));
             match opts.constraint {
                 Constraint::Free | Constraint::ImoAreas { .. } => {
@@ -186,7 +217,7 @@ impl DesignArgs {
         }
         report.push_str(&format!(
             "\nComputed in {seconds:.1} s (the map {map_seconds:.1} s).\n\n## Maps\n\n{}",
-            Criterion::ALL
+            criteria
                 .iter()
                 .map(|c| format!("![{0}]({0}.png)\n", c.name()))
                 .collect::<String>()
@@ -233,6 +264,8 @@ fn map_csv(d: &Design) -> String {
                 v(|s| Some(s.wedge_area)),
                 v(|s| s.one_harmonic_ak0),
                 v(|s| s.one_harmonic_area),
+                v(|s| s.integrity_ak_min),
+                v(|s| s.integrity_omega),
             ]
         });
     csv(
@@ -247,6 +280,8 @@ fn map_csv(d: &Design) -> String {
             "wedge_area",
             "one_harmonic_ak0",
             "one_harmonic_area",
+            "integrity_ak_min",
+            "integrity_omega",
         ],
         rows,
     )
@@ -264,7 +299,7 @@ fn markers(d: &Design) -> Vec<(f64, f64, String)> {
 /// The heat map of criterion `k` over (a1, a2): ten bands from the map's
 /// lowest to its highest value, inadmissible designs grey.
 fn heat_map(d: &Design, k: usize, family: Option<&HullFamily>) -> Raster {
-    let c = Criterion::ALL[k];
+    let c = Criterion::enabled(&d.map.options)[k];
     let m = &d.map;
     let (nx, ny) = (m.a1s.len(), m.a2s.len());
     let values: Vec<Option<f64>> = m
@@ -339,7 +374,7 @@ fn heat_map(d: &Design, k: usize, family: Option<&HullFamily>) -> Raster {
 
 /// Criterion `k` along a1 on the fixed-energy line, every optimum marked.
 fn line_chart(d: &Design, k: usize) -> LineChart {
-    let c = Criterion::ALL[k];
+    let c = Criterion::enabled(&d.map.options)[k];
     let m = &d.map;
     let pts: Vec<(f64, f64)> = m
         .points
