@@ -234,3 +234,15 @@ def test_readme_design_example_runs_as_written(tmp_path):
                          timeout=300)
     assert out.returncode == 0, out.stderr
     assert (tmp_path / "design.jsonl").exists()
+
+
+def test_design_gives_optima_and_the_report():
+    d = capsize.design(grid=3, omega_points=5, method="hb-3", one_harmonic=False, max_iters=3)
+    assert d["criteria"] == ["melnikov_min", "melnikov_area", "wedge_min", "wedge_area"]
+    assert len(d["optima"]) == 4
+    assert "(c) no constraint" in d["constraint"]
+    assert "Optima" in d["report"]
+    best = [o for o in d["optima"] if o is not None]
+    assert best, d["optima"]
+    with pytest.raises(ValueError):
+        capsize.design(grid=3, zeta=-1.0)

@@ -234,6 +234,69 @@ fn design_scores<'py>(
     to_py(py, &s)
 }
 
+/// The whole design run of `capsize design`: the map, every criterion's
+/// optimum (refined by Nelder–Mead from the map's best, checked against a
+/// finer local grid) and the report answering the seed's section 5, as a
+/// dict: `optima` (one per criterion, None where none exists), `criteria`
+/// (their names), `constraint` and `report` (markdown). `max_iters` bounds
+/// each Nelder–Mead run; `imo_gm_m` is constraint (b).
+#[pyfunction]
+#[pyo3(signature = (*, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
+    omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
+    grid=None, energy=None, integrity=None, imo_gm_m=None, max_iters=None))]
+#[allow(clippy::too_many_arguments)]
+fn design<'py>(
+    py: Python<'py>,
+    zeta: Option<f64>,
+    phi_v_deg: Option<f64>,
+    omega_min: Option<f64>,
+    omega_max: Option<f64>,
+    omega_points: Option<usize>,
+    method: Option<String>,
+    one_harmonic: Option<bool>,
+    f_max: Option<f64>,
+    a1_range: Option<(f64, f64)>,
+    a2_range: Option<(f64, f64)>,
+    grid: Option<usize>,
+    energy: Option<f64>,
+    integrity: Option<f64>,
+    imo_gm_m: Option<f64>,
+    max_iters: Option<u64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let mut o = design_options(
+        zeta,
+        phi_v_deg,
+        omega_min,
+        omega_max,
+        omega_points,
+        method,
+        one_harmonic,
+        f_max,
+        a1_range,
+        a2_range,
+        grid,
+        energy,
+        integrity,
+    )?;
+    if let Some(n) = max_iters {
+        o.max_iters = n;
+    }
+    let o = with_imo(o, imo_gm_m)?;
+    let d = py
+        .detach(|| capsize::design::design(&o))
+        .map_err(capsize_err)?;
+    let out = PyDict::new(py);
+    out.set_item("optima", to_py(py, &d.optima)?)?;
+    let names: Vec<&str> = capsize::design::Criterion::enabled(&o)
+        .iter()
+        .map(|c| c.name())
+        .collect();
+    out.set_item("criteria", names)?;
+    out.set_item("constraint", o.constraint.describe())?;
+    out.set_item("report", d.report("capsize.design(...)"))?;
+    Ok(out)
+}
+
 /// The seed's criteria over the map of designs (in parallel): a dict of
 /// numpy arrays (see the stubs).
 #[pyfunction]
@@ -509,6 +572,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(admissible, m)?)?;
     m.add_function(wrap_pyfunction!(design_scores, m)?)?;
     m.add_function(wrap_pyfunction!(design_map, m)?)?;
+    m.add_function(wrap_pyfunction!(design, m)?)?;
     m.add_function(wrap_pyfunction!(_design_unit, m)?)?;
     m.add_function(wrap_pyfunction!(design_imo_criteria, m)?)?;
     m.add_function(wrap_pyfunction!(design_slices, m)?)?;

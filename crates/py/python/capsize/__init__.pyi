@@ -365,3 +365,27 @@ def booklet(path: str) -> dict[str, Any]:
     the conventional correction (numpy arrays `gz.heels_deg`, `gz.gz_m`, NaN
     where unbalanced), θf, deck immersion, IS Code 2.2 and 2.3 criteria, and KN
     cross curves (`kn.kn_m`, one row per displacement). Raises ValueError."""
+
+def design(
+    *,
+    zeta: float | None = None,
+    phi_v_deg: float | None = None,
+    omega_min: float | None = None,
+    omega_max: float | None = None,
+    omega_points: int | None = None,
+    method: str | None = None,
+    one_harmonic: bool | None = None,
+    f_max: float | None = None,
+    a1_range: tuple[float, float] | None = None,
+    a2_range: tuple[float, float] | None = None,
+    grid: int | None = None,
+    energy: float | None = None,
+    integrity: float | None = None,
+    imo_gm_m: float | None = None,
+    max_iters: int | None = None,
+) -> dict[str, Any]:
+    """The whole run of `capsize design`: each criterion's optimum (`optima`, refined by
+    Nelder–Mead from the map's best and checked against a finer local grid; None where
+    none exists), their names (`criteria`), the `constraint` in words, and the
+    markdown `report` answering the seed's section 5 (do the optima coincide, how far
+    apart, how each scores on the others). Raises ValueError on bad options."""
