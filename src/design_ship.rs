@@ -253,8 +253,10 @@ pub struct Slice {
     pub options: DesignOptions,
     /// The designs scored on the slice's map.
     pub scored: usize,
-    /// The optimum of each criterion (in [`Criterion::ALL`] order).
+    /// The optimum of each criterion (in [`Criterion::enabled`] order).
     pub optima: Vec<Option<Optimum>>,
+    /// The slice's map, for its heat maps.
+    pub map: crate::design::DesignMap,
 }
 
 /// The optima of each criterion along slices in ζ and φ_v.
@@ -303,6 +305,7 @@ pub fn design_slices(
             value,
             scored: d.map.scores.iter().flatten().count(),
             optima: d.optima,
+            map: d.map,
             options: o,
         })
     };

@@ -194,6 +194,25 @@ impl DesignArgs {
                 Constraint::FixedEnergy { .. } => line_chart(&d, k).save(&path)?,
             }
         }
+        if let Some(sl) = &slices {
+            // Each slice's heat maps, the optima marked.
+            for s in &sl.slices {
+                if !matches!(opts.constraint, Constraint::FixedEnergy { .. }) {
+                    let sd = Design {
+                        map: s.map.clone(),
+                        optima: s.optima.clone(),
+                    };
+                    let tag = match s.parameter {
+                        capsize::design_ship::SliceParameter::Zeta => "zeta",
+                        capsize::design_ship::SliceParameter::PhiV => "phi_v",
+                    };
+                    for (k, c) in criteria.iter().enumerate() {
+                        let path = out.join(format!("slice_{tag}_{}_{}.png", s.value, c.name()));
+                        heat_map(&sd, k, None).save(&path)?;
+                    }
+                }
+            }
+        }
         let mut report = d.report(&command_line());
         if let Some(sl) = &slices {
             write_atomic(
