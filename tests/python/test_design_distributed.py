@@ -246,3 +246,18 @@ def test_design_gives_optima_and_the_report():
     assert best, d["optima"]
     with pytest.raises(ValueError):
         capsize.design(grid=3, zeta=-1.0)
+
+
+def test_design_slices_and_the_hull_family_from_python():
+    s = capsize.design_slices([0.2], [], grid=3, omega_points=5, max_iters=2)
+    values = [(x["parameter"], x["value"]) for x in s["slices"]]
+    assert ("zeta", 0.2) in values and ("zeta", 0.1) in values
+    assert "report" in s and all(len(x["optima"]) == 4 for x in s["slices"])
+    f = capsize.hull_family([4.8], [8.0], tabulated=False, omega_points=5)
+    (m,) = f["members"]
+    assert m["kg_m"] == 4.8 and m["depth_m"] == 8.0
+    # GM_T of the hull falls by exactly ΔKG with KG: check against KG 4.9.
+    g = capsize.hull_family([4.9], [8.0], tabulated=False, omega_points=5)["members"][0]
+    assert abs((m["gm_m"] - g["gm_m"]) - 0.1) < 1e-9
+    with pytest.raises(ValueError):
+        capsize.design_slices([-1.0], [], grid=3)
