@@ -28,53 +28,82 @@ use serde_json::Value;
 use std::collections::{BTreeSet, HashSet};
 use std::path::PathBuf;
 
-/// The options of a design map from the Python keywords (None: the
-/// default of [`DesignOptions`]; `energy` None is constraint (c), a value
-/// constraint (a)).
-#[allow(clippy::too_many_arguments)]
-fn design_options(
-    zeta: Option<f64>,
-    phi_v_deg: Option<f64>,
-    omega_min: Option<f64>,
-    omega_max: Option<f64>,
-    omega_points: Option<usize>,
-    method: Option<String>,
-    one_harmonic: Option<bool>,
-    f_max: Option<f64>,
-    a1_range: Option<(f64, f64)>,
-    a2_range: Option<(f64, f64)>,
-    grid: Option<usize>,
-    energy: Option<f64>,
-    integrity: Option<f64>,
-) -> PyResult<DesignOptions> {
+/// The keywords of a design map, each None for the default of
+/// [`DesignOptions`]; `energy` None is constraint (c), a value constraint
+/// (a); `integrity` a GIM threshold adds the fifth criterion.
+const MAP_KEYS: &[&str] = &[
+    "zeta",
+    "phi_v_deg",
+    "omega_min",
+    "omega_max",
+    "omega_points",
+    "method",
+    "one_harmonic",
+    "f_max",
+    "a1_range",
+    "a2_range",
+    "grid",
+    "energy",
+    "integrity",
+];
+
+/// The design run's keywords beyond the map's: `imo_gm_m` (constraint (b))
+/// and `max_iters` (each Nelder–Mead run).
+const RUN_KEYS: &[&str] = &["imo_gm_m", "max_iters"];
+
+/// The options of a design run from the Python keywords `kw`, which may
+/// only be among `allowed` (else TypeError, as for any unknown keyword).
+fn design_options(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResult<DesignOptions> {
+    if let Some(kw) = kw {
+        for k in kw.keys() {
+            let k: String = k.extract()?;
+            if !allowed.iter().any(|set| set.contains(&k.as_str())) {
+                return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                    "unexpected keyword argument {k:?}"
+                )));
+            }
+        }
+    }
+    fn get<'py, T: pyo3::conversion::FromPyObjectOwned<'py>>(
+        kw: Option<&Bound<'py, PyDict>>,
+        key: &str,
+    ) -> PyResult<Option<T>> {
+        match kw.map(|d| d.get_item(key)).transpose()?.flatten() {
+            Some(v) if !v.is_none() => Ok(Some(v.extract::<T>().map_err(Into::into)?)),
+            _ => Ok(None),
+        }
+    }
     let d = DesignOptions::default();
+    let energy: Option<f64> = get(kw, "energy")?;
     let o = DesignOptions {
-        zeta: zeta.unwrap_or(d.zeta),
-        phi_v_deg: phi_v_deg.unwrap_or(d.phi_v_deg),
-        omega_min: omega_min.unwrap_or(d.omega_min),
-        omega_max: omega_max.unwrap_or(d.omega_max),
-        omega_points: omega_points.unwrap_or(d.omega_points),
-        method: method.unwrap_or(d.method),
-        one_harmonic: one_harmonic.unwrap_or(d.one_harmonic),
-        f_max: f_max.unwrap_or(d.f_max),
-        a1_range: a1_range.unwrap_or(d.a1_range),
-        a2_range: a2_range.unwrap_or(d.a2_range),
-        grid: grid.unwrap_or(d.grid),
+        zeta: get(kw, "zeta")?.unwrap_or(d.zeta),
+        phi_v_deg: get(kw, "phi_v_deg")?.unwrap_or(d.phi_v_deg),
+        omega_min: get(kw, "omega_min")?.unwrap_or(d.omega_min),
+        omega_max: get(kw, "omega_max")?.unwrap_or(d.omega_max),
+        omega_points: get(kw, "omega_points")?.unwrap_or(d.omega_points),
+        method: get(kw, "method")?.unwrap_or(d.method),
+        one_harmonic: get(kw, "one_harmonic")?.unwrap_or(d.one_harmonic),
+        f_max: get(kw, "f_max")?.unwrap_or(d.f_max),
+        a1_range: get(kw, "a1_range")?.unwrap_or(d.a1_range),
+        a2_range: get(kw, "a2_range")?.unwrap_or(d.a2_range),
+        grid: get(kw, "grid")?.unwrap_or(d.grid),
         constraint: match energy {
             Some(energy) => Constraint::FixedEnergy { energy },
             None => Constraint::Free,
         },
-        max_iters: d.max_iters,
+        max_iters: get(kw, "max_iters")?.unwrap_or(d.max_iters),
         omega_band: d.omega_band,
         // The integrity criterion at this GIM threshold, its other
         // settings the defaults.
-        integrity: integrity.map(|threshold| capsize::design_integrity::IntegrityOptions {
-            threshold,
-            ..Default::default()
+        integrity: get::<f64>(kw, "integrity")?.map(|threshold| {
+            capsize::design_integrity::IntegrityOptions {
+                threshold,
+                ..Default::default()
+            }
         }),
     };
     o.check().map_err(capsize_err)?;
-    Ok(o)
+    with_imo(o, get(kw, "imo_gm_m")?)
 }
 
 /// The configuration a map's store is keyed by: its kind and its options
@@ -191,43 +220,14 @@ fn admissible(a1: f64, a2: f64) -> PyResult<()> {
 /// where a value does not exist: no wedge lowest point, or the one-harmonic
 /// balance not asked for).
 #[pyfunction]
-#[pyo3(signature = (a1, a2, *, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
-    omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
-    grid=None, energy=None, integrity=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (a1, a2, **options))]
 fn design_scores<'py>(
     py: Python<'py>,
     a1: f64,
     a2: f64,
-    zeta: Option<f64>,
-    phi_v_deg: Option<f64>,
-    omega_min: Option<f64>,
-    omega_max: Option<f64>,
-    omega_points: Option<usize>,
-    method: Option<String>,
-    one_harmonic: Option<bool>,
-    f_max: Option<f64>,
-    a1_range: Option<(f64, f64)>,
-    a2_range: Option<(f64, f64)>,
-    grid: Option<usize>,
-    energy: Option<f64>,
-    integrity: Option<f64>,
+    options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let o = design_options(
-        zeta,
-        phi_v_deg,
-        omega_min,
-        omega_max,
-        omega_points,
-        method,
-        one_harmonic,
-        f_max,
-        a1_range,
-        a2_range,
-        grid,
-        energy,
-        integrity,
-    )?;
+    let o = design_options(options, &[MAP_KEYS])?;
     let s = py
         .detach(|| capsize::design::design_scores(a1, a2, &o))
         .map_err(capsize_err)?;
@@ -241,47 +241,12 @@ fn design_scores<'py>(
 /// (their names), `constraint` and `report` (markdown). `max_iters` bounds
 /// each Nelder–Mead run; `imo_gm_m` is constraint (b).
 #[pyfunction]
-#[pyo3(signature = (*, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
-    omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
-    grid=None, energy=None, integrity=None, imo_gm_m=None, max_iters=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (**options))]
 fn design<'py>(
     py: Python<'py>,
-    zeta: Option<f64>,
-    phi_v_deg: Option<f64>,
-    omega_min: Option<f64>,
-    omega_max: Option<f64>,
-    omega_points: Option<usize>,
-    method: Option<String>,
-    one_harmonic: Option<bool>,
-    f_max: Option<f64>,
-    a1_range: Option<(f64, f64)>,
-    a2_range: Option<(f64, f64)>,
-    grid: Option<usize>,
-    energy: Option<f64>,
-    integrity: Option<f64>,
-    imo_gm_m: Option<f64>,
-    max_iters: Option<u64>,
+    options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let mut o = design_options(
-        zeta,
-        phi_v_deg,
-        omega_min,
-        omega_max,
-        omega_points,
-        method,
-        one_harmonic,
-        f_max,
-        a1_range,
-        a2_range,
-        grid,
-        energy,
-        integrity,
-    )?;
-    if let Some(n) = max_iters {
-        o.max_iters = n;
-    }
-    let o = with_imo(o, imo_gm_m)?;
+    let o = design_options(options, &[MAP_KEYS, RUN_KEYS])?;
     let d = py
         .detach(|| capsize::design::design(&o))
         .map_err(capsize_err)?;
@@ -300,41 +265,12 @@ fn design<'py>(
 /// The seed's criteria over the map of designs (in parallel): a dict of
 /// numpy arrays (see the stubs).
 #[pyfunction]
-#[pyo3(signature = (*, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
-    omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None, a2_range=None,
-    grid=None, energy=None, integrity=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (**options))]
 fn design_map<'py>(
     py: Python<'py>,
-    zeta: Option<f64>,
-    phi_v_deg: Option<f64>,
-    omega_min: Option<f64>,
-    omega_max: Option<f64>,
-    omega_points: Option<usize>,
-    method: Option<String>,
-    one_harmonic: Option<bool>,
-    f_max: Option<f64>,
-    a1_range: Option<(f64, f64)>,
-    a2_range: Option<(f64, f64)>,
-    grid: Option<usize>,
-    energy: Option<f64>,
-    integrity: Option<f64>,
+    options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let o = design_options(
-        zeta,
-        phi_v_deg,
-        omega_min,
-        omega_max,
-        omega_points,
-        method,
-        one_harmonic,
-        f_max,
-        a1_range,
-        a2_range,
-        grid,
-        energy,
-        integrity,
-    )?;
+    let o = design_options(options, &[MAP_KEYS])?;
     let map = py
         .detach(|| capsize::design::design_map(&o))
         .map_err(capsize_err)?;
@@ -393,42 +329,13 @@ pub struct PyDesignStore {
 #[pymethods]
 impl PyDesignStore {
     #[new]
-    #[pyo3(signature = (path, *, zeta=None, phi_v_deg=None, omega_min=None, omega_max=None,
-        omega_points=None, method=None, one_harmonic=None, f_max=None, a1_range=None,
-        a2_range=None, grid=None, energy=None, integrity=None))]
-    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (path, **options))]
     fn py_new(
         py: Python<'_>,
         path: PathBuf,
-        zeta: Option<f64>,
-        phi_v_deg: Option<f64>,
-        omega_min: Option<f64>,
-        omega_max: Option<f64>,
-        omega_points: Option<usize>,
-        method: Option<String>,
-        one_harmonic: Option<bool>,
-        f_max: Option<f64>,
-        a1_range: Option<(f64, f64)>,
-        a2_range: Option<(f64, f64)>,
-        grid: Option<usize>,
-        energy: Option<f64>,
-        integrity: Option<f64>,
+        options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
-        let o = design_options(
-            zeta,
-            phi_v_deg,
-            omega_min,
-            omega_max,
-            omega_points,
-            method,
-            one_harmonic,
-            f_max,
-            a1_range,
-            a2_range,
-            grid,
-            energy,
-            integrity,
-        )?;
+        let o = design_options(options, &[MAP_KEYS])?;
         let config = map_config(&o)?;
         let spec = serde_json::to_string(&config).map_err(json_err)?;
         let map = DesignMap::unscored(&o).map_err(capsize_err)?;
@@ -617,42 +524,25 @@ fn with_imo(mut o: DesignOptions, imo_gm_m: Option<f64>) -> PyResult<DesignOptio
 /// (`grid`, `slices`: a list of dicts with `parameter`, `value`, `options`,
 /// `scored`, `optima`) and `report`, the markdown section.
 #[pyfunction]
-#[pyo3(signature = (zetas, phi_vs_deg, *, grid=9, zeta=None, phi_v_deg=None, omega_points=None,
-    a1_range=None, a2_range=None, energy=None, imo_gm_m=None, max_iters=None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (zetas, phi_vs_deg, *, grid=9, **options))]
 fn design_slices<'py>(
     py: Python<'py>,
     zetas: Vec<f64>,
     phi_vs_deg: Vec<f64>,
     grid: usize,
-    zeta: Option<f64>,
-    phi_v_deg: Option<f64>,
-    omega_points: Option<usize>,
-    a1_range: Option<(f64, f64)>,
-    a2_range: Option<(f64, f64)>,
-    energy: Option<f64>,
-    imo_gm_m: Option<f64>,
-    max_iters: Option<u64>,
+    options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let mut o = design_options(
-        zeta,
-        phi_v_deg,
-        None,
-        None,
-        omega_points,
-        None,
-        None,
-        None,
-        a1_range,
-        a2_range,
-        Some(grid),
-        energy,
-        None,
-    )?;
-    if let Some(n) = max_iters {
-        o.max_iters = n;
-    }
-    let o = with_imo(o, imo_gm_m)?;
+    const KEYS: &[&str] = &[
+        "zeta",
+        "phi_v_deg",
+        "omega_points",
+        "a1_range",
+        "a2_range",
+        "energy",
+    ];
+    let mut o = design_options(options, &[KEYS, RUN_KEYS])?;
+    o.grid = grid;
+    o.check().map_err(capsize_err)?;
     let s = py
         .detach(|| capsize::design_ship::design_slices(&o, &zetas, &phi_vs_deg, grid))
         .map_err(capsize_err)?;
@@ -667,32 +557,15 @@ fn design_slices<'py>(
 /// φ_v; `on_map`, at `phi_v_deg`) and, if `tabulated`, on its own curve: a
 /// dict (`options`, `members`).
 #[pyfunction]
-#[pyo3(signature = (kgs_m, depths_m=None, *, tabulated=true, zeta=None, phi_v_deg=None,
-    omega_points=None))]
+#[pyo3(signature = (kgs_m, depths_m=None, *, tabulated=true, **options))]
 fn hull_family<'py>(
     py: Python<'py>,
     kgs_m: Vec<f64>,
     depths_m: Option<Vec<f64>>,
     tabulated: bool,
-    zeta: Option<f64>,
-    phi_v_deg: Option<f64>,
-    omega_points: Option<usize>,
+    options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let o = design_options(
-        zeta,
-        phi_v_deg,
-        None,
-        None,
-        omega_points,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-    )?;
+    let o = design_options(options, &[&["zeta", "phi_v_deg", "omega_points"]])?;
     let d = capsize::design_ship::HullFamilyOptions::default();
     let fam = capsize::design_ship::HullFamilyOptions {
         kgs_m,
