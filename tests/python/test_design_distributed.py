@@ -261,3 +261,14 @@ def test_design_slices_and_the_hull_family_from_python():
     assert abs((m["gm_m"] - g["gm_m"]) - 0.1) < 1e-9
     with pytest.raises(ValueError):
         capsize.design_slices([-1.0], [], grid=3)
+
+
+def test_omega_band_from_python():
+    opts = dict(omega_points=5, method="hb-3", one_harmonic=False)
+    given = capsize.design_scores(-1.0, 0.0, **opts)
+    breaking = capsize.design_scores(-1.0, 0.0, omega_band="breaking", **opts)
+    assert given["melnikov_band"] is None
+    band = breaking["melnikov_band"]
+    assert band is not None and 0.5 <= band["omega1"] < band["omega2"] <= 1.3
+    with pytest.raises(ValueError, match="given or breaking"):
+        capsize.design_scores(-1.0, 0.0, omega_band="nope")

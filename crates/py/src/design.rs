@@ -30,7 +30,8 @@ use std::path::PathBuf;
 
 /// The keywords of a design map, each None for the default of
 /// [`DesignOptions`]; `energy` None is constraint (c), a value constraint
-/// (a); `integrity` a GIM threshold adds the fifth criterion.
+/// (a); `integrity` a GIM threshold adds the fifth criterion; `omega_band`
+/// "given" or "breaking" sets criterion 2's [Ω1, Ω2].
 const MAP_KEYS: &[&str] = &[
     "zeta",
     "phi_v_deg",
@@ -45,6 +46,7 @@ const MAP_KEYS: &[&str] = &[
     "grid",
     "energy",
     "integrity",
+    "omega_band",
 ];
 
 /// The design run's keywords beyond the map's: `imo_gm_m` (constraint (b))
@@ -92,7 +94,10 @@ fn design_options(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResu
             None => Constraint::Free,
         },
         max_iters: get(kw, "max_iters")?.unwrap_or(d.max_iters),
-        omega_band: d.omega_band,
+        omega_band: match get::<String>(kw, "omega_band")? {
+            Some(b) => b.parse().map_err(capsize_err)?,
+            None => d.omega_band,
+        },
         // The integrity criterion at this GIM threshold, its other
         // settings the defaults.
         integrity: get::<f64>(kw, "integrity")?.map(|threshold| {

@@ -226,6 +226,7 @@ def design_scores(
     grid: int = 21,
     energy: Optional[float] = None,
     integrity: Optional[float] = None,
+    omega_band: Optional[str] = None,
 ) -> dict[str, Optional[float]]:
     """The seed's criteria of the design (a1, a2), each a wave slope Ak (larger is safer):
     a1, a2; energy (the integral of R over (0, 1)); melnikov_ak_min and melnikov_omega
@@ -252,6 +253,7 @@ def design_map(
     grid: int = 21,
     energy: Optional[float] = None,
     integrity: Optional[float] = None,
+    omega_band: Optional[str] = None,
 ) -> dict[str, Any]:
     """The seed's criteria over a grid of designs, in parallel (as `capsize design`'s map).
 
@@ -290,6 +292,7 @@ class DesignStore:
         grid: int = 21,
         energy: Optional[float] = None,
         integrity: Optional[float] = None,
+    omega_band: Optional[str] = None,
     ) -> None: ...
     @property
     def spec(self) -> str:
@@ -381,6 +384,7 @@ def design(
     grid: int | None = None,
     energy: float | None = None,
     integrity: float | None = None,
+    omega_band: str | None = None,
     imo_gm_m: float | None = None,
     max_iters: int | None = None,
 ) -> dict[str, Any]:
