@@ -881,8 +881,9 @@ pub fn design(opts: &DesignOptions) -> Result<Design> {
 impl Design {
     /// The distance in (a1, a2) between the optima of criteria `i` and `j`
     /// (indices into [`Criterion::enabled`]).
+    /// `None` where either has no optimum or an index is out of range.
     pub fn distance(&self, i: usize, j: usize) -> Option<f64> {
-        let (a, b) = (self.optima[i].as_ref()?, self.optima[j].as_ref()?);
+        let (a, b) = (self.optima.get(i)?.as_ref()?, self.optima.get(j)?.as_ref()?);
         Some((a.point.0 - b.point.0).hypot(a.point.1 - b.point.1))
     }
 
@@ -890,10 +891,13 @@ impl Design {
     /// map's resolution.
     pub fn cell(&self) -> f64 {
         let o = &self.map.options;
-        let h1 = (o.a1_range.1 - o.a1_range.0) / (o.grid - 1) as f64;
+        // A map of one point (or a hand-made one of none) has no cell: its
+        // extent is the whole range.
+        let steps = o.grid.saturating_sub(1).max(1) as f64;
+        let h1 = (o.a1_range.1 - o.a1_range.0) / steps;
         match o.constraint {
             Constraint::Free | Constraint::ImoAreas { .. } => {
-                h1.hypot((o.a2_range.1 - o.a2_range.0) / (o.grid - 1) as f64)
+                h1.hypot((o.a2_range.1 - o.a2_range.0) / steps)
             }
             // Along the line a2 = 9 + 3a1 − 24E a step h1 in a1 moves 3h1 in a2.
             Constraint::FixedEnergy { .. } => h1 * 10f64.sqrt(),
@@ -955,7 +959,7 @@ impl Design {
             let mut row = format!("| {} | {:.4} |", c.name(), p.scores.energy);
             for (k, d) in all.iter().enumerate() {
                 let v = d.value(&p.scores);
-                let best = self.optima[k].as_ref().map(|b| b.value);
+                let best = self.optima.get(k).and_then(Option::as_ref).map(|b| b.value);
                 match (v, best) {
                     (Some(v), Some(b)) => {
                         row.push_str(&format!(" {v:.5} ({:.0}%) |", 100.0 * v / b))
@@ -1008,8 +1012,10 @@ impl Design {
             pairs.push((4, 2));
         }
         for (tr, st) in pairs {
-            if let (Some(t), Some(w)) = (&self.optima[tr], &self.optima[st]) {
-                let (ct, cs) = (all[tr], all[st]);
+            let optimum = |k: usize| self.optima.get(k).and_then(Option::as_ref);
+            if let (Some(t), Some(w), Some(&ct), Some(&cs)) =
+                (optimum(tr), optimum(st), all.get(tr), all.get(st))
+            {
                 s.push_str(&format!(
                     "- Transient {} vs steady {}: the {}-optimal curve ({:.4}, {:.4}) scores {} on {}, against {:.5} for the {}-optimal curve ({:.4}, {:.4}); and {} on {} against {:.5}. The two optima are {:.4} apart.\n",
                     ct.name(), cs.name(), ct.name(), t.point.0, t.point.1,

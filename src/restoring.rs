@@ -90,14 +90,19 @@ fn no_vanishing(gz: &[f64]) -> bool {
 }
 
 /// GZ'(0) (m/rad) from a table starting at φ = 0 with even steps h, by
-/// (8·GZ(h) − GZ(2h))/(6h); `None` if the table does not start so.
+/// (8·GZ(h) − GZ(2h))/(6h); `None` if the table does not start so, if
+/// `gz_m` is shorter than three points, or if the slope is not finite.
 pub fn slope_at_zero(heel_deg: &[f64], gz_m: &[f64]) -> Option<f64> {
     let (&h0, &h1, &h2) = (heel_deg.first()?, heel_deg.get(1)?, heel_deg.get(2)?);
+    let (&g1, &g2) = (gz_m.get(1)?, gz_m.get(2)?);
     let h = (h1 - h0).to_radians();
-    if h0 != 0.0 || ((h2 - h1) - (h1 - h0)).abs() > 1e-9 * (h1 - h0).abs() || h <= 0.0 {
+    // A NaN step fails `h > 0.0` too.
+    let even = ((h2 - h1) - (h1 - h0)).abs() <= 1e-9 * (h1 - h0).abs();
+    if h0 != 0.0 || !even || h.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
-    Some((8.0 * gz_m[1] - gz_m[2]) / (6.0 * h))
+    let slope = (8.0 * g1 - g2) / (6.0 * h);
+    slope.is_finite().then_some(slope)
 }
 
 #[cfg(test)]
@@ -117,5 +122,15 @@ mod tests {
         let s = slope_at_zero(&heel, &gz).unwrap();
         assert!((s - 1.3).abs() < 1e-13, "{s}");
         assert!(slope_at_zero(&heel[1..], &gz[1..]).is_none());
+    }
+
+    #[test]
+    fn short_mismatched_or_non_finite_tables_give_none() {
+        let heel = [0.0, 1.0, 2.0, 3.0];
+        assert!(slope_at_zero(&heel, &[0.0, 0.1]).is_none());
+        assert!(slope_at_zero(&heel, &[]).is_none());
+        assert!(slope_at_zero(&heel, &[0.0, f64::NAN, 0.2, 0.3]).is_none());
+        assert!(slope_at_zero(&[0.0, f64::NAN, 2.0], &[0.0, 0.1, 0.2]).is_none());
+        assert!(slope_at_zero(&[0.0, -1.0, -2.0], &[0.0, 0.1, 0.2]).is_none());
     }
 }

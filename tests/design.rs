@@ -502,3 +502,31 @@ fn breaking_wedge_band_is_where_its_grid_crosses_the_line() {
     // ∫ over [0.75, 1.25] of akb·(0.5 + 2|w − 1|) = akb·(0.25 + 0.125).
     assert!((area - akb * 0.375).abs() < 1e-12, "{area}");
 }
+
+#[test]
+fn a_design_edited_by_hand_reports_and_measures_without_panicking() {
+    // `Design` is plain data (it deserialises from JSON): its optima may
+    // not match its options' criteria, and its grid may be anything.
+    let mut d = design(&DesignOptions {
+        grid: 3,
+        omega_points: 5,
+        max_iters: 5,
+        ..DesignOptions::default()
+    })
+    .unwrap();
+    let n = d.optima.len();
+    assert!(n >= 4, "{n} optima");
+    assert_eq!(d.distance(0, n), None);
+    assert_eq!(d.distance(n + 7, 0), None);
+    for keep in 0..n {
+        let mut e = d.clone();
+        e.optima.truncate(keep);
+        let report = e.report("test");
+        assert!(report.contains("## Optima"), "{report}");
+        assert!(report.contains("## The answer to section 5"), "{report}");
+    }
+    for grid in [0, 1] {
+        d.map.options.grid = grid;
+        assert!(d.cell().is_finite(), "grid {grid}: cell {}", d.cell());
+    }
+}

@@ -2,10 +2,10 @@
 //! meshes over the triangle budget, and property tests of the STL and OBJ
 //! readers (arbitrary bytes, mutated valid files) and the spec parser.
 
-use capsize::hydro::free_trim::Solver;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{Axis, Hull, HydroError, Loading, Orientation, builtin, io, limits, spec};
+use capsize_hydro::free_trim::Solver;
+use capsize_hydro::math::Vec3;
+use capsize_hydro::mesh::RawMesh;
+use capsize_hydro::{Axis, Hull, HydroError, Loading, Orientation, builtin, io, limits, spec};
 use proptest::prelude::*;
 
 fn small_box() -> Hull {
@@ -185,7 +185,7 @@ fn box_obj() -> String {
 /// Whatever a reader returned must go through the rest of the pipeline
 /// without a panic.
 fn check_all_the_way(raw: RawMesh) {
-    if let Ok(p) = capsize::hydro::MeshOptions::default().prepare(raw, true)
+    if let Ok(p) = capsize_hydro::MeshOptions::default().prepare(raw, true)
         && let Ok(h) = Hull::from_mesh(p.mesh)
     {
         assert!(h.volume() > 0.0);
@@ -304,7 +304,7 @@ proptest! {
 
 #[test]
 fn loadings_and_planes_built_field_by_field_are_checked_too() {
-    use capsize::hydro::Waterplane;
+    use capsize_hydro::Waterplane;
     let h = small_box();
     let o = Orientation {
         axis: Axis::Y,

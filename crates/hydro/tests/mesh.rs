@@ -1,16 +1,12 @@
 //! Reading and checking meshes: STL (binary, ASCII) and OBJ, welding, and
 //! every bad-input path with the error it gives.
 
-use capsize::hydro::math::Vec3;
-use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{Hull, HydroError, Loading, MeshOptions, Waterplane, builtin, io};
-use std::path::PathBuf;
+mod common;
+use common::tmp;
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("capsize-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+use capsize_hydro::math::Vec3;
+use capsize_hydro::mesh::RawMesh;
+use capsize_hydro::{Hull, HydroError, Loading, MeshOptions, Waterplane, builtin, io};
 
 fn tetra() -> RawMesh {
     RawMesh {
@@ -408,9 +404,9 @@ fn units_and_scale_bring_a_file_into_metres_and_odd_sizes_are_warned_about() {
     let h = Hull::from_spec_or_path_with("box:L=10,B=6,D=4", &opts).unwrap();
     assert!(((h.volume() - 8.0 * 240.0) / 1920.0).abs() < 1e-12);
     for (u, m) in [("cm", 0.01), ("m", 1.0), ("in", 0.0254), ("ft", 0.3048)] {
-        assert_eq!(u.parse::<capsize::hydro::Units>().unwrap().metres(), m);
+        assert_eq!(u.parse::<capsize_hydro::Units>().unwrap().metres(), m);
     }
-    assert!("yd".parse::<capsize::hydro::Units>().is_err());
+    assert!("yd".parse::<capsize_hydro::Units>().is_err());
     for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let o = MeshOptions {
             scale: bad,

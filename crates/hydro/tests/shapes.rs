@@ -2,9 +2,9 @@
 //! under refinement; the horizontal cylinder's vanishing GZ; parry's mass
 //! properties as an independent check of the enclosed volume.
 
-use capsize::hydro::builtin;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::{Hull, Loading, Waterplane};
+use capsize_hydro::builtin;
+use capsize_hydro::math::Vec3;
+use capsize_hydro::{Hull, Loading, Waterplane};
 
 #[test]
 fn wigley_volume_centroid_and_waterplane_converge_to_the_analytic_values() {

@@ -11,9 +11,9 @@
 //!   scalar root solve of the trim balance, written out here independently.
 //! - Every bad input.
 
-use capsize::hydro::math::Vec3;
-use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{
+use capsize_hydro::math::Vec3;
+use capsize_hydro::mesh::RawMesh;
+use capsize_hydro::{
     Axis, Hull, HydroError, Loading, Opening, OpeningError, Orientation, Waterplane, builtin,
     check_openings,
 };

@@ -1,10 +1,10 @@
 //! Free-floating equilibrium against the wall-sided closed forms, and the
 //! invariance of hydrostatics under rigid motions of the mesh.
 
-use capsize::hydro::builtin;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{Condition, Hull, Loading, Waterplane};
+use capsize_hydro::builtin;
+use capsize_hydro::math::Vec3;
+use capsize_hydro::mesh::RawMesh;
+use capsize_hydro::{Condition, Hull, Loading, Waterplane};
 use proptest::prelude::*;
 
 /// Solves tan φ·(GM + ½BM·tan²φ) = y by bisection on t = tan φ.
@@ -294,7 +294,7 @@ fn stable_upright_and_heeled_loadings_are_named() {
 /// when it is not.
 #[test]
 fn z_axis_reference_heel_has_zero_gz_and_no_spurious_twist() {
-    use capsize::hydro::{Axis, Orientation};
+    use capsize_hydro::{Axis, Orientation};
     let hull = Hull::from_mesh(builtin::box_hull(40.0, 10.0, 10.0, [4, 2, 2]).unwrap()).unwrap();
     for lcg in [0.0, 2.0] {
         let load = Loading::from_volume(1600.0, Vec3::new(lcg, 0.0, 9.0)).unwrap();

@@ -1,17 +1,11 @@
 //! Box hull: hydrostatics against closed forms, the wall-sided GZ formula,
 //! and an independent 2-D polygon computation of GZ to 180°.
 
-use capsize::hydro::builtin;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::{Axis, Hull, HydroError, Loading, Waterplane};
+mod common;
+use common::{box_hull, rel};
 
-fn box_hull(l: f64, b: f64, d: f64, n: [usize; 3]) -> Hull {
-    Hull::from_mesh(builtin::box_hull(l, b, d, n).unwrap()).unwrap()
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs().max(1e-300)
-}
+use capsize_hydro::math::Vec3;
+use capsize_hydro::{Axis, HydroError, Loading, Waterplane};
 
 #[test]
 fn upright_box_matches_closed_forms_on_and_off_vertex_rows() {

@@ -5,8 +5,8 @@
 //! the shooting wedge, the most sensitive consumer of R (Floquet multipliers
 //! of the half-period map, located along a continuation), must agree.
 
-use capsize::roll::wedge::{LociOptions, Method, wedge};
-use capsize::roll::{Model, Polynomial, Restoring, TabulatedGz};
+use capsize_roll::wedge::{LociOptions, Method, wedge};
+use capsize_roll::{Model, Polynomial, Restoring, TabulatedGz};
 use std::f64::consts::PI;
 
 fn sine_models() -> (Model, Model) {

@@ -1,10 +1,10 @@
 //! Degenerate waterplanes: through a row of vertices, along edges, and
 //! containing faces give the same values as a plane 1e-9 m away.
 
-use capsize::hydro::builtin;
-use capsize::hydro::hydrostatics::Submerged;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::{Hull, Waterplane};
+use capsize_hydro::builtin;
+use capsize_hydro::hydrostatics::Submerged;
+use capsize_hydro::math::Vec3;
+use capsize_hydro::{Hull, Waterplane};
 
 fn values(s: &Submerged) -> Vec<(&'static str, f64)> {
     vec![

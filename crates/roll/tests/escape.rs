@@ -3,11 +3,11 @@
 //! jumps up at the fold, period-doubles at the flip and escapes at the final
 //! crisis (F ≈ 0.109, Thompson), above the wedge's flip (F ≈ 0.1005).
 
-use capsize::roll::Model;
-use capsize::roll::escape::{EscapeOptions, JumpKind, simulated_escape};
-use capsize::roll::wedge::{LociOptions, Method, wedge_point};
+use capsize_roll::Model;
+use capsize_roll::escape::{EscapeOptions, JumpKind, simulated_escape};
+use capsize_roll::wedge::{LociOptions, Method, wedge_point};
 
-fn escape_at(df: f64) -> capsize::roll::escape::SimulatedEscapePoint {
+fn escape_at(df: f64) -> capsize_roll::escape::SimulatedEscapePoint {
     let m = Model::escape(0.05, 0.0, 0.85).unwrap();
     let opts = EscapeOptions {
         f_step: df,

@@ -2,9 +2,9 @@
 //! axis; an asymmetric pontoon balances to |l_e| < 1e-9 m, agrees with a
 //! brute-force trim scan, and obeys the theory's identities.
 
-use capsize::hydro::free_trim::{RootKind, Solver};
-use capsize::hydro::math::Vec3;
-use capsize::hydro::{Axis, Hull, Loading, Orientation, builtin};
+use capsize_hydro::free_trim::{RootKind, Solver};
+use capsize_hydro::math::Vec3;
+use capsize_hydro::{Axis, Hull, Loading, Orientation, builtin};
 
 fn orientation(axis: Axis, theta0_deg: f64) -> Orientation {
     Orientation {
@@ -297,7 +297,7 @@ fn free_trim_curves_converge_under_mesh_refinement() {
             .unwrap()
     };
     let (c1, c2, c4) = (curve(2), curve(4), curve(8));
-    let diff = |a: &capsize::hydro::FreeTrimCurve, b: &capsize::hydro::FreeTrimCurve| {
+    let diff = |a: &capsize_hydro::FreeTrimCurve, b: &capsize_hydro::FreeTrimCurve| {
         a.points
             .iter()
             .zip(&b.points)

@@ -10,9 +10,9 @@
 //! sin φ/cos²φ − sin φ), the area from 0 to θ is
 //! A(θ) = GM(1 − cos θ) + ½·BM(sec θ + cos θ − 2).
 
-use capsize::hydro::criteria::{Criterion, imo_general};
-use capsize::hydro::math::Vec3;
-use capsize::hydro::{Axis, Condition, Hull, HydroError, Loading, builtin};
+use capsize_hydro::criteria::{Criterion, imo_general};
+use capsize_hydro::math::Vec3;
+use capsize_hydro::{Axis, Condition, Hull, HydroError, Loading, builtin};
 
 /// B = 20, T = 10, D = 20: wall-sided to 45° both ways (bilge and deck).
 const B: f64 = 20.0;

@@ -2,9 +2,9 @@
 //! shorter box; an asymmetric loss heels and trims the hull, and the
 //! free-trim curve of the damaged hull still balances exactly.
 
-use capsize::hydro::math::Vec3;
-use capsize::hydro::spec::parse_compartment;
-use capsize::hydro::{Axis, Hull, HydroError, Loading, Orientation, Waterplane};
+use capsize_hydro::math::Vec3;
+use capsize_hydro::spec::parse_compartment;
+use capsize_hydro::{Axis, Hull, HydroError, Loading, Orientation, Waterplane};
 
 #[test]
 fn a_lost_end_compartment_makes_a_shorter_box() {

@@ -1,14 +1,13 @@
 //! Tanks: fills, free-surface moments and the moving liquid against closed
 //! forms for wall-sided box tanks, and the GZ of a box barge carrying one.
 
-use capsize::hydro::builtin;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::{Axis, Fill, FilledTank, Hull, HydroError, Liquids, Loading, Orientation};
-use capsize::hydro::{Tank, Waterplane};
+mod common;
+use common::rel;
 
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs().max(1e-300)
-}
+use capsize_hydro::builtin;
+use capsize_hydro::math::Vec3;
+use capsize_hydro::{Axis, Fill, FilledTank, Hull, HydroError, Liquids, Loading, Orientation};
+use capsize_hydro::{Tank, Waterplane};
 
 /// A box l × b × h with its lowest face at z0 and centre (xc, yc) in plan.
 fn box_at(l: f64, b: f64, h: f64, centre: [f64; 3], n: [usize; 3]) -> Hull {

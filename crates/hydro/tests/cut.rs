@@ -3,25 +3,15 @@
 //! offsets, additivity of complementary pieces, non-convex and holed
 //! sections, and every error.
 
-use capsize::hydro::builtin;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::mesh::RawMesh;
-use capsize::hydro::{Hull, HydroError, Tank, Waterplane};
+mod common;
+use common::{box_hull, rel, wigley};
 
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs().max(1e-300)
-}
+use capsize_hydro::math::Vec3;
+use capsize_hydro::mesh::RawMesh;
+use capsize_hydro::{Hull, HydroError, Tank, Waterplane};
 
 fn plane(n: [f64; 3], c: f64) -> Waterplane {
     Waterplane::new(Vec3::from(n), c).unwrap()
-}
-
-fn box_hull(l: f64, b: f64, d: f64, n: [usize; 3]) -> Hull {
-    Hull::from_mesh(builtin::box_hull(l, b, d, n).unwrap()).unwrap()
-}
-
-fn wigley(n: [usize; 3]) -> Hull {
-    Hull::from_mesh(builtin::wigley(100.0, 10.0, 6.0, 9.0, n[0], n[1], n[2]).unwrap()).unwrap()
 }
 
 /// A prism along x from `x0` to `x1` over a section in (y, z): `loops` are

@@ -3,15 +3,15 @@
 //! Floquet multipliers, the order of DOPRI5, event location, parallel
 //! determinism.
 
-use capsize::roll::events::{Direction, Event};
-use capsize::roll::floquet::floquet_multipliers;
-use capsize::roll::integrate::{Stepper, StepperOptions, Tolerances, advance};
-use capsize::roll::solve::{Capsize, Sampling, SimulateOptions, simulate};
-use capsize::roll::sweep::{
+use capsize_roll::events::{Direction, Event};
+use capsize_roll::floquet::floquet_multipliers;
+use capsize_roll::integrate::{Stepper, StepperOptions, Tolerances, advance};
+use capsize_roll::solve::{Capsize, Sampling, SimulateOptions, simulate};
+use capsize_roll::sweep::{
     SweepDirection, SweepJob, SweepOptions, SweepParameter, linspace, sweep_many,
 };
-use capsize::roll::variational::monodromy;
-use capsize::roll::{Damping, Forcing, Model, Polynomial, Restoring};
+use capsize_roll::variational::monodromy;
+use capsize_roll::{Damping, Forcing, Model, Polynomial, Restoring};
 use std::f64::consts::{PI, TAU};
 
 fn linear(zeta: f64, f: f64, omega: f64) -> Model {

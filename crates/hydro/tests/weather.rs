@@ -2,14 +2,14 @@
 //! against hand calculations, closed forms and brute-force quadrature of
 //! the analytic curves and hulls (never the project's own interpolant).
 
-use capsize::hydro::equilibrium::Loading;
-use capsize::hydro::math::Vec3;
-use capsize::hydro::weather::{
+use capsize_hydro::equilibrium::Loading;
+use capsize_hydro::math::Vec3;
+use capsize_hydro::weather::{
     Bilge, K_TABLE, S_TABLE, S_TABLE_CIRC1200, Theta2Limit, WeatherInputs, X1_TABLE, X2_TABLE,
     interpolate, k_keels, s_code, weather_criterion, weather_criterion_with_theta1, x1, x2,
 };
-use capsize::hydro::wind::{Wind, WindLever, WindProfile, lw1};
-use capsize::hydro::{Hull, Waterplane};
+use capsize_hydro::wind::{Wind, WindLever, WindProfile, lw1};
+use capsize_hydro::{Hull, Waterplane};
 
 /// Composite Simpson over [a, b] with n (even) intervals.
 fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {

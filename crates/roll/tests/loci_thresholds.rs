@@ -2,9 +2,9 @@
 //! to shooting as harmonics are added, and the shooting fold where a slow
 //! simulated sweep jumps.
 
-use capsize::roll::Model;
-use capsize::roll::integrate::{Tolerances, advance};
-use capsize::roll::wedge::{LociOptions, Method, wedge_point};
+use capsize_roll::Model;
+use capsize_roll::integrate::{Tolerances, advance};
+use capsize_roll::wedge::{LociOptions, Method, wedge_point};
 
 #[test]
 fn harmonic_balance_converges_to_shooting() {

@@ -2,10 +2,10 @@
 //! energy region of the potential well, symmetry, the adaptive reference
 //! integrator, thread-count invariance and the trend of GIM with F.
 
-use capsize::roll::Model;
-use capsize::roll::basin::{Basin, BasinOptions, Monitor, Well, Window, compute_basin};
-use capsize::roll::batch::Class;
-use capsize::roll::integrity::{IntegrityPoint, integrity_sweep};
+use capsize_roll::Model;
+use capsize_roll::basin::{Basin, BasinOptions, Monitor, Well, Window, compute_basin};
+use capsize_roll::batch::Class;
+use capsize_roll::integrity::{IntegrityPoint, integrity_sweep};
 use std::sync::atomic::AtomicBool;
 
 fn basin(model: &Model, opts: &BasinOptions) -> Basin {
@@ -297,6 +297,6 @@ fn a_raised_cancel_flag_interrupts() {
     };
     assert_eq!(
         compute_basin(&m, &BasinOptions::new(w), mon).unwrap_err(),
-        capsize::roll::RollError::Interrupted
+        capsize_roll::RollError::Interrupted
     );
 }
