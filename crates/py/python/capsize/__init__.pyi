@@ -12,6 +12,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import roll as roll
+from . import _capsize as _capsize
 
 __version__: str
 RHO_SEA: float
