@@ -1,4 +1,4 @@
-//! The design map: the seed's four criteria (Melnikov min Ak and
+//! The design map: the four criteria of [SCT] (Melnikov min Ak and
 //! area, HB-7 wedge Ak0 and area; ζ = 0.1, φ_v = 50°, Ω in [0.5, 1.3] at 21
 //! points) over a 41 × 41 (a1, a2) grid, a1 in [−2, 2], a2 in [−2, 4],
 //! inadmissible designs skipped. Target: under 60 s. One map takes about a

@@ -1,4 +1,4 @@
-//! Designing against capsize (the seed's sections 3–5): the seed's four
+//! Designing against capsize ([SCT] sections 3–5): [SCT]'s four
 //! criteria as functions of the seventh-order restoring curve (a1, a2), maps
 //! of them over a box of designs under a stated constraint, and each
 //! criterion's optimum refined by Nelder–Mead (argmin).
@@ -18,7 +18,7 @@
 //! increasing in a1.
 //!
 //! The energy to the vanishing angle is ∫₀¹ R dx = 1/2 + a1/4 − a2/6 + c/8
-//! = (9 + 3a1 − a2)/24 (the seed's appendix).
+//! = (9 + 3a1 − a2)/24 ([SCT appendix]).
 //!
 //! The criteria (larger is safer, so each is maximised): the Melnikov
 //! minimum min Ak_M and its area ∫Ak_M dΩ over [Ω1, Ω2]; the wedge's lowest
@@ -185,7 +185,7 @@ pub enum Criterion {
 }
 
 impl Criterion {
-    /// All four, in the seed's order.
+    /// All four, in the order of [SCT].
     pub const ALL: [Criterion; 4] = [
         Self::MelnikovMin,
         Self::MelnikovArea,
@@ -905,14 +905,14 @@ impl Design {
     }
 
     /// The report in markdown: the optima, how each scores on the others,
-    /// how far apart they are, and the answer to the seed's section 5.
+    /// how far apart they are, and the answer to [SCT] section 5.
     pub fn report(&self, command: &str) -> String {
         let o = &self.map.options;
         let all = Criterion::enabled(o);
         let nc = all.len();
         let fmt = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.5}"));
         let mut s = String::new();
-        s.push_str("# Designing against capsize: the seed's four criteria over (a1, a2)\n\n");
+        s.push_str("# Designing against capsize: the four criteria of [SCT] over (a1, a2)\n\n");
         s.push_str(&format!("Command: `{command}`\n\n"));
         s.push_str(&format!("Constraint: {}.\n\n", self.map.constraint));
         s.push_str(&format!(

@@ -1,8 +1,8 @@
 //! Ω1 and Ω2 of the area criteria taken where a capsize curve crosses the
-//! breaking-wave line, as the seed suggests.
+//! breaking-wave line, as [SCT] suggests.
 //!
 //! Waves break at H/λ = 1/7, i.e. at F_b(Ω) = (π·r/7)·Ω²/φ_v
-//! ([`WaveScale::breaking_f`], r = 1, the seed's assumption): in wave
+//! ([`WaveScale::breaking_f`], r = 1, the assumption of [SCT]): in wave
 //! slope the line Ak_b = π/7 for every Ω. A curve F(Ω) below F_b is a
 //! capsize in waves that exist; the band is the stretch around the curve's
 //! lowest point where it lies below the line:
@@ -85,7 +85,7 @@ impl Band {
     }
 }
 
-/// The breaking line of the seed's scaled model (r = 1) at φ_v (rad).
+/// The breaking line of the scaled model of [SCT] (r = 1) at φ_v (rad).
 fn scale(phi_v: f64) -> Result<WaveScale> {
     WaveScale::new(1.0, phi_v, 1.0)
 }

@@ -29,7 +29,7 @@
 //! criteria are judged by the one implementation,
 //! [`capsize_hydro::criteria::imo_general`], on GZ sampled from the
 //! polynomial every ≤ [`IMO_STEP_DEG`]°. The constraint fixes GM and φ_v;
-//! ζ (which includes GM in the seed's scaling, 2ζ = b/√(W·GM·I)) is the
+//! ζ (which includes GM in the scaling of [SCT], 2ζ = b/√(W·GM·I)) is the
 //! options' ζ, as given.
 //!
 //! # Slices
@@ -38,7 +38,7 @@
 //! independent of φ_v: at fixed (a1, a2, ζ) each criterion is proportional
 //! to φ_v, so under (a) and (c) the optima do not move with φ_v (only their
 //! values scale), and under (b) they move only as the feasible region does.
-//! The Melnikov threshold F is proportional to ζ (eq. 10), so the Melnikov
+//! The Melnikov threshold F is proportional to ζ [SCT eq. 10], so the Melnikov
 //! optima do not move with ζ either; the wedge's do.
 
 use crate::design::{
@@ -348,7 +348,7 @@ impl DesignSlices {
     /// each optimum moves over the slice.
     pub fn report(&self) -> String {
         let mut s = format!(
-            "## How the optima move with ζ and φ_v\n\nEach slice is a {0}×{0} map (coarser than the main map; a {0}-point line under (a)) refined by Nelder–Mead as the main run. Every criterion is Ak = F·φ_v/Ω² with F independent of φ_v, so at a fixed design each criterion is proportional to φ_v and the optima move with φ_v only through the constraint; and the Melnikov threshold F is proportional to ζ (eq. 10), so the Melnikov optima do not move with ζ.\n\n",
+            "## How the optima move with ζ and φ_v\n\nEach slice is a {0}×{0} map (coarser than the main map; a {0}-point line under (a)) refined by Nelder–Mead as the main run. Every criterion is Ak = F·φ_v/Ω² with F independent of φ_v, so at a fixed design each criterion is proportional to φ_v and the optima move with φ_v only through the constraint; and the Melnikov threshold F is proportional to ζ [SCT eq. 10], so the Melnikov optima do not move with ζ.\n\n",
             self.grid
         );
         for param in [SliceParameter::Zeta, SliceParameter::PhiV] {
@@ -674,7 +674,7 @@ impl HullFamily {
         let f = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.5}"));
         let o = &self.options;
         let mut s = format!(
-            "## A family of real hulls through the GZ fit\n\nWigley hulls L = {} m, B = {} m at draught T = {} m (mesh nx = {}, nz = {} + {}), depths D = {:?} m, KG = {:?} m; GZ every degree 0–180° at fixed trim, R(x) = GZ(φ_v·x)/(GM·φ_v) fitted on 0 ≤ x ≤ 1 to the seventh-order family; the criteria at ζ = {} (the same for every hull: the seed's ζ includes GM, which this family does not rescale) and each hull's own φ_v.\n\n",
+            "## A family of real hulls through the GZ fit\n\nWigley hulls L = {} m, B = {} m at draught T = {} m (mesh nx = {}, nz = {} + {}), depths D = {:?} m, KG = {:?} m; GZ every degree 0–180° at fixed trim, R(x) = GZ(φ_v·x)/(GM·φ_v) fitted on 0 ≤ x ≤ 1 to the seventh-order family; the criteria at ζ = {} (the same for every hull: [SCT]'s ζ includes GM, which this family does not rescale) and each hull's own φ_v.\n\n",
             o.length_m,
             o.beam_m,
             o.draught_m,

@@ -1,7 +1,7 @@
-//! A ship's restoring curve as the seed's polynomials: R(x) fitted by least
+//! A ship's restoring curve as the polynomials of [SCT]: R(x) fitted by least
 //! squares on 0 ≤ x ≤ 1 (upright to φ_v) to the seventh-order family
 //! x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷, which places the ship on the
-//! seed's (a1, a2) plane, or to an odd polynomial of a chosen degree.
+//! (a1, a2) plane of [SCT], or to an odd polynomial of a chosen degree.
 //! Back in metres, GZ(φ) = GM·φ_v·R(φ/φ_v).
 
 use crate::error::{CapsizeError, Result};

@@ -6,7 +6,7 @@
 //! - [`ship`]: a [`Ship`] (hull, loading, roll inertia and damping);
 //! - [`restoring`]: the one bridge from hull to the roll equation's R(x);
 //! - [`diagram`]: the [`CapsizeDiagram`] of a roll model;
-//! - [`design`]: the seed's criteria over restoring-curve designs, and their optima;
+//! - [`design`]: the criteria of [SCT] over restoring-curve designs, and their optima;
 //! - [`design_ship`]: constraint (b) (IS Code 2.2 at a ship scale), slices in ζ and φ_v, and a hull family on the design maps;
 //! - [`waves`]: from (Ω, F) to wave period and height;
 //! - [`ship_file`]: the TOML ship description;

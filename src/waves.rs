@@ -14,7 +14,7 @@
 //!
 //! The excitation is the small-ship (Froude–Krylov, long-wave) moment
 //! I·ω²·r·A·k·cos ωt: the ship follows the wave slope, reduced by the
-//! effective-slope coefficient r (r = 1 by default, the seed's assumption;
+//! effective-slope coefficient r (r = 1 by default, the assumption of [SCT];
 //! r < 1 for a ship whose beam is not small against λ). Waves break at
 //! H/λ = 1/7, that is at F_b(Ω) = (π·r/7)·Ω²/φ_v.
 

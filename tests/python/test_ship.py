@@ -106,7 +106,7 @@ def test_cli_fit_places_the_seed_polynomial_back_on_its_a1_a2(tmp_path):
     exe = shutil.which("capsize") or str(ROOT / "target/release/capsize")
     if not Path(exe).exists():
         pytest.skip("capsize CLI not built")
-    # The seed's R(x) = x + 1.5x³ − x⁵ − 1.5x⁷ as a GZ table: GZ = GM·φ_v·R(φ/φ_v).
+    # The R(x) of [SCT] = x + 1.5x³ − x⁵ − 1.5x⁷ as a GZ table: GZ = GM·φ_v·R(φ/φ_v).
     gm, pv = 1.3, math.radians(50.0)
     heel = np.arange(0.0, 71.0)
     x = np.radians(heel) / pv

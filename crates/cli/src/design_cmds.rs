@@ -1,6 +1,6 @@
-//! `capsize design`: the seed's four criteria over the seventh-order
+//! `capsize design`: the four criteria of [SCT] over the seventh-order
 //! restoring curves (a1, a2), their optima, and the report answering the
-//! seed's section 5 (computed by `capsize::design`).
+//! [SCT] section 5 (computed by `capsize::design`).
 
 use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};

@@ -1,4 +1,4 @@
-//! `capsize fit`: a hull's (or a GZ table's) restoring curve as the seed's
+//! `capsize fit`: a hull's (or a GZ table's) restoring curve as [SCT]'s
 //! polynomials ([`capsize::fit`]), with the residuals and a plot of the
 //! fits beside the GZ curve.
 

@@ -44,10 +44,10 @@ enum Command {
     /// A ship's capsize diagram from its description file (TOML), in
     /// scaled units and in waves (period in s, height in m), with a report.
     Diagram(diagram_cmds::DiagramArgs),
-    /// Fit a hull's (or a GZ table's) restoring curve to the seed's
+    /// Fit a hull's (or a GZ table's) restoring curve to [SCT]'s
     /// seventh-order family (a1, a2) and to an odd polynomial.
     Fit(fit_cmds::FitArgs),
-    /// The seed's four capsize criteria over the seventh-order restoring
+    /// [SCT]'s four capsize criteria over the seventh-order restoring
     /// curves (a1, a2): maps, optima and a report on whether they coincide.
     Design(design_cmds::DesignArgs),
     /// A ship's stability booklet from its description file (TOML): for

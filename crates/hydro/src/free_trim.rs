@@ -1,5 +1,5 @@
 //! GZ curves of a freely floating hull, balanced longitudinally at every
-//! heel about a chosen reference axis (Pawłowski, §4).
+//! heel about a chosen reference axis [P §4].
 //!
 //! The ship frame of the initial waterplane has i' = (cos θ0, 0, sin θ0),
 //! j' = (0, 1, 0), k' = (−sin θ0, 0, cos θ0) for an initial trim θ0, and the

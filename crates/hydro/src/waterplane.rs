@@ -1,7 +1,7 @@
 //! The waterplane: a plane in ship coordinates, n·p = c, with the water on
 //! the side n·p < c (n is the unit normal pointing out of the water).
 //!
-//! Pawłowski's eq. (1) writes it with the analytical angles φ (heel, positive
+//! [P eq. 1] writes it with the analytical angles φ (heel, positive
 //! to port) and θ (trim, positive by the bow) and the draught T0 on the z
 //! axis: z = T0 + x·tanθ + y·tanφ. Then n ∝ (−tanθ, −tanφ, 1). For heel
 //! beyond 90° the same plane family is continued as

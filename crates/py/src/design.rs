@@ -1,6 +1,6 @@
 //! Python bindings: designing against capsize (`capsize::design`): the
 //! admissible seventh-order curves R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷,
-//! the seed's four criteria at one design and over a map of (a1, a2), and
+//! the four criteria of [SCT] at one design and over a map of (a1, a2), and
 //! the units and resumable store of a distributed map
 //! (`capsize.distributed.design_map`).
 //!
@@ -221,7 +221,7 @@ fn admissible(a1: f64, a2: f64) -> PyResult<()> {
     adm(a1, a2).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
-/// The seed's criteria of the design (a1, a2): a dict of floats (None
+/// The criteria of [SCT] of the design (a1, a2): a dict of floats (None
 /// where a value does not exist: no wedge lowest point, or the one-harmonic
 /// balance not asked for).
 #[pyfunction]
@@ -241,7 +241,7 @@ fn design_scores<'py>(
 
 /// The whole design run of `capsize design`: the map, every criterion's
 /// optimum (refined by Nelder–Mead from the map's best, checked against a
-/// finer local grid) and the report answering the seed's section 5, as a
+/// finer local grid) and the report answering [SCT] section 5, as a
 /// dict: `optima` (one per criterion, None where none exists), `criteria`
 /// (their names), `constraint` and `report` (markdown). `max_iters` bounds
 /// each Nelder–Mead run; `imo_gm_m` is constraint (b).
@@ -267,7 +267,7 @@ fn design<'py>(
     Ok(out)
 }
 
-/// The seed's criteria over the map of designs (in parallel): a dict of
+/// The criteria of [SCT] over the map of designs (in parallel): a dict of
 /// numpy arrays (see the stubs).
 #[pyfunction]
 #[pyo3(signature = (**options))]

@@ -211,7 +211,7 @@ impl PyModel {
         )
     }
 
-    /// The seed's seventh-order family x + a1x³ − a2x⁵ + (−1−a1+a2)x⁷.
+    /// The seventh-order family of [SCT] x + a1x³ − a2x⁵ + (−1−a1+a2)x⁷.
     #[staticmethod]
     #[pyo3(signature = (a1=1.5, a2=1.0, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]

@@ -1,4 +1,4 @@
-//! Least-squares fits of a restoring curve R(x) to the seed's polynomial
+//! Least-squares fits of a restoring curve R(x) to the polynomial of [SCT]
 //! families, so that a real ship's GZ can be placed on the (a1, a2) plane.
 //!
 //! Both families keep R(0) = 0 and R'(0) = 1, as the scaling x = φ/φ_v,
@@ -221,7 +221,7 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
-    /// The seed's polynomial (a1 = 1.5, a2 = 1) as a GZ table in metres,
+    /// The polynomial of [SCT] (a1 = 1.5, a2 = 1) as a GZ table in metres,
     /// every degree from 0° to 70°, φ_v = 50°, GM = 1.3 m.
     fn seed_table() -> TabulatedGz {
         let (gm, phi_v) = (1.3, 50f64.to_radians());

@@ -1,6 +1,6 @@
 //! Nonlinear rolling and capsize of a ship in regular beam seas.
 //!
-//! The scaled roll equation (Spyrou, Cotton & Thompson, eq. 1) is
+//! The scaled roll equation [SCT eq. 1] is
 //!
 //! ```text
 //! ẍ + D(ẋ) + R(x) = B + F cos(Ωτ + ψ0)

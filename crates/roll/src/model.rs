@@ -74,7 +74,7 @@ impl Polynomial {
         }
     }
 
-    /// The seed's seventh-order family x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷.
+    /// The seventh-order family of [SCT] x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷.
     ///
     /// The last coefficient makes R(±1) = 0, so the saddles sit at ±1 (the
     /// angle of vanishing stability). At a1 = −1, a2 = 0 it is the cubic.
@@ -666,7 +666,7 @@ impl Model {
         )
     }
 
-    /// The seed's seventh-order family with linear damping ratio ζ.
+    /// The seventh-order family of [SCT] with linear damping ratio ζ.
     pub fn seventh_order(a1: f64, a2: f64, zeta: f64, f: f64, omega: f64) -> Result<Self> {
         finite("a1", a1)?;
         finite("a2", a2)?;

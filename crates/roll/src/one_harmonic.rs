@@ -177,7 +177,7 @@ impl OneHarmonic {
     }
 
     /// The determinant of the variational equation balanced on
-    /// ξ = b0 + b2c cos 2ψ + b2s sin 2ψ (derived here; cf. the seed's 27–29):
+    /// ξ = b0 + b2c cos 2ψ + b2s sin 2ψ (derived here; cf. [SCT eqs. 27–29]):
     ///
     /// ```text
     /// | p0    p2/2               0                 |
@@ -242,7 +242,7 @@ mod tests {
     fn describing_coefficient_matches_numerical_projection() {
         let model = Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap();
         let oh = OneHarmonic::new(&model).unwrap();
-        // Printed values of the paper's eq. 16 would be 3/4, −5/8, 9/16; ours
+        // Printed values of [SCT eq. 16] would be 3/4, −5/8, 9/16; ours
         // come from the binomials (35/64 for x⁷), checked by quadrature here.
         for i in 1..10 {
             let x0 = 0.1 * i as f64;

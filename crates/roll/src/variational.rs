@@ -1,4 +1,4 @@
-//! The variational equation of the roll model (the seed's eq. 23 written
+//! The variational equation of the roll model ([SCT eq. 23] written
 //! for the general model).
 //!
 //! A perturbation ξ of a solution x(τ) obeys, to first order,

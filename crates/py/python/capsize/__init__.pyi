@@ -177,7 +177,7 @@ def imo_criteria(heels: Sequence[float], gz: Sequence[float], gm0: float, floodi
     """The IMO 2008 IS Code general criteria (Part A 2.2) on a GZ curve of at least two points;
     areas and maxima are taken within the downflooding angle θf (0 < θf <= 180)."""
 
-# ---- designing against capsize (the seed's sections 3-5) -------------------
+# ---- designing against capsize ([SCT] sections 3-5) -------------------
 #
 # The seventh-order restoring curve R(x) = x + a1*x^3 - a2*x^5 + (-1 - a1 + a2)*x^7
 # (x = phi/phi_v, so R(+-1) = 0). The design options, shared by design_scores,
@@ -229,7 +229,7 @@ def design_scores(
     integrity: Optional[float] = None,
     omega_band: Optional[str] = None,
 ) -> dict[str, Optional[float]]:
-    """The seed's criteria of the design (a1, a2), each a wave slope Ak (larger is safer):
+    """The criteria of [SCT] of the design (a1, a2), each a wave slope Ak (larger is safer):
     a1, a2; energy (the integral of R over (0, 1)); melnikov_ak_min and melnikov_omega
     (criterion 1 and its Omega), melnikov_area (criterion 2, over [omega_min, omega_max]);
     wedge_ak0 and wedge_omega (the wedge's lowest point, None if it has none on the grid),
@@ -256,7 +256,7 @@ def design_map(
     integrity: Optional[float] = None,
     omega_band: Optional[str] = None,
 ) -> dict[str, Any]:
-    """The seed's criteria over a grid of designs, in parallel (as `capsize design`'s map).
+    """The criteria of [SCT] over a grid of designs, in parallel (as `capsize design`'s map).
 
     Keys: ``a1`` (grid,) the columns' a1; ``a2``: free, (grid,) the rows' a2; fixed
     energy, (grid,) the line's a2 at each a1; ``constraint`` (the constraint in words);
@@ -392,5 +392,5 @@ def design(
     """The whole run of `capsize design`: each criterion's optimum (`optima`, refined by
     Nelder–Mead from the map's best and checked against a finer local grid; None where
     none exists), their names (`criteria`), the `constraint` in words, and the
-    markdown `report` answering the seed's section 5 (do the optima coincide, how far
+    markdown `report` answering [SCT] section 5 (do the optima coincide, how far
     apart, how each scores on the others). Raises ValueError on bad options."""
