@@ -24,7 +24,12 @@ use std::process::ExitCode;
 /// Units are SI (m, m³, t, s); angles are in degrees. Ship axes: x forward,
 /// y to port, z up; heel to port is positive.
 #[derive(Parser)]
-#[command(name = "capsize", version, about, long_about = None)]
+#[command(
+    name = "capsize",
+    version = concat!(env!("CARGO_PKG_VERSION"), " (commit ", env!("CAPSIZE_COMMIT"), ")"),
+    about,
+    long_about = None
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
