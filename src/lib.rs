@@ -9,6 +9,7 @@
 //! - [`design`]: the seed's criteria over restoring-curve designs, and their optima;
 //! - [`design_ship`]: constraint (b) (IS Code 2.2 at a ship scale), slices in ζ and φ_v, and a hull family on the design maps;
 //! - [`waves`]: from (Ω, F) to wave period and height;
+//! - [`spec`]: requests as data (hull, roll model, …), one `build()` each;
 //! - [`ship_file`]: the TOML ship description;
 //! - [`weather`]: θ1 of the weather criterion from the simulated roll.
 //!
@@ -34,6 +35,7 @@ pub mod report;
 pub mod restoring;
 pub mod ship;
 pub mod ship_file;
+pub mod spec;
 pub mod waves;
 pub mod weather;
 

@@ -25,6 +25,7 @@ use capsize_hydro::{Axis, Equilibrium, Hull, Liquids, Loading};
 use capsize_roll::ship::ShipParticulars;
 use capsize_roll::{Forcing, Model, Restoring};
 use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
 
 pub use capsize_roll::ship::RollDamping;
 
@@ -161,6 +162,27 @@ pub struct Ship {
     pub roll: Option<RollParticulars>,
     /// Liquids in tanks, which move G as the ship heels (none by default).
     liquids: Liquids,
+    /// The restoring curve about each axis, once computed.
+    restoring_cache: [OnceLock<CachedRestoring>; 4],
+}
+
+/// A restoring curve with the water and loading it was computed for (the
+/// public fields may change after it was cached).
+#[derive(Debug, Clone)]
+struct CachedRestoring {
+    rho: f64,
+    loading: ShipLoading,
+    restoring: ShipRestoring,
+}
+
+/// The slot of an axis in [`Ship`]'s restoring cache.
+fn axis_slot(axis: Axis) -> usize {
+    match axis {
+        Axis::Fixed => 0,
+        Axis::X => 1,
+        Axis::Y => 2,
+        Axis::Z => 3,
+    }
 }
 
 /// The upright state of a loading: its equilibrium and GM_T there.
@@ -192,6 +214,7 @@ impl Ship {
             loading,
             roll: None,
             liquids: Liquids::default(),
+            restoring_cache: Default::default(),
         })
     }
 
@@ -257,7 +280,27 @@ impl Ship {
     /// The restoring curve about `axis`: GZ every degree over 0–180° from
     /// the upright equilibrium, and R(x) = GZ(φ_v·x)/(GM·φ_v). A loading
     /// that does not float upright and stable is an error.
+    ///
+    /// Computed once per axis and kept (for the ship's `rho` and `loading`
+    /// at the time; a changed loading is computed afresh).
     pub fn restoring(&self, axis: Axis) -> Result<ShipRestoring> {
+        let slot = &self.restoring_cache[axis_slot(axis)];
+        if let Some(c) = slot.get() {
+            if c.rho.to_bits() == self.rho.to_bits() && c.loading == self.loading {
+                return Ok(c.restoring.clone());
+            }
+            return self.compute_restoring(axis);
+        }
+        let restoring = self.compute_restoring(axis)?;
+        let _ = slot.set(CachedRestoring {
+            rho: self.rho,
+            loading: self.loading,
+            restoring: restoring.clone(),
+        });
+        Ok(restoring)
+    }
+
+    fn compute_restoring(&self, axis: Axis) -> Result<ShipRestoring> {
         let load = self.hydro_loading()?;
         let table = self.hull.roll_table(&load, self.rho, axis)?;
         ShipRestoring::from_table(table)

@@ -33,48 +33,17 @@ use crate::diagram::DiagramOptions;
 use crate::error::{CapsizeError, Result};
 use crate::loading::{ConditionSpec, Lightship, LoadingCondition, ShipTank};
 use crate::ship::{RollDamping, RollInertia, Ship, ShipLoading};
+use crate::spec::HullSpec;
+use crate::spec::hull::resolve;
 use capsize_hydro::openings::Opening;
 use capsize_hydro::wind::Wind;
-use capsize_hydro::{Axis, Hull, RHO_SEA, Tank};
+use capsize_hydro::{Axis, Hull, Tank};
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// The `[hull]` table.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct HullSection {
-    /// A built-in spec or a mesh file (relative to the ship file).
-    pub source: String,
-    /// Water density ρ (t/m³).
-    #[serde(default = "sea")]
-    pub rho: f64,
-    /// Lost compartments, `SPEC_OR_FILE[@mu=..][@at=x,y,z]`.
-    #[serde(default)]
-    pub lost: Vec<String>,
-    /// The unit of the mesh's coordinates: `mm`, `cm`, `m`, `in` or `ft`.
-    #[serde(default = "metre")]
-    pub units: String,
-    /// A further factor on the coordinates.
-    #[serde(default = "one")]
-    pub scale: f64,
-    /// Cap planar open boundary loops (an open deck or transom).
-    #[serde(default)]
-    pub close_deck: bool,
-    /// Complete a half hull, open on y = 0, by its mirror image.
-    #[serde(default)]
-    pub mirror: bool,
-    /// The weld tolerance (m); by default 1e-9 of the mesh's extent.
-    #[serde(default)]
-    pub weld_tol: Option<f64>,
-}
-
-fn metre() -> String {
-    "m".into()
-}
-
-fn sea() -> f64 {
-    RHO_SEA
-}
+/// The `[hull]` table: a [`HullSpec`], mesh files relative to the ship
+/// file.
+pub type HullSection = HullSpec;
 
 fn one() -> f64 {
     1.0
@@ -199,25 +168,7 @@ impl ShipFile {
     /// `base` (the folder of the ship file) unless they are specs or
     /// absolute paths.
     pub fn hull(&self, base: &Path) -> Result<Hull> {
-        let source = resolve(&self.hull.source, base);
-        let opts = capsize_hydro::MeshOptions {
-            units: self.hull.units.parse()?,
-            scale: self.hull.scale,
-            weld_tol: self.hull.weld_tol,
-            mirror: self.hull.mirror,
-            close_deck: self.hull.close_deck,
-        };
-        let mut hull = Hull::from_spec_or_path_with(&source, &opts)?;
-        if !self.hull.lost.is_empty() {
-            let compartments = self
-                .hull
-                .lost
-                .iter()
-                .map(|c| capsize_hydro::spec::parse_compartment(&resolve(c, base)))
-                .collect::<std::result::Result<Vec<_>, _>>()?;
-            hull = hull.with_lost_buoyancy(compartments)?;
-        }
-        Ok(hull)
+        self.hull.build_in(Some(base))
     }
 
     /// The ship's tanks, with unique names, each inside `hull`.
@@ -307,6 +258,44 @@ impl ShipFile {
             reason: "the capsize diagram needs a [roll] table (inertia and damping)".into(),
         })
     }
+
+    /// What the capsize diagram of this ship computes: the `[roll]`
+    /// table's axis and r, and the `[diagram]` options (each defaulted as
+    /// in [`DiagramRequest::default`]).
+    pub fn diagram_request(&self) -> DiagramRequest {
+        let d = DiagramRequest::default();
+        DiagramRequest {
+            axis: self.roll.as_ref().map_or(d.axis, |r| r.axis),
+            r: self.roll.as_ref().map_or(d.r, |r| r.wave_slope_coefficient),
+            options: self.diagram.clone(),
+        }
+    }
+}
+
+/// What a ship's capsize diagram computes, beyond the ship: the GZ
+/// curve's reference axis, the effective wave-slope coefficient r and the
+/// diagram's options.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DiagramRequest {
+    /// The GZ curve's reference axis.
+    pub axis: Axis,
+    /// The effective wave-slope coefficient r (see [`crate::waves`]).
+    pub r: f64,
+    /// What the diagram computes.
+    pub options: DiagramOptions,
+}
+
+impl Default for DiagramRequest {
+    /// The equilibrium trim held ([`crate::ship::DEFAULT_AXIS`]), r = 1, the
+    /// default [`DiagramOptions`].
+    fn default() -> Self {
+        Self {
+            axis: crate::ship::DEFAULT_AXIS,
+            r: one(),
+            options: DiagramOptions::default(),
+        }
+    }
 }
 
 impl ShipTank {
@@ -372,18 +361,6 @@ fn check_inside(name: &str, shape: &Hull, hull: &Hull) -> Result<()> {
         }
     }
     Ok(())
-}
-
-/// A relative mesh path is taken from the ship file's folder; specs
-/// (`name:...`) and absolute paths are left as they are.
-fn resolve(source: &str, base: &Path) -> String {
-    let head = source.split('@').next().unwrap_or(source);
-    let is_spec = head.contains(':') && !Path::new(head).exists();
-    if is_spec || Path::new(head).is_absolute() {
-        return source.to_string();
-    }
-    let joined: PathBuf = base.join(head);
-    format!("{}{}", joined.display(), &source[head.len()..])
 }
 
 /// The parser's message on one line: "line L: what".

@@ -74,7 +74,7 @@ def test_linear_oscillator_exact_solution():
 def test_events_zero_crossings_and_capsize():
     m = roll.Model.polynomial([0.0, 1.0], zeta=0.0, forcing=0.0, omega=1.0)
     r = m.simulate(y0=(1.0, 0.0), tau_end=10.0, zero_crossings=True, capsize=False, rtol=1e-12, atol=1e-14)
-    taus = np.array([e["tau"] for e in r["events"] if e["kind"] == "zero"])
+    taus = np.array([e["tau"] for e in r["events"] if e["kind"] == "x = 0"])
     assert np.max(np.abs(taus - (np.pi / 2 + np.pi * np.arange(len(taus))))) < 1e-10
     hard = roll.Model.escape(zeta=0.05, forcing=0.3, omega=0.85)
     r = hard.simulate(periods=50)

@@ -2,19 +2,30 @@
 //! the output format, and the roll model. Each turns raw parsed values into
 //! the libraries' checked types; the commands then call the operations.
 
-use capsize::hydro::{Hull, Loading, RHO_SEA};
-use capsize::roll::{Damping, Forcing, Model, Polynomial, Restoring, TabulatedGz};
+use capsize::hydro::{Hull, Loading};
+use capsize::roll::{Model, TabulatedGz};
+use capsize::spec::HullSpec;
+use capsize::spec::model::{self as model_spec, ModelSpec, RestoringSpec};
 use clap::{Args, ValueEnum};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-/// The hull and the water.
+/// The hull and the water: the positional hull and [`HullOptionArgs`], a
+/// [`HullSpec`].
 #[derive(Args, Clone)]
 pub struct HullArgs {
     /// A mesh file (.stl, .obj) or a built-in spec such as
     /// `box:L=10,B=10,D=10` or `wigley:L=100,B=10,T=6.25,D=10`.
     pub hull: String,
+    #[command(flatten)]
+    pub opts: HullOptionArgs,
+}
+
+/// The options of a hull and its water (every field of a [`HullSpec`] but
+/// its source), shared by the hull commands and `--model hull`.
+#[derive(Args, Clone, Debug)]
+pub struct HullOptionArgs {
     /// Water density (t/m³).
-    #[arg(long, default_value_t = RHO_SEA)]
+    #[arg(long, default_value_t = HullSpec::default().rho)]
     pub rho: f64,
     /// A damaged compartment whose buoyancy is lost:
     /// `SPEC_OR_FILE[@mu=PERMEABILITY][@at=X,Y,Z]`, e.g.
@@ -22,10 +33,10 @@ pub struct HullArgs {
     #[arg(long = "lost", value_name = "COMPARTMENT")]
     pub lost: Vec<String>,
     /// Multiply the mesh's coordinates by this factor (after --units).
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = HullSpec::default().scale, allow_hyphen_values = true)]
     pub scale: f64,
     /// The unit of the mesh's coordinates: mm, cm, m, in or ft.
-    #[arg(long, default_value = "m")]
+    #[arg(long, default_value_t = HullSpec::default().units)]
     pub units: String,
     /// Cap planar open boundary loops (an open deck or transom).
     #[arg(long)]
@@ -39,33 +50,44 @@ pub struct HullArgs {
     pub weld_tol: Option<f64>,
 }
 
-impl HullArgs {
-    /// Loads the hull, printing what the mesh options did and mesh warnings
-    /// to stderr.
-    pub fn load(&self) -> Result<Hull, capsize_hydro::HydroError> {
-        let opts = capsize_hydro::MeshOptions {
-            units: self.units.parse()?,
+impl HullOptionArgs {
+    /// The hull spec of `source` with these options.
+    pub fn spec(&self, source: &str) -> HullSpec {
+        HullSpec {
+            source: source.to_string(),
+            rho: self.rho,
+            lost: self.lost.clone(),
+            units: self.units.clone(),
             scale: self.scale,
-            weld_tol: self.weld_tol,
-            mirror: self.mirror,
             close_deck: self.close_deck,
-        };
-        let hull = Hull::from_spec_or_path_with(&self.hull, &opts)?;
+            mirror: self.mirror,
+            weld_tol: self.weld_tol,
+        }
+    }
+}
+
+impl HullArgs {
+    /// The water density ρ (t/m³).
+    pub fn rho(&self) -> f64 {
+        self.opts.rho
+    }
+
+    /// The hull's spec.
+    pub fn spec(&self) -> HullSpec {
+        self.opts.spec(&self.hull)
+    }
+
+    /// Loads the hull ([`HullSpec::build`]), printing what the mesh options
+    /// did and mesh warnings to stderr.
+    pub fn load(&self) -> Result<Hull, capsize::CapsizeError> {
+        let hull = self.spec().build()?;
         for n in hull.notes() {
             eprintln!("capsize: note: {n}");
         }
         for w in hull.warnings() {
             eprintln!("capsize: warning: {w}");
         }
-        if self.lost.is_empty() {
-            return Ok(hull);
-        }
-        let compartments = self
-            .lost
-            .iter()
-            .map(|c| capsize_hydro::spec::parse_compartment(c))
-            .collect::<Result<Vec<_>, _>>()?;
-        hull.with_lost_buoyancy(compartments)
+        Ok(hull)
     }
 }
 
@@ -136,20 +158,21 @@ pub enum ModelKind {
 }
 
 /// Model selection shared by every roll command (reusable by other areas:
-/// `#[command(flatten)] model: ModelArgs`, then `args.model.build()?`).
+/// `#[command(flatten)] model: ModelArgs`, then `args.model.build()?`):
+/// the options of a [`ModelSpec`], its defaults.
 ///
 /// The scaled equation is ẍ + 2ζẋ + d2|ẋ|ẋ + d3ẋ³ + R(x) = B + F cos(Ωτ + ψ0),
 /// with x = φ/φ_v and τ = ω0·t (all dimensionless).
 #[derive(Args, Clone, Debug)]
 pub struct ModelArgs {
     /// Restoring family.
-    #[arg(long, value_enum, default_value = "escape")]
+    #[arg(long, value_enum, default_value = RestoringSpec::default().name())]
     pub model: ModelKind,
     /// Seventh-order coefficient a1 (x³).
-    #[arg(long, default_value_t = 1.5, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = model_spec::DEFAULT_A1, allow_hyphen_values = true)]
     pub a1: f64,
     /// Seventh-order coefficient a2 (−x⁵).
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = model_spec::DEFAULT_A2, allow_hyphen_values = true)]
     pub a2: f64,
     /// Polynomial coefficients c0,c1,c2,… of R(x) (for `--model poly`).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
@@ -161,16 +184,20 @@ pub struct ModelArgs {
     #[arg(long)]
     pub gm: Option<f64>,
     /// For `--model hull`: a mesh file (.stl, .obj) or a built-in spec such
-    /// as `wigley:L=100,B=10,T=6.25,D=8`, symmetric about its centreplane.
+    /// as `wigley:L=100,B=10,T=6.25,D=8`, symmetric about its centreplane;
+    /// read with the hull options `--rho`, `--lost`, `--units`, `--scale`,
+    /// `--mirror`, `--close-deck` and `--weld-tol`.
     #[arg(long)]
     pub hull: Option<String>,
+    #[command(flatten)]
+    pub hull_opts: HullOptionArgs,
     /// For `--model hull`: KG, the centre of gravity above z = 0 (m).
     #[arg(long)]
     pub kg: Option<f64>,
     /// For `--model hull`: the displacement volume (m³).
     #[arg(long, conflicts_with = "mass")]
     pub volume: Option<f64>,
-    /// For `--model hull`: the displacement mass (t) in sea water.
+    /// For `--model hull`: the displacement mass (t) in water of `--rho`.
     #[arg(long)]
     pub mass: Option<f64>,
     /// For `--model hull`: LCG, forward of x = 0 (m).
@@ -181,25 +208,25 @@ pub struct ModelArgs {
     #[arg(long, default_value = "fixed")]
     pub trim_axis: String,
     /// Linear damping ratio ζ (D = 2ζẋ + …).
-    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ModelSpec::default().zeta, allow_hyphen_values = true)]
     pub zeta: f64,
     /// Quadratic damping coefficient d2 of |ẋ|ẋ.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ModelSpec::default().d2, allow_hyphen_values = true)]
     pub d2: f64,
     /// Cubic damping coefficient d3 of ẋ³.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ModelSpec::default().d3, allow_hyphen_values = true)]
     pub d3: f64,
     /// Constant bias B (e.g. steady wind heel moment, scaled).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ModelSpec::default().bias, allow_hyphen_values = true)]
     pub bias: f64,
     /// Scaled forcing amplitude F.
-    #[arg(long, default_value_t = 0.06, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ModelSpec::default().forcing, allow_hyphen_values = true)]
     pub forcing: f64,
     /// Frequency ratio Ω = ω/ω0.
-    #[arg(long, default_value_t = 0.85, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ModelSpec::default().omega, allow_hyphen_values = true)]
     pub omega: f64,
     /// Forcing phase ψ0 in degrees.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ModelSpec::default().psi0_deg, allow_hyphen_values = true)]
     pub psi0: f64,
     /// For `--model gz` or `hull`: replace the tabulated curve by its least
     /// squares fit on 0 ≤ φ ≤ φ_v, `seventh` (the seed's family: a1, a2) or
@@ -215,21 +242,65 @@ pub struct ModelArgs {
 pub type BuildError = Box<dyn std::error::Error + Send + Sync>;
 
 impl ModelArgs {
-    /// For `--model hull`: the ship's restoring curve about `--trim-axis`
-    /// ([`capsize::Ship::restoring`]).
-    pub fn hull_restoring(&self) -> Result<capsize::ShipRestoring, BuildError> {
-        let spec = self.hull.as_deref().ok_or("--model hull needs --hull")?;
-        let kg = self.kg.ok_or("--model hull needs --kg (metres)")?;
-        let loading = capsize::ShipLoading {
-            mass_t: self.mass,
-            volume_m3: self.volume,
-            kg_m: kg,
-            lcg_m: self.lcg,
-            tcg_m: 0.0,
+    /// The model's spec: the options mapped onto a [`ModelSpec`] (each
+    /// family's required options checked here, the values by the spec).
+    pub fn spec(&self) -> Result<ModelSpec, BuildError> {
+        let restoring = match self.model {
+            ModelKind::Escape => RestoringSpec::Escape,
+            ModelKind::Cubic => RestoringSpec::Cubic,
+            ModelKind::Seventh => RestoringSpec::Seventh {
+                a1: self.a1,
+                a2: self.a2,
+            },
+            ModelKind::Poly => {
+                if self.coeffs.is_empty() {
+                    return Err("--model poly needs --coeffs c0,c1,...".into());
+                }
+                RestoringSpec::Poly {
+                    coeffs: self.coeffs.clone(),
+                }
+            }
+            ModelKind::Gz => RestoringSpec::Gz {
+                file: Some(self.gz_file.clone().ok_or("--model gz needs --gz-file")?),
+                heel_deg: Vec::new(),
+                gz_m: Vec::new(),
+                gm_m: self.gm.ok_or("--model gz needs --gm (metres)")?,
+            },
+            ModelKind::Hull => {
+                let source = self.hull.as_deref().ok_or("--model hull needs --hull")?;
+                let kg = self.kg.ok_or("--model hull needs --kg (metres)")?;
+                RestoringSpec::Hull {
+                    hull: self.hull_opts.spec(source),
+                    loading: capsize::ShipLoading {
+                        mass_t: self.mass,
+                        volume_m3: self.volume,
+                        kg_m: kg,
+                        lcg_m: self.lcg,
+                        tcg_m: 0.0,
+                    },
+                    axis: self.trim_axis.parse()?,
+                }
+            }
         };
-        let hull = Hull::from_spec_or_path(spec)?;
-        let ship = capsize::Ship::new(hull, spec, RHO_SEA, loading)?;
-        Ok(ship.restoring(self.trim_axis.parse()?)?)
+        let fit = match (
+            &self.fit,
+            matches!(self.model, ModelKind::Gz | ModelKind::Hull),
+        ) {
+            (None, _) => None,
+            (Some(_), false) => return Err("--fit needs --model gz or --model hull".into()),
+            (Some(kind), true) => Some(kind.parse()?),
+        };
+        Ok(ModelSpec {
+            restoring,
+            fit,
+            zeta: self.zeta,
+            d2: self.d2,
+            d3: self.d3,
+            bias: self.bias,
+            forcing: self.forcing,
+            omega: self.omega,
+            psi0_deg: self.psi0,
+        })
     }
 
     /// The default φ_v (deg) for Ak of a built model: a fitted model's
@@ -240,112 +311,18 @@ impl ModelArgs {
 
     /// The tabulated curve of `--model gz` or `--model hull`.
     pub fn table(&self) -> Result<TabulatedGz, BuildError> {
-        match self.model {
-            ModelKind::Gz => {
-                let path = self.gz_file.as_ref().ok_or("--model gz needs --gz-file")?;
-                let gm = self.gm.ok_or("--model gz needs --gm (metres)")?;
-                let (heel, gz) = read_pairs(path, "heel_deg,gz_m")?;
-                check_gm_against_table(gm, &heel, &gz, path)?;
-                Ok(TabulatedGz::from_gz(&heel, &gz, gm)?)
-            }
-            ModelKind::Hull => Ok(self.hull_restoring()?.curve),
-            _ => Err("a tabulated curve needs --model gz or --model hull".into()),
+        if !matches!(self.model, ModelKind::Gz | ModelKind::Hull) {
+            return Err("a tabulated curve needs --model gz or --model hull".into());
         }
+        Ok(self.spec()?.restoring.table()?)
     }
 
-    /// Builds and checks the model (typed errors for bad values).
+    /// Builds and checks the model ([`ModelSpec::build`]).
     pub fn build(&self) -> Result<Model, BuildError> {
-        if self.fit.is_some() && !matches!(self.model, ModelKind::Gz | ModelKind::Hull) {
-            return Err("--fit needs --model gz or --model hull".into());
+        let built = self.spec()?.build_with_fit()?;
+        if let Some(p) = built.fitted_phi_v_deg {
+            let _ = self.fitted_phi_v_deg.set(p);
         }
-        let restoring = match self.model {
-            ModelKind::Escape => Restoring::Polynomial(Polynomial::escape()),
-            ModelKind::Cubic => Restoring::Polynomial(Polynomial::symmetric_cubic()),
-            ModelKind::Seventh => {
-                Restoring::Polynomial(capsize::design::seventh_order(self.a1, self.a2)?)
-            }
-            ModelKind::Poly => {
-                if self.coeffs.is_empty() {
-                    return Err("--model poly needs --coeffs c0,c1,...".into());
-                }
-                Restoring::Polynomial(Polynomial::scaled(self.coeffs.clone())?)
-            }
-            ModelKind::Gz | ModelKind::Hull => {
-                let t = self.table()?;
-                match &self.fit {
-                    Some(kind) => {
-                        let kind: capsize::fit::FitKind = kind.parse()?;
-                        let _ = self.fitted_phi_v_deg.set(t.phi_v.to_degrees());
-                        Restoring::Polynomial(kind.polynomial(&t)?)
-                    }
-                    None => Restoring::Tabulated(t),
-                }
-            }
-        };
-        let damping = Damping::from_ratio(self.zeta, self.d2, self.d3);
-        let forcing = Forcing {
-            f: self.forcing,
-            omega: self.omega,
-            psi0: self.psi0.to_radians(),
-        };
-        Ok(Model::new(restoring, damping, self.bias, forcing)?)
+        Ok(built.model)
     }
-}
-
-/// Refuses a `--gm` that differs from the table's own slope at 0 by more
-/// than 25%, when the table starts at 0 with even steps (else no check).
-fn check_gm_against_table(
-    gm: f64,
-    heel: &[f64],
-    gz: &[f64],
-    path: &Path,
-) -> Result<(), BuildError> {
-    if let Some(slope) = capsize::restoring::slope_at_zero(heel, gz)
-        && slope.is_finite()
-        && (gm - slope).abs() > 0.25 * slope.abs()
-    {
-        return Err(format!(
-            "--gm {gm} m disagrees with the slope of {} at 0, {slope:.4} m/rad (more than 25%): give the GM of this curve",
-            path.display()
-        )
-        .into());
-    }
-    Ok(())
-}
-
-/// Reads a table of two numbers a row (`heel_deg,gz_m`, `omega,value`):
-/// cells split at commas, semicolons, tabs or spaces; blank lines and `#`
-/// comments skipped; lines that do not parse at the top (a header) are
-/// skipped, elsewhere they are an error naming the line and `what`.
-pub fn read_pairs(path: &Path, what: &str) -> Result<(Vec<f64>, Vec<f64>), BuildError> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let (mut a_col, mut b_col) = (Vec::new(), Vec::new());
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let cells: Vec<&str> = line
-            .split([',', ';', '\t', ' '])
-            .filter(|c| !c.is_empty())
-            .collect();
-        let parsed: Option<(f64, f64)> = match cells.as_slice() {
-            [a, b, ..] => a.parse().ok().zip(b.parse().ok()),
-            _ => None,
-        };
-        match parsed {
-            Some((a, b)) if a.is_finite() && b.is_finite() => {
-                a_col.push(a);
-                b_col.push(b);
-            }
-            None if a_col.is_empty() => continue,
-            _ => {
-                return Err(format!("{}:{}: expected `{what}`", path.display(), i + 1).into());
-            }
-        }
-    }
-    if a_col.is_empty() {
-        return Err(format!("{}: no `{what}` rows", path.display()).into());
-    }
-    Ok((a_col, b_col))
 }

@@ -114,7 +114,7 @@ impl HydrostaticsArgs {
             .iter()
             .map(|&t| {
                 Waterplane::from_draft_heel_trim(t, self.heel, self.trim)
-                    .and_then(|plane| hull.hydrostatics(&plane, self.hull.rho, g))
+                    .and_then(|plane| hull.hydrostatics(&plane, self.hull.rho(), g))
                     .map_err(|e| format!("at draft {t} m: {e}"))
             })
             .collect::<Result<_, String>>()?;
@@ -348,8 +348,8 @@ pub struct EquilibriumArgs {
 impl EquilibriumArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
-        let load = self.load.loading(self.hull.rho)?;
-        let e = hull.equilibrium(&load, self.hull.rho)?;
+        let load = self.load.loading(self.hull.rho())?;
+        let e = hull.equilibrium(&load, self.hull.rho())?;
         if self.json {
             return print_json(&e);
         }
@@ -403,25 +403,17 @@ pub struct GzArgs {
     format: FormatArgs,
 }
 
-/// The most initial trim θ0 accepted (deg): beyond it the hull stands on
-/// its end, and no ship's stability is asked there.
-const MAX_INITIAL_TRIM_DEG: f64 = 45.0;
-
-/// The initial trim θ0 (deg): as given (checked), else the upright trim.
+/// The initial trim θ0 (deg) of `--initial-trim` ([`capsize::spec::initial_trim_deg`]).
 fn initial_trim(
     given: Option<f64>,
     hull: &capsize_hydro::Hull,
     load: &capsize_hydro::Loading,
     rho: f64,
 ) -> Result<f64, Box<dyn std::error::Error + Send + Sync>> {
-    match given {
-        Some(t) if t.is_finite() && t.abs() <= MAX_INITIAL_TRIM_DEG => Ok(t),
-        Some(t) => Err(format!(
-            "--initial-trim must be within ±{MAX_INITIAL_TRIM_DEG} deg, got {t}: a hull trimmed so far stands on its end"
-        )
-        .into()),
-        None => Ok(hull.upright(load, rho)?.trim_deg),
-    }
+    capsize::spec::initial_trim_deg(given, hull, load, rho).map_err(|e| match given {
+        Some(_) => format!("--initial-trim: {e}").into(),
+        None => e.into(),
+    })
 }
 
 /// The axes asked for.
@@ -445,11 +437,11 @@ fn axis_name(a: Axis) -> &'static str {
 impl GzArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
-        let load = self.load.loading(self.hull.rho)?;
+        let load = self.load.loading(self.hull.rho())?;
         let heels = parse_range(&self.heels)?;
         let axes = axes(&self.axis)?;
         let solver: capsize_hydro::free_trim::Solver = self.solver.parse()?;
-        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho)?;
+        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho())?;
         if axes == [Axis::Fixed] && self.plot_trim.is_none() {
             let curve = hull.gz_fixed_trim(&load, &heels, theta0)?;
             if let Some(path) = &self.format.plot {
@@ -660,8 +652,8 @@ pub struct ScanArgs {
 impl ScanArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
-        let load = self.load.loading(self.hull.rho)?;
-        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho)?;
+        let load = self.load.loading(self.hull.rho())?;
+        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho())?;
         let o = Orientation {
             axis: self.axis.parse()?,
             theta0: theta0.to_radians(),
@@ -786,10 +778,10 @@ pub struct CriteriaArgs {
 impl CriteriaArgs {
     fn run(self) -> CliResult {
         let hull = self.hull.load()?;
-        let load = self.load.loading(self.hull.rho)?;
+        let load = self.load.loading(self.hull.rho())?;
         let axis: Axis = self.axis.parse()?;
         let report = hull
-            .imo_criteria(&load, self.hull.rho, axis, self.flooding_angle)
+            .imo_criteria(&load, self.hull.rho(), axis, self.flooding_angle)
             .map_err(|e| match e {
                 capsize_hydro::HydroError::Unbalanced { .. } => {
                     format!("{e}: criteria need a whole curve")
@@ -963,7 +955,7 @@ impl KnArgs {
             (Some(v), _) => parse_range(v)?,
             (None, Some(m)) => parse_range(m)?
                 .into_iter()
-                .map(|m| m / self.hull.rho)
+                .map(|m| m / self.hull.rho())
                 .collect(),
             (None, None) => return Err("give --volumes (m³) or --masses (t)".into()),
         };
@@ -979,7 +971,7 @@ impl KnArgs {
                         volumes
                             .iter()
                             .zip(&kn)
-                            .map(|(v, row)| (v * self.hull.rho, row[j]))
+                            .map(|(v, row)| (v * self.hull.rho(), row[j]))
                             .collect(),
                         j,
                     )
@@ -989,7 +981,7 @@ impl KnArgs {
             let (d0, d1) = volumes
                 .iter()
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                    (a.min(v * self.hull.rho), b.max(v * self.hull.rho))
+                    (a.min(v * self.hull.rho()), b.max(v * self.hull.rho()))
                 });
             let span = if d1 > d0 { d1 - d0 } else { d0.abs().max(1.0) };
             LineChart {
@@ -1007,7 +999,7 @@ impl KnArgs {
             let rows: Vec<_> = volumes
                 .iter()
                 .zip(&kn)
-                .map(|(v, row)| serde_json::json!({"volume_m3": v, "displacement_t": v * self.hull.rho, "kn_m": row}))
+                .map(|(v, row)| serde_json::json!({"volume_m3": v, "displacement_t": v * self.hull.rho(), "kn_m": row}))
                 .collect();
             return print_json(&serde_json::json!({"heels_deg": heels, "curves": rows}));
         }
@@ -1030,7 +1022,7 @@ impl KnArgs {
             .iter()
             .zip(&kn)
             .map(|(v, row)| {
-                [fixed(v * self.hull.rho, 2), fixed(*v, 2)]
+                [fixed(v * self.hull.rho(), 2), fixed(*v, 2)]
                     .into_iter()
                     .chain(row.iter().map(|k| fixed(*k, 4)))
                     .collect()

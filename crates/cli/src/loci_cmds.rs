@@ -2,12 +2,12 @@
 
 use crate::CliResult;
 use crate::args::ModelArgs;
-use crate::args::read_pairs;
 use crate::diagram_cmds::{DiagramAxis, diagram_summary, write_diagram};
 use crate::output::with_ext;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
 use capsize::diagram::omega_grid;
+use capsize::spec::read_pairs;
 use capsize::{DiagramOptions, capsize_diagram};
 use capsize_roll::melnikov::Melnikov;
 use capsize_roll::response::response_curve;

@@ -6,7 +6,7 @@ use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
 use capsize_roll::Model;
 use capsize_roll::events::{Direction, Event};
-use capsize_roll::integrate::{Method, StepperOptions, Tolerances};
+use capsize_roll::integrate::{StepperOptions, Tolerances};
 use capsize_roll::poincare::{self, Outcome, PoincareOptions};
 use capsize_roll::solve::{self, Capsize, Sampling, SimulateOptions, StopReason};
 use capsize_roll::sweep::{self, SweepDirection, SweepOptions, SweepParameter};
@@ -41,25 +41,12 @@ impl IntegratorArgs {
     }
 
     fn stepper(&self, model: &Model) -> Result<StepperOptions, BuildError> {
-        let method = match self.rk4_steps {
-            None => Method::Dopri5,
-            Some(0) => return Err("--rk4-steps must be >= 1".into()),
-            Some(n) => Method::Rk4 {
-                h: model.forcing.period() / n as f64,
-            },
-        };
-        Ok(StepperOptions {
-            method,
-            ..StepperOptions::default()
-        })
+        capsize::spec::run::stepper(model, self.rk4_steps)
+            .map_err(|e| format!("--rk4-steps: {e}").into())
     }
 
     fn capsize(&self) -> Capsize {
-        match (self.no_capsize, self.x_cap) {
-            (true, _) => Capsize::Off,
-            (false, Some(x)) => Capsize::Symmetric(x),
-            (false, None) => Capsize::Default,
-        }
+        capsize::spec::run::capsize_mode(!self.no_capsize, self.x_cap)
     }
 }
 
@@ -287,12 +274,7 @@ impl RollCommand {
                 )?;
                 let names: Vec<String> = events
                     .iter()
-                    .map(|e| match e.kind {
-                        capsize_roll::events::EventKind::Capsize { .. } => "capsize".to_string(),
-                        capsize_roll::events::EventKind::Crossing { value, .. } => {
-                            format!("x = {value}")
-                        }
-                    })
+                    .map(|e| capsize::spec::run::event_name(&e.kind))
                     .collect();
                 if let Some(p) = &csv_path {
                     let rows = sol.t.iter().zip(&sol.y).map(|(t, y)| vec![*t, y[0], y[1]]);

@@ -11,7 +11,6 @@ use capsize_roll::integrity::{
 };
 use numpy::prelude::*;
 use numpy::{PyArray1, PyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
 
@@ -146,7 +145,7 @@ impl PyBasin {
         .iter()
         .any(|&k| k != n)
         {
-            return Err(PyValueError::new_err(
+            return Err(crate::errors::InputError::new_err(
                 "cannot unpickle: the basin's arrays do not match its grid",
             ));
         }
@@ -206,7 +205,7 @@ pub(crate) fn with_phase(model: &Model, psi0_deg: Option<f64>) -> PyResult<Model
     let mut m = model.clone();
     if let Some(p) = psi0_deg {
         if !p.is_finite() {
-            return Err(PyValueError::new_err(format!(
+            return Err(crate::errors::InputError::new_err(format!(
                 "invalid parameter psi0_deg: must be finite, got {p}"
             )));
         }
@@ -274,7 +273,7 @@ fn sweep_dict<'py>(
     map: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     if omegas.is_empty() || forcings.is_empty() {
-        return Err(PyValueError::new_err(
+        return Err(crate::errors::InputError::new_err(
             "invalid parameter: empty list of Omega or F values",
         ));
     }

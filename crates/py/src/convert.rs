@@ -10,7 +10,6 @@
 //! unpickled object holds the same bits. (JSON has no NaN or infinity: a
 //! state holding one fails to pickle with a ValueError, never silently.)
 
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBytes, PyDict, PyList, PyTuple};
 use serde::Serialize;
@@ -25,7 +24,7 @@ pub fn reduce<'py, T: Serialize>(
 ) -> PyResult<Bound<'py, PyTuple>> {
     let py = slf.py();
     let json = serde_json::to_vec(value)
-        .map_err(|e| PyValueError::new_err(format!("cannot pickle: {e}")))?;
+        .map_err(|e| crate::errors::InputError::new_err(format!("cannot pickle: {e}")))?;
     let rebuild = slf.get_type().getattr("_from_state")?;
     let args = PyTuple::new(py, [PyBytes::new(py, &json)])?;
     PyTuple::new(py, [rebuild, args.into_any()])
@@ -34,13 +33,13 @@ pub fn reduce<'py, T: Serialize>(
 /// The value pickled by [`reduce`], read back from its state.
 pub fn from_state<T: DeserializeOwned>(state: &[u8]) -> PyResult<T> {
     serde_json::from_slice(state)
-        .map_err(|e| PyValueError::new_err(format!("cannot unpickle: {e}")))
+        .map_err(|e| crate::errors::InputError::new_err(format!("cannot unpickle: {e}")))
 }
 
 /// Converts a serialisable value to a Python object.
 pub fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
     let v = serde_json::to_value(value)
-        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
+        .map_err(|e| crate::errors::ComputationError::new_err(e.to_string()))?;
     value_to_py(py, &v)
 }
 

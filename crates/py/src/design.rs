@@ -20,7 +20,6 @@ use capsize::design::{Constraint, DesignMap, DesignOptions, DesignScores, admiss
 use capsize_roll::sweep_store::SweepStore;
 use numpy::PyArray1;
 use numpy::prelude::*;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde::{Deserialize, Serialize};
@@ -134,9 +133,9 @@ fn parse_spec(spec: &str) -> PyResult<DesignOptions> {
         options: DesignOptions,
     }
     let s: Spec = serde_json::from_str(spec)
-        .map_err(|e| PyValueError::new_err(format!("invalid design map spec: {e}")))?;
+        .map_err(|e| crate::errors::InputError::new_err(format!("invalid design map spec: {e}")))?;
     if s.kind != "design_map" {
-        return Err(PyValueError::new_err(format!(
+        return Err(crate::errors::InputError::new_err(format!(
             "invalid design map spec: kind {:?}, expected \"design_map\"",
             s.kind
         )));
@@ -146,7 +145,7 @@ fn parse_spec(spec: &str) -> PyResult<DesignOptions> {
 }
 
 fn json_err(e: serde_json::Error) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    crate::errors::InputError::new_err(e.to_string())
 }
 
 /// The map's rows: (number of rows, designs per row).
@@ -218,7 +217,7 @@ fn map_dict<'py>(py: Python<'py>, map: &DesignMap) -> PyResult<Bound<'py, PyDict
 /// (R > 0 on (0, 1), saddles exactly at ±1); else ValueError saying why.
 #[pyfunction]
 fn admissible(a1: f64, a2: f64) -> PyResult<()> {
-    adm(a1, a2).map_err(|e| PyValueError::new_err(e.to_string()))
+    adm(a1, a2).map_err(|e| crate::errors::InputError::new_err(e.to_string()))
 }
 
 /// The seed's criteria of the design (a1, a2): a dict of floats (None
@@ -297,7 +296,7 @@ fn _design_unit(
     let map = DesignMap::unscored(&o).map_err(capsize_err)?;
     let (n, w) = self::rows(&map);
     if let Some(r) = rows.iter().find(|&&r| r >= n) {
-        return Err(PyValueError::new_err(format!(
+        return Err(crate::errors::InputError::new_err(format!(
             "row {r} is not below the map's {n} rows"
         )));
     }
@@ -399,11 +398,12 @@ impl PyDesignStore {
         let mut new: Vec<DesignRow> = Vec::with_capacity(lines.len());
         let mut seen = HashSet::new();
         for line in &lines {
-            let r: DesignRow = serde_json::from_str(line)
-                .map_err(|e| PyValueError::new_err(format!("not a store line ({e}): {line}")))?;
+            let r: DesignRow = serde_json::from_str(line).map_err(|e| {
+                crate::errors::InputError::new_err(format!("not a store line ({e}): {line}"))
+            })?;
             self.check(&r)?;
             if self.done.contains(&r.row) || !seen.insert(r.row) {
-                return Err(PyValueError::new_err(format!(
+                return Err(crate::errors::InputError::new_err(format!(
                     "the row {} is already stored",
                     r.row
                 )));
@@ -423,7 +423,7 @@ impl PyDesignStore {
     /// ValueError while rows are missing.
     fn result<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         if self.done.len() != self.rows() {
-            return Err(PyValueError::new_err(format!(
+            return Err(crate::errors::InputError::new_err(format!(
                 "the map is not finished: {} of {} rows stored",
                 self.done.len(),
                 self.rows()
@@ -469,7 +469,7 @@ impl PyDesignStore {
         if ok {
             Ok(())
         } else {
-            Err(PyValueError::new_err(format!(
+            Err(crate::errors::InputError::new_err(format!(
                 "the row {} ({} designs) is not one of this map's {n} rows of {w}",
                 r.row,
                 r.scores.len()
@@ -511,7 +511,7 @@ fn design_imo_criteria<'py>(
 fn with_imo(mut o: DesignOptions, imo_gm_m: Option<f64>) -> PyResult<DesignOptions> {
     if let Some(gm_m) = imo_gm_m {
         if !matches!(o.constraint, Constraint::Free) {
-            return Err(PyValueError::new_err(
+            return Err(crate::errors::InputError::new_err(
                 "give energy (constraint (a)) or imo_gm_m (constraint (b)), not both",
             ));
         }

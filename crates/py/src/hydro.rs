@@ -2,14 +2,13 @@
 
 use crate::convert::to_py;
 use crate::errors::{capsize_err, hydro_err};
+use capsize::spec::HullSpec;
 use capsize_hydro::math::Vec3;
 use capsize_hydro::mesh::RawMesh;
 use capsize_hydro::{
-    Axis, FreeTrimCurve, GzCurve, Hull, Loading, MeshOptions, Orientation, RHO_SEA, Waterplane,
-    builtin,
+    Axis, FreeTrimCurve, GzCurve, Hull, Loading, Orientation, RHO_SEA, Waterplane, builtin,
 };
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyTuple, PyType};
 
@@ -59,20 +58,24 @@ impl PyHull {
     }
 }
 
-fn mesh_options(
+/// The [`HullSpec`] of Python's mesh keywords (its defaults are the spec's).
+fn hull_spec(
+    source: String,
     scale: f64,
-    units: &str,
+    units: String,
     close_deck: bool,
     mirror: bool,
     weld_tol: Option<f64>,
-) -> PyResult<MeshOptions> {
-    Ok(MeshOptions {
-        units: units.parse().map_err(hydro_err)?,
+) -> HullSpec {
+    HullSpec {
+        source,
+        units,
         scale,
-        weld_tol,
-        mirror,
         close_deck,
-    })
+        mirror,
+        weld_tol,
+        ..HullSpec::default()
+    }
 }
 
 /// An N×3 array of numbers from any numpy array of integer or floating
@@ -83,13 +86,13 @@ fn n_by_3(py: Python<'_>, obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[f
     let kind: String = arr.getattr("dtype")?.getattr("kind")?.extract()?;
     let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u" | "f") {
-        return Err(PyValueError::new_err(format!(
+        return Err(crate::errors::InputError::new_err(format!(
             "{name} must be numbers (an integer or floating array), got dtype {}",
             arr.getattr("dtype")?.str()?
         )));
     }
     if shape.len() != 2 || shape[1] != 3 {
-        return Err(PyValueError::new_err(format!(
+        return Err(crate::errors::InputError::new_err(format!(
             "{name} must be an N×3 array, got shape {shape:?}"
         )));
     }
@@ -185,36 +188,43 @@ impl PyHull {
     /// closer than `weld_tol` (m) welded (default 1e-9 of the extent).
     /// What was done is in `notes`.
     #[staticmethod]
-    #[pyo3(signature = (path, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
+    #[pyo3(signature = (path, *, scale=HullSpec::default().scale, units=HullSpec::default().units, close_deck=false, mirror=false, weld_tol=None))]
     fn from_file(
         path: std::path::PathBuf,
         scale: f64,
-        units: &str,
+        units: String,
         close_deck: bool,
         mirror: bool,
         weld_tol: Option<f64>,
     ) -> PyResult<Self> {
-        let opts = mesh_options(scale, units, close_deck, mirror, weld_tol)?;
+        let spec = hull_spec(
+            path.to_string_lossy().into_owned(),
+            scale,
+            units,
+            close_deck,
+            mirror,
+            weld_tol,
+        );
         Ok(Self {
-            inner: Hull::from_file_with(&path, &opts).map_err(hydro_err)?,
+            inner: spec.build().map_err(capsize_err)?,
         })
     }
 
     /// A built-in hull from a spec such as "box:L=10,B=10,D=10", or a file
     /// path, with the options of `from_file`.
     #[staticmethod]
-    #[pyo3(signature = (spec, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
+    #[pyo3(signature = (spec, *, scale=HullSpec::default().scale, units=HullSpec::default().units, close_deck=false, mirror=false, weld_tol=None))]
     fn from_spec(
         spec: &str,
         scale: f64,
-        units: &str,
+        units: String,
         close_deck: bool,
         mirror: bool,
         weld_tol: Option<f64>,
     ) -> PyResult<Self> {
-        let opts = mesh_options(scale, units, close_deck, mirror, weld_tol)?;
+        let spec = hull_spec(spec.to_string(), scale, units, close_deck, mirror, weld_tol);
         Ok(Self {
-            inner: Hull::from_spec_or_path_with(spec, &opts).map_err(hydro_err)?,
+            inner: spec.build().map_err(capsize_err)?,
         })
     }
 
@@ -236,7 +246,7 @@ impl PyHull {
             for k in 0..3 {
                 let x = r[k];
                 if !(x.fract() == 0.0 && (0.0..4_294_967_296.0).contains(&x)) {
-                    return Err(PyValueError::new_err(format!(
+                    return Err(crate::errors::InputError::new_err(format!(
                         "triangle index {x} is not a vertex index (a whole number in 0..2^32)"
                     )));
                 }
@@ -476,14 +486,9 @@ impl PyHull {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
         let axis: Axis = axis.parse().map_err(hydro_err)?;
         let solver: capsize_hydro::free_trim::Solver = solver.parse().map_err(hydro_err)?;
-        let theta0 = match initial_trim {
-            Some(t) => t,
-            None => {
-                py.detach(|| self.inner.upright(&load, rho))
-                    .map_err(hydro_err)?
-                    .trim_deg
-            }
-        };
+        let theta0 = py
+            .detach(|| capsize::spec::initial_trim_deg(initial_trim, &self.inner, &load, rho))
+            .map_err(capsize_err)?;
         let o = Orientation {
             axis,
             theta0: theta0.to_radians(),
@@ -517,14 +522,9 @@ impl PyHull {
     ) -> PyResult<Bound<'py, PyAny>> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
         let axis: Axis = axis.parse().map_err(hydro_err)?;
-        let theta0 = match initial_trim {
-            Some(t) => t,
-            None => {
-                py.detach(|| self.inner.upright(&load, rho))
-                    .map_err(hydro_err)?
-                    .trim_deg
-            }
-        };
+        let theta0 = py
+            .detach(|| capsize::spec::initial_trim_deg(initial_trim, &self.inner, &load, rho))
+            .map_err(capsize_err)?;
         let o = Orientation {
             axis,
             theta0: theta0.to_radians(),
@@ -598,7 +598,7 @@ impl PyHull {
         let kn = py
             .detach(|| self.inner.kn_curves(&volumes, &heels))
             .map_err(hydro_err)?;
-        PyArray2::from_vec2(py, &kn).map_err(|e| PyValueError::new_err(e.to_string()))
+        PyArray2::from_vec2(py, &kn).map_err(|e| crate::errors::InputError::new_err(e.to_string()))
     }
 
     /// Rebuilds a pickled hull (the state of `__reduce__`).

@@ -26,6 +26,7 @@ fn parse_range(s: &str) -> PyResult<Vec<f64>> {
 fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(parse_range, m)?)?;
+    errors::register(m)?;
     hydro::register(m)?;
     ship::register(m)?;
     design::register(m)?;

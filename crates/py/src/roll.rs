@@ -1,23 +1,23 @@
 //! Python bindings: roll (the model, simulation, Poincaré maps, sweeps).
 
-use crate::errors::roll_err;
+use crate::errors::{capsize_err, roll_err};
+use capsize::spec::model::{self as model_spec, ModelSpec, RestoringSpec};
 use capsize_roll::events::{Direction, Event};
 use capsize_roll::floquet::floquet_multipliers;
-use capsize_roll::integrate::{Method, StepperOptions, Tolerances};
+use capsize_roll::integrate::{StepperOptions, Tolerances};
 use capsize_roll::poincare::{Outcome, PoincareOptions, iterate};
 use capsize_roll::ship::ShipParticulars;
 use capsize_roll::solve::{Capsize, Sampling, SimulateOptions, StopReason, simulate};
 use capsize_roll::sweep::{SweepDirection, SweepOptions, SweepParameter, sweep};
-use capsize_roll::{Damping, Forcing, Model, Polynomial, Restoring, TabulatedGz};
+use capsize_roll::{Model, Restoring};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
 
 /// The scaled roll model ẍ + 2ζẋ + d2|ẋ|ẋ + d3ẋ³ + R(x) = B + F cos(Ωτ + ψ0).
 ///
-/// `Model(coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0,
+/// `Model(coeffs, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0,
 /// d2=0.0, d3=0.0)` builds a polynomial restoring R(x) = Σ c_k x^k; the static
 /// constructors build the named families. ψ0 is in degrees. Picklable
 /// (bit for bit).
@@ -39,9 +39,10 @@ impl PyModel {
     }
 }
 
+/// The model of Python's keywords: a [`ModelSpec`] with `restoring`.
 #[allow(clippy::too_many_arguments)]
 fn build(
-    restoring: Restoring,
+    restoring: RestoringSpec,
     zeta: f64,
     forcing: f64,
     omega: f64,
@@ -50,15 +51,34 @@ fn build(
     d2: f64,
     d3: f64,
 ) -> PyResult<PyModel> {
-    let damping = Damping::from_ratio(zeta, d2, d3);
-    let f = Forcing {
-        f: forcing,
-        omega,
-        psi0: psi0_deg.to_radians(),
-    };
-    Model::new(restoring, damping, bias, f)
+    spec(restoring, zeta, forcing, omega, psi0_deg, bias, d2, d3)
+        .build()
         .map(PyModel::from_model)
-        .map_err(roll_err)
+        .map_err(capsize_err)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn spec(
+    restoring: RestoringSpec,
+    zeta: f64,
+    forcing: f64,
+    omega: f64,
+    psi0_deg: f64,
+    bias: f64,
+    d2: f64,
+    d3: f64,
+) -> ModelSpec {
+    ModelSpec {
+        restoring,
+        fit: None,
+        zeta,
+        d2,
+        d3,
+        bias,
+        forcing,
+        omega,
+        psi0_deg,
+    }
 }
 
 fn tolerances(rtol: f64, atol: f64) -> PyResult<Tolerances> {
@@ -66,36 +86,18 @@ fn tolerances(rtol: f64, atol: f64) -> PyResult<Tolerances> {
 }
 
 fn stepper(model: &Model, rk4_steps: Option<usize>) -> PyResult<StepperOptions> {
-    let method = match rk4_steps {
-        None => Method::Dopri5,
-        Some(0) => {
-            return Err(PyValueError::new_err(
-                "invalid parameter rk4_steps: must be >= 1",
-            ));
-        }
-        Some(n) => Method::Rk4 {
-            h: model.forcing.period() / n as f64,
-        },
-    };
-    Ok(StepperOptions {
-        method,
-        ..StepperOptions::default()
-    })
+    capsize::spec::run::stepper(model, rk4_steps).map_err(capsize_err)
 }
 
 fn capsize_mode(capsize: bool, x_cap: Option<f64>) -> Capsize {
-    match (capsize, x_cap) {
-        (false, _) => Capsize::Off,
-        (true, Some(x)) => Capsize::Symmetric(x),
-        (true, None) => Capsize::Default,
-    }
+    capsize::spec::run::capsize_mode(capsize, x_cap)
 }
 
 fn finite_state(y0: (f64, f64)) -> PyResult<[f64; 2]> {
     if y0.0.is_finite() && y0.1.is_finite() {
         Ok([y0.0, y0.1])
     } else {
-        Err(PyValueError::new_err(format!(
+        Err(crate::errors::InputError::new_err(format!(
             "invalid parameter y0: must be finite, got {y0:?}"
         )))
     }
@@ -104,7 +106,7 @@ fn finite_state(y0: (f64, f64)) -> PyResult<[f64; 2]> {
 fn points_array<'py>(py: Python<'py>, pts: &[[f64; 2]]) -> PyResult<Bound<'py, PyAny>> {
     let flat: Vec<f64> = pts.iter().flat_map(|p| [p[0], p[1]]).collect();
     let a = Array2::from_shape_vec((pts.len(), 2), flat)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        .map_err(|e| crate::errors::InputError::new_err(e.to_string()))?;
     Ok(a.into_pyarray(py).into_any())
 }
 
@@ -136,7 +138,7 @@ mod num_complex_py {
 #[pymethods]
 impl PyModel {
     #[new]
-    #[pyo3(signature = (coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (coeffs, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         coeffs: Vec<f64>,
@@ -148,9 +150,8 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        let p = Polynomial::new(coeffs).map_err(roll_err)?;
         build(
-            Restoring::Polynomial(p),
+            RestoringSpec::Poly { coeffs },
             zeta,
             forcing,
             omega,
@@ -163,7 +164,7 @@ impl PyModel {
 
     /// The escape equation R(x) = x − x².
     #[staticmethod]
-    #[pyo3(signature = (zeta=0.05, forcing=0.06, omega=0.85, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::DEFAULT_FORCING, omega=model_spec::DEFAULT_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn escape(
         zeta: f64,
@@ -175,7 +176,7 @@ impl PyModel {
         d3: f64,
     ) -> PyResult<Self> {
         build(
-            Restoring::Polynomial(Polynomial::escape()),
+            RestoringSpec::Escape,
             zeta,
             forcing,
             omega,
@@ -188,7 +189,7 @@ impl PyModel {
 
     /// The symmetric cubic R(x) = x − x³.
     #[staticmethod]
-    #[pyo3(signature = (zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn cubic(
         zeta: f64,
@@ -200,7 +201,7 @@ impl PyModel {
         d3: f64,
     ) -> PyResult<Self> {
         build(
-            Restoring::Polynomial(Polynomial::symmetric_cubic()),
+            RestoringSpec::Cubic,
             zeta,
             forcing,
             omega,
@@ -213,7 +214,7 @@ impl PyModel {
 
     /// The seed's seventh-order family x + a1x³ − a2x⁵ + (−1−a1+a2)x⁷.
     #[staticmethod]
-    #[pyo3(signature = (a1=1.5, a2=1.0, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (a1=model_spec::DEFAULT_A1, a2=model_spec::DEFAULT_A2, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn seventh_order(
         a1: f64,
@@ -226,10 +227,8 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        let p = capsize::design::seventh_order(a1, a2)
-            .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
         build(
-            Restoring::Polynomial(p),
+            RestoringSpec::Seventh { a1, a2 },
             zeta,
             forcing,
             omega,
@@ -242,7 +241,7 @@ impl PyModel {
 
     /// A general polynomial R(x) = Σ coeffs[k]·x^k.
     #[staticmethod]
-    #[pyo3(signature = (coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (coeffs, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn polynomial(
         coeffs: Vec<f64>,
@@ -261,7 +260,7 @@ impl PyModel {
     /// interpolated by the C2 cubic spline and scaled as
     /// R(x) = GZ(x·φ_v)/(GM·φ_v).
     #[staticmethod]
-    #[pyo3(signature = (heel_deg, gz_m, gm, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (heel_deg, gz_m, gm, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn from_gz(
         heel_deg: Vec<f64>,
@@ -275,9 +274,13 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        let t = TabulatedGz::from_gz(&heel_deg, &gz_m, gm).map_err(roll_err)?;
         build(
-            Restoring::Tabulated(t),
+            RestoringSpec::Gz {
+                file: None,
+                heel_deg,
+                gz_m,
+                gm_m: gm,
+            },
             zeta,
             forcing,
             omega,
@@ -293,7 +296,7 @@ impl PyModel {
     /// `"x"`, `"y"` or `"z"`, scaled by GM_T there. The loading must float
     /// upright and stable, and the hull be symmetric about its centreplane.
     #[staticmethod]
-    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=capsize_hydro::RHO_SEA, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=capsize_hydro::RHO_SEA, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn from_hull(
         py: Python<'_>,
@@ -312,9 +315,10 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
+        // The restoring term of `RestoringSpec::Hull`, on this hull.
         let r = hull.ship_restoring(py, kg, volume, displacement, lcg, axis, rho)?;
-        build(
-            Restoring::Tabulated(r.curve),
+        spec(
+            RestoringSpec::Escape,
             zeta,
             forcing,
             omega,
@@ -323,6 +327,9 @@ impl PyModel {
             d2,
             d3,
         )
+        .build_with(Restoring::Tabulated(r.curve))
+        .map(Self::from_model)
+        .map_err(capsize_err)
     }
 
     /// Linear damping ratio ζ.
@@ -425,7 +432,7 @@ impl PyModel {
         let y0 = finite_state(y0)?;
         let t = m.forcing.period();
         if !(periods.is_finite() && periods > 0.0) && tau_end.is_none() {
-            return Err(PyValueError::new_err(format!(
+            return Err(crate::errors::InputError::new_err(format!(
                 "invalid parameter periods: must be > 0, got {periods}"
             )));
         }
@@ -456,15 +463,7 @@ impl PyModel {
         let sol = py
             .detach(|| simulate(m, tau0, y0, end, &opts))
             .map_err(roll_err)?;
-        let kind = |i: usize| match events[i].kind {
-            capsize_roll::events::EventKind::Capsize { .. } => "capsize",
-            capsize_roll::events::EventKind::Crossing { value, .. }
-                if value == 0.0 && zero_crossings =>
-            {
-                "zero"
-            }
-            capsize_roll::events::EventKind::Crossing { .. } => "threshold",
-        };
+        let kind = |i: usize| capsize::spec::run::event_name(&events[i].kind);
         let d = PyDict::new(py);
         d.set_item("tau", PyArray1::from_vec(py, sol.t.clone()))?;
         d.set_item(
@@ -488,7 +487,7 @@ impl PyModel {
         d.set_item(
             "stop",
             match sol.stop {
-                StopReason::EndTime => "end_time",
+                StopReason::EndTime => "end_time".to_string(),
                 StopReason::Event { index } => kind(index),
             },
         )?;
@@ -614,7 +613,7 @@ impl PyModel {
             "forcing" | "F" | "f" => SweepParameter::Forcing,
             "omega" | "Omega" => SweepParameter::Omega,
             other => {
-                return Err(PyValueError::new_err(format!(
+                return Err(crate::errors::InputError::new_err(format!(
                     "invalid parameter parameter: expected 'forcing' or 'omega', got {other:?}"
                 )));
             }
@@ -624,7 +623,7 @@ impl PyModel {
             "down" => SweepDirection::Down,
             "both" => SweepDirection::Both,
             other => {
-                return Err(PyValueError::new_err(format!(
+                return Err(crate::errors::InputError::new_err(format!(
                     "invalid parameter direction: expected 'up', 'down' or 'both', got {other:?}"
                 )));
             }
@@ -640,7 +639,7 @@ impl PyModel {
             convergence,
         };
         if max_period == 0 {
-            return Err(PyValueError::new_err(
+            return Err(crate::errors::InputError::new_err(
                 "invalid parameter max_period: must be >= 1",
             ));
         }
@@ -747,7 +746,7 @@ fn ship_scaling<'py>(
     d.set_item("zeta", 0.5 * s.two_zeta())?;
     if let (Some(a), Some(w)) = (wave_slope, omega_wave) {
         if !(a.is_finite() && w.is_finite() && w > 0.0) {
-            return Err(PyValueError::new_err(
+            return Err(crate::errors::InputError::new_err(
                 "invalid parameter wave_slope/omega_wave: must be finite, omega_wave > 0",
             ));
         }

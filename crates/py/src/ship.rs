@@ -6,9 +6,9 @@ use crate::errors::capsize_err;
 use crate::hydro::{HullState, PyHull};
 use crate::roll::PyModel;
 use capsize::hydro::Axis;
+use capsize::ship_file::DiagramRequest;
 use capsize::{DiagramOptions, RollDamping, RollInertia, Ship, ShipFile};
 use numpy::PyArray1;
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
 
@@ -20,6 +20,9 @@ struct ShipState {
     rho: f64,
     loading: capsize::ShipLoading,
     roll: Option<capsize::ship::RollParticulars>,
+    /// The axis, r and options the diagram defaults to.
+    #[serde(default)]
+    request: DiagramRequest,
 }
 
 /// A Python dict (or None) through serde: the same tagged forms as the ship
@@ -31,12 +34,12 @@ fn from_dict<T: serde::de::DeserializeOwned>(
 ) -> PyResult<T> {
     let json = py.import("json")?.call_method1("dumps", (d,))?;
     let s: String = json.extract()?;
-    serde_json::from_str(&s).map_err(|e| PyValueError::new_err(format!("{what}: {e}")))
+    serde_json::from_str(&s).map_err(|e| crate::errors::InputError::new_err(format!("{what}: {e}")))
 }
 
 fn parse_axis(axis: &str) -> PyResult<Axis> {
     axis.parse()
-        .map_err(|e: capsize::hydro::HydroError| PyValueError::new_err(e.to_string()))
+        .map_err(|e: capsize::hydro::HydroError| crate::errors::InputError::new_err(e.to_string()))
 }
 
 /// A ship: a hull at a loading, with its roll inertia and damping.
@@ -48,6 +51,16 @@ fn parse_axis(axis: &str) -> PyResult<Axis> {
 #[pyclass(name = "Ship", module = "capsize", frozen)]
 pub struct PyShip {
     inner: Ship,
+    /// What `diagram()` and the curve methods default to: the ship file's
+    /// `[roll]` axis, r and `[diagram]` options, else the library's defaults.
+    request: DiagramRequest,
+}
+
+impl PyShip {
+    /// The axis asked for, else the ship's default.
+    fn axis(&self, axis: Option<&str>) -> PyResult<Axis> {
+        axis.map_or(Ok(self.request.axis), parse_axis)
+    }
 }
 
 #[pymethods]
@@ -75,12 +88,15 @@ impl PyShip {
             }
             (None, None) => ship,
             _ => {
-                return Err(PyValueError::new_err(
+                return Err(crate::errors::InputError::new_err(
                     "give both inertia and damping, or neither",
                 ));
             }
         };
-        Ok(Self { inner })
+        Ok(Self {
+            inner,
+            request: DiagramRequest::default(),
+        })
     }
 
     /// A ship from its description file (TOML), as for `capsize diagram`:
@@ -93,6 +109,7 @@ impl PyShip {
         let base = path.parent().unwrap_or(std::path::Path::new("."));
         Ok(Self {
             inner: file.ship_in(base, condition).map_err(capsize_err)?,
+            request: file.diagram_request(),
         })
     }
 
@@ -102,12 +119,13 @@ impl PyShip {
         self.inner.displacement_t().map_err(capsize_err)
     }
 
-    /// The restoring curve about `axis` ("fixed", "x", "y", "z"): GZ every
+    /// The restoring curve about `axis` ("fixed", "x", "y", "z"; by
+    /// default the ship file's `[roll] axis`, else "fixed"): GZ every
     /// degree over 0–180° from the upright equilibrium (numpy arrays), GM_T
-    /// there, the curve's own slope at 0 and φ_v.
-    #[pyo3(signature = (axis="fixed"))]
-    fn restoring<'py>(&self, py: Python<'py>, axis: &str) -> PyResult<Bound<'py, PyDict>> {
-        let axis = parse_axis(axis)?;
+    /// there, the curve's own slope at 0 and φ_v. Computed once per axis.
+    #[pyo3(signature = (axis=None))]
+    fn restoring<'py>(&self, py: Python<'py>, axis: Option<&str>) -> PyResult<Bound<'py, PyDict>> {
+        let axis = self.axis(axis)?;
         let r = py
             .detach(|| self.inner.restoring(axis))
             .map_err(capsize_err)?;
@@ -123,10 +141,16 @@ impl PyShip {
     }
 
     /// The scaled roll model of the ship (its damping from the ship's), with
-    /// forcing F at Ω.
-    #[pyo3(signature = (axis="fixed", forcing=0.0, omega=1.0))]
-    fn model(&self, py: Python<'_>, axis: &str, forcing: f64, omega: f64) -> PyResult<PyModel> {
-        let axis = parse_axis(axis)?;
+    /// forcing F at Ω, on the curve about `axis` (default as for `restoring`).
+    #[pyo3(signature = (axis=None, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA))]
+    fn model(
+        &self,
+        py: Python<'_>,
+        axis: Option<&str>,
+        forcing: f64,
+        omega: f64,
+    ) -> PyResult<PyModel> {
+        let axis = self.axis(axis)?;
         py.detach(|| {
             let r = self.inner.restoring(axis)?;
             self.inner.model(&r, forcing, omega)
@@ -135,10 +159,11 @@ impl PyShip {
         .map_err(capsize_err)
     }
 
-    /// The natural roll period T_φ (s) on the curve about `axis`.
-    #[pyo3(signature = (axis="fixed"))]
-    fn natural_period(&self, py: Python<'_>, axis: &str) -> PyResult<f64> {
-        let axis = parse_axis(axis)?;
+    /// The natural roll period T_φ (s) on the curve about `axis` (default
+    /// as for `restoring`).
+    #[pyo3(signature = (axis=None))]
+    fn natural_period(&self, py: Python<'_>, axis: Option<&str>) -> PyResult<f64> {
+        let axis = self.axis(axis)?;
         py.detach(|| {
             let r = self.inner.restoring(axis)?;
             r.natural_period_s(&self.inner)
@@ -149,30 +174,36 @@ impl PyShip {
     /// The capsize diagram, scaled and in waves (a dict, the JSON of
     /// `capsize diagram`): `options` as in the ship file's `[diagram]`
     /// table (e.g. `{"methods": ["hb-7"], "points": 21}`), `r` the
-    /// effective wave-slope coefficient.
-    #[pyo3(signature = (axis="fixed", options=None, r=1.0))]
+    /// effective wave-slope coefficient. `axis`, `options` and `r` default
+    /// to the ship file's (`[roll] axis`, `[diagram]`,
+    /// `[roll] wave_slope_coefficient`), so that `Ship.from_file(p).diagram()`
+    /// is `capsize diagram p`; for a ship built here, to "fixed", the
+    /// default options and r = 1.
+    #[pyo3(signature = (axis=None, options=None, r=None))]
     fn diagram<'py>(
         &self,
         py: Python<'py>,
-        axis: &str,
+        axis: Option<&str>,
         options: Option<Bound<'_, PyAny>>,
-        r: f64,
+        r: Option<f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let axis = parse_axis(axis)?;
+        let axis = self.axis(axis)?;
         let opts: DiagramOptions = match options {
             Some(o) => from_dict(py, "options", &o)?,
-            None => DiagramOptions::default(),
+            None => self.request.options.clone(),
         };
+        let r = r.unwrap_or(self.request.r);
         let d = py
             .detach(|| capsize::report::diagram_of(&self.inner, "", axis, &opts, r))
             .map_err(capsize_err)?;
         to_py(py, &d)
     }
 
-    /// Warnings on particulars that are implausible together.
-    #[pyo3(signature = (axis="fixed"))]
-    fn warnings(&self, py: Python<'_>, axis: &str) -> PyResult<Vec<String>> {
-        let axis = parse_axis(axis)?;
+    /// Warnings on particulars that are implausible together (on the curve
+    /// about `axis`, default as for `restoring`).
+    #[pyo3(signature = (axis=None))]
+    fn warnings(&self, py: Python<'_>, axis: Option<&str>) -> PyResult<Vec<String>> {
+        let axis = self.axis(axis)?;
         py.detach(|| {
             let r = self.inner.restoring(axis)?;
             self.inner.warnings(&r)
@@ -190,7 +221,10 @@ impl PyShip {
             Some(r) => ship.with_roll(r.inertia, r.damping).map_err(capsize_err)?,
             None => ship,
         };
-        Ok(Self { inner })
+        Ok(Self {
+            inner,
+            request: st.request,
+        })
     }
 
     /// Pickles the ship as its hull's mesh and its description.
@@ -207,6 +241,7 @@ impl PyShip {
             rho: s.rho,
             loading: s.loading,
             roll: s.roll,
+            request: slf.get().request.clone(),
         };
         crate::convert::reduce(slf.as_any(), &state)
     }

@@ -23,7 +23,6 @@ use capsize_roll::integrity::{
 use capsize_roll::sweep_store::SweepStore;
 use numpy::ndarray::Array2;
 use numpy::{PyArray1, PyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use serde::Deserialize;
@@ -44,7 +43,7 @@ struct SweepSpec {
 impl SweepSpec {
     fn parse(spec: &str) -> PyResult<Self> {
         let s: Self = serde_json::from_str(spec)
-            .map_err(|e| PyValueError::new_err(format!("invalid sweep spec: {e}")))?;
+            .map_err(|e| crate::errors::InputError::new_err(format!("invalid sweep spec: {e}")))?;
         s.config().validate().map_err(roll_err)?;
         Ok(s)
     }
@@ -71,7 +70,7 @@ pub(crate) fn on_pool<R: Send>(
         return Ok(f());
     };
     if n == 0 {
-        return Err(PyValueError::new_err(
+        return Err(crate::errors::InputError::new_err(
             "invalid parameter threads: must be >= 1",
         ));
     }
@@ -88,7 +87,7 @@ pub(crate) fn on_pool<R: Send>(
                     rayon::ThreadPoolBuilder::new()
                         .num_threads(n)
                         .build()
-                        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?,
+                        .map_err(|e| crate::errors::ComputationError::new_err(e.to_string()))?,
                 );
                 pools.insert(n, p.clone());
                 p
@@ -106,7 +105,7 @@ fn lines(points: &[IntegrityPoint]) -> PyResult<Vec<String>> {
 }
 
 fn json_err(e: serde_json::Error) -> PyErr {
-    PyValueError::new_err(e.to_string())
+    crate::errors::InputError::new_err(e.to_string())
 }
 
 /// The unforced reference of Ω = omegas[i_omega] of the sweep `spec`, and
@@ -299,7 +298,7 @@ impl PyIntegrityStore {
             .flat_map(|p| [p.i_omega as i64, p.i_f as i64])
             .collect();
         let a = Array2::from_shape_vec((self.points.len(), 2), flat)
-            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+            .map_err(|e| crate::errors::InputError::new_err(e.to_string()))?;
         Ok(PyArray2::from_owned_array(py, a))
     }
 
@@ -308,8 +307,9 @@ impl PyIntegrityStore {
     fn append(&mut self, py: Python<'_>, lines: Vec<String>) -> PyResult<()> {
         let mut new = Vec::with_capacity(lines.len());
         for line in &lines {
-            let p: IntegrityPoint = serde_json::from_str(line)
-                .map_err(|e| PyValueError::new_err(format!("not a store line ({e}): {line}")))?;
+            let p: IntegrityPoint = serde_json::from_str(line).map_err(|e| {
+                crate::errors::InputError::new_err(format!("not a store line ({e}): {line}"))
+            })?;
             let ok = self
                 .omegas
                 .get(p.i_omega)
@@ -318,7 +318,7 @@ impl PyIntegrityStore {
                     w.to_bits() == p.omega.to_bits() && f.to_bits() == p.f.to_bits()
                 });
             if !ok {
-                return Err(PyValueError::new_err(format!(
+                return Err(crate::errors::InputError::new_err(format!(
                     "the point (i_omega {}, i_f {}, Omega {}, F {}) is not one of this sweep's",
                     p.i_omega, p.i_f, p.omega, p.f
                 )));
@@ -328,7 +328,7 @@ impl PyIntegrityStore {
                     .iter()
                     .any(|q: &IntegrityPoint| (q.i_omega, q.i_f) == (p.i_omega, p.i_f))
             {
-                return Err(PyValueError::new_err(format!(
+                return Err(crate::errors::InputError::new_err(format!(
                     "the point (i_omega {}, i_f {}) is already stored",
                     p.i_omega, p.i_f
                 )));
@@ -350,7 +350,7 @@ impl PyIntegrityStore {
     /// while points are missing.
     fn result<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         if self.points.len() != self.total() {
-            return Err(PyValueError::new_err(format!(
+            return Err(crate::errors::InputError::new_err(format!(
                 "the sweep is not finished: {} of {} points stored",
                 self.points.len(),
                 self.total()

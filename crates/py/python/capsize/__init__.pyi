@@ -16,6 +16,15 @@ from . import roll as roll
 __version__: str
 RHO_SEA: float
 
+class InputError(ValueError):
+    """Bad input to capsize: an invalid parameter, mesh, curve or file content."""
+
+class ComputationError(RuntimeError):
+    """A numerical failure in capsize, such as a solver that does not converge."""
+
+class FileError(OSError):
+    """A file capsize cannot read or write."""
+
 class Hull:
     """A closed, consistently oriented triangle-mesh hull in ship axes (m). Picklable."""
 
@@ -110,15 +119,22 @@ class Ship:
     @property
     def displacement(self) -> float:
         """Displacement Δ (t)."""
-    def restoring(self, axis: str = "fixed") -> dict[str, Any]:
-        """GZ over 0-180 deg from the upright equilibrium (numpy arrays), gm_m, slope_gm_m, phi_v_deg, gm_mismatch, equilibrium."""
-    def model(self, axis: str = "fixed", forcing: float = 0.0, omega: float = 1.0) -> roll.Model:
+    def restoring(self, axis: Optional[str] = None) -> dict[str, Any]:
+        """GZ over 0-180 deg from the upright equilibrium (numpy arrays), gm_m, slope_gm_m, phi_v_deg, gm_mismatch, equilibrium.
+
+        `axis` ("fixed", "x", "y", "z") defaults, here and in model, natural_period, diagram and
+        warnings, to the ship file's [roll] axis, else "fixed". Computed once per axis."""
+    def model(self, axis: Optional[str] = None, forcing: float = 0.0, omega: float = 1.0) -> roll.Model:
         """The scaled roll model R(x) = GZ(φ_v x)/(GM φ_v) with the ship's damping."""
-    def natural_period(self, axis: str = "fixed") -> float:
+    def natural_period(self, axis: Optional[str] = None) -> float:
         """The natural roll period T_φ (s)."""
-    def diagram(self, axis: str = "fixed", options: Optional[dict[str, Any]] = None, r: float = 1.0) -> dict[str, Any]:
-        """The capsize diagram, scaled and in waves (T_w in s, H in m), as `capsize diagram` writes it."""
-    def warnings(self, axis: str = "fixed") -> list[str]:
+    def diagram(self, axis: Optional[str] = None, options: Optional[dict[str, Any]] = None, r: Optional[float] = None) -> dict[str, Any]:
+        """The capsize diagram, scaled and in waves (T_w in s, H in m), as `capsize diagram` writes it.
+
+        `options` and `r` default to the ship file's [diagram] table and [roll]
+        wave_slope_coefficient (else the default options and r = 1), so that
+        Ship.from_file(p).diagram() is `capsize diagram p`."""
+    def warnings(self, axis: Optional[str] = None) -> list[str]:
         """Particulars that are implausible together."""
 
 class GzCurve:

@@ -151,7 +151,12 @@ from typing import Any as _Any, Dict as _Dict, List as _List, Optional as _Optio
 class Model:
     """The scaled roll model x'' + 2 zeta x' + d2|x'|x' + d3 x'^3 + R(x) = B + F cos(Omega tau + psi0).
 
-    ``Model(coeffs, ...)`` builds a polynomial R(x) = sum coeffs[k] x^k. psi0 is in degrees. Picklable (bit for bit).
+    ``Model(coeffs, ...)`` builds a polynomial R(x) = sum coeffs[k] x^k of the scaled equation
+    (coeffs[0] = 0, coeffs[1] = 1). psi0 is in degrees. Picklable (bit for bit). Each
+    constructor builds the library's ``ModelSpec`` (the CLI's ``--model`` options), so the
+    same request gives bitwise the same model; its defaults are the spec's (the escape
+    equation forced at F = 0.06, Omega = 0.85; the other families unforced, F = 0, Omega = 1).
+    Bad input raises ``capsize.InputError`` (a ValueError).
     """
     def __init__(self, coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
                  psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> None: ...
@@ -176,7 +181,9 @@ class Model:
                 d2: float = 0.0, d3: float = 0.0) -> Model:
         """A tabulated GZ curve (heel in degrees, GZ in m, given for heel >= 0 and
         extended as an odd function), interpolated by the C2 cubic spline and
-        scaled as R(x) = GZ(x phi_v)/(GM phi_v)."""
+        scaled as R(x) = GZ(x phi_v)/(GM phi_v). A table that starts at 0 with
+        even steps must have its slope at 0 within 25% of `gm` (else ValueError),
+        as for the CLI's ``--model gz``."""
     @staticmethod
     def from_hull(hull: "_Hull", *, kg: float, volume: _Optional[float] = None,
                   displacement: _Optional[float] = None, lcg: float = 0.0, axis: str = "fixed",
@@ -210,7 +217,12 @@ class Model:
                  rtol: float = 1e-8, atol: float = 1e-10, rk4_steps: _Optional[int] = None, capsize: bool = True,
                  x_cap: _Optional[float] = None, zero_crossings: bool = False,
                  thresholds: _Sequence[float] = ()) -> _Dict[str, _Any]:
-        """Time series: keys tau, x, xdot (arrays), events, stop, tau_final, y_final, steps, rejected, evaluations."""
+        """Time series: keys tau, x, xdot (arrays), events, stop, tau_final, y_final, steps, rejected, evaluations.
+
+        Each event is a dict with kind, tau, x, xdot; kind is the event's name as in the CLI's
+        JSON: "capsize", or "x = v" for a crossing of x through v (the zero crossings are
+        "x = 0"). stop is "end_time" or the name of the terminal event. rk4_steps = n uses
+        fixed-step RK4 with h = T/n (n >= 1)."""
     def poincare(self, y0: _Tuple[float, float] = (0.0, 0.0), tau0: float = 0.0, iterations: int = 2000,
                  max_period: int = 16, convergence: float = 1e-6, refine: bool = True, rtol: float = 1e-8,
                  atol: float = 1e-10, capsize: bool = True, x_cap: _Optional[float] = None) -> _Dict[str, _Any]:

@@ -1,0 +1,25 @@
+//! Requests as data: serde + `Default` types that own every default, check
+//! and derivation of a request, each with one `build()`. The CLI's options,
+//! Python's keywords and the ship file (TOML) are three spellings of these
+//! types, so the same request gives bitwise the same result from each.
+//!
+//! - [`HullSpec`]: the hull (spec or mesh file, units, scale, mirror,
+//!   close-deck, weld tolerance), the water density ρ and the lost
+//!   compartments; the ship file's `[hull]` table;
+//! - [`ModelSpec`]: the scaled roll model (every restoring family, a fit of
+//!   a table, damping, bias, forcing);
+//! - [`initial_trim_deg`]: the initial trim θ0 of free-trim curves;
+//! - [`run`]: the integration settings of roll runs (RK4 step, capsize
+//!   stop, event names);
+//! - [`read_pairs`]: tables of two numbers a row.
+
+pub mod hull;
+pub mod model;
+pub mod pairs;
+pub mod run;
+pub mod trim;
+
+pub use hull::HullSpec;
+pub use model::{BuiltModel, ModelSpec, RestoringSpec};
+pub use pairs::read_pairs;
+pub use trim::{MAX_INITIAL_TRIM_DEG, initial_trim_deg};

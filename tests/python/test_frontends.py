@@ -1,0 +1,202 @@
+"""The front ends agree: the same request through the CLI (its JSON), Python
+and the ship file gives bitwise the same numbers (compared with ==), because
+all three spell the same library specs (capsize::spec::HullSpec and
+ModelSpec) and call the same build()."""
+
+import json
+import math
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import capsize
+from capsize import roll
+
+ROOT = Path(__file__).resolve().parents[2]
+_LOCAL = ROOT / "target/release/capsize"
+EXE = str(_LOCAL) if _LOCAL.exists() else (shutil.which("capsize") or str(_LOCAL))
+
+BOX = "box:L=40,B=10,D=6"
+
+
+def cli(*args):
+    r = subprocess.run([EXE, *map(str, args)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def cli_error(*args):
+    r = subprocess.run([EXE, *map(str, args)], capture_output=True, text=True)
+    assert r.returncode == 1, (r.returncode, r.stdout)
+    return r.stderr
+
+
+def same_run(c, p):
+    """A CLI `roll simulate` summary and a Python simulate() dict are the
+    same run: the same end, events and step counts, bit for bit."""
+    assert c["tau_final"] == p["tau_final"]
+    assert c["x_final"] == p["y_final"][0]
+    assert c["xdot_final"] == p["y_final"][1]
+    assert c["steps_accepted"] == p["steps"]
+    assert c["steps_rejected"] == p["rejected"]
+    assert c["rhs_evaluations"] == p["evaluations"]
+    assert [e["event"] for e in c["events"]] == [e["kind"] for e in p["events"]]
+    for ce, pe in zip(c["events"], p["events"]):
+        assert (ce["tau"], ce["x"], ce["xdot"]) == (pe["tau"], pe["x"], pe["xdot"])
+    assert c["capsized"] == (p["stop"] != "end_time")
+
+
+def gz_table(path, gm=0.8, phi_v_deg=70.0):
+    """GZ = GM·φ·(1 − (φ/φ_v)²) every 5° to 90°, written so that the CLI
+    reads back the very doubles Python passes (repr round-trips)."""
+    heel = [5.0 * k for k in range(19)]
+    gz = [gm * math.radians(h) * (1.0 - (h / phi_v_deg) ** 2) for h in heel]
+    path.write_text("heel_deg,gz_m\n" + "".join(f"{h!r},{g!r}\n" for h, g in zip(heel, gz)))
+    return heel, gz
+
+
+def test_the_default_model_is_the_same_in_both():
+    # No options at all: the spec's defaults (escape, zeta 0.05, F 0.06,
+    # Omega 0.85, 50 periods) on both sides.
+    same_run(cli("roll", "simulate"), roll.Model.escape().simulate())
+
+
+@pytest.mark.parametrize(
+    "args, model",
+    [
+        (["--model", "cubic", "--zeta", "0.1", "--forcing", "0.2", "--omega", "0.9", "--psi0", "30",
+          "--bias", "0.01", "--d2", "0.02", "--d3", "0.01"],
+         lambda: roll.Model.cubic(zeta=0.1, forcing=0.2, omega=0.9, psi0_deg=30.0, bias=0.01, d2=0.02, d3=0.01)),
+        (["--model", "seventh", "--a1", "1.2", "--a2", "0.8", "--forcing", "0.15", "--omega", "1.1"],
+         lambda: roll.Model.seventh_order(1.2, 0.8, forcing=0.15, omega=1.1)),
+        (["--model", "poly", "--coeffs", "0,1,0.1,-0.5", "--forcing", "0.1", "--omega", "0.8"],
+         lambda: roll.Model([0.0, 1.0, 0.1, -0.5], forcing=0.1, omega=0.8)),
+        (["--model", "escape", "--forcing", "0.09", "--omega", "0.7"],
+         lambda: roll.Model.escape(forcing=0.09, omega=0.7)),
+    ],
+)
+def test_every_polynomial_family_gives_the_same_run(args, model):
+    run = ["--periods", "20", "--threshold", "0.5", "--threshold", "-0.25", "--zero-crossings"]
+    c = cli("roll", "simulate", *args, *run)
+    p = model().simulate(periods=20.0, thresholds=[0.5, -0.25], zero_crossings=True)
+    same_run(c, p)
+    assert len(c["events"]) > 0
+    # The RK4 step T/n is the library's on both sides.
+    c = cli("roll", "simulate", *args, "--periods", "5", "--rk4-steps", "64")
+    same_run(c, model().simulate(periods=5.0, rk4_steps=64))
+
+
+def test_a_gz_table_gives_the_same_model_and_gm_check(tmp_path):
+    f = tmp_path / "gz.csv"
+    heel, gz = gz_table(f)
+    args = ["--model", "gz", "--gz-file", f, "--gm", "0.8", "--forcing", "0.05", "--omega", "0.9"]
+    c = cli("roll", "simulate", *args, "--periods", "20")
+    p = roll.Model.from_gz(heel, gz, 0.8, forcing=0.05, omega=0.9).simulate(periods=20.0)
+    same_run(c, p)
+    # A GM 30% off the table's slope (0.8 m/rad) is refused by both.
+    assert "25%" in cli_error("roll", "simulate", "--model", "gz", "--gz-file", f, "--gm", "1.04")
+    with pytest.raises(ValueError, match="25%"):
+        roll.Model.from_gz(heel, gz, 1.04)
+    with pytest.raises(capsize.InputError):
+        roll.Model.from_gz(heel, gz, 1.04)
+
+
+def ship_toml(tmp_path, hull_lines, loading_lines, zeta=0.05):
+    t = tmp_path / "ship.toml"
+    t.write_text(
+        "[hull]\n" + hull_lines + "\n[loading]\n" + loading_lines
+        + f'\n[roll]\ninertia = {{ kind = "period", t_phi_s = 9.0 }}\ndamping = {{ kind = "zeta", zeta = {zeta!r} }}\n'
+    )
+    return t
+
+
+def test_a_hull_model_honours_rho_and_agrees_with_python_and_the_ship_file(tmp_path):
+    # The displacement is a mass, so the water density sets the volume:
+    # --rho must reach the hull model (it was once always sea water).
+    hull = ["--model", "hull", "--hull", BOX, "--kg", "4", "--mass", "1230", "--forcing", "0.05", "--omega", "0.9"]
+    c_fresh = cli("roll", "simulate", *hull, "--rho", "1.0", "--periods", "20")
+    c_sea = cli("roll", "simulate", *hull, "--periods", "20")
+    assert c_fresh["x_final"] != c_sea["x_final"]
+    m = roll.Model.from_hull(capsize.Hull.from_spec(BOX), kg=4.0, displacement=1230.0, rho=1.0,
+                             forcing=0.05, omega=0.9)
+    same_run(c_fresh, m.simulate(periods=20.0))
+    toml = ship_toml(tmp_path, f'source = "{BOX}"\nrho = 1.0', "mass_t = 1230.0\nkg_m = 4.0")
+    ship = capsize.Ship.from_file(toml)
+    same_run(c_fresh, ship.model(forcing=0.05, omega=0.9).simulate(periods=20.0))
+    # The curve itself: `capsize fit` prints the table the model is built on.
+    fit = cli("fit", *hull, "--rho", "1.0")
+    r = ship.restoring()
+    n = len(fit["gz_m"])
+    assert fit["gm_m"] == r["gm_m"]
+    assert fit["phi_v_deg"] == r["phi_v_deg"]
+    assert fit["gz_m"][:n] == list(r["gz_m"][:n])
+
+
+def half_box_stl(path, L=40000.0, B=10000.0, D=6000.0):
+    """A box in mm, only its half y >= 0, open on y = 0 and at the deck z = D
+    (for --mirror and --close-deck), faces counter-clockwise from outside."""
+    x0, x1, y1 = -L / 2, L / 2, B / 2
+    quads = [
+        [(x0, 0, 0), (x0, y1, 0), (x1, y1, 0), (x1, 0, 0)],  # bottom, normal -z
+        [(x0, y1, 0), (x0, y1, D), (x1, y1, D), (x1, y1, 0)],  # side y = B/2, normal +y
+        [(x0, 0, 0), (x0, 0, D), (x0, y1, D), (x0, y1, 0)],  # aft end, normal -x
+        [(x1, 0, 0), (x1, y1, 0), (x1, y1, D), (x1, 0, D)],  # forward end, normal +x
+    ]
+    lines = ["solid half"]
+    for a, b, c, d in quads:
+        for tri in ((a, b, c), (a, c, d)):
+            lines.append("facet normal 0 0 0\nouter loop")
+            lines += [f"vertex {v[0]!r} {v[1]!r} {v[2]!r}" for v in tri]
+            lines.append("endloop\nendfacet")
+    lines.append("endsolid half")
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_mesh_options_and_lost_compartments_agree(tmp_path):
+    stl = tmp_path / "half.stl"
+    half_box_stl(stl)
+    opts = ["--units", "mm", "--mirror", "--close-deck"]
+    c = cli("hydrostatics", stl, *opts, "--draft", "2.5", "--kg", "3", "--json")
+    h = capsize.Hull.from_file(stl, units="mm", mirror=True, close_deck=True)
+    p = h.hydrostatics(2.5, kg=3.0)
+    for k in ("volume_m3", "displacement_t", "bmt_m", "km_m", "gmt_m", "waterplane_area_m2", "wetted_surface_m2"):
+        assert c[k] == p[k], k
+    # The completed mesh is the 40 × 10 × 6 m box: V = L·B·T at T = 2.5 m.
+    assert c["volume_m3"] == pytest.approx(1000.0, rel=1e-12)
+    # A damaged compartment, through the CLI and the ship file's [hull].
+    lost = "box:L=8,B=4,D=6@mu=0.6@at=10,2,0"
+    hull = ["--model", "hull", "--hull", stl, *opts, "--lost", lost, "--kg", "3", "--volume", "1100"]
+    fit = cli("fit", *hull)
+    toml = ship_toml(
+        tmp_path,
+        f'source = "half.stl"\nunits = "mm"\nmirror = true\nclose_deck = true\nlost = ["{lost}"]',
+        "volume_m3 = 1100.0\nkg_m = 3.0",
+    )
+    r = capsize.Ship.from_file(toml).restoring()
+    n = len(fit["gz_m"])
+    assert fit["gm_m"] == r["gm_m"]
+    assert fit["gz_m"] == list(r["gz_m"][:n])
+    intact = cli("fit", "--model", "hull", "--hull", stl, *opts, "--kg", "3", "--volume", "1100")
+    assert intact["gm_m"] != fit["gm_m"]
+
+
+def test_the_initial_trim_default_and_limit_agree():
+    load = ["--volume", "1200", "--kg", "4", "--lcg", "1.5"]
+    c = cli("gz", BOX, *load, "--heels", "0:40:10", "--axis", "z", "--json")
+    p = capsize.Hull.from_spec(BOX).gz_free_trim([0.0, 10.0, 20.0, 30.0, 40.0], kg=4.0, volume=1200.0, lcg=1.5, axis="z")
+    assert [q["gz_m"] for q in c["points"]] == [None if np.isnan(g) else g for g in p.gz_m]
+    assert "--initial-trim" in cli_error("gz", BOX, *load, "--axis", "z", "--initial-trim", "50")
+    with pytest.raises(ValueError, match="45"):
+        capsize.Hull.from_spec(BOX).gz_free_trim([0.0], kg=4.0, volume=1200.0, axis="z", initial_trim=50.0)
+
+
+def test_the_ship_files_axis_is_pythons_default(tmp_path):
+    toml = ship_toml(tmp_path, f'source = "{BOX}"', "volume_m3 = 1200.0\nkg_m = 4.0\nlcg_m = 1.0")
+    text = toml.read_text().replace("[roll]\n", '[roll]\naxis = "z"\n')
+    toml.write_text(text)
+    s = capsize.Ship.from_file(toml)
+    assert list(s.restoring()["gz_m"]) == list(s.restoring("z")["gz_m"])
+    assert list(s.restoring()["gz_m"]) != list(s.restoring("fixed")["gz_m"])
