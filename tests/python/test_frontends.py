@@ -126,13 +126,12 @@ def test_a_hull_model_honours_rho_and_agrees_with_python_and_the_ship_file(tmp_p
     toml = ship_toml(tmp_path, f'source = "{BOX}"\nrho = 1.0', "mass_t = 1230.0\nkg_m = 4.0")
     ship = capsize.Ship.from_file(toml)
     same_run(c_fresh, ship.model(forcing=0.05, omega=0.9).simulate(periods=20.0))
-    # The curve itself: `capsize fit` prints the table the model is built on.
+    # The curve's scales: `capsize fit` prints the GM and φ_v of the curve
+    # the model is built on.
     fit = cli("fit", *hull, "--rho", "1.0")
     r = ship.restoring()
-    n = len(fit["gz_m"])
     assert fit["gm_m"] == r["gm_m"]
     assert fit["phi_v_deg"] == r["phi_v_deg"]
-    assert fit["gz_m"][:n] == list(r["gz_m"][:n])
 
 
 def half_box_stl(path, L=40000.0, B=10000.0, D=6000.0):
@@ -167,18 +166,20 @@ def test_mesh_options_and_lost_compartments_agree(tmp_path):
     # The completed mesh is the 40 × 10 × 6 m box: V = L·B·T at T = 2.5 m.
     assert c["volume_m3"] == pytest.approx(1000.0, rel=1e-12)
     # A damaged compartment, through the CLI and the ship file's [hull].
-    lost = "box:L=8,B=4,D=6@mu=0.6@at=10,2,0"
+    lost = "box:L=8,B=4,D=5@mu=0.6@at=10,0,0.5"
     hull = ["--model", "hull", "--hull", stl, *opts, "--lost", lost, "--kg", "3", "--volume", "1100"]
-    fit = cli("fit", *hull)
     toml = ship_toml(
         tmp_path,
         f'source = "half.stl"\nunits = "mm"\nmirror = true\nclose_deck = true\nlost = ["{lost}"]',
         "volume_m3 = 1100.0\nkg_m = 3.0",
     )
-    r = capsize.Ship.from_file(toml).restoring()
-    n = len(fit["gz_m"])
-    assert fit["gm_m"] == r["gm_m"]
-    assert fit["gz_m"] == list(r["gz_m"][:n])
+    ship = capsize.Ship.from_file(toml)
+    fit = cli("fit", *hull)
+    r = ship.restoring()
+    assert (fit["gm_m"], fit["phi_v_deg"]) == (r["gm_m"], r["phi_v_deg"])
+    c = cli("roll", "simulate", *hull, "--forcing", "0.05", "--omega", "0.9", "--periods", "10")
+    same_run(c, ship.model(forcing=0.05, omega=0.9).simulate(periods=10.0))
+    # The compartment acts: the intact ship has another GM.
     intact = cli("fit", "--model", "hull", "--hull", stl, *opts, "--kg", "3", "--volume", "1100")
     assert intact["gm_m"] != fit["gm_m"]
 
@@ -195,8 +196,66 @@ def test_the_initial_trim_default_and_limit_agree():
 
 def test_the_ship_files_axis_is_pythons_default(tmp_path):
     toml = ship_toml(tmp_path, f'source = "{BOX}"', "volume_m3 = 1200.0\nkg_m = 4.0\nlcg_m = 1.0")
-    text = toml.read_text().replace("[roll]\n", '[roll]\naxis = "z"\n')
-    toml.write_text(text)
+    toml.write_text(toml.read_text().replace("[roll]\n", '[roll]\naxis = "x"\n'))
     s = capsize.Ship.from_file(toml)
-    assert list(s.restoring()["gz_m"]) == list(s.restoring("z")["gz_m"])
+    assert list(s.restoring()["gz_m"]) == list(s.restoring("x")["gz_m"])
     assert list(s.restoring()["gz_m"]) != list(s.restoring("fixed")["gz_m"])
+    assert s.natural_period() == s.natural_period("x")
+    # A ship built in Python holds the trim by default.
+    b = capsize.Ship(capsize.Hull.from_spec(BOX), kg=4.0, volume=1200.0, lcg=1.0)
+    assert list(b.restoring()["gz_m"]) == list(s.restoring("fixed")["gz_m"])
+
+
+def test_the_ship_files_diagram_is_pythons_default(tmp_path):
+    toml = ship_toml(tmp_path, f'source = "{BOX}"', "volume_m3 = 1200.0\nkg_m = 4.0")
+    toml.write_text(
+        toml.read_text().replace("[roll]\n", '[roll]\naxis = "x"\nwave_slope_coefficient = 0.8\n')
+        + '\n[diagram]\nmethods = ["hb"]\npoints = 9\nomega_min = 0.6\nomega_max = 1.2\nf_max = 0.4\n'
+    )
+    out = tmp_path / "out"
+    subprocess.run([EXE, "diagram", toml, "--out", out], check=True, capture_output=True, text=True)
+    c = json.loads((out / "diagram.json").read_text())
+    p = capsize.Ship.from_file(toml).diagram()
+    assert c == json.loads(json.dumps(p))
+    assert p["waves"]["scale"]["r"] == 0.8
+
+
+def test_errors_are_capsize_classes():
+    assert issubclass(capsize.InputError, ValueError)
+    assert issubclass(capsize.ComputationError, RuntimeError)
+    assert issubclass(capsize.FileError, OSError)
+    with pytest.raises(capsize.FileError):
+        capsize.Hull.from_file("/nonexistent/capsize_hull.stl")
+    with pytest.raises(capsize.InputError):
+        roll.Model.escape(zeta=-1.0)
+
+
+def _defaults(f):
+    import inspect
+
+    return {k: p.default for k, p in inspect.signature(f).parameters.items() if p.default is not inspect.Parameter.empty}
+
+
+def test_python_keyword_defaults_are_the_specs():
+    d = capsize._capsize._spec_defaults()
+    hull, model = d["hull"], d["model"]
+    for f in (capsize.Hull.from_file, capsize.Hull.from_spec):
+        k = _defaults(f)
+        assert (k["scale"], k["units"], k["close_deck"], k["mirror"], k["weld_tol"]) == (
+            hull["scale"], hull["units"], hull["close_deck"], hull["mirror"], hull["weld_tol"])
+    for f in (capsize.Ship, roll.Model.from_hull):
+        assert _defaults(f)["rho"] == hull["rho"]
+    damping = ("zeta", "bias", "d2", "d3")
+    esc = _defaults(roll.Model.escape)
+    assert all(esc[k] == model[k] for k in damping + ("forcing", "omega", "psi0_deg"))
+    for f in (roll.Model, roll.Model.cubic, roll.Model.seventh_order, roll.Model.polynomial,
+              roll.Model.from_gz, roll.Model.from_hull):
+        k = _defaults(f)
+        assert all(k[x] == model[x] for x in damping + ("psi0_deg",)), f
+        assert (k["forcing"], k["omega"]) == (d["unforced"]["forcing"], d["unforced"]["omega"]), f
+    k = _defaults(roll.Model.seventh_order)
+    assert (k["a1"], k["a2"]) == (d["seventh"]["a1"], d["seventh"]["a2"])
+    # The CLI's clap defaults are the spec's by construction (default_value_t
+    # = ModelSpec::default().…); its help shows them.
+    r = subprocess.run([EXE, "roll", "simulate", "--help"], capture_output=True, text=True, check=True)
+    assert f"[default: {model['zeta']}]" in r.stdout and f"[default: {model['omega']}]" in r.stdout

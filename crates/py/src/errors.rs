@@ -35,11 +35,6 @@ pyo3::create_exception!(
     "A file capsize cannot read or write (an OSError)."
 );
 
-/// Bad input, with `msg`.
-pub fn input_err(msg: impl Into<String>) -> PyErr {
-    InputError::new_err(msg.into())
-}
-
 /// Converts a roll error to a Python exception (`FileError` for files, such
 /// as a results store that cannot be opened or holds another sweep).
 pub fn roll_err(e: RollError) -> PyErr {

@@ -62,14 +62,14 @@ impl PyHull {
 fn hull_spec(
     source: String,
     scale: f64,
-    units: String,
+    units: &str,
     close_deck: bool,
     mirror: bool,
     weld_tol: Option<f64>,
 ) -> HullSpec {
     HullSpec {
         source,
-        units,
+        units: units.to_string(),
         scale,
         close_deck,
         mirror,
@@ -188,11 +188,11 @@ impl PyHull {
     /// closer than `weld_tol` (m) welded (default 1e-9 of the extent).
     /// What was done is in `notes`.
     #[staticmethod]
-    #[pyo3(signature = (path, *, scale=HullSpec::default().scale, units=HullSpec::default().units, close_deck=false, mirror=false, weld_tol=None))]
+    #[pyo3(signature = (path, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
     fn from_file(
         path: std::path::PathBuf,
         scale: f64,
-        units: String,
+        units: &str,
         close_deck: bool,
         mirror: bool,
         weld_tol: Option<f64>,
@@ -213,11 +213,11 @@ impl PyHull {
     /// A built-in hull from a spec such as "box:L=10,B=10,D=10", or a file
     /// path, with the options of `from_file`.
     #[staticmethod]
-    #[pyo3(signature = (spec, *, scale=HullSpec::default().scale, units=HullSpec::default().units, close_deck=false, mirror=false, weld_tol=None))]
+    #[pyo3(signature = (spec, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
     fn from_spec(
         spec: &str,
         scale: f64,
-        units: String,
+        units: &str,
         close_deck: bool,
         mirror: bool,
         weld_tol: Option<f64>,

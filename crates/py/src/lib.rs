@@ -21,11 +21,30 @@ fn parse_range(s: &str) -> PyResult<Vec<f64>> {
     capsize::ranges::parse_range(s).map_err(errors::capsize_err)
 }
 
+/// The library's request defaults (`capsize::spec`), for the test that
+/// holds every keyword default of the bindings to them: `hull` and `model`
+/// (the `Default` of `HullSpec` and `ModelSpec`), `unforced` (F and Ω of
+/// the families Python builds unforced), `seventh` (a1, a2) and
+/// `max_initial_trim_deg`.
+#[pyfunction]
+fn _spec_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    use capsize::spec::model as m;
+    let v = serde_json::json!({
+        "hull": capsize::spec::HullSpec::default(),
+        "model": capsize::spec::ModelSpec::default(),
+        "unforced": { "forcing": m::UNFORCED_FORCING, "omega": m::UNFORCED_OMEGA },
+        "seventh": { "a1": m::DEFAULT_A1, "a2": m::DEFAULT_A2 },
+        "max_initial_trim_deg": capsize::spec::MAX_INITIAL_TRIM_DEG,
+    });
+    convert::to_py(py, &v)
+}
+
 /// The native module, imported by the `capsize` Python package.
 #[pymodule]
 fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(parse_range, m)?)?;
+    m.add_function(wrap_pyfunction!(_spec_defaults, m)?)?;
     errors::register(m)?;
     hydro::register(m)?;
     ship::register(m)?;

@@ -1,7 +1,7 @@
 //! Python bindings: roll (the model, simulation, Poincaré maps, sweeps).
 
 use crate::errors::{capsize_err, roll_err};
-use capsize::spec::model::{self as model_spec, ModelSpec, RestoringSpec};
+use capsize::spec::model::{ModelSpec, RestoringSpec};
 use capsize_roll::events::{Direction, Event};
 use capsize_roll::floquet::floquet_multipliers;
 use capsize_roll::integrate::{StepperOptions, Tolerances};
@@ -17,7 +17,7 @@ use pyo3::types::{PyDict, PyTuple, PyType};
 
 /// The scaled roll model ẍ + 2ζẋ + d2|ẋ|ẋ + d3ẋ³ + R(x) = B + F cos(Ωτ + ψ0).
 ///
-/// `Model(coeffs, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0,
+/// `Model(coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0,
 /// d2=0.0, d3=0.0)` builds a polynomial restoring R(x) = Σ c_k x^k; the static
 /// constructors build the named families. ψ0 is in degrees. Picklable
 /// (bit for bit).
@@ -138,7 +138,7 @@ mod num_complex_py {
 #[pymethods]
 impl PyModel {
     #[new]
-    #[pyo3(signature = (coeffs, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         coeffs: Vec<f64>,
@@ -164,7 +164,7 @@ impl PyModel {
 
     /// The escape equation R(x) = x − x².
     #[staticmethod]
-    #[pyo3(signature = (zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::DEFAULT_FORCING, omega=model_spec::DEFAULT_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (zeta=0.05, forcing=0.06, omega=0.85, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn escape(
         zeta: f64,
@@ -189,7 +189,7 @@ impl PyModel {
 
     /// The symmetric cubic R(x) = x − x³.
     #[staticmethod]
-    #[pyo3(signature = (zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn cubic(
         zeta: f64,
@@ -214,7 +214,7 @@ impl PyModel {
 
     /// The seed's seventh-order family x + a1x³ − a2x⁵ + (−1−a1+a2)x⁷.
     #[staticmethod]
-    #[pyo3(signature = (a1=model_spec::DEFAULT_A1, a2=model_spec::DEFAULT_A2, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (a1=1.5, a2=1.0, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn seventh_order(
         a1: f64,
@@ -241,7 +241,7 @@ impl PyModel {
 
     /// A general polynomial R(x) = Σ coeffs[k]·x^k.
     #[staticmethod]
-    #[pyo3(signature = (coeffs, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn polynomial(
         coeffs: Vec<f64>,
@@ -260,7 +260,7 @@ impl PyModel {
     /// interpolated by the C2 cubic spline and scaled as
     /// R(x) = GZ(x·φ_v)/(GM·φ_v).
     #[staticmethod]
-    #[pyo3(signature = (heel_deg, gz_m, gm, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (heel_deg, gz_m, gm, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn from_gz(
         heel_deg: Vec<f64>,
@@ -296,7 +296,7 @@ impl PyModel {
     /// `"x"`, `"y"` or `"z"`, scaled by GM_T there. The loading must float
     /// upright and stable, and the hull be symmetric about its centreplane.
     #[staticmethod]
-    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=capsize_hydro::RHO_SEA, zeta=model_spec::DEFAULT_ZETA, forcing=model_spec::UNFORCED_FORCING, omega=model_spec::UNFORCED_OMEGA, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=1.025, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn from_hull(
         py: Python<'_>,
