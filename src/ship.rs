@@ -370,3 +370,53 @@ impl ShipRestoring {
 
 /// The default axis of a ship's restoring curve: the equilibrium trim held.
 pub const DEFAULT_AXIS: Axis = Axis::Fixed;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn barge(kg_m: f64) -> Ship {
+        let hull = Hull::from_spec_or_path("box:L=40,B=10,D=6").unwrap();
+        let loading = ShipLoading {
+            mass_t: None,
+            volume_m3: Some(1200.0),
+            kg_m,
+            lcg_m: 0.0,
+            tcg_m: 0.0,
+        };
+        Ship::new(hull, "box", 1.025, loading).unwrap()
+    }
+
+    #[test]
+    fn the_cached_curve_follows_the_loading() {
+        let mut s = barge(4.0);
+        let a = s.restoring(Axis::Fixed).unwrap();
+        let again = s.restoring(Axis::Fixed).unwrap();
+        assert_eq!(a.table.gz_m, again.table.gz_m);
+        // Box at T = 3 m: KB = 1.5, BM = B²/(12T) = 100/36, GM = KB + BM − KG.
+        assert!(
+            (a.gm_m - (1.5 + 100.0 / 36.0 - 4.0)).abs() < 1e-9,
+            "{}",
+            a.gm_m
+        );
+        // A changed KG is not served from the cache: GM falls by ΔKG.
+        s.loading.kg_m = 3.5;
+        let b = s.restoring(Axis::Fixed).unwrap();
+        assert!(
+            (a.gm_m - b.gm_m + 0.5).abs() < 1e-9,
+            "{} {}",
+            a.gm_m,
+            b.gm_m
+        );
+        // Back to KG 4: the same curve as a fresh ship's, bit for bit.
+        s.loading.kg_m = 4.0;
+        let fresh = barge(4.0).restoring(Axis::Fixed).unwrap();
+        assert_eq!(
+            s.restoring(Axis::Fixed).unwrap().table.gz_m,
+            fresh.table.gz_m
+        );
+        // Another axis has its own slot.
+        let x = s.restoring(Axis::X).unwrap();
+        assert_eq!(x.table.axis, Axis::X);
+    }
+}
