@@ -464,7 +464,8 @@ impl PyHull {
 
     /// The free-trim GZ curve balanced about `axis` ("fixed", "x", "y" or "z")
     /// over `heels` (deg); `initial_trim` θ0 (by default the trim of the
-    /// upright waterplane, heel 0 and trim balanced) and `azimuth` ψ in degrees.
+    /// upright waterplane, heel 0 and trim balanced; a given one within
+    /// ±45°) and `azimuth` ψ in degrees.
     /// Unbalanced points have NaN in the arrays and False in `balanced`.
     #[pyo3(signature = (heels, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=None, azimuth=0.0, solver="newton", rho=1.025))]
     #[allow(clippy::too_many_arguments)]

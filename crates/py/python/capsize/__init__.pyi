@@ -96,9 +96,11 @@ class Hull:
         """The fixed-trim GZ curve over increasing heels (deg)."""
     def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: Optional[float] = None, azimuth: float = 0.0, solver: str = "newton", rho: float = 1.025) -> "FreeTrimCurve":
         """The GZ curve balanced about axis "fixed", "x", "y" or "z"; NaN where unbalanced.
-        initial_trim defaults to the trim of the upright waterplane (heel 0, trim balanced)."""
+        initial_trim defaults to the trim of the upright waterplane (heel 0, trim balanced);
+        a given one must be within ±45 deg (else ValueError), as for the CLI's --initial-trim."""
     def azimuth_scan(self, heel: float, *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: Optional[float] = None, azimuth: float = 0.0, steps: int = 360, rho: float = 1.025) -> dict[str, Any]:
-        """l_e, GZ and l_d (numpy arrays) against the trim or twist at one heel, with the classified roots."""
+        """l_e, GZ and l_d (numpy arrays) against the trim or twist at one heel, with the classified roots.
+        initial_trim as for gz_free_trim."""
     def kn(self, volumes: Sequence[float], heels: Sequence[float]) -> npt.NDArray[np.float64]:
         """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
 
