@@ -25,6 +25,7 @@ use capsize_hydro::{Axis, Equilibrium, Hull, Liquids, Loading};
 use capsize_roll::ship::ShipParticulars;
 use capsize_roll::{Forcing, Model, Restoring};
 use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
 
 pub use capsize_roll::ship::RollDamping;
 
@@ -161,6 +162,27 @@ pub struct Ship {
     pub roll: Option<RollParticulars>,
     /// Liquids in tanks, which move G as the ship heels (none by default).
     liquids: Liquids,
+    /// The restoring curve about each axis, once computed.
+    restoring_cache: [OnceLock<CachedRestoring>; 4],
+}
+
+/// A restoring curve with the water and loading it was computed for (the
+/// public fields may change after it was cached).
+#[derive(Debug, Clone)]
+struct CachedRestoring {
+    rho: f64,
+    loading: ShipLoading,
+    restoring: ShipRestoring,
+}
+
+/// The slot of an axis in [`Ship`]'s restoring cache.
+fn axis_slot(axis: Axis) -> usize {
+    match axis {
+        Axis::Fixed => 0,
+        Axis::X => 1,
+        Axis::Y => 2,
+        Axis::Z => 3,
+    }
 }
 
 /// The upright state of a loading: its equilibrium and GM_T there.
@@ -192,6 +214,7 @@ impl Ship {
             loading,
             roll: None,
             liquids: Liquids::default(),
+            restoring_cache: Default::default(),
         })
     }
 
@@ -257,7 +280,27 @@ impl Ship {
     /// The restoring curve about `axis`: GZ every degree over 0–180° from
     /// the upright equilibrium, and R(x) = GZ(φ_v·x)/(GM·φ_v). A loading
     /// that does not float upright and stable is an error.
+    ///
+    /// Computed once per axis and kept (for the ship's `rho` and `loading`
+    /// at the time; a changed loading is computed afresh).
     pub fn restoring(&self, axis: Axis) -> Result<ShipRestoring> {
+        let slot = &self.restoring_cache[axis_slot(axis)];
+        if let Some(c) = slot.get() {
+            if c.rho.to_bits() == self.rho.to_bits() && c.loading == self.loading {
+                return Ok(c.restoring.clone());
+            }
+            return self.compute_restoring(axis);
+        }
+        let restoring = self.compute_restoring(axis)?;
+        let _ = slot.set(CachedRestoring {
+            rho: self.rho,
+            loading: self.loading,
+            restoring: restoring.clone(),
+        });
+        Ok(restoring)
+    }
+
+    fn compute_restoring(&self, axis: Axis) -> Result<ShipRestoring> {
         let load = self.hydro_loading()?;
         let table = self.hull.roll_table(&load, self.rho, axis)?;
         ShipRestoring::from_table(table)
@@ -327,3 +370,53 @@ impl ShipRestoring {
 
 /// The default axis of a ship's restoring curve: the equilibrium trim held.
 pub const DEFAULT_AXIS: Axis = Axis::Fixed;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn barge(kg_m: f64) -> Ship {
+        let hull = Hull::from_spec_or_path("box:L=40,B=10,D=6").unwrap();
+        let loading = ShipLoading {
+            mass_t: None,
+            volume_m3: Some(1200.0),
+            kg_m,
+            lcg_m: 0.0,
+            tcg_m: 0.0,
+        };
+        Ship::new(hull, "box", 1.025, loading).unwrap()
+    }
+
+    #[test]
+    fn the_cached_curve_follows_the_loading() {
+        let mut s = barge(4.0);
+        let a = s.restoring(Axis::Fixed).unwrap();
+        let again = s.restoring(Axis::Fixed).unwrap();
+        assert_eq!(a.table.gz_m, again.table.gz_m);
+        // Box at T = 3 m: KB = 1.5, BM = B²/(12T) = 100/36, GM = KB + BM − KG.
+        assert!(
+            (a.gm_m - (1.5 + 100.0 / 36.0 - 4.0)).abs() < 1e-9,
+            "{}",
+            a.gm_m
+        );
+        // A changed KG is not served from the cache: GM falls by ΔKG.
+        s.loading.kg_m = 3.5;
+        let b = s.restoring(Axis::Fixed).unwrap();
+        assert!(
+            (a.gm_m - b.gm_m + 0.5).abs() < 1e-9,
+            "{} {}",
+            a.gm_m,
+            b.gm_m
+        );
+        // Back to KG 4: the same curve as a fresh ship's, bit for bit.
+        s.loading.kg_m = 4.0;
+        let fresh = barge(4.0).restoring(Axis::Fixed).unwrap();
+        assert_eq!(
+            s.restoring(Axis::Fixed).unwrap().table.gz_m,
+            fresh.table.gz_m
+        );
+        // Another axis has its own slot.
+        let x = s.restoring(Axis::X).unwrap();
+        assert_eq!(x.table.axis, Axis::X);
+    }
+}
