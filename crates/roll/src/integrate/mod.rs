@@ -1,0 +1,441 @@
+//! Explicit Runge–Kutta integration of y' = f(t, y) with a fixed-size state.
+//!
+//! The workhorse is the Dormand–Prince 5(4) pair (Hairer, Nørsett & Wanner,
+//! *Solving ODEs I*, §II.4–5) with
+//!
+//! - FSAL: the last stage of a step is the first stage of the next, so an
+//!   accepted step costs six evaluations of f;
+//! - PI step-size control (Gustafsson; Hairer's `dopri5` with β = 0.04);
+//! - the continuous extension of order 4 (dense output) on the last step;
+//! - steps that land *exactly* on a requested time (the last step before a
+//!   target is shortened; the time is then set to the target itself, so no
+//!   round-off drift accumulates over many stroboscopic samples).
+//!
+//! Fixed-step classical RK4 (with cubic Hermite dense output) is available
+//! through [`Method::Rk4`]. Stepping allocates nothing: the state and the
+//! stages are `[f64; N]` arrays on the stack.
+//!
+//! Integration may go forward or backward in time; the direction is taken
+//! from the target of each call.
+
+use crate::error::{Result, RollError, positive};
+use crate::model::Model;
+
+/// A first-order system y' = f(t, y) with a fixed-size state.
+pub trait System<const N: usize> {
+    /// The right-hand side f(t, y).
+    fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N];
+
+    /// When f depends on t only through c = cos(Ωt + ψ) (and s = sin), the
+    /// pair (Ω, ψ). The DOPRI5 stepper then evaluates the harmonic once per
+    /// step and rotates it to the stage times by angle addition (no libm
+    /// call per stage), calling [`System::rhs_harmonic`]. Default: `None`.
+    fn harmonic(&self) -> Option<(f64, f64)> {
+        None
+    }
+
+    /// f(t, y) given c = cos(Ωt + ψ) and s = sin(Ωt + ψ) at t (see
+    /// [`System::harmonic`]). Default: `rhs(t, y)`.
+    fn rhs_harmonic(&self, t: f64, _c: f64, _s: f64, y: &[f64; N]) -> [f64; N] {
+        self.rhs(t, y)
+    }
+}
+
+impl System<2> for Model {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; 2]) -> [f64; 2] {
+        Model::rhs(self, t, *y)
+    }
+
+    #[inline]
+    fn harmonic(&self) -> Option<(f64, f64)> {
+        Some((self.forcing.omega, self.forcing.psi0))
+    }
+
+    #[inline]
+    fn rhs_harmonic(&self, _t: f64, c: f64, _s: f64, y: &[f64; 2]) -> [f64; 2] {
+        let [x, v] = *y;
+        [
+            v,
+            self.bias + self.forcing.f * c - self.damping.eval(v) - self.restoring.eval(x),
+        ]
+    }
+}
+
+impl<const N: usize, S: System<N> + ?Sized> System<N> for &S {
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64; N]) -> [f64; N] {
+        (**self).rhs(t, y)
+    }
+
+    #[inline]
+    fn harmonic(&self) -> Option<(f64, f64)> {
+        (**self).harmonic()
+    }
+
+    #[inline]
+    fn rhs_harmonic(&self, t: f64, c: f64, s: f64, y: &[f64; N]) -> [f64; N] {
+        (**self).rhs_harmonic(t, c, s, y)
+    }
+}
+
+/// (sin d, cos d): Taylor series for |d| < 0.5 (error < 1e-16), libm beyond.
+///
+/// The series in d² are summed by Estrin's scheme, which halves the chain of
+/// dependent operations against Horner's rule: the rotation of the forcing
+/// to the second stage lies on the step's critical path.
+#[inline]
+fn small_sin_cos(d: f64) -> (f64, f64) {
+    if d.abs() >= 0.5 {
+        return d.sin_cos();
+    }
+    #[inline(always)]
+    fn estrin(p: &[f64; 7], d2: f64, d4: f64, d8: f64) -> f64 {
+        let q0 = (p[0] + d2 * p[1]) + d4 * (p[2] + d2 * p[3]);
+        let q1 = (p[4] + d2 * p[5]) + d4 * p[6];
+        q0 + d8 * q1
+    }
+    const S: [f64; 7] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362880.0,
+        -1.0 / 39916800.0,
+        1.0 / 6227020800.0,
+        -1.0 / 1307674368000.0,
+    ];
+    const C: [f64; 7] = [
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40320.0,
+        -1.0 / 3628800.0,
+        1.0 / 479001600.0,
+        -1.0 / 87178291200.0,
+    ];
+    let d2 = d * d;
+    let d4 = d2 * d2;
+    let d8 = d4 * d4;
+    let s = d + (d * d2) * estrin(&S, d2, d4, d8);
+    let c = 1.0 + d2 * estrin(&C, d2, d4, d8);
+    (s, c)
+}
+
+/// Error tolerances of the adaptive integrator.
+///
+/// A step is accepted when the weighted RMS norm of the local error
+/// estimate, with weights `atol + rtol·max(|y_old|, |y_new|)` per component,
+/// is at most 1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance (> 0).
+    pub rtol: f64,
+    /// Absolute tolerance (> 0).
+    pub atol: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-8,
+            atol: 1e-10,
+        }
+    }
+}
+
+impl Tolerances {
+    /// Tolerances with the given relative and absolute parts.
+    pub fn new(rtol: f64, atol: f64) -> Result<Self> {
+        let t = Self { rtol, atol };
+        t.validate()?;
+        Ok(t)
+    }
+
+    /// Checks that both tolerances are finite and positive, and not so small
+    /// that no step could ever meet them.
+    pub fn validate(&self) -> Result<()> {
+        positive("rtol", self.rtol)?;
+        positive("atol", self.atol)?;
+        if self.rtol < 1e-15 {
+            return Err(RollError::InvalidParameter {
+                name: "rtol",
+                reason: format!("must be >= 1e-15 (below round-off), got {:e}", self.rtol),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Method {
+    /// Adaptive Dormand–Prince 5(4) with PI control (the default).
+    Dopri5,
+    /// Classical fourth-order Runge–Kutta with a fixed step `h` (> 0); the
+    /// step before a target time is shortened to land on it.
+    Rk4 {
+        /// The step size (in units of the independent variable).
+        h: f64,
+    },
+}
+
+/// Options of a [`Stepper`] beyond the tolerances.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepperOptions {
+    /// The method.
+    pub method: Method,
+    /// Initial step size; `None` picks one automatically (Hairer's `hinit`).
+    pub h0: Option<f64>,
+    /// The largest step size allowed (> 0; infinite by default).
+    pub h_max: f64,
+    /// The most step attempts (accepted or rejected) one call of
+    /// [`Stepper::advance_to`] may take.
+    pub max_steps: usize,
+}
+
+impl Default for StepperOptions {
+    fn default() -> Self {
+        Self {
+            method: Method::Dopri5,
+            h0: None,
+            h_max: f64::INFINITY,
+            max_steps: 10_000_000,
+        }
+    }
+}
+
+impl StepperOptions {
+    /// Checks the options.
+    pub fn validate(&self) -> Result<()> {
+        if let Method::Rk4 { h } = self.method {
+            positive("RK4 step h", h)?;
+        }
+        if let Some(h0) = self.h0 {
+            positive("initial step h0", h0)?;
+        }
+        if self.h_max.is_nan() || self.h_max <= 0.0 {
+            return Err(RollError::InvalidParameter {
+                name: "h_max",
+                reason: format!("must be > 0, got {}", self.h_max),
+            });
+        }
+        if self.max_steps == 0 {
+            return Err(RollError::InvalidParameter {
+                name: "max_steps",
+                reason: "must be >= 1".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+// Dormand–Prince 5(4) coefficients (Hairer's dopri5).
+
+mod dopri5;
+mod stepper;
+
+#[cfg(test)]
+use dopri5::{exp2_coarse, log2_coarse};
+pub use stepper::{StepStats, Stepper};
+
+/// Integrates from (t0, y0) to t1 with adaptive Dormand–Prince 5(4) and
+/// returns y(t1) exactly at t1 (t1 < t0 integrates backward).
+pub fn advance<const N: usize, S: System<N>>(
+    sys: &S,
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    tol: &Tolerances,
+) -> Result<[f64; N]> {
+    let mut st = Stepper::new(sys, t0, y0, *tol, StepperOptions::default())?;
+    st.advance_to(t1)?;
+    Ok(st.y())
+}
+
+/// As [`advance`] with explicit [`StepperOptions`] (method, h0, h_max,
+/// max_steps).
+pub fn advance_with<const N: usize, S: System<N>>(
+    sys: &S,
+    t0: f64,
+    y0: [f64; N],
+    t1: f64,
+    tol: &Tolerances,
+    opts: &StepperOptions,
+) -> Result<[f64; N]> {
+    let mut st = Stepper::new(sys, t0, y0, *tol, *opts)?;
+    st.advance_to(t1)?;
+    Ok(st.y())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// y'' = −y as a first-order system.
+    struct Harmonic;
+    impl System<2> for Harmonic {
+        fn rhs(&self, _t: f64, y: &[f64; 2]) -> [f64; 2] {
+            [y[1], -y[0]]
+        }
+    }
+
+    #[test]
+    fn harmonic_oscillator_matches_closed_form_forward_and_backward() {
+        let tol = Tolerances::new(1e-11, 1e-13).unwrap();
+        let y = advance(&Harmonic, 0.0, [1.0, 0.0], 10.0, &tol).unwrap();
+        assert!((y[0] - 10f64.cos()).abs() < 1e-9, "{y:?}");
+        assert!((y[1] + 10f64.sin()).abs() < 1e-9);
+        let back = advance(&Harmonic, 10.0, y, 0.0, &tol).unwrap();
+        assert!((back[0] - 1.0).abs() < 2e-9 && back[1].abs() < 2e-9);
+    }
+
+    #[test]
+    fn dense_output_is_accurate_inside_a_step() {
+        let tol = Tolerances::new(1e-10, 1e-12).unwrap();
+        let mut st =
+            Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        for _ in 0..20 {
+            st.step_toward(100.0).unwrap();
+            let (a, b) = (st.t_prev(), st.t());
+            for j in 0..=10 {
+                let t = a + (b - a) * j as f64 / 10.0;
+                let y = st.dense(t);
+                assert!((y[0] - t.cos()).abs() < 1e-8, "t={t}");
+            }
+        }
+    }
+
+    #[test]
+    fn lands_exactly_on_targets() {
+        let tol = Tolerances::default();
+        let mut st =
+            Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        let period = std::f64::consts::TAU / 0.85;
+        for k in 1..=100 {
+            let t = k as f64 * period;
+            st.advance_to(t).unwrap();
+            assert_eq!(st.t(), t);
+        }
+    }
+
+    #[test]
+    fn rk4_is_fourth_order() {
+        let err = |h: f64| {
+            let opts = StepperOptions {
+                method: Method::Rk4 { h },
+                ..StepperOptions::default()
+            };
+            let y = advance_with(
+                &Harmonic,
+                0.0,
+                [1.0, 0.0],
+                5.0,
+                &Tolerances::default(),
+                &opts,
+            )
+            .unwrap();
+            (y[0] - 5f64.cos()).abs()
+        };
+        let ratio = err(0.05) / err(0.025);
+        assert!((ratio.log2() - 4.0).abs() < 0.2, "ratio {ratio}");
+    }
+
+    #[test]
+    fn small_sin_cos_matches_libm() {
+        for i in -100..=100 {
+            let d = i as f64 * 0.0073;
+            let (s, c) = small_sin_cos(d);
+            assert!(
+                (s - d.sin()).abs() < 2e-16 && (c - d.cos()).abs() < 2e-16,
+                "d={d}"
+            );
+        }
+    }
+
+    #[test]
+    fn harmonic_rotation_agrees_with_plain_evaluation() {
+        // The same model seen through a wrapper without the harmonic hook.
+        struct Plain<'a>(&'a Model);
+        impl System<2> for Plain<'_> {
+            fn rhs(&self, t: f64, y: &[f64; 2]) -> [f64; 2] {
+                self.0.rhs(t, *y)
+            }
+        }
+        let mut m = Model::seventh_order(1.5, 1.0, 0.05, 0.08, 1.1).unwrap();
+        m.forcing.psi0 = 0.7;
+        let tol = Tolerances::new(1e-10, 1e-12).unwrap();
+        let a = advance(&m, 0.3, [0.1, 0.0], 200.0, &tol).unwrap();
+        let b = advance(&Plain(&m), 0.3, [0.1, 0.0], 200.0, &tol).unwrap();
+        assert!(
+            (a[0] - b[0]).abs() < 1e-8 && (a[1] - b[1]).abs() < 1e-8,
+            "{a:?} vs {b:?}"
+        );
+    }
+
+    #[test]
+    fn carried_forcing_phase_stays_on_libm() {
+        // Step by step far from any landing, the carried (cos θ, sin θ)
+        // must match libm at the current time: the refresh bounds the drift.
+        let mut m = Model::escape(0.05, 0.06, 0.85).unwrap();
+        m.forcing.psi0 = 0.4;
+        let tol = Tolerances::new(1e-8, 1e-8).unwrap();
+        let mut st = Stepper::new(&m, 0.0, [0.1, 0.0], tol, StepperOptions::default()).unwrap();
+        let mut worst = 0.0f64;
+        for _ in 0..200_000 {
+            st.step_toward(1e7).unwrap();
+            if st.phase_age != PHASE_STALE {
+                let (sn, cs) = (0.85 * st.t() + 0.4).sin_cos();
+                worst = worst
+                    .max((st.phase.0 - cs).abs())
+                    .max((st.phase.1 - sn).abs());
+            }
+        }
+        // The reference Ωt + ψ itself carries ~ulp(Ωt) ≈ 4e-12 at t ≈ 3e4,
+        // and t accumulates a rounding per step that the exact rotations do
+        // not: without the refresh the mismatch random-walks past 1e-10.
+        assert!(worst < 2e-11, "phase drift {worst:e}");
+        assert!(st.t() > 2e4, "{}", st.t());
+    }
+
+    #[test]
+    fn coarse_log2_and_exp2_are_accurate_enough() {
+        // Dense sweep over many binades, against libm.
+        let mut x = 1e-30f64;
+        while x < 1e30 {
+            let l = log2_coarse(x);
+            assert!((l - x.log2()).abs() < 1.1e-4, "log2({x}) = {l}");
+            x *= 1.013;
+        }
+        let mut y = -60.0f64;
+        while y < 60.0 {
+            let p = exp2_coarse(y);
+            assert!((p / y.exp2() - 1.0).abs() < 4e-6, "2^{y} = {p}");
+            y += 0.0137;
+        }
+        // The step-ratio formula as used: within 1e-4 of powf.
+        for &e in &[1e-12, 3e-5, 0.01, 0.37, 0.999, 1.0, 2.5, 1e4] {
+            let r = exp2_coarse(-EXPO1 * log2_coarse(e));
+            assert!((r / e.powf(-EXPO1) - 1.0).abs() < 1e-4, "{e}: {r}");
+        }
+        // An exact step (zero error) and non-finite inputs stay finite.
+        assert!(exp2_coarse(-EXPO1 * log2_coarse(0.0)).is_finite());
+        assert!(log2_coarse(f64::INFINITY).is_finite());
+    }
+
+    #[test]
+    fn bad_inputs_are_errors() {
+        assert!(Tolerances::new(0.0, 1e-10).is_err());
+        assert!(Tolerances::new(1e-8, f64::NAN).is_err());
+        assert!(advance(&Harmonic, 0.0, [f64::NAN, 0.0], 1.0, &Tolerances::default()).is_err());
+        assert!(
+            advance(
+                &Harmonic,
+                0.0,
+                [1.0, 0.0],
+                f64::INFINITY,
+                &Tolerances::default()
+            )
+            .is_err()
+        );
+    }
+}
