@@ -253,6 +253,79 @@ pub struct CapsizeDiagram {
     /// What the diagram means, in words: where a wedge and the simulated
     /// escape disagree.
     pub findings: Vec<String>,
+    /// The simulated escape's lowest grid points in F and in Ak, if the
+    /// simulation was asked for and escaped anywhere up to `f_max`.
+    pub simulated_lowest_point: Option<LowestPoint>,
+    /// What was asked for and is not in the diagram, and why.
+    pub omitted: Vec<Omission>,
+    /// The headline: for each criterion 1 (the lowest point in F and in
+    /// Ak), the transient threshold, the lowest capsize boundary and each
+    /// wedge's lowest point with what it is (see [`BoundaryStatus`]).
+    pub headline: Vec<HeadlineRow>,
+}
+
+/// A part of the diagram that was asked for (or is always drawn) and could
+/// not be computed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Omission {
+    /// `melnikov`, or a method's name.
+    pub part: String,
+    /// Why, in words (the error).
+    pub reason: String,
+}
+
+/// What a headline row's boundary is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BoundaryStatus {
+    /// The Melnikov threshold: the onset of transient capsize (the safe
+    /// basin's erosion), not a steady-state boundary.
+    Transient,
+    /// The simulated escape: the steady-state capsize boundary.
+    Simulated,
+    /// A wedge that agrees with the simulated escape there (within
+    /// `disagreement_tolerance`): a capsize boundary.
+    Agrees,
+    /// A wedge below the simulated escape there: its loss of stability
+    /// leads to another bounded attractor, not to capsize.
+    NotCapsize,
+    /// A wedge above the simulated escape there: the motion from rest
+    /// escapes lower, so the wedge is not the lowest capsize boundary.
+    EscapesBelow,
+    /// A wedge with no simulation asked for: its loss of stability is taken
+    /// as capsize without a check.
+    Unchecked,
+    /// The simulated escape was computed and the motion from rest escapes
+    /// nowhere on the grid up to `f_max`: the capsize boundary lies above.
+    NoEscape,
+}
+
+/// Which criterion-1 measure a headline row minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Measure {
+    /// The lowest F.
+    F,
+    /// The lowest Ak.
+    Ak,
+}
+
+/// A row of the headline: a curve's lowest point in one measure.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HeadlineRow {
+    /// The measure minimised.
+    pub measure: Measure,
+    /// The curve, named as in [`WaveCurve::name`]: `melnikov`, `simulated
+    /// escape`, or `METHOD: wedge`.
+    pub source: String,
+    /// What the curve is there.
+    pub status: BoundaryStatus,
+    /// Ω at the lowest point (`None` for [`BoundaryStatus::NoEscape`]).
+    pub omega: Option<f64>,
+    /// F at the lowest point (`None` for [`BoundaryStatus::NoEscape`]).
+    pub f: Option<f64>,
+    /// What the row means, in words.
+    pub note: String,
 }
 
 /// Computes the capsize diagram of `model` (its own F and Ω are ignored).
@@ -268,15 +341,26 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
     let phi_v = model.phi_v_for_ak(opts.phi_v_deg)?;
     let (lo, hi) = (opts.omega_min, opts.omega_max);
     let lopts = opts.loci_options();
-    let melnikov = match Melnikov::new(model) {
-        Ok(mel) => Some(MelnikovDiagram {
+    let mut omitted = Vec::new();
+    let melnikov = (|| -> capsize_roll::Result<MelnikovDiagram> {
+        let mel = Melnikov::new(model)?;
+        Ok(MelnikovDiagram {
             separatrix: mel.separatrix.kind,
             saddle_energy: mel.separatrix.energy,
             curve: mel.curve(&omegas, phi_v)?,
             criterion1: mel.criterion1(lo, hi, phi_v)?,
             criterion2_area_ak: mel.criterion2(lo, hi, phi_v)?,
-        }),
-        Err(_) => None,
+        })
+    })();
+    let melnikov = match melnikov {
+        Ok(m) => Some(m),
+        Err(e) => {
+            omitted.push(Omission {
+                part: "melnikov".into(),
+                reason: e.to_string(),
+            });
+            None
+        }
     };
     let mut wedges = Vec::with_capacity(methods.len());
     for method in methods {
@@ -336,7 +420,8 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
     if let Some(sim) = &simulated {
         findings.extend(compare(&wedges, sim, opts.disagreement_tolerance));
     }
-    Ok(CapsizeDiagram {
+    let simulated_lowest_point = simulated.as_ref().and_then(|s| simulated_lowest(s, phi_v));
+    let mut d = CapsizeDiagram {
         phi_v_deg: phi_v.to_degrees(),
         options: opts.clone(),
         omegas,
@@ -344,7 +429,139 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
         wedges,
         simulated,
         findings,
+        simulated_lowest_point,
+        omitted,
+        headline: Vec::new(),
+    };
+    d.headline = headline(&d, phi_v);
+    Ok(d)
+}
+
+/// The simulated escape's lowest grid points in F and in Ak.
+fn simulated_lowest(sim: &SimulatedEscape, phi_v: f64) -> Option<LowestPoint> {
+    let pts: Vec<(f64, f64)> = sim
+        .points
+        .iter()
+        .filter_map(|p| p.f_escape.map(|f| (p.omega, f)))
+        .collect();
+    let by_f = pts.iter().copied().min_by(|a, b| a.1.total_cmp(&b.1))?;
+    let by_ak = pts
+        .iter()
+        .map(|&(o, f)| (o, wave_slope(f, o, phi_v)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    Some(LowestPoint {
+        omega_f: by_f.0,
+        f0: by_f.1,
+        omega_ak: by_ak.0,
+        ak0: by_ak.1,
     })
+}
+
+/// The simulated escape F at `omega`, linear between the grid points; `None`
+/// where a neighbouring grid point did not escape up to `f_max` (or outside
+/// the grid).
+pub fn simulated_f_at(sim: &SimulatedEscape, omega: f64) -> Option<f64> {
+    let p = &sim.points;
+    let i = p.iter().position(|q| q.omega >= omega)?;
+    if p[i].omega == omega || i == 0 {
+        return (p[i].omega == omega).then_some(p[i].f_escape).flatten();
+    }
+    let (a, b) = (&p[i - 1], &p[i]);
+    let (fa, fb) = (a.f_escape?, b.f_escape?);
+    Some(fa + (fb - fa) * (omega - a.omega) / (b.omega - a.omega))
+}
+
+/// The headline rows of a diagram (see [`CapsizeDiagram::headline`]).
+fn headline(d: &CapsizeDiagram, phi_v: f64) -> Vec<HeadlineRow> {
+    let tol = d.options.disagreement_tolerance;
+    let f_max = d.options.f_max;
+    let mut rows = Vec::new();
+    for measure in [Measure::F, Measure::Ak] {
+        let pick = |omega_f: f64, f0: f64, omega_ak: f64, ak0: f64| match measure {
+            Measure::F => (omega_f, f0),
+            Measure::Ak => (omega_ak, capsize_roll::ship::forcing(ak0, omega_ak, phi_v)),
+        };
+        if let Some(m) = &d.melnikov {
+            let c = &m.criterion1;
+            let (omega, f) = pick(c.omega_f, c.f_min, c.omega_ak, c.ak_min);
+            rows.push(HeadlineRow {
+                measure,
+                source: "melnikov".into(),
+                status: BoundaryStatus::Transient,
+                omega: Some(omega),
+                f: Some(f),
+                note: "transient capsize: the Melnikov threshold, where the safe basin begins to erode; not a steady-state boundary".into(),
+            });
+        }
+        match (&d.simulated, &d.simulated_lowest_point) {
+            (Some(_), Some(l)) => {
+                let (omega, f) = pick(l.omega_f, l.f0, l.omega_ak, l.ak0);
+                rows.push(HeadlineRow {
+                    measure,
+                    source: "simulated escape".into(),
+                    status: BoundaryStatus::Simulated,
+                    omega: Some(omega),
+                    f: Some(f),
+                    note: "the lowest steady-state capsize boundary: the motion followed from rest escapes (lowest grid point)".into(),
+                });
+            }
+            (Some(_), None) => rows.push(HeadlineRow {
+                measure,
+                source: "simulated escape".into(),
+                status: BoundaryStatus::NoEscape,
+                omega: None,
+                f: None,
+                note: format!("the motion followed from rest escapes nowhere on the grid up to F = {f_max}: the steady-state capsize boundary lies above (raise f_max to find it)"),
+            }),
+            (None, _) => {}
+        }
+        for w in &d.wedges {
+            let Some(l) = &w.lowest_point else { continue };
+            let (omega, f) = pick(l.omega_f, l.f0, l.omega_ak, l.ak0);
+            let (status, note) = match &d.simulated {
+                None => (
+                    BoundaryStatus::Unchecked,
+                    "the wedge's loss of stability, taken as capsize unchecked: no simulation was asked for (add \"simulation\" to methods)".to_string(),
+                ),
+                Some(sim) => match simulated_f_at(sim, omega) {
+                    None => (
+                        BoundaryStatus::NotCapsize,
+                        format!("not a capsize boundary: the motion followed from rest does not escape there up to F = {f_max}"),
+                    ),
+                    Some(fs) if fs > f * (1.0 + tol) => (
+                        BoundaryStatus::NotCapsize,
+                        format!(
+                            "not a capsize boundary: the motion followed from rest escapes there only at F = {fs:.4} ({:.0}% higher)",
+                            100.0 * (fs / f - 1.0)
+                        ),
+                    ),
+                    Some(fs) if fs < f * (1.0 - tol) => (
+                        BoundaryStatus::EscapesBelow,
+                        format!(
+                            "not the lowest capsize boundary: the motion followed from rest escapes there already at F = {fs:.4} ({:.0}% lower)",
+                            100.0 * (1.0 - fs / f)
+                        ),
+                    ),
+                    Some(fs) => (
+                        BoundaryStatus::Agrees,
+                        format!(
+                            "a capsize boundary: the simulated escape there is at F = {fs:.4}, within {:.0}%",
+                            100.0 * tol
+                        ),
+                    ),
+                },
+            };
+            rows.push(HeadlineRow {
+                measure,
+                source: format!("{}: wedge", w.method),
+                status,
+                omega: Some(omega),
+                f: Some(f),
+                note,
+            });
+        }
+    }
+    rows
 }
 
 /// A run of Ω grid points where a wedge and the simulation disagree the
@@ -509,9 +726,48 @@ pub struct DimensionalDiagram {
     /// Where each curve meets the breaking limit: (name, Ω) pairs, from
     /// which Ω1 and Ω2 of the area criteria may be taken.
     pub breaking_crossings: Vec<(String, f64)>,
+    /// The headline ([`CapsizeDiagram::headline`]) as waves.
+    pub headline: Vec<HeadlineWave>,
+}
+
+/// A headline row as a wave, with the lowest realisable point beside the
+/// mathematical one.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HeadlineWave {
+    /// The row.
+    #[serde(flatten)]
+    pub row: HeadlineRow,
+    /// The wave at the row's lowest point (which may not be realisable;
+    /// `None` where the row has no point).
+    pub wave: Option<Wave>,
+    /// The lowest realisable wave of the same curve in the same measure:
+    /// the row's own wave if it is realisable, else the lowest grid point
+    /// whose wave is (`None` if none is).
+    pub realisable_lowest: Option<Wave>,
 }
 
 impl CapsizeDiagram {
+    /// The lowest capsize boundary in `measure`: the simulated escape where
+    /// it was computed, else the lowest of the unchecked wedges (the wedge's
+    /// loss of stability taken as capsize); `None` if there is none.
+    pub fn capsize_boundary(&self, measure: Measure) -> Option<&HeadlineRow> {
+        let rows = self.headline.iter().filter(|r| r.measure == measure);
+        if self.simulated.is_some() {
+            return rows.into_iter().find(|r| r.source == "simulated escape");
+        }
+        rows.filter(|r| r.status == BoundaryStatus::Unchecked)
+            .min_by(|a, b| {
+                let k = |r: &HeadlineRow| match (r.omega, r.f, measure) {
+                    (Some(_), Some(f), Measure::F) => f,
+                    (Some(o), Some(f), Measure::Ak) => {
+                        wave_slope(f, o, self.phi_v_deg.to_radians())
+                    }
+                    _ => f64::INFINITY,
+                };
+                k(a).total_cmp(&k(b))
+            })
+    }
+
     /// The diagram as waves: (Ω, F) → (T_w, H) by `scale`.
     pub fn dimensional(&self, scale: &WaveScale) -> DimensionalDiagram {
         let mut curves = Vec::new();
@@ -558,12 +814,42 @@ impl CapsizeDiagram {
                 }
             }
         }
+        let headline = self
+            .headline
+            .iter()
+            .map(|row| {
+                let wave = row.omega.zip(row.f).map(|(o, f)| scale.wave(o, f));
+                let key = |w: &Wave| match row.measure {
+                    Measure::F => w.f,
+                    Measure::Ak => w.ak,
+                };
+                let realisable_lowest = if let Some(w) = wave.filter(|w| w.realisable) {
+                    Some(w)
+                } else if wave.is_none() {
+                    None
+                } else {
+                    curves.iter().find(|c| c.name == row.source).and_then(|c| {
+                        c.waves
+                            .iter()
+                            .filter(|w| w.realisable)
+                            .min_by(|a, b| key(a).total_cmp(&key(b)))
+                            .copied()
+                    })
+                };
+                HeadlineWave {
+                    row: row.clone(),
+                    wave,
+                    realisable_lowest,
+                }
+            })
+            .collect();
         DimensionalDiagram {
             scale: *scale,
             natural_period_s: scale.natural_period_s(),
             curves,
             breaking,
             breaking_crossings,
+            headline,
         }
     }
 }

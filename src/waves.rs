@@ -17,6 +17,16 @@
 //! effective-slope coefficient r (r = 1 by default, the seed's assumption;
 //! r < 1 for a ship whose beam is not small against λ). Waves break at
 //! H/λ = 1/7, that is at F_b(Ω) = (π·r/7)·Ω²/φ_v.
+//!
+//! A wave is *realisable* when it is not past breaking (H/λ ≤ 1/7) and its
+//! period lies in [`WAVE_PERIOD_RANGE_S`], the ocean's wind waves and swell:
+//! Munk's classification of ocean surface waves by period ("ordinary
+//! gravity waves", 1–30 s, between the ultragravity waves below 1 s and the
+//! infragravity waves from 30 s to 5 min; W. H. Munk, "Origin and
+//! generation of waves", Proc. 1st Conf. on Coastal Engineering, Long
+//! Beach, 1950; also the National Research Council's summary, "gravity
+//! waves, 1 to 30 seconds", swell 10 to 30 s). A point of a diagram outside
+//! it is mathematics, not a sea a ship meets.
 
 use crate::error::{Result, positive};
 use capsize_roll::ship::wave_slope;
@@ -40,6 +50,22 @@ pub struct WaveScale {
     pub r: f64,
 }
 
+/// The range of periods T_w (s) of ocean wind waves and swell (Munk 1950;
+/// see the module's documentation).
+pub const WAVE_PERIOD_RANGE_S: (f64, f64) = (1.0, 30.0);
+
+/// Why a wave cannot occur.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Unrealisable {
+    /// Past breaking: H/λ > 1/7.
+    Breaking,
+    /// The period lies outside [`WAVE_PERIOD_RANGE_S`].
+    Period,
+    /// Both.
+    BreakingAndPeriod,
+}
+
 /// A regular beam wave.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Wave {
@@ -57,6 +83,45 @@ pub struct Wave {
     pub h_m: f64,
     /// Steepness H/λ.
     pub steepness: f64,
+    /// Whether the sea can hold this wave: H/λ ≤ 1/7 and T_w within
+    /// [`WAVE_PERIOD_RANGE_S`].
+    pub realisable: bool,
+    /// Why not, when it is not.
+    pub unrealisable_reason: Option<Unrealisable>,
+}
+
+impl Wave {
+    /// Why the wave cannot occur, in words (`None` if it can).
+    pub fn unrealisable_words(&self) -> Option<String> {
+        let (lo, hi) = WAVE_PERIOD_RANGE_S;
+        let breaking = format!(
+            "past breaking (H/λ = {:.3} > 1/7 = {:.3})",
+            self.steepness, BREAKING_STEEPNESS
+        );
+        let period = format!(
+            "T_w = {:.1} s outside the {lo}–{hi} s of ocean wind waves and swell",
+            self.t_w_s
+        );
+        self.unrealisable_reason.map(|r| match r {
+            Unrealisable::Breaking => breaking,
+            Unrealisable::Period => period,
+            Unrealisable::BreakingAndPeriod => format!("{breaking}; {period}"),
+        })
+    }
+}
+
+/// Why a wave of steepness H/λ and period T_w (s) cannot occur, or `None`.
+pub fn unrealisable(steepness: f64, t_w_s: f64) -> Option<Unrealisable> {
+    let (lo, hi) = WAVE_PERIOD_RANGE_S;
+    // NaN is neither breaking nor in range: it is refused as a period.
+    let breaking = steepness > BREAKING_STEEPNESS;
+    let period = !(lo..=hi).contains(&t_w_s);
+    match (breaking, period) {
+        (false, false) => None,
+        (true, false) => Some(Unrealisable::Breaking),
+        (false, true) => Some(Unrealisable::Period),
+        (true, true) => Some(Unrealisable::BreakingAndPeriod),
+    }
 }
 
 impl WaveScale {
@@ -79,14 +144,18 @@ impl WaveScale {
         let k = w * w / G;
         let ak = wave_slope(f, omega, self.phi_v);
         let h = 2.0 * ak / (self.r * k);
+        let (t_w_s, steepness) = (TAU / w, ak / (PI * self.r));
+        let reason = unrealisable(steepness, t_w_s);
         Wave {
             omega,
             f,
             ak,
-            t_w_s: TAU / w,
+            t_w_s,
             lambda_m: TAU / k,
             h_m: h,
-            steepness: ak / (PI * self.r),
+            steepness,
+            realisable: reason.is_none(),
+            unrealisable_reason: reason,
         }
     }
 

@@ -4,10 +4,11 @@
 //! demo.
 
 use crate::CliResult;
-use crate::output::{csv, print_text, with_ext, write_atomic};
+use crate::output::{csv, csv_row, format_number, print_text, with_ext, write_atomic};
 use crate::plot::{Legend, LineChart, Series};
-use capsize::diagram::DimensionalDiagram;
+use capsize::diagram::{BoundaryStatus, DimensionalDiagram, Measure};
 use capsize::roll::ship::wave_slope;
+use capsize::waves::{WAVE_PERIOD_RANGE_S, WaveScale};
 use capsize::{CapsizeDiagram, ShipFile};
 use clap::{Args, ValueEnum};
 use serde_json::json;
@@ -123,8 +124,24 @@ pub fn diagram_chart(
         DiagramAxis::Ak => format!("Ak (wave slope, φ_v = {:.1}°)", d.phi_v_deg),
     };
     let n_labels = series.iter().filter(|s| !s.name.is_empty()).count() as f64;
+    // The title names only what is drawn.
+    let mut drawn = Vec::new();
+    if d.melnikov.is_some() {
+        drawn.push("Melnikov curve");
+    }
+    if !d.wedges.is_empty() {
+        drawn.push("steady-state wedge");
+    }
+    if d.simulated.is_some() {
+        drawn.push("simulated escape");
+    }
+    let title = match drawn.split_last() {
+        None => "Capsize diagram".to_string(),
+        Some((last, [])) => format!("Capsize diagram: {last}"),
+        Some((last, rest)) => format!("Capsize diagram: {} and {last}", rest.join(", ")),
+    };
     LineChart {
-        title: "Capsize diagram: Melnikov curve and steady-state wedge".into(),
+        title,
         x_label: "Ω = ω/ω0".into(),
         y_label,
         series,
@@ -138,7 +155,9 @@ pub fn diagram_chart(
 
 /// The diagram as CSV rows: `method_id` 0 is the Melnikov curve (its F in
 /// `F_boundary`), then the methods in order, then the simulated escape.
-pub fn diagram_csv(d: &CapsizeDiagram) -> String {
+/// With a wave scale, each row also carries its wave (T_w, λ, H, H/λ) and
+/// whether it is realisable, with the reason when not.
+pub fn diagram_csv(d: &CapsizeDiagram, scale: Option<&WaveScale>) -> String {
     let phi_v = d.phi_v_deg.to_radians();
     let nan = f64::NAN;
     let mut rows = Vec::new();
@@ -182,7 +201,32 @@ pub fn diagram_csv(d: &CapsizeDiagram) -> String {
         "F_boundary",
         "Ak_boundary",
     ];
-    csv(&header, rows)
+    let Some(scale) = scale else {
+        return csv(&header, rows);
+    };
+    let mut out = header.join(",");
+    out.push_str(",T_w_s,lambda_m,H_m,steepness,realisable,unrealisable_reason\n");
+    for row in rows {
+        out.push_str(&csv_row(&row));
+        let (omega, f) = (row[1], row[4]);
+        if f.is_nan() {
+            out.push_str(",,,,,,\n");
+            continue;
+        }
+        let w = scale.wave(omega, f);
+        let reason = w.unrealisable_reason.map_or(String::new(), |r| {
+            serde_json::to_value(r).map_or(String::new(), |v| v.as_str().unwrap_or("").to_string())
+        });
+        out.push_str(&format!(
+            ",{},{},{},{},{},{reason}\n",
+            format_number(w.t_w_s),
+            format_number(w.lambda_m),
+            format_number(w.h_m),
+            format_number(w.steepness),
+            w.realisable
+        ));
+    }
+    out
 }
 
 /// The diagram's criteria in one small document (printed by `capsize loci`).
@@ -215,7 +259,9 @@ pub fn diagram_summary(d: &CapsizeDiagram) -> serde_json::Value {
             .collect::<Vec<_>>()
     });
     json!({"phi_v_deg": d.phi_v_deg, "melnikov": melnikov, "methods": methods,
-           "simulated_escape": simulated, "findings": d.findings})
+           "simulated_escape": simulated, "findings": d.findings,
+           "simulated_lowest_point": d.simulated_lowest_point,
+           "headline": d.headline, "omitted": d.omitted})
 }
 
 /// Writes PREFIX.csv, PREFIX.json (the whole diagram) and PREFIX.png.
@@ -225,7 +271,7 @@ pub fn write_diagram(
     axis: DiagramAxis,
     overlay: Option<Vec<(f64, f64)>>,
 ) -> CliResult {
-    write_atomic(&with_ext(prefix, "csv"), diagram_csv(d).as_bytes())?;
+    write_atomic(&with_ext(prefix, "csv"), diagram_csv(d, None).as_bytes())?;
     write_atomic(
         &with_ext(prefix, "json"),
         serde_json::to_string_pretty(d)?.as_bytes(),
@@ -295,7 +341,10 @@ impl DiagramArgs {
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         let out = &self.out;
         let d = &report.diagram;
-        write_atomic(&out.join("diagram.csv"), diagram_csv(d).as_bytes())?;
+        write_atomic(
+            &out.join("diagram.csv"),
+            diagram_csv(d, Some(&report.waves.scale)).as_bytes(),
+        )?;
         write_atomic(
             &out.join("diagram.json"),
             serde_json::to_string_pretty(&report)?.as_bytes(),
@@ -339,38 +388,78 @@ D(ẋ) = {:.5}ẋ + {:.5}|ẋ|ẋ + {:.5}ẋ³.\n\n",
         r.model.damping.quadratic,
         r.model.damping.cubic,
     );
+    let (t_lo, t_hi) = WAVE_PERIOD_RANGE_S;
+    s.push_str(&format!(
+        "Criterion 1, the lowest points. **Capsize** marks the lowest capsize boundary of each measure \
+(the simulated escape where it was computed; otherwise the wedge's loss of stability, unchecked). \
+A wave is realisable when H/λ ≤ 1/7 (not breaking) and {t_lo} s ≤ T_w ≤ {t_hi} s (ocean wind waves and swell, Munk 1950); \
+where the lowest point is not, the lowest realisable point of the same curve follows it.\n\n"
+    ));
     s.push_str(
-        "| criterion | Ω | F | Ak | T_w (s) | H (m) | H/λ |\n|---|---|---|---|---|---|---|\n",
+        "| criterion | curve | what it is | Ω | F | Ak | T_w (s) | H (m) | H/λ | realisable |\n|---|---|---|---|---|---|---|---|---|---|\n",
     );
-    let mut row = |label: String, v: capsize::waves::Wave| {
+    let d = &r.diagram;
+    let row = |s: &mut String, label: &str, curve: &str, what: &str, v: &capsize::waves::Wave| {
+        let real = v
+            .unrealisable_words()
+            .map_or("yes".to_string(), |why| format!("**no**: {why}"));
         s.push_str(&format!(
-            "| {label} | {:.4} | {:.5} | {:.5} | {:.3} | {:.3} | {:.5} |\n",
+            "| {label} | {curve} | {what} | {:.4} | {:.5} | {:.5} | {:.3} | {:.3} | {:.5} | {real} |\n",
             v.omega, v.f, v.ak, v.t_w_s, v.h_m, v.steepness
         ));
     };
-    if let Some(m) = &r.diagram.melnikov {
-        let c = &m.criterion1;
-        row(
-            "Melnikov, lowest F".into(),
-            w.scale.wave(c.omega_f, c.f_min),
-        );
-        row(
-            "Melnikov, lowest Ak".into(),
-            w.scale.wave_of_slope(c.omega_ak, c.ak_min),
-        );
-    }
-    for wg in &r.diagram.wedges {
-        if let Some(l) = wg.lowest_point {
-            let name = &wg.method;
-            row(
-                format!("{name} wedge, lowest F"),
-                w.scale.wave(l.omega_f, l.f0),
-            );
-            row(
-                format!("{name} wedge, lowest Ak"),
-                w.scale.wave_of_slope(l.omega_ak, l.ak0),
-            );
+    for h in &w.headline {
+        let label = match h.row.measure {
+            Measure::F => "lowest F",
+            Measure::Ak => "lowest Ak",
+        };
+        let capsize = d
+            .capsize_boundary(h.row.measure)
+            .is_some_and(|c| c == &h.row);
+        let what = match h.row.status {
+            BoundaryStatus::Transient => "transient",
+            BoundaryStatus::Simulated => "steady capsize",
+            BoundaryStatus::Agrees => "capsize (agrees with the simulation)",
+            BoundaryStatus::NotCapsize => "**not capsize**",
+            BoundaryStatus::EscapesBelow => "not the lowest capsize",
+            BoundaryStatus::Unchecked => "unchecked by simulation",
+            BoundaryStatus::NoEscape => "no escape found",
+        };
+        let what = if capsize {
+            format!("**Capsize**: {what}")
+        } else {
+            what.to_string()
+        };
+        let what = format!("{what}: {}", h.row.note);
+        let Some(wave) = &h.wave else {
+            s.push_str(&format!(
+                "| {label} | {} | {what} | | | | | | | |\n",
+                h.row.source
+            ));
+            continue;
+        };
+        row(&mut s, label, &h.row.source, &what, wave);
+        if !wave.realisable {
+            match &h.realisable_lowest {
+                Some(v) => row(
+                    &mut s,
+                    &format!("{label}, realisable"),
+                    &h.row.source,
+                    "the lowest realisable grid point of the same curve",
+                    v,
+                ),
+                None => s.push_str(&format!(
+                    "| {label}, realisable | {} | no point of this curve is a realisable wave | | | | | | | |\n",
+                    h.row.source
+                )),
+            }
         }
+    }
+    for o in &d.omitted {
+        s.push_str(&format!(
+            "| — | {} | **not computed**: {} | | | | | | | |\n",
+            o.part, o.reason
+        ));
     }
     s.push_str("\nAreas under the curves in Ak over Ω (criterion 2):\n\n");
     if let Some(m) = &r.diagram.melnikov {
@@ -389,6 +478,12 @@ D(ẋ) = {:.5}ẋ + {:.5}|ẋ|ẋ + {:.5}ẋ³.\n\n",
                 w.scale.wave(*om, 0.0).t_w_s
             ));
         }
+    }
+    for o in &r.diagram.omitted {
+        s.push_str(&format!("\n**Not computed: {}.** {}\n", o.part, o.reason));
+    }
+    if let Some(t) = &r.restoring.table.truncated {
+        s.push_str(&format!("\n**Note.** The GZ table: {t}.\n"));
     }
     for f in &r.diagram.findings {
         s.push_str(&format!("\n**Note.** {f}\n"));

@@ -60,7 +60,7 @@ pub enum HydroError {
         capacity_m3: f64,
     },
     /// A free-trim curve does not balance over a stretch of heel.
-    #[error("the hull does not balance between {from_deg}° and {to_deg}° of heel about this axis")]
+    #[error("the hull does not balance {} about this axis: no trim brings B under G there", unbalanced_heels(*from_deg, *to_deg))]
     Unbalanced {
         /// Where the stretch begins (deg).
         from_deg: f64,
@@ -120,4 +120,14 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64> {
         });
     }
     Ok(value)
+}
+
+/// The heels of an [`HydroError::Unbalanced`] in words: one heel, or a
+/// stretch.
+fn unbalanced_heels(from_deg: f64, to_deg: f64) -> String {
+    if from_deg == to_deg {
+        format!("at {from_deg}° of heel")
+    } else {
+        format!("between {from_deg}° and {to_deg}° of heel")
+    }
 }

@@ -10,7 +10,15 @@
 //!   is exactly 1. Undamped, A0 is the energy region of the well (tested);
 //!   damped it is larger, since trajectories above the saddle energy heading
 //!   inward are captured.
-//! - GIM = A(F)/A0: the safe area over the unforced safe area.
+//! - GIM = A(F)/A0: the safe area over the unforced safe area. It may
+//!   exceed 1 at small F, and that is not a normalisation error: the basin
+//!   is the Poincaré section at the forcing phase ψ0, whose boundary (the
+//!   stable manifold of the hilltop orbit) forcing moves by O(F), outward
+//!   or inward depending on the phase, so A(F) = A0 + F·A1(ψ0) + O(F²) with
+//!   A1(ψ0 + π) = −A1(ψ0) (ψ0 → ψ0 + π is F → −F). On the escape equation
+//!   at ζ = 0.05, Ω = 0.85, GIM is 1.020 at F = 0.01 with ψ0 = 0 and 0.981
+//!   with ψ0 = π, their mean 1.0005 (`tests/integrity_gim.rs`). Erosion
+//!   (the fall of the "Dover cliff") is what drives GIM far below 1.
 //! - LIM = the radius of the largest disk centred on the main attractor's
 //!   Poincaré point that holds no capsized cell ([`Basin::lim`]), in the
 //!   units of the (x, ẋ) plane; `lim_normalized` = LIM/LIM0 with LIM0 the

@@ -147,18 +147,45 @@ fn first_root(r: &Restoring, dir: f64) -> Option<f64> {
     None
 }
 
+/// The relative tolerance on R(0) = 0 against the curve's scale: a GZ
+/// table's upright value is the rounding of a hydrostatic sum (1e-11 m on a
+/// hull of GZ_max 0.5 m, relative 2e-11), far below this; a real upright
+/// heeling moment (a list) is far above it.
+pub const R0_TOLERANCE: f64 = 1e-9;
+
+/// The curve's scale: max |R(x)| over |x| ≤ 1 (sampled at 201 points, both
+/// ends included), at least |R'(0)|·1 to keep a vanishing curve's scale
+/// positive.
+fn restoring_scale(r: &Restoring) -> f64 {
+    (0..=200)
+        .map(|i| r.eval(-1.0 + 0.01 * f64::from(i)).abs())
+        .fold(r.derivative(0.0).abs(), |a, v| if v > a { v } else { a })
+}
+
 impl Separatrix {
     /// Finds the saddles nearest to x = 0 and the separatrix through them.
     ///
-    /// Requires R'(0) > 0 (a stable upright position) and at least one saddle
-    /// within |x| ≤ 20. Two saddles of equal energy (relative 1e-9) give the
-    /// heteroclinic orbit; otherwise the lower saddle's homoclinic loop.
+    /// Requires R(0) = 0 to within [`R0_TOLERANCE`] of the curve's scale
+    /// (max |R| over |x| ≤ 1), R'(0) > 0 (a stable upright position) and at
+    /// least one saddle within |x| ≤ 20. Two saddles of equal energy
+    /// (relative 1e-9) give the heteroclinic orbit; otherwise the lower
+    /// saddle's homoclinic loop.
     pub fn new(r: &Restoring) -> Result<Self> {
         let d0 = r.derivative(0.0);
-        if d0.is_nan() || d0 <= 0.0 || r.eval(0.0).abs() > 1e-12 {
+        if d0.is_nan() || d0 <= 0.0 {
             return Err(RollError::InvalidParameter {
                 name: "restoring",
-                reason: "need R(0) = 0 and R'(0) > 0 (stable upright equilibrium)".into(),
+                reason: format!("need R'(0) > 0 (a stable upright equilibrium), got R'(0) = {d0}"),
+            });
+        }
+        let (r0, scale) = (r.eval(0.0), restoring_scale(r));
+        if r0.is_nan() || r0.abs() > R0_TOLERANCE * scale {
+            return Err(RollError::InvalidParameter {
+                name: "restoring",
+                reason: format!(
+                    "need R(0) = 0: |R(0)| = {:e} exceeds {R0_TOLERANCE:e} of the curve's scale max|R| = {scale:e} over |x| <= 1 (an upright heeling moment is the bias, not the restoring term)",
+                    r0.abs()
+                ),
             });
         }
         let up = first_root(r, 1.0);
