@@ -366,6 +366,16 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
     for method in methods {
         let wg = wedge(model, method, &omegas, &lopts)?;
         let lowest_point = wg.lowest_point(model, phi_v, &lopts)?;
+        if lowest_point.is_none() {
+            let k = wg.points.iter().filter(|p| p.f.is_some()).count();
+            omitted.push(Omission {
+                part: format!("{method}: wedge, lowest point"),
+                reason: format!(
+                    "the wedge has a boundary at {k} of {} grid points, fewer than the 3 a lowest point needs (raise f_max, widen the Ω range or add points)",
+                    wg.points.len()
+                ),
+            });
+        }
         let two_parameter = if opts.two_parameter {
             let seeds = opts.seeds_around(lowest_point.as_ref())?;
             let locus_opts = LocusOptions {
@@ -490,7 +500,7 @@ fn headline(d: &CapsizeDiagram, phi_v: f64) -> Vec<HeadlineRow> {
                 status: BoundaryStatus::Transient,
                 omega: Some(omega),
                 f: Some(f),
-                note: "transient capsize: the Melnikov threshold, where the safe basin begins to erode; not a steady-state boundary".into(),
+                note: "the Melnikov threshold, where the safe basin begins to erode; not a steady-state boundary".into(),
             });
         }
         match (&d.simulated, &d.simulated_lowest_point) {
@@ -502,7 +512,7 @@ fn headline(d: &CapsizeDiagram, phi_v: f64) -> Vec<HeadlineRow> {
                     status: BoundaryStatus::Simulated,
                     omega: Some(omega),
                     f: Some(f),
-                    note: "the lowest steady-state capsize boundary: the motion followed from rest escapes (lowest grid point)".into(),
+                    note: "the lowest steady-state capsize boundary, where the motion followed from rest escapes (lowest grid point)".into(),
                 });
             }
             (Some(_), None) => rows.push(HeadlineRow {

@@ -118,13 +118,23 @@ fn a_melnikov_curve_that_cannot_be_computed_is_named_with_its_reason() {
     };
     let d = capsize_diagram(&model, &o).unwrap();
     assert!(d.melnikov.is_none());
-    assert_eq!(d.omitted.len(), 1);
-    assert_eq!(d.omitted[0].part, "melnikov");
-    assert!(
-        d.omitted[0].reason.contains("saddle"),
-        "{}",
-        d.omitted[0].reason
+    let mel = d
+        .omitted
+        .iter()
+        .find(|o| o.part == "melnikov")
+        .expect("the Melnikov curve's omission");
+    assert!(mel.reason.contains("saddle"), "{}", mel.reason);
+    // The hardening curve's wedge has no lowest point either: said too.
+    let w = d.wedges[0].lowest_point.is_none();
+    assert_eq!(
+        d.omitted
+            .iter()
+            .any(|o| o.part == "hb: wedge, lowest point"),
+        w,
+        "{:?}",
+        d.omitted
     );
+    assert_eq!(d.omitted.len(), 1 + usize::from(w));
     let json = serde_json::to_value(&d).unwrap();
     assert_eq!(json["omitted"][0]["part"], "melnikov");
     assert!(d.headline.iter().all(|h| h.source != "melnikov"));

@@ -416,21 +416,17 @@ where the lowest point is not, the lowest realisable point of the same curve fol
         let capsize = d
             .capsize_boundary(h.row.measure)
             .is_some_and(|c| c == &h.row);
-        let what = match h.row.status {
-            BoundaryStatus::Transient => "transient",
-            BoundaryStatus::Simulated => "steady capsize",
-            BoundaryStatus::Agrees => "capsize (agrees with the simulation)",
-            BoundaryStatus::NotCapsize => "**not capsize**",
-            BoundaryStatus::EscapesBelow => "not the lowest capsize",
-            BoundaryStatus::Unchecked => "unchecked by simulation",
-            BoundaryStatus::NoEscape => "no escape found",
+        // The note says what the row is; the capsize boundary and a wedge
+        // that is not one are set in bold.
+        let note = h
+            .row
+            .note
+            .replacen("not a capsize boundary", "**not a capsize boundary**", 1);
+        let what = match (capsize, h.row.status) {
+            (true, _) => format!("**Capsize.** {note}"),
+            (false, BoundaryStatus::Transient) => format!("transient capsize: {note}"),
+            _ => note,
         };
-        let what = if capsize {
-            format!("**Capsize**: {what}")
-        } else {
-            what.to_string()
-        };
-        let what = format!("{what}: {}", h.row.note);
         let Some(wave) = &h.wave else {
             s.push_str(&format!(
                 "| {label} | {} | {what} | | | | | | | |\n",

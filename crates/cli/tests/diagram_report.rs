@@ -86,13 +86,29 @@ f_max = 0.4
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(md.contains("| realisable |"), "{md}");
-    assert!(md.contains("**Capsize**"), "{md}");
+    assert!(
+        md.lines()
+            .any(|l| l.starts_with("| lowest F | simulated escape | **Capsize.**")),
+        "{md}"
+    );
     assert!(md.contains("the table ends at 178°"), "{md}");
     // The Melnikov rows are there: the hull's GZ(0) is exactly zero now.
     assert!(md.contains("| melnikov |"), "{md}");
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("diagram.json")).unwrap()).unwrap();
-    assert_eq!(j["diagram"]["omitted"], serde_json::json!([]));
+    let omitted = j["diagram"]["omitted"].as_array().unwrap();
+    assert!(
+        omitted.iter().all(|o| o["part"] != "melnikov"),
+        "{omitted:?}"
+    );
+    // Whatever is omitted is a row of the table with its reason.
+    for o in omitted {
+        let part = o["part"].as_str().unwrap();
+        assert!(
+            md.contains(&format!("| — | {part} | **not computed**: ")),
+            "{md}"
+        );
+    }
     let head = j["waves"]["headline"].as_array().unwrap();
     assert!(!head.is_empty());
     for h in head {
