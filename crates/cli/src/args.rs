@@ -146,7 +146,7 @@ pub enum ModelKind {
     Escape,
     /// The symmetric cubic, R(x) = x − x³ (saddles at ±1).
     Cubic,
-    /// The seed's seventh-order family x + a1·x³ − a2·x⁵ + (−1−a1+a2)·x⁷.
+    /// The seventh-order family of [SCT] x + a1·x³ − a2·x⁵ + (−1−a1+a2)·x⁷.
     Seventh,
     /// A general polynomial given by `--coeffs`.
     Poly,
@@ -229,7 +229,7 @@ pub struct ModelArgs {
     #[arg(long, default_value_t = ModelSpec::default().psi0_deg, allow_hyphen_values = true)]
     pub psi0: f64,
     /// For `--model gz` or `hull`: replace the tabulated curve by its least
-    /// squares fit on 0 ≤ φ ≤ φ_v, `seventh` (the seed's family: a1, a2) or
+    /// squares fit on 0 ≤ φ ≤ φ_v, `seventh` (the family of [SCT]: a1, a2) or
     /// `odd-N` (an odd polynomial of degree N); Ak keeps the table's φ_v.
     #[arg(long)]
     pub fit: Option<String>,
