@@ -449,3 +449,178 @@ impl<'a, const N: usize, S: System<N> + ?Sized> Stepper<'a, N, S> {
         self.sys
     }
 }
+
+// The integrator's tests sit here, where they can see the stepper's state.
+#[cfg(test)]
+mod tests {
+    use super::super::*;
+    use super::*;
+
+    /// y'' = −y as a first-order system.
+    struct Harmonic;
+    impl System<2> for Harmonic {
+        fn rhs(&self, _t: f64, y: &[f64; 2]) -> [f64; 2] {
+            [y[1], -y[0]]
+        }
+    }
+
+    #[test]
+    fn harmonic_oscillator_matches_closed_form_forward_and_backward() {
+        let tol = Tolerances::new(1e-11, 1e-13).unwrap();
+        let y = advance(&Harmonic, 0.0, [1.0, 0.0], 10.0, &tol).unwrap();
+        assert!((y[0] - 10f64.cos()).abs() < 1e-9, "{y:?}");
+        assert!((y[1] + 10f64.sin()).abs() < 1e-9);
+        let back = advance(&Harmonic, 10.0, y, 0.0, &tol).unwrap();
+        assert!((back[0] - 1.0).abs() < 2e-9 && back[1].abs() < 2e-9);
+    }
+
+    #[test]
+    fn dense_output_is_accurate_inside_a_step() {
+        let tol = Tolerances::new(1e-10, 1e-12).unwrap();
+        let mut st =
+            Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        for _ in 0..20 {
+            st.step_toward(100.0).unwrap();
+            let (a, b) = (st.t_prev(), st.t());
+            for j in 0..=10 {
+                let t = a + (b - a) * j as f64 / 10.0;
+                let y = st.dense(t);
+                assert!((y[0] - t.cos()).abs() < 1e-8, "t={t}");
+            }
+        }
+    }
+
+    #[test]
+    fn lands_exactly_on_targets() {
+        let tol = Tolerances::default();
+        let mut st =
+            Stepper::new(&Harmonic, 0.0, [1.0, 0.0], tol, StepperOptions::default()).unwrap();
+        let period = std::f64::consts::TAU / 0.85;
+        for k in 1..=100 {
+            let t = k as f64 * period;
+            st.advance_to(t).unwrap();
+            assert_eq!(st.t(), t);
+        }
+    }
+
+    #[test]
+    fn rk4_is_fourth_order() {
+        let err = |h: f64| {
+            let opts = StepperOptions {
+                method: Method::Rk4 { h },
+                ..StepperOptions::default()
+            };
+            let y = advance_with(
+                &Harmonic,
+                0.0,
+                [1.0, 0.0],
+                5.0,
+                &Tolerances::default(),
+                &opts,
+            )
+            .unwrap();
+            (y[0] - 5f64.cos()).abs()
+        };
+        let ratio = err(0.05) / err(0.025);
+        assert!((ratio.log2() - 4.0).abs() < 0.2, "ratio {ratio}");
+    }
+
+    #[test]
+    fn small_sin_cos_matches_libm() {
+        for i in -100..=100 {
+            let d = i as f64 * 0.0073;
+            let (s, c) = small_sin_cos(d);
+            assert!(
+                (s - d.sin()).abs() < 2e-16 && (c - d.cos()).abs() < 2e-16,
+                "d={d}"
+            );
+        }
+    }
+
+    #[test]
+    fn harmonic_rotation_agrees_with_plain_evaluation() {
+        // The same model seen through a wrapper without the harmonic hook.
+        struct Plain<'a>(&'a Model);
+        impl System<2> for Plain<'_> {
+            fn rhs(&self, t: f64, y: &[f64; 2]) -> [f64; 2] {
+                self.0.rhs(t, *y)
+            }
+        }
+        let mut m = Model::seventh_order(1.5, 1.0, 0.05, 0.08, 1.1).unwrap();
+        m.forcing.psi0 = 0.7;
+        let tol = Tolerances::new(1e-10, 1e-12).unwrap();
+        let a = advance(&m, 0.3, [0.1, 0.0], 200.0, &tol).unwrap();
+        let b = advance(&Plain(&m), 0.3, [0.1, 0.0], 200.0, &tol).unwrap();
+        assert!(
+            (a[0] - b[0]).abs() < 1e-8 && (a[1] - b[1]).abs() < 1e-8,
+            "{a:?} vs {b:?}"
+        );
+    }
+
+    #[test]
+    fn carried_forcing_phase_stays_on_libm() {
+        // Step by step far from any landing, the carried (cos θ, sin θ)
+        // must match libm at the current time: the refresh bounds the drift.
+        let mut m = Model::escape(0.05, 0.06, 0.85).unwrap();
+        m.forcing.psi0 = 0.4;
+        let tol = Tolerances::new(1e-8, 1e-8).unwrap();
+        let mut st = Stepper::new(&m, 0.0, [0.1, 0.0], tol, StepperOptions::default()).unwrap();
+        let mut worst = 0.0f64;
+        for _ in 0..200_000 {
+            st.step_toward(1e7).unwrap();
+            if st.phase_age != PHASE_STALE {
+                let (sn, cs) = (0.85 * st.t() + 0.4).sin_cos();
+                worst = worst
+                    .max((st.phase.0 - cs).abs())
+                    .max((st.phase.1 - sn).abs());
+            }
+        }
+        // The reference Ωt + ψ itself carries ~ulp(Ωt) ≈ 4e-12 at t ≈ 3e4,
+        // and t accumulates a rounding per step that the exact rotations do
+        // not: without the refresh the mismatch random-walks past 1e-10.
+        assert!(worst < 2e-11, "phase drift {worst:e}");
+        assert!(st.t() > 2e4, "{}", st.t());
+    }
+
+    #[test]
+    fn coarse_log2_and_exp2_are_accurate_enough() {
+        // Dense sweep over many binades, against libm.
+        let mut x = 1e-30f64;
+        while x < 1e30 {
+            let l = log2_coarse(x);
+            assert!((l - x.log2()).abs() < 1.1e-4, "log2({x}) = {l}");
+            x *= 1.013;
+        }
+        let mut y = -60.0f64;
+        while y < 60.0 {
+            let p = exp2_coarse(y);
+            assert!((p / y.exp2() - 1.0).abs() < 4e-6, "2^{y} = {p}");
+            y += 0.0137;
+        }
+        // The step-ratio formula as used: within 1e-4 of powf.
+        for &e in &[1e-12, 3e-5, 0.01, 0.37, 0.999, 1.0, 2.5, 1e4] {
+            let r = exp2_coarse(-EXPO1 * log2_coarse(e));
+            assert!((r / e.powf(-EXPO1) - 1.0).abs() < 1e-4, "{e}: {r}");
+        }
+        // An exact step (zero error) and non-finite inputs stay finite.
+        assert!(exp2_coarse(-EXPO1 * log2_coarse(0.0)).is_finite());
+        assert!(log2_coarse(f64::INFINITY).is_finite());
+    }
+
+    #[test]
+    fn bad_inputs_are_errors() {
+        assert!(Tolerances::new(0.0, 1e-10).is_err());
+        assert!(Tolerances::new(1e-8, f64::NAN).is_err());
+        assert!(advance(&Harmonic, 0.0, [f64::NAN, 0.0], 1.0, &Tolerances::default()).is_err());
+        assert!(
+            advance(
+                &Harmonic,
+                0.0,
+                [1.0, 0.0],
+                f64::INFINITY,
+                &Tolerances::default()
+            )
+            .is_err()
+        );
+    }
+}
