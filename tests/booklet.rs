@@ -90,8 +90,9 @@ fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
 fn a_box_barge_booklet_matches_hand_calculation() {
     let file = parse(&barge_file("")).unwrap();
     let b = booklet(&file, Path::new(".")).unwrap();
-    let p = &b.pages[0];
-    let c = &p.condition;
+    let page = &b.pages[0];
+    let c = &page.condition;
+    let p = page.judged.as_ref().unwrap();
     // The loading: 2000 t at 4.0, 100 t at 6.0, 120 t of water at 2.0.
     let (tl, tb, _) = TANK;
     let water = 1.0 * tl * tb * 2.0;

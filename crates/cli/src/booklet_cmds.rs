@@ -5,7 +5,7 @@ use crate::CliResult;
 use crate::output::{print_text, write_atomic};
 use crate::plot::{Legend, LineChart, Series};
 use capsize::ShipFile;
-use capsize::booklet::{Booklet, ConditionPage};
+use capsize::booklet::{Booklet, ConditionPage, JudgedPage};
 use capsize::hydro::criteria::Criterion;
 use clap::Args;
 use std::fmt::Write as _;
@@ -30,8 +30,10 @@ impl BookletArgs {
         let b = capsize::booklet::booklet(&file, base)?;
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         for (k, p) in b.pages.iter().enumerate() {
-            gz_chart(p).save(&self.out.join(format!("gz_{}.png", k + 1)))?;
-            kn_chart(p).save(&self.out.join(format!("kn_{}.png", k + 1)))?;
+            if let Some(j) = &p.judged {
+                gz_chart(p, j).save(&self.out.join(format!("gz_{}.png", k + 1)))?;
+                kn_chart(p, j).save(&self.out.join(format!("kn_{}.png", k + 1)))?;
+            }
         }
         write_atomic(
             &self.out.join("booklet.json"),
@@ -73,14 +75,23 @@ fn summary(b: &Booklet, out: &Path) -> String {
         let c = &p.condition;
         let _ = writeln!(
             s,
-            "  {:<28} Δ {:>10.2} t  KG {:>7.3} m  GM {:>7.3} m  θf {:>6} °  {}",
+            "  {:<28} Δ {:>10.2} t  KG {:>7.3} m  GM {:>7} m  θf {:>6} °  {}",
             c.name,
             c.displacement_t,
             c.g_m[2],
-            p.gm_m,
-            opt(p.flooding.as_ref().map(|f| f.angle_deg), 1),
+            opt(p.judged.as_ref().map(|j| j.gm_m), 3),
+            opt(
+                p.judged
+                    .as_ref()
+                    .and_then(|j| j.flooding.as_ref())
+                    .map(|f| f.angle_deg),
+                1
+            ),
             pass(p.pass)
         );
+        for why in &p.failures {
+            let _ = writeln!(s, "      {why}");
+        }
     }
     s
 }
@@ -113,9 +124,14 @@ fn criteria_table(s: &mut String, exact: &[Criterion], conventional: &[Criterion
 
 fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
     let c = &p.condition;
-    let eq = &p.equilibrium;
-    let h = &eq.hydrostatics;
     let _ = writeln!(s, "\n## {}. {}: {}\n", k + 1, c.name, pass(p.pass));
+    if !p.failures.is_empty() {
+        s.push_str("**Why it fails.**\n\n");
+        for why in &p.failures {
+            let _ = writeln!(s, "- {}", capitalised(why));
+        }
+        s.push('\n');
+    }
     s.push_str("### Loading\n\n| item | mass (t) | x (m) | y (m) | z (m) | FSM (t·m) |\n|---|---|---|---|---|---|\n");
     for it in &c.items {
         let _ = writeln!(
@@ -148,6 +164,15 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
         "Deadweight {:.3} t. KG_fluid = KG + ΣFSM/Δ = {:.4} m.\n",
         c.deadweight_t, c.kg_fluid_m
     );
+    let Some(j) = &p.judged else {
+        s.push_str("The condition could not be judged beyond its loading (see above).\n");
+        for n in &p.notes {
+            let _ = writeln!(s, "\n**Note.** {n}");
+        }
+        return;
+    };
+    let eq = &j.equilibrium;
+    let h = &eq.hydrostatics;
     s.push_str("### Equilibrium and hydrostatics\n\n");
     let _ = writeln!(
         s,
@@ -156,8 +181,23 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
         eq.heel_deg,
         eq.trim_deg,
         opt(eq.draft_m, 4),
-        opt(p.freeboard_m, 4)
+        opt(j.freeboard_m, 4)
     );
+    if let Some(list) = j.list_deg
+        && list != 0.0
+    {
+        let side = if list > 0.0 { "port" } else { "starboard" };
+        let _ = writeln!(
+            s,
+            "{} on the free-trim GZ curve: {:.4}° to {side}; the criteria are judged on that side from there.\n",
+            if j.angle_of_loll_deg.is_some() {
+                "Angle of loll (GM_T ≤ 0)"
+            } else {
+                "List (G off the centreline)"
+            },
+            list.abs()
+        );
+    }
     s.push_str("| quantity | value |\n|---|---|\n");
     let rows: [(&str, String); 12] = [
         ("volume ∇ (m³)", format!("{:.3}", h.volume_m3)),
@@ -176,10 +216,10 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
         ),
         ("KM_T (m)", format!("{:.4}", h.km_m)),
         ("BM_T, BM_L (m)", format!("{:.4}, {:.3}", h.bmt_m, h.bml_m)),
-        ("GM_T, liquids moving (m)", format!("{:.4}", p.gm_m)),
+        ("GM_T, liquids moving (m)", format!("{:.4}", j.gm_m)),
         (
             "GM_T, conventional KM − KG_fluid (m)",
-            format!("{:.4}", p.gm_conventional_m),
+            format!("{:.4}", j.gm_conventional_m),
         ),
         (
             "free-surface reduction of GM_T (m)",
@@ -199,19 +239,31 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
         s,
         "Free trim about the {:?} axis from the upright trim {:.4}°; the liquids move with the waterplane. \
 θf = {}°{}, deck-edge immersion {}°.\n",
-        p.gz.curve.axis,
-        p.upright_trim_deg,
-        opt(p.flooding.as_ref().map(|f| f.angle_deg), 2),
-        p.flooding
+        j.gz.curve.axis,
+        j.upright_trim_deg,
+        opt(j.flooding.as_ref().map(|f| f.angle_deg), 2),
+        j.flooding
             .as_ref()
             .map_or(String::new(), |f| format!(" ({})", f.opening)),
-        opt(p.deck_immersion_deg, 2)
+        opt(j.deck_immersion_deg, 2)
     );
+    match &j.stability {
+        Some(r) => {
+            let _ = writeln!(
+                s,
+                "GZ_max {:.4} m at {:.4}°, angle of vanishing stability {}° (refined on the exact curve).\n",
+                r.gz_max_m,
+                r.angle_gz_max_deg,
+                opt(r.angle_vanishing_deg, 4)
+            );
+        }
+        None => s.push_str("No positive stability: GZ is nowhere positive on the judged side.\n\n"),
+    }
     let _ = writeln!(s, "![GZ](gz_{}.png)\n", k + 1);
     s.push_str("### IS Code 2008, Part A 2.2\n\n");
-    criteria_table(s, &p.criteria, &p.criteria_conventional);
+    criteria_table(s, &j.criteria, &j.criteria_conventional);
     s.push_str("\n### IS Code 2008, Part A 2.3 (weather criterion)\n\n");
-    match &p.weather {
+    match &j.weather {
         None => s.push_str("Not judged (no `[wind]` and `[weather]` tables).\n"),
         Some(w) => {
             let r = &w.code;
@@ -233,6 +285,22 @@ lw1 = {:.5} m, lw2 = {:.5} m.\n",
                 l.lw1_m,
                 l.lw2_m
             );
+            let to = |side: f64| if side > 0.0 { "port" } else { "starboard" };
+            match &w.other_side {
+                Some(o) => {
+                    let _ = writeln!(
+                        s,
+                        "The ship lists, so the wind is taken from either side: heeling it to {} (the worse side, below) and to {} ({}, b − a = {} m·rad).\n",
+                        to(w.wind_heels_to),
+                        to(-w.wind_heels_to),
+                        pass(o.pass),
+                        opt(o.area_margin_mrad, 5)
+                    );
+                }
+                None => {
+                    let _ = writeln!(s, "The wind heels the ship to {}.\n", to(w.wind_heels_to));
+                }
+            }
             s.push_str("| quantity | Code's θ1 | simulated θ1 |\n|---|---|---|\n");
             let sim = w.simulated.as_ref();
             let mut row = |q: &str, a: String, b: Option<String>| {
@@ -324,16 +392,16 @@ lw1 = {:.5} m, lw2 = {:.5} m.\n",
     let _ = writeln!(
         s,
         "Free trim about the {:?} axis with G at (LCG, 0, 0), LCG = {:.4} m.\n",
-        p.gz.curve.axis, c.g_m[0]
+        j.gz.curve.axis, c.g_m[0]
     );
     s.push_str("| Δ (t) |");
-    for hd in &p.kn.heels_deg {
+    for hd in &j.kn.heels_deg {
         let _ = write!(s, " {hd}° |");
     }
     s.push_str("\n|---|");
-    s.push_str(&"---|".repeat(p.kn.heels_deg.len()));
+    s.push_str(&"---|".repeat(j.kn.heels_deg.len()));
     s.push('\n');
-    for (m, row) in p.kn.displacements_t.iter().zip(&p.kn.kn_m) {
+    for (m, row) in j.kn.displacements_t.iter().zip(&j.kn.kn_m) {
         let _ = write!(s, "| {m:.1} |");
         for v in row {
             let _ = write!(s, " {} |", opt(*v, 3));
@@ -362,13 +430,19 @@ Every GZ curve has free trim; the liquids in the tanks move with the waterplane 
         let c = &p.condition;
         let _ = writeln!(
             s,
-            "| {} | {:.2} | {:.4} | {:.4} | {:.4} | {} | {} |",
+            "| {} | {:.2} | {:.4} | {:.4} | {} | {} | {} |",
             c.name,
             c.displacement_t,
             c.g_m[2],
             c.kg_fluid_m,
-            p.gm_m,
-            opt(p.flooding.as_ref().map(|f| f.angle_deg), 2),
+            opt(p.judged.as_ref().map(|j| j.gm_m), 4),
+            opt(
+                p.judged
+                    .as_ref()
+                    .and_then(|j| j.flooding.as_ref())
+                    .map(|f| f.angle_deg),
+                2
+            ),
             pass(p.pass)
         );
     }
@@ -378,23 +452,30 @@ Every GZ curve has free trim; the liquids in the tanks move with the waterplane 
     s
 }
 
-fn gz_chart(p: &ConditionPage) -> LineChart {
+fn gz_chart(p: &ConditionPage, j: &JudgedPage) -> LineChart {
     let line = |h: &[f64], g: &[Option<f64>]| -> Vec<(f64, f64)> {
         h.iter()
             .zip(g)
             .map(|(h, g)| (*h, g.unwrap_or(f64::NAN)))
             .collect()
     };
-    let exact = line(&p.gz.heels_deg, &p.gz.gz_m);
-    let conv = line(&p.gz_conventional.heels_deg, &p.gz_conventional.gz_m);
+    let mut exact = match &j.gz_starboard {
+        Some(st) => {
+            let n = st.heels_deg.len().saturating_sub(1);
+            line(&st.heels_deg[..n], &st.gz_m[..n])
+        }
+        None => vec![],
+    };
+    exact.extend(line(&j.gz.heels_deg, &j.gz.gz_m));
+    let conv = line(&j.gz_conventional.heels_deg, &j.gz_conventional.gz_m);
     let gz_max = exact
         .iter()
         .map(|q| q.1)
         .filter(|v| v.is_finite())
         .fold(0.0, f64::max);
-    let end = p.gz.heels_deg.last().copied().unwrap_or(90.0);
-    let tangent_end = if p.gm_m > 0.0 {
-        (gz_max.max(0.05) / p.gm_m).to_degrees().min(end)
+    let end = j.gz.heels_deg.last().copied().unwrap_or(90.0);
+    let tangent_end = if j.gm_m > 0.0 {
+        (gz_max.max(0.05) / j.gm_m).to_degrees().min(end)
     } else {
         0.0
     };
@@ -402,8 +483,8 @@ fn gz_chart(p: &ConditionPage) -> LineChart {
         Series::line("GZ, liquids moving", exact, 0),
         Series::dashed("GZ, KG + ΣFSM/Δ", conv, 1),
         Series::dashed(
-            format!("GM_T = {:.3} m (tangent)", p.gm_m),
-            vec![(0.0, 0.0), (tangent_end, p.gm_m * tangent_end.to_radians())],
+            format!("GM_T = {:.3} m (tangent)", j.gm_m),
+            vec![(0.0, 0.0), (tangent_end, j.gm_m * tangent_end.to_radians())],
             6,
         ),
     ];
@@ -411,17 +492,17 @@ fn gz_chart(p: &ConditionPage) -> LineChart {
     let vertical = |name: String, x: f64, color: usize| {
         Series::dashed(name, vec![(x, 0.0), (x, gz_max.max(0.05))], color)
     };
-    if let Some(f) = &p.flooding {
+    if let Some(f) = &j.flooding {
         series.push(vertical(
             format!("θf {:.1}° ({})", f.angle_deg, f.opening),
             f.angle_deg,
             3,
         ));
     }
-    if let Some(d) = p.deck_immersion_deg {
+    if let Some(d) = j.deck_immersion_deg {
         series.push(vertical(format!("deck edge {d:.1}°"), d, 4));
     }
-    if let Some(w) = &p.weather {
+    if let Some(w) = &j.weather {
         for (name, v, color) in [("lw1", w.wind.lw1_m, 2), ("lw2", w.wind.lw2_m, 5)] {
             series.push(Series::line(
                 format!("{name} = {v:.4} m"),
@@ -444,8 +525,8 @@ fn gz_chart(p: &ConditionPage) -> LineChart {
     }
 }
 
-fn kn_chart(p: &ConditionPage) -> LineChart {
-    let kn = &p.kn;
+fn kn_chart(p: &ConditionPage, j: &JudgedPage) -> LineChart {
+    let kn = &j.kn;
     let series = kn
         .heels_deg
         .iter()

@@ -2,6 +2,7 @@
 //! evaluated on any GZ curve.
 
 use crate::error::{HydroError, Result};
+use crate::exact::ExactCurve;
 use crate::{Axis, Hull, Loading};
 use serde::Serialize;
 
@@ -49,6 +50,34 @@ pub fn imo_general(
     gm0_m: f64,
     flooding_deg: Option<f64>,
 ) -> Result<Vec<Criterion>> {
+    if let Some(f) = flooding_deg
+        && !(f.is_finite() && f > 0.0 && f <= 180.0)
+    {
+        return Err(HydroError::InvalidParameter {
+            name: "flooding angle",
+            reason: format!("θf must be in (0, 180] deg, got {f}"),
+        });
+    }
+    imo_general_from(heels_deg, gz_m, gm0_m, flooding_deg, 0.0, None)
+}
+
+/// [`imo_general`] (θf may also be 0, an opening under water at the
+/// equilibrium: every area and GZ reading then fails) judged from the
+/// equilibrium heel `from_deg` (≥ 0, the
+/// list or the angle of loll on the side it lies to, the curve given with
+/// that side positive): the areas start there instead of at 0 (0–30° reads
+/// φ_e–30°), and GZ_max is sought from there. With `exact`, the maxima
+/// (GZ at an angle ≥ 30°, the angle of GZ_max) are refined on the exact
+/// curve (see [`crate::exact`]) instead of the interpolant; the areas stay
+/// the interpolant's integral.
+pub fn imo_general_from(
+    heels_deg: &[f64],
+    gz_m: &[f64],
+    gm0_m: f64,
+    flooding_deg: Option<f64>,
+    from_deg: f64,
+    exact: Option<&dyn ExactCurve>,
+) -> Result<Vec<Criterion>> {
     crate::gz::check_heels(heels_deg)?;
     if heels_deg.len() != gz_m.len() {
         return Err(HydroError::InvalidParameter {
@@ -74,19 +103,35 @@ pub fn imo_general(
             reason: "the curve must start at 0 deg or below".into(),
         });
     }
+    // θf = 0: an opening already under water at the equilibrium.
     if let Some(f) = flooding_deg
-        && !(f.is_finite() && f > 0.0 && f <= 180.0)
+        && !(f.is_finite() && (0.0..=180.0).contains(&f))
     {
         return Err(HydroError::InvalidParameter {
             name: "flooding angle",
-            reason: format!("θf must be in (0, 180] deg, got {f}"),
+            reason: format!("θf must be in [0, 180] deg, got {f}"),
+        });
+    }
+    if !(from_deg.is_finite() && from_deg >= 0.0) {
+        return Err(HydroError::InvalidParameter {
+            name: "equilibrium heel",
+            reason: format!("must be finite and >= 0 deg, got {from_deg}"),
         });
     }
     let x: Vec<f64> = heels_deg.iter().map(|d| d.to_radians()).collect();
     let last = heels_deg[heels_deg.len() - 1];
     let reached = |deg: f64| deg <= last + 1e-12;
-    let area_to =
-        |deg: f64| reached(deg).then(|| crate::gz::integral_at(&x, gz_m, deg.to_radians()));
+    let from = from_deg;
+    let base = crate::gz::integral_at(&x, gz_m, from.to_radians());
+    let area_to = |deg: f64| {
+        reached(deg).then(|| {
+            if deg <= from {
+                0.0
+            } else {
+                crate::gz::integral_at(&x, gz_m, deg.to_radians()) - base
+            }
+        })
+    };
     let theta_f = flooding_deg.unwrap_or(f64::INFINITY);
     let (e30, e40) = (theta_f.min(30.0), theta_f.min(40.0));
     let a30 = area_to(e30);
@@ -98,11 +143,21 @@ pub fn imo_general(
     };
     // The range over which GZ may be read: up to θf and the curve's end.
     let top = theta_f.min(last);
-    let gz30 = (reached(30.0) && top >= 30.0)
-        .then(|| crate::gz::max_within(&x, gz_m, 30f64.to_radians(), top.to_radians()))
-        .flatten()
-        .map(|(_, g)| g);
-    let gz_max_angle = crate::gz::max_within(&x, gz_m, 0f64.max(x[0]), top.to_radians())
+    let maximum = |a: f64, b: f64| -> Result<Option<(f64, f64)>> {
+        let Some(coarse) = crate::gz::max_within(&x, gz_m, a, b) else {
+            return Ok(None);
+        };
+        match exact {
+            Some(e) => refine_maximum(&x, e, a, b, coarse).map(Some),
+            None => Ok(Some(coarse)),
+        }
+    };
+    let gz30 = if reached(30.0) && top >= 30.0 {
+        maximum(30f64.max(from).to_radians(), top.to_radians())?.map(|(_, g)| g)
+    } else {
+        None
+    };
+    let gz_max_angle = maximum(from.max(x[0].to_degrees()).to_radians(), top.to_radians())?
         .map(|(v, _)| v.to_degrees());
     // θf in labels to 0.01° (25 stays "25", 63.2636… reads "63.26").
     let short = |deg: f64| (deg * 100.0).round() / 100.0;
@@ -113,20 +168,30 @@ pub fn imo_general(
             format!("{limit}°")
         }
     };
+    let (start, tail) = if from > 0.0 {
+        (format!("{}°", short(from)), " (from the equilibrium)")
+    } else {
+        ("0".into(), "")
+    };
     let gz_range = if theta_f < last {
         format!("GZ at an angle ≥ 30° (to θf = {}°)", short(theta_f))
     } else {
         "GZ at an angle ≥ 30°".into()
     };
+    let gz_max_label = if theta_f < last {
+        format!("angle of GZ_max (within θf = {}°)", short(theta_f))
+    } else {
+        "angle of GZ_max".into()
+    };
     Ok(vec![
         verdict(
-            format!("area under GZ 0-{}", label(e30, 30.0)),
+            format!("area under GZ {start}-{}{tail}", label(e30, 30.0)),
             0.055,
             a30,
             "m·rad",
         ),
         verdict(
-            format!("area under GZ 0-{}", label(e40, 40.0)),
+            format!("area under GZ {start}-{}{tail}", label(e40, 40.0)),
             0.090,
             a40,
             "m·rad",
@@ -142,9 +207,33 @@ pub fn imo_general(
             "m·rad",
         ),
         verdict(gz_range, 0.20, gz30, "m"),
-        verdict("angle of GZ_max".into(), 25.0, gz_max_angle, "deg"),
+        verdict(gz_max_label, 25.0, gz_max_angle, "deg"),
         verdict("GM0".into(), 0.15, Some(gm0_m), "m"),
     ])
+}
+
+/// The interpolant's maximum `coarse` = (φ, GZ) over [a, b] (rad) refined on
+/// the exact curve: an end of the range is evaluated there; an interior
+/// maximum is sought between the table's nodes on either side of it.
+fn refine_maximum(
+    x: &[f64],
+    exact: &dyn ExactCurve,
+    a: f64,
+    b: f64,
+    coarse: (f64, f64),
+) -> Result<(f64, f64)> {
+    let (bx, _) = coarse;
+    if bx <= a || bx >= b {
+        return Ok((bx, exact.gz(bx)?));
+    }
+    let lo = x.iter().copied().filter(|&v| v < bx).fold(a, f64::max);
+    let hi = x.iter().copied().filter(|&v| v > bx).fold(b, f64::min);
+    let (px, py) = exact.maximum(lo, hi)?;
+    // The ends of the range bound the search: keep the larger.
+    let ends = [(a, exact.gz(a)?), (b, exact.gz(b)?)];
+    Ok(ends
+        .into_iter()
+        .fold((px, py), |best, e| if e.1 > best.1 { e } else { best }))
 }
 
 /// The criteria of a loading, with what they were judged on.

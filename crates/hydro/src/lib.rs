@@ -19,6 +19,7 @@ pub mod cut;
 pub mod displacement;
 pub mod equilibrium;
 pub mod error;
+pub mod exact;
 pub mod free_trim;
 pub mod gz;
 pub mod hull;

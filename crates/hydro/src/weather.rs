@@ -27,6 +27,7 @@
 //! curve that already covers negative heels is used as it is.
 
 use crate::error::{HydroError, Result, finite};
+use crate::exact::ExactCurve;
 use crate::gz::{check_heels, hermite_at, hermite_slopes, integral_at};
 use serde::{Deserialize, Serialize};
 
@@ -303,6 +304,11 @@ pub struct WeatherReport {
     pub outside_tables: Vec<String>,
     /// Whether the curve was extended to negative heels by antisymmetry.
     pub curve_mirrored: bool,
+    /// Whether θ0, the first intercept of lw2 and θc were refined on the
+    /// exact curve ([`weather_criterion_exact`]), not read from the table's
+    /// interpolant.
+    #[serde(default)]
+    pub intercepts_exact: bool,
 }
 
 fn bad(name: &'static str, reason: String) -> HydroError {
@@ -375,6 +381,49 @@ impl Curve {
         }
         out
     }
+    /// The nodes of the interpolant (both sides for the mirrored curve), in
+    /// increasing order.
+    fn nodes(&self) -> Vec<f64> {
+        let mut nodes: Vec<f64> = self.x.clone();
+        if self.mirrored {
+            nodes.extend(self.x.iter().filter(|v| **v > 0.0).map(|v| -v));
+            nodes.sort_by(f64::total_cmp);
+        }
+        nodes
+    }
+    /// The intercept of GZ with `lever` at `root` (found on the
+    /// interpolant), refined on the exact curve when one is given and the
+    /// table interval holding `root` brackets it (its end values are the
+    /// curve's own samples). Returns the angle and whether it was refined.
+    fn refine(&self, exact: Option<&dyn ExactCurve>, lever: f64, root: f64) -> Result<(f64, bool)> {
+        let Some(exact) = exact else {
+            return Ok((root, false));
+        };
+        let nodes = self.nodes();
+        let g = |p: f64| self.gz(p) - lever;
+        if let Some(k) = nodes.iter().position(|&v| v == root) {
+            // On a node: exact already when the sample meets the lever.
+            if g(nodes[k]) == 0.0 {
+                return Ok((root, true));
+            }
+        }
+        let i = nodes.partition_point(|&v| v <= root);
+        if i == 0 || i >= nodes.len() {
+            return Ok((root, false));
+        }
+        let (a, b) = (nodes[i - 1], nodes[i]);
+        let (ga, gb) = (g(a), g(b));
+        if ga == 0.0 {
+            return Ok((a, true));
+        }
+        if gb == 0.0 {
+            return Ok((b, true));
+        }
+        if ga.signum() == gb.signum() {
+            return Ok((root, false));
+        }
+        Ok((exact.root(lever, (a, ga), (b, gb))?, true))
+    }
     /// The first φ from a towards b where `test(f(φ))` becomes true, refined
     /// by bisection; a itself when the test already holds there.
     fn first(&self, f: &dyn Fn(f64) -> f64, a: f64, b: f64, test: fn(f64) -> bool) -> Option<f64> {
@@ -437,15 +486,23 @@ fn check(inputs: &WeatherInputs) -> Result<Curve> {
             format!("the wind lever must be >= 0, got {}", inputs.lw1_m),
         ));
     }
-    for (name, v) in [
-        ("flooding angle θf (deg)", inputs.flooding_angle_deg),
-        ("deck-edge immersion angle (deg)", inputs.deck_immersion_deg),
-    ] {
-        if let Some(a) = v
-            && !(a.is_finite() && a > 0.0 && a <= 180.0)
-        {
-            return Err(bad(name, format!("must be in (0, 180] deg, got {a}")));
-        }
+    // θf = 0: an opening under water at the upright; θ2 is then 0.
+    if let Some(a) = inputs.flooding_angle_deg
+        && !(a.is_finite() && (0.0..=180.0).contains(&a))
+    {
+        return Err(bad(
+            "flooding angle θf (deg)",
+            format!("must be in [0, 180] deg, got {a}"),
+        ));
+    }
+    // 0 is a deck edge already under water upright: θ0's limit is then 0.
+    if let Some(a) = inputs.deck_immersion_deg
+        && !(a.is_finite() && (0.0..=180.0).contains(&a))
+    {
+        return Err(bad(
+            "deck-edge immersion angle (deg)",
+            format!("must be in [0, 180] deg, got {a}"),
+        ));
     }
     positive_input("breadth B (m)", inputs.breadth_m)?;
     positive_input("draught d (m)", inputs.draught_m)?;
@@ -489,7 +546,32 @@ fn check(inputs: &WeatherInputs) -> Result<Curve> {
 /// The weather criterion on the curve and particulars of `inputs`, with θ1
 /// from the Code's formula.
 pub fn weather_criterion(inputs: &WeatherInputs) -> Result<WeatherReport> {
-    evaluate(inputs, None)
+    evaluate(inputs, None, None)
+}
+
+/// The weather criterion with its intercepts θ0, θ(lw2) and θc refined on
+/// the exact curve behind the table of `inputs` (see [`crate::exact`]),
+/// θ1 from the Code's formula or given (deg, ≥ 0).
+pub fn weather_criterion_exact(
+    inputs: &WeatherInputs,
+    theta1_deg: Option<f64>,
+    exact: &dyn ExactCurve,
+) -> Result<WeatherReport> {
+    if let Some(t) = theta1_deg {
+        check_theta1(t)?;
+    }
+    evaluate(inputs, theta1_deg, Some(exact))
+}
+
+fn check_theta1(theta1_deg: f64) -> Result<()> {
+    if theta1_deg.is_finite() && theta1_deg >= 0.0 {
+        Ok(())
+    } else {
+        Err(bad(
+            "θ1 (deg)",
+            format!("must be finite and >= 0, got {theta1_deg}"),
+        ))
+    }
 }
 
 /// The weather criterion with θ1 (deg, ≥ 0) given, e.g. from a roll
@@ -498,16 +580,15 @@ pub fn weather_criterion_with_theta1(
     inputs: &WeatherInputs,
     theta1_deg: f64,
 ) -> Result<WeatherReport> {
-    if !(theta1_deg.is_finite() && theta1_deg >= 0.0) {
-        return Err(bad(
-            "θ1 (deg)",
-            format!("must be finite and >= 0, got {theta1_deg}"),
-        ));
-    }
-    evaluate(inputs, Some(theta1_deg))
+    check_theta1(theta1_deg)?;
+    evaluate(inputs, Some(theta1_deg), None)
 }
 
-fn evaluate(inputs: &WeatherInputs, theta1_given: Option<f64>) -> Result<WeatherReport> {
+fn evaluate(
+    inputs: &WeatherInputs,
+    theta1_given: Option<f64>,
+    exact: Option<&dyn ExactCurve>,
+) -> Result<WeatherReport> {
     let curve = check(inputs)?;
     let (b, d) = (inputs.breadth_m, inputs.draught_m);
     let lw1 = inputs.lw1_m;
@@ -589,7 +670,9 @@ fn evaluate(inputs: &WeatherInputs, theta1_given: Option<f64>) -> Result<Weather
         reasons: Vec::new(),
         outside_tables: outside,
         curve_mirrored: curve.mirrored,
+        intercepts_exact: false,
     };
+    let mut refined = true;
     let end = curve.highest();
     let end_deg = end.to_degrees();
     // θ0: where GZ − lw1 turns from < 0 to ≥ 0 going up from 0; when GZ(0)
@@ -606,10 +689,17 @@ fn evaluate(inputs: &WeatherInputs, theta1_given: Option<f64>) -> Result<Weather
         ));
         return Ok(report);
     };
+    let (theta0, ok) = curve.refine(exact, lw1, theta0)?;
+    refined &= ok;
     report.theta0_deg = Some(theta0.to_degrees());
     report.theta0_margin_deg = Some(theta0_limit - theta0.to_degrees());
     report.theta0_pass = theta0.to_degrees() <= theta0_limit;
-    if !report.theta0_pass {
+    if !report.theta0_pass && inputs.deck_immersion_deg == Some(0.0) {
+        report.reasons.push(format!(
+            "the deck edge is under water at equilibrium (deck-edge immersion angle 0°), so θ0 may not exceed 0.8·0° = 0°; θ0 = {:.2}°",
+            theta0.to_degrees()
+        ));
+    } else if !report.theta0_pass {
         report.reasons.push(format!(
             "θ0 = {:.2}° exceeds its limit {theta0_limit:.2}°",
             theta0.to_degrees()
@@ -638,8 +728,20 @@ fn evaluate(inputs: &WeatherInputs, theta1_given: Option<f64>) -> Result<Weather
         report.pass = false;
         return Ok(report);
     };
-    report.theta_lw2_deg = Some(theta_x.to_degrees());
+    // θc is sought on the interpolant from its own first intercept (where
+    // it is ≥ lw2), before that is refined on the exact curve.
     let theta_c = curve.first(&f2, theta_x, end, |v| v < 0.0);
+    let (theta_x, ok) = curve.refine(exact, lw2, theta_x)?;
+    refined &= ok;
+    report.theta_lw2_deg = Some(theta_x.to_degrees());
+    let theta_c = match theta_c {
+        Some(tc) => {
+            let (tc, ok) = curve.refine(exact, lw2, tc)?;
+            refined &= ok;
+            Some(tc)
+        }
+        None => None,
+    };
     report.theta_c_deg = theta_c.map(f64::to_degrees);
     let theta_f = inputs.flooding_angle_deg.map(f64::to_radians);
     let mut cands = vec![(50f64.to_radians(), Theta2Limit::Fifty)];
@@ -687,6 +789,7 @@ fn evaluate(inputs: &WeatherInputs, theta1_given: Option<f64>) -> Result<Weather
         ));
     }
     report.pass = report.areas_pass && report.theta0_pass;
+    report.intercepts_exact = exact.is_some() && refined;
     Ok(report)
 }
 

@@ -19,8 +19,17 @@ def booklet(path):
 
     The curves are numpy arrays: ``page["gz"]["heels_deg"]`` and
     ``page["gz"]["gz_m"]`` (NaN where the hull does not balance), the same
-    for ``page["gz_conventional"]``, and ``page["kn"]["kn_m"]`` (one row per
-    displacement). Raises ValueError on a bad file or loading.
+    for ``page["gz_conventional"]`` and, for a ship that lists or lolls,
+    ``page["gz_starboard"]`` (the negative heels, computed), and
+    ``page["kn"]["kn_m"]`` (one row per displacement).
+
+    Every condition has its page: one that fails says why in words in
+    ``page["failures"]`` (GM ≤ 0 and the angle of loll, the deck edge under
+    water and the freeboard, a criterion not met or not assessed), and one
+    that could not be judged at all has only ``condition``, ``pass`` (False),
+    ``failures`` and ``notes``. ``page["list_deg"]`` is the list or the angle
+    of loll (positive to port). Raises ValueError on a bad file or loading
+    (a tank overfilled, a loading heavier than the hull can float).
     """
     import numpy as np
 
@@ -30,9 +39,12 @@ def booklet(path):
         return np.array([np.nan if x is None else x for x in v], dtype=float)
 
     for p in b["pages"]:
-        for key in ("gz", "gz_conventional"):
-            p[key]["heels_deg"] = arr(p[key]["heels_deg"])
-            p[key]["gz_m"] = arr(p[key]["gz_m"])
+        if "kn" not in p:
+            continue
+        for key in ("gz", "gz_conventional", "gz_starboard"):
+            if p.get(key) is not None:
+                p[key]["heels_deg"] = arr(p[key]["heels_deg"])
+                p[key]["gz_m"] = arr(p[key]["gz_m"])
         kn = p["kn"]
         kn["heels_deg"] = arr(kn["heels_deg"])
         kn["displacements_t"] = arr(kn["displacements_t"])

@@ -367,7 +367,13 @@ def booklet(path: str) -> dict[str, Any]:
     KG_fluid), equilibrium, free-trim GZ curves with the liquids moving and by
     the conventional correction (numpy arrays `gz.heels_deg`, `gz.gz_m`, NaN
     where unbalanced), θf, deck immersion, IS Code 2.2 and 2.3 criteria, and KN
-    cross curves (`kn.kn_m`, one row per displacement). Raises ValueError."""
+    cross curves (`kn.kn_m`, one row per displacement). A ship that lists or
+    lolls has `gz_starboard` (negative heels, computed) and `list_deg`
+    (positive to port). Every condition has a page: `failures` says in words
+    why it fails (GM ≤ 0 and the angle of loll, the deck edge under water, a
+    criterion not met or not assessed); a page that could not be judged at
+    all holds only `condition`, `pass`, `failures` and `notes`. Raises
+    ValueError on a bad file (a loading heavier than the hull can float)."""
 
 def design(
     *,
