@@ -262,7 +262,8 @@ pub struct JudgedPage {
     /// IS Code Part A 2.2 on the exact curve (the verdict), on the judged
     /// side from the equilibrium heel.
     pub criteria: Vec<Criterion>,
-    /// IS Code Part A 2.2 on the conventional curve (to port, from 0).
+    /// IS Code Part A 2.2 on the conventional curve (to port, from its own
+    /// equilibrium heel when the list is to port, else from 0).
     pub criteria_conventional: Vec<Criterion>,
     /// IS Code Part A 2.3, when the ship has a `[wind]` and a `[weather]`
     /// and it could be assessed.
@@ -674,10 +675,16 @@ fn judge(
             orientation: o,
             side: 1.0,
         };
-        if h.len() < 2 {
+        // From its own equilibrium heel to port when the list is to port.
+        let from = if side > 0.0 {
+            equilibrium_heel(&h, &z, &exact, scale)?.unwrap_or(0.0)
+        } else {
+            0.0
+        };
+        if h.len() < 2 || h.last().is_none_or(|l| *l <= from) {
             vec![]
         } else {
-            imo_general_from(&h, &z, gm_conventional, theta_f, 0.0, Some(&exact))?
+            imo_general_from(&h, &z, gm_conventional, theta_f, from, Some(&exact))?
         }
     };
     if criteria.is_empty() {

@@ -25,6 +25,20 @@
 //! is extended by antisymmetry, GZ(−φ) = −GZ(φ), which needs GZ(0) = 0 (a
 //! loading with a transverse G must give the curve over negative heels); a
 //! curve that already covers negative heels is used as it is.
+//!
+//! **A list.** The curve is read with the wind heeling the ship towards
+//! positive heels (to leeward). For a ship listed by a transverse G, GZ(0)
+//! ≠ 0 and θ0 is the first heel, going up from 0 when GZ(0) ≤ lw1 (the list
+//! to leeward: θ0 lies above the list), going down when GZ(0) > lw1 (the
+//! list to windward, strong enough that the wind does not bring the ship
+//! upright: θ0 < 0), where GZ = lw1. θ0 and its limit are heels from the
+//! upright. The other side is the same criterion on G(φ) = −GZ(−φ); the
+//! caller ([`crate::exact`], the booklet) evaluates both and takes the
+//! worse, as the Code's wind may blow from either side.
+//!
+//! **Exact intercepts.** [`weather_criterion_exact`] refines θ0, the first
+//! intercept of lw2 and θc on the exact curve behind the table (see
+//! [`crate::exact`]); the areas stay the interpolant's integrals.
 
 use crate::error::{HydroError, Result, finite};
 use crate::exact::ExactCurve;
