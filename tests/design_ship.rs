@@ -318,28 +318,3 @@ fn the_wigley_family_fits_and_gm_follows_kg() {
     };
     assert!(hull_family(&quick(), &bad).is_err());
 }
-
-/// The figures of the report at a coarse scale (run by hand:
-/// `cargo test --release --test design_ship -- --ignored --nocapture`).
-#[test]
-#[ignore]
-fn figures() {
-    let t = std::time::Instant::now();
-    let o = DesignOptions {
-        grid: 9,
-        ..DesignOptions::default()
-    };
-    let d = capsize::design::design(&o).unwrap();
-    let sl = design_slices(&o, &[0.05, 0.2], &[40.0, 60.0], 5).unwrap();
-    let fam = hull_family(&o, &HullFamilyOptions::default()).unwrap();
-    println!("{}", d.report("figures"));
-    println!("{}", sl.report());
-    println!("{}", fam.report(&d));
-    let b = imo_options(GM, PHI_V);
-    let b = DesignOptions { grid: 9, ..b };
-    let db = capsize::design::design(&b).unwrap();
-    println!("{}", db.report("figures (b)"));
-    let slb = design_slices(&b, &[], &[45.0, 60.0], 5).unwrap();
-    println!("{}", slb.report());
-    println!("seconds {:.1}", t.elapsed().as_secs_f64());
-}
