@@ -221,7 +221,8 @@ pub(crate) fn with_phase(model: &Model, psi0_deg: Option<f64>) -> PyResult<Model
 /// With `reference=True` the unforced basin is also computed, for GIM.
 #[pyfunction]
 #[pyo3(signature = (model, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16,
-    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200, reference=true))]
+    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200, reference=true),
+    text_signature = "(model, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200, reference=True)")]
 #[allow(clippy::too_many_arguments)]
 fn basin(
     py: Python<'_>,
@@ -333,7 +334,8 @@ pub(crate) fn points_dict<'py>(
 /// `f`, `gim`, `lim`, `lim_normalized`, `safe_fraction` (one value per F).
 #[pyfunction]
 #[pyo3(signature = (model, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16,
-    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200))]
+    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200),
+    text_signature = "(model, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200)")]
 #[allow(clippy::too_many_arguments)]
 fn integrity_curve<'py>(
     py: Python<'py>,
@@ -371,7 +373,8 @@ fn integrity_curve<'py>(
 /// `gim`, `lim`, `lim_normalized`, `safe_fraction` of shape (len(f), len(omega)).
 #[pyfunction]
 #[pyo3(signature = (model, omegas, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16,
-    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200))]
+    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200),
+    text_signature = "(model, omegas, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200)")]
 #[allow(clippy::too_many_arguments)]
 fn integrity_map<'py>(
     py: Python<'py>,

@@ -409,7 +409,8 @@ impl PyModel {
     /// τ0 + kT. Capsize (terminal) at the hilltops or |x| ≥ `x_cap`.
     #[pyo3(signature = (y0=(0.0, 0.0), tau0=0.0, periods=50.0, tau_end=None, samples_per_period=64,
         stroboscopic=false, rtol=1e-8, atol=1e-10, rk4_steps=None, capsize=true, x_cap=None,
-        zero_crossings=false, thresholds=Vec::new()))]
+        zero_crossings=false, thresholds=Vec::new()),
+        text_signature = "($self, y0=(0.0, 0.0), tau0=0.0, periods=50.0, tau_end=None, samples_per_period=64, stroboscopic=False, rtol=1e-08, atol=1e-10, rk4_steps=None, capsize=True, x_cap=None, zero_crossings=False, thresholds=())")]
     #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
@@ -505,7 +506,8 @@ impl PyModel {
     /// periodic orbit `orbit_points` (period×2), `multipliers` (complex),
     /// `monodromy` (2×2), `stable`; for escape `escape_iteration`, `escape_tau`.
     #[pyo3(signature = (y0=(0.0, 0.0), tau0=0.0, iterations=2000, max_period=16, convergence=1e-6,
-        refine=true, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None))]
+        refine=true, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None),
+        text_signature = "($self, y0=(0.0, 0.0), tau0=0.0, iterations=2000, max_period=16, convergence=1e-06, refine=True, rtol=1e-08, atol=1e-10, capsize=True, x_cap=None)")]
     #[allow(clippy::too_many_arguments)]
     fn poincare<'py>(
         &self,
@@ -591,7 +593,8 @@ impl PyModel {
     /// (k×2) section points, and the flattened `section_value`, `section_x`,
     /// `section_xdot` for drawing the bifurcation diagram.
     #[pyo3(signature = (values, parameter="forcing", direction="both", y0=(0.0, 0.0), transient=300,
-        record=48, max_period=16, convergence=1e-6, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None))]
+        record=48, max_period=16, convergence=1e-6, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None),
+        text_signature = "($self, values, parameter=\"forcing\", direction=\"both\", y0=(0.0, 0.0), transient=300, record=48, max_period=16, convergence=1e-06, rtol=1e-08, atol=1e-10, capsize=True, x_cap=None)")]
     #[allow(clippy::too_many_arguments)]
     fn sweep<'py>(
         &self,

@@ -194,7 +194,8 @@ impl PyIntegrityStore {
     #[new]
     #[pyo3(signature = (path, model, omegas, forcings, map=true, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0),
         nx=101, nv=101, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None,
-        attractor_cycles=200))]
+        attractor_cycles=200),
+        text_signature = "(path, model, omegas, forcings, map=True, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200)")]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         py: Python<'_>,

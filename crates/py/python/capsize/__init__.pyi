@@ -6,7 +6,7 @@ y to port, z up; heel to port and trim by the bow are positive.
 
 import os
 import pathlib
-from typing import Any, Optional, Sequence
+from typing import Any, Optional, Sequence, final
 
 import numpy as np
 import numpy.typing as npt
@@ -26,6 +26,7 @@ class ComputationError(RuntimeError):
 class FileError(OSError):
     """A file capsize cannot read or write."""
 
+@final
 class Hull:
     """A closed, consistently oriented triangle-mesh hull in ship axes (m). Picklable."""
 
@@ -105,6 +106,7 @@ class Hull:
     def kn(self, volumes: Sequence[float], heels: Sequence[float]) -> npt.NDArray[np.float64]:
         """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
 
+@final
 class Ship:
     """A ship: a hull at a loading, with its roll inertia and damping (dicts in the ship file's tagged forms).
 
@@ -112,7 +114,7 @@ class Ship:
     {"kind": "gyradius_added", "kxx_m": k, "added_t_m2": dI} or {"kind": "period", "t_phi_s": T}.
     damping: {"kind": "zeta", "zeta": z, "d2": 0.0, "d3": 0.0}.
     """
-    def __init__(self, hull: Hull, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, rho: float = 1.025, inertia: Optional[dict[str, Any]] = None, damping: Optional[dict[str, Any]] = None) -> None: ...
+    def __new__(cls, hull: Hull, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, rho: float = 1.025, inertia: Optional[dict[str, Any]] = None, damping: Optional[dict[str, Any]] = None) -> "Ship": ...
     @staticmethod
     def from_file(path: str, condition: str | None = None) -> "Ship":
         """A ship from its TOML description file (as for `capsize diagram`): in its
@@ -140,6 +142,7 @@ class Ship:
     def warnings(self, axis: Optional[str] = None) -> list[str]:
         """Particulars that are implausible together."""
 
+@final
 class GzCurve:
     """A GZ curve: numpy arrays of its points and a summary dict. Picklable."""
 
@@ -161,6 +164,7 @@ class GzCurve:
     def summary(self) -> dict[str, Optional[float]]: ...
     def __len__(self) -> int: ...
 
+@final
 class FreeTrimCurve:
     """A free-trim GZ curve: numpy arrays (NaN where unbalanced) and a summary. Picklable."""
 
@@ -288,14 +292,15 @@ def design_map(
     energy line, or its diagram failed next to the admissible edge) or where it does not
     exist (no wedge lowest point; the one-harmonic values without one_harmonic)."""
 
+@final
 class DesignStore:
     """The resumable JSON-lines file of a design map (capsize.distributed.design_map's
     store): a header of the map's configuration (its options without max_iters) and one
     line per finished row (free: one a2 with all its a1; fixed energy: one design).
     Opening a file of another configuration raises OSError."""
 
-    def __init__(
-        self,
+    def __new__(
+        cls,
         path: str | os.PathLike[str],
         *,
         zeta: float = 0.1,
@@ -311,8 +316,8 @@ class DesignStore:
         grid: int = 21,
         energy: Optional[float] = None,
         integrity: Optional[float] = None,
-    omega_band: Optional[str] = None,
-    ) -> None: ...
+        omega_band: Optional[str] = None,
+    ) -> "DesignStore": ...
     @property
     def spec(self) -> str:
         """The map's configuration, the JSON of the header line (what the units read)."""

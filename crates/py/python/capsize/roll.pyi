@@ -4,7 +4,9 @@ import numpy as _np
 from numpy.typing import NDArray as _NDArray
 from typing import Optional as _Optional, Tuple as _Tuple, Dict as _Dict, Sequence as _Sequence, List as _List
 from . import Hull as _Hull
+from typing import final as _final
 
+@_final
 class Basin:
     """A safe basin on an nx x nv grid of initial conditions (cell centres). Picklable."""
     @property
@@ -90,12 +92,13 @@ def integrity_map(
 
 import pathlib as _pathlib
 
+@_final
 class IntegrityStore:
     """The resumable JSON-lines store of an integrity map or curve: the file
     `capsize integrity-map --out PREFIX` writes as PREFIX.jsonl. Opening a
     store of another configuration raises OSError (as the CLI refuses it)."""
-    def __init__(
-        self,
+    def __new__(
+        cls,
         path: "str | _pathlib.Path",
         model: Model,
         omegas: _Sequence[float],
@@ -112,7 +115,7 @@ class IntegrityStore:
         atol: float = 1e-10,
         x_cap: _Optional[_Tuple[float, float]] = None,
         attractor_cycles: int = 200,
-    ) -> None: ...
+    ) -> "IntegrityStore": ...
     @property
     def spec(self) -> str:
         """The JSON configuration of the store's header line (what the units read)."""
@@ -148,6 +151,7 @@ import numpy as _np
 from numpy.typing import NDArray as _NDArray
 from typing import Any as _Any, Dict as _Dict, List as _List, Optional as _Optional, Sequence as _Sequence, Tuple as _Tuple
 
+@_final
 class Model:
     """The scaled roll model x'' + 2 zeta x' + d2|x'|x' + d3 x'^3 + R(x) = B + F cos(Omega tau + psi0).
 
@@ -158,8 +162,8 @@ class Model:
     equation forced at F = 0.06, Omega = 0.85; the other families unforced, F = 0, Omega = 1).
     Bad input raises ``capsize.InputError`` (a ValueError).
     """
-    def __init__(self, coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
-                 psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> None: ...
+    def __new__(cls, coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
+                psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model: ...
     @staticmethod
     def escape(zeta: float = 0.05, forcing: float = 0.06, omega: float = 0.85, psi0_deg: float = 0.0,
                bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:

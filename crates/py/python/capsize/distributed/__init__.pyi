@@ -1,5 +1,6 @@
 """Integrity maps and curves, design maps, GZ sweeps and roll sweeps on a Dask cluster."""
 
+from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -8,19 +9,33 @@ import numpy.typing as npt
 from .. import Hull
 from ..roll import Model
 
+__all__ = [
+    "VersionMismatchError",
+    "Unit",
+    "connect",
+    "check_versions",
+    "default_points_per_task",
+    "integrity_map",
+    "integrity_curve",
+    "design_map",
+    "default_rows_per_task",
+    "gz_sweep",
+    "roll_sweeps",
+    "run_units",
+]
+
 TARGET_CELL_STEPS: float
 
 class VersionMismatchError(RuntimeError):
     """A worker runs another capsize version than this client."""
 
+@dataclass
 class Unit:
     """One task: func(*args, *results of deps) -> (payload, (pid, start, end)); keys it fills."""
     func: Callable[..., Tuple[Any, Tuple[int, float, float]]]
     args: Tuple[Any, ...]
-    deps: Tuple[int, ...]
-    keys: List[Any]
-    def __init__(self, func: Callable[..., Tuple[Any, Tuple[int, float, float]]], args: Tuple[Any, ...],
-                 deps: Tuple[int, ...] = ..., keys: List[Any] = ...) -> None: ...
+    deps: Tuple[int, ...] = ()
+    keys: List[Any] = field(default_factory=list)
 
 def connect(scheduler: Optional[str] = None, *, workers: Optional[int] = None,
             threads_per_worker: int = 1, timeout: float = 10.0) -> Any:
