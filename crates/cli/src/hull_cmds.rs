@@ -186,10 +186,14 @@ fn hydrostatics_table(table: &[capsize_hydro::Hydrostatics], heel: f64, trim: f6
 fn hydrostatics_block(h: &capsize_hydro::Hydrostatics) -> String {
     let opt = |v: Option<f64>| opt(v, 4);
     let mut out = String::new();
+    // The draught at the origin exists while |heel|, |trim| < 90°.
+    let draft = h.draft_m.map_or_else(
+        || "none (the waterplane is at 90° or more to the keel)".to_string(),
+        |t| format!("{t:.4} m"),
+    );
     outln!(
         out,
-        "draft T0            {} m   heel {:.3} deg   trim {:.3} deg",
-        opt(h.draft_m),
+        "draft T0            {draft}   heel {:.3} deg   trim {:.3} deg",
         h.heel_deg,
         h.trim_deg
     );
@@ -353,11 +357,17 @@ impl EquilibriumArgs {
         if self.json {
             return print_json(&e);
         }
-        let draft = opt(e.draft_m, 5);
+        // Equilibrium::draft_m is the water's height on the z axis: the
+        // draught only while |heel| < 90°.
+        let draft = match e.draft_m {
+            Some(t) if e.heel_deg.abs() < 90.0 => format!("draft T0 {t:.5} m"),
+            Some(t) => format!("water at z = {t:.5} m on the ship's z axis (inverted: no draught)"),
+            None => "no draft T0: the waterplane is parallel to the z axis".to_string(),
+        };
         let mut out = String::new();
         outln!(
             out,
-            "draft T0 {draft} m   heel {:.5} deg   trim {:.5} deg   ({} iterations, residual arm {:.2e} m, {})",
+            "{draft}   heel {:.5} deg   trim {:.5} deg   ({} iterations, residual arm {:.2e} m, {})",
             e.heel_deg,
             e.trim_deg,
             e.iterations,
@@ -861,14 +871,17 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
         );
         let s = &curve.summary;
         let opt = |v: Option<f64>| opt(v, 4);
-        outln!(
-            out,
-            "GZ_max {:.4} m at {:.2}°; vanishing angle {}",
-            s.gz_max_m,
-            s.angle_gz_max_deg,
-            s.angle_vanishing_deg
-                .map_or("beyond the curve".to_string(), |v| format!("{v:.2}°"))
-        );
+        match &s.note {
+            Some(note) if !s.positive_stability => outln!(out, "{note}"),
+            _ => outln!(
+                out,
+                "GZ_max {:.4} m at {:.2}°; vanishing angle {}",
+                s.gz_max_m,
+                s.angle_gz_max_deg,
+                s.angle_vanishing_deg
+                    .map_or("beyond the curve".to_string(), |v| format!("{v:.2}°"))
+            ),
+        }
         outln!(
             out,
             "areas 0–30° {}, 0–40° {}, 30–40° {} m.rad; GM0 {} m (upright)",
@@ -892,19 +905,26 @@ pub fn gz_chart(curve: &GzCurve, title: &str) -> LineChart {
             .collect::<Vec<_>>()
     };
     let s = &curve.summary;
-    let mut markers = vec![(
-        s.angle_gz_max_deg,
-        s.gz_max_m,
-        format!("GZ_max {:.3} m at {:.1}°", s.gz_max_m, s.angle_gz_max_deg),
-    )];
+    let mut markers = vec![];
+    if s.positive_stability {
+        markers.push((
+            s.angle_gz_max_deg,
+            s.gz_max_m,
+            format!("GZ_max {:.3} m at {:.1}°", s.gz_max_m, s.angle_gz_max_deg),
+        ));
+    }
     if let Some(v) = s.angle_vanishing_deg {
         markers.push((v, 0.0, format!("vanishing {v:.1}°")));
     }
     let area_label = |a: Option<f64>, name: &str| {
         a.map_or(name.to_string(), |a| format!("{name}: {a:.4} m·rad"))
     };
+    let title = match &s.note {
+        Some(note) if !s.positive_stability => format!("{title} ({note})"),
+        _ => title.to_string(),
+    };
     LineChart {
-        title: title.into(),
+        title,
         x_label: "heel φ (deg)".into(),
         y_label: "GZ (m)".into(),
         series: vec![Series::line("GZ", pts.clone(), 0)],

@@ -24,8 +24,33 @@ impl Hull {
     }
 
     /// Checks a loading built field by field: a volume this hull can float
-    /// and a finite centre of gravity.
+    /// and a finite centre of gravity no lower than the hull's lowest point.
+    ///
+    /// KG is G's height above z = 0, which is the keel only on the built-in
+    /// hulls; a mesh whose z = 0 lies above its keel takes a negative KG.
+    /// What is refused is G below the keel (the hull's lowest point): the
+    /// ship's mass lies inside or above its hull, never below it.
     pub fn check_load(&self, load: &crate::Loading) -> Result<()> {
+        self.check_load_any_g(load)?;
+        let keel = self.bounds().0.z;
+        let tol = 1e-9 * (self.bounds().1 - self.bounds().0).norm();
+        if load.g.z < keel - tol {
+            return Err(HydroError::InvalidParameter {
+                name: "KG",
+                reason: format!(
+                    "G at z = {} m is {} m below the keel (the hull's lowest point, z = {keel} m); \
+                     KG is measured from z = 0 and no mass lies below the hull",
+                    load.g.z,
+                    keel - load.g.z
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// [`Hull::check_load`] without the keel check, for reference loadings
+    /// such as the KN curves' G at the origin.
+    pub(crate) fn check_load_any_g(&self, load: &crate::Loading) -> Result<()> {
         self.check_volume(load.volume)?;
         for k in 0..3 {
             crate::error::finite("centre of gravity", load.g[k])?;

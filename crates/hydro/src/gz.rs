@@ -57,6 +57,15 @@ pub struct GzSummary {
     /// GM0 (m), when the curve holds φ = 0: from the upright waterplane
     /// (KM_T − KG) for a hull's curve, else the interpolant's slope at 0.
     pub gm0_m: Option<f64>,
+    /// Whether GZ is positive anywhere over positive heel. `false` means the
+    /// curve has no positive stability: GZ_max and its angle then only name
+    /// the least negative sample, and [`GzSummary::note`] says so.
+    #[serde(default)]
+    pub positive_stability: bool,
+    /// What the numbers above cannot say in themselves (no positive
+    /// stability), in words; `None` when there is nothing to add.
+    #[serde(default)]
+    pub note: Option<String>,
 }
 
 /// A GZ curve with its summary.
@@ -102,6 +111,18 @@ impl Hull {
         heels_deg: &[f64],
         trim_deg: f64,
     ) -> Result<GzCurve> {
+        self.check_load(load)?;
+        self.gz_fixed_trim_any_g(load, heels_deg, trim_deg)
+    }
+
+    /// [`Hull::gz_fixed_trim`] for any finite G, below the keel too (the
+    /// KN curves put G at the origin, whatever the mesh's datum).
+    fn gz_fixed_trim_any_g(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        trim_deg: f64,
+    ) -> Result<GzCurve> {
         check_heels(heels_deg)?;
         finite("trim", trim_deg)?;
         if trim_deg.abs() >= 90.0 {
@@ -110,7 +131,7 @@ impl Hull {
                 reason: format!("must be within ±90 deg, got {trim_deg}"),
             });
         }
-        self.check_load(load)?;
+        self.check_load_any_g(load)?;
         let theta = trim_deg.to_radians();
         // March outward from the heel nearest zero, warm-starting the offset.
         let mut points: Vec<Option<GzPoint>> = vec![None; heels_deg.len()];
@@ -190,7 +211,7 @@ impl Hull {
             .map(|&v| {
                 let load = Loading::from_volume(v, Vec3::zeros())?;
                 Ok(self
-                    .gz_fixed_trim(&load, heels_deg, 0.0)?
+                    .gz_fixed_trim_any_g(&load, heels_deg, 0.0)?
                     .points
                     .iter()
                     .map(|p| p.gz_m)
@@ -317,6 +338,15 @@ pub fn summarise(heels: &[f64], gz: &[f64]) -> GzSummary {
         // Values within round-off of zero count as zero (GZ(180°) of an
         // upright-symmetric hull is 1e-16, not exactly 0).
         let zero = 1e-9 * gz.iter().fold(0.0f64, |a, g| a.max(g.abs()));
+        s.positive_stability = best_y > zero;
+        if !s.positive_stability {
+            let (a, b) = (heels[pos[0]], heels[pos[pos.len() - 1]]);
+            s.note = Some(format!(
+                "no positive stability: GZ ≤ 0 at every heel from {}° to {}°",
+                a.to_degrees(),
+                b.to_degrees()
+            ));
+        }
         s.angle_vanishing_deg = (imax..heels.len() - 1)
             .find(|&i| gz[i] > zero && gz[i + 1] <= zero)
             .map(|i| {
