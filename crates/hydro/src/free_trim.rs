@@ -587,13 +587,12 @@ impl Hull {
             // GM0 is GM_T of the upright (heel 0) waterplane, not the
             // sampled curve's slope at 0.
             summary.gm0_m = None;
-            if let Some(p) = points[a..=b].iter().find(|p| p.heel_deg == 0.0) {
-                if let (Some(t), Some(phi), Some(theta)) =
+            if let Some(p) = points[a..=b].iter().find(|p| p.heel_deg == 0.0)
+                && let (Some(t), Some(phi), Some(theta)) =
                     (p.draft_m, p.analytic_heel_deg, p.analytic_trim_deg)
-                {
-                    let plane = Waterplane::from_draft_heel_trim(t, phi, theta)?;
-                    summary.gm0_m = load.hydrostatics(&self.submerged(&plane), 1.0)?.gmt_m;
-                }
+            {
+                let plane = Waterplane::from_draft_heel_trim(t, phi, theta)?;
+                summary.gm0_m = load.hydrostatics(&self.submerged(&plane), 1.0)?.gmt_m;
             }
         }
         let mut gaps = vec![];
