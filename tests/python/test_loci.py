@@ -143,12 +143,18 @@ def test_cli_hull_model_is_the_python_chain():
     hull = capsize.Hull.from_spec(spec)
     eq = hull.equilibrium(volume=2776.7, kg=4.9)
     gz = hull.gz_curve(np.arange(0.0, 181.0), volume=2776.7, kg=4.9, trim=eq["trim_deg"])
-    m = roll.Model.from_gz(gz.heel_deg, gz.gz_m, eq["hydrostatics"]["gmt_m"], zeta=0.05)
+    # At the (upright) equilibrium GZ is zero by definition: the sampled
+    # value there is rounding only, and the roll table sets it to 0 exactly.
+    assert abs(gz.gz_m[0]) < 1e-12
+    gz_m = gz.gz_m.copy()
+    gz_m[0] = 0.0
+    m = roll.Model.from_gz(gz.heel_deg, gz_m, eq["hydrostatics"]["gmt_m"], zeta=0.05)
     py = roll.melnikov(m, [0.8], phi_v_deg=62.0)
     # Hull.roll_table is the table of that chain, with GM_T at equilibrium.
     t = hull.roll_table(kg=4.9, volume=2776.7)
     assert isinstance(t["gz_m"], np.ndarray) and t["heel_deg"].shape == (181,)
-    assert np.array_equal(t["gz_m"], gz.gz_m) and t["gm_m"] == eq["hydrostatics"]["gmt_m"]
+    assert t["gz_m"][0] == 0.0
+    assert np.array_equal(t["gz_m"], gz_m) and t["gm_m"] == eq["hydrostatics"]["gmt_m"]
     # Model.from_hull is the same chain in one call.
     mh = roll.Model.from_hull(hull, kg=4.9, volume=2776.7)
     for x in np.linspace(-1.4, 1.4, 29):

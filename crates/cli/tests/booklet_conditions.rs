@@ -3,17 +3,8 @@
 //! condition of negative GM and one with the deck edge under water, writes
 //! every page and exits 0; the FAIL pages say why in words.
 
-use std::process::{Command, Output};
-
-const BIN: &str = env!("CARGO_BIN_EXE_capsize");
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(std::env::temp_dir())
-        .output()
-        .expect("run capsize")
-}
+mod common;
+use common::run;
 
 fn example() -> String {
     std::fs::read_to_string(concat!(

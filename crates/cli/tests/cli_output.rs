@@ -4,29 +4,13 @@
 //! precision).
 
 mod common;
+use common::{BIN, run, stderr, stdout};
 
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Output, Stdio};
 
-const BIN: &str = env!("CARGO_BIN_EXE_capsize");
 /// A 40 × 10 × 10 m box; volume 2000 m³ floats it at 5 m (KB 2.5, BM 5/3).
 const BOX: &str = "box:L=40,B=10,D=10";
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(std::env::temp_dir())
-        .output()
-        .expect("run capsize")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
 
 /// Asserts a refusal: exit 1 and one line `capsize: error: ...` holding `what`.
 fn refused(args: &[&str], what: &str) {
@@ -550,10 +534,7 @@ fn design_writes_its_report_and_maps_and_refuses_bad_input() {
 
 #[test]
 fn version_names_the_release_and_the_commit() {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_capsize"))
-        .arg("--version")
-        .output()
-        .unwrap();
+    let out = Command::new(BIN).arg("--version").output().unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
     let expected = format!("capsize {} (commit ", env!("CARGO_PKG_VERSION"));

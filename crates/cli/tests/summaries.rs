@@ -3,19 +3,11 @@
 //! half-empty draught; G below the keel is refused; the free-trim GM0 is
 //! the upright GM_T, not the sampled slope.
 
-use std::process::{Command, Output};
+mod common;
+use common::run;
 
-const BIN: &str = env!("CARGO_BIN_EXE_capsize");
 /// A 40 × 10 × 10 m box; volume 2000 m³ floats it at 5 m (KB 2.5, BM 5/3).
 const BOX: &str = "box:L=40,B=10,D=10";
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(std::env::temp_dir())
-        .output()
-        .expect("run capsize")
-}
 
 fn ok(args: &[&str]) -> String {
     let o = run(args);

@@ -1,6 +1,31 @@
-//! Fixtures shared by the CLI's integration tests.
+//! Fixtures shared by the CLI's integration tests: running the binary, its
+//! output as text, and a wall-sided GZ table.
+#![allow(dead_code)]
 
 use std::path::Path;
+use std::process::{Command, Output};
+
+/// The `capsize` binary under test.
+pub const BIN: &str = env!("CARGO_BIN_EXE_capsize");
+
+/// Runs `capsize ARGS` in the temporary folder.
+pub fn run(args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(std::env::temp_dir())
+        .output()
+        .expect("run capsize")
+}
+
+/// The standard output as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// The standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
 
 /// Writes a `heel_deg,gz_m` table of a wall-sided box to `path`:
 /// GZ = sin φ (GM + BM/2·tan² φ), every 5° from 0° to `last_deg`, then a
