@@ -39,24 +39,12 @@ impl PyModel {
     }
 }
 
-/// The model of Python's keywords: a [`ModelSpec`] with `restoring`.
-#[allow(clippy::too_many_arguments)]
-fn build(
-    restoring: RestoringSpec,
-    zeta: f64,
-    forcing: f64,
-    omega: f64,
-    psi0_deg: f64,
-    bias: f64,
-    d2: f64,
-    d3: f64,
-) -> PyResult<PyModel> {
-    spec(restoring, zeta, forcing, omega, psi0_deg, bias, d2, d3)
-        .build()
-        .map(PyModel::from_model)
-        .map_err(capsize_err)
+/// The model of a [`ModelSpec`].
+fn build(spec: ModelSpec) -> PyResult<PyModel> {
+    spec.build().map(PyModel::from_model).map_err(capsize_err)
 }
 
+/// The [`ModelSpec`] of Python's keywords, with `restoring`.
 #[allow(clippy::too_many_arguments)]
 fn spec(
     restoring: RestoringSpec,
@@ -150,7 +138,7 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        build(
+        build(spec(
             RestoringSpec::Poly { coeffs },
             zeta,
             forcing,
@@ -159,7 +147,7 @@ impl PyModel {
             bias,
             d2,
             d3,
-        )
+        ))
     }
 
     /// The escape equation R(x) = x − x².
@@ -175,7 +163,7 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        build(
+        build(spec(
             RestoringSpec::Escape,
             zeta,
             forcing,
@@ -184,7 +172,7 @@ impl PyModel {
             bias,
             d2,
             d3,
-        )
+        ))
     }
 
     /// The symmetric cubic R(x) = x − x³.
@@ -200,7 +188,7 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        build(
+        build(spec(
             RestoringSpec::Cubic,
             zeta,
             forcing,
@@ -209,7 +197,7 @@ impl PyModel {
             bias,
             d2,
             d3,
-        )
+        ))
     }
 
     /// The seventh-order family of [SCT] x + a1x³ − a2x⁵ + (−1−a1+a2)x⁷.
@@ -227,7 +215,7 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        build(
+        build(spec(
             RestoringSpec::Seventh { a1, a2 },
             zeta,
             forcing,
@@ -236,7 +224,7 @@ impl PyModel {
             bias,
             d2,
             d3,
-        )
+        ))
     }
 
     /// A general polynomial R(x) = Σ coeffs[k]·x^k.
@@ -274,7 +262,7 @@ impl PyModel {
         d2: f64,
         d3: f64,
     ) -> PyResult<Self> {
-        build(
+        build(spec(
             RestoringSpec::Gz {
                 file: None,
                 heel_deg,
@@ -288,7 +276,7 @@ impl PyModel {
             bias,
             d2,
             d3,
-        )
+        ))
     }
 
     /// The roll model of a hull at a loading: its GZ curve every degree over
