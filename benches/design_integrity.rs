@@ -9,8 +9,8 @@
 //! is `capsize design --grid 41 --integrity` (its `map_seconds`).
 
 use capsize::design::DesignMap;
+use capsize::design::integrity::{IntegrityOptions, integrity_criterion};
 use capsize::design::{DesignOptions, admissible, design_model};
-use capsize::design_integrity::{IntegrityOptions, integrity_criterion};
 use capsize::roll::melnikov::Melnikov;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::time::{Duration, Instant};

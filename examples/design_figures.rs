@@ -4,7 +4,7 @@
 //! markdown. Run by hand: `cargo run --release --example design_figures`.
 
 use capsize::design::{Constraint, DesignOptions, design};
-use capsize::design_ship::{HullFamilyOptions, design_slices, hull_family};
+use capsize::design::{HullFamilyOptions, design_slices, hull_family};
 
 fn main() -> capsize::Result<()> {
     let t = std::time::Instant::now();

@@ -6,8 +6,8 @@
 //! - [`ship`]: a [`Ship`] (hull, loading, roll inertia and damping);
 //! - [`restoring`]: the one bridge from hull to the roll equation's R(x);
 //! - [`diagram`]: the [`CapsizeDiagram`] of a roll model;
-//! - [`design`]: the criteria of [SCT] over restoring-curve designs, and their optima;
-//! - [`design_ship`]: constraint (b) (IS Code 2.2 at a ship scale), slices in ζ and φ_v, and a hull family on the design maps;
+//! - [`design`]: the criteria of [SCT] over restoring-curve designs, and their optima,
+//!   with constraint (b) (IS Code 2.2 at a ship scale), slices in ζ and φ_v, and a hull family on the design maps;
 //! - [`waves`]: from (Ω, F) to wave period and height;
 //! - [`spec`]: requests as data (hull, roll model, …), one `build()` each;
 //! - [`ship_file`]: the TOML ship description;
@@ -23,9 +23,6 @@ pub use capsize_roll as roll;
 pub mod booklet;
 pub mod demo;
 pub mod design;
-pub mod design_band;
-pub mod design_integrity;
-pub mod design_ship;
 pub mod diagram;
 pub mod error;
 pub mod fit;

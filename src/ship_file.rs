@@ -28,12 +28,12 @@
 //!
 //! Unknown keys and missing fields are errors that name the key and line.
 
-use crate::booklet::{BookletOptions, WeatherSection};
 use crate::diagram::DiagramOptions;
 use crate::error::{CapsizeError, Result};
 use crate::loading::{ConditionSpec, Lightship, LoadingCondition, ShipTank};
 use crate::ship::{RollDamping, RollInertia, Ship, ShipLoading};
 use crate::spec::HullSpec;
+use crate::spec::booklet::{BookletOptions, WeatherSection};
 use crate::spec::hull::resolve;
 use capsize_hydro::openings::Opening;
 use capsize_hydro::wind::Wind;

@@ -385,7 +385,7 @@ fn breaking_band_of_the_melnikov_area_matches_the_closed_form() {
         omega_max: 3.2,
         omega_points: 30,
         one_harmonic: false,
-        omega_band: capsize::design_band::OmegaBand::Breaking,
+        omega_band: capsize::design::band::OmegaBand::Breaking,
         ..DesignOptions::default()
     };
     let (zeta, phi_v) = (opts.zeta, opts.phi_v_deg.to_radians());
@@ -439,7 +439,7 @@ fn breaking_band_of_the_melnikov_area_matches_the_closed_form() {
         -1.0,
         0.0,
         &DesignOptions {
-            omega_band: capsize::design_band::OmegaBand::Given,
+            omega_band: capsize::design::band::OmegaBand::Given,
             ..opts.clone()
         },
     )
@@ -458,7 +458,7 @@ fn breaking_band_falls_back_to_the_given_ends_without_a_crossing() {
         omega_max: 1.6,
         omega_points: 8,
         one_harmonic: false,
-        omega_band: capsize::design_band::OmegaBand::Breaking,
+        omega_band: capsize::design::band::OmegaBand::Breaking,
         ..DesignOptions::default()
     };
     let phi_v = opts.phi_v_deg.to_radians();
@@ -471,7 +471,7 @@ fn breaking_band_falls_back_to_the_given_ends_without_a_crossing() {
         -1.0,
         0.0,
         &DesignOptions {
-            omega_band: capsize::design_band::OmegaBand::Given,
+            omega_band: capsize::design::band::OmegaBand::Given,
             ..opts
         },
     )
@@ -482,7 +482,7 @@ fn breaking_band_falls_back_to_the_given_ends_without_a_crossing() {
 
 #[test]
 fn breaking_wedge_band_is_where_its_grid_crosses_the_line() {
-    use capsize::design_band::wedge_band;
+    use capsize::design::band::wedge_band;
     // A V-shaped Ak_w (F = Ak·Ω²/φ_v) crossing π/7 at Ω = 0.75 and 1.25.
     let phi_v = 1.0;
     let akb = std::f64::consts::PI / 7.0;

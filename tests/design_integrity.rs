@@ -2,10 +2,10 @@
 //! `capsize integrity` (the roll crate's `integrity_sweep`), its threshold
 //! refused outside (0, 1], and its place in maps, optima and the report.
 
-use capsize::design::{Criterion, DesignOptions, design, design_scores};
-use capsize::design_integrity::{
+use capsize::design::integrity::{
     IntegrityOmegas, IntegrityOptions, integrity_threshold, interpolate,
 };
+use capsize::design::{Criterion, DesignOptions, design, design_scores};
 use capsize::roll::Model;
 use capsize::roll::basin::Monitor;
 use capsize::roll::integrity::{IntegrityPoint, integrity_sweep};

@@ -1,4 +1,4 @@
-//! Constraint (b), the slices and the hull family of `capsize::design_ship`,
+//! Constraint (b), the slices and the hull family of `capsize::design` (imo, slices, hull_family),
 //! checked by independent routes: the IS Code areas as closed-form
 //! integrals of the polynomial GZ, the exact scaling of Ak with φ_v and of
 //! the Melnikov threshold with ζ, and GM = KM − KG across KGs.
@@ -6,7 +6,7 @@
 use capsize::design::{
     Constraint, Criterion, DesignMap, DesignOptions, a2_max, admissible, design_scores,
 };
-use capsize::design_ship::{
+use capsize::design::{
     HullFamilyOptions, SliceParameter, design_slices, hull_family, imo_criteria, meets_imo,
 };
 
@@ -198,7 +198,7 @@ fn the_map_under_b_scores_only_feasible_designs() {
     o.one_harmonic = false;
     let map = DesignMap::unscored(&o).unwrap();
     assert!(map.constraint.starts_with("(b)"));
-    let feasible = capsize::design_ship::feasible(&o, &map.points);
+    let feasible = capsize::design::feasible(&o, &map.points);
     let i_in = feasible.iter().position(|&f| f).unwrap();
     let i_out = map
         .points

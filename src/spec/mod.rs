@@ -11,8 +11,10 @@
 //! - [`initial_trim_deg`]: the initial trim θ0 of free-trim curves;
 //! - [`run`]: the integration settings of roll runs (RK4 step, capsize
 //!   stop, event names);
-//! - [`read_pairs`]: tables of two numbers a row.
+//! - [`read_pairs`]: tables of two numbers a row;
+//! - [`booklet`]: the booklet's request and the ship's weather particulars.
 
+pub mod booklet;
 pub mod hull;
 pub mod model;
 pub mod pairs;

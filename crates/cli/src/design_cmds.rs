@@ -5,9 +5,9 @@
 use crate::CliResult;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
+use capsize::design::integrity::{IntegrityOmegas, IntegrityOptions};
 use capsize::design::{Constraint, Criterion, Design, DesignOptions, design_map, optimise};
-use capsize::design_integrity::{IntegrityOmegas, IntegrityOptions};
-use capsize::design_ship::{HullFamily, HullFamilyOptions, design_slices, feasible, hull_family};
+use capsize::design::{HullFamily, HullFamilyOptions, design_slices, feasible, hull_family};
 use clap::Args;
 use plotters::style::RGBColor;
 use serde_json::json;
@@ -203,8 +203,8 @@ impl DesignArgs {
                         optima: s.optima.clone(),
                     };
                     let tag = match s.parameter {
-                        capsize::design_ship::SliceParameter::Zeta => "zeta",
-                        capsize::design_ship::SliceParameter::PhiV => "phi_v",
+                        capsize::design::SliceParameter::Zeta => "zeta",
+                        capsize::design::SliceParameter::PhiV => "phi_v",
                     };
                     for (k, c) in criteria.iter().enumerate() {
                         let path = out.join(format!("slice_{tag}_{}_{}.png", s.value, c.name()));

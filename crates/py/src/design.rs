@@ -100,7 +100,7 @@ fn design_options(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResu
         // The integrity criterion at this GIM threshold, its other
         // settings the defaults.
         integrity: get::<f64>(kw, "integrity")?.map(|threshold| {
-            capsize::design_integrity::IntegrityOptions {
+            capsize::design::integrity::IntegrityOptions {
                 threshold,
                 ..Default::default()
             }
@@ -117,7 +117,7 @@ fn map_config(o: &DesignOptions) -> PyResult<Value> {
     if let Value::Object(m) = &mut v {
         m.remove("max_iters");
         // The default band leaves the keys of stores made before it unchanged.
-        if o.omega_band == capsize::design_band::OmegaBand::Given {
+        if o.omega_band == capsize::design::band::OmegaBand::Given {
             m.remove("omega_band");
         }
     }
@@ -503,7 +503,7 @@ fn design_imo_criteria<'py>(
     gm_m: f64,
     phi_v_deg: f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let c = capsize::design_ship::imo_criteria(a1, a2, gm_m, phi_v_deg).map_err(capsize_err)?;
+    let c = capsize::design::imo_criteria(a1, a2, gm_m, phi_v_deg).map_err(capsize_err)?;
     to_py(py, &c)
 }
 
@@ -549,7 +549,7 @@ fn design_slices<'py>(
     o.grid = grid;
     o.check().map_err(capsize_err)?;
     let s = py
-        .detach(|| capsize::design_ship::design_slices(&o, &zetas, &phi_vs_deg, grid))
+        .detach(|| capsize::design::design_slices(&o, &zetas, &phi_vs_deg, grid))
         .map_err(capsize_err)?;
     let d = to_py(py, &s)?;
     d.set_item("report", s.report())?;
@@ -571,15 +571,15 @@ fn hull_family<'py>(
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let o = design_options(options, &[&["zeta", "phi_v_deg", "omega_points"]])?;
-    let d = capsize::design_ship::HullFamilyOptions::default();
-    let fam = capsize::design_ship::HullFamilyOptions {
+    let d = capsize::design::HullFamilyOptions::default();
+    let fam = capsize::design::HullFamilyOptions {
         kgs_m,
         depths_m: depths_m.unwrap_or(d.depths_m.clone()),
         tabulated,
         ..d
     };
     let f = py
-        .detach(|| capsize::design_ship::hull_family(&o, &fam))
+        .detach(|| capsize::design::hull_family(&o, &fam))
         .map_err(capsize_err)?;
     to_py(py, &f)
 }

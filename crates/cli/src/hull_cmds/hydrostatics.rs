@@ -1,0 +1,307 @@
+//! `capsize hydrostatics`: one waterplane or a table over drafts, and the
+//! hydrostatic curves.
+
+use crate::CliResult;
+use crate::args::{FormatArgs, HullArgs};
+use crate::outln;
+use crate::output::{aligned_table, csv, fixed, opt, parse_range, print_json, print_text};
+use crate::plot::{Legend, LineChart, Panels, Series};
+use capsize_hydro::Waterplane;
+use capsize_hydro::math::Vec3;
+use clap::Args;
+
+/// `capsize hydrostatics`.
+#[derive(Args)]
+pub struct HydrostaticsArgs {
+    #[command(flatten)]
+    hull: HullArgs,
+    /// Draught at the origin T0 (m).
+    #[arg(long, required_unless_present = "drafts", conflicts_with = "drafts")]
+    draft: Option<f64>,
+    /// A table over drafts: `start:stop:step` or `t1,t2,...` (m).
+    #[arg(long)]
+    drafts: Option<String>,
+    /// Heel φ (deg, positive to port).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    heel: f64,
+    /// Trim θ (deg, positive by the bow).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    trim: f64,
+    /// KG (m), for GM_T, GM_L and MCT 1 cm.
+    #[arg(long)]
+    kg: Option<f64>,
+    #[command(flatten)]
+    format: FormatArgs,
+}
+
+pub const HYDRO_COLUMNS: [&str; 14] = [
+    "draft_m",
+    "volume_m3",
+    "displacement_t",
+    "lcb_m",
+    "kb_m",
+    "waterplane_area_m2",
+    "lcf_m",
+    "bmt_m",
+    "bml_m",
+    "km_m",
+    "tpc_t_per_cm",
+    "wetted_surface_m2",
+    "gmt_m",
+    "mct1cm_tm_per_cm",
+];
+
+pub fn hydro_row(h: &capsize_hydro::Hydrostatics) -> Vec<f64> {
+    vec![
+        h.draft_m.unwrap_or(f64::NAN),
+        h.volume_m3,
+        h.displacement_t,
+        h.cob_m[0],
+        h.cob_m[2],
+        h.waterplane_area_m2,
+        h.cof_m[0],
+        h.bmt_m,
+        h.bml_m,
+        h.km_m,
+        h.tpc_t_per_cm,
+        h.wetted_surface_m2,
+        h.gmt_m.unwrap_or(f64::NAN),
+        h.mct1cm_tm_per_cm.unwrap_or(f64::NAN),
+    ]
+}
+
+impl HydrostaticsArgs {
+    pub fn run(self) -> CliResult {
+        let hull = self.hull.load()?;
+        let g = self.kg.map(|kg| Vec3::new(0.0, 0.0, kg));
+        let drafts = match (&self.drafts, self.draft) {
+            (Some(s), _) => parse_range(s)?,
+            (None, Some(t)) => vec![t],
+            (None, None) => unreachable!("clap requires one of --draft, --drafts"),
+        };
+        let table: Vec<_> = drafts
+            .iter()
+            .map(|&t| {
+                Waterplane::from_draft_heel_trim(t, self.heel, self.trim)
+                    .and_then(|plane| hull.hydrostatics(&plane, self.hull.rho(), g))
+                    .map_err(|e| format!("at draft {t} m: {e}"))
+            })
+            .collect::<Result<_, String>>()?;
+        if let Some(path) = &self.format.plot {
+            hydrostatic_curves(&table, &self.hull.hull).save(path)?;
+        }
+        if self.format.json {
+            if self.drafts.is_some() {
+                print_json(&table)
+            } else {
+                print_json(&table[0])
+            }
+        } else if self.format.csv {
+            print_text(&csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)))?;
+            Ok(())
+        } else if self.drafts.is_some() {
+            print_text(&hydrostatics_table(&table, self.heel, self.trim))
+        } else {
+            print_text(&hydrostatics_block(&table[0]))
+        }
+    }
+}
+
+/// The readable table over drafts at one heel and trim (deg, as given):
+/// one row per draft.
+fn hydrostatics_table(table: &[capsize_hydro::Hydrostatics], heel: f64, trim: f64) -> String {
+    let mut out = String::new();
+    outln!(out, "heel {heel} deg, trim {trim} deg");
+    // GM_T and MCT need KG: their columns only with --kg.
+    let with_g = table.iter().any(|h| h.gmt_m.is_some());
+    let rows: Vec<Vec<String>> = table
+        .iter()
+        .map(|h| {
+            let mut r = vec![
+                opt(h.draft_m, 3),
+                fixed(h.volume_m3, 2),
+                fixed(h.displacement_t, 2),
+                fixed(h.cob_m[0], 3),
+                fixed(h.cob_m[2], 3),
+                fixed(h.waterplane_area_m2, 2),
+                fixed(h.cof_m[0], 3),
+                fixed(h.bmt_m, 3),
+                fixed(h.km_m, 3),
+                fixed(h.kml_m, 2),
+                fixed(h.tpc_t_per_cm, 3),
+                fixed(h.wetted_surface_m2, 2),
+            ];
+            if with_g {
+                r.extend([opt(h.gmt_m, 3), opt(h.mct1cm_tm_per_cm, 3)]);
+            }
+            r
+        })
+        .collect();
+    let mut names = vec![
+        "T", "V", "Δ", "LCB", "KB", "A_WP", "LCF", "BM_T", "KM_T", "KM_L", "TPC", "S",
+    ];
+    let mut units = vec![
+        "m", "m3", "t", "m", "m", "m2", "m", "m", "m", "m", "t/cm", "m2",
+    ];
+    if with_g {
+        names.extend(["GM_T", "MCT 1cm"]);
+        units.extend(["m", "t.m/cm"]);
+    }
+    out.push_str(&aligned_table(&names, &units, &rows));
+    out
+}
+
+/// The readable block of one waterplane's hydrostatics.
+pub(super) fn hydrostatics_block(h: &capsize_hydro::Hydrostatics) -> String {
+    let opt = |v: Option<f64>| opt(v, 4);
+    let mut out = String::new();
+    // The draught at the origin exists while |heel|, |trim| < 90°.
+    let draft = h.draft_m.map_or_else(
+        || "none (the waterplane is at 90° or more to the keel)".to_string(),
+        |t| format!("{t:.4} m"),
+    );
+    outln!(
+        out,
+        "draft T0            {draft}   heel {:.3} deg   trim {:.3} deg",
+        h.heel_deg,
+        h.trim_deg
+    );
+    outln!(
+        out,
+        "volume V            {:.4} m3   displacement {:.4} t",
+        h.volume_m3,
+        h.displacement_t
+    );
+    outln!(
+        out,
+        "centre of buoyancy  ({:.4}, {:.4}, {:.4}) m",
+        h.cob_m[0],
+        h.cob_m[1],
+        h.cob_m[2]
+    );
+    outln!(out, "wetted surface      {:.4} m2", h.wetted_surface_m2);
+    outln!(
+        out,
+        "waterplane area     {:.4} m2   L_WL {:.4} m   B_WL {:.4} m",
+        h.waterplane_area_m2,
+        h.length_wl_m,
+        h.breadth_wl_m
+    );
+    outln!(
+        out,
+        "centre of flotation ({:.4}, {:.4}, {:.4}) m",
+        h.cof_m[0],
+        h.cof_m[1],
+        h.cof_m[2]
+    );
+    outln!(
+        out,
+        "J_xi, J_eta, D      {:.4}, {:.4}, {:.4} m4",
+        h.j_xi_m4,
+        h.j_eta_m4,
+        h.d_m4
+    );
+    outln!(
+        out,
+        "principal J1, J2    {:.4}, {:.4} m4 at {:.3} deg",
+        h.j_principal_m4[0],
+        h.j_principal_m4[1],
+        h.principal_angle_deg
+    );
+    outln!(out, "BM_T, BM_L          {:.4}, {:.4} m", h.bmt_m, h.bml_m);
+    outln!(out, "KM_T, KM_L          {:.4}, {:.4} m", h.km_m, h.kml_m);
+    outln!(
+        out,
+        "GM_T, GM_L          {}, {} m",
+        opt(h.gmt_m),
+        opt(h.gml_m)
+    );
+    outln!(
+        out,
+        "TPC                 {:.4} t/cm   MCT 1 cm {} t.m/cm",
+        h.tpc_t_per_cm,
+        opt(h.mct1cm_tm_per_cm)
+    );
+    out
+}
+
+/// The hydrostatic curves as naval architects draw them: the draught T
+/// up the side, each quantity in its own panel with its unit. MCT 1 cm
+/// needs KG; without it the panel shows KM_L.
+pub fn hydrostatic_curves(table: &[capsize_hydro::Hydrostatics], name: &str) -> Panels {
+    let col = |f: &dyn Fn(&capsize_hydro::Hydrostatics) -> Option<f64>| -> Vec<(f64, f64)> {
+        table
+            .iter()
+            .map(|h| (f(h).unwrap_or(f64::NAN), h.draft_m.unwrap_or(f64::NAN)))
+            .collect()
+    };
+    let drafts = table.iter().filter_map(|h| h.draft_m);
+    let (lo, hi) = drafts.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| {
+        (a.min(t), b.max(t))
+    });
+    let y_range = (lo < hi).then(|| {
+        let pad = 0.04 * (hi - lo);
+        (lo - pad, hi + pad)
+    });
+    let panel = |title: &str, unit: &str, series: Vec<Series>| LineChart {
+        title: title.into(),
+        x_label: unit.into(),
+        y_label: "draught T (m)".into(),
+        series,
+        y_range,
+        legend: Legend::LowerRight,
+        ..Default::default()
+    };
+    let with_mct = table.iter().any(|h| h.mct1cm_tm_per_cm.is_some());
+    let last = if with_mct {
+        panel(
+            "MCT 1 cm",
+            "MCT 1 cm (t·m/cm)",
+            vec![Series::line("", col(&|h| h.mct1cm_tm_per_cm), 7)],
+        )
+    } else {
+        panel(
+            "KM_L (MCT needs --kg)",
+            "KM_L (m)",
+            vec![Series::line("", col(&|h| Some(h.kml_m)), 7)],
+        )
+    };
+    Panels {
+        title: format!("Hydrostatic curves: {name}"),
+        cols: 3,
+        charts: vec![
+            panel(
+                "Displacement Δ",
+                "Δ (t)",
+                vec![Series::line("", col(&|h| Some(h.displacement_t)), 0)],
+            ),
+            panel(
+                "Vertical centres",
+                "height above base (m)",
+                vec![
+                    Series::line("KB", col(&|h| Some(h.cob_m[2])), 1),
+                    Series::dashed("KM_T", col(&|h| Some(h.km_m)), 2),
+                ],
+            ),
+            panel(
+                "Longitudinal centres",
+                "forward of x = 0 (m)",
+                vec![
+                    Series::line("LCB", col(&|h| Some(h.cob_m[0])), 3),
+                    Series::dashed("LCF", col(&|h| Some(h.cof_m[0])), 4),
+                ],
+            ),
+            panel(
+                "Waterplane area",
+                "A_WP (m²)",
+                vec![Series::line("", col(&|h| Some(h.waterplane_area_m2)), 5)],
+            ),
+            panel(
+                "Tonnes per cm immersion",
+                "TPC (t/cm)",
+                vec![Series::line("", col(&|h| Some(h.tpc_t_per_cm)), 6)],
+            ),
+            last,
+        ],
+    }
+}

@@ -1,0 +1,91 @@
+//! `capsize hydrostatics`, `equilibrium`, `gz`, `kn`, `criteria` and `scan`.
+
+use crate::CliResult;
+use capsize_hydro::Axis;
+use clap::Subcommand;
+
+mod criteria;
+mod equilibrium;
+mod gz;
+mod hydrostatics;
+mod kn;
+mod scan;
+
+pub use criteria::CriteriaArgs;
+pub use equilibrium::EquilibriumArgs;
+pub use gz::{GzArgs, gz_chart};
+pub use hydrostatics::{HYDRO_COLUMNS, HydrostaticsArgs, hydro_row, hydrostatic_curves};
+pub use kn::{KnArgs, gz_table_chart};
+pub use scan::ScanArgs;
+
+/// Hull commands.
+#[derive(Subcommand)]
+pub enum HullCommand {
+    /// Hydrostatics at one waterplane, or a table over drafts.
+    Hydrostatics(HydrostaticsArgs),
+    /// The free-floating equilibrium: draft, heel and trim.
+    Equilibrium(EquilibriumArgs),
+    /// The righting-arm (GZ) curve.
+    Gz(GzArgs),
+    /// KN cross curves for a list of displacements.
+    Kn(KnArgs),
+    /// The IMO 2008 IS Code general stability criteria.
+    Criteria(CriteriaArgs),
+    /// Azimuth scan: l_e, GZ and l_d against the trim (twist) at one heel.
+    Scan(ScanArgs),
+}
+
+impl HullCommand {
+    /// Runs the command.
+    pub fn run(self) -> CliResult {
+        match self {
+            Self::Hydrostatics(a) => a.run(),
+            Self::Equilibrium(a) => a.run(),
+            Self::Gz(a) => a.run(),
+            Self::Kn(a) => a.run(),
+            Self::Criteria(a) => a.run(),
+            Self::Scan(a) => a.run(),
+        }
+    }
+}
+
+/// The initial trim θ0 (deg) of `--initial-trim` ([`capsize::spec::initial_trim_deg`]).
+fn initial_trim(
+    given: Option<f64>,
+    hull: &capsize_hydro::Hull,
+    load: &capsize_hydro::Loading,
+    rho: f64,
+) -> Result<f64, Box<dyn std::error::Error + Send + Sync>> {
+    capsize::spec::initial_trim_deg(given, hull, load, rho).map_err(|e| match given {
+        Some(_) => format!("--initial-trim: {e}").into(),
+        None => e.into(),
+    })
+}
+
+/// The axes asked for.
+fn axes(s: &str) -> Result<Vec<Axis>, capsize_hydro::HydroError> {
+    if s == "all" {
+        Ok(vec![Axis::Fixed, Axis::X, Axis::Y, Axis::Z])
+    } else {
+        Ok(vec![s.parse()?])
+    }
+}
+
+fn axis_name(a: Axis) -> &'static str {
+    match a {
+        Axis::Fixed => "fixed trim",
+        Axis::X => "x' axis",
+        Axis::Y => "y axis",
+        Axis::Z => "z' axis (minimum stability)",
+    }
+}
+
+/// The axis as a CSV key: fixed, x, y or z.
+fn axis_key(a: Axis) -> &'static str {
+    match a {
+        Axis::Fixed => "fixed",
+        Axis::X => "x",
+        Axis::Y => "y",
+        Axis::Z => "z",
+    }
+}
