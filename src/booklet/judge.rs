@@ -125,7 +125,9 @@ pub(super) fn judge(
         |s: f64| -> Result<Option<f64>> { Ok(immersion(s, &geometry.deck_edge)?.map(|(a, _)| a)) };
     let flooding = flooding_on(side)?;
     let deck_immersion_deg = deck_on(side)?;
-    let freeboard_m = least_height(&geometry.deck_edge, &equilibrium_plane(&equilibrium)?);
+    let plane = equilibrium_plane(&equilibrium)?;
+    let freeboard_m = least_height(&geometry.deck_edge, &plane);
+    let draughts = draughts(hull, &plane, opts.perpendiculars_m, &opts.draught_marks);
     if let Some(f) = freeboard_m
         && f < 0.0
     {
@@ -261,6 +263,7 @@ pub(super) fn judge(
         JudgedPage {
             equilibrium,
             upright_trim_deg: upright.trim_deg,
+            draughts,
             gm_m: gm,
             gm_conventional_m: gm_conventional,
             freeboard_m,

@@ -28,14 +28,18 @@ use serde::Serialize;
 use std::path::Path;
 
 mod curve;
+mod draughts;
 mod judge;
 mod kn;
+mod limiting_kg;
 mod weather_page;
 
 use curve::*;
 pub use curve::{FreeTrimGz, HEEL_TOL_DEG};
+pub use draughts::{Draughts, MarkDraught, draughts};
 use judge::*;
 use kn::*;
+pub use limiting_kg::{KG_TOL_M, LimitingKg, LimitingKgPoint, limiting_kg};
 use weather_page::*;
 
 pub use crate::spec::booklet::{BookletOptions, WeatherSection};
@@ -140,6 +144,10 @@ pub struct JudgedPage {
     pub gm_m: f64,
     /// GM_T upright by the conventional correction, KM − KG_fluid (m).
     pub gm_conventional_m: f64,
+    /// The draughts at the equilibrium: at the perpendiculars, midships and
+    /// the marks, and the trim in metres; none when the ship lies on her
+    /// beam ends.
+    pub draughts: Option<Draughts>,
     /// The least freeboard to the deck edge at the equilibrium (m),
     /// negative when the deck edge is under water.
     pub freeboard_m: Option<f64>,
@@ -203,6 +211,12 @@ pub struct Booklet {
     pub openings: Vec<Opening>,
     /// One page per loading condition, every condition given.
     pub pages: Vec<ConditionPage>,
+    /// The limiting KG curve over the KN displacements (`[booklet]
+    /// limiting_kg`, on by default); none when not asked or it could not be
+    /// computed (then `limiting_kg_note` says why).
+    pub limiting_kg: Option<LimitingKg>,
+    /// Why the limiting KG curve is absent, when it was asked for.
+    pub limiting_kg_note: Option<String>,
 }
 
 impl Booklet {
@@ -267,6 +281,17 @@ pub fn booklet(file: &ShipFile, base: &Path) -> Result<Booklet> {
             },
         )
         .collect();
+    let (limiting, limiting_kg_note) = if opts.limiting_kg {
+        match limiting_kg(&hull, &geometry.openings, &kn_masses, file.hull.rho, &opts) {
+            Ok(l) => (Some(l), None),
+            Err(e) => (
+                None,
+                Some(format!("the limiting KG curve could not be computed: {e}")),
+            ),
+        }
+    } else {
+        (None, None)
+    };
     Ok(Booklet {
         name: file.name.clone(),
         hull_source: file.hull.source.clone(),
@@ -275,6 +300,8 @@ pub fn booklet(file: &ShipFile, base: &Path) -> Result<Booklet> {
         options: opts,
         openings: file.openings.clone(),
         pages,
+        limiting_kg: limiting,
+        limiting_kg_note,
     })
 }
 

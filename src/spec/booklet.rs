@@ -28,6 +28,32 @@ pub struct BookletOptions {
     /// 0.7 of the lightest condition to 1.1 of the heaviest.
     #[serde(default)]
     pub kn_displacements_t: Option<Vec<f64>>,
+    /// The aft and forward perpendiculars, x (m): the draughts aft and
+    /// forward are read there and midships between them. By default the
+    /// hull's own ends (its least and greatest x), and the booklet says so.
+    #[serde(default)]
+    pub perpendiculars_m: Option<[f64; 2]>,
+    /// Draught marks: a draught is read at each.
+    #[serde(default)]
+    pub draught_marks: Vec<DraughtMark>,
+    /// The limiting KG curve: whether to compute it (it balances a GZ curve
+    /// several times per displacement).
+    #[serde(default = "yes")]
+    pub limiting_kg: bool,
+}
+
+/// A draught mark: a name and its station x (m).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DraughtMark {
+    /// The mark's name, e.g. "forward port".
+    pub name: String,
+    /// Its station x (m, forward positive).
+    pub x_m: f64,
+}
+
+fn yes() -> bool {
+    true
 }
 
 fn axis_x() -> Axis {
@@ -51,6 +77,9 @@ impl Default for BookletOptions {
             heel_step_deg: one(),
             kn_heels_deg: kn_heels(),
             kn_displacements_t: None,
+            perpendiculars_m: None,
+            draught_marks: vec![],
+            limiting_kg: true,
         }
     }
 }
@@ -82,6 +111,19 @@ impl BookletOptions {
             && (d.is_empty() || d.iter().any(|v| !(v.is_finite() && *v > 0.0)))
         {
             return Err(bad("kn_displacements_t must be positive masses (t)".into()));
+        }
+        if let Some([a, f]) = self.perpendiculars_m
+            && !(a.is_finite() && f.is_finite() && a < f)
+        {
+            return Err(bad(format!(
+                "perpendiculars_m must be [aft, forward] with aft < forward, got [{a}, {f}]"
+            )));
+        }
+        if let Some(m) = self.draught_marks.iter().find(|m| !m.x_m.is_finite()) {
+            return Err(bad(format!(
+                "the draught mark \"{}\" needs a finite x_m, got {}",
+                m.name, m.x_m
+            )));
         }
         Ok(())
     }

@@ -198,6 +198,9 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
             list.abs()
         );
     }
+    if let Some(d) = &j.draughts {
+        draughts_markdown(s, d);
+    }
     s.push_str("| quantity | value |\n|---|---|\n");
     let rows: [(&str, String); 12] = [
         ("volume ∇ (m³)", format!("{:.3}", h.volume_m3)),
@@ -260,6 +263,7 @@ fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
         None => s.push_str("No positive stability: GZ is nowhere positive on the judged side.\n\n"),
     }
     let _ = writeln!(s, "![GZ](gz_{}.png)\n", k + 1);
+    gz_table(s, j);
     s.push_str("### IS Code 2008, Part A 2.2\n\n");
     criteria_table(s, &j.criteria, &j.criteria_conventional);
     s.push_str("\n### IS Code 2008, Part A 2.3 (weather criterion)\n\n");
@@ -414,6 +418,152 @@ lw1 = {:.5} m, lw2 = {:.5} m.\n",
     }
 }
 
+fn draughts_markdown(s: &mut String, d: &capsize::booklet::Draughts) {
+    let [a, f] = d.perpendiculars_m;
+    let _ = writeln!(
+        s,
+        "Draughts above the keel: aft {:.4} m (AP, x = {a:.3} m), midships {:.4} m, forward {:.4} m (FP, x = {f:.3} m); mean {:.4} m; trim {:.4} m by the {}{}.\n",
+        d.aft_m,
+        d.midships_m,
+        d.forward_m,
+        d.mean_m,
+        d.trim_m.abs(),
+        if d.trim_m >= 0.0 { "stern" } else { "head" },
+        if d.perpendiculars_given {
+            ""
+        } else {
+            " (no perpendiculars given: the hull's ends are taken)"
+        }
+    );
+    if !d.marks.is_empty() {
+        s.push_str("| draught mark | x (m) | draught (m) |\n|---|---|---|\n");
+        for m in &d.marks {
+            let _ = writeln!(s, "| {} | {:.3} | {:.4} |", m.name, m.x_m, m.draught_m);
+        }
+        s.push('\n');
+    }
+}
+
+/// The GZ curve as a table at every 5° of its heels (liquids moving, and
+/// the conventional correction beside).
+fn gz_table(s: &mut String, j: &JudgedPage) {
+    s.push_str("| heel (°) | GZ (m) | GZ, conventional FSM (m) | waterplane trim θ (°) |\n|---|---|---|---|\n");
+    for (i, p) in j.gz.curve.points.iter().enumerate() {
+        if (p.heel_deg / 5.0).fract().abs() > 1e-9 {
+            continue;
+        }
+        let conv = j.gz_conventional.gz_m.get(i).copied().flatten();
+        let _ = writeln!(
+            s,
+            "| {:.0} | {} | {} | {} |",
+            p.heel_deg,
+            opt(p.gz_m, 4),
+            opt(conv, 4),
+            if p.balanced {
+                opt(p.analytic_trim_deg, 3)
+            } else {
+                "unbalanced".into()
+            }
+        );
+    }
+    s.push('\n');
+}
+
+/// Every criterion of every condition: actual (margin) and verdict.
+fn criteria_summary(s: &mut String, b: &Booklet) {
+    let Some(first) = b.pages.iter().find_map(|p| p.judged.as_ref()) else {
+        return;
+    };
+    s.push_str("\n### Every criterion, every condition\n\nEach cell: the value found (its margin over the requirement) and the verdict.\n\n| criterion | required |");
+    for p in &b.pages {
+        let _ = write!(s, " {} |", p.condition.name);
+    }
+    s.push_str("\n|---|---|");
+    s.push_str(&"---|".repeat(b.pages.len()));
+    s.push('\n');
+    for (k, c0) in first.criteria.iter().enumerate() {
+        let _ = write!(s, "| 2.2 {} | {} {} |", c0.name, c0.required, c0.unit);
+        for p in &b.pages {
+            let cell = p.judged.as_ref().and_then(|j| j.criteria.get(k)).map_or(
+                "not judged".to_string(),
+                |c| {
+                    format!(
+                        "{} ({}) {}",
+                        opt(c.actual, 4),
+                        opt(c.margin, 4),
+                        pass(c.pass)
+                    )
+                },
+            );
+            let _ = write!(s, " {cell} |");
+        }
+        s.push('\n');
+    }
+    s.push_str("| 2.3 weather, b − a (m·rad) | ≥ 0 |");
+    for p in &b.pages {
+        let cell = match p.judged.as_ref().and_then(|j| j.weather.as_ref()) {
+            Some(w) => format!("{} {}", opt(w.code.area_margin_mrad, 5), pass(w.code.pass)),
+            None => "not judged".into(),
+        };
+        let _ = write!(s, " {cell} |");
+    }
+    s.push('\n');
+}
+
+/// The limiting KG curve and each condition's KG_fluid against it.
+fn limiting_kg_markdown(s: &mut String, b: &Booklet) {
+    s.push_str("\n## Limiting KG\n\n");
+    let Some(l) = &b.limiting_kg else {
+        let _ = writeln!(
+            s,
+            "{}",
+            b.limiting_kg_note.as_deref().map_or(
+                "Not asked for (`[booklet] limiting_kg = false`).".to_string(),
+                capitalised
+            )
+        );
+        return;
+    };
+    let _ = writeln!(
+        s,
+        "{} (free trim about the {:?} axis).\n",
+        capitalised(&l.basis),
+        l.axis
+    );
+    s.push_str("| Δ (t) | LCG (m) | KG_max (m) | GM_min (m) | governs |\n|---|---|---|---|---|\n");
+    for p in &l.points {
+        let _ = writeln!(
+            s,
+            "| {:.1} | {:.3} | {} | {} | {} |",
+            p.displacement_t,
+            p.lcg_m,
+            opt(p.kg_max_m, 4),
+            opt(p.gm_min_m, 4),
+            p.note.clone().or(p.governing.clone()).unwrap_or_default()
+        );
+    }
+    s.push_str(
+        "\n| condition | Δ (t) | KG_fluid (m) | KG_max at Δ (m) | |\n|---|---|---|---|---|\n",
+    );
+    for p in &b.pages {
+        let c = &p.condition;
+        let at = l.kg_max_at(c.displacement_t);
+        let _ = writeln!(
+            s,
+            "| {} | {:.2} | {:.4} | {} | {} |",
+            c.name,
+            c.displacement_t,
+            c.kg_fluid_m,
+            opt(at, 4),
+            match at {
+                Some(k) if c.kg_fluid_m <= k => "below the limit",
+                Some(_) => "above the limit",
+                None => "outside the curve",
+            }
+        );
+    }
+}
+
 fn markdown(b: &Booklet, ship: &Path) -> String {
     let mut s = format!(
         "# Stability booklet: {}\n\nShip file `{}`; hull `{}` ({} triangles), water ρ = {} t/m³. \
@@ -446,9 +596,11 @@ Every GZ curve has free trim; the liquids in the tanks move with the waterplane 
             pass(p.pass)
         );
     }
+    criteria_summary(&mut s, b);
     for (k, p) in b.pages.iter().enumerate() {
         page_markdown(&mut s, k, p);
     }
+    limiting_kg_markdown(&mut s, b);
     s
 }
 
