@@ -32,16 +32,22 @@ impl Hull {
     /// ship's mass lies inside or above its hull, never below it.
     pub fn check_load(&self, load: &crate::Loading) -> Result<()> {
         self.check_load_any_g(load)?;
+        self.check_g_above_keel(&load.g)
+    }
+
+    /// G not below the keel (the hull's lowest point), to a rounding
+    /// tolerance of 1e-9 of the hull's size.
+    pub(crate) fn check_g_above_keel(&self, g: &crate::math::Vec3) -> Result<()> {
         let keel = self.bounds().0.z;
         let tol = 1e-9 * (self.bounds().1 - self.bounds().0).norm();
-        if load.g.z < keel - tol {
+        if g.z < keel - tol {
             return Err(HydroError::InvalidParameter {
                 name: "KG",
                 reason: format!(
                     "G at z = {} m is {} m below the keel (the hull's lowest point, z = {keel} m); \
                      KG is measured from z = 0 and no mass lies below the hull",
-                    load.g.z,
-                    keel - load.g.z
+                    g.z,
+                    keel - g.z
                 ),
             });
         }

@@ -177,6 +177,7 @@ impl Hull {
             for k in 0..3 {
                 crate::error::finite("centre of gravity", g[k])?;
             }
+            self.check_g_above_keel(&g)?;
         }
         let s = self.submerged(plane);
         Hydrostatics::from_submerged(&s, rho, g)

@@ -343,3 +343,20 @@ fn loadings_and_planes_built_field_by_field_are_checked_too() {
         assert!(h.hydrostatics(&plane, 1.025, None).is_err(), "{plane:?}");
     }
 }
+
+#[test]
+fn hydrostatics_at_a_draught_refuse_g_below_the_keel() {
+    let hull = small_box();
+    let plane = capsize_hydro::Waterplane::from_draft_heel_trim(1.0, 0.0, 0.0).unwrap();
+    let keel = hull.bounds().0.z;
+    let below = hull.hydrostatics(&plane, 1.025, Some(Vec3::new(0.0, 0.0, keel - 0.5)));
+    assert!(
+        matches!(&below, Err(HydroError::InvalidParameter { name: "KG", .. })),
+        "{below:?}"
+    );
+    // At the keel itself and above, G is accepted and GM = KM − KG.
+    let at = hull
+        .hydrostatics(&plane, 1.025, Some(Vec3::new(0.0, 0.0, keel)))
+        .unwrap();
+    assert!((at.gmt_m.unwrap() - (at.km_m - keel)).abs() < 1e-12);
+}
