@@ -17,7 +17,8 @@ pub struct BookletArgs {
     /// The ship description (TOML): hull, lightship, tanks, loading
     /// conditions, openings, wind.
     ship: PathBuf,
-    /// The folder to write into: booklet.md, booklet.json and the plots.
+    /// The folder to write into: booklet.md, booklet.html (self-contained,
+    /// plots inline as SVG, for printing), booklet.json and the plots.
     #[arg(long, default_value = "booklet")]
     out: PathBuf,
 }
@@ -31,8 +32,10 @@ impl BookletArgs {
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         for (k, p) in b.pages.iter().enumerate() {
             if let Some(j) = &p.judged {
-                gz_chart(p, j).save(&self.out.join(format!("gz_{}.png", k + 1)))?;
-                kn_chart(p, j).save(&self.out.join(format!("kn_{}.png", k + 1)))?;
+                for ext in ["png", "svg"] {
+                    gz_chart(p, j).save(&self.out.join(format!("gz_{}.{ext}", k + 1)))?;
+                    kn_chart(p, j).save(&self.out.join(format!("kn_{}.{ext}", k + 1)))?;
+                }
             }
         }
         write_atomic(
@@ -41,6 +44,8 @@ impl BookletArgs {
         )?;
         let md = markdown(&b, &self.ship);
         write_atomic(&self.out.join("booklet.md"), md.as_bytes())?;
+        let html = crate::html::page(title(&b), &md, &self.out)?;
+        write_atomic(&self.out.join("booklet.html"), html.as_bytes())?;
         print_text(&summary(&b, &self.out))?;
         Ok(())
     }

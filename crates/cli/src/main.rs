@@ -9,6 +9,7 @@ mod demo_cmds;
 mod design_cmds;
 mod diagram_cmds;
 mod fit_cmds;
+mod html;
 mod hull_cmds;
 mod loci_cmds;
 mod output;

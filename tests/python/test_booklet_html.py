@@ -1,0 +1,115 @@
+"""The HTML booklet renders in headless Chromium: every condition's section,
+the summary and the limiting KG section are there, every plot is inline as
+SVG with its curves drawn, and the page loads nothing from outside."""
+
+import os
+import shutil
+import subprocess
+from html.parser import HTMLParser
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+_LOCAL = ROOT / "target/release/capsize"
+EXE = str(_LOCAL) if _LOCAL.exists() else (shutil.which("capsize") or str(_LOCAL))
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+
+SHIP = """
+name = "HTML barge"
+[hull]
+source = "box:L=60,B=12,D=8"
+[lightship]
+mass_t = 2500.0
+kg_m = 4.0
+[[openings]]
+name = "vent"
+x = 0.0
+y = 6.0
+z = 7.5
+[booklet]
+kn_displacements_t = [2000.0, 3000.0, 4000.0]
+draught_marks = [{ name = "midships port", x_m = 0.0 }]
+[[conditions]]
+name = "Light"
+[[conditions]]
+name = "Deck cargo"
+items = [{ name = "deck cargo", mass_t = 1200.0, x_m = 0.0, z_m = 12.0 }]
+"""
+
+
+class Dom(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.h2 = []
+        self.figures = 0
+        self.svg_in_figure = 0
+        self.paths_in_figure = 0
+        self.external = []
+        self._in_h2 = False
+        self._depth = 0
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "h2":
+            self._in_h2 = True
+            self.h2.append("")
+        if tag == "figure" and "data-plot" in a:
+            self.figures += 1
+            self._depth += 1
+        if self._depth and tag == "svg":
+            self.svg_in_figure += 1
+        if self._depth and tag in ("polyline", "path", "line"):
+            self.paths_in_figure += 1
+        for k in ("src", "href"):
+            if k in a and a[k] and not a[k].startswith("#"):
+                self.external.append(a[k])
+
+    def handle_endtag(self, tag):
+        if tag == "h2":
+            self._in_h2 = False
+        if tag == "figure" and self._depth:
+            self._depth -= 1
+
+    def handle_data(self, data):
+        if self._in_h2:
+            self.h2[-1] += data
+
+
+@pytest.mark.skipif(
+    CHROMIUM is None and not os.environ.get("CI"),
+    reason="Chromium is installed by .ci/run; not on this machine",
+)
+def test_the_html_booklet_renders_in_headless_chromium(tmp_path):
+    assert CHROMIUM, "CI must install chromium (see .ci/run)"
+    ship = tmp_path / "ship.toml"
+    ship.write_text(SHIP)
+    out = tmp_path / "booklet"
+    r = subprocess.run([EXE, "booklet", str(ship), "--out", str(out)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    page = out / "booklet.html"
+    assert page.exists()
+    r = subprocess.run(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--dump-dom", page.as_uri()],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert r.returncode == 0, r.stderr
+    dom = Dom()
+    dom.feed(r.stdout)
+    titles = [t.strip() for t in dom.h2]
+    # One section per condition (with its verdict) and the limiting KG.
+    assert any(t.startswith("1. Light") for t in titles), titles
+    assert any(t.startswith("2. Deck cargo") for t in titles), titles
+    assert "Limiting KG" in titles, titles
+    # Two plots per judged condition (GZ and KN), each an inline SVG with
+    # drawn curves, and nothing fetched from outside the page.
+    assert dom.figures == 4, dom.figures
+    assert dom.svg_in_figure == 4
+    assert dom.paths_in_figure > 8
+    assert dom.external == [], dom.external
+    text = r.stdout
+    assert "Every criterion, every condition" in text
+    assert "midships port" in text
+    assert "FAIL" in text and "PASS" in text
