@@ -310,3 +310,59 @@ tanks = [{ tank = "WB", level_m = 3.0 }]
     // The ballast page is judged as usual.
     assert!(b.pages[0].judged.is_some());
 }
+
+#[test]
+fn draughts_read_the_waterplane_and_the_mesh_repairs_are_listed() {
+    // Level box: T = Δ/(ρ·L·B) at every station, no trim.
+    let text = barge(0.0, BALLAST).replace(
+        "[booklet]\n",
+        "[booklet]\nperpendiculars_m = [-28.0, 28.0]\ndraught_marks = [{ name = \"fwd\", x_m = 25.0 }]\n",
+    );
+    let b = run(&text);
+    let p = &b.pages[0];
+    let t = p.condition.displacement_t / (RHO * L * B);
+    let d = judged(p).draughts.as_ref().unwrap();
+    assert!(d.perpendiculars_given);
+    for v in [
+        d.aft_m,
+        d.midships_m,
+        d.forward_m,
+        d.mean_m,
+        d.marks[0].draught_m,
+    ] {
+        assert!((v - t).abs() < 1e-9 * t, "{v} against {t}");
+    }
+    assert!(d.trim_m.abs() < 1e-9);
+    assert!(b.mesh_repairs.is_empty(), "{:?}", b.mesh_repairs);
+    // The same barge drawn in millimetres: the repair is listed and the
+    // draughts are the metre barge's.
+    let mm = text.replace(
+        "source = \"box:L=60,B=10,D=10,nx=6,ny=4,nz=5\"",
+        "source = \"box:L=60000,B=10000,D=10000,nx=6,ny=4,nz=5\"\nunits = \"mm\"",
+    );
+    assert_ne!(mm, text);
+    let b_mm = run(&mm);
+    assert!(
+        b_mm.mesh_repairs
+            .iter()
+            .any(|n| n.contains("mm") || n.contains("0.001")),
+        "{:?}",
+        b_mm.mesh_repairs
+    );
+    let d_mm = judged(&b_mm.pages[0]).draughts.as_ref().unwrap();
+    assert!((d_mm.aft_m - d.aft_m).abs() < 1e-9 * t);
+    // A trimmed waterplane: G moved aft trims the barge by the stern, the
+    // trim in metres is T_A − T_F, and the draught is linear along x.
+    let aft = barge(0.0, BALLAST).replace("kg_m = 4.0\n", "kg_m = 4.0\nlcg_m = -1.0\n");
+    let b = run(&aft);
+    let d = judged(&b.pages[0]).draughts.as_ref().unwrap().clone();
+    assert!(d.trim_m > 0.0, "{d:?}");
+    assert!((d.trim_m - (d.aft_m - d.forward_m)).abs() < 1e-12);
+    assert!((d.midships_m - 0.5 * (d.aft_m + d.forward_m)).abs() < 1e-9);
+    let theta = judged(&b.pages[0]).equilibrium.trim_deg.to_radians();
+    let [xa, xf] = d.perpendiculars_m;
+    assert!(
+        (d.trim_m - (xf - xa) * theta.tan().abs()).abs() < 1e-9,
+        "{d:?} θ {theta}"
+    );
+}

@@ -203,6 +203,11 @@ pub struct Booklet {
     pub hull_source: String,
     /// The hull's triangles.
     pub triangles: usize,
+    /// What was done to the hull's mesh as it was read (units, scaling,
+    /// welding, mirroring, the deck closed), in words.
+    pub mesh_repairs: Vec<String>,
+    /// Doubts about the mesh (e.g. an implausible size), in words.
+    pub mesh_warnings: Vec<String>,
     /// Water density ρ (t/m³).
     pub rho: f64,
     /// The options.
@@ -296,6 +301,8 @@ pub fn booklet(file: &ShipFile, base: &Path) -> Result<Booklet> {
         name: file.name.clone(),
         hull_source: file.hull.source.clone(),
         triangles: hull.triangle_count(),
+        mesh_repairs: hull.notes().to_vec(),
+        mesh_warnings: hull.warnings().to_vec(),
         rho: file.hull.rho,
         options: opts,
         openings: file.openings.clone(),

@@ -601,6 +601,17 @@ Every GZ curve has free trim; the liquids in the tanks move with the waterplane 
             pass(p.pass)
         );
     }
+    if b.mesh_repairs.is_empty() && b.mesh_warnings.is_empty() {
+        s.push_str("\nThe hull's mesh was used as read: nothing repaired.\n");
+    } else {
+        s.push_str("\n**The hull's mesh.**\n\n");
+        for n in &b.mesh_repairs {
+            let _ = writeln!(s, "- {}", capitalised(n));
+        }
+        for w in &b.mesh_warnings {
+            let _ = writeln!(s, "- Warning: {w}");
+        }
+    }
     criteria_summary(&mut s, b);
     for (k, p) in b.pages.iter().enumerate() {
         page_markdown(&mut s, k, p);
