@@ -84,10 +84,15 @@ impl Melnikov {
     /// The energy dissipated along the orbit, ∫h2·D(h2) dτ, less the bias's
     /// work |B·Δx| (never negative).
     pub fn dissipation(&self) -> f64 {
-        let d = self.damping.linear * self.i2
+        (self.orbit_dissipation() - (self.bias * self.separatrix.displacement()).abs()).max(0.0)
+    }
+
+    /// The energy dissipated along the orbit, ∫h2·D(h2) dτ, without the
+    /// bias's work.
+    pub fn orbit_dissipation(&self) -> f64 {
+        self.damping.linear * self.i2
             + self.damping.quadratic * self.i3
-            + self.damping.cubic * self.i4;
-        (d - (self.bias * self.separatrix.displacement()).abs()).max(0.0)
+            + self.damping.cubic * self.i4
     }
 
     /// |C(Ω)| = |∫h2 e^{iΩτ} dτ|.
