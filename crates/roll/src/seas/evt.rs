@@ -73,7 +73,7 @@ fn log_tail(xi: f64, sigma: f64, y: f64) -> f64 {
 /// The GPD log-likelihood ℓ(ξ, σ) of the excesses `y` (−∞ when a y lies
 /// outside the support or σ ≤ 0).
 pub fn log_likelihood(xi: f64, sigma: f64, y: &[f64]) -> f64 {
-    if !(sigma > 0.0) || !xi.is_finite() {
+    if sigma.is_nan() || sigma <= 0.0 || !xi.is_finite() {
         return f64::NEG_INFINITY;
     }
     let n = y.len() as f64;
@@ -183,7 +183,7 @@ impl GpdFit {
         let neg_profile = |theta: f64| {
             let k = k_of(theta);
             let s = scale_of(theta, k);
-            if !k.is_finite() || k < -1.0 || !(s > 0.0) {
+            if !k.is_finite() || k < -1.0 || s.is_nan() || s <= 0.0 {
                 f64::INFINITY
             } else {
                 s.ln() + 1.0 + k
@@ -257,7 +257,7 @@ impl GpdFit {
             let (s, c) = t.sin_cos();
             let xi = self.xi + r * l11 * c;
             let sigma = self.sigma + r * (l21 * c + l22 * s);
-            if !(sigma > 0.0) {
+            if sigma.is_nan() || sigma <= 0.0 {
                 continue;
             }
             let q = log_tail(xi, sigma, y).exp();

@@ -1,1 +1,672 @@
-//! The split-time method.
+//! The split-time method (Belenky, Weems, Lin, Pipiras, Sapsis, Ocean
+//! Engineering 292, 2024) for capsize rates too small to observe by direct
+//! simulation, generic over the excitation.
+//!
+//! The roll equation is ẍ + D(ẋ) + R(x) = B + f(τ), the model's restoring,
+//! damping and bias with its regular forcing replaced by an excitation
+//! f(τ) per realisation ([`Excitation`]). Capsize is x leaving the
+//! interval `bounds` (by default between the model's hilltops).
+//!
+//! - **Non-rare problem**: each realisation is integrated from rest by
+//!   fixed-step RK4 (step h); after the transient, every upcrossing of the
+//!   intermediate angle x_s is located (the root of the cubic Hermite
+//!   interpolant of x on the step, the roll rate v_u from the Hermite
+//!   interpolant of ẋ with the accelerations at both ends: O(h⁴) like the
+//!   steps). ν(x_s) = N_up / T, T the exposure (time at risk after the
+//!   transient, up to capsize or the end of the record).
+//! - **Rare problem**: at each upcrossing (τ_u, x_s, v_u), the trajectory
+//!   from (x_s, v) at τ_u in the same excitation *capsizes* if it leaves
+//!   `bounds` before it falls back below x_s (within `horizon`): every
+//!   capsize is then owed to exactly one upcrossing, the last before it.
+//!   The critical roll rate v_c is the boundary between the rates that
+//!   capsize and those that do not, by bisection on v ∈ [0, v_max]
+//!   ([`crate::numerics::bisect`]; capsize is taken as monotone in v). The
+//!   distance is d = v_u − v_c: capsize iff d > 0.
+//! - **Extrapolation**: the upper tail of d over the threshold u (the
+//!   (1 − q) quantile, q = `tail_fraction`) is fitted by a generalised
+//!   Pareto distribution ([`super::evt::GpdFit`]), and
+//!   P(capsize | upcrossing) = P(d > 0) = ζ_u·P_GPD(d > 0 | d > u),
+//!   ζ_u = n_u/N_up. When u ≥ 0 (capsize is not rare at this x_s) the
+//!   empirical fraction of d > 0 is used instead.
+//! - **Rate** λ = ν·P per unit τ (λ·ω0·3600 per hour). Its 95% interval
+//!   combines, in quadrature on the log scale (delta method, the parts
+//!   taken as independent), the Poisson interval of the upcrossing count
+//!   (Var ln ν = 1/N_up), the binomial one of ζ_u (Var ln ζ_u =
+//!   (1 − ζ_u)/n_u) and the GPD tail interval (its log half-widths, from
+//!   the Wald ellipse, each side separately).
+//!
+//! Only capsize to the side of x_s is estimated (x_s > 0 and the upper
+//! bound: a symmetric model capsizes to both sides, run it twice or
+//! double); capsizes to the other side still end a realisation's exposure.
+
+use super::evt::{GpdFit, Z_975};
+use crate::error::{Result, RollError, finite, positive};
+use crate::events::hilltops;
+use crate::model::Model;
+use crate::numerics::{bisect, bisect_root};
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// An excitation f(τ) of the scaled roll equation, one realisation.
+pub trait Excitation: Sync {
+    /// f(τ).
+    fn eval(&self, tau: f64) -> f64;
+}
+
+impl<F: Fn(f64) -> f64 + Sync> Excitation for F {
+    #[inline]
+    fn eval(&self, tau: f64) -> f64 {
+        self(tau)
+    }
+}
+
+/// The settings of a split-time estimate.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SplitTimeOptions {
+    /// The intermediate angle x_s (scaled, inside `bounds`, > 0).
+    pub x_s: f64,
+    /// The RK4 step h (τ).
+    pub step: f64,
+    /// The transient discarded at the start of each realisation (τ).
+    pub transient: f64,
+    /// The record after the transient per realisation (τ).
+    pub duration: f64,
+    /// The longest a perturbed trajectory is followed (τ).
+    pub horizon: f64,
+    /// Capsize when x leaves (lo, hi).
+    pub bounds: (f64, f64),
+    /// The top of the bracket [0, v_max] of the critical roll rate.
+    pub v_max: f64,
+    /// The bisection halvings of the bracket.
+    pub bisection_steps: usize,
+    /// The fraction q of the largest distances fitted by the GPD.
+    pub tail_fraction: f64,
+}
+
+impl SplitTimeOptions {
+    /// Defaults for `model`: bounds between its hilltops, a step of
+    /// 2π/40, a transient of 50 and a horizon of 4π (two natural
+    /// periods), v_max twice the unforced speed that reaches the upper
+    /// bound from x_s (plus 0.5), 30 halvings, the top 10% of d.
+    pub fn new(model: &Model, x_s: f64, duration: f64) -> Result<Self> {
+        let (lo, hi) = hilltops(model);
+        let bounds = (lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY));
+        let r = &model.restoring;
+        let top = if bounds.1.is_finite() { bounds.1 } else { 1.0 };
+        let ve = (2.0 * (r.potential(top) - r.potential(x_s)).max(0.0)).sqrt();
+        let o = Self {
+            x_s,
+            step: std::f64::consts::TAU / 40.0,
+            transient: 50.0,
+            duration,
+            horizon: 4.0 * std::f64::consts::PI,
+            bounds,
+            v_max: 2.0 * ve + 0.5,
+            bisection_steps: 30,
+            tail_fraction: 0.1,
+        };
+        o.validate()?;
+        Ok(o)
+    }
+
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        positive("x_s", self.x_s)?;
+        positive("step", self.step)?;
+        finite("transient", self.transient)?;
+        if self.transient < 0.0 {
+            return Err(RollError::InvalidParameter {
+                name: "transient",
+                reason: format!("must be >= 0, got {}", self.transient),
+            });
+        }
+        positive("duration", self.duration)?;
+        positive("horizon", self.horizon)?;
+        positive("v_max", self.v_max)?;
+        let (lo, hi) = self.bounds;
+        if lo.is_nan() || hi.is_nan() || !(lo < 0.0 && self.x_s < hi) {
+            return Err(RollError::InvalidParameter {
+                name: "bounds",
+                reason: format!(
+                    "need lo < 0 < x_s < hi, got ({lo}, {hi}) with x_s = {}",
+                    self.x_s
+                ),
+            });
+        }
+        let steps = (self.transient + self.duration) / self.step;
+        if steps > 1e9 || self.horizon / self.step > 1e9 {
+            return Err(RollError::InvalidParameter {
+                name: "step",
+                reason: format!("{steps:e} steps per realisation: too many"),
+            });
+        }
+        if self.bisection_steps == 0 || self.bisection_steps > 200 {
+            return Err(RollError::InvalidParameter {
+                name: "bisection_steps",
+                reason: format!("must be in 1..=200, got {}", self.bisection_steps),
+            });
+        }
+        if !(self.tail_fraction > 0.0 && self.tail_fraction < 1.0) {
+            return Err(RollError::InvalidParameter {
+                name: "tail_fraction",
+                reason: format!("must be in (0, 1), got {}", self.tail_fraction),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// One upcrossing of x_s.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Upcrossing {
+    /// The realisation.
+    pub realisation: usize,
+    /// The time τ_u.
+    pub tau: f64,
+    /// The roll rate v_u = ẋ(τ_u) > 0.
+    pub v: f64,
+}
+
+/// The non-rare problem: upcrossings, exposure and the capsizes seen.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NonRare {
+    /// Every upcrossing after the transient, realisation by realisation.
+    pub upcrossings: Vec<Upcrossing>,
+    /// The exposure T (τ): time at risk after the transient, summed.
+    pub exposure: f64,
+    /// (realisation, τ) of each capsize after the transient (brute force).
+    pub capsizes: Vec<(usize, f64)>,
+    /// Realisations that capsized during the transient (no exposure).
+    pub transient_capsizes: usize,
+}
+
+/// How P(capsize | upcrossing) was estimated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TailMethod {
+    /// ζ_u·P_GPD(d > 0 | d > u), u < 0.
+    Gpd,
+    /// The fraction of d > 0 (u ≥ 0: not rare at this x_s).
+    Empirical,
+}
+
+/// A split-time estimate.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SplitTime {
+    /// The settings.
+    pub options: SplitTimeOptions,
+    /// The realisations run.
+    pub realisations: usize,
+    /// N_up.
+    pub upcrossings: usize,
+    /// T (τ).
+    pub exposure: f64,
+    /// ν = N_up/T per unit τ.
+    pub upcrossing_rate: f64,
+    /// The distances d = v_u − v_c, in the order of the upcrossings.
+    pub distances: Vec<f64>,
+    /// The capsizes seen in the non-rare runs (brute force, same records).
+    pub observed_capsizes: usize,
+    /// The GPD fit of the tail of d (None when [`TailMethod::Empirical`]).
+    pub fit: Option<GpdFit>,
+    /// Which estimate of P was used.
+    pub method: TailMethod,
+    /// P(capsize | upcrossing).
+    pub p_capsize: f64,
+    /// Its 95% interval.
+    pub p_interval: (f64, f64),
+    /// λ = ν·P per unit τ.
+    pub rate: f64,
+    /// Its 95% interval.
+    pub rate_interval: (f64, f64),
+}
+
+impl SplitTime {
+    /// λ and its interval per hour for a natural frequency ω0 (rad/s).
+    pub fn rate_per_hour(&self, omega0: f64) -> Result<(f64, (f64, f64))> {
+        positive("omega0", omega0)?;
+        let k = omega0 * 3600.0;
+        Ok((
+            self.rate * k,
+            (self.rate_interval.0 * k, self.rate_interval.1 * k),
+        ))
+    }
+}
+
+/// ẋ, ẍ of ẍ + D(ẋ) + R(x) = B + f.
+#[inline]
+fn rhs(model: &Model, f: f64, [x, v]: [f64; 2]) -> [f64; 2] {
+    [
+        v,
+        model.bias + f - model.damping.eval(v) - model.restoring.eval(x),
+    ]
+}
+
+/// One classical RK4 step from (τ, y) with the stage forcings f(τ), f(τ + h/2),
+/// f(τ + h); returns the new state.
+#[inline]
+fn rk4(model: &Model, h: f64, (f0, fh, f1): (f64, f64, f64), y: [f64; 2]) -> [f64; 2] {
+    let add = |y: [f64; 2], k: [f64; 2], s: f64| [y[0] + s * k[0], y[1] + s * k[1]];
+    let k1 = rhs(model, f0, y);
+    let k2 = rhs(model, fh, add(y, k1, 0.5 * h));
+    let k3 = rhs(model, fh, add(y, k2, 0.5 * h));
+    let k4 = rhs(model, f1, add(y, k3, h));
+    [
+        y[0] + h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+        y[1] + h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+    ]
+}
+
+/// The cubic Hermite interpolant on s ∈ [0, 1] of values p0, p1 and
+/// derivatives (per unit s) m0, m1.
+#[inline]
+fn hermite(p0: f64, m0: f64, p1: f64, m1: f64, s: f64) -> f64 {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    (2.0 * s3 - 3.0 * s2 + 1.0) * p0
+        + (s3 - 2.0 * s2 + s) * m0
+        + (-2.0 * s3 + 3.0 * s2) * p1
+        + (s3 - s2) * m1
+}
+
+/// The non-rare run of one realisation.
+fn run_one<E: Excitation + ?Sized>(
+    model: &Model,
+    exc: &E,
+    o: &SplitTimeOptions,
+    index: usize,
+) -> Result<(Vec<Upcrossing>, f64, Option<f64>, bool)> {
+    let h = o.step;
+    let total = o.transient + o.duration;
+    let n = (total / h).ceil() as usize;
+    let mut y = [0.0, 0.0];
+    let mut f_prev = exc.eval(0.0);
+    let mut a_prev = rhs(model, f_prev, y)[1];
+    let mut ups = Vec::new();
+    for k in 0..n {
+        let t0 = k as f64 * h;
+        let fh = exc.eval(t0 + 0.5 * h);
+        let f1 = exc.eval(t0 + h);
+        let y1 = rk4(model, h, (f_prev, fh, f1), y);
+        if !(y1[0].is_finite() && y1[1].is_finite()) {
+            return Err(RollError::NonFinite { tau: t0 + h });
+        }
+        let a1 = rhs(model, f1, y1)[1];
+        if y[0] < o.x_s && y1[0] >= o.x_s {
+            let g = |s: f64| hermite(y[0], h * y[1], y1[0], h * y1[1], s) - o.x_s;
+            let s = bisect_root(g, 0.0, 1.0);
+            let tau = t0 + s * h;
+            if tau > o.transient {
+                ups.push(Upcrossing {
+                    realisation: index,
+                    tau,
+                    v: hermite(y[1], h * a_prev, y1[1], h * a1, s),
+                });
+            }
+        }
+        if !(y1[0] > o.bounds.0 && y1[0] < o.bounds.1) {
+            let tau = t0 + h;
+            return Ok(if tau > o.transient {
+                (ups, tau - o.transient, Some(tau), false)
+            } else {
+                (ups, 0.0, None, true)
+            });
+        }
+        (y, f_prev, a_prev) = (y1, f1, a1);
+    }
+    Ok((ups, n as f64 * h - o.transient, None, false))
+}
+
+/// The non-rare problem over `realisations` excitations, `excitation(i)`
+/// giving realisation i (run in parallel, collected in order).
+pub fn non_rare<E: Excitation>(
+    model: &Model,
+    excitation: impl Fn(usize) -> E + Sync,
+    realisations: usize,
+    options: &SplitTimeOptions,
+) -> Result<NonRare> {
+    options.validate()?;
+    let runs = (0..realisations)
+        .into_par_iter()
+        .map(|i| run_one(model, &excitation(i), options, i))
+        .collect::<Result<Vec<_>>>()?;
+    let mut out = NonRare {
+        upcrossings: Vec::new(),
+        exposure: 0.0,
+        capsizes: Vec::new(),
+        transient_capsizes: 0,
+    };
+    for (i, (ups, t, cap, early)) in runs.into_iter().enumerate() {
+        out.upcrossings.extend(ups);
+        out.exposure += t;
+        if let Some(tau) = cap {
+            out.capsizes.push((i, tau));
+        }
+        out.transient_capsizes += usize::from(early);
+    }
+    Ok(out)
+}
+
+/// Whether the trajectory from (x_s, v) at τ_u capsizes before it falls
+/// back below x_s, within the horizon.
+fn capsizes<E: Excitation + ?Sized>(
+    model: &Model,
+    exc: &E,
+    o: &SplitTimeOptions,
+    tau_u: f64,
+    v: f64,
+) -> bool {
+    let h = o.step;
+    let n = (o.horizon / h).ceil() as usize;
+    let mut y = [o.x_s, v];
+    let mut f0 = exc.eval(tau_u);
+    for k in 0..n {
+        let t0 = tau_u + k as f64 * h;
+        let f1 = exc.eval(t0 + h);
+        y = rk4(model, h, (f0, exc.eval(t0 + 0.5 * h), f1), y);
+        if !(y[0] > o.bounds.0 && y[0] < o.bounds.1) {
+            return true;
+        }
+        if y[0] < o.x_s || !y[1].is_finite() {
+            return false;
+        }
+        f0 = f1;
+    }
+    false
+}
+
+/// The critical roll rate v_c at an upcrossing (in [0, v_max]; clamped to
+/// an end when the whole bracket capsizes or none of it does).
+pub fn critical_rate<E: Excitation + ?Sized>(
+    model: &Model,
+    exc: &E,
+    options: &SplitTimeOptions,
+    tau_u: f64,
+) -> f64 {
+    let o = options;
+    if capsizes(model, exc, o, tau_u, 0.0) {
+        return 0.0;
+    }
+    if !capsizes(model, exc, o, tau_u, o.v_max) {
+        return o.v_max;
+    }
+    let (a, b) = bisect(
+        |v| !capsizes(model, exc, o, tau_u, v),
+        0.0,
+        o.v_max,
+        o.bisection_steps,
+    );
+    0.5 * (a + b)
+}
+
+/// The split-time estimate: the non-rare problem, the rare problem at each
+/// upcrossing, the GPD extrapolation and the combined interval.
+pub fn split_time<E: Excitation>(
+    model: &Model,
+    excitation: impl Fn(usize) -> E + Sync,
+    realisations: usize,
+    options: &SplitTimeOptions,
+) -> Result<SplitTime> {
+    let nr = non_rare(model, &excitation, realisations, options)?;
+    estimate(model, excitation, realisations, options, &nr)
+}
+
+/// The rare problem and the estimate from a finished non-rare run `nr` of
+/// the same excitations (so a run can be reused for several tail choices).
+pub fn estimate<E: Excitation>(
+    model: &Model,
+    excitation: impl Fn(usize) -> E + Sync,
+    realisations: usize,
+    options: &SplitTimeOptions,
+    nr: &NonRare,
+) -> Result<SplitTime> {
+    options.validate()?;
+    let n_up = nr.upcrossings.len();
+    if n_up < 10 * super::evt::MIN_EXCEEDANCES || nr.exposure.is_nan() || nr.exposure <= 0.0 {
+        return Err(RollError::InvalidParameter {
+            name: "realisations",
+            reason: format!(
+                "{n_up} upcrossings of x_s = {} in an exposure of {}: need at least {} (lower x_s or simulate longer)",
+                options.x_s,
+                nr.exposure,
+                10 * super::evt::MIN_EXCEEDANCES
+            ),
+        });
+    }
+    let distances: Vec<f64> = nr
+        .upcrossings
+        .par_iter()
+        .map(|u| u.v - critical_rate(model, &excitation(u.realisation), options, u.tau))
+        .collect();
+    let nu = n_up as f64 / nr.exposure;
+    let var_ln_nu = 1.0 / n_up as f64;
+    let mut sorted = distances.clone();
+    sorted.sort_by(f64::total_cmp);
+    let n_u = ((options.tail_fraction * n_up as f64).round() as usize).max(1);
+    // u between the (n_u + 1)-th and n_u-th largest: n_u exceedances.
+    let u = 0.5 * (sorted[n_up - n_u - 1] + sorted[n_up - n_u]);
+    let (fit, method, p, p_lo, p_hi, var_ln_rest) = if u < 0.0 {
+        let fit = GpdFit::fit(&distances, u)?;
+        let zeta = fit.exceedances as f64 / n_up as f64;
+        let pt = fit.tail_probability(0.0)?;
+        let (lo, hi) = fit.tail_interval(0.0)?;
+        let var_z = (1.0 - zeta) / fit.exceedances as f64;
+        (
+            Some(fit),
+            TailMethod::Gpd,
+            zeta * pt,
+            lo,
+            hi,
+            (zeta, pt, var_z),
+        )
+    } else {
+        let k = distances.iter().filter(|&&d| d > 0.0).count();
+        let p = k as f64 / n_up as f64;
+        (
+            None,
+            TailMethod::Empirical,
+            p,
+            1.0,
+            1.0,
+            (p, 1.0, (1.0 - p) / k.max(1) as f64),
+        )
+    };
+    let (zeta, pt, var_z) = var_ln_rest;
+    let z2 = Z_975 * Z_975 * (var_ln_nu + var_z);
+    let z2p = Z_975 * Z_975 * var_z;
+    // Log half-widths of the tail part (0 when empirical).
+    let (hl, hh) = if pt > 0.0 {
+        let hl = if p_lo > 0.0 {
+            (pt / p_lo).ln()
+        } else {
+            f64::INFINITY
+        };
+        (hl, (p_hi / pt).ln())
+    } else {
+        (f64::INFINITY, f64::INFINITY)
+    };
+    let (p_interval, rate_interval) = if p > 0.0 {
+        let (wl, wh) = ((hl * hl + z2p).sqrt(), (hh * hh + z2p).sqrt());
+        let (rl, rh) = ((hl * hl + z2).sqrt(), (hh * hh + z2).sqrt());
+        (
+            (p * (-wl).exp(), (p * wh.exp()).min(1.0)),
+            (nu * p * (-rl).exp(), nu * p * rh.exp()),
+        )
+    } else {
+        // Beyond the fitted endpoint: 0 with the upper bounds of each part.
+        let k = Z_975 * var_z.sqrt();
+        let ph = (zeta * k.exp() * p_hi).min(1.0);
+        ((0.0, ph), (0.0, nu * (Z_975 * var_ln_nu.sqrt()).exp() * ph))
+    };
+    Ok(SplitTime {
+        options: *options,
+        realisations,
+        upcrossings: n_up,
+        exposure: nr.exposure,
+        upcrossing_rate: nu,
+        distances,
+        observed_capsizes: nr.capsizes.len(),
+        fit,
+        method,
+        p_capsize: p,
+        p_interval,
+        rate: nu * p,
+        rate_interval,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// A sum of cosines over a flat band, a_k = √(2·S0·ΔΩ), frequencies
+    /// jittered in equal bins and phases uniform, from ChaCha8 stream i.
+    struct Cosines {
+        comps: Vec<(f64, f64, f64)>,
+    }
+
+    impl Excitation for Cosines {
+        fn eval(&self, tau: f64) -> f64 {
+            self.comps
+                .iter()
+                .map(|&(w, a, e)| a * (w * tau + e).cos())
+                .sum()
+        }
+    }
+
+    fn cosines(seed: u64, i: usize, band: (f64, f64), s0: f64, n: usize) -> Cosines {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(i as u64);
+        let dw = (band.1 - band.0) / n as f64;
+        Cosines {
+            comps: (0..n)
+                .map(|k| {
+                    let w = band.0 + (k as f64 + rng.random::<f64>()) * dw;
+                    let e = std::f64::consts::TAU * rng.random::<f64>();
+                    (w, (2.0 * s0 * dw).sqrt(), e)
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn hermite_crossings_and_the_fixed_step_agree_with_a_sinusoid() {
+        // Undamped linear oscillator ẍ + x = 0 from rest forced by nothing
+        // is still; with f = A cos(Ωτ) the exact response from rest is
+        // x = A(cos Ωτ − cos τ)/(1 − Ω²): check upcrossing times and rates.
+        let model = Model::new(
+            crate::model::Restoring::Polynomial(
+                crate::model::Polynomial::new(vec![0.0, 1.0]).unwrap(),
+            ),
+            crate::model::Damping::linear_ratio(0.0),
+            0.0,
+            crate::model::Forcing {
+                f: 0.0,
+                omega: 1.0,
+                psi0: 0.0,
+            },
+        )
+        .unwrap();
+        let (a, w) = (0.3, 0.6);
+        let exact = |t: f64| a * ((w * t).cos() - t.cos()) / (1.0 - w * w);
+        let dexact = |t: f64| a * (-w * (w * t).sin() + t.sin()) / (1.0 - w * w);
+        let mut o = SplitTimeOptions {
+            x_s: 0.2,
+            step: 0.02,
+            transient: 0.0,
+            duration: 200.0,
+            horizon: 10.0,
+            bounds: (-10.0, 10.0),
+            v_max: 5.0,
+            bisection_steps: 30,
+            tail_fraction: 0.1,
+        };
+        let exc = move |t: f64| a * (w * t).cos();
+        let nr = non_rare(&model, |_| exc, 1, &o).unwrap();
+        assert!(nr.upcrossings.len() > 10);
+        for u in &nr.upcrossings {
+            // RK4's phase error over 200/h steps is ~1e-7 here.
+            assert!((exact(u.tau) - o.x_s).abs() < 1e-6, "{}", exact(u.tau));
+            assert!(
+                (u.v - dexact(u.tau)).abs() < 1e-6,
+                "{} {}",
+                u.v,
+                dexact(u.tau)
+            );
+        }
+        // The exposure is the whole record; nothing capsizes.
+        assert!((nr.exposure - 200.0).abs() < o.step && nr.capsizes.is_empty());
+        o.x_s = -1.0;
+        assert!(non_rare(&model, |_| exc, 1, &o).is_err());
+    }
+
+    #[test]
+    fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
+        // Escape equation ζ = 0.05 under a strong flat band [0.6, 1.2]:
+        // brute force sees ≥ 50 capsizes in the same records.
+        let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let (band, s0, nc, seed) = ((0.6, 1.2), 0.0028, 16, 42);
+        let exc = |i: usize| cosines(seed, i, band, s0, nc);
+        let n_real = 240;
+        let mut results = Vec::new();
+        for x_s in [0.45, 0.55, 0.65] {
+            let mut o = SplitTimeOptions::new(&model, x_s, 1200.0).unwrap();
+            o.bisection_steps = 20;
+            // Fit the top 30%: the threshold lies well below d = 0, so P is
+            // an extrapolation by the GPD at every x_s.
+            o.tail_fraction = 0.3;
+            let r = split_time(&model, exc, n_real, &o).unwrap();
+            // The rare problem reproduces the records' own capsizes.
+            let k = r.distances.iter().filter(|&&d| d > 0.0).count();
+            eprintln!(
+                "x_s={x_s}: N_up={} caps={} d>0={k} method={:?} P={:e} [{:e}, {:e}] rate={:e} [{:e}, {:e}] xi={:?}",
+                r.upcrossings,
+                r.observed_capsizes,
+                r.method,
+                r.p_capsize,
+                r.p_interval.0,
+                r.p_interval.1,
+                r.rate,
+                r.rate_interval.0,
+                r.rate_interval.1,
+                r.fit.as_ref().map(|f| (f.xi, f.xi_interval))
+            );
+            // Each capsize of a record is owed to its last upcrossing: the
+            // rare problem sees the records' own capsizes (to the few that
+            // the restart off the step grid may tip either way).
+            assert!(
+                k.abs_diff(r.observed_capsizes) <= 3,
+                "{k} vs {}",
+                r.observed_capsizes
+            );
+            results.push(r);
+        }
+        let caps = results[0].observed_capsizes;
+        assert!(caps >= 50, "brute force saw only {caps}");
+        let exposure = results[0].exposure;
+        let bf = caps as f64 / exposure;
+        let bf_ln_sd = 1.0 / (caps as f64).sqrt();
+        for r in &results {
+            assert_eq!(r.method, TailMethod::Gpd, "x_s = {}", r.options.x_s);
+            assert!(r.fit.as_ref().unwrap().threshold < 0.0);
+            let (lo, hi) = r.rate_interval;
+            assert!(lo < r.rate && r.rate < hi);
+            // Brute force and split-time agree within their intervals.
+            let bf_lo = bf * (-Z_975 * bf_ln_sd).exp();
+            let bf_hi = bf * (Z_975 * bf_ln_sd).exp();
+            assert!(
+                lo <= bf_hi && bf_lo <= hi,
+                "x_s = {}: [{lo:e}, {hi:e}] vs brute force [{bf_lo:e}, {bf_hi:e}]",
+                r.options.x_s
+            );
+        }
+        // Independent of x_s: every pair of intervals overlaps.
+        for a in &results {
+            for b in &results {
+                assert!(a.rate_interval.0 <= b.rate_interval.1);
+            }
+        }
+    }
+}
