@@ -348,14 +348,14 @@ pub fn non_rare<E: Excitation>(
 }
 
 /// Whether the trajectory from (x_s, v) at τ_u capsizes before it falls
-/// back below x_s, within the horizon.
+/// back below x_s, within the horizon (an error on a non-finite state).
 fn capsizes<E: Excitation + ?Sized>(
     model: &Model,
     exc: &E,
     o: &SplitTimeOptions,
     tau_u: f64,
     v: f64,
-) -> bool {
+) -> Result<bool> {
     let h = o.step;
     let n = (o.horizon / h).ceil() as usize;
     let mut y = [o.x_s, v];
@@ -364,39 +364,52 @@ fn capsizes<E: Excitation + ?Sized>(
         let t0 = tau_u + k as f64 * h;
         let f1 = exc.eval(t0 + h);
         y = rk4(model, h, (f0, exc.eval(t0 + 0.5 * h), f1), y);
-        if !(y[0] > o.bounds.0 && y[0] < o.bounds.1) {
-            return true;
+        if y[0].is_nan() || y[1].is_nan() {
+            return Err(RollError::NonFinite { tau: t0 + h });
         }
-        if y[0] < o.x_s || !y[1].is_finite() {
-            return false;
+        if !(y[0] > o.bounds.0 && y[0] < o.bounds.1) {
+            return Ok(true);
+        }
+        if y[0] < o.x_s {
+            return Ok(false);
         }
         f0 = f1;
     }
-    false
+    Ok(false)
 }
 
-/// The critical roll rate v_c at an upcrossing (in [0, v_max]; clamped to
-/// an end when the whole bracket capsizes or none of it does).
+/// The critical roll rate v_c at an upcrossing at τ_u (in [0, v_max];
+/// clamped to an end when the whole bracket capsizes or none of it does).
 pub fn critical_rate<E: Excitation + ?Sized>(
     model: &Model,
     exc: &E,
     options: &SplitTimeOptions,
     tau_u: f64,
-) -> f64 {
+) -> Result<f64> {
     let o = options;
-    if capsizes(model, exc, o, tau_u, 0.0) {
-        return 0.0;
+    if capsizes(model, exc, o, tau_u, 0.0)? {
+        return Ok(0.0);
     }
-    if !capsizes(model, exc, o, tau_u, o.v_max) {
-        return o.v_max;
+    if !capsizes(model, exc, o, tau_u, o.v_max)? {
+        return Ok(o.v_max);
     }
+    let mut failed = None;
     let (a, b) = bisect(
-        |v| !capsizes(model, exc, o, tau_u, v),
+        |v| match capsizes(model, exc, o, tau_u, v) {
+            Ok(c) => !c,
+            Err(e) => {
+                failed = Some(e);
+                true
+            }
+        },
         0.0,
         o.v_max,
         o.bisection_steps,
     );
-    0.5 * (a + b)
+    match failed {
+        Some(e) => Err(e),
+        None => Ok(0.5 * (a + b)),
+    }
 }
 
 /// The split-time estimate: the non-rare problem, the rare problem at each
@@ -436,8 +449,8 @@ pub fn estimate<E: Excitation>(
     let distances: Vec<f64> = nr
         .upcrossings
         .par_iter()
-        .map(|u| u.v - critical_rate(model, &excitation(u.realisation), options, u.tau))
-        .collect();
+        .map(|u| Ok(u.v - critical_rate(model, &excitation(u.realisation), options, u.tau)?))
+        .collect::<Result<Vec<_>>>()?;
     let nu = n_up as f64 / nr.exposure;
     let var_ln_nu = 1.0 / n_up as f64;
     let mut sorted = distances.clone();
@@ -602,29 +615,47 @@ mod tests {
         assert!(non_rare(&model, |_| exc, 1, &o).is_err());
     }
 
-    #[test]
-    fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
-        // Escape equation ζ = 0.05 under a strong flat band [0.6, 1.2]:
-        // brute force sees ≥ 50 capsizes in the same records.
+    /// Split-time at each x_s against brute force on other realisations
+    /// (another seed) of the same sea, escape equation ζ = 0.05, a flat
+    /// band of 16 components.
+    fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64]) {
         let model = Model::escape(0.05, 0.0, 1.0).unwrap();
-        let (band, s0, nc, seed) = ((0.6, 1.2), 0.0028, 16, 42);
-        let exc = |i: usize| cosines(seed, i, band, s0, nc);
+        let nc = 16;
         let n_real = 240;
+        // Brute force: the capsizes and exposure of 240 other records.
+        let o = SplitTimeOptions::new(&model, xs[0], 1200.0).unwrap();
+        let bf_run = non_rare(&model, |i| cosines(7, i, band, s0, nc), n_real, &o).unwrap();
+        let caps = bf_run.capsizes.len();
+        assert!(caps >= 50, "brute force saw only {caps}");
+        let bf = caps as f64 / bf_run.exposure;
+        let bf_ln_sd = 1.0 / (caps as f64).sqrt();
+        let (bf_lo, bf_hi) = (
+            bf * (-Z_975 * bf_ln_sd).exp(),
+            bf * (Z_975 * bf_ln_sd).exp(),
+        );
+        let flux = {
+            let r = super::super::flux::RandomMelnikov::new(&model).unwrap();
+            let d = move |_: f64| s0;
+            r.flux_of(&super::super::flux::ForcingSpectrum { density: &d, band })
+                .unwrap()
+        };
+        eprintln!(
+            "band {band:?} S0 {s0}: brute force {caps} capsizes, rate {bf:e} [{bf_lo:e}, {bf_hi:e}]; flux rate {:e} (sigma_M {:e}, mu {:e})",
+            flux.rate, flux.sigma_m, -flux.mean_m[0]
+        );
         let mut results = Vec::new();
-        for x_s in [0.45, 0.55, 0.65] {
+        for &x_s in xs {
             let mut o = SplitTimeOptions::new(&model, x_s, 1200.0).unwrap();
             o.bisection_steps = 20;
             // Fit the top 30%: the threshold lies well below d = 0, so P is
             // an extrapolation by the GPD at every x_s.
             o.tail_fraction = 0.3;
-            let r = split_time(&model, exc, n_real, &o).unwrap();
-            // The rare problem reproduces the records' own capsizes.
+            let r = split_time(&model, |i| cosines(42, i, band, s0, nc), n_real, &o).unwrap();
             let k = r.distances.iter().filter(|&&d| d > 0.0).count();
             eprintln!(
-                "x_s={x_s}: N_up={} caps={} d>0={k} method={:?} P={:e} [{:e}, {:e}] rate={:e} [{:e}, {:e}] xi={:?}",
+                "x_s={x_s}: N_up={} caps={} d>0={k} P={:e} [{:e}, {:e}] rate={:e} [{:e}, {:e}] xi={:?}",
                 r.upcrossings,
                 r.observed_capsizes,
-                r.method,
                 r.p_capsize,
                 r.p_interval.0,
                 r.p_interval.1,
@@ -641,26 +672,16 @@ mod tests {
                 "{k} vs {}",
                 r.observed_capsizes
             );
-            results.push(r);
-        }
-        let caps = results[0].observed_capsizes;
-        assert!(caps >= 50, "brute force saw only {caps}");
-        let exposure = results[0].exposure;
-        let bf = caps as f64 / exposure;
-        let bf_ln_sd = 1.0 / (caps as f64).sqrt();
-        for r in &results {
-            assert_eq!(r.method, TailMethod::Gpd, "x_s = {}", r.options.x_s);
+            assert_eq!(r.method, TailMethod::Gpd, "x_s = {x_s}");
             assert!(r.fit.as_ref().unwrap().threshold < 0.0);
             let (lo, hi) = r.rate_interval;
             assert!(lo < r.rate && r.rate < hi);
             // Brute force and split-time agree within their intervals.
-            let bf_lo = bf * (-Z_975 * bf_ln_sd).exp();
-            let bf_hi = bf * (Z_975 * bf_ln_sd).exp();
             assert!(
                 lo <= bf_hi && bf_lo <= hi,
-                "x_s = {}: [{lo:e}, {hi:e}] vs brute force [{bf_lo:e}, {bf_hi:e}]",
-                r.options.x_s
+                "x_s = {x_s}: [{lo:e}, {hi:e}] vs brute force [{bf_lo:e}, {bf_hi:e}]"
             );
+            results.push(r);
         }
         // Independent of x_s: every pair of intervals overlaps.
         for a in &results {
@@ -668,5 +689,49 @@ mod tests {
                 assert!(a.rate_interval.0 <= b.rate_interval.1);
             }
         }
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let o = SplitTimeOptions::new(&model, 0.5, 100.0).unwrap();
+        assert_eq!(o.bounds.1, 1.0);
+        assert!(o.bounds.0 == f64::NEG_INFINITY);
+        for bad in [0.0, -0.2, 1.0, 1.5, f64::NAN] {
+            assert!(
+                SplitTimeOptions::new(&model, bad, 100.0).is_err(),
+                "x_s = {bad}"
+            );
+        }
+        assert!(SplitTimeOptions::new(&model, 0.5, 0.0).is_err());
+        let mut b = o;
+        b.tail_fraction = 1.0;
+        assert!(b.validate().is_err());
+        b = o;
+        b.step = 0.0;
+        assert!(b.validate().is_err());
+        b = o;
+        b.bisection_steps = 0;
+        assert!(b.validate().is_err());
+        // A NaN excitation is an error, never a count.
+        let nan = |t: f64| if t > 60.0 { f64::NAN } else { 0.1 * t.cos() };
+        assert!(non_rare(&model, |_| nan, 2, &o).is_err());
+        // Too few upcrossings to fit a tail: an error naming the remedy.
+        let calm = |t: f64| 0.01 * t.cos();
+        let e = split_time(&model, |_| calm, 2, &o).unwrap_err();
+        assert!(e.to_string().contains("upcrossings"), "{e}");
+        // The critical rate propagates a NaN met in the rare problem.
+        let late_nan = |t: f64| if t > 5.0 { f64::NAN } else { 0.0 };
+        assert!(critical_rate(&model, &late_nan, &o, 4.9).is_err());
+    }
+
+    #[test]
+    fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
+        check_sea_state((0.6, 1.2), 0.0028, &[0.5, 0.6, 0.7]);
+    }
+
+    #[test]
+    fn split_time_agrees_with_brute_force_in_a_second_sea() {
+        check_sea_state((0.9, 1.6), 0.0065, &[0.6, 0.7]);
     }
 }
