@@ -203,7 +203,9 @@ pub struct SplitTime {
     pub exposure: f64,
     /// ν = N_up/T per unit τ.
     pub upcrossing_rate: f64,
-    /// The distances d = v_u − v_c, in the order of the upcrossings.
+    /// The distances d = v_u − v_c, in the order of the upcrossings: to
+    /// the full `bisection_steps` for those that can rank among the
+    /// n_u + 1 largest, to v_max/2^8 for the rest (which only count).
     pub distances: Vec<f64>,
     /// The capsizes seen in the non-rare runs (brute force, same records).
     pub observed_capsizes: usize,
@@ -378,23 +380,35 @@ fn capsizes<E: Excitation + ?Sized>(
     Ok(false)
 }
 
-/// The critical roll rate v_c at an upcrossing at τ_u (in [0, v_max];
-/// clamped to an end when the whole bracket capsizes or none of it does).
-pub fn critical_rate<E: Excitation + ?Sized>(
+/// The first bracket of v_c: [0, v_max], or a single end when the whole
+/// bracket capsizes ([0, 0]) or none of it does ([v_max, v_max]).
+fn initial_bracket<E: Excitation + ?Sized>(
     model: &Model,
     exc: &E,
-    options: &SplitTimeOptions,
+    o: &SplitTimeOptions,
     tau_u: f64,
-) -> Result<f64> {
-    let o = options;
-    if capsizes(model, exc, o, tau_u, 0.0)? {
-        return Ok(0.0);
-    }
-    if !capsizes(model, exc, o, tau_u, o.v_max)? {
-        return Ok(o.v_max);
-    }
+) -> Result<(f64, f64)> {
+    Ok(if capsizes(model, exc, o, tau_u, 0.0)? {
+        (0.0, 0.0)
+    } else if !capsizes(model, exc, o, tau_u, o.v_max)? {
+        (o.v_max, o.v_max)
+    } else {
+        (0.0, o.v_max)
+    })
+}
+
+/// `halvings` more bisection steps of a bracket (a: no capsize, b:
+/// capsize) of v_c; a degenerate bracket stays as it is.
+fn refine_bracket<E: Excitation + ?Sized>(
+    model: &Model,
+    exc: &E,
+    o: &SplitTimeOptions,
+    tau_u: f64,
+    (a, b): (f64, f64),
+    halvings: usize,
+) -> Result<(f64, f64)> {
     let mut failed = None;
-    let (a, b) = bisect(
+    let br = bisect(
         |v| match capsizes(model, exc, o, tau_u, v) {
             Ok(c) => !c,
             Err(e) => {
@@ -402,15 +416,32 @@ pub fn critical_rate<E: Excitation + ?Sized>(
                 true
             }
         },
-        0.0,
-        o.v_max,
-        o.bisection_steps,
+        a,
+        b,
+        halvings,
     );
     match failed {
         Some(e) => Err(e),
-        None => Ok(0.5 * (a + b)),
+        None => Ok(br),
     }
 }
+
+/// The critical roll rate v_c at an upcrossing at τ_u: the midpoint of the
+/// bracket after `bisection_steps` halvings of [0, v_max] (clamped to an
+/// end when the whole bracket capsizes or none of it does).
+pub fn critical_rate<E: Excitation + ?Sized>(
+    model: &Model,
+    exc: &E,
+    options: &SplitTimeOptions,
+    tau_u: f64,
+) -> Result<f64> {
+    let br = initial_bracket(model, exc, options, tau_u)?;
+    let (a, b) = refine_bracket(model, exc, options, tau_u, br, options.bisection_steps)?;
+    Ok(0.5 * (a + b))
+}
+
+/// The halvings of the first, coarse pass of the rare problem.
+const COARSE_HALVINGS: usize = 8;
 
 /// The split-time estimate: the non-rare problem, the rare problem at each
 /// upcrossing, the GPD extrapolation and the combined interval.
@@ -446,16 +477,55 @@ pub fn estimate<E: Excitation>(
             ),
         });
     }
-    let distances: Vec<f64> = nr
+    // The rare problem in two passes: every v_c to v_max/2^8, then only the
+    // upcrossings that can be among the n_u + 1 largest d to the full
+    // `bisection_steps` (the same bisection continued, so those d are
+    // exactly what [`critical_rate`] gives).
+    let o = options;
+    let coarse = o.bisection_steps.min(COARSE_HALVINGS);
+    let mut brackets = nr
         .upcrossings
         .par_iter()
-        .map(|u| Ok(u.v - critical_rate(model, &excitation(u.realisation), options, u.tau)?))
+        .map(|u| {
+            let exc = excitation(u.realisation);
+            let br = initial_bracket(model, &exc, o, u.tau)?;
+            refine_bracket(model, &exc, o, u.tau, br, coarse)
+        })
         .collect::<Result<Vec<_>>>()?;
+    let n_u = ((o.tail_fraction * n_up as f64).round() as usize).clamp(1, n_up - 1);
+    let mut lower: Vec<f64> = nr
+        .upcrossings
+        .iter()
+        .zip(&brackets)
+        .map(|(u, br)| u.v - br.1)
+        .collect();
+    lower.sort_by(|a, b| b.total_cmp(a));
+    // At least n_u + 1 distances are ≥ this, so no d below it ranks higher.
+    let cut = lower[n_u];
+    let refined = nr
+        .upcrossings
+        .par_iter()
+        .zip(brackets.par_iter())
+        .map(|(u, &br)| {
+            if u.v - br.0 >= cut {
+                let exc = excitation(u.realisation);
+                refine_bracket(model, &exc, o, u.tau, br, o.bisection_steps - coarse)
+            } else {
+                Ok(br)
+            }
+        })
+        .collect::<Result<Vec<_>>>()?;
+    brackets = refined;
+    let distances: Vec<f64> = nr
+        .upcrossings
+        .iter()
+        .zip(&brackets)
+        .map(|(u, br)| u.v - 0.5 * (br.0 + br.1))
+        .collect();
     let nu = n_up as f64 / nr.exposure;
     let var_ln_nu = 1.0 / n_up as f64;
     let mut sorted = distances.clone();
     sorted.sort_by(f64::total_cmp);
-    let n_u = ((options.tail_fraction * n_up as f64).round() as usize).max(1);
     // u between the (n_u + 1)-th and n_u-th largest: n_u exceedances.
     let u = 0.5 * (sorted[n_up - n_u - 1] + sorted[n_up - n_u]);
     let (fit, method, p, p_lo, p_hi, var_ln_rest) = if u < 0.0 {
@@ -723,6 +793,31 @@ mod tests {
         // The critical rate propagates a NaN met in the rare problem.
         let late_nan = |t: f64| if t > 5.0 { f64::NAN } else { 0.0 };
         assert!(critical_rate(&model, &late_nan, &o, 4.9).is_err());
+    }
+
+    #[test]
+    fn the_two_pass_rare_problem_equals_full_bisection_in_the_tail() {
+        let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let exc = |i: usize| cosines(42, i, (0.6, 1.2), 0.0028, 16);
+        let mut o = SplitTimeOptions::new(&model, 0.7, 1200.0).unwrap();
+        o.tail_fraction = 0.4;
+        let nr = non_rare(&model, exc, 120, &o).unwrap();
+        let r = estimate(&model, exc, 120, &o, &nr).unwrap();
+        let n_u = r.fit.as_ref().unwrap().exceedances;
+        let mut order: Vec<usize> = (0..r.upcrossings).collect();
+        order.sort_by(|&a, &b| r.distances[b].total_cmp(&r.distances[a]));
+        // The n_u + 1 largest (and the threshold between them) are exact.
+        for &i in &order[..=n_u] {
+            let u = nr.upcrossings[i];
+            let d = u.v - critical_rate(&model, &exc(u.realisation), &o, u.tau).unwrap();
+            assert_eq!(d.to_bits(), r.distances[i].to_bits(), "upcrossing {i}");
+        }
+        // The rest are within the coarse tolerance.
+        for &i in order.iter().skip(n_u + 1).step_by(7) {
+            let u = nr.upcrossings[i];
+            let d = u.v - critical_rate(&model, &exc(u.realisation), &o, u.tau).unwrap();
+            assert!((d - r.distances[i]).abs() <= o.v_max / 256.0);
+        }
     }
 
     #[test]
