@@ -81,13 +81,30 @@ pub struct SplitTimeOptions {
     pub bisection_steps: usize,
     /// The fraction q of the largest distances fitted by the GPD.
     pub tail_fraction: f64,
+    /// Where the perturbed trajectories of the rare problem start.
+    pub start: RareStart,
+}
+
+/// Where the rare problem's perturbed trajectories start.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RareStart {
+    /// At the crossing itself, (x_s, v) at τ_u (off the step grid): the
+    /// method as published.
+    Crossing,
+    /// At the end of the step that crossed, (x_m, v) at τ_m = m·h, on the
+    /// record's own step grid: the excitation is only read at multiples of
+    /// h/2 (a tabulated or phasor excitation fits), and at v = v_m the
+    /// perturbed trajectory is the record's own continuation, bit for bit.
+    StepEnd,
 }
 
 impl SplitTimeOptions {
     /// Defaults for `model`: bounds between its hilltops, a step of
     /// 2π/40, a transient of 50 and a horizon of 4π (two natural
     /// periods), v_max twice the unforced speed that reaches the upper
-    /// bound from x_s (plus 0.5), 30 halvings, the top 10% of d.
+    /// bound from x_s (plus 0.5), 30 halvings, the top 10% of d, starting
+    /// at the crossing.
     pub fn new(model: &Model, x_s: f64, duration: f64) -> Result<Self> {
         let (lo, hi) = hilltops(model);
         let bounds = (lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY));
@@ -104,6 +121,7 @@ impl SplitTimeOptions {
             v_max: 2.0 * ve + 0.5,
             bisection_steps: 30,
             tail_fraction: 0.1,
+            start: RareStart::Crossing,
         };
         o.validate()?;
         Ok(o)
@@ -165,6 +183,28 @@ pub struct Upcrossing {
     pub tau: f64,
     /// The roll rate v_u = ẋ(τ_u) > 0.
     pub v: f64,
+    /// The index m of the end of the step that crossed (τ_m = m·h).
+    pub step: usize,
+    /// The record's state (x_m, v_m) at τ_m.
+    pub step_state: [f64; 2],
+}
+
+impl Upcrossing {
+    /// The start (origin, first step index, x) of the rare problem's
+    /// trajectories and the record's own roll rate there.
+    fn start(&self, o: &SplitTimeOptions) -> ((f64, usize, f64), f64) {
+        match o.start {
+            RareStart::Crossing => ((self.tau, 0, o.x_s), self.v),
+            RareStart::StepEnd => ((0.0, self.step, self.step_state[0]), self.step_state[1]),
+        }
+    }
+}
+
+/// The time origin + (i + ½·half)·h of a stage (with origin 0 it is the
+/// record's own grid, the same expression bit for bit).
+#[inline]
+fn at(origin: f64, i: usize, half: bool, h: f64) -> f64 {
+    origin + (i as f64 + if half { 0.5 } else { 0.0 }) * h
 }
 
 /// The non-rare problem: upcrossings, exposure and the capsizes seen.
@@ -282,13 +322,13 @@ fn run_one<E: Excitation + ?Sized>(
     let total = o.transient + o.duration;
     let n = (total / h).ceil() as usize;
     let mut y = [0.0, 0.0];
-    let mut f_prev = exc.eval(0.0);
+    let mut f_prev = exc.eval(at(0.0, 0, false, h));
     let mut a_prev = rhs(model, f_prev, y)[1];
     let mut ups = Vec::new();
     for k in 0..n {
-        let t0 = k as f64 * h;
-        let fh = exc.eval(t0 + 0.5 * h);
-        let f1 = exc.eval(t0 + h);
+        let t0 = at(0.0, k, false, h);
+        let fh = exc.eval(at(0.0, k, true, h));
+        let f1 = exc.eval(at(0.0, k + 1, false, h));
         let y1 = rk4(model, h, (f_prev, fh, f1), y);
         if !(y1[0].is_finite() && y1[1].is_finite()) {
             return Err(RollError::NonFinite { tau: t0 + h });
@@ -303,6 +343,8 @@ fn run_one<E: Excitation + ?Sized>(
                     realisation: index,
                     tau,
                     v: hermite(y[1], h * a_prev, y1[1], h * a1, s),
+                    step: k + 1,
+                    step_state: y1,
                 });
             }
         }
@@ -349,25 +391,27 @@ pub fn non_rare<E: Excitation>(
     Ok(out)
 }
 
-/// Whether the trajectory from (x_s, v) at τ_u capsizes before it falls
-/// back below x_s, within the horizon (an error on a non-finite state).
+/// Whether the trajectory from (x0, v) at origin + i0·h capsizes before
+/// it falls back below x_s, within the horizon (an error on a non-finite
+/// state).
 fn capsizes<E: Excitation + ?Sized>(
     model: &Model,
     exc: &E,
     o: &SplitTimeOptions,
-    tau_u: f64,
+    (origin, i0, x0): (f64, usize, f64),
     v: f64,
 ) -> Result<bool> {
     let h = o.step;
     let n = (o.horizon / h).ceil() as usize;
-    let mut y = [o.x_s, v];
-    let mut f0 = exc.eval(tau_u);
-    for k in 0..n {
-        let t0 = tau_u + k as f64 * h;
-        let f1 = exc.eval(t0 + h);
-        y = rk4(model, h, (f0, exc.eval(t0 + 0.5 * h), f1), y);
+    let mut y = [x0, v];
+    let mut f0 = exc.eval(at(origin, i0, false, h));
+    for k in i0..i0 + n {
+        let f1 = exc.eval(at(origin, k + 1, false, h));
+        y = rk4(model, h, (f0, exc.eval(at(origin, k, true, h)), f1), y);
         if y[0].is_nan() || y[1].is_nan() {
-            return Err(RollError::NonFinite { tau: t0 + h });
+            return Err(RollError::NonFinite {
+                tau: at(origin, k + 1, false, h),
+            });
         }
         if !(y[0] > o.bounds.0 && y[0] < o.bounds.1) {
             return Ok(true);
@@ -386,11 +430,11 @@ fn initial_bracket<E: Excitation + ?Sized>(
     model: &Model,
     exc: &E,
     o: &SplitTimeOptions,
-    tau_u: f64,
+    start: (f64, usize, f64),
 ) -> Result<(f64, f64)> {
-    Ok(if capsizes(model, exc, o, tau_u, 0.0)? {
+    Ok(if capsizes(model, exc, o, start, 0.0)? {
         (0.0, 0.0)
-    } else if !capsizes(model, exc, o, tau_u, o.v_max)? {
+    } else if !capsizes(model, exc, o, start, o.v_max)? {
         (o.v_max, o.v_max)
     } else {
         (0.0, o.v_max)
@@ -403,13 +447,13 @@ fn refine_bracket<E: Excitation + ?Sized>(
     model: &Model,
     exc: &E,
     o: &SplitTimeOptions,
-    tau_u: f64,
+    start: (f64, usize, f64),
     (a, b): (f64, f64),
     halvings: usize,
 ) -> Result<(f64, f64)> {
     let mut failed = None;
     let br = bisect(
-        |v| match capsizes(model, exc, o, tau_u, v) {
+        |v| match capsizes(model, exc, o, start, v) {
             Ok(c) => !c,
             Err(e) => {
                 failed = Some(e);
@@ -426,18 +470,28 @@ fn refine_bracket<E: Excitation + ?Sized>(
     }
 }
 
-/// The critical roll rate v_c at an upcrossing at τ_u: the midpoint of the
-/// bracket after `bisection_steps` halvings of [0, v_max] (clamped to an
-/// end when the whole bracket capsizes or none of it does).
+/// The critical roll rate v_c at an upcrossing (at its crossing or at the
+/// end of its step, as `options.start` says), in the realisation's
+/// excitation `exc`: the midpoint of the bracket after `bisection_steps`
+/// halvings of [0, v_max] (clamped to an end when the whole bracket
+/// capsizes or none of it does). The distance is then
+/// [`distance`]`(up, options, v_c)`.
 pub fn critical_rate<E: Excitation + ?Sized>(
     model: &Model,
     exc: &E,
     options: &SplitTimeOptions,
-    tau_u: f64,
+    up: &Upcrossing,
 ) -> Result<f64> {
-    let br = initial_bracket(model, exc, options, tau_u)?;
-    let (a, b) = refine_bracket(model, exc, options, tau_u, br, options.bisection_steps)?;
+    let (start, _) = up.start(options);
+    let br = initial_bracket(model, exc, options, start)?;
+    let (a, b) = refine_bracket(model, exc, options, start, br, options.bisection_steps)?;
     Ok(0.5 * (a + b))
+}
+
+/// The distance d = v − v_c, v the record's roll rate where the rare
+/// problem starts (v_u at the crossing, v_m at the step end).
+pub fn distance(up: &Upcrossing, options: &SplitTimeOptions, v_c: f64) -> f64 {
+    up.start(options).1 - v_c
 }
 
 /// The halvings of the first, coarse pass of the rare problem.
@@ -488,8 +542,9 @@ pub fn estimate<E: Excitation>(
         .par_iter()
         .map(|u| {
             let exc = excitation(u.realisation);
-            let br = initial_bracket(model, &exc, o, u.tau)?;
-            refine_bracket(model, &exc, o, u.tau, br, coarse)
+            let (start, _) = u.start(o);
+            let br = initial_bracket(model, &exc, o, start)?;
+            refine_bracket(model, &exc, o, start, br, coarse)
         })
         .collect::<Result<Vec<_>>>()?;
     let n_u = ((o.tail_fraction * n_up as f64).round() as usize).clamp(1, n_up - 1);
@@ -497,7 +552,7 @@ pub fn estimate<E: Excitation>(
         .upcrossings
         .iter()
         .zip(&brackets)
-        .map(|(u, br)| u.v - br.1)
+        .map(|(u, br)| u.start(o).1 - br.1)
         .collect();
     lower.sort_by(|a, b| b.total_cmp(a));
     // At least n_u + 1 distances are ≥ this, so no d below it ranks higher.
@@ -507,9 +562,10 @@ pub fn estimate<E: Excitation>(
         .par_iter()
         .zip(brackets.par_iter())
         .map(|(u, &br)| {
-            if u.v - br.0 >= cut {
+            if u.start(o).1 - br.0 >= cut {
                 let exc = excitation(u.realisation);
-                refine_bracket(model, &exc, o, u.tau, br, o.bisection_steps - coarse)
+                let (start, _) = u.start(o);
+                refine_bracket(model, &exc, o, start, br, o.bisection_steps - coarse)
             } else {
                 Ok(br)
             }
@@ -520,7 +576,7 @@ pub fn estimate<E: Excitation>(
         .upcrossings
         .iter()
         .zip(&brackets)
-        .map(|(u, br)| u.v - 0.5 * (br.0 + br.1))
+        .map(|(u, br)| distance(u, o, 0.5 * (br.0 + br.1)))
         .collect();
     let nu = n_up as f64 / nr.exposure;
     let var_ln_nu = 1.0 / n_up as f64;
@@ -665,6 +721,7 @@ mod tests {
             v_max: 5.0,
             bisection_steps: 30,
             tail_fraction: 0.1,
+            start: RareStart::Crossing,
         };
         let exc = move |t: f64| a * (w * t).cos();
         let nr = non_rare(&model, |_| exc, 1, &o).unwrap();
@@ -792,7 +849,14 @@ mod tests {
         assert!(e.to_string().contains("upcrossings"), "{e}");
         // The critical rate propagates a NaN met in the rare problem.
         let late_nan = |t: f64| if t > 5.0 { f64::NAN } else { 0.0 };
-        assert!(critical_rate(&model, &late_nan, &o, 4.9).is_err());
+        let up = Upcrossing {
+            realisation: 0,
+            tau: 4.9,
+            v: 0.1,
+            step: 32,
+            step_state: [0.51, 0.1],
+        };
+        assert!(critical_rate(&model, &late_nan, &o, &up).is_err());
     }
 
     #[test]
@@ -809,15 +873,61 @@ mod tests {
         // The n_u + 1 largest (and the threshold between them) are exact.
         for &i in &order[..=n_u] {
             let u = nr.upcrossings[i];
-            let d = u.v - critical_rate(&model, &exc(u.realisation), &o, u.tau).unwrap();
+            let d = distance(
+                &u,
+                &o,
+                critical_rate(&model, &exc(u.realisation), &o, &u).unwrap(),
+            );
             assert_eq!(d.to_bits(), r.distances[i].to_bits(), "upcrossing {i}");
         }
         // The rest are within the coarse tolerance.
         for &i in order.iter().skip(n_u + 1).step_by(7) {
             let u = nr.upcrossings[i];
-            let d = u.v - critical_rate(&model, &exc(u.realisation), &o, u.tau).unwrap();
+            let d = distance(
+                &u,
+                &o,
+                critical_rate(&model, &exc(u.realisation), &o, &u).unwrap(),
+            );
             assert!((d - r.distances[i]).abs() <= o.v_max / 256.0);
         }
+    }
+
+    #[test]
+    fn starting_at_the_step_end_is_the_records_own_continuation() {
+        // At v = v_m the perturbed trajectory is the record itself, so the
+        // upcrossings with d > 0 are exactly those after which the record
+        // capsized (the bisection's v_c aside, to v_max·2^−30), and the
+        // estimate agrees with the one started at the crossing.
+        let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let exc = |i: usize| cosines(42, i, (0.6, 1.2), 0.0028, 16);
+        let mut o = SplitTimeOptions::new(&model, 0.6, 1200.0).unwrap();
+        o.tail_fraction = 0.3;
+        o.start = RareStart::StepEnd;
+        let nr = non_rare(&model, exc, 120, &o).unwrap();
+        let r = estimate(&model, exc, 120, &o, &nr).unwrap();
+        let mut last_up = vec![None; 120];
+        for (j, u) in nr.upcrossings.iter().enumerate() {
+            last_up[u.realisation] = Some(j);
+        }
+        let mut owed: Vec<usize> = nr
+            .capsizes
+            .iter()
+            .map(|&(i, _)| last_up[i].unwrap())
+            .collect();
+        owed.sort_unstable();
+        let positive: Vec<usize> = (0..r.upcrossings)
+            .filter(|&j| r.distances[j] > 0.0)
+            .collect();
+        assert!(nr.capsizes.len() > 30);
+        assert_eq!(positive, owed);
+        o.start = RareStart::Crossing;
+        let c = estimate(&model, exc, 120, &o, &nr).unwrap();
+        assert!(
+            r.rate_interval.0 <= c.rate_interval.1 && c.rate_interval.0 <= r.rate_interval.1,
+            "{:?} vs {:?}",
+            r.rate_interval,
+            c.rate_interval
+        );
     }
 
     #[test]
