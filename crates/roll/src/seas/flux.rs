@@ -62,8 +62,8 @@
 //! forcing and damping (accurate for small μ and σ_M); it counts transport
 //! of area, part of which re-enters in later lobes; it assumes the safe
 //! region is uniformly occupied, while a ship rolls near the bottom of the
-//! well; and it is zero-free: Φ > 0 for any σ_M > 0, decaying as
-//! exp(−μ²/(2σ_M²)). Use it to rank sea states and to locate the onset
+//! well; and it never vanishes: Φ > 0 for any σ_M > 0, decaying as
+//! exp(−μ²/(2σ_M²)), so it has no threshold of its own. Use it to rank sea states and to locate the onset
 //! (σ_M ≈ μ) cheaply, and the Monte Carlo or split-time method for rates.
 
 use crate::error::{Result, RollError, finite, positive};

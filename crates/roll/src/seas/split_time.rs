@@ -21,7 +21,12 @@
 //!   The critical roll rate v_c is the boundary between the rates that
 //!   capsize and those that do not, by bisection on v ∈ [0, v_max]
 //!   ([`crate::numerics::bisect`]; capsize is taken as monotone in v). The
-//!   distance is d = v_u − v_c: capsize iff d > 0.
+//!   distance is d = v_u − v_c: capsize iff d > 0. Every v_c is first
+//!   bracketed to v_max/2^8; only the upcrossings whose d can rank in the
+//!   fitted tail are bisected on to `bisection_steps` halvings. With
+//!   [`RareStart::StepEnd`] the trajectories start instead at the end of
+//!   the step that crossed, on the record's step grid (for excitations
+//!   tabulated at multiples of h/2).
 //! - **Extrapolation**: the upper tail of d over the threshold u (the
 //!   (1 − q) quantile, q = `tail_fraction`) is fitted by a generalised
 //!   Pareto distribution ([`super::evt::GpdFit`]), and
@@ -36,8 +41,8 @@
 //!   the Wald ellipse, each side separately).
 //!
 //! Only capsize to the side of x_s is estimated (x_s > 0 and the upper
-//! bound: a symmetric model capsizes to both sides, run it twice or
-//! double); capsizes to the other side still end a realisation's exposure.
+//! bound; for a symmetric model the rate to either side is twice it);
+//! capsizes to the other side still end a realisation's exposure.
 
 use super::evt::{GpdFit, Z_975};
 use crate::error::{Result, RollError, finite, positive};
@@ -933,6 +938,41 @@ mod tests {
     #[test]
     fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
         check_sea_state((0.6, 1.2), 0.0028, &[0.5, 0.6, 0.7]);
+    }
+
+    /// A rarer sea: split-time from 60 records (few capsizes among them)
+    /// against brute force over 1200 others. Minutes, so not in CI:
+    /// `cargo test --release -p capsize-roll --lib rarer -- --ignored --nocapture`.
+    #[test]
+    #[ignore]
+    fn rarer_sea_split_time_from_few_records_against_long_brute_force() {
+        let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+        let (band, s0) = ((0.6, 1.2), 0.0021);
+        let o = SplitTimeOptions::new(&model, 0.5, 1200.0).unwrap();
+        let bf = non_rare(&model, |i| cosines(7, i, band, s0, 16), 1200, &o).unwrap();
+        let caps = bf.capsizes.len() as f64;
+        let rate = caps / bf.exposure;
+        let sd = 1.0 / caps.sqrt();
+        eprintln!(
+            "brute force: {caps} capsizes in {:e}: {rate:e} [{:e}, {:e}]",
+            bf.exposure,
+            rate * (-Z_975 * sd).exp(),
+            rate * (Z_975 * sd).exp()
+        );
+        for x_s in [0.4, 0.5, 0.6] {
+            let o = SplitTimeOptions::new(&model, x_s, 1200.0).unwrap();
+            let r = split_time(&model, |i| cosines(42, i, band, s0, 16), 60, &o).unwrap();
+            eprintln!(
+                "x_s={x_s}: N_up={} caps seen={} method={:?} rate={:e} [{:e}, {:e}] xi={:?}",
+                r.upcrossings,
+                r.observed_capsizes,
+                r.method,
+                r.rate,
+                r.rate_interval.0,
+                r.rate_interval.1,
+                r.fit.as_ref().map(|f| f.xi)
+            );
+        }
     }
 
     #[test]
