@@ -210,7 +210,7 @@ pub fn mean_positive_part(mu: f64, sigma: f64) -> Result<f64> {
     }
     let z = mu / sigma;
     let pdf = (-0.5 * z * z).exp() / (2.0 * std::f64::consts::PI).sqrt();
-    let q = 0.5 * libm::erfc(z / std::f64::consts::SQRT_2);
+    let q = 0.5 * statrs::function::erf::erfc(z / std::f64::consts::SQRT_2);
     Ok((sigma * pdf - mu * q).max(0.0))
 }
 
