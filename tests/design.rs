@@ -13,7 +13,7 @@ use capsize::roll::wedge::{LociOptions, Method, wedge};
 
 /// R > 0 at every sample of (0, 1): the independent route.
 fn sampled_positive(a1: f64, a2: f64) -> bool {
-    let p = Polynomial::seventh_order(a1, a2);
+    let p = Polynomial::seventh_order_unchecked(a1, a2);
     let n = 20_000;
     (1..n).all(|i| p.eval(i as f64 / n as f64) > 0.0)
 }
@@ -92,7 +92,7 @@ fn inadmissible_says_why() {
     let x: f64 = e.reason.split("x = ").nth(1).unwrap()[..8].parse().unwrap();
     assert!(x > 0.0 && x < 1.0);
     assert!(
-        Polynomial::seventh_order(a1, a2).eval(x).abs() < 1e-5,
+        Polynomial::seventh_order_unchecked(a1, a2).eval(x).abs() < 1e-5,
         "x = {x}"
     );
     assert!(admissible(f64::NAN, 0.0).is_err());
@@ -109,7 +109,7 @@ fn inadmissible_says_why() {
 fn energy_to_vanishing_is_the_potential_at_one() {
     // V(1) = ∫₀¹ R dx from the polynomial's own antiderivative.
     for (a1, a2) in [(1.5, 1.0), (-1.0, 0.0), (-4.0, -6.0), (2.0, 3.0)] {
-        let v = Polynomial::seventh_order(a1, a2).potential(1.0);
+        let v = Polynomial::seventh_order_unchecked(a1, a2).potential(1.0);
         assert!((v - energy_to_vanishing(a1, a2)).abs() < 1e-14, "{v}");
     }
 }

@@ -45,7 +45,7 @@ pub const IMO_STEP_DEG: f64 = 0.25;
 /// ≤ [`IMO_STEP_DEG`] and GZ = GM·φ_v·R(φ/φ_v) (m).
 pub fn design_gz(a1: f64, a2: f64, gm_m: f64, phi_v_deg: f64) -> (Vec<f64>, Vec<f64>) {
     let n = ((phi_v_deg / IMO_STEP_DEG).ceil() as usize).max(2);
-    let p = Polynomial::seventh_order(a1, a2);
+    let p = Polynomial::seventh_order_unchecked(a1, a2);
     let scale = gm_m * phi_v_deg.to_radians();
     (0..=n)
         .map(|i| {

@@ -145,7 +145,7 @@ pub fn fit_seventh_order(x: &[f64], r: &[f64]) -> Result<SeventhOrderFit> {
         .map(|(&xi, &ri)| ri - xi + xi.powi(7))
         .collect();
     let c = least_squares(a, &y)?;
-    let polynomial = Polynomial::seventh_order(c[0], c[1]);
+    let polynomial = Polynomial::seventh_order_unchecked(c[0], c[1]);
     let (rms_residual, max_residual) = residuals(&polynomial, x, r);
     Ok(SeventhOrderFit {
         a1: c[0],
@@ -225,7 +225,7 @@ mod tests {
     /// every degree from 0° to 70°, φ_v = 50°, GM = 1.3 m.
     fn seed_table() -> TabulatedGz {
         let (gm, phi_v) = (1.3, 50f64.to_radians());
-        let p = Polynomial::seventh_order(1.5, 1.0);
+        let p = Polynomial::seventh_order(1.5, 1.0).unwrap();
         let deg: Vec<f64> = (0..=70).map(f64::from).collect();
         let gz: Vec<f64> = deg
             .iter()

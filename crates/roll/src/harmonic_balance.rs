@@ -781,7 +781,7 @@ mod tests {
             Model::seventh_order(1.5, 1.0, 0.1, 0.0, 1.0).unwrap(),
             Model::escape(0.05, 0.0, 1.0).unwrap(),
             Model::new(
-                Restoring::Polynomial(Polynomial::seventh_order(-0.5, 0.3)),
+                Restoring::Polynomial(Polynomial::seventh_order(-0.5, 0.3).unwrap()),
                 Damping::from_ratio(0.05, 0.2, 0.1),
                 0.0,
                 Forcing {

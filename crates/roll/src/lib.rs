@@ -32,6 +32,7 @@ pub mod quadrature;
 pub mod response;
 pub mod seas;
 pub mod separatrix;
+pub mod seventh;
 pub mod ship;
 pub mod shooting;
 pub mod solve;

@@ -74,11 +74,20 @@ impl Polynomial {
         }
     }
 
-    /// The seventh-order family of [SCT] x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷.
+    /// The seventh-order family of [SCT] x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷,
+    /// refused unless it is a capsize model ([`crate::seventh::admissible`]).
     ///
     /// The last coefficient makes R(±1) = 0, so the saddles sit at ±1 (the
     /// angle of vanishing stability). At a1 = −1, a2 = 0 it is the cubic.
-    pub fn seventh_order(a1: f64, a2: f64) -> Self {
+    pub fn seventh_order(a1: f64, a2: f64) -> Result<Self> {
+        crate::seventh::admissible(a1, a2)?;
+        Ok(Self::seventh_order_unchecked(a1, a2))
+    }
+
+    /// The seventh-order curve for any (a1, a2), e.g. a least-squares fit,
+    /// which need not be a capsize model: [`crate::seventh::admissible`]
+    /// says whether it is.
+    pub fn seventh_order_unchecked(a1: f64, a2: f64) -> Self {
         Self {
             coeffs: vec![0.0, 1.0, 0.0, a1, 0.0, -a2, 0.0, -1.0 - a1 + a2],
         }
@@ -671,7 +680,7 @@ impl Model {
         finite("a1", a1)?;
         finite("a2", a2)?;
         Self::new(
-            Restoring::Polynomial(Polynomial::seventh_order(a1, a2)),
+            Restoring::Polynomial(Polynomial::seventh_order(a1, a2)?),
             Damping::linear_ratio(zeta),
             0.0,
             Forcing {
@@ -750,10 +759,10 @@ mod tests {
 
     #[test]
     fn seventh_order_has_saddles_at_unity_and_reduces_to_cubic() {
-        let p = Polynomial::seventh_order(1.5, 1.0);
+        let p = Polynomial::seventh_order(1.5, 1.0).unwrap();
         assert!(p.eval(1.0).abs() < 1e-15 && p.eval(-1.0).abs() < 1e-15);
         assert!((p.derivative(0.0) - 1.0).abs() < 1e-15);
-        let c = Polynomial::seventh_order(-1.0, 0.0);
+        let c = Polynomial::seventh_order(-1.0, 0.0).unwrap();
         let cubic = Polynomial::symmetric_cubic();
         for i in 0..20 {
             let x = -1.2 + 0.13 * i as f64;
@@ -763,7 +772,7 @@ mod tests {
 
     #[test]
     fn polynomial_derivative_and_potential_match_finite_differences() {
-        let p = Polynomial::seventh_order(1.5, 1.0);
+        let p = Polynomial::seventh_order(1.5, 1.0).unwrap();
         let h = 1e-5;
         for i in 0..10 {
             let x = -0.9 + 0.2 * i as f64;

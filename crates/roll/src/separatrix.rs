@@ -540,7 +540,7 @@ mod tests {
         for r in [
             Restoring::Polynomial(Polynomial::escape()),
             Restoring::Polynomial(Polynomial::symmetric_cubic()),
-            Restoring::Polynomial(Polynomial::seventh_order(1.5, 1.0)),
+            Restoring::Polynomial(Polynomial::seventh_order(1.5, 1.0).unwrap()),
         ] {
             let s = Separatrix::new(&r).unwrap();
             for k in 1..=30 {
