@@ -30,6 +30,7 @@ pub mod one_harmonic;
 pub mod poincare;
 pub mod quadrature;
 pub mod response;
+pub mod seas;
 pub mod separatrix;
 pub mod ship;
 pub mod shooting;

@@ -1,0 +1,47 @@
+//! Irregular beam seas: sea spectra, the forcing spectrum of the scaled
+//! roll equation, random realisations of it, and Monte Carlo capsize rates.
+//!
+//! # The convention (one-sided spectra, per unit frequency)
+//!
+//! Every spectrum here is **one-sided**: a variance density over positive
+//! frequencies only, with the variance its integral.
+//!
+//! - A sea spectrum S(ω) ([`spectrum`]) is per unit circular frequency ω
+//!   (rad/s), in m²·s/rad: the elevation variance is m0 = ∫₀^∞ S dω =
+//!   Hs²/16.
+//! - The wave-slope spectrum ([`forcing::slope_density`]) is
+//!   S_α(ω) = r(ω)²·(ω²/g)²·S(ω) in rad²·s/rad: the effective slope of a
+//!   component of amplitude a is Ak = r·k·a with k = ω²/g (beam seas, deep
+//!   water), r the effective wave-slope coefficient (1 by default).
+//! - The forcing spectrum S_F(Ω) of the scaled equation
+//!   ẍ + D(ẋ) + R(x) = B + F(τ) ([`forcing::ForcingSpectrum`]) is per unit
+//!   Ω = ω/ω0, dimensionless: Var F = ∫₀^∞ S_F dΩ. Derived from a sea, each
+//!   component is scaled exactly as the regular wave
+//!   ([`crate::ship::forcing`]): F_j = Ak_j·Ω_j²/φ_v, so with
+//!   a_j = √(2·S(ω_j)·Δω) and Δω = ω0·ΔΩ,
+//!
+//!   ```text
+//!   S_F(Ω) = ω0 · (Ω²/φ_v)² · S_α(ω0·Ω)
+//!   ```
+//!
+//!   It may also be given directly as a table or a flat band.
+//! - A realisation ([`realisation`]) is F(τ) = Σ_j A_j cos(Ω_j τ + ψ_j) with
+//!   A_j = √(2·S_F(Ω_j)·ΔΩ), so that Var F = Σ A_j²/2 ≈ ∫ S_F dΩ over the
+//!   band.
+//!
+//! The forcing spectrum derived from a sea grows as Ω³ at high frequency
+//! (Ω⁸·ω⁻⁵): the small-ship excitation F = Ak·Ω²/φ_v of [SCT] is a model of
+//! the resonant band, and every realisation and every spectral integral is
+//! taken over a finite band [Ω_lo, Ω_hi], reported with the result.
+//!
+//! The modules: [`spectrum`] (sea spectra and their moments), [`forcing`]
+//! (slope and forcing spectra), [`realisation`] (random phases, jittered
+//! frequencies, rotating phasors), [`monte_carlo`] (many realisations in
+//! SIMD lanes, capsize and upcrossing statistics) and [`stats`] (Poisson
+//! intervals, Rice's formula, the linear response).
+
+pub mod forcing;
+pub mod spectrum;
+
+pub use forcing::{ForcingSpectrum, SlopeCoefficient};
+pub use spectrum::{SeaSpectrum, SpectralMoments};
