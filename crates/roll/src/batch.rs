@@ -116,12 +116,12 @@ impl StageForcing {
 }
 
 /// R(x) evaluated lane by lane.
-trait LaneRestoring: Sync {
+pub(crate) trait LaneRestoring: Sync {
     fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L];
 }
 
 /// A polynomial by Horner's rule, the same fold as [`crate::Polynomial::eval`].
-struct PolyLanes<'a>(&'a [f64]);
+pub(crate) struct PolyLanes<'a>(pub(crate) &'a [f64]);
 
 impl LaneRestoring for PolyLanes<'_> {
     #[inline(always)]
@@ -140,7 +140,7 @@ impl LaneRestoring for PolyLanes<'_> {
 /// runs eight lanes at a time with AVX-512 gathers, or four with AVX2, where
 /// the CPU has them, bit for bit as [`TabulatedGz::eval`]; otherwise one
 /// lane at a time.
-struct TableLanes<'a> {
+pub(crate) struct TableLanes<'a> {
     table: &'a TabulatedGz,
     /// The evenly spaced form and the gather width the CPU offers.
     #[cfg(target_arch = "x86_64")]
@@ -158,7 +158,7 @@ enum Gather {
 }
 
 impl<'a> TableLanes<'a> {
-    fn new(table: &'a TabulatedGz) -> Self {
+    pub(crate) fn new(table: &'a TabulatedGz) -> Self {
         #[cfg(target_arch = "x86_64")]
         let gather = if std::arch::is_x86_feature_detected!("avx512f") {
             Some(Gather::Avx512)
@@ -299,13 +299,34 @@ unsafe fn even_lanes8(e: &EvenTable<'_>, x: &[f64], out: &mut [f64]) {
     }
 }
 
+/// The forcing plus bias B + F at a stage: one value for every lane (a
+/// regular wave) or one per lane (irregular seas, [`crate::seas`]).
+pub(crate) trait StageValue<const L: usize>: Copy {
+    /// The value of lane `l`.
+    fn lane(&self, l: usize) -> f64;
+}
+
+impl<const L: usize> StageValue<L> for f64 {
+    #[inline(always)]
+    fn lane(&self, _l: usize) -> f64 {
+        *self
+    }
+}
+
+impl<const L: usize> StageValue<L> for [f64; L] {
+    #[inline(always)]
+    fn lane(&self, l: usize) -> f64 {
+        self[l]
+    }
+}
+
 /// The acceleration ẍ = (B + F cos) − D(ẋ) − R(x), in the order of
 /// [`Model::rhs`].
 #[inline(always)]
-fn accel<R: LaneRestoring, const L: usize>(
+fn accel<R: LaneRestoring, F: StageValue<L>, const L: usize>(
     r: &R,
     d: &Damping,
-    fb: f64,
+    fb: F,
     x: &[f64; L],
     v: &[f64; L],
 ) -> [f64; L] {
@@ -314,18 +335,18 @@ fn accel<R: LaneRestoring, const L: usize>(
     for l in 0..L {
         let vl = v[l];
         let dv = vl * (d.linear + d.quadratic * vl.abs() + d.cubic * vl * vl);
-        a[l] = fb - dv - rx[l];
+        a[l] = fb.lane(l) - dv - rx[l];
     }
     a
 }
 
 /// One classical RK4 step of the lanes, with the stage forcings f0, f½, f1.
 #[inline(always)]
-fn rk4_step<R: LaneRestoring, const L: usize>(
+pub(crate) fn rk4_step<R: LaneRestoring, F: StageValue<L>, const L: usize>(
     r: &R,
     d: &Damping,
     h: f64,
-    f: [f64; 3],
+    f: [F; 3],
     x: &mut [f64; L],
     v: &mut [f64; L],
 ) {

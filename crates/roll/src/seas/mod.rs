@@ -41,7 +41,13 @@
 //! intervals, Rice's formula, the linear response).
 
 pub mod forcing;
+pub mod monte_carlo;
+pub mod realisation;
 pub mod spectrum;
+pub mod stats;
 
 pub use forcing::{ForcingSpectrum, SlopeCoefficient};
+pub use monte_carlo::{MonteCarloOptions, MonteCarloResult, Start};
+pub use realisation::{Amplitudes, Realisation, RealisationOptions};
 pub use spectrum::{SeaSpectrum, SpectralMoments};
+pub use stats::{Estimate, RateEstimate};
