@@ -29,7 +29,7 @@
 //!   (|ŵ_j − w_j| + the complex product's rounding)·|z_j| ≤ (√2 + √5)·ε·A_j
 //!   plus the modulus drift ≤ √2·ε·A_j (Brent, Percival & Zimmermann 2007
 //!   for the product), so after m ≤ K rotations |ẑ_j − z_j| ≤ 5·K·ε·A_j, and
-//!   |F̂ − F| ≤ 5·K·ε·Σ A_j (≈ 2.8e-13·Σ A_j at K = 256), besides the
+//!   |F̂ − F| ≤ 5·K·ε·Σ A_j (≈ 5.7e-13·Σ A_j at K = 512), besides the
 //!   rounding a direct cos(Ω_j τ + ψ_j) itself makes at large arguments
 //!   (≈ 2ε·|Ω_j τ + ψ_j|·A_j).
 
@@ -41,7 +41,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
 /// The half steps between exact recomputations of the phasors.
-pub const RECOMPUTE_HALF_STEPS: u64 = 256;
+pub const RECOMPUTE_HALF_STEPS: u64 = 512;
 
 /// The largest number of components a realisation may have.
 pub const MAX_COMPONENTS: usize = 100_000;
@@ -275,7 +275,9 @@ pub(crate) struct PhasorLanes<const L: usize> {
 
 impl<const L: usize> PhasorLanes<L> {
     /// Empty lanes of `n` components for the half step `hh` = h/2.
+    /// The count is rounded up to a multiple of 4 with zero amplitudes.
     pub(crate) fn new(n: usize, hh: f64) -> Self {
+        let n = n.div_ceil(4) * 4;
         let z = vec![[0.0; L]; n];
         Self {
             zr: z.clone(),
@@ -321,21 +323,43 @@ impl<const L: usize> PhasorLanes<L> {
         f
     }
 
-    /// Rotates every lane by one half step; returns F per lane.
+    /// Rotates every lane by one half step; returns F per lane. The sum
+    /// runs in four partial sums (components j mod 4), added as
+    /// (s0 + s1) + (s2 + s3): four independent addition chains instead of
+    /// one; the order is the same for every lane and lane width.
     #[inline(always)]
     pub(crate) fn rotate(&mut self) -> [f64; L] {
-        let mut f = [0.0; L];
-        for j in 0..self.zr.len() {
-            let (zr, zi) = (&mut self.zr[j], &mut self.zi[j]);
-            let (wr, wi) = (&self.wr[j], &self.wi[j]);
+        #[inline(always)]
+        fn rot<const L: usize>(
+            zr: &mut [f64; L],
+            zi: &mut [f64; L],
+            wr: &[f64; L],
+            wi: &[f64; L],
+            acc: &mut [f64; L],
+        ) {
             for l in 0..L {
                 let (a, b) = (zr[l], zi[l]);
                 let re = a * wr[l] - b * wi[l];
                 let im = a * wi[l] + b * wr[l];
                 zr[l] = re;
                 zi[l] = im;
-                f[l] += re;
+                acc[l] += re;
             }
+        }
+        let (mut s0, mut s1, mut s2, mut s3) = ([0.0; L], [0.0; L], [0.0; L], [0.0; L]);
+        let zr = self.zr.as_chunks_mut::<4>().0;
+        let zi = self.zi.as_chunks_mut::<4>().0;
+        let wr = self.wr.as_chunks::<4>().0;
+        let wi = self.wi.as_chunks::<4>().0;
+        for (((zr, zi), wr), wi) in zr.iter_mut().zip(zi.iter_mut()).zip(wr).zip(wi) {
+            rot(&mut zr[0], &mut zi[0], &wr[0], &wi[0], &mut s0);
+            rot(&mut zr[1], &mut zi[1], &wr[1], &wi[1], &mut s1);
+            rot(&mut zr[2], &mut zi[2], &wr[2], &wi[2], &mut s2);
+            rot(&mut zr[3], &mut zi[3], &wr[3], &wi[3], &mut s3);
+        }
+        let mut f = [0.0; L];
+        for l in 0..L {
+            f[l] = (s0[l] + s1[l]) + (s2[l] + s3[l]);
         }
         f
     }
