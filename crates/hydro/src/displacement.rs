@@ -64,8 +64,30 @@ impl Hull {
     /// Newton on V(c) with dV/dc = A_WL, safeguarded by bisection inside the
     /// bracket [min n·p, max n·p]; converges to |V − V0| ≤ 1e-13·V_hull.
     pub fn float_at(&self, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged> {
+        self.float_by(
+            n,
+            v0,
+            guess,
+            self.offset_range(n),
+            |p| Ok(self.submerged(p)),
+        )
+    }
+
+    /// [`Hull::float_at`] for any water surface of mean level n·p = c:
+    /// `submerged` gives the state for a mean plane, `range` the offsets
+    /// below which the hull is dry and above which it is submerged (the
+    /// wave's crests and troughs widen it). dV/dc is the area of the
+    /// state's waterplane (for a wave, its horizontal projection).
+    pub(crate) fn float_by(
+        &self,
+        n: &Vec3,
+        v0: f64,
+        guess: Option<f64>,
+        range: (f64, f64),
+        submerged: impl Fn(&Waterplane) -> Result<Submerged>,
+    ) -> Result<Submerged> {
         self.check_volume(v0)?;
-        let (mut lo, mut hi) = self.offset_range(n);
+        let (mut lo, mut hi) = range;
         let depth = hi - lo;
         let mut c = match guess {
             Some(g) if g > lo && g < hi => g,
@@ -73,7 +95,7 @@ impl Hull {
         };
         let tol = VOLUME_RTOL * self.volume();
         for _ in 0..200 {
-            let s = self.submerged(&Waterplane { n: *n, c });
+            let s = submerged(&Waterplane { n: *n, c })?;
             let f = s.volume - v0;
             if f.abs() <= tol {
                 return Ok(s);

@@ -85,6 +85,9 @@ pub enum HydroError {
     /// A downflooding opening is invalid (see [`crate::openings`]).
     #[error(transparent)]
     Opening(#[from] crate::openings::OpeningError),
+    /// A wave is invalid or cannot float the hull (see [`crate::wave`]).
+    #[error(transparent)]
+    Wave(#[from] crate::wave::WaveError),
     /// An iterative solver did not converge.
     #[error("{method} did not converge: {reason}")]
     NoConvergence {

@@ -246,14 +246,41 @@ pub const NEUTRAL_HL: f64 = 1e-9;
 /// |l_e| accepted as balanced (m).
 pub const BALANCE_TOL: f64 = 1e-10;
 
-struct Balanced {
-    tau: f64,
-    sub: Submerged,
+/// The water a hull is balanced in: calm (the plane, [`Calm`]) or a wave
+/// ([`crate::wave`]). `float` is the state displacing V0 whose vertical is
+/// `n`, warm-started from the mean-plane offset `guess`; `at_plane` the state
+/// at a given mean plane. The balance itself (Newton on l_e, the bracketing
+/// fallback, H_L, the curve's summary) is the same in both.
+pub(crate) trait Water: Sync {
+    fn float(&self, hull: &Hull, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged>;
+    fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged>;
+    /// Whether this is calm water (the Krylov stepper is calm-only).
+    fn is_calm(&self) -> bool;
+}
+
+/// Calm water: the plane, through [`Hull::float_at`] and [`Hull::submerged`].
+pub(crate) struct Calm;
+
+impl Water for Calm {
+    fn float(&self, hull: &Hull, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged> {
+        hull.float_at(n, v0, guess)
+    }
+    fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged> {
+        Ok(hull.submerged(plane))
+    }
+    fn is_calm(&self) -> bool {
+        true
+    }
+}
+
+pub(crate) struct Balanced {
+    pub(crate) tau: f64,
+    pub(crate) sub: Submerged,
     /// G at this orientation (the liquids moved).
-    g: Vec3,
-    frame: AxisFrame,
-    le: f64,
-    dle: f64,
+    pub(crate) g: Vec3,
+    pub(crate) frame: AxisFrame,
+    pub(crate) le: f64,
+    pub(crate) dle: f64,
 }
 
 impl Hull {
@@ -265,8 +292,20 @@ impl Hull {
         tau: f64,
         guess: Option<f64>,
     ) -> Result<Balanced> {
+        self.state_in(&Calm, load, o, eta, tau, guess)
+    }
+
+    fn state_in(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        tau: f64,
+        guess: Option<f64>,
+    ) -> Result<Balanced> {
         let frame = o.frame(eta, tau);
-        let sub = self.float_at(&frame.n, load.volume, guess)?;
+        let sub = water.float(self, &frame.n, load.volume, guess)?;
         let (g, t) = load.gravity(&frame.n)?;
         let r = sub.cob - g;
         let le = frame.e.dot(&r);
@@ -292,7 +331,20 @@ impl Hull {
         tau0: f64,
         guess: Option<f64>,
     ) -> Result<Option<Balanced>> {
-        let mut s = self.state(load, o, eta, tau0, guess)?;
+        self.newton_balance_in(&Calm, load, o, eta, tau0, guess)
+    }
+
+    /// [`Hull::newton_balance`] in any water.
+    pub(crate) fn newton_balance_in(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        tau0: f64,
+        guess: Option<f64>,
+    ) -> Result<Option<Balanced>> {
+        let mut s = self.state_in(water, load, o, eta, tau0, guess)?;
         for _ in 0..40 {
             if s.le.abs() <= BALANCE_TOL {
                 return Ok(Some(s));
@@ -304,8 +356,14 @@ impl Hull {
             let mut lambda = 1.0;
             let mut next = None;
             for _ in 0..10 {
-                if let Ok(t) = self.state(load, o, eta, s.tau + lambda * step, Some(s.sub.plane.c))
-                    && t.le.abs() < s.le.abs()
+                if let Ok(t) = self.state_in(
+                    water,
+                    load,
+                    o,
+                    eta,
+                    s.tau + lambda * step,
+                    Some(s.sub.plane.c),
+                ) && t.le.abs() < s.le.abs()
                 {
                     next = Some(t);
                     break;
@@ -387,7 +445,7 @@ impl Hull {
     }
 
     /// H_L for a balanced state (None when n does not depend on τ).
-    fn longitudinal_metacentric_height(s: &Balanced) -> Option<f64> {
+    pub(crate) fn longitudinal_metacentric_height(s: &Balanced) -> Option<f64> {
         let d2 = s.frame.dn.norm_squared();
         (d2 > 1e-20).then(|| -(s.frame.e.dot(&s.frame.dn)) * s.dle / d2)
     }
@@ -402,13 +460,26 @@ impl Hull {
         range: (f64, f64),
         steps: usize,
     ) -> Result<Vec<(f64, Option<f64>, f64)>> {
+        self.balance_roots_in(&Calm, load, o, eta, range, steps)
+    }
+
+    /// [`Hull::balance_roots`] in any water.
+    fn balance_roots_in(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        range: (f64, f64),
+        steps: usize,
+    ) -> Result<Vec<(f64, Option<f64>, f64)>> {
         let taus: Vec<f64> = (0..=steps)
             .map(|k| range.0 + (range.1 - range.0) * k as f64 / steps as f64)
             .collect();
         let mut les = Vec::with_capacity(taus.len());
         let mut guess = None;
         for &t in &taus {
-            let s = self.state(load, o, eta, t, guess)?;
+            let s = self.state_in(water, load, o, eta, t, guess)?;
             guess = Some(s.sub.plane.c);
             les.push(s.le);
         }
@@ -419,7 +490,7 @@ impl Hull {
                 let (mut a, mut b, mut fa) = (taus[k], taus[k + 1], les[k]);
                 for _ in 0..30 {
                     let m = 0.5 * (a + b);
-                    let fm = self.state(load, o, eta, m, None)?.le;
+                    let fm = self.state_in(water, load, o, eta, m, None)?.le;
                     if fm.signum() == fa.signum() {
                         a = m;
                         fa = fm;
@@ -427,7 +498,7 @@ impl Hull {
                         b = m;
                     }
                 }
-                if let Some(s) = self.newton_balance(load, o, eta, 0.5 * (a + b), None)? {
+                if let Some(s) = self.newton_balance_in(water, load, o, eta, 0.5 * (a + b), None)? {
                     roots.push((s.tau, Self::longitudinal_metacentric_height(&s), s.le));
                 }
             }
@@ -495,6 +566,24 @@ impl Hull {
         o: &Orientation,
         solver: Solver,
     ) -> Result<FreeTrimCurve> {
+        self.gz_free_trim_in(&Calm, load, heels_deg, o, solver)
+    }
+
+    /// [`Hull::gz_free_trim_with`] in any water (the Krylov stepper only in
+    /// calm water; elsewhere Newton).
+    pub(crate) fn gz_free_trim_in(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        solver: Solver,
+    ) -> Result<FreeTrimCurve> {
+        let solver = if water.is_calm() {
+            solver
+        } else {
+            Solver::Newton
+        };
         check_heels(heels_deg)?;
         finite("initial trim", o.theta0)?;
         finite("azimuth", o.psi)?;
@@ -535,7 +624,7 @@ impl Hull {
                         continue;
                     }
                 }
-                let (p, next) = self.balance_point(load, o, eta, tau, c_guess)?;
+                let (p, next) = self.balance_point_in(water, load, o, eta, tau, c_guess)?;
                 prev = None;
                 if solver == Solver::Krylov
                     && p.balanced
@@ -592,7 +681,9 @@ impl Hull {
                     (p.draft_m, p.analytic_heel_deg, p.analytic_trim_deg)
             {
                 let plane = Waterplane::from_draft_heel_trim(t, phi, theta)?;
-                summary.gm0_m = load.hydrostatics(&self.submerged(&plane), 1.0)?.gmt_m;
+                summary.gm0_m = load
+                    .hydrostatics(&water.at_plane(self, &plane)?, 1.0)?
+                    .gmt_m;
             }
         }
         let mut gaps = vec![];
@@ -619,8 +710,9 @@ impl Hull {
 
     /// One heel: the point, and the (τ, c) to warm-start the next heel.
     #[allow(clippy::type_complexity)]
-    fn balance_point(
+    fn balance_point_in(
         &self,
+        water: &dyn Water,
         load: &Loading,
         o: &Orientation,
         eta: f64,
@@ -629,7 +721,7 @@ impl Hull {
     ) -> Result<(FreeTrimPoint, Option<(f64, f64)>)> {
         let heel_deg = eta.to_degrees();
         if o.axis == Axis::Fixed {
-            let s = self.state(load, o, eta, 0.0, c_guess)?;
+            let s = self.state_in(water, load, o, eta, 0.0, c_guess)?;
             let p = self.point(heel_deg, &s, s.le.abs() <= 1e-9, None);
             let c = s.sub.plane.c;
             return Ok((p, Some((0.0, c))));
@@ -639,7 +731,7 @@ impl Hull {
         // balanced only if the initial waterplane is. Its GZ is then zero
         // for G in the plane of symmetry, by construction.
         if o.axis == Axis::Z && eta.sin().abs() < 1e-12 {
-            let s = self.state(load, o, eta, 0.0, c_guess)?;
+            let s = self.state_in(water, load, o, eta, 0.0, c_guess)?;
             let c = s.sub.plane.c;
             if s.le.abs() <= BALANCE_TOL {
                 return Ok((self.point(heel_deg, &s, true, None), Some((0.0, c))));
@@ -659,7 +751,7 @@ impl Hull {
             same_side(s.tau)
                 && Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
         };
-        if let Some(s) = self.newton_balance(load, o, eta, tau0, c_guess)?
+        if let Some(s) = self.newton_balance_in(water, load, o, eta, tau0, c_guess)?
             && stable(&s)
         {
             let hl = Self::longitudinal_metacentric_height(&s);
@@ -671,26 +763,26 @@ impl Hull {
             Axis::Z => (-89.5f64.to_radians(), 89.5f64.to_radians()),
             _ => (-80f64.to_radians(), 80f64.to_radians()),
         };
-        let roots = self.balance_roots(load, o, eta, range, 48)?;
+        let roots = self.balance_roots_in(water, load, o, eta, range, 48)?;
         let best = roots
             .iter()
             .filter(|r| same_side(r.0) && r.1.is_none_or(|h| h > -NEUTRAL_HL))
             .min_by(|a, b| (a.0 - tau0).abs().total_cmp(&(b.0 - tau0).abs()));
         match best {
             Some(&(tau, _, _)) => {
-                let s = self.newton_balance(load, o, eta, tau, None)?.ok_or(
-                    HydroError::NoConvergence {
+                let s = self
+                    .newton_balance_in(water, load, o, eta, tau, None)?
+                    .ok_or(HydroError::NoConvergence {
                         method: "free-trim balance",
                         reason: format!("root at heel {heel_deg} deg lost on refinement"),
-                    },
-                )?;
+                    })?;
                 let hl = Self::longitudinal_metacentric_height(&s);
                 let c = s.sub.plane.c;
                 Ok((self.point(heel_deg, &s, true, hl), Some((s.tau, c))))
             }
             None => {
                 // Unbalanced: report the smallest |l_e| seen at tau0.
-                let s = self.state(load, o, eta, tau0, c_guess)?;
+                let s = self.state_in(water, load, o, eta, tau0, c_guess)?;
                 let le = roots
                     .iter()
                     .map(|r| r.2)

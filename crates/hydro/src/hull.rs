@@ -307,7 +307,7 @@ impl Hull {
     }
 
     /// The hull-local origin used by the kernel.
-    pub(crate) fn origin(&self) -> Vec3 {
+    pub fn origin(&self) -> Vec3 {
         self.origin
     }
 
@@ -375,6 +375,39 @@ impl Hull {
         let mut total = Sums::zero();
         for p in &parts {
             total.add(p);
+        }
+        total
+    }
+
+    /// Folds `visit` over the blocks of hull-local triangles (each with its
+    /// box's centre and padded half extents), in parallel tasks of a fixed
+    /// number of blocks reduced in a fixed order: the same bits whatever the
+    /// number of threads. Kernels other than the plane's (the wave's) use it.
+    pub(crate) fn fold_blocks<S: Send>(
+        &self,
+        zero: impl Fn() -> S + Sync,
+        visit: impl Fn(&mut S, &[[f64; 9]], &Vec3, &Vec3) + Sync,
+        add: impl Fn(&mut S, &S),
+    ) -> S {
+        let task = |blocks: &[Block]| {
+            let mut s = zero();
+            for b in blocks {
+                visit(
+                    &mut s,
+                    &self.tris[b.start as usize..b.end as usize],
+                    &b.centre,
+                    &b.half,
+                );
+            }
+            s
+        };
+        if self.blocks.len() <= BLOCKS_PER_TASK {
+            return task(&self.blocks);
+        }
+        let parts: Vec<S> = self.blocks.par_chunks(BLOCKS_PER_TASK).map(task).collect();
+        let mut total = zero();
+        for p in &parts {
+            add(&mut total, p);
         }
         total
     }

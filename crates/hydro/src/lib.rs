@@ -34,6 +34,7 @@ pub mod restoring;
 pub mod spec;
 pub mod tank;
 pub mod waterplane;
+pub mod wave;
 pub mod weather;
 pub mod wind;
 

@@ -1,0 +1,200 @@
+//! The balance in heave and pitch in a wave at each heel and crest
+//! position: the free-trim machinery of [`crate::free_trim`] (the reference
+//! axes, Newton on l_e with the draught solved for V0 at every trim, the
+//! bracketing fallback, H_L) run with the wave as the water
+//! ([`crate::free_trim::Water`]).
+//!
+//! At each orientation the mean level c is found for V0 by the same
+//! safeguarded Newton as in calm water ([`Hull::float_at`]), with
+//! dV/dc = A_WL the horizontal projection of the cap (exact: raising the
+//! surface by dc adds the layer A_WL·dc). Newton's trim derivative
+//! dl_e/dτ = (de/dτ)·r − e·(I_F/V)·(dn/dτ) uses the projected cap's second
+//! moments: exact in calm water, a close approximation in a wave (it leaves
+//! out the wave slope's part), which costs Newton iterations, not accuracy:
+//! the balance is converged on the exact residual l_e.
+
+use super::WaveError;
+use super::submerged::s_range;
+use super::surface::{RegularWave, default_panels};
+use crate::equilibrium::Loading;
+use crate::error::Result;
+use crate::free_trim::{FreeTrimCurve, Orientation, Solver, Water};
+use crate::hull::Hull;
+use crate::hydrostatics::Submerged;
+use crate::math::Vec3;
+use crate::waterplane::Waterplane;
+use serde::{Deserialize, Serialize};
+
+/// How finely the wave is resolved.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct WaveOptions {
+    /// Panels per wavelength M of the piecewise-linear surface; `None` for
+    /// [`default_panels`] (volume error below 1e-6 of the volume).
+    pub panels_per_wavelength: Option<usize>,
+}
+
+/// A regular wave with its crest at `crest_m`, resolved by `panels`.
+pub(crate) struct InWave {
+    pub(crate) wave: RegularWave,
+    pub(crate) crest_m: f64,
+    pub(crate) panels: usize,
+}
+
+impl InWave {
+    fn under(&self, hull: &Hull, plane: &Waterplane) -> Submerged {
+        let w = self.wave.direction(&plane.n);
+        let surface = self
+            .wave
+            .surface(plane, self.crest_m, self.panels, s_range(hull, &w));
+        hull.submerged_under_unchecked(&surface)
+    }
+}
+
+impl Water for InWave {
+    fn float(&self, hull: &Hull, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged> {
+        let (lo, hi) = hull.offset_range(n);
+        let a = self.wave.amplitude();
+        hull.float_by(n, v0, guess, (lo - a, hi + a), |plane| {
+            Ok(self.under(hull, plane))
+        })
+    }
+    fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged> {
+        Ok(self.under(hull, plane))
+    }
+    fn is_calm(&self) -> bool {
+        false
+    }
+}
+
+pub(crate) fn check_crest(crest_m: f64) -> Result<()> {
+    if !crest_m.is_finite() {
+        return Err(WaveError::Crests(format!("must be finite, got {crest_m}")).into());
+    }
+    Ok(())
+}
+
+impl Hull {
+    /// The panels per wavelength for `wave` and loading `load`: the
+    /// option's, checked, or [`default_panels`] with the mean draught
+    /// T_e = V0/A_WL of the calm upright waterplane at V0.
+    pub fn wave_panels(
+        &self,
+        load: &Loading,
+        wave: &RegularWave,
+        opts: &WaveOptions,
+    ) -> Result<usize> {
+        wave.check()?;
+        if let Some(m) = opts.panels_per_wavelength {
+            if !(4..=1_000_000).contains(&m) {
+                return Err(WaveError::Panels(m).into());
+            }
+            return Ok(m);
+        }
+        let calm = self.float_at(&Vec3::z(), load.volume, None)?;
+        let te = if calm.area > 0.0 {
+            load.volume / calm.area
+        } else {
+            0.0
+        };
+        Ok(default_panels(wave.amplitude(), te))
+    }
+
+    /// The submerged state under `wave` (crest at `crest_m`) about the mean
+    /// plane `mean`: exact for the piecewise-linear surface of `opts`'
+    /// resolution (default: [`default_panels`] for the mean draught at
+    /// this plane). H = 0 is the calm plane's [`Hull::submerged`], bit for
+    /// bit. Errors when the hull is entirely dry or submerged.
+    pub fn submerged_in_wave(
+        &self,
+        mean: &Waterplane,
+        wave: &RegularWave,
+        crest_m: f64,
+        opts: &WaveOptions,
+    ) -> Result<Submerged> {
+        wave.check()?;
+        check_crest(crest_m)?;
+        let calm = self.submerged(mean);
+        if wave.height_m == 0.0 {
+            if calm.volume <= 0.0 {
+                return Err(WaveError::Dry.into());
+            }
+            if calm.area <= 0.0 {
+                return Err(WaveError::Submerged.into());
+            }
+            return Ok(calm);
+        }
+        let panels = match opts.panels_per_wavelength {
+            Some(m) if !(4..=1_000_000).contains(&m) => return Err(WaveError::Panels(m).into()),
+            Some(m) => m,
+            None => {
+                let te = if calm.area > 0.0 && calm.volume > 0.0 {
+                    calm.volume / calm.area
+                } else {
+                    0.0
+                };
+                default_panels(wave.amplitude(), te)
+            }
+        };
+        let w = wave.direction(&mean.n);
+        let surface = wave.surface(mean, crest_m, panels, s_range(self, &w));
+        self.submerged_under(&surface)
+    }
+
+    /// The free-trim GZ curve in `wave` with the crest at `crest_m` (m along
+    /// the wave's direction of travel, 0 amidships): at every heel the hull
+    /// is balanced in heave and pitch about the reference axis of `o` (the
+    /// mean level and the trim). The points are calm water's
+    /// [`crate::FreeTrimPoint`]s: `draft_m` is the mean level's draught at
+    /// the origin, `bmt_m` from the projected waterplane; the summary's GM0
+    /// is GM_T at the upright balance from the waterplane in the wave, and
+    /// its angle of vanishing stability is the curve's. H = 0 is
+    /// [`Hull::gz_free_trim`] (Newton), bit for bit.
+    pub fn gz_in_wave(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        wave: &RegularWave,
+        crest_m: f64,
+        opts: &WaveOptions,
+    ) -> Result<FreeTrimCurve> {
+        wave.check()?;
+        check_crest(crest_m)?;
+        if wave.height_m == 0.0 {
+            return self.gz_free_trim_with(load, heels_deg, o, Solver::Newton);
+        }
+        self.check_load(load)?;
+        let panels = self.wave_panels(load, wave, opts)?;
+        let water = InWave {
+            wave: *wave,
+            crest_m,
+            panels,
+        };
+        self.gz_free_trim_in(&water, load, heels_deg, o, Solver::Newton)
+    }
+
+    /// [`Hull::gz_in_wave`] with the crest amidships (x_c = 0).
+    pub fn gz_on_crest(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        wave: &RegularWave,
+        opts: &WaveOptions,
+    ) -> Result<FreeTrimCurve> {
+        self.gz_in_wave(load, heels_deg, o, wave, 0.0, opts)
+    }
+
+    /// [`Hull::gz_in_wave`] with the trough amidships (x_c = λ/2).
+    pub fn gz_in_trough(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        wave: &RegularWave,
+        opts: &WaveOptions,
+    ) -> Result<FreeTrimCurve> {
+        wave.check()?;
+        self.gz_in_wave(load, heels_deg, o, wave, 0.5 * wave.length_m, opts)
+    }
+}

@@ -1,0 +1,115 @@
+//! The hull in a regular wave: the submerged part under a wave surface, the
+//! balance in heave and pitch at each heel and crest position, GZ on the
+//! crest and in the trough, GM over a wave passage, the GZ surface
+//! GZ(φ, x_c) and the Grim effective wave of an irregular sea.
+//!
+//! # Conventions
+//!
+//! - **Earth frame at the ship.** At an orientation whose vertical (the calm
+//!   waterplane normal, out of the water) is `n` in ship axes, the
+//!   horizontal axes are X̂ = ship x projected on the horizontal (the ship's
+//!   course) and Ŷ = n × X̂ (to port when upright): the frame
+//!   (ξ, η) of [`crate::Waterplane::frame`]. A point p of the ship has
+//!   X = X̂·p, Y = Ŷ·p, Z = n·p; the ship origin is at X = Y = 0.
+//! - **Heading β** (deg at the interface, in [0°, 360°)) is the direction in
+//!   which the wave *travels*, measured from the ship's course X̂ toward
+//!   port (anticlockwise seen from above): w = X̂·cos β + Ŷ·sin β.
+//!   β = 0° is a following sea (the waves travel the way the ship heads),
+//!   β = 180° a head sea, β = 90° a beam sea travelling to port (coming from
+//!   starboard).
+//! - **Surface.** With s = w·p the along-wave coordinate, k = 2π/λ and the
+//!   amplitude A = H/2, the surface is Z = c + η(s),
+//!   η = A·cos(k·(X·cos β + Y·sin β) − k·x_c) = A·cos(k·(s − x_c)):
+//!   c is the mean level (the plane n·p = c is the calm-water plane of the
+//!   same orientation) and x_c the position of a crest along the wave's
+//!   direction of travel, from the ship origin: x_c = 0 is the crest
+//!   amidships, x_c = λ/2 the trough amidships (for β = 180° a crest at
+//!   x_c lies at ship x = −x_c).
+//! - **Pressure.** Quasi-static Froude–Krylov: the pressure is hydrostatic
+//!   below the local surface, p = ρg·(c + η(s) − Z), with no Smith
+//!   correction (the pressure's decay e^{kz} with depth is not applied; it
+//!   is not implemented). The buoyancy is then taken as ρg·V upward through
+//!   the centre B of the volume V under the surface; the horizontal
+//!   Froude–Krylov force ρg·∫∇η dV and its moment are neglected, as in the
+//!   static-wave ("hydrostatic") approach of the IMO second-generation
+//!   criteria.
+//! - **Resolution.** η is replaced by its piecewise-linear interpolant at
+//!   the phase grid s_j = x_c + j·λ/M (M panels per wavelength, node values
+//!   A·cos(2πj/M)), a continuous ruled surface of planar strips, under which
+//!   volume and centre are exact ([`submerged`]); they converge to the
+//!   sinusoid's at second order in 1/M. The default M bounds the volume
+//!   error by 1e-6 of the volume ([`surface::default_panels`]).
+//! - **Calm limit.** H = 0 dispatches to the calm-water code path: the
+//!   results are the calm ones bit for bit.
+//! - Tanks' liquids stay as in calm water (their free surfaces stay normal to
+//!   `n`; they do not see the wave).
+
+pub mod balance;
+pub mod grim;
+pub mod gz_surface;
+pub mod submerged;
+pub mod surface;
+
+pub use balance::WaveOptions;
+pub use grim::{GrimWave, grim_effective_wave, grim_effective_wave_fn, grim_transfer};
+pub use gz_surface::{GzSurface, WaveGm};
+pub use submerged::PiecewiseSurface;
+pub use surface::RegularWave;
+
+use thiserror::Error;
+
+/// What can be wrong with a wave.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum WaveError {
+    /// A wave parameter is NaN or infinite.
+    #[error("wave {name} must be finite, got {value}")]
+    NotFinite {
+        /// The parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The wave length λ is not positive.
+    #[error("wave length λ must be > 0 m, got {0} m")]
+    Length(f64),
+    /// The wave height H is negative.
+    #[error("wave height H must be ≥ 0 m, got {0} m")]
+    Height(f64),
+    /// The wave breaks: H/λ exceeds 1/7.
+    #[error("a wave of height {height_m} m and length {length_m} m breaks: H/λ = {} exceeds 1/7", height_m / length_m)]
+    Breaking {
+        /// H (m).
+        height_m: f64,
+        /// λ (m).
+        length_m: f64,
+    },
+    /// The heading is outside [0°, 360°).
+    #[error("wave heading must be in [0, 360) deg, got {0} deg")]
+    Heading(f64),
+    /// The number of panels per wavelength is too small or too large.
+    #[error("panels per wavelength must be in 4..=1000000, got {0}")]
+    Panels(usize),
+    /// The surface leaves the whole hull dry.
+    #[error("the wave surface leaves the hull entirely dry: nothing is submerged")]
+    Dry,
+    /// The surface submerges the whole hull.
+    #[error("the wave surface submerges the hull entirely: it has no waterline")]
+    Submerged,
+    /// A piecewise surface does not cover the hull's along-wave extent.
+    #[error(
+        "the surface's nodes span s in [{from_m}, {to_m}] m but the hull reaches [{lo_m}, {hi_m}] m"
+    )]
+    Coverage {
+        /// First node (m).
+        from_m: f64,
+        /// Last node (m).
+        to_m: f64,
+        /// The hull's lowest s (m).
+        lo_m: f64,
+        /// The hull's highest s (m).
+        hi_m: f64,
+    },
+    /// A crest position is not finite, or a list of them is empty.
+    #[error("crest positions: {0}")]
+    Crests(String),
+}
