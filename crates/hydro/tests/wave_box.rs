@@ -161,14 +161,14 @@ fn gz_matches_section_integration_on_crest_and_trough() {
         .gz_in_trough(&load, &heels, &y_axis(), &wave, &o)
         .unwrap();
     let calm = hull.gz_free_trim(&load, &heels, &y_axis()).unwrap();
-    for k in 0..3 {
+    for (k, heel) in heels.iter().enumerate() {
         let (c, t, w) = (
             crest.points[k].gz_m.unwrap(),
             trough.points[k].gz_m.unwrap(),
             calm.points[k].gz_m.unwrap(),
         );
         assert!((c - t).abs() < 1e-9, "{c} {t}");
-        if heels[k] >= 50.0 {
+        if *heel >= 50.0 {
             assert!((c - w).abs() > 1e-2, "{c} {w}");
         }
     }
