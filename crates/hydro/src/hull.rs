@@ -68,6 +68,8 @@ pub struct Hull {
     notes: Vec<String>,
     /// Compartments whose buoyancy is lost (damage), with permeability μ.
     lost: Vec<(Hull, f64)>,
+    /// The blocks' surface moments for the wave kernel, built on first use.
+    wave_moments: std::sync::OnceLock<Vec<crate::wave::submerged::BlockMoments>>,
 }
 
 impl std::fmt::Debug for Hull {
@@ -169,6 +171,7 @@ impl Hull {
             warnings,
             notes: vec![],
             lost: vec![],
+            wave_moments: std::sync::OnceLock::new(),
         };
         // Everything is under a plane above the top.
         let top = Waterplane {
@@ -386,7 +389,7 @@ impl Hull {
     pub(crate) fn fold_blocks<S: Send>(
         &self,
         zero: impl Fn() -> S + Sync,
-        visit: impl Fn(&mut S, &[[f64; 9]], &Vec3, &Vec3) + Sync,
+        visit: impl Fn(&mut S, usize, &[[f64; 9]], &Vec3, &Vec3) + Sync,
         add: impl Fn(&mut S, &S),
     ) -> S {
         let task = |blocks: &[Block]| {
@@ -394,6 +397,7 @@ impl Hull {
             for b in blocks {
                 visit(
                     &mut s,
+                    b.start as usize / BLOCK,
                     &self.tris[b.start as usize..b.end as usize],
                     &b.centre,
                     &b.half,
@@ -410,6 +414,20 @@ impl Hull {
             add(&mut total, p);
         }
         total
+    }
+
+    /// The blocks' surface moments for the wave kernel (in block order).
+    pub(crate) fn wave_moments(&self) -> &[crate::wave::submerged::BlockMoments] {
+        self.wave_moments.get_or_init(|| {
+            self.blocks
+                .iter()
+                .map(|b| {
+                    crate::wave::submerged::BlockMoments::of(
+                        &self.tris[b.start as usize..b.end as usize],
+                    )
+                })
+                .collect()
+        })
     }
 
     /// Sums by clipping every triangle (no block test): the reference the

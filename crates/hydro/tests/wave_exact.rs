@@ -300,3 +300,66 @@ fn dry_submerged_and_bad_inputs_are_typed_errors() {
         Err(HydroError::Wave(WaveError::Coverage { .. }))
     ));
 }
+
+/// The fast kernel (the wave's part moved onto the cap, whole blocks from
+/// their moments) against the reference kernel (every wet triangle split
+/// at the strips), on hulls heeled, trimmed and in oblique seas, with a
+/// damaged compartment too.
+#[test]
+fn fast_kernel_matches_the_reference_kernel() {
+    let damaged = wigley([40, 12, 6])
+        .with_lost_buoyancy(vec![(box_hull(10.0, 3.0, 4.0, [2, 2, 2]), 0.8)])
+        .unwrap();
+    let cases: [(capsize_hydro::Hull, f64, f64, f64, f64, f64); 6] = [
+        (wigley([60, 16, 8]), 6.0, 0.0, 0.0, 180.0, 0.0),
+        (wigley([60, 16, 8]), 5.5, 25.0, 1.0, 180.0, 21.0),
+        (wigley([60, 16, 8]), 7.0, 70.0, -2.0, 30.0, -8.0),
+        (wigley([60, 16, 8]), 4.0, 130.0, 3.0, 95.0, 40.0),
+        (
+            box_hull(40.0, 10.0, 10.0, [9, 5, 5]),
+            5.0,
+            40.0,
+            2.0,
+            300.0,
+            3.0,
+        ),
+        (damaged, 5.0, 10.0, 0.5, 170.0, 10.0),
+    ];
+    for (hull, draft, heel, trim, heading, xc) in cases {
+        // The plane of heel φ and trim θ through (0, 0, draft), any heel.
+        let n = Waterplane::normal_at(f64::to_radians(heel), f64::to_radians(trim));
+        let mean = Waterplane::new(n, n.dot(&Vec3::new(0.0, 0.0, draft))).unwrap();
+        let wave = RegularWave::new(100.0, 6.0, heading).unwrap();
+        let w = wave.direction(&mean.n);
+        let (lo, hi) = hull.bounds();
+        let r = w.abs().dot(&((hi - lo) / 2.0));
+        let sm = w.dot(&((lo + hi) / 2.0));
+        let surface = wave.surface(&mean, xc, 96, (sm - r, sm + r));
+        let fast = hull.submerged_under(&surface).unwrap();
+        let slow = hull.submerged_under_brute_force(&surface).unwrap();
+        assert!(
+            rel(fast.volume, slow.volume) < 1e-12,
+            "{} {}",
+            fast.volume,
+            slow.volume
+        );
+        assert!(
+            (fast.cob - slow.cob).norm() < 1e-10,
+            "{:?} {:?}",
+            fast.cob,
+            slow.cob
+        );
+        assert!(
+            rel(fast.area, slow.area) < 1e-10,
+            "{} {}",
+            fast.area,
+            slow.area
+        );
+        assert!((fast.cof - slow.cof).norm() < 1e-9);
+        for (a, b) in [(fast.j_xi, slow.j_xi), (fast.j_eta, slow.j_eta)] {
+            assert!(rel(a, b) < 1e-9, "{a} {b}");
+        }
+        assert!((fast.d - slow.d).abs() < 1e-9 * fast.j_eta.abs());
+        assert!(rel(fast.wetted, slow.wetted) < 1e-11);
+    }
+}

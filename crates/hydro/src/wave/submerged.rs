@@ -24,12 +24,36 @@
 //! boundaries it crosses and each part clipped by its strip's plane, so the
 //! result is exact for the piecewise-planar surface (up to round-off).
 //!
-//! The horizontal projection of the cap (the waterplane in a wave) follows
-//! the same way from fields f(X, Y)·e_Z, divergence-free:
-//! ∫_C f·N_Z dS = −∫_{S_w} f·N_Z dS, for f = 1, X, Y, X², XY, Y²: its area
-//! A_WL (dV/dc, Newton's derivative for the draught), its centre F and its
-//! second moments about F (the metacentric radius, and Newton's derivative
-//! for the trim as in calm water).
+//! That is the reference kernel ([`Hull::submerged_under_brute_force`]),
+//! which splits every wet triangle at the strips.
+//!
+//! # The fast kernel: the wave's part moved onto the cap
+//!
+//! Write g = u − ζ with u = Z − c. A field f(X, Y)·e_Z of the horizontal
+//! coordinates alone is divergence-free, so over the closed surface
+//! S_w ∪ C, −∫_{S_w} f·N_Z dS = ∫_C f·N_Z dS = ∬ f dA over the cap's
+//! horizontal projection. Every ζ-term moves there:
+//!
+//!   V = ∫_{S_w} u·N_Z dS + ∬ ζ dA,
+//!   ∫_W p dV = ∫_{S_w} (p_h·u + e_Z·(Z² − c²)/2)·N_Z dS
+//!              + ∬ (p_h·ζ + e_Z·(c·ζ + ζ²/2)) dA,
+//!
+//! (p_h the horizontal part of p). The surface integrals no longer see the
+//! wave: a triangle (or a whole block of them) below the lowest surface
+//! point nearby adds its moments ∫N dS, ∫p·Nᵀ dS, ∫p·pᵀ·N_k dS contracted
+//! with n (precomputed per block), as in calm water; only triangles that
+//! the local surface crosses are split at the strips and clipped. The
+//! projected integrals go by Green's theorem over the waterline alone (the
+//! cap's boundary, the reversed cut segments, counter-clockwise seen from
+//! above): with (s, t) along w and v = n × w, ∬ ∂G/∂s dA = ∮ G dt, so
+//! ∬ζ = ∮Φ₁ dt, ∬sζ = ∮Φ_s dt, ∬tζ = ∮t·Φ₁ dt, ∬ζ² = ∮Φ₂ dt with the
+//! continuous antiderivatives Φ₁' = ζ, Φ_s' = s·ζ, Φ₂' = ζ² (piecewise
+//! polynomials of degree ≤ 3, exact by Simpson's rule on each segment,
+//! which lies in one strip). The waterplane's projection (area A_WL, the
+//! centre F, second moments) is ∮ of X, X²/2, XY, X³/3, X²Y/2, XY² dY.
+//! Newton's derivative for the draught is dV/dc = A_WL; the second moments
+//! about F give the metacentric radius and Newton's derivative for the trim
+//! as in calm water.
 
 use super::WaveError;
 use crate::hull::Hull;
@@ -144,13 +168,13 @@ impl Poly {
 }
 
 /// Splits a convex polygon by the affine function f into its parts where
-/// f < 0 and f ≥ 0. Crossing points are computed from the f < 0 end, so a
-/// shared edge gets the same point in both parts.
+/// f < 0 and f ≥ 0, with the exit point (on an edge from f < 0 to f ≥ 0)
+/// and the entry point. Crossing points are computed from the f < 0 end,
+/// so a shared edge gets the same point in both parts.
 #[inline]
 fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2]) {
     let (mut neg, mut pos) = (Poly::empty(), Poly::empty());
     let mut cuts = [None, None];
-    let mut nc = 0;
     let vals: [f64; 8] = std::array::from_fn(|i| if i < poly.len { f(&poly.p[i]) } else { 0.0 });
     for i in 0..poly.len {
         let j = (i + 1) % poly.len;
@@ -168,10 +192,7 @@ fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2
             };
             neg.push(x);
             pos.push(x);
-            if nc < 2 {
-                cuts[nc] = Some(x);
-                nc += 1;
-            }
+            cuts[usize::from(fa >= 0.0)] = Some(x);
         }
     }
     (neg, pos, cuts)
@@ -181,6 +202,8 @@ fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2
 struct Local {
     n: Vec3,
     w: Vec3,
+    /// v = n × w.
+    v: Vec3,
     xh: Vec3,
     yh: Vec3,
     c: f64,
@@ -188,6 +211,8 @@ struct Local {
     ds: f64,
     zeta: Vec<f64>,
     zmax: f64,
+    /// Φ₁, Φ_s, Φ₂ at the nodes (from 0 at the first).
+    phi: Vec<[f64; 3]>,
 }
 
 impl Local {
@@ -324,43 +349,464 @@ pub(crate) fn s_range(hull: &Hull, w: &Vec3) -> (f64, f64) {
     (w.dot(&mid) - r, w.dot(&mid) + r)
 }
 
-impl Hull {
-    /// The submerged state under `surface` (no damage), unchecked: zero
-    /// volume or area are returned as they are.
-    fn wave_sums(&self, surface: &PiecewiseSurface) -> (WaveSums, Local) {
-        let o = self.origin();
+/// A block's surface moments, hull-local: ∫N dS, ∫p_i·N_j dS,
+/// ∫p_k·p_i·N_j dS and its wetted area.
+#[derive(Debug, Clone)]
+pub(crate) struct BlockMoments {
+    a: [f64; 3],
+    m: [[f64; 3]; 3],
+    t: [[[f64; 3]; 3]; 3],
+    wet: f64,
+    count: u64,
+}
+
+impl BlockMoments {
+    /// The moments of a run of hull-local triangles (centroid and
+    /// edge-midpoint rules: exact for the degrees 1 and 2 here).
+    pub(crate) fn of(tris: &[[f64; 9]]) -> Self {
+        let mut b = Self {
+            a: [0.0; 3],
+            m: [[0.0; 3]; 3],
+            t: [[[0.0; 3]; 3]; 3],
+            wet: 0.0,
+            count: tris.len() as u64,
+        };
+        for t in tris {
+            let p0 = Vec3::new(t[0], t[1], t[2]);
+            let p1 = Vec3::new(t[3], t[4], t[5]);
+            let p2 = Vec3::new(t[6], t[7], t[8]);
+            let av = (p1 - p0).cross(&(p2 - p0)) * 0.5;
+            b.wet += av.norm();
+            let cen = (p0 + p1 + p2) / 3.0;
+            let mids = [(p0 + p1) * 0.5, (p1 + p2) * 0.5, (p2 + p0) * 0.5];
+            for j in 0..3 {
+                b.a[j] += av[j];
+                for i in 0..3 {
+                    b.m[i][j] += cen[i] * av[j];
+                    for k in 0..3 {
+                        let pp: f64 = mids.iter().map(|q| q[k] * q[i]).sum::<f64>() / 3.0;
+                        b.t[k][i][j] += pp * av[j];
+                    }
+                }
+            }
+        }
+        b
+    }
+}
+
+/// The fast kernel's sums, hull-local (see the module docs).
+#[derive(Debug, Clone, Copy)]
+struct FastSums {
+    /// ∫u·N_Z, ∫p·u·N_Z, ∫(Z² − c²)/2·N_Z over S_w.
+    vol: f64,
+    pu: [f64; 3],
+    zz: f64,
+    wet: f64,
+    /// ∬ζ, ∬sζ, ∬tζ, ∬ζ² over the projected cap.
+    iz: [f64; 4],
+    /// ∬(1, X, Y, X², XY, Y²) over the projected cap.
+    wp: [f64; 6],
+    wet_pieces: u64,
+    dry_pieces: u64,
+    x_range: [f64; 2],
+    y_range: [f64; 2],
+}
+
+impl FastSums {
+    fn zero() -> Self {
+        Self {
+            vol: 0.0,
+            pu: [0.0; 3],
+            zz: 0.0,
+            wet: 0.0,
+            iz: [0.0; 4],
+            wp: [0.0; 6],
+            wet_pieces: 0,
+            dry_pieces: 0,
+            x_range: [f64::INFINITY, f64::NEG_INFINITY],
+            y_range: [f64::INFINITY, f64::NEG_INFINITY],
+        }
+    }
+
+    fn add(&mut self, o: &Self) {
+        self.vol += o.vol;
+        self.zz += o.zz;
+        self.wet += o.wet;
+        for k in 0..3 {
+            self.pu[k] += o.pu[k];
+        }
+        for k in 0..4 {
+            self.iz[k] += o.iz[k];
+        }
+        for k in 0..6 {
+            self.wp[k] += o.wp[k];
+        }
+        self.wet_pieces += o.wet_pieces;
+        self.dry_pieces += o.dry_pieces;
+        self.x_range = [
+            self.x_range[0].min(o.x_range[0]),
+            self.x_range[1].max(o.x_range[1]),
+        ];
+        self.y_range = [
+            self.y_range[0].min(o.y_range[0]),
+            self.y_range[1].max(o.y_range[1]),
+        ];
+    }
+}
+
+impl Local {
+    fn new(hull: &Hull, surface: &PiecewiseSurface) -> Self {
+        let o = hull.origin();
         let (xh, yh) = Waterplane {
             n: surface.n,
             c: 0.0,
         }
         .frame();
         let zeta = surface.zeta.clone();
-        let local = Local {
+        let s0 = surface.s0 - surface.w.dot(&o);
+        let ds = surface.ds;
+        let mut phi = Vec::with_capacity(zeta.len());
+        let mut acc = [0.0f64; 3];
+        phi.push(acc);
+        for j in 0..zeta.len() - 1 {
+            let (z0, z1) = (zeta[j], zeta[j + 1]);
+            let (sa, sb) = (s0 + ds * j as f64, s0 + ds * (j + 1) as f64);
+            acc[0] += ds * (z0 + z1) / 2.0;
+            acc[1] += ds / 6.0 * (sa * (2.0 * z0 + z1) + sb * (z0 + 2.0 * z1));
+            acc[2] += ds / 3.0 * (z0 * z0 + z0 * z1 + z1 * z1);
+            phi.push(acc);
+        }
+        Local {
             n: surface.n,
             w: surface.w,
+            v: surface.n.cross(&surface.w),
             xh,
             yh,
             c: surface.c - surface.n.dot(&o),
-            s0: surface.s0 - surface.w.dot(&o),
-            ds: surface.ds,
+            s0,
+            ds,
             zmax: zeta.iter().fold(f64::NEG_INFINITY, |a, &z| a.max(z)),
             zeta,
+            phi,
+        }
+    }
+
+    /// The strip holding s (clamped to the nodes).
+    #[inline]
+    fn strip(&self, s: f64) -> usize {
+        (((s - self.s0) / self.ds).floor().max(0.0) as usize).min(self.zeta.len() - 2)
+    }
+
+    /// The lowest and highest node over strips j0..=j1.
+    #[inline]
+    fn range(&self, j0: usize, j1: usize) -> (f64, f64) {
+        self.zeta[j0..=j1 + 1]
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &z| {
+                (a.min(z), b.max(z))
+            })
+    }
+
+    /// Adds the u-integrands of a flat triangle of S_w.
+    #[inline]
+    fn add_full(&self, p0: &Vec3, p1: &Vec3, p2: &Vec3, s: &mut FastSums) {
+        let av = (p1 - p0).cross(&(p2 - p0)) * 0.5;
+        s.wet += av.norm();
+        let az = av.dot(&self.n);
+        if az == 0.0 {
+            return;
+        }
+        let u = |p: &Vec3| self.n.dot(p) - self.c;
+        let (u0, u1, u2) = (u(p0), u(p1), u(p2));
+        s.vol += az * (u0 + u1 + u2) / 3.0;
+        let w3 = az / 3.0;
+        for (pm, um) in [
+            ((p0 + p1) * 0.5, 0.5 * (u0 + u1)),
+            ((p1 + p2) * 0.5, 0.5 * (u1 + u2)),
+            ((p2 + p0) * 0.5, 0.5 * (u2 + u0)),
+        ] {
+            let q = pm * (um * w3);
+            s.pu[0] += q.x;
+            s.pu[1] += q.y;
+            s.pu[2] += q.z;
+            s.zz += w3 * 0.5 * um * (um + 2.0 * self.c);
+        }
+    }
+
+    /// Adds a whole block below the surface from its moments.
+    #[inline]
+    fn add_block(&self, b: &BlockMoments, s: &mut FastSums) {
+        let n = self.n;
+        let a = Vec3::from(b.a);
+        let mn = Vec3::from_fn(|k, _| (0..3).map(|j| b.m[k][j] * n[j]).sum());
+        let q = Vec3::from_fn(|k, _| {
+            let mut acc = 0.0;
+            for i in 0..3 {
+                for j in 0..3 {
+                    acc += b.t[k][i][j] * n[i] * n[j];
+                }
+            }
+            acc
+        });
+        let na = n.dot(&a);
+        s.vol += n.dot(&mn) - self.c * na;
+        let pu = q - mn * self.c;
+        s.pu[0] += pu.x;
+        s.pu[1] += pu.y;
+        s.pu[2] += pu.z;
+        s.zz += 0.5 * (n.dot(&q) - self.c * self.c * na);
+        s.wet += b.wet;
+        s.wet_pieces += b.count;
+    }
+
+    /// Adds the cap boundary segment P → Q (on the surface, in strip j).
+    #[inline]
+    fn add_segment(&self, p: &Vec3, q: &Vec3, j: usize, s: &mut FastSums) {
+        let sj = self.s0 + self.ds * j as f64;
+        let a = self.zeta[j];
+        let sigma = (self.zeta[j + 1] - a) / self.ds;
+        let [f1, fs, f2] = self.phi[j];
+        // (Φ₁, Φ_s, Φ₂, t·Φ₁) and (X, Y) at a point.
+        let at = |x: &Vec3| {
+            let (sx, t) = (self.w.dot(x), self.v.dot(x));
+            let r = sx - sj;
+            let p1 = f1 + r * (a + 0.5 * sigma * r);
+            let ps = fs + r * (sj * a + r * (0.5 * (sj * sigma + a) + sigma * r / 3.0));
+            let p2 = f2 + r * (a * a + r * (a * sigma + sigma * sigma * r / 3.0));
+            ([p1, ps, t * p1, p2], t, self.xh.dot(x), self.yh.dot(x))
         };
-        let an = local.n.abs();
-        let sums = self.fold_blocks(
-            WaveSums::zero,
-            |s, tris, centre, half| {
-                if local.n.dot(centre) - an.dot(half) - local.c >= local.zmax {
+        let m = (p + q) * 0.5;
+        let (gp, tp, xp, yp) = at(p);
+        let (gm, _, xm, ym) = at(&m);
+        let (gq, tq, xq, yq) = at(q);
+        let dt = tq - tp;
+        let simpson = |f: &dyn Fn(usize) -> f64| (f(0) + 4.0 * f(1) + f(2)) / 6.0;
+        let g = [gp, gm, gq];
+        s.iz[0] += dt * simpson(&|i| g[i][0]);
+        s.iz[1] += dt * simpson(&|i| g[i][1]);
+        s.iz[2] += dt * simpson(&|i| g[i][2]);
+        s.iz[3] += dt * simpson(&|i| g[i][3]);
+        let dy = yq - yp;
+        let xs = [xp, xm, xq];
+        let ys = [yp, ym, yq];
+        s.wp[0] += dy * 0.5 * (xp + xq);
+        s.wp[1] += dy * simpson(&|i| xs[i] * xs[i] / 2.0);
+        s.wp[2] += dy * simpson(&|i| xs[i] * ys[i]);
+        s.wp[3] += dy * simpson(&|i| xs[i] * xs[i] * xs[i] / 3.0);
+        s.wp[4] += dy * simpson(&|i| xs[i] * xs[i] * ys[i] / 2.0);
+        s.wp[5] += dy * simpson(&|i| xs[i] * ys[i] * ys[i]);
+        for (x, y) in [(xp, yp), (xq, yq)] {
+            s.x_range = [s.x_range[0].min(x), s.x_range[1].max(x)];
+            s.y_range = [s.y_range[0].min(y), s.y_range[1].max(y)];
+        }
+    }
+
+    /// A piece of a triangle in strip j: its wet part's u-integrands, and
+    /// its cut segment on the cap.
+    #[inline]
+    fn fast_piece(&self, poly: &Poly, j: usize, s: &mut FastSums) {
+        if poly.len < 3 {
+            return;
+        }
+        let sj = self.s0 + self.ds * j as f64;
+        let zj = self.zeta[j];
+        let sigma = (self.zeta[j + 1] - zj) / self.ds;
+        let m = self.n - self.w * sigma;
+        let q = self.c + zj - sigma * sj;
+        let (wet, dry, cuts) = split(poly, |p| m.dot(p) - q);
+        if dry.len >= 3 {
+            s.dry_pieces += 1;
+        }
+        if wet.len < 3 {
+            return;
+        }
+        s.wet_pieces += 1;
+        for i in 1..wet.len - 1 {
+            self.add_full(&wet.p[0], &wet.p[i], &wet.p[i + 1], s);
+        }
+        // The wet part runs exit → entry along the surface; the cap, Y → X.
+        if let [Some(x), Some(y)] = cuts {
+            self.add_segment(&y, &x, j, s);
+        }
+    }
+
+    /// A triangle: dry, wholly wet under the local surface, or split.
+    #[inline]
+    fn fast_triangle(&self, t: &[f64; 9], s: &mut FastSums) {
+        let a = Vec3::new(t[0], t[1], t[2]);
+        let b = Vec3::new(t[3], t[4], t[5]);
+        let c = Vec3::new(t[6], t[7], t[8]);
+        let h = [
+            self.n.dot(&a) - self.c,
+            self.n.dot(&b) - self.c,
+            self.n.dot(&c) - self.c,
+        ];
+        let (hlo, hhi) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
+        if hlo >= self.zmax {
+            s.dry_pieces += 1;
+            return;
+        }
+        let sv = [self.w.dot(&a), self.w.dot(&b), self.w.dot(&c)];
+        let (j0, j1) = (
+            self.strip(sv[0].min(sv[1]).min(sv[2])),
+            self.strip(sv[0].max(sv[1]).max(sv[2])),
+        );
+        let (zlo, zhi) = self.range(j0, j1);
+        if hlo >= zhi {
+            s.dry_pieces += 1;
+            return;
+        }
+        if hhi < zlo {
+            s.wet_pieces += 1;
+            self.add_full(&a, &b, &c, s);
+            return;
+        }
+        let mut rest = Poly::empty();
+        rest.push(a);
+        rest.push(b);
+        rest.push(c);
+        for j in j0..j1 {
+            let sb = self.s0 + self.ds * (j + 1) as f64;
+            let (left, right, _) = split(&rest, |p| self.w.dot(p) - sb);
+            self.fast_piece(&left, j, s);
+            rest = right;
+        }
+        self.fast_piece(&rest, j1, s);
+    }
+}
+
+/// What both kernels deliver, hull-local.
+struct Totals {
+    volume: f64,
+    /// ∫p dV.
+    moment: Vec3,
+    wet: f64,
+    /// ∬(1, X, Y, X², XY, Y²) over the projected cap.
+    wp: [f64; 6],
+    wet_pieces: u64,
+    dry_pieces: u64,
+    x_range: [f64; 2],
+    y_range: [f64; 2],
+}
+
+impl Hull {
+    fn wave_totals(&self, surface: &PiecewiseSurface, brute: bool) -> (Totals, Local) {
+        let l = Local::new(self, surface);
+        if brute {
+            let s = self.fold_blocks(
+                WaveSums::zero,
+                |s, _, tris, _, _| {
+                    for t in tris {
+                        l.triangle(t, s);
+                    }
+                },
+                |a, b| a.add(b),
+            );
+            let t = Totals {
+                volume: s.vol,
+                moment: Vec3::from(s.pg) - l.n * (0.5 * s.gg),
+                wet: s.wet,
+                wp: [s.area, s.sx, s.sy, s.sxx, s.sxy, s.syy],
+                wet_pieces: s.wet_pieces,
+                dry_pieces: s.dry_pieces,
+                x_range: s.x_range,
+                y_range: s.y_range,
+            };
+            return (t, l);
+        }
+        let moments = self.wave_moments();
+        let (an, aw) = (l.n.abs(), l.w.abs());
+        let s = self.fold_blocks(
+            FastSums::zero,
+            |s, k, tris, centre, half| {
+                let mid = l.n.dot(centre) - l.c;
+                let reach = an.dot(half);
+                if mid - reach >= l.zmax {
                     s.dry_pieces += tris.len() as u64;
                     return;
                 }
-                for t in tris {
-                    local.triangle(t, s);
+                let (sm, sr) = (l.w.dot(centre), aw.dot(half));
+                let (zlo, zhi) = l.range(l.strip(sm - sr), l.strip(sm + sr));
+                if mid - reach >= zhi {
+                    s.dry_pieces += tris.len() as u64;
+                } else if mid + reach < zlo {
+                    l.add_block(&moments[k], s);
+                } else {
+                    for t in tris {
+                        l.fast_triangle(t, s);
+                    }
                 }
             },
             |a, b| a.add(b),
         );
-        (sums, local)
+        let n = l.n;
+        let pu = Vec3::from(s.pu);
+        let moment = pu - n * n.dot(&pu)
+            + n * s.zz
+            + l.w * s.iz[1]
+            + l.v * s.iz[2]
+            + n * (l.c * s.iz[0] + 0.5 * s.iz[3]);
+        let t = Totals {
+            volume: s.vol + s.iz[0],
+            moment,
+            wet: s.wet,
+            wp: s.wp,
+            wet_pieces: s.wet_pieces,
+            dry_pieces: s.dry_pieces,
+            x_range: s.x_range,
+            y_range: s.y_range,
+        };
+        (t, l)
+    }
+
+    fn wave_finish(&self, t: &Totals, l: &Local, surface: &PiecewiseSurface) -> Submerged {
+        let o = self.origin();
+        let plane = Waterplane {
+            n: surface.n,
+            c: surface.c,
+        };
+        let volume = t.volume;
+        let cob = if volume > 0.0 {
+            t.moment / volume + o
+        } else {
+            o + l.n * l.c
+        };
+        let [area, sx, sy, sxx, sxy, syy] = t.wp;
+        let (xb, yb) = if area > 0.0 {
+            (sx / area, sy / area)
+        } else {
+            (0.0, 0.0)
+        };
+        let span = |r: [f64; 2]| if r[1] >= r[0] { r[1] - r[0] } else { 0.0 };
+        Submerged {
+            plane,
+            volume,
+            cob,
+            wetted: t.wet,
+            area,
+            cof: o + l.n * l.c + l.xh * xb + l.yh * yb,
+            xi: l.xh,
+            eta: l.yh,
+            j_eta: sxx - area * xb * xb,
+            j_xi: syy - area * yb * yb,
+            d: sxy - area * xb * yb,
+            length_wl: span(t.x_range),
+            breadth_wl: span(t.y_range),
+        }
+    }
+
+    fn wave_under(&self, surface: &PiecewiseSurface, brute: bool) -> Submerged {
+        let (t, l) = self.wave_totals(surface, brute);
+        self.with_lost(self.wave_finish(&t, &l, surface), surface, brute)
+    }
+
+    /// `intact` with the lost buoyancy under `surface` taken off.
+    fn with_lost(&self, intact: Submerged, surface: &PiecewiseSurface, brute: bool) -> Submerged {
+        self.lost_compartments()
+            .iter()
+            .fold(intact, |acc, (c, mu)| {
+                acc.minus(&c.wave_under(surface, brute), *mu)
+            })
     }
 
     /// The submerged state under a piecewise-linear surface, in ship axes,
@@ -368,54 +814,10 @@ impl Hull {
     /// `plane` is the mean plane n·p = c, its waterplane (area, F, J) the
     /// horizontal projection of the cap, F on the mean plane.
     pub(crate) fn submerged_under_unchecked(&self, surface: &PiecewiseSurface) -> Submerged {
-        let (s, l) = self.wave_sums(surface);
-        let o = self.origin();
-        let plane = Waterplane {
-            n: surface.n,
-            c: surface.c,
-        };
-        let volume = s.vol;
-        let mom = Vec3::from(s.pg) - l.n * (0.5 * s.gg);
-        let cob = if volume > 0.0 {
-            mom / volume + o
-        } else {
-            o + l.n * l.c
-        };
-        let area = s.area;
-        let (xb, yb) = if area > 0.0 {
-            (s.sx / area, s.sy / area)
-        } else {
-            (0.0, 0.0)
-        };
-        let span = |r: [f64; 2]| if r[1] >= r[0] { r[1] - r[0] } else { 0.0 };
-        let intact = Submerged {
-            plane,
-            volume,
-            cob,
-            wetted: s.wet,
-            area,
-            cof: o + l.n * l.c + l.xh * xb + l.yh * yb,
-            xi: l.xh,
-            eta: l.yh,
-            j_eta: s.sxx - area * xb * xb,
-            j_xi: s.syy - area * yb * yb,
-            d: s.sxy - area * xb * yb,
-            length_wl: span(s.x_range),
-            breadth_wl: span(s.y_range),
-        };
-        self.lost_compartments()
-            .iter()
-            .fold(intact, |acc, (c, mu)| {
-                acc.minus(&c.submerged_under_unchecked(surface), *mu)
-            })
+        self.wave_under(surface, false)
     }
 
-    /// The submerged state under a piecewise-linear surface (exact for it;
-    /// see [`crate::wave::submerged`]): volume, centre of buoyancy, wetted
-    /// area, and the horizontal projection of the waterplane. Errors when
-    /// the nodes do not cover the hull, when the hull is entirely dry
-    /// ([`WaveError::Dry`]) or entirely submerged ([`WaveError::Submerged`]).
-    pub fn submerged_under(&self, surface: &PiecewiseSurface) -> crate::Result<Submerged> {
+    fn check_surface(&self, surface: &PiecewiseSurface) -> crate::Result<()> {
         for v in [surface.c, surface.s0, surface.ds] {
             crate::error::finite("surface", v)?;
         }
@@ -435,13 +837,37 @@ impl Hull {
             });
         }
         surface.check(self)?;
-        let (s, _) = self.wave_sums(surface);
-        if s.wet_pieces == 0 || s.vol <= 0.0 {
+        Ok(())
+    }
+
+    /// The submerged state under a piecewise-linear surface (exact for it;
+    /// see [`crate::wave::submerged`]): volume, centre of buoyancy, wetted
+    /// area, and the horizontal projection of the waterplane. Errors when
+    /// the nodes do not cover the hull, when the hull is entirely dry
+    /// ([`WaveError::Dry`]) or entirely submerged ([`WaveError::Submerged`]).
+    pub fn submerged_under(&self, surface: &PiecewiseSurface) -> crate::Result<Submerged> {
+        self.checked_under(surface, false)
+    }
+
+    /// [`Hull::submerged_under`] by the reference kernel, which splits
+    /// every wet triangle at the strips and integrates the wave's part on
+    /// the wetted surface itself: the check of the fast kernel.
+    pub fn submerged_under_brute_force(
+        &self,
+        surface: &PiecewiseSurface,
+    ) -> crate::Result<Submerged> {
+        self.checked_under(surface, true)
+    }
+
+    fn checked_under(&self, surface: &PiecewiseSurface, brute: bool) -> crate::Result<Submerged> {
+        self.check_surface(surface)?;
+        let (t, l) = self.wave_totals(surface, brute);
+        if t.wet_pieces == 0 || t.volume <= 0.0 {
             return Err(WaveError::Dry.into());
         }
-        if s.dry_pieces == 0 {
+        if t.dry_pieces == 0 {
             return Err(WaveError::Submerged.into());
         }
-        Ok(self.submerged_under_unchecked(surface))
+        Ok(self.with_lost(self.wave_finish(&t, &l, surface), surface, brute))
     }
 }
