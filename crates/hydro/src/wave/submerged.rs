@@ -171,7 +171,7 @@ impl Poly {
 /// f < 0 and f ≥ 0, with the exit point (on an edge from f < 0 to f ≥ 0)
 /// and the entry point. Crossing points are computed from the f < 0 end,
 /// so a shared edge gets the same point in both parts.
-#[inline]
+#[inline(always)]
 fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2]) {
     let (mut neg, mut pos) = (Poly::empty(), Poly::empty());
     let mut cuts = [None, None];
@@ -491,10 +491,11 @@ impl Local {
         }
     }
 
-    /// The strip holding s (clamped to the nodes).
+    /// The strip holding s (clamped to the nodes; the float-to-integer
+    /// cast truncates, which is the floor for s ≥ s0, and saturates below).
     #[inline]
     fn strip(&self, s: f64) -> usize {
-        (((s - self.s0) / self.ds).floor().max(0.0) as usize).min(self.zeta.len() - 2)
+        (((s - self.s0) / self.ds) as usize).min(self.zeta.len() - 2)
     }
 
     /// The lowest and highest node over strips j0..=j1.
@@ -630,9 +631,10 @@ impl Local {
         }
     }
 
-    /// A triangle: dry, wholly wet under the local surface, or split.
+    /// A triangle: dry, wholly wet under the local surface, or split;
+    /// (zlo, zhi) bound the surface over its block.
     #[inline]
-    fn fast_triangle(&self, t: &[f64; 9], s: &mut FastSums) {
+    fn fast_triangle(&self, t: &[f64; 9], block: (f64, f64), s: &mut FastSums) {
         let a = Vec3::new(t[0], t[1], t[2]);
         let b = Vec3::new(t[3], t[4], t[5]);
         let c = Vec3::new(t[6], t[7], t[8]);
@@ -642,8 +644,13 @@ impl Local {
             self.n.dot(&c) - self.c,
         ];
         let (hlo, hhi) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
-        if hlo >= self.zmax {
+        if hlo >= block.1 {
             s.dry_pieces += 1;
+            return;
+        }
+        if hhi < block.0 {
+            s.wet_pieces += 1;
+            self.add_full(&a, &b, &c, s);
             return;
         }
         let sv = [self.w.dot(&a), self.w.dot(&b), self.w.dot(&c)];
@@ -733,7 +740,7 @@ impl Hull {
                     l.add_block(&moments[k], s);
                 } else {
                     for t in tris {
-                        l.fast_triangle(t, s);
+                        l.fast_triangle(t, (zlo, zhi), s);
                     }
                 }
             },
