@@ -2,6 +2,7 @@
 //! surface GZ(φ, x_c) (16 crest positions × 91 heels, each balanced in heave
 //! and pitch) on a 250k-triangle Wigley hull.
 
+use capsize::hydro::free_trim::Solver;
 use capsize::hydro::math::Vec3;
 use capsize::hydro::wave::{RegularWave, WaveOptions};
 use capsize::hydro::{Axis, Hull, Loading, Orientation, Waterplane, builtin};
@@ -29,7 +30,7 @@ fn one_surface(c: &mut Criterion) {
 
 fn gz_surface(c: &mut Criterion) {
     let mut g = c.benchmark_group("wave_gz_surface_16x91");
-    g.sample_size(10).measurement_time(Duration::from_secs(60));
+    g.sample_size(10).measurement_time(Duration::from_secs(30));
     let hull = wigley_250k();
     let load = Loading::from_volume(0.45 * hull.volume(), Vec3::new(0.0, 0.0, 4.5)).unwrap();
     let wave = RegularWave::new(100.0, 5.0, 180.0).unwrap();
@@ -40,7 +41,12 @@ fn gz_surface(c: &mut Criterion) {
         theta0: 0.0,
         psi: 0.0,
     };
-    let opts = WaveOptions::default();
+    // The Krylov–Dargnies stepper: about 5 times fewer wave surfaces than
+    // Newton's nested iteration, to the same curve.
+    let opts = WaveOptions {
+        solver: Solver::Krylov,
+        ..Default::default()
+    };
     g.throughput(Throughput::Elements((heels.len() * crests.len()) as u64));
     g.bench_function(format!("wigley_250k_tris_{}", hull.triangle_count()), |b| {
         b.iter(|| {

@@ -254,8 +254,6 @@ pub const BALANCE_TOL: f64 = 1e-10;
 pub(crate) trait Water: Sync {
     fn float(&self, hull: &Hull, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged>;
     fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged>;
-    /// Whether this is calm water (the Krylov stepper is calm-only).
-    fn is_calm(&self) -> bool;
 }
 
 /// Calm water: the plane, through [`Hull::float_at`] and [`Hull::submerged`].
@@ -267,9 +265,6 @@ impl Water for Calm {
     }
     fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged> {
         Ok(hull.submerged(plane))
-    }
-    fn is_calm(&self) -> bool {
-        true
     }
 }
 
@@ -382,6 +377,7 @@ impl Hull {
     /// `None` when the corrector does not converge (the caller falls back).
     fn krylov_step(
         &self,
+        water: &dyn Water,
         load: &Loading,
         o: &Orientation,
         eta0: f64,
@@ -406,7 +402,7 @@ impl Hull {
         let vtol = crate::displacement::VOLUME_RTOL * self.volume();
         for _ in 0..8 {
             let f = o.frame(eta1, tau);
-            let sub = self.submerged(&Waterplane { n: f.n, c });
+            let sub = water.at_plane(self, &Waterplane { n: f.n, c })?;
             if sub.volume <= 0.0 || sub.area <= 0.0 {
                 return Ok(None);
             }
@@ -569,8 +565,7 @@ impl Hull {
         self.gz_free_trim_in(&Calm, load, heels_deg, o, solver)
     }
 
-    /// [`Hull::gz_free_trim_with`] in any water (the Krylov stepper only in
-    /// calm water; elsewhere Newton).
+    /// [`Hull::gz_free_trim_with`] in any water.
     pub(crate) fn gz_free_trim_in(
         &self,
         water: &dyn Water,
@@ -579,11 +574,6 @@ impl Hull {
         o: &Orientation,
         solver: Solver,
     ) -> Result<FreeTrimCurve> {
-        let solver = if water.is_calm() {
-            solver
-        } else {
-            Solver::Newton
-        };
         check_heels(heels_deg)?;
         finite("initial trim", o.theta0)?;
         finite("azimuth", o.psi)?;
@@ -613,7 +603,7 @@ impl Hull {
             for i in run {
                 let eta = heels_deg[i].to_radians();
                 if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
-                    && let Some(s) = self.krylov_step(load, o, *eta0, b, eta)?
+                    && let Some(s) = self.krylov_step(water, load, o, *eta0, b, eta)?
                 {
                     let hl = Self::longitudinal_metacentric_height(&s);
                     if hl.is_none_or(|h| h > -NEUTRAL_HL) {
@@ -631,7 +621,7 @@ impl Hull {
                     && o.axis != Axis::Fixed
                     && let Some((t, c)) = next
                 {
-                    prev = Some((eta, self.state(load, o, eta, t, Some(c))?));
+                    prev = Some((eta, self.state_in(water, load, o, eta, t, Some(c))?));
                 }
                 if let Some((t, c)) = next {
                     tau = t;

@@ -310,7 +310,7 @@ impl Hull {
     }
 
     /// The hull-local origin used by the kernel.
-    pub fn origin(&self) -> Vec3 {
+    pub(crate) fn origin(&self) -> Vec3 {
         self.origin
     }
 

@@ -149,6 +149,7 @@ fn second_order_convergence_to_the_sinusoid() {
     let err = |m: usize| {
         let opts = WaveOptions {
             panels_per_wavelength: Some(m),
+            ..Default::default()
         };
         (hull
             .submerged_in_wave(&mean, &wave, xc, &opts)
@@ -186,6 +187,7 @@ fn default_resolution_bounds_the_volume_error_on_a_wigley_hull() {
     let at = |p: usize| {
         let o = WaveOptions {
             panels_per_wavelength: Some(p),
+            ..Default::default()
         };
         hull.submerged_in_wave(&mean, &wave, xc, &o).unwrap().volume
     };
@@ -281,6 +283,7 @@ fn dry_submerged_and_bad_inputs_are_typed_errors() {
     ));
     let few = WaveOptions {
         panels_per_wavelength: Some(2),
+        ..Default::default()
     };
     assert_eq!(
         hull.submerged_in_wave(&mean, &wave, 0.0, &few).unwrap_err(),

@@ -128,6 +128,7 @@ fn gz_surface_rows_are_the_curves_and_bitwise_with_one_and_two_threads() {
     let crests = [0.0, 12.5, 25.0, 50.0, 75.0];
     let o = WaveOptions {
         panels_per_wavelength: Some(256),
+        ..Default::default()
     };
     let run = |threads: usize| {
         rayon::ThreadPoolBuilder::new()
@@ -279,4 +280,31 @@ fn bad_input_is_a_typed_error() {
         hull.gz_in_wave(&heavy, &heels, &y_axis(), &wave, 0.0, &o),
         Err(HydroError::DisplacementOutOfRange { .. })
     ));
+}
+
+/// The Krylov–Dargnies stepper (an option, several times faster) balances
+/// to the same curve as Newton in a wave.
+#[test]
+fn krylov_and_newton_agree_in_a_wave() {
+    let hull = wigley([30, 10, 5]);
+    let wave = RegularWave::new(100.0, 5.0, 180.0).unwrap();
+    let heels: Vec<f64> = (0..=12).map(|k| 5.0 * k as f64).collect();
+    let newton = WaveOptions::default();
+    let krylov = WaveOptions {
+        solver: capsize_hydro::free_trim::Solver::Krylov,
+        ..Default::default()
+    };
+    for xc in [0.0, 30.0] {
+        let a = hull
+            .gz_in_wave(&load(), &heels, &y_axis(), &wave, xc, &newton)
+            .unwrap();
+        let b = hull
+            .gz_in_wave(&load(), &heels, &y_axis(), &wave, xc, &krylov)
+            .unwrap();
+        for (p, q) in a.points.iter().zip(&b.points) {
+            assert!(p.balanced && q.balanced);
+            assert!((p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-9);
+            assert!((p.trim_deg.unwrap() - q.trim_deg.unwrap()).abs() < 1e-7);
+        }
+    }
 }

@@ -25,12 +25,15 @@ use crate::math::Vec3;
 use crate::waterplane::Waterplane;
 use serde::{Deserialize, Serialize};
 
-/// How finely the wave is resolved.
+/// How finely the wave is resolved, and how each heel is balanced.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct WaveOptions {
     /// Panels per wavelength M of the piecewise-linear surface; `None` for
     /// [`default_panels`] (volume error below 1e-6 of the volume).
     pub panels_per_wavelength: Option<usize>,
+    /// The balance's solver (as in calm water; Newton by default).
+    #[serde(default)]
+    pub solver: Solver,
 }
 
 /// A regular wave with its crest at `crest_m`, resolved by `panels`.
@@ -60,9 +63,6 @@ impl Water for InWave {
     }
     fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged> {
         Ok(self.under(hull, plane))
-    }
-    fn is_calm(&self) -> bool {
-        false
     }
 }
 
@@ -148,7 +148,7 @@ impl Hull {
     /// the origin, `bmt_m` from the projected waterplane; the summary's GM0
     /// is GM_T at the upright balance from the waterplane in the wave, and
     /// its angle of vanishing stability is the curve's. H = 0 is
-    /// [`Hull::gz_free_trim`] (Newton), bit for bit.
+    /// [`Hull::gz_free_trim_with`] with the options' solver, bit for bit.
     pub fn gz_in_wave(
         &self,
         load: &Loading,
@@ -161,7 +161,7 @@ impl Hull {
         wave.check()?;
         check_crest(crest_m)?;
         if wave.height_m == 0.0 {
-            return self.gz_free_trim_with(load, heels_deg, o, Solver::Newton);
+            return self.gz_free_trim_with(load, heels_deg, o, opts.solver);
         }
         self.check_load(load)?;
         let panels = self.wave_panels(load, wave, opts)?;
@@ -170,7 +170,7 @@ impl Hull {
             crest_m,
             panels,
         };
-        self.gz_free_trim_in(&water, load, heels_deg, o, Solver::Newton)
+        self.gz_free_trim_in(&water, load, heels_deg, o, opts.solver)
     }
 
     /// [`Hull::gz_in_wave`] with the crest amidships (x_c = 0).

@@ -43,7 +43,7 @@ pub struct GzSurface {
     pub gm_m: Vec<f64>,
     /// The wave.
     pub wave: RegularWave,
-    /// Panels per wavelength used.
+    /// Panels per wavelength used (0 in calm water, H = 0).
     pub panels_per_wavelength: usize,
     /// The reference axis of the balance.
     pub axis: Axis,
@@ -135,6 +135,7 @@ impl Hull {
         };
         let opts = WaveOptions {
             panels_per_wavelength: (panels > 0).then_some(panels),
+            ..*opts
         };
         let curves: Vec<FreeTrimCurve> = crests_m
             .par_iter()
