@@ -68,6 +68,8 @@ pub struct Hull {
     notes: Vec<String>,
     /// Compartments whose buoyancy is lost (damage), with permeability μ.
     lost: Vec<(Hull, f64)>,
+    /// The blocks' surface moments for the wave kernel, built on first use.
+    wave_moments: std::sync::OnceLock<Vec<crate::wave::submerged::BlockMoments>>,
 }
 
 impl std::fmt::Debug for Hull {
@@ -169,6 +171,7 @@ impl Hull {
             warnings,
             notes: vec![],
             lost: vec![],
+            wave_moments: std::sync::OnceLock::new(),
         };
         // Everything is under a plane above the top.
         let top = Waterplane {
@@ -377,6 +380,54 @@ impl Hull {
             total.add(p);
         }
         total
+    }
+
+    /// Folds `visit` over the blocks of hull-local triangles (each with its
+    /// box's centre and padded half extents), in parallel tasks of a fixed
+    /// number of blocks reduced in a fixed order: the same bits whatever the
+    /// number of threads. Kernels other than the plane's (the wave's) use it.
+    pub(crate) fn fold_blocks<S: Send>(
+        &self,
+        zero: impl Fn() -> S + Sync,
+        visit: impl Fn(&mut S, usize, &[[f64; 9]], &Vec3, &Vec3) + Sync,
+        add: impl Fn(&mut S, &S),
+    ) -> S {
+        let task = |blocks: &[Block]| {
+            let mut s = zero();
+            for b in blocks {
+                visit(
+                    &mut s,
+                    b.start as usize / BLOCK,
+                    &self.tris[b.start as usize..b.end as usize],
+                    &b.centre,
+                    &b.half,
+                );
+            }
+            s
+        };
+        if self.blocks.len() <= BLOCKS_PER_TASK {
+            return task(&self.blocks);
+        }
+        let parts: Vec<S> = self.blocks.par_chunks(BLOCKS_PER_TASK).map(task).collect();
+        let mut total = zero();
+        for p in &parts {
+            add(&mut total, p);
+        }
+        total
+    }
+
+    /// The blocks' surface moments for the wave kernel (in block order).
+    pub(crate) fn wave_moments(&self) -> &[crate::wave::submerged::BlockMoments] {
+        self.wave_moments.get_or_init(|| {
+            self.blocks
+                .iter()
+                .map(|b| {
+                    crate::wave::submerged::BlockMoments::of(
+                        &self.tris[b.start as usize..b.end as usize],
+                    )
+                })
+                .collect()
+        })
     }
 
     /// Sums by clipping every triangle (no block test): the reference the
