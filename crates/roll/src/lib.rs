@@ -27,6 +27,7 @@ pub mod melnikov;
 pub mod model;
 pub mod numerics;
 pub mod one_harmonic;
+pub mod parametric;
 pub mod poincare;
 pub mod quadrature;
 pub mod response;

@@ -284,6 +284,15 @@ impl TabulatedGz {
         Ok(Self::with_slopes(x, r, m, phi_v, gm))
     }
 
+    /// The C2 spline (not-a-knot ends) through scaled nodes x_i (strictly
+    /// increasing, at least 4) and values R_i, with the given φ_v and GM (the
+    /// scaling is the caller's: used by the GZ surface in waves, whose
+    /// columns share one φ_v).
+    pub(crate) fn from_scaled(x: Vec<f64>, r: Vec<f64>, phi_v: f64, gm: f64) -> Self {
+        let m = spline_slopes(&x, &r);
+        Self::with_slopes(x, r, m, phi_v, gm)
+    }
+
     /// The Hermite cubics through (x_i, r_i) with slopes m_i, in power form,
     /// with the running integral at the nodes.
     fn with_slopes(x: Vec<f64>, r: Vec<f64>, m: Vec<f64>, phi_v: f64, gm: f64) -> Self {
