@@ -39,10 +39,12 @@
 //! a time-varying restoring, encounter frequency, simulation, steady
 //! amplitude and capsize), [`chart`] (Floquet of the ship's own GM
 //! variation over (T_e, H)), [`steady`] (averaging on the principal
-//! resonance).
+//! resonance), [`response`] (a ship's steady parametric roll in degrees and
+//! its map over speed and wave height).
 
 pub mod chart;
 pub mod mathieu;
+pub mod response;
 pub mod steady;
 pub mod varying;
 

@@ -159,15 +159,27 @@ impl SurfaceRestoring {
         })?;
         let x: Vec<f64> = phi.iter().map(|p| p / phi_v).collect();
         let scale = 1.0 / (gm_mean * phi_v);
-        let nk = n / 2 + 1;
-        let mut cos = Vec::with_capacity(nk);
-        let mut sin = Vec::with_capacity(nk);
         let series: Vec<TrigSeries> = (0..phi.len())
             .map(|i| {
                 let f: Vec<f64> = cols.iter().map(|c| c[i] * scale).collect();
                 TrigSeries::interpolate(&f)
             })
             .collect();
+        // Harmonics above the last one that rises above round-off (1e-13 of
+        // the largest coefficient) are dropped: a surface that varies as
+        // cos θ costs two spline evaluations per R, not N.
+        let size = |k: usize| {
+            series
+                .iter()
+                .fold(0.0f64, |a, s| a.max(s.cos[k].abs()).max(s.sin[k].abs()))
+        };
+        let all = (0..=n / 2).map(size).fold(0.0f64, f64::max);
+        let nk = (0..=n / 2)
+            .rev()
+            .find(|&k| size(k) > 1e-13 * all)
+            .map_or(1, |k| k + 1);
+        let mut cos = Vec::with_capacity(nk);
+        let mut sin = Vec::with_capacity(nk);
         for k in 0..nk {
             let rc: Vec<f64> = series.iter().map(|s| s.cos[k]).collect();
             let rs: Vec<f64> = series.iter().map(|s| s.sin[k]).collect();
