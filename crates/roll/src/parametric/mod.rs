@@ -9,7 +9,9 @@
 //! - **Crest phase** θ = 2π·x_c/λ (rad). In the ship's frame the wave
 //!   elevation is η = (H/2)·cos(k·(x·cosβ + y·sinβ) − k·x_c), and a wave of
 //!   frequency ω met at speed U and heading β has k·x_c = ω_e·t + k·x_c0,
-//!   so θ = Ω_e·τ + θ0 advances at the encounter frequency.
+//!   so θ = Ω_e·τ + θ0 advances at the encounter frequency, whatever β.
+//!   x_c is thus the phase parameter of that formula: the crest's position
+//!   along x for β = 0°; for β = 180° the crest is at x = −x_c.
 //! - **Heading β** (deg, in [0°, 360°)) is the direction the waves travel
 //!   to, relative to the ship's bow, positive towards port (the wave
 //!   vector is k·(cosβ, sinβ) in ship axes): β = 0° is a following sea
