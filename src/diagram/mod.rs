@@ -336,12 +336,7 @@ pub fn capsize_diagram(model: &Model, opts: &DiagramOptions) -> Result<CapsizeDi
         }
         let two_parameter = if opts.two_parameter {
             let seeds = opts.seeds_around(lowest_point.as_ref())?;
-            let locus_opts = LocusOptions {
-                omega_min: lo,
-                omega_max: hi,
-                h_max: 0.02,
-                max_steps: 400,
-            };
+            let locus_opts = LocusOptions::in_range(lo, hi);
             let l2 = two_parameter_loci(model, method, &seeds, &lopts, &locus_opts)?;
             Some(TwoParameterLoci {
                 seeds,

@@ -67,6 +67,17 @@ pub enum HydroError {
         /// Where it ends (deg).
         to_deg: f64,
     },
+    /// Upright, the hull balances in trim only where the balance is
+    /// unstable: G lies above every longitudinal metacentre.
+    #[error(
+        "upright, no trim is stable in pitch: the hull balances at {roots} trim(s), each with a negative longitudinal metacentric height (the largest H_L is {hl_m:.4} m): G lies above the longitudinal metacentre"
+    )]
+    UnstableInPitch {
+        /// The balanced trims found.
+        roots: usize,
+        /// The largest (least negative) H_L among them (m).
+        hl_m: f64,
+    },
     /// A mesh would exceed the triangle budget (see [`crate::limits`]).
     #[error(
         "{what} would have {triangles} triangles (about {} MB), over the budget of {budget} triangles (about {} MB); use a coarser mesh, or raise the budget with the environment variable {}",

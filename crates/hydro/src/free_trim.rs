@@ -525,9 +525,15 @@ impl Hull {
                     .iter()
                     .filter(|r| r.1.is_none_or(|h| h > -NEUTRAL_HL))
                     .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
-                    .ok_or(HydroError::Unbalanced {
-                        from_deg: 0.0,
-                        to_deg: 0.0,
+                    .ok_or_else(|| match roots.iter().filter_map(|r| r.1).reduce(f64::max) {
+                        Some(hl_m) => HydroError::UnstableInPitch {
+                            roots: roots.len(),
+                            hl_m,
+                        },
+                        None => HydroError::Unbalanced {
+                            from_deg: 0.0,
+                            to_deg: 0.0,
+                        },
                     })?;
                 self.newton_balance(load, &o, 0.0, best.0, None)?
                     .ok_or(HydroError::Unbalanced {

@@ -360,3 +360,19 @@ fn hydrostatics_at_a_draught_refuse_g_below_the_keel() {
         .unwrap();
     assert!((at.gmt_m.unwrap() - (at.km_m - keel)).abs() < 1e-12);
 }
+
+#[test]
+fn a_g_above_the_longitudinal_metacentre_is_named_as_such() {
+    // A 10 m cube half immersed: KM_L = KB + BM_L = 2.5 + 10²/(12·5) ≈ 4.17 m;
+    // G at 60 m is far above it, so no trim is stable upright.
+    let hull = Hull::from_mesh(builtin::box_hull(10.0, 10.0, 10.0, [2, 2, 2]).unwrap()).unwrap();
+    let load = Loading::from_volume(500.0, Vec3::new(0.0, 0.0, 60.0)).unwrap();
+    let e = hull.upright(&load, 1.025).unwrap_err();
+    match &e {
+        HydroError::UnstableInPitch { roots, hl_m } => {
+            assert!(*roots >= 1 && *hl_m < 0.0, "{e}");
+        }
+        other => panic!("{other}"),
+    }
+    assert!(e.to_string().contains("above the longitudinal metacentre"));
+}

@@ -24,8 +24,8 @@ fn parse_range(s: &str) -> PyResult<Vec<f64>> {
 /// The library's request defaults (`capsize::spec`), for the test that
 /// holds every keyword default of the bindings to them: `hull` and `model`
 /// (the `Default` of `HullSpec` and `ModelSpec`), `unforced` (F and Ω of
-/// the families Python builds unforced), `seventh` (a1, a2) and
-/// `max_initial_trim_deg`.
+/// the families Python builds unforced), `seventh` (a1, a2),
+/// `max_initial_trim_deg` and `locus` (the continuation's step).
 #[pyfunction]
 fn _spec_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     use capsize::spec::model as m;
@@ -35,6 +35,7 @@ fn _spec_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
         "unforced": { "forcing": m::UNFORCED_FORCING, "omega": m::UNFORCED_OMEGA },
         "seventh": { "a1": m::DEFAULT_A1, "a2": m::DEFAULT_A2 },
         "max_initial_trim_deg": capsize::spec::MAX_INITIAL_TRIM_DEG,
+        "locus": { "h_max": capsize::roll::locus::LocusOptions::DEFAULT_H_MAX },
     });
     convert::to_py(py, &v)
 }

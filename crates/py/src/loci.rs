@@ -235,10 +235,8 @@ fn loci_two_parameter<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let (pv, method, m, opts) = loci_setup(model, method, f_max, max_amplitude, phi_v_deg)?;
     let lopts = LocusOptions {
-        omega_min,
-        omega_max,
         h_max,
-        max_steps: 400,
+        ..LocusOptions::in_range(omega_min, omega_max)
     };
     let l2 = py
         .detach(|| two_parameter_loci(&m, method, &seeds, &opts, &lopts))

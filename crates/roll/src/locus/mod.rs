@@ -138,6 +138,23 @@ pub struct LocusOptions {
     pub max_steps: usize,
 }
 
+impl LocusOptions {
+    /// The default largest arclength step.
+    pub const DEFAULT_H_MAX: f64 = 0.02;
+    /// The default most steps in each direction.
+    pub const DEFAULT_MAX_STEPS: usize = 400;
+
+    /// Following over [Ω_min, Ω_max] with the default step and step count.
+    pub fn in_range(omega_min: f64, omega_max: f64) -> Self {
+        Self {
+            omega_min,
+            omega_max,
+            h_max: Self::DEFAULT_H_MAX,
+            max_steps: Self::DEFAULT_MAX_STEPS,
+        }
+    }
+}
+
 /// Continues the locus of `kind` through the point (z, F) at Ω (corrected
 /// first at fixed Ω) in both directions of Ω, within [Ω_min, Ω_max],
 /// 0 ≤ F ≤ `f_max` and max |x| ≤ `max_amplitude`, recording the zeros of
