@@ -940,41 +940,6 @@ mod tests {
         check_sea_state((0.6, 1.2), 0.0028, &[0.5, 0.6, 0.7]);
     }
 
-    /// A rarer sea: split-time from 60 records (few capsizes among them)
-    /// against brute force over 1200 others. Minutes, so not in CI:
-    /// `cargo test --release -p capsize-roll --lib rarer -- --ignored --nocapture`.
-    #[test]
-    #[ignore]
-    fn rarer_sea_split_time_from_few_records_against_long_brute_force() {
-        let model = Model::escape(0.05, 0.0, 1.0).unwrap();
-        let (band, s0) = ((0.6, 1.2), 0.0021);
-        let o = SplitTimeOptions::new(&model, 0.5, 1200.0).unwrap();
-        let bf = non_rare(&model, |i| cosines(7, i, band, s0, 16), 1200, &o).unwrap();
-        let caps = bf.capsizes.len() as f64;
-        let rate = caps / bf.exposure;
-        let sd = 1.0 / caps.sqrt();
-        eprintln!(
-            "brute force: {caps} capsizes in {:e}: {rate:e} [{:e}, {:e}]",
-            bf.exposure,
-            rate * (-Z_975 * sd).exp(),
-            rate * (Z_975 * sd).exp()
-        );
-        for x_s in [0.4, 0.5, 0.6] {
-            let o = SplitTimeOptions::new(&model, x_s, 1200.0).unwrap();
-            let r = split_time(&model, |i| cosines(42, i, band, s0, 16), 60, &o).unwrap();
-            eprintln!(
-                "x_s={x_s}: N_up={} caps seen={} method={:?} rate={:e} [{:e}, {:e}] xi={:?}",
-                r.upcrossings,
-                r.observed_capsizes,
-                r.method,
-                r.rate,
-                r.rate_interval.0,
-                r.rate_interval.1,
-                r.fit.as_ref().map(|f| f.xi)
-            );
-        }
-    }
-
     #[test]
     fn split_time_agrees_with_brute_force_in_a_second_sea() {
         check_sea_state((0.9, 1.6), 0.0065, &[0.6, 0.7]);
