@@ -212,10 +212,15 @@ fn bad_inputs_are_errors() {
     let mut o = ok.clone();
     o.transient_periods = f64::NAN;
     assert!(monte_carlo::run(&model, &sea(), &o, None, None).is_err());
+    let mut o = ok.clone();
+    o.realisations = usize::MAX / 2;
+    let e = monte_carlo::run(&model, &sea(), &o, None, None).unwrap_err();
+    assert!(e.to_string().contains("memory budget"), "{e}");
     let mut o = ok;
     o.omega0_rad_s = Some(0.0);
     assert!(monte_carlo::run(&model, &sea(), &o, None, None).is_err());
     let one = Realisation::from_components(vec![1.0], vec![0.1], vec![0.0]).unwrap();
     assert!(trajectory(&model, &one, 0.0, 10, [0.0, 0.0], (-1.0, 1.0)).is_err());
     assert!(trajectory(&model, &one, 0.1, 10, [f64::NAN, 0.0], (-1.0, 1.0)).is_err());
+    assert!(trajectory(&model, &one, 0.1, usize::MAX, [0.0, 0.0], (-1.0, 1.0)).is_err());
 }

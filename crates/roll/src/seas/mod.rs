@@ -40,6 +40,30 @@
 //! SIMD lanes, capsize and upcrossing statistics) and [`stats`] (Poisson
 //! intervals, Rice's formula, the linear response).
 
+//! # For a front end
+//!
+//! 1. A sea: [`SeaSpectrum::bretschneider_tz`] / [`SeaSpectrum::bretschneider_t1`] /
+//!    [`SeaSpectrum::pierson_moskowitz_hs`] / [`SeaSpectrum::pierson_moskowitz_wind`] /
+//!    [`SeaSpectrum::jonswap`] / [`SeaSpectrum::tabulated`] (the CSV is
+//!    read by the caller); [`SeaSpectrum::moments`] for m0…m4, Tz, T1, Tp.
+//! 2. The forcing: [`ForcingSpectrum::from_sea`] (with ω0, φ_v and
+//!    [`SlopeCoefficient::constant`] or [`SlopeCoefficient::table`]), or
+//!    [`ForcingSpectrum::table`] / [`ForcingSpectrum::band`];
+//!    [`ForcingSpectrum::default_band`] for the realisations' band.
+//! 3. [`RealisationOptions::new`] (N, band; then `amplitudes`, `seed`),
+//!    [`MonteCarloOptions::new`] (realisations, exposure per realisation in
+//!    natural periods; then `levels`, `start`, `bounds`, `omega0_rad_s`,
+//!    `transient_periods`, `steps_per_period`, `first`, `batch`).
+//! 4. [`monte_carlo::run`] with the model (its own F = 0), an optional
+//!    cancel flag and progress callback; the [`MonteCarloResult`] is serde
+//!    (`capsize`, `capsize_per_hour`, `variance`, `upcrossings`, maxima,
+//!    `times_to_capsize`, `records`); [`MonteCarloResult::capsize_probability`]
+//!    or [`RateEstimate::probability_within`] for P(capsize in T).
+//! 5. A sample time history: [`Realisation::draw`] then
+//!    [`monte_carlo::trajectory`] (bitwise the lane's own trajectory).
+//! 6. Linear references: [`forcing::ForcingSpectrum::integrate`] with
+//!    [`stats::linear_gain_squared`], and [`stats::rice_rate`].
+
 pub mod forcing;
 pub mod monte_carlo;
 pub mod realisation;

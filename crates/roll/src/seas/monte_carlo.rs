@@ -58,6 +58,13 @@ const CHUNK_STEPS: u64 = RECOMPUTE_HALF_STEPS / 2;
 /// The most steps one realisation may take (transient + exposure).
 pub const MAX_STEPS_PER_REALISATION: u64 = 1 << 40;
 
+/// The most realisations one run may hold (split larger runs with
+/// [`MonteCarloOptions::first`]).
+pub const MAX_REALISATIONS: usize = 10_000_000;
+
+/// The memory the per-realisation records of one run may take.
+pub const MEMORY_BUDGET_BYTES: usize = 2 << 30;
+
 /// How each realisation starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
@@ -180,6 +187,20 @@ impl MonteCarloOptions {
                 reason: format!(
                     "need lo < hi and 1..=100000 bins, got [{}, {}) in {}",
                     self.maxima_range.0, self.maxima_range.1, self.maxima_bins
+                ),
+            });
+        }
+        let record_bytes = 160 + 8 * (self.levels.len() + self.maxima_bins);
+        if self.realisations > MAX_REALISATIONS
+            || self.realisations.saturating_mul(record_bytes) > MEMORY_BUDGET_BYTES
+        {
+            return Err(RollError::InvalidParameter {
+                name: "realisations",
+                reason: format!(
+                    "{} realisations of {record_bytes} bytes each exceed the memory budget ({} realisations, {} GiB of records): split the run (realisations are independent)",
+                    self.realisations,
+                    MAX_REALISATIONS,
+                    MEMORY_BUDGET_BYTES >> 30
                 ),
             });
         }
@@ -747,10 +768,10 @@ pub fn trajectory(
     positive("step h", h)?;
     finite("initial x", y0[0])?;
     finite("initial xdot", y0[1])?;
-    if steps > 100_000_000 {
+    if steps > 10_000_000 {
         return Err(RollError::InvalidParameter {
             name: "steps",
-            reason: format!("at most 1e8 samples, got {steps}"),
+            reason: format!("at most 1e7 samples (320 MB), got {steps}"),
         });
     }
     match &model.restoring {

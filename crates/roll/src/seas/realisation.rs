@@ -5,7 +5,7 @@
 //!   width ΔΩ = (Ω_hi − Ω_lo)/N and Ω_j is drawn uniformly inside bin j.
 //! - **Amplitudes**: A_j = √(2·S_F(Ω_j)·ΔΩ) ([`Amplitudes::Deterministic`]),
 //!   or A_j = √(2·S_F(Ω_j)·ΔΩ)·√(−ln U_j) ([`Amplitudes::Rayleigh`]:
-//!   Rayleigh with the same E[A_j²] = 2·S_F·ΔΩ, which makes each component,
+//!   Rayleigh with the same E(A_j²) = 2·S_F·ΔΩ, which makes each component,
 //!   and so F, exactly Gaussian over the ensemble).
 //! - **Phases**: ψ_j uniform on [0, 2π).
 //! - **Repeat period**: without the jitter the record would repeat exactly
@@ -53,7 +53,7 @@ pub enum Amplitudes {
     /// A_j = √(2·S_F(Ω_j)·ΔΩ).
     #[default]
     Deterministic,
-    /// Rayleigh-distributed with E[A_j²] = 2·S_F(Ω_j)·ΔΩ.
+    /// Rayleigh-distributed with E(A_j²) = 2·S_F(Ω_j)·ΔΩ.
     Rayleigh,
 }
 

@@ -64,9 +64,24 @@ const GL_POINTS: usize = 8;
 /// strictly increasing, y finite and ≥ 0; linear between the nodes and 0
 /// outside them (or clamped to the end values, see [`Table::eval_clamped`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "RawTable")]
 pub struct Table {
     x: Vec<f64>,
     y: Vec<f64>,
+}
+
+/// A table as read, checked into a [`Table`].
+#[derive(Deserialize)]
+struct RawTable {
+    x: Vec<f64>,
+    y: Vec<f64>,
+}
+
+impl TryFrom<RawTable> for Table {
+    type Error = RollError;
+    fn try_from(t: RawTable) -> Result<Self> {
+        Self::new("table", t.x, t.y)
+    }
 }
 
 impl Table {
@@ -757,6 +772,14 @@ mod tests {
         assert!(rel(s.density(lo), 0.01 * s.density(wp)) < 1e-9);
         assert!(rel(s.density(hi), 0.01 * s.density(wp)) < 1e-9);
         assert!(s.band(0.0).is_err() && s.band(1.0).is_err());
+    }
+
+    #[test]
+    fn a_table_read_from_json_is_checked() {
+        let good: Table = serde_json::from_str(r#"{"x": [0.5, 1.0], "y": [0.0, 2.0]}"#).unwrap();
+        assert_eq!(good.eval(0.75), 1.0);
+        assert!(serde_json::from_str::<Table>(r#"{"x": [0.5, 1.0], "y": [0.0, -2.0]}"#).is_err());
+        assert!(serde_json::from_str::<Table>(r#"{"x": [1.0, 0.5], "y": [0.0, 2.0]}"#).is_err());
     }
 
     #[test]
