@@ -189,6 +189,9 @@ fn bad_inputs_are_errors() {
     o.realisations = 0;
     assert!(monte_carlo::run(&model, &sea(), &o, None, None).is_err());
     let mut o = ok.clone();
+    o.realisations = 1;
+    assert!(monte_carlo::run(&model, &sea(), &o, None, None).is_err());
+    let mut o = ok.clone();
     o.exposure_periods = 0.0;
     assert!(monte_carlo::run(&model, &sea(), &o, None, None).is_err());
     let mut o = ok.clone();

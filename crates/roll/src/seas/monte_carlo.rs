@@ -138,10 +138,13 @@ impl MonteCarloOptions {
     /// Checks every setting.
     pub fn validate(&self) -> Result<()> {
         self.realisation.validate()?;
-        if self.realisations == 0 {
+        if self.realisations < 2 {
             return Err(RollError::InvalidParameter {
                 name: "realisations",
-                reason: "must be >= 1".into(),
+                reason: format!(
+                    "must be >= 2 (the intervals come from the spread between realisations), got {}",
+                    self.realisations
+                ),
             });
         }
         if self.steps_per_period < 8 || self.steps_per_period > 100_000 {
@@ -653,13 +656,13 @@ fn summarise(
         .iter()
         .filter(|r| r.samples > 0 && r.exposure > 0.0)
         .collect();
-    if counted.is_empty() {
+    if counted.len() < 2 {
         return Err(RollError::InvalidParameter {
             name: "exposure",
             reason: if cancelled {
-                "cancelled before any realisation finished".into()
+                "cancelled before two realisations finished".into()
             } else {
-                "every realisation capsized within the transient: no exposure (shorten the transient or start from the linear stationary state)".into()
+                "fewer than two realisations outlived the transient: no intervals (shorten the transient or start from the linear stationary state)".into()
             },
         });
     }

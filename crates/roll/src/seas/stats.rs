@@ -118,7 +118,7 @@ pub struct Estimate {
 
 impl Estimate {
     /// The ratio estimate of weighted values (w_i, q_i); the standard error
-    /// is NaN for fewer than two.
+    /// is NaN for fewer than two (the Monte Carlo refuses such runs).
     pub fn weighted(values: &[(f64, f64)]) -> Self {
         let sw: f64 = values.iter().map(|(w, _)| w).sum();
         let value = values.iter().map(|(w, q)| w * q).sum::<f64>() / sw;
