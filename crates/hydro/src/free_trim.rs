@@ -268,14 +268,14 @@ impl Water for Calm {
     }
 }
 
-pub(crate) struct Balanced {
-    pub(crate) tau: f64,
-    pub(crate) sub: Submerged,
+struct Balanced {
+    tau: f64,
+    sub: Submerged,
     /// G at this orientation (the liquids moved).
-    pub(crate) g: Vec3,
-    pub(crate) frame: AxisFrame,
-    pub(crate) le: f64,
-    pub(crate) dle: f64,
+    g: Vec3,
+    frame: AxisFrame,
+    le: f64,
+    dle: f64,
 }
 
 impl Hull {
@@ -330,7 +330,7 @@ impl Hull {
     }
 
     /// [`Hull::newton_balance`] in any water.
-    pub(crate) fn newton_balance_in(
+    fn newton_balance_in(
         &self,
         water: &dyn Water,
         load: &Loading,
@@ -441,7 +441,7 @@ impl Hull {
     }
 
     /// H_L for a balanced state (None when n does not depend on τ).
-    pub(crate) fn longitudinal_metacentric_height(s: &Balanced) -> Option<f64> {
+    fn longitudinal_metacentric_height(s: &Balanced) -> Option<f64> {
         let d2 = s.frame.dn.norm_squared();
         (d2 > 1e-20).then(|| -(s.frame.e.dot(&s.frame.dn)) * s.dle / d2)
     }
