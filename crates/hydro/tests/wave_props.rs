@@ -274,6 +274,23 @@ fn bad_input_is_a_typed_error() {
         hull.gm_in_wave(&load(), &y_axis(), &wave, &[0.0, f64::INFINITY], &o),
         Err(HydroError::Wave(WaveError::Crests(_)))
     ));
+    // A wave far shorter than the hull, finely resolved, is refused before
+    // its surface is built.
+    let ripple = w(1e-4, 1e-5, 0.0);
+    assert!(matches!(
+        hull.gz_in_wave(&load(), &heels, &y_axis(), &ripple, 0.0, &o),
+        Err(HydroError::Wave(WaveError::TooManyNodes { .. }))
+    ));
+    // A crest position far away is the same wave, reduced to [0, λ).
+    let far = hull
+        .gz_in_wave(&load(), &heels, &y_axis(), &wave, 1e12 + 30.0, &o)
+        .unwrap();
+    let near = hull
+        .gz_in_wave(&load(), &heels, &y_axis(), &wave, 30.0, &o)
+        .unwrap();
+    for (p, q) in far.points.iter().zip(&near.points) {
+        assert!((p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-6);
+    }
     // The loading is checked as in calm water.
     let heavy = Loading::from_volume(1e6, Vec3::new(0.0, 0.0, 4.0)).unwrap();
     assert!(matches!(

@@ -1,8 +1,8 @@
 //! The balance in heave and pitch in a wave at each heel and crest
 //! position: the free-trim machinery of [`crate::free_trim`] (the reference
 //! axes, Newton on l_e with the draught solved for V0 at every trim, the
-//! bracketing fallback, H_L) run with the wave as the water
-//! ([`crate::free_trim::Water`]).
+//! bracketing fallback, H_L, and the Krylov–Dargnies stepper as an option)
+//! run with the wave as the water.
 //!
 //! At each orientation the mean level c is found for V0 by the same
 //! safeguarded Newton as in calm water ([`Hull::float_at`]), with
@@ -66,6 +66,9 @@ impl Water for InWave {
     }
 }
 
+/// The most surface nodes over a hull (the hull's extent over λ/M).
+pub const MAX_NODES: usize = 10_000_000;
+
 pub(crate) fn check_crest(crest_m: f64) -> Result<()> {
     if !crest_m.is_finite() {
         return Err(WaveError::Crests(format!("must be finite, got {crest_m}")).into());
@@ -84,19 +87,35 @@ impl Hull {
         opts: &WaveOptions,
     ) -> Result<usize> {
         wave.check()?;
-        if let Some(m) = opts.panels_per_wavelength {
-            if !(4..=1_000_000).contains(&m) {
-                return Err(WaveError::Panels(m).into());
+        let m = match opts.panels_per_wavelength {
+            Some(m) if !(4..=1_000_000).contains(&m) => return Err(WaveError::Panels(m).into()),
+            Some(m) => m,
+            None => {
+                let calm = self.float_at(&Vec3::z(), load.volume, None)?;
+                let te = if calm.area > 0.0 {
+                    load.volume / calm.area
+                } else {
+                    0.0
+                };
+                default_panels(wave.amplitude(), te)
             }
-            return Ok(m);
-        }
-        let calm = self.float_at(&Vec3::z(), load.volume, None)?;
-        let te = if calm.area > 0.0 {
-            load.volume / calm.area
-        } else {
-            0.0
         };
-        Ok(default_panels(wave.amplitude(), te))
+        self.check_nodes(wave, m)?;
+        Ok(m)
+    }
+
+    /// Refuses a surface of more than [`MAX_NODES`] nodes over the hull.
+    fn check_nodes(&self, wave: &RegularWave, panels: usize) -> Result<()> {
+        let (lo, hi) = self.bounds();
+        let nodes = (hi - lo).norm() / (wave.length_m / panels as f64) + 3.0;
+        if nodes.is_nan() || nodes > MAX_NODES as f64 {
+            return Err(WaveError::TooManyNodes {
+                nodes,
+                limit: MAX_NODES,
+            }
+            .into());
+        }
+        Ok(())
     }
 
     /// The submerged state under `wave` (crest at `crest_m`) about the mean
@@ -135,6 +154,7 @@ impl Hull {
                 default_panels(wave.amplitude(), te)
             }
         };
+        self.check_nodes(wave, panels)?;
         let w = wave.direction(&mean.n);
         let surface = wave.surface(mean, crest_m, panels, s_range(self, &w));
         self.submerged_under(&surface)

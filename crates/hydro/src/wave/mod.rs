@@ -109,6 +109,17 @@ pub enum WaveError {
         /// The hull's highest s (m).
         hi_m: f64,
     },
+    /// The surface would have too many nodes over the hull (a wave much
+    /// shorter than the hull, finely resolved).
+    #[error(
+        "the wave surface would have {nodes:.0} nodes over the hull, over the limit of {limit}; use fewer panels per wavelength or a longer wave"
+    )]
+    TooManyNodes {
+        /// The nodes needed.
+        nodes: f64,
+        /// The limit.
+        limit: usize,
+    },
     /// A crest position is not finite, or a list of them is empty.
     #[error("crest positions: {0}")]
     Crests(String),

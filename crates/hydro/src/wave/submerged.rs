@@ -312,13 +312,17 @@ impl Local {
 
 impl PiecewiseSurface {
     /// The surface elevation above the mean level at s (m), linear between
-    /// nodes (clamped to the end nodes outside them).
-    pub fn elevation(&self, s: f64) -> f64 {
+    /// nodes (clamped to the end nodes outside them); `None` with fewer than
+    /// two nodes.
+    pub fn elevation(&self, s: f64) -> Option<f64> {
+        if self.zeta.len() < 2 {
+            return None;
+        }
         let last = self.zeta.len() - 2;
         let x = (s - self.s0) / self.ds;
         let j = (x.floor().max(0.0) as usize).min(last);
         let t = x - j as f64;
-        self.zeta[j] + (self.zeta[j + 1] - self.zeta[j]) * t
+        Some(self.zeta[j] + (self.zeta[j + 1] - self.zeta[j]) * t)
     }
 
     /// The largest |ζ| (m).

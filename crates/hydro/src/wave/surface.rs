@@ -93,7 +93,8 @@ impl RegularWave {
 
     /// The piecewise-linear surface of M panels per wavelength over the
     /// mean plane `mean` (ship axes), crest at `crest_m`, with nodes at
-    /// s_j = x_c + j·λ/M covering s in [s_lo, s_hi] (m, along w).
+    /// s_j = x_c + j·λ/M covering s in [s_lo, s_hi] (m, along w); x_c is
+    /// first reduced to [0, λ) (the same wave).
     pub fn surface(
         &self,
         mean: &Waterplane,
@@ -102,6 +103,8 @@ impl RegularWave {
         s_range: (f64, f64),
     ) -> PiecewiseSurface {
         let w = self.direction(&mean.n);
+        // The same wave: a crest within one wavelength of the origin.
+        let crest_m = crest_m.rem_euclid(self.length_m);
         let ds = self.length_m / panels as f64;
         let j0 = ((s_range.0 - crest_m) / ds).floor() as i64 - 1;
         let j1 = ((s_range.1 - crest_m) / ds).ceil() as i64 + 1;
