@@ -158,9 +158,14 @@ fn gz_surface_rows_are_the_curves_and_bitwise_with_one_and_two_threads() {
             .gz_in_wave(&load(), &heels, &y_axis(), &wave, xc, &o)
             .unwrap();
         for j in 0..heels.len() {
-            assert_eq!(one.gz(i, j).to_bits(), c.points[j].gz_m.unwrap().to_bits());
+            assert_eq!(
+                one.gz(i, j).unwrap().to_bits(),
+                c.points[j].gz_m.unwrap().to_bits()
+            );
         }
     }
+    assert_eq!(one.gz(crests.len(), 0), None);
+    assert_eq!(one.gz(0, heels.len()), None);
     let json = serde_json::to_string(&one).unwrap();
     assert!(
         json.contains("\"heel_deg\"") && json.contains("\"crest_m\"") && json.contains("\"gz_m\"")

@@ -50,9 +50,12 @@ pub struct GzSurface {
 }
 
 impl GzSurface {
-    /// GZ at crest index `i` and heel index `j` (m).
-    pub fn gz(&self, i: usize, j: usize) -> f64 {
-        self.gz_m[i * self.heel_deg.len() + j]
+    /// GZ at crest index `i` and heel index `j` (m); `None` out of range.
+    pub fn gz(&self, i: usize, j: usize) -> Option<f64> {
+        if i >= self.crest_m.len() || j >= self.heel_deg.len() {
+            return None;
+        }
+        self.gz_m.get(i * self.heel_deg.len() + j).copied()
     }
 }
 
