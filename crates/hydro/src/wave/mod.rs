@@ -44,6 +44,24 @@
 //! - Tanks' liquids stay as in calm water (their free surfaces stay normal to
 //!   `n`; they do not see the wave).
 
+//!
+//! # Entry points
+//!
+//! - [`RegularWave::new`]`(λ, H, β)`, checked ([`WaveError`]); [`WaveOptions`]
+//!   (panels per wavelength, default [`surface::default_panels`]; the
+//!   balance's solver, Newton by default, Krylov–Dargnies about 5× faster).
+//! - [`crate::Hull::submerged_in_wave`]: V, B and the projected waterplane
+//!   under the wave about a mean plane; [`crate::Hull::submerged_under`] for
+//!   any [`PiecewiseSurface`].
+//! - [`crate::Hull::gz_in_wave`] (any x_c), [`crate::Hull::gz_on_crest`],
+//!   [`crate::Hull::gz_in_trough`]: free-trim GZ curves
+//!   ([`crate::FreeTrimCurve`]; the angle of vanishing stability in its
+//!   summary).
+//! - [`crate::Hull::gm_in_wave`]: GM_T over a wave passage ([`WaveGm`]).
+//! - [`crate::Hull::gz_surface`]: GZ(φ, x_c) as plain arrays ([`GzSurface`]).
+//! - [`grim_effective_wave`], [`grim_effective_wave_fn`], [`grim_transfer`]:
+//!   Grim's effective wave of an irregular sea ([`GrimWave`]).
+
 pub mod balance;
 pub mod grim;
 pub mod gz_surface;
