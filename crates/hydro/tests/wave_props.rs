@@ -158,9 +158,14 @@ fn gz_surface_rows_are_the_curves_and_bitwise_with_one_and_two_threads() {
             .gz_in_wave(&load(), &heels, &y_axis(), &wave, xc, &o)
             .unwrap();
         for j in 0..heels.len() {
-            assert_eq!(one.gz(i, j).to_bits(), c.points[j].gz_m.unwrap().to_bits());
+            assert_eq!(
+                one.gz(i, j).unwrap().to_bits(),
+                c.points[j].gz_m.unwrap().to_bits()
+            );
         }
     }
+    assert_eq!(one.gz(crests.len(), 0), None);
+    assert_eq!(one.gz(0, heels.len()), None);
     let json = serde_json::to_string(&one).unwrap();
     assert!(
         json.contains("\"heel_deg\"") && json.contains("\"crest_m\"") && json.contains("\"gz_m\"")
@@ -274,6 +279,23 @@ fn bad_input_is_a_typed_error() {
         hull.gm_in_wave(&load(), &y_axis(), &wave, &[0.0, f64::INFINITY], &o),
         Err(HydroError::Wave(WaveError::Crests(_)))
     ));
+    // A wave far shorter than the hull, finely resolved, is refused before
+    // its surface is built.
+    let ripple = w(1e-4, 1e-5, 0.0);
+    assert!(matches!(
+        hull.gz_in_wave(&load(), &heels, &y_axis(), &ripple, 0.0, &o),
+        Err(HydroError::Wave(WaveError::TooManyNodes { .. }))
+    ));
+    // A crest position far away is the same wave, reduced to [0, λ).
+    let far = hull
+        .gz_in_wave(&load(), &heels, &y_axis(), &wave, 1e12 + 30.0, &o)
+        .unwrap();
+    let near = hull
+        .gz_in_wave(&load(), &heels, &y_axis(), &wave, 30.0, &o)
+        .unwrap();
+    for (p, q) in far.points.iter().zip(&near.points) {
+        assert!((p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-6);
+    }
     // The loading is checked as in calm water.
     let heavy = Loading::from_volume(1e6, Vec3::new(0.0, 0.0, 4.0)).unwrap();
     assert!(matches!(
