@@ -76,6 +76,7 @@ pub mod realisation;
 pub mod spectrum;
 pub mod split_time;
 pub mod stats;
+pub mod trajectory;
 
 pub use forcing::{ForcingSpectrum, SlopeCoefficient};
 pub use monte_carlo::{MonteCarloOptions, MonteCarloResult, Start};

@@ -53,7 +53,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 pub const MC_LANES: usize = 8;
 
 /// Steps per chunk: the phasors are recomputed at every chunk start.
-const CHUNK_STEPS: u64 = RECOMPUTE_HALF_STEPS / 2;
+pub(super) const CHUNK_STEPS: u64 = RECOMPUTE_HALF_STEPS / 2;
 
 /// The most steps one realisation may take (transient + exposure).
 pub const MAX_STEPS_PER_REALISATION: u64 = 1 << 40;
@@ -570,7 +570,7 @@ impl Ctx<'_> {
 }
 
 /// Checks that the model carries no regular forcing of its own.
-fn check_unforced(model: &Model) -> Result<()> {
+pub(super) fn check_unforced(model: &Model) -> Result<()> {
     if model.forcing.f != 0.0 {
         return Err(RollError::InvalidParameter {
             name: "forcing F",
@@ -742,104 +742,4 @@ fn summarise(
     })
 }
 
-/// A time history of one realisation.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Trajectory {
-    /// τ at each sample (every step, from 0).
-    pub tau: Vec<f64>,
-    /// x.
-    pub x: Vec<f64>,
-    /// ẋ.
-    pub v: Vec<f64>,
-    /// F(τ) as the phasors give it.
-    pub forcing: Vec<f64>,
-}
-
-/// The time history of `model` (own forcing 0) driven by `realisation`
-/// from `y0` at τ = 0, `steps` RK4 steps of `h`: the lane kernel's
-/// arithmetic on one lane (bitwise the trajectory a Monte Carlo lane
-/// follows), stopping early if x leaves `bounds`.
-pub fn trajectory(
-    model: &Model,
-    realisation: &Realisation,
-    h: f64,
-    steps: usize,
-    y0: [f64; 2],
-    bounds: (f64, f64),
-) -> Result<Trajectory> {
-    check_unforced(model)?;
-    positive("step h", h)?;
-    finite("initial x", y0[0])?;
-    finite("initial xdot", y0[1])?;
-    if steps > 10_000_000 {
-        return Err(RollError::InvalidParameter {
-            name: "steps",
-            reason: format!("at most 1e7 samples (320 MB), got {steps}"),
-        });
-    }
-    match &model.restoring {
-        Restoring::Polynomial(p) => Ok(trajectory_with(
-            &PolyLanes(&p.coeffs),
-            model,
-            realisation,
-            h,
-            steps,
-            y0,
-            bounds,
-        )),
-        Restoring::Tabulated(t) => Ok(trajectory_with(
-            &TableLanes::new(t),
-            model,
-            realisation,
-            h,
-            steps,
-            y0,
-            bounds,
-        )),
-    }
-}
-
-fn trajectory_with<R: LaneRestoring>(
-    r: &R,
-    model: &Model,
-    realisation: &Realisation,
-    h: f64,
-    steps: usize,
-    y0: [f64; 2],
-    bounds: (f64, f64),
-) -> Trajectory {
-    let mut ph = PhasorLanes::<1>::new(realisation.len(), 0.5 * h);
-    let mut f = ph.load(0, Some(realisation));
-    let (mut x, mut v) = ([y0[0]], [y0[1]]);
-    let mut t = Trajectory {
-        tau: vec![0.0],
-        x: vec![y0[0]],
-        v: vec![y0[1]],
-        forcing: vec![f],
-    };
-    let b = model.bias;
-    for s in 0..steps as u64 {
-        if s > 0 && s % CHUNK_STEPS == 0 {
-            f = ph.recompute(0, 2 * s);
-        }
-        let fh = ph.rotate()[0];
-        let f1 = ph.rotate()[0];
-        rk4_step(
-            r,
-            &model.damping,
-            h,
-            [[b + f], [b + fh], [b + f1]],
-            &mut x,
-            &mut v,
-        );
-        f = f1;
-        t.tau.push((s + 1) as f64 * h);
-        t.x.push(x[0]);
-        t.v.push(v[0]);
-        t.forcing.push(f);
-        if !(x[0] < bounds.1 && x[0] > bounds.0) {
-            break;
-        }
-    }
-    t
-}
+pub use super::trajectory::{Trajectory, trajectory};

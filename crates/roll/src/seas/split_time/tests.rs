@@ -1,0 +1,283 @@
+//! Tests of [`super`] (split_time).
+
+use super::*;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// A sum of cosines over a flat band, a_k = √(2·S0·ΔΩ), frequencies
+/// jittered in equal bins and phases uniform, from ChaCha8 stream i.
+struct Cosines {
+    comps: Vec<(f64, f64, f64)>,
+}
+
+impl Excitation for Cosines {
+    fn eval(&self, tau: f64) -> f64 {
+        self.comps
+            .iter()
+            .map(|&(w, a, e)| a * (w * tau + e).cos())
+            .sum()
+    }
+}
+
+fn cosines(seed: u64, i: usize, band: (f64, f64), s0: f64, n: usize) -> Cosines {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(i as u64);
+    let dw = (band.1 - band.0) / n as f64;
+    Cosines {
+        comps: (0..n)
+            .map(|k| {
+                let w = band.0 + (k as f64 + rng.random::<f64>()) * dw;
+                let e = std::f64::consts::TAU * rng.random::<f64>();
+                (w, (2.0 * s0 * dw).sqrt(), e)
+            })
+            .collect(),
+    }
+}
+
+#[test]
+fn hermite_crossings_and_the_fixed_step_agree_with_a_sinusoid() {
+    // Undamped linear oscillator ẍ + x = 0 from rest forced by nothing
+    // is still; with f = A cos(Ωτ) the exact response from rest is
+    // x = A(cos Ωτ − cos τ)/(1 − Ω²): check upcrossing times and rates.
+    let model = Model::new(
+        crate::model::Restoring::Polynomial(crate::model::Polynomial::new(vec![0.0, 1.0]).unwrap()),
+        crate::model::Damping::linear_ratio(0.0),
+        0.0,
+        crate::model::Forcing {
+            f: 0.0,
+            omega: 1.0,
+            psi0: 0.0,
+        },
+    )
+    .unwrap();
+    let (a, w) = (0.3, 0.6);
+    let exact = |t: f64| a * ((w * t).cos() - t.cos()) / (1.0 - w * w);
+    let dexact = |t: f64| a * (-w * (w * t).sin() + t.sin()) / (1.0 - w * w);
+    let mut o = SplitTimeOptions {
+        x_s: 0.2,
+        step: 0.02,
+        transient: 0.0,
+        duration: 200.0,
+        horizon: 10.0,
+        bounds: (-10.0, 10.0),
+        v_max: 5.0,
+        bisection_steps: 30,
+        tail_fraction: 0.1,
+        start: RareStart::Crossing,
+    };
+    let exc = move |t: f64| a * (w * t).cos();
+    let nr = non_rare(&model, |_| exc, 1, &o).unwrap();
+    assert!(nr.upcrossings.len() > 10);
+    for u in &nr.upcrossings {
+        // RK4's phase error over 200/h steps is ~1e-7 here.
+        assert!((exact(u.tau) - o.x_s).abs() < 1e-6, "{}", exact(u.tau));
+        assert!(
+            (u.v - dexact(u.tau)).abs() < 1e-6,
+            "{} {}",
+            u.v,
+            dexact(u.tau)
+        );
+    }
+    // The exposure is the whole record; nothing capsizes.
+    assert!((nr.exposure - 200.0).abs() < o.step && nr.capsizes.is_empty());
+    o.x_s = -1.0;
+    assert!(non_rare(&model, |_| exc, 1, &o).is_err());
+}
+
+/// Split-time at each x_s against brute force on other realisations
+/// (another seed) of the same sea, escape equation ζ = 0.05, a flat
+/// band of 16 components.
+fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64]) {
+    let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+    let nc = 16;
+    let n_real = 240;
+    // Brute force: the capsizes and exposure of 240 other records.
+    let o = SplitTimeOptions::new(&model, xs[0], 1200.0).unwrap();
+    let bf_run = non_rare(&model, |i| cosines(7, i, band, s0, nc), n_real, &o).unwrap();
+    let caps = bf_run.capsizes.len();
+    assert!(caps >= 50, "brute force saw only {caps}");
+    let bf = caps as f64 / bf_run.exposure;
+    let bf_ln_sd = 1.0 / (caps as f64).sqrt();
+    let (bf_lo, bf_hi) = (
+        bf * (-Z_975 * bf_ln_sd).exp(),
+        bf * (Z_975 * bf_ln_sd).exp(),
+    );
+    let flux = {
+        let r = super::super::flux::RandomMelnikov::new(&model).unwrap();
+        let d = move |_: f64| s0;
+        r.flux_of(&super::super::flux::ForcingSpectrum { density: &d, band })
+            .unwrap()
+    };
+    eprintln!(
+        "band {band:?} S0 {s0}: brute force {caps} capsizes, rate {bf:e} [{bf_lo:e}, {bf_hi:e}]; flux rate {:e} (sigma_M {:e}, mu {:e})",
+        flux.rate, flux.sigma_m, -flux.mean_m[0]
+    );
+    let mut results = Vec::new();
+    for &x_s in xs {
+        let mut o = SplitTimeOptions::new(&model, x_s, 1200.0).unwrap();
+        o.bisection_steps = 20;
+        // Fit the top 30%: the threshold lies well below d = 0, so P is
+        // an extrapolation by the GPD at every x_s.
+        o.tail_fraction = 0.3;
+        let r = split_time(&model, |i| cosines(42, i, band, s0, nc), n_real, &o).unwrap();
+        let k = r.distances.iter().filter(|&&d| d > 0.0).count();
+        eprintln!(
+            "x_s={x_s}: N_up={} caps={} d>0={k} P={:e} [{:e}, {:e}] rate={:e} [{:e}, {:e}] xi={:?}",
+            r.upcrossings,
+            r.observed_capsizes,
+            r.p_capsize,
+            r.p_interval.0,
+            r.p_interval.1,
+            r.rate,
+            r.rate_interval.0,
+            r.rate_interval.1,
+            r.fit.as_ref().map(|f| (f.xi, f.xi_interval))
+        );
+        // Each capsize of a record is owed to its last upcrossing: the
+        // rare problem sees the records' own capsizes (to the few that
+        // the restart off the step grid may tip either way).
+        assert!(
+            k.abs_diff(r.observed_capsizes) <= 3,
+            "{k} vs {}",
+            r.observed_capsizes
+        );
+        assert_eq!(r.method, TailMethod::Gpd, "x_s = {x_s}");
+        assert!(r.fit.as_ref().unwrap().threshold < 0.0);
+        let (lo, hi) = r.rate_interval;
+        assert!(lo < r.rate && r.rate < hi);
+        // Brute force and split-time agree within their intervals.
+        assert!(
+            lo <= bf_hi && bf_lo <= hi,
+            "x_s = {x_s}: [{lo:e}, {hi:e}] vs brute force [{bf_lo:e}, {bf_hi:e}]"
+        );
+        results.push(r);
+    }
+    // Independent of x_s: every pair of intervals overlaps.
+    for a in &results {
+        for b in &results {
+            assert!(a.rate_interval.0 <= b.rate_interval.1);
+        }
+    }
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+    let o = SplitTimeOptions::new(&model, 0.5, 100.0).unwrap();
+    assert_eq!(o.bounds.1, 1.0);
+    assert!(o.bounds.0 == f64::NEG_INFINITY);
+    for bad in [0.0, -0.2, 1.0, 1.5, f64::NAN] {
+        assert!(
+            SplitTimeOptions::new(&model, bad, 100.0).is_err(),
+            "x_s = {bad}"
+        );
+    }
+    assert!(SplitTimeOptions::new(&model, 0.5, 0.0).is_err());
+    let mut b = o;
+    b.tail_fraction = 1.0;
+    assert!(b.validate().is_err());
+    b = o;
+    b.step = 0.0;
+    assert!(b.validate().is_err());
+    b = o;
+    b.bisection_steps = 0;
+    assert!(b.validate().is_err());
+    // A NaN excitation is an error, never a count.
+    let nan = |t: f64| if t > 60.0 { f64::NAN } else { 0.1 * t.cos() };
+    assert!(non_rare(&model, |_| nan, 2, &o).is_err());
+    // Too few upcrossings to fit a tail: an error naming the remedy.
+    let calm = |t: f64| 0.01 * t.cos();
+    let e = split_time(&model, |_| calm, 2, &o).unwrap_err();
+    assert!(e.to_string().contains("upcrossings"), "{e}");
+    // The critical rate propagates a NaN met in the rare problem.
+    let late_nan = |t: f64| if t > 5.0 { f64::NAN } else { 0.0 };
+    let up = Upcrossing {
+        realisation: 0,
+        tau: 4.9,
+        v: 0.1,
+        step: 32,
+        step_state: [0.51, 0.1],
+    };
+    assert!(critical_rate(&model, &late_nan, &o, &up).is_err());
+}
+
+#[test]
+fn the_two_pass_rare_problem_equals_full_bisection_in_the_tail() {
+    let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+    let exc = |i: usize| cosines(42, i, (0.6, 1.2), 0.0028, 16);
+    let mut o = SplitTimeOptions::new(&model, 0.7, 1200.0).unwrap();
+    o.tail_fraction = 0.4;
+    let nr = non_rare(&model, exc, 120, &o).unwrap();
+    let r = estimate(&model, exc, 120, &o, &nr).unwrap();
+    let n_u = r.fit.as_ref().unwrap().exceedances;
+    let mut order: Vec<usize> = (0..r.upcrossings).collect();
+    order.sort_by(|&a, &b| r.distances[b].total_cmp(&r.distances[a]));
+    // The n_u + 1 largest (and the threshold between them) are exact.
+    for &i in &order[..=n_u] {
+        let u = nr.upcrossings[i];
+        let d = distance(
+            &u,
+            &o,
+            critical_rate(&model, &exc(u.realisation), &o, &u).unwrap(),
+        );
+        assert_eq!(d.to_bits(), r.distances[i].to_bits(), "upcrossing {i}");
+    }
+    // The rest are within the coarse tolerance.
+    for &i in order.iter().skip(n_u + 1).step_by(7) {
+        let u = nr.upcrossings[i];
+        let d = distance(
+            &u,
+            &o,
+            critical_rate(&model, &exc(u.realisation), &o, &u).unwrap(),
+        );
+        assert!((d - r.distances[i]).abs() <= o.v_max / 256.0);
+    }
+}
+
+#[test]
+fn starting_at_the_step_end_is_the_records_own_continuation() {
+    // At v = v_m the perturbed trajectory is the record itself, so the
+    // upcrossings with d > 0 are exactly those after which the record
+    // capsized (the bisection's v_c aside, to v_max·2^−30), and the
+    // estimate agrees with the one started at the crossing.
+    let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+    let exc = |i: usize| cosines(42, i, (0.6, 1.2), 0.0028, 16);
+    let mut o = SplitTimeOptions::new(&model, 0.6, 1200.0).unwrap();
+    o.tail_fraction = 0.3;
+    o.start = RareStart::StepEnd;
+    let nr = non_rare(&model, exc, 120, &o).unwrap();
+    let r = estimate(&model, exc, 120, &o, &nr).unwrap();
+    let mut last_up = vec![None; 120];
+    for (j, u) in nr.upcrossings.iter().enumerate() {
+        last_up[u.realisation] = Some(j);
+    }
+    let mut owed: Vec<usize> = nr
+        .capsizes
+        .iter()
+        .map(|&(i, _)| last_up[i].unwrap())
+        .collect();
+    owed.sort_unstable();
+    let positive: Vec<usize> = (0..r.upcrossings)
+        .filter(|&j| r.distances[j] > 0.0)
+        .collect();
+    assert!(nr.capsizes.len() > 30);
+    assert_eq!(positive, owed);
+    o.start = RareStart::Crossing;
+    let c = estimate(&model, exc, 120, &o, &nr).unwrap();
+    assert!(
+        r.rate_interval.0 <= c.rate_interval.1 && c.rate_interval.0 <= r.rate_interval.1,
+        "{:?} vs {:?}",
+        r.rate_interval,
+        c.rate_interval
+    );
+}
+
+#[test]
+fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
+    check_sea_state((0.6, 1.2), 0.0028, &[0.5, 0.6, 0.7]);
+}
+
+#[test]
+fn split_time_agrees_with_brute_force_in_a_second_sea() {
+    check_sea_state((0.9, 1.6), 0.0065, &[0.6, 0.7]);
+}
