@@ -69,7 +69,7 @@ pub struct Hull {
     /// Compartments whose buoyancy is lost (damage), with permeability μ.
     lost: Vec<(Hull, f64)>,
     /// The blocks' surface moments for the wave kernel, built on first use.
-    wave_moments: std::sync::OnceLock<Vec<crate::wave::submerged::BlockMoments>>,
+    wave_moments: std::sync::OnceLock<Vec<crate::wave::fast::BlockMoments>>,
 }
 
 impl std::fmt::Debug for Hull {
@@ -417,12 +417,12 @@ impl Hull {
     }
 
     /// The blocks' surface moments for the wave kernel (in block order).
-    pub(crate) fn wave_moments(&self) -> &[crate::wave::submerged::BlockMoments] {
+    pub(crate) fn wave_moments(&self) -> &[crate::wave::fast::BlockMoments] {
         self.wave_moments.get_or_init(|| {
             self.blocks
                 .iter()
                 .map(|b| {
-                    crate::wave::submerged::BlockMoments::of(
+                    crate::wave::fast::BlockMoments::of(
                         &self.tris[b.start as usize..b.end as usize],
                     )
                 })

@@ -63,6 +63,7 @@
 //!   Grim's effective wave of an irregular sea ([`GrimWave`]).
 
 pub mod balance;
+pub mod fast;
 pub mod grim;
 pub mod gz_surface;
 pub mod submerged;

@@ -56,6 +56,7 @@
 //! as in calm water.
 
 use super::WaveError;
+use super::fast::FastSums;
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -148,20 +149,20 @@ impl WaveSums {
 
 /// A convex planar polygon (a triangle cut by at most three planes).
 #[derive(Clone, Copy)]
-struct Poly {
-    p: [Vec3; 8],
-    len: usize,
+pub(super) struct Poly {
+    pub(super) p: [Vec3; 8],
+    pub(super) len: usize,
 }
 
 impl Poly {
-    fn empty() -> Self {
+    pub(super) fn empty() -> Self {
         Self {
             p: [Vec3::zeros(); 8],
             len: 0,
         }
     }
     #[inline]
-    fn push(&mut self, v: Vec3) {
+    pub(super) fn push(&mut self, v: Vec3) {
         self.p[self.len] = v;
         self.len += 1;
     }
@@ -172,7 +173,7 @@ impl Poly {
 /// and the entry point. Crossing points are computed from the f < 0 end,
 /// so a shared edge gets the same point in both parts.
 #[inline(always)]
-fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2]) {
+pub(super) fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2]) {
     let (mut neg, mut pos) = (Poly::empty(), Poly::empty());
     let mut cuts = [None, None];
     let vals: [f64; 8] = std::array::from_fn(|i| if i < poly.len { f(&poly.p[i]) } else { 0.0 });
@@ -199,20 +200,20 @@ fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2
 }
 
 /// The surface prepared for the kernel, hull-local.
-struct Local {
-    n: Vec3,
-    w: Vec3,
+pub(super) struct Local {
+    pub(super) n: Vec3,
+    pub(super) w: Vec3,
     /// v = n × w.
-    v: Vec3,
-    xh: Vec3,
-    yh: Vec3,
-    c: f64,
-    s0: f64,
-    ds: f64,
-    zeta: Vec<f64>,
-    zmax: f64,
+    pub(super) v: Vec3,
+    pub(super) xh: Vec3,
+    pub(super) yh: Vec3,
+    pub(super) c: f64,
+    pub(super) s0: f64,
+    pub(super) ds: f64,
+    pub(super) zeta: Vec<f64>,
+    pub(super) zmax: f64,
     /// Φ₁, Φ_s, Φ₂ at the nodes (from 0 at the first).
-    phi: Vec<[f64; 3]>,
+    pub(super) phi: Vec<[f64; 3]>,
 }
 
 impl Local {
@@ -351,339 +352,6 @@ pub(crate) fn s_range(hull: &Hull, w: &Vec3) -> (f64, f64) {
     let (mid, half) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
     let r = w.abs().dot(&half);
     (w.dot(&mid) - r, w.dot(&mid) + r)
-}
-
-/// A block's surface moments, hull-local: ∫N dS, ∫p_i·N_j dS,
-/// ∫p_k·p_i·N_j dS and its wetted area.
-#[derive(Debug, Clone)]
-pub(crate) struct BlockMoments {
-    a: [f64; 3],
-    m: [[f64; 3]; 3],
-    t: [[[f64; 3]; 3]; 3],
-    wet: f64,
-    count: u64,
-}
-
-impl BlockMoments {
-    /// The moments of a run of hull-local triangles (centroid and
-    /// edge-midpoint rules: exact for the degrees 1 and 2 here).
-    pub(crate) fn of(tris: &[[f64; 9]]) -> Self {
-        let mut b = Self {
-            a: [0.0; 3],
-            m: [[0.0; 3]; 3],
-            t: [[[0.0; 3]; 3]; 3],
-            wet: 0.0,
-            count: tris.len() as u64,
-        };
-        for t in tris {
-            let p0 = Vec3::new(t[0], t[1], t[2]);
-            let p1 = Vec3::new(t[3], t[4], t[5]);
-            let p2 = Vec3::new(t[6], t[7], t[8]);
-            let av = (p1 - p0).cross(&(p2 - p0)) * 0.5;
-            b.wet += av.norm();
-            let cen = (p0 + p1 + p2) / 3.0;
-            let mids = [(p0 + p1) * 0.5, (p1 + p2) * 0.5, (p2 + p0) * 0.5];
-            for j in 0..3 {
-                b.a[j] += av[j];
-                for i in 0..3 {
-                    b.m[i][j] += cen[i] * av[j];
-                    for k in 0..3 {
-                        let pp: f64 = mids.iter().map(|q| q[k] * q[i]).sum::<f64>() / 3.0;
-                        b.t[k][i][j] += pp * av[j];
-                    }
-                }
-            }
-        }
-        b
-    }
-}
-
-/// The fast kernel's sums, hull-local (see the module docs).
-#[derive(Debug, Clone, Copy)]
-struct FastSums {
-    /// ∫u·N_Z, ∫p·u·N_Z, ∫(Z² − c²)/2·N_Z over S_w.
-    vol: f64,
-    pu: [f64; 3],
-    zz: f64,
-    wet: f64,
-    /// ∬ζ, ∬sζ, ∬tζ, ∬ζ² over the projected cap.
-    iz: [f64; 4],
-    /// ∬(1, X, Y, X², XY, Y²) over the projected cap.
-    wp: [f64; 6],
-    wet_pieces: u64,
-    dry_pieces: u64,
-    x_range: [f64; 2],
-    y_range: [f64; 2],
-}
-
-impl FastSums {
-    fn zero() -> Self {
-        Self {
-            vol: 0.0,
-            pu: [0.0; 3],
-            zz: 0.0,
-            wet: 0.0,
-            iz: [0.0; 4],
-            wp: [0.0; 6],
-            wet_pieces: 0,
-            dry_pieces: 0,
-            x_range: [f64::INFINITY, f64::NEG_INFINITY],
-            y_range: [f64::INFINITY, f64::NEG_INFINITY],
-        }
-    }
-
-    fn add(&mut self, o: &Self) {
-        self.vol += o.vol;
-        self.zz += o.zz;
-        self.wet += o.wet;
-        for k in 0..3 {
-            self.pu[k] += o.pu[k];
-        }
-        for k in 0..4 {
-            self.iz[k] += o.iz[k];
-        }
-        for k in 0..6 {
-            self.wp[k] += o.wp[k];
-        }
-        self.wet_pieces += o.wet_pieces;
-        self.dry_pieces += o.dry_pieces;
-        self.x_range = [
-            self.x_range[0].min(o.x_range[0]),
-            self.x_range[1].max(o.x_range[1]),
-        ];
-        self.y_range = [
-            self.y_range[0].min(o.y_range[0]),
-            self.y_range[1].max(o.y_range[1]),
-        ];
-    }
-}
-
-impl Local {
-    fn new(hull: &Hull, surface: &PiecewiseSurface) -> Self {
-        let o = hull.origin();
-        let (xh, yh) = Waterplane {
-            n: surface.n,
-            c: 0.0,
-        }
-        .frame();
-        let zeta = surface.zeta.clone();
-        let s0 = surface.s0 - surface.w.dot(&o);
-        let ds = surface.ds;
-        let mut phi = Vec::with_capacity(zeta.len());
-        let mut acc = [0.0f64; 3];
-        phi.push(acc);
-        for j in 0..zeta.len() - 1 {
-            let (z0, z1) = (zeta[j], zeta[j + 1]);
-            let (sa, sb) = (s0 + ds * j as f64, s0 + ds * (j + 1) as f64);
-            acc[0] += ds * (z0 + z1) / 2.0;
-            acc[1] += ds / 6.0 * (sa * (2.0 * z0 + z1) + sb * (z0 + 2.0 * z1));
-            acc[2] += ds / 3.0 * (z0 * z0 + z0 * z1 + z1 * z1);
-            phi.push(acc);
-        }
-        Local {
-            n: surface.n,
-            w: surface.w,
-            v: surface.n.cross(&surface.w),
-            xh,
-            yh,
-            c: surface.c - surface.n.dot(&o),
-            s0,
-            ds,
-            zmax: zeta.iter().fold(f64::NEG_INFINITY, |a, &z| a.max(z)),
-            zeta,
-            phi,
-        }
-    }
-
-    /// The strip holding s (clamped to the nodes; the float-to-integer
-    /// cast truncates, which is the floor for s ≥ s0, and saturates below).
-    #[inline]
-    fn strip(&self, s: f64) -> usize {
-        (((s - self.s0) / self.ds) as usize).min(self.zeta.len() - 2)
-    }
-
-    /// The lowest and highest node over strips j0..=j1.
-    #[inline]
-    fn range(&self, j0: usize, j1: usize) -> (f64, f64) {
-        self.zeta[j0..=j1 + 1]
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &z| {
-                (a.min(z), b.max(z))
-            })
-    }
-
-    /// Adds the u-integrands of a flat triangle of S_w.
-    #[inline]
-    fn add_full(&self, p0: &Vec3, p1: &Vec3, p2: &Vec3, s: &mut FastSums) {
-        let av = (p1 - p0).cross(&(p2 - p0)) * 0.5;
-        s.wet += av.norm();
-        let az = av.dot(&self.n);
-        if az == 0.0 {
-            return;
-        }
-        let u = |p: &Vec3| self.n.dot(p) - self.c;
-        let (u0, u1, u2) = (u(p0), u(p1), u(p2));
-        s.vol += az * (u0 + u1 + u2) / 3.0;
-        let w3 = az / 3.0;
-        for (pm, um) in [
-            ((p0 + p1) * 0.5, 0.5 * (u0 + u1)),
-            ((p1 + p2) * 0.5, 0.5 * (u1 + u2)),
-            ((p2 + p0) * 0.5, 0.5 * (u2 + u0)),
-        ] {
-            let q = pm * (um * w3);
-            s.pu[0] += q.x;
-            s.pu[1] += q.y;
-            s.pu[2] += q.z;
-            s.zz += w3 * 0.5 * um * (um + 2.0 * self.c);
-        }
-    }
-
-    /// Adds a whole block below the surface from its moments.
-    #[inline]
-    fn add_block(&self, b: &BlockMoments, s: &mut FastSums) {
-        let n = self.n;
-        let a = Vec3::from(b.a);
-        let mn = Vec3::from_fn(|k, _| (0..3).map(|j| b.m[k][j] * n[j]).sum());
-        let q = Vec3::from_fn(|k, _| {
-            let mut acc = 0.0;
-            for i in 0..3 {
-                for j in 0..3 {
-                    acc += b.t[k][i][j] * n[i] * n[j];
-                }
-            }
-            acc
-        });
-        let na = n.dot(&a);
-        s.vol += n.dot(&mn) - self.c * na;
-        let pu = q - mn * self.c;
-        s.pu[0] += pu.x;
-        s.pu[1] += pu.y;
-        s.pu[2] += pu.z;
-        s.zz += 0.5 * (n.dot(&q) - self.c * self.c * na);
-        s.wet += b.wet;
-        s.wet_pieces += b.count;
-    }
-
-    /// Adds the cap boundary segment P → Q (on the surface, in strip j).
-    #[inline]
-    fn add_segment(&self, p: &Vec3, q: &Vec3, j: usize, s: &mut FastSums) {
-        let sj = self.s0 + self.ds * j as f64;
-        let a = self.zeta[j];
-        let sigma = (self.zeta[j + 1] - a) / self.ds;
-        let [f1, fs, f2] = self.phi[j];
-        // (Φ₁, Φ_s, Φ₂, t·Φ₁) and (X, Y) at a point.
-        let at = |x: &Vec3| {
-            let (sx, t) = (self.w.dot(x), self.v.dot(x));
-            let r = sx - sj;
-            let p1 = f1 + r * (a + 0.5 * sigma * r);
-            let ps = fs + r * (sj * a + r * (0.5 * (sj * sigma + a) + sigma * r / 3.0));
-            let p2 = f2 + r * (a * a + r * (a * sigma + sigma * sigma * r / 3.0));
-            ([p1, ps, t * p1, p2], t, self.xh.dot(x), self.yh.dot(x))
-        };
-        let m = (p + q) * 0.5;
-        let (gp, tp, xp, yp) = at(p);
-        let (gm, _, xm, ym) = at(&m);
-        let (gq, tq, xq, yq) = at(q);
-        let dt = tq - tp;
-        let simpson = |f: &dyn Fn(usize) -> f64| (f(0) + 4.0 * f(1) + f(2)) / 6.0;
-        let g = [gp, gm, gq];
-        s.iz[0] += dt * simpson(&|i| g[i][0]);
-        s.iz[1] += dt * simpson(&|i| g[i][1]);
-        s.iz[2] += dt * simpson(&|i| g[i][2]);
-        s.iz[3] += dt * simpson(&|i| g[i][3]);
-        let dy = yq - yp;
-        let xs = [xp, xm, xq];
-        let ys = [yp, ym, yq];
-        s.wp[0] += dy * 0.5 * (xp + xq);
-        s.wp[1] += dy * simpson(&|i| xs[i] * xs[i] / 2.0);
-        s.wp[2] += dy * simpson(&|i| xs[i] * ys[i]);
-        s.wp[3] += dy * simpson(&|i| xs[i] * xs[i] * xs[i] / 3.0);
-        s.wp[4] += dy * simpson(&|i| xs[i] * xs[i] * ys[i] / 2.0);
-        s.wp[5] += dy * simpson(&|i| xs[i] * ys[i] * ys[i]);
-        for (x, y) in [(xp, yp), (xq, yq)] {
-            s.x_range = [s.x_range[0].min(x), s.x_range[1].max(x)];
-            s.y_range = [s.y_range[0].min(y), s.y_range[1].max(y)];
-        }
-    }
-
-    /// A piece of a triangle in strip j: its wet part's u-integrands, and
-    /// its cut segment on the cap.
-    #[inline]
-    fn fast_piece(&self, poly: &Poly, j: usize, s: &mut FastSums) {
-        if poly.len < 3 {
-            return;
-        }
-        let sj = self.s0 + self.ds * j as f64;
-        let zj = self.zeta[j];
-        let sigma = (self.zeta[j + 1] - zj) / self.ds;
-        let m = self.n - self.w * sigma;
-        let q = self.c + zj - sigma * sj;
-        let (wet, dry, cuts) = split(poly, |p| m.dot(p) - q);
-        if dry.len >= 3 {
-            s.dry_pieces += 1;
-        }
-        if wet.len < 3 {
-            return;
-        }
-        s.wet_pieces += 1;
-        for i in 1..wet.len - 1 {
-            self.add_full(&wet.p[0], &wet.p[i], &wet.p[i + 1], s);
-        }
-        // The wet part runs exit → entry along the surface; the cap, Y → X.
-        if let [Some(x), Some(y)] = cuts {
-            self.add_segment(&y, &x, j, s);
-        }
-    }
-
-    /// A triangle: dry, wholly wet under the local surface, or split;
-    /// (zlo, zhi) bound the surface over its block.
-    #[inline]
-    fn fast_triangle(&self, t: &[f64; 9], block: (f64, f64), s: &mut FastSums) {
-        let a = Vec3::new(t[0], t[1], t[2]);
-        let b = Vec3::new(t[3], t[4], t[5]);
-        let c = Vec3::new(t[6], t[7], t[8]);
-        let h = [
-            self.n.dot(&a) - self.c,
-            self.n.dot(&b) - self.c,
-            self.n.dot(&c) - self.c,
-        ];
-        let (hlo, hhi) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
-        if hlo >= block.1 {
-            s.dry_pieces += 1;
-            return;
-        }
-        if hhi < block.0 {
-            s.wet_pieces += 1;
-            self.add_full(&a, &b, &c, s);
-            return;
-        }
-        let sv = [self.w.dot(&a), self.w.dot(&b), self.w.dot(&c)];
-        let (j0, j1) = (
-            self.strip(sv[0].min(sv[1]).min(sv[2])),
-            self.strip(sv[0].max(sv[1]).max(sv[2])),
-        );
-        let (zlo, zhi) = self.range(j0, j1);
-        if hlo >= zhi {
-            s.dry_pieces += 1;
-            return;
-        }
-        if hhi < zlo {
-            s.wet_pieces += 1;
-            self.add_full(&a, &b, &c, s);
-            return;
-        }
-        let mut rest = Poly::empty();
-        rest.push(a);
-        rest.push(b);
-        rest.push(c);
-        for j in j0..j1 {
-            let sb = self.s0 + self.ds * (j + 1) as f64;
-            let (left, right, _) = split(&rest, |p| self.w.dot(p) - sb);
-            self.fast_piece(&left, j, s);
-            rest = right;
-        }
-        self.fast_piece(&rest, j1, s);
-    }
 }
 
 /// What both kernels deliver, hull-local.
