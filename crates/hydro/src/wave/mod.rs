@@ -36,7 +36,8 @@
 //! - **Resolution.** η is replaced by its piecewise-linear interpolant at
 //!   the phase grid s_j = x_c + j·λ/M (M panels per wavelength, node values
 //!   A·cos(2πj/M)), a continuous ruled surface of planar strips, under which
-//!   volume and centre are exact ([`submerged`]); they converge to the
+//!   volume and centre are exact ([`submerged`], the fast kernel in
+//!   [`fast`]); they converge to the
 //!   sinusoid's at second order in 1/M. The default M bounds the volume
 //!   error by 1e-6 of the volume ([`surface::default_panels`]).
 //! - **Calm limit.** H = 0 dispatches to the calm-water code path: the
