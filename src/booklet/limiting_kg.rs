@@ -75,9 +75,10 @@ fn worst_margin(
     rho: f64,
     g: Vec3,
     opts: &BookletOptions,
-) -> Result<(f64, String)> {
+) -> Result<(f64, String, f64)> {
     let load = Loading::from_mass(mass, rho, g)?;
     let up = hull.upright(&load, rho)?;
+    let km = up.km_m;
     let gm = up.gmt_m.unwrap_or(f64::NAN);
     let o = Orientation {
         axis: opts.axis,
@@ -87,7 +88,7 @@ fn worst_margin(
     let line = GzLine::of(hull.gz_free_trim(&load, &opts.heels(), &o)?);
     let (h, z) = line.balanced_run();
     if h.len() < 2 {
-        return Ok((-1.0, "the hull does not balance".into()));
+        return Ok((-1.0, "the hull does not balance".into(), km));
     }
     let theta_f = hull
         .immersion_on_curve(&load, &o, &line.curve, openings)?
@@ -99,7 +100,7 @@ fn worst_margin(
         side: 1.0,
     };
     let criteria = imo_general_from(&h, &z, gm, theta_f, 0.0, Some(&exact))?;
-    Ok(criteria
+    let (m, name) = criteria
         .iter()
         .map(|c| {
             let m = c.margin.map_or(-1.0, |m| m / c.required.abs().max(1e-12));
@@ -107,7 +108,8 @@ fn worst_margin(
         })
         .fold((f64::INFINITY, String::new()), |a, b| {
             if b.0 < a.0 { b } else { a }
-        }))
+        });
+    Ok((m, name, km))
 }
 
 /// The limiting KG at each of `masses` (t).
@@ -127,8 +129,8 @@ pub fn limiting_kg(
             let lcg = level.cob.x;
             let at = |kg: f64| worst_margin(hull, openings, mass, rho, Vec3::new(lcg, 0.0, kg), opts);
             let (a, b) = (lo.z + 0.02 * depth, hi.z);
-            let (ma, why_a) = at(a)?;
-            let (mb, _) = at(b)?;
+            let (ma, why_a, km_a) = at(a)?;
+            let (mb, _, _) = at(b)?;
             let mut point = LimitingKgPoint {
                 displacement_t: mass,
                 lcg_m: lcg,
@@ -150,10 +152,18 @@ pub fn limiting_kg(
                 ));
                 return Ok(point);
             }
+            // The highest KG evaluated that passes: at the end the passing
+            // end of the final bracket, within KG_TOL_M of the limit.
+            let mut best = (a, why_a.clone(), km_a);
             let mut failure = None;
-            let root = illinois(
+            illinois(
                 |kg| match at(kg) {
-                    Ok((m, name)) => Ok(Some((m, name))),
+                    Ok((m, name, km)) => {
+                        if m >= 0.0 && kg > best.0 {
+                            best = (kg, name, km);
+                        }
+                        Ok(Some((m, ())))
+                    }
                     Err(e) => {
                         failure = Some(e);
                         Ok(None)
@@ -161,7 +171,7 @@ pub fn limiting_kg(
                 },
                 (a, ma),
                 (b, mb),
-                String::new(),
+                (),
                 KG_TOL_M,
                 100,
             )
@@ -172,12 +182,7 @@ pub fn limiting_kg(
             if let Some(e) = failure {
                 return Err(e);
             }
-            // The passing end of the final bracket: the limit to KG_TOL_M.
-            let kg = root.best_end();
-            let kg = if at(kg)?.0 >= 0.0 { kg } else { kg - KG_TOL_M };
-            let (_, governing) = at(kg)?;
-            let load = Loading::from_mass(mass, rho, Vec3::new(lcg, 0.0, kg))?;
-            let km = hull.upright(&load, rho)?.km_m;
+            let (kg, governing, km) = best;
             point.kg_max_m = Some(kg);
             point.gm_min_m = Some(km - kg);
             point.governing = Some(governing);
