@@ -327,16 +327,6 @@ impl Local {
             self.add_full(&a, &b, &c, s);
             return;
         }
-        let mut rest = Poly::empty();
-        rest.push(a);
-        rest.push(b);
-        rest.push(c);
-        for j in j0..j1 {
-            let sb = self.s0 + self.ds * (j + 1) as f64;
-            let (left, right, _) = split(&rest, |p| self.w.dot(p) - sb);
-            self.fast_piece(&left, j, s);
-            rest = right;
-        }
-        self.fast_piece(&rest, j1, s);
+        self.strip_pieces([a, b, c], (j0, j1), |piece, j| self.fast_piece(piece, j, s));
     }
 }

@@ -297,6 +297,20 @@ impl Local {
         let last = self.zeta.len() - 2;
         let strip = |v: f64| (((v - self.s0) / self.ds).floor().max(0.0) as usize).min(last);
         let (j0, j1) = (strip(lo), strip(hi));
+        self.strip_pieces([a, b, c], (j0, j1), |piece, j| {
+            self.strip_piece(piece, j, s)
+        });
+    }
+
+    /// Cuts the triangle at the boundaries of the strips j0..=j1 it spans
+    /// and hands each piece to `f` with its strip.
+    #[inline(always)]
+    pub(super) fn strip_pieces(
+        &self,
+        [a, b, c]: [Vec3; 3],
+        (j0, j1): (usize, usize),
+        mut f: impl FnMut(&Poly, usize),
+    ) {
         let mut rest = Poly::empty();
         rest.push(a);
         rest.push(b);
@@ -304,10 +318,10 @@ impl Local {
         for j in j0..j1 {
             let sb = self.s0 + self.ds * (j + 1) as f64;
             let (left, right, _) = split(&rest, |p| self.w.dot(p) - sb);
-            self.strip_piece(&left, j, s);
+            f(&left, j);
             rest = right;
         }
-        self.strip_piece(&rest, j1, s);
+        f(&rest, j1);
     }
 }
 
