@@ -806,7 +806,7 @@ impl Hull {
         FreeTrimPoint {
             heel_deg,
             balanced,
-            gz_m: Some(e.dot(&r.cross(&n))),
+            gz_m: Some(crate::gz::righting_arm(&e, &r, &n)),
             le_m: s.le,
             trim_deg: Some(s.tau.to_degrees()),
             ld_mrad: None,
@@ -942,7 +942,8 @@ impl Hull {
             let r = s.sub.cob - s.g;
             scan.trim_deg.push(tau.to_degrees());
             scan.le_m.push(s.le);
-            scan.gz_m.push(s.frame.e.dot(&r.cross(&s.frame.n)));
+            scan.gz_m
+                .push(crate::gz::righting_arm(&s.frame.e, &r, &s.frame.n));
             scan.ld_mrad.push(-r.dot(&s.frame.n) - a);
         }
         for (tau, hl, _) in self.balance_roots(load, o, eta, (lo, hi), steps)? {
@@ -955,7 +956,7 @@ impl Hull {
             };
             scan.roots.push(ScanRoot {
                 trim_deg: tau.to_degrees(),
-                gz_m: s.frame.e.dot(&r.cross(&s.frame.n)),
+                gz_m: crate::gz::righting_arm(&s.frame.e, &r, &s.frame.n),
                 ld_mrad: -r.dot(&s.frame.n) - a,
                 hl_m: hl,
                 kind,

@@ -17,6 +17,15 @@ use crate::math::Vec3;
 use crate::waterplane::Waterplane;
 use serde::{Deserialize, Serialize};
 
+/// The righting arm GZ = e·(r × n) (m) of [P]: r = B − G, n the
+/// waterplane's upward unit normal, e the unit vector of the axis of heel.
+/// Positive when the couple of weight and buoyancy rights the ship. (The
+/// fixed-trim curves use the same arm as r·(n × e) with n × e precomputed.)
+#[inline]
+pub fn righting_arm(e: &Vec3, r: &Vec3, n: &Vec3) -> f64 {
+    e.dot(&r.cross(n))
+}
+
 /// One point of a GZ curve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct GzPoint {
