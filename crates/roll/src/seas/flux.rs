@@ -9,7 +9,8 @@
 //! stationary Gaussian process with the **one-sided spectrum S_F(Ω) per
 //! unit Ω** (Ω = ω/ω0): Var f = ∫0^∞ S_F(Ω) dΩ. A realisation as a sum of
 //! cosines a_k cos(Ω_k τ + ε_k) has a_k = √(2·S_F(Ω_k)·ΔΩ). Here it is a
-//! [`ForcingSpectrum`]: a closure Ω ↦ S_F(Ω) and the band [Ωa, Ωb] outside
+//! [`BandDensity`] (not [`super::forcing::ForcingSpectrum`], whose
+//! density it can wrap): a closure Ω ↦ S_F(Ω) and the band [Ωa, Ωb] outside
 //! which S_F is taken as zero. Any spectrum type (a wave-slope spectrum
 //! turned into S_F, a table) plugs in through its density closure.
 //!
@@ -77,16 +78,16 @@ use serde::Serialize;
 /// A one-sided forcing spectrum S_F(Ω) per unit Ω on the band [Ωa, Ωb]
 /// (zero outside it).
 #[derive(Clone, Copy)]
-pub struct ForcingSpectrum<'a> {
+pub struct BandDensity<'a> {
     /// Ω ↦ S_F(Ω) ≥ 0 (finite on the band).
     pub density: &'a (dyn Fn(f64) -> f64 + Sync),
     /// [Ωa, Ωb], 0 ≤ Ωa < Ωb.
     pub band: (f64, f64),
 }
 
-impl std::fmt::Debug for ForcingSpectrum<'_> {
+impl std::fmt::Debug for BandDensity<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("ForcingSpectrum")
+        f.debug_struct("BandDensity")
             .field("band", &self.band)
             .finish_non_exhaustive()
     }
@@ -275,7 +276,7 @@ impl RandomMelnikov {
 
     /// σ_M = √(∫ S_F |H|² dΩ) over the spectrum's band
     /// ([`DEFAULT_PANELS`] panels).
-    pub fn sigma_m(&self, spectrum: &ForcingSpectrum) -> Result<f64> {
+    pub fn sigma_m(&self, spectrum: &BandDensity) -> Result<f64> {
         let t = self.table(spectrum.band, DEFAULT_PANELS)?;
         Ok(t.variance(spectrum.density)?.sqrt())
     }
@@ -331,7 +332,7 @@ impl RandomMelnikov {
     }
 
     /// The flux estimate of a forcing spectrum.
-    pub fn flux_of(&self, spectrum: &ForcingSpectrum) -> Result<FluxEstimate> {
+    pub fn flux_of(&self, spectrum: &BandDensity) -> Result<FluxEstimate> {
         self.flux(self.sigma_m(spectrum)?)
     }
 
@@ -417,7 +418,7 @@ mod tests {
         let c = cubic(0.05);
         let (wa, wb, s0) = (0.4, 1.6, 0.02);
         let density = move |_: f64| s0;
-        let spec = ForcingSpectrum {
+        let spec = BandDensity {
             density: &density,
             band: (wa, wb),
         };
@@ -473,7 +474,7 @@ mod tests {
         let e = RandomMelnikov::new(&Model::escape(0.05, 0.0, 1.0).unwrap()).unwrap();
         let (wa, wb) = (0.5, 1.5);
         let s = |w: f64| 0.01 * (1.0 + w);
-        let spec = ForcingSpectrum {
+        let spec = BandDensity {
             density: &s,
             band: (wa, wb),
         };
@@ -529,7 +530,7 @@ mod tests {
             let f_m = r.melnikov.threshold(w0).unwrap();
             let eps = 1e-4;
             let s = move |_: f64| f_m * f_m / 2.0 / (2.0 * eps);
-            let spec = ForcingSpectrum {
+            let spec = BandDensity {
                 density: &s,
                 band: (w0 - eps, w0 + eps),
             };
@@ -610,7 +611,7 @@ mod tests {
         for &(i, j) in &[(0, 0), (20, 7), (40, 40), (3, 33)] {
             let (a, c) = (p1[i], p2[j]);
             let s = move |w: f64| density(a, c, w);
-            let spec = ForcingSpectrum {
+            let spec = BandDensity {
                 density: &s,
                 band: (0.2, 2.5),
             };

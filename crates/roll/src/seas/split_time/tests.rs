@@ -105,7 +105,7 @@ fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64]) {
     let flux = {
         let r = super::super::flux::RandomMelnikov::new(&model).unwrap();
         let d = move |_: f64| s0;
-        r.flux_of(&super::super::flux::ForcingSpectrum { density: &d, band })
+        r.flux_of(&super::super::flux::BandDensity { density: &d, band })
             .unwrap()
     };
     eprintln!(
