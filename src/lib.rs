@@ -30,6 +30,7 @@ pub mod loading;
 pub mod ranges;
 pub mod report;
 pub mod restoring;
+pub mod seas;
 pub mod ship;
 pub mod ship_file;
 pub mod spec;

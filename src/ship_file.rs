@@ -144,6 +144,9 @@ pub struct ShipFile {
     /// What the capsize diagram computes.
     #[serde(default)]
     pub diagram: DiagramOptions,
+    /// What `capsize seas` computes (see [`crate::spec::SeasSpec`]).
+    #[serde(default)]
+    pub seas: Option<crate::spec::SeasSpec>,
 }
 
 impl ShipFile {

@@ -19,9 +19,11 @@ pub mod hull;
 pub mod model;
 pub mod pairs;
 pub mod run;
+pub mod seas;
 pub mod trim;
 
 pub use hull::HullSpec;
 pub use model::{BuiltModel, ModelSpec, RestoringSpec};
 pub use pairs::read_pairs;
+pub use seas::SeasSpec;
 pub use trim::{MAX_INITIAL_TRIM_DEG, initial_trim_deg};

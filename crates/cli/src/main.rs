@@ -15,6 +15,7 @@ mod loci_cmds;
 mod output;
 mod plot;
 mod roll_cmds;
+mod seas_cmds;
 
 use clap::{Parser, Subcommand};
 
@@ -62,6 +63,9 @@ enum Command {
     Booklet(booklet_cmds::BookletArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(demo_cmds::DemoArgs),
+    /// Capsize rates in irregular beam seas (Monte Carlo, split-time, flux)
+    /// for a ship file or the scaled model, with a report and plots.
+    Seas(Box<seas_cmds::SeasArgs>),
 }
 
 /// The error type every command returns: printed as one line with its chain.
@@ -129,6 +133,7 @@ fn main() -> ExitCode {
         Command::Demo(c) => c.run(),
         Command::Fit(c) => c.run(),
         Command::Design(c) => c.run(),
+        Command::Seas(c) => c.run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
