@@ -412,7 +412,7 @@ pub fn cell(
     }
     if s.methods.contains(&SeasMethod::Flux) {
         let f = |w: f64| forcing.density(w);
-        let spec = flux::ForcingSpectrum { density: &f, band };
+        let spec = flux::BandDensity { density: &f, band };
         match RandomMelnikov::new(model).and_then(|m| m.flux_of(&spec)) {
             Ok(e) => {
                 let rate = e.rate * k_h;
