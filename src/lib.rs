@@ -9,6 +9,8 @@
 //! - [`design`]: the criteria of [SCT] over restoring-curve designs, and their optima,
 //!   with constraint (b) (IS Code 2.2 at a ship scale), slices in ζ and φ_v, and a hull family on the design maps;
 //! - [`waves`]: from (Ω, F) to wave period and height;
+//! - [`in_wave`]: a ship in regular waves: GZ on the crest and in the trough, GM
+//!   over a passage, the Ince–Strutt chart and the parametric roll amplitude;
 //! - [`spec`]: requests as data (hull, roll model, …), one `build()` each;
 //! - [`ship_file`]: the TOML ship description;
 //! - [`weather`]: θ1 of the weather criterion from the simulated roll.
@@ -26,6 +28,7 @@ pub mod design;
 pub mod diagram;
 pub mod error;
 pub mod fit;
+pub mod in_wave;
 pub mod loading;
 pub mod ranges;
 pub mod report;

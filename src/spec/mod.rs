@@ -20,8 +20,10 @@ pub mod model;
 pub mod pairs;
 pub mod run;
 pub mod trim;
+pub mod waves;
 
 pub use hull::HullSpec;
 pub use model::{BuiltModel, ModelSpec, RestoringSpec};
 pub use pairs::read_pairs;
 pub use trim::{MAX_INITIAL_TRIM_DEG, initial_trim_deg};
+pub use waves::WavesSpec;

@@ -183,7 +183,7 @@ impl BasinCommand {
 }
 
 /// The process-wide Ctrl-C flag, armed once.
-fn cancel_flag() -> &'static AtomicBool {
+pub(crate) fn cancel_flag() -> &'static AtomicBool {
     static CANCEL: AtomicBool = AtomicBool::new(false);
     static ARMED: std::sync::Once = std::sync::Once::new();
     ARMED.call_once(|| {
@@ -194,7 +194,7 @@ fn cancel_flag() -> &'static AtomicBool {
     &CANCEL
 }
 
-fn progress_bar(total: u64, what: &str) -> ProgressBar {
+pub(crate) fn progress_bar(total: u64, what: &str) -> ProgressBar {
     let pb = ProgressBar::new(total);
     let style =
         ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}")

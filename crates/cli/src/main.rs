@@ -15,6 +15,7 @@ mod loci_cmds;
 mod output;
 mod plot;
 mod roll_cmds;
+mod waves_cmds;
 
 use clap::{Parser, Subcommand};
 
@@ -60,6 +61,10 @@ enum Command {
     /// each loading condition, the equilibrium, GZ with free trim and moving
     /// liquids, θf, the IS Code 2.2 and 2.3 criteria and KN cross curves.
     Booklet(booklet_cmds::BookletArgs),
+    /// A ship in regular waves from its description file (TOML): GZ on the
+    /// crest and in the trough, GM over a passage, the Ince–Strutt chart
+    /// and the parametric roll amplitude.
+    Waves(waves_cmds::WavesArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(demo_cmds::DemoArgs),
 }
@@ -129,6 +134,7 @@ fn main() -> ExitCode {
         Command::Demo(c) => c.run(),
         Command::Fit(c) => c.run(),
         Command::Design(c) => c.run(),
+        Command::Waves(c) => c.run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

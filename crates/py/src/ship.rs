@@ -199,6 +199,76 @@ impl PyShip {
         to_py(py, &d)
     }
 
+    /// The ship in regular waves (`capsize waves`): GZ in calm water, on the
+    /// crest and in the trough, GM over a wave passage, the GZ surface, the
+    /// Ince–Strutt chart with the operating points and the parametric roll
+    /// amplitude, for each heading. The keywords are `capsize.spec`'s
+    /// `WavesSpec` (None keeps its default): H/λ `steepness` (1/20), λ
+    /// `wavelength` in m (the waterline length), `heading` of the curves
+    /// (deg, 180 head sea), `speeds` in knots, `headings` in deg, the
+    /// free-trim `axis` ("y"), and the grids. A dict as `waves.json`, with
+    /// numpy arrays for the heels, the curves' GZ (NaN where a heel does not
+    /// balance), the passage and the surface (crests × heels).
+    #[pyo3(signature = (*, steepness=None, wavelength=None, heading=None, speeds=None, headings=None, axis=None, crests=None, heel_step=None, max_heel=None, chart_heights=None, chart_periods=None, amplitude_heights=None, transient_periods=None, measure_periods=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn in_wave<'py>(
+        &self,
+        py: Python<'py>,
+        steepness: Option<f64>,
+        wavelength: Option<f64>,
+        heading: Option<f64>,
+        speeds: Option<Vec<f64>>,
+        headings: Option<Vec<f64>>,
+        axis: Option<&str>,
+        crests: Option<usize>,
+        heel_step: Option<f64>,
+        max_heel: Option<f64>,
+        chart_heights: Option<usize>,
+        chart_periods: Option<usize>,
+        amplitude_heights: Option<usize>,
+        transient_periods: Option<usize>,
+        measure_periods: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let mut s = capsize::spec::WavesSpec::default();
+        s.steepness = steepness.unwrap_or(s.steepness);
+        s.wavelength_m = wavelength.or(s.wavelength_m);
+        s.heading_deg = heading.unwrap_or(s.heading_deg);
+        s.speeds_kn = speeds.unwrap_or(s.speeds_kn);
+        s.headings_deg = headings.unwrap_or(s.headings_deg);
+        if let Some(a) = axis {
+            s.axis = parse_axis(a)?;
+        }
+        s.crests = crests.unwrap_or(s.crests);
+        s.heel_step_deg = heel_step.unwrap_or(s.heel_step_deg);
+        s.max_heel_deg = max_heel.unwrap_or(s.max_heel_deg);
+        s.chart_heights = chart_heights.unwrap_or(s.chart_heights);
+        s.chart_periods = chart_periods.unwrap_or(s.chart_periods);
+        s.amplitude_heights = amplitude_heights.unwrap_or(s.amplitude_heights);
+        s.transient_periods = transient_periods.unwrap_or(s.transient_periods);
+        s.measure_periods = measure_periods.unwrap_or(s.measure_periods);
+        let r = py.detach(|| s.run(&self.inner)).map_err(capsize_err)?;
+        let d = to_py(py, &r)?;
+        let arr = |v: &[f64]| PyArray1::from_slice(py, v);
+        d.set_item("heel_deg", arr(&r.heel_deg))?;
+        let curves = d.get_item("curves")?;
+        for (k, c) in r.curves.iter().enumerate() {
+            let g: Vec<f64> = c.gz_m.iter().map(|g| g.unwrap_or(f64::NAN)).collect();
+            curves.get_item(k)?.set_item("gz_m", arr(&g))?;
+        }
+        let p = d.get_item("passage")?;
+        p.set_item("crest_m", arr(&r.passage.crest_m))?;
+        p.set_item("gm_m", arr(&r.passage.gm_m))?;
+        let sf = d.get_item("surface")?;
+        let shape = (r.surface.crest_m.len(), r.surface.heel_deg.len());
+        sf.set_item(
+            "gz_m",
+            arr(&r.surface.gz_m).call_method1("reshape", (shape,))?,
+        )?;
+        sf.set_item("heel_deg", arr(&r.surface.heel_deg))?;
+        sf.set_item("crest_m", arr(&r.surface.crest_m))?;
+        Ok(d)
+    }
+
     /// Warnings on particulars that are implausible together (on the curve
     /// about `axis`, default as for `restoring`).
     #[pyo3(signature = (axis=None))]
