@@ -16,6 +16,7 @@ mod output;
 mod plot;
 mod roll_cmds;
 mod seas_cmds;
+mod waves_cmds;
 
 use clap::{Parser, Subcommand};
 
@@ -61,6 +62,10 @@ enum Command {
     /// each loading condition, the equilibrium, GZ with free trim and moving
     /// liquids, θf, the IS Code 2.2 and 2.3 criteria and KN cross curves.
     Booklet(booklet_cmds::BookletArgs),
+    /// A ship in regular waves from its description file (TOML): GZ on the
+    /// crest and in the trough, GM over a passage, the Ince–Strutt chart
+    /// and the parametric roll amplitude.
+    Waves(waves_cmds::WavesArgs),
     /// Run the built-in demo and write a small report with plots.
     Demo(demo_cmds::DemoArgs),
     /// Capsize rates in irregular beam seas (Monte Carlo, split-time, flux)
@@ -134,6 +139,7 @@ fn main() -> ExitCode {
         Command::Fit(c) => c.run(),
         Command::Design(c) => c.run(),
         Command::Seas(c) => c.run(),
+        Command::Waves(c) => c.run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
