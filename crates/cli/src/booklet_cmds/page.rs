@@ -1,158 +1,9 @@
-//! `capsize booklet`: a ship's stability booklet, one page per loading
-//! condition, as markdown with PNG plots and the whole as JSON.
+//! One condition's page of the booklet in markdown: its tables, draughts,
+//! GZ table and criteria, and the booklet's criteria summary and limiting KG.
 
-use crate::CliResult;
-use crate::args::PrintArgs;
-use crate::output::{bar, capitalised, reporter, write_atomic};
-use crate::plot::{Legend, LineChart, Series};
-use capsize::ShipFile;
-use capsize::booklet::{Booklet, ConditionPage, JudgedPage};
-use capsize::hydro::criteria::Criterion;
-use clap::Args;
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use super::*;
 
-/// The arguments of `capsize booklet`.
-#[derive(Args, Debug)]
-pub struct BookletArgs {
-    /// The ship description (TOML): hull, lightship, tanks, loading
-    /// conditions, openings, wind.
-    ship: PathBuf,
-    /// The folder to write into: booklet.md, booklet.html (self-contained,
-    /// plots inline as SVG, for printing), booklet.json and the plots.
-    #[arg(long, default_value = "booklet")]
-    out: PathBuf,
-    #[command(flatten)]
-    print: PrintArgs,
-}
-
-impl BookletArgs {
-    /// Runs the command.
-    pub fn run(self) -> CliResult {
-        let file = ShipFile::read(&self.ship)?;
-        let base = self.ship.parent().unwrap_or(Path::new("."));
-        let pb = bar("booklet", self.print.quiet);
-        let b = capsize::booklet::booklet_with(&file, base, &reporter(&pb))?;
-        pb.finish_and_clear();
-        std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
-        for (k, p) in b.pages.iter().enumerate() {
-            if let Some(j) = &p.judged {
-                for ext in ["png", "svg"] {
-                    gz_chart(p, j).save(&self.out.join(format!("gz_{}.{ext}", k + 1)))?;
-                    kn_chart(p, j).save(&self.out.join(format!("kn_{}.{ext}", k + 1)))?;
-                    if let Some(w) = weather_chart(p, j) {
-                        w.save(&self.out.join(format!("weather_{}.{ext}", k + 1)))?;
-                    }
-                }
-            }
-        }
-        let sgisc_plotted = match b
-            .sgisc
-            .as_ref()
-            .and_then(|r| crate::sgisc_cmds::limiting_chart(r, b.limiting_kg.as_ref()))
-        {
-            Some(chart) => {
-                for ext in ["png", "svg"] {
-                    chart.save(&self.out.join(format!("sgisc_limiting.{ext}")))?;
-                }
-                true
-            }
-            None => false,
-        };
-        write_atomic(
-            &self.out.join("booklet.json"),
-            serde_json::to_string_pretty(&b)?.as_bytes(),
-        )?;
-        let md = markdown(&b, &self.ship, sgisc_plotted);
-        write_atomic(&self.out.join("booklet.md"), md.as_bytes())?;
-        let html = crate::html::page(title(&b), &md, &self.out)?;
-        write_atomic(&self.out.join("booklet.html"), html.as_bytes())?;
-        self.print
-            .print(&b, || criteria_csv(&b), || summary(&b, &self.out))
-    }
-}
-
-/// Every 2.2 criterion of every condition as CSV, one row each (the fields
-/// of the criterion's type after the condition's name and verdict); a
-/// condition that could not be judged is one row with its verdict.
-fn criteria_csv(b: &Booklet) -> Result<String, crate::output::CsvError> {
-    #[derive(serde::Serialize)]
-    struct Row<'a> {
-        condition: &'a str,
-        condition_pass: bool,
-        #[serde(flatten)]
-        criterion: Option<&'a Criterion>,
-    }
-    let mut rows = Vec::new();
-    for p in &b.pages {
-        let row = |criterion| Row {
-            condition: &p.condition.name,
-            condition_pass: p.pass,
-            criterion,
-        };
-        match &p.judged {
-            Some(j) if !j.criteria.is_empty() => {
-                rows.extend(j.criteria.iter().map(|c| row(Some(c))))
-            }
-            _ => rows.push(row(None)),
-        }
-    }
-    crate::output::csv_records(&rows, &["condition", "condition_pass", "name"])
-}
-
-fn governs(g: capsize::hydro::weather::Theta2Limit) -> &'static str {
-    use capsize::hydro::weather::Theta2Limit::*;
-    match g {
-        Flooding => "θf",
-        Fifty => "50°",
-        SecondIntercept => "θc",
-    }
-}
-
-fn pass(p: bool) -> &'static str {
-    if p { "PASS" } else { "FAIL" }
-}
-
-fn opt(v: Option<f64>, digits: usize) -> String {
-    v.map_or("–".into(), |x| format!("{x:.digits$}"))
-}
-
-fn summary(b: &Booklet, out: &Path) -> String {
-    let mut s = format!("Stability booklet of {} in {}\n", title(b), out.display());
-    for p in &b.pages {
-        let c = &p.condition;
-        let _ = writeln!(
-            s,
-            "  {:<28} Δ {:>10.2} t  KG {:>7.3} m  GM {:>7} m  θf {:>6} °  {}",
-            c.name,
-            c.displacement_t,
-            c.g_m[2],
-            opt(p.judged.as_ref().map(|j| j.gm_m), 3),
-            opt(
-                p.judged
-                    .as_ref()
-                    .and_then(|j| j.flooding.as_ref())
-                    .map(|f| f.angle_deg),
-                1
-            ),
-            pass(p.pass)
-        );
-        for why in &p.failures {
-            let _ = writeln!(s, "      {why}");
-        }
-    }
-    s
-}
-
-fn title(b: &Booklet) -> &str {
-    if b.name.is_empty() {
-        &b.hull_source
-    } else {
-        &b.name
-    }
-}
-
-fn criteria_table(s: &mut String, exact: &[Criterion], conventional: &[Criterion]) {
+pub(super) fn criteria_table(s: &mut String, exact: &[Criterion], conventional: &[Criterion]) {
     s.push_str("| criterion | required | actual | margin | conventional FSM | verdict |\n|---|---|---|---|---|---|\n");
     for (k, c) in exact.iter().enumerate() {
         let conv = conventional.get(k).and_then(|c| c.actual);
@@ -170,7 +21,7 @@ fn criteria_table(s: &mut String, exact: &[Criterion], conventional: &[Criterion
     }
 }
 
-fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
+pub(super) fn page_markdown(s: &mut String, k: usize, p: &ConditionPage) {
     let c = &p.condition;
     let _ = writeln!(s, "\n## {}. {}: {}\n", k + 1, c.name, pass(p.pass));
     if !p.failures.is_empty() {
@@ -470,7 +321,7 @@ lw1 = {:.5} m, lw2 = {:.5} m.\n",
 
 /// The hydrostatic table and the tanks' sounding tables at the condition's
 /// trim.
-fn tables_markdown(s: &mut String, p: &ConditionPage) {
+pub(super) fn tables_markdown(s: &mut String, p: &ConditionPage) {
     if let Some(t) = &p.hydrostatic_table {
         let _ = writeln!(
             s,
@@ -540,7 +391,7 @@ fn tables_markdown(s: &mut String, p: &ConditionPage) {
     }
 }
 
-fn draughts_markdown(s: &mut String, d: &capsize::booklet::Draughts) {
+pub(super) fn draughts_markdown(s: &mut String, d: &capsize::booklet::Draughts) {
     let [a, f] = d.perpendiculars_m;
     let _ = writeln!(
         s,
@@ -568,7 +419,7 @@ fn draughts_markdown(s: &mut String, d: &capsize::booklet::Draughts) {
 
 /// The GZ curve as a table at every 5° of its heels (liquids moving, and
 /// the conventional correction beside).
-fn gz_table(s: &mut String, j: &JudgedPage) {
+pub(super) fn gz_table(s: &mut String, j: &JudgedPage) {
     s.push_str("| heel (°) | GZ (m) | GZ, conventional FSM (m) | waterplane trim θ (°) | freeboard (m) |\n|---|---|---|---|---|\n");
     for (i, p) in j.gz.curve.points.iter().enumerate() {
         if (p.heel_deg / 5.0).fract().abs() > 1e-9 {
@@ -594,7 +445,7 @@ fn gz_table(s: &mut String, j: &JudgedPage) {
 }
 
 /// Every criterion of every condition: actual (margin) and verdict.
-fn criteria_summary(s: &mut String, b: &Booklet) {
+pub(super) fn criteria_summary(s: &mut String, b: &Booklet) {
     let Some(first) = b.pages.iter().find_map(|p| p.judged.as_ref()) else {
         return;
     };
@@ -635,7 +486,7 @@ fn criteria_summary(s: &mut String, b: &Booklet) {
 }
 
 /// The limiting KG curve and each condition's KG_fluid against it.
-fn limiting_kg_markdown(s: &mut String, b: &Booklet) {
+pub(super) fn limiting_kg_markdown(s: &mut String, b: &Booklet) {
     s.push_str("\n## Limiting KG\n\n");
     let Some(l) = &b.limiting_kg else {
         let _ = writeln!(
@@ -685,263 +536,5 @@ fn limiting_kg_markdown(s: &mut String, b: &Booklet) {
                 None => "outside the curve",
             }
         );
-    }
-}
-
-fn markdown(b: &Booklet, ship: &Path, sgisc_plotted: bool) -> String {
-    let mut s = format!(
-        "# Stability booklet: {}\n\nShip file `{}`; hull `{}` ({} triangles), water ρ = {} t/m³. \
-Every GZ curve has free trim; the liquids in the tanks move with the waterplane at every heel \
-(the conventional ΣFSM/Δ correction is shown beside). Verdicts judge the moving liquids.\n\n",
-        title(b),
-        ship.display(),
-        b.hull_source,
-        b.triangles,
-        b.rho
-    );
-    s.push_str("| condition | Δ (t) | KG (m) | KG_fluid (m) | GM (m) | θf (°) | verdict |\n|---|---|---|---|---|---|---|\n");
-    for p in &b.pages {
-        let c = &p.condition;
-        let _ = writeln!(
-            s,
-            "| {} | {:.2} | {:.4} | {:.4} | {} | {} | {} |",
-            c.name,
-            c.displacement_t,
-            c.g_m[2],
-            c.kg_fluid_m,
-            opt(p.judged.as_ref().map(|j| j.gm_m), 4),
-            opt(
-                p.judged
-                    .as_ref()
-                    .and_then(|j| j.flooding.as_ref())
-                    .map(|f| f.angle_deg),
-                2
-            ),
-            pass(p.pass)
-        );
-    }
-    if b.mesh_repairs.is_empty() && b.mesh_warnings.is_empty() {
-        s.push_str("\nThe hull's mesh was used as read: nothing repaired.\n");
-    } else {
-        s.push_str("\n**The hull's mesh.**\n\n");
-        for n in &b.mesh_repairs {
-            let _ = writeln!(s, "- {}", capitalised(n));
-        }
-        for w in &b.mesh_warnings {
-            let _ = writeln!(s, "- Warning: {w}");
-        }
-    }
-    criteria_summary(&mut s, b);
-    for (k, p) in b.pages.iter().enumerate() {
-        page_markdown(&mut s, k, p);
-    }
-    limiting_kg_markdown(&mut s, b);
-    match (&b.sgisc, &b.sgisc_note) {
-        (Some(r), _) => crate::sgisc_cmds::markdown(&mut s, r, "##", sgisc_plotted),
-        (None, Some(n)) => {
-            let _ = writeln!(
-                s,
-                "\n## Second-generation intact stability criteria\n\n{}",
-                capitalised(n)
-            );
-        }
-        (None, None) => {}
-    }
-    s
-}
-
-fn gz_chart(p: &ConditionPage, j: &JudgedPage) -> LineChart {
-    let line = |h: &[f64], g: &[Option<f64>]| -> Vec<(f64, f64)> {
-        h.iter()
-            .zip(g)
-            .map(|(h, g)| (*h, g.unwrap_or(f64::NAN)))
-            .collect()
-    };
-    let mut exact = match &j.gz_starboard {
-        Some(st) => {
-            let n = st.heels_deg.len().saturating_sub(1);
-            line(&st.heels_deg[..n], &st.gz_m[..n])
-        }
-        None => vec![],
-    };
-    exact.extend(line(&j.gz.heels_deg, &j.gz.gz_m));
-    let conv = line(&j.gz_conventional.heels_deg, &j.gz_conventional.gz_m);
-    let gz_max = exact
-        .iter()
-        .map(|q| q.1)
-        .filter(|v| v.is_finite())
-        .fold(0.0, f64::max);
-    let end = j.gz.heels_deg.last().copied().unwrap_or(90.0);
-    let mut series = vec![
-        Series::line("GZ, liquids moving", exact, 0),
-        Series::dashed("GZ, KG + ΣFSM/Δ", conv, 1),
-    ];
-    // The GM tangent from the equilibrium heel (the list), GZ ≈ GM·(φ − φ_e),
-    // up to the curve's maximum; none when GM ≤ 0 (the ship lolls).
-    if j.gm_m > 0.0 {
-        let from = j.list_deg.unwrap_or(0.0);
-        let to = (from + (gz_max.max(0.05) / j.gm_m).to_degrees()).min(end);
-        series.push(Series::dashed(
-            format!("GM_T = {:.3} m (tangent at {from:.2}°)", j.gm_m),
-            vec![(from, 0.0), (to, j.gm_m * (to - from).to_radians())],
-            6,
-        ));
-    }
-    let mut markers = vec![];
-    let vertical = |name: String, x: f64, color: usize| {
-        Series::dashed(name, vec![(x, 0.0), (x, gz_max.max(0.05))], color)
-    };
-    if let Some(f) = &j.flooding {
-        series.push(vertical(
-            format!("θf {:.1}° ({})", f.angle_deg, f.opening),
-            f.angle_deg,
-            3,
-        ));
-    }
-    if let Some(d) = j.deck_immersion_deg {
-        series.push(vertical(format!("deck edge {d:.1}°"), d, 4));
-    }
-    if let Some(w) = &j.weather {
-        for (name, v, color) in [("lw1", w.wind.lw1_m, 2), ("lw2", w.wind.lw2_m, 5)] {
-            series.push(Series::line(
-                format!("{name} = {v:.4} m"),
-                vec![(0.0, v), (end, v)],
-                color,
-            ));
-        }
-        if let Some(t0) = w.code.theta0_deg {
-            markers.push((t0, w.wind.lw1_m, format!("θ0 {t0:.1}°")));
-        }
-    }
-    LineChart {
-        title: format!("GZ: {}", p.condition.name),
-        x_label: "heel φ (deg)".into(),
-        y_label: "GZ (m)".into(),
-        series,
-        markers,
-        legend: Legend::Outside,
-        ..Default::default()
-    }
-}
-
-/// The weather criterion drawn (IS Code 2.3, figure 2.3.1): the GZ curve as
-/// the wind sees it, lw1 and lw2, θ0, θ0 − θ1, the first intercept of lw2,
-/// θ2 and the areas a and b shaded.
-fn weather_chart(p: &ConditionPage, j: &JudgedPage) -> Option<LineChart> {
-    let w = j.weather.as_ref()?;
-    let (r, inputs) = (&w.code, &w.inputs);
-    let areas = capsize::booklet::weather_areas(inputs, r);
-    let curve = areas.curve.clone();
-    let (h0, h1) = (
-        curve.first().map_or(0.0, |p| p.0),
-        curve.last().map_or(90.0, |p| p.0),
-    );
-    // From a little before the roll to windward to past θ2 (or θc).
-    let lo = r.roll_start_deg.map_or(h0, |s| (s - 5.0).max(h0)).min(0.0);
-    let far = r
-        .theta_c_deg
-        .into_iter()
-        .chain(r.theta2_deg)
-        .fold(30.0f64, f64::max);
-    let hi = (far + 10.0).min(h1);
-    let ys = curve
-        .iter()
-        .filter(|(h, _)| *h >= lo && *h <= hi)
-        .map(|p| p.1)
-        .chain([0.0, r.lw2_m]);
-    let (ymin, ymax) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-        (a.min(v), b.max(v))
-    });
-    let pad = 0.08 * (ymax - ymin).max(1e-3);
-    let side = if w.wind_heels_to > 0.0 {
-        "port"
-    } else {
-        "starboard"
-    };
-    let mut series = vec![
-        Series::line(format!("GZ (heel to {side} positive)"), curve, 0),
-        Series::line(
-            format!("lw1 = {:.4} m", r.lw1_m),
-            vec![(lo, r.lw1_m), (hi, r.lw1_m)],
-            2,
-        ),
-        Series::line(
-            format!("lw2 = {:.4} m", r.lw2_m),
-            vec![(lo, r.lw2_m), (hi, r.lw2_m)],
-            5,
-        ),
-    ];
-    let vertical = |name: String, x: f64, color: usize| {
-        Series::dashed(name, vec![(x, ymin - pad), (x, ymax + pad)], color)
-    };
-    if let Some(s) = r.roll_start_deg {
-        series.push(vertical(
-            format!("θ0 − θ1 = {s:.2}° (θ1 = {:.2}°)", r.theta1_deg),
-            s,
-            1,
-        ));
-    }
-    if let Some(t2) = r.theta2_deg {
-        let by = r
-            .theta2_governed_by
-            .map_or(String::new(), |g| format!(" ({})", governs(g)));
-        series.push(vertical(format!("θ2 = {t2:.2}°{by}"), t2, 3));
-    }
-    let mut markers = vec![];
-    if let Some(t0) = r.theta0_deg {
-        markers.push((t0, r.lw1_m, format!("θ0 {t0:.2}°")));
-    }
-    let mut shaded = vec![];
-    if !areas.a.is_empty() {
-        shaded.push((areas.a, 1, format!("a = {} m·rad", opt(r.area_a_mrad, 4))));
-    }
-    if !areas.b.is_empty() {
-        shaded.push((areas.b, 2, format!("b = {} m·rad", opt(r.area_b_mrad, 4))));
-    }
-    Some(LineChart {
-        title: format!(
-            "Weather criterion: {} ({}, b − a = {} m·rad)",
-            p.condition.name,
-            pass(r.pass),
-            opt(r.area_margin_mrad, 4)
-        ),
-        x_label: "heel φ (deg)".into(),
-        y_label: "arm (m)".into(),
-        series,
-        areas: shaded,
-        markers,
-        x_range: Some((lo, hi)),
-        y_range: Some((ymin - pad, ymax + pad)),
-        legend: Legend::Outside,
-        ..Default::default()
-    })
-}
-
-fn kn_chart(p: &ConditionPage, j: &JudgedPage) -> LineChart {
-    let kn = &j.kn;
-    let series = kn
-        .heels_deg
-        .iter()
-        .enumerate()
-        .map(|(j, h)| {
-            let pts = kn
-                .displacements_t
-                .iter()
-                .zip(&kn.kn_m)
-                .map(|(m, row)| (*m, row[j].unwrap_or(f64::NAN)))
-                .collect();
-            Series::nth(format!("{h}°"), pts, j)
-        })
-        .collect();
-    LineChart {
-        title: format!(
-            "KN cross curves, free trim at LCG {:.3} m: {}",
-            p.condition.g_m[0], p.condition.name
-        ),
-        x_label: "displacement Δ (t)".into(),
-        y_label: "KN (m)".into(),
-        series,
-        legend: Legend::Outside,
-        ..Default::default()
     }
 }

@@ -1,0 +1,343 @@
+//! The free-trim GZ curve over a list of heels, and the upright state.
+
+use super::*;
+use balance::Balanced;
+
+impl Hull {
+    /// The upright waterplane of a loading: heel 0, the trim balanced (B on
+    /// the vertical through G in the plane of symmetry), and its
+    /// hydrostatics with G, so that GM_T = KM − KG there. This is the
+    /// reference for GM0 whether or not the upright is stable in heel.
+    pub fn upright(&self, load: &Loading, rho: f64) -> Result<crate::Hydrostatics> {
+        crate::error::positive("density", rho)?;
+        self.check_load(load)?;
+        let o = Orientation {
+            axis: Axis::Y,
+            theta0: 0.0,
+            psi: 0.0,
+        };
+        let stable =
+            |s: &Balanced| Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL);
+        let s = match self.newton_balance(load, &o, 0.0, 0.0, None)? {
+            Some(s) if stable(&s) => s,
+            _ => {
+                let range = (-80f64.to_radians(), 80f64.to_radians());
+                let roots = self.balance_roots(load, &o, 0.0, range, 48)?;
+                let best = roots
+                    .iter()
+                    .filter(|r| r.1.is_none_or(|h| h > -NEUTRAL_HL))
+                    .min_by(|a, b| a.0.abs().total_cmp(&b.0.abs()))
+                    .ok_or_else(|| match roots.iter().filter_map(|r| r.1).reduce(f64::max) {
+                        Some(hl_m) => HydroError::UnstableInPitch {
+                            roots: roots.len(),
+                            hl_m,
+                        },
+                        None => HydroError::Unbalanced {
+                            from_deg: 0.0,
+                            to_deg: 0.0,
+                        },
+                    })?;
+                self.newton_balance(load, &o, 0.0, best.0, None)?
+                    .ok_or(HydroError::Unbalanced {
+                        from_deg: 0.0,
+                        to_deg: 0.0,
+                    })?
+            }
+        };
+        load.hydrostatics(&s.sub, rho)
+    }
+
+    /// The balanced (free-trim) GZ curve about the reference axis of `o`.
+    ///
+    /// Heels are in degrees, strictly increasing. Each heel is balanced by
+    /// Newton warm-started from its neighbour (marching out from zero heel);
+    /// where Newton fails or lands on an unstable balance, the trim range is
+    /// bracketed for a stable root; a heel with none is unbalanced.
+    pub fn gz_free_trim(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+    ) -> Result<FreeTrimCurve> {
+        self.gz_free_trim_with(load, heels_deg, o, Solver::Newton)
+    }
+
+    /// [`Hull::gz_free_trim`] with a chosen [`Solver`].
+    pub fn gz_free_trim_with(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        solver: Solver,
+    ) -> Result<FreeTrimCurve> {
+        self.gz_free_trim_in(&Calm, load, heels_deg, o, solver)
+    }
+
+    /// [`Hull::gz_free_trim_with`] in any water.
+    pub(crate) fn gz_free_trim_in(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        solver: Solver,
+    ) -> Result<FreeTrimCurve> {
+        check_heels(heels_deg)?;
+        finite("initial trim", o.theta0)?;
+        finite("azimuth", o.psi)?;
+        if o.theta0.abs() >= std::f64::consts::FRAC_PI_2 {
+            return Err(HydroError::InvalidParameter {
+                name: "initial trim",
+                reason: "must be within ±90 deg".into(),
+            });
+        }
+        self.check_load(load)?;
+        let start = heels_deg
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+            .map(|(i, _)| i)
+            .unwrap_or(0);
+        let mut points: Vec<Option<FreeTrimPoint>> = vec![None; heels_deg.len()];
+        let tau_start = 0.0;
+        let order: Vec<Vec<usize>> = vec![
+            (start..heels_deg.len()).collect(),
+            (0..start).rev().collect(),
+        ];
+        for run in order {
+            let mut tau = tau_start;
+            let mut c_guess = None;
+            let mut prev: Option<(f64, Balanced)> = None;
+            for i in run {
+                let eta = heels_deg[i].to_radians();
+                if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
+                    && let Some(s) = self.krylov_step(water, load, o, *eta0, b, eta)?
+                {
+                    let hl = Self::longitudinal_metacentric_height(&s);
+                    if hl.is_none_or(|h| h > -NEUTRAL_HL) {
+                        points[i] = Some(self.point(heels_deg[i], &s, true, hl));
+                        tau = s.tau;
+                        c_guess = Some(s.sub.plane.c);
+                        prev = Some((eta, s));
+                        continue;
+                    }
+                }
+                let (p, next) = self.balance_point_in(water, load, o, eta, tau, c_guess)?;
+                prev = None;
+                if solver == Solver::Krylov
+                    && p.balanced
+                    && o.axis != Axis::Fixed
+                    && let Some((t, c)) = next
+                {
+                    prev = Some((eta, self.state_in(water, load, o, eta, t, Some(c))?));
+                }
+                if let Some((t, c)) = next {
+                    tau = t;
+                    c_guess = Some(c);
+                }
+                points[i] = Some(p);
+            }
+        }
+        let mut points: Vec<FreeTrimPoint> = points
+            .into_iter()
+            .map(|p| p.expect("every heel visited"))
+            .collect();
+        // Heels as given (30, not 29.999999999999996 from the radians).
+        for (p, &h) in points.iter_mut().zip(heels_deg) {
+            p.heel_deg = h;
+        }
+        // l_d and the summary over the balanced run containing the start.
+        // A fixed-trim curve is defined everywhere, balanced or not.
+        let defined = |p: &FreeTrimPoint| p.balanced || o.axis == Axis::Fixed;
+        let (mut a, mut b) = (start, start);
+        while a > 0 && defined(&points[a - 1]) {
+            a -= 1;
+        }
+        while b + 1 < points.len() && defined(&points[b + 1]) {
+            b += 1;
+        }
+        let mut summary = GzSummary::default();
+        if defined(&points[start]) {
+            let heels: Vec<f64> = points[a..=b]
+                .iter()
+                .map(|p| p.heel_deg.to_radians())
+                .collect();
+            let gz: Vec<f64> = points[a..=b]
+                .iter()
+                .map(|p| p.gz_m.unwrap_or(0.0))
+                .collect();
+            let ld = dynamic_arm(&heels, &gz, 0.0);
+            for (p, l) in points[a..=b].iter_mut().zip(ld) {
+                p.ld_mrad = Some(l);
+            }
+            summary = summarise(&heels, &gz);
+            // GM0 is GM_T of the upright (heel 0) waterplane, not the
+            // sampled curve's slope at 0.
+            summary.gm0_m = None;
+            if let Some(p) = points[a..=b].iter().find(|p| p.heel_deg == 0.0)
+                && let (Some(t), Some(phi), Some(theta)) =
+                    (p.draft_m, p.analytic_heel_deg, p.analytic_trim_deg)
+            {
+                let plane = Waterplane::from_draft_heel_trim(t, phi, theta)?;
+                summary.gm0_m = load
+                    .hydrostatics(&water.at_plane(self, &plane)?, 1.0)?
+                    .gmt_m;
+            }
+        }
+        let mut gaps = vec![];
+        let mut k = 0;
+        while k < points.len() {
+            if !points[k].balanced {
+                let s = k;
+                while k + 1 < points.len() && !points[k + 1].balanced {
+                    k += 1;
+                }
+                gaps.push([points[s].heel_deg, points[k].heel_deg]);
+            }
+            k += 1;
+        }
+        Ok(FreeTrimCurve {
+            axis: o.axis,
+            initial_trim_deg: o.theta0.to_degrees(),
+            azimuth_deg: o.psi.to_degrees(),
+            points,
+            summary,
+            unbalanced_intervals_deg: gaps,
+        })
+    }
+
+    /// One heel: the point, and the (τ, c) to warm-start the next heel.
+    #[allow(clippy::type_complexity)]
+    fn balance_point_in(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        tau0: f64,
+        c_guess: Option<f64>,
+    ) -> Result<(FreeTrimPoint, Option<(f64, f64)>)> {
+        let heel_deg = eta.to_degrees();
+        if o.axis == Axis::Fixed {
+            let s = self.state_in(water, load, o, eta, 0.0, c_guess)?;
+            let p = self.point(heel_deg, &s, s.le.abs() <= 1e-9, None);
+            let c = s.sub.plane.c;
+            return Ok((p, Some((0.0, c))));
+        }
+        // For z' at zero heel (or 180°) the waterplane is the initial one
+        // whatever the twist: this is the reference position, at twist 0,
+        // balanced only if the initial waterplane is. Its GZ is then zero
+        // for G in the plane of symmetry, by construction.
+        if o.axis == Axis::Z && eta.sin().abs() < 1e-12 {
+            let s = self.state_in(water, load, o, eta, 0.0, c_guess)?;
+            let c = s.sub.plane.c;
+            if s.le.abs() <= BALANCE_TOL {
+                return Ok((self.point(heel_deg, &s, true, None), Some((0.0, c))));
+            }
+            return Ok((unbalanced(heel_deg, s.le), Some((0.0, c))));
+        }
+        // For z' a twist beyond ±90° turns the heel to the other side: such
+        // a root is not a balance of this heel (Pawłowski: the rig "turns by
+        // 180° around Oz'"), so the twist stays within (−90°, 90°), with the
+        // margin of the bracket below: at ±90° the inclination is a pure
+        // trim, balanced trivially, not a heel.
+        use std::f64::consts::{PI, TAU};
+        let limit = 89.5f64.to_radians();
+        let same_side =
+            |tau: f64| o.axis != Axis::Z || ((tau + PI).rem_euclid(TAU) - PI).abs() <= limit;
+        let stable = |s: &Balanced| {
+            same_side(s.tau)
+                && Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
+        };
+        if let Some(s) = self.newton_balance_in(water, load, o, eta, tau0, c_guess)?
+            && stable(&s)
+        {
+            let hl = Self::longitudinal_metacentric_height(&s);
+            let c = s.sub.plane.c;
+            return Ok((self.point(heel_deg, &s, true, hl), Some((s.tau, c))));
+        }
+        // Bracket: the twist within ±90° for z', the trim within ±80° otherwise.
+        let range = match o.axis {
+            Axis::Z => (-89.5f64.to_radians(), 89.5f64.to_radians()),
+            _ => (-80f64.to_radians(), 80f64.to_radians()),
+        };
+        let roots = self.balance_roots_in(water, load, o, eta, range, 48)?;
+        let best = roots
+            .iter()
+            .filter(|r| same_side(r.0) && r.1.is_none_or(|h| h > -NEUTRAL_HL))
+            .min_by(|a, b| (a.0 - tau0).abs().total_cmp(&(b.0 - tau0).abs()));
+        match best {
+            Some(&(tau, _, _)) => {
+                let s = self
+                    .newton_balance_in(water, load, o, eta, tau, None)?
+                    .ok_or(HydroError::NoConvergence {
+                        method: "free-trim balance",
+                        reason: format!("root at heel {heel_deg} deg lost on refinement"),
+                    })?;
+                let hl = Self::longitudinal_metacentric_height(&s);
+                let c = s.sub.plane.c;
+                Ok((self.point(heel_deg, &s, true, hl), Some((s.tau, c))))
+            }
+            None => {
+                // Unbalanced: report the smallest |l_e| seen at tau0.
+                let s = self.state_in(water, load, o, eta, tau0, c_guess)?;
+                let le = roots
+                    .iter()
+                    .map(|r| r.2)
+                    .fold(s.le, |a, b| if b.abs() < a.abs() { b } else { a });
+                Ok((unbalanced(heel_deg, le), None))
+            }
+        }
+    }
+
+    fn point(&self, heel_deg: f64, s: &Balanced, balanced: bool, hl: Option<f64>) -> FreeTrimPoint {
+        let n = s.frame.n;
+        let e = s.frame.e;
+        let r = s.sub.cob - s.g;
+        let (phi, theta) = Waterplane::angles_of(&n);
+        let eta2 = n.cross(&e);
+        let inertia = s.sub.inertia_tensor();
+        let j_eta = e.dot(&(inertia * e));
+        let j_xi = eta2.dot(&(inertia * eta2));
+        let d = e.dot(&(inertia * eta2));
+        let (chi, jt) = if j_eta > 0.0 {
+            ((d / j_eta).atan(), j_xi - d * d / j_eta)
+        } else {
+            (0.0, j_xi)
+        };
+        FreeTrimPoint {
+            heel_deg,
+            balanced,
+            gz_m: Some(crate::gz::righting_arm(&e, &r, &n)),
+            le_m: s.le,
+            trim_deg: Some(s.tau.to_degrees()),
+            ld_mrad: None,
+            bz_m: Some(-r.dot(&n)),
+            analytic_heel_deg: Some(phi.to_degrees()),
+            analytic_trim_deg: Some(theta.to_degrees()),
+            chi_deg: Some(chi.to_degrees()),
+            bmt_m: Some(jt / s.sub.volume),
+            hl_m: hl,
+            draft_m: s.sub.plane.draft_at_origin(),
+        }
+    }
+}
+
+/// A point where the hull does not balance, with the smallest |l_e| seen.
+fn unbalanced(heel_deg: f64, le: f64) -> FreeTrimPoint {
+    FreeTrimPoint {
+        heel_deg,
+        balanced: false,
+        gz_m: None,
+        le_m: le,
+        trim_deg: None,
+        ld_mrad: None,
+        bz_m: None,
+        analytic_heel_deg: None,
+        analytic_trim_deg: None,
+        chi_deg: None,
+        bmt_m: None,
+        hl_m: None,
+        draft_m: None,
+    }
+}
