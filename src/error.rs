@@ -66,3 +66,12 @@ pub(crate) fn non_negative(name: &'static str, v: f64) -> Result<f64> {
         })
     }
 }
+
+impl From<capsize_roll::seventh::Inadmissible> for CapsizeError {
+    fn from(e: capsize_roll::seventh::Inadmissible) -> Self {
+        CapsizeError::InvalidParameter {
+            name: "restoring curve (a1, a2)",
+            reason: e.to_string(),
+        }
+    }
+}

@@ -4,55 +4,14 @@
 //! (a1, a2) plane of [SCT], or to an odd polynomial of a chosen degree.
 //! Back in metres, GZ(φ) = GM·φ_v·R(φ/φ_v).
 
-use crate::error::{CapsizeError, Result};
+use crate::error::Result;
 use crate::ship_file::ShipFile;
 use capsize_roll::fit::{OddPolynomialFit, SeventhOrderFit};
 use capsize_roll::{Polynomial, TabulatedGz};
 use serde::{Deserialize, Serialize};
+
+pub use crate::spec::fit::FitKind;
 use std::path::Path;
-
-/// Which polynomial to fit.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum FitKind {
-    /// The seventh-order family (a1, a2).
-    Seventh,
-    /// An odd polynomial x + c3·x³ + … + c_N·x^N of degree N.
-    Odd(usize),
-}
-
-impl std::str::FromStr for FitKind {
-    type Err = CapsizeError;
-    fn from_str(s: &str) -> Result<Self> {
-        let bad = || CapsizeError::InvalidParameter {
-            name: "fit",
-            reason: format!("expected seventh or odd-N (N odd, 3..=21), got {s:?}"),
-        };
-        match s {
-            "seventh" => Ok(Self::Seventh),
-            _ => {
-                let n: usize = s
-                    .strip_prefix("odd-")
-                    .ok_or_else(bad)?
-                    .parse()
-                    .map_err(|_| bad())?;
-                if !(3..=21).contains(&n) || n.is_multiple_of(2) {
-                    return Err(bad());
-                }
-                Ok(Self::Odd(n))
-            }
-        }
-    }
-}
-
-impl FitKind {
-    /// The fitted R(x) of `curve`.
-    pub fn polynomial(&self, curve: &TabulatedGz) -> Result<Polynomial> {
-        Ok(match *self {
-            Self::Seventh => curve.fit_seventh_order()?.polynomial,
-            Self::Odd(n) => curve.fit_odd_polynomial(n)?.polynomial,
-        })
-    }
-}
 
 /// The fits of a restoring curve, with the GZ they give back.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

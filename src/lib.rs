@@ -30,6 +30,7 @@ pub mod error;
 pub mod fit;
 pub mod in_wave;
 pub mod loading;
+pub mod particulars;
 pub mod progress;
 pub mod ranges;
 pub mod report;

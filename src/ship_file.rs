@@ -81,7 +81,7 @@ pub enum HullDamping {
     /// The simplified Ikeda method at zero speed
     /// ([`capsize_roll::ikeda::simplified_ikeda`], Kawahara, Maekawa and
     /// Ikeda's regression): L, B, d, C_B, C_M and OG = d − KG of the ship at
-    /// its upright equilibrium ([`crate::sgisc::particulars`], L and d_full
+    /// its upright equilibrium ([`crate::particulars::particulars`], L and d_full
     /// from `[sgisc]` where given), the bilge keels of the top-level
     /// `[bilge_keels]` table (none without it), at the natural roll
     /// frequency ω0 = √(Δ·g·GM/I) and the roll amplitude φ_a given; the
@@ -148,8 +148,8 @@ impl IkedaEstimate {
     pub fn of(
         ship: &Ship,
         inertia: &RollInertia,
-        keels: Option<&crate::sgisc::BilgeKeels>,
-        sgisc: &crate::sgisc::SgiscSection,
+        keels: Option<&crate::spec::sgisc::BilgeKeels>,
+        sgisc: &crate::spec::sgisc::SgiscSection,
         roll_amplitude_deg: f64,
     ) -> Result<Self> {
         let bad = |reason: String| CapsizeError::InvalidParameter {
@@ -164,7 +164,7 @@ impl IkedaEstimate {
         if let Some(k) = keels {
             k.check()?;
         }
-        let p = crate::sgisc::particulars(ship, sgisc)?;
+        let p = crate::particulars::particulars(ship, sgisc)?;
         if p.gm_m.is_nan() || p.gm_m <= 0.0 {
             return Err(bad(format!(
                 "the natural roll frequency needs GM > 0, got GM = {:.4} m",
@@ -381,11 +381,11 @@ pub struct ShipFile {
     pub waves: Option<crate::spec::WavesSpec>,
     /// The bilge keels, if any.
     #[serde(default)]
-    pub bilge_keels: Option<crate::sgisc::BilgeKeels>,
+    pub bilge_keels: Option<crate::spec::sgisc::BilgeKeels>,
     /// What the second-generation criteria need (see
-    /// [`crate::sgisc::SgiscSection`]).
+    /// [`crate::spec::sgisc::SgiscSection`]).
     #[serde(default)]
-    pub sgisc: Option<crate::sgisc::SgiscSection>,
+    pub sgisc: Option<crate::spec::sgisc::SgiscSection>,
 }
 
 impl ShipFile {

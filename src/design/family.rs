@@ -3,28 +3,11 @@
 //! The family and its admissibility are defined once, in
 //! [`capsize_roll::seventh`]; here they meet the application's errors.
 
-use crate::error::{CapsizeError, Result};
+use crate::error::Result;
+pub use crate::spec::model::seventh_order;
 use capsize_roll::Model;
-use capsize_roll::model::{Damping, Forcing, Polynomial, Restoring};
+use capsize_roll::model::{Damping, Forcing, Restoring};
 pub use capsize_roll::seventh::{Inadmissible, a2_max, admissible, energy_to_vanishing};
-
-impl From<Inadmissible> for CapsizeError {
-    fn from(e: Inadmissible) -> Self {
-        CapsizeError::InvalidParameter {
-            name: "restoring curve (a1, a2)",
-            reason: e.to_string(),
-        }
-    }
-}
-
-/// The seventh-order curve R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷,
-/// refused by [`admissible`] if it is not a capsize model: the one check of
-/// every (a1, a2) a user gives (the CLI's `--model seventh`, Python's
-/// `Model.seventh_order`, the design commands).
-pub fn seventh_order(a1: f64, a2: f64) -> std::result::Result<Polynomial, Inadmissible> {
-    admissible(a1, a2)?;
-    Ok(Polynomial::seventh_order_unchecked(a1, a2))
-}
 
 /// The seventh-order roll model with linear damping ratio ζ (F = 0, Ω = 1:
 /// the criteria ignore the forcing), refused if inadmissible.
@@ -50,7 +33,7 @@ mod tests {
         // Simpson on 2000 intervals (exact for a degree-7 polynomial up to
         // the O(h⁴) error, ~1e-14 here).
         for (a1, a2) in [(1.5, 1.0), (-1.0, 0.0), (0.3, -0.7)] {
-            let p = Polynomial::seventh_order_unchecked(a1, a2);
+            let p = capsize_roll::Polynomial::seventh_order_unchecked(a1, a2);
             let n = 2000;
             let h = 1.0 / n as f64;
             let s: f64 = (0..=n)

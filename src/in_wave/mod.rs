@@ -351,6 +351,13 @@ pub fn amplitude_slice(
     )?)
 }
 
+impl WavesSpec {
+    /// The ship in waves (see [`in_wave`]), with no progress report.
+    pub fn run(&self, ship: &Ship) -> Result<ShipInWave> {
+        in_wave(ship, self, &|_, _| {}, &AtomicBool::new(false))
+    }
+}
+
 /// The ship in waves: see [`ShipInWave`]. `progress(done, total)` is called
 /// as GZ surfaces and amplitude maps finish; `cancel` set stops the run
 /// between them with an error.

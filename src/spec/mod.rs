@@ -8,6 +8,7 @@
 //!   compartments; the ship file's `[hull]` table;
 //! - [`ModelSpec`]: the scaled roll model (every restoring family, a fit of
 //!   a table, damping, bias, forcing);
+//! - [`FitKind`]: which polynomial is fitted to a ship's restoring curve;
 //! - [`initial_trim_deg`]: the initial trim θ0 of free-trim curves;
 //! - [`run`]: the integration settings of roll runs (RK4 step, capsize
 //!   stop, event names);
@@ -15,14 +16,17 @@
 //! - [`booklet`]: the booklet's request and the ship's weather particulars.
 
 pub mod booklet;
+pub mod fit;
 pub mod hull;
 pub mod model;
 pub mod pairs;
 pub mod run;
 pub mod seas;
+pub mod sgisc;
 pub mod trim;
 pub mod waves;
 
+pub use fit::FitKind;
 pub use hull::HullSpec;
 pub use model::{BuiltModel, ModelSpec, RestoringSpec};
 pub use pairs::read_pairs;

@@ -5,10 +5,10 @@
 //! polynomial fit of a tabulated curve, the damping, the bias and the
 //! forcing.
 
+use super::fit::FitKind;
 use super::hull::HullSpec;
 use super::pairs::read_pairs;
 use crate::error::{CapsizeError, Result};
-use crate::fit::FitKind;
 use crate::restoring::slope_at_zero;
 use crate::ship::ShipLoading;
 use capsize_hydro::Axis;
@@ -45,7 +45,7 @@ pub enum RestoringSpec {
     /// The symmetric cubic, R(x) = x − x³ (saddles at ±1).
     Cubic,
     /// The seventh-order family x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷ of
-    /// [SCT], admissible (a1, a2) only ([`crate::design::seventh_order`]).
+    /// [SCT], admissible (a1, a2) only ([`seventh_order`]).
     Seventh {
         /// a1 (x³).
         #[serde(default = "a1")]
@@ -263,9 +263,7 @@ impl ModelSpec {
         let restoring = match &self.restoring {
             RestoringSpec::Escape => Restoring::Polynomial(Polynomial::escape()),
             RestoringSpec::Cubic => Restoring::Polynomial(Polynomial::symmetric_cubic()),
-            RestoringSpec::Seventh { a1, a2 } => {
-                Restoring::Polynomial(crate::design::seventh_order(*a1, *a2)?)
-            }
+            RestoringSpec::Seventh { a1, a2 } => Restoring::Polynomial(seventh_order(*a1, *a2)?),
             RestoringSpec::Poly { coeffs } => {
                 if coeffs.is_empty() {
                     return Err(CapsizeError::InvalidParameter {
@@ -304,6 +302,18 @@ impl ModelSpec {
         };
         Ok(Model::new(restoring, damping, self.bias, forcing)?)
     }
+}
+
+/// The seventh-order curve R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷,
+/// refused by [`capsize_roll::seventh::admissible`] if it is not a capsize model: the one check of
+/// every (a1, a2) a user gives (the CLI's `--model seventh`, Python's
+/// `Model.seventh_order`, the design commands).
+pub fn seventh_order(
+    a1: f64,
+    a2: f64,
+) -> std::result::Result<capsize_roll::Polynomial, capsize_roll::seventh::Inadmissible> {
+    capsize_roll::seventh::admissible(a1, a2)?;
+    Ok(capsize_roll::Polynomial::seventh_order_unchecked(a1, a2))
 }
 
 #[cfg(test)]

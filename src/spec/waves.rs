@@ -3,11 +3,8 @@
 //! surface, the Ince–Strutt chart and the parametric roll amplitude).
 
 use crate::error::{CapsizeError, Result};
-use crate::in_wave::{ShipInWave, in_wave};
-use crate::ship::Ship;
 use capsize_hydro::Axis;
 use serde::{Deserialize, Serialize};
-use std::sync::atomic::AtomicBool;
 
 /// One knot in m/s (1852 m per hour).
 pub const KNOT_MS: f64 = 1852.0 / 3600.0;
@@ -190,10 +187,5 @@ impl WavesSpec {
             ));
         }
         Ok(())
-    }
-
-    /// The ship in waves (see [`in_wave`]), with no progress report.
-    pub fn run(&self, ship: &Ship) -> Result<ShipInWave> {
-        in_wave(ship, self, &|_, _| {}, &AtomicBool::new(false))
     }
 }

@@ -120,39 +120,13 @@ pub struct SgiscSection {
     pub limiting_tolerance_m: Option<f64>,
 }
 
-impl SgiscSection {
-    /// The levels of the limiting KG curves (`limiting_levels`, default
-    /// [1]), each 1 or 2, once.
-    pub fn levels_of_limiting(&self) -> Result<Vec<super::Level>> {
-        let given = self.limiting_levels.clone().unwrap_or_else(|| vec![1]);
-        let mut out = vec![];
-        for l in given {
-            let level = match l {
-                1 => super::Level::One,
-                2 => super::Level::Two,
-                _ => return Err(bad(format!("limiting_levels holds 1 and 2, got {l}"))),
-            };
-            if !out.contains(&level) {
-                out.push(level);
-            }
-        }
-        if out.is_empty() {
-            return Err(bad(
-                "limiting_levels is empty (set limiting_kg = false instead)".into(),
-            ));
-        }
-        out.sort();
-        Ok(out)
-    }
-}
-
 /// The default number of displacements of the limiting KG curves.
 pub const LIMITING_POINTS: usize = 3;
 
 /// The default tolerance of the limiting KG curves (m).
 pub const LIMITING_TOLERANCE_M: f64 = 0.02;
 
-fn bad(reason: String) -> CapsizeError {
+pub(crate) fn bad(reason: String) -> CapsizeError {
     CapsizeError::InvalidParameter {
         name: "[sgisc]",
         reason,
