@@ -29,6 +29,7 @@ pub mod diagram;
 pub mod error;
 pub mod fit;
 pub mod in_wave;
+pub mod intact;
 pub mod loading;
 pub mod particulars;
 pub mod progress;

@@ -10,123 +10,25 @@
 //!   angle of heel" that the Code (Part B, 3.1) allows; the verdicts use it;
 //! - conventionally: G raised by ΣFSM/Δ, FSM = ρ_f·μ·i_t, the liquids frozen.
 
-use crate::error::{CapsizeError, Result};
+use crate::error::Result;
 use crate::loading::LoadingCondition;
-use crate::ship::Ship;
 use crate::ship_file::ShipFile;
-use crate::weather::{SimulatedRoll, theta1_simulated_code_wave};
-use capsize_hydro::criteria::{Criterion, imo_general_from};
-use capsize_hydro::exact::{ExactCurve, StabilityRange, stability_range};
+use capsize_hydro::Hull;
 use capsize_hydro::math::Vec3;
-use capsize_hydro::openings::{Flooding, Opening, least_height};
-use capsize_hydro::weather::{WeatherInputs, WeatherReport, weather_criterion_exact};
-use capsize_hydro::wind::{Wind, WindLevers};
-use capsize_hydro::{Axis, Equilibrium, FreeTrimCurve, Hull, Loading, Orientation};
-use capsize_roll::numerics::{golden_section, illinois};
+use capsize_hydro::openings::Opening;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::path::Path;
 
-mod curve;
-mod draughts;
 mod hydrostatic_table;
-mod judge;
-mod kn;
-mod limiting_kg;
-mod weather_areas;
-mod weather_page;
 
-use curve::*;
-pub use curve::{FreeTrimGz, HEEL_TOL_DEG};
-pub use draughts::{Draughts, MarkDraught, draughts};
+pub use crate::intact::{
+    BookletOptions, Draughts, FreeTrimGz, GzLine, HEEL_TOL_DEG, JudgedPage, KG_TOL_M, KnTable,
+    LimitingKg, LimitingKgPoint, MarkDraught, WeatherAreas, WeatherPage, WeatherSection,
+    displacement_span, draughts, limiting_kg, weather_areas,
+};
+use crate::intact::{Judging, judge};
 pub use hydrostatic_table::{HydrostaticRow, HydrostaticTable, hydrostatic_table, sounding_tables};
-use judge::*;
-use kn::*;
-pub use limiting_kg::{KG_TOL_M, LimitingKg, LimitingKgPoint, limiting_kg};
-pub use weather_areas::{WeatherAreas, weather_areas};
-use weather_page::*;
-
-pub use crate::spec::booklet::{BookletOptions, WeatherSection};
-
-/// KN cross curves with free trim.
-#[derive(Debug, Clone, Serialize)]
-pub struct KnTable {
-    /// The heels (deg).
-    pub heels_deg: Vec<f64>,
-    /// The displacements (t).
-    pub displacements_t: Vec<f64>,
-    /// KN (m), one row per displacement; none where the hull does not
-    /// balance.
-    pub kn_m: Vec<Vec<Option<f64>>>,
-}
-
-/// The free-trim GZ curve of a loading, with the values the plots need.
-#[derive(Debug, Clone, Serialize)]
-pub struct GzLine {
-    /// Heels (deg).
-    pub heels_deg: Vec<f64>,
-    /// GZ (m), none where the hull does not balance.
-    pub gz_m: Vec<Option<f64>>,
-    /// The freeboard at each heel (m): the least height of the deck edge
-    /// above the heeled waterplane, normal to it, negative where the deck
-    /// edge is under water; none where the hull does not balance.
-    pub freeboard_m: Vec<Option<f64>>,
-    /// The curve as computed.
-    pub curve: FreeTrimCurve,
-}
-
-impl GzLine {
-    /// The line of `curve` (of `load` about `o`) with the freeboard of
-    /// `deck_edge` at every heel ([`Hull::freeboards_on_curve`]).
-    fn of(
-        curve: FreeTrimCurve,
-        hull: &Hull,
-        load: &Loading,
-        o: &Orientation,
-        deck_edge: &[Vec3],
-    ) -> Result<Self> {
-        Ok(Self {
-            heels_deg: curve.points.iter().map(|p| p.heel_deg).collect(),
-            gz_m: curve.points.iter().map(|p| p.gz_m).collect(),
-            freeboard_m: hull.freeboards_on_curve(load, o, &curve, deck_edge)?,
-            curve,
-        })
-    }
-
-    /// The balanced run from 0 (heels and GZ), as the criteria judge it.
-    pub fn balanced_run(&self) -> (Vec<f64>, Vec<f64>) {
-        self.heels_deg
-            .iter()
-            .zip(&self.gz_m)
-            .map_while(|(h, g)| g.map(|g| (*h, g)))
-            .unzip()
-    }
-}
-
-/// The weather criterion of a condition, by the Code's θ1 and, with roll
-/// particulars, by the simulated one.
-#[derive(Debug, Clone, Serialize)]
-pub struct WeatherPage {
-    /// The wind levers.
-    pub wind: WindLevers,
-    /// What the criterion was judged on.
-    pub inputs: WeatherInputs,
-    /// With the Code's θ1 (the verdict), the wind heeling the ship to the
-    /// worse side.
-    pub code: WeatherReport,
-    /// The side the governing wind heels the ship to: +1 to port (the wind
-    /// from starboard), −1 to starboard. A ship with a list is assessed
-    /// with the wind from either side (its list to leeward, and to
-    /// windward) and the worse governs; an upright ship to port.
-    pub wind_heels_to: f64,
-    /// The criterion with the wind from the other side, for a ship with a
-    /// list.
-    pub other_side: Option<WeatherReport>,
-    /// The simulated roll, when the ship has roll particulars.
-    pub simulated_roll: Option<SimulatedRoll>,
-    /// The criterion with the simulated θ1, for comparison.
-    pub simulated: Option<WeatherReport>,
-}
 
 /// One loading condition's page of the booklet. A condition that cannot be
 /// judged (no equilibrium, a solver failure) still has its page: the
@@ -153,69 +55,6 @@ pub struct ConditionPage {
     pub hydrostatic_table: Option<HydrostaticTable>,
     /// Every tank's sounding table at the condition's trim.
     pub soundings: Vec<capsize_hydro::SoundingTable>,
-}
-
-/// What a condition's page holds when it could be computed.
-#[derive(Debug, Clone, Serialize)]
-pub struct JudgedPage {
-    /// The free-floating equilibrium (liquids moving).
-    pub equilibrium: Equilibrium,
-    /// The upright waterplane's trim (deg): the curves' initial trim.
-    pub upright_trim_deg: f64,
-    /// GM_T upright with the liquids moving (m): GM_solid − η·T·η.
-    pub gm_m: f64,
-    /// GM_T upright by the conventional correction (m): BM_T − (G_fluid −
-    /// B)·n at the upright waterplane, G raised to KG_fluid, the liquids
-    /// frozen; KM − KG_fluid at level trim.
-    pub gm_conventional_m: f64,
-    /// The draughts at the equilibrium: at the perpendiculars, midships and
-    /// the marks, and the trim in metres; none when the ship lies on her
-    /// beam ends.
-    pub draughts: Option<Draughts>,
-    /// The least freeboard to the deck edge at the equilibrium (m),
-    /// negative when the deck edge is under water.
-    pub freeboard_m: Option<f64>,
-    /// The heel of equilibrium on the free-trim GZ curve (deg, positive to
-    /// port): the list (G off the centreline) or the angle of loll
-    /// (GM ≤ 0), the root of GZ refined on the exact curve; 0 upright;
-    /// none when the ship finds no stable heel within the curve (it
-    /// capsizes).
-    pub list_deg: Option<f64>,
-    /// The angle of loll (deg, positive to port) when GM_T ≤ 0 and the
-    /// ship finds a stable heel within the curve.
-    pub angle_of_loll_deg: Option<f64>,
-    /// The side the criteria are judged on: +1 to port, −1 to starboard
-    /// (the side of the list or loll; port when upright).
-    pub judged_side: f64,
-    /// The GZ curve with the liquids moving (free trim), heels 0 to the
-    /// last heel (to port).
-    pub gz: GzLine,
-    /// The same over negative heels (to starboard), from the last heel to
-    /// 0, computed (not mirrored) when the ship lists or lolls.
-    pub gz_starboard: Option<GzLine>,
-    /// The GZ curve with G at KG_fluid and the liquids frozen (free trim).
-    pub gz_conventional: GzLine,
-    /// θf, the flooding angle, and the opening that sets it, on the judged
-    /// side (the angle's magnitude).
-    pub flooding: Option<Flooding>,
-    /// The deck-edge immersion angle on the judged side (deg, magnitude);
-    /// 0 when the deck edge is under water at the upright.
-    pub deck_immersion_deg: Option<f64>,
-    /// GZ_max and the angle of vanishing stability on the judged side from
-    /// the equilibrium heel, refined on the exact curve (angles as
-    /// magnitudes on that side); none when GZ is nowhere positive there.
-    pub stability: Option<StabilityRange>,
-    /// IS Code Part A 2.2 on the exact curve (the verdict), on the judged
-    /// side from the equilibrium heel.
-    pub criteria: Vec<Criterion>,
-    /// IS Code Part A 2.2 on the conventional curve (to port, from its own
-    /// equilibrium heel when the list is to port, else from 0).
-    pub criteria_conventional: Vec<Criterion>,
-    /// IS Code Part A 2.3, when the ship has a `[wind]` and a `[weather]`
-    /// and it could be assessed.
-    pub weather: Option<WeatherPage>,
-    /// KN cross curves with free trim at this condition's LCG.
-    pub kn: KnTable,
 }
 
 /// A ship's stability booklet.
@@ -277,32 +116,14 @@ pub fn booklet_with(
     base: &Path,
     progress: crate::progress::Progress<'_>,
 ) -> Result<Booklet> {
-    let opts = file.booklet.clone().unwrap_or_default();
-    opts.check()?;
-    let hull = file.hull(base)?;
-    capsize_hydro::openings::check_openings(&hull, &file.openings)?;
-    if let Some(w) = &file.wind {
-        w.profile.validate()?;
-    }
-    let conditions = file.conditions(&hull, base)?;
-    if conditions.is_empty() {
-        return Err(CapsizeError::InvalidParameter {
-            name: "ship file",
-            reason: "a booklet needs [[conditions]] (with a [lightship])".into(),
-        });
-    }
-    let loads = conditions
-        .iter()
-        .map(|c| c.loading(&hull, file.hull.rho))
-        .collect::<Result<Vec<_>>>()?;
-    let kn_masses = match &opts.kn_displacements_t {
-        Some(d) => d.clone(),
-        None => default_kn_masses(&conditions, &hull, file.hull.rho),
-    };
-    let geometry = Geometry {
-        deck_edge: file.deck_edge(&hull)?,
-        openings: file.openings.iter().map(Opening::point).collect(),
-    };
+    let Judging {
+        opts,
+        hull,
+        conditions,
+        loads,
+        kn_masses,
+        geometry,
+    } = Judging::of(file, base)?;
     let parts =
         crate::progress::Counter::new(conditions.len() + usize::from(opts.limiting_kg), progress);
     let pages = conditions
@@ -405,33 +226,4 @@ pub fn booklet_with(
         sgisc,
         sgisc_note,
     })
-}
-
-/// `n` displacements from 0.7 of the lightest condition's to 1.1 of the
-/// heaviest's (at most 0.98 of the hull's whole volume): the KN table's and
-/// the limiting curves' default.
-pub(crate) fn displacement_span(
-    conditions: &[LoadingCondition],
-    hull: &Hull,
-    rho: f64,
-    n: usize,
-) -> Vec<f64> {
-    let lo = conditions
-        .iter()
-        .map(|c| c.displacement_t)
-        .fold(f64::INFINITY, f64::min);
-    let hi = conditions
-        .iter()
-        .map(|c| c.displacement_t)
-        .fold(0.0, f64::max);
-    let cap = 0.98 * rho * hull.volume();
-    let (a, b) = (0.7 * lo, (1.1 * hi).min(cap));
-    let last = (n.max(2) - 1) as f64;
-    (0..n.max(2))
-        .map(|k| a + (b - a) * k as f64 / last)
-        .collect()
-}
-
-fn default_kn_masses(conditions: &[LoadingCondition], hull: &Hull, rho: f64) -> Vec<f64> {
-    displacement_span(conditions, hull, rho, 7)
 }

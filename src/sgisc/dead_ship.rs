@@ -27,8 +27,8 @@
 //! 0.035 at T ≥ 30 s instead; neither is checked against the Circular.
 
 use super::{Context, FailureMode, Intermediate, Level, LevelResult, ModeResult, Sense};
-use crate::booklet::{FreeTrimGz, WeatherPage};
 use crate::error::Result;
+use crate::intact::{FreeTrimGz, WeatherPage};
 use capsize_hydro::Orientation;
 use capsize_hydro::weather::{
     S_TABLE_CIRC1200, WeatherReport, interpolate, theta1_formula_deg, weather_criterion_exact,
@@ -96,7 +96,7 @@ pub fn weather_case(ctx: &Context) -> Result<std::result::Result<WeatherCase, St
     f.roll = None;
     f.conditions_files.clear();
     if f.weather.is_none() {
-        f.weather = Some(crate::booklet::WeatherSection {
+        f.weather = Some(crate::spec::booklet::WeatherSection {
             bilge: capsize_hydro::weather::Bilge::Round,
         });
     }
@@ -153,18 +153,13 @@ pub fn weather_case(ctx: &Context) -> Result<std::result::Result<WeatherCase, St
     opts.hydrostatic_draughts_m = Some(vec![ctx.particulars.draught_m]);
     opts.sounding_steps = 1;
     f.booklet = Some(opts.clone());
-    let booklet = crate::booklet::booklet(&f, ctx.base)?;
-    let Some(page) = booklet.pages.into_iter().next() else {
-        return Ok(Err("the booklet gave no page for the condition".into()));
-    };
-    let Some(judged) = page.judged else {
-        return Ok(Err(format!(
-            "the condition could not be judged: {}",
-            page.failures.join("; ")
-        )));
+    let judging = crate::intact::Judging::of(&f, ctx.base)?;
+    let (judged, failures, notes) = match judging.judge(&f, 0) {
+        Ok(page) => page,
+        Err(e) => return Ok(Err(format!("the condition could not be judged: {e}"))),
     };
     let Some(weather) = judged.weather else {
-        let why: Vec<String> = page.failures.iter().chain(&page.notes).cloned().collect();
+        let why: Vec<String> = failures.iter().chain(&notes).cloned().collect();
         return Ok(Err(format!(
             "the booklet's weather criterion could not be evaluated{}",
             if why.is_empty() {

@@ -113,7 +113,7 @@ pub fn sgisc_with(
                     (1.2 * m).min(0.98 * file.hull.rho * hull.volume()),
                 ]
             }
-            None => crate::booklet::displacement_span(&all, &hull, file.hull.rho, LIMITING_POINTS),
+            None => crate::intact::displacement_span(&all, &hull, file.hull.rho, LIMITING_POINTS),
         };
         let tol = inputs.limiting_tolerance_m.unwrap_or(LIMITING_TOLERANCE_M);
         let levels = inputs.levels_of_limiting()?;

@@ -7,6 +7,7 @@ use crate::args::ModelArgs;
 use crate::outln;
 use crate::output::parse_range;
 use crate::output::with_ext;
+pub(crate) use crate::output::{cancel_flag, progress_bar};
 use crate::output::{csv, fixed, print_text, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize_roll::Model;
@@ -16,12 +17,10 @@ use capsize_roll::integrity::{
 };
 use capsize_roll::sweep_store::SweepStore;
 use clap::{Args, Subcommand};
-use indicatif::{ProgressBar, ProgressStyle};
 use plotters::style::RGBColor;
 use serde::Serialize;
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Safe-basin and integrity commands.
 #[derive(Subcommand)]
@@ -180,29 +179,6 @@ impl BasinCommand {
             }
         }
     }
-}
-
-/// The process-wide Ctrl-C flag, armed once.
-pub(crate) fn cancel_flag() -> &'static AtomicBool {
-    static CANCEL: AtomicBool = AtomicBool::new(false);
-    static ARMED: std::sync::Once = std::sync::Once::new();
-    ARMED.call_once(|| {
-        // Without a handler Ctrl-C still kills the process; results already
-        // streamed are safe either way.
-        let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed));
-    });
-    &CANCEL
-}
-
-pub(crate) fn progress_bar(total: u64, what: &str) -> ProgressBar {
-    let pb = ProgressBar::new(total);
-    let style =
-        ProgressStyle::with_template("{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar())
-            .progress_chars("=> ");
-    pb.set_style(style);
-    pb.set_message(what.to_string());
-    pb
 }
 
 #[derive(Serialize)]

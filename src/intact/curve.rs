@@ -4,9 +4,9 @@
 use super::*;
 
 /// What the pages share: the deck edge and the openings' points.
-pub(super) struct Geometry {
-    pub(super) deck_edge: Vec<Vec3>,
-    pub(super) openings: Vec<Vec3>,
+pub(crate) struct Geometry {
+    pub(crate) deck_edge: Vec<Vec3>,
+    pub(crate) openings: Vec<Vec3>,
 }
 
 /// The free-trim GZ curve of a loading evaluated at any heel, seen from one

@@ -5,7 +5,7 @@ use super::*;
 
 /// Everything on a condition's page, the failures in words and the notes.
 #[allow(clippy::too_many_arguments)]
-pub(super) fn judge(
+pub(crate) fn judge(
     file: &ShipFile,
     hull: &Hull,
     geometry: &Geometry,
