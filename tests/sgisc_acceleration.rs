@@ -151,6 +151,52 @@ fn level2_is_the_weighted_sum_of_its_rayleigh_exceedances() {
 }
 
 #[test]
+fn ikeda_refused_falls_back_on_the_files_zeta() {
+    // The box barge (C_B = 1, which the simplified Ikeda method refuses)
+    // with the file's ζ = 0.05: Level 2 is assessed with that ζ and says
+    // so; the worst cell's C_S from its σ_a recomputed here through the
+    // roll spectrum at ζ = 0.05 (Simpson, another rule than the level's).
+    let file = ShipFile::parse(
+        &barge(5.0, "crew_locations = [[0.0, 0.0, 24.0]]"),
+        Path::new("b.toml"),
+    )
+    .unwrap();
+    let ctx = Context::new(&file, Path::new("."), None).unwrap();
+    let l2 = acceleration::assess(&ctx).unwrap().level2;
+    assert_ne!(l2.verdict, Verdict::NotAssessed, "{:?}", l2.reason);
+    let note = l2.reason.as_deref().unwrap();
+    assert!(
+        note.contains("damping: the file's ζ = 0.05, because Ikeda refused: "),
+        "{note}"
+    );
+    assert_eq!(value(&l2, "ζ*"), 0.05);
+    let grid = Grid::of_ship(&ctx).unwrap();
+    let omega0 = 2.0 * PI / ctx.particulars.roll_period_s.unwrap();
+    let (hs, tz) = (value(&l2, "Hs*"), value(&l2, "Tz*"));
+    let s = grid.wave_slope_spectrum(hs, tz).unwrap();
+    let phi = roll_spectrum::response_spectrum(&grid, &s, omega0, 0.05);
+    let p = &ctx.particulars;
+    let h_r = 24.0 - 0.5 * (p.draught_m + p.kg_m);
+    let kl = value(&l2, "k_L[1]");
+    let h = grid.omega[1] - grid.omega[0];
+    let n = phi.len() - 1;
+    let f = |i: usize| (kl * (G + h_r * grid.omega[i].powi(2))).powi(2) * phi[i];
+    let mut acc = f(0) + f(n);
+    for i in 1..n {
+        acc += f(i) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    let var = acc * h / 3.0;
+    let cs = (-(9.81f64 * 9.81) / (2.0 * var)).exp();
+    assert!(
+        (cs / value(&l2, "C_S*") - 1.0).abs() < 1e-3,
+        "{cs} {}",
+        value(&l2, "C_S*")
+    );
+    assert!(cs > 0.0, "the cell must test something");
+    assert!(l2.index.unwrap() > 0.0);
+}
+
+#[test]
 fn not_assessed_without_locations_roll_or_applicable_height() {
     let cases = [
         (barge(5.0, ""), "crew_locations"),

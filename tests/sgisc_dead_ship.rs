@@ -324,16 +324,98 @@ fn not_assessed_without_wind_or_roll_particulars() {
     );
     assert_eq!(m.level2.level, Level::Two);
     // The box barge's C_B = 1 lies outside the simplified Ikeda method:
-    // its damping is not positive, and Level 2 says so.
+    // its damping is not positive, so Level 2 falls back on the file's ζ
+    // and says so (see `ikeda_refused_falls_back_on_the_files_zeta`).
     let file = ShipFile::parse(&barge(6.0, ""), Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
     let m = dead_ship::assess(&ctx).unwrap();
-    assert_eq!(m.level2.verdict, Verdict::NotAssessed);
-    assert!(
-        m.level2.reason.as_deref().unwrap().contains("Ikeda"),
+    assert_ne!(
+        m.level2.verdict,
+        Verdict::NotAssessed,
         "{:?}",
         m.level2.reason
     );
+    assert!(
+        m.level2
+            .reason
+            .as_deref()
+            .unwrap()
+            .contains("Ikeda refused"),
+        "{:?}",
+        m.level2.reason
+    );
+}
+
+#[test]
+fn ikeda_refused_falls_back_on_the_files_zeta() {
+    // The box barge (C_B = 1: Ikeda's damping is not positive at the
+    // amplitudes the iteration reaches) with the
+    // file's ζ = 0.05: Level 2 is assessed with that ζ in every cell, says
+    // so, and its sum is Σ W·C_S with each C_S computed here through the
+    // roll spectrum at ζ = 0.05 (the wave slope and gust spectra of the
+    // cell's Hs, Tz, wind and lever; Rice's exits over φ_EL±; T_exp = 1 h).
+    let file = ShipFile::parse(&barge(6.0, ""), Path::new("b.toml")).unwrap();
+    let ctx = Context::new(&file, Path::new("."), None).unwrap();
+    let omega0 = 2.0 * PI / ctx.particulars.roll_period_s.unwrap();
+    let l2 = dead_ship::assess(&ctx).unwrap().level2;
+    assert_ne!(l2.verdict, Verdict::NotAssessed, "{:?}", l2.reason);
+    let case = dead_ship::weather_case(&ctx).unwrap().unwrap();
+    let note = l2.reason.as_deref().unwrap();
+    assert!(
+        note.contains("damping: the file's ζ = 0.05, because Ikeda refused: "),
+        "{note}"
+    );
+    let cells = dead_ship::cells(&ctx, &case).unwrap().unwrap();
+    let grid = Grid::of_ship(&ctx).unwrap();
+    let gm = ctx.particulars.gm_m;
+    let mut sum = 0.0;
+    let mut judged = 0;
+    for c in &cells {
+        let Some(zeta) = c.zeta else {
+            // The wind alone capsizes the ship: C_S = 1, no spectrum.
+            assert_eq!(c.c_s, 1.0);
+            sum += c.weight;
+            continue;
+        };
+        assert_eq!(zeta, 0.05, "the file's ζ, not linearised");
+        let mut s = grid.wave_slope_spectrum(c.hs_m, c.tz_s).unwrap();
+        let gust = grid
+            .gust_spectrum(c.wind_m_s, dead_ship::level2::KAPPA, c.lever_m, gm)
+            .unwrap();
+        for (a, b) in s.iter_mut().zip(&gust) {
+            *a += b;
+        }
+        let m = roll_spectrum::response_moments(&grid, &s, omega0, 0.05);
+        let (ps, pp, pm) = (
+            c.phi_s_deg.unwrap().to_radians(),
+            c.phi_el_plus_deg.unwrap().to_radians(),
+            c.phi_el_minus_deg.unwrap().to_radians(),
+        );
+        let nu = ((-(pp - ps).powi(2) / (2.0 * m.m0)).exp()
+            + (-(ps - pm).powi(2) / (2.0 * m.m0)).exp())
+            / (2.0 * PI * (m.m0 / m.m2).sqrt());
+        let cs = 1.0 - (-3600.0 * nu).exp();
+        assert!(
+            (cs - c.c_s).abs() <= 1e-12 + 1e-9 * cs,
+            "Hs {} Tz {}: {cs} against {}",
+            c.hs_m,
+            c.tz_s,
+            c.c_s
+        );
+        sum += c.weight * cs;
+        judged += 1;
+    }
+    assert!(judged > 0);
+    let c = l2.index.unwrap();
+    assert!((c - sum).abs() <= 1e-12 + 1e-9 * sum, "{c} against {sum}");
+    assert!(c > 0.0, "the sum must test something: {c}");
+    // ζ and its source are among the worst cells' intermediates.
+    let z = l2
+        .intermediates
+        .iter()
+        .find(|i| i.symbol == "ζ[1]")
+        .unwrap();
+    assert!(z.note.contains("the ship file's"), "{}", z.note);
 }
 
 #[test]
@@ -401,10 +483,14 @@ fn trial_ship_conditions_that_cannot_be_judged_are_not_assessed_with_reasons() {
     let a = capsize::sgisc::acceleration::assess(&ctx).unwrap();
     assert_eq!(d.level1.verdict, Verdict::Fail, "{:?}", d.level1.reason);
     assert!(d.level1.reason.as_deref().unwrap().contains("deck edge"));
+    // Both Level 2s fall back on the file's ζ = 0.05 and say so.
     for l in [&d.level2, &a.level2] {
-        assert_eq!(l.verdict, Verdict::NotAssessed);
+        assert_ne!(l.verdict, Verdict::NotAssessed, "{:?}", l.reason);
         assert!(
-            l.reason.as_deref().unwrap().contains("Ikeda"),
+            l.reason
+                .as_deref()
+                .unwrap()
+                .contains("the file's ζ = 0.05, because Ikeda refused"),
             "{:?}",
             l.reason
         );

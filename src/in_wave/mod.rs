@@ -11,6 +11,9 @@
 //! their free surfaces stay normal to the calm vertical and do not see the
 //! wave. Conventions (heading β, crest position x_c, ω_e = ω − k·U·cosβ)
 //! are the engines'; speeds are given in knots ([`crate::spec::waves`]).
+//! Safe basins under the time-varying restoring are [`basin`].
+
+pub mod basin;
 
 use crate::error::{CapsizeError, Result};
 use crate::ship::{DEFAULT_AXIS, Ship};

@@ -315,39 +315,42 @@ pub fn level2(ctx: &Context) -> Result<LevelResult> {
     let grid = Grid::of_ship(ctx)?;
     let r2 = R_EA2_LEVEL * R_EA2_LEVEL;
     // Per cell: (W, σ_φ, ζ, C_S at each location).
-    let per_cell = ctx
-        .scatter
-        .cells
-        .par_iter()
-        .map(|c| {
-            let s = grid.wave_slope_spectrum(c.hs_m, c.tz_s)?;
-            let resp = match roll_spectrum::equivalent_response(&grid, &s, omega0, |amp| {
-                roll_spectrum::ikeda_zeta(ctx, amp, omega0)
-            }) {
-                Ok(r) => r,
-                Err(reason) => return Ok(Err(reason)),
-            };
-            let phi = roll_spectrum::response_spectrum(&grid, &s, omega0, resp.zeta);
-            let cs: Vec<f64> = sigma_a2(&grid, &phi, &locs)
-                .into_iter()
-                .map(|v| {
-                    if v > 0.0 {
-                        (-r2 / (2.0 * v)).exp()
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-            Ok(Ok((c.p, resp, cs)))
-        })
-        .collect::<Result<Vec<_>>>()?
-        .into_iter()
-        .collect::<std::result::Result<Vec<_>, String>>();
-    let per_cell = match per_cell {
-        Ok(v) if v.is_empty() => return Ok(na("the scatter table has no cells".into())),
-        Ok(v) => v,
-        Err(reason) => return Ok(na(reason)),
+    let run = |damping: &roll_spectrum::LinearDamping| {
+        Ok(ctx
+            .scatter
+            .cells
+            .par_iter()
+            .map(|c| {
+                let s = grid.wave_slope_spectrum(c.hs_m, c.tz_s)?;
+                let resp = match roll_spectrum::equivalent_response(&grid, &s, omega0, |amp| {
+                    damping.zeta(ctx, amp, omega0)
+                }) {
+                    Ok(r) => r,
+                    Err(reason) => return Ok(Err(reason)),
+                };
+                let phi = roll_spectrum::response_spectrum(&grid, &s, omega0, resp.zeta);
+                let cs: Vec<f64> = sigma_a2(&grid, &phi, &locs)
+                    .into_iter()
+                    .map(|v| {
+                        if v > 0.0 {
+                            (-r2 / (2.0 * v)).exp()
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect();
+                Ok(Ok((c.p, resp, cs)))
+            })
+            .collect::<Result<Vec<_>>>()?
+            .into_iter()
+            .collect::<std::result::Result<Vec<_>, String>>())
     };
+    let (per_cell, damping, damping_note) =
+        match roll_spectrum::LinearDamping::with_fallback(ctx, run)? {
+            Ok((v, ..)) if v.is_empty() => return Ok(na("the scatter table has no cells".into())),
+            Ok(v) => v,
+            Err(reason) => return Ok(na(reason)),
+        };
     // Summed in the table's order.
     let c_loc: Vec<f64> = (0..locs.len())
         .map(|i| per_cell.iter().map(|(w, _, cs)| w * cs[i]).sum())
@@ -369,10 +372,15 @@ pub fn level2(ctx: &Context) -> Result<LevelResult> {
             "m/s²",
             "the acceleration level counted",
         ));
-    let warnings = roll_spectrum::ikeda_warnings(ctx, per_cell[0].1.amplitude_deg, omega0);
-    if !warnings.is_empty() {
-        l.reason = Some(format!("note: {}", warnings.join("; ")));
+    if let Some(note) = &damping_note {
+        l.reason = Some(format!("note: {note}"));
+    } else {
+        let warnings = roll_spectrum::ikeda_warnings(ctx, per_cell[0].1.amplitude_deg, omega0);
+        if !warnings.is_empty() {
+            l.reason = Some(format!("note: {}", warnings.join("; ")));
+        }
     }
+    let zeta_note = format!("its equivalent linear damping ({})", damping.words());
     for (i, (loc, c)) in locs.iter().zip(&c_loc).enumerate() {
         l = l
             .with(Intermediate::new(
@@ -419,12 +427,7 @@ pub fn level2(ctx: &Context) -> Result<LevelResult> {
                 "deg",
                 "its roll standard deviation",
             ))
-            .with(Intermediate::new(
-                "ζ*",
-                resp.zeta,
-                "",
-                "its Ikeda equivalent linear damping",
-            ))
+            .with(Intermediate::new("ζ*", resp.zeta, "", &zeta_note))
             .with(Intermediate::new(
                 "C_S*",
                 cs[worst],

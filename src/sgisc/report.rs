@@ -58,6 +58,87 @@ pub fn sgisc(file: &ShipFile, base: &Path, condition: Option<&str>) -> Result<Sg
     sgisc_with(file, base, condition, NO_PROGRESS)
 }
 
+/// The conditions [`sgisc`] assesses, in order: `condition` alone (an
+/// error naming the others when the file has no such condition), else
+/// every `[[conditions]]`, else the file's `[loading]` (`None`). The bad
+/// inputs or scatter table of `[sgisc]` are the file's error here.
+pub fn condition_names(
+    file: &ShipFile,
+    base: &Path,
+    condition: Option<&str>,
+) -> Result<Vec<Option<String>>> {
+    super::inputs_of(file, base)?;
+    let hull = file.hull(base)?;
+    let all = file.conditions(&hull, base)?;
+    Ok(match condition {
+        Some(n) => {
+            // Names the conditions when `n` is not one of them.
+            file.ship_in(base, Some(n))?;
+            vec![Some(n.to_owned())]
+        }
+        None if all.is_empty() => vec![None],
+        None => all.iter().map(|c| Some(c.name.clone())).collect(),
+    })
+}
+
+/// One condition's page (`None`: the file's `[loading]`), or why it could
+/// not be assessed: one entry of [`SgiscReport::conditions`].
+pub fn assess_condition(file: &ShipFile, base: &Path, name: Option<&str>) -> SgiscCondition {
+    let page = Context::new(file, base, name).and_then(|c| super::assess(&c));
+    let name = name.map_or_else(|| file.name.clone(), str::to_owned);
+    match page {
+        Ok(p) => SgiscCondition {
+            name,
+            page: Some(p),
+            error: None,
+        },
+        Err(e) => SgiscCondition {
+            name,
+            page: None,
+            error: Some(e.to_string()),
+        },
+    }
+}
+
+/// The limiting KG curves of [`sgisc`] over every condition, or the note
+/// saying why they could not be computed; `None` when `[sgisc]
+/// limiting_kg = false`.
+#[allow(clippy::type_complexity)]
+pub fn limiting_part(
+    file: &ShipFile,
+    base: &Path,
+) -> Result<Option<(Option<SgiscLimiting>, Option<String>)>> {
+    let (inputs, _) = super::inputs_of(file, base)?;
+    if !inputs.limiting_kg.unwrap_or(true) {
+        return Ok(None);
+    }
+    let hull = file.hull(base)?;
+    let all = file.conditions(&hull, base)?;
+    let masses = match &inputs.limiting_displacements_t {
+        Some(m) => m.clone(),
+        None if all.is_empty() => {
+            let m = file.ship(base)?.displacement_t()?;
+            vec![
+                0.8 * m,
+                m,
+                (1.2 * m).min(0.98 * file.hull.rho * hull.volume()),
+            ]
+        }
+        None => crate::booklet::displacement_span(&all, &hull, file.hull.rho, LIMITING_POINTS),
+    };
+    let tol = inputs.limiting_tolerance_m.unwrap_or(LIMITING_TOLERANCE_M);
+    let levels = inputs.levels_of_limiting()?;
+    Ok(Some(
+        match limiting::limiting_kg(file, base, &masses, &levels, tol) {
+            Ok(l) => (Some(l), None),
+            Err(e) => (
+                None,
+                Some(format!("the limiting KG curves could not be computed: {e}")),
+            ),
+        },
+    ))
+}
+
 /// [`sgisc`] reporting its progress (one part per condition and one for the
 /// limiting curves).
 pub fn sgisc_with(
@@ -66,66 +147,22 @@ pub fn sgisc_with(
     condition: Option<&str>,
     progress: Progress<'_>,
 ) -> Result<SgiscReport> {
-    // Bad inputs or a bad scatter table are the file's error, not each
-    // condition's.
+    let names = condition_names(file, base, condition)?;
     let (inputs, _) = super::inputs_of(file, base)?;
-    let hull = file.hull(base)?;
-    let all = file.conditions(&hull, base)?;
-    let names: Vec<Option<String>> = match condition {
-        Some(n) => {
-            // Names the conditions when `n` is not one of them.
-            file.ship_in(base, Some(n))?;
-            vec![Some(n.to_owned())]
-        }
-        None if all.is_empty() => vec![None],
-        None => all.iter().map(|c| Some(c.name.clone())).collect(),
-    };
     let want_limiting = inputs.limiting_kg.unwrap_or(true) && condition.is_none();
     let parts = Counter::new(names.len() + usize::from(want_limiting), progress);
     let conditions: Vec<SgiscCondition> = names
         .par_iter()
         .map(|n| {
-            let page = Context::new(file, base, n.as_deref()).and_then(|c| super::assess(&c));
+            let c = assess_condition(file, base, n.as_deref());
             parts.add(1);
-            let name = n.clone().unwrap_or_else(|| file.name.clone());
-            match page {
-                Ok(p) => SgiscCondition {
-                    name,
-                    page: Some(p),
-                    error: None,
-                },
-                Err(e) => SgiscCondition {
-                    name,
-                    page: None,
-                    error: Some(e.to_string()),
-                },
-            }
+            c
         })
         .collect();
     let (limiting, limiting_note) = if want_limiting {
-        let masses = match &inputs.limiting_displacements_t {
-            Some(m) => m.clone(),
-            None if all.is_empty() => {
-                let m = file.ship(base)?.displacement_t()?;
-                vec![
-                    0.8 * m,
-                    m,
-                    (1.2 * m).min(0.98 * file.hull.rho * hull.volume()),
-                ]
-            }
-            None => crate::booklet::displacement_span(&all, &hull, file.hull.rho, LIMITING_POINTS),
-        };
-        let tol = inputs.limiting_tolerance_m.unwrap_or(LIMITING_TOLERANCE_M);
-        let levels = inputs.levels_of_limiting()?;
-        let r = limiting::limiting_kg(file, base, &masses, &levels, tol);
+        let r = limiting_part(file, base)?.unwrap_or((None, None));
         parts.add(1);
-        match r {
-            Ok(l) => (Some(l), None),
-            Err(e) => (
-                None,
-                Some(format!("the limiting KG curves could not be computed: {e}")),
-            ),
-        }
+        r
     } else {
         (None, None)
     };

@@ -26,7 +26,11 @@
 //! simplified Ikeda equivalent linear damping ([`capsize_roll::ikeda`]) at
 //! the roll frequency ω0 and the amplitude φ_a = 2σ_φ (the significant
 //! amplitude of a narrow-band response), iterated to a fixed point
-//! ([`equivalent_response`]).
+//! ([`equivalent_response`]). Where the simplified Ikeda method refuses the
+//! hull (an input outside its regression, or a damping that is not
+//! positive, as on a box's C_B = 1), the ship file's own `[roll] damping`
+//! is used as the equivalent linear damping instead, and the level says so
+//! ([`LinearDamping`]).
 //!
 //! Sources: the structure (effective wave slope spectrum, Davenport gusts,
 //! equivalent linear Ikeda damping, spectral moments) follows Level 2 of
@@ -294,6 +298,135 @@ pub fn ikeda_zeta(
         .map_err(|e| format!("the simplified Ikeda damping cannot be computed: {e}"))?;
     let b44 = d.total * d.scale_n_m_s;
     Ok(b44 * omega0 / (2.0 * p.displacement_t * 1e3 * G * p.gm_m))
+}
+
+/// Where a Level 2 roll spectrum's equivalent linear damping comes from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LinearDamping {
+    /// The simplified Ikeda method, linearised at each amplitude
+    /// ([`ikeda_zeta`]).
+    Ikeda,
+    /// The ship file's own `[roll] damping` ([`given_zeta`]), because the
+    /// simplified Ikeda method refused the hull.
+    File(capsize_roll::ship::RollDamping),
+}
+
+impl LinearDamping {
+    /// `run` with the simplified Ikeda method's damping; where it cannot
+    /// be assessed with it (the method refuses an input, its damping is not
+    /// positive or does not settle at some amplitude: the reason `r`),
+    /// `run` again with the ship file's own `[roll] damping` (a ζ, an
+    /// extinction curve or b1, b2; not `kind = "ikeda"`), with the note
+    /// "damping: the file's …, because Ikeda refused: r". The reason in
+    /// words when the file has no damping of its own either.
+    #[allow(clippy::type_complexity)]
+    pub fn with_fallback<T>(
+        ctx: &Context,
+        run: impl Fn(&Self) -> Result<std::result::Result<T, String>>,
+    ) -> Result<std::result::Result<(T, Self, Option<String>), String>> {
+        let refusal = match run(&Self::Ikeda)? {
+            Ok(t) => return Ok(Ok((t, Self::Ikeda, None))),
+            Err(r) => r,
+        };
+        let given = matches!(
+            ctx.file.roll.as_ref().map(|r| &r.damping),
+            Some(crate::ship_file::DampingSpec::Given(_))
+        );
+        let Some(roll) = ctx.ship.roll.filter(|_| given) else {
+            return Ok(Err(format!(
+                "{refusal}; the ship file gives no damping of its own ([roll] damping as a zeta, an extinction curve or b1, b2) to fall back on"
+            )));
+        };
+        let d = Self::File(roll.damping);
+        let note = format!(
+            "damping: the file's {}, because Ikeda refused: {refusal}",
+            damping_words(&roll.damping)
+        );
+        Ok(run(&d)?.map(|t| (t, d, Some(note))))
+    }
+
+    /// The equivalent linear ζ at roll amplitude φ_a (deg) and ω0 (rad/s).
+    pub fn zeta(
+        &self,
+        ctx: &Context,
+        amplitude_deg: f64,
+        omega0: f64,
+    ) -> std::result::Result<f64, String> {
+        match self {
+            Self::Ikeda => ikeda_zeta(ctx, amplitude_deg, omega0),
+            Self::File(d) => given_zeta(ctx, d, amplitude_deg, omega0),
+        }
+    }
+
+    /// Whose damping, in a word or two, for the intermediates.
+    pub fn words(&self) -> &'static str {
+        match self {
+            Self::Ikeda => "Ikeda",
+            Self::File(_) => "the ship file's",
+        }
+    }
+}
+
+/// A given damping in words: "ζ = 0.05", "b1 = …, b2 = …".
+fn damping_words(d: &capsize_roll::ship::RollDamping) -> String {
+    match *d {
+        capsize_roll::ship::RollDamping::Zeta { zeta, d2, d3 } if d2 == 0.0 && d3 == 0.0 => {
+            format!("ζ = {zeta}")
+        }
+        capsize_roll::ship::RollDamping::Zeta { zeta, d2, d3 } => {
+            format!("ζ = {zeta}, d2 = {d2}, d3 = {d3}")
+        }
+        capsize_roll::ship::RollDamping::Extinction { a, b_per_deg } => {
+            format!("extinction curve a = {a}, b = {b_per_deg} 1/deg")
+        }
+        capsize_roll::ship::RollDamping::Dimensional { b1, b2 } => {
+            format!("b1 = {b1} N·m·s/rad, b2 = {b2} N·m·s²/rad²")
+        }
+    }
+}
+
+/// The equivalent linear damping ratio ζ of a given roll damping `d` of the
+/// ship of `ctx` at roll amplitude φ_a (deg) and frequency ω0 (rad/s), by
+/// equal energy dissipated per cycle of φ = φ_a·cos ω0t (∫|sin|³ = 8/3 and
+/// ∫sin⁴ = 3π/4 over a period, against π for the linear term):
+///
+/// - `zeta` (scaled, x = φ/φ_v, τ = ω0·t): 2ζ_eq = 2ζ + (8/3π)·d2·a + (3/4)·d3·a²,
+///   a = φ_a/φ_v (φ_v of the ship's restoring curve, only when d2 or d3 ≠ 0);
+/// - `dimensional`: B_eq = b1 + (8/3π)·ω0·φ_a·b2 and ζ = B_eq·ω0/(2·Δ·g·GM)
+///   (as [`ikeda_zeta`]);
+/// - `extinction` Δφ = a·φ_m + b·φ_m² (deg): a linear damping has
+///   Δφ = π·ζ·φ_m per half swing, so ζ_eq = (a + b·φ_a)/π.
+pub fn given_zeta(
+    ctx: &Context,
+    d: &capsize_roll::ship::RollDamping,
+    amplitude_deg: f64,
+    omega0: f64,
+) -> std::result::Result<f64, String> {
+    use capsize_roll::ship::RollDamping as D;
+    use std::f64::consts::PI;
+    let p = &ctx.particulars;
+    let phi_a = amplitude_deg.to_radians();
+    let z = match *d {
+        D::Zeta { zeta, d2, d3 } if d2 == 0.0 && d3 == 0.0 => zeta,
+        D::Zeta { zeta, d2, d3 } => {
+            let phi_v = ctx
+                .ship
+                .restoring(crate::ship::DEFAULT_AXIS)
+                .map_err(|e| {
+                    format!("the file's damping d2, d3 need the restoring curve's φ_v: {e}")
+                })?
+                .curve
+                .phi_v;
+            let a = phi_a / phi_v;
+            zeta + 0.5 * (8.0 / (3.0 * PI) * d2 * a + 0.75 * d3 * a * a)
+        }
+        D::Dimensional { b1, b2 } => {
+            let b_eq = b1 + 8.0 / (3.0 * PI) * omega0 * phi_a * b2;
+            b_eq * omega0 / (2.0 * p.displacement_t * 1e3 * G * p.gm_m)
+        }
+        D::Extinction { a, b_per_deg } => (a + b_per_deg * amplitude_deg) / PI,
+    };
+    Ok(z)
 }
 
 /// Rice's rate of the roll, Gaussian about φ_S with moments `m`, leaving

@@ -71,6 +71,11 @@ pub struct WavesSpec {
     /// false: hydrostatic below the local surface; see
     /// [`capsize_hydro::wave::WaveOptions::smith`]).
     pub smith: bool,
+    /// The safe basin under parametric excitation (`[waves.basin]`; see
+    /// [`super::ParamBasinSpec`]): the defaults of `capsize waves --basin`
+    /// and `Ship.parametric_basin`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub basin: Option<super::ParamBasinSpec>,
 }
 
 impl Default for WavesSpec {
@@ -93,6 +98,7 @@ impl Default for WavesSpec {
             measure_periods: 20,
             panels_per_wavelength: None,
             smith: false,
+            basin: None,
         }
     }
 }
@@ -168,6 +174,9 @@ impl WavesSpec {
                 "heel step (deg)",
                 format!("must give 2 to 3600 steps up to {m} deg, got {d}"),
             ));
+        }
+        if let Some(b) = &self.basin {
+            b.check()?;
         }
         in_range("crest positions", self.crests, 4, 1024)?;
         in_range("chart heights", self.chart_heights, 1, 200)?;

@@ -71,6 +71,8 @@ pub struct WavesArgs {
     /// none, hydrostatic below the local surface).
     #[arg(long)]
     smith: bool,
+    #[command(flatten)]
+    basin: crate::param_basin_cmds::ParamBasinArgs,
 }
 
 impl WavesArgs {
@@ -117,6 +119,9 @@ impl WavesArgs {
         let file = ShipFile::read(&self.ship)?;
         let spec = self.spec(file.waves.clone())?;
         spec.check()?;
+        if self.basin.basin {
+            return self.basin.run(&file, &self.ship, &spec, &self.out);
+        }
         let base = self.ship.parent().unwrap_or(Path::new("."));
         let ship = file.ship(base)?;
         let cancel = cancel_flag();
@@ -217,7 +222,7 @@ fn amplitude_csv(r: &ShipInWave) -> String {
     out
 }
 
-fn heading_words(beta: f64) -> String {
+pub(crate) fn heading_words(beta: f64) -> String {
     let what = if beta == 0.0 {
         " (following sea)"
     } else if beta == 180.0 {

@@ -8,6 +8,7 @@ mod design;
 mod errors;
 mod hydro;
 mod loci;
+mod param_basin;
 mod roll;
 mod seas;
 mod sgisc;

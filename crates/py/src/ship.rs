@@ -649,6 +649,70 @@ impl PyShip {
         Ok(d.into_any())
     }
 
+    /// The safe basin under parametric excitation (`capsize waves --basin`):
+    /// the ship in the regular wave of length `wavelength` (m; default the
+    /// waterline length), height `height` (m; default `steepness` times λ)
+    /// at `heading` (deg), met at `speed` (kn), its initial states over
+    /// `roll` (deg, `[min, max]`, default ±φ_v) × `roll_rate` (deg/s,
+    /// default ±φ_v·ω0) on `nx` × `nv` cells, started at the crest phase
+    /// `crest_phase` (deg) and followed for `cycles` encounter periods
+    /// (`steps` RK4 steps each). The other keywords set the GZ surface as
+    /// for `in_wave`; None keeps the ship file's `[waves]` / `[waves.basin]`
+    /// value, else the default. The dict of param_basin.json with numpy
+    /// arrays `classes` (0 safe, 1 capsized to port, 2 to starboard),
+    /// `capsize_cycle`, `upright` (nv × nx), `roll_deg`, `roll_rate_deg_s`.
+    #[pyo3(signature = (*, height=None, speed=None, crest_phase=None, roll=None, roll_rate=None, nx=None, nv=None, cycles=None, steps=None, steepness=None, wavelength=None, heading=None, axis=None, crests=None, heel_step=None, max_heel=None, panels=None, smith=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn parametric_basin<'py>(
+        &self,
+        py: Python<'py>,
+        height: Option<f64>,
+        speed: Option<f64>,
+        crest_phase: Option<f64>,
+        roll: Option<[f64; 2]>,
+        roll_rate: Option<[f64; 2]>,
+        nx: Option<Count>,
+        nv: Option<Count>,
+        cycles: Option<Count>,
+        steps: Option<Count>,
+        steepness: Option<f64>,
+        wavelength: Option<f64>,
+        heading: Option<f64>,
+        axis: Option<String>,
+        crests: Option<Count>,
+        heel_step: Option<f64>,
+        max_heel: Option<f64>,
+        panels: Option<Count>,
+        smith: Option<bool>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let count = |c: Option<Count>| c.map(|c| c.0);
+        let waves = WavesKw {
+            steepness,
+            wavelength,
+            heading,
+            axis,
+            crests: count(crests),
+            heel_step,
+            max_heel,
+            panels: count(panels),
+            smith,
+            ..WavesKw::default()
+        }
+        .over(self.waves.clone())?;
+        let kw = crate::param_basin::BasinKw {
+            height,
+            speed,
+            crest_phase,
+            roll,
+            roll_rate,
+            nx: count(nx),
+            nv: count(nv),
+            cycles: count(cycles),
+            steps: count(steps),
+        };
+        crate::param_basin::parametric_basin(py, &self.inner, waves, kw)
+    }
+
     /// Warnings on particulars that are implausible together (on the curve
     /// about `axis`, default as for `restoring`).
     #[pyo3(signature = (axis=None))]

@@ -158,6 +158,26 @@ pub fn cells(
     ctx: &Context,
     case: &WeatherCase,
 ) -> Result<std::result::Result<Vec<CellResult>, String>> {
+    Ok(cells_with_damping(ctx, case)?.map(|(c, _, _)| c))
+}
+
+/// [`cells`] with the damping they were computed with and, when it is the
+/// ship file's because the simplified Ikeda method refused the hull, the
+/// note saying so ([`roll_spectrum::LinearDamping::with_fallback`]).
+#[allow(clippy::type_complexity)]
+pub fn cells_with_damping(
+    ctx: &Context,
+    case: &WeatherCase,
+) -> Result<
+    std::result::Result<
+        (
+            Vec<CellResult>,
+            roll_spectrum::LinearDamping,
+            Option<String>,
+        ),
+        String,
+    >,
+> {
     let p = &ctx.particulars;
     let t_phi = match roll_spectrum::roll_period(ctx) {
         Ok(t) => t,
@@ -173,12 +193,18 @@ pub fn cells(
     let lw_per_u2 = case.page.wind.lw1_m * PRESSURE_PER_U2 / case.page.wind.pressure_pa;
     let theta_f = case.flooding_angle_deg.map(f64::to_radians);
     let gm = p.gm_m;
-    ctx.scatter
-        .cells
-        .par_iter()
-        .map(|c| cell(ctx, &grid, &curve, omega0, gm, lw_per_u2, theta_f, c))
-        .collect::<Result<Vec<_>>>()
-        .map(|v| v.into_iter().collect())
+    roll_spectrum::LinearDamping::with_fallback(ctx, |damping| {
+        ctx.scatter
+            .cells
+            .par_iter()
+            .map(|c| {
+                cell(
+                    ctx, &grid, &curve, damping, omega0, gm, lw_per_u2, theta_f, c,
+                )
+            })
+            .collect::<Result<Vec<_>>>()
+            .map(|v| v.into_iter().collect())
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -186,6 +212,7 @@ fn cell(
     ctx: &Context,
     grid: &Grid,
     curve: &Curve,
+    damping: &roll_spectrum::LinearDamping,
     omega0: f64,
     gm: f64,
     lw_per_u2: f64,
@@ -219,7 +246,7 @@ fn cell(
         *a += b;
     }
     let resp = match roll_spectrum::equivalent_response(grid, &s, omega0, |amp| {
-        roll_spectrum::ikeda_zeta(ctx, amp, omega0)
+        damping.zeta(ctx, amp, omega0)
     }) {
         Ok(r) => r,
         Err(reason) => return Ok(Err(reason)),
@@ -337,9 +364,9 @@ pub fn level2(
         Err(r) => return Ok(na(r.clone())),
         Ok(c) => c,
     };
-    let all = match cells(ctx, case)? {
+    let (all, damping, damping_note) = match cells_with_damping(ctx, case)? {
         Err(r) => return Ok(na(r)),
-        Ok(c) if c.is_empty() => return Ok(na("the scatter table has no cells".into())),
+        Ok((c, ..)) if c.is_empty() => return Ok(na("the scatter table has no cells".into())),
         Ok(c) => c,
     };
     // Summed in the table's order, whatever the threads.
@@ -380,12 +407,15 @@ pub fn level2(
                 case.page.wind.pressure_pa
             ),
         ));
-    if let Some(t) = ctx.particulars.roll_period_s {
+    if let Some(note) = &damping_note {
+        l.reason = Some(format!("note: {note}"));
+    } else if let Some(t) = ctx.particulars.roll_period_s {
         let w = roll_spectrum::ikeda_warnings(ctx, 10.0, std::f64::consts::TAU / t);
         if !w.is_empty() {
             l.reason = Some(format!("note: {}", w.join("; ")));
         }
     }
+    let zeta_note = format!("equivalent linear damping ratio ({})", damping.words());
     let mut order: Vec<usize> = (0..all.len()).collect();
     order.sort_by(|&a, &b| (all[b].weight * all[b].c_s).total_cmp(&(all[a].weight * all[a].c_s)));
     for (rank, &i) in order.iter().take(WORST_CELLS).enumerate() {
@@ -437,12 +467,7 @@ pub fn level2(
                 "s",
                 "roll zero-upcrossing period",
             ),
-            (
-                format!("ζ[{n}]"),
-                k.zeta,
-                "",
-                "Ikeda equivalent linear damping ratio",
-            ),
+            (format!("ζ[{n}]"), k.zeta, "", &zeta_note),
             (
                 format!("ν[{n}]"),
                 k.rate_per_s,

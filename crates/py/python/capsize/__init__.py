@@ -80,9 +80,14 @@ def sgisc(path, condition=None):
     ValueError on a bad file or input (a scatter table whose cells do not
     sum to its stated total, a negative speed).
     """
+    return _sgisc_arrays(_capsize._sgisc(str(path), condition))
+
+
+def _sgisc_arrays(r):
+    """``r`` (the nested result of ``_capsize._sgisc``) with ``capsize.sgisc``'s
+    numpy arrays over (condition, mode, level) and per limiting curve."""
     import numpy as np
 
-    r = _capsize._sgisc(str(path), condition)
     n = len(r["conditions"])
     shape = (n, len(SGISC_MODES), 2)
     index = np.full(shape, np.nan)

@@ -65,6 +65,7 @@ __all__ = [
     "gz_sweep",
     "roll_sweeps",
     "parametric_roll_map",
+    "sgisc",
     "run_units",
     "seas",
     "default_realisations_per_task",
@@ -781,3 +782,70 @@ def parametric_roll_map(
         check_versions(client)
     run_units(client, units, on_result)
     return out
+
+
+# ---- second-generation criteria -------------------------------------------
+
+
+def _sgisc_condition_task(version, path, name):
+    _require_version(version)
+    return _timed(lambda: _capsize._sgisc_condition(path, name))
+
+
+def _sgisc_limiting_task(version, path):
+    _require_version(version)
+    return _timed(lambda: _capsize._sgisc_limiting(path))
+
+
+def sgisc(path: Any, condition: Optional[str] = None, client: Any = None) -> Dict[str, Any]:
+    """The second-generation assessment of the ship file at ``path`` (as
+    ``capsize.sgisc``), spread over Dask: one task per loading condition
+    (all five modes at both levels, the Level 2 sea-state sums and the
+    direct assessment of that condition) and, without ``condition``, one
+    for the limiting KG curves. ``client`` None runs the tasks here, in
+    order. The workers read ``path`` (and the files it names) themselves:
+    give a path they can all see.
+
+    Returns exactly what ``capsize.sgisc(path, condition)`` returns (the
+    same nested results, ``unverified`` the conditions' lines each once in
+    their order, and the numpy arrays over (condition, mode, level)),
+    whatever the client and workers."""
+    from .. import _sgisc_arrays
+
+    path = os.fspath(path)
+    version = _version()
+    # Refuses a bad file or condition here, before any task.
+    names = _capsize._sgisc_conditions(path, condition)
+    units = [Unit(_sgisc_condition_task, (version, path, n)) for n in names]
+    if condition is None:
+        units.append(Unit(_sgisc_limiting_task, (version, path)))
+    parts: List[Any] = [None] * len(units)
+
+    def on_result(k: int, payload: Any) -> None:
+        parts[k] = payload
+
+    if client is not None:
+        check_versions(client)
+    run_units(client, units, on_result)
+    conditions = parts[: len(names)]
+    limiting = parts[len(names)] if condition is None else None
+    unverified: List[str] = []
+    for c in conditions:
+        page = c.get("page")
+        if page is None:
+            continue
+        for m in page["modes"]:
+            for key in ("level1", "level2"):
+                for u in m[key]["unverified"]:
+                    if u not in unverified:
+                        unverified.append(u)
+    name, hull_source = _capsize._sgisc_head(path)
+    r = {
+        "name": name,
+        "hull_source": hull_source,
+        "conditions": conditions,
+        "limiting": None if limiting is None else limiting["limiting"],
+        "limiting_note": None if limiting is None else limiting["limiting_note"],
+        "unverified": unverified,
+    }
+    return _sgisc_arrays(r)
