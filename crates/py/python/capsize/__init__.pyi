@@ -238,6 +238,25 @@ class Ship:
         upright_unstable, max_modulus (heights x speeds; NaN/False where the
         crest stands still), speed_ms, omega_e_rad_s, height_m; wavelength_m,
         heading_deg."""
+    def parametric_basin(self, *, height: Optional[float] = None, speed: Optional[float] = None, crest_phase: Optional[float] = None, roll: Optional[tuple[float, float] | list[float]] = None, roll_rate: Optional[tuple[float, float] | list[float]] = None, nx: Optional[int] = None, nv: Optional[int] = None, cycles: Optional[int] = None, steps: Optional[int] = None, steepness: Optional[float] = None, wavelength: Optional[float] = None, heading: Optional[float] = None, axis: Optional[str] = None, crests: Optional[int] = None, heel_step: Optional[float] = None, max_heel: Optional[float] = None, panels: Optional[int] = None, smith: Optional[bool] = None) -> dict[str, Any]:
+        """The safe basin under parametric excitation, as `capsize waves --basin`
+        writes param_basin.json: the ship in the regular wave of length
+        wavelength (m; the waterline length), height (m; steepness times
+        lambda) at heading (deg, 180 head sea), met at speed (kn), its
+        initial roll (deg, [min, max], default +-phi_v) x roll rate (deg/s,
+        default +-phi_v*omega0) on nx x nv cells (101 x 101), each started at
+        the crest phase crest_phase (deg, 0) and followed for cycles
+        encounter periods (16; steps RK4 steps each, 64). The GZ surface is
+        in_wave's (crests, heel_step, max_heel, axis, panels, smith). None
+        keeps the ship file's [waves] / [waves.basin] value, else the
+        default. numpy arrays classes (0 safe, 1 capsized to port, 2 to
+        starboard), capsize_cycle, upright (nv x nx, row 0 the lowest roll
+        rate), roll_deg, roll_rate_deg_s (cell centres); beside them
+        safe_fraction, upright_fraction, encounter_period_s, omega_e_rad_s,
+        natural_period_s (on the passage's mean GM), gm_mean_m, phi_v_deg,
+        upright_unstable (Floquet), the scaled model and basin. Bad input
+        (H < 0, lambda <= 0, a breaking wave, a negative speed, zero cycles)
+        raises ValueError."""
     def warnings(self, axis: Optional[str] = None) -> list[str]:
         """Particulars that are implausible together."""
 

@@ -42,6 +42,10 @@ __all__ = [
     "Ship",
     "_booklet",
     "_sgisc",
+    "_sgisc_conditions",
+    "_sgisc_condition",
+    "_sgisc_limiting",
+    "_sgisc_head",
     "DesignStore",
     "admissible",
     "design_scores",
@@ -66,6 +70,18 @@ def _booklet(path: str | os.PathLike[str]) -> dict[str, Any]:
 
 def _sgisc(path: str | os.PathLike[str], condition: Optional[str] = None) -> dict[str, Any]:
     """The second-generation assessment of a ship file as nested dicts and lists (capsize.sgisc makes numpy arrays)."""
+
+def _sgisc_conditions(path: str | os.PathLike[str], condition: Optional[str] = None) -> list[Optional[str]]:
+    """The conditions _sgisc assesses, in order (None: the file's [loading]); a bad file or condition raises."""
+
+def _sgisc_condition(path: str | os.PathLike[str], name: Optional[str] = None) -> dict[str, Any]:
+    """One entry of _sgisc's conditions: {name, page, error}."""
+
+def _sgisc_limiting(path: str | os.PathLike[str]) -> Optional[dict[str, Any]]:
+    """_sgisc's limiting KG curves as {limiting, limiting_note}; None when the file turns them off."""
+
+def _sgisc_head(path: str | os.PathLike[str]) -> tuple[str, str]:
+    """The ship file's name and hull source."""
 
 def _design_unit(spec: str, rows: Sequence[int], threads: Optional[int] = None) -> list[str]:
     """The store lines of rows `rows` of the design map `spec` (a DesignStore.spec), on `threads` threads."""

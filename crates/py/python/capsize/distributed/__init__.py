@@ -848,4 +848,5 @@ def sgisc(path: Any, condition: Optional[str] = None, client: Any = None) -> Dic
         "limiting_note": None if limiting is None else limiting["limiting_note"],
         "unverified": unverified,
     }
-    return _sgisc_arrays(r)
+    # The key order of the serial result (serde's, sorted).
+    return _sgisc_arrays(dict(sorted(r.items())))

@@ -1,5 +1,6 @@
 """Integrity maps and curves, design maps, GZ sweeps and roll sweeps on a Dask cluster."""
 
+import os
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
@@ -10,6 +11,7 @@ from .. import Hull, Ship
 from ..roll import Model
 
 __all__ = [
+    "sgisc",
     "VersionMismatchError",
     "Unit",
     "connect",
@@ -182,3 +184,12 @@ def parametric_roll_map(ship: Ship, speeds: Sequence[float], heights: Sequence[f
     upright_unstable, max_modulus; omega_e_rad_s [i_wavelength, i_speed]; the
     axes speed_kn, speed_ms, height_m, wavelength_m. Bit for bit the serial
     map whatever the client and tasks."""
+
+
+def sgisc(path: str | os.PathLike[str], condition: Optional[str] = None, client: Any = None) -> Dict[str, Any]:
+    """The second-generation assessment of the ship file at path (as
+    capsize.sgisc) spread over Dask: one task per loading condition (the five
+    modes at both levels, the Level 2 sea-state sums and the direct
+    assessment) and, without condition, one for the limiting KG curves.
+    client None runs the tasks here. The workers read path themselves. The
+    same result as capsize.sgisc(path, condition), to the bit."""
