@@ -67,7 +67,7 @@ pub struct Hull {
     /// Compartments whose buoyancy is lost (damage), with permeability μ.
     lost: Vec<(Hull, f64)>,
     /// The blocks' surface moments for the wave kernel, built on first use.
-    wave_moments: std::sync::OnceLock<Vec<crate::moments::BlockMoments>>,
+    wave_moments: std::sync::OnceLock<crate::moments::WaveBlocks>,
 }
 
 impl std::fmt::Debug for Hull {
@@ -386,15 +386,17 @@ impl Hull {
         total
     }
 
-    /// The blocks' surface moments for the wave kernel (in block order).
-    pub(crate) fn wave_moments(&self) -> &[crate::moments::BlockMoments] {
+    /// The blocks' and their sub-blocks' surface moments for the wave
+    /// kernel (in block order), sub-block boxes padded as the blocks'.
+    pub(crate) fn wave_moments(&self) -> &crate::moments::WaveBlocks {
         self.wave_moments.get_or_init(|| {
-            self.blocks
-                .iter()
-                .map(|b| {
-                    crate::moments::BlockMoments::of(&self.tris[b.start as usize..b.end as usize])
-                })
-                .collect()
+            let pad = 1e-9 * (self.hi - self.lo).norm();
+            crate::moments::WaveBlocks::of(
+                self.blocks
+                    .iter()
+                    .map(|b| &self.tris[b.start as usize..b.end as usize]),
+                pad,
+            )
         })
     }
 

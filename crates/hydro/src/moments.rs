@@ -47,3 +47,64 @@ impl BlockMoments {
         b
     }
 }
+
+/// Triangles per sub-block: the wave kernel's second level, inside a hull
+/// block ([`crate::hull::BLOCK`] triangles) that the local surface may cross.
+pub(crate) const SUB_BLOCK: usize = 16;
+
+/// A run of at most [`SUB_BLOCK`] consecutive triangles of one hull block:
+/// its range within the block, its padded bounding box and its moments.
+#[derive(Debug, Clone)]
+pub(crate) struct SubBlock {
+    pub(crate) start: u32,
+    pub(crate) end: u32,
+    pub(crate) centre: Vec3,
+    pub(crate) half: Vec3,
+    pub(crate) moments: BlockMoments,
+}
+
+/// The wave kernel's two-level hierarchy: each hull block's moments, and
+/// its sub-blocks, so that a block the surface may cross opens only the
+/// sub-blocks it may cross (the triangles the surface passes near are a
+/// thin band, a few per cent of an opened block's).
+#[derive(Debug, Clone)]
+pub(crate) struct WaveBlocks {
+    /// One per hull block, in block order.
+    pub(crate) top: Vec<BlockMoments>,
+    /// The sub-blocks, block after block.
+    pub(crate) sub: Vec<SubBlock>,
+    /// Block k's sub-blocks are `sub[first[k]..first[k + 1]]`.
+    pub(crate) first: Vec<usize>,
+}
+
+impl WaveBlocks {
+    /// The hierarchy over the hull blocks' triangle runs; `pad` widens each
+    /// sub-block's box as the hull pads its blocks' boxes.
+    pub(crate) fn of<'a>(blocks: impl Iterator<Item = &'a [[f64; 9]]>, pad: f64) -> Self {
+        let (mut top, mut sub, mut first) = (vec![], vec![], vec![0]);
+        for tris in blocks {
+            top.push(BlockMoments::of(tris));
+            for (i, ch) in tris.chunks(SUB_BLOCK).enumerate() {
+                let (mut lo, mut hi) =
+                    (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
+                for t in ch {
+                    for j in 0..3 {
+                        let p = Vec3::new(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
+                        lo = lo.inf(&p);
+                        hi = hi.sup(&p);
+                    }
+                }
+                let start = (i * SUB_BLOCK) as u32;
+                sub.push(SubBlock {
+                    start,
+                    end: start + ch.len() as u32,
+                    centre: (lo + hi) / 2.0,
+                    half: (hi - lo) / 2.0 + Vec3::repeat(pad),
+                    moments: BlockMoments::of(ch),
+                });
+            }
+            first.push(sub.len());
+        }
+        Self { top, sub, first }
+    }
+}

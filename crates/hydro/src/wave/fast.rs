@@ -3,7 +3,7 @@
 //! the local surface taken whole from their precomputed moments, and only
 //! the triangles the surface crosses split at the strips.
 
-use super::submerged::{Local, PiecewiseSurface, Poly, split};
+use super::submerged::{Local, PiecewiseSurface, Poly, split_into};
 use crate::hull::Hull;
 use crate::math::Vec3;
 use crate::moments::BlockMoments;
@@ -197,21 +197,23 @@ impl Local {
         let (gm, _, xm, ym) = at(&m);
         let (gq, tq, xq, yq) = at(q);
         let dt = tq - tp;
-        let simpson = |f: &dyn Fn(usize) -> f64| (f(0) + 4.0 * f(1) + f(2)) / 6.0;
+        fn simpson(f: impl Fn(usize) -> f64) -> f64 {
+            (f(0) + 4.0 * f(1) + f(2)) / 6.0
+        }
         let g = [gp, gm, gq];
-        s.iz[0] += dt * simpson(&|i| g[i][0]);
-        s.iz[1] += dt * simpson(&|i| g[i][1]);
-        s.iz[2] += dt * simpson(&|i| g[i][2]);
-        s.iz[3] += dt * simpson(&|i| g[i][3]);
+        s.iz[0] += dt * simpson(|i| g[i][0]);
+        s.iz[1] += dt * simpson(|i| g[i][1]);
+        s.iz[2] += dt * simpson(|i| g[i][2]);
+        s.iz[3] += dt * simpson(|i| g[i][3]);
         let dy = yq - yp;
         let xs = [xp, xm, xq];
         let ys = [yp, ym, yq];
         s.wp[0] += dy * 0.5 * (xp + xq);
-        s.wp[1] += dy * simpson(&|i| xs[i] * xs[i] / 2.0);
-        s.wp[2] += dy * simpson(&|i| xs[i] * ys[i]);
-        s.wp[3] += dy * simpson(&|i| xs[i] * xs[i] * xs[i] / 3.0);
-        s.wp[4] += dy * simpson(&|i| xs[i] * xs[i] * ys[i] / 2.0);
-        s.wp[5] += dy * simpson(&|i| xs[i] * ys[i] * ys[i]);
+        s.wp[1] += dy * simpson(|i| xs[i] * xs[i] / 2.0);
+        s.wp[2] += dy * simpson(|i| xs[i] * ys[i]);
+        s.wp[3] += dy * simpson(|i| xs[i] * xs[i] * xs[i] / 3.0);
+        s.wp[4] += dy * simpson(|i| xs[i] * xs[i] * ys[i] / 2.0);
+        s.wp[5] += dy * simpson(|i| xs[i] * ys[i] * ys[i]);
         for (x, y) in [(xp, yp), (xq, yq)] {
             s.x_range = [s.x_range[0].min(x), s.x_range[1].max(x)];
             s.y_range = [s.y_range[0].min(y), s.y_range[1].max(y)];
@@ -230,7 +232,8 @@ impl Local {
         let sigma = (self.zeta[j + 1] - zj) / self.ds;
         let m = self.n - self.w * sigma;
         let q = self.c + zj - sigma * sj;
-        let (wet, dry, cuts) = split(poly, |p| m.dot(p) - q);
+        let (mut wet, mut dry) = (Poly::empty(), Poly::empty());
+        let cuts = split_into(poly, |p| m.dot(p) - q, &mut wet, &mut dry);
         if dry.len >= 3 {
             s.dry_pieces += 1;
         }

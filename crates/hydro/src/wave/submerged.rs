@@ -184,10 +184,25 @@ impl Poly {
 #[inline(always)]
 pub(super) fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Option<Vec3>; 2]) {
     let (mut neg, mut pos) = (Poly::empty(), Poly::empty());
+    let cuts = split_into(poly, f, &mut neg, &mut pos);
+    (neg, pos, cuts)
+}
+
+/// [`split`] into the caller's polygons `neg` and `pos` (emptied first),
+/// so that the hot loops move no polygons around.
+#[inline(always)]
+pub(super) fn split_into(
+    poly: &Poly,
+    f: impl Fn(&Vec3) -> f64,
+    neg: &mut Poly,
+    pos: &mut Poly,
+) -> [Option<Vec3>; 2] {
+    neg.len = 0;
+    pos.len = 0;
     let mut cuts = [None, None];
     let vals: [f64; 8] = std::array::from_fn(|i| if i < poly.len { f(&poly.p[i]) } else { 0.0 });
     for i in 0..poly.len {
-        let j = (i + 1) % poly.len;
+        let j = if i + 1 == poly.len { 0 } else { i + 1 };
         let (a, b, fa, fb) = (poly.p[i], poly.p[j], vals[i], vals[j]);
         if fa < 0.0 {
             neg.push(a);
@@ -205,7 +220,7 @@ pub(super) fn split(poly: &Poly, f: impl Fn(&Vec3) -> f64) -> (Poly, Poly, [Opti
             cuts[usize::from(fa >= 0.0)] = Some(x);
         }
     }
-    (neg, pos, cuts)
+    cuts
 }
 
 /// The surface prepared for the kernel, hull-local.
@@ -405,17 +420,19 @@ impl Local {
         (j0, j1): (usize, usize),
         mut f: impl FnMut(&Poly, usize),
     ) {
-        let mut rest = Poly::empty();
-        rest.push(a);
-        rest.push(b);
-        rest.push(c);
+        let (mut p, mut q, mut left) = (Poly::empty(), Poly::empty(), Poly::empty());
+        p.push(a);
+        p.push(b);
+        p.push(c);
+        // The rest to the right, and the buffer its next right part goes to.
+        let (mut rest, mut next) = (&mut p, &mut q);
         for j in j0..j1 {
             let sb = self.s0 + self.ds * (j + 1) as f64;
-            let (left, right, _) = split(&rest, |p| self.w.dot(p) - sb);
+            split_into(rest, |p| self.w.dot(p) - sb, &mut left, next);
             f(&left, j);
-            rest = right;
+            std::mem::swap(&mut rest, &mut next);
         }
-        f(&rest, j1);
+        f(rest, j1);
     }
 }
 
@@ -460,6 +477,14 @@ pub(crate) fn s_range(hull: &Hull, w: &Vec3) -> (f64, f64) {
     let (mid, half) = ((lo + hi) / 2.0, (hi - lo) / 2.0);
     let r = w.abs().dot(&half);
     (w.dot(&mid) - r, w.dot(&mid) + r)
+}
+
+/// Where a box of triangles lies against the local surface; a crossed one
+/// carries the surface's range (lowest, highest node) over its strips.
+enum Side {
+    Dry,
+    Wet,
+    Crossed(f64, f64),
 }
 
 /// What both kernels deliver, hull-local.
@@ -511,24 +536,42 @@ impl Hull {
         }
         let moments = self.wave_moments();
         let (an, aw) = (l.n.abs(), l.w.abs());
+        // A box (centre, half extents) against the local surface: wholly
+        // above it (dry), wholly below it (wet), or crossed, with the
+        // surface's range over the box's strips.
+        let classify = |centre: &Vec3, half: &Vec3| {
+            let mid = l.n.dot(centre) - l.c;
+            let reach = an.dot(half);
+            if mid - reach >= l.zmax {
+                return Side::Dry;
+            }
+            let (sm, sr) = (l.w.dot(centre), aw.dot(half));
+            let (zlo, zhi) = l.range(l.strip(sm - sr), l.strip(sm + sr));
+            if mid - reach >= zhi {
+                Side::Dry
+            } else if mid + reach < zlo {
+                Side::Wet
+            } else {
+                Side::Crossed(zlo, zhi)
+            }
+        };
         let s = self.fold_blocks(
             FastSums::zero,
-            |s, k, tris, centre, half| {
-                let mid = l.n.dot(centre) - l.c;
-                let reach = an.dot(half);
-                if mid - reach >= l.zmax {
-                    s.dry_pieces += tris.len() as u64;
-                    return;
-                }
-                let (sm, sr) = (l.w.dot(centre), aw.dot(half));
-                let (zlo, zhi) = l.range(l.strip(sm - sr), l.strip(sm + sr));
-                if mid - reach >= zhi {
-                    s.dry_pieces += tris.len() as u64;
-                } else if mid + reach < zlo {
-                    l.add_block(&moments[k], s);
-                } else {
-                    for t in tris {
-                        l.fast_triangle(t, (zlo, zhi), s);
+            |s, k, tris, centre, half| match classify(centre, half) {
+                Side::Dry => s.dry_pieces += tris.len() as u64,
+                Side::Wet => l.add_block(&moments.top[k], s),
+                Side::Crossed(..) => {
+                    for b in &moments.sub[moments.first[k]..moments.first[k + 1]] {
+                        let run = &tris[b.start as usize..b.end as usize];
+                        match classify(&b.centre, &b.half) {
+                            Side::Dry => s.dry_pieces += run.len() as u64,
+                            Side::Wet => l.add_block(&b.moments, s),
+                            Side::Crossed(zlo, zhi) => {
+                                for t in run {
+                                    l.fast_triangle(t, (zlo, zhi), s);
+                                }
+                            }
+                        }
                     }
                 }
             },
