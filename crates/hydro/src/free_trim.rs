@@ -373,8 +373,19 @@ impl Hull {
         Ok(None)
     }
 
-    /// One Krylov–Dargnies step from the balanced state `b` at heel η0 to η1:
-    /// `None` when the corrector does not converge (the caller falls back).
+    /// One Krylov–Dargnies step from the balanced state `b` at heel η0 to η1,
+    /// predicted at `guess` (τ, c) when given, else by the tangent: `None`
+    /// when the corrector does not converge (the caller falls back).
+    ///
+    /// The corrector's Jacobian is the analytic one plus `learned`, a
+    /// secant correction carried from step to step: in a wave the analytic
+    /// Jacobian leaves out the wave slope's part (dV/dτ and dl_e/dτ see the
+    /// surface turn with n), which makes the corrector converge only
+    /// linearly. Each corrector step whose residuals stand well above the
+    /// tolerances updates it by Broyden's rule, J·Δx = ΔF after the update,
+    /// in the variables (c, τ·√A_WL) (both lengths). In calm water the
+    /// analytic Jacobian is exact and the correction stays second order.
+    #[allow(clippy::too_many_arguments)]
     fn krylov_step(
         &self,
         water: &dyn Water,
@@ -383,6 +394,8 @@ impl Hull {
         eta0: f64,
         b: &Balanced,
         eta1: f64,
+        guess: Option<(f64, f64)>,
+        learned: &mut [[f64; 2]; 2],
     ) -> Result<Option<Balanced>> {
         // ∂n/∂η and ∂e/∂η of the closed-form frame, by central differences.
         let h = 1e-6;
@@ -397,9 +410,13 @@ impl Hull {
             return Ok(None);
         }
         // Predictor: the trim rate keeping l_e = 0, and the plane through F.
-        let mut tau = b.tau - dle_eta / b.dle * (eta1 - eta0);
-        let mut c = b.sub.cof.dot(&o.frame(eta1, tau).n);
+        let (mut tau, mut c) = guess.unwrap_or_else(|| {
+            let tau = b.tau - dle_eta / b.dle * (eta1 - eta0);
+            (tau, b.sub.cof.dot(&o.frame(eta1, tau).n))
+        });
         let vtol = crate::displacement::VOLUME_RTOL * self.volume();
+        // (c, τ) and the residuals (V − V0, l_e) of the last step to learn from.
+        let mut last: Option<([f64; 2], [f64; 2])> = None;
         for _ in 0..8 {
             let f = o.frame(eta1, tau);
             let sub = water.at_plane(self, &Waterplane { n: f.n, c })?;
@@ -430,6 +447,31 @@ impl Hull {
             let db_t =
                 (-(inertia * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume + t * f.dn;
             let le_t = f.de.dot(&r) + f.e.dot(&db_t);
+            let (x, fx) = ([c, tau], [dv, le]);
+            let mut jac = [[v_c, v_t], [le_c, le_t]];
+            for i in 0..2 {
+                for j in 0..2 {
+                    jac[i][j] += learned[i][j];
+                }
+            }
+            if let Some((x0, f0)) = last {
+                // Broyden: J += (ΔF − J·Δx)·(S²Δx)ᵀ / (Δxᵀ·S²·Δx), S = diag(1, √A_WL).
+                let dx = [x[0] - x0[0], x[1] - x0[1]];
+                let w = [dx[0], dx[1] * a];
+                let den = dx[0] * w[0] + dx[1] * w[1];
+                if den > 0.0 && den.is_finite() {
+                    for i in 0..2 {
+                        let res = (fx[i] - f0[i]) - (jac[i][0] * dx[0] + jac[i][1] * dx[1]);
+                        for j in 0..2 {
+                            learned[i][j] += res * w[j] / den;
+                            jac[i][j] += res * w[j] / den;
+                        }
+                    }
+                }
+            }
+            // Learn only from residuals well above round-off.
+            last = (dv.abs() > 1e3 * vtol || le.abs() > 1e3 * BALANCE_TOL).then_some((x, fx));
+            let [[v_c, v_t], [le_c, le_t]] = jac;
             let det = v_c * le_t - v_t * le_c;
             if det == 0.0 || !det.is_finite() {
                 return Ok(None);
@@ -606,28 +648,45 @@ impl Hull {
             let mut tau = tau_start;
             let mut c_guess = None;
             let mut prev: Option<(f64, Balanced)> = None;
+            // The run's last balanced (η, τ, c), for the stepper's predictor.
+            let mut trail: Vec<(f64, f64, f64)> = vec![];
+            // The corrector's learned Jacobian correction (see krylov_step).
+            let mut learned = [[0.0; 2]; 2];
             for i in run {
                 let eta = heels_deg[i].to_radians();
                 if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
-                    && let Some(s) = self.krylov_step(water, load, o, *eta0, b, eta)?
+                    && let Some(s) = self.krylov_step(
+                        water,
+                        load,
+                        o,
+                        *eta0,
+                        b,
+                        eta,
+                        extrapolate(&trail, eta),
+                        &mut learned,
+                    )?
                 {
                     let hl = Self::longitudinal_metacentric_height(&s);
                     if hl.is_none_or(|h| h > -NEUTRAL_HL) {
                         points[i] = Some(self.point(heels_deg[i], &s, true, hl));
                         tau = s.tau;
                         c_guess = Some(s.sub.plane.c);
+                        trail.push((eta, s.tau, s.sub.plane.c));
                         prev = Some((eta, s));
                         continue;
                     }
                 }
                 let (p, next) = self.balance_point_in(water, load, o, eta, tau, c_guess)?;
                 prev = None;
+                trail.clear();
+                learned = [[0.0; 2]; 2];
                 if solver == Solver::Krylov
                     && p.balanced
                     && o.axis != Axis::Fixed
                     && let Some((t, c)) = next
                 {
                     prev = Some((eta, self.state_in(water, load, o, eta, t, Some(c))?));
+                    trail.push((eta, t, c));
                 }
                 if let Some((t, c)) = next {
                     tau = t;
@@ -822,6 +881,32 @@ impl Hull {
 }
 
 /// A point where the hull does not balance, with the smallest |l_e| seen.
+/// The stepper's predictor (τ, c) at heel η: the Lagrange polynomial
+/// through the run's last [`TRAIL`] balanced (η, τ, c) (the cubic, which
+/// errs by O(Δη⁴) where the tangent errs by O(Δη²)); `None` with fewer
+/// than three or a repeated heel.
+fn extrapolate(trail: &[(f64, f64, f64)], eta: f64) -> Option<(f64, f64)> {
+    let pts = &trail[trail.len().saturating_sub(TRAIL)..];
+    if pts.len() < 3 {
+        return None;
+    }
+    let (mut tau, mut c) = (0.0, 0.0);
+    for (i, p) in pts.iter().enumerate() {
+        let l: f64 = pts
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != i)
+            .map(|(_, q)| (eta - q.0) / (p.0 - q.0))
+            .product();
+        tau += l * p.1;
+        c += l * p.2;
+    }
+    (tau.is_finite() && c.is_finite()).then_some((tau, c))
+}
+
+/// The balanced heels the stepper's predictor extrapolates from.
+const TRAIL: usize = 4;
+
 fn unbalanced(heel_deg: f64, le: f64) -> FreeTrimPoint {
     FreeTrimPoint {
         heel_deg,

@@ -181,3 +181,31 @@ fn gz_surface_is_bitwise_the_same_on_one_and_two_threads() {
     // The surface varies with the crest (the check above could fail).
     assert!((one.gz_m[3] - one.gz_m[2 * heels.len() + 3]).abs() > 1e-3);
 }
+
+/// In calm water the stepper's analytic Jacobian is exact, and its learned
+/// secant correction and extrapolated predictor leave it on Newton's curve:
+/// the two solvers agree to 1e-9 m over 0°..90° in 1° steps.
+#[test]
+fn krylov_stepper_matches_newton_in_calm_water() {
+    let hull = wigley([60, 12, 6]);
+    let load = Loading::from_volume(2600.0, Vec3::new(0.0, 0.0, 4.0)).unwrap();
+    let heels: Vec<f64> = (0..=90).map(f64::from).collect();
+    let newton = hull.gz_free_trim(&load, &heels, &y_axis()).unwrap();
+    let krylov = hull
+        .gz_free_trim_with(
+            &load,
+            &heels,
+            &y_axis(),
+            capsize_hydro::free_trim::Solver::Krylov,
+        )
+        .unwrap();
+    for (p, q) in newton.points.iter().zip(&krylov.points) {
+        assert!(p.balanced && q.balanced, "{}", p.heel_deg);
+        assert!(
+            (p.gz_m.unwrap() - q.gz_m.unwrap()).abs() < 1e-9,
+            "{}",
+            p.heel_deg
+        );
+        assert!((p.trim_deg.unwrap() - q.trim_deg.unwrap()).abs() < 1e-7);
+    }
+}
