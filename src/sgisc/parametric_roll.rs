@@ -273,7 +273,12 @@ pub(crate) fn wave_surface(
             &crests,
             &orientation(),
             &wave,
-            &WaveOptions::default(),
+            // Krylov–Dargnies stepping along the heels: the same balance
+            // residuals as Newton's, in a fraction of the wave surfaces.
+            &WaveOptions {
+                solver: capsize_hydro::free_trim::Solver::Krylov,
+                ..WaveOptions::default()
+            },
         ) {
             Err(HydroError::Unbalanced { from_deg, .. }) if from_deg.abs() > 20.0 => {
                 heel.retain(|h| h.abs() < from_deg.abs());
