@@ -108,28 +108,45 @@ impl Hull {
             let mut tau = tau_start;
             let mut c_guess = None;
             let mut prev: Option<(f64, Balanced)> = None;
+            // The run's last balanced (η, τ, c), for the stepper's predictor.
+            let mut trail: Vec<(f64, f64, f64)> = vec![];
+            // The corrector's learned Jacobian correction (see krylov_step).
+            let mut learned = [[0.0; 2]; 2];
             for i in run {
                 let eta = heels_deg[i].to_radians();
                 if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
-                    && let Some(s) = self.krylov_step(water, load, o, *eta0, b, eta)?
+                    && let Some(s) = self.krylov_step(
+                        water,
+                        load,
+                        o,
+                        *eta0,
+                        b,
+                        eta,
+                        extrapolate(&trail, eta),
+                        &mut learned,
+                    )?
                 {
                     let hl = Self::longitudinal_metacentric_height(&s);
                     if hl.is_none_or(|h| h > -NEUTRAL_HL) {
                         points[i] = Some(self.point(heels_deg[i], &s, true, hl));
                         tau = s.tau;
                         c_guess = Some(s.sub.plane.c);
+                        trail.push((eta, s.tau, s.sub.plane.c));
                         prev = Some((eta, s));
                         continue;
                     }
                 }
                 let (p, next) = self.balance_point_in(water, load, o, eta, tau, c_guess)?;
                 prev = None;
+                trail.clear();
+                learned = [[0.0; 2]; 2];
                 if solver == Solver::Krylov
                     && p.balanced
                     && o.axis != Axis::Fixed
                     && let Some((t, c)) = next
                 {
                     prev = Some((eta, self.state_in(water, load, o, eta, t, Some(c))?));
+                    trail.push((eta, t, c));
                 }
                 if let Some((t, c)) = next {
                     tau = t;
@@ -322,6 +339,32 @@ impl Hull {
         }
     }
 }
+
+/// The stepper's predictor (τ, c) at heel η: the Lagrange polynomial
+/// through the run's last [`TRAIL`] balanced (η, τ, c) (the cubic, which
+/// errs by O(Δη⁴) where the tangent errs by O(Δη²)); `None` with fewer
+/// than three or a repeated heel.
+fn extrapolate(trail: &[(f64, f64, f64)], eta: f64) -> Option<(f64, f64)> {
+    let pts = &trail[trail.len().saturating_sub(TRAIL)..];
+    if pts.len() < 3 {
+        return None;
+    }
+    let (mut tau, mut c) = (0.0, 0.0);
+    for (i, p) in pts.iter().enumerate() {
+        let l: f64 = pts
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != i)
+            .map(|(_, q)| (eta - q.0) / (p.0 - q.0))
+            .product();
+        tau += l * p.1;
+        c += l * p.2;
+    }
+    (tau.is_finite() && c.is_finite()).then_some((tau, c))
+}
+
+/// The balanced heels the stepper's predictor extrapolates from.
+const TRAIL: usize = 4;
 
 /// A point where the hull does not balance, with the smallest |l_e| seen.
 fn unbalanced(heel_deg: f64, le: f64) -> FreeTrimPoint {
