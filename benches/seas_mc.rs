@@ -12,11 +12,29 @@
 //! simulated ship-seconds (transient included, the work done), so
 //! elements/s ÷ 3600 is ship-hours per second; "one_core" runs in a
 //! one-thread rayon pool.
+//!
+//! Each case runs with both syntheses of the excitation: `phasors` (200
+//! rotating phasors summed per half step, the exact reference) and `fft`
+//! (one inverse real FFT record per realisation on the half-step grid,
+//! frequencies rounded to the record's grid; `capsize_roll::seas::synthesis`).
+//!
+//! **The 120 m ship**: the trial ship (`examples/trial/ship.toml`'s hull,
+//! `trial:L=120,B=20,D=12,R=2`) at 12 000 t and KG 8.0 m, its GZ curve
+//! from `capsize gz trial:L=120,B=20,D=12,R=2 --mass 12000 --kg 8.0
+//! --heels 0:90:5 --csv` (free trim; GM 0.47 m from the curve's slope,
+//! φ_v = 60.7°), as the roll crate's tabulated restoring (the root's
+//! `Ship` would rebuild the hull in the bench); roll inertia from the
+//! ship file's k_xx = 8 m with 15% added, so ω0 = √(g·GM/(1.15·k_xx²)) ≈
+//! 0.25 rad/s (T_φ ≈ 25 s), ζ = 0.05; JONSWAP Hs = 2 m, Tp = 12 s,
+//! γ = 3.3, r = 1; the same 200 components, 40 steps per natural period,
+//! 20 + 500 periods and 64 realisations (no capsize, asserted).
 
 use capsize::roll::Model;
+use capsize::roll::model::{Damping, Forcing, Restoring, TabulatedGz};
 use capsize::roll::seas::monte_carlo;
 use capsize::roll::seas::{
     ForcingSpectrum, MonteCarloOptions, RealisationOptions, SeaSpectrum, SlopeCoefficient,
+    Synthesis,
 };
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::f64::consts::TAU;
@@ -28,45 +46,113 @@ const PERIODS: f64 = 500.0;
 const TRANSIENT: f64 = 20.0;
 const T_PHI_S: f64 = 10.0;
 
-fn seas_mc(c: &mut Criterion) {
-    let model = Model::escape(0.05, 0.0, 1.0).expect("valid model");
+/// The trial ship's GZ (m) at 0, 5, …, 90° (see the module doc).
+const TRIAL_GZ_M: [f64; 19] = [
+    0.0, 0.040993, 0.091833, 0.162443, 0.262821, 0.402228, 0.577999, 0.718013, 0.748096, 0.669158,
+    0.508731, 0.292021, 0.036604, -0.244858, -0.542731, -0.849285, -1.158004, -1.463147, -1.759538,
+];
+
+/// One case: a model, its forcing spectrum and its natural period (s).
+struct Case {
+    name: &'static str,
+    model: Model,
+    forcing: ForcingSpectrum,
+    t_phi_s: f64,
+}
+
+fn cases() -> Vec<Case> {
+    let escape = Model::escape(0.05, 0.0, 1.0).expect("valid model");
     let sea = SeaSpectrum::jonswap(1.5, 10.0, 3.3).expect("valid sea");
     let fs = ForcingSpectrum::from_sea(sea, TAU / T_PHI_S, 0.8, SlopeCoefficient::Constant(1.0))
         .expect("valid forcing");
-    let band = fs.default_band().expect("band");
-    let ro = RealisationOptions::new(200, band).expect("valid options");
-    let mut opts = MonteCarloOptions::new(ro, REALISATIONS, PERIODS);
-    opts.transient_periods = TRANSIENT;
-    opts.omega0_rad_s = Some(TAU / T_PHI_S);
-    let ship_seconds = (REALISATIONS as f64 * (PERIODS + TRANSIENT) * T_PHI_S) as u64;
-    let mut group =
-        c.benchmark_group("seas_mc_escape_200_components_40_steps (elements = ship-seconds)");
-    group
-        .sample_size(10)
-        .measurement_time(Duration::from_secs(8))
-        .warm_up_time(Duration::from_secs(1));
-    group.throughput(Throughput::Elements(ship_seconds));
-    for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("pool");
-        let name = if threads == 1 {
-            "one_core"
-        } else {
-            "two_cores"
-        };
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                let r = pool
-                    .install(|| monte_carlo::run(&model, &fs, &opts, None, None))
-                    .expect("runs");
-                assert_eq!(r.capsize.count + r.transient_capsizes as u64, 0);
-                black_box(r.variance.value)
-            })
-        });
+    let heel: Vec<f64> = (0..19).map(|k| 5.0 * k as f64).collect();
+    let gm = TRIAL_GZ_M[1] / 5f64.to_radians();
+    let gz = TabulatedGz::from_gz(&heel, &TRIAL_GZ_M, gm).expect("valid GZ");
+    let phi_v = gz.phi_v;
+    let ship = Model::new(
+        Restoring::Tabulated(gz),
+        Damping::from_ratio(0.05, 0.0, 0.0),
+        0.0,
+        Forcing {
+            f: 0.0,
+            omega: 1.0,
+            psi0: 0.0,
+        },
+    )
+    .expect("valid ship model");
+    let omega0 = (9.80665 * gm / (1.15 * 8.0 * 8.0)).sqrt();
+    let ship_sea = SeaSpectrum::jonswap(2.0, 12.0, 3.3).expect("valid sea");
+    let ship_fs =
+        ForcingSpectrum::from_sea(ship_sea, omega0, phi_v, SlopeCoefficient::Constant(1.0))
+            .expect("valid forcing");
+    vec![
+        Case {
+            name: "escape",
+            model: escape,
+            forcing: fs,
+            t_phi_s: T_PHI_S,
+        },
+        Case {
+            name: "ship120",
+            model: ship,
+            forcing: ship_fs,
+            t_phi_s: TAU / omega0,
+        },
+    ]
+}
+
+fn seas_mc(c: &mut Criterion) {
+    for case in cases() {
+        let band = case.forcing.default_band().expect("band");
+        let ro = RealisationOptions::new(200, band).expect("valid options");
+        let ship_seconds = (REALISATIONS as f64 * (PERIODS + TRANSIENT) * case.t_phi_s) as u64;
+        let mut group = c.benchmark_group(format!(
+            "seas_mc_{}_200_components_40_steps (elements = ship-seconds)",
+            case.name
+        ));
+        group
+            .sample_size(10)
+            .measurement_time(Duration::from_secs(6))
+            .warm_up_time(Duration::from_secs(1));
+        group.throughput(Throughput::Elements(ship_seconds));
+        for synthesis in [Synthesis::Phasors, Synthesis::Fft] {
+            let mut opts = MonteCarloOptions::new(ro, REALISATIONS, PERIODS);
+            opts.transient_periods = TRANSIENT;
+            opts.omega0_rad_s = Some(TAU / case.t_phi_s);
+            opts.synthesis = synthesis;
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .expect("pool");
+                let name = format!(
+                    "{}_{}",
+                    if synthesis == Synthesis::Fft {
+                        "fft"
+                    } else {
+                        "phasors"
+                    },
+                    if threads == 1 {
+                        "one_core"
+                    } else {
+                        "two_cores"
+                    }
+                );
+                group.bench_function(name, |b| {
+                    b.iter(|| {
+                        let r = pool
+                            .install(|| {
+                                monte_carlo::run(&case.model, &case.forcing, &opts, None, None)
+                            })
+                            .expect("runs");
+                        assert_eq!(r.capsize.count + r.transient_capsizes as u64, 0);
+                        black_box(r.variance.value)
+                    })
+                });
+            }
+        }
+        group.finish();
     }
-    group.finish();
 }
 
 criterion_group!(benches, seas_mc);

@@ -25,9 +25,20 @@
 //! for a P linear in ϑ this is the delta-method interval ±1.96·√(∇Pᵀ C ∇P);
 //! it also gives a sensible upper bound when x lies beyond the fitted
 //! endpoint u − σ/ξ (ξ < 0), where the estimate is 0.
+//!
+//! **The profile-likelihood interval** of a tail probability p = P(X > x |
+//! X > u), z = x − u > 0 ([`GpdFit::tail_profile_interval`]): p fixes the
+//! scale for each shape, p = (1 + ξz/σ)^(−1/ξ) ⟺ σ(ξ; p) = ξ·z/(e^(ξL) − 1)
+//! with L = −ln p > 0 (σ = z/L at ξ = 0; σ > 0 for every ξ since e^(ξL) − 1
+//! has the sign of ξ), so the profile is ℓ_p(p) = max_ξ ℓ(ξ, σ(ξ; p)) over
+//! ξ ∈ [−1, 5], and the interval is {p : 2(ℓ̂ − ℓ_p(p)) ≤ χ²₁(c)} (Wilks;
+//! c the level), its ends found by bisection in ln p on each side of p̂.
+//! Unlike the Wald ellipse it follows the likelihood's skew far out in the
+//! tail (where ln p, not p, is near-linear in (ξ, σ)); its lower end is 0
+//! when even p = 1e-300 is not rejected, its upper end 1 when p → 1 is not.
 
 use crate::error::{Result, RollError, finite};
-use crate::numerics::minimise_scanned;
+use crate::numerics::{bisect, minimise_scanned};
 use serde::Serialize;
 
 /// The fewest exceedances a fit accepts.
@@ -268,6 +279,100 @@ impl GpdFit {
     }
 }
 
+/// The smallest ln p the profile interval searches (p = e^(−690) ≈ 1e-300).
+const LN_P_MIN: f64 = -690.0;
+
+/// The profile log-likelihood ℓ_p at ln p = `lnp` < 0 of a tail
+/// probability at excess `z` > 0 (see the module doc).
+fn profile_tail(y: &[f64], z: f64, lnp: f64) -> Result<f64> {
+    let l = -lnp;
+    let sigma_of = |xi: f64| {
+        if xi == 0.0 {
+            z / l
+        } else {
+            xi * z / (xi * l).exp_m1()
+        }
+    };
+    let (_, v) = minimise_scanned(
+        |xi| {
+            let v = log_likelihood(xi, sigma_of(xi), y);
+            Ok(if v.is_finite() { -v } else { f64::INFINITY })
+        },
+        -1.0,
+        5.0,
+        120,
+    )?;
+    Ok(-v)
+}
+
+/// The χ²₁ quantile at level c: z((1 + c)/2)².
+fn chi2_1(level: f64) -> Result<f64> {
+    use statrs::distribution::{ContinuousCDF, Normal};
+    if !(level > 0.0 && level < 1.0) {
+        return Err(RollError::InvalidParameter {
+            name: "confidence level",
+            reason: format!("must be in (0, 1), got {level}"),
+        });
+    }
+    let n = Normal::new(0.0, 1.0).map_err(|e| RollError::InvalidParameter {
+        name: "normal",
+        reason: e.to_string(),
+    })?;
+    let q = n.inverse_cdf(0.5 * (1.0 + level));
+    Ok(q * q)
+}
+
+impl GpdFit {
+    /// The profile-likelihood interval at confidence `level` of
+    /// [`Self::tail_probability`]`(x)`, x > u (see the module doc); `data`
+    /// is what the fit was made from (its values above the threshold are
+    /// the excesses). At x ≤ u the probability is 1 and so is the interval.
+    pub fn tail_profile_interval(&self, data: &[f64], x: f64, level: f64) -> Result<(f64, f64)> {
+        finite("x", x)?;
+        let crit = chi2_1(level)?;
+        let u = self.threshold;
+        let z = x - u;
+        if z <= 0.0 {
+            return Ok((1.0, 1.0));
+        }
+        let y: Vec<f64> = data.iter().filter(|&&v| v > u).map(|&v| v - u).collect();
+        check_excesses(&y)?;
+        let p_hat = self.tail_probability(x)?;
+        let ln_hat = if p_hat > 0.0 {
+            p_hat.ln().max(LN_P_MIN)
+        } else {
+            LN_P_MIN
+        };
+        let l_hat = self.log_likelihood.max(profile_tail(&y, z, ln_hat)?);
+        let mut failed = None;
+        let mut dev = |lnp: f64| match profile_tail(&y, z, lnp) {
+            Ok(l) => 2.0 * (l_hat - l),
+            Err(e) => {
+                failed = Some(e);
+                f64::INFINITY
+            }
+        };
+        // ln p just below 0 (p = 1 − 1e-12).
+        let top = -1e-12;
+        let hi = if dev(top) <= crit {
+            1.0
+        } else {
+            let (_, b) = bisect(|lp| dev(lp) <= crit, ln_hat, top, 40);
+            b.exp()
+        };
+        let lo = if p_hat == 0.0 || dev(LN_P_MIN) <= crit {
+            0.0
+        } else {
+            let (_, b) = bisect(|lp| dev(lp) <= crit, ln_hat, LN_P_MIN, 40);
+            b.exp()
+        };
+        match failed {
+            Some(e) => Err(e),
+            None => Ok((lo.min(p_hat), hi.max(p_hat))),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -396,6 +501,49 @@ mod tests {
     }
 
     #[test]
+    fn profile_intervals_cover_far_tail_probabilities() {
+        // 200 samples of 150 excesses of GPD(0.1, 1) and a tail
+        // probability far beyond the data, p = P(Y > 15) ≈ 1.2e-4 (the
+        // largest of 150 draws is near the 1/150 quantile): the 95%
+        // profile interval covers it in 90–99% of samples, and its ends
+        // are those where the deviance is χ²₁ (checked on one sample).
+        let (xi, sigma, z) = (0.1, 1.0, 15.0);
+        let p_true = log_tail(xi, sigma, z).exp();
+        let reps = 200;
+        let covered: usize = (0..reps)
+            .map(|r| {
+                let y = draws(xi, sigma, 150, 7000 + r);
+                let f = GpdFit::fit_excesses(&y, 0.0).unwrap();
+                let (lo, hi) = f.tail_profile_interval(&y, z, 0.95).unwrap();
+                assert!(lo <= f.tail_probability(z).unwrap());
+                usize::from(lo <= p_true && p_true <= hi)
+            })
+            .sum();
+        let frac = covered as f64 / reps as f64;
+        assert!((0.90..=0.99).contains(&frac), "coverage {frac}");
+        let y = draws(xi, sigma, 150, 99);
+        let f = GpdFit::fit_excesses(&y, 0.0).unwrap();
+        let (lo, hi) = f.tail_profile_interval(&y, z, 0.95).unwrap();
+        for end in [lo, hi] {
+            // The profile by brute force: the best fixed-shape fit with σ
+            // tied to p, over a fine grid of ξ.
+            let l = -end.ln();
+            let best = (0..=3000)
+                .map(|k| {
+                    let x = -0.5 + 1.5 * k as f64 / 3000.0;
+                    log_likelihood(x, x * z / (x * l).exp_m1(), &y)
+                })
+                .fold(f64::NEG_INFINITY, f64::max);
+            let dev = 2.0 * (f.log_likelihood - best);
+            assert!(
+                (dev - CHI2_1_95).abs() < 0.02,
+                "end {end:e}: deviance {dev}"
+            );
+        }
+        assert!(lo > 0.0 && hi < 1.0 && lo < hi);
+    }
+
+    #[test]
     fn bad_input_is_an_error() {
         let y = draws(0.1, 1.0, 100, 3);
         assert!(GpdFit::fit_excesses(&y[..9], 0.0).is_err());
@@ -411,5 +559,9 @@ mod tests {
         assert!(GpdFit::fit_excesses(&[0.0; 20], 0.0).is_err());
         let f = GpdFit::fit(&y, 0.0).unwrap();
         assert!(f.tail_probability(f64::NAN).is_err());
+        assert!(f.tail_profile_interval(&y, 3.0, 1.0).is_err());
+        assert!(f.tail_profile_interval(&y, f64::NAN, 0.95).is_err());
+        assert!(f.tail_profile_interval(&y[..5], 3.0, 0.95).is_err());
+        assert_eq!(f.tail_profile_interval(&y, -1.0, 0.95).unwrap(), (1.0, 1.0));
     }
 }

@@ -78,6 +78,7 @@ pub mod realisation;
 pub mod spectrum;
 pub mod split_time;
 pub mod stats;
+pub mod synthesis;
 pub mod trajectory;
 pub mod wind;
 
@@ -86,3 +87,4 @@ pub use monte_carlo::{MonteCarloOptions, MonteCarloResult, Start};
 pub use realisation::{Amplitudes, Realisation, RealisationOptions};
 pub use spectrum::{SeaSpectrum, SpectralMoments};
 pub use stats::{Estimate, RateEstimate};
+pub use synthesis::{SampledRecord, Synthesis};

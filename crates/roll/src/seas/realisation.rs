@@ -365,6 +365,23 @@ impl<const L: usize> PhasorLanes<L> {
     }
 }
 
+impl<const L: usize> super::synthesis::LaneExcitation<L> for PhasorLanes<L> {
+    #[inline]
+    fn load(&mut self, l: usize, r: Option<&Realisation>) -> Result<f64> {
+        Ok(PhasorLanes::load(self, l, r))
+    }
+
+    #[inline]
+    fn recompute(&mut self, l: usize, m: u64) -> f64 {
+        PhasorLanes::recompute(self, l, m)
+    }
+
+    #[inline(always)]
+    fn rotate(&mut self) -> [f64; L] {
+        PhasorLanes::rotate(self)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

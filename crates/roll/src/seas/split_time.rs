@@ -33,18 +33,35 @@
 //!   P(capsize | upcrossing) = P(d > 0) = ζ_u·P_GPD(d > 0 | d > u),
 //!   ζ_u = n_u/N_up. When u ≥ 0 (capsize is not rare at this x_s) the
 //!   empirical fraction of d > 0 is used instead.
-//! - **Rate** λ = ν·P per unit τ (λ·ω0·3600 per hour). Its 95% interval
-//!   combines, in quadrature on the log scale (delta method, the parts
-//!   taken as independent), the Poisson interval of the upcrossing count
-//!   (Var ln ν = 1/N_up), the binomial one of ζ_u (Var ln ζ_u =
-//!   (1 − ζ_u)/n_u) and the GPD tail interval (its log half-widths, from
-//!   the Wald ellipse, each side separately).
+//! - **Rate** λ = ν·P per unit τ (λ·ω0·3600 per hour), written as
+//!   λ = λ_u·P_T with λ_u = ν·ζ_u = n_u/T the rate of the exceedances of
+//!   u and P_T = P_GPD(d > 0 | d > u) ([`tail_rate`]). Its 95% interval is
+//!   the product of two independent intervals at level c = √0.95 each:
+//!   - λ_u: the exceedances of u are a thinning of the upcrossings, so
+//!     (taking u as fixed, as the GPD fit does) n_u is Poisson with mean
+//!     λ_u·T, and Garwood's exact interval [G⁻¹((1 − c)/2; n_u),
+//!     G⁻¹((1 + c)/2; n_u + 1)]/T covers λ_u with probability ≥ c;
+//!   - P_T: the profile-likelihood interval of the GPD tail at d = 0
+//!     ([`GpdFit::tail_profile_interval`]) at level c;
+//!   - given n_u the excesses are independent of the count (a marked
+//!     Poisson process), so both cover with probability ≥ c·c = 0.95, and
+//!     then λ = λ_u·P_T, increasing in both, lies in [lo_u·lo_T,
+//!     hi_u·hi_T]: coverage ≥ 95% (conservative: the rectangle's image is
+//!     wider than the joint region needs; tested by simulation on a case
+//!     with a known rate). P(capsize | upcrossing) is reported as
+//!     ζ_u·P_T with ζ_u·(the tail's 95% profile interval).
+//!
+//!   When u ≥ 0 (not rare at this x_s: [`TailMethod::Empirical`]) the
+//!   k upcrossings with d > 0 are themselves Poisson over T: λ = k/T with
+//!   Garwood's exact 95% interval, and P = k/N_up with the Clopper–Pearson
+//!   interval.
 //!
 //! Only capsize to the side of x_s is estimated (x_s > 0 and the upper
 //! bound; for a symmetric model the rate to either side is twice it);
 //! capsizes to the other side still end a realisation's exposure.
 
-use super::evt::{GpdFit, Z_975};
+use super::evt::GpdFit;
+use super::stats::{CONFIDENCE, gamma_quantile};
 use crate::error::{Result, RollError, finite, positive};
 use crate::events::hilltops;
 use crate::model::Model;
@@ -584,64 +601,7 @@ pub fn estimate<E: Excitation>(
         .map(|(u, br)| distance(u, o, 0.5 * (br.0 + br.1)))
         .collect();
     let nu = n_up as f64 / nr.exposure;
-    let var_ln_nu = 1.0 / n_up as f64;
-    let mut sorted = distances.clone();
-    sorted.sort_by(f64::total_cmp);
-    // u between the (n_u + 1)-th and n_u-th largest: n_u exceedances.
-    let u = 0.5 * (sorted[n_up - n_u - 1] + sorted[n_up - n_u]);
-    let (fit, method, p, p_lo, p_hi, var_ln_rest) = if u < 0.0 {
-        let fit = GpdFit::fit(&distances, u)?;
-        let zeta = fit.exceedances as f64 / n_up as f64;
-        let pt = fit.tail_probability(0.0)?;
-        let (lo, hi) = fit.tail_interval(0.0)?;
-        let var_z = (1.0 - zeta) / fit.exceedances as f64;
-        (
-            Some(fit),
-            TailMethod::Gpd,
-            zeta * pt,
-            lo,
-            hi,
-            (zeta, pt, var_z),
-        )
-    } else {
-        let k = distances.iter().filter(|&&d| d > 0.0).count();
-        let p = k as f64 / n_up as f64;
-        (
-            None,
-            TailMethod::Empirical,
-            p,
-            1.0,
-            1.0,
-            (p, 1.0, (1.0 - p) / k.max(1) as f64),
-        )
-    };
-    let (zeta, pt, var_z) = var_ln_rest;
-    let z2 = Z_975 * Z_975 * (var_ln_nu + var_z);
-    let z2p = Z_975 * Z_975 * var_z;
-    // Log half-widths of the tail part (0 when empirical).
-    let (hl, hh) = if pt > 0.0 {
-        let hl = if p_lo > 0.0 {
-            (pt / p_lo).ln()
-        } else {
-            f64::INFINITY
-        };
-        (hl, (p_hi / pt).ln())
-    } else {
-        (f64::INFINITY, f64::INFINITY)
-    };
-    let (p_interval, rate_interval) = if p > 0.0 {
-        let (wl, wh) = ((hl * hl + z2p).sqrt(), (hh * hh + z2p).sqrt());
-        let (rl, rh) = ((hl * hl + z2).sqrt(), (hh * hh + z2).sqrt());
-        (
-            (p * (-wl).exp(), (p * wh.exp()).min(1.0)),
-            (nu * p * (-rl).exp(), nu * p * rh.exp()),
-        )
-    } else {
-        // Beyond the fitted endpoint: 0 with the upper bounds of each part.
-        let k = Z_975 * var_z.sqrt();
-        let ph = (zeta * k.exp() * p_hi).min(1.0);
-        ((0.0, ph), (0.0, nu * (Z_975 * var_ln_nu.sqrt()).exp() * ph))
-    };
+    let t = tail_rate(&distances, nr.exposure, o.tail_fraction)?;
     Ok(SplitTime {
         options: *options,
         realisations,
@@ -650,13 +610,118 @@ pub fn estimate<E: Excitation>(
         upcrossing_rate: nu,
         distances,
         observed_capsizes: nr.capsizes.len(),
-        fit,
-        method,
-        p_capsize: p,
-        p_interval,
-        rate: nu * p,
-        rate_interval,
+        fit: t.fit,
+        method: t.method,
+        p_capsize: t.p_capsize,
+        p_interval: t.p_interval,
+        rate: t.rate,
+        rate_interval: t.rate_interval,
     })
+}
+
+/// The extrapolation of the split-time method from the distances d of
+/// every upcrossing over an exposure T: the rate of capsize with its
+/// interval (see the module doc for the construction).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TailRate {
+    /// The GPD fit (None when empirical).
+    pub fit: Option<GpdFit>,
+    /// Which estimate of P was used.
+    pub method: TailMethod,
+    /// P(capsize | upcrossing) = ζ_u·P_T (or k/N_up).
+    pub p_capsize: f64,
+    /// Its 95% interval.
+    pub p_interval: (f64, f64),
+    /// λ = ν·P per unit τ.
+    pub rate: f64,
+    /// Its 95% interval (≥ 95% coverage).
+    pub rate_interval: (f64, f64),
+}
+
+/// The rate of d > 0 from the distances of all N_up upcrossings seen in
+/// the exposure `exposure`, the top `tail_fraction` of them fitted by a
+/// GPD (see the module doc).
+pub fn tail_rate(distances: &[f64], exposure: f64, tail_fraction: f64) -> Result<TailRate> {
+    positive("exposure", exposure)?;
+    let n_up = distances.len();
+    if n_up < 2 * super::evt::MIN_EXCEEDANCES {
+        return Err(RollError::InvalidParameter {
+            name: "upcrossings",
+            reason: format!(
+                "{n_up} distances: need at least {}",
+                2 * super::evt::MIN_EXCEEDANCES
+            ),
+        });
+    }
+    if let Some(d) = distances.iter().find(|d| !d.is_finite()) {
+        return Err(RollError::InvalidParameter {
+            name: "distances",
+            reason: format!("a distance is {d}"),
+        });
+    }
+    let n_u = ((tail_fraction * n_up as f64).round() as usize).clamp(1, n_up - 1);
+    let mut sorted = distances.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    // u between the (n_u + 1)-th and n_u-th largest: n_u exceedances.
+    let u = 0.5 * (sorted[n_up - n_u - 1] + sorted[n_up - n_u]);
+    let nu = n_up as f64 / exposure;
+    // Garwood's interval of a Poisson count k over the exposure, level c.
+    let garwood = |k: usize, c: f64| -> Result<(f64, f64)> {
+        let lo = if k == 0 {
+            0.0
+        } else {
+            gamma_quantile(k as f64, 0.5 * (1.0 - c))?
+        };
+        let hi = gamma_quantile(k as f64 + 1.0, 0.5 * (1.0 + c))?;
+        Ok((lo / exposure, hi / exposure))
+    };
+    if u < 0.0 {
+        let fit = GpdFit::fit(distances, u)?;
+        let zeta = fit.exceedances as f64 / n_up as f64;
+        let pt = fit.tail_probability(0.0)?;
+        let c = CONFIDENCE.sqrt();
+        let (tl, th) = fit.tail_profile_interval(distances, 0.0, c)?;
+        let (pl, ph) = fit.tail_profile_interval(distances, 0.0, CONFIDENCE)?;
+        let (ul, uh) = garwood(fit.exceedances, c)?;
+        Ok(TailRate {
+            method: TailMethod::Gpd,
+            p_capsize: zeta * pt,
+            p_interval: (zeta * pl, zeta * ph),
+            rate: nu * zeta * pt,
+            rate_interval: (ul * tl, uh * th),
+            fit: Some(fit),
+        })
+    } else {
+        use statrs::distribution::{Beta, ContinuousCDF};
+        let k = distances.iter().filter(|&&d| d > 0.0).count();
+        let a = 1.0 - CONFIDENCE;
+        let beta_q = |x: f64, y: f64, q: f64| -> Result<f64> {
+            let b = Beta::new(x, y).map_err(|e| RollError::InvalidParameter {
+                name: "Clopper-Pearson",
+                reason: e.to_string(),
+            })?;
+            Ok(b.inverse_cdf(q))
+        };
+        let (n, kf) = (n_up as f64, k as f64);
+        let pl = if k == 0 {
+            0.0
+        } else {
+            beta_q(kf, n - kf + 1.0, 0.5 * a)?
+        };
+        let ph = if k == n_up {
+            1.0
+        } else {
+            beta_q(kf + 1.0, n - kf, 1.0 - 0.5 * a)?
+        };
+        Ok(TailRate {
+            fit: None,
+            method: TailMethod::Empirical,
+            p_capsize: kf / n,
+            p_interval: (pl, ph),
+            rate: kf / exposure,
+            rate_interval: garwood(k, CONFIDENCE)?,
+        })
+    }
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! arithmetic (bitwise the trajectory its lane follows).
 
 use super::realisation::{PhasorLanes, Realisation};
+use super::synthesis::{LaneExcitation, RecordLanes, RecordPlan, Synthesis};
 use crate::batch::{LaneRestoring, PolyLanes, TableLanes, rk4_step};
 use crate::error::{Result, RollError, finite, positive};
 use crate::model::{Model, Restoring};
@@ -19,7 +20,7 @@ pub struct Trajectory {
     pub x: Vec<f64>,
     /// ẋ.
     pub v: Vec<f64>,
-    /// F(τ) as the phasors give it.
+    /// F(τ) as the phasors (or the FFT record) give it.
     pub forcing: Vec<f64>,
 }
 
@@ -35,6 +36,22 @@ pub fn trajectory(
     y0: [f64; 2],
     bounds: (f64, f64),
 ) -> Result<Trajectory> {
+    trajectory_synthesised(model, realisation, Synthesis::Phasors, h, steps, y0, bounds)
+}
+
+/// [`trajectory`] with the excitation evaluated by `synthesis`: with
+/// [`Synthesis::Fft`] the record is the one a Monte Carlo lane uses for a
+/// run of `steps` steps in all (transient + exposure), so the trajectory
+/// is bitwise that lane's.
+pub fn trajectory_synthesised(
+    model: &Model,
+    realisation: &Realisation,
+    synthesis: Synthesis,
+    h: f64,
+    steps: usize,
+    y0: [f64; 2],
+    bounds: (f64, f64),
+) -> Result<Trajectory> {
     check_unforced(model)?;
     positive("step h", h)?;
     finite("initial x", y0[0])?;
@@ -45,39 +62,73 @@ pub fn trajectory(
             reason: format!("at most 1e7 samples (320 MB), got {steps}"),
         });
     }
-    match &model.restoring {
-        Restoring::Polynomial(p) => Ok(trajectory_with(
-            &PolyLanes(&p.coeffs),
+    match synthesis {
+        Synthesis::Phasors => with_restoring(
+            PhasorLanes::<1>::new(realisation.len(), 0.5 * h),
             model,
             realisation,
             h,
             steps,
             y0,
             bounds,
-        )),
-        Restoring::Tabulated(t) => Ok(trajectory_with(
-            &TableLanes::new(t),
+        ),
+        Synthesis::Fft => with_restoring(
+            RecordLanes::<1>::new(RecordPlan::new(0.5 * h, 2 * steps + 1)?),
             model,
             realisation,
             h,
             steps,
             y0,
             bounds,
-        )),
+        ),
     }
 }
 
-fn trajectory_with<R: LaneRestoring>(
-    r: &R,
+fn with_restoring<E: LaneExcitation<1>>(
+    ph: E,
     model: &Model,
     realisation: &Realisation,
     h: f64,
     steps: usize,
     y0: [f64; 2],
     bounds: (f64, f64),
-) -> Trajectory {
-    let mut ph = PhasorLanes::<1>::new(realisation.len(), 0.5 * h);
-    let mut f = ph.load(0, Some(realisation));
+) -> Result<Trajectory> {
+    match &model.restoring {
+        Restoring::Polynomial(p) => trajectory_with(
+            &PolyLanes(&p.coeffs),
+            ph,
+            model,
+            realisation,
+            h,
+            steps,
+            y0,
+            bounds,
+        ),
+        Restoring::Tabulated(t) => trajectory_with(
+            &TableLanes::new(t),
+            ph,
+            model,
+            realisation,
+            h,
+            steps,
+            y0,
+            bounds,
+        ),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn trajectory_with<R: LaneRestoring, E: LaneExcitation<1>>(
+    r: &R,
+    mut ph: E,
+    model: &Model,
+    realisation: &Realisation,
+    h: f64,
+    steps: usize,
+    y0: [f64; 2],
+    bounds: (f64, f64),
+) -> Result<Trajectory> {
+    let mut f = ph.load(0, Some(realisation))?;
     let (mut x, mut v) = ([y0[0]], [y0[1]]);
     let mut t = Trajectory {
         tau: vec![0.0],
@@ -109,5 +160,5 @@ fn trajectory_with<R: LaneRestoring>(
             break;
         }
     }
-    t
+    Ok(t)
 }

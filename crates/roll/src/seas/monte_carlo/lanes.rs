@@ -3,6 +3,7 @@
 
 use super::super::forcing::ForcingSpectrum;
 use super::super::realisation::{PhasorLanes, Realisation};
+use super::super::synthesis::{LaneExcitation, RecordLanes, RecordPlan, Synthesis};
 use super::{
     CHUNK_STEPS, MC_LANES, MonteCarloOptions, Progress, RealisationRecord, Side, Start,
     check_unforced,
@@ -26,6 +27,8 @@ pub(super) struct Ctx<'a> {
     pub(super) x_e: f64,
     pub(super) stiffness: f64,
     pub(super) cancel: Option<&'a AtomicBool>,
+    /// The FFT plan of the records ([`Synthesis::Fft`]).
+    pub(super) plan: Option<RecordPlan>,
 }
 
 /// The per-lane running statistics.
@@ -108,19 +111,19 @@ impl Ctx<'_> {
         st.prev = x;
     }
 
-    /// Runs realisations `range` in lanes of width L.
+    /// Runs realisations `range` in lanes of width L, their excitation
+    /// from `ph`.
     #[inline(always)]
-    pub(super) fn run_lanes<R: LaneRestoring, const L: usize>(
+    pub(super) fn run_lanes<R: LaneRestoring, E: LaneExcitation<L>, const L: usize>(
         &self,
         r: &R,
+        mut ph: E,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
-        let n = self.opts.realisation.components;
         let d = self.model.damping;
         let bias = self.model.bias;
         let h = self.h;
         let (lo, hi) = self.bounds;
-        let mut ph = PhasorLanes::<L>::new(n, 0.5 * h);
         let mut x = [self.x_e; L];
         let mut v = [0.0; L];
         let mut f_cur = [0.0; L];
@@ -137,7 +140,7 @@ impl Ctx<'_> {
                 if stats[l].is_none() && next < range.end {
                     let real = Realisation::draw(self.spectrum, &self.opts.realisation, next)?;
                     let y = self.start_state(&real);
-                    f_cur[l] = ph.load(l, Some(&real));
+                    f_cur[l] = ph.load(l, Some(&real))?;
                     x[l] = y[0];
                     v[l] = y[1];
                     step[l] = 0;
@@ -193,7 +196,7 @@ impl Ctx<'_> {
                             }
                         }
                         out.push(st.rec);
-                        ph.load(l, None);
+                        ph.load(l, None)?;
                         x[l] = self.x_e;
                         v[l] = 0.0;
                         f_cur[l] = 0.0;
@@ -203,49 +206,66 @@ impl Ctx<'_> {
         }
     }
 
-    pub(super) fn dispatch<R: LaneRestoring>(
+    pub(super) fn dispatch<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
         &self,
         r: &R,
+        ph: E,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the CPU supports AVX-512F (checked just above).
-                return unsafe { self.run_avx512(r, range) };
+                return unsafe { self.run_avx512(r, ph, range) };
             }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU supports AVX2 (checked just above).
-                return unsafe { self.run_avx2(r, range) };
+                return unsafe { self.run_avx2(r, ph, range) };
             }
         }
-        self.run_lanes::<R, MC_LANES>(r, range)
+        self.run_lanes::<R, E, MC_LANES>(r, ph, range)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f")]
-    pub(super) fn run_avx512<R: LaneRestoring>(
+    pub(super) fn run_avx512<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
         &self,
         r: &R,
+        ph: E,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
-        self.run_lanes::<R, MC_LANES>(r, range)
+        self.run_lanes::<R, E, MC_LANES>(r, ph, range)
     }
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    pub(super) fn run_avx2<R: LaneRestoring>(
+    pub(super) fn run_avx2<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
+        &self,
+        r: &R,
+        ph: E,
+        range: std::ops::Range<u64>,
+    ) -> Result<Vec<RealisationRecord>> {
+        self.run_lanes::<R, E, MC_LANES>(r, ph, range)
+    }
+
+    fn with_excitation<R: LaneRestoring>(
         &self,
         r: &R,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
-        self.run_lanes::<R, MC_LANES>(r, range)
+        match &self.plan {
+            None => {
+                let n = self.opts.realisation.components;
+                self.dispatch(r, PhasorLanes::<MC_LANES>::new(n, 0.5 * self.h), range)
+            }
+            Some(p) => self.dispatch(r, RecordLanes::<MC_LANES>::new(p.clone()), range),
+        }
     }
 
     pub(super) fn run(&self, range: std::ops::Range<u64>) -> Result<Vec<RealisationRecord>> {
         match &self.model.restoring {
-            Restoring::Polynomial(p) => self.dispatch(&PolyLanes(&p.coeffs), range),
-            Restoring::Tabulated(t) => self.dispatch(&TableLanes::new(t), range),
+            Restoring::Polynomial(p) => self.with_excitation(&PolyLanes(&p.coeffs), range),
+            Restoring::Tabulated(t) => self.with_excitation(&TableLanes::new(t), range),
         }
     }
 }
@@ -261,17 +281,27 @@ impl<'a> Ctx<'a> {
         let well = Well::of(model)?;
         let bounds = opts.bounds.unwrap_or_else(|| well.capsize_bounds());
         let transient = opts.transient_steps();
+        let total = transient + opts.exposure_steps();
+        let h = opts.step();
+        let plan = match opts.synthesis {
+            Synthesis::Phasors => None,
+            Synthesis::Fft => {
+                let samples = usize::try_from(2 * total + 1).unwrap_or(usize::MAX);
+                Some(RecordPlan::new(0.5 * h, samples)?)
+            }
+        };
         Ok(Ctx {
             model,
             spectrum,
             opts,
-            h: opts.step(),
+            h,
             transient,
-            total: transient + opts.exposure_steps(),
+            total,
             bounds,
             x_e: well.x_e,
             stiffness: model.restoring.derivative(well.x_e),
             cancel,
+            plan,
         })
     }
 

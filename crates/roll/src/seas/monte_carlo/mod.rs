@@ -157,4 +157,4 @@ pub fn from_records(
     summarise(&ctx, records, false)
 }
 
-pub use super::trajectory::{Trajectory, trajectory};
+pub use super::trajectory::{Trajectory, trajectory, trajectory_synthesised};

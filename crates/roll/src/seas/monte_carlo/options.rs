@@ -2,6 +2,7 @@
 //! realisation starts ([`Start`]).
 
 use super::super::realisation::RealisationOptions;
+use super::super::synthesis::Synthesis;
 use super::{MAX_REALISATIONS, MAX_STEPS_PER_REALISATION, MEMORY_BUDGET_BYTES};
 use crate::error::{Result, RollError, finite, positive};
 use serde::{Deserialize, Serialize};
@@ -49,12 +50,18 @@ pub struct MonteCarloOptions {
     pub batch: usize,
     /// The natural frequency ω0 (rad/s) for the conversion to hours.
     pub omega0_rad_s: Option<f64>,
+    /// How each realisation's excitation is evaluated: rotating phasors
+    /// (the default, exact) or an FFT record on the half-step grid
+    /// ([`super::super::synthesis`]: frequencies rounded to the record's
+    /// grid, several times faster).
+    #[serde(default)]
+    pub synthesis: Synthesis,
 }
 
 impl MonteCarloOptions {
     /// Defaults: 40 steps per period, 20 periods of transient, start at
     /// rest, the model's bounds, no levels, maxima over [0, 1.5) in 60
-    /// bins, batches of 32.
+    /// bins, batches of 32, phasor synthesis.
     pub fn new(
         realisation: RealisationOptions,
         realisations: usize,
@@ -74,6 +81,7 @@ impl MonteCarloOptions {
             maxima_bins: 60,
             batch: 32,
             omega0_rad_s: None,
+            synthesis: Synthesis::Phasors,
         }
     }
 

@@ -70,7 +70,8 @@ pub struct MonteCarloResult {
     pub band: (f64, f64),
     /// Components per realisation.
     pub components: usize,
-    /// The repeat period 2π/ΔΩ (τ).
+    /// The repeat period 2π/ΔΩ (τ); with the FFT synthesis the record's
+    /// exact period M·h/2 (at least the simulated time).
     pub repeat_period: f64,
     /// The transient per realisation (τ).
     pub transient: f64,

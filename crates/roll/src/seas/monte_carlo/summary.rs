@@ -88,7 +88,10 @@ pub(super) fn summarise(
         x_e: ctx.x_e,
         band: opts.realisation.band,
         components: opts.realisation.components,
-        repeat_period: opts.realisation.repeat_period(),
+        repeat_period: ctx
+            .plan
+            .as_ref()
+            .map_or(opts.realisation.repeat_period(), |p| p.period()),
         transient: ctx.transient as f64 * h,
         capsize,
         capsize_per_hour: per_hour,

@@ -1,5 +1,6 @@
 //! Tests of [`super`] (split_time).
 
+use super::super::evt::Z_975;
 use super::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -280,4 +281,82 @@ fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
 #[test]
 fn split_time_agrees_with_brute_force_in_a_second_sea() {
     check_sea_state((0.9, 1.6), 0.0065, &[0.6, 0.7]);
+}
+
+#[test]
+fn the_rate_interval_covers_a_known_rate() {
+    // Upcrossings a Poisson process of rate ν = 1 over T = 4000, each with
+    // a distance d = −c + Y, Y ~ GPD(ξ = 0.1, σ = 1) (threshold-stable, so
+    // every threshold's excesses are GPD): λ = ν·(1 + ξc/σ)^(−1/ξ)
+    // exactly, c = 15 so that λ ≈ 1.2e-4 lies far beyond the data. Over
+    // 150 samples the interval covers λ in at least 92% (it is built
+    // conservative at 95%), a rate 10 times higher in at most 10%, and its
+    // median width hi/lo (about 70: three decades of extrapolation from 400
+    // exceedances) stays below 150.
+    let (nu, t_exp, xi, sigma, c) = (1.0, 4000.0, 0.1, 1.0, 15.0);
+    let lambda = nu * (1.0f64 + xi * c / sigma).powf(-1.0 / xi);
+    let reps = 150u64;
+    let out: Vec<(bool, bool, bool, f64)> = (0..reps)
+        .into_par_iter()
+        .map(|r| {
+            let mut rng = ChaCha8Rng::seed_from_u64(5000 + r);
+            let mut t = 0.0;
+            let mut d = Vec::new();
+            loop {
+                t += -(1.0 - rng.random::<f64>()).ln() / nu;
+                if t > t_exp {
+                    break;
+                }
+                let u: f64 = rng.random();
+                d.push(-c + sigma * ((-u).ln_1p() * -xi).exp_m1() / xi);
+            }
+            let e = tail_rate(&d, t_exp, 0.1).unwrap();
+            assert_eq!(e.method, TailMethod::Gpd);
+            let (lo, hi) = e.rate_interval;
+            assert!(lo <= e.rate && e.rate <= hi);
+            let p = e.p_interval;
+            assert!(p.0 <= e.p_capsize && e.p_capsize <= p.1);
+            (
+                lo <= lambda && lambda <= hi,
+                lo <= 10.0 * lambda && 10.0 * lambda <= hi,
+                lo <= 0.1 * lambda && 0.1 * lambda <= hi,
+                hi / lo,
+            )
+        })
+        .collect();
+    let frac = |k: usize| out.iter().filter(|o| [o.0, o.1, o.2][k]).count() as f64 / reps as f64;
+    let mut widths: Vec<f64> = out.iter().map(|o| o.3).collect();
+    widths.sort_by(f64::total_cmp);
+    eprintln!(
+        "coverage {} (10x: {}, 0.1x: {}), median hi/lo {}",
+        frac(0),
+        frac(1),
+        frac(2),
+        widths[widths.len() / 2]
+    );
+    assert!(frac(0) >= 0.92, "coverage {}", frac(0));
+    assert!(frac(1) <= 0.1, "{}", frac(1));
+    assert!(widths[widths.len() / 2] < 150.0);
+}
+
+#[test]
+fn the_empirical_rate_is_garwoods_interval() {
+    // u ≥ 0 (the top 10% all > 0): k of the distances are > 0, λ = k/T
+    // with Garwood's interval
+    // (checked against the Gamma quantiles of statrs directly).
+    let mut d: Vec<f64> = (0..100).map(|i| -1.0 + 0.01 * i as f64).collect();
+    d.extend((0..30).map(|i| 0.5 + 0.01 * i as f64));
+    let e = tail_rate(&d, 200.0, 0.1).unwrap();
+    assert_eq!(e.method, TailMethod::Empirical);
+    assert_eq!(e.rate, 30.0 / 200.0);
+    use statrs::distribution::{ContinuousCDF, Gamma};
+    let lo = Gamma::new(30.0, 1.0).unwrap().inverse_cdf(0.025) / 200.0;
+    let hi = Gamma::new(31.0, 1.0).unwrap().inverse_cdf(0.975) / 200.0;
+    assert!((e.rate_interval.0 - lo).abs() < 1e-12 && (e.rate_interval.1 - hi).abs() < 1e-12);
+    assert!(e.p_interval.0 < 30.0 / 130.0 && 30.0 / 130.0 < e.p_interval.1);
+    assert!(tail_rate(&d[..10], 200.0, 0.3).is_err());
+    assert!(tail_rate(&d, 0.0, 0.3).is_err());
+    let mut bad = d.clone();
+    bad[0] = f64::NAN;
+    assert!(tail_rate(&bad, 200.0, 0.3).is_err());
 }
