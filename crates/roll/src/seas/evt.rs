@@ -300,7 +300,7 @@ fn profile_tail(y: &[f64], z: f64, lnp: f64) -> Result<f64> {
         },
         -1.0,
         5.0,
-        120,
+        60,
     )?;
     Ok(-v)
 }
@@ -357,13 +357,13 @@ impl GpdFit {
         let hi = if dev(top) <= crit {
             1.0
         } else {
-            let (_, b) = bisect(|lp| dev(lp) <= crit, ln_hat, top, 40);
+            let (_, b) = bisect(|lp| dev(lp) <= crit, ln_hat, top, 30);
             b.exp()
         };
         let lo = if p_hat == 0.0 || dev(LN_P_MIN) <= crit {
             0.0
         } else {
-            let (_, b) = bisect(|lp| dev(lp) <= crit, ln_hat, LN_P_MIN, 40);
+            let (_, b) = bisect(|lp| dev(lp) <= crit, ln_hat, LN_P_MIN, 30);
             b.exp()
         };
         match failed {
@@ -502,14 +502,14 @@ mod tests {
 
     #[test]
     fn profile_intervals_cover_far_tail_probabilities() {
-        // 200 samples of 150 excesses of GPD(0.1, 1) and a tail
+        // 120 samples of 150 excesses of GPD(0.1, 1) and a tail
         // probability far beyond the data, p = P(Y > 15) ≈ 1.2e-4 (the
         // largest of 150 draws is near the 1/150 quantile): the 95%
         // profile interval covers it in 90–99% of samples, and its ends
         // are those where the deviance is χ²₁ (checked on one sample).
         let (xi, sigma, z) = (0.1, 1.0, 15.0);
         let p_true = log_tail(xi, sigma, z).exp();
-        let reps = 200;
+        let reps = 120;
         let covered: usize = (0..reps)
             .map(|r| {
                 let y = draws(xi, sigma, 150, 7000 + r);

@@ -49,7 +49,7 @@
 //!     hi_u·hi_T]: coverage ≥ 95% (conservative: the rectangle's image is
 //!     wider than the joint region needs; tested by simulation on a case
 //!     with a known rate). P(capsize | upcrossing) is reported as
-//!     ζ_u·P_T with ζ_u·(the tail's 95% profile interval).
+//!     ζ_u·P_T with ζ_u·(the tail's profile interval at level c).
 //!
 //!   When u ≥ 0 (not rare at this x_s: [`TailMethod::Empirical`]) the
 //!   k upcrossings with d > 0 are themselves Poisson over T: λ = k/T with
@@ -277,7 +277,7 @@ pub struct SplitTime {
     pub method: TailMethod,
     /// P(capsize | upcrossing).
     pub p_capsize: f64,
-    /// Its 95% interval.
+    /// Its interval ([`TailRate::p_interval`]).
     pub p_interval: (f64, f64),
     /// λ = ν·P per unit τ.
     pub rate: f64,
@@ -630,7 +630,8 @@ pub struct TailRate {
     pub method: TailMethod,
     /// P(capsize | upcrossing) = ζ_u·P_T (or k/N_up).
     pub p_capsize: f64,
-    /// Its 95% interval.
+    /// Its interval: ζ_u times the tail's profile interval at √0.95
+    /// (conditional on ζ_u; Clopper–Pearson 95% when empirical).
     pub p_interval: (f64, f64),
     /// λ = ν·P per unit τ.
     pub rate: f64,
@@ -681,12 +682,11 @@ pub fn tail_rate(distances: &[f64], exposure: f64, tail_fraction: f64) -> Result
         let pt = fit.tail_probability(0.0)?;
         let c = CONFIDENCE.sqrt();
         let (tl, th) = fit.tail_profile_interval(distances, 0.0, c)?;
-        let (pl, ph) = fit.tail_profile_interval(distances, 0.0, CONFIDENCE)?;
         let (ul, uh) = garwood(fit.exceedances, c)?;
         Ok(TailRate {
             method: TailMethod::Gpd,
             p_capsize: zeta * pt,
-            p_interval: (zeta * pl, zeta * ph),
+            p_interval: (zeta * tl, zeta * th),
             rate: nu * zeta * pt,
             rate_interval: (ul * tl, uh * th),
             fit: Some(fit),
