@@ -37,7 +37,9 @@
 //!
 //! The modules: [`spectrum`] (sea spectra and their moments), [`forcing`]
 //! (slope and forcing spectra), [`realisation`] (random phases, jittered
-//! frequencies, rotating phasors), [`monte_carlo`] (many realisations in
+//! frequencies, rotating phasors), [`synthesis`] (the excitation as an FFT
+//! record on the half-step grid, also an [`split_time::Excitation`]),
+//! [`monte_carlo`] (many realisations in
 //! SIMD lanes, capsize and upcrossing statistics), [`stats`] (Poisson
 //! intervals, Rice's formula, the linear response), [`flux`] (the random
 //! Melnikov function and its phase-space flux, a screening estimate),
@@ -59,7 +61,11 @@
 //! 3. [`RealisationOptions::new`] (N, band; then `amplitudes`, `seed`),
 //!    [`MonteCarloOptions::new`] (realisations, exposure per realisation in
 //!    natural periods; then `levels`, `start`, `bounds`, `omega0_rad_s`,
-//!    `transient_periods`, `steps_per_period`, `first`, `batch`).
+//!    `transient_periods`, `steps_per_period`, `first`, `batch`,
+//!    `synthesis`: [`Synthesis::Phasors`] (exact, the default) or
+//!    [`Synthesis::Fft`] (one FFT record per realisation on the half-step
+//!    grid, the frequencies rounded to the record's grid: several times
+//!    faster; [`synthesis`])).
 //! 4. [`monte_carlo::run`] with the model (its own F = 0), an optional
 //!    cancel flag and progress callback; the [`MonteCarloResult`] is serde
 //!    (`capsize`, `capsize_per_hour`, `variance`, `upcrossings`, maxima,
