@@ -23,6 +23,7 @@ fn run(spec: &SeasSpec) -> capsize::Result<SeasAnswer> {
             ship: &ship,
             axis: roll.axis,
             r: roll.wave_slope_coefficient,
+            wind: file.wind.as_ref(),
         },
         Some(&examples()),
         None,

@@ -13,6 +13,7 @@
 //! long-term probability Σ p_cell·P_cell ([`LongTerm`]).
 
 pub mod scatter;
+pub mod wind;
 
 use crate::error::{CapsizeError, Result};
 use capsize_roll::Model;
@@ -28,6 +29,7 @@ use std::f64::consts::TAU;
 use std::sync::atomic::AtomicBool;
 
 pub use scatter::{REC34_CAVEAT, ScatterCell, ScatterTable};
+pub use wind::{CellWind, WindChoice};
 
 /// A method of estimating the capsize rate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
@@ -107,8 +109,9 @@ pub struct CellSettings {
     pub transient_periods: f64,
     /// The record after the transient, natural periods.
     pub record_periods: f64,
-    /// Capsize at |x| ≥ x_cap (scaled).
-    pub x_cap: f64,
+    /// Capsize when x leaves (lo, hi) (scaled): ±x_cap, or the angles
+    /// under a mean wind ([`wind`]).
+    pub bounds: (f64, f64),
     /// The split-time intermediate angle x_s (scaled).
     pub x_s: f64,
     /// The methods.
@@ -130,7 +133,8 @@ pub struct Upcrossing {
     pub lower_per_h: f64,
     /// Upper end.
     pub upper_per_h: f64,
-    /// Rice's formula for the linearised roll (per hour).
+    /// Rice's formula for the roll linearised about its equilibrium (the
+    /// level measured from it), per hour.
     pub rice_per_h: f64,
 }
 
@@ -157,11 +161,17 @@ pub struct BruteForce {
     pub p_lower: f64,
     /// Upper end.
     pub p_upper: f64,
+    /// The mean roll (deg, or x without φ_v), Monte Carlo: the static heel
+    /// under a mean wind, 0 without.
+    pub roll_mean: f64,
+    /// Its 95% interval (between realisations).
+    pub roll_mean_interval: (f64, f64),
     /// Roll variance (deg², or x² without φ_v), Monte Carlo.
     pub roll_variance: f64,
     /// Its 95% interval.
     pub roll_variance_interval: (f64, f64),
-    /// The linear roll variance ∫ S_F |H|² dΩ, same units.
+    /// The linear roll variance ∫ S_F |H|² dΩ, same units (linearised
+    /// about the equilibrium x_e: stiffness R'(x_e)).
     pub linear_variance: f64,
     /// Upcrossing rates of the angles.
     pub upcrossings: Vec<Upcrossing>,
@@ -272,6 +282,9 @@ pub struct CellAnswer {
     pub comparison: Vec<String>,
     /// A sample time history.
     pub sample: Option<Sample>,
+    /// The mean wind and its gusts, if any ([`wind`]).
+    #[serde(default)]
+    pub wind: Option<CellWind>,
 }
 
 impl CellAnswer {
@@ -394,7 +407,8 @@ fn realisation_options(forcing: &ForcingSpectrum, s: &CellSettings) -> Result<Re
 }
 
 /// The brute-force Monte Carlo run of a cell: every realisation of the
-/// request, capsize at ±x_cap, upcrossings of x_cap·i/10 (i = 1…9).
+/// request, capsize outside `bounds`, upcrossings of hi·i/10 (i = 1…9) for
+/// `bounds` = (lo, hi).
 pub fn mc_options(
     target: &Target,
     forcing: &ForcingSpectrum,
@@ -407,8 +421,8 @@ pub fn mc_options(
     );
     o.steps_per_period = s.steps_per_period;
     o.transient_periods = s.transient_periods;
-    o.bounds = Some((-s.x_cap, s.x_cap));
-    o.levels = (1..=9).map(|i| s.x_cap * i as f64 / 10.0).collect();
+    o.bounds = Some(s.bounds);
+    o.levels = (1..=9).map(|i| s.bounds.1 * i as f64 / 10.0).collect();
     o.omega0_rad_s = Some(target.omega0_rad_s);
     Ok(o)
 }
@@ -500,6 +514,7 @@ fn cell_with(
         best: None,
         comparison: Vec::new(),
         sample: None,
+        wind: None,
     };
 
     if s.methods.contains(&SeasMethod::BruteForce) {
@@ -563,9 +578,9 @@ fn brute_force(
     let k_h = target.per_hour();
     let (rate, lo, hi) = rate_h(&r.capsize, k_h);
     let p = |l: f64| p_within(l, s.exposure_h);
-    // The linear response ẍ + c·ẋ + k·x = F: m0, m2 of x.
+    // The linear response ẍ + c·ẋ + k·x = F about x_e: m0, m2 of x − x_e.
     let c = model_linear_damping(&target.model);
-    let k = target.model.restoring.derivative(0.0);
+    let k = target.model.restoring.derivative(r.x_e);
     let (a, b) = r.band;
     let h2 = |w: f64| linear_gain_squared(w, c, k);
     let m0 = forcing.integrate(a, b, 0, &h2);
@@ -581,7 +596,7 @@ fn brute_force(
                 rate_per_h: ur,
                 lower_per_h: ul,
                 upper_per_h: uh,
-                rice_per_h: rice_rate(u.level, m0, m2) * k_h,
+                rice_per_h: rice_rate(u.level - r.x_e, m0, m2) * k_h,
             }
         })
         .collect();
@@ -596,6 +611,8 @@ fn brute_force(
         probability: rate.map(p),
         p_lower: p(lo),
         p_upper: p(hi),
+        roll_mean: target.deg_of_x(r.mean.value),
+        roll_mean_interval: (target.deg_of_x(r.mean.lower), target.deg_of_x(r.mean.upper)),
         roll_variance: r.variance.value * deg2,
         roll_variance_interval: (r.variance.lower * deg2, r.variance.upper * deg2),
         linear_variance: m0 * deg2,
@@ -635,7 +652,7 @@ fn sample(
         &real,
         h,
         steps,
-        [0.0, 0.0],
+        [r.x_e, 0.0],
         o.bounds.unwrap_or((f64::NEG_INFINITY, f64::INFINITY)),
     )?;
     Ok(Sample {
@@ -656,7 +673,7 @@ fn split(
     let mut o = SplitTimeOptions::new(model, s.x_s, s.record_periods * TAU)?;
     o.step = TAU / s.steps_per_period as f64;
     o.transient = s.transient_periods * TAU;
-    o.bounds = (-s.x_cap, s.x_cap);
+    o.bounds = s.bounds;
     o.validate()?;
     let reals = (0..s.realisations as u64)
         .map(|i| Realisation::draw(forcing, ro, i))

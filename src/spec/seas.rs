@@ -3,12 +3,15 @@
 //! ship file's `[seas]` table and Python's keywords are spellings of it.
 
 use crate::error::{Result, positive};
+use crate::seas::wind::{CellWind, DEFAULT_GUST_KAPPA, ShipWindage, WindChoice};
 use crate::seas::{
     self, CellAnswer, CellLabel, CellSettings, LongTerm, ScatterTable, SeasMethod, Target, invalid,
 };
 use crate::ship::Ship;
 use capsize_hydro::Axis;
+use capsize_hydro::wind::Wind;
 use capsize_roll::Model;
+use capsize_roll::seas::wind::{Davenport, GustForcing};
 use capsize_roll::seas::{ForcingSpectrum, SeaSpectrum, SlopeCoefficient};
 use capsize_roll::sweep_store::SweepStore;
 use serde::{Deserialize, Serialize};
@@ -69,8 +72,9 @@ pub struct SeasSpec {
     /// The capsize angle (deg); `None`: the angle of vanishing stability
     /// (the model's hilltop).
     pub angle_deg: Option<f64>,
-    /// The split-time intermediate angle as a fraction of the capsize
-    /// angle, in (0, 1).
+    /// The split-time intermediate angle as a fraction of the way from the
+    /// equilibrium (the upright, or the static heel under a mean wind) to
+    /// the capsize angle, in (0, 1).
     pub split_fraction: f64,
     /// The methods.
     pub methods: Vec<SeasMethod>,
@@ -85,6 +89,15 @@ pub struct SeasSpec {
     /// The scaled model's forcing spectrum given directly as a flat band
     /// [Ωa, Ωb, S0] instead of a sea.
     pub forcing_band: Option<[f64; 3]>,
+    /// The mean wind ([`crate::seas::wind`]): `"none"`, `"from_hs"` (U10 of
+    /// the fully developed Pierson–Moskowitz sea of each Hs) or a speed
+    /// U10 in m/s. A ship heels under it by its `[wind]` windage; the
+    /// scaled model's mean moment is its own bias B.
+    pub wind: WindChoice,
+    /// Whether the wind's gusts (Davenport's spectrum) force the roll too.
+    pub gusts: bool,
+    /// Davenport's surface drag coefficient κ of the gusts, in (0, 0.05].
+    pub gust_kappa: f64,
 }
 
 impl Default for SeasSpec {
@@ -114,6 +127,9 @@ impl Default for SeasSpec {
             omega0_rad_s: None,
             phi_v_deg: None,
             forcing_band: None,
+            wind: WindChoice::None,
+            gusts: false,
+            gust_kappa: DEFAULT_GUST_KAPPA,
         }
     }
 }
@@ -131,6 +147,8 @@ pub enum SeasTarget<'a> {
         axis: Axis,
         /// r from the ship file.
         r: f64,
+        /// The ship file's `[wind]` windage, if any (needed for a wind).
+        wind: Option<&'a Wind>,
     },
     /// The scaled model (its regular forcing is replaced by the sea).
     Model(&'a Model),
@@ -160,7 +178,8 @@ pub struct SeasAnswer {
     pub phi_v_deg: Option<f64>,
     /// r.
     pub wave_slope_coefficient: f64,
-    /// The capsize angle (deg, or x without φ_v).
+    /// The capsize angle without wind (deg, or x without φ_v); under a mean
+    /// wind each sea state's angles are in its `wind`.
     pub capsize_angle_deg: f64,
     /// The spectrum's family (`band` for a flat S_F).
     pub spectrum: String,
@@ -244,6 +263,22 @@ impl SeasSpec {
                     format!("{n} sea states exceed {MAX_CELLS}"),
                 ));
             }
+        }
+        self.wind.validate()?;
+        if self.gusts && !self.wind.is_some() {
+            return Err(invalid(
+                "gusts",
+                "gusts need a mean wind: give wind = \"from_hs\" or a speed in m/s",
+            ));
+        }
+        if !(self.gust_kappa > 0.0 && self.gust_kappa <= 0.05) {
+            return Err(invalid(
+                "gust kappa",
+                format!(
+                    "Davenport's surface drag coefficient must be in (0, 0.05], got {}",
+                    self.gust_kappa
+                ),
+            ));
         }
         if self.scatter.is_some() && self.spectrum != SpectrumChoice::Ittc {
             return Err(invalid(
@@ -372,17 +407,31 @@ impl SeasSpec {
     /// [`SeasPlan::cell_from_records`] and [`SeasPlan::answer`]).
     pub fn plan(&self, target: SeasTarget<'_>, base: Option<&Path>) -> Result<SeasPlan> {
         self.validate()?;
-        let (t, r) = match target {
+        let (t, r, windage) = match target {
             SeasTarget::Ship {
                 name,
                 ship,
                 axis,
                 r,
+                wind,
             } => {
                 let restoring = ship.restoring(axis)?;
                 let p = ship.particulars(&restoring)?;
                 let mut model = ship.model(&restoring, 0.0, 1.0)?;
                 model.forcing.f = 0.0;
+                let windage = match (self.wind.is_some(), wind) {
+                    (false, _) => None,
+                    (true, None) => {
+                        return Err(invalid(
+                            "wind",
+                            "the ship has no windage: a mean wind needs the ship file's [wind] table",
+                        ));
+                    }
+                    (true, Some(w)) => Some((
+                        ShipWindage::of(ship, &restoring, w)?,
+                        restoring.gm_m * restoring.curve.phi_v,
+                    )),
+                };
                 (
                     Target {
                         name: name.to_string(),
@@ -391,6 +440,7 @@ impl SeasSpec {
                         phi_v_rad: Some(restoring.curve.phi_v),
                     },
                     self.wave_slope_coefficient.unwrap_or(r),
+                    windage,
                 )
             }
             SeasTarget::Model(m) => {
@@ -400,6 +450,23 @@ impl SeasSpec {
                         "the scaled model needs its natural frequency omega0 for rates per hour",
                     )
                 })?;
+                if self.wind.is_some() && !self.gusts {
+                    return Err(invalid(
+                        "wind",
+                        "the scaled model has no windage: its mean wind moment is its bias B, and \
+                         a wind speed only scales its gusts (give gusts = true, or no wind)",
+                    ));
+                }
+                if self.gusts && m.bias <= 0.0 {
+                    return Err(invalid(
+                        "gusts",
+                        format!(
+                            "the scaled model's gusts act through its mean wind moment, the bias B \
+                             (> 0, heeling to positive x): got B = {}",
+                            m.bias
+                        ),
+                    ));
+                }
                 let mut model = m.clone();
                 model.forcing.f = 0.0;
                 (
@@ -410,6 +477,7 @@ impl SeasSpec {
                         phi_v_rad: self.phi_v_deg.map(f64::to_radians),
                     },
                     self.wave_slope_coefficient.unwrap_or(1.0),
+                    None,
                 )
             }
         };
@@ -444,7 +512,7 @@ impl SeasSpec {
             steps_per_period: self.steps_per_period,
             transient_periods: self.transient_periods,
             record_periods: self.record_periods,
-            x_cap,
+            bounds: (-x_cap, x_cap),
             x_s: self.split_fraction * x_cap,
             methods: self.methods.clone(),
             sample: true,
@@ -484,6 +552,19 @@ impl SeasSpec {
             };
             (table, grid, name.to_string())
         };
+        let mut winds = Vec::with_capacity(jobs.len());
+        for (label, forcing) in &mut jobs {
+            let w = self.cell_wind(&t, windage.as_ref(), label.hs_m)?;
+            if let (Some(w), true) = (&w, self.gusts) {
+                let gusts = GustForcing::new(
+                    Davenport::new(w.report.speed_m_s, self.gust_kappa)?,
+                    w.report.bias,
+                    t.omega0_rad_s,
+                )?;
+                *forcing = forcing.clone().with_gusts(gusts);
+            }
+            winds.push(w);
+        }
         Ok(SeasPlan {
             spec: self.clone(),
             target: t,
@@ -491,11 +572,87 @@ impl SeasSpec {
             x_cap,
             settings,
             jobs,
+            winds,
             table,
             grid,
             spectrum,
         })
     }
+}
+
+impl SeasSpec {
+    /// The mean wind of a sea state of significant height `hs_m` on
+    /// `target` (with the ship's windage and GM·φ_v), or `None` without
+    /// wind (see [`crate::seas::wind`]).
+    fn cell_wind(
+        &self,
+        t: &Target,
+        windage: Option<&(ShipWindage, f64)>,
+        hs_m: Option<f64>,
+    ) -> Result<Option<JobWind>> {
+        let Some((u10, u19)) = self.wind.speeds(hs_m)? else {
+            return Ok(None);
+        };
+        let (pressure, lever, bias) = match windage {
+            Some((w, gm_phi_v)) => {
+                let l = w.lever_m(u10)?;
+                (Some(ShipWindage::pressure_pa(u10)), Some(l), l / gm_phi_v)
+            }
+            None => (None, None, t.model.bias),
+        };
+        let mut model = t.model.clone();
+        model.bias = bias;
+        let no_heel = || {
+            invalid(
+                "wind",
+                format!(
+                    "the mean wind U10 = {u10} m/s{} leaves no stable heel below a capsize angle: \
+                     the wind alone capsizes {}",
+                    lever.map_or(String::new(), |l| format!(" (l_w = {l:.4} m)")),
+                    t.name
+                ),
+            )
+        };
+        let well = capsize_roll::basin::Well::of(&model).map_err(|_| no_heel())?;
+        let x_e = well.x_e;
+        let (lo, hi) = match self.angle_deg {
+            Some(a) => (-t.x_of_deg(a), t.x_of_deg(a)),
+            None => {
+                let hi = well.x_s_pos.ok_or_else(no_heel)?;
+                (well.x_s_neg.unwrap_or(-hi), hi)
+            }
+        };
+        if !(x_e >= 0.0 && x_e < hi && lo < 0.0) {
+            return Err(no_heel());
+        }
+        let k = self.gust_kappa;
+        Ok(Some(JobWind {
+            report: CellWind {
+                speed_m_s: u10,
+                speed_19_5_m_s: u19,
+                pressure_pa: pressure,
+                lever_m: lever,
+                bias,
+                static_heel_deg: t.deg_of_x(x_e),
+                capsize_lee_deg: t.deg_of_x(hi),
+                capsize_windward_deg: t.deg_of_x(lo),
+                gusts: self.gusts,
+                gust_kappa: self.gusts.then_some(k),
+                gust_std_m_s: self.gusts.then(|| (6.0 * k).sqrt() * u10),
+            },
+            bounds: (lo, hi),
+            x_s: x_e + self.split_fraction * (hi - x_e),
+        }))
+    }
+}
+
+/// A sea state's mean wind: what is reported, and the capsize bounds and
+/// split-time angle under it (scaled).
+#[derive(Debug, Clone)]
+struct JobWind {
+    report: CellWind,
+    bounds: (f64, f64),
+    x_s: f64,
 }
 
 /// A request made ready for `target`: its sea states (forcing spectra) and
@@ -508,13 +665,60 @@ pub struct SeasPlan {
     x_cap: f64,
     settings: CellSettings,
     jobs: Vec<(CellLabel, ForcingSpectrum)>,
+    winds: Vec<Option<JobWind>>,
     table: Option<ScatterTable>,
     grid: Option<(Vec<f64>, Vec<f64>)>,
     spectrum: String,
 }
 
+/// The resumable store of a request's finished sea states, in order
+/// ([`SeasPlan::open_store`]).
+#[derive(Debug)]
+pub struct SeasStore {
+    store: SweepStore<StoredCell>,
+    done: usize,
+    total: usize,
+}
+
+impl SeasStore {
+    /// The sea states stored.
+    pub fn len(&self) -> usize {
+        self.done
+    }
+
+    /// Whether no sea state is stored yet.
+    pub fn is_empty(&self) -> bool {
+        self.done == 0
+    }
+
+    /// The sea states of the request.
+    pub fn total(&self) -> usize {
+        self.total
+    }
+
+    /// Appends sea state `cell`, which must be the next one (a store holds
+    /// the sea states in order), and flushes it; returns the answer.
+    pub fn append(&mut self, cell: usize, answer: CellAnswer) -> Result<CellAnswer> {
+        if cell != self.done || cell >= self.total {
+            return Err(invalid(
+                "store",
+                format!(
+                    "{}: sea state {cell} is not the next of {} (it holds {})",
+                    self.store.path().display(),
+                    self.total,
+                    self.done
+                ),
+            ));
+        }
+        let line = StoredCell { cell, answer };
+        self.store.append(&line)?;
+        self.done += 1;
+        Ok(line.answer)
+    }
+}
+
 /// One line of the resumable store: a finished sea state.
-#[derive(Serialize, Deserialize)]
+#[derive(Debug, Serialize, Deserialize)]
 struct StoredCell {
     cell: usize,
     answer: CellAnswer,
@@ -554,13 +758,47 @@ impl SeasPlan {
     fn settings_of(&self, i: usize) -> CellSettings {
         let mut s = self.settings.clone();
         s.sample = i == 0;
+        if let Some(Some(w)) = self.winds.get(i) {
+            s.bounds = w.bounds;
+            s.x_s = w.x_s;
+        }
         s
+    }
+
+    /// The roll equation of sea state `i`: the target's, with the bias of
+    /// its mean wind.
+    fn target_of(&self, i: usize) -> std::borrow::Cow<'_, Target> {
+        match self.winds.get(i) {
+            Some(Some(w)) => {
+                let mut t = self.target.clone();
+                t.model.bias = w.report.bias;
+                std::borrow::Cow::Owned(t)
+            }
+            _ => std::borrow::Cow::Borrowed(&self.target),
+        }
+    }
+
+    /// The mean wind of sea state `i`, if any.
+    pub fn wind(&self, i: usize) -> Option<&CellWind> {
+        self.winds.get(i)?.as_ref().map(|w| &w.report)
+    }
+
+    fn with_wind(&self, i: usize, mut c: CellAnswer) -> CellAnswer {
+        c.wind = self.wind(i).copied();
+        c
     }
 
     /// Every answer for sea state `i` (a sample time history for the first).
     pub fn cell(&self, i: usize, cancel: Option<&AtomicBool>) -> Result<CellAnswer> {
         let (label, forcing) = self.job(i)?;
-        seas::cell(&self.target, forcing, *label, &self.settings_of(i), cancel)
+        let c = seas::cell(
+            &self.target_of(i),
+            forcing,
+            *label,
+            &self.settings_of(i),
+            cancel,
+        )?;
+        Ok(self.with_wind(i, c))
     }
 
     /// The brute-force records of realisations `first .. first + count` of
@@ -572,7 +810,14 @@ impl SeasPlan {
         count: usize,
     ) -> Result<Vec<capsize_roll::seas::monte_carlo::RealisationRecord>> {
         let (_, forcing) = self.job(i)?;
-        seas::brute_force_records(&self.target, forcing, &self.settings, first, count, None)
+        seas::brute_force_records(
+            &self.target_of(i),
+            forcing,
+            &self.settings_of(i),
+            first,
+            count,
+            None,
+        )
     }
 
     /// [`SeasPlan::cell`] from the records of every part of its brute-force
@@ -583,7 +828,14 @@ impl SeasPlan {
         records: Vec<capsize_roll::seas::monte_carlo::RealisationRecord>,
     ) -> Result<CellAnswer> {
         let (label, forcing) = self.job(i)?;
-        seas::cell_from_records(&self.target, forcing, *label, &self.settings_of(i), records)
+        let c = seas::cell_from_records(
+            &self.target_of(i),
+            forcing,
+            *label,
+            &self.settings_of(i),
+            records,
+        )?;
+        Ok(self.with_wind(i, c))
     }
 
     /// What the store's header holds: the request and the roll equation it
@@ -601,6 +853,33 @@ impl SeasPlan {
         })
     }
 
+    /// Opens (or creates) the resumable store of this plan at `path`, the
+    /// file `capsize seas --store` writes: a store of another request or
+    /// target is refused. Returns it with the sea states it holds (the
+    /// first ones, in order).
+    pub fn open_store(&self, path: &Path) -> Result<(SeasStore, Vec<CellAnswer>)> {
+        let total = self.jobs.len();
+        let (st, done) = SweepStore::<StoredCell>::open(path, &self.store_config())?;
+        let mut cells = Vec::with_capacity(total);
+        for (k, d) in done.into_iter().enumerate() {
+            if d.cell != k || k >= total {
+                return Err(invalid(
+                    "store",
+                    format!("{}: line {} is not sea state {k}", path.display(), k + 2),
+                ));
+            }
+            cells.push(d.answer);
+        }
+        Ok((
+            SeasStore {
+                store: st,
+                done: cells.len(),
+                total,
+            },
+            cells,
+        ))
+    }
+
     /// Runs every sea state in order (keeping them in `store`, and taking
     /// those it already holds, when given).
     pub fn run(
@@ -612,17 +891,7 @@ impl SeasPlan {
         let total = self.jobs.len();
         let (mut store, mut cells) = match store {
             Some(p) => {
-                let (st, done) = SweepStore::<StoredCell>::open(p, &self.store_config())?;
-                let mut cells = Vec::with_capacity(total);
-                for (k, d) in done.into_iter().enumerate() {
-                    if d.cell != k || k >= total {
-                        return Err(invalid(
-                            "store",
-                            format!("{}: line {} is not sea state {k}", p.display(), k + 2),
-                        ));
-                    }
-                    cells.push(d.answer);
-                }
+                let (st, cells) = self.open_store(p)?;
                 (Some(st), cells)
             }
             None => (None, Vec::with_capacity(total)),
@@ -638,13 +907,11 @@ impl SeasPlan {
                 cancelled = true;
                 break;
             }
-            if let Some(st) = store.as_mut() {
-                let line = StoredCell { cell: i, answer: c };
-                st.append(&line)?;
-                cells.push(line.answer);
-            } else {
-                cells.push(c);
-            }
+            let c = match store.as_mut() {
+                Some(st) => st.append(i, c)?,
+                None => c,
+            };
+            cells.push(c);
             if let Some(p) = progress {
                 p(i + 1, total);
             }

@@ -113,6 +113,20 @@ pub struct SeasArgs {
     /// Scaled model: a flat forcing spectrum `Ωa,Ωb,S0` instead of a sea.
     #[arg(long, value_delimiter = ',')]
     band: Vec<f64>,
+    /// The mean wind: `none`, `from_hs` (U10 of the fully developed
+    /// Pierson–Moskowitz sea of each Hs) or a speed U10 in m/s; a ship heels
+    /// under it by its [wind] windage.
+    #[arg(long, allow_hyphen_values = true)]
+    wind: Option<String>,
+    /// The wind's gusts (Davenport) force the roll too.
+    #[arg(long, conflicts_with = "no_gusts")]
+    gusts: bool,
+    /// No gusts (turns off the ship file's).
+    #[arg(long)]
+    no_gusts: bool,
+    /// Davenport's surface drag coefficient κ of the gusts.
+    #[arg(long, allow_hyphen_values = true)]
+    gust_kappa: Option<f64>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -164,6 +178,13 @@ impl SeasArgs {
         if self.phi_v.is_some() {
             s.phi_v_deg = self.phi_v;
         }
+        if let Some(w) = &self.wind {
+            s.wind = w.parse().map_err(|e| format!("--wind: {e}"))?;
+        }
+        if self.gusts || self.no_gusts {
+            s.gusts = self.gusts;
+        }
+        set!(gust_kappa => gust_kappa);
         match self.band.as_slice() {
             [] => {}
             &[a, b, s0] => s.forcing_band = Some([a, b, s0]),
@@ -214,6 +235,7 @@ impl SeasArgs {
                         ship: &ship,
                         axis: roll.axis,
                         r: roll.wave_slope_coefficient,
+                        wind: file.wind.as_ref(),
                     },
                     Some(base),
                 )?
@@ -258,7 +280,7 @@ fn o(v: Option<f64>) -> f64 {
 }
 
 /// The columns of seas.csv, one row per sea state.
-const HEADER: [&str; 21] = [
+const HEADER: [&str; 27] = [
     "hs_m",
     "tz_s",
     "tp_s",
@@ -280,6 +302,12 @@ const HEADER: [&str; 21] = [
     "flux_rate_per_h",
     "flux_probability",
     "roll_variance_deg2",
+    "roll_mean_deg",
+    "wind_m_s",
+    "wind_lever_m",
+    "static_heel_deg",
+    "capsize_lee_deg",
+    "capsize_windward_deg",
 ];
 
 fn row(c: &CellAnswer) -> Vec<f64> {
@@ -308,6 +336,12 @@ fn row(c: &CellAnswer) -> Vec<f64> {
         f.map_or(NAN, |f| f.rate_per_h),
         f.map_or(NAN, |f| f.probability),
         b.map_or(NAN, |b| b.roll_variance),
+        b.map_or(NAN, |b| b.roll_mean),
+        c.wind.map_or(NAN, |w| w.speed_m_s),
+        c.wind.and_then(|w| w.lever_m).unwrap_or(NAN),
+        c.wind.map_or(NAN, |w| w.static_heel_deg),
+        c.wind.map_or(NAN, |w| w.capsize_lee_deg),
+        c.wind.map_or(NAN, |w| w.capsize_windward_deg),
     ]
 }
 
@@ -337,7 +371,12 @@ fn write_all(a: &SeasAnswer, out: &Path) -> CliResult {
             upcrossing_chart(b).save(&out.join("upcrossings.png"))?;
         }
         if let Some(s) = &c.sample {
-            sample_chart(s, a.capsize_angle_deg).save(&out.join("sample.png"))?;
+            let (lee, windward) = c
+                .wind
+                .map_or((a.capsize_angle_deg, -a.capsize_angle_deg), |w| {
+                    (w.capsize_lee_deg, w.capsize_windward_deg)
+                });
+            sample_chart(s, lee, windward).save(&out.join("sample.png"))?;
         }
         if let Some(s) = &c.split_time
             && !s.tail.is_empty()
@@ -396,6 +435,9 @@ pub fn report(a: &SeasAnswer) -> String {
         }
         s.push('\n');
     }
+    if a.spec.wind.is_some() {
+        s.push_str(&wind_paragraph(a));
+    }
     if a.cancelled {
         s.push_str("**Interrupted**: only the finished sea states are reported.\n\n");
     }
@@ -438,9 +480,12 @@ pub fn report(a: &SeasAnswer) -> String {
                 )),
             }
         }
+        if let Some(w) = &c.wind {
+            s.push_str(&wind_line(w, a.phi_v_deg.is_some()));
+        }
         if let Some(b) = &c.brute_force {
             s.push_str(&format!(
-                "- brute force: {} capsizes in {:.4e} h ({} realisations, {} in the transient, not counted): λ = {}/h, 95% [{:.3e}, {:.3e}]/h; P = {} [{:.3e}, {:.3e}]. Roll variance {:.4e} (linear theory {:.4e}).\n",
+                "- brute force: {} capsizes in {:.4e} h ({} realisations, {} in the transient, not counted): λ = {}/h, 95% [{:.3e}, {:.3e}]/h; P = {} [{:.3e}, {:.3e}]. Mean roll {:.4} [{:.4}, {:.4}], roll variance {:.4e} (linear theory {:.4e}).\n",
                 b.capsizes,
                 b.exposure_h,
                 b.realisations,
@@ -451,6 +496,9 @@ pub fn report(a: &SeasAnswer) -> String {
                 pct(b.probability),
                 b.p_lower,
                 b.p_upper,
+                b.roll_mean,
+                b.roll_mean_interval.0,
+                b.roll_mean_interval.1,
                 b.roll_variance,
                 b.linear_variance
             ));
@@ -496,6 +544,56 @@ pub fn report(a: &SeasAnswer) -> String {
     s
 }
 
+/// The wind of the request and where each formula comes from.
+fn wind_paragraph(a: &SeasAnswer) -> String {
+    let mut s = format!(
+        "Wind: {}{}. The wind heels the ship to port (positive heel, the lee side); capsize is \
+         counted past the lee or the windward capsize angle under the mean wind (or ±{} when an \
+         angle is given). Sources:\n\n",
+        match a.spec.wind {
+            capsize::seas::WindChoice::FromHs => {
+                "U10 tied to each sea state's Hs (Pierson–Moskowitz)".to_string()
+            }
+            capsize::seas::WindChoice::Speed(u) => format!("U10 = {u} m/s in every sea state"),
+            capsize::seas::WindChoice::None => "none".into(),
+        },
+        if a.spec.gusts {
+            format!(", with Davenport's gusts (κ = {})", a.spec.gust_kappa)
+        } else {
+            ", no gusts".into()
+        },
+        a.spec
+            .angle_deg
+            .map_or("the angle".into(), |v| format!("{v}°")),
+    );
+    for line in capsize::seas::wind::SOURCES {
+        s.push_str(&format!("- {line}\n"));
+    }
+    s.push('\n');
+    s
+}
+
+/// A sea state's wind in one line.
+fn wind_line(w: &capsize::seas::CellWind, deg: bool) -> String {
+    let u = if deg { "°" } else { " (x)" };
+    format!(
+        "- wind: U10 = {:.3} m/s{}{}, B = {:.5}: static heel {:.3}{u}, capsize angles {:.3}{u} (lee) and {:.3}{u} (windward){}.\n",
+        w.speed_m_s,
+        w.speed_19_5_m_s
+            .map_or(String::new(), |v| format!(" (U19.5 = {v:.3} m/s)")),
+        match (w.pressure_pa, w.lever_m) {
+            (Some(p), Some(l)) => format!(", P = {p:.2} Pa, l_w = {l:.5} m"),
+            _ => String::new(),
+        },
+        w.bias,
+        w.static_heel_deg,
+        w.capsize_lee_deg,
+        w.capsize_windward_deg,
+        w.gust_std_m_s
+            .map_or(String::new(), |g| format!(", gusts σ_u = {g:.3} m/s")),
+    )
+}
+
 fn upcrossing_chart(b: &capsize::seas::BruteForce) -> LineChart {
     let mc: Vec<(f64, f64)> = b
         .upcrossings
@@ -533,7 +631,7 @@ fn upcrossing_chart(b: &capsize::seas::BruteForce) -> LineChart {
     }
 }
 
-fn sample_chart(s: &capsize::seas::Sample, cap: f64) -> LineChart {
+fn sample_chart(s: &capsize::seas::Sample, cap: f64, windward: f64) -> LineChart {
     let pts: Vec<(f64, f64)> = s
         .t_s
         .iter()
@@ -552,7 +650,7 @@ fn sample_chart(s: &capsize::seas::Sample, cap: f64) -> LineChart {
         series: vec![
             Series::line("roll", pts, 0),
             Series::dashed("capsize angle", vec![(0.0, cap), (t1, cap)], 1),
-            Series::dashed("", vec![(0.0, -cap), (t1, -cap)], 1),
+            Series::dashed("", vec![(0.0, windward), (t1, windward)], 1),
         ],
         ..Default::default()
     }

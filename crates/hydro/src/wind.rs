@@ -24,6 +24,11 @@ use serde::{Deserialize, Serialize};
 /// The wind pressure of the Code for unrestricted service, P = 504 Pa.
 pub const P_UNRESTRICTED_PA: f64 = 504.0;
 
+/// c_a (Pa per (m/s)²): the wind pressure P = c_a·U² of a mean wind U,
+/// the Code's 504 Pa at its 26 m/s wind (½·ρ_air·C·U² with ½·ρ_air·C ≈
+/// 0.746).
+pub const PRESSURE_PER_U2: f64 = P_UNRESTRICTED_PA / (26.0 * 26.0);
+
 /// The gravity of the Code's lever formula, g = 9.81 m/s² (as printed in
 /// 2.3.2; elsewhere the project uses 9.80665).
 pub const G_CODE: f64 = 9.81;
@@ -391,6 +396,19 @@ pub struct WindLevers {
     pub lw2_m: f64,
 }
 
+impl WindLevers {
+    /// lw1 (m) of this windage, lever and displacement at another pressure
+    /// P (Pa, ≥ 0), e.g. c_a·U² of a wind U ([`PRESSURE_PER_U2`]).
+    pub fn lw1_at(&self, pressure_pa: f64) -> Result<f64> {
+        lw1(
+            pressure_pa,
+            self.area_m2,
+            self.lever_z_m,
+            self.displacement_t,
+        )
+    }
+}
+
 impl Wind {
     /// The levers at the waterplane `plane` (upright, possibly trimmed) of a
     /// loading of displacement Δ (t). The keel is the hull's lowest point,
@@ -518,5 +536,12 @@ mod tests {
         assert!(lw1(-1.0, 500.0, 6.0, 3000.0).is_err());
         assert!(lw1(504.0, -500.0, 6.0, 3000.0).is_err());
         assert!(lw1(504.0, 500.0, 6.0, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn pressure_per_u2_gives_the_codes_504_pa_at_26_m_s() {
+        // ½·ρ_air·C with ρ_air = 1.222 kg/m³, C = 1.22 is 0.7454, near c_a.
+        assert!((PRESSURE_PER_U2 * 26.0 * 26.0 - 504.0).abs() < 1e-12);
+        assert!((PRESSURE_PER_U2 - 0.5 * 1.222 * 1.22).abs() < 2e-3);
     }
 }

@@ -8,7 +8,8 @@
 //! `spectrum`, `gamma`, `scatter`, `exposure_h`, `seed`, `realisations`,
 //! `components`, `steps_per_period`, `transient_periods`, `record_periods`,
 //! `angle_deg`, `split_fraction`, `methods`, `wave_slope_coefficient`,
-//! `omega0_rad_s`, `phi_v_deg`, `forcing_band`), spelled as in the ship
+//! `omega0_rad_s`, `phi_v_deg`, `forcing_band`, `wind`, `gusts`,
+//! `gust_kappa`), spelled as in the ship
 //! file's `[seas]` table: each given one replaces the base's (the ship
 //! file's `[seas]`, else `SeasSpec::default()`); a number stands for a list
 //! of one, a numpy array for its list. An unknown keyword is an
@@ -20,7 +21,7 @@ use crate::roll::PyModel;
 use crate::ship::PyShip;
 use capsize::hydro::Axis;
 use capsize::seas::CellAnswer;
-use capsize::spec::seas::{SeasAnswer, SeasPlan, SeasSpec, SeasTarget};
+use capsize::spec::seas::{SeasAnswer, SeasPlan, SeasSpec, SeasStore, SeasTarget};
 use capsize::{Ship, ShipFile};
 use numpy::PyArray1;
 use pyo3::prelude::*;
@@ -38,6 +39,9 @@ pub struct SeasDefaults {
     pub spec: Option<SeasSpec>,
     /// The ship file's folder.
     pub base: Option<PathBuf>,
+    /// The ship file's `[wind]` windage (for a mean wind).
+    #[serde(default)]
+    pub wind: Option<capsize::hydro::wind::Wind>,
 }
 
 impl SeasDefaults {
@@ -51,6 +55,7 @@ impl SeasDefaults {
             },
             spec: file.seas.clone(),
             base: Some(path.parent().unwrap_or(Path::new(".")).to_path_buf()),
+            wind: file.wind.clone(),
         }
     }
 
@@ -60,6 +65,7 @@ impl SeasDefaults {
             name: ship.hull_source.clone(),
             spec: None,
             base: None,
+            wind: None,
         }
     }
 }
@@ -124,7 +130,7 @@ enum Subject {
         ship: Box<Ship>,
         axis: Axis,
         r: f64,
-        defaults: SeasDefaults,
+        defaults: Box<SeasDefaults>,
     },
     Model(capsize::roll::Model),
 }
@@ -143,7 +149,7 @@ impl Subject {
                 ship: Box::new(s.ship().clone()),
                 axis,
                 r: s.request().r,
-                defaults: s.seas_defaults().clone(),
+                defaults: Box::new(s.seas_defaults().clone()),
             });
         }
         if let Ok(m) = target.cast::<PyModel>() {
@@ -179,6 +185,7 @@ impl Subject {
                     ship: ship.as_ref(),
                     axis: *axis,
                     r: *r,
+                    wind: defaults.wind.as_ref(),
                 },
                 defaults.base.as_deref(),
             ),
@@ -395,8 +402,70 @@ fn _seas_answer<'py>(
     answer_to_py(py, &a)
 }
 
+/// The resumable store of a seas request (`capsize seas --store`'s file),
+/// for `capsize.distributed.seas`: opened for the request `spec_json` on
+/// `target`, it holds the first sea states, in order; a store of another
+/// request or target is refused (`FileError`).
+#[pyclass(name = "_SeasStore", module = "capsize._capsize")]
+pub struct PySeasStore {
+    store: SeasStore,
+    done: Vec<String>,
+}
+
+#[pymethods]
+impl PySeasStore {
+    #[new]
+    #[pyo3(signature = (path, target, axis, spec_json))]
+    fn py_new(
+        py: Python<'_>,
+        path: PathBuf,
+        target: &Bound<'_, PyAny>,
+        axis: Option<&str>,
+        spec_json: &str,
+    ) -> PyResult<Self> {
+        let (subject, spec) = plan_of(target, axis, spec_json)?;
+        let (store, cells) = py
+            .detach(|| subject.plan(&spec)?.open_store(&path))
+            .map_err(capsize_err)?;
+        let done = cells
+            .iter()
+            .map(serde_json::to_string)
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| InputError::new_err(e.to_string()))?;
+        Ok(Self { store, done })
+    }
+
+    /// The stored sea states (their `CellAnswer` JSON), in order.
+    #[getter]
+    fn done(&self) -> Vec<String> {
+        self.done.clone()
+    }
+
+    /// The sea states of the request.
+    #[getter]
+    fn total(&self) -> usize {
+        self.store.total()
+    }
+
+    fn __len__(&self) -> usize {
+        self.store.len()
+    }
+
+    /// Appends sea state `cell` (the JSON of `_seas_cell_unit`), which must
+    /// be the next one, and flushes it.
+    fn append(&mut self, py: Python<'_>, cell: usize, cell_json: &str) -> PyResult<()> {
+        let c: CellAnswer = serde_json::from_str(cell_json)
+            .map_err(|e| InputError::new_err(format!("sea state: {e}")))?;
+        let store = &mut self.store;
+        py.detach(|| store.append(cell, c)).map_err(capsize_err)?;
+        self.done.push(cell_json.to_string());
+        Ok(())
+    }
+}
+
 /// Registers the units in the native module and `seas` in `roll`.
 pub fn register(m: &Bound<'_, PyModule>, roll: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PySeasStore>()?;
     m.add_function(wrap_pyfunction!(_seas_request, m)?)?;
     m.add_function(wrap_pyfunction!(_seas_records_unit, m)?)?;
     m.add_function(wrap_pyfunction!(_seas_cell_unit, m)?)?;

@@ -552,7 +552,10 @@ impl PyShip {
     /// `capsize.spec`'s `SeasSpec` as in the ship file's `[seas]` table;
     /// each given replaces the ship file's (else the default's). `axis` as
     /// for `restoring`; `store`: a resumable JSON-lines file of the finished
-    /// sea states. A dict as `seas.json`, with numpy arrays (see the stub).
+    /// sea states. A mean wind: `wind` ("none", "from_hs" or U10 in m/s)
+    /// heels the ship by its `[wind]` windage, `gusts=True` adds Davenport's
+    /// gusts (`gust_kappa`). A dict as `seas.json`, with numpy arrays (see
+    /// the stub).
     #[pyo3(signature = (*, axis=None, store=None, **request))]
     fn seas<'py>(
         slf: &Bound<'py, Self>,

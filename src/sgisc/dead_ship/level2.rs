@@ -45,7 +45,7 @@ pub const R_DS0: f64 = 0.06;
 /// Hs = 0.06717·U_w^(3/2) (U_w in m/s), inverted for U_w.
 pub const HS_WIND_COEFFICIENT: f64 = 0.06717;
 /// c_a (Pa per (m/s)²): the wind pressure c_a·U², 504 Pa at 26 m/s.
-pub const PRESSURE_PER_U2: f64 = 504.0 / (26.0 * 26.0);
+pub const PRESSURE_PER_U2: f64 = capsize_hydro::wind::PRESSURE_PER_U2;
 /// Davenport's surface drag coefficient κ.
 pub const KAPPA: f64 = 0.003;
 /// How many of the worst cells the level lists.

@@ -211,7 +211,7 @@ class Ship:
         NaN in a curve's gz_m marks a heel that does not balance. Tanks'
         liquids are frozen as in calm water. The integer options take ints,
         numpy integers or whole floats (5.0)."""
-    def seas(self, *, axis: Optional[str] = None, store: Optional[str | os.PathLike[str]] = None, spectrum: Optional[str] = None, hs_m: Optional[float | Sequence[float]] = None, tz_s: Optional[float | Sequence[float]] = None, tp_s: Optional[float | Sequence[float]] = None, gamma: Optional[float] = None, scatter: Optional[str] = None, exposure_h: Optional[float] = None, seed: Optional[int] = None, realisations: Optional[int] = None, components: Optional[int] = None, steps_per_period: Optional[int] = None, transient_periods: Optional[float] = None, record_periods: Optional[float] = None, angle_deg: Optional[float] = None, split_fraction: Optional[float] = None, methods: Optional[Sequence[str]] = None, wave_slope_coefficient: Optional[float] = None) -> dict[str, Any]:
+    def seas(self, *, axis: Optional[str] = None, store: Optional[str | os.PathLike[str]] = None, spectrum: Optional[str] = None, hs_m: Optional[float | Sequence[float]] = None, tz_s: Optional[float | Sequence[float]] = None, tp_s: Optional[float | Sequence[float]] = None, gamma: Optional[float] = None, scatter: Optional[str] = None, exposure_h: Optional[float] = None, seed: Optional[int] = None, realisations: Optional[int] = None, components: Optional[int] = None, steps_per_period: Optional[int] = None, transient_periods: Optional[float] = None, record_periods: Optional[float] = None, angle_deg: Optional[float] = None, split_fraction: Optional[float] = None, methods: Optional[Sequence[str]] = None, wave_slope_coefficient: Optional[float] = None, wind: Optional[str | float] = None, gusts: Optional[bool] = None, gust_kappa: Optional[float] = None) -> dict[str, Any]:
         """Capsize in irregular beam seas, as `capsize seas` writes seas.json:
         brute-force Monte Carlo, split-time and the random-Melnikov flux, side by
         side, for one sea state, a grid (hs_m x tz_s, or tp_s with
@@ -222,6 +222,17 @@ class Ship:
         restoring(); `store`: a resumable JSON-lines file of the finished sea
         states (a run stopped and started again computes only the rest, to the
         same bits). Rates are per hour with exact Poisson 95% intervals.
+
+        Wind: `wind` = "none", "from_hs" (U10 of the fully developed
+        Pierson-Moskowitz sea of each Hs) or a mean speed U10 in m/s; the ship
+        heels under the IS Code's lever lw1 = P*A*Z/(1000*g*Delta) of its
+        [wind] windage at P = (504/26**2)*U10**2 (a ship file without [wind]
+        is an InputError), a bias B = l_w/(GM*phi_v) of the roll equation;
+        capsize is counted past the lee or windward angle where GZ - l_w
+        vanishes. `gusts=True` adds Davenport's gust spectrum (surface drag
+        coefficient `gust_kappa`, 0.003). Each sea state's cells[i]["wind"]
+        gives speed_m_s, lever_m, static_heel_deg, capsize_lee_deg,
+        capsize_windward_deg; brute_force's roll_mean is the mean heel.
 
         numpy arrays: over the sea states, hs_m, tz_s, tp_s, p_cell and the
         headline estimate's rate_per_h (NaN: an upper bound only),

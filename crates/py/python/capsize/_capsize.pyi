@@ -56,6 +56,7 @@ __all__ = [
     "_seas_records_unit",
     "_seas_cell_unit",
     "_seas_answer",
+    "_SeasStore",
 ]
 
 def _spec_defaults() -> dict[str, Any]:
@@ -78,6 +79,19 @@ def _seas_records_unit(target: Any, axis: Optional[str], spec_json: str, cell: i
 
 def _seas_cell_unit(target: Any, axis: Optional[str], spec_json: str, cell: int, parts: Sequence[bytes]) -> str:
     """Sea state `cell` (CellAnswer JSON) from the records of its parts."""
+
+class _SeasStore:
+    """The resumable store of a seas request (capsize seas --store's file), for capsize.distributed.seas."""
+    def __init__(self, path: str, target: Any, axis: Optional[str], spec_json: str) -> None: ...
+    @property
+    def done(self) -> list[str]:
+        """The stored sea states (CellAnswer JSON), in order."""
+    @property
+    def total(self) -> int:
+        """The sea states of the request."""
+    def __len__(self) -> int: ...
+    def append(self, cell: int, cell_json: str) -> None:
+        """Appends sea state `cell` (it must be the next) and flushes it."""
 
 def _seas_answer(target: Any, axis: Optional[str], spec_json: str, cells: Sequence[str]) -> dict[str, Any]:
     """The answer of the sea states (CellAnswer JSON, in order), as Ship.seas returns it."""

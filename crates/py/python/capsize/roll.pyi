@@ -322,9 +322,15 @@ def seas(
     split_fraction: _Optional[float] = None,
     methods: _Optional[_Sequence[str]] = None,
     wave_slope_coefficient: _Optional[float] = None,
+    wind: _Optional[str | float] = None,
+    gusts: _Optional[bool] = None,
+    gust_kappa: _Optional[float] = None,
 ) -> _Dict[str, _Any]:
     """Capsize in irregular beam seas of the scaled model, as `capsize seas --model ...`
     writes seas.json (see capsize.Ship.seas for the keywords, SeasSpec's fields, and the
     numpy arrays). A sea needs omega0_rad_s (for hours) and phi_v_deg (to scale the sea
     to S_F); or give a flat forcing spectrum forcing_band = [Omega_a, Omega_b, S0]. The
-    model's own regular forcing is replaced by the sea. Bad input raises InputError."""
+    model's own regular forcing is replaced by the sea. The scaled model has no windage:
+    its mean wind moment is its own bias B; wind (a speed U10 in m/s or "from_hs") only
+    sets the speed of its Davenport gusts, so it needs gusts=True and a bias B > 0. Bad
+    input raises InputError."""

@@ -22,7 +22,8 @@ streamed, in row order, into a resumable ``capsize.DesignStore``.
 Capsize in irregular seas (:func:`seas`) is cut into parts of the
 realisations of each sea state's brute-force run; a sea state is summarised
 from the records of its parts (and runs split-time and the flux there), so
-the answer is bitwise ``Ship.seas`` / ``roll.seas`` whatever the split.
+the answer is bitwise ``Ship.seas`` / ``roll.seas`` whatever the split. Its
+sea states stream into the resumable store of ``capsize seas --store``.
 
 Maps of the steady parametric roll amplitude over (speed, H, lambda)
 (:func:`parametric_roll_map`) are cut into one unit per (lambda, H), each
@@ -657,21 +658,31 @@ def seas(
     *,
     realisations_per_task: Optional[int] = None,
     axis: Optional[str] = None,
+    store: Optional[str] = None,
     progress: Optional[Callable[[int, int], None]] = None,
     stats: Optional[Dict[str, Any]] = None,
     **request: Any,
 ) -> Dict[str, Any]:
     """``Ship.seas`` (``target`` a :class:`capsize.Ship`, with ``axis``) or
     ``roll.seas`` (``target`` a :class:`capsize.roll.Model`) on ``client``:
-    the keywords of ``request`` are the same (``SeasSpec``'s fields). Each
+    the keywords of ``request`` are the same (``SeasSpec``'s fields, the
+    wind's ``wind``, ``gusts`` and ``gust_kappa`` among them). Each
     sea state's brute-force run is cut into parts of at most
     ``realisations_per_task`` realisations (default
     :func:`default_realisations_per_task`), each a task; the sea state is
     then summarised from its parts' records in a task of its own, with
     split-time and the flux. Realisations are independent and drawn from
     their own counter-based streams, so the answer is bitwise the in-process
-    one whatever the split and the workers. ``progress(done, total)`` is
-    called as sea states finish; ``stats``, when a dict, receives ``tasks``
+    one whatever the split and the workers.
+
+    ``store`` is a JSON-lines path, the file of ``capsize seas --store``:
+    the sea states already in it are skipped, each new one is flushed in
+    sea-state order (those finished early wait), so a store begun by the
+    CLI is finished here and the other way round, byte for byte; a store of
+    another request or target is refused (capsize.FileError, an OSError).
+    An interrupted run (an exception, Ctrl-C) keeps the sea states flushed.
+    ``progress(done, total)`` is called as sea states are flushed (or
+    finish, without a store); ``stats``, when a dict, receives ``tasks``
     and ``spans`` (process id, start, end of each task)."""
     spec_json, n_cells, n_real, brute = _capsize._seas_request(target, axis, request)
     if realisations_per_task is None:
@@ -679,9 +690,17 @@ def seas(
     if int(realisations_per_task) < 1:
         raise ValueError(f"realisations_per_task must be >= 1, got {realisations_per_task}")
     per = int(realisations_per_task)
+    st = None if store is None else _capsize._SeasStore(os.fspath(store), target, axis, spec_json)
+    cells: List[Optional[str]] = [None] * n_cells
+    if st is not None:
+        for k, c in enumerate(st.done):
+            cells[k] = c
+    pending = [c for c in range(n_cells) if cells[c] is None]
+    if client is not None and pending:
+        check_versions(client)
     version = _version()
     units: List[Unit] = []
-    for cell in range(n_cells):
+    for cell in pending:
         deps: List[int] = []
         if brute:
             for first in range(0, n_real, per):
@@ -690,22 +709,34 @@ def seas(
                                   (version, target, axis, spec_json, cell, first, min(per, n_real - first))))
         units.append(Unit(_seas_cell_task, (version, target, axis, spec_json, cell),
                           deps=tuple(deps), keys=[cell]))
-    cells: List[Optional[str]] = [None] * n_cells
-    finished = 0
+    finished = n_cells - len(pending)
+    nxt = 0
 
     def on_result(k: int, payload: Any) -> None:
-        nonlocal finished
-        if units[k].func is _seas_cell_task:
-            cells[units[k].keys[0]] = payload
+        nonlocal finished, nxt
+        if units[k].func is not _seas_cell_task:
+            return
+        cells[units[k].keys[0]] = payload
+        if st is None:
             finished += 1
             if progress is not None:
                 progress(finished, n_cells)
+            return
+        # Sea states reach the store in order, as the CLI writes them.
+        flushed = False
+        while nxt < len(pending) and cells[pending[nxt]] is not None:
+            st.append(pending[nxt], cells[pending[nxt]])
+            nxt += 1
+            flushed = True
+        if flushed and progress is not None:
+            progress(len(st), n_cells)
 
     spans = run_units(client, units, on_result)
     if stats is not None:
         stats["tasks"] = len(units)
         stats["spans"] = spans
     return _capsize._seas_answer(target, axis, spec_json, cells)
+
 
 # ---- parametric roll maps --------------------------------------------------
 

@@ -163,6 +163,7 @@ def seas(
     *,
     realisations_per_task: Optional[int] = None,
     axis: Optional[str] = None,
+    store: Optional[str] = None,
     progress: Optional[Callable[[int, int], None]] = None,
     stats: Optional[Dict[str, Any]] = None,
     **request: Any,
@@ -170,7 +171,10 @@ def seas(
     """Ship.seas(**request) (target a Ship) or roll.seas(target, **request) (a roll.Model) on
     `client` (None: here): each sea state's brute-force run in tasks of realisations_per_task
     realisations, the sea state summarised from their records; bit for bit the in-process
-    answer whatever the split. progress(sea states done, total)."""
+    answer whatever the split. `store`: the JSON-lines file of `capsize seas --store`, resumed
+    (sea states in it skipped) and flushed in sea-state order, so the CLI and this finish each
+    other's stores byte for byte; another request's store is refused (FileError).
+    progress(sea states done, total). The wind keywords (wind, gusts, gust_kappa) as Ship.seas."""
 
 def parametric_roll_map(ship: Ship, speeds: Sequence[float], heights: Sequence[float],
                         wavelengths: Sequence[float], *, client: Any = None,
