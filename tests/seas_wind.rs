@@ -369,3 +369,43 @@ fn bad_wind_requests_are_errors() {
     assert_eq!(w.bias, 0.05);
     assert!(w.lever_m.is_none() && w.static_heel_deg > 0.0);
 }
+
+#[test]
+fn a_store_is_not_resumed_with_another_windage() {
+    let dir = std::env::temp_dir().join(format!("seas_wind_store_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("seas.jsonl");
+    let spec = SeasSpec {
+        wind: WindChoice::Speed(20.0),
+        realisations: 2,
+        components: 10,
+        record_periods: 10.0,
+        methods: vec![SeasMethod::Flux],
+        ..SeasSpec::default()
+    };
+    let stored = |f: &ShipFile| {
+        let ship = f.ship(Path::new(".")).unwrap();
+        let roll = f.roll().unwrap();
+        spec.run_stored(
+            SeasTarget::Ship {
+                name: "barge",
+                ship: &ship,
+                axis: roll.axis,
+                r: roll.wave_slope_coefficient,
+                wind: f.wind.as_ref(),
+            },
+            None,
+            &path,
+            None,
+            None,
+        )
+    };
+    let a = stored(&file(WIND)).unwrap();
+    // The same request and windage resumes to the same answer ...
+    assert_eq!(stored(&file(WIND)).unwrap().cells, a.cells);
+    // ... another windage, same request, is refused.
+    let other = WIND.replace("3600.0", "3000.0");
+    let e = stored(&file(&other)).unwrap_err().to_string();
+    assert!(e.contains("another configuration"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -841,7 +841,7 @@ impl SeasPlan {
     /// What the store's header holds: the request and the roll equation it
     /// is run on, so that a store of another request is never resumed.
     fn store_config(&self) -> serde_json::Value {
-        serde_json::json!({
+        let mut c = serde_json::json!({
             "kind": "seas",
             "version": env!("CARGO_PKG_VERSION"),
             "spec": self.spec,
@@ -850,7 +850,17 @@ impl SeasPlan {
             "omega0_rad_s": self.target.omega0_rad_s,
             "phi_v_rad": self.target.phi_v_rad,
             "r": self.r,
-        })
+        });
+        // Under a mean wind, what the windage made of it (the lever and bias
+        // of every sea state), so that a changed [wind] is never resumed.
+        if self.spec.wind.is_some()
+            && let Some(o) = c.as_object_mut()
+        {
+            let winds: Vec<Option<&CellWind>> =
+                (0..self.jobs.len()).map(|i| self.wind(i)).collect();
+            o.insert("winds".into(), serde_json::json!(winds));
+        }
+        c
     }
 
     /// Opens (or creates) the resumable store of this plan at `path`, the
