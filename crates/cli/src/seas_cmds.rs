@@ -91,7 +91,8 @@ pub struct SeasArgs {
     /// Capsize angle (deg); default the angle of vanishing stability.
     #[arg(long)]
     angle: Option<f64>,
-    /// Split-time intermediate angle as a fraction of the capsize angle.
+    /// Split-time intermediate angle as a fraction of the way from the
+    /// equilibrium (the static heel under a wind) to the capsize angle.
     #[arg(long)]
     split_fraction: Option<f64>,
     /// Methods, comma-separated.
