@@ -304,6 +304,31 @@ pub fn capitalised(s: &str) -> String {
         .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
 }
 
+/// The process-wide Ctrl-C flag, armed once.
+pub(crate) fn cancel_flag() -> &'static AtomicBool {
+    static CANCEL: AtomicBool = AtomicBool::new(false);
+    static ARMED: std::sync::Once = std::sync::Once::new();
+    ARMED.call_once(|| {
+        // Without a handler Ctrl-C still kills the process; results already
+        // streamed are safe either way.
+        let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed));
+    });
+    &CANCEL
+}
+
+/// A progress bar of `total` steps named `what`.
+pub(crate) fn progress_bar(total: u64, what: &str) -> indicatif::ProgressBar {
+    let pb = indicatif::ProgressBar::new(total);
+    let style = indicatif::ProgressStyle::with_template(
+        "{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}",
+    )
+    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+    .progress_chars("=> ");
+    pb.set_style(style);
+    pb.set_message(what.to_string());
+    pb
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -446,29 +471,4 @@ mod tests {
             }
         }
     }
-}
-
-/// The process-wide Ctrl-C flag, armed once.
-pub(crate) fn cancel_flag() -> &'static AtomicBool {
-    static CANCEL: AtomicBool = AtomicBool::new(false);
-    static ARMED: std::sync::Once = std::sync::Once::new();
-    ARMED.call_once(|| {
-        // Without a handler Ctrl-C still kills the process; results already
-        // streamed are safe either way.
-        let _ = ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed));
-    });
-    &CANCEL
-}
-
-/// A progress bar of `total` steps named `what`.
-pub(crate) fn progress_bar(total: u64, what: &str) -> indicatif::ProgressBar {
-    let pb = indicatif::ProgressBar::new(total);
-    let style = indicatif::ProgressStyle::with_template(
-        "{msg} [{bar:40}] {percent:>3}% {elapsed_precise} eta {eta}",
-    )
-    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
-    .progress_chars("=> ");
-    pb.set_style(style);
-    pb.set_message(what.to_string());
-    pb
 }
