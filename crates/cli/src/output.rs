@@ -329,6 +329,20 @@ pub(crate) fn progress_bar(total: u64, what: &str) -> indicatif::ProgressBar {
     pb
 }
 
+/// The heading β in words: "β = 180° (head sea)".
+pub(crate) fn heading_words(beta: f64) -> String {
+    let what = if beta == 0.0 {
+        " (following sea)"
+    } else if beta == 180.0 {
+        " (head sea)"
+    } else if beta == 90.0 || beta == 270.0 {
+        " (beam sea)"
+    } else {
+        ""
+    };
+    format!("β = {}°{what}", format_number(beta))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -166,7 +166,7 @@ fn share(f: f64) -> &'static str {
 }
 
 fn report(r: &ShipParametricBasin, name: &str, ship: &Path) -> String {
-    let heading = crate::waves_cmds::heading_words(r.heading_deg);
+    let heading = crate::output::heading_words(r.heading_deg);
     let mut s = format!(
         "# Parametric roll basin of {name}\n\n\
 Ship file `{}`. The wave: λ = {:.3} m, H = {:.4} m (H/λ = {:.4}), period {:.3} s in deep water, {heading}. \

@@ -6,7 +6,7 @@
 
 use crate::CliResult;
 use crate::basin_cmds::{cancel_flag, progress_bar};
-use crate::output::{csv, format_number, print_text, write_atomic};
+use crate::output::{csv, format_number, heading_words, print_text, write_atomic};
 use crate::plot::{LineChart, PALETTE, Raster, Series};
 use capsize::ShipFile;
 use capsize::in_wave::{ShipInWave, in_wave};
@@ -220,19 +220,6 @@ fn amplitude_csv(r: &ShipInWave) -> String {
         }
     }
     out
-}
-
-pub(crate) fn heading_words(beta: f64) -> String {
-    let what = if beta == 0.0 {
-        " (following sea)"
-    } else if beta == 180.0 {
-        " (head sea)"
-    } else if beta == 90.0 || beta == 270.0 {
-        " (beam sea)"
-    } else {
-        ""
-    };
-    format!("β = {}°{what}", format_number(beta))
 }
 
 fn curves_chart(r: &ShipInWave, name: &str) -> LineChart {

@@ -11,8 +11,10 @@ mod loci;
 mod param_basin;
 mod roll;
 mod seas;
+mod seas_defaults;
 mod sgisc;
 mod ship;
+mod ship_state;
 mod sweep_units;
 
 use pyo3::prelude::*;

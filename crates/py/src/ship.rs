@@ -5,6 +5,7 @@ use crate::convert::{Count, to_py};
 use crate::errors::capsize_err;
 use crate::hydro::{HullState, PyHull};
 use crate::roll::PyModel;
+use crate::ship_state::{ShipState, TankState};
 use capsize::hydro::Axis;
 use capsize::ship_file::DiagramRequest;
 use capsize::spec::WavesSpec;
@@ -12,64 +13,6 @@ use capsize::{DiagramOptions, RollDamping, RollInertia, Ship, ShipFile};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
-
-/// The pickled state of a ship: its hull's state and its description.
-#[derive(serde::Serialize, serde::Deserialize)]
-struct ShipState {
-    hull: HullState,
-    hull_source: String,
-    rho: f64,
-    loading: capsize::ShipLoading,
-    roll: Option<capsize::ship::RollParticulars>,
-    /// The axis, r and options the diagram defaults to.
-    #[serde(default)]
-    request: DiagramRequest,
-    /// What `seas()` defaults to.
-    #[serde(default)]
-    seas: crate::seas::SeasDefaults,
-    /// The ship's name and loading condition, if from a file.
-    #[serde(default)]
-    name: String,
-    #[serde(default)]
-    condition: Option<String>,
-    /// The liquids in its tanks (their shapes, permeabilities, densities and
-    /// volumes), whose weights were taken with the loading's mass.
-    #[serde(default)]
-    tanks: Vec<TankState>,
-    /// The ship file's `[waves]`, what `in_wave` defaults to.
-    #[serde(default)]
-    waves: Option<WavesSpec>,
-}
-
-/// A tank's liquid, pickled: the tank and the liquid's exact volume.
-#[derive(serde::Serialize, serde::Deserialize)]
-struct TankState {
-    name: String,
-    shape: HullState,
-    permeability: f64,
-    density_t_m3: f64,
-    volume_m3: f64,
-}
-
-impl TankState {
-    fn of(t: &capsize::hydro::FilledTank) -> Self {
-        Self {
-            name: t.tank().name.clone(),
-            shape: HullState::of(t.tank().shape()),
-            permeability: t.tank().permeability(),
-            density_t_m3: t.density,
-            volume_m3: t.volume_m3,
-        }
-    }
-
-    fn build(self) -> capsize::hydro::Result<capsize::hydro::FilledTank> {
-        let tank = capsize::hydro::Tank::new(self.name, self.shape.build()?, self.permeability)?;
-        tank.fill(
-            capsize::hydro::Fill::Volume(self.volume_m3),
-            self.density_t_m3,
-        )
-    }
-}
 
 /// A Python dict through serde: the same tagged forms as the ship file,
 /// e.g. `{"kind": "gyradius", "kxx_m": 4.0, "added_fraction": 0.15}`
@@ -102,7 +45,7 @@ pub struct PyShip {
     /// The free-floating equilibrium, once computed.
     equilibrium: std::sync::OnceLock<capsize::hydro::Equilibrium>,
     /// What `seas()` defaults to: the name, the ship file's `[seas]`.
-    seas: crate::seas::SeasDefaults,
+    seas: crate::seas_defaults::SeasDefaults,
     /// What `in_wave` defaults to: the ship file's `[waves]`, else
     /// `WavesSpec`'s defaults.
     waves: Option<WavesSpec>,
@@ -162,7 +105,7 @@ impl PyShip {
         request: DiagramRequest,
         name: String,
         condition: Option<String>,
-        seas: crate::seas::SeasDefaults,
+        seas: crate::seas_defaults::SeasDefaults,
         waves: Option<WavesSpec>,
     ) -> Self {
         Self {
@@ -187,7 +130,7 @@ impl PyShip {
     }
 
     /// What `seas()` defaults to.
-    pub(crate) fn seas_defaults(&self) -> &crate::seas::SeasDefaults {
+    pub(crate) fn seas_defaults(&self) -> &crate::seas_defaults::SeasDefaults {
         &self.seas
     }
 
@@ -237,7 +180,7 @@ impl PyShip {
                 ));
             }
         };
-        let seas = crate::seas::SeasDefaults::of_ship(&inner);
+        let seas = crate::seas_defaults::SeasDefaults::of_ship(&inner);
         Ok(Self::new(
             inner,
             DiagramRequest::default(),
@@ -269,7 +212,7 @@ impl PyShip {
             file.diagram_request(),
             file.name.clone(),
             condition,
-            crate::seas::SeasDefaults::of_file(&file, &path),
+            crate::seas_defaults::SeasDefaults::of_file(&file, &path),
             file.waves.clone(),
         ))
     }
@@ -750,8 +693,8 @@ impl PyShip {
             Some(r) => ship.with_roll(r.inertia, r.damping).map_err(capsize_err)?,
             None => ship,
         };
-        let seas = if st.seas == crate::seas::SeasDefaults::default() {
-            crate::seas::SeasDefaults::of_ship(&inner)
+        let seas = if st.seas == crate::seas_defaults::SeasDefaults::default() {
+            crate::seas_defaults::SeasDefaults::of_ship(&inner)
         } else {
             st.seas
         };
