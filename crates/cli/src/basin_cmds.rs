@@ -358,12 +358,7 @@ pub(crate) fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
                 }
             })
             .collect(),
-        colors: vec![
-            RGBColor(250, 236, 170),
-            RGBColor(30, 60, 150),
-            RGBColor(190, 40, 30),
-            RGBColor(150, 210, 150),
-        ],
+        colors: crate::plot::BASIN_COLORS.to_vec(),
         labels: vec![
             "safe (settles to the main attractor)".into(),
             "capsized to x > 0".into(),

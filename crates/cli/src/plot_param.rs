@@ -3,7 +3,6 @@
 
 use crate::plot::Raster;
 use capsize::in_wave::basin::ShipParametricBasin;
-use plotters::style::RGBColor;
 
 /// The basin as a raster: safe and upright, safe (parametric roll or
 /// transient), capsized to either side.
@@ -33,12 +32,7 @@ pub fn basin_raster(r: &ShipParametricBasin, name: &str) -> Raster {
             .zip(&b.upright)
             .map(|(&c, &u)| if c == 0 && u == 0 { 3 } else { c })
             .collect(),
-        colors: vec![
-            RGBColor(250, 236, 170),
-            RGBColor(30, 60, 150),
-            RGBColor(190, 40, 30),
-            RGBColor(150, 210, 150),
-        ],
+        colors: crate::plot::BASIN_COLORS.to_vec(),
         labels: vec![
             "safe, ends upright".into(),
             "capsized to port".into(),

@@ -16,7 +16,7 @@ mod raster;
 use clip::clip_polygon;
 pub use clip::clip_polyline;
 pub use contour::ContourMap;
-pub use raster::Raster;
+pub use raster::{BASIN_COLORS, Raster};
 
 static FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();

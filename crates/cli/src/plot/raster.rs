@@ -2,6 +2,16 @@
 
 use super::*;
 
+/// The colours of a basin's four classes: safe (settling), capsized to
+/// port (x > 0), capsized to starboard (x < 0), safe otherwise (another
+/// attractor, a transient, parametric roll).
+pub const BASIN_COLORS: [RGBColor; 4] = [
+    RGBColor(250, 236, 170),
+    RGBColor(30, 60, 150),
+    RGBColor(190, 40, 30),
+    RGBColor(150, 210, 150),
+];
+
 /// A categorical raster (e.g. a safe basin): `cells[j * nx + i]` is the
 /// category of cell (i, j), drawn with `colors[category]` over the window
 /// `x_range × y_range`, with a legend of `labels`, and optional markers.
