@@ -227,3 +227,61 @@ fn bad_requests_are_errors() {
     let e = ShipFile::parse(&format!("{text}\nhs = 3\n"), Path::new("s.toml")).unwrap_err();
     assert!(e.to_string().contains("hs"), "{e}");
 }
+
+#[test]
+fn fft_records_agree_with_phasors_and_do_not_depend_on_the_threads() {
+    use capsize::roll::seas::Synthesis;
+    let phasors = SeasSpec {
+        hs_m: vec![8.0],
+        tz_s: vec![10.0],
+        realisations: 32,
+        record_periods: 400.0,
+        ..SeasSpec::default()
+    };
+    let fft = SeasSpec {
+        synthesis: Synthesis::Fft,
+        ..phasors.clone()
+    };
+    let a = run(&phasors).unwrap();
+    let f = run(&fft).unwrap();
+    let (ba, bf) = (
+        a.cells[0].brute_force.as_ref().unwrap(),
+        f.cells[0].brute_force.as_ref().unwrap(),
+    );
+    // The same sea by two syntheses (the FFT's frequencies moved onto the
+    // record's grid): statistically the same roll, not the same bits.
+    assert_ne!(ba.roll_variance.to_bits(), bf.roll_variance.to_bits());
+    let overlap = |x: (f64, f64), y: (f64, f64)| x.0 <= y.1 && y.0 <= x.1;
+    assert!(
+        overlap(ba.roll_variance_interval, bf.roll_variance_interval),
+        "{ba:?} {bf:?}"
+    );
+    assert!(bf.capsizes >= 1, "{bf:?}");
+    assert!(
+        overlap(
+            (ba.lower_per_h, ba.upper_per_h),
+            (bf.lower_per_h, bf.upper_per_h)
+        ),
+        "{ba:?} {bf:?}"
+    );
+    // Split-time on the FFT records (the rare problem on the step grid)
+    // meets brute force.
+    let st = f.cells[0].split_time.as_ref().unwrap();
+    assert!(
+        overlap(
+            (st.lower_per_h, st.upper_per_h),
+            (bf.lower_per_h, bf.upper_per_h)
+        ),
+        "{st:?} {bf:?}"
+    );
+    // Realisation i is the same whatever the number of threads.
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| run(&fft).unwrap());
+    assert_eq!(
+        serde_json::to_string(&one).unwrap(),
+        serde_json::to_string(&f).unwrap()
+    );
+}

@@ -25,10 +25,13 @@ use crate::error::{CapsizeError, Result};
 use capsize_roll::Model;
 use capsize_roll::seas::flux::{self, RandomMelnikov};
 use capsize_roll::seas::monte_carlo::{self, MonteCarloResult, RealisationRecord};
+use capsize_roll::seas::split_time::Excitation;
 use capsize_roll::seas::split_time::{self, SplitTimeOptions};
 use capsize_roll::seas::stats::{linear_gain_squared, rice_rate};
+use capsize_roll::seas::synthesis::RecordPlan;
 use capsize_roll::seas::{
     ForcingSpectrum, MonteCarloOptions, RateEstimate, Realisation, RealisationOptions,
+    SampledRecord, Synthesis,
 };
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
@@ -124,6 +127,9 @@ pub struct CellSettings {
     pub methods: Vec<SeasMethod>,
     /// Keep a sample time history.
     pub sample: bool,
+    /// How the realisations' excitation is evaluated (phasors or FFT
+    /// records).
+    pub synthesis: Synthesis,
 }
 
 fn p_within(rate_per_h: f64, t_h: f64) -> f64 {
@@ -161,6 +167,7 @@ pub fn mc_options(
     o.bounds = Some(s.bounds);
     o.levels = (1..=9).map(|i| s.bounds.1 * i as f64 / 10.0).collect();
     o.omega0_rad_s = Some(target.omega0_rad_s);
+    o.synthesis = s.synthesis;
     Ok(o)
 }
 
@@ -384,9 +391,10 @@ fn sample(
     let h = o.step();
     let periods = o.transient_periods + o.exposure_periods;
     let steps = ((periods * o.steps_per_period as f64).round() as usize).min(200_000);
-    let tr = monte_carlo::trajectory(
+    let tr = monte_carlo::trajectory_synthesised(
         &target.model,
         &real,
+        o.synthesis,
         h,
         steps,
         [r.x_e, 0.0],
@@ -415,15 +423,41 @@ fn split(
     let reals = (0..s.realisations as u64)
         .map(|i| Realisation::draw(forcing, ro, i))
         .collect::<capsize_roll::Result<Vec<_>>>()?;
-    let st = split_time::split_time(
-        model,
-        |i: usize| {
-            let r = &reals[i];
-            move |t: f64| r.eval(t)
-        },
-        s.realisations,
-        &o,
-    )?;
+    let st = match s.synthesis {
+        Synthesis::Phasors => split_time::split_time(
+            model,
+            |i: usize| {
+                let r = &reals[i];
+                move |t: f64| r.eval(t)
+            },
+            s.realisations,
+            &o,
+        )?,
+        Synthesis::Fft => {
+            // One record per realisation on the half-step grid, made when
+            // the realisation is visited: the rare problem then reads the
+            // excitation only at multiples of h/2 (RareStart::StepEnd).
+            o.start = split_time::RareStart::StepEnd;
+            let hh = 0.5 * o.step;
+            let samples = ((o.transient + o.duration + o.horizon) / hh).ceil() as usize + 1;
+            let plan = RecordPlan::new(hh, samples)?;
+            // Every frequency below the grid's Nyquist frequency, so that
+            // no record can fail below.
+            let grids = reals
+                .iter()
+                .map(|r| plan.on_grid(r))
+                .collect::<capsize_roll::Result<Vec<_>>>()?;
+            split_time::split_time(
+                model,
+                |i: usize| match plan.record(&reals[i]) {
+                    Ok(rec) => FftOrGrid::Record(rec),
+                    Err(_) => FftOrGrid::Grid(&grids[i]),
+                },
+                s.realisations,
+                &o,
+            )?
+        }
+    };
     let both = capsize_roll::harmonic_balance::is_symmetric(model);
     let sides = if both { 2.0 } else { 1.0 };
     let k_h = target.per_hour() * sides;
@@ -464,6 +498,22 @@ fn split(
 }
 
 /// How far apart two rates are, in words.
+/// A realisation's FFT record, or (never reached once its frequencies
+/// are checked on the grid) the same grid components summed directly.
+enum FftOrGrid<'a> {
+    Record(SampledRecord),
+    Grid(&'a Realisation),
+}
+
+impl Excitation for FftOrGrid<'_> {
+    fn eval(&self, tau: f64) -> f64 {
+        match self {
+            Self::Record(r) => r.eval(tau),
+            Self::Grid(g) => g.eval(tau),
+        }
+    }
+}
+
 fn factor(a: f64, b: f64) -> String {
     if a > 0.0 && b > 0.0 {
         let r = a / b;

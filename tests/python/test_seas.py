@@ -97,6 +97,24 @@ def test_ship_cli_and_python_agree_bit_for_bit(ship_file, ship_answer, tmp_path)
     same(c2, p2)
 
 
+def test_fft_synthesis_is_one_request_in_the_cli_python_and_the_file(ship_file, tmp_path):
+    # --synthesis fft, the keyword and the [seas] key are the same request.
+    out = tmp_path / "fft"
+    run_cli(ship_file, "--out", out, "--synthesis", "fft", "--tz", "9")
+    c = json.loads((out / "seas.json").read_text())
+    p = capsize.Ship.from_file(str(ship_file)).seas(synthesis="fft", tz_s=9.0)
+    same(c, p)
+    assert p["spec"]["synthesis"] == "fft"
+    f = tmp_path / "fft.toml"
+    f.write_text(ship_file.read_text().replace("[seas]", '[seas]\nsynthesis = "fft"', 1))
+    same(c, capsize.Ship.from_file(str(f)).seas(tz_s=9.0))
+    # Not the phasors' bits: the frequencies sit on the record's grid.
+    ph = capsize.Ship.from_file(str(ship_file)).seas(tz_s=9.0)
+    assert dump(ph["cells"]) != dump(p["cells"])
+    with pytest.raises(capsize.InputError):
+        capsize.Ship.from_file(str(ship_file)).seas(synthesis="wavelets")
+
+
 def test_model_cli_and_python_agree_bit_for_bit(tmp_path):
     out = tmp_path / "m"
     run_cli("--model", "escape", *MODEL_CLI, "--out", out)

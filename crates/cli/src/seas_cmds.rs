@@ -8,6 +8,7 @@ use crate::args::ModelArgs;
 use crate::output::{csv, parse_range, write_atomic};
 use crate::plot::{ContourMap, LineChart, Series};
 use capsize::ShipFile;
+use capsize::roll::seas::Synthesis;
 use capsize::seas::{CellAnswer, SeasMethod};
 use capsize::spec::seas::{SeasAnswer, SeasSpec, SeasTarget, SpectrumChoice};
 use clap::{Args, ValueEnum};
@@ -24,6 +25,15 @@ pub enum SpectrumArg {
     Pm,
     /// JONSWAP in Hs, Tp, γ.
     Jonswap,
+}
+
+/// The excitation's synthesis on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum SynthesisArg {
+    /// Rotating phasors at the jittered frequencies (exact).
+    Phasors,
+    /// One inverse FFT record per realisation.
+    Fft,
 }
 
 /// A method on the command line.
@@ -128,6 +138,10 @@ pub struct SeasArgs {
     /// Davenport's surface drag coefficient κ of the gusts.
     #[arg(long, allow_hyphen_values = true)]
     gust_kappa: Option<f64>,
+    /// The excitation's synthesis: phasors (exact, the default) or fft
+    /// (one FFT record per realisation, frequencies on the record's grid).
+    #[arg(long, value_enum)]
+    synthesis: Option<SynthesisArg>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -186,6 +200,12 @@ impl SeasArgs {
             s.gusts = self.gusts;
         }
         set!(gust_kappa => gust_kappa);
+        if let Some(k) = self.synthesis {
+            s.synthesis = match k {
+                SynthesisArg::Phasors => Synthesis::Phasors,
+                SynthesisArg::Fft => Synthesis::Fft,
+            };
+        }
         match self.band.as_slice() {
             [] => {}
             &[a, b, s0] => s.forcing_band = Some([a, b, s0]),

@@ -12,7 +12,7 @@ use capsize_hydro::Axis;
 use capsize_hydro::wind::Wind;
 use capsize_roll::Model;
 use capsize_roll::seas::wind::{Davenport, GustForcing};
-use capsize_roll::seas::{ForcingSpectrum, SeaSpectrum, SlopeCoefficient};
+use capsize_roll::seas::{ForcingSpectrum, SeaSpectrum, SlopeCoefficient, Synthesis};
 use capsize_roll::sweep_store::SweepStore;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -103,6 +103,12 @@ pub struct SeasSpec {
     pub gusts: bool,
     /// Davenport's surface drag coefficient κ of the gusts, in (0, 0.05].
     pub gust_kappa: f64,
+    /// How each realisation's excitation is evaluated: `"phasors"` (the
+    /// jittered frequencies exactly, the default) or `"fft"` (one inverse
+    /// FFT record per realisation on the half-step grid, the frequencies
+    /// rounded to the record's grid, several times faster; see
+    /// [`capsize_roll::seas::synthesis`]).
+    pub synthesis: Synthesis,
 }
 
 impl Default for SeasSpec {
@@ -135,6 +141,7 @@ impl Default for SeasSpec {
             wind: WindChoice::None,
             gusts: false,
             gust_kappa: DEFAULT_GUST_KAPPA,
+            synthesis: Synthesis::Phasors,
         }
     }
 }
@@ -521,6 +528,7 @@ impl SeasSpec {
             x_s: self.split_fraction * x_cap,
             methods: self.methods.clone(),
             sample: true,
+            synthesis: self.synthesis,
         };
         let r_coef = SlopeCoefficient::constant(r)?;
         let mut jobs: Vec<(CellLabel, ForcingSpectrum)> = Vec::new();

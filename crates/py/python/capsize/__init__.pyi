@@ -211,7 +211,7 @@ class Ship:
         NaN in a curve's gz_m marks a heel that does not balance. Tanks'
         liquids are frozen as in calm water. The integer options take ints,
         numpy integers or whole floats (5.0)."""
-    def seas(self, *, axis: Optional[str] = None, store: Optional[str | os.PathLike[str]] = None, spectrum: Optional[str] = None, hs_m: Optional[float | Sequence[float]] = None, tz_s: Optional[float | Sequence[float]] = None, tp_s: Optional[float | Sequence[float]] = None, gamma: Optional[float] = None, scatter: Optional[str] = None, exposure_h: Optional[float] = None, seed: Optional[int] = None, realisations: Optional[int] = None, components: Optional[int] = None, steps_per_period: Optional[int] = None, transient_periods: Optional[float] = None, record_periods: Optional[float] = None, angle_deg: Optional[float] = None, split_fraction: Optional[float] = None, methods: Optional[Sequence[str]] = None, wave_slope_coefficient: Optional[float] = None, wind: Optional[str | float] = None, gusts: Optional[bool] = None, gust_kappa: Optional[float] = None) -> dict[str, Any]:
+    def seas(self, *, axis: Optional[str] = None, store: Optional[str | os.PathLike[str]] = None, spectrum: Optional[str] = None, hs_m: Optional[float | Sequence[float]] = None, tz_s: Optional[float | Sequence[float]] = None, tp_s: Optional[float | Sequence[float]] = None, gamma: Optional[float] = None, scatter: Optional[str] = None, exposure_h: Optional[float] = None, seed: Optional[int] = None, realisations: Optional[int] = None, components: Optional[int] = None, steps_per_period: Optional[int] = None, transient_periods: Optional[float] = None, record_periods: Optional[float] = None, angle_deg: Optional[float] = None, split_fraction: Optional[float] = None, methods: Optional[Sequence[str]] = None, wave_slope_coefficient: Optional[float] = None, wind: Optional[str | float] = None, gusts: Optional[bool] = None, gust_kappa: Optional[float] = None, synthesis: Optional[str] = None) -> dict[str, Any]:
         """Capsize in irregular beam seas, as `capsize seas` writes seas.json:
         brute-force Monte Carlo, split-time and the random-Melnikov flux, side by
         side, for one sea state, a grid (hs_m x tz_s, or tp_s with
@@ -233,6 +233,11 @@ class Ship:
         coefficient `gust_kappa`, 0.003). Each sea state's cells[i]["wind"]
         gives speed_m_s, lever_m, static_heel_deg, capsize_lee_deg,
         capsize_windward_deg; brute_force's roll_mean is the mean heel.
+
+        `synthesis`: "phasors" (the jittered frequencies exactly, the
+        default) or "fft" (one inverse FFT record per realisation on the
+        half-step grid, the frequencies rounded to the record's grid;
+        several times faster, for brute force and split-time alike).
 
         numpy arrays: over the sea states, hs_m, tz_s, tp_s, p_cell and the
         headline estimate's rate_per_h (NaN: an upper bound only),
