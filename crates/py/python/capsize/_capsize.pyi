@@ -2,7 +2,7 @@
 # its submodule `roll` by capsize/roll.pyi) and re-exported from there; the
 # private helpers that the Python layer calls are typed here.
 import os
-from typing import Any, Optional, Sequence
+from typing import Any, Optional, Sequence, final
 
 from . import (
     ComputationError as ComputationError,
@@ -96,9 +96,10 @@ def _seas_records_unit(target: Any, axis: Optional[str], spec_json: str, cell: i
 def _seas_cell_unit(target: Any, axis: Optional[str], spec_json: str, cell: int, parts: Sequence[bytes]) -> str:
     """Sea state `cell` (CellAnswer JSON) from the records of its parts."""
 
+@final
 class _SeasStore:
     """The resumable store of a seas request (capsize seas --store's file), for capsize.distributed.seas."""
-    def __init__(self, path: str, target: Any, axis: Optional[str], spec_json: str) -> None: ...
+    def __new__(cls, path: str, target: Any, axis: Optional[str], spec_json: str) -> "_SeasStore": ...
     @property
     def done(self) -> list[str]:
         """The stored sea states (CellAnswer JSON), in order."""
