@@ -147,11 +147,8 @@ pub fn weather_case(ctx: &Context) -> Result<std::result::Result<WeatherCase, St
         }
     }
     let mut opts = f.booklet.clone().unwrap_or_default();
-    opts.limiting_kg = false;
     opts.kn_heels_deg = vec![10.0];
     opts.kn_displacements_t = Some(vec![ctx.particulars.displacement_t]);
-    opts.hydrostatic_draughts_m = Some(vec![ctx.particulars.draught_m]);
-    opts.sounding_steps = 1;
     f.booklet = Some(opts.clone());
     let judging = crate::intact::Judging::of(&f, ctx.base)?;
     let (judged, failures, notes) = match judging.judge(&f, 0) {

@@ -5,9 +5,8 @@
 use crate::CliResult;
 use crate::args::ModelArgs;
 use crate::outln;
-use crate::output::parse_range;
 use crate::output::with_ext;
-pub(crate) use crate::output::{cancel_flag, progress_bar};
+use crate::output::{cancel_flag, parse_range, progress_bar};
 use crate::output::{csv, fixed, print_text, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize_roll::Model;

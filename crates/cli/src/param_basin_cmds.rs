@@ -4,7 +4,7 @@
 //! `capsize::in_wave::basin`; this only parses and formats.
 
 use crate::CliResult;
-use crate::basin_cmds::{cancel_flag, progress_bar};
+use crate::output::{cancel_flag, progress_bar};
 use crate::output::{csv, format_number, print_text, write_atomic};
 use capsize::ShipFile;
 use capsize::in_wave::basin::{ShipParametricBasin, parametric_basin};

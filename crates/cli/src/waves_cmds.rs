@@ -5,7 +5,7 @@
 //! is `capsize::in_wave`; this only parses and formats.
 
 use crate::CliResult;
-use crate::basin_cmds::{cancel_flag, progress_bar};
+use crate::output::{cancel_flag, progress_bar};
 use crate::output::{csv, format_number, heading_words, print_text, write_atomic};
 use crate::plot::{LineChart, PALETTE, Raster, Series};
 use capsize::ShipFile;
