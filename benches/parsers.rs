@@ -2,7 +2,7 @@
 //! mutated inputs through the STL, OBJ, spec and range parsers, which must
 //! return (an error or a mesh) and never panic; criterion reports the
 //! throughput in inputs per second. The CI runs a few thousand cases as
-//! tests (`tests/hydro_robust.rs`, the CLI's range proptests); this runs
+//! tests (`crates/hydro/tests/hydro/robust.rs`, the CLI's range proptests); this runs
 //! 20,000 per parser per sample.
 
 use capsize::hydro::{io, spec};

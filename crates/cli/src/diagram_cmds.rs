@@ -618,7 +618,7 @@ mod legend_tests {
     use capsize::roll::{Damping, Forcing, Model, Restoring};
     use capsize::{DiagramOptions, Ship, ShipLoading, capsize_diagram};
 
-    /// The wide barge of `tests/diagram_headline.rs` (stiffening, then
+    /// The wide barge of `tests/app/diagram_headline.rs` (stiffening, then
     /// softening): its hb-7 wedge lies below the simulated escape.
     fn barge_model() -> Model {
         let hull = Hull::from_spec_or_path("box:L=120,B=20,D=10").unwrap();

@@ -12,6 +12,7 @@ mod param_basin;
 mod roll;
 mod seas;
 mod seas_defaults;
+mod seas_units;
 mod sgisc;
 mod ship;
 mod ship_state;
@@ -62,7 +63,7 @@ fn _capsize(m: &Bound<'_, PyModule>) -> PyResult<()> {
     basin::register(&roll_mod)?;
     loci::register(&roll_mod)?;
     sweep_units::register(&roll_mod)?;
-    seas::register(m, &roll_mod)?;
+    seas_units::register(m, &roll_mod)?;
     m.add_submodule(&roll_mod)?;
     Ok(())
 }

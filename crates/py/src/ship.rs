@@ -134,6 +134,23 @@ impl PyShip {
         &self.seas
     }
 
+    /// What a seas request runs on: this ship, about `axis` (else its own
+    /// restoring request's), with its r and `[seas]` defaults.
+    pub(crate) fn seas_subject(&self, axis: Option<&str>) -> PyResult<crate::seas::Subject> {
+        let axis = match axis {
+            Some(a) => a.parse().map_err(|e: capsize::hydro::HydroError| {
+                crate::errors::InputError::new_err(e.to_string())
+            })?,
+            None => self.request().axis,
+        };
+        Ok(crate::seas::Subject::Ship {
+            ship: Box::new(self.ship().clone()),
+            axis,
+            r: self.request().r,
+            defaults: Box::new(self.seas_defaults().clone()),
+        })
+    }
+
     /// The free-floating equilibrium (computed once).
     fn equilibrium(&self, py: Python<'_>) -> PyResult<&capsize::hydro::Equilibrium> {
         if let Some(e) = self.equilibrium.get() {
@@ -506,7 +523,8 @@ impl PyShip {
         store: Option<std::path::PathBuf>,
         request: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        crate::seas::seas(slf.py(), slf.as_any(), axis, store, request)
+        let subject = slf.get().seas_subject(axis)?;
+        crate::seas::run(slf.py(), subject, store, request)
     }
 
     /// The steady parametric roll over `speeds` (knots) × `heights` (m) in the

@@ -17,7 +17,7 @@
 //!   or inward depending on the phase, so A(F) = A0 + F·A1(ψ0) + O(F²) with
 //!   A1(ψ0 + π) = −A1(ψ0) (ψ0 → ψ0 + π is F → −F). On the escape equation
 //!   at ζ = 0.05, Ω = 0.85, GIM is 1.020 at F = 0.01 with ψ0 = 0 and 0.981
-//!   with ψ0 = π, their mean 1.0005 (`tests/integrity_gim.rs`). Erosion
+//!   with ψ0 = π, their mean 1.0005 (`crates/roll/tests/roll/integrity_gim.rs`). Erosion
 //!   (the fall of the "Dover cliff") is what drives GIM far below 1.
 //! - LIM = the radius of the largest disk centred on the main attractor's
 //!   Poincaré point that holds no capsized cell ([`Basin::lim`]), in the

@@ -143,7 +143,7 @@ impl Polynomial {
 /// of order 5: every node where R'' jumps costs a cluster of rejected steps
 /// and leaves an error the step control does not see. With a C1 cubic the
 /// shooting wedge of a 1° table of sin(πx)/π was off by up to 1.3e-2 in F;
-/// with the spline by 4e-8 (`tests/tabulated_gz.rs`).
+/// with the spline by 4e-8 (`crates/roll/tests/roll/tabulated_gz.rs`).
 ///
 /// The table covers heel to both sides: a curve given for φ ≥ 0 only is
 /// extended as an odd function.

@@ -32,7 +32,7 @@
 //!   between samples one step apart, so an excursion above a that starts
 //!   and ends within one step is missed: against 160 steps per period, the
 //!   rate of a = σ is about 1% low at 40 steps for a broadband response
-//!   (an ITTC-derived forcing, `tests/seas_linear.rs`), less for narrower
+//!   (an ITTC-derived forcing, `crates/roll/tests/roll/seas_linear.rs`), less for narrower
 //!   ones and lower levels.
 //! - **Time**: τ = ω0·t. With ω0 (rad/s) given, exposure and rates are also
 //!   reported in hours (1 h = 3600·ω0 units of τ).

@@ -1,0 +1,31 @@
+//! The application layer's integration tests (the root crate `capsize`): one
+//! test binary, one module per area.
+
+mod common;
+
+mod booklet;
+mod booklet_conditions;
+mod booklet_limiting_kg;
+mod booklet_tables;
+mod booklet_trial;
+mod design;
+mod design_integrity;
+mod design_ship;
+mod diagram_escape;
+mod diagram_headline;
+mod in_wave_basin;
+mod in_wave_ship;
+mod loci_hull;
+mod roll_table_axis_z;
+mod seas_ship;
+mod seas_store;
+mod seas_wind;
+mod sgisc;
+mod sgisc_acceleration;
+mod sgisc_dead_ship;
+mod sgisc_parametric_roll;
+mod sgisc_pure_loss;
+mod sgisc_surf_riding;
+mod ship;
+mod ship_file_ikeda;
+mod weather_roll;
