@@ -12,9 +12,9 @@
 //!   closed loops and each loop is capped by ear clipping in its plane
 //!   ([`crate::repair`]'s loop chaining and capping), the cap's outward
 //!   normal being +n. Loops that meet at a vertex are split there; a hole
-//!   in the section (a loop turning clockwise about n) is first joined to
-//!   the outer loop around it by a bridge, so that no cap overlaps another
-//!   and the piece's surface area is right too.
+//!   in the section (a loop turning clockwise about n) is capped with the
+//!   outer loop around it (earcut with holes), so that no cap overlaps
+//!   another and the piece's surface area is right too.
 //!
 //! Degenerate cases: a vertex within 1e-10 of the model's size of the plane
 //! counts as on it (neither kept side nor cut side). A face lying in the
@@ -259,9 +259,16 @@ fn clip_and_cap(
             lp
         })
         .collect();
+    // The mesh's edges, which no cap diagonal may repeat.
+    let taken: rustc_hash::FxHashSet<(u32, u32)> = out
+        .triangles
+        .iter()
+        .flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]))))
+        .collect();
+    let taken = |a: u32, b: u32| taken.contains(&(a.min(b), a.max(b)));
     let mut caps = vec![];
-    for lp in bridge_holes(&out.vertices, loops, plane) {
-        let (tris, _) = cap_loop(&out.vertices, &lp).map_err(|reason| {
+    for (lp, holes) in nest_holes(&out.vertices, loops, plane) {
+        let (tris, _) = cap_loop(&out.vertices, &lp, &holes, &taken).map_err(|reason| {
             format!(
                 "the section loop of {} edges near {} {reason}",
                 lp.len(),
@@ -277,14 +284,16 @@ fn clip_and_cap(
 /// A loop of vertices with its signed area about n (m²).
 type Ring = (Vec<u32>, f64);
 
-/// Joins each hole of a section (a cap loop turning clockwise about n) to
-/// the smallest outer loop around it, by a bridge from the hole's vertex of
-/// greatest ξ to the nearest outer vertex it sees (crossing no loop), so that
-/// the cap does not overlap itself. A hole that shares a vertex with its
-/// outer loop is joined there. A hole with no outer loop or no visible
-/// vertex is left as a loop of its own (its cap then cancels the outer cap
-/// over it in every integral).
-fn bridge_holes(vertices: &[[f64; 3]], loops: Vec<Vec<u32>>, plane: &Waterplane) -> Vec<Vec<u32>> {
+/// Sorts the loops of a section into caps: each outer loop (turning
+/// anticlockwise about n) with the holes (loops turning clockwise) whose
+/// vertices off it lie inside it, each hole going to the smallest such outer
+/// loop. A hole with no outer loop around it is a cap of its own (it then
+/// cancels the outer cap over it in every integral).
+fn nest_holes(
+    vertices: &[[f64; 3]],
+    loops: Vec<Vec<u32>>,
+    plane: &Waterplane,
+) -> Vec<(Vec<u32>, Vec<Vec<u32>>)> {
     let (eu, ev) = plane.frame();
     let uv = |i: u32| {
         let p = Vec3::from(vertices[i as usize]);
@@ -299,28 +308,13 @@ fn bridge_holes(vertices: &[[f64; 3]], loops: Vec<Vec<u32>>, plane: &Waterplane)
             .sum::<f64>()
             / 2.0
     };
-    let (mut outers, mut holes): (Vec<Ring>, Vec<Ring>) = loops
+    let (outers, holes): (Vec<Ring>, Vec<Ring>) = loops
         .into_iter()
         .map(|lp| {
             let a = area(&lp);
             (lp, a)
         })
         .partition(|(_, a)| *a >= 0.0);
-    if holes.is_empty() {
-        return outers.into_iter().map(|(lp, _)| lp).collect();
-    }
-    let scale = outers.iter().map(|(_, a)| a.abs()).fold(0.0, f64::max);
-    let eps = 1e-12 * scale;
-    let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
-        (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-    };
-    // The hole's vertex of greatest ξ, for each hole; holes by decreasing ξ.
-    let top = |lp: &[u32]| {
-        (0..lp.len())
-            .max_by(|&i, &j| uv(lp[i])[0].total_cmp(&uv(lp[j])[0]))
-            .unwrap_or(0)
-    };
-    holes.sort_by(|a, b| uv(b.0[top(&b.0)])[0].total_cmp(&uv(a.0[top(&a.0)])[0]));
     let inside = |lp: &[u32], p: [f64; 2]| {
         let mut odd = false;
         for k in 0..lp.len() {
@@ -333,88 +327,22 @@ fn bridge_holes(vertices: &[[f64; 3]], loops: Vec<Vec<u32>>, plane: &Waterplane)
         }
         odd
     };
-    let mut kept_holes = vec![];
-    for h in 0..holes.len() {
-        let hole = holes[h].0.clone();
-        let m = top(&hole);
-        let pm = uv(hole[m]);
-        let Some(o) = (0..outers.len())
-            .filter(|&o| inside(&outers[o].0, pm))
+    let mut caps: Vec<(Vec<u32>, Vec<Vec<u32>>)> =
+        outers.iter().map(|(lp, _)| (lp.clone(), vec![])).collect();
+    for (hole, _) in holes {
+        let around = |o: &Ring| {
+            let mut off = hole.iter().filter(|v| !o.0.contains(v)).peekable();
+            off.peek().is_some() && off.all(|&v| inside(&o.0, uv(v)))
+        };
+        match (0..outers.len())
+            .filter(|&o| around(&outers[o]))
             .min_by(|&a, &b| outers[a].1.total_cmp(&outers[b].1))
-        else {
-            kept_holes.push(hole);
-            continue;
-        };
-        let outer = &outers[o].0;
-        // A shared vertex joins them directly; else the nearest visible one.
-        let join = outer
-            .iter()
-            .enumerate()
-            .find_map(|(k, v)| hole.iter().position(|w| w == v).map(|j| (k, j)))
-            .or_else(|| {
-                let mut order: Vec<usize> = (0..outer.len()).collect();
-                let d2 = |k: usize| {
-                    let p = uv(outer[k]);
-                    (p[0] - pm[0]).powi(2) + (p[1] - pm[1]).powi(2)
-                };
-                order.sort_by(|&a, &b| d2(a).total_cmp(&d2(b)));
-                let (vm, edges_of) = (hole[m], |lp: &[u32]| {
-                    (0..lp.len())
-                        .map(|k| (lp[k], lp[(k + 1) % lp.len()]))
-                        .collect::<Vec<_>>()
-                });
-                let mut walls = edges_of(outer);
-                for (other, _) in holes[h..].iter() {
-                    walls.extend(edges_of(other));
-                }
-                order
-                    .into_iter()
-                    .find(|&k| {
-                        let vo = outer[k];
-                        let (a, b) = (pm, uv(vo));
-                        let on_segment = |p: [f64; 2]| {
-                            orient(a, b, p).abs() <= eps
-                                && (p[0] - a[0]) * (p[0] - b[0]) + (p[1] - a[1]) * (p[1] - b[1])
-                                    <= 0.0
-                        };
-                        walls.iter().all(|&(c, d)| {
-                            let ends = [vm, vo];
-                            if ends.contains(&c) || ends.contains(&d) {
-                                return true;
-                            }
-                            let (pc, pd) = (uv(c), uv(d));
-                            let (d1, d2) = (orient(a, b, pc), orient(a, b, pd));
-                            let (d3, d4) = (orient(pc, pd, a), orient(pc, pd, b));
-                            let crosses = ((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps))
-                                && ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps));
-                            !(crosses || on_segment(pc) || on_segment(pd))
-                        })
-                    })
-                    .map(|k| (k, usize::MAX))
-            });
-        let Some((k, j)) = join else {
-            kept_holes.push(hole);
-            continue;
-        };
-        let outer = &mut outers[o].0;
-        let mut merged = outer[..=k].to_vec();
-        if j == usize::MAX {
-            // V → M → round the hole → M → V.
-            merged.extend(hole[m..].iter().chain(&hole[..=m]));
-            merged.push(outer[k]);
-        } else {
-            // Through the shared vertex: round the hole from it back to it.
-            merged.extend(hole[j + 1..].iter().chain(&hole[..j]));
-            merged.push(outer[k]);
+        {
+            Some(o) => caps[o].1.push(hole),
+            None => caps.push((hole, vec![])),
         }
-        merged.extend_from_slice(&outer[k + 1..]);
-        *outer = merged;
     }
-    outers
-        .into_iter()
-        .map(|(lp, _)| lp)
-        .chain(kept_holes)
-        .collect()
+    caps
 }
 
 #[cfg(test)]

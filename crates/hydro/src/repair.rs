@@ -376,13 +376,14 @@ impl RawMesh {
             // The cap runs the other way round, so that its edges pair with
             // the boundary's.
             lp.reverse();
-            let (tris, plane) = cap_loop(&self.vertices, &lp).map_err(|reason| {
-                HydroError::InvalidMesh(format!(
-                    "close deck: the open boundary loop of {} edges near {} {reason}",
-                    lp.len(),
-                    near(lp[0])
-                ))
-            })?;
+            let (tris, plane) =
+                cap_loop(&self.vertices, &lp, &[], &|_, _| false).map_err(|reason| {
+                    HydroError::InvalidMesh(format!(
+                        "close deck: the open boundary loop of {} edges near {} {reason}",
+                        lp.len(),
+                        near(lp[0])
+                    ))
+                })?;
             notes.push(format!(
                 "closed an open boundary loop of {} edges {plane} with {} triangles",
                 lp.len(),
@@ -493,13 +494,22 @@ pub(crate) fn boundary_loops(
     Ok(loops)
 }
 
-/// Triangulates the loop `lp` (vertex indices, in the cap's orientation) in
-/// its mean plane by ear clipping. A vertex may appear twice, where the loop
-/// runs along a bridge to a hole and back. Returns the triangles and a description
-/// of the plane, or why it cannot.
+/// Triangulates the loop `lp` (vertex indices, in the cap's orientation)
+/// with its `holes` (loops turning the other way, inside it) in its mean
+/// plane, by ear clipping with holes (mapbox's earcut, the `earcutr`
+/// crate). Every vertex of the loops is a corner of the cap, also where
+/// earcut passes over a point on a straight run: such a point splits the
+/// triangle edge it lies on, so that the cap's edges pair with the loops'.
+/// A diagonal of the cap that is already an edge of the mesh (`taken`, as
+/// where a cut passes along a concave corner's edge) is flipped, so that no
+/// edge gets more than two triangles. The cap's area must equal the loops'
+/// own (shoelace) area to 1e-9, else it is refused. Returns the triangles
+/// and a description of the plane, or why it cannot.
 pub(crate) fn cap_loop(
     vertices: &[[f64; 3]],
     lp: &[u32],
+    holes: &[Vec<u32>],
+    taken: &dyn Fn(u32, u32) -> bool,
 ) -> std::result::Result<(Vec<[u32; 3]>, String), String> {
     let pts: Vec<[f64; 3]> = lp.iter().map(|&i| vertices[i as usize]).collect();
     let n = pts.len();
@@ -531,7 +541,9 @@ pub(crate) fn cap_loop(
     let offset = dot(nrm, centre);
     let off = pts
         .iter()
-        .map(|p| (dot(nrm, *p) - offset).abs())
+        .copied()
+        .chain(holes.iter().flatten().map(|&i| vertices[i as usize]))
+        .map(|p| (dot(nrm, p) - offset).abs())
         .fold(0.0, f64::max);
     if off > 1e-3 * diameter {
         return Err(format!(
@@ -550,10 +562,12 @@ pub(crate) fn cap_loop(
         c.map(|x| x / l)
     };
     let v = cross(nrm, u);
-    let q: Vec<[f64; 2]> = pts
+    // The loops' vertices in order (outer, then each hole) and their (u, v).
+    let ids: Vec<u32> = lp.iter().chain(holes.iter().flatten()).copied().collect();
+    let q: Vec<[f64; 2]> = ids
         .iter()
-        .map(|p| {
-            let d = sub(*p, centre);
+        .map(|&i| {
+            let d = sub(vertices[i as usize], centre);
             [dot(d, u), dot(d, v)]
         })
         .collect();
@@ -561,45 +575,136 @@ pub(crate) fn cap_loop(
     let orient = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
         (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
     };
-    let mut ring: Vec<usize> = (0..n).collect();
-    let mut tris = Vec::with_capacity(n - 2);
-    let mut i = 0;
-    let mut misses = 0;
-    while ring.len() > 3 {
-        let m = ring.len();
-        let (ia, ib, ic) = (ring[(i + m - 1) % m], ring[i % m], ring[(i + 1) % m]);
-        let (a, b, c) = (q[ia], q[ib], q[ic]);
-        let convex = orient(a, b, c) > eps;
-        let empty = convex
-            && ring.iter().all(|&j| {
-                // The corners themselves, also where a loop bridged to its
-                // holes passes them twice.
-                lp[j] == lp[ia]
-                    || lp[j] == lp[ib]
-                    || lp[j] == lp[ic]
-                    || orient(a, b, q[j]) < -eps
-                    || orient(b, c, q[j]) < -eps
-                    || orient(c, a, q[j]) < -eps
-            });
-        if empty {
-            tris.push([lp[ia], lp[ib], lp[ic]]);
-            ring.remove(i % m);
-            misses = 0;
-            if i >= ring.len() {
-                i = 0;
+    let flat: Vec<f64> = q.iter().flatten().copied().collect();
+    let mut starts = Vec::with_capacity(holes.len());
+    let mut at = n;
+    for h in holes {
+        starts.push(at);
+        at += h.len();
+    }
+    let corners = earcutr::earcut(&flat, &starts, 2)
+        .map_err(|e| format!("cannot be triangulated ({e:?}): it crosses itself in its plane"))?;
+    // Triangles as positions in `ids`, turning as the outer loop does.
+    let mut tris: Vec<[usize; 3]> = corners
+        .chunks_exact(3)
+        .map(|t| {
+            if orient(q[t[0]], q[t[1]], q[t[2]]) < 0.0 {
+                [t[0], t[2], t[1]]
+            } else {
+                [t[0], t[1], t[2]]
             }
-        } else {
-            misses += 1;
-            if misses > m {
-                return Err("cannot be triangulated: it crosses itself in its plane".into());
-            }
-            i = (i + 1) % m;
+        })
+        .collect();
+    // Earcut leaves out a point on a straight run between its neighbours,
+    // or takes it as the middle corner of a triangle of no area: such a
+    // triangle is dropped, and each such point splits the triangle edges
+    // through it, so that the cap's edges pair with the loops'.
+    let flat_tri = |t: &[usize; 3]| orient(q[t[0]], q[t[1]], q[t[2]]).abs() <= eps;
+    let between = |p: usize, a: usize, b: usize| {
+        let (pa, pb, pp) = (q[a], q[b], q[p]);
+        orient(pa, pb, pp).abs() <= eps
+            && (pp[0] - pa[0]) * (pp[0] - pb[0]) + (pp[1] - pa[1]) * (pp[1] - pb[1]) < 0.0
+    };
+    let mut points: Vec<usize> = vec![];
+    tris.retain(|t| {
+        if !flat_tri(t) {
+            return true;
+        }
+        points.extend(
+            (0..3)
+                .filter(|&k| between(t[k], t[(k + 1) % 3], t[(k + 2) % 3]))
+                .map(|k| t[k]),
+        );
+        false
+    });
+    let mut used = vec![false; ids.len()];
+    for t in &tris {
+        for &c in t {
+            used[c] = true;
         }
     }
-    if orient(q[ring[0]], q[ring[1]], q[ring[2]]) <= eps {
-        return Err("cannot be triangulated: its last corner is degenerate".into());
+    points.extend((0..ids.len()).filter(|&p| !used[p]));
+    points.sort_unstable();
+    points.dedup();
+    for p in points {
+        let mut k = 0;
+        let mut split = used[p];
+        while k < tris.len() {
+            let t = tris[k];
+            if let Some(e) = (0..3).find(|&e| between(p, t[e], t[(e + 1) % 3])) {
+                let (a, b, c) = (t[e], t[(e + 1) % 3], t[(e + 2) % 3]);
+                tris[k] = [a, p, c];
+                tris.push([p, b, c]);
+                split = true;
+            }
+            k += 1;
+        }
+        if !split {
+            return Err("cannot be triangulated: a corner lies on no edge of the cap".into());
+        }
     }
-    tris.push([lp[ring[0]], lp[ring[1]], lp[ring[2]]]);
+    // Diagonals that are already mesh edges are flipped (their two
+    // triangles form a convex quadrilateral, else the cap is refused).
+    let (mut k, mut flips) = (0, 0);
+    while k < tris.len() {
+        let t = tris[k];
+        let Some(e) = (0..3).find(|&e| {
+            let (a, b) = (t[e], t[(e + 1) % 3]);
+            taken(ids[a], ids[b])
+                && tris
+                    .iter()
+                    .any(|u| (0..3).any(|f| u[f] == b && u[(f + 1) % 3] == a))
+        }) else {
+            k += 1;
+            continue;
+        };
+        let (a, b, c) = (t[e], t[(e + 1) % 3], t[(e + 2) % 3]);
+        let Some(m) = tris
+            .iter()
+            .position(|u| (0..3).any(|f| u[f] == b && u[(f + 1) % 3] == a))
+        else {
+            k += 1;
+            continue;
+        };
+        let u = tris[m];
+        let Some(d) = u.iter().copied().find(|&x| x != a && x != b) else {
+            k += 1;
+            continue;
+        };
+        flips += 1;
+        if flips > tris.len() || orient(q[c], q[a], q[d]) <= eps || orient(q[d], q[b], q[c]) <= eps
+        {
+            return Err(
+                "cannot be triangulated: a diagonal of its cap is an edge of the mesh".into(),
+            );
+        }
+        tris[k] = [c, a, d];
+        tris[m] = [d, b, c];
+    }
+    // The cap's area against the loops' own.
+    let ring_area = |r: &[usize]| {
+        (0..r.len())
+            .map(|k| {
+                let (a, b) = (q[r[k]], q[r[(k + 1) % r.len()]]);
+                a[0] * b[1] - a[1] * b[0]
+            })
+            .sum::<f64>()
+            / 2.0
+    };
+    let mut loops_area = ring_area(&(0..n).collect::<Vec<_>>());
+    for (h, &s0) in holes.iter().zip(&starts) {
+        loops_area -= ring_area(&(s0..s0 + h.len()).collect::<Vec<_>>()).abs();
+    }
+    let cap_area: f64 = tris
+        .iter()
+        .map(|t| orient(q[t[0]], q[t[1]], q[t[2]]) / 2.0)
+        .sum();
+    if tris.is_empty() || (cap_area - loops_area).abs() > 1e-9 * loops_area.abs().max(eps) {
+        return Err(format!(
+            "cannot be triangulated: the cap's area {cap_area:.6e} m² is not the loop's {loops_area:.6e} m²"
+        ));
+    }
+    let tris: Vec<[u32; 3]> = tris.iter().map(|t| t.map(|c| ids[c])).collect();
     let axis = ["x", "y", "z"];
     let plane = match (0..3).find(|&k| nrm[k].abs() > 1.0 - 1e-9) {
         Some(k) => format!("in the plane {} = {:.4}", axis[k], centre[k]),

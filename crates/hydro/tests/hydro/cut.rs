@@ -263,7 +263,12 @@ fn complementary_pieces_add_up_to_the_hull() {
         let p = plane(n, c);
         let q = Waterplane { n: -p.n, c: -p.c };
         let (a, b) = (hull.cut(&[p]).unwrap(), hull.cut(&[q]).unwrap());
-        assert!(a.warnings().is_empty() && b.warnings().is_empty());
+        assert!(
+            a.warnings().is_empty() && b.warnings().is_empty(),
+            "{:?} {:?}",
+            a.warnings(),
+            b.warnings()
+        );
         let sum = a.volume() + b.volume();
         assert!(rel(sum, v) < 1e-12, "{n:?} {c}: {sum} vs {v}");
         let ms = a.centroid() * a.volume() + b.centroid() * b.volume();
@@ -320,7 +325,7 @@ fn non_convex_and_holed_sections_are_capped_exactly() {
     let holed = ring.cut(&[plane([1.0, 0.0, 0.0], 0.5)]).unwrap();
     assert!(rel(holed.volume(), 12.0 * 1.5) < 1e-14);
     assert_close(holed.centroid(), Vec3::new(-0.25, 0.0, 0.0), 4.0, "ring");
-    // The hole is bridged into the outer loop, so the cap does not cover
+    // The hole is capped with its outer loop (earcut with holes), so the cap does not cover
     // it: the surface is 2 × 12 + (16 + 8) × 1.5.
     let all = holed.submerged(&plane([0.0, 0.0, 1.0], 10.0));
     assert!(rel(all.wetted, 60.0) < 1e-14, "{}", all.wetted);
