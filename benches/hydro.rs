@@ -1,7 +1,7 @@
 //! Hydrostatics throughput: one waterplane on 250k- and 1M-triangle Wigley
 //! hulls (triangles per second), and a 91-point fixed-trim GZ curve.
 
-use capsize::hydro::free_trim::Solver;
+use capsize::hydro::free_trim::BalanceSolver;
 use capsize::hydro::math::Vec3;
 use capsize::hydro::{Axis, Hull, Loading, Orientation, Waterplane, builtin};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -62,7 +62,7 @@ fn free_trim(c: &mut Criterion) {
             theta0,
             psi: 0.0,
         };
-        for solver in [Solver::Newton, Solver::Krylov] {
+        for solver in [BalanceSolver::Newton, BalanceSolver::Krylov] {
             g.bench_function(format!("{axis:?}_wigley_250k_{solver:?}"), |b| {
                 b.iter(|| black_box(hull.gz_free_trim_with(&load, &heels, &o, solver).unwrap()))
             });

@@ -14,7 +14,7 @@ use capsize::hydro::{Hull, Loading, RHO_SEA, Waterplane};
 use capsize::roll::escape::{EscapeOptions, simulated_escape};
 use capsize::roll::melnikov::Melnikov;
 use capsize::roll::one_harmonic::OneHarmonic;
-use capsize::roll::wedge::{LociOptions, Method, wedge};
+use capsize::roll::wedge::{ResponseMethod, WedgeOptions, wedge};
 use capsize::roll::{Damping, Forcing, Model, Restoring, TabulatedGz};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -49,14 +49,16 @@ fn loci(c: &mut Criterion) {
             black_box((f, s))
         })
     });
-    let opts = LociOptions {
+    let opts = WedgeOptions {
         f_max: 0.4,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     let w200 = grid(0.5, 1.2, 200);
     g.bench_function("hb1_wedge_continuation_200", |b| {
         b.iter(|| {
-            black_box(wedge(&escape, Method::HarmonicBalance(1), &w200, &opts).expect("wedge"))
+            black_box(
+                wedge(&escape, ResponseMethod::HarmonicBalance(1), &w200, &opts).expect("wedge"),
+            )
         })
     });
     g.finish();
@@ -67,17 +69,17 @@ fn loci(c: &mut Criterion) {
     g.throughput(Throughput::Elements(21));
     let w21 = grid(0.5, 1.2, 21);
     g.bench_function("shooting_wedge_21", |b| {
-        b.iter(|| black_box(wedge(&escape, Method::Shooting, &w21, &opts).expect("wedge")))
+        b.iter(|| black_box(wedge(&escape, ResponseMethod::Shooting, &w21, &opts).expect("wedge")))
     });
     g.throughput(Throughput::Elements(41));
     let hull = demo_hull_model();
-    let hull_opts = LociOptions {
+    let hull_opts = WedgeOptions {
         f_max: 1.0,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     let w41 = grid(0.5, 1.5, 41);
     // No gaps: every Ω whose boundary lies below f_max has one.
-    let w = wedge(&hull, Method::Shooting, &w41, &hull_opts).expect("wedge");
+    let w = wedge(&hull, ResponseMethod::Shooting, &w41, &hull_opts).expect("wedge");
     let found = w.points.iter().take_while(|p| p.f.is_some()).count();
     assert!(
         found >= 34 && w.points[found..].iter().all(|p| p.f.is_none()),
@@ -85,7 +87,9 @@ fn loci(c: &mut Criterion) {
         w.points.iter().map(|p| p.f).collect::<Vec<_>>()
     );
     g.bench_function("shooting_wedge_hull_tabulated_41", |b| {
-        b.iter(|| black_box(wedge(&hull, Method::Shooting, &w41, &hull_opts).expect("wedge")))
+        b.iter(|| {
+            black_box(wedge(&hull, ResponseMethod::Shooting, &w41, &hull_opts).expect("wedge"))
+        })
     });
     let eopts = EscapeOptions {
         f_max: 0.6,

@@ -25,7 +25,7 @@
 //! What remains is mostly the crossed triangles' strip pieces (split,
 //! clip, cap segment): the 2 s of the issue is not reached.
 
-use capsize::hydro::free_trim::Solver;
+use capsize::hydro::free_trim::BalanceSolver;
 use capsize::hydro::math::Vec3;
 use capsize::hydro::wave::{RegularWave, WaveOptions};
 use capsize::hydro::{Axis, Hull, Loading, Orientation, Waterplane, builtin};
@@ -71,7 +71,7 @@ fn gz_surface(c: &mut Criterion) {
     // The Krylov–Dargnies stepper: 2.7 wave surfaces per heel against
     // Newton's 6.7, to the same curve.
     let opts = WaveOptions {
-        solver: Solver::Krylov,
+        solver: BalanceSolver::Krylov,
         ..Default::default()
     };
     g.throughput(Throughput::Elements((heels.len() * crests.len()) as u64));

@@ -3,7 +3,7 @@
 use super::family::{a2_max, admissible};
 use super::imo::meets_imo;
 use super::map::design_scores;
-use super::options::{Criterion, DesignOptions, DesignScores};
+use super::options::{DesignCriterion, DesignOptions, DesignScores};
 use super::study::Design;
 use crate::diagram::capsize_diagram;
 use crate::error::{CapsizeError, Result};
@@ -71,14 +71,14 @@ pub struct TabulatedScores {
 
 impl TabulatedScores {
     /// The value of criterion `c`.
-    pub fn value(&self, c: Criterion) -> Option<f64> {
+    pub fn value(&self, c: DesignCriterion) -> Option<f64> {
         match c {
-            Criterion::MelnikovMin => Some(self.melnikov_ak_min),
-            Criterion::MelnikovArea => Some(self.melnikov_area),
-            Criterion::WedgeMin => self.wedge_ak0,
-            Criterion::WedgeArea => Some(self.wedge_area),
+            DesignCriterion::MelnikovMin => Some(self.melnikov_ak_min),
+            DesignCriterion::MelnikovArea => Some(self.melnikov_area),
+            DesignCriterion::WedgeMin => self.wedge_ak0,
+            DesignCriterion::WedgeArea => Some(self.wedge_area),
             // Not computed on the hull's own curve.
-            Criterion::IntegrityMin => None,
+            DesignCriterion::IntegrityMin => None,
         }
     }
 }
@@ -306,7 +306,7 @@ impl HullFamily {
                 if m.imo_pass_hull { "pass" } else { "fail" },
                 if m.imo_pass_fit { "pass" } else { "fail" },
             ));
-            for c in Criterion::ALL {
+            for c in DesignCriterion::ALL {
                 let fit = m.fitted.as_ref().and_then(|x| c.value(x));
                 let tab = m.tabulated.as_ref().and_then(|x| x.value(c));
                 let err = match (fit, tab) {
@@ -318,7 +318,7 @@ impl HullFamily {
             s.push('\n');
         }
         s.push_str("\nIn brackets: the fit's error on the criterion, (fit − hull)/hull.\n\n### Where the hulls lie relative to the optima\n\nAt the map's φ_v and ζ: the distance in (a1, a2) from each criterion's optimum, and the hull's value as a fraction of the optimum's.\n\n| D (m) | KG (m) | (a1, a2) |");
-        for c in Criterion::ALL {
+        for c in DesignCriterion::ALL {
             s.push_str(&format!(" {} distance | fraction |", c.name()));
         }
         s.push_str("\n|---|---|---|");
@@ -329,7 +329,7 @@ impl HullFamily {
                 "| {} | {} | ({:.4}, {:.4}) |",
                 m.depth_m, m.kg_m, m.a1, m.a2
             ));
-            for (k, c) in Criterion::ALL.iter().enumerate() {
+            for (k, c) in DesignCriterion::ALL.iter().enumerate() {
                 match &d.optima[k] {
                     Some(op) => {
                         let dist = (m.a1 - op.point.0).hypot(m.a2 - op.point.1);

@@ -4,7 +4,7 @@ use super::band::OmegaBand;
 use super::band::{Band, melnikov_band, wedge_band};
 use super::family::{a2_max, admissible, design_model, energy_to_vanishing};
 use super::integrity::{IntegrityOptions, criterion_omegas, integrity_criterion};
-use super::options::{Constraint, Criterion, DesignOptions, DesignScores};
+use super::options::{Constraint, DesignCriterion, DesignOptions, DesignScores};
 use crate::diagram::{CapsizeDiagram, capsize_diagram};
 use crate::error::{CapsizeError, Result};
 use capsize_roll::Model;
@@ -226,7 +226,7 @@ impl DesignMap {
     }
 
     /// The best map point of `c`: (index, value).
-    pub fn best(&self, c: Criterion) -> Option<(usize, f64)> {
+    pub fn best(&self, c: DesignCriterion) -> Option<(usize, f64)> {
         self.scores
             .iter()
             .enumerate()

@@ -4,7 +4,7 @@
 use super::band::OmegaBand;
 use super::family::{a2_max, admissible, design_model};
 use super::map::{DesignMap, breaking_melnikov, breaking_wedge, design_scores, integrity_of};
-use super::options::{Constraint, Criterion, DesignOptions, DesignScores};
+use super::options::{Constraint, DesignCriterion, DesignOptions, DesignScores};
 use crate::diagram::capsize_diagram;
 use crate::error::{CapsizeError, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 /// The cost −criterion, penalised out of bounds and where inadmissible.
 struct Objective<'a> {
     opts: &'a DesignOptions,
-    criterion: Criterion,
+    criterion: DesignCriterion,
 }
 
 const PENALTY: f64 = 1e6;
@@ -40,22 +40,24 @@ impl Objective<'_> {
         let model = design_model(a1, a2, self.opts.zeta).ok()?;
         let mut dopts = self.opts.diagram_options();
         dopts.methods.truncate(match self.criterion {
-            Criterion::MelnikovMin | Criterion::MelnikovArea | Criterion::IntegrityMin => 0,
-            Criterion::WedgeMin | Criterion::WedgeArea => 1,
+            DesignCriterion::MelnikovMin
+            | DesignCriterion::MelnikovArea
+            | DesignCriterion::IntegrityMin => 0,
+            DesignCriterion::WedgeMin | DesignCriterion::WedgeArea => 1,
         });
         let d = capsize_diagram(&model, &dopts).ok()?;
         let breaking = self.opts.omega_band == OmegaBand::Breaking;
         match self.criterion {
-            Criterion::MelnikovMin => d.melnikov.map(|m| m.criterion1.ak_min),
-            Criterion::MelnikovArea if breaking => d
+            DesignCriterion::MelnikovMin => d.melnikov.map(|m| m.criterion1.ak_min),
+            DesignCriterion::MelnikovArea if breaking => d
                 .melnikov
                 .as_ref()
                 .and_then(|_| breaking_melnikov(&model, &d).ok().map(|b| b.1)),
-            Criterion::MelnikovArea => d.melnikov.map(|m| m.criterion2_area_ak),
-            Criterion::WedgeMin => d.wedges[0].lowest_point.map(|l| l.ak0),
-            Criterion::WedgeArea if breaking => Some(breaking_wedge(&d, 0).1),
-            Criterion::WedgeArea => Some(d.wedges[0].area_ak),
-            Criterion::IntegrityMin => {
+            DesignCriterion::MelnikovArea => d.melnikov.map(|m| m.criterion2_area_ak),
+            DesignCriterion::WedgeMin => d.wedges[0].lowest_point.map(|l| l.ak0),
+            DesignCriterion::WedgeArea if breaking => Some(breaking_wedge(&d, 0).1),
+            DesignCriterion::WedgeArea => Some(d.wedges[0].area_ak),
+            DesignCriterion::IntegrityMin => {
                 let m = d.melnikov?;
                 integrity_of(
                     &model,
@@ -82,7 +84,7 @@ impl CostFunction for Objective<'_> {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Optimum {
     /// The criterion.
-    pub criterion: Criterion,
+    pub criterion: DesignCriterion,
     /// The best map point (a1, a2) and its value.
     pub map_point: (f64, f64),
     /// Its value.
@@ -132,7 +134,7 @@ fn edges(opts: &DesignOptions, (a1, a2): (f64, f64)) -> Option<String> {
 
 /// The optimum of `c`: the best map point refined by bounded Nelder–Mead,
 /// then checked on a finer local grid (None: no map point has a value).
-pub fn optimise(map: &DesignMap, c: Criterion) -> Result<Option<Optimum>> {
+pub fn optimise(map: &DesignMap, c: DesignCriterion) -> Result<Option<Optimum>> {
     let opts = &map.options;
     let Some((i, map_value)) = map.best(c) else {
         return Ok(None);

@@ -48,7 +48,7 @@ impl Constraint {
 /// The four criteria (each to be maximised).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Criterion {
+pub enum DesignCriterion {
     /// 1, transient: min over Ω of the Melnikov Ak.
     MelnikovMin,
     /// 2, transient: ∫ Ak_M dΩ over [Ω1, Ω2].
@@ -63,9 +63,9 @@ pub enum Criterion {
     IntegrityMin,
 }
 
-impl Criterion {
+impl DesignCriterion {
     /// All four, in the order of [SCT].
-    pub const ALL: [Criterion; 4] = [
+    pub const ALL: [DesignCriterion; 4] = [
         Self::MelnikovMin,
         Self::MelnikovArea,
         Self::WedgeMin,
@@ -74,7 +74,7 @@ impl Criterion {
 
     /// The criteria `opts` computes: [`Criterion::ALL`], then
     /// [`Criterion::IntegrityMin`] when [`DesignOptions::integrity`] is set.
-    pub fn enabled(opts: &DesignOptions) -> Vec<Criterion> {
+    pub fn enabled(opts: &DesignOptions) -> Vec<DesignCriterion> {
         let mut v = Self::ALL.to_vec();
         if opts.integrity.is_some() {
             v.push(Self::IntegrityMin);
@@ -291,7 +291,7 @@ impl DesignOptions {
         }
         self.diagram_options().omegas()?;
         self.method
-            .parse::<capsize_roll::wedge::Method>()
+            .parse::<capsize_roll::wedge::ResponseMethod>()
             .map_err(|e| CapsizeError::InvalidParameter {
                 name: "method",
                 reason: e.to_string(),

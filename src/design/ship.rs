@@ -112,7 +112,7 @@ impl ShipOnMap {
             return s;
         };
         s.push_str("| criterion | the ship | the optimum | the ship's fraction of it |\n|---|---|---|---|\n");
-        let all = super::options::Criterion::enabled(o);
+        let all = super::options::DesignCriterion::enabled(o);
         for (c, opt) in all.iter().zip(&design.optima) {
             let v = c.value(sc);
             let best = opt.as_ref().map(|b| b.value);

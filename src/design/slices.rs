@@ -9,7 +9,7 @@
 
 use super::imo::check_scale;
 use super::optimum::Optimum;
-use super::options::{Constraint, Criterion, DesignOptions};
+use super::options::{Constraint, DesignCriterion, DesignOptions};
 use super::study::design;
 use crate::error::{Result, positive};
 use serde::{Deserialize, Serialize};
@@ -162,7 +162,7 @@ impl DesignSlices {
                 param.symbol(),
                 param.symbol()
             ));
-            for c in Criterion::ALL {
+            for c in DesignCriterion::ALL {
                 s.push_str(&format!(" {} optimum (a1, a2) | value |", c.name()));
             }
             s.push_str("\n|---|---|");
@@ -185,7 +185,7 @@ impl DesignSlices {
                 s.push('\n');
             }
             s.push_str("\nHow far each optimum moves in (a1, a2) over the slice (largest distance from its position at the first value), and its value at the last over the first:\n\n");
-            for (k, c) in Criterion::ALL.iter().enumerate() {
+            for (k, c) in DesignCriterion::ALL.iter().enumerate() {
                 let pts: Vec<&Optimum> = rows.iter().filter_map(|r| r.optima[k].as_ref()).collect();
                 if let (Some(first), Some(last)) = (pts.first(), pts.last()) {
                     let moved = pts

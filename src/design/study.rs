@@ -4,7 +4,7 @@
 use super::band::OmegaBand;
 use super::map::{DesignMap, design_map_with};
 use super::optimum::{Optimum, optimise};
-use super::options::{Constraint, Criterion, DesignOptions};
+use super::options::{Constraint, DesignCriterion, DesignOptions};
 use super::ship::ShipOnMap;
 use crate::error::Result;
 use serde::{Deserialize, Serialize};
@@ -35,7 +35,7 @@ pub fn design_with(
     progress: crate::progress::Progress<'_>,
 ) -> Result<Design> {
     let map = design_map_with(opts, progress)?;
-    let optima = Criterion::enabled(opts)
+    let optima = DesignCriterion::enabled(opts)
         .into_iter()
         .map(|c| optimise(&map, c))
         .collect::<Result<Vec<_>>>()?;
@@ -76,7 +76,7 @@ impl Design {
     /// how far apart they are, and the answer to [SCT] section 5.
     pub fn report(&self, command: &str) -> String {
         let o = &self.map.options;
-        let all = Criterion::enabled(o);
+        let all = DesignCriterion::enabled(o);
         let nc = all.len();
         let fmt = |v: Option<f64>| v.map_or("–".to_string(), |v| format!("{v:.5}"));
         let mut s = String::new();

@@ -17,7 +17,7 @@ use capsize_roll::locus::{Corner, Locus, LocusOptions, two_parameter_loci};
 use capsize_roll::melnikov::{Melnikov, MelnikovMinimum, MelnikovPoint};
 use capsize_roll::separatrix::SeparatrixKind;
 use capsize_roll::ship::wave_slope;
-use capsize_roll::wedge::{LociOptions, LowestPoint, Method, WedgePoint, wedge};
+use capsize_roll::wedge::{LowestPoint, ResponseMethod, WedgeOptions, WedgePoint, wedge};
 use serde::{Deserialize, Serialize};
 
 mod compare;
@@ -104,7 +104,7 @@ impl DiagramOptions {
     }
 
     /// The steady-state methods, and whether the simulation is asked for.
-    fn methods(&self) -> Result<(Vec<Method>, bool)> {
+    fn methods(&self) -> Result<(Vec<ResponseMethod>, bool)> {
         let mut simulation = false;
         let mut methods = Vec::new();
         for s in &self.methods {
@@ -122,11 +122,11 @@ impl DiagramOptions {
         Ok((methods, simulation))
     }
 
-    fn loci_options(&self) -> LociOptions {
-        LociOptions {
+    fn loci_options(&self) -> WedgeOptions {
+        WedgeOptions {
             f_max: self.f_max,
             max_amplitude: self.max_amplitude,
-            ..LociOptions::default()
+            ..WedgeOptions::default()
         }
     }
 
@@ -194,7 +194,7 @@ pub struct TwoParameterLoci {
 /// The kind of a branch of the diagram, named as the report names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Branch {
+pub enum BranchKind {
     /// A fold (saddle-node) of the periodic response.
     Fold,
     /// A flip (period doubling).
@@ -209,7 +209,7 @@ pub enum Branch {
     Jump,
 }
 
-impl Branch {
+impl BranchKind {
     /// What sets the boundary F_w of a wedge point.
     fn of(p: &WedgePoint, instability: Instability) -> Option<Self> {
         let f = p.f?;
@@ -238,7 +238,7 @@ pub struct WedgeDiagram {
     /// Ak_w = F_w·φ_v/Ω² along the grid (None in a gap).
     pub ak: Vec<Option<f64>>,
     /// What sets F_w at each Ω (None in a gap).
-    pub boundary: Vec<Option<Branch>>,
+    pub boundary: Vec<Option<BranchKind>>,
     /// Criterion 1 (steady): the lowest points (F0, Ω0) and (Ak0, Ω).
     pub lowest_point: Option<LowestPoint>,
     /// Criterion 2 (steady): ∫ Ak_w dΩ over [Ω_min, Ω_max] (gaps skipped).
@@ -371,7 +371,7 @@ pub fn capsize_diagram_with(
             boundary: wg
                 .points
                 .iter()
-                .map(|p| Branch::of(p, wg.instability))
+                .map(|p| BranchKind::of(p, wg.instability))
                 .collect(),
             ak: wg
                 .points

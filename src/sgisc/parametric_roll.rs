@@ -276,7 +276,7 @@ pub(crate) fn wave_surface(
             // Krylov–Dargnies stepping along the heels: the same balance
             // residuals as Newton's, in a fraction of the wave surfaces.
             &WaveOptions {
-                solver: capsize_hydro::free_trim::Solver::Krylov,
+                solver: capsize_hydro::free_trim::BalanceSolver::Krylov,
                 ..WaveOptions::default()
             },
         ) {

@@ -3,13 +3,13 @@
 
 use capsize::CapsizeError;
 use capsize::design::{
-    Constraint, Criterion, DesignOptions, a2_max, admissible, design, design_map, design_scores,
-    energy_to_vanishing,
+    Constraint, DesignCriterion, DesignOptions, a2_max, admissible, design, design_map,
+    design_scores, energy_to_vanishing,
 };
 use capsize::roll::Model;
 use capsize::roll::melnikov::Melnikov;
 use capsize::roll::model::Polynomial;
-use capsize::roll::wedge::{LociOptions, Method, wedge};
+use capsize::roll::wedge::{ResponseMethod, WedgeOptions, wedge};
 
 /// R > 0 at every sample of (0, 1): the independent route.
 fn sampled_positive(a1: f64, a2: f64) -> bool {
@@ -141,15 +141,19 @@ fn each_criterion_agrees_bit_for_bit_with_the_single_point_route() {
     let omegas: Vec<f64> = (0..opts.omega_points)
         .map(|i| w1 + (w2 - w1) * i as f64 / (opts.omega_points - 1) as f64)
         .collect();
-    let lopts = LociOptions {
+    let lopts = WedgeOptions {
         f_max: opts.f_max,
         max_amplitude: 1.2,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     for (method, ak0, area) in [
-        (Method::HarmonicBalance(7), s.wedge_ak0, Some(s.wedge_area)),
         (
-            Method::HarmonicBalance(1),
+            ResponseMethod::HarmonicBalance(7),
+            s.wedge_ak0,
+            Some(s.wedge_area),
+        ),
+        (
+            ResponseMethod::HarmonicBalance(1),
             s.one_harmonic_ak0,
             s.one_harmonic_area,
         ),
@@ -220,13 +224,13 @@ fn fixed_energy_optima_lie_on_the_constraint_and_beat_map_and_local_grid() {
     let report = d.report("capsize design --energy X");
     assert!(report.contains("Constraint: (a) fixed energy"), "{report}");
     assert!(report.contains("Do the optima coincide?"), "{report}");
-    for c in Criterion::ALL {
+    for c in DesignCriterion::ALL {
         assert!(report.contains(&format!("| {} | (", c.name())), "{report}");
     }
     for s in d.map.scores.iter().flatten() {
         assert!((s.energy - energy).abs() < 1e-12);
     }
-    for (c, o) in Criterion::ALL.iter().zip(&d.optima) {
+    for (c, o) in DesignCriterion::ALL.iter().zip(&d.optima) {
         let o = o.as_ref().expect("an optimum");
         assert_eq!(o.criterion, *c);
         assert!((energy_to_vanishing(o.point.0, o.point.1) - energy).abs() < 1e-12);
@@ -238,7 +242,10 @@ fn fixed_energy_optima_lie_on_the_constraint_and_beat_map_and_local_grid() {
             }
         }
         assert_eq!(c.value(&o.scores), Some(o.value));
-        if matches!(c, Criterion::MelnikovMin | Criterion::MelnikovArea) {
+        if matches!(
+            c,
+            DesignCriterion::MelnikovMin | DesignCriterion::MelnikovArea
+        ) {
             // Smooth criteria: the refined optimum is not beaten by the finer
             // local grid by more than a small fraction.
             assert!(
@@ -260,7 +267,7 @@ fn free_optimum_of_the_melnikov_criteria_is_refined_and_checked() {
         ..small()
     };
     let map = design_map(&opts).unwrap();
-    for c in [Criterion::MelnikovMin, Criterion::MelnikovArea] {
+    for c in [DesignCriterion::MelnikovMin, DesignCriterion::MelnikovArea] {
         let o = capsize::design::optimise(&map, c).unwrap().unwrap();
         assert!(o.value >= o.map_value);
         assert!(o.local_grid_value <= o.value * (1.0 + 1e-3), "{c:?}: {o:?}");

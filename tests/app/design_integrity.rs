@@ -5,7 +5,7 @@
 use capsize::design::integrity::{
     IntegrityOmegas, IntegrityOptions, integrity_threshold, interpolate,
 };
-use capsize::design::{Criterion, DesignOptions, design, design_scores};
+use capsize::design::{DesignCriterion, DesignOptions, design, design_scores};
 use capsize::roll::Model;
 use capsize::roll::basin::Monitor;
 use capsize::roll::integrity::{IntegrityPoint, integrity_sweep};
@@ -119,8 +119,8 @@ fn the_integrity_criterion_joins_the_maps_optima_and_report() {
     };
     let d = design(&opts).unwrap();
     assert_eq!(d.optima.len(), 5);
-    let c = Criterion::enabled(&opts);
-    assert_eq!(c[4], Criterion::IntegrityMin);
+    let c = DesignCriterion::enabled(&opts);
+    assert_eq!(c[4], DesignCriterion::IntegrityMin);
     let o = d.optima[4].as_ref().expect("an integrity optimum");
     assert!(o.value >= o.map_value);
     // The map's value is the minimum over the listed Ω.
@@ -143,7 +143,7 @@ fn the_integrity_criterion_joins_the_maps_optima_and_report() {
         integrity: None,
         ..opts
     };
-    assert_eq!(Criterion::enabled(&off).len(), 4);
+    assert_eq!(DesignCriterion::enabled(&off).len(), 4);
     let s = design_scores(1.5, 1.0, &off).unwrap();
     assert!(s.integrity_ak_min.is_none() && s.integrity_omega.is_none());
 }

@@ -4,7 +4,7 @@
 //! the Melnikov threshold with ζ, and GM = KM − KG across KGs.
 
 use capsize::design::{
-    Constraint, Criterion, DesignMap, DesignOptions, a2_max, admissible, design_scores,
+    Constraint, DesignCriterion, DesignMap, DesignOptions, a2_max, admissible, design_scores,
 };
 use capsize::design::{
     HullFamilyOptions, SliceParameter, design_slices, hull_family, imo_criteria, meets_imo,
@@ -231,7 +231,7 @@ fn each_criterion_is_proportional_to_phi_v_and_melnikov_to_zeta() {
     let s40 = design_scores(a1, a2, &o).unwrap();
     o.phi_v_deg = 60.0;
     let s60 = design_scores(a1, a2, &o).unwrap();
-    for c in Criterion::ALL {
+    for c in DesignCriterion::ALL {
         let (x, y) = (c.value(&s40).unwrap(), c.value(&s60).unwrap());
         assert!((y / x - 1.5).abs() < 1e-12, "{}: {x} {y}", c.name());
     }
@@ -240,7 +240,7 @@ fn each_criterion_is_proportional_to_phi_v_and_melnikov_to_zeta() {
     let z1 = design_scores(a1, a2, &o).unwrap();
     o.zeta = 0.15;
     let z3 = design_scores(a1, a2, &o).unwrap();
-    for c in [Criterion::MelnikovMin, Criterion::MelnikovArea] {
+    for c in [DesignCriterion::MelnikovMin, DesignCriterion::MelnikovArea] {
         let (x, y) = (c.value(&z1).unwrap(), c.value(&z3).unwrap());
         assert!((y / x - 3.0).abs() < 1e-9, "{}: {x} {y}", c.name());
     }

@@ -1,7 +1,7 @@
 //! The capsize diagram with the simulated escape boundary beside the wedge,
 //! and the report's words where they disagree.
 
-use capsize::diagram::Branch;
+use capsize::diagram::BranchKind;
 use capsize::hydro::{Axis, Hull};
 use capsize::roll::Model;
 use capsize::{DiagramOptions, Ship, ShipLoading, capsize_diagram};
@@ -23,7 +23,7 @@ fn escape_equation_simulated_escape_lies_at_the_final_crisis_above_the_flip() {
     let (p, s) = (&w.points[1], &sim.points[1]);
     assert!((p.omega - 0.85).abs() < 1e-12);
     let f_flip = p.f.unwrap();
-    assert_eq!(w.boundary[1], Some(Branch::Flip));
+    assert_eq!(w.boundary[1], Some(BranchKind::Flip));
     assert!((f_flip - 0.1005).abs() < 2e-3, "flip at {f_flip}");
     let f_sim = s.f_escape.unwrap();
     assert!((f_sim - 0.109).abs() < 2e-3, "escape at {f_sim}");

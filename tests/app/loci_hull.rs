@@ -10,7 +10,7 @@
 
 use capsize::hydro::math::Vec3;
 use capsize::hydro::{Hull, Loading, RHO_SEA, Waterplane};
-use capsize::roll::wedge::{LociOptions, Method, response_branch, wedge, wedge_point};
+use capsize::roll::wedge::{ResponseMethod, WedgeOptions, response_branch, wedge, wedge_point};
 use capsize::roll::{Damping, Forcing, Model, Restoring, TabulatedGz};
 
 /// The roll model of a Wigley hull of depth `d` loaded to T = 6.25 m with
@@ -52,14 +52,14 @@ fn wigley_model(d: f64, kg: f64) -> Model {
 fn hull_wedge_boundaries_stay_in_the_forcing_range() {
     let m = wigley_model(10.0, 4.5);
     let f_max = 0.4;
-    let opts = LociOptions {
+    let opts = WedgeOptions {
         f_max,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     // Ω = 1.1: the resonant branch's instability lies past f_max; Ω = 1.26:
     // the branch folds back to F < 0.
     for omega in [0.5 + 30.0 * 0.02, 0.5 + 38.0 * 0.02] {
-        let b = response_branch(&m, Method::Shooting, omega, &opts).unwrap();
+        let b = response_branch(&m, ResponseMethod::Shooting, omega, &opts).unwrap();
         for e in &b.events {
             assert!(
                 (0.0..=f_max).contains(&e.p),
@@ -67,7 +67,7 @@ fn hull_wedge_boundaries_stay_in_the_forcing_range() {
                 e.p
             );
         }
-        let wp = wedge_point(&m, Method::Shooting, omega, &opts).unwrap();
+        let wp = wedge_point(&m, ResponseMethod::Shooting, omega, &opts).unwrap();
         for f in [wp.f, wp.f_fold, wp.f_instability].into_iter().flatten() {
             assert!((0.0..=f_max).contains(&f), "Ω={omega}: boundary F={f}");
         }
@@ -77,9 +77,9 @@ fn hull_wedge_boundaries_stay_in_the_forcing_range() {
 #[test]
 fn demo_hull_wedge_agrees_between_harmonic_balance_and_shooting() {
     let m = wigley_model(8.0, 4.9);
-    let opts = LociOptions {
+    let opts = WedgeOptions {
         f_max: 0.4,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     let omegas: Vec<f64> = (0..9).map(|i| 0.74 + 0.01 * i as f64).collect();
     let phi_v = match &m.restoring {
@@ -98,7 +98,10 @@ fn demo_hull_wedge_agrees_between_harmonic_balance_and_shooting() {
             .unwrap()
             .expect("a lowest point inside the Ω range")
     };
-    let (hb, sh) = (low(Method::HarmonicBalance(7)), low(Method::Shooting));
+    let (hb, sh) = (
+        low(ResponseMethod::HarmonicBalance(7)),
+        low(ResponseMethod::Shooting),
+    );
     // Truncation of HB-7 and the golden-section refinement: 1e-3 in F, 2e-3 in Ω.
     assert!(
         (hb.f0 - sh.f0).abs() < 1e-3 * sh.f0,

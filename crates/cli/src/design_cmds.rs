@@ -7,7 +7,7 @@ use crate::args::PrintArgs;
 use crate::output::{CsvError, aligned_table, bar, csv_records, fixed, reporter, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize::design::integrity::{IntegrityOmegas, IntegrityOptions};
-use capsize::design::{Constraint, Criterion, DEFAULT_SLICE_GRID, Design, DesignOptions};
+use capsize::design::{Constraint, DEFAULT_SLICE_GRID, Design, DesignCriterion, DesignOptions};
 use capsize::design::{HullFamily, HullFamilyOptions, design_slices, feasible, hull_family};
 use capsize::design::{ShipOnMap, design_with, design_with_ship};
 use clap::Args;
@@ -175,7 +175,7 @@ impl DesignArgs {
         pb.finish_and_clear();
         // The options of the map as computed (the bounds widened to a ship).
         let opts = d.map.options.clone();
-        let criteria = Criterion::enabled(&opts);
+        let criteria = DesignCriterion::enabled(&opts);
         let seconds = start.elapsed().as_secs_f64();
         let t = std::time::Instant::now();
         let slices = (!self.slice_zetas.is_empty() || !self.slice_phi_v.is_empty())
@@ -288,7 +288,7 @@ fn summary(d: &Design, out: &Path, seconds: f64) -> String {
         fixed(o.a2_range.1, 4),
         o.grid
     ));
-    let mut rows: Vec<Vec<String>> = Criterion::enabled(o)
+    let mut rows: Vec<Vec<String>> = DesignCriterion::enabled(o)
         .iter()
         .zip(&d.optima)
         .map(|(c, p)| match p {
@@ -367,7 +367,7 @@ fn markers(d: &Design) -> Vec<(f64, f64, String)> {
 /// The heat map of criterion `k` over (a1, a2): ten bands from the map's
 /// lowest to its highest value, inadmissible designs grey.
 fn heat_map(d: &Design, k: usize, family: Option<&HullFamily>) -> Raster {
-    let c = Criterion::enabled(&d.map.options)[k];
+    let c = DesignCriterion::enabled(&d.map.options)[k];
     let m = &d.map;
     let (nx, ny) = (m.a1s.len(), m.a2s.len());
     let values: Vec<Option<f64>> = m
@@ -442,7 +442,7 @@ fn heat_map(d: &Design, k: usize, family: Option<&HullFamily>) -> Raster {
 
 /// Criterion `k` along a1 on the fixed-energy line, every optimum marked.
 fn line_chart(d: &Design, k: usize) -> LineChart {
-    let c = Criterion::enabled(&d.map.options)[k];
+    let c = DesignCriterion::enabled(&d.map.options)[k];
     let m = &d.map;
     let pts: Vec<(f64, f64)> = m
         .points

@@ -288,7 +288,7 @@ fn design<'py>(
     out.set_item("a1_range", o.a1_range)?;
     out.set_item("a2_range", o.a2_range)?;
     out.set_item("optima", to_py(py, &d.optima)?)?;
-    let names: Vec<&str> = capsize::design::Criterion::enabled(&o)
+    let names: Vec<&str> = capsize::design::DesignCriterion::enabled(&o)
         .iter()
         .map(|c| c.name())
         .collect();

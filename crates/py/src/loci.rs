@@ -10,7 +10,7 @@ use capsize_roll::melnikov::Melnikov;
 use capsize_roll::one_harmonic::OneHarmonic;
 use capsize_roll::response::response_curve;
 use capsize_roll::ship::wave_slope;
-use capsize_roll::wedge::{LociOptions, Method, wedge};
+use capsize_roll::wedge::{ResponseMethod, WedgeOptions, wedge};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -27,13 +27,13 @@ fn loci_setup(
     f_max: f64,
     max_amplitude: f64,
     phi_v_deg: Option<f64>,
-) -> PyResult<(f64, Method, Model, LociOptions)> {
+) -> PyResult<(f64, ResponseMethod, Model, WedgeOptions)> {
     let pv = model.model().phi_v_for_ak(phi_v_deg).map_err(roll_err)?;
-    let method: Method = method.parse().map_err(roll_err)?;
-    let opts = LociOptions {
+    let method: ResponseMethod = method.parse().map_err(roll_err)?;
+    let opts = WedgeOptions {
         f_max,
         max_amplitude,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     Ok((pv, method, model.model().clone(), opts))
 }

@@ -21,10 +21,10 @@ use crate::seas_defaults::SeasDefaults;
 use capsize::Ship;
 use capsize::hydro::Axis;
 use capsize::seas::CellAnswer;
-use capsize::spec::seas::{SeasAnswer, SeasPlan, SeasSpec, SeasStore, SeasTarget};
+use capsize::spec::seas::{SeasAnswer, SeasPlan, SeasSpec, SeasTarget};
 use numpy::PyArray1;
 use pyo3::prelude::*;
-use pyo3::types::{PyBytes, PyDict, PyList};
+use pyo3::types::PyDict;
 use std::path::PathBuf;
 
 /// The keywords that take a list (a single number is a list of one).

@@ -16,7 +16,7 @@
 //!   Poincaré point of the main attractor that holds no capsized cell
 //!   centre and stays inside the window (the basin outside it is unknown).
 
-use crate::batch::{BatchIntegrator, Class, LANES, Outcome};
+use crate::batch::{BatchIntegrator, Class, LANES, TrajectoryEnd};
 use crate::error::{Result, RollError, finite};
 use crate::integrate::{Stepper, StepperOptions, Tolerances};
 use crate::model::{Model, Restoring};
@@ -302,7 +302,7 @@ pub fn adaptive_outcome(
     cycles: u32,
     bounds: (f64, f64),
     tol: &Tolerances,
-) -> Result<Outcome> {
+) -> Result<TrajectoryEnd> {
     let out = |y: [f64; 2]| !(y[0] < bounds.1 && y[0] > bounds.0);
     let side = |x: f64| {
         if x <= bounds.0 {
@@ -312,7 +312,7 @@ pub fn adaptive_outcome(
         }
     };
     if out(y0) {
-        return Ok(Outcome {
+        return Ok(TrajectoryEnd {
             class: side(y0[0]),
             cycle: 1,
             end: y0,
@@ -332,7 +332,7 @@ pub fn adaptive_outcome(
                 Ok(reached) => {
                     let y = st.y();
                     if out(y) {
-                        return Ok(Outcome {
+                        return Ok(TrajectoryEnd {
                             class: side(y[0]),
                             cycle: c + 1,
                             end: y,
@@ -343,7 +343,7 @@ pub fn adaptive_outcome(
                     }
                 }
                 Err(RollError::StepSizeUnderflow { .. } | RollError::NonFinite { .. }) => {
-                    return Ok(Outcome {
+                    return Ok(TrajectoryEnd {
                         class: side(last[0]),
                         cycle: c + 1,
                         end: last,
@@ -353,7 +353,7 @@ pub fn adaptive_outcome(
             }
         }
     }
-    Ok(Outcome {
+    Ok(TrajectoryEnd {
         class: Class::Safe,
         cycle: 0,
         end: st.y(),

@@ -64,7 +64,7 @@ impl Class {
 
 /// The end of one trajectory of a batch.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Outcome {
+pub struct TrajectoryEnd {
     /// Safe or capsized to which side.
     pub class: Class,
     /// The forcing cycle (1-based) during which it capsized; 0 when safe.
@@ -510,7 +510,7 @@ impl<'m> BatchIntegrator<'m> {
         count: usize,
         cycles: u32,
         initial: impl Fn(usize) -> [f64; 2],
-        sink: impl FnMut(usize, Outcome),
+        sink: impl FnMut(usize, TrajectoryEnd),
     ) {
         if let Some(st) = &self.stages {
             let polys: Option<Vec<PolyLanes<'_>>> = st
@@ -548,7 +548,7 @@ impl<'m> BatchIntegrator<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        mut sink: impl FnMut(usize, Outcome),
+        mut sink: impl FnMut(usize, TrajectoryEnd),
     ) {
         #[cfg(target_arch = "x86_64")]
         {
@@ -574,7 +574,7 @@ impl<'m> BatchIntegrator<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Outcome),
+        sink: &mut dyn FnMut(usize, TrajectoryEnd),
     ) {
         self.run_lanes::<R, L>(r, count, cycles, initial, sink);
     }
@@ -587,7 +587,7 @@ impl<'m> BatchIntegrator<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Outcome),
+        sink: &mut dyn FnMut(usize, TrajectoryEnd),
     ) {
         self.run_lanes::<R, L>(r, count, cycles, initial, sink);
     }
@@ -600,7 +600,7 @@ impl<'m> BatchIntegrator<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Outcome),
+        sink: &mut dyn FnMut(usize, TrajectoryEnd),
     ) {
         const IDLE: usize = usize::MAX;
         let d = self.model.damping;
@@ -625,7 +625,7 @@ impl<'m> BatchIntegrator<'m> {
                 };
                 sink(
                     k,
-                    Outcome {
+                    TrajectoryEnd {
                         class,
                         cycle: 0,
                         end: y,
@@ -672,7 +672,7 @@ impl<'m> BatchIntegrator<'m> {
                         let end = [x[l], v[l]];
                         sink(
                             slot[l],
-                            Outcome {
+                            TrajectoryEnd {
                                 class: Class::Safe,
                                 cycle: 0,
                                 end,
@@ -693,7 +693,7 @@ impl<'m> BatchIntegrator<'m> {
         v: &mut [f64; L],
         slot: &mut [usize; L],
         cyc: &[u32; L],
-        sink: &mut dyn FnMut(usize, Outcome),
+        sink: &mut dyn FnMut(usize, TrajectoryEnd),
     ) {
         let (lo, hi) = self.bounds;
         for l in 0..L {
@@ -707,7 +707,7 @@ impl<'m> BatchIntegrator<'m> {
                     };
                     sink(
                         slot[l],
-                        Outcome {
+                        TrajectoryEnd {
                             class,
                             cycle: cyc[l] + 1,
                             end: [x[l], v[l]],
@@ -732,7 +732,7 @@ pub fn scalar_fixed_step(
     cycles: u32,
     steps_per_cycle: usize,
     bounds: (f64, f64),
-) -> Outcome {
+) -> TrajectoryEnd {
     let h = model.forcing.period() / steps_per_cycle as f64;
     let mut y = y0;
     let add = |y: [f64; 2], k: [f64; 2], s: f64| [y[0] + s * k[0], y[1] + s * k[1]];
@@ -752,7 +752,7 @@ pub fn scalar_fixed_step(
                 } else {
                     Class::CapsizedPositive
                 };
-                return Outcome {
+                return TrajectoryEnd {
                     class,
                     cycle: c + 1,
                     end: y,
@@ -760,7 +760,7 @@ pub fn scalar_fixed_step(
             }
         }
     }
-    Outcome {
+    TrajectoryEnd {
         class: Class::Safe,
         cycle: 0,
         end: y,

@@ -71,14 +71,14 @@ impl Default for ContinuationOptions {
 /// or `"instability"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum EventKind {
+pub enum BranchEventKind {
     /// A fold (saddle-node): the parameter reaches an extremum.
     Fold,
     /// The test function changed sign (flip or pitchfork).
     Instability,
 }
 
-impl std::fmt::Display for EventKind {
+impl std::fmt::Display for BranchEventKind {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
             Self::Fold => "fold",
@@ -89,9 +89,9 @@ impl std::fmt::Display for EventKind {
 
 /// A located event.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Event {
+pub struct BranchEvent {
     /// Fold or instability.
-    pub kind: EventKind,
+    pub kind: BranchEventKind,
     /// The parameter there.
     pub p: f64,
     /// The solution there.
@@ -119,7 +119,7 @@ pub struct Branch {
     /// The points in order.
     pub points: Vec<BranchPoint>,
     /// Folds and instabilities in order.
-    pub events: Vec<Event>,
+    pub events: Vec<BranchEvent>,
 }
 
 /// Systems up to this size are solved by Gaussian elimination on a flat
@@ -326,7 +326,7 @@ pub fn continue_branch<P: Problem + ?Sized>(
     p0: f64,
     direction: f64,
     opts: &ContinuationOptions,
-    stop: &dyn Fn(&[Event]) -> bool,
+    stop: &dyn Fn(&[BranchEvent]) -> bool,
 ) -> Result<Branch> {
     let t = initial_tangent(pb, z0, p0, direction)?;
     continue_branch_along(pb, z0, p0, t, opts, stop)
@@ -340,7 +340,7 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
     p0: f64,
     t0: Vec<f64>,
     opts: &ContinuationOptions,
-    stop: &dyn Fn(&[Event]) -> bool,
+    stop: &dyn Fn(&[BranchEvent]) -> bool,
 ) -> Result<Branch> {
     let n = pb.dim();
     let mut u: Vec<f64> = z0.to_vec();
@@ -378,7 +378,7 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
             // (on dp/ds for a fold, on the test function for a crossing), and
             // keep the first.
             let tol_s = 1e-12 * (1.0 + h);
-            let mut first: Option<(f64, EventKind, Vec<f64>)> = None;
+            let mut first: Option<(f64, BranchEventKind, Vec<f64>)> = None;
             if fold {
                 let (s, uf) =
                     illinois(
@@ -393,7 +393,7 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
                         60,
                     )?
                     .into_root();
-                first = Some((s, EventKind::Fold, uf));
+                first = Some((s, BranchEventKind::Fold, uf));
             }
             if crossed {
                 let (s, uc) = illinois(
@@ -411,7 +411,7 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
                 // A crossing at the fold itself (to the location's accuracy)
                 // counts as the fold.
                 if first.as_ref().is_none_or(|f| s < f.0 - 1e-9 * h) {
-                    first = Some((s, EventKind::Instability, uc));
+                    first = Some((s, BranchEventKind::Instability, uc));
                 }
             }
             if let Some((_, kind, found)) = first {
@@ -420,7 +420,7 @@ pub fn continue_branch_along<P: Problem + ?Sized>(
                     break;
                 }
                 let zf = found[..n].to_vec();
-                branch.events.push(Event {
+                branch.events.push(BranchEvent {
                     kind,
                     p: found[n],
                     amplitude: pb.amplitude(&zf, found[n]),

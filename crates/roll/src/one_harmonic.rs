@@ -278,7 +278,7 @@ mod tests {
         let p = folds[0][10];
         let wp = crate::wedge::wedge_point(
             &model,
-            crate::wedge::Method::HarmonicBalance(1),
+            crate::wedge::ResponseMethod::HarmonicBalance(1),
             p.omega,
             &Default::default(),
         )

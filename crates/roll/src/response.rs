@@ -2,7 +2,7 @@
 //! response continued in Ω by pseudo-arclength through its folds, with
 //! stability from the fold parity and the Hill test.
 
-use crate::continuation::{ContinuationOptions, EventKind, continue_branch};
+use crate::continuation::{BranchEventKind, ContinuationOptions, continue_branch};
 use crate::error::{Result, RollError, finite, positive};
 use crate::harmonic_balance::{HarmonicBalance, Instability};
 use crate::model::Model;
@@ -30,7 +30,7 @@ pub struct ResponsePoint {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ResponseEvent {
     /// Fold or flip/pitchfork.
-    pub kind: EventKind,
+    pub kind: BranchEventKind,
     /// Ω there.
     pub omega: f64,
     /// max |x| there.
@@ -145,7 +145,7 @@ mod tests {
         let folds = rc
             .events
             .iter()
-            .filter(|e| e.kind == EventKind::Fold)
+            .filter(|e| e.kind == BranchEventKind::Fold)
             .count();
         assert!(folds >= 2, "{:?}", rc.events);
         assert!(response_curve(&m, 3, 1.3, 0.5, 1.0).is_err());

@@ -582,16 +582,16 @@ mod tests {
             e.kind
         );
         // The other kinds a report carries are plain names.
-        use crate::wedge::Method;
+        use crate::wedge::ResponseMethod;
         for (m, name) in [
-            (Method::HarmonicBalance(1), "\"hb\""),
-            (Method::HarmonicBalance(7), "\"hb-7\""),
-            (Method::Shooting, "\"shooting\""),
+            (ResponseMethod::HarmonicBalance(1), "\"hb\""),
+            (ResponseMethod::HarmonicBalance(7), "\"hb-7\""),
+            (ResponseMethod::Shooting, "\"shooting\""),
         ] {
             assert_eq!(serde_json::to_string(&m).unwrap(), name);
-            assert_eq!(serde_json::from_str::<Method>(name).unwrap(), m);
+            assert_eq!(serde_json::from_str::<ResponseMethod>(name).unwrap(), m);
         }
-        assert!(serde_json::from_str::<Method>("\"hb-0\"").is_err());
+        assert!(serde_json::from_str::<ResponseMethod>("\"hb-0\"").is_err());
         let kinds = serde_json::to_string(&[
             crate::locus::LocusKind::Fold,
             crate::locus::LocusKind::Flip,
@@ -602,7 +602,7 @@ mod tests {
         let inst = crate::harmonic_balance::Instability::Flip;
         assert_eq!(serde_json::to_string(&inst).unwrap(), "\"flip\"");
         assert_eq!(inst.to_string(), "flip");
-        let ev = crate::continuation::EventKind::Instability;
+        let ev = crate::continuation::BranchEventKind::Instability;
         assert_eq!(serde_json::to_string(&ev).unwrap(), "\"instability\"");
         assert_eq!(ev.to_string(), "instability");
     }

@@ -8,7 +8,7 @@
 //! Three methods share this driver: one-harmonic balance (N = 1), N-harmonic
 //! balance, and shooting with the variational equation.
 
-use crate::continuation::{Branch, ContinuationOptions, EventKind, Problem, continue_branch};
+use crate::continuation::{Branch, BranchEventKind, ContinuationOptions, Problem, continue_branch};
 use crate::error::{Result, RollError, positive};
 use crate::harmonic_balance::{HarmonicBalance, Instability};
 use crate::integrate::Tolerances;
@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 /// `"shooting"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(into = "String", try_from = "String")]
-pub enum Method {
+pub enum ResponseMethod {
     /// Harmonic balance with N harmonics (N = 1: the one-harmonic balance,
     /// with a bias term for an asymmetric system).
     HarmonicBalance(usize),
@@ -34,7 +34,7 @@ pub enum Method {
     Shooting,
 }
 
-impl std::fmt::Display for Method {
+impl std::fmt::Display for ResponseMethod {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Self::HarmonicBalance(1) => write!(f, "hb"),
@@ -44,7 +44,7 @@ impl std::fmt::Display for Method {
     }
 }
 
-impl std::str::FromStr for Method {
+impl std::str::FromStr for ResponseMethod {
     type Err = RollError;
     fn from_str(s: &str) -> Result<Self> {
         let bad = || RollError::InvalidParameter {
@@ -69,13 +69,13 @@ impl std::str::FromStr for Method {
     }
 }
 
-impl From<Method> for String {
-    fn from(m: Method) -> Self {
+impl From<ResponseMethod> for String {
+    fn from(m: ResponseMethod) -> Self {
         m.to_string()
     }
 }
 
-impl TryFrom<String> for Method {
+impl TryFrom<String> for ResponseMethod {
     type Error = RollError;
     fn try_from(s: String) -> Result<Self> {
         s.parse()
@@ -131,7 +131,7 @@ impl Problem for HbProblem<'_> {
 
 /// Options of a loci computation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct LociOptions {
+pub struct WedgeOptions {
     /// The largest F followed.
     pub f_max: f64,
     /// The response counts as escaped beyond this max |x|.
@@ -144,7 +144,7 @@ pub struct LociOptions {
     pub atol: f64,
 }
 
-impl Default for LociOptions {
+impl Default for WedgeOptions {
     fn default() -> Self {
         Self {
             f_max: 1.0,
@@ -181,7 +181,7 @@ pub struct WedgePoint {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Wedge {
     /// The method.
-    pub method: Method,
+    pub method: ResponseMethod,
     /// The right side's kind.
     pub instability: Instability,
     /// The boundary along the Ω grid.
@@ -203,17 +203,17 @@ pub struct LowestPoint {
 
 fn problem_at(
     model: &Model,
-    method: Method,
+    method: ResponseMethod,
     omega: f64,
-    opts: &LociOptions,
+    opts: &WedgeOptions,
 ) -> Result<Box<dyn ProblemStart>> {
     let m = model.with_omega(omega);
     Ok(match method {
-        Method::HarmonicBalance(n) => Box::new(HbStart {
+        ResponseMethod::HarmonicBalance(n) => Box::new(HbStart {
             hb: HarmonicBalance::new(&m, n)?,
             omega,
         }),
-        Method::Shooting => Box::new(Shooting::new(
+        ResponseMethod::Shooting => Box::new(Shooting::new(
             &m,
             Tolerances {
                 rtol: opts.rtol,
@@ -264,13 +264,13 @@ impl ProblemStart for Shooting {
 /// Ends the branch at the first instability on a stable-candidate segment
 /// (an even number of folds passed: the non-resonant or the resonant
 /// branch), or at the third fold.
-fn stop_rule(events: &[crate::continuation::Event]) -> bool {
+fn stop_rule(events: &[crate::continuation::BranchEvent]) -> bool {
     let mut folds = 0;
     for e in events {
         match e.kind {
-            EventKind::Fold => folds += 1,
-            EventKind::Instability if folds % 2 == 0 => return true,
-            EventKind::Instability => {}
+            BranchEventKind::Fold => folds += 1,
+            BranchEventKind::Instability if folds % 2 == 0 => return true,
+            BranchEventKind::Instability => {}
         }
     }
     folds >= 3
@@ -278,9 +278,9 @@ fn stop_rule(events: &[crate::continuation::Event]) -> bool {
 
 fn branch_from_rest(
     model: &Model,
-    method: Method,
+    method: ResponseMethod,
     omega: f64,
-    opts: &LociOptions,
+    opts: &WedgeOptions,
 ) -> Result<(Box<dyn ProblemStart>, Branch)> {
     positive("frequency Omega", omega)?;
     positive("f_max", opts.f_max)?;
@@ -306,9 +306,9 @@ fn branch_from_rest(
 /// fold): the branch whose events [`wedge_point`] classifies.
 pub fn response_branch(
     model: &Model,
-    method: Method,
+    method: ResponseMethod,
     omega: f64,
-    opts: &LociOptions,
+    opts: &WedgeOptions,
 ) -> Result<Branch> {
     Ok(branch_from_rest(model, method, omega, opts)?.1)
 }
@@ -322,9 +322,9 @@ pub fn response_branch(
 /// resonant branch, which is safe only until its own instability.
 pub fn wedge_point(
     model: &Model,
-    method: Method,
+    method: ResponseMethod,
     omega: f64,
-    opts: &LociOptions,
+    opts: &WedgeOptions,
 ) -> Result<WedgePoint> {
     let (pb, branch) = branch_from_rest(model, method, omega, opts)?;
     let mut wp = WedgePoint {
@@ -341,7 +341,7 @@ pub fn wedge_point(
     let mut upper_end = None;
     for e in &branch.events {
         match e.kind {
-            EventKind::Fold => {
+            BranchEventKind::Fold => {
                 folds += 1;
                 if folds == 1 {
                     fold_a = Some(e);
@@ -352,12 +352,12 @@ pub fn wedge_point(
                     break;
                 }
             }
-            EventKind::Instability if folds % 2 == 0 => {
+            BranchEventKind::Instability if folds % 2 == 0 => {
                 inst = Some((e, folds));
                 upper_end = upper_end.or(Some(e));
                 break;
             }
-            EventKind::Instability => {}
+            BranchEventKind::Instability => {}
         }
     }
     wp.f_fold = fold_a.map(|e| e.p);
@@ -388,7 +388,12 @@ pub fn wedge_point(
 
 /// The wedge along `omegas` (in parallel; order kept). A failed continuation
 /// at one Ω leaves that point empty rather than failing the whole locus.
-pub fn wedge(model: &Model, method: Method, omegas: &[f64], opts: &LociOptions) -> Result<Wedge> {
+pub fn wedge(
+    model: &Model,
+    method: ResponseMethod,
+    omegas: &[f64],
+    opts: &WedgeOptions,
+) -> Result<Wedge> {
     for &w in omegas {
         positive("frequency Omega", w)?;
     }
@@ -396,8 +401,8 @@ pub fn wedge(model: &Model, method: Method, omegas: &[f64], opts: &LociOptions) 
     let hb = HarmonicBalance::new(
         model,
         match method {
-            Method::HarmonicBalance(n) => n,
-            Method::Shooting => 1,
+            ResponseMethod::HarmonicBalance(n) => n,
+            ResponseMethod::Shooting => 1,
         },
     )?;
     let points = omegas
@@ -432,7 +437,7 @@ impl Wedge {
         &self,
         model: &Model,
         phi_v: f64,
-        opts: &LociOptions,
+        opts: &WedgeOptions,
     ) -> Result<Option<LowestPoint>> {
         positive("phi_v", phi_v)?;
         let pts: Vec<(f64, f64)> = self
@@ -509,15 +514,15 @@ mod tests {
         // reported as a boundary (nor may F < 0 after a branch folds back).
         let m = Model::escape(0.05, 0.0, 1.0).unwrap();
         for (method, omega) in [
-            (Method::HarmonicBalance(1), 0.776),
-            (Method::HarmonicBalance(3), 0.82),
-            (Method::Shooting, 0.82),
+            (ResponseMethod::HarmonicBalance(1), 0.776),
+            (ResponseMethod::HarmonicBalance(3), 0.82),
+            (ResponseMethod::Shooting, 0.82),
         ] {
             for f_max in [0.05, 0.08, 0.12, 0.15] {
-                let opts = LociOptions {
+                let opts = WedgeOptions {
                     f_max,
                     h_max: 1.0,
-                    ..LociOptions::default()
+                    ..WedgeOptions::default()
                 };
                 let b = response_branch(&m, method, omega, &opts).unwrap();
                 for e in &b.events {
@@ -538,16 +543,16 @@ mod tests {
     #[test]
     fn methods_parse_and_print() {
         for (s, m) in [
-            ("hb", Method::HarmonicBalance(1)),
-            ("hb-7", Method::HarmonicBalance(7)),
-            ("shooting", Method::Shooting),
+            ("hb", ResponseMethod::HarmonicBalance(1)),
+            ("hb-7", ResponseMethod::HarmonicBalance(7)),
+            ("shooting", ResponseMethod::Shooting),
         ] {
-            let parsed: Method = s.parse().unwrap();
+            let parsed: ResponseMethod = s.parse().unwrap();
             assert_eq!(parsed, m);
             assert_eq!(parsed.to_string(), s);
         }
         for bad in ["hb-0", "hb-x", "foo", "hb-41"] {
-            assert!(bad.parse::<Method>().is_err(), "{bad}");
+            assert!(bad.parse::<ResponseMethod>().is_err(), "{bad}");
         }
     }
 
@@ -560,9 +565,9 @@ mod tests {
         let omega = 1.04;
         let p = wedge_point(
             &m,
-            Method::HarmonicBalance(1),
+            ResponseMethod::HarmonicBalance(1),
             omega,
-            &LociOptions::default(),
+            &WedgeOptions::default(),
         )
         .unwrap();
         let fi = p.f_instability.expect("pitchfork found");
@@ -589,13 +594,13 @@ mod tests {
         // continuation stays regular there and its test sees the pitchfork
         // hb-7 sees (on P(y) − y it was missed below Ω ≈ 0.93).
         let m = Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap();
-        let o = LociOptions {
+        let o = WedgeOptions {
             f_max: 0.4,
-            ..LociOptions::default()
+            ..WedgeOptions::default()
         };
         for omega in [0.88, 0.9, 0.92] {
-            let s = wedge_point(&m, Method::Shooting, omega, &o).unwrap();
-            let h = wedge_point(&m, Method::HarmonicBalance(7), omega, &o).unwrap();
+            let s = wedge_point(&m, ResponseMethod::Shooting, omega, &o).unwrap();
+            let h = wedge_point(&m, ResponseMethod::HarmonicBalance(7), omega, &o).unwrap();
             let (fs, fh) = (s.f_instability, h.f_instability);
             assert!(
                 fh.is_some() && fs.is_some(),
@@ -610,18 +615,18 @@ mod tests {
     #[test]
     fn bad_input_is_an_error() {
         let m = Model::escape(0.05, 0.0, 1.0).unwrap();
-        let o = LociOptions::default();
-        assert!(wedge_point(&m, Method::HarmonicBalance(1), 0.0, &o).is_err());
+        let o = WedgeOptions::default();
+        assert!(wedge_point(&m, ResponseMethod::HarmonicBalance(1), 0.0, &o).is_err());
         assert!(
             wedge_point(
                 &m,
-                Method::HarmonicBalance(1),
+                ResponseMethod::HarmonicBalance(1),
                 0.8,
-                &LociOptions { f_max: -1.0, ..o }
+                &WedgeOptions { f_max: -1.0, ..o }
             )
             .is_err()
         );
-        assert!(wedge(&m, Method::HarmonicBalance(0), &[0.8], &o).is_err());
-        assert!(wedge(&m, Method::Shooting, &[f64::NAN], &o).is_err());
+        assert!(wedge(&m, ResponseMethod::HarmonicBalance(0), &[0.8], &o).is_err());
+        assert!(wedge(&m, ResponseMethod::Shooting, &[f64::NAN], &o).is_err());
     }
 }

@@ -28,7 +28,7 @@ use super::{
 use crate::error::Result;
 use crate::sgisc::wave_cases::{self, WaveCase};
 use crate::sgisc::{Context, Intermediate, Level, LevelResult, Sense};
-use capsize_hydro::free_trim::Solver;
+use capsize_hydro::free_trim::BalanceSolver;
 use capsize_hydro::wave::{RegularWave, WaveOptions};
 use capsize_hydro::{Hull, HydroError, Loading, Orientation};
 use capsize_roll::numerics::illinois;
@@ -60,7 +60,7 @@ pub const PANELS_PER_WAVELENGTH: usize = 128;
 pub fn wave_options() -> WaveOptions {
     WaveOptions {
         panels_per_wavelength: Some(PANELS_PER_WAVELENGTH),
-        solver: Solver::Krylov,
+        solver: BalanceSolver::Krylov,
         smith: false,
     }
 }

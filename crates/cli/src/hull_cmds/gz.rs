@@ -50,7 +50,7 @@ impl GzArgs {
         let load = self.load.loading(self.hull.rho())?;
         let heels = parse_range(&self.heels)?;
         let axes = axes(&self.axis)?;
-        let solver: capsize_hydro::free_trim::Solver = self.solver.parse()?;
+        let solver: capsize_hydro::free_trim::BalanceSolver = self.solver.parse()?;
         let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho())?;
         if axes == [Axis::Fixed] && self.plot_trim.is_none() {
             let curve = hull.gz_fixed_trim(&load, &heels, theta0)?;

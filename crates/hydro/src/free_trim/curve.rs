@@ -59,7 +59,7 @@ impl Hull {
         heels_deg: &[f64],
         o: &Orientation,
     ) -> Result<FreeTrimCurve> {
-        self.gz_free_trim_with(load, heels_deg, o, Solver::Newton)
+        self.gz_free_trim_with(load, heels_deg, o, BalanceSolver::Newton)
     }
 
     /// [`Hull::gz_free_trim`] with a chosen [`Solver`].
@@ -68,7 +68,7 @@ impl Hull {
         load: &Loading,
         heels_deg: &[f64],
         o: &Orientation,
-        solver: Solver,
+        solver: BalanceSolver,
     ) -> Result<FreeTrimCurve> {
         self.gz_free_trim_in(&Calm, load, heels_deg, o, solver)
     }
@@ -80,7 +80,7 @@ impl Hull {
         load: &Loading,
         heels_deg: &[f64],
         o: &Orientation,
-        solver: Solver,
+        solver: BalanceSolver,
     ) -> Result<FreeTrimCurve> {
         check_heels(heels_deg)?;
         finite("initial trim", o.theta0)?;
@@ -114,7 +114,7 @@ impl Hull {
             let mut learned = [[0.0; 2]; 2];
             for i in run {
                 let eta = heels_deg[i].to_radians();
-                if let (Solver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
+                if let (BalanceSolver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
                     && let Some(s) = self.krylov_step(
                         water,
                         load,
@@ -140,7 +140,7 @@ impl Hull {
                 prev = None;
                 trail.clear();
                 learned = [[0.0; 2]; 2];
-                if solver == Solver::Krylov
+                if solver == BalanceSolver::Krylov
                     && p.balanced
                     && o.axis != Axis::Fixed
                     && let Some((t, c)) = next

@@ -221,7 +221,7 @@ pub struct FreeTrimCurve {
 /// How each heel is balanced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
-pub enum Solver {
+pub enum BalanceSolver {
     /// Newton on l_e(τ), with the draught solved for V0 at every trim.
     #[default]
     Newton,
@@ -232,7 +232,7 @@ pub enum Solver {
     Krylov,
 }
 
-impl std::str::FromStr for Solver {
+impl std::str::FromStr for BalanceSolver {
     type Err = HydroError;
     fn from_str(s: &str) -> Result<Self> {
         match s {

@@ -18,7 +18,7 @@ use super::submerged::s_range;
 use super::surface::{RegularWave, default_panels};
 use crate::equilibrium::Loading;
 use crate::error::Result;
-use crate::free_trim::{FreeTrimCurve, Orientation, Solver, Water};
+use crate::free_trim::{BalanceSolver, FreeTrimCurve, Orientation, Water};
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -33,7 +33,7 @@ pub struct WaveOptions {
     pub panels_per_wavelength: Option<usize>,
     /// The balance's solver (as in calm water; Newton by default).
     #[serde(default)]
-    pub solver: Solver,
+    pub solver: BalanceSolver,
     /// The Smith correction of the pressure with depth (default false: the
     /// pressure is hydrostatic below the local surface). With it the
     /// buoyancy is the vertical Froude–Krylov force of the pressure

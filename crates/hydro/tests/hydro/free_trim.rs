@@ -2,7 +2,7 @@
 //! axis; an asymmetric pontoon balances to |l_e| < 1e-9 m, agrees with a
 //! brute-force trim scan, and obeys the theory's identities.
 
-use capsize_hydro::free_trim::{RootKind, Solver};
+use capsize_hydro::free_trim::{BalanceSolver, RootKind};
 use capsize_hydro::math::Vec3;
 use capsize_hydro::{Axis, Hull, Loading, Orientation, builtin};
 
@@ -203,10 +203,10 @@ fn krylov_dargnies_stepping_agrees_with_newton() {
     for axis in [Axis::X, Axis::Y, Axis::Z] {
         let o = orientation(axis, theta0);
         let a = hull
-            .gz_free_trim_with(&load, &heels, &o, Solver::Newton)
+            .gz_free_trim_with(&load, &heels, &o, BalanceSolver::Newton)
             .unwrap();
         let b = hull
-            .gz_free_trim_with(&load, &heels, &o, Solver::Krylov)
+            .gz_free_trim_with(&load, &heels, &o, BalanceSolver::Krylov)
             .unwrap();
         for (p, q) in a.points.iter().zip(&b.points) {
             assert_eq!(p.balanced, q.balanced, "{axis:?} {}", p.heel_deg);

@@ -2,7 +2,7 @@
 //! meshes over the triangle budget, and property tests of the STL and OBJ
 //! readers (arbitrary bytes, mutated valid files) and the spec parser.
 
-use capsize_hydro::free_trim::Solver;
+use capsize_hydro::free_trim::BalanceSolver;
 use capsize_hydro::math::Vec3;
 use capsize_hydro::mesh::RawMesh;
 use capsize_hydro::{Axis, Hull, HydroError, Loading, Orientation, builtin, io, limits, spec};
@@ -37,7 +37,7 @@ fn a_single_heel_gives_a_single_point() {
                 theta0: 0.0,
                 psi: 0.0,
             };
-            for solver in [Solver::Newton, Solver::Krylov] {
+            for solver in [BalanceSolver::Newton, BalanceSolver::Krylov] {
                 let c = h.gz_free_trim_with(&load(), &heels, &o, solver).unwrap();
                 assert_eq!(c.points.len(), 1);
             }

@@ -96,7 +96,7 @@ fn balanced_gz_surface_is_a_balance_by_the_reference_kernel() {
     let crests = [0.0, 25.0, 50.0, 75.0];
     let o = y_axis();
     let krylov = WaveOptions {
-        solver: capsize_hydro::free_trim::Solver::Krylov,
+        solver: capsize_hydro::free_trim::BalanceSolver::Krylov,
         ..Default::default()
     };
     let s = hull
@@ -156,7 +156,7 @@ fn gz_surface_is_bitwise_the_same_on_one_and_two_threads() {
     let heels: Vec<f64> = (0..=6).map(|k| 10.0 * k as f64).collect();
     let crests = [0.0, 20.0, 40.0, 60.0, 80.0];
     let opts = WaveOptions {
-        solver: capsize_hydro::free_trim::Solver::Krylov,
+        solver: capsize_hydro::free_trim::BalanceSolver::Krylov,
         ..Default::default()
     };
     let run = |n: usize| {
@@ -195,7 +195,7 @@ fn krylov_stepper_matches_newton_in_calm_water() {
             &load,
             &heels,
             &y_axis(),
-            capsize_hydro::free_trim::Solver::Krylov,
+            capsize_hydro::free_trim::BalanceSolver::Krylov,
         )
         .unwrap();
     for (p, q) in newton.points.iter().zip(&krylov.points) {

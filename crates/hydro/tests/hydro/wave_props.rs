@@ -312,7 +312,7 @@ fn krylov_and_newton_agree_in_a_wave() {
     let heels: Vec<f64> = (0..=12).map(|k| 5.0 * k as f64).collect();
     let newton = WaveOptions::default();
     let krylov = WaveOptions {
-        solver: capsize_hydro::free_trim::Solver::Krylov,
+        solver: capsize_hydro::free_trim::BalanceSolver::Krylov,
         ..Default::default()
     };
     for xc in [0.0, 30.0] {

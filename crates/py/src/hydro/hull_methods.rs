@@ -347,7 +347,7 @@ impl PyHull {
     ) -> PyResult<PyFreeTrimCurve> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
         let axis: Axis = axis.parse().map_err(hydro_err)?;
-        let solver: capsize_hydro::free_trim::Solver = solver.parse().map_err(hydro_err)?;
+        let solver: capsize_hydro::free_trim::BalanceSolver = solver.parse().map_err(hydro_err)?;
         let theta0 = py
             .detach(|| capsize::spec::initial_trim_deg(initial_trim, &self.inner, &load, rho))
             .map_err(capsize_err)?;

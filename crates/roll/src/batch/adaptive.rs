@@ -16,7 +16,7 @@
 //!   in `[f64; L]` arrays that LLVM vectorises; the per-lane control between
 //!   trials is scalar.
 
-use super::{Class, LaneRestoring, Outcome, PolyLanes, TableLanes, accel};
+use super::{Class, LaneRestoring, PolyLanes, TableLanes, TrajectoryEnd, accel};
 use crate::error::{Result, RollError};
 use crate::integrate::Tolerances;
 use crate::integrate::dopri5::*;
@@ -86,7 +86,7 @@ impl<'m> AdaptiveBatch<'m> {
         count: usize,
         cycles: u32,
         initial: impl Fn(usize) -> [f64; 2],
-        mut sink: impl FnMut(usize, Result<Outcome>),
+        mut sink: impl FnMut(usize, Result<TrajectoryEnd>),
     ) {
         match &self.model.restoring {
             Restoring::Polynomial(p) => {
@@ -104,7 +104,7 @@ impl<'m> AdaptiveBatch<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Result<Outcome>),
+        sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
         #[cfg(target_arch = "x86_64")]
         {
@@ -130,7 +130,7 @@ impl<'m> AdaptiveBatch<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Result<Outcome>),
+        sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
         self.lanes::<R, L>(r, count, cycles, initial, sink);
     }
@@ -143,7 +143,7 @@ impl<'m> AdaptiveBatch<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Result<Outcome>),
+        sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
         self.lanes::<R, L>(r, count, cycles, initial, sink);
     }
@@ -168,7 +168,7 @@ impl<'m> AdaptiveBatch<'m> {
         next: &mut usize,
         count: usize,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Result<Outcome>),
+        sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) -> Option<Lane> {
         while *next < count {
             let job = *next;
@@ -177,7 +177,7 @@ impl<'m> AdaptiveBatch<'m> {
             if self.out(y) {
                 sink(
                     job,
-                    Ok(Outcome {
+                    Ok(TrajectoryEnd {
                         class: self.side(y[0]),
                         cycle: 1,
                         end: y,
@@ -219,7 +219,7 @@ impl<'m> AdaptiveBatch<'m> {
         count: usize,
         cycles: u32,
         initial: &dyn Fn(usize) -> [f64; 2],
-        sink: &mut dyn FnMut(usize, Result<Outcome>),
+        sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
         if cycles == 0 {
             for k in 0..count {
@@ -232,7 +232,7 @@ impl<'m> AdaptiveBatch<'m> {
                 let cycle = u32::from(class != Class::Safe);
                 sink(
                     k,
-                    Ok(Outcome {
+                    Ok(TrajectoryEnd {
                         class,
                         cycle,
                         end: y,
@@ -319,7 +319,7 @@ impl<'m> AdaptiveBatch<'m> {
         period: f64,
         om: f64,
         psi: f64,
-    ) -> Result<Option<Outcome>> {
+    ) -> Result<Option<TrajectoryEnd>> {
         loop {
             if s.new_call {
                 s.t_limit = f64::from(s.cycle + 1) * period;
@@ -328,7 +328,7 @@ impl<'m> AdaptiveBatch<'m> {
                     // The limit is reached without a step.
                     s.cycle += 1;
                     if s.cycle == cycles {
-                        return Ok(Some(Outcome {
+                        return Ok(Some(TrajectoryEnd {
                             class: Class::Safe,
                             cycle: 0,
                             end: s.y,
@@ -364,7 +364,7 @@ impl<'m> AdaptiveBatch<'m> {
         let min_h = 1e-14 * s.t.abs().max(1.0);
         if h.abs() < min_h {
             // A step-size underflow counts as capsize from the last state.
-            return Ok(Some(Outcome {
+            return Ok(Some(TrajectoryEnd {
                 class: self.side(s.y[0]),
                 cycle: s.cycle + 1,
                 end: s.y,
@@ -388,7 +388,7 @@ impl<'m> AdaptiveBatch<'m> {
         tr: &TrialLanes<L>,
         l: usize,
         cycles: u32,
-    ) -> Option<Outcome> {
+    ) -> Option<TrajectoryEnd> {
         let h = s.h_try;
         let dir = (s.t_limit - s.t).signum();
         let err2 = tr.err2[l];
@@ -413,7 +413,7 @@ impl<'m> AdaptiveBatch<'m> {
         };
         let f_new = [tr.k7[0][l], tr.k7[1][l]];
         if !f_new.iter().all(|v| v.is_finite()) {
-            return Some(Outcome {
+            return Some(TrajectoryEnd {
                 class: self.side(s.y[0]),
                 cycle: s.cycle + 1,
                 end: s.y,
@@ -429,7 +429,7 @@ impl<'m> AdaptiveBatch<'m> {
         };
         s.new_call = true;
         if self.out(s.y) {
-            return Some(Outcome {
+            return Some(TrajectoryEnd {
                 class: self.side(s.y[0]),
                 cycle: s.cycle + 1,
                 end: s.y,
@@ -438,7 +438,7 @@ impl<'m> AdaptiveBatch<'m> {
         if s.last {
             s.cycle += 1;
             if s.cycle == cycles {
-                return Some(Outcome {
+                return Some(TrajectoryEnd {
                     class: Class::Safe,
                     cycle: 0,
                     end: s.y,

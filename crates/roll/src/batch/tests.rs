@@ -1,6 +1,10 @@
 use super::*;
 
-fn run_all<const L: usize>(b: &BatchIntegrator, ys: &[[f64; 2]], cycles: u32) -> Vec<Outcome> {
+fn run_all<const L: usize>(
+    b: &BatchIntegrator,
+    ys: &[[f64; 2]],
+    cycles: u32,
+) -> Vec<TrajectoryEnd> {
     let mut out = vec![None; ys.len()];
     b.run::<L>(ys.len(), cycles, |k| ys[k], |k, o| out[k] = Some(o));
     out.into_iter()

@@ -25,15 +25,15 @@
 //! equations in (z, F, Ω).
 
 use crate::continuation::{
-    Branch, ContinuationOptions, EventKind, Problem, continue_branch_along, solve_dense_small,
-    tangent_with_border,
+    Branch, BranchEventKind, ContinuationOptions, Problem, continue_branch_along,
+    solve_dense_small, tangent_with_border,
 };
 use crate::error::{Result, RollError, positive};
 use crate::harmonic_balance::{HarmonicBalance, Instability};
 use crate::integrate::Tolerances;
 use crate::model::Model;
 use crate::shooting::Shooting;
-use crate::wedge::{LociOptions, Method, response_branch};
+use crate::wedge::{ResponseMethod, WedgeOptions, response_branch};
 use faer::Mat;
 use serde::{Deserialize, Serialize};
 
@@ -200,7 +200,7 @@ pub fn continue_locus(
         max_amplitude,
         ..ContinuationOptions::default()
     };
-    let never = |_: &[crate::continuation::Event]| false;
+    let never = |_: &[crate::continuation::BranchEvent]| false;
     // The tangent bordered by the F and Ω directions together (not by Ω
     // alone, singular where the locus turns in Ω): a start at a turn is
     // regular too. Each run goes one way along it.
@@ -266,8 +266,8 @@ pub fn continue_locus(
             amplitude: fam.amplitude(&e.z[..n], e.p, e.z[n]),
         };
         match e.kind {
-            EventKind::Instability => locus.codim2.push(c),
-            EventKind::Fold => locus.turns.push(c),
+            BranchEventKind::Instability => locus.codim2.push(c),
+            BranchEventKind::Fold => locus.turns.push(c),
         }
     }
     let pts = back
@@ -309,17 +309,17 @@ pub struct Corner {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Loci {
     /// The method.
-    pub method: Method,
+    pub method: ResponseMethod,
     /// The loci found from the seeds (fold first).
     pub loci: Vec<Locus>,
     /// The wedge's lowest point on the loci (see [`two_parameter_loci`]).
     pub corner: Option<Corner>,
 }
 
-fn family(model: &Model, method: Method, opts: &LociOptions) -> Result<Box<dyn Family>> {
+fn family(model: &Model, method: ResponseMethod, opts: &WedgeOptions) -> Result<Box<dyn Family>> {
     Ok(match method {
-        Method::HarmonicBalance(n) => Box::new(HarmonicBalance::new(model, n)?),
-        Method::Shooting => Box::new(ShootingFamily::new(
+        ResponseMethod::HarmonicBalance(n) => Box::new(HarmonicBalance::new(model, n)?),
+        ResponseMethod::Shooting => Box::new(ShootingFamily::new(
             model,
             Tolerances::new(opts.rtol, opts.atol)?,
         )?),
@@ -334,9 +334,9 @@ fn family(model: &Model, method: Method, opts: &LociOptions) -> Result<Box<dyn F
 /// loci, whichever is lowest on the wedge's boundary.
 pub fn two_parameter_loci(
     model: &Model,
-    method: Method,
+    method: ResponseMethod,
     seeds: &[f64],
-    opts: &LociOptions,
+    opts: &WedgeOptions,
     lopts: &LocusOptions,
 ) -> Result<Loci> {
     let fam = family(model, method, opts)?;
@@ -346,8 +346,8 @@ pub fn two_parameter_loci(
         let branch = response_branch(model, method, w, opts)?;
         for e in &branch.events {
             let kind = match e.kind {
-                EventKind::Fold => LocusKind::Fold,
-                EventKind::Instability => inst,
+                BranchEventKind::Fold => LocusKind::Fold,
+                BranchEventKind::Instability => inst,
             };
             let known = loci
                 .iter()
@@ -393,9 +393,9 @@ pub fn two_parameter_loci(
 /// relative 2e-3 in F (the boundary jumps at corners and turns).
 fn lowest_point(
     model: &Model,
-    method: Method,
+    method: ResponseMethod,
     loci: &[Locus],
-    opts: &LociOptions,
+    opts: &WedgeOptions,
 ) -> Result<Option<Corner>> {
     let mut cands: Vec<Corner> = loci
         .iter()
@@ -510,11 +510,11 @@ fn lowest_point(
 /// does not reach that Ω.
 pub fn locus_at(
     model: &Model,
-    method: Method,
+    method: ResponseMethod,
     locus: &Locus,
     omega: f64,
     f_guess: f64,
-    opts: &LociOptions,
+    opts: &WedgeOptions,
 ) -> Result<Option<f64>> {
     let fam = family(model, method, opts)?;
     let n = fam.dim();
@@ -561,10 +561,10 @@ mod tests {
     use super::*;
     use crate::wedge::wedge_point;
 
-    fn opts() -> LociOptions {
-        LociOptions {
+    fn opts() -> WedgeOptions {
+        WedgeOptions {
             f_max: 0.4,
-            ..LociOptions::default()
+            ..WedgeOptions::default()
         }
     }
 
@@ -583,7 +583,10 @@ mod tests {
         // folds and flips that the one-parameter continuations in F find
         // (by the tangent's and the test function's sign changes) elsewhere.
         let m = Model::escape(0.05, 0.0, 1.0).unwrap();
-        for (method, tol) in [(Method::HarmonicBalance(3), 1e-8), (Method::Shooting, 1e-6)] {
+        for (method, tol) in [
+            (ResponseMethod::HarmonicBalance(3), 1e-8),
+            (ResponseMethod::Shooting, 1e-6),
+        ] {
             let l = two_parameter_loci(&m, method, &[0.8], &opts(), &lopts(0.5, 1.2)).unwrap();
             let mut checked = 0;
             for w in [0.7, 0.75, 0.85, 0.95] {
@@ -627,9 +630,9 @@ mod tests {
                     .corner
                     .expect("lowest point")
             };
-            let exact = corner(Method::Shooting);
+            let exact = corner(ResponseMethod::Shooting);
             let grid: Vec<f64> = (0..26).map(|i| lo + (hi - lo) * i as f64 / 25.0).collect();
-            let w = crate::wedge::wedge(&model, Method::Shooting, &grid, &opts()).unwrap();
+            let w = crate::wedge::wedge(&model, ResponseMethod::Shooting, &grid, &opts()).unwrap();
             let g = w.lowest_point(&model, 1.0, &opts()).unwrap().unwrap();
             // Shooting's ∂g are central differences of integrations at
             // rtol 1e-9: the turning points it locates are good to ~1e-4.
@@ -640,7 +643,7 @@ mod tests {
             let mut last = f64::INFINITY;
             let mut first = 0.0;
             for n in [1, 3, 7] {
-                let c = corner(Method::HarmonicBalance(n));
+                let c = corner(ResponseMethod::HarmonicBalance(n));
                 let err = (c.f - exact.f).abs();
                 // Down to the shooting reference's own accuracy (~5e-4).
                 assert!(
@@ -664,13 +667,19 @@ mod tests {
         let m = Model::escape(0.05, 0.0, 1.0).unwrap();
         let o = opts();
         assert!(
-            two_parameter_loci(&m, Method::HarmonicBalance(1), &[0.8], &o, &lopts(1.0, 0.5))
-                .is_err()
+            two_parameter_loci(
+                &m,
+                ResponseMethod::HarmonicBalance(1),
+                &[0.8],
+                &o,
+                &lopts(1.0, 0.5)
+            )
+            .is_err()
         );
         assert!(
             two_parameter_loci(
                 &m,
-                Method::HarmonicBalance(1),
+                ResponseMethod::HarmonicBalance(1),
                 &[-0.8],
                 &o,
                 &lopts(0.5, 1.0)

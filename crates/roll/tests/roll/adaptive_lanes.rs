@@ -2,7 +2,7 @@
 //! lane's outcome is bitwise the scalar one, whatever the lane width.
 
 use capsize_roll::basin::adaptive_outcome;
-use capsize_roll::batch::Outcome;
+use capsize_roll::batch::TrajectoryEnd;
 use capsize_roll::batch::adaptive::AdaptiveBatch;
 use capsize_roll::integrate::Tolerances;
 use capsize_roll::{Model, Restoring, TabulatedGz};
@@ -20,7 +20,7 @@ fn grid(n: usize, x: (f64, f64), v: (f64, f64)) -> Vec<[f64; 2]> {
     pts
 }
 
-fn lanes<const L: usize>(b: &AdaptiveBatch, pts: &[[f64; 2]], cycles: u32) -> Vec<Outcome> {
+fn lanes<const L: usize>(b: &AdaptiveBatch, pts: &[[f64; 2]], cycles: u32) -> Vec<TrajectoryEnd> {
     let mut out = vec![None; pts.len()];
     b.run::<L>(
         pts.len(),
@@ -32,7 +32,7 @@ fn lanes<const L: usize>(b: &AdaptiveBatch, pts: &[[f64; 2]], cycles: u32) -> Ve
 }
 
 fn check(model: &Model, bounds: (f64, f64), pts: &[[f64; 2]], cycles: u32, tol: Tolerances) {
-    let scalar: Vec<Outcome> = pts
+    let scalar: Vec<TrajectoryEnd> = pts
         .iter()
         .map(|&y| adaptive_outcome(model, y, cycles, bounds, &tol).unwrap())
         .collect();

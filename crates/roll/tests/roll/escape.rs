@@ -5,7 +5,7 @@
 
 use capsize_roll::Model;
 use capsize_roll::escape::{EscapeOptions, JumpKind, simulated_escape};
-use capsize_roll::wedge::{LociOptions, Method, wedge_point};
+use capsize_roll::wedge::{ResponseMethod, WedgeOptions, wedge_point};
 
 fn escape_at(df: f64) -> capsize_roll::escape::SimulatedEscapePoint {
     let m = Model::escape(0.05, 0.0, 0.85).unwrap();
@@ -23,12 +23,12 @@ fn escape_at(df: f64) -> capsize_roll::escape::SimulatedEscapePoint {
 #[test]
 fn simulated_escape_lies_at_the_final_crisis_above_the_wedge() {
     let m = Model::escape(0.05, 0.0, 0.85).unwrap();
-    let lopts = LociOptions {
+    let lopts = WedgeOptions {
         f_max: 0.3,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
-    let shoot = wedge_point(&m, Method::Shooting, 0.85, &lopts).unwrap();
-    let hb7 = wedge_point(&m, Method::HarmonicBalance(7), 0.85, &lopts).unwrap();
+    let shoot = wedge_point(&m, ResponseMethod::Shooting, 0.85, &lopts).unwrap();
+    let hb7 = wedge_point(&m, ResponseMethod::HarmonicBalance(7), 0.85, &lopts).unwrap();
     let (f_fold, f_flip) = (shoot.f_fold.unwrap(), shoot.f.unwrap());
     assert!((f_flip - 0.1005).abs() < 5e-4, "wedge {f_flip}");
     let mut escapes = Vec::new();

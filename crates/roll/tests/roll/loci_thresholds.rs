@@ -4,13 +4,13 @@
 
 use capsize_roll::Model;
 use capsize_roll::integrate::{Tolerances, advance};
-use capsize_roll::wedge::{LociOptions, Method, wedge_point};
+use capsize_roll::wedge::{ResponseMethod, WedgeOptions, wedge_point};
 
 #[test]
 fn harmonic_balance_converges_to_shooting() {
-    let opts = LociOptions {
+    let opts = WedgeOptions {
         f_max: 0.4,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     // Ω where a fold occurs (escape: 0.8, where the resonant branch also
     // flips; seventh order: 1.1, the hardening fold).
@@ -18,11 +18,11 @@ fn harmonic_balance_converges_to_shooting() {
         (Model::escape(0.05, 0.0, 1.0).unwrap(), 0.8),
         (Model::seventh_order(1.5, 1.0, 0.05, 0.0, 1.0).unwrap(), 1.1),
     ] {
-        let exact = wedge_point(&model, Method::Shooting, omega, &opts).unwrap();
+        let exact = wedge_point(&model, ResponseMethod::Shooting, omega, &opts).unwrap();
         let fold_exact = exact.f_fold.unwrap();
         let mut last_err = f64::INFINITY;
         for n in [1, 3, 7] {
-            let p = wedge_point(&model, Method::HarmonicBalance(n), omega, &opts).unwrap();
+            let p = wedge_point(&model, ResponseMethod::HarmonicBalance(n), omega, &opts).unwrap();
             let err = (p.f_fold.unwrap() - fold_exact).abs();
             assert!(
                 err <= last_err * 1.0001 + 1e-9,
@@ -32,7 +32,7 @@ fn harmonic_balance_converges_to_shooting() {
         }
         assert!(last_err < 1e-6 * fold_exact, "N=7 fold {last_err} off");
         if let Some(fi) = exact.f_instability {
-            let p7 = wedge_point(&model, Method::HarmonicBalance(7), omega, &opts).unwrap();
+            let p7 = wedge_point(&model, ResponseMethod::HarmonicBalance(7), omega, &opts).unwrap();
             assert!((p7.f_instability.unwrap() - fi).abs() < 1e-5 * fi);
         }
     }
@@ -45,10 +45,15 @@ fn shooting_fold_is_where_a_slow_sweep_jumps() {
     // resonant branch or to capsize) once F passes it.
     let omega = 0.85;
     let base = Model::escape(0.05, 0.0, omega).unwrap();
-    let fa = wedge_point(&base, Method::Shooting, omega, &LociOptions::default())
-        .unwrap()
-        .f_fold
-        .unwrap();
+    let fa = wedge_point(
+        &base,
+        ResponseMethod::Shooting,
+        omega,
+        &WedgeOptions::default(),
+    )
+    .unwrap()
+    .f_fold
+    .unwrap();
     let tol = Tolerances::new(1e-9, 1e-11).unwrap();
     let t = base.forcing.period();
     let settle = |f: f64| -> f64 {

@@ -5,7 +5,7 @@
 //! the shooting wedge, the most sensitive consumer of R (Floquet multipliers
 //! of the half-period map, located along a continuation), must agree.
 
-use capsize_roll::wedge::{LociOptions, Method, wedge};
+use capsize_roll::wedge::{ResponseMethod, WedgeOptions, wedge};
 use capsize_roll::{Model, Polynomial, Restoring, TabulatedGz};
 use std::f64::consts::PI;
 
@@ -35,13 +35,13 @@ fn sine_models() -> (Model, Model) {
 #[test]
 fn shooting_wedge_of_a_tabulated_curve_matches_the_analytic_one() {
     let (poly, tab) = sine_models();
-    let opts = LociOptions {
+    let opts = WedgeOptions {
         f_max: 0.4,
-        ..LociOptions::default()
+        ..WedgeOptions::default()
     };
     let omegas: Vec<f64> = (0..9).map(|i| 0.7 + 0.025 * i as f64).collect();
-    let a = wedge(&poly, Method::Shooting, &omegas, &opts).unwrap();
-    let b = wedge(&tab, Method::Shooting, &omegas, &opts).unwrap();
+    let a = wedge(&poly, ResponseMethod::Shooting, &omegas, &opts).unwrap();
+    let b = wedge(&tab, ResponseMethod::Shooting, &omegas, &opts).unwrap();
     for (p, q) in a.points.iter().zip(&b.points) {
         let (fp, fq) = (p.f.unwrap(), q.f.unwrap());
         assert!(
