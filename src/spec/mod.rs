@@ -10,11 +10,16 @@
 //!   a table, damping, bias, forcing);
 //! - [`FitKind`]: which polynomial is fitted to a ship's restoring curve;
 //! - [`initial_trim_deg`]: the initial trim θ0 of free-trim curves;
-//! - [`run`]: the integration settings of roll runs (RK4 step, capsize
-//!   stop, event names);
+//! - [`run`]: the roll runs: [`RunSpec`] (method, tolerances, RK4 steps
+//!   per period, capsize stop) and one spec per command,
+//!   [`SimulateSpec`], [`PoincareSpec`], [`FloquetSpec`], [`SweepSpec`],
+//!   and the event names;
+//! - [`basin`]: [`BasinSpec`], [`IntegritySpec`] and [`IntegrityMapSpec`],
+//!   the safe basins and their integrity sweeps;
 //! - [`read_pairs`]: tables of two numbers a row;
 //! - [`booklet`]: the booklet's request and the ship's weather particulars.
 
+pub mod basin;
 pub mod booklet;
 pub mod fit;
 pub mod hull;
@@ -35,3 +40,6 @@ pub use param_basin::ParamBasinSpec;
 pub use seas::SeasSpec;
 pub use trim::{MAX_INITIAL_TRIM_DEG, initial_trim_deg};
 pub use waves::WavesSpec;
+// The roll runs and the basins.
+pub use basin::{BasinSpec, IntegrityMapSpec, IntegritySpec};
+pub use run::{FloquetSpec, PoincareSpec, RunSpec, SimulateSpec, SweepSpec};

@@ -1,19 +1,21 @@
 //! `capsize basin`, `capsize integrity`, `capsize integrity-map`: safe basins
 //! and their integrity sweeps. Progress bars on stderr, Ctrl-C stops cleanly;
-//! sweeps stream their results into a resumable JSON-lines file.
+//! sweeps stream their results into a resumable JSON-lines file. Each maps
+//! its options onto its spec ([`capsize::spec::basin`]) and runs it.
 
 use crate::CliResult;
+use crate::args::BuildError;
 use crate::args::ModelArgs;
 use crate::outln;
 use crate::output::with_ext;
-use crate::output::{cancel_flag, parse_range, progress_bar};
+use crate::output::{cancel_flag, progress_bar};
 use crate::output::{csv, fixed, print_text, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
+use capsize::CapsizeError;
+use capsize::spec::basin::{BasinSpec, IntegrityMapSpec, IntegritySpec, NumberList, SweepPlan};
 use capsize_roll::Model;
-use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
-use capsize_roll::integrity::{
-    IntegrityPoint, SweepConfig, measure, pending_basins, unforced_reference,
-};
+use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window};
+use capsize_roll::integrity::{IntegrityPoint, pending_basins};
 use capsize_roll::sweep_store::SweepStore;
 use clap::{Args, Subcommand};
 use plotters::style::RGBColor;
@@ -36,71 +38,75 @@ pub enum BasinCommand {
     /// PREFIX.jsonl and resumable.
     #[command(mut_arg("forcing", |a| a.long("model-forcing").hide(true)))]
     #[command(mut_arg("omega", |a| a.long("model-omega").hide(true)))]
+    #[command(mut_arg("nx", |a| a.default_value(map_grid())))]
+    #[command(mut_arg("nv", |a| a.default_value(map_grid())))]
     IntegrityMap(IntegrityMapArgs),
 }
 
-/// Grid and integrator settings shared by the basin commands.
+/// Grid and integrator settings shared by the basin commands: a
+/// [`BasinSpec`] (its defaults; `integrity-map` has a coarser grid).
 #[derive(Args, Clone, Debug)]
 pub struct GridArgs {
     /// The x window `min,max` (x = φ/φ_v).
-    #[arg(long, value_delimiter = ',', default_values_t = [-1.0, 1.2], allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', default_values_t = BasinSpec::default().x_range, allow_hyphen_values = true)]
     pub x_range: Vec<f64>,
     /// The ẋ window `min,max`.
-    #[arg(long, value_delimiter = ',', default_values_t = [-1.0, 1.0], allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', default_values_t = BasinSpec::default().v_range, allow_hyphen_values = true)]
     pub v_range: Vec<f64>,
     /// Cells along x.
-    #[arg(long, default_value_t = capsize_roll::basin::DEFAULT_GRID)]
+    #[arg(long, default_value_t = BasinSpec::default().nx)]
     pub nx: usize,
     /// Cells along ẋ.
-    #[arg(long, default_value_t = capsize_roll::basin::DEFAULT_GRID)]
+    #[arg(long, default_value_t = BasinSpec::default().nv)]
     pub nv: usize,
     /// Forcing cycles N integrated per point.
-    #[arg(long, default_value_t = 16)]
+    #[arg(long, default_value_t = BasinSpec::default().cycles)]
     pub cycles: u32,
     /// Fixed RK4 steps per forcing cycle (h = T/n).
-    #[arg(long, default_value_t = 64)]
+    #[arg(long, default_value_t = BasinSpec::default().steps_per_cycle)]
     pub steps: usize,
     /// Use the adaptive Dormand–Prince integrator with this relative
     /// tolerance instead of the fixed step (much slower).
     #[arg(long)]
     pub rtol: Option<f64>,
     /// Absolute tolerance of the adaptive integrator (with --rtol).
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = BasinSpec::default().atol)]
     pub atol: f64,
     /// Capsize bounds `x_cap-,x_cap+` (default: 1.5× the saddles' distance
     /// from the equilibrium).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub x_cap: Option<Vec<f64>>,
     /// Transient cycles before the main attractor's Poincaré point is taken.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = BasinSpec::default().attractor_cycles)]
     pub attractor_cycles: u32,
 }
 
+/// Two values `a,b` of the option `name`.
+fn pair(name: &str, v: &[f64], what: &str) -> Result<[f64; 2], BuildError> {
+    <[f64; 2]>::try_from(v)
+        .map_err(|_| format!("{name} takes two values {what}, got {}", v.len()).into())
+}
+
 impl GridArgs {
-    fn options(&self) -> Result<BasinOptions, Box<dyn std::error::Error + Send + Sync>> {
-        for (name, v) in [("--x-range", &self.x_range), ("--v-range", &self.v_range)] {
-            if v.len() != 2 {
-                return Err(format!("{name} takes two values min,max, got {}", v.len()).into());
-            }
-        }
-        if let Some(b) = &self.x_cap
-            && b.len() != 2
-        {
-            return Err(format!("--x-cap takes two values x_cap-,x_cap+, got {}", b.len()).into());
-        }
-        let window = Window::new(
-            (self.x_range[0], self.x_range[1]),
-            (self.v_range[0], self.v_range[1]),
-            self.nx,
-            self.nv,
-        )?;
-        let mut o = BasinOptions::new(window);
-        o.cycles = self.cycles;
-        o.steps_per_cycle = self.steps;
-        o.attractor_cycles = self.attractor_cycles;
-        o.bounds = self.x_cap.as_ref().map(|b| (b[0], b[1]));
-        o.tolerance = self.rtol.map(|r| (r, self.atol));
-        Ok(o)
+    /// The spec of these options (the phase ψ0 the model's).
+    fn spec(&self) -> Result<BasinSpec, BuildError> {
+        Ok(BasinSpec {
+            x_range: pair("--x-range", &self.x_range, "min,max")?,
+            v_range: pair("--v-range", &self.v_range, "min,max")?,
+            nx: self.nx,
+            nv: self.nv,
+            cycles: self.cycles,
+            steps_per_cycle: self.steps,
+            psi0_deg: None,
+            rtol: self.rtol,
+            atol: self.atol,
+            x_cap: match &self.x_cap {
+                Some(b) => Some(pair("--x-cap", b, "x_cap-,x_cap+")?),
+                None => None,
+            },
+            attractor_cycles: self.attractor_cycles,
+            reference: true,
+        })
     }
 }
 
@@ -132,8 +138,8 @@ pub struct IntegrityArgs {
     #[command(flatten)]
     grid: GridArgs,
     /// Forcing amplitudes F as `start:stop:step` or `a,b,c`.
-    #[arg(long = "forcing", id = "forcing_range", default_value = "0:0.1:0.0025")]
-    forcings: String,
+    #[arg(long = "forcing", id = "forcing_range", default_value_t = IntegritySpec::default().forcings)]
+    forcings: NumberList,
     /// Output prefix: PREFIX.jsonl (streamed, resumable), PREFIX.csv,
     /// PREFIX.json and PREFIX.png.
     #[arg(long, default_value = "integrity")]
@@ -148,15 +154,21 @@ pub struct IntegrityMapArgs {
     #[command(flatten)]
     grid: GridArgs,
     /// Frequency ratios Ω as `start:stop:step` or `a,b,c`.
-    #[arg(long = "omega", id = "omega_range", default_value = "0.6:1.2:0.05")]
-    omegas: String,
+    #[arg(long = "omega", id = "omega_range", default_value_t = IntegrityMapSpec::default().omegas)]
+    omegas: NumberList,
     /// Forcing amplitudes F as `start:stop:step` or `a,b,c`.
-    #[arg(long = "forcing", id = "forcing_range", default_value = "0:0.12:0.01")]
-    forcings: String,
+    #[arg(long = "forcing", id = "forcing_range", default_value_t = IntegrityMapSpec::default().forcings)]
+    forcings: NumberList,
     /// Output prefix: PREFIX.jsonl (streamed, resumable), PREFIX.csv,
     /// PREFIX.json and PREFIX.png.
     #[arg(long, default_value = "integrity_map")]
     out: PathBuf,
+}
+
+/// The map's grid default ([`IntegrityMapSpec`]'s), as clap shows it.
+fn map_grid() -> &'static str {
+    static S: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    S.get_or_init(|| IntegrityMapSpec::default().grid.nx.to_string())
 }
 
 impl BasinCommand {
@@ -166,15 +178,20 @@ impl BasinCommand {
             Self::Basin(a) => run_basin(a),
             Self::Integrity(a) => {
                 let model = a.model.build()?;
-                let omegas = [model.forcing.omega];
-                let forcings = parse_range(&a.forcings)?;
-                run_sweep(&model, &a.grid, &omegas, &forcings, &a.out, false)
+                let spec = IntegritySpec {
+                    grid: a.grid.spec()?,
+                    forcings: a.forcings,
+                };
+                run_sweep(&spec.plan(&model)?, &a.out)
             }
             Self::IntegrityMap(a) => {
                 let model = a.model.build()?;
-                let omegas = parse_range(&a.omegas)?;
-                let forcings = parse_range(&a.forcings)?;
-                run_sweep(&model, &a.grid, &omegas, &forcings, &a.out, true)
+                let spec = IntegrityMapSpec {
+                    grid: a.grid.spec()?,
+                    omegas: a.omegas,
+                    forcings: a.forcings,
+                };
+                run_sweep(&spec.plan(&model)?, &a.out)
             }
         }
     }
@@ -204,22 +221,23 @@ struct BasinSummary<'a> {
 
 fn run_basin(a: BasinArgs) -> CliResult {
     let model = a.model.build()?;
-    let opts = a.grid.options()?;
+    let spec = a.grid.spec()?;
     let cancel = cancel_flag();
-    let cells = opts.window.len() as u64;
+    let cells = (spec.nx * spec.nv) as u64;
     let pb = progress_bar(2 * cells, "basin");
     let inc = |n: u64| pb.inc(n);
     let mon = Monitor {
         cancel,
         progress: &inc,
     };
-    let basin = compute_basin(&model, &opts, mon)?;
-    pb.set_message("unforced reference");
-    let (reference, _) = unforced_reference(&model, &opts, mon)?;
+    let run = spec.run(&model, mon)?;
     pb.finish_and_clear();
-    let p = measure(&basin, &reference, model.forcing.omega, model.forcing.f);
+    let (model, opts, basin, p) = (&run.model, &run.options, &run.basin, &run.point);
+    let reference = run
+        .reference
+        .ok_or("the basin's unforced reference was not computed")?;
     let summary = BasinSummary {
-        model: &model,
+        model,
         window: opts.window,
         cycles: opts.cycles,
         steps_per_cycle: opts.steps_per_cycle,
@@ -262,7 +280,7 @@ fn run_basin(a: BasinArgs) -> CliResult {
         )?;
     }
     if let Some(path) = &a.png {
-        basin_raster(&basin, &model, p.gim).save(path)?;
+        basin_raster(basin, model, p.gim).save(path)?;
     }
     print_text(&basin_report(&summary))
 }
@@ -371,22 +389,15 @@ pub(crate) fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
     }
 }
 
-fn run_sweep(
-    model: &Model,
-    grid: &GridArgs,
-    omegas: &[f64],
-    forcings: &[f64],
-    out: &Path,
-    map: bool,
-) -> CliResult {
-    let opts = grid.options()?;
-    let config = SweepConfig {
-        kind: SweepConfig::kind_of(map),
-        model,
-        options: &opts,
-        omegas,
-        forcings,
-    };
+fn run_sweep(plan: &SweepPlan, out: &Path) -> CliResult {
+    let (model, opts, omegas, forcings, map) = (
+        &plan.model,
+        &plan.options,
+        &plan.omegas[..],
+        &plan.forcings[..],
+        plan.map,
+    );
+    let config = plan.config();
     let store_path = with_ext(out, "jsonl");
     let (mut store, mut points) = SweepStore::<IntegrityPoint>::open(&store_path, &config)?;
     let done: HashSet<(usize, usize)> = points.iter().map(|p| (p.i_omega, p.i_f)).collect();
@@ -409,26 +420,18 @@ fn run_sweep(
         cancel: cancel_flag(),
         progress: &inc,
     };
-    let result = capsize_roll::integrity::integrity_sweep(
-        model,
-        omegas,
-        forcings,
-        &opts,
-        mon,
-        &is_done,
-        &mut |p| {
-            store.append(&p)?;
-            pb.set_message(format!(
-                "{} Ω={:.4} F={:.4} GIM={:.3}",
-                config.kind, p.omega, p.f, p.gim
-            ));
-            points.push(p);
-            Ok(())
-        },
-    );
+    let result = plan.run(mon, &is_done, &mut |p| {
+        store.append(&p)?;
+        pb.set_message(format!(
+            "{} Ω={:.4} F={:.4} GIM={:.3}",
+            config.kind, p.omega, p.f, p.gim
+        ));
+        points.push(p);
+        Ok(())
+    });
     pb.finish_and_clear();
     if let Err(e) = result {
-        if e == capsize_roll::RollError::Interrupted {
+        if matches!(e, CapsizeError::Roll(capsize_roll::RollError::Interrupted)) {
             return Err(format!(
                 "interrupted: {} of {total_points} points saved in {}; run the same command again to resume",
                 points.len(),
@@ -491,7 +494,7 @@ fn run_sweep(
     if map {
         map_raster(&points, omegas, forcings, model).save(&with_ext(out, "png"))?;
     } else {
-        curve_chart(&points, model, &opts).save(&with_ext(out, "png"))?;
+        curve_chart(&points, model, opts).save(&with_ext(out, "png"))?;
     }
     eprintln!(
         "capsize: wrote {}.{{jsonl,csv,json,png}} ({} points)",

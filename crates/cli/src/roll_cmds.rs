@@ -1,27 +1,30 @@
-//! `capsize roll …`: simulate, poincare, sweep.
+//! `capsize roll …`: simulate, poincare, floquet, sweep. Each maps its
+//! options onto its spec ([`capsize::spec::run`]), calls `run()` and
+//! formats the result.
 
 use crate::CliResult;
-use crate::args::{BuildError, ModelArgs, ModelKind};
+use crate::args::{ModelArgs, ModelKind};
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
-use capsize_roll::Model;
-use capsize_roll::events::{Direction, Event};
-use capsize_roll::integrate::{StepperOptions, Tolerances};
-use capsize_roll::poincare::{self, Outcome, PoincareOptions};
-use capsize_roll::solve::{self, Capsize, Sampling, SimulateOptions, StopReason};
-use capsize_roll::sweep::{self, SweepDirection, SweepOptions, SweepParameter};
-use clap::{Args, Subcommand, ValueEnum};
+use capsize::spec::run::{
+    DEFAULT_SWEEP_STEPS, FloquetSpec, PoincareSpec, RunSpec, SimulateSpec, SweepOrder, SweepSpec,
+    SweptParameter,
+};
+use capsize_roll::poincare::Outcome;
+use capsize_roll::solve::StopReason;
+use capsize_roll::sweep;
+use clap::{Args, Subcommand};
 use serde_json::json;
 use std::path::PathBuf;
 
-/// Integration settings shared by the roll commands.
+/// Integration settings shared by the roll commands: a [`RunSpec`].
 #[derive(Args, Clone, Debug)]
 pub struct IntegratorArgs {
     /// Relative tolerance of the adaptive Dormand–Prince 5(4) integrator.
-    #[arg(long, default_value_t = 1e-8)]
+    #[arg(long, default_value_t = RunSpec::default().rtol)]
     pub rtol: f64,
     /// Absolute tolerance.
-    #[arg(long, default_value_t = 1e-10)]
+    #[arg(long, default_value_t = RunSpec::default().atol)]
     pub atol: f64,
     /// Use fixed-step RK4 with this many steps per forcing period instead.
     #[arg(long)]
@@ -35,18 +38,15 @@ pub struct IntegratorArgs {
     pub no_capsize: bool,
 }
 
-impl IntegratorArgs {
-    fn tolerances(&self) -> Result<Tolerances, BuildError> {
-        Ok(Tolerances::new(self.rtol, self.atol)?)
-    }
-
-    fn stepper(&self, model: &Model) -> Result<StepperOptions, BuildError> {
-        capsize::spec::run::stepper(model, self.rk4_steps)
-            .map_err(|e| format!("--rk4-steps: {e}").into())
-    }
-
-    fn capsize(&self) -> Capsize {
-        capsize::spec::run::capsize_mode(!self.no_capsize, self.x_cap)
+impl From<&IntegratorArgs> for RunSpec {
+    fn from(a: &IntegratorArgs) -> Self {
+        Self {
+            rtol: a.rtol,
+            atol: a.atol,
+            rk4_steps: a.rk4_steps,
+            capsize: !a.no_capsize,
+            x_cap: a.x_cap,
+        }
     }
 }
 
@@ -54,14 +54,20 @@ impl IntegratorArgs {
 #[derive(Args, Clone, Debug)]
 pub struct StartArgs {
     /// Initial scaled roll x0 = φ0/φ_v.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = SimulateSpec::default().y0[0], allow_hyphen_values = true)]
     pub x0: f64,
     /// Initial scaled roll velocity ẋ0.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = SimulateSpec::default().y0[1], allow_hyphen_values = true)]
     pub v0: f64,
     /// Start time τ0 (scaled).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = SimulateSpec::default().tau0, allow_hyphen_values = true)]
     pub tau0: f64,
+}
+
+impl StartArgs {
+    fn y0(&self) -> [f64; 2] {
+        [self.x0, self.v0]
+    }
 }
 
 /// Roll-dynamics commands.
@@ -77,11 +83,17 @@ pub enum RollCommand {
         #[command(flatten)]
         start: StartArgs,
         /// Duration in forcing periods T = 2π/Ω.
-        #[arg(long, default_value_t = 50.0)]
+        #[arg(long, default_value_t = SimulateSpec::default().periods)]
         periods: f64,
+        /// End at this τ instead of τ0 + periods·T.
+        #[arg(long, allow_hyphen_values = true)]
+        tau_end: Option<f64>,
         /// Output samples per forcing period (interpolated); 0 = every step.
-        #[arg(long, default_value_t = 64)]
+        #[arg(long, default_value_t = SimulateSpec::default().samples_per_period)]
         samples_per_period: usize,
+        /// Sample at the exact times τ0 + k·T instead (stroboscopic).
+        #[arg(long)]
+        stroboscopic: bool,
         /// Record the zero crossings of x.
         #[arg(long)]
         zero_crossings: bool,
@@ -111,23 +123,44 @@ pub enum RollCommand {
         #[command(flatten)]
         start: StartArgs,
         /// The most map iterations (forcing periods).
-        #[arg(long, default_value_t = 2000)]
+        #[arg(long, default_value_t = PoincareSpec::default().iterations)]
         iterations: usize,
         /// The largest period looked for.
-        #[arg(long, default_value_t = 16)]
+        #[arg(long, default_value_t = PoincareSpec::default().max_period)]
         max_period: usize,
         /// Distance (max-norm) under which section points coincide.
-        #[arg(long, default_value_t = 1e-6)]
+        #[arg(long, default_value_t = PoincareSpec::default().convergence)]
         convergence: f64,
         /// Keep iterating to `--iterations` (e.g. to draw a chaotic section).
         #[arg(long)]
         no_stop: bool,
+        /// Do not refine a detected orbit (no Floquet multipliers).
+        #[arg(long)]
+        no_refine: bool,
         /// Write the section points as CSV (k,x,xdot).
         #[arg(long)]
         csv: Option<PathBuf>,
         /// Plot the section to this PNG/SVG.
         #[arg(long)]
         plot: Option<PathBuf>,
+    },
+    /// The Floquet multipliers and monodromy matrix of the orbit through
+    /// (x0, ẋ0) at phase τ0 over n forcing periods (the point not
+    /// refined); JSON to stdout.
+    Floquet {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        start: StartArgs,
+        /// The forcing periods of the orbit.
+        #[arg(long, default_value_t = FloquetSpec::default().n)]
+        n: usize,
+        /// Relative tolerance of the integration.
+        #[arg(long, default_value_t = FloquetSpec::default().rtol)]
+        rtol: f64,
+        /// Absolute tolerance.
+        #[arg(long, default_value_t = FloquetSpec::default().atol)]
+        atol: f64,
     },
     /// Sweep Ω or F up and/or down reusing the last state: steady-state
     /// amplitude, periods and Poincaré points (a bifurcation diagram).
@@ -138,9 +171,9 @@ pub enum RollCommand {
         integ: IntegratorArgs,
         #[command(flatten)]
         start: StartArgs,
-        /// The swept parameter.
-        #[arg(long, value_enum, default_value = "forcing")]
-        param: ParamArg,
+        /// The swept parameter: `forcing` or `omega`.
+        #[arg(long, default_value_t = SweepSpec::default().parameter)]
+        param: SweptParameter,
         /// First value.
         #[arg(long, allow_hyphen_values = true)]
         from: f64,
@@ -148,17 +181,23 @@ pub enum RollCommand {
         #[arg(long, allow_hyphen_values = true)]
         to: f64,
         /// Number of values.
-        #[arg(long, default_value_t = 200)]
+        #[arg(long, default_value_t = DEFAULT_SWEEP_STEPS)]
         steps: usize,
-        /// Sweep direction.
-        #[arg(long, value_enum, default_value = "both")]
-        direction: DirectionArg,
+        /// Sweep direction: `up`, `down` or `both` (independently).
+        #[arg(long, default_value_t = SweepSpec::default().direction)]
+        direction: SweepOrder,
         /// The most transient periods per value.
-        #[arg(long, default_value_t = 300)]
+        #[arg(long, default_value_t = SweepSpec::default().transient)]
         transient: usize,
-        /// Periods recorded per value when no period ≤ 16 is found.
-        #[arg(long, default_value_t = 48)]
+        /// Periods recorded per value when no period ≤ --max-period is found.
+        #[arg(long, default_value_t = SweepSpec::default().record)]
         record: usize,
+        /// The largest period looked for.
+        #[arg(long, default_value_t = SweepSpec::default().max_period)]
+        max_period: usize,
+        /// Distance (max-norm) under which section points coincide.
+        #[arg(long, default_value_t = SweepSpec::default().convergence)]
+        convergence: f64,
         /// Write one row per Poincaré point as CSV.
         #[arg(long)]
         csv: Option<PathBuf>,
@@ -172,26 +211,6 @@ pub enum RollCommand {
         #[arg(long)]
         amplitude_plot: Option<PathBuf>,
     },
-}
-
-/// The swept parameter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum ParamArg {
-    /// The frequency ratio Ω.
-    Omega,
-    /// The forcing amplitude F.
-    Forcing,
-}
-
-/// Sweep direction.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum DirectionArg {
-    /// Increasing.
-    Up,
-    /// Decreasing.
-    Down,
-    /// Both, independently.
-    Both,
 }
 
 fn stop_json(stop: StopReason) -> serde_json::Value {
@@ -214,11 +233,11 @@ fn model_label(m: &ModelArgs) -> String {
 }
 
 /// The model label without the swept parameter.
-fn sweep_label(m: &ModelArgs, param: ParamArg) -> String {
+fn sweep_label(m: &ModelArgs, param: SweptParameter) -> String {
     let full = model_label(m);
     let drop = match param {
-        ParamArg::Omega => format!(", Ω={}", m.omega),
-        ParamArg::Forcing => format!(", F={}", m.forcing),
+        SweptParameter::Omega => format!(", Ω={}", m.omega),
+        SweptParameter::Forcing => format!(", F={}", m.forcing),
     };
     full.replace(&drop, "")
 }
@@ -232,7 +251,9 @@ impl RollCommand {
                 integ,
                 start,
                 periods,
+                tau_end,
                 samples_per_period,
+                stroboscopic,
                 zero_crossings,
                 threshold,
                 csv: csv_path,
@@ -241,41 +262,20 @@ impl RollCommand {
                 phase_plot,
             } => {
                 let m = model.build()?;
-                let t = m.forcing.period();
-                if !(periods.is_finite() && periods > 0.0) {
-                    return Err(format!("--periods must be > 0, got {periods}").into());
-                }
-                let sampling = if samples_per_period == 0 {
-                    Sampling::Steps
-                } else {
-                    Sampling::Interpolated {
-                        dt: t / samples_per_period as f64,
-                    }
-                };
-                let thresholds = threshold
-                    .iter()
-                    .map(|&v| Event::crossing(0, v, Direction::Either))
-                    .collect::<Result<Vec<_>, _>>()?;
-                let opts = SimulateOptions {
-                    tol: integ.tolerances()?,
-                    stepper: integ.stepper(&m)?,
-                    sampling,
-                    capsize: integ.capsize(),
+                let spec = SimulateSpec {
+                    run: (&integ).into(),
+                    y0: start.y0(),
+                    tau0: start.tau0,
+                    periods,
+                    tau_end,
+                    samples_per_period,
+                    stroboscopic,
                     zero_crossings,
-                    thresholds,
+                    thresholds: threshold,
                 };
-                let events = opts.events(&m)?;
-                let sol = solve::simulate(
-                    &m,
-                    start.tau0,
-                    [start.x0, start.v0],
-                    start.tau0 + periods * t,
-                    &opts,
-                )?;
-                let names: Vec<String> = events
-                    .iter()
-                    .map(|e| capsize::spec::run::event_name(&e.kind))
-                    .collect();
+                let run = spec.run(&m)?;
+                let sol = &run.solution;
+                let names = &run.event_names;
                 if let Some(p) = &csv_path {
                     let rows = sol.t.iter().zip(&sol.y).map(|(t, y)| vec![*t, y[0], y[1]]);
                     write_atomic(p, csv(&["tau", "x", "xdot"], rows).as_bytes())?;
@@ -314,7 +314,7 @@ impl RollCommand {
                 }
                 print_json(&json!({
                     "stop": stop_json(sol.stop),
-                    "capsized": matches!(sol.stop, StopReason::Event { .. }),
+                    "capsized": run.capsized(),
                     "tau_final": sol.t_final,
                     "x_final": sol.y_final[0],
                     "xdot_final": sol.y_final[1],
@@ -335,25 +335,22 @@ impl RollCommand {
                 max_period,
                 convergence,
                 no_stop,
+                no_refine,
                 csv: csv_path,
                 plot,
             } => {
                 let m = model.build()?;
-                let opts = PoincareOptions {
-                    tol: integ.tolerances()?,
-                    stepper: integ.stepper(&m)?,
-                    capsize: integ.capsize(),
-                    max_iterations: iterations,
-                    // Period 0 is not allowed; "no stop" looks for none.
-                    max_period: if no_stop { 1 } else { max_period },
-                    convergence: if no_stop {
-                        f64::MIN_POSITIVE
-                    } else {
-                        convergence
-                    },
-                    refine: true,
+                let spec = PoincareSpec {
+                    run: (&integ).into(),
+                    y0: start.y0(),
+                    tau0: start.tau0,
+                    iterations,
+                    max_period,
+                    convergence,
+                    refine: !no_refine,
+                    stop: !no_stop,
                 };
-                let r = poincare::iterate(&m, start.tau0, [start.x0, start.v0], &opts)?;
+                let r = spec.run(&m)?;
                 if let Some(p) = &csv_path {
                     let rows = r
                         .points
@@ -416,6 +413,31 @@ impl RollCommand {
                     "last_point": r.points.last(),
                 }))
             }
+            Self::Floquet {
+                model,
+                start,
+                n,
+                rtol,
+                atol,
+            } => {
+                let m = model.build()?;
+                let spec = FloquetSpec {
+                    y0: start.y0(),
+                    tau0: start.tau0,
+                    n,
+                    rtol,
+                    atol,
+                };
+                let (mu, monodromy) = spec.run(&m)?;
+                print_json(&json!({
+                    "tau0": spec.tau0,
+                    "y0": spec.y0,
+                    "periods": spec.n,
+                    "multipliers": mu.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>(),
+                    "moduli": mu.iter().map(|z| z.norm()).collect::<Vec<_>>(),
+                    "monodromy": monodromy,
+                }))
+            }
             Self::Sweep {
                 model,
                 integ,
@@ -427,34 +449,27 @@ impl RollCommand {
                 direction,
                 transient,
                 record,
+                max_period,
+                convergence,
                 csv: csv_path,
                 json: json_path,
                 plot,
                 amplitude_plot,
             } => {
                 let m = model.build()?;
-                if steps == 0 || steps > 1_000_000 {
-                    return Err(format!("--steps must be in 1..=1e6, got {steps}").into());
-                }
-                let parameter = match param {
-                    ParamArg::Omega => SweepParameter::Omega,
-                    ParamArg::Forcing => SweepParameter::Forcing,
-                };
-                let dir = match direction {
-                    DirectionArg::Up => SweepDirection::Up,
-                    DirectionArg::Down => SweepDirection::Down,
-                    DirectionArg::Both => SweepDirection::Both,
-                };
-                let opts = SweepOptions {
-                    tol: integ.tolerances()?,
-                    stepper: integ.stepper(&m)?,
-                    capsize: integ.capsize(),
+                let spec = SweepSpec {
+                    run: (&integ).into(),
+                    y0: start.y0(),
+                    parameter: param,
+                    values: SweepSpec::linspace(from, to, steps)?,
+                    direction,
                     transient,
                     record,
-                    ..SweepOptions::default()
+                    max_period,
+                    convergence,
                 };
-                let values = sweep::linspace(from, to, steps);
-                let r = sweep::sweep(&m, parameter, &values, dir, [start.x0, start.v0], &opts)?;
+                let values = &spec.values;
+                let r = spec.run(&m)?;
                 if let Some(p) = &csv_path {
                     let mut rows = Vec::new();
                     for sp in &r.points {
@@ -487,19 +502,24 @@ impl RollCommand {
                             ]);
                         }
                     }
-                    let name = match param {
-                        ParamArg::Omega => "omega",
-                        ParamArg::Forcing => "forcing",
-                    };
-                    let header = [name, "up", "escaped", "period", "amplitude", "x", "xdot"];
+                    let name = param.to_string();
+                    let header = [
+                        name.as_str(),
+                        "up",
+                        "escaped",
+                        "period",
+                        "amplitude",
+                        "x",
+                        "xdot",
+                    ];
                     write_atomic(p, csv(&header, rows).as_bytes())?;
                 }
                 if let Some(p) = &json_path {
                     write_atomic(p, serde_json::to_string(&r)?.as_bytes())?;
                 }
                 let pname = match param {
-                    ParamArg::Omega => "Ω = ω/ω0",
-                    ParamArg::Forcing => "F",
+                    SweptParameter::Omega => "Ω = ω/ω0",
+                    SweptParameter::Forcing => "F",
                 };
                 let by_dir = |up: bool,
                               f: &dyn Fn(&sweep::SweepPoint) -> Vec<(f64, f64)>|

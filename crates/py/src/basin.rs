@@ -2,13 +2,13 @@
 //! `integrity_curve`, `integrity_map`). The work runs with the GIL released;
 //! grids come back as numpy arrays of shape (nv, nx), row 0 at the lowest ẋ.
 
-use crate::errors::roll_err;
+use crate::errors::capsize_err;
 use crate::roll::PyModel;
-use capsize_roll::Model;
-use capsize_roll::basin::{Basin, BasinOptions, Monitor, Window, compute_basin};
-use capsize_roll::integrity::{
-    IntegrityPoint, Reference, integrity_sweep, measure, unforced_reference,
+use capsize::spec::basin::{
+    BasinSpec, IntegrityMapSpec, IntegritySpec, NumberList, SweepPlan, measured,
 };
+use capsize_roll::basin::{Basin, Monitor};
+use capsize_roll::integrity::{IntegrityPoint, Reference};
 use numpy::prelude::*;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
@@ -34,13 +34,7 @@ struct BasinState {
 impl PyBasin {
     /// `basin` of the model at (Ω, F), measured against `reference` if any.
     fn measured(basin: Basin, reference: Option<Reference>, omega: f64, f: f64) -> Self {
-        let none = Reference {
-            omega,
-            safe_area: f64::NAN,
-            safe_fraction: f64::NAN,
-            lim: f64::NAN,
-        };
-        let point = measure(&basin, reference.as_ref().unwrap_or(&none), omega, f);
+        let point = measured(&basin, reference.as_ref(), omega, f);
         Self {
             basin,
             point,
@@ -178,51 +172,50 @@ impl PyBasin {
     }
 }
 
+/// The [`BasinSpec`] of Python's grid keywords.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn options(
+pub(crate) fn grid_spec(
     x_range: (f64, f64),
     v_range: (f64, f64),
     nx: usize,
     nv: usize,
     cycles: u32,
     steps_per_cycle: usize,
+    psi0_deg: Option<f64>,
     rtol: Option<f64>,
     atol: f64,
     x_cap: Option<(f64, f64)>,
     attractor_cycles: u32,
-) -> PyResult<BasinOptions> {
-    let w = Window::new(x_range, v_range, nx, nv).map_err(roll_err)?;
-    let mut o = BasinOptions::new(w);
-    o.cycles = cycles;
-    o.steps_per_cycle = steps_per_cycle;
-    o.tolerance = rtol.map(|r| (r, atol));
-    o.bounds = x_cap;
-    o.attractor_cycles = attractor_cycles;
-    Ok(o)
-}
-
-pub(crate) fn with_phase(model: &Model, psi0_deg: Option<f64>) -> PyResult<Model> {
-    let mut m = model.clone();
-    if let Some(p) = psi0_deg {
-        if !p.is_finite() {
-            return Err(crate::errors::InputError::new_err(format!(
-                "invalid parameter psi0_deg: must be finite, got {p}"
-            )));
-        }
-        m.forcing.psi0 = p.to_radians();
+    reference: bool,
+) -> BasinSpec {
+    BasinSpec {
+        x_range: x_range.into(),
+        v_range: v_range.into(),
+        nx,
+        nv,
+        cycles,
+        steps_per_cycle,
+        psi0_deg,
+        rtol,
+        atol,
+        x_cap: x_cap.map(Into::into),
+        attractor_cycles,
+        reference,
     }
-    Ok(m)
 }
 
 /// The safe basin of `model` on an nx × nv grid of initial conditions
 /// (cell centres) over `x_range` × `v_range`, started at the forcing phase
 /// ψ0 (`psi0_deg`, default the model's), integrated for `cycles` forcing
 /// cycles with `steps_per_cycle` fixed RK4 steps (or adaptively with `rtol`).
-/// With `reference=True` the unforced basin is also computed, for GIM.
+/// With `reference=True` the unforced basin is also computed, for GIM. The
+/// defaults are `capsize::spec::BasinSpec`'s.
 #[pyfunction]
-#[pyo3(signature = (model, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=capsize_roll::basin::DEFAULT_GRID, nv=capsize_roll::basin::DEFAULT_GRID, cycles=16,
-    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200, reference=true),
-    text_signature = "(model, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200, reference=True)")]
+#[pyo3(signature = (model, x_range=BasinSpec::default().x_range.into(), v_range=BasinSpec::default().v_range.into(),
+    nx=BasinSpec::default().nx, nv=BasinSpec::default().nv, cycles=BasinSpec::default().cycles,
+    steps_per_cycle=BasinSpec::default().steps_per_cycle, psi0_deg=None, rtol=None,
+    atol=BasinSpec::default().atol, x_cap=None, attractor_cycles=BasinSpec::default().attractor_cycles,
+    reference=BasinSpec::default().reference))]
 #[allow(clippy::too_many_arguments)]
 fn basin(
     py: Python<'_>,
@@ -240,63 +233,36 @@ fn basin(
     attractor_cycles: u32,
     reference: bool,
 ) -> PyResult<PyBasin> {
-    let m = with_phase(model.model(), psi0_deg)?;
-    let o = options(
+    let spec = grid_spec(
         x_range,
         v_range,
         nx,
         nv,
         cycles,
         steps_per_cycle,
+        psi0_deg,
         rtol,
         atol,
         x_cap,
         attractor_cycles,
-    )?;
-    py.detach(|| {
-        let b = compute_basin(&m, &o, Monitor::none())?;
-        let r = if reference {
-            Some(unforced_reference(&m, &o, Monitor::none())?.0)
-        } else {
-            None
-        };
-        Ok(PyBasin::measured(b, r, m.forcing.omega, m.forcing.f))
+        reference,
+    );
+    let m = model.model();
+    let r = py
+        .detach(|| spec.run(m, Monitor::none()))
+        .map_err(capsize_err)?;
+    Ok(PyBasin {
+        basin: r.basin,
+        point: r.point,
+        reference: r.reference,
     })
-    .map_err(roll_err)
 }
 
-fn sweep_dict<'py>(
-    py: Python<'py>,
-    model: &Model,
-    omegas: &[f64],
-    forcings: &[f64],
-    o: &BasinOptions,
-    map: bool,
-) -> PyResult<Bound<'py, PyDict>> {
-    if omegas.is_empty() || forcings.is_empty() {
-        return Err(crate::errors::InputError::new_err(
-            "invalid parameter: empty list of Omega or F values",
-        ));
-    }
+fn sweep_dict<'py>(py: Python<'py>, plan: &SweepPlan) -> PyResult<Bound<'py, PyDict>> {
     let pts = py
-        .detach(|| {
-            let mut pts: Vec<IntegrityPoint> = Vec::with_capacity(omegas.len() * forcings.len());
-            integrity_sweep(
-                model,
-                omegas,
-                forcings,
-                o,
-                Monitor::none(),
-                &|_, _| false,
-                &mut |p| {
-                    pts.push(p);
-                    Ok(())
-                },
-            )?;
-            Ok(pts)
-        })
-        .map_err(roll_err)?;
-    points_dict(py, &pts, omegas, forcings, map)
+        .detach(|| plan.points(Monitor::none()))
+        .map_err(capsize_err)?;
+    points_dict(py, &pts, &plan.omegas, &plan.forcings, plan.map)
 }
 
 /// The dict of numpy arrays of a finished sweep, `pts` in (i_omega, i_f)
@@ -332,10 +298,14 @@ pub(crate) fn points_dict<'py>(
 
 /// The integrity curve against F at the model's Ω: a dict of numpy arrays
 /// `f`, `gim`, `lim`, `lim_normalized`, `safe_fraction` (one value per F).
+/// The defaults are `capsize::spec::IntegritySpec`'s.
 #[pyfunction]
-#[pyo3(signature = (model, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=capsize_roll::basin::DEFAULT_GRID, nv=capsize_roll::basin::DEFAULT_GRID, cycles=16,
-    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200),
-    text_signature = "(model, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200)")]
+#[pyo3(signature = (model, forcings, x_range=IntegritySpec::default().grid.x_range.into(),
+    v_range=IntegritySpec::default().grid.v_range.into(), nx=IntegritySpec::default().grid.nx,
+    nv=IntegritySpec::default().grid.nv, cycles=IntegritySpec::default().grid.cycles,
+    steps_per_cycle=IntegritySpec::default().grid.steps_per_cycle, psi0_deg=None, rtol=None,
+    atol=IntegritySpec::default().grid.atol, x_cap=None,
+    attractor_cycles=IntegritySpec::default().grid.attractor_cycles))]
 #[allow(clippy::too_many_arguments)]
 fn integrity_curve<'py>(
     py: Python<'py>,
@@ -353,28 +323,37 @@ fn integrity_curve<'py>(
     x_cap: Option<(f64, f64)>,
     attractor_cycles: u32,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let m = with_phase(model.model(), psi0_deg)?;
-    let o = options(
-        x_range,
-        v_range,
-        nx,
-        nv,
-        cycles,
-        steps_per_cycle,
-        rtol,
-        atol,
-        x_cap,
-        attractor_cycles,
-    )?;
-    sweep_dict(py, &m, &[m.forcing.omega], &forcings, &o, false)
+    let spec = IntegritySpec {
+        grid: grid_spec(
+            x_range,
+            v_range,
+            nx,
+            nv,
+            cycles,
+            steps_per_cycle,
+            psi0_deg,
+            rtol,
+            atol,
+            x_cap,
+            attractor_cycles,
+            true,
+        ),
+        forcings: NumberList::Values(forcings),
+    };
+    sweep_dict(py, &spec.plan(model.model()).map_err(capsize_err)?)
 }
 
 /// The integrity map over (Ω, F): a dict with `omega`, `f` and arrays
-/// `gim`, `lim`, `lim_normalized`, `safe_fraction` of shape (len(f), len(omega)).
+/// `gim`, `lim`, `lim_normalized`, `safe_fraction` of shape (len(f),
+/// len(omega)). The defaults are `capsize::spec::IntegrityMapSpec`'s (a
+/// coarser grid than a basin's).
 #[pyfunction]
-#[pyo3(signature = (model, omegas, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16,
-    steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200),
-    text_signature = "(model, omegas, forcings, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200)")]
+#[pyo3(signature = (model, omegas, forcings, x_range=IntegrityMapSpec::default().grid.x_range.into(),
+    v_range=IntegrityMapSpec::default().grid.v_range.into(), nx=IntegrityMapSpec::default().grid.nx,
+    nv=IntegrityMapSpec::default().grid.nv, cycles=IntegrityMapSpec::default().grid.cycles,
+    steps_per_cycle=IntegrityMapSpec::default().grid.steps_per_cycle, psi0_deg=None, rtol=None,
+    atol=IntegrityMapSpec::default().grid.atol, x_cap=None,
+    attractor_cycles=IntegrityMapSpec::default().grid.attractor_cycles))]
 #[allow(clippy::too_many_arguments)]
 fn integrity_map<'py>(
     py: Python<'py>,
@@ -393,20 +372,25 @@ fn integrity_map<'py>(
     x_cap: Option<(f64, f64)>,
     attractor_cycles: u32,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let m = with_phase(model.model(), psi0_deg)?;
-    let o = options(
-        x_range,
-        v_range,
-        nx,
-        nv,
-        cycles,
-        steps_per_cycle,
-        rtol,
-        atol,
-        x_cap,
-        attractor_cycles,
-    )?;
-    sweep_dict(py, &m, &omegas, &forcings, &o, true)
+    let spec = IntegrityMapSpec {
+        grid: grid_spec(
+            x_range,
+            v_range,
+            nx,
+            nv,
+            cycles,
+            steps_per_cycle,
+            psi0_deg,
+            rtol,
+            atol,
+            x_cap,
+            attractor_cycles,
+            true,
+        ),
+        omegas: NumberList::Values(omegas),
+        forcings: NumberList::Values(forcings),
+    };
+    sweep_dict(py, &spec.plan(model.model()).map_err(capsize_err)?)
 }
 
 /// Adds this area's classes and functions to the module.

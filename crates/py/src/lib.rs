@@ -30,7 +30,9 @@ fn parse_range(s: &str) -> PyResult<Vec<f64>> {
 /// holds every keyword default of the bindings to them: `hull` and `model`
 /// (the `Default` of `HullSpec` and `ModelSpec`), `unforced` (F and Ω of
 /// the families Python builds unforced), `seventh` (a1, a2),
-/// `max_initial_trim_deg` and `locus` (the continuation's step).
+/// `max_initial_trim_deg` and `locus` (the continuation's step); the roll
+/// runs' `simulate`, `poincare`, `floquet`, `sweep` (each with its `run`
+/// settings) and the basins' `basin`, `integrity`, `integrity_map`.
 #[pyfunction]
 fn _spec_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     use capsize::spec::model as m;
@@ -42,6 +44,14 @@ fn _spec_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
         "max_initial_trim_deg": capsize::spec::MAX_INITIAL_TRIM_DEG,
         "locus": { "h_max": capsize::roll::locus::LocusOptions::DEFAULT_H_MAX },
         "seas": capsize::spec::SeasSpec::default(),
+        // The roll runs and the basins.
+        "simulate": capsize::spec::SimulateSpec::default(),
+        "poincare": capsize::spec::PoincareSpec::default(),
+        "floquet": capsize::spec::FloquetSpec::default(),
+        "sweep": capsize::spec::SweepSpec::default(),
+        "basin": capsize::spec::BasinSpec::default(),
+        "integrity": capsize::spec::IntegritySpec::default(),
+        "integrity_map": capsize::spec::IntegrityMapSpec::default(),
     });
     convert::to_py(py, &v)
 }

@@ -2,13 +2,9 @@
 
 use crate::errors::{capsize_err, roll_err};
 use capsize::spec::model::{ModelSpec, RestoringSpec};
-use capsize_roll::events::{Direction, Event};
-use capsize_roll::floquet::floquet_multipliers;
-use capsize_roll::integrate::{StepperOptions, Tolerances};
-use capsize_roll::poincare::{Outcome, PoincareOptions, iterate};
+use capsize::spec::run::{FloquetSpec, PoincareSpec, RunSpec, SimulateSpec, SweepSpec};
+use capsize_roll::poincare::Outcome;
 use capsize_roll::ship::ShipParticulars;
-use capsize_roll::solve::{Capsize, Sampling, SimulateOptions, StopReason, simulate};
-use capsize_roll::sweep::{SweepDirection, SweepOptions, SweepParameter, sweep};
 use capsize_roll::{Model, Restoring};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
@@ -69,25 +65,20 @@ fn spec(
     }
 }
 
-fn tolerances(rtol: f64, atol: f64) -> PyResult<Tolerances> {
-    Tolerances::new(rtol, atol).map_err(roll_err)
-}
-
-fn stepper(model: &Model, rk4_steps: Option<usize>) -> PyResult<StepperOptions> {
-    capsize::spec::run::stepper(model, rk4_steps).map_err(capsize_err)
-}
-
-fn capsize_mode(capsize: bool, x_cap: Option<f64>) -> Capsize {
-    capsize::spec::run::capsize_mode(capsize, x_cap)
-}
-
-fn finite_state(y0: (f64, f64)) -> PyResult<[f64; 2]> {
-    if y0.0.is_finite() && y0.1.is_finite() {
-        Ok([y0.0, y0.1])
-    } else {
-        Err(crate::errors::InputError::new_err(format!(
-            "invalid parameter y0: must be finite, got {y0:?}"
-        )))
+/// The [`RunSpec`] of Python's keywords.
+fn run_spec(
+    rtol: f64,
+    atol: f64,
+    rk4_steps: Option<usize>,
+    capsize: bool,
+    x_cap: Option<f64>,
+) -> RunSpec {
+    RunSpec {
+        rtol,
+        atol,
+        rk4_steps,
+        capsize,
+        x_cap,
     }
 }
 
@@ -366,14 +357,18 @@ impl PyModel {
     /// Integrates from y0 = (x0, ẋ0) at τ0 for `periods` forcing periods
     /// (or to `tau_end`). Returns a dict: `tau`, `x`, `xdot` (numpy), `events`
     /// (list of dicts: `kind`, `tau`, `x`, `xdot`), `stop` ("end_time" or
-    /// "capsize"/"threshold"), `tau_final`, `y_final`, `steps`, `rejected`,
-    /// `evaluations`. Sampling: `samples_per_period` interpolated samples per
-    /// period (0: every step), or `stroboscopic=True` for the exact times
-    /// τ0 + kT. Capsize (terminal) at the hilltops or |x| ≥ `x_cap`.
-    #[pyo3(signature = (y0=(0.0, 0.0), tau0=0.0, periods=50.0, tau_end=None, samples_per_period=64,
-        stroboscopic=false, rtol=1e-8, atol=1e-10, rk4_steps=None, capsize=true, x_cap=None,
-        zero_crossings=false, thresholds=Vec::new()),
-        text_signature = "($self, y0=(0.0, 0.0), tau0=0.0, periods=50.0, tau_end=None, samples_per_period=64, stroboscopic=False, rtol=1e-08, atol=1e-10, rk4_steps=None, capsize=True, x_cap=None, zero_crossings=False, thresholds=())")]
+    /// the terminal event's name, "capsize"), `tau_final`, `y_final`,
+    /// `steps`, `rejected`, `evaluations`. Sampling: `samples_per_period`
+    /// interpolated samples per period (0: every step), or
+    /// `stroboscopic=True` for the exact times τ0 + kT. Capsize (terminal)
+    /// at the hilltops or |x| ≥ `x_cap`. The defaults are
+    /// `capsize::spec::SimulateSpec`'s.
+    #[pyo3(signature = (y0=SimulateSpec::default().y0.into(), tau0=SimulateSpec::default().tau0,
+        periods=SimulateSpec::default().periods, tau_end=None,
+        samples_per_period=SimulateSpec::default().samples_per_period,
+        stroboscopic=SimulateSpec::default().stroboscopic, rtol=RunSpec::default().rtol,
+        atol=RunSpec::default().atol, rk4_steps=None, capsize=RunSpec::default().capsize, x_cap=None,
+        zero_crossings=SimulateSpec::default().zero_crossings, thresholds=Vec::new()))]
     #[allow(clippy::too_many_arguments)]
     fn simulate<'py>(
         &self,
@@ -392,42 +387,20 @@ impl PyModel {
         zero_crossings: bool,
         thresholds: Vec<f64>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let m = &self.inner;
-        let y0 = finite_state(y0)?;
-        let t = m.forcing.period();
-        if !(periods.is_finite() && periods > 0.0) && tau_end.is_none() {
-            return Err(crate::errors::InputError::new_err(format!(
-                "invalid parameter periods: must be > 0, got {periods}"
-            )));
-        }
-        let end = tau_end.unwrap_or(tau0 + periods * t);
-        let sampling = if stroboscopic {
-            Sampling::Exact { dt: t }
-        } else if samples_per_period == 0 {
-            Sampling::Steps
-        } else {
-            Sampling::Interpolated {
-                dt: t / samples_per_period as f64,
-            }
-        };
-        let thresholds = thresholds
-            .iter()
-            .map(|&v| Event::crossing(0, v, Direction::Either))
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(roll_err)?;
-        let opts = SimulateOptions {
-            tol: tolerances(rtol, atol)?,
-            stepper: stepper(m, rk4_steps)?,
-            sampling,
-            capsize: capsize_mode(capsize, x_cap),
+        let spec = SimulateSpec {
+            run: run_spec(rtol, atol, rk4_steps, capsize, x_cap),
+            y0: y0.into(),
+            tau0,
+            periods,
+            tau_end,
+            samples_per_period,
+            stroboscopic,
             zero_crossings,
             thresholds,
         };
-        let events = opts.events(m).map_err(roll_err)?;
-        let sol = py
-            .detach(|| simulate(m, tau0, y0, end, &opts))
-            .map_err(roll_err)?;
-        let kind = |i: usize| capsize::spec::run::event_name(&events[i].kind);
+        let m = &self.inner;
+        let run = py.detach(|| spec.run(m)).map_err(capsize_err)?;
+        let sol = &run.solution;
         let d = PyDict::new(py);
         d.set_item("tau", PyArray1::from_vec(py, sol.t.clone()))?;
         d.set_item(
@@ -441,20 +414,14 @@ impl PyModel {
         let ev = pyo3::types::PyList::empty(py);
         for e in &sol.events {
             let ed = PyDict::new(py);
-            ed.set_item("kind", kind(e.index))?;
+            ed.set_item("kind", &run.event_names[e.index])?;
             ed.set_item("tau", e.t)?;
             ed.set_item("x", e.y[0])?;
             ed.set_item("xdot", e.y[1])?;
             ev.append(ed)?;
         }
         d.set_item("events", ev)?;
-        d.set_item(
-            "stop",
-            match sol.stop {
-                StopReason::EndTime => "end_time".to_string(),
-                StopReason::Event { index } => kind(index),
-            },
-        )?;
+        d.set_item("stop", run.stop_name())?;
         d.set_item("tau_final", sol.t_final)?;
         d.set_item("y_final", (sol.y_final[0], sol.y_final[1]))?;
         d.set_item("steps", sol.stats.accepted)?;
@@ -467,10 +434,14 @@ impl PyModel {
     /// `points` (n×2 numpy, p_0 = y0 first), `outcome` ("periodic",
     /// "escaped", "not_converged"), `period`, `transient`, and for a refined
     /// periodic orbit `orbit_points` (period×2), `multipliers` (complex),
-    /// `monodromy` (2×2), `stable`; for escape `escape_iteration`, `escape_tau`.
-    #[pyo3(signature = (y0=(0.0, 0.0), tau0=0.0, iterations=2000, max_period=16, convergence=1e-6,
-        refine=true, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None),
-        text_signature = "($self, y0=(0.0, 0.0), tau0=0.0, iterations=2000, max_period=16, convergence=1e-06, refine=True, rtol=1e-08, atol=1e-10, capsize=True, x_cap=None)")]
+    /// `monodromy` (2×2), `stable`; for escape `escape_iteration`,
+    /// `escape_tau`. `stop=False` iterates all `iterations`, looking for no
+    /// period. The defaults are `capsize::spec::PoincareSpec`'s.
+    #[pyo3(signature = (y0=PoincareSpec::default().y0.into(), tau0=PoincareSpec::default().tau0,
+        iterations=PoincareSpec::default().iterations, max_period=PoincareSpec::default().max_period,
+        convergence=PoincareSpec::default().convergence, refine=PoincareSpec::default().refine,
+        rtol=RunSpec::default().rtol, atol=RunSpec::default().atol, capsize=RunSpec::default().capsize,
+        x_cap=None, rk4_steps=None, stop=PoincareSpec::default().stop))]
     #[allow(clippy::too_many_arguments)]
     fn poincare<'py>(
         &self,
@@ -485,21 +456,21 @@ impl PyModel {
         atol: f64,
         capsize: bool,
         x_cap: Option<f64>,
+        rk4_steps: Option<usize>,
+        stop: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let m = &self.inner;
-        let y0 = finite_state(y0)?;
-        let opts = PoincareOptions {
-            tol: tolerances(rtol, atol)?,
-            stepper: StepperOptions::default(),
-            capsize: capsize_mode(capsize, x_cap),
-            max_iterations: iterations,
+        let spec = PoincareSpec {
+            run: run_spec(rtol, atol, rk4_steps, capsize, x_cap),
+            y0: y0.into(),
+            tau0,
+            iterations,
             max_period,
             convergence,
             refine,
+            stop,
         };
-        let r = py
-            .detach(|| iterate(m, tau0, y0, &opts))
-            .map_err(roll_err)?;
+        let m = &self.inner;
+        let r = py.detach(|| spec.run(m)).map_err(capsize_err)?;
         let d = PyDict::new(py);
         d.set_item("points", points_array(py, &r.points)?)?;
         d.set_item("forcing_period", r.period_t)?;
@@ -530,8 +501,10 @@ impl PyModel {
     }
 
     /// The Floquet multipliers (complex) and monodromy matrix of the orbit
-    /// through y0 at phase τ0 over n forcing periods (y0 not refined).
-    #[pyo3(signature = (y0, tau0=0.0, n=1, rtol=1e-10, atol=1e-12))]
+    /// through y0 at phase τ0 over n forcing periods (y0 not refined). The
+    /// defaults are `capsize::spec::FloquetSpec`'s.
+    #[pyo3(signature = (y0, tau0=FloquetSpec::default().tau0, n=FloquetSpec::default().n,
+        rtol=FloquetSpec::default().rtol, atol=FloquetSpec::default().atol))]
     fn floquet<'py>(
         &self,
         py: Python<'py>,
@@ -541,11 +514,15 @@ impl PyModel {
         rtol: f64,
         atol: f64,
     ) -> PyResult<(Vec<capsize_roll::floquet::Complex>, Bound<'py, PyAny>)> {
-        let y0 = finite_state(y0)?;
-        let tol = tolerances(rtol, atol)?;
-        let (mu, mono) = py
-            .detach(|| floquet_multipliers(&self.inner, tau0, y0, n, &tol))
-            .map_err(roll_err)?;
+        let spec = FloquetSpec {
+            y0: y0.into(),
+            tau0,
+            n,
+            rtol,
+            atol,
+        };
+        let m = &self.inner;
+        let (mu, mono) = py.detach(|| spec.run(m)).map_err(capsize_err)?;
         Ok((mu.to_vec(), points_array(py, &mono)?))
     }
 
@@ -554,17 +531,21 @@ impl PyModel {
     /// dict of per-value numpy arrays `value`, `up`, `escaped`, `period`
     /// (0 = none found), `amplitude`, `x_max`, `x_min`, a list `points` of
     /// (k×2) section points, and the flattened `section_value`, `section_x`,
-    /// `section_xdot` for drawing the bifurcation diagram.
-    #[pyo3(signature = (values, parameter="forcing", direction="both", y0=(0.0, 0.0), transient=300,
-        record=48, max_period=16, convergence=1e-6, rtol=1e-8, atol=1e-10, capsize=true, x_cap=None),
-        text_signature = "($self, values, parameter=\"forcing\", direction=\"both\", y0=(0.0, 0.0), transient=300, record=48, max_period=16, convergence=1e-06, rtol=1e-08, atol=1e-10, capsize=True, x_cap=None)")]
+    /// `section_xdot` for drawing the bifurcation diagram. The defaults are
+    /// `capsize::spec::SweepSpec`'s.
+    #[pyo3(signature = (values, parameter=SweepSpec::default().parameter.to_string(),
+        direction=SweepSpec::default().direction.to_string(), y0=SweepSpec::default().y0.into(),
+        transient=SweepSpec::default().transient, record=SweepSpec::default().record,
+        max_period=SweepSpec::default().max_period, convergence=SweepSpec::default().convergence,
+        rtol=RunSpec::default().rtol, atol=RunSpec::default().atol, capsize=RunSpec::default().capsize,
+        x_cap=None, rk4_steps=None))]
     #[allow(clippy::too_many_arguments)]
     fn sweep<'py>(
         &self,
         py: Python<'py>,
         values: Vec<f64>,
-        parameter: &str,
-        direction: &str,
+        parameter: String,
+        direction: String,
         y0: (f64, f64),
         transient: usize,
         record: usize,
@@ -574,45 +555,21 @@ impl PyModel {
         atol: f64,
         capsize: bool,
         x_cap: Option<f64>,
+        rk4_steps: Option<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let param = match parameter {
-            "forcing" | "F" | "f" => SweepParameter::Forcing,
-            "omega" | "Omega" => SweepParameter::Omega,
-            other => {
-                return Err(crate::errors::InputError::new_err(format!(
-                    "invalid parameter parameter: expected 'forcing' or 'omega', got {other:?}"
-                )));
-            }
-        };
-        let dir = match direction {
-            "up" => SweepDirection::Up,
-            "down" => SweepDirection::Down,
-            "both" => SweepDirection::Both,
-            other => {
-                return Err(crate::errors::InputError::new_err(format!(
-                    "invalid parameter direction: expected 'up', 'down' or 'both', got {other:?}"
-                )));
-            }
-        };
-        let y0 = finite_state(y0)?;
-        let opts = SweepOptions {
-            tol: tolerances(rtol, atol)?,
-            stepper: StepperOptions::default(),
-            capsize: capsize_mode(capsize, x_cap),
+        let spec = SweepSpec {
+            run: run_spec(rtol, atol, rk4_steps, capsize, x_cap),
+            y0: y0.into(),
+            parameter: parameter.parse().map_err(capsize_err)?,
+            values,
+            direction: direction.parse().map_err(capsize_err)?,
             transient,
             record,
             max_period,
             convergence,
         };
-        if max_period == 0 {
-            return Err(crate::errors::InputError::new_err(
-                "invalid parameter max_period: must be >= 1",
-            ));
-        }
         let m = &self.inner;
-        let r = py
-            .detach(|| sweep(m, param, &values, dir, y0, &opts))
-            .map_err(roll_err)?;
+        let r = py.detach(|| spec.run(m)).map_err(capsize_err)?;
         let d = PyDict::new(py);
         let col = |f: &dyn Fn(&capsize_roll::sweep::SweepPoint) -> f64| {
             r.points.iter().map(f).collect::<Vec<f64>>()

@@ -12,9 +12,10 @@
 //! sweep started on a cluster resumes in the CLI and the other way round.
 //! Units run without the GIL, on a rayon pool of the size asked for.
 
-use crate::basin::{options, points_dict, with_phase};
-use crate::errors::roll_err;
+use crate::basin::{grid_spec, points_dict};
+use crate::errors::{capsize_err, roll_err};
 use crate::roll::PyModel;
+use capsize::spec::basin::{IntegrityMapSpec, SweepPlan};
 use capsize_roll::Model;
 use capsize_roll::basin::{BasinOptions, Monitor};
 use capsize_roll::integrity::{
@@ -192,10 +193,13 @@ pub struct PyIntegrityStore {
 #[pymethods]
 impl PyIntegrityStore {
     #[new]
-    #[pyo3(signature = (path, model, omegas, forcings, map=true, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0),
-        nx=101, nv=101, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None,
-        attractor_cycles=200),
-        text_signature = "(path, model, omegas, forcings, map=True, x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16, steps_per_cycle=64, psi0_deg=None, rtol=None, atol=1e-10, x_cap=None, attractor_cycles=200)")]
+    #[pyo3(signature = (path, model, omegas, forcings, map=true,
+        x_range=IntegrityMapSpec::default().grid.x_range.into(),
+        v_range=IntegrityMapSpec::default().grid.v_range.into(), nx=IntegrityMapSpec::default().grid.nx,
+        nv=IntegrityMapSpec::default().grid.nv, cycles=IntegrityMapSpec::default().grid.cycles,
+        steps_per_cycle=IntegrityMapSpec::default().grid.steps_per_cycle, psi0_deg=None, rtol=None,
+        atol=IntegrityMapSpec::default().grid.atol, x_cap=None,
+        attractor_cycles=IntegrityMapSpec::default().grid.attractor_cycles))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         py: Python<'_>,
@@ -216,27 +220,23 @@ impl PyIntegrityStore {
         x_cap: Option<(f64, f64)>,
         attractor_cycles: u32,
     ) -> PyResult<Self> {
-        let m = with_phase(model.model(), psi0_deg)?;
-        let o = options(
+        let grid = grid_spec(
             x_range,
             v_range,
             nx,
             nv,
             cycles,
             steps_per_cycle,
+            psi0_deg,
             rtol,
             atol,
             x_cap,
             attractor_cycles,
-        )?;
-        let config = SweepConfig {
-            kind: SweepConfig::kind_of(map),
-            model: &m,
-            options: &o,
-            omegas: &omegas,
-            forcings: &forcings,
-        };
-        config.validate().map_err(roll_err)?;
+            true,
+        );
+        let plan = SweepPlan::new(map, model.model(), &grid, omegas.clone(), forcings.clone())
+            .map_err(capsize_err)?;
+        let config = plan.config();
         let spec = serde_json::to_string(&config).map_err(json_err)?;
         let (store, points) = py
             .detach(|| SweepStore::<IntegrityPoint>::open(&path, &config))

@@ -41,54 +41,59 @@ class Basin:
 
 def basin(
     model: Model,
-    x_range: _Tuple[float, float] = (-1.0, 1.2),
-    v_range: _Tuple[float, float] = (-1.0, 1.0),
-    nx: int = 201,
-    nv: int = 201,
-    cycles: int = 16,
-    steps_per_cycle: int = 64,
+    x_range: _Tuple[float, float] = ...,
+    v_range: _Tuple[float, float] = ...,
+    nx: int = ...,
+    nv: int = ...,
+    cycles: int = ...,
+    steps_per_cycle: int = ...,
     psi0_deg: _Optional[float] = None,
     rtol: _Optional[float] = None,
-    atol: float = 1e-10,
+    atol: float = ...,
     x_cap: _Optional[_Tuple[float, float]] = None,
-    attractor_cycles: int = 200,
-    reference: bool = True,
-) -> Basin: ...
+    attractor_cycles: int = ...,
+    reference: bool = ...,
+) -> Basin:
+    """Defaults (capsize::spec::BasinSpec): x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16, steps_per_cycle=64, atol=1e-10, attractor_cycles=200, reference=True."""
 
 def integrity_curve(
     model: Model,
     forcings: _Sequence[float],
-    x_range: _Tuple[float, float] = (-1.0, 1.2),
-    v_range: _Tuple[float, float] = (-1.0, 1.0),
-    nx: int = 201,
-    nv: int = 201,
-    cycles: int = 16,
-    steps_per_cycle: int = 64,
+    x_range: _Tuple[float, float] = ...,
+    v_range: _Tuple[float, float] = ...,
+    nx: int = ...,
+    nv: int = ...,
+    cycles: int = ...,
+    steps_per_cycle: int = ...,
     psi0_deg: _Optional[float] = None,
     rtol: _Optional[float] = None,
-    atol: float = 1e-10,
+    atol: float = ...,
     x_cap: _Optional[_Tuple[float, float]] = None,
-    attractor_cycles: int = 200,
+    attractor_cycles: int = ...,
 ) -> _Dict[str, _NDArray[_np.float64]]:
-    """Keys f, gim, lim, lim_normalized, safe_fraction (one value per F), omega."""
+    """Keys f, gim, lim, lim_normalized, safe_fraction (one value per F), omega.
+
+    Defaults (capsize::spec::IntegritySpec): x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=201, nv=201, cycles=16, steps_per_cycle=64, atol=1e-10, attractor_cycles=200."""
 
 def integrity_map(
     model: Model,
     omegas: _Sequence[float],
     forcings: _Sequence[float],
-    x_range: _Tuple[float, float] = (-1.0, 1.2),
-    v_range: _Tuple[float, float] = (-1.0, 1.0),
-    nx: int = 101,
-    nv: int = 101,
-    cycles: int = 16,
-    steps_per_cycle: int = 64,
+    x_range: _Tuple[float, float] = ...,
+    v_range: _Tuple[float, float] = ...,
+    nx: int = ...,
+    nv: int = ...,
+    cycles: int = ...,
+    steps_per_cycle: int = ...,
     psi0_deg: _Optional[float] = None,
     rtol: _Optional[float] = None,
-    atol: float = 1e-10,
+    atol: float = ...,
     x_cap: _Optional[_Tuple[float, float]] = None,
-    attractor_cycles: int = 200,
+    attractor_cycles: int = ...,
 ) -> _Dict[str, _NDArray[_np.float64]]:
-    """Keys omega, f and gim, lim, lim_normalized, safe_fraction of shape (len(f), len(omega))."""
+    """Keys omega, f and gim, lim, lim_normalized, safe_fraction of shape (len(f), len(omega)).
+
+    Defaults (capsize::spec::IntegrityMapSpec): x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16, steps_per_cycle=64, atol=1e-10, attractor_cycles=200."""
 
 import pathlib as _pathlib
 
@@ -104,18 +109,19 @@ class IntegrityStore:
         omegas: _Sequence[float],
         forcings: _Sequence[float],
         map: bool = True,
-        x_range: _Tuple[float, float] = (-1.0, 1.2),
-        v_range: _Tuple[float, float] = (-1.0, 1.0),
-        nx: int = 101,
-        nv: int = 101,
-        cycles: int = 16,
-        steps_per_cycle: int = 64,
+        x_range: _Tuple[float, float] = ...,
+        v_range: _Tuple[float, float] = ...,
+        nx: int = ...,
+        nv: int = ...,
+        cycles: int = ...,
+        steps_per_cycle: int = ...,
         psi0_deg: _Optional[float] = None,
         rtol: _Optional[float] = None,
-        atol: float = 1e-10,
+        atol: float = ...,
         x_cap: _Optional[_Tuple[float, float]] = None,
-        attractor_cycles: int = 200,
-    ) -> "IntegrityStore": ...
+        attractor_cycles: int = ...,
+    ) -> "IntegrityStore":
+        """Defaults (capsize::spec::IntegrityMapSpec): x_range=(-1.0, 1.2), v_range=(-1.0, 1.0), nx=101, nv=101, cycles=16, steps_per_cycle=64, atol=1e-10, attractor_cycles=200."""
     @property
     def spec(self) -> str:
         """The JSON configuration of the store's header line (what the units read)."""
@@ -216,29 +222,43 @@ class Model:
     def restoring(self, x: float) -> float: ...
     def rhs(self, tau: float, x: float, v: float) -> _Tuple[float, float]: ...
     def energy(self, x: float, v: float) -> float: ...
-    def simulate(self, y0: _Tuple[float, float] = (0.0, 0.0), tau0: float = 0.0, periods: float = 50.0,
-                 tau_end: _Optional[float] = None, samples_per_period: int = 64, stroboscopic: bool = False,
-                 rtol: float = 1e-8, atol: float = 1e-10, rk4_steps: _Optional[int] = None, capsize: bool = True,
-                 x_cap: _Optional[float] = None, zero_crossings: bool = False,
-                 thresholds: _Sequence[float] = ()) -> _Dict[str, _Any]:
+    def simulate(self, y0: _Tuple[float, float] = ..., tau0: float = ..., periods: float = ...,
+                 tau_end: _Optional[float] = None, samples_per_period: int = ..., stroboscopic: bool = ...,
+                 rtol: float = ..., atol: float = ..., rk4_steps: _Optional[int] = None, capsize: bool = ...,
+                 x_cap: _Optional[float] = None, zero_crossings: bool = ...,
+                 thresholds: _Sequence[float] = ...) -> _Dict[str, _Any]:
         """Time series: keys tau, x, xdot (arrays), events, stop, tau_final, y_final, steps, rejected, evaluations.
 
         Each event is a dict with kind, tau, x, xdot; kind is the event's name as in the CLI's
         JSON: "capsize", or "x = v" for a crossing of x through v (the zero crossings are
         "x = 0"). stop is "end_time" or the name of the terminal event. rk4_steps = n uses
-        fixed-step RK4 with h = T/n (n >= 1)."""
-    def poincare(self, y0: _Tuple[float, float] = (0.0, 0.0), tau0: float = 0.0, iterations: int = 2000,
-                 max_period: int = 16, convergence: float = 1e-6, refine: bool = True, rtol: float = 1e-8,
-                 atol: float = 1e-10, capsize: bool = True, x_cap: _Optional[float] = None) -> _Dict[str, _Any]:
-        """Stroboscopic map: keys points (n x 2), outcome, period, transient, orbit_points, multipliers, monodromy, stable."""
-    def floquet(self, y0: _Tuple[float, float], tau0: float = 0.0, n: int = 1, rtol: float = 1e-10,
-                atol: float = 1e-12) -> _Tuple[_List[complex], _NDArray[_np.float64]]:
-        """Floquet multipliers and the 2x2 monodromy matrix over n forcing periods."""
-    def sweep(self, values: _Sequence[float], parameter: str = "forcing", direction: str = "both",
-              y0: _Tuple[float, float] = (0.0, 0.0), transient: int = 300, record: int = 48, max_period: int = 16,
-              convergence: float = 1e-6, rtol: float = 1e-8, atol: float = 1e-10, capsize: bool = True,
-              x_cap: _Optional[float] = None) -> _Dict[str, _Any]:
-        """Steady-state sweep: keys value, up, escaped, period, amplitude, x_max, x_min, points, section_*."""
+        fixed-step RK4 with h = T/n (n >= 1).
+
+        Defaults (capsize::spec::SimulateSpec): y0=(0.0, 0.0), tau0=0.0, periods=50.0, samples_per_period=64, stroboscopic=False, rtol=1e-8, atol=1e-10, capsize=True, zero_crossings=False, thresholds=()."""
+    def poincare(self, y0: _Tuple[float, float] = ..., tau0: float = ..., iterations: int = ...,
+                 max_period: int = ..., convergence: float = ..., refine: bool = ..., rtol: float = ...,
+                 atol: float = ..., capsize: bool = ..., x_cap: _Optional[float] = None,
+                 rk4_steps: _Optional[int] = None, stop: bool = ...) -> _Dict[str, _Any]:
+        """Stroboscopic map: keys points (n x 2), outcome, period, transient, orbit_points, multipliers, monodromy, stable.
+
+        rk4_steps = n uses fixed-step RK4 with h = T/n; stop=False iterates all `iterations`
+        looking for no period (as the CLI's --no-stop).
+
+        Defaults (capsize::spec::PoincareSpec): y0=(0.0, 0.0), tau0=0.0, iterations=2000, max_period=16, convergence=1e-6, refine=True, rtol=1e-8, atol=1e-10, capsize=True, stop=True."""
+    def floquet(self, y0: _Tuple[float, float], tau0: float = ..., n: int = ..., rtol: float = ...,
+                atol: float = ...) -> _Tuple[_List[complex], _NDArray[_np.float64]]:
+        """Floquet multipliers and the 2x2 monodromy matrix over n forcing periods.
+
+        Defaults (capsize::spec::FloquetSpec): tau0=0.0, n=1, rtol=1e-10, atol=1e-12."""
+    def sweep(self, values: _Sequence[float], parameter: str = ..., direction: str = ...,
+              y0: _Tuple[float, float] = ..., transient: int = ..., record: int = ..., max_period: int = ...,
+              convergence: float = ..., rtol: float = ..., atol: float = ..., capsize: bool = ...,
+              x_cap: _Optional[float] = None, rk4_steps: _Optional[int] = None) -> _Dict[str, _Any]:
+        """Steady-state sweep: keys value, up, escaped, period, amplitude, x_max, x_min, points, section_*.
+
+        parameter is "forcing" (or "F") or "omega"; direction "up", "down" or "both".
+
+        Defaults (capsize::spec::SweepSpec): parameter="forcing", direction="both", y0=(0.0, 0.0), transient=300, record=48, max_period=16, convergence=1e-6, rtol=1e-8, atol=1e-10, capsize=True."""
 
 def ship_scaling(weight: float, gm: float, inertia: float, damping: float, phi_v_deg: float,
                  wave_slope: _Optional[float] = None, omega_wave: _Optional[float] = None) -> _Dict[str, float]:
