@@ -140,7 +140,7 @@ def test_floquet_agrees_bitwise():
     mu, mono = m.floquet((x0, v0), n=2)
     assert [complex(*z) for z in c["multipliers"]] == mu
     assert c["monodromy"] == mono.tolist()
-    assert c["moduli"] == [abs(z) for z in mu]
+    assert (c["periods"], c["y0"]) == (2, [x0, v0])
     # Over two periods of a period-1 orbit the multipliers are the squares
     # of the one-period ones (the orbit from poincare, refined there).
     mu1, _ = m.floquet((x0, v0), n=1)

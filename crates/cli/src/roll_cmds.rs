@@ -144,9 +144,9 @@ pub enum RollCommand {
         #[arg(long)]
         plot: Option<PathBuf>,
     },
-    /// The Floquet multipliers and monodromy matrix of the orbit through
-    /// (x0, ẋ0) at phase τ0 over n forcing periods (the point not
-    /// refined); JSON to stdout.
+    /// The Floquet multipliers (each `[re, im]`) and monodromy matrix of the
+    /// orbit through (x0, ẋ0) at phase τ0 over n forcing periods (the point
+    /// not refined); JSON to stdout.
     Floquet {
         #[command(flatten)]
         model: ModelArgs,
@@ -433,8 +433,7 @@ impl RollCommand {
                     "tau0": spec.tau0,
                     "y0": spec.y0,
                     "periods": spec.n,
-                    "multipliers": mu.iter().map(|z| [z.re, z.im]).collect::<Vec<_>>(),
-                    "moduli": mu.iter().map(|z| z.norm()).collect::<Vec<_>>(),
+                    "multipliers": mu,
                     "monodromy": monodromy,
                 }))
             }
