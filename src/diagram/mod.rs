@@ -85,7 +85,10 @@ impl Default for DiagramOptions {
             omega_min: 0.5,
             omega_max: 1.3,
             points: 81,
-            methods: vec!["hb".into(), "hb-7".into(), "shooting".into()],
+            methods: crate::spec::loci::DEFAULT_METHODS
+                .split(',')
+                .map(String::from)
+                .collect(),
             f_max: 0.6,
             max_amplitude: 1.2,
             two_parameter: false,

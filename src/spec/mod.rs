@@ -14,6 +14,10 @@
 //!   stop, event names);
 //! - [`read_pairs`]: tables of two numbers a row;
 //! - [`booklet`]: the booklet's request and the ship's weather particulars.
+//! - [`loci`]: the capsize thresholds on a roll model (Melnikov, the
+//!   response curve, the wedge, the diagram, the two-parameter and
+//!   one-harmonic loci); [`design`]: the design study; [`stability`]: the
+//!   hull commands (hydrostatics, GZ, scan, KN, criteria).
 
 pub mod booklet;
 pub mod fit;
@@ -35,3 +39,11 @@ pub use param_basin::ParamBasinSpec;
 pub use seas::SeasSpec;
 pub use trim::{MAX_INITIAL_TRIM_DEG, initial_trim_deg};
 pub use waves::WavesSpec;
+
+// The loci, design and hull-command requests (issue #19, specloci).
+pub mod design;
+pub mod loci;
+pub mod stability;
+pub use design::DesignSpec;
+pub use loci::{HbSpec, LociSpec, MelnikovSpec, OneHarmonicSpec, TwoParameterSpec, WedgeSpec};
+pub use stability::{CriteriaSpec, GzSpec, HydrostaticsSpec, KnSpec, ScanSpec};

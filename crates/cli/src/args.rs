@@ -104,10 +104,10 @@ pub struct LoadArgs {
     #[arg(long)]
     pub kg: f64,
     /// Longitudinal centre of gravity (m, forward of x = 0).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = capsize::ShipLoading::DEFAULT_LCG_M, allow_hyphen_values = true)]
     pub lcg: f64,
     /// Transverse centre of gravity (m, to port).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = capsize::ShipLoading::DEFAULT_TCG_M, allow_hyphen_values = true)]
     pub tcg: f64,
 }
 

@@ -6,17 +6,15 @@ use crate::CliResult;
 use crate::args::PrintArgs;
 use crate::output::{CsvError, aligned_table, bar, csv_records, fixed, reporter, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
-use capsize::design::integrity::{IntegrityOmegas, IntegrityOptions};
-use capsize::design::{Constraint, Criterion, DEFAULT_SLICE_GRID, Design, DesignOptions};
-use capsize::design::{HullFamily, HullFamilyOptions, design_slices, feasible, hull_family};
-use capsize::design::{ShipOnMap, design_with, design_with_ship};
+use capsize::design::{Constraint, Criterion, Design, HullFamily, feasible};
+use capsize::spec::DesignSpec;
 use clap::Args;
 use plotters::style::RGBColor;
 use std::path::{Path, PathBuf};
 
 /// The library's defaults of a design study, shown in the help.
-fn dflt() -> DesignOptions {
-    DesignOptions::default()
+fn dflt() -> DesignSpec {
+    DesignSpec::default()
 }
 
 /// Arguments of `capsize design`.
@@ -75,7 +73,7 @@ pub struct DesignArgs {
     max_iters: u64,
     /// The area criteria's [Ω1, Ω2]: `given` (Ω_min..Ω_max) or `breaking`
     /// (per design, where each curve crosses the breaking-wave line).
-    #[arg(long, default_value = "given")]
+    #[arg(long, default_value = dflt().omega_band.key())]
     omega_band: String,
     /// Constraint (b): fix GM (m) and φ_v (`--phi-v`) and keep the designs
     /// that meet the IS Code 2.2 criteria on GZ = GM·φ_v·R(φ/φ_v).
@@ -89,7 +87,7 @@ pub struct DesignArgs {
     #[arg(long, value_delimiter = ',', value_name = "DEG,..")]
     slice_phi_v: Vec<f64>,
     /// Map points per axis of each slice (coarser than the main map).
-    #[arg(long, default_value_t = DEFAULT_SLICE_GRID)]
+    #[arg(long, default_value_t = dflt().slice_grid)]
     slice_grid: usize,
     /// Place a family of Wigley hulls (L = 100, B = 10, T = 6.25 m) on the
     /// maps through their GZ fit: these KGs (m; e.g. 4.8,4.9,5.0) ...
@@ -106,20 +104,20 @@ pub struct DesignArgs {
     #[arg(long, value_name = "THRESHOLD")]
     integrity: Option<f64>,
     /// Cells per side of the integrity criterion's basins.
-    #[arg(long, default_value_t = IntegrityOptions::default().grid)]
+    #[arg(long, default_value_t = dflt().integrity_grid)]
     integrity_grid: usize,
     /// Where along Ω the integrity criterion is taken: `melnikov` (the Ω of
     /// each design's Melnikov minimum) or `grid` (every Ω of the grid).
-    #[arg(long, default_value = "melnikov")]
+    #[arg(long, default_value = dflt().integrity_omegas.key())]
     integrity_omegas: String,
     #[command(flatten)]
     print: PrintArgs,
 }
 
 impl DesignArgs {
-    /// Runs the command.
-    pub fn run(self) -> CliResult {
-        let opts = DesignOptions {
+    /// The request: these options mapped onto a [`DesignSpec`].
+    fn spec(&self) -> Result<DesignSpec, capsize::CapsizeError> {
+        Ok(DesignSpec {
             zeta: self.zeta,
             phi_v_deg: self.phi_v,
             omega_min: self.omega_min,
@@ -130,94 +128,55 @@ impl DesignArgs {
             a1_range: (self.a1[0], self.a1[1]),
             a2_range: (self.a2[0], self.a2[1]),
             grid: self.grid,
-            constraint: match (self.energy, self.imo_gm) {
-                (Some(energy), _) => Constraint::FixedEnergy { energy },
-                (None, Some(gm_m)) => Constraint::ImoAreas {
-                    gm_m,
-                    phi_v_deg: self.phi_v,
-                },
-                (None, None) => Constraint::Free,
-            },
             max_iters: self.max_iters,
             omega_band: self.omega_band.parse()?,
-            integrity: match self.integrity {
-                Some(threshold) => Some(IntegrityOptions {
-                    threshold,
-                    grid: self.integrity_grid,
-                    omegas: match self.integrity_omegas.as_str() {
-                        "melnikov" => IntegrityOmegas::MelnikovMin,
-                        "grid" => IntegrityOmegas::Grid,
-                        o => {
-                            return Err(format!(
-                                "--integrity-omegas takes melnikov or grid, got {o}"
-                            )
-                            .into());
-                        }
-                    },
-                    ..IntegrityOptions::default()
-                }),
-                None => None,
-            },
-            ..DesignOptions::default()
-        };
-        opts.check()?;
-        let ship = match &self.ship {
-            Some(path) => Some(ShipOnMap::from_file(path, self.condition.as_deref())?),
-            None => None,
-        };
+            energy: self.energy,
+            imo_gm_m: self.imo_gm,
+            integrity: self.integrity,
+            integrity_grid: self.integrity_grid,
+            integrity_omegas: self.integrity_omegas.parse()?,
+            slice_zetas: self.slice_zetas.clone(),
+            slice_phi_v_deg: self.slice_phi_v.clone(),
+            slice_grid: self.slice_grid,
+            family_kg_m: self.family_kg.clone(),
+            family_depth_m: self.family_depth.clone(),
+            family_fit_only: self.family_fit_only,
+            ship: self.ship.clone(),
+            condition: self.condition.clone(),
+            ..DesignSpec::default()
+        })
+    }
+
+    /// Runs the command.
+    pub fn run(self) -> CliResult {
+        let spec = self.spec()?;
+        spec.options()?;
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
-        let start = std::time::Instant::now();
         let pb = bar("design map", self.print.quiet);
-        let d = match ship {
-            Some(s) => design_with_ship(&opts, s, &reporter(&pb))?,
-            None => design_with(&opts, &reporter(&pb))?,
-        };
+        let run = spec.run_with(&reporter(&pb))?;
         pb.finish_and_clear();
+        let d = &run.design;
+        let [seconds, slice_seconds, family_seconds] = run.seconds;
+        let (slices, family) = (&run.slices, &run.family);
         // The options of the map as computed (the bounds widened to a ship).
         let opts = d.map.options.clone();
         let criteria = Criterion::enabled(&opts);
-        let seconds = start.elapsed().as_secs_f64();
-        let t = std::time::Instant::now();
-        let slices = (!self.slice_zetas.is_empty() || !self.slice_phi_v.is_empty())
-            .then(|| design_slices(&opts, &self.slice_zetas, &self.slice_phi_v, self.slice_grid))
-            .transpose()?;
-        let slice_seconds = t.elapsed().as_secs_f64();
-        let t = std::time::Instant::now();
-        let family = (!self.family_kg.is_empty())
-            .then(|| {
-                let dflt = HullFamilyOptions::default();
-                hull_family(
-                    &opts,
-                    &HullFamilyOptions {
-                        kgs_m: self.family_kg.clone(),
-                        depths_m: if self.family_depth.is_empty() {
-                            dflt.depths_m.clone()
-                        } else {
-                            self.family_depth.clone()
-                        },
-                        tabulated: !self.family_fit_only,
-                        ..dflt
-                    },
-                )
-            })
-            .transpose()?;
-        let family_seconds = t.elapsed().as_secs_f64();
         let out = &self.out;
         write_atomic(
             &out.join("design.json"),
-            serde_json::to_string_pretty(&d)?.as_bytes(),
+            serde_json::to_string_pretty(d)?.as_bytes(),
         )?;
-        write_atomic(&out.join("design_map.csv"), map_csv(&d)?.as_bytes())?;
+        write_atomic(&out.join("design_map.csv"), map_csv(d)?.as_bytes())?;
         for (k, c) in criteria.iter().enumerate() {
             let path = out.join(format!("{}.png", c.name()));
             match opts.constraint {
                 Constraint::Free | Constraint::ImoAreas { .. } => {
-                    heat_map(&d, k, family.as_ref()).save(&path)?
+                    heat_map(d, k, family.as_ref()).save(&path)?
                 }
-                Constraint::FixedEnergy { .. } => line_chart(&d, k).save(&path)?,
+                Constraint::FixedEnergy { .. } => line_chart(d, k).save(&path)?,
             }
         }
-        if let Some(sl) = &slices {
+        if let Some(sl) = slices {
             // Each slice's heat maps, the optima marked.
             for s in &sl.slices {
                 if !matches!(opts.constraint, Constraint::FixedEnergy { .. }) {
@@ -238,7 +197,7 @@ impl DesignArgs {
             }
         }
         let mut report = d.report(&command_line());
-        if let Some(sl) = &slices {
+        if let Some(sl) = slices {
             write_atomic(
                 &out.join("design_slices.json"),
                 serde_json::to_string_pretty(sl)?.as_bytes(),
@@ -247,13 +206,13 @@ impl DesignArgs {
             report.push_str(&sl.report());
             report.push_str(&format!("Slices computed in {slice_seconds:.1} s.\n"));
         }
-        if let Some(f) = &family {
+        if let Some(f) = family {
             write_atomic(
                 &out.join("design_family.json"),
                 serde_json::to_string_pretty(f)?.as_bytes(),
             )?;
             report.push('\n');
-            report.push_str(&f.report(&d));
+            report.push_str(&f.report(d));
             report.push_str(&format!(
                 "The family computed in {family_seconds:.1} s; its hulls are marked on the maps (`D/KG`).\n"
             ));
@@ -267,7 +226,7 @@ impl DesignArgs {
         ));
         write_atomic(&out.join("design.md"), report.as_bytes())?;
         self.print
-            .print(&d, || map_csv(&d), || summary(&d, out, seconds))
+            .print(d, || map_csv(d), || summary(d, out, seconds))
     }
 }
 

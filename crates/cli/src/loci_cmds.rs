@@ -1,4 +1,5 @@
-//! `capsize melnikov`, `capsize hb`, `capsize loci`: capsize thresholds.
+//! `capsize melnikov`, `capsize hb`, `capsize loci`: capsize thresholds,
+//! the options of [`MelnikovSpec`], [`HbSpec`] and [`LociSpec`].
 
 use crate::CliResult;
 use crate::args::ModelArgs;
@@ -6,11 +7,8 @@ use crate::diagram_cmds::{DiagramAxis, diagram_summary, write_diagram};
 use crate::output::with_ext;
 use crate::output::{csv, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
-use capsize::diagram::omega_grid;
 use capsize::spec::read_pairs;
-use capsize::{DiagramOptions, capsize_diagram};
-use capsize_roll::melnikov::Melnikov;
-use capsize_roll::response::response_curve;
+use capsize::spec::{HbSpec, LociSpec, MelnikovSpec};
 use clap::{Args, Subcommand};
 use serde_json::json;
 use std::path::PathBuf;
@@ -28,17 +26,22 @@ pub enum LociCommand {
     Loci(LociArgs),
 }
 
+/// The defaults of the diagram, shown in the help.
+fn dflt() -> LociSpec {
+    LociSpec::default()
+}
+
 /// The Ω range and the angle of vanishing stability.
 #[derive(Args, Clone, Debug)]
 pub struct RangeArgs {
     /// Lowest Ω.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = dflt().omega_min)]
     pub omega_min: f64,
     /// Highest Ω.
-    #[arg(long, default_value_t = 1.3)]
+    #[arg(long, default_value_t = dflt().omega_max)]
     pub omega_max: f64,
     /// Points along Ω.
-    #[arg(long, default_value_t = 81)]
+    #[arg(long, default_value_t = dflt().points)]
     pub points: usize,
     /// Angle of vanishing stability φ_v in degrees, for Ak = F·φ_v/Ω²
     /// (default: the GZ table's, else 50°).
@@ -47,11 +50,8 @@ pub struct RangeArgs {
 }
 
 impl RangeArgs {
-    fn omegas(&self) -> Result<Vec<f64>, capsize::CapsizeError> {
-        omega_grid(self.omega_min, self.omega_max, self.points)
-    }
-
-    /// φ_v in degrees: `--phi-v`, or a fitted model's table's.
+    /// φ_v in degrees: `--phi-v`, or a fitted model's table's (known once
+    /// the model is built).
     fn phi_v_deg(&self, model: &ModelArgs) -> Option<f64> {
         self.phi_v.or(model.phi_v_hint_deg())
     }
@@ -72,26 +72,54 @@ pub struct MelnikovArgs {
     out: Option<PathBuf>,
 }
 
+impl MelnikovArgs {
+    /// The request, once the model is built (for a fitted table's φ_v).
+    fn spec(&self) -> MelnikovSpec {
+        MelnikovSpec {
+            omega_min: self.range.omega_min,
+            omega_max: self.range.omega_max,
+            points: self.range.points,
+            omegas: None,
+            phi_v_deg: self.range.phi_v_deg(&self.model),
+            area: self.area.as_deref().and_then(|v| match v {
+                [a, b] => Some([*a, *b]),
+                _ => None,
+            }),
+        }
+    }
+}
+
 /// Arguments of `capsize hb`.
 #[derive(Args, Clone, Debug)]
 pub struct HbArgs {
     #[command(flatten)]
     model: ModelArgs,
     /// Number of harmonics N (1 = the one-harmonic balance).
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = HbSpec::default().harmonics)]
     harmonics: usize,
     /// Lowest Ω.
-    #[arg(long, default_value_t = 0.4)]
+    #[arg(long, default_value_t = HbSpec::default().omega_min)]
     omega_min: f64,
     /// Highest Ω.
-    #[arg(long, default_value_t = 1.5)]
+    #[arg(long, default_value_t = HbSpec::default().omega_max)]
     omega_max: f64,
     /// Stop when max |x| exceeds this.
-    #[arg(long, default_value_t = 1.2)]
+    #[arg(long, default_value_t = HbSpec::default().max_amplitude)]
     max_amplitude: f64,
     /// Output prefix: writes PREFIX.csv, PREFIX.json and PREFIX.png.
     #[arg(long)]
     out: Option<PathBuf>,
+}
+
+impl From<&HbArgs> for HbSpec {
+    fn from(a: &HbArgs) -> Self {
+        Self {
+            harmonics: a.harmonics,
+            omega_min: a.omega_min,
+            omega_max: a.omega_max,
+            max_amplitude: a.max_amplitude,
+        }
+    }
 }
 
 /// Arguments of `capsize loci`.
@@ -104,13 +132,13 @@ pub struct LociArgs {
     /// Methods, comma-separated: hb, hb-N (e.g. hb-7), shooting, and
     /// simulation (the escape boundary of the motion followed from rest as
     /// F is raised, drawn beside the loci and compared with them).
-    #[arg(long, value_delimiter = ',', default_value = "hb,hb-7,shooting")]
+    #[arg(long, value_delimiter = ',', default_value = capsize::spec::loci::DEFAULT_METHODS)]
     method: Vec<String>,
     /// The largest F followed along each response.
-    #[arg(long, default_value_t = 0.6)]
+    #[arg(long, default_value_t = dflt().f_max)]
     f_max: f64,
     /// A response beyond this max |x| counts as escaped.
-    #[arg(long, default_value_t = 1.2)]
+    #[arg(long, default_value_t = dflt().max_amplitude)]
     max_amplitude: f64,
     /// The plotted quantity.
     #[arg(long, value_enum, default_value = "f")]
@@ -126,11 +154,29 @@ pub struct LociArgs {
     #[arg(long)]
     two_parameter: bool,
     /// The number of evenly spaced seeds of `--two-parameter`.
-    #[arg(long, default_value_t = 4)]
+    #[arg(long, default_value_t = dflt().seeds)]
     seeds: usize,
     /// Output prefix: writes PREFIX.csv, PREFIX.json and PREFIX.png.
     #[arg(long)]
     out: Option<PathBuf>,
+}
+
+impl LociArgs {
+    /// The request, once the model is built (for a fitted table's φ_v).
+    fn spec(&self) -> LociSpec {
+        LociSpec {
+            omega_min: self.range.omega_min,
+            omega_max: self.range.omega_max,
+            points: self.range.points,
+            methods: self.method.clone(),
+            f_max: self.f_max,
+            max_amplitude: self.max_amplitude,
+            two_parameter: self.two_parameter,
+            seeds: self.seeds,
+            phi_v_deg: self.range.phi_v_deg(&self.model),
+            ..LociSpec::default()
+        }
+    }
 }
 
 impl LociCommand {
@@ -146,25 +192,17 @@ impl LociCommand {
 
 fn run_melnikov(a: MelnikovArgs) -> CliResult {
     let model = a.model.build()?;
-    let omegas = a.range.omegas()?;
-    let phi_v = model.phi_v_for_ak(a.range.phi_v_deg(&a.model))?;
-    let mel = Melnikov::new(&model)?;
-    let curve = mel.curve(&omegas, phi_v)?;
-    let (w1, w2) = match &a.area {
-        Some(v) => (v[0], v[1]),
-        None => (a.range.omega_min, a.range.omega_max),
-    };
-    let c1 = mel.criterion1(a.range.omega_min, a.range.omega_max, phi_v)?;
-    let s = mel.criterion2(w1, w2, phi_v)?;
+    let r = a.spec().run(&model)?;
+    let (curve, c1) = (&r.curve, r.criterion1);
     let summary = json!({
-        "separatrix": mel.separatrix.kind,
-        "saddle_energy": mel.separatrix.energy,
-        "integral_h2_sq": mel.i2,
-        "integral_abs_h2_cubed": mel.i3,
-        "integral_h2_fourth": mel.i4,
-        "phi_v_deg": phi_v.to_degrees(),
+        "separatrix": r.separatrix,
+        "saddle_energy": r.saddle_energy,
+        "integral_h2_sq": r.integral_h2_sq,
+        "integral_abs_h2_cubed": r.integral_abs_h2_cubed,
+        "integral_h2_fourth": r.integral_h2_fourth,
+        "phi_v_deg": r.phi_v_deg,
         "criterion1": c1,
-        "criterion2": {"omega1": w1, "omega2": w2, "area_S": s},
+        "criterion2": {"omega1": r.area_omegas[0], "omega2": r.area_omegas[1], "area_S": r.area_s},
         "points": curve.len(),
     });
     if let Some(prefix) = &a.out {
@@ -174,7 +212,7 @@ fn run_melnikov(a: MelnikovArgs) -> CliResult {
             csv(&["omega", "F_M", "Ak_min"], rows).as_bytes(),
         )?;
         let mut full = summary.clone();
-        full["curve"] = serde_json::to_value(&curve)?;
+        full["curve"] = serde_json::to_value(curve)?;
         write_atomic(
             &with_ext(prefix, "json"),
             serde_json::to_string_pretty(&full)?.as_bytes(),
@@ -202,13 +240,7 @@ fn run_melnikov(a: MelnikovArgs) -> CliResult {
 
 fn run_hb(a: HbArgs) -> CliResult {
     let model = a.model.build()?;
-    let rc = response_curve(
-        &model,
-        a.harmonics,
-        a.omega_min,
-        a.omega_max,
-        a.max_amplitude,
-    )?;
+    let rc = HbSpec::from(&a).run(&model)?;
     let summary = json!({
         "F": rc.f, "harmonics": rc.harmonics, "instability": rc.instability,
         "points": rc.points.len(), "events": rc.events,
@@ -277,18 +309,7 @@ fn run_hb(a: HbArgs) -> CliResult {
 
 fn run_loci(a: LociArgs) -> CliResult {
     let model = a.model.build()?;
-    let opts = DiagramOptions {
-        omega_min: a.range.omega_min,
-        omega_max: a.range.omega_max,
-        points: a.range.points,
-        methods: a.method.clone(),
-        f_max: a.f_max,
-        max_amplitude: a.max_amplitude,
-        two_parameter: a.two_parameter,
-        seeds: a.seeds,
-        phi_v_deg: a.range.phi_v_deg(&a.model),
-        ..DiagramOptions::default()
-    };
+    let spec = a.spec();
     let overlay = match &a.overlay {
         Some(path) => {
             let (w, v) = read_pairs(path, "omega,value")?;
@@ -296,7 +317,7 @@ fn run_loci(a: LociArgs) -> CliResult {
         }
         None => None,
     };
-    let diagram = capsize_diagram(&model, &opts)?;
+    let diagram = spec.run(&model)?;
     if let Some(prefix) = &a.out {
         write_diagram(prefix, &diagram, a.axis, overlay)?;
     }

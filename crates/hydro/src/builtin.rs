@@ -12,6 +12,19 @@ use crate::error::{Result, positive};
 use crate::limits::max_triangles;
 use crate::mesh::RawMesh;
 
+/// The default panels (nx, ny, nz) of a box built by the Python
+/// `Hull.box` (the spec `box:` scales its default with the size).
+pub const BOX_PANELS: [usize; 3] = [4, 4, 4];
+/// The default panels (nx, ny, nz) of a pontoon built by `Hull.pontoon`.
+pub const PONTOON_PANELS: [usize; 3] = [8, 8, 4];
+/// The default panels (nx, nz_below, nz_above) of a Wigley hull, by
+/// `Hull.wigley` and the spec `wigley:`.
+pub const WIGLEY_PANELS: [usize; 3] = [80, 16, 4];
+/// The default panels around a cylinder (`hcyl:`, `vcyl:` and Python's).
+pub const CYLINDER_PANELS_AROUND: usize = 64;
+/// The default panels along a cylinder's axis.
+pub const CYLINDER_PANELS_ALONG: usize = 1;
+
 /// The built-in specs and their parameters, for messages.
 pub const SPEC_SUMMARY: &str = "box:L=,B=,D=[,nx=,ny=,nz=], pontoon:L=,B_aft=,B_fwd=,H=[,nx=,ny=,nz=], wigley:L=,B=,T=,D=[,nx=,nz_below=,nz_above=], hcyl:R=,L=[,n=,nx=], vcyl:R=,H=[,n=,nz=], trial:L=,B=,D=[,R=,nx=,n_bottom=,n_bilge=,n_side=]";
 

@@ -133,23 +133,30 @@ pub fn parse_within(spec: &str, budget: u64) -> Result<RawMesh> {
         }
         "wigley" => {
             let (l, b, t, d) = (p.req("L")?, p.req("B")?, p.req("T")?, p.req("D")?);
+            let [nx0, nb0, na0] = builtin::WIGLEY_PANELS;
             let (nx, nb, na) = (
-                p.count("nx", 80)?,
-                p.count("nz_below", 16)?,
-                p.count("nz_above", 4)?,
+                p.count("nx", nx0)?,
+                p.count("nz_below", nb0)?,
+                p.count("nz_above", na0)?,
             );
             p.done()?;
             builtin::wigley_within(l, b, t, d, [nx, nb, na], budget)?
         }
         "hcyl" => {
             let (r, l) = (p.req("R")?, p.req("L")?);
-            let (n, nx) = (p.count("n", 64)?, p.count("nx", 1)?);
+            let (n, nx) = (
+                p.count("n", builtin::CYLINDER_PANELS_AROUND)?,
+                p.count("nx", builtin::CYLINDER_PANELS_ALONG)?,
+            );
             p.done()?;
             builtin::horizontal_cylinder_within(r, l, n, nx, budget)?
         }
         "vcyl" => {
             let (r, h) = (p.req("R")?, p.req("H")?);
-            let (n, nz) = (p.count("n", 64)?, p.count("nz", 1)?);
+            let (n, nz) = (
+                p.count("n", builtin::CYLINDER_PANELS_AROUND)?,
+                p.count("nz", builtin::CYLINDER_PANELS_ALONG)?,
+            );
             p.done()?;
             builtin::vertical_cylinder_within(r, h, n, nz, budget)?
         }

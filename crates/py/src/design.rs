@@ -17,6 +17,7 @@ use crate::convert::to_py;
 use crate::errors::capsize_err;
 use crate::sweep_units::on_pool;
 use capsize::design::{Constraint, DesignMap, DesignOptions, DesignScores, admissible as adm};
+use capsize::spec::DesignSpec;
 use capsize_roll::sweep_store::SweepStore;
 use numpy::PyArray1;
 use numpy::prelude::*;
@@ -52,9 +53,10 @@ const MAP_KEYS: &[&str] = &[
 /// and `max_iters` (each Nelder–Mead run).
 const RUN_KEYS: &[&str] = &["imo_gm_m", "max_iters"];
 
-/// The options of a design run from the Python keywords `kw`, which may
-/// only be among `allowed` (else TypeError, as for any unknown keyword).
-fn design_options(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResult<DesignOptions> {
+/// The design request of the Python keywords `kw`, which may only be
+/// among `allowed` (else TypeError, as for any unknown keyword); every key
+/// not given keeps [`DesignSpec`]'s default.
+fn design_spec(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResult<DesignSpec> {
     if let Some(kw) = kw {
         for k in kw.keys() {
             let k: String = k.extract()?;
@@ -86,9 +88,8 @@ fn design_options(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResu
             _ => Ok(None),
         }
     }
-    let d = DesignOptions::default();
-    let energy: Option<f64> = get(kw, "energy")?;
-    let o = DesignOptions {
+    let d = DesignSpec::default();
+    Ok(DesignSpec {
         zeta: get(kw, "zeta")?.unwrap_or(d.zeta),
         phi_v_deg: get(kw, "phi_v_deg")?.unwrap_or(d.phi_v_deg),
         omega_min: get(kw, "omega_min")?.unwrap_or(d.omega_min),
@@ -100,26 +101,22 @@ fn design_options(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResu
         a1_range: get(kw, "a1_range")?.unwrap_or(d.a1_range),
         a2_range: get(kw, "a2_range")?.unwrap_or(d.a2_range),
         grid: count(kw, "grid")?.unwrap_or(d.grid),
-        constraint: match energy {
-            Some(energy) => Constraint::FixedEnergy { energy },
-            None => Constraint::Free,
-        },
         max_iters: count(kw, "max_iters")?.map_or(d.max_iters, |n| n as u64),
         omega_band: match get::<String>(kw, "omega_band")? {
             Some(b) => b.parse().map_err(capsize_err)?,
             None => d.omega_band,
         },
-        // The integrity criterion at this GIM threshold, its other
-        // settings the defaults.
-        integrity: get::<f64>(kw, "integrity")?.map(|threshold| {
-            capsize::design::integrity::IntegrityOptions {
-                threshold,
-                ..Default::default()
-            }
-        }),
-    };
-    o.check().map_err(capsize_err)?;
-    with_imo(o, get(kw, "imo_gm_m")?)
+        energy: get(kw, "energy")?,
+        imo_gm_m: get(kw, "imo_gm_m")?,
+        integrity: get(kw, "integrity")?,
+        ..d
+    })
+}
+
+/// The checked options of a design map from the Python keywords
+/// ([`design_spec`], [`DesignSpec::options`]).
+fn design_options(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResult<DesignOptions> {
+    design_spec(kw, allowed)?.options().map_err(capsize_err)
 }
 
 /// The configuration a map's store is keyed by: its kind and its options
@@ -267,20 +264,13 @@ fn design<'py>(
     condition: Option<String>,
     options: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let o = design_options(options, &[MAP_KEYS, RUN_KEYS])?;
-    if condition.is_some() && ship.is_none() {
-        return Err(crate::errors::InputError::new_err(
-            "condition needs ship (a ship file)",
-        ));
-    }
+    let spec = DesignSpec {
+        ship,
+        condition,
+        ..design_spec(options, &[MAP_KEYS, RUN_KEYS])?
+    };
     let d = py
-        .detach(|| match &ship {
-            Some(path) => {
-                let s = capsize::design::ShipOnMap::from_file(path, condition.as_deref())?;
-                capsize::design::design_with_ship(&o, s, capsize::progress::NO_PROGRESS)
-            }
-            None => capsize::design::design(&o),
-        })
+        .detach(|| spec.run().map(|r| r.design))
         .map_err(capsize_err)?;
     let o = d.map.options.clone();
     let out = PyDict::new(py);
@@ -539,23 +529,6 @@ fn design_imo_criteria<'py>(
     to_py(py, &c)
 }
 
-/// Options with constraint (b) if `imo_gm_m` is given (φ_v the options').
-fn with_imo(mut o: DesignOptions, imo_gm_m: Option<f64>) -> PyResult<DesignOptions> {
-    if let Some(gm_m) = imo_gm_m {
-        if !matches!(o.constraint, Constraint::Free) {
-            return Err(crate::errors::InputError::new_err(
-                "give energy (constraint (a)) or imo_gm_m (constraint (b)), not both",
-            ));
-        }
-        o.constraint = Constraint::ImoAreas {
-            gm_m,
-            phi_v_deg: o.phi_v_deg,
-        };
-        o.check().map_err(capsize_err)?;
-    }
-    Ok(o)
-}
-
 /// The optima of each criterion at each ζ in `zetas` and each φ_v (deg) in
 /// `phi_vs_deg` (the base values added), each on a `grid`² map: a dict
 /// (`grid`, `slices`: a list of dicts with `parameter`, `value`, `options`,
@@ -577,8 +550,9 @@ fn design_slices<'py>(
         "a2_range",
         "energy",
     ];
-    let mut o = design_options(options, &[KEYS, RUN_KEYS])?;
-    let grid = grid.map_or(capsize::design::DEFAULT_SLICE_GRID, |g| g.0);
+    let spec = design_spec(options, &[KEYS, RUN_KEYS])?;
+    let grid = grid.map_or(spec.slice_grid, |g| g.0);
+    let mut o = spec.options().map_err(capsize_err)?;
     o.grid = grid;
     o.check().map_err(capsize_err)?;
     let s = py

@@ -43,7 +43,57 @@ fn _spec_defaults(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
         "locus": { "h_max": capsize::roll::locus::LocusOptions::DEFAULT_H_MAX },
         "seas": capsize::spec::SeasSpec::default(),
     });
+    let v = specloci_defaults(v);
     convert::to_py(py, &v)
+}
+
+/// The loci, design and hull-command requests' defaults (specloci), added
+/// to [`_spec_defaults`]: `loci` (the diagram), `melnikov`, `hb`, `wedge`,
+/// `two_parameter`, `one_harmonic`, `design`, `hydrostatics`, `gz`, `scan`,
+/// `kn`, `criteria`, `loading` (LCG, TCG), `builtin` (the generators'
+/// panels) and `axes` (the free-trim and held axes and the solver, as
+/// Python spells them).
+fn specloci_defaults(mut v: serde_json::Value) -> serde_json::Value {
+    use capsize::hydro::builtin as b;
+    use capsize::spec::{self as s, stability as st};
+    let more = serde_json::json!({
+        "loci": s::LociSpec::default(),
+        "melnikov": s::MelnikovSpec::default(),
+        "hb": s::HbSpec::default(),
+        "wedge": s::WedgeSpec::default(),
+        "two_parameter": s::TwoParameterSpec::default(),
+        "one_harmonic": s::OneHarmonicSpec::default(),
+        "design": s::DesignSpec::default(),
+        "hydrostatics": s::HydrostaticsSpec::default(),
+        "gz": s::GzSpec::default(),
+        "scan": s::ScanSpec::default(),
+        "kn": s::KnSpec::default(),
+        "criteria": s::CriteriaSpec::default(),
+        "loading": {
+            "lcg_m": capsize::ShipLoading::DEFAULT_LCG_M,
+            "tcg_m": capsize::ShipLoading::DEFAULT_TCG_M,
+        },
+        "builtin": {
+            "box": b::BOX_PANELS,
+            "pontoon": b::PONTOON_PANELS,
+            "wigley": b::WIGLEY_PANELS,
+            "cylinder": [b::CYLINDER_PANELS_AROUND, b::CYLINDER_PANELS_ALONG],
+        },
+        "axes": {
+            "free_trim": st::axis_key(st::FREE_TRIM_AXIS),
+            "held": st::axis_key(st::HELD_AXIS),
+            "solver": st::solver_key(s::GzSpec::default().solver),
+        },
+        "ranges": {
+            "gz_heels": st::DEFAULT_GZ_HEELS,
+            "kn_heels": st::DEFAULT_KN_HEELS,
+            "loci_methods": s::loci::DEFAULT_METHODS,
+        },
+    });
+    if let (Some(m), serde_json::Value::Object(extra)) = (v.as_object_mut(), more) {
+        m.extend(extra);
+    }
+    v
 }
 
 /// The native module, imported by the `capsize` Python package.

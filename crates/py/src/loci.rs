@@ -1,41 +1,19 @@
 //! Python bindings: capsize thresholds — Melnikov, harmonic balance, the
-//! steady-state wedge (fold and flip/symmetry-breaking loci).
+//! steady-state wedge (fold and flip/symmetry-breaking loci). Each function
+//! spells a request of [`capsize::spec::loci`] (its keywords' defaults are
+//! the spec's `Default`) and calls its `run()`.
 
 use crate::convert::to_py;
-use crate::errors::roll_err;
+use crate::errors::capsize_err;
 use crate::roll::PyModel;
-use capsize_roll::Model;
-use capsize_roll::locus::{LocusOptions, two_parameter_loci};
-use capsize_roll::melnikov::Melnikov;
-use capsize_roll::one_harmonic::OneHarmonic;
-use capsize_roll::response::response_curve;
+use capsize::spec::{HbSpec, MelnikovSpec, OneHarmonicSpec, TwoParameterSpec, WedgeSpec};
 use capsize_roll::ship::wave_slope;
-use capsize_roll::wedge::{LociOptions, Method, wedge};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 fn arr<'py>(py: Python<'py>, v: Vec<f64>) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_vec(py, v)
-}
-
-/// The checked inputs shared by the loci functions: φ_v (rad), the method,
-/// the model and the continuation options.
-fn loci_setup(
-    model: &PyModel,
-    method: &str,
-    f_max: f64,
-    max_amplitude: f64,
-    phi_v_deg: Option<f64>,
-) -> PyResult<(f64, Method, Model, LociOptions)> {
-    let pv = model.model().phi_v_for_ak(phi_v_deg).map_err(roll_err)?;
-    let method: Method = method.parse().map_err(roll_err)?;
-    let opts = LociOptions {
-        f_max,
-        max_amplitude,
-        ..LociOptions::default()
-    };
-    Ok((pv, method, model.model().clone(), opts))
 }
 
 /// The Melnikov curve F_M(Ω), Ak_min(Ω) = F_M·φ_v/Ω² at the given Ω.
@@ -47,15 +25,13 @@ fn melnikov<'py>(
     omegas: Vec<f64>,
     phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let pv = model.model().phi_v_for_ak(phi_v_deg).map_err(roll_err)?;
-    let m = model.model().clone();
-    let (mel, curve) = py
-        .detach(|| {
-            let mel = Melnikov::new(&m)?;
-            let c = mel.curve(&omegas, pv)?;
-            Ok((mel, c))
-        })
-        .map_err(roll_err)?;
+    let spec = MelnikovSpec {
+        omegas: Some(omegas),
+        phi_v_deg,
+        ..MelnikovSpec::default()
+    };
+    let m = model.model();
+    let (mel, curve, _) = py.detach(|| spec.curve(m)).map_err(capsize_err)?;
     let d = PyDict::new(py);
     d.set_item("omega", arr(py, curve.iter().map(|p| p.omega).collect()))?;
     d.set_item("F", arr(py, curve.iter().map(|p| p.f).collect()))?;
@@ -78,17 +54,14 @@ fn melnikov_criteria<'py>(
     omega2: f64,
     phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let pv = model.model().phi_v_for_ak(phi_v_deg).map_err(roll_err)?;
-    let m = model.model().clone();
-    let (c1, s) = py
-        .detach(|| {
-            let mel = Melnikov::new(&m)?;
-            Ok((
-                mel.criterion1(omega1, omega2, pv)?,
-                mel.criterion2(omega1, omega2, pv)?,
-            ))
-        })
-        .map_err(roll_err)?;
+    let spec = MelnikovSpec {
+        omega_min: omega1,
+        omega_max: omega2,
+        phi_v_deg,
+        ..MelnikovSpec::default()
+    };
+    let m = model.model();
+    let (c1, _, s) = py.detach(|| spec.criteria(m)).map_err(capsize_err)?;
     let d = PyDict::new(py);
     d.set_item("omega_f", c1.omega_f)?;
     d.set_item("f_min", c1.f_min)?;
@@ -100,7 +73,13 @@ fn melnikov_criteria<'py>(
 
 /// The N-harmonic response curve at the model's F, continued in Ω.
 #[pyfunction]
-#[pyo3(signature = (model, harmonics=1, omega_min=0.4, omega_max=1.5, max_amplitude=1.2))]
+#[pyo3(signature = (
+    model,
+    harmonics = HbSpec::default().harmonics,
+    omega_min = HbSpec::default().omega_min,
+    omega_max = HbSpec::default().omega_max,
+    max_amplitude = HbSpec::default().max_amplitude,
+))]
 fn hb_response<'py>(
     py: Python<'py>,
     model: &PyModel,
@@ -109,10 +88,14 @@ fn hb_response<'py>(
     omega_max: f64,
     max_amplitude: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let m = model.model().clone();
-    let rc = py
-        .detach(|| response_curve(&m, harmonics, omega_min, omega_max, max_amplitude))
-        .map_err(roll_err)?;
+    let spec = HbSpec {
+        harmonics,
+        omega_min,
+        omega_max,
+        max_amplitude,
+    };
+    let m = model.model();
+    let rc = py.detach(|| spec.run(m)).map_err(capsize_err)?;
     let d = PyDict::new(py);
     d.set_item(
         "omega",
@@ -142,24 +125,32 @@ fn hb_response<'py>(
 
 /// The steady-state wedge by `method` ("hb", "hb-N" or "shooting") along Ω.
 #[pyfunction]
-#[pyo3(signature = (model, omegas, method="hb", f_max=0.6, max_amplitude=1.2, phi_v_deg=None))]
+#[pyo3(signature = (
+    model,
+    omegas,
+    method = WedgeSpec::default().method,
+    f_max = WedgeSpec::default().f_max,
+    max_amplitude = WedgeSpec::default().max_amplitude,
+    phi_v_deg = None,
+))]
 fn loci<'py>(
     py: Python<'py>,
     model: &PyModel,
     omegas: Vec<f64>,
-    method: &str,
+    method: String,
     f_max: f64,
     max_amplitude: f64,
     phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (pv, method, m, opts) = loci_setup(model, method, f_max, max_amplitude, phi_v_deg)?;
-    let (wg, low) = py
-        .detach(|| {
-            let wg = wedge(&m, method, &omegas, &opts)?;
-            let low = wg.lowest_point(&m, pv, &opts)?;
-            Ok((wg, low))
-        })
-        .map_err(roll_err)?;
+    let spec = WedgeSpec {
+        method,
+        f_max,
+        max_amplitude,
+        phi_v_deg,
+    };
+    let m = model.model();
+    let r = py.detach(|| spec.run(m, &omegas)).map_err(capsize_err)?;
+    let (wg, low, pv) = (r.wedge, r.lowest, r.phi_v);
     let nan = f64::NAN;
     let d = PyDict::new(py);
     d.set_item(
@@ -219,13 +210,23 @@ fn loci<'py>(
 /// the extended system, seeded by the one-parameter events at `seeds`, and
 /// the wedge's lowest point on them.
 #[pyfunction]
-#[pyo3(signature = (model, seeds, method="hb", omega_min=0.5, omega_max=1.3, f_max=0.6, max_amplitude=1.2, h_max=0.02, phi_v_deg=None))]
+#[pyo3(signature = (
+    model,
+    seeds,
+    method = WedgeSpec::default().method,
+    omega_min = TwoParameterSpec::default().omega_min,
+    omega_max = TwoParameterSpec::default().omega_max,
+    f_max = WedgeSpec::default().f_max,
+    max_amplitude = WedgeSpec::default().max_amplitude,
+    h_max = TwoParameterSpec::default().h_max,
+    phi_v_deg = None,
+))]
 #[allow(clippy::too_many_arguments)]
 fn loci_two_parameter<'py>(
     py: Python<'py>,
     model: &PyModel,
     seeds: Vec<f64>,
-    method: &str,
+    method: String,
     omega_min: f64,
     omega_max: f64,
     f_max: f64,
@@ -233,14 +234,20 @@ fn loci_two_parameter<'py>(
     h_max: f64,
     phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (pv, method, m, opts) = loci_setup(model, method, f_max, max_amplitude, phi_v_deg)?;
-    let lopts = LocusOptions {
+    let spec = TwoParameterSpec {
+        wedge: WedgeSpec {
+            method,
+            f_max,
+            max_amplitude,
+            phi_v_deg,
+        },
+        omega_min,
+        omega_max,
         h_max,
-        ..LocusOptions::in_range(omega_min, omega_max)
     };
-    let l2 = py
-        .detach(|| two_parameter_loci(&m, method, &seeds, &opts, &lopts))
-        .map_err(roll_err)?;
+    let m = model.model();
+    let r = py.detach(|| spec.run(m, &seeds)).map_err(capsize_err)?;
+    let (l2, pv) = (r.loci, r.phi_v);
     let d = PyDict::new(py);
     let mut curves = Vec::new();
     for l in &l2.loci {
@@ -270,7 +277,13 @@ fn loci_two_parameter<'py>(
 /// polynomial model, parametrised by x0 ∈ (0, x0_max]: the two fold branches
 /// and the symmetry-breaking locus, each as (x0, Omega, F) arrays.
 #[pyfunction]
-#[pyo3(signature = (model, x0_max=0.99, n=200, omega_lo=0.2, omega_hi=2.0))]
+#[pyo3(signature = (
+    model,
+    x0_max = OneHarmonicSpec::default().x0_max,
+    n = OneHarmonicSpec::default().n,
+    omega_lo = OneHarmonicSpec::default().omega_lo,
+    omega_hi = OneHarmonicSpec::default().omega_hi,
+))]
 fn one_harmonic_loci<'py>(
     py: Python<'py>,
     model: &PyModel,
@@ -279,15 +292,14 @@ fn one_harmonic_loci<'py>(
     omega_lo: f64,
     omega_hi: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let m = model.model().clone();
-    let (folds, sb, mcoef) = py
-        .detach(|| {
-            let oh = OneHarmonic::new(&m)?;
-            let folds = oh.fold_locus(x0_max, n)?;
-            let sb = oh.symmetry_breaking_locus(x0_max, n, omega_lo, omega_hi)?;
-            Ok((folds, sb, oh.m.clone()))
-        })
-        .map_err(roll_err)?;
+    let spec = OneHarmonicSpec {
+        x0_max,
+        n,
+        omega_lo,
+        omega_hi,
+    };
+    let m = model.model();
+    let r = py.detach(|| spec.run(m)).map_err(capsize_err)?;
     let d = PyDict::new(py);
     let put = |name: &str, pts: &[capsize_roll::one_harmonic::LocusPoint]| -> PyResult<()> {
         let t = PyDict::new(py);
@@ -296,10 +308,10 @@ fn one_harmonic_loci<'py>(
         t.set_item("F", arr(py, pts.iter().map(|p| p.f).collect()))?;
         d.set_item(name, t)
     };
-    put("fold_low", &folds[0])?;
-    put("fold_high", &folds[1])?;
-    put("symmetry_breaking", &sb)?;
-    d.set_item("M_coefficients", arr(py, mcoef))?;
+    put("fold_low", &r.fold_low)?;
+    put("fold_high", &r.fold_high)?;
+    put("symmetry_breaking", &r.symmetry_breaking)?;
+    d.set_item("M_coefficients", arr(py, r.m_coefficients))?;
     Ok(d)
 }
 

@@ -5,7 +5,8 @@ use crate::CliResult;
 use crate::args::{HullArgs, LoadArgs};
 use crate::outln;
 use crate::output::{opt, print_json, print_text};
-use capsize_hydro::Axis;
+use capsize::spec::CriteriaSpec;
+use capsize::spec::stability::axis_key;
 use clap::Args;
 
 /// `capsize criteria`.
@@ -16,7 +17,7 @@ pub struct CriteriaArgs {
     #[command(flatten)]
     load: LoadArgs,
     /// Reference axis of the GZ curve: fixed, x, y or z.
-    #[arg(long, default_value = "fixed")]
+    #[arg(long, default_value = axis_key(CriteriaSpec::default().axis))]
     axis: String,
     /// Downflooding angle θf (deg).
     #[arg(long)]
@@ -30,11 +31,15 @@ impl CriteriaArgs {
     pub fn run(self) -> CliResult {
         let hull = self.hull.load()?;
         let load = self.load.loading(self.hull.rho())?;
-        let axis: Axis = self.axis.parse()?;
-        let report = hull
-            .imo_criteria(&load, self.hull.rho(), axis, self.flooding_angle)
+        let spec = CriteriaSpec {
+            axis: self.axis.parse()?,
+            flooding_angle_deg: self.flooding_angle,
+        };
+        let axis = spec.axis;
+        let report = spec
+            .run(&hull, &load, self.hull.rho())
             .map_err(|e| match e {
-                capsize_hydro::HydroError::Unbalanced { .. } => {
+                capsize::CapsizeError::Hydro(capsize_hydro::HydroError::Unbalanced { .. }) => {
                     format!("{e}: criteria need a whole curve")
                 }
                 e => e.to_string(),

@@ -7,7 +7,9 @@ use crate::args::{FormatArgs, HullArgs, LoadArgs};
 use crate::outln;
 use crate::output::{aligned_table, csv, csv_row, fixed, opt, parse_range, print_json, print_text};
 use crate::plot::{Legend, LineChart, Series};
-use capsize_hydro::{Axis, GzCurve, Orientation};
+use capsize::spec::GzSpec;
+use capsize::spec::stability::{DEFAULT_GZ_HEELS, HELD_AXIS, axes, axis_key, solver_key};
+use capsize_hydro::{Axis, GzCurve};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -19,23 +21,23 @@ pub struct GzArgs {
     #[command(flatten)]
     load: LoadArgs,
     /// Heel angles (deg): `start:stop:step` or a list.
-    #[arg(long, default_value = "0:90:1", allow_hyphen_values = true)]
+    #[arg(long, default_value = DEFAULT_GZ_HEELS, allow_hyphen_values = true)]
     heels: String,
     /// Reference axis: `fixed` (fixed trim), `x` (x', vertical frame
     /// station), `y` (plane of symmetry), `z` (z', initial waterplane: the
     /// curve of minimum stability), or `all`.
-    #[arg(long, default_value = "fixed")]
+    #[arg(long, default_value = axis_key(HELD_AXIS))]
     axis: String,
     /// Initial trim θ0 (deg); by default the trim of the upright waterplane (heel 0, trim balanced).
     /// With `--axis fixed` this is the trim held.
     #[arg(long, alias = "trim", allow_hyphen_values = true)]
     initial_trim: Option<f64>,
     /// Azimuth ψ of the wind screen (deg).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = GzSpec::default().azimuth_deg, allow_hyphen_values = true)]
     azimuth: f64,
     /// Free-trim solver: `newton` (iterative) or `krylov` (Krylov–Dargnies
     /// stepping about the axis of floatation).
-    #[arg(long, default_value = "newton")]
+    #[arg(long, default_value = solver_key(GzSpec::default().solver))]
     solver: String,
     /// Also plot the trim angle against heel to FILE.png|svg.
     #[arg(long, value_name = "FILE")]
@@ -47,13 +49,21 @@ pub struct GzArgs {
 impl GzArgs {
     pub fn run(self) -> CliResult {
         let hull = self.hull.load()?;
-        let load = self.load.loading(self.hull.rho())?;
-        let heels = parse_range(&self.heels)?;
+        let rho = self.hull.rho();
+        let load = self.load.loading(rho)?;
         let axes = axes(&self.axis)?;
-        let solver: capsize_hydro::free_trim::Solver = self.solver.parse()?;
-        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho())?;
+        let spec = GzSpec {
+            heels_deg: parse_range(&self.heels)?,
+            axis: axes[0],
+            initial_trim_deg: self.initial_trim,
+            azimuth_deg: self.azimuth,
+            solver: self.solver.parse()?,
+        };
+        let theta0 = spec
+            .theta0_deg(&hull, &load, rho)
+            .map_err(trim_error(self.initial_trim))?;
         if axes == [Axis::Fixed] && self.plot_trim.is_none() {
-            let curve = hull.gz_fixed_trim(&load, &heels, theta0)?;
+            let curve = spec.fixed(&hull, &load, theta0)?;
             if let Some(path) = &self.format.plot {
                 gz_chart(
                     &curve,
@@ -65,18 +75,7 @@ impl GzArgs {
         }
         let curves = axes
             .iter()
-            .map(|&axis| {
-                hull.gz_free_trim_with(
-                    &load,
-                    &heels,
-                    &Orientation {
-                        axis,
-                        theta0: theta0.to_radians(),
-                        psi: self.azimuth.to_radians(),
-                    },
-                    solver,
-                )
-            })
+            .map(|&axis| spec.free(&hull, &load, axis, theta0))
             .collect::<Result<Vec<_>, _>>()?;
         let series = |f: &dyn Fn(&capsize_hydro::FreeTrimPoint) -> Option<f64>| -> Vec<Series> {
             curves

@@ -6,8 +6,7 @@ use crate::args::{FormatArgs, HullArgs};
 use crate::outln;
 use crate::output::{aligned_table, csv, fixed, opt, parse_range, print_json, print_text};
 use crate::plot::{Legend, LineChart, Panels, Series};
-use capsize_hydro::Waterplane;
-use capsize_hydro::math::Vec3;
+use capsize::spec::HydrostaticsSpec;
 use clap::Args;
 
 /// `capsize hydrostatics`.
@@ -36,16 +35,16 @@ pub struct HydrostaticsArgs {
     perpendiculars: Option<String>,
     /// Stations of the sectional area curve A(x) at one waterplane (spread
     /// over the waterline's length; in --json and the readable output).
-    #[arg(long, default_value_t = capsize::hydro::form::DEFAULT_STATIONS)]
+    #[arg(long, default_value_t = HydrostaticsSpec::default().stations)]
     stations: usize,
     /// A table over drafts: `start:stop:step` or `t1,t2,...` (m).
     #[arg(long)]
     drafts: Option<String>,
     /// Heel φ (deg, positive to port).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = HydrostaticsSpec::default().heel_deg, allow_hyphen_values = true)]
     heel: f64,
     /// Trim θ (deg, positive by the bow).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = HydrostaticsSpec::default().trim_deg, allow_hyphen_values = true)]
     trim: f64,
     /// KG (m), for GM_T, GM_L and MCT 1 cm.
     #[arg(long)]
@@ -108,57 +107,51 @@ struct WithSections<'a> {
 }
 
 impl HydrostaticsArgs {
+    /// The request: these options mapped onto a [`HydrostaticsSpec`].
+    fn spec(&self) -> Result<HydrostaticsSpec, Box<dyn std::error::Error + Send + Sync>> {
+        let perpendiculars_m = match &self.perpendiculars {
+            Some(s) => match parse_range(s)?[..] {
+                [a, f] => Some([a, f]),
+                _ => {
+                    return Err(format!(
+                        "--perpendiculars takes AFT,FWD (two stations, m), got {s:?}"
+                    )
+                    .into());
+                }
+            },
+            None => None,
+        };
+        Ok(HydrostaticsSpec {
+            draft_m: self.draft,
+            drafts_m: self.drafts.as_deref().map(parse_range).transpose()?,
+            draft_aft_m: self.draft_aft,
+            draft_fwd_m: self.draft_fwd,
+            perpendiculars_m,
+            heel_deg: self.heel,
+            trim_deg: self.trim,
+            kg_m: self.kg,
+            stations: self.stations,
+            rho: self.hull.rho(),
+        })
+    }
+
     pub fn run(self) -> CliResult {
         let hull = self.hull.load()?;
-        let g = self.kg.map(|kg| Vec3::new(0.0, 0.0, kg));
-        let planes: Vec<(Waterplane, String)> =
-            match (&self.drafts, self.draft, self.draft_aft.zip(self.draft_fwd)) {
-                (Some(s), _, _) => parse_range(s)?
-                    .into_iter()
-                    .map(|t| {
-                        Waterplane::from_draft_heel_trim(t, self.heel, self.trim)
-                            .map(|p| (p, format!("at draft {t} m")))
-                    })
-                    .collect::<Result<_, _>>()?,
-                (None, Some(t), _) => vec![(
-                    Waterplane::from_draft_heel_trim(t, self.heel, self.trim)
-                        .map_err(|e| format!("at draft {t} m: {e}"))?,
-                    format!("at draft {t} m"),
-                )],
-                (None, None, Some((ta, tf))) => {
-                    let perps = match &self.perpendiculars {
-                        Some(s) => match parse_range(s)?[..] {
-                            [a, f] => Some([a, f]),
-                            _ => {
-                                return Err(format!(
-                                    "--perpendiculars takes AFT,FWD (two stations, m), got {s:?}"
-                                )
-                                .into());
-                            }
-                        },
-                        None => None,
-                    };
-                    vec![(
-                        hull.plane_from_draughts(perps, ta, tf, self.heel)?,
-                        format!("at draughts T_A {ta} m, T_F {tf} m"),
-                    )]
-                }
-                _ => unreachable!("clap requires one of --draft, --drafts, --draft-aft"),
-            };
+        let spec = self.spec()?;
+        let planes = spec.planes(&hull)?;
         let table: Vec<_> = planes
             .iter()
-            .map(|(plane, at)| {
-                hull.hydrostatics(plane, self.hull.rho(), g)
-                    .map_err(|e| format!("{at}: {e}"))
+            .map(|p| {
+                spec.at(&hull, &p.plane)
+                    .map_err(|e| format!("{}: {e}", p.label))
             })
             .collect::<Result<_, String>>()?;
-        let sections = if self.drafts.is_none() {
-            Some(
-                hull.sectional_area_curve(&planes[0].0, self.stations)
-                    .map_err(|e| format!("{}: {e}", planes[0].1))?,
-            )
-        } else {
-            None
+        let sections = match (spec.is_table(), planes.first()) {
+            (false, Some(p)) => Some(
+                spec.sections(&hull, &p.plane)
+                    .map_err(|e| format!("{}: {e}", p.label))?,
+            ),
+            _ => None,
         };
         if let Some(path) = &self.format.plot {
             hydrostatic_curves(&table, &self.hull.hull).save(path)?;

@@ -18,7 +18,7 @@ pub struct KnArgs {
     #[arg(long)]
     masses: Option<String>,
     /// Heel angles (deg).
-    #[arg(long, default_value = "0:90:10")]
+    #[arg(long, default_value = capsize::spec::stability::DEFAULT_KN_HEELS)]
     heels: String,
     #[command(flatten)]
     format: FormatArgs,
@@ -27,16 +27,14 @@ pub struct KnArgs {
 impl KnArgs {
     pub fn run(self) -> CliResult {
         let hull = self.hull.load()?;
-        let volumes: Vec<f64> = match (&self.volumes, &self.masses) {
-            (Some(v), _) => parse_range(v)?,
-            (None, Some(m)) => parse_range(m)?
-                .into_iter()
-                .map(|m| m / self.hull.rho())
-                .collect(),
-            (None, None) => return Err("give --volumes (m³) or --masses (t)".into()),
-        };
-        let heels = parse_range(&self.heels)?;
-        let kn = hull.kn_curves(&volumes, &heels)?;
+        let table = capsize::spec::KnSpec {
+            volumes_m3: self.volumes.as_deref().map(parse_range).transpose()?,
+            masses_t: self.masses.as_deref().map(parse_range).transpose()?,
+            heels_deg: parse_range(&self.heels)?,
+            rho: self.hull.rho(),
+        }
+        .run(&hull)?;
+        let heels = &table.heels_deg;
         if let Some(path) = &self.format.plot {
             let series = heels
                 .iter()
@@ -44,20 +42,21 @@ impl KnArgs {
                 .map(|(j, h)| {
                     Series::nth(
                         format!("{h}°"),
-                        volumes
+                        table
+                            .curves
                             .iter()
-                            .zip(&kn)
-                            .map(|(v, row)| (v * self.hull.rho(), row[j]))
+                            .map(|r| (r.displacement_t, r.kn_m[j]))
                             .collect(),
                         j,
                     )
                 })
                 .collect();
             // Room on the right for the legend, clear of the curves.
-            let (d0, d1) = volumes
+            let (d0, d1) = table
+                .curves
                 .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                    (a.min(v * self.hull.rho()), b.max(v * self.hull.rho()))
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
+                    (a.min(r.displacement_t), b.max(r.displacement_t))
                 });
             let span = if d1 > d0 { d1 - d0 } else { d0.abs().max(1.0) };
             LineChart {
@@ -72,21 +71,18 @@ impl KnArgs {
             .save(path)?;
         }
         if self.format.json {
-            let rows: Vec<_> = volumes
-                .iter()
-                .zip(&kn)
-                .map(|(v, row)| serde_json::json!({"volume_m3": v, "displacement_t": v * self.hull.rho(), "kn_m": row}))
-                .collect();
-            return print_json(&serde_json::json!({"heels_deg": heels, "curves": rows}));
+            // A JSON object with its keys in order, as every command prints.
+            return print_json(&serde_json::to_value(&table)?);
         }
         if self.format.csv {
             let mut header = vec!["volume_m3".to_string()];
             header.extend(heels.iter().map(|h| format!("kn_{h}_deg_m")));
             let header: Vec<&str> = header.iter().map(String::as_str).collect();
-            let rows = volumes
-                .iter()
-                .zip(&kn)
-                .map(|(v, row)| std::iter::once(*v).chain(row.iter().copied()).collect());
+            let rows = table.curves.iter().map(|r| {
+                std::iter::once(r.volume_m3)
+                    .chain(r.kn_m.iter().copied())
+                    .collect()
+            });
             return print_text(&csv(&header, rows));
         }
         // Readable: one row per displacement, KN (m) at each heel.
@@ -94,13 +90,13 @@ impl KnArgs {
         names.extend(heels.iter().map(|h| format!("KN {h}°")));
         let mut units = vec!["t", "m3"];
         units.extend(heels.iter().map(|_| "m"));
-        let rows: Vec<Vec<String>> = volumes
+        let rows: Vec<Vec<String>> = table
+            .curves
             .iter()
-            .zip(&kn)
-            .map(|(v, row)| {
-                [fixed(v * self.hull.rho(), 2), fixed(*v, 2)]
+            .map(|r| {
+                [fixed(r.displacement_t, 2), fixed(r.volume_m3, 2)]
                     .into_iter()
-                    .chain(row.iter().map(|k| fixed(*k, 4)))
+                    .chain(r.kn_m.iter().map(|k| fixed(*k, 4)))
                     .collect()
             })
             .collect();

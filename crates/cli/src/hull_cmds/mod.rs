@@ -49,25 +49,20 @@ impl HullCommand {
     }
 }
 
-/// The initial trim θ0 (deg) of `--initial-trim` ([`capsize::spec::initial_trim_deg`]).
-fn initial_trim(
+/// An error of a request with `--initial-trim`: a refused initial trim
+/// names the option.
+fn trim_error(
     given: Option<f64>,
-    hull: &capsize_hydro::Hull,
-    load: &capsize_hydro::Loading,
-    rho: f64,
-) -> Result<f64, Box<dyn std::error::Error + Send + Sync>> {
-    capsize::spec::initial_trim_deg(given, hull, load, rho).map_err(|e| match given {
-        Some(_) => format!("--initial-trim: {e}").into(),
-        None => e.into(),
-    })
-}
-
-/// The axes asked for.
-fn axes(s: &str) -> Result<Vec<Axis>, capsize_hydro::HydroError> {
-    if s == "all" {
-        Ok(vec![Axis::Fixed, Axis::X, Axis::Y, Axis::Z])
-    } else {
-        Ok(vec![s.parse()?])
+) -> impl Fn(capsize::CapsizeError) -> Box<dyn std::error::Error + Send + Sync> {
+    move |e| match (given, &e) {
+        (
+            Some(_),
+            capsize::CapsizeError::InvalidParameter {
+                name: "initial trim",
+                ..
+            },
+        ) => format!("--initial-trim: {e}").into(),
+        _ => e.into(),
     }
 }
 
@@ -77,15 +72,5 @@ fn axis_name(a: Axis) -> &'static str {
         Axis::X => "x' axis",
         Axis::Y => "y axis",
         Axis::Z => "z' axis (minimum stability)",
-    }
-}
-
-/// The axis as a CSV key: fixed, x, y or z.
-fn axis_key(a: Axis) -> &'static str {
-    match a {
-        Axis::Fixed => "fixed",
-        Axis::X => "x",
-        Axis::Y => "y",
-        Axis::Z => "z",
     }
 }

@@ -6,7 +6,8 @@ use crate::args::{FormatArgs, HullArgs, LoadArgs};
 use crate::outln;
 use crate::output::{aligned_table, csv, fixed, opt, print_json, print_text};
 use crate::plot::{LineChart, Series};
-use capsize_hydro::Orientation;
+use capsize::spec::ScanSpec;
+use capsize::spec::stability::axis_key;
 use clap::Args;
 
 /// `capsize scan`.
@@ -20,16 +21,16 @@ pub struct ScanArgs {
     #[arg(long, allow_hyphen_values = true)]
     heel: f64,
     /// Reference axis: x, y or z (z' scans the twist Ψ over the full circle).
-    #[arg(long, default_value = "z")]
+    #[arg(long, default_value = axis_key(ScanSpec::default().axis))]
     axis: String,
     /// Initial trim θ0 (deg); by default the upright trim (heel 0, trim balanced).
     #[arg(long, allow_hyphen_values = true)]
     initial_trim: Option<f64>,
     /// Azimuth ψ (deg).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = ScanSpec::default().azimuth_deg, allow_hyphen_values = true)]
     azimuth: f64,
     /// Scan steps over the range.
-    #[arg(long, default_value_t = 360)]
+    #[arg(long, default_value_t = ScanSpec::default().steps)]
     steps: usize,
     #[command(flatten)]
     format: FormatArgs,
@@ -39,13 +40,17 @@ impl ScanArgs {
     pub fn run(self) -> CliResult {
         let hull = self.hull.load()?;
         let load = self.load.loading(self.hull.rho())?;
-        let theta0 = initial_trim(self.initial_trim, &hull, &load, self.hull.rho())?;
-        let o = Orientation {
+        let spec = ScanSpec {
+            heel_deg: self.heel,
             axis: self.axis.parse()?,
-            theta0: theta0.to_radians(),
-            psi: self.azimuth.to_radians(),
+            initial_trim_deg: self.initial_trim,
+            azimuth_deg: self.azimuth,
+            steps: self.steps,
         };
-        let scan = hull.azimuth_scan(&load, self.heel, &o, self.steps)?;
+        let o = spec
+            .orientation(&hull, &load, self.hull.rho())
+            .map_err(trim_error(self.initial_trim))?;
+        let scan = spec.scan(&hull, &load, &o)?;
         if let Some(path) = &self.format.plot {
             let pts = |v: &[f64]| {
                 scan.trim_deg

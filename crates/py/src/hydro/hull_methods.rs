@@ -3,9 +3,11 @@
 use super::*;
 use crate::convert::to_py;
 use crate::errors::{capsize_err, hydro_err};
-use capsize_hydro::math::Vec3;
+use capsize::ShipLoading;
+use capsize::spec::stability::{FREE_TRIM_AXIS, HELD_AXIS, axis_key, solver_key};
+use capsize::spec::{CriteriaSpec, GzSpec, HydrostaticsSpec, KnSpec, ScanSpec};
+use capsize_hydro::builtin;
 use capsize_hydro::mesh::RawMesh;
-use capsize_hydro::{Axis, Orientation, Waterplane, builtin};
 use numpy::{PyArray1, PyArray2};
 use pyo3::types::{PyTuple, PyType};
 
@@ -92,7 +94,12 @@ impl PyHull {
 
     /// A box L × B × D (m) with (nx, ny, nz) panels; keel at z = 0, midships at x = 0.
     #[staticmethod]
-    #[pyo3(name = "box", signature = (L, B, D, nx=4, ny=4, nz=4))]
+    #[pyo3(name = "box", signature = (
+        L, B, D,
+        nx = builtin::BOX_PANELS[0],
+        ny = builtin::BOX_PANELS[1],
+        nz = builtin::BOX_PANELS[2],
+    ))]
     #[allow(non_snake_case)]
     fn box_(L: f64, B: f64, D: f64, nx: usize, ny: usize, nz: usize) -> PyResult<Self> {
         wrap(builtin::box_hull(L, B, D, [nx, ny, nz]))
@@ -100,7 +107,12 @@ impl PyHull {
 
     /// A pontoon with a trapezoidal plan: length L, breadths B_aft and B_fwd, depth H (m).
     #[staticmethod]
-    #[pyo3(signature = (L, B_aft, B_fwd, H, nx=8, ny=8, nz=4))]
+    #[pyo3(signature = (
+        L, B_aft, B_fwd, H,
+        nx = builtin::PONTOON_PANELS[0],
+        ny = builtin::PONTOON_PANELS[1],
+        nz = builtin::PONTOON_PANELS[2],
+    ))]
     #[allow(non_snake_case)]
     fn pontoon(
         L: f64,
@@ -116,7 +128,12 @@ impl PyHull {
 
     /// The Wigley hull (L, B, T, D in m), wall-sided above the waterline T up to the deck D.
     #[staticmethod]
-    #[pyo3(signature = (L, B, T, D, nx=80, nz_below=16, nz_above=4))]
+    #[pyo3(signature = (
+        L, B, T, D,
+        nx = builtin::WIGLEY_PANELS[0],
+        nz_below = builtin::WIGLEY_PANELS[1],
+        nz_above = builtin::WIGLEY_PANELS[2],
+    ))]
     #[allow(non_snake_case)]
     fn wigley(
         L: f64,
@@ -132,7 +149,11 @@ impl PyHull {
 
     /// A horizontal circular cylinder, radius R and length L (m), axis along x at z = R.
     #[staticmethod]
-    #[pyo3(signature = (R, L, n=64, nx=1))]
+    #[pyo3(signature = (
+        R, L,
+        n = builtin::CYLINDER_PANELS_AROUND,
+        nx = builtin::CYLINDER_PANELS_ALONG,
+    ))]
     #[allow(non_snake_case)]
     fn horizontal_cylinder(R: f64, L: f64, n: usize, nx: usize) -> PyResult<Self> {
         wrap(builtin::horizontal_cylinder(R, L, n, nx))
@@ -140,7 +161,11 @@ impl PyHull {
 
     /// A vertical circular cylinder, radius R and height H (m).
     #[staticmethod]
-    #[pyo3(signature = (R, H, n=64, nz=1))]
+    #[pyo3(signature = (
+        R, H,
+        n = builtin::CYLINDER_PANELS_AROUND,
+        nz = builtin::CYLINDER_PANELS_ALONG,
+    ))]
     #[allow(non_snake_case)]
     fn vertical_cylinder(R: f64, H: f64, n: usize, nz: usize) -> PyResult<Self> {
         wrap(builtin::vertical_cylinder(R, H, n, nz))
@@ -204,7 +229,18 @@ impl PyHull {
     /// perpendiculars (by default the hull's ends), as a dict, with the
     /// sectional area curve there at `stations` stations (by default
     /// [`capsize_hydro::form::DEFAULT_STATIONS`], as the CLI's `--stations`).
-    #[pyo3(signature = (draft=None, heel=0.0, trim=0.0, kg=None, rho=1.025, *, draft_aft=None, draft_fwd=None, perpendiculars=None, stations=None))]
+    #[pyo3(signature = (
+        draft = None,
+        heel = HydrostaticsSpec::default().heel_deg,
+        trim = HydrostaticsSpec::default().trim_deg,
+        kg = None,
+        rho = HydrostaticsSpec::default().rho,
+        *,
+        draft_aft = None,
+        draft_fwd = None,
+        perpendiculars = None,
+        stations = None,
+    ))]
     #[allow(clippy::too_many_arguments)]
     fn hydrostatics<'py>(
         &self,
@@ -219,30 +255,23 @@ impl PyHull {
         perpendiculars: Option<[f64; 2]>,
         stations: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let plane = match (draft, draft_aft, draft_fwd) {
-            (Some(t), None, None) => {
-                Waterplane::from_draft_heel_trim(t, heel, trim).map_err(hydro_err)?
-            }
-            (None, Some(ta), Some(tf)) if trim == 0.0 => self
-                .inner
-                .plane_from_draughts(perpendiculars, ta, tf, heel)
-                .map_err(hydro_err)?,
-            _ => {
-                return Err(pyo3::exceptions::PyValueError::new_err(
-                    "give draft (with heel, trim) or both draft_aft and draft_fwd (with heel; the trim follows from them)",
-                ));
-            }
+        let spec = HydrostaticsSpec {
+            draft_m: draft,
+            drafts_m: None,
+            draft_aft_m: draft_aft,
+            draft_fwd_m: draft_fwd,
+            perpendiculars_m: perpendiculars,
+            heel_deg: heel,
+            trim_deg: trim,
+            kg_m: kg,
+            stations: stations.unwrap_or(HydrostaticsSpec::default().stations),
+            rho,
         };
-        let g = kg.map(|kg| Vec3::new(0.0, 0.0, kg));
-        let (h, curve) = py
-            .detach(|| {
-                let h = self.inner.hydrostatics(&plane, rho, g)?;
-                let n = stations.unwrap_or(capsize_hydro::form::DEFAULT_STATIONS);
-                let curve = Some(self.inner.sectional_area_curve(&plane, n)?);
-                Ok::<_, capsize_hydro::HydroError>((h, curve))
-            })
-            .map_err(hydro_err)?;
-        let d = to_py(py, &h)?;
+        let r = py.detach(|| spec.run(&self.inner)).map_err(capsize_err)?;
+        let (Some(h), curve) = (r.table.first(), r.sections) else {
+            return Err(crate::errors::InputError::new_err("no waterplane"));
+        };
+        let d = to_py(py, h)?;
         if let Some(c) = curve {
             d.set_item("sectional_area_curve", to_py(py, &c)?)?;
         }
@@ -250,7 +279,7 @@ impl PyHull {
     }
 
     /// The free-floating equilibrium for a volume (m³) or displacement (t) and G, as a dict.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, tcg=ShipLoading::DEFAULT_TCG_M, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn equilibrium<'py>(
         &self,
@@ -274,7 +303,7 @@ impl PyHull {
     /// `"x"`, `"y"`, `"z"`, as a dict: heel_deg and gz_m (numpy arrays),
     /// gm_m (GM_T there), axis and equilibrium. ValueError unless the loading
     /// floats upright and stable.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, axis=axis_key(HELD_AXIS), rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn roll_table<'py>(
         &self,
@@ -302,7 +331,7 @@ impl PyHull {
 
     /// The fixed-trim GZ curve over `heels` (deg, increasing) for a volume (m³) or
     /// displacement (t) and G; `trim` (deg) is held fixed (0 = level keel).
-    #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, trim=0.0, rho=1.025))]
+    #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, tcg=ShipLoading::DEFAULT_TCG_M, trim=HydrostaticsSpec::default().trim_deg, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn gz_curve(
         &self,
@@ -328,7 +357,18 @@ impl PyHull {
     /// upright waterplane, heel 0 and trim balanced; a given one within
     /// ±45°) and `azimuth` ψ in degrees.
     /// Unbalanced points have NaN in the arrays and False in `balanced`.
-    #[pyo3(signature = (heels, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=None, azimuth=0.0, solver="newton", rho=1.025))]
+    #[pyo3(signature = (
+        heels, *, kg,
+        axis = axis_key(FREE_TRIM_AXIS),
+        volume = None,
+        displacement = None,
+        lcg = ShipLoading::DEFAULT_LCG_M,
+        tcg = ShipLoading::DEFAULT_TCG_M,
+        initial_trim = None,
+        azimuth = GzSpec::default().azimuth_deg,
+        solver = solver_key(GzSpec::default().solver),
+        rho = HullSpec::default().rho,
+    ))]
     #[allow(clippy::too_many_arguments)]
     fn gz_free_trim(
         &self,
@@ -346,26 +386,34 @@ impl PyHull {
         rho: f64,
     ) -> PyResult<PyFreeTrimCurve> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
-        let axis: Axis = axis.parse().map_err(hydro_err)?;
-        let solver: capsize_hydro::free_trim::Solver = solver.parse().map_err(hydro_err)?;
-        let theta0 = py
-            .detach(|| capsize::spec::initial_trim_deg(initial_trim, &self.inner, &load, rho))
-            .map_err(capsize_err)?;
-        let o = Orientation {
-            axis,
-            theta0: theta0.to_radians(),
-            psi: azimuth.to_radians(),
+        let spec = GzSpec {
+            heels_deg: heels,
+            axis: axis.parse().map_err(hydro_err)?,
+            initial_trim_deg: initial_trim,
+            azimuth_deg: azimuth,
+            solver: solver.parse().map_err(hydro_err)?,
         };
         let curve = py
-            .detach(|| self.inner.gz_free_trim_with(&load, &heels, &o, solver))
-            .map_err(hydro_err)?;
+            .detach(|| spec.run(&self.inner, &load, rho))
+            .map_err(capsize_err)?;
         Ok(PyFreeTrimCurve { inner: curve })
     }
 
     /// Azimuth scan at one heel (deg): l_e, GZ and l_d against the trim or
     /// twist (deg) over its range, and every balance root classified. A dict
     /// of numpy arrays plus `roots` (a list of dicts).
-    #[pyo3(signature = (heel, *, kg, axis="z", volume=None, displacement=None, lcg=0.0, tcg=0.0, initial_trim=None, azimuth=0.0, steps=360, rho=1.025))]
+    #[pyo3(signature = (
+        heel, *, kg,
+        axis = axis_key(ScanSpec::default().axis),
+        volume = None,
+        displacement = None,
+        lcg = ShipLoading::DEFAULT_LCG_M,
+        tcg = ShipLoading::DEFAULT_TCG_M,
+        initial_trim = None,
+        azimuth = ScanSpec::default().azimuth_deg,
+        steps = ScanSpec::default().steps,
+        rho = HullSpec::default().rho,
+    ))]
     #[allow(clippy::too_many_arguments)]
     fn azimuth_scan<'py>(
         &self,
@@ -383,18 +431,16 @@ impl PyHull {
         rho: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
         let load = loading(volume, displacement, rho, kg, lcg, tcg)?;
-        let axis: Axis = axis.parse().map_err(hydro_err)?;
-        let theta0 = py
-            .detach(|| capsize::spec::initial_trim_deg(initial_trim, &self.inner, &load, rho))
-            .map_err(capsize_err)?;
-        let o = Orientation {
-            axis,
-            theta0: theta0.to_radians(),
-            psi: azimuth.to_radians(),
+        let spec = ScanSpec {
+            heel_deg: heel,
+            axis: axis.parse().map_err(hydro_err)?,
+            initial_trim_deg: initial_trim,
+            azimuth_deg: azimuth,
+            steps,
         };
         let scan = py
-            .detach(|| self.inner.azimuth_scan(&load, heel, &o, steps))
-            .map_err(hydro_err)?;
+            .detach(|| spec.run(&self.inner, &load, rho))
+            .map_err(capsize_err)?;
         let d = pyo3::types::PyDict::new(py);
         d.set_item("heel_deg", scan.heel_deg)?;
         d.set_item("trim_deg", PyArray1::from_slice(py, &scan.trim_deg))?;
@@ -407,7 +453,7 @@ impl PyHull {
 
     /// GM0 and the rest of the hydrostatics at the upright waterplane of a
     /// loading (heel 0, trim balanced), as a dict: GM_T there is KM − KG.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, tcg=ShipLoading::DEFAULT_TCG_M, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn upright<'py>(
         &self,
@@ -429,7 +475,7 @@ impl PyHull {
     /// The IMO 2008 IS Code general criteria for a loading, judged on the
     /// GZ curve from the upright waterplane with GM0 taken upright; a dict
     /// with `criteria`, `pass`, `gm0_m`, `angle_of_loll_deg`, the curve.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", flooding_angle=None, rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, axis=axis_key(CriteriaSpec::default().axis), flooding_angle=None, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn criteria<'py>(
         &self,
@@ -442,11 +488,21 @@ impl PyHull {
         flooding_angle: Option<f64>,
         rho: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let load = loading(volume, displacement, rho, kg, lcg, 0.0)?;
-        let axis: Axis = axis.parse().map_err(hydro_err)?;
+        let load = loading(
+            volume,
+            displacement,
+            rho,
+            kg,
+            lcg,
+            ShipLoading::DEFAULT_TCG_M,
+        )?;
+        let spec = CriteriaSpec {
+            axis: axis.parse().map_err(hydro_err)?,
+            flooding_angle_deg: flooding_angle,
+        };
         let r = py
-            .detach(|| self.inner.imo_criteria(&load, rho, axis, flooding_angle))
-            .map_err(hydro_err)?;
+            .detach(|| spec.run(&self.inner, &load, rho))
+            .map_err(capsize_err)?;
         to_py(py, &r)
     }
 
@@ -457,9 +513,18 @@ impl PyHull {
         volumes: Vec<f64>,
         heels: Vec<f64>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let kn = py
-            .detach(|| self.inner.kn_curves(&volumes, &heels))
-            .map_err(hydro_err)?;
+        let spec = KnSpec {
+            volumes_m3: Some(volumes),
+            heels_deg: heels,
+            ..KnSpec::default()
+        };
+        let kn: Vec<Vec<f64>> = py
+            .detach(|| spec.run(&self.inner))
+            .map_err(capsize_err)?
+            .curves
+            .into_iter()
+            .map(|r| r.kn_m)
+            .collect();
         PyArray2::from_vec2(py, &kn).map_err(|e| crate::errors::InputError::new_err(e.to_string()))
     }
 
