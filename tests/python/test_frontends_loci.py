@@ -121,11 +121,10 @@ def test_python_and_stub_defaults_are_the_specs(stub, name, f, want):
     s = stub_defaults(stub, name)
     r = runtime_defaults(f)
     for k, v in want.items():
-        # The stub repeats the literal for IDEs; it must be the spec's.
+        # The binding's signature and the stub show the literal value (for
+        # help() and IDEs): both must be the spec's.
+        assert r[k] == v and type(r[k]) is type(v), (name, k, r[k], v)
         assert s[k] == v and type(s[k]) is type(v), (name, k, s[k], v)
-        # The binding computes it from the spec (pyo3 shows `...`), or
-        # shows the very value.
-        assert r[k] is Ellipsis or r[k] == v, (name, k, r[k])
 
 
 def test_the_specs_defaults_hang_together():

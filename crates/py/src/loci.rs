@@ -1,7 +1,9 @@
 //! Python bindings: capsize thresholds — Melnikov, harmonic balance, the
 //! steady-state wedge (fold and flip/symmetry-breaking loci). Each function
-//! spells a request of [`capsize::spec::loci`] (its keywords' defaults are
-//! the spec's `Default`) and calls its `run()`.
+//! spells a request of [`capsize::spec::loci`] and calls its `run()`; the
+//! keyword defaults are the literal values of the spec's `Default`, so that
+//! signatures and stubs show them (tests/python/test_frontends_loci.py
+//! holds each to the spec).
 
 use crate::convert::to_py;
 use crate::errors::capsize_err;
@@ -75,10 +77,10 @@ fn melnikov_criteria<'py>(
 #[pyfunction]
 #[pyo3(signature = (
     model,
-    harmonics = HbSpec::default().harmonics,
-    omega_min = HbSpec::default().omega_min,
-    omega_max = HbSpec::default().omega_max,
-    max_amplitude = HbSpec::default().max_amplitude,
+    harmonics = 1,
+    omega_min = 0.4,
+    omega_max = 1.5,
+    max_amplitude = 1.2,
 ))]
 fn hb_response<'py>(
     py: Python<'py>,
@@ -128,22 +130,22 @@ fn hb_response<'py>(
 #[pyo3(signature = (
     model,
     omegas,
-    method = WedgeSpec::default().method,
-    f_max = WedgeSpec::default().f_max,
-    max_amplitude = WedgeSpec::default().max_amplitude,
+    method = "hb",
+    f_max = 0.6,
+    max_amplitude = 1.2,
     phi_v_deg = None,
 ))]
 fn loci<'py>(
     py: Python<'py>,
     model: &PyModel,
     omegas: Vec<f64>,
-    method: String,
+    method: &str,
     f_max: f64,
     max_amplitude: f64,
     phi_v_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = WedgeSpec {
-        method,
+        method: method.to_string(),
         f_max,
         max_amplitude,
         phi_v_deg,
@@ -213,12 +215,12 @@ fn loci<'py>(
 #[pyo3(signature = (
     model,
     seeds,
-    method = WedgeSpec::default().method,
-    omega_min = TwoParameterSpec::default().omega_min,
-    omega_max = TwoParameterSpec::default().omega_max,
-    f_max = WedgeSpec::default().f_max,
-    max_amplitude = WedgeSpec::default().max_amplitude,
-    h_max = TwoParameterSpec::default().h_max,
+    method = "hb",
+    omega_min = 0.5,
+    omega_max = 1.3,
+    f_max = 0.6,
+    max_amplitude = 1.2,
+    h_max = 0.02,
     phi_v_deg = None,
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -226,7 +228,7 @@ fn loci_two_parameter<'py>(
     py: Python<'py>,
     model: &PyModel,
     seeds: Vec<f64>,
-    method: String,
+    method: &str,
     omega_min: f64,
     omega_max: f64,
     f_max: f64,
@@ -236,7 +238,7 @@ fn loci_two_parameter<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let spec = TwoParameterSpec {
         wedge: WedgeSpec {
-            method,
+            method: method.to_string(),
             f_max,
             max_amplitude,
             phi_v_deg,
@@ -279,10 +281,10 @@ fn loci_two_parameter<'py>(
 #[pyfunction]
 #[pyo3(signature = (
     model,
-    x0_max = OneHarmonicSpec::default().x0_max,
-    n = OneHarmonicSpec::default().n,
-    omega_lo = OneHarmonicSpec::default().omega_lo,
-    omega_hi = OneHarmonicSpec::default().omega_hi,
+    x0_max = 0.99,
+    n = 200,
+    omega_lo = 0.2,
+    omega_hi = 2.0,
 ))]
 fn one_harmonic_loci<'py>(
     py: Python<'py>,
