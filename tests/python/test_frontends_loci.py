@@ -248,7 +248,8 @@ def test_the_wedges_are_the_same_through_the_cli_and_python(tmp_path):
     # The Melnikov curve of the diagram is roll.melnikov's.
     mel = roll.melnikov(m, omegas)
     assert list(mel["F"]) == [q["f"] for q in d["melnikov"]["curve"]]
-    assert summary is not None
+    # The printed summary's headline is the diagram's.
+    assert summary["headline"] == d["headline"]
 
 
 def test_the_two_parameter_loci_are_the_same_through_the_cli_and_python(tmp_path):
@@ -289,13 +290,13 @@ def test_the_ship_files_diagram_is_loci_of_the_same_hull(tmp_path):
     cli("loci", "--model", "hull", "--hull", WIGLEY_SPEC, *WIGLEY_LOAD, "--method", "hb", "--points", "9",
         "--omega-min", "0.6", "--omega-max", "1.2", "--f-max", "0.4", "--out", p)
     c = json.loads(p.with_suffix(".json").read_text())
-    sd = ship["diagram"] if "diagram" in ship else ship
+    sd = ship["diagram"]
     assert sd["omegas"] == c["omegas"]
     assert sd["wedges"][0]["points"] == c["wedges"][0]["points"]
     assert sd["melnikov"]["curve"] == c["melnikov"]["curve"]
     # ... and Python's ship diagram is the file's (the diagram command).
     py = json.loads(json.dumps(capsize.Ship.from_file(toml).diagram()))
-    pd = py["diagram"] if "diagram" in py else py
+    pd = py["diagram"]
     assert pd["wedges"][0]["points"] == c["wedges"][0]["points"]
 
 
