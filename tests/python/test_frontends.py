@@ -252,7 +252,12 @@ def test_python_keyword_defaults_are_the_specs():
         assert (k["forcing"], k["omega"]) == (d["unforced"]["forcing"], d["unforced"]["omega"]), f
     k = _defaults(roll.Model.seventh_order)
     assert (k["a1"], k["a2"]) == (d["seventh"]["a1"], d["seventh"]["a2"])
-    assert _defaults(roll.loci_two_parameter)["h_max"] == d["locus"]["h_max"]
+    # h_max is computed from TwoParameterSpec's Default (pyo3 shows `...`);
+    # the stub's "Defaults" line gives the value.
+    from test_frontends_loci import ROLL_STUBS, stub_defaults
+
+    assert _defaults(roll.loci_two_parameter)["h_max"] is Ellipsis
+    assert stub_defaults(ROLL_STUBS, "loci_two_parameter")["h_max"] == d["locus"]["h_max"]
     # The CLI's clap defaults are the spec's by construction (default_value_t
     # = ModelSpec::default().…); its help shows them.
     r = subprocess.run([EXE, "roll", "simulate", "--help"], capture_output=True, text=True, check=True)

@@ -50,8 +50,11 @@ def plain(x):
 
 
 def stub_defaults(path, qualname):
-    """The literal defaults of `qualname` (function or Class.method) in a
-    .pyi stub, by name."""
+    """The defaults of `qualname` (function or Class.method) in a .pyi stub,
+    by name: the signature's literals, and for each left at `...` (pyo3
+    shows a default computed from a spec as `...`, so the stub must too,
+    for stubtest) the value its docstring's "Defaults (…): k=v, …" line
+    lists. Every `...` must be listed."""
     tree = ast.parse(path.read_text())
     parts = qualname.split(".")
     body = tree.body
@@ -66,6 +69,16 @@ def stub_defaults(path, qualname):
     for arg, d in zip(a.kwonlyargs, a.kw_defaults):
         if d is not None:
             out[arg.arg] = ast.literal_eval(d)
+    doc = ast.get_docstring(f) or ""
+    listed = {}
+    if "Defaults (" in doc:
+        line = " ".join(doc.split("Defaults (", 1)[1].split()).split("): ", 1)[1].rstrip(".")
+        call = ast.parse("f(" + line + ")").body[0].value
+        listed = {kw.arg: ast.literal_eval(kw.value) for kw in call.keywords}
+    for k, v in out.items():
+        if v is Ellipsis:
+            assert k in listed, (qualname, k)
+            out[k] = listed[k]
     return out
 
 
@@ -121,9 +134,9 @@ def test_python_and_stub_defaults_are_the_specs(stub, name, f, want):
     s = stub_defaults(stub, name)
     r = runtime_defaults(f)
     for k, v in want.items():
-        # The binding's signature and the stub show the literal value (for
-        # help() and IDEs): both must be the spec's.
-        assert r[k] == v and type(r[k]) is type(v), (name, k, r[k], v)
+        # The binding computes the default from the spec (pyo3 shows
+        # `...`); the stub gives its value (for IDEs and help), the spec's.
+        assert r[k] is Ellipsis, (name, k, r[k])
         assert s[k] == v and type(s[k]) is type(v), (name, k, s[k], v)
 
 

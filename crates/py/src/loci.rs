@@ -1,9 +1,7 @@
 //! Python bindings: capsize thresholds — Melnikov, harmonic balance, the
 //! steady-state wedge (fold and flip/symmetry-breaking loci). Each function
-//! spells a request of [`capsize::spec::loci`] and calls its `run()`; the
-//! keyword defaults are the literal values of the spec's `Default`, so that
-//! signatures and stubs show them (tests/python/test_frontends_loci.py
-//! holds each to the spec).
+//! spells a request of [`capsize::spec::loci`] (its keywords' defaults are
+//! the spec's `Default`) and calls its `run()`.
 
 use crate::convert::to_py;
 use crate::errors::capsize_err;
@@ -77,10 +75,10 @@ fn melnikov_criteria<'py>(
 #[pyfunction]
 #[pyo3(signature = (
     model,
-    harmonics = 1,
-    omega_min = 0.4,
-    omega_max = 1.5,
-    max_amplitude = 1.2,
+    harmonics = HbSpec::default().harmonics,
+    omega_min = HbSpec::default().omega_min,
+    omega_max = HbSpec::default().omega_max,
+    max_amplitude = HbSpec::default().max_amplitude,
 ))]
 fn hb_response<'py>(
     py: Python<'py>,
@@ -130,9 +128,9 @@ fn hb_response<'py>(
 #[pyo3(signature = (
     model,
     omegas,
-    method = "hb",
-    f_max = 0.6,
-    max_amplitude = 1.2,
+    method = capsize::spec::loci::DEFAULT_WEDGE_METHOD,
+    f_max = WedgeSpec::default().f_max,
+    max_amplitude = WedgeSpec::default().max_amplitude,
     phi_v_deg = None,
 ))]
 fn loci<'py>(
@@ -215,12 +213,12 @@ fn loci<'py>(
 #[pyo3(signature = (
     model,
     seeds,
-    method = "hb",
-    omega_min = 0.5,
-    omega_max = 1.3,
-    f_max = 0.6,
-    max_amplitude = 1.2,
-    h_max = 0.02,
+    method = capsize::spec::loci::DEFAULT_WEDGE_METHOD,
+    omega_min = TwoParameterSpec::default().omega_min,
+    omega_max = TwoParameterSpec::default().omega_max,
+    f_max = WedgeSpec::default().f_max,
+    max_amplitude = WedgeSpec::default().max_amplitude,
+    h_max = TwoParameterSpec::default().h_max,
     phi_v_deg = None,
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -281,10 +279,10 @@ fn loci_two_parameter<'py>(
 #[pyfunction]
 #[pyo3(signature = (
     model,
-    x0_max = 0.99,
-    n = 200,
-    omega_lo = 0.2,
-    omega_hi = 2.0,
+    x0_max = OneHarmonicSpec::default().x0_max,
+    n = OneHarmonicSpec::default().n,
+    omega_lo = OneHarmonicSpec::default().omega_lo,
+    omega_hi = OneHarmonicSpec::default().omega_hi,
 ))]
 fn one_harmonic_loci<'py>(
     py: Python<'py>,

@@ -46,20 +46,30 @@ class Hull:
         """A hull from vertices (N×3, m) and triangles (M×3, counter-clockwise from outside):
         numpy arrays of any integer or floating dtype, or nested sequences."""
     @staticmethod
-    def box(L: float, B: float, D: float, nx: int = 4, ny: int = 4, nz: int = 4) -> "Hull":
-        """A box L × B × D (m); keel at z = 0, midships at x = 0."""
+    def box(L: float, B: float, D: float, nx: int = ..., ny: int = ..., nz: int = ...) -> "Hull":
+        """A box L × B × D (m); keel at z = 0, midships at x = 0.
+
+        Defaults (capsize::hydro::builtin::BOX_PANELS): nx=4, ny=4, nz=4."""
     @staticmethod
-    def pontoon(L: float, B_aft: float, B_fwd: float, H: float, nx: int = 8, ny: int = 8, nz: int = 4) -> "Hull":
-        """A pontoon with a trapezoidal plan (m)."""
+    def pontoon(L: float, B_aft: float, B_fwd: float, H: float, nx: int = ..., ny: int = ..., nz: int = ...) -> "Hull":
+        """A pontoon with a trapezoidal plan (m).
+
+        Defaults (capsize::hydro::builtin::PONTOON_PANELS): nx=8, ny=8, nz=4."""
     @staticmethod
-    def wigley(L: float, B: float, T: float, D: float, nx: int = 80, nz_below: int = 16, nz_above: int = 4) -> "Hull":
-        """The Wigley hull, wall-sided above the waterline T up to the deck D (m)."""
+    def wigley(L: float, B: float, T: float, D: float, nx: int = ..., nz_below: int = ..., nz_above: int = ...) -> "Hull":
+        """The Wigley hull, wall-sided above the waterline T up to the deck D (m).
+
+        Defaults (capsize::hydro::builtin::WIGLEY_PANELS): nx=80, nz_below=16, nz_above=4."""
     @staticmethod
-    def horizontal_cylinder(R: float, L: float, n: int = 64, nx: int = 1) -> "Hull":
-        """A horizontal circular cylinder, axis along x at z = R (m)."""
+    def horizontal_cylinder(R: float, L: float, n: int = ..., nx: int = ...) -> "Hull":
+        """A horizontal circular cylinder, axis along x at z = R (m).
+
+        Defaults (capsize::hydro::builtin::CYLINDER_PANELS_AROUND, _ALONG): n=64, nx=1."""
     @staticmethod
-    def vertical_cylinder(R: float, H: float, n: int = 64, nz: int = 1) -> "Hull":
-        """A vertical circular cylinder (m)."""
+    def vertical_cylinder(R: float, H: float, n: int = ..., nz: int = ...) -> "Hull":
+        """A vertical circular cylinder (m).
+
+        Defaults (capsize::hydro::builtin::CYLINDER_PANELS_AROUND, _ALONG): n=64, nz=1."""
     def with_lost_buoyancy(self, compartments: Sequence[tuple["Hull", float]]) -> "Hull":
         """This hull damaged: each (compartment, permeability μ) loses μ of its buoyancy."""
     @property
@@ -78,37 +88,53 @@ class Hull:
     @property
     def bounds(self) -> npt.NDArray[np.float64]:
         """[[xmin, ymin, zmin], [xmax, ymax, zmax]] (m)."""
-    def hydrostatics(self, draft: Optional[float] = None, heel: float = 0.0, trim: float = 0.0, kg: Optional[float] = None, rho: float = 1.025, *, draft_aft: Optional[float] = None, draft_fwd: Optional[float] = None, perpendiculars: Optional[tuple[float, float]] = None, stations: Optional[int] = None) -> dict[str, Any]:
+    def hydrostatics(self, draft: Optional[float] = None, heel: float = ..., trim: float = ..., kg: Optional[float] = None, rho: float = ..., *, draft_aft: Optional[float] = None, draft_fwd: Optional[float] = None, perpendiculars: Optional[tuple[float, float]] = None, stations: Optional[int] = None) -> dict[str, Any]:
         """Hydrostatics at z = draft + x·tan(trim) + y·tan(heel), or loaded by the draughts
         draft_aft, draft_fwd (m above the hull's lowest point) at the perpendiculars (x, m; by
         default the hull's ends), the trim following from them; keys as in the CLI's JSON, with
         form (c_b, c_m, c_p, c_wp on L_WL, B_WL and the depth T), stiffness (the 3×3 heave, roll,
         pitch matrix in kN/m, kN, kN·m/rad, when kg is given) and the sectional_area_curve
         (x_m, area_m2) at `stations` stations over the waterline's length (default 21, the
-        CLI's `--stations` default)."""
-    def equilibrium(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, rho: float = 1.025) -> dict[str, Any]:
+        CLI's `--stations` default).
+
+        Defaults (capsize::spec::HydrostaticsSpec): heel=0.0, trim=0.0, rho=1.025."""
+    def equilibrium(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., tcg: float = ..., rho: float = ...) -> dict[str, Any]:
         """Free-floating equilibrium: draft_m, heel_deg, trim_deg, stable, hydrostatics, condition
         ("upright", "heeled", "loll", "inverted" or "unstable"), alternatives (the other stable
-        equilibria found) and note (which one is returned and why)."""
-    def upright(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, rho: float = 1.025) -> dict[str, Any]:
-        """Hydrostatics at the upright waterplane (heel 0, trim balanced); gmt_m is GM0 = KM - KG."""
-    def criteria(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, axis: str = "fixed", flooding_angle: Optional[float] = None, rho: float = 1.025) -> dict[str, Any]:
+        equilibria found) and note (which one is returned and why).
+
+        Defaults (capsize::spec::HullSpec, capsize::ShipLoading): lcg=0.0, tcg=0.0, rho=1.025."""
+    def upright(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., tcg: float = ..., rho: float = ...) -> dict[str, Any]:
+        """Hydrostatics at the upright waterplane (heel 0, trim balanced); gmt_m is GM0 = KM - KG.
+
+        Defaults (capsize::spec::HullSpec, capsize::ShipLoading): lcg=0.0, tcg=0.0, rho=1.025."""
+    def criteria(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., axis: str = ..., flooding_angle: Optional[float] = None, rho: float = ...) -> dict[str, Any]:
         """The IMO 2008 IS Code general criteria on the GZ curve from upright, GM0 taken upright:
-        criteria, pass, gm0_m, angle_of_loll_deg, heel_deg, gz_m."""
-    def roll_table(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, axis: str = "fixed", rho: float = 1.025) -> dict[str, Any]:
+        criteria, pass, gm0_m, angle_of_loll_deg, heel_deg, gz_m.
+
+        Defaults (capsize::spec::CriteriaSpec, HullSpec, capsize::ShipLoading): lcg=0.0, axis="fixed", rho=1.025."""
+    def roll_table(self, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., axis: str = ..., rho: float = ...) -> dict[str, Any]:
         """GZ every degree over 0-180 deg from the upright equilibrium (trim held, or free about "x", "y", "z"):
         heel_deg, gz_m (numpy arrays), gm_m (GM_T upright), slope_gm_m (the curve's own slope at 0), phi_v_deg,
         gm_mismatch (a sentence when the two differ by over 1%, else None), axis, equilibrium.
-        ValueError unless the loading floats upright and stable."""
-    def gz_curve(self, heels: Sequence[float], *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, trim: float = 0.0, rho: float = 1.025) -> "GzCurve":
-        """The fixed-trim GZ curve over increasing heels (deg)."""
-    def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: Optional[float] = None, azimuth: float = 0.0, solver: str = "newton", rho: float = 1.025) -> "FreeTrimCurve":
+        ValueError unless the loading floats upright and stable.
+
+        Defaults (capsize::spec::HullSpec, capsize::ShipLoading; the trim held): lcg=0.0, axis="fixed", rho=1.025."""
+    def gz_curve(self, heels: Sequence[float], *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., tcg: float = ..., trim: float = ..., rho: float = ...) -> "GzCurve":
+        """The fixed-trim GZ curve over increasing heels (deg).
+
+        Defaults (capsize::spec::HullSpec, capsize::ShipLoading; level keel): lcg=0.0, tcg=0.0, trim=0.0, rho=1.025."""
+    def gz_free_trim(self, heels: Sequence[float], *, kg: float, axis: str = ..., volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., tcg: float = ..., initial_trim: Optional[float] = None, azimuth: float = ..., solver: str = ..., rho: float = ...) -> "FreeTrimCurve":
         """The GZ curve balanced about axis "fixed", "x", "y" or "z"; NaN where unbalanced.
         initial_trim defaults to the trim of the upright waterplane (heel 0, trim balanced);
-        a given one must be within ±45 deg (else ValueError), as for the CLI's --initial-trim."""
-    def azimuth_scan(self, heel: float, *, kg: float, axis: str = "z", volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, tcg: float = 0.0, initial_trim: Optional[float] = None, azimuth: float = 0.0, steps: int = 360, rho: float = 1.025) -> dict[str, Any]:
+        a given one must be within ±45 deg (else ValueError), as for the CLI's --initial-trim.
+
+        Defaults (capsize::spec::GzSpec, HullSpec, capsize::ShipLoading; about z'): axis="z", lcg=0.0, tcg=0.0, azimuth=0.0, solver="newton", rho=1.025."""
+    def azimuth_scan(self, heel: float, *, kg: float, axis: str = ..., volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., tcg: float = ..., initial_trim: Optional[float] = None, azimuth: float = ..., steps: int = ..., rho: float = ...) -> dict[str, Any]:
         """l_e, GZ and l_d (numpy arrays) against the trim or twist at one heel, with the classified roots.
-        initial_trim as for gz_free_trim."""
+        initial_trim as for gz_free_trim.
+
+        Defaults (capsize::spec::ScanSpec, HullSpec, capsize::ShipLoading): axis="z", lcg=0.0, tcg=0.0, azimuth=0.0, steps=360, rho=1.025."""
     def kn(self, volumes: Sequence[float], heels: Sequence[float]) -> npt.NDArray[np.float64]:
         """KN (m) at level keel, one row per volume (m³), one column per heel (deg)."""
 

@@ -257,44 +257,52 @@ def melnikov_criteria(model: Model, omega1: float, omega2: float, phi_v_deg: _Op
     """Criterion 1 (omega_f, f_min, omega_ak, ak_min) and criterion 2 (area_S = int Ak_min dOmega)."""
 
 def hb_response(
-    model: Model, harmonics: int = 1, omega_min: float = 0.4, omega_max: float = 1.5, max_amplitude: float = 1.2
+    model: Model, harmonics: int = ..., omega_min: float = ..., omega_max: float = ..., max_amplitude: float = ...
 ) -> _Dict[str, _Any]:
     """Harmonic-balance response curve at the model's F: omega, amplitude (max |x|), half_range, mean,
-    stable (list of bool), events (list of (kind, omega, amplitude))."""
+    stable (list of bool), events (list of (kind, omega, amplitude)).
+
+    Defaults (capsize::spec::HbSpec): harmonics=1, omega_min=0.4, omega_max=1.5, max_amplitude=1.2."""
 
 def loci(
     model: Model,
     omegas: _Sequence[float],
-    method: str = "hb",
-    f_max: float = 0.6,
-    max_amplitude: float = 1.2,
+    method: str = ...,
+    f_max: float = ...,
+    max_amplitude: float = ...,
     phi_v_deg: _Optional[float] = None,
 ) -> _Dict[str, _Any]:
     """Steady-state wedge by method 'hb', 'hb-N' or 'shooting': omega, F_fold, F_instability, F (boundary),
-    Ak, instability ('flip' or 'pitchfork'), lowest (dict omega_f, f0, omega_ak, ak0, or None). NaN = none."""
+    Ak, instability ('flip' or 'pitchfork'), lowest (dict omega_f, f0, omega_ak, ak0, or None). NaN = none.
+
+    Defaults (capsize::spec::WedgeSpec): method="hb", f_max=0.6, max_amplitude=1.2."""
 
 def loci_two_parameter(
     model: Model,
     seeds: _Sequence[float],
-    method: str = "hb",
-    omega_min: float = 0.5,
-    omega_max: float = 1.3,
-    f_max: float = 0.6,
-    max_amplitude: float = 1.2,
-    h_max: float = 0.02,
+    method: str = ...,
+    omega_min: float = ...,
+    omega_max: float = ...,
+    f_max: float = ...,
+    max_amplitude: float = ...,
+    h_max: float = ...,
     phi_v_deg: _Optional[float] = None,
 ) -> _Dict[str, _Any]:
     """Fold and flip/pitchfork loci continued in (Omega, F) by the extended system (r = 0 and the test
     function = 0, pseudo-arclength in Omega), seeded by the one-parameter events at the Omega in `seeds`
     (method 'hb', 'hb-N' or 'shooting'). Returns loci (a list of dicts: kind 'fold' | 'flip' | 'pitchfork',
     omega, F, amplitude numpy arrays) and lowest (dict omega, F, Ak, amplitude: the wedge's lowest point on
-    the loci, or None). Raises ValueError on bad input."""
+    the loci, or None). Raises ValueError on bad input.
+
+    Defaults (capsize::spec::TwoParameterSpec): method="hb", omega_min=0.5, omega_max=1.3, f_max=0.6, max_amplitude=1.2, h_max=0.02."""
 
 def one_harmonic_loci(
-    model: Model, x0_max: float = 0.99, n: int = 200, omega_lo: float = 0.2, omega_hi: float = 2.0
+    model: Model, x0_max: float = ..., n: int = ..., omega_lo: float = ..., omega_hi: float = ...
 ) -> _Dict[str, _Any]:
     """Paper's one-harmonic loci for a symmetric polynomial model: fold_low, fold_high, symmetry_breaking
-    (each a dict of x0, omega, F arrays) and M_coefficients (M(x0) = sum m_j x0^j)."""
+    (each a dict of x0, omega, F arrays) and M_coefficients (M(x0) = sum m_j x0^j).
+
+    Defaults (capsize::spec::OneHarmonicSpec): x0_max=0.99, n=200, omega_lo=0.2, omega_hi=2.0."""
 # ---- end of capsize thresholds ----
 
 

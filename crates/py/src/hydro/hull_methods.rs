@@ -4,18 +4,13 @@ use super::*;
 use crate::convert::to_py;
 use crate::errors::{capsize_err, hydro_err};
 use capsize::ShipLoading;
+use capsize::spec::stability::{FREE_TRIM_AXIS, HELD_AXIS, axis_key, solver_key};
 use capsize::spec::{CriteriaSpec, GzSpec, HydrostaticsSpec, KnSpec, ScanSpec};
 use capsize_hydro::builtin;
 use capsize_hydro::mesh::RawMesh;
 use numpy::{PyArray1, PyArray2};
 use pyo3::types::{PyTuple, PyType};
 
-// The keyword defaults below are the literal values of the requests'
-// `Default` (HullSpec's ρ, HydrostaticsSpec, GzSpec, ScanSpec,
-// CriteriaSpec, ShipLoading's LCG/TCG, the builtin generators' panels), so
-// that signatures and the stubs show them (pyo3 shows a computed default
-// as `...`, which stubtest refuses against the stubs' values);
-// tests/python/test_frontends_loci.py holds each to the spec.
 #[pymethods]
 impl PyHull {
     /// Reads a hull from an STL (binary or ASCII) or OBJ file: coordinates
@@ -101,9 +96,9 @@ impl PyHull {
     #[staticmethod]
     #[pyo3(name = "box", signature = (
         L, B, D,
-        nx = 4,
-        ny = 4,
-        nz = 4,
+        nx = builtin::BOX_PANELS[0],
+        ny = builtin::BOX_PANELS[1],
+        nz = builtin::BOX_PANELS[2],
     ))]
     #[allow(non_snake_case)]
     fn box_(L: f64, B: f64, D: f64, nx: usize, ny: usize, nz: usize) -> PyResult<Self> {
@@ -114,9 +109,9 @@ impl PyHull {
     #[staticmethod]
     #[pyo3(signature = (
         L, B_aft, B_fwd, H,
-        nx = 8,
-        ny = 8,
-        nz = 4,
+        nx = builtin::PONTOON_PANELS[0],
+        ny = builtin::PONTOON_PANELS[1],
+        nz = builtin::PONTOON_PANELS[2],
     ))]
     #[allow(non_snake_case)]
     fn pontoon(
@@ -135,9 +130,9 @@ impl PyHull {
     #[staticmethod]
     #[pyo3(signature = (
         L, B, T, D,
-        nx = 80,
-        nz_below = 16,
-        nz_above = 4,
+        nx = builtin::WIGLEY_PANELS[0],
+        nz_below = builtin::WIGLEY_PANELS[1],
+        nz_above = builtin::WIGLEY_PANELS[2],
     ))]
     #[allow(non_snake_case)]
     fn wigley(
@@ -156,8 +151,8 @@ impl PyHull {
     #[staticmethod]
     #[pyo3(signature = (
         R, L,
-        n = 64,
-        nx = 1,
+        n = builtin::CYLINDER_PANELS_AROUND,
+        nx = builtin::CYLINDER_PANELS_ALONG,
     ))]
     #[allow(non_snake_case)]
     fn horizontal_cylinder(R: f64, L: f64, n: usize, nx: usize) -> PyResult<Self> {
@@ -168,8 +163,8 @@ impl PyHull {
     #[staticmethod]
     #[pyo3(signature = (
         R, H,
-        n = 64,
-        nz = 1,
+        n = builtin::CYLINDER_PANELS_AROUND,
+        nz = builtin::CYLINDER_PANELS_ALONG,
     ))]
     #[allow(non_snake_case)]
     fn vertical_cylinder(R: f64, H: f64, n: usize, nz: usize) -> PyResult<Self> {
@@ -236,10 +231,10 @@ impl PyHull {
     /// [`capsize_hydro::form::DEFAULT_STATIONS`], as the CLI's `--stations`).
     #[pyo3(signature = (
         draft = None,
-        heel = 0.0,
-        trim = 0.0,
+        heel = HydrostaticsSpec::default().heel_deg,
+        trim = HydrostaticsSpec::default().trim_deg,
         kg = None,
-        rho = 1.025,
+        rho = HydrostaticsSpec::default().rho,
         *,
         draft_aft = None,
         draft_fwd = None,
@@ -284,7 +279,7 @@ impl PyHull {
     }
 
     /// The free-floating equilibrium for a volume (m³) or displacement (t) and G, as a dict.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, tcg=ShipLoading::DEFAULT_TCG_M, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn equilibrium<'py>(
         &self,
@@ -308,7 +303,7 @@ impl PyHull {
     /// `"x"`, `"y"`, `"z"`, as a dict: heel_deg and gz_m (numpy arrays),
     /// gm_m (GM_T there), axis and equilibrium. ValueError unless the loading
     /// floats upright and stable.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, axis=axis_key(HELD_AXIS), rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn roll_table<'py>(
         &self,
@@ -336,7 +331,7 @@ impl PyHull {
 
     /// The fixed-trim GZ curve over `heels` (deg, increasing) for a volume (m³) or
     /// displacement (t) and G; `trim` (deg) is held fixed (0 = level keel).
-    #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, trim=0.0, rho=1.025))]
+    #[pyo3(signature = (heels, *, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, tcg=ShipLoading::DEFAULT_TCG_M, trim=HydrostaticsSpec::default().trim_deg, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn gz_curve(
         &self,
@@ -364,15 +359,15 @@ impl PyHull {
     /// Unbalanced points have NaN in the arrays and False in `balanced`.
     #[pyo3(signature = (
         heels, *, kg,
-        axis = "z",
+        axis = axis_key(FREE_TRIM_AXIS),
         volume = None,
         displacement = None,
-        lcg = 0.0,
-        tcg = 0.0,
+        lcg = ShipLoading::DEFAULT_LCG_M,
+        tcg = ShipLoading::DEFAULT_TCG_M,
         initial_trim = None,
-        azimuth = 0.0,
-        solver = "newton",
-        rho = 1.025,
+        azimuth = GzSpec::default().azimuth_deg,
+        solver = solver_key(GzSpec::default().solver),
+        rho = HullSpec::default().rho,
     ))]
     #[allow(clippy::too_many_arguments)]
     fn gz_free_trim(
@@ -409,15 +404,15 @@ impl PyHull {
     /// of numpy arrays plus `roots` (a list of dicts).
     #[pyo3(signature = (
         heel, *, kg,
-        axis = "z",
+        axis = axis_key(ScanSpec::default().axis),
         volume = None,
         displacement = None,
-        lcg = 0.0,
-        tcg = 0.0,
+        lcg = ShipLoading::DEFAULT_LCG_M,
+        tcg = ShipLoading::DEFAULT_TCG_M,
         initial_trim = None,
-        azimuth = 0.0,
-        steps = 360,
-        rho = 1.025,
+        azimuth = ScanSpec::default().azimuth_deg,
+        steps = ScanSpec::default().steps,
+        rho = HullSpec::default().rho,
     ))]
     #[allow(clippy::too_many_arguments)]
     fn azimuth_scan<'py>(
@@ -458,7 +453,7 @@ impl PyHull {
 
     /// GM0 and the rest of the hydrostatics at the upright waterplane of a
     /// loading (heel 0, trim balanced), as a dict: GM_T there is KM − KG.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, tcg=0.0, rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, tcg=ShipLoading::DEFAULT_TCG_M, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn upright<'py>(
         &self,
@@ -480,7 +475,7 @@ impl PyHull {
     /// The IMO 2008 IS Code general criteria for a loading, judged on the
     /// GZ curve from the upright waterplane with GM0 taken upright; a dict
     /// with `criteria`, `pass`, `gm0_m`, `angle_of_loll_deg`, the curve.
-    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", flooding_angle=None, rho=1.025))]
+    #[pyo3(signature = (*, kg, volume=None, displacement=None, lcg=ShipLoading::DEFAULT_LCG_M, axis=axis_key(CriteriaSpec::default().axis), flooding_angle=None, rho=HullSpec::default().rho))]
     #[allow(clippy::too_many_arguments)]
     fn criteria<'py>(
         &self,
