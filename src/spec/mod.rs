@@ -18,6 +18,10 @@
 //!   the safe basins and their integrity sweeps;
 //! - [`read_pairs`]: tables of two numbers a row;
 //! - [`booklet`]: the booklet's request and the ship's weather particulars.
+//! - [`loci`]: the capsize thresholds on a roll model (Melnikov, the
+//!   response curve, the wedge, the diagram, the two-parameter and
+//!   one-harmonic loci); [`design`]: the design study; [`stability`]: the
+//!   hull commands (hydrostatics, GZ, scan, KN, criteria).
 
 pub mod basin;
 pub mod booklet;
@@ -43,3 +47,11 @@ pub use waves::WavesSpec;
 // The roll runs and the basins.
 pub use basin::{BasinSpec, IntegrityMapSpec, IntegritySpec};
 pub use run::{FloquetSpec, PoincareSpec, RunSpec, SimulateSpec, SweepSpec};
+
+// The loci, design and hull-command requests (issue #19, specloci).
+pub mod design;
+pub mod loci;
+pub mod stability;
+pub use design::DesignSpec;
+pub use loci::{HbSpec, LociSpec, MelnikovSpec, OneHarmonicSpec, TwoParameterSpec, WedgeSpec};
+pub use stability::{CriteriaSpec, GzSpec, HydrostaticsSpec, KnSpec, ScanSpec};
