@@ -18,6 +18,7 @@ pub mod integrity;
 pub mod map;
 pub mod optimum;
 pub mod options;
+pub mod request;
 pub mod ship;
 pub mod slices;
 pub mod study;
@@ -35,6 +36,7 @@ pub use options::{
     Constraint, DesignCriterion, DesignOptions, DesignScores, IMO_CHECK_GRID, check_imo, feasible,
     imo_edge,
 };
+pub use request::DesignSpec;
 pub use ship::{SHIP_MARGIN, ShipOnMap, design_with_ship};
 pub use slices::{DEFAULT_SLICE_GRID, DesignSlices, Slice, SliceParameter, design_slices};
 pub use study::{Design, design, design_with};

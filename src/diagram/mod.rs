@@ -79,16 +79,18 @@ pub struct DiagramOptions {
     pub disagreement_tolerance: f64,
 }
 
+/// The default methods of the diagram's wedges, comma-separated as the
+/// CLI's `--method` takes them: the one-harmonic balance, seven harmonics
+/// and shooting.
+pub const DEFAULT_METHODS: &str = "hb,hb-7,shooting";
+
 impl Default for DiagramOptions {
     fn default() -> Self {
         Self {
             omega_min: 0.5,
             omega_max: 1.3,
             points: 81,
-            methods: crate::spec::loci::DEFAULT_METHODS
-                .split(',')
-                .map(String::from)
-                .collect(),
+            methods: DEFAULT_METHODS.split(',').map(String::from).collect(),
             f_max: 0.6,
             max_amplitude: 1.2,
             two_parameter: false,

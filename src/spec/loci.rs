@@ -25,10 +25,7 @@ use capsize_roll::separatrix::SeparatrixKind;
 use capsize_roll::wedge::{LowestPoint, ResponseMethod, Wedge, WedgeOptions, wedge};
 use serde::{Deserialize, Serialize};
 
-/// The default methods of the diagram's wedges, comma-separated as the
-/// CLI's `--method` takes them: the one-harmonic balance, seven harmonics
-/// and shooting.
-pub const DEFAULT_METHODS: &str = "hb,hb-7,shooting";
+pub use crate::diagram::DEFAULT_METHODS;
 
 /// The capsize diagram of a model (`capsize loci`, the ship file's
 /// `[diagram]`): the Melnikov curve and the wedge by each method over an Ω

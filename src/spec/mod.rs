@@ -20,7 +20,7 @@
 //! - [`booklet`]: the booklet's request and the ship's weather particulars.
 //! - [`loci`]: the capsize thresholds on a roll model (Melnikov, the
 //!   response curve, the wedge, the diagram, the two-parameter and
-//!   one-harmonic loci); [`design`]: the design study; [`stability`]: the
+//!   one-harmonic loci); [`stability`]: the
 //!   hull commands (hydrostatics, GZ, scan, KN, criteria).
 
 pub mod basin;
@@ -48,10 +48,10 @@ pub use waves::WavesSpec;
 pub use basin::{BasinSpec, IntegrityMapSpec, IntegritySpec};
 pub use run::{FloquetSpec, PoincareSpec, RunSpec, SimulateSpec, SweepSpec};
 
-// The loci, design and hull-command requests (issue #19, specloci).
-pub mod design;
+// The loci and hull-command requests (issue #19, specloci). The design
+// study's request is `crate::design::DesignSpec`, beside the study it runs
+// (the design module reads ship files, which read these specs).
 pub mod loci;
 pub mod stability;
-pub use design::DesignSpec;
 pub use loci::{HbSpec, LociSpec, MelnikovSpec, OneHarmonicSpec, TwoParameterSpec, WedgeSpec};
 pub use stability::{CriteriaSpec, GzSpec, HydrostaticsSpec, KnSpec, ScanSpec};

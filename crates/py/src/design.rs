@@ -16,8 +16,8 @@
 use crate::convert::to_py;
 use crate::errors::capsize_err;
 use crate::sweep_units::on_pool;
+use capsize::design::DesignSpec;
 use capsize::design::{Constraint, DesignMap, DesignOptions, DesignScores, admissible as adm};
-use capsize::spec::DesignSpec;
 use capsize_roll::sweep_store::SweepStore;
 use numpy::PyArray1;
 use numpy::prelude::*;

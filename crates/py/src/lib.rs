@@ -74,7 +74,7 @@ fn specloci_defaults(mut v: serde_json::Value) -> serde_json::Value {
         "wedge": s::WedgeSpec::default(),
         "two_parameter": s::TwoParameterSpec::default(),
         "one_harmonic": s::OneHarmonicSpec::default(),
-        "design": s::DesignSpec::default(),
+        "design": capsize::design::DesignSpec::default(),
         "hydrostatics": s::HydrostaticsSpec::default(),
         "gz": s::GzSpec::default(),
         "scan": s::ScanSpec::default(),

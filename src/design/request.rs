@@ -5,8 +5,8 @@
 //! integrity criterion, slices in ζ and φ_v, a family of Wigley hulls and
 //! a ship placed on the maps.
 
-use crate::design::integrity::{IntegrityOmegas, IntegrityOptions};
-use crate::design::{
+use super::integrity::{IntegrityOmegas, IntegrityOptions};
+use super::{
     Constraint, DEFAULT_SLICE_GRID, Design, DesignOptions, DesignSlices, HullFamily,
     HullFamilyOptions, ShipOnMap, band::OmegaBand, design_slices, design_with, design_with_ship,
     hull_family,
