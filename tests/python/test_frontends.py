@@ -227,36 +227,45 @@ def test_errors_are_capsize_classes():
         roll.Model.escape(zeta=-1.0)
 
 
-def _defaults(f):
+def _defaults(f, stub, name):
+    """The keyword defaults of `f` as the stub gives them (its "Defaults"
+    line for those pyo3 shows as `...`, computed from the specs), the stub
+    naming the same keywords as the runtime signature."""
     import inspect
 
-    return {k: p.default for k, p in inspect.signature(f).parameters.items() if p.default is not inspect.Parameter.empty}
+    from stubs import stub_defaults
+
+    runtime = {k: p.default for k, p in inspect.signature(f).parameters.items()
+               if p.default is not inspect.Parameter.empty}
+    listed = stub_defaults(stub, name)
+    assert set(listed) == set(runtime), name
+    return listed
 
 
 def test_python_keyword_defaults_are_the_specs():
+    from stubs import ROLL_STUBS, STUBS, stub_defaults
+
     d = capsize._capsize._spec_defaults()
     hull, model = d["hull"], d["model"]
-    for f in (capsize.Hull.from_file, capsize.Hull.from_spec):
-        k = _defaults(f)
+    for f, name in ((capsize.Hull.from_file, "Hull.from_file"), (capsize.Hull.from_spec, "Hull.from_spec")):
+        k = _defaults(f, STUBS, name)
         assert (k["scale"], k["units"], k["close_deck"], k["mirror"], k["weld_tol"]) == (
             hull["scale"], hull["units"], hull["close_deck"], hull["mirror"], hull["weld_tol"])
-    for f in (capsize.Ship, roll.Model.from_hull):
-        assert _defaults(f)["rho"] == hull["rho"]
+    assert _defaults(capsize.Ship, STUBS, "Ship.__new__")["rho"] == hull["rho"]
+    assert _defaults(roll.Model.from_hull, ROLL_STUBS, "Model.from_hull")["rho"] == hull["rho"]
+    k = _defaults(capsize.Ship.model, STUBS, "Ship.model")
+    assert (k["forcing"], k["omega"]) == (d["unforced"]["forcing"], d["unforced"]["omega"])
     damping = ("zeta", "bias", "d2", "d3")
-    esc = _defaults(roll.Model.escape)
+    esc = _defaults(roll.Model.escape, ROLL_STUBS, "Model.escape")
     assert all(esc[k] == model[k] for k in damping + ("forcing", "omega", "psi0_deg"))
-    for f in (roll.Model, roll.Model.cubic, roll.Model.seventh_order, roll.Model.polynomial,
-              roll.Model.from_gz, roll.Model.from_hull):
-        k = _defaults(f)
+    for f, name in ((roll.Model, "Model.__new__"), (roll.Model.cubic, "Model.cubic"),
+                    (roll.Model.seventh_order, "Model.seventh_order"), (roll.Model.polynomial, "Model.polynomial"),
+                    (roll.Model.from_gz, "Model.from_gz"), (roll.Model.from_hull, "Model.from_hull")):
+        k = _defaults(f, ROLL_STUBS, name)
         assert all(k[x] == model[x] for x in damping + ("psi0_deg",)), f
         assert (k["forcing"], k["omega"]) == (d["unforced"]["forcing"], d["unforced"]["omega"]), f
-    k = _defaults(roll.Model.seventh_order)
+    k = _defaults(roll.Model.seventh_order, ROLL_STUBS, "Model.seventh_order")
     assert (k["a1"], k["a2"]) == (d["seventh"]["a1"], d["seventh"]["a2"])
-    # h_max is computed from TwoParameterSpec's Default (pyo3 shows `...`);
-    # the stub's "Defaults" line gives the value.
-    from test_frontends_loci import ROLL_STUBS, stub_defaults
-
-    assert _defaults(roll.loci_two_parameter)["h_max"] is Ellipsis
     assert stub_defaults(ROLL_STUBS, "loci_two_parameter")["h_max"] == d["locus"]["h_max"]
     # The CLI's clap defaults are the spec's by construction (default_value_t
     # = ModelSpec::default().…); its help shows them.

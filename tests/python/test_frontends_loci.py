@@ -6,12 +6,10 @@ TwoParameterSpec, DesignSpec, HydrostaticsSpec, GzSpec, ScanSpec, KnSpec,
 CriteriaSpec) and call the same run(). Also: the Python keywords', the
 stubs' and the CLI help's defaults are the specs'."""
 
-import ast
 import inspect
 import json
 import math
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,8 +20,7 @@ from capsize import roll
 from cli_fixtures import EXE, ROOT, SMALL_WIGLEY
 
 BOX = "box:L=40,B=10,D=6"
-STUBS = Path(capsize.__file__).with_name("__init__.pyi")
-ROLL_STUBS = Path(capsize.__file__).with_name("roll.pyi")
+from stubs import ROLL_STUBS, STUBS, stub_defaults
 
 
 def cli(*args):
@@ -47,39 +44,6 @@ def plain(x):
 
 
 # ---- the defaults: spec, Python runtime, stubs, CLI help -------------------
-
-
-def stub_defaults(path, qualname):
-    """The defaults of `qualname` (function or Class.method) in a .pyi stub,
-    by name: the signature's literals, and for each left at `...` (pyo3
-    shows a default computed from a spec as `...`, so the stub must too,
-    for stubtest) the value its docstring's "Defaults (…): k=v, …" line
-    lists. Every `...` must be listed."""
-    tree = ast.parse(path.read_text())
-    parts = qualname.split(".")
-    body = tree.body
-    for name in parts[:-1]:
-        body = next(n for n in body if isinstance(n, ast.ClassDef) and n.name == name).body
-    f = next(n for n in body if isinstance(n, ast.FunctionDef) and n.name == parts[-1])
-    a = f.args
-    pos = a.posonlyargs + a.args
-    out = {}
-    for arg, d in zip(pos[len(pos) - len(a.defaults):], a.defaults):
-        out[arg.arg] = ast.literal_eval(d)
-    for arg, d in zip(a.kwonlyargs, a.kw_defaults):
-        if d is not None:
-            out[arg.arg] = ast.literal_eval(d)
-    doc = ast.get_docstring(f) or ""
-    listed = {}
-    if "Defaults (" in doc:
-        line = " ".join(doc.split("Defaults (", 1)[1].split()).split("): ", 1)[1].rstrip(".")
-        call = ast.parse("f(" + line + ")").body[0].value
-        listed = {kw.arg: ast.literal_eval(kw.value) for kw in call.keywords}
-    for k, v in out.items():
-        if v is Ellipsis:
-            assert k in listed, (qualname, k)
-            out[k] = listed[k]
-    return out
 
 
 def runtime_defaults(f):

@@ -6,12 +6,10 @@ SimulateSpec, PoincareSpec, FloquetSpec, SweepSpec, BasinSpec, IntegritySpec
 and IntegrityMapSpec) and call the same run(). And the defaults of the
 Python keywords, of the stubs and of the CLI's --help are the specs'."""
 
-import ast
 import csv
 import inspect
 import json
 import subprocess
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,7 +17,8 @@ import pytest
 import capsize
 from capsize import roll
 
-from cli_fixtures import EXE, ROOT
+from cli_fixtures import EXE
+from stubs import ROLL_STUBS, stub_defaults
 
 BOX = "box:L=40,B=10,D=6"
 #: A small, quick grid for the basin commands (CLI options, Python keywords).
@@ -262,41 +261,6 @@ def test_integrity_map_agrees_bitwise(tmp_path):
 # ---- the defaults ----------------------------------------------------------
 
 
-def _stub_defaults():
-    """The defaults the stubs (roll.pyi) give, by function name (methods as
-    "Model.name"): the literal ones of the signature, and those its
-    docstring's "Defaults (capsize::spec::…): k=v, …" line lists for the
-    parameters the signature leaves at `...` (pyo3 shows the spec's
-    computed defaults as `...`, so the stubs must too for stubtest). Every
-    `...` must be listed."""
-    tree = ast.parse((ROOT / "crates/py/python/capsize/roll.pyi").read_text())
-    out = {}
-
-    def visit(body, prefix):
-        for node in body:
-            if isinstance(node, ast.ClassDef):
-                visit(node.body, node.name + ".")
-            elif isinstance(node, ast.FunctionDef):
-                a = node.args
-                pos = a.posonlyargs + a.args
-                d = dict(zip([x.arg for x in pos[len(pos) - len(a.defaults):]], a.defaults))
-                d.update({x.arg: v for x, v in zip(a.kwonlyargs, a.kw_defaults) if v is not None})
-                lits = {k: ast.literal_eval(v) for k, v in d.items()}
-                doc = ast.get_docstring(node) or ""
-                if "Defaults (capsize::spec::" in doc:
-                    line = " ".join(doc.split("Defaults (capsize::spec::", 1)[1].split())
-                    call = ast.parse("f(" + line.split("): ", 1)[1].rstrip(".") + ")").body[0].value
-                    listed = {kw.arg: ast.literal_eval(kw.value) for kw in call.keywords}
-                    for k, v in lits.items():
-                        if v is Ellipsis:
-                            assert k in listed, (prefix + node.name, k)
-                            lits[k] = listed[k]
-                out[prefix + node.name] = lits
-
-    visit(tree.body, "")
-    return out
-
-
 def _as_python(v):
     return tuple(v) if isinstance(v, list) else v
 
@@ -306,7 +270,8 @@ MINE = ("Model.simulate", "Model.poincare", "Model.floquet", "Model.sweep", "bas
 
 
 def test_the_stubs_defaults_are_the_specs():
-    d, stubs = defaults(), _stub_defaults()
+    d = defaults()
+    stubs = {name: stub_defaults(ROLL_STUBS, name) for name in MINE}
     for name in MINE:
         assert Ellipsis not in stubs[name].values(), name
     run = d["simulate"]["run"]

@@ -167,7 +167,7 @@ def test_signatures_show_the_real_defaults():
     # rho comes from capsize::spec (HullSpec's Default), which pyo3's
     # signature shows as `...`; the stubs give the real value in their
     # "Defaults (...)" line (test_frontends_loci.py holds every one to the spec).
-    from test_frontends_loci import STUBS, stub_defaults
+    from stubs import STUBS, stub_defaults
 
     rho = capsize._capsize._spec_defaults()["hull"]["rho"]
     assert rho == 1.025

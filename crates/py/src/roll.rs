@@ -92,7 +92,7 @@ fn points_array<'py>(py: Python<'py>, pts: &[[f64; 2]]) -> PyResult<Bound<'py, P
 #[pymethods]
 impl PyModel {
     #[new]
-    #[pyo3(signature = (coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (coeffs, zeta=ModelSpec::default().zeta, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA, psi0_deg=ModelSpec::default().psi0_deg, bias=ModelSpec::default().bias, d2=ModelSpec::default().d2, d3=ModelSpec::default().d3))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         coeffs: Vec<f64>,
@@ -118,7 +118,7 @@ impl PyModel {
 
     /// The escape equation R(x) = x − x².
     #[staticmethod]
-    #[pyo3(signature = (zeta=0.05, forcing=0.06, omega=0.85, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (zeta=ModelSpec::default().zeta, forcing=ModelSpec::default().forcing, omega=ModelSpec::default().omega, psi0_deg=ModelSpec::default().psi0_deg, bias=ModelSpec::default().bias, d2=ModelSpec::default().d2, d3=ModelSpec::default().d3))]
     #[allow(clippy::too_many_arguments)]
     fn escape(
         zeta: f64,
@@ -143,7 +143,7 @@ impl PyModel {
 
     /// The symmetric cubic R(x) = x − x³.
     #[staticmethod]
-    #[pyo3(signature = (zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (zeta=ModelSpec::default().zeta, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA, psi0_deg=ModelSpec::default().psi0_deg, bias=ModelSpec::default().bias, d2=ModelSpec::default().d2, d3=ModelSpec::default().d3))]
     #[allow(clippy::too_many_arguments)]
     fn cubic(
         zeta: f64,
@@ -168,7 +168,7 @@ impl PyModel {
 
     /// The seventh-order family of [SCT] x + a1x³ − a2x⁵ + (−1−a1+a2)x⁷.
     #[staticmethod]
-    #[pyo3(signature = (a1=1.5, a2=1.0, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (a1=capsize::spec::model::DEFAULT_A1, a2=capsize::spec::model::DEFAULT_A2, zeta=ModelSpec::default().zeta, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA, psi0_deg=ModelSpec::default().psi0_deg, bias=ModelSpec::default().bias, d2=ModelSpec::default().d2, d3=ModelSpec::default().d3))]
     #[allow(clippy::too_many_arguments)]
     fn seventh_order(
         a1: f64,
@@ -195,7 +195,7 @@ impl PyModel {
 
     /// A general polynomial R(x) = Σ coeffs[k]·x^k.
     #[staticmethod]
-    #[pyo3(signature = (coeffs, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (coeffs, zeta=ModelSpec::default().zeta, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA, psi0_deg=ModelSpec::default().psi0_deg, bias=ModelSpec::default().bias, d2=ModelSpec::default().d2, d3=ModelSpec::default().d3))]
     #[allow(clippy::too_many_arguments)]
     fn polynomial(
         coeffs: Vec<f64>,
@@ -214,7 +214,7 @@ impl PyModel {
     /// interpolated by the C2 cubic spline and scaled as
     /// R(x) = GZ(x·φ_v)/(GM·φ_v).
     #[staticmethod]
-    #[pyo3(signature = (heel_deg, gz_m, gm, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (heel_deg, gz_m, gm, zeta=ModelSpec::default().zeta, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA, psi0_deg=ModelSpec::default().psi0_deg, bias=ModelSpec::default().bias, d2=ModelSpec::default().d2, d3=ModelSpec::default().d3))]
     #[allow(clippy::too_many_arguments)]
     fn from_gz(
         heel_deg: Vec<f64>,
@@ -250,7 +250,7 @@ impl PyModel {
     /// `"x"`, `"y"` or `"z"`, scaled by GM_T there. The loading must float
     /// upright and stable, and the hull be symmetric about its centreplane.
     #[staticmethod]
-    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, axis="fixed", rho=1.025, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0))]
+    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=capsize::ShipLoading::DEFAULT_LCG_M, axis="fixed", rho=capsize::spec::HullSpec::default().rho, zeta=ModelSpec::default().zeta, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA, psi0_deg=ModelSpec::default().psi0_deg, bias=ModelSpec::default().bias, d2=ModelSpec::default().d2, d3=ModelSpec::default().d3))]
     #[allow(clippy::too_many_arguments)]
     fn from_hull(
         py: Python<'_>,

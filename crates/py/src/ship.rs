@@ -171,7 +171,7 @@ impl PyShip {
 #[pymethods]
 impl PyShip {
     #[new]
-    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=0.0, rho=1.025, inertia=None, damping=None))]
+    #[pyo3(signature = (hull, *, kg, volume=None, displacement=None, lcg=capsize::ShipLoading::DEFAULT_LCG_M, rho=capsize::spec::HullSpec::default().rho, inertia=None, damping=None))]
     #[allow(clippy::too_many_arguments)]
     fn py_new(
         hull: PyRef<'_, PyHull>,
@@ -371,7 +371,7 @@ impl PyShip {
 
     /// The scaled roll model of the ship (its damping from the ship's), with
     /// forcing F at Ω, on the curve about `axis` (default as for `restoring`).
-    #[pyo3(signature = (axis=None, forcing=0.0, omega=1.0))]
+    #[pyo3(signature = (axis=None, forcing=capsize::spec::model::UNFORCED_FORCING, omega=capsize::spec::model::UNFORCED_OMEGA))]
     fn model(
         &self,
         py: Python<'_>,

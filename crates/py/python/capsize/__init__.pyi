@@ -31,16 +31,20 @@ class Hull:
     """A closed, consistently oriented triangle-mesh hull in ship axes (m). Picklable."""
 
     @staticmethod
-    def from_file(path: str | os.PathLike[str], *, scale: float = 1.0, units: str = "m", close_deck: bool = False, mirror: bool = False, weld_tol: Optional[float] = None) -> "Hull":
+    def from_file(path: str | os.PathLike[str], *, scale: float = ..., units: str = "m", close_deck: bool = False, mirror: bool = False, weld_tol: Optional[float] = None) -> "Hull":
         """Read an STL (binary or ASCII) or OBJ file; raises OSError or ValueError.
 
         Coordinates in `units` ("mm", "cm", "m", "in", "ft") times `scale`; `mirror`
         completes a half hull open on y = 0; `close_deck` caps planar open loops (a deck,
         a transom); `weld_tol` (m) welds closer vertices (default 1e-9 of the extent).
-        What was done is in `notes`."""
+        What was done is in `notes`.
+
+        Defaults (capsize::spec::HullSpec): scale=1.0."""
     @staticmethod
-    def from_spec(spec: str, *, scale: float = 1.0, units: str = "m", close_deck: bool = False, mirror: bool = False, weld_tol: Optional[float] = None) -> "Hull":
-        """A built-in hull such as "box:L=10,B=10,D=10", or a file path, with the options of from_file."""
+    def from_spec(spec: str, *, scale: float = ..., units: str = "m", close_deck: bool = False, mirror: bool = False, weld_tol: Optional[float] = None) -> "Hull":
+        """A built-in hull such as "box:L=10,B=10,D=10", or a file path, with the options of from_file.
+
+        Defaults (capsize::spec::HullSpec): scale=1.0."""
     @staticmethod
     def from_arrays(vertices: npt.ArrayLike, triangles: npt.ArrayLike) -> "Hull":
         """A hull from vertices (N×3, m) and triangles (M×3, counter-clockwise from outside):
@@ -146,9 +150,11 @@ class Ship:
     {"kind": "gyradius_added", "kxx_m": k, "added_t_m2": dI} or {"kind": "period", "t_phi_s": T}.
     damping: {"kind": "zeta", "zeta": z, "d2": 0.0, "d3": 0.0}.
     """
-    def __new__(cls, hull: Hull, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = 0.0, rho: float = 1.025, inertia: Optional[dict[str, Any]] = None, damping: Optional[dict[str, Any]] = None) -> "Ship":
+    def __new__(cls, hull: Hull, *, kg: float, volume: Optional[float] = None, displacement: Optional[float] = None, lcg: float = ..., rho: float = ..., inertia: Optional[dict[str, Any]] = None, damping: Optional[dict[str, Any]] = None) -> "Ship":
         """rho's default is the hull spec's (sea water; tests/python/test_frontends.py checks
-        it). Dict values may be numpy numbers; a bad value raises InputError naming its key."""
+        it). Dict values may be numpy numbers; a bad value raises InputError naming its key.
+
+        Defaults (capsize::spec::HullSpec, capsize::ShipLoading): lcg=0.0, rho=1.025."""
     @staticmethod
     def from_file(path: str, condition: str | None = None) -> "Ship":
         """A ship from its TOML description file (as for `capsize diagram`): in its
@@ -214,8 +220,10 @@ class Ship:
 
         `axis` ("fixed", "x", "y", "z") defaults, here and in model, natural_period, diagram and
         warnings, to the ship file's [roll] axis, else "fixed". Computed once per axis."""
-    def model(self, axis: Optional[str] = None, forcing: float = 0.0, omega: float = 1.0) -> roll.Model:
-        """The scaled roll model R(x) = GZ(φ_v x)/(GM φ_v) with the ship's damping."""
+    def model(self, axis: Optional[str] = None, forcing: float = ..., omega: float = ...) -> roll.Model:
+        """The scaled roll model R(x) = GZ(φ_v x)/(GM φ_v) with the ship's damping.
+
+        Defaults (capsize::spec::model, unforced): forcing=0.0, omega=1.0."""
     def natural_period(self, axis: Optional[str] = None) -> float:
         """The natural roll period T_φ (s)."""
     def diagram(self, axis: Optional[str] = None, options: Optional[dict[str, Any]] = None, r: Optional[float] = None) -> dict[str, Any]:

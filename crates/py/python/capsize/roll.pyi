@@ -168,42 +168,58 @@ class Model:
     equation forced at F = 0.06, Omega = 0.85; the other families unforced, F = 0, Omega = 1).
     Bad input raises ``capsize.InputError`` (a ValueError).
     """
-    def __new__(cls, coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
-                psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model: ...
+    def __new__(cls, coeffs: _Sequence[float], zeta: float = ..., forcing: float = ..., omega: float = ...,
+                psi0_deg: float = ..., bias: float = ..., d2: float = ..., d3: float = ...) -> Model:
+        """A polynomial model R(x) = coeffs[0] x + coeffs[1] x^2 + ...
+
+        Defaults (capsize::spec::ModelSpec; unforced): zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0."""
     @staticmethod
-    def escape(zeta: float = 0.05, forcing: float = 0.06, omega: float = 0.85, psi0_deg: float = 0.0,
-               bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
-        """The escape equation R(x) = x - x^2 (hilltop at x = 1)."""
+    def escape(zeta: float = ..., forcing: float = ..., omega: float = ..., psi0_deg: float = ...,
+               bias: float = ..., d2: float = ..., d3: float = ...) -> Model:
+        """The escape equation R(x) = x - x^2 (hilltop at x = 1).
+
+        Defaults (capsize::spec::ModelSpec): zeta=0.05, forcing=0.06, omega=0.85, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0."""
     @staticmethod
-    def cubic(zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0, psi0_deg: float = 0.0,
-              bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
-        """The symmetric cubic R(x) = x - x^3 (saddles at +-1)."""
+    def cubic(zeta: float = ..., forcing: float = ..., omega: float = ..., psi0_deg: float = ...,
+              bias: float = ..., d2: float = ..., d3: float = ...) -> Model:
+        """The symmetric cubic R(x) = x - x^3 (saddles at +-1).
+
+        Defaults (capsize::spec::ModelSpec; unforced): zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0."""
     @staticmethod
-    def seventh_order(a1: float = 1.5, a2: float = 1.0, zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
-                      psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
-        """R(x) = x + a1 x^3 - a2 x^5 + (-1 - a1 + a2) x^7 (saddles at +-1)."""
+    def seventh_order(a1: float = ..., a2: float = ..., zeta: float = ..., forcing: float = ..., omega: float = ...,
+                      psi0_deg: float = ..., bias: float = ..., d2: float = ..., d3: float = ...) -> Model:
+        """R(x) = x + a1 x^3 - a2 x^5 + (-1 - a1 + a2) x^7 (saddles at +-1).
+
+        Defaults (capsize::spec::ModelSpec; unforced): a1=1.5, a2=1.0, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0."""
     @staticmethod
-    def polynomial(coeffs: _Sequence[float], zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
-                   psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model: ...
+    def polynomial(coeffs: _Sequence[float], zeta: float = ..., forcing: float = ..., omega: float = ...,
+                   psi0_deg: float = ..., bias: float = ..., d2: float = ..., d3: float = ...) -> Model:
+        """R(x) = coeffs[0] x + coeffs[1] x^2 + ...
+
+        Defaults (capsize::spec::ModelSpec; unforced): zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0."""
     @staticmethod
-    def from_gz(heel_deg: _Sequence[float], gz_m: _Sequence[float], gm: float, zeta: float = 0.05,
-                forcing: float = 0.0, omega: float = 1.0, psi0_deg: float = 0.0, bias: float = 0.0,
-                d2: float = 0.0, d3: float = 0.0) -> Model:
+    def from_gz(heel_deg: _Sequence[float], gz_m: _Sequence[float], gm: float, zeta: float = ...,
+                forcing: float = ..., omega: float = ..., psi0_deg: float = ..., bias: float = ...,
+                d2: float = ..., d3: float = ...) -> Model:
         """A tabulated GZ curve (heel in degrees, GZ in m, given for heel >= 0 and
         extended as an odd function), interpolated by the C2 cubic spline and
         scaled as R(x) = GZ(x phi_v)/(GM phi_v). A table that starts at 0 with
         even steps must have its slope at 0 within 25% of `gm` (else ValueError),
-        as for the CLI's ``--model gz``."""
+        as for the CLI's ``--model gz``.
+
+        Defaults (capsize::spec::ModelSpec; unforced): zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0."""
     @staticmethod
     def from_hull(hull: "_Hull", *, kg: float, volume: _Optional[float] = None,
-                  displacement: _Optional[float] = None, lcg: float = 0.0, axis: str = "fixed",
-                  rho: float = 1.025, zeta: float = 0.05, forcing: float = 0.0, omega: float = 1.0,
-                  psi0_deg: float = 0.0, bias: float = 0.0, d2: float = 0.0, d3: float = 0.0) -> Model:
+                  displacement: _Optional[float] = None, lcg: float = ..., axis: str = "fixed",
+                  rho: float = ..., zeta: float = ..., forcing: float = ..., omega: float = ...,
+                  psi0_deg: float = ..., bias: float = ..., d2: float = ..., d3: float = ...) -> Model:
         """The roll model of a hull at a loading (kg in m, volume in m³ or
         displacement in t): its GZ curve every degree over 0-180 deg from the
         equilibrium trim, held (axis="fixed") or free about "x", "y" or "z",
         scaled by GM_T there. Raises ValueError unless the loading floats
-        upright and stable."""
+        upright and stable.
+
+        Defaults (capsize::spec::ModelSpec, HullSpec, capsize::ShipLoading; unforced): lcg=0.0, rho=1.025, zeta=0.05, forcing=0.0, omega=1.0, psi0_deg=0.0, bias=0.0, d2=0.0, d3=0.0."""
     @property
     def zeta(self) -> float: ...
     @property

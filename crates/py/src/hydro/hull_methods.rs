@@ -20,7 +20,7 @@ impl PyHull {
     /// closer than `weld_tol` (m) welded (default 1e-9 of the extent).
     /// What was done is in `notes`.
     #[staticmethod]
-    #[pyo3(signature = (path, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
+    #[pyo3(signature = (path, *, scale=capsize::spec::HullSpec::default().scale, units="m", close_deck=false, mirror=false, weld_tol=None))]
     fn from_file(
         path: std::path::PathBuf,
         scale: f64,
@@ -45,7 +45,7 @@ impl PyHull {
     /// A built-in hull from a spec such as "box:L=10,B=10,D=10", or a file
     /// path, with the options of `from_file`.
     #[staticmethod]
-    #[pyo3(signature = (spec, *, scale=1.0, units="m", close_deck=false, mirror=false, weld_tol=None))]
+    #[pyo3(signature = (spec, *, scale=capsize::spec::HullSpec::default().scale, units="m", close_deck=false, mirror=false, weld_tol=None))]
     fn from_spec(
         spec: &str,
         scale: f64,
