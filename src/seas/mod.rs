@@ -30,7 +30,7 @@ use capsize_roll::seas::split_time::{self, SplitTimeOptions};
 use capsize_roll::seas::stats::{linear_gain_squared, rice_rate};
 use capsize_roll::seas::synthesis::RecordPlan;
 use capsize_roll::seas::{
-    ForcingSpectrum, MonteCarloOptions, RateEstimate, Realisation, RealisationOptions,
+    Amplitudes, ForcingSpectrum, MonteCarloOptions, RateEstimate, Realisation, RealisationOptions,
     SampledRecord, Synthesis,
 };
 use serde::{Deserialize, Serialize};
@@ -130,6 +130,9 @@ pub struct CellSettings {
     /// How the realisations' excitation is evaluated (phasors or FFT
     /// records).
     pub synthesis: Synthesis,
+    /// How the component amplitudes are drawn (deterministic, or Rayleigh
+    /// for an exactly Gaussian excitation).
+    pub amplitudes: Amplitudes,
 }
 
 fn p_within(rate_per_h: f64, t_h: f64) -> f64 {
@@ -146,6 +149,7 @@ fn realisation_options(forcing: &ForcingSpectrum, s: &CellSettings) -> Result<Re
     let band = forcing.default_band()?;
     let mut ro = RealisationOptions::new(s.components, band)?;
     ro.seed = s.seed;
+    ro.amplitudes = s.amplitudes;
     Ok(ro)
 }
 

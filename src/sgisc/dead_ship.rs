@@ -34,8 +34,10 @@ use capsize_hydro::weather::{
     S_TABLE_CIRC1200, WeatherReport, interpolate, theta1_formula_deg, weather_criterion_exact,
 };
 
+pub mod direct;
 pub mod level2;
 
+pub use direct::{DirectCell, DirectPlan};
 pub use level2::{CellResult, cells};
 
 /// The wave steepness table of Level 1: (T s, s), as taken (see the
@@ -181,15 +183,35 @@ pub fn weather_case(ctx: &Context) -> Result<std::result::Result<WeatherCase, St
     }))
 }
 
-/// Both levels of the dead ship condition for the condition of `ctx`.
+/// Both levels of the dead ship condition for the condition of `ctx`, and
+/// the direct assessment beside them ([`direct`]) unless it is turned off
+/// or Level 2 was not assessed.
 pub fn assess(ctx: &Context) -> Result<ModeResult> {
+    let (mut m, plan) = assess_planned(ctx)?;
+    if let Ok(p) = &plan {
+        m.direct = Some(direct::run(p)?);
+    }
+    Ok(m)
+}
+
+/// Both levels with the direct assessment still to run: its plan, or why
+/// there is none (then [`assess`]'s `direct` is `None`).
+pub fn assess_planned(
+    ctx: &Context,
+) -> Result<(ModeResult, std::result::Result<DirectPlan, String>)> {
     let case = weather_case(ctx)?;
-    Ok(ModeResult {
-        mode: FailureMode::DeadShip,
-        level1: level1(ctx, &case)?,
-        level2: level2::level2(ctx, &case)?,
-        direct: None,
-    })
+    let level1 = level1(ctx, &case)?;
+    let (level2, data) = level2::level2_with_data(ctx, &case)?;
+    let plan = direct::plan(ctx, &case, &level1, &level2, data.as_ref())?;
+    Ok((
+        ModeResult {
+            mode: FailureMode::DeadShip,
+            level1,
+            level2,
+            direct: None,
+        },
+        plan,
+    ))
 }
 
 fn l1_sources(l: LevelResult) -> LevelResult {

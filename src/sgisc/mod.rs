@@ -492,13 +492,33 @@ pub fn assess_level(ctx: &Context, mode: FailureMode, level: Level) -> Result<Le
     }
 }
 
-/// Every mode at both levels for one condition.
+/// Every mode at both levels for one condition, with the direct
+/// assessments.
 pub fn assess(ctx: &Context) -> Result<SgiscPage> {
+    let (mut page, plan) = assess_planned(ctx)?;
+    if let Some(p) = plan {
+        dead_ship::direct::fill(&mut page, &p, &dead_ship::direct::run_cells(&p)?)?;
+    }
+    Ok(page)
+}
+
+/// [`assess`] with dead ship's direct assessment still to run: the page
+/// (its `direct` none) and the plan, if any ([`dead_ship::direct`]: its
+/// cells are run apart, e.g. on Dask, then [`dead_ship::direct::fill`]).
+pub fn assess_planned(ctx: &Context) -> Result<(SgiscPage, Option<dead_ship::DirectPlan>)> {
+    let mut plan = None;
     let modes = FailureMode::ALL
         .iter()
-        .map(|&m| assess_mode(ctx, m))
+        .map(|&m| match m {
+            FailureMode::DeadShip => {
+                let (r, p) = dead_ship::assess_planned(ctx)?;
+                plan = p.ok();
+                Ok(r)
+            }
+            _ => assess_mode(ctx, m),
+        })
         .collect::<Result<Vec<_>>>()?;
-    Ok(SgiscPage {
+    let page = SgiscPage {
         condition: ctx
             .condition
             .clone()
@@ -507,5 +527,6 @@ pub fn assess(ctx: &Context) -> Result<SgiscPage> {
         scatter: ctx.scatter.name.clone(),
         scatter_caveat: ctx.scatter.caveat.clone(),
         modes,
-    })
+    };
+    Ok((page, plan))
 }

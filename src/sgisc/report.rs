@@ -2,6 +2,7 @@
 //! condition's page (each computed on its own: one that cannot be assessed
 //! says why, the others are unaffected) and the limiting KG curves.
 
+use super::dead_ship::{DirectCell, DirectPlan};
 use super::inputs::{LIMITING_POINTS, LIMITING_TOLERANCE_M};
 use super::{Context, SgiscLimiting, SgiscPage, limiting};
 use crate::error::Result;
@@ -97,6 +98,54 @@ pub fn assess_condition(file: &ShipFile, base: &Path, name: Option<&str>) -> Sgi
             page: None,
             error: Some(e.to_string()),
         },
+    }
+}
+
+/// [`assess_condition`] with dead ship's direct assessment still to run:
+/// the entry (its dead ship `direct` none) and the plan, if any, whose
+/// cells ([`super::dead_ship::direct::run_cell`]) a front end runs apart
+/// and puts back with [`finish_condition_value`].
+pub fn condition_parts(
+    file: &ShipFile,
+    base: &Path,
+    name: Option<&str>,
+) -> (SgiscCondition, Option<DirectPlan>) {
+    let parts = Context::new(file, base, name).and_then(|c| super::assess_planned(&c));
+    let name = name.map_or_else(|| file.name.clone(), str::to_owned);
+    match parts {
+        Ok((p, plan)) => (
+            SgiscCondition {
+                name,
+                page: Some(p),
+                error: None,
+            },
+            plan,
+        ),
+        Err(e) => (
+            SgiscCondition {
+                name,
+                page: None,
+                error: Some(e.to_string()),
+            },
+            None,
+        ),
+    }
+}
+
+/// The entry of [`condition_parts`], serialised (`condition`), with the
+/// direct assessment of `plan` and its `cells` (in the plan's order) put
+/// in: the value of [`assess_condition`]'s entry, to the bit.
+pub fn finish_condition_value(
+    condition: &mut serde_json::Value,
+    plan: &DirectPlan,
+    cells: &[DirectCell],
+) -> Result<()> {
+    match condition.get_mut("page") {
+        Some(page) if !page.is_null() => super::dead_ship::direct::fill_value(page, plan, cells),
+        _ => Err(crate::error::CapsizeError::InvalidParameter {
+            name: "sgisc condition",
+            reason: "it has no page to put the direct assessment in".into(),
+        }),
     }
 }
 

@@ -13,6 +13,8 @@
 //! resistance = [[0.0, 0.0], [4.0, 60.0], [8.0, 280.0]]   # calm-water R (kN) at u (m/s)
 //! propeller = { diameter_m = 4.5, kt = [0.35, -0.30, -0.05], thrust_deduction = 0.2,
 //!               wake_fraction = 0.25 }
+//! direct_dead_ship = { cells = 10, hours = 300.0, seed = 1 }   # dead ship's direct
+//!                                  # assessment (cells = 0: not run)
 //! ```
 //!
 //! Each mode reports which of these it needed and lacked ("not assessed"),
@@ -118,6 +120,104 @@ pub struct SgiscSection {
     /// The limiting KG's tolerance (m), default [`LIMITING_TOLERANCE_M`].
     #[serde(default)]
     pub limiting_tolerance_m: Option<f64>,
+    /// The size of dead ship's direct assessment (Monte Carlo and
+    /// split-time per sea state); default [`DirectDeadShip::default`]'s.
+    #[serde(default)]
+    pub direct_dead_ship: Option<DirectDeadShip>,
+}
+
+/// `direct_dead_ship = { … }`: how much of the scatter table dead ship's
+/// direct assessment simulates, and how long (every field optional).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DirectDeadShip {
+    /// At most this many sea states are simulated (those carrying the most
+    /// of Level 2's C first); 0: the direct assessment is not run. Default
+    /// [`DIRECT_CELLS`].
+    #[serde(default)]
+    pub cells: Option<usize>,
+    /// The cells carrying this fraction of Level 2's C are simulated (at
+    /// most `cells` of them), in (0, 1]. Default [`DIRECT_COVERAGE`].
+    #[serde(default)]
+    pub coverage: Option<f64>,
+    /// Simulated hours per sea state (> 0). Default [`DIRECT_HOURS`].
+    #[serde(default)]
+    pub hours: Option<f64>,
+    /// The seed of the realisations. Default 1.
+    #[serde(default)]
+    pub seed: Option<u64>,
+    /// Wave components per realisation (≥ 1; synthesised by one FFT per
+    /// realisation, so many cost little). Default [`DIRECT_COMPONENTS`].
+    #[serde(default)]
+    pub components: Option<usize>,
+    /// RK4 steps per natural roll period (8 to 1000). Default 40.
+    #[serde(default)]
+    pub steps_per_period: Option<usize>,
+}
+
+/// The default most sea states of the direct assessment.
+pub const DIRECT_CELLS: usize = 10;
+/// The default share of Level 2's C the simulated cells carry.
+pub const DIRECT_COVERAGE: f64 = 0.99;
+/// The default simulated hours per sea state.
+pub const DIRECT_HOURS: f64 = 300.0;
+/// The default wave components per realisation.
+pub const DIRECT_COMPONENTS: usize = 2000;
+
+/// [`DirectDeadShip`] with its defaults filled in and checked.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DirectDeadShipSettings {
+    /// The most sea states simulated (0: none).
+    pub cells: usize,
+    /// The share of Level 2's C to cover.
+    pub coverage: f64,
+    /// Hours per sea state.
+    pub hours: f64,
+    /// The seed.
+    pub seed: u64,
+    /// Components per realisation.
+    pub components: usize,
+    /// RK4 steps per natural period.
+    pub steps_per_period: usize,
+}
+
+impl DirectDeadShip {
+    /// The settings with their defaults, each checked.
+    pub fn settings(&self) -> Result<DirectDeadShipSettings> {
+        let s = DirectDeadShipSettings {
+            cells: self.cells.unwrap_or(DIRECT_CELLS),
+            coverage: self.coverage.unwrap_or(DIRECT_COVERAGE),
+            hours: self.hours.unwrap_or(DIRECT_HOURS),
+            seed: self.seed.unwrap_or(1),
+            components: self.components.unwrap_or(DIRECT_COMPONENTS),
+            steps_per_period: self.steps_per_period.unwrap_or(40),
+        };
+        if !(s.coverage > 0.0 && s.coverage <= 1.0) {
+            return Err(bad(format!(
+                "direct_dead_ship.coverage must lie in (0, 1], got {}",
+                s.coverage
+            )));
+        }
+        if !(s.hours.is_finite() && s.hours > 0.0 && s.hours <= 1e7) {
+            return Err(bad(format!(
+                "direct_dead_ship.hours must be finite, > 0 and at most 1e7, got {}",
+                s.hours
+            )));
+        }
+        if s.components == 0 || s.components > 100_000 {
+            return Err(bad(format!(
+                "direct_dead_ship.components must be in 1..=100000, got {}",
+                s.components
+            )));
+        }
+        if !(8..=1000).contains(&s.steps_per_period) {
+            return Err(bad(format!(
+                "direct_dead_ship.steps_per_period must be in 8..=1000, got {}",
+                s.steps_per_period
+            )));
+        }
+        Ok(s)
+    }
 }
 
 /// The default number of displacements of the limiting KG curves.
@@ -148,6 +248,10 @@ impl SgiscSection {
         positive("draught_full_m", self.draught_full_m)?;
         positive("limiting_tolerance_m", self.limiting_tolerance_m)?;
         self.levels_of_limiting()?;
+        self.direct_dead_ship
+            .clone()
+            .unwrap_or_default()
+            .settings()?;
         for &m in self.limiting_displacements_t.iter().flatten() {
             positive("limiting_displacements_t", Some(m))?;
         }

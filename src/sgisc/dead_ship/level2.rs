@@ -84,15 +84,17 @@ pub struct CellResult {
     pub c_s: f64,
 }
 
-/// The GZ curve (rad, m) as the wind sees it, over both sides.
-struct Curve {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    m: Vec<f64>,
+/// The GZ curve (rad, m) as the wind sees it, over both sides: heels x,
+/// GZ y and the Hermite slopes m of its interpolant.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Curve {
+    pub(crate) x: Vec<f64>,
+    pub(crate) y: Vec<f64>,
+    pub(crate) m: Vec<f64>,
 }
 
 impl Curve {
-    fn new(heels_deg: &[f64], gz: &[f64]) -> Self {
+    pub(crate) fn new(heels_deg: &[f64], gz: &[f64]) -> Self {
         let (mut x, mut y): (Vec<f64>, Vec<f64>) = (
             heels_deg.iter().map(|h| h.to_radians()).collect(),
             gz.to_vec(),
@@ -178,6 +180,26 @@ pub fn cells_with_damping(
         String,
     >,
 > {
+    Ok(cells_with_grid(ctx, case)?.map(|(c, d, n, _)| (c, d, n)))
+}
+
+/// [`cells_with_damping`] with the frequency grid (r(ω) from the mesh) the
+/// spectra were sampled on, for the direct assessment beside Level 2.
+#[allow(clippy::type_complexity)]
+pub(crate) fn cells_with_grid(
+    ctx: &Context,
+    case: &WeatherCase,
+) -> Result<
+    std::result::Result<
+        (
+            Vec<CellResult>,
+            roll_spectrum::LinearDamping,
+            Option<String>,
+            Grid,
+        ),
+        String,
+    >,
+> {
     let p = &ctx.particulars;
     let t_phi = match roll_spectrum::roll_period(ctx) {
         Ok(t) => t,
@@ -193,7 +215,7 @@ pub fn cells_with_damping(
     let lw_per_u2 = case.page.wind.lw1_m * PRESSURE_PER_U2 / case.page.wind.pressure_pa;
     let theta_f = case.flooding_angle_deg.map(f64::to_radians);
     let gm = p.gm_m;
-    roll_spectrum::LinearDamping::with_fallback(ctx, |damping| {
+    let out = roll_spectrum::LinearDamping::with_fallback(ctx, |damping| {
         ctx.scatter
             .cells
             .par_iter()
@@ -204,7 +226,8 @@ pub fn cells_with_damping(
             })
             .collect::<Result<Vec<_>>>()
             .map(|v| v.into_iter().collect())
-    })
+    })?;
+    Ok(out.map(|(c, d, n)| (c, d, n, grid)))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -282,7 +305,12 @@ pub struct CapsizeAngles {
 /// `lw` (m) on the curve (see the module), GM (m), θf (rad, a magnitude
 /// on both sides); none when l_w never meets GZ (the wind alone capsizes
 /// the ship).
-fn capsize_angles(curve: &Curve, lw: f64, gm: f64, theta_f: Option<f64>) -> Option<CapsizeAngles> {
+pub(crate) fn capsize_angles(
+    curve: &Curve,
+    lw: f64,
+    gm: f64,
+    theta_f: Option<f64>,
+) -> Option<CapsizeAngles> {
     let f = |ph: f64| curve.gz(ph) - lw;
     let phi_s = if f(0.0) <= 0.0 {
         curve.first(&f, 0.0, curve.hi(), |v| v >= 0.0)
@@ -351,6 +379,22 @@ pub fn level2(
     ctx: &Context,
     case: &std::result::Result<WeatherCase, String>,
 ) -> Result<LevelResult> {
+    Ok(level2_with_data(ctx, case)?.0)
+}
+
+/// What Level 2 computed, for the direct assessment beside it: every cell,
+/// in the table's order, and the frequency grid of their spectra.
+#[derive(Debug, Clone)]
+pub(crate) struct Level2Data {
+    pub(crate) cells: Vec<CellResult>,
+    pub(crate) grid: Grid,
+}
+
+/// [`level2`] with its cells and grid when it was assessed.
+pub(crate) fn level2_with_data(
+    ctx: &Context,
+    case: &std::result::Result<WeatherCase, String>,
+) -> Result<(LevelResult, Option<Level2Data>)> {
     let na = |reason: String| {
         sources(LevelResult::not_assessed(
             Level::Two,
@@ -361,12 +405,14 @@ pub fn level2(
         ))
     };
     let case = match case {
-        Err(r) => return Ok(na(r.clone())),
+        Err(r) => return Ok((na(r.clone()), None)),
         Ok(c) => c,
     };
-    let (all, damping, damping_note) = match cells_with_damping(ctx, case)? {
-        Err(r) => return Ok(na(r)),
-        Ok((c, ..)) if c.is_empty() => return Ok(na("the scatter table has no cells".into())),
+    let (all, damping, damping_note, grid) = match cells_with_grid(ctx, case)? {
+        Err(r) => return Ok((na(r), None)),
+        Ok((c, ..)) if c.is_empty() => {
+            return Ok((na("the scatter table has no cells".into()), None));
+        }
         Ok(c) => c,
     };
     // Summed in the table's order, whatever the threads.
@@ -481,5 +527,5 @@ pub fn level2(
             }
         }
     }
-    Ok(sources(l))
+    Ok((sources(l), Some(Level2Data { cells: all, grid })))
 }

@@ -529,6 +529,7 @@ impl SeasSpec {
             methods: self.methods.clone(),
             sample: true,
             synthesis: self.synthesis,
+            amplitudes: capsize_roll::seas::Amplitudes::Deterministic,
         };
         let r_coef = SlopeCoefficient::constant(r)?;
         let mut jobs: Vec<(CellLabel, ForcingSpectrum)> = Vec::new();
