@@ -50,15 +50,12 @@ fn ship(extra: &str) -> String {
     )
 }
 
-#[test]
-fn linear_roll_capsize_rate_is_rice() {
-    // GZ = GM·φ to 60° (then down to 0 at 90°), capsize past ±30°, no
-    // wind, ζ = 0.5 (a broad response, so that capsizes do not cluster),
-    // a flat excitation S0 on [0.2, 3] rad/s. The roll is Gaussian with
-    // m_n = ∫ ω^n·ω0⁴·S0/((ω0² − ω²)² + (2ζω0ω)²) dω (Simpson here), and
-    // Rice's rate of leaving ±a is ν = (1/2π)·√(m2/m0)·2·exp(−a²/(2m0)).
+/// A linear roll with a large capsize angle: GZ = GM·φ to 60° (then down
+/// to 0 at 90°), GM = 1 m, ω0 = 0.8 rad/s, ζ = 0.5 (a broad response, so
+/// that crossings hardly cluster), no wind, a flat excitation S0 = 0.016
+/// rad²·s on [0.2, 3] rad/s; capsize past ±`a`; `hours` simulated.
+fn linear_plan(a: f64, hours: f64) -> DirectPlan {
     let (gm, omega0, zeta, s0) = (1.0, 0.8, 0.5, 1.6e-2);
-    let a = 30f64.to_radians();
     let heels: Vec<f64> = (-90..=90).map(|d| f64::from(d).to_radians()).collect();
     let gz: Vec<f64> = heels
         .iter()
@@ -69,11 +66,11 @@ fn linear_roll_capsize_rate_is_rice() {
         .collect();
     let slopes = capsize::hydro::gz::hermite_slopes(&heels, &gz);
     let omega: Vec<f64> = (0..=2800).map(|i| 0.2 + 0.001 * f64::from(i)).collect();
-    let plan = DirectPlan {
+    DirectPlan {
         settings: DirectDeadShipSettings {
             cells: 1,
             coverage: 1.0,
-            hours: 400.0,
+            hours,
             seed: 7,
             components: 2000,
             steps_per_period: 40,
@@ -110,7 +107,17 @@ fn linear_roll_capsize_rate_is_rice() {
         level1_pass: None,
         level2_index: Some(0.5),
         damping: "given".into(),
-    };
+    }
+}
+
+#[test]
+fn linear_roll_capsize_rate_is_rice() {
+    // The linear roll of `linear_plan`, capsize past ±30°. The roll is Gaussian with
+    // m_n = ∫ ω^n·ω0⁴·S0/((ω0² − ω²)² + (2ζω0ω)²) dω (Simpson here), and
+    // Rice's rate of leaving ±a is ν = (1/2π)·√(m2/m0)·2·exp(−a²/(2m0)).
+    let (omega0, zeta, s0): (f64, f64, f64) = (0.8, 0.5, 1.6e-2);
+    let a = 30f64.to_radians();
+    let plan = linear_plan(a, 400.0);
     let t0 = std::time::Instant::now();
     let c = direct::run_cell(&plan, 0).unwrap();
     eprintln!(
@@ -195,6 +202,59 @@ fn linear_roll_capsize_rate_is_rice() {
     let cs = c.c_s.unwrap();
     assert!((cs - (1.0 - (-c.rate_per_h.unwrap()).exp())).abs() < 1e-15);
     assert!(c.c_s_lower <= cs && cs <= c.c_s_upper);
+}
+
+/// Rice's rate of leaving ±a (per hour) of the roll of `linear_plan`, and
+/// a/σ (Simpson's rule on the closed-form gain).
+fn rice_both(a: f64) -> (f64, f64) {
+    let (omega0, zeta, s0): (f64, f64, f64) = (0.8, 0.5, 1.6e-2);
+    let h2 = |w: f64| {
+        omega0.powi(4) / ((omega0 * omega0 - w * w).powi(2) + (2.0 * zeta * omega0 * w).powi(2))
+    };
+    let m0 = simpson(|w| s0 * h2(w), 0.2, 3.0, 20_000);
+    let m2 = simpson(|w| w * w * s0 * h2(w), 0.2, 3.0, 20_000);
+    let nu0 = (m2 / m0).sqrt() / (2.0 * PI) * 3600.0;
+    (2.0 * nu0 * (-a * a / (2.0 * m0)).exp(), a / m0.sqrt())
+}
+
+#[test]
+fn rare_capsizes_go_to_split_time_near_rice() {
+    // Capsize past ±37° (a/σ ≈ 5): brute force sees a handful in 200 h,
+    // so split-time decides, both sides (the roll is symmetric). Rice's
+    // rate bounds the first-passage rate from above; the split-time
+    // interval must reach it and not lie below half of it.
+    let a = 37f64.to_radians();
+    let (rice, r) = rice_both(a);
+    assert!(r > 4.7 && r < 5.3, "{r}");
+    let plan = linear_plan(a, 200.0);
+    let t0 = std::time::Instant::now();
+    let c = direct::run_cell(&plan, 0).unwrap();
+    eprintln!(
+        "rare cell: brute force {} capsizes in {:.0} h; split-time {:?} [{}, {}] /h, Rice {rice}/h, {:.2} s; {:?} {:?}",
+        c.brute_force.capsizes,
+        c.brute_force.exposure_h,
+        c.rate_per_h,
+        c.lower_per_h,
+        c.upper_per_h,
+        t0.elapsed().as_secs_f64(),
+        c.split_time_error,
+        c.comparison
+    );
+    assert!(c.brute_force.capsizes < direct::MIN_EVENTS);
+    assert_eq!(c.method, SeasMethod::SplitTime, "{:?}", c.split_time_error);
+    let st = c.split_time.as_ref().unwrap();
+    assert!(st.both_sides);
+    assert_eq!(c.rate_per_h, Some(st.rate_per_h));
+    assert!(
+        c.lower_per_h <= rice && c.upper_per_h >= 0.5 * rice,
+        "Rice {rice} against [{}, {}]",
+        c.lower_per_h,
+        c.upper_per_h
+    );
+    // Its estimate within the factor 3 of issue 21's split-time bench.
+    let ratio = st.rate_per_h / rice;
+    assert!(ratio > 1.0 / 3.0 && ratio < 3.0, "{ratio}");
+    assert!(!c.comparison.is_empty());
 }
 
 #[test]

@@ -75,7 +75,9 @@ def sgisc(path, condition=None):
     Beside the nested results, numpy arrays over (condition, mode, level),
     the modes in the order of ``capsize.SGISC_MODES`` and the levels 1, 2:
     ``index``, ``standard`` and ``margin`` (float, NaN where not assessed),
-    ``passed`` and ``assessed`` (bool). With ``condition`` only that loading
+    ``passed`` and ``assessed`` (bool); and over (condition, mode)
+    ``direct_index`` (the direct assessment's index: C_direct for dead ship,
+    NaN where there is none). With ``condition`` only that loading
     condition is assessed (and no limiting curves are computed). Raises
     ValueError on a bad file or input (a scatter table whose cells do not
     sum to its stated total, a negative speed).
@@ -95,12 +97,15 @@ def _sgisc_arrays(r):
     margin = np.full(shape, np.nan)
     passed = np.zeros(shape, dtype=bool)
     assessed = np.zeros(shape, dtype=bool)
+    direct = np.full(shape[:2], np.nan)
     for i, c in enumerate(r["conditions"]):
         page = c.get("page")
         if page is None:
             continue
         for m in page["modes"]:
             j = SGISC_MODES.index(m["mode"])
+            if m.get("direct") is not None:
+                direct[i, j] = m["direct"]["index"]
             for k, key in enumerate(("level1", "level2")):
                 lv = m[key]
                 standard[i, j, k] = lv["standard"]
@@ -110,7 +115,8 @@ def _sgisc_arrays(r):
                     margin[i, j, k] = lv["margin"]
                 passed[i, j, k] = lv["verdict"] == "pass"
                 assessed[i, j, k] = lv["verdict"] != "not_assessed"
-    r.update(index=index, standard=standard, margin=margin, passed=passed, assessed=assessed)
+    r.update(index=index, standard=standard, margin=margin, passed=passed, assessed=assessed,
+             direct_index=direct)
     lim = r.get("limiting")
     if lim is not None:
         for curve in lim["curves"]:

@@ -545,7 +545,9 @@ def sgisc(path: str | os.PathLike[str], condition: Optional[str] = None) -> dict
     `displacement_t` and `kg_max_m` per curve), `unverified` (the lines not
     checked against the Circular's text), and numpy arrays over (condition,
     mode, level) in the order of `SGISC_MODES` and levels 1, 2: `index`,
-    `standard`, `margin` (NaN where not assessed), `passed`, `assessed`.
+    `standard`, `margin` (NaN where not assessed), `passed`, `assessed`;
+    over (condition, mode) `direct_index` (C_direct of dead ship's direct
+    assessment, NaN where there is none).
     Raises ValueError on a bad file or input."""
 
 

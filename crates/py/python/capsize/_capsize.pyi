@@ -46,6 +46,9 @@ __all__ = [
     "_sgisc_condition",
     "_sgisc_limiting",
     "_sgisc_head",
+    "_sgisc_condition_parts",
+    "_sgisc_dead_ship_cell",
+    "_sgisc_condition_finish",
     "DesignStore",
     "admissible",
     "design_scores",
@@ -83,6 +86,15 @@ def _sgisc_limiting(path: str | os.PathLike[str]) -> Optional[dict[str, Any]]:
 
 def _sgisc_head(path: str | os.PathLike[str]) -> tuple[str, str]:
     """The ship file's name and hull source."""
+
+def _sgisc_condition_parts(path: str | os.PathLike[str], name: Optional[str] = None) -> tuple[str, Optional[str], int]:
+    """One entry of _sgisc's conditions with dead ship's direct assessment still to run: (the entry as JSON, the plan as JSON or None, its number of sea states)."""
+
+def _sgisc_dead_ship_cell(plan: str, cell: int) -> str:
+    """Sea state cell of a dead ship direct plan (JSON), simulated: its result as JSON."""
+
+def _sgisc_condition_finish(condition: str, plan: Optional[str], cells: list[str]) -> dict[str, Any]:
+    """The entry of _sgisc_condition_parts with the direct assessment of plan and its cells put in: _sgisc_condition's entry, to the bit."""
 
 def _design_unit(spec: str, rows: Sequence[int], threads: Optional[int] = None) -> list[str]:
     """The store lines of rows `rows` of the design map `spec` (a DesignStore.spec), on `threads` threads."""

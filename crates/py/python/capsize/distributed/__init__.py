@@ -818,9 +818,14 @@ def parametric_roll_map(
 # ---- second-generation criteria -------------------------------------------
 
 
-def _sgisc_condition_task(version, path, name):
+def _sgisc_parts_task(version, path, name):
     _require_version(version)
-    return _timed(lambda: _capsize._sgisc_condition(path, name))
+    return _timed(lambda: _capsize._sgisc_condition_parts(path, name))
+
+
+def _sgisc_dead_ship_cell_task(version, plan, cell):
+    _require_version(version)
+    return _timed(lambda: _capsize._sgisc_dead_ship_cell(plan, cell))
 
 
 def _sgisc_limiting_task(version, path):
@@ -828,14 +833,25 @@ def _sgisc_limiting_task(version, path):
     return _timed(lambda: _capsize._sgisc_limiting(path))
 
 
-def sgisc(path: Any, condition: Optional[str] = None, client: Any = None) -> Dict[str, Any]:
+def sgisc(
+    path: Any,
+    condition: Optional[str] = None,
+    client: Any = None,
+    *,
+    stats: Optional[Dict[str, Any]] = None,
+) -> Dict[str, Any]:
     """The second-generation assessment of the ship file at ``path`` (as
-    ``capsize.sgisc``), spread over Dask: one task per loading condition
-    (all five modes at both levels, the Level 2 sea-state sums and the
-    direct assessment of that condition) and, without ``condition``, one
-    for the limiting KG curves. ``client`` None runs the tasks here, in
+    ``capsize.sgisc``), spread over Dask in two rounds: first one task per
+    loading condition (all five modes at both levels, the Level 2 sea-state
+    sums, parametric roll's direct assessment, and the plan of dead ship's
+    direct assessment) and, without ``condition``, one for the limiting KG
+    curves; then one task per sea state of each condition's dead ship direct
+    assessment (Monte Carlo and split-time), combined in the library as the
+    serial path combines them. ``client`` None runs the tasks here, in
     order. The workers read ``path`` (and the files it names) themselves:
-    give a path they can all see.
+    give a path they can all see. ``stats``, when a dict, receives
+    ``tasks`` (per round) and ``spans`` (process id, start, end of each
+    task, per round).
 
     Returns exactly what ``capsize.sgisc(path, condition)`` returns (the
     same nested results, ``unverified`` the conditions' lines each once in
@@ -847,7 +863,9 @@ def sgisc(path: Any, condition: Optional[str] = None, client: Any = None) -> Dic
     version = _version()
     # Refuses a bad file or condition here, before any task.
     names = _capsize._sgisc_conditions(path, condition)
-    units = [Unit(_sgisc_condition_task, (version, path, n)) for n in names]
+    if client is not None:
+        check_versions(client)
+    units = [Unit(_sgisc_parts_task, (version, path, n)) for n in names]
     if condition is None:
         units.append(Unit(_sgisc_limiting_task, (version, path)))
     parts: List[Any] = [None] * len(units)
@@ -855,11 +873,26 @@ def sgisc(path: Any, condition: Optional[str] = None, client: Any = None) -> Dic
     def on_result(k: int, payload: Any) -> None:
         parts[k] = payload
 
-    if client is not None:
-        check_versions(client)
-    run_units(client, units, on_result)
-    conditions = parts[: len(names)]
+    spans1 = run_units(client, units, on_result)
     limiting = parts[len(names)] if condition is None else None
+    heads = parts[: len(names)]
+    cell_units: List[Unit] = []
+    for i, (_, plan, n_cells) in enumerate(heads):
+        for k in range(n_cells):
+            cell_units.append(Unit(_sgisc_dead_ship_cell_task, (version, plan, k), keys=[(i, k)]))
+    cells: List[List[Any]] = [[None] * h[2] for h in heads]
+
+    def on_cell(k: int, payload: Any) -> None:
+        i, j = cell_units[k].keys[0]
+        cells[i][j] = payload
+
+    spans2 = run_units(client, cell_units, on_cell)
+    if stats is not None:
+        stats["tasks"] = [len(units), len(cell_units)]
+        stats["spans"] = [spans1, spans2]
+    conditions = [
+        _capsize._sgisc_condition_finish(c, plan, cells[i]) for i, (c, plan, _) in enumerate(heads)
+    ]
     unverified: List[str] = []
     for c in conditions:
         page = c.get("page")

@@ -190,10 +190,14 @@ def parametric_roll_map(ship: Ship, speeds: Sequence[float], heights: Sequence[f
     map whatever the client and tasks."""
 
 
-def sgisc(path: str | os.PathLike[str], condition: Optional[str] = None, client: Any = None) -> Dict[str, Any]:
+def sgisc(path: str | os.PathLike[str], condition: Optional[str] = None, client: Any = None, *,
+          stats: Optional[Dict[str, Any]] = None) -> Dict[str, Any]:
     """The second-generation assessment of the ship file at path (as
-    capsize.sgisc) spread over Dask: one task per loading condition (the five
-    modes at both levels, the Level 2 sea-state sums and the direct
-    assessment) and, without condition, one for the limiting KG curves.
-    client None runs the tasks here. The workers read path themselves. The
+    capsize.sgisc) spread over Dask in two rounds: one task per loading
+    condition (the five modes at both levels, the Level 2 sea-state sums,
+    parametric roll's direct assessment and the plan of dead ship's) and,
+    without condition, one for the limiting KG curves; then one task per
+    simulated sea state of dead ship's direct assessment, combined in the
+    library. client None runs the tasks here. The workers read path
+    themselves. stats, when a dict, receives tasks and spans per round. The
     same result as capsize.sgisc(path, condition), to the bit."""
