@@ -188,6 +188,9 @@ pub struct DirectCell {
     pub c_s_upper: f64,
     /// The realisations.
     pub realisations: usize,
+    /// The transient discarded (natural periods): [`TRANSIENT_PERIODS`],
+    /// or 0 when nearly every realisation capsized within it.
+    pub transient_periods: f64,
     /// The realisations' band [Ω_lo, Ω_hi].
     pub band: (f64, f64),
     /// The share of Level 2's linear roll variance in the band.
@@ -470,18 +473,36 @@ pub fn run_cell(plan: &DirectPlan, k: usize) -> Result<DirectCell> {
         tp_s: None,
         p_cell: Some(job.weight),
     };
-    let s = plan.cell_settings(k, vec![SeasMethod::BruteForce])?;
+    let mut s = plan.cell_settings(k, vec![SeasMethod::BruteForce])?;
     let realisations = s.realisations;
-    let a = seas::cell(&target, &forcing, label, &s, None)?;
+    // A sea so severe that nearly every realisation capsizes within the
+    // transient has no intervals: then run from rest with no transient
+    // (every capsize counted, the build-up from rest included: λ on the
+    // low side), and say so.
+    let a = match seas::cell(&target, &forcing, label, &s, None) {
+        Ok(a) => a,
+        Err(first) => {
+            s.transient_periods = 0.0;
+            seas::cell(&target, &forcing, label, &s, None).map_err(|_| first)?
+        }
+    };
+    let transient_periods = s.transient_periods;
     let bf = a
         .brute_force
         .ok_or_else(|| invalid("dead ship direct cell", "brute force gave no answer".into()))?;
     let (mut split_time, mut split_time_error, mut comparison) = (None, None, vec![]);
+    if transient_periods == 0.0 {
+        comparison.push(format!(
+            "fewer than two realisations outlived the {TRANSIENT_PERIODS}-period transient: run \
+             from rest with none, the build-up from rest counted in the exposure (λ on the low \
+             side)"
+        ));
+    }
     if bf.capsizes < MIN_EVENTS {
-        let s = plan.cell_settings(k, vec![SeasMethod::SplitTime])?;
+        s.methods = vec![SeasMethod::SplitTime];
         let mut b = seas::cell(&target, &forcing, label, &s, None)?;
         b.brute_force = Some(bf.clone());
-        comparison = seas::compare(&b);
+        comparison.extend(seas::compare(&b));
         split_time = b.split_time;
         split_time_error = b.split_time_error;
     }
@@ -515,6 +536,7 @@ pub fn run_cell(plan: &DirectPlan, k: usize) -> Result<DirectCell> {
         c_s_lower: p(lower),
         c_s_upper: p(upper),
         realisations,
+        transient_periods,
         band: a.band,
         band_variance_fraction: job.band_variance_fraction,
         brute_force: bf,
@@ -736,6 +758,11 @@ pub fn combine(plan: &DirectPlan, cells: &[DirectCell]) -> Result<DirectAssessme
     ];
     for (n, c) in cells.iter().enumerate() {
         let n = n + 1;
+        let from_rest = if c.transient_periods == 0.0 {
+            ", from rest with no transient"
+        } else {
+            ""
+        };
         let how = match (c.method, c.rate_per_h) {
             (SeasMethod::SplitTime, _) => "split-time".to_string(),
             (_, None) => format!(
@@ -743,7 +770,7 @@ pub fn combine(plan: &DirectPlan, cells: &[DirectCell]) -> Result<DirectAssessme
                 c.brute_force.exposure_h
             ),
             _ => format!(
-                "brute force, {} capsizes in {:.0} h",
+                "brute force, {} capsizes in {:.0} h{from_rest}",
                 c.brute_force.capsizes, c.brute_force.exposure_h
             ),
         };
