@@ -258,6 +258,25 @@ fn rare_capsizes_go_to_split_time_near_rice() {
 }
 
 #[test]
+fn a_sea_that_capsizes_every_realisation_in_the_transient_is_run_from_rest() {
+    // Capsize past ±5° with σ ≈ 7.4°: every realisation capsizes within
+    // the 20-period transient, so brute force has no intervals there; the
+    // cell is run from rest with no transient, says so, and its C_S is 1
+    // to the precision of its interval.
+    let plan = linear_plan(5f64.to_radians(), 20.0);
+    let c = direct::run_cell(&plan, 0).unwrap();
+    assert_eq!(c.transient_periods, 0.0);
+    assert!(
+        c.comparison.iter().any(|w| w.contains("outlived")),
+        "{:?}",
+        c.comparison
+    );
+    assert_eq!(c.method, SeasMethod::BruteForce);
+    assert!(c.brute_force.capsizes as usize >= c.realisations - 1);
+    assert!(c.c_s_lower > 0.999, "{}", c.c_s_lower);
+}
+
+#[test]
 fn long_term_sum_by_hand_threads_and_json_are_the_same() {
     let dir = std::env::temp_dir().join(format!("capsize-dsd-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
