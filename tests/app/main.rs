@@ -23,6 +23,7 @@ mod seas_wind;
 mod sgisc;
 mod sgisc_acceleration;
 mod sgisc_dead_ship;
+mod sgisc_dead_ship_direct;
 mod sgisc_parametric_roll;
 mod sgisc_pure_loss;
 mod sgisc_surf_riding;

@@ -16,7 +16,6 @@ use capsize::sgisc::{Context, Verdict};
 use std::f64::consts::PI;
 use std::path::Path;
 
-mod common;
 
 /// Composite Simpson's rule of f over [a, b] in n (even) panels.
 fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
@@ -35,14 +34,14 @@ fn tables(extra: &str) -> String {
         "[wind]\nprofile = {{ kind = \"area\", area_m2 = 600.0, centroid_z_m = 7.0 }}\n\
          [weather]\nbilge = {{ kind = \"round\" }}\n{}\
          [bilge_keels]\nlength_m = 30.0\nbreadth_m = 0.4\n{extra}",
-        common::ROLL
+        crate::common::ROLL
     )
 }
 
 /// The coarse trial-size hull of Level 2's tests in a [loading] of
 /// 11 000 m³ at KG 7.5 m, with `extra`.
 fn ship(extra: &str) -> String {
-    common::box_ship(
+    crate::common::box_ship(
         "trial:L=120,B=20,D=12,R=2,nx=40,n_bottom=4,n_bilge=4,n_side=6",
         11000.0,
         7.5,
