@@ -53,6 +53,12 @@ import numpy as np
 from .. import _capsize
 from .. import roll as _roll
 
+# The keyword defaults of the basin sweeps and the design rows are the
+# library's (capsize::spec's IntegrityMapSpec, IntegritySpec, DesignSpec).
+_SPEC = _capsize._spec_defaults()
+_MAP_GRID = _SPEC["integrity_map"]["grid"]
+_CURVE_GRID = _SPEC["integrity"]["grid"]
+
 __all__ = [
     "VersionMismatchError",
     "Unit",
@@ -361,17 +367,17 @@ def integrity_map(
     threads_per_task: int = 1,
     progress: Optional[Callable[[int, int], None]] = None,
     stats: Optional[Dict[str, Any]] = None,
-    x_range: Tuple[float, float] = (-1.0, 1.2),
-    v_range: Tuple[float, float] = (-1.0, 1.0),
-    nx: int = 101,
-    nv: int = 101,
-    cycles: int = 16,
-    steps_per_cycle: int = 64,
+    x_range: Tuple[float, float] = tuple(_MAP_GRID["x_range"]),
+    v_range: Tuple[float, float] = tuple(_MAP_GRID["v_range"]),
+    nx: int = _MAP_GRID["nx"],
+    nv: int = _MAP_GRID["nv"],
+    cycles: int = _MAP_GRID["cycles"],
+    steps_per_cycle: int = _MAP_GRID["steps_per_cycle"],
     psi0_deg: Optional[float] = None,
     rtol: Optional[float] = None,
-    atol: float = 1e-10,
+    atol: float = _MAP_GRID["atol"],
     x_cap: Optional[Tuple[float, float]] = None,
-    attractor_cycles: int = 200,
+    attractor_cycles: int = _MAP_GRID["attractor_cycles"],
 ) -> Dict[str, np.ndarray]:
     """``capsize.roll.integrity_map`` on ``client``, streamed into ``store``.
 
@@ -402,17 +408,17 @@ def integrity_curve(
     threads_per_task: int = 1,
     progress: Optional[Callable[[int, int], None]] = None,
     stats: Optional[Dict[str, Any]] = None,
-    x_range: Tuple[float, float] = (-1.0, 1.2),
-    v_range: Tuple[float, float] = (-1.0, 1.0),
-    nx: int = 201,
-    nv: int = 201,
-    cycles: int = 16,
-    steps_per_cycle: int = 64,
+    x_range: Tuple[float, float] = tuple(_CURVE_GRID["x_range"]),
+    v_range: Tuple[float, float] = tuple(_CURVE_GRID["v_range"]),
+    nx: int = _CURVE_GRID["nx"],
+    nv: int = _CURVE_GRID["nv"],
+    cycles: int = _CURVE_GRID["cycles"],
+    steps_per_cycle: int = _CURVE_GRID["steps_per_cycle"],
     psi0_deg: Optional[float] = None,
     rtol: Optional[float] = None,
-    atol: float = 1e-10,
+    atol: float = _CURVE_GRID["atol"],
     x_cap: Optional[Tuple[float, float]] = None,
-    attractor_cycles: int = 200,
+    attractor_cycles: int = _CURVE_GRID["attractor_cycles"],
 ) -> Dict[str, np.ndarray]:
     """``capsize.roll.integrity_curve`` (GIM, LIM against F at the model's
     Omega) on ``client``, streamed into ``store`` (the CLI's
@@ -437,7 +443,8 @@ DESIGN_SECONDS_PER_OMEGA = 3.0e-3
 TARGET_DESIGN_TASK_SECONDS = 2.0
 
 
-def default_rows_per_task(row_len: int, omega_points: int = 21, one_harmonic: bool = True) -> int:
+def default_rows_per_task(row_len: int, omega_points: int = _SPEC["design"]["omega_points"],
+                          one_harmonic: bool = True) -> int:
     """Rows per design task for about :data:`TARGET_DESIGN_TASK_SECONDS` of
     single-threaded work each (rows of ``row_len`` designs, each of
     ``omega_points`` Omega points), at least 1."""
