@@ -62,6 +62,7 @@ pub fn wave_options() -> WaveOptions {
         panels_per_wavelength: Some(PANELS_PER_WAVELENGTH),
         solver: Solver::Krylov,
         smith: false,
+        ..WaveOptions::default()
     }
 }
 

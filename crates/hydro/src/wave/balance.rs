@@ -15,7 +15,7 @@
 
 use super::WaveError;
 use super::submerged::s_range;
-use super::surface::{RegularWave, default_panels};
+use super::surface::{RegularWave, SurfaceFit, default_panels, default_panels_mean};
 use crate::equilibrium::Loading;
 use crate::error::Result;
 use crate::free_trim::{FreeTrimCurve, Orientation, Solver, Water};
@@ -44,6 +44,11 @@ pub struct WaveOptions {
     /// variation as the ship heels.
     #[serde(default)]
     pub smith: bool,
+    /// How the surface's nodes are set (default [`SurfaceFit::Nodes`], the
+    /// interpolant; [`SurfaceFit::Mean`] converges faster, and its default
+    /// M is [`default_panels_mean`]).
+    #[serde(default)]
+    pub fit: SurfaceFit,
 }
 
 /// A regular wave with its crest at `crest_m`, resolved by `panels`.
@@ -53,14 +58,20 @@ pub(crate) struct InWave {
     pub(crate) panels: usize,
     /// Whether the Smith correction is applied.
     pub(crate) smith: bool,
+    /// How the nodes are set.
+    pub(crate) fit: SurfaceFit,
 }
 
 impl InWave {
     fn under(&self, hull: &Hull, plane: &Waterplane) -> Submerged {
         let w = self.wave.direction(&plane.n);
-        let surface = self
-            .wave
-            .surface(plane, self.crest_m, self.panels, s_range(hull, &w));
+        let surface = self.wave.surface_fitted(
+            plane,
+            self.crest_m,
+            self.panels,
+            s_range(hull, &w),
+            self.fit,
+        );
         let k = if self.smith {
             self.wave.wavenumber()
         } else {
@@ -99,8 +110,10 @@ pub(crate) fn check_crest(crest_m: f64) -> Result<()> {
 
 impl Hull {
     /// The panels per wavelength for `wave` and loading `load`: the
-    /// option's, checked, or [`default_panels`] with the mean draught
-    /// T_e = V0/A_WL of the calm upright waterplane at V0.
+    /// option's, checked, or by default for [`SurfaceFit::Nodes`]
+    /// [`default_panels`] with the mean draught T_e = V0/A_WL of the calm
+    /// upright waterplane at V0, for [`SurfaceFit::Mean`]
+    /// [`default_panels_mean`] with V0 and [`Hull::wave_width`].
     pub fn wave_panels(
         &self,
         load: &Loading,
@@ -111,6 +124,12 @@ impl Hull {
         let m = match opts.panels_per_wavelength {
             Some(m) if !(4..=1_000_000).contains(&m) => return Err(WaveError::Panels(m).into()),
             Some(m) => m,
+            None if opts.fit == SurfaceFit::Mean => default_panels_mean(
+                wave.amplitude(),
+                wave.length_m,
+                self.wave_width(wave),
+                load.volume,
+            ),
             None => {
                 let calm = self.float_at(&Vec3::z(), load.volume, None)?;
                 let te = if calm.area > 0.0 {
@@ -123,6 +142,19 @@ impl Hull {
         };
         self.check_nodes(wave, m)?;
         Ok(m)
+    }
+
+    /// The hull's width W across the wave (m), over every heel and trim:
+    /// |sin β|·L + |cos β|·√(B² + D²) with L, B, D the extents of its
+    /// bounding box along x, y, z (a heeled section is at most its
+    /// diagonal wide). The width in [`default_panels_mean`]'s bound.
+    pub fn wave_width(&self, wave: &RegularWave) -> f64 {
+        let e = {
+            let (lo, hi) = self.bounds();
+            hi - lo
+        };
+        let (sb, cb) = wave.heading_deg.to_radians().sin_cos();
+        sb.abs() * e.x + cb.abs() * e.y.hypot(e.z)
     }
 
     /// Refuses a surface of more than [`MAX_NODES`] nodes over the hull.
@@ -166,6 +198,12 @@ impl Hull {
         let panels = match opts.panels_per_wavelength {
             Some(m) if !(4..=1_000_000).contains(&m) => return Err(WaveError::Panels(m).into()),
             Some(m) => m,
+            None if opts.fit == SurfaceFit::Mean => default_panels_mean(
+                wave.amplitude(),
+                wave.length_m,
+                self.wave_width(wave),
+                calm.volume,
+            ),
             None => {
                 let te = if calm.area > 0.0 && calm.volume > 0.0 {
                     calm.volume / calm.area
@@ -177,7 +215,7 @@ impl Hull {
         };
         self.check_nodes(wave, panels)?;
         let w = wave.direction(&mean.n);
-        let surface = wave.surface(mean, crest_m, panels, s_range(self, &w));
+        let surface = wave.surface_fitted(mean, crest_m, panels, s_range(self, &w), opts.fit);
         if opts.smith {
             self.submerged_under_smith(&surface, wave.wavenumber())
         } else {
@@ -215,6 +253,7 @@ impl Hull {
             crest_m,
             panels,
             smith: opts.smith,
+            fit: opts.fit,
         };
         let mut curve = self.gz_free_trim_in(&water, load, heels_deg, o, opts.solver)?;
         if opts.smith && curve.summary.gm0_m.is_some() {

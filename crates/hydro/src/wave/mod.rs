@@ -44,6 +44,10 @@
 //!   [`fast`]); they converge to the
 //!   sinusoid's at second order in 1/M. The default M bounds the volume
 //!   error by 1e-6 of the volume ([`surface::default_panels`]).
+//!   [`SurfaceFit::Mean`] ([`WaveOptions::fit`]) scales the nodes so that
+//!   each strip's mean elevation is the sinusoid's: third order, and its
+//!   default M ([`surface::default_panels_mean`]) is about eight times
+//!   smaller for the same bound, with fewer strip pieces.
 //! - **Calm limit.** H = 0 dispatches to the calm-water code path: the
 //!   results are the calm ones bit for bit.
 //! - Tanks' liquids stay as in calm water (their free surfaces stay normal to
@@ -78,6 +82,6 @@ pub use balance::WaveOptions;
 pub use grim::{GrimWave, grim_effective_wave, grim_effective_wave_fn, grim_transfer};
 pub use gz_surface::{GzSurface, WaveGm};
 pub use submerged::PiecewiseSurface;
-pub use surface::RegularWave;
+pub use surface::{RegularWave, SurfaceFit};
 
 pub use crate::error::WaveError;

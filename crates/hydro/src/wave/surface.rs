@@ -94,7 +94,8 @@ impl RegularWave {
     /// The piecewise-linear surface of M panels per wavelength over the
     /// mean plane `mean` (ship axes), crest at `crest_m`, with nodes at
     /// s_j = x_c + j·λ/M covering s in [s_lo, s_hi] (m, along w); x_c is
-    /// first reduced to [0, λ) (the same wave).
+    /// first reduced to [0, λ) (the same wave). The nodes sample the
+    /// sinusoid ([`SurfaceFit::Nodes`]).
     pub fn surface(
         &self,
         mean: &Waterplane,
@@ -102,13 +103,26 @@ impl RegularWave {
         panels: usize,
         s_range: (f64, f64),
     ) -> PiecewiseSurface {
+        self.surface_fitted(mean, crest_m, panels, s_range, SurfaceFit::Nodes)
+    }
+
+    /// [`RegularWave::surface`] with the nodes set by `fit`: ζ_j = γ·η(s_j)
+    /// with γ = [`SurfaceFit::gain`] (1 for the interpolant).
+    pub fn surface_fitted(
+        &self,
+        mean: &Waterplane,
+        crest_m: f64,
+        panels: usize,
+        s_range: (f64, f64),
+        fit: SurfaceFit,
+    ) -> PiecewiseSurface {
         let w = self.direction(&mean.n);
         // The same wave: a crest within one wavelength of the origin.
         let crest_m = crest_m.rem_euclid(self.length_m);
         let ds = self.length_m / panels as f64;
         let j0 = ((s_range.0 - crest_m) / ds).floor() as i64 - 1;
         let j1 = ((s_range.1 - crest_m) / ds).ceil() as i64 + 1;
-        let a = self.amplitude();
+        let a = self.amplitude() * fit.gain(panels);
         let m = panels as i64;
         let zeta = (j0..=j1)
             .map(|j| {
@@ -125,6 +139,108 @@ impl RegularWave {
             zeta,
         }
     }
+}
+
+/// How the nodes of the piecewise-linear surface are set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SurfaceFit {
+    /// ζ_j = η(s_j): the interpolant of the sinusoid at the nodes. Its
+    /// integrals converge to the sinusoid's at second order in 1/M (it lies
+    /// below the crests and above the troughs by up to A·(1 − cos(π/M))).
+    #[default]
+    Nodes,
+    /// ζ_j = γ·η(s_j) with γ = tan(h)/h, h = π/M: each strip's mean
+    /// elevation is the sinusoid's mean over the strip (see
+    /// [`SurfaceFit::gain`]), so the elevation error e = ζ − η has zero
+    /// mean on every strip and the integrals over the cap converge at third
+    /// order in 1/M (fourth where the cap's chord across the wave is
+    /// smooth): [`default_panels_mean`] gives about eight times fewer panels
+    /// than [`default_panels`] for the same 1e-6 of the volume.
+    Mean,
+}
+
+impl SurfaceFit {
+    /// The gain γ on the node values A·cos(2πj/M).
+    ///
+    /// On a strip of phases θ_m ± h (h = π/M) the chord of γ·A·cos has the
+    /// mean γ·A·(cos(θ_m − h) + cos(θ_m + h))/2 = γ·A·cos θ_m·cos h, and the
+    /// sinusoid the mean A·(sin(θ_m + h) − sin(θ_m − h))/(2h)
+    /// = A·cos θ_m·sin h/h: they agree on every strip, wherever the crest,
+    /// for γ = tan(h)/h (≈ 1 + h²/3).
+    pub fn gain(self, panels: usize) -> f64 {
+        match self {
+            Self::Nodes => 1.0,
+            Self::Mean => {
+                let h = std::f64::consts::PI / panels.max(3) as f64;
+                h.tan() / h
+            }
+        }
+    }
+
+    /// A bound on the elevation error |ζ − η| over the surface, over the
+    /// amplitude A, with h = π/M. [`SurfaceFit::Nodes`]: 1 − cos h (the
+    /// chord's error at a strip's middle). [`SurfaceFit::Mean`]: √(a² + b²)
+    /// with a = max(1 − sin h/h, (γ − 1)·cos h) and
+    /// b = max((γ − 1)·sin h, h²·sin h/8), about h²/3, from this: at the
+    /// phase θ_m + φ (|φ| ≤ h) of a strip, with the chord
+    /// L = cos θ_m·cos h − (φ/h)·sin θ_m·sin h,
+    ///
+    ///   e/A = γL − cos(θ_m + φ) = cos θ_m·(γ cos h − cos φ)
+    ///         − sin θ_m·(γ·(φ/h)·sin h − sin φ),
+    ///
+    /// so |e|/A ≤ √(a² + b²) by Cauchy–Schwarz, a and b bounding the two
+    /// brackets: the first is linear in cos φ ∈ [cos h, 1], so it is largest
+    /// at an end, 1 − sin h/h or (γ − 1)·cos h; the second is odd in φ and,
+    /// on [0, h], convex (−sin φ is), from 0 to (γ − 1)·sin h, and above the
+    /// chord of sin less sin itself, ≥ −h²·sin h/8.
+    pub fn max_error(self, panels: usize) -> f64 {
+        let h = std::f64::consts::PI / panels.max(3) as f64;
+        match self {
+            Self::Nodes => 1.0 - h.cos(),
+            Self::Mean => {
+                let g = self.gain(panels);
+                let (sh, ch) = h.sin_cos();
+                let a = (1.0 - sh / h).max((g - 1.0) * ch);
+                let b = ((g - 1.0) * sh).max(h * h * sh / 8.0);
+                a.hypot(b)
+            }
+        }
+    }
+}
+
+/// The default panels per wavelength M of [`SurfaceFit::Mean`]: a multiple
+/// of 4, at least 16, the least with
+///
+///   A·ε(M)·(λ/M)·2W ≤ [`VOLUME_RTOL`]·V,  ε = [`SurfaceFit::max_error`],
+///
+/// from this bound. To first order in the elevation error e = ζ − η the
+/// volume errs by ∬ e dA over the cap's horizontal projection, that is by
+/// ∫ e(s)·b(s) ds with b(s) the projection's chord across the wave at s.
+/// Each strip (width Δ = λ/M) has ∫ e = 0, so its share is
+/// ∫ e·(b − b̄) ≤ max|e|·Δ·osc(b) with b̄ the strip's mean chord and osc(b)
+/// its oscillation there; summed over the strips, at most
+/// max|e|·Δ·TV(b), and a chord that rises and falls once (a waterplane
+/// whose breadth across the wave has one maximum, even with a transom's
+/// jump) has TV(b) = 2·max b ≤ 2W, W the hull's width across the wave
+/// (`width_m`, see [`crate::Hull::wave_width`]). The bound is third order
+/// in 1/M (an end's partial strip); where b is smooth the errors cancel
+/// further and the actual error is smaller still.
+pub fn default_panels_mean(amplitude_m: f64, length_m: f64, width_m: f64, volume_m3: f64) -> usize {
+    if !(amplitude_m > 0.0 && length_m > 0.0 && width_m > 0.0 && volume_m3 > 0.0) {
+        return 16;
+    }
+    let fit = SurfaceFit::Mean;
+    let err = |m: usize| amplitude_m * fit.max_error(m) * length_m / m as f64 * 2.0 * width_m;
+    // ε ≈ (π/M)²/3: the cube root as a start, then up by fours.
+    let rough = (2.0 / 3.0 * std::f64::consts::PI.powi(2) * amplitude_m * length_m * width_m
+        / (VOLUME_RTOL * volume_m3))
+        .cbrt();
+    let mut m = ((0.9 * rough) as usize).clamp(16, 1_000_000).div_ceil(4) * 4;
+    while m < 1_000_000 && err(m) > VOLUME_RTOL * volume_m3 {
+        m += 4;
+    }
+    m
 }
 
 /// The default number of panels per wavelength M: a multiple of 4 (so that
