@@ -101,6 +101,8 @@ impl Local {
             s0,
             ds,
             zmax: zeta.iter().fold(f64::NEG_INFINITY, |a, &z| a.max(z)),
+            zmin: zeta.iter().fold(f64::INFINITY, |a, &z| a.min(z)),
+            inv_ds: 1.0 / ds,
             zeta,
             phi,
             smith_k: 0.0,
@@ -111,7 +113,7 @@ impl Local {
     /// cast truncates, which is the floor for s ≥ s0, and saturates below).
     #[inline]
     pub(super) fn strip(&self, s: f64) -> usize {
-        (((s - self.s0) / self.ds) as usize).min(self.zeta.len() - 2)
+        (((s - self.s0) * self.inv_ds) as usize).min(self.zeta.len() - 2)
     }
 
     /// The lowest and highest node over strips j0..=j1.
@@ -250,6 +252,33 @@ impl Local {
         }
     }
 
+    /// A triangle within strip j: g = m·p − q at its vertices (the strip's
+    /// plane, as in [`Local::fast_piece`]) decides dry (all g ≥ 0), wet
+    /// (all g < 0) or cut, without building the strip pieces.
+    #[inline]
+    fn one_strip(&self, [a, b, c]: [Vec3; 3], j: usize, s: &mut FastSums) {
+        let sj = self.s0 + self.ds * j as f64;
+        let zj = self.zeta[j];
+        let sigma = (self.zeta[j + 1] - zj) / self.ds;
+        let m = self.n - self.w * sigma;
+        let q = self.c + zj - sigma * sj;
+        let (ga, gb, gc) = (m.dot(&a) - q, m.dot(&b) - q, m.dot(&c) - q);
+        if ga >= 0.0 && gb >= 0.0 && gc >= 0.0 {
+            s.dry_pieces += 1;
+            return;
+        }
+        if ga < 0.0 && gb < 0.0 && gc < 0.0 {
+            s.wet_pieces += 1;
+            self.add_full(&a, &b, &c, s);
+            return;
+        }
+        let mut poly = Poly::empty();
+        poly.push(a);
+        poly.push(b);
+        poly.push(c);
+        self.fast_piece(&poly, j, s);
+    }
+
     /// A triangle: dry, wholly wet under the local surface, or split;
     /// (zlo, zhi) bound the surface over its block.
     #[inline]
@@ -277,6 +306,11 @@ impl Local {
             self.strip(sv[0].min(sv[1]).min(sv[2])),
             self.strip(sv[0].max(sv[1]).max(sv[2])),
         );
+        if j0 == j1 {
+            // One strip: the surface is a plane over the triangle.
+            self.one_strip([a, b, c], j0, s);
+            return;
+        }
         let (zlo, zhi) = self.range(j0, j1);
         if hlo >= zhi {
             s.dry_pieces += 1;

@@ -236,6 +236,10 @@ pub(super) struct Local {
     pub(super) ds: f64,
     pub(super) zeta: Vec<f64>,
     pub(super) zmax: f64,
+    /// The lowest node.
+    pub(super) zmin: f64,
+    /// 1/Δ.
+    pub(super) inv_ds: f64,
     /// Φ₁, Φ_s, Φ₂ at the nodes (from 0 at the first).
     pub(super) phi: Vec<[f64; 3]>,
     /// The wave number k of the Smith correction (rad/m); 0 for none.
@@ -544,6 +548,9 @@ impl Hull {
             let reach = an.dot(half);
             if mid - reach >= l.zmax {
                 return Side::Dry;
+            }
+            if mid + reach < l.zmin {
+                return Side::Wet;
             }
             let (sm, sr) = (l.w.dot(centre), aw.dot(half));
             let (zlo, zhi) = l.range(l.strip(sm - sr), l.strip(sm + sr));
