@@ -11,6 +11,18 @@ use super::*;
 pub(crate) trait Water: Sync {
     fn float(&self, hull: &Hull, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged>;
     fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged>;
+    /// [`Water::at_plane`] with what the analytic Jacobian below leaves out
+    /// of (∂V/∂τ, ∂l_e/∂τ) at a fixed mean level for the frame `frame`
+    /// (the wave slope's part, [`crate::wave`]); `None` when nothing
+    /// (calm water).
+    fn at_plane_slope(
+        &self,
+        hull: &Hull,
+        plane: &Waterplane,
+        _frame: &AxisFrame,
+    ) -> Result<(Submerged, Option<[f64; 2]>)> {
+        Ok((self.at_plane(hull, plane)?, None))
+    }
 }
 
 /// Calm water: the plane, through [`Hull::float_at`] and [`Hull::submerged`].
@@ -134,14 +146,16 @@ impl Hull {
     /// predicted at `guess` (τ, c) when given, else by the tangent: `None`
     /// when the corrector does not converge (the caller falls back).
     ///
-    /// The corrector's Jacobian is the analytic one plus `learned`, a
-    /// secant correction carried from step to step: in a wave the analytic
-    /// Jacobian leaves out the wave slope's part (dV/dτ and dl_e/dτ see the
-    /// surface turn with n), which makes the corrector converge only
-    /// linearly. Each corrector step whose residuals stand well above the
-    /// tolerances updates it by Broyden's rule, J·Δx = ΔF after the update,
-    /// in the variables (c, τ·√A_WL) (both lengths). In calm water the
-    /// analytic Jacobian is exact and the correction stays second order.
+    /// The corrector's Jacobian is the analytic one plus the water's own
+    /// part when it gives one ([`Water::at_plane_slope`]: in a wave the
+    /// wave slope's part of dV/dτ and dl_e/dτ, the surface turning with n,
+    /// which makes it exact). Without it, `learned`, a secant correction
+    /// carried from step to step, is added: the analytic Jacobian alone
+    /// would make the corrector converge only linearly in a wave. Each
+    /// corrector step whose residuals stand well above the tolerances
+    /// updates it by Broyden's rule, J·Δx = ΔF after the update, in the
+    /// variables (c, τ·√A_WL) (both lengths). In calm water the analytic
+    /// Jacobian is exact and the correction stays second order.
     #[allow(clippy::too_many_arguments)]
     pub(super) fn krylov_step(
         &self,
@@ -176,7 +190,7 @@ impl Hull {
         let mut last: Option<([f64; 2], [f64; 2])> = None;
         for _ in 0..8 {
             let f = o.frame(eta1, tau);
-            let sub = water.at_plane(self, &Waterplane { n: f.n, c })?;
+            let (sub, slope) = water.at_plane_slope(self, &Waterplane { n: f.n, c }, &f)?;
             if sub.volume <= 0.0 || sub.area <= 0.0 {
                 return Ok(None);
             }
@@ -199,19 +213,29 @@ impl Hull {
             // Jacobian of (V, l_e) in (c, τ) at this plane.
             let a = sub.area;
             let fdn = sub.cof.dot(&f.dn);
-            let (v_c, v_t) = (a, -a * fdn);
+            let (v_c, mut v_t) = (a, -a * fdn);
             let le_c = f.e.dot(&((sub.cof - sub.cob) * (a / sub.volume)));
             let db_t =
                 (-(inertia * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume + t * f.dn;
-            let le_t = f.de.dot(&r) + f.e.dot(&db_t);
+            let mut le_t = f.de.dot(&r) + f.e.dot(&db_t);
+            // With the slope's part the Jacobian is exact: no secant
+            // correction is learned or applied (it would only add the
+            // steps' second-order terms).
+            let exact = slope.is_some();
+            if let Some([dv, dle]) = slope {
+                v_t += dv;
+                le_t += dle;
+            }
             let (x, fx) = ([c, tau], [dv, le]);
             let mut jac = [[v_c, v_t], [le_c, le_t]];
-            for i in 0..2 {
-                for j in 0..2 {
-                    jac[i][j] += learned[i][j];
+            if !exact {
+                for i in 0..2 {
+                    for j in 0..2 {
+                        jac[i][j] += learned[i][j];
+                    }
                 }
             }
-            if let Some((x0, f0)) = last {
+            if let Some((x0, f0)) = last.filter(|_| !exact) {
                 // Broyden: J += (ΔF − J·Δx)·(S²Δx)ᵀ / (Δxᵀ·S²·Δx), S = diag(1, √A_WL).
                 let dx = [x[0] - x0[0], x[1] - x0[1]];
                 let w = [dx[0], dx[1] * a];

@@ -18,7 +18,7 @@ use super::submerged::s_range;
 use super::surface::{RegularWave, SurfaceFit, default_panels, default_panels_mean};
 use crate::equilibrium::Loading;
 use crate::error::Result;
-use crate::free_trim::{FreeTrimCurve, Orientation, Solver, Water};
+use crate::free_trim::{AxisFrame, FreeTrimCurve, Orientation, Solver, Water};
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -63,15 +63,19 @@ pub(crate) struct InWave {
 }
 
 impl InWave {
-    fn under(&self, hull: &Hull, plane: &Waterplane) -> Submerged {
+    fn surface_at(&self, hull: &Hull, plane: &Waterplane) -> super::PiecewiseSurface {
         let w = self.wave.direction(&plane.n);
-        let surface = self.wave.surface_fitted(
+        self.wave.surface_fitted(
             plane,
             self.crest_m,
             self.panels,
             s_range(hull, &w),
             self.fit,
-        );
+        )
+    }
+
+    fn under(&self, hull: &Hull, plane: &Waterplane) -> Submerged {
+        let surface = self.surface_at(hull, plane);
         let k = if self.smith {
             self.wave.wavenumber()
         } else {
@@ -91,6 +95,31 @@ impl Water for InWave {
     }
     fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged> {
         Ok(self.under(hull, plane))
+    }
+
+    /// The state with the wave slope's part of the trim derivatives
+    /// ([`super::fast::SlopeSums`]; none under the Smith correction). The
+    /// direction's derivative w_τ = (∂w/∂n)·n_τ by a central difference of
+    /// [`RegularWave::direction`] over n ± h·n_τ (renormalised), h = 1e-6:
+    /// its error, O(h²) and round-off over h, is far below what a Newton
+    /// step needs of a derivative.
+    fn at_plane_slope(
+        &self,
+        hull: &Hull,
+        plane: &Waterplane,
+        frame: &AxisFrame,
+    ) -> Result<(Submerged, Option<[f64; 2]>)> {
+        if self.smith {
+            return Ok((self.under(hull, plane), None));
+        }
+        let (sub, slope) = hull.submerged_under_slope(&self.surface_at(hull, plane));
+        let terms = slope.map(|s| {
+            let h = 1e-6;
+            let dir = |d: f64| self.wave.direction(&(plane.n + frame.dn * d).normalize());
+            let w_tau = (dir(h) - dir(-h)) / (2.0 * h);
+            s.terms(&frame.e, &w_tau, &sub.cob, sub.volume)
+        });
+        Ok((sub, terms))
     }
 }
 
@@ -306,5 +335,75 @@ impl Hull {
     ) -> Result<FreeTrimCurve> {
         wave.check()?;
         self.gz_in_wave(load, heels_deg, o, wave, 0.5 * wave.length_m, opts)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::free_trim::Axis;
+
+    /// The trim derivatives of V and l_e at a fixed mean level in a wave,
+    /// calm water's analytic part plus the slope's ([`super::super::fast::SlopeSums`]),
+    /// against central differences of the fast kernel's V and l_e over
+    /// τ ± 1e-5 rad, at heels where the crest's asymmetry and the heel
+    /// make every term count (the wave part alone is checked to be large).
+    #[test]
+    fn slope_terms_complete_the_trim_jacobian() {
+        let hull =
+            Hull::from_mesh(crate::builtin::wigley(100.0, 10.0, 6.25, 10.0, 60, 12, 6).unwrap())
+                .unwrap();
+        let g = Vec3::new(1.0, 0.3, 4.0);
+        for (heading, crest, heel_deg, fit) in [
+            (180.0, 20.0, 0.0, SurfaceFit::Mean),
+            (180.0, 20.0, 35.0, SurfaceFit::Nodes),
+            (180.0, 70.0, 70.0, SurfaceFit::Mean),
+            (150.0, 33.0, 55.0, SurfaceFit::Mean),
+            (30.0, 5.0, 20.0, SurfaceFit::Nodes),
+        ] {
+            let water = InWave {
+                wave: RegularWave::new(100.0, 5.0, heading).unwrap(),
+                crest_m: crest,
+                panels: 64,
+                smith: false,
+                fit,
+            };
+            let o = Orientation {
+                axis: Axis::Y,
+                theta0: 0.0,
+                psi: 0.0,
+            };
+            let (eta, tau, c) = (f64::to_radians(heel_deg), 0.01, 4.2);
+            let at = |tau: f64| {
+                let f = o.frame(eta, tau);
+                let sub = water.at_plane(&hull, &Waterplane { n: f.n, c }).unwrap();
+                (sub.volume, f.e.dot(&(sub.cob - g)))
+            };
+            let h = 1e-5;
+            let ((vp, lp), (vm, lm)) = (at(tau + h), at(tau - h));
+            let (fd_v, fd_le) = ((vp - vm) / (2.0 * h), (lp - lm) / (2.0 * h));
+            let f = o.frame(eta, tau);
+            let (sub, slope) = water
+                .at_plane_slope(&hull, &Waterplane { n: f.n, c }, &f)
+                .unwrap();
+            let [dv, dle] = slope.unwrap();
+            let a = sub.area;
+            let fdn = sub.cof.dot(&f.dn);
+            let r = sub.cob - g;
+            let db_t =
+                (-(sub.inertia_tensor() * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume;
+            let v_t = -a * fdn + dv;
+            let le_t = f.de.dot(&r) + f.e.dot(&db_t) + dle;
+            let at = format!("β {heading} x_c {crest} heel {heel_deg}");
+            assert!(
+                (v_t - fd_v).abs() < 1e-6 * fd_v.abs().max(a),
+                "{at}: dV/dτ {v_t} against {fd_v} (slope part {dv})"
+            );
+            assert!(
+                (le_t - fd_le).abs() < 1e-6 * fd_le.abs().max(1.0),
+                "{at}: dl_e/dτ {le_t} against {fd_le} (slope part {dle})"
+            );
+            assert!(dv.abs() > 1e-3 * a || dle.abs() > 1e-3, "{at}: {dv} {dle}");
+        }
     }
 }

@@ -9,6 +9,54 @@ use crate::math::Vec3;
 use crate::moments::BlockMoments;
 use crate::waterplane::Waterplane;
 
+/// The surface slope's sums over the cap, for the exact trim derivatives
+/// of V and l_e in a wave (the part the calm-water Jacobian leaves out).
+///
+/// The water is g(p) = n·p − c − ζ(w·p) < 0. Turning the ship by dτ at a
+/// fixed mean level c moves n and the wave's direction w in ship axes, so
+/// g changes at a fixed point by g_τ = n_τ·p − σ·(w_τ·p), σ = ζ'(s) the
+/// surface's slope. The cap moves with the normal speed −g_τ/|∇g|, and its
+/// area element is dS = |∇g|·dA over the horizontal projection (n·∇g = 1),
+/// so V_τ = −∬ g_τ dA and M_τ = −∬ p·g_τ dA (M = ∫p dV). Calm water's
+/// Jacobian has the n_τ terms; the wave adds
+///
+///   V_τ^w = ∬ σ·(w_τ·p) dA,   (e·M_τ − (e·B)·V_τ)^w = ∬ σ·(e·(p − B))·(w_τ·p) dA,
+///
+/// and l_e = e·(M/V − G) gains the second over V. On the cap, hull-local
+/// x = s·w + t·v + (c_l + ζ)·n, so w_τ·p = k0 + (w_τ·v)·t + (w_τ·n)·ζ with
+/// k0 = w_τ·o + (w_τ·n)·c_l, and e·(p − B) = (e·w)·s + (e·v)·t − e·(B − o)
+/// (e ⊥ n): both need only ∬σ·(1, s, t, ζ, st, sζ, t², tζ) dA. Each is
+/// ∬ ∂G/∂s dA = ∮ G dt by Green's theorem over the waterline with a
+/// continuous G: ζ, sζ − Φ₁, tζ, ζ²/2, t(sζ − Φ₁), sζ²/2 − Φ₂/2, t²ζ,
+/// tζ²/2 (Φ₁' = ζ, Φ₂' = ζ², as for the cap's other integrals), of degree
+/// ≤ 3 along a segment: Simpson's rule is exact.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SlopeSums {
+    pub(super) sg: [f64; 8],
+    /// The hull's origin o, and the mean level c_l = c − n·o.
+    pub(super) origin: Vec3,
+    pub(super) c_l: f64,
+    pub(super) w: Vec3,
+    pub(super) v: Vec3,
+    pub(super) n: Vec3,
+}
+
+impl SlopeSums {
+    /// (V_τ^w, (e·M_τ − (e·B)·V_τ)^w / V): the wave's additions to dV/dτ
+    /// and dl_e/dτ at a fixed mean level, for the axis e (⊥ n), the
+    /// direction's derivative w_τ, the centre of buoyancy B and volume V.
+    pub(crate) fn terms(&self, e: &Vec3, w_tau: &Vec3, cob: &Vec3, volume: f64) -> [f64; 2] {
+        let [s1, ss, st, sz, sst, ssz, stt, stz] = self.sg;
+        let (av, an) = (w_tau.dot(&self.v), w_tau.dot(&self.n));
+        let k0 = w_tau.dot(&self.origin) + an * self.c_l;
+        let v_tau = k0 * s1 + av * st + an * sz;
+        let (ew, ev, eb) = (e.dot(&self.w), e.dot(&self.v), e.dot(&(cob - self.origin)));
+        let m = ew * (k0 * ss + av * sst + an * ssz) + ev * (k0 * st + av * stt + an * stz)
+            - eb * v_tau;
+        [v_tau, if volume > 0.0 { m / volume } else { 0.0 }]
+    }
+}
+
 /// The fast kernel's sums, hull-local (see the module docs).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct FastSums {
@@ -21,6 +69,9 @@ pub(super) struct FastSums {
     pub(super) iz: [f64; 4],
     /// ∬(1, X, Y, X², XY, Y²) over the projected cap.
     pub(super) wp: [f64; 6],
+    /// ∬σ·(1, s, t, ζ, st, sζ, t², tζ) over the projected cap, σ = ζ' the
+    /// surface's slope along the wave (see [`SlopeSums`]).
+    pub(super) sg: [f64; 8],
     pub(super) wet_pieces: u64,
     pub(super) dry_pieces: u64,
     pub(super) x_range: [f64; 2],
@@ -36,6 +87,7 @@ impl FastSums {
             wet: 0.0,
             iz: [0.0; 4],
             wp: [0.0; 6],
+            sg: [0.0; 8],
             wet_pieces: 0,
             dry_pieces: 0,
             x_range: [f64::INFINITY, f64::NEG_INFINITY],
@@ -55,6 +107,9 @@ impl FastSums {
         }
         for k in 0..6 {
             self.wp[k] += o.wp[k];
+        }
+        for k in 0..8 {
+            self.sg[k] += o.sg[k];
         }
         self.wet_pieces += o.wet_pieces;
         self.dry_pieces += o.dry_pieces;
@@ -185,19 +240,31 @@ impl Local {
         let a = self.zeta[j];
         let sigma = (self.zeta[j + 1] - a) / self.ds;
         let [f1, fs, f2] = self.phi[j];
-        // (Φ₁, Φ_s, Φ₂, t·Φ₁) and (X, Y) at a point.
+        // (Φ₁, Φ_s, Φ₂, t·Φ₁), (X, Y) and the slope sums' G at a point.
         let at = |x: &Vec3| {
             let (sx, t) = (self.w.dot(x), self.v.dot(x));
             let r = sx - sj;
             let p1 = f1 + r * (a + 0.5 * sigma * r);
             let ps = fs + r * (sj * a + r * (0.5 * (sj * sigma + a) + sigma * r / 3.0));
             let p2 = f2 + r * (a * a + r * (a * sigma + sigma * sigma * r / 3.0));
-            ([p1, ps, t * p1, p2], t, self.xh.dot(x), self.yh.dot(x))
+            let z = a + sigma * r;
+            let (sz, zz) = (sx * z - p1, 0.5 * z * z);
+            let sg = [
+                z,
+                sz,
+                t * z,
+                zz,
+                t * sz,
+                sx * zz - 0.5 * p2,
+                t * t * z,
+                t * zz,
+            ];
+            ([p1, ps, t * p1, p2], t, self.xh.dot(x), self.yh.dot(x), sg)
         };
         let m = (p + q) * 0.5;
-        let (gp, tp, xp, yp) = at(p);
-        let (gm, _, xm, ym) = at(&m);
-        let (gq, tq, xq, yq) = at(q);
+        let (gp, tp, xp, yp, hp) = at(p);
+        let (gm, _, xm, ym, hm) = at(&m);
+        let (gq, tq, xq, yq, hq) = at(q);
         let dt = tq - tp;
         fn simpson(f: impl Fn(usize) -> f64) -> f64 {
             (f(0) + 4.0 * f(1) + f(2)) / 6.0
@@ -207,6 +274,10 @@ impl Local {
         s.iz[1] += dt * simpson(|i| g[i][1]);
         s.iz[2] += dt * simpson(|i| g[i][2]);
         s.iz[3] += dt * simpson(|i| g[i][3]);
+        let h = [hp, hm, hq];
+        for (k, acc) in s.sg.iter_mut().enumerate() {
+            *acc += dt * simpson(|i| h[i][k]);
+        }
         let dy = yq - yp;
         let xs = [xp, xm, xq];
         let ys = [yp, ym, yq];

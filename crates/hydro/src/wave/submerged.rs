@@ -56,7 +56,7 @@
 //! as in calm water.
 
 use super::WaveError;
-use super::fast::FastSums;
+use super::fast::{FastSums, SlopeSums};
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -503,6 +503,8 @@ struct Totals {
     dry_pieces: u64,
     x_range: [f64; 2],
     y_range: [f64; 2],
+    /// The slope sums (the fast kernel only).
+    slope: Option<[f64; 8]>,
 }
 
 impl Hull {
@@ -535,6 +537,7 @@ impl Hull {
                 dry_pieces: s.dry_pieces,
                 x_range: s.x_range,
                 y_range: s.y_range,
+                slope: None,
             };
             return (t, l);
         }
@@ -600,6 +603,7 @@ impl Hull {
             dry_pieces: s.dry_pieces,
             x_range: s.x_range,
             y_range: s.y_range,
+            slope: Some(s.sg),
         };
         (t, l)
     }
@@ -643,6 +647,29 @@ impl Hull {
     fn wave_under(&self, surface: &PiecewiseSurface, brute: bool, smith_k: f64) -> Submerged {
         let (t, l) = self.wave_totals(surface, brute, smith_k);
         self.with_lost(self.wave_finish(&t, &l, surface), surface, brute, smith_k)
+    }
+
+    /// [`Hull::submerged_under_unchecked`] without the Smith correction,
+    /// with the slope sums of the exact trim derivatives ([`SlopeSums`];
+    /// `None` for a hull with lost buoyancy, whose compartments would need
+    /// theirs taken off too).
+    pub(crate) fn submerged_under_slope(
+        &self,
+        surface: &PiecewiseSurface,
+    ) -> (Submerged, Option<SlopeSums>) {
+        if !self.lost_compartments().is_empty() {
+            return (self.wave_under(surface, false, 0.0), None);
+        }
+        let (t, l) = self.wave_totals(surface, false, 0.0);
+        let slope = t.slope.map(|sg| SlopeSums {
+            sg,
+            origin: self.origin(),
+            c_l: l.c,
+            w: l.w,
+            v: l.v,
+            n: l.n,
+        });
+        (self.wave_finish(&t, &l, surface), slope)
     }
 
     /// `intact` with the lost buoyancy under `surface` taken off.
