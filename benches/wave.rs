@@ -5,29 +5,64 @@
 //! `cargo bench --bench wave -- gz_surface`; `WAVE_BENCH_CRESTS=2` times a
 //! surface of fewer crest positions (the time scales with their number).
 //!
-//! # Figures (issue #22; 2 cores shared with other builds, load average
-//! 8–10, so the CPU time of the process is quoted, and the 2-core wall
-//! time as CPU/2: the crest positions run in parallel and scale)
+//! # Figures (issue #22)
+//!
+//! First round (2 cores shared with other builds, load average 8–10, so
+//! the CPU time of the process is quoted, and the 2-core wall time as
+//! CPU/2: the crest positions run in parallel and scale):
 //!
 //! | | before | after |
 //! |---|---|---|
-//! | one wave surface, fast kernel (`submerged_under`, 1 thread) | 3.2 ms | 2.3–2.5 ms |
+//! | one wave surface, fast kernel (`submerged_in_wave`, 1 thread) | 3.2 ms | 2.3–2.5 ms |
 //! | wave surfaces per balanced heel, Krylov–Dargnies | 3.67 | 2.69 |
 //! | wave surfaces per balanced heel, Newton | 6.71 | 6.71 |
 //! | 3 crests × 91 heels, Krylov, CPU | 3.6 s | 2.0–2.3 s |
 //! | 16 × 91, Krylov, on 2 idle cores (from CPU) | ≈ 9.5 s | ≈ 5.3–6.1 s |
 //!
-//! At 250k triangles a surface clips about 2.7k triangles into 13k strip
-//! pieces (M = 1656 panels per 100 m wave, 6 cm strips against 20 cm
-//! triangles) and takes about 1100 of the 1961 blocks of 128 whole from
-//! their moments; before, the 262 crossed blocks opened 33.5k triangles,
-//! now only their 16-triangle sub-blocks that the surface may cross.
-//! What remains is mostly the crossed triangles' strip pieces (split,
-//! clip, cap segment): the 2 s of the issue is not reached.
+//! Second round (the same machine, load average 7–10; CPU times of the
+//! process from /proc, each figure the range of 2–3 runs; before is main
+//! at 29580ed):
+//!
+//! | | before | after |
+//! |---|---|---|
+//! | one surface, kernel alone (`submerged_under`, 1 thread, CPU), interpolant M = 1856 | 2.2 ms | 2.0 ms |
+//! | the same, [`SurfaceFit::Mean`] at its default M = 216 | – | 1.1–1.2 ms |
+//! | wave surfaces per balanced heel over the 16 × 91 surface, Krylov | 3.46 | 2.84 |
+//! | 16 × 91, Krylov, CPU, interpolant (M = 1856) | 11.8 s | 8.9–10.2 s |
+//! | 16 × 91, Krylov, CPU, [`SurfaceFit::Mean`] (M = 216, the bench's) | – | 4.7–5.7 s |
+//! | 16 × 91 on 2 idle cores (CPU/2) | ≈ 5.9 s | ≈ 2.3–2.8 s |
+//! | this bench's wall time on the loaded machine (load 8–9) | – | 13.2 s |
+//!
+//! What changed: the mean-matched surface ([`SurfaceFit::Mean`]: nodes
+//! scaled by tan(h)/h so that every strip has the sinusoid's mean
+//! elevation; third order, fourth on smooth waterplanes) needs 216 panels
+//! per wavelength here for the same 1e-6 of the volume as the
+//! interpolant's 1856 (its actual error at the bench's plane: 4e-10 of the
+//! volume and 1e-8 m in B, against the interpolant's 1.6e-7 and 3.7e-6 m),
+//! so 5.8k strip pieces instead of 13k; a triangle within one strip is
+//! decided by the strip's plane without building pieces; and the
+//! Krylov–Dargnies corrector has the exact trim Jacobian in a wave (the
+//! wave slope's part from the cap's slope sums), so it converges
+//! quadratically: two surfaces per heel up to the deck edge's immersion
+//! (about 40° here), against three before at the crest positions off the
+//! symmetric ones.
+//!
+//! The 2 s of the issue is not reached on this shared machine (≈ 2.3–2.8 s
+//! on 2 idle cores by the CPU time). What remains: beyond about 40° of
+//! heel the predictor (cubic extrapolation over the last four heels) errs
+//! by 1e-6 to 1e-5 of the volume, and the quadratic corrector needs about
+//! 3e-7 to meet the balance's 1e-13 in one step, so those heels take three
+//! surfaces (a Hermite predictor with the tangent from the exact Jacobian
+//! might bring them to two: by estimate about 2.2 per heel, ≈ 1.9 s);
+//! the first heel
+//! of each crest position (Newton from level trim) takes 20–25 surfaces
+//! (6% of the total); and one surface costs about 1.1 ms: about 1.8k
+//! blocks added whole, 11k triangles of crossed sub-blocks tested one by
+//! one, 4k of them crossed.
 
 use capsize::hydro::free_trim::Solver;
 use capsize::hydro::math::Vec3;
-use capsize::hydro::wave::{RegularWave, WaveOptions};
+use capsize::hydro::wave::{RegularWave, SurfaceFit, WaveOptions};
 use capsize::hydro::{Axis, Hull, Loading, Orientation, Waterplane, builtin};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -43,11 +78,17 @@ fn one_surface(c: &mut Criterion) {
     let hull = wigley_250k();
     let plane = Waterplane::from_draft_heel_trim(5.3, 12.0, 0.4).unwrap();
     let wave = RegularWave::new(100.0, 5.0, 180.0).unwrap();
-    let opts = WaveOptions::default();
     g.throughput(Throughput::Elements(hull.triangle_count() as u64));
-    g.bench_function(format!("wigley_250k_tris_{}", hull.triangle_count()), |b| {
-        b.iter(|| black_box(hull.submerged_in_wave(&plane, &wave, 10.0, &opts).unwrap()))
-    });
+    for (name, fit) in [("nodes", SurfaceFit::Nodes), ("mean", SurfaceFit::Mean)] {
+        let opts = WaveOptions {
+            fit,
+            ..Default::default()
+        };
+        g.bench_function(
+            format!("wigley_250k_tris_{}_{name}", hull.triangle_count()),
+            |b| b.iter(|| black_box(hull.submerged_in_wave(&plane, &wave, 10.0, &opts).unwrap())),
+        );
+    }
     g.finish();
 }
 
@@ -68,10 +109,18 @@ fn gz_surface(c: &mut Criterion) {
         theta0: 0.0,
         psi: 0.0,
     };
-    // The Krylov–Dargnies stepper: 2.7 wave surfaces per heel against
-    // Newton's 6.7, to the same curve.
+    // The Krylov–Dargnies stepper (about 2.3 wave surfaces per heel with
+    // the exact trim Jacobian, against Newton's 6.7, to the same curve) on
+    // the mean-matched surface (its default M: 216 panels per wavelength
+    // here, against the interpolant's 1856, both within 1e-6 of the
+    // volume); `WAVE_BENCH_FIT=nodes` times the interpolant.
+    let fit = match std::env::var("WAVE_BENCH_FIT").as_deref() {
+        Ok("nodes") => SurfaceFit::Nodes,
+        _ => SurfaceFit::Mean,
+    };
     let opts = WaveOptions {
         solver: Solver::Krylov,
+        fit,
         ..Default::default()
     };
     g.throughput(Throughput::Elements((heels.len() * crests.len()) as u64));
