@@ -54,9 +54,8 @@
 //! 3e-7 to meet the balance's 1e-13 in one step, so those heels take three
 //! surfaces (a Hermite predictor with the tangent from the exact Jacobian
 //! might bring them to two: by estimate about 2.2 per heel, ≈ 1.9 s);
-//! the first heel
-//! of each crest position (Newton from level trim) takes 20–25 surfaces
-//! (6% of the total); and one surface costs about 1.1 ms: about 1.8k
+//! the first heel of each crest position (Newton from level trim) takes
+//! 20–25 surfaces (6% of the total); and one surface costs about 1.1 ms: about 1.8k
 //! blocks added whole, 11k triangles of crossed sub-blocks tested one by
 //! one, 4k of them crossed.
 
