@@ -342,10 +342,18 @@ impl Hull {
 
 /// The stepper's predictor (τ, c) at heel η: the Lagrange polynomial
 /// through the run's last [`TRAIL`] balanced (η, τ, c) (the cubic, which
-/// errs by O(Δη⁴) where the tangent errs by O(Δη²)); `None` with fewer
-/// than three or a repeated heel.
+/// errs by O(Δη⁴) where the tangent errs by O(Δη²)), and through up to
+/// [`TRAIL_FINE`] of them while they lie within [`TRAIL_SPAN`] of η (the
+/// quintic at 1° steps: in a wave beyond the deck edge's immersion the
+/// cubic's 1e-6 of the volume left the quadratic corrector two steps, the
+/// quintic's one; over coarser steps the cubic, as a wide extrapolation
+/// of high degree would swing); `None` with fewer than three or a
+/// repeated heel.
 fn extrapolate(trail: &[(f64, f64, f64)], eta: f64) -> Option<(f64, f64)> {
-    let pts = &trail[trail.len().saturating_sub(TRAIL)..];
+    let mut pts = &trail[trail.len().saturating_sub(TRAIL_FINE)..];
+    while pts.len() > TRAIL && (eta - pts[0].0).abs() > TRAIL_SPAN {
+        pts = &pts[1..];
+    }
     if pts.len() < 3 {
         return None;
     }
@@ -365,6 +373,13 @@ fn extrapolate(trail: &[(f64, f64, f64)], eta: f64) -> Option<(f64, f64)> {
 
 /// The balanced heels the stepper's predictor extrapolates from.
 const TRAIL: usize = 4;
+
+/// The most balanced heels it extrapolates from over fine steps.
+const TRAIL_FINE: usize = 6;
+
+/// The span (rad, about 8.6°) from the heel within which it takes more
+/// than [`TRAIL`] of them.
+const TRAIL_SPAN: f64 = 0.15;
 
 /// A point where the hull does not balance, with the smallest |l_e| seen.
 fn unbalanced(heel_deg: f64, le: f64) -> FreeTrimPoint {
