@@ -19,18 +19,18 @@
 //! | 3 crests × 91 heels, Krylov, CPU | 3.6 s | 2.0–2.3 s |
 //! | 16 × 91, Krylov, on 2 idle cores (from CPU) | ≈ 9.5 s | ≈ 5.3–6.1 s |
 //!
-//! Second round (the same machine, load average 7–10; CPU times of the
-//! process from /proc, each figure the range of 2–3 runs; before is main
-//! at 29580ed):
+//! Second round (the same machine, load average 6–10; CPU times of the
+//! process from /proc; before is main at 29580ed):
 //!
 //! | | before | after |
 //! |---|---|---|
 //! | one surface, kernel alone (`submerged_under`, 1 thread, CPU), interpolant M = 1856 | 2.2 ms | 2.0 ms |
 //! | the same, [`SurfaceFit::Mean`] at its default M = 216 | – | 1.1–1.2 ms |
-//! | wave surfaces per balanced heel over the 16 × 91 surface, Krylov | 3.46 | 2.84 |
-//! | 16 × 91, Krylov, CPU, interpolant (M = 1856) | 11.8 s | 8.9–10.2 s |
-//! | 16 × 91, Krylov, CPU, [`SurfaceFit::Mean`] (M = 216, the bench's) | – | 4.7–5.7 s |
-//! | 16 × 91 on 2 idle cores (CPU/2) | ≈ 5.9 s | ≈ 2.3–2.8 s |
+//! | wave surfaces per balanced heel over the 16 × 91 surface, Krylov | 3.46 | 2.6 |
+//! | 16 × 91, Krylov, CPU, interpolant (M = 1856) | 11.8 s | 7.4–7.9 s |
+//! | 16 × 91, Krylov, CPU, [`SurfaceFit::Mean`] (M = 216, the bench's) | – | 4.1–4.8 s |
+//! | 16 × 91 on 2 idle cores (CPU/2) | ≈ 5.9 s | ≈ 2.1–2.4 s |
+//! | 16 × 91 wall, 2 cores at load average 5 (`Mean`) | – | 7.3 s |
 //! | this bench's wall time on the loaded machine (load 8–9) | – | 13.2 s |
 //!
 //! What changed: the mean-matched surface ([`SurfaceFit::Mean`]: nodes
@@ -40,24 +40,23 @@
 //! interpolant's 1856 (its actual error at the bench's plane: 4e-10 of the
 //! volume and 1e-8 m in B, against the interpolant's 1.6e-7 and 3.7e-6 m),
 //! so 5.8k strip pieces instead of 13k; a triangle within one strip is
-//! decided by the strip's plane without building pieces; and the
+//! decided by the strip's plane without building pieces; the
 //! Krylov–Dargnies corrector has the exact trim Jacobian in a wave (the
 //! wave slope's part from the cap's slope sums), so it converges
-//! quadratically: two surfaces per heel up to the deck edge's immersion
-//! (about 40° here), against three before at the crest positions off the
-//! symmetric ones.
+//! quadratically; and its predictor extrapolates from six heels at fine
+//! steps: two surfaces per heel up to about 70° here, against three before
+//! at the crest positions off the symmetric ones.
 //!
-//! The 2 s of the issue is not reached on this shared machine (≈ 2.3–2.8 s
-//! on 2 idle cores by the CPU time). What remains: beyond about 40° of
-//! heel the predictor (cubic extrapolation over the last four heels) errs
-//! by 1e-6 to 1e-5 of the volume, and the quadratic corrector needs about
-//! 3e-7 to meet the balance's 1e-13 in one step, so those heels take three
-//! surfaces (a Hermite predictor with the tangent from the exact Jacobian
-//! might bring them to two: by estimate about 2.2 per heel, ≈ 1.9 s);
-//! the first heel of each crest position (Newton from level trim) takes
-//! 20–25 surfaces (6% of the total); and one surface costs about 1.1 ms: about 1.8k
-//! blocks added whole, 11k triangles of crossed sub-blocks tested one by
-//! one, 4k of them crossed.
+//! The 2 s of the issue is not quite reached: ≈ 2.1–2.4 s on 2 idle cores
+//! by the CPU time, not measured so on this shared machine. What remains:
+//! beyond about 70° the predictor still errs by more than the quadratic
+//! corrector can take to the balance's 1e-13 of the volume in one step, so
+//! those heels take three surfaces (a Hermite predictor with the tangent
+//! from the exact Jacobian, by the same slope sums with w_η, might bring
+//! them to two); the first heel of each crest position (Newton from level
+//! trim) takes 20–25 surfaces (6–10% of the total); and one surface costs
+//! about 1.1 ms: about 1.8k blocks added whole, 11k triangles of crossed
+//! sub-blocks tested one by one, 4k of them crossed.
 
 use capsize::hydro::free_trim::Solver;
 use capsize::hydro::math::Vec3;
@@ -108,7 +107,7 @@ fn gz_surface(c: &mut Criterion) {
         theta0: 0.0,
         psi: 0.0,
     };
-    // The Krylov–Dargnies stepper (about 2.3 wave surfaces per heel with
+    // The Krylov–Dargnies stepper (about 2.6 wave surfaces per heel with
     // the exact trim Jacobian, against Newton's 6.7, to the same curve) on
     // the mean-matched surface (its default M: 216 panels per wavelength
     // here, against the interpolant's 1856, both within 1e-6 of the
