@@ -11,7 +11,10 @@
 //! dl_e/dτ = (de/dτ)·r − e·(I_F/V)·(dn/dτ) uses the projected cap's second
 //! moments: exact in calm water, a close approximation in a wave (it leaves
 //! out the wave slope's part), which costs Newton iterations, not accuracy:
-//! the balance is converged on the exact residual l_e.
+//! the balance is converged on the exact residual l_e. The Krylov–Dargnies
+//! corrector gets that part too (`Water::at_plane_slope`, from the cap's
+//! slope sums of [`super::fast`]), which makes its Jacobian exact and its
+//! convergence quadratic.
 
 use super::WaveError;
 use super::submerged::s_range;
