@@ -329,6 +329,7 @@ fn basin_report(s: &BasinSummary) -> String {
 pub(crate) fn basin_raster(basin: &Basin, model: &Model, gim: f64) -> Raster {
     let w = basin.window;
     Raster {
+        legend: crate::plot::Legend::UpperRight,
         title: format!(
             "Safe basin: F = {:.5}, Ω = {}, ψ0 = {}°, {} cycles (GIM {:.3}, safe {:.1}%)",
             model.forcing.f,
@@ -582,6 +583,7 @@ fn map_raster(
         }
     };
     Raster {
+        legend: crate::plot::Legend::UpperRight,
         title: format!(
             "Integrity map: GIM over (Ω, F), 2ζ = {}",
             model.damping.linear

@@ -426,6 +426,7 @@ fn heat_map(d: &Design, k: usize, family: Option<&HullFamily>) -> Raster {
     }
     let half = |v: &[f64]| 0.5 * (v[1] - v[0]);
     Raster {
+        legend: crate::plot::Legend::UpperRight,
         title: format!("{} over (a1, a2): {}", c.name(), m.constraint),
         x_label: "a1".into(),
         y_label: "a2".into(),

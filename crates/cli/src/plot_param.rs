@@ -40,5 +40,7 @@ pub fn basin_raster(r: &ShipParametricBasin, name: &str) -> Raster {
             "safe, still rolling (parametric roll or transient)".into(),
         ],
         markers: vec![],
+        // Under the plot: a basin has data in every corner.
+        legend: crate::plot::Legend::Outside,
     }
 }

@@ -334,6 +334,7 @@ fn surface_raster(r: &ShipInWave, name: &str) -> Raster {
     };
     let dc = r.wavelength_m / nc as f64;
     Raster {
+        legend: crate::plot::Legend::UpperRight,
         title: format!(
             "GZ(φ, x_c) in the wave: {name}, λ = {:.1} m, H = {:.2} m, {}",
             r.wavelength_m,
@@ -375,6 +376,7 @@ fn chart_raster(r: &ShipInWave, i: usize, name: &str) -> Raster {
         })
         .collect();
     Raster {
+        legend: crate::plot::Legend::UpperRight,
         title: format!(
             "Ince–Strutt chart of {name}: {}, λ = {:.1} m, T_φ = {:.2} s",
             heading_words(h.heading_deg),

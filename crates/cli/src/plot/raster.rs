@@ -39,6 +39,9 @@ pub struct Raster {
     pub labels: Vec<String>,
     /// Marked points: (x, y, text).
     pub markers: Vec<(f64, f64, String)>,
+    /// Where the legend goes: a corner of the plot, or
+    /// [`Legend::Outside`]: in two columns under the plot, off the data.
+    pub legend: Legend,
 }
 
 impl Raster {
@@ -61,10 +64,20 @@ impl Raster {
             .into());
         }
         root.fill(&WHITE).map_err(|e| e.to_string())?;
+        // The legend outside: rows of two entries under the plot.
+        let (plot_area, legend_area) = if self.legend == Legend::Outside && !self.labels.is_empty()
+        {
+            let h = root.dim_in_pixel().1;
+            let rows = self.labels.len().div_ceil(2) as u32;
+            let (a, b) = root.split_vertically(h.saturating_sub(rows * 32 + 16));
+            (a, Some(b))
+        } else {
+            (root.clone(), None)
+        };
         let (x0, x1) = self.x_range;
         let (y0, y1) = self.y_range;
         let mut chart = map_axes(
-            &root,
+            &plot_area,
             (&self.title, 28),
             (&self.x_label, &self.y_label),
             (x0, x1),
@@ -100,14 +113,29 @@ impl Raster {
                 ))
                 .map_err(|e| e.to_string())?;
         }
-        chart
-            .configure_series_labels()
-            .label_font(("sans-serif", 20))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| e.to_string())?;
+        if let Some(area) = legend_area {
+            for (k, label) in self.labels.iter().enumerate() {
+                let c = colors[k % colors.len()];
+                let (x, y) = (100 + 440 * (k % 2) as i32, 4 + 32 * (k / 2) as i32);
+                area.draw(&Rectangle::new([(x, y), (x + 20, y + 16)], c.filled()))
+                    .map_err(|e| e.to_string())?;
+                area.draw(&Text::new(
+                    label.clone(),
+                    (x + 28, y - 1),
+                    ("sans-serif", 20),
+                ))
+                .map_err(|e| e.to_string())?;
+            }
+        } else {
+            chart
+                .configure_series_labels()
+                .label_font(("sans-serif", 20))
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .position(self.legend.position())
+                .draw()
+                .map_err(|e| e.to_string())?;
+        }
         root.present().map_err(|e| e.to_string())?;
         Ok(())
     }
