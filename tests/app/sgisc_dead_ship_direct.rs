@@ -16,7 +16,6 @@ use capsize::sgisc::{Context, Verdict};
 use std::f64::consts::PI;
 use std::path::Path;
 
-
 /// Composite Simpson's rule of f over [a, b] in n (even) panels.
 fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
     let h = (b - a) / n as f64;

@@ -11,14 +11,17 @@
 //! dl_e/dτ = (de/dτ)·r − e·(I_F/V)·(dn/dτ) uses the projected cap's second
 //! moments: exact in calm water, a close approximation in a wave (it leaves
 //! out the wave slope's part), which costs Newton iterations, not accuracy:
-//! the balance is converged on the exact residual l_e.
+//! the balance is converged on the exact residual l_e. The Krylov–Dargnies
+//! corrector gets that part too (`Water::at_plane_slope`, from the cap's
+//! slope sums of [`super::fast`]), which makes its Jacobian exact and its
+//! convergence quadratic.
 
 use super::WaveError;
 use super::submerged::s_range;
-use super::surface::{RegularWave, default_panels};
+use super::surface::{RegularWave, SurfaceFit, default_panels, default_panels_mean};
 use crate::equilibrium::Loading;
 use crate::error::Result;
-use crate::free_trim::{BalanceSolver, FreeTrimCurve, Orientation, Water};
+use crate::free_trim::{AxisFrame, BalanceSolver, FreeTrimCurve, Orientation, Water};
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -44,6 +47,11 @@ pub struct WaveOptions {
     /// variation as the ship heels.
     #[serde(default)]
     pub smith: bool,
+    /// How the surface's nodes are set (default [`SurfaceFit::Nodes`], the
+    /// interpolant; [`SurfaceFit::Mean`] converges faster, and its default
+    /// M is [`default_panels_mean`]).
+    #[serde(default)]
+    pub fit: SurfaceFit,
 }
 
 /// A regular wave with its crest at `crest_m`, resolved by `panels`.
@@ -53,14 +61,24 @@ pub(crate) struct InWave {
     pub(crate) panels: usize,
     /// Whether the Smith correction is applied.
     pub(crate) smith: bool,
+    /// How the nodes are set.
+    pub(crate) fit: SurfaceFit,
 }
 
 impl InWave {
-    fn under(&self, hull: &Hull, plane: &Waterplane) -> Submerged {
+    fn surface_at(&self, hull: &Hull, plane: &Waterplane) -> super::PiecewiseSurface {
         let w = self.wave.direction(&plane.n);
-        let surface = self
-            .wave
-            .surface(plane, self.crest_m, self.panels, s_range(hull, &w));
+        self.wave.surface_fitted(
+            plane,
+            self.crest_m,
+            self.panels,
+            s_range(hull, &w),
+            self.fit,
+        )
+    }
+
+    fn under(&self, hull: &Hull, plane: &Waterplane) -> Submerged {
+        let surface = self.surface_at(hull, plane);
         let k = if self.smith {
             self.wave.wavenumber()
         } else {
@@ -81,6 +99,31 @@ impl Water for InWave {
     fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged> {
         Ok(self.under(hull, plane))
     }
+
+    /// The state with the wave slope's part of the trim derivatives
+    /// ([`super::fast::SlopeSums`]; none under the Smith correction). The
+    /// direction's derivative w_τ = (∂w/∂n)·n_τ by a central difference of
+    /// [`RegularWave::direction`] over n ± h·n_τ (renormalised), h = 1e-6:
+    /// its error, O(h²) and round-off over h, is far below what a Newton
+    /// step needs of a derivative.
+    fn at_plane_slope(
+        &self,
+        hull: &Hull,
+        plane: &Waterplane,
+        frame: &AxisFrame,
+    ) -> Result<(Submerged, Option<[f64; 2]>)> {
+        if self.smith {
+            return Ok((self.under(hull, plane), None));
+        }
+        let (sub, slope) = hull.submerged_under_slope(&self.surface_at(hull, plane));
+        let terms = slope.map(|s| {
+            let h = 1e-6;
+            let dir = |d: f64| self.wave.direction(&(plane.n + frame.dn * d).normalize());
+            let w_tau = (dir(h) - dir(-h)) / (2.0 * h);
+            s.terms(&frame.e, &w_tau, &sub.cob, sub.volume)
+        });
+        Ok((sub, terms))
+    }
 }
 
 /// The heel (deg) of the central difference that gives GM_T under the
@@ -99,8 +142,10 @@ pub(crate) fn check_crest(crest_m: f64) -> Result<()> {
 
 impl Hull {
     /// The panels per wavelength for `wave` and loading `load`: the
-    /// option's, checked, or [`default_panels`] with the mean draught
-    /// T_e = V0/A_WL of the calm upright waterplane at V0.
+    /// option's, checked, or by default for [`SurfaceFit::Nodes`]
+    /// [`default_panels`] with the mean draught T_e = V0/A_WL of the calm
+    /// upright waterplane at V0, for [`SurfaceFit::Mean`]
+    /// [`default_panels_mean`] with V0 and [`Hull::wave_width`].
     pub fn wave_panels(
         &self,
         load: &Loading,
@@ -111,6 +156,12 @@ impl Hull {
         let m = match opts.panels_per_wavelength {
             Some(m) if !(4..=1_000_000).contains(&m) => return Err(WaveError::Panels(m).into()),
             Some(m) => m,
+            None if opts.fit == SurfaceFit::Mean => default_panels_mean(
+                wave.amplitude(),
+                wave.length_m,
+                self.wave_width(wave),
+                load.volume,
+            ),
             None => {
                 let calm = self.float_at(&Vec3::z(), load.volume, None)?;
                 let te = if calm.area > 0.0 {
@@ -123,6 +174,19 @@ impl Hull {
         };
         self.check_nodes(wave, m)?;
         Ok(m)
+    }
+
+    /// The hull's width W across the wave (m), over every heel and trim:
+    /// |sin β|·L + |cos β|·√(B² + D²) with L, B, D the extents of its
+    /// bounding box along x, y, z (a heeled section is at most its
+    /// diagonal wide). The width in [`default_panels_mean`]'s bound.
+    pub fn wave_width(&self, wave: &RegularWave) -> f64 {
+        let e = {
+            let (lo, hi) = self.bounds();
+            hi - lo
+        };
+        let (sb, cb) = wave.heading_deg.to_radians().sin_cos();
+        sb.abs() * e.x + cb.abs() * e.y.hypot(e.z)
     }
 
     /// Refuses a surface of more than [`MAX_NODES`] nodes over the hull.
@@ -166,6 +230,12 @@ impl Hull {
         let panels = match opts.panels_per_wavelength {
             Some(m) if !(4..=1_000_000).contains(&m) => return Err(WaveError::Panels(m).into()),
             Some(m) => m,
+            None if opts.fit == SurfaceFit::Mean => default_panels_mean(
+                wave.amplitude(),
+                wave.length_m,
+                self.wave_width(wave),
+                calm.volume,
+            ),
             None => {
                 let te = if calm.area > 0.0 && calm.volume > 0.0 {
                     calm.volume / calm.area
@@ -177,7 +247,7 @@ impl Hull {
         };
         self.check_nodes(wave, panels)?;
         let w = wave.direction(&mean.n);
-        let surface = wave.surface(mean, crest_m, panels, s_range(self, &w));
+        let surface = wave.surface_fitted(mean, crest_m, panels, s_range(self, &w), opts.fit);
         if opts.smith {
             self.submerged_under_smith(&surface, wave.wavenumber())
         } else {
@@ -215,6 +285,7 @@ impl Hull {
             crest_m,
             panels,
             smith: opts.smith,
+            fit: opts.fit,
         };
         let mut curve = self.gz_free_trim_in(&water, load, heels_deg, o, opts.solver)?;
         if opts.smith && curve.summary.gm0_m.is_some() {
@@ -267,5 +338,75 @@ impl Hull {
     ) -> Result<FreeTrimCurve> {
         wave.check()?;
         self.gz_in_wave(load, heels_deg, o, wave, 0.5 * wave.length_m, opts)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::free_trim::Axis;
+
+    /// The trim derivatives of V and l_e at a fixed mean level in a wave,
+    /// calm water's analytic part plus the slope's ([`super::super::fast::SlopeSums`]),
+    /// against central differences of the fast kernel's V and l_e over
+    /// τ ± 1e-5 rad, at heels where the crest's asymmetry and the heel
+    /// make every term count (the wave part alone is checked to be large).
+    #[test]
+    fn slope_terms_complete_the_trim_jacobian() {
+        let hull =
+            Hull::from_mesh(crate::builtin::wigley(100.0, 10.0, 6.25, 10.0, 60, 12, 6).unwrap())
+                .unwrap();
+        let g = Vec3::new(1.0, 0.3, 4.0);
+        for (heading, crest, heel_deg, fit) in [
+            (180.0, 20.0, 0.0, SurfaceFit::Mean),
+            (180.0, 20.0, 35.0, SurfaceFit::Nodes),
+            (180.0, 70.0, 70.0, SurfaceFit::Mean),
+            (150.0, 33.0, 55.0, SurfaceFit::Mean),
+            (30.0, 5.0, 20.0, SurfaceFit::Nodes),
+        ] {
+            let water = InWave {
+                wave: RegularWave::new(100.0, 5.0, heading).unwrap(),
+                crest_m: crest,
+                panels: 64,
+                smith: false,
+                fit,
+            };
+            let o = Orientation {
+                axis: Axis::Y,
+                theta0: 0.0,
+                psi: 0.0,
+            };
+            let (eta, tau, c) = (f64::to_radians(heel_deg), 0.01, 4.2);
+            let at = |tau: f64| {
+                let f = o.frame(eta, tau);
+                let sub = water.at_plane(&hull, &Waterplane { n: f.n, c }).unwrap();
+                (sub.volume, f.e.dot(&(sub.cob - g)))
+            };
+            let h = 1e-5;
+            let ((vp, lp), (vm, lm)) = (at(tau + h), at(tau - h));
+            let (fd_v, fd_le) = ((vp - vm) / (2.0 * h), (lp - lm) / (2.0 * h));
+            let f = o.frame(eta, tau);
+            let (sub, slope) = water
+                .at_plane_slope(&hull, &Waterplane { n: f.n, c }, &f)
+                .unwrap();
+            let [dv, dle] = slope.unwrap();
+            let a = sub.area;
+            let fdn = sub.cof.dot(&f.dn);
+            let r = sub.cob - g;
+            let db_t =
+                (-(sub.inertia_tensor() * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume;
+            let v_t = -a * fdn + dv;
+            let le_t = f.de.dot(&r) + f.e.dot(&db_t) + dle;
+            let at = format!("β {heading} x_c {crest} heel {heel_deg}");
+            assert!(
+                (v_t - fd_v).abs() < 1e-6 * fd_v.abs().max(a),
+                "{at}: dV/dτ {v_t} against {fd_v} (slope part {dv})"
+            );
+            assert!(
+                (le_t - fd_le).abs() < 1e-6 * fd_le.abs().max(1.0),
+                "{at}: dl_e/dτ {le_t} against {fd_le} (slope part {dle})"
+            );
+            assert!(dv.abs() > 1e-3 * a || dle.abs() > 1e-3, "{at}: {dv} {dle}");
+        }
     }
 }

@@ -27,6 +27,7 @@ mod wave_box;
 mod wave_exact;
 mod wave_fast;
 mod wave_grim;
+mod wave_mean_fit;
 mod wave_props;
 mod wave_smith;
 mod wave_wigley;
