@@ -666,15 +666,11 @@ fn ship_scaling<'py>(
     d.set_item("omega0", s.omega0())?;
     d.set_item("natural_period", s.natural_period())?;
     d.set_item("two_zeta", s.two_zeta())?;
-    d.set_item("zeta", 0.5 * s.two_zeta())?;
+    d.set_item("zeta", s.zeta())?;
     if let (Some(a), Some(w)) = (wave_slope, omega_wave) {
-        if !(a.is_finite() && w.is_finite() && w > 0.0) {
-            return Err(crate::errors::InputError::new_err(
-                "invalid parameter wave_slope/omega_wave: must be finite, omega_wave > 0",
-            ));
-        }
-        d.set_item("omega", s.omega_ratio(w))?;
-        d.set_item("forcing", s.forcing(a, w))?;
+        let (omega, forcing) = s.scaled_wave(a, w).map_err(roll_err)?;
+        d.set_item("omega", omega)?;
+        d.set_item("forcing", forcing)?;
     }
     Ok(d)
 }

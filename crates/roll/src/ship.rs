@@ -140,6 +140,29 @@ impl ShipParticulars {
         two_zeta(self.damping, self.weight, self.gm, self.inertia)
     }
 
+    /// The damping ratio ζ = (2ζ)/2.
+    pub fn zeta(&self) -> f64 {
+        0.5 * self.two_zeta()
+    }
+
+    /// The scaled wave (Ω, F) of a regular beam wave of slope A·k (rad) at
+    /// the frequency ω (rad/s): Ω = ω/ω0 and F = A·k·Ω²/φ_v; an error
+    /// unless A·k is finite and ω finite and > 0.
+    pub fn scaled_wave(&self, wave_slope: f64, omega_wave: f64) -> Result<(f64, f64)> {
+        if !(wave_slope.is_finite() && omega_wave.is_finite() && omega_wave > 0.0) {
+            return Err(RollError::InvalidParameter {
+                name: "wave_slope/omega_wave",
+                reason: format!(
+                    "must be finite, omega_wave > 0; got {wave_slope} rad at {omega_wave} rad/s"
+                ),
+            });
+        }
+        Ok((
+            self.omega_ratio(omega_wave),
+            self.forcing(wave_slope, omega_wave),
+        ))
+    }
+
     /// The damping coefficient b (N·m·s/rad) giving a scaled 2ζ.
     pub fn damping_for(&self, two_zeta: f64) -> f64 {
         two_zeta * (self.weight * self.gm * self.inertia).sqrt()
@@ -489,6 +512,26 @@ mod tests {
             decayed |= yd[0].abs() > 0.0 && yd[0].abs() < 0.5 * phi0;
         }
         assert!(decayed);
+    }
+
+    #[test]
+    fn a_scaled_wave_inverts_to_its_slope_and_bad_waves_are_errors() {
+        // W = 1e7 N, GM = 1 m, I = 1e7 kg·m²: ω0 = 1 rad/s; φ_v = 1 rad.
+        let s = ShipParticulars::new(1e7, 1.0, 1e7, 2e6, 1.0).unwrap();
+        let (omega, f) = s.scaled_wave(0.05, 0.5).unwrap();
+        assert!((omega - 0.5 / s.omega0()).abs() < 1e-15);
+        // Back to the wave slope by the inverse map.
+        assert!((s.wave_slope_for(f, omega) - 0.05).abs() < 1e-15);
+        assert!((s.zeta() * 2.0 - s.two_zeta()).abs() < 1e-15);
+        for (a, w) in [
+            (f64::NAN, 0.5),
+            (0.05, 0.0),
+            (0.05, -1.0),
+            (f64::INFINITY, 0.5),
+            (0.05, f64::NAN),
+        ] {
+            assert!(s.scaled_wave(a, w).is_err(), "{a} {w}");
+        }
     }
 
     #[test]
