@@ -2,6 +2,8 @@
 //! test binary, one module per area.
 
 mod common;
+#[path = "../../crates/roll/tests/roll/support/wild.rs"]
+mod wild;
 
 mod booklet;
 mod booklet_conditions;
@@ -13,6 +15,7 @@ mod design_integrity;
 mod design_ship;
 mod diagram_escape;
 mod diagram_headline;
+mod entry_points;
 mod in_wave_basin;
 mod in_wave_ship;
 mod loci_hull;
