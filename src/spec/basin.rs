@@ -180,8 +180,8 @@ impl BasinSpec {
         }
     }
 
-    /// The options of [`compute_basin`] (checked: the window, cycles,
-    /// steps and tolerances).
+    /// The options of [`compute_basin`] (checked: the window and its area,
+    /// cycles, steps and tolerances).
     pub fn options(&self) -> Result<BasinOptions> {
         let window = Window::new(
             (self.x_range[0], self.x_range[1]),
@@ -189,6 +189,19 @@ impl BasinSpec {
             self.nx,
             self.nv,
         )?;
+        // The window's area (safe areas and GIM = A/A0 are measured in it)
+        // must be finite too: finite ends as far apart as ±1e308 give
+        // 0·∞ = NaN areas.
+        let area = (self.x_range[1] - self.x_range[0]) * (self.v_range[1] - self.v_range[0]);
+        if !area.is_finite() {
+            return Err(bad(
+                "basin window",
+                format!(
+                    "its area is not finite: x in [{}, {}], xdot in [{}, {}]",
+                    self.x_range[0], self.x_range[1], self.v_range[0], self.v_range[1]
+                ),
+            ));
+        }
         let mut o = BasinOptions::new(window);
         o.cycles = self.cycles;
         o.steps_per_cycle = self.steps_per_cycle;

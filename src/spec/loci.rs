@@ -168,13 +168,27 @@ impl MelnikovSpec {
     }
 
     /// Only the curve of `model` (no criteria), with its Melnikov
-    /// integrals and the φ_v (rad) of its Ak.
+    /// integrals and the φ_v (rad) of its Ak; refused where F or Ak is not
+    /// finite (an Ω whose Ω² underflows).
     pub fn curve(&self, model: &Model) -> Result<(Melnikov, Vec<MelnikovPoint>, f64)> {
         self.check()?;
         let omegas = self.omegas()?;
         let pv = phi_v(model, self.phi_v_deg)?;
         let mel = Melnikov::new(model)?;
         let curve = mel.curve(&omegas, pv)?;
+        // Ak = F·φ_v/Ω² over- or underflows at an Ω so small that Ω² does.
+        if let Some(p) = curve
+            .iter()
+            .find(|p| !(p.f.is_finite() && p.ak.is_finite()))
+        {
+            return Err(bad(
+                "omegas",
+                format!(
+                    "Omega = {} is too small: F = {} and Ak = F*phi_v/Omega^2 = {} are not both finite",
+                    p.omega, p.f, p.ak
+                ),
+            ));
+        }
         Ok((mel, curve, pv))
     }
 

@@ -15,12 +15,14 @@ use capsize::roll::basin::Monitor;
 use capsize::seas::scatter::ScatterTable;
 use capsize::ship::ShipLoading;
 use capsize::spec::basin::NumberList;
+use capsize::spec::model::{check_gm_against_table, seventh_order};
 use capsize::spec::pairs::parse_pairs;
 use capsize::spec::run::{SweepOrder, SweptParameter};
 use capsize::spec::seas::{SeasTarget, SpectrumChoice};
 use capsize::spec::{
-    BasinSpec, FitKind, FloquetSpec, HbSpec, HullSpec, IntegritySpec, MelnikovSpec, ModelSpec,
-    PoincareSpec, RestoringSpec, RunSpec, SeasSpec, SimulateSpec, SweepSpec,
+    BasinSpec, FitKind, FloquetSpec, GzSpec, HbSpec, HullSpec, HydrostaticsSpec, IntegrityMapSpec,
+    IntegritySpec, MelnikovSpec, ModelSpec, OneHarmonicSpec, PoincareSpec, RestoringSpec, RunSpec,
+    SeasSpec, SimulateSpec, SweepSpec,
 };
 use proptest::prelude::*;
 
@@ -573,5 +575,198 @@ proptest! {
         if let Ok(file) = ShipFile::parse(&text, Path::new("ship.toml")) {
             let _ = file.ship_in(Path::new("."), None);
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// `SweepSpec::linspace` with wild ends and counts: finite values or a
+    /// typed error.
+    #[test]
+    fn sweep_values(from in wild(), to in wild(), steps in prop_oneof![4 => 0usize..50, 1 => Just(2_000_000usize)]) {
+        if let Ok(v) = SweepSpec::linspace(from, to, steps) {
+            prop_assert_eq!(v.len(), steps);
+            prop_assert!(v.iter().all(|x| x.is_finite()), "{from}, {to}, {steps} -> {v:?}");
+        }
+    }
+
+    /// `seventh_order` and `check_gm_against_table` with wild numbers.
+    #[test]
+    fn seventh_and_gm_checks(a1 in wild(), a2 in wild(), gm in wild(),
+                             heel in prop::collection::vec(wild(), 0..5),
+                             gz in prop::collection::vec(wild(), 0..5)) {
+        if let Ok(p) = seventh_order(a1, a2) {
+            no_nan("seventh-order polynomial", &p)?;
+        }
+        let _ = check_gm_against_table(gm, &heel, &gz, "the table");
+    }
+
+    /// `IntegrityMapSpec::plan` with wild Ω and F lists (the sweep itself
+    /// is not run).
+    #[test]
+    fn integrity_map_plans(model in run_model(),
+                           omegas in prop_oneof![
+                               prop::collection::vec(wild(), 0..3).prop_map(NumberList::Values),
+                               mutated("0.6:1.2:0.3").prop_map(NumberList::Text),
+                           ],
+                           forcings in prop_oneof![
+                               prop::collection::vec(wild(), 0..3).prop_map(NumberList::Values),
+                               mutated("0:0.1:0.05").prop_map(NumberList::Text),
+                           ]) {
+        let spec = IntegrityMapSpec { grid: BasinSpec::with_grid(4), omegas, forcings };
+        if let Ok(plan) = spec.plan(&model) {
+            prop_assert!(plan.omegas.iter().chain(&plan.forcings).all(|x| x.is_finite()));
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// `OneHarmonicSpec::run` with wild x0_max, points and Ω search range.
+    #[test]
+    fn one_harmonic(model in run_model(), x0 in mostly(0.1, 0.99), n in count(20),
+                    lo in mostly(0.2, 1.0), hi in mostly(1.0, 2.0)) {
+        let spec = OneHarmonicSpec { x0_max: x0, n, omega_lo: lo, omega_hi: hi };
+        if let Ok(r) = spec.run(&model) {
+            no_nan("one-harmonic loci", &r)?;
+        }
+    }
+
+    /// `HydrostaticsSpec::run` and `GzSpec::run` on a small box with wild
+    /// waterplanes, KG, ρ, heels and initial trim.
+    #[test]
+    fn hull_commands(draft in prop::option::of(mostly(0.5, 3.5)),
+                     drafts in prop::option::of(prop::collection::vec(mostly(0.5, 3.5), 0..3)),
+                     ends in prop::option::of((mostly(0.5, 3.5), mostly(0.5, 3.5))),
+                     perp in prop::option::of([mostly(-10.0, 0.0), mostly(0.0, 10.0)]),
+                     heel in mostly(-30.0, 30.0), trim in mostly(-5.0, 5.0),
+                     kg in prop::option::of(mostly(0.5, 3.0)), stations in count(12),
+                     rho in mostly(1.0, 1.03),
+                     heels in prop::collection::vec(mostly(0.0, 90.0), 0..4),
+                     theta0 in prop::option::of(mostly(-5.0, 5.0)),
+                     // Tiny volumes are left out: an open finding, see
+                     // `open_gz_of_a_tiny_volume_has_a_nan_bmt`.
+                     volume in mostly(50.0, 400.0).prop_filter("not tiny", |v| !(v.abs() > 0.0 && v.abs() < 1e-6)),
+                     kg_load in mostly(0.5, 3.0)) {
+        let hull = HullSpec::new("box:L=20,B=6,D=4").build().map_err(|e| TestCaseError::fail(e.to_string()))?;
+        let spec = HydrostaticsSpec {
+            draft_m: draft, drafts_m: drafts, draft_aft_m: ends.map(|e| e.0), draft_fwd_m: ends.map(|e| e.1),
+            perpendiculars_m: perp, heel_deg: heel, trim_deg: trim, kg_m: kg, stations, rho,
+        };
+        if let Ok(t) = spec.run(&hull) {
+            no_nan("hydrostatics", &t)?;
+        }
+        let loading = ShipLoading { mass_t: None, volume_m3: Some(volume), kg_m: kg_load, lcg_m: 0.0, tcg_m: 0.0 };
+        if let Ok(load) = loading.loading(rho) {
+            let gz = GzSpec { heels_deg: heels, initial_trim_deg: theta0, ..GzSpec::default() };
+            if let Ok(c) = gz.run(&hull, &load, rho) {
+                no_nan("GZ curve", &c)?;
+            }
+        }
+    }
+}
+
+/// Regression (found by `sweep_values`): finite ends so far apart that
+/// (b − a)·i overflows, `linspace(f64::MAX, 1e300, 3)` and
+/// `linspace(0, f64::MAX, 3)`, gave ±∞ among the values; refused now.
+#[test]
+fn regression_linspace_of_an_overflowing_span_is_refused() {
+    assert!(SweepSpec::linspace(f64::MAX, 1e300, 3).is_err());
+    assert!(SweepSpec::linspace(0.0, f64::MAX, 3).is_err());
+    assert!(SweepSpec::linspace(-f64::MAX, f64::MAX, 2).is_err());
+    // Ends of the same sign near the limit still work, exactly.
+    let v = SweepSpec::linspace(f64::MAX / 2.0, f64::MAX, 2).unwrap();
+    assert_eq!(v, vec![f64::MAX / 2.0, f64::MAX]);
+}
+
+/// Regression (found by `melnikov`): an Ω grid from Ω = f64::MIN_POSITIVE,
+/// whose Ω² underflows to 0, gave Ak = 0/0 = NaN on the escape equation
+/// unforced and undamped; refused now, and an ordinary grid still runs.
+#[test]
+fn regression_melnikov_at_an_underflowing_omega_is_refused() {
+    let model = ModelSpec {
+        zeta: 0.0,
+        forcing: 0.0,
+        omega: 0.3,
+        ..ModelSpec::default()
+    }
+    .build()
+    .unwrap();
+    let spec = MelnikovSpec {
+        omega_min: f64::MIN_POSITIVE,
+        omega_max: 1.0,
+        points: 2,
+        ..MelnikovSpec::default()
+    };
+    assert!(spec.run(&model).is_err());
+    let given = MelnikovSpec {
+        omegas: Some(vec![5e-324, 0.5]),
+        ..MelnikovSpec::default()
+    };
+    assert!(given.run(&model).is_err());
+    let ok = MelnikovSpec {
+        omega_min: 0.5,
+        omega_max: 1.0,
+        points: 3,
+        ..MelnikovSpec::default()
+    };
+    let r = ok.run(&model).unwrap();
+    assert!(r.curve.iter().all(|p| p.ak.is_finite() && p.f.is_finite()));
+}
+
+/// Regression (found by `basins`): a window of finite ends whose area
+/// overflows, ẋ in [−1.2, f64::MAX], gave GIM = NaN (0·∞ areas); refused
+/// now, and the same window with ẋ in [−1.2, 1.2] still runs.
+#[test]
+fn regression_a_basin_window_of_infinite_area_is_refused() {
+    let model = ModelSpec {
+        zeta: 0.0,
+        forcing: 0.0,
+        omega: 0.3,
+        ..ModelSpec::default()
+    }
+    .build()
+    .unwrap();
+    let mut grid = BasinSpec {
+        x_range: [-0.04, 27.25],
+        v_range: [-1.2, f64::MAX],
+        nx: 1,
+        nv: 1,
+        cycles: 1,
+        steps_per_cycle: 4,
+        ..BasinSpec::with_grid(1)
+    };
+    assert!(grid.options().is_err());
+    assert!(grid.run(&model, Monitor::none()).is_err());
+    grid.v_range = [-1.2, 1.2];
+    grid.options().unwrap();
+}
+
+/// OPEN (found by `hull_commands`, not fixed): the GZ curve of a box at a
+/// displacement volume of f64::MIN_POSITIVE m³ returns `bmt_m: Some(NaN)`
+/// (BM_T of a vanishing waterplane and volume) in `capsize_hydro`'s
+/// free-trim points. Ignored until hydro refuses such a volume.
+#[test]
+#[ignore = "open finding: NaN BM_T at a tiny volume (capsize-hydro)"]
+fn open_gz_of_a_tiny_volume_has_a_nan_bmt() {
+    let hull = HullSpec::new("box:L=20,B=6,D=4").build().unwrap();
+    let loading = ShipLoading {
+        mass_t: None,
+        volume_m3: Some(f64::MIN_POSITIVE),
+        kg_m: 0.5,
+        lcg_m: 0.0,
+        tcg_m: 0.0,
+    };
+    let load = loading.loading(1.0).unwrap();
+    let gz = GzSpec {
+        heels_deg: vec![51.15],
+        initial_trim_deg: Some(0.0),
+        ..GzSpec::default()
+    };
+    if let Ok(c) = gz.run(&hull, &load, 1.0) {
+        let s = format!("{c:?}");
+        assert!(!s.contains("NaN"), "{s}");
     }
 }

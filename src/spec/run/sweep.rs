@@ -151,7 +151,7 @@ impl Default for SweepSpec {
 
 impl SweepSpec {
     /// `steps` equally spaced values from `from` to `to` (both included;
-    /// 1..=1e6 of them, the ends finite): a + (b − a)·i/(n − 1).
+    /// 1..=1e6 of them, the ends and every value finite): a + (b − a)·i/(n − 1).
     pub fn linspace(from: f64, to: f64, steps: usize) -> Result<Vec<f64>> {
         if !(1..=MAX_SWEEP_STEPS).contains(&steps) {
             return Err(bad(
@@ -165,7 +165,15 @@ impl SweepSpec {
                 format!("must be finite, got {from}, {to}"),
             ));
         }
-        Ok(sweep::linspace(from, to, steps))
+        // Finite ends so far apart that (b − a)·i overflows give ±∞ or NaN.
+        let values = sweep::linspace(from, to, steps);
+        if values.iter().any(|v| !v.is_finite()) {
+            return Err(bad(
+                "sweep ends (from, to)",
+                format!("too far apart: the values from {from} to {to} overflow"),
+            ));
+        }
+        Ok(values)
     }
 
     /// The options of [`sweep::sweep`] on `model` (checked).
