@@ -646,9 +646,7 @@ proptest! {
                      rho in mostly(1.0, 1.03),
                      heels in prop::collection::vec(mostly(0.0, 90.0), 0..4),
                      theta0 in prop::option::of(mostly(-5.0, 5.0)),
-                     // Tiny volumes are left out: an open finding, see
-                     // `open_gz_of_a_tiny_volume_has_a_nan_bmt`.
-                     volume in mostly(50.0, 400.0).prop_filter("not tiny", |v| !(v.abs() > 0.0 && v.abs() < 1e-6)),
+                     volume in mostly(50.0, 400.0),
                      kg_load in mostly(0.5, 3.0)) {
         let hull = HullSpec::new("box:L=20,B=6,D=4").build().map_err(|e| TestCaseError::fail(e.to_string()))?;
         let spec = HydrostaticsSpec {
@@ -744,13 +742,12 @@ fn regression_a_basin_window_of_infinite_area_is_refused() {
     grid.options().unwrap();
 }
 
-/// OPEN (found by `hull_commands`, not fixed): the GZ curve of a box at a
-/// displacement volume of f64::MIN_POSITIVE m³ returns `bmt_m: Some(NaN)`
-/// (BM_T of a vanishing waterplane and volume) in `capsize_hydro`'s
-/// free-trim points. Ignored until hydro refuses such a volume.
+/// Regression (found by `hull_commands`): the GZ curve of a box at a
+/// displacement volume of f64::MIN_POSITIVE m³ returned `bmt_m: Some(NaN)`
+/// (BM_T of a vanishing waterplane and volume); a volume below
+/// `MIN_VOLUME_FRACTION` of the hull's is refused now.
 #[test]
-#[ignore = "open finding: NaN BM_T at a tiny volume (capsize-hydro)"]
-fn open_gz_of_a_tiny_volume_has_a_nan_bmt() {
+fn regression_gz_of_a_tiny_volume_is_refused() {
     let hull = HullSpec::new("box:L=20,B=6,D=4").build().unwrap();
     let loading = ShipLoading {
         mass_t: None,
@@ -765,8 +762,5 @@ fn open_gz_of_a_tiny_volume_has_a_nan_bmt() {
         initial_trim_deg: Some(0.0),
         ..GzSpec::default()
     };
-    if let Ok(c) = gz.run(&hull, &load, 1.0) {
-        let s = format!("{c:?}");
-        assert!(!s.contains("NaN"), "{s}");
-    }
+    assert!(gz.run(&hull, &load, 1.0).is_err());
 }

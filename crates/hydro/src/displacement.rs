@@ -13,13 +13,18 @@ use crate::waterplane::Waterplane;
 /// lengths away), so that GZ, l_d and GM stay finite.
 pub const G_REACH: f64 = 1e6;
 
+/// The least displacement, as a fraction of the hull's volume: below it the
+/// waterplane lies within the hull's rounding of its lowest point, and its
+/// stability (BM = I/∇) is not resolved.
+pub const MIN_VOLUME_FRACTION: f64 = 1e-9;
+
 /// The relative tolerance on the displaced volume.
 pub const VOLUME_RTOL: f64 = 1e-13;
 
 impl Hull {
     /// Checks that a displacement volume V0 (m³) can float this hull.
     pub fn check_volume(&self, v0: f64) -> Result<()> {
-        if !(v0.is_finite() && v0 > 0.0 && v0 < self.volume()) {
+        if !(v0.is_finite() && v0 >= MIN_VOLUME_FRACTION * self.volume() && v0 < self.volume()) {
             return Err(HydroError::DisplacementOutOfRange {
                 requested_m3: v0,
                 capacity_m3: self.volume(),

@@ -55,10 +55,12 @@ pub enum HydroError {
     /// The hull is entirely below the waterplane: there is no waterplane.
     #[error("hull is entirely submerged at this waterplane")]
     FullySubmerged,
-    /// The requested displacement is not between zero and the hull's total
-    /// volume.
+    /// The requested displacement is not between zero (strictly, at least
+    /// [`crate::displacement::MIN_VOLUME_FRACTION`] of the hull's volume,
+    /// which floats it at a draught its rounding can resolve) and the
+    /// hull's total volume.
     #[error(
-        "displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume"
+        "displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume (or below 1e-9 of it, too little to float it at a resolvable draught)"
     )]
     DisplacementOutOfRange {
         /// The volume asked for.
