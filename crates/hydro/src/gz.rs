@@ -274,16 +274,33 @@ fn hermite_integral(y0: f64, y1: f64, m0: f64, m1: f64, h: f64, t: f64) -> f64 {
 /// The cumulative integral ∫_{x0}^{x_i} y dx of the Hermite interpolant,
 /// with the origin of integration at `x0` (which may lie inside the range).
 pub fn dynamic_arm(x: &[f64], y: &[f64], x0: f64) -> Vec<f64> {
-    let m = hermite_slopes(x, y);
-    let at = |v: f64| integral_to(x, y, &m, v);
+    let (x_u, y_u) = distinct(x, y);
+    let m = hermite_slopes(&x_u, &y_u);
+    let at = |v: f64| integral_to(&x_u, &y_u, &m, v);
     let base = at(x0);
     x.iter().map(|&v| at(v) - base).collect()
 }
 
+/// The points with equal neighbouring abscissae taken once (the first):
+/// a heel given twice, or two heels equal once in radians (1e-324° is 0
+/// rad), is one point of the interpolant, which divides by the steps.
+fn distinct(x: &[f64], y: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut x_u = Vec::with_capacity(x.len());
+    let mut y_u = Vec::with_capacity(y.len());
+    for (&xi, &yi) in x.iter().zip(y) {
+        if x_u.last() != Some(&xi) {
+            x_u.push(xi);
+            y_u.push(yi);
+        }
+    }
+    (x_u, y_u)
+}
+
 /// ∫ from 0 to v of the Hermite interpolant through (x, y).
 pub fn integral_at(x: &[f64], y: &[f64], v: f64) -> f64 {
-    let m = hermite_slopes(x, y);
-    integral_to(x, y, &m, v) - integral_to(x, y, &m, 0.0)
+    let (x, y) = distinct(x, y);
+    let m = hermite_slopes(&x, &y);
+    integral_to(&x, &y, &m, v) - integral_to(&x, &y, &m, 0.0)
 }
 
 /// ∫ from x[0] to v of the Hermite interpolant (linear beyond the ends).
@@ -428,6 +445,18 @@ pub(crate) fn max_within(x: &[f64], y: &[f64], a: f64, b: f64) -> Option<(f64, f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_heel_given_twice_is_one_point_of_the_dynamic_arm() {
+        // 5e-324° is 0 rad: the table has the heel 0 twice.
+        let x = [0.0, 5e-324f64.to_radians(), 0.5, 1.0];
+        let y = [0.0, 0.0, 0.5f64.sin(), 1.0f64.sin()];
+        let ld = dynamic_arm(&x, &y, 0.0);
+        assert!(ld.iter().all(|l| l.is_finite()), "{ld:?}");
+        let once = dynamic_arm(&[0.0, 0.5, 1.0], &[0.0, 0.5f64.sin(), 1.0f64.sin()], 0.0);
+        assert_eq!((ld[0], ld[2], ld[3]), (once[0], once[1], once[2]));
+        assert!(integral_at(&x, &y, 0.7).is_finite());
+    }
 
     #[test]
     fn dynamic_arm_of_a_sine_converges_to_one_minus_cosine() {
