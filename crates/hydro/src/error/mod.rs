@@ -60,7 +60,8 @@ pub enum HydroError {
     /// which floats it at a draught its rounding can resolve) and the
     /// hull's total volume.
     #[error(
-        "displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume (or below 1e-9 of it, too little to float it at a resolvable draught)"
+        "displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume (or below {min:e} of it, too little to float it at a resolvable draught)",
+        min = crate::displacement::MIN_VOLUME_FRACTION
     )]
     DisplacementOutOfRange {
         /// The volume asked for.

@@ -2,7 +2,12 @@
 //! ([`combine`]), and the levels compared with it in words
 //! ([`comparison`], [`conservatism`]).
 
-use super::*;
+use super::super::level2::{R_DS0, T_EXP_S};
+use super::{DirectCell, DirectPlan, FLOOR, MIN_EVENTS, invalid};
+use crate::error::Result;
+use crate::seas::SeasMethod;
+use crate::sgisc::{DirectAssessment, Intermediate};
+use serde::Serialize;
 
 /// Whether a level's index is conservative against a direct interval.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -51,9 +51,9 @@
 //! count) and [`combine`]; [`run`] does all three here.
 
 use super::super::roll_spectrum;
-use super::super::{DirectAssessment, FailureMode, Intermediate, LevelResult, SgiscPage, Verdict};
+use super::super::{DirectAssessment, FailureMode, LevelResult, SgiscPage, Verdict};
 use super::WeatherCase;
-use super::level2::{self, Curve, Level2Data, R_DS0, T_EXP_S};
+use super::level2::{self, Curve, Level2Data, T_EXP_S};
 use crate::error::{CapsizeError, Result};
 use crate::seas::{self, BruteForce, CellLabel, CellSettings, SeasMethod, SplitTimeAnswer, Target};
 use crate::sgisc::Context;
@@ -208,7 +208,7 @@ pub struct DirectCell {
     pub comparison: Vec<String>,
 }
 
-fn invalid(name: &'static str, reason: String) -> CapsizeError {
+pub(super) fn invalid(name: &'static str, reason: String) -> CapsizeError {
     CapsizeError::InvalidParameter { name, reason }
 }
 
