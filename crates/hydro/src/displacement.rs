@@ -27,6 +27,7 @@ impl Hull {
         if !(v0.is_finite() && v0 >= MIN_VOLUME_FRACTION * self.volume() && v0 < self.volume()) {
             return Err(HydroError::DisplacementOutOfRange {
                 requested_m3: v0,
+                least_m3: MIN_VOLUME_FRACTION * self.volume(),
                 capacity_m3: self.volume(),
             });
         }

@@ -55,17 +55,18 @@ pub enum HydroError {
     /// The hull is entirely below the waterplane: there is no waterplane.
     #[error("hull is entirely submerged at this waterplane")]
     FullySubmerged,
-    /// The requested displacement is not between zero (strictly, at least
-    /// [`crate::displacement::MIN_VOLUME_FRACTION`] of the hull's volume,
-    /// which floats it at a draught its rounding can resolve) and the
-    /// hull's total volume.
+    /// The requested displacement is not between the least volume that
+    /// floats the hull at a draught its rounding can resolve (a fixed
+    /// fraction of its volume, `MIN_VOLUME_FRACTION` in `displacement`) and
+    /// the hull's total volume.
     #[error(
-        "displacement volume {requested_m3} m³ is outside (0, {capacity_m3}) m³, the hull's total volume (or below {min:e} of it, too little to float it at a resolvable draught)",
-        min = crate::displacement::MIN_VOLUME_FRACTION
+        "displacement volume {requested_m3} m³ is outside [{least_m3:e}, {capacity_m3}) m³: the hull's total volume bounds it above, and below {least_m3:e} m³ the hull floats at a draught too small to resolve"
     )]
     DisplacementOutOfRange {
         /// The volume asked for.
         requested_m3: f64,
+        /// The least volume accepted.
+        least_m3: f64,
         /// The hull's total volume.
         capacity_m3: f64,
     },
