@@ -281,6 +281,102 @@ pub struct CapsizeDiagram {
     pub headline: Vec<HeadlineRow>,
 }
 
+/// One point of a capsize diagram as a row of its table: `method_id` 0
+/// is the Melnikov curve (its F_M in `F_boundary`), then the wedge
+/// methods in order, then the simulated escape; with a wave scale, the
+/// point's wave.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DiagramRow {
+    /// 0 Melnikov, k the k-th wedge method, one past them the simulation.
+    pub method_id: usize,
+    /// Ω.
+    pub omega: f64,
+    /// F_A, the wedge's first fold.
+    #[serde(rename = "F_fold")]
+    pub f_fold: Option<f64>,
+    /// F_I, the wedge's instability.
+    #[serde(rename = "F_instability")]
+    pub f_instability: Option<f64>,
+    /// The boundary F (F_M, F_w or the escape F).
+    #[serde(rename = "F_boundary")]
+    pub f_boundary: Option<f64>,
+    /// Its wave slope Ak = F·φ_v/Ω² ([SCT eq. 5]).
+    #[serde(rename = "Ak_boundary")]
+    pub ak_boundary: Option<f64>,
+    /// The boundary's wave, with a wave scale (its cells empty without a
+    /// boundary).
+    #[serde(flatten)]
+    pub wave: Option<DiagramWave>,
+}
+
+/// The wave of a diagram row ([`crate::waves::Wave`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DiagramWave {
+    /// T_w (s).
+    #[serde(rename = "T_w_s")]
+    pub t_w_s: Option<f64>,
+    /// λ (m).
+    pub lambda_m: Option<f64>,
+    /// H (m).
+    #[serde(rename = "H_m")]
+    pub h_m: Option<f64>,
+    /// H/λ.
+    pub steepness: Option<f64>,
+    /// Whether the sea can hold it.
+    pub realisable: Option<bool>,
+    /// Why not.
+    pub unrealisable_reason: Option<crate::waves::Unrealisable>,
+}
+
+impl CapsizeDiagram {
+    /// The diagram as rows: the Melnikov curve, each wedge, the simulated
+    /// escape; each with its wave when `scale` is given.
+    pub fn rows(&self, scale: Option<&crate::waves::WaveScale>) -> Vec<DiagramRow> {
+        let phi_v = self.phi_v_deg.to_radians();
+        let mut rows = Vec::new();
+        let mut push = |method_id, omega, f_fold, f_instability, f: Option<f64>, ak| {
+            let wave = scale.map(|s| {
+                let w = f.map(|f| s.wave(omega, f));
+                DiagramWave {
+                    t_w_s: w.map(|w| w.t_w_s),
+                    lambda_m: w.map(|w| w.lambda_m),
+                    h_m: w.map(|w| w.h_m),
+                    steepness: w.map(|w| w.steepness),
+                    realisable: w.map(|w| w.realisable),
+                    unrealisable_reason: w.and_then(|w| w.unrealisable_reason),
+                }
+            });
+            rows.push(DiagramRow {
+                method_id,
+                omega,
+                f_fold,
+                f_instability,
+                f_boundary: f,
+                ak_boundary: ak,
+                wave,
+            });
+        };
+        if let Some(m) = &self.melnikov {
+            for p in &m.curve {
+                push(0, p.omega, None, None, Some(p.f), Some(p.ak));
+            }
+        }
+        for (k, w) in self.wedges.iter().enumerate() {
+            for (i, p) in w.points.iter().enumerate() {
+                let ak = w.ak.get(i).copied().flatten();
+                push(k + 1, p.omega, p.f_fold, p.f_instability, p.f, ak);
+            }
+        }
+        if let Some(sim) = &self.simulated {
+            for p in &sim.points {
+                let ak = p.f_escape.map(|f| wave_slope(f, p.omega, phi_v));
+                push(self.wedges.len() + 1, p.omega, None, None, p.f_escape, ak);
+            }
+        }
+        rows
+    }
+}
+
 /// A part of the diagram that was asked for (or is always drawn) and could
 /// not be computed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -109,6 +109,45 @@ pub struct ShipParametricBasin {
     pub notes: Vec<String>,
 }
 
+/// One cell of a parametric basin as a row of its table.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ParamBasinCell {
+    /// The initial roll φ0 (deg, cell centre).
+    pub roll_deg: f64,
+    /// The initial roll rate φ̇0 (deg/s, cell centre).
+    pub roll_rate_deg_s: f64,
+    /// 0 safe, 1 capsized to port, 2 to starboard.
+    pub class: u8,
+    /// The capsize cycle, 0 when safe.
+    pub capsize_cycle: u32,
+    /// 1 when the cell ends on the upright state, else 0.
+    pub upright: u8,
+}
+
+impl ShipParametricBasin {
+    /// The cells, row-major from the lowest φ̇0.
+    pub fn cells(&self) -> Vec<ParamBasinCell> {
+        let b = &self.basin;
+        let nx = self.roll_deg.len().max(1);
+        b.basin
+            .classes
+            .iter()
+            .enumerate()
+            .map(|(k, &class)| ParamBasinCell {
+                roll_deg: self.roll_deg.get(k % nx).copied().unwrap_or(f64::NAN),
+                roll_rate_deg_s: self
+                    .roll_rate_deg_s
+                    .get(k / nx)
+                    .copied()
+                    .unwrap_or(f64::NAN),
+                class,
+                capsize_cycle: b.basin.capsize_cycle.get(k).copied().unwrap_or(0),
+                upright: b.upright.get(k).copied().unwrap_or(0),
+            })
+            .collect()
+    }
+}
+
 fn bad(name: &'static str, reason: String) -> CapsizeError {
     CapsizeError::InvalidParameter { name, reason }
 }

@@ -147,6 +147,98 @@ pub struct ShipInWave {
     pub notes: Vec<String>,
 }
 
+/// One heel of the GZ curves in waves as a row of their table: the heel,
+/// then GZ (m) of each curve as `gz_<name>_m` (empty where it does not
+/// balance).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WaveGzRow {
+    /// Heel φ (deg).
+    pub heel_deg: f64,
+    /// (curve name, GZ) in the order of the curves.
+    pub gz_m: Vec<(String, Option<f64>)>,
+}
+
+impl Serialize for WaveGzRow {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(1 + self.gz_m.len()))?;
+        m.serialize_entry("heel_deg", &self.heel_deg)?;
+        for (name, gz) in &self.gz_m {
+            m.serialize_entry(&format!("gz_{name}_m"), gz)?;
+        }
+        m.end()
+    }
+}
+
+/// One (heading, height, speed) of the steady parametric roll as a row of
+/// its table (empty where no steady roll was computed).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AmplitudeRow {
+    /// Heading β (deg).
+    pub heading_deg: f64,
+    /// Speed U (kn).
+    pub speed_kn: f64,
+    /// Speed U (m/s).
+    pub speed_ms: f64,
+    /// Wave height H (m).
+    pub height_m: f64,
+    /// ω_e (rad/s).
+    pub omega_e_rad_s: f64,
+    /// The steady roll amplitude (deg).
+    pub amplitude_deg: Option<f64>,
+    /// Whether it capsized.
+    pub capsized: Option<bool>,
+    /// Whether the upright state is unstable there.
+    pub upright_unstable: Option<bool>,
+    /// The largest Floquet multiplier modulus.
+    pub max_modulus: Option<f64>,
+}
+
+impl ShipInWave {
+    /// The GZ curves (calm, crest, trough) as rows, one per heel.
+    pub fn gz_rows(&self) -> Vec<WaveGzRow> {
+        self.heel_deg
+            .iter()
+            .enumerate()
+            .map(|(j, &heel_deg)| WaveGzRow {
+                heel_deg,
+                gz_m: self
+                    .curves
+                    .iter()
+                    .map(|c| (c.name.clone(), c.gz_m.get(j).copied().flatten()))
+                    .collect(),
+            })
+            .collect()
+    }
+
+    /// The steady parametric roll of every heading as rows: per heading,
+    /// per wave height, per speed.
+    pub fn amplitude_rows(&self) -> Vec<AmplitudeRow> {
+        let mut rows = Vec::new();
+        for h in &self.headings {
+            let a = &h.amplitude;
+            let n = a.speed_ms.len();
+            for (i, &height_m) in a.height_m.iter().enumerate() {
+                for j in 0..n {
+                    let roll = a.roll.get(i * n + j).copied().flatten();
+                    rows.push(AmplitudeRow {
+                        heading_deg: h.heading_deg,
+                        speed_kn: self.request.speeds_kn.get(j).copied().unwrap_or(f64::NAN),
+                        speed_ms: a.speed_ms[j],
+                        height_m,
+                        omega_e_rad_s: a.omega_e_rad_s.get(j).copied().unwrap_or(f64::NAN),
+                        amplitude_deg: roll.map(|x| x.amplitude_deg),
+                        capsized: roll.map(|x| x.capsized),
+                        upright_unstable: roll.map(|x| x.upright_unstable),
+                        max_modulus: roll.map(|x| x.max_modulus),
+                    });
+                }
+            }
+        }
+        rows
+    }
+}
+
 /// The work done and to do, in GZ surfaces and amplitude maps.
 pub use crate::progress::Progress;
 

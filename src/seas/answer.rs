@@ -171,6 +171,106 @@ pub struct CellAnswer {
     pub wind: Option<CellWind>,
 }
 
+/// One sea state's answers as a row of the seas table: brute force
+/// (`bf_`), split-time (`st_`), flux and the wind; empty where a method
+/// gave no answer.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SeasRow {
+    /// Hs (m).
+    pub hs_m: Option<f64>,
+    /// Tz (s).
+    pub tz_s: Option<f64>,
+    /// Tp (s).
+    pub tp_s: Option<f64>,
+    /// The cell's probability in the scatter table.
+    pub p_cell: Option<f64>,
+    /// Brute force: capsizes counted.
+    pub bf_capsizes: Option<u64>,
+    /// Brute force: hours simulated.
+    pub bf_exposure_h: Option<f64>,
+    /// Brute force: the rate per hour.
+    pub bf_rate_per_h: Option<f64>,
+    /// Its 95% interval's lower end.
+    pub bf_rate_lower_per_h: Option<f64>,
+    /// Upper end.
+    pub bf_rate_upper_per_h: Option<f64>,
+    /// Brute force: P(capsize within T_exp).
+    pub bf_probability: Option<f64>,
+    /// Its interval's lower end.
+    pub bf_p_lower: Option<f64>,
+    /// Upper end.
+    pub bf_p_upper: Option<f64>,
+    /// Split-time: the rate per hour.
+    pub st_rate_per_h: Option<f64>,
+    /// Its 95% interval's lower end.
+    pub st_rate_lower_per_h: Option<f64>,
+    /// Upper end.
+    pub st_rate_upper_per_h: Option<f64>,
+    /// Split-time: P(capsize within T_exp).
+    pub st_probability: Option<f64>,
+    /// Its interval's lower end.
+    pub st_p_lower: Option<f64>,
+    /// Upper end.
+    pub st_p_upper: Option<f64>,
+    /// Flux: the rate per hour.
+    pub flux_rate_per_h: Option<f64>,
+    /// Flux: P(capsize within T_exp).
+    pub flux_probability: Option<f64>,
+    /// Brute force: the roll variance (deg²).
+    pub roll_variance_deg2: Option<f64>,
+    /// Brute force: the mean roll (deg).
+    pub roll_mean_deg: Option<f64>,
+    /// The mean wind speed (m/s).
+    pub wind_m_s: Option<f64>,
+    /// The wind heeling lever (m).
+    pub wind_lever_m: Option<f64>,
+    /// The static heel under the mean wind (deg).
+    pub static_heel_deg: Option<f64>,
+    /// The capsize angle to lee (deg).
+    pub capsize_lee_deg: Option<f64>,
+    /// The capsize angle to windward (deg).
+    pub capsize_windward_deg: Option<f64>,
+}
+
+impl CellAnswer {
+    /// The answers as a row of the seas table.
+    pub fn row(&self) -> SeasRow {
+        let b = self.brute_force.as_ref();
+        let s = self.split_time.as_ref();
+        let f = self.flux.as_ref();
+        let w = self.wind.as_ref();
+        SeasRow {
+            hs_m: self.hs_m,
+            tz_s: self.tz_s,
+            tp_s: self.tp_s,
+            p_cell: self.p_cell,
+            bf_capsizes: b.map(|b| b.capsizes),
+            bf_exposure_h: b.map(|b| b.exposure_h),
+            bf_rate_per_h: b.and_then(|b| b.rate_per_h),
+            bf_rate_lower_per_h: b.map(|b| b.lower_per_h),
+            bf_rate_upper_per_h: b.map(|b| b.upper_per_h),
+            bf_probability: b.and_then(|b| b.probability),
+            bf_p_lower: b.map(|b| b.p_lower),
+            bf_p_upper: b.map(|b| b.p_upper),
+            st_rate_per_h: s.map(|s| s.rate_per_h),
+            st_rate_lower_per_h: s.map(|s| s.lower_per_h),
+            st_rate_upper_per_h: s.map(|s| s.upper_per_h),
+            st_probability: s.map(|s| s.probability),
+            st_p_lower: s.map(|s| s.p_lower),
+            st_p_upper: s.map(|s| s.p_upper),
+            flux_rate_per_h: f.map(|f| f.rate_per_h),
+            flux_probability: f.map(|f| f.probability),
+            roll_variance_deg2: b.map(|b| b.roll_variance),
+            roll_mean_deg: b.map(|b| b.roll_mean),
+            wind_m_s: w.map(|w| w.speed_m_s),
+            wind_lever_m: w.and_then(|w| w.lever_m),
+            static_heel_deg: w.map(|w| w.static_heel_deg),
+            capsize_lee_deg: w.map(|w| w.capsize_lee_deg),
+            capsize_windward_deg: w.map(|w| w.capsize_windward_deg),
+        }
+    }
+}
+
 impl CellAnswer {
     /// The headline estimate's ([`CellAnswer::best`]) rate per hour
     /// (`None`: an upper bound only) and its 95% interval.

@@ -17,8 +17,8 @@ pub mod scatter;
 pub mod wind;
 
 pub use answer::{
-    Best, BruteForce, CellAnswer, CellLabel, FluxAnswer, LongTerm, Sample, SplitTimeAnswer,
-    Upcrossing,
+    Best, BruteForce, CellAnswer, CellLabel, FluxAnswer, LongTerm, Sample, SeasRow,
+    SplitTimeAnswer, Upcrossing,
 };
 
 use crate::error::{CapsizeError, Result};

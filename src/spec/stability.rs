@@ -394,6 +394,46 @@ pub struct KnTable {
     pub curves: Vec<KnRow>,
 }
 
+/// One displacement of the KN table as a row: V, then KN (m) at each heel
+/// h as `kn_<h>_deg_m` (h as given).
+#[derive(Debug, Clone, PartialEq)]
+pub struct KnTableRow {
+    /// V (m³).
+    pub volume_m3: f64,
+    /// (heel (deg), KN (m)) at each heel.
+    pub kn_m: Vec<(f64, f64)>,
+}
+
+impl Serialize for KnTableRow {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(1 + self.kn_m.len()))?;
+        m.serialize_entry("volume_m3", &self.volume_m3)?;
+        for (h, kn) in &self.kn_m {
+            m.serialize_entry(&format!("kn_{h}_deg_m"), kn)?;
+        }
+        m.end()
+    }
+}
+
+impl KnTable {
+    /// The table as rows, one per displacement.
+    pub fn rows(&self) -> Vec<KnTableRow> {
+        self.curves
+            .iter()
+            .map(|r| KnTableRow {
+                volume_m3: r.volume_m3,
+                kn_m: self
+                    .heels_deg
+                    .iter()
+                    .copied()
+                    .zip(r.kn_m.iter().copied())
+                    .collect(),
+            })
+            .collect()
+    }
+}
+
 impl KnSpec {
     /// The displacement volumes (m³): as given, or the masses over ρ.
     pub fn volumes(&self) -> Result<Vec<f64>> {

@@ -9,7 +9,7 @@ use crate::args::ModelArgs;
 use crate::outln;
 use crate::output::with_ext;
 use crate::output::{cancel_flag, progress_bar};
-use crate::output::{csv, fixed, print_text, write_atomic};
+use crate::output::{csv_rows, fixed, print_text, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
 use capsize::CapsizeError;
 use capsize::spec::basin::{BasinSpec, IntegrityMapSpec, IntegritySpec, NumberList, SweepPlan};
@@ -264,20 +264,7 @@ fn run_basin(a: BasinArgs) -> CliResult {
         write_atomic(path, serde_json::to_string_pretty(&summary)?.as_bytes())?;
     }
     if let Some(path) = &a.grid_csv {
-        let w = basin.window;
-        let rows = (0..w.len()).map(|k| {
-            let c = w.centre_of(k);
-            vec![
-                c[0],
-                c[1],
-                f64::from(basin.classes[k]),
-                f64::from(basin.capsize_cycle[k]),
-            ]
-        });
-        write_atomic(
-            path,
-            csv(&["x", "xdot", "class", "capsize_cycle"], rows).as_bytes(),
-        )?;
+        write_atomic(path, csv_rows(&basin.cells())?.as_bytes())?;
     }
     if let Some(path) = &a.png {
         basin_raster(basin, model, p.gim).save(path)?;
@@ -443,30 +430,8 @@ fn run_sweep(plan: &SweepPlan, out: &Path) -> CliResult {
         return Err(e.into());
     }
     points.sort_by_key(|p| (p.i_omega, p.i_f));
-    let rows = points.iter().map(|p| {
-        let (ax, av) = p.attractor.map_or((f64::NAN, f64::NAN), |a| (a[0], a[1]));
-        vec![
-            p.omega,
-            p.f,
-            p.safe_fraction,
-            p.gim,
-            p.lim,
-            p.lim_normalized,
-            ax,
-            av,
-        ]
-    });
-    let header = [
-        "omega",
-        "F",
-        "safe_fraction",
-        "gim",
-        "lim",
-        "lim_normalized",
-        "attractor_x",
-        "attractor_xdot",
-    ];
-    write_atomic(&with_ext(out, "csv"), csv(&header, rows).as_bytes())?;
+    let rows: Vec<_> = points.iter().map(IntegrityPoint::row).collect();
+    write_atomic(&with_ext(out, "csv"), csv_rows(&rows)?.as_bytes())?;
     #[derive(Serialize)]
     struct Sweep<'a> {
         kind: &'static str,

@@ -4,8 +4,8 @@
 use crate::CliResult;
 use crate::basin_cmds::basin_raster;
 use crate::diagram_cmds::{DiagramAxis, write_diagram};
-use crate::hull_cmds::{HYDRO_COLUMNS, gz_chart, hydro_row, hydrostatic_curves};
-use crate::output::{csv, write_atomic};
+use crate::hull_cmds::{gz_chart, hydro_csv, hydrostatic_curves};
+use crate::output::{csv_columns, write_atomic};
 use crate::plot::{LineChart, Series};
 use capsize::demo::{self, Demo};
 use capsize::hydro::{GzCurve, RHO_SEA};
@@ -28,7 +28,7 @@ impl DemoArgs {
         let out = &self.out;
         write_atomic(
             &out.join("hydrostatics.csv"),
-            csv(&HYDRO_COLUMNS, d.hydrostatics.iter().map(hydro_row)).as_bytes(),
+            hydro_csv(&d.hydrostatics)?.as_bytes(),
         )?;
         hydrostatic_curves(&d.hydrostatics, "Wigley hull")
             .save(&out.join("hydrostatic_curves.png"))?;
@@ -95,14 +95,7 @@ fn demo_roll(out: &Path, d: &Demo) -> Result<String, Box<dyn std::error::Error +
     }
     .save(&out.join("melnikov.png"))?;
     let gz_csv = out.join("gz.csv");
-    write_atomic(
-        &gz_csv,
-        csv(
-            &["heel_deg", "gz_m"],
-            t.heel_deg.iter().zip(&t.gz_m).map(|(&h, &g)| vec![h, g]),
-        )
-        .as_bytes(),
-    )?;
+    write_atomic(&gz_csv, csv_columns(t, "heel_deg")?.as_bytes())?;
     write_diagram(
         &out.join("capsize_diagram"),
         &d.diagram,

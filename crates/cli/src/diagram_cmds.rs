@@ -5,9 +5,7 @@
 
 use crate::CliResult;
 use crate::args::PrintArgs;
-use crate::output::{
-    aligned_table, bar, csv, csv_row, fixed, format_number, reporter, with_ext, write_atomic,
-};
+use crate::output::{aligned_table, bar, csv_rows, fixed, reporter, with_ext, write_atomic};
 use crate::plot::{Legend, LineChart, Series};
 use capsize::diagram::{BoundaryStatus, DimensionalDiagram, Measure};
 use capsize::roll::ship::wave_slope;
@@ -180,80 +178,13 @@ pub fn diagram_chart(
     }
 }
 
-/// The diagram as CSV rows: `method_id` 0 is the Melnikov curve (its F in
-/// `F_boundary`), then the methods in order, then the simulated escape.
-/// With a wave scale, each row also carries its wave (T_w, λ, H, H/λ) and
-/// whether it is realisable, with the reason when not.
-pub fn diagram_csv(d: &CapsizeDiagram, scale: Option<&WaveScale>) -> String {
-    let phi_v = d.phi_v_deg.to_radians();
-    let nan = f64::NAN;
-    let mut rows = Vec::new();
-    if let Some(m) = &d.melnikov {
-        for p in &m.curve {
-            rows.push(vec![0.0, p.omega, nan, nan, p.f, p.ak]);
-        }
-    }
-    for (k, w) in d.wedges.iter().enumerate() {
-        for p in &w.points {
-            let f = p.f.unwrap_or(nan);
-            rows.push(vec![
-                (k + 1) as f64,
-                p.omega,
-                p.f_fold.unwrap_or(nan),
-                p.f_instability.unwrap_or(nan),
-                f,
-                wave_slope(f, p.omega, phi_v),
-            ]);
-        }
-    }
-    if let Some(sim) = &d.simulated {
-        let id = (d.wedges.len() + 1) as f64;
-        for p in &sim.points {
-            let f = p.f_escape.unwrap_or(nan);
-            rows.push(vec![
-                id,
-                p.omega,
-                nan,
-                nan,
-                f,
-                wave_slope(f, p.omega, phi_v),
-            ]);
-        }
-    }
-    let header = [
-        "method_id",
-        "omega",
-        "F_fold",
-        "F_instability",
-        "F_boundary",
-        "Ak_boundary",
-    ];
-    let Some(scale) = scale else {
-        return csv(&header, rows);
-    };
-    let mut out = header.join(",");
-    out.push_str(",T_w_s,lambda_m,H_m,steepness,realisable,unrealisable_reason\n");
-    for row in rows {
-        out.push_str(&csv_row(&row));
-        let (omega, f) = (row[1], row[4]);
-        if f.is_nan() {
-            out.push_str(",,,,,,\n");
-            continue;
-        }
-        let w = scale.wave(omega, f);
-        let reason = w.unrealisable_reason.map_or(String::new(), |r| {
-            serde_json::to_value(r).map_or(String::new(), |v| v.as_str().unwrap_or("").to_string())
-        });
-        out.push_str(&format!(
-            ",{},{},{},{},{},{reason}\n",
-            format_number(w.t_w_s),
-            format_number(w.lambda_m),
-            format_number(w.h_m),
-            format_number(w.steepness),
-            w.realisable
-        ));
-    }
-    out
+/// The diagram as CSV: its rows ([`CapsizeDiagram::rows`]), with each
+/// row's wave when a wave scale is given.
+pub fn diagram_csv(
+    d: &CapsizeDiagram,
+    scale: Option<&WaveScale>,
+) -> Result<String, crate::output::CsvError> {
+    csv_rows(&d.rows(scale))
 }
 
 /// The diagram's criteria in one small document (printed by `capsize loci`).
@@ -298,7 +229,7 @@ pub fn write_diagram(
     axis: DiagramAxis,
     overlay: Option<Vec<(f64, f64)>>,
 ) -> CliResult {
-    write_atomic(&with_ext(prefix, "csv"), diagram_csv(d, None).as_bytes())?;
+    write_atomic(&with_ext(prefix, "csv"), diagram_csv(d, None)?.as_bytes())?;
     write_atomic(
         &with_ext(prefix, "json"),
         serde_json::to_string_pretty(d)?.as_bytes(),
@@ -381,7 +312,7 @@ impl DiagramArgs {
         std::fs::create_dir_all(&self.out).map_err(|e| format!("{}: {e}", self.out.display()))?;
         let out = &self.out;
         let d = &report.diagram;
-        let csv_text = diagram_csv(d, Some(&report.waves.scale));
+        let csv_text = diagram_csv(d, Some(&report.waves.scale))?;
         write_atomic(&out.join("diagram.csv"), csv_text.as_bytes())?;
         write_atomic(
             &out.join("diagram.json"),

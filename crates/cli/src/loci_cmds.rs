@@ -5,7 +5,7 @@ use crate::CliResult;
 use crate::args::ModelArgs;
 use crate::diagram_cmds::{DiagramAxis, diagram_summary, write_diagram};
 use crate::output::with_ext;
-use crate::output::{csv, print_json, write_atomic};
+use crate::output::{csv_rows, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
 use capsize::spec::read_pairs;
 use capsize::spec::{HbSpec, LociSpec, MelnikovSpec};
@@ -206,11 +206,8 @@ fn run_melnikov(a: MelnikovArgs) -> CliResult {
         "points": curve.len(),
     });
     if let Some(prefix) = &a.out {
-        let rows = curve.iter().map(|p| vec![p.omega, p.f, p.ak]);
-        write_atomic(
-            &with_ext(prefix, "csv"),
-            csv(&["omega", "F_M", "Ak_min"], rows).as_bytes(),
-        )?;
+        let rows: Vec<_> = curve.iter().map(|p| p.row()).collect();
+        write_atomic(&with_ext(prefix, "csv"), csv_rows(&rows)?.as_bytes())?;
         let mut full = summary.clone();
         full["curve"] = serde_json::to_value(curve)?;
         write_atomic(
@@ -246,23 +243,8 @@ fn run_hb(a: HbArgs) -> CliResult {
         "points": rc.points.len(), "events": rc.events,
     });
     if let Some(prefix) = &a.out {
-        let rows = rc.points.iter().map(|p| {
-            vec![
-                p.omega,
-                p.amplitude,
-                p.half_range,
-                p.mean,
-                f64::from(u8::from(p.stable)),
-            ]
-        });
-        write_atomic(
-            &with_ext(prefix, "csv"),
-            csv(
-                &["omega", "max_abs_x", "half_range", "mean", "stable"],
-                rows,
-            )
-            .as_bytes(),
-        )?;
+        let rows: Vec<_> = rc.points.iter().map(|p| p.row()).collect();
+        write_atomic(&with_ext(prefix, "csv"), csv_rows(&rows)?.as_bytes())?;
         let mut full = summary.clone();
         full["curve"] = serde_json::to_value(&rc.points)?;
         write_atomic(

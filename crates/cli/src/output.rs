@@ -119,25 +119,6 @@ pub fn with_ext(prefix: &Path, ext: &str) -> PathBuf {
     PathBuf::from(s)
 }
 
-/// Formats rows as CSV with a header line.
-pub fn csv(header: &[&str], rows: impl IntoIterator<Item = Vec<f64>>) -> String {
-    let mut out = header.join(",");
-    out.push('\n');
-    for row in rows {
-        out.push_str(&csv_row(&row));
-        out.push('\n');
-    }
-    out
-}
-
-/// One CSV row of numbers (full precision, empty for NaN).
-pub fn csv_row(row: &[f64]) -> String {
-    row.iter()
-        .map(|v| format_number(*v))
-        .collect::<Vec<_>>()
-        .join(",")
-}
-
 /// A number for CSV: full precision, empty for NaN (a missing value).
 pub fn format_number(v: f64) -> String {
     if v.is_nan() {
@@ -160,10 +141,83 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-/// A JSON value's leaves, each under its path (object keys and array
-/// indices joined by `.`), in order; `null` as an empty cell.
-fn leaves(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>) {
-    use serde_json::Value;
+/// A value's serde form with the order of its fields kept (serde_json's
+/// `Value` sorts object keys): each leaf already the text of its cell.
+enum Node {
+    /// A number at full precision ([`format_number`]).
+    Number(String),
+    /// A string or a bool.
+    Leaf(String),
+    /// `null` (and so NaN and `None`): an empty cell.
+    Null,
+    /// An object's fields in the order they were serialised.
+    Map(Vec<(String, Node)>),
+    /// An array's items.
+    Seq(Vec<Node>),
+}
+
+impl Node {
+    /// The serde form of `value`, through its JSON text (exact: the
+    /// floats are written shortest round-trip and read back bitwise).
+    fn of<T: serde::Serialize>(value: &T) -> Result<Self, CsvError> {
+        Ok(serde_json::from_str(&serde_json::to_string(value)?)?)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Node {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = Node;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a JSON value")
+            }
+            fn visit_bool<E>(self, v: bool) -> Result<Node, E> {
+                Ok(Node::Leaf(v.to_string()))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<Node, E> {
+                Ok(Node::Number(v.to_string()))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<Node, E> {
+                Ok(Node::Number(v.to_string()))
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<Node, E> {
+                Ok(Node::Number(format_number(v)))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<Node, E> {
+                Ok(Node::Leaf(v.to_string()))
+            }
+            fn visit_unit<E>(self) -> Result<Node, E> {
+                Ok(Node::Null)
+            }
+            fn visit_none<E>(self) -> Result<Node, E> {
+                Ok(Node::Null)
+            }
+            fn visit_some<D: serde::Deserializer<'de>>(self, d: D) -> Result<Node, D::Error> {
+                serde::Deserialize::deserialize(d)
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut a: A) -> Result<Node, A::Error> {
+                let mut items = Vec::new();
+                while let Some(x) = a.next_element()? {
+                    items.push(x);
+                }
+                Ok(Node::Seq(items))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, mut a: A) -> Result<Node, A::Error> {
+                let mut fields = Vec::new();
+                while let Some(kv) = a.next_entry::<String, Node>()? {
+                    fields.push(kv);
+                }
+                Ok(Node::Map(fields))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// A value's leaves, each under its path (object keys and array indices
+/// joined by `.`), in the order of its fields; `null` as an empty cell.
+fn leaves(prefix: &str, v: Node, out: &mut Vec<(String, String)>) {
     let key = |k: &str| {
         if prefix.is_empty() {
             k.to_string()
@@ -172,34 +226,42 @@ fn leaves(prefix: &str, v: &serde_json::Value, out: &mut Vec<(String, String)>) 
         }
     };
     match v {
-        Value::Object(m) => {
+        Node::Map(m) => {
             for (k, x) in m {
-                leaves(&key(k), x, out);
+                leaves(&key(&k), x, out);
             }
         }
-        Value::Array(a) => {
-            for (i, x) in a.iter().enumerate() {
+        Node::Seq(a) => {
+            for (i, x) in a.into_iter().enumerate() {
                 leaves(&key(&i.to_string()), x, out);
             }
         }
-        Value::Null => out.push((prefix.to_string(), String::new())),
-        Value::String(s) => out.push((prefix.to_string(), s.clone())),
-        Value::Bool(b) => out.push((prefix.to_string(), b.to_string())),
-        Value::Number(n) => out.push((prefix.to_string(), n.to_string())),
+        Node::Number(s) | Node::Leaf(s) => out.push((prefix.to_string(), s)),
+        Node::Null => out.push((prefix.to_string(), String::new())),
     }
 }
 
-/// Records as CSV, the columns derived from their serde form: every leaf
-/// of each record (nested fields named `outer.inner`, array items
-/// `name.0`, `name.1`, ...), the columns named in `lead` first, the others
-/// in the order of their names; a record without a column leaves its cell
-/// empty. Numbers keep full precision.
-pub fn csv_records<T: serde::Serialize>(records: &[T], lead: &[&str]) -> Result<String, CsvError> {
+/// The order of the columns a record does not lead with.
+#[derive(Clone, Copy, PartialEq)]
+enum Order {
+    /// By name.
+    ByName,
+    /// As the records' fields are serialised (first appearance).
+    Fields,
+}
+
+/// Records as CSV lines, the columns their leaves: `lead` first, the
+/// others in `order`; a record without a column leaves its cell empty.
+fn table<T: serde::Serialize>(
+    records: &[T],
+    lead: &[&str],
+    order: Order,
+) -> Result<String, CsvError> {
     let mut columns: Vec<String> = lead.iter().map(|c| c.to_string()).collect();
     let mut rows = Vec::with_capacity(records.len());
     for r in records {
         let mut cells = Vec::new();
-        leaves("", &serde_json::to_value(r)?, &mut cells);
+        leaves("", Node::of(r)?, &mut cells);
         for (k, _) in &cells {
             if !columns.contains(k) {
                 columns.push(k.clone());
@@ -207,7 +269,9 @@ pub fn csv_records<T: serde::Serialize>(records: &[T], lead: &[&str]) -> Result<
         }
         rows.push(cells);
     }
-    columns[lead.len()..].sort();
+    if order == Order::ByName {
+        columns[lead.len()..].sort();
+    }
     let mut out = columns
         .iter()
         .map(|c| csv_field(c))
@@ -230,41 +294,64 @@ pub fn csv_records<T: serde::Serialize>(records: &[T], lead: &[&str]) -> Result<
     Ok(out)
 }
 
+/// Records as CSV, the columns derived from their serde form: every leaf
+/// of each record (nested fields named `outer.inner`, array items
+/// `name.0`, `name.1`, ...), the columns named in `lead` first, the others
+/// in the order of their names; a record without a column leaves its cell
+/// empty. Numbers keep full precision ([`format_number`]), `null` (and so
+/// NaN) is an empty cell.
+pub fn csv_records<T: serde::Serialize>(records: &[T], lead: &[&str]) -> Result<String, CsvError> {
+    table(records, lead, Order::ByName)
+}
+
+/// Records as CSV, a column per leaf of their serde form (as
+/// [`csv_records`]) in the order the records' fields are serialised: the
+/// header is the record type's field names, in declaration order.
+pub fn csv_rows<T: serde::Serialize>(records: &[T]) -> Result<String, CsvError> {
+    table(records, &[], Order::Fields)
+}
+
 /// A result's parallel arrays as CSV columns, derived from its serde form:
 /// every top-level field that is an array as long as the field `index`
 /// (numbers or nulls) becomes a column, `index` first and the others in
-/// the order of their names; `null` an empty cell.
+/// the order of the fields; `null` an empty cell.
 pub fn csv_columns<T: serde::Serialize>(value: &T, index: &str) -> Result<String, CsvError> {
-    let v = serde_json::to_value(value)?;
-    let obj = v
-        .as_object()
-        .ok_or_else(|| CsvError::from("a CSV of columns needs a record"))?;
-    let n = obj
-        .get(index)
-        .and_then(|c| c.as_array())
-        .map(Vec::len)
-        .ok_or_else(|| CsvError::from(format!("no column {index:?}")))?;
-    // The index first, then the other columns in the order of their names.
-    let mut cols: Vec<(&String, &Vec<serde_json::Value>)> = obj
+    let Node::Map(fields) = Node::of(value)? else {
+        return Err(CsvError::from("a CSV of columns needs a record"));
+    };
+    let n = fields
         .iter()
-        .filter_map(|(k, c)| c.as_array().map(|a| (k, a)))
-        .filter(|(_, a)| a.len() == n && a.iter().all(|x| x.is_number() || x.is_null()))
+        .find(|(k, _)| k == index)
+        .and_then(|(_, c)| match c {
+            Node::Seq(a) => Some(a.len()),
+            _ => None,
+        })
+        .ok_or_else(|| CsvError::from(format!("no column {index:?}")))?;
+    // The index first, then the other columns in the order of the fields.
+    let mut cols: Vec<(String, Vec<String>)> = fields
+        .into_iter()
+        .filter_map(|(k, c)| match c {
+            Node::Seq(a) if a.len() == n => a
+                .into_iter()
+                .map(|x| match x {
+                    Node::Number(s) => Some(s),
+                    Node::Null => Some(String::new()),
+                    _ => None,
+                })
+                .collect::<Option<Vec<String>>>()
+                .map(|a| (k, a)),
+            _ => None,
+        })
         .collect();
     cols.sort_by_key(|(k, _)| k.as_str() != index);
     let mut out = cols
         .iter()
-        .map(|(k, _)| k.as_str())
+        .map(|(k, _)| csv_field(k))
         .collect::<Vec<_>>()
         .join(",");
     out.push('\n');
     for i in 0..n {
-        let row: Vec<String> = cols
-            .iter()
-            .map(|(_, a)| match &a[i] {
-                serde_json::Value::Number(x) => x.to_string(),
-                _ => String::new(),
-            })
-            .collect();
+        let row: Vec<&str> = cols.iter().map(|(_, a)| a[i].as_str()).collect();
         out.push_str(&row.join(","));
         out.push('\n');
     }
@@ -406,7 +493,7 @@ mod tests {
         // The lead column first, then by name; the first record has no
         // `inner` (null, then the second's leaves), its cells there empty.
         assert_eq!(lines[0], "name,centre.0,centre.1,inner,inner.tag,inner.x");
-        assert_eq!(lines[1], "\"a, b\",0.1,2.0,,,");
+        assert_eq!(lines[1], "\"a, b\",0.1,2,,,");
         let cells: Vec<&str> = lines[2].split(',').collect();
         assert_eq!(cells[5].parse::<f64>().unwrap(), 1.0 / 3.0);
         assert_eq!(cells[2].parse::<f64>().unwrap(), 1e-300);
@@ -430,10 +517,7 @@ mod tests {
             other: vec![1.0],
             odd: None,
         };
-        assert_eq!(
-            csv_columns(&r, "heel").unwrap(),
-            "heel,gz\n0.0,0.0\n10.0,0.25\n"
-        );
+        assert_eq!(csv_columns(&r, "heel").unwrap(), "heel,gz\n0,0\n10,0.25\n");
         assert!(csv_columns(&r, "none").is_err());
     }
 

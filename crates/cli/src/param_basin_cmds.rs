@@ -5,7 +5,7 @@
 
 use crate::CliResult;
 use crate::output::{cancel_flag, progress_bar};
-use crate::output::{csv, format_number, print_text, write_atomic};
+use crate::output::{csv_rows, format_number, print_text, write_atomic};
 use capsize::ShipFile;
 use capsize::in_wave::basin::{ShipParametricBasin, parametric_basin};
 use capsize::roll::basin::Monitor;
@@ -117,39 +117,16 @@ impl ParamBasinArgs {
             &out.join("param_basin.json"),
             serde_json::to_string_pretty(&r)?.as_bytes(),
         )?;
-        write_atomic(&out.join("param_basin.csv"), grid_csv(&r).as_bytes())?;
+        write_atomic(
+            &out.join("param_basin.csv"),
+            csv_rows(&r.cells())?.as_bytes(),
+        )?;
         crate::plot_param::basin_raster(&r, &name).save(&out.join("param_basin.png"))?;
         let md = report(&r, &name, path);
         write_atomic(&out.join("param_basin.md"), md.as_bytes())?;
         print_text(&md)?;
         Ok(())
     }
-}
-
-/// One row per cell: φ0, φ̇0, class (0 safe, 1 capsized to port, 2 to
-/// starboard), the capsize cycle (0 when safe), upright (1 when the cell
-/// ends on the upright state), at full precision.
-fn grid_csv(r: &ShipParametricBasin) -> String {
-    let b = &r.basin;
-    let nx = r.roll_deg.len();
-    csv(
-        &[
-            "roll_deg",
-            "roll_rate_deg_s",
-            "class",
-            "capsize_cycle",
-            "upright",
-        ],
-        (0..b.basin.classes.len()).map(|k| {
-            vec![
-                r.roll_deg[k % nx],
-                r.roll_rate_deg_s[k / nx],
-                f64::from(b.basin.classes[k]),
-                f64::from(b.basin.capsize_cycle[k]),
-                f64::from(b.upright[k]),
-            ]
-        }),
-    )
 }
 
 /// The fraction in words: "most", "about half", ...

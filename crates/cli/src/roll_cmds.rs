@@ -4,7 +4,7 @@
 
 use crate::CliResult;
 use crate::args::{ModelArgs, ModelKind};
-use crate::output::{csv, print_json, write_atomic};
+use crate::output::{csv_rows, print_json, write_atomic};
 use crate::plot::{LineChart, Series};
 use capsize::spec::run::{
     DEFAULT_SWEEP_STEPS, FloquetSpec, PoincareSpec, RunSpec, SimulateSpec, SweepOrder, SweepSpec,
@@ -277,8 +277,7 @@ impl RollCommand {
                 let sol = &run.solution;
                 let names = &run.event_names;
                 if let Some(p) = &csv_path {
-                    let rows = sol.t.iter().zip(&sol.y).map(|(t, y)| vec![*t, y[0], y[1]]);
-                    write_atomic(p, csv(&["tau", "x", "xdot"], rows).as_bytes())?;
+                    write_atomic(p, csv_rows(&sol.samples())?.as_bytes())?;
                 }
                 if let Some(p) = &json_path {
                     let v = json!({
@@ -352,12 +351,7 @@ impl RollCommand {
                 };
                 let r = spec.run(&m)?;
                 if let Some(p) = &csv_path {
-                    let rows = r
-                        .points
-                        .iter()
-                        .enumerate()
-                        .map(|(k, y)| vec![k as f64, y[0], y[1]]);
-                    write_atomic(p, csv(&["k", "x", "xdot"], rows).as_bytes())?;
+                    write_atomic(p, csv_rows(&r.section_points())?.as_bytes())?;
                 }
                 let (outcome, keep) = match &r.outcome {
                     Outcome::Periodic {
@@ -470,48 +464,7 @@ impl RollCommand {
                 let values = &spec.values;
                 let r = spec.run(&m)?;
                 if let Some(p) = &csv_path {
-                    let mut rows = Vec::new();
-                    for sp in &r.points {
-                        let base = [
-                            sp.value,
-                            f64::from(u8::from(sp.up)),
-                            f64::from(u8::from(sp.escaped)),
-                        ];
-                        let per = sp.period.map_or(f64::NAN, |n| n as f64);
-                        if sp.points.is_empty() {
-                            rows.push(vec![
-                                base[0],
-                                base[1],
-                                base[2],
-                                per,
-                                sp.amplitude,
-                                f64::NAN,
-                                f64::NAN,
-                            ]);
-                        }
-                        for y in &sp.points {
-                            rows.push(vec![
-                                base[0],
-                                base[1],
-                                base[2],
-                                per,
-                                sp.amplitude,
-                                y[0],
-                                y[1],
-                            ]);
-                        }
-                    }
-                    let name = param.to_string();
-                    let header = [
-                        name.as_str(),
-                        "up",
-                        "escaped",
-                        "period",
-                        "amplitude",
-                        "x",
-                        "xdot",
-                    ];
-                    write_atomic(p, csv(&header, rows).as_bytes())?;
+                    write_atomic(p, csv_rows(&r.rows())?.as_bytes())?;
                 }
                 if let Some(p) = &json_path {
                     write_atomic(p, serde_json::to_string(&r)?.as_bytes())?;

@@ -5,7 +5,7 @@
 
 use crate::CliResult;
 use crate::args::ModelArgs;
-use crate::output::{csv, parse_range, write_atomic};
+use crate::output::{csv_rows, parse_range, write_atomic};
 use crate::plot::{ContourMap, LineChart, Series};
 use capsize::ShipFile;
 use capsize::roll::seas::Synthesis;
@@ -294,80 +294,8 @@ fn cancel_flag() -> &'static AtomicBool {
     &CANCEL
 }
 
-const NAN: f64 = f64::NAN;
-
-fn o(v: Option<f64>) -> f64 {
-    v.unwrap_or(NAN)
-}
-
-/// The columns of seas.csv, one row per sea state.
-const HEADER: [&str; 27] = [
-    "hs_m",
-    "tz_s",
-    "tp_s",
-    "p_cell",
-    "bf_capsizes",
-    "bf_exposure_h",
-    "bf_rate_per_h",
-    "bf_rate_lower_per_h",
-    "bf_rate_upper_per_h",
-    "bf_probability",
-    "bf_p_lower",
-    "bf_p_upper",
-    "st_rate_per_h",
-    "st_rate_lower_per_h",
-    "st_rate_upper_per_h",
-    "st_probability",
-    "st_p_lower",
-    "st_p_upper",
-    "flux_rate_per_h",
-    "flux_probability",
-    "roll_variance_deg2",
-    "roll_mean_deg",
-    "wind_m_s",
-    "wind_lever_m",
-    "static_heel_deg",
-    "capsize_lee_deg",
-    "capsize_windward_deg",
-];
-
-fn row(c: &CellAnswer) -> Vec<f64> {
-    let b = c.brute_force.as_ref();
-    let s = c.split_time.as_ref();
-    let f = c.flux.as_ref();
-    vec![
-        o(c.hs_m),
-        o(c.tz_s),
-        o(c.tp_s),
-        o(c.p_cell),
-        b.map_or(NAN, |b| b.capsizes as f64),
-        b.map_or(NAN, |b| b.exposure_h),
-        b.and_then(|b| b.rate_per_h).unwrap_or(NAN),
-        b.map_or(NAN, |b| b.lower_per_h),
-        b.map_or(NAN, |b| b.upper_per_h),
-        b.and_then(|b| b.probability).unwrap_or(NAN),
-        b.map_or(NAN, |b| b.p_lower),
-        b.map_or(NAN, |b| b.p_upper),
-        s.map_or(NAN, |s| s.rate_per_h),
-        s.map_or(NAN, |s| s.lower_per_h),
-        s.map_or(NAN, |s| s.upper_per_h),
-        s.map_or(NAN, |s| s.probability),
-        s.map_or(NAN, |s| s.p_lower),
-        s.map_or(NAN, |s| s.p_upper),
-        f.map_or(NAN, |f| f.rate_per_h),
-        f.map_or(NAN, |f| f.probability),
-        b.map_or(NAN, |b| b.roll_variance),
-        b.map_or(NAN, |b| b.roll_mean),
-        c.wind.map_or(NAN, |w| w.speed_m_s),
-        c.wind.and_then(|w| w.lever_m).unwrap_or(NAN),
-        c.wind.map_or(NAN, |w| w.static_heel_deg),
-        c.wind.map_or(NAN, |w| w.capsize_lee_deg),
-        c.wind.map_or(NAN, |w| w.capsize_windward_deg),
-    ]
-}
-
 /// The CSV text of an answer (full precision).
-pub fn seas_csv(a: &SeasAnswer) -> String {
+pub fn seas_csv(a: &SeasAnswer) -> Result<String, crate::output::CsvError> {
     let mut s = String::new();
     if let Some(t) = &a.table {
         s.push_str(&format!("# scatter table: {}\n", t.name));
@@ -375,8 +303,9 @@ pub fn seas_csv(a: &SeasAnswer) -> String {
             s.push_str(&format!("# caveat: {c}\n"));
         }
     }
-    s.push_str(&csv(&HEADER, a.cells.iter().map(row)));
-    s
+    let rows: Vec<_> = a.cells.iter().map(CellAnswer::row).collect();
+    s.push_str(&csv_rows(&rows)?);
+    Ok(s)
 }
 
 fn write_all(a: &SeasAnswer, out: &Path) -> CliResult {
@@ -385,7 +314,7 @@ fn write_all(a: &SeasAnswer, out: &Path) -> CliResult {
         &out.join("seas.json"),
         serde_json::to_string_pretty(a)?.as_bytes(),
     )?;
-    write_atomic(&out.join("seas.csv"), seas_csv(a).as_bytes())?;
+    write_atomic(&out.join("seas.csv"), seas_csv(a)?.as_bytes())?;
     write_atomic(&out.join("seas.md"), report(a).as_bytes())?;
     if let Some(c) = a.cells.first() {
         if let Some(b) = &c.brute_force {

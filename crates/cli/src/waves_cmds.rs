@@ -6,7 +6,9 @@
 
 use crate::CliResult;
 use crate::output::{cancel_flag, progress_bar};
-use crate::output::{csv, format_number, heading_words, print_text, write_atomic};
+use crate::output::{
+    csv_columns, csv_rows, format_number, heading_words, print_text, write_atomic,
+};
 use crate::plot::{LineChart, PALETTE, Raster, Series};
 use capsize::ShipFile;
 use capsize::in_wave::{ShipInWave, in_wave};
@@ -144,11 +146,14 @@ impl WavesArgs {
             &out.join("waves.json"),
             serde_json::to_string_pretty(&r)?.as_bytes(),
         )?;
-        write_atomic(&out.join("waves.csv"), curves_csv(&r).as_bytes())?;
-        write_atomic(&out.join("waves_passage.csv"), passage_csv(&r).as_bytes())?;
+        write_atomic(&out.join("waves.csv"), csv_rows(&r.gz_rows())?.as_bytes())?;
+        write_atomic(
+            &out.join("waves_passage.csv"),
+            csv_columns(&r.passage, "crest_m")?.as_bytes(),
+        )?;
         write_atomic(
             &out.join("waves_amplitude.csv"),
-            amplitude_csv(&r).as_bytes(),
+            csv_rows(&r.amplitude_rows())?.as_bytes(),
         )?;
         curves_chart(&r, &name).save(&out.join("gz_waves.png"))?;
         passage_chart(&r, &name).save(&out.join("gm_passage.png"))?;
@@ -170,56 +175,6 @@ fn chart_file(beta: f64) -> String {
 
 fn nan(v: Option<f64>) -> f64 {
     v.unwrap_or(f64::NAN)
-}
-
-/// heel, GZ calm, crest, trough: the curves at full precision.
-fn curves_csv(r: &ShipInWave) -> String {
-    let rows = (0..r.heel_deg.len()).map(|j| {
-        let mut row = vec![r.heel_deg[j]];
-        row.extend(r.curves.iter().map(|c| nan(c.gz_m[j])));
-        row
-    });
-    csv(
-        &["heel_deg", "gz_calm_m", "gz_crest_m", "gz_trough_m"],
-        rows,
-    )
-}
-
-fn passage_csv(r: &ShipInWave) -> String {
-    let p = &r.passage;
-    csv(
-        &["crest_m", "gm_m"],
-        p.crest_m.iter().zip(&p.gm_m).map(|(&x, &g)| vec![x, g]),
-    )
-}
-
-/// heading, speed, H, ω_e, amplitude, capsized, upright unstable.
-fn amplitude_csv(r: &ShipInWave) -> String {
-    let mut out = String::from(
-        "heading_deg,speed_kn,speed_ms,height_m,omega_e_rad_s,amplitude_deg,capsized,upright_unstable,max_modulus\n",
-    );
-    for h in &r.headings {
-        let a = &h.amplitude;
-        let n = a.speed_ms.len();
-        for (i, &hh) in a.height_m.iter().enumerate() {
-            for j in 0..n {
-                let roll = a.roll[i * n + j];
-                out.push_str(&format!(
-                    "{},{},{},{},{},{},{},{},{}\n",
-                    format_number(h.heading_deg),
-                    format_number(r.request.speeds_kn[j]),
-                    format_number(a.speed_ms[j]),
-                    format_number(hh),
-                    format_number(a.omega_e_rad_s[j]),
-                    format_number(nan(roll.map(|x| x.amplitude_deg))),
-                    roll.map_or(String::new(), |x| x.capsized.to_string()),
-                    roll.map_or(String::new(), |x| x.upright_unstable.to_string()),
-                    format_number(nan(roll.map(|x| x.max_modulus))),
-                ));
-            }
-        }
-    }
-    out
 }
 
 fn curves_chart(r: &ShipInWave, name: &str) -> LineChart {

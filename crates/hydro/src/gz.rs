@@ -86,6 +86,40 @@ pub struct GzCurve {
     pub summary: GzSummary,
 }
 
+/// A GZ point as a row of the curve's table (`capsize gz --csv`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GzRow {
+    /// Heel φ (deg).
+    pub heel_deg: f64,
+    /// GZ (m).
+    pub gz_m: f64,
+    /// Trim θ (deg).
+    pub trim_deg: f64,
+    /// l_d (m·rad).
+    pub ld_mrad: f64,
+    /// l_e (m).
+    pub le_m: f64,
+    /// BZ (m).
+    pub bz_m: f64,
+}
+
+impl GzCurve {
+    /// The points as rows of the curve's table.
+    pub fn rows(&self) -> Vec<GzRow> {
+        self.points
+            .iter()
+            .map(|p| GzRow {
+                heel_deg: p.heel_deg,
+                gz_m: p.gz_m,
+                trim_deg: p.trim_deg,
+                ld_mrad: p.ld_mrad,
+                le_m: p.le_m,
+                bz_m: p.bz_m,
+            })
+            .collect()
+    }
+}
+
 /// Checks a list of heel angles: finite, strictly increasing, within ±180°.
 pub fn check_heels(heels_deg: &[f64]) -> Result<()> {
     if heels_deg.is_empty() {

@@ -123,7 +123,73 @@ pub struct Hydrostatics {
     pub stiffness: Option<crate::form::Stiffness>,
 }
 
+/// The particulars of one waterplane as a row of a table over draughts
+/// (`capsize hydrostatics --csv`): `None` is an empty cell.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct HydrostaticsRow {
+    /// Draught at the origin T0 (m).
+    pub draft_m: Option<f64>,
+    /// Submerged volume V (m³).
+    pub volume_m3: f64,
+    /// Displacement Δ (t).
+    pub displacement_t: f64,
+    /// LCB: x of the centre of buoyancy (m).
+    pub lcb_m: f64,
+    /// KB: z of the centre of buoyancy (m).
+    pub kb_m: f64,
+    /// Waterplane area A_WL (m²).
+    pub waterplane_area_m2: f64,
+    /// LCF: x of the centre of floatation (m).
+    pub lcf_m: f64,
+    /// BM_T (m).
+    pub bmt_m: f64,
+    /// BM_L (m).
+    pub bml_m: f64,
+    /// KM_T (m).
+    pub km_m: f64,
+    /// TPC (t/cm).
+    pub tpc_t_per_cm: f64,
+    /// Wetted surface (m²).
+    pub wetted_surface_m2: f64,
+    /// GM_T (m), when G is given.
+    pub gmt_m: Option<f64>,
+    /// MCT 1 cm (t·m/cm), when G is given.
+    pub mct1cm_tm_per_cm: Option<f64>,
+    /// Block coefficient C_B.
+    pub c_b: Option<f64>,
+    /// Midship coefficient C_M.
+    pub c_m: Option<f64>,
+    /// Prismatic coefficient C_P.
+    pub c_p: Option<f64>,
+    /// Waterplane coefficient C_WP.
+    pub c_wp: Option<f64>,
+}
+
 impl Hydrostatics {
+    /// The particulars as a row of a table over draughts.
+    pub fn row(&self) -> HydrostaticsRow {
+        HydrostaticsRow {
+            draft_m: self.draft_m,
+            volume_m3: self.volume_m3,
+            displacement_t: self.displacement_t,
+            lcb_m: self.cob_m[0],
+            kb_m: self.cob_m[2],
+            waterplane_area_m2: self.waterplane_area_m2,
+            lcf_m: self.cof_m[0],
+            bmt_m: self.bmt_m,
+            bml_m: self.bml_m,
+            km_m: self.km_m,
+            tpc_t_per_cm: self.tpc_t_per_cm,
+            wetted_surface_m2: self.wetted_surface_m2,
+            gmt_m: self.gmt_m,
+            mct1cm_tm_per_cm: self.mct1cm_tm_per_cm,
+            c_b: self.form.map(|f| f.c_b),
+            c_m: self.form.map(|f| f.c_m),
+            c_p: self.form.map(|f| f.c_p),
+            c_wp: self.form.map(|f| f.c_wp),
+        }
+    }
+
     /// Derives the particulars from a submerged state.
     pub fn from_submerged(s: &Submerged, rho: f64, g: Option<Vec3>) -> Result<Self> {
         Self::from_submerged_with(s, rho, g, &Mat3::zeros())

@@ -426,7 +426,38 @@ pub struct Basin {
     pub on_main_attractor: Vec<u8>,
 }
 
+/// One cell of a basin: a row of `capsize basin --grid-csv`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BasinCell {
+    /// x at the cell's centre.
+    pub x: f64,
+    /// ẋ at the cell's centre.
+    pub xdot: f64,
+    /// The [`Class`] code (0 safe, 1 capsized to x > 0, 2 to x < 0).
+    pub class: u8,
+    /// The cycle (1-based) of capsize, 0 when safe.
+    pub capsize_cycle: u32,
+}
+
 impl Basin {
+    /// The grid as cells, row-major from the lowest ẋ.
+    pub fn cells(&self) -> Vec<BasinCell> {
+        self.classes
+            .iter()
+            .zip(&self.capsize_cycle)
+            .enumerate()
+            .map(|(k, (&class, &capsize_cycle))| {
+                let c = self.window.centre_of(k);
+                BasinCell {
+                    x: c[0],
+                    xdot: c[1],
+                    class,
+                    capsize_cycle,
+                }
+            })
+            .collect()
+    }
+
     /// The number of safe cells.
     pub fn safe_cells(&self) -> usize {
         self.classes

@@ -70,6 +70,44 @@ pub struct IntegrityPoint {
     pub counts: [usize; 3],
 }
 
+/// One basin's integrity as a row of the integrity sweep's table.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct IntegrityRow {
+    /// Ω.
+    pub omega: f64,
+    /// F.
+    #[serde(rename = "F")]
+    pub f: f64,
+    /// The safe fraction of the window.
+    pub safe_fraction: f64,
+    /// GIM = A/A0.
+    pub gim: f64,
+    /// LIM.
+    pub lim: f64,
+    /// LIM/LIM0.
+    pub lim_normalized: f64,
+    /// The main attractor's x, if it does not capsize.
+    pub attractor_x: Option<f64>,
+    /// The main attractor's ẋ, if it does not capsize.
+    pub attractor_xdot: Option<f64>,
+}
+
+impl IntegrityPoint {
+    /// The point as a row of the sweep's table.
+    pub fn row(&self) -> IntegrityRow {
+        IntegrityRow {
+            omega: self.omega,
+            f: self.f,
+            safe_fraction: self.safe_fraction,
+            gim: self.gim,
+            lim: self.lim,
+            lim_normalized: self.lim_normalized,
+            attractor_x: self.attractor.map(|a| a[0]),
+            attractor_xdot: self.attractor.map(|a| a[1]),
+        }
+    }
+}
+
 /// The unforced reference of `model` at its Ω.
 pub fn unforced_reference(
     model: &Model,

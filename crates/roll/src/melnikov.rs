@@ -54,6 +54,30 @@ pub struct MelnikovPoint {
     pub ak: f64,
 }
 
+/// A point of the Melnikov curve as a row of its table.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MelnikovRow {
+    /// Ω.
+    pub omega: f64,
+    /// F_M(Ω).
+    #[serde(rename = "F_M")]
+    pub f_m: f64,
+    /// Ak_min(Ω).
+    #[serde(rename = "Ak_min")]
+    pub ak_min: f64,
+}
+
+impl MelnikovPoint {
+    /// The point as a row of the curve's table.
+    pub fn row(&self) -> MelnikovRow {
+        MelnikovRow {
+            omega: self.omega,
+            f_m: self.f,
+            ak_min: self.ak,
+        }
+    }
+}
+
 /// Criterion 1: the lowest points of the Melnikov curve on [Ω1, Ω2].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MelnikovMinimum {

@@ -106,7 +106,31 @@ pub struct PoincareResult {
     pub outcome: Outcome,
 }
 
+/// One Poincaré section point: a row of `capsize roll poincare --csv`.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct SectionPoint {
+    /// The iterate k (0: the start y0).
+    pub k: usize,
+    /// x at τ0 + k·T.
+    pub x: f64,
+    /// ẋ at τ0 + k·T.
+    pub xdot: f64,
+}
+
 impl PoincareResult {
+    /// The section points p_k = (x, ẋ) with their index k (p_0 = y0).
+    pub fn section_points(&self) -> Vec<SectionPoint> {
+        self.points
+            .iter()
+            .enumerate()
+            .map(|(k, p)| SectionPoint {
+                k,
+                x: p[0],
+                xdot: p[1],
+            })
+            .collect()
+    }
+
     /// The last `n` points (the attractor's section for a periodic orbit).
     pub fn tail(&self, n: usize) -> &[[f64; 2]] {
         &self.points[self.points.len().saturating_sub(n)..]

@@ -26,6 +26,34 @@ pub struct ResponsePoint {
     pub stable: bool,
 }
 
+/// A response point as a row of the curve's table.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ResponseRow {
+    /// Ω.
+    pub omega: f64,
+    /// max |x| over a period.
+    pub max_abs_x: f64,
+    /// (max x − min x)/2.
+    pub half_range: f64,
+    /// The mean c0.
+    pub mean: f64,
+    /// 1 when (approximately) stable, else 0.
+    pub stable: u8,
+}
+
+impl ResponsePoint {
+    /// The point as a row of the curve's table.
+    pub fn row(&self) -> ResponseRow {
+        ResponseRow {
+            omega: self.omega,
+            max_abs_x: self.amplitude,
+            half_range: self.half_range,
+            mean: self.mean,
+            stable: u8::from(self.stable),
+        }
+    }
+}
+
 /// A fold or instability on the response curve.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ResponseEvent {

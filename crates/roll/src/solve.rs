@@ -91,6 +91,32 @@ pub struct Solution<const N: usize> {
     pub stats: StepStats,
 }
 
+/// One sample of a roll solution: a row of `capsize roll simulate --csv`.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct SolutionSample {
+    /// The scaled time τ = ω0·t.
+    pub tau: f64,
+    /// The scaled roll x = φ/φ_v.
+    pub x: f64,
+    /// The scaled roll rate dx/dτ.
+    pub xdot: f64,
+}
+
+impl Solution<2> {
+    /// The samples (τ, x, ẋ) in time order.
+    pub fn samples(&self) -> Vec<SolutionSample> {
+        self.t
+            .iter()
+            .zip(&self.y)
+            .map(|(&tau, y)| SolutionSample {
+                tau,
+                x: y[0],
+                xdot: y[1],
+            })
+            .collect()
+    }
+}
+
 /// One step's report from [`Solver::step`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Progress {

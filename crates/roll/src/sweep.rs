@@ -106,6 +106,59 @@ pub struct SweepResult {
     pub points: Vec<SweepPoint>,
 }
 
+/// One row of a sweep's table: a recorded Poincaré point of one value
+/// and direction (x and ẋ empty when none was recorded).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct SweepRow {
+    /// The value of Ω, when Ω is swept.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub omega: Option<f64>,
+    /// The value of F, when F is swept.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub forcing: Option<f64>,
+    /// 1 when visited going up, 0 going down.
+    pub up: u8,
+    /// 1 when it capsized.
+    pub escaped: u8,
+    /// The detected period.
+    pub period: Option<usize>,
+    /// The amplitude (x_max − x_min)/2.
+    pub amplitude: f64,
+    /// The recorded point's x.
+    pub x: Option<f64>,
+    /// The recorded point's ẋ.
+    pub xdot: Option<f64>,
+}
+
+impl SweepResult {
+    /// The table: a row per recorded point, one row for a value without
+    /// any, in visiting order.
+    pub fn rows(&self) -> Vec<SweepRow> {
+        let mut rows = Vec::new();
+        for sp in &self.points {
+            let (omega, forcing) = match self.parameter {
+                SweepParameter::Omega => (Some(sp.value), None),
+                SweepParameter::Forcing => (None, Some(sp.value)),
+            };
+            let row = |p: Option<&[f64; 2]>| SweepRow {
+                omega,
+                forcing,
+                up: u8::from(sp.up),
+                escaped: u8::from(sp.escaped),
+                period: sp.period,
+                amplitude: sp.amplitude,
+                x: p.map(|p| p[0]),
+                xdot: p.map(|p| p[1]),
+            };
+            if sp.points.is_empty() {
+                rows.push(row(None));
+            }
+            rows.extend(sp.points.iter().map(|p| row(Some(p))));
+        }
+        rows
+    }
+}
+
 /// `n` equally spaced values from `a` to `b` (a + (b − a)·i/(n − 1)).
 pub fn linspace(a: f64, b: f64, n: usize) -> Vec<f64> {
     match n {

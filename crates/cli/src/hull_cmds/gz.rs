@@ -5,7 +5,7 @@ use super::*;
 use crate::CliResult;
 use crate::args::{FormatArgs, HullArgs, LoadArgs};
 use crate::outln;
-use crate::output::{aligned_table, csv, csv_row, fixed, opt, parse_range, print_json, print_text};
+use crate::output::{aligned_table, csv_rows, fixed, opt, parse_range, print_json, print_text};
 use crate::plot::{Legend, LineChart, Series};
 use capsize::spec::GzSpec;
 use capsize::spec::stability::{DEFAULT_GZ_HEELS, HELD_AXIS, axes, axis_key, solver_key};
@@ -137,45 +137,13 @@ impl GzArgs {
                 print_json(&curves)
             };
         }
-        let header = [
-            "heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m", "hl_m", "chi_deg",
-            "balanced",
-        ];
-        let values = |p: &capsize_hydro::FreeTrimPoint| {
-            let o = |v: Option<f64>| v.unwrap_or(f64::NAN);
-            vec![
-                p.heel_deg,
-                o(p.gz_m),
-                o(p.trim_deg),
-                o(p.ld_mrad),
-                p.le_m,
-                o(p.bz_m),
-                o(p.hl_m),
-                o(p.chi_deg),
-                f64::from(u8::from(p.balanced)),
-            ]
-        };
-        let mut out = String::new();
         if self.format.csv {
             // One table; with several axes the first column names the axis.
             let several = curves.len() > 1;
-            if several {
-                out.push_str("axis,");
-            }
-            out.push_str(&header.join(","));
-            out.push('\n');
-            for c in &curves {
-                for p in &c.points {
-                    if several {
-                        out.push_str(axis_key(c.axis));
-                        out.push(',');
-                    }
-                    out.push_str(&csv_row(&values(p)));
-                    out.push('\n');
-                }
-            }
-            return print_text(&out);
+            let rows: Vec<_> = curves.iter().flat_map(|c| c.rows(several)).collect();
+            return print_text(&csv_rows(&rows)?);
         }
+        let mut out = String::new();
         for (k, c) in curves.iter().enumerate() {
             if k > 0 {
                 out.push('\n');
@@ -226,16 +194,8 @@ fn print_curve(curve: &GzCurve, format: &FormatArgs) -> CliResult {
     if format.json {
         return print_json(curve);
     }
-    let rows = curve
-        .points
-        .iter()
-        .map(|p| vec![p.heel_deg, p.gz_m, p.trim_deg, p.ld_mrad, p.le_m, p.bz_m]);
-    let table = csv(
-        &["heel_deg", "gz_m", "trim_deg", "ld_mrad", "le_m", "bz_m"],
-        rows,
-    );
     if format.csv {
-        print_text(&table)?;
+        print_text(&csv_rows(&curve.rows())?)?;
     } else {
         let rows: Vec<Vec<String>> = curve
             .points

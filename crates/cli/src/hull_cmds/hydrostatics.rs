@@ -4,7 +4,7 @@
 use crate::CliResult;
 use crate::args::{FormatArgs, HullArgs};
 use crate::outln;
-use crate::output::{aligned_table, csv, fixed, opt, parse_range, print_json, print_text};
+use crate::output::{aligned_table, csv_rows, fixed, opt, parse_range, print_json, print_text};
 use crate::plot::{Legend, LineChart, Panels, Series};
 use capsize::spec::HydrostaticsSpec;
 use clap::Args;
@@ -53,48 +53,11 @@ pub struct HydrostaticsArgs {
     format: FormatArgs,
 }
 
-pub const HYDRO_COLUMNS: [&str; 18] = [
-    "draft_m",
-    "volume_m3",
-    "displacement_t",
-    "lcb_m",
-    "kb_m",
-    "waterplane_area_m2",
-    "lcf_m",
-    "bmt_m",
-    "bml_m",
-    "km_m",
-    "tpc_t_per_cm",
-    "wetted_surface_m2",
-    "gmt_m",
-    "mct1cm_tm_per_cm",
-    "c_b",
-    "c_m",
-    "c_p",
-    "c_wp",
-];
-
-pub fn hydro_row(h: &capsize_hydro::Hydrostatics) -> Vec<f64> {
-    vec![
-        h.draft_m.unwrap_or(f64::NAN),
-        h.volume_m3,
-        h.displacement_t,
-        h.cob_m[0],
-        h.cob_m[2],
-        h.waterplane_area_m2,
-        h.cof_m[0],
-        h.bmt_m,
-        h.bml_m,
-        h.km_m,
-        h.tpc_t_per_cm,
-        h.wetted_surface_m2,
-        h.gmt_m.unwrap_or(f64::NAN),
-        h.mct1cm_tm_per_cm.unwrap_or(f64::NAN),
-        h.form.map_or(f64::NAN, |f| f.c_b),
-        h.form.map_or(f64::NAN, |f| f.c_m),
-        h.form.map_or(f64::NAN, |f| f.c_p),
-        h.form.map_or(f64::NAN, |f| f.c_wp),
-    ]
+/// The table over drafts as CSV: a [`capsize_hydro::HydrostaticsRow`]
+/// per waterplane.
+pub fn hydro_csv(table: &[capsize_hydro::Hydrostatics]) -> Result<String, crate::output::CsvError> {
+    let rows: Vec<_> = table.iter().map(capsize_hydro::Hydrostatics::row).collect();
+    csv_rows(&rows)
 }
 
 /// One waterplane's hydrostatics with its sectional area curve, as
@@ -166,7 +129,7 @@ impl HydrostaticsArgs {
                 })
             }
         } else if self.format.csv {
-            print_text(&csv(&HYDRO_COLUMNS, table.iter().map(hydro_row)))?;
+            print_text(&hydro_csv(&table)?)?;
             Ok(())
         } else if self.drafts.is_some() {
             print_text(&hydrostatics_table(&table, self.heel, self.trim))

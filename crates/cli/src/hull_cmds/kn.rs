@@ -2,7 +2,7 @@
 
 use crate::CliResult;
 use crate::args::{FormatArgs, HullArgs};
-use crate::output::{aligned_table, csv, fixed, parse_range, print_json, print_text};
+use crate::output::{aligned_table, csv_rows, fixed, parse_range, print_json, print_text};
 use crate::plot::{Legend, LineChart, Series};
 use clap::Args;
 
@@ -75,15 +75,7 @@ impl KnArgs {
             return print_json(&serde_json::to_value(&table)?);
         }
         if self.format.csv {
-            let mut header = vec!["volume_m3".to_string()];
-            header.extend(heels.iter().map(|h| format!("kn_{h}_deg_m")));
-            let header: Vec<&str> = header.iter().map(String::as_str).collect();
-            let rows = table.curves.iter().map(|r| {
-                std::iter::once(r.volume_m3)
-                    .chain(r.kn_m.iter().copied())
-                    .collect()
-            });
-            return print_text(&csv(&header, rows));
+            return print_text(&csv_rows(&table.rows())?);
         }
         // Readable: one row per displacement, KN (m) at each heel.
         let mut names = vec!["Δ".to_string(), "V".to_string()];

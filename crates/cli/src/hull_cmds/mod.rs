@@ -14,7 +14,7 @@ mod scan;
 pub use criteria::CriteriaArgs;
 pub use equilibrium::EquilibriumArgs;
 pub use gz::{GzArgs, gz_chart};
-pub use hydrostatics::{HYDRO_COLUMNS, HydrostaticsArgs, hydro_row, hydrostatic_curves};
+pub use hydrostatics::{HydrostaticsArgs, hydro_csv, hydrostatic_curves};
 pub use kn::{KnArgs, gz_table_chart};
 pub use scan::ScanArgs;
 

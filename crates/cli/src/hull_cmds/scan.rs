@@ -4,7 +4,7 @@ use super::*;
 use crate::CliResult;
 use crate::args::{FormatArgs, HullArgs, LoadArgs};
 use crate::outln;
-use crate::output::{aligned_table, csv, fixed, opt, print_json, print_text};
+use crate::output::{aligned_table, csv_columns, fixed, opt, print_json, print_text};
 use crate::plot::{LineChart, Series};
 use capsize::spec::ScanSpec;
 use capsize::spec::stability::axis_key;
@@ -100,15 +100,7 @@ impl ScanArgs {
             return print_json(&scan);
         }
         if self.format.csv {
-            let rows = (0..scan.trim_deg.len()).map(|k| {
-                vec![
-                    scan.trim_deg[k],
-                    scan.le_m[k],
-                    scan.gz_m[k],
-                    scan.ld_mrad[k],
-                ]
-            });
-            print_text(&csv(&["trim_deg", "le_m", "gz_m", "ld_mrad"], rows))?;
+            print_text(&csv_columns(&scan, "trim_deg")?)?;
             return Ok(());
         }
         let mut out = String::new();

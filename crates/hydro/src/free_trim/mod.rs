@@ -218,6 +218,54 @@ pub struct FreeTrimCurve {
     pub unbalanced_intervals_deg: Vec<[f64; 2]>,
 }
 
+/// A free-trim point as a row of a table of curves (`capsize gz --axis
+/// ... --csv`): the axis leads when several curves share the table.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FreeTrimRow {
+    /// The reference axis, in a table of several axes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub axis: Option<Axis>,
+    /// Heel η (deg).
+    pub heel_deg: f64,
+    /// GZ (m).
+    pub gz_m: Option<f64>,
+    /// The trim τ of the reference axis (deg).
+    pub trim_deg: Option<f64>,
+    /// l_d (m·rad).
+    pub ld_mrad: Option<f64>,
+    /// l_e (m).
+    pub le_m: f64,
+    /// BZ (m).
+    pub bz_m: Option<f64>,
+    /// H_L (m).
+    pub hl_m: Option<f64>,
+    /// χ (deg).
+    pub chi_deg: Option<f64>,
+    /// 1 when the hull balances, else 0.
+    pub balanced: u8,
+}
+
+impl FreeTrimCurve {
+    /// The points as rows, each naming the axis when `with_axis`.
+    pub fn rows(&self, with_axis: bool) -> Vec<FreeTrimRow> {
+        self.points
+            .iter()
+            .map(|p| FreeTrimRow {
+                axis: with_axis.then_some(self.axis),
+                heel_deg: p.heel_deg,
+                gz_m: p.gz_m,
+                trim_deg: p.trim_deg,
+                ld_mrad: p.ld_mrad,
+                le_m: p.le_m,
+                bz_m: p.bz_m,
+                hl_m: p.hl_m,
+                chi_deg: p.chi_deg,
+                balanced: u8::from(p.balanced),
+            })
+            .collect()
+    }
+}
+
 /// How each heel is balanced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
