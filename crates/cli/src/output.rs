@@ -521,6 +521,101 @@ mod tests {
         assert!(csv_columns(&r, "none").is_err());
     }
 
+    #[test]
+    fn rows_keep_their_fields_order_and_each_cell_its_kind() {
+        #[derive(serde::Serialize)]
+        struct Wave {
+            h_m: Option<f64>,
+            ok: Option<bool>,
+        }
+        #[derive(serde::Serialize)]
+        struct Row {
+            zeta: f64,
+            k: usize,
+            alpha: Option<f64>,
+            up: bool,
+            #[serde(rename = "F")]
+            f: f64,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            gone: Option<f64>,
+            #[serde(flatten)]
+            wave: Option<Wave>,
+        }
+        let rows = [
+            Row {
+                zeta: 30.0,
+                k: 3,
+                alpha: None,
+                up: true,
+                f: f64::NAN,
+                gone: None,
+                wave: Some(Wave {
+                    h_m: Some(1e-300),
+                    ok: None,
+                }),
+            },
+            Row {
+                zeta: -0.0,
+                k: 0,
+                alpha: Some(0.1 + 0.2),
+                up: false,
+                f: 2.5,
+                gone: None,
+                wave: Some(Wave {
+                    h_m: None,
+                    ok: Some(false),
+                }),
+            },
+        ];
+        let text = csv_rows(&rows).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        // Declaration order (not by name), renamed, skipped and flattened
+        // fields as serde writes them.
+        assert_eq!(lines[0], "zeta,k,alpha,up,F,h_m,ok");
+        // A whole float without ".0", an integer as an integer, NaN and
+        // None empty, bools as words.
+        let c: Vec<&str> = lines[1].split(',').collect();
+        assert_eq!(&c[..5], ["30", "3", "", "true", ""]);
+        assert_eq!(c[5].parse::<f64>().unwrap(), 1e-300);
+        assert_eq!(c[6], "");
+        let c: Vec<&str> = lines[2].split(',').collect();
+        assert_eq!(c[0].parse::<f64>().unwrap().to_bits(), (-0.0f64).to_bits());
+        assert_eq!(c[2].parse::<f64>().unwrap(), 0.1 + 0.2);
+        assert_eq!(&c[3..], ["false", "2.5", "", "false"]);
+        assert_eq!(lines.len(), 3);
+    }
+
+    #[test]
+    fn a_record_serialised_as_a_map_keeps_its_keys_order() {
+        struct Named(Vec<(String, f64)>);
+        impl serde::Serialize for Named {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                use serde::ser::SerializeMap;
+                let mut m = s.serialize_map(Some(self.0.len()))?;
+                for (k, v) in &self.0 {
+                    m.serialize_entry(k, v)?;
+                }
+                m.end()
+            }
+        }
+        let r = Named(vec![
+            ("kn_30_deg_m".into(), 1.0),
+            ("kn_5_deg_m".into(), 0.5),
+        ]);
+        assert_eq!(csv_rows(&[r]).unwrap(), "kn_30_deg_m,kn_5_deg_m\n1,0.5\n");
+        // csv_records orders the columns after the lead by name.
+        #[derive(serde::Serialize)]
+        struct R {
+            b: u8,
+            a: u8,
+            c: u8,
+        }
+        assert_eq!(
+            csv_records(&[R { b: 1, a: 2, c: 3 }], &["c"]).unwrap(),
+            "c,a,b\n3,2,1\n"
+        );
+    }
+
     mod prop {
         use super::super::parse_range;
         use proptest::prelude::*;
@@ -559,6 +654,29 @@ mod tests {
                 prop_assert!(v.len() == n + 1 || v.len() == n, "{} points for n = {}", v.len(), n);
                 let last = *v.last().unwrap();
                 prop_assert!(last <= b + 1e-9 * (1.0 + b.abs()) && b - last < h * (1.0 + 1e-9));
+            }
+
+            /// Any finite number (or a NaN) comes back from its CSV cell bit
+            /// for bit (NaN as an empty cell), in a record and as a column.
+            #[test]
+            fn numbers_round_trip_bitwise(bits in any::<u64>(), small in -1e-300f64..1e-300) {
+                #[derive(serde::Serialize)]
+                struct R {
+                    v: Vec<f64>,
+                }
+                for x in [f64::from_bits(bits), small] {
+                    let rec = super::super::csv_rows(&[R { v: vec![x] }]).unwrap();
+                    let col = super::super::csv_columns(&R { v: vec![x] }, "v").unwrap();
+                    for text in [rec, col] {
+                        let cell = text.lines().nth(1).unwrap();
+                        if x.is_finite() {
+                            prop_assert_eq!(cell.parse::<f64>().unwrap().to_bits(), x.to_bits());
+                        } else {
+                            // serde has no NaN or infinity: null, an empty cell.
+                            prop_assert_eq!(cell, "");
+                        }
+                    }
+                }
             }
 
             /// A list of numbers comes back as written.

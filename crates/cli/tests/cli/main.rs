@@ -6,6 +6,7 @@ mod common;
 mod booklet_conditions;
 mod booklet_trial;
 mod cli_output;
+mod csv_columns;
 mod diagram_report;
 mod edge_inputs;
 mod hydrostatics_tables;
