@@ -695,6 +695,37 @@ mod tests {
     use super::*;
 
     #[test]
+    fn cells_are_the_window_centres_row_major_from_the_lowest_xdot() {
+        let window = Window::new((-1.0, 1.0), (0.0, 3.0), 2, 3).unwrap();
+        let b = Basin {
+            window,
+            cycles: 1,
+            psi0: 0.0,
+            bounds: (-1.0, 1.0),
+            classes: vec![0, 1, 2, 0, 0, 1],
+            capsize_cycle: vec![0, 4, 5, 0, 0, 6],
+            attractor: None,
+            on_main_attractor: vec![0; 6],
+        };
+        let cells = b.cells();
+        assert_eq!(cells.len(), 6);
+        // Centres: x at ±0.5, ẋ at 0.5, 1.5, 2.5.
+        let at: Vec<(f64, f64)> = cells.iter().map(|c| (c.x, c.xdot)).collect();
+        assert_eq!(
+            at,
+            [
+                (-0.5, 0.5),
+                (0.5, 0.5),
+                (-0.5, 1.5),
+                (0.5, 1.5),
+                (-0.5, 2.5),
+                (0.5, 2.5)
+            ]
+        );
+        assert_eq!((cells[2].class, cells[2].capsize_cycle), (2, 5));
+    }
+
+    #[test]
     fn wells_of_the_standard_models() {
         let w = Well::of(&Model::escape(0.05, 0.0, 1.0).unwrap()).unwrap();
         assert_eq!(w.x_e, 0.0);

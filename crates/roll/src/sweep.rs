@@ -367,6 +367,46 @@ mod tests {
     use super::*;
 
     #[test]
+    fn rows_are_one_per_recorded_point_and_one_for_a_value_without() {
+        let sp = |value: f64, points: Vec<[f64; 2]>, escaped: bool| SweepPoint {
+            value,
+            up: !escaped,
+            escaped,
+            period: (!escaped).then_some(points.len()),
+            points,
+            x_max: 0.3,
+            x_min: -0.1,
+            amplitude: 0.2,
+        };
+        let r = SweepResult {
+            parameter: SweepParameter::Forcing,
+            points: vec![
+                sp(0.1, vec![[0.5, -0.5], [0.25, 0.75]], false),
+                sp(0.2, Vec::new(), true),
+            ],
+        };
+        let rows = r.rows();
+        assert_eq!(rows.len(), 3);
+        assert!(
+            rows.iter()
+                .all(|w| w.omega.is_none() && w.forcing.is_some())
+        );
+        assert_eq!((rows[1].x, rows[1].xdot), (Some(0.25), Some(0.75)));
+        assert_eq!(
+            (rows[1].up, rows[1].escaped, rows[1].period),
+            (1, 0, Some(2))
+        );
+        assert_eq!(rows[2].forcing, Some(0.2));
+        assert_eq!(
+            (rows[2].x, rows[2].escaped, rows[2].period),
+            (None, 1, None)
+        );
+        // The swept parameter names the first column; the other is absent.
+        let v = serde_json::to_value(rows[0]).unwrap();
+        assert!(v.get("forcing").is_some() && v.get("omega").is_none());
+    }
+
+    #[test]
     fn linear_sweep_matches_the_response_curve() {
         let m = Model::new(
             crate::Restoring::Polynomial(crate::Polynomial::new(vec![0.0, 1.0]).unwrap()),
