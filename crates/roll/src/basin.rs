@@ -426,7 +426,38 @@ pub struct Basin {
     pub on_main_attractor: Vec<u8>,
 }
 
+/// One cell of a basin: a row of `capsize basin --grid-csv`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BasinCell {
+    /// x at the cell's centre.
+    pub x: f64,
+    /// ẋ at the cell's centre.
+    pub xdot: f64,
+    /// The [`Class`] code (0 safe, 1 capsized to x > 0, 2 to x < 0).
+    pub class: u8,
+    /// The cycle (1-based) of capsize, 0 when safe.
+    pub capsize_cycle: u32,
+}
+
 impl Basin {
+    /// The grid as cells, row-major from the lowest ẋ.
+    pub fn cells(&self) -> Vec<BasinCell> {
+        self.classes
+            .iter()
+            .zip(&self.capsize_cycle)
+            .enumerate()
+            .map(|(k, (&class, &capsize_cycle))| {
+                let c = self.window.centre_of(k);
+                BasinCell {
+                    x: c[0],
+                    xdot: c[1],
+                    class,
+                    capsize_cycle,
+                }
+            })
+            .collect()
+    }
+
     /// The number of safe cells.
     pub fn safe_cells(&self) -> usize {
         self.classes
@@ -662,6 +693,37 @@ pub(crate) fn compute_basin_in(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cells_are_the_window_centres_row_major_from_the_lowest_xdot() {
+        let window = Window::new((-1.0, 1.0), (0.0, 3.0), 2, 3).unwrap();
+        let b = Basin {
+            window,
+            cycles: 1,
+            psi0: 0.0,
+            bounds: (-1.0, 1.0),
+            classes: vec![0, 1, 2, 0, 0, 1],
+            capsize_cycle: vec![0, 4, 5, 0, 0, 6],
+            attractor: None,
+            on_main_attractor: vec![0; 6],
+        };
+        let cells = b.cells();
+        assert_eq!(cells.len(), 6);
+        // Centres: x at ±0.5, ẋ at 0.5, 1.5, 2.5.
+        let at: Vec<(f64, f64)> = cells.iter().map(|c| (c.x, c.xdot)).collect();
+        assert_eq!(
+            at,
+            [
+                (-0.5, 0.5),
+                (0.5, 0.5),
+                (-0.5, 1.5),
+                (0.5, 1.5),
+                (-0.5, 2.5),
+                (0.5, 2.5)
+            ]
+        );
+        assert_eq!((cells[2].class, cells[2].capsize_cycle), (2, 5));
+    }
 
     #[test]
     fn wells_of_the_standard_models() {
