@@ -11,24 +11,72 @@ use super::*;
 pub(crate) trait Water: Sync {
     fn float(&self, hull: &Hull, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged>;
     fn at_plane(&self, hull: &Hull, plane: &Waterplane) -> Result<Submerged>;
-    /// [`Water::at_plane`] with what the analytic Jacobian below leaves out
-    /// of (∂V/∂τ, ∂l_e/∂τ) at a fixed mean level for the frame `frame`
-    /// (the wave slope's part, [`crate::wave`]); `None` when nothing
-    /// (calm water).
+    /// [`Water::at_plane`] with what the analytic Jacobian
+    /// ([`residual_jacobian`]) leaves out of (∂V/∂q, ∂l_e/∂q) at a fixed
+    /// mean level for the axis `e` and the normal's derivatives
+    /// `dn` = [∂n/∂τ, ∂n/∂η] (the wave slope's part, [`crate::wave`]), one
+    /// pair per derivative; `None` when nothing (calm water).
     fn at_plane_slope(
         &self,
         hull: &Hull,
         plane: &Waterplane,
-        _frame: &AxisFrame,
-    ) -> Result<(Submerged, Option<[f64; 2]>)> {
+        _e: &Vec3,
+        _dn: [Vec3; 2],
+    ) -> Result<(Submerged, Option<[[f64; 2]; 2]>)> {
         Ok((self.at_plane(hull, plane)?, None))
     }
+    /// Whether this is calm water (where the balance starts from level
+    /// trim; a wave's starts from the calm balance).
+    fn is_calm(&self) -> bool {
+        false
+    }
+}
+
+/// The partial derivatives of the residuals (V − V0, l_e) at the mean
+/// plane of `sub` in the mean level c, the trim τ and the heel η: rows V
+/// and l_e, columns (c, τ, η). `f` is the frame, r = B − G, `t` the
+/// liquids' tensor (G moves by −T·dn as n turns, [`Loading::gravity`]),
+/// `f_eta` = (∂n/∂η, ∂e/∂η), and `slope` the water's own parts of the τ
+/// and η columns ([`Water::at_plane_slope`]). Raising c adds the layer
+/// A·dc at F: V_c = A, l_e_c = e·(F − B)·A/V. Turning n by dn at a fixed c
+/// (the plane turns about the origin) adds the wedges: V_q = −A·(F·dn_q)
+/// and V·dB = −I_F·dn_q − (F − B)·A·(F·dn_q), so
+/// l_e_q = de_q·r + e·(dB + T·dn_q). Exact in calm water, and in a wave
+/// with the slope's parts.
+pub(crate) fn residual_jacobian(
+    sub: &Submerged,
+    r: &Vec3,
+    t: &crate::math::Mat3,
+    f: &AxisFrame,
+    f_eta: (Vec3, Vec3),
+    slope: Option<[[f64; 2]; 2]>,
+) -> [[f64; 3]; 2] {
+    let a = sub.area;
+    let inertia = sub.inertia_tensor();
+    let col = |dn: &Vec3, de: &Vec3| {
+        let fdn = sub.cof.dot(dn);
+        let db = (-(inertia * dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume + t * dn;
+        (-a * fdn, de.dot(r) + f.e.dot(&db))
+    };
+    let (mut v_t, mut le_t) = col(&f.dn, &f.de);
+    let (mut v_e, mut le_e) = col(&f_eta.0, &f_eta.1);
+    if let Some([[sv_t, sle_t], [sv_e, sle_e]]) = slope {
+        v_t += sv_t;
+        le_t += sle_t;
+        v_e += sv_e;
+        le_e += sle_e;
+    }
+    let le_c = f.e.dot(&((sub.cof - sub.cob) * (a / sub.volume)));
+    [[a, v_t, v_e], [le_c, le_t, le_e]]
 }
 
 /// Calm water: the plane, through [`Hull::float_at`] and [`Hull::submerged`].
 pub(crate) struct Calm;
 
 impl Water for Calm {
+    fn is_calm(&self) -> bool {
+        true
+    }
     fn float(&self, hull: &Hull, n: &Vec3, v0: f64, guess: Option<f64>) -> Result<Submerged> {
         hull.float_at(n, v0, guess)
     }
@@ -37,6 +85,7 @@ impl Water for Calm {
     }
 }
 
+#[derive(Clone, Copy)]
 pub(super) struct Balanced {
     pub(super) tau: f64,
     pub(super) sub: Submerged,
@@ -142,55 +191,71 @@ impl Hull {
         Ok(None)
     }
 
-    /// One Krylov–Dargnies step from the balanced state `b` at heel η0 to η1,
-    /// predicted at `guess` (τ, c) when given, else by the tangent: `None`
-    /// when the corrector does not converge (the caller falls back).
-    ///
-    /// The corrector's Jacobian is the analytic one plus the water's own
-    /// part when it gives one ([`Water::at_plane_slope`]: in a wave the
-    /// wave slope's part of dV/dτ and dl_e/dτ, the surface turning with n,
-    /// which makes it exact). Without it, `learned`, a secant correction
-    /// carried from step to step, is added: the analytic Jacobian alone
-    /// would make the corrector converge only linearly in a wave. Each
-    /// corrector step whose residuals stand well above the tolerances
-    /// updates it by Broyden's rule, J·Δx = ΔF after the update, in the
-    /// variables (c, τ·√A_WL) (both lengths). In calm water the analytic
-    /// Jacobian is exact and the correction stays second order.
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn krylov_step(
+    /// The tangent predictor of a Krylov–Dargnies step from the balanced
+    /// state `b` at heel η0 to η1: the trim rate that keeps l_e = 0 to
+    /// first order by the calm Jacobian, and the plane through F. `None`
+    /// when dl_e/dτ vanishes.
+    pub(super) fn krylov_tangent(
         &self,
-        water: &dyn Water,
         load: &Loading,
         o: &Orientation,
         eta0: f64,
         b: &Balanced,
         eta1: f64,
-        guess: Option<(f64, f64)>,
-        learned: &mut [[f64; 2]; 2],
-    ) -> Result<Option<Balanced>> {
-        // ∂n/∂η and ∂e/∂η of the closed-form frame, by central differences.
-        let h = 1e-6;
-        let (fp, fm) = (o.frame(eta0 + h, b.tau), o.frame(eta0 - h, b.tau));
-        let dn_eta = (fp.n - fm.n) / (2.0 * h);
-        let de_eta = (fp.e - fm.e) / (2.0 * h);
+    ) -> Result<Option<(f64, f64)>> {
+        if b.dle == 0.0 {
+            return Ok(None);
+        }
+        let (dn_eta, de_eta) = o.frame_eta(eta0, b.tau);
         let r = b.sub.cob - b.g;
         let (_, t0) = load.gravity(&b.frame.n)?;
         let eff = b.sub.inertia_tensor() / b.sub.volume - t0;
         let dle_eta = de_eta.dot(&r) - b.frame.e.dot(&(eff * dn_eta));
-        if b.dle == 0.0 {
-            return Ok(None);
-        }
-        // Predictor: the trim rate keeping l_e = 0, and the plane through F.
-        let (mut tau, mut c) = guess.unwrap_or_else(|| {
-            let tau = b.tau - dle_eta / b.dle * (eta1 - eta0);
-            (tau, b.sub.cof.dot(&o.frame(eta1, tau).n))
-        });
+        let tau = b.tau - dle_eta / b.dle * (eta1 - eta0);
+        Ok(Some((tau, b.sub.cof.dot(&o.frame(eta1, tau).n))))
+    }
+
+    /// The Krylov–Dargnies corrector at heel η from the predicted `guess`
+    /// (τ, c): Newton on the residuals (V − V0, l_e) jointly in (c, τ), at
+    /// most `iterations` surfaces; the balanced state with, when the
+    /// Jacobian is exact, the tangent (dτ/dη, dc/dη) of the balance there
+    /// ([`residual_jacobian`]: J·(c', τ')ᵀ = −(∂V/∂η, ∂l_e/∂η)ᵀ, for the
+    /// next heel's predictor); `None` when it does not converge (the caller
+    /// falls back).
+    ///
+    /// The Jacobian is the analytic one plus the water's own part when it
+    /// gives one ([`Water::at_plane_slope`]: in a wave the wave slope's
+    /// part, the surface turning with n, which makes it exact). Without
+    /// it, `learned`, a secant correction carried from step to step, is
+    /// added: the analytic Jacobian alone would make the corrector converge
+    /// only linearly in a wave. Each corrector step whose residuals stand
+    /// well above the tolerances updates it by Broyden's rule, J·Δx = ΔF
+    /// after the update, in the variables (c, τ·√A_WL) (both lengths). In
+    /// calm water the analytic Jacobian is exact and the correction stays
+    /// second order.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn krylov_correct(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        o: &Orientation,
+        eta: f64,
+        guess: (f64, f64),
+        learned: &mut [[f64; 2]; 2],
+        iterations: usize,
+    ) -> Result<Option<(Balanced, Option<[f64; 2]>)>> {
+        let (mut tau, mut c) = guess;
         let vtol = crate::displacement::VOLUME_RTOL * self.volume();
         // (c, τ) and the residuals (V − V0, l_e) of the last step to learn from.
         let mut last: Option<([f64; 2], [f64; 2])> = None;
-        for _ in 0..8 {
-            let f = o.frame(eta1, tau);
-            let (sub, slope) = water.at_plane_slope(self, &Waterplane { n: f.n, c }, &f)?;
+        for _ in 0..iterations {
+            if !(tau.is_finite() && c.is_finite()) {
+                return Ok(None);
+            }
+            let f = o.frame(eta, tau);
+            let f_eta = o.frame_eta(eta, tau);
+            let (sub, slope) =
+                water.at_plane_slope(self, &Waterplane { n: f.n, c }, &f.e, [f.dn, f_eta.0])?;
             if sub.volume <= 0.0 || sub.area <= 0.0 {
                 return Ok(None);
             }
@@ -198,36 +263,37 @@ impl Hull {
             let r = sub.cob - g;
             let le = f.e.dot(&r);
             let dv = sub.volume - load.volume;
-            let inertia = sub.inertia_tensor();
-            let dle_tau_v = f.de.dot(&r) - f.e.dot(&((inertia / sub.volume - t) * f.dn));
+            let jac = residual_jacobian(&sub, &r, &t, &f, f_eta, slope);
             if dv.abs() <= vtol && le.abs() <= BALANCE_TOL {
-                return Ok(Some(Balanced {
+                let dle_tau_v =
+                    f.de.dot(&r) - f.e.dot(&((sub.inertia_tensor() / sub.volume - t) * f.dn));
+                // The tangent: J·(c', τ')ᵀ = −(V_η, l_e_η)ᵀ.
+                let [[v_c, v_t, v_e], [le_c, le_t, le_e]] = jac;
+                let det = v_c * le_t - v_t * le_c;
+                let tangent = (slope.is_some() && det != 0.0)
+                    .then(|| {
+                        [
+                            -(v_c * le_e - le_c * v_e) / det,
+                            -(v_e * le_t - v_t * le_e) / det,
+                        ]
+                    })
+                    .filter(|d| d.iter().all(|x| x.is_finite()));
+                let s = Balanced {
                     tau,
                     sub,
                     g,
                     frame: f,
                     le,
                     dle: dle_tau_v,
-                }));
+                };
+                return Ok(Some((s, tangent)));
             }
-            // Jacobian of (V, l_e) in (c, τ) at this plane.
-            let a = sub.area;
-            let fdn = sub.cof.dot(&f.dn);
-            let (v_c, mut v_t) = (a, -a * fdn);
-            let le_c = f.e.dot(&((sub.cof - sub.cob) * (a / sub.volume)));
-            let db_t =
-                (-(inertia * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume + t * f.dn;
-            let mut le_t = f.de.dot(&r) + f.e.dot(&db_t);
             // With the slope's part the Jacobian is exact: no secant
             // correction is learned or applied (it would only add the
             // steps' second-order terms).
             let exact = slope.is_some();
-            if let Some([dv, dle]) = slope {
-                v_t += dv;
-                le_t += dle;
-            }
             let (x, fx) = ([c, tau], [dv, le]);
-            let mut jac = [[v_c, v_t], [le_c, le_t]];
+            let mut jac = [[jac[0][0], jac[0][1]], [jac[1][0], jac[1][1]]];
             if !exact {
                 for i in 0..2 {
                     for j in 0..2 {
@@ -235,6 +301,7 @@ impl Hull {
                     }
                 }
             }
+            let a = sub.area;
             if let Some((x0, f0)) = last.filter(|_| !exact) {
                 // Broyden: J += (ΔF − J·Δx)·(S²Δx)ᵀ / (Δxᵀ·S²·Δx), S = diag(1, √A_WL).
                 let dx = [x[0] - x0[0], x[1] - x0[1]];

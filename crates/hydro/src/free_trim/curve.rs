@@ -104,49 +104,67 @@ impl Hull {
             (start..heels_deg.len()).collect(),
             (0..start).rev().collect(),
         ];
-        for run in order {
+        let krylov = solver == BalanceSolver::Krylov && o.axis != Axis::Fixed;
+        // The start heel's balance, from which the run below it steps too.
+        let mut start_state: Option<(Trail, Balanced)> = None;
+        for (k, run) in order.into_iter().enumerate() {
             let mut tau = tau_start;
             let mut c_guess = None;
             let mut prev: Option<(f64, Balanced)> = None;
-            // The run's last balanced (η, τ, c), for the stepper's predictor.
-            let mut trail: Vec<(f64, f64, f64)> = vec![];
-            // The corrector's learned Jacobian correction (see krylov_step).
+            // The run's last balanced heels, for the stepper's predictor.
+            let mut trail: Vec<Trail> = vec![];
+            // The corrector's learned Jacobian correction (see krylov_correct).
             let mut learned = [[0.0; 2]; 2];
+            if k == 1
+                && let Some((t, s)) = start_state
+            {
+                (tau, c_guess) = (t.tau, Some(t.c));
+                trail.push(t);
+                prev = Some((t.eta, s));
+            }
             for i in run {
                 let eta = heels_deg[i].to_radians();
-                if let (BalanceSolver::Krylov, Some((eta0, b))) = (solver, prev.as_ref())
-                    && let Some(s) = self.krylov_step(
-                        water,
-                        load,
-                        o,
-                        *eta0,
-                        b,
-                        eta,
-                        extrapolate(&trail, eta),
-                        &mut learned,
-                    )?
+                if krylov
+                    && let Some((s, tangent)) =
+                        self.krylov_heel(water, load, o, prev.as_ref(), &trail, eta, &mut learned)?
                 {
                     let hl = Self::longitudinal_metacentric_height(&s);
                     if hl.is_none_or(|h| h > -NEUTRAL_HL) {
                         points[i] = Some(self.point(heels_deg[i], &s, true, hl));
                         tau = s.tau;
                         c_guess = Some(s.sub.plane.c);
-                        trail.push((eta, s.tau, s.sub.plane.c));
+                        trail.push(Trail {
+                            eta,
+                            tau: s.tau,
+                            c: s.sub.plane.c,
+                            tangent,
+                        });
+                        if i == start {
+                            start_state = Some((trail[0], s));
+                        }
                         prev = Some((eta, s));
                         continue;
                     }
                 }
-                let (p, next) = self.balance_point_in(water, load, o, eta, tau, c_guess)?;
+                let (p, next, state) = self.balance_point_in(water, load, o, eta, tau, c_guess)?;
                 prev = None;
                 trail.clear();
                 learned = [[0.0; 2]; 2];
-                if solver == BalanceSolver::Krylov
+                if krylov
                     && p.balanced
-                    && o.axis != Axis::Fixed
-                    && let Some((t, c)) = next
+                    && let Some(s) = state
                 {
-                    prev = Some((eta, self.state_in(water, load, o, eta, t, Some(c))?));
-                    trail.push((eta, t, c));
+                    let t = Trail {
+                        eta,
+                        tau: s.tau,
+                        c: s.sub.plane.c,
+                        tangent: None,
+                    };
+                    trail.push(t);
+                    if i == start {
+                        start_state = Some((t, s));
+                    }
+                    prev = Some((eta, s));
                 }
                 if let Some((t, c)) = next {
                     tau = t;
@@ -223,7 +241,51 @@ impl Hull {
         })
     }
 
-    /// One heel: the point, and the (τ, c) to warm-start the next heel.
+    /// One heel by the Krylov–Dargnies stepper: from the last balanced
+    /// heel `prev`, predicted by [`predict`] over the run's `trail` (else by
+    /// the tangent of [`Hull::krylov_tangent`]) and corrected; at a run's
+    /// first heel in a wave, corrected from the calm water's balance at
+    /// that heel (its trim and mean level, cheap beside the wave's
+    /// surfaces), up to [`START_ITERATIONS`] surfaces, accepted if
+    /// [`stable`]. The state and its tangent; `None` to fall back on
+    /// [`Hull::balance_point_in`].
+    #[allow(clippy::too_many_arguments)]
+    fn krylov_heel(
+        &self,
+        water: &dyn Water,
+        load: &Loading,
+        o: &Orientation,
+        prev: Option<&(f64, Balanced)>,
+        trail: &[Trail],
+        eta: f64,
+        learned: &mut [[f64; 2]; 2],
+    ) -> Result<Option<(Balanced, Option<[f64; 2]>)>> {
+        if let Some((eta0, b)) = prev {
+            if b.dle == 0.0 {
+                return Ok(None);
+            }
+            let guess = match predict(trail, eta) {
+                Some(g) => g,
+                None => match self.krylov_tangent(load, o, *eta0, b, eta)? {
+                    Some(g) => g,
+                    None => return Ok(None),
+                },
+            };
+            return self.krylov_correct(water, load, o, eta, guess, learned, STEP_ITERATIONS);
+        }
+        if water.is_calm() || (o.axis == Axis::Z && eta.sin().abs() < 1e-12) {
+            return Ok(None);
+        }
+        let (_, Some(guess), _) = self.balance_point_in(&Calm, load, o, eta, 0.0, None)? else {
+            return Ok(None);
+        };
+        Ok(self
+            .krylov_correct(water, load, o, eta, guess, learned, START_ITERATIONS)?
+            .filter(|(s, _)| stable(o, s)))
+    }
+
+    /// One heel: the point, the (τ, c) to warm-start the next heel, and
+    /// the balanced state when it balances.
     #[allow(clippy::type_complexity)]
     fn balance_point_in(
         &self,
@@ -233,13 +295,13 @@ impl Hull {
         eta: f64,
         tau0: f64,
         c_guess: Option<f64>,
-    ) -> Result<(FreeTrimPoint, Option<(f64, f64)>)> {
+    ) -> Result<(FreeTrimPoint, Option<(f64, f64)>, Option<Balanced>)> {
         let heel_deg = eta.to_degrees();
         if o.axis == Axis::Fixed {
             let s = self.state_in(water, load, o, eta, 0.0, c_guess)?;
             let p = self.point(heel_deg, &s, s.le.abs() <= 1e-9, None);
             let c = s.sub.plane.c;
-            return Ok((p, Some((0.0, c))));
+            return Ok((p, Some((0.0, c)), None));
         }
         // For z' at zero heel (or 180°) the waterplane is the initial one
         // whatever the twist: this is the reference position, at twist 0,
@@ -249,29 +311,26 @@ impl Hull {
             let s = self.state_in(water, load, o, eta, 0.0, c_guess)?;
             let c = s.sub.plane.c;
             if s.le.abs() <= BALANCE_TOL {
-                return Ok((self.point(heel_deg, &s, true, None), Some((0.0, c))));
+                return Ok((
+                    self.point(heel_deg, &s, true, None),
+                    Some((0.0, c)),
+                    Some(s),
+                ));
             }
-            return Ok((unbalanced(heel_deg, s.le), Some((0.0, c))));
+            return Ok((unbalanced(heel_deg, s.le), Some((0.0, c)), None));
         }
-        // For z' a twist beyond ±90° turns the heel to the other side: such
-        // a root is not a balance of this heel (Pawłowski: the rig "turns by
-        // 180° around Oz'"), so the twist stays within (−90°, 90°), with the
-        // margin of the bracket below: at ±90° the inclination is a pure
-        // trim, balanced trivially, not a heel.
-        use std::f64::consts::{PI, TAU};
-        let limit = 89.5f64.to_radians();
-        let same_side =
-            |tau: f64| o.axis != Axis::Z || ((tau + PI).rem_euclid(TAU) - PI).abs() <= limit;
-        let stable = |s: &Balanced| {
-            same_side(s.tau)
-                && Self::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
-        };
+        // The twist stays on its side for z' ([`same_side`]).
+        let same_side = |tau: f64| same_side(o, tau);
         if let Some(s) = self.newton_balance_in(water, load, o, eta, tau0, c_guess)?
-            && stable(&s)
+            && stable(o, &s)
         {
             let hl = Self::longitudinal_metacentric_height(&s);
             let c = s.sub.plane.c;
-            return Ok((self.point(heel_deg, &s, true, hl), Some((s.tau, c))));
+            return Ok((
+                self.point(heel_deg, &s, true, hl),
+                Some((s.tau, c)),
+                Some(s),
+            ));
         }
         // Bracket: the twist within ±90° for z', the trim within ±80° otherwise.
         let range = match o.axis {
@@ -293,7 +352,11 @@ impl Hull {
                     })?;
                 let hl = Self::longitudinal_metacentric_height(&s);
                 let c = s.sub.plane.c;
-                Ok((self.point(heel_deg, &s, true, hl), Some((s.tau, c))))
+                Ok((
+                    self.point(heel_deg, &s, true, hl),
+                    Some((s.tau, c)),
+                    Some(s),
+                ))
             }
             None => {
                 // Unbalanced: report the smallest |l_e| seen at tau0.
@@ -302,7 +365,7 @@ impl Hull {
                     .iter()
                     .map(|r| r.2)
                     .fold(s.le, |a, b| if b.abs() < a.abs() { b } else { a });
-                Ok((unbalanced(heel_deg, le), None))
+                Ok((unbalanced(heel_deg, le), None, None))
             }
         }
     }
@@ -340,18 +403,41 @@ impl Hull {
     }
 }
 
-/// The stepper's predictor (τ, c) at heel η: the Lagrange polynomial
-/// through the run's last [`TRAIL`] balanced (η, τ, c) (the cubic, which
-/// errs by O(Δη⁴) where the tangent errs by O(Δη²)), and through up to
+/// The stepper's predictor (τ, c) at heel η. When the run's last heels
+/// carry their tangents (the corrector's exact Jacobian, in a wave), the
+/// Hermite polynomial through the last [`HERMITE`] of them within
+/// [`TRAIL_SPAN`] of η, values and slopes ([`hermite`]; the last two,
+/// a cubic, over coarser steps; the last one alone, the tangent line, at
+/// a run's second heel): through three at 1° steps it errs by
+/// f⁽⁶⁾·Δη⁶·(1·2·3)²/6! = 0.05·f⁽⁶⁾·Δη⁶, twenty times less than the
+/// quintic Lagrange polynomial through six heels (f⁽⁶⁾·Δη⁶), which took
+/// the heels past about 70° (the trim turning ever faster as the side
+/// lies in the water) to three surfaces. Else the Lagrange polynomial
+/// through the last [`TRAIL`] balanced (η, τ, c) (the cubic, which errs by
+/// O(Δη⁴) where the tangent errs by O(Δη²)), and through up to
 /// [`TRAIL_FINE`] of them while they lie within [`TRAIL_SPAN`] of η (the
-/// quintic at 1° steps: in a wave beyond the deck edge's immersion the
-/// cubic's 1e-6 of the volume left the quadratic corrector two steps, the
-/// quintic's one; over coarser steps the cubic, as a wide extrapolation
-/// of high degree would swing); `None` with fewer than three or a
-/// repeated heel.
-fn extrapolate(trail: &[(f64, f64, f64)], eta: f64) -> Option<(f64, f64)> {
+/// quintic at 1° steps; over coarser steps the cubic, as a wide
+/// extrapolation of high degree would swing); `None` with fewer than
+/// three or a repeated heel.
+fn predict(trail: &[Trail], eta: f64) -> Option<(f64, f64)> {
+    let tangents = trail
+        .iter()
+        .rev()
+        .take(HERMITE)
+        .take_while(|p| p.tangent.is_some())
+        .count();
+    if tangents > 0 {
+        let mut pts = &trail[trail.len() - tangents..];
+        while pts.len() > 2 && (eta - pts[0].eta).abs() > TRAIL_SPAN {
+            pts = &pts[1..];
+        }
+        let (tau, c) = hermite(pts, eta);
+        if tau.is_finite() && c.is_finite() {
+            return Some((tau, c));
+        }
+    }
     let mut pts = &trail[trail.len().saturating_sub(TRAIL_FINE)..];
-    while pts.len() > TRAIL && (eta - pts[0].0).abs() > TRAIL_SPAN {
+    while pts.len() > TRAIL && (eta - pts[0].eta).abs() > TRAIL_SPAN {
         pts = &pts[1..];
     }
     if pts.len() < 3 {
@@ -363,13 +449,52 @@ fn extrapolate(trail: &[(f64, f64, f64)], eta: f64) -> Option<(f64, f64)> {
             .iter()
             .enumerate()
             .filter(|&(j, _)| j != i)
-            .map(|(_, q)| (eta - q.0) / (p.0 - q.0))
+            .map(|(_, q)| (eta - q.eta) / (p.eta - q.eta))
             .product();
-        tau += l * p.1;
-        c += l * p.2;
+        tau += l * p.tau;
+        c += l * p.c;
     }
     (tau.is_finite() && c.is_finite()).then_some((tau, c))
 }
+
+/// The Hermite polynomial through (η_i, τ_i, c_i) with the slopes
+/// (τ'_i, c'_i) of at most [`HERMITE`] heels (each with its tangent), at
+/// η: Newton's divided differences over the doubled nodes
+/// z = (η_0, η_0, η_1, η_1, …), the first difference at a doubled node its
+/// slope. Non-finite with a repeated heel.
+fn hermite(pts: &[Trail], eta: f64) -> (f64, f64) {
+    const N: usize = 2 * HERMITE;
+    let n = 2 * pts.len().min(HERMITE);
+    let z: [f64; N] = std::array::from_fn(|j| pts.get(j / 2).map_or(0.0, |p| p.eta));
+    let mut out = [0.0; 2];
+    for (k, out) in out.iter_mut().enumerate() {
+        let value = |p: &Trail| if k == 0 { p.tau } else { p.c };
+        let slope = |p: &Trail| p.tangent.map_or(f64::NAN, |t| t[k]);
+        // q[j] holds the divided difference f[z_{j−m}, …, z_j] at order m.
+        let mut q: [f64; N] = std::array::from_fn(|j| pts.get(j / 2).map_or(0.0, value));
+        let mut coef = [0.0; N];
+        coef[0] = q[0];
+        for m in 1..n {
+            for j in (m..n).rev() {
+                q[j] = if m == 1 && j % 2 == 1 {
+                    slope(&pts[j / 2])
+                } else {
+                    (q[j] - q[j - 1]) / (z[j] - z[j - m])
+                };
+            }
+            coef[m] = q[m];
+        }
+        let mut v = coef[n - 1];
+        for j in (0..n - 1).rev() {
+            v = v * (eta - z[j]) + coef[j];
+        }
+        *out = v;
+    }
+    (out[0], out[1])
+}
+
+/// The most heels the Hermite predictor goes through.
+const HERMITE: usize = 3;
 
 /// The balanced heels the stepper's predictor extrapolates from.
 const TRAIL: usize = 4;
@@ -380,6 +505,39 @@ const TRAIL_FINE: usize = 6;
 /// The span (rad, about 8.6°) from the heel within which it takes more
 /// than [`TRAIL`] of them.
 const TRAIL_SPAN: f64 = 0.15;
+
+/// The corrector's surfaces at most per stepped heel.
+const STEP_ITERATIONS: usize = 8;
+
+/// The corrector's surfaces at most from the calm balance at a run's first
+/// heel in a wave.
+const START_ITERATIONS: usize = 12;
+
+/// For z' a twist beyond ±90° turns the heel to the other side: such a
+/// root is not a balance of this heel (Pawłowski: the rig "turns by 180°
+/// around Oz'"), so the twist stays within (−90°, 90°), with the margin of
+/// the bracket: at ±90° the inclination is a pure trim, balanced
+/// trivially, not a heel.
+fn same_side(o: &Orientation, tau: f64) -> bool {
+    use std::f64::consts::{PI, TAU};
+    o.axis != Axis::Z || ((tau + PI).rem_euclid(TAU) - PI).abs() <= 89.5f64.to_radians()
+}
+
+/// A balance accepted for a heel: on its side ([`same_side`]) and stable in
+/// pitch (H_L > −[`NEUTRAL_HL`]).
+fn stable(o: &Orientation, s: &Balanced) -> bool {
+    same_side(o, s.tau) && Hull::longitudinal_metacentric_height(s).is_none_or(|h| h > -NEUTRAL_HL)
+}
+
+/// A balanced heel of a run: (η, τ, c) and, when the corrector's Jacobian
+/// was exact, the tangent (dτ/dη, dc/dη).
+#[derive(Debug, Clone, Copy)]
+struct Trail {
+    eta: f64,
+    tau: f64,
+    c: f64,
+    tangent: Option<[f64; 2]>,
+}
 
 /// A point where the hull does not balance, with the smallest |l_e| seen.
 fn unbalanced(heel_deg: f64, le: f64) -> FreeTrimPoint {
@@ -397,5 +555,68 @@ fn unbalanced(heel_deg: f64, le: f64) -> FreeTrimPoint {
         bmt_m: None,
         hl_m: None,
         draft_m: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The Hermite predictor reproduces the polynomials of its degree
+    /// (5 through three heels with slopes, 3 through two, 1 through one),
+    /// extrapolated a step beyond the last heel, and misses the next degree.
+    #[test]
+    fn hermite_predictor_is_exact_to_its_degree() {
+        let f = |x: f64, deg: i32| {
+            (0..=deg)
+                .map(|k| (0.3 + 0.1 * k as f64) * x.powi(k))
+                .sum::<f64>()
+        };
+        let df = |x: f64, deg: i32| {
+            (1..=deg)
+                .map(|k| (0.3 + 0.1 * k as f64) * k as f64 * x.powi(k - 1))
+                .sum::<f64>()
+        };
+        for (n, deg) in [(3usize, 5), (2, 3), (1, 1)] {
+            for (d, exact) in [(deg, true), (deg + 1, false)] {
+                let pts: Vec<Trail> = (0..n)
+                    .map(|i| {
+                        let eta = 0.2 + 0.05 * i as f64;
+                        Trail {
+                            eta,
+                            tau: f(eta, d),
+                            c: -2.0 * f(eta, d),
+                            tangent: Some([df(eta, d), -2.0 * df(eta, d)]),
+                        }
+                    })
+                    .collect();
+                let x = 0.2 + 0.05 * n as f64;
+                let (tau, c) = hermite(&pts, x);
+                let err = (tau - f(x, d)).abs().max((c + 2.0 * f(x, d)).abs());
+                if exact {
+                    assert!(err < 1e-12, "{n} heels, degree {d}: {err}");
+                } else {
+                    assert!(err > 1e-9, "{n} heels, degree {d} should miss: {err}");
+                }
+            }
+        }
+        // The predictor takes the Hermite form when the last heels carry
+        // tangents, and falls back on Lagrange's (exact for a cubic
+        // through four heels) without them.
+        let cubic = |x: f64| 1.0 + x - 2.0 * x * x + 0.5 * x * x * x;
+        let plain: Vec<Trail> = (0..4)
+            .map(|i| {
+                let eta = 0.1 * i as f64;
+                Trail {
+                    eta,
+                    tau: cubic(eta),
+                    c: cubic(eta),
+                    tangent: None,
+                }
+            })
+            .collect();
+        let (tau, _) = predict(&plain, 0.4).unwrap();
+        assert!((tau - cubic(0.4)).abs() < 1e-12);
+        assert!(predict(&plain[..2], 0.2).is_none());
     }
 }

@@ -37,6 +37,8 @@ mod curve;
 
 pub use azimuth::{AzimuthScan, RootKind, ScanRoot};
 pub(crate) use balance::{Calm, Water};
+#[cfg(test)]
+pub(crate) use balance::residual_jacobian;
 
 /// The reference axis about which the hull is balanced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -102,6 +104,16 @@ impl Orientation {
         let k1 = Vec3::new(-s0, 0.0, c0);
         let (sp, cp) = self.psi.sin_cos();
         (i1 * cp + j1 * sp, -i1 * sp + j1 * cp, k1)
+    }
+
+    /// (∂n/∂η, ∂e/∂η) at heel η and trim τ (rad), by central differences
+    /// of [`Orientation::frame`] over η ± 1e-6 (the closed form's error,
+    /// O(1e-12) and round-off over 1e-6, is far below what a Newton step or
+    /// a predictor's tangent needs).
+    pub fn frame_eta(&self, eta: f64, tau: f64) -> (Vec3, Vec3) {
+        let h = 1e-6;
+        let (fp, fm) = (self.frame(eta + h, tau), self.frame(eta - h, tau));
+        ((fp.n - fm.n) / (2.0 * h), (fp.e - fm.e) / (2.0 * h))
     }
 
     /// n and e at heel η and trim τ (rad), with their τ-derivatives.

@@ -21,7 +21,7 @@ use super::submerged::s_range;
 use super::surface::{RegularWave, SurfaceFit, default_panels, default_panels_mean};
 use crate::equilibrium::Loading;
 use crate::error::Result;
-use crate::free_trim::{AxisFrame, BalanceSolver, FreeTrimCurve, Orientation, Water};
+use crate::free_trim::{BalanceSolver, FreeTrimCurve, Orientation, Water};
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -100,27 +100,30 @@ impl Water for InWave {
         Ok(self.under(hull, plane))
     }
 
-    /// The state with the wave slope's part of the trim derivatives
+    /// The state with the wave slope's part of the derivatives in τ and η
     /// ([`super::fast::SlopeSums`]; none under the Smith correction). The
-    /// direction's derivative w_τ = (∂w/∂n)·n_τ by a central difference of
-    /// [`RegularWave::direction`] over n ± h·n_τ (renormalised), h = 1e-6:
+    /// direction's derivative w_q = (∂w/∂n)·n_q by a central difference of
+    /// [`RegularWave::direction`] over n ± h·n_q (renormalised), h = 1e-6:
     /// its error, O(h²) and round-off over h, is far below what a Newton
     /// step needs of a derivative.
     fn at_plane_slope(
         &self,
         hull: &Hull,
         plane: &Waterplane,
-        frame: &AxisFrame,
-    ) -> Result<(Submerged, Option<[f64; 2]>)> {
+        e: &Vec3,
+        dn: [Vec3; 2],
+    ) -> Result<(Submerged, Option<[[f64; 2]; 2]>)> {
         if self.smith {
             return Ok((self.under(hull, plane), None));
         }
         let (sub, slope) = hull.submerged_under_slope(&self.surface_at(hull, plane));
         let terms = slope.map(|s| {
-            let h = 1e-6;
-            let dir = |d: f64| self.wave.direction(&(plane.n + frame.dn * d).normalize());
-            let w_tau = (dir(h) - dir(-h)) / (2.0 * h);
-            s.terms(&frame.e, &w_tau, &sub.cob, sub.volume)
+            dn.map(|dn| {
+                let h = 1e-6;
+                let dir = |d: f64| self.wave.direction(&(plane.n + dn * d).normalize());
+                let w_q = (dir(h) - dir(-h)) / (2.0 * h);
+                s.terms(e, &w_q, &sub.cob, sub.volume)
+            })
         });
         Ok((sub, terms))
     }
@@ -346,17 +349,20 @@ mod tests {
     use super::*;
     use crate::free_trim::Axis;
 
-    /// The trim derivatives of V and l_e at a fixed mean level in a wave,
-    /// calm water's analytic part plus the slope's ([`super::super::fast::SlopeSums`]),
-    /// against central differences of the fast kernel's V and l_e over
-    /// τ ± 1e-5 rad, at heels where the crest's asymmetry and the heel
-    /// make every term count (the wave part alone is checked to be large).
+    /// The derivatives of V and l_e at a fixed mean level in a wave in the
+    /// trim τ and the heel η ([`crate::free_trim::residual_jacobian`]:
+    /// calm water's analytic part plus the slope's,
+    /// [`super::super::fast::SlopeSums`]), against central differences of
+    /// the fast kernel's V and l_e over τ ± 1e-5 and η ± 1e-5 rad, at heels
+    /// where the crest's asymmetry and the heel make every term count (the
+    /// wave part alone is checked to be large).
     #[test]
-    fn slope_terms_complete_the_trim_jacobian() {
+    fn slope_terms_complete_the_trim_and_heel_jacobian() {
         let hull =
             Hull::from_mesh(crate::builtin::wigley(100.0, 10.0, 6.25, 10.0, 60, 12, 6).unwrap())
                 .unwrap();
-        let g = Vec3::new(1.0, 0.3, 4.0);
+        let load = Loading::from_volume(1000.0, Vec3::new(1.0, 0.3, 4.0)).unwrap();
+        let g = load.g;
         for (heading, crest, heel_deg, fit) in [
             (180.0, 20.0, 0.0, SurfaceFit::Mean),
             (180.0, 20.0, 35.0, SurfaceFit::Nodes),
@@ -377,36 +383,55 @@ mod tests {
                 psi: 0.0,
             };
             let (eta, tau, c) = (f64::to_radians(heel_deg), 0.01, 4.2);
-            let at = |tau: f64| {
+            let at = |eta: f64, tau: f64| {
                 let f = o.frame(eta, tau);
                 let sub = water.at_plane(&hull, &Waterplane { n: f.n, c }).unwrap();
                 (sub.volume, f.e.dot(&(sub.cob - g)))
             };
             let h = 1e-5;
-            let ((vp, lp), (vm, lm)) = (at(tau + h), at(tau - h));
-            let (fd_v, fd_le) = ((vp - vm) / (2.0 * h), (lp - lm) / (2.0 * h));
+            let fd = |(p, m): ((f64, f64), (f64, f64))| {
+                [(p.0 - m.0) / (2.0 * h), (p.1 - m.1) / (2.0 * h)]
+            };
+            let fd_tau = fd((at(eta, tau + h), at(eta, tau - h)));
+            let fd_eta = fd((at(eta + h, tau), at(eta - h, tau)));
             let f = o.frame(eta, tau);
+            let f_eta = o.frame_eta(eta, tau);
             let (sub, slope) = water
-                .at_plane_slope(&hull, &Waterplane { n: f.n, c }, &f)
+                .at_plane_slope(&hull, &Waterplane { n: f.n, c }, &f.e, [f.dn, f_eta.0])
                 .unwrap();
-            let [dv, dle] = slope.unwrap();
+            let slope = slope.unwrap();
+            let (_, t) = load.gravity(&f.n).unwrap();
+            let jac = crate::free_trim::residual_jacobian(
+                &sub,
+                &(sub.cob - g),
+                &t,
+                &f,
+                f_eta,
+                Some(slope),
+            );
             let a = sub.area;
-            let fdn = sub.cof.dot(&f.dn);
-            let r = sub.cob - g;
-            let db_t =
-                (-(sub.inertia_tensor() * f.dn) - (sub.cof - sub.cob) * (a * fdn)) / sub.volume;
-            let v_t = -a * fdn + dv;
-            let le_t = f.de.dot(&r) + f.e.dot(&db_t) + dle;
             let at = format!("β {heading} x_c {crest} heel {heel_deg}");
-            assert!(
-                (v_t - fd_v).abs() < 1e-6 * fd_v.abs().max(a),
-                "{at}: dV/dτ {v_t} against {fd_v} (slope part {dv})"
-            );
-            assert!(
-                (le_t - fd_le).abs() < 1e-6 * fd_le.abs().max(1.0),
-                "{at}: dl_e/dτ {le_t} against {fd_le} (slope part {dle})"
-            );
+            for (col, fd, name) in [(1, fd_tau, "τ"), (2, fd_eta, "η")] {
+                let (v_q, le_q) = (jac[0][col], jac[1][col]);
+                assert!(
+                    (v_q - fd[0]).abs() < 1e-6 * fd[0].abs().max(a),
+                    "{at}: dV/d{name} {v_q} against {}",
+                    fd[0]
+                );
+                assert!(
+                    (le_q - fd[1]).abs() < 1e-6 * fd[1].abs().max(1.0),
+                    "{at}: dl_e/d{name} {le_q} against {}",
+                    fd[1]
+                );
+            }
+            let [[dv, dle], [dv_e, dle_e]] = slope;
             assert!(dv.abs() > 1e-3 * a || dle.abs() > 1e-3, "{at}: {dv} {dle}");
+            if heel_deg > 0.0 {
+                assert!(
+                    dv_e.abs() > 1e-3 * a || dle_e.abs() > 1e-3,
+                    "{at}: {dv_e} {dle_e}"
+                );
+            }
         }
     }
 }
