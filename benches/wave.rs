@@ -107,14 +107,14 @@ fn gz_surface(c: &mut Criterion) {
         theta0: 0.0,
         psi: 0.0,
     };
-    // The Krylov–Dargnies stepper (about 2.6 wave surfaces per heel with
-    // the exact trim Jacobian, against Newton's 6.7, to the same curve) on
-    // the mean-matched surface (its default M: 216 panels per wavelength
-    // here, against the interpolant's 1856, both within 1e-6 of the
-    // volume); `WAVE_BENCH_FIT=nodes` times the interpolant.
+    // The Krylov–Dargnies stepper (about 2.3 wave surfaces per heel with
+    // the exact Jacobian, against Newton's 6.7, to the same curve) on the
+    // default, mean-matched surface (its default M: 216 panels per
+    // wavelength here, against the interpolant's 1856, both within 1e-6 of
+    // the volume); `WAVE_BENCH_FIT=nodes` times the interpolant.
     let fit = match std::env::var("WAVE_BENCH_FIT").as_deref() {
         Ok("nodes") => SurfaceFit::Nodes,
-        _ => SurfaceFit::Mean,
+        _ => SurfaceFit::default(),
     };
     let opts = WaveOptions {
         solver: BalanceSolver::Krylov,

@@ -436,7 +436,9 @@ impl PyShip {
     /// default): H/λ `steepness` (1/20), λ `wavelength` in m (the waterline
     /// length), `heading` of the curves (deg, 180 head sea), `speeds` in
     /// knots, `headings` in deg, the free-trim `axis` ("y"), the grids,
-    /// `panels` per wavelength and `smith` (the Smith correction, False). A
+    /// `panels` per wavelength of the mean-matched wave surface (None: the
+    /// least within 1e-6 of the volume) and `smith` (the Smith correction,
+    /// False). A
     /// dict as `waves.json`, with numpy arrays for the heels, the curves' GZ
     /// (NaN where a heel does not balance), the passage and the surface
     /// (crests × heels).

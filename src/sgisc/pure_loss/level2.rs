@@ -48,10 +48,13 @@ pub const HEEL_MAX_DEG: f64 = 40.0;
 pub const ROOT_TOL_DEG: f64 = 1e-3;
 
 /// The panels per wavelength M of the piecewise-linear wave surface of
-/// Level 2: its elevation errs by at most A·(1 − cos(π/M)) ≈ 3.0e-4·A
-/// ([`capsize_hydro::wave::surface::default_panels`]' bound), against the
-/// default's 1e-6 of the volume, which needs thousands of panels in the
-/// short waves of the first cases and costs as many strips per triangle.
+/// Level 2, with the default fit ([`capsize_hydro::wave::SurfaceFit::Mean`],
+/// each strip with the sinusoid's mean elevation): its elevation errs by at
+/// most about (π/M)²/3·A ≈ 2.0e-4·A
+/// ([`capsize_hydro::wave::SurfaceFit::max_error`]), and its volume at third
+/// order in 1/M, against the default M's 1e-6 of the volume, which needs
+/// hundreds of panels in the short waves of the first cases and costs as
+/// many strips per triangle.
 pub const PANELS_PER_WAVELENGTH: usize = 128;
 
 /// The wave options of Level 2: [`PANELS_PER_WAVELENGTH`] panels and the

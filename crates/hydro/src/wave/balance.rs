@@ -32,7 +32,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct WaveOptions {
     /// Panels per wavelength M of the piecewise-linear surface; `None` for
-    /// [`default_panels`] (volume error below 1e-6 of the volume).
+    /// the fit's default, volume error below 1e-6 of the volume:
+    /// [`default_panels_mean`] for [`SurfaceFit::Mean`] (the default fit),
+    /// [`default_panels`] for [`SurfaceFit::Nodes`].
     pub panels_per_wavelength: Option<usize>,
     /// The balance's solver (as in calm water; Newton by default).
     #[serde(default)]
@@ -47,9 +49,10 @@ pub struct WaveOptions {
     /// variation as the ship heels.
     #[serde(default)]
     pub smith: bool,
-    /// How the surface's nodes are set (default [`SurfaceFit::Nodes`], the
-    /// interpolant; [`SurfaceFit::Mean`] converges faster, and its default
-    /// M is [`default_panels_mean`]).
+    /// How the surface's nodes are set (default [`SurfaceFit::Mean`], each
+    /// strip with the sinusoid's mean elevation: third order, its default M
+    /// [`default_panels_mean`]; [`SurfaceFit::Nodes`] is the interpolant,
+    /// second order, about eight times more panels for the same bound).
     #[serde(default)]
     pub fit: SurfaceFit,
 }
@@ -208,8 +211,9 @@ impl Hull {
 
     /// The submerged state under `wave` (crest at `crest_m`) about the mean
     /// plane `mean`: exact for the piecewise-linear surface of `opts`'
-    /// resolution (default: [`default_panels`] for the mean draught at
-    /// this plane). H = 0 is the calm plane's [`Hull::submerged`], bit for
+    /// resolution (default: [`default_panels_mean`] for the volume at this
+    /// plane, or [`default_panels`] for its mean draught with
+    /// [`SurfaceFit::Nodes`]). H = 0 is the calm plane's [`Hull::submerged`], bit for
     /// bit. Errors when the hull is entirely dry or submerged.
     pub fn submerged_in_wave(
         &self,

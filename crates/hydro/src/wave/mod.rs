@@ -37,17 +37,19 @@
 //!   is the vertical force ρg·∫(1 − kη·e^{−kd}) dV through its weighted
 //!   centre, exact up to a degree-5 quadrature on each wet piece: see
 //!   [`crate::Hull::submerged_under_smith`]).
-//! - **Resolution.** η is replaced by its piecewise-linear interpolant at
-//!   the phase grid s_j = x_c + j·λ/M (M panels per wavelength, node values
-//!   A·cos(2πj/M)), a continuous ruled surface of planar strips, under which
-//!   volume and centre are exact ([`submerged`], the fast kernel in
-//!   [`fast`]); they converge to the
-//!   sinusoid's at second order in 1/M. The default M bounds the volume
-//!   error by 1e-6 of the volume ([`surface::default_panels`]).
-//!   [`SurfaceFit::Mean`] ([`WaveOptions::fit`]) scales the nodes so that
-//!   each strip's mean elevation is the sinusoid's: third order, and its
-//!   default M ([`surface::default_panels_mean`]) is about eight times
-//!   smaller for the same bound, with fewer strip pieces.
+//! - **Resolution.** η is replaced by a piecewise-linear surface on the
+//!   phase grid s_j = x_c + j·λ/M (M panels per wavelength, node values
+//!   γ·A·cos(2πj/M)), a continuous ruled surface of planar strips, under
+//!   which volume and centre are exact ([`submerged`], the fast kernel in
+//!   [`fast`]). By default ([`SurfaceFit::Mean`], [`WaveOptions::fit`]) the
+//!   nodes are scaled (γ = tan(h)/h, h = π/M) so that each strip's mean
+//!   elevation is the sinusoid's: volume and centre converge to the
+//!   sinusoid's at third order in 1/M (fourth on smooth waterplanes), and
+//!   the default M ([`surface::default_panels_mean`]) bounds the volume
+//!   error by 1e-6 of the volume. [`SurfaceFit::Nodes`] is the
+//!   interpolant (γ = 1): second order, its default M
+//!   ([`surface::default_panels`]) about eight times larger for the same
+//!   bound, with more strip pieces.
 //! - **Calm limit.** H = 0 dispatches to the calm-water code path: the
 //!   results are the calm ones bit for bit.
 //! - Tanks' liquids stay as in calm water (their free surfaces stay normal to
@@ -57,7 +59,8 @@
 //! # Entry points
 //!
 //! - [`RegularWave::new`]`(λ, H, β)`, checked ([`WaveError`]); [`WaveOptions`]
-//!   (panels per wavelength, default [`surface::default_panels`]; the
+//!   (the fit, default [`SurfaceFit::Mean`]; panels per wavelength, default
+//!   [`surface::default_panels_mean`]; the
 //!   balance's solver, Newton by default, Krylov–Dargnies about 5× faster).
 //! - [`crate::Hull::submerged_in_wave`]: V, B and the projected waterplane
 //!   under the wave about a mean plane; [`crate::Hull::submerged_under`] for

@@ -95,7 +95,9 @@ impl RegularWave {
     /// mean plane `mean` (ship axes), crest at `crest_m`, with nodes at
     /// s_j = x_c + j·λ/M covering s in [s_lo, s_hi] (m, along w); x_c is
     /// first reduced to [0, λ) (the same wave). The nodes sample the
-    /// sinusoid ([`SurfaceFit::Nodes`]).
+    /// sinusoid ([`SurfaceFit::Nodes`], the interpolant; the default fit of
+    /// [`super::WaveOptions`] is [`SurfaceFit::Mean`], see
+    /// [`RegularWave::surface_fitted`]).
     pub fn surface(
         &self,
         mean: &Waterplane,
@@ -148,7 +150,6 @@ pub enum SurfaceFit {
     /// ζ_j = η(s_j): the interpolant of the sinusoid at the nodes. Its
     /// integrals converge to the sinusoid's at second order in 1/M (it lies
     /// below the crests and above the troughs by up to A·(1 − cos(π/M))).
-    #[default]
     Nodes,
     /// ζ_j = γ·η(s_j) with γ = tan(h)/h, h = π/M: each strip's mean
     /// elevation is the sinusoid's mean over the strip (see
@@ -156,7 +157,8 @@ pub enum SurfaceFit {
     /// mean on every strip and the integrals over the cap converge at third
     /// order in 1/M (fourth where the cap's chord across the wave is
     /// smooth): [`default_panels_mean`] gives about eight times fewer panels
-    /// than [`default_panels`] for the same 1e-6 of the volume.
+    /// than [`default_panels`] for the same 1e-6 of the volume. The default.
+    #[default]
     Mean,
 }
 

@@ -6,7 +6,7 @@
 
 use crate::common::{box_hull, rel, wigley};
 use capsize_hydro::math::Vec3;
-use capsize_hydro::wave::{PiecewiseSurface, RegularWave, WaveError, WaveOptions};
+use capsize_hydro::wave::{PiecewiseSurface, RegularWave, SurfaceFit, WaveError, WaveOptions};
 use capsize_hydro::{HydroError, Waterplane};
 
 /// A planar "wave": ζ_j = a + b·s_j on an arbitrary grid is the plane
@@ -139,6 +139,8 @@ fn box_true_volume(l: f64, b: f64, t: f64, wave: &RegularWave, xc: f64) -> f64 {
 
 #[test]
 fn second_order_convergence_to_the_sinusoid() {
+    // The interpolant (SurfaceFit::Nodes) converges at second order; the
+    // default (the mean-matched fit) within 1e-6 at its default M.
     let (l, b, t) = (40.0, 10.0, 5.0);
     let hull = box_hull(l, b, 10.0, [5, 3, 3]);
     let wave = RegularWave::new(1.5 * l, 3.0, 0.0).unwrap();
@@ -148,6 +150,7 @@ fn second_order_convergence_to_the_sinusoid() {
     let err = |m: usize| {
         let opts = WaveOptions {
             panels_per_wavelength: Some(m),
+            fit: SurfaceFit::Nodes,
             ..Default::default()
         };
         (hull
@@ -169,9 +172,10 @@ fn second_order_convergence_to_the_sinusoid() {
     assert!(rel(def.volume, exact) < 1e-6, "{}", rel(def.volume, exact));
 }
 
-/// The default resolution on a Wigley hull in the steepest wave, against
-/// the Richardson extrapolation of two finer ones (second order, so
-/// V ≈ (4·V_2M − V_M)/3).
+/// The default (the mean-matched fit at its default M) on a Wigley hull in
+/// the steepest wave, against the Richardson extrapolation of two fine
+/// interpolants (second order, so V ≈ (4·V_2M − V_M)/3), and the
+/// interpolant's default resolution likewise.
 #[test]
 fn default_resolution_bounds_the_volume_error_on_a_wigley_hull() {
     let hull = wigley([40, 12, 6]);
@@ -186,6 +190,7 @@ fn default_resolution_bounds_the_volume_error_on_a_wigley_hull() {
     let at = |p: usize| {
         let o = WaveOptions {
             panels_per_wavelength: Some(p),
+            fit: SurfaceFit::Nodes,
             ..Default::default()
         };
         hull.submerged_in_wave(&mean, &wave, xc, &o).unwrap().volume
@@ -194,6 +199,12 @@ fn default_resolution_bounds_the_volume_error_on_a_wigley_hull() {
     let v = (4.0 * v2 - v1) / 3.0;
     assert!(rel(m.volume, v) < 1e-6, "{}", rel(m.volume, v));
     assert!(rel(m.volume, v) > 0.0);
+    let nodes = WaveOptions {
+        fit: SurfaceFit::Nodes,
+        ..Default::default()
+    };
+    let n = hull.submerged_in_wave(&mean, &wave, xc, &nodes).unwrap();
+    assert!(rel(n.volume, v) < 1e-6, "{}", rel(n.volume, v));
 }
 
 #[test]

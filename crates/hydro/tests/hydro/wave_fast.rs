@@ -18,7 +18,8 @@ fn y_axis() -> Orientation {
     }
 }
 
-/// The wave's surface about `mean` over the whole hull.
+/// The wave's surface about `mean` over the whole hull, its nodes set by
+/// the default fit (the one the balance uses).
 fn surface_over(
     hull: &Hull,
     wave: &RegularWave,
@@ -30,7 +31,8 @@ fn surface_over(
     let (lo, hi) = hull.bounds();
     let r = w.abs().dot(&((hi - lo) / 2.0));
     let sm = w.dot(&((lo + hi) / 2.0));
-    wave.surface(mean, crest, m, (sm - r, sm + r))
+    let fit = WaveOptions::default().fit;
+    wave.surface_fitted(mean, crest, m, (sm - r, sm + r), fit)
 }
 
 /// Fast against reference at heels 0°..80° and eight crest positions, in a

@@ -95,6 +95,7 @@ fn box_volume_converges_at_third_order_within_the_bound() {
             assert!(e <= bound, "x_c {xc} M {m}: {e} > {bound}");
             let nodes = err(&WaveOptions {
                 panels_per_wavelength: Some(m),
+                fit: SurfaceFit::Nodes,
                 ..Default::default()
             });
             assert!(e < nodes / 5.0, "x_c {xc} M {m}: {e} against {nodes}");
@@ -130,6 +131,7 @@ fn wigley_converges_at_fourth_order_to_the_interpolants_limit() {
     let nodes = |m| {
         at(&WaveOptions {
             panels_per_wavelength: Some(m),
+            fit: SurfaceFit::Nodes,
             ..Default::default()
         })
     };
@@ -155,8 +157,22 @@ fn wigley_converges_at_fourth_order_to_the_interpolants_limit() {
     let load = Loading::from_volume(def.volume, Vec3::new(0.0, 0.0, 4.0)).unwrap();
     let mm = hull.wave_panels(&load, &wave, &mean_fit(None)).unwrap();
     let mn = hull
-        .wave_panels(&load, &wave, &WaveOptions::default())
+        .wave_panels(
+            &load,
+            &wave,
+            &WaveOptions {
+                fit: SurfaceFit::Nodes,
+                ..Default::default()
+            },
+        )
         .unwrap();
+    // The default fit is the mean-matched one, at its default M.
+    assert_eq!(WaveOptions::default().fit, SurfaceFit::Mean);
+    assert_eq!(
+        hull.wave_panels(&load, &wave, &WaveOptions::default())
+            .unwrap(),
+        mm
+    );
     assert!(mm * 3 < mn, "{mm} {mn}");
     assert_eq!(
         mm,
@@ -206,6 +222,7 @@ fn balanced_gz_surface_on_the_mean_fit() {
         2,
         &WaveOptions {
             solver: BalanceSolver::Krylov,
+            fit: SurfaceFit::Nodes,
             ..Default::default()
         },
     );

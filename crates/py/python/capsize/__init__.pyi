@@ -241,7 +241,9 @@ class Ship:
         file's [waves] value, else its default): steepness H/lambda (1/20),
         wavelength in m (the waterline length), heading of the curves in deg
         (180, head sea), speeds in knots, headings in deg (0 following sea),
-        axis "y", panels per wavelength, smith (the Smith correction, False).
+        axis "y", panels per wavelength of the mean-matched wave surface
+        (None: the least within 1e-6 of the volume), smith (the Smith
+        correction, False).
         NaN in a curve's gz_m marks a heel that does not balance. Tanks'
         liquids are frozen as in calm water. The integer options take ints,
         numpy integers or whole floats (5.0)."""
