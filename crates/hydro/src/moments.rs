@@ -53,14 +53,15 @@ impl BlockMoments {
 pub(crate) const SUB_BLOCK: usize = 16;
 
 /// A run of at most [`SUB_BLOCK`] consecutive triangles of one hull block:
-/// its range within the block, its padded bounding box and its moments.
+/// its range within the block and its padded bounding box (its moments are
+/// kept apart, [`WaveBlocks::sub_moments`], so that the kernel's test of a
+/// crossed block's sub-blocks reads 56 bytes a sub-block, not 370).
 #[derive(Debug, Clone)]
 pub(crate) struct SubBlock {
     pub(crate) start: u32,
     pub(crate) end: u32,
     pub(crate) centre: Vec3,
     pub(crate) half: Vec3,
-    pub(crate) moments: BlockMoments,
 }
 
 /// The wave kernel's two-level hierarchy: each hull block's moments, and
@@ -73,6 +74,8 @@ pub(crate) struct WaveBlocks {
     pub(crate) top: Vec<BlockMoments>,
     /// The sub-blocks, block after block.
     pub(crate) sub: Vec<SubBlock>,
+    /// Their moments, in the same order.
+    pub(crate) sub_moments: Vec<BlockMoments>,
     /// Block k's sub-blocks are `sub[first[k]..first[k + 1]]`.
     pub(crate) first: Vec<usize>,
 }
@@ -81,7 +84,7 @@ impl WaveBlocks {
     /// The hierarchy over the hull blocks' triangle runs; `pad` widens each
     /// sub-block's box as the hull pads its blocks' boxes.
     pub(crate) fn of<'a>(blocks: impl Iterator<Item = &'a [[f64; 9]]>, pad: f64) -> Self {
-        let (mut top, mut sub, mut first) = (vec![], vec![], vec![0]);
+        let (mut top, mut sub, mut sub_moments, mut first) = (vec![], vec![], vec![], vec![0]);
         for tris in blocks {
             top.push(BlockMoments::of(tris));
             for (i, ch) in tris.chunks(SUB_BLOCK).enumerate() {
@@ -100,11 +103,16 @@ impl WaveBlocks {
                     end: start + ch.len() as u32,
                     centre: (lo + hi) / 2.0,
                     half: (hi - lo) / 2.0 + Vec3::repeat(pad),
-                    moments: BlockMoments::of(ch),
                 });
+                sub_moments.push(BlockMoments::of(ch));
             }
             first.push(sub.len());
         }
-        Self { top, sub, first }
+        Self {
+            top,
+            sub,
+            sub_moments,
+            first,
+        }
     }
 }

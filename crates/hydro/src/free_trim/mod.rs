@@ -36,9 +36,9 @@ mod balance;
 mod curve;
 
 pub use azimuth::{AzimuthScan, RootKind, ScanRoot};
-pub(crate) use balance::{Calm, Water};
 #[cfg(test)]
 pub(crate) use balance::residual_jacobian;
+pub(crate) use balance::{Calm, Water};
 
 /// The reference axis about which the hull is balanced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

@@ -571,11 +571,12 @@ impl Hull {
                 Side::Dry => s.dry_pieces += tris.len() as u64,
                 Side::Wet => l.add_block(&moments.top[k], s),
                 Side::Crossed(..) => {
-                    for b in &moments.sub[moments.first[k]..moments.first[k + 1]] {
+                    let subs = moments.first[k]..moments.first[k + 1];
+                    for (i, b) in subs.clone().zip(&moments.sub[subs]) {
                         let run = &tris[b.start as usize..b.end as usize];
                         match classify(&b.centre, &b.half) {
                             Side::Dry => s.dry_pieces += run.len() as u64,
-                            Side::Wet => l.add_block(&b.moments, s),
+                            Side::Wet => l.add_block(&moments.sub_moments[i], s),
                             Side::Crossed(zlo, zhi) => {
                                 for t in run {
                                     l.fast_triangle(t, (zlo, zhi), s);
