@@ -47,16 +47,52 @@
 //! steps: two surfaces per heel up to about 70° here, against three before
 //! at the crest positions off the symmetric ones.
 //!
-//! The 2 s of the issue is not quite reached: ≈ 2.1–2.4 s on 2 idle cores
-//! by the CPU time, not measured so on this shared machine. What remains:
-//! beyond about 70° the predictor still errs by more than the quadratic
-//! corrector can take to the balance's 1e-13 of the volume in one step, so
-//! those heels take three surfaces (a Hermite predictor with the tangent
-//! from the exact Jacobian, by the same slope sums with w_η, might bring
-//! them to two); the first heel of each crest position (Newton from level
-//! trim) takes 20–25 surfaces (6–10% of the total); and one surface costs
-//! about 1.1 ms: about 1.8k blocks added whole, 11k triangles of crossed
-//! sub-blocks tested one by one, 4k of them crossed.
+//! After the second round the 2 s of the issue was not quite reached:
+//! ≈ 2.1–2.4 s on 2 idle cores by the CPU time. What remained then: the
+//! heels beyond about 70° took three surfaces; the first heel of each crest
+//! position (Newton from level trim) 20–25; one surface about 1.1 ms.
+//!
+//! Third round (the machine shared with three other engineers' builds,
+//! load average 7–9, so the CPU times are noisy by ±20%; surfaces counted
+//! by a temporary counter in the kernel of the same code, deterministic;
+//! CPU of the process from /proc/self/stat; before is main at 1313e4a,
+//! the same default M = 216 of the mean-matched fit on both sides):
+//!
+//! | | before | after |
+//! |---|---|---|
+//! | wave surfaces, 16 × 91 (with the 16 GM states) | 3800 | 3345 |
+//! | per balanced heel | 2.61 | 2.30 |
+//! | first heel of a crest position | 20–25 (6–7 at the symmetric crests) | 4–5 |
+//! | heels 60–70 / 70–80 / 80–86 / 86–90, per heel | 2.5 / 2.9 / 2.9 / 3.8 | 2.3 / 2.4 / 2.9 / 3.45 |
+//! | one surface within the balance, 1 thread, CPU, best of 5 | 1.37 ms | 1.35 ms |
+//! | 16 × 91, CPU, 2 threads, at load 7–9 | 7.7–9.5 s | 6.3 s |
+//! | 16 × 91 on 2 idle cores, surfaces × 1.1–1.2 ms / 2 | ≈ 2.1–2.3 s | ≈ 1.85–2.0 s |
+//!
+//! What changed: each crest position's first heel starts from the calm
+//! water's balance at that heel (cheap: calm surfaces) and goes straight
+//! to the Krylov–Dargnies corrector with the exact Jacobian in the wave,
+//! instead of Newton from level trim with a float at every trim, and the
+//! fallback's balanced state is kept, not recomputed; the corrector's
+//! Jacobian gains the heel's column (the slope sums with w_η), so every
+//! balanced heel carries its exact tangent (dτ/dη, dc/dη), and the
+//! predictor is the Hermite polynomial through the last three heels with
+//! their tangents (its error 0.05·f⁽⁶⁾·Δη⁶ against the quintic Lagrange's
+//! f⁽⁶⁾·Δη⁶): heels 60–80 mostly take two surfaces; the kernel's
+//! sub-block boxes are kept apart from their moments (fewer cache lines
+//! read where a block is crossed). The results are the same to the
+//! balance's tolerance (GZ within 2e-11 m of before's) and bit for bit
+//! on one and two threads.
+//!
+//! What remains: the 1.8 s aimed at (so that an idle measurement is
+//! under 2 s) is not shown: the estimate is ≈ 1.85–2.0 s, and was not
+//! measured on idle cores. Beyond about 77° the trim turns ever faster
+//! toward 90° (τ from 0.15 rad at 77° to 1.24 at 90° here), its high
+//! derivatives grow, and even the Hermite predictor errs by more than one
+//! quadratic step can take to the balance's tolerances (1e-13 of the
+//! volume, 1e-10 m): those heels take three surfaces, 86–90° three or
+//! four. One surface is memory-bound: the triangles of the crossed
+//! sub-blocks (about 11k of 72 bytes, 4k of them crossed) are the hot
+//! loads; a third level of boxes (4 triangles) would read fewer of them.
 
 use capsize::hydro::free_trim::BalanceSolver;
 use capsize::hydro::math::Vec3;
