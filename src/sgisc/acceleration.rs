@@ -312,7 +312,7 @@ pub fn level2(ctx: &Context) -> Result<LevelResult> {
         )));
     }
     let omega0 = std::f64::consts::TAU / t_phi;
-    let grid = Grid::of_ship(ctx)?;
+    let grid = ctx.grid()?;
     let r2 = R_EA2_LEVEL * R_EA2_LEVEL;
     // Per cell: (W, σ_φ, ζ, C_S at each location).
     let run = |damping: &roll_spectrum::LinearDamping| {
@@ -322,14 +322,14 @@ pub fn level2(ctx: &Context) -> Result<LevelResult> {
             .par_iter()
             .map(|c| {
                 let s = grid.wave_slope_spectrum(c.hs_m, c.tz_s)?;
-                let resp = match roll_spectrum::equivalent_response(&grid, &s, omega0, |amp| {
+                let resp = match roll_spectrum::equivalent_response(grid, &s, omega0, |amp| {
                     damping.zeta(ctx, amp, omega0)
                 }) {
                     Ok(r) => r,
                     Err(reason) => return Ok(Err(reason)),
                 };
-                let phi = roll_spectrum::response_spectrum(&grid, &s, omega0, resp.zeta);
-                let cs: Vec<f64> = sigma_a2(&grid, &phi, &locs)
+                let phi = roll_spectrum::response_spectrum(grid, &s, omega0, resp.zeta);
+                let cs: Vec<f64> = sigma_a2(grid, &phi, &locs)
                     .into_iter()
                     .map(|v| {
                         if v > 0.0 {

@@ -44,6 +44,7 @@ use crate::ship_file::ShipFile;
 use capsize_hydro::Hull;
 use serde::Serialize;
 use std::path::Path;
+use std::sync::OnceLock;
 
 /// Standard gravity g (m/s²).
 pub const G: f64 = capsize_hydro::G;
@@ -350,6 +351,8 @@ pub struct Context<'a> {
     pub scatter: ScatterTable,
     /// The particulars at the upright equilibrium.
     pub particulars: Particulars,
+    /// The frequency grid with the hull's r(ω), once computed ([`Context::grid`]).
+    grid: OnceLock<roll_spectrum::Grid>,
 }
 
 impl<'a> Context<'a> {
@@ -378,7 +381,21 @@ impl<'a> Context<'a> {
             inputs,
             scatter,
             particulars,
+            grid: OnceLock::new(),
         })
+    }
+
+    /// The frequency grid of the roll spectra with the hull's effective wave
+    /// slope coefficient r(ω) at the upright equilibrium
+    /// ([`roll_spectrum::Grid::of_ship`]: a Froude–Krylov integration over
+    /// the wetted mesh per frequency node), computed once per context: dead
+    /// ship's Level 2 and excessive acceleration's share it.
+    pub fn grid(&self) -> Result<&roll_spectrum::Grid> {
+        if let Some(g) = self.grid.get() {
+            return Ok(g);
+        }
+        let g = roll_spectrum::Grid::of_ship(self)?;
+        Ok(self.grid.get_or_init(|| g))
     }
 
     /// The hull.
@@ -506,6 +523,27 @@ pub fn assess(ctx: &Context) -> Result<SgiscPage> {
 /// (its `direct` none) and the plan, if any ([`dead_ship::direct`]: its
 /// cells are run apart, e.g. on Dask, then [`dead_ship::direct::fill`]).
 pub fn assess_planned(ctx: &Context) -> Result<(SgiscPage, Option<dead_ship::DirectPlan>)> {
+    let (mut page, plan) = levels_planned(ctx)?;
+    if let Some(m) = page
+        .modes
+        .iter_mut()
+        .find(|m| m.mode == FailureMode::ParametricRoll)
+    {
+        m.direct = parametric_roll::direct_assessment(ctx, &m.level1, &m.level2)?;
+    }
+    Ok((page, plan))
+}
+
+/// Every mode at both levels for one condition, without any direct
+/// assessment (the "all five modes at both levels"; `benches/sgisc.rs`
+/// times it).
+pub fn assess_levels(ctx: &Context) -> Result<SgiscPage> {
+    Ok(levels_planned(ctx)?.0)
+}
+
+/// Both levels of every mode (no direct assessment) and dead ship's direct
+/// plan, if any.
+fn levels_planned(ctx: &Context) -> Result<(SgiscPage, Option<dead_ship::DirectPlan>)> {
     let mut plan = None;
     let modes = FailureMode::ALL
         .iter()
@@ -514,6 +552,15 @@ pub fn assess_planned(ctx: &Context) -> Result<(SgiscPage, Option<dead_ship::Dir
                 let (r, p) = dead_ship::assess_planned(ctx)?;
                 plan = p.ok();
                 Ok(r)
+            }
+            FailureMode::ParametricRoll => {
+                let (level1, level2) = parametric_roll::assess_levels(ctx)?;
+                Ok(ModeResult {
+                    mode: m,
+                    level1,
+                    level2,
+                    direct: None,
+                })
             }
             _ => assess_mode(ctx, m),
         })

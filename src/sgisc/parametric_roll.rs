@@ -128,7 +128,8 @@ pub struct GmPassage {
 
 /// GM of the condition of `ctx` over a passage of the wave (λ, H) in head
 /// seas, at `n` crest positions (the balance of [`crate::in_wave`]: free
-/// trim about y, the default panels, no Smith correction).
+/// trim about y, the mean-matched surface at its default panels, no Smith
+/// correction).
 pub fn gm_passage(ctx: &Context, wavelength_m: f64, height_m: f64, n: usize) -> Result<GmPassage> {
     let wave =
         RegularWave::new(wavelength_m, height_m, 180.0).map_err(capsize_hydro::HydroError::from)?;
@@ -141,7 +142,7 @@ pub fn gm_passage(ctx: &Context, wavelength_m: f64, height_m: f64, n: usize) -> 
             &orientation(),
             &wave,
             &crest_m,
-            &WaveOptions::default(),
+            &super::pure_loss::level1::gm_wave_options(),
         )?
         .iter()
         .map(|g| g.gm_m)
@@ -275,8 +276,11 @@ pub(crate) fn wave_surface(
             &wave,
             // Krylov–Dargnies stepping along the heels: the same balance
             // residuals as Newton's, in a fraction of the wave surfaces.
+            // The mean-matched surface at its default resolution (the
+            // volume within 1e-6), chosen explicitly.
             &WaveOptions {
                 solver: capsize_hydro::free_trim::BalanceSolver::Krylov,
+                fit: capsize_hydro::wave::SurfaceFit::Mean,
                 ..WaveOptions::default()
             },
         ) {

@@ -29,6 +29,7 @@ mod sgisc_dead_ship;
 mod sgisc_dead_ship_direct;
 mod sgisc_parametric_roll;
 mod sgisc_pure_loss;
+mod sgisc_pure_loss_fit;
 mod sgisc_surf_riding;
 mod ship;
 mod ship_file_ikeda;

@@ -353,8 +353,8 @@ fn scan(ctx: &Context, lambda: f64, h: f64, x_c: f64, lever: f64) -> (Option<f64
     let wave = RegularWave::new(lambda, h, 0.0).unwrap();
     // The same surface as Level 2's, balanced by Newton (Level 2 steps by Krylov).
     let opts = WaveOptions {
-        panels_per_wavelength: Some(level2::PANELS_PER_WAVELENGTH),
-        ..WaveOptions::default()
+        solver: capsize_hydro::free_trim::BalanceSolver::Newton,
+        ..level2::wave_options()
     };
     let c = ctx
         .hull()
@@ -584,7 +584,8 @@ fn level2_is_the_same_whatever_the_number_of_threads() {
             .unwrap()
             .install(|| wave_case_results(&ctx, cases).unwrap().unwrap())
     };
-    let (one, three) = (run(1), run(3));
+    let (one, two, three) = (run(1), run(2), run(3));
+    assert_eq!(one, two);
     assert_eq!(one, three);
     assert_eq!(one.len(), 3);
 }

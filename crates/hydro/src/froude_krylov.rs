@@ -209,17 +209,65 @@ fn add_piece(
     let mu = (s[0] + s[1] + s[2]) / 3.0;
     let w = s.map(|z| z - mu);
     let scale = mu.exp();
-    let e = scale * exp_divided_difference(&[w[0], w[1], w[2]]);
+    let (e, ej) = match corner_series(&w) {
+        Some((e, ej)) => (e, ej),
+        None => (
+            exp_divided_difference(&w),
+            [0, 1, 2].map(|j| exp_divided_difference(&[w[0], w[1], w[2], w[j]])),
+        ),
+    };
+    let e = scale * e;
     for k in 0..3 {
         acc[k] -= e * n2[k];
     }
     for (j, q) in p.iter().enumerate() {
-        let ej = scale * exp_divided_difference(&[w[0], w[1], w[2], w[j]]);
+        let ej = scale * ej[j];
         let lever = (*q - g).cross(&n2);
         for k in 0..3 {
             acc[3 + k] -= ej * lever[k];
         }
     }
+}
+
+/// exp[w0, w1, w2] and exp[w0, w1, w2, w_j] (j = 0, 1, 2) together by the
+/// series of [`dd_series`], for |w_j| ≤ 1 (else `None`): the four share the
+/// complete homogeneous sums h_m(w0, w1, w2), and h_m(w0, w1, w2, w_j) =
+/// h_m(w0, w1, w2) + w_j·h_{m−1}(w0, w1, w2, w_j) adds the repeated point.
+#[inline]
+fn corner_series(w: &[Complex64; 3]) -> Option<(Complex64, [Complex64; 3])> {
+    let reach = w.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    if reach > 1.0 {
+        return None;
+    }
+    let terms = series_terms(reach);
+    let mut h3 = [Complex64::new(0.0, 0.0); TERMS];
+    h3[0] = Complex64::new(1.0, 0.0);
+    for m in 1..terms {
+        h3[m] = h3[m - 1] * w[0];
+    }
+    for wj in &w[1..] {
+        for m in 1..terms {
+            let prev = h3[m - 1];
+            h3[m] += wj * prev;
+        }
+    }
+    let sum = |h: &[Complex64; TERMS], n: usize| {
+        let mut acc = Complex64::new(0.0, 0.0);
+        for m in (0..terms).rev() {
+            acc += h[m] * INV_FACTORIAL[m + n];
+        }
+        acc
+    };
+    let e = sum(&h3, 2);
+    let ej = [0, 1, 2].map(|j| {
+        let mut h4 = h3;
+        for m in 1..terms {
+            let prev = h4[m - 1];
+            h4[m] += w[j] * prev;
+        }
+        sum(&h4, 3)
+    });
+    Some((e, ej))
 }
 
 /// The divided difference exp[z0, …, zn] (n ≤ 3), repeated points allowed.
@@ -258,39 +306,60 @@ pub fn exp_divided_difference(z: &[Complex64]) -> Complex64 {
     e[0][n - 1]
 }
 
-/// `factor`·exp[z0..zn] by its series, for |z_j| ≤ 1 (terms below 1e-19
-/// after about 20).
+/// The most terms of the series ([`series_terms`] at |z| = 1).
+const TERMS: usize = 24;
+
+/// 1/k! for k < TERMS + 3.
+const INV_FACTORIAL: [f64; TERMS + 3] = {
+    let mut t = [1.0; TERMS + 3];
+    let mut k = 1;
+    while k < TERMS + 3 {
+        t[k] = t[k - 1] / k as f64;
+        k += 1;
+    }
+    t
+};
+
+/// The terms m < M of the series Σ_m h_m(z)/(m + n)! that count for
+/// max|z_j| = `reach` ≤ 1: |h_m| ≤ C(m + n, n)·reach^m, so the m-th term is
+/// at most reach^m/(m!·n!) while the sum is at least e^{−1}·cos(1)/n!
+/// (the mean of exp over the simplex, whose exponent has real part ≥ −1
+/// and argument within ±1): the first m with reach^m/m! ≤ 2^−60 bounds
+/// the tail by about 5e-18 of the sum. At most [`TERMS`] (reach = 1 needs
+/// 21).
+fn series_terms(reach: f64) -> usize {
+    let mut t = 1.0;
+    let mut m = 0;
+    while t > f64::EPSILON / 256.0 && m + 1 < TERMS {
+        m += 1;
+        t *= reach / m as f64;
+    }
+    m + 1
+}
+
+/// `factor`·exp[z0..zn] by its series, for |z_j| ≤ 1 (the terms that count
+/// by [`series_terms`], at most [`TERMS`]).
 fn dd_series(z: &[Complex64], factor: f64) -> Complex64 {
     let n = z.len() - 1;
-    const TERMS: usize = 24;
+    let reach = z.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let terms = series_terms(reach.min(1.0));
     // h[m] = h_m(z0..zj), built one point at a time: multiplying the
     // generating function by 1/(1 − z_j t) gives h'_m = h_m + z_j·h'_{m−1}.
     let mut hm = [Complex64::new(0.0, 0.0); TERMS];
     hm[0] = Complex64::new(1.0, 0.0);
-    for m in 1..TERMS {
+    for m in 1..terms {
         hm[m] = hm[m - 1] * z[0];
     }
     for zj in &z[1..] {
-        for m in 1..TERMS {
+        for m in 1..terms {
             let prev = hm[m - 1];
             hm[m] += zj * prev;
         }
     }
     // Σ_m h_m/(m + n)!, summed from the smallest term.
-    let mut inv_fact = [0.0; TERMS];
-    let mut f = 1.0;
-    for k in 1..=n {
-        f /= k as f64;
-    }
-    for (m, slot) in inv_fact.iter_mut().enumerate() {
-        if m > 0 {
-            f /= (m + n) as f64;
-        }
-        *slot = f;
-    }
     let mut acc = Complex64::new(0.0, 0.0);
-    for m in (0..TERMS).rev() {
-        acc += hm[m] * inv_fact[m];
+    for m in (0..terms).rev() {
+        acc += hm[m] * INV_FACTORIAL[m + n];
     }
     acc * factor
 }

@@ -209,7 +209,7 @@ pub(crate) fn cells_with_grid(
         return Ok(Err(format!("GM = {:.4} m ≤ 0: no linear roll", p.gm_m)));
     }
     let omega0 = std::f64::consts::TAU / t_phi;
-    let grid = Grid::of_ship(ctx)?;
+    let grid = ctx.grid()?.clone();
     let inputs = &case.page.inputs;
     let curve = Curve::new(&inputs.heels_deg, &inputs.gz_m);
     let lw_per_u2 = case.page.wind.lw1_m * PRESSURE_PER_U2 / case.page.wind.pressure_pa;

@@ -6,7 +6,7 @@ use super::{CRESTS, R_PL1_M, S_W, SOURCE, not_assessed};
 use crate::error::{CapsizeError, Result};
 use crate::sgisc::{Context, Intermediate, Level, LevelResult, Sense};
 use capsize_hydro::math::Vec3;
-use capsize_hydro::wave::{RegularWave, WaveGm, WaveOptions};
+use capsize_hydro::wave::{RegularWave, SurfaceFit, WaveGm, WaveOptions};
 use capsize_hydro::{Axis, Orientation, Waterplane};
 use serde::Serialize;
 
@@ -65,6 +65,19 @@ pub struct WaveGmMin {
     pub gm_min_m: f64,
     /// The crest position of the least GM (m, ship x).
     pub crest_of_min_m: f64,
+}
+
+/// The wave options of the upright balances in a wave (Level 1 (b) here,
+/// parametric roll's GM in waves): the mean-matched surface
+/// ([`SurfaceFit::Mean`]) at its default resolution, the volume within
+/// 1e-6 ([`capsize_hydro::wave::default_panels_mean`]), chosen explicitly
+/// (the interpolant's default needs about eight times the panels for the
+/// same bound).
+pub(crate) fn gm_wave_options() -> WaveOptions {
+    WaveOptions {
+        fit: SurfaceFit::Mean,
+        ..WaveOptions::default()
+    }
 }
 
 /// The balance's orientation in a wave: free trim about y from level trim.
@@ -144,13 +157,9 @@ pub fn gm_min_in_wave(ctx: &Context) -> Result<WaveGmMin> {
     let crests: Vec<f64> = (0..CRESTS)
         .map(|j| load.g.x + l * j as f64 / CRESTS as f64)
         .collect();
-    let gm = ctx.hull().gm_in_wave(
-        &load,
-        &orientation(),
-        &wave,
-        &crests,
-        &WaveOptions::default(),
-    )?;
+    let gm = ctx
+        .hull()
+        .gm_in_wave(&load, &orientation(), &wave, &crests, &gm_wave_options())?;
     let (mut gm_min, mut at) = (f64::INFINITY, f64::NAN);
     for g in &gm {
         if g.gm_m < gm_min {

@@ -14,6 +14,11 @@
 //! The case's φ_v,i is the least over the positions and its φ_s,i the
 //! largest: the worst position decides, per criterion (a choice made here:
 //! the Circular's wording on how the positions combine was not available).
+//! Each refined angle starts from the cubic through the table's four
+//! nearest points and is confirmed on the exact curve by one balanced run
+//! over the estimate ± [`ROOT_TOL_DEG`]/2, warm-started at the table's
+//! trim; the Illinois iteration on the exact curve takes over when that
+//! run does not bracket the root.
 //! C1_i = [φ_v,i < 30°], C2_i = [φ_s,i > R_PL2]; a lever that GZ does not
 //! reach over the heels computed counts as φ_s beyond them, so C2_i = 1.
 //! The (case, position) curves run in parallel and are collected in order;
@@ -29,8 +34,8 @@ use crate::error::Result;
 use crate::sgisc::wave_cases::{self, WaveCase};
 use crate::sgisc::{Context, Intermediate, Level, LevelResult, Sense};
 use capsize_hydro::free_trim::BalanceSolver;
-use capsize_hydro::wave::{RegularWave, WaveOptions};
-use capsize_hydro::{Hull, HydroError, Loading, Orientation};
+use capsize_hydro::wave::{RegularWave, SurfaceFit, WaveOptions};
+use capsize_hydro::{Axis, Hull, HydroError, Loading, Orientation};
 use capsize_roll::numerics::illinois;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -48,21 +53,25 @@ pub const HEEL_MAX_DEG: f64 = 40.0;
 pub const ROOT_TOL_DEG: f64 = 1e-3;
 
 /// The panels per wavelength M of the piecewise-linear wave surface of
-/// Level 2: its elevation errs by at most A·(1 − cos(π/M)) ≈ 3.0e-4·A
-/// ([`capsize_hydro::wave::surface::default_panels`]' bound), against the
-/// default's 1e-6 of the volume, which needs thousands of panels in the
-/// short waves of the first cases and costs as many strips per triangle.
-pub const PANELS_PER_WAVELENGTH: usize = 128;
+/// Level 2, mean-matched ([`SurfaceFit::Mean`]: every strip has the
+/// sinusoid's mean elevation, so the cap's integrals converge at third
+/// order in 1/M). At 32 it is more accurate on the values the criteria use
+/// (GZ, φ_v, φ_s) than the interpolant ([`SurfaceFit::Nodes`]) at 128, at a
+/// quarter of the strips (`tests/app/sgisc_pure_loss.rs` compares both with
+/// M = 2048); the default's 1e-6 of the volume needs hundreds of panels in
+/// the short waves of the first cases and costs as many strips per
+/// triangle.
+pub const PANELS_PER_WAVELENGTH: usize = 32;
 
-/// The wave options of Level 2: [`PANELS_PER_WAVELENGTH`] panels and the
-/// Krylov–Dargnies stepping along the heels (its balance is converged on
-/// the same residuals as Newton's).
+/// The wave options of Level 2: [`PANELS_PER_WAVELENGTH`] mean-matched
+/// panels and the Krylov–Dargnies stepping along the heels (its balance is
+/// converged on the same residuals as Newton's).
 pub fn wave_options() -> WaveOptions {
     WaveOptions {
         panels_per_wavelength: Some(PANELS_PER_WAVELENGTH),
         solver: BalanceSolver::Krylov,
         smith: false,
-        ..WaveOptions::default()
+        fit: SurfaceFit::Mean,
     }
 }
 
@@ -248,43 +257,141 @@ pub fn wave_case_results(
     Ok(Ok(out))
 }
 
-/// GZ (m) seen from `side` at the heel φ (deg, ≥ 0) with the crest at
-/// `x_c`: the balance of that one heel.
-fn gz_at(
-    hull: &Hull,
-    load: &Loading,
-    o: &Orientation,
-    wave: &RegularWave,
-    x_c: f64,
-    side: f64,
-    phi_deg: f64,
-) -> Result<f64> {
-    let heel = side * phi_deg;
-    let c = hull.gz_in_wave(load, &[heel], o, wave, x_c, &wave_options())?;
-    let p = &c.points[0];
-    match (p.balanced, p.gz_m) {
-        (true, Some(g)) => Ok(side * g),
-        _ => Err(HydroError::Unbalanced {
-            from_deg: heel,
-            to_deg: heel,
-        }
-        .into()),
+/// The balance's orientation started at the trim `trim_rad` (a warm
+/// start from a neighbouring balanced heel; the balance itself is the
+/// same, about the y axis).
+fn started_at(trim_rad: f64) -> Orientation {
+    Orientation {
+        axis: Axis::Y,
+        theta0: trim_rad,
+        psi: 0.0,
     }
 }
 
-/// The heel (deg) in [a.0, b.0] where GZ − `lever` vanishes, from the ends
-/// (heel, GZ − lever) of opposite signs, by the Illinois iteration on the
-/// exact in-wave curve (in radians).
+/// GZ (m) seen from `side` at the heels `phi_deg` (increasing, ≥ 0) with
+/// the crest at `x_c`: one balanced run, started at the trim `trim_rad`;
+/// `None` when some heel does not balance.
+#[allow(clippy::too_many_arguments)]
+fn gz_run(
+    hull: &Hull,
+    load: &Loading,
+    wave: &RegularWave,
+    x_c: f64,
+    side: f64,
+    phi_deg: &[f64],
+    trim_rad: f64,
+) -> Result<Option<Vec<f64>>> {
+    let asked: Vec<f64> = if side > 0.0 {
+        phi_deg.to_vec()
+    } else {
+        phi_deg.iter().rev().map(|h| -h).collect()
+    };
+    let c = hull.gz_in_wave(
+        load,
+        &asked,
+        &started_at(trim_rad),
+        wave,
+        x_c,
+        &wave_options(),
+    )?;
+    let mut out = Vec::with_capacity(phi_deg.len());
+    for k in 0..phi_deg.len() {
+        let p = &c.points[if side > 0.0 { k } else { phi_deg.len() - 1 - k }];
+        match (p.balanced, p.gz_m) {
+            (true, Some(g)) => out.push(side * g),
+            _ => return Ok(None),
+        }
+    }
+    Ok(Some(out))
+}
+
+/// The in-wave GZ table of one crest position: heels (deg), GZ seen from
+/// the side (m) and the balanced trims (rad) over the balanced run from
+/// upright.
+struct Table<'a> {
+    heels: &'a [f64],
+    gz: &'a [f64],
+    trim: &'a [f64],
+}
+
+impl Table<'_> {
+    /// The root in (heels[k−1], heels[k]) of the cubic through the table's
+    /// four points of GZ − `lever` around it (three or two at the table's
+    /// ends; the ends' values have opposite signs): the estimate the exact
+    /// curve refines.
+    fn estimate(&self, lever: f64, k: usize) -> Result<f64> {
+        let n = self.gz.len();
+        let hi = (k + 1).min(n - 1);
+        let lo = hi.saturating_sub(3).min(k - 1);
+        let (xs, ys): (Vec<f64>, Vec<f64>) = (lo..=hi)
+            .map(|i| (self.heels[i], self.gz[i] - lever))
+            .unzip();
+        let p = |x: f64| {
+            (0..xs.len())
+                .map(|i| {
+                    let w: f64 = (0..xs.len())
+                        .filter(|&j| j != i)
+                        .map(|j| (x - xs[j]) / (xs[i] - xs[j]))
+                        .product();
+                    w * ys[i]
+                })
+                .sum::<f64>()
+        };
+        let (a, b) = (
+            (self.heels[k - 1], self.gz[k - 1] - lever),
+            (self.heels[k], self.gz[k] - lever),
+        );
+        Ok(illinois(|x| Ok(Some((p(x), ()))), a, b, (), 1e-9, 100)?.root)
+    }
+}
+
+/// The heel (deg) in (heels[k−1], heels[k]) where GZ − `lever` vanishes on
+/// the exact in-wave curve, to [`ROOT_TOL_DEG`]: the table's cubic estimate
+/// x̂ ([`Table::estimate`]), then the exact curve at x̂ ± tol/2 in one
+/// balanced run warm-started at the nearer table heel's trim; when those
+/// bracket the root, the end where |GZ − lever| is smaller; otherwise the
+/// Illinois iteration on the exact curve over the part of the bracket left.
 fn refine(
-    gz: impl Fn(f64) -> Result<f64>,
+    table: &Table,
     lever: f64,
-    a: (f64, f64),
-    b: (f64, f64),
+    k: usize,
+    run: impl Fn(&[f64], f64) -> Result<Option<Vec<f64>>>,
 ) -> Result<f64> {
+    let a = (table.heels[k - 1], table.gz[k - 1] - lever);
+    let b = (table.heels[k], table.gz[k] - lever);
+    let x = table.estimate(lever, k)?;
+    let trim = table.trim[if x - a.0 <= b.0 - x { k - 1 } else { k }];
+    let d = 0.5 * ROOT_TOL_DEG;
+    let (xa, xb) = ((x - d).max(a.0), (x + d).min(b.0));
+    let unbalanced = |h: f64| -> crate::error::CapsizeError {
+        HydroError::Unbalanced {
+            from_deg: h,
+            to_deg: h,
+        }
+        .into()
+    };
+    let (a, b) = match run(&[xa, xb], trim)? {
+        Some(g) => {
+            let (fa, fb) = (g[0] - lever, g[1] - lever);
+            if fa == 0.0 || fb == 0.0 || (fa < 0.0) != (fb < 0.0) {
+                return Ok(if fa.abs() <= fb.abs() { xa } else { xb });
+            }
+            if (fa < 0.0) == (a.1 < 0.0) {
+                ((xb, fb), b)
+            } else {
+                (a, (xa, fa))
+            }
+        }
+        None => (a, b),
+    };
     let mut failure = None;
     let r = illinois(
-        |phi: f64| match gz(phi.to_degrees()) {
-            Ok(v) => Ok(Some((v - lever, ()))),
+        |phi: f64| match run(&[phi.to_degrees()], trim) {
+            Ok(Some(g)) => Ok(Some((g[0] - lever, ()))),
+            Ok(None) => {
+                failure = Some(unbalanced(phi.to_degrees()));
+                Ok(None)
+            }
             Err(e) => {
                 failure = Some(e);
                 Ok(None)
@@ -321,10 +428,14 @@ fn crest(
     };
     let curve = hull.gz_in_wave(load, &asked, o, wave, x_c, &wave_options())?;
     let mut g = Vec::with_capacity(n + 1);
+    let mut trim = Vec::with_capacity(n + 1);
     for k in 0..=n {
         let p = &curve.points[if side > 0.0 { k } else { n - k }];
         match (p.balanced, p.gz_m) {
-            (true, Some(v)) => g.push(side * v),
+            (true, Some(v)) => {
+                g.push(side * v);
+                trim.push(o.theta0 + p.trim_deg.unwrap_or(0.0).to_radians());
+            }
             _ => break,
         }
     }
@@ -336,7 +447,12 @@ fn crest(
         .into());
     }
     let last = heels[g.len() - 1];
-    let eval = |phi: f64| gz_at(hull, load, o, wave, x_c, side, phi);
+    let table = Table {
+        heels: &heels,
+        gz: &g,
+        trim: &trim,
+    };
+    let run = |phi: &[f64], t: f64| gz_run(hull, load, wave, x_c, side, phi, t);
     // φ_v: the first fall through zero after GZ has been positive.
     let mut phi_v = None;
     let mut positive = false;
@@ -347,7 +463,7 @@ fn crest(
             phi_v = Some(if g[k] == 0.0 {
                 heels[k]
             } else {
-                refine(eval, 0.0, (heels[k - 1], g[k - 1]), (heels[k], g[k]))?
+                refine(&table, 0.0, k, run)?
             });
             break;
         }
@@ -370,12 +486,7 @@ fn crest(
             None => None,
             Some(0) => Some(0.0),
             Some(k) if g[k] == l => Some(heels[k]),
-            Some(k) => Some(refine(
-                eval,
-                l,
-                (heels[k - 1], g[k - 1] - l),
-                (heels[k], g[k] - l),
-            )?),
+            Some(k) => Some(refine(&table, l, k, run)?),
         },
     };
     Ok(CrestResult {
@@ -399,7 +510,7 @@ pub(super) fn assess(ctx: &Context) -> Result<LevelResult> {
             .unverified("R_PL0 = 0.06, the 30° of C1 and R_PL2 = 15°/25°: as recalled, not checked against the Circular's text")
             .unverified("R_PL3 = 8·(H_i/λ_i)·d_full·Fn²: as recalled and uncertain (the Froude number's power and whether H_i/λ_i or H_i/L), not checked against the Circular's text")
             .unverified("the crest positions x_G + j·λ_i/10, j = 0…9, a following sea, and the worst position deciding per criterion (least φ_v, largest φ_s): as recalled and decided here, not checked against the Circular's text")
-            .unverified(format!("the wave surface is resolved by {PANELS_PER_WAVELENGTH} panels per wavelength (elevation error ≤ 3.0e-4 of the amplitude): a choice made here for speed"))
+            .unverified(format!("the wave surface is resolved by {PANELS_PER_WAVELENGTH} mean-matched panels per wavelength (each strip with the sinusoid's mean elevation; pointwise error ≤ {:.1e} of the amplitude): a choice made here for speed", SurfaceFit::Mean.max_error(PANELS_PER_WAVELENGTH)))
             .unverified("a lever that GZ does not reach over the heels computed (0–40°) counts as φ_s > R_PL2 (C2_i = 1): a choice made here")
     };
     let results = match wave_case_results(ctx, &cases)? {

@@ -84,3 +84,30 @@ fn shift_invariance() {
     let shifted: Vec<C> = z.iter().map(|v| v + c).collect();
     assert!(close(dd(&shifted), c.exp() * dd(&z), 1e-12));
 }
+
+#[test]
+fn the_fused_corner_series_is_the_closed_form_and_newton() {
+    use super::corner_series;
+    // Repeated points: exp[z, z, z] = e^z/2, exp[z, z, z, z] = e^z/6, at
+    // reaches that take from 2 to 21 terms of the series.
+    for r in [0.0, 1e-6, 1e-3, 0.05, 0.3, 0.7, 1.0] {
+        let z = C::new(0.6, -0.8) * r;
+        let (e, ej) = corner_series(&[z, z, z]).unwrap();
+        assert!(close(e, z.exp() / 2.0, 1e-15), "{r}: {e}");
+        for v in ej {
+            assert!(close(v, z.exp() / 6.0, 1e-15), "{r}: {v}");
+        }
+    }
+    // Distinct, well-separated points: Newton's recursion.
+    let w = [C::new(0.5, 0.3), C::new(-0.4, 0.6), C::new(0.1, -0.7)];
+    let (e, ej) = corner_series(&w).unwrap();
+    assert!(close(e, newton(&w), 1e-12), "{e} vs {}", newton(&w));
+    for (j, v) in ej.iter().enumerate() {
+        // exp[w0, w1, w2, w_j] by the confluent limit of Newton's recursion:
+        // the general route (itself checked against Newton above).
+        let want = dd(&[w[0], w[1], w[2], w[j]]);
+        assert!(close(*v, want, 1e-14), "{j}: {v} vs {want}");
+    }
+    // Beyond |w| = 1 the series is not used.
+    assert!(corner_series(&[C::new(1.01, 0.0), C::new(0.0, 0.0), C::new(0.0, 0.0)]).is_none());
+}
