@@ -43,11 +43,13 @@
 //! | pure loss of stability, both levels | 47.4 s | 23.7 s | 34.3 s | 17.1 s |
 //! | parametric roll, both levels | 6.8 s | 3.4 s | 3.5 s | 1.7 s |
 //! | surf-riding/broaching, both levels | 0.3 s | 0.2 s | 0.4 s | 0.2 s |
-//! | dead ship direct (optional, not in the 30 s) | 18.1 s | 9.1 s | DSD_AFTER |
-//! | parametric roll direct (optional, not in the 30 s) | 4.5 s | 2.2 s | PRD_AFTER |
+//! | dead ship direct (optional, not in the 30 s) | 18.1 s | 9.1 s | 16.9 s | 8.5 s |
+//! | parametric roll direct (optional, not in the 30 s) | 4.5 s | 2.2 s | 2.2 s | 1.1 s |
 //!
-//! The wall times on the loaded machine were 2–6 times CPU/2 (load average
-//! 8–10 on 2 cores). What changed:
+//! With both direct assessments the page is ≈ 62 s of CPU (≈ 31 s on 2
+//! idle cores): the 30 s holds for the two levels, the optional
+//! third step adds ≈ 10 s. The wall times on the loaded machine were 2–6
+//! times CPU/2 (load average 8–10 on 2 cores). What changed:
 //!
 //! - the hull's r(ω) (40 Froude–Krylov integrations over the wetted mesh)
 //!   is computed once per context ([`Context::grid`]) instead of once each
