@@ -5,14 +5,17 @@
 //! minute, so criterion's minimum of 10 samples makes this a long bench:
 //! `cargo bench --bench design`.
 
-use capsize::design::{DesignOptions, design_map};
+use capsize::design::{DesignMapOptions, DesignOptions, design_map};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::time::Duration;
 
 fn design_map_41(c: &mut Criterion) {
     let opts = DesignOptions {
-        grid: 41,
-        one_harmonic: false,
+        map: DesignMapOptions {
+            grid: 41,
+            one_harmonic: false,
+            ..DesignMapOptions::default()
+        },
         ..DesignOptions::default()
     };
     let mut group = c.benchmark_group("design_map_41x41");

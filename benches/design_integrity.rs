@@ -10,7 +10,7 @@
 
 use capsize::design::DesignMap;
 use capsize::design::integrity::{IntegrityOptions, integrity_criterion};
-use capsize::design::{DesignOptions, admissible, design_model};
+use capsize::design::{DesignMapOptions, DesignOptions, admissible, design_model};
 use capsize::roll::melnikov::Melnikov;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::time::{Duration, Instant};
@@ -32,7 +32,10 @@ fn cpu_seconds() -> f64 {
 
 fn integrity_41(c: &mut Criterion) {
     let opts = DesignOptions {
-        grid: 41,
+        map: DesignMapOptions {
+            grid: 41,
+            ..DesignMapOptions::default()
+        },
         integrity: Some(IntegrityOptions::default()),
         ..DesignOptions::default()
     };
@@ -43,7 +46,7 @@ fn integrity_41(c: &mut Criterion) {
         .iter()
         .filter(|&&(a1, a2)| admissible(a1, a2).is_ok())
         .count();
-    let phi_v = opts.phi_v_deg.to_radians();
+    let phi_v = opts.map.phi_v_deg.to_radians();
     // (model, Ω of its Melnikov minimum) of the subset.
     let subset: Vec<_> = map
         .points
@@ -51,10 +54,10 @@ fn integrity_41(c: &mut Criterion) {
         .step_by(168)
         .filter(|&&(a1, a2)| admissible(a1, a2).is_ok())
         .filter_map(|&(a1, a2)| {
-            let m = design_model(a1, a2, opts.zeta).ok()?;
+            let m = design_model(a1, a2, opts.map.zeta).ok()?;
             let w = Melnikov::new(&m)
                 .ok()?
-                .criterion1(opts.omega_min, opts.omega_max, phi_v)
+                .criterion1(opts.map.omega_min, opts.map.omega_max, phi_v)
                 .ok()?
                 .omega_ak;
             Some((m, w))

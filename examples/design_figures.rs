@@ -3,13 +3,16 @@
 //! Code 2.2 criteria met at GM 0.5 m, φ_v 50°) with its slices, printed as
 //! markdown. Run by hand: `cargo run --release --example design_figures`.
 
-use capsize::design::{Constraint, DesignOptions, design};
+use capsize::design::{Constraint, DesignMapOptions, DesignOptions, design};
 use capsize::design::{HullFamilyOptions, design_slices, hull_family};
 
 fn main() -> capsize::Result<()> {
     let t = std::time::Instant::now();
     let free = DesignOptions {
-        grid: 9,
+        map: DesignMapOptions {
+            grid: 9,
+            ..DesignMapOptions::default()
+        },
         ..DesignOptions::default()
     };
     let d = design(&free)?;
@@ -24,8 +27,11 @@ fn main() -> capsize::Result<()> {
     );
     let (gm_m, phi_v_deg) = (0.5, 50.0);
     let imo = DesignOptions {
-        grid: 9,
-        phi_v_deg,
+        map: DesignMapOptions {
+            grid: 9,
+            phi_v_deg,
+            ..DesignMapOptions::default()
+        },
         constraint: Constraint::ImoAreas { gm_m, phi_v_deg },
         ..DesignOptions::default()
     };

@@ -139,7 +139,7 @@ pub fn tabulated_scores(
 ) -> Result<TabulatedScores> {
     let model = Model::new(
         Restoring::Tabulated(curve.clone()),
-        Damping::from_ratio(opts.zeta, 0.0, 0.0),
+        Damping::from_ratio(opts.map.zeta, 0.0, 0.0),
         0.0,
         Forcing {
             f: 0.0,
@@ -218,7 +218,7 @@ pub fn hull_family(opts: &DesignOptions, fam: &HullFamilyOptions) -> Result<Hull
                 .unwrap_or(false);
             let inadmissible = admissible(a1, a2).err().map(|e| e.reason);
             let mut at_hull = opts.clone();
-            at_hull.phi_v_deg = phi_v;
+            at_hull.map.phi_v_deg = phi_v;
             let mut note = Vec::new();
             let (fitted, on_map) = if inadmissible.is_none() {
                 let f = design_scores(a1, a2, &at_hull);
@@ -285,7 +285,7 @@ impl HullFamily {
             o.nz_above,
             o.depths_m,
             o.kgs_m,
-            d.map.options.zeta
+            d.map.options.map.zeta
         );
         s.push_str("| D (m) | KG (m) | GM (m) | φ_v (°) | a1 | a2 | fit rms | admissible | IS 2.2 hull / fit | melnikov_min fit / hull | melnikov_area fit / hull | wedge_min fit / hull | wedge_area fit / hull |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for m in &self.members {

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 /// The criteria of the design (a1, a2), by the single-point route
 /// [`capsize_diagram`].
 pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignScores> {
-    let model = design_model(a1, a2, opts.zeta)?;
+    let model = design_model(a1, a2, opts.map.zeta)?;
     let d = capsize_diagram(&model, &opts.diagram_options())?;
     let m = d.melnikov.as_ref().ok_or_else(|| CapsizeError::InvalidParameter {
         name: "restoring curve (a1, a2)",
@@ -47,7 +47,7 @@ pub fn design_scores(a1: f64, a2: f64, opts: &DesignOptions) -> Result<DesignSco
         integrity_ak_min: integrity.and_then(|i| i.0),
         integrity_omega: integrity.and_then(|i| i.1),
     };
-    if opts.omega_band == OmegaBand::Breaking {
+    if opts.map.omega_band == OmegaBand::Breaking {
         let (mb, ma) = breaking_melnikov(&model, &d)?;
         (s.melnikov_band, s.melnikov_area) = (Some(mb), ma);
         let (wb, wa) = breaking_wedge(&d, 0);
@@ -100,7 +100,7 @@ pub(super) fn integrity_of(
 ) -> Result<(Option<f64>, Option<f64>)> {
     let grid = opts.diagram_options().omegas()?;
     let omegas = criterion_omegas(io, melnikov_omega, &grid);
-    let c = integrity_criterion(model, &omegas, opts.phi_v_deg.to_radians(), io)?;
+    let c = integrity_criterion(model, &omegas, opts.map.phi_v_deg.to_radians(), io)?;
     Ok((c.ak_min, c.omega))
 }
 
@@ -168,10 +168,10 @@ impl DesignMap {
     /// on the line a2 = 9 + 3a1 − 24E.
     pub fn unscored(opts: &DesignOptions) -> Result<Self> {
         opts.check()?;
-        let a1s = axis(opts.a1_range, opts.grid);
+        let a1s = axis(opts.map.a1_range, opts.map.grid);
         let (a2s, points): (Vec<f64>, Vec<(f64, f64)>) = match opts.constraint {
             Constraint::Free | Constraint::ImoAreas { .. } => {
-                let a2s = axis(opts.a2_range, opts.grid);
+                let a2s = axis(opts.map.a2_range, opts.map.grid);
                 let pts = a2s
                     .iter()
                     .flat_map(|&a2| a1s.iter().map(move |&a1| (a1, a2)))

@@ -33,8 +33,8 @@ pub use imo::{IMO_STEP_DEG, describe_imo, design_gz, imo_criteria, meets_imo};
 pub use map::{DesignMap, design_map, design_map_with, design_scores};
 pub use optimum::{Optimum, optimise};
 pub use options::{
-    Constraint, DesignCriterion, DesignOptions, DesignScores, IMO_CHECK_GRID, check_imo, feasible,
-    imo_edge,
+    Constraint, DesignCriterion, DesignMapOptions, DesignOptions, DesignScores, IMO_CHECK_GRID,
+    check_imo, feasible, imo_edge,
 };
 pub use request::DesignSpec;
 pub use ship::{SHIP_MARGIN, ShipOnMap, design_with_ship};

@@ -37,7 +37,7 @@ impl Objective<'_> {
         if !self.opts.in_bounds(a1, a2) {
             return None;
         }
-        let model = design_model(a1, a2, self.opts.zeta).ok()?;
+        let model = design_model(a1, a2, self.opts.map.zeta).ok()?;
         let mut dopts = self.opts.diagram_options();
         dopts.methods.truncate(match self.criterion {
             DesignCriterion::MelnikovMin
@@ -46,7 +46,7 @@ impl Objective<'_> {
             DesignCriterion::WedgeMin | DesignCriterion::WedgeArea => 1,
         });
         let d = capsize_diagram(&model, &dopts).ok()?;
-        let breaking = self.opts.omega_band == OmegaBand::Breaking;
+        let breaking = self.opts.map.omega_band == OmegaBand::Breaking;
         match self.criterion {
             DesignCriterion::MelnikovMin => d.melnikov.map(|m| m.criterion1.ak_min),
             DesignCriterion::MelnikovArea if breaking => d
@@ -111,10 +111,13 @@ pub struct Optimum {
 
 /// The edges of the bounds and of the admissible region near `(a1, a2)`.
 fn edges(opts: &DesignOptions, (a1, a2): (f64, f64)) -> Option<String> {
-    let h1 = (opts.a1_range.1 - opts.a1_range.0) / (opts.grid - 1) as f64;
-    let h2 = (opts.a2_range.1 - opts.a2_range.0) / (opts.grid - 1) as f64;
+    let h1 = (opts.map.a1_range.1 - opts.map.a1_range.0) / (opts.map.grid - 1) as f64;
+    let h2 = (opts.map.a2_range.1 - opts.map.a2_range.0) / (opts.map.grid - 1) as f64;
     let mut out = Vec::new();
-    for (name, v, (lo, hi), h) in [("a1", a1, opts.a1_range, h1), ("a2", a2, opts.a2_range, h2)] {
+    for (name, v, (lo, hi), h) in [
+        ("a1", a1, opts.map.a1_range, h1),
+        ("a2", a2, opts.map.a2_range, h2),
+    ] {
         if (v - lo).abs() <= 1e-6 * h {
             out.push(format!("{name} = {lo} (lower bound)"));
         }
@@ -141,8 +144,8 @@ pub fn optimise(map: &DesignMap, c: DesignCriterion) -> Result<Option<Optimum>> 
     };
     let map_point = map.points[i];
     let obj = Objective { opts, criterion: c };
-    let h1 = (opts.a1_range.1 - opts.a1_range.0) / (opts.grid - 1) as f64;
-    let h2 = (opts.a2_range.1 - opts.a2_range.0) / (opts.grid - 1) as f64;
+    let h1 = (opts.map.a1_range.1 - opts.map.a1_range.0) / (opts.map.grid - 1) as f64;
+    let h2 = (opts.map.a2_range.1 - opts.map.a2_range.0) / (opts.map.grid - 1) as f64;
     let start: Vec<f64> = match opts.constraint {
         Constraint::Free | Constraint::ImoAreas { .. } => vec![map_point.0, map_point.1],
         Constraint::FixedEnergy { .. } => vec![map_point.0],
@@ -162,7 +165,7 @@ pub fn optimise(map: &DesignMap, c: DesignCriterion) -> Result<Option<Optimum>> 
         .with_sd_tolerance(1e-10)
         .map_err(|e| nm_error(&e))?;
     let res = Executor::new(obj, solver)
-        .configure(|s| s.max_iters(opts.max_iters))
+        .configure(|s| s.max_iters(opts.map.max_iters))
         .timer(false)
         .run()
         .map_err(|e| nm_error(&e))?;

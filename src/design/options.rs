@@ -10,10 +10,11 @@ use crate::error::{CapsizeError, Result, positive};
 use serde::{Deserialize, Serialize};
 
 /// The constraint the designs are compared under.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Constraint {
     /// (c) None: every admissible design in the bounds.
+    #[default]
     Free,
     /// (a) The energy to the vanishing angle (9 + 3a1 − a2)/24 held fixed:
     /// a2 = 9 + 3a1 − 24·energy, a one-parameter family in a1.
@@ -27,7 +28,7 @@ pub enum Constraint {
     ImoAreas {
         /// GM (m): the ship's scale.
         gm_m: f64,
-        /// φ_v (deg): must equal [`DesignOptions::phi_v_deg`].
+        /// φ_v (deg): must equal [`DesignMapOptions::phi_v_deg`].
         phi_v_deg: f64,
     },
 }
@@ -149,15 +150,20 @@ pub struct DesignScores {
     pub integrity_omega: Option<f64>,
 }
 
-/// What to map and optimise.
+/// The settings of a design map that every spelling of a design request
+/// shares ([`DesignOptions`], and [`crate::design::DesignSpec`] of the CLI
+/// and Python): ζ and φ_v, the Ω axis and the wedge's methods, the bounds
+/// and grid of (a1, a2), the optimiser's iterations and the area
+/// criteria's band. Each field has its default ([`Default`]); flattened
+/// into both, so that their keys are these fields' names.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct DesignOptions {
+#[serde(default)]
+pub struct DesignMapOptions {
     /// The damping ratio ζ.
     pub zeta: f64,
-    /// φ_v (deg) for Ak.
+    /// φ_v (deg) for Ak (and constraint (b)'s scale).
     pub phi_v_deg: f64,
-    /// Ω1 (lowest Ω, and criterion 2's lower limit).
+    /// Ω1, the lowest Ω (and the area criteria's lower limit).
     pub omega_min: f64,
     /// Ω2.
     pub omega_max: f64,
@@ -175,19 +181,15 @@ pub struct DesignOptions {
     pub a2_range: (f64, f64),
     /// Map points per axis (a1 and a2; along a1 under a fixed energy).
     pub grid: usize,
-    /// The constraint.
-    pub constraint: Constraint,
     /// Nelder–Mead iterations per optimum.
     pub max_iters: u64,
     /// Criterion 2's [Ω1, Ω2]: the given [Ω_min, Ω_max], or per design
     /// where each curve crosses the breaking-wave line
     /// ([`crate::design::band`]).
     pub omega_band: OmegaBand,
-    /// The integrity criterion's settings (None, the default: not computed).
-    pub integrity: Option<IntegrityOptions>,
 }
 
-impl Default for DesignOptions {
+impl Default for DesignMapOptions {
     fn default() -> Self {
         Self {
             zeta: 0.1,
@@ -201,12 +203,25 @@ impl Default for DesignOptions {
             a1_range: (-2.0, 2.0),
             a2_range: (-2.0, 4.0),
             grid: 21,
-            constraint: Constraint::Free,
             max_iters: 25,
             omega_band: OmegaBand::Given,
-            integrity: None,
         }
     }
+}
+
+/// What to map and optimise: the map's settings, the constraint and the
+/// integrity criterion. Unknown keys are refused (serde's check of the
+/// keys left over after the flattened [`DesignMapOptions`] took its own).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DesignOptions {
+    /// The map's settings (their keys flattened into this struct's).
+    #[serde(flatten)]
+    pub map: DesignMapOptions,
+    /// The constraint (by default (c), [`Constraint::Free`]).
+    pub constraint: Constraint,
+    /// The integrity criterion's settings (None, the default: not computed).
+    pub integrity: Option<IntegrityOptions>,
 }
 
 fn range(name: &'static str, (lo, hi): (f64, f64)) -> Result<()> {
@@ -224,17 +239,17 @@ impl DesignOptions {
     /// The options of the single-point route ([`capsize_diagram`], as
     /// `capsize loci` builds them).
     pub fn diagram_options(&self) -> DiagramOptions {
-        let mut methods = vec![self.method.clone()];
-        if self.one_harmonic {
+        let mut methods = vec![self.map.method.clone()];
+        if self.map.one_harmonic {
             methods.push("hb".into());
         }
         DiagramOptions {
-            omega_min: self.omega_min,
-            omega_max: self.omega_max,
-            points: self.omega_points,
+            omega_min: self.map.omega_min,
+            omega_max: self.map.omega_max,
+            points: self.map.omega_points,
             methods,
-            f_max: self.f_max,
-            phi_v_deg: Some(self.phi_v_deg),
+            f_max: self.map.f_max,
+            phi_v_deg: Some(self.map.phi_v_deg),
             ..DiagramOptions::default()
         }
     }
@@ -242,17 +257,17 @@ impl DesignOptions {
     /// Checks the bounds, and that the admissible region and the constraint
     /// leave some design inside them.
     pub fn check(&self) -> Result<()> {
-        positive("zeta", self.zeta)?;
-        range("a1 bounds", self.a1_range)?;
-        range("a2 bounds", self.a2_range)?;
-        if !(2..=401).contains(&self.grid) {
+        positive("zeta", self.map.zeta)?;
+        range("a1 bounds", self.map.a1_range)?;
+        range("a2 bounds", self.map.a2_range)?;
+        if !(2..=401).contains(&self.map.grid) {
             return Err(CapsizeError::InvalidParameter {
                 name: "grid",
-                reason: format!("must be 2..=401, got {}", self.grid),
+                reason: format!("must be 2..=401, got {}", self.map.grid),
             });
         }
-        let (l1, h1) = self.a1_range;
-        let (l2, h2) = self.a2_range;
+        let (l1, h1) = self.map.a1_range;
+        let (l2, h2) = self.map.a2_range;
         // a2_max increases with a1: the box meets the region iff its
         // lowest a2 lies below the edge at its largest a1.
         if l2 >= a2_max(h1) {
@@ -290,14 +305,15 @@ impl DesignOptions {
             }
         }
         self.diagram_options().omegas()?;
-        self.method
+        self.map
+            .method
             .parse::<capsize_roll::wedge::ResponseMethod>()
             .map_err(|e| CapsizeError::InvalidParameter {
                 name: "method",
                 reason: e.to_string(),
             })?;
-        positive("f_max", self.f_max)?;
-        positive("phi_v", self.phi_v_deg)?;
+        positive("f_max", self.map.f_max)?;
+        positive("phi_v", self.map.phi_v_deg)?;
         if let Some(i) = &self.integrity {
             i.check()?;
         }
@@ -313,8 +329,8 @@ impl DesignOptions {
     }
 
     pub(crate) fn in_bounds(&self, a1: f64, a2: f64) -> bool {
-        let (l1, h1) = self.a1_range;
-        let (l2, h2) = self.a2_range;
+        let (l1, h1) = self.map.a1_range;
+        let (l2, h2) = self.map.a2_range;
         a1 >= l1
             && a1 <= h1
             && a2 >= l2
@@ -340,22 +356,22 @@ pub fn check_imo(opts: &DesignOptions) -> Result<()> {
         return Ok(());
     };
     check_scale(gm_m, phi_v_deg)?;
-    if phi_v_deg != opts.phi_v_deg {
+    if phi_v_deg != opts.map.phi_v_deg {
         return Err(CapsizeError::InvalidParameter {
             name: "phi_v",
             reason: format!(
                 "constraint (b) fixes φ_v = {phi_v_deg}° but the options' φ_v is {}°: give one",
-                opts.phi_v_deg
+                opts.map.phi_v_deg
             ),
         });
     }
-    let n = IMO_CHECK_GRID.max(opts.grid);
+    let n = IMO_CHECK_GRID.max(opts.map.grid);
     let ax = |(lo, hi): (f64, f64), i: usize| lo + (hi - lo) * i as f64 / (n - 1) as f64;
     // The design closest to passing: the largest worst relative margin.
     let mut best: Option<(f64, f64, f64, String)> = None;
     for j in 0..n {
         for i in 0..n {
-            let (a1, a2) = (ax(opts.a1_range, i), ax(opts.a2_range, j));
+            let (a1, a2) = (ax(opts.map.a1_range, i), ax(opts.map.a2_range, j));
             if admissible(a1, a2).is_err() {
                 continue;
             }
@@ -381,8 +397,8 @@ pub fn check_imo(opts: &DesignOptions) -> Result<()> {
             }
         }
     }
-    let (l1, h1) = opts.a1_range;
-    let (l2, h2) = opts.a2_range;
+    let (l1, h1) = opts.map.a1_range;
+    let (l2, h2) = opts.map.a2_range;
     Err(CapsizeError::InvalidParameter {
         name: "constraint (b)",
         reason: match best {
@@ -403,8 +419,8 @@ pub fn imo_edge(opts: &DesignOptions, (a1, a2): (f64, f64)) -> Option<String> {
     let Constraint::ImoAreas { gm_m, phi_v_deg } = opts.constraint else {
         return None;
     };
-    let h1 = 0.5 * (opts.a1_range.1 - opts.a1_range.0) / (opts.grid - 1) as f64;
-    let h2 = 0.5 * (opts.a2_range.1 - opts.a2_range.0) / (opts.grid - 1) as f64;
+    let h1 = 0.5 * (opts.map.a1_range.1 - opts.map.a1_range.0) / (opts.map.grid - 1) as f64;
+    let h2 = 0.5 * (opts.map.a2_range.1 - opts.map.a2_range.0) / (opts.map.grid - 1) as f64;
     let mut names: Vec<String> = Vec::new();
     for (d1, d2) in [(h1, 0.0), (-h1, 0.0), (0.0, h2), (0.0, -h2)] {
         let Ok(c) = imo_criteria(a1 + d1, a2 + d2, gm_m, phi_v_deg) else {

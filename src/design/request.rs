@@ -7,9 +7,9 @@
 
 use super::integrity::{IntegrityOmegas, IntegrityOptions};
 use super::{
-    Constraint, DEFAULT_SLICE_GRID, Design, DesignOptions, DesignSlices, HullFamily,
-    HullFamilyOptions, ShipOnMap, band::OmegaBand, design_slices, design_with, design_with_ship,
-    hull_family,
+    Constraint, DEFAULT_SLICE_GRID, Design, DesignMapOptions, DesignOptions, DesignSlices,
+    HullFamily, HullFamilyOptions, ShipOnMap, band::OmegaBand, design_slices, design_with,
+    design_with_ship, hull_family,
 };
 use crate::error::{CapsizeError, Result};
 use serde::{Deserialize, Serialize};
@@ -53,39 +53,18 @@ impl OmegaBand {
     }
 }
 
-/// A design study: the map's options ([`DesignOptions`], its constraint
-/// spelled as `energy` (a) or `imo_gm_m` (b), neither for (c)), the
-/// integrity criterion, slices, a hull family and a ship, each field with
-/// its default.
+/// A design study: the map's settings ([`DesignMapOptions`], flattened:
+/// its keys are this request's), the constraint spelled as `energy` (a) or
+/// `imo_gm_m` (b), neither for (c), the integrity criterion, slices, a hull
+/// family and a ship, each field with its default. Unknown keys are
+/// refused (serde's check of the keys the flattened settings left).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DesignSpec {
-    /// The damping ratio ζ.
-    pub zeta: f64,
-    /// φ_v (deg) for Ak (and constraint (b)'s scale).
-    pub phi_v_deg: f64,
-    /// Ω1, the lowest Ω (and the area criteria's lower limit).
-    pub omega_min: f64,
-    /// Ω2.
-    pub omega_max: f64,
-    /// Points along Ω per design.
-    pub omega_points: usize,
-    /// The wedge's method: `hb-N` or `shooting`.
-    pub method: String,
-    /// Also the one-harmonic balance for comparison.
-    pub one_harmonic: bool,
-    /// The largest F followed along each response.
-    pub f_max: f64,
-    /// The bounds of a1.
-    pub a1_range: (f64, f64),
-    /// The bounds of a2.
-    pub a2_range: (f64, f64),
-    /// Map points per axis.
-    pub grid: usize,
-    /// Nelder–Mead iterations per optimum.
-    pub max_iters: u64,
-    /// Criterion 2's [Ω1, Ω2]: given, or where each curve breaks.
-    pub omega_band: OmegaBand,
+    /// The map's settings (ζ, φ_v, the Ω axis, the method, the bounds and
+    /// grid, the optimiser's iterations, the area band).
+    #[serde(flatten)]
+    pub map: DesignMapOptions,
     /// Constraint (a): the energy to the vanishing angle (9 + 3·a1 − a2)/24.
     pub energy: Option<f64>,
     /// Constraint (b): GM (m) at `phi_v_deg`, the designs meeting IS Code
@@ -118,26 +97,13 @@ pub struct DesignSpec {
 }
 
 impl Default for DesignSpec {
-    /// [`DesignOptions::default`]'s map under constraint (c), no
+    /// [`DesignMapOptions::default`]'s map under constraint (c), no
     /// integrity criterion, slices, family or ship;
     /// [`IntegrityOptions::default`]'s basins, [`DEFAULT_SLICE_GRID`].
     fn default() -> Self {
-        let d = DesignOptions::default();
         let i = IntegrityOptions::default();
         Self {
-            zeta: d.zeta,
-            phi_v_deg: d.phi_v_deg,
-            omega_min: d.omega_min,
-            omega_max: d.omega_max,
-            omega_points: d.omega_points,
-            method: d.method,
-            one_harmonic: d.one_harmonic,
-            f_max: d.f_max,
-            a1_range: d.a1_range,
-            a2_range: d.a2_range,
-            grid: d.grid,
-            max_iters: d.max_iters,
-            omega_band: d.omega_band,
+            map: DesignMapOptions::default(),
             energy: None,
             imo_gm_m: None,
             integrity: None,
@@ -184,25 +150,13 @@ impl DesignSpec {
             (Some(energy), None) => Constraint::FixedEnergy { energy },
             (None, Some(gm_m)) => Constraint::ImoAreas {
                 gm_m,
-                phi_v_deg: self.phi_v_deg,
+                phi_v_deg: self.map.phi_v_deg,
             },
             (None, None) => Constraint::Free,
         };
         let o = DesignOptions {
-            zeta: self.zeta,
-            phi_v_deg: self.phi_v_deg,
-            omega_min: self.omega_min,
-            omega_max: self.omega_max,
-            omega_points: self.omega_points,
-            method: self.method.clone(),
-            one_harmonic: self.one_harmonic,
-            f_max: self.f_max,
-            a1_range: self.a1_range,
-            a2_range: self.a2_range,
-            grid: self.grid,
+            map: self.map.clone(),
             constraint,
-            max_iters: self.max_iters,
-            omega_band: self.omega_band,
             integrity: self.integrity.map(|threshold| IntegrityOptions {
                 threshold,
                 grid: self.integrity_grid,
@@ -316,7 +270,10 @@ mod tests {
         );
         let b = DesignSpec {
             imo_gm_m: Some(1.0),
-            phi_v_deg: 60.0,
+            map: DesignMapOptions {
+                phi_v_deg: 60.0,
+                ..DesignMapOptions::default()
+            },
             ..DesignSpec::default()
         };
         assert_eq!(
@@ -359,15 +316,24 @@ mod tests {
     fn bad_fields_are_refused() {
         for s in [
             DesignSpec {
-                zeta: -0.1,
+                map: DesignMapOptions {
+                    zeta: -0.1,
+                    ..DesignMapOptions::default()
+                },
                 ..DesignSpec::default()
             },
             DesignSpec {
-                a1_range: (1.0, -1.0),
+                map: DesignMapOptions {
+                    a1_range: (1.0, -1.0),
+                    ..DesignMapOptions::default()
+                },
                 ..DesignSpec::default()
             },
             DesignSpec {
-                grid: 1,
+                map: DesignMapOptions {
+                    grid: 1,
+                    ..DesignMapOptions::default()
+                },
                 ..DesignSpec::default()
             },
             DesignSpec {

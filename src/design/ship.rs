@@ -93,11 +93,11 @@ impl ShipOnMap {
             self.rms_residual,
             self.gm_m,
             self.phi_v_deg,
-            o.phi_v_deg,
-            o.a1_range.0,
-            o.a1_range.1,
-            o.a2_range.0,
-            o.a2_range.1
+            o.map.phi_v_deg,
+            o.map.a1_range.0,
+            o.map.a1_range.1,
+            o.map.a2_range.0,
+            o.map.a2_range.1
         );
         if let Some(why) = &self.inadmissible {
             s.push_str(&format!(
@@ -148,11 +148,10 @@ impl DesignOptions {
     /// (a1, a2) inside: a bound the point is past moves past it by
     /// [`SHIP_MARGIN`] of the new span; bounds that hold it stay.
     pub fn including(&self, a1: f64, a2: f64) -> Self {
-        Self {
-            a1_range: widen(self.a1_range, a1),
-            a2_range: widen(self.a2_range, a2),
-            ..self.clone()
-        }
+        let mut o = self.clone();
+        o.map.a1_range = widen(self.map.a1_range, a1);
+        o.map.a2_range = widen(self.map.a2_range, a2);
+        o
     }
 }
 
@@ -184,17 +183,17 @@ mod tests {
     fn widened_bounds_hold_the_point_with_the_margin_to_spare() {
         let o = DesignOptions::default();
         let w = o.including(2.94, 9.04);
-        let (l1, h1) = w.a1_range;
-        let (l2, h2) = w.a2_range;
+        let (l1, h1) = w.map.a1_range;
+        let (l2, h2) = w.map.a2_range;
         // The lower bounds stay; the upper ones move past the point.
-        assert_eq!((l1, l2), (o.a1_range.0, o.a2_range.0));
+        assert_eq!((l1, l2), (o.map.a1_range.0, o.map.a2_range.0));
         assert!(l1 < 2.94 && 2.94 < h1 && l2 < 9.04 && 9.04 < h2);
         // The point sits SHIP_MARGIN of the new span inside the new edge.
         assert!(((h1 - 2.94) / (h1 - l1) - SHIP_MARGIN).abs() < 1e-12);
         assert!(((h2 - 9.04) / (h2 - l2) - SHIP_MARGIN).abs() < 1e-12);
         // Below the bounds the lower edge moves; inside them nothing does.
         let below = o.including(-3.0, 0.0);
-        assert!(below.a1_range.0 < -3.0 && below.a1_range.1 == o.a1_range.1);
+        assert!(below.map.a1_range.0 < -3.0 && below.map.a1_range.1 == o.map.a1_range.1);
         assert_eq!(o.including(0.0, 1.0), o);
     }
 }

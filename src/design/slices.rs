@@ -87,7 +87,7 @@ pub fn design_slices(
     grid: usize,
 ) -> Result<DesignSlices> {
     let mut at = base.clone();
-    at.grid = grid;
+    at.map.grid = grid;
     at.check()?;
     for &z in zetas {
         positive("zeta slice", z)?;
@@ -106,21 +106,21 @@ pub fn design_slices(
             options: o,
         })
     };
-    let zs = sorted_with(zetas, base.zeta);
-    let ps = sorted_with(phi_vs_deg, base.phi_v_deg);
+    let zs = sorted_with(zetas, base.map.zeta);
+    let ps = sorted_with(phi_vs_deg, base.map.phi_v_deg);
     let mut base_slice: Option<Slice> = None;
     let mut slices = Vec::new();
     for &z in &zs {
         let mut o = at.clone();
-        o.zeta = z;
+        o.map.zeta = z;
         let s = run(o, SliceParameter::Zeta, z)?;
-        if z == base.zeta {
+        if z == base.map.zeta {
             base_slice = Some(s.clone());
         }
         slices.push(s);
     }
     for &p in &ps {
-        if p == base.phi_v_deg
+        if p == base.map.phi_v_deg
             && let Some(b) = &base_slice
         {
             let mut s = b.clone();
@@ -130,7 +130,7 @@ pub fn design_slices(
             continue;
         }
         let mut o = at.clone();
-        o.phi_v_deg = p;
+        o.map.phi_v_deg = p;
         if let Constraint::ImoAreas { gm_m, .. } = o.constraint {
             o.constraint = Constraint::ImoAreas { gm_m, phi_v_deg: p };
         }

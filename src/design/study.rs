@@ -61,11 +61,11 @@ impl Design {
         let o = &self.map.options;
         // A map of one point (or a hand-made one of none) has no cell: its
         // extent is the whole range.
-        let steps = o.grid.saturating_sub(1).max(1) as f64;
-        let h1 = (o.a1_range.1 - o.a1_range.0) / steps;
+        let steps = o.map.grid.saturating_sub(1).max(1) as f64;
+        let h1 = (o.map.a1_range.1 - o.map.a1_range.0) / steps;
         match o.constraint {
             Constraint::Free | Constraint::ImoAreas { .. } => {
-                h1.hypot((o.a2_range.1 - o.a2_range.0) / steps)
+                h1.hypot((o.map.a2_range.1 - o.map.a2_range.0) / steps)
             }
             // Along the line a2 = 9 + 3a1 − 24E a step h1 in a1 moves 3h1 in a2.
             Constraint::FixedEnergy { .. } => h1 * 10f64.sqrt(),
@@ -85,11 +85,11 @@ impl Design {
         s.push_str(&format!("Constraint: {}.\n\n", self.map.constraint));
         s.push_str(&format!(
             "R(x) = x + a1·x³ − a2·x⁵ + (−1 − a1 + a2)·x⁷ with a1 in [{}, {}], a2 in [{}, {}]; ζ = {}, φ_v = {}°, Ω in [{}, {}] ({} points), wedge by {} (f_max = {}); map {} points per axis, {} admissible designs scored of {}. Every criterion is a wave slope Ak (larger is safer), maximised.\n\n",
-            o.a1_range.0, o.a1_range.1, o.a2_range.0, o.a2_range.1, o.zeta, o.phi_v_deg,
-            o.omega_min, o.omega_max, o.omega_points, o.method, o.f_max, o.grid,
+            o.map.a1_range.0, o.map.a1_range.1, o.map.a2_range.0, o.map.a2_range.1, o.map.zeta, o.map.phi_v_deg,
+            o.map.omega_min, o.map.omega_max, o.map.omega_points, o.map.method, o.map.f_max, o.map.grid,
             self.map.scores.iter().flatten().count(), self.map.points.len()
         ));
-        if o.omega_band == OmegaBand::Breaking {
+        if o.map.omega_band == OmegaBand::Breaking {
             s.push_str("The area criteria integrate, per design and per curve, over [Ω1, Ω2] where the curve crosses the breaking-wave line Ak = π/7 (H/λ = 1/7, r = 1) nearest its lowest point; a side with no crossing in the given range keeps the given limit (the scores' bands say which).\n\n");
         }
         if let Some(io) = &o.integrity {

@@ -3,8 +3,8 @@
 
 use capsize::CapsizeError;
 use capsize::design::{
-    Constraint, DesignCriterion, DesignOptions, a2_max, admissible, design, design_map,
-    design_scores, energy_to_vanishing,
+    Constraint, DesignCriterion, DesignMapOptions, DesignOptions, a2_max, admissible, design,
+    design_map, design_scores, energy_to_vanishing,
 };
 use capsize::roll::Model;
 use capsize::roll::melnikov::Melnikov;
@@ -116,9 +116,12 @@ fn energy_to_vanishing_is_the_potential_at_one() {
 
 fn small() -> DesignOptions {
     DesignOptions {
-        omega_points: 11,
-        grid: 5,
-        max_iters: 15,
+        map: DesignMapOptions {
+            omega_points: 11,
+            grid: 5,
+            max_iters: 15,
+            ..DesignMapOptions::default()
+        },
         ..DesignOptions::default()
     }
 }
@@ -129,20 +132,20 @@ fn each_criterion_agrees_bit_for_bit_with_the_single_point_route() {
     let (a1, a2) = (1.5, 1.0);
     let s = design_scores(a1, a2, &opts).unwrap();
     // The route of `capsize melnikov` and of the roll crate's wedge.
-    let model = Model::seventh_order(a1, a2, opts.zeta, 0.3, 0.9).unwrap();
-    let phi_v = opts.phi_v_deg.to_radians();
-    let (w1, w2) = (opts.omega_min, opts.omega_max);
+    let model = Model::seventh_order(a1, a2, opts.map.zeta, 0.3, 0.9).unwrap();
+    let phi_v = opts.map.phi_v_deg.to_radians();
+    let (w1, w2) = (opts.map.omega_min, opts.map.omega_max);
     let mel = Melnikov::new(&model).unwrap();
     let c1 = mel.criterion1(w1, w2, phi_v).unwrap();
     assert_eq!(s.melnikov_ak_min.to_bits(), c1.ak_min.to_bits());
     assert_eq!(s.melnikov_omega.to_bits(), c1.omega_ak.to_bits());
     let c2 = mel.criterion2(w1, w2, phi_v).unwrap();
     assert_eq!(s.melnikov_area.to_bits(), c2.to_bits());
-    let omegas: Vec<f64> = (0..opts.omega_points)
-        .map(|i| w1 + (w2 - w1) * i as f64 / (opts.omega_points - 1) as f64)
+    let omegas: Vec<f64> = (0..opts.map.omega_points)
+        .map(|i| w1 + (w2 - w1) * i as f64 / (opts.map.omega_points - 1) as f64)
         .collect();
     let lopts = WedgeOptions {
-        f_max: opts.f_max,
+        f_max: opts.map.f_max,
         max_amplitude: 1.2,
         ..WedgeOptions::default()
     };
@@ -174,8 +177,11 @@ fn each_criterion_agrees_bit_for_bit_with_the_single_point_route() {
 #[test]
 fn the_free_map_marks_inadmissible_points_and_is_thread_count_independent() {
     let opts = DesignOptions {
-        a1_range: (-2.0, 0.0),
-        a2_range: (-1.0, 3.0),
+        map: DesignMapOptions {
+            a1_range: (-2.0, 0.0),
+            a2_range: (-1.0, 3.0),
+            ..small().map
+        },
         ..small()
     };
     let run = |threads| {
@@ -213,9 +219,12 @@ fn the_free_map_marks_inadmissible_points_and_is_thread_count_independent() {
 fn fixed_energy_optima_lie_on_the_constraint_and_beat_map_and_local_grid() {
     let energy = energy_to_vanishing(1.5, 1.0);
     let opts = DesignOptions {
-        a1_range: (-1.0, 2.5),
-        a2_range: (-2.0, 5.0),
-        grid: 7,
+        map: DesignMapOptions {
+            a1_range: (-1.0, 2.5),
+            a2_range: (-2.0, 5.0),
+            grid: 7,
+            ..small().map
+        },
         constraint: Constraint::FixedEnergy { energy },
         ..small()
     };
@@ -261,9 +270,12 @@ fn fixed_energy_optima_lie_on_the_constraint_and_beat_map_and_local_grid() {
 #[test]
 fn free_optimum_of_the_melnikov_criteria_is_refined_and_checked() {
     let opts = DesignOptions {
-        a1_range: (-1.5, 1.5),
-        a2_range: (-1.0, 3.0),
-        one_harmonic: false,
+        map: DesignMapOptions {
+            a1_range: (-1.5, 1.5),
+            a2_range: (-1.0, 3.0),
+            one_harmonic: false,
+            ..small().map
+        },
         ..small()
     };
     let map = design_map(&opts).unwrap();
@@ -272,8 +284,8 @@ fn free_optimum_of_the_melnikov_criteria_is_refined_and_checked() {
         assert!(o.value >= o.map_value);
         assert!(o.local_grid_value <= o.value * (1.0 + 1e-3), "{c:?}: {o:?}");
         assert!(admissible(o.point.0, o.point.1).is_ok());
-        let (l1, h1) = opts.a1_range;
-        let (l2, h2) = opts.a2_range;
+        let (l1, h1) = opts.map.a1_range;
+        let (l2, h2) = opts.map.a2_range;
         assert!(o.point.0 >= l1 && o.point.0 <= h1 && o.point.1 >= l2 && o.point.1 <= h2);
         // An optimum on a bound says so.
         for (v, b, text) in [
@@ -301,8 +313,11 @@ fn bad_bounds_constraints_and_options_are_clear_errors() {
     // a2_max(−1) = 1 < 2: the box lies outside the region.
     check(
         DesignOptions {
-            a1_range: (-2.0, -1.0),
-            a2_range: (2.0, 3.0),
+            map: DesignMapOptions {
+                a1_range: (-2.0, -1.0),
+                a2_range: (2.0, 3.0),
+                ..small().map
+            },
             ..small()
         },
         "exclude the whole admissible region",
@@ -310,8 +325,11 @@ fn bad_bounds_constraints_and_options_are_clear_errors() {
     // Just inside: a2_max(-1) = 1 > 0.99.
     assert!(
         DesignOptions {
-            a1_range: (-2.0, -1.0),
-            a2_range: (0.99, 3.0),
+            map: DesignMapOptions {
+                a1_range: (-2.0, -1.0),
+                a2_range: (0.99, 3.0),
+                ..small().map
+            },
             ..small()
         }
         .check()
@@ -326,22 +344,40 @@ fn bad_bounds_constraints_and_options_are_clear_errors() {
     );
     check(
         DesignOptions {
-            a1_range: (1.0, 1.0),
+            map: DesignMapOptions {
+                a1_range: (1.0, 1.0),
+                ..small().map
+            },
             ..small()
         },
         "a1 bounds",
     );
-    check(DesignOptions { grid: 1, ..small() }, "grid");
     check(
         DesignOptions {
-            method: "hb-0".into(),
+            map: DesignMapOptions {
+                grid: 1,
+                ..small().map
+            },
+            ..small()
+        },
+        "grid",
+    );
+    check(
+        DesignOptions {
+            map: DesignMapOptions {
+                method: "hb-0".into(),
+                ..small().map
+            },
             ..small()
         },
         "method",
     );
     check(
         DesignOptions {
-            zeta: -0.1,
+            map: DesignMapOptions {
+                zeta: -0.1,
+                ..small().map
+            },
             ..small()
         },
         "zeta",
@@ -364,8 +400,8 @@ fn the_constraint_check_is_exact_against_a_scan_of_the_line() {
             constraint: Constraint::FixedEnergy { energy },
             ..base.clone()
         };
-        let (l1, h1) = opts.a1_range;
-        let (l2, h2) = opts.a2_range;
+        let (l1, h1) = opts.map.a1_range;
+        let (l2, h2) = opts.map.a2_range;
         let n = 200_000;
         let scan = (0..=n).any(|i| {
             let a1 = l1 + (h1 - l1) * i as f64 / n as f64;
@@ -388,14 +424,17 @@ fn cubic_ak(zeta: f64, phi_v: f64, w: f64) -> f64 {
 fn breaking_band_of_the_melnikov_area_matches_the_closed_form() {
     use std::f64::consts::PI;
     let opts = DesignOptions {
-        omega_min: 0.3,
-        omega_max: 3.2,
-        omega_points: 30,
-        one_harmonic: false,
-        omega_band: capsize::design::band::OmegaBand::Breaking,
+        map: DesignMapOptions {
+            omega_min: 0.3,
+            omega_max: 3.2,
+            omega_points: 30,
+            one_harmonic: false,
+            omega_band: capsize::design::band::OmegaBand::Breaking,
+            ..DesignMapOptions::default()
+        },
         ..DesignOptions::default()
     };
-    let (zeta, phi_v) = (opts.zeta, opts.phi_v_deg.to_radians());
+    let (zeta, phi_v) = (opts.map.zeta, opts.map.phi_v_deg.to_radians());
     // Ak_b = π/7 (H/λ = 1/7): solve Ak_M(Ω) = π/7 by bisection on the
     // closed form, below and above its minimum (near Ω = 1.34).
     let g = |w: f64| cubic_ak(zeta, phi_v, w) - PI / 7.0;
@@ -446,7 +485,10 @@ fn breaking_band_of_the_melnikov_area_matches_the_closed_form() {
         -1.0,
         0.0,
         &DesignOptions {
-            omega_band: capsize::design::band::OmegaBand::Given,
+            map: DesignMapOptions {
+                omega_band: capsize::design::band::OmegaBand::Given,
+                ..opts.clone().map
+            },
             ..opts.clone()
         },
     )
@@ -461,15 +503,18 @@ fn breaking_band_falls_back_to_the_given_ends_without_a_crossing() {
     // ends are 0.19 and 0.15), so both ends are the given ones, and the
     // area is the given route's.
     let opts = DesignOptions {
-        omega_min: 0.9,
-        omega_max: 1.6,
-        omega_points: 8,
-        one_harmonic: false,
-        omega_band: capsize::design::band::OmegaBand::Breaking,
+        map: DesignMapOptions {
+            omega_min: 0.9,
+            omega_max: 1.6,
+            omega_points: 8,
+            one_harmonic: false,
+            omega_band: capsize::design::band::OmegaBand::Breaking,
+            ..DesignMapOptions::default()
+        },
         ..DesignOptions::default()
     };
-    let phi_v = opts.phi_v_deg.to_radians();
-    assert!(cubic_ak(opts.zeta, phi_v, 0.9) < std::f64::consts::PI / 7.0);
+    let phi_v = opts.map.phi_v_deg.to_radians();
+    assert!(cubic_ak(opts.map.zeta, phi_v, 0.9) < std::f64::consts::PI / 7.0);
     let s = design_scores(-1.0, 0.0, &opts).unwrap();
     let b = s.melnikov_band.unwrap();
     assert!(!b.omega1_breaking && !b.omega2_breaking, "{b:?}");
@@ -478,7 +523,10 @@ fn breaking_band_falls_back_to_the_given_ends_without_a_crossing() {
         -1.0,
         0.0,
         &DesignOptions {
-            omega_band: capsize::design::band::OmegaBand::Given,
+            map: DesignMapOptions {
+                omega_band: capsize::design::band::OmegaBand::Given,
+                ..opts.map
+            },
             ..opts
         },
     )
@@ -515,9 +563,12 @@ fn a_design_edited_by_hand_reports_and_measures_without_panicking() {
     // `Design` is plain data (it deserialises from JSON): its optima may
     // not match its options' criteria, and its grid may be anything.
     let mut d = design(&DesignOptions {
-        grid: 3,
-        omega_points: 5,
-        max_iters: 5,
+        map: DesignMapOptions {
+            grid: 3,
+            omega_points: 5,
+            max_iters: 5,
+            ..DesignMapOptions::default()
+        },
         ..DesignOptions::default()
     })
     .unwrap();
@@ -533,7 +584,7 @@ fn a_design_edited_by_hand_reports_and_measures_without_panicking() {
         assert!(report.contains("## The answer to section 5"), "{report}");
     }
     for grid in [0, 1] {
-        d.map.options.grid = grid;
+        d.map.options.map.grid = grid;
         assert!(d.cell().is_finite(), "grid {grid}: cell {}", d.cell());
     }
 }

@@ -5,7 +5,7 @@
 use capsize::design::integrity::{
     IntegrityOmegas, IntegrityOptions, integrity_threshold, interpolate,
 };
-use capsize::design::{DesignCriterion, DesignOptions, design, design_scores};
+use capsize::design::{DesignCriterion, DesignMapOptions, DesignOptions, design, design_scores};
 use capsize::roll::Model;
 use capsize::roll::basin::Monitor;
 use capsize::roll::integrity::{IntegrityPoint, integrity_sweep};
@@ -41,18 +41,21 @@ fn single_point(
 fn the_integrity_criterion_agrees_bit_for_bit_with_the_single_point_command() {
     let io = IntegrityOptions::default();
     let opts = DesignOptions {
+        map: DesignMapOptions {
+            one_harmonic: false,
+            ..DesignMapOptions::default()
+        },
         integrity: Some(io.clone()),
-        one_harmonic: false,
         ..DesignOptions::default()
     };
     let (a1, a2) = (1.5, 1.0);
     let s = design_scores(a1, a2, &opts).unwrap();
     // The CLI's model (its own F and Ω are replaced per point).
-    let model = Model::seventh_order(a1, a2, opts.zeta, 0.3, 0.9).unwrap();
-    let phi_v = opts.phi_v_deg.to_radians();
+    let model = Model::seventh_order(a1, a2, opts.map.zeta, 0.3, 0.9).unwrap();
+    let phi_v = opts.map.phi_v_deg.to_radians();
     let c1 = Melnikov::new(&model)
         .unwrap()
-        .criterion1(opts.omega_min, opts.omega_max, phi_v)
+        .criterion1(opts.map.omega_min, opts.map.omega_max, phi_v)
         .unwrap();
     // Evaluated at the Ω of the Melnikov minimum.
     let omega = s.integrity_omega.expect("an Ω");
@@ -104,11 +107,14 @@ fn a_threshold_outside_zero_one_is_a_clear_error() {
 #[test]
 fn the_integrity_criterion_joins_the_maps_optima_and_report() {
     let opts = DesignOptions {
-        grid: 3,
-        omega_points: 5,
-        method: "hb-3".into(),
-        one_harmonic: false,
-        max_iters: 2,
+        map: DesignMapOptions {
+            grid: 3,
+            omega_points: 5,
+            method: "hb-3".into(),
+            one_harmonic: false,
+            max_iters: 2,
+            ..DesignMapOptions::default()
+        },
         integrity: Some(IntegrityOptions {
             grid: 31,
             cycles: 8,

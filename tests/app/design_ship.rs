@@ -4,7 +4,8 @@
 //! the Melnikov threshold with ζ, and GM = KM − KG across KGs.
 
 use capsize::design::{
-    Constraint, DesignCriterion, DesignMap, DesignOptions, a2_max, admissible, design_scores,
+    Constraint, DesignCriterion, DesignMap, DesignMapOptions, DesignOptions, a2_max, admissible,
+    design_scores,
 };
 use capsize::design::{
     HullFamilyOptions, SliceParameter, design_slices, hull_family, imo_criteria, meets_imo,
@@ -160,7 +161,10 @@ fn the_area_boundary_is_the_closed_form_line() {
 
 fn imo_options(gm: f64, phi_v: f64) -> DesignOptions {
     DesignOptions {
-        phi_v_deg: phi_v,
+        map: DesignMapOptions {
+            phi_v_deg: phi_v,
+            ..DesignMapOptions::default()
+        },
         constraint: Constraint::ImoAreas {
             gm_m: gm,
             phi_v_deg: phi_v,
@@ -182,7 +186,7 @@ fn a_constraint_no_curve_can_meet_is_a_clear_error() {
     assert!(e.contains("not reached"), "{e}");
     // The constraint's φ_v must be the options'.
     let mut o = imo_options(1.0, 50.0);
-    o.phi_v_deg = 60.0;
+    o.map.phi_v_deg = 60.0;
     assert!(o.check().unwrap_err().to_string().contains("φ_v"));
     // A feasible one passes and is stated.
     let o = imo_options(GM, PHI_V);
@@ -193,9 +197,9 @@ fn a_constraint_no_curve_can_meet_is_a_clear_error() {
 #[test]
 fn the_map_under_b_scores_only_feasible_designs() {
     let mut o = imo_options(GM, PHI_V);
-    o.grid = 5;
-    o.omega_points = 7;
-    o.one_harmonic = false;
+    o.map.grid = 5;
+    o.map.omega_points = 7;
+    o.map.one_harmonic = false;
     let map = DesignMap::unscored(&o).unwrap();
     assert!(map.constraint.starts_with("(b)"));
     let feasible = capsize::design::feasible(&o, &map.points);
@@ -217,8 +221,11 @@ fn the_map_under_b_scores_only_feasible_designs() {
 
 fn quick() -> DesignOptions {
     DesignOptions {
-        omega_points: 9,
-        one_harmonic: false,
+        map: DesignMapOptions {
+            omega_points: 9,
+            one_harmonic: false,
+            ..DesignMapOptions::default()
+        },
         ..DesignOptions::default()
     }
 }
@@ -227,18 +234,18 @@ fn quick() -> DesignOptions {
 fn each_criterion_is_proportional_to_phi_v_and_melnikov_to_zeta() {
     let (a1, a2) = (0.5, 0.5);
     let mut o = quick();
-    o.phi_v_deg = 40.0;
+    o.map.phi_v_deg = 40.0;
     let s40 = design_scores(a1, a2, &o).unwrap();
-    o.phi_v_deg = 60.0;
+    o.map.phi_v_deg = 60.0;
     let s60 = design_scores(a1, a2, &o).unwrap();
     for c in DesignCriterion::ALL {
         let (x, y) = (c.value(&s40).unwrap(), c.value(&s60).unwrap());
         assert!((y / x - 1.5).abs() < 1e-12, "{}: {x} {y}", c.name());
     }
-    o.phi_v_deg = 50.0;
-    o.zeta = 0.05;
+    o.map.phi_v_deg = 50.0;
+    o.map.zeta = 0.05;
     let z1 = design_scores(a1, a2, &o).unwrap();
-    o.zeta = 0.15;
+    o.map.zeta = 0.15;
     let z3 = design_scores(a1, a2, &o).unwrap();
     for c in [DesignCriterion::MelnikovMin, DesignCriterion::MelnikovArea] {
         let (x, y) = (c.value(&z1).unwrap(), c.value(&z3).unwrap());
@@ -252,9 +259,9 @@ fn each_criterion_is_proportional_to_phi_v_and_melnikov_to_zeta() {
 #[test]
 fn slices_in_phi_v_keep_the_optima_and_scale_the_values() {
     let mut o = quick();
-    o.a1_range = (-1.0, 1.0);
-    o.a2_range = (-1.0, 1.0);
-    o.max_iters = 6;
+    o.map.a1_range = (-1.0, 1.0);
+    o.map.a2_range = (-1.0, 1.0);
+    o.map.max_iters = 6;
     let sl = design_slices(&o, &[], &[60.0], 3).unwrap();
     // ζ: the base only; φ_v: 50 (shared) and 60.
     assert_eq!(sl.slices.len(), 3);

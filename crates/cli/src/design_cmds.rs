@@ -6,8 +6,8 @@ use crate::CliResult;
 use crate::args::PrintArgs;
 use crate::output::{CsvError, aligned_table, bar, csv_records, fixed, reporter, write_atomic};
 use crate::plot::{LineChart, Raster, Series};
-use capsize::design::DesignSpec;
 use capsize::design::{Constraint, Design, DesignCriterion, HullFamily, feasible};
+use capsize::design::{DesignMapOptions, DesignSpec};
 use clap::Args;
 use plotters::style::RGBColor;
 use std::path::{Path, PathBuf};
@@ -35,45 +35,45 @@ pub struct DesignArgs {
     #[arg(long, requires = "ship")]
     condition: Option<String>,
     /// Map points per axis (41 for the full map).
-    #[arg(long, default_value_t = dflt().grid)]
+    #[arg(long, default_value_t = dflt().map.grid)]
     grid: usize,
     /// Linear damping ratio ζ.
-    #[arg(long, default_value_t = dflt().zeta)]
+    #[arg(long, default_value_t = dflt().map.zeta)]
     zeta: f64,
     /// Angle of vanishing stability φ_v (deg) for Ak.
-    #[arg(long, default_value_t = dflt().phi_v_deg)]
+    #[arg(long, default_value_t = dflt().map.phi_v_deg)]
     phi_v: f64,
     /// Bounds of a1.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [dflt().a1_range.0, dflt().a1_range.1])]
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [dflt().map.a1_range.0, dflt().map.a1_range.1])]
     a1: Vec<f64>,
     /// Bounds of a2.
-    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [dflt().a2_range.0, dflt().a2_range.1])]
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], default_values_t = [dflt().map.a2_range.0, dflt().map.a2_range.1])]
     a2: Vec<f64>,
     /// Constraint (a): hold the energy to the vanishing angle
     /// (9 + 3·a1 − a2)/24 at this value. Without it: (c), no constraint.
     #[arg(long)]
     energy: Option<f64>,
     /// Ω1, the lowest Ω (and the area criteria's lower limit).
-    #[arg(long, default_value_t = dflt().omega_min)]
+    #[arg(long, default_value_t = dflt().map.omega_min)]
     omega_min: f64,
     /// Ω2.
-    #[arg(long, default_value_t = dflt().omega_max)]
+    #[arg(long, default_value_t = dflt().map.omega_max)]
     omega_max: f64,
     /// Points along Ω per design.
-    #[arg(long, default_value_t = dflt().omega_points)]
+    #[arg(long, default_value_t = dflt().map.omega_points)]
     omega_points: usize,
     /// The wedge's method: hb-N or shooting.
-    #[arg(long, default_value_t = dflt().method)]
+    #[arg(long, default_value_t = dflt().map.method)]
     method: String,
     /// The largest F followed along each response.
-    #[arg(long, default_value_t = dflt().f_max)]
+    #[arg(long, default_value_t = dflt().map.f_max)]
     f_max: f64,
     /// Nelder–Mead iterations per optimum.
-    #[arg(long, default_value_t = dflt().max_iters)]
+    #[arg(long, default_value_t = dflt().map.max_iters)]
     max_iters: u64,
     /// The area criteria's [Ω1, Ω2]: `given` (Ω_min..Ω_max) or `breaking`
     /// (per design, where each curve crosses the breaking-wave line).
-    #[arg(long, default_value = dflt().omega_band.key())]
+    #[arg(long, default_value = dflt().map.omega_band.key())]
     omega_band: String,
     /// Constraint (b): fix GM (m) and φ_v (`--phi-v`) and keep the designs
     /// that meet the IS Code 2.2 criteria on GZ = GM·φ_v·R(φ/φ_v).
@@ -118,18 +118,21 @@ impl DesignArgs {
     /// The request: these options mapped onto a [`DesignSpec`].
     fn spec(&self) -> Result<DesignSpec, capsize::CapsizeError> {
         Ok(DesignSpec {
-            zeta: self.zeta,
-            phi_v_deg: self.phi_v,
-            omega_min: self.omega_min,
-            omega_max: self.omega_max,
-            omega_points: self.omega_points,
-            method: self.method.clone(),
-            f_max: self.f_max,
-            a1_range: (self.a1[0], self.a1[1]),
-            a2_range: (self.a2[0], self.a2[1]),
-            grid: self.grid,
-            max_iters: self.max_iters,
-            omega_band: self.omega_band.parse()?,
+            map: DesignMapOptions {
+                zeta: self.zeta,
+                phi_v_deg: self.phi_v,
+                omega_min: self.omega_min,
+                omega_max: self.omega_max,
+                omega_points: self.omega_points,
+                method: self.method.clone(),
+                f_max: self.f_max,
+                a1_range: (self.a1[0], self.a1[1]),
+                a2_range: (self.a2[0], self.a2[1]),
+                grid: self.grid,
+                max_iters: self.max_iters,
+                omega_band: self.omega_band.parse()?,
+                ..DesignMapOptions::default()
+            },
             energy: self.energy,
             imo_gm_m: self.imo_gm,
             integrity: self.integrity,
@@ -143,7 +146,6 @@ impl DesignArgs {
             family_fit_only: self.family_fit_only,
             ship: self.ship.clone(),
             condition: self.condition.clone(),
-            ..DesignSpec::default()
         })
     }
 
@@ -241,11 +243,11 @@ fn summary(d: &Design, out: &Path, seconds: f64) -> String {
     let o = &d.map.options;
     s.push_str(&format!(
         "a1 in [{}, {}], a2 in [{}, {}], {} points per axis\n\n",
-        fixed(o.a1_range.0, 4),
-        fixed(o.a1_range.1, 4),
-        fixed(o.a2_range.0, 4),
-        fixed(o.a2_range.1, 4),
-        o.grid
+        fixed(o.map.a1_range.0, 4),
+        fixed(o.map.a1_range.1, 4),
+        fixed(o.map.a2_range.0, 4),
+        fixed(o.map.a2_range.1, 4),
+        o.map.grid
     ));
     let mut rows: Vec<Vec<String>> = DesignCriterion::enabled(o)
         .iter()

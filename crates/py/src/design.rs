@@ -17,7 +17,9 @@ use crate::convert::to_py;
 use crate::errors::capsize_err;
 use crate::sweep_units::on_pool;
 use capsize::design::DesignSpec;
-use capsize::design::{Constraint, DesignMap, DesignOptions, DesignScores, admissible as adm};
+use capsize::design::{
+    Constraint, DesignMap, DesignMapOptions, DesignOptions, DesignScores, admissible as adm,
+};
 use capsize_roll::sweep_store::SweepStore;
 use numpy::PyArray1;
 use numpy::prelude::*;
@@ -89,22 +91,25 @@ fn design_spec(kw: Option<&Bound<'_, PyDict>>, allowed: &[&[&str]]) -> PyResult<
         }
     }
     let d = DesignSpec::default();
+    let m = d.map.clone();
     Ok(DesignSpec {
-        zeta: get(kw, "zeta")?.unwrap_or(d.zeta),
-        phi_v_deg: get(kw, "phi_v_deg")?.unwrap_or(d.phi_v_deg),
-        omega_min: get(kw, "omega_min")?.unwrap_or(d.omega_min),
-        omega_max: get(kw, "omega_max")?.unwrap_or(d.omega_max),
-        omega_points: count(kw, "omega_points")?.unwrap_or(d.omega_points),
-        method: get(kw, "method")?.unwrap_or(d.method),
-        one_harmonic: get(kw, "one_harmonic")?.unwrap_or(d.one_harmonic),
-        f_max: get(kw, "f_max")?.unwrap_or(d.f_max),
-        a1_range: get(kw, "a1_range")?.unwrap_or(d.a1_range),
-        a2_range: get(kw, "a2_range")?.unwrap_or(d.a2_range),
-        grid: count(kw, "grid")?.unwrap_or(d.grid),
-        max_iters: count(kw, "max_iters")?.map_or(d.max_iters, |n| n as u64),
-        omega_band: match get::<String>(kw, "omega_band")? {
-            Some(b) => b.parse().map_err(capsize_err)?,
-            None => d.omega_band,
+        map: DesignMapOptions {
+            zeta: get(kw, "zeta")?.unwrap_or(m.zeta),
+            phi_v_deg: get(kw, "phi_v_deg")?.unwrap_or(m.phi_v_deg),
+            omega_min: get(kw, "omega_min")?.unwrap_or(m.omega_min),
+            omega_max: get(kw, "omega_max")?.unwrap_or(m.omega_max),
+            omega_points: count(kw, "omega_points")?.unwrap_or(m.omega_points),
+            method: get(kw, "method")?.unwrap_or(m.method),
+            one_harmonic: get(kw, "one_harmonic")?.unwrap_or(m.one_harmonic),
+            f_max: get(kw, "f_max")?.unwrap_or(m.f_max),
+            a1_range: get(kw, "a1_range")?.unwrap_or(m.a1_range),
+            a2_range: get(kw, "a2_range")?.unwrap_or(m.a2_range),
+            grid: count(kw, "grid")?.unwrap_or(m.grid),
+            max_iters: count(kw, "max_iters")?.map_or(m.max_iters, |n| n as u64),
+            omega_band: match get::<String>(kw, "omega_band")? {
+                Some(b) => b.parse().map_err(capsize_err)?,
+                None => m.omega_band,
+            },
         },
         energy: get(kw, "energy")?,
         imo_gm_m: get(kw, "imo_gm_m")?,
@@ -126,7 +131,7 @@ fn map_config(o: &DesignOptions) -> PyResult<Value> {
     if let Value::Object(m) = &mut v {
         m.remove("max_iters");
         // The default band leaves the keys of stores made before it unchanged.
-        if o.omega_band == capsize::design::band::OmegaBand::Given {
+        if o.map.omega_band == capsize::design::band::OmegaBand::Given {
             m.remove("omega_band");
         }
     }
@@ -275,8 +280,8 @@ fn design<'py>(
     let o = d.map.options.clone();
     let out = PyDict::new(py);
     out.set_item("ship", to_py(py, &d.ship)?)?;
-    out.set_item("a1_range", o.a1_range)?;
-    out.set_item("a2_range", o.a2_range)?;
+    out.set_item("a1_range", o.map.a1_range)?;
+    out.set_item("a2_range", o.map.a2_range)?;
     out.set_item("optima", to_py(py, &d.optima)?)?;
     let names: Vec<&str> = capsize::design::DesignCriterion::enabled(&o)
         .iter()
@@ -553,7 +558,7 @@ fn design_slices<'py>(
     let spec = design_spec(options, &[KEYS, RUN_KEYS])?;
     let grid = grid.map_or(spec.slice_grid, |g| g.0);
     let mut o = spec.options().map_err(capsize_err)?;
-    o.grid = grid;
+    o.map.grid = grid;
     o.check().map_err(capsize_err)?;
     let s = py
         .detach(|| capsize::design::design_slices(&o, &zetas, &phi_vs_deg, grid))

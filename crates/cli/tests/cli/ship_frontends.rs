@@ -213,7 +213,10 @@ fn design_places_the_ship_inside_widened_bounds() {
     );
     // The wall-sided barge stiffens: its point lies outside the default map.
     let dflt = capsize::design::DesignOptions::default();
-    assert!(a1 > dflt.a1_range.1 && a2 > dflt.a2_range.1, "({a1}, {a2})");
+    assert!(
+        a1 > dflt.map.a1_range.1 && a2 > dflt.map.a2_range.1,
+        "({a1}, {a2})"
+    );
     let mut args = vec!["design", "--out", o, "--ship", s, "--json", "--quiet"];
     args.extend(small);
     let d = json_of(&ok(&args));
@@ -227,7 +230,7 @@ fn design_places_the_ship_inside_widened_bounds() {
     let ((l1, h1), (l2, h2)) = (range("a1_range"), range("a2_range"));
     assert!(l1 < a1 && a1 < h1 && l2 < a2 && a2 < h2, "{d}");
     // The lower bounds, which held the ship, stay the defaults'.
-    assert_eq!((l1, l2), (dflt.a1_range.0, dflt.a2_range.0));
+    assert_eq!((l1, l2), (dflt.map.a1_range.0, dflt.map.a2_range.0));
     // Every map is drawn; the report has the ship's section.
     for c in ["melnikov_min", "melnikov_area", "wedge_min", "wedge_area"] {
         let png = std::fs::read(out.join(format!("{c}.png"))).unwrap();
