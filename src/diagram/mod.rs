@@ -314,6 +314,22 @@ pub fn capsize_diagram_with(
             reason: format!("must be > 0, got {}", opts.disagreement_tolerance),
         });
     }
+    // The simulation's options are checked whether or not it is asked for:
+    // the diagram echoes them, so they must be valid (no NaN) either way.
+    let sopts = EscapeOptions {
+        f_max: opts.f_max,
+        ..opts.simulation
+    };
+    sopts.validate()?;
+    if !opts.simulation.f_max.is_finite() {
+        return Err(CapsizeError::InvalidParameter {
+            name: "simulation f_max",
+            reason: format!(
+                "must be finite (the diagram's f_max replaces it), got {}",
+                opts.simulation.f_max
+            ),
+        });
+    }
     let phi_v = model.phi_v_for_ak(opts.phi_v_deg)?;
     let (lo, hi) = (opts.omega_min, opts.omega_max);
     let lopts = opts.loci_options();
@@ -391,10 +407,6 @@ pub fn capsize_diagram_with(
         parts.add(1);
     }
     let simulated = if simulation {
-        let sopts = EscapeOptions {
-            f_max: opts.f_max,
-            ..opts.simulation
-        };
         let sim = simulated_escape(model, &omegas, &sopts)?;
         parts.add(1);
         Some(sim)

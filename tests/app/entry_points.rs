@@ -8,7 +8,7 @@
 use std::path::Path;
 
 use capsize::ShipFile;
-use capsize::design::DesignSpec;
+use capsize::design::{DesignMapOptions, DesignSpec};
 use capsize::ranges::parse_range;
 use capsize::roll::Model;
 use capsize::roll::basin::Monitor;
@@ -30,7 +30,7 @@ use crate::common::barge;
 use crate::wild::{mostly, wild};
 
 /// Fails when the `Debug` text of an `Ok` value holds a NaN.
-fn no_nan<T: std::fmt::Debug>(what: &str, v: &T) -> Result<(), TestCaseError> {
+pub(crate) fn no_nan<T: std::fmt::Debug>(what: &str, v: &T) -> Result<(), TestCaseError> {
     let s = format!("{v:?}");
     prop_assert!(!s.contains("NaN"), "{what}: a NaN leaked: {s}");
     Ok(())
@@ -38,7 +38,7 @@ fn no_nan<T: std::fmt::Debug>(what: &str, v: &T) -> Result<(), TestCaseError> {
 
 /// A small count most of the time, else 0 or a large one (refused or
 /// cheap, never a long run).
-fn count(hi: usize) -> impl Strategy<Value = usize> {
+pub(crate) fn count(hi: usize) -> impl Strategy<Value = usize> {
     prop_oneof![4 => 1..=hi, 1 => Just(0usize)]
 }
 
@@ -123,7 +123,7 @@ fn model_spec() -> impl Strategy<Value = ModelSpec> {
 }
 
 /// The default escape model with a wild forcing, for the runs.
-fn run_model() -> impl Strategy<Value = Model> {
+pub(crate) fn run_model() -> impl Strategy<Value = Model> {
     (mostly(0.0, 0.2), mostly(0.0, 0.2), mostly(0.3, 2.0)).prop_filter_map(
         "a model that builds",
         |(zeta, forcing, omega)| {
@@ -159,7 +159,7 @@ fn run_spec() -> impl Strategy<Value = RunSpec> {
 /// A string derived from `base` by deleting, doubling or replacing a few
 /// of its characters (replacements drawn from digits, separators and
 /// letters).
-fn mutated(base: &'static str) -> impl Strategy<Value = String> {
+pub(crate) fn mutated(base: &'static str) -> impl Strategy<Value = String> {
     prop::collection::vec(
         (
             any::<prop::sample::Index>(),
@@ -235,7 +235,7 @@ fn format_toml(v: f64) -> String {
 
 /// The ship file of a 20 × 6 × 4 m box barge at ∇ = 240 m³ (d = 2 m),
 /// KG = 2 m: small, so that building it stays fast.
-fn small_barge() -> String {
+pub(crate) fn small_barge() -> String {
     barge(2.0, "")
         .replace("L=100,B=20,D=10", "L=20,B=6,D=4")
         .replace("8000", "240")
@@ -359,9 +359,25 @@ proptest! {
                       zetas in prop::collection::vec(wild(), 0..3), phis in prop::collection::vec(wild(), 0..3),
                       kgs in prop::collection::vec(wild(), 0..3), method in mutated("hb-3")) {
         let spec = DesignSpec {
-            zeta: z, phi_v_deg: phi_v, omega_min: lo, omega_max: hi, omega_points: points,
-            method, f_max, a1_range: a1, a2_range: a2, grid, energy, imo_gm_m: gm, integrity,
-            slice_zetas: zetas, slice_phi_v_deg: phis, family_kg_m: kgs,
+            map: DesignMapOptions {
+                zeta: z,
+                phi_v_deg: phi_v,
+                omega_min: lo,
+                omega_max: hi,
+                omega_points: points,
+                method,
+                f_max,
+                a1_range: a1,
+                a2_range: a2,
+                grid,
+                ..DesignMapOptions::default()
+            },
+            energy,
+            imo_gm_m: gm,
+            integrity,
+            slice_zetas: zetas,
+            slice_phi_v_deg: phis,
+            family_kg_m: kgs,
             ..DesignSpec::default()
         };
         if let Ok(o) = spec.options() {

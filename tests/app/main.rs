@@ -16,6 +16,7 @@ mod design_ship;
 mod diagram_escape;
 mod diagram_headline;
 mod entry_points;
+mod entry_points_more;
 mod in_wave_basin;
 mod in_wave_ship;
 mod loci_hull;
