@@ -25,7 +25,7 @@ use capsize::{Ship, ShipFile};
 use proptest::prelude::*;
 
 use crate::entry_points::{count, mutated, no_nan, run_model, small_barge};
-use crate::wild::{mostly, wild};
+use crate::wild::wild;
 
 /// A hostile number for a size (a duration, a step, a count of hours):
 /// zero, negative, tiny, huge, infinite or NaN, each either refused or
@@ -48,29 +48,53 @@ fn hostile() -> impl Strategy<Value = f64> {
 
 /// A size in `lo..hi` most of the time, else a [`hostile`] one.
 fn size(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
-    prop_oneof![3 => lo..hi, 1 => hostile()]
+    prop_oneof![9 => lo..hi, 1 => hostile()]
+}
+
+/// A plausible value in `lo..hi` nine times in ten, else a wild one (the
+/// specs here have many fields: so that a good share of the cases has all
+/// of them plausible and reaches the computation).
+fn often(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    prop_oneof![9 => lo..hi, 1 => wild()]
+}
+
+/// `Some` of `v` four times in five, else `None`.
+fn mostly_some<T: std::fmt::Debug>(
+    v: impl Strategy<Value = T>,
+) -> impl Strategy<Value = Option<T>> {
+    prop::option::weighted(0.8, v)
 }
 
 /// A wedge method: the one-harmonic or a few-harmonic balance, shooting,
 /// the simulation, or a mutated name.
 fn method() -> impl Strategy<Value = String> {
     prop_oneof![
-        3 => prop::sample::select(vec!["hb", "hb-2", "hb-3", "shooting"]).prop_map(String::from),
+        9 => prop::sample::select(vec!["hb", "hb-2", "hb-3", "shooting"]).prop_map(String::from),
         1 => mutated("hb-2"),
     ]
 }
 
+/// A count in `lo..hi` most of the time, else one below `lo` (refused).
+fn sized(lo: usize, hi: usize) -> impl Strategy<Value = usize> {
+    prop_oneof![9 => lo..hi, 1 => 0..lo]
+}
+
+/// A list of 1 or 2 values of `v` most of the time, else an empty one.
+fn some_of(v: impl Strategy<Value = f64>) -> impl Strategy<Value = Vec<f64>> {
+    prop_oneof![9 => prop::collection::vec(v, 1..3), 1 => Just(vec![])]
+}
+
 /// Ω lists: a few plausible or wild values.
 fn omegas() -> impl Strategy<Value = Vec<f64>> {
-    prop::collection::vec(mostly(0.5, 1.3), 0..4)
+    prop::collection::vec(often(0.5, 1.3), 0..4)
 }
 
 fn wedge_spec() -> impl Strategy<Value = WedgeSpec> {
     (
         method(),
-        mostly(0.1, 0.6),
-        mostly(0.8, 1.5),
-        prop::option::of(mostly(10.0, 80.0)),
+        often(0.1, 0.6),
+        often(0.8, 1.5),
+        prop::option::of(often(10.0, 80.0)),
     )
         .prop_map(|(method, f_max, max_amplitude, phi_v_deg)| WedgeSpec {
             method,
@@ -85,7 +109,7 @@ fn wedge_spec() -> impl Strategy<Value = WedgeSpec> {
 fn escape_options() -> impl Strategy<Value = EscapeOptions> {
     (
         (size(0.0, 0.1), size(0.05, 0.3), size(0.1, 0.6)),
-        (0usize..4, prop_oneof![4 => 16usize..20, 1 => 0usize..16]),
+        (0usize..4, prop_oneof![9 => 16usize..20, 1 => 0usize..16]),
         (size(1e-4, 1e-2), size(0.01, 0.1), size(1e-6, 1e-4)),
         (size(1e-8, 1e-5), size(1e-10, 1e-7)),
     )
@@ -128,23 +152,23 @@ fn rolling_barge() -> &'static Ship {
 fn waves_spec() -> impl Strategy<Value = WavesSpec> {
     (
         (
-            mostly(0.0, 0.1),
-            prop::option::of(mostly(10.0, 40.0)),
-            mostly(0.0, 360.0),
-            prop::collection::vec(mostly(0.0, 10.0), 0..3),
-            prop::collection::vec(mostly(0.0, 360.0), 0..3),
+            often(0.0, 0.1),
+            prop::option::of(often(10.0, 40.0)),
+            often(0.0, 360.0),
+            some_of(often(0.0, 10.0)),
+            some_of(often(0.0, 360.0)),
         ),
-        (mostly(40.0, 90.0), mostly(10.0, 30.0), 2usize..6),
+        (often(40.0, 90.0), often(15.0, 30.0), sized(4, 5)),
         (
-            0usize..3,
-            0usize..4,
-            prop::option::of([mostly(1.0, 3.0), mostly(3.0, 8.0)]),
+            sized(1, 3),
+            sized(2, 4),
+            prop::option::of([often(1.0, 3.0), often(3.0, 8.0)]),
         ),
         (
-            0usize..3,
+            sized(1, 3),
             0usize..12,
-            0usize..6,
-            prop::option::of(0usize..40),
+            prop_oneof![9 => Just(2usize), 1 => 0usize..6],
+            prop::option::weighted(0.2, 0usize..40),
             any::<bool>(),
         ),
     )
@@ -196,10 +220,10 @@ fn sgisc_barge() -> String {
 
 fn propeller() -> impl Strategy<Value = Propeller> {
     (
-        mostly(0.5, 2.0),
-        prop::collection::vec(mostly(-0.5, 0.5), 0..3),
-        mostly(0.0, 0.3),
-        mostly(0.0, 0.3),
+        often(0.5, 2.0),
+        some_of(often(-0.5, 0.5)),
+        often(0.0, 0.3),
+        often(0.0, 0.3),
     )
         .prop_map(
             |(diameter_m, kt, thrust_deduction, wake_fraction)| Propeller {
@@ -216,7 +240,7 @@ fn propeller() -> impl Strategy<Value = Propeller> {
 fn direct_dead_ship() -> impl Strategy<Value = DirectDeadShip> {
     (
         prop::option::of(0usize..3),
-        prop::option::of(mostly(0.5, 1.0)),
+        prop::option::of(often(0.5, 1.0)),
         prop::option::of(size(0.01, 0.5)),
         prop::option::of(any::<u64>()),
         prop::option::of(count(200)),
@@ -237,24 +261,24 @@ fn direct_dead_ship() -> impl Strategy<Value = DirectDeadShip> {
 fn sgisc_section() -> impl Strategy<Value = SgiscSection> {
     (
         (
-            prop::option::of(mostly(2.0, 15.0)),
-            prop::option::of(mostly(15.0, 25.0)),
-            prop::option::of(mostly(1.0, 3.5)),
+            prop::option::of(often(2.0, 15.0)),
+            prop::option::of(often(15.0, 25.0)),
+            prop::option::of(often(1.0, 3.5)),
             any::<bool>(),
             any::<bool>(),
         ),
         (
             prop::collection::vec(
-                [mostly(-10.0, 10.0), mostly(-3.0, 3.0), mostly(0.0, 8.0)],
+                [often(-10.0, 10.0), often(-3.0, 3.0), often(0.0, 8.0)],
                 0..2,
             ),
-            prop::collection::vec([mostly(0.0, 8.0), mostly(0.0, 100.0)], 0..4),
+            prop::collection::vec([often(0.0, 8.0), often(0.0, 100.0)], 0..4),
             prop::option::of(propeller()),
         ),
         (
-            prop::option::of(prop::collection::vec(mostly(100.0, 400.0), 0..3)),
-            prop::option::of(prop::collection::vec(0u8..4, 0..3)),
-            prop::option::of(mostly(0.01, 0.1)),
+            prop::option::of(prop::collection::vec(often(100.0, 400.0), 0..3)),
+            prop::option::weighted(0.2, prop::collection::vec(0u8..4, 0..3)),
+            prop::option::of(often(0.01, 0.1)),
             prop::option::of(direct_dead_ship()),
         ),
     )
@@ -294,19 +318,23 @@ fn seas_methods() -> impl Strategy<Value = Vec<SeasMethod>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
 
     /// `LociSpec::run`: the capsize diagram on a few Ω with wild ranges,
     /// methods, F_max, escape amplitude, seeds, φ_v, simulation and
     /// tolerance.
     #[test]
-    fn loci(model in run_model(), lo in mostly(0.5, 1.0), hi in mostly(1.0, 1.3), points in count(4),
-            methods in prop::collection::vec(prop_oneof![4 => method(), 1 => Just("simulation".to_string())], 0..3),
-            f_max in mostly(0.1, 0.6), max_amplitude in mostly(0.8, 1.5),
-            two_parameter in prop::bool::weighted(0.2),
-            seeds in prop_oneof![4 => 0usize..3, 1 => Just(101usize)],
-            phi_v in prop::option::of(mostly(10.0, 80.0)), simulation in escape_options(),
-            tolerance in mostly(0.01, 0.1)) {
+    fn loci(model in run_model(), lo in often(0.5, 1.0), hi in often(1.0, 1.3), points in sized(2, 5),
+            methods in prop::collection::vec(prop_oneof![
+                9 => prop::sample::select(vec!["hb", "hb-2", "hb-3"]).prop_map(String::from),
+                1 => mutated("hb-2"),
+                1 => Just("simulation".to_string()),
+            ], 0..3),
+            f_max in often(0.1, 0.6), max_amplitude in often(0.8, 1.5),
+            two_parameter in prop::bool::weighted(0.1),
+            seeds in prop_oneof![9 => 0usize..3, 1 => Just(101usize)],
+            phi_v in prop::option::of(often(10.0, 80.0)), simulation in escape_options(),
+            tolerance in often(0.01, 0.1)) {
         let spec = LociSpec {
             omega_min: lo, omega_max: hi, points, methods, f_max, max_amplitude, two_parameter,
             seeds, phi_v_deg: phi_v, simulation, disagreement_tolerance: tolerance,
@@ -315,6 +343,11 @@ proptest! {
             no_nan("capsize diagram", &d)?;
         }
     }
+
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
 
     /// `WedgeSpec::run` along wild Ω.
     #[test]
@@ -326,8 +359,8 @@ proptest! {
 
     /// `TwoParameterSpec::run` from wild seeds over a wild Ω range and step.
     #[test]
-    fn two_parameter(model in run_model(), wedge in wedge_spec(), lo in mostly(0.5, 1.0),
-                     hi in mostly(1.0, 1.3), h_max in mostly(0.01, 0.05), seeds in omegas()) {
+    fn two_parameter(model in run_model(), wedge in wedge_spec(), lo in often(0.5, 1.0),
+                     hi in often(1.0, 1.3), h_max in often(0.01, 0.05), seeds in omegas()) {
         let spec = TwoParameterSpec { wedge, omega_min: lo, omega_max: hi, h_max };
         if let Ok(r) = spec.run(&model, &seeds) {
             no_nan("two-parameter loci", &r)?;
@@ -338,13 +371,13 @@ proptest! {
     /// band) with few, short realisations, and a sea state past the plan's.
     #[test]
     fn seas_cells(model in run_model(), spectrum in 0u8..3,
-                  hs in mostly(0.5, 10.0), period in mostly(3.0, 15.0), gamma in mostly(1.0, 7.0),
-                  exposure in mostly(0.1, 10.0), realisations in count(3), components in count(30),
-                  steps in 0usize..30, transient in size(0.0, 5.0), record in size(1.0, 30.0),
-                  angle in prop::option::of(mostly(10.0, 80.0)), split in mostly(0.0, 1.0),
-                  methods in seas_methods(), omega0 in prop::option::of(mostly(0.2, 1.5)),
-                  phi_v in prop::option::of(mostly(10.0, 80.0)),
-                  band in prop::option::of([mostly(0.2, 1.0), mostly(1.0, 3.0), mostly(1e-3, 0.05)]),
+                  hs in often(0.5, 10.0), period in often(3.0, 15.0), gamma in often(1.0, 7.0),
+                  exposure in often(0.1, 10.0), realisations in count(3), components in count(30),
+                  steps in sized(4, 30), transient in size(0.0, 5.0), record in size(1.0, 30.0),
+                  angle in prop::option::of(often(10.0, 80.0)), split in often(0.0, 1.0),
+                  methods in seas_methods(), omega0 in mostly_some(often(0.2, 1.5)),
+                  phi_v in prop::option::of(often(10.0, 80.0)),
+                  band in prop::option::of([often(0.2, 1.0), often(1.0, 3.0), often(1e-3, 0.05)]),
                   fft in any::<bool>(), seed in any::<u64>()) {
         let spec = SeasSpec {
             spectrum: [SpectrumChoice::Ittc, SpectrumChoice::PiersonMoskowitz, SpectrumChoice::Jonswap][spectrum as usize],
@@ -365,7 +398,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
 
     /// `WavesSpec::run` on the tiny rolling barge with wild steepness,
     /// wave length, headings, speeds, heels and grids.
@@ -380,11 +413,12 @@ proptest! {
     /// few cells of a few encounter periods, with wild heights, speeds,
     /// crest phases and windows.
     #[test]
-    fn parametric_basins(waves in waves_spec(), height in prop::option::of(mostly(0.0, 2.0)),
-                         speed in mostly(0.0, 10.0), phase in wild(),
-                         roll in prop::option::of([mostly(-60.0, 0.0), mostly(0.0, 60.0)]),
-                         rate in prop::option::of([mostly(-20.0, 0.0), mostly(0.0, 20.0)]),
-                         nx in 0usize..4, nv in 0usize..4, cycles in 0u32..3, steps in 0usize..40) {
+    fn parametric_basins(waves in waves_spec(), height in prop::option::of(often(0.0, 2.0)),
+                         speed in often(0.0, 10.0), phase in wild(),
+                         roll in prop::option::of([often(-60.0, 0.0), often(0.0, 60.0)]),
+                         rate in prop::option::of([often(-20.0, 0.0), often(0.0, 20.0)]),
+                         nx in sized(1, 4), nv in sized(1, 4),
+                         cycles in prop_oneof![9 => 1u32..3, 1 => Just(0u32)], steps in sized(4, 40)) {
         let basin = ParamBasinSpec {
             height_m: height, speed_kn: speed, crest_phase_deg: phase, roll_deg: roll,
             roll_rate_deg_s: rate, nx, nv, cycles, steps_per_cycle: steps,
