@@ -68,6 +68,24 @@
 //!   default resolution (same 1e-6 volume bound, about eight times fewer
 //!   panels than the interpolant's default).
 //!
+//! On 2 idle cores (load average 0.1, main at 75cfc51, one cold run each
+//! by `SGISC_BENCH_CPU=1`), measured wall times:
+//!
+//! | step | wall | CPU |
+//! |---|---|---|
+//! | **levels: all five modes, both levels** | **16.5 s** | 27.7 s |
+//! | dead ship | 5.5 s | 6.8 s |
+//! | excessive acceleration | 1.9 s | 3.2 s |
+//! | pure loss of stability | 9.5 s | 17.4 s |
+//! | parametric roll | 1.6 s | 3.0 s |
+//! | surf-riding/broaching | 0.5 s | 0.5 s |
+//! | dead ship direct (optional) | 8.5 s | 16.3 s |
+//! | parametric roll direct (optional) | 0.7 s | 1.5 s |
+//!
+//! So the two levels take 16.5 s against the 30 s, and ≈ 26 s with
+//! both direct assessments; the loaded machine's CPU times above
+//! overstated the work by about 1.6×.
+//!
 //! What remains in pure loss Level 2 (≈ 30 s of CPU): 160 GZ tables of 17
 //! heels each (the 16 wave cases × 10 crest positions), their first heel a
 //! cold Newton balance (about a quarter), the fuel tank's liquid refloated

@@ -83,9 +83,14 @@
 //! balance's tolerance (GZ within 2e-11 m of before's) and bit for bit
 //! on one and two threads.
 //!
-//! What remains: the 1.8 s aimed at (so that an idle measurement is
-//! under 2 s) is not shown: the estimate is ≈ 1.85–2.0 s, and was not
-//! measured on idle cores. Beyond about 77° the trim turns ever faster
+//! Measured on 2 idle cores (load average 0.1, main at 75cfc51,
+//! `cargo bench --bench wave -- gz_surface`, 10 samples of 2 iterations):
+//! **16 × 91 in 2.26 s** [2.20, 2.32], 104 s of user time over the 54 s
+//! run (1.92 cores busy). The 2 s is not met, by 13%: the idle
+//! CPU per surface is higher than the loaded machine's estimate above
+//! suggested (≈ 1.3 ms, not 1.1–1.2 ms).
+//!
+//! What remains: beyond about 77° the trim turns ever faster
 //! toward 90° (τ from 0.15 rad at 77° to 1.24 at 90° here), its high
 //! derivatives grow, and even the Hermite predictor errs by more than one
 //! quadratic step can take to the balance's tolerances (1e-13 of the
