@@ -4,7 +4,7 @@
 //! each cell is the value the command's JSON holds, bit for bit (an empty
 //! cell where the JSON has `null`).
 
-use crate::common::{run, stderr, stdout};
+use crate::common::{ok, run, scratch, stderr};
 use capsize::CapsizeDiagram;
 use capsize::diagram::DimensionalDiagram;
 use capsize::hydro::free_trim::AzimuthScan;
@@ -22,22 +22,9 @@ use capsize::seas::CellAnswer;
 use capsize::spec::stability::KnTableRow;
 use serde::Serialize;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 const BOX: &str = "box:L=40,B=10,D=8";
-
-fn scratch(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cli_csv_columns_{tag}_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = run(args);
-    assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
-    stdout(&o)
-}
 
 fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
@@ -275,7 +262,7 @@ fn hydrostatics_gz_kn_and_scan_tables_are_their_records() {
 
 #[test]
 fn roll_simulate_poincare_and_sweep_tables_are_their_records() {
-    let dir = scratch("roll");
+    let dir = scratch("csv_columns", "roll");
     let (csv, js) = (dir.join("sim.csv"), dir.join("sim.json"));
     let (c, j) = (csv.to_str().unwrap(), js.to_str().unwrap());
     ok(&[
@@ -389,7 +376,7 @@ fn roll_simulate_poincare_and_sweep_tables_are_their_records() {
 
 #[test]
 fn basin_and_integrity_tables_are_their_records() {
-    let dir = scratch("basin");
+    let dir = scratch("csv_columns", "basin");
     let (grid, js) = (dir.join("grid.csv"), dir.join("basin.json"));
     ok(&[
         "basin",
@@ -457,7 +444,7 @@ fn basin_and_integrity_tables_are_their_records() {
 
 #[test]
 fn melnikov_hb_and_loci_tables_are_their_records() {
-    let dir = scratch("loci");
+    let dir = scratch("csv_columns", "loci");
     let mel = dir.join("mel");
     ok(&["melnikov", "--points", "11", "--out", mel.to_str().unwrap()]);
     let v = json(&read(&mel.with_extension("json")));
@@ -559,7 +546,7 @@ cycles = 4
 
 #[test]
 fn a_ships_diagram_waves_and_parametric_basin_tables_are_their_records() {
-    let dir = scratch("ship");
+    let dir = scratch("csv_columns", "ship");
     let ship = dir.join("barge.toml");
     std::fs::write(&ship, BARGE).unwrap();
     let out = dir.join("diagram");
@@ -740,7 +727,7 @@ fn a_ships_diagram_waves_and_parametric_basin_tables_are_their_records() {
 
 #[test]
 fn the_seas_table_is_its_record_after_the_comment_lines() {
-    let dir = scratch("seas");
+    let dir = scratch("csv_columns", "seas");
     let out = dir.join("seas");
     let ship = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/wigley.toml");
     ok(&[

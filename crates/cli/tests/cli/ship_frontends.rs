@@ -3,21 +3,8 @@
 //! `fit SHIP.toml` against `fit --model hull`, and `design --ship` with the
 //! bounds widened to hold the ship.
 
-use crate::common::{run, stderr, stdout};
-use std::path::{Path, PathBuf};
-
-fn scratch(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("cli_ship_frontends_{tag}_{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn ok(args: &[&str]) -> String {
-    let o = run(args);
-    assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
-    stdout(&o)
-}
+use crate::common::{ok, run, scratch, stderr};
+use std::path::Path;
 
 fn json_of(text: &str) -> serde_json::Value {
     serde_json::from_str(text).expect("JSON")
@@ -75,7 +62,7 @@ damping = { kind = "zeta", zeta = 0.05 }
 
 #[test]
 fn diagram_takes_a_condition_and_prints_json_csv_or_a_table() {
-    let dir = scratch("diagram");
+    let dir = scratch("ship_frontends", "diagram");
     let ship = dir.join("ship.toml");
     std::fs::write(&ship, CONDITIONS).unwrap();
     let (s, out) = (ship.to_str().unwrap(), dir.join("d"));
@@ -129,7 +116,7 @@ fn diagram_takes_a_condition_and_prints_json_csv_or_a_table() {
 
 #[test]
 fn fit_of_a_ship_file_is_fit_of_the_hull_model_bit_for_bit() {
-    let dir = scratch("fit");
+    let dir = scratch("ship_frontends", "fit");
     let ship = dir.join("ship.toml");
     std::fs::write(&ship, LOADING).unwrap();
     let s = ship.to_str().unwrap();
@@ -190,7 +177,7 @@ fn fit_of_a_ship_file_is_fit_of_the_hull_model_bit_for_bit() {
 
 #[test]
 fn design_places_the_ship_inside_widened_bounds() {
-    let dir = scratch("design");
+    let dir = scratch("ship_frontends", "design");
     let ship = dir.join("ship.toml");
     std::fs::write(&ship, LOADING).unwrap();
     let s = ship.to_str().unwrap();
@@ -259,7 +246,7 @@ fn design_places_the_ship_inside_widened_bounds() {
 
 #[test]
 fn booklet_prints_its_json_or_its_criteria_as_csv() {
-    let dir = scratch("booklet");
+    let dir = scratch("ship_frontends", "booklet");
     let example = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../examples/wigley_booklet.toml"
@@ -289,7 +276,7 @@ fn booklet_prints_its_json_or_its_criteria_as_csv() {
 
 #[test]
 fn conditions_export_as_csv_and_json_and_import_back() {
-    let dir = scratch("conditions");
+    let dir = scratch("ship_frontends", "conditions");
     let example = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../examples/wigley_booklet.toml"

@@ -2,7 +2,7 @@
 //! output as text, and a wall-sided GZ table.
 #![allow(dead_code)]
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The `capsize` binary under test.
@@ -42,4 +42,21 @@ pub fn wall_sided_gz_table(path: &Path, gm: f64, bm: f64, last_deg: u32) {
     }
     s.push_str("40,0.1\n45,0\n50,-0.1\n");
     std::fs::write(path, s).unwrap();
+}
+
+/// An empty scratch folder `cli_AREA_TAG_PID` in the temporary folder,
+/// for one test (AREA names the test file, TAG the test).
+pub fn scratch(area: &str, tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("cli_{area}_{tag}_{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs `capsize ARGS`, asserts it exits 0, and returns its standard
+/// output.
+pub fn ok(args: &[&str]) -> String {
+    let o = run(args);
+    assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
+    stdout(&o)
 }
