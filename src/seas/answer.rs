@@ -101,13 +101,51 @@ pub struct SplitTimeAnswer {
     pub p_lower: f64,
     /// Upper end.
     pub p_upper: f64,
-    /// The GPD threshold u, shape ξ and scale σ (of d = v_u − v_c), if a
-    /// fit was made.
+    /// The GPD threshold u, shape ξ and scale σ of the distance d, if a
+    /// fit was made (ξ = 0 for the exponential tail).
     pub fit: Option<(f64, f64, f64)>,
+    /// How d is measured (energy or roll rate).
+    pub metric: Metric,
+    /// The tail model fitted (exponential or GPD).
+    pub tail_model: TailModel,
+    /// The likelihood-ratio p-value of an exponential tail (ξ = 0) against
+    /// a free shape: small when the data reject ξ = 0.
+    pub exponential_p_value: Option<f64>,
     /// The distances d above the threshold (sorted, for the tail plot).
     pub tail: Vec<f64>,
     /// The number of distances in all.
     pub distances: usize,
+}
+
+impl SplitTimeAnswer {
+    /// The tail fit in words: the metric, the model, its parameters and
+    /// whether the data reject an exponential tail.
+    pub fn tail_in_words(&self) -> String {
+        let metric = match self.metric {
+            Metric::Energy => "the energy distance d = (v·|v| − v_c²)/2",
+            Metric::RollRate => "the roll-rate distance d = v − v_c",
+        };
+        let Some((u, xi, sigma)) = self.fit else {
+            return format!("{metric}: capsize is not rare here, so P is the fraction with d > 0");
+        };
+        let model = match self.tail_model {
+            TailModel::Exponential => format!("an exponential tail (ξ = 0), σ = {sigma:.4e}"),
+            TailModel::Gpd => format!("a GPD tail, ξ = {xi:.4}, σ = {sigma:.4e}"),
+        };
+        let test = match self.exponential_p_value {
+            Some(p) if p < 0.05 => format!(
+                "; the data reject ξ = 0 (likelihood-ratio p = {p:.2e}){}",
+                if self.tail_model == TailModel::Exponential {
+                    ", so the exponential extrapolation may be biased: compare the GPD tail"
+                } else {
+                    ""
+                }
+            ),
+            Some(p) => format!("; ξ = 0 is not rejected (likelihood-ratio p = {p:.2})"),
+            None => String::new(),
+        };
+        format!("{metric} above u = {u:.4e}: {model}{test}")
+    }
 }
 
 /// The flux answer.

@@ -26,7 +26,7 @@ use capsize_roll::Model;
 use capsize_roll::seas::flux::{self, RandomMelnikov};
 use capsize_roll::seas::monte_carlo::{self, MonteCarloResult, RealisationRecord};
 use capsize_roll::seas::split_time::Excitation;
-use capsize_roll::seas::split_time::{self, SplitTimeOptions};
+use capsize_roll::seas::split_time::{self, Metric, SplitTimeOptions, TailModel};
 use capsize_roll::seas::stats::{linear_gain_squared, rice_rate};
 use capsize_roll::seas::synthesis::RecordPlan;
 use capsize_roll::seas::{
@@ -130,6 +130,10 @@ pub struct CellSettings {
     /// How the realisations' excitation is evaluated (phasors or FFT
     /// records).
     pub synthesis: Synthesis,
+    /// The split-time distance.
+    pub split_metric: Metric,
+    /// The split-time tail model.
+    pub split_tail: TailModel,
     /// How the component amplitudes are drawn (deterministic, or Rayleigh
     /// for an exactly Gaussian excitation).
     pub amplitudes: Amplitudes,
@@ -423,6 +427,8 @@ fn split(
     o.step = TAU / s.steps_per_period as f64;
     o.transient = s.transient_periods * TAU;
     o.bounds = s.bounds;
+    o.metric = s.split_metric;
+    o.tail = s.split_tail;
     o.validate()?;
     let reals = (0..s.realisations as u64)
         .map(|i| Realisation::draw(forcing, ro, i))
@@ -496,6 +502,9 @@ fn split(
         p_lower: p(lo),
         p_upper: p(hi),
         fit: st.fit.as_ref().map(|f| (f.threshold, f.xi, f.sigma)),
+        metric: o.metric,
+        tail_model: o.tail,
+        exponential_p_value: st.exponential_p_value,
         tail,
         distances: st.distances.len(),
     })

@@ -9,6 +9,7 @@ use crate::output::{csv_rows, parse_range, write_atomic};
 use crate::plot::{ContourMap, LineChart, Series};
 use capsize::ShipFile;
 use capsize::roll::seas::Synthesis;
+use capsize::roll::seas::split_time::{Metric, TailModel};
 use capsize::seas::{CellAnswer, SeasMethod};
 use capsize::spec::seas::{SeasAnswer, SeasSpec, SeasTarget, SpectrumChoice};
 use clap::{Args, ValueEnum};
@@ -34,6 +35,24 @@ pub enum SynthesisArg {
     Phasors,
     /// One inverse FFT record per realisation.
     Fft,
+}
+
+/// The split-time distance on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum MetricArg {
+    /// The kinetic-energy surplus (v·|v| − v_c²)/2 (the default).
+    Energy,
+    /// The roll-rate surplus v − v_c (as published).
+    RollRate,
+}
+
+/// The split-time tail model on the command line.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum TailArg {
+    /// ξ = 0, with the exact interval (the default).
+    Exponential,
+    /// ξ fitted, with the profile-likelihood interval.
+    Gpd,
 }
 
 /// A method on the command line.
@@ -142,6 +161,12 @@ pub struct SeasArgs {
     /// (one FFT record per realisation, frequencies on the record's grid).
     #[arg(long, value_enum)]
     synthesis: Option<SynthesisArg>,
+    /// The split-time distance: energy (the default) or roll-rate.
+    #[arg(long, value_enum)]
+    split_metric: Option<MetricArg>,
+    /// The split-time tail model: exponential (the default) or gpd.
+    #[arg(long, value_enum)]
+    split_tail: Option<TailArg>,
     #[command(flatten)]
     model: ModelArgs,
 }
@@ -204,6 +229,18 @@ impl SeasArgs {
             s.synthesis = match k {
                 SynthesisArg::Phasors => Synthesis::Phasors,
                 SynthesisArg::Fft => Synthesis::Fft,
+            };
+        }
+        if let Some(m) = self.split_metric {
+            s.split_metric = match m {
+                MetricArg::Energy => Metric::Energy,
+                MetricArg::RollRate => Metric::RollRate,
+            };
+        }
+        if let Some(t) = self.split_tail {
+            s.split_tail = match t {
+                TailArg::Exponential => TailModel::Exponential,
+                TailArg::Gpd => TailModel::Gpd,
             };
         }
         match self.band.as_slice() {
@@ -455,7 +492,7 @@ pub fn report(a: &SeasAnswer) -> String {
         }
         if let Some(st) = &c.split_time {
             s.push_str(&format!(
-                "- split-time at {:.2}: {} upcrossings ({:.3e}/h), P(capsize | upcrossing) = {:.3e}; λ = {:.3e}/h, 95% [{:.3e}, {:.3e}]/h{}; P = {:.3e} [{:.3e}, {:.3e}].\n",
+                "- split-time at {:.2}: {} upcrossings ({:.3e}/h), P(capsize | upcrossing) = {:.3e}; λ = {:.3e}/h, 95% [{:.3e}, {:.3e}]/h{}; P = {:.3e} [{:.3e}, {:.3e}]. Tail: {}.\n",
                 st.angle_deg,
                 st.upcrossings,
                 st.upcrossing_rate_per_h,
@@ -466,7 +503,8 @@ pub fn report(a: &SeasAnswer) -> String {
                 if st.both_sides { " (both sides)" } else { "" },
                 st.probability,
                 st.p_lower,
-                st.p_upper
+                st.p_upper,
+                st.tail_in_words()
             ));
         }
         if let Some(e) = &c.split_time_error {
@@ -615,7 +653,11 @@ fn tail_chart(s: &capsize::seas::SplitTimeAnswer) -> LineChart {
         .enumerate()
         .map(|(i, &d)| (d, ((n - i as f64) / n).log10()))
         .collect();
-    let mut series = vec![Series::points("observed d = v_u − v_c", emp, 0)];
+    let (observed, unit) = match s.metric {
+        Metric::Energy => ("observed d = (v·|v| − v_c²)/2", "scaled kinetic energy"),
+        Metric::RollRate => ("observed d = v − v_c", "scaled roll rate"),
+    };
+    let mut series = vec![Series::points(observed, emp, 0)];
     if let Some((u, xi, sigma)) = s.fit {
         let d1 = s.tail.last().copied().unwrap_or(u).max(0.0);
         let pts = (0..=100)
@@ -633,7 +675,10 @@ fn tail_chart(s: &capsize::seas::SplitTimeAnswer) -> LineChart {
             })
             .collect();
         series.push(Series::line(
-            format!("GPD ξ = {xi:.3}, σ = {sigma:.3e}"),
+            match s.tail_model {
+                TailModel::Exponential => format!("exponential (ξ = 0), σ = {sigma:.3e}"),
+                TailModel::Gpd => format!("GPD ξ = {xi:.3}, σ = {sigma:.3e}"),
+            },
             pts,
             1,
         ));
@@ -643,7 +688,7 @@ fn tail_chart(s: &capsize::seas::SplitTimeAnswer) -> LineChart {
             "Split-time tail at {:.2}: P(capsize | upcrossing) = {:.3e}",
             s.angle_deg, s.p_capsize
         ),
-        x_label: "distance d (scaled roll rate)".into(),
+        x_label: format!("distance d ({unit})"),
         y_label: "log10 P(D > d | D > u)".into(),
         series,
         ..Default::default()

@@ -9,7 +9,7 @@
 //! `components`, `steps_per_period`, `transient_periods`, `record_periods`,
 //! `angle_deg`, `split_fraction`, `methods`, `wave_slope_coefficient`,
 //! `omega0_rad_s`, `phi_v_deg`, `forcing_band`, `wind`, `gusts`,
-//! `gust_kappa`, `synthesis`), spelled as in the ship
+//! `gust_kappa`, `synthesis`, `split_metric`, `split_tail`), spelled as in the ship
 //! file's `[seas]` table: each given one replaces the base's (the ship
 //! file's `[seas]`, else `SeasSpec::default()`); a number stands for a list
 //! of one, a numpy array for its list. An unknown keyword is an

@@ -11,6 +11,7 @@ use crate::ship::Ship;
 use capsize_hydro::Axis;
 use capsize_hydro::wind::Wind;
 use capsize_roll::Model;
+use capsize_roll::seas::split_time::{Metric, TailModel};
 use capsize_roll::seas::wind::{Davenport, GustForcing};
 use capsize_roll::seas::{ForcingSpectrum, SeaSpectrum, SlopeCoefficient, Synthesis};
 use capsize_roll::sweep_store::SweepStore;
@@ -109,6 +110,15 @@ pub struct SeasSpec {
     /// rounded to the record's grid, several times faster; see
     /// [`capsize_roll::seas::synthesis`]).
     pub synthesis: Synthesis,
+    /// The split-time distance: `"energy"` (the kinetic-energy surplus
+    /// (v·|v| − v_c²)/2 at the intermediate angle, the default) or
+    /// `"roll_rate"` (v − v_c, as published); see
+    /// [`capsize_roll::seas::split_time::Metric`].
+    pub split_metric: Metric,
+    /// The split-time tail model: `"exponential"` (ξ = 0 with its exact
+    /// interval, the default) or `"gpd"` (ξ fitted, the profile-likelihood
+    /// interval); see [`capsize_roll::seas::split_time::TailModel`].
+    pub split_tail: TailModel,
 }
 
 impl Default for SeasSpec {
@@ -142,6 +152,8 @@ impl Default for SeasSpec {
             gusts: false,
             gust_kappa: DEFAULT_GUST_KAPPA,
             synthesis: Synthesis::Phasors,
+            split_metric: Metric::Energy,
+            split_tail: TailModel::Exponential,
         }
     }
 }
@@ -529,6 +541,8 @@ impl SeasSpec {
             methods: self.methods.clone(),
             sample: true,
             synthesis: self.synthesis,
+            split_metric: self.split_metric,
+            split_tail: self.split_tail,
             amplitudes: capsize_roll::seas::Amplitudes::Deterministic,
         };
         let r_coef = SlopeCoefficient::constant(r)?;

@@ -247,7 +247,7 @@ class Ship:
         NaN in a curve's gz_m marks a heel that does not balance. Tanks'
         liquids are frozen as in calm water. The integer options take ints,
         numpy integers or whole floats (5.0)."""
-    def seas(self, *, axis: Optional[str] = None, store: Optional[str | os.PathLike[str]] = None, spectrum: Optional[str] = None, hs_m: Optional[float | Sequence[float]] = None, tz_s: Optional[float | Sequence[float]] = None, tp_s: Optional[float | Sequence[float]] = None, gamma: Optional[float] = None, scatter: Optional[str] = None, exposure_h: Optional[float] = None, seed: Optional[int] = None, realisations: Optional[int] = None, components: Optional[int] = None, steps_per_period: Optional[int] = None, transient_periods: Optional[float] = None, record_periods: Optional[float] = None, angle_deg: Optional[float] = None, split_fraction: Optional[float] = None, methods: Optional[Sequence[str]] = None, wave_slope_coefficient: Optional[float] = None, wind: Optional[str | float] = None, gusts: Optional[bool] = None, gust_kappa: Optional[float] = None, synthesis: Optional[str] = None) -> dict[str, Any]:
+    def seas(self, *, axis: Optional[str] = None, store: Optional[str | os.PathLike[str]] = None, spectrum: Optional[str] = None, hs_m: Optional[float | Sequence[float]] = None, tz_s: Optional[float | Sequence[float]] = None, tp_s: Optional[float | Sequence[float]] = None, gamma: Optional[float] = None, scatter: Optional[str] = None, exposure_h: Optional[float] = None, seed: Optional[int] = None, realisations: Optional[int] = None, components: Optional[int] = None, steps_per_period: Optional[int] = None, transient_periods: Optional[float] = None, record_periods: Optional[float] = None, angle_deg: Optional[float] = None, split_fraction: Optional[float] = None, methods: Optional[Sequence[str]] = None, wave_slope_coefficient: Optional[float] = None, wind: Optional[str | float] = None, gusts: Optional[bool] = None, gust_kappa: Optional[float] = None, synthesis: Optional[str] = None, split_metric: Optional[str] = None, split_tail: Optional[str] = None) -> dict[str, Any]:
         """Capsize in irregular beam seas, as `capsize seas` writes seas.json:
         brute-force Monte Carlo, split-time and the random-Melnikov flux, side by
         side, for one sea state, a grid (hs_m x tz_s, or tp_s with
@@ -274,6 +274,15 @@ class Ship:
         default) or "fft" (one inverse FFT record per realisation on the
         half-step grid, the frequencies rounded to the record's grid;
         several times faster, for brute force and split-time alike).
+
+        Split-time: `split_metric` = "energy" (the distance is the kinetic-
+        energy surplus (v|v| - v_c^2)/2 at the intermediate angle, the
+        default) or "roll_rate" (v - v_c, as published); `split_tail` =
+        "exponential" (xi = 0, the exact interval of its scale, the default)
+        or "gpd" (xi fitted, the profile-likelihood interval). Each sea
+        state's cells[i]["split_time"] gives the fit (u, xi, sigma), metric,
+        tail_model and exponential_p_value (the likelihood-ratio test of
+        xi = 0).
 
         numpy arrays: over the sea states, hs_m, tz_s, tp_s, p_cell and the
         headline estimate's rate_per_h (NaN: an upper bound only),

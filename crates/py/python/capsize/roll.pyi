@@ -370,6 +370,8 @@ def seas(
     gusts: _Optional[bool] = None,
     gust_kappa: _Optional[float] = None,
     synthesis: _Optional[str] = None,
+    split_metric: _Optional[str] = None,
+    split_tail: _Optional[str] = None,
 ) -> _Dict[str, _Any]:
     """Capsize in irregular beam seas of the scaled model, as `capsize seas --model ...`
     writes seas.json (see capsize.Ship.seas for the keywords, SeasSpec's fields, and the

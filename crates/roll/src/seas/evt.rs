@@ -37,6 +37,7 @@
 //! tail (where ln p, not p, is near-linear in (ξ, σ)); its lower end is 0
 //! when even p = 1e-300 is not rejected, its upper end 1 when p → 1 is not.
 
+use super::stats::{CONFIDENCE, gamma_quantile};
 use crate::error::{Result, RollError, finite};
 use crate::numerics::{bisect, minimise_scanned};
 use serde::Serialize;
@@ -371,6 +372,96 @@ impl GpdFit {
             None => Ok((lo.min(p_hat), hi.max(p_hat))),
         }
     }
+}
+
+impl GpdFit {
+    /// The exponential tail (ξ = 0) fitted to the exceedances of `data`
+    /// over `threshold`: σ̂ = ȳ, the mean excess (the MLE), Var σ̂ = σ²/n;
+    /// the σ interval is the exact one of [`Self::exponential_tail_interval`].
+    pub fn fit_exponential(data: &[f64], threshold: f64) -> Result<Self> {
+        finite("threshold", threshold)?;
+        if let Some(v) = data.iter().find(|v| v.is_nan()) {
+            return Err(RollError::InvalidParameter {
+                name: "data",
+                reason: format!("a value is {v}"),
+            });
+        }
+        let y: Vec<f64> = data
+            .iter()
+            .filter(|&&v| v > threshold)
+            .map(|&v| v - threshold)
+            .collect();
+        check_excesses(&y)?;
+        let n = y.len() as f64;
+        let sigma = y.iter().sum::<f64>() / n;
+        let mut f = Self {
+            threshold,
+            exceedances: y.len(),
+            xi: 0.0,
+            sigma,
+            log_likelihood: log_likelihood(0.0, sigma, &y),
+            covariance: [[0.0, 0.0], [0.0, sigma * sigma / n]],
+            xi_interval: (0.0, 0.0),
+            sigma_interval: (sigma, sigma),
+        };
+        f.sigma_interval = f.exponential_sigma_interval(CONFIDENCE)?;
+        Ok(f)
+    }
+
+    /// The exact interval of σ at confidence `level` under the exponential
+    /// model: S = Σy_i = n·σ̂ is Gamma(n, σ) (shape n, scale σ), so
+    /// S/σ ~ Gamma(n, 1) and σ ∈ [S/G⁻¹((1 + c)/2; n), S/G⁻¹((1 − c)/2; n)]
+    /// with coverage exactly c.
+    fn exponential_sigma_interval(&self, level: f64) -> Result<(f64, f64)> {
+        if !(level > 0.0 && level < 1.0) {
+            return Err(RollError::InvalidParameter {
+                name: "confidence level",
+                reason: format!("must be in (0, 1), got {level}"),
+            });
+        }
+        let n = self.exceedances as f64;
+        let s = n * self.sigma;
+        Ok((
+            s / gamma_quantile(n, 0.5 * (1.0 + level))?,
+            s / gamma_quantile(n, 0.5 * (1.0 - level))?,
+        ))
+    }
+
+    /// The exact interval at confidence `level` of P(X > x | X > u) =
+    /// e^(−(x − u)/σ) under the exponential model (an exponential fit,
+    /// [`Self::fit_exponential`]): P is increasing in σ, so the σ interval
+    /// maps onto it end to end. At x ≤ u it is (1, 1).
+    pub fn exponential_tail_interval(&self, x: f64, level: f64) -> Result<(f64, f64)> {
+        finite("x", x)?;
+        if self.xi != 0.0 {
+            return Err(RollError::InvalidParameter {
+                name: "tail model",
+                reason: format!("an exponential interval of a fit with xi = {}", self.xi),
+            });
+        }
+        let z = x - self.threshold;
+        if z <= 0.0 {
+            return Ok((1.0, 1.0));
+        }
+        let (lo, hi) = self.exponential_sigma_interval(level)?;
+        Ok(((-z / lo).exp(), (-z / hi).exp()))
+    }
+}
+
+/// The likelihood-ratio test of an exponential tail (ξ = 0) against a
+/// free GPD shape for the exceedances of `data` over `threshold`: the
+/// p-value P(χ²₁ > 2(ℓ̂_GPD − ℓ̂_exp)) (Wilks; ξ = 0 is inside the shape's
+/// range). A small value says the exponential tail does not fit.
+pub fn exponential_shape_p_value(data: &[f64], threshold: f64) -> Result<f64> {
+    use statrs::distribution::{ChiSquared, ContinuousCDF};
+    let free = GpdFit::fit(data, threshold)?;
+    let exp = GpdFit::fit_exponential(data, threshold)?;
+    let stat = (2.0 * (free.log_likelihood - exp.log_likelihood)).max(0.0);
+    let chi = ChiSquared::new(1.0).map_err(|e| RollError::InvalidParameter {
+        name: "chi-squared",
+        reason: e.to_string(),
+    })?;
+    Ok(chi.sf(stat))
 }
 
 #[cfg(test)]

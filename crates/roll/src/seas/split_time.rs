@@ -56,18 +56,32 @@
 //!   Garwood's exact 95% interval, and P = k/N_up with the Clopper–Pearson
 //!   interval.
 //!
+//! **The metric and the tail model** ([`Metric`], [`TailModel`]). The
+//! published method measures d in roll rate and fits a free GPD. The rate
+//! at the upcrossings of a level by a near-Gaussian roll is near-Rayleigh,
+//! whose tail is lighter than exponential: fitted shapes come out ξ < 0,
+//! and when the fitted endpoint u − σ/ξ falls short of d = 0 the estimate
+//! is 0, while a free ξ makes the interval of a far extrapolation very
+//! wide. [`Metric::Energy`] measures d as the kinetic-energy surplus
+//! (v·|v| − v_c²)/2 instead (the same event d > 0), whose tail is
+//! exponential for a Rayleigh v; [`TailModel::Exponential`] then fits ξ = 0
+//! with the exact Gamma interval of its scale, and the likelihood-ratio
+//! p-value of ξ = 0 against a free shape says whether the data reject it.
+//!
 //! Only capsize to the side of x_s is estimated (x_s > 0 and the upper
 //! bound; for a symmetric model the rate to either side is twice it);
 //! capsizes to the other side still end a realisation's exposure.
 
 use super::evt::GpdFit;
-use super::stats::{CONFIDENCE, gamma_quantile};
 use crate::error::{Result, RollError, finite, positive};
 use crate::events::hilltops;
 use crate::model::Model;
 use crate::numerics::{bisect, bisect_root};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+
+mod tail;
+pub use tail::{TailMethod, TailModel, TailRate, tail_rate};
 
 /// An excitation f(τ) of the scaled roll equation, one realisation.
 pub trait Excitation: Sync {
@@ -105,6 +119,40 @@ pub struct SplitTimeOptions {
     pub tail_fraction: f64,
     /// Where the perturbed trajectories of the rare problem start.
     pub start: RareStart,
+    /// How the distance d between the record's roll rate and the critical
+    /// one is measured.
+    pub metric: Metric,
+    /// The model of the tail of d above the threshold.
+    pub tail: TailModel,
+}
+
+/// The distance d of an upcrossing from capsize, from the record's roll
+/// rate v where the rare problem starts and the critical rate v_c ≥ 0:
+/// capsize iff d > 0 for either, both increasing in v and decreasing in
+/// v_c.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Metric {
+    /// d = v − v_c, the roll-rate surplus (the method as published).
+    RollRate,
+    /// d = (v·|v| − v_c²)/2, the kinetic-energy surplus per unit inertia
+    /// at x_s. For a Gaussian roll process the rate at the upcrossings of
+    /// a level is Rayleigh distributed, p(v) ∝ v·e^(−v²/2σ_v²), so v²/2 is
+    /// exponential above every level: the tail of d is then a GPD of
+    /// shape ξ = 0, where the rate metric's tail has ξ < 0 (lighter than
+    /// exponential) and a fitted endpoint that can fall short of d = 0.
+    Energy,
+}
+
+impl Metric {
+    /// d from v and v_c.
+    #[inline]
+    pub fn distance(self, v: f64, v_c: f64) -> f64 {
+        match self {
+            Self::RollRate => v - v_c,
+            Self::Energy => 0.5 * (v * v.abs() - v_c * v_c.abs()),
+        }
+    }
 }
 
 /// Where the rare problem's perturbed trajectories start.
@@ -126,7 +174,9 @@ impl SplitTimeOptions {
     /// 2π/40, a transient of 50 and a horizon of 4π (two natural
     /// periods), v_max twice the unforced speed that reaches the upper
     /// bound from x_s (plus 0.5), 30 halvings, the top 10% of d, starting
-    /// at the crossing.
+    /// at the crossing, the energy metric and an exponential tail (the
+    /// module doc says why; [`Metric::RollRate`] with [`TailModel::Gpd`] is
+    /// the method as published).
     pub fn new(model: &Model, x_s: f64, duration: f64) -> Result<Self> {
         let (lo, hi) = hilltops(model);
         let bounds = (lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY));
@@ -144,6 +194,8 @@ impl SplitTimeOptions {
             bisection_steps: 30,
             tail_fraction: 0.1,
             start: RareStart::Crossing,
+            metric: Metric::Energy,
+            tail: TailModel::Exponential,
         };
         o.validate()?;
         Ok(o)
@@ -242,16 +294,6 @@ pub struct NonRare {
     pub transient_capsizes: usize,
 }
 
-/// How P(capsize | upcrossing) was estimated.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TailMethod {
-    /// ζ_u·P_GPD(d > 0 | d > u), u < 0.
-    Gpd,
-    /// The fraction of d > 0 (u ≥ 0: not rare at this x_s).
-    Empirical,
-}
-
 /// A split-time estimate.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SplitTime {
@@ -271,8 +313,13 @@ pub struct SplitTime {
     pub distances: Vec<f64>,
     /// The capsizes seen in the non-rare runs (brute force, same records).
     pub observed_capsizes: usize,
-    /// The GPD fit of the tail of d (None when [`TailMethod::Empirical`]).
+    /// The fit of the tail of d used, of the options' [`TailModel`] (None
+    /// when [`TailMethod::Empirical`]).
     pub fit: Option<GpdFit>,
+    /// The likelihood-ratio p-value of an exponential tail (ξ = 0) against
+    /// a free shape ([`super::evt::exponential_shape_p_value`]; None when
+    /// empirical).
+    pub exponential_p_value: Option<f64>,
     /// Which estimate of P was used.
     pub method: TailMethod,
     /// P(capsize | upcrossing).
@@ -510,10 +557,11 @@ pub fn critical_rate<E: Excitation + ?Sized>(
     Ok(0.5 * (a + b))
 }
 
-/// The distance d = v − v_c, v the record's roll rate where the rare
-/// problem starts (v_u at the crossing, v_m at the step end).
+/// The distance d ([`Metric::distance`] of `options.metric`) from v, the
+/// record's roll rate where the rare problem starts (v_u at the crossing,
+/// v_m at the step end), and v_c.
 pub fn distance(up: &Upcrossing, options: &SplitTimeOptions, v_c: f64) -> f64 {
-    up.start(options).1 - v_c
+    options.metric.distance(up.start(options).1, v_c)
 }
 
 /// The halvings of the first, coarse pass of the rare problem.
@@ -574,7 +622,7 @@ pub fn estimate<E: Excitation>(
         .upcrossings
         .iter()
         .zip(&brackets)
-        .map(|(u, br)| u.start(o).1 - br.1)
+        .map(|(u, br)| distance(u, o, br.1))
         .collect();
     lower.sort_by(|a, b| b.total_cmp(a));
     // At least n_u + 1 distances are ≥ this, so no d below it ranks higher.
@@ -584,7 +632,7 @@ pub fn estimate<E: Excitation>(
         .par_iter()
         .zip(brackets.par_iter())
         .map(|(u, &br)| {
-            if u.start(o).1 - br.0 >= cut {
+            if distance(u, o, br.0) >= cut {
                 let exc = excitation(u.realisation);
                 let (start, _) = u.start(o);
                 refine_bracket(model, &exc, o, start, br, o.bisection_steps - coarse)
@@ -601,7 +649,7 @@ pub fn estimate<E: Excitation>(
         .map(|(u, br)| distance(u, o, 0.5 * (br.0 + br.1)))
         .collect();
     let nu = n_up as f64 / nr.exposure;
-    let t = tail_rate(&distances, nr.exposure, o.tail_fraction)?;
+    let t = tail_rate(&distances, nr.exposure, o.tail_fraction, o.tail)?;
     Ok(SplitTime {
         options: *options,
         realisations,
@@ -611,117 +659,13 @@ pub fn estimate<E: Excitation>(
         distances,
         observed_capsizes: nr.capsizes.len(),
         fit: t.fit,
+        exponential_p_value: t.exponential_p_value,
         method: t.method,
         p_capsize: t.p_capsize,
         p_interval: t.p_interval,
         rate: t.rate,
         rate_interval: t.rate_interval,
     })
-}
-
-/// The extrapolation of the split-time method from the distances d of
-/// every upcrossing over an exposure T: the rate of capsize with its
-/// interval (see the module doc for the construction).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct TailRate {
-    /// The GPD fit (None when empirical).
-    pub fit: Option<GpdFit>,
-    /// Which estimate of P was used.
-    pub method: TailMethod,
-    /// P(capsize | upcrossing) = ζ_u·P_T (or k/N_up).
-    pub p_capsize: f64,
-    /// Its interval: ζ_u times the tail's profile interval at √0.95
-    /// (conditional on ζ_u; Clopper–Pearson 95% when empirical).
-    pub p_interval: (f64, f64),
-    /// λ = ν·P per unit τ.
-    pub rate: f64,
-    /// Its 95% interval (≥ 95% coverage).
-    pub rate_interval: (f64, f64),
-}
-
-/// The rate of d > 0 from the distances of all N_up upcrossings seen in
-/// the exposure `exposure`, the top `tail_fraction` of them fitted by a
-/// GPD (see the module doc).
-pub fn tail_rate(distances: &[f64], exposure: f64, tail_fraction: f64) -> Result<TailRate> {
-    positive("exposure", exposure)?;
-    let n_up = distances.len();
-    if n_up < 2 * super::evt::MIN_EXCEEDANCES {
-        return Err(RollError::InvalidParameter {
-            name: "upcrossings",
-            reason: format!(
-                "{n_up} distances: need at least {}",
-                2 * super::evt::MIN_EXCEEDANCES
-            ),
-        });
-    }
-    if let Some(d) = distances.iter().find(|d| !d.is_finite()) {
-        return Err(RollError::InvalidParameter {
-            name: "distances",
-            reason: format!("a distance is {d}"),
-        });
-    }
-    let n_u = ((tail_fraction * n_up as f64).round() as usize).clamp(1, n_up - 1);
-    let mut sorted = distances.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    // u between the (n_u + 1)-th and n_u-th largest: n_u exceedances.
-    let u = 0.5 * (sorted[n_up - n_u - 1] + sorted[n_up - n_u]);
-    let nu = n_up as f64 / exposure;
-    // Garwood's interval of a Poisson count k over the exposure, level c.
-    let garwood = |k: usize, c: f64| -> Result<(f64, f64)> {
-        let lo = if k == 0 {
-            0.0
-        } else {
-            gamma_quantile(k as f64, 0.5 * (1.0 - c))?
-        };
-        let hi = gamma_quantile(k as f64 + 1.0, 0.5 * (1.0 + c))?;
-        Ok((lo / exposure, hi / exposure))
-    };
-    if u < 0.0 {
-        let fit = GpdFit::fit(distances, u)?;
-        let zeta = fit.exceedances as f64 / n_up as f64;
-        let pt = fit.tail_probability(0.0)?;
-        let c = CONFIDENCE.sqrt();
-        let (tl, th) = fit.tail_profile_interval(distances, 0.0, c)?;
-        let (ul, uh) = garwood(fit.exceedances, c)?;
-        Ok(TailRate {
-            method: TailMethod::Gpd,
-            p_capsize: zeta * pt,
-            p_interval: (zeta * tl, zeta * th),
-            rate: nu * zeta * pt,
-            rate_interval: (ul * tl, uh * th),
-            fit: Some(fit),
-        })
-    } else {
-        use statrs::distribution::{Beta, ContinuousCDF};
-        let k = distances.iter().filter(|&&d| d > 0.0).count();
-        let a = 1.0 - CONFIDENCE;
-        let beta_q = |x: f64, y: f64, q: f64| -> Result<f64> {
-            let b = Beta::new(x, y).map_err(|e| RollError::InvalidParameter {
-                name: "Clopper-Pearson",
-                reason: e.to_string(),
-            })?;
-            Ok(b.inverse_cdf(q))
-        };
-        let (n, kf) = (n_up as f64, k as f64);
-        let pl = if k == 0 {
-            0.0
-        } else {
-            beta_q(kf, n - kf + 1.0, 0.5 * a)?
-        };
-        let ph = if k == n_up {
-            1.0
-        } else {
-            beta_q(kf + 1.0, n - kf, 1.0 - 0.5 * a)?
-        };
-        Ok(TailRate {
-            fit: None,
-            method: TailMethod::Empirical,
-            p_capsize: kf / n,
-            p_interval: (pl, ph),
-            rate: kf / exposure,
-            rate_interval: garwood(k, CONFIDENCE)?,
-        })
-    }
 }
 
 #[cfg(test)]

@@ -57,6 +57,7 @@ use super::level2::{self, Curve, Level2Data, T_EXP_S};
 use crate::error::{CapsizeError, Result};
 use crate::seas::{self, BruteForce, CellLabel, CellSettings, SeasMethod, SplitTimeAnswer, Target};
 use crate::sgisc::Context;
+use crate::spec::seas::SeasSpec;
 use crate::spec::sgisc::DirectDeadShipSettings;
 use capsize_roll::seas::{Amplitudes, ForcingSpectrum, Synthesis};
 use capsize_roll::{Damping, Forcing, Model, Restoring, TabulatedGz};
@@ -452,6 +453,10 @@ impl DirectPlan {
             // One inverse FFT per realisation: the cost does not grow with
             // the (many) components.
             synthesis: Synthesis::Fft,
+            // The split-time defaults (the energy metric's exponential
+            // tail).
+            split_metric: SeasSpec::default().split_metric,
+            split_tail: SeasSpec::default().split_tail,
             // Gaussian, as Level 2's spectrum (equal amplitudes make the
             // tails lighter: too few capsizes).
             amplitudes: Amplitudes::Rayleigh,

@@ -65,6 +65,8 @@ fn hermite_crossings_and_the_fixed_step_agree_with_a_sinusoid() {
         bisection_steps: 30,
         tail_fraction: 0.1,
         start: RareStart::Crossing,
+        metric: Metric::RollRate,
+        tail: TailModel::Gpd,
     };
     let exc = move |t: f64| a * (w * t).cos();
     let nr = non_rare(&model, |_| exc, 1, &o).unwrap();
@@ -88,7 +90,7 @@ fn hermite_crossings_and_the_fixed_step_agree_with_a_sinusoid() {
 /// Split-time at each x_s against brute force on other realisations
 /// (another seed) of the same sea, escape equation ζ = 0.05, a flat
 /// band of 16 components.
-fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64]) {
+fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64], metric: Metric, tail: TailModel) {
     let model = Model::escape(0.05, 0.0, 1.0).unwrap();
     let nc = 16;
     let n_real = 240;
@@ -117,6 +119,8 @@ fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64]) {
     for &x_s in xs {
         let mut o = SplitTimeOptions::new(&model, x_s, 1200.0).unwrap();
         o.bisection_steps = 20;
+        o.metric = metric;
+        o.tail = tail;
         // Fit the top 30%: the threshold lies well below d = 0, so P is
         // an extrapolation by the GPD at every x_s.
         o.tail_fraction = 0.3;
@@ -132,7 +136,7 @@ fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64]) {
             r.rate,
             r.rate_interval.0,
             r.rate_interval.1,
-            r.fit.as_ref().map(|f| (f.xi, f.xi_interval))
+            r.fit.as_ref().map(|f| (f.xi, f.xi_interval, f.sigma))
         );
         // Each capsize of a record is owed to its last upcrossing: the
         // rare problem sees the records' own capsizes (to the few that
@@ -275,12 +279,20 @@ fn starting_at_the_step_end_is_the_records_own_continuation() {
 
 #[test]
 fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
-    check_sea_state((0.6, 1.2), 0.0028, &[0.5, 0.6, 0.7]);
+    let published = (Metric::RollRate, TailModel::Gpd);
+    let energy = (Metric::Energy, TailModel::Exponential);
+    for (m, t) in [published, energy] {
+        check_sea_state((0.6, 1.2), 0.0028, &[0.5, 0.6, 0.7], m, t);
+    }
 }
 
 #[test]
 fn split_time_agrees_with_brute_force_in_a_second_sea() {
-    check_sea_state((0.9, 1.6), 0.0065, &[0.6, 0.7]);
+    let published = (Metric::RollRate, TailModel::Gpd);
+    let energy = (Metric::Energy, TailModel::Exponential);
+    for (m, t) in [published, energy] {
+        check_sea_state((0.9, 1.6), 0.0065, &[0.6, 0.7], m, t);
+    }
 }
 
 #[test]
@@ -310,7 +322,7 @@ fn the_rate_interval_covers_a_known_rate() {
                 let u: f64 = rng.random();
                 d.push(-c + sigma * ((-u).ln_1p() * -xi).exp_m1() / xi);
             }
-            let e = tail_rate(&d, t_exp, 0.1).unwrap();
+            let e = tail_rate(&d, t_exp, 0.1, TailModel::Gpd).unwrap();
             assert_eq!(e.method, TailMethod::Gpd);
             let (lo, hi) = e.rate_interval;
             assert!(lo <= e.rate && e.rate <= hi);
@@ -346,7 +358,7 @@ fn the_empirical_rate_is_garwoods_interval() {
     // (checked against the Gamma quantiles of statrs directly).
     let mut d: Vec<f64> = (0..100).map(|i| -1.0 + 0.01 * i as f64).collect();
     d.extend((0..30).map(|i| 0.5 + 0.01 * i as f64));
-    let e = tail_rate(&d, 200.0, 0.1).unwrap();
+    let e = tail_rate(&d, 200.0, 0.1, TailModel::Gpd).unwrap();
     assert_eq!(e.method, TailMethod::Empirical);
     assert_eq!(e.rate, 30.0 / 200.0);
     use statrs::distribution::{ContinuousCDF, Gamma};
@@ -354,9 +366,185 @@ fn the_empirical_rate_is_garwoods_interval() {
     let hi = Gamma::new(31.0, 1.0).unwrap().inverse_cdf(0.975) / 200.0;
     assert!((e.rate_interval.0 - lo).abs() < 1e-12 && (e.rate_interval.1 - hi).abs() < 1e-12);
     assert!(e.p_interval.0 < 30.0 / 130.0 && 30.0 / 130.0 < e.p_interval.1);
-    assert!(tail_rate(&d[..10], 200.0, 0.3).is_err());
-    assert!(tail_rate(&d, 0.0, 0.3).is_err());
+    assert!(tail_rate(&d[..10], 200.0, 0.3, TailModel::Gpd).is_err());
+    assert!(tail_rate(&d, 0.0, 0.3, TailModel::Gpd).is_err());
     let mut bad = d.clone();
     bad[0] = f64::NAN;
-    assert!(tail_rate(&bad, 200.0, 0.3).is_err());
+    assert!(tail_rate(&bad, 200.0, 0.3, TailModel::Gpd).is_err());
+}
+
+/// Upcrossings a Poisson process of rate 1 over `t_exp`, each with a
+/// distance −c + Y, Y ~ GPD(ξ, σ = 1) drawn by the inverse CDF.
+fn poisson_distances(seed: u64, t_exp: f64, xi: f64, c: f64) -> Vec<f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (mut t, mut d) = (0.0, Vec::new());
+    loop {
+        t += -(1.0 - rng.random::<f64>()).ln();
+        if t > t_exp {
+            return d;
+        }
+        let u: f64 = rng.random();
+        let y = if xi == 0.0 {
+            -(-u).ln_1p()
+        } else {
+            ((-u).ln_1p() * -xi).exp_m1() / xi
+        };
+        d.push(-c + y);
+    }
+}
+
+#[test]
+fn the_exponential_tail_interval_covers_a_known_rate_and_is_narrow() {
+    // Exponential excesses (ξ = 0, σ = 1), c = 9: λ = e^(−9) ≈ 1.2e-4 per
+    // unit time, far beyond the 400 exceedances of T = 4000. The interval
+    // (exact for P_T given the threshold, Garwood for the count) covers λ
+    // in ≥ 92% of 100 samples, 10λ in ≤ 5%, and is far narrower than the
+    // free GPD's (median hi/lo below 12, against 70–100 with ξ free); the
+    // likelihood-ratio test of ξ = 0 rejects at 5% in ≤ 12% of them.
+    let (t_exp, c) = (4000.0, 9.0);
+    let lambda = (-c as f64).exp();
+    let reps = 100u64;
+    let out: Vec<(bool, bool, f64, f64)> = (0..reps)
+        .into_par_iter()
+        .map(|r| {
+            let d = poisson_distances(7000 + r, t_exp, 0.0, c);
+            let e = tail_rate(&d, t_exp, 0.1, TailModel::Exponential).unwrap();
+            let f = e.fit.as_ref().unwrap();
+            assert_eq!(f.xi, 0.0);
+            let (lo, hi) = e.rate_interval;
+            assert!(lo <= e.rate && e.rate <= hi);
+            (
+                lo <= lambda && lambda <= hi,
+                lo <= 10.0 * lambda && 10.0 * lambda <= hi,
+                hi / lo,
+                e.exponential_p_value.unwrap(),
+            )
+        })
+        .collect();
+    let n = reps as f64;
+    let cover = out.iter().filter(|o| o.0).count() as f64 / n;
+    let cover10 = out.iter().filter(|o| o.1).count() as f64 / n;
+    let rejected = out.iter().filter(|o| o.3 < 0.05).count() as f64 / n;
+    let mut widths: Vec<f64> = out.iter().map(|o| o.2).collect();
+    widths.sort_by(f64::total_cmp);
+    let median = widths[widths.len() / 2];
+    eprintln!("coverage {cover} (10x: {cover10}), median hi/lo {median}, rejected {rejected}");
+    assert!(cover >= 0.92, "coverage {cover}");
+    assert!(cover10 <= 0.05, "{cover10}");
+    assert!(median < 12.0, "{median}");
+    assert!(rejected <= 0.12, "{rejected}");
+}
+
+#[test]
+fn the_shape_test_rejects_a_bounded_tail() {
+    // GPD(ξ = −0.25) excesses: 400 exceedances put ξ̂ some 6 standard
+    // errors below 0, so the likelihood-ratio test rejects ξ = 0 at 1% in
+    // at least 9 of 10 samples.
+    let rejected = (0..10u64)
+        .filter(|&r| {
+            let d = poisson_distances(9000 + r, 4000.0, -0.25, 3.0);
+            let e = tail_rate(&d, 4000.0, 0.1, TailModel::Exponential).unwrap();
+            e.exponential_p_value.unwrap() < 0.01
+        })
+        .count();
+    assert!(rejected >= 9, "{rejected}");
+}
+
+#[test]
+fn the_energy_metric_of_a_rayleigh_rate_has_an_exponential_tail() {
+    // v Rayleigh (σ_v = 1) at the upcrossings, v_c fixed at 4.5: the
+    // energy metric d = (v² − v_c²)/2 is exactly exponential above any
+    // threshold, so the free GPD fit finds ξ near 0 and the exponential
+    // tail extrapolates to P(v > v_c) = e^(−v_c²/2) ≈ 4.0e-5 within its
+    // interval; the roll-rate metric's free fit finds ξ clearly < 0.
+    let mut rng = ChaCha8Rng::seed_from_u64(31);
+    let v_c = 4.5;
+    let v: Vec<f64> = (0..20_000)
+        .map(|_| (-2.0 * (1.0 - rng.random::<f64>()).ln()).sqrt())
+        .collect();
+    let of = |m: Metric| v.iter().map(|&x| m.distance(x, v_c)).collect::<Vec<_>>();
+    let (de, dr) = (of(Metric::Energy), of(Metric::RollRate));
+    assert!(de.iter().zip(&dr).all(|(a, b)| (*a > 0.0) == (*b > 0.0)));
+    let t = 20_000.0;
+    let e = tail_rate(&de, t, 0.1, TailModel::Exponential).unwrap();
+    let p_true = (-0.5 * v_c * v_c).exp();
+    assert!(
+        e.p_interval.0 <= p_true && p_true <= e.p_interval.1,
+        "{:?}",
+        e.p_interval
+    );
+    assert!(e.exponential_p_value.unwrap() > 0.01);
+    let free_e = tail_rate(&de, t, 0.1, TailModel::Gpd).unwrap();
+    let free_r = tail_rate(&dr, t, 0.1, TailModel::Gpd).unwrap();
+    let (xe, xr) = (free_e.fit.unwrap().xi, free_r.fit.unwrap().xi);
+    eprintln!("xi energy {xe}, xi roll rate {xr}");
+    assert!(xe.abs() < 0.06, "{xe}");
+    assert!(xr < -0.08, "{xr}");
+}
+
+#[test]
+fn the_energy_at_the_upcrossings_is_exponential_with_the_fokker_planck_scale() {
+    // ẍ + 2ζẋ + x − x² = f, f broadband (200 components on [0.2, 3.0],
+    // wide enough for the roll's response and its second harmonic; a
+    // narrower band feeds the nonlinear roll's harmonics less, and its
+    // energies come out lower): the stationary density is
+    // ∝ e^(−E/D), E = ẋ²/2 + V(x), D = πS0/(4ζ) (as in the Fokker–Planck
+    // test of the Monte Carlo), so at the upcrossings of x_s the rate is
+    // Rayleigh and v²/2 is exponential with mean D. Then the tail of the
+    // energy distance d = (v² − v_c²)/2 has the same scale: the
+    // exponential fit's σ is D too. (The roll-rate metric's σ is of the
+    // order of √D, 10 times larger: it fails this.)
+    use super::super::synthesis::RecordPlan;
+    use super::super::{ForcingSpectrum, Realisation, RealisationOptions};
+    let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+    let (band, s0) = ((0.2, 3.0), 0.0008);
+    let d_fp = std::f64::consts::PI * s0 / (4.0 * 0.05);
+    let fs = ForcingSpectrum::band(band.0, band.1, s0).unwrap();
+    // Rayleigh amplitudes: an exactly Gaussian forcing (equal amplitudes
+    // give a lighter tail: the few components within the resonance make
+    // the envelope's largest values rarer than Rayleigh's).
+    let mut ro = RealisationOptions::new(200, band).unwrap();
+    ro.amplitudes = super::super::Amplitudes::Rayleigh;
+    let n_real = 120;
+    let mut o = SplitTimeOptions::new(&model, 0.3, 1000.0 * std::f64::consts::TAU).unwrap();
+    o.start = RareStart::StepEnd;
+    o.bisection_steps = 20;
+    let steps = ((o.transient + o.duration) / o.step).ceil() as usize;
+    let plan = RecordPlan::new(0.5 * o.step, 2 * steps + 2).unwrap();
+    let records = (0..n_real as u64)
+        .into_par_iter()
+        .map(|i| plan.record(&Realisation::draw(&fs, &ro, i)?))
+        .collect::<Result<Vec<_>>>()
+        .unwrap();
+    let exc = |i: usize| {
+        let r = &records[i];
+        move |t: f64| r.eval(t)
+    };
+    let nr = non_rare(&model, exc, n_real, &o).unwrap();
+    let n = nr.upcrossings.len() as f64;
+    let mean_e = nr.upcrossings.iter().map(|u| 0.5 * u.v * u.v).sum::<f64>() / n;
+    // The mean of n exponentials has a relative sd of 1/√n (about 1.2%
+    // here: 5% is 4 sd; equal amplitudes come out 10% low).
+    eprintln!("N_up {n}, mean v^2/2 {mean_e:e} vs D {d_fp:e}");
+    assert!(n > 1000.0, "{n}");
+    assert!((mean_e / d_fp - 1.0).abs() < 0.05, "{mean_e} vs {d_fp}");
+    let r = estimate(&model, exc, n_real, &o, &nr).unwrap();
+    let f = r.fit.as_ref().unwrap();
+    let free = {
+        let mut og = o;
+        og.tail = TailModel::Gpd;
+        estimate(&model, exc, n_real, &og, &nr)
+            .unwrap()
+            .fit
+            .unwrap()
+    };
+    eprintln!(
+        "sigma {:e}, p(xi = 0) {:?}; free GPD xi {} sigma {:e}",
+        f.sigma, r.exponential_p_value, free.xi, free.sigma
+    );
+    // The tail's scale is D's (11% above it measured: v_c varies, and the
+    // free shape is ξ ≈ −0.09, a little lighter than exponential, so the
+    // exponential tail errs on the high side).
+    assert!((f.sigma / d_fp - 1.0).abs() < 0.25, "{} vs {d_fp}", f.sigma);
+    assert!(free.xi.abs() < 0.2, "{}", free.xi);
 }
