@@ -52,21 +52,52 @@ impl BlockMoments {
 /// block ([`crate::hull::BLOCK`] triangles) that the local surface may cross.
 pub(crate) const SUB_BLOCK: usize = 16;
 
-/// A run of at most [`SUB_BLOCK`] consecutive triangles of one hull block:
-/// its range within the block and its padded bounding box (its moments are
-/// kept apart, [`WaveBlocks::sub_moments`], so that the kernel's test of a
-/// crossed block's sub-blocks reads 56 bytes a sub-block, not 370).
-#[derive(Debug, Clone)]
-pub(crate) struct SubBlock {
-    pub(crate) start: u32,
-    pub(crate) end: u32,
+/// Triangles per leaf: the third level, inside a sub-block that the local
+/// surface may cross.
+pub(crate) const LEAF: usize = 4;
+
+/// A padded bounding box: centre and half extents.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct BoxBounds {
     pub(crate) centre: Vec3,
     pub(crate) half: Vec3,
 }
 
-/// The wave kernel's two-level hierarchy: each hull block's moments, and
-/// its sub-blocks, so that a block the surface may cross opens only the
-/// sub-blocks it may cross (the triangles the surface passes near are a
+impl BoxBounds {
+    /// The box of a run of hull-local triangles, widened by `pad`.
+    fn of(tris: &[[f64; 9]], pad: f64) -> Self {
+        let (mut lo, mut hi) = (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
+        for t in tris {
+            for j in 0..3 {
+                let p = Vec3::new(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
+                lo = lo.inf(&p);
+                hi = hi.sup(&p);
+            }
+        }
+        Self {
+            centre: (lo + hi) / 2.0,
+            half: (hi - lo) / 2.0 + Vec3::repeat(pad),
+        }
+    }
+}
+
+/// A run of at most [`SUB_BLOCK`] consecutive triangles of one hull block:
+/// its range within the block, its first leaf ([`WaveBlocks::leaf`]) and its
+/// padded bounding box (its moments are kept apart,
+/// [`WaveBlocks::sub_moments`], so that the kernel's test of a crossed
+/// block's sub-blocks reads one cache line a sub-block, not six).
+#[derive(Debug, Clone)]
+pub(crate) struct SubBlock {
+    pub(crate) start: u32,
+    pub(crate) end: u32,
+    pub(crate) leaves: u32,
+    pub(crate) bounds: BoxBounds,
+}
+
+/// The wave kernel's three-level hierarchy: each hull block's moments, its
+/// sub-blocks, and their leaves of [`LEAF`] triangles, so that a block the
+/// surface may cross opens only the sub-blocks it may cross, and those only
+/// the leaves it may cross (the triangles the surface passes near are a
 /// thin band, a few per cent of an opened block's).
 #[derive(Debug, Clone)]
 pub(crate) struct WaveBlocks {
@@ -76,43 +107,45 @@ pub(crate) struct WaveBlocks {
     pub(crate) sub: Vec<SubBlock>,
     /// Their moments, in the same order.
     pub(crate) sub_moments: Vec<BlockMoments>,
+    /// The leaves' boxes, sub-block after sub-block: sub-block i's are
+    /// `leaf[sub[i].leaves..]`, one per [`LEAF`] of its triangles.
+    pub(crate) leaf: Vec<BoxBounds>,
+    /// Their moments, in the same order.
+    pub(crate) leaf_moments: Vec<BlockMoments>,
     /// Block k's sub-blocks are `sub[first[k]..first[k + 1]]`.
     pub(crate) first: Vec<usize>,
 }
 
 impl WaveBlocks {
     /// The hierarchy over the hull blocks' triangle runs; `pad` widens each
-    /// sub-block's box as the hull pads its blocks' boxes.
+    /// sub-block's and leaf's box as the hull pads its blocks' boxes.
     pub(crate) fn of<'a>(blocks: impl Iterator<Item = &'a [[f64; 9]]>, pad: f64) -> Self {
-        let (mut top, mut sub, mut sub_moments, mut first) = (vec![], vec![], vec![], vec![0]);
+        let mut w = Self {
+            top: vec![],
+            sub: vec![],
+            sub_moments: vec![],
+            leaf: vec![],
+            leaf_moments: vec![],
+            first: vec![0],
+        };
         for tris in blocks {
-            top.push(BlockMoments::of(tris));
+            w.top.push(BlockMoments::of(tris));
             for (i, ch) in tris.chunks(SUB_BLOCK).enumerate() {
-                let (mut lo, mut hi) =
-                    (Vec3::repeat(f64::INFINITY), Vec3::repeat(f64::NEG_INFINITY));
-                for t in ch {
-                    for j in 0..3 {
-                        let p = Vec3::new(t[3 * j], t[3 * j + 1], t[3 * j + 2]);
-                        lo = lo.inf(&p);
-                        hi = hi.sup(&p);
-                    }
-                }
                 let start = (i * SUB_BLOCK) as u32;
-                sub.push(SubBlock {
+                w.sub.push(SubBlock {
                     start,
                     end: start + ch.len() as u32,
-                    centre: (lo + hi) / 2.0,
-                    half: (hi - lo) / 2.0 + Vec3::repeat(pad),
+                    leaves: w.leaf.len() as u32,
+                    bounds: BoxBounds::of(ch, pad),
                 });
-                sub_moments.push(BlockMoments::of(ch));
+                w.sub_moments.push(BlockMoments::of(ch));
+                for q in ch.chunks(LEAF) {
+                    w.leaf.push(BoxBounds::of(q, pad));
+                    w.leaf_moments.push(BlockMoments::of(q));
+                }
             }
-            first.push(sub.len());
+            w.first.push(w.sub.len());
         }
-        Self {
-            top,
-            sub,
-            sub_moments,
-            first,
-        }
+        w
     }
 }

@@ -6,7 +6,7 @@
 use super::submerged::{Local, PiecewiseSurface, Poly, split_into};
 use crate::hull::Hull;
 use crate::math::Vec3;
-use crate::moments::BlockMoments;
+use crate::moments::{BlockMoments, BoxBounds, LEAF};
 use crate::waterplane::Waterplane;
 
 /// The surface slope's sums over the cap, for the exact trim derivatives
@@ -124,6 +124,14 @@ impl FastSums {
     }
 }
 
+/// Where a box of triangles lies against the local surface; a crossed one
+/// carries the surface's range (lowest, highest node) over its strips.
+enum Side {
+    Dry,
+    Wet,
+    Crossed(f64, f64),
+}
+
 impl Local {
     pub(super) fn new(hull: &Hull, surface: &PiecewiseSurface) -> Self {
         let o = hull.origin();
@@ -181,11 +189,87 @@ impl Local {
             })
     }
 
-    /// Adds the u-integrands of a flat triangle of S_w.
+    /// A box against the local surface: wholly above it (dry), wholly below
+    /// it (wet), or crossed, with the surface's range over the box's strips;
+    /// `an`, `aw` are |n|, |w| componentwise.
+    #[inline]
+    fn classify(&self, b: &BoxBounds, an: &Vec3, aw: &Vec3) -> Side {
+        let mid = self.n.dot(&b.centre) - self.c;
+        let reach = an.dot(&b.half);
+        if mid - reach >= self.zmax {
+            return Side::Dry;
+        }
+        if mid + reach < self.zmin {
+            return Side::Wet;
+        }
+        let (sm, sr) = (self.w.dot(&b.centre), aw.dot(&b.half));
+        let (zlo, zhi) = self.range(self.strip(sm - sr), self.strip(sm + sr));
+        if mid - reach >= zhi {
+            Side::Dry
+        } else if mid + reach < zlo {
+            Side::Wet
+        } else {
+            Side::Crossed(zlo, zhi)
+        }
+    }
+
+    /// The fast kernel's sums over the hull: blocks, then the sub-blocks of
+    /// a crossed block, then the leaves of a crossed sub-block, each taken
+    /// whole from its moments when below the surface and skipped when above
+    /// it; only a crossed leaf's triangles are visited.
+    pub(super) fn fast_sums(&self, hull: &Hull) -> FastSums {
+        let w = hull.wave_moments();
+        let (an, aw) = (self.n.abs(), self.w.abs());
+        hull.fold_blocks(
+            FastSums::zero,
+            |s, k, tris, centre, half| {
+                let bounds = BoxBounds {
+                    centre: *centre,
+                    half: *half,
+                };
+                match self.classify(&bounds, &an, &aw) {
+                    Side::Dry => s.dry_pieces += tris.len() as u64,
+                    Side::Wet => self.add_block(&w.top[k], s),
+                    Side::Crossed(..) => {
+                        for i in w.first[k]..w.first[k + 1] {
+                            let b = &w.sub[i];
+                            let run = &tris[b.start as usize..b.end as usize];
+                            match self.classify(&b.bounds, &an, &aw) {
+                                Side::Dry => s.dry_pieces += run.len() as u64,
+                                Side::Wet => self.add_block(&w.sub_moments[i], s),
+                                Side::Crossed(..) => {
+                                    for (q, leaf) in (b.leaves as usize..).zip(run.chunks(LEAF)) {
+                                        match self.classify(&w.leaf[q], &an, &aw) {
+                                            Side::Dry => s.dry_pieces += leaf.len() as u64,
+                                            Side::Wet => self.add_block(&w.leaf_moments[q], s),
+                                            Side::Crossed(zlo, zhi) => {
+                                                for t in leaf {
+                                                    self.fast_triangle(t, (zlo, zhi), s);
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            },
+            |a, b| a.add(b),
+        )
+    }
+
+    /// Adds the u-integrands and the area of a flat triangle of S_w.
     #[inline]
     fn add_full(&self, p0: &Vec3, p1: &Vec3, p2: &Vec3, s: &mut FastSums) {
         let av = (p1 - p0).cross(&(p2 - p0)) * 0.5;
         s.wet += av.norm();
+        self.add_u(p0, p1, p2, &av, s);
+    }
+
+    /// Adds the u-integrands of a flat triangle of S_w with area vector av.
+    #[inline]
+    fn add_u(&self, p0: &Vec3, p1: &Vec3, p2: &Vec3, av: &Vec3, s: &mut FastSums) {
         let az = av.dot(&self.n);
         if az == 0.0 {
             return;
@@ -314,9 +398,16 @@ impl Local {
             return;
         }
         s.wet_pieces += 1;
+        // The fan's triangles share the piece's plane: one norm for its area.
+        let mut area = Vec3::zeros();
+        let p0 = wet.p[0];
         for i in 1..wet.len - 1 {
-            self.add_full(&wet.p[0], &wet.p[i], &wet.p[i + 1], s);
+            let (p1, p2) = (wet.p[i], wet.p[i + 1]);
+            let av = (p1 - p0).cross(&(p2 - p0)) * 0.5;
+            area += av;
+            self.add_u(&p0, &p1, &p2, &av, s);
         }
+        s.wet += area.norm();
         // The wet part runs exit → entry along the surface; the cap, Y → X.
         if let [Some(x), Some(y)] = cuts {
             self.add_segment(&y, &x, j, s);

@@ -80,6 +80,8 @@ pub mod grim;
 pub mod gz_surface;
 pub mod submerged;
 pub mod surface;
+#[cfg(test)]
+mod tests;
 
 pub use balance::WaveOptions;
 pub use grim::{GrimWave, grim_effective_wave, grim_effective_wave_fn, grim_transfer};

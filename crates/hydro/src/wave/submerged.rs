@@ -56,7 +56,7 @@
 //! as in calm water.
 
 use super::WaveError;
-use super::fast::{FastSums, SlopeSums};
+use super::fast::SlopeSums;
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -483,14 +483,6 @@ pub(crate) fn s_range(hull: &Hull, w: &Vec3) -> (f64, f64) {
     (w.dot(&mid) - r, w.dot(&mid) + r)
 }
 
-/// Where a box of triangles lies against the local surface; a crossed one
-/// carries the surface's range (lowest, highest node) over its strips.
-enum Side {
-    Dry,
-    Wet,
-    Crossed(f64, f64),
-}
-
 /// What both kernels deliver, hull-local.
 struct Totals {
     volume: f64,
@@ -541,53 +533,7 @@ impl Hull {
             };
             return (t, l);
         }
-        let moments = self.wave_moments();
-        let (an, aw) = (l.n.abs(), l.w.abs());
-        // A box (centre, half extents) against the local surface: wholly
-        // above it (dry), wholly below it (wet), or crossed, with the
-        // surface's range over the box's strips.
-        let classify = |centre: &Vec3, half: &Vec3| {
-            let mid = l.n.dot(centre) - l.c;
-            let reach = an.dot(half);
-            if mid - reach >= l.zmax {
-                return Side::Dry;
-            }
-            if mid + reach < l.zmin {
-                return Side::Wet;
-            }
-            let (sm, sr) = (l.w.dot(centre), aw.dot(half));
-            let (zlo, zhi) = l.range(l.strip(sm - sr), l.strip(sm + sr));
-            if mid - reach >= zhi {
-                Side::Dry
-            } else if mid + reach < zlo {
-                Side::Wet
-            } else {
-                Side::Crossed(zlo, zhi)
-            }
-        };
-        let s = self.fold_blocks(
-            FastSums::zero,
-            |s, k, tris, centre, half| match classify(centre, half) {
-                Side::Dry => s.dry_pieces += tris.len() as u64,
-                Side::Wet => l.add_block(&moments.top[k], s),
-                Side::Crossed(..) => {
-                    let subs = moments.first[k]..moments.first[k + 1];
-                    for (i, b) in subs.clone().zip(&moments.sub[subs]) {
-                        let run = &tris[b.start as usize..b.end as usize];
-                        match classify(&b.centre, &b.half) {
-                            Side::Dry => s.dry_pieces += run.len() as u64,
-                            Side::Wet => l.add_block(&moments.sub_moments[i], s),
-                            Side::Crossed(zlo, zhi) => {
-                                for t in run {
-                                    l.fast_triangle(t, (zlo, zhi), s);
-                                }
-                            }
-                        }
-                    }
-                }
-            },
-            |a, b| a.add(b),
-        );
+        let s = l.fast_sums(self);
         let n = l.n;
         let pu = Vec3::from(s.pu);
         let moment = pu - n * n.dot(&pu)
