@@ -3,7 +3,7 @@
 //! the local surface taken whole from their precomputed moments, and only
 //! the triangles the surface crosses split at the strips.
 
-use super::submerged::{Local, PiecewiseSurface, Poly, split_into};
+use super::submerged::{Local, PiecewiseSurface, Poly, clip_below};
 use crate::hull::Hull;
 use crate::math::Vec3;
 use crate::moments::{BlockMoments, BoxBounds, LEAF};
@@ -132,6 +132,38 @@ enum Side {
     Crossed(f64, f64),
 }
 
+/// The window levels of [`Local::spans`]: windows of up to 2^5 nodes, so
+/// ranges of up to 63 nodes in two look-ups.
+const SPAN_LEVELS: usize = 5;
+
+/// The most nodes for which [`Local::spans`] is built.
+const SPAN_NODES: usize = 1 << 16;
+
+/// The sparse table of the nodes' (lowest, highest) over windows of 2^k
+/// consecutive nodes from each node, k = 1..=[`SPAN_LEVELS`], level k at
+/// [(k − 1)·N, k·N) (a window past the last node cut short); empty above
+/// [`SPAN_NODES`] nodes.
+fn spans(zeta: &[f64]) -> Vec<[f64; 2]> {
+    let n = zeta.len();
+    if n > SPAN_NODES {
+        return vec![];
+    }
+    let mut t: Vec<[f64; 2]> = Vec::with_capacity(n * SPAN_LEVELS);
+    t.extend((0..n).map(|i| {
+        let (a, b) = (zeta[i], zeta[(i + 1).min(n - 1)]);
+        [a.min(b), a.max(b)]
+    }));
+    for k in 2..=SPAN_LEVELS {
+        let (prev, half) = ((k - 2) * n, 1 << (k - 1));
+        for i in 0..n {
+            let a = t[prev + i];
+            let b = t[prev + (i + half).min(n - 1)];
+            t.push([a[0].min(b[0]), a[1].max(b[1])]);
+        }
+    }
+    t
+}
+
 impl Local {
     pub(super) fn new(hull: &Hull, surface: &PiecewiseSurface) -> Self {
         let o = hull.origin();
@@ -166,6 +198,7 @@ impl Local {
             zmax: zeta.iter().fold(f64::NEG_INFINITY, |a, &z| a.max(z)),
             zmin: zeta.iter().fold(f64::INFINITY, |a, &z| a.min(z)),
             inv_ds: 1.0 / ds,
+            spans: spans(&zeta),
             zeta,
             phi,
             smith_k: 0.0,
@@ -173,15 +206,36 @@ impl Local {
     }
 
     /// The strip holding s (clamped to the nodes; the float-to-integer
-    /// cast truncates, which is the floor for s ≥ s0, and saturates below).
+    /// cast truncates, which is the floor for s ≥ s0, and saturates; the
+    /// signed cast is the cheaper one, clamped to 0 below).
     #[inline]
     pub(super) fn strip(&self, s: f64) -> usize {
-        (((s - self.s0) * self.inv_ds) as usize).min(self.zeta.len() - 2)
+        let j = ((s - self.s0) * self.inv_ds) as i64;
+        j.clamp(0, self.zeta.len() as i64 - 2) as usize
     }
 
-    /// The lowest and highest node over strips j0..=j1.
+    /// Strip j's plane: the water is g = m·p − q < 0 there, with
+    /// g = n·p − c − ζ_j − σ·(w·p − s_j) and σ the strip's slope.
+    #[inline]
+    fn strip_plane(&self, j: usize) -> (Vec3, f64) {
+        let sj = self.s0 + self.ds * j as f64;
+        let zj = self.zeta[j];
+        let sigma = (self.zeta[j + 1] - zj) / self.ds;
+        (self.n - self.w * sigma, self.c + zj - sigma * sj)
+    }
+
+    /// The lowest and highest node over strips j0..=j1: from two windows
+    /// of [`Local::spans`] that cover its nodes, or over the nodes.
     #[inline]
     pub(super) fn range(&self, j0: usize, j1: usize) -> (f64, f64) {
+        let (len, n) = (j1 + 2 - j0, self.zeta.len());
+        // The window length 2^k ≤ len < 2^(k+1), k ≥ 1.
+        let k = (usize::BITS - 1 - len.leading_zeros()) as usize;
+        if k <= SPAN_LEVELS && !self.spans.is_empty() {
+            let a = self.spans[(k - 1) * n + j0];
+            let b = self.spans[(k - 1) * n + j0 + len - (1 << k)];
+            return (a[0].min(b[0]), a[1].max(b[1]));
+        }
         self.zeta[j0..=j1 + 1]
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &z| {
@@ -378,40 +432,53 @@ impl Local {
     }
 
     /// A piece of a triangle in strip j: its wet part's u-integrands, and
-    /// its cut segment on the cap.
+    /// its cut segment on the cap. A piece wholly on one side of the strip's
+    /// plane is decided by the signs of g at its vertices, without a copy.
     #[inline]
     fn fast_piece(&self, poly: &Poly, j: usize, s: &mut FastSums) {
         if poly.len < 3 {
             return;
         }
-        let sj = self.s0 + self.ds * j as f64;
-        let zj = self.zeta[j];
-        let sigma = (self.zeta[j + 1] - zj) / self.ds;
-        let m = self.n - self.w * sigma;
-        let q = self.c + zj - sigma * sj;
-        let (mut wet, mut dry) = (Poly::empty(), Poly::empty());
-        let cuts = split_into(poly, |p| m.dot(p) - q, &mut wet, &mut dry);
-        if dry.len >= 3 {
+        let (m, q) = self.strip_plane(j);
+        let g: [f64; 8] = std::array::from_fn(|i| {
+            if i < poly.len {
+                m.dot(&poly.p[i]) - q
+            } else {
+                0.0
+            }
+        });
+        let wet_vertices = g[..poly.len].iter().filter(|&&v| v < 0.0).count();
+        if wet_vertices == 0 {
             s.dry_pieces += 1;
-        }
-        if wet.len < 3 {
             return;
         }
         s.wet_pieces += 1;
-        // The fan's triangles share the piece's plane: one norm for its area.
+        if wet_vertices == poly.len {
+            self.add_fan(poly, s);
+            return;
+        }
+        // Cut: the dry part has the other vertices and the two cut points.
+        s.dry_pieces += 1;
+        let mut wet = Poly::empty();
+        let [x, y] = clip_below(poly, &g, &mut wet);
+        self.add_fan(&wet, s);
+        // The wet part runs exit → entry along the surface; the cap, Y → X.
+        self.add_segment(&y, &x, j, s);
+    }
+
+    /// Adds the u-integrands and the area of a wet convex planar polygon:
+    /// its fan's triangles share its plane, so one norm gives its area.
+    #[inline]
+    fn add_fan(&self, poly: &Poly, s: &mut FastSums) {
         let mut area = Vec3::zeros();
-        let p0 = wet.p[0];
-        for i in 1..wet.len - 1 {
-            let (p1, p2) = (wet.p[i], wet.p[i + 1]);
+        let p0 = poly.p[0];
+        for i in 1..poly.len - 1 {
+            let (p1, p2) = (poly.p[i], poly.p[i + 1]);
             let av = (p1 - p0).cross(&(p2 - p0)) * 0.5;
             area += av;
             self.add_u(&p0, &p1, &p2, &av, s);
         }
         s.wet += area.norm();
-        // The wet part runs exit → entry along the surface; the cap, Y → X.
-        if let [Some(x), Some(y)] = cuts {
-            self.add_segment(&y, &x, j, s);
-        }
     }
 
     /// A triangle within strip j: g = m·p − q at its vertices (the strip's
@@ -419,11 +486,7 @@ impl Local {
     /// (all g < 0) or cut, without building the strip pieces.
     #[inline]
     fn one_strip(&self, [a, b, c]: [Vec3; 3], j: usize, s: &mut FastSums) {
-        let sj = self.s0 + self.ds * j as f64;
-        let zj = self.zeta[j];
-        let sigma = (self.zeta[j + 1] - zj) / self.ds;
-        let m = self.n - self.w * sigma;
-        let q = self.c + zj - sigma * sj;
+        let (m, q) = self.strip_plane(j);
         let (ga, gb, gc) = (m.dot(&a) - q, m.dot(&b) - q, m.dot(&c) - q);
         if ga >= 0.0 && gb >= 0.0 && gc >= 0.0 {
             s.dry_pieces += 1;

@@ -223,6 +223,33 @@ pub(super) fn split_into(
     cuts
 }
 
+/// The part of a convex polygon where g < 0 (g its affine function's
+/// values at the vertices, some < 0 and some ≥ 0) into `neg`, with the
+/// exit point (on the edge from g < 0 to g ≥ 0) and the entry point,
+/// computed as in [`split_into`] from the g < 0 end.
+#[inline(always)]
+pub(super) fn clip_below(poly: &Poly, g: &[f64; 8], neg: &mut Poly) -> [Vec3; 2] {
+    neg.len = 0;
+    let mut cuts = [Vec3::zeros(); 2];
+    for i in 0..poly.len {
+        let j = if i + 1 == poly.len { 0 } else { i + 1 };
+        let (a, b, fa, fb) = (poly.p[i], poly.p[j], g[i], g[j]);
+        if fa < 0.0 {
+            neg.push(a);
+        }
+        if (fa < 0.0) != (fb < 0.0) {
+            let x = if fa < 0.0 {
+                a + (b - a) * (fa / (fa - fb))
+            } else {
+                b + (a - b) * (fb / (fb - fa))
+            };
+            neg.push(x);
+            cuts[usize::from(fa >= 0.0)] = x;
+        }
+    }
+    cuts
+}
+
 /// The surface prepared for the kernel, hull-local.
 pub(super) struct Local {
     pub(super) n: Vec3,
@@ -240,6 +267,8 @@ pub(super) struct Local {
     pub(super) zmin: f64,
     /// 1/Δ.
     pub(super) inv_ds: f64,
+    /// The nodes' ranges over windows, for [`Local::range`].
+    pub(super) spans: Vec<[f64; 2]>,
     /// Φ₁, Φ_s, Φ₂ at the nodes (from 0 at the first).
     pub(super) phi: Vec<[f64; 3]>,
     /// The wave number k of the Smith correction (rad/m); 0 for none.

@@ -169,3 +169,36 @@ fn culled_kernel_equals_the_unculled_through_vertices_and_along_edges() {
         }
     }
 }
+
+/// The surface's range over strips j0..=j1 from the windows of the sparse
+/// table equals the lowest and highest node over them, for every span of a
+/// random surface (those of 64 nodes and more over the nodes themselves).
+#[test]
+fn strip_ranges_from_the_windows_equal_the_nodes() {
+    let hull =
+        Hull::from_mesh(crate::builtin::box_hull(60.0, 12.0, 9.0, [6, 2, 2]).unwrap()).unwrap();
+    let mut d = Draw(0x5851_f42d_4c95_7f2d);
+    for nodes in [2, 3, 7, 64, 65, 300] {
+        let surface = PiecewiseSurface {
+            n: Vec3::z(),
+            w: Vec3::x(),
+            c: 0.0,
+            s0: -40.0,
+            ds: 80.0 / (nodes - 1) as f64,
+            zeta: (0..nodes).map(|_| d.next() - 0.5).collect(),
+        };
+        let l = Local::new(&hull, &surface);
+        for j0 in 0..nodes - 1 {
+            for j1 in j0..nodes - 1 {
+                let z = &surface.zeta[j0..=j1 + 1];
+                let lo = z.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                assert_eq!(
+                    l.range(j0, j1),
+                    (lo, hi),
+                    "{nodes} nodes, strips {j0}..={j1}"
+                );
+            }
+        }
+    }
+}
