@@ -386,8 +386,8 @@ impl Hull {
         total
     }
 
-    /// The blocks' and their sub-blocks' surface moments for the wave
-    /// kernel (in block order), sub-block boxes padded as the blocks'.
+    /// The blocks', their sub-blocks' and leaves' surface moments for the
+    /// wave kernel (in block order), their boxes padded as the blocks'.
     pub(crate) fn wave_moments(&self) -> &crate::moments::WaveBlocks {
         self.wave_moments.get_or_init(|| {
             let pad = 1e-9 * (self.hi - self.lo).norm();

@@ -3,13 +3,18 @@
 
 use crate::math::Vec3;
 
-/// A block's surface moments, hull-local: ∫N dS, ∫p_i·N_j dS,
-/// ∫p_k·p_i·N_j dS and its wetted area.
+/// The index pairs (i, j), i ≤ j, of [`BlockMoments::t`].
+pub(crate) const PAIRS: [(usize, usize); 6] = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)];
+
+/// A block's surface moments, hull-local: ∫N dS, ∫p_i·N_j dS, the part of
+/// ∫p_k·p_i·N_j dS symmetric in (i, j) (all that its contraction with n·n
+/// sees: `t[k][p]` for the pair p = (i, j) of [`PAIRS`] is the sum of the
+/// (i, j) and (j, i) terms, the one term for i = j) and its wetted area.
 #[derive(Debug, Clone)]
 pub(crate) struct BlockMoments {
     pub(crate) a: [f64; 3],
     pub(crate) m: [[f64; 3]; 3],
-    pub(crate) t: [[[f64; 3]; 3]; 3],
+    pub(crate) t: [[f64; 6]; 3],
     pub(crate) wet: f64,
     pub(crate) count: u64,
 }
@@ -21,10 +26,11 @@ impl BlockMoments {
         let mut b = Self {
             a: [0.0; 3],
             m: [[0.0; 3]; 3],
-            t: [[[0.0; 3]; 3]; 3],
+            t: [[0.0; 6]; 3],
             wet: 0.0,
             count: tris.len() as u64,
         };
+        let mut full = [[[0.0; 3]; 3]; 3];
         for t in tris {
             let p0 = Vec3::new(t[0], t[1], t[2]);
             let p1 = Vec3::new(t[3], t[4], t[5]);
@@ -39,9 +45,18 @@ impl BlockMoments {
                     b.m[i][j] += cen[i] * av[j];
                     for k in 0..3 {
                         let pp: f64 = mids.iter().map(|q| q[k] * q[i]).sum::<f64>() / 3.0;
-                        b.t[k][i][j] += pp * av[j];
+                        full[k][i][j] += pp * av[j];
                     }
                 }
+            }
+        }
+        for (tk, fk) in b.t.iter_mut().zip(&full) {
+            for (t, &(i, j)) in tk.iter_mut().zip(&PAIRS) {
+                *t = if i == j {
+                    fk[i][i]
+                } else {
+                    fk[i][j] + fk[j][i]
+                };
             }
         }
         b

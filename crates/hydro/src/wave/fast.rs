@@ -6,7 +6,7 @@
 use super::submerged::{Local, PiecewiseSurface, Poly, clip_below};
 use crate::hull::Hull;
 use crate::math::Vec3;
-use crate::moments::{BlockMoments, BoxBounds, LEAF};
+use crate::moments::{BlockMoments, BoxBounds, LEAF, PAIRS};
 use crate::waterplane::Waterplane;
 
 /// The surface slope's sums over the cap, for the exact trim derivatives
@@ -351,15 +351,8 @@ impl Local {
         let n = self.n;
         let a = Vec3::from(b.a);
         let mn = Vec3::from_fn(|k, _| (0..3).map(|j| b.m[k][j] * n[j]).sum());
-        let q = Vec3::from_fn(|k, _| {
-            let mut acc = 0.0;
-            for i in 0..3 {
-                for j in 0..3 {
-                    acc += b.t[k][i][j] * n[i] * n[j];
-                }
-            }
-            acc
-        });
+        let nn = PAIRS.map(|(i, j)| n[i] * n[j]);
+        let q = Vec3::from_fn(|k, _| (0..6).map(|p| b.t[k][p] * nn[p]).sum());
         let na = n.dot(&a);
         s.vol += n.dot(&mn) - self.c * na;
         let pu = q - mn * self.c;
