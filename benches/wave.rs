@@ -98,6 +98,32 @@
 //! four. One surface is memory-bound: the triangles of the crossed
 //! sub-blocks (about 11k of 72 bytes, 4k of them crossed) are the hot
 //! loads; a third level of boxes (4 triangles) would read fewer of them.
+//!
+//! Fourth round (h-wave2s; the machine shared with other builds at load
+//! average 7–9, where the CPU time of the process does not resolve the
+//! change: before (main at 0ec9a6f) and after, interleaved, 2.9–3.0 ms of
+//! CPU a surface both; so the kernel's instructions and its simulated
+//! cache misses are counted by callgrind over the wave kernel alone,
+//! 1 crest × 91 heels, 190 surfaces, deterministic):
+//!
+//! | | before | after |
+//! |---|---|---|
+//! | instructions a surface | 9.26 M | 7.64 M (−17.5%) |
+//! | last-level misses a surface, a 1 MB cache | 27.5 k | 25.7 k (−6.5%) |
+//! | wave surfaces, 16 × 91 | 3345 | 3345 |
+//! | one surface, 1 thread, CPU, load 7, three planes (after: before the smaller moments) | 2.28 / 2.44 / 1.88 ms | 1.96 / 2.06 / 1.80 ms |
+//!
+//! What changed: leaves of 4 triangles under the sub-blocks (the
+//! triangles visited one by one fall by about a half; a leaf below the
+//! surface from its moments); the surface's range over a box's strips from
+//! a sparse table of the nodes' (min, max) (the fold over the strips was a
+//! fifth of the instructions with the leaves); a strip piece on one side of
+//! its plane decided without a copy, a cut one clipped to its wet part only;
+//! one norm per piece for its area; the blocks' moments only the part the
+//! contraction with n·n sees (256 bytes, not 328). GZ within 2.4e-13 m of
+//! before's. Whether the idle 2 cores reach 2 s is to be measured there:
+//! the fewer instructions count most where the band of opened triangles
+//! stays in the cache; on the loaded machine the misses dominate.
 
 use capsize::hydro::free_trim::BalanceSolver;
 use capsize::hydro::math::Vec3;
