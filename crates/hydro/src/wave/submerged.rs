@@ -56,7 +56,7 @@
 //! as in calm water.
 
 use super::WaveError;
-use super::fast::{FastSums, SlopeSums};
+use super::fast::SlopeSums;
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -223,6 +223,33 @@ pub(super) fn split_into(
     cuts
 }
 
+/// The part of a convex polygon where g < 0 (g its affine function's
+/// values at the vertices, some < 0 and some ≥ 0) into `neg`, with the
+/// exit point (on the edge from g < 0 to g ≥ 0) and the entry point,
+/// computed as in [`split_into`] from the g < 0 end.
+#[inline(always)]
+pub(super) fn clip_below(poly: &Poly, g: &[f64; 8], neg: &mut Poly) -> [Vec3; 2] {
+    neg.len = 0;
+    let mut cuts = [Vec3::zeros(); 2];
+    for i in 0..poly.len {
+        let j = if i + 1 == poly.len { 0 } else { i + 1 };
+        let (a, b, fa, fb) = (poly.p[i], poly.p[j], g[i], g[j]);
+        if fa < 0.0 {
+            neg.push(a);
+        }
+        if (fa < 0.0) != (fb < 0.0) {
+            let x = if fa < 0.0 {
+                a + (b - a) * (fa / (fa - fb))
+            } else {
+                b + (a - b) * (fb / (fb - fa))
+            };
+            neg.push(x);
+            cuts[usize::from(fa >= 0.0)] = x;
+        }
+    }
+    cuts
+}
+
 /// The surface prepared for the kernel, hull-local.
 pub(super) struct Local {
     pub(super) n: Vec3,
@@ -240,6 +267,8 @@ pub(super) struct Local {
     pub(super) zmin: f64,
     /// 1/Δ.
     pub(super) inv_ds: f64,
+    /// The nodes' ranges over windows, for [`Local::range`].
+    pub(super) spans: Vec<[f64; 2]>,
     /// Φ₁, Φ_s, Φ₂ at the nodes (from 0 at the first).
     pub(super) phi: Vec<[f64; 3]>,
     /// The wave number k of the Smith correction (rad/m); 0 for none.
@@ -483,14 +512,6 @@ pub(crate) fn s_range(hull: &Hull, w: &Vec3) -> (f64, f64) {
     (w.dot(&mid) - r, w.dot(&mid) + r)
 }
 
-/// Where a box of triangles lies against the local surface; a crossed one
-/// carries the surface's range (lowest, highest node) over its strips.
-enum Side {
-    Dry,
-    Wet,
-    Crossed(f64, f64),
-}
-
 /// What both kernels deliver, hull-local.
 struct Totals {
     volume: f64,
@@ -541,53 +562,7 @@ impl Hull {
             };
             return (t, l);
         }
-        let moments = self.wave_moments();
-        let (an, aw) = (l.n.abs(), l.w.abs());
-        // A box (centre, half extents) against the local surface: wholly
-        // above it (dry), wholly below it (wet), or crossed, with the
-        // surface's range over the box's strips.
-        let classify = |centre: &Vec3, half: &Vec3| {
-            let mid = l.n.dot(centre) - l.c;
-            let reach = an.dot(half);
-            if mid - reach >= l.zmax {
-                return Side::Dry;
-            }
-            if mid + reach < l.zmin {
-                return Side::Wet;
-            }
-            let (sm, sr) = (l.w.dot(centre), aw.dot(half));
-            let (zlo, zhi) = l.range(l.strip(sm - sr), l.strip(sm + sr));
-            if mid - reach >= zhi {
-                Side::Dry
-            } else if mid + reach < zlo {
-                Side::Wet
-            } else {
-                Side::Crossed(zlo, zhi)
-            }
-        };
-        let s = self.fold_blocks(
-            FastSums::zero,
-            |s, k, tris, centre, half| match classify(centre, half) {
-                Side::Dry => s.dry_pieces += tris.len() as u64,
-                Side::Wet => l.add_block(&moments.top[k], s),
-                Side::Crossed(..) => {
-                    let subs = moments.first[k]..moments.first[k + 1];
-                    for (i, b) in subs.clone().zip(&moments.sub[subs]) {
-                        let run = &tris[b.start as usize..b.end as usize];
-                        match classify(&b.centre, &b.half) {
-                            Side::Dry => s.dry_pieces += run.len() as u64,
-                            Side::Wet => l.add_block(&moments.sub_moments[i], s),
-                            Side::Crossed(zlo, zhi) => {
-                                for t in run {
-                                    l.fast_triangle(t, (zlo, zhi), s);
-                                }
-                            }
-                        }
-                    }
-                }
-            },
-            |a, b| a.add(b),
-        );
+        let s = l.fast_sums(self);
         let n = l.n;
         let pu = Vec3::from(s.pu);
         let moment = pu - n * n.dot(&pu)
