@@ -13,10 +13,20 @@
 //! elements/s ÷ 3600 is ship-hours per second; "one_core" runs in a
 //! one-thread rayon pool.
 //!
-//! Each case runs with both syntheses of the excitation: `phasors` (200
-//! rotating phasors summed per half step, the exact reference) and `fft`
-//! (one inverse real FFT record per realisation on the half-step grid,
-//! frequencies rounded to the record's grid; `capsize_roll::seas::synthesis`).
+//! Each case runs with both syntheses of the excitation: `fft` (the
+//! default: one inverse real FFT record per realisation on the half-step
+//! grid, frequencies rounded to the record's grid;
+//! `capsize_roll::seas::synthesis`) and `phasors` (200 rotating phasors
+//! summed per half step, the exact reference).
+//!
+//! **Reading it**: ship-hours/s = criterion's elements/s ÷ 3600 (e.g.
+//! 7.2 Melem/s is 2000 ship-h/s); "per core" is the `one_core` figure
+//! (the `two_cores` one over two). The target is 2000 ship-h/s per
+//! core for both cases with the default synthesis. Its peer,
+//! `benches/seas_mc_numba.py`, runs the same cases, method and statistics
+//! and prints ship-h/s per core directly; compare the two in one session,
+//! interleaved (criterion, numba, criterion), with the load average beside
+//! each figure: the machine's load moves them more than most changes do.
 //!
 //! **The 120 m ship**: the trial ship (`examples/trial/ship.toml`'s hull,
 //! `trial:L=120,B=20,D=12,R=2`) at 12 000 t and KG 8.0 m, its GZ curve

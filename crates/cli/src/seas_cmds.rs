@@ -138,8 +138,8 @@ pub struct SeasArgs {
     /// Davenport's surface drag coefficient κ of the gusts.
     #[arg(long, allow_hyphen_values = true)]
     gust_kappa: Option<f64>,
-    /// The excitation's synthesis: phasors (exact, the default) or fft
-    /// (one FFT record per realisation, frequencies on the record's grid).
+    /// The excitation's synthesis: fft (the default: one FFT record per
+    /// realisation, frequencies on the record's grid) or phasors (exact).
     #[arg(long, value_enum)]
     synthesis: Option<SynthesisArg>,
     #[command(flatten)]

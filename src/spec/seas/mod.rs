@@ -103,11 +103,11 @@ pub struct SeasSpec {
     pub gusts: bool,
     /// Davenport's surface drag coefficient κ of the gusts, in (0, 0.05].
     pub gust_kappa: f64,
-    /// How each realisation's excitation is evaluated: `"phasors"` (the
-    /// jittered frequencies exactly, the default) or `"fft"` (one inverse
-    /// FFT record per realisation on the half-step grid, the frequencies
-    /// rounded to the record's grid, several times faster; see
-    /// [`capsize_roll::seas::synthesis`]).
+    /// How each realisation's excitation is evaluated: `"fft"` (the
+    /// default: one inverse FFT record per realisation on the half-step
+    /// grid, the frequencies rounded to the record's grid, several times
+    /// faster; see [`capsize_roll::seas::synthesis`]) or `"phasors"` (the
+    /// jittered frequencies exactly).
     pub synthesis: Synthesis,
 }
 
@@ -141,7 +141,7 @@ impl Default for SeasSpec {
             wind: WindChoice::None,
             gusts: false,
             gust_kappa: DEFAULT_GUST_KAPPA,
-            synthesis: Synthesis::Phasors,
+            synthesis: Synthesis::Fft,
         }
     }
 }

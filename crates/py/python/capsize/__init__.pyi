@@ -270,10 +270,10 @@ class Ship:
         gives speed_m_s, lever_m, static_heel_deg, capsize_lee_deg,
         capsize_windward_deg; brute_force's roll_mean is the mean heel.
 
-        `synthesis`: "phasors" (the jittered frequencies exactly, the
-        default) or "fft" (one inverse FFT record per realisation on the
-        half-step grid, the frequencies rounded to the record's grid;
-        several times faster, for brute force and split-time alike).
+        `synthesis`: "fft" (the default: one inverse FFT record per
+        realisation on the half-step grid, the frequencies rounded to the
+        record's grid; several times faster, for brute force and split-time
+        alike) or "phasors" (the jittered frequencies exactly).
 
         numpy arrays: over the sea states, hs_m, tz_s, tp_s, p_cell and the
         headline estimate's rate_per_h (NaN: an upper bound only),

@@ -62,10 +62,10 @@
 //!    [`MonteCarloOptions::new`] (realisations, exposure per realisation in
 //!    natural periods; then `levels`, `start`, `bounds`, `omega0_rad_s`,
 //!    `transient_periods`, `steps_per_period`, `first`, `batch`,
-//!    `synthesis`: [`Synthesis::Phasors`] (exact, the default) or
-//!    [`Synthesis::Fft`] (one FFT record per realisation on the half-step
-//!    grid, the frequencies rounded to the record's grid: several times
-//!    faster; [`synthesis`])).
+//!    `synthesis`: [`Synthesis::Fft`] (the default: one FFT record per
+//!    realisation on the half-step grid, the frequencies rounded to the
+//!    record's grid, several times faster; [`synthesis`]) or
+//!    [`Synthesis::Phasors`] (exact)).
 //! 4. [`monte_carlo::run`] with the model (its own F = 0), an optional
 //!    cancel flag and progress callback; the [`MonteCarloResult`] is serde
 //!    (`capsize`, `capsize_per_hour`, `variance`, `upcrossings`, maxima,

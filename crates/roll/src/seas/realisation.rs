@@ -363,6 +363,52 @@ impl<const L: usize> PhasorLanes<L> {
         }
         f
     }
+
+    /// Two [`Self::rotate`]s in one pass over the phasors (each z_j is
+    /// loaded and stored once per RK4 step): the same products and partial
+    /// sums, bit for bit.
+    #[inline(always)]
+    pub(crate) fn rotate_twice(&mut self) -> ([f64; L], [f64; L]) {
+        #[inline(always)]
+        fn rot2<const L: usize>(
+            zr: &mut [f64; L],
+            zi: &mut [f64; L],
+            wr: &[f64; L],
+            wi: &[f64; L],
+            acc: &mut [f64; L],
+            acc2: &mut [f64; L],
+        ) {
+            for l in 0..L {
+                let (a, b) = (zr[l], zi[l]);
+                let re = a * wr[l] - b * wi[l];
+                let im = a * wi[l] + b * wr[l];
+                acc[l] += re;
+                let re2 = re * wr[l] - im * wi[l];
+                let im2 = re * wi[l] + im * wr[l];
+                acc2[l] += re2;
+                zr[l] = re2;
+                zi[l] = im2;
+            }
+        }
+        let mut s = [[0.0; L]; 4];
+        let mut t = [[0.0; L]; 4];
+        let zr = self.zr.as_chunks_mut::<4>().0;
+        let zi = self.zi.as_chunks_mut::<4>().0;
+        let wr = self.wr.as_chunks::<4>().0;
+        let wi = self.wi.as_chunks::<4>().0;
+        for (((zr, zi), wr), wi) in zr.iter_mut().zip(zi.iter_mut()).zip(wr).zip(wi) {
+            for k in 0..4 {
+                rot2(&mut zr[k], &mut zi[k], &wr[k], &wi[k], &mut s[k], &mut t[k]);
+            }
+        }
+        let mut f = [0.0; L];
+        let mut g = [0.0; L];
+        for l in 0..L {
+            f[l] = (s[0][l] + s[1][l]) + (s[2][l] + s[3][l]);
+            g[l] = (t[0][l] + t[1][l]) + (t[2][l] + t[3][l]);
+        }
+        (f, g)
+    }
 }
 
 impl<const L: usize> super::synthesis::LaneExcitation<L> for PhasorLanes<L> {
@@ -379,6 +425,11 @@ impl<const L: usize> super::synthesis::LaneExcitation<L> for PhasorLanes<L> {
     #[inline(always)]
     fn rotate(&mut self) -> [f64; L] {
         PhasorLanes::rotate(self)
+    }
+
+    #[inline(always)]
+    fn advance(&mut self) -> ([f64; L], [f64; L]) {
+        PhasorLanes::rotate_twice(self)
     }
 }
 

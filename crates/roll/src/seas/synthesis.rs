@@ -59,10 +59,10 @@ pub const MAX_RECORD_SAMPLES: usize = 1 << 22;
 #[serde(rename_all = "snake_case")]
 pub enum Synthesis {
     /// Rotating phasors at the jittered frequencies (exact; the reference).
-    #[default]
     Phasors,
     /// One inverse real FFT per realisation, the frequencies rounded to the
-    /// record's grid (see the module doc).
+    /// record's grid (see the module doc); the default.
+    #[default]
     Fft,
 }
 
@@ -139,7 +139,16 @@ impl RecordPlan {
     /// 0 < k_j < M/2 (below the record's Nyquist frequency π/Δτ).
     pub fn grid_line(&self, omega: f64) -> Result<usize> {
         let k = (omega / self.d_omega()).round();
-        if !(k >= 1.0 && k < (self.len / 2) as f64) {
+        if k < 1.0 {
+            return Err(RollError::InvalidParameter {
+                name: "band Omega_lo",
+                reason: format!(
+                    "a component at Omega = {omega} rounds to 0 on the FFT record's grid (spacing {}): lengthen the realisations, raise the band's lower end or take the phasor synthesis",
+                    self.d_omega()
+                ),
+            });
+        }
+        if !(k < (self.len / 2) as f64) {
             return Err(RollError::InvalidParameter {
                 name: "band Omega_hi",
                 reason: format!(
@@ -175,6 +184,19 @@ impl RecordPlan {
         scratch: &mut Vec<Complex64>,
         out: &mut Vec<f64>,
     ) -> Result<()> {
+        out.resize(self.len, 0.0);
+        self.synthesise_slice(r, spec, scratch, &mut out[..self.len])
+    }
+
+    /// [`Self::synthesise_into`] into a slice of length M (every sample
+    /// is overwritten).
+    pub(crate) fn synthesise_slice(
+        &self,
+        r: &Realisation,
+        spec: &mut Vec<Complex64>,
+        scratch: &mut Vec<Complex64>,
+        out: &mut [f64],
+    ) -> Result<()> {
         spec.clear();
         spec.resize(self.len / 2 + 1, Complex64::new(0.0, 0.0));
         for j in 0..r.len() {
@@ -183,8 +205,6 @@ impl RecordPlan {
             let a = 0.5 * r.amplitude[j];
             spec[k] += Complex64::new(a * c, a * s);
         }
-        out.clear();
-        out.resize(self.len, 0.0);
         scratch.resize(self.fft.get_scratch_len(), Complex64::new(0.0, 0.0));
         self.fft
             .process_with_scratch(spec, out, scratch)
@@ -243,23 +263,28 @@ impl super::split_time::Excitation for SampledRecord {
 }
 
 /// The FFT records of L lanes, read one half step at a time (the same
-/// calls as the phasor lanes).
+/// calls as the phasor lanes): lane l's record lies at l·M in one buffer,
+/// kept from realisation to realisation.
 pub(crate) struct RecordLanes<const L: usize> {
     plan: RecordPlan,
-    rec: Vec<Vec<f64>>,
-    live: [bool; L],
-    cur: [usize; L],
+    /// The lanes' records, M samples each, lane after lane.
+    buf: Vec<f64>,
+    /// The index in `buf` of each lane's current sample.
+    pos: [usize; L],
+    /// All bits set for a loaded lane, none for an idle one (F = 0).
+    live: [u64; L],
     spec: Vec<Complex64>,
     scratch: Vec<Complex64>,
 }
 
 impl<const L: usize> RecordLanes<L> {
     pub(crate) fn new(plan: RecordPlan) -> Self {
+        let buf = vec![0.0; L * plan.len];
         Self {
+            pos: std::array::from_fn(|l| l * plan.len),
             plan,
-            rec: vec![Vec::new(); L],
-            live: [false; L],
-            cur: [0; L],
+            buf,
+            live: [0; L],
             spec: Vec::new(),
             scratch: Vec::new(),
         }
@@ -276,24 +301,32 @@ pub(crate) trait LaneExcitation<const L: usize> {
     fn recompute(&mut self, l: usize, m: u64) -> f64;
     /// Advances every lane one half step; returns F per lane.
     fn rotate(&mut self) -> [f64; L];
+    /// Advances every lane two half steps (one RK4 step); returns F per
+    /// lane after each: bitwise two [`Self::rotate`]s.
+    #[inline(always)]
+    fn advance(&mut self) -> ([f64; L], [f64; L]) {
+        let a = self.rotate();
+        (a, self.rotate())
+    }
 }
 
 impl<const L: usize> LaneExcitation<L> for RecordLanes<L> {
     fn load(&mut self, l: usize, r: Option<&Realisation>) -> Result<f64> {
-        self.cur[l] = 0;
+        let m = self.plan.len;
+        self.pos[l] = l * m;
         match r {
             Some(r) => {
-                self.plan.synthesise_into(
+                self.plan.synthesise_slice(
                     r,
                     &mut self.spec,
                     &mut self.scratch,
-                    &mut self.rec[l],
+                    &mut self.buf[l * m..(l + 1) * m],
                 )?;
-                self.live[l] = true;
-                Ok(self.rec[l][0])
+                self.live[l] = u64::MAX;
+                Ok(self.buf[l * m])
             }
             None => {
-                self.live[l] = false;
+                self.live[l] = 0;
                 Ok(0.0)
             }
         }
@@ -301,28 +334,24 @@ impl<const L: usize> LaneExcitation<L> for RecordLanes<L> {
 
     #[inline]
     fn recompute(&mut self, l: usize, m: u64) -> f64 {
-        if !self.live[l] {
+        if self.live[l] == 0 {
             return 0.0;
         }
-        let n = self.rec[l].len();
-        self.cur[l] = (m % n as u64) as usize;
-        self.rec[l][self.cur[l]]
+        let n = self.plan.len;
+        self.pos[l] = l * n + (m % n as u64) as usize;
+        self.buf[self.pos[l]]
     }
 
     #[inline(always)]
     fn rotate(&mut self) -> [f64; L] {
+        let n = self.plan.len;
         let mut f = [0.0; L];
-        for (((fl, rec), cur), &live) in f
-            .iter_mut()
-            .zip(&self.rec)
-            .zip(self.cur.iter_mut())
-            .zip(&self.live)
-        {
-            if live {
-                let c = if *cur + 1 == rec.len() { 0 } else { *cur + 1 };
-                *cur = c;
-                *fl = rec[c];
-            }
+        for l in 0..L {
+            // The next sample, periodic in M.
+            let p = self.pos[l] + 1;
+            let p = if p == (l + 1) * n { p - n } else { p };
+            self.pos[l] = p;
+            f[l] = f64::from_bits(self.buf[p].to_bits() & self.live[l]);
         }
         f
     }

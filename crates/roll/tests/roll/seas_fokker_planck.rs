@@ -18,7 +18,7 @@ use capsize_roll::quadrature::gauss_legendre_unit;
 use capsize_roll::seas::monte_carlo;
 use capsize_roll::seas::stats::{linear_gain_squared, rice_rate};
 use capsize_roll::seas::{
-    Amplitudes, ForcingSpectrum, MonteCarloOptions, RealisationOptions, Start,
+    Amplitudes, ForcingSpectrum, MonteCarloOptions, RealisationOptions, Start, Synthesis,
 };
 use std::f64::consts::{PI, TAU};
 
@@ -89,6 +89,9 @@ fn hardening_upcrossings_follow_the_fokker_planck_density() {
     o.start = Start::LinearStationary;
     o.transient_periods = 10.0;
     o.steps_per_period = 80;
+    // The phasors: the band starts far below an FFT record's grid spacing
+    // 2π/T_rec of these short realisations.
+    o.synthesis = Synthesis::Phasors;
     o.levels = vec![0.0, 0.5, 1.0];
     let r = monte_carlo::run(&hard, &fs, &o, None, None).unwrap();
     assert_eq!(r.capsize.count, 0);

@@ -6,7 +6,7 @@ use capsize_roll::batch::{Class, scalar_fixed_step};
 use capsize_roll::model::{Damping, Forcing, Model, Polynomial, Restoring};
 use capsize_roll::seas::monte_carlo::{self, trajectory};
 use capsize_roll::seas::{
-    ForcingSpectrum, MonteCarloOptions, Realisation, RealisationOptions, Start,
+    ForcingSpectrum, MonteCarloOptions, Realisation, RealisationOptions, Start, Synthesis,
 };
 use std::f64::consts::TAU;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -64,6 +64,8 @@ fn options(realisations: usize) -> MonteCarloOptions {
     let mut ro = RealisationOptions::new(60, (0.6, 1.5)).unwrap();
     ro.seed = 2026;
     let mut o = MonteCarloOptions::new(ro, realisations, 60.0);
+    // The phasors, as `trajectory` (the FFT lanes: seas_fft.rs).
+    o.synthesis = Synthesis::Phasors;
     o.transient_periods = 5.0;
     o.levels = vec![0.2, 0.5, 0.8];
     o
@@ -226,4 +228,84 @@ fn bad_inputs_are_errors() {
     assert!(trajectory(&model, &one, 0.0, 10, [0.0, 0.0], (-1.0, 1.0)).is_err());
     assert!(trajectory(&model, &one, 0.1, 10, [f64::NAN, 0.0], (-1.0, 1.0)).is_err());
     assert!(trajectory(&model, &one, 0.1, usize::MAX, [0.0, 0.0], (-1.0, 1.0)).is_err());
+}
+
+#[test]
+fn every_record_holds_the_statistics_of_its_own_trajectory() {
+    // The lanes' masked statistics against a plain loop over the scalar
+    // trajectory: a moderate and a strong sea (survivors, capsizes, some
+    // within the transient), three levels, a histogram over [0, 1) in 9
+    // bins, both starts.
+    let model = escape_with(0.0, 1.0, 0.0);
+    let (mut capsized, mut in_transient, mut survived) = (0, 0, 0);
+    for (level, start) in [
+        (0.004, Start::Rest),
+        (0.012, Start::Rest),
+        (0.012, Start::LinearStationary),
+    ] {
+        let strong = ForcingSpectrum::band(0.6, 1.5, level).unwrap();
+        let mut o = options(23);
+        o.start = start;
+        o.batch = 5;
+        o.maxima_range = (0.0, 1.0);
+        o.maxima_bins = 9;
+        let r = monte_carlo::run(&model, &strong, &o, None, None).unwrap();
+        let transient = (o.transient_periods * 40.0) as usize;
+        let steps = transient + (o.exposure_periods * 40.0) as usize;
+        let h = o.step();
+        for rec in &r.records {
+            let real = Realisation::draw(&strong, &o.realisation, rec.index).unwrap();
+            let y0 = match start {
+                Start::Rest => [0.0, 0.0],
+                Start::LinearStationary => real.linear_state(model.damping.linear, 1.0),
+            };
+            let t = trajectory(&model, &real, h, steps, y0, r.bounds).unwrap();
+            let last = t.x.len() - 1;
+            let escaped = !(t.x[last] < r.bounds.1 && t.x[last] > r.bounds.0);
+            // Samples: the steps after the transient, but an escape's.
+            let end = if escaped { last - 1 } else { last };
+            let (mut n, mut sx, mut sx2, mut max_abs) = (0u64, 0.0, 0.0, 0.0f64);
+            let mut ups = vec![0u64; o.levels.len()];
+            let mut maxima = vec![0u64; o.maxima_bins];
+            let mut cycle_max: Option<f64> = None;
+            for k in transient + 1..=end {
+                let (p, x) = (t.x[k - 1], t.x[k]);
+                n += 1;
+                sx += x;
+                sx2 += x * x;
+                max_abs = max_abs.max(x.abs());
+                for (u, &a) in ups.iter_mut().zip(&o.levels) {
+                    *u += u64::from(p < a && x >= a);
+                }
+                if p < 0.0 && x >= 0.0 {
+                    if let Some(m) = cycle_max {
+                        let b = (m * 9.0).floor().clamp(0.0, 8.0) as usize;
+                        maxima[b] += 1;
+                    }
+                    cycle_max = Some(x);
+                } else if let Some(m) = cycle_max.as_mut() {
+                    *m = m.max(x);
+                }
+            }
+            let i = rec.index;
+            assert_eq!(rec.samples, n, "realisation {i}");
+            assert_eq!(rec.sum_x.to_bits(), sx.to_bits(), "realisation {i}");
+            assert_eq!(rec.sum_x2.to_bits(), sx2.to_bits(), "realisation {i}");
+            assert_eq!(rec.max_abs.to_bits(), max_abs.to_bits(), "realisation {i}");
+            assert_eq!(rec.upcrossings, ups, "realisation {i}");
+            assert_eq!(rec.maxima, maxima, "realisation {i}");
+            assert_eq!(rec.capsize.is_some(), escaped && last > transient);
+            assert_eq!(rec.capsized_in_transient, escaped && last <= transient);
+            let exposure = last.saturating_sub(transient) as f64 * h;
+            assert!((rec.exposure - exposure).abs() <= 1e-12 * exposure.max(1.0));
+            capsized += usize::from(rec.capsize.is_some());
+            in_transient += usize::from(rec.capsized_in_transient);
+            survived += usize::from(!escaped);
+        }
+    }
+    // The cases exercise every path.
+    assert!(
+        capsized > 0 && in_transient > 0 && survived > 0,
+        "{capsized} {in_transient} {survived}"
+    );
 }

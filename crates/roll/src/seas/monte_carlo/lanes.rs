@@ -1,5 +1,12 @@
 //! The lanes: realisations advanced together by RK4, with their running
 //! statistics, on the thread pool.
+//!
+//! The per-step statistics are lane arrays updated under a lane mask (the
+//! lanes past their transient), with no branch per lane; what is rare (a
+//! capsize, the end of a realisation, an upcrossing of x_e closing a roll
+//! cycle) is found by one test over the lanes and handled apart. A chunk
+//! runs in segments in which no lane reaches the end of its transient or
+//! of its realisation, so the mask only changes at a capsize.
 
 use super::super::forcing::ForcingSpectrum;
 use super::super::realisation::{PhasorLanes, Realisation};
@@ -31,13 +38,68 @@ pub(super) struct Ctx<'a> {
     pub(super) plan: Option<RecordPlan>,
 }
 
-/// The per-lane running statistics.
-#[derive(Clone)]
-pub(super) struct LaneStats {
-    pub(super) rec: RealisationRecord,
-    pub(super) prev: f64,
-    pub(super) running_max: f64,
-    pub(super) seen_up: bool,
+/// The excitation of one worker's lanes, reused from batch to batch.
+enum Source {
+    Phasors(PhasorLanes<MC_LANES>),
+    Records(RecordLanes<MC_LANES>),
+}
+
+/// The running statistics of the lanes, one entry per lane in each array.
+struct LaneSums<const L: usize> {
+    sum_x: [f64; L],
+    sum_x2: [f64; L],
+    max_abs: [f64; L],
+    running_max: [f64; L],
+    prev: [f64; L],
+    seen_up: [bool; L],
+    /// Upcrossings per level, level-major.
+    ups: Vec<[u64; L]>,
+}
+
+impl<const L: usize> LaneSums<L> {
+    fn new(levels: usize) -> Self {
+        Self {
+            sum_x: [0.0; L],
+            sum_x2: [0.0; L],
+            max_abs: [0.0; L],
+            running_max: [f64::NEG_INFINITY; L],
+            prev: [0.0; L],
+            seen_up: [false; L],
+            ups: vec![[0; L]; levels],
+        }
+    }
+
+    /// Lane `l` starts afresh at x.
+    fn reset(&mut self, l: usize, x: f64) {
+        self.sum_x[l] = 0.0;
+        self.sum_x2[l] = 0.0;
+        self.max_abs[l] = 0.0;
+        self.running_max[l] = f64::NEG_INFINITY;
+        self.prev[l] = x;
+        self.seen_up[l] = false;
+        for u in &mut self.ups {
+            u[l] = 0;
+        }
+    }
+}
+
+/// The state of L lanes.
+struct Lanes<const L: usize> {
+    x: [f64; L],
+    v: [f64; L],
+    /// F at the start of the next step.
+    f: [f64; L],
+    /// Steps taken by each lane's realisation.
+    step: [u64; L],
+    /// Whether a lane holds a realisation.
+    active: [bool; L],
+    /// Whether a lane's next step is counted (active and past the
+    /// transient): constant over a segment but for capsizes.
+    counting: [bool; L],
+    sums: LaneSums<L>,
+    /// Each active lane's record (its index, and its maxima histogram,
+    /// filled as the cycles close).
+    recs: Vec<Option<RealisationRecord>>,
 }
 
 impl Ctx<'_> {
@@ -51,24 +113,19 @@ impl Ctx<'_> {
         }
     }
 
-    pub(super) fn new_stats(&self, index: u64, y: [f64; 2]) -> LaneStats {
-        LaneStats {
-            rec: RealisationRecord {
-                index,
-                capsize: None,
-                capsized_in_transient: false,
-                exposure: 0.0,
-                samples: 0,
-                sum_x: 0.0,
-                sum_x2: 0.0,
-                upcrossings: vec![0; self.opts.levels.len()],
-                maxima: vec![0; self.opts.maxima_bins],
-                max_abs: 0.0,
-                end: y,
-            },
-            prev: y[0],
-            running_max: f64::NEG_INFINITY,
-            seen_up: false,
+    fn new_record(&self, index: u64, y: [f64; 2]) -> RealisationRecord {
+        RealisationRecord {
+            index,
+            capsize: None,
+            capsized_in_transient: false,
+            exposure: 0.0,
+            samples: 0,
+            sum_x: 0.0,
+            sum_x2: 0.0,
+            upcrossings: vec![0; self.opts.levels.len()],
+            maxima: vec![0; self.opts.maxima_bins],
+            max_abs: 0.0,
+            end: y,
         }
     }
 
@@ -83,32 +140,104 @@ impl Ctx<'_> {
         }
     }
 
-    /// Records the state after step `s` (1-based) of a lane.
-    #[inline]
-    pub(super) fn sample(&self, st: &mut LaneStats, s: u64, x: f64) {
-        if s > self.transient {
-            let r = &mut st.rec;
-            r.samples += 1;
-            r.sum_x += x;
-            r.sum_x2 += x * x;
-            r.max_abs = r.max_abs.max((x - self.x_e).abs());
-            for (c, &a) in r.upcrossings.iter_mut().zip(&self.opts.levels) {
-                if st.prev < a && x >= a {
-                    *c += 1;
-                }
-            }
-            if st.prev < self.x_e && x >= self.x_e {
-                if st.seen_up {
-                    let b = self.bin(st.running_max);
-                    st.rec.maxima[b] += 1;
-                }
-                st.seen_up = true;
-                st.running_max = x;
+    /// Records the state x after a step of the counting lanes: the sums,
+    /// the largest |x − x_e|, the upcrossings (x_prev < a ≤ x) and the roll
+    /// maxima (the largest x between successive upcrossings of x_e).
+    #[inline(always)]
+    fn sample<const L: usize>(&self, lanes: &mut Lanes<L>) {
+        let m = &lanes.counting;
+        let x = &lanes.x;
+        let s = &mut lanes.sums;
+        let x_e = self.x_e;
+        for l in 0..L {
+            let xl = x[l];
+            let ml = m[l];
+            s.sum_x[l] = if ml { s.sum_x[l] + xl } else { s.sum_x[l] };
+            s.sum_x2[l] = if ml {
+                s.sum_x2[l] + xl * xl
             } else {
-                st.running_max = st.running_max.max(x);
+                s.sum_x2[l]
+            };
+            let a = s.max_abs[l].max((xl - x_e).abs());
+            s.max_abs[l] = if ml { a } else { s.max_abs[l] };
+        }
+        for (u, &a) in s.ups.iter_mut().zip(&self.opts.levels) {
+            for l in 0..L {
+                u[l] += u64::from(m[l] & (s.prev[l] < a) & (x[l] >= a));
             }
         }
-        st.prev = x;
+        let mut cycle = false;
+        for l in 0..L {
+            cycle |= m[l] & (s.prev[l] < x_e) & (x[l] >= x_e);
+        }
+        if cycle {
+            for l in 0..L {
+                if m[l] && s.prev[l] < x_e && x[l] >= x_e {
+                    if s.seen_up[l] {
+                        let b = self.bin(s.running_max[l]);
+                        if let Some(rec) = lanes.recs[l].as_mut() {
+                            rec.maxima[b] += 1;
+                        }
+                    }
+                    s.seen_up[l] = true;
+                    s.running_max[l] = x[l];
+                }
+            }
+        }
+        for l in 0..L {
+            let r = s.running_max[l].max(x[l]);
+            s.running_max[l] = if m[l] { r } else { s.running_max[l] };
+        }
+        s.prev = *x;
+    }
+
+    /// Ends lane `l` after step `s` of its realisation (escaped: past a
+    /// bound at that step, not sampled there), into `out`; the lane idles
+    /// at rest with F = 0 until it is refilled.
+    fn finish<E: LaneExcitation<L>, const L: usize>(
+        &self,
+        lanes: &mut Lanes<L>,
+        ph: &mut E,
+        l: usize,
+        s: u64,
+        escaped: bool,
+        out: &mut Vec<RealisationRecord>,
+    ) -> Result<()> {
+        let (xl, vl) = (lanes.x[l], lanes.v[l]);
+        if let Some(mut rec) = lanes.recs[l].take() {
+            let sums = &lanes.sums;
+            rec.sum_x = sums.sum_x[l];
+            rec.sum_x2 = sums.sum_x2[l];
+            rec.max_abs = sums.max_abs[l];
+            for (c, u) in rec.upcrossings.iter_mut().zip(&sums.ups) {
+                *c = u[l];
+            }
+            // The steps sampled: those after the transient, but the escape.
+            let sampled = if escaped { s - 1 } else { s };
+            rec.samples = sampled.saturating_sub(self.transient);
+            rec.end = [xl, vl];
+            rec.exposure = s.saturating_sub(self.transient) as f64 * self.h;
+            if escaped {
+                let side = if xl <= self.bounds.0 {
+                    Side::Negative
+                } else {
+                    Side::Positive
+                };
+                if s > self.transient {
+                    rec.capsize = Some(((s - self.transient) as f64 * self.h, side));
+                } else {
+                    rec.capsized_in_transient = true;
+                }
+            }
+            out.push(rec);
+        }
+        ph.load(l, None)?;
+        lanes.active[l] = false;
+        lanes.counting[l] = false;
+        lanes.x[l] = self.x_e;
+        lanes.v[l] = 0.0;
+        lanes.f[l] = 0.0;
+        Ok(())
     }
 
     /// Runs realisations `range` in lanes of width L, their excitation
@@ -117,99 +246,113 @@ impl Ctx<'_> {
     pub(super) fn run_lanes<R: LaneRestoring, E: LaneExcitation<L>, const L: usize>(
         &self,
         r: &R,
-        mut ph: E,
+        ph: &mut E,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
         let d = self.model.damping;
         let bias = self.model.bias;
         let h = self.h;
         let (lo, hi) = self.bounds;
-        let mut x = [self.x_e; L];
-        let mut v = [0.0; L];
-        let mut f_cur = [0.0; L];
-        let mut step = [0u64; L];
-        let mut stats: Vec<Option<LaneStats>> = vec![None; L];
+        let mut lanes = Lanes::<L> {
+            x: [self.x_e; L],
+            v: [0.0; L],
+            f: [0.0; L],
+            step: [0; L],
+            active: [false; L],
+            counting: [false; L],
+            sums: LaneSums::new(self.opts.levels.len()),
+            recs: vec![None; L],
+        };
+        for l in 0..L {
+            ph.load(l, None)?;
+        }
         let mut out = Vec::with_capacity((range.end - range.start) as usize);
         let mut next = range.start;
         loop {
             if self.cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
                 return Ok(out);
             }
-            let mut active = 0;
             for l in 0..L {
-                if stats[l].is_none() && next < range.end {
+                if !lanes.active[l] && next < range.end {
                     let real = Realisation::draw(self.spectrum, &self.opts.realisation, next)?;
                     let y = self.start_state(&real);
-                    f_cur[l] = ph.load(l, Some(&real))?;
-                    x[l] = y[0];
-                    v[l] = y[1];
-                    step[l] = 0;
-                    stats[l] = Some(self.new_stats(next, y));
+                    lanes.f[l] = ph.load(l, Some(&real))?;
+                    lanes.x[l] = y[0];
+                    lanes.v[l] = y[1];
+                    lanes.step[l] = 0;
+                    lanes.active[l] = true;
+                    lanes.recs[l] = Some(self.new_record(next, y));
+                    lanes.sums.reset(l, y[0]);
                     next += 1;
-                } else if stats[l].is_some() {
-                    f_cur[l] = ph.recompute(l, 2 * step[l]);
+                } else if lanes.active[l] {
+                    lanes.f[l] = ph.recompute(l, 2 * lanes.step[l]);
                 }
-                active += usize::from(stats[l].is_some());
             }
-            if active == 0 {
+            if !lanes.active.contains(&true) {
                 return Ok(out);
             }
-            for _ in 0..CHUNK_STEPS {
-                let f0 = f_cur;
-                let fh = ph.rotate();
-                let f1 = ph.rotate();
-                let mut s0 = [0.0; L];
-                let mut sh = [0.0; L];
-                let mut s1 = [0.0; L];
+            let mut done = 0;
+            while done < CHUNK_STEPS {
+                // A segment: no lane ends its transient or its realisation
+                // before the segment's last step.
+                let mut seg = CHUNK_STEPS - done;
                 for l in 0..L {
-                    s0[l] = bias + f0[l];
-                    sh[l] = bias + fh[l];
-                    s1[l] = bias + f1[l];
-                }
-                rk4_step(r, &d, h, [s0, sh, s1], &mut x, &mut v);
-                f_cur = f1;
-                for l in 0..L {
-                    let Some(st) = stats[l].as_mut() else {
-                        continue;
-                    };
-                    step[l] += 1;
-                    let s = step[l];
-                    let xl = x[l];
-                    let escaped = !(xl < hi && xl > lo);
-                    if !escaped {
-                        self.sample(st, s, xl);
+                    lanes.counting[l] = false;
+                    if lanes.active[l] {
+                        let s = lanes.step[l];
+                        if s < self.transient {
+                            seg = seg.min(self.transient - s);
+                        }
+                        seg = seg.min(self.total - s);
+                        lanes.counting[l] = s >= self.transient;
                     }
-                    if escaped || s == self.total {
-                        let mut st = stats[l].take().expect("active lane");
-                        st.rec.end = [xl, v[l]];
-                        st.rec.exposure = s.saturating_sub(self.transient) as f64 * h;
-                        if escaped {
-                            let side = if xl <= lo {
-                                Side::Negative
-                            } else {
-                                Side::Positive
-                            };
-                            if s > self.transient {
-                                st.rec.capsize = Some(((s - self.transient) as f64 * h, side));
-                            } else {
-                                st.rec.capsized_in_transient = true;
+                }
+                for i in 0..seg {
+                    let f0 = lanes.f;
+                    let (fh, f1) = ph.advance();
+                    let mut s0 = [0.0; L];
+                    let mut sh = [0.0; L];
+                    let mut s1 = [0.0; L];
+                    for l in 0..L {
+                        s0[l] = bias + f0[l];
+                        sh[l] = bias + fh[l];
+                        s1[l] = bias + f1[l];
+                    }
+                    rk4_step(r, &d, h, [s0, sh, s1], &mut lanes.x, &mut lanes.v);
+                    lanes.f = f1;
+                    let mut escaped = false;
+                    for l in 0..L {
+                        let xl = lanes.x[l];
+                        escaped |= lanes.active[l] & !(xl < hi && xl > lo);
+                    }
+                    if escaped {
+                        for l in 0..L {
+                            let xl = lanes.x[l];
+                            if lanes.active[l] && !(xl < hi && xl > lo) {
+                                let s = lanes.step[l] + i + 1;
+                                self.finish(&mut lanes, ph, l, s, true, &mut out)?;
                             }
                         }
-                        out.push(st.rec);
-                        ph.load(l, None)?;
-                        x[l] = self.x_e;
-                        v[l] = 0.0;
-                        f_cur[l] = 0.0;
+                    }
+                    self.sample(&mut lanes);
+                }
+                for l in 0..L {
+                    if lanes.active[l] {
+                        lanes.step[l] += seg;
+                        if lanes.step[l] == self.total {
+                            self.finish(&mut lanes, ph, l, self.total, false, &mut out)?;
+                        }
                     }
                 }
+                done += seg;
             }
         }
     }
 
-    pub(super) fn dispatch<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
+    fn dispatch<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
         &self,
         r: &R,
-        ph: E,
+        ph: &mut E,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
         #[cfg(target_arch = "x86_64")]
@@ -228,10 +371,10 @@ impl Ctx<'_> {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f")]
-    pub(super) fn run_avx512<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
+    fn run_avx512<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
         &self,
         r: &R,
-        ph: E,
+        ph: &mut E,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
         self.run_lanes::<R, E, MC_LANES>(r, ph, range)
@@ -239,33 +382,42 @@ impl Ctx<'_> {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    pub(super) fn run_avx2<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
+    fn run_avx2<R: LaneRestoring, E: LaneExcitation<MC_LANES>>(
         &self,
         r: &R,
-        ph: E,
+        ph: &mut E,
         range: std::ops::Range<u64>,
     ) -> Result<Vec<RealisationRecord>> {
         self.run_lanes::<R, E, MC_LANES>(r, ph, range)
     }
 
-    fn with_excitation<R: LaneRestoring>(
-        &self,
-        r: &R,
-        range: std::ops::Range<u64>,
-    ) -> Result<Vec<RealisationRecord>> {
+    /// A worker's excitation lanes.
+    fn source(&self) -> Source {
         match &self.plan {
-            None => {
-                let n = self.opts.realisation.components;
-                self.dispatch(r, PhasorLanes::<MC_LANES>::new(n, 0.5 * self.h), range)
-            }
-            Some(p) => self.dispatch(r, RecordLanes::<MC_LANES>::new(p.clone()), range),
+            None => Source::Phasors(PhasorLanes::new(
+                self.opts.realisation.components,
+                0.5 * self.h,
+            )),
+            Some(p) => Source::Records(RecordLanes::new(p.clone())),
         }
     }
 
-    pub(super) fn run(&self, range: std::ops::Range<u64>) -> Result<Vec<RealisationRecord>> {
+    fn with_excitation<R: LaneRestoring>(
+        &self,
+        r: &R,
+        src: &mut Source,
+        range: std::ops::Range<u64>,
+    ) -> Result<Vec<RealisationRecord>> {
+        match src {
+            Source::Phasors(p) => self.dispatch(r, p, range),
+            Source::Records(p) => self.dispatch(r, p, range),
+        }
+    }
+
+    fn run(&self, src: &mut Source, range: std::ops::Range<u64>) -> Result<Vec<RealisationRecord>> {
         match &self.model.restoring {
-            Restoring::Polynomial(p) => self.with_excitation(&PolyLanes(&p.coeffs), range),
-            Restoring::Tabulated(t) => self.with_excitation(&TableLanes::new(t), range),
+            Restoring::Polynomial(p) => self.with_excitation(&PolyLanes(&p.coeffs), src, range),
+            Restoring::Tabulated(t) => self.with_excitation(&TableLanes::new(t), src, range),
         }
     }
 }
@@ -306,7 +458,8 @@ impl<'a> Ctx<'a> {
     }
 
     /// Every realisation of the options, in batches on the thread pool,
-    /// sorted by index.
+    /// sorted by index; each worker keeps its excitation lanes (and their
+    /// record buffers) from batch to batch.
     pub(super) fn records(&self, progress: Option<Progress<'_>>) -> Result<Vec<RealisationRecord>> {
         let opts = self.opts;
         let cancel = self.cancel;
@@ -318,18 +471,21 @@ impl<'a> Ctx<'a> {
         let done = AtomicUsize::new(0);
         let parts: Vec<Result<Vec<RealisationRecord>>> = batches
             .into_par_iter()
-            .map(|range| {
-                if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                    return Ok(Vec::new());
-                }
-                let len = (range.end - range.start) as usize;
-                let out = self.run(range)?;
-                let d = done.fetch_add(len, Ordering::Relaxed) + len;
-                if let Some(p) = progress {
-                    p(d.min(opts.realisations), opts.realisations);
-                }
-                Ok(out)
-            })
+            .map_init(
+                || self.source(),
+                |src, range| {
+                    if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                        return Ok(Vec::new());
+                    }
+                    let len = (range.end - range.start) as usize;
+                    let out = self.run(src, range)?;
+                    let d = done.fetch_add(len, Ordering::Relaxed) + len;
+                    if let Some(p) = progress {
+                        p(d.min(opts.realisations), opts.realisations);
+                    }
+                    Ok(out)
+                },
+            )
             .collect();
         let mut records = Vec::with_capacity(opts.realisations);
         for p in parts {

@@ -4,9 +4,11 @@
 //!
 //! - **Integration**: fixed-step classical RK4 with h = 2π/n (n steps per
 //!   natural period, 40 by default), the same lane step as the basins
-//!   ([`crate::batch`]); each lane is one realisation with its own rotating
-//!   phasors ([`super::realisation`]). The lanes advance in chunks of 256
-//!   steps (512 half steps, when the phasors are recomputed exactly); a lane
+//!   ([`crate::batch`]); each lane is one realisation with its own
+//!   excitation: an FFT record by default, or rotating phasors
+//!   ([`super::synthesis`], [`super::realisation`]). The lanes advance in
+//!   chunks of 256 steps (512 half steps, when the phasors are recomputed
+//!   exactly); a lane
 //!   that capsizes or ends idles until the chunk ends and is then refilled
 //!   with the next realisation of its batch. A lane's arithmetic depends only
 //!   on its realisation, never on its lane, batch or thread: results are

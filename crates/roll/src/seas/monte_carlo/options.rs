@@ -50,10 +50,10 @@ pub struct MonteCarloOptions {
     pub batch: usize,
     /// The natural frequency ω0 (rad/s) for the conversion to hours.
     pub omega0_rad_s: Option<f64>,
-    /// How each realisation's excitation is evaluated: rotating phasors
-    /// (the default, exact) or an FFT record on the half-step grid
-    /// ([`super::super::synthesis`]: frequencies rounded to the record's
-    /// grid, several times faster).
+    /// How each realisation's excitation is evaluated: an FFT record on the
+    /// half-step grid (the default; [`super::super::synthesis`]: frequencies
+    /// rounded to the record's grid, several times faster) or rotating
+    /// phasors (exact).
     #[serde(default)]
     pub synthesis: Synthesis,
 }
@@ -61,7 +61,7 @@ pub struct MonteCarloOptions {
 impl MonteCarloOptions {
     /// Defaults: 40 steps per period, 20 periods of transient, start at
     /// rest, the model's bounds, no levels, maxima over [0, 1.5) in 60
-    /// bins, batches of 32, phasor synthesis.
+    /// bins, batches of 32, FFT synthesis.
     pub fn new(
         realisation: RealisationOptions,
         realisations: usize,
@@ -81,7 +81,7 @@ impl MonteCarloOptions {
             maxima_bins: 60,
             batch: 32,
             omega0_rad_s: None,
-            synthesis: Synthesis::Phasors,
+            synthesis: Synthesis::Fft,
         }
     }
 
