@@ -32,7 +32,9 @@ Two syntheses of the excitation, as in the Rust bench:
 
 "one core": numba.set_num_threads(1); "two cores": 2 threads (prange over
 realisations). Each figure is the median (and best) of 5 timed runs after
-one that compiles; a run includes drawing the realisations (and the FFT).
+one that compiles, in wall time, and the median in CPU time (ship-h per
+CPU-second: less moved by a loaded machine); a run includes drawing the
+realisations (and the FFT).
 
 Run: python3 -m venv .venv-numba && .venv-numba/bin/pip install numba numpy
      .venv-numba/bin/python benches/seas_mc_numba.py [threads ...]
@@ -364,10 +366,11 @@ def main():
         for threads in threads_list:
             numba.set_num_threads(threads)
             for name in ("phasors", "fft"):
-                times = []
+                times, cpus = [], []
                 for rep in range(6):
                     hist[:] = 0
                     t0 = time.perf_counter()
+                    c0 = time.process_time()
                     comps = [components(sea, i) for i in range(REALISATIONS)]
                     if name == "phasors":
                         om = np.array([c[0] for c in comps])
@@ -378,14 +381,18 @@ def main():
                         recs = fft_records(comps, total, 0.5 * h)
                         run_records(recs, total, transient, h, *args)
                     dt = time.perf_counter() - t0
+                    dc = time.process_time() - c0
                     if rep > 0:  # the first run compiles
                         times.append(dt)
+                        cpus.append(dc)
                 med, best = float(np.median(times)), min(times)
+                cmed = float(np.median(cpus))
                 samples = out[:, 0].sum()
                 var = out[:, 2].sum() / samples - (out[:, 1].sum() / samples) ** 2
                 print(f"numba {case['name']} {name} {threads} thread(s): median {med * 1e3:.1f} ms "
                       f"({ship_h / med / threads:.1f} ship-h/s per core; best "
-                      f"{ship_h / best / threads:.1f}), roll variance {var:.3e}, "
+                      f"{ship_h / best / threads:.1f}; {ship_h / cmed:.1f} ship-h per CPU-s), "
+                      f"roll variance {var:.3e}, "
                       f"capsizes {out[:, 6].sum():.0f}, maxima {hist.sum()}", flush=True)
 
 
