@@ -148,7 +148,7 @@ impl RecordPlan {
                 ),
             });
         }
-        if !(k < (self.len / 2) as f64) {
+        if k.is_nan() || k >= (self.len / 2) as f64 {
             return Err(RollError::InvalidParameter {
                 name: "band Omega_hi",
                 reason: format!(
@@ -346,12 +346,12 @@ impl<const L: usize> LaneExcitation<L> for RecordLanes<L> {
     fn rotate(&mut self) -> [f64; L] {
         let n = self.plan.len;
         let mut f = [0.0; L];
-        for l in 0..L {
+        for (l, (fl, pos)) in f.iter_mut().zip(self.pos.iter_mut()).enumerate() {
             // The next sample, periodic in M.
-            let p = self.pos[l] + 1;
+            let p = *pos + 1;
             let p = if p == (l + 1) * n { p - n } else { p };
-            self.pos[l] = p;
-            f[l] = f64::from_bits(self.buf[p].to_bits() & self.live[l]);
+            *pos = p;
+            *fl = f64::from_bits(self.buf[p].to_bits() & self.live[l]);
         }
         f
     }
