@@ -236,6 +236,7 @@ fn fft_records_agree_with_phasors_and_do_not_depend_on_the_threads() {
         tz_s: vec![10.0],
         realisations: 32,
         record_periods: 400.0,
+        synthesis: Synthesis::Phasors,
         ..SeasSpec::default()
     };
     let fft = SeasSpec {
