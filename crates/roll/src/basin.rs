@@ -16,6 +16,7 @@
 //!   Poincaré point of the main attractor that holds no capsized cell
 //!   centre and stays inside the window (the basin outside it is unknown).
 
+use crate::batch::adaptive::{ADAPTIVE_LANES, AdaptiveBatch};
 use crate::batch::{BatchIntegrator, Class, LANES, TrajectoryEnd};
 use crate::error::{Result, RollError, finite};
 use crate::integrate::{Stepper, StepperOptions, Tolerances};
@@ -251,9 +252,10 @@ pub struct BasinOptions {
     /// taken (from the equilibrium at phase ψ0).
     pub attractor_cycles: u32,
     /// `Some((rtol, atol))` integrates every cell with the adaptive
-    /// Dormand–Prince 5(4) of [`crate::integrate`] instead (scalar, slower:
-    /// the reference the fixed step is checked against); `None` uses the
-    /// batched fixed-step kernel.
+    /// Dormand–Prince 5(4) of [`crate::integrate`] instead (the reference
+    /// the fixed step is checked against), in the adaptive lanes of
+    /// [`crate::batch::adaptive`], each cell bitwise
+    /// [`adaptive_outcome`]; `None` uses the batched fixed-step kernel.
     pub tolerance: Option<(f64, f64)>,
 }
 
@@ -642,12 +644,29 @@ pub(crate) fn compute_basin_in(
             let base = t * TILE;
             if let Some((rtol, atol)) = opts.tolerance {
                 let tol = Tolerances::new(rtol, atol)?;
-                for k in 0..cls.len() {
-                    let o =
-                        adaptive_outcome(model, w.centre_of(base + k), opts.cycles, bounds, &tol)?;
-                    cls[k] = o.class as u8;
-                    cyc[k] = o.cycle;
-                    end[k] = o.end;
+                let lanes = AdaptiveBatch::new(model, bounds, tol)?;
+                // The error of the tile's first failing cell, whatever the
+                // completion order.
+                let mut failed: Option<(usize, RollError)> = None;
+                lanes.run::<ADAPTIVE_LANES>(
+                    cls.len(),
+                    opts.cycles,
+                    |k| w.centre_of(base + k),
+                    |k, r| match r {
+                        Ok(o) => {
+                            cls[k] = o.class as u8;
+                            cyc[k] = o.cycle;
+                            end[k] = o.end;
+                        }
+                        Err(e) => {
+                            if failed.as_ref().is_none_or(|(j, _)| k < *j) {
+                                failed = Some((k, e));
+                            }
+                        }
+                    },
+                );
+                if let Some((_, e)) = failed {
+                    return Err(e);
                 }
                 (monitor.progress)(cls.len() as u64);
                 return Ok(());

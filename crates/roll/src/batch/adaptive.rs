@@ -8,13 +8,17 @@
 //!   accepted step): the same initial step, the same trial arithmetic, the
 //!   same PI controller (shared functions), the same carried forcing phase.
 //!   So each lane's trajectory is bitwise the scalar one (tested).
-//! - A lane whose trial was rejected simply tries again at the next pass
-//!   with its smaller step, and a finished lane is refilled at once with the
-//!   next pending trajectory: no lane waits on another for more than one
-//!   trial step.
-//! - The trial (seven stages of the right-hand side and the error norm) runs
-//!   in `[f64; L]` arrays that LLVM vectorises; the per-lane control between
-//!   trials is scalar.
+//! - The state is a structure of arrays `[f64; L]`. A pass is straight
+//!   vector code over all L lanes: the step's clipping to the cycle end, the
+//!   seven stages, the error norm, and accept or reject by per-lane selects
+//!   with the PI update (branch-free coarse log2/exp2). A rejected lane
+//!   simply tries again at the next pass with its smaller step: no lane
+//!   waits on another for more than one trial.
+//! - Scalar work is left to rare lanes, found by one mask test per pass: a
+//!   lane to (re)fill with the next pending trajectory (its initial step), a
+//!   forcing phase to evaluate afresh by libm (every [`PHASE_REFRESH`]
+//!   steps and after each cycle end), a finished trajectory to hand over, a
+//!   step-size underflow or the attempt limit.
 
 use super::{Class, LaneRestoring, PolyLanes, TableLanes, TrajectoryEnd, accel};
 use crate::error::{Result, RollError};
@@ -24,10 +28,17 @@ use crate::integrate::small_sin_cos_lanes;
 use crate::integrate::stepper::{
     LOG_FACOLD_MIN, PHASE_REFRESH, PHASE_STALE, accepted_step, initial_step, rejected_step,
 };
-use crate::model::{Model, Restoring};
+use crate::model::{Damping, Model, Restoring};
 
 /// The per-step attempt limit of [`crate::basin::adaptive_outcome`].
-const MAX_STEPS: usize = 1_000_000;
+const MAX_STEPS: u32 = 1_000_000;
+
+/// The lane width of the adaptive basins: two AVX2 registers (one AVX-512
+/// register) per quantity.
+pub const ADAPTIVE_LANES: usize = 8;
+
+/// The job of a lane holding no trajectory.
+const IDLE: usize = usize::MAX;
 
 /// Adaptive batched integration of one model, with capsize bounds.
 #[derive(Debug, Clone)]
@@ -37,30 +48,79 @@ pub struct AdaptiveBatch<'m> {
     tol: Tolerances,
 }
 
-/// One lane's integrator state.
-#[derive(Clone, Copy)]
-struct Lane {
-    job: usize,
-    t: f64,
-    y: [f64; 2],
-    /// f(t, y) (first same as last).
-    f: [f64; 2],
-    /// The proposed step (0 = choose one).
-    h: f64,
-    log_facold: f64,
-    phase: (f64, f64),
-    phase_age: u32,
-    /// The forcing cycle being integrated (0-based).
-    cycle: u32,
-    /// The end of that cycle, the target of the current `step_toward`.
-    t_limit: f64,
-    /// Whether the next attempt starts a new `step_toward` call.
-    new_call: bool,
-    last_rejected: bool,
-    attempts: usize,
+/// The lanes' integrator state (structure of arrays). The derivative at
+/// (t, x, v) is (v, a) (first same as last).
+struct State<const L: usize> {
+    job: [usize; L],
+    t: [f64; L],
+    x: [f64; L],
+    v: [f64; L],
+    a: [f64; L],
+    /// The proposed step (> 0).
+    h: [f64; L],
+    log_facold: [f64; L],
+    /// (cos θ, sin θ) of the forcing phase at t.
+    pc: [f64; L],
+    ps: [f64; L],
+    phase_age: [u32; L],
+    /// The forcing cycle being integrated (0-based) and its end.
+    cycle: [u32; L],
+    t_limit: [f64; L],
+    last_rejected: [bool; L],
+    /// Attempts in the current `step_toward` call, this one included.
+    attempts: [u32; L],
     /// This pass's trial step and whether it lands on `t_limit`.
-    h_try: f64,
-    last: bool,
+    h_try: [f64; L],
+    last: [bool; L],
+}
+
+impl<const L: usize> State<L> {
+    fn new() -> Self {
+        let mut s = Self {
+            job: [IDLE; L],
+            t: [0.0; L],
+            x: [0.0; L],
+            v: [0.0; L],
+            a: [0.0; L],
+            h: [0.0; L],
+            log_facold: [0.0; L],
+            pc: [0.0; L],
+            ps: [0.0; L],
+            phase_age: [0; L],
+            cycle: [0; L],
+            t_limit: [0.0; L],
+            last_rejected: [false; L],
+            attempts: [0; L],
+            h_try: [0.0; L],
+            last: [false; L],
+        };
+        for l in 0..L {
+            s.idle(l);
+        }
+        s
+    }
+
+    /// Empties lane `l`, leaving a harmless state for the vector passes.
+    fn idle(&mut self, l: usize) {
+        self.job[l] = IDLE;
+        (self.t[l], self.t_limit[l], self.h[l]) = (0.0, 1.0, 0.5);
+        (self.x[l], self.v[l], self.a[l]) = (0.0, 0.0, 0.0);
+        (self.pc[l], self.ps[l], self.phase_age[l]) = (1.0, 0.0, 0);
+        (self.attempts[l], self.last_rejected[l]) = (0, false);
+        self.log_facold[l] = LOG_FACOLD_MIN;
+    }
+
+    fn y(&self, l: usize) -> [f64; 2] {
+        [self.x[l], self.v[l]]
+    }
+}
+
+/// Loop-invariant settings of a run.
+struct Setup<'a> {
+    initial: &'a dyn Fn(usize) -> [f64; 2],
+    count: usize,
+    cycles: u32,
+    period: f64,
 }
 
 impl<'m> AdaptiveBatch<'m> {
@@ -88,12 +148,18 @@ impl<'m> AdaptiveBatch<'m> {
         initial: impl Fn(usize) -> [f64; 2],
         mut sink: impl FnMut(usize, Result<TrajectoryEnd>),
     ) {
+        let setup = Setup {
+            initial: &initial,
+            count,
+            cycles,
+            period: self.model.forcing.period(),
+        };
         match &self.model.restoring {
             Restoring::Polynomial(p) => {
-                self.dispatch::<_, L>(&PolyLanes(&p.coeffs), count, cycles, &initial, &mut sink)
+                self.dispatch::<_, L>(&PolyLanes(&p.coeffs), &setup, &mut sink)
             }
             Restoring::Tabulated(t) => {
-                self.dispatch::<_, L>(&TableLanes::new(t), count, cycles, &initial, &mut sink)
+                self.dispatch::<_, L>(&TableLanes::new(t), &setup, &mut sink)
             }
         }
     }
@@ -101,25 +167,23 @@ impl<'m> AdaptiveBatch<'m> {
     fn dispatch<R: LaneRestoring, const L: usize>(
         &self,
         r: &R,
-        count: usize,
-        cycles: u32,
-        initial: &dyn Fn(usize) -> [f64; 2],
+        setup: &Setup<'_>,
         sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx512f") {
                 // SAFETY: the CPU supports AVX-512F (checked just above).
-                unsafe { self.lanes_avx512::<R, L>(r, count, cycles, initial, sink) };
+                unsafe { self.lanes_avx512::<R, L>(r, setup, sink) };
                 return;
             }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU supports AVX2 (checked just above).
-                unsafe { self.lanes_avx2::<R, L>(r, count, cycles, initial, sink) };
+                unsafe { self.lanes_avx2::<R, L>(r, setup, sink) };
                 return;
             }
         }
-        self.lanes::<R, L>(r, count, cycles, initial, sink);
+        self.lanes::<R, L>(r, setup, sink);
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -127,12 +191,10 @@ impl<'m> AdaptiveBatch<'m> {
     fn lanes_avx512<R: LaneRestoring, const L: usize>(
         &self,
         r: &R,
-        count: usize,
-        cycles: u32,
-        initial: &dyn Fn(usize) -> [f64; 2],
+        setup: &Setup<'_>,
         sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
-        self.lanes::<R, L>(r, count, cycles, initial, sink);
+        self.lanes::<R, L>(r, setup, sink);
     }
 
     #[cfg(target_arch = "x86_64")]
@@ -140,12 +202,10 @@ impl<'m> AdaptiveBatch<'m> {
     fn lanes_avx2<R: LaneRestoring, const L: usize>(
         &self,
         r: &R,
-        count: usize,
-        cycles: u32,
-        initial: &dyn Fn(usize) -> [f64; 2],
+        setup: &Setup<'_>,
         sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
-        self.lanes::<R, L>(r, count, cycles, initial, sink);
+        self.lanes::<R, L>(r, setup, sink);
     }
 
     /// Which side a state beyond the bounds capsized to.
@@ -161,28 +221,37 @@ impl<'m> AdaptiveBatch<'m> {
         !(y[0] < self.bounds.1 && y[0] > self.bounds.0)
     }
 
-    /// Takes the next pending trajectory into a lane, finishing at once
-    /// those that start outside the bounds or cannot start.
-    fn start(
+    /// A capsize at the lane's current state, in its current cycle.
+    fn capsized<const L: usize>(&self, s: &State<L>, l: usize) -> TrajectoryEnd {
+        TrajectoryEnd {
+            class: self.side(s.x[l]),
+            cycle: s.cycle[l] + 1,
+            end: s.y(l),
+        }
+    }
+
+    /// Takes the next pending trajectory into lane `l`, finishing at once
+    /// those that start outside the bounds or cannot start. The lane's
+    /// first attempt is counted. `false` when no trajectory is left.
+    fn start<const L: usize>(
         &self,
+        s: &mut State<L>,
+        l: usize,
         next: &mut usize,
-        count: usize,
-        initial: &dyn Fn(usize) -> [f64; 2],
+        setup: &Setup<'_>,
         sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
-    ) -> Option<Lane> {
-        while *next < count {
+    ) -> bool {
+        while *next < setup.count {
             let job = *next;
             *next += 1;
-            let y = initial(job);
+            let y = (setup.initial)(job);
             if self.out(y) {
-                sink(
-                    job,
-                    Ok(TrajectoryEnd {
-                        class: self.side(y[0]),
-                        cycle: 1,
-                        end: y,
-                    }),
-                );
+                let end = TrajectoryEnd {
+                    class: self.side(y[0]),
+                    cycle: 1,
+                    end: y,
+                };
+                sink(job, Ok(end));
                 continue;
             }
             let f = self.model.rhs(0.0, y);
@@ -190,25 +259,73 @@ impl<'m> AdaptiveBatch<'m> {
                 sink(job, Err(RollError::NonFinite { tau: 0.0 }));
                 continue;
             }
-            return Some(Lane {
-                job,
-                t: 0.0,
-                y,
-                f,
-                h: 0.0,
-                log_facold: LOG_FACOLD_MIN,
-                phase: (1.0, 0.0),
-                phase_age: PHASE_STALE,
-                cycle: 0,
-                t_limit: 0.0,
-                new_call: true,
-                last_rejected: false,
-                attempts: 0,
-                h_try: 0.0,
-                last: false,
+            let h0 = initial_step(self.model, 0.0, &y, &f, &self.tol, f64::INFINITY, 1.0);
+            s.job[l] = job;
+            (s.t[l], s.x[l], s.v[l], s.a[l], s.h[l]) = (0.0, y[0], y[1], f[1], h0);
+            s.log_facold[l] = LOG_FACOLD_MIN;
+            (s.pc[l], s.ps[l], s.phase_age[l]) = (1.0, 0.0, PHASE_STALE);
+            (s.cycle[l], s.t_limit[l]) = (0, setup.period);
+            (s.last_rejected[l], s.attempts[l]) = (false, 1);
+            return true;
+        }
+        false
+    }
+
+    /// The scalar start of lane `l`'s attempt, for the lanes the vector pass
+    /// flagged (the head of `Stepper::step_toward` and its DOPRI5 loop):
+    /// refill, cycle ends reached without a step, the attempt limit, a
+    /// step-size underflow, a fresh forcing phase. `Ok(Some)` when the
+    /// trajectory ends here; `Ok(None)` with the lane ready (or idle, when
+    /// no trajectory is left).
+    fn prepare<const L: usize>(
+        &self,
+        s: &mut State<L>,
+        l: usize,
+        next: &mut usize,
+        setup: &Setup<'_>,
+        sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
+    ) -> Result<Option<TrajectoryEnd>> {
+        if s.job[l] == IDLE && !self.start(s, l, next, setup, sink) {
+            return Ok(None);
+        }
+        // A limit reached without a step (t lands on it only by a step
+        // flagged `last`, which moves the limit on; so this is a non-last
+        // step rounding onto it): the scalar `step_toward` returns at once.
+        while !(s.t_limit[l] - s.t[l] > 0.0) {
+            s.cycle[l] += 1;
+            if s.cycle[l] == setup.cycles {
+                return Ok(Some(TrajectoryEnd {
+                    class: Class::Safe,
+                    cycle: 0,
+                    end: s.y(l),
+                }));
+            }
+            s.t_limit[l] = f64::from(s.cycle[l] + 1) * setup.period;
+            (s.last_rejected[l], s.attempts[l]) = (false, 1);
+        }
+        if s.attempts[l] > MAX_STEPS {
+            return Err(RollError::TooManySteps {
+                steps: (s.attempts[l] - 1) as usize,
+                tau: s.t[l],
             });
         }
-        None
+        let span = s.t_limit[l] - s.t[l];
+        let mut h = s.h[l];
+        let last = h * 1.01 >= span;
+        if last {
+            h = span;
+        }
+        if h < 1e-14 * s.t[l].abs().max(1.0) {
+            // A step-size underflow counts as capsize from the last state.
+            return Ok(Some(self.capsized(s, l)));
+        }
+        if s.phase_age[l] >= PHASE_REFRESH {
+            let m = &self.model.forcing;
+            let (sn, cs) = (m.omega * s.t[l] + m.psi0).sin_cos();
+            (s.pc[l], s.ps[l], s.phase_age[l]) = (cs, sn, 0);
+        }
+        (s.h_try[l], s.last[l]) = (h, last);
+        Ok(None)
     }
 
     /// The lane loop.
@@ -216,14 +333,12 @@ impl<'m> AdaptiveBatch<'m> {
     fn lanes<R: LaneRestoring, const L: usize>(
         &self,
         r: &R,
-        count: usize,
-        cycles: u32,
-        initial: &dyn Fn(usize) -> [f64; 2],
+        setup: &Setup<'_>,
         sink: &mut dyn FnMut(usize, Result<TrajectoryEnd>),
     ) {
-        if cycles == 0 {
-            for k in 0..count {
-                let y = initial(k);
+        if setup.cycles == 0 {
+            for k in 0..setup.count {
+                let y = (setup.initial)(k);
                 let class = if self.out(y) {
                     self.side(y[0])
                 } else {
@@ -241,254 +356,215 @@ impl<'m> AdaptiveBatch<'m> {
             }
             return;
         }
+        if setup.count == 0 {
+            return;
+        }
         let m = self.model;
-        let (om, psi) = (m.forcing.omega, m.forcing.psi0);
-        let period = m.forcing.period();
-        let d = m.damping;
+        let forcing = Forcing {
+            bias: m.bias,
+            f: m.forcing.f,
+            omega: m.forcing.omega,
+        };
+        let (lo, hi) = self.bounds;
+        let period = setup.period;
+        let mut s = State::<L>::new();
         let mut next = 0usize;
-        let mut lanes: [Option<Lane>; L] = [None; L];
+        let mut live = 0usize;
         loop {
-            // Fill idle lanes and prepare every lane's attempt.
-            let mut active = 0;
-            for slot in lanes.iter_mut() {
-                loop {
-                    if slot.is_none() {
-                        *slot = self.start(&mut next, count, initial, sink);
+            // The step clipped to the cycle end, and the lanes needing scalar
+            // work.
+            let pending = next < setup.count;
+            let mut flagged = [false; L];
+            let mut any = false;
+            for l in 0..L {
+                s.attempts[l] = s.attempts[l].wrapping_add(1);
+                let span = s.t_limit[l] - s.t[l];
+                let h = s.h[l];
+                let last = h * 1.01 >= span;
+                let h_try = if last { span } else { h };
+                (s.h_try[l], s.last[l]) = (h_try, last);
+                let busy = !(span > 0.0)
+                    | (h_try < 1e-14 * s.t[l].abs().max(1.0))
+                    | (s.attempts[l] > MAX_STEPS)
+                    | (s.phase_age[l] >= PHASE_REFRESH);
+                let f = if s.job[l] == IDLE { pending } else { busy };
+                flagged[l] = f;
+                any |= f;
+            }
+            if any {
+                for l in 0..L {
+                    if !flagged[l] {
+                        continue;
                     }
-                    let Some(lane) = slot.as_mut() else { break };
-                    match self.prepare(lane, cycles, period, om, psi) {
-                        Ok(None) => {
-                            active += 1;
+                    live -= usize::from(s.job[l] != IDLE);
+                    loop {
+                        let outcome = self.prepare(&mut s, l, &mut next, setup, sink);
+                        if s.job[l] == IDLE {
                             break;
                         }
-                        Ok(Some(outcome)) => sink(lane.job, Ok(outcome)),
-                        Err(e) => sink(lane.job, Err(e)),
+                        match outcome {
+                            Ok(None) => {
+                                live += 1;
+                                break;
+                            }
+                            Ok(Some(end)) => sink(s.job[l], Ok(end)),
+                            Err(e) => sink(s.job[l], Err(e)),
+                        }
+                        s.idle(l);
                     }
-                    *slot = None;
+                }
+                if live == 0 {
+                    return;
                 }
             }
-            if active == 0 {
-                return;
+            let tr = trial_lanes(r, &m.damping, &forcing, &s, &self.tol);
+            // Accept or reject, lane by lane by selects.
+            let mut fate = [Fate::Going; L];
+            let mut ended = false;
+            for l in 0..L {
+                let h = s.h_try[l];
+                let last = s.last[l];
+                let err2 = tr.err2[l];
+                let log_err = 0.5 * log2_coarse(err2);
+                let accept = err2 <= 1.0;
+                let h_rej = if err2.is_finite() {
+                    rejected_step(h, log_err)
+                } else {
+                    h * 0.1
+                };
+                let (h_acc, log_facold) =
+                    accepted_step(h, log_err, s.log_facold[l], s.last_rejected[l], 1.0);
+                let f_ok = tr.v[l].is_finite() & tr.a[l].is_finite();
+                // An idle lane keeps its harmless state.
+                let busy = s.job[l] != IDLE;
+                let take = accept & f_ok & busy;
+                let h_acc = if last { h_acc.max(s.h[l]) } else { h_acc };
+                s.h[l] = if take {
+                    h_acc
+                } else if busy {
+                    h_rej
+                } else {
+                    s.h[l]
+                };
+                s.t[l] = if take {
+                    if last { s.t_limit[l] } else { s.t[l] + h }
+                } else {
+                    s.t[l]
+                };
+                s.x[l] = if take { tr.x[l] } else { s.x[l] };
+                s.v[l] = if take { tr.v[l] } else { s.v[l] };
+                s.a[l] = if take { tr.a[l] } else { s.a[l] };
+                s.log_facold[l] = if take { log_facold } else { s.log_facold[l] };
+                s.pc[l] = if take { tr.pc[l] } else { s.pc[l] };
+                s.ps[l] = if take { tr.ps[l] } else { s.ps[l] };
+                let age = if last {
+                    PHASE_STALE
+                } else {
+                    s.phase_age[l].saturating_add(1)
+                };
+                s.phase_age[l] = if take { age } else { s.phase_age[l] };
+                s.last_rejected[l] = !take;
+                s.attempts[l] = if take { 0 } else { s.attempts[l] };
+                let out = !(s.x[l] < hi && s.x[l] > lo);
+                let landed = take & last & !out;
+                let cycle = s.cycle[l] + u32::from(landed);
+                s.cycle[l] = cycle;
+                s.t_limit[l] = if landed {
+                    f64::from(cycle + 1) * period
+                } else {
+                    s.t_limit[l]
+                };
+                let capsized = (accept & !f_ok & busy) | (take & out);
+                let safe = landed & (cycle == setup.cycles);
+                let f = if capsized {
+                    Fate::Capsized
+                } else if safe {
+                    Fate::Safe
+                } else {
+                    Fate::Going
+                };
+                fate[l] = f;
+                ended |= capsized | safe;
             }
-            // The trial step of every lane, in lock step.
-            let mut h = [0.0; L];
-            let mut x = [0.0; L];
-            let mut v = [0.0; L];
-            let mut k1 = [[0.0; L]; 2];
-            let mut cs = [(1.0, 0.0); L];
-            for (l, lane) in lanes.iter().enumerate() {
-                if let Some(s) = lane {
-                    h[l] = s.h_try;
-                    x[l] = s.y[0];
-                    v[l] = s.y[1];
-                    k1[0][l] = s.f[0];
-                    k1[1][l] = s.f[1];
-                    cs[l] = s.phase;
-                }
-            }
-            let trial = trial_lanes(
-                r,
-                &d,
-                m.bias,
-                m.forcing.f,
-                om,
-                &h,
-                &x,
-                &v,
-                &k1,
-                &cs,
-                &self.tol,
-            );
-            // Accept or reject, lane by lane.
-            for (l, slot) in lanes.iter_mut().enumerate() {
-                let Some(lane) = slot.as_mut() else { continue };
-                if let Some(outcome) = self.conclude(lane, &trial, l, cycles) {
-                    sink(lane.job, Ok(outcome));
-                    *slot = None;
-                }
-            }
-        }
-    }
-
-    /// The start of one step attempt (the head of `Stepper::step_toward` and
-    /// its DOPRI5 loop). `Ok(Some)` when the trajectory ends here.
-    fn prepare(
-        &self,
-        s: &mut Lane,
-        cycles: u32,
-        period: f64,
-        om: f64,
-        psi: f64,
-    ) -> Result<Option<TrajectoryEnd>> {
-        loop {
-            if s.new_call {
-                s.t_limit = f64::from(s.cycle + 1) * period;
-                let span = s.t_limit - s.t;
-                if span == 0.0 {
-                    // The limit is reached without a step.
-                    s.cycle += 1;
-                    if s.cycle == cycles {
-                        return Ok(Some(TrajectoryEnd {
+            if ended {
+                for (l, &f) in fate.iter().enumerate() {
+                    if s.job[l] == IDLE || f == Fate::Going {
+                        continue;
+                    }
+                    let end = if f == Fate::Safe {
+                        TrajectoryEnd {
                             class: Class::Safe,
                             cycle: 0,
-                            end: s.y,
-                        }));
-                    }
-                    continue;
+                            end: s.y(l),
+                        }
+                    } else {
+                        self.capsized(&s, l)
+                    };
+                    sink(s.job[l], Ok(end));
+                    s.idle(l);
+                    live -= 1;
                 }
-                let dir = span.signum();
-                if s.h == 0.0 || s.h.signum() != dir {
-                    s.h = dir
-                        * initial_step(self.model, s.t, &s.y, &s.f, &self.tol, f64::INFINITY, dir);
+                if live == 0 && next >= setup.count {
+                    return;
                 }
-                s.last_rejected = false;
-                s.attempts = 0;
-                s.new_call = false;
-            }
-            break;
-        }
-        s.attempts += 1;
-        if s.attempts > MAX_STEPS {
-            return Err(RollError::TooManySteps {
-                steps: s.attempts - 1,
-                tau: s.t,
-            });
-        }
-        let span = s.t_limit - s.t;
-        let dir = span.signum();
-        let mut h = dir * s.h.abs().min(f64::INFINITY);
-        let last = (h * 1.01).abs() >= span.abs();
-        if last {
-            h = span;
-        }
-        let min_h = 1e-14 * s.t.abs().max(1.0);
-        if h.abs() < min_h {
-            // A step-size underflow counts as capsize from the last state.
-            return Ok(Some(TrajectoryEnd {
-                class: self.side(s.y[0]),
-                cycle: s.cycle + 1,
-                end: s.y,
-            }));
-        }
-        if s.phase_age >= PHASE_REFRESH {
-            let (sn, cs) = (om * s.t + psi).sin_cos();
-            s.phase = (cs, sn);
-            s.phase_age = 0;
-        }
-        s.h_try = h;
-        s.last = last;
-        Ok(None)
-    }
-
-    /// The end of one attempt (the tail of the DOPRI5 loop and the capsize
-    /// test of `adaptive_outcome`). `Some` when the trajectory ends.
-    fn conclude<const L: usize>(
-        &self,
-        s: &mut Lane,
-        tr: &TrialLanes<L>,
-        l: usize,
-        cycles: u32,
-    ) -> Option<TrajectoryEnd> {
-        let h = s.h_try;
-        let dir = (s.t_limit - s.t).signum();
-        let err2 = tr.err2[l];
-        if !err2.is_finite() {
-            s.h = h * 0.1;
-            s.last_rejected = true;
-            return None;
-        }
-        let log_err = 0.5 * log2_coarse(err2);
-        if err2 > 1.0 {
-            s.h = rejected_step(h, log_err);
-            s.last_rejected = true;
-            return None;
-        }
-        let (h_new, log_facold) = accepted_step(h, log_err, s.log_facold, s.last_rejected, dir);
-        s.log_facold = log_facold;
-        s.phase = tr.end_phase[l];
-        s.phase_age = if s.last {
-            PHASE_STALE
-        } else {
-            s.phase_age.saturating_add(1)
-        };
-        let f_new = [tr.k7[0][l], tr.k7[1][l]];
-        if !f_new.iter().all(|v| v.is_finite()) {
-            return Some(TrajectoryEnd {
-                class: self.side(s.y[0]),
-                cycle: s.cycle + 1,
-                end: s.y,
-            });
-        }
-        s.t = if s.last { s.t_limit } else { s.t + h };
-        s.y = [tr.y_new[0][l], tr.y_new[1][l]];
-        s.f = f_new;
-        s.h = if s.last {
-            dir * h_new.abs().max(s.h.abs().min(f64::INFINITY))
-        } else {
-            h_new
-        };
-        s.new_call = true;
-        if self.out(s.y) {
-            return Some(TrajectoryEnd {
-                class: self.side(s.y[0]),
-                cycle: s.cycle + 1,
-                end: s.y,
-            });
-        }
-        if s.last {
-            s.cycle += 1;
-            if s.cycle == cycles {
-                return Some(TrajectoryEnd {
-                    class: Class::Safe,
-                    cycle: 0,
-                    end: s.y,
-                });
             }
         }
-        None
     }
 }
 
-/// The trial step of every lane.
+/// How a lane's trajectory stands after a pass.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Fate {
+    Going,
+    /// Capsized at the lane's state (or from it, when the step blew up).
+    Capsized,
+    Safe,
+}
+
+/// The harmonic excitation B + F cos θ, θ = Ωτ + ψ0.
+struct Forcing {
+    bias: f64,
+    f: f64,
+    omega: f64,
+}
+
+/// The trial step of every lane: the new state (x, v), its acceleration a
+/// (the FSAL stage), the squared error norm and the forcing phase at t + h.
 struct TrialLanes<const L: usize> {
-    y_new: [[f64; L]; 2],
-    k7: [[f64; L]; 2],
+    x: [f64; L],
+    v: [f64; L],
+    a: [f64; L],
     err2: [f64; L],
-    end_phase: [(f64, f64); L],
+    pc: [f64; L],
+    ps: [f64; L],
 }
 
 /// One Dormand–Prince trial per lane, in the arithmetic of the scalar
 /// `dopri_trial` for [`Model`]'s harmonic right-hand side.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn trial_lanes<R: LaneRestoring, const L: usize>(
     r: &R,
-    d: &crate::model::Damping,
-    bias: f64,
-    f_amp: f64,
-    om: f64,
-    h: &[f64; L],
-    x: &[f64; L],
-    v: &[f64; L],
-    k1: &[[f64; L]; 2],
-    phase: &[(f64, f64); L],
+    d: &Damping,
+    fo: &Forcing,
+    s: &State<L>,
     tol: &Tolerances,
 ) -> TrialLanes<L> {
+    let h = &s.h_try;
+    let (x, v) = (&s.x, &s.v);
     // The forcing phase at each stage, rotated from the lane's own phase.
-    let (c0, s0): ([f64; L], [f64; L]) = (phase.map(|p| p.0), phase.map(|p| p.1));
     let rot = |c: f64| -> ([f64; L], [f64; L], [f64; L]) {
-        let mut d = [0.0; L];
+        let mut dd = [0.0; L];
         for l in 0..L {
-            d[l] = om * c * h[l];
+            dd[l] = fo.omega * c * h[l];
         }
-        let (sd, cd) = small_sin_cos_lanes(&d);
+        let (sd, cd) = small_sin_cos_lanes(&dd);
         let mut fb = [0.0; L];
         let mut cr = [0.0; L];
         let mut sr = [0.0; L];
         for l in 0..L {
-            cr[l] = c0[l] * cd[l] - s0[l] * sd[l];
-            sr[l] = s0[l] * cd[l] + c0[l] * sd[l];
-            fb[l] = bias + f_amp * cr[l];
+            cr[l] = s.pc[l] * cd[l] - s.ps[l] * sd[l];
+            sr[l] = s.ps[l] * cd[l] + s.pc[l] * sd[l];
+            fb[l] = fo.bias + fo.f * cr[l];
         }
         (fb, cr, sr)
     };
@@ -508,25 +584,26 @@ fn trial_lanes<R: LaneRestoring, const L: usize>(
         }
         (xs, vs)
     };
+    let k1 = [*v, s.a];
     let (f2, ..) = rot(C2);
-    let (xs, vs) = lin(&[(A21, k1)]);
+    let (xs, vs) = lin(&[(A21, &k1)]);
     let k2 = stage(&f2, &xs, &vs);
     let (f3, ..) = rot(C3);
-    let (xs, vs) = lin(&[(A31, k1), (A32, &k2)]);
+    let (xs, vs) = lin(&[(A31, &k1), (A32, &k2)]);
     let k3 = stage(&f3, &xs, &vs);
     let (f4, ..) = rot(C4);
-    let (xs, vs) = lin(&[(A41, k1), (A42, &k2), (A43, &k3)]);
+    let (xs, vs) = lin(&[(A41, &k1), (A42, &k2), (A43, &k3)]);
     let k4 = stage(&f4, &xs, &vs);
     let (f5, ..) = rot(C5);
-    let (xs, vs) = lin(&[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
+    let (xs, vs) = lin(&[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
     let k5 = stage(&f5, &xs, &vs);
-    let (f6, c_end, s_end) = rot(1.0);
-    let (xs, vs) = lin(&[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
+    let (f6, pc, ps) = rot(1.0);
+    let (xs, vs) = lin(&[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
     let k6 = stage(&f6, &xs, &vs);
-    let (xn, vn) = lin(&[(A71, k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+    let (xn, vn) = lin(&[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
     let k7 = stage(&f6, &xn, &vn);
-    let y_new = [xn, vn];
-    let y = [*x, *v];
+    let y = [x, v];
+    let y_new = [&xn, &vn];
     let mut err2 = [0.0; L];
     for (l, e2) in err2.iter_mut().enumerate() {
         let hl = h[l];
@@ -543,14 +620,12 @@ fn trial_lanes<R: LaneRestoring, const L: usize>(
         }
         *e2 = acc / 2.0;
     }
-    let mut end_phase = [(0.0, 0.0); L];
-    for l in 0..L {
-        end_phase[l] = (c_end[l], s_end[l]);
-    }
     TrialLanes {
-        y_new,
-        k7,
+        x: xn,
+        v: vn,
+        a: k7[1],
         err2,
-        end_phase,
+        pc,
+        ps,
     }
 }

@@ -52,35 +52,44 @@ pub(crate) const FAC_MAX: f64 = 10.0; // largest step ratio h_new/h
 /// factor (it enters as err^0.17) and far shorter a chain of operations than
 /// `log2`. The exponent comes from the bits, log2 of the mantissa in [1, 2)
 /// from a least-squares quartic. Deterministic; x ≤ 1e-300 (an exact step)
-/// gives −1000.
-#[inline]
+/// gives −1000. Branch-free and without integer–float conversions (the
+/// exponent's float is built from its bits, exactly), so a loop of it over
+/// lanes vectorises.
+#[inline(always)]
 pub(crate) fn log2_coarse(x: f64) -> f64 {
-    if x.is_nan() || x <= 1e-300 || !x.is_finite() {
-        return if x > 1.0 { 1000.0 } else { -1000.0 };
-    }
+    const TWO52: f64 = 4_503_599_627_370_496.0;
+    let special = x.is_nan() || x <= 1e-300 || !x.is_finite();
     let bits = x.to_bits();
-    let e = ((bits >> 52) & 0x7ff) as i64 - 1023;
+    // The biased exponent as a float: 2^52 + e_bits, less 2^52 (exact).
+    let e_biased = f64::from_bits(0x4330_0000_0000_0000 | ((bits >> 52) & 0x7ff)) - TWO52;
+    let e = e_biased - 1023.0;
     let u = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000) - 1.0;
     let u2 = u * u;
     let p = (9.998_270_605e-5 + u * 1.437_304_42)
         + u2 * ((-6.729_404_97e-1 + u * 3.154_736_14e-1) + u2 * -8.001_247_94e-2);
-    e as f64 + p
+    let edge = if x > 1.0 { 1000.0 } else { -1000.0 };
+    if special { edge } else { e + p }
 }
 
 /// 2^y for |y| ≤ 1000 to about 4e-6 relative (the inverse of
-/// [`log2_coarse`] for step-size factors). The integer part is split off by
-/// rounding with the 1.5·2⁵² trick (no `floor` call), 2^f for |f| ≤ ½ by a
+/// [`log2_coarse`] for step-size factors). The integer part n is split off
+/// by rounding with the 1.5·2⁵² trick (no `floor` call): y + 1.5·2⁵² lies in
+/// a binade of unit spacing, so its bits less those of 1.5·2⁵² are n as an
+/// integer, and n + 1023 shifted into the exponent field is 2^n (no
+/// float–integer conversion, so it vectorises). 2^f for |f| ≤ ½ by a
 /// least-squares quartic.
-#[inline]
+#[inline(always)]
 pub(crate) fn exp2_coarse(y: f64) -> f64 {
     const ROUND: f64 = 6_755_399_441_055_744.0; // 1.5·2^52
     let y = y.clamp(-1000.0, 1000.0);
-    let n = (y + ROUND) - ROUND;
+    let big = y + ROUND;
+    let n = big - ROUND;
     let f = y - n;
     let f2 = f * f;
     let p = (1.000_000_08 + f * 6.931_210_2e-1)
         + f2 * ((2.402_210_7e-1 + f * 5.592_212e-2) + f2 * 9.676_05e-3);
-    p * f64::from_bits(((n as i64 + 1023) as u64) << 52)
+    let n_int = big.to_bits().wrapping_sub(ROUND.to_bits());
+    p * f64::from_bits(n_int.wrapping_add(1023) << 52)
 }
 
 /// y + Σ a_j·k_j, summed oldest first so that the newest stage (the one on

@@ -141,9 +141,15 @@ pub(crate) fn small_sin_cos_lanes<const L: usize>(d: &[f64; L]) -> ([f64; L], [f
     for l in 0..L {
         (s[l], c[l]) = sin_cos_series(d[l]);
     }
-    for l in 0..L {
-        if d[l].abs() >= 0.5 {
-            (s[l], c[l]) = d[l].sin_cos();
+    let mut wide = false;
+    for &dl in d {
+        wide |= dl.abs() >= 0.5;
+    }
+    if wide {
+        for l in 0..L {
+            if d[l].abs() >= 0.5 {
+                (s[l], c[l]) = d[l].sin_cos();
+            }
         }
     }
     (s, c)

@@ -121,3 +121,72 @@ fn zero_cycles_and_bad_settings() {
     seen.sort();
     assert_eq!(seen, [(0, false), (1, true), (2, true)]);
 }
+
+/// A tolerance basin (the lanes since issue 21) has every cell's class and
+/// capsize cycle of the scalar `adaptive_outcome`, identically on one and on
+/// two threads; so has an integrity map with a tolerance.
+#[test]
+fn tolerance_basins_and_integrity_maps_are_the_scalar_cells_on_any_thread_count() {
+    use capsize_roll::basin::{BasinOptions, Monitor, Window, compute_basin, resolve_bounds};
+    use capsize_roll::integrity::{IntegrityPoint, integrity_sweep};
+    let model = Model::escape(0.05, 0.08, 0.85).unwrap();
+    // 41 × 31 = 1271 cells: two tiles of 1024, so two threads share them.
+    let w = Window::new((-0.8, 1.1), (-0.8, 0.8), 41, 31).unwrap();
+    let mut opts = BasinOptions::new(w);
+    opts.cycles = 6;
+    opts.tolerance = Some((1e-8, 1e-10));
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+    };
+    let one = pool(1).install(|| compute_basin(&model, &opts, Monitor::none()).unwrap());
+    let two = pool(2).install(|| compute_basin(&model, &opts, Monitor::none()).unwrap());
+    assert_eq!(one, two);
+    let (bounds, _) = resolve_bounds(&model, &opts).unwrap();
+    let tol = Tolerances::new(1e-8, 1e-10).unwrap();
+    for k in 0..w.len() {
+        let s = adaptive_outcome(&model, w.centre_of(k), opts.cycles, bounds, &tol).unwrap();
+        assert_eq!(one.classes[k], s.class as u8, "cell {k}");
+        assert_eq!(one.capsize_cycle[k], s.cycle, "cell {k}");
+    }
+    let [safe, pos, _] = one.counts();
+    assert!(safe > 100 && pos > 100, "{:?}", one.counts());
+    // An integrity map (2 Ω × 2 F) with the tolerance, on 1 and 2 threads.
+    let map = |n| {
+        pool(n).install(|| {
+            let mut pts: Vec<IntegrityPoint> = Vec::new();
+            integrity_sweep(
+                &model,
+                &[0.8, 0.9],
+                &[0.04, 0.08],
+                &opts,
+                Monitor::none(),
+                &|_, _| false,
+                &mut |p| {
+                    pts.push(p);
+                    Ok(())
+                },
+            )
+            .unwrap();
+            pts
+        })
+    };
+    let (m1, m2) = (map(1), map(2));
+    assert_eq!(m1.len(), 4);
+    assert_eq!(m1, m2);
+    // The map's basin at (Ω = 0.9, F = 0.08) is the scalar one.
+    let m = model.with_omega(0.9).with_forcing_amplitude(0.08);
+    let b = compute_basin(&m, &opts, Monitor::none()).unwrap();
+    assert_eq!(m1[3].counts, b.counts());
+    let scalar_safe = (0..w.len())
+        .filter(|&k| {
+            !adaptive_outcome(&m, w.centre_of(k), opts.cycles, bounds, &tol)
+                .unwrap()
+                .class
+                .is_capsized()
+        })
+        .count();
+    assert_eq!(b.counts()[0], scalar_safe);
+}
