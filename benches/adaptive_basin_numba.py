@@ -28,7 +28,8 @@ loop; "prange": numba.prange over cells with the default threads.
 Prints cells/s and the safe-cell count; --classes PATH writes the class
 per cell (u8: 0 safe, 1 capsized to x > 0, 2 to x < 0) for an element-wise
 comparison with the Rust bench (CAPSIZE_CLASSES=PATH cargo bench --bench
-adaptive_lanes writes its own).
+adaptive_lanes writes its own); --compare PATH reads that file and lists the
+cells classed differently.
 
 Run: /tmp/venv-numba/bin/python benches/adaptive_basin_numba.py [--n 201]
 """
@@ -214,6 +215,7 @@ def main():
     ap.add_argument("--n", type=int, default=201)
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--classes", help="write the class per cell (u8) here")
+    ap.add_argument("--compare", help="compare element-wise with the classes (u8) in this file")
     ap.add_argument("--no-prange", action="store_true")
     a = ap.parse_args()
     n = a.n
@@ -239,6 +241,15 @@ def main():
         )
     if a.classes:
         out.tofile(a.classes)
+    if a.compare:
+        ours = np.fromfile(a.compare, dtype=np.uint8)
+        if ours.size != out.size:
+            raise SystemExit(f"{a.compare}: {ours.size} cells, expected {out.size}")
+        diff = np.flatnonzero(ours != out)
+        print(f"classes differing from {a.compare}: {diff.size} of {out.size} (ours safe {int((ours == 0).sum())})")
+        for k in diff[:20]:
+            x, v = cell(k, n)
+            print(f"  cell {k} (x {x:+.5f}, xdot {v:+.5f}): numba {out[k]}, ours {ours[k]}")
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@
 //! cycles from each cell of an N × N grid over x ∈ [−0.8, 1.1],
 //! ẋ ∈ [−0.8, 0.8] (cell k: x index k / N, ẋ index k % N), capsize outside
 //! (−1.5, 1.5): the scalar per-point integrator ([`adaptive_outcome`])
-//! against the batch ([`AdaptiveBatch`]) in 8 and 16 lanes, which gives the
+//! against the batch ([`AdaptiveBatch`]) in 4, 8 and 16 lanes, which gives the
 //! same outcomes bit for bit. N = 41 and N = 201; the numba peer of the
 //! latter is `benches/adaptive_basin_numba.py`.
 //!
@@ -90,6 +90,7 @@ fn group(c: &mut Criterion, n: usize) {
             black_box(safe)
         })
     });
+    g.bench_function("lanes4", |b| b.iter(|| black_box(lanes::<4>(&batch, &pts))));
     g.bench_function("lanes8", |b| b.iter(|| black_box(lanes::<8>(&batch, &pts))));
     g.bench_function("lanes16", |b| {
         b.iter(|| black_box(lanes::<16>(&batch, &pts)))

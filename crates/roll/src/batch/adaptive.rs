@@ -418,55 +418,65 @@ impl<'m> AdaptiveBatch<'m> {
                 }
             }
             let tr = trial_lanes(r, &m.damping, &forcing, &s, &self.tol);
-            // Accept or reject, lane by lane by selects.
-            let mut fate = [Fate::Going; L];
-            let mut ended = false;
+            // Accept or reject, lane by lane by selects: the controller's
+            // arithmetic first (straight float code for every lane).
+            let mut h_rej = [0.0; L];
+            let mut h_acc = [0.0; L];
+            let mut log_facold = [0.0; L];
             for l in 0..L {
                 let h = s.h_try[l];
-                let last = s.last[l];
                 let err2 = tr.err2[l];
                 let log_err = 0.5 * log2_coarse(err2);
-                let accept = err2 <= 1.0;
-                let h_rej = if err2.is_finite() {
+                h_rej[l] = if err2.is_finite() {
                     rejected_step(h, log_err)
                 } else {
                     h * 0.1
                 };
-                let (h_acc, log_facold) =
-                    accepted_step(h, log_err, s.log_facold[l], s.last_rejected[l], 1.0);
+                let (ha, lf) = accepted_step(h, log_err, s.log_facold[l], s.last_rejected[l], 1.0);
+                h_acc[l] = if s.last[l] { ha.max(s.h[l]) } else { ha };
+                log_facold[l] = lf;
+            }
+            let mut take = [false; L];
+            let mut blown = [false; L];
+            for l in 0..L {
+                let accept = tr.err2[l] <= 1.0;
                 let f_ok = tr.v[l].is_finite() & tr.a[l].is_finite();
                 // An idle lane keeps its harmless state.
                 let busy = s.job[l] != IDLE;
-                let take = accept & f_ok & busy;
-                let h_acc = if last { h_acc.max(s.h[l]) } else { h_acc };
-                s.h[l] = if take {
-                    h_acc
-                } else if busy {
-                    h_rej
+                take[l] = accept & f_ok & busy;
+                blown[l] = accept & !f_ok & busy;
+                let rej = if busy { h_rej[l] } else { s.h[l] };
+                s.h[l] = if take[l] { h_acc[l] } else { rej };
+                s.last_rejected[l] = !take[l];
+            }
+            for l in 0..L {
+                let t_new = if s.last[l] {
+                    s.t_limit[l]
                 } else {
-                    s.h[l]
+                    s.t[l] + s.h_try[l]
                 };
-                s.t[l] = if take {
-                    if last { s.t_limit[l] } else { s.t[l] + h }
-                } else {
-                    s.t[l]
-                };
-                s.x[l] = if take { tr.x[l] } else { s.x[l] };
-                s.v[l] = if take { tr.v[l] } else { s.v[l] };
-                s.a[l] = if take { tr.a[l] } else { s.a[l] };
-                s.log_facold[l] = if take { log_facold } else { s.log_facold[l] };
-                s.pc[l] = if take { tr.pc[l] } else { s.pc[l] };
-                s.ps[l] = if take { tr.ps[l] } else { s.ps[l] };
+                let tk = take[l];
+                s.t[l] = if tk { t_new } else { s.t[l] };
+                s.x[l] = if tk { tr.x[l] } else { s.x[l] };
+                s.v[l] = if tk { tr.v[l] } else { s.v[l] };
+                s.a[l] = if tk { tr.a[l] } else { s.a[l] };
+                s.log_facold[l] = if tk { log_facold[l] } else { s.log_facold[l] };
+                s.pc[l] = if tk { tr.pc[l] } else { s.pc[l] };
+                s.ps[l] = if tk { tr.ps[l] } else { s.ps[l] };
+            }
+            let mut fate = [Fate::Going; L];
+            let mut ended = false;
+            for l in 0..L {
+                let (tk, last) = (take[l], s.last[l]);
                 let age = if last {
                     PHASE_STALE
                 } else {
                     s.phase_age[l].saturating_add(1)
                 };
-                s.phase_age[l] = if take { age } else { s.phase_age[l] };
-                s.last_rejected[l] = !take;
-                s.attempts[l] = if take { 0 } else { s.attempts[l] };
+                s.phase_age[l] = if tk { age } else { s.phase_age[l] };
+                s.attempts[l] = if tk { 0 } else { s.attempts[l] };
                 let out = !(s.x[l] < hi && s.x[l] > lo);
-                let landed = take & last & !out;
+                let landed = tk & last & !out;
                 let cycle = s.cycle[l] + u32::from(landed);
                 s.cycle[l] = cycle;
                 s.t_limit[l] = if landed {
@@ -474,16 +484,15 @@ impl<'m> AdaptiveBatch<'m> {
                 } else {
                     s.t_limit[l]
                 };
-                let capsized = (accept & !f_ok & busy) | (take & out);
+                let capsized = blown[l] | (tk & out);
                 let safe = landed & (cycle == setup.cycles);
-                let f = if capsized {
+                fate[l] = if capsized {
                     Fate::Capsized
                 } else if safe {
                     Fate::Safe
                 } else {
                     Fate::Going
                 };
-                fate[l] = f;
                 ended |= capsized | safe;
             }
             if ended {
@@ -551,57 +560,34 @@ fn trial_lanes<R: LaneRestoring, const L: usize>(
 ) -> TrialLanes<L> {
     let h = &s.h_try;
     let (x, v) = (&s.x, &s.v);
-    // The forcing phase at each stage, rotated from the lane's own phase.
-    let rot = |c: f64| -> ([f64; L], [f64; L], [f64; L]) {
-        let mut dd = [0.0; L];
-        for l in 0..L {
-            dd[l] = fo.omega * c * h[l];
-        }
-        let (sd, cd) = small_sin_cos_lanes(&dd);
-        let mut fb = [0.0; L];
-        let mut cr = [0.0; L];
-        let mut sr = [0.0; L];
-        for l in 0..L {
-            cr[l] = s.pc[l] * cd[l] - s.ps[l] * sd[l];
-            sr[l] = s.ps[l] * cd[l] + s.pc[l] * sd[l];
-            fb[l] = fo.bias + fo.f * cr[l];
-        }
-        (fb, cr, sr)
-    };
-    let stage = |fb: &[f64; L], xs: &[f64; L], vs: &[f64; L]| -> [[f64; L]; 2] {
-        [*vs, accel(r, d, *fb, xs, vs)]
-    };
-    // y + Σ (h·a_j)·k_j, oldest term first, as the scalar `lin`.
-    let lin = |terms: &[(f64, &[[f64; L]; 2])]| -> ([f64; L], [f64; L]) {
-        let mut xs = *x;
-        let mut vs = *v;
-        for &(a, k) in terms {
-            for l in 0..L {
-                let al = h[l] * a;
-                xs[l] += al * k[0][l];
-                vs[l] += al * k[1][l];
-            }
-        }
-        (xs, vs)
-    };
     let k1 = [*v, s.a];
-    let (f2, ..) = rot(C2);
-    let (xs, vs) = lin(&[(A21, &k1)]);
-    let k2 = stage(&f2, &xs, &vs);
-    let (f3, ..) = rot(C3);
-    let (xs, vs) = lin(&[(A31, &k1), (A32, &k2)]);
-    let k3 = stage(&f3, &xs, &vs);
-    let (f4, ..) = rot(C4);
-    let (xs, vs) = lin(&[(A41, &k1), (A42, &k2), (A43, &k3)]);
-    let k4 = stage(&f4, &xs, &vs);
-    let (f5, ..) = rot(C5);
-    let (xs, vs) = lin(&[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
-    let k5 = stage(&f5, &xs, &vs);
-    let (f6, pc, ps) = rot(1.0);
-    let (xs, vs) = lin(&[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
-    let k6 = stage(&f6, &xs, &vs);
-    let (xn, vn) = lin(&[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
-    let k7 = stage(&f6, &xn, &vn);
+    let (f2, ..) = rotate(fo, C2, h, &s.pc, &s.ps);
+    let (xs, vs) = combine(x, v, h, &[(A21, &k1)]);
+    let k2 = [vs, accel(r, d, f2, &xs, &vs)];
+    let (f3, ..) = rotate(fo, C3, h, &s.pc, &s.ps);
+    let (xs, vs) = combine(x, v, h, &[(A31, &k1), (A32, &k2)]);
+    let k3 = [vs, accel(r, d, f3, &xs, &vs)];
+    let (f4, ..) = rotate(fo, C4, h, &s.pc, &s.ps);
+    let (xs, vs) = combine(x, v, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]);
+    let k4 = [vs, accel(r, d, f4, &xs, &vs)];
+    let (f5, ..) = rotate(fo, C5, h, &s.pc, &s.ps);
+    let (xs, vs) = combine(x, v, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]);
+    let k5 = [vs, accel(r, d, f5, &xs, &vs)];
+    let (f6, pc, ps) = rotate(fo, 1.0, h, &s.pc, &s.ps);
+    let (xs, vs) = combine(
+        x,
+        v,
+        h,
+        &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+    );
+    let k6 = [vs, accel(r, d, f6, &xs, &vs)];
+    let (xn, vn) = combine(
+        x,
+        v,
+        h,
+        &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+    );
+    let k7 = [vn, accel(r, d, f6, &xn, &vn)];
     let y = [x, v];
     let y_new = [&xn, &vn];
     let mut err2 = [0.0; L];
@@ -628,4 +614,50 @@ fn trial_lanes<R: LaneRestoring, const L: usize>(
         pc,
         ps,
     }
+}
+
+/// The forcing B + F cos θ at the stage c of every lane, and (cos θ, sin θ)
+/// there: the lane's phase rotated by Ω·c·h.
+#[inline(always)]
+fn rotate<const L: usize>(
+    fo: &Forcing,
+    c: f64,
+    h: &[f64; L],
+    pc: &[f64; L],
+    ps: &[f64; L],
+) -> ([f64; L], [f64; L], [f64; L]) {
+    let mut dd = [0.0; L];
+    for l in 0..L {
+        dd[l] = fo.omega * c * h[l];
+    }
+    let (sd, cd) = small_sin_cos_lanes(&dd);
+    let mut fb = [0.0; L];
+    let mut cr = [0.0; L];
+    let mut sr = [0.0; L];
+    for l in 0..L {
+        cr[l] = pc[l] * cd[l] - ps[l] * sd[l];
+        sr[l] = ps[l] * cd[l] + pc[l] * sd[l];
+        fb[l] = fo.bias + fo.f * cr[l];
+    }
+    (fb, cr, sr)
+}
+
+/// y + Σ (h·a_j)·k_j per lane, oldest term first, as the scalar `lin`.
+#[inline(always)]
+fn combine<const L: usize>(
+    x: &[f64; L],
+    v: &[f64; L],
+    h: &[f64; L],
+    terms: &[(f64, &[[f64; L]; 2])],
+) -> ([f64; L], [f64; L]) {
+    let mut xs = *x;
+    let mut vs = *v;
+    for &(a, k) in terms {
+        for l in 0..L {
+            let al = h[l] * a;
+            xs[l] += al * k[0][l];
+            vs[l] += al * k[1][l];
+        }
+    }
+    (xs, vs)
 }
