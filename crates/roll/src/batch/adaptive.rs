@@ -291,7 +291,10 @@ impl<'m> AdaptiveBatch<'m> {
         // A limit reached without a step (t lands on it only by a step
         // flagged `last`, which moves the limit on; so this is a non-last
         // step rounding onto it): the scalar `step_toward` returns at once.
-        while !(s.t_limit[l] - s.t[l] > 0.0) {
+        while {
+            let span = s.t_limit[l] - s.t[l];
+            span.is_nan() || span <= 0.0
+        } {
             s.cycle[l] += 1;
             if s.cycle[l] == setup.cycles {
                 return Ok(Some(TrajectoryEnd {
@@ -329,6 +332,8 @@ impl<'m> AdaptiveBatch<'m> {
     }
 
     /// The lane loop.
+    // Each lane loop reads and writes many arrays at the same index.
+    #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     fn lanes<R: LaneRestoring, const L: usize>(
         &self,
@@ -383,7 +388,7 @@ impl<'m> AdaptiveBatch<'m> {
                 let last = h * 1.01 >= span;
                 let h_try = if last { span } else { h };
                 (s.h_try[l], s.last[l]) = (h_try, last);
-                let busy = !(span > 0.0)
+                let busy = (span.is_nan() || span <= 0.0)
                     | (h_try < 1e-14 * s.t[l].abs().max(1.0))
                     | (s.attempts[l] > MAX_STEPS)
                     | (s.phase_age[l] >= PHASE_REFRESH);
