@@ -163,22 +163,27 @@ pub fn fit_fixed_shape(y: &[f64], xi: f64) -> Result<(f64, f64)> {
     Ok((s.exp(), -v))
 }
 
+/// The excesses y = x − u of the data x > u (an error on a NaN datum or
+/// a threshold that is not finite).
+fn excesses(data: &[f64], threshold: f64) -> Result<Vec<f64>> {
+    finite("threshold", threshold)?;
+    if let Some(v) = data.iter().find(|v| v.is_nan()) {
+        return Err(RollError::InvalidParameter {
+            name: "data",
+            reason: format!("a value is {v}"),
+        });
+    }
+    Ok(data
+        .iter()
+        .filter(|&&v| v > threshold)
+        .map(|&v| v - threshold)
+        .collect())
+}
+
 impl GpdFit {
     /// Fits the exceedances of `data` over `threshold` (the data > u).
     pub fn fit(data: &[f64], threshold: f64) -> Result<Self> {
-        finite("threshold", threshold)?;
-        if let Some(v) = data.iter().find(|v| v.is_nan()) {
-            return Err(RollError::InvalidParameter {
-                name: "data",
-                reason: format!("a value is {v}"),
-            });
-        }
-        let y: Vec<f64> = data
-            .iter()
-            .filter(|&&v| v > threshold)
-            .map(|&v| v - threshold)
-            .collect();
-        Self::fit_excesses(&y, threshold)
+        Self::fit_excesses(&excesses(data, threshold)?, threshold)
     }
 
     /// Fits excesses y_i = x_i − u ≥ 0 directly (`threshold` u is recorded).
@@ -379,18 +384,7 @@ impl GpdFit {
     /// over `threshold`: σ̂ = ȳ, the mean excess (the MLE), Var σ̂ = σ²/n;
     /// the σ interval is the exact one of [`Self::exponential_tail_interval`].
     pub fn fit_exponential(data: &[f64], threshold: f64) -> Result<Self> {
-        finite("threshold", threshold)?;
-        if let Some(v) = data.iter().find(|v| v.is_nan()) {
-            return Err(RollError::InvalidParameter {
-                name: "data",
-                reason: format!("a value is {v}"),
-            });
-        }
-        let y: Vec<f64> = data
-            .iter()
-            .filter(|&&v| v > threshold)
-            .map(|&v| v - threshold)
-            .collect();
+        let y = excesses(data, threshold)?;
         check_excesses(&y)?;
         let n = y.len() as f64;
         let sigma = y.iter().sum::<f64>() / n;
