@@ -401,8 +401,8 @@ fn the_exponential_tail_interval_covers_a_known_rate_and_is_narrow() {
     // in ≥ 92% of 100 samples, 10λ in ≤ 5%, and is far narrower than the
     // free GPD's (median hi/lo below 12, against 70–100 with ξ free); the
     // likelihood-ratio test of ξ = 0 rejects at 5% in ≤ 12% of them.
-    let (t_exp, c) = (4000.0, 9.0);
-    let lambda = (-c as f64).exp();
+    let (t_exp, c) = (4000.0, 9.0f64);
+    let lambda = (-c).exp();
     let reps = 100u64;
     let out: Vec<(bool, bool, f64, f64)> = (0..reps)
         .into_par_iter()
