@@ -12,8 +12,8 @@
 //! (`capsize_roll::seas::synthesis`), read by the rare problem at the step
 //! ends (`RareStart::StepEnd`).
 //!
-//! The timed run is the default method (the energy metric with an
-//! exponential tail, `SplitTimeOptions::new`). The same non-rare run is
+//! The timed run is the energy metric with an exponential tail
+//! (`Metric::Energy`, `TailModel::Exponential`). The same non-rare run is
 //! then estimated again with the published choice (roll-rate metric, free
 //! GPD) for comparison (not timed). The exponential tail's scale is printed
 //! beside the Fokker–Planck D = πS0/(4ζ) it should be near.
@@ -70,6 +70,8 @@ fn main() {
     ro.seed = 21;
     let mut o = SplitTimeOptions::new(&model, x_s, periods * TAU).expect("split-time options");
     o.start = RareStart::StepEnd;
+    o.metric = Metric::Energy;
+    o.tail = TailModel::Exponential;
     let t0 = Instant::now();
     let steps = ((o.transient + o.duration) / o.step).ceil() as usize;
     let plan = RecordPlan::new(0.5 * o.step, 2 * steps + 2).expect("plan");

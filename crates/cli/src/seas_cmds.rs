@@ -40,18 +40,18 @@ pub enum SynthesisArg {
 /// The split-time distance on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum MetricArg {
-    /// The kinetic-energy surplus (v·|v| − v_c²)/2 (the default).
+    /// The kinetic-energy surplus (v·|v| − v_c²)/2.
     Energy,
-    /// The roll-rate surplus v − v_c (as published).
+    /// The roll-rate surplus v − v_c (as published; the default).
     RollRate,
 }
 
 /// The split-time tail model on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum TailArg {
-    /// ξ = 0, with the exact interval (the default).
+    /// ξ = 0, with the exact interval.
     Exponential,
-    /// ξ fitted, with the profile-likelihood interval.
+    /// ξ fitted, with the profile-likelihood interval (the default).
     Gpd,
 }
 
@@ -161,10 +161,10 @@ pub struct SeasArgs {
     /// (one FFT record per realisation, frequencies on the record's grid).
     #[arg(long, value_enum)]
     synthesis: Option<SynthesisArg>,
-    /// The split-time distance: energy (the default) or roll-rate.
+    /// The split-time distance: roll-rate (the default) or energy.
     #[arg(long, value_enum)]
     split_metric: Option<MetricArg>,
-    /// The split-time tail model: exponential (the default) or gpd.
+    /// The split-time tail model: gpd (the default) or exponential.
     #[arg(long, value_enum)]
     split_tail: Option<TailArg>,
     #[command(flatten)]

@@ -110,13 +110,13 @@ pub struct SeasSpec {
     /// rounded to the record's grid, several times faster; see
     /// [`capsize_roll::seas::synthesis`]).
     pub synthesis: Synthesis,
-    /// The split-time distance: `"energy"` (the kinetic-energy surplus
-    /// (v·|v| − v_c²)/2 at the intermediate angle, the default) or
-    /// `"roll_rate"` (v − v_c, as published); see
+    /// The split-time distance: `"roll_rate"` (v − v_c, as published, the
+    /// default) or `"energy"` (the kinetic-energy surplus (v·|v| − v_c²)/2
+    /// at the intermediate angle); see
     /// [`capsize_roll::seas::split_time::Metric`].
     pub split_metric: Metric,
-    /// The split-time tail model: `"exponential"` (ξ = 0 with its exact
-    /// interval, the default) or `"gpd"` (ξ fitted, the profile-likelihood
+    /// The split-time tail model: `"gpd"` (ξ fitted, the profile-likelihood
+    /// interval, the default) or `"exponential"` (ξ = 0 with its exact
     /// interval); see [`capsize_roll::seas::split_time::TailModel`].
     pub split_tail: TailModel,
 }
@@ -152,8 +152,8 @@ impl Default for SeasSpec {
             gusts: false,
             gust_kappa: DEFAULT_GUST_KAPPA,
             synthesis: Synthesis::Phasors,
-            split_metric: Metric::Energy,
-            split_tail: TailModel::Exponential,
+            split_metric: Metric::RollRate,
+            split_tail: TailModel::Gpd,
         }
     }
 }

@@ -275,11 +275,11 @@ class Ship:
         half-step grid, the frequencies rounded to the record's grid;
         several times faster, for brute force and split-time alike).
 
-        Split-time: `split_metric` = "energy" (the distance is the kinetic-
-        energy surplus (v|v| - v_c^2)/2 at the intermediate angle, the
-        default) or "roll_rate" (v - v_c, as published); `split_tail` =
-        "exponential" (xi = 0, the exact interval of its scale, the default)
-        or "gpd" (xi fitted, the profile-likelihood interval). Each sea
+        Split-time: `split_metric` = "roll_rate" (v - v_c, as published, the
+        default) or "energy" (the distance is the kinetic-energy surplus
+        (v|v| - v_c^2)/2 at the intermediate angle); `split_tail` = "gpd"
+        (xi fitted, the profile-likelihood interval, the default) or
+        "exponential" (xi = 0, the exact interval of its scale). Each sea
         state's cells[i]["split_time"] gives the fit (u, xi, sigma), metric,
         tail_model and exponential_p_value (the likelihood-ratio test of
         xi = 0).

@@ -174,9 +174,10 @@ impl SplitTimeOptions {
     /// 2π/40, a transient of 50 and a horizon of 4π (two natural
     /// periods), v_max twice the unforced speed that reaches the upper
     /// bound from x_s (plus 0.5), 30 halvings, the top 10% of d, starting
-    /// at the crossing, the energy metric and an exponential tail (the
-    /// module doc says why; [`Metric::RollRate`] with [`TailModel::Gpd`] is
-    /// the method as published).
+    /// at the crossing, the roll-rate metric and a free GPD tail (the
+    /// method as published; [`Metric::Energy`] with
+    /// [`TailModel::Exponential`] is the alternative the module doc
+    /// derives).
     pub fn new(model: &Model, x_s: f64, duration: f64) -> Result<Self> {
         let (lo, hi) = hilltops(model);
         let bounds = (lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY));
@@ -194,8 +195,8 @@ impl SplitTimeOptions {
             bisection_steps: 30,
             tail_fraction: 0.1,
             start: RareStart::Crossing,
-            metric: Metric::Energy,
-            tail: TailModel::Exponential,
+            metric: Metric::RollRate,
+            tail: TailModel::Gpd,
         };
         o.validate()?;
         Ok(o)

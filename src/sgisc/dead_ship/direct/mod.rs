@@ -453,8 +453,8 @@ impl DirectPlan {
             // One inverse FFT per realisation: the cost does not grow with
             // the (many) components.
             synthesis: Synthesis::Fft,
-            // The split-time defaults (the energy metric's exponential
-            // tail).
+            // The split-time defaults (the method as published: the roll-rate
+            // metric, a free GPD tail).
             split_metric: SeasSpec::default().split_metric,
             split_tail: SeasSpec::default().split_tail,
             // Gaussian, as Level 2's spectrum (equal amplitudes make the

@@ -509,6 +509,8 @@ fn the_energy_at_the_upcrossings_is_exponential_with_the_fokker_planck_scale() {
     let mut o = SplitTimeOptions::new(&model, 0.3, 1000.0 * std::f64::consts::TAU).unwrap();
     o.start = RareStart::StepEnd;
     o.bisection_steps = 20;
+    o.metric = Metric::Energy;
+    o.tail = TailModel::Exponential;
     let steps = ((o.transient + o.duration) / o.step).ceil() as usize;
     let plan = RecordPlan::new(0.5 * o.step, 2 * steps + 2).unwrap();
     let records = (0..n_real as u64)
