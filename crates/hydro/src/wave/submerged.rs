@@ -210,17 +210,25 @@ pub(super) fn split_into(
             pos.push(a);
         }
         if (fa < 0.0) != (fb < 0.0) {
-            let x = if fa < 0.0 {
-                a + (b - a) * (fa / (fa - fb))
-            } else {
-                b + (a - b) * (fb / (fb - fa))
-            };
+            let x = edge_cut(a, b, fa, fb);
             neg.push(x);
             pos.push(x);
             cuts[usize::from(fa >= 0.0)] = Some(x);
         }
     }
     cuts
+}
+
+/// Where the edge a→b crosses g = 0 (g = fa at a, fb at b, of opposite
+/// signs), interpolated from its g < 0 end, so that the two polygons of a
+/// split share the point bit for bit.
+#[inline(always)]
+fn edge_cut(a: Vec3, b: Vec3, fa: f64, fb: f64) -> Vec3 {
+    if fa < 0.0 {
+        a + (b - a) * (fa / (fa - fb))
+    } else {
+        b + (a - b) * (fb / (fb - fa))
+    }
 }
 
 /// The part of a convex polygon where g < 0 (g its affine function's
@@ -238,11 +246,7 @@ pub(super) fn clip_below(poly: &Poly, g: &[f64; 8], neg: &mut Poly) -> [Vec3; 2]
             neg.push(a);
         }
         if (fa < 0.0) != (fb < 0.0) {
-            let x = if fa < 0.0 {
-                a + (b - a) * (fa / (fa - fb))
-            } else {
-                b + (a - b) * (fb / (fb - fa))
-            };
+            let x = edge_cut(a, b, fa, fb);
             neg.push(x);
             cuts[usize::from(fa >= 0.0)] = x;
         }
