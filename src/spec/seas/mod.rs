@@ -152,8 +152,8 @@ impl Default for SeasSpec {
             gusts: false,
             gust_kappa: DEFAULT_GUST_KAPPA,
             synthesis: Synthesis::Phasors,
-            split_metric: Metric::RollRate,
-            split_tail: TailModel::Gpd,
+            split_metric: Metric::default(),
+            split_tail: TailModel::default(),
         }
     }
 }

@@ -130,10 +130,12 @@ pub struct SplitTimeOptions {
 /// rate v where the rare problem starts and the critical rate v_c ≥ 0:
 /// capsize iff d > 0 for either, both increasing in v and decreasing in
 /// v_c.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Metric {
-    /// d = v − v_c, the roll-rate surplus (the method as published).
+    /// d = v − v_c, the roll-rate surplus (the method as published; the
+    /// default).
+    #[default]
     RollRate,
     /// d = (v·|v| − v_c²)/2, the kinetic-energy surplus per unit inertia
     /// at x_s. For a Gaussian roll process the rate at the upcrossings of
@@ -195,8 +197,8 @@ impl SplitTimeOptions {
             bisection_steps: 30,
             tail_fraction: 0.1,
             start: RareStart::Crossing,
-            metric: Metric::RollRate,
-            tail: TailModel::Gpd,
+            metric: Metric::default(),
+            tail: TailModel::default(),
         };
         o.validate()?;
         Ok(o)

@@ -57,8 +57,8 @@ use super::level2::{self, Curve, Level2Data, T_EXP_S};
 use crate::error::{CapsizeError, Result};
 use crate::seas::{self, BruteForce, CellLabel, CellSettings, SeasMethod, SplitTimeAnswer, Target};
 use crate::sgisc::Context;
-use crate::spec::seas::SeasSpec;
 use crate::spec::sgisc::DirectDeadShipSettings;
+use capsize_roll::seas::split_time::{Metric, TailModel};
 use capsize_roll::seas::{Amplitudes, ForcingSpectrum, Synthesis};
 use capsize_roll::{Damping, Forcing, Model, Restoring, TabulatedGz};
 use rayon::prelude::*;
@@ -455,8 +455,8 @@ impl DirectPlan {
             synthesis: Synthesis::Fft,
             // The split-time defaults (the method as published: the roll-rate
             // metric, a free GPD tail).
-            split_metric: SeasSpec::default().split_metric,
-            split_tail: SeasSpec::default().split_tail,
+            split_metric: Metric::default(),
+            split_tail: TailModel::default(),
             // Gaussian, as Level 2's spectrum (equal amplitudes make the
             // tails lighter: too few capsizes).
             amplitudes: Amplitudes::Rayleigh,

@@ -18,11 +18,12 @@ pub enum TailMethod {
 }
 
 /// The model of the tail of d above the threshold u.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum TailModel {
     /// The generalised Pareto distribution, shape ξ and scale σ both
-    /// fitted; P_T's interval is the profile likelihood's.
+    /// fitted; P_T's interval is the profile likelihood's (the default).
+    #[default]
     Gpd,
     /// The exponential tail, the GPD of shape ξ = 0 (the domain of the
     /// Rayleigh and Gaussian tails, and so of [`super::Metric::Energy`] for
