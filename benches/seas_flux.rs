@@ -1,7 +1,7 @@
 //! The random-Melnikov flux as a screening map (issue 21): a 41 × 41 grid
 //! over (Hs, Tp) of JONSWAP seas (γ = 3.3, Hs 0.5–10.5 m, Tp 6–22 s) on the
-//! 120 m ship of `benches/seas_mc.rs` (its tabulated GZ from the trial
-//! ship, ω0 ≈ 0.25 rad/s, φ_v = 60.7°, r = 1). Timed from the model: the
+//! 120 m trial ship (`benches/common/trial_ship.rs`: its tabulated GZ,
+//! ω0 ≈ 0.25 rad/s, φ_v = 60.7°; r = 1). Timed from the model: the
 //! separatrix and its Melnikov transfer function (`RandomMelnikov::new`),
 //! |H|² tabulated once on the band that holds every cell's default band,
 //! then one quadrature of S_F·|H|² per cell (`RandomMelnikov::flux_map`).
@@ -12,39 +12,16 @@
 //! scaled by Hs².
 
 use capsize::roll::Model;
-use capsize::roll::model::{Damping, Forcing, Restoring, TabulatedGz};
 use capsize::roll::seas::flux::RandomMelnikov;
 use capsize::roll::seas::{ForcingSpectrum, SeaSpectrum, SlopeCoefficient};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
 
-/// The trial ship's GZ (m) at 0, 5, …, 90° (as `benches/seas_mc.rs`).
-const TRIAL_GZ_M: [f64; 19] = [
-    0.0, 0.040993, 0.091833, 0.162443, 0.262821, 0.402228, 0.577999, 0.718013, 0.748096, 0.669158,
-    0.508731, 0.292021, 0.036604, -0.244858, -0.542731, -0.849285, -1.158004, -1.463147, -1.759538,
-];
-const N: usize = 41;
+#[path = "common/trial_ship.rs"]
+mod trial_ship;
 
-fn ship() -> (Model, f64, f64) {
-    let heel: Vec<f64> = (0..19).map(|k| 5.0 * k as f64).collect();
-    let gm = TRIAL_GZ_M[1] / 5f64.to_radians();
-    let gz = TabulatedGz::from_gz(&heel, &TRIAL_GZ_M, gm).expect("valid GZ");
-    let phi_v = gz.phi_v;
-    let model = Model::new(
-        Restoring::Tabulated(gz),
-        Damping::from_ratio(0.05, 0.0, 0.0),
-        0.0,
-        Forcing {
-            f: 0.0,
-            omega: 1.0,
-            psi0: 0.0,
-        },
-    )
-    .expect("valid ship model");
-    let omega0 = (9.80665 * gm / (1.15 * 8.0 * 8.0)).sqrt();
-    (model, omega0, phi_v)
-}
+const N: usize = 41;
 
 /// The map: the rate per hour of every cell, row-major in (Hs, Tp).
 fn flux_map(model: &Model, omega0: f64, phi_v: f64, hs: &[f64], tp: &[f64]) -> Vec<f64> {
@@ -75,7 +52,7 @@ fn flux_map(model: &Model, omega0: f64, phi_v: f64, hs: &[f64], tp: &[f64]) -> V
 }
 
 fn seas_flux(c: &mut Criterion) {
-    let (model, omega0, phi_v) = ship();
+    let (model, omega0, phi_v) = trial_ship::trial_ship();
     let hs: Vec<f64> = (0..N)
         .map(|i| 0.5 + 10.0 * i as f64 / (N - 1) as f64)
         .collect();

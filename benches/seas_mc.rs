@@ -28,19 +28,14 @@
 //! interleaved (criterion, numba, criterion), with the load average beside
 //! each figure: the machine's load moves them more than most changes do.
 //!
-//! **The 120 m ship**: the trial ship (`examples/trial/ship.toml`'s hull,
-//! `trial:L=120,B=20,D=12,R=2`) at 12 000 t and KG 8.0 m, its GZ curve
-//! from `capsize gz trial:L=120,B=20,D=12,R=2 --mass 12000 --kg 8.0
-//! --heels 0:90:5 --csv` (free trim; GM 0.47 m from the curve's slope,
-//! φ_v = 60.7°), as the roll crate's tabulated restoring (the root's
-//! `Ship` would rebuild the hull in the bench); roll inertia from the
-//! ship file's k_xx = 8 m with 15% added, so ω0 = √(g·GM/(1.15·k_xx²)) ≈
-//! 0.25 rad/s (T_φ ≈ 25 s), ζ = 0.05; JONSWAP Hs = 2 m, Tp = 12 s,
-//! γ = 3.3, r = 1; the same 200 components, 40 steps per natural period,
+//! **The 120 m ship**: the trial ship of `benches/common/trial_ship.rs`
+//! (its tabulated GZ as the roll crate's restoring: the root's `Ship` would
+//! rebuild the hull in the bench; ω0 ≈ 0.25 rad/s, T_φ ≈ 25 s, ζ = 0.05);
+//! JONSWAP Hs = 2 m, Tp = 12 s, γ = 3.3, r = 1; the same 200 components,
+//! 40 steps per natural period,
 //! 20 + 500 periods and 64 realisations (no capsize, asserted).
 
 use capsize::roll::Model;
-use capsize::roll::model::{Damping, Forcing, Restoring, TabulatedGz};
 use capsize::roll::seas::monte_carlo;
 use capsize::roll::seas::{
     ForcingSpectrum, MonteCarloOptions, RealisationOptions, SeaSpectrum, SlopeCoefficient,
@@ -51,16 +46,13 @@ use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Duration;
 
+#[path = "common/trial_ship.rs"]
+mod trial_ship;
+
 const REALISATIONS: usize = 64;
 const PERIODS: f64 = 500.0;
 const TRANSIENT: f64 = 20.0;
 const T_PHI_S: f64 = 10.0;
-
-/// The trial ship's GZ (m) at 0, 5, …, 90° (see the module doc).
-const TRIAL_GZ_M: [f64; 19] = [
-    0.0, 0.040993, 0.091833, 0.162443, 0.262821, 0.402228, 0.577999, 0.718013, 0.748096, 0.669158,
-    0.508731, 0.292021, 0.036604, -0.244858, -0.542731, -0.849285, -1.158004, -1.463147, -1.759538,
-];
 
 /// One case: a model, its forcing spectrum and its natural period (s).
 struct Case {
@@ -75,22 +67,7 @@ fn cases() -> Vec<Case> {
     let sea = SeaSpectrum::jonswap(1.5, 10.0, 3.3).expect("valid sea");
     let fs = ForcingSpectrum::from_sea(sea, TAU / T_PHI_S, 0.8, SlopeCoefficient::Constant(1.0))
         .expect("valid forcing");
-    let heel: Vec<f64> = (0..19).map(|k| 5.0 * k as f64).collect();
-    let gm = TRIAL_GZ_M[1] / 5f64.to_radians();
-    let gz = TabulatedGz::from_gz(&heel, &TRIAL_GZ_M, gm).expect("valid GZ");
-    let phi_v = gz.phi_v;
-    let ship = Model::new(
-        Restoring::Tabulated(gz),
-        Damping::from_ratio(0.05, 0.0, 0.0),
-        0.0,
-        Forcing {
-            f: 0.0,
-            omega: 1.0,
-            psi0: 0.0,
-        },
-    )
-    .expect("valid ship model");
-    let omega0 = (9.80665 * gm / (1.15 * 8.0 * 8.0)).sqrt();
+    let (ship, omega0, phi_v) = trial_ship::trial_ship();
     let ship_sea = SeaSpectrum::jonswap(2.0, 12.0, 3.3).expect("valid sea");
     let ship_fs =
         ForcingSpectrum::from_sea(ship_sea, omega0, phi_v, SlopeCoefficient::Constant(1.0))

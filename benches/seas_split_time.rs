@@ -41,10 +41,14 @@ fn env(name: &str, default: f64) -> f64 {
 
 fn line(name: &str, st: &split_time::SplitTime, per_hour: f64) -> String {
     let (r, (lo, hi)) = (
-        st.rate * per_hour,
-        (st.rate_interval.0 * per_hour, st.rate_interval.1 * per_hour),
+        st.tail.rate * per_hour,
+        (
+            st.tail.rate_interval.0 * per_hour,
+            st.tail.rate_interval.1 * per_hour,
+        ),
     );
     let fit = st
+        .tail
         .fit
         .as_ref()
         .map(|f| format!("u={:.4e} xi={:.4} sigma={:.4e}", f.threshold, f.xi, f.sigma))
@@ -53,7 +57,7 @@ fn line(name: &str, st: &split_time::SplitTime, per_hour: f64) -> String {
         "{name}: rate {r:.3e}/h [{lo:.3e}, {hi:.3e}] (hi/rate {:.2}, rate/lo {:.2}); {fit}; p(xi=0) {:?}",
         hi / r,
         r / lo,
-        st.exponential_p_value
+        st.tail.exponential_p_value
     )
 }
 

@@ -472,12 +472,12 @@ fn split(
     let sides = if both { 2.0 } else { 1.0 };
     let k_h = target.per_hour() * sides;
     let (rate, lo, hi) = (
-        st.rate * k_h,
-        st.rate_interval.0 * k_h,
-        st.rate_interval.1 * k_h,
+        st.tail.rate * k_h,
+        st.tail.rate_interval.0 * k_h,
+        st.tail.rate_interval.1 * k_h,
     );
     let p = |l: f64| p_within(l, s.exposure_h);
-    let mut tail: Vec<f64> = match &st.fit {
+    let mut tail: Vec<f64> = match &st.tail.fit {
         Some(f) => st
             .distances
             .iter()
@@ -491,8 +491,8 @@ fn split(
         angle_deg: target.deg_of_x(s.x_s),
         upcrossings: st.upcrossings,
         upcrossing_rate_per_h: st.upcrossing_rate * target.per_hour(),
-        p_capsize: st.p_capsize,
-        p_interval: st.p_interval,
+        p_capsize: st.tail.p_capsize,
+        p_interval: st.tail.p_interval,
         observed_capsizes: st.observed_capsizes,
         rate_per_h: rate,
         lower_per_h: lo,
@@ -501,10 +501,10 @@ fn split(
         probability: p(rate),
         p_lower: p(lo),
         p_upper: p(hi),
-        fit: st.fit.as_ref().map(|f| (f.threshold, f.xi, f.sigma)),
+        fit: st.tail.fit.as_ref().map(|f| (f.threshold, f.xi, f.sigma)),
         metric: o.metric,
         tail_model: o.tail,
-        exponential_p_value: st.exponential_p_value,
+        exponential_p_value: st.tail.exponential_p_value,
         tail,
         distances: st.distances.len(),
     })

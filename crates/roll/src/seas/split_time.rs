@@ -42,7 +42,7 @@
 //!     λ_u·T, and Garwood's exact interval [G⁻¹((1 − c)/2; n_u),
 //!     G⁻¹((1 + c)/2; n_u + 1)]/T covers λ_u with probability ≥ c;
 //!   - P_T: the profile-likelihood interval of the GPD tail at d = 0
-//!     ([`GpdFit::tail_profile_interval`]) at level c;
+//!     ([`super::evt::GpdFit::tail_profile_interval`]) at level c;
 //!   - given n_u the excesses are independent of the count (a marked
 //!     Poisson process), so both cover with probability ≥ c·c = 0.95, and
 //!     then λ = λ_u·P_T, increasing in both, lies in [lo_u·lo_T,
@@ -72,7 +72,6 @@
 //! bound; for a symmetric model the rate to either side is twice it);
 //! capsizes to the other side still end a realisation's exposure.
 
-use super::evt::GpdFit;
 use crate::error::{Result, RollError, finite, positive};
 use crate::events::hilltops;
 use crate::model::Model;
@@ -310,29 +309,17 @@ pub struct SplitTime {
     pub exposure: f64,
     /// ν = N_up/T per unit τ.
     pub upcrossing_rate: f64,
-    /// The distances d = v_u − v_c, in the order of the upcrossings: to
-    /// the full `bisection_steps` for those that can rank among the
-    /// n_u + 1 largest, to v_max/2^8 for the rest (which only count).
+    /// The distances d ([`Metric::distance`]), in the order of the
+    /// upcrossings: to the full `bisection_steps` for those that can rank
+    /// among the n_u + 1 largest, to v_max/2^8 for the rest (which only
+    /// count).
     pub distances: Vec<f64>,
     /// The capsizes seen in the non-rare runs (brute force, same records).
     pub observed_capsizes: usize,
-    /// The fit of the tail of d used, of the options' [`TailModel`] (None
-    /// when [`TailMethod::Empirical`]).
-    pub fit: Option<GpdFit>,
-    /// The likelihood-ratio p-value of an exponential tail (ξ = 0) against
-    /// a free shape ([`super::evt::exponential_shape_p_value`]; None when
-    /// empirical).
-    pub exponential_p_value: Option<f64>,
-    /// Which estimate of P was used.
-    pub method: TailMethod,
-    /// P(capsize | upcrossing).
-    pub p_capsize: f64,
-    /// Its interval ([`TailRate::p_interval`]).
-    pub p_interval: (f64, f64),
-    /// λ = ν·P per unit τ.
-    pub rate: f64,
-    /// Its 95% interval.
-    pub rate_interval: (f64, f64),
+    /// The extrapolation: the tail fit, P(capsize | upcrossing) and the
+    /// rate λ = ν·P per unit τ with their intervals.
+    #[serde(flatten)]
+    pub tail: TailRate,
 }
 
 impl SplitTime {
@@ -341,8 +328,8 @@ impl SplitTime {
         positive("omega0", omega0)?;
         let k = omega0 * 3600.0;
         Ok((
-            self.rate * k,
-            (self.rate_interval.0 * k, self.rate_interval.1 * k),
+            self.tail.rate * k,
+            (self.tail.rate_interval.0 * k, self.tail.rate_interval.1 * k),
         ))
     }
 }
@@ -652,7 +639,7 @@ pub fn estimate<E: Excitation>(
         .map(|(u, br)| distance(u, o, 0.5 * (br.0 + br.1)))
         .collect();
     let nu = n_up as f64 / nr.exposure;
-    let t = tail_rate(&distances, nr.exposure, o.tail_fraction, o.tail)?;
+    let tail = tail_rate(&distances, nr.exposure, o.tail_fraction, o.tail)?;
     Ok(SplitTime {
         options: *options,
         realisations,
@@ -661,13 +648,7 @@ pub fn estimate<E: Excitation>(
         upcrossing_rate: nu,
         distances,
         observed_capsizes: nr.capsizes.len(),
-        fit: t.fit,
-        exponential_p_value: t.exponential_p_value,
-        method: t.method,
-        p_capsize: t.p_capsize,
-        p_interval: t.p_interval,
-        rate: t.rate,
-        rate_interval: t.rate_interval,
+        tail,
     })
 }
 

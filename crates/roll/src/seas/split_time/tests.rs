@@ -130,13 +130,13 @@ fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64], metric: Metric, tail: 
             "x_s={x_s}: N_up={} caps={} d>0={k} P={:e} [{:e}, {:e}] rate={:e} [{:e}, {:e}] xi={:?}",
             r.upcrossings,
             r.observed_capsizes,
-            r.p_capsize,
-            r.p_interval.0,
-            r.p_interval.1,
-            r.rate,
-            r.rate_interval.0,
-            r.rate_interval.1,
-            r.fit.as_ref().map(|f| (f.xi, f.xi_interval, f.sigma))
+            r.tail.p_capsize,
+            r.tail.p_interval.0,
+            r.tail.p_interval.1,
+            r.tail.rate,
+            r.tail.rate_interval.0,
+            r.tail.rate_interval.1,
+            r.tail.fit.as_ref().map(|f| (f.xi, f.xi_interval, f.sigma))
         );
         // Each capsize of a record is owed to its last upcrossing: the
         // rare problem sees the records' own capsizes (to the few that
@@ -146,10 +146,10 @@ fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64], metric: Metric, tail: 
             "{k} vs {}",
             r.observed_capsizes
         );
-        assert_eq!(r.method, TailMethod::Gpd, "x_s = {x_s}");
-        assert!(r.fit.as_ref().unwrap().threshold < 0.0);
-        let (lo, hi) = r.rate_interval;
-        assert!(lo < r.rate && r.rate < hi);
+        assert_eq!(r.tail.method, TailMethod::Gpd, "x_s = {x_s}");
+        assert!(r.tail.fit.as_ref().unwrap().threshold < 0.0);
+        let (lo, hi) = r.tail.rate_interval;
+        assert!(lo < r.tail.rate && r.tail.rate < hi);
         // Brute force and split-time agree within their intervals.
         assert!(
             lo <= bf_hi && bf_lo <= hi,
@@ -160,7 +160,7 @@ fn check_sea_state(band: (f64, f64), s0: f64, xs: &[f64], metric: Metric, tail: 
     // Independent of x_s: every pair of intervals overlaps.
     for a in &results {
         for b in &results {
-            assert!(a.rate_interval.0 <= b.rate_interval.1);
+            assert!(a.tail.rate_interval.0 <= b.tail.rate_interval.1);
         }
     }
 }
@@ -214,7 +214,7 @@ fn the_two_pass_rare_problem_equals_full_bisection_in_the_tail() {
     o.tail_fraction = 0.4;
     let nr = non_rare(&model, exc, 120, &o).unwrap();
     let r = estimate(&model, exc, 120, &o, &nr).unwrap();
-    let n_u = r.fit.as_ref().unwrap().exceedances;
+    let n_u = r.tail.fit.as_ref().unwrap().exceedances;
     let mut order: Vec<usize> = (0..r.upcrossings).collect();
     order.sort_by(|&a, &b| r.distances[b].total_cmp(&r.distances[a]));
     // The n_u + 1 largest (and the threshold between them) are exact.
@@ -270,10 +270,11 @@ fn starting_at_the_step_end_is_the_records_own_continuation() {
     o.start = RareStart::Crossing;
     let c = estimate(&model, exc, 120, &o, &nr).unwrap();
     assert!(
-        r.rate_interval.0 <= c.rate_interval.1 && c.rate_interval.0 <= r.rate_interval.1,
+        r.tail.rate_interval.0 <= c.tail.rate_interval.1
+            && c.tail.rate_interval.0 <= r.tail.rate_interval.1,
         "{:?} vs {:?}",
-        r.rate_interval,
-        c.rate_interval
+        r.tail.rate_interval,
+        c.tail.rate_interval
     );
 }
 
@@ -531,18 +532,19 @@ fn the_energy_at_the_upcrossings_is_exponential_with_the_fokker_planck_scale() {
     assert!(n > 1000.0, "{n}");
     assert!((mean_e / d_fp - 1.0).abs() < 0.05, "{mean_e} vs {d_fp}");
     let r = estimate(&model, exc, n_real, &o, &nr).unwrap();
-    let f = r.fit.as_ref().unwrap();
+    let f = r.tail.fit.as_ref().unwrap();
     let free = {
         let mut og = o;
         og.tail = TailModel::Gpd;
         estimate(&model, exc, n_real, &og, &nr)
             .unwrap()
+            .tail
             .fit
             .unwrap()
     };
     eprintln!(
         "sigma {:e}, p(xi = 0) {:?}; free GPD xi {} sigma {:e}",
-        f.sigma, r.exponential_p_value, free.xi, free.sigma
+        f.sigma, r.tail.exponential_p_value, free.xi, free.sigma
     );
     // The tail's scale is D's (11% above it measured: v_c varies, and the
     // free shape is ξ ≈ −0.09, a little lighter than exponential, so the
