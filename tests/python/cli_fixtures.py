@@ -1,13 +1,28 @@
 """What the Python tests share: the repository root, the capsize CLI to run
-beside the wheel (the local release build, else one on PATH), and the small
-Wigley ship file the front-end comparisons use."""
+beside the wheel, and the small Wigley ship file the front-end comparisons
+use.
 
+The CLI is $CAPSIZE_EXE when set (CI sets it), else the newest local release
+build (`target/release/capsize`, or `target/<triple>/release/capsize` from a
+build with `--target`, as CI's), else one on PATH."""
+
+import os
 import shutil
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-_LOCAL = ROOT / "target/release/capsize"
-EXE = str(_LOCAL) if _LOCAL.exists() else (shutil.which("capsize") or str(_LOCAL))
+
+
+def _exe() -> str:
+    if os.environ.get("CAPSIZE_EXE"):
+        return os.environ["CAPSIZE_EXE"]
+    local = [p for p in [ROOT / "target/release/capsize", *ROOT.glob("target/*/release/capsize")] if p.is_file()]
+    if local:
+        return str(max(local, key=lambda p: p.stat().st_mtime))
+    return shutil.which("capsize") or str(ROOT / "target/release/capsize")
+
+
+EXE = _exe()
 
 #: A small Wigley ship with its roll particulars (no [seas] or [waves]).
 SMALL_WIGLEY = """name = "small Wigley"

@@ -5,7 +5,6 @@ either way), worker and client faults, and bad input."""
 import json
 import os
 import re
-import shutil
 import signal
 import socket
 import subprocess
@@ -21,6 +20,7 @@ distributed = pytest.importorskip("distributed")
 import capsize  # noqa: E402
 import capsize.distributed as cd  # noqa: E402
 from capsize import roll  # noqa: E402
+from cli_fixtures import EXE  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 # A small grid: every test stays within seconds.
@@ -38,7 +38,7 @@ def _same(a, b):
 
 
 def _cli():
-    exe = shutil.which("capsize") or str(ROOT / "target/release/capsize")
+    exe = EXE
     if not Path(exe).exists():
         pytest.skip("capsize CLI not built")
     return exe

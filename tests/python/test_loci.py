@@ -7,6 +7,7 @@ import pytest
 from scipy.integrate import quad, solve_ivp
 
 from capsize import roll
+from cli_fixtures import EXE
 
 
 def test_melnikov_escape_matches_closed_form():
@@ -105,11 +106,10 @@ def test_two_parameter_loci_pass_through_one_parameter_folds_and_flips():
 
 def test_cli_two_parameter_matches_python(tmp_path):
     import json
-    import shutil
     import subprocess
     from pathlib import Path
 
-    exe = shutil.which("capsize") or str(Path(__file__).resolve().parents[2] / "target/release/capsize")
+    exe = EXE
     if not Path(exe).exists():
         pytest.skip("capsize CLI not built")
     out = subprocess.run(
@@ -130,13 +130,12 @@ def test_cli_two_parameter_matches_python(tmp_path):
 def test_cli_hull_model_is_the_python_chain():
     """`--model hull` equals the chain hull → GZ curve → Model.from_gz by hand."""
     import json
-    import shutil
     import subprocess
     from pathlib import Path
 
     import capsize
 
-    exe = shutil.which("capsize") or str(Path(__file__).resolve().parents[2] / "target/release/capsize")
+    exe = EXE
     if not Path(exe).exists():
         pytest.skip("capsize CLI not built")
     spec = "wigley:L=100,B=10,T=6.25,D=8,nx=60,nz_below=12,nz_above=6"

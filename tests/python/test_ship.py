@@ -3,7 +3,6 @@
 import math
 import json
 import subprocess
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -11,6 +10,7 @@ import pytest
 
 import capsize
 from capsize import roll
+from cli_fixtures import EXE
 
 ROOT = Path(__file__).resolve().parents[2]
 G = 9.80665
@@ -55,7 +55,7 @@ def test_bad_particulars_raise_value_error():
 
 
 def test_diagram_in_waves_matches_the_cli(tmp_path):
-    exe = shutil.which("capsize") or str(ROOT / "target/release/capsize")
+    exe = EXE
     if not Path(exe).exists():
         pytest.skip("capsize CLI not built")
     toml = tmp_path / "barge.toml"
@@ -90,7 +90,7 @@ f_max = 0.4
 
 
 def test_cli_diagram_names_a_bad_key(tmp_path):
-    exe = shutil.which("capsize") or str(ROOT / "target/release/capsize")
+    exe = EXE
     if not Path(exe).exists():
         pytest.skip("capsize CLI not built")
     toml = tmp_path / "bad.toml"
@@ -103,7 +103,7 @@ def test_cli_diagram_names_a_bad_key(tmp_path):
 
 
 def test_cli_fit_places_the_seed_polynomial_back_on_its_a1_a2(tmp_path):
-    exe = shutil.which("capsize") or str(ROOT / "target/release/capsize")
+    exe = EXE
     if not Path(exe).exists():
         pytest.skip("capsize CLI not built")
     # The R(x) of [SCT] = x + 1.5x³ − x⁵ − 1.5x⁷ as a GZ table: GZ = GM·φ_v·R(φ/φ_v).
