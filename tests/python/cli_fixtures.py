@@ -24,6 +24,18 @@ def _exe() -> str:
 
 EXE = _exe()
 
+
+def require_cli() -> str:
+    """The CLI, skipping the calling test when it is not built (failing it
+    when $CAPSIZE_EXE names it, as in CI, so that CI never skips)."""
+    import pytest
+
+    if not Path(EXE).is_file():
+        if os.environ.get("CAPSIZE_EXE"):
+            pytest.fail(f"CAPSIZE_EXE={EXE} is not a file")
+        pytest.skip("the capsize CLI is not built")
+    return EXE
+
 #: A small Wigley ship with its roll particulars (no [seas] or [waves]).
 SMALL_WIGLEY = """name = "small Wigley"
 [hull]

@@ -20,7 +20,7 @@ distributed = pytest.importorskip("distributed")
 import capsize  # noqa: E402
 import capsize.distributed as cd  # noqa: E402
 from capsize import roll  # noqa: E402
-from cli_fixtures import EXE  # noqa: E402
+from cli_fixtures import require_cli  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 # A small grid: every test stays within seconds.
@@ -38,9 +38,7 @@ def _same(a, b):
 
 
 def _cli():
-    exe = EXE
-    if not Path(exe).exists():
-        pytest.skip("capsize CLI not built")
+    exe = require_cli()
     return exe
 
 

@@ -10,8 +10,7 @@ import numpy as np
 import pytest
 
 import capsize
-
-ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+from cli_fixtures import require_cli
 
 
 def test_box_hydrostatics_match_closed_forms():
@@ -63,9 +62,7 @@ def test_bad_input_raises_value_error_with_the_rust_message():
 
 
 def capsize_cli():
-    exe = os.path.join(ROOT, "target", "release", "capsize")
-    if not os.path.exists(exe):
-        pytest.skip("the release CLI is not built")
+    exe = require_cli()
     return exe
 
 

@@ -7,7 +7,7 @@ import pytest
 from scipy.integrate import quad, solve_ivp
 
 from capsize import roll
-from cli_fixtures import EXE
+from cli_fixtures import require_cli
 
 
 def test_melnikov_escape_matches_closed_form():
@@ -109,9 +109,7 @@ def test_cli_two_parameter_matches_python(tmp_path):
     import subprocess
     from pathlib import Path
 
-    exe = EXE
-    if not Path(exe).exists():
-        pytest.skip("capsize CLI not built")
+    exe = require_cli()
     out = subprocess.run(
         [exe, "loci", "--model", "escape", "--method", "hb", "--f-max", "0.4", "--two-parameter",
          "--out", str(tmp_path / "w")],
@@ -135,9 +133,7 @@ def test_cli_hull_model_is_the_python_chain():
 
     import capsize
 
-    exe = EXE
-    if not Path(exe).exists():
-        pytest.skip("capsize CLI not built")
+    exe = require_cli()
     spec = "wigley:L=100,B=10,T=6.25,D=8,nx=60,nz_below=12,nz_above=6"
     hull = capsize.Hull.from_spec(spec)
     eq = hull.equilibrium(volume=2776.7, kg=4.9)

@@ -10,7 +10,7 @@ import pytest
 
 import capsize
 from capsize import roll
-from cli_fixtures import EXE
+from cli_fixtures import require_cli
 
 ROOT = Path(__file__).resolve().parents[2]
 G = 9.80665
@@ -55,9 +55,7 @@ def test_bad_particulars_raise_value_error():
 
 
 def test_diagram_in_waves_matches_the_cli(tmp_path):
-    exe = EXE
-    if not Path(exe).exists():
-        pytest.skip("capsize CLI not built")
+    exe = require_cli()
     toml = tmp_path / "barge.toml"
     toml.write_text(
         """name = "barge"
@@ -90,9 +88,7 @@ f_max = 0.4
 
 
 def test_cli_diagram_names_a_bad_key(tmp_path):
-    exe = EXE
-    if not Path(exe).exists():
-        pytest.skip("capsize CLI not built")
+    exe = require_cli()
     toml = tmp_path / "bad.toml"
     toml.write_text('[hull]\nsource = "box:L=40,B=10,D=6"\ncolour = "red"\n')
     r = subprocess.run([exe, "diagram", str(toml), "--out", str(tmp_path / "o")], capture_output=True, text=True)
@@ -103,9 +99,7 @@ def test_cli_diagram_names_a_bad_key(tmp_path):
 
 
 def test_cli_fit_places_the_seed_polynomial_back_on_its_a1_a2(tmp_path):
-    exe = EXE
-    if not Path(exe).exists():
-        pytest.skip("capsize CLI not built")
+    exe = require_cli()
     # The R(x) of [SCT] = x + 1.5x³ − x⁵ − 1.5x⁷ as a GZ table: GZ = GM·φ_v·R(φ/φ_v).
     gm, pv = 1.3, math.radians(50.0)
     heel = np.arange(0.0, 71.0)
