@@ -12,8 +12,9 @@ pub(crate) struct Geometry {
 /// The free-trim GZ curve of a loading evaluated at any heel, seen from one
 /// side: G(φ) = s·GZ(s·φ), s = ±1 (s = −1 reads heels to starboard as
 /// positive; it is the same curve, computed at the negative heel). Roots by
-/// the Illinois iteration and maxima by golden section of
-/// [`capsize_roll::numerics`], to [`HEEL_TOL_DEG`].
+/// the Illinois iteration, to [`HEEL_TOL_DEG`], and maxima by Brent's
+/// method of [`capsize_roll::numerics`]; each trial of a search balanced
+/// from the one before ([`Hull::gz_free_trim_point`]).
 pub struct FreeTrimGz<'a> {
     /// The hull.
     pub hull: &'a Hull,
@@ -28,15 +29,20 @@ pub struct FreeTrimGz<'a> {
 /// The tolerance of the refined angles (deg), as θf's.
 pub const HEEL_TOL_DEG: f64 = capsize_hydro::openings::HEEL_TOL_DEG;
 
-impl ExactCurve for FreeTrimGz<'_> {
-    fn gz(&self, phi: f64) -> capsize_hydro::Result<f64> {
+impl FreeTrimGz<'_> {
+    /// G(φ) balanced from `start` (a nearby trial's balance, or the upright
+    /// when `None`), and the start it leaves for the next trial.
+    fn gz_from(
+        &self,
+        phi: f64,
+        start: Option<BalanceStart>,
+    ) -> capsize_hydro::Result<(f64, Option<BalanceStart>)> {
         let heel = (self.side * phi).to_degrees();
-        let c = self
+        let (p, next) = self
             .hull
-            .gz_free_trim(self.load, &[heel], &self.orientation)?;
-        let p = &c.points[0];
+            .gz_free_trim_point(self.load, heel, &self.orientation, start)?;
         match (p.balanced || self.orientation.axis == Axis::Fixed, p.gz_m) {
-            (true, Some(g)) => Ok(self.side * g),
+            (true, Some(g)) => Ok((self.side * g, next)),
             _ => Err(capsize_hydro::HydroError::Unbalanced {
                 from_deg: heel,
                 to_deg: heel,
@@ -44,10 +50,28 @@ impl ExactCurve for FreeTrimGz<'_> {
         }
     }
 
+    /// G along one search: each trial balanced from the last balanced one,
+    /// as the table's heels were from their neighbours.
+    fn walker(&self) -> impl FnMut(f64) -> capsize_hydro::Result<f64> + '_ {
+        let mut start = None;
+        move |phi| {
+            let (g, next) = self.gz_from(phi, start)?;
+            start = next.or(start);
+            Ok(g)
+        }
+    }
+}
+
+impl ExactCurve for FreeTrimGz<'_> {
+    fn gz(&self, phi: f64) -> capsize_hydro::Result<f64> {
+        Ok(self.gz_from(phi, None)?.0)
+    }
+
     fn root(&self, lever: f64, a: (f64, f64), b: (f64, f64)) -> capsize_hydro::Result<f64> {
         let mut failure = None;
+        let mut gz = self.walker();
         let r = illinois(
-            |p| match self.gz(p) {
+            |p| match gz(p) {
                 Ok(v) => Ok(Some((v - lever, ()))),
                 Err(e) => {
                     failure = Some(e);
@@ -70,28 +94,12 @@ impl ExactCurve for FreeTrimGz<'_> {
             })
     }
 
+    /// Brent's method: the maximum's heel to √ε relative (GZ is flat there
+    /// to round-off below it), its GZ exact.
     fn maximum(&self, a: f64, b: f64) -> capsize_hydro::Result<(f64, f64)> {
-        let failure = std::sync::Mutex::new(None);
-        let f = |p: f64| -> capsize_roll::Result<f64> {
-            match self.gz(p) {
-                Ok(v) => Ok(-v),
-                Err(e) => {
-                    if let Ok(mut slot) = failure.lock() {
-                        *slot = Some(e);
-                    }
-                    Ok(f64::INFINITY)
-                }
-            }
-        };
-        let r = golden_section(&f, a, b, 200, HEEL_TOL_DEG.to_radians());
-        if let Some(e) = failure.into_inner().ok().flatten() {
-            return Err(e);
-        }
-        r.map(|(x, v)| (x, -v))
-            .map_err(|e| capsize_hydro::HydroError::NoConvergence {
-                method: "GZ maximum (golden section)",
-                reason: e.to_string(),
-            })
+        let mut gz = self.walker();
+        let (x, v) = brent_minimise(|p| gz(p).map(|g| -g), a, b, 200, HEEL_TOL_DEG.to_radians())?;
+        Ok((x, -v))
     }
 }
 

@@ -16,9 +16,9 @@ BOX = ROOT / "examples/sgisc/box.toml"
 
 
 @pytest.fixture(scope="module")
-def box():
-    """The box barge's assessment, computed once for the module."""
-    return capsize.sgisc(BOX)
+def box(sgisc_box):
+    """The box barge's assessment, computed once for the session."""
+    return sgisc_box
 
 
 def test_python_is_the_cli(tmp_path, box):

@@ -34,8 +34,9 @@ def same(a, b, path="r"):
 
 
 @pytest.fixture(scope="module")
-def serial():
-    return capsize.sgisc(BOX)
+def serial(sgisc_box):
+    """The serial assessment (computed once for the session)."""
+    return sgisc_box
 
 
 def test_a_local_cluster_is_the_serial_assessment(serial):

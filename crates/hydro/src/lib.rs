@@ -45,7 +45,7 @@ pub mod wind;
 pub use equilibrium::{Alternative, Condition, Equilibrium, Loading};
 pub use error::{HydroError, Result};
 pub use form::{FormCoefficients, Stiffness};
-pub use free_trim::{Axis, FreeTrimCurve, FreeTrimPoint, FreeTrimRow, Orientation};
+pub use free_trim::{Axis, BalanceStart, FreeTrimCurve, FreeTrimPoint, FreeTrimRow, Orientation};
 pub use gz::{GzCurve, GzPoint, GzRow, GzSummary};
 pub use hull::Hull;
 pub use hydrostatics::{Hydrostatics, HydrostaticsRow};

@@ -561,6 +561,8 @@ impl Hull {
         let mut kb = lowest(&planes[i]).0;
         let mut pa = planes[i - 1];
         let mut side = 0i8;
+        // Each trial balances from a's balance (the curve's own step).
+        let (_, mut start_a) = self.gz_free_trim_point(load, a, o, None)?;
         for _ in 0..100 {
             if (b - a).abs() <= HEEL_TOL_DEG || gb.abs() <= 1e-12 {
                 break;
@@ -571,20 +573,24 @@ impl Hull {
             } else {
                 0.5 * (a + b)
             };
-            let pm = *self
-                .planes_at(load, o, &[a, m])?
-                .get(1)
-                .ok_or(HydroError::Unbalanced {
-                    from_deg: a,
-                    to_deg: m,
-                })?;
+            let (p, start_m) = self.gz_free_trim_point(load, m, o, start_a)?;
+            let trim = match p.trim_deg {
+                Some(t) if p.balanced || o.axis == Axis::Fixed => t,
+                _ => {
+                    return Err(HydroError::Unbalanced {
+                        from_deg: a,
+                        to_deg: m,
+                    });
+                }
+            };
+            let pm = self.balanced_plane(load, o, m, trim)?;
             let (km, gm) = lowest(&pm);
             if gm <= 0.0 {
                 (b, gb, kb, wb) = (m, gm, km, gm);
                 wa = if side == -1 { 0.5 * wa } else { ga };
                 side = -1;
             } else {
-                (a, ga, pa, wa) = (m, gm, pm, gm);
+                (a, ga, pa, wa, start_a) = (m, gm, pm, gm, start_m);
                 wb = if side == 1 { 0.5 * wb } else { gb };
                 side = 1;
             }

@@ -1,6 +1,6 @@
 //! Scalar numerics shared by the crate: root finding by the Illinois
 //! variant of regula falsi and by bisection, 1-D minimisation by golden
-//! section (alone or after a scan), and range checks of parameter intervals.
+//! section (alone or after a scan) and by Brent's method, and range checks of parameter intervals.
 //!
 //! Each is written once here; the solvers (continuation, events, wells,
 //! separatrices, wedges, Melnikov curves) call them.
@@ -167,6 +167,101 @@ pub fn golden_section(
     Ok(if fc < fd { (c, fc) } else { (d, fd) })
 }
 
+/// Brent's minimisation of f on [a, b] (Brent 1973, ch. 5, "localmin"):
+/// parabolic interpolation through the three best points, a golden-section
+/// step whenever the parabola's step leaves the bracket or fails to halve
+/// the step before last. It converges superlinearly on a smooth minimum
+/// where golden section gains a factor 0.618 per evaluation. It stops when
+/// the bracket around the best point x is within 2·tol₁ of it, tol₁ =
+/// √ε·|x| + `tol` (a minimum's abscissa is not resolved more finely than
+/// √ε: the function is flat there to round-off), or after `iters`
+/// evaluations. `f` may fail; the first failure is returned. The best point
+/// and its value.
+pub fn brent_minimise<E>(
+    mut f: impl FnMut(f64) -> std::result::Result<f64, E>,
+    mut a: f64,
+    mut b: f64,
+    iters: usize,
+    tol: f64,
+) -> std::result::Result<(f64, f64), E> {
+    // The golden section's smaller fraction, (3 − √5)/2.
+    let c = 0.5 * (3.0 - 5f64.sqrt());
+    let eps = f64::EPSILON.sqrt();
+    let mut x = a + c * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = f(x)?;
+    let (mut fw, mut fv) = (fx, fx);
+    // d: the last step; e: the step before it.
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    for _ in 1..iters.max(1) {
+        let m = 0.5 * (a + b);
+        let tol1 = eps * x.abs() + tol;
+        let tol2 = 2.0 * tol1;
+        if (x - m).abs() <= tol2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol1 {
+            // The parabola through (v, fv), (w, fw), (x, fx): its vertex at
+            // x + p/q.
+            let r = (x - w) * (fx - fv);
+            let q0 = (x - v) * (fx - fw);
+            let mut p = (x - v) * q0 - (x - w) * r;
+            let mut q = 2.0 * (q0 - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            let e_old = e;
+            if p.abs() < (0.5 * q * e_old).abs() && p > q * (a - x) && p < q * (b - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                // Not closer than tol₂ to an end.
+                if u - a < tol2 || b - u < tol2 {
+                    d = if x < m { tol1 } else { -tol1 };
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x < m { b - x } else { a - x };
+            d = c * e;
+        }
+        // Never a step smaller than tol₁.
+        let u = if d.abs() >= tol1 {
+            x + d
+        } else {
+            x + tol1.copysign(d)
+        };
+        let fu = f(u)?;
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            (v, fv) = (w, fw);
+            (w, fw) = (x, fx);
+            (x, fx) = (u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv) = (w, fw);
+                (w, fw) = (u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    Ok((x, fx))
+}
+
 /// Minimum of `f` on [a, b]: a scan of `n` + 1 evenly spaced points, then
 /// golden section (80 reductions, to 1e-12·(1 + |lo|)) in the bracket of
 /// the scan's best point; the better of the two is returned.
@@ -267,5 +362,55 @@ mod tests {
         assert!(check_range(0.0, 1.0).is_err());
         assert!(check_range(0.5, f64::NAN).is_err());
         assert!(check_range(0.5, 0.6).is_ok());
+    }
+
+    #[test]
+    fn brent_finds_minima_in_fewer_evaluations_than_golden_section() {
+        // A smooth, asymmetric minimum: f = −x·e^(−x²) has its minimum at
+        // x = 1/√2, f'' = 4·e^(−1/2)/√2 > 0.
+        let exact = std::f64::consts::FRAC_1_SQRT_2;
+        let mut calls = 0;
+        let (x, v) = brent_minimise(
+            |x: f64| {
+                calls += 1;
+                Ok::<_, ()>(-x * (-x * x).exp())
+            },
+            0.1,
+            2.0,
+            200,
+            1e-12,
+        )
+        .unwrap();
+        // √ε·|x| is the resolution of a minimum's abscissa.
+        assert!((x - exact).abs() < 3e-8, "{x} vs {exact}");
+        assert!((v + exact * (-0.5f64).exp()).abs() < 1e-15, "{v}");
+        let golden_calls = std::cell::Cell::new(0);
+        let gf = |x: f64| {
+            golden_calls.set(golden_calls.get() + 1);
+            Ok(-x * (-x * x).exp())
+        };
+        let (xg, _) = golden_section(&gf, 0.1, 2.0, 200, 3e-8).unwrap();
+        assert!((xg - exact).abs() < 3e-8);
+        let golden_calls = golden_calls.get();
+        assert!(
+            calls * 2 < golden_calls,
+            "Brent {calls}, golden {golden_calls}"
+        );
+        // A kink (no parabola fits): the golden steps still converge.
+        let (x, _) =
+            brent_minimise(|x: f64| Ok::<_, ()>((x - 0.3).abs()), 0.0, 1.0, 200, 1e-12).unwrap();
+        assert!((x - 0.3).abs() < 1e-8, "{x}");
+        // A minimum at the end of the bracket: the search ends beside it.
+        let (x, _) = brent_minimise(|x: f64| Ok::<_, ()>(x), 0.0, 1.0, 200, 1e-12).unwrap();
+        assert!(x < 1e-7, "{x}");
+        // A failure is returned as it is.
+        let r = brent_minimise(
+            |x: f64| if x > 0.5 { Err("dry") } else { Ok(-x) },
+            0.0,
+            1.0,
+            200,
+            1e-12,
+        );
+        assert_eq!(r, Err("dry"));
     }
 }

@@ -73,6 +73,33 @@ impl Hull {
         self.gz_free_trim_in(&Calm, load, heels_deg, o, solver)
     }
 
+    /// One heel (deg) of [`Hull::gz_free_trim`] alone: its point, and the
+    /// start it leaves for a heel nearby. From `start` = `None` the balance
+    /// starts at the upright's trim, as the curve's first heel does (the
+    /// same point as a one-heel curve); from the start a nearby heel left,
+    /// Newton begins at that heel's trim and waterplane, as the curve steps
+    /// from heel to heel, so that a search along the curve (a root, a
+    /// maximum, an immersion angle) balances each trial in a few surfaces
+    /// and stays on the branch it started on. The start is `None` where the
+    /// heel does not balance.
+    pub fn gz_free_trim_point(
+        &self,
+        load: &Loading,
+        heel_deg: f64,
+        o: &Orientation,
+        start: Option<BalanceStart>,
+    ) -> Result<(FreeTrimPoint, Option<BalanceStart>)> {
+        check_heels(&[heel_deg])?;
+        check_orientation(o)?;
+        self.check_load(load)?;
+        let (tau0, c_guess) = start.map_or((0.0, None), |s| (s.tau, Some(s.c)));
+        let eta = heel_deg.to_radians();
+        let (mut p, next, _) = self.balance_point_in(&Calm, load, o, eta, tau0, c_guess)?;
+        p.heel_deg = heel_deg;
+        let next = next.filter(|_| p.balanced || o.axis == Axis::Fixed);
+        Ok((p, next.map(|(tau, c)| BalanceStart { tau, c })))
+    }
+
     /// [`Hull::gz_free_trim_with`] in any water.
     pub(crate) fn gz_free_trim_in(
         &self,
@@ -83,14 +110,7 @@ impl Hull {
         solver: BalanceSolver,
     ) -> Result<FreeTrimCurve> {
         check_heels(heels_deg)?;
-        finite("initial trim", o.theta0)?;
-        finite("azimuth", o.psi)?;
-        if o.theta0.abs() >= std::f64::consts::FRAC_PI_2 {
-            return Err(HydroError::InvalidParameter {
-                name: "initial trim",
-                reason: "must be within ±90 deg".into(),
-            });
-        }
+        check_orientation(o)?;
         self.check_load(load)?;
         let start = heels_deg
             .iter()
@@ -401,6 +421,29 @@ impl Hull {
             draft_m: s.sub.plane.draft_at_origin(),
         }
     }
+}
+
+/// Where a balance at one heel starts ([`Hull::gz_free_trim_point`]): the
+/// trim (or twist) τ (rad) and the waterplane's offset c (m) that a nearby
+/// heel balanced at.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BalanceStart {
+    tau: f64,
+    c: f64,
+}
+
+/// The orientation's initial trim and azimuth are finite, the trim within
+/// ±90°.
+fn check_orientation(o: &Orientation) -> Result<()> {
+    finite("initial trim", o.theta0)?;
+    finite("azimuth", o.psi)?;
+    if o.theta0.abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err(HydroError::InvalidParameter {
+            name: "initial trim",
+            reason: "must be within ±90 deg".into(),
+        });
+    }
+    Ok(())
 }
 
 /// The stepper's predictor (τ, c) at heel η. When the run's last heels

@@ -39,6 +39,7 @@ pub use azimuth::{AzimuthScan, RootKind, ScanRoot};
 #[cfg(test)]
 pub(crate) use balance::residual_jacobian;
 pub(crate) use balance::{Calm, Water};
+pub use curve::BalanceStart;
 
 /// The reference axis about which the hull is balanced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

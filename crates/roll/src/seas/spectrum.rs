@@ -158,9 +158,31 @@ impl Table {
         self.interpolate(x)
     }
 
+    /// The number of nodes x_i ≤ x, for x in [x_0, x_(n−1)]: the node the
+    /// spacing predicts were the nodes even, corrected by a few steps (the
+    /// tables sampled on a grid are even), else by bisection. The same
+    /// count as a bisection of the nodes; a record's draw asks it at every
+    /// component.
+    fn nodes_below(&self, x: f64) -> usize {
+        let n = self.x.len();
+        let (a, b) = (self.x[0], self.x[n - 1]);
+        let guess = ((x - a) / (b - a) * (n - 1) as f64) as usize;
+        let mut p = (guess + 1).min(n);
+        for _ in 0..8 {
+            if p > 1 && self.x[p - 1] > x {
+                p -= 1;
+            } else if p < n && self.x[p] <= x {
+                p += 1;
+            } else {
+                return p;
+            }
+        }
+        self.x.partition_point(|&xi| xi <= x)
+    }
+
     fn interpolate(&self, x: f64) -> f64 {
         let n = self.x.len();
-        let i = self.x.partition_point(|&xi| xi <= x).clamp(1, n - 1) - 1;
+        let i = self.nodes_below(x).clamp(1, n - 1) - 1;
         let (x0, x1) = (self.x[i], self.x[i + 1]);
         let s = (x - x0) / (x1 - x0);
         self.y[i] + s * (self.y[i + 1] - self.y[i])

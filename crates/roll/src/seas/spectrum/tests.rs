@@ -217,3 +217,30 @@ fn bad_inputs_are_errors() {
     assert!(SeaSpectrum::tabulated(vec![1.0, 2.0], vec![0.0, 0.0]).is_err());
     assert!(SeaSpectrum::tabulated(vec![1.0, f64::INFINITY], vec![1.0, 1.0]).is_err());
 }
+
+#[test]
+fn the_node_count_is_the_bisections_on_even_and_uneven_tables() {
+    // Even (a grid's), nearly even (round-off in the nodes), and uneven
+    // (nodes bunched at one end, where the spacing's guess is far off).
+    let even: Vec<f64> = (0..200).map(|i| 0.1 + 0.01 * i as f64).collect();
+    let bunched: Vec<f64> = (0..50).map(|i| 0.1 + (i as f64 / 49.0).powi(4)).collect();
+    let two = vec![0.5, 2.0];
+    for xs in [even, bunched, two] {
+        let t = Table::new("test", xs.clone(), vec![1.0; xs.len()]).unwrap();
+        let (a, b) = (xs[0], xs[xs.len() - 1]);
+        let mut probes: Vec<f64> = (0..=4000)
+            .map(|k| a + (b - a) * k as f64 / 4000.0)
+            .collect();
+        // The nodes themselves and their neighbours in the last bit.
+        for &x in &xs {
+            probes.extend([
+                x,
+                f64::from_bits(x.to_bits() - 1),
+                f64::from_bits(x.to_bits() + 1),
+            ]);
+        }
+        for x in probes.into_iter().filter(|x| *x >= a && *x <= b) {
+            assert_eq!(t.nodes_below(x), xs.partition_point(|&xi| xi <= x), "{x}");
+        }
+    }
+}
