@@ -58,6 +58,12 @@ fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
     s * h / 3.0
 }
 
+/// Both levels of the dead ship condition, without the direct assessment
+/// beside them (sgisc_dead_ship_direct.rs tests that).
+fn levels(ctx: &Context) -> capsize::sgisc::ModeResult {
+    dead_ship::assess_planned(ctx).unwrap().0
+}
+
 #[test]
 fn flat_forcing_variance_is_the_closed_form() {
     // φ̈ + 2ζω0φ̇ + ω0²φ = ω0²·α, S_αα = S0 flat: σ² = ∫₀^∞ ω0⁴S0/((ω0² −
@@ -142,7 +148,7 @@ fn level1_circular_steepness_agrees_with_the_code_where_the_tables_agree() {
     // share their nodes: the same θ1 and areas, bit for bit.
     let file = ShipFile::parse(&barge(6.0, ""), Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
-    let l1 = dead_ship::assess(&ctx).unwrap().level1;
+    let l1 = levels(&ctx).level1;
     assert_ne!(l1.verdict, Verdict::NotAssessed, "{:?}", l1.reason);
     let t = value(&l1, "T");
     assert!(t > 8.0 && t < 12.0, "{t}");
@@ -161,7 +167,7 @@ fn level1_beyond_twenty_seconds_uses_the_longer_table() {
     // MSC.1/Circ.1200's) goes below the Code's 0.035 (0.028 at 22 s, 0.025 at 24 s): θ1 ∝ √s.
     let file = ShipFile::parse(&barge(9.7, ""), Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
-    let l1 = dead_ship::assess(&ctx).unwrap().level1;
+    let l1 = levels(&ctx).level1;
     assert_ne!(l1.verdict, Verdict::NotAssessed, "{:?}", l1.reason);
     let t = value(&l1, "T");
     assert!(t > 22.0 && t < 24.0, "{t}");
@@ -184,7 +190,7 @@ fn level2_long_term_sum_is_the_hand_sum_over_three_cells() {
     std::fs::write(dir.join("b.toml"), &text).unwrap();
     let file = ShipFile::read(&dir.join("b.toml")).unwrap();
     let ctx = Context::new(&file, &dir, None).unwrap();
-    let l2 = dead_ship::assess(&ctx).unwrap().level2;
+    let l2 = levels(&ctx).level2;
     assert_ne!(l2.verdict, Verdict::NotAssessed, "{:?}", l2.reason);
     assert_eq!(value(&l2, "cells"), 3.0);
     let case = dead_ship::weather_case(&ctx).unwrap().unwrap();
@@ -283,7 +289,7 @@ fn not_assessed_without_wind_or_roll_particulars() {
     );
     let file = ShipFile::parse(&text, Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
-    let m = dead_ship::assess(&ctx).unwrap();
+    let m = levels(&ctx);
     for l in [&m.level1, &m.level2] {
         assert_eq!(l.verdict, Verdict::NotAssessed);
         assert!(
@@ -297,7 +303,7 @@ fn not_assessed_without_wind_or_roll_particulars() {
     let text = barge(6.0, "").replace(crate::common::ROLL, "");
     let file = ShipFile::parse(&text, Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
-    let m = dead_ship::assess(&ctx).unwrap();
+    let m = levels(&ctx);
     assert_ne!(m.level1.verdict, Verdict::NotAssessed);
     assert_eq!(m.level2.verdict, Verdict::NotAssessed);
     assert!(
@@ -311,7 +317,7 @@ fn not_assessed_without_wind_or_roll_particulars() {
     let text = ship("").replace("[weather]\nbilge = { kind = \"round\" }\n", "");
     let file = ShipFile::parse(&text, Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
-    let m = dead_ship::assess(&ctx).unwrap();
+    let m = levels(&ctx);
     assert_eq!(m.level1.verdict, Verdict::NotAssessed);
     assert!(m.level1.reason.as_deref().unwrap().contains("[weather]"));
     assert_ne!(
@@ -326,7 +332,7 @@ fn not_assessed_without_wind_or_roll_particulars() {
     // and says so (see `ikeda_refused_falls_back_on_the_files_zeta`).
     let file = ShipFile::parse(&barge(6.0, ""), Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
-    let m = dead_ship::assess(&ctx).unwrap();
+    let m = levels(&ctx);
     assert_ne!(
         m.level2.verdict,
         Verdict::NotAssessed,
@@ -355,7 +361,7 @@ fn ikeda_refused_falls_back_on_the_files_zeta() {
     let file = ShipFile::parse(&barge(6.0, ""), Path::new("b.toml")).unwrap();
     let ctx = Context::new(&file, Path::new("."), None).unwrap();
     let omega0 = 2.0 * PI / ctx.particulars.roll_period_s.unwrap();
-    let l2 = dead_ship::assess(&ctx).unwrap().level2;
+    let l2 = levels(&ctx).level2;
     assert_ne!(l2.verdict, Verdict::NotAssessed, "{:?}", l2.reason);
     let case = dead_ship::weather_case(&ctx).unwrap().unwrap();
     let note = l2.reason.as_deref().unwrap();
@@ -466,7 +472,7 @@ fn trial_ship_conditions_that_cannot_be_judged_are_not_assessed_with_reasons() {
     let file = ShipFile::read(&base.join("ship.toml")).unwrap();
     let ctx = Context::new(&file, &base, Some("Slack double bottom")).unwrap();
     assert!(ctx.particulars.gm_m < 0.0);
-    let d = dead_ship::assess(&ctx).unwrap();
+    let d = levels(&ctx);
     let a = capsize::sgisc::acceleration::assess(&ctx).unwrap();
     for l in [&d.level1, &d.level2, &a.level1, &a.level2] {
         assert_eq!(l.verdict, Verdict::NotAssessed);
@@ -477,7 +483,7 @@ fn trial_ship_conditions_that_cannot_be_judged_are_not_assessed_with_reasons() {
         );
     }
     let ctx = Context::new(&file, &base, Some("Heavy cargo aft")).unwrap();
-    let d = dead_ship::assess(&ctx).unwrap();
+    let d = levels(&ctx);
     let a = capsize::sgisc::acceleration::assess(&ctx).unwrap();
     assert_eq!(d.level1.verdict, Verdict::Fail, "{:?}", d.level1.reason);
     assert!(d.level1.reason.as_deref().unwrap().contains("deck edge"));

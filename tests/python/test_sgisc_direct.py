@@ -20,7 +20,8 @@ def ship(tmp_path_factory):
     """The SGISC box barge, its Loaded condition, a small direct assessment
     (three sea states of 40 h, fixed seed) and no limiting curves."""
     text = (ROOT / "examples/sgisc/box.toml").read_text()
-    text += "limiting_kg = false\ndirect_dead_ship = { cells = 3, hours = 40.0, seed = 5 }\n"
+    lines = [l for l in text.splitlines() if not l.startswith("direct_dead_ship")]
+    text = "\n".join(lines) + "\nlimiting_kg = false\ndirect_dead_ship = { cells = 3, hours = 40.0, seed = 5 }\n"
     p = tmp_path_factory.mktemp("direct") / "box.toml"
     p.write_text(text)
     return p

@@ -14,14 +14,21 @@ fn the_trial_ship_booklet_has_every_page_pass_and_fail() {
     ))
     .unwrap();
     let full = r#"source = "trial:L=120,B=20,D=12,R=2""#;
-    assert!(text.contains(full) && text.contains("limiting_kg = true"));
+    assert!(
+        text.contains(full) && text.contains("limiting_kg = true") && text.contains("[sgisc]\n")
+    );
     let text = text
         .replace(
             full,
             r#"source = "trial:L=120,B=20,D=12,R=2,nx=30,n_bottom=3,n_bilge=6,n_side=5""#,
         )
         .replace("heel_step_deg = 1.0", "heel_step_deg = 2.0")
-        .replace("limiting_kg = true", "limiting_kg = false");
+        .replace("limiting_kg = true", "limiting_kg = false")
+        // Dead ship's direct assessment at test size (its own tests check it).
+        .replace(
+            "[sgisc]\n",
+            "[sgisc]\ndirect_dead_ship = { cells = 2, hours = 50.0 }\n",
+        );
     let dir = std::env::temp_dir().join(format!("cli_booklet_trial_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("trial.toml");
