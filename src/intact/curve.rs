@@ -41,7 +41,7 @@ impl FreeTrimGz<'_> {
         let (p, next) = self
             .hull
             .gz_free_trim_point(self.load, heel, &self.orientation, start)?;
-        match (p.balanced || self.orientation.axis == Axis::Fixed, p.gz_m) {
+        match (p.on_curve(self.orientation.axis), p.gz_m) {
             (true, Some(g)) => Ok((self.side * g, next)),
             _ => Err(capsize_hydro::HydroError::Unbalanced {
                 from_deg: heel,
@@ -56,7 +56,7 @@ impl FreeTrimGz<'_> {
         let mut start = None;
         move |phi| {
             let (g, next) = self.gz_from(phi, start)?;
-            start = next.or(start);
+            start = next;
             Ok(g)
         }
     }

@@ -36,6 +36,9 @@ def require_cli() -> str:
         pytest.skip("the capsize CLI is not built")
     return EXE
 
+#: The second-generation criteria's box barge (two conditions, limiting KG).
+SGISC_BOX = ROOT / "examples/sgisc/box.toml"
+
 #: A small Wigley ship with its roll particulars (no [seas] or [waves]).
 SMALL_WIGLEY = """name = "small Wigley"
 [hull]

@@ -3,10 +3,7 @@
 import pytest
 
 import capsize
-from cli_fixtures import ROOT
-
-#: The second-generation criteria's box barge (two conditions, limiting KG).
-SGISC_BOX = ROOT / "examples/sgisc/box.toml"
+from cli_fixtures import SGISC_BOX
 
 
 @pytest.fixture(scope="session")

@@ -10,19 +10,11 @@ import numpy as np
 import pytest
 
 import capsize
-from cli_fixtures import EXE, ROOT
-
-BOX = ROOT / "examples/sgisc/box.toml"
+from cli_fixtures import EXE, ROOT, SGISC_BOX as BOX
 
 
-@pytest.fixture(scope="module")
-def box(sgisc_box):
-    """The box barge's assessment, computed once for the session."""
-    return sgisc_box
-
-
-def test_python_is_the_cli(tmp_path, box):
-    r = box
+def test_python_is_the_cli(tmp_path, sgisc_box):
+    r = sgisc_box
     out = subprocess.run(
         [EXE, "sgisc", str(BOX), "--out", str(tmp_path), "-q", "--json"],
         check=True,
@@ -36,8 +28,8 @@ def test_python_is_the_cli(tmp_path, box):
     assert cli["unverified"] == r["unverified"]
 
 
-def test_arrays_follow_the_nested_results(box):
-    r = box
+def test_arrays_follow_the_nested_results(sgisc_box):
+    r = sgisc_box
     n = len(r["conditions"])
     assert r["index"].shape == (n, 5, 2) and r["passed"].dtype == bool
     for i, c in enumerate(r["conditions"]):

@@ -11,7 +11,7 @@ import pytest
 import capsize
 import capsize.distributed as cd
 
-from cli_fixtures import ROOT
+from cli_fixtures import SGISC_BOX
 from test_sgisc_distributed import same
 
 
@@ -19,7 +19,7 @@ from test_sgisc_distributed import same
 def ship(tmp_path_factory):
     """The SGISC box barge, its Loaded condition, a small direct assessment
     (three sea states of 40 h, fixed seed) and no limiting curves."""
-    text = (ROOT / "examples/sgisc/box.toml").read_text()
+    text = SGISC_BOX.read_text()
     lines = [l for l in text.splitlines() if not l.startswith("direct_dead_ship")]
     text = "\n".join(lines) + "\nlimiting_kg = false\ndirect_dead_ship = { cells = 3, hours = 40.0, seed = 5 }\n"
     p = tmp_path_factory.mktemp("direct") / "box.toml"

@@ -9,9 +9,7 @@ import pytest
 import capsize
 import capsize.distributed as cd
 
-from cli_fixtures import ROOT
-
-BOX = ROOT / "examples/sgisc/box.toml"
+from cli_fixtures import SGISC_BOX as BOX
 
 
 def same(a, b, path="r"):
@@ -33,30 +31,24 @@ def same(a, b, path="r"):
         assert a == b, path
 
 
-@pytest.fixture(scope="module")
-def serial(sgisc_box):
-    """The serial assessment (computed once for the session)."""
-    return sgisc_box
-
-
-def test_a_local_cluster_is_the_serial_assessment(serial):
+def test_a_local_cluster_is_the_serial_assessment(sgisc_box):
     distributed = pytest.importorskip("dask.distributed")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
                                   dashboard_address=None) as cluster:
         with distributed.Client(cluster) as client:
-            same(serial, cd.sgisc(BOX, client=client))
-    assert len(serial["conditions"]) == 2
-    assert serial["limiting"] is not None
+            same(sgisc_box, cd.sgisc(BOX, client=client))
+    assert len(sgisc_box["conditions"]) == 2
+    assert sgisc_box["limiting"] is not None
 
 
-def test_one_condition_here_is_the_serial_page(serial):
+def test_one_condition_here_is_the_serial_page(sgisc_box):
     one = cd.sgisc(str(BOX), condition="Light")
     assert [c["name"] for c in one["conditions"]] == ["Light"]
     assert one["limiting"] is None and one["limiting_note"] is None
-    i = [c["name"] for c in serial["conditions"]].index("Light")
-    same(serial["conditions"][i], one["conditions"][0])
+    i = [c["name"] for c in sgisc_box["conditions"]].index("Light")
+    same(sgisc_box["conditions"][i], one["conditions"][0])
     for key in ("index", "standard", "margin", "passed", "assessed"):
-        same(serial[key][i:i + 1], one[key], key)
+        same(sgisc_box[key][i:i + 1], one[key], key)
 
 
 def test_a_bad_condition_is_refused_before_any_task():

@@ -24,7 +24,7 @@
 
 use crate::equilibrium::Loading;
 use crate::error::{HydroError, Result};
-use crate::free_trim::{Axis, Orientation};
+use crate::free_trim::Orientation;
 use crate::hull::Hull;
 use crate::math::Vec3;
 use crate::waterplane::Waterplane;
@@ -330,7 +330,7 @@ impl Hull {
         o: &Orientation,
         p: &crate::FreeTrimPoint,
     ) -> Result<Option<Waterplane>> {
-        let (Some(trim), true) = (p.trim_deg, p.balanced || o.axis == Axis::Fixed) else {
+        let (Some(trim), true) = (p.trim_deg, p.on_curve(o.axis)) else {
             return Ok(None);
         };
         let n = o.frame(p.heel_deg.to_radians(), trim.to_radians()).n;
@@ -453,7 +453,7 @@ impl Hull {
         let mut out = Vec::with_capacity(heels.len());
         for (k, p) in points.iter().enumerate() {
             let trim = match p.trim_deg {
-                Some(t) if p.balanced || o.axis == Axis::Fixed => t,
+                Some(t) if p.on_curve(o.axis) => t,
                 _ if k > 0 => break,
                 _ => {
                     return Err(HydroError::Unbalanced {
@@ -575,7 +575,7 @@ impl Hull {
             };
             let (p, start_m) = self.gz_free_trim_point(load, m, o, start_a)?;
             let trim = match p.trim_deg {
-                Some(t) if p.balanced || o.axis == Axis::Fixed => t,
+                Some(t) if p.on_curve(o.axis) => t,
                 _ => {
                     return Err(HydroError::Unbalanced {
                         from_deg: a,

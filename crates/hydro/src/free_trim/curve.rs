@@ -96,7 +96,7 @@ impl Hull {
         let eta = heel_deg.to_radians();
         let (mut p, next, _) = self.balance_point_in(&Calm, load, o, eta, tau0, c_guess)?;
         p.heel_deg = heel_deg;
-        let next = next.filter(|_| p.balanced || o.axis == Axis::Fixed);
+        let next = next.filter(|_| p.on_curve(o.axis));
         Ok((p, next.map(|(tau, c)| BalanceStart { tau, c })))
     }
 
@@ -203,7 +203,7 @@ impl Hull {
         }
         // l_d and the summary over the balanced run containing the start.
         // A fixed-trim curve is defined everywhere, balanced or not.
-        let defined = |p: &FreeTrimPoint| p.balanced || o.axis == Axis::Fixed;
+        let defined = |p: &FreeTrimPoint| p.on_curve(o.axis);
         let (mut a, mut b) = (start, start);
         while a > 0 && defined(&points[a - 1]) {
             a -= 1;

@@ -214,6 +214,14 @@ pub struct FreeTrimPoint {
     pub draft_m: Option<f64>,
 }
 
+impl FreeTrimPoint {
+    /// Whether the point lies on the curve about `axis`: it balances, or
+    /// the trim is fixed (a fixed-trim curve is defined at every heel).
+    pub fn on_curve(&self, axis: Axis) -> bool {
+        self.balanced || axis == Axis::Fixed
+    }
+}
+
 /// A free-trim GZ curve.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct FreeTrimCurve {
