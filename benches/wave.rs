@@ -124,6 +124,32 @@
 //! before's. Whether the idle 2 cores reach 2 s is to be measured there:
 //! the fewer instructions count most where the band of opened triangles
 //! stays in the cache; on the loaded machine the misses dominate.
+//!
+//! Fifth round (session 16; the machine at load average 1.8–2.0 from its
+//! own background, both builds of the same binary: the bounded steps
+//! switched off for "before" by a temporary flag):
+//!
+//! | | before | after |
+//! |---|---|---|
+//! | wave surfaces, 1 crest (x_c = 25 m) × 91 heels | 213 | 134 |
+//! | the same at x_c = 0 / 62.5 m | 190 / 212 | 117 / 141 |
+//! | 16 × 91 on 2 cores, criterion | 3.00 s [2.93, 3.06], 3.15 s | **1.70 s** [1.68, 1.72], 1.80 s [1.76, 1.85] |
+//!
+//! What changed: the GZ surface keeps GZ alone, so its Krylov–Dargnies
+//! corrector may end a heel on a Newton step whose Taylor remainder
+//! ½·K·|Δ|² is bounded below the balance's tolerances, without the
+//! surface that verified it (`Hull::gz_in_wave_with`, the
+//! `bounded_steps` of `free_trim::balance`): V and B are carried to the
+//! step's end to first order. K is each residual's curvature, the larger
+//! of two estimates times 10: over the last two surfaces, and along the
+//! last verified step within 11.5° of heel (the direction in which the
+//! predictor errs; the heel's path alone underestimates it about
+//! fivefold). Most heels below about 75° now take one surface; the
+//! heels beyond take two or three, as the predictor errs there by 1e-4
+//! to 1 m, and every 11.5° one heel is verified to refresh the curvature.
+//! The test `bounded_steps_end_balanced` evaluates a fresh surface at
+//! every reported plane: V and l_e within the tolerances there, and GZ
+//! within 1e-11 m of the reported one.
 
 use capsize::hydro::free_trim::BalanceSolver;
 use capsize::hydro::math::Vec3;
@@ -174,8 +200,9 @@ fn gz_surface(c: &mut Criterion) {
         theta0: 0.0,
         psi: 0.0,
     };
-    // The Krylov–Dargnies stepper (about 2.3 wave surfaces per heel with
-    // the exact Jacobian, against Newton's 6.7, to the same curve) on the
+    // The Krylov–Dargnies stepper (about 1.4 wave surfaces per heel with
+    // the exact Jacobian and the bounded steps, against Newton's 6.7, to
+    // the same curve) on the
     // default, mean-matched surface (its default M: 216 panels per
     // wavelength here, against the interpolant's 1856, both within 1e-6 of
     // the volume); `WAVE_BENCH_FIT=nodes` times the interpolant.

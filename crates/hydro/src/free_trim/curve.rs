@@ -1,7 +1,7 @@
 //! The free-trim GZ curve over a list of heels, and the upright state.
 
 use super::*;
-use balance::Balanced;
+use balance::{Balanced, Corrector};
 
 impl Hull {
     /// The upright waterplane of a loading: heel 0, the trim balanced (B on
@@ -133,8 +133,8 @@ impl Hull {
             let mut prev: Option<(f64, Balanced)> = None;
             // The run's last balanced heels, for the stepper's predictor.
             let mut trail: Vec<Trail> = vec![];
-            // The corrector's learned Jacobian correction (see krylov_correct).
-            let mut learned = [[0.0; 2]; 2];
+            // What the corrector carries from heel to heel.
+            let mut memo = Corrector::default();
             if k == 1
                 && let Some((t, s)) = start_state
             {
@@ -146,7 +146,7 @@ impl Hull {
                 let eta = heels_deg[i].to_radians();
                 if krylov
                     && let Some((s, tangent)) =
-                        self.krylov_heel(water, load, o, prev.as_ref(), &trail, eta, &mut learned)?
+                        self.krylov_heel(water, load, o, prev.as_ref(), &trail, eta, &mut memo)?
                 {
                     let hl = Self::longitudinal_metacentric_height(&s);
                     if hl.is_none_or(|h| h > -NEUTRAL_HL) {
@@ -169,7 +169,7 @@ impl Hull {
                 let (p, next, state) = self.balance_point_in(water, load, o, eta, tau, c_guess)?;
                 prev = None;
                 trail.clear();
-                learned = [[0.0; 2]; 2];
+                memo = Corrector::default();
                 if krylov
                     && p.balanced
                     && let Some(s) = state
@@ -278,7 +278,7 @@ impl Hull {
         prev: Option<&(f64, Balanced)>,
         trail: &[Trail],
         eta: f64,
-        learned: &mut [[f64; 2]; 2],
+        memo: &mut Corrector,
     ) -> Result<Option<(Balanced, Option<[f64; 2]>)>> {
         if let Some((eta0, b)) = prev {
             if b.dle == 0.0 {
@@ -291,7 +291,7 @@ impl Hull {
                     None => return Ok(None),
                 },
             };
-            return self.krylov_correct(water, load, o, eta, guess, learned, STEP_ITERATIONS);
+            return self.krylov_correct(water, load, o, eta, guess, memo, STEP_ITERATIONS);
         }
         if water.is_calm() || (o.axis == Axis::Z && eta.sin().abs() < 1e-12) {
             return Ok(None);
@@ -300,7 +300,7 @@ impl Hull {
             return Ok(None);
         };
         Ok(self
-            .krylov_correct(water, load, o, eta, guess, learned, START_ITERATIONS)?
+            .krylov_correct(water, load, o, eta, guess, memo, START_ITERATIONS)?
             .filter(|(s, _)| stable(o, s)))
     }
 

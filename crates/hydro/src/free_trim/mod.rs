@@ -38,7 +38,7 @@ mod curve;
 pub use azimuth::{AzimuthScan, RootKind, ScanRoot};
 #[cfg(test)]
 pub(crate) use balance::residual_jacobian;
-pub(crate) use balance::{Calm, Water};
+pub(crate) use balance::{Calm, Slope, Water};
 pub use curve::BalanceStart;
 
 /// The reference axis about which the hull is balanced.

@@ -21,7 +21,7 @@ use super::submerged::s_range;
 use super::surface::{RegularWave, SurfaceFit, default_panels, default_panels_mean};
 use crate::equilibrium::Loading;
 use crate::error::Result;
-use crate::free_trim::{BalanceSolver, FreeTrimCurve, Orientation, Water};
+use crate::free_trim::{BalanceSolver, FreeTrimCurve, Orientation, Slope, Water};
 use crate::hull::Hull;
 use crate::hydrostatics::Submerged;
 use crate::math::Vec3;
@@ -66,9 +66,19 @@ pub(crate) struct InWave {
     pub(crate) smith: bool,
     /// How the nodes are set.
     pub(crate) fit: SurfaceFit,
+    /// Whether the balance may end on a bounded Newton step
+    /// ([`Water::bounded_steps`], [`Hull::gz_in_wave_with`]).
+    pub(crate) bounded_steps: bool,
+    /// The wave surfaces evaluated so far (a count for the tests).
+    pub(crate) surfaces: std::sync::atomic::AtomicUsize,
 }
 
 impl InWave {
+    fn count(&self) {
+        self.surfaces
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    }
+
     fn surface_at(&self, hull: &Hull, plane: &Waterplane) -> super::PiecewiseSurface {
         let w = self.wave.direction(&plane.n);
         self.wave.surface_fitted(
@@ -81,6 +91,7 @@ impl InWave {
     }
 
     fn under(&self, hull: &Hull, plane: &Waterplane) -> Submerged {
+        self.count();
         let surface = self.surface_at(hull, plane);
         let k = if self.smith {
             self.wave.wavenumber()
@@ -104,7 +115,8 @@ impl Water for InWave {
     }
 
     /// The state with the wave slope's part of the derivatives in τ and η
-    /// ([`super::fast::SlopeSums`]; none under the Smith correction). The
+    /// ([`super::fast::SlopeSums`]; none under the Smith correction), and
+    /// of d·∂B/∂τ along the righting arm's direction d = n × e. The
     /// direction's derivative w_q = (∂w/∂n)·n_q by a central difference of
     /// [`RegularWave::direction`] over n ± h·n_q (renormalised), h = 1e-6:
     /// its error, O(h²) and round-off over h, is far below what a Newton
@@ -115,20 +127,33 @@ impl Water for InWave {
         plane: &Waterplane,
         e: &Vec3,
         dn: [Vec3; 2],
-    ) -> Result<(Submerged, Option<[[f64; 2]; 2]>)> {
+    ) -> Result<(Submerged, Option<Slope>)> {
         if self.smith {
             return Ok((self.under(hull, plane), None));
         }
+        self.count();
         let (sub, slope) = hull.submerged_under_slope(&self.surface_at(hull, plane));
-        let terms = slope.map(|s| {
-            dn.map(|dn| {
-                let h = 1e-6;
-                let dir = |d: f64| self.wave.direction(&(plane.n + dn * d).normalize());
-                let w_q = (dir(h) - dir(-h)) / (2.0 * h);
-                s.terms(e, &w_q, &sub.cob, sub.volume)
-            })
+        let w_q = |dn: Vec3| {
+            let h = 1e-6;
+            let dir = |d: f64| self.wave.direction(&(plane.n + dn * d).normalize());
+            (dir(h) - dir(-h)) / (2.0 * h)
+        };
+        let parts = slope.map(|s| {
+            let w_tau = w_q(dn[0]);
+            let arm = plane.n.cross(e);
+            Slope {
+                jac: [
+                    s.terms(e, &w_tau, &sub.cob, sub.volume),
+                    s.terms(e, &w_q(dn[1]), &sub.cob, sub.volume),
+                ],
+                arm_tau: s.terms(&arm, &w_tau, &sub.cob, sub.volume)[1],
+            }
         });
-        Ok((sub, terms))
+        Ok((sub, parts))
+    }
+
+    fn bounded_steps(&self) -> bool {
+        self.bounded_steps
     }
 }
 
@@ -280,6 +305,27 @@ impl Hull {
         crest_m: f64,
         opts: &WaveOptions,
     ) -> Result<FreeTrimCurve> {
+        self.gz_in_wave_with(load, heels_deg, o, wave, crest_m, opts, false)
+    }
+
+    /// [`Hull::gz_in_wave`], where with `bounded_steps` the Krylov–Dargnies
+    /// corrector may end on a Newton step whose remainder is bounded below
+    /// the tolerances ([`Water::bounded_steps`]): the points' GZ, trim and
+    /// draught are then the balance's to the tolerances, but their BZ and
+    /// waterplane (BM_T, χ) are the last surface's, O(|Δ|) ≈ 1e-6 m off,
+    /// so only a caller that keeps GZ alone asks for it
+    /// ([`Hull::gz_surface`]).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn gz_in_wave_with(
+        &self,
+        load: &Loading,
+        heels_deg: &[f64],
+        o: &Orientation,
+        wave: &RegularWave,
+        crest_m: f64,
+        opts: &WaveOptions,
+        bounded_steps: bool,
+    ) -> Result<FreeTrimCurve> {
         wave.check()?;
         check_crest(crest_m)?;
         if wave.height_m == 0.0 {
@@ -293,6 +339,8 @@ impl Hull {
             panels,
             smith: opts.smith,
             fit: opts.fit,
+            bounded_steps,
+            surfaces: Default::default(),
         };
         let mut curve = self.gz_free_trim_in(&water, load, heels_deg, o, opts.solver)?;
         if opts.smith && curve.summary.gm0_m.is_some() {
@@ -380,6 +428,8 @@ mod tests {
                 panels: 64,
                 smith: false,
                 fit,
+                bounded_steps: true,
+                surfaces: Default::default(),
             };
             let o = Orientation {
                 axis: Axis::Y,
@@ -403,7 +453,7 @@ mod tests {
             let (sub, slope) = water
                 .at_plane_slope(&hull, &Waterplane { n: f.n, c }, &f.e, [f.dn, f_eta.0])
                 .unwrap();
-            let slope = slope.unwrap();
+            let slope = slope.unwrap().jac;
             let (_, t) = load.gravity(&f.n).unwrap();
             let jac = crate::free_trim::residual_jacobian(
                 &sub,
@@ -436,6 +486,103 @@ mod tests {
                     "{at}: {dv_e} {dle_e}"
                 );
             }
+        }
+    }
+
+    /// A Newton step whose remainder is bounded below the tolerances ends
+    /// the Krylov–Dargnies corrector without a surface to verify it: on a
+    /// Wigley hull with G off the centreline, the crest off amidships, each
+    /// heel 0–90° is re-evaluated by a fresh surface at the reported
+    /// plane, where V and l_e are within the balance's tolerances and GZ is
+    /// the reported one; the curve is the every-step-verified one to the
+    /// balance's accuracy, with far fewer surfaces, and is the GZ surface's
+    /// row.
+    #[test]
+    fn bounded_steps_end_balanced() {
+        let hull =
+            Hull::from_mesh(crate::builtin::wigley(100.0, 10.0, 6.25, 10.0, 120, 24, 12).unwrap())
+                .unwrap();
+        let load = Loading::from_volume(0.45 * hull.volume(), Vec3::new(1.5, 0.2, 4.5)).unwrap();
+        let wave = RegularWave::new(100.0, 5.0, 180.0).unwrap();
+        let o = Orientation {
+            axis: Axis::Y,
+            theta0: 0.0,
+            psi: 0.0,
+        };
+        let heels: Vec<f64> = (0..=90).map(f64::from).collect();
+        let opts = WaveOptions::default();
+        let panels = hull.wave_panels(&load, &wave, &opts).unwrap();
+        let water = |bounded_steps| InWave {
+            wave,
+            crest_m: 20.0,
+            panels,
+            smith: false,
+            fit: opts.fit,
+            bounded_steps,
+            surfaces: Default::default(),
+        };
+        let run = |w: &InWave| {
+            hull.gz_free_trim_in(w, &load, &heels, &o, BalanceSolver::Krylov)
+                .unwrap()
+        };
+        let (wb, wv) = (water(true), water(false));
+        let (bounded, verified) = (run(&wb), run(&wv));
+        let count = |w: &InWave| w.surfaces.load(std::sync::atomic::Ordering::Relaxed);
+        let (nb, nv) = (count(&wb), count(&wv));
+        assert!(
+            (nb as f64) < 0.75 * nv as f64,
+            "surfaces: bounded {nb}, verified {nv}"
+        );
+        // The GZ surface is the bounded curve, bit for bit.
+        let krylov = WaveOptions {
+            solver: BalanceSolver::Krylov,
+            ..opts
+        };
+        let table = hull
+            .gz_surface(&load, &heels, &[20.0], &o, &wave, &krylov)
+            .unwrap();
+        let gz: Vec<f64> = bounded.points.iter().map(|p| p.gz_m.unwrap()).collect();
+        assert_eq!(table.gz_m, gz);
+        let vtol = crate::displacement::VOLUME_RTOL * hull.volume();
+        for (p, q) in bounded.points.iter().zip(&verified.points) {
+            let h = p.heel_deg;
+            assert!(p.balanced && q.balanced, "heel {h}");
+            let (gz, gz_v) = (p.gz_m.unwrap(), q.gz_m.unwrap());
+            assert!(
+                (gz - gz_v).abs() < 1e-10,
+                "heel {h}: GZ {gz} against {gz_v}"
+            );
+            let (t, t_v) = (p.trim_deg.unwrap(), q.trim_deg.unwrap());
+            assert!((t - t_v).abs() < 1e-8, "heel {h}: trim {t} against {t_v}");
+            // A fresh surface at the reported plane (its offset from the
+            // draught at the origin, which 90° has not).
+            let f = o.frame(h.to_radians(), t.to_radians());
+            let Some(draft) = p.draft_m else {
+                assert_eq!(h, 90.0);
+                continue;
+            };
+            let plane = Waterplane {
+                n: f.n,
+                c: draft * f.n.z,
+            };
+            let sub = wb.at_plane(&hull, &plane).unwrap();
+            let (g, _) = load.gravity(&plane.n).unwrap();
+            let r = sub.cob - g;
+            let dv = sub.volume - load.volume;
+            assert!(
+                dv.abs() <= vtol,
+                "heel {h}: V − V0 = {dv:e}, tolerance {vtol:e}"
+            );
+            let le = f.e.dot(&r);
+            assert!(
+                le.abs() <= crate::free_trim::BALANCE_TOL,
+                "heel {h}: l_e = {le:e}"
+            );
+            let gz_fresh = crate::gz::righting_arm(&f.e, &r, &plane.n);
+            assert!(
+                (gz_fresh - gz).abs() < 1e-11,
+                "heel {h}: GZ {gz} against the fresh surface's {gz_fresh}"
+            );
         }
     }
 }

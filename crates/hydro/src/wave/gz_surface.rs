@@ -119,6 +119,13 @@ impl Hull {
     /// by one task in a fixed order, so the table is the same bit for bit
     /// whatever the number of threads. A heel that does not balance at some
     /// crest position is an [`HydroError::Unbalanced`] error.
+    ///
+    /// As only GZ is kept, the Krylov–Dargnies solver may end a heel on a
+    /// Newton step whose Taylor remainder is bounded below the balance's
+    /// tolerances, without a surface to verify it
+    /// ([`Hull::gz_in_wave_with`]): about 1.4 surfaces a heel instead of
+    /// 2.3, GZ within the balance's accuracy (1e-10 m) of
+    /// [`Hull::gz_in_wave`]'s.
     pub fn gz_surface(
         &self,
         load: &Loading,
@@ -142,7 +149,7 @@ impl Hull {
         };
         let curves: Vec<FreeTrimCurve> = crests_m
             .par_iter()
-            .map(|&x| self.gz_in_wave(load, heels_deg, o, wave, x, &opts))
+            .map(|&x| self.gz_in_wave_with(load, heels_deg, o, wave, x, &opts, true))
             .collect::<Result<_>>()?;
         let mut gz_m = Vec::with_capacity(crests_m.len() * heels_deg.len());
         let mut gm_m = vec![];
