@@ -13,16 +13,16 @@
 //! elements/s ÷ 3600 is ship-hours per second; "one_core" runs in a
 //! one-thread rayon pool.
 //!
-//! Each case runs with both syntheses of the excitation: `fft` (the
-//! default: one inverse real FFT record per realisation on the half-step
-//! grid, frequencies rounded to the record's grid;
+//! Each case runs with both syntheses of the excitation: `fft` (one
+//! inverse real FFT record per realisation on the half-step grid,
+//! frequencies rounded to the record's grid;
 //! `capsize_roll::seas::synthesis`) and `phasors` (200 rotating phasors
-//! summed per half step, the exact reference).
+//! summed per half step, the exact reference and the library's default).
 //!
 //! **Reading it**: ship-hours/s = criterion's elements/s ÷ 3600 (e.g.
 //! 7.2 Melem/s is 2000 ship-h/s); "per core" is the `one_core` figure
 //! (the `two_cores` one over two). The target is 2000 ship-h/s per
-//! core for both cases with the default synthesis. Its peer,
+//! core for both cases (met with the FFT records, not with the phasors). Its peer,
 //! `benches/seas_mc_numba.py`, runs the same cases, method and statistics
 //! and prints ship-h/s per core directly; compare the two in one session,
 //! interleaved (criterion, numba, criterion), with the load average beside
@@ -34,6 +34,26 @@
 //! JONSWAP Hs = 2 m, Tp = 12 s, γ = 3.3, r = 1; the same 200 components,
 //! 40 steps per natural period,
 //! 20 + 500 periods and 64 realisations (no capsize, asserted).
+
+//!
+//! # Figures (session 16, one core, load average 1.2–1.5, the numba peer
+//! run right after in the same session; ship-h/s per core)
+//!
+//! | case | ours | numba | ratio |
+//! |---|---|---|---|
+//! | escape, FFT | 2322 (8.36 Melem/s) | 727 | 3.2× |
+//! | ship120, FFT | 2885 (10.39 Melem/s) | 1732 | 1.7× |
+//! | escape, phasors | 223 | 106 | 2.1× |
+//! | ship120, phasors | 509 | 261 | 2.0× |
+//!
+//! Escape FFT was 1707 ship-h/s at the session's start. What changed: the
+//! lanes' statistics run unmasked over every step (a lane's transient
+//! wiped at its end, so the sums are bitwise the masked ones) and take
+//! their maxima by `f64::max`: the per-lane select had compiled to masked
+//! stores (`vmaskmovpd`) whose values the next step's vector loads could
+//! not forward; the polynomial restoring is straight-line Horner from its
+//! top coefficient; linear damping skips its zero terms. The kernel is now
+//! about half the time and the FFT records about 35%.
 
 use capsize::roll::Model;
 use capsize::roll::seas::monte_carlo;

@@ -8,7 +8,7 @@
 //! Included by path (`#[path = "common/trial_ship.rs"] mod trial_ship;`).
 
 use capsize::roll::Model;
-use capsize::roll::model::{Damping, Forcing, Restoring, TabulatedGz};
+use capsize::roll::model::{Damping, Restoring, TabulatedGz};
 
 /// The trial ship's GZ (m) at 0, 5, …, 90°.
 const TRIAL_GZ_M: [f64; 19] = [
@@ -23,15 +23,9 @@ pub fn trial_ship() -> (Model, f64, f64) {
     let gm = TRIAL_GZ_M[1] / 5f64.to_radians();
     let gz = TabulatedGz::from_gz(&heel, &TRIAL_GZ_M, gm).expect("valid GZ");
     let phi_v = gz.phi_v;
-    let model = Model::new(
+    let model = Model::unforced(
         Restoring::Tabulated(gz),
         Damping::from_ratio(0.05, 0.0, 0.0),
-        0.0,
-        Forcing {
-            f: 0.0,
-            omega: 1.0,
-            psi0: 0.0,
-        },
     )
     .expect("valid ship model");
     let omega0 = (9.80665 * gm / (1.15 * 8.0 * 8.0)).sqrt();

@@ -157,15 +157,37 @@ impl<R: LaneRestoring> StageSet for Each<R> {
 pub(crate) struct PolyLanes<'a>(pub(crate) &'a [f64]);
 
 impl LaneRestoring for PolyLanes<'_> {
+    /// Horner's rule from the top coefficient, as [`crate::model::Polynomial::eval`]
+    /// (the same operations, so the same bits), in straight-line code for
+    /// up to four coefficients (the escape equation has three).
     #[inline(always)]
     fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
-        let mut acc = [0.0; L];
-        for &c in self.0.iter().rev() {
-            for l in 0..L {
-                acc[l] = acc[l] * x[l] + c;
+        #[inline(always)]
+        fn horner<const L: usize, const N: usize>(c: [f64; N], x: &[f64; L]) -> [f64; L] {
+            let mut acc = [c[N - 1]; L];
+            for k in (0..N - 1).rev() {
+                for l in 0..L {
+                    acc[l] = acc[l] * x[l] + c[k];
+                }
+            }
+            acc
+        }
+        match *self.0 {
+            [] => [0.0; L],
+            [a] => [a; L],
+            [a, b] => horner([a, b], x),
+            [a, b, c] => horner([a, b, c], x),
+            [a, b, c, d] => horner([a, b, c, d], x),
+            [ref rest @ .., top] => {
+                let mut acc = [top; L];
+                for &c in rest.iter().rev() {
+                    for l in 0..L {
+                        acc[l] = acc[l] * x[l] + c;
+                    }
+                }
+                acc
             }
         }
-        acc
     }
 }
 
@@ -365,6 +387,13 @@ fn accel<R: LaneRestoring, F: StageValue<L>, const L: usize>(
 ) -> [f64; L] {
     let rx = r.eval(x);
     let mut a = [0.0; L];
+    if d.is_linear() {
+        // Linear damping: the zero terms add exact zeros (v is finite).
+        for l in 0..L {
+            a[l] = fb.lane(l) - v[l] * d.linear - rx[l];
+        }
+        return a;
+    }
     for l in 0..L {
         let vl = v[l];
         let dv = vl * (d.linear + d.quadratic * vl.abs() + d.cubic * vl * vl);

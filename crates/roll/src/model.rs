@@ -675,6 +675,21 @@ impl Model {
         })
     }
 
+    /// A model with no regular forcing (F = 0, no bias; Ω = 1 stands in):
+    /// for decays and for irregular seas, where the sea is the forcing.
+    pub fn unforced(restoring: Restoring, damping: Damping) -> Result<Self> {
+        Self::new(
+            restoring,
+            damping,
+            0.0,
+            Forcing {
+                f: 0.0,
+                omega: 1.0,
+                psi0: 0.0,
+            },
+        )
+    }
+
     /// The escape equation ẍ + 2ζẋ + x − x² = F cos Ωτ.
     pub fn escape(zeta: f64, f: f64, omega: f64) -> Result<Self> {
         Self::new(

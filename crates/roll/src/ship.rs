@@ -330,7 +330,7 @@ mod tests {
     }
 
     use crate::events::{Direction, Event};
-    use crate::model::{Forcing, Model, Polynomial, Restoring};
+    use crate::model::{Model, Polynomial, Restoring};
     use crate::solve::{SolveOptions, solve};
 
     /// A frigate-like ship, φ_v = 60°.
@@ -342,15 +342,9 @@ mod tests {
     /// The free decay of ẍ + D(ẋ) + x = 0 from rest at x0: the successive
     /// extreme |x| (at the zeros of ẋ), integrated to rtol 1e-12.
     fn decay_peaks(damping: Damping, x0: f64, tau_end: f64) -> Vec<f64> {
-        let m = Model::new(
+        let m = Model::unforced(
             Restoring::Polynomial(Polynomial::new(vec![0.0, 1.0]).unwrap()),
             damping,
-            0.0,
-            Forcing {
-                f: 0.0,
-                omega: 1.0,
-                psi0: 0.0,
-            },
         )
         .unwrap();
         let opts = SolveOptions {
@@ -478,15 +472,9 @@ mod tests {
             },
         )
         .unwrap();
-        let m = Model::new(
+        let m = Model::unforced(
             Restoring::Polynomial(Polynomial::new(vec![0.0, 1.0]).unwrap()),
             d,
-            0.0,
-            Forcing {
-                f: 0.0,
-                omega: 1.0,
-                psi0: 0.0,
-            },
         )
         .unwrap();
         let w0 = ship.omega0();

@@ -477,17 +477,11 @@ mod tests {
     #[test]
     fn zero_crossings_of_cos_are_located_to_1e_10() {
         // Undamped linear oscillator: x = cos τ, zeros at π/2 + kπ.
-        let m = Model::new(
+        let m = Model::unforced(
             crate::model::Restoring::Polynomial(
                 crate::model::Polynomial::new(vec![0.0, 1.0]).unwrap(),
             ),
             crate::model::Damping::linear_ratio(0.0),
-            0.0,
-            crate::model::Forcing {
-                f: 0.0,
-                omega: 1.0,
-                psi0: 0.0,
-            },
         )
         .unwrap();
         let opts = SimulateOptions {

@@ -3,7 +3,7 @@
 //! same forcing variance and roll variance as the exact phasors within the
 //! Monte Carlo interval (the frequencies only move to the record's grid).
 
-use capsize_roll::model::{Damping, Forcing, Model, Polynomial, Restoring};
+use capsize_roll::model::{Damping, Model, Polynomial, Restoring};
 use capsize_roll::seas::monte_carlo::{self, trajectory_synthesised};
 use capsize_roll::seas::stats::linear_gain_squared;
 use capsize_roll::seas::synthesis::RecordPlan;
@@ -12,15 +12,9 @@ use capsize_roll::seas::{
 };
 
 fn model(restoring: Vec<f64>) -> Model {
-    Model::new(
+    Model::unforced(
         Restoring::Polynomial(Polynomial::new(restoring).unwrap()),
         Damping::from_ratio(0.05, 0.02, 0.0),
-        0.0,
-        Forcing {
-            f: 0.0,
-            omega: 1.0,
-            psi0: 0.0,
-        },
     )
     .unwrap()
 }
@@ -130,15 +124,9 @@ fn fft_keeps_the_forcing_and_roll_variance_of_the_phasors() {
     // standard errors (about 0.5% each) of the linear theory ∫ S_F |H|² dΩ
     // (an independent route) and of each other: a bias of 2% from the
     // rounding to the grid would fail.
-    let lin = Model::new(
+    let lin = Model::unforced(
         Restoring::Polynomial(Polynomial::new(vec![0.0, 1.0]).unwrap()),
         Damping::from_ratio(0.05, 0.0, 0.0),
-        0.0,
-        Forcing {
-            f: 0.0,
-            omega: 1.0,
-            psi0: 0.0,
-        },
     )
     .unwrap();
     let band = (0.6, 1.5);

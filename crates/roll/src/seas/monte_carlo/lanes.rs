@@ -71,11 +71,17 @@ impl<const L: usize> LaneSums<L> {
 
     /// Lane `l` starts afresh at x.
     fn reset(&mut self, l: usize, x: f64) {
+        self.restart(l);
+        self.prev[l] = x;
+    }
+
+    /// Lane `l`'s statistics start afresh (its last x kept): at the end of
+    /// its transient, as they run over every step of the lane.
+    fn restart(&mut self, l: usize) {
         self.sum_x[l] = 0.0;
         self.sum_x2[l] = 0.0;
         self.max_abs[l] = 0.0;
         self.running_max[l] = f64::NEG_INFINITY;
-        self.prev[l] = x;
         self.seen_up[l] = false;
         for u in &mut self.ups {
             u[l] = 0;
@@ -140,44 +146,45 @@ impl Ctx<'_> {
         }
     }
 
-    /// Records the state x after a step of the counting lanes: the sums,
-    /// the largest |x − x_e|, the upcrossings (x_prev < a ≤ x) and the roll
-    /// maxima (the largest x between successive upcrossings of x_e).
+    /// Records the state x after a step of every lane: the sums, the
+    /// largest |x − x_e|, the upcrossings (x_prev < a ≤ x) and the roll
+    /// maxima (the largest x between successive upcrossings of x_e), the
+    /// maxima counted only for the counting lanes. The statistics run over
+    /// every step, with no mask: a lane's transient is wiped at its end
+    /// ([`LaneSums::restart`], at a segment's start), an idle lane's at
+    /// its refill, and a lane that ends within its transient reports none
+    /// ([`Ctx::finish`]). x is finite here (a lane past a bound or not
+    /// finite has ended).
+    // Each lane loop reads and writes several arrays at the same index.
+    #[allow(clippy::needless_range_loop)]
     #[inline(always)]
     fn sample<const L: usize>(&self, lanes: &mut Lanes<L>) {
-        let m = &lanes.counting;
         let x = &lanes.x;
         let s = &mut lanes.sums;
         let x_e = self.x_e;
         for l in 0..L {
             let xl = x[l];
-            let ml = m[l];
-            s.sum_x[l] = if ml { s.sum_x[l] + xl } else { s.sum_x[l] };
-            s.sum_x2[l] = if ml {
-                s.sum_x2[l] + xl * xl
-            } else {
-                s.sum_x2[l]
-            };
-            let a = s.max_abs[l].max((xl - x_e).abs());
-            s.max_abs[l] = if ml { a } else { s.max_abs[l] };
+            s.sum_x[l] += xl;
+            s.sum_x2[l] += xl * xl;
+            s.max_abs[l] = s.max_abs[l].max((xl - x_e).abs());
         }
         for (u, &a) in s.ups.iter_mut().zip(&self.opts.levels) {
             for l in 0..L {
-                u[l] += u64::from(m[l] & (s.prev[l] < a) & (x[l] >= a));
+                u[l] += u64::from((s.prev[l] < a) & (x[l] >= a));
             }
         }
         let mut cycle = false;
         for l in 0..L {
-            cycle |= m[l] & (s.prev[l] < x_e) & (x[l] >= x_e);
+            cycle |= (s.prev[l] < x_e) & (x[l] >= x_e);
         }
         if cycle {
             for l in 0..L {
-                if m[l] && s.prev[l] < x_e && x[l] >= x_e {
-                    if s.seen_up[l] {
-                        let b = self.bin(s.running_max[l]);
-                        if let Some(rec) = lanes.recs[l].as_mut() {
-                            rec.maxima[b] += 1;
-                        }
+                if s.prev[l] < x_e && x[l] >= x_e {
+                    if s.seen_up[l]
+                        && lanes.counting[l]
+                        && let Some(rec) = lanes.recs[l].as_mut()
+                    {
+                        rec.maxima[self.bin(s.running_max[l])] += 1;
                     }
                     s.seen_up[l] = true;
                     s.running_max[l] = x[l];
@@ -185,8 +192,7 @@ impl Ctx<'_> {
             }
         }
         for l in 0..L {
-            let r = s.running_max[l].max(x[l]);
-            s.running_max[l] = if m[l] { r } else { s.running_max[l] };
+            s.running_max[l] = s.running_max[l].max(x[l]);
         }
         s.prev = *x;
     }
@@ -205,16 +211,20 @@ impl Ctx<'_> {
     ) -> Result<()> {
         let (xl, vl) = (lanes.x[l], lanes.v[l]);
         if let Some(mut rec) = lanes.recs[l].take() {
-            let sums = &lanes.sums;
-            rec.sum_x = sums.sum_x[l];
-            rec.sum_x2 = sums.sum_x2[l];
-            rec.max_abs = sums.max_abs[l];
-            for (c, u) in rec.upcrossings.iter_mut().zip(&sums.ups) {
-                *c = u[l];
-            }
             // The steps sampled: those after the transient, but the escape.
             let sampled = if escaped { s - 1 } else { s };
             rec.samples = sampled.saturating_sub(self.transient);
+            // Within the transient the sums are the transient's: none
+            // sampled (the record's own are zero).
+            if rec.samples > 0 {
+                let sums = &lanes.sums;
+                rec.sum_x = sums.sum_x[l];
+                rec.sum_x2 = sums.sum_x2[l];
+                rec.max_abs = sums.max_abs[l];
+                for (c, u) in rec.upcrossings.iter_mut().zip(&sums.ups) {
+                    *c = u[l];
+                }
+            }
             rec.end = [xl, vl];
             rec.exposure = s.saturating_sub(self.transient) as f64 * self.h;
             if escaped {
@@ -305,6 +315,9 @@ impl Ctx<'_> {
                         }
                         seg = seg.min(self.total - s);
                         lanes.counting[l] = s >= self.transient;
+                        if s == self.transient {
+                            lanes.sums.restart(l);
+                        }
                     }
                 }
                 for i in 0..seg {

@@ -40,15 +40,9 @@ fn hermite_crossings_and_the_fixed_step_agree_with_a_sinusoid() {
     // Undamped linear oscillator ẍ + x = 0 from rest forced by nothing
     // is still; with f = A cos(Ωτ) the exact response from rest is
     // x = A(cos Ωτ − cos τ)/(1 − Ω²): check upcrossing times and rates.
-    let model = Model::new(
+    let model = Model::unforced(
         crate::model::Restoring::Polynomial(crate::model::Polynomial::new(vec![0.0, 1.0]).unwrap()),
         crate::model::Damping::linear_ratio(0.0),
-        0.0,
-        crate::model::Forcing {
-            f: 0.0,
-            omega: 1.0,
-            psi0: 0.0,
-        },
     )
     .unwrap();
     let (a, w) = (0.3, 0.6);
