@@ -158,8 +158,7 @@ pub(crate) struct PolyLanes<'a>(pub(crate) &'a [f64]);
 
 impl LaneRestoring for PolyLanes<'_> {
     /// Horner's rule from the top coefficient, as [`crate::model::Polynomial::eval`]
-    /// (the same operations, so the same bits), in straight-line code for
-    /// up to four coefficients (the escape equation has three).
+    /// (the same bits), straight-line for two to four coefficients.
     #[inline(always)]
     fn eval<const L: usize>(&self, x: &[f64; L]) -> [f64; L] {
         #[inline(always)]
@@ -174,7 +173,6 @@ impl LaneRestoring for PolyLanes<'_> {
         }
         match *self.0 {
             [] => [0.0; L],
-            [a] => [a; L],
             [a, b] => horner([a, b], x),
             [a, b, c] => horner([a, b, c], x),
             [a, b, c, d] => horner([a, b, c, d], x),
@@ -388,7 +386,7 @@ fn accel<R: LaneRestoring, F: StageValue<L>, const L: usize>(
     let rx = r.eval(x);
     let mut a = [0.0; L];
     if d.is_linear() {
-        // Linear damping: the zero terms add exact zeros (v is finite).
+        // The zero terms would add exact zeros (v is finite).
         for l in 0..L {
             a[l] = fb.lane(l) - v[l] * d.linear - rx[l];
         }
