@@ -13,9 +13,17 @@ import capsize
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "wigley_booklet.toml"
 
 
+# The pages do not depend on the limiting KG curve (test_booklet_html and the
+# trial ship's tests check it): the booklets here skip it.
+PAGES_ONLY = EXAMPLE.read_text().replace("[booklet]\n", "[booklet]\nlimiting_kg = false\n")
+assert "limiting_kg = false" in PAGES_ONLY
+
+
 @pytest.fixture(scope="module")
-def booklet():
-    return capsize.booklet(EXAMPLE)
+def booklet(tmp_path_factory):
+    path = tmp_path_factory.mktemp("booklet") / "pages.toml"
+    path.write_text(PAGES_ONLY)
+    return capsize.booklet(path)
 
 
 def test_booklet_pages_hold_numpy_curves(booklet):
@@ -87,7 +95,7 @@ items = [{ name = "aft block", mass_t = 600.0, x_m = -42.0, z_m = 4.0 }]
 
 
 def test_every_condition_gets_its_page_with_a_tcg_a_negative_gm_and_the_deck_awash(tmp_path):
-    listed = EXAMPLE.read_text().replace("lcg_m = -2.0\n", "lcg_m = -2.0\ntcg_m = 0.05\n")
+    listed = PAGES_ONLY.replace("lcg_m = -2.0\n", "lcg_m = -2.0\ntcg_m = 0.05\n")
     assert "tcg_m" in listed
     four = tmp_path / "four.toml"
     four.write_text(listed)

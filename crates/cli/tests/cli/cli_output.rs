@@ -440,8 +440,11 @@ fn design_writes_its_report_and_maps_and_refuses_bad_input() {
         "-1",
         "2",
     ];
+    // The map with slices in ζ (each slice's heat maps, the optima marked),
+    // its summary on stdout.
     let mut args = vec!["design", "--out", out, "--json"];
     args.extend(small);
+    args.extend(["--slice-zetas", "0.2", "--slice-grid", "3"]);
     let o = run(&args);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let summary: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("JSON summary");
@@ -452,16 +455,9 @@ fn design_writes_its_report_and_maps_and_refuses_bad_input() {
             .contains("no constraint")
     );
     assert_eq!(summary["optima"].as_array().unwrap().len(), 4);
-    // Slices in ζ: each slice's heat maps, with the optima marked.
-    let sliced = dir.join("sliced");
-    let mut args = vec!["design", "--out", sliced.to_str().unwrap()];
-    args.extend(small);
-    args.extend(["--slice-zetas", "0.2", "--slice-grid", "3"]);
-    let o = run(&args);
-    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     for z in ["0.1", "0.2"] {
         for c in ["melnikov_min", "melnikov_area", "wedge_min", "wedge_area"] {
-            let png = sliced.join(format!("slice_zeta_{z}_{c}.png"));
+            let png = dir.join(format!("slice_zeta_{z}_{c}.png"));
             assert!(
                 std::fs::metadata(&png)
                     .map(|m| m.len() > 5_000)

@@ -255,7 +255,23 @@ fn booklet_prints_its_json_or_its_criteria_as_csv() {
     let o = out.to_str().unwrap();
     let b = json_of(&ok(&["booklet", example, "--out", o, "--json"]));
     assert_eq!(b, file_json(&out.join("booklet.json")));
-    let csv = ok(&["booklet", example, "--out", o, "--csv", "--quiet"]);
+    // The pages do not depend on the limiting KG curve: the CSV run skips it.
+    let text = std::fs::read_to_string(example).unwrap();
+    assert!(text.contains("[booklet]\n"));
+    let quick = dir.join("quick.toml");
+    std::fs::write(
+        &quick,
+        text.replace("[booklet]\n", "[booklet]\nlimiting_kg = false\n"),
+    )
+    .unwrap();
+    let csv = ok(&[
+        "booklet",
+        quick.to_str().unwrap(),
+        "--out",
+        o,
+        "--csv",
+        "--quiet",
+    ]);
     let lines: Vec<&str> = csv.lines().collect();
     let header: Vec<&str> = lines[0].split(',').collect();
     assert_eq!(&header[..3], ["condition", "condition_pass", "name"]);
