@@ -12,11 +12,14 @@
 //! (`capsize_roll::seas::synthesis`), read by the rare problem at the step
 //! ends (`RareStart::StepEnd`).
 //!
-//! The timed run is the energy metric with an exponential tail
-//! (`Metric::Energy`, `TailModel::Exponential`). The same non-rare run is
-//! then estimated again with the published choice (roll-rate metric, free
-//! GPD) for comparison (not timed). The exponential tail's scale is printed
-//! beside the Fokker–Planck D = πS0/(4ζ) it should be near.
+//! The timed run is the default, `Metric::Auto`: both distances from the
+//! same critical rates, the energy metric with an exponential tail kept
+//! unless the likelihood-ratio test rejects ξ = 0 (its choice is printed).
+//! The same non-rare run is then estimated again with each explicit choice
+//! (energy with an exponential or a free GPD tail, and the published
+//! roll-rate metric with a free GPD) for comparison (not timed). The
+//! exponential tail's scale is printed beside the Fokker–Planck
+//! D = πS0/(4ζ) it should be near.
 //!
 //! Environment: `S0`, `XS`, `REALISATIONS`, `PERIODS` (record per
 //! realisation after a 50 τ transient) override the defaults; `DUMP=path`
@@ -74,8 +77,6 @@ fn main() {
     ro.seed = 21;
     let mut o = SplitTimeOptions::new(&model, x_s, periods * TAU).expect("split-time options");
     o.start = RareStart::StepEnd;
-    o.metric = Metric::Energy;
-    o.tail = TailModel::Exponential;
     let t0 = Instant::now();
     let steps = ((o.transient + o.duration) / o.step).ceil() as usize;
     let plan = RecordPlan::new(0.5 * o.step, 2 * steps + 2).expect("plan");
@@ -100,8 +101,23 @@ fn main() {
         st.exposure / per_hour,
         PI * s0 / (4.0 * 0.05)
     );
-    println!("{}", line("energy, exponential (timed)", &st, per_hour));
+    println!(
+        "{}",
+        line(
+            &format!(
+                "auto, the default (timed): {:?} with {:?}, chosen by {:?}",
+                st.options.metric, st.options.tail, st.auto
+            ),
+            &st,
+            per_hour
+        )
+    );
     for (name, metric, tail) in [
+        (
+            "energy, exponential",
+            Metric::Energy,
+            TailModel::Exponential,
+        ),
         ("energy, free GPD", Metric::Energy, TailModel::Gpd),
         (
             "roll rate, free GPD (published)",

@@ -104,10 +104,14 @@ pub struct SplitTimeAnswer {
     /// The GPD threshold u, shape ξ and scale σ of the distance d, if a
     /// fit was made (ξ = 0 for the exponential tail).
     pub fit: Option<(f64, f64, f64)>,
-    /// How d is measured (energy or roll rate).
+    /// How d is measured (energy or roll rate; the one chosen when the
+    /// metric was `auto`).
     pub metric: Metric,
     /// The tail model fitted (exponential or GPD).
     pub tail_model: TailModel,
+    /// What the automatic metric saw and chose (none when the metric was
+    /// given).
+    pub auto: Option<AutoChoice>,
     /// The likelihood-ratio p-value of an exponential tail (ξ = 0) against
     /// a free shape: small when the data reject ξ = 0.
     pub exponential_p_value: Option<f64>,
@@ -123,8 +127,24 @@ impl SplitTimeAnswer {
     pub fn tail_in_words(&self) -> String {
         let metric = match self.metric {
             Metric::Energy => "the energy distance d = (v·|v| − v_c²)/2",
-            Metric::RollRate => "the roll-rate distance d = v − v_c",
+            Metric::RollRate | Metric::Auto => "the roll-rate distance d = v − v_c",
         };
+        let chosen = match self.auto {
+            Some(AutoChoice {
+                energy_p_value: Some(p),
+                energy: true,
+            }) => format!(
+                " (chosen automatically: the energy distance's exponential tail is not rejected, likelihood-ratio p = {p:.2} ≥ {AUTO_P_MIN})"
+            ),
+            Some(AutoChoice {
+                energy_p_value: Some(p),
+                energy: false,
+            }) => format!(
+                " (chosen automatically: the data reject the energy distance's exponential tail, likelihood-ratio p = {p:.2e} < {AUTO_P_MIN}, so the published roll-rate distance with a free GPD)"
+            ),
+            _ => String::new(),
+        };
+        let metric = format!("{metric}{chosen}");
         let Some((u, xi, sigma)) = self.fit else {
             return format!("{metric}: capsize is not rare here, so P is the fraction with d > 0");
         };

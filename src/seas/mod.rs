@@ -26,7 +26,9 @@ use capsize_roll::Model;
 use capsize_roll::seas::flux::{self, RandomMelnikov};
 use capsize_roll::seas::monte_carlo::{self, MonteCarloResult, RealisationRecord};
 use capsize_roll::seas::split_time::Excitation;
-use capsize_roll::seas::split_time::{self, Metric, SplitTimeOptions, TailModel};
+use capsize_roll::seas::split_time::{
+    self, AUTO_P_MIN, AutoChoice, Metric, SplitTimeOptions, TailModel,
+};
 use capsize_roll::seas::stats::{linear_gain_squared, rice_rate};
 use capsize_roll::seas::synthesis::RecordPlan;
 use capsize_roll::seas::{
@@ -502,9 +504,10 @@ fn split(
         p_lower: p(lo),
         p_upper: p(hi),
         fit: st.tail.fit.as_ref().map(|f| (f.threshold, f.xi, f.sigma)),
-        metric: o.metric,
-        tail_model: o.tail,
+        metric: st.options.metric,
+        tail_model: st.options.tail,
         exponential_p_value: st.tail.exponential_p_value,
+        auto: st.auto,
         tail,
         distances: st.distances.len(),
     })

@@ -6,6 +6,7 @@
 //! paths that give no direct assessment.
 
 use capsize::ShipFile;
+use capsize::roll::seas::split_time::{AUTO_P_MIN, Metric, TailModel};
 use capsize::seas::SeasMethod;
 use capsize::sgisc::dead_ship::direct::{
     self, CellJob, Conservatism, DirectPlan, NotRun, conservatism,
@@ -242,6 +243,20 @@ fn rare_capsizes_go_to_split_time_near_rice() {
     assert_eq!(c.method, SeasMethod::SplitTime, "{:?}", c.split_time_error);
     let st = c.split_time.as_ref().unwrap();
     assert!(st.both_sides);
+    // The default metric chose from the data: this linear roll under a
+    // wave spectrum rejects the energy distance's exponential tail (whose
+    // extrapolation is 8 times Rice's rate here), so the published
+    // roll-rate distance with a free GPD gives the estimate.
+    let auto = st.auto.expect("the metric was chosen automatically");
+    assert!(
+        !auto.energy && auto.energy_p_value.unwrap() < AUTO_P_MIN,
+        "{auto:?}"
+    );
+    assert_eq!(
+        (st.metric, st.tail_model),
+        (Metric::RollRate, TailModel::Gpd)
+    );
+    assert!(st.tail_in_words().contains("chosen automatically"));
     assert_eq!(c.rate_per_h, Some(st.rate_per_h));
     assert!(
         c.lower_per_h <= rice && c.upper_per_h >= 0.5 * rice,

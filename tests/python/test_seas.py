@@ -165,6 +165,20 @@ def test_the_arrays_say_what_the_dict_says(ship_answer):
             assert a["rate_lower_per_h"][k] <= a["rate_per_h"][k] <= a["rate_upper_per_h"][k]
 
 
+def test_split_time_chooses_its_metric_from_the_data_and_says_so():
+    kw = {**MODEL_KW, "methods": ["split_time"], "hs_m": [3.0], "tz_s": [10.0], "realisations": 20,
+          "record_periods": 100.0}
+    st = roll.seas(roll.Model.escape(), **kw)["cells"][0]["split_time"]
+    auto = st["auto"]
+    assert auto["energy"] == (auto["energy_p_value"] >= 0.05)
+    assert (st["metric"], st["tail_model"]) == (("energy", "exponential") if auto["energy"] else ("roll_rate", "gpd"))
+    # The metric and tail it chose, given explicitly: the same estimate, bit for bit.
+    given = roll.seas(roll.Model.escape(), **kw, split_metric=st["metric"], split_tail=st["tail_model"])
+    g = given["cells"][0]["split_time"]
+    assert g["auto"] is None and g["metric"] == st["metric"]
+    assert (g["rate_per_h"], g["lower_per_h"], g["upper_per_h"]) == (st["rate_per_h"], st["lower_per_h"], st["upper_per_h"])
+
+
 def test_keywords_default_to_the_spec():
     d = capsize._capsize._spec_defaults()["seas"]
     p = roll.seas(roll.Model.escape(), omega0_rad_s=0.6, phi_v_deg=35.0, realisations=2,
@@ -238,6 +252,7 @@ def test_distributed_on_an_in_process_dask_client():
     dict(components=0), dict(exposure_h=0.0), dict(realisations=0), dict(split_fraction=1.0),
     dict(methods=[]), dict(methods=["guess"]), dict(spectrum="nope"), dict(no_such_key=1),
     dict(hs_m="big"), dict(hs_m=[float("nan")]), dict(scatter="/no/such/table.csv"),
+    dict(split_tail="exponential"), dict(split_metric="guess"),
 ])
 def test_bad_input_is_an_input_error(kw):
     with pytest.raises((capsize.InputError, capsize.FileError)) as e:

@@ -40,9 +40,12 @@ pub enum SynthesisArg {
 /// The split-time distance on the command line.
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum MetricArg {
+    /// Energy with an exponential tail unless the data reject it, else
+    /// roll-rate with a free GPD (the default).
+    Auto,
     /// The kinetic-energy surplus (v·|v| − v_c²)/2.
     Energy,
-    /// The roll-rate surplus v − v_c (as published; the default).
+    /// The roll-rate surplus v − v_c (as published).
     RollRate,
 }
 
@@ -161,7 +164,9 @@ pub struct SeasArgs {
     /// (one FFT record per realisation, frequencies on the record's grid).
     #[arg(long, value_enum)]
     synthesis: Option<SynthesisArg>,
-    /// The split-time distance: roll-rate (the default) or energy.
+    /// The split-time distance: auto (the default: energy with an
+    /// exponential tail unless the data reject it, else roll-rate with a
+    /// free GPD), energy or roll-rate.
     #[arg(long, value_enum)]
     split_metric: Option<MetricArg>,
     /// The split-time tail model: gpd (the default) or exponential.
@@ -233,6 +238,7 @@ impl SeasArgs {
         }
         if let Some(m) = self.split_metric {
             s.split_metric = match m {
+                MetricArg::Auto => Metric::Auto,
                 MetricArg::Energy => Metric::Energy,
                 MetricArg::RollRate => Metric::RollRate,
             };
@@ -655,7 +661,7 @@ fn tail_chart(s: &capsize::seas::SplitTimeAnswer) -> LineChart {
         .collect();
     let (observed, unit) = match s.metric {
         Metric::Energy => ("observed d = (v·|v| − v_c²)/2", "scaled kinetic energy"),
-        Metric::RollRate => ("observed d = v − v_c", "scaled roll rate"),
+        Metric::RollRate | Metric::Auto => ("observed d = v − v_c", "scaled roll rate"),
     };
     let mut series = vec![Series::points(observed, emp, 0)];
     if let Some((u, xi, sigma)) = s.fit {

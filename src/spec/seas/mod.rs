@@ -110,14 +110,17 @@ pub struct SeasSpec {
     /// rounded to the record's grid, several times faster; see
     /// [`capsize_roll::seas::synthesis`]).
     pub synthesis: Synthesis,
-    /// The split-time distance: `"roll_rate"` (v − v_c, as published, the
-    /// default) or `"energy"` (the kinetic-energy surplus (v·|v| − v_c²)/2
-    /// at the intermediate angle); see
+    /// The split-time distance: `"auto"` (the default: the energy one with
+    /// an exponential tail where the data do not reject ξ = 0, else the
+    /// roll-rate one with a free GPD, as published), `"roll_rate"`
+    /// (v − v_c) or `"energy"` (the kinetic-energy surplus
+    /// (v·|v| − v_c²)/2 at the intermediate angle); see
     /// [`capsize_roll::seas::split_time::Metric`].
     pub split_metric: Metric,
     /// The split-time tail model: `"gpd"` (ξ fitted, the profile-likelihood
     /// interval, the default) or `"exponential"` (ξ = 0 with its exact
-    /// interval); see [`capsize_roll::seas::split_time::TailModel`].
+    /// interval; not with `"auto"`, which chooses the tail itself); see
+    /// [`capsize_roll::seas::split_time::TailModel`].
     pub split_tail: TailModel,
 }
 
@@ -257,6 +260,12 @@ impl SeasSpec {
         }
         if self.methods.is_empty() {
             return Err(invalid("methods", "give at least one"));
+        }
+        if self.split_metric == Metric::Auto && self.split_tail != TailModel::Gpd {
+            return Err(invalid(
+                "split_tail",
+                "the automatic split metric chooses the tail itself: give split_metric = \"energy\" or \"roll_rate\" with an exponential tail",
+            ));
         }
         if let Some(r) = self.wave_slope_coefficient {
             positive("wave slope coefficient r", r)?;

@@ -92,6 +92,15 @@ fn bad_input_is_one_line_and_exit_1() {
             out,
         ],
         vec!["seas", "--model", "escape", "--out", out],
+        // The automatic split metric chooses its own tail.
+        vec![
+            "seas",
+            ship().leak(),
+            "--split-tail",
+            "exponential",
+            "--out",
+            out,
+        ],
         vec!["seas", "/no/such/ship.toml", "--out", out],
     ] {
         let o = run(&args);

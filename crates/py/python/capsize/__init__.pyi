@@ -275,14 +275,18 @@ class Ship:
         half-step grid, the frequencies rounded to the record's grid;
         several times faster, for brute force and split-time alike).
 
-        Split-time: `split_metric` = "roll_rate" (v - v_c, as published, the
-        default) or "energy" (the distance is the kinetic-energy surplus
-        (v|v| - v_c^2)/2 at the intermediate angle); `split_tail` = "gpd"
-        (xi fitted, the profile-likelihood interval, the default) or
-        "exponential" (xi = 0, the exact interval of its scale). Each sea
-        state's cells[i]["split_time"] gives the fit (u, xi, sigma), metric,
-        tail_model and exponential_p_value (the likelihood-ratio test of
-        xi = 0).
+        Split-time: `split_metric` = "auto" (the default: the energy
+        distance with an exponential tail where the likelihood-ratio test
+        does not reject xi = 0 at 5%, else the roll-rate distance with a
+        free GPD, as published), "roll_rate" (v - v_c) or "energy" (the
+        kinetic-energy surplus (v|v| - v_c^2)/2 at the intermediate angle);
+        `split_tail` = "gpd" (xi fitted, the profile-likelihood interval,
+        the default) or "exponential" (xi = 0, the exact interval of its
+        scale; not with "auto"). Each sea state's cells[i]["split_time"]
+        gives the fit (u, xi, sigma), the metric and tail_model used,
+        exponential_p_value (the likelihood-ratio test of xi = 0) and auto
+        (energy_p_value and whether the energy tail was kept; None when the
+        metric was given).
 
         numpy arrays: over the sea states, hs_m, tz_s, tp_s, p_cell and the
         headline estimate's rate_per_h (NaN: an upper bound only),

@@ -67,6 +67,14 @@
 //! exponential for a Rayleigh v; [`TailModel::Exponential`] then fits ξ = 0
 //! with the exact Gamma interval of its scale, and the likelihood-ratio
 //! p-value of ξ = 0 against a free shape says whether the data reject it.
+//! That derivation assumes broadband forcing and linear damping; where
+//! they do not hold (the linear dead-ship roll under a wave spectrum: the
+//! energy tail is lighter there and the exponential extrapolation
+//! overestimates 8-fold), the test rejects ξ = 0 (p = 8e-4 there). [`Metric::Auto`], the default,
+//! makes that choice from the data: both distances come from the same
+//! critical rates, the energy one with the exponential tail is kept where
+//! the p-value is at least [`AUTO_P_MIN`], and the published roll-rate
+//! metric with a free GPD is used where it is below.
 //!
 //! Only capsize to the side of x_s is estimated (x_s > 0 and the upper
 //! bound; for a symmetric model the rate to either side is twice it);
@@ -125,6 +133,10 @@ pub struct SplitTimeOptions {
     pub tail: TailModel,
 }
 
+/// The least likelihood-ratio p-value of ξ = 0 at which [`Metric::Auto`]
+/// keeps the energy metric's exponential tail.
+pub const AUTO_P_MIN: f64 = 0.05;
+
 /// The distance d of an upcrossing from capsize, from the record's roll
 /// rate v where the rare problem starts and the critical rate v_c ≥ 0:
 /// capsize iff d > 0 for either, both increasing in v and decreasing in
@@ -132,9 +144,16 @@ pub struct SplitTimeOptions {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Metric {
-    /// d = v − v_c, the roll-rate surplus (the method as published; the
-    /// default).
+    /// Chosen from the data (the default): [`Metric::Energy`] with the
+    /// exponential tail where the likelihood-ratio test of ξ = 0 against a
+    /// free shape gives p ≥ [`AUTO_P_MIN`], else [`Metric::RollRate`] with
+    /// a free GPD (the method as published). An estimate reports the
+    /// metric and tail it used in [`SplitTime::options`] and why in
+    /// [`SplitTime::auto`]; the tail option must be left at
+    /// [`TailModel::Gpd`].
     #[default]
+    Auto,
+    /// d = v − v_c, the roll-rate surplus (the method as published).
     RollRate,
     /// d = (v·|v| − v_c²)/2, the kinetic-energy surplus per unit inertia
     /// at x_s. For a Gaussian roll process the rate at the upcrossings of
@@ -146,14 +165,38 @@ pub enum Metric {
 }
 
 impl Metric {
-    /// d from v and v_c.
+    /// d from v and v_c ([`Metric::Auto`] measures as its fallback,
+    /// [`Metric::RollRate`]).
     #[inline]
     pub fn distance(self, v: f64, v_c: f64) -> f64 {
         match self {
-            Self::RollRate => v - v_c,
+            Self::RollRate | Self::Auto => v - v_c,
             Self::Energy => 0.5 * (v * v.abs() - v_c * v_c.abs()),
         }
     }
+
+    /// The metrics an estimate measures: both for [`Metric::Auto`] (the
+    /// energy one first), else this one.
+    fn candidates(self) -> &'static [Metric] {
+        match self {
+            Self::Auto => &[Self::Energy, Self::RollRate],
+            Self::Energy => &[Self::Energy],
+            Self::RollRate => &[Self::RollRate],
+        }
+    }
+}
+
+/// What [`Metric::Auto`] chose and why.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AutoChoice {
+    /// The likelihood-ratio p-value of ξ = 0 against a free shape for the
+    /// energy distances' tail; none when capsize is not rare at x_s (both
+    /// metrics then count the same d > 0).
+    pub energy_p_value: Option<f64>,
+    /// Whether the energy metric with the exponential tail was kept
+    /// (p ≥ [`AUTO_P_MIN`], or not rare); else the roll-rate metric with a
+    /// free GPD.
+    pub energy: bool,
 }
 
 /// Where the rare problem's perturbed trajectories start.
@@ -175,10 +218,10 @@ impl SplitTimeOptions {
     /// 2π/40, a transient of 50 and a horizon of 4π (two natural
     /// periods), v_max twice the unforced speed that reaches the upper
     /// bound from x_s (plus 0.5), 30 halvings, the top 10% of d, starting
-    /// at the crossing, the roll-rate metric and a free GPD tail (the
-    /// method as published; [`Metric::Energy`] with
-    /// [`TailModel::Exponential`] is the alternative the module doc
-    /// derives).
+    /// at the crossing, and the metric and tail chosen from the data
+    /// ([`Metric::Auto`]: the energy metric's exponential tail unless the
+    /// data reject it, else the roll-rate metric and a free GPD as
+    /// published).
     pub fn new(model: &Model, x_s: f64, duration: f64) -> Result<Self> {
         let (lo, hi) = hilltops(model);
         let bounds = (lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY));
@@ -246,6 +289,12 @@ impl SplitTimeOptions {
                 reason: format!("must be in (0, 1), got {}", self.tail_fraction),
             });
         }
+        if self.metric == Metric::Auto && self.tail != TailModel::Gpd {
+            return Err(RollError::InvalidParameter {
+                name: "tail",
+                reason: "the automatic metric chooses the tail itself: give the energy or roll-rate metric with an exponential tail".into(),
+            });
+        }
         Ok(())
     }
 }
@@ -309,6 +358,9 @@ pub struct SplitTime {
     pub exposure: f64,
     /// ν = N_up/T per unit τ.
     pub upcrossing_rate: f64,
+    /// The metric and tail used are those of `options` ([`Metric::Auto`]
+    /// resolved); what the automatic choice saw, if it was made.
+    pub auto: Option<AutoChoice>,
     /// The distances d ([`Metric::distance`]), in the order of the
     /// upcrossings: to the full `bisection_steps` for those that can rank
     /// among the n_u + 1 largest, to v_max/2^8 for the rest (which only
@@ -547,11 +599,11 @@ pub fn critical_rate<E: Excitation + ?Sized>(
     Ok(0.5 * (a + b))
 }
 
-/// The distance d ([`Metric::distance`] of `options.metric`) from v, the
-/// record's roll rate where the rare problem starts (v_u at the crossing,
-/// v_m at the step end), and v_c.
-pub fn distance(up: &Upcrossing, options: &SplitTimeOptions, v_c: f64) -> f64 {
-    options.metric.distance(up.start(options).1, v_c)
+/// The distance d ([`Metric::distance`] of `metric`) from v, the record's
+/// roll rate where the rare problem starts (v_u at the crossing, v_m at the
+/// step end), and v_c.
+pub fn distance(up: &Upcrossing, options: &SplitTimeOptions, metric: Metric, v_c: f64) -> f64 {
+    metric.distance(up.start(options).1, v_c)
 }
 
 /// The halvings of the first, coarse pass of the rare problem.
@@ -608,21 +660,32 @@ pub fn estimate<E: Excitation>(
         })
         .collect::<Result<Vec<_>>>()?;
     let n_u = ((o.tail_fraction * n_up as f64).round() as usize).clamp(1, n_up - 1);
-    let mut lower: Vec<f64> = nr
-        .upcrossings
+    // Per metric measured: at least n_u + 1 distances are ≥ its cut, so no
+    // d below it ranks higher.
+    let metrics = o.metric.candidates();
+    let cuts: Vec<f64> = metrics
         .iter()
-        .zip(&brackets)
-        .map(|(u, br)| distance(u, o, br.1))
+        .map(|&m| {
+            let mut lower: Vec<f64> = nr
+                .upcrossings
+                .iter()
+                .zip(&brackets)
+                .map(|(u, br)| distance(u, o, m, br.1))
+                .collect();
+            lower.sort_by(|a, b| b.total_cmp(a));
+            lower[n_u]
+        })
         .collect();
-    lower.sort_by(|a, b| b.total_cmp(a));
-    // At least n_u + 1 distances are ≥ this, so no d below it ranks higher.
-    let cut = lower[n_u];
     let refined = nr
         .upcrossings
         .par_iter()
         .zip(brackets.par_iter())
         .map(|(u, &br)| {
-            if distance(u, o, br.0) >= cut {
+            let ranks = metrics
+                .iter()
+                .zip(&cuts)
+                .any(|(&m, &cut)| distance(u, o, m, br.0) >= cut);
+            if ranks {
                 let exc = excitation(u.realisation);
                 let (start, _) = u.start(o);
                 refine_bracket(model, &exc, o, start, br, o.bisection_steps - coarse)
@@ -632,20 +695,47 @@ pub fn estimate<E: Excitation>(
         })
         .collect::<Result<Vec<_>>>()?;
     brackets = refined;
-    let distances: Vec<f64> = nr
-        .upcrossings
-        .iter()
-        .zip(&brackets)
-        .map(|(u, br)| distance(u, o, 0.5 * (br.0 + br.1)))
-        .collect();
+    let distances_of = |m: Metric| -> Vec<f64> {
+        nr.upcrossings
+            .iter()
+            .zip(&brackets)
+            .map(|(u, br)| distance(u, o, m, 0.5 * (br.0 + br.1)))
+            .collect()
+    };
+    let fit = |m: Metric, t: TailModel| -> Result<(Vec<f64>, TailRate)> {
+        let d = distances_of(m);
+        let tail = tail_rate(&d, nr.exposure, o.tail_fraction, t)?;
+        Ok((d, tail))
+    };
+    let mut used = *options;
+    let (distances, tail, auto) = if o.metric == Metric::Auto {
+        let (d, tail) = fit(Metric::Energy, TailModel::Exponential)?;
+        let p = tail.exponential_p_value;
+        let energy = p.is_none_or(|p| p >= AUTO_P_MIN);
+        let choice = Some(AutoChoice {
+            energy_p_value: p,
+            energy,
+        });
+        if energy {
+            (used.metric, used.tail) = (Metric::Energy, TailModel::Exponential);
+            (d, tail, choice)
+        } else {
+            (used.metric, used.tail) = (Metric::RollRate, TailModel::Gpd);
+            let (d, tail) = fit(Metric::RollRate, TailModel::Gpd)?;
+            (d, tail, choice)
+        }
+    } else {
+        let (d, tail) = fit(o.metric, o.tail)?;
+        (d, tail, None)
+    };
     let nu = n_up as f64 / nr.exposure;
-    let tail = tail_rate(&distances, nr.exposure, o.tail_fraction, o.tail)?;
     Ok(SplitTime {
-        options: *options,
+        options: used,
         realisations,
         upcrossings: n_up,
         exposure: nr.exposure,
         upcrossing_rate: nu,
+        auto,
         distances,
         observed_capsizes: nr.capsizes.len(),
         tail,

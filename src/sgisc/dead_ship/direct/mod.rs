@@ -453,8 +453,8 @@ impl DirectPlan {
             // One inverse FFT per realisation: the cost does not grow with
             // the (many) components.
             synthesis: Synthesis::Fft,
-            // The split-time defaults (the method as published: the roll-rate
-            // metric, a free GPD tail).
+            // The split-time defaults (the metric chosen from the data: the
+            // energy tail unless rejected, else roll rate and a free GPD).
             split_metric: Metric::default(),
             split_tail: TailModel::default(),
             // Gaussian, as Level 2's spectrum (equal amplitudes make the

@@ -178,6 +178,11 @@ fn bad_input_is_an_error() {
     b = o;
     b.step = 0.0;
     assert!(b.validate().is_err());
+    // The automatic metric chooses its tail.
+    b = o;
+    assert_eq!((b.metric, b.tail), (Metric::Auto, TailModel::Gpd));
+    b.tail = TailModel::Exponential;
+    assert!(b.validate().is_err());
     b = o;
     b.bisection_steps = 0;
     assert!(b.validate().is_err());
@@ -206,8 +211,11 @@ fn the_two_pass_rare_problem_equals_full_bisection_in_the_tail() {
     let exc = |i: usize| cosines(42, i, (0.6, 1.2), 0.0028, 16);
     let mut o = SplitTimeOptions::new(&model, 0.7, 1200.0).unwrap();
     o.tail_fraction = 0.4;
+    // The roll-rate distance, whose coarse error is the bracket's.
+    o.metric = Metric::RollRate;
     let nr = non_rare(&model, exc, 120, &o).unwrap();
     let r = estimate(&model, exc, 120, &o, &nr).unwrap();
+    assert!(r.auto.is_none());
     let n_u = r.tail.fit.as_ref().unwrap().exceedances;
     let mut order: Vec<usize> = (0..r.upcrossings).collect();
     order.sort_by(|&a, &b| r.distances[b].total_cmp(&r.distances[a]));
@@ -217,6 +225,7 @@ fn the_two_pass_rare_problem_equals_full_bisection_in_the_tail() {
         let d = distance(
             &u,
             &o,
+            o.metric,
             critical_rate(&model, &exc(u.realisation), &o, &u).unwrap(),
         );
         assert_eq!(d.to_bits(), r.distances[i].to_bits(), "upcrossing {i}");
@@ -227,10 +236,45 @@ fn the_two_pass_rare_problem_equals_full_bisection_in_the_tail() {
         let d = distance(
             &u,
             &o,
+            o.metric,
             critical_rate(&model, &exc(u.realisation), &o, &u).unwrap(),
         );
         assert!((d - r.distances[i]).abs() <= o.v_max / 256.0);
     }
+}
+
+#[test]
+fn auto_is_the_energy_tail_unless_the_data_reject_it_bit_for_bit() {
+    // Both distances from the same critical rates: Auto's estimate is the
+    // explicit run of the metric and tail it chose, to the bit, and it
+    // chose by the energy tail's likelihood-ratio p-value.
+    let model = Model::escape(0.05, 0.0, 1.0).unwrap();
+    let exc = |i: usize| cosines(42, i, (0.6, 1.2), 0.0028, 16);
+    let mut o = SplitTimeOptions::new(&model, 0.7, 1200.0).unwrap();
+    assert_eq!(o.metric, Metric::Auto);
+    o.tail_fraction = 0.4;
+    let nr = non_rare(&model, exc, 120, &o).unwrap();
+    let auto = estimate(&model, exc, 120, &o, &nr).unwrap();
+    let run = |m: Metric, t: TailModel| {
+        let mut e = o;
+        (e.metric, e.tail) = (m, t);
+        estimate(&model, exc, 120, &e, &nr).unwrap()
+    };
+    let energy = run(Metric::Energy, TailModel::Exponential);
+    let published = run(Metric::RollRate, TailModel::Gpd);
+    let choice = auto.auto.unwrap();
+    assert!(energy.auto.is_none() && published.auto.is_none());
+    assert!(energy.tail.fit.is_some(), "rare at x_s: a tail is fitted");
+    assert_eq!(choice.energy_p_value, energy.tail.exponential_p_value);
+    let p = choice.energy_p_value.unwrap();
+    assert_eq!(choice.energy, p >= AUTO_P_MIN);
+    let kept = if choice.energy { &energy } else { &published };
+    assert_eq!(auto.tail, kept.tail);
+    assert_eq!(
+        (auto.options.metric, auto.options.tail),
+        (kept.options.metric, kept.options.tail)
+    );
+    assert_ne!(auto.options.metric, Metric::Auto);
 }
 
 #[test]
@@ -276,7 +320,7 @@ fn starting_at_the_step_end_is_the_records_own_continuation() {
 fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
     let published = (Metric::RollRate, TailModel::Gpd);
     let energy = (Metric::Energy, TailModel::Exponential);
-    for (m, t) in [published, energy] {
+    for (m, t) in [published, energy, (Metric::Auto, TailModel::Gpd)] {
         check_sea_state((0.6, 1.2), 0.0028, &[0.5, 0.6, 0.7], m, t);
     }
 }
@@ -285,7 +329,7 @@ fn split_time_agrees_with_brute_force_and_is_independent_of_x_s() {
 fn split_time_agrees_with_brute_force_in_a_second_sea() {
     let published = (Metric::RollRate, TailModel::Gpd);
     let energy = (Metric::Energy, TailModel::Exponential);
-    for (m, t) in [published, energy] {
+    for (m, t) in [published, energy, (Metric::Auto, TailModel::Gpd)] {
         check_sea_state((0.9, 1.6), 0.0065, &[0.6, 0.7], m, t);
     }
 }
