@@ -298,7 +298,11 @@ fn on_backend(
         std::fs::File::create(&tmp).map_err(|e| cannot(&e))?;
     }
     let result = match ext.as_str() {
-        "png" => draw(BitMapBackend::new(&tmp, size).into_drawing_area()),
+        "png" => {
+            let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
+            draw(BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area())
+                .and_then(|()| write_png(&tmp, size, &rgb))
+        }
         "svg" => draw_svg(SVGBackend::new(&tmp, size).into_drawing_area()),
         _ => Err(format!("plot file must end in .png or .svg, got {}", path.display()).into()),
     };
@@ -312,6 +316,20 @@ fn on_backend(
             Err(e)
         }
     }
+}
+
+/// Writes an RGB8 raster of `size` as a PNG file (adaptive filtering, as
+/// plotters' own encoder writes it).
+fn write_png(path: &Path, (w, h): (u32, u32), rgb: &[u8]) -> DrawResult {
+    let file = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut encoder = png::Encoder::new(file, w, h);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+    let mut writer = encoder.write_header()?;
+    writer.write_image_data(rgb)?;
+    writer.finish()?;
+    Ok(())
 }
 
 /// The corner of the plot that holds the legend.
