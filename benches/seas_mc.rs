@@ -34,7 +34,6 @@
 //! JONSWAP Hs = 2 m, Tp = 12 s, γ = 3.3, r = 1; the same 200 components,
 //! 40 steps per natural period,
 //! 20 + 500 periods and 64 realisations (no capsize, asserted).
-
 //!
 //! # Figures (session 16, one core, load average 1.2–1.5, the numba peer
 //! run right after in the same session; ship-h/s per core)

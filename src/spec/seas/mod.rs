@@ -261,12 +261,7 @@ impl SeasSpec {
         if self.methods.is_empty() {
             return Err(invalid("methods", "give at least one"));
         }
-        if self.split_metric == Metric::Auto && self.split_tail != TailModel::Gpd {
-            return Err(invalid(
-                "split_tail",
-                "the automatic split metric chooses the tail itself: give split_metric = \"energy\" or \"roll_rate\" with an exponential tail",
-            ));
-        }
+        self.split_metric.check_tail(self.split_tail)?;
         if let Some(r) = self.wave_slope_coefficient {
             positive("wave slope coefficient r", r)?;
         }

@@ -175,6 +175,18 @@ impl Metric {
         }
     }
 
+    /// Whether `tail` may go with this metric: [`Metric::Auto`] chooses its
+    /// tail itself, so it takes only the default [`TailModel::Gpd`].
+    pub fn check_tail(self, tail: TailModel) -> Result<()> {
+        if self == Self::Auto && tail != TailModel::Gpd {
+            return Err(RollError::InvalidParameter {
+                name: "split tail",
+                reason: "the automatic split metric chooses the tail itself: give the energy or roll-rate metric with an exponential tail".into(),
+            });
+        }
+        Ok(())
+    }
+
     /// The metrics an estimate measures: both for [`Metric::Auto`] (the
     /// energy one first), else this one.
     fn candidates(self) -> &'static [Metric] {
@@ -289,13 +301,7 @@ impl SplitTimeOptions {
                 reason: format!("must be in (0, 1), got {}", self.tail_fraction),
             });
         }
-        if self.metric == Metric::Auto && self.tail != TailModel::Gpd {
-            return Err(RollError::InvalidParameter {
-                name: "tail",
-                reason: "the automatic metric chooses the tail itself: give the energy or roll-rate metric with an exponential tail".into(),
-            });
-        }
-        Ok(())
+        self.metric.check_tail(self.tail)
     }
 }
 
